@@ -26,6 +26,22 @@ uniform vec3 in_valueToT;      // (Scale, Offset - lo, 1/(hi - lo)): sample -> w
 uniform vec2 in_tableMap;      // t -> table coordinate on texel centres
 uniform float in_ertThreshold; // early ray termination opacity
 
+#ifdef MEDVIS_BRICKS
+// Empty-space skipping. Each texel of in_bricks holds the (min, max) sample value, in the volume
+// texture's own units, of the voxels a trilinear (or nearest) sample inside one brick of
+// in_brickSize^3 voxels can read, plus a one-voxel margin. Built once per volume upload; what a
+// brick means for the picture is decided per frame from the window and the transfer function.
+uniform sampler3D in_bricks;
+uniform vec3 in_volumeDims;    // voxels along each axis
+uniform vec3 in_brickCount;    // bricks along each axis
+uniform float in_brickSize;    // voxels per brick edge
+#if defined(MEDVIS_BLEND_Composite) || defined(MEDVIS_BLEND_Additive)
+// prefix[k] = number of table entries 0..k whose opacity is not zero: a range of entries is all
+// transparent when the difference of two prefix values is zero (exact, window-independent).
+uniform sampler1D in_visiblePrefix;
+#define MEDVIS_TABLE_LAST 4095
+#endif
+#endif
 #ifdef MEDVIS_SCENE_DEPTH
 uniform sampler2D in_sceneDepth; // window depth of the opaque geometry drawn before us
 #endif
@@ -125,6 +141,72 @@ vec2 intersectBox(vec3 origin, vec3 dir)
   return vec2(max(max(tNear.x, tNear.y), tNear.z), min(min(tFar.x, tFar.y), tFar.z));
 }
 
+
+#ifdef MEDVIS_BRICKS
+// The ray in volume index coordinates (voxel centres at integers), where bricks are axis-aligned
+// boxes [b, b+1] * in_brickSize. Set once per ray by main().
+vec3 g_originIndex;
+vec3 g_dirIndex;
+vec3 g_invDirIndex;
+
+// (min, max) of the brick holding ray parameter s, and the ray parameter where the ray leaves
+// that brick. A sample on a brick face belongs to both bricks (their ranges overlap), so the
+// brick chosen by floor() is always a valid answer.
+vec2 brickAt(float s, out float sExit)
+{
+  vec3 x = g_originIndex + s * g_dirIndex;
+  vec3 b = clamp(floor(x / in_brickSize), vec3(0.0), in_brickCount - 1.0);
+  vec3 lo = b * in_brickSize;
+  vec3 farFace = mix(lo, lo + in_brickSize, step(0.0, g_dirIndex));
+  vec3 tFar = (farFace - g_originIndex) * g_invDirIndex;
+  sExit = min(min(tFar.x, tFar.y), tFar.z);
+  return texelFetch(in_bricks, ivec3(b), 0).rg;
+}
+
+// The brick's value range in window-normalised t (monotonic in the sample value).
+vec2 brickRangeT(vec2 minMax)
+{
+  return (minMax * in_valueToT.x + in_valueToT.y) * in_valueToT.z;
+}
+
+#if defined(MEDVIS_BLEND_Composite) || defined(MEDVIS_BLEND_Additive)
+// Whether any value in [tr.x, tr.y] can have a non-zero opacity. Conservative by one table entry
+// on each side (float rounding of t); an all-NaN brick (min > max) is empty.
+bool brickVisible(vec2 tr)
+{
+  if (!(tr.x <= tr.y))
+  {
+    return false;
+  }
+  float x0 = clamp(tr.x, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
+  float x1 = clamp(tr.y, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
+  int i0 = clamp(int(floor(x0)) - 1, 0, MEDVIS_TABLE_LAST);
+  int i1 = clamp(int(ceil(x1)) + 1, 0, MEDVIS_TABLE_LAST);
+  float before = i0 > 0 ? texelFetch(in_visiblePrefix, i0 - 1, 0).r : 0.0;
+  float visible = texelFetch(in_visiblePrefix, i1, 0).r - before;
+#ifdef MEDVIS_WINDOW_OVERRIDES
+  visible += (tr.x < 0.0 ? in_belowValue.a * in_belowMask.a : 0.0) +
+    (tr.y > 1.0 ? in_aboveValue.a * in_aboveMask.a : 0.0);
+#endif
+  return visible > 0.0;
+}
+#endif
+#endif
+
+// Sample positions of a segment [sStart, sEnd]: index 0 on the entry point, index i >= 1 at
+// sStart + (i - 1 + jitter) * ds, clamped to the exit point. Positions come from the index (never
+// accumulated), so skipping empty space lands on exactly the samples a full march would take.
+float sampleAt(int i, float sStart, float sEnd, float ds, float jitter)
+{
+  return i <= 0 ? sStart : min(sStart + (float(i) - 1.0 + jitter) * ds, sEnd);
+}
+
+// The first sample index whose position lies beyond ray parameter s (at least `atLeast`).
+int firstIndexAfter(float s, float sStart, float ds, float jitter, int atLeast)
+{
+  return max(atLeast, int(floor((s - sStart) / ds + 1.0 - jitter)) + 1);
+}
+
 void main()
 {
   vec2 ndcXY = texCoord * 2.0 - 1.0;
@@ -186,31 +268,63 @@ void main()
   // Constant world-space step, whatever the spacing, direction matrix or volume scale.
   float worldPerS = length(in_textureToWorldLinear * dir);
   float ds = in_stepWorld / worldPerS;
-  // Each visible segment is marched from its own start: samples at start + i*ds, each standing
-  // for the segment up to the next one, the last shortened to the segment's end, so that the
-  // integrated thickness is exact and a cut face is sampled on the plane itself.
+#ifdef MEDVIS_JITTER
+  // Interleaved gradient noise (Jimenez 2014): neighbouring pixels start their rays at
+  // well-spread fractions of a step, so coarse steps give fine noise instead of wood-grain
+  // banding. The pattern is fixed per pixel, so re-rendering a still scene does not flicker.
+  float jitter = 1.0 - fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+#else
+  const float jitter = 1.0;
+#endif
+#ifdef MEDVIS_BRICKS
+  g_originIndex = origin * in_volumeDims - 0.5;
+  g_dirIndex = dir * in_volumeDims;
+  {
+    vec3 sgn = mix(vec3(1.0), vec3(-1.0), lessThan(g_dirIndex, vec3(0.0)));
+    g_invDirIndex = sgn / max(abs(g_dirIndex), vec3(1e-30));
+  }
+#endif
+  // Each visible segment is marched from its own start, its first sample exactly on the entry
+  // (a cut face shows the data on the plane), its last on the exit point.
 
 #if defined(MEDVIS_BLEND_Composite)
-  // Trapezoidal rule: samples at sStart + i*ds and at the exit point, each standing for half of
-  // the segments on either side. The first sample lies exactly on the entry face (a cut face
-  // shows the data on it) and the segment lengths add up to the exact thickness.
+  // Trapezoidal rule: each sample stands for half of the intervals on either side, so that the
+  // interval lengths add up to the exact thickness whatever the jitter or the segment's length.
   vec4 acc = vec4(0.0);
   float kStep = in_stepWorld * in_invUnitDistance;
   for (int k = 0; k < segmentCount && acc.a <= in_ertThreshold; ++k)
   {
   float sStart = segments[k].x;
   float sEnd = segments[k].y;
-  float s = sStart;
-  float sPrev = sStart;
+  float brickEnd = -3.4e38;
   for (int i = 0; i <= in_maxSteps; ++i)
   {
-    float sNext = min(s + ds, sEnd);
-    float weight = 0.5 * ((s - sPrev) + (sNext - s)) / ds; // in steps
+    float s = sampleAt(i, sStart, sEnd, ds, jitter);
+#ifdef MEDVIS_BRICKS
+    if (s > brickEnd)
+    {
+      float sExit;
+      if (!brickVisible(brickRangeT(brickAt(s, sExit))))
+      {
+        // Every sample inside is transparent: leap to the first sample beyond the brick.
+        if (sExit >= sEnd)
+        {
+          break;
+        }
+        i = firstIndexAfter(sExit, sStart, ds, jitter, i + 1) - 1;
+        continue;
+      }
+      brickEnd = sExit;
+    }
+#endif
     float t = sampleT(origin + s * dir);
     vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0) : classify(t);
     if (c.a > 0.0)
     {
-      // Opacity correction for the segment (VTK's 1-(1-a)^(d/unit)), done here so that
+      float sPrev = sampleAt(i - 1, sStart, sEnd, ds, jitter);
+      float sNext = sampleAt(i + 1, sStart, sEnd, ds, jitter);
+      float weight = 0.5 * (sNext - sPrev) / ds; // in steps
+      // Opacity correction for the interval (VTK's 1-(1-a)^(d/unit)), done here so that
       // changing the step never rebuilds the table.
       float a = c.a >= 1.0 ? 1.0 : 1.0 - pow(1.0 - c.a, kStep * weight);
       acc += (1.0 - acc.a) * vec4(c.rgb * a, a);
@@ -223,42 +337,69 @@ void main()
     {
       break;
     }
-    sPrev = s;
-    s = sNext;
   }
   }
   gl_FragData[0] = acc;
 
 #elif defined(MEDVIS_BLEND_MaximumIntensity) || defined(MEDVIS_BLEND_MinimumIntensity)
   // The extreme of the window-normalised value (monotonic in the data value), classified once.
-  // Samples at sStart + i*ds and at the exit point itself (a ramp's extreme often sits there).
+  // Samples on the grid and on the exit point itself (a ramp's extreme often sits there).
+  // Every value beyond the top (MIP) or bottom (MinIP) of the window classifies the same, so a
+  // ray that has found one stops: nothing further can change its pixel.
 #ifdef MEDVIS_BLEND_MaximumIntensity
   float extreme = -3.4e38;
 #define MEDVIS_TAKE(t) extreme = max(extreme, t)
+#define MEDVIS_SATURATED (extreme > 1.0)
+  // A brick cannot change the pixel if its maximum does not beat the current one, or if both lie
+  // below the window (where every value classifies alike).
+#define MEDVIS_BRICK_USELESS(tr) (tr.y <= extreme || (tr.y < 0.0 && extreme < 0.0))
 #else
   float extreme = 3.4e38;
 #define MEDVIS_TAKE(t) extreme = min(extreme, t)
+#define MEDVIS_SATURATED (extreme < 0.0)
+#define MEDVIS_BRICK_USELESS(tr) (tr.x >= extreme || (tr.x > 1.0 && extreme > 1.0))
 #endif
   bool found = false;
-  for (int k = 0; k < segmentCount; ++k)
+  for (int k = 0; k < segmentCount && !MEDVIS_SATURATED; ++k)
   {
   float sStart = segments[k].x;
   float sEnd = segments[k].y;
-  float s = sStart;
+  float brickEnd = -3.4e38;
   for (int i = 0; i <= in_maxSteps; ++i)
   {
-    bool last = s >= sEnd;
-    float t = sampleT(origin + (last ? sEnd : s) * dir);
+    float s = sampleAt(i, sStart, sEnd, ds, jitter);
+#ifdef MEDVIS_BRICKS
+    if (s > brickEnd)
+    {
+      float sExit;
+      vec2 tr = brickRangeT(brickAt(s, sExit));
+      // An all-NaN brick (min > max) holds nothing; otherwise only once a value was found.
+      if (!(tr.x <= tr.y) || (found && MEDVIS_BRICK_USELESS(tr)))
+      {
+        if (sExit >= sEnd)
+        {
+          break;
+        }
+        i = firstIndexAfter(sExit, sStart, ds, jitter, i + 1) - 1;
+        continue;
+      }
+      brickEnd = sExit;
+    }
+#endif
+    float t = sampleT(origin + s * dir);
     if (!MEDVIS_IS_NAN(t))
     {
       MEDVIS_TAKE(t);
       found = true;
+      if (MEDVIS_SATURATED)
+      {
+        break;
+      }
     }
-    if (last)
+    if (s >= sEnd)
     {
       break;
     }
-    s += ds;
   }
   }
   if (!found)
@@ -270,25 +411,46 @@ void main()
 
 #elif defined(MEDVIS_BLEND_AverageIntensity)
   // Mean of opacity-weighted intensities over the samples inside AverageIPScalarRange, grey.
+  // Samples at sStart + i*ds up to (not including) the exit, as VTK's mapper does; bricks whose
+  // range misses AverageIPScalarRange hold no sample that counts.
   float sum = 0.0;
   float count = 0.0;
   for (int k = 0; k < segmentCount; ++k)
   {
+  float sStart = segments[k].x;
   float sEnd = segments[k].y;
-  float s = segments[k].x;
+  float brickEnd = -3.4e38;
   for (int i = 0; i < in_maxSteps; ++i)
   {
+    float s = sStart + (float(i) - 1.0 + jitter) * ds;
+    s = i == 0 ? sStart : s;
     if (s >= sEnd)
     {
       break;
     }
+#ifdef MEDVIS_BRICKS
+    if (s > brickEnd)
+    {
+      float sExit;
+      vec2 tr = brickRangeT(brickAt(s, sExit));
+      if (!(tr.x <= tr.y) || tr.y < in_averageRange.x || tr.x > in_averageRange.y)
+      {
+        if (sExit >= sEnd)
+        {
+          break;
+        }
+        i = firstIndexAfter(sExit, sStart, ds, jitter, i + 1) - 1;
+        continue;
+      }
+      brickEnd = sExit;
+    }
+#endif
     float t = sampleT(origin + s * dir);
     if (!MEDVIS_IS_NAN(t) && t >= in_averageRange.x && t <= in_averageRange.y)
     {
       sum += classify(t).a * clamp(t, 0.0, 1.0);
       count += 1.0;
     }
-    s += ds;
   }
   }
   if (count == 0.0)
@@ -298,25 +460,45 @@ void main()
   gl_FragData[0] = vec4(vec3(clamp(sum / count, 0.0, 1.0)), 1.0);
 
 #elif defined(MEDVIS_BLEND_Additive)
-  // Sum of intensities weighted by opacity per unit distance times the segment length, grey.
+  // Sum of intensities weighted by opacity per unit distance times the interval each sample
+  // stands for (up to the next sample or the exit), grey. Transparent bricks add nothing.
   float sum = 0.0;
   float kStep = in_stepWorld * in_invUnitDistance;
-  for (int k = 0; k < segmentCount; ++k)
+  for (int k = 0; k < segmentCount && sum < 1.0; ++k)
   {
+  float sStart = segments[k].x;
   float sEnd = segments[k].y;
-  float s = segments[k].x;
+  float brickEnd = -3.4e38;
   for (int i = 0; i < in_maxSteps; ++i)
   {
+    float s = sStart + (float(i) - 1.0 + jitter) * ds;
+    s = i == 0 ? sStart : s;
     if (s >= sEnd || sum >= 1.0)
     {
       break;
     }
+#ifdef MEDVIS_BRICKS
+    if (s > brickEnd)
+    {
+      float sExit;
+      if (!brickVisible(brickRangeT(brickAt(s, sExit))))
+      {
+        if (sExit >= sEnd)
+        {
+          break;
+        }
+        i = firstIndexAfter(sExit, sStart, ds, jitter, i + 1) - 1;
+        continue;
+      }
+      brickEnd = sExit;
+    }
+#endif
     float t = sampleT(origin + s * dir);
     if (!MEDVIS_IS_NAN(t))
     {
-      sum += classify(t).a * kStep * min(1.0, (sEnd - s) / ds) * clamp(t, 0.0, 1.0);
+      float sNext = min(i == 0 ? sStart + jitter * ds : s + ds, sEnd);
+      sum += classify(t).a * kStep * ((sNext - s) / ds) * clamp(t, 0.0, 1.0);
     }
-    s += ds;
   }
   }
   gl_FragData[0] = vec4(vec3(clamp(sum, 0.0, 1.0)), 1.0);

@@ -28,7 +28,9 @@ endforeach()
 vtk_module_add_module(MedVis::VolumeRaycast
   CLASSES         ${classes}
   SOURCES         ${shader_sources} vtkMedVisRayGeometry.cxx vtkMedVisClassification.cxx
+                  vtkMedVisBrickGrid.cxx
                   vtkMedVisClipPlanes.cxx
   PRIVATE_HEADERS ${shader_headers} vtkMedVisRayGeometry.h vtkMedVisClassification.h
+                  vtkMedVisBrickGrid.h
                   vtkMedVisClipPlanes.h
                   vtkMedVisGLResourceGuard.h)

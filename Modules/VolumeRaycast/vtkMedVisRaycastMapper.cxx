@@ -1,5 +1,6 @@
 #include "vtkMedVisRaycastMapper.h"
 
+#include "vtkMedVisBrickGrid.h"
 #include "vtkMedVisClassification.h"
 #include "vtkMedVisClipPlanes.h"
 #include "vtkMedVisGLResourceGuard.h"
@@ -32,6 +33,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -207,6 +209,20 @@ public:
   vtkIdType PlaneBytes = 0;
   std::string LastClipProblem;
 
+  // Empty-space skipping: the min/max brick grid (built for one volume upload and brick size)
+  // and the transfer function's visibility prefix (rebuilt with the table).
+  vtkSmartPointer<vtkTextureObject> BrickTexture;
+  medvis::BrickGrid Bricks;
+  vtkIdType BricksForUpload = -1;
+  vtkSmartPointer<vtkTextureObject> PrefixTexture;
+  bool PrefixValid = false;
+
+  // GPU timing of the draw (one timer query, read back a frame later without stalling), and
+  // the interactive sample-distance factor it steers.
+  unsigned int TimerQuery = 0;
+  bool TimerPending = false;
+  double InteractiveFactor = 1.0;
+
   // One program per shader variant (see VariantDefines), built once each.
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
 
@@ -236,6 +252,26 @@ public:
     {
       this->PlaneTexture->ReleaseGraphicsResources(window);
     }
+    if (this->BrickTexture)
+    {
+      this->BrickTexture->ReleaseGraphicsResources(window);
+    }
+    if (this->PrefixTexture)
+    {
+      this->PrefixTexture->ReleaseGraphicsResources(window);
+    }
+    if (this->TimerQuery)
+    {
+      // The guard calls this with the owning context current.
+      glDeleteQueries(1, &this->TimerQuery);
+      this->TimerQuery = 0;
+    }
+    this->TimerPending = false;
+    this->BrickTexture = nullptr;
+    this->Bricks = medvis::BrickGrid();
+    this->BricksForUpload = -1;
+    this->PrefixTexture = nullptr;
+    this->PrefixValid = false;
     this->PlaneTexture = nullptr;
     this->UploadedPlanes.clear();
     this->PlaneBytes = 0;
@@ -262,6 +298,14 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , LockSampleDistanceToInputSpacing(0)
   , ActualSampleDistance(1.0)
   , EarlyRayTerminationThreshold(0.998)
+  , EmptySpaceSkipping(1)
+  , BrickSize(8)
+  , UseJittering(0)
+  , MaximumInteractiveSampleDistanceFactor(4.0)
+  , LastSampleDistanceFactor(1.0)
+  , LastDrawTime(-1.0)
+  , LastBrickGridBuildTime(0.0)
+  , BrickGridBuildCount(0)
   , WindowIsSet(false)
   , Window{ 0.0, 1.0 }
   , LastFunctionRange{ 0.0, 1.0 }
@@ -461,7 +505,21 @@ vtkIdType vtkMedVisRaycastMapper::GetGPUMemoryBytes() const
   {
     bytes += this->Internals->PlaneBytes;
   }
+  if (this->Internals->BrickTexture && this->Internals->BrickTexture->GetHandle())
+  {
+    bytes += static_cast<vtkIdType>(this->Internals->Bricks.GetNumberOfBytes());
+  }
+  if (this->Internals->PrefixTexture && this->Internals->PrefixTexture->GetHandle())
+  {
+    bytes += static_cast<vtkIdType>(TableSize) * sizeof(float);
+  }
   return bytes;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMedVisRaycastMapper::GetVolumeTextureBytes() const
+{
+  return this->Internals->VolumeBytes;
 }
 
 //------------------------------------------------------------------------------
@@ -470,7 +528,8 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
   int count = 0;
   for (vtkTextureObject* tex : { this->Internals->VolumeTexture.Get(),
          this->Internals->TableTexture.Get(), this->Internals->DepthTexture.Get(),
-         this->Internals->PlaneTexture.Get() })
+         this->Internals->PlaneTexture.Get(), this->Internals->BrickTexture.Get(),
+         this->Internals->PrefixTexture.Get() })
   {
     if (tex && tex->GetHandle())
     {
@@ -478,6 +537,10 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
     }
   }
   if (this->Internals->DepthFramebuffer && this->Internals->DepthFramebuffer->GetFBOIndex())
+  {
+    ++count;
+  }
+  if (this->Internals->TimerQuery)
   {
     ++count;
   }
@@ -834,6 +897,60 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.UploadedInterpolation = interpolation;
   }
 
+  // ---- Brick grid: once per volume upload (and brick size), never for a window or TF change ---
+  bool skipping = this->EmptySpaceSkipping != 0;
+  if (skipping &&
+    (!in.BrickTexture || !in.BrickTexture->GetHandle() ||
+      in.BricksForUpload != this->VolumeUploadCount || in.Bricks.BrickSize != this->BrickSize))
+  {
+    if (in.BrickTexture)
+    {
+      in.BrickTexture->ReleaseGraphicsResources(renWin);
+    }
+    in.BrickTexture = nullptr;
+    in.BricksForUpload = -1;
+    medvis::BrickGrid grid;
+    bool ok = medvis::BuildBrickGrid(
+      scalars, dims, this->BrickSize, in.Encoding.UploadType, in.Encoding.Offset, grid);
+    if (ok)
+    {
+      auto texture = vtkSmartPointer<vtkTextureObject>::New();
+      texture->SetContext(renWin);
+      texture->SetInternalFormat(in.Encoding.UploadType == VTK_UNSIGNED_CHAR
+          ? GL_RG8
+          : (in.Encoding.UploadType == VTK_UNSIGNED_SHORT ? GL_RG16 : GL_RG32F));
+      texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      texture->SetWrapT(vtkTextureObject::ClampToEdge);
+      texture->SetWrapR(vtkTextureObject::ClampToEdge);
+      texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      ok = texture->Create3DFromRaw(grid.Dims[0], grid.Dims[1], grid.Dims[2], 2,
+             in.Encoding.UploadType, grid.Codes.data()) &&
+        glGetError() == GL_NO_ERROR;
+      if (ok)
+      {
+        in.BrickTexture = texture;
+        in.BricksForUpload = this->VolumeUploadCount;
+        this->LastBrickGridBuildTime = grid.BuildSeconds;
+        ++this->BrickGridBuildCount;
+        in.Bricks = std::move(grid);
+        in.Bricks.Codes.clear(); // the GPU holds them; keep the size for the memory report
+        in.Bricks.Codes.shrink_to_fit();
+      }
+      else
+      {
+        texture->ReleaseGraphicsResources(renWin);
+        vtkOpenGLClearErrorMacro();
+      }
+    }
+    if (!ok)
+    {
+      vtkWarningMacro("Could not build the empty-space brick grid: rendering without skipping.");
+    }
+  }
+  skipping = skipping && in.BrickTexture && in.BrickTexture->GetHandle();
+
   // ---- Transfer-function table: rebuilt when the functions change, not for a window -------
   medvis::Classification classification;
   if (!medvis::SetUpClassification(property, this, classification))
@@ -845,6 +962,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkPiecewiseFunction* opacityFunction = classification.OpacityFunction;
   const int channels = classification.ColorChannels;
   const bool needTable = !in.TableTexture || !in.TableTexture->GetHandle() ||
+    (skipping && !in.PrefixValid) ||
     in.TableColorFunction != colorFunction || in.TableOpacityFunction != opacityFunction ||
     in.TableColorMTime != colorFunction->GetMTime() ||
     in.TableOpacityMTime != opacityFunction->GetMTime() || in.TableColorChannels != channels;
@@ -866,6 +984,33 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       fail("Uploading the transfer-function table failed.");
       return;
     }
+    // Visibility prefix of the very table the shader reads: prefix[k] counts the entries 0..k
+    // with non-zero opacity (exact in float up to 2^24 entries).
+    in.PrefixValid = false;
+    if (skipping)
+    {
+      std::vector<float> prefix(TableSize);
+      float count = 0.f;
+      for (int k = 0; k < TableSize; ++k)
+      {
+        count += rgba[4 * k + 3] > 0.f ? 1.f : 0.f;
+        prefix[k] = count;
+      }
+      if (!in.PrefixTexture)
+      {
+        in.PrefixTexture = vtkSmartPointer<vtkTextureObject>::New();
+        in.PrefixTexture->SetContext(renWin);
+      }
+      in.PrefixTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+      in.PrefixTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+      in.PrefixTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      in.PrefixTexture->SetInternalFormat(GL_R32F);
+      in.PrefixValid = in.PrefixTexture->Create1DFromRaw(TableSize, 1, VTK_FLOAT, prefix.data());
+      if (!in.PrefixValid)
+      {
+        vtkOpenGLClearErrorMacro();
+      }
+    }
     in.TableColorFunction = colorFunction;
     in.TableOpacityFunction = opacityFunction;
     in.TableColorMTime = colorFunction->GetMTime();
@@ -877,6 +1022,10 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->LastFunctionRange[0] = in.TableRange[0];
   this->LastFunctionRange[1] = in.TableRange[1];
+  if (!in.PrefixValid && (blendMode == COMPOSITE_BLEND || blendMode == ADDITIVE_BLEND))
+  {
+    skipping = false; // no visibility prefix to decide with
+  }
 
   // ---- Frames and rays ----------------------------------------------------------------------
   const medvis::VolumeFrames frames = medvis::ComputeVolumeFrames(image, vol->GetMatrix());
@@ -975,6 +1124,27 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       step = adjusted;
     }
   }
+  // Interactive level of detail: frame time scales about as 1/step, so the factor follows the
+  // ratio of the measured GPU time to the time the renderer allocated to this volume (damped by
+  // a square root, since the measurement lags a frame). Still renders use the full quality.
+  double factor = 1.0;
+  if (this->AutoAdjustSampleDistances)
+  {
+    const double allocated = vol->GetAllocatedRenderTime();
+    const bool interactive = allocated > 0.0 && allocated < 1.0;
+    if (!interactive)
+    {
+      in.InteractiveFactor = 1.0;
+    }
+    else if (this->LastDrawTime > 0.0)
+    {
+      in.InteractiveFactor = std::min(this->MaximumInteractiveSampleDistanceFactor,
+        std::max(1.0, in.InteractiveFactor * std::sqrt(this->LastDrawTime / allocated)));
+    }
+    factor = interactive ? in.InteractiveFactor : 1.0;
+  }
+  this->LastSampleDistanceFactor = factor;
+  step *= factor;
   this->ActualSampleDistance = step;
   const glm::dvec3 boxDiagonal = texToWorldLinear * (frames.TextureBoxMax - frames.TextureBoxMin);
   const int maxSteps = static_cast<int>(
@@ -1029,6 +1199,14 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     defines << (this->ClippingMode == CLIPPING_MODE_CUT_AWAY ? "#define MEDVIS_CLIP_CUTAWAY 1\n"
                                                              : "#define MEDVIS_CLIP_KEEP 1\n");
+  }
+  if (skipping)
+  {
+    defines << "#define MEDVIS_BRICKS 1\n";
+  }
+  if (this->UseJittering)
+  {
+    defines << "#define MEDVIS_JITTER 1\n";
   }
   const std::string key = defines.str();
   auto found = in.Programs.find(key);
@@ -1117,6 +1295,26 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     program->SetUniformi("in_planes", in.PlaneTexture->GetTextureUnit());
     program->SetUniformi("in_planeCount", static_cast<int>(clip.Planes.size()));
   }
+  const bool usePrefix =
+    skipping && (blendMode == COMPOSITE_BLEND || blendMode == ADDITIVE_BLEND);
+  if (skipping)
+  {
+    in.BrickTexture->Activate();
+    program->SetUniformi("in_bricks", in.BrickTexture->GetTextureUnit());
+    const float volumeDims[3] = { static_cast<float>(dims[0]), static_cast<float>(dims[1]),
+      static_cast<float>(dims[2]) };
+    program->SetUniform3f("in_volumeDims", volumeDims);
+    const float brickCount[3] = { static_cast<float>(in.Bricks.Dims[0]),
+      static_cast<float>(in.Bricks.Dims[1]), static_cast<float>(in.Bricks.Dims[2]) };
+    program->SetUniform3f("in_brickCount", brickCount);
+    program->SetUniformf("in_brickSize", static_cast<float>(in.Bricks.BrickSize));
+    if (usePrefix)
+    {
+      in.PrefixTexture->Activate();
+      program->SetUniformi("in_visiblePrefix", in.PrefixTexture->GetTextureUnit());
+    }
+  }
+
   glm::mat4 ndcToTextureF = ToFloat(ndcToTexture);
   program->SetUniformMatrix4x4("in_ndcToTexture", &ndcToTextureF[0][0]);
   glm::mat3 texToWorldF(texToWorldLinear);
@@ -1182,7 +1380,36 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglScissor(vpX + rect[0], vpY + rect[1], rect[2], rect[3]);
+    // GPU time of the pass: the previous frame's query is read once its result is there (no
+    // stall); a new one is started only when none is pending.
+    const bool timers = GLEW_VERSION_3_3 || GLEW_ARB_timer_query;
+    if (timers && in.TimerQuery && in.TimerPending)
+    {
+      GLint available = 0;
+      glGetQueryObjectiv(in.TimerQuery, GL_QUERY_RESULT_AVAILABLE, &available);
+      if (available)
+      {
+        GLuint64 nanoseconds = 0;
+        glGetQueryObjectui64v(in.TimerQuery, GL_QUERY_RESULT, &nanoseconds);
+        this->LastDrawTime = static_cast<double>(nanoseconds) * 1e-9;
+        in.TimerPending = false;
+      }
+    }
+    if (timers && !in.TimerQuery)
+    {
+      glGenQueries(1, &in.TimerQuery);
+    }
+    const bool timing = timers && in.TimerQuery && !in.TimerPending;
+    if (timing)
+    {
+      glBeginQuery(GL_TIME_ELAPSED, in.TimerQuery);
+    }
     quad->Render();
+    if (timing)
+    {
+      glEndQuery(GL_TIME_ELAPSED);
+      in.TimerPending = true;
+    }
   }
 
   in.VolumeTexture->Deactivate();
@@ -1194,6 +1421,14 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (clipping)
   {
     in.PlaneTexture->Deactivate();
+  }
+  if (skipping)
+  {
+    in.BrickTexture->Deactivate();
+  }
+  if (usePrefix)
+  {
+    in.PrefixTexture->Deactivate();
   }
   vtkOpenGLCheckErrorMacro("failed after raycasting the volume");
   in.LastReportedProblem.clear();
@@ -1210,6 +1445,15 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ActualSampleDistance: " << this->ActualSampleDistance << "\n";
   os << indent << "EarlyRayTerminationThreshold: " << this->EarlyRayTerminationThreshold << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "BrickSize: " << this->BrickSize << "\n";
+  os << indent << "UseJittering: " << this->UseJittering << "\n";
+  os << indent << "MaximumInteractiveSampleDistanceFactor: "
+     << this->MaximumInteractiveSampleDistanceFactor << "\n";
+  os << indent << "LastSampleDistanceFactor: " << this->LastSampleDistanceFactor << "\n";
+  os << indent << "LastDrawTime: " << this->LastDrawTime << "\n";
+  os << indent << "BrickGridBuildCount: " << this->BrickGridBuildCount << "\n";
+  os << indent << "LastBrickGridBuildTime: " << this->LastBrickGridBuildTime << "\n";
   os << indent << "Window: ";
   if (this->WindowIsSet)
   {

@@ -31,13 +31,21 @@
  * nothing is drawn. Shading and gradient opacity are not supported yet either: the volume is
  * rendered without them and a warning says so once.
  *
+ * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
+ * (EmptySpaceSkipping, exact); composite rays stop at EarlyRayTerminationThreshold, MIP/MinIP
+ * rays once they leave the window; while the camera moves the step grows to meet the render
+ * window's desired update rate (MaximumInteractiveSampleDistanceFactor). Each feature
+ * combination is its own shader variant, built once and cached.
+ *
  * Cost: the scalars are uploaded once in their native precision (1 byte per voxel for 8-bit
  * data, 2 for 16-bit, 4 for float, int32 and double are converted to float) and again only
  * when the input changes; the colour+opacity table is 4096 RGBA floats (64 KiB), rebuilt only
- * when the functions change. Per frame: one blit of the depth buffer when opaque geometry is
- * in the renderer (multisampled windows included), one full-screen pass clipped to the
- * volume's screen rectangle, and per ray one loop over the clip planes (when there are any)
- * and one texture fetch and one table fetch per sample.
+ * when the functions change (with a 16 KiB visibility prefix of it); the brick grid adds 2
+ * codes per brick (0.4% of 16-bit voxel bytes at 8^3) and one CPU pass over the voxels per
+ * upload. Per frame: one blit of the depth buffer when opaque geometry is in the renderer
+ * (multisampled windows included), one full-screen pass clipped to the volume's screen
+ * rectangle, and per ray one loop over the clip planes (when there are any), one grid fetch
+ * per brick crossed and one texture fetch and one table fetch per sample in visible bricks.
  */
 #ifndef vtkMedVisRaycastMapper_h
 #define vtkMedVisRaycastMapper_h
@@ -101,6 +109,59 @@ public:
   vtkSetClampMacro(EarlyRayTerminationThreshold, double, 0.5, 1.0);
   vtkGetMacro(EarlyRayTerminationThreshold, double);
   ///@}
+
+  ///@{
+  /**
+   * Empty-space skipping (default on). A min/max grid of BrickSize^3-voxel bricks (default 8),
+   * built on the CPU (vtkSMPTools) once per volume upload, lets rays leap over bricks that
+   * cannot change their pixel: bricks whose values are all transparent under the current
+   * transfer function and window (composite, additive), whose maximum cannot beat the ray's
+   * current maximum (MIP; minimum for MinIP), or whose values all miss AverageIPScalarRange
+   * (average). The decision is made per frame in the shader from the window and a table derived
+   * from the transfer function, so neither a window change nor a transfer-function change
+   * rebuilds the grid. Leaping lands on exactly the samples a full march takes: the picture
+   * does not change. MIP (MinIP) rays also stop once they reach a value above (below) the
+   * window, since every such value gives the same pixel.
+   */
+  vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkSetClampMacro(BrickSize, int, 2, 64);
+  vtkGetMacro(BrickSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Jittered ray starts (default off, as vtkGPUVolumeRayCastMapper's UseJittering): each pixel
+   * starts its samples at its own fraction of a step (interleaved gradient noise, a fixed
+   * pattern so that a still scene does not flicker), trading the wood-grain banding of coarse
+   * steps for fine noise. The entry and exit points stay exact; the integrated thickness does
+   * not change.
+   */
+  vtkSetClampMacro(UseJittering, vtkTypeBool, 0, 1);
+  vtkGetMacro(UseJittering, vtkTypeBool);
+  vtkBooleanMacro(UseJittering, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Interactive level of detail, with AutoAdjustSampleDistances on. While the render window
+   * asks for interactive frames (the vtkVolume's allocated render time, set from
+   * vtkRenderWindow::DesiredUpdateRate as for VTK's mappers, is below one second), the sample
+   * distance grows by up to this factor (default 4; 1 disables) until the measured GPU time of a
+   * frame fits the allocated time; a still render (the interactor's StillUpdateRate) is drawn at
+   * full quality. GetLastSampleDistanceFactor() says what the last frame used.
+   */
+  vtkSetClampMacro(MaximumInteractiveSampleDistanceFactor, double, 1.0, 16.0);
+  vtkGetMacro(MaximumInteractiveSampleDistanceFactor, double);
+  vtkGetMacro(LastSampleDistanceFactor, double);
+  ///@}
+
+  /**
+   * GPU time of the last measured ray-casting pass in seconds (an OpenGL timer query, read back
+   * without stalling one frame later), or -1 where the implementation has no timer queries.
+   */
+  vtkGetMacro(LastDrawTime, double);
 
   ///@{
   /**
@@ -182,7 +243,12 @@ public:
   vtkGetMacro(TransferFunctionUploadCount, vtkIdType);
   vtkGetMacro(ShaderBuildCount, vtkIdType);
   vtkGetMacro(ClippingPlaneUploadCount, vtkIdType);
+  /** Min/max brick grids built (once per volume upload and brick size, when skipping is on). */
+  vtkGetMacro(BrickGridBuildCount, vtkIdType);
   ///@}
+
+  /** Seconds the last brick-grid build took on the CPU. */
+  vtkGetMacro(LastBrickGridBuildTime, double);
 
   /**
    * Number of clip planes the last render's shader looped over: degenerate planes, and planes
@@ -190,8 +256,13 @@ public:
    */
   vtkGetMacro(LastClippingPlaneCount, int);
 
-  /** Bytes of GPU texture memory this mapper holds now (volume, table, depth copy). */
+  /**
+   * Bytes of GPU texture memory this mapper holds now: volume, colour/opacity table and its
+   * visibility prefix, brick grid, clip planes, depth copy.
+   */
   vtkIdType GetGPUMemoryBytes() const;
+  /** Bytes of the volume texture alone (the voxel bytes, in the texture's precision). */
+  vtkIdType GetVolumeTextureBytes() const;
 
   /** Number of OpenGL objects (textures, programs, vertex arrays) this mapper holds now. */
   int GetNumberOfGraphicsResources() const;
@@ -211,6 +282,14 @@ protected:
   vtkTypeBool LockSampleDistanceToInputSpacing;
   double ActualSampleDistance;
   double EarlyRayTerminationThreshold;
+  vtkTypeBool EmptySpaceSkipping;
+  int BrickSize;
+  vtkTypeBool UseJittering;
+  double MaximumInteractiveSampleDistanceFactor;
+  double LastSampleDistanceFactor;
+  double LastDrawTime;
+  double LastBrickGridBuildTime;
+  vtkIdType BrickGridBuildCount;
 
   bool WindowIsSet;
   double Window[2];

@@ -8,6 +8,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastWindowing.cxx
   TestMedVisRaycastBadInput.cxx
   TestMedVisRaycastClipping.cxx
+  TestMedVisRaycastSkipping.cxx
   TestMedVisRaycastLifetime.cxx
   TestMedVisStress.cxx
   TestMedVisReferenceRaycaster.cxx
@@ -85,13 +86,13 @@ medvis_scene_test(TestMedVisAbsentBaselineFileFails composite BASELINE DoesNotEx
 
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
-    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
+    TestMedVisRaycastSkipping TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
 # These tests provoke errors on purpose and check them with observers; the rest must be clean.
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMedVisRayGeometry
-    TestMedVisRaycastClipping
+    TestMedVisRaycastClipping TestMedVisRaycastSkipping
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()

@@ -117,10 +117,12 @@ int TestMedVisRaycastBadInput(int, char*[])
   const int held = good->GetNumberOfGraphicsResources();
   std::printf("graphics resources held after a render: %d, GPU bytes %lld\n", held,
     static_cast<long long>(good->GetGPUMemoryBytes()));
-  CHECK(held >= 4); // volume texture, table texture, program, vertex array
-  CHECK(good->GetGPUMemoryBytes() == 8 * 8 * 8 + 4096 * 16);
-  // Live GL texture names before and after the release: the mapper's volume and table
-  // textures must be gone (the window keeps textures of its own).
+  CHECK(held >= 6); // volume, table, visibility prefix, brick grid, program, vertex array
+  // Voxels, the RGBA32F table, its R32F visibility prefix, one brick's (min, max) bytes.
+  CHECK(good->GetGPUMemoryBytes() == 8 * 8 * 8 + 4096 * 16 + 4096 * 4 + 2);
+  CHECK(good->GetVolumeTextureBytes() == 8 * 8 * 8);
+  // Live GL texture names before and after the release: the mapper's volume, table, prefix and
+  // brick textures must be gone (the window keeps textures of its own).
   auto liveTextures = []()
   {
     int live = 0;
@@ -140,7 +142,7 @@ int TestMedVisRaycastBadInput(int, char*[])
   const int texturesAfter = liveTextures();
   std::printf("live GL textures: %d before ReleaseGraphicsResources, %d after\n", texturesBefore,
     texturesAfter);
-  CHECK(texturesBefore - texturesAfter == 2);
+  CHECK(texturesBefore - texturesAfter == 4);
   window->Render();
   CHECK(good->GetLastRenderDrew());
   CHECK(good->GetVolumeUploadCount() == uploads + 1);

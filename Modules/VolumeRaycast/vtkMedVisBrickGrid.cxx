@@ -1,0 +1,161 @@
+#include "vtkMedVisBrickGrid.h"
+
+#include "vtkDataArray.h"
+#include "vtkSMPTools.h"
+#include "vtkType.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+namespace
+{
+template <typename T>
+bool IsNaN(T v)
+{
+  if constexpr (std::is_floating_point<T>::value)
+  {
+    return std::isnan(v);
+  }
+  else
+  {
+    (void)v;
+    return false;
+  }
+}
+
+// Source type T, code type C: code = C(value - offset) for integer codes, float(value) else.
+template <typename T, typename C>
+void Build(const T* voxels, const int dims[3], int brickSize, double offset, medvis::BrickGrid& g)
+{
+  const int nx = g.Dims[0], ny = g.Dims[1], nz = g.Dims[2];
+  C* codes = reinterpret_cast<C*>(g.Codes.data());
+  const long long sliceVoxels = static_cast<long long>(dims[0]) * dims[1];
+  // One task per row of bricks along x: each reads its own voxels and writes its own codes.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType row = begin; row < end; ++row)
+      {
+        const int by = static_cast<int>(row % ny);
+        const int bz = static_cast<int>(row / ny);
+        const int j0 = std::max(0, by * brickSize - 1);
+        const int j1 = std::min(dims[1] - 1, (by + 1) * brickSize + 1);
+        const int k0 = std::max(0, bz * brickSize - 1);
+        const int k1 = std::min(dims[2] - 1, (bz + 1) * brickSize + 1);
+        for (int bx = 0; bx < nx; ++bx)
+        {
+          const int i0 = std::max(0, bx * brickSize - 1);
+          const int i1 = std::min(dims[0] - 1, (bx + 1) * brickSize + 1);
+          bool any = false;
+          T lo = T(), hi = T();
+          for (int k = k0; k <= k1; ++k)
+          {
+            for (int j = j0; j <= j1; ++j)
+            {
+              const T* line = voxels + k * sliceVoxels + static_cast<long long>(j) * dims[0];
+              for (int i = i0; i <= i1; ++i)
+              {
+                const T v = line[i];
+                if (IsNaN(v))
+                {
+                  continue;
+                }
+                if (!any)
+                {
+                  lo = hi = v;
+                  any = true;
+                }
+                else
+                {
+                  lo = v < lo ? v : lo;
+                  hi = v > hi ? v : hi;
+                }
+              }
+            }
+          }
+          C* out = codes + 2 * (static_cast<long long>(row) * nx + bx);
+          if (std::is_floating_point<C>::value)
+          {
+            // Empty (all NaN): min > max, which the shader reads as "nothing here".
+            out[0] = any ? static_cast<C>(lo) : static_cast<C>(std::numeric_limits<float>::infinity());
+            out[1] = any ? static_cast<C>(hi) : static_cast<C>(-std::numeric_limits<float>::infinity());
+          }
+          else
+          {
+            out[0] = static_cast<C>(static_cast<double>(lo) - offset);
+            out[1] = static_cast<C>(static_cast<double>(hi) - offset);
+          }
+        }
+      }
+    });
+}
+
+template <typename T, typename C>
+void BuildTyped(void* raw, const int dims[3], int brickSize, double offset, medvis::BrickGrid& g, C*)
+{
+  Build<T, C>(static_cast<const T*>(raw), dims, brickSize, offset, g);
+}
+
+template <typename C>
+bool BuildForCode(vtkDataArray* scalars, const int dims[3], int brickSize, double offset,
+  medvis::BrickGrid& g)
+{
+  void* raw = scalars->GetVoidPointer(0);
+  switch (scalars->GetDataType())
+  {
+    // (The template arguments are in a typedef: the macro cannot take a comma.)
+    vtkTemplateMacro(BuildTyped<VTK_TT>(raw, dims, brickSize, offset, g, static_cast<C*>(nullptr)));
+    default:
+      return false;
+  }
+  return true;
+}
+}
+
+bool medvis::BuildBrickGrid(vtkDataArray* scalars, const int dims[3], int brickSize,
+  int codeType, double codeOffset, BrickGrid& out)
+{
+  if (!scalars || scalars->GetNumberOfComponents() != 1 || brickSize < 1)
+  {
+    return false;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  out.BrickSize = brickSize;
+  out.CodeType = codeType;
+  for (int a = 0; a < 3; ++a)
+  {
+    // Voxel centres 0..dim-1: enough bricks to reach dim-1, at least one.
+    out.Dims[a] = std::max(1, (dims[a] - 1 + brickSize - 1) / brickSize);
+  }
+  const size_t bricks = static_cast<size_t>(out.Dims[0]) * out.Dims[1] * out.Dims[2];
+  bool ok = false;
+  switch (codeType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      out.Codes.assign(bricks * 2 * sizeof(unsigned char), 0);
+      ok = BuildForCode<unsigned char>(scalars, dims, brickSize, codeOffset, out);
+      break;
+    case VTK_UNSIGNED_SHORT:
+      out.Codes.assign(bricks * 2 * sizeof(unsigned short), 0);
+      ok = BuildForCode<unsigned short>(scalars, dims, brickSize, codeOffset, out);
+      break;
+    case VTK_FLOAT:
+      out.Codes.assign(bricks * 2 * sizeof(float), 0);
+      ok = BuildForCode<float>(scalars, dims, brickSize, 0.0, out);
+      break;
+    default:
+      ok = false;
+  }
+  out.BuildSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!ok)
+  {
+    out.Codes.clear();
+  }
+  out.Bytes = static_cast<long long>(out.Codes.size());
+  return ok;
+}

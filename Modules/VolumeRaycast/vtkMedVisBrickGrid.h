@@ -1,0 +1,51 @@
+/**
+ * @file   vtkMedVisBrickGrid.h
+ * @brief  The coarse min/max grid vtkMedVisRaycastMapper uses to leap over empty space.
+ *
+ * The volume's index box [0, dim-1] is cut into bricks of BrickSize^3 voxels: brick b spans
+ * index coordinates [b * BrickSize, (b + 1) * BrickSize] along each axis. For each brick the grid
+ * holds the minimum and maximum of every voxel a sample inside it can read (trilinear or
+ * nearest), widened by one voxel on every side so that a sample a rounding error outside its
+ * brick is still covered. The values are stored in the volume texture's own codes (8-bit and
+ * 16-bit unsigned integers, or float), so that the GPU converts both textures the very same way
+ * and a brick's range compares exactly with the samples inside it.
+ *
+ * What the grid does not know: the transfer function and the window. The shader turns a brick's
+ * range into "anything visible?" per frame (see Shaders/medvis_raycast_fs.glsl), so a window or
+ * transfer-function change never rebuilds it.
+ *
+ * Cost: one pass over the voxels (about 1.4x of them for 8^3 bricks, because of the overlap),
+ * split over vtkSMPTools threads; 2 codes per brick (for 8^3 bricks of 16-bit data 0.4% of the
+ * voxel bytes). NaN voxels are ignored; a brick of only NaN gets min > max (empty).
+ */
+#ifndef vtkMedVisBrickGrid_h
+#define vtkMedVisBrickGrid_h
+
+#include <vector>
+
+class vtkDataArray;
+
+namespace medvis
+{
+struct BrickGrid
+{
+  int BrickSize = 8;
+  int Dims[3] = { 0, 0, 0 }; // bricks along each axis
+  int CodeType = 0;          // VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT or VTK_FLOAT
+  std::vector<unsigned char> Codes; // (min, max) per brick, x fastest, in CodeType
+  double BuildSeconds = 0.0;
+  long long Bytes = 0; // size of Codes as built (kept when Codes is freed after the upload)
+
+  long long GetNumberOfBytes() const { return this->Bytes; }
+};
+
+/**
+ * Builds the grid of `scalars` (one component, contiguous, `dims` voxels) for a texture that
+ * stores value - codeOffset as CodeType (VTK_UNSIGNED_CHAR / VTK_UNSIGNED_SHORT, integer codes)
+ * or VTK_FLOAT (the value cast to float, codeOffset 0). False for an unsupported combination.
+ */
+bool BuildBrickGrid(vtkDataArray* scalars, const int dims[3], int brickSize, int codeType,
+  double codeOffset, BrickGrid& out);
+}
+
+#endif
