@@ -47,3 +47,10 @@ find_package(VTK REQUIRED COMPONENTS RenderingOpenGL2 RenderingCore)
 add_executable(clip_planes clip_planes.cxx)
 target_link_libraries(clip_planes PRIVATE MedVis::VolumeRaycast VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS clip_planes MODULES VTK::RenderingOpenGL2)
+
+# Run time against error, ours against VTK's mappers (bench/perf.sh runs it).
+find_package(VTK REQUIRED COMPONENTS RenderingVolumeOpenGL2 RenderingVolume ImagingCore IOXML)
+add_executable(perf perf.cxx)
+target_link_libraries(perf PRIVATE MedVis::VolumeRaycast MedVis::DICOMSeries VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2 VTK::RenderingVolume VTK::ImagingCore VTK::IOXML)
+vtk_module_autoinit(TARGETS perf MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -1,0 +1,567 @@
+// Benchmark (not a test): run time against error, vtkMedVisRaycastMapper side by side with
+// vtkGPUVolumeRayCastMapper and vtkFixedPointVolumeRayCastMapper (bench/perf.sh runs it).
+//
+//   perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu --mode composite|mip|minip
+//        [--steps 0.5,1,2] [--frames N] [--size W] [--ref-size W] [--ref-cache DIR]
+//        [--window-latency N] [--no-skipping]
+//
+// Scenes: phantom128 (128^3), phantom256 (256^3), phantom512x128, phantom512x256, phantom512x460
+// (the seed paper's sizes: the CT head phantom converted to bytes, (HU + 1000) / 8), and ct (the
+// real 512x512x269 16-bit whole-body CT in DIR/ct-wholebody-tcga-thca, read with our reader).
+// Properties: composite with a CT bone look, MIP with a grey ramp, MinIP with a grey ramp over a
+// 20%-thick coronal slab (two clip planes: MinIP of a whole volume surrounded by air is air).
+// Every function spans the data range end to end, where VTK's tables and ours coincide, and no
+// mapper uses our window, so all three classify the same way.
+//
+// Per step (in units of the smallest voxel spacing): one untimed warm-up frame, then N frames at
+// size x size with the camera turning 2 degrees per frame, each Render() + WaitForCompletion()
+// (glFinish); the median and minimum. Error: one frame at ref-size x ref-size from the first
+// camera, scored with vtkMedVisImageMetrics against vtkMedVisReferenceRaycaster at the same size
+// (cached in --ref-cache, computed by the first run that needs it): RMSE and maximum error over
+// the footprint, in 8-bit steps.
+// --window-latency N: N window changes, each timed from the change to the finished frame; ours
+// by SetWindowLevel, VTK's GPU mapper by rebuilding its functions over the new window.
+//
+// Output: one CSV line per step on stdout (header with --header), diagnostics on stderr.
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFixedPointVolumeRayCastMapper.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkImageShiftScale.h"
+#include "vtkMedVisDICOMSeriesReader.h"
+#include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisImageMetrics.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisReferenceRaycaster.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Options
+{
+  std::string Scene = "phantom128";
+  std::string Data;
+  std::string Mapper = "medvis";
+  std::string Mode = "composite";
+  std::vector<double> Steps = { 0.5, 1.0, 2.0 };
+  int Frames = 5;
+  int Size = 812;
+  int RefSize = 406;
+  std::string RefCache = ".";
+  int WindowLatency = 0;
+  bool Skipping = true;
+  int BrickSize = 0; // 0: the mapper's default
+  bool Header = false;
+};
+
+int Usage(const char* why)
+{
+  std::fprintf(stderr, "perf: %s\nusage: perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu "
+                       "--mode composite|mip|minip [--steps a,b,..] [--frames N] [--size W] "
+                       "[--ref-size W] [--ref-cache DIR] [--window-latency N] [--no-skipping] [--brick N] [--header]\n",
+    why);
+  return 2;
+}
+
+double Seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b)
+{
+  return std::chrono::duration<double>(b - a).count();
+}
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+// The scene's volume: the phantom as bytes at the paper's sizes, or the real CT in HU.
+vtkSmartPointer<vtkImageData> LoadScene(const Options& o, double& valueOfHU0, double& perHU)
+{
+  int dims[3] = { 0, 0, 0 };
+  if (o.Scene == "ct")
+  {
+    vtkNew<vtkMedVisDICOMSeriesReader> reader;
+    reader->SetDirectoryName((o.Data + "/ct-wholebody-tcga-thca").c_str());
+    reader->Update();
+    if (reader->GetErrorCode() != 0 || !reader->GetOutput() ||
+      reader->GetOutput()->GetNumberOfPoints() == 0)
+    {
+      return nullptr;
+    }
+    valueOfHU0 = 0.0;
+    perHU = 1.0;
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->ShallowCopy(reader->GetOutput());
+    return image;
+  }
+  if (o.Scene == "phantom128")
+    dims[0] = dims[1] = dims[2] = 128;
+  else if (o.Scene == "phantom256")
+    dims[0] = dims[1] = dims[2] = 256;
+  else if (o.Scene == "phantom512x128")
+    dims[0] = dims[1] = 512, dims[2] = 128;
+  else if (o.Scene == "phantom512x256")
+    dims[0] = dims[1] = 512, dims[2] = 256;
+  else if (o.Scene == "phantom512x460")
+    dims[0] = dims[1] = 512, dims[2] = 460;
+  else
+    return nullptr;
+  vtkNew<vtkMedVisHeadPhantomSource> phantom;
+  phantom->SetDimensions(dims);
+  phantom->SetSupersampling(1);
+  // Bytes as the paper's data: (HU + 1000) / 8, air 0, bone 250.
+  vtkNew<vtkImageShiftScale> toBytes;
+  toBytes->SetInputConnection(phantom->GetOutputPort());
+  toBytes->SetShift(1000.0);
+  toBytes->SetScale(1.0 / 8.0);
+  toBytes->SetOutputScalarTypeToUnsignedChar();
+  toBytes->ClampOverflowOn();
+  toBytes->Update();
+  valueOfHU0 = 125.0;
+  perHU = 1.0 / 8.0;
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->ShallowCopy(toBytes->GetOutput());
+  return image;
+}
+
+// Functions given in HU, mapped to the data's values and extended to the data range.
+void MakeProperty(const Options& o, double hu0, double perHU, const double range[2],
+  vtkVolumeProperty* property, double windowHU[2])
+{
+  auto v = [&](double hu) { return hu0 + perHU * hu; };
+  vtkNew<vtkColorTransferFunction> color;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  struct Point
+  {
+    double HU, R, G, B, A;
+  };
+  std::vector<Point> points;
+  if (o.Mode == "composite")
+  {
+    // Bone: soft tissue invisible, cancellous bone faint and warm, cortical bone ivory.
+    points = { { 120, 0.55, 0.25, 0.15, 0.0 }, { 250, 0.85, 0.55, 0.35, 0.12 },
+      { 500, 0.95, 0.85, 0.65, 0.45 }, { 1000, 1.0, 1.0, 0.92, 0.75 } };
+    windowHU[0] = 120;
+    windowHU[1] = 1000;
+  }
+  else if (o.Mode == "mip")
+  {
+    points = { { -200, 0, 0, 0, 1 }, { 1200, 1, 1, 1, 1 } };
+    windowHU[0] = -200;
+    windowHU[1] = 1200;
+  }
+  else
+  {
+    points = { { -1000, 0, 0, 0, 1 }, { 100, 1, 1, 1, 1 } };
+    windowHU[0] = -1000;
+    windowHU[1] = 100;
+  }
+  const Point& first = points.front();
+  const Point& last = points.back();
+  if (v(first.HU) > range[0])
+  {
+    color->AddRGBPoint(range[0], first.R, first.G, first.B);
+    opacity->AddPoint(range[0], first.A);
+  }
+  for (const Point& p : points)
+  {
+    color->AddRGBPoint(v(p.HU), p.R, p.G, p.B);
+    opacity->AddPoint(v(p.HU), p.A);
+  }
+  if (v(last.HU) < range[1])
+  {
+    color->AddRGBPoint(range[1], last.R, last.G, last.B);
+    opacity->AddPoint(range[1], last.A);
+  }
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->SetScalarOpacityUnitDistance(2.0);
+}
+
+// Rebuilds the property's functions so that [lo, hi] (data values) takes the place of the
+// functions' own window [w0, w1]: what a VTK application does for a window change.
+void RewindowProperty(vtkVolumeProperty* property, vtkVolumeProperty* original, double w0,
+  double w1, double lo, double hi)
+{
+  auto map = [&](double x) { return lo + (x - w0) / (w1 - w0) * (hi - lo); };
+  vtkColorTransferFunction* srcC = original->GetRGBTransferFunction();
+  vtkPiecewiseFunction* srcO = original->GetScalarOpacity();
+  vtkColorTransferFunction* dstC = property->GetRGBTransferFunction();
+  vtkPiecewiseFunction* dstO = property->GetScalarOpacity();
+  dstC->RemoveAllPoints();
+  dstO->RemoveAllPoints();
+  double node[6];
+  for (int i = 0; i < srcC->GetSize(); ++i)
+  {
+    srcC->GetNodeValue(i, node);
+    dstC->AddRGBPoint(map(node[0]), node[1], node[2], node[3]);
+  }
+  for (int i = 0; i < srcO->GetSize(); ++i)
+  {
+    srcO->GetNodeValue(i, node);
+    dstO->AddPoint(map(node[0]), node[1]);
+  }
+}
+
+vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
+void PlaceCamera(vtkRenderer* renderer, double azimuth)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(0.0, -1.0, 0.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->Azimuth(-20.0 + azimuth);
+  camera->Elevation(10.0);
+  renderer->ResetCamera();
+  camera->Zoom(1.3);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
+    const char* v = nullptr;
+    if (a == "--header")
+      o.Header = true;
+    else if (a == "--no-skipping")
+      o.Skipping = false;
+    else if (!(v = next()))
+      return Usage(("missing value for " + a).c_str());
+    else if (a == "--scene")
+      o.Scene = v;
+    else if (a == "--data")
+      o.Data = v;
+    else if (a == "--mapper")
+      o.Mapper = v;
+    else if (a == "--mode")
+      o.Mode = v;
+    else if (a == "--frames")
+      o.Frames = std::atoi(v);
+    else if (a == "--size")
+      o.Size = std::atoi(v);
+    else if (a == "--ref-size")
+      o.RefSize = std::atoi(v);
+    else if (a == "--ref-cache")
+      o.RefCache = v;
+    else if (a == "--brick")
+      o.BrickSize = std::atoi(v);
+    else if (a == "--window-latency")
+      o.WindowLatency = std::atoi(v);
+    else if (a == "--steps")
+    {
+      o.Steps.clear();
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ','))
+        o.Steps.push_back(std::atof(item.c_str()));
+    }
+    else
+      return Usage(("unknown option " + a).c_str());
+  }
+  if (o.Header)
+  {
+    std::printf("scene,dims,type,mapper,mode,skipping,step_voxels,size,frames,median_ms,min_ms,"
+                "ref_size,rmse,max_err,footprint_px,gpu_bytes,volume_texture_bytes,voxel_bytes,"
+                "peak_rss_mb,kind,uploads\n");
+    return 0;
+  }
+  if (o.Mode != "composite" && o.Mode != "mip" && o.Mode != "minip")
+    return Usage("unknown mode");
+  if (o.Mapper != "medvis" && o.Mapper != "vtkgpu" && o.Mapper != "vtkcpu")
+    return Usage("unknown mapper");
+  if (o.Frames < 1 || o.Size < 16 || o.RefSize < 16 || o.Steps.empty())
+    return Usage("bad numbers");
+
+  double hu0 = 0.0, perHU = 1.0;
+  vtkSmartPointer<vtkImageData> image = LoadScene(o, hu0, perHU);
+  if (!image)
+  {
+    std::fprintf(stderr, "perf: cannot load scene %s (data folder '%s')\n", o.Scene.c_str(),
+      o.Data.c_str());
+    return 1;
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  double spacing[3], range[2], center[3];
+  image->GetSpacing(spacing);
+  image->GetScalarRange(range);
+  image->GetCenter(center);
+  // Centre the data on the world origin (the camera helpers look there).
+  double origin[3];
+  image->GetOrigin(origin);
+  image->SetOrigin(origin[0] - center[0], origin[1] - center[1], origin[2] - center[2]);
+  const double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
+  const long long voxelBytes = static_cast<long long>(image->GetNumberOfPoints()) *
+    image->GetPointData()->GetScalars()->GetDataTypeSize();
+
+  vtkNew<vtkVolumeProperty> property;
+  double windowHU[2];
+  MakeProperty(o, hu0, perHU, range, property, windowHU);
+
+  vtkSmartPointer<vtkVolumeMapper> mapper;
+  vtkMedVisRaycastMapper* ours = nullptr;
+  vtkGPUVolumeRayCastMapper* gpu = nullptr;
+  vtkFixedPointVolumeRayCastMapper* cpu = nullptr;
+  if (o.Mapper == "medvis")
+  {
+    auto m = vtkSmartPointer<vtkMedVisRaycastMapper>::New();
+    m->AutoAdjustSampleDistancesOff();
+    m->SetEmptySpaceSkipping(o.Skipping);
+    if (o.BrickSize > 0)
+    {
+      m->SetBrickSize(o.BrickSize);
+    }
+    ours = m;
+    mapper = m;
+  }
+  else if (o.Mapper == "vtkgpu")
+  {
+    auto m = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+    m->AutoAdjustSampleDistancesOff();
+    m->LockSampleDistanceToInputSpacingOff();
+    gpu = m;
+    mapper = m;
+  }
+  else
+  {
+    auto m = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+    m->AutoAdjustSampleDistancesOff();
+    m->SetImageSampleDistance(1.0f);
+    cpu = m;
+    mapper = m;
+  }
+  mapper->SetInputData(image);
+  mapper->SetBlendMode(o.Mode == "composite"
+      ? vtkVolumeMapper::COMPOSITE_BLEND
+      : (o.Mode == "mip" ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
+                         : vtkVolumeMapper::MINIMUM_INTENSITY_BLEND));
+  if (o.Mode == "minip")
+  {
+    // A coronal slab, 20% of the y extent thick, through the centre.
+    const double half = 0.1 * (dims[1] - 1) * spacing[1];
+    vtkNew<vtkPlane> front, back;
+    front->SetOrigin(0.0, -half, 0.0);
+    front->SetNormal(0.0, 1.0, 0.0);
+    back->SetOrigin(0.0, half, 0.0);
+    back->SetNormal(0.0, -1.0, 0.0);
+    mapper->AddClippingPlane(front);
+    mapper->AddClippingPlane(back);
+  }
+
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  window->AddRenderer(renderer);
+
+  char typeName[32];
+  std::snprintf(typeName, sizeof(typeName), "%s", image->GetScalarTypeAsString());
+  auto rss = []()
+  {
+    struct rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024.0; // KiB -> MiB
+  };
+
+  for (double stepVoxels : o.Steps)
+  {
+    const double step = stepVoxels * minSpacing;
+    if (ours)
+      ours->SetSampleDistance(step);
+    if (gpu)
+      gpu->SetSampleDistance(static_cast<float>(step));
+    if (cpu)
+    {
+      cpu->SetSampleDistance(static_cast<float>(step));
+      cpu->SetInteractiveSampleDistance(static_cast<float>(step));
+    }
+
+    // ---- Timing at size x size, camera turning --------------------------------------------
+    window->SetSize(o.Size, o.Size);
+    PlaceCamera(renderer, 0.0);
+    window->Render();
+    window->WaitForCompletion();
+    if (stepVoxels == o.Steps.front())
+    {
+      const std::string caps = window->ReportCapabilities();
+      const size_t at = caps.find("OpenGL renderer string:");
+      if (at != std::string::npos)
+      {
+        std::fprintf(stderr, "renderer: %s\n",
+          caps.substr(at + 24, caps.find('\n', at) - at - 24).c_str());
+      }
+    }
+    std::vector<double> times;
+    for (int f = 0; f < o.Frames; ++f)
+    {
+      PlaceCamera(renderer, 2.0 * (f + 1));
+      const auto t0 = std::chrono::steady_clock::now();
+      window->Render();
+      window->WaitForCompletion();
+      times.push_back(Seconds(t0, std::chrono::steady_clock::now()));
+    }
+    const double medianMs = 1e3 * Median(times);
+    const double minMs = 1e3 * *std::min_element(times.begin(), times.end());
+
+    // ---- Error at ref-size x ref-size, first camera ------------------------------------------
+    window->SetSize(o.RefSize, o.RefSize);
+    PlaceCamera(renderer, 0.0);
+    window->Render();
+    window->WaitForCompletion();
+    vtkSmartPointer<vtkImageData> shot = Capture(window);
+    const std::string cacheFile = o.RefCache + "/" + o.Scene + "-" + o.Mode + "-" +
+      std::to_string(o.RefSize) + ".vti";
+    vtkSmartPointer<vtkImageData> reference;
+    {
+      std::ifstream probe(cacheFile);
+      if (probe.good())
+      {
+        vtkNew<vtkXMLImageDataReader> reader;
+        reader->SetFileName(cacheFile.c_str());
+        reader->Update();
+        reference = reader->GetOutput();
+      }
+    }
+    if (!reference)
+    {
+      vtkNew<vtkMedVisReferenceRaycaster> raycaster;
+      raycaster->SetRenderer(renderer);
+      raycaster->SetVolume(volume);
+      raycaster->SetStepsPerVoxel(8);
+      const auto t0 = std::chrono::steady_clock::now();
+      if (!raycaster->Render())
+      {
+        std::fprintf(stderr, "perf: the reference raycaster failed\n");
+        return 1;
+      }
+      std::fprintf(stderr, "reference %s %s %dx%d: %.1f s\n", o.Scene.c_str(), o.Mode.c_str(),
+        o.RefSize, o.RefSize, Seconds(t0, std::chrono::steady_clock::now()));
+      reference = vtkSmartPointer<vtkImageData>::New();
+      reference->DeepCopy(raycaster->GetOutput());
+      // Written under a temporary name and renamed: a killed run leaves no half-written cache.
+      vtkNew<vtkXMLImageDataWriter> writer;
+      writer->SetInputData(reference);
+      const std::string partial = cacheFile + ".partial";
+      writer->SetFileName(partial.c_str());
+      if (writer->Write())
+      {
+        std::rename(partial.c_str(), cacheFile.c_str());
+      }
+    }
+    vtkNew<vtkMedVisImageMetrics> metrics;
+    metrics->Compare(shot, reference);
+
+    const long long gpuBytes = ours ? static_cast<long long>(ours->GetGPUMemoryBytes()) : -1;
+    const long long textureBytes =
+      ours ? static_cast<long long>(ours->GetVolumeTextureBytes()) : -1;
+    std::printf("%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,%d,%.3f,%.1f,%lld,%lld,%lld,%lld,%.0f,frame,\n",
+      o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
+      ours ? (o.Skipping ? 1 : 0) : -1, stepVoxels, o.Size, o.Frames, medianMs, minMs, o.RefSize,
+      metrics->GetRMSE() * 255.0, metrics->GetMaximumError() * 255.0,
+      static_cast<long long>(metrics->GetNumberOfFootprintPixels()), gpuBytes, textureBytes,
+      voxelBytes, rss());
+    std::fflush(stdout);
+  }
+
+  // ---- Window-change latency ------------------------------------------------------------------
+  if (o.WindowLatency > 0 && (ours || gpu))
+  {
+    window->SetSize(o.Size, o.Size);
+    PlaceCamera(renderer, 0.0);
+    window->Render();
+    window->WaitForCompletion();
+    // Copies of the functions only (vtkVolumeProperty::DeepCopy would give the source property a
+    // gradient-opacity function, and VTK's mapper would then compute gradients).
+    vtkNew<vtkVolumeProperty> original;
+    vtkNew<vtkColorTransferFunction> originalColor;
+    vtkNew<vtkPiecewiseFunction> originalOpacity;
+    originalColor->DeepCopy(property->GetRGBTransferFunction());
+    originalOpacity->DeepCopy(property->GetScalarOpacity());
+    original->SetColor(originalColor);
+    original->SetScalarOpacity(originalOpacity);
+    const double w0 = hu0 + perHU * windowHU[0], w1 = hu0 + perHU * windowHU[1];
+    const double wMin = std::min(range[0], w0), wMax = std::max(range[1], w1);
+    std::vector<double> times;
+    const vtkIdType uploads = ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
+    for (int i = 0; i < o.WindowLatency; ++i)
+    {
+      // Windows sliding up by 1% of the range each time, width varying.
+      const double lo = w0 + 0.01 * (i + 1) * (wMax - wMin);
+      const double hi = w1 + 0.015 * (i + 1) * (wMax - wMin);
+      const auto t0 = std::chrono::steady_clock::now();
+      if (ours)
+      {
+        // Our functions keep their own range; the window maps it onto [lo', hi'] such that
+        // [w0, w1] lands on [lo, hi], exactly what the rebuilt functions below do.
+        double fr[2] = { range[0], range[1] };
+        vtkColorTransferFunction* c = property->GetRGBTransferFunction();
+        c->GetRange(fr);
+        const double a = (hi - lo) / (w1 - w0);
+        ours->SetWindow(lo + (fr[0] - w0) * a, lo + (fr[1] - w0) * a);
+      }
+      else
+      {
+        RewindowProperty(property, original, w0, w1, lo, hi);
+      }
+      window->Render();
+      window->WaitForCompletion();
+      times.push_back(Seconds(t0, std::chrono::steady_clock::now()));
+    }
+    const long long uploadsAfter =
+      ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
+    std::printf("%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld\n",
+      o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
+      ours ? (o.Skipping ? 1 : 0) : -1, o.Steps.back(), o.Size, o.WindowLatency,
+      1e3 * Median(times), 1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
+      ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL);
+  }
+  return 0;
+}
