@@ -14,8 +14,8 @@ endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  ImagingCore FiltersSources FiltersCore IOImage InteractionStyle InteractionWidgets
-  TestingRendering WrappingPythonCore)
+  ImagingCore FiltersSources FiltersCore IOImage IOXML InteractionStyle InteractionWidgets
+  TestingRendering WrappingPythonCore jsoncpp)
 find_package(glm REQUIRED)
 
 include(GNUInstallDirs)
@@ -85,6 +85,7 @@ add_subdirectory(Wrapping/Python)
 include(cmake/MedVisPackage.cmake)
 
 add_subdirectory(Examples)
+add_subdirectory(Apps)
 
 if(BUILD_TESTING)
   add_subdirectory(Testing)

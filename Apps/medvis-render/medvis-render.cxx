@@ -1,0 +1,866 @@
+// medvis-render: renders a volume (a DICOM folder, a .vti/.mha/.mhd/.nrrd/.nhdr file, or the
+// built-in head phantom) with vtkMedVisRaycastMapper and a preset into a PNG, offscreen, and
+// optionally times a rotating camera. Run `medvis-render --help` for the options and the exit
+// codes; docs/PRESETS.md describes the presets.
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMedVisDICOMSeriesReader.h"
+#include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisPresetLibrary.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkPNGWriter.h"
+#include "vtkPlane.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include <unistd.h> // isatty, access, mkstemp, close
+
+namespace
+{
+// Distinct exit codes, so that scripts (and the tests) can tell the failures apart.
+enum ExitCode
+{
+  ExitOK = 0,
+  ExitRenderFailed = 1,   // no display, OpenGL or mapper error
+  ExitUsage = 2,          // unknown option, missing value, extra argument
+  ExitBadValue = 3,       // a value that does not parse or is out of range
+  ExitMissingPath = 4,    // the input path does not exist
+  ExitNoVolume = 5,       // no DICOM series in the folder, unreadable or unsupported file
+  ExitUnknownPreset = 6,  // unknown preset name, or the presets could not be loaded
+  ExitUnwritable = 7      // the output file cannot be written
+};
+
+const char* const UsageText =
+  "usage: medvis-render [INPUT] [options]\n"
+  "\n"
+  "INPUT: a DICOM folder, a .vti/.mha/.mhd/.nrrd/.nhdr file, or nothing for the built-in CT\n"
+  "head phantom (vtkMedVisHeadPhantomSource, Hounsfield units).\n"
+  "\n"
+  "  --mode M                composite|mip|minip|average|additive (default: the preset's)\n"
+  "  --preset NAME           a preset (--list-presets); default: one for the data's modality\n"
+  "                          and the mode\n"
+  "  --list-presets          list the presets and exit\n"
+  "  --window-level W,L      window width and level in data units (HU for CT); default: the\n"
+  "                          preset's\n"
+  "  --clip px,py,pz,nx,ny,nz  a clip plane through p with normal n (world coordinates, mm);\n"
+  "                          repeatable; keeps the normal's side\n"
+  "  --cut-away              remove the region bounded by the planes instead\n"
+  "  --azimuth DEG           rotate the camera about the view-up axis (default 0: the front)\n"
+  "  --elevation DEG         rotate the camera up (default 0)\n"
+  "  --zoom F                zoom factor after framing the volume (default 1)\n"
+  "  --size WxH              image size in pixels, 16..8192 (default 512x512)\n"
+  "  --sample-distance D     ray step in mm (default: the smallest voxel spacing)\n"
+  "  --background r,g,b      background colour, each in [0, 1] (default 0,0,0)\n"
+  "  --phantom-size N        phantom samples per axis, 16..512 (default 128)\n"
+  "  -o, --output FILE       PNG to write (default medvis-render.png; with --benchmark only\n"
+  "                          when given)\n"
+  "  --benchmark N           render N frames with the camera rotating and print the\n"
+  "                          min/median/mean/max frame time in ms\n"
+  "  --quiet                 print only errors (and the benchmark line)\n"
+  "  -h, --help              this text\n"
+  "\n"
+  "Exit codes: 0 done, 1 rendering failed, 2 usage error (unknown option, missing value),\n"
+  "3 bad value, 4 input path missing, 5 no volume in the input (no DICOM series, unreadable\n"
+  "file), 6 unknown preset, 7 output not writable.\n";
+
+double Now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+int Fail(int code, const std::string& message)
+{
+  std::fprintf(stderr, "medvis-render: error: %s\n", message.c_str());
+  if (code == ExitUsage)
+  {
+    std::fprintf(stderr, "(medvis-render --help lists the options)\n");
+  }
+  return code;
+}
+
+bool ParseDouble(const std::string& text, double& value)
+{
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])))
+  {
+    return false;
+  }
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return *end == '\0' && std::isfinite(value);
+}
+
+bool ParseInt(const std::string& text, long lo, long hi, int& value)
+{
+  if (text.empty() || !(std::isdigit(static_cast<unsigned char>(text[0])) || text[0] == '-'))
+  {
+    return false;
+  }
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (*end != '\0' || v < lo || v > hi)
+  {
+    return false;
+  }
+  value = static_cast<int>(v);
+  return true;
+}
+
+// Exactly `count` comma-separated finite numbers.
+bool ParseList(const std::string& text, size_t count, std::vector<double>& values)
+{
+  values.clear();
+  size_t start = 0;
+  while (true)
+  {
+    const size_t comma = text.find(',', start);
+    double v;
+    if (!ParseDouble(text.substr(start, comma == std::string::npos ? comma : comma - start), v))
+    {
+      return false;
+    }
+    values.push_back(v);
+    if (comma == std::string::npos)
+    {
+      break;
+    }
+    start = comma + 1;
+  }
+  return values.size() == count;
+}
+
+std::string Lower(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+// Collects the errors (and keeps the warnings) an object reports, to print one clear message.
+class Messages : public vtkCommand
+{
+public:
+  static Messages* New() { return new Messages; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    std::string text = data ? static_cast<const char*>(data) : "";
+    // vtkErrorMacro's text starts with "ERROR: In file, line N\nclass (0x..): ": keep the message.
+    const size_t colon = text.find("): ");
+    if (colon != std::string::npos)
+    {
+      text = text.substr(colon + 3);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    {
+      text.pop_back();
+    }
+    if (event == vtkCommand::ErrorEvent)
+    {
+      this->Errors.push_back(text);
+    }
+    else if (!this->Quiet)
+    {
+      std::fprintf(stderr, "medvis-render: warning: %s\n", text.c_str());
+    }
+  }
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  std::string Joined() const
+  {
+    std::string all;
+    for (const std::string& e : this->Errors)
+    {
+      all += (all.empty() ? "" : "; ") + e;
+    }
+    return all;
+  }
+  std::vector<std::string> Errors;
+  bool Quiet = false;
+};
+
+// A progress bar on stderr driven by the reader's ProgressEvent: redrawn in place on a terminal,
+// one mark per 5% otherwise (logs stay readable).
+class ProgressBar : public vtkCommand
+{
+public:
+  static ProgressBar* New() { return new ProgressBar; }
+  void Start(const std::string& what)
+  {
+    this->What = what;
+    this->Tty = isatty(fileno(stderr)) != 0;
+    this->Marks = 0;
+    this->Started = Now();
+    if (!this->Tty)
+    {
+      std::fprintf(stderr, "loading %s [", what.c_str());
+    }
+    this->Draw(0.0);
+  }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Draw(data ? *static_cast<double*>(data) : 0.0);
+  }
+  void Draw(double fraction)
+  {
+    fraction = std::min(1.0, std::max(0.0, fraction));
+    const int width = 30;
+    const int filled = static_cast<int>(fraction * width + 0.5);
+    if (this->Tty)
+    {
+      std::string bar(filled, '#');
+      bar.resize(width, '.');
+      std::fprintf(stderr, "\rloading %s [%s] %3d%%", this->What.c_str(), bar.c_str(),
+        static_cast<int>(fraction * 100 + 0.5));
+    }
+    else
+    {
+      const int marks = static_cast<int>(fraction * 20);
+      for (; this->Marks < marks; ++this->Marks)
+      {
+        std::fputc('#', stderr);
+      }
+    }
+    std::fflush(stderr);
+  }
+  void Finish(bool ok)
+  {
+    if (ok)
+    {
+      this->Draw(1.0);
+    }
+    if (this->Tty)
+    {
+      std::fprintf(stderr, ok ? " %.1f s\n" : " failed\n", Now() - this->Started);
+    }
+    else
+    {
+      std::fprintf(stderr, ok ? "] %.1f s\n" : "] failed\n", Now() - this->Started);
+    }
+  }
+  std::string What;
+  bool Tty = false;
+  int Marks = 0;
+  double Started = 0.0;
+};
+
+// Writes the window's image to a temporary file in the target's folder and renames it into
+// place, so that the target is never a half-written PNG (rename is atomic in one file system).
+bool WritePNG(vtkRenderWindow* window, const std::string& path, std::string& why)
+{
+  std::string dir = vtksys::SystemTools::GetFilenamePath(path);
+  if (dir.empty())
+  {
+    dir = ".";
+  }
+  std::string pattern = dir + "/.medvis-render-XXXXXX";
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  const int fd = mkstemp(name.data());
+  if (fd < 0)
+  {
+    why = "cannot create a temporary file in " + dir + ": " + std::strerror(errno);
+    return false;
+  }
+  close(fd);
+  const std::string partial(name.data());
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(partial.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    std::remove(partial.c_str());
+    why = "writing " + partial + " failed (disk full?)";
+    return false;
+  }
+  if (std::rename(partial.c_str(), path.c_str()) != 0)
+  {
+    why = "cannot rename " + partial + " to " + path + ": " + std::strerror(errno);
+    std::remove(partial.c_str());
+    return false;
+  }
+  return true;
+}
+
+// Whether `path` can be created or replaced: checked before the (possibly long) load.
+bool CheckWritable(const std::string& path, std::string& why)
+{
+  if (vtksys::SystemTools::FileIsDirectory(path))
+  {
+    why = path + " is a folder";
+    return false;
+  }
+  std::string dir = vtksys::SystemTools::GetFilenamePath(path);
+  if (dir.empty())
+  {
+    dir = ".";
+  }
+  if (!vtksys::SystemTools::FileIsDirectory(dir))
+  {
+    why = "the folder " + dir + " does not exist";
+    return false;
+  }
+  if (access(dir.c_str(), W_OK | X_OK) != 0)
+  {
+    why = "the folder " + dir + " is not writable";
+    return false;
+  }
+  if (vtksys::SystemTools::FileExists(path) && access(path.c_str(), W_OK) != 0)
+  {
+    why = path + " exists and is not writable";
+    return false;
+  }
+  return true;
+}
+
+struct Options
+{
+  std::string Input;
+  int Mode = -1;
+  std::string Preset;
+  bool ListPresets = false;
+  double Window = 0.0, Level = 0.0;
+  std::vector<std::vector<double>> Clips;
+  bool CutAway = false;
+  double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
+  int Width = 512, Height = 512;
+  double SampleDistance = 0.0;
+  double Background[3] = { 0, 0, 0 };
+  int PhantomSize = 128;
+  std::string Output;
+  int Benchmark = 0;
+  bool Quiet = false;
+};
+
+// Returns -1 when the options are good, else the exit code (after printing why).
+int ParseOptions(int argc, char* argv[], Options& o, bool& help)
+{
+  help = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&](std::string& out) -> bool {
+      if (i + 1 >= argc)
+      {
+        return false;
+      }
+      out = argv[++i];
+      return true;
+    };
+    std::string v;
+    auto needValue = [&]() -> int {
+      return Fail(ExitUsage, "option " + arg + " needs a value");
+    };
+    if (arg == "-h" || arg == "--help")
+    {
+      help = true;
+      return -1;
+    }
+    else if (arg == "--list-presets")
+    {
+      o.ListPresets = true;
+    }
+    else if (arg == "--cut-away")
+    {
+      o.CutAway = true;
+    }
+    else if (arg == "--quiet")
+    {
+      o.Quiet = true;
+    }
+    else if (arg == "--mode")
+    {
+      if (!value(v))
+        return needValue();
+      o.Mode = vtkMedVisPresetLibrary::BlendModeFromString(v.c_str());
+      if (o.Mode < 0)
+        return Fail(ExitBadValue,
+          "--mode \"" + v + "\": use composite, mip, minip, average or additive");
+    }
+    else if (arg == "--preset")
+    {
+      if (!value(v))
+        return needValue();
+      o.Preset = v;
+    }
+    else if (arg == "--window-level")
+    {
+      std::vector<double> wl;
+      if (!value(v))
+        return needValue();
+      if (!ParseList(v, 2, wl) || !(wl[0] > 0.0))
+        return Fail(ExitBadValue,
+          "--window-level \"" + v + "\": needs W,L with a width W > 0, e.g. 400,40");
+      o.Window = wl[0];
+      o.Level = wl[1];
+    }
+    else if (arg == "--clip")
+    {
+      std::vector<double> plane;
+      if (!value(v))
+        return needValue();
+      if (!ParseList(v, 6, plane))
+        return Fail(ExitBadValue, "--clip \"" + v + "\": needs px,py,pz,nx,ny,nz (6 numbers)");
+      if (std::hypot(plane[3], plane[4], plane[5]) == 0.0)
+        return Fail(ExitBadValue, "--clip \"" + v + "\": the normal must not be zero");
+      o.Clips.push_back(plane);
+    }
+    else if (arg == "--azimuth" || arg == "--elevation" || arg == "--zoom" ||
+      arg == "--sample-distance")
+    {
+      double d;
+      if (!value(v))
+        return needValue();
+      if (!ParseDouble(v, d))
+        return Fail(ExitBadValue, arg + " \"" + v + "\" is not a number");
+      if (arg == "--azimuth")
+        o.Azimuth = d;
+      else if (arg == "--elevation")
+        o.Elevation = d;
+      else if (arg == "--zoom")
+      {
+        if (!(d > 0.0 && d <= 1000.0))
+          return Fail(ExitBadValue, "--zoom \"" + v + "\": needs a factor in (0, 1000]");
+        o.Zoom = d;
+      }
+      else
+      {
+        if (!(d > 0.0 && d <= 1e6))
+          return Fail(ExitBadValue, "--sample-distance \"" + v + "\": needs a distance > 0 (mm)");
+        o.SampleDistance = d;
+      }
+    }
+    else if (arg == "--size")
+    {
+      if (!value(v))
+        return needValue();
+      const size_t x = v.find('x');
+      if (x == std::string::npos || !ParseInt(v.substr(0, x), 16, 8192, o.Width) ||
+        !ParseInt(v.substr(x + 1), 16, 8192, o.Height))
+        return Fail(ExitBadValue,
+          "--size \"" + v + "\": needs WxH with 16..8192 pixels each, e.g. 512x512");
+    }
+    else if (arg == "--background")
+    {
+      std::vector<double> rgb;
+      if (!value(v))
+        return needValue();
+      if (!ParseList(v, 3, rgb) ||
+        std::any_of(rgb.begin(), rgb.end(), [](double c) { return c < 0.0 || c > 1.0; }))
+        return Fail(ExitBadValue,
+          "--background \"" + v + "\": needs r,g,b with each in [0, 1], e.g. 0.1,0.1,0.2");
+      std::copy(rgb.begin(), rgb.end(), o.Background);
+    }
+    else if (arg == "--phantom-size")
+    {
+      if (!value(v))
+        return needValue();
+      if (!ParseInt(v, 16, 512, o.PhantomSize))
+        return Fail(ExitBadValue, "--phantom-size \"" + v + "\": needs an integer in 16..512");
+    }
+    else if (arg == "-o" || arg == "--output")
+    {
+      if (!value(v))
+        return needValue();
+      if (v.empty())
+        return Fail(ExitBadValue, "-o needs a file name");
+      o.Output = v;
+    }
+    else if (arg == "--benchmark")
+    {
+      if (!value(v))
+        return needValue();
+      if (!ParseInt(v, 1, 100000, o.Benchmark))
+        return Fail(ExitBadValue, "--benchmark \"" + v + "\": needs a frame count in 1..100000");
+    }
+    else if (arg.size() > 1 && arg[0] == '-')
+    {
+      return Fail(ExitUsage, "unknown option " + arg);
+    }
+    else if (o.Input.empty())
+    {
+      o.Input = arg;
+    }
+    else
+    {
+      return Fail(ExitUsage, "one input only (got " + o.Input + " and " + arg + ")");
+    }
+  }
+  return -1;
+}
+
+// The modality of data without DICOM tags: CT when it holds Hounsfield-like air values.
+std::string GuessModality(vtkImageData* image)
+{
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  return range[0] <= -500.0 ? "CT" : "MR";
+}
+
+void ListPresets(vtkMedVisPresetLibrary* presets)
+{
+  std::printf("%-20s %-5s %-10s %8s %8s  %s\n", "name", "mod.", "blend", "width", "level",
+    "description");
+  for (int i = 0; i < presets->GetNumberOfPresets(); ++i)
+  {
+    const char* name = presets->GetPresetName(i);
+    double w = 0, l = 0;
+    presets->GetPresetWindowLevel(name, w, l);
+    std::printf("%-20s %-5s %-10s %8g %8g  %s\n", name, presets->GetPresetModality(i),
+      vtkMedVisPresetLibrary::BlendModeToString(presets->GetPresetBlendMode(name)), w, l,
+      presets->GetPresetDescription(i));
+  }
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Options opt;
+  bool help = false;
+  const int parsed = ParseOptions(argc, argv, opt, help);
+  if (parsed >= 0)
+  {
+    return parsed;
+  }
+  if (help)
+  {
+    std::fputs(UsageText, stdout);
+    return ExitOK;
+  }
+  auto info = [&](const char* format, auto... args) {
+    if (!opt.Quiet)
+    {
+      std::printf(format, args...);
+      std::fflush(stdout);
+    }
+  };
+
+  vtkNew<Messages> presetMessages;
+  presetMessages->Quiet = opt.Quiet;
+  vtkNew<vtkMedVisPresetLibrary> presets;
+  presetMessages->Watch(presets);
+  if (!presets->LoadBuiltInPresets() || presets->GetNumberOfPresets() == 0)
+  {
+    return Fail(ExitUnknownPreset, "cannot load the built-in presets: " + presetMessages->Joined());
+  }
+  if (opt.ListPresets)
+  {
+    ListPresets(presets);
+    return ExitOK;
+  }
+  if (!opt.Preset.empty() && presets->FindPreset(opt.Preset.c_str()) < 0)
+  {
+    std::string names;
+    for (int i = 0; i < presets->GetNumberOfPresets(); ++i)
+    {
+      names += std::string(i ? ", " : "") + presets->GetPresetName(i);
+    }
+    return Fail(ExitUnknownPreset, "unknown preset \"" + opt.Preset + "\"; known: " + names);
+  }
+
+  const bool writeImage = !opt.Output.empty() || opt.Benchmark == 0;
+  if (opt.Output.empty())
+  {
+    opt.Output = "medvis-render.png";
+  }
+  std::string why;
+  if (writeImage && !CheckWritable(opt.Output, why))
+  {
+    return Fail(ExitUnwritable, "cannot write " + opt.Output + ": " + why);
+  }
+
+  // ---- Input.
+  vtkSmartPointer<vtkImageData> image;
+  std::string modality = "CT";
+  std::string what;
+  vtkNew<Messages> readMessages;
+  readMessages->Quiet = opt.Quiet;
+  vtkNew<ProgressBar> progress;
+  if (opt.Input.empty())
+  {
+    vtkNew<vtkMedVisHeadPhantomSource> phantom;
+    phantom->SetDimensions(opt.PhantomSize, opt.PhantomSize, opt.PhantomSize);
+    readMessages->Watch(phantom);
+    if (!opt.Quiet)
+    {
+      phantom->AddObserver(vtkCommand::ProgressEvent, progress);
+      progress->Start("the head phantom");
+    }
+    phantom->Update();
+    image = phantom->GetOutput();
+    what = "head phantom " + std::to_string(opt.PhantomSize) + "^3";
+  }
+  else
+  {
+    if (!vtksys::SystemTools::FileExists(opt.Input))
+    {
+      return Fail(ExitMissingPath, opt.Input + " does not exist");
+    }
+    vtkSmartPointer<vtkAlgorithm> reader;
+    vtkMedVisDICOMSeriesReader* dicom = nullptr;
+    const std::string name = vtksys::SystemTools::GetFilenameName(opt.Input);
+    const std::string ext = Lower(vtksys::SystemTools::GetFilenameLastExtension(opt.Input));
+    if (vtksys::SystemTools::FileIsDirectory(opt.Input))
+    {
+      auto r = vtkSmartPointer<vtkMedVisDICOMSeriesReader>::New();
+      r->SetDirectoryName(opt.Input.c_str());
+      readMessages->Watch(r);
+      r->UpdateInformation();
+      if (r->GetNumberOfSeries() == 0 || !readMessages->Errors.empty())
+      {
+        return Fail(ExitNoVolume, "no readable DICOM series in " + opt.Input +
+            (readMessages->Errors.empty() ? "" : ": " + readMessages->Joined()));
+      }
+      dicom = r;
+      reader = r;
+    }
+    else if (ext == ".vti")
+    {
+      auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
+      r->SetFileName(opt.Input.c_str());
+      reader = r;
+    }
+    else if (ext == ".mha" || ext == ".mhd")
+    {
+      auto r = vtkSmartPointer<vtkMetaImageReader>::New();
+      r->SetFileName(opt.Input.c_str());
+      reader = r;
+    }
+    else if (ext == ".nrrd" || ext == ".nhdr")
+    {
+      auto r = vtkSmartPointer<vtkNrrdReader>::New();
+      r->SetFileName(opt.Input.c_str());
+      reader = r;
+    }
+    else
+    {
+      return Fail(ExitNoVolume, opt.Input +
+          ": not a DICOM folder nor a .vti/.mha/.mhd/.nrrd/.nhdr file");
+    }
+    if (!dicom)
+    {
+      readMessages->Watch(reader);
+    }
+    if (!opt.Quiet)
+    {
+      reader->AddObserver(vtkCommand::ProgressEvent, progress);
+      progress->Start(name);
+    }
+    reader->Update();
+    image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+    const bool ok = readMessages->Errors.empty() && image && image->GetPointData()->GetScalars() &&
+      image->GetNumberOfPoints() > 1;
+    if (!opt.Quiet)
+    {
+      progress->Finish(ok);
+    }
+    if (!ok)
+    {
+      return Fail(ExitNoVolume, "could not read a volume from " + opt.Input +
+          (readMessages->Errors.empty() ? "" : ": " + readMessages->Joined()));
+    }
+    if (dicom)
+    {
+      modality = dicom->GetModality() && *dicom->GetModality() ? dicom->GetModality() : "";
+      if (modality != "CT" && modality != "MR")
+      {
+        modality = GuessModality(image);
+      }
+    }
+    else
+    {
+      modality = GuessModality(image);
+    }
+    what = name;
+  }
+  if (opt.Input.empty() && !opt.Quiet)
+  {
+    progress->Finish(true);
+  }
+  if (image->GetNumberOfScalarComponents() != 1)
+  {
+    return Fail(ExitNoVolume, opt.Input + " has " +
+        std::to_string(image->GetNumberOfScalarComponents()) +
+        " components per voxel; medvis-render renders single-component volumes");
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  info("input: %s, %dx%dx%d %s, values %g..%g, modality %s\n", what.c_str(), dims[0], dims[1],
+    dims[2], image->GetScalarTypeAsString(), range[0], range[1], modality.c_str());
+
+  // ---- Preset and mapper.
+  const int blendForDefault = opt.Mode >= 0 ? opt.Mode : vtkVolumeMapper::COMPOSITE_BLEND;
+  std::string presetName = opt.Preset;
+  if (presetName.empty())
+  {
+    const char* name = presets->GetDefaultPresetName(modality.c_str(), blendForDefault);
+    if (!name)
+    {
+      return Fail(ExitUnknownPreset, "no preset for modality " + modality + "; name one");
+    }
+    presetName = name;
+  }
+  presetName = presets->GetPresetName(presets->FindPreset(presetName.c_str()));
+
+  vtkNew<vtkMedVisRaycastMapper> mapper;
+  vtkNew<Messages> renderMessages;
+  renderMessages->Quiet = opt.Quiet;
+  renderMessages->Watch(mapper);
+  mapper->SetInputData(image);
+  vtkNew<vtkVolumeProperty> property;
+  if (!presets->Apply(presetName.c_str(), property, mapper, opt.Window, opt.Level))
+  {
+    return Fail(ExitUnknownPreset, "cannot apply preset " + presetName + ": " +
+        presetMessages->Joined());
+  }
+  if (opt.Mode >= 0)
+  {
+    mapper->SetBlendMode(opt.Mode);
+  }
+  if (opt.SampleDistance > 0.0)
+  {
+    mapper->AutoAdjustSampleDistancesOff();
+    mapper->LockSampleDistanceToInputSpacingOff();
+    mapper->SetSampleDistance(opt.SampleDistance);
+  }
+  for (const auto& c : opt.Clips)
+  {
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(c[0], c[1], c[2]);
+    plane->SetNormal(c[3], c[4], c[5]);
+    mapper->AddClippingPlane(plane);
+  }
+  if (opt.CutAway)
+  {
+    mapper->SetClippingModeToCutAway();
+  }
+  double window[2];
+  mapper->GetWindow(window);
+  info("preset: %s, %s, window %g..%g (W %g, L %g)\n", presetName.c_str(),
+    vtkMedVisPresetLibrary::BlendModeToString(mapper->GetBlendMode()), window[0], window[1],
+    window[1] - window[0], 0.5 * (window[0] + window[1]));
+
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(opt.Background);
+  renderer->AddVolume(volume);
+
+  // vtkRenderWindow::New() goes through VTK's object factory: the platform's window (X here, or
+  // an EGL window when one is registered) is picked there, not by this program.
+  vtkNew<vtkRenderWindow> renderWindow;
+  const char* display = std::getenv("DISPLAY");
+  if (renderWindow->IsA("vtkXOpenGLRenderWindow") && (!display || !*display))
+  {
+    return Fail(ExitRenderFailed,
+      "no X display (DISPLAY is unset) and no headless window available: run under "
+      "xvfb-run -a medvis-render ...");
+  }
+  renderWindow->SetOffScreenRendering(1);
+  renderWindow->SetMultiSamples(0);
+  renderWindow->SetSize(opt.Width, opt.Height);
+  renderWindow->AddRenderer(renderer);
+  renderMessages->Watch(renderWindow);
+
+  // The front view: DICOM world coordinates are LPS, so the camera stands on the patient's
+  // anterior side (-y) with the head (+z) up; the phantom uses the same frame.
+  vtkCamera* camera = renderer->GetActiveCamera();
+  double bounds[6];
+  volume->GetBounds(bounds);
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0], centre[1] - 1.0, centre[2]);
+  camera->SetViewUp(0, 0, 1);
+  camera->Azimuth(opt.Azimuth);
+  camera->Elevation(opt.Elevation);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera();
+  camera->Zoom(opt.Zoom);
+  renderer->ResetCameraClippingRange();
+
+  double start = Now();
+  renderWindow->Render();
+  renderWindow->WaitForCompletion();
+  const double first = Now() - start;
+  if (!renderMessages->Errors.empty())
+  {
+    return Fail(ExitRenderFailed, "rendering failed: " + renderMessages->Joined());
+  }
+  if (!mapper->GetLastRenderDrew() && !opt.Quiet)
+  {
+    std::fprintf(stderr, "medvis-render: warning: nothing of the volume is in view\n");
+  }
+  info("rendered %dx%d in %.1f ms (first frame: upload and shader build)\n", opt.Width,
+    opt.Height, first * 1000.0);
+  if (writeImage)
+  {
+    if (!WritePNG(renderWindow, opt.Output, why))
+    {
+      return Fail(ExitUnwritable, "cannot write " + opt.Output + ": " + why);
+    }
+    info("wrote %s\n", opt.Output.c_str());
+  }
+
+  if (opt.Benchmark > 0)
+  {
+    std::vector<double> ms;
+    for (int f = 0; f < opt.Benchmark; ++f)
+    {
+      camera->Azimuth(360.0 / opt.Benchmark);
+      start = Now();
+      renderWindow->Render();
+      renderWindow->WaitForCompletion();
+      ms.push_back((Now() - start) * 1000.0);
+    }
+    if (!renderMessages->Errors.empty())
+    {
+      return Fail(ExitRenderFailed, "rendering failed: " + renderMessages->Joined());
+    }
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    const size_t n = sorted.size();
+    const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    const double mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / n;
+    std::printf("benchmark: %d frames %dx%d %s %s: min %.2f ms, median %.2f ms, mean %.2f ms, "
+                "max %.2f ms (first frame %.2f ms)\n",
+      opt.Benchmark, opt.Width, opt.Height,
+      vtkMedVisPresetLibrary::BlendModeToString(mapper->GetBlendMode()), presetName.c_str(),
+      sorted.front(), median, mean, sorted.back(), first * 1000.0);
+  }
+  return ExitOK;
+}
