@@ -370,8 +370,10 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
+    // A value that looks like an option ("--mode --preset X") means the value was forgotten;
+    // a single '-' stays allowed for negative numbers ("--azimuth -30").
     auto value = [&](std::string& out) -> bool {
-      if (i + 1 >= argc)
+      if (i + 1 >= argc || std::strncmp(argv[i + 1], "--", 2) == 0)
       {
         return false;
       }
