@@ -36,7 +36,8 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h> // isatty, access, mkstemp, close
+#include <sys/stat.h> // fchmod, umask
+#include <unistd.h>   // isatty, access, mkstemp, close
 
 namespace
 {
@@ -287,6 +288,10 @@ bool WritePNG(vtkRenderWindow* window, const std::string& path, std::string& why
     why = "cannot create a temporary file in " + dir + ": " + std::strerror(errno);
     return false;
   }
+  // mkstemp creates the file 0600; the PNG gets the permissions a plain create would give.
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
   close(fd);
   const std::string partial(name.data());
   vtkNew<vtkWindowToImageFilter> grab;
@@ -532,6 +537,8 @@ std::string GuessModality(vtkImageData* image)
 
 void ListPresets(vtkMedVisPresetLibrary* presets)
 {
+  const char* dir = presets->GetBuiltInPresetDirectory();
+  std::printf("%d presets from %s\n", presets->GetNumberOfPresets(), dir ? dir : "(none)");
   std::printf("%-20s %-5s %-10s %8s %8s  %s\n", "name", "mod.", "blend", "width", "level",
     "description");
   for (int i = 0; i < presets->GetNumberOfPresets(); ++i)

@@ -1,1 +1,111 @@
-# tests come next
+# medvis-render's tests. Every entry goes through run_medvis_render.py, which checks the EXACT exit
+# code (a crash or a different failure cannot pass, as it could with WILL_FAIL), the message, and
+# for the images the comparison with the baseline in Testing/Baseline (a missing image fails).
+set(render "$<TARGET_FILE:medvis-render>")
+set(wrapper "${CMAKE_CURRENT_SOURCE_DIR}/run_medvis_render.py")
+set(out "${CMAKE_BINARY_DIR}/Testing/Temporary/medvis-render")
+file(MAKE_DIRECTORY "${out}")
+set(ct "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca")
+set(mr "${MEDVIS_DATA_DIR}/mr-brain-t1post-btp")
+
+# medvis_render_test(<name> [RC n] [MATCH regex...] [CHECKS wrapper-args...] ARGS medvis-render-args...)
+function(medvis_render_test name)
+  cmake_parse_arguments(arg "" "RC" "MATCH;CHECKS;ARGS" ${ARGN})
+  if(NOT DEFINED arg_RC)
+    set(arg_RC 0)
+  endif()
+  set(checks --rc ${arg_RC})
+  foreach(m IN LISTS arg_MATCH)
+    list(APPEND checks --match "${m}")
+  endforeach()
+  add_test(NAME MedVis.Render.${name}
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${wrapper}" ${checks} ${arg_CHECKS} -- ${render} ${arg_ARGS})
+  set_tests_properties(MedVis.Render.${name} PROPERTIES TIMEOUT 300 LABELS "render"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
+    SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+endfunction()
+
+# ---- Images against baselines.
+medvis_render_test(Phantom
+  MATCH "preset: CT-Bone, composite" "wrote .*render-phantom.png"
+  CHECKS --compare "${out}/render-phantom.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantom.png"
+         --clean-dir "${out}"
+  ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3
+       -o "${out}/render-phantom.png")
+# Proof that the comparison catches a wrong picture: the default phantom against the cut-away one.
+medvis_render_test(WrongBaselineFails
+  CHECKS --compare "${out}/render-phantom-wrong.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
+         --expect-different
+  ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3 --quiet
+       -o "${out}/render-phantom-wrong.png")
+# A named preset at another window, an octant cut away, a background colour.
+medvis_render_test(PhantomCutAway
+  MATCH "preset: Muscle and Bone, composite, window -350..950 \\(W 1300, L 300\\)"
+  CHECKS --compare "${out}/render-phantom-cutaway.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
+  ARGS --phantom-size 96 --size 200x200 --preset "muscle and bone" --azimuth 40 --elevation 25
+       --clip 0,0,0,1,0,0 --clip 0,0,0,0,-1,0 --clip 0,0,0,0,0,1 --cut-away --zoom 1.3
+       --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/render-phantom-cutaway.png")
+medvis_render_test(CTBone
+  MATCH "modality CT" "preset: CT-Bone, composite" "loading ct-wholebody-tcga-thca \\[.*\\]"
+  CHECKS --requires "${ct}"
+         --compare "${out}/render-ct-bone.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderCTBone.png"
+  ARGS "${ct}" --preset ct-bone --size 200x200 --zoom 1.4 --clip 0,-45,0,0,-1,0
+       -o "${out}/render-ct-bone.png")
+# The modality comes from the DICOM tags and picks the MR preset.
+medvis_render_test(MRDefault
+  MATCH "modality MR" "preset: MR-Default, composite"
+  CHECKS --requires "${mr}"
+  ARGS "${mr}" --size 64x64 -o "${out}/render-mr.png")
+
+# ---- Listing, help, benchmark.
+medvis_render_test(ListPresets
+  MATCH "presets from .*Presets" "^Bone +CT +composite" "^CT-Bone " "^CT-Soft-Tissue " "^CT-Lung "
+        "^CT-Cardiac " "^CT-MIP +CT +mip" "^MR-Default +MR " "^MR-Angio " "^Cardiac " "^GE "
+        "^Grayscale " "^Muscle and Bone " "^NIH " "^Red Vessels " "^Stern "
+  ARGS --list-presets)
+medvis_render_test(Help MATCH "^usage: medvis-render" "Exit codes:" ARGS --help)
+medvis_render_test(Benchmark
+  MATCH "^benchmark: 4 frames 64x64 mip CT-MIP: min [0-9]+\\.[0-9]+ ms, median [0-9]+\\.[0-9]+ ms, mean [0-9]+\\.[0-9]+ ms, max [0-9]+\\.[0-9]+ ms \\(first frame [0-9]+\\.[0-9]+ ms\\)$"
+  CHECKS --absent "${CMAKE_CURRENT_BINARY_DIR}/medvis-render.png"
+  ARGS --phantom-size 32 --size 64x64 --mode mip --benchmark 4 --quiet)
+set_tests_properties(MedVis.Render.Benchmark PROPERTIES WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+
+# ---- Errors: exact exit code and message. Codes: 2 usage, 3 bad value, 4 missing path,
+# 5 no volume, 6 unknown preset, 7 unwritable output.
+medvis_render_test(ErrorMissingPath RC 4 MATCH "error: /no/such/folder does not exist"
+  ARGS /no/such/folder -o "${out}/never.png")
+medvis_render_test(ErrorNoSeries RC 5 MATCH "error: no readable DICOM series in .*Presets"
+  ARGS "${PROJECT_SOURCE_DIR}/Presets" -o "${out}/never.png")
+medvis_render_test(ErrorNotAVolume RC 5 MATCH "error: .*README.md: not a DICOM folder"
+  ARGS "${PROJECT_SOURCE_DIR}/README.md" -o "${out}/never.png")
+medvis_render_test(ErrorUnknownPreset RC 6 MATCH "error: unknown preset \"NoSuchPreset\"; known: .*CT-Bone"
+  ARGS --preset NoSuchPreset -o "${out}/never.png")
+medvis_render_test(ErrorBadSize RC 3 MATCH "error: --size \"0x5\": needs WxH" ARGS --size 0x5)
+medvis_render_test(ErrorBadSizeText RC 3 MATCH "error: --size \"12xfoo\"" ARGS --size 12xfoo)
+medvis_render_test(ErrorBadWindowLevel RC 3 MATCH "error: --window-level \"abc\"" ARGS --window-level abc)
+medvis_render_test(ErrorZeroWindow RC 3 MATCH "error: --window-level \"0,40\"" ARGS --window-level 0,40)
+medvis_render_test(ErrorBadZoom RC 3 MATCH "error: --zoom \"-2\"" ARGS --zoom -2)
+medvis_render_test(ErrorBadClip RC 3 MATCH "error: --clip \"1,2,3\": needs px,py,pz,nx,ny,nz" ARGS --clip 1,2,3)
+medvis_render_test(ErrorZeroNormal RC 3 MATCH "the normal must not be zero" ARGS --clip 0,0,0,0,0,0)
+medvis_render_test(ErrorBadMode RC 3 MATCH "error: --mode \"isosurface\"" ARGS --mode isosurface)
+medvis_render_test(ErrorBadBenchmark RC 3 MATCH "error: --benchmark \"0\"" ARGS --benchmark 0)
+medvis_render_test(ErrorBadBackground RC 3 MATCH "error: --background \"1,1\"" ARGS --background 1,1)
+medvis_render_test(ErrorUnknownOption RC 2 MATCH "error: unknown option --frobnicate" ARGS --frobnicate)
+medvis_render_test(ErrorMissingValue RC 2 MATCH "error: option --preset needs a value" ARGS --preset)
+medvis_render_test(ErrorForgottenValue RC 2 MATCH "error: option --mode needs a value"
+  ARGS --mode --quiet)
+medvis_render_test(ErrorTwoInputs RC 2 MATCH "error: one input only" ARGS a b)
+medvis_render_test(ErrorOutputFolderMissing RC 7 MATCH "error: cannot write /no/such/folder/x.png: the folder /no/such/folder does not exist"
+  ARGS -o /no/such/folder/x.png)
+medvis_render_test(ErrorOutputIsFolder RC 7 MATCH "error: cannot write .*: .* is a folder"
+  ARGS -o "${out}")
+
+# The installed command finds the installed presets (share/medvis/presets beside its library),
+# not the source tree's.
+add_test(NAME MedVis.Install.Render
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${wrapper}"
+          --match "presets from ${CMAKE_BINARY_DIR}/test-install/share/medvis/presets"
+          --match "^CT-Bone "
+          -- "${CMAKE_BINARY_DIR}/test-install/${CMAKE_INSTALL_BINDIR}/medvis-render" --list-presets)
+set_tests_properties(MedVis.Install.Render PROPERTIES
+  FIXTURES_REQUIRED medvis_installed LABELS "install;render")
