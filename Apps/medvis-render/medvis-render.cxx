@@ -63,6 +63,8 @@ const char* const UsageText =
   "  --mode M                composite|mip|minip|average|additive (default: the preset's)\n"
   "  --preset NAME           a preset (--list-presets); default: one for the data's modality\n"
   "                          and the mode\n"
+  "  --preset-file FILE      also load the presets of FILE (JSON, docs/PRESETS.md); a\n"
+  "                          preset of a built-in name replaces it\n"
   "  --list-presets          list the presets and exit\n"
   "  --window-level W,L      window width and level in data units (HU for CT); default: the\n"
   "                          preset's\n"
@@ -354,6 +356,7 @@ struct Options
   std::string Input;
   int Mode = -1;
   std::string Preset;
+  std::vector<std::string> PresetFiles;
   bool ListPresets = false;
   double Window = 0.0, Level = 0.0;
   std::vector<std::vector<double>> Clips;
@@ -420,6 +423,12 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
       if (!value(v))
         return needValue();
       o.Preset = v;
+    }
+    else if (arg == "--preset-file")
+    {
+      if (!value(v))
+        return needValue();
+      o.PresetFiles.push_back(v);
     }
     else if (arg == "--window-level")
     {
@@ -582,6 +591,15 @@ int main(int argc, char* argv[])
   if (!presets->LoadBuiltInPresets() || presets->GetNumberOfPresets() == 0)
   {
     return Fail(ExitUnknownPreset, "cannot load the built-in presets: " + presetMessages->Joined());
+  }
+  for (const std::string& file : opt.PresetFiles)
+  {
+    presetMessages->Errors.clear();
+    if (!presets->LoadFile(file.c_str()))
+    {
+      return Fail(ExitUnknownPreset, "cannot load presets from " + file + ": " +
+          presetMessages->Joined());
+    }
   }
   if (opt.ListPresets)
   {

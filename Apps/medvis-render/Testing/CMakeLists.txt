@@ -109,3 +109,13 @@ add_test(NAME MedVis.Install.Render
           -- "${CMAKE_BINARY_DIR}/test-install/${CMAKE_INSTALL_BINDIR}/medvis-render" --list-presets)
 set_tests_properties(MedVis.Install.Render PROPERTIES
   FIXTURES_REQUIRED medvis_installed LABELS "install;render")
+
+# A user preset file: listed, applied; a bad one is refused with the file and the field named.
+medvis_render_test(PresetFile MATCH "^Custom Test +any +mip +500 +250"
+  ARGS --preset-file "${CMAKE_CURRENT_SOURCE_DIR}/custom-preset.json" --list-presets)
+medvis_render_test(PresetFileApply MATCH "preset: Custom Test, mip, window 0..500"
+  ARGS --preset-file "${CMAKE_CURRENT_SOURCE_DIR}/custom-preset.json" --preset "custom test"
+       --phantom-size 32 --size 64x64 -o "${out}/render-custom.png")
+medvis_render_test(ErrorBadPresetFile RC 6
+  MATCH "error: cannot load presets from .*bad-preset.json: .*bad-preset.json: field opacity\\[1\\]\\[1\\]: must be in \\[0, 1\\]"
+  ARGS --preset-file "${CMAKE_CURRENT_SOURCE_DIR}/bad-preset.json" --list-presets)
