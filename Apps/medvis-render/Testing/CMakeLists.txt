@@ -119,3 +119,21 @@ medvis_render_test(PresetFileApply MATCH "preset: Custom Test, mip, window 0..50
 medvis_render_test(ErrorBadPresetFile RC 6
   MATCH "error: cannot load presets from .*bad-preset.json: .*bad-preset.json: field opacity\\[1\\]\\[1\\]: must be in \\[0, 1\\]"
   ARGS --preset-file "${CMAKE_CURRENT_SOURCE_DIR}/bad-preset.json" --list-presets)
+
+# ---- File inputs: the phantom written as .vti, .mha and .nhdr by make_test_volumes.py.
+set(volumes "${out}/volumes")
+add_test(NAME MedVis.Render.MakeVolumes
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/make_test_volumes.py" "${volumes}")
+set_tests_properties(MedVis.Render.MakeVolumes PROPERTIES LABELS "render"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
+  FIXTURES_SETUP medvis_render_volumes)
+foreach(ext IN ITEMS vti mha nhdr)
+  medvis_render_test(File.${ext}
+    MATCH "input: phantom.${ext}, 32x32x32 short, values -1000\\.\\.1000, modality CT"
+          "preset: CT-Bone, composite" "wrote "
+    ARGS "${volumes}/phantom.${ext}" --size 64x64 -o "${out}/render-file-${ext}.png")
+  set_tests_properties(MedVis.Render.File.${ext} PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+endforeach()
+medvis_render_test(ErrorCorruptFile RC 5 MATCH "error: could not read a volume from .*corrupt.mha"
+  ARGS "${volumes}/corrupt.mha" --size 64x64 -o "${out}/never.png")
+set_tests_properties(MedVis.Render.ErrorCorruptFile PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
