@@ -27,13 +27,10 @@ std::string WriteFile(const std::string& name, const std::string& text)
   return path;
 }
 
-// A valid single preset; `extra` is spliced in before the closing brace, `replace` swaps text.
-std::string Preset(const std::string& name = "Test", const std::string& body = "")
+// A valid single preset file named `name` (W 100, L 50: the window is [0, 100]); the error cases
+// are made from it with Replace().
+std::string Preset(const std::string& name = "Test")
 {
-  if (!body.empty())
-  {
-    return body;
-  }
   return "{\n  \"formatVersion\": 1,\n  \"name\": \"" + name +
     "\",\n  \"description\": \"test\",\n  \"modality\": \"CT\",\n"
     "  \"window\": {\"width\": 100, \"level\": 50},\n  \"blendMode\": \"composite\",\n"
