@@ -42,6 +42,35 @@ uniform sampler1D in_visiblePrefix;
 #define MEDVIS_TABLE_LAST 4095
 #endif
 #endif
+#if defined(MEDVIS_SHADE) || defined(MEDVIS_GRADIENT_OPACITY) || defined(MEDVIS_BLEND_IsoSurface)
+#define MEDVIS_GRADIENT 1
+// On-the-fly gradients (no gradient volume): central differences of the interpolated field one
+// voxel away along each index axis, in data units per world unit.
+uniform vec3 in_texelSize;           // one voxel along each axis, in texture units
+uniform mat3 in_indexToWorldNormal;  // index-space gradient -> world-space gradient
+uniform float in_valueScale;         // texture sample -> data value (without the offset)
+#endif
+#ifdef MEDVIS_SHADE
+// VTK's lights in world coordinates: direction towards the light (directional lights), position
+// (positional lights), colours already multiplied by the intensity; the property's material.
+uniform vec3 in_lightToward[MEDVIS_LIGHTS];
+uniform vec3 in_lightPosition[MEDVIS_LIGHTS];
+uniform vec3 in_lightAttenuation[MEDVIS_LIGHTS];
+uniform vec3 in_lightConeExponentPositional[MEDVIS_LIGHTS]; // cos(cone angle), exponent, positional
+uniform vec3 in_lightDiffuse[MEDVIS_LIGHTS];
+uniform vec3 in_lightSpecular[MEDVIS_LIGHTS];
+uniform vec4 in_material;            // ambient, diffuse, specular, specular power
+uniform int in_twoSidedLighting;
+uniform mat4 in_textureToWorld;      // sample position for positional lights and the view vector
+#endif
+#ifdef MEDVIS_GRADIENT_OPACITY
+uniform sampler1D in_gradientOpacity; // opacity factor over |gradient| in [0, in_gradientRange]
+uniform float in_gradientRange;
+#endif
+#ifdef MEDVIS_BLEND_IsoSurface
+uniform float in_isoT[MEDVIS_ISO_COUNT]; // the property's iso values, window-normalised
+uniform mat4 in_textureToNdc;            // hit point -> depth written for the opaque pass
+#endif
 #ifdef MEDVIS_SCENE_DEPTH
 uniform sampler2D in_sceneDepth; // window depth of the opaque geometry drawn before us
 #endif
@@ -119,6 +148,73 @@ vec4 classify(float t)
 #endif
   return c;
 }
+
+#ifdef MEDVIS_GRADIENT
+// World-space gradient of the data value at texture position p. Near a face the outer sample is
+// clamped to the face (clamp-to-edge), which halves the difference there, as in VTK.
+vec3 gradientAt(vec3 p)
+{
+  vec3 dx = vec3(in_texelSize.x, 0.0, 0.0);
+  vec3 dy = vec3(0.0, in_texelSize.y, 0.0);
+  vec3 dz = vec3(0.0, 0.0, in_texelSize.z);
+  vec3 g = vec3(texture(in_volume, p + dx).r - texture(in_volume, p - dx).r,
+    texture(in_volume, p + dy).r - texture(in_volume, p - dy).r,
+    texture(in_volume, p + dz).r - texture(in_volume, p - dz).r);
+  g = in_indexToWorldNormal * (0.5 * in_valueScale * g);
+  // A NaN neighbour (float data) gives no usable direction: shade as flat.
+  return any(isnan(g)) ? vec3(0.0) : g;
+}
+#endif
+
+#ifdef MEDVIS_SHADE
+// VTK's Blinn-Phong model summed over the renderer's lights: Ka * colour + Kd * diffuse * colour
+// + Ks * specular, two-sided when the renderer says so (VTK's default). The ambient term is the
+// sample's colour scaled by Ka, as VTK's headlight path does (its scene-light path would use the
+// lights' ambient colours, black by default). `toEye` points from the sample to the eye.
+vec3 shade(vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
+{
+  float len = length(gradient);
+  vec3 n = len > 0.0 ? gradient / len : vec3(0.0);
+  vec3 posWorld = (in_textureToWorld * vec4(p, 1.0)).xyz;
+  vec3 diffuse = vec3(0.0);
+  vec3 specular = vec3(0.0);
+  for (int i = 0; i < MEDVIS_LIGHTS; ++i)
+  {
+    vec3 l = in_lightToward[i];
+    float attenuation = 1.0;
+    if (in_lightConeExponentPositional[i].z > 0.5)
+    {
+      vec3 d = in_lightPosition[i] - posWorld;
+      float dist = length(d);
+      vec3 lp = dist > 0.0 ? d / dist : l;
+      vec3 att = in_lightAttenuation[i];
+      attenuation = 1.0 / max(1e-20, att.x + att.y * dist + att.z * dist * dist);
+      // Spot light: inside the cone (cos of the angle between the light's axis and the sample).
+      if (in_lightConeExponentPositional[i].x > -1.0)
+      {
+        float coneDot = dot(-lp, -l);
+        attenuation *= coneDot >= in_lightConeExponentPositional[i].x
+          ? pow(max(coneDot, 0.0), in_lightConeExponentPositional[i].y)
+          : 0.0;
+      }
+      l = lp;
+    }
+    float nDotL = dot(n, l);
+    vec3 h = normalize(l + toEye);
+    float nDotH = dot(n, h);
+    if (in_twoSidedLighting != 0)
+    {
+      nDotL = abs(nDotL);
+      nDotH = abs(nDotH);
+    }
+    diffuse += attenuation * max(nDotL, 0.0) * in_lightDiffuse[i];
+    specular += (nDotL > 0.0 && nDotH > 0.0)
+      ? attenuation * pow(nDotH, in_material.w) * in_lightSpecular[i]
+      : vec3(0.0);
+  }
+  return in_material.x * rgb + in_material.y * diffuse * rgb + in_material.z * specular;
+}
+#endif
 
 // Point on the pixel's ray at NDC depth z, in texture space.
 vec3 unproject(vec2 ndcXY, float ndcZ)
@@ -268,6 +364,10 @@ void main()
   // Constant world-space step, whatever the spacing, direction matrix or volume scale.
   float worldPerS = length(in_textureToWorldLinear * dir);
   float ds = in_stepWorld / worldPerS;
+#ifdef MEDVIS_SHADE
+  // From the sample towards the eye, per ray (the ray's direction in world space).
+  vec3 toEye = -normalize(in_textureToWorldLinear * dir);
+#endif
 #ifdef MEDVIS_JITTER
   // Interleaved gradient noise (Jimenez 2014): neighbouring pixels start their rays at
   // well-spread fractions of a step, so coarse steps give fine noise instead of wood-grain
@@ -317,8 +417,22 @@ void main()
       brickEnd = sExit;
     }
 #endif
-    float t = sampleT(origin + s * dir);
+    vec3 p = origin + s * dir;
+    float t = sampleT(p);
     vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0) : classify(t);
+#ifdef MEDVIS_GRADIENT
+    if (c.a > 0.0)
+    {
+      // The gradient only where the sample is visible at all.
+      vec3 g = gradientAt(p);
+#ifdef MEDVIS_GRADIENT_OPACITY
+      c.a *= texture(in_gradientOpacity, clamp(length(g) / in_gradientRange, 0.0, 1.0)).r;
+#endif
+#ifdef MEDVIS_SHADE
+      c.rgb = shade(c.rgb, g, p, toEye);
+#endif
+    }
+#endif
     if (c.a > 0.0)
     {
       float sPrev = sampleAt(i - 1, sStart, sEnd, ds, jitter);
@@ -502,5 +616,122 @@ void main()
   }
   }
   gl_FragData[0] = vec4(vec3(clamp(sum, 0.0, 1.0)), 1.0);
+
+#elif defined(MEDVIS_BLEND_IsoSurface)
+  // Surfaces where the interpolated value crosses one of the iso values: the crossing is
+  // bracketed by two samples, then refined on the interpolated field (false position with
+  // bisection safeguards) to far below a sample step, coloured by the colour function at the iso
+  // value, given the opacity function's opacity there, shaded with the gradient's direction and
+  // composited front to back. The first visible hit writes the depth buffer, so that geometry
+  // drawn afterwards intersects the surface correctly. Bricks whose range holds no iso value are
+  // crossed with one sample at their far end (no crossing can hide inside them).
+  vec4 acc = vec4(0.0);
+  float hitS = -1.0;
+  for (int k = 0; k < segmentCount && acc.a <= in_ertThreshold; ++k)
+  {
+  float sStart = segments[k].x;
+  float sEnd = segments[k].y;
+  float brickEnd = -3.4e38;
+  float sPrev = sStart;
+  float tPrev = sampleT(origin + sStart * dir);
+  for (int i = 1; i <= in_maxSteps; ++i)
+  {
+    float s = sampleAt(i, sStart, sEnd, ds, jitter);
+#ifdef MEDVIS_BRICKS
+    if (s > brickEnd)
+    {
+      float sExit;
+      vec2 tr = brickRangeT(brickAt(s, sExit));
+      bool holdsIso = false;
+      for (int j = 0; j < MEDVIS_ISO_COUNT; ++j)
+      {
+        holdsIso = holdsIso || (in_isoT[j] >= tr.x && in_isoT[j] <= tr.y);
+      }
+      if (!holdsIso)
+      {
+        // Straight to the last sample inside the brick.
+        i = max(i, firstIndexAfter(sExit, sStart, ds, jitter, i + 1) - 1);
+        s = sampleAt(i, sStart, sEnd, ds, jitter);
+      }
+      else
+      {
+        brickEnd = sExit;
+      }
+    }
+#endif
+    float t = sampleT(origin + s * dir);
+    // The nearest crossing in (sPrev, s] over all iso values.
+    float best = 3.4e38;
+    int bestIso = -1;
+    for (int j = 0; j < MEDVIS_ISO_COUNT; ++j)
+    {
+      float a = tPrev - in_isoT[j];
+      float b = t - in_isoT[j];
+      if (!(a * b <= 0.0) || (a == 0.0 && b == 0.0))
+      {
+        continue;
+      }
+      float lo = sPrev, hi = s, flo = a, fhi = b;
+      for (int it = 0; it < 12; ++it)
+      {
+        // False position, falling back to bisection when it would not shrink the bracket.
+        float m = fhi != flo ? lo + (hi - lo) * (flo / (flo - fhi)) : 0.5 * (lo + hi);
+        m = (m <= lo || m >= hi || (it & 1) == 1) ? 0.5 * (lo + hi) : m;
+        float fm = sampleT(origin + m * dir) - in_isoT[j];
+        if (fm == 0.0)
+        {
+          lo = hi = m;
+          break;
+        }
+        if ((fm < 0.0) == (flo < 0.0))
+        {
+          lo = m;
+          flo = fm;
+        }
+        else
+        {
+          hi = m;
+          fhi = fm;
+        }
+      }
+      float root = abs(flo) <= abs(fhi) ? lo : hi;
+      if (root < best)
+      {
+        best = root;
+        bestIso = j;
+      }
+    }
+    if (bestIso >= 0)
+    {
+      vec3 hit = origin + best * dir;
+      vec4 c = classify(in_isoT[bestIso]);
+#ifdef MEDVIS_SHADE
+      c.rgb = shade(c.rgb, gradientAt(hit), hit, toEye);
+#endif
+      if (c.a > 0.0)
+      {
+        hitS = hitS < 0.0 ? best : hitS;
+        acc += (1.0 - acc.a) * vec4(c.rgb * c.a, c.a);
+        if (acc.a > in_ertThreshold)
+        {
+          break;
+        }
+      }
+    }
+    sPrev = s;
+    tPrev = t;
+    if (s >= sEnd)
+    {
+      break;
+    }
+  }
+  }
+  if (hitS < 0.0)
+  {
+    discard;
+  }
+  vec4 hitNdc = in_textureToNdc * vec4(origin + hitS * dir, 1.0);
+  gl_FragDepth = clamp(0.5 * hitNdc.z / hitNdc.w + 0.5, 0.0, 1.0);
+  gl_FragData[0] = acc;
 #endif
 }

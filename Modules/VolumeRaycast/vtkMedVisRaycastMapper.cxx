@@ -11,7 +11,11 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkContourValues.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -48,6 +52,9 @@ namespace
 // Width of the colour+opacity table. 4096 entries resolve a 1 HU step over a 4000 HU CT
 // function; linear filtering between entries makes the lookup piecewise linear.
 constexpr int TableSize = 4096;
+
+// Entries of the gradient-opacity table (over |gradient| from 0 to the function's last node).
+constexpr int GradientOpacitySize = 1024;
 
 // Clip planes are stored in rows of this many texels (the shader's MEDVIS_PLANE_ROW): any
 // number of planes fits a 2D texture far below GL_MAX_TEXTURE_SIZE in either direction.
@@ -228,7 +235,13 @@ public:
 
   // Errors that would otherwise repeat every frame are reported once per cause.
   std::string LastReportedProblem;
-  std::string LastIgnoredFeatures;
+
+  // Gradient-opacity table over |gradient| in [0, GradientRange], rebuilt when the function
+  // changes.
+  vtkSmartPointer<vtkTextureObject> GradientOpacityTexture;
+  void* GradientOpacityFunction = nullptr;
+  vtkMTimeType GradientOpacityMTime = 0;
+  double GradientRange = 1.0;
 
   void ReleaseAll(vtkWindow* window)
   {
@@ -260,6 +273,12 @@ public:
     {
       this->PrefixTexture->ReleaseGraphicsResources(window);
     }
+    if (this->GradientOpacityTexture)
+    {
+      this->GradientOpacityTexture->ReleaseGraphicsResources(window);
+    }
+    this->GradientOpacityTexture = nullptr;
+    this->GradientOpacityFunction = nullptr;
     if (this->TimerQuery)
     {
       // The guard calls this with the owning context current.
@@ -513,6 +532,11 @@ vtkIdType vtkMedVisRaycastMapper::GetGPUMemoryBytes() const
   {
     bytes += static_cast<vtkIdType>(TableSize) * sizeof(float);
   }
+  if (this->Internals->GradientOpacityTexture &&
+    this->Internals->GradientOpacityTexture->GetHandle())
+  {
+    bytes += static_cast<vtkIdType>(GradientOpacitySize) * sizeof(float);
+  }
   return bytes;
 }
 
@@ -529,7 +553,7 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
   for (vtkTextureObject* tex : { this->Internals->VolumeTexture.Get(),
          this->Internals->TableTexture.Get(), this->Internals->DepthTexture.Get(),
          this->Internals->PlaneTexture.Get(), this->Internals->BrickTexture.Get(),
-         this->Internals->PrefixTexture.Get() })
+         this->Internals->PrefixTexture.Get(), this->Internals->GradientOpacityTexture.Get() })
   {
     if (tex && tex->GetHandle())
     {
@@ -751,32 +775,41 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int blendMode = this->BlendMode;
   if (blendMode != COMPOSITE_BLEND && blendMode != MAXIMUM_INTENSITY_BLEND &&
     blendMode != MINIMUM_INTENSITY_BLEND && blendMode != AVERAGE_INTENSITY_BLEND &&
-    blendMode != ADDITIVE_BLEND)
+    blendMode != ADDITIVE_BLEND && blendMode != ISOSURFACE_BLEND)
   {
     fail(std::string("Blend mode ") + BlendModeName(blendMode) +
-      " is not supported yet: use composite, maximum, minimum, average or additive.");
+      " is not supported yet: use composite, maximum, minimum, average, additive or isosurface.");
     return;
+  }
+  std::vector<double> isoValues;
+  if (blendMode == ISOSURFACE_BLEND)
+  {
+    vtkContourValues* contours = property->GetIsoSurfaceValues();
+    for (int i = 0; contours && i < contours->GetNumberOfContours(); ++i)
+    {
+      if (std::isfinite(contours->GetValue(i)))
+      {
+        isoValues.push_back(contours->GetValue(i));
+      }
+    }
+    if (isoValues.empty())
+    {
+      fail("Isosurface blending needs at least one finite iso value: "
+           "property->GetIsoSurfaceValues()->SetValue(0, value).");
+      return;
+    }
   }
   if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {
     fail("2D transfer functions (TF_2D) are not supported yet: use the 1D colour and opacity.");
     return;
   }
-  // Features that change the picture but not what it shows: rendered without, said once.
-  std::string ignored;
-  if (property->GetShade(0))
-  {
-    ignored += " shading";
-  }
-  if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
-  {
-    ignored += " gradient-opacity";
-  }
-  if (!ignored.empty() && ignored != in.LastIgnoredFeatures)
-  {
-    vtkWarningMacro("Not supported yet, rendering without:" << ignored << ".");
-  }
-  in.LastIgnoredFeatures = ignored;
+  // Shading and gradient opacity apply where VTK applies them: shading to composite and
+  // isosurface blending, gradient opacity to composite (projections ignore both, as VTK's do).
+  const bool shade =
+    property->GetShade(0) && (blendMode == COMPOSITE_BLEND || blendMode == ISOSURFACE_BLEND);
+  const bool gradientOpacity = blendMode == COMPOSITE_BLEND && property->HasGradientOpacity(0) &&
+    !property->GetDisableGradientOpacity(0);
   if (this->Cropping)
   {
     fail("Cropping is not supported yet: turn it off (clip planes do the same and more).");
@@ -1027,6 +1060,44 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     skipping = false; // no visibility prefix to decide with
   }
 
+  // ---- Gradient-opacity table: rebuilt when the function changes ---------------------------
+  if (gradientOpacity)
+  {
+    vtkPiecewiseFunction* go = property->GetGradientOpacity(0);
+    if (!in.GradientOpacityTexture || !in.GradientOpacityTexture->GetHandle() ||
+      in.GradientOpacityFunction != go || in.GradientOpacityMTime != go->GetMTime())
+    {
+      double range[2];
+      go->GetRange(range);
+      // The table spans [0, last node]; beyond it the last value holds (clamped lookup).
+      in.GradientRange = range[1] > 0.0 ? range[1] : 1.0;
+      std::vector<float> values(GradientOpacitySize);
+      for (int i = 0; i < GradientOpacitySize; ++i)
+      {
+        values[i] = static_cast<float>(
+          go->GetValue(in.GradientRange * i / static_cast<double>(GradientOpacitySize - 1)));
+      }
+      if (!in.GradientOpacityTexture)
+      {
+        in.GradientOpacityTexture = vtkSmartPointer<vtkTextureObject>::New();
+        in.GradientOpacityTexture->SetContext(renWin);
+      }
+      in.GradientOpacityTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+      in.GradientOpacityTexture->SetMinificationFilter(vtkTextureObject::Linear);
+      in.GradientOpacityTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+      in.GradientOpacityTexture->SetInternalFormat(GL_R32F);
+      if (!in.GradientOpacityTexture->Create1DFromRaw(
+            GradientOpacitySize, 1, VTK_FLOAT, values.data()))
+      {
+        fail("Uploading the gradient-opacity table failed.");
+        return;
+      }
+      in.GradientOpacityFunction = go;
+      in.GradientOpacityMTime = go->GetMTime();
+      ++this->TransferFunctionUploadCount;
+    }
+  }
+
   // ---- Frames and rays ----------------------------------------------------------------------
   const medvis::VolumeFrames frames = medvis::ComputeVolumeFrames(image, vol->GetMatrix());
   vtkCamera* camera = ren->GetActiveCamera();
@@ -1208,6 +1279,60 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     defines << "#define MEDVIS_JITTER 1\n";
   }
+  // Lights (VTK's, in world coordinates) for shading: the count is part of the variant.
+  struct LightData
+  {
+    float Toward[3], Position[3], Attenuation[3], ConeExponentPositional[3], Diffuse[3],
+      Specular[3];
+  };
+  std::vector<LightData> lights;
+  if (shade)
+  {
+    vtkLightCollection* collection = ren->GetLights();
+    vtkCollectionSimpleIterator lit;
+    collection->InitTraversal(lit);
+    while (vtkLight* light = collection->GetNextLight(lit))
+    {
+      if (!light->GetSwitch())
+      {
+        continue;
+      }
+      LightData d{};
+      double pos[3], focal[3];
+      light->GetTransformedPosition(pos);
+      light->GetTransformedFocalPoint(focal);
+      glm::dvec3 toward(pos[0] - focal[0], pos[1] - focal[1], pos[2] - focal[2]);
+      toward = glm::length(toward) > 0.0 ? glm::normalize(toward) : glm::dvec3(0.0, 0.0, 1.0);
+      const double intensity = light->GetIntensity();
+      for (int c = 0; c < 3; ++c)
+      {
+        d.Toward[c] = static_cast<float>(toward[c]);
+        d.Position[c] = static_cast<float>(pos[c]);
+        d.Attenuation[c] = static_cast<float>(light->GetAttenuationValues()[c]);
+        d.Diffuse[c] = static_cast<float>(light->GetDiffuseColor()[c] * intensity);
+        d.Specular[c] = static_cast<float>(light->GetSpecularColor()[c] * intensity);
+      }
+      const double cone = light->GetConeAngle();
+      d.ConeExponentPositional[0] =
+        cone < 90.0 ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(cone))) : -2.f;
+      d.ConeExponentPositional[1] = static_cast<float>(light->GetExponent());
+      d.ConeExponentPositional[2] = light->GetPositional() ? 1.f : 0.f;
+      lights.push_back(d);
+    }
+    if (lights.empty())
+    {
+      lights.push_back(LightData{}); // no light on: the ambient term alone
+    }
+    defines << "#define MEDVIS_SHADE 1\n#define MEDVIS_LIGHTS " << lights.size() << "\n";
+  }
+  if (gradientOpacity)
+  {
+    defines << "#define MEDVIS_GRADIENT_OPACITY 1\n";
+  }
+  if (blendMode == ISOSURFACE_BLEND)
+  {
+    defines << "#define MEDVIS_ISO_COUNT " << isoValues.size() << "\n";
+  }
   const std::string key = defines.str();
   auto found = in.Programs.find(key);
   vtkOpenGLQuadHelper* quad = nullptr;
@@ -1297,6 +1422,64 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const bool usePrefix =
     skipping && (blendMode == COMPOSITE_BLEND || blendMode == ADDITIVE_BLEND);
+  if (shade || gradientOpacity || blendMode == ISOSURFACE_BLEND)
+  {
+    const float texel[3] = { 1.f / dims[0], 1.f / dims[1], 1.f / dims[2] };
+    program->SetUniform3f("in_texelSize", texel);
+    // Index-space derivatives -> world-space gradient: the inverse transpose of the linear part
+    // of index -> world (spacing, direction matrix, the vtkVolume's matrix).
+    glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(frames.IndexToWorld))));
+    program->SetUniformMatrix3x3("in_indexToWorldNormal", &normalMatrix[0][0]);
+    program->SetUniformf("in_valueScale", static_cast<float>(in.Encoding.Scale));
+  }
+  if (shade)
+  {
+    const int n = static_cast<int>(lights.size());
+    std::vector<float> toward, position, attenuation, cone, diffuse, specular;
+    for (const auto& l : lights)
+    {
+      toward.insert(toward.end(), l.Toward, l.Toward + 3);
+      position.insert(position.end(), l.Position, l.Position + 3);
+      attenuation.insert(attenuation.end(), l.Attenuation, l.Attenuation + 3);
+      cone.insert(cone.end(), l.ConeExponentPositional, l.ConeExponentPositional + 3);
+      diffuse.insert(diffuse.end(), l.Diffuse, l.Diffuse + 3);
+      specular.insert(specular.end(), l.Specular, l.Specular + 3);
+    }
+    program->SetUniform3fv("in_lightToward", n, reinterpret_cast<const float(*)[3]>(toward.data()));
+    program->SetUniform3fv(
+      "in_lightPosition", n, reinterpret_cast<const float(*)[3]>(position.data()));
+    program->SetUniform3fv(
+      "in_lightAttenuation", n, reinterpret_cast<const float(*)[3]>(attenuation.data()));
+    program->SetUniform3fv(
+      "in_lightConeExponentPositional", n, reinterpret_cast<const float(*)[3]>(cone.data()));
+    program->SetUniform3fv("in_lightDiffuse", n, reinterpret_cast<const float(*)[3]>(diffuse.data()));
+    program->SetUniform3fv(
+      "in_lightSpecular", n, reinterpret_cast<const float(*)[3]>(specular.data()));
+    const float material[4] = { static_cast<float>(property->GetAmbient(0)),
+      static_cast<float>(property->GetDiffuse(0)), static_cast<float>(property->GetSpecular(0)),
+      static_cast<float>(property->GetSpecularPower(0)) };
+    program->SetUniform4f("in_material", material);
+    program->SetUniformi("in_twoSidedLighting", ren->GetTwoSidedLighting() ? 1 : 0);
+    glm::mat4 textureToWorld(frames.TextureToWorld);
+    program->SetUniformMatrix4x4("in_textureToWorld", &textureToWorld[0][0]);
+  }
+  if (gradientOpacity)
+  {
+    in.GradientOpacityTexture->Activate();
+    program->SetUniformi("in_gradientOpacity", in.GradientOpacityTexture->GetTextureUnit());
+    program->SetUniformf("in_gradientRange", static_cast<float>(in.GradientRange));
+  }
+  if (blendMode == ISOSURFACE_BLEND)
+  {
+    std::vector<float> isoT;
+    for (double v : isoValues)
+    {
+      isoT.push_back(static_cast<float>((v - window[0]) / width));
+    }
+    program->SetUniform1fv("in_isoT", static_cast<int>(isoT.size()), isoT.data());
+    glm::mat4 textureToNdcF = ToFloat(textureToNdc);
+    program->SetUniformMatrix4x4("in_textureToNdc", &textureToNdcF[0][0]);
+  }
   if (skipping)
   {
     in.BrickTexture->Activate();
@@ -1370,11 +1553,23 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
     vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
     vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
     vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
     vtkOpenGLState::ScopedglScissor scissor(state);
-    state->vtkglDisable(GL_DEPTH_TEST);
     state->vtkglDisable(GL_CULL_FACE);
-    state->vtkglDepthMask(GL_FALSE);
+    if (blendMode == ISOSURFACE_BLEND)
+    {
+      // Surfaces write their depth (geometry drawn later intersects them); the rays already end
+      // at the opaque scene's depth, so every hit passes the test.
+      state->vtkglEnable(GL_DEPTH_TEST);
+      state->vtkglDepthFunc(GL_LESS);
+      state->vtkglDepthMask(GL_TRUE);
+    }
+    else
+    {
+      state->vtkglDisable(GL_DEPTH_TEST);
+      state->vtkglDepthMask(GL_FALSE);
+    }
     state->vtkglEnable(GL_BLEND);
     // The shader writes premultiplied colour: composite "over" what is already drawn.
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -1429,6 +1624,10 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (usePrefix)
   {
     in.PrefixTexture->Deactivate();
+  }
+  if (gradientOpacity)
+  {
+    in.GradientOpacityTexture->Deactivate();
   }
   vtkOpenGLCheckErrorMacro("failed after raycasting the volume");
   in.LastReportedProblem.clear();
