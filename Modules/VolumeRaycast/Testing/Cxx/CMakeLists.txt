@@ -9,6 +9,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastBadInput.cxx
   TestMedVisRaycastClipping.cxx
   TestMedVisRaycastSkipping.cxx
+  TestMedVisRaycastSurfaces.cxx
   TestMedVisRaycastLifetime.cxx
   TestMedVisStress.cxx
   TestMedVisReferenceRaycaster.cxx
@@ -75,6 +76,13 @@ medvis_scene_test(TestMedVisClipWedge clip-wedge)
 medvis_scene_test(TestMedVisClipSphere256 clip-sphere)
 medvis_scene_test(TestMedVisClipVolumeMatrix clip-volume-matrix)
 medvis_scene_test(TestMedVisClipMesh clip-mesh)
+# Surfaces (issue 7): shaded composite (headlight; two scene lights), gradient opacity,
+# isosurfaces (two values), an isosurface intersecting a mesh.
+medvis_scene_test(TestMedVisShaded shaded)
+medvis_scene_test(TestMedVisShadedLights shaded-lights)
+medvis_scene_test(TestMedVisGradientOpacity gradient-opacity)
+medvis_scene_test(TestMedVisIsoSurface iso)
+medvis_scene_test(TestMedVisIsoSurfaceMesh iso-mesh)
 # The same head 1e6 mm from the world origin must give the very same picture.
 medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.
@@ -86,7 +94,7 @@ medvis_scene_test(TestMedVisAbsentBaselineFileFails composite BASELINE DoesNotEx
 
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
-    TestMedVisRaycastSkipping TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
+    TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()

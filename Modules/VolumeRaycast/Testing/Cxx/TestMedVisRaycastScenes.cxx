@@ -8,6 +8,8 @@
 #include "vtkImageChangeInformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#include "vtkContourValues.h"
+#include "vtkLight.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkColorTransferFunction.h"
@@ -205,6 +207,98 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
     rod->SetHeight(260.0);
     rod->SetResolution(48);
     rod->SetCenter(0.0, 0.0, 0.0);
+    vtkNew<vtkPolyDataMapper> rodMapper;
+    rodMapper->SetInputConnection(rod->GetOutputPort());
+    vtkNew<vtkActor> rodActor;
+    rodActor->SetMapper(rodMapper);
+    rodActor->GetProperty()->SetColor(0.2, 0.6, 1.0);
+    rodActor->RotateZ(60.0);
+    rodActor->RotateX(20.0);
+    renderer->AddActor(rodActor);
+  }
+  else if (scene == "shaded")
+  {
+    // Shaded composite ("composite surface"): the CT look lit by the headlight.
+    property->ShadeOn();
+    property->SetAmbient(0.25);
+    property->SetDiffuse(0.75);
+    property->SetSpecular(0.35);
+    property->SetSpecularPower(24.0);
+  }
+  else if (scene == "shaded-lights")
+  {
+    // Two coloured scene lights (one positional spot) instead of the headlight.
+    property->ShadeOn();
+    property->SetAmbient(0.15);
+    property->SetDiffuse(0.85);
+    property->SetSpecular(0.3);
+    property->SetSpecularPower(16.0);
+    medvistest::FrameHead(renderer);
+    framed = true;
+    vtkNew<vtkLight> warm;
+    warm->SetLightTypeToSceneLight();
+    warm->SetPosition(-300.0, -300.0, 200.0);
+    warm->SetFocalPoint(0.0, 0.0, 0.0);
+    warm->SetColor(1.0, 0.75, 0.5);
+    vtkNew<vtkLight> spot;
+    spot->SetLightTypeToSceneLight();
+    spot->PositionalOn();
+    spot->SetPosition(250.0, -250.0, 50.0);
+    spot->SetFocalPoint(0.0, 0.0, 0.0);
+    spot->SetConeAngle(30.0);
+    spot->SetColor(0.5, 0.7, 1.0);
+    renderer->AddLight(warm);
+    renderer->AddLight(spot);
+  }
+  else if (scene == "gradient-opacity")
+  {
+    // Gradient-magnitude opacity: the insides of tissues fade, their boundaries stay.
+    vtkNew<vtkPiecewiseFunction> gradient;
+    gradient->AddPoint(0.0, 0.0);
+    gradient->AddPoint(20.0, 0.0);
+    gradient->AddPoint(120.0, 1.0);
+    property->SetGradientOpacity(gradient);
+    property->ShadeOn();
+  }
+  else if (scene == "iso")
+  {
+    // Two isosurfaces: translucent skin (-500 HU) over opaque bone (500 HU), shaded.
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(-1000.0, 0.9, 0.65, 0.55);
+    color->AddRGBPoint(0.0, 0.9, 0.65, 0.55);
+    color->AddRGBPoint(400.0, 1.0, 0.98, 0.9);
+    color->AddRGBPoint(1100.0, 1.0, 0.98, 0.9);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(-1000.0, 0.35);
+    opacity->AddPoint(0.0, 0.35);
+    opacity->AddPoint(400.0, 1.0);
+    opacity->AddPoint(1100.0, 1.0);
+    property->SetColor(color);
+    property->SetScalarOpacity(opacity);
+    property->ShadeOn();
+    property->SetAmbient(0.2);
+    property->SetDiffuse(0.8);
+    property->SetSpecular(0.3);
+    property->SetSpecularPower(20.0);
+    property->GetIsoSurfaceValues()->SetValue(0, -500.0);
+    property->GetIsoSurfaceValues()->SetValue(1, 500.0);
+    mapper->SetBlendModeToIsoSurface();
+  }
+  else if (scene == "iso-mesh")
+  {
+    // An opaque bone isosurface and a rod through it: each hides the other where it is in
+    // front (the rays stop at the rod; the surface writes its depth).
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(-1000.0, 1.0);
+    opacity->AddPoint(1100.0, 1.0);
+    property->SetScalarOpacity(opacity);
+    property->ShadeOn();
+    property->GetIsoSurfaceValues()->SetValue(0, 500.0);
+    mapper->SetBlendModeToIsoSurface();
+    vtkNew<vtkCylinderSource> rod;
+    rod->SetRadius(10.0);
+    rod->SetHeight(260.0);
+    rod->SetResolution(48);
     vtkNew<vtkPolyDataMapper> rodMapper;
     rodMapper->SetInputConnection(rod->GetOutputPort());
     vtkNew<vtkActor> rodActor;
