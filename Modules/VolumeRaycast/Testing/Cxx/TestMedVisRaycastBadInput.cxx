@@ -184,11 +184,12 @@ int TestMedVisRaycastBadInput(int, char*[])
       m->SetInputData(Cube(16, VTK_UNSIGNED_SHORT));
       m->SetMaximumTextureMemory(4096);
     });
-  expectError("isosurface blend", "not supported",
+  // (Isosurface blending without an iso value: TestMedVisRaycastSurfaces.)
+  expectError("slice blend", "not supported",
     [](vtkMedVisRaycastMapper* m)
     {
       m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR));
-      m->SetBlendModeToIsoSurface();
+      m->SetBlendModeToSlice();
     });
   expectError("cropping", "Cropping",
     [](vtkMedVisRaycastMapper* m)
@@ -200,14 +201,15 @@ int TestMedVisRaycastBadInput(int, char*[])
   expectError("2D transfer function", "TF_2D",
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR)); });
 
-  // ---- Shading is not supported yet: drawn without it, one warning however many frames -----
+  // ---- Shading is supported: drawn with it, and with no warning or error -----------------
   {
     vtkNew<vtkMedVisRaycastMapper> mapper;
     vtkNew<medvistest::ErrorObserver> observer;
     observer->Watch(mapper);
     mapper->SetInputData(Cube(8, VTK_UNSIGNED_CHAR));
     vtkNew<vtkVolumeProperty> shaded;
-    shaded->DeepCopy(property);
+    shaded->SetColor(property->GetRGBTransferFunction());
+    shaded->SetScalarOpacity(property->GetScalarOpacity());
     shaded->ShadeOn();
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);
@@ -216,12 +218,11 @@ int TestMedVisRaycastBadInput(int, char*[])
     renderer->ResetCamera();
     window->Render();
     window->Render();
-    window->Render();
-    std::printf("shading on: drew %d, warnings %d: %s\n", mapper->GetLastRenderDrew() ? 1 : 0,
-      observer->Warnings, observer->LastWarning.c_str());
+    std::printf("shading on: drew %d, warnings %d, errors %d\n", mapper->GetLastRenderDrew() ? 1 : 0,
+      observer->Warnings, observer->Errors);
     CHECK(mapper->GetLastRenderDrew());
-    CHECK(observer->Warnings == 1 && observer->Errors == 0);
-    CHECK(observer->LastWarning.find("shading") != std::string::npos);
+    CHECK(observer->Warnings == 0 && observer->Errors == 0);
+    CHECK(glGetError() == GL_NO_ERROR);
     renderer->RemoveVolume(volume);
     mapper->ReleaseGraphicsResources(window);
   }
