@@ -8,6 +8,10 @@
 #include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // drivers that link MedVis::RenderingEGL
+#include "vtkMedVisHeadlessFactory.h"
+#define MEDVIS_TEST_HEADLESS_FACTORY 1
+#endif
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
@@ -27,6 +31,12 @@
 
 namespace medvistest
 {
+// With DISPLAY unset or empty, vtkRenderWindow::New() gives the EGL window (docs/HEADLESS.md). The
+// library registers its factory when it loads; this reference keeps it linked and registered.
+#ifdef MEDVIS_TEST_HEADLESS_FACTORY
+inline const bool HeadlessFactoryRegistered = vtkMedVisHeadlessFactory::Install();
+#endif
+
 // Failed checks of this test process (each ctest entry runs one test function in its own process).
 inline int& Failures()
 {
