@@ -21,13 +21,13 @@ add_test(NAME MedVis.Headless.EGLRenderWindow
 add_test(NAME MedVis.Headless.MeshMultisampled
   COMMAND ${driver} TestMedVisEGLRenderWindow -mode msaa
           -V "${MEDVIS_BASELINE_DIR}/TestMedVisMeshMultisampled.png" -T "${temporary}/headless")
-add_test(NAME MedVis.Image.MeshMultisampled
+add_test(NAME MedVis.Image.TestMedVisMeshMultisampled
   COMMAND ${driver} TestMedVisEGLRenderWindow -mode msaa
           -V "${MEDVIS_BASELINE_DIR}/TestMedVisMeshMultisampled.png" -T "${temporary}")
 set_tests_properties(MedVis.Headless.EGLRenderWindow MedVis.Headless.MeshMultisampled
   PROPERTIES ENVIRONMENT "${headless_env}" LABELS "headless" TIMEOUT 180
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
-set_tests_properties(MedVis.Image.MeshMultisampled PROPERTIES LABELS "image" TIMEOUT 120
+set_tests_properties(MedVis.Image.TestMedVisMeshMultisampled PROPERTIES LABELS "image" TIMEOUT 120
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # No usable EGL display: a clean error, no crash. (1) a device index that does not exist,
