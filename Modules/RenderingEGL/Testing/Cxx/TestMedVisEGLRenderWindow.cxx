@@ -281,6 +281,27 @@ int TestWindow()
   }
   CHECK(vtkMedVisEGLRenderWindow::GetNumberOfLiveContexts() == baseContexts);
 
+  // ---- The device platform (EGL_PLATFORM_DEVICE_EXT), the NVIDIA driver's way: every EGL
+  // device by index (Mesa has one, its software device) ----
+  {
+    vtkNew<vtkMedVisEGLRenderWindow> probe;
+    const int devices = probe->GetNumberOfDevices();
+    std::printf("%d EGL device(s)\n", devices);
+    for (int device = 0; device < devices; ++device)
+    {
+      Scene scene(head, false);
+      vtkNew<vtkMedVisEGLRenderWindow> window;
+      window->SetDeviceIndex(device);
+      auto image = RenderScene(window, scene, size);
+      MEDVIS_CHECK_MSG(window->GetEGLPlatform() == "device " + std::to_string(device),
+        "platform " << window->GetEGLPlatform());
+      std::printf("device %d: %s, max difference to the automatic choice %g\n", device,
+        window->GetOpenGLRendererString().c_str(), medvistest::MaxDifference(reference, image));
+      CHECK(scene.Mapper->GetLastRenderDrew());
+      CHECK(NoGLError("a render on an EGL device"));
+    }
+  }
+
   // ---- 20 windows created, rendered and destroyed one after another ----
   {
     int identical = 0;

@@ -17,6 +17,8 @@ from vtkmodules.vtkRenderingCore import (vtkRenderer, vtkRenderWindow,  # noqa: 
                                          vtkRenderWindowInteractor, vtkVolume,
                                          vtkVolumeProperty)
 from vtkmodules.vtkTestingRendering import vtkTesting  # noqa: E402
+# Registers VTK's X interactor override: the headless factory must replace it.
+import vtkmodules.vtkRenderingUI  # noqa: E402,F401
 
 import medvis  # noqa: E402
 
@@ -85,7 +87,11 @@ def test_render_window_is_the_egl_window():
     assert window.GetClassName() == "vtkMedVisEGLRenderWindow"
     assert isinstance(window, medvis.vtkMedVisEGLRenderWindow)
     interactor = vtkRenderWindowInteractor()
-    assert interactor.GetClassName() != "vtkXRenderWindowInteractor"
+    assert interactor.GetClassName() == "vtkGenericRenderWindowInteractor"
+    # Without a window system there is no event loop: Start() returns at once.
+    interactor.SetRenderWindow(window)
+    interactor.Initialize()
+    interactor.Start()
 
 
 def test_composite_matches_the_x_baseline():
