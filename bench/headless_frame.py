@@ -1,7 +1,9 @@
 """Frame time of the `composite` head scene in whatever window vtkRenderWindow() gives here:
 the EGL window with DISPLAY unset, the X window under xvfb-run (bench/headless_frame.sh runs
 both). Prints one line per size: window class, size, median and min frame time of N frames
-(Render + glFinish, the camera turned 1 degree per frame so that every frame is drawn).
+(Render + glFinish, the camera turned 1 degree per frame so that every frame is drawn), and the
+median CPU time per frame of the whole process (all llvmpipe threads), which a loaded machine
+disturbs less than the wall time.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/headless_frame.py N SIZE...
 
@@ -51,15 +53,19 @@ def main():
         window.Render()  # first frame: context, upload, shader compile
         window.WaitForCompletion()
         times = []
+        cpu = []  # CPU time of all the process's threads (llvmpipe's too): less load-sensitive
         for _ in range(frames):
             camera.Azimuth(1.0)
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             window.Render()
             window.WaitForCompletion()
             times.append(time.perf_counter() - start)
+            cpu.append(time.process_time() - start_cpu)
         assert mapper.GetLastRenderDrew()
-        print(f"{window.GetClassName():26s} {size}x{size}: median {statistics.median(times)*1e3:7.1f} ms"
-              f"  min {min(times)*1e3:7.1f} ms  ({frames} frames)", flush=True)
+        print(f"{window.GetClassName():26s} {size}x{size}: "
+              f"median {statistics.median(times)*1e3:7.1f} ms"
+              f"  min {min(times)*1e3:7.1f} ms  cpu median {statistics.median(cpu)*1e3:7.1f} ms"
+              f"  ({frames} frames)", flush=True)
         window.Finalize()
 
 

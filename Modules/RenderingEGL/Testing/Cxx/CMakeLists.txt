@@ -35,7 +35,7 @@ set_tests_properties(MedVis.Image.TestMedVisMeshMultisampled PROPERTIES LABELS "
 foreach(case IN ITEMS
     "NoDevice|MEDVIS_EGL_DEVICE_INDEX=99|EGL device 99 requested"
     "BadDeviceIndex|MEDVIS_EGL_DEVICE_INDEX=first|is not a device index"
-    "NoEGLDriver|__EGL_VENDOR_LIBRARY_FILENAMES=${temporary}/headless/no-such-vendor.json|no EGL display could be initialized")
+    "NoEGLDriver|__EGL_VENDOR_LIBRARY_FILENAMES=${temporary}/headless/none.json|no EGL display could be initialized")
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 name)
   list(GET case 1 variable)

@@ -241,6 +241,16 @@ int TestWindow()
     MEDVIS_CHECK_MSG(std::abs(medvistest::Pixel(image, 10, 10, 2) - 0.75) < 0.01,
       "blue " << medvistest::Pixel(image, 10, 10, 2));
     CHECK(vtkMedVisEGLRenderWindow::GetNumberOfLiveContexts() == baseContexts + 1);
+    // SetSize on a live window: the next frame has the new size.
+    window->SetSize(100, 80);
+    window->Render();
+    image = medvistest::Capture(window);
+    image->GetDimensions(dims);
+    MEDVIS_CHECK_MSG(
+      dims[0] == 100 && dims[1] == 80, "resized capture " << dims[0] << "x" << dims[1]);
+    MEDVIS_CHECK_MSG(std::abs(medvistest::Pixel(image, 99, 79, 2) - 0.75) < 0.01,
+      "blue at the new corner " << medvistest::Pixel(image, 99, 79, 2));
+    CHECK(NoGLError("a resize"));
     window->Finalize();
     CHECK(!window->HasContext());
     CHECK(vtkMedVisEGLRenderWindow::GetNumberOfLiveContexts() == baseContexts);
