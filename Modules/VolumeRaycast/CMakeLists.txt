@@ -1,5 +1,6 @@
 set(classes
   vtkMedVisAnalyticPhantomSource
+  vtkMedVisGradientHistogram
   vtkMedVisHeadPhantomSource
   vtkMedVisImageMetrics
   vtkMedVisRaycastMapper
@@ -28,7 +29,7 @@ endforeach()
 vtk_module_add_module(MedVis::VolumeRaycast
   CLASSES         ${classes}
   SOURCES         ${shader_sources} vtkMedVisRayGeometry.cxx vtkMedVisClassification.cxx
-                  vtkMedVisClipPlanes.cxx
+                  vtkMedVisClipPlanes.cxx vtkMedVisShading.cxx
   PRIVATE_HEADERS ${shader_headers} vtkMedVisRayGeometry.h vtkMedVisClassification.h
-                  vtkMedVisClipPlanes.h
+                  vtkMedVisClipPlanes.h vtkMedVisShading.h
                   vtkMedVisGLResourceGuard.h)

@@ -4,8 +4,12 @@
 #include "vtkMedVisClipPlanes.h"
 #include "vtkMedVisRayGeometry.h"
 #include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisShading.h"
 
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
+#include "vtkLightCollection.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -22,12 +26,15 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkMedVisReferenceRaycaster);
 vtkCxxSetObjectMacro(vtkMedVisReferenceRaycaster, Renderer, vtkRenderer);
 vtkCxxSetObjectMacro(vtkMedVisReferenceRaycaster, Volume, vtkVolume);
 vtkCxxSetObjectMacro(vtkMedVisReferenceRaycaster, SettingsFrom, vtkMedVisRaycastMapper);
+vtkCxxSetObjectMacro(vtkMedVisReferenceRaycaster, Lights, vtkLightCollection);
 
 namespace
 {
@@ -269,6 +276,16 @@ struct Bricks
 
   void Build(const Field& field, double lo, double invWidth, const Classifier& classifier)
   {
+    this->Build(field,
+      [&](double vmin, double vmax)
+      { return classifier.MaxOpacity((vmin - lo) * invWidth, (vmax - lo) * invWidth) <= 0.0; });
+  }
+
+  // `transparent(vmin, vmax)`: whether a brick whose finite values span [vmin, vmax] can be
+  // leapt over (it is never asked for bricks holding non-finite voxels).
+  template <typename Predicate>
+  void Build(const Field& field, const Predicate& transparent)
+  {
     for (int a = 0; a < 3; ++a)
     {
       this->Count[a] = std::max(1, (field.Dims[a] - 1 + BrickCells - 1) / BrickCells);
@@ -307,8 +324,7 @@ struct Bricks
             this->Transparent[b] = nonFinite ? 0 : 1;
             continue;
           }
-          const double t0 = (vmin - lo) * invWidth, t1 = (vmax - lo) * invWidth;
-          this->Transparent[b] = classifier.MaxOpacity(t0, t1) <= 0.0 ? 1 : 0;
+          this->Transparent[b] = transparent(vmin, vmax) ? 1 : 0;
         }
       });
   }
@@ -336,6 +352,107 @@ struct Bricks
   }
 };
 
+// A vtkPiecewiseFunction read through a fine double table (thread-safe lookups), with VTK's
+// behaviour outside its range: the end values when Clamping is on, 0 when it is off.
+class FunctionTable
+{
+public:
+  explicit FunctionTable(vtkPiecewiseFunction* f)
+  {
+    double range[2];
+    f->GetRange(range);
+    this->X0 = range[0];
+    this->X1 = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    this->Clamped = f->GetClamping() != 0;
+    this->Values.resize(TableSize);
+    f->GetTable(this->X0, this->X1, TableSize, this->Values.data());
+  }
+
+  double At(double x) const
+  {
+    if (std::isnan(x))
+    {
+      return 0.0;
+    }
+    if (x < this->X0 || x > this->X1)
+    {
+      if (!this->Clamped)
+      {
+        return 0.0;
+      }
+      return x < this->X0 ? this->Values.front() : this->Values.back();
+    }
+    const double u = (x - this->X0) / (this->X1 - this->X0) * (TableSize - 1);
+    const int i = std::min(TableSize - 2, static_cast<int>(u));
+    const double f = u - i;
+    return std::min(1.0, std::max(0.0, this->Values[i] + f * (this->Values[i + 1] - this->Values[i])));
+  }
+
+private:
+  double X0 = 0.0, X1 = 1.0;
+  bool Clamped = true;
+  std::vector<double> Values;
+};
+
+// vtkVolumeProperty's 2D transfer function (VTK 9.1: float RGBA image, x = scalar value,
+// y = gradient magnitude) read as an OpenGL texture is: texel (i, j) centred at
+// ((i + 0.5) / nx, (j + 0.5) / ny), bilinear, clamped to the edge texels.
+struct Table2D
+{
+  int Nx = 0, Ny = 0;
+  std::vector<double> RGBA;
+
+  bool SetUp(vtkImageData* image)
+  {
+    if (!image || !image->GetPointData()->GetScalars())
+    {
+      return false;
+    }
+    vtkDataArray* a = image->GetPointData()->GetScalars();
+    int dims[3];
+    image->GetDimensions(dims);
+    if (a->GetDataType() != VTK_FLOAT || a->GetNumberOfComponents() != 4 || dims[2] != 1 ||
+      dims[0] < 1 || dims[1] < 1)
+    {
+      return false;
+    }
+    this->Nx = dims[0];
+    this->Ny = dims[1];
+    this->RGBA.resize(static_cast<size_t>(this->Nx) * this->Ny * 4);
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(this->Nx) * this->Ny; ++i)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        this->RGBA[4 * i + k] = std::min(1.0, std::max(0.0, a->GetComponent(i, k)));
+      }
+    }
+    return true;
+  }
+
+  // x, y normalised to [0, 1] over the axes.
+  void Lookup(double x, double y, double out[4]) const
+  {
+    auto axis = [](double u, int n, int& i0, int& i1, double& w)
+    {
+      const double c = std::min(n - 1.0, std::max(0.0, u * n - 0.5));
+      i0 = std::min(n - 1, static_cast<int>(std::floor(c)));
+      i1 = std::min(n - 1, i0 + 1);
+      w = c - i0;
+    };
+    int x0, x1, y0, y1;
+    double wx, wy;
+    axis(x, this->Nx, x0, x1, wx);
+    axis(y, this->Ny, y0, y1, wy);
+    for (int k = 0; k < 4; ++k)
+    {
+      auto at = [&](int i, int j) { return this->RGBA[4 * (static_cast<size_t>(j) * this->Nx + i) + k]; };
+      const double b = at(x0, y0) * (1.0 - wx) + at(x1, y0) * wx;
+      const double t = at(x0, y1) * (1.0 - wx) + at(x1, y1) * wx;
+      out[k] = b * (1.0 - wy) + t * wy;
+    }
+  }
+};
+
 template <typename ArrayT>
 void CopyScalars(vtkDataArray* array, std::vector<double>& out)
 {
@@ -357,8 +474,12 @@ vtkMedVisReferenceRaycaster::vtkMedVisReferenceRaycaster()
   : Renderer(nullptr)
   , Volume(nullptr)
   , SettingsFrom(nullptr)
+  , Lights(nullptr)
   , StepsPerVoxel(16)
   , Size{ 0, 0 }
+  , MuWater(0.02)
+  , CutFaceShading(false)
+  , CutFaceThickness(1.0)
   , RenderTime(0.0)
 {
 }
@@ -369,12 +490,19 @@ vtkMedVisReferenceRaycaster::~vtkMedVisReferenceRaycaster()
   this->SetRenderer(nullptr);
   this->SetVolume(nullptr);
   this->SetSettingsFrom(nullptr);
+  this->SetLights(nullptr);
 }
 
 //------------------------------------------------------------------------------
 vtkImageData* vtkMedVisReferenceRaycaster::GetOutput()
 {
   return this->Output;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkMedVisReferenceRaycaster::GetDepth()
+{
+  return this->Depth;
 }
 
 //------------------------------------------------------------------------------
@@ -410,11 +538,15 @@ bool vtkMedVisReferenceRaycaster::Render()
   const int blend = settings ? settings->GetBlendMode() : volumeMapper->GetBlendMode();
   if (blend != vtkVolumeMapper::COMPOSITE_BLEND && blend != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blend != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
-    blend != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND && blend != vtkVolumeMapper::ADDITIVE_BLEND)
+    blend != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND && blend != vtkVolumeMapper::ADDITIVE_BLEND &&
+    blend != vtkVolumeMapper::ISOSURFACE_BLEND && blend != DRR_BLEND)
   {
     vtkErrorMacro("Blend mode " << blend << " is not modelled by the reference.");
     return false;
   }
+  const bool composite = blend == vtkVolumeMapper::COMPOSITE_BLEND;
+  const bool iso = blend == vtkVolumeMapper::ISOSURFACE_BLEND;
+  const bool drr = blend == DRR_BLEND;
   vtkVolumeProperty* property = this->Volume->GetProperty();
   medvis::Classification classification;
   if (!medvis::SetUpClassification(property, settings, classification))
@@ -422,6 +554,34 @@ bool vtkMedVisReferenceRaycaster::Render()
     vtkErrorMacro("The volume property has no colour or scalar opacity function.");
     return false;
   }
+  const bool windowSet = settings && settings->GetWindowIsSet();
+
+  // 2D transfer function (composite only): x spans the window, or the data's finite range when
+  // no window is set (VTK's axis); y spans gradient magnitudes [0, GradientAxisMax].
+  const bool twoD = composite && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  Table2D table2D;
+  double gradientAxisMax = 1.0;
+  double spacing[3];
+  image->GetSpacing(spacing);
+  const double avgSpacing = (std::abs(spacing[0]) + std::abs(spacing[1]) + std::abs(spacing[2])) / 3.0;
+  if (twoD)
+  {
+    if (!table2D.SetUp(property->GetTransferFunction2D(0)))
+    {
+      vtkErrorMacro("The 2D transfer function must be a float RGBA vtkImageData of nx x ny x 1.");
+      return false;
+    }
+    if (!windowSet)
+    {
+      double range[2];
+      scalars->GetFiniteRange(range, 0);
+      classification.Window[0] = range[0];
+      classification.Window[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    }
+    gradientAxisMax = TransferFunction2DGradientMax(
+      classification.Window[1] - classification.Window[0], avgSpacing);
+  }
+
   const Classifier classifier(classification);
   const double lo = classification.Window[0];
   const double invWidth = 1.0 / (classification.Window[1] - classification.Window[0]);
@@ -435,6 +595,51 @@ bool vtkMedVisReferenceRaycaster::Render()
     averageRange[1] = (std::max(r[0], r[1]) - lo) * invWidth;
   }
 
+  // Gradient opacity (1D mode, composite and isosurface): looked up at |g| in the functions'
+  // units, i.e. |g_world| stretched by the window as the values are.
+  const bool gradientOpacity = (composite || iso) && !twoD && property->HasGradientOpacity(0) &&
+    !property->GetDisableGradientOpacity(0);
+  std::unique_ptr<FunctionTable> gradientTable;
+  if (gradientOpacity)
+  {
+    gradientTable.reset(new FunctionTable(property->GetGradientOpacity(0)));
+  }
+  const double gradientScale = (classification.FunctionRange[1] - classification.FunctionRange[0]) /
+    (classification.Window[1] - classification.Window[0]);
+
+  medvis::Lighting lighting;
+  medvis::SetUpLighting(property, this->Renderer, this->Lights, lighting);
+  const bool shade = lighting.Shade && (composite || iso);
+  const bool needGradient = shade || gradientOpacity || twoD;
+
+  // Isosurface values, in data units (the window only changes their colour and opacity).
+  std::vector<double> isoValues;
+  if (iso)
+  {
+    vtkContourValues* values = property->GetIsoSurfaceValues();
+    for (int i = 0; i < values->GetNumberOfContours(); ++i)
+    {
+      if (std::isfinite(values->GetValue(i)))
+      {
+        isoValues.push_back(values->GetValue(i));
+      }
+    }
+    std::sort(isoValues.begin(), isoValues.end());
+  }
+  // DRR: attenuation from HU; with a window set only values >= lo attenuate, values above hi
+  // attenuate as hi.
+  const double drrLo = windowSet ? classification.Window[0] : -Inf;
+  const double drrHi = windowSet ? classification.Window[1] : Inf;
+  const double muWater = this->MuWater;
+  auto muOf = [&](double v)
+  {
+    if (std::isnan(v) || v < drrLo)
+    {
+      return 0.0;
+    }
+    return muWater * std::max(0.0, 1.0 + std::min(v, drrHi) / 1000.0);
+  };
+
   // ---- The field ------------------------------------------------------------------------------
   Field field;
   const medvis::VolumeFrames frames = medvis::ComputeVolumeFrames(image, this->Volume->GetMatrix());
@@ -444,9 +649,29 @@ bool vtkMedVisReferenceRaycaster::Render()
   }
   field.Nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   CopyScalars<vtkDataArray>(scalars, field.Values);
+  const glm::ivec3 dims(field.Dims[0], field.Dims[1], field.Dims[2]);
+  const glm::dmat3 gradientToWorld = medvis::IndexGradientToWorld(frames.IndexToWorld);
+  auto sampleAt = [&](const glm::dvec3& q) { return field.Sample(q); };
+  auto gradientAt = [&](const glm::dvec3& p)
+  { return gradientToWorld * medvis::IndexGradient(sampleAt, p, dims); };
   Bricks bricks;
-  const bool leap = blend == vtkVolumeMapper::COMPOSITE_BLEND || blend == vtkVolumeMapper::ADDITIVE_BLEND;
-  if (leap)
+  const bool leap = (composite && !twoD) || blend == vtkVolumeMapper::ADDITIVE_BLEND || iso;
+  if (iso)
+  {
+    bricks.Build(field,
+      [&](double vmin, double vmax)
+      {
+        for (double c : isoValues)
+        {
+          if (c >= vmin && c <= vmax)
+          {
+            return false;
+          }
+        }
+        return true;
+      });
+  }
+  else if (leap)
   {
     bricks.Build(field, lo, invWidth, classifier);
   }
@@ -466,7 +691,8 @@ bool vtkMedVisReferenceRaycaster::Render()
   const double aspect = static_cast<double>(width) / height;
   const glm::dmat4 worldToNdc = medvis::ToGlm(
     this->Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
-  const glm::dmat4 ndcToIndex = glm::inverse(worldToNdc * frames.IndexToWorld);
+  const glm::dmat4 indexToNdc = worldToNdc * frames.IndexToWorld;
+  const glm::dmat4 ndcToIndex = glm::inverse(indexToNdc);
   const glm::dmat3 indexToWorldLinear(frames.IndexToWorld);
   const glm::dvec3 boxMax(field.Dims[0] - 1, field.Dims[1] - 1, field.Dims[2] - 1);
   const double stepIndex = 1.0 / this->StepsPerVoxel;
@@ -477,12 +703,19 @@ bool vtkMedVisReferenceRaycaster::Render()
   medvis::TransformClipPlanes(volumeMapper->GetClippingPlanes(), frames.IndexToWorld, clip);
   vtkMedVisRaycastMapper* clipSettings = vtkMedVisRaycastMapper::SafeDownCast(volumeMapper);
   const int clipMode = clipSettings ? clipSettings->GetClippingMode() : 0;
+  const bool cutFaces = shade && composite && this->CutFaceShading && !clip.Planes.empty();
+  const double cutThickness = this->CutFaceThickness;
 
   vtkNew<vtkFloatArray> pixels;
   pixels->SetNumberOfComponents(4);
   pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
   pixels->SetName("RGBA");
   float* out = pixels->GetPointer(0);
+  vtkNew<vtkFloatArray> depthValues;
+  depthValues->SetNumberOfComponents(1);
+  depthValues->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  depthValues->SetName("Depth");
+  float* depthOut = depthValues->GetPointer(0);
 
   vtkSMPTools::For(0, height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
@@ -491,8 +724,10 @@ bool vtkMedVisReferenceRaycaster::Render()
       {
         for (int x = 0; x < width; ++x)
         {
-          float* px = out + 4 * (y * static_cast<vtkIdType>(width) + x);
+          const vtkIdType pixel = y * static_cast<vtkIdType>(width) + x;
+          float* px = out + 4 * pixel;
           px[0] = px[1] = px[2] = px[3] = 0.f;
+          depthOut[pixel] = 1.f;
           const double nx = (x + 0.5) / width * 2.0 - 1.0, ny = (y + 0.5) / height * 2.0 - 1.0;
           glm::dvec4 n = ndcToIndex * glm::dvec4(nx, ny, -1.0, 1.0);
           glm::dvec4 f = ndcToIndex * glm::dvec4(nx, ny, 1.0, 1.0);
@@ -513,16 +748,73 @@ bool vtkMedVisReferenceRaycaster::Render()
           const double indexPerS = glm::length(dir);
           const double worldPerS = glm::length(indexToWorldLinear * dir);
           const double ds = stepIndex / indexPerS;
+          const glm::dvec3 toEye = -glm::normalize(indexToWorldLinear * dir);
+          auto worldAt = [&](double s)
+          { return glm::dvec3(frames.IndexToWorld * glm::dvec4(origin + s * dir, 1.0)); };
           auto tAt = [&](double s) { return (field.Sample(origin + s * dir) - lo) * invWidth; };
+          // The shading normal of the cut face a segment starts on, if it does.
+          bool onCutFace = false;
+          double cutStart = 0.0;
+          glm::dvec3 cutNormal(0.0);
 
-          if (blend == vtkVolumeMapper::COMPOSITE_BLEND || blend == vtkVolumeMapper::ADDITIVE_BLEND ||
+          // Shaded colour and opacity (per unit distance in composite) of the sample at s whose
+          // window-normalised value is t; false when it is transparent.
+          auto sampleColor = [&](double s, double t, double c[4]) -> bool
+          {
+            glm::dvec3 g(0.0);
+            if (twoD)
+            {
+              g = gradientAt(origin + s * dir);
+              table2D.Lookup(t, glm::length(g) / gradientAxisMax, c);
+            }
+            else
+            {
+              classifier.Classify(t, c);
+              if (c[3] <= 0.0)
+              {
+                return false;
+              }
+              if (needGradient)
+              {
+                g = gradientAt(origin + s * dir);
+              }
+              if (gradientOpacity)
+              {
+                c[3] *= gradientTable->At(glm::length(g) * gradientScale);
+              }
+            }
+            if (c[3] <= 0.0)
+            {
+              return false;
+            }
+            if (shade)
+            {
+              glm::dvec3 normal(0.0);
+              if (onCutFace && (s - cutStart) * indexPerS < cutThickness)
+              {
+                normal = cutNormal;
+              }
+              else if (glm::length(g) > 0.0)
+              {
+                normal = -glm::normalize(g);
+              }
+              const glm::dvec3 shaded =
+                medvis::Shade(lighting, glm::dvec3(c[0], c[1], c[2]), normal, worldAt(s), toEye);
+              c[0] = shaded.x;
+              c[1] = shaded.y;
+              c[2] = shaded.z;
+            }
+            return true;
+          };
+
+          if (composite || blend == vtkVolumeMapper::ADDITIVE_BLEND ||
             blend == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND)
           {
             // Front to back over segments [s, s+len] at the base step, each refined where the
             // value changes fast (see AdaptiveSegments). `leaf` gets every final segment.
             double rgb[3] = { 0, 0, 0 }, alpha = 0.0, sum = 0.0, weighted = 0.0, length = 0.0;
             bool done = false;
-            auto leaf = [&](double len, double t)
+            auto leaf = [&](double len, double t, double sMid)
             {
               if (std::isnan(t))
               {
@@ -540,18 +832,22 @@ bool vtkMedVisReferenceRaycaster::Render()
                 return;
               }
               double c[4];
-              classifier.Classify(t, c);
-              if (c[3] <= 0.0)
+              if (blend == vtkVolumeMapper::ADDITIVE_BLEND)
+              {
+                classifier.Classify(t, c);
+                if (c[3] <= 0.0)
+                {
+                  return;
+                }
+                sum += c[3] * len * worldPerS * invUnit * std::min(1.0, std::max(0.0, t));
+                done = sum >= 1.0;
+                return;
+              }
+              if (!sampleColor(sMid, t, c))
               {
                 return;
               }
               const double distance = len * worldPerS * invUnit;
-              if (blend == vtkVolumeMapper::ADDITIVE_BLEND)
-              {
-                sum += c[3] * distance * std::min(1.0, std::max(0.0, t));
-                done = sum >= 1.0;
-                return;
-              }
               const double a = c[3] >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - c[3], distance);
               for (int k = 0; k < 3; ++k)
               {
@@ -572,8 +868,8 @@ bool vtkMedVisReferenceRaycaster::Render()
               }
               const double sm = 0.5 * (sa + sb);
               const double tm = tAt(sm);
-              bool split = blend == vtkVolumeMapper::COMPOSITE_BLEND && depth < MaxRefinement &&
-                !std::isnan(ta) && !std::isnan(tb) && std::abs(tb - ta) > 1e-7;
+              bool split = composite && !twoD && depth < MaxRefinement && !std::isnan(ta) &&
+                !std::isnan(tb) && std::abs(tb - ta) > 1e-7;
               if (split)
               {
                 double mn[4], mx[4];
@@ -587,7 +883,7 @@ bool vtkMedVisReferenceRaycaster::Render()
               }
               if (!split)
               {
-                leaf(sb - sa, tm);
+                leaf(sb - sa, tm, sm);
                 return;
               }
               self(self, sa, sm, ta, tm, depth + 1);
@@ -595,30 +891,54 @@ bool vtkMedVisReferenceRaycaster::Render()
             };
             for (int k = 0; k < segmentCount && !done; ++k)
             {
-            const double s0 = segments[2 * k], s1 = segments[2 * k + 1];
-            double s = s0;
-            double ts = blend == vtkVolumeMapper::COMPOSITE_BLEND ? tAt(s) : 0.0;
-            while (s < s1 && !done)
-            {
-              double sExit;
-              if (leap && bricks.Leap(origin + (s + 1e-9 * ds) * dir, origin, dir, sExit) && sExit > s)
+              const double s0 = segments[2 * k], s1 = segments[2 * k + 1];
+              onCutFace = false;
+              if (cutFaces && s0 > std::max(0.0, sNear) + 1e-12)
               {
-                s = std::min(sExit, s1);
-                ts = blend == vtkVolumeMapper::COMPOSITE_BLEND ? tAt(s) : 0.0;
-                continue;
+                // The plane the segment starts on: its normal, facing the eye, in world space.
+                const glm::dvec3 p0 = origin + s0 * dir;
+                double best = 1e-6;
+                for (const glm::dvec4& plane : clip.Planes)
+                {
+                  const double distance = std::abs(glm::dot(glm::dvec3(plane), p0) + plane.w);
+                  if (distance < best)
+                  {
+                    best = distance;
+                    cutNormal = glm::normalize(gradientToWorld * glm::dvec3(plane));
+                    onCutFace = true;
+                  }
+                }
+                if (onCutFace && glm::dot(cutNormal, toEye) < 0.0)
+                {
+                  cutNormal = -cutNormal;
+                }
+                cutStart = s0;
               }
-              const double next = std::min(s + ds, s1);
-              if (blend != vtkVolumeMapper::COMPOSITE_BLEND)
+              double s = s0;
+              double ts = composite ? tAt(s) : 0.0;
+              while (s < s1 && !done)
               {
-                leaf(next - s, tAt(0.5 * (s + next))); // midpoint rule, no refinement needed
+                double sExit;
+                if (leap && bricks.Leap(origin + (s + 1e-9 * ds) * dir, origin, dir, sExit) &&
+                  sExit > s)
+                {
+                  s = std::min(sExit, s1);
+                  ts = composite ? tAt(s) : 0.0;
+                  continue;
+                }
+                const double next = std::min(s + ds, s1);
+                if (!composite)
+                {
+                  const double mid = 0.5 * (s + next);
+                  leaf(next - s, tAt(mid), mid); // midpoint rule, no refinement needed
+                  s = next;
+                  continue;
+                }
+                const double tn = tAt(next);
+                refine(refine, s, next, ts, tn, 0);
                 s = next;
-                continue;
+                ts = tn;
               }
-              const double tn = tAt(next);
-              refine(refine, s, next, ts, tn, 0);
-              s = next;
-              ts = tn;
-            }
             }
             if (blend == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND)
             {
@@ -643,6 +963,111 @@ bool vtkMedVisReferenceRaycaster::Render()
               }
               px[3] = static_cast<float>(alpha);
             }
+          }
+          else if (drr)
+          {
+            // Midpoint rule for the line integral of mu over the visible segments.
+            double integral = 0.0;
+            for (int k = 0; k < segmentCount; ++k)
+            {
+              const double s0 = segments[2 * k], s1 = segments[2 * k + 1];
+              for (double s = s0; s < s1;)
+              {
+                const double next = std::min(s + ds, s1);
+                integral += muOf(field.Sample(origin + 0.5 * (s + next) * dir)) * (next - s) * worldPerS;
+                s = next;
+              }
+            }
+            const float g = static_cast<float>(1.0 - std::exp(-integral));
+            px[0] = px[1] = px[2] = px[3] = g;
+          }
+          else if (iso)
+          {
+            // Every crossing of an iso value, front to back, each an opaque-or-translucent
+            // surface with the functions' colour and opacity at that value (VTK 9.1's iso mode).
+            double rgb[3] = { 0, 0, 0 }, alpha = 0.0;
+            bool done = false, hit = false;
+            auto valueAt = [&](double s) { return field.Sample(origin + s * dir); };
+            auto surface = [&](double s, double value)
+            {
+              double c[4];
+              if (!sampleColor(s, (value - lo) * invWidth, c))
+              {
+                return;
+              }
+              const double a = std::min(1.0, c[3]);
+              for (int k = 0; k < 3; ++k)
+              {
+                rgb[k] += (1.0 - alpha) * a * c[k];
+              }
+              alpha += (1.0 - alpha) * a;
+              done = alpha > 1.0 - 1e-9;
+              if (!hit)
+              {
+                hit = true;
+                const glm::dvec4 ndc = indexToNdc * glm::dvec4(origin + s * dir, 1.0);
+                depthOut[pixel] = static_cast<float>(0.5 * ndc.z / ndc.w + 0.5);
+              }
+            };
+            const double bisectionLength = 1e-7 / indexPerS; // 1e-7 voxel
+            for (int k = 0; k < segmentCount && !done; ++k)
+            {
+              const double s0 = segments[2 * k], s1 = segments[2 * k + 1];
+              double sa = s0, fa = valueAt(sa);
+              while (sa < s1 && !done)
+              {
+                double sExit;
+                if (bricks.Leap(origin + (sa + 1e-9 * ds) * dir, origin, dir, sExit) && sExit > sa)
+                {
+                  sa = std::min(sExit, s1);
+                  fa = valueAt(sa);
+                  continue;
+                }
+                const double sb = std::min(sa + ds, s1);
+                const double fb = valueAt(sb);
+                if (!std::isnan(fa) && !std::isnan(fb))
+                {
+                  std::pair<double, double> hits[64];
+                  int count = 0;
+                  for (double c : isoValues)
+                  {
+                    if (count < 64 && ((fa < c && fb >= c) || (fa > c && fb <= c)))
+                    {
+                      // Bisection on the exact trilinear field along the ray.
+                      double l = sa, r = sb;
+                      const bool rising = fa < c;
+                      while (r - l > bisectionLength)
+                      {
+                        const double m = 0.5 * (l + r);
+                        const double fm = valueAt(m);
+                        if ((fm < c) == rising)
+                        {
+                          l = m;
+                        }
+                        else
+                        {
+                          r = m;
+                        }
+                      }
+                      hits[count] = std::make_pair(0.5 * (l + r), c);
+                      ++count;
+                    }
+                  }
+                  std::sort(hits, hits + count);
+                  for (int h = 0; h < count && !done; ++h)
+                  {
+                    surface(hits[h].first, hits[h].second);
+                  }
+                }
+                sa = sb;
+                fa = fb;
+              }
+            }
+            for (int k = 0; k < 3; ++k)
+            {
+              px[k] = static_cast<float>(rgb[k]);
+            }
+            px[3] = static_cast<float>(alpha);
           }
           else
           {
@@ -687,9 +1112,19 @@ bool vtkMedVisReferenceRaycaster::Render()
   this->Output = vtkSmartPointer<vtkImageData>::New();
   this->Output->SetDimensions(width, height, 1);
   this->Output->GetPointData()->SetScalars(pixels);
+  this->Depth = vtkSmartPointer<vtkImageData>::New();
+  this->Depth->SetDimensions(width, height, 1);
+  this->Depth->GetPointData()->SetScalars(depthValues);
   this->RenderTime =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
+}
+
+//------------------------------------------------------------------------------
+double vtkMedVisReferenceRaycaster::TransferFunction2DGradientMax(
+  double valueAxisWidth, double averageSpacing)
+{
+  return 0.25 * std::abs(valueAxisWidth) / (averageSpacing > 0.0 ? averageSpacing : 1.0);
 }
 
 //------------------------------------------------------------------------------
@@ -699,7 +1134,11 @@ void vtkMedVisReferenceRaycaster::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Renderer: " << this->Renderer << "\n";
   os << indent << "Volume: " << this->Volume << "\n";
   os << indent << "SettingsFrom: " << this->SettingsFrom << "\n";
+  os << indent << "Lights: " << this->Lights << "\n";
   os << indent << "StepsPerVoxel: " << this->StepsPerVoxel << "\n";
   os << indent << "Size: " << this->Size[0] << " " << this->Size[1] << "\n";
+  os << indent << "MuWater: " << this->MuWater << "\n";
+  os << indent << "CutFaceShading: " << this->CutFaceShading << "\n";
+  os << indent << "CutFaceThickness: " << this->CutFaceThickness << "\n";
   os << indent << "RenderTime: " << this->RenderTime << "\n";
 }

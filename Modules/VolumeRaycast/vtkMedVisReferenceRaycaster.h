@@ -39,8 +39,53 @@
  * in double; each ray's visible segments are computed exactly (medvis::ClipSegments) and
  * integrated one after the other, as the mapper does. Degenerate planes are left out.
  *
- * Not modelled (yet): shading, gradient opacity, cropping, opaque scene geometry,
- * multi-component data: Render() refuses what the mapper refuses.
+ * Surfaces inside the volume (issue 7). Definitions in one place, vtkMedVisShading.h:
+ *  - gradient g: central differences of the interpolated field over +-1 voxel along each index
+ *    axis (one-sided inside the box at its faces), taken to world space with the inverse
+ *    transpose of IndexToWorld (direction matrix, spacing and the vtkVolume matrix), in scalar
+ *    units per world unit; computed per sample, no gradient volume;
+ *  - shading (property Shade on; composite and isosurface): Blinn-Phong with the renderer's
+ *    lights (or SetLights), normal n = -g/|g|, VTK 9.1's model for its default headlight, see
+ *    vtkMedVisShading.h for the formula and the deliberate differences;
+ *  - gradient opacity (property->HasGradientOpacity(), TF_1D, composite and isosurface): the
+ *    opacity is multiplied by GradientOpacity(|g| * (function range width / window width)),
+ *    i.e. |g| in the functions' units, the window stretching gradients as it stretches values.
+ * Composite with shading is the "composite surface" mode.
+ *
+ * Isosurface (VTK_ISO_SURFACE, property->GetIsoSurfaceValues(), any number): every crossing of
+ * an iso value along the exact (trilinear or nearest) field is found by bracketing at the step
+ * (1/StepsPerVoxel voxel) and bisection to 1e-7 voxel; the crossings are composited front to
+ * back, each with the colour and opacity of the (windowed) functions at the iso value, not
+ * corrected for any distance (a surface), shaded with the gradient at the hit, as VTK 9.1's iso
+ * mode composites its crossings. Iso values are data values: the window changes their colour
+ * and opacity, not where the surfaces are. GetDepth() holds the first visible crossing's window
+ * depth per pixel (the value gl_FragDepth takes: 0.5 z_ndc + 0.5 with the camera's clipping
+ * range), 1 where the ray hits nothing.
+ *
+ * DRR (digitally reconstructed radiograph, blend mode DRR_BLEND): mu(v) = MuWater *
+ * max(0, 1 + v / 1000) per world unit (v in HU, world units in mm, MuWater in 1/mm), integrated
+ * along the visible segments (midpoint rule at the step, lengths in world units), and the pixel
+ * is grey = alpha = 1 - exp(-integral mu ds): white where attenuation is high, black without
+ * any (a white emissive medium of extinction mu, i.e. composite in the limit). A window, when
+ * set on the mapper, applies to HU before mu: values below its lower bound do not attenuate
+ * (e.g. a bone-only radiograph), values above the upper bound attenuate as the upper bound
+ * (no metal dominance). Without a set window every value attenuates by its HU.
+ *
+ * 2D transfer function (property TransferFunctionMode TF_2D, SetTransferFunction2D with a
+ * float RGBA nx x ny x 1 image, VTK 9.1 semantics; composite): colour and opacity (per unit
+ * distance, like the 1D opacity) are read bilinearly with texel centres at (i + 0.5) / n and
+ * edge clamping at x = (v - lo) / (hi - lo) and y = |g| / TransferFunction2DGradientMax, where
+ * [lo, hi] is the mapper's window when set, else the data's finite scalar range (VTK's axis),
+ * and the y axis spans 0 .. 0.25 (hi - lo) / mean spacing (VTK 9.1's 0.25 * range in its
+ * per-average-spacing gradient units). Shading applies on the table's colour; the 1D gradient
+ * opacity does not apply (the table holds it). No space leaping in this mode.
+ *
+ * Clip planes with shading: with CutFaceShading on, samples within CutFaceThickness voxels
+ * (index units along the ray) after a cut face are shaded with the plane's normal (facing the
+ * eye) instead of the data gradient, so that a cut shows a flat lit face.
+ *
+ * Not modelled (yet): cropping, opaque scene geometry, multi-component data, label maps:
+ * Render() refuses what the mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h
@@ -50,6 +95,7 @@
 #include "vtkSmartPointer.h" // For the output
 
 class vtkImageData;
+class vtkLightCollection;
 class vtkMedVisRaycastMapper;
 class vtkRenderer;
 class vtkVolume;
@@ -83,6 +129,50 @@ public:
   vtkGetObjectMacro(SettingsFrom, vtkMedVisRaycastMapper);
   ///@}
 
+  /**
+   * Blend mode value for the digitally reconstructed radiograph (set it on the mapper whose
+   * settings are reproduced; VTK's own modes are 0..6).
+   */
+  enum
+  {
+    DRR_BLEND = 32
+  };
+
+  ///@{
+  /**
+   * Lights used for shading, in world coordinates as vtkLight places them (headlight, camera
+   * and scene lights). nullptr (default): the renderer's lights, or VTK's automatic headlight
+   * when none is switched on.
+   */
+  void SetLights(vtkLightCollection* lights);
+  vtkGetObjectMacro(Lights, vtkLightCollection);
+  ///@}
+
+  ///@{
+  /** Attenuation of water for DRR_BLEND, per world unit (default 0.02 /mm, about 70 keV). */
+  vtkSetClampMacro(MuWater, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MuWater, double);
+  ///@}
+
+  ///@{
+  /**
+   * Shade cut faces with the clip plane's normal (default off): samples within
+   * CutFaceThickness voxels (default 1, index units along the ray) after a cut face.
+   */
+  vtkSetMacro(CutFaceShading, bool);
+  vtkGetMacro(CutFaceShading, bool);
+  vtkBooleanMacro(CutFaceShading, bool);
+  vtkSetClampMacro(CutFaceThickness, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(CutFaceThickness, double);
+  ///@}
+
+  /**
+   * Top of the 2D transfer function's gradient axis, in scalar units per world unit, for a
+   * value axis of width `valueAxisWidth` and images of mean spacing `averageSpacing`:
+   * 0.25 * valueAxisWidth / averageSpacing.
+   */
+  static double TransferFunction2DGradientMax(double valueAxisWidth, double averageSpacing);
+
   ///@{
   /** Samples per voxel along the rays (default 16, at least 1). */
   vtkSetClampMacro(StepsPerVoxel, int, 1, 4096);
@@ -101,6 +191,12 @@ public:
   /** The last picture: float RGBA, premultiplied, over black. */
   vtkImageData* GetOutput();
 
+  /**
+   * Window depth of the last picture (float, one component "Depth", same size): the first
+   * visible isosurface crossing in VTK_ISO_SURFACE mode, 1 elsewhere and in the other modes.
+   */
+  vtkImageData* GetDepth();
+
   /** Wall-clock seconds of the last Render(). */
   vtkGetMacro(RenderTime, double);
 
@@ -111,10 +207,15 @@ protected:
   vtkRenderer* Renderer;
   vtkVolume* Volume;
   vtkMedVisRaycastMapper* SettingsFrom;
+  vtkLightCollection* Lights;
   int StepsPerVoxel;
   int Size[2];
+  double MuWater;
+  bool CutFaceShading;
+  double CutFaceThickness;
   double RenderTime;
   vtkSmartPointer<vtkImageData> Output;
+  vtkSmartPointer<vtkImageData> Depth;
 
 private:
   vtkMedVisReferenceRaycaster(const vtkMedVisReferenceRaycaster&) = delete;
