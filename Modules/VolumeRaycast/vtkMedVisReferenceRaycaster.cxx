@@ -237,6 +237,30 @@ struct Field
     return this->Values[(static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i];
   }
 
+  // Smallest and largest voxel of the cell holding index point p (non-finite voxels ignored;
+  // an empty range when all are): the values the trilinear field takes in that cell.
+  void CellRange(const glm::dvec3& p, double& mn, double& mx) const
+  {
+    int i0[3], i1[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = std::min<double>(this->Dims[a] - 1, std::max(0.0, p[a]));
+      i0[a] = std::min(std::max(0, this->Dims[a] - 2), static_cast<int>(std::floor(x)));
+      i1[a] = std::min(this->Dims[a] - 1, i0[a] + 1);
+    }
+    mn = Inf;
+    mx = -Inf;
+    for (int c = 0; c < 8; ++c)
+    {
+      const double v = this->At((c & 1) ? i1[0] : i0[0], (c & 2) ? i1[1] : i0[1], (c & 4) ? i1[2] : i0[2]);
+      if (std::isfinite(v))
+      {
+        mn = std::min(mn, v);
+        mx = std::max(mx, v);
+      }
+    }
+  }
+
   // Value at continuous index p (inside [0, dim-1]^3). Interpolated as a*(1-w) + b*w, the form
   // of GPU texture filtering, so that non-finite voxels spread the same way.
   double Sample(const glm::dvec3& p) const
@@ -1027,31 +1051,75 @@ bool vtkMedVisReferenceRaycaster::Render()
                 const double fb = valueAt(sb);
                 if (!std::isnan(fa) && !std::isnan(fb))
                 {
-                  std::pair<double, double> hits[64];
+                  std::pair<double, double> hits[128];
                   int count = 0;
+                  // Bisection on the exact field along the ray, in a bracket [l, r] where the
+                  // field crosses c (f(l) on the side `rising` says).
+                  auto bisect = [&](double l, double r, double c, bool rising)
+                  {
+                    while (r - l > bisectionLength)
+                    {
+                      const double m = 0.5 * (l + r);
+                      if ((valueAt(m) < c) == rising)
+                      {
+                        l = m;
+                      }
+                      else
+                      {
+                        r = m;
+                      }
+                    }
+                    if (count < 128)
+                    {
+                      hits[count++] = std::make_pair(0.5 * (l + r), c);
+                    }
+                  };
+                  // Both ends on one side of c: the surface may still be grazed twice within
+                  // the step. Where c lies within the values of the cells the step touches,
+                  // the step is halved (down to 1/512 of the base step) and scanned again.
+                  auto scan = [&](auto& self, double c, double l, double fl, double r, double fr,
+                                int depth) -> void
+                  {
+                    if (std::isnan(fl) || std::isnan(fr))
+                    {
+                      return;
+                    }
+                    if ((fl < c && fr >= c) || (fl > c && fr <= c))
+                    {
+                      bisect(l, r, c, fl < c);
+                      return;
+                    }
+                    if (depth >= 9)
+                    {
+                      return;
+                    }
+                    double lo = Inf, hi = -Inf;
+                    for (double sp : { l, 0.5 * (l + r), r })
+                    {
+                      double cmin, cmax;
+                      field.CellRange(origin + sp * dir, cmin, cmax);
+                      lo = std::min(lo, cmin);
+                      hi = std::max(hi, cmax);
+                    }
+                    if (!(c >= lo && c <= hi))
+                    {
+                      return;
+                    }
+                    // Every point of [l, r] is within half its length of an end, and the
+                    // trilinear field's slope in a cell is at most sqrt(3) (max - min) per
+                    // voxel: when both ends are farther from c than that, nothing crosses.
+                    const double reach = 0.5 * (r - l) * indexPerS * std::sqrt(3.0) * (hi - lo);
+                    if (std::min(std::abs(fl - c), std::abs(fr - c)) > reach)
+                    {
+                      return;
+                    }
+                    const double m = 0.5 * (l + r), fm = valueAt(m);
+                    self(self, c, l, fl, m, fm, depth + 1);
+                    self(self, c, m, fm, r, fr, depth + 1);
+                  };
                   for (double c : isoValues)
                   {
-                    if (count < 64 && ((fa < c && fb >= c) || (fa > c && fb <= c)))
-                    {
-                      // Bisection on the exact trilinear field along the ray.
-                      double l = sa, r = sb;
-                      const bool rising = fa < c;
-                      while (r - l > bisectionLength)
-                      {
-                        const double m = 0.5 * (l + r);
-                        const double fm = valueAt(m);
-                        if ((fm < c) == rising)
-                        {
-                          l = m;
-                        }
-                        else
-                        {
-                          r = m;
-                        }
-                      }
-                      hits[count] = std::make_pair(0.5 * (l + r), c);
-                      ++count;
-                    }
+                    scan(scan, c, sa, fa, sb, fb, 0);
                   }
                   std::sort(hits, hits + count);
                   for (int h = 0; h < count && !done; ++h)

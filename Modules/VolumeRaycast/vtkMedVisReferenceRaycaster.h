@@ -54,7 +54,10 @@
  *
  * Isosurface (VTK_ISO_SURFACE, property->GetIsoSurfaceValues(), any number): every crossing of
  * an iso value along the exact (trilinear or nearest) field is found by bracketing at the step
- * (1/StepsPerVoxel voxel) and bisection to 1e-7 voxel; the crossings are composited front to
+ * (1/StepsPerVoxel voxel; a step whose ends lie on one side of an iso value that the voxels of
+ * the cells it touches span is halved and scanned again, down to 1/512 of the step, which
+ * catches a surface grazed twice within a step) and bisection to 1e-7 voxel; the crossings are
+ * composited front to
  * back, each with the colour and opacity of the (windowed) functions at the iso value, not
  * corrected for any distance (a surface), shaded with the gradient at the hit, as VTK 9.1's iso
  * mode composites its crossings. Iso values are data values: the window changes their colour

@@ -16,6 +16,8 @@ set(medvis_cxx_tests
   TestMedVisHeadPhantomSource.cxx
   TestMedVisImageMetrics.cxx
   TestMedVisAnalyticPhantomSource.cxx
+  TestMedVisReferenceSurfaces.cxx
+  TestMedVisShadingParityVTK.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 target_include_directories(MedVisVolumeRaycastCxxTests PRIVATE
@@ -103,6 +105,15 @@ set_tests_properties(MedVis.Stress PROPERTIES TIMEOUT 400 LABELS "stress"
 add_test(NAME MedVis.TestMedVisReferenceRaycaster
   COMMAND ${driver} TestMedVisReferenceRaycaster -T "${temporary}")
 set_tests_properties(MedVis.TestMedVisReferenceRaycaster PROPERTIES TIMEOUT 300 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+# The reference's surface modes (issue 7) against exact answers, and VTK's GPU mapper with
+# shading on beside it (informational RMSE, needs a window).
+add_test(NAME MedVis.TestMedVisReferenceSurfaces
+  COMMAND ${driver} TestMedVisReferenceSurfaces -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisReferenceSurfaces PROPERTIES TIMEOUT 300 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+add_test(NAME MedVis.ShadingParityVTK COMMAND ${driver} TestMedVisShadingParityVTK -T "${temporary}")
+set_tests_properties(MedVis.ShadingParityVTK PROPERTIES TIMEOUT 300 LABELS "numeric"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 # Parity with VTK's GPU mapper on the phantoms and the real CT (../shared/data).
 add_test(NAME MedVis.ParityVTK

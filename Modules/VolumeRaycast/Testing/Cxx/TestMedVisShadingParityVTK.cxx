@@ -1,0 +1,129 @@
+// VTK's vtkGPUVolumeRayCastMapper with shading on beside vtkMedVisReferenceRaycaster on the head
+// phantom: validates that the reference follows VTK 9.1's lighting model (its default headlight).
+// The RMSE is informational (VTK's own sampling and 8-bit tables set a floor, shown by the same
+// scene unshaded); what is asserted is only that the comparison ran on a non-empty picture and
+// that shading moved VTK's picture and the reference the same way (the shaded RMSE stays within
+// 1.5 8-bit steps of the unshaded one).
+//
+//   TestMedVisShadingParityVTK [-report FILE.md]
+#include "MedVisTestHelpers.h"
+
+#include "vtkContourValues.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisImageMetrics.h"
+#include "vtkMedVisReferenceRaycaster.h"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+int TestMedVisShadingParityVTK(int argc, char* argv[])
+{
+  std::string reportFile;
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "-report"))
+      reportFile = argv[i + 1];
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  window->SetSize(128, 128);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+
+  vtkNew<vtkMedVisHeadPhantomSource> head;
+  head->SetDimensions(64, 64, 64);
+  head->Update();
+  double spacing[3];
+  head->GetOutput()->GetSpacing(spacing);
+  const double step = 0.125 * std::min(spacing[0], std::min(spacing[1], spacing[2]));
+
+  vtkNew<vtkVolumeProperty> property;
+  medvistest::MakeHeadProperty(property);
+  vtkNew<vtkGPUVolumeRayCastMapper> mapper;
+  mapper->SetInputData(head->GetOutput());
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(static_cast<float>(step));
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  renderer->AddVolume(volume);
+  medvistest::FrameHead(renderer);
+
+  struct Row
+  {
+    std::string Name;
+    double RMSE, Max;
+    int Pixels;
+  };
+  std::vector<Row> rows;
+  struct Case
+  {
+    const char* Name;
+    int Blend;
+    bool Shade;
+    double Ambient, Diffuse, Specular, Power;
+  };
+  const Case cases[] = { { "composite, unshaded", vtkVolumeMapper::COMPOSITE_BLEND, false, 0, 0, 0, 1 },
+    { "composite, shaded (VTK defaults Ka .1 Kd .7 Ks .2 p 10)", vtkVolumeMapper::COMPOSITE_BLEND,
+      true, 0.1, 0.7, 0.2, 10 },
+    { "composite, shaded (Ka .3 Kd .6 Ks .5 p 20)", vtkVolumeMapper::COMPOSITE_BLEND, true, 0.3,
+      0.6, 0.5, 20 },
+    { "isosurface skin -300 + bone 500, shaded", vtkVolumeMapper::ISOSURFACE_BLEND, true, 0.1, 0.7,
+      0.2, 10 } };
+  property->GetIsoSurfaceValues()->SetNumberOfContours(2);
+  property->GetIsoSurfaceValues()->SetValue(0, -300);
+  property->GetIsoSurfaceValues()->SetValue(1, 500);
+  for (const Case& c : cases)
+  {
+    mapper->SetBlendMode(c.Blend);
+    property->SetShade(c.Shade);
+    property->SetAmbient(c.Ambient);
+    property->SetDiffuse(c.Diffuse);
+    property->SetSpecular(c.Specular);
+    property->SetSpecularPower(c.Power);
+    window->Render();
+    vtkSmartPointer<vtkImageData> shot = medvistest::Capture(window);
+    vtkNew<vtkMedVisReferenceRaycaster> reference;
+    reference->SetRenderer(renderer); // its lights now hold VTK's automatic headlight
+    reference->SetVolume(volume);
+    reference->SetStepsPerVoxel(8);
+    if (!reference->Render())
+    {
+      std::cerr << "ERROR: the reference failed\n";
+      return EXIT_FAILURE;
+    }
+    vtkNew<vtkMedVisImageMetrics> metrics;
+    metrics->Compare(shot, reference->GetOutput());
+    rows.push_back({ c.Name, metrics->GetRMSE() * 255.0, metrics->GetMaximumError() * 255.0,
+      static_cast<int>(metrics->GetNumberOfFootprintPixels()) });
+    std::printf("VTK GPU vs reference, head 64^3, %-55s rmse %6.2f max %6.1f (8-bit steps), %d "
+                "footprint pixels, reference %.2f s\n",
+      c.Name, rows.back().RMSE, rows.back().Max, rows.back().Pixels, reference->GetRenderTime());
+    std::fflush(stdout);
+    MEDVIS_CHECK_MSG(rows.back().Pixels > 3000, c.Name << ": the picture is nearly empty");
+  }
+  window->Finalize();
+  // Shading must not open a gap between VTK and the reference much beyond VTK's own floor.
+  MEDVIS_CHECK_MSG(rows[1].RMSE <= rows[0].RMSE + 1.5 && rows[2].RMSE <= rows[0].RMSE + 1.5,
+    "shaded RMSE " << rows[1].RMSE << " / " << rows[2].RMSE << " against unshaded " << rows[0].RMSE);
+  if (!reportFile.empty())
+  {
+    std::ofstream md(reportFile);
+    md << "# VTK's GPU mapper with shading against the reference\n\n"
+       << "Head phantom 64^3, 128x128, VTK at 1/8 voxel, reference at 8 steps/voxel, VTK's "
+          "automatic headlight; errors in 8-bit steps over the footprint (Mesa llvmpipe).\n\n"
+       << "| scene | RMSE | max | pixels |\n|---|---|---|---|\n";
+    for (const Row& r : rows)
+    {
+      char line[256];
+      std::snprintf(line, sizeof(line), "| %s | %.2f | %.1f | %d |\n", r.Name.c_str(), r.RMSE,
+        r.Max, r.Pixels);
+      md << line;
+    }
+  }
+  std::printf("%d of %d check(s) failed\n", medvistest::Failures(), medvistest::Checks());
+  return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
