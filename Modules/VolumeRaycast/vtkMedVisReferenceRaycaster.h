@@ -30,7 +30,9 @@
  * (linear between entries), which resolves VTK's piecewise-linear functions to better than
  * 1e-5 except at exact step discontinuities.
  *
- * Cost: rays in parallel with vtkSMPTools; bricks of 8^3 cells whose value range is fully
+ * Cost: shading, gradient opacity and 2D transfer functions add six field samples (the
+ * gradient) per sample: a shaded 64x64 view of a 64^3 head takes a few seconds on two cores.
+ * Rays in parallel with vtkSMPTools; bricks of 8^3 cells whose value range is fully
  * transparent are leapt over exactly (composite, additive). About a few seconds for 256x256 of a
  * 128^3 head on two cores; an 812x812 reference of a 256^3 volume takes tens of seconds to
  * minutes. Memory: one double (or float, when that is exact) copy of the scalars.
@@ -83,7 +85,7 @@
  * per-average-spacing gradient units). Shading applies on the table's colour; the 1D gradient
  * opacity does not apply (the table holds it). No space leaping in this mode.
  *
- * Clip planes with shading: with CutFaceShading on, samples within CutFaceThickness voxels
+ * Clip planes with shading (composite): with CutFaceShading on, samples within CutFaceThickness voxels
  * (index units along the ray) after a cut face are shaded with the plane's normal (facing the
  * eye) instead of the data gradient, so that a cut shows a flat lit face.
  *

@@ -17,6 +17,10 @@
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
@@ -150,6 +154,20 @@ inline SphereHitErrors MeasureSphereHits(vtkImageData* depth, vtkCamera* camera,
     e.RMSAlongRay = std::sqrt(sumAlong2 / e.ScoredAlongRay);
   }
   return e;
+}
+
+// The window's depth buffer after a render, as a one-component float image of the window's size
+// (pixel (0, 0) at the lower left): what MeasureSphereHits reads for a GPU mapper. The renderer
+// must cover the whole window (its viewport is what the camera's projection maps to).
+inline vtkSmartPointer<vtkImageData> CaptureDepth(vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  vtkNew<vtkFloatArray> z;
+  window->GetZbufferData(0, 0, size[0] - 1, size[1] - 1, z);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size[0], size[1], 1);
+  image->GetPointData()->SetScalars(z);
+  return image;
 }
 
 // The radius where the analytic sphere phantom (vtkMedVisAnalyticPhantomSource::SPHERE,

@@ -435,6 +435,22 @@ void TestIsoSurface()
   report << "- the same with bracketing at 1 step/voxel: radial max " << coarse.MaxRadial
          << " rms " << coarse.RMSRadial << " voxel, " << coarse.Missing << " missing\n";
   s.Reference->SetStepsPerVoxel(16);
+
+  // The floor is the trilinear field's own error: halving the voxel size (81^3 over the same
+  // 40 mm) should shrink it about fourfold in mm (h^2), i.e. twofold in voxels. Reported.
+  {
+    SphereScene fine(81);
+    ConstantColor(fine.S.Property, 1, 1, 1, 1);
+    fine.S.Property->GetIsoSurfaceValues()->SetValue(0, 0.5);
+    fine.S.Render();
+    const medvistest::SphereHitErrors f =
+      medvistest::MeasureSphereHits(fine.S.Reference->GetDepth(), fine.S.Camera, fine.Center, r, 0.5);
+    f.Print("reference iso 0.5, same sphere on 81^3 (0.5 mm voxels)");
+    CheckBelow("iso hit radial error on the finer grid, max (its voxels)", f.MaxRadial, 0.5 * e.MaxRadial + 0.005);
+    report << "- the same sphere sampled at 0.5 mm (81^3): radial max " << f.MaxRadial << " rms "
+           << f.RMSRadial << " (its) voxel, i.e. " << 0.5 * f.MaxRadial << " mm against "
+           << e.MaxRadial << " mm at 1 mm: the trilinear interpolation floor, O(h^2)\n";
+  }
   s.Render();
 
   // Normals: the pixel is |n.v| with the exact sphere normal at the hit.

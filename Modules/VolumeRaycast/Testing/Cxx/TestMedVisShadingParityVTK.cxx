@@ -6,13 +6,18 @@
 // 1.5 8-bit steps of the unshaded one).
 //
 //   TestMedVisShadingParityVTK [-report FILE.md]
+#include "MedVisIsoSurfaceMetrics.h"
 #include "MedVisTestHelpers.h"
 
 #include "vtkContourValues.h"
 #include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkMedVisAnalyticPhantomSource.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisReferenceRaycaster.h"
+#include "vtkActor.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkSphereSource.h"
 
 #include <cstdio>
 #include <cstring>
@@ -59,6 +64,7 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
     int Pixels;
   };
   std::vector<Row> rows;
+  std::string isoLines;
   struct Case
   {
     const char* Name;
@@ -105,6 +111,103 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
     std::fflush(stdout);
     MEDVIS_CHECK_MSG(rows.back().Pixels > 3000, c.Name << ": the picture is nearly empty");
   }
+  // VTK's isosurface on the analytic sphere: what its depth buffer says about the hit positions
+  // (informational; the same measurement the isosurface accuracy figure uses).
+  {
+    vtkNew<vtkMedVisAnalyticPhantomSource> sphere;
+    sphere->SetPhantomToSphere();
+    sphere->SetDimensions(41, 41, 41);
+    sphere->SetPhysicalSize(40, 40, 40);
+    sphere->SetCenter(20, 20, 20);
+    sphere->SetSphereRadius(10);
+    sphere->SetSphereShellWidth(8);
+    sphere->Update();
+    vtkNew<vtkGPUVolumeRayCastMapper> isoMapper;
+    isoMapper->SetInputData(sphere->GetOutput());
+    isoMapper->SetBlendModeToIsoSurface();
+    vtkNew<vtkVolumeProperty> isoProperty;
+    vtkNew<vtkColorTransferFunction> white;
+    white->AddRGBPoint(0, 1, 1, 1);
+    white->AddRGBPoint(1, 1, 1, 1);
+    vtkNew<vtkPiecewiseFunction> opaque;
+    opaque->AddPoint(0, 1);
+    opaque->AddPoint(1, 1);
+    isoProperty->SetColor(white);
+    isoProperty->SetScalarOpacity(opaque);
+    isoProperty->SetInterpolationTypeToLinear();
+    isoProperty->GetIsoSurfaceValues()->SetValue(0, 0.5);
+    vtkNew<vtkVolume> isoVolume;
+    isoVolume->SetMapper(isoMapper);
+    isoVolume->SetProperty(isoProperty);
+    renderer->RemoveAllViewProps();
+    renderer->AddVolume(isoVolume);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetFocalPoint(20, 20, 20);
+    camera->SetPosition(20 + 150 * 0.3 / 1.118, 20 + 150 * 0.4 / 1.118, 20 + 150 * 1.0 / 1.118);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetViewAngle(18);
+    camera->SetClippingRange(70, 230);
+    for (double step : { 1.0, 0.25 })
+    {
+      isoMapper->AutoAdjustSampleDistancesOff();
+      isoMapper->SetSampleDistance(static_cast<float>(step));
+      window->Render();
+      vtkSmartPointer<vtkImageData> depth = medvistest::CaptureDepth(window);
+      const double center[3] = { 20, 20, 20 };
+      const medvistest::SphereHitErrors e = medvistest::MeasureSphereHits(depth, camera, center,
+        medvistest::SphereIsoRadius(0.5, 1.0, 10.0, 8.0), 1.0);
+      char what[128];
+      std::snprintf(what, sizeof(what), "VTK GPU iso 0.5 on the sphere, step %.2f voxel (its depth buffer)", step);
+      if (e.Hits == 0)
+      {
+        // VTK 9.1 keeps the isosurface depth to itself: nothing reaches the window's z-buffer.
+        std::printf("%s: no isosurface depth in the z-buffer (%d pixels would hit)\n", what, e.Missing);
+      }
+      else
+      {
+        e.Print(what);
+      }
+      if (!reportFile.empty())
+      {
+        char line[256];
+        if (e.Hits == 0)
+          std::snprintf(line, sizeof(line), "- %s: VTK 9.1 writes no isosurface depth into the z-buffer (%d pixels would hit)\n",
+            what, e.Missing);
+        else
+          std::snprintf(line, sizeof(line), "- %s: %d hits, radial error max %.4f rms %.4f voxel, %d missing, %d extra\n",
+            what, e.Hits, e.MaxRadial, e.RMSRadial, e.Missing, e.Extra);
+        isoLines += line;
+      }
+    }
+    // The measuring chain itself (CaptureDepth + MeasureSphereHits) on a real z-buffer: a finely
+    // tessellated opaque sphere of the same radius must measure as the sphere.
+    vtkNew<vtkSphereSource> ball;
+    ball->SetCenter(20, 20, 20);
+    ball->SetRadius(medvistest::SphereIsoRadius(0.5, 1.0, 10.0, 8.0));
+    ball->SetThetaResolution(512);
+    ball->SetPhiResolution(512);
+    vtkNew<vtkPolyDataMapper> ballMapper;
+    ballMapper->SetInputConnection(ball->GetOutputPort());
+    vtkNew<vtkActor> ballActor;
+    ballActor->SetMapper(ballMapper);
+    renderer->RemoveAllViewProps();
+    renderer->AddActor(ballActor);
+    window->Render();
+    const double center[3] = { 20, 20, 20 };
+    const medvistest::SphereHitErrors mesh = medvistest::MeasureSphereHits(
+      medvistest::CaptureDepth(window), camera, center, ball->GetRadius(), 1.0);
+    mesh.Print("tessellated sphere through the z-buffer (checks the measuring chain)");
+    MEDVIS_CHECK_MSG(mesh.Hits > 3000 && mesh.MaxRadial < 0.01 && mesh.Missing == 0 && mesh.Extra == 0,
+      "the depth measuring chain is off: " << mesh.Hits << " hits, max radial " << mesh.MaxRadial);
+    if (!reportFile.empty())
+    {
+      char line[256];
+      std::snprintf(line, sizeof(line), "- the measuring chain on a real z-buffer (polygonal sphere, 512x512 facets): %d hits, radial max %.4f rms %.4f voxel\n",
+        mesh.Hits, mesh.MaxRadial, mesh.RMSRadial);
+      isoLines += line;
+    }
+    renderer->RemoveAllViewProps();
+  }
   window->Finalize();
   // Shading must not open a gap between VTK and the reference much beyond VTK's own floor.
   MEDVIS_CHECK_MSG(rows[1].RMSE <= rows[0].RMSE + 1.5 && rows[2].RMSE <= rows[0].RMSE + 1.5,
@@ -123,6 +226,7 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
         r.Max, r.Pixels);
       md << line;
     }
+    md << "\n" << isoLines;
   }
   std::printf("%d of %d check(s) failed\n", medvistest::Failures(), medvistest::Checks());
   return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

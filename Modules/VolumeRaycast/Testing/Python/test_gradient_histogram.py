@@ -119,3 +119,53 @@ def test_bad_input_is_an_error():
     hist.GetExecutive().AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
     hist.Update()
     assert errors
+
+
+def test_reference_drr_and_iso_from_python():
+    """The reference's new modes are reachable from Python: DRR_BLEND, MuWater, GetDepth."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkRenderer, vtkVolume
+
+    from medvis import vtkMedVisRaycastMapper, vtkMedVisReferenceRaycaster
+
+    box = vtkMedVisAnalyticPhantomSource()
+    box.SetPhantomToConstantBox()
+    box.SetDimensions(32, 32, 32)
+    box.SetPhysicalSize(31, 31, 31)
+    box.SetCenter(15.5, 15.5, 15.5)
+    box.SetValue(0.0)  # water
+    mapper = vtkMedVisRaycastMapper()
+    mapper.SetInputConnection(box.GetOutputPort())
+    mapper.SetBlendMode(vtkMedVisReferenceRaycaster.DRR_BLEND)
+    color, opacity = vtkColorTransferFunction(), vtkPiecewiseFunction()
+    color.AddRGBPoint(-1000, 0, 0, 0)
+    color.AddRGBPoint(1000, 1, 1, 1)
+    opacity.AddPoint(-1000, 1)
+    opacity.AddPoint(1000, 1)
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.GetProperty().SetColor(color)
+    volume.GetProperty().SetScalarOpacity(opacity)
+    renderer = vtkRenderer()
+    renderer.AddVolume(volume)
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(15.5, 15.5, 15.5)
+    camera.SetPosition(15.5, 15.5, 215.5)
+    camera.SetViewUp(0, 1, 0)
+    camera.ParallelProjectionOn()
+    camera.SetParallelScale(30)
+    camera.SetClippingRange(100, 300)
+    reference = vtkMedVisReferenceRaycaster()
+    reference.SetRenderer(renderer)
+    reference.SetVolume(volume)
+    reference.SetSize(41, 41)
+    reference.SetMuWater(0.02)
+    assert reference.Render()
+    rgba = vtk_to_numpy(reference.GetOutput().GetPointData().GetScalars()).reshape(41, 41, 4)
+    assert rgba[20, 20, 0] == pytest.approx(1.0 - math.exp(-0.02 * 31.0), abs=1e-6)
+    # Isosurface of the box's face value is never crossed inside: no depth anywhere.
+    mapper.SetBlendModeToIsoSurface()
+    volume.GetProperty().GetIsoSurfaceValues().SetValue(0, 0.5)
+    assert reference.Render()
+    depth = vtk_to_numpy(reference.GetDepth().GetPointData().GetScalars())
+    assert depth.shape == (41 * 41,) and (depth == 1.0).all()
