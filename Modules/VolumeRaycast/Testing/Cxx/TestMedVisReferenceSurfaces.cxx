@@ -709,14 +709,14 @@ void TestTransferFunction2D()
   t.Render();
   out = t.Reference->GetOutput();
   const double centre = Channel(out, 48, 48, 3);
-  // A ray through the interior only at |g| = 0 does not exist (the shell surrounds it), but a
-  // ray outside the sphere (corner) crosses only zero-gradient air: transparent.
+  // Every ray through the sphere crosses the shell twice (opaque enough); a ray outside it (a
+  // corner) crosses only zero-gradient air, which the table leaves transparent although a 1D
+  // function of the value alone could not tell air at the shell's foot from air far away.
   const double corner = Channel(out, 2, 2, 3);
   std::printf("2D TF boundary: centre alpha %.4f, corner alpha %.4f\n", centre, corner);
   MEDVIS_CHECK_MSG(centre > 0.5, "the boundary is not selected: centre alpha " << centre);
   CheckNear("2D TF boundary: zero-gradient air is transparent", corner, 0.0, 0.0);
-  // And the interior is hidden: the picture matches the shell alone. A ray through the centre
-  // crosses |g| > 0.5 y_max twice and nothing else; its alpha is below that of the 1D picture.
+  // The zero-gradient interior adds nothing: the centre ray stays translucent.
   MEDVIS_CHECK_MSG(centre < 1.0, "centre alpha " << centre);
 }
 

@@ -34,7 +34,7 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
   vtkNew<vtkRenderWindow> window;
   window->SetMultiSamples(0);
   window->SetOffScreenRendering(1);
-  window->SetSize(128, 128);
+  window->SetSize(100, 100);
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
 
@@ -109,7 +109,7 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
                 "footprint pixels, reference %.2f s\n",
       c.Name, rows.back().RMSE, rows.back().Max, rows.back().Pixels, reference->GetRenderTime());
     std::fflush(stdout);
-    MEDVIS_CHECK_MSG(rows.back().Pixels > 3000, c.Name << ": the picture is nearly empty");
+    MEDVIS_CHECK_MSG(rows.back().Pixels > 2000, c.Name << ": the picture is nearly empty");
   }
   // VTK's isosurface on the analytic sphere: what its depth buffer says about the hit positions
   // (informational; the same measurement the isosurface accuracy figure uses).
@@ -197,7 +197,7 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
     const medvistest::SphereHitErrors mesh = medvistest::MeasureSphereHits(
       medvistest::CaptureDepth(window), camera, center, ball->GetRadius(), 1.0);
     mesh.Print("tessellated sphere through the z-buffer (checks the measuring chain)");
-    MEDVIS_CHECK_MSG(mesh.Hits > 3000 && mesh.MaxRadial < 0.01 && mesh.Missing == 0 && mesh.Extra == 0,
+    MEDVIS_CHECK_MSG(mesh.Hits > 2000 && mesh.MaxRadial < 0.01 && mesh.Missing == 0 && mesh.Extra == 0,
       "the depth measuring chain is off: " << mesh.Hits << " hits, max radial " << mesh.MaxRadial);
     if (!reportFile.empty())
     {
@@ -216,7 +216,7 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
   {
     std::ofstream md(reportFile);
     md << "# VTK's GPU mapper with shading against the reference\n\n"
-       << "Head phantom 64^3, 128x128, VTK at 1/8 voxel, reference at 8 steps/voxel, VTK's "
+       << "Head phantom 64^3, 100x100, VTK at 1/8 voxel, reference at 8 steps/voxel, VTK's "
           "automatic headlight; errors in 8-bit steps over the footprint (Mesa llvmpipe).\n\n"
        << "| scene | RMSE | max | pixels |\n|---|---|---|---|\n";
     for (const Row& r : rows)
