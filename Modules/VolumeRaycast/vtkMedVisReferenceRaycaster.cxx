@@ -252,7 +252,8 @@ struct Field
     mx = -Inf;
     for (int c = 0; c < 8; ++c)
     {
-      const double v = this->At((c & 1) ? i1[0] : i0[0], (c & 2) ? i1[1] : i0[1], (c & 4) ? i1[2] : i0[2]);
+      const double v =
+        this->At((c & 1) ? i1[0] : i0[0], (c & 2) ? i1[1] : i0[1], (c & 4) ? i1[2] : i0[2]);
       if (std::isfinite(v))
       {
         mn = std::min(mn, v);
@@ -409,7 +410,8 @@ public:
     const double u = (x - this->X0) / (this->X1 - this->X0) * (TableSize - 1);
     const int i = std::min(TableSize - 2, static_cast<int>(u));
     const double f = u - i;
-    return std::min(1.0, std::max(0.0, this->Values[i] + f * (this->Values[i + 1] - this->Values[i])));
+    const double v = this->Values[i] + f * (this->Values[i + 1] - this->Values[i]);
+    return std::min(1.0, std::max(0.0, v));
   }
 
 private:
@@ -469,7 +471,8 @@ struct Table2D
     axis(y, this->Ny, y0, y1, wy);
     for (int k = 0; k < 4; ++k)
     {
-      auto at = [&](int i, int j) { return this->RGBA[4 * (static_cast<size_t>(j) * this->Nx + i) + k]; };
+      auto at = [&](int i, int j)
+      { return this->RGBA[4 * (static_cast<size_t>(j) * this->Nx + i) + k]; };
       const double b = at(x0, y0) * (1.0 - wx) + at(x1, y0) * wx;
       const double t = at(x0, y1) * (1.0 - wx) + at(x1, y1) * wx;
       out[k] = b * (1.0 - wy) + t * wy;
@@ -587,7 +590,8 @@ bool vtkMedVisReferenceRaycaster::Render()
   double gradientAxisMax = 1.0;
   double spacing[3];
   image->GetSpacing(spacing);
-  const double avgSpacing = (std::abs(spacing[0]) + std::abs(spacing[1]) + std::abs(spacing[2])) / 3.0;
+  const double avgSpacing =
+    (std::abs(spacing[0]) + std::abs(spacing[1]) + std::abs(spacing[2])) / 3.0;
   if (twoD)
   {
     if (!table2D.SetUp(property->GetTransferFunction2D(0)))
@@ -998,7 +1002,8 @@ bool vtkMedVisReferenceRaycaster::Render()
               for (double s = s0; s < s1;)
               {
                 const double next = std::min(s + ds, s1);
-                integral += muOf(field.Sample(origin + 0.5 * (s + next) * dir)) * (next - s) * worldPerS;
+                const double mu = muOf(field.Sample(origin + 0.5 * (s + next) * dir));
+                integral += mu * (next - s) * worldPerS;
                 s = next;
               }
             }

@@ -85,9 +85,10 @@
  * per-average-spacing gradient units). Shading applies on the table's colour; the 1D gradient
  * opacity does not apply (the table holds it). No space leaping in this mode.
  *
- * Clip planes with shading (composite): with CutFaceShading on, samples within CutFaceThickness voxels
- * (index units along the ray) after a cut face are shaded with the plane's normal (facing the
- * eye) instead of the data gradient, so that a cut shows a flat lit face.
+ * Clip planes with shading (composite): with CutFaceShading on, samples within
+ * CutFaceThickness voxels (index units along the ray) after a cut face are shaded with the
+ * plane's normal (facing the eye) instead of the data gradient, so that a cut shows a flat lit
+ * face.
  *
  * Not modelled (yet): cropping, opaque scene geometry, multi-component data, label maps:
  * Render() refuses what the mapper refuses.

@@ -121,9 +121,8 @@ inline SphereHitErrors MeasureSphereHits(vtkImageData* depth, vtkCamera* camera,
       }
       double p[3];
       unproject(nx, ny, 2.0 * zValue - 1.0, p);
-      const double r =
-        std::sqrt((p[0] - center[0]) * (p[0] - center[0]) + (p[1] - center[1]) * (p[1] - center[1]) +
-          (p[2] - center[2]) * (p[2] - center[2]));
+      const double r = std::sqrt((p[0] - center[0]) * (p[0] - center[0]) +
+        (p[1] - center[1]) * (p[1] - center[1]) + (p[2] - center[2]) * (p[2] - center[2]));
       const double radial = (r - radius) / voxelSize;
       e.MaxRadial = std::max(e.MaxRadial, std::abs(radial));
       sumRadial2 += radial * radial;
