@@ -42,10 +42,11 @@ uniform sampler1D in_visiblePrefix;
 #define MEDVIS_TABLE_LAST 4095
 #endif
 #endif
-#if defined(MEDVIS_SHADE) || defined(MEDVIS_GRADIENT_OPACITY) || defined(MEDVIS_BLEND_IsoSurface)
+#if defined(MEDVIS_SHADE) || defined(MEDVIS_GRADIENT_OPACITY) || defined(MEDVIS_BLEND_IsoSurface) || defined(MEDVIS_TF2D)
 #define MEDVIS_GRADIENT 1
 // On-the-fly gradients (no gradient volume): central differences of the interpolated field one
-// voxel away along each index axis, in data units per world unit.
+// voxel away along each index axis, in data units per world unit (vtkMedVisShading.h defines
+// them; the reference raycaster computes the same in double).
 uniform vec3 in_texelSize;           // one voxel along each axis, in texture units
 uniform mat3 in_indexToWorldNormal;  // index-space gradient -> world-space gradient
 uniform float in_valueScale;         // texture sample -> data value (without the offset)
@@ -56,7 +57,8 @@ uniform float in_valueScale;         // texture sample -> data value (without th
 uniform vec3 in_lightToward[MEDVIS_LIGHTS];
 uniform vec3 in_lightPosition[MEDVIS_LIGHTS];
 uniform vec3 in_lightAttenuation[MEDVIS_LIGHTS];
-uniform vec3 in_lightConeExponentPositional[MEDVIS_LIGHTS]; // cos(cone angle), exponent, positional
+// cos(cone angle) (-2: no cone), exponent, kind (0 directional, 1 positional, 2 headlight)
+uniform vec3 in_lightConeExponentPositional[MEDVIS_LIGHTS];
 uniform vec3 in_lightDiffuse[MEDVIS_LIGHTS];
 uniform vec3 in_lightSpecular[MEDVIS_LIGHTS];
 uniform vec4 in_material;            // ambient, diffuse, specular, specular power
@@ -66,6 +68,19 @@ uniform mat4 in_textureToWorld;      // sample position for positional lights an
 #ifdef MEDVIS_GRADIENT_OPACITY
 uniform sampler1D in_gradientOpacity; // opacity factor over |gradient| in [0, in_gradientRange]
 uniform float in_gradientRange;
+uniform float in_gradientScale;       // functions' range / window width: |g| in function units
+#endif
+#ifdef MEDVIS_TF2D
+// 2D transfer function over (value, |gradient|): x = t over the window (or the data's range),
+// y = |g| / in_tf2dGradientMax, texel centres, bilinear, clamped (vtkMedVisReferenceRaycaster).
+uniform sampler2D in_tf2d;
+uniform float in_tf2dGradientMax;
+uniform vec4 in_tf2dMap; // (x scale, y scale, x offset, y offset): [0,1]^2 -> texel centres
+#endif
+#ifdef MEDVIS_BLEND_DRR
+// Digitally reconstructed radiograph: mu = muWater * max(0, 1 + HU / 1000) per world unit, with
+// a window set only values >= lo attenuating and values above hi attenuating as hi.
+uniform vec4 in_drr; // muWater, lo, hi (data values), 1 when a window is set
 #endif
 #ifdef MEDVIS_BLEND_IsoSurface
 uniform float in_isoT[MEDVIS_ISO_COUNT]; // the property's iso values, window-normalised
@@ -150,39 +165,47 @@ vec4 classify(float t)
 }
 
 #ifdef MEDVIS_GRADIENT
-// World-space gradient of the data value at texture position p. Near a face the outer sample is
-// clamped to the face (clamp-to-edge), which halves the difference there, as in VTK.
+// World-space gradient of the data value at texture position p: per axis, the difference over
+// +-1 voxel divided by the distance actually spanned, the outer point clamped to the face's texel
+// centres (one-sided at the faces, so a linear field has its exact gradient everywhere).
 vec3 gradientAt(vec3 p)
 {
-  vec3 dx = vec3(in_texelSize.x, 0.0, 0.0);
-  vec3 dy = vec3(0.0, in_texelSize.y, 0.0);
-  vec3 dz = vec3(0.0, 0.0, in_texelSize.z);
-  vec3 g = vec3(texture(in_volume, p + dx).r - texture(in_volume, p - dx).r,
-    texture(in_volume, p + dy).r - texture(in_volume, p - dy).r,
-    texture(in_volume, p + dz).r - texture(in_volume, p - dz).r);
-  g = in_indexToWorldNormal * (0.5 * in_valueScale * g);
+  vec3 g;
+  for (int a = 0; a < 3; ++a)
+  {
+    vec3 plus = p;
+    vec3 minus = p;
+    plus[a] = min(p[a] + in_texelSize[a], in_boxMax[a]);
+    minus[a] = max(p[a] - in_texelSize[a], in_boxMin[a]);
+    float span = (plus[a] - minus[a]) / in_texelSize[a]; // in voxels
+    g[a] = span > 0.0
+      ? (texture(in_volume, plus).r - texture(in_volume, minus).r) / span
+      : 0.0;
+  }
+  g = in_indexToWorldNormal * (in_valueScale * g);
   // A NaN neighbour (float data) gives no usable direction: shade as flat.
   return any(isnan(g)) ? vec3(0.0) : g;
 }
 #endif
 
 #ifdef MEDVIS_SHADE
-// VTK's Blinn-Phong model summed over the renderer's lights: Ka * colour + Kd * diffuse * colour
-// + Ks * specular, two-sided when the renderer says so (VTK's default). The ambient term is the
-// sample's colour scaled by Ka, as VTK's headlight path does (its scene-light path would use the
-// lights' ambient colours, black by default). `toEye` points from the sample to the eye.
+// The lighting model of vtkMedVisShading.h: Blinn-Phong summed over the renderer's lights,
+//   clamp(Ka c + sum att (Kd D (n.l)+ c + Ks S ((n.h)+)^p), 0, 1), n = -g/|g|,
+// (x)+ = |x| with two-sided lighting (VTK's default), max(x, 0) otherwise; a headlight shines
+// along each ray. With VTK's default headlight this is what VTK's own mapper computes.
+// `toEye` points from the sample to the eye.
 vec3 shade(vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
 {
   float len = length(gradient);
-  vec3 n = len > 0.0 ? gradient / len : vec3(0.0);
+  vec3 n = len > 0.0 ? -gradient / len : vec3(0.0);
   vec3 posWorld = (in_textureToWorld * vec4(p, 1.0)).xyz;
   vec3 diffuse = vec3(0.0);
   vec3 specular = vec3(0.0);
   for (int i = 0; i < MEDVIS_LIGHTS; ++i)
   {
-    vec3 l = in_lightToward[i];
+    vec3 l = in_lightConeExponentPositional[i].z > 1.5 ? toEye : in_lightToward[i];
     float attenuation = 1.0;
-    if (in_lightConeExponentPositional[i].z > 0.5)
+    if (in_lightConeExponentPositional[i].z > 0.5 && in_lightConeExponentPositional[i].z < 1.5)
     {
       vec3 d = in_lightPosition[i] - posWorld;
       float dist = length(d);
@@ -202,17 +225,23 @@ vec3 shade(vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
     float nDotL = dot(n, l);
     vec3 h = normalize(l + toEye);
     float nDotH = dot(n, h);
+    bool lit = true;
     if (in_twoSidedLighting != 0)
     {
       nDotL = abs(nDotL);
       nDotH = abs(nDotH);
     }
+    else
+    {
+      lit = nDotL > 0.0;
+    }
     diffuse += attenuation * max(nDotL, 0.0) * in_lightDiffuse[i];
-    specular += (nDotL > 0.0 && nDotH > 0.0)
+    specular += (lit && nDotH > 0.0)
       ? attenuation * pow(nDotH, in_material.w) * in_lightSpecular[i]
       : vec3(0.0);
   }
-  return in_material.x * rgb + in_material.y * diffuse * rgb + in_material.z * specular;
+  return clamp(in_material.x * rgb + in_material.y * diffuse * rgb + in_material.z * specular,
+    0.0, 1.0);
 }
 #endif
 
@@ -419,14 +448,28 @@ void main()
 #endif
     vec3 p = origin + s * dir;
     float t = sampleT(p);
+#ifdef MEDVIS_TF2D
+    vec3 g = gradientAt(p);
+    vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0)
+                              : texture(in_tf2d, vec2(t, length(g) / in_tf2dGradientMax) *
+                                  in_tf2dMap.xy + in_tf2dMap.zw);
+#ifdef MEDVIS_SHADE
+    if (c.a > 0.0)
+    {
+      c.rgb = shade(c.rgb, g, p, toEye);
+    }
+#endif
+#else
     vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0) : classify(t);
-#ifdef MEDVIS_GRADIENT
+#endif
+#if defined(MEDVIS_GRADIENT) && !defined(MEDVIS_TF2D)
     if (c.a > 0.0)
     {
       // The gradient only where the sample is visible at all.
       vec3 g = gradientAt(p);
 #ifdef MEDVIS_GRADIENT_OPACITY
-      c.a *= texture(in_gradientOpacity, clamp(length(g) / in_gradientRange, 0.0, 1.0)).r;
+      c.a *= texture(in_gradientOpacity,
+        clamp(length(g) * in_gradientScale / in_gradientRange, 0.0, 1.0)).r;
 #endif
 #ifdef MEDVIS_SHADE
       c.rgb = shade(c.rgb, g, p, toEye);
@@ -617,6 +660,58 @@ void main()
   }
   gl_FragData[0] = vec4(vec3(clamp(sum, 0.0, 1.0)), 1.0);
 
+#elif defined(MEDVIS_BLEND_DRR)
+  // tau = integral of mu ds (trapezoidal rule over the same samples as composite), grey
+  // 1 - exp(-tau): white where the attenuation is high, as on a radiograph. Bricks where mu is
+  // zero throughout (air, or below the window) are leapt.
+  float tau = 0.0;
+  float width = in_drr.z - in_drr.y;
+  for (int k = 0; k < segmentCount; ++k)
+  {
+  float sStart = segments[k].x;
+  float sEnd = segments[k].y;
+  float brickEnd = -3.4e38;
+  for (int i = 0; i <= in_maxSteps; ++i)
+  {
+    float s = sampleAt(i, sStart, sEnd, ds, jitter);
+#ifdef MEDVIS_BRICKS
+    if (s > brickEnd)
+    {
+      float sExit;
+      vec2 tr = brickRangeT(brickAt(s, sExit));
+      float vMax = in_drr.y + tr.y * width;
+      bool zero = !(tr.x <= tr.y) || (in_drr.w > 0.5 && tr.y < 0.0) || vMax <= -1000.0;
+      if (zero)
+      {
+        if (sExit >= sEnd)
+        {
+          break;
+        }
+        i = firstIndexAfter(sExit, sStart, ds, jitter, i + 1) - 1;
+        continue;
+      }
+      brickEnd = sExit;
+    }
+#endif
+    float t = sampleT(origin + s * dir);
+    float v = in_drr.y + t * width; // data value (HU)
+    float mu = 0.0;
+    if (!MEDVIS_IS_NAN(t) && !(in_drr.w > 0.5 && t < 0.0))
+    {
+      mu = in_drr.x * max(0.0, 1.0 + (in_drr.w > 0.5 ? min(v, in_drr.z) : v) / 1000.0);
+    }
+    float sPrev = sampleAt(i - 1, sStart, sEnd, ds, jitter);
+    float sNext = sampleAt(i + 1, sStart, sEnd, ds, jitter);
+    tau += mu * 0.5 * (sNext - sPrev) * worldPerS;
+    if (s >= sEnd)
+    {
+      break;
+    }
+  }
+  }
+  float a = 1.0 - exp(-tau);
+  gl_FragData[0] = vec4(a, a, a, a);
+
 #elif defined(MEDVIS_BLEND_IsoSurface)
   // Surfaces where the interpolated value crosses one of the iso values: the crossing is
   // bracketed by two samples, then refined on the interpolated field (false position with
@@ -705,8 +800,13 @@ void main()
     {
       vec3 hit = origin + best * dir;
       vec4 c = classify(in_isoT[bestIso]);
+      vec3 g = gradientAt(hit);
+#ifdef MEDVIS_GRADIENT_OPACITY
+      c.a *= texture(in_gradientOpacity,
+        clamp(length(g) * in_gradientScale / in_gradientRange, 0.0, 1.0)).r;
+#endif
 #ifdef MEDVIS_SHADE
-      c.rgb = shade(c.rgb, gradientAt(hit), hit, toEye);
+      c.rgb = shade(c.rgb, g, hit, toEye);
 #endif
       if (c.a > 0.0)
       {

@@ -164,6 +164,8 @@ const char* BlendModeName(int mode)
       return "IsoSurface";
     case vtkVolumeMapper::SLICE_BLEND:
       return "Slice";
+    case vtkMedVisRaycastMapper::DRR_BLEND:
+      return "DRR";
     default:
       return "Unknown";
   }
@@ -243,6 +245,12 @@ public:
   vtkMTimeType GradientOpacityMTime = 0;
   double GradientRange = 1.0;
 
+  // The 2D transfer function's RGBA table, re-uploaded when the image changes.
+  vtkSmartPointer<vtkTextureObject> Table2DTexture;
+  void* Table2DImage = nullptr;
+  vtkMTimeType Table2DMTime = 0;
+  vtkIdType Table2DBytes = 0;
+
   void ReleaseAll(vtkWindow* window)
   {
     if (this->VolumeTexture)
@@ -277,6 +285,13 @@ public:
     {
       this->GradientOpacityTexture->ReleaseGraphicsResources(window);
     }
+    if (this->Table2DTexture)
+    {
+      this->Table2DTexture->ReleaseGraphicsResources(window);
+    }
+    this->Table2DTexture = nullptr;
+    this->Table2DImage = nullptr;
+    this->Table2DBytes = 0;
     this->GradientOpacityTexture = nullptr;
     this->GradientOpacityFunction = nullptr;
     if (this->TimerQuery)
@@ -319,6 +334,7 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , EarlyRayTerminationThreshold(0.998)
   , EmptySpaceSkipping(1)
   , BrickSize(8)
+  , MuWater(0.02)
   , UseJittering(0)
   , MaximumInteractiveSampleDistanceFactor(4.0)
   , LastSampleDistanceFactor(1.0)
@@ -537,6 +553,10 @@ vtkIdType vtkMedVisRaycastMapper::GetGPUMemoryBytes() const
   {
     bytes += static_cast<vtkIdType>(GradientOpacitySize) * sizeof(float);
   }
+  if (this->Internals->Table2DTexture && this->Internals->Table2DTexture->GetHandle())
+  {
+    bytes += this->Internals->Table2DBytes;
+  }
   return bytes;
 }
 
@@ -553,7 +573,8 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
   for (vtkTextureObject* tex : { this->Internals->VolumeTexture.Get(),
          this->Internals->TableTexture.Get(), this->Internals->DepthTexture.Get(),
          this->Internals->PlaneTexture.Get(), this->Internals->BrickTexture.Get(),
-         this->Internals->PrefixTexture.Get(), this->Internals->GradientOpacityTexture.Get() })
+         this->Internals->PrefixTexture.Get(), this->Internals->GradientOpacityTexture.Get(),
+         this->Internals->Table2DTexture.Get() })
   {
     if (tex && tex->GetHandle())
     {
@@ -775,10 +796,11 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int blendMode = this->BlendMode;
   if (blendMode != COMPOSITE_BLEND && blendMode != MAXIMUM_INTENSITY_BLEND &&
     blendMode != MINIMUM_INTENSITY_BLEND && blendMode != AVERAGE_INTENSITY_BLEND &&
-    blendMode != ADDITIVE_BLEND && blendMode != ISOSURFACE_BLEND)
+    blendMode != ADDITIVE_BLEND && blendMode != ISOSURFACE_BLEND && blendMode != DRR_BLEND)
   {
     fail(std::string("Blend mode ") + BlendModeName(blendMode) +
-      " is not supported yet: use composite, maximum, minimum, average, additive or isosurface.");
+      " is not supported yet: use composite, maximum, minimum, average, additive, isosurface "
+      "or DRR.");
     return;
   }
   std::vector<double> isoValues;
@@ -799,17 +821,32 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       return;
     }
   }
-  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  // 2D transfer functions (value x |gradient|) drive composite blending; other modes use the
+  // 1D functions, as the reference raycaster does.
+  const bool twoD = blendMode == COMPOSITE_BLEND &&
+    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  vtkImageData* table2D = twoD ? property->GetTransferFunction2D(0) : nullptr;
+  if (twoD)
   {
-    fail("2D transfer functions (TF_2D) are not supported yet: use the 1D colour and opacity.");
-    return;
+    int tdims[3] = { 0, 0, 0 };
+    if (table2D)
+    {
+      table2D->GetDimensions(tdims);
+    }
+    vtkDataArray* t2 = table2D ? table2D->GetPointData()->GetScalars() : nullptr;
+    if (!t2 || t2->GetDataType() != VTK_FLOAT || t2->GetNumberOfComponents() != 4 ||
+      tdims[0] < 1 || tdims[1] < 1 || tdims[2] != 1)
+    {
+      fail("The 2D transfer function (TF_2D) must be a float RGBA vtkImageData of nx x ny x 1.");
+      return;
+    }
   }
   // Shading and gradient opacity apply where VTK applies them: shading to composite and
   // isosurface blending, gradient opacity to composite (projections ignore both, as VTK's do).
   const bool shade =
     property->GetShade(0) && (blendMode == COMPOSITE_BLEND || blendMode == ISOSURFACE_BLEND);
-  const bool gradientOpacity = blendMode == COMPOSITE_BLEND && property->HasGradientOpacity(0) &&
-    !property->GetDisableGradientOpacity(0);
+  const bool gradientOpacity = (blendMode == COMPOSITE_BLEND || blendMode == ISOSURFACE_BLEND) &&
+    !twoD && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0);
   if (this->Cropping)
   {
     fail("Cropping is not supported yet: turn it off (clip planes do the same and more).");
@@ -931,7 +968,8 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // ---- Brick grid: once per volume upload (and brick size), never for a window or TF change ---
-  bool skipping = this->EmptySpaceSkipping != 0;
+  // (A 2D transfer function's visibility depends on the gradient too: no leaping there.)
+  bool skipping = this->EmptySpaceSkipping != 0 && !twoD;
   if (skipping &&
     (!in.BrickTexture || !in.BrickTexture->GetHandle() ||
       in.BricksForUpload != this->VolumeUploadCount || in.Bricks.BrickSize != this->BrickSize))
@@ -1058,6 +1096,35 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!in.PrefixValid && (blendMode == COMPOSITE_BLEND || blendMode == ADDITIVE_BLEND))
   {
     skipping = false; // no visibility prefix to decide with
+  }
+
+  // ---- 2D transfer function table: uploaded when the image changes ------------------------
+  if (twoD &&
+    (!in.Table2DTexture || !in.Table2DTexture->GetHandle() || in.Table2DImage != table2D ||
+      in.Table2DMTime != table2D->GetMTime()))
+  {
+    int tdims[3];
+    table2D->GetDimensions(tdims);
+    if (!in.Table2DTexture)
+    {
+      in.Table2DTexture = vtkSmartPointer<vtkTextureObject>::New();
+      in.Table2DTexture->SetContext(renWin);
+    }
+    in.Table2DTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.Table2DTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.Table2DTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.Table2DTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    in.Table2DTexture->SetInternalFormat(GL_RGBA32F);
+    if (!in.Table2DTexture->Create2DFromRaw(tdims[0], tdims[1], 4, VTK_FLOAT,
+          table2D->GetPointData()->GetScalars()->GetVoidPointer(0)))
+    {
+      fail("Uploading the 2D transfer function (TF_2D) failed.");
+      return;
+    }
+    in.Table2DImage = table2D;
+    in.Table2DMTime = table2D->GetMTime();
+    in.Table2DBytes = static_cast<vtkIdType>(tdims[0]) * tdims[1] * 4 * sizeof(float);
+    ++this->TransferFunctionUploadCount;
   }
 
   // ---- Gradient-opacity table: rebuilt when the function changes ---------------------------
@@ -1224,6 +1291,14 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Window: sample -> t in [0, 1] over the window, computed in double.
   double window[2];
   this->GetWindow(window);
+  if (twoD && !this->WindowIsSet)
+  {
+    // The 2D table's value axis spans the data's finite range when no window is set (VTK's).
+    double range[2];
+    scalars->GetFiniteRange(range, 0);
+    window[0] = range[0];
+    window[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+  }
   const double width = window[1] - window[0];
   const float valueToT[3] = { static_cast<float>(in.Encoding.Scale),
     static_cast<float>(in.Encoding.Offset - window[0]), static_cast<float>(1.0 / width) };
@@ -1298,6 +1373,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         continue;
       }
       LightData d{};
+      d.ConeExponentPositional[2] = light->LightTypeIsHeadlight() ? 2.f : 0.f;
       double pos[3], focal[3];
       light->GetTransformedPosition(pos);
       light->GetTransformedFocalPoint(focal);
@@ -1316,12 +1392,27 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       d.ConeExponentPositional[0] =
         cone < 90.0 ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(cone))) : -2.f;
       d.ConeExponentPositional[1] = static_cast<float>(light->GetExponent());
-      d.ConeExponentPositional[2] = light->GetPositional() ? 1.f : 0.f;
+      if (!light->LightTypeIsHeadlight())
+      {
+        d.ConeExponentPositional[2] = light->GetPositional() ? 1.f : 0.f;
+      }
       lights.push_back(d);
     }
     if (lights.empty())
     {
-      lights.push_back(LightData{}); // no light on: the ambient term alone
+      // No light on: what vtkRenderer would create (a white headlight of intensity 1), or,
+      // without automatic light creation, no light at all (the ambient term alone).
+      LightData d{};
+      if (ren->GetAutomaticLightCreation())
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          d.Diffuse[c] = d.Specular[c] = 1.f;
+        }
+        d.ConeExponentPositional[0] = -2.f;
+        d.ConeExponentPositional[2] = 2.f;
+      }
+      lights.push_back(d);
     }
     defines << "#define MEDVIS_SHADE 1\n#define MEDVIS_LIGHTS " << lights.size() << "\n";
   }
@@ -1332,6 +1423,10 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (blendMode == ISOSURFACE_BLEND)
   {
     defines << "#define MEDVIS_ISO_COUNT " << isoValues.size() << "\n";
+  }
+  if (twoD)
+  {
+    defines << "#define MEDVIS_TF2D 1\n";
   }
   const std::string key = defines.str();
   auto found = in.Programs.find(key);
@@ -1422,7 +1517,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const bool usePrefix =
     skipping && (blendMode == COMPOSITE_BLEND || blendMode == ADDITIVE_BLEND);
-  if (shade || gradientOpacity || blendMode == ISOSURFACE_BLEND)
+  if (shade || gradientOpacity || twoD || blendMode == ISOSURFACE_BLEND)
   {
     const float texel[3] = { 1.f / dims[0], 1.f / dims[1], 1.f / dims[2] };
     program->SetUniform3f("in_texelSize", texel);
@@ -1468,6 +1563,32 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.GradientOpacityTexture->Activate();
     program->SetUniformi("in_gradientOpacity", in.GradientOpacityTexture->GetTextureUnit());
     program->SetUniformf("in_gradientRange", static_cast<float>(in.GradientRange));
+    // |g| in the functions' units: stretched by the window as the values are.
+    program->SetUniformf("in_gradientScale",
+      static_cast<float>((in.TableRange[1] - in.TableRange[0]) / width));
+  }
+  if (twoD)
+  {
+    in.Table2DTexture->Activate();
+    program->SetUniformi("in_tf2d", in.Table2DTexture->GetTextureUnit());
+    double spacing[3];
+    image->GetSpacing(spacing);
+    const double avgSpacing =
+      (std::abs(spacing[0]) + std::abs(spacing[1]) + std::abs(spacing[2])) / 3.0;
+    program->SetUniformf("in_tf2dGradientMax",
+      static_cast<float>(0.25 * width / (avgSpacing > 0.0 ? avgSpacing : 1.0)));
+    int tdims[3];
+    table2D->GetDimensions(tdims);
+    const float map[4] = { static_cast<float>((tdims[0] - 1.0) / tdims[0]),
+      static_cast<float>((tdims[1] - 1.0) / tdims[1]), static_cast<float>(0.5 / tdims[0]),
+      static_cast<float>(0.5 / tdims[1]) };
+    program->SetUniform4f("in_tf2dMap", map);
+  }
+  if (blendMode == DRR_BLEND)
+  {
+    const float drr[4] = { static_cast<float>(this->MuWater), static_cast<float>(window[0]),
+      static_cast<float>(window[1]), this->WindowIsSet ? 1.f : 0.f };
+    program->SetUniform4f("in_drr", drr);
   }
   if (blendMode == ISOSURFACE_BLEND)
   {
@@ -1629,6 +1750,10 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     in.GradientOpacityTexture->Deactivate();
   }
+  if (twoD)
+  {
+    in.Table2DTexture->Deactivate();
+  }
   vtkOpenGLCheckErrorMacro("failed after raycasting the volume");
   in.LastReportedProblem.clear();
   this->LastRenderDrew = true;
@@ -1646,6 +1771,7 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyRayTerminationThreshold: " << this->EarlyRayTerminationThreshold << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "BrickSize: " << this->BrickSize << "\n";
+  os << indent << "MuWater: " << this->MuWater << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "MaximumInteractiveSampleDistanceFactor: "
      << this->MaximumInteractiveSampleDistanceFactor << "\n";

@@ -110,6 +110,28 @@ public:
   vtkGetMacro(EarlyRayTerminationThreshold, double);
   ///@}
 
+  /**
+   * Blend modes beyond VTK's: DRR_BLEND renders a digitally reconstructed radiograph (the same
+   * value as vtkMedVisReferenceRaycaster::DRR_BLEND). SetBlendMode(DRR_BLEND) or
+   * SetBlendModeToDRR().
+   */
+  enum
+  {
+    DRR_BLEND = 32
+  };
+  void SetBlendModeToDRR() { this->SetBlendMode(DRR_BLEND); }
+
+  ///@{
+  /**
+   * DRR: the pixel is 1 - exp(-integral of mu ds), white where the attenuation is high, with
+   * mu = MuWater * max(0, 1 + v / 1000) for a value v in HU, per world unit (default 0.02 per mm,
+   * water at about 70 keV). With a window set, values below its lower bound do not attenuate
+   * and values above its upper bound attenuate as the upper bound (a bone or soft-tissue DRR).
+   */
+  vtkSetClampMacro(MuWater, double, 0.0, 1e6);
+  vtkGetMacro(MuWater, double);
+  ///@}
+
   ///@{
   /**
    * Empty-space skipping (default on). A min/max grid of BrickSize^3-voxel bricks (default 8),
@@ -284,6 +306,7 @@ protected:
   double EarlyRayTerminationThreshold;
   vtkTypeBool EmptySpaceSkipping;
   int BrickSize;
+  double MuWater;
   vtkTypeBool UseJittering;
   double MaximumInteractiveSampleDistanceFactor;
   double LastSampleDistanceFactor;

@@ -658,7 +658,8 @@ bool vtkMedVisReferenceRaycaster::Render()
   // attenuate as hi.
   const double drrLo = windowSet ? classification.Window[0] : -Inf;
   const double drrHi = windowSet ? classification.Window[1] : Inf;
-  const double muWater = this->MuWater;
+  // The mapper's setting when the settings come from one (the reference's own otherwise).
+  const double muWater = settings ? settings->GetMuWater() : this->MuWater;
   auto muOf = [&](double v)
   {
     if (std::isnan(v) || v < drrLo)

@@ -10,6 +10,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastClipping.cxx
   TestMedVisRaycastSkipping.cxx
   TestMedVisRaycastSurfaces.cxx
+  TestMedVisSurfacesReference.cxx
   TestMedVisRaycastLifetime.cxx
   TestMedVisStress.cxx
   TestMedVisReferenceRaycaster.cxx
@@ -96,7 +97,8 @@ medvis_scene_test(TestMedVisAbsentBaselineFileFails composite BASELINE DoesNotEx
 
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
-    TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
+    TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisSurfacesReference
+    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()

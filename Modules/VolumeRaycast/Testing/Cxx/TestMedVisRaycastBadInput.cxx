@@ -54,11 +54,12 @@ int TestMedVisRaycastBadInput(int, char*[])
   auto expectError = [&](const char* name, const char* keyword,
                        const std::function<void(vtkMedVisRaycastMapper*)>& setup)
   {
-    // The 2D-function case needs a property in TF_2D mode; all others use the plain one.
+    // The 2D-function case needs a property in TF_2D mode with a table VTK 9.1 accepts but that
+    // is not a 2D table (8 x 8 x 2); all others use the plain one.
     vtkNew<vtkVolumeProperty> twoD;
     twoD->DeepCopy(property);
     vtkNew<vtkImageData> table;
-    table->SetDimensions(8, 8, 1);
+    table->SetDimensions(8, 8, 2);
     table->AllocateScalars(VTK_FLOAT, 4);
     twoD->SetTransferFunction2D(table);
     const bool use2D = std::string(keyword) == "TF_2D";
@@ -198,7 +199,7 @@ int TestMedVisRaycastBadInput(int, char*[])
       m->CroppingOn();
     });
 
-  expectError("2D transfer function", "TF_2D",
+  expectError("2D transfer function 8x8x2", "TF_2D",
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR)); });
 
   // ---- Shading is supported: drawn with it, and with no warning or error -----------------
