@@ -1,14 +1,16 @@
 // Benchmark (not a test): run time against error, vtkMedVisRaycastMapper side by side with
 // vtkGPUVolumeRayCastMapper and vtkFixedPointVolumeRayCastMapper (bench/perf.sh runs it).
 //
-//   perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu --mode composite|mip|minip
+//   perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu
+//        --mode composite|shaded|iso|mip|minip
 //        [--steps 0.5,1,2] [--frames N] [--size W] [--ref-size W] [--ref-cache DIR]
 //        [--window-latency N] [--no-skipping]
 //
 // Scenes: phantom128 (128^3), phantom256 (256^3), phantom512x128, phantom512x256, phantom512x460
 // (the seed paper's sizes: the CT head phantom converted to bytes, (HU + 1000) / 8), and ct (the
 // real 512x512x269 16-bit whole-body CT in DIR/ct-wholebody-tcga-thca, read with our reader).
-// Properties: composite with a CT bone look, MIP with a grey ramp, MinIP with a grey ramp over a
+// Properties: composite with a CT bone look, shaded: the same lit by the headlight, iso: an
+// opaque shaded bone isosurface at 300 HU, MIP with a grey ramp, MinIP with a grey ramp over a
 // 20%-thick coronal slab (two clip planes: MinIP of a whole volume surrounded by air is air).
 // Every function spans the data range end to end, where VTK's tables and ours coincide, and no
 // mapper uses our window, so all three classify the same way.
@@ -25,6 +27,7 @@
 // Output: one CSV line per step on stdout (header with --header), diagnostics on stderr.
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkImageData.h"
@@ -163,7 +166,7 @@ void MakeProperty(const Options& o, double hu0, double perHU, const double range
     double HU, R, G, B, A;
   };
   std::vector<Point> points;
-  if (o.Mode == "composite")
+  if (o.Mode == "composite" || o.Mode == "shaded" || o.Mode == "iso")
   {
     // Bone: soft tissue invisible, cancellous bone faint and warm, cortical bone ivory.
     points = { { 120, 0.55, 0.25, 0.15, 0.0 }, { 250, 0.85, 0.55, 0.35, 0.12 },
@@ -204,6 +207,23 @@ void MakeProperty(const Options& o, double hu0, double perHU, const double range
   property->SetScalarOpacity(opacity);
   property->SetInterpolationTypeToLinear();
   property->SetScalarOpacityUnitDistance(2.0);
+  if (o.Mode == "shaded" || o.Mode == "iso")
+  {
+    property->ShadeOn();
+    property->SetAmbient(0.2);
+    property->SetDiffuse(0.7);
+    property->SetSpecular(0.3);
+    property->SetSpecularPower(20.0);
+  }
+  if (o.Mode == "iso")
+  {
+    // An opaque bone surface at 300 HU.
+    vtkPiecewiseFunction* a = property->GetScalarOpacity();
+    a->RemoveAllPoints();
+    a->AddPoint(range[0], 1.0);
+    a->AddPoint(range[1], 1.0);
+    property->GetIsoSurfaceValues()->SetValue(0, v(300.0));
+  }
 }
 
 // Rebuilds the property's functions so that [lo, hi] (data values) takes the place of the
@@ -309,8 +329,11 @@ int main(int argc, char* argv[])
                 "peak_rss_mb,kind,uploads\n");
     return 0;
   }
-  if (o.Mode != "composite" && o.Mode != "mip" && o.Mode != "minip")
+  if (o.Mode != "composite" && o.Mode != "shaded" && o.Mode != "iso" && o.Mode != "mip" &&
+    o.Mode != "minip")
     return Usage("unknown mode");
+  if (o.Mode == "iso" && o.Mapper == "vtkcpu")
+    return Usage("vtkFixedPointVolumeRayCastMapper has no isosurface mode");
   if (o.Mapper != "medvis" && o.Mapper != "vtkgpu" && o.Mapper != "vtkcpu")
     return Usage("unknown mapper");
   if (o.Frames < 1 || o.Size < 16 || o.RefSize < 16 || o.Steps.empty())
@@ -375,10 +398,12 @@ int main(int argc, char* argv[])
     mapper = m;
   }
   mapper->SetInputData(image);
-  mapper->SetBlendMode(o.Mode == "composite"
+  mapper->SetBlendMode(o.Mode == "composite" || o.Mode == "shaded"
       ? vtkVolumeMapper::COMPOSITE_BLEND
-      : (o.Mode == "mip" ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
-                         : vtkVolumeMapper::MINIMUM_INTENSITY_BLEND));
+      : (o.Mode == "iso"
+            ? vtkVolumeMapper::ISOSURFACE_BLEND
+            : (o.Mode == "mip" ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
+                               : vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)));
   if (o.Mode == "minip")
   {
     // A coronal slab, 20% of the y extent thick, through the centre.

@@ -51,13 +51,17 @@ run() {
     --ref-size "$ref_size" --ref-cache "$cache" "$@" 2>>"$log" | tee -a "$csv"
 }
 for scene in $scenes; do
-  for mode in composite mip minip; do
+  modes="composite mip minip"
+  # Shaded composite and the isosurface (issue 7) on the real CT and the 256^3 phantom.
+  [[ "$scene" == ct || "$scene" == phantom256 ]] && modes="$modes shaded iso"
+  for mode in $modes; do
     latency=0
     [[ "$scene" == ct && "$mode" == composite ]] && latency=7
     # Ours first: it computes the reference image the others are scored against.
     run --scene "$scene" --mode "$mode" --mapper medvis --steps "$ours_steps" --window-latency "$latency"
     run --scene "$scene" --mode "$mode" --mapper vtkgpu --steps "$gpu_steps" --window-latency "$latency"
-    run --scene "$scene" --mode "$mode" --mapper vtkcpu --steps "$cpu_steps"
+    # (vtkFixedPointVolumeRayCastMapper has no isosurface mode.)
+    [[ "$mode" != iso ]] && run --scene "$scene" --mode "$mode" --mapper vtkcpu --steps "$cpu_steps"
     if [[ "$scene" == ct ]]; then
       # What the skipping buys: ours without it, at the default step.
       run --scene "$scene" --mode "$mode" --mapper medvis --steps 1 --no-skipping

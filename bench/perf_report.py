@@ -26,7 +26,9 @@ for r in frames_rows:
 MAPPERS = {"medvis": "vtkMedVisRaycastMapper", "vtkgpu": "vtkGPUVolumeRayCastMapper",
            "vtkcpu": "vtkFixedPointVolumeRayCastMapper"}
 MODES = ["composite", "mip", "minip"]
-MODE_NAMES = {"composite": "composite (CT bone)", "mip": "MIP", "minip": "MinIP (coronal slab)"}
+SURFACE_MODES = ["shaded", "iso"]
+MODE_NAMES = {"composite": "composite (CT bone)", "mip": "MIP", "minip": "MinIP (coronal slab)",
+              "shaded": "shaded composite", "iso": "isosurface 300 HU"}
 SCENES = []
 for r in frames_rows:
     if r["scene"] not in SCENES:
@@ -113,7 +115,7 @@ if skip_lines:
 w("## All measurements\n")
 w("| scene | mode | mapper | step | median ms | min ms | RMSE | max err |\n|---|---|---|---|---|---|---|---|")
 for scene in SCENES:
-    for mode in MODES:
+    for mode in MODES + SURFACE_MODES:
         for mapper in MAPPERS:
             for skipping in (("1", "0") if mapper == "medvis" else ("-1",)):
                 for r in curve(scene, mode, mapper, skipping) if mapper == "medvis" else curve(scene, mode, mapper):
@@ -121,6 +123,31 @@ for scene in SCENES:
                     w("| %s | %s | %s | %g | %.0f | %.0f | %.2f | %.1f |" % (
                         scene, mode, label, r["step_voxels"], r["median_ms"], r["min_ms"], r["rmse"], r["max_err"]))
 w("")
+
+# ---- Surfaces (issue 7) --------------------------------------------------------------------------
+surface_lines = []
+for scene in SCENES:
+    for mode in SURFACE_MODES:
+        for peer in ("vtkgpu", "vtkcpu"):
+            for p in curve(scene, mode, peer):
+                ours = best_ours_at(scene, mode, p["rmse"])
+                if ours is None:
+                    surface_lines.append("| %s | %s | %s | %g | %.0f | %.2f | - | - | - | - |" % (
+                        scene, MODE_NAMES[mode], MAPPERS[peer], p["step_voxels"], p["median_ms"], p["rmse"]))
+                    continue
+                surface_lines.append("| %s | %s | %s | %g | %.0f | %.2f | %g | %.0f | %.2f | %.2fx |" % (
+                    scene, MODE_NAMES[mode], MAPPERS[peer], p["step_voxels"], p["median_ms"], p["rmse"],
+                    ours["step_voxels"], ours["median_ms"], ours["rmse"], ours["median_ms"] / p["median_ms"]))
+if surface_lines:
+    w("## Shaded composite and isosurface (issue 7)\n")
+    w("Shading on (headlight, Ka 0.2, Kd 0.7, Ks 0.3, power 20) for every mapper; the isosurface is an "
+      "opaque shaded surface at 300 HU (VTK's GPU mapper in its VTK_ISO_SURFACE mode; VTK's CPU mapper has "
+      "none). As above: for each peer operating point, our fastest configuration at no larger RMSE. No "
+      "target was set for these.\n")
+    w("| scene | mode | peer | peer step | peer ms | peer RMSE | our step | our ms | our RMSE | ratio |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    md.extend(surface_lines)
+    w("")
 
 # ---- Memory ---------------------------------------------------------------------------------------
 w("## Memory\n")
@@ -166,10 +193,12 @@ w("![time against error](perf_time_vs_error.png)\n")
 open(os.path.join(out_dir, "perf.md"), "w").write("\n".join(md) + "\n")
 
 # ---- Plot ----------------------------------------------------------------------------------------
-fig, axes = plt.subplots(len(SCENES), 3, figsize=(13, 3.3 * len(SCENES)), squeeze=False)
+PLOT_MODES = [m for m in MODES + SURFACE_MODES if any(r["mode"] == m for r in frames_rows)]
+fig, axes = plt.subplots(len(SCENES), len(PLOT_MODES), figsize=(4.3 * len(PLOT_MODES), 3.3 * len(SCENES)),
+                         squeeze=False)
 colors = {"medvis": "tab:blue", "vtkgpu": "tab:orange", "vtkcpu": "tab:green"}
 for i, scene in enumerate(SCENES):
-    for j, mode in enumerate(MODES):
+    for j, mode in enumerate(PLOT_MODES):
         ax = axes[i][j]
         for mapper in MAPPERS:
             c = curve(scene, mode, mapper)
