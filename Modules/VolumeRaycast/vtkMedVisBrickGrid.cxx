@@ -159,3 +159,89 @@ bool medvis::BuildBrickGrid(vtkDataArray* scalars, const int dims[3], int brickS
   out.Bytes = static_cast<long long>(out.Codes.size());
   return ok;
 }
+
+namespace
+{
+template <typename C>
+void Coarsen(const medvis::BrickGrid& fine, medvis::BrickGrid& coarse)
+{
+  const C* in = reinterpret_cast<const C*>(fine.Codes.data());
+  C* out = reinterpret_cast<C*>(coarse.Codes.data());
+  for (int z = 0; z < coarse.Dims[2]; ++z)
+  {
+    for (int y = 0; y < coarse.Dims[1]; ++y)
+    {
+      for (int x = 0; x < coarse.Dims[0]; ++x)
+      {
+        bool any = false;
+        C lo = C(), hi = C();
+        for (int dz = 0; dz < 2; ++dz)
+        {
+          for (int dy = 0; dy < 2; ++dy)
+          {
+            for (int dx = 0; dx < 2; ++dx)
+            {
+              const int fx = 2 * x + dx, fy = 2 * y + dy, fz = 2 * z + dz;
+              if (fx >= fine.Dims[0] || fy >= fine.Dims[1] || fz >= fine.Dims[2])
+              {
+                continue;
+              }
+              const C* c =
+                in + 2 * ((static_cast<long long>(fz) * fine.Dims[1] + fy) * fine.Dims[0] + fx);
+              if (!(c[0] <= c[1]))
+              {
+                continue; // an empty (all-NaN) child adds nothing
+              }
+              lo = any ? std::min(lo, c[0]) : c[0];
+              hi = any ? std::max(hi, c[1]) : c[1];
+              any = true;
+            }
+          }
+        }
+        C* o = out + 2 * ((static_cast<long long>(z) * coarse.Dims[1] + y) * coarse.Dims[0] + x);
+        if (any)
+        {
+          o[0] = lo;
+          o[1] = hi;
+        }
+        else
+        {
+          // Empty: min > max (only float codes can be empty).
+          o[0] = static_cast<C>(std::numeric_limits<float>::infinity());
+          o[1] = static_cast<C>(-std::numeric_limits<float>::infinity());
+        }
+      }
+    }
+  }
+}
+}
+
+void medvis::CoarsenBrickGrid(const BrickGrid& fine, BrickGrid& coarse)
+{
+  const auto start = std::chrono::steady_clock::now();
+  coarse.BrickSize = 2 * fine.BrickSize;
+  coarse.CodeType = fine.CodeType;
+  for (int a = 0; a < 3; ++a)
+  {
+    coarse.Dims[a] = (fine.Dims[a] + 1) / 2;
+  }
+  const size_t codeBytes = fine.CodeType == VTK_UNSIGNED_CHAR
+    ? 1
+    : (fine.CodeType == VTK_UNSIGNED_SHORT ? 2 : 4);
+  coarse.Codes.assign(
+    static_cast<size_t>(coarse.Dims[0]) * coarse.Dims[1] * coarse.Dims[2] * 2 * codeBytes, 0);
+  switch (fine.CodeType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      Coarsen<unsigned char>(fine, coarse);
+      break;
+    case VTK_UNSIGNED_SHORT:
+      Coarsen<unsigned short>(fine, coarse);
+      break;
+    default:
+      Coarsen<float>(fine, coarse);
+  }
+  coarse.Bytes = static_cast<long long>(coarse.Codes.size());
+  coarse.BuildSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}

@@ -14,6 +14,10 @@
  * range into "anything visible?" per frame (see Shaders/medvis_raycast_fs.glsl), so a window or
  * transfer-function change never rebuilds it.
  *
+ * The mapper keeps a pyramid of such grids (BrickSize, 2x, 4x, 8x, each derived from the previous
+ * by CoarsenBrickGrid) and leaps with the level whose bricks hold about 8 samples along a ray at
+ * the frame's step: fine bricks skip more precisely, coarse ones cost fewer lookups per ray.
+ *
  * Cost: one pass over the voxels (about 1.4x of them for 8^3 bricks, because of the overlap),
  * split over vtkSMPTools threads; 2 codes per brick (for 8^3 bricks of 16-bit data 0.4% of the
  * voxel bytes). NaN voxels are ignored; a brick of only NaN gets min > max (empty).
@@ -46,6 +50,13 @@ struct BrickGrid
  */
 bool BuildBrickGrid(vtkDataArray* scalars, const int dims[3], int brickSize, int codeType,
   double codeOffset, BrickGrid& out);
+
+/**
+ * The grid of bricks twice as large: each coarse brick's range is the union of its (up to 2^3)
+ * children's, so it covers every sample inside it (the children's margins included). Costs one
+ * pass over the fine grid, nothing over the voxels.
+ */
+void CoarsenBrickGrid(const BrickGrid& fine, BrickGrid& coarse);
 }
 
 #endif

@@ -220,8 +220,8 @@ public:
 
   // Empty-space skipping: the min/max brick grid (built for one volume upload and brick size)
   // and the transfer function's visibility prefix (rebuilt with the table).
-  vtkSmartPointer<vtkTextureObject> BrickTexture;
-  medvis::BrickGrid Bricks;
+  std::vector<vtkSmartPointer<vtkTextureObject>> BrickTextures; // finest first
+  std::vector<medvis::BrickGrid> BrickLevels;
   vtkIdType BricksForUpload = -1;
   vtkSmartPointer<vtkTextureObject> PrefixTexture;
   bool PrefixValid = false;
@@ -251,6 +251,17 @@ public:
   vtkMTimeType Table2DMTime = 0;
   vtkIdType Table2DBytes = 0;
 
+  void ReleaseBricks(vtkWindow* window)
+  {
+    for (auto& texture : this->BrickTextures)
+    {
+      texture->ReleaseGraphicsResources(window);
+    }
+    this->BrickTextures.clear();
+    this->BrickLevels.clear();
+    this->BricksForUpload = -1;
+  }
+
   void ReleaseAll(vtkWindow* window)
   {
     if (this->VolumeTexture)
@@ -273,10 +284,7 @@ public:
     {
       this->PlaneTexture->ReleaseGraphicsResources(window);
     }
-    if (this->BrickTexture)
-    {
-      this->BrickTexture->ReleaseGraphicsResources(window);
-    }
+    this->ReleaseBricks(window);
     if (this->PrefixTexture)
     {
       this->PrefixTexture->ReleaseGraphicsResources(window);
@@ -301,9 +309,6 @@ public:
       this->TimerQuery = 0;
     }
     this->TimerPending = false;
-    this->BrickTexture = nullptr;
-    this->Bricks = medvis::BrickGrid();
-    this->BricksForUpload = -1;
     this->PrefixTexture = nullptr;
     this->PrefixValid = false;
     this->PlaneTexture = nullptr;
@@ -334,6 +339,7 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , EarlyRayTerminationThreshold(0.998)
   , EmptySpaceSkipping(1)
   , BrickSize(8)
+  , LastBrickSize(0)
   , MuWater(0.02)
   , UseJittering(0)
   , MaximumInteractiveSampleDistanceFactor(4.0)
@@ -540,9 +546,12 @@ vtkIdType vtkMedVisRaycastMapper::GetGPUMemoryBytes() const
   {
     bytes += this->Internals->PlaneBytes;
   }
-  if (this->Internals->BrickTexture && this->Internals->BrickTexture->GetHandle())
+  for (size_t l = 0; l < this->Internals->BrickTextures.size(); ++l)
   {
-    bytes += static_cast<vtkIdType>(this->Internals->Bricks.GetNumberOfBytes());
+    if (this->Internals->BrickTextures[l]->GetHandle() && l < this->Internals->BrickLevels.size())
+    {
+      bytes += static_cast<vtkIdType>(this->Internals->BrickLevels[l].GetNumberOfBytes());
+    }
   }
   if (this->Internals->PrefixTexture && this->Internals->PrefixTexture->GetHandle())
   {
@@ -572,8 +581,7 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
   int count = 0;
   for (vtkTextureObject* tex : { this->Internals->VolumeTexture.Get(),
          this->Internals->TableTexture.Get(), this->Internals->DepthTexture.Get(),
-         this->Internals->PlaneTexture.Get(), this->Internals->BrickTexture.Get(),
-         this->Internals->PrefixTexture.Get(), this->Internals->GradientOpacityTexture.Get(),
+         this->Internals->PlaneTexture.Get(), this->Internals->PrefixTexture.Get(), this->Internals->GradientOpacityTexture.Get(),
          this->Internals->Table2DTexture.Get() })
   {
     if (tex && tex->GetHandle())
@@ -588,6 +596,10 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
   if (this->Internals->TimerQuery)
   {
     ++count;
+  }
+  for (const auto& texture : this->Internals->BrickTextures)
+  {
+    count += texture->GetHandle() ? 1 : 0;
   }
   for (const auto& program : this->Internals->Programs)
   {
@@ -971,19 +983,26 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // (A 2D transfer function's visibility depends on the gradient too: no leaping there.)
   bool skipping = this->EmptySpaceSkipping != 0 && !twoD;
   if (skipping &&
-    (!in.BrickTexture || !in.BrickTexture->GetHandle() ||
-      in.BricksForUpload != this->VolumeUploadCount || in.Bricks.BrickSize != this->BrickSize))
+    (in.BrickTextures.empty() || !in.BrickTextures[0]->GetHandle() ||
+      in.BricksForUpload != this->VolumeUploadCount ||
+      in.BrickLevels[0].BrickSize != this->BrickSize))
   {
-    if (in.BrickTexture)
-    {
-      in.BrickTexture->ReleaseGraphicsResources(renWin);
-    }
-    in.BrickTexture = nullptr;
-    in.BricksForUpload = -1;
-    medvis::BrickGrid grid;
+    in.ReleaseBricks(renWin);
+    // The pyramid: BrickSize, then each level twice as coarse while it has several bricks.
+    std::vector<medvis::BrickGrid> levels(1);
     bool ok = medvis::BuildBrickGrid(
-      scalars, dims, this->BrickSize, in.Encoding.UploadType, in.Encoding.Offset, grid);
-    if (ok)
+      scalars, dims, this->BrickSize, in.Encoding.UploadType, in.Encoding.Offset, levels[0]);
+    double seconds = levels[0].BuildSeconds;
+    while (ok && levels.size() < 4 &&
+      std::max({ levels.back().Dims[0], levels.back().Dims[1], levels.back().Dims[2] }) > 2)
+    {
+      medvis::BrickGrid coarse;
+      medvis::CoarsenBrickGrid(levels.back(), coarse);
+      seconds += coarse.BuildSeconds;
+      levels.push_back(std::move(coarse));
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (size_t l = 0; ok && l < levels.size(); ++l)
     {
       auto texture = vtkSmartPointer<vtkTextureObject>::New();
       texture->SetContext(renWin);
@@ -995,32 +1014,32 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       texture->SetWrapR(vtkTextureObject::ClampToEdge);
       texture->SetMinificationFilter(vtkTextureObject::Nearest);
       texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      const medvis::BrickGrid& grid = levels[l];
       ok = texture->Create3DFromRaw(grid.Dims[0], grid.Dims[1], grid.Dims[2], 2,
-             in.Encoding.UploadType, grid.Codes.data()) &&
+             in.Encoding.UploadType, const_cast<unsigned char*>(grid.Codes.data())) &&
         glGetError() == GL_NO_ERROR;
-      if (ok)
-      {
-        in.BrickTexture = texture;
-        in.BricksForUpload = this->VolumeUploadCount;
-        this->LastBrickGridBuildTime = grid.BuildSeconds;
-        ++this->BrickGridBuildCount;
-        in.Bricks = std::move(grid);
-        in.Bricks.Codes.clear(); // the GPU holds them; keep the size for the memory report
-        in.Bricks.Codes.shrink_to_fit();
-      }
-      else
-      {
-        texture->ReleaseGraphicsResources(renWin);
-        vtkOpenGLClearErrorMacro();
-      }
+      in.BrickTextures.push_back(texture);
     }
-    if (!ok)
+    if (ok)
     {
+      in.BricksForUpload = this->VolumeUploadCount;
+      this->LastBrickGridBuildTime = seconds;
+      ++this->BrickGridBuildCount;
+      for (medvis::BrickGrid& grid : levels)
+      {
+        grid.Codes.clear(); // the GPU holds them; the sizes stay for the memory report
+        grid.Codes.shrink_to_fit();
+      }
+      in.BrickLevels = std::move(levels);
+    }
+    else
+    {
+      in.ReleaseBricks(renWin);
+      vtkOpenGLClearErrorMacro();
       vtkWarningMacro("Could not build the empty-space brick grid: rendering without skipping.");
     }
   }
-  skipping = skipping && in.BrickTexture && in.BrickTexture->GetHandle();
+  skipping = skipping && !in.BrickTextures.empty() && in.BrickTextures[0]->GetHandle();
 
   // ---- Transfer-function table: rebuilt when the functions change, not for a window -------
   medvis::Classification classification;
@@ -1517,6 +1536,20 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const bool usePrefix =
     skipping && (blendMode == COMPOSITE_BLEND || blendMode == ADDITIVE_BLEND);
+  // The pyramid level whose bricks hold about 8 samples along a ray at this step (a brick
+  // lookup costs about what a few samples do; bricks much larger skip less; 8 was the fastest
+  // of 8, 16 and 32 on the real CT with llvmpipe).
+  size_t brickLevel = 0;
+  if (skipping)
+  {
+    const double samplesPerVoxel = minSpacing / step;
+    while (brickLevel + 1 < in.BrickLevels.size() &&
+      in.BrickLevels[brickLevel].BrickSize * samplesPerVoxel < 8.0)
+    {
+      ++brickLevel;
+    }
+    this->LastBrickSize = in.BrickLevels[brickLevel].BrickSize;
+  }
   if (shade || gradientOpacity || twoD || blendMode == ISOSURFACE_BLEND)
   {
     const float texel[3] = { 1.f / dims[0], 1.f / dims[1], 1.f / dims[2] };
@@ -1603,15 +1636,16 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (skipping)
   {
-    in.BrickTexture->Activate();
-    program->SetUniformi("in_bricks", in.BrickTexture->GetTextureUnit());
+    in.BrickTextures[brickLevel]->Activate();
+    program->SetUniformi("in_bricks", in.BrickTextures[brickLevel]->GetTextureUnit());
     const float volumeDims[3] = { static_cast<float>(dims[0]), static_cast<float>(dims[1]),
       static_cast<float>(dims[2]) };
     program->SetUniform3f("in_volumeDims", volumeDims);
-    const float brickCount[3] = { static_cast<float>(in.Bricks.Dims[0]),
-      static_cast<float>(in.Bricks.Dims[1]), static_cast<float>(in.Bricks.Dims[2]) };
+    const medvis::BrickGrid& level = in.BrickLevels[brickLevel];
+    const float brickCount[3] = { static_cast<float>(level.Dims[0]),
+      static_cast<float>(level.Dims[1]), static_cast<float>(level.Dims[2]) };
     program->SetUniform3f("in_brickCount", brickCount);
-    program->SetUniformf("in_brickSize", static_cast<float>(in.Bricks.BrickSize));
+    program->SetUniformf("in_brickSize", static_cast<float>(level.BrickSize));
     if (usePrefix)
     {
       in.PrefixTexture->Activate();
@@ -1740,7 +1774,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (skipping)
   {
-    in.BrickTexture->Deactivate();
+    in.BrickTextures[brickLevel]->Deactivate();
   }
   if (usePrefix)
   {
@@ -1771,6 +1805,7 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyRayTerminationThreshold: " << this->EarlyRayTerminationThreshold << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "BrickSize: " << this->BrickSize << "\n";
+  os << indent << "LastBrickSize: " << this->LastBrickSize << "\n";
   os << indent << "MuWater: " << this->MuWater << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "MaximumInteractiveSampleDistanceFactor: "

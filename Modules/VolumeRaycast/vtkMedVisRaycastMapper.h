@@ -134,8 +134,9 @@ public:
 
   ///@{
   /**
-   * Empty-space skipping (default on). A min/max grid of BrickSize^3-voxel bricks (default 8),
-   * built on the CPU (vtkSMPTools) once per volume upload, lets rays leap over bricks that
+   * Empty-space skipping (default on). A min/max grid of BrickSize^3-voxel bricks (default 8) and
+   * its coarser levels, built on the CPU (vtkSMPTools) once per volume upload, lets rays leap
+   * over bricks that
    * cannot change their pixel: bricks whose values are all transparent under the current
    * transfer function and window (composite, additive), whose maximum cannot beat the ray's
    * current maximum (MIP; minimum for MinIP), or whose values all miss AverageIPScalarRange
@@ -151,6 +152,12 @@ public:
   vtkSetClampMacro(BrickSize, int, 2, 64);
   vtkGetMacro(BrickSize, int);
   ///@}
+
+  /**
+   * Bricks of the pyramid (BrickSize and up to three levels twice as coarse each) the last frame
+   * leapt with: the level whose bricks hold about 8 samples at the frame's step.
+   */
+  vtkGetMacro(LastBrickSize, int);
 
   ///@{
   /**
@@ -306,6 +313,7 @@ protected:
   double EarlyRayTerminationThreshold;
   vtkTypeBool EmptySpaceSkipping;
   int BrickSize;
+  int LastBrickSize;
   double MuWater;
   vtkTypeBool UseJittering;
   double MaximumInteractiveSampleDistanceFactor;
