@@ -26,10 +26,18 @@
  *    non-finite normal/origin are ignored with a warning (once per cause).
  *
  * Blend modes: composite (front to back, early ray termination), maximum, minimum, average
- * and additive intensity. Isosurface and slice modes, 2D transfer functions, cropping and
- * multi-component data are not supported yet: they are reported with an error and
- * nothing is drawn. Shading and gradient opacity are not supported yet either: the volume is
- * rendered without them and a warning says so once.
+ * and additive intensity, isosurface (VTK_ISO_SURFACE: the property's iso values, several at
+ * once, each crossing refined on the interpolated field to far below a step, shaded, writing
+ * the depth buffer), and DRR_BLEND (a digitally reconstructed radiograph, SetMuWater).
+ * Surfaces without a gradient volume: gradients come from the 3D texture on the fly (central
+ * differences, world-space through the spacing, direction and volume matrices;
+ * vtkMedVisShading.h defines them and the lighting), for shading (the property's Shade,
+ * Ambient, Diffuse, Specular, SpecularPower with the renderer's lights: headlight, camera and
+ * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
+ * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
+ * Slice blending, cropping and multi-component data are not supported: they are reported
+ * with an error and nothing is drawn. Cut faces of clip planes are shaded with the data's
+ * gradient (the plane's normal is not used for them).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact); composite rays stop at EarlyRayTerminationThreshold, MIP/MinIP
@@ -45,7 +53,9 @@
  * upload. Per frame: one blit of the depth buffer when opaque geometry is in the renderer
  * (multisampled windows included), one full-screen pass clipped to the volume's screen
  * rectangle, and per ray one loop over the clip planes (when there are any), one grid fetch
- * per brick crossed and one texture fetch and one table fetch per sample in visible bricks.
+ * per brick crossed and one texture fetch and one table fetch per sample in visible bricks;
+ * six more texture fetches per visible sample when a gradient is needed (shading, gradient
+ * opacity, 2D transfer function), and about a dozen per surface crossing for refinement.
  */
 #ifndef vtkMedVisRaycastMapper_h
 #define vtkMedVisRaycastMapper_h
