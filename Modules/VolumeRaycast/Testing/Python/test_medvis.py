@@ -408,7 +408,7 @@ def test_bad_window_is_rejected(lo, hi):
 
 
 def test_unsupported_blend_mode_draws_nothing(scene):
-    scene.mapper.SetBlendModeToIsoSurface()
+    scene.mapper.SetBlendModeToSlice()
     pixels = scene.render()
     assert scene.errors.errors, "an unsupported blend mode must be reported"
     assert scene.mapper.GetLastRenderDrew() is False
@@ -468,3 +468,49 @@ def test_example_rejects_an_unknown_mode(tmp_path):
         capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
     assert "invalid choice" in result.stderr
+
+
+# --------------------------------------------------------------------------------------------
+# Skipping, surfaces, DRR (issues 5 and 7) from Python
+# --------------------------------------------------------------------------------------------
+def test_skipping_defaults_and_exactness(scene):
+    mapper = scene.mapper
+    assert mapper.GetEmptySpaceSkipping() == 1
+    assert mapper.GetBrickSize() == 8
+    assert mapper.GetUseJittering() == 0
+    assert mapper.GetMaximumInteractiveSampleDistanceFactor() == pytest.approx(4.0)
+    skipped = scene.render()
+    assert mapper.GetBrickGridBuildCount() == 1
+    assert mapper.GetLastBrickSize() >= 8
+    mapper.EmptySpaceSkippingOff()
+    full = scene.render()
+    assert np.array_equal(skipped, full), "skipping must not change the picture"
+
+
+def test_isosurface_renders_shaded_and_writes_depth(scene):
+    scene.mapper.SetBlendModeToIsoSurface()
+    opacity = vtkPiecewiseFunction()
+    opacity.AddPoint(-1000.0, 1.0)
+    opacity.AddPoint(1100.0, 1.0)
+    scene.property.SetScalarOpacity(opacity)
+    scene.property.ShadeOn()
+    scene.property.GetIsoSurfaceValues().SetValue(0, 500.0)
+    pixels = scene.render()
+    assert not scene.errors.errors
+    assert scene.mapper.GetLastRenderDrew()
+    assert centre(pixels).max() > 0.3
+    depth = scene.window.GetZbufferDataAtPoint(SIZE // 2, SIZE // 2)
+    assert 0.0 < depth < 1.0, "the surface writes its depth"
+
+
+def test_drr_is_brighter_through_bone(scene):
+    scene.mapper.SetBlendModeToDRR()
+    assert scene.mapper.GetBlendMode() == vtkMedVisRaycastMapper.DRR_BLEND == 32
+    scene.mapper.SetMuWater(0.02)
+    soft = scene.render()
+    scene.mapper.SetMuWater(0.04)
+    dense = scene.render()
+    assert not scene.errors.errors
+    assert dense.max() > soft.max() > 0.0
+    # grey: the channels are equal
+    assert np.allclose(dense[..., 0], dense[..., 1])
