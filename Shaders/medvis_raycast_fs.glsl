@@ -65,6 +65,13 @@ uniform vec4 in_material;            // ambient, diffuse, specular, specular pow
 uniform int in_twoSidedLighting;
 uniform mat4 in_textureToWorld;      // sample position for positional lights and the view vector
 #endif
+#ifdef MEDVIS_CUT_FACES
+// Cut faces shaded with the clip plane's normal: samples within in_cutFace.x voxels (index
+// units along the ray) after a segment's start on a plane.
+uniform vec2 in_cutFace;             // thickness in voxels, unused
+uniform vec3 in_cutDims;             // voxels per texture unit along each axis
+uniform mat3 in_textureToWorldNormal; // texture-space plane normal -> world-space normal
+#endif
 #ifdef MEDVIS_GRADIENT_OPACITY
 uniform sampler1D in_gradientOpacity; // opacity factor over |gradient| in [0, in_gradientRange]
 uniform float in_gradientRange;
@@ -426,6 +433,30 @@ void main()
   float sStart = segments[k].x;
   float sEnd = segments[k].y;
   float brickEnd = -3.4e38;
+#ifdef MEDVIS_CUT_FACES
+  // A segment that starts after the box entry starts on a clip plane: the nearest one's normal,
+  // facing the eye, in world space (vtkMedVisReferenceRaycaster does the same).
+  bool onCutFace = false;
+  vec3 cutNormal = vec3(0.0);
+  if (sStart > max(box.x, 0.0) + 1e-6)
+  {
+    vec3 p0 = origin + sStart * dir;
+    float best = 1e-4;
+    for (int j = 0; j < in_planeCount; ++j)
+    {
+      vec4 plane = texelFetch(in_planes, ivec2(j & (MEDVIS_PLANE_ROW - 1), j >> MEDVIS_PLANE_ROW_SHIFT), 0);
+      float d = abs(dot(plane.xyz, p0) + plane.w) / max(length(plane.xyz), 1e-30);
+      if (d < best)
+      {
+        best = d;
+        cutNormal = normalize(in_textureToWorldNormal * plane.xyz);
+        onCutFace = true;
+      }
+    }
+    cutNormal = dot(cutNormal, toEye) < 0.0 ? -cutNormal : cutNormal;
+  }
+  float indexPerS = length(dir * in_cutDims);
+#endif
   for (int i = 0; i <= in_maxSteps; ++i)
   {
     float s = sampleAt(i, sStart, sEnd, ds, jitter);
@@ -472,6 +503,10 @@ void main()
         clamp(length(g) * in_gradientScale / in_gradientRange, 0.0, 1.0)).r;
 #endif
 #ifdef MEDVIS_SHADE
+#ifdef MEDVIS_CUT_FACES
+      // shade() takes a gradient (n = -g / |g|): the plane's normal as one.
+      g = (onCutFace && (s - sStart) * indexPerS < in_cutFace.x) ? -cutNormal : g;
+#endif
       c.rgb = shade(c.rgb, g, p, toEye);
 #endif
     }

@@ -341,6 +341,8 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , BrickSize(8)
   , LastBrickSize(0)
   , MuWater(0.02)
+  , CutFaceShading(0)
+  , CutFaceThickness(1.0)
   , UseJittering(0)
   , MaximumInteractiveSampleDistanceFactor(4.0)
   , LastSampleDistanceFactor(1.0)
@@ -1447,6 +1449,12 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     defines << "#define MEDVIS_TF2D 1\n";
   }
+  const bool cutFaces = shade && blendMode == COMPOSITE_BLEND && !twoD && clipping &&
+    this->CutFaceShading;
+  if (cutFaces)
+  {
+    defines << "#define MEDVIS_CUT_FACES 1\n";
+  }
   const std::string key = defines.str();
   auto found = in.Programs.find(key);
   vtkOpenGLQuadHelper* quad = nullptr;
@@ -1616,6 +1624,16 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       static_cast<float>((tdims[1] - 1.0) / tdims[1]), static_cast<float>(0.5 / tdims[0]),
       static_cast<float>(0.5 / tdims[1]) };
     program->SetUniform4f("in_tf2dMap", map);
+  }
+  if (cutFaces)
+  {
+    const float cut[2] = { static_cast<float>(this->CutFaceThickness), 0.f };
+    program->SetUniform2f("in_cutFace", cut);
+    const float cutDims[3] = { static_cast<float>(dims[0]), static_cast<float>(dims[1]),
+      static_cast<float>(dims[2]) };
+    program->SetUniform3f("in_cutDims", cutDims);
+    glm::mat3 planeNormal(glm::transpose(glm::inverse(texToWorldLinear)));
+    program->SetUniformMatrix3x3("in_textureToWorldNormal", &planeNormal[0][0]);
   }
   if (blendMode == DRR_BLEND)
   {
@@ -1807,6 +1825,8 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "LastBrickSize: " << this->LastBrickSize << "\n";
   os << indent << "MuWater: " << this->MuWater << "\n";
+  os << indent << "CutFaceShading: " << this->CutFaceShading << "\n";
+  os << indent << "CutFaceThickness: " << this->CutFaceThickness << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "MaximumInteractiveSampleDistanceFactor: "
      << this->MaximumInteractiveSampleDistanceFactor << "\n";

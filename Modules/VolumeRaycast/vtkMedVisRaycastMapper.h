@@ -36,8 +36,8 @@
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
  * Slice blending, cropping and multi-component data are not supported: they are reported
- * with an error and nothing is drawn. Cut faces of clip planes are shaded with the data's
- * gradient (the plane's normal is not used for them).
+ * with an error and nothing is drawn. Cut faces of clip planes can be shaded with the plane's
+ * normal (SetCutFaceShading).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact); composite rays stop at EarlyRayTerminationThreshold, MIP/MinIP
@@ -140,6 +140,20 @@ public:
    */
   vtkSetClampMacro(MuWater, double, 0.0, 1e6);
   vtkGetMacro(MuWater, double);
+  ///@}
+
+  ///@{
+  /**
+   * Cut faces of clip planes, shaded composite (default off): samples within CutFaceThickness
+   * voxels (default 1, index units along the ray) after a ray enters through a clip plane are
+   * shaded with the plane's normal (facing the eye) instead of the data's gradient, so that a
+   * cut shows as a flat lit face. (Not in 2D transfer-function mode.)
+   */
+  vtkSetMacro(CutFaceShading, vtkTypeBool);
+  vtkGetMacro(CutFaceShading, vtkTypeBool);
+  vtkBooleanMacro(CutFaceShading, vtkTypeBool);
+  vtkSetClampMacro(CutFaceThickness, double, 0.0, 1e9);
+  vtkGetMacro(CutFaceThickness, double);
   ///@}
 
   ///@{
@@ -325,6 +339,8 @@ protected:
   int BrickSize;
   int LastBrickSize;
   double MuWater;
+  vtkTypeBool CutFaceShading;
+  double CutFaceThickness;
   vtkTypeBool UseJittering;
   double MaximumInteractiveSampleDistanceFactor;
   double LastSampleDistanceFactor;

@@ -732,8 +732,11 @@ bool vtkMedVisReferenceRaycaster::Render()
   medvis::TransformClipPlanes(volumeMapper->GetClippingPlanes(), frames.IndexToWorld, clip);
   vtkMedVisRaycastMapper* clipSettings = vtkMedVisRaycastMapper::SafeDownCast(volumeMapper);
   const int clipMode = clipSettings ? clipSettings->GetClippingMode() : 0;
-  const bool cutFaces = shade && composite && this->CutFaceShading && !clip.Planes.empty();
-  const double cutThickness = this->CutFaceThickness;
+  // The mapper's cut-face settings when the settings come from one (the reference's own else).
+  const bool cutFaces = shade && composite &&
+    (settings ? settings->GetCutFaceShading() : this->CutFaceShading) && !clip.Planes.empty();
+  const double cutThickness =
+    settings ? settings->GetCutFaceThickness() : this->CutFaceThickness;
 
   vtkNew<vtkFloatArray> pixels;
   pixels->SetNumberOfComponents(4);

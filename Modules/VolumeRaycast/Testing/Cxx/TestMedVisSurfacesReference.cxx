@@ -2,7 +2,7 @@
 // phantom, camera, property and mapper settings (SetSettingsFrom), the mapper at an eighth of a
 // voxel, the reference converged; RMSE and maximum error over the footprint, in 8-bit steps.
 // Modes: shaded composite under the headlight and under two scene lights (one a positional
-// spot), gradient opacity, two shaded isosurfaces, DRR without and with a window, and a 2D
+// spot), a cut face lit by its plane's normal, gradient opacity, two shaded isosurfaces, DRR without and with a window, and a 2D
 // transfer function that keeps only strong boundaries.
 //   TestMedVisSurfacesReference [-report FILE.md]
 #include "MedVisTestHelpers.h"
@@ -14,6 +14,7 @@
 #include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 
 #include <cstdio>
@@ -85,6 +86,17 @@ int TestMedVisSurfacesReference(int argc, char* argv[])
         spot->SetColor(0.5, 0.7, 1.0);
         r->AddLight(warm);
         r->AddLight(spot);
+      } },
+    { "shaded composite, oblique cut, cut face lit by the plane's normal", 1.5, 24.0,
+      [](vtkMedVisRaycastMapper* m, vtkVolumeProperty* p, vtkRenderer*)
+      {
+        ShadeOn(p);
+        vtkNew<vtkPlane> plane;
+        plane->SetOrigin(0.0, -10.0, 0.0);
+        plane->SetNormal(0.35, 1.0, 0.25);
+        m->AddClippingPlane(plane);
+        m->CutFaceShadingOn();
+        m->SetCutFaceThickness(1.5);
       } },
     { "gradient opacity", 1.5, 24.0,
       [](vtkMedVisRaycastMapper*, vtkVolumeProperty* p, vtkRenderer*)
@@ -194,6 +206,35 @@ int TestMedVisSurfacesReference(int argc, char* argv[])
     lines.push_back(line);
     MEDVIS_CHECK_MSG(ok, c.Name);
   }
+  // The cut-face option changes the picture only on the cut face: on and off differ, and the
+  // difference lies where the plane cuts the head.
+  {
+    vtkNew<vtkMedVisRaycastMapper> mapper;
+    mapper->SetInputConnection(head->GetOutputPort());
+    vtkNew<vtkVolumeProperty> property;
+    medvistest::MakeHeadProperty(property);
+    ShadeOn(property);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(property);
+    renderer->RemoveAllViewProps();
+    renderer->RemoveAllLights();
+    renderer->AddVolume(volume);
+    medvistest::FrameHead(renderer);
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(0.0, -10.0, 0.0);
+    plane->SetNormal(0.35, 1.0, 0.25);
+    mapper->AddClippingPlane(plane);
+    window->Render();
+    vtkSmartPointer<vtkImageData> off = medvistest::Capture(window);
+    mapper->CutFaceShadingOn();
+    window->Render();
+    vtkSmartPointer<vtkImageData> on = medvistest::Capture(window);
+    const double difference = medvistest::MaxDifference(off, on);
+    std::printf("cut-face shading on vs off: max difference %.0f/255\n", 255.0 * difference);
+    CHECK(difference > 8.0 / 255.0);
+  }
+
   if (!report.empty())
   {
     std::ofstream out(report);
