@@ -5,7 +5,9 @@
 #   MEDVIS_BUILD_DIR=<build> bench/perf.sh [ct|paper|all]      (default: all)
 # Environment knobs (defaults in brackets): FRAMES [5] timed frames per step, SIZE [812] frame
 # size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,4], GPU_STEPS [0.5,1,2],
-# CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings), DATA [../shared/data].
+# CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings), DATA [../shared/data], APPEND [0]: 1 adds
+# to perf.csv instead of starting it afresh (to run the sets separately, e.g. the paper sizes
+# with fewer steps; the report is always made from the whole file).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${MEDVIS_BUILD_DIR:-$here/build}
@@ -32,7 +34,9 @@ cache="$bench_build/refcache"
 mkdir -p "$cache" "$here/bench/results"
 csv="$here/bench/results/perf.csv"
 log="$bench_build/perf.log"
-"$exe" --header >"$csv"
+if [[ "${APPEND:-0}" != 1 || ! -s "$csv" ]]; then
+  "$exe" --header >"$csv"
+fi
 : >"$log"
 
 case "$set_name" in
