@@ -859,8 +859,24 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // isosurface blending, gradient opacity to composite (projections ignore both, as VTK's do).
   const bool shade =
     property->GetShade(0) && (blendMode == COMPOSITE_BLEND || blendMode == ISOSURFACE_BLEND);
+  // A gradient-opacity function that is 1 everywhere changes nothing: no gradients for it (VTK
+  // creates such a default one, e.g. in vtkVolumeProperty::DeepCopy).
+  auto isConstantOne = [](vtkPiecewiseFunction* f)
+  {
+    double node[4];
+    for (int i = 0; f && i < f->GetSize(); ++i)
+    {
+      f->GetNodeValue(i, node);
+      if (node[1] != 1.0)
+      {
+        return false;
+      }
+    }
+    return f != nullptr && f->GetSize() > 0;
+  };
   const bool gradientOpacity = (blendMode == COMPOSITE_BLEND || blendMode == ISOSURFACE_BLEND) &&
-    !twoD && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0);
+    !twoD && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0) &&
+    !isConstantOne(property->GetGradientOpacity(0));
   if (this->Cropping)
   {
     fail("Cropping is not supported yet: turn it off (clip planes do the same and more).");
