@@ -6,6 +6,7 @@ set(medvis_dicom_tests
   TestMedVisDICOMSeriesBadInput.cxx
   TestMedVisDICOMSeriesRealData.cxx
   TestMedVisDICOMSeriesRender.cxx
+  TestMedVisDICOMSurfaceScenes.cxx
   )
 vtk_test_cxx_executable(MedVisDICOMSeriesCxxTests medvis_dicom_tests RENDERING_FACTORY)
 find_package(DCMTK REQUIRED)
@@ -37,3 +38,18 @@ add_test(NAME MedVis.Image.TestMedVisDICOMWholeBodyBone
 set_tests_properties(MedVis.Image.TestMedVisDICOMWholeBodyBone PROPERTIES TIMEOUT 300
   LABELS "image;dicom" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
   SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+# The surface modes on the whole-body CT (issue 7), one test and one baseline per scene:
+# TestMedVisCT<Name>.png (no digits in the names: scripts/update-baselines.sh lists [A-Za-z]*).
+# The 2D transfer function's region (BoundaryTF) comes from the gradient histogram.
+foreach(pair IN ITEMS Skin:skin Bone:bone ShadedBone:shaded-bone DRR:drr
+    BoundaryTF:tf2d)
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 name)
+  list(GET pair 1 scene)
+  add_test(NAME MedVis.Image.TestMedVisCT${name}
+    COMMAND ${driver} TestMedVisDICOMSurfaceScenes -scene ${scene} -D "${medvis_dicom_data}"
+            -V "${MEDVIS_BASELINE_DIR}/TestMedVisCT${name}.png" -T "${temporary}")
+  set_tests_properties(MedVis.Image.TestMedVisCT${name} PROPERTIES TIMEOUT 120
+    LABELS "image;dicom" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
+    SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+endforeach()

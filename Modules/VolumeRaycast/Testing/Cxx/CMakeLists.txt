@@ -86,6 +86,13 @@ medvis_scene_test(TestMedVisShadedLights shaded-lights)
 medvis_scene_test(TestMedVisGradientOpacity gradient-opacity)
 medvis_scene_test(TestMedVisIsoSurface iso)
 medvis_scene_test(TestMedVisIsoSurfaceMesh iso-mesh)
+# DRR (all tissue; bone window), a 2D transfer function isolating the skull's boundary, an
+# isosurface and a shaded composite with clip planes.
+medvis_scene_test(TestMedVisDRR drr)
+medvis_scene_test(TestMedVisDRRBone drr-bone)
+medvis_scene_test(TestMedVisBoundaryTF tf2d)
+medvis_scene_test(TestMedVisIsoSurfaceClip iso-clip)
+medvis_scene_test(TestMedVisShadedClip shaded-clip)
 # The same head 1e6 mm from the world origin must give the very same picture.
 medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.

@@ -1,6 +1,7 @@
 // Baseline-image scenes of vtkMedVisRaycastMapper, one per ctest entry (-scene <name>).
 // Each renders the CT-like head phantom and compares with Testing/Baseline/<Test>.png.
 #include "MedVisTestHelpers.h"
+#include "MedVisTransferFunction2D.h"
 
 #include "vtkActor.h"
 #include "vtkCylinderSource.h"
@@ -9,11 +10,13 @@
 #include "vtkMatrix3x3.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkContourValues.h"
+#include "vtkDataArray.h"
 #include "vtkLight.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkPlane.h"
+#include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkTransform.h"
@@ -443,6 +446,89 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
     AddCameraOctant(mapper, renderer->GetActiveCamera());
     mapper->SetClippingModeToCutAway();
     framed = true;
+  }
+  else if (scene == "drr" || scene == "drr-bone")
+  {
+    // Digitally reconstructed radiograph from the front-left. Without a window every tissue
+    // attenuates (mu = MuWater (1 + HU / 1000)): a grey head, the skull's rim brightest where
+    // the rays run along it. MuWater is lowered from water's 0.02 / mm so that the ~18 cm of
+    // head do not saturate. With a bone window [300, 1000] HU the soft tissue does not
+    // attenuate and only the skull and the calcifications remain.
+    mapper->SetBlendModeToDRR();
+    mapper->SetMuWater(0.008);
+    if (scene == "drr-bone")
+    {
+      mapper->SetMuWater(0.02);
+      mapper->SetWindow(300.0, 1000.0);
+    }
+  }
+  else if (scene == "tf2d")
+  {
+    // A 2D transfer function isolating the skull's boundary: opacity only for values between
+    // the scalp/brain (40 HU) and the bone (1000 HU), and only where |g| is high (the partial-
+    // volume voxels of the skull's two faces). The skull's inside (1000 HU, |g| ~ 0), the scalp's
+    // edge with the air (below 250 HU) and the homogeneous brain stay transparent: a hollow
+    // shell of two shaded faces.
+    double range[2];
+    image->GetPointData()->GetScalars()->GetFiniteRange(range, 0);
+    const double top = medvistest::TransferFunction2DGradientTop(image, range[0], range[1]);
+    const double ivory[3] = { 1.0, 0.92, 0.78 };
+    vtkSmartPointer<vtkImageData> table = medvistest::MakeBoxTransferFunction2D(64, 32, range[0],
+      range[1], top, 250.0, 800.0, 100.0, 0.35 * top, 1.0e9, 0.1 * top, ivory, 0.5);
+    property->SetTransferFunction2D(table);
+    property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    property->ShadeOn();
+    property->SetAmbient(0.3);
+    property->SetDiffuse(0.7);
+    property->SetSpecular(0.2);
+    property->SetSpecularPower(16.0);
+    // The octant nearest the eye cut away: around it the skull's outer face, in the cut its
+    // section as two thin rims (outer and inner faces) around a transparent inside, and through
+    // it the inner face of the back of the skull; the brain in between adds nothing.
+    medvistest::FrameHead(renderer);
+    AddCameraOctant(mapper, renderer->GetActiveCamera());
+    mapper->SetClippingModeToCutAway();
+    framed = true;
+  }
+  else if (scene == "iso-clip")
+  {
+    // Opaque skin (-500 HU) and bone (500 HU) isosurfaces with the octant nearest the eye cut
+    // away: the skull shows under the cut skin, the brain's calcifications inside the cut
+    // skull.
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(-1000.0, 0.9, 0.65, 0.55);
+    color->AddRGBPoint(0.0, 0.9, 0.65, 0.55);
+    color->AddRGBPoint(400.0, 1.0, 0.98, 0.9);
+    color->AddRGBPoint(1100.0, 1.0, 0.98, 0.9);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(-1000.0, 1.0);
+    opacity->AddPoint(1100.0, 1.0);
+    property->SetColor(color);
+    property->SetScalarOpacity(opacity);
+    property->ShadeOn();
+    property->SetAmbient(0.2);
+    property->SetDiffuse(0.8);
+    property->SetSpecular(0.3);
+    property->SetSpecularPower(20.0);
+    property->GetIsoSurfaceValues()->SetValue(0, -500.0);
+    property->GetIsoSurfaceValues()->SetValue(1, 500.0);
+    mapper->SetBlendModeToIsoSurface();
+    medvistest::FrameHead(renderer);
+    AddCameraOctant(mapper, renderer->GetActiveCamera());
+    mapper->SetClippingModeToCutAway();
+    framed = true;
+  }
+  else if (scene == "shaded-clip")
+  {
+    // Shaded composite with an oblique plane (keep mode) through the head: the lit skull and
+    // scalp behind the plane, the cut face showing the brain and its ventricles.
+    MakeCutFaceProperty(property);
+    property->ShadeOn();
+    property->SetAmbient(0.3);
+    property->SetDiffuse(0.7);
+    property->SetSpecular(0.2);
+    property->SetSpecularPower(16.0);
+    AddPlane(mapper, 0.0, -10.0, 0.0, 0.35, 1.0, 0.25);
   }
   else
   {
