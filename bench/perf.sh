@@ -7,7 +7,8 @@
 # size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,4], GPU_STEPS [0.5,1,2],
 # CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings), DATA [../shared/data], APPEND [0]: 1 adds
 # to perf.csv instead of starting it afresh (to run the sets separately, e.g. the paper sizes
-# with fewer steps; the report is always made from the whole file).
+# with fewer steps; the report is always made from the whole file), MODES [composite mip minip,
+# plus shaded and iso on ct and phantom256].
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${MEDVIS_BUILD_DIR:-$here/build}
@@ -42,8 +43,9 @@ fi
 case "$set_name" in
   ct) scenes="ct" ;;
   paper) scenes="phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
+  paper-large) scenes="phantom512x128 phantom512x256 phantom512x460" ;;
   all) scenes="ct phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
-  *) echo "perf.sh: unknown set '$set_name' (ct, paper, all)" >&2; exit 2 ;;
+  *) echo "perf.sh: unknown set '$set_name' (ct, paper, paper-large, all)" >&2; exit 2 ;;
 esac
 if [[ " $scenes " == *" ct "* && ! -d "$data/ct-wholebody-tcga-thca" ]]; then
   echo "perf.sh: the real CT is not in $data; run with 'paper' or set DATA" >&2
@@ -55,9 +57,9 @@ run() {
     --ref-size "$ref_size" --ref-cache "$cache" "$@" 2>>"$log" | tee -a "$csv"
 }
 for scene in $scenes; do
-  modes="composite mip minip"
+  modes=${MODES:-composite mip minip}
   # Shaded composite and the isosurface (issue 7) on the real CT and the 256^3 phantom.
-  [[ "$scene" == ct || "$scene" == phantom256 ]] && modes="$modes shaded iso"
+  [[ -z "${MODES:-}" && ( "$scene" == ct || "$scene" == phantom256 ) ]] && modes="$modes shaded iso"
   for mode in $modes; do
     latency=0
     [[ "$scene" == ct && "$mode" == composite ]] && latency=7
