@@ -17,6 +17,15 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   ImagingCore FiltersSources FiltersCore IOImage InteractionStyle InteractionWidgets
   TestingRendering WrappingPythonCore)
 find_package(glm REQUIRED)
+# The Qt viewer's VTK modules. Found here, in the top-level scope, because VTK's imported targets
+# live here and their link interfaces (Qt5::OpenGL, JsonCpp::JsonCpp) must resolve in this scope.
+option(MEDVIS_BUILD_VIEWER "Build the Qt viewer medvis-viewer (needs libvtk9-qt-dev, Qt 5.15)" ON)
+if(MEDVIS_BUILD_VIEWER)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    GUISupportQt IOXML IOGeometry IOPLY RenderingAnnotation RenderingFreeType RenderingImage
+    FiltersGeneral)
+  find_package(Qt5 5.12 REQUIRED COMPONENTS Widgets OpenGL)
+endif()
 
 include(GNUInstallDirs)
 include(CTest)
@@ -85,6 +94,8 @@ add_subdirectory(Wrapping/Python)
 include(cmake/MedVisPackage.cmake)
 
 add_subdirectory(Examples)
+# Applications (the Qt viewer).
+add_subdirectory(Apps)
 
 if(BUILD_TESTING)
   add_subdirectory(Testing)

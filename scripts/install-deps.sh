@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build
   libvtk9-dev vtk9 python3-vtk9          # VTK 9.1 with its wrapping tools and Python module
+  libvtk9-qt-dev qtbase5-dev             # the Qt viewer (QVTKOpenGLNativeWidget, Qt 5.15)
   libglm-dev                             # CPU-side geometry
   libdcmtk-dev dcmtk                     # DICOM input (MedVis::DICOMSeries)
   xvfb xauth libgl1-mesa-dri libegl-dev  # headless OpenGL (Mesa llvmpipe)

@@ -1,0 +1,443 @@
+#include "MedVisSelfTest.h"
+
+#include "MedVisClipPlaneManager.h"
+#include "MedVisTransferFunctionEditor.h"
+#include "MedVisTriPlanarSlices.h"
+#include "MedVisViewerWindow.h"
+#include "vtkMedVisViewerInteractorStyle.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkCylinderSource.h"
+#include "vtkImageData.h"
+#include "vtkImageSlice.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSTLWriter.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkTriangleFilter.h"
+#include "vtkVolumeProperty.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QMouseEvent>
+#include <QThread>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace
+{
+const char* const ModeNames[] = { "composite", "mip", "minip", "average", "additive" };
+
+void Pump(int milliseconds = 0)
+{
+  QElapsedTimer timer;
+  timer.start();
+  do
+  {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+  } while (timer.elapsed() < milliseconds);
+}
+}
+
+MedVisSelfTest::MedVisSelfTest(MedVisViewerWindow* window, const QString& outDir, const QString& data)
+  : Window(window)
+  , OutDir(outDir)
+  , Data(data)
+{
+}
+
+QStringList MedVisSelfTest::screenshotNames()
+{
+  return { "composite", "mip", "preset", "windowlevel", "clip", "cutaway", "slices", "mesh" };
+}
+
+void MedVisSelfTest::log(const QString& line)
+{
+  std::cout << "[self-test] " << line.toStdString() << std::endl;
+}
+
+bool MedVisSelfTest::check(bool condition, const QString& what)
+{
+  ++this->Checks;
+  if (!condition)
+  {
+    ++this->Failures;
+    std::cout << "[self-test] FAILED: " << what.toStdString() << std::endl;
+  }
+  return condition;
+}
+
+void MedVisSelfTest::logCounters(const QString& step)
+{
+  vtkMedVisRaycastMapper* m = this->Window->mapper();
+  this->log(QString("%1: volume uploads %2, transfer-function uploads %3, clip-plane uploads %4, "
+                    "shader builds %5, frame %6 ms")
+              .arg(step)
+              .arg(m->GetVolumeUploadCount())
+              .arg(m->GetTransferFunctionUploadCount())
+              .arg(m->GetClippingPlaneUploadCount())
+              .arg(m->GetShaderBuildCount())
+              .arg(this->Window->lastFrameSeconds() * 1000.0, 0, 'f', 1));
+}
+
+double MedVisSelfTest::render(const QString& step)
+{
+  Pump(); // let widget updates run first (a pending coalesced render is taken over)
+  const double seconds = this->Window->renderNow();
+  this->FrameTimes.push_back(seconds);
+  this->check(this->Window->mapper()->GetLastRenderDrew(), step + ": the mapper drew the volume");
+  this->logCounters(step);
+  return seconds;
+}
+
+bool MedVisSelfTest::screenshot(const QString& name, const QString& step)
+{
+  Pump();
+  const QString path = QDir(this->OutDir).filePath(name + ".png");
+  QFile::remove(path);
+  const bool ok = this->Window->saveScreenshot(path); // renders first
+  this->FrameTimes.push_back(this->Window->lastFrameSeconds());
+  this->check(this->Window->mapper()->GetLastRenderDrew(), step + ": the mapper drew the volume");
+  this->logCounters(step);
+  this->check(ok && QFileInfo(path).size() > 0, QString("screenshot %1 written").arg(path));
+  if (ok)
+  {
+    this->log(QString("wrote %1").arg(path));
+  }
+  return ok;
+}
+
+void MedVisSelfTest::drag(QWidget* widget, Qt::MouseButton button, QPoint from, QPoint to, int steps)
+{
+  QMouseEvent press(QEvent::MouseButtonPress, from, widget->mapToGlobal(from), button, button,
+    Qt::NoModifier);
+  QApplication::sendEvent(widget, &press);
+  Pump();
+  for (int s = 1; s <= steps; ++s)
+  {
+    const QPoint p = from + (to - from) * s / steps;
+    QMouseEvent move(QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton, button,
+      Qt::NoModifier);
+    QApplication::sendEvent(widget, &move);
+    Pump();
+  }
+  QMouseEvent release(QEvent::MouseButtonRelease, to, widget->mapToGlobal(to), button,
+    Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(widget, &release);
+  Pump();
+}
+
+bool MedVisSelfTest::waitForView()
+{
+  QElapsedTimer timer;
+  timer.start();
+  while (!this->Window->view()->isValid() && timer.elapsed() < 10000)
+  {
+    Pump(20);
+  }
+  return this->Window->view()->isValid();
+}
+
+int MedVisSelfTest::run()
+{
+  QElapsedTimer total;
+  total.start();
+  if (!QDir().mkpath(this->OutDir))
+  {
+    std::cerr << "ERROR: cannot create " << this->OutDir.toStdString() << std::endl;
+    return 2;
+  }
+  if (!this->waitForView())
+  {
+    std::cerr << "ERROR: the OpenGL view did not initialise (no GL 3.2 context?)" << std::endl;
+    return 2;
+  }
+  vtkMedVisRaycastMapper* mapper = this->Window->mapper();
+  const QSize viewSize = this->Window->view()->size();
+  this->log(QString("3D view %1x%2").arg(viewSize.width()).arg(viewSize.height()));
+
+  // 1. Load.
+  QElapsedTimer loadTimer;
+  loadTimer.start();
+  const bool loaded =
+    this->Data.isEmpty() ? this->Window->openPhantom(128) : this->Window->openPath(this->Data);
+  if (!loaded)
+  {
+    std::cerr << "ERROR: cannot load " << (this->Data.isEmpty() ? "the phantom" : this->Data.toStdString())
+              << ": " << this->Window->lastError().toStdString() << std::endl;
+    return 2;
+  }
+  this->log(QString("loaded %1 in %2 s").arg(this->Window->windowTitle()).arg(loadTimer.elapsed() / 1000.0));
+  this->screenshot("composite", "load");
+  this->check(mapper->GetVolumeUploadCount() == 1, "one volume upload after loading");
+
+  // 2. Every blend mode.
+  for (int mode = 4; mode >= 0; --mode)
+  {
+    this->Window->setBlendMode(mode);
+    if (mode == 1)
+    {
+      this->screenshot("mip", "mode mip");
+    }
+    else
+    {
+      this->render(QString("mode %1").arg(ModeNames[mode]));
+    }
+    this->check(mapper->GetBlendMode() == mode, QString("blend mode %1 set").arg(ModeNames[mode]));
+    this->check(this->Window->overlayText().contains(mode == 0 ? "Composite" : mode == 1 ? "MIP"
+                                                      : mode == 2 ? "MinIP" : mode == 3 ? "Average" : "Additive"),
+      "the overlay names the mode");
+  }
+  this->check(mapper->GetVolumeUploadCount() == 1, "mode switches upload no volume");
+
+  // 3. The transfer-function editor: drag an inner opacity point up with the mouse.
+  MedVisTransferFunctionEditor* editor = this->Window->transferFunctionEditor();
+  {
+    const int n = editor->opacityPointCount();
+    int inner = -1;
+    for (int i = 1; i < n - 1 && inner < 0; ++i)
+    {
+      const QPointF p = editor->opacityPointPosition(i);
+      if (p.x() > 10 && p.x() < editor->width() - 10)
+      {
+        inner = i;
+      }
+    }
+    if (this->check(inner > 0, "the editor shows an inner opacity point"))
+    {
+      double value0, opacity0;
+      editor->opacityPoint(inner, value0, opacity0);
+      const vtkIdType tf0 = mapper->GetTransferFunctionUploadCount();
+      const vtkIdType vol0 = mapper->GetVolumeUploadCount();
+      const QPoint from = editor->opacityPointPosition(inner).toPoint();
+      this->drag(editor, Qt::LeftButton, from, from - QPoint(0, 12), 3);
+      double value1, opacity1;
+      editor->opacityPoint(inner, value1, opacity1);
+      this->log(QString("editor: point %1 at %2 dragged from opacity %3 to %4")
+                  .arg(inner).arg(value0, 0, 'f', 1).arg(opacity0, 0, 'f', 4).arg(opacity1, 0, 'f', 4));
+      this->check(opacity1 > opacity0, "dragging an opacity point up raises its opacity");
+      this->render("opacity edited");
+      this->check(mapper->GetTransferFunctionUploadCount() > tf0,
+        "the edit reached the mapper (transfer-function table uploaded)");
+      this->check(mapper->GetVolumeUploadCount() == vol0, "the edit uploaded no volume");
+    }
+  }
+
+  // 4. A preset.
+  const MedVisPresetAdapter& presets = this->Window->presets();
+  if (presets.IsAvailable())
+  {
+    // The first preset of the data's modality with a composite blend (CT for HU data).
+    QString chosen;
+    for (int i = 0; i < presets.GetNumberOfPresets() && chosen.isEmpty(); ++i)
+    {
+      if (presets.GetModality(i).compare("CT", Qt::CaseInsensitive) == 0 &&
+        presets.GetBlendMode(presets.GetName(i)) == 0)
+      {
+        chosen = presets.GetName(i);
+      }
+    }
+    if (chosen.isEmpty())
+    {
+      chosen = presets.GetName(0);
+    }
+    const bool applied = this->Window->applyPreset(chosen);
+    this->check(applied, QString("preset %1 applied").arg(chosen));
+    this->screenshot("preset", QString("preset %1").arg(chosen));
+    this->log(QString("preset %1: %2").arg(chosen, this->Window->overlayText().replace('\n', ' ')));
+  }
+  else
+  {
+    this->check(false, QString("presets available (%1)").arg(presets.GetUnavailableReason()));
+  }
+  this->Window->setBlendMode(0);
+
+  // 5. Window/level: a right-button drag in the 3D view, 4 steps right and up.
+  {
+    QVTKOpenGLNativeWidget* view = this->Window->view();
+    double window0[2];
+    mapper->GetWindow(window0);
+    const double w0 = window0[1] - window0[0], l0 = 0.5 * (window0[0] + window0[1]);
+    const vtkIdType vol0 = mapper->GetVolumeUploadCount();
+    const vtkIdType tf0 = mapper->GetTransferFunctionUploadCount();
+    const vtkIdType shaders0 = mapper->GetShaderBuildCount();
+    const vtkIdType renders0 = this->Window->renderCount();
+    const QPoint centre(view->width() / 2, view->height() / 2);
+    const QPoint delta(-view->width() / 4, -view->height() / 20); // narrower, higher level
+    QElapsedTimer dragTimer;
+    dragTimer.start();
+    this->drag(view, Qt::RightButton, centre, centre + delta, 4);
+    const double dragSeconds = dragTimer.elapsed() / 1000.0;
+    double window1[2];
+    mapper->GetWindow(window1);
+    const double w1 = window1[1] - window1[0], l1 = 0.5 * (window1[0] + window1[1]);
+    const double* range = this->Window->interactorStyle()->GetDataRange();
+    const int* size = this->Window->renderer()->GetSize();
+    const double expectW = w0 + delta.x() * (range[1] - range[0]) / size[0];
+    const double expectL = l0 - delta.y() * (range[1] - range[0]) / size[1]; // Qt y runs down
+    const vtkIdType dragRenders = this->Window->renderCount() - renders0;
+    this->log(QString("window/level drag: W/L %1/%2 -> %3/%4 (expected %5/%6), %7 renders in %8 s; "
+                      "volume uploads %9 -> %10, transfer-function uploads %11 -> %12, shader "
+                      "builds %13 -> %14")
+                .arg(w0, 0, 'f', 1).arg(l0, 0, 'f', 1).arg(w1, 0, 'f', 1).arg(l1, 0, 'f', 1)
+                .arg(expectW, 0, 'f', 1).arg(expectL, 0, 'f', 1).arg(dragRenders).arg(dragSeconds)
+                .arg(vol0).arg(mapper->GetVolumeUploadCount())
+                .arg(tf0).arg(mapper->GetTransferFunctionUploadCount())
+                .arg(shaders0).arg(mapper->GetShaderBuildCount()));
+    const double tolerance = 1e-6 * (range[1] - range[0]) + 1e-9;
+    this->check(mapper->GetWindowIsSet(), "the drag set a window");
+    this->check(std::abs(w1 - expectW) <= tolerance, "width follows the horizontal motion");
+    this->check(std::abs(l1 - expectL) <= tolerance, "level follows the vertical motion");
+    this->check(dragRenders >= 4, "the view re-rendered live during the drag");
+    this->check(mapper->GetVolumeUploadCount() == vol0, "no volume upload while dragging");
+    this->check(mapper->GetTransferFunctionUploadCount() == tf0,
+      "no transfer-function upload while dragging");
+    this->check(mapper->GetShaderBuildCount() == shaders0, "no shader build while dragging");
+    const QString expected = QString("W %1  L %2").arg(w1, 0, 'f', 0).arg(l1, 0, 'f', 0);
+    this->check(this->Window->overlayText().startsWith(expected),
+      QString("the overlay shows the window (%1)").arg(expected));
+    this->log(QString("status bar: %1").arg(this->Window->statusText()));
+    this->screenshot("windowlevel", "after window/level");
+  }
+
+  // 6. Clip planes: one added and moved (keep: the cut face shows), then a second one and
+  // cut-away (a wedge taken out of the front).
+  {
+    const vtkIdType vol0 = mapper->GetVolumeUploadCount();
+    const int index = this->Window->addClipPlane();
+    this->check(index == 0, "a clip plane was added");
+    this->render("clip plane added");
+    const vtkIdType shaders0 = mapper->GetShaderBuildCount();
+    const vtkIdType planes0 = mapper->GetClippingPlaneUploadCount();
+    double bounds[6];
+    this->Window->mapper()->GetInput()->GetBounds(bounds);
+    const double origin[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+      0.5 * (bounds[4] + bounds[5]) };
+    const double normal[3] = { -0.45, 0.75, -0.5 };
+    this->Window->clipPlanes()->SetPlane(index, origin, normal);
+    this->screenshot("clip", "clip plane moved");
+    this->check(mapper->GetClippingPlaneUploadCount() > planes0, "moving the plane re-uploaded it");
+    this->check(mapper->GetShaderBuildCount() == shaders0, "moving the plane built no shader");
+    this->check(mapper->GetLastClippingPlaneCount() == 1, "the shader clipped with one plane");
+
+    const double left[3] = { 0.6, -0.8, 0.0 }, right[3] = { -0.6, -0.8, 0.0 };
+    this->Window->clipPlanes()->SetPlane(index, origin, left);
+    this->check(this->Window->addClipPlane() == 1, "a second clip plane was added");
+    this->Window->clipPlanes()->SetPlane(1, origin, right);
+    this->Window->setCutAway(true);
+    this->screenshot("cutaway", "cut-away");
+    this->check(mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY,
+      "cut-away mode set");
+    this->check(mapper->GetLastClippingPlaneCount() == 2, "the shader clipped with two planes");
+    this->check(mapper->GetVolumeUploadCount() == vol0, "clipping uploaded no volume");
+    this->Window->clipPlanes()->RemovePlane(1);
+    this->Window->clipPlanes()->SetPlane(index, origin, normal);
+    this->Window->setCutAway(false);
+  }
+
+  // 7. Reslice planes: shown, moved by their sliders' setter, then following the clip plane.
+  {
+    this->Window->setSlicesVisible(true);
+    this->Window->setSlicePosition(2, 0.6);
+    this->Window->setSlicePosition(0, 0.4);
+    this->screenshot("slices", "slices");
+    MedVisTriPlanarSlices* slices = this->Window->slices();
+    for (int a = 0; a < 3; ++a)
+    {
+      this->check(slices->GetSlice(a)->GetVisibility() == 1, QString("slice %1 visible").arg(a));
+    }
+    this->Window->setSlicesFollowClipPlane(true);
+    this->render("slices following the clip plane");
+    vtkPlane* clip = this->Window->clipPlanes()->GetPlane(0);
+    vtkPlane* first = slices->GetSlicePlane(0);
+    double n1[3], n2[3];
+    clip->GetNormal(n1);
+    first->GetNormal(n2);
+    const double dot = std::abs(n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2]) /
+      std::sqrt((n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]) * (n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2]));
+    this->check(std::abs(dot - 1.0) < 1e-9, "the first slice lies on the clip plane");
+    this->Window->setSlicesFollowClipPlane(false);
+  }
+
+  // 8. A mesh through the volume: a rod, written as STL here and loaded like a user's file.
+  {
+    double bounds[6];
+    mapper->GetInput()->GetBounds(bounds);
+    const double extent = std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+    vtkNew<vtkCylinderSource> rod;
+    rod->SetRadius(0.04 * extent);
+    rod->SetHeight(1.3 * extent);
+    rod->SetResolution(32);
+    vtkNew<vtkTransform> place;
+    place->Translate(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+    place->RotateZ(35.0);
+    place->RotateX(60.0);
+    vtkNew<vtkTransformPolyDataFilter> moved;
+    moved->SetTransform(place);
+    moved->SetInputConnection(rod->GetOutputPort());
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(moved->GetOutputPort());
+    const QString stl = QDir(this->OutDir).filePath("rod.stl");
+    vtkNew<vtkSTLWriter> writer;
+    writer->SetInputConnection(triangles->GetOutputPort());
+    writer->SetFileName(stl.toUtf8().constData());
+    writer->SetFileTypeToBinary();
+    this->check(writer->Write() == 1, "the test mesh was written");
+    this->Window->setSlicesVisible(false);
+    this->check(this->Window->loadMesh(stl), "the STL mesh was loaded");
+    this->check(this->Window->numberOfMeshes() == 1, "one mesh in the scene");
+    this->screenshot("mesh", "mesh");
+    this->Window->setSlicesVisible(true);
+    const QString whole = QDir(this->OutDir).filePath("viewer-window.png");
+    this->check(this->Window->saveWindowScreenshot(whole), "window screenshot written");
+  }
+
+  // 9. Bad input is refused, the volume stays.
+  {
+    vtkDataSet* before = mapper->GetInput();
+    const QString empty = QDir(this->OutDir).filePath("empty-folder");
+    QDir().mkpath(empty);
+    const QString junkVolume = QDir(this->OutDir).filePath("junk.vti");
+    const QString junkMesh = QDir(this->OutDir).filePath("junk.stl");
+    for (const QString& path : { junkVolume, junkMesh })
+    {
+      QFile f(path);
+      f.open(QIODevice::WriteOnly);
+      f.write("this is not a volume nor a mesh\n");
+    }
+    this->check(!this->Window->openPath(QDir(this->OutDir).filePath("does-not-exist")),
+      "a missing path is refused");
+    this->log(QString("expected refusal: %1").arg(this->Window->lastError()));
+    this->check(!this->Window->openDICOMFolder(empty), "a folder without DICOM is refused");
+    this->log(QString("expected refusal: %1").arg(this->Window->lastError().replace('\n', ' ')));
+    this->check(!this->Window->openVolumeFile(junkVolume), "a junk .vti is refused");
+    this->log(QString("expected refusal: %1").arg(this->Window->lastError().replace('\n', ' ')));
+    this->check(!this->Window->loadMesh(junkMesh), "a junk .stl is refused");
+    this->log(QString("expected refusal: %1").arg(this->Window->lastError().replace('\n', ' ')));
+    this->check(!this->Window->saveScreenshot(QDir(this->OutDir).filePath("no-such-dir/x.png")),
+      "a screenshot into a missing folder is refused");
+    this->check(mapper->GetInput() == before, "the volume was kept");
+    this->render("after bad input");
+  }
+
+  std::vector<double> times = this->FrameTimes;
+  std::sort(times.begin(), times.end());
+  const double median = times.empty() ? 0.0 : times[times.size() / 2];
+  this->log(QString("%1 renders, median frame %2 ms, slowest %3 ms; total %4 s")
+              .arg(times.size())
+              .arg(median * 1000.0, 0, 'f', 1)
+              .arg(times.empty() ? 0.0 : times.back() * 1000.0, 0, 'f', 1)
+              .arg(total.elapsed() / 1000.0));
+  this->log(QString("%1 checks, %2 failed").arg(this->Checks).arg(this->Failures));
+  return this->Failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,55 @@
+/**
+ * @class   MedVisSelfTest
+ * @brief   The viewer's scripted self-test (`medvis-viewer --self-test OUTDIR [data]`).
+ *
+ * Drives a shown MedVisViewerWindow through what a user does, with the same public methods the
+ * menus call and, for the mouse, synthesized Qt events sent to the widgets: load (the data given,
+ * or the phantom), every blend mode, an opacity point dragged in the transfer-function editor, a
+ * preset, a right-button window/level drag in the 3D view, a clip plane added and moved and
+ * cut-away toggled, the three reslice planes (independent, then following the clip plane), a
+ * generated STL mesh through the volume, and bad input (missing path, empty folder, junk files)
+ * that must be refused with the previous volume kept. After each action it checks the mapper
+ * (drew, counters) and logs the counters and frame time; screenshots go to OUTDIR (ctest compares
+ * them with Testing/Baseline). Any failed check makes the exit code 1; a data argument that cannot
+ * be loaded makes it 2 (125 with --skip-missing when the path does not exist).
+ */
+#ifndef MedVisSelfTest_h
+#define MedVisSelfTest_h
+
+#include <QString>
+#include <QPoint>
+#include <QStringList>
+#include <vector>
+
+class MedVisViewerWindow;
+class QWidget;
+
+class MedVisSelfTest
+{
+public:
+  MedVisSelfTest(MedVisViewerWindow* window, const QString& outDir, const QString& data);
+
+  /** Runs every step; the process exit code (0 when every check passed). */
+  int run();
+
+  /** The screenshots run() writes, without folder and extension. */
+  static QStringList screenshotNames();
+
+private:
+  bool check(bool condition, const QString& what);
+  void log(const QString& line);
+  void logCounters(const QString& step);
+  bool screenshot(const QString& name, const QString& step); // renders, checks, writes
+  double render(const QString& step);
+  void drag(QWidget* widget, Qt::MouseButton button, QPoint from, QPoint to, int steps);
+  bool waitForView();
+
+  MedVisViewerWindow* Window;
+  QString OutDir;
+  QString Data;
+  int Failures = 0;
+  int Checks = 0;
+  std::vector<double> FrameTimes;
+};
+
+#endif

@@ -1,0 +1,193 @@
+/**
+ * @class   MedVisViewerWindow
+ * @brief   The viewer's main window: a QVTKOpenGLNativeWidget 3D view of one volume rendered by
+ *          vtkMedVisRaycastMapper, with menus, a control panel, a transfer-function editor and a
+ *          status bar.
+ *
+ * It owns the scene (renderer, volume, property, mapper, overlay text, meshes) and wires the
+ * helpers together: MedVisDataLoader (input), vtkMedVisViewerInteractorStyle (mouse),
+ * MedVisTransferFunctionEditor, MedVisClipPlaneManager, MedVisTriPlanarSlices, MedVisPresetAdapter.
+ * Every user action is also a public method, so that the scripted self-test (MedVisSelfTest) runs
+ * the same code as the menus. Errors go to a message box, or, when not interactive (self-test),
+ * to stderr and lastError(); they never end the program.
+ *
+ * Renders are coalesced: requestRender() schedules one render on the next event-loop turn however
+ * many changes arrive. The status bar shows the window/level, the last frame time and the mapper's
+ * upload counters after every render.
+ */
+#ifndef MedVisViewerWindow_h
+#define MedVisViewerWindow_h
+
+#include "MedVisDataLoader.h"
+#include "MedVisPresetAdapter.h"
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <memory>
+#include <vector>
+
+class MedVisClipPlaneManager;
+class MedVisTransferFunctionEditor;
+class MedVisTriPlanarSlices;
+class QAction;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSlider;
+class QVTKOpenGLNativeWidget;
+class vtkActor;
+class vtkGenericOpenGLRenderWindow;
+class vtkMedVisRaycastMapper;
+class vtkMedVisViewerInteractorStyle;
+class vtkObject;
+class vtkRenderer;
+class vtkTextActor;
+class vtkVolume;
+class vtkVolumeProperty;
+
+class MedVisViewerWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  explicit MedVisViewerWindow(QWidget* parent = nullptr);
+  ~MedVisViewerWindow() override;
+
+  /** Interactive (default): errors in message boxes, a chooser for multi-series folders. */
+  void setInteractive(bool interactive) { this->Interactive = interactive; }
+  bool isInteractive() const { return this->Interactive; }
+
+  ///@{
+  /** Loading; false (error reported) when nothing was loaded; the previous volume stays. */
+  bool openPath(const QString& path); // a folder (DICOM) or a volume file
+  bool openDICOMFolder(const QString& folder);
+  bool openVolumeFile(const QString& path);
+  bool openPhantom(int size = 128);
+  bool loadMesh(const QString& path);
+  bool hasVolume() const;
+  ///@}
+
+  ///@{
+  /** Rendering settings. */
+  void setBlendMode(int mode); // vtkVolumeMapper::BlendModes, composite .. additive
+  int blendMode() const;
+  bool applyPreset(const QString& name);
+  void setWindowLevel(double window, double level);
+  void resetWindowLevel();
+  /** The window [lo, hi] in data units the mapper applies now. */
+  void currentWindow(double window[2]) const;
+  enum CameraView
+  {
+    Anterior = 0,
+    LeftLateral = 1,
+    Superior = 2
+  };
+  void resetCamera(int view = Anterior);
+  ///@}
+
+  ///@{
+  /** Clip planes and slices. */
+  int addClipPlane(); // through the volume centre, facing the camera
+  void removeActiveClipPlane();
+  void setCutAway(bool cutAway);
+  void setSlicesVisible(bool visible);
+  void setSlicePosition(int axis, double fraction);
+  void setSlicesFollowClipPlane(bool follow);
+  ///@}
+
+  ///@{
+  /** Output and rendering. */
+  bool saveScreenshot(const QString& path);       // the 3D view, rendered now
+  bool saveWindowScreenshot(const QString& path); // the whole window
+  /** Renders now (synchronously); the frame time in seconds. */
+  double renderNow();
+  void requestRender();
+  vtkIdType renderCount() const { return this->RenderCount; }
+  double lastFrameSeconds() const { return this->LastFrameSeconds; }
+  ///@}
+
+  QString lastError() const { return this->LastError; }
+  QString overlayText() const;
+  QString statusText() const;
+
+  QVTKOpenGLNativeWidget* view() const { return this->View; }
+  vtkMedVisRaycastMapper* mapper() const;
+  vtkVolumeProperty* volumeProperty() const;
+  vtkRenderer* renderer() const;
+  vtkMedVisViewerInteractorStyle* interactorStyle() const;
+  MedVisTransferFunctionEditor* transferFunctionEditor() const { return this->Editor; }
+  MedVisClipPlaneManager* clipPlanes() const { return this->ClipPlanes; }
+  MedVisTriPlanarSlices* slices() const { return this->Slices.get(); }
+  const MedVisPresetAdapter& presets() const { return this->Presets; }
+  int numberOfMeshes() const { return static_cast<int>(this->Meshes.size()); }
+
+private slots:
+  void onOpenFolder();
+  void onOpenFile();
+  void onLoadMesh();
+  void onSaveScreenshot();
+  void onWindowLevelEdited();
+  void onAbout();
+
+private:
+  void buildScene();
+  void buildMenus();
+  void buildControls();
+  bool takeVolume(MedVisVolume& volume);
+  void setDefaultProperty(const MedVisVolume& volume);
+  void reportError(const QString& title, const QString& text);
+  void updateWindowLevelDisplay();
+  void updateStatus();
+  void syncModeControls();
+  void syncSlicesToClipPlane();
+  void onRenderEvent(vtkObject*, unsigned long event, void*);
+  void onStyleWindowLevel(vtkObject*, unsigned long event, void*);
+
+  bool Interactive = true;
+  QString LastError;
+  MedVisDataLoader Loader;
+  MedVisPresetAdapter Presets;
+
+  QVTKOpenGLNativeWidget* View = nullptr;
+  vtkNew<vtkGenericOpenGLRenderWindow> RenderWindow;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkMedVisRaycastMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkTextActor> Overlay;
+  vtkNew<vtkMedVisViewerInteractorStyle> Style;
+  vtkSmartPointer<vtkImageData> Image;
+  std::vector<vtkSmartPointer<vtkActor>> Meshes;
+  std::unique_ptr<MedVisTriPlanarSlices> Slices;
+  MedVisClipPlaneManager* ClipPlanes = nullptr;
+  MedVisTransferFunctionEditor* Editor = nullptr;
+  QString VolumeName;
+  double DataRange[2] = { 0.0, 1.0 };
+
+  // Controls kept in step with the state.
+  std::vector<QAction*> ModeActions;
+  QComboBox* ModeBox = nullptr;
+  QDoubleSpinBox* WindowBox = nullptr;
+  QDoubleSpinBox* LevelBox = nullptr;
+  QCheckBox* CutAwayBox = nullptr;
+  QCheckBox* HandlesBox = nullptr;
+  QCheckBox* SlicesBox = nullptr;
+  QCheckBox* FollowBox = nullptr;
+  QSlider* SliceSliders[3] = { nullptr, nullptr, nullptr };
+  QAction* SlicesAction = nullptr;
+  QAction* CutAwayAction = nullptr;
+  QLabel* WindowLevelLabel = nullptr;
+  QLabel* FrameLabel = nullptr;
+  QLabel* CounterLabel = nullptr;
+  bool Syncing = false;
+
+  bool RenderPending = false;
+  QElapsedTimer FrameTimer;
+  double LastFrameSeconds = 0.0;
+  vtkIdType RenderCount = 0;
+};
+
+#endif

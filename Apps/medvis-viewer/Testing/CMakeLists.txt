@@ -1,0 +1,53 @@
+# The viewer's scripted self-test under Xvfb, its screenshots compared with Testing/Baseline.
+set(medvis_viewer_runner "${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.py")
+set(medvis_viewer_env
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
+  "QT_QPA_PLATFORM=xcb")
+set(medvis_viewer_shots composite mip preset windowlevel clip cutaway slices mesh)
+
+# On the built-in phantom: always runs.
+add_test(NAME MedVis.Viewer.SelfTest.Phantom
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-phantom"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerPhantom
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
+          --shots ${medvis_viewer_shots})
+# On the real whole-body CT: Skipped (125) when MEDVIS_DATA_DIR lacks it.
+add_test(NAME MedVis.Viewer.SelfTest.RealCT
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-ct"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerCT
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
+          --data "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca" --skip-missing
+          --shots ${medvis_viewer_shots})
+set_tests_properties(MedVis.Viewer.SelfTest.Phantom MedVis.Viewer.SelfTest.RealCT PROPERTIES
+  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 120
+  SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE}
+  PASS_REGULAR_EXPRESSION "viewer test passed")
+
+# Bad data on the command line: a message and exit code 2, never a crash and never a pass.
+add_test(NAME MedVis.Viewer.BadInput
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-bad"
+          --expect-bad-input)
+set_tests_properties(MedVis.Viewer.BadInput PROPERTIES
+  LABELS "viewer" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "bad input refused")
+
+# Proofs that the comparison cannot pass silently: a missing baseline and a missing screenshot.
+add_test(NAME MedVis.Viewer.MissingBaselineFails
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --compare-only --out "${CMAKE_CURRENT_SOURCE_DIR}"
+          --baselines "${CMAKE_BINARY_DIR}/Testing/no-such-baselines" --prefix Viewer
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --shots missing --expect-missing)
+add_test(NAME MedVis.Viewer.MissingScreenshotFails
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --compare-only --out "${CMAKE_BINARY_DIR}/Testing/no-such-screenshots"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerPhantom
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --shots composite --expect-missing)
+set_tests_properties(MedVis.Viewer.MissingBaselineFails MedVis.Viewer.MissingScreenshotFails
+  PROPERTIES LABELS "viewer" ENVIRONMENT "${medvis_viewer_env}"
+  PASS_REGULAR_EXPRESSION "failed as expected")

@@ -1,0 +1,114 @@
+// medvis-viewer: a desktop volume viewer on vtkMedVisRaycastMapper.
+//
+//   medvis-viewer [DICOM-folder | volume.vti/.mha/.nrrd]      (no argument: the built-in phantom)
+//   medvis-viewer --self-test OUTDIR [--skip-missing] [DATA]   scripted test, exit code 0 = passed
+#include "MedVisSelfTest.h"
+#include "MedVisViewerWindow.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+int Usage(const char* why)
+{
+  if (why)
+  {
+    std::fprintf(stderr, "medvis-viewer: %s\n", why);
+  }
+  std::fprintf(stderr,
+    "usage: medvis-viewer [DICOM-folder | volume.vti|.mha|.mhd|.nrrd]\n"
+    "       medvis-viewer --self-test OUTDIR [--skip-missing] [DATA]\n");
+  return why ? 2 : 0;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  QString selfTestDir, data;
+  bool selfTest = false, skipMissing = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h"))
+    {
+      return Usage(nullptr);
+    }
+    else if (!std::strcmp(argv[i], "--self-test"))
+    {
+      if (i + 1 >= argc)
+      {
+        return Usage("--self-test needs an output folder");
+      }
+      selfTest = true;
+      selfTestDir = QString::fromLocal8Bit(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--skip-missing"))
+    {
+      skipMissing = true;
+    }
+    else if (argv[i][0] == '-' && argv[i][1] == '-')
+    {
+      return Usage((std::string("unknown option ") + argv[i]).c_str());
+    }
+    else if (data.isEmpty())
+    {
+      data = QString::fromLocal8Bit(argv[i]);
+    }
+    else
+    {
+      return Usage("more than one data argument");
+    }
+  }
+  if (selfTest && skipMissing && !data.isEmpty() && !QFileInfo::exists(data))
+  {
+    // ctest's SKIP_RETURN_CODE: the real data is optional, its absence is not a pass.
+    std::cout << "SKIPPED: " << data.toStdString() << " does not exist (set MEDVIS_DATA_DIR)"
+              << std::endl;
+    return 125;
+  }
+
+  // QVTKOpenGLNativeWidget needs a 3.2 core context: set before the application exists.
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("medvis-viewer");
+
+  MedVisViewerWindow window;
+  if (selfTest)
+  {
+    // Small fixed 3D view: stable screenshots, and Mesa's llvmpipe is slow.
+    window.setInteractive(false);
+    window.view()->setFixedSize(640, 480);
+    window.show();
+    int code = 1;
+    QTimer::singleShot(0, [&]() {
+      MedVisSelfTest test(&window, selfTestDir, data);
+      code = test.run();
+      app.exit(code);
+    });
+    app.exec();
+    return code;
+  }
+
+  window.resize(1200, 850);
+  window.show();
+  QTimer::singleShot(0, [&]() {
+    if (data.isEmpty())
+    {
+      window.openPhantom(160);
+    }
+    else
+    {
+      window.openPath(data);
+    }
+    window.requestRender();
+  });
+  return app.exec();
+}
