@@ -7,7 +7,9 @@
 #include "vtkMedVisViewerInteractorStyle.h"
 
 #include "QVTKOpenGLNativeWidget.h"
+#include "vtkCamera.h"
 #include "vtkCylinderSource.h"
+#include "vtkMath.h"
 #include "vtkImageData.h"
 #include "vtkImageSlice.h"
 #include "vtkMedVisRaycastMapper.h"
@@ -29,6 +31,7 @@
 #include <QFileInfo>
 #include <QMouseEvent>
 #include <QThread>
+#include <QWheelEvent>
 
 #include <algorithm>
 #include <cmath>
@@ -310,7 +313,32 @@ int MedVisSelfTest::run()
     this->screenshot("windowlevel", "after window/level");
   }
 
-  // 6. Clip planes: one added and moved (keep: the cut face shows), then a second one and
+  // 6. Camera: left drag rotates, the wheel zooms (through the interactor style).
+  {
+    QVTKOpenGLNativeWidget* view = this->Window->view();
+    vtkCamera* camera = this->Window->renderer()->GetActiveCamera();
+    double before[3], focal[3];
+    camera->GetPosition(before);
+    camera->GetFocalPoint(focal);
+    const double distance0 = camera->GetDistance();
+    const QPoint centre(view->width() / 2, view->height() / 2);
+    this->drag(view, Qt::LeftButton, centre, centre + QPoint(view->width() / 8, -view->height() / 16), 2);
+    double after[3];
+    camera->GetPosition(after);
+    const double moved = std::sqrt(vtkMath::Distance2BetweenPoints(before, after));
+    this->log(QString("left drag: camera moved %1 mm around the focal point").arg(moved, 0, 'f', 1));
+    this->check(moved > 1e-3 * distance0, "left drag rotated the camera");
+    this->check(std::abs(camera->GetDistance() - distance0) < 1e-6 * distance0,
+      "rotation kept the distance to the focal point");
+    QWheelEvent wheel(QPointF(centre), QPointF(view->mapToGlobal(centre)), QPoint(0, 0),
+      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(view, &wheel);
+    this->render("wheel zoom");
+    this->log(QString("wheel: distance %1 -> %2 mm").arg(distance0, 0, 'f', 1).arg(camera->GetDistance(), 0, 'f', 1));
+    this->check(camera->GetDistance() < distance0, "the wheel zoomed in");
+  }
+
+  // 7. Clip planes: one added and moved (keep: the cut face shows), then a second one and
   // cut-away (a wedge taken out of the front).
   {
     const vtkIdType vol0 = mapper->GetVolumeUploadCount();
@@ -345,7 +373,7 @@ int MedVisSelfTest::run()
     this->Window->setCutAway(false);
   }
 
-  // 7. Reslice planes: shown, moved by their sliders' setter, then following the clip plane.
+  // 8. Reslice planes: shown, moved by their sliders' setter, then following the clip plane.
   {
     this->Window->setSlicesVisible(true);
     this->Window->setSlicePosition(2, 0.6);
@@ -369,7 +397,7 @@ int MedVisSelfTest::run()
     this->Window->setSlicesFollowClipPlane(false);
   }
 
-  // 8. A mesh through the volume: a rod, written as STL here and loaded like a user's file.
+  // 9. A mesh through the volume: a rod, written as STL here and loaded like a user's file.
   {
     double bounds[6];
     mapper->GetInput()->GetBounds(bounds);
@@ -402,7 +430,7 @@ int MedVisSelfTest::run()
     this->check(this->Window->saveWindowScreenshot(whole), "window screenshot written");
   }
 
-  // 9. Bad input is refused, the volume stays.
+  // 10. Bad input is refused, the volume stays.
   {
     vtkDataSet* before = mapper->GetInput();
     const QString empty = QDir(this->OutDir).filePath("empty-folder");

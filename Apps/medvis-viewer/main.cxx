@@ -1,7 +1,8 @@
 // medvis-viewer: a desktop volume viewer on vtkMedVisRaycastMapper.
 //
 //   medvis-viewer [DICOM-folder | volume.vti/.mha/.nrrd]      (no argument: the built-in phantom)
-//   medvis-viewer --self-test OUTDIR [--skip-missing] [DATA]   scripted test, exit code 0 = passed
+//   medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]
+//                 scripted test of every action (MedVisSelfTest), exit code 0 = passed
 #include "MedVisSelfTest.h"
 #include "MedVisViewerWindow.h"
 
@@ -26,7 +27,7 @@ int Usage(const char* why)
   }
   std::fprintf(stderr,
     "usage: medvis-viewer [DICOM-folder | volume.vti|.mha|.mhd|.nrrd]\n"
-    "       medvis-viewer --self-test OUTDIR [--skip-missing] [DATA]\n");
+    "       medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]\n");
   return why ? 2 : 0;
 }
 }
@@ -35,6 +36,7 @@ int main(int argc, char* argv[])
 {
   QString selfTestDir, data;
   bool selfTest = false, skipMissing = false;
+  int viewWidth = 640, viewHeight = 480;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h"))
@@ -49,6 +51,15 @@ int main(int argc, char* argv[])
       }
       selfTest = true;
       selfTestDir = QString::fromLocal8Bit(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--view-size") && i + 1 < argc)
+    {
+      char tail = 0;
+      if (std::sscanf(argv[++i], "%dx%d%c", &viewWidth, &viewHeight, &tail) != 2 ||
+        viewWidth < 64 || viewHeight < 64 || viewWidth > 4096 || viewHeight > 4096)
+      {
+        return Usage("--view-size wants WxH, 64..4096 each");
+      }
     }
     else if (!std::strcmp(argv[i], "--skip-missing"))
     {
@@ -85,7 +96,7 @@ int main(int argc, char* argv[])
   {
     // Small fixed 3D view: stable screenshots, and Mesa's llvmpipe is slow.
     window.setInteractive(false);
-    window.view()->setFixedSize(640, 480);
+    window.view()->setFixedSize(viewWidth, viewHeight);
     window.show();
     int code = 1;
     QTimer::singleShot(0, [&]() {

@@ -13,7 +13,8 @@ add_test(NAME MedVis.Viewer.SelfTest.Phantom
           --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerPhantom
           --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
           --shots ${medvis_viewer_shots})
-# On the real whole-body CT: Skipped (125) when MEDVIS_DATA_DIR lacks it.
+# On the real whole-body CT: Skipped (125) when MEDVIS_DATA_DIR lacks it. A smaller view: a frame
+# of the 512x512x269 CT takes about 2 s at 640x480 on llvmpipe.
 add_test(NAME MedVis.Viewer.SelfTest.RealCT
   COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
           --viewer "$<TARGET_FILE:medvis-viewer>"
@@ -21,6 +22,7 @@ add_test(NAME MedVis.Viewer.SelfTest.RealCT
           --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerCT
           --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
           --data "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca" --skip-missing
+          --view-size 320x240
           --shots ${medvis_viewer_shots})
 set_tests_properties(MedVis.Viewer.SelfTest.Phantom MedVis.Viewer.SelfTest.RealCT PROPERTIES
   LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 120

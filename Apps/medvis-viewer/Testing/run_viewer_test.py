@@ -48,6 +48,7 @@ def main():
     parser.add_argument("--shots", nargs="*", default=[])
     parser.add_argument("--data")
     parser.add_argument("--skip-missing", action="store_true")
+    parser.add_argument("--view-size")
     parser.add_argument("--compare-only", action="store_true")
     parser.add_argument("--expect-missing", action="store_true")
     parser.add_argument("--expect-bad-input", action="store_true")
@@ -75,6 +76,8 @@ def main():
         extra = []
         if args.skip_missing:
             extra.append("--skip-missing")
+        if args.view_size:
+            extra += ["--view-size", args.view_size]
         if args.data:
             extra.append(args.data)
         result = run_viewer(args, extra)
