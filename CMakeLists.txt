@@ -14,8 +14,8 @@ endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
-  ImagingCore FiltersSources FiltersCore IOImage InteractionStyle InteractionWidgets
-  TestingRendering WrappingPythonCore)
+  ImagingCore FiltersSources FiltersCore IOImage IOXML InteractionStyle InteractionWidgets
+  TestingRendering WrappingPythonCore jsoncpp)
 find_package(glm REQUIRED)
 # The Qt viewer's VTK modules. Found here, in the top-level scope, because VTK's imported targets
 # live here and their link interfaces (Qt5::OpenGL, JsonCpp::JsonCpp) must resolve in this scope.
@@ -94,7 +94,7 @@ add_subdirectory(Wrapping/Python)
 include(cmake/MedVisPackage.cmake)
 
 add_subdirectory(Examples)
-# Applications (the Qt viewer).
+# Applications (medvis-render, the Qt viewer medvis-viewer).
 add_subdirectory(Apps)
 
 if(BUILD_TESTING)

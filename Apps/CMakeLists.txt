@@ -1,2 +1,4 @@
-# Applications built on the MedVis modules. Each is optional in principle, built by default.
+# Applications built on the MedVis modules, installed to bin/: the command-line renderer and the
+# Qt viewer.
+add_subdirectory(medvis-render)
 add_subdirectory(medvis-viewer)
