@@ -181,6 +181,11 @@ bool MedVisDataLoader::ReadDICOMSeries(int index, MedVisVolume& out, QString& er
                  s.Modality)
                .arg(s.Columns).arg(s.Rows).arg(s.Slices);
   out.Hounsfield = (s.Modality == "CT");
+  if (this->Reader->GetNumberOfWindowPresets() > 0 && this->Reader->GetWindowWidth(0) > 0)
+  {
+    out.SliceWindow = this->Reader->GetWindowWidth(0);
+    out.SliceLevel = this->Reader->GetWindowCenter(0);
+  }
   return true;
 }
 
@@ -257,6 +262,7 @@ bool MedVisDataLoader::MakePhantom(int size, MedVisVolume& out, QString& error)
   out.Name = QString("built-in head phantom (%1^3)").arg(size);
   out.Modality = "CT";
   out.Hounsfield = true;
+  out.Phantom = true;
   return true;
 }
 

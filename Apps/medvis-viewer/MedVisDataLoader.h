@@ -41,6 +41,11 @@ struct MedVisVolume
   QString Name;     // shown in the title bar
   QString Modality; // "CT", "MR", ... ("" when unknown)
   bool Hounsfield = false; // values are CT numbers (CT DICOM, the phantom)
+  bool Phantom = false;    // the built-in head (it has its own tuned look)
+  // Grey window of the reslice planes: the series' first DICOM window, 400/40 for other CT data,
+  // the data range otherwise (width 0: not known yet).
+  double SliceWindow = 0.0;
+  double SliceLevel = 0.0;
 };
 
 class MedVisDataLoader

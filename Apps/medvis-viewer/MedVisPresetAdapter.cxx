@@ -46,6 +46,16 @@ int MedVisPresetAdapter::GetNumberOfPresets() const
 #endif
 }
 
+bool MedVisPresetAdapter::HasPreset(const QString& name) const
+{
+#ifdef MEDVIS_VIEWER_HAVE_PRESETS
+  return this->Available && Lib(this->Library)->FindPreset(name.toUtf8().constData()) >= 0;
+#else
+  (void)name;
+  return false;
+#endif
+}
+
 namespace
 {
 QString Text(const char* s)

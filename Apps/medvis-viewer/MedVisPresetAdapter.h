@@ -29,6 +29,8 @@ public:
   QString GetUnavailableReason() const { return this->Reason; }
 
   int GetNumberOfPresets() const;
+  /** True when a preset of that name (case-insensitive) exists. */
+  bool HasPreset(const QString& name) const;
   QString GetName(int i) const;
   QString GetDescription(int i) const;
   QString GetModality(int i) const;

@@ -240,8 +240,11 @@ int MedVisSelfTest::run()
   const MedVisPresetAdapter& presets = this->Window->presets();
   if (presets.IsAvailable())
   {
-    // The first preset of the data's modality with a composite blend (CT for HU data).
-    QString chosen;
+    // Not the one the data opened with: CT-Bone on the phantom (its homogeneous soft tissue is a
+    // solid egg under soft-tissue presets), CT-Soft-Tissue on real data (which opens with CT-Bone);
+    // else the first composite preset of the modality.
+    const QString wanted = this->Data.isEmpty() ? "CT-Bone" : "CT-Soft-Tissue";
+    QString chosen = presets.HasPreset(wanted) ? wanted : QString();
     for (int i = 0; i < presets.GetNumberOfPresets() && chosen.isEmpty(); ++i)
     {
       if (presets.GetModality(i).compare("CT", Qt::CaseInsensitive) == 0 &&
@@ -254,8 +257,17 @@ int MedVisSelfTest::run()
     {
       chosen = presets.GetName(0);
     }
+    double presetW = 0, presetL = 0;
+    presets.GetWindowLevel(chosen, presetW, presetL);
     const bool applied = this->Window->applyPreset(chosen);
     this->check(applied, QString("preset %1 applied").arg(chosen));
+    double applied2[2];
+    mapper->GetWindow(applied2);
+    this->check(mapper->GetWindowIsSet() &&
+        std::abs((applied2[1] - applied2[0]) - presetW) < 1e-6 * presetW &&
+        std::abs(0.5 * (applied2[0] + applied2[1]) - presetL) < 1e-6 * std::max(1.0, presetW),
+      QString("the preset's window/level (%1/%2) is the mapper's").arg(presetW).arg(presetL));
+    this->check(mapper->GetBlendMode() == presets.GetBlendMode(chosen), "the preset's blend mode is set");
     this->screenshot("preset", QString("preset %1").arg(chosen));
     this->log(QString("preset %1: %2").arg(chosen, this->Window->overlayText().replace('\n', ' ')));
   }
@@ -276,7 +288,7 @@ int MedVisSelfTest::run()
     const vtkIdType shaders0 = mapper->GetShaderBuildCount();
     const vtkIdType renders0 = this->Window->renderCount();
     const QPoint centre(view->width() / 2, view->height() / 2);
-    const QPoint delta(-view->width() / 4, -view->height() / 20); // narrower, higher level
+    const QPoint delta(-view->width() / 10, -view->height() / 24); // narrower, higher level
     QElapsedTimer dragTimer;
     dragTimer.start();
     this->drag(view, Qt::RightButton, centre, centre + delta, 4);

@@ -229,6 +229,26 @@ void MedVisViewerWindow::buildControls()
     }
   });
   sliceLayout->addWidget(this->FollowBox);
+  auto* sliceWL = new QHBoxLayout;
+  this->SliceWindowBox = new QDoubleSpinBox(slicing);
+  this->SliceWindowBox->setRange(1e-3, 1e7);
+  this->SliceWindowBox->setDecimals(0);
+  this->SliceLevelBox = new QDoubleSpinBox(slicing);
+  this->SliceLevelBox->setRange(-1e7, 1e7);
+  this->SliceLevelBox->setDecimals(0);
+  auto sliceEdited = [this]() {
+    if (!this->Syncing)
+    {
+      this->setSliceWindowLevel(this->SliceWindowBox->value(), this->SliceLevelBox->value());
+    }
+  };
+  connect(this->SliceWindowBox, &QDoubleSpinBox::editingFinished, this, sliceEdited);
+  connect(this->SliceLevelBox, &QDoubleSpinBox::editingFinished, this, sliceEdited);
+  sliceWL->addWidget(new QLabel("W", slicing));
+  sliceWL->addWidget(this->SliceWindowBox, 1);
+  sliceWL->addWidget(new QLabel("L", slicing));
+  sliceWL->addWidget(this->SliceLevelBox, 1);
+  sliceLayout->addLayout(sliceWL);
   for (int a = 0; a < 3; ++a)
   {
     auto* row = new QHBoxLayout;
@@ -470,9 +490,29 @@ bool MedVisViewerWindow::openPhantom(int size)
 
 void MedVisViewerWindow::setDefaultProperty(const MedVisVolume& volume)
 {
+  // A new volume starts from a clean mapper state: no window, no overrides, composite.
+  this->Mapper->ResetWindow();
+  this->Mapper->ClearBelowWindowOpacity();
+  this->Mapper->ClearAboveWindowOpacity();
+  this->Mapper->ClearBelowWindowColor();
+  this->Mapper->ClearAboveWindowColor();
+  this->Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  if (volume.Phantom)
+  {
+    // The project's look for the phantom (translucent soft tissue, lesions picked out, ivory bone).
+    vtkMedVisHeadPhantomSource::ApplyCTProperty(this->Property);
+    return;
+  }
+  // Real data: the preset a radiologist starts from for the modality, when presets are built in.
+  const QString preset = volume.Hounsfield ? "CT-Bone" : volume.Modality == "MR" ? "MR-Default" : "";
+  QString error;
+  if (!preset.isEmpty() && this->Presets.HasPreset(preset) &&
+    this->Presets.Apply(preset, this->Property, this->Mapper, error))
+  {
+    return;
+  }
   if (volume.Hounsfield)
   {
-    // The project's CT look (soft tissue translucent, bone ivory), defined in HU.
     vtkMedVisHeadPhantomSource::ApplyCTProperty(this->Property);
     return;
   }
@@ -503,8 +543,8 @@ bool MedVisViewerWindow::takeVolume(MedVisVolume& volume)
     this->DataRange[1] = this->DataRange[0] + 1.0;
   }
   this->Mapper->SetInputData(this->Image);
-  this->Mapper->ResetWindow();
   this->setDefaultProperty(volume);
+  this->syncModeControls();
   this->Volume->VisibilityOn();
   this->Style->SetDataRange(this->DataRange);
 
@@ -526,6 +566,19 @@ bool MedVisViewerWindow::takeVolume(MedVisVolume& volume)
   }
   this->FollowBox->setChecked(false);
   this->Syncing = false;
+  if (volume.SliceWindow > 0.0)
+  {
+    this->setSliceWindowLevel(volume.SliceWindow, volume.SliceLevel);
+  }
+  else if (volume.Hounsfield)
+  {
+    this->setSliceWindowLevel(400.0, 40.0); // soft tissue
+  }
+  else
+  {
+    this->setSliceWindowLevel(
+      this->DataRange[1] - this->DataRange[0], 0.5 * (this->DataRange[0] + this->DataRange[1]));
+  }
 
   this->setWindowTitle(QString("MedVis Viewer — %1").arg(this->VolumeName));
   this->updateWindowLevelDisplay();
@@ -685,7 +738,20 @@ void MedVisViewerWindow::updateWindowLevelDisplay()
   this->LevelBox->setValue(level);
   this->Syncing = false;
   this->Editor->setWindow(window[0], window[1]);
-  this->Slices->SetWindowLevel(width, level);
+}
+
+void MedVisViewerWindow::setSliceWindowLevel(double window, double level)
+{
+  if (!(window > 0.0))
+  {
+    return;
+  }
+  this->Slices->SetWindowLevel(window, level);
+  this->Syncing = true;
+  this->SliceWindowBox->setValue(window);
+  this->SliceLevelBox->setValue(level);
+  this->Syncing = false;
+  this->requestRender();
 }
 
 void MedVisViewerWindow::updateStatus()
@@ -709,6 +775,9 @@ void MedVisViewerWindow::onRenderEvent(vtkObject*, unsigned long event, void*)
 {
   if (event == vtkCommand::StartEvent)
   {
+    // The overlay scales with the view (15 points at 480 pixels high).
+    const int height = this->RenderWindow->GetSize()[1];
+    this->Overlay->GetTextProperty()->SetFontSize(std::min(std::max(height / 32, 9), 28));
     this->FrameTimer.start();
     return;
   }

@@ -96,6 +96,8 @@ public:
   void setSlicesVisible(bool visible);
   void setSlicePosition(int axis, double fraction);
   void setSlicesFollowClipPlane(bool follow);
+  /** Grey window of the reslice planes (their own: the volume's window shapes its colours). */
+  void setSliceWindowLevel(double window, double level);
   ///@}
 
   ///@{
@@ -172,6 +174,8 @@ private:
   QComboBox* ModeBox = nullptr;
   QDoubleSpinBox* WindowBox = nullptr;
   QDoubleSpinBox* LevelBox = nullptr;
+  QDoubleSpinBox* SliceWindowBox = nullptr;
+  QDoubleSpinBox* SliceLevelBox = nullptr;
   QCheckBox* CutAwayBox = nullptr;
   QCheckBox* HandlesBox = nullptr;
   QCheckBox* SlicesBox = nullptr;
