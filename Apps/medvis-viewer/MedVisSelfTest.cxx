@@ -1,6 +1,8 @@
 #include "MedVisSelfTest.h"
 
 #include "MedVisClipPlaneManager.h"
+#include "MedVisDataLoader.h"
+#include "MedVisSeriesChooserDialog.h"
 #include "MedVisTransferFunctionEditor.h"
 #include "MedVisTriPlanarSlices.h"
 #include "MedVisViewerWindow.h"
@@ -18,7 +20,10 @@
 #include "vtkPlane.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkMetaImageWriter.h"
 #include "vtkSTLWriter.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLImageDataWriter.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
@@ -468,6 +473,116 @@ int MedVisSelfTest::run()
       "a screenshot into a missing folder is refused");
     this->check(mapper->GetInput() == before, "the volume was kept");
     this->render("after bad input");
+  }
+
+  // 11. The other volume formats (phantom run: writing the 140 MB CT three times would triple the
+  // test's time): the volume written as .vti, .mha and .nrrd (raw, written here: VTK 9.1 has no
+  // NRRD writer), each opened like a user's file and compared.
+  if (this->Data.isEmpty())
+  {
+    vtkSmartPointer<vtkImageData> original = vtkSmartPointer<vtkImageData>::New();
+    original->DeepCopy(vtkImageData::SafeDownCast(mapper->GetInput()));
+    int dims[3];
+    original->GetDimensions(dims);
+    double range[2];
+    original->GetScalarRange(range);
+    const QString vti = QDir(this->OutDir).filePath("volume.vti");
+    const QString mha = QDir(this->OutDir).filePath("volume.mha");
+    const QString nrrd = QDir(this->OutDir).filePath("volume.nrrd");
+    vtkNew<vtkXMLImageDataWriter> vtiWriter;
+    vtiWriter->SetInputData(original);
+    vtiWriter->SetFileName(vti.toUtf8().constData());
+    this->check(vtiWriter->Write() == 1, "volume.vti written");
+    vtkNew<vtkMetaImageWriter> mhaWriter;
+    mhaWriter->SetInputData(original);
+    mhaWriter->SetFileName(mha.toUtf8().constData());
+    mhaWriter->SetCompression(false);
+    mhaWriter->Write();
+    this->check(mhaWriter->GetErrorCode() == 0, "volume.mha written");
+    {
+      QFile f(nrrd);
+      const bool open = f.open(QIODevice::WriteOnly);
+      double spacing[3], origin[3];
+      original->GetSpacing(spacing);
+      original->GetOrigin(origin);
+      const QString header = QString("NRRD0004\ntype: %1\ndimension: 3\nsizes: %2 %3 %4\n"
+                                     "space dimension: 3\nspace directions: (%5,0,0) (0,%6,0) (0,0,%7)\n"
+                                     "space origin: (%8,%9,%10)\nencoding: raw\nendian: little\n\n")
+                               .arg(original->GetScalarType() == VTK_SHORT ? "short" : "unknown")
+                               .arg(dims[0]).arg(dims[1]).arg(dims[2])
+                               .arg(spacing[0]).arg(spacing[1]).arg(spacing[2])
+                               .arg(origin[0]).arg(origin[1]).arg(origin[2]);
+      f.write(header.toLatin1());
+      f.write(static_cast<const char*>(original->GetScalarPointer()),
+        static_cast<qint64>(original->GetNumberOfPoints()) * original->GetScalarSize());
+      this->check(open && original->GetScalarType() == VTK_SHORT, "volume.nrrd written");
+    }
+    for (const QString& path : { vti, mha, nrrd })
+    {
+      const bool opened = this->Window->openPath(path);
+      this->check(opened, QString("%1 opened").arg(QFileInfo(path).fileName()));
+      if (!opened)
+      {
+        continue;
+      }
+      auto* image = vtkImageData::SafeDownCast(mapper->GetInput());
+      int d[3];
+      image->GetDimensions(d);
+      double r[2];
+      image->GetScalarRange(r);
+      this->check(d[0] == dims[0] && d[1] == dims[1] && d[2] == dims[2] && r[0] == range[0] &&
+          r[1] == range[1],
+        QString("%1 holds the same %2x%3x%4 volume, range %5..%6 (got %7x%8x%9, %10..%11)")
+          .arg(QFileInfo(path).fileName()).arg(dims[0]).arg(dims[1]).arg(dims[2]).arg(range[0])
+          .arg(range[1]).arg(d[0]).arg(d[1]).arg(d[2]).arg(r[0]).arg(r[1]));
+    }
+    this->render("after opening volume.nrrd");
+  }
+
+  // 12. A folder holding two series (real data only: a few files of this series and of the chest
+  // CT beside it, linked into one folder): both are listed, the chooser shows them with the larger
+  // one selected, and the non-interactive open reads that one.
+  const QFileInfo dataInfo(this->Data);
+  const QDir chest(dataInfo.absoluteDir().filePath("ct-chest-midrc-ricord-1a"));
+  if (dataInfo.isDir() && chest.exists())
+  {
+    const QString mixed = QDir(this->OutDir).filePath("two-series");
+    QDir(mixed).removeRecursively();
+    QDir().mkpath(mixed);
+    const QStringList body = QDir(this->Data).entryList({ "*.dcm" }, QDir::Files, QDir::Name).mid(100, 3);
+    const QStringList lungs = chest.entryList({ "*.dcm" }, QDir::Files, QDir::Name).mid(100, 5);
+    for (const QString& f : body)
+    {
+      QFile::link(QDir(this->Data).absoluteFilePath(f), QDir(mixed).filePath("body-" + f));
+    }
+    for (const QString& f : lungs)
+    {
+      QFile::link(chest.absoluteFilePath(f), QDir(mixed).filePath("chest-" + f));
+    }
+    MedVisDataLoader loader;
+    QString error;
+    const bool scanned = loader.OpenDICOMFolder(mixed, error);
+    this->check(scanned && loader.GetSeries().size() == 2,
+      QString("two series found in the mixed folder (%1)").arg(scanned ? loader.GetSeries().size() : 0));
+    if (scanned && loader.GetSeries().size() == 2)
+    {
+      const int preferred = loader.GetDefaultSeries();
+      this->check(loader.GetSeries()[preferred].Slices == 5, "the default series is the larger one");
+      MedVisSeriesChooserDialog dialog(loader.GetSeries(), preferred, this->Window);
+      dialog.show();
+      Pump();
+      this->check(dialog.selectedSeries() == preferred, "the chooser preselects the larger series");
+      dialog.accept();
+      for (const MedVisSeriesInfo& info : loader.GetSeries())
+      {
+        this->log(QString("series: %1 (%2, %3x%4x%5)").arg(info.Description, info.Modality)
+                    .arg(info.Columns).arg(info.Rows).arg(info.Slices));
+      }
+      this->check(this->Window->openDICOMFolder(mixed), "the mixed folder opened");
+      int d[3];
+      vtkImageData::SafeDownCast(mapper->GetInput())->GetDimensions(d);
+      this->check(d[2] == 5, QString("the larger series was read (%1 slices)").arg(d[2]));
+    }
   }
 
   std::vector<double> times = this->FrameTimes;

@@ -62,7 +62,14 @@ def main():
         junk = os.path.join(args.out, "junk.nrrd")
         with open(junk, "w") as f:
             f.write("NRRD0004\nnot really\n")
-        cases = [os.path.join(args.out, "does-not-exist"), empty, junk]
+        short = os.path.join(args.out, "truncated.nrrd")
+        with open(short, "wb") as f:
+            f.write(b"NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64 64\n"
+                    b"encoding: raw\nendian: little\n\n" + bytes(1000))
+        text_file = os.path.join(args.out, "notes.txt")
+        with open(text_file, "w") as f:
+            f.write("not a volume\n")
+        cases = [os.path.join(args.out, "does-not-exist"), empty, junk, short, text_file]
         for case in cases:
             result = run_viewer(args, [case])
             text = result.stdout + result.stderr
