@@ -293,7 +293,7 @@ int MedVisSelfTest::run()
     const vtkIdType shaders0 = mapper->GetShaderBuildCount();
     const vtkIdType renders0 = this->Window->renderCount();
     const QPoint centre(view->width() / 2, view->height() / 2);
-    const QPoint delta(-view->width() / 10, -view->height() / 24); // narrower, higher level
+    const QPoint delta(-view->width() / 20, -view->height() / 48); // narrower, higher level
     QElapsedTimer dragTimer;
     dragTimer.start();
     this->drag(view, Qt::RightButton, centre, centre + delta, 4);
@@ -348,11 +348,11 @@ int MedVisSelfTest::run()
     this->check(std::abs(camera->GetDistance() - distance0) < 1e-6 * distance0,
       "rotation kept the distance to the focal point");
     QWheelEvent wheel(QPointF(centre), QPointF(view->mapToGlobal(centre)), QPoint(0, 0),
-      QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+      QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false); // one notch back
     QApplication::sendEvent(view, &wheel);
     this->render("wheel zoom");
     this->log(QString("wheel: distance %1 -> %2 mm").arg(distance0, 0, 'f', 1).arg(camera->GetDistance(), 0, 'f', 1));
-    this->check(camera->GetDistance() < distance0, "the wheel zoomed in");
+    this->check(camera->GetDistance() > distance0, "the wheel zoomed out");
   }
 
   // 7. Clip planes: one added and moved (keep: the cut face shows), then a second one and
@@ -374,6 +374,9 @@ int MedVisSelfTest::run()
     this->check(mapper->GetClippingPlaneUploadCount() > planes0, "moving the plane re-uploaded it");
     this->check(mapper->GetShaderBuildCount() == shaders0, "moving the plane built no shader");
     this->check(mapper->GetLastClippingPlaneCount() == 1, "the shader clipped with one plane");
+    // The whole window (menus, panel, editor over the histogram) in this state: the README's picture.
+    const QString whole = QDir(this->OutDir).filePath("viewer-window.png");
+    this->check(this->Window->saveWindowScreenshot(whole), "window screenshot written");
 
     const double left[3] = { 0.6, -0.8, 0.0 }, right[3] = { -0.6, -0.8, 0.0 };
     this->Window->clipPlanes()->SetPlane(index, origin, left);
@@ -393,7 +396,9 @@ int MedVisSelfTest::run()
   // 8. Reslice planes: shown, moved by their sliders' setter, then following the clip plane.
   {
     this->Window->setSlicesVisible(true);
+    // Positions through the body of the real CT too (it lies in the posterior part of its field).
     this->Window->setSlicePosition(2, 0.6);
+    this->Window->setSlicePosition(1, 0.62);
     this->Window->setSlicePosition(0, 0.4);
     this->screenshot("slices", "slices");
     MedVisTriPlanarSlices* slices = this->Window->slices();
@@ -442,9 +447,6 @@ int MedVisSelfTest::run()
     this->check(this->Window->loadMesh(stl), "the STL mesh was loaded");
     this->check(this->Window->numberOfMeshes() == 1, "one mesh in the scene");
     this->screenshot("mesh", "mesh");
-    this->Window->setSlicesVisible(true);
-    const QString whole = QDir(this->OutDir).filePath("viewer-window.png");
-    this->check(this->Window->saveWindowScreenshot(whole), "window screenshot written");
   }
 
   // 10. Bad input is refused, the volume stays.

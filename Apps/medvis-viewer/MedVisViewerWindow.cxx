@@ -302,6 +302,7 @@ void MedVisViewerWindow::buildControls()
   this->WindowLevelLabel = new QLabel(this);
   this->FrameLabel = new QLabel(this);
   this->CounterLabel = new QLabel(this);
+  this->FrameLabel->setMinimumWidth(110);
   this->statusBar()->addWidget(this->WindowLevelLabel);
   this->statusBar()->addWidget(this->FrameLabel);
   this->statusBar()->addPermanentWidget(this->CounterLabel);
@@ -757,8 +758,7 @@ void MedVisViewerWindow::setSliceWindowLevel(double window, double level)
 void MedVisViewerWindow::updateStatus()
 {
   this->FrameLabel->setText(QString("frame %1 ms").arg(this->LastFrameSeconds * 1000.0, 0, 'f', 0));
-  this->CounterLabel->setText(QString("uploads: volume %1, transfer function %2, clip planes %3; "
-                                      "shader builds %4")
+  this->CounterLabel->setText(QString("uploads: volume %1, TF %2, planes %3; shaders %4")
                                 .arg(this->Mapper->GetVolumeUploadCount())
                                 .arg(this->Mapper->GetTransferFunctionUploadCount())
                                 .arg(this->Mapper->GetClippingPlaneUploadCount())
@@ -965,6 +965,7 @@ bool MedVisViewerWindow::saveScreenshot(const QString& path)
 bool MedVisViewerWindow::saveWindowScreenshot(const QString& path)
 {
   QString error;
+  this->renderNow(); // the widget grab shows the last VTK frame: make it the current state
   if (!medvis::SaveWidgetPNG(this, path, error))
   {
     this->reportError("Cannot save the screenshot", error);
