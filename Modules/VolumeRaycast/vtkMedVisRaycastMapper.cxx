@@ -1,5 +1,6 @@
 #include "vtkMedVisRaycastMapper.h"
 
+#include "vtkMedVisBrickGrid.h"
 #include "vtkMedVisClassification.h"
 #include "vtkMedVisClipPlanes.h"
 #include "vtkMedVisGLResourceGuard.h"
@@ -10,7 +11,11 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkContourValues.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -32,6 +37,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -46,6 +52,9 @@ namespace
 // Width of the colour+opacity table. 4096 entries resolve a 1 HU step over a 4000 HU CT
 // function; linear filtering between entries makes the lookup piecewise linear.
 constexpr int TableSize = 4096;
+
+// Entries of the gradient-opacity table (over |gradient| from 0 to the function's last node).
+constexpr int GradientOpacitySize = 1024;
 
 // Clip planes are stored in rows of this many texels (the shader's MEDVIS_PLANE_ROW): any
 // number of planes fits a 2D texture far below GL_MAX_TEXTURE_SIZE in either direction.
@@ -207,12 +216,32 @@ public:
   vtkIdType PlaneBytes = 0;
   std::string LastClipProblem;
 
+  // Empty-space skipping: the min/max brick grid (built for one volume upload and brick size)
+  // and the transfer function's visibility prefix (rebuilt with the table).
+  vtkSmartPointer<vtkTextureObject> BrickTexture;
+  medvis::BrickGrid Bricks;
+  vtkIdType BricksForUpload = -1;
+  vtkSmartPointer<vtkTextureObject> PrefixTexture;
+  bool PrefixValid = false;
+
+  // GPU timing of the draw (one timer query, read back a frame later without stalling), and
+  // the interactive sample-distance factor it steers.
+  unsigned int TimerQuery = 0;
+  bool TimerPending = false;
+  double InteractiveFactor = 1.0;
+
   // One program per shader variant (see VariantDefines), built once each.
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
 
   // Errors that would otherwise repeat every frame are reported once per cause.
   std::string LastReportedProblem;
-  std::string LastIgnoredFeatures;
+
+  // Gradient-opacity table over |gradient| in [0, GradientRange], rebuilt when the function
+  // changes.
+  vtkSmartPointer<vtkTextureObject> GradientOpacityTexture;
+  void* GradientOpacityFunction = nullptr;
+  vtkMTimeType GradientOpacityMTime = 0;
+  double GradientRange = 1.0;
 
   void ReleaseAll(vtkWindow* window)
   {
@@ -236,6 +265,32 @@ public:
     {
       this->PlaneTexture->ReleaseGraphicsResources(window);
     }
+    if (this->BrickTexture)
+    {
+      this->BrickTexture->ReleaseGraphicsResources(window);
+    }
+    if (this->PrefixTexture)
+    {
+      this->PrefixTexture->ReleaseGraphicsResources(window);
+    }
+    if (this->GradientOpacityTexture)
+    {
+      this->GradientOpacityTexture->ReleaseGraphicsResources(window);
+    }
+    this->GradientOpacityTexture = nullptr;
+    this->GradientOpacityFunction = nullptr;
+    if (this->TimerQuery)
+    {
+      // The guard calls this with the owning context current.
+      glDeleteQueries(1, &this->TimerQuery);
+      this->TimerQuery = 0;
+    }
+    this->TimerPending = false;
+    this->BrickTexture = nullptr;
+    this->Bricks = medvis::BrickGrid();
+    this->BricksForUpload = -1;
+    this->PrefixTexture = nullptr;
+    this->PrefixValid = false;
     this->PlaneTexture = nullptr;
     this->UploadedPlanes.clear();
     this->PlaneBytes = 0;
@@ -262,6 +317,14 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , LockSampleDistanceToInputSpacing(0)
   , ActualSampleDistance(1.0)
   , EarlyRayTerminationThreshold(0.998)
+  , EmptySpaceSkipping(1)
+  , BrickSize(8)
+  , UseJittering(0)
+  , MaximumInteractiveSampleDistanceFactor(4.0)
+  , LastSampleDistanceFactor(1.0)
+  , LastDrawTime(-1.0)
+  , LastBrickGridBuildTime(0.0)
+  , BrickGridBuildCount(0)
   , WindowIsSet(false)
   , Window{ 0.0, 1.0 }
   , LastFunctionRange{ 0.0, 1.0 }
@@ -461,7 +524,26 @@ vtkIdType vtkMedVisRaycastMapper::GetGPUMemoryBytes() const
   {
     bytes += this->Internals->PlaneBytes;
   }
+  if (this->Internals->BrickTexture && this->Internals->BrickTexture->GetHandle())
+  {
+    bytes += static_cast<vtkIdType>(this->Internals->Bricks.GetNumberOfBytes());
+  }
+  if (this->Internals->PrefixTexture && this->Internals->PrefixTexture->GetHandle())
+  {
+    bytes += static_cast<vtkIdType>(TableSize) * sizeof(float);
+  }
+  if (this->Internals->GradientOpacityTexture &&
+    this->Internals->GradientOpacityTexture->GetHandle())
+  {
+    bytes += static_cast<vtkIdType>(GradientOpacitySize) * sizeof(float);
+  }
   return bytes;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMedVisRaycastMapper::GetVolumeTextureBytes() const
+{
+  return this->Internals->VolumeBytes;
 }
 
 //------------------------------------------------------------------------------
@@ -470,7 +552,8 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
   int count = 0;
   for (vtkTextureObject* tex : { this->Internals->VolumeTexture.Get(),
          this->Internals->TableTexture.Get(), this->Internals->DepthTexture.Get(),
-         this->Internals->PlaneTexture.Get() })
+         this->Internals->PlaneTexture.Get(), this->Internals->BrickTexture.Get(),
+         this->Internals->PrefixTexture.Get(), this->Internals->GradientOpacityTexture.Get() })
   {
     if (tex && tex->GetHandle())
     {
@@ -478,6 +561,10 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
     }
   }
   if (this->Internals->DepthFramebuffer && this->Internals->DepthFramebuffer->GetFBOIndex())
+  {
+    ++count;
+  }
+  if (this->Internals->TimerQuery)
   {
     ++count;
   }
@@ -688,32 +775,41 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const int blendMode = this->BlendMode;
   if (blendMode != COMPOSITE_BLEND && blendMode != MAXIMUM_INTENSITY_BLEND &&
     blendMode != MINIMUM_INTENSITY_BLEND && blendMode != AVERAGE_INTENSITY_BLEND &&
-    blendMode != ADDITIVE_BLEND)
+    blendMode != ADDITIVE_BLEND && blendMode != ISOSURFACE_BLEND)
   {
     fail(std::string("Blend mode ") + BlendModeName(blendMode) +
-      " is not supported yet: use composite, maximum, minimum, average or additive.");
+      " is not supported yet: use composite, maximum, minimum, average, additive or isosurface.");
     return;
+  }
+  std::vector<double> isoValues;
+  if (blendMode == ISOSURFACE_BLEND)
+  {
+    vtkContourValues* contours = property->GetIsoSurfaceValues();
+    for (int i = 0; contours && i < contours->GetNumberOfContours(); ++i)
+    {
+      if (std::isfinite(contours->GetValue(i)))
+      {
+        isoValues.push_back(contours->GetValue(i));
+      }
+    }
+    if (isoValues.empty())
+    {
+      fail("Isosurface blending needs at least one finite iso value: "
+           "property->GetIsoSurfaceValues()->SetValue(0, value).");
+      return;
+    }
   }
   if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {
     fail("2D transfer functions (TF_2D) are not supported yet: use the 1D colour and opacity.");
     return;
   }
-  // Features that change the picture but not what it shows: rendered without, said once.
-  std::string ignored;
-  if (property->GetShade(0))
-  {
-    ignored += " shading";
-  }
-  if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
-  {
-    ignored += " gradient-opacity";
-  }
-  if (!ignored.empty() && ignored != in.LastIgnoredFeatures)
-  {
-    vtkWarningMacro("Not supported yet, rendering without:" << ignored << ".");
-  }
-  in.LastIgnoredFeatures = ignored;
+  // Shading and gradient opacity apply where VTK applies them: shading to composite and
+  // isosurface blending, gradient opacity to composite (projections ignore both, as VTK's do).
+  const bool shade =
+    property->GetShade(0) && (blendMode == COMPOSITE_BLEND || blendMode == ISOSURFACE_BLEND);
+  const bool gradientOpacity = blendMode == COMPOSITE_BLEND && property->HasGradientOpacity(0) &&
+    !property->GetDisableGradientOpacity(0);
   if (this->Cropping)
   {
     fail("Cropping is not supported yet: turn it off (clip planes do the same and more).");
@@ -834,6 +930,60 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.UploadedInterpolation = interpolation;
   }
 
+  // ---- Brick grid: once per volume upload (and brick size), never for a window or TF change ---
+  bool skipping = this->EmptySpaceSkipping != 0;
+  if (skipping &&
+    (!in.BrickTexture || !in.BrickTexture->GetHandle() ||
+      in.BricksForUpload != this->VolumeUploadCount || in.Bricks.BrickSize != this->BrickSize))
+  {
+    if (in.BrickTexture)
+    {
+      in.BrickTexture->ReleaseGraphicsResources(renWin);
+    }
+    in.BrickTexture = nullptr;
+    in.BricksForUpload = -1;
+    medvis::BrickGrid grid;
+    bool ok = medvis::BuildBrickGrid(
+      scalars, dims, this->BrickSize, in.Encoding.UploadType, in.Encoding.Offset, grid);
+    if (ok)
+    {
+      auto texture = vtkSmartPointer<vtkTextureObject>::New();
+      texture->SetContext(renWin);
+      texture->SetInternalFormat(in.Encoding.UploadType == VTK_UNSIGNED_CHAR
+          ? GL_RG8
+          : (in.Encoding.UploadType == VTK_UNSIGNED_SHORT ? GL_RG16 : GL_RG32F));
+      texture->SetWrapS(vtkTextureObject::ClampToEdge);
+      texture->SetWrapT(vtkTextureObject::ClampToEdge);
+      texture->SetWrapR(vtkTextureObject::ClampToEdge);
+      texture->SetMinificationFilter(vtkTextureObject::Nearest);
+      texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      ok = texture->Create3DFromRaw(grid.Dims[0], grid.Dims[1], grid.Dims[2], 2,
+             in.Encoding.UploadType, grid.Codes.data()) &&
+        glGetError() == GL_NO_ERROR;
+      if (ok)
+      {
+        in.BrickTexture = texture;
+        in.BricksForUpload = this->VolumeUploadCount;
+        this->LastBrickGridBuildTime = grid.BuildSeconds;
+        ++this->BrickGridBuildCount;
+        in.Bricks = std::move(grid);
+        in.Bricks.Codes.clear(); // the GPU holds them; keep the size for the memory report
+        in.Bricks.Codes.shrink_to_fit();
+      }
+      else
+      {
+        texture->ReleaseGraphicsResources(renWin);
+        vtkOpenGLClearErrorMacro();
+      }
+    }
+    if (!ok)
+    {
+      vtkWarningMacro("Could not build the empty-space brick grid: rendering without skipping.");
+    }
+  }
+  skipping = skipping && in.BrickTexture && in.BrickTexture->GetHandle();
+
   // ---- Transfer-function table: rebuilt when the functions change, not for a window -------
   medvis::Classification classification;
   if (!medvis::SetUpClassification(property, this, classification))
@@ -845,6 +995,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkPiecewiseFunction* opacityFunction = classification.OpacityFunction;
   const int channels = classification.ColorChannels;
   const bool needTable = !in.TableTexture || !in.TableTexture->GetHandle() ||
+    (skipping && !in.PrefixValid) ||
     in.TableColorFunction != colorFunction || in.TableOpacityFunction != opacityFunction ||
     in.TableColorMTime != colorFunction->GetMTime() ||
     in.TableOpacityMTime != opacityFunction->GetMTime() || in.TableColorChannels != channels;
@@ -866,6 +1017,33 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       fail("Uploading the transfer-function table failed.");
       return;
     }
+    // Visibility prefix of the very table the shader reads: prefix[k] counts the entries 0..k
+    // with non-zero opacity (exact in float up to 2^24 entries).
+    in.PrefixValid = false;
+    if (skipping)
+    {
+      std::vector<float> prefix(TableSize);
+      float count = 0.f;
+      for (int k = 0; k < TableSize; ++k)
+      {
+        count += rgba[4 * k + 3] > 0.f ? 1.f : 0.f;
+        prefix[k] = count;
+      }
+      if (!in.PrefixTexture)
+      {
+        in.PrefixTexture = vtkSmartPointer<vtkTextureObject>::New();
+        in.PrefixTexture->SetContext(renWin);
+      }
+      in.PrefixTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+      in.PrefixTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+      in.PrefixTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+      in.PrefixTexture->SetInternalFormat(GL_R32F);
+      in.PrefixValid = in.PrefixTexture->Create1DFromRaw(TableSize, 1, VTK_FLOAT, prefix.data());
+      if (!in.PrefixValid)
+      {
+        vtkOpenGLClearErrorMacro();
+      }
+    }
     in.TableColorFunction = colorFunction;
     in.TableOpacityFunction = opacityFunction;
     in.TableColorMTime = colorFunction->GetMTime();
@@ -877,6 +1055,48 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->LastFunctionRange[0] = in.TableRange[0];
   this->LastFunctionRange[1] = in.TableRange[1];
+  if (!in.PrefixValid && (blendMode == COMPOSITE_BLEND || blendMode == ADDITIVE_BLEND))
+  {
+    skipping = false; // no visibility prefix to decide with
+  }
+
+  // ---- Gradient-opacity table: rebuilt when the function changes ---------------------------
+  if (gradientOpacity)
+  {
+    vtkPiecewiseFunction* go = property->GetGradientOpacity(0);
+    if (!in.GradientOpacityTexture || !in.GradientOpacityTexture->GetHandle() ||
+      in.GradientOpacityFunction != go || in.GradientOpacityMTime != go->GetMTime())
+    {
+      double range[2];
+      go->GetRange(range);
+      // The table spans [0, last node]; beyond it the last value holds (clamped lookup).
+      in.GradientRange = range[1] > 0.0 ? range[1] : 1.0;
+      std::vector<float> values(GradientOpacitySize);
+      for (int i = 0; i < GradientOpacitySize; ++i)
+      {
+        values[i] = static_cast<float>(
+          go->GetValue(in.GradientRange * i / static_cast<double>(GradientOpacitySize - 1)));
+      }
+      if (!in.GradientOpacityTexture)
+      {
+        in.GradientOpacityTexture = vtkSmartPointer<vtkTextureObject>::New();
+        in.GradientOpacityTexture->SetContext(renWin);
+      }
+      in.GradientOpacityTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+      in.GradientOpacityTexture->SetMinificationFilter(vtkTextureObject::Linear);
+      in.GradientOpacityTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+      in.GradientOpacityTexture->SetInternalFormat(GL_R32F);
+      if (!in.GradientOpacityTexture->Create1DFromRaw(
+            GradientOpacitySize, 1, VTK_FLOAT, values.data()))
+      {
+        fail("Uploading the gradient-opacity table failed.");
+        return;
+      }
+      in.GradientOpacityFunction = go;
+      in.GradientOpacityMTime = go->GetMTime();
+      ++this->TransferFunctionUploadCount;
+    }
+  }
 
   // ---- Frames and rays ----------------------------------------------------------------------
   const medvis::VolumeFrames frames = medvis::ComputeVolumeFrames(image, vol->GetMatrix());
@@ -975,6 +1195,27 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       step = adjusted;
     }
   }
+  // Interactive level of detail: frame time scales about as 1/step, so the factor follows the
+  // ratio of the measured GPU time to the time the renderer allocated to this volume (damped by
+  // a square root, since the measurement lags a frame). Still renders use the full quality.
+  double factor = 1.0;
+  if (this->AutoAdjustSampleDistances)
+  {
+    const double allocated = vol->GetAllocatedRenderTime();
+    const bool interactive = allocated > 0.0 && allocated < 1.0;
+    if (!interactive)
+    {
+      in.InteractiveFactor = 1.0;
+    }
+    else if (this->LastDrawTime > 0.0)
+    {
+      in.InteractiveFactor = std::min(this->MaximumInteractiveSampleDistanceFactor,
+        std::max(1.0, in.InteractiveFactor * std::sqrt(this->LastDrawTime / allocated)));
+    }
+    factor = interactive ? in.InteractiveFactor : 1.0;
+  }
+  this->LastSampleDistanceFactor = factor;
+  step *= factor;
   this->ActualSampleDistance = step;
   const glm::dvec3 boxDiagonal = texToWorldLinear * (frames.TextureBoxMax - frames.TextureBoxMin);
   const int maxSteps = static_cast<int>(
@@ -1029,6 +1270,68 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     defines << (this->ClippingMode == CLIPPING_MODE_CUT_AWAY ? "#define MEDVIS_CLIP_CUTAWAY 1\n"
                                                              : "#define MEDVIS_CLIP_KEEP 1\n");
+  }
+  if (skipping)
+  {
+    defines << "#define MEDVIS_BRICKS 1\n";
+  }
+  if (this->UseJittering)
+  {
+    defines << "#define MEDVIS_JITTER 1\n";
+  }
+  // Lights (VTK's, in world coordinates) for shading: the count is part of the variant.
+  struct LightData
+  {
+    float Toward[3], Position[3], Attenuation[3], ConeExponentPositional[3], Diffuse[3],
+      Specular[3];
+  };
+  std::vector<LightData> lights;
+  if (shade)
+  {
+    vtkLightCollection* collection = ren->GetLights();
+    vtkCollectionSimpleIterator lit;
+    collection->InitTraversal(lit);
+    while (vtkLight* light = collection->GetNextLight(lit))
+    {
+      if (!light->GetSwitch())
+      {
+        continue;
+      }
+      LightData d{};
+      double pos[3], focal[3];
+      light->GetTransformedPosition(pos);
+      light->GetTransformedFocalPoint(focal);
+      glm::dvec3 toward(pos[0] - focal[0], pos[1] - focal[1], pos[2] - focal[2]);
+      toward = glm::length(toward) > 0.0 ? glm::normalize(toward) : glm::dvec3(0.0, 0.0, 1.0);
+      const double intensity = light->GetIntensity();
+      for (int c = 0; c < 3; ++c)
+      {
+        d.Toward[c] = static_cast<float>(toward[c]);
+        d.Position[c] = static_cast<float>(pos[c]);
+        d.Attenuation[c] = static_cast<float>(light->GetAttenuationValues()[c]);
+        d.Diffuse[c] = static_cast<float>(light->GetDiffuseColor()[c] * intensity);
+        d.Specular[c] = static_cast<float>(light->GetSpecularColor()[c] * intensity);
+      }
+      const double cone = light->GetConeAngle();
+      d.ConeExponentPositional[0] =
+        cone < 90.0 ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(cone))) : -2.f;
+      d.ConeExponentPositional[1] = static_cast<float>(light->GetExponent());
+      d.ConeExponentPositional[2] = light->GetPositional() ? 1.f : 0.f;
+      lights.push_back(d);
+    }
+    if (lights.empty())
+    {
+      lights.push_back(LightData{}); // no light on: the ambient term alone
+    }
+    defines << "#define MEDVIS_SHADE 1\n#define MEDVIS_LIGHTS " << lights.size() << "\n";
+  }
+  if (gradientOpacity)
+  {
+    defines << "#define MEDVIS_GRADIENT_OPACITY 1\n";
+  }
+  if (blendMode == ISOSURFACE_BLEND)
+  {
+    defines << "#define MEDVIS_ISO_COUNT " << isoValues.size() << "\n";
   }
   const std::string key = defines.str();
   auto found = in.Programs.find(key);
@@ -1117,6 +1420,84 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     program->SetUniformi("in_planes", in.PlaneTexture->GetTextureUnit());
     program->SetUniformi("in_planeCount", static_cast<int>(clip.Planes.size()));
   }
+  const bool usePrefix =
+    skipping && (blendMode == COMPOSITE_BLEND || blendMode == ADDITIVE_BLEND);
+  if (shade || gradientOpacity || blendMode == ISOSURFACE_BLEND)
+  {
+    const float texel[3] = { 1.f / dims[0], 1.f / dims[1], 1.f / dims[2] };
+    program->SetUniform3f("in_texelSize", texel);
+    // Index-space derivatives -> world-space gradient: the inverse transpose of the linear part
+    // of index -> world (spacing, direction matrix, the vtkVolume's matrix).
+    glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(frames.IndexToWorld))));
+    program->SetUniformMatrix3x3("in_indexToWorldNormal", &normalMatrix[0][0]);
+    program->SetUniformf("in_valueScale", static_cast<float>(in.Encoding.Scale));
+  }
+  if (shade)
+  {
+    const int n = static_cast<int>(lights.size());
+    std::vector<float> toward, position, attenuation, cone, diffuse, specular;
+    for (const auto& l : lights)
+    {
+      toward.insert(toward.end(), l.Toward, l.Toward + 3);
+      position.insert(position.end(), l.Position, l.Position + 3);
+      attenuation.insert(attenuation.end(), l.Attenuation, l.Attenuation + 3);
+      cone.insert(cone.end(), l.ConeExponentPositional, l.ConeExponentPositional + 3);
+      diffuse.insert(diffuse.end(), l.Diffuse, l.Diffuse + 3);
+      specular.insert(specular.end(), l.Specular, l.Specular + 3);
+    }
+    program->SetUniform3fv("in_lightToward", n, reinterpret_cast<const float(*)[3]>(toward.data()));
+    program->SetUniform3fv(
+      "in_lightPosition", n, reinterpret_cast<const float(*)[3]>(position.data()));
+    program->SetUniform3fv(
+      "in_lightAttenuation", n, reinterpret_cast<const float(*)[3]>(attenuation.data()));
+    program->SetUniform3fv(
+      "in_lightConeExponentPositional", n, reinterpret_cast<const float(*)[3]>(cone.data()));
+    program->SetUniform3fv("in_lightDiffuse", n, reinterpret_cast<const float(*)[3]>(diffuse.data()));
+    program->SetUniform3fv(
+      "in_lightSpecular", n, reinterpret_cast<const float(*)[3]>(specular.data()));
+    const float material[4] = { static_cast<float>(property->GetAmbient(0)),
+      static_cast<float>(property->GetDiffuse(0)), static_cast<float>(property->GetSpecular(0)),
+      static_cast<float>(property->GetSpecularPower(0)) };
+    program->SetUniform4f("in_material", material);
+    program->SetUniformi("in_twoSidedLighting", ren->GetTwoSidedLighting() ? 1 : 0);
+    glm::mat4 textureToWorld(frames.TextureToWorld);
+    program->SetUniformMatrix4x4("in_textureToWorld", &textureToWorld[0][0]);
+  }
+  if (gradientOpacity)
+  {
+    in.GradientOpacityTexture->Activate();
+    program->SetUniformi("in_gradientOpacity", in.GradientOpacityTexture->GetTextureUnit());
+    program->SetUniformf("in_gradientRange", static_cast<float>(in.GradientRange));
+  }
+  if (blendMode == ISOSURFACE_BLEND)
+  {
+    std::vector<float> isoT;
+    for (double v : isoValues)
+    {
+      isoT.push_back(static_cast<float>((v - window[0]) / width));
+    }
+    program->SetUniform1fv("in_isoT", static_cast<int>(isoT.size()), isoT.data());
+    glm::mat4 textureToNdcF = ToFloat(textureToNdc);
+    program->SetUniformMatrix4x4("in_textureToNdc", &textureToNdcF[0][0]);
+  }
+  if (skipping)
+  {
+    in.BrickTexture->Activate();
+    program->SetUniformi("in_bricks", in.BrickTexture->GetTextureUnit());
+    const float volumeDims[3] = { static_cast<float>(dims[0]), static_cast<float>(dims[1]),
+      static_cast<float>(dims[2]) };
+    program->SetUniform3f("in_volumeDims", volumeDims);
+    const float brickCount[3] = { static_cast<float>(in.Bricks.Dims[0]),
+      static_cast<float>(in.Bricks.Dims[1]), static_cast<float>(in.Bricks.Dims[2]) };
+    program->SetUniform3f("in_brickCount", brickCount);
+    program->SetUniformf("in_brickSize", static_cast<float>(in.Bricks.BrickSize));
+    if (usePrefix)
+    {
+      in.PrefixTexture->Activate();
+      program->SetUniformi("in_visiblePrefix", in.PrefixTexture->GetTextureUnit());
+    }
+  }
+
   glm::mat4 ndcToTextureF = ToFloat(ndcToTexture);
   program->SetUniformMatrix4x4("in_ndcToTexture", &ndcToTextureF[0][0]);
   glm::mat3 texToWorldF(texToWorldLinear);
@@ -1172,17 +1553,58 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
     vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
     vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
     vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
     vtkOpenGLState::ScopedglScissor scissor(state);
-    state->vtkglDisable(GL_DEPTH_TEST);
     state->vtkglDisable(GL_CULL_FACE);
-    state->vtkglDepthMask(GL_FALSE);
+    if (blendMode == ISOSURFACE_BLEND)
+    {
+      // Surfaces write their depth (geometry drawn later intersects them); the rays already end
+      // at the opaque scene's depth, so every hit passes the test.
+      state->vtkglEnable(GL_DEPTH_TEST);
+      state->vtkglDepthFunc(GL_LESS);
+      state->vtkglDepthMask(GL_TRUE);
+    }
+    else
+    {
+      state->vtkglDisable(GL_DEPTH_TEST);
+      state->vtkglDepthMask(GL_FALSE);
+    }
     state->vtkglEnable(GL_BLEND);
     // The shader writes premultiplied colour: composite "over" what is already drawn.
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglScissor(vpX + rect[0], vpY + rect[1], rect[2], rect[3]);
+    // GPU time of the pass: the previous frame's query is read once its result is there (no
+    // stall); a new one is started only when none is pending.
+    const bool timers = GLEW_VERSION_3_3 || GLEW_ARB_timer_query;
+    if (timers && in.TimerQuery && in.TimerPending)
+    {
+      GLint available = 0;
+      glGetQueryObjectiv(in.TimerQuery, GL_QUERY_RESULT_AVAILABLE, &available);
+      if (available)
+      {
+        GLuint64 nanoseconds = 0;
+        glGetQueryObjectui64v(in.TimerQuery, GL_QUERY_RESULT, &nanoseconds);
+        this->LastDrawTime = static_cast<double>(nanoseconds) * 1e-9;
+        in.TimerPending = false;
+      }
+    }
+    if (timers && !in.TimerQuery)
+    {
+      glGenQueries(1, &in.TimerQuery);
+    }
+    const bool timing = timers && in.TimerQuery && !in.TimerPending;
+    if (timing)
+    {
+      glBeginQuery(GL_TIME_ELAPSED, in.TimerQuery);
+    }
     quad->Render();
+    if (timing)
+    {
+      glEndQuery(GL_TIME_ELAPSED);
+      in.TimerPending = true;
+    }
   }
 
   in.VolumeTexture->Deactivate();
@@ -1194,6 +1616,18 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (clipping)
   {
     in.PlaneTexture->Deactivate();
+  }
+  if (skipping)
+  {
+    in.BrickTexture->Deactivate();
+  }
+  if (usePrefix)
+  {
+    in.PrefixTexture->Deactivate();
+  }
+  if (gradientOpacity)
+  {
+    in.GradientOpacityTexture->Deactivate();
   }
   vtkOpenGLCheckErrorMacro("failed after raycasting the volume");
   in.LastReportedProblem.clear();
@@ -1210,6 +1644,15 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ActualSampleDistance: " << this->ActualSampleDistance << "\n";
   os << indent << "EarlyRayTerminationThreshold: " << this->EarlyRayTerminationThreshold << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "BrickSize: " << this->BrickSize << "\n";
+  os << indent << "UseJittering: " << this->UseJittering << "\n";
+  os << indent << "MaximumInteractiveSampleDistanceFactor: "
+     << this->MaximumInteractiveSampleDistanceFactor << "\n";
+  os << indent << "LastSampleDistanceFactor: " << this->LastSampleDistanceFactor << "\n";
+  os << indent << "LastDrawTime: " << this->LastDrawTime << "\n";
+  os << indent << "BrickGridBuildCount: " << this->BrickGridBuildCount << "\n";
+  os << indent << "LastBrickGridBuildTime: " << this->LastBrickGridBuildTime << "\n";
   os << indent << "Window: ";
   if (this->WindowIsSet)
   {

@@ -8,6 +8,8 @@ set(medvis_cxx_tests
   TestMedVisRaycastWindowing.cxx
   TestMedVisRaycastBadInput.cxx
   TestMedVisRaycastClipping.cxx
+  TestMedVisRaycastSkipping.cxx
+  TestMedVisRaycastSurfaces.cxx
   TestMedVisRaycastLifetime.cxx
   TestMedVisStress.cxx
   TestMedVisReferenceRaycaster.cxx
@@ -16,6 +18,8 @@ set(medvis_cxx_tests
   TestMedVisHeadPhantomSource.cxx
   TestMedVisImageMetrics.cxx
   TestMedVisAnalyticPhantomSource.cxx
+  TestMedVisReferenceSurfaces.cxx
+  TestMedVisShadingParityVTK.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 target_include_directories(MedVisVolumeRaycastCxxTests PRIVATE
@@ -74,6 +78,13 @@ medvis_scene_test(TestMedVisClipWedge clip-wedge)
 medvis_scene_test(TestMedVisClipSphere256 clip-sphere)
 medvis_scene_test(TestMedVisClipVolumeMatrix clip-volume-matrix)
 medvis_scene_test(TestMedVisClipMesh clip-mesh)
+# Surfaces (issue 7): shaded composite (headlight; two scene lights), gradient opacity,
+# isosurfaces (two values), an isosurface intersecting a mesh.
+medvis_scene_test(TestMedVisShaded shaded)
+medvis_scene_test(TestMedVisShadedLights shaded-lights)
+medvis_scene_test(TestMedVisGradientOpacity gradient-opacity)
+medvis_scene_test(TestMedVisIsoSurface iso)
+medvis_scene_test(TestMedVisIsoSurfaceMesh iso-mesh)
 # The same head 1e6 mm from the world origin must give the very same picture.
 medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.
@@ -85,13 +96,13 @@ medvis_scene_test(TestMedVisAbsentBaselineFileFails composite BASELINE DoesNotEx
 
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
-    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
+    TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
 # These tests provoke errors on purpose and check them with observers; the rest must be clean.
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMedVisRayGeometry
-    TestMedVisRaycastClipping
+    TestMedVisRaycastClipping TestMedVisRaycastSkipping
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
@@ -103,6 +114,15 @@ set_tests_properties(MedVis.Stress PROPERTIES TIMEOUT 400 LABELS "stress"
 add_test(NAME MedVis.TestMedVisReferenceRaycaster
   COMMAND ${driver} TestMedVisReferenceRaycaster -T "${temporary}")
 set_tests_properties(MedVis.TestMedVisReferenceRaycaster PROPERTIES TIMEOUT 300 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+# The reference's surface modes (issue 7) against exact answers, and VTK's GPU mapper with
+# shading on beside it (informational RMSE, needs a window).
+add_test(NAME MedVis.TestMedVisReferenceSurfaces
+  COMMAND ${driver} TestMedVisReferenceSurfaces -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisReferenceSurfaces PROPERTIES TIMEOUT 300 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+add_test(NAME MedVis.ShadingParityVTK COMMAND ${driver} TestMedVisShadingParityVTK -T "${temporary}")
+set_tests_properties(MedVis.ShadingParityVTK PROPERTIES TIMEOUT 300 LABELS "numeric"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 # Parity with VTK's GPU mapper on the phantoms and the real CT (../shared/data).
 add_test(NAME MedVis.ParityVTK

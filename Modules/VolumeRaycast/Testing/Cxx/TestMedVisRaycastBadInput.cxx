@@ -117,10 +117,12 @@ int TestMedVisRaycastBadInput(int, char*[])
   const int held = good->GetNumberOfGraphicsResources();
   std::printf("graphics resources held after a render: %d, GPU bytes %lld\n", held,
     static_cast<long long>(good->GetGPUMemoryBytes()));
-  CHECK(held >= 4); // volume texture, table texture, program, vertex array
-  CHECK(good->GetGPUMemoryBytes() == 8 * 8 * 8 + 4096 * 16);
-  // Live GL texture names before and after the release: the mapper's volume and table
-  // textures must be gone (the window keeps textures of its own).
+  CHECK(held >= 6); // volume, table, visibility prefix, brick grid, program, vertex array
+  // Voxels, the RGBA32F table, its R32F visibility prefix, one brick's (min, max) bytes.
+  CHECK(good->GetGPUMemoryBytes() == 8 * 8 * 8 + 4096 * 16 + 4096 * 4 + 2);
+  CHECK(good->GetVolumeTextureBytes() == 8 * 8 * 8);
+  // Live GL texture names before and after the release: the mapper's volume, table, prefix and
+  // brick textures must be gone (the window keeps textures of its own).
   auto liveTextures = []()
   {
     int live = 0;
@@ -140,7 +142,7 @@ int TestMedVisRaycastBadInput(int, char*[])
   const int texturesAfter = liveTextures();
   std::printf("live GL textures: %d before ReleaseGraphicsResources, %d after\n", texturesBefore,
     texturesAfter);
-  CHECK(texturesBefore - texturesAfter == 2);
+  CHECK(texturesBefore - texturesAfter == 4);
   window->Render();
   CHECK(good->GetLastRenderDrew());
   CHECK(good->GetVolumeUploadCount() == uploads + 1);
@@ -182,11 +184,12 @@ int TestMedVisRaycastBadInput(int, char*[])
       m->SetInputData(Cube(16, VTK_UNSIGNED_SHORT));
       m->SetMaximumTextureMemory(4096);
     });
-  expectError("isosurface blend", "not supported",
+  // (Isosurface blending without an iso value: TestMedVisRaycastSurfaces.)
+  expectError("slice blend", "not supported",
     [](vtkMedVisRaycastMapper* m)
     {
       m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR));
-      m->SetBlendModeToIsoSurface();
+      m->SetBlendModeToSlice();
     });
   expectError("cropping", "Cropping",
     [](vtkMedVisRaycastMapper* m)
@@ -198,14 +201,15 @@ int TestMedVisRaycastBadInput(int, char*[])
   expectError("2D transfer function", "TF_2D",
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR)); });
 
-  // ---- Shading is not supported yet: drawn without it, one warning however many frames -----
+  // ---- Shading is supported: drawn with it, and with no warning or error -----------------
   {
     vtkNew<vtkMedVisRaycastMapper> mapper;
     vtkNew<medvistest::ErrorObserver> observer;
     observer->Watch(mapper);
     mapper->SetInputData(Cube(8, VTK_UNSIGNED_CHAR));
     vtkNew<vtkVolumeProperty> shaded;
-    shaded->DeepCopy(property);
+    shaded->SetColor(property->GetRGBTransferFunction());
+    shaded->SetScalarOpacity(property->GetScalarOpacity());
     shaded->ShadeOn();
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);
@@ -214,12 +218,11 @@ int TestMedVisRaycastBadInput(int, char*[])
     renderer->ResetCamera();
     window->Render();
     window->Render();
-    window->Render();
-    std::printf("shading on: drew %d, warnings %d: %s\n", mapper->GetLastRenderDrew() ? 1 : 0,
-      observer->Warnings, observer->LastWarning.c_str());
+    std::printf("shading on: drew %d, warnings %d, errors %d\n", mapper->GetLastRenderDrew() ? 1 : 0,
+      observer->Warnings, observer->Errors);
     CHECK(mapper->GetLastRenderDrew());
-    CHECK(observer->Warnings == 1 && observer->Errors == 0);
-    CHECK(observer->LastWarning.find("shading") != std::string::npos);
+    CHECK(observer->Warnings == 0 && observer->Errors == 0);
+    CHECK(glGetError() == GL_NO_ERROR);
     renderer->RemoveVolume(volume);
     mapper->ReleaseGraphicsResources(window);
   }
