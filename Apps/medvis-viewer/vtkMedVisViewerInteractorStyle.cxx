@@ -1,6 +1,7 @@
 #include "vtkMedVisViewerInteractorStyle.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkInteractorStyleImage.h" // VTKIS_WINDOW_LEVEL
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkObjectFactory.h"
 #include "vtkRenderWindow.h"
@@ -38,6 +39,8 @@ void vtkMedVisViewerInteractorStyle::OnRightButtonDown()
   this->StartPosition[1] = pos[1];
   this->WindowLevelActive = true;
   this->GrabFocus(this->EventCallbackCommand);
+  // Interactive frames while dragging (the mapper's level of detail), a still one at the end.
+  this->StartState(VTKIS_WINDOW_LEVEL);
   this->InvokeEvent(vtkCommand::StartWindowLevelEvent, nullptr);
 }
 
@@ -71,12 +74,9 @@ void vtkMedVisViewerInteractorStyle::OnRightButtonUp()
     return;
   }
   this->WindowLevelActive = false;
-  this->ReleaseFocus();
   this->InvokeEvent(vtkCommand::EndWindowLevelEvent, nullptr);
-  if (this->Interactor)
-  {
-    this->Interactor->Render();
-  }
+  this->StopState(); // renders once at the still update rate
+  this->ReleaseFocus();
 }
 
 void vtkMedVisViewerInteractorStyle::PrintSelf(ostream& os, vtkIndent indent)

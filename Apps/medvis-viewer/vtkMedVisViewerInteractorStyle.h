@@ -7,7 +7,9 @@
  * changes the width (right = wider), vertical motion the level (up = higher). The new window goes
  * straight to vtkMedVisRaycastMapper::SetWindowLevel, which costs two shader uniforms: no texture
  * and no table is rebuilt while dragging. StartWindowLevelEvent, WindowLevelEvent and
- * EndWindowLevelEvent are fired so that the viewer can show the values live.
+ * EndWindowLevelEvent are fired so that the viewer can show the values live. The drag runs at the
+ * interactor's desired (interactive) update rate, so the mapper may lengthen its sample step
+ * while dragging; releasing the button renders once at the still rate, at full quality.
  *
  * Sensitivity: one pixel is SensitivityScale * (data range) / (view size) data units, so the whole
  * data range is one view width (height) of motion at scale 1 (the default). The width never goes

@@ -53,3 +53,10 @@ add_test(NAME MedVis.Viewer.MissingScreenshotFails
 set_tests_properties(MedVis.Viewer.MissingBaselineFails MedVis.Viewer.MissingScreenshotFails
   PROPERTIES LABELS "viewer" ENVIRONMENT "${medvis_viewer_env}"
   PASS_REGULAR_EXPRESSION "failed as expected")
+
+# The installed viewer starts from bin/ (it finds the MedVis libraries through its RPATH).
+add_test(NAME MedVis.Install.Viewer
+  COMMAND "${CMAKE_BINARY_DIR}/test-install/${CMAKE_INSTALL_BINDIR}/medvis-viewer" --help)
+set_tests_properties(MedVis.Install.Viewer PROPERTIES
+  FIXTURES_REQUIRED medvis_installed LABELS "install;viewer"
+  PASS_REGULAR_EXPRESSION "usage: medvis-viewer")
