@@ -10,6 +10,7 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCylinderSource.h"
 #include "vtkMath.h"
 #include "vtkImageData.h"
@@ -35,7 +36,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QMouseEvent>
-#include <QThread>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -241,6 +241,33 @@ int MedVisSelfTest::run()
     }
   }
 
+  // 3b. Colour points: recolour an inner one, add one and remove it again (the API the colour
+  // bar's mouse handling calls; the colour dialog itself is not driven).
+  {
+    vtkColorTransferFunction* color = this->Window->volumeProperty()->GetRGBTransferFunction(0);
+    const int n = editor->colorPointCount();
+    const vtkIdType tf0 = mapper->GetTransferFunctionUploadCount();
+    if (this->check(n >= 3, "the colour function has an inner point"))
+    {
+      double value0 = 0, dummy = 0, node[6];
+      QColor before;
+      editor->colorPoint(1, value0, before);
+      this->check(editor->setColorPoint(1, value0, QColor(0, 255, 0)), "colour point 1 recoloured");
+      color->GetNodeValue(1, node);
+      this->check(node[2] > 0.99 && node[1] < 0.01 && node[3] < 0.01, "the colour point turned green");
+      editor->setColorPoint(1, value0, before);
+      double lo = 0, hi = 0;
+      editor->opacityPoint(0, lo, dummy);
+      editor->opacityPoint(editor->opacityPointCount() - 1, hi, dummy);
+      const int added = editor->addColorPoint(0.5 * (lo + hi), QColor(0, 0, 255));
+      this->check(added >= 0 && editor->colorPointCount() == n + 1, "a colour point was added");
+      this->check(editor->removeColorPoint(added) && editor->colorPointCount() == n,
+        "the colour point was removed");
+      this->render("colour edited");
+      this->check(mapper->GetTransferFunctionUploadCount() > tf0, "the colour edit reached the mapper");
+    }
+  }
+
   // 4. A preset.
   const MedVisPresetAdapter& presets = this->Window->presets();
   if (presets.IsAvailable())
@@ -347,6 +374,14 @@ int MedVisSelfTest::run()
     this->check(moved > 1e-3 * distance0, "left drag rotated the camera");
     this->check(std::abs(camera->GetDistance() - distance0) < 1e-6 * distance0,
       "rotation kept the distance to the focal point");
+    double focal0[3], focal1[3];
+    camera->GetFocalPoint(focal0);
+    this->drag(view, Qt::MiddleButton, centre, centre + QPoint(view->width() / 16, 0), 2);
+    camera->GetFocalPoint(focal1);
+    const double panned = std::sqrt(vtkMath::Distance2BetweenPoints(focal0, focal1));
+    this->log(QString("middle drag: focal point moved %1 mm").arg(panned, 0, 'f', 1));
+    this->check(panned > 1e-3 * distance0, "middle drag panned the camera");
+    this->drag(view, Qt::MiddleButton, centre + QPoint(view->width() / 16, 0), centre, 2);
     QWheelEvent wheel(QPointF(centre), QPointF(view->mapToGlobal(centre)), QPoint(0, 0),
       QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false); // one notch back
     QApplication::sendEvent(view, &wheel);

@@ -231,6 +231,19 @@ int MedVisTransferFunctionEditor::colorPointCount() const
   return this->Color ? this->Color->GetSize() : 0;
 }
 
+bool MedVisTransferFunctionEditor::colorPoint(int i, double& value, QColor& color) const
+{
+  if (i < 0 || i >= this->colorPointCount())
+  {
+    return false;
+  }
+  double node[6];
+  this->Color->GetNodeValue(i, node);
+  value = this->functionToValue(node[0]);
+  color = QColor::fromRgbF(node[1], node[2], node[3]);
+  return true;
+}
+
 bool MedVisTransferFunctionEditor::setColorPoint(int i, double value, const QColor& color)
 {
   const int n = this->colorPointCount();

@@ -58,6 +58,8 @@ public:
   int addOpacityPoint(double value, double opacity);
   bool removeOpacityPoint(int i);
   int colorPointCount() const;
+  /** Data value (display axis) and colour of colour point i. */
+  bool colorPoint(int i, double& value, QColor& color) const;
   bool setColorPoint(int i, double value, const QColor& color);
   int addColorPoint(double value, const QColor& color);
   bool removeColorPoint(int i);

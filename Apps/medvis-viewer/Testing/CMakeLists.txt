@@ -39,12 +39,14 @@ set_tests_properties(MedVis.Viewer.BadInput PROPERTIES
   LABELS "viewer" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 60
   PASS_REGULAR_EXPRESSION "bad input refused")
 
-# Proofs that the comparison cannot pass silently: a missing baseline and a missing screenshot.
+# Proofs that the comparison cannot pass silently: a missing baseline (the "screenshot" is an
+# existing image) and a missing screenshot (against an existing baseline).
 add_test(NAME MedVis.Viewer.MissingBaselineFails
   COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
-          --compare-only --out "${CMAKE_CURRENT_SOURCE_DIR}"
-          --baselines "${CMAKE_BINARY_DIR}/Testing/no-such-baselines" --prefix Viewer
-          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --shots missing --expect-missing)
+          --compare-only --out "${MEDVIS_BASELINE_DIR}"
+          --baselines "${CMAKE_BINARY_DIR}/Testing/no-such-baselines" --prefix Missing
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --shots ViewerPhantomComposite
+          --expect-missing)
 add_test(NAME MedVis.Viewer.MissingScreenshotFails
   COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
           --compare-only --out "${CMAKE_BINARY_DIR}/Testing/no-such-screenshots"
