@@ -309,6 +309,16 @@ int MedVisSelfTest::run()
   }
   this->Window->setBlendMode(0);
 
+  // 4b. Shading on (one render), then off again for the rest.
+  {
+    const vtkIdType vol0 = mapper->GetVolumeUploadCount();
+    this->Window->setShading(true);
+    this->render("shading on");
+    this->check(this->Window->volumeProperty()->GetShade() == 1, "shading switched on");
+    this->check(mapper->GetVolumeUploadCount() == vol0, "shading uploaded no volume");
+    this->Window->setShading(false);
+  }
+
   // 5. Window/level: a right-button drag in the 3D view, 4 steps right and up.
   {
     QVTKOpenGLNativeWidget* view = this->Window->view();
@@ -381,7 +391,6 @@ int MedVisSelfTest::run()
     const double panned = std::sqrt(vtkMath::Distance2BetweenPoints(focal0, focal1));
     this->log(QString("middle drag: focal point moved %1 mm").arg(panned, 0, 'f', 1));
     this->check(panned > 1e-3 * distance0, "middle drag panned the camera");
-    this->drag(view, Qt::MiddleButton, centre + QPoint(view->width() / 16, 0), centre, 2);
     QWheelEvent wheel(QPointF(centre), QPointF(view->mapToGlobal(centre)), QPoint(0, 0),
       QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false); // one notch back
     QApplication::sendEvent(view, &wheel);
@@ -529,6 +538,7 @@ int MedVisSelfTest::run()
     vtkNew<vtkXMLImageDataWriter> vtiWriter;
     vtiWriter->SetInputData(original);
     vtiWriter->SetFileName(vti.toUtf8().constData());
+    vtiWriter->SetCompressorTypeToNone(); // speed: this checks the reader, not zlib
     this->check(vtiWriter->Write() == 1, "volume.vti written");
     vtkNew<vtkMetaImageWriter> mhaWriter;
     mhaWriter->SetInputData(original);

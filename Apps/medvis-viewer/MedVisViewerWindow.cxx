@@ -165,6 +165,14 @@ void MedVisViewerWindow::buildControls()
       }
     });
   form->addRow("Mode", this->ModeBox);
+  this->ShadingBox = new QCheckBox("Shading (gradient lighting)", rendering);
+  connect(this->ShadingBox, &QCheckBox::toggled, this, [this](bool on) {
+    if (!this->Syncing)
+    {
+      this->setShading(on);
+    }
+  });
+  form->addRow(this->ShadingBox);
   this->WindowBox = new QDoubleSpinBox(rendering);
   this->WindowBox->setRange(1e-3, 1e7);
   this->WindowBox->setDecimals(1);
@@ -546,6 +554,9 @@ bool MedVisViewerWindow::takeVolume(MedVisVolume& volume)
   this->Mapper->SetInputData(this->Image);
   this->setDefaultProperty(volume);
   this->syncModeControls();
+  this->Syncing = true;
+  this->ShadingBox->setChecked(this->Property->GetShade() != 0);
+  this->Syncing = false;
   this->Volume->VisibilityOn();
   this->Style->SetDataRange(this->DataRange);
 
@@ -653,9 +664,21 @@ bool MedVisViewerWindow::applyPreset(const QString& name)
     this->Property->GetScalarOpacity(0));
   this->syncModeControls();
   this->updateWindowLevelDisplay();
+  this->Syncing = true;
+  this->ShadingBox->setChecked(this->Property->GetShade() != 0);
+  this->Syncing = false;
   this->statusBar()->showMessage(QString("preset: %1").arg(name), 4000);
   this->requestRender();
   return true;
+}
+
+void MedVisViewerWindow::setShading(bool on)
+{
+  this->Property->SetShade(on ? 1 : 0);
+  this->Syncing = true;
+  this->ShadingBox->setChecked(on);
+  this->Syncing = false;
+  this->requestRender();
 }
 
 void MedVisViewerWindow::setWindowLevel(double window, double level)

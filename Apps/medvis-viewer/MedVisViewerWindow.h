@@ -75,6 +75,8 @@ public:
   void setBlendMode(int mode); // vtkVolumeMapper::BlendModes, composite .. additive
   int blendMode() const;
   bool applyPreset(const QString& name);
+  /** Gradient shading of the volume (vtkVolumeProperty::Shade, the renderer's lights). */
+  void setShading(bool on);
   void setWindowLevel(double window, double level);
   void resetWindowLevel();
   /** The window [lo, hi] in data units the mapper applies now. */
@@ -176,6 +178,7 @@ private:
   QDoubleSpinBox* LevelBox = nullptr;
   QDoubleSpinBox* SliceWindowBox = nullptr;
   QDoubleSpinBox* SliceLevelBox = nullptr;
+  QCheckBox* ShadingBox = nullptr;
   QCheckBox* CutAwayBox = nullptr;
   QCheckBox* HandlesBox = nullptr;
   QCheckBox* SlicesBox = nullptr;

@@ -5,13 +5,14 @@ set(medvis_viewer_env
   "QT_QPA_PLATFORM=xcb")
 set(medvis_viewer_shots composite mip preset windowlevel clip cutaway slices mesh)
 
-# On the built-in phantom: always runs.
+# On the built-in phantom: always runs (512x384: about 20 renders and 6 mouse drags must stay
+# well under 30 s on llvmpipe with the suite running beside it).
 add_test(NAME MedVis.Viewer.SelfTest.Phantom
   COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
           --viewer "$<TARGET_FILE:medvis-viewer>"
           --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-phantom"
           --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerPhantom
-          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --view-size 512x384
           --shots ${medvis_viewer_shots})
 # On the real whole-body CT: Skipped (125) when MEDVIS_DATA_DIR lacks it. A smaller view: a frame
 # of the 512x512x269 CT takes about 2 s at 640x480 on llvmpipe.
