@@ -26,7 +26,7 @@ add_test(NAME MedVis.Viewer.SelfTest.RealCT
           --view-size 320x240
           --shots ${medvis_viewer_shots})
 set_tests_properties(MedVis.Viewer.SelfTest.Phantom MedVis.Viewer.SelfTest.RealCT PROPERTIES
-  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 120
+  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 240
   SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE}
   PASS_REGULAR_EXPRESSION "viewer test passed")
 

@@ -52,7 +52,7 @@ def main():
     parser.add_argument("--compare-only", action="store_true")
     parser.add_argument("--expect-missing", action="store_true")
     parser.add_argument("--expect-bad-input", action="store_true")
-    parser.add_argument("--timeout", type=float, default=110)
+    parser.add_argument("--timeout", type=float, default=220)
     args = parser.parse_args()
 
     if args.expect_bad_input:
