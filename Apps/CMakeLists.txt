@@ -1,2 +1,4 @@
-# Command-line applications built on the MedVis modules, installed to bin/.
+# Applications built on the MedVis modules, installed to bin/: the command-line renderer and the
+# Qt viewer.
 add_subdirectory(medvis-render)
+add_subdirectory(medvis-viewer)

@@ -1,0 +1,65 @@
+# The viewer's scripted self-test under Xvfb, its screenshots compared with Testing/Baseline.
+set(medvis_viewer_runner "${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.py")
+set(medvis_viewer_env
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
+  "QT_QPA_PLATFORM=xcb")
+set(medvis_viewer_shots composite mip preset windowlevel clip cutaway slices mesh)
+
+# On the built-in phantom: always runs (512x384: about 20 renders and 6 mouse drags must stay
+# well under 30 s on llvmpipe with the suite running beside it).
+add_test(NAME MedVis.Viewer.SelfTest.Phantom
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-phantom"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerPhantom
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --view-size 512x384
+          --shots ${medvis_viewer_shots})
+# On the real whole-body CT: Skipped (125) when MEDVIS_DATA_DIR lacks it. A smaller view: a frame
+# of the 512x512x269 CT takes about 2 s at 640x480 on llvmpipe.
+add_test(NAME MedVis.Viewer.SelfTest.RealCT
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-ct"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerCT
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
+          --data "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca" --skip-missing
+          --view-size 320x240
+          --shots ${medvis_viewer_shots})
+set_tests_properties(MedVis.Viewer.SelfTest.Phantom MedVis.Viewer.SelfTest.RealCT PROPERTIES
+  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 240
+  SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE}
+  PASS_REGULAR_EXPRESSION "viewer test passed")
+
+# Bad data on the command line: a message and exit code 2, never a crash and never a pass.
+add_test(NAME MedVis.Viewer.BadInput
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-bad"
+          --expect-bad-input)
+set_tests_properties(MedVis.Viewer.BadInput PROPERTIES
+  LABELS "viewer" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "bad input refused")
+
+# Proofs that the comparison cannot pass silently: a missing baseline (the "screenshot" is an
+# existing image) and a missing screenshot (against an existing baseline).
+add_test(NAME MedVis.Viewer.MissingBaselineFails
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --compare-only --out "${MEDVIS_BASELINE_DIR}"
+          --baselines "${CMAKE_BINARY_DIR}/Testing/no-such-baselines" --prefix Missing
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --shots ViewerPhantomComposite
+          --expect-missing)
+add_test(NAME MedVis.Viewer.MissingScreenshotFails
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --compare-only --out "${CMAKE_BINARY_DIR}/Testing/no-such-screenshots"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerPhantom
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --shots composite --expect-missing)
+set_tests_properties(MedVis.Viewer.MissingBaselineFails MedVis.Viewer.MissingScreenshotFails
+  PROPERTIES LABELS "viewer" ENVIRONMENT "${medvis_viewer_env}"
+  PASS_REGULAR_EXPRESSION "failed as expected")
+
+# The installed viewer starts from bin/ (it finds the MedVis libraries through its RPATH).
+add_test(NAME MedVis.Install.Viewer
+  COMMAND "${CMAKE_BINARY_DIR}/test-install/${CMAKE_INSTALL_BINDIR}/medvis-viewer" --help)
+set_tests_properties(MedVis.Install.Viewer PROPERTIES
+  FIXTURES_REQUIRED medvis_installed LABELS "install;viewer"
+  PASS_REGULAR_EXPRESSION "usage: medvis-viewer")
