@@ -17,3 +17,23 @@ target_link_libraries(MedVisClipPlaneWidget PRIVATE
 vtk_module_autoinit(TARGETS MedVisClipPlaneWidget
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::InteractionWidgets)
 install(TARGETS MedVisRenderPhantom RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
+
+# Windowing, DICOM to PNG and a mesh inside the volume. Each links MedVis::RenderingEGL, so that
+# with DISPLAY unset or empty vtkRenderWindow::New() gives the EGL window (no X server needed).
+find_package(VTK 9.1 REQUIRED COMPONENTS IOGeometry IOPLY)
+add_executable(MedVisWindowing Cxx/MedVisWindowing.cxx)
+target_link_libraries(MedVisWindowing PRIVATE
+  MedVis::VolumeRaycast MedVis::Presets MedVis::RenderingEGL
+  VTK::RenderingOpenGL2 VTK::FiltersCore VTK::IOImage)
+add_executable(MedVisDICOMToPNG Cxx/MedVisDICOMToPNG.cxx)
+target_link_libraries(MedVisDICOMToPNG PRIVATE
+  MedVis::VolumeRaycast MedVis::Presets MedVis::DICOMSeries MedVis::RenderingEGL
+  VTK::RenderingOpenGL2 VTK::IOImage)
+add_executable(MedVisMeshInVolume Cxx/MedVisMeshInVolume.cxx)
+target_link_libraries(MedVisMeshInVolume PRIVATE
+  MedVis::VolumeRaycast MedVis::RenderingEGL
+  VTK::RenderingOpenGL2 VTK::FiltersCore VTK::FiltersSources VTK::IOGeometry VTK::IOPLY
+  VTK::IOImage VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS MedVisWindowing MedVisDICOMToPNG MODULES VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS MedVisMeshInVolume
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

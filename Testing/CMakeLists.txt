@@ -77,3 +77,91 @@ foreach(pair IN ITEMS "ClipPlaneWidget|example-clip-plane-widget|medvis_clip_sna
     FIXTURES_REQUIRED ${fixture}
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}")
 endforeach()
+
+# ---- Windowing, DICOM to PNG, a mesh inside the volume: C++ and Python run the same scene and
+# are held to the SAME baseline (Testing/Baseline/Example<Name>.png). Each run goes through
+# run_medvis_render.py: the exact exit code, the messages, the comparison (a missing image or
+# baseline fails) and --requires (exit 125, Skipped, when the real CT is absent).
+set(medvis_run "${PROJECT_SOURCE_DIR}/Apps/medvis-render/Testing/run_medvis_render.py")
+set(medvis_example_out "${CMAKE_BINARY_DIR}/Testing/Temporary/examples")
+file(MAKE_DIRECTORY "${medvis_example_out}")
+set(medvis_example_py "${PROJECT_SOURCE_DIR}/Examples/Python")
+# medvis_example_test(<name> [RC n] [HEADLESS] [MATCH regex...] [CHECKS ...] COMMAND ...)
+function(medvis_example_test name)
+  cmake_parse_arguments(arg "HEADLESS" "RC" "MATCH;CHECKS;COMMAND" ${ARGN})
+  if(NOT DEFINED arg_RC)
+    set(arg_RC 0)
+  endif()
+  set(checks --rc ${arg_RC})
+  foreach(m IN LISTS arg_MATCH)
+    list(APPEND checks --match "${m}")
+  endforeach()
+  add_test(NAME MedVis.Example.${name}
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_run}" ${checks} ${arg_CHECKS} -- ${arg_COMMAND})
+  set(env "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}")
+  set(labels "example;image")
+  if(arg_HEADLESS)
+    list(APPEND env "DISPLAY=") # empty DISPLAY: the EGL window, no X server
+    list(APPEND labels headless)
+  endif()
+  set_tests_properties(MedVis.Example.${name} PROPERTIES TIMEOUT 300 LABELS "${labels}"
+    ENVIRONMENT "${env}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+endfunction()
+
+foreach(lang IN ITEMS Cxx Python)
+  if(lang STREQUAL "Cxx")
+    set(prefix "")
+    set(windowing "$<TARGET_FILE:MedVisWindowing>")
+    set(dicom "$<TARGET_FILE:MedVisDICOMToPNG>")
+    set(mesh "$<TARGET_FILE:MedVisMeshInVolume>")
+  else()
+    set(prefix "Python")
+    set(windowing "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/windowing.py")
+    set(dicom "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/dicom_to_png.py")
+    set(mesh "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/mesh_in_volume.py")
+  endif()
+  set(o "${medvis_example_out}/${lang}")
+  # A preset, then three windows: the counters must not move.
+  medvis_example_test(${prefix}Windowing
+    MATCH "^soft tissue +W +400 L +40: drew 1" "^bone +W +1800 L +400: drew 1"
+          "^lung +W +1500 L +-600: drew 1"
+          "preset CT-Soft-Tissue; volume uploads 1 -> 1, transfer function uploads 1 -> 1: unchanged"
+    CHECKS --compare "${o}-windowing.png" "${MEDVIS_BASELINE_DIR}/ExampleWindowing.png"
+    COMMAND ${windowing} --phantom-size 96 -o "${o}-windowing.png")
+  # The real CT series with a preset (Skipped without MEDVIS_DATA_DIR).
+  medvis_example_test(${prefix}DICOMToPNG
+    MATCH "series 1 of [0-9]+: [0-9]+x[0-9]+x[0-9]+, modality CT" "preset CT-Bone: wrote "
+    CHECKS --requires "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca"
+           --compare "${o}-dicom.png" "${MEDVIS_BASELINE_DIR}/ExampleDICOMToPNG.png"
+    COMMAND ${dicom} "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca" --size 200 -o "${o}-dicom.png")
+  # Not a DICOM folder: a message and exit code 1, and no output file.
+  medvis_example_test(${prefix}DICOMToPNGNoSeries RC 1
+    MATCH "no readable DICOM series in .*Presets"
+    CHECKS --absent "${o}-never.png"
+    COMMAND ${dicom} "${PROJECT_SOURCE_DIR}/Presets" -o "${o}-never.png")
+  # The instrument inside the head: composite and isosurface.
+  medvis_example_test(${prefix}MeshInVolume
+    MATCH "wrote .* \\(composite, vtkXOpenGLRenderWindow\\)"
+    CHECKS --compare "${o}-mesh.png" "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolume.png"
+    COMMAND ${mesh} --phantom-size 96 --snapshot "${o}-mesh.png")
+  medvis_example_test(${prefix}MeshInVolumeIso
+    MATCH "wrote .* \\(isosurface 500 HU, "
+    CHECKS --compare "${o}-mesh-iso.png" "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolumeIso.png"
+    COMMAND ${mesh} --phantom-size 96 --iso --snapshot "${o}-mesh-iso.png")
+  # With DISPLAY empty: the EGL window, the same pictures.
+  medvis_example_test(${prefix}MeshInVolumeHeadless HEADLESS
+    MATCH "wrote .* \\(composite, vtkMedVisEGLRenderWindow\\)"
+    CHECKS --compare "${o}-mesh-egl.png" "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolume.png"
+    COMMAND ${mesh} --phantom-size 96 --snapshot "${o}-mesh-egl.png")
+  medvis_example_test(${prefix}WindowingHeadless HEADLESS
+    MATCH "unchanged" "wrote .* \\(vtkMedVisEGLRenderWindow\\)"
+    CHECKS --compare "${o}-windowing-egl.png" "${MEDVIS_BASELINE_DIR}/ExampleWindowing.png"
+    COMMAND ${windowing} --phantom-size 96 -o "${o}-windowing-egl.png")
+endforeach()
+# Proof that these comparisons catch a wrong picture: the composite mesh scene against the
+# isosurface baseline must fail.
+medvis_example_test(MeshInVolumeWrongBaselineFails
+  CHECKS --compare "${medvis_example_out}/mesh-wrong.png"
+                   "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolumeIso.png" --expect-different
+  COMMAND "$<TARGET_FILE:MedVisMeshInVolume>" --phantom-size 96
+          --snapshot "${medvis_example_out}/mesh-wrong.png")

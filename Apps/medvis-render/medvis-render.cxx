@@ -8,6 +8,7 @@
 #include "vtkImageData.h"
 #include "vtkMedVisDICOMSeriesReader.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisHeadlessFactory.h"
 #include "vtkMedVisPresetLibrary.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMetaImageReader.h"
@@ -807,16 +808,19 @@ int main(int argc, char* argv[])
   renderer->SetBackground(opt.Background);
   renderer->AddVolume(volume);
 
-  // vtkRenderWindow::New() goes through VTK's object factory: the platform's window (X here, or
-  // an EGL window when one is registered) is picked there, not by this program.
+  // vtkRenderWindow::New() goes through VTK's object factory: with DISPLAY set it gives the X
+  // window, with DISPLAY unset or empty MedVis::RenderingEGL's factory gives its EGL window (the
+  // library registers it when loaded; Install() also keeps it if the linker dropped the library).
+  vtkMedVisHeadlessFactory::Install();
   vtkNew<vtkRenderWindow> renderWindow;
   const char* display = std::getenv("DISPLAY");
   if (renderWindow->IsA("vtkXOpenGLRenderWindow") && (!display || !*display))
   {
     return Fail(ExitRenderFailed,
-      "no X display (DISPLAY is unset) and no headless window available: run under "
-      "xvfb-run -a medvis-render ...");
+      std::string("no X display (DISPLAY is unset) and the EGL window was not selected (got ") +
+        renderWindow->GetClassName() + "): run under xvfb-run -a medvis-render ...");
   }
+  info("render window: %s\n", renderWindow->GetClassName());
   renderWindow->SetOffScreenRendering(1);
   renderWindow->SetMultiSamples(0);
   renderWindow->SetSize(opt.Width, opt.Height);

@@ -27,7 +27,7 @@ endfunction()
 
 # ---- Images against baselines.
 medvis_render_test(Phantom
-  MATCH "preset: CT-Bone, composite" "wrote .*render-phantom.png"
+  MATCH "preset: CT-Bone, composite" "render window: vtkXOpenGLRenderWindow" "wrote .*render-phantom.png"
   CHECKS --compare "${out}/render-phantom.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantom.png"
          --clean-dir "${out}"
   ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3
@@ -45,6 +45,22 @@ medvis_render_test(PhantomCutAway
   ARGS --phantom-size 96 --size 200x200 --preset "muscle and bone" --azimuth 40 --elevation 25
        --clip 0,0,0,1,0,0 --clip 0,0,0,0,-1,0 --clip 0,0,0,0,0,1 --cut-away --zoom 1.3
        --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/render-phantom-cutaway.png")
+# The same pictures with DISPLAY empty: the EGL window (no X server), the X run's baselines.
+medvis_render_test(PhantomHeadless
+  MATCH "render window: vtkMedVisEGLRenderWindow" "wrote .*render-phantom-egl.png"
+  CHECKS --compare "${out}/render-phantom-egl.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantom.png"
+  ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3
+       -o "${out}/render-phantom-egl.png")
+medvis_render_test(PhantomCutAwayHeadless
+  MATCH "render window: vtkMedVisEGLRenderWindow"
+  CHECKS --compare "${out}/render-phantom-cutaway-egl.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
+  ARGS --phantom-size 96 --size 200x200 --preset "muscle and bone" --azimuth 40 --elevation 25
+       --clip 0,0,0,1,0,0 --clip 0,0,0,0,-1,0 --clip 0,0,0,0,0,1 --cut-away --zoom 1.3
+       --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/render-phantom-cutaway-egl.png")
+foreach(t IN ITEMS PhantomHeadless PhantomCutAwayHeadless)
+  set_tests_properties(MedVis.Render.${t} PROPERTIES LABELS "render;headless"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};DISPLAY=")
+endforeach()
 medvis_render_test(CTBone
   MATCH "modality CT" "preset: CT-Bone, composite" "loading ct-wholebody-tcga-thca \\[.*\\]"
   CHECKS --requires "${ct}"
