@@ -165,3 +165,25 @@ medvis_example_test(MeshInVolumeWrongBaselineFails
                    "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolumeIso.png" --expect-different
   COMMAND "$<TARGET_FILE:MedVisMeshInVolume>" --phantom-size 96
           --snapshot "${medvis_example_out}/mesh-wrong.png")
+
+# --mesh: a surface written as STL and read back (the same picture from C++ and Python).
+add_test(NAME MedVis.Example.WriteSTL
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/write_example_mesh.py"
+          "${medvis_example_out}/mesh.stl")
+set_tests_properties(MedVis.Example.WriteSTL PROPERTIES LABELS "example"
+  FIXTURES_SETUP medvis_example_stl)
+medvis_example_test(MeshInVolumeSTL
+  MATCH "wrote .* \\(composite, "
+  CHECKS --compare "${medvis_example_out}/mesh-stl.png" "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolumeSTL.png"
+  COMMAND "$<TARGET_FILE:MedVisMeshInVolume>" --phantom-size 96 --mesh "${medvis_example_out}/mesh.stl"
+          --snapshot "${medvis_example_out}/mesh-stl.png")
+medvis_example_test(PythonMeshInVolumeSTL
+  MATCH "wrote .* \\(composite, "
+  CHECKS --compare "${medvis_example_out}/mesh-stl-py.png" "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolumeSTL.png"
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/mesh_in_volume.py" --phantom-size 96
+          --mesh "${medvis_example_out}/mesh.stl" --snapshot "${medvis_example_out}/mesh-stl-py.png")
+medvis_example_test(MeshInVolumeBadMesh RC 1 MATCH "not .stl, .ply or .obj"
+  COMMAND "$<TARGET_FILE:MedVisMeshInVolume>" --mesh "${PROJECT_SOURCE_DIR}/README.md"
+          --snapshot "${medvis_example_out}/never.png")
+set_tests_properties(MedVis.Example.MeshInVolumeSTL MedVis.Example.PythonMeshInVolumeSTL
+  PROPERTIES FIXTURES_REQUIRED medvis_example_stl)
