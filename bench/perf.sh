@@ -5,7 +5,9 @@
 #   MEDVIS_BUILD_DIR=<build> bench/perf.sh [ct|paper|all]      (default: all)
 # Environment knobs (defaults in brackets): FRAMES [5] timed frames per step, SIZE [812] frame
 # size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,4], GPU_STEPS [0.5,1,2],
-# CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings), DATA [../shared/data].
+# CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings), DATA [../shared/data], APPEND [0]: 1 adds
+# to perf.csv instead of starting it afresh (to run the sets separately, e.g. the paper sizes
+# with fewer steps; the report is always made from the whole file).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${MEDVIS_BUILD_DIR:-$here/build}
@@ -32,7 +34,9 @@ cache="$bench_build/refcache"
 mkdir -p "$cache" "$here/bench/results"
 csv="$here/bench/results/perf.csv"
 log="$bench_build/perf.log"
-"$exe" --header >"$csv"
+if [[ "${APPEND:-0}" != 1 || ! -s "$csv" ]]; then
+  "$exe" --header >"$csv"
+fi
 : >"$log"
 
 case "$set_name" in
@@ -51,13 +55,17 @@ run() {
     --ref-size "$ref_size" --ref-cache "$cache" "$@" 2>>"$log" | tee -a "$csv"
 }
 for scene in $scenes; do
-  for mode in composite mip minip; do
+  modes="composite mip minip"
+  # Shaded composite and the isosurface (issue 7) on the real CT and the 256^3 phantom.
+  [[ "$scene" == ct || "$scene" == phantom256 ]] && modes="$modes shaded iso"
+  for mode in $modes; do
     latency=0
     [[ "$scene" == ct && "$mode" == composite ]] && latency=7
     # Ours first: it computes the reference image the others are scored against.
     run --scene "$scene" --mode "$mode" --mapper medvis --steps "$ours_steps" --window-latency "$latency"
     run --scene "$scene" --mode "$mode" --mapper vtkgpu --steps "$gpu_steps" --window-latency "$latency"
-    run --scene "$scene" --mode "$mode" --mapper vtkcpu --steps "$cpu_steps"
+    # (vtkFixedPointVolumeRayCastMapper has no isosurface mode.)
+    [[ "$mode" != iso ]] && run --scene "$scene" --mode "$mode" --mapper vtkcpu --steps "$cpu_steps"
     if [[ "$scene" == ct ]]; then
       # What the skipping buys: ours without it, at the default step.
       run --scene "$scene" --mode "$mode" --mapper medvis --steps 1 --no-skipping
