@@ -732,11 +732,14 @@ bool vtkMedVisReferenceRaycaster::Render()
   medvis::TransformClipPlanes(volumeMapper->GetClippingPlanes(), frames.IndexToWorld, clip);
   vtkMedVisRaycastMapper* clipSettings = vtkMedVisRaycastMapper::SafeDownCast(volumeMapper);
   const int clipMode = clipSettings ? clipSettings->GetClippingMode() : 0;
-  // The mapper's cut-face settings when the settings come from one (the reference's own else).
-  const bool cutFaces = shade && composite &&
-    (settings ? settings->GetCutFaceShading() : this->CutFaceShading) && !clip.Planes.empty();
+  // Cut faces: the reference's own switch, or the mapper's (SettingsFrom or the volume's mapper)
+  // with its thickness.
+  const bool ownCutFaces = this->CutFaceShading;
+  const bool mapperCutFaces = settings && settings->GetCutFaceShading();
+  const bool cutFaces =
+    shade && composite && (ownCutFaces || mapperCutFaces) && !clip.Planes.empty();
   const double cutThickness =
-    settings ? settings->GetCutFaceThickness() : this->CutFaceThickness;
+    ownCutFaces || !settings ? this->CutFaceThickness : settings->GetCutFaceThickness();
 
   vtkNew<vtkFloatArray> pixels;
   pixels->SetNumberOfComponents(4);
