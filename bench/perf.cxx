@@ -21,8 +21,9 @@
 // camera, scored with vtkMedVisImageMetrics against vtkMedVisReferenceRaycaster at the same size
 // (cached in --ref-cache, computed by the first run that needs it): RMSE and maximum error over
 // the footprint, in 8-bit steps.
-// --window-latency N: N window changes, each timed from the change to the finished frame; ours
-// by SetWindowLevel, VTK's GPU mapper by rebuilding its functions over the new window.
+// --window-latency N: N window changes at a step of one voxel, each timed from the change to the
+// finished frame; ours by SetWindow, VTK's GPU mapper by rebuilding its functions over the new
+// window. --latency-only skips the frame timings.
 //
 // Output: one CSV line per step on stdout (header with --header), diagnostics on stderr.
 #include "vtkCamera.h"
@@ -81,6 +82,7 @@ struct Options
   bool Skipping = true;
   int BrickSize = 0; // 0: the mapper's default
   bool Header = false;
+  bool LatencyOnly = false;
 };
 
 int Usage(const char* why)
@@ -289,6 +291,8 @@ int main(int argc, char* argv[])
       o.Header = true;
     else if (a == "--no-skipping")
       o.Skipping = false;
+    else if (a == "--latency-only")
+      o.LatencyOnly = true;
     else if (!(v = next()))
       return Usage(("missing value for " + a).c_str());
     else if (a == "--scene")
@@ -436,7 +440,7 @@ int main(int argc, char* argv[])
     return usage.ru_maxrss / 1024.0; // KiB -> MiB
   };
 
-  for (double stepVoxels : o.Steps)
+  for (double stepVoxels : o.LatencyOnly ? std::vector<double>() : o.Steps)
   {
     const double step = stepVoxels * minSpacing;
     if (ours)
@@ -539,6 +543,11 @@ int main(int argc, char* argv[])
   // ---- Window-change latency ------------------------------------------------------------------
   if (o.WindowLatency > 0 && (ours || gpu))
   {
+    // Every mapper at the same step: 1 smallest voxel spacing.
+    if (ours)
+      ours->SetSampleDistance(minSpacing);
+    if (gpu)
+      gpu->SetSampleDistance(static_cast<float>(minSpacing));
     window->SetSize(o.Size, o.Size);
     PlaceCamera(renderer, 0.0);
     window->Render();
@@ -584,7 +593,7 @@ int main(int argc, char* argv[])
       ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
     std::printf("%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
-      ours ? (o.Skipping ? 1 : 0) : -1, o.Steps.back(), o.Size, o.WindowLatency,
+      ours ? (o.Skipping ? 1 : 0) : -1, 1.0, o.Size, o.WindowLatency,
       1e3 * Median(times), 1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
       ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL);
   }

@@ -180,7 +180,9 @@ w("")
 # ---- Window changes -----------------------------------------------------------------------------
 if window_rows:
     w("## Window-change latency (real CT, composite)\n")
-    w("Time from a window change to the finished frame (median of the changes). Ours: "
+    w("Time from a window change to the finished frame (median of the changes), both mappers at a "
+      "step of one voxel; the windows slide and widen, which makes more tissue visible than in the "
+      "frame rows above, so these frames are slower than those. Ours: "
       "`SetWindow` (two uniforms); VTK's GPU mapper: its colour and opacity functions rebuilt over "
       "the new window, as a VTK application must. Uploads = volume + table uploads our mapper counted "
       "during the changes (target: 0).\n")
