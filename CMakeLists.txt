@@ -40,6 +40,11 @@ set(MEDVIS_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baseline")
 set(MEDVIS_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder holding the real DICOM series (ct-wholebody-tcga-thca, ...)")
 set(MEDVIS_SKIP_RETURN_CODE 125)
+# The suite runs with DISPLAY unset (scripts/test.sh): every window is the EGL one. A test that
+# truly needs X (the Qt viewer; the scenes proving X and EGL pictures identical) prefixes its
+# command with this: an Xvfb of its own for that one command (docs/HEADLESS.md says why not one
+# xvfb-run around the suite).
+set(MEDVIS_WITH_X "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.py" --)
 set(MEDVIS_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
   "Interpreter that can import Debian's vtk (the first python3 on PATH may not)")
 set(Python3_EXECUTABLE "${MEDVIS_PYTHON_EXECUTABLE}" CACHE FILEPATH "" FORCE)

@@ -86,9 +86,12 @@ set(medvis_run "${PROJECT_SOURCE_DIR}/Apps/medvis-render/Testing/run_medvis_rend
 set(medvis_example_out "${CMAKE_BINARY_DIR}/Testing/Temporary/examples")
 file(MAKE_DIRECTORY "${medvis_example_out}")
 set(medvis_example_py "${PROJECT_SOURCE_DIR}/Examples/Python")
-# medvis_example_test(<name> [RC n] [HEADLESS] [MATCH regex...] [CHECKS ...] COMMAND ...)
+# medvis_example_test(<name> [RC n] [HEADLESS | X11] [MATCH regex...] [CHECKS ...] COMMAND ...)
+# HEADLESS: DISPLAY set empty (the EGL window even where ctest runs with a display); X11: an X
+# window inside an Xvfb of the test's own (MEDVIS_WITH_X). Otherwise the suite's environment
+# (scripts/test.sh: DISPLAY unset, the EGL window).
 function(medvis_example_test name)
-  cmake_parse_arguments(arg "HEADLESS" "RC" "MATCH;CHECKS;COMMAND" ${ARGN})
+  cmake_parse_arguments(arg "HEADLESS;X11" "RC" "MATCH;CHECKS;COMMAND" ${ARGN})
   if(NOT DEFINED arg_RC)
     set(arg_RC 0)
   endif()
@@ -96,14 +99,18 @@ function(medvis_example_test name)
   foreach(m IN LISTS arg_MATCH)
     list(APPEND checks --match "${m}")
   endforeach()
-  add_test(NAME MedVis.Example.${name}
-    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_run}" ${checks} ${arg_CHECKS} -- ${arg_COMMAND})
+  set(with_x)
   set(env "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}")
   set(labels "example;image")
   if(arg_HEADLESS)
     list(APPEND env "DISPLAY=") # empty DISPLAY: the EGL window, no X server
     list(APPEND labels headless)
+  elseif(arg_X11)
+    set(with_x ${MEDVIS_WITH_X})
+    list(APPEND labels x11)
   endif()
+  add_test(NAME MedVis.Example.${name}
+    COMMAND ${with_x} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_run}" ${checks} ${arg_CHECKS} -- ${arg_COMMAND})
   set_tests_properties(MedVis.Example.${name} PROPERTIES TIMEOUT 300 LABELS "${labels}"
     ENVIRONMENT "${env}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endfunction()
@@ -139,8 +146,9 @@ foreach(lang IN ITEMS Cxx Python)
     MATCH "no readable DICOM series in .*Presets"
     CHECKS --absent "${o}-never.png"
     COMMAND ${dicom} "${PROJECT_SOURCE_DIR}/Presets" -o "${o}-never.png")
-  # The instrument inside the head: composite and isosurface.
-  medvis_example_test(${prefix}MeshInVolume
+  # The instrument inside the head: composite (in an X window; the Headless twin below through
+  # EGL, and the two pictures must be identical) and isosurface.
+  medvis_example_test(${prefix}MeshInVolume X11
     MATCH "wrote .* \\(composite, vtkXOpenGLRenderWindow\\)"
     CHECKS --compare "${o}-mesh.png" "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolume.png"
     COMMAND ${mesh} --phantom-size 96 --snapshot "${o}-mesh.png")
@@ -157,6 +165,16 @@ foreach(lang IN ITEMS Cxx Python)
     MATCH "unchanged" "wrote .* \\(vtkMedVisEGLRenderWindow\\)"
     CHECKS --compare "${o}-windowing-egl.png" "${MEDVIS_BASELINE_DIR}/ExampleWindowing.png"
     COMMAND ${windowing} --phantom-size 96 -o "${o}-windowing-egl.png")
+  set_tests_properties(MedVis.Example.${prefix}MeshInVolume PROPERTIES
+    FIXTURES_SETUP medvis_${lang}_mesh_x11)
+  set_tests_properties(MedVis.Example.${prefix}MeshInVolumeHeadless PROPERTIES
+    FIXTURES_SETUP medvis_${lang}_mesh_egl)
+  add_test(NAME MedVis.Example.${prefix}MeshInVolumeXEqualsEGL
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py"
+            "${o}-mesh.png" "${o}-mesh-egl.png" --max-rmse 0 --max-error 0)
+  set_tests_properties(MedVis.Example.${prefix}MeshInVolumeXEqualsEGL PROPERTIES
+    LABELS "example;x11;image" FIXTURES_REQUIRED "medvis_${lang}_mesh_x11;medvis_${lang}_mesh_egl"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}")
 endforeach()
 # Proof that these comparisons catch a wrong picture: the composite mesh scene against the
 # isosurface baseline must fail.

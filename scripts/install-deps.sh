@@ -9,7 +9,8 @@ packages=(
   libjsoncpp-dev                         # preset files (VTK::jsoncpp; also a libvtk9-dev dependency)
   libglm-dev                             # CPU-side geometry
   libdcmtk-dev dcmtk                     # DICOM input (MedVis::DICOMSeries)
-  xvfb xauth libgl1-mesa-dri libegl-dev  # headless OpenGL (Mesa llvmpipe)
+  xvfb xauth libgl1-mesa-dri libegl-dev  # headless OpenGL (Mesa llvmpipe); Xvfb only for the viewer
+  libx11-dev                             # the viewer checks its X display before Qt can abort
   python3-dev python3-numpy python3-pytest
 )
 missing=()

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The whole test suite, headless: install what is missing, build, run ctest under Xvfb.
+# The whole test suite, headless: install what is missing, build, run ctest with DISPLAY unset.
+# Every render window is then MedVis' EGL window (no X server); the few tests that need X (the Qt
+# viewer, the X-equals-EGL proofs) start an Xvfb of their own (Testing/run_with_xvfb.py).
+# docs/HEADLESS.md says why the suite no longer runs inside one xvfb-run.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
 "$here/scripts/build.sh"
 build=${MEDVIS_BUILD_DIR:-$here/build}
 cd "$build"
-xvfb-run -a -s '-screen 0 1280x1024x24' ctest --output-on-failure -j "$(nproc)" "$@"
+exec env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY ctest --output-on-failure -j "$(nproc)" "$@"

@@ -5,6 +5,7 @@ if(NOT MEDVIS_BUILD_VIEWER)
 endif()
 
 set(CMAKE_AUTOMOC ON)
+find_package(X11 REQUIRED) # the display check before QApplication (MedVisDisplayCheck)
 set(medvis_viewer_sources
   main.cxx
   MedVisViewerWindow.cxx
@@ -16,6 +17,7 @@ set(medvis_viewer_sources
   MedVisTriPlanarSlices.cxx
   MedVisPresetAdapter.cxx
   MedVisScreenshot.cxx
+  MedVisDisplayCheck.cxx
   MedVisSelfTest.cxx
   vtkMedVisViewerInteractorStyle.cxx)
 add_executable(medvis-viewer ${medvis_viewer_sources})
@@ -25,7 +27,7 @@ target_link_libraries(medvis-viewer PRIVATE
   VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingImage
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::ImagingCore VTK::FiltersSources
   VTK::FiltersGeneral VTK::FiltersCore VTK::CommonTransforms
-  Qt5::Widgets Qt5::OpenGL)
+  Qt5::Widgets Qt5::OpenGL X11::X11)
 # The preset menu reads MedVis::Presets when that module is part of the build; without it the
 # menu says so (one adapter class hides the difference).
 if(TARGET MedVis::Presets)

@@ -3,6 +3,9 @@
 //   medvis-viewer [DICOM-folder | volume.vti/.mha/.nrrd]      (no argument: the built-in phantom)
 //   medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]
 //                 scripted test of every action (MedVisSelfTest), exit code 0 = passed
+// Exit codes: 0 closed (or self-test passed), 1 self-test failed, 2 usage or bad input,
+// 3 no display to show the window on, 125 self-test data missing (skipped).
+#include "MedVisDisplayCheck.h"
 #include "MedVisSelfTest.h"
 #include "MedVisViewerWindow.h"
 
@@ -84,6 +87,14 @@ int main(int argc, char* argv[])
     std::cout << "SKIPPED: " << data.toStdString() << " does not exist (set MEDVIS_DATA_DIR)"
               << std::endl;
     return 125;
+  }
+
+  // Qt aborts (qFatal) when its X display cannot be opened: report that instead.
+  std::string noDisplay;
+  if (!medvis::CanReachDisplay(noDisplay))
+  {
+    std::fprintf(stderr, "medvis-viewer: %s\n", noDisplay.c_str());
+    return 3;
   }
 
   // QVTKOpenGLNativeWidget needs a 3.2 core context: set before the application exists.

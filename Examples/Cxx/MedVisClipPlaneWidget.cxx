@@ -17,6 +17,7 @@
 #include "vtkImplicitPlaneWidget2.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisHeadlessFactory.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -149,6 +150,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.1, 0.1, 0.12);
   renderer->AddVolume(volume);
+  vtkMedVisHeadlessFactory::Install(); // no DISPLAY: render through EGL (the snapshot)
   vtkNew<vtkRenderWindow> window;
   window->SetSize(600, 600);
   window->AddRenderer(renderer);

@@ -1,6 +1,7 @@
 // The README's ten lines: vtkMedVisRaycastMapper dropped into a plain VTK volume pipeline.
 #include <vtkColorTransferFunction.h>
 #include <vtkMedVisHeadPhantomSource.h>
+#include <vtkMedVisHeadlessFactory.h>
 #include <vtkMedVisRaycastMapper.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
@@ -11,6 +12,7 @@
 
 int main()
 {
+  vtkMedVisHeadlessFactory::Install();                      // no DISPLAY: an EGL window
   vtkNew<vtkMedVisHeadPhantomSource> head;                  // CT-like phantom in HU
   vtkNew<vtkMedVisRaycastMapper> mapper;                    // instead of vtkGPUVolumeRayCastMapper
   mapper->SetInputConnection(head->GetOutputPort());

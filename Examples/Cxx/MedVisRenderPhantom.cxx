@@ -9,6 +9,7 @@
 #include "vtkExtractVOI.h"
 #include "vtkImageData.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisHeadlessFactory.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -163,6 +164,7 @@ int main(int argc, char* argv[])
   brain->SetVOI(a, b, a, b, a, b);
   brain->Update();
 
+  vtkMedVisHeadlessFactory::Install(); // no DISPLAY: render through EGL
   vtkNew<vtkRenderWindow> window;
   window->SetSize(width, height);
   window->SetMultiSamples(0);

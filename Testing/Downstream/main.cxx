@@ -1,5 +1,6 @@
 // Renders the phantom with the installed mapper; prints a line the test looks for.
 #include <vtkMedVisHeadPhantomSource.h>
+#include <vtkMedVisHeadlessFactory.h>
 #include <vtkMedVisRaycastMapper.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
@@ -10,6 +11,7 @@
 
 int main()
 {
+  vtkMedVisHeadlessFactory::Install(); // ctest runs it with DISPLAY unset: an EGL window
   vtkNew<vtkMedVisHeadPhantomSource> head;
   head->SetDimensions(32, 32, 32);
   vtkNew<vtkMedVisRaycastMapper> mapper;

@@ -4,13 +4,17 @@
 set(render "$<TARGET_FILE:medvis-render>")
 set(wrapper "${CMAKE_CURRENT_SOURCE_DIR}/run_medvis_render.py")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary/medvis-render")
-file(MAKE_DIRECTORY "${out}")
+# (x11-clean/: a folder only MedVis.Render.Phantom writes, so that its --clean-dir check sees no
+# other test's temporary files.)
+file(MAKE_DIRECTORY "${out}" "${out}/x11" "${out}/x11-clean")
 set(ct "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca")
 set(mr "${MEDVIS_DATA_DIR}/mr-brain-t1post-btp")
 
-# medvis_render_test(<name> [RC n] [MATCH regex...] [CHECKS wrapper-args...] ARGS medvis-render-args...)
+# medvis_render_test(<name> [X11] [RC n] [MATCH regex...] [CHECKS wrapper-args...] ARGS medvis-render-args...)
+# X11: in an X window, inside an Xvfb of the test's own (MEDVIS_WITH_X); otherwise the suite's
+# DISPLAY-less environment gives the EGL window.
 function(medvis_render_test name)
-  cmake_parse_arguments(arg "" "RC" "MATCH;CHECKS;ARGS" ${ARGN})
+  cmake_parse_arguments(arg "X11" "RC" "MATCH;CHECKS;ARGS" ${ARGN})
   if(NOT DEFINED arg_RC)
     set(arg_RC 0)
   endif()
@@ -18,20 +22,28 @@ function(medvis_render_test name)
   foreach(m IN LISTS arg_MATCH)
     list(APPEND checks --match "${m}")
   endforeach()
+  set(with_x)
+  set(labels render)
+  if(arg_X11)
+    set(with_x ${MEDVIS_WITH_X})
+    list(APPEND labels x11)
+  endif()
   add_test(NAME MedVis.Render.${name}
-    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${wrapper}" ${checks} ${arg_CHECKS} -- ${render} ${arg_ARGS})
-  set_tests_properties(MedVis.Render.${name} PROPERTIES TIMEOUT 300 LABELS "render"
+    COMMAND ${with_x} "${MEDVIS_PYTHON_EXECUTABLE}" "${wrapper}" ${checks} ${arg_CHECKS} -- ${render} ${arg_ARGS})
+  set_tests_properties(MedVis.Render.${name} PROPERTIES TIMEOUT 300 LABELS "${labels}"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
     SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endfunction()
 
-# ---- Images against baselines.
-medvis_render_test(Phantom
+# ---- Images against baselines. Phantom and PhantomCutAway render in an X window (their own
+# Xvfb), the *Headless twins through EGL; both match the baselines, and *XEqualsEGL require the
+# two pictures to be identical, pixel for pixel.
+medvis_render_test(Phantom X11
   MATCH "preset: CT-Bone, composite" "render window: vtkXOpenGLRenderWindow" "wrote .*render-phantom.png"
-  CHECKS --compare "${out}/render-phantom.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantom.png"
-         --clean-dir "${out}"
+  CHECKS --compare "${out}/x11-clean/render-phantom.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantom.png"
+         --clean-dir "${out}/x11-clean"
   ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3
-       -o "${out}/render-phantom.png")
+       -o "${out}/x11-clean/render-phantom.png")
 # Proof that the comparison catches a wrong picture: the default phantom against the cut-away one.
 medvis_render_test(WrongBaselineFails
   CHECKS --compare "${out}/render-phantom-wrong.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
@@ -39,12 +51,13 @@ medvis_render_test(WrongBaselineFails
   ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3 --quiet
        -o "${out}/render-phantom-wrong.png")
 # A named preset at another window, an octant cut away, a background colour.
-medvis_render_test(PhantomCutAway
+medvis_render_test(PhantomCutAway X11
+  MATCH "render window: vtkXOpenGLRenderWindow"
   MATCH "preset: Muscle and Bone, composite, window -350..950 \\(W 1300, L 300\\)"
-  CHECKS --compare "${out}/render-phantom-cutaway.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
+  CHECKS --compare "${out}/x11/render-phantom-cutaway.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
   ARGS --phantom-size 96 --size 200x200 --preset "muscle and bone" --azimuth 40 --elevation 25
        --clip 0,0,0,1,0,0 --clip 0,0,0,0,-1,0 --clip 0,0,0,0,0,1 --cut-away --zoom 1.3
-       --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/render-phantom-cutaway.png")
+       --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/x11/render-phantom-cutaway.png")
 # The same pictures with DISPLAY empty: the EGL window (no X server), the X run's baselines.
 medvis_render_test(PhantomHeadless
   MATCH "render window: vtkMedVisEGLRenderWindow" "wrote .*render-phantom-egl.png"
@@ -57,9 +70,23 @@ medvis_render_test(PhantomCutAwayHeadless
   ARGS --phantom-size 96 --size 200x200 --preset "muscle and bone" --azimuth 40 --elevation 25
        --clip 0,0,0,1,0,0 --clip 0,0,0,0,-1,0 --clip 0,0,0,0,0,1 --cut-away --zoom 1.3
        --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/render-phantom-cutaway-egl.png")
-foreach(t IN ITEMS PhantomHeadless PhantomCutAwayHeadless)
-  set_tests_properties(MedVis.Render.${t} PROPERTIES LABELS "render;headless"
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};DISPLAY=")
+foreach(t IN ITEMS Phantom PhantomCutAway)
+  set_tests_properties(MedVis.Render.${t} PROPERTIES FIXTURES_SETUP medvis_render_${t}_x11)
+  set_tests_properties(MedVis.Render.${t}Headless PROPERTIES LABELS "render;headless"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};DISPLAY="
+    FIXTURES_SETUP medvis_render_${t}_egl)
+  string(TOLOWER "${t}" file)
+  string(REPLACE "phantomcutaway" "phantom-cutaway" file "${file}")
+  set(x11_png "${out}/x11/render-${file}.png")
+  if(t STREQUAL "Phantom")
+    set(x11_png "${out}/x11-clean/render-${file}.png")
+  endif()
+  add_test(NAME MedVis.Render.${t}XEqualsEGL
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
+            "${x11_png}" "${out}/render-${file}-egl.png" --max-rmse 0 --max-error 0)
+  set_tests_properties(MedVis.Render.${t}XEqualsEGL PROPERTIES LABELS "render;x11;image"
+    FIXTURES_REQUIRED "medvis_render_${t}_x11;medvis_render_${t}_egl"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}")
 endforeach()
 medvis_render_test(CTBone
   MATCH "modality CT" "preset: CT-Bone, composite" "loading ct-wholebody-tcga-thca \\[.*\\]"

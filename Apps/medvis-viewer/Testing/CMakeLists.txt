@@ -1,4 +1,5 @@
-# The viewer's scripted self-test under Xvfb, its screenshots compared with Testing/Baseline.
+# The viewer's scripted self-test, its screenshots compared with Testing/Baseline. Qt's window
+# needs X: each test that starts the viewer gets an Xvfb of its own (MEDVIS_WITH_X).
 set(medvis_viewer_runner "${CMAKE_CURRENT_SOURCE_DIR}/run_viewer_test.py")
 set(medvis_viewer_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
@@ -8,7 +9,7 @@ set(medvis_viewer_shots composite mip preset windowlevel clip cutaway slices mes
 # On the built-in phantom: always runs (512x384: about 20 renders and 6 mouse drags must stay
 # well under 30 s on llvmpipe with the suite running beside it).
 add_test(NAME MedVis.Viewer.SelfTest.Phantom
-  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+  COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
           --viewer "$<TARGET_FILE:medvis-viewer>"
           --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-phantom"
           --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerPhantom
@@ -17,7 +18,7 @@ add_test(NAME MedVis.Viewer.SelfTest.Phantom
 # On the real whole-body CT: Skipped (125) when MEDVIS_DATA_DIR lacks it. A smaller view: a frame
 # of the 512x512x269 CT takes about 2 s at 640x480 on llvmpipe.
 add_test(NAME MedVis.Viewer.SelfTest.RealCT
-  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+  COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
           --viewer "$<TARGET_FILE:medvis-viewer>"
           --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-ct"
           --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerCT
@@ -32,7 +33,7 @@ set_tests_properties(MedVis.Viewer.SelfTest.Phantom MedVis.Viewer.SelfTest.RealC
 
 # Bad data on the command line: a message and exit code 2, never a crash and never a pass.
 add_test(NAME MedVis.Viewer.BadInput
-  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+  COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
           --viewer "$<TARGET_FILE:medvis-viewer>"
           --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-bad"
           --expect-bad-input)
@@ -63,3 +64,19 @@ add_test(NAME MedVis.Install.Viewer
 set_tests_properties(MedVis.Install.Viewer PROPERTIES
   FIXTURES_REQUIRED medvis_installed LABELS "install;viewer"
   PASS_REGULAR_EXPRESSION "usage: medvis-viewer")
+
+# No display, or one that cannot be reached: a message and exit code 3, never Qt's abort (qFatal).
+# These run WITHOUT an X server on purpose.
+set(medvis_run_checked "${PROJECT_SOURCE_DIR}/Apps/medvis-render/Testing/run_medvis_render.py")
+add_test(NAME MedVis.Viewer.NoDisplay
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_run_checked}" --rc 3
+          --match "^medvis-viewer: no X display: DISPLAY is not set"
+          -- "$<TARGET_FILE:medvis-viewer>")
+set_tests_properties(MedVis.Viewer.NoDisplay PROPERTIES LABELS "viewer;headless" TIMEOUT 60
+  ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=xcb")
+add_test(NAME MedVis.Viewer.UnreachableDisplay
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_run_checked}" --rc 3
+          --match "^medvis-viewer: cannot connect to the X display \":4242\""
+          -- "$<TARGET_FILE:medvis-viewer>")
+set_tests_properties(MedVis.Viewer.UnreachableDisplay PROPERTIES LABELS "viewer;headless" TIMEOUT 60
+  ENVIRONMENT "DISPLAY=:4242;QT_QPA_PLATFORM=xcb")

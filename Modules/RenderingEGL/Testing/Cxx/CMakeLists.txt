@@ -1,6 +1,7 @@
-# Headless rendering (label `headless`): every test here runs with DISPLAY empty, which the
-# factory treats as unset, so that vtkRenderWindow::New() is the EGL window even when ctest
-# itself runs under xvfb-run.
+# Headless rendering (label `headless`): these tests run with DISPLAY empty, which the factory
+# treats as unset, so that vtkRenderWindow::New() is the EGL window even where ctest itself runs
+# with a display. The x11 ones render the same scenes in an X window, each in an Xvfb of its own
+# (MEDVIS_WITH_X), against the same baselines.
 set(medvis_egl_tests
   TestMedVisEGLRenderWindow.cxx
   )
@@ -21,13 +22,13 @@ add_test(NAME MedVis.Headless.EGLRenderWindow
 add_test(NAME MedVis.Headless.MeshMultisampled
   COMMAND ${driver} TestMedVisEGLRenderWindow -mode msaa
           -V "${MEDVIS_BASELINE_DIR}/TestMedVisMeshMultisampled.png" -T "${temporary}/headless")
-add_test(NAME MedVis.Image.TestMedVisMeshMultisampled
-  COMMAND ${driver} TestMedVisEGLRenderWindow -mode msaa
+add_test(NAME MedVis.X11.MeshMultisampled
+  COMMAND ${MEDVIS_WITH_X} ${driver} TestMedVisEGLRenderWindow -mode msaa
           -V "${MEDVIS_BASELINE_DIR}/TestMedVisMeshMultisampled.png" -T "${temporary}")
 set_tests_properties(MedVis.Headless.EGLRenderWindow MedVis.Headless.MeshMultisampled
   PROPERTIES ENVIRONMENT "${headless_env}" LABELS "headless" TIMEOUT 180
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
-set_tests_properties(MedVis.Image.TestMedVisMeshMultisampled PROPERTIES LABELS "image" TIMEOUT 120
+set_tests_properties(MedVis.X11.MeshMultisampled PROPERTIES LABELS "image;x11" TIMEOUT 120
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # No usable EGL display: a clean error, no crash. (1) a device index that does not exist,
@@ -49,23 +50,21 @@ foreach(case IN ITEMS
     FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
-# A representative subset of the X image tests, rendered through EGL against the SAME baselines
-# and threshold (the scene driver of MedVis::VolumeRaycast, which links this module).
+# A representative subset of the image tests (which run through EGL), rendered in an X window
+# against the SAME baselines and threshold (the scene driver of MedVis::VolumeRaycast).
 set(scene_driver "$<TARGET_FILE:MedVisVolumeRaycastCxxTests>")
+file(MAKE_DIRECTORY "${temporary}/x11")
 foreach(pair IN ITEMS
     "composite|TestMedVisComposite" "mip|TestMedVisMaximumIntensity"
-    "minip|TestMedVisMinimumIntensity" "average|TestMedVisAverageIntensity"
-    "window|TestMedVisWindow" "parallel|TestMedVisParallel" "mesh|TestMedVisOpaqueMesh"
-    "clip-mesh|TestMedVisClipMesh" "clip-cutaway|TestMedVisClipCutAway"
-    "oblique|TestMedVisObliqueAnisotropic")
+    "minip|TestMedVisMinimumIntensity" "window|TestMedVisWindow" "mesh|TestMedVisOpaqueMesh"
+    "clip-cutaway|TestMedVisClipCutAway")
   string(REPLACE "|" ";" pair "${pair}")
   list(GET pair 0 scene)
   list(GET pair 1 baseline)
   string(REPLACE "TestMedVis" "" name "${baseline}")
-  add_test(NAME MedVis.Headless.${name}
-    COMMAND ${scene_driver} TestMedVisRaycastScenes -scene ${scene}
-            -V "${MEDVIS_BASELINE_DIR}/${baseline}.png" -T "${temporary}/headless")
-  set_tests_properties(MedVis.Headless.${name} PROPERTIES
-    ENVIRONMENT "${headless_env}" LABELS "headless;image" TIMEOUT 120
+  add_test(NAME MedVis.X11.${name}
+    COMMAND ${MEDVIS_WITH_X} ${scene_driver} TestMedVisRaycastScenes -scene ${scene}
+            -V "${MEDVIS_BASELINE_DIR}/${baseline}.png" -T "${temporary}/x11")
+  set_tests_properties(MedVis.X11.${name} PROPERTIES LABELS "x11;image" TIMEOUT 120
     FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()

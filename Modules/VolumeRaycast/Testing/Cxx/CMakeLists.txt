@@ -138,6 +138,3 @@ add_test(NAME MedVis.ParityVTK
   COMMAND ${driver} TestMedVisParityVTK -data "${MEDVIS_DATA_DIR}" -T "${temporary}")
 set_tests_properties(MedVis.ParityVTK PROPERTIES TIMEOUT 400 LABELS "numeric"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
-# Two X windows in one process: the Xvfb connection flake PLATFORM.md describes was seen twice in
-# 30 parallel runs; running it alone keeps the X server quiet while it does.
-set_tests_properties(MedVis.TestMedVisRaycastLifetime PROPERTIES RUN_SERIAL TRUE)
