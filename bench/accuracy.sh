@@ -8,7 +8,7 @@ build=${MEDVIS_BUILD_DIR:-$here/build}
 results="$here/bench/results"
 mkdir -p "$results"
 driver="$build/bin/MedVisVolumeRaycastCxxTests"
-run() { xvfb-run -a -s '-screen 0 1280x1024x24' "$driver" "$@" -T "$build/Testing/Temporary"; }
+run() { xvfb-run -a -s '-noreset -screen 0 1280x1024x24' "$driver" "$@" -T "$build/Testing/Temporary"; }
 run TestMedVisStress -report "$results/stress.md" -csv "$results/stress.csv" | grep -E "case|FAIL" || true
 run TestMedVisParityVTK -data "$here/../shared/data" -report "$results/parity.md" | tail -1
 echo "wrote $results/stress.md, $results/stress.csv, $results/parity.md"

@@ -19,7 +19,7 @@ mkdir -p "$here/bench/results"
 csv="$here/bench/results/clip_planes.csv"
 echo "phantom,width,planes,set,frames,median_ms,min_ms,planes_in_shader" >"$csv"
 for n in 256 128; do
-  xvfb-run -a -s '-screen 0 1280x1024x24' "$exe" "$n" "$width" "$frames" 0 8 64 1024 \
+  xvfb-run -a -s '-noreset -screen 0 1280x1024x24' "$exe" "$n" "$width" "$frames" 0 8 64 1024 \
     2>"$bench_build/clip_planes.$n.err" | tail -n +2 | tee -a "$csv"
 done
 renderer=$(sed -n 's/^renderer: *//p' "$bench_build/clip_planes.256.err" | head -1)

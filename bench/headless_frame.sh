@@ -15,7 +15,7 @@ export PYTHONPATH="$build/lib/python3/dist-packages"
     for size in 300 812; do
       env -u DISPLAY /usr/bin/python3 "$here/bench/headless_frame.py" "$frames" "$size" ||
         echo "EGL run failed (exit $?)"
-      xvfb-run -a -s '-screen 0 1280x1024x24' \
+      xvfb-run -a -s '-noreset -screen 0 1280x1024x24' \
         /usr/bin/python3 "$here/bench/headless_frame.py" "$frames" "$size" ||
         echo "Xvfb run failed (exit $?)"
     done

@@ -53,7 +53,7 @@ if [[ " $scenes " == *" ct "* && ! -d "$data/ct-wholebody-tcga-thca" ]]; then
 fi
 
 run() {
-  xvfb-run -a -s '-screen 0 1280x1024x24' "$exe" --data "$data" --frames "$frames" --size "$size" \
+  xvfb-run -a -s '-noreset -screen 0 1280x1024x24' "$exe" --data "$data" --frames "$frames" --size "$size" \
     --ref-size "$ref_size" --ref-cache "$cache" "$@" 2>>"$log" | tee -a "$csv"
 }
 for scene in $scenes; do

@@ -7,4 +7,5 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
 "$here/scripts/build.sh"
 build=${MEDVIS_BUILD_DIR:-$here/build}
-xvfb-run -a -s '-screen 0 1280x1024x24' "$build/bin/MedVisRenderPhantom" --out "$here/medvis-output" "$@"
+# No X server: with DISPLAY unset the program renders through MedVis' EGL window.
+exec env -u DISPLAY "$build/bin/MedVisRenderPhantom" --out "$here/medvis-output" "$@"

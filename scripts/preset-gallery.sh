@@ -21,7 +21,7 @@ for d in "$ct" "$mr"; do
   [ -d "$d" ] || { echo "error: $d not found (set MEDVIS_DATA_DIR)" >&2; exit 1; }
 done
 if [ -z "${DISPLAY:-}" ] && [ "${MEDVIS_GALLERY_IN_XVFB:-}" != 1 ] && command -v xvfb-run >/dev/null; then
-  MEDVIS_GALLERY_IN_XVFB=1 exec xvfb-run -a -s '-screen 0 1280x1024x24' "$0" "$@"
+  MEDVIS_GALLERY_IN_XVFB=1 exec xvfb-run -a -s '-noreset -screen 0 1280x1024x24' "$0" "$@"
 fi
 mkdir -p "$images"
 

@@ -20,7 +20,7 @@ for name in "$@"; do
   aside=$(mktemp)
   mv "$baselines/$name.png" "$aside"
   rm -f "$build/Testing/Temporary/$name.png"
-  xvfb-run -a -s '-screen 0 1280x1024x24' ctest -R "^MedVis\.Image\.$name\$" >/dev/null 2>&1 || true
+  env -u DISPLAY ctest -R "^MedVis\.Image\.$name\$" >/dev/null 2>&1 || true
   if [ -f "$build/Testing/Temporary/$name.png" ]; then
     cp "$build/Testing/Temporary/$name.png" "$baselines/$name.png"
     rm -f "$aside"
