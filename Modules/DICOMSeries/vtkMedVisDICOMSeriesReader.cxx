@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -542,6 +543,27 @@ bool IsInteger(double v)
 }
 }
 
+namespace
+{
+// A length for messages: at least one decimal ("1.0", "2.5"), up to three ("0.625"); `bare`
+// drops a trailing ".0" ("1", "2.5"), for grid spacings.
+std::string FormatMillimetres(double value, bool bare = false)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.3f", value);
+  std::string s = text;
+  while (s.size() > 1 && s.back() == '0' && s[s.size() - 2] != '.')
+  {
+    s.pop_back();
+  }
+  if (bare && s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0)
+  {
+    s.resize(s.size() - 2);
+  }
+  return s == "-0.0" ? "0.0" : s;
+}
+}
+
 struct vtkMedVisDICOMSeriesReader::Internals
 {
   std::vector<FileHeader> Headers;
@@ -561,6 +583,8 @@ struct vtkMedVisDICOMSeriesReader::Internals
   std::vector<double> OutputPositions;
   bool Resample = false;
   bool CorrectTilt = false;
+  // GetGeometrySummary(): what the geometry options changed (or would have changed).
+  std::string GeometrySummary;
   std::vector<double> Window[2];
   std::string Modality, Description, PatientPosition, Photometric, TransferSyntax;
 };
@@ -619,6 +643,9 @@ void vtkMedVisDICOMSeriesReader::ResetResults()
   this->UnevenSpacing = false;
   this->GantryTiltAngle = 0.0;
   this->GantryTiltDetected = false;
+  this->GantryTiltShift = 0.0;
+  this->MinimumSliceGap = 0.0;
+  this->MaximumSliceGap = 0.0;
   this->RescaleSlope = 1.0;
   this->RescaleIntercept = 0.0;
   this->RescaleVaries = false;
@@ -631,6 +658,11 @@ void vtkMedVisDICOMSeriesReader::ResetResults()
   this->SortedFileNames->Reset();
   this->Impl->Frames.clear();
   this->Impl->OutputPositions.clear();
+  // Set again by each measurement: a resampled read followed by one with the option off must
+  // not keep resampling (onto no slices at all).
+  this->Impl->Resample = false;
+  this->Impl->CorrectTilt = false;
+  this->Impl->GeometrySummary.clear();
   this->Impl->Window[0].clear();
   this->Impl->Window[1].clear();
   this->Impl->Modality.clear();
@@ -989,6 +1021,8 @@ bool vtkMedVisDICOMSeriesReader::SelectAndMeasure()
     {
       const double gap = impl.Frames[k].Projection - impl.Frames[k - 1].Projection;
       gaps.push_back(gap);
+      this->MinimumSliceGap = k == 1 ? gap : std::min(this->MinimumSliceGap, gap);
+      this->MaximumSliceGap = std::max(this->MaximumSliceGap, gap);
       this->SpacingMaxDeviation = std::max(this->SpacingMaxDeviation, std::abs(gap - spacing));
     }
     this->UnevenSpacing = this->SpacingMaxDeviation > tol;
@@ -1011,6 +1045,7 @@ bool vtkMedVisDICOMSeriesReader::SelectAndMeasure()
     double inPlane[3] = { last[0] - along * n[0], last[1] - along * n[1], last[2] - along * n[2] };
     this->GantryTiltAngle = vtkMath::DegreesFromRadians(std::atan2(vtkMath::Norm(inPlane), along));
     this->GantryTiltDetected = drift > tol;
+    this->GantryTiltShift = drift;
     if (this->GantryTiltDetected && !this->CorrectGantryTilt)
     {
       vtkWarningMacro(<< "series " << series.UID << ": gantry tilt of " << this->GantryTiltAngle
@@ -1065,6 +1100,52 @@ bool vtkMedVisDICOMSeriesReader::SelectAndMeasure()
   impl.Spacing[1] = first.PixelSpacing[0];
   impl.Spacing[2] = spacing;
   std::copy(f0.Position, f0.Position + 3, impl.Origin);
+
+  // One line for applications: what the geometry options changed, or would have changed.
+  {
+    std::string& summary = impl.GeometrySummary;
+    auto add = [&summary](const std::string& part) {
+      summary += (summary.empty() ? "" : "; ") + part;
+    };
+    const double meanGap = count > 1 ? (fn.Projection - f0.Projection) / (count - 1) : spacing;
+    const std::string gapRange = FormatMillimetres(this->MinimumSliceGap) + "-" +
+      FormatMillimetres(this->MaximumSliceGap) + " mm";
+    if (this->GantryTiltDetected)
+    {
+      char angle[32], shift[32];
+      std::snprintf(angle, sizeof(angle), "%.1f", this->GantryTiltAngle);
+      std::snprintf(shift, sizeof(shift), "%.1f", this->GantryTiltShift);
+      if (impl.CorrectTilt)
+      {
+        add(std::string("corrected gantry tilt of ") + angle +
+          " deg (slices shifted in-plane by up to " + shift +
+          " mm, resampled to an orthogonal " + std::to_string(impl.Dimensions[0]) + "x" +
+          std::to_string(impl.Dimensions[1]) + "x" + std::to_string(impl.Dimensions[2]) +
+          " grid of " + FormatMillimetres(impl.Spacing[0], true) + "x" +
+          FormatMillimetres(impl.Spacing[1], true) + "x" +
+          FormatMillimetres(impl.Spacing[2], true) + " mm)");
+      }
+      else
+      {
+        add(std::string("gantry tilt of ") + angle +
+          " deg not corrected (raw sheared stack, in-plane error up to " + shift + " mm)");
+      }
+    }
+    if (this->UnevenSpacing)
+    {
+      if (impl.Resample)
+      {
+        add("resampled uneven slice spacing " + gapRange + " to " + FormatMillimetres(spacing) +
+          " mm (" + std::to_string(count) + " -> " + std::to_string(impl.Dimensions[2]) +
+          " slices)");
+      }
+      else
+      {
+        add("uneven slice spacing " + gapRange + " not resampled (raw stack at the mean " +
+          FormatMillimetres(meanGap) + " mm)");
+      }
+    }
+  }
 
   this->PatientMatrix->Identity();
   for (int r = 0; r < 3; ++r)
@@ -1572,6 +1653,11 @@ int vtkMedVisDICOMSeriesReader::RequestData(
   return 1;
 }
 
+const char* vtkMedVisDICOMSeriesReader::GetGeometrySummary()
+{
+  return this->Impl->GeometrySummary.c_str();
+}
+
 int vtkMedVisDICOMSeriesReader::GetNumberOfSeries()
 {
   return static_cast<int>(this->Impl->Series.size());
@@ -1675,6 +1761,10 @@ void vtkMedVisDICOMSeriesReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
   os << indent << "SpacingMaxDeviation: " << this->SpacingMaxDeviation << "\n";
   os << indent << "GantryTiltAngle: " << this->GantryTiltAngle << "\n";
+  os << indent << "GantryTiltShift: " << this->GantryTiltShift << "\n";
+  os << indent << "MinimumSliceGap: " << this->MinimumSliceGap << "\n";
+  os << indent << "MaximumSliceGap: " << this->MaximumSliceGap << "\n";
+  os << indent << "GeometrySummary: " << this->Impl->GeometrySummary << "\n";
   os << indent << "Modality: " << this->Impl->Modality << "\n";
   os << indent << "RescaleSlope/Intercept: " << this->RescaleSlope << " / "
      << this->RescaleIntercept << (this->RescaleVaries ? " (varies)" : "") << "\n";

@@ -152,6 +152,25 @@ public:
   vtkGetMacro(GantryTiltAngle, double);
   /** True when the positions drift in-plane by more than PositionTolerance. */
   vtkGetMacro(GantryTiltDetected, bool);
+  /** Largest in-plane offset of a slice's position from the first slice's, in mm (the shear). */
+  vtkGetMacro(GantryTiltShift, double);
+  /**
+   * Smallest and largest distance between neighbouring slices along the normal as stored, in mm
+   * (before any resampling; 0 for a single slice).
+   */
+  vtkGetMacro(MinimumSliceGap, double);
+  vtkGetMacro(MaximumSliceGap, double);
+  /**
+   * One line saying how the output's geometry differs from the raw stack of slices, for an
+   * application to show: what CorrectGantryTilt and ResampleToUniformSpacing corrected, e.g.
+   * "corrected gantry tilt of 20.0 deg (slices shifted in-plane by up to 28.4 mm, resampled to
+   * an orthogonal 96x96x40 grid of 1x1x2 mm)" or "resampled uneven slice spacing 1.0-2.5 mm to
+   * 1.0 mm (51 -> 81 slices)", or what they would have corrected when off, e.g. "gantry tilt of
+   * 20.0 deg not corrected (raw sheared stack, in-plane error up to 28.4 mm)". Parts are joined
+   * with "; ". Empty for an even, untilted series (nothing to correct). Valid after
+   * UpdateInformation(), like the other measurements.
+   */
+  const char* GetGeometrySummary();
   /** Index (i, j, k) -> LPS patient coordinates in mm, of the output as produced. */
   vtkMatrix4x4* GetPatientMatrix();
   /** The files of the series, in output slice order (a multi-frame file appears per frame). */
@@ -203,6 +222,9 @@ protected:
   bool UnevenSpacing;
   double GantryTiltAngle;
   bool GantryTiltDetected;
+  double GantryTiltShift;
+  double MinimumSliceGap;
+  double MaximumSliceGap;
   double RescaleSlope;
   double RescaleIntercept;
   bool RescaleVaries;

@@ -200,6 +200,9 @@ int TestMedVisDICOMSeriesGenerated(int argc, char* argv[])
     check(obs->Warnings == 1 && obs->LastWarning.find("gantry tilt") != std::string::npos, "tilt: one warning about the uncorrected tilt");
     check(V(r->GetOutput(), 2, 3, 4) == 10 * (3 + 4) + 2, "tilt: uncorrected voxel (2,3,4) as stored");
     check(std::abs(r->GetSliceSpacing() - 2.0) < 1e-9, "tilt: spacing along the normal is 2 mm");
+    check(std::abs(r->GetGantryTiltShift() - 4.0) < 1e-9, "tilt: largest in-plane shift 4 mm, got " + std::to_string(r->GetGantryTiltShift()));
+    check(std::string(r->GetGeometrySummary()) == "gantry tilt of 26.6 deg not corrected (raw sheared stack, in-plane error up to 4.0 mm)",
+      std::string("tilt: summary of the uncorrected tilt, got \"") + r->GetGeometrySummary() + "\"");
     obs->Reset();
     auto c = Read(dir, obs);
     c->CorrectGantryTiltOn();
@@ -213,6 +216,14 @@ int TestMedVisDICOMSeriesGenerated(int argc, char* argv[])
     check(exact, "tilt: corrected slices agree in patient space (value 10 j + i at every k)");
     check(V(im, 1, 0, 2) == 0, "tilt: rows shifted in from outside get the minimum (0 here)");
     check(obs->Warnings == 0, "tilt: no warning when corrected");
+    c->CorrectGantryTiltOff();
+    c->Update();
+    check(V(c->GetOutput(), 2, 3, 4) == 10 * (3 + 4) + 2, "tilt: correction switched off again gives the slices as stored");
+    c->CorrectGantryTiltOn();
+    c->Update();
+    check(V(c->GetOutput(), 2, 5, 4) == 10 * 5 + 2, "tilt: and on again, corrected");
+    check(std::string(c->GetGeometrySummary()) == "corrected gantry tilt of 26.6 deg (slices shifted in-plane by up to 4.0 mm, resampled to an orthogonal 5x8x5 grid of 0.5x1x2 mm)",
+      std::string("tilt: summary of the correction, got \"") + c->GetGeometrySummary() + "\"");
   }
 
   // --- Uneven spacing: a missing slice (gaps 2, 2, 4, 2).
@@ -229,6 +240,9 @@ int TestMedVisDICOMSeriesGenerated(int argc, char* argv[])
     check(std::abs(r->GetSpacingMaxDeviation() - 1.5) < 1e-9, "uneven: max deviation |4 - 2.5| = 1.5 mm, got " + std::to_string(r->GetSpacingMaxDeviation()));
     check(obs->Warnings == 1 && obs->LastWarning.find("uneven") != std::string::npos, "uneven: one warning");
     check(std::abs(r->GetSliceSpacing() - 2.5) < 1e-9, "uneven: mean spacing 2.5 without resampling");
+    check(r->GetMinimumSliceGap() == 2.0 && r->GetMaximumSliceGap() == 4.0, "uneven: gaps 2..4 mm");
+    check(std::string(r->GetGeometrySummary()) == "uneven slice spacing 2.0-4.0 mm not resampled (raw stack at the mean 2.5 mm)",
+      std::string("uneven: summary without resampling, got \"") + r->GetGeometrySummary() + "\"");
     auto u = Read(dir, obs);
     u->ResampleToUniformSpacingOn();
     u->Update();
@@ -237,6 +251,18 @@ int TestMedVisDICOMSeriesGenerated(int argc, char* argv[])
     check(d[2] == 6 && std::abs(u->GetOutput()->GetSpacing()[2] - 2.0) < 1e-9, "uneven: resampled onto 6 slices of 2 mm");
     check(V(u->GetOutput(), 1, 1, 3) == 250 + 11, "uneven: interpolated slice at z=6 is the mean of z=4 and z=8 (261)");
     check(V(u->GetOutput(), 1, 1, 5) == 400 + 11 && V(u->GetOutput(), 1, 1, 2) == 200 + 11, "uneven: original slices kept");
+    check(std::string(u->GetGeometrySummary()) == "resampled uneven slice spacing 2.0-4.0 mm to 2.0 mm (5 -> 6 slices)",
+      std::string("uneven: summary of the resampling, got \"") + u->GetGeometrySummary() + "\"");
+    // The same reader with the option off again (an application's "raw" switch), then on.
+    u->ResampleToUniformSpacingOff();
+    u->Update();
+    u->GetOutput()->GetDimensions(d);
+    check(d[2] == 5 && std::abs(u->GetOutput()->GetSpacing()[2] - 2.5) < 1e-9 && V(u->GetOutput(), 1, 1, 3) == 300 + 11,
+      "uneven: resampling switched off again gives the 5 slices as stored, got " + std::to_string(d[2]));
+    u->ResampleToUniformSpacingOn();
+    u->Update();
+    u->GetOutput()->GetDimensions(d);
+    check(d[2] == 6 && V(u->GetOutput(), 1, 1, 3) == 250 + 11, "uneven: and on again, 6 slices");
   }
 
   // --- Two series in one folder: the larger by default, the other by UID or index.
