@@ -40,6 +40,9 @@ set(MEDVIS_BASELINE_DIR "${PROJECT_SOURCE_DIR}/Testing/Baseline")
 set(MEDVIS_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder holding the real DICOM series (ct-wholebody-tcga-thca, ...)")
 set(MEDVIS_SKIP_RETURN_CODE 125)
+# Odd CT series (gantry tilt, uneven spacing) written at test time by Testing/MedVisMakeOddSeries
+# (test fixture medvis_odd_series) for the applications' geometry tests.
+set(MEDVIS_ODD_SERIES_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary/odd-series")
 set(MEDVIS_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
   "Interpreter that can import Debian's vtk (the first python3 on PATH may not)")
 set(Python3_EXECUTABLE "${MEDVIS_PYTHON_EXECUTABLE}" CACHE FILEPATH "" FORCE)

@@ -187,3 +187,56 @@ medvis_example_test(MeshInVolumeBadMesh RC 1 MATCH "not .stl, .ply or .obj"
           --snapshot "${medvis_example_out}/never.png")
 set_tests_properties(MedVis.Example.MeshInVolumeSTL MedVis.Example.PythonMeshInVolumeSTL
   PROPERTIES FIXTURES_REQUIRED medvis_example_stl)
+
+# ---- True geometry by default: a gantry-tilted and an unevenly spaced CT series of a ball,
+# written at test time into the build tree (MedVisMakeOddSeries, DCMTK, through the DICOM tests'
+# generator MedVisDICOMTestWriter.h), opened by medvis-render, the DICOM examples and the viewer.
+# Each picture is measured: the ball's silhouette must be round (principal axes ratio <= 1.03)
+# by default and visibly not (>= 1.10) with --raw-geometry. The camera looks from the patient's
+# side (azimuth 90), across the tilt's shear.
+find_package(DCMTK REQUIRED)
+add_executable(MedVisMakeOddSeries MedVisMakeOddSeries.cxx)
+target_link_libraries(MedVisMakeOddSeries PRIVATE
+  DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls VTK::CommonCore)
+target_include_directories(MedVisMakeOddSeries PRIVATE
+  "${PROJECT_SOURCE_DIR}/Modules/DICOMSeries/Testing/Cxx")
+add_test(NAME MedVis.OddSeries.Generate
+  COMMAND MedVisMakeOddSeries "${MEDVIS_ODD_SERIES_DIR}" --tilt 20)
+set_tests_properties(MedVis.OddSeries.Generate PROPERTIES LABELS "dicom;geometry"
+  FIXTURES_SETUP medvis_odd_series PASS_REGULAR_EXPRESSION "wrote tilted \\(20 deg\\)")
+
+set(medvis_round 1.0 1.03)
+set(medvis_not_round 1.10 100)
+foreach(lang IN ITEMS Cxx Python)
+  if(lang STREQUAL "Cxx")
+    set(prefix "")
+    set(dicom "$<TARGET_FILE:MedVisDICOMToPNG>")
+  else()
+    set(prefix "Python")
+    set(dicom "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/dicom_to_png.py")
+  endif()
+  set(o "${medvis_example_out}/${lang}")
+  medvis_example_test(${prefix}DICOMToPNGTilted HEADLESS
+    MATCH "^geometry: corrected gantry tilt of 20\\.0 deg \\(slices shifted in-plane by up to 28\\.4 mm, resampled to an orthogonal 96x96x40 grid of 1x1x2 mm\\)$"
+          "preset CT-Bone: wrote "
+    CHECKS --roundness "${o}-tilted.png" ${medvis_round}
+    COMMAND ${dicom} "${MEDVIS_ODD_SERIES_DIR}/tilted" --azimuth 90 --size 256 -o "${o}-tilted.png")
+  medvis_example_test(${prefix}DICOMToPNGTiltedRaw HEADLESS
+    MATCH "^geometry: raw slice stack \\(--raw-geometry\\): gantry tilt of 20\\.0 deg not corrected"
+    CHECKS --roundness "${o}-tilted-raw.png" ${medvis_not_round}
+    COMMAND ${dicom} "${MEDVIS_ODD_SERIES_DIR}/tilted" --azimuth 90 --size 256 --raw-geometry
+            -o "${o}-tilted-raw.png")
+  medvis_example_test(${prefix}DICOMToPNGUneven HEADLESS
+    MATCH "^geometry: resampled uneven slice spacing 1\\.0-2\\.5 mm to 1\\.0 mm \\(63 -> 81 slices\\)$"
+    CHECKS --roundness "${o}-uneven.png" ${medvis_round}
+    COMMAND ${dicom} "${MEDVIS_ODD_SERIES_DIR}/uneven" --azimuth 90 --size 256 -o "${o}-uneven.png")
+  medvis_example_test(${prefix}DICOMToPNGUnevenRaw HEADLESS
+    MATCH "^geometry: raw slice stack \\(--raw-geometry\\): uneven slice spacing 1\\.0-2\\.5 mm not resampled \\(raw stack at the mean 1\\.29 mm\\)$"
+    CHECKS --roundness "${o}-uneven-raw.png" ${medvis_not_round}
+    COMMAND ${dicom} "${MEDVIS_ODD_SERIES_DIR}/uneven" --azimuth 90 --size 256 --raw-geometry
+            -o "${o}-uneven-raw.png")
+  foreach(t IN ITEMS Tilted TiltedRaw Uneven UnevenRaw)
+    set_tests_properties(MedVis.Example.${prefix}DICOMToPNG${t} PROPERTIES
+      FIXTURES_REQUIRED medvis_odd_series LABELS "example;geometry;headless")
+  endforeach()
+endforeach()

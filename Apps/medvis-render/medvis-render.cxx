@@ -59,7 +59,9 @@ const char* const UsageText =
   "usage: medvis-render [INPUT] [options]\n"
   "\n"
   "INPUT: a DICOM folder, a .vti/.mha/.mhd/.nrrd/.nhdr file, or nothing for the built-in CT\n"
-  "head phantom (vtkMedVisHeadPhantomSource, Hounsfield units).\n"
+  "head phantom (vtkMedVisHeadPhantomSource, Hounsfield units). A DICOM series is shown in its\n"
+  "true geometry: a gantry tilt is corrected and uneven slice spacing resampled, and one line\n"
+  "(\"geometry: ...\") says what was done.\n"
   "\n"
   "  --mode M                composite|mip|minip|average|additive (default: the preset's)\n"
   "  --preset NAME           a preset (--list-presets); default: one for the data's modality\n"
@@ -79,6 +81,9 @@ const char* const UsageText =
   "  --sample-distance D     ray step in mm (default: the smallest voxel spacing)\n"
   "  --background r,g,b      background colour, each in [0, 1] (default 0,0,0)\n"
   "  --phantom-size N        phantom samples per axis, 16..512 (default 128)\n"
+  "  --raw-geometry          show a DICOM series' slices as stored, stacked along their\n"
+  "                          normal: no gantry-tilt correction, no resampling of uneven\n"
+  "                          spacing (a tilted series then looks sheared)\n"
   "  -o, --output FILE       PNG to write (default medvis-render.png; with --benchmark only\n"
   "                          when given)\n"
   "  --benchmark N           render N frames with the camera rotating and print the\n"
@@ -185,6 +190,10 @@ public:
     {
       this->Errors.push_back(text);
     }
+    else if (this->Suppressed(text))
+    {
+      return;
+    }
     else if (!this->Quiet)
     {
       std::fprintf(stderr, "medvis-render: warning: %s\n", text.c_str());
@@ -204,7 +213,14 @@ public:
     }
     return all;
   }
+  bool Suppressed(const std::string& text) const
+  {
+    return std::any_of(this->Suppress.begin(), this->Suppress.end(),
+      [&text](const std::string& part) { return text.find(part) != std::string::npos; });
+  }
   std::vector<std::string> Errors;
+  // Warnings containing one of these are dropped (another line already says the same).
+  std::vector<std::string> Suppress;
   bool Quiet = false;
 };
 
@@ -367,6 +383,7 @@ struct Options
   double SampleDistance = 0.0;
   double Background[3] = { 0, 0, 0 };
   int PhantomSize = 128;
+  bool RawGeometry = false;
   std::string Output;
   int Benchmark = 0;
   bool Quiet = false;
@@ -409,6 +426,10 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
     else if (arg == "--quiet")
     {
       o.Quiet = true;
+    }
+    else if (arg == "--raw-geometry")
+    {
+      o.RawGeometry = true;
     }
     else if (arg == "--mode")
     {
@@ -632,6 +653,7 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkImageData> image;
   std::string modality = "CT";
   std::string what;
+  std::string geometry; // what the DICOM reader corrected (or, raw, would have corrected)
   vtkNew<Messages> readMessages;
   readMessages->Quiet = opt.Quiet;
   vtkNew<ProgressBar> progress;
@@ -663,6 +685,12 @@ int main(int argc, char* argv[])
     {
       auto r = vtkSmartPointer<vtkMedVisDICOMSeriesReader>::New();
       r->SetDirectoryName(opt.Input.c_str());
+      // True geometry by default: a sheared (gantry-tilted) stack is shifted into place and
+      // uneven gaps are resampled. --raw-geometry keeps the stack as stored; the reader's own
+      // warnings about it (which name its C++ switches) give way to the "geometry:" line.
+      r->SetCorrectGantryTilt(!opt.RawGeometry);
+      r->SetResampleToUniformSpacing(!opt.RawGeometry);
+      readMessages->Suppress = { "CorrectGantryTiltOn()", "ResampleToUniformSpacingOn()" };
       readMessages->Watch(r);
       r->UpdateInformation();
       if (r->GetNumberOfSeries() == 0 || !readMessages->Errors.empty())
@@ -720,6 +748,7 @@ int main(int argc, char* argv[])
     }
     if (dicom)
     {
+      geometry = dicom->GetGeometrySummary() ? dicom->GetGeometrySummary() : "";
       modality = dicom->GetModality() && *dicom->GetModality() ? dicom->GetModality() : "";
       if (modality != "CT" && modality != "MR")
       {
@@ -748,6 +777,11 @@ int main(int argc, char* argv[])
   image->GetPointData()->GetScalars()->GetRange(range);
   info("input: %s, %dx%dx%d %s, values %g..%g, modality %s\n", what.c_str(), dims[0], dims[1],
     dims[2], image->GetScalarTypeAsString(), range[0], range[1], modality.c_str());
+  if (!geometry.empty())
+  {
+    info("geometry: %s%s\n", opt.RawGeometry ? "raw slice stack (--raw-geometry): " : "",
+      geometry.c_str());
+  }
 
   // ---- Preset and mapper.
   const int blendForDefault = opt.Mode >= 0 ? opt.Mode : vtkVolumeMapper::COMPOSITE_BLEND;

@@ -1,9 +1,12 @@
 // A DICOM folder to a PNG: vtkMedVisDICOMSeriesReader -> vtkMedVisRaycastMapper with a preset.
 //
-//   MedVisDICOMToPNG FOLDER [-o out.png] [--preset NAME] [--size N]
+//   MedVisDICOMToPNG FOLDER [-o out.png] [--preset NAME] [--size N] [--azimuth DEG] [--raw-geometry]
 //
 // The reader groups the folder's files into series and reads the longest one, slices sorted by
-// position, in patient coordinates (LPS). The picture is written atomically: into a temporary
+// position, in patient coordinates (LPS), in its true geometry: a gantry tilt is corrected and
+// uneven slice spacing resampled (CorrectGantryTiltOn, ResampleToUniformSpacingOn), and one line
+// says what was done; --raw-geometry shows the slices as stored instead. --azimuth turns the
+// camera about the head-feet axis (90: from the patient's side, where a tilt's shear shows). The picture is written atomically: into a temporary
 // file beside the output, renamed over it only once it is complete, so a failed or interrupted
 // run never leaves half a PNG under the output's name.
 #include "vtkCamera.h"
@@ -20,6 +23,7 @@
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -30,6 +34,8 @@ int main(int argc, char* argv[])
 {
   std::string folder, output = "dicom.png", presetName = "CT-Bone";
   int size = 512;
+  double azimuth = 0.0;
+  bool rawGeometry = false;
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "-o") && i + 1 < argc)
@@ -44,6 +50,20 @@ int main(int argc, char* argv[])
     {
       size = std::atoi(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--azimuth") && i + 1 < argc)
+    {
+      char* end = nullptr;
+      azimuth = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !std::isfinite(azimuth))
+      {
+        folder.clear();
+        break;
+      }
+    }
+    else if (!std::strcmp(argv[i], "--raw-geometry"))
+    {
+      rawGeometry = true;
+    }
     else if (argv[i][0] != '-' && folder.empty())
     {
       folder = argv[i];
@@ -57,13 +77,17 @@ int main(int argc, char* argv[])
   if (folder.empty() || size < 16 || size > 4096)
   {
     std::fprintf(stderr,
-      "usage: MedVisDICOMToPNG FOLDER [-o out.png] [--preset NAME] [--size 16..4096]\n");
+      "usage: MedVisDICOMToPNG FOLDER [-o out.png] [--preset NAME] [--size 16..4096]\n"
+      "                        [--azimuth DEG] [--raw-geometry]\n");
     return EXIT_FAILURE;
   }
   vtkMedVisHeadlessFactory::Install(); // no DISPLAY: render through EGL
 
   vtkNew<vtkMedVisDICOMSeriesReader> reader;
   reader->SetDirectoryName(folder.c_str());
+  // True geometry unless asked for the raw stack (the reader's defaults are off).
+  reader->SetCorrectGantryTilt(!rawGeometry);
+  reader->SetResampleToUniformSpacing(!rawGeometry);
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   if (reader->GetNumberOfSeries() == 0 || image->GetNumberOfPoints() == 0)
@@ -76,6 +100,11 @@ int main(int argc, char* argv[])
   std::printf("series %d of %d: %dx%dx%d, modality %s\n", reader->GetSelectedSeries() + 1,
     reader->GetNumberOfSeries(), dims[0], dims[1], dims[2],
     reader->GetSeriesModality(reader->GetSelectedSeries()));
+  if (*reader->GetGeometrySummary())
+  {
+    std::printf("geometry: %s%s\n", rawGeometry ? "raw slice stack (--raw-geometry): " : "",
+      reader->GetGeometrySummary());
+  }
 
   vtkNew<vtkMedVisRaycastMapper> mapper;
   mapper->SetInputConnection(reader->GetOutputPort());
@@ -103,6 +132,7 @@ int main(int argc, char* argv[])
   camera->SetFocalPoint(c);
   camera->SetPosition(c[0], c[1] - 1.0, c[2]);
   camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->Azimuth(azimuth);
   renderer->ResetCamera();
   camera->Zoom(1.4);
   window->Render();

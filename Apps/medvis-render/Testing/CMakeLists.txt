@@ -79,7 +79,7 @@ medvis_render_test(ListPresets
         "^CT-Cardiac " "^CT-MIP +CT +mip" "^MR-Default +MR " "^MR-Angio " "^Cardiac " "^GE "
         "^Grayscale " "^Muscle and Bone " "^NIH " "^Red Vessels " "^Stern "
   ARGS --list-presets)
-medvis_render_test(Help MATCH "^usage: medvis-render" "Exit codes:" ARGS --help)
+medvis_render_test(Help MATCH "^usage: medvis-render" "Exit codes:" "--raw-geometry +show a DICOM series" ARGS --help)
 medvis_render_test(Benchmark
   MATCH "^benchmark: 4 frames 64x64 mip CT-MIP: min [0-9]+\\.[0-9]+ ms, median [0-9]+\\.[0-9]+ ms, mean [0-9]+\\.[0-9]+ ms, max [0-9]+\\.[0-9]+ ms \\(first frame [0-9]+\\.[0-9]+ ms\\)$"
   CHECKS --absent "${CMAKE_CURRENT_BINARY_DIR}/medvis-render.png"
@@ -153,3 +153,50 @@ endforeach()
 medvis_render_test(ErrorCorruptFile RC 5 MATCH "error: could not read a volume from .*corrupt.mha"
   ARGS "${volumes}/corrupt.mha" --size 64x64 -o "${out}/never.png")
 set_tests_properties(MedVis.Render.ErrorCorruptFile PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+
+# ---- True geometry by default (Testing/MedVisMakeOddSeries writes the series of a ball, fixture
+# medvis_odd_series): the silhouette is measured (Testing/silhouette_roundness.py, principal axes
+# ratio), round by default, visibly not with --raw-geometry. Seen from the side (azimuth 90), across
+# the shear of the tilt. Through EGL (DISPLAY empty): no X server involved.
+set(odd "${MEDVIS_ODD_SERIES_DIR}")
+set(round 1.0 1.03)
+set(not_round 1.10 100)
+medvis_render_test(GeometryTilted
+  MATCH "^geometry: corrected gantry tilt of 20\\.0 deg \\(slices shifted in-plane by up to 28\\.4 mm, resampled to an orthogonal 96x96x40 grid of 1x1x2 mm\\)$"
+  CHECKS --roundness "${out}/geometry-tilted.png" ${round}
+  ARGS "${odd}/tilted" --azimuth 90 --size 256x256 -o "${out}/geometry-tilted.png")
+medvis_render_test(GeometryTiltedRaw
+  MATCH "^geometry: raw slice stack \\(--raw-geometry\\): gantry tilt of 20\\.0 deg not corrected \\(raw sheared stack, in-plane error up to 28\\.4 mm\\)$"
+  CHECKS --roundness "${out}/geometry-tilted-raw.png" ${not_round}
+  ARGS "${odd}/tilted" --azimuth 90 --size 256x256 --raw-geometry -o "${out}/geometry-tilted-raw.png")
+# The same tilt written as a tilted ImageOrientationPatient: the volume's direction matrix is
+# oblique, the ball must still be round.
+medvis_render_test(GeometryTiltedOblique
+  MATCH "^geometry: corrected gantry tilt of 20\\.0 deg"
+  CHECKS --roundness "${out}/geometry-tilted-oblique.png" ${round}
+  ARGS "${odd}/tilted-oblique" --azimuth 90 --size 256x256 -o "${out}/geometry-tilted-oblique.png")
+medvis_render_test(GeometryTiltedObliqueRaw
+  MATCH "^geometry: raw slice stack \\(--raw-geometry\\): gantry tilt of 20\\.0 deg not corrected"
+  CHECKS --roundness "${out}/geometry-tilted-oblique-raw.png" ${not_round}
+  ARGS "${odd}/tilted-oblique" --azimuth 90 --size 256x256 --raw-geometry
+       -o "${out}/geometry-tilted-oblique-raw.png")
+medvis_render_test(GeometryUneven
+  MATCH "^geometry: resampled uneven slice spacing 1\\.0-2\\.5 mm to 1\\.0 mm \\(63 -> 81 slices\\)$"
+        "input: uneven, 96x96x81 short"
+  CHECKS --roundness "${out}/geometry-uneven.png" ${round}
+  ARGS "${odd}/uneven" --azimuth 90 --size 256x256 -o "${out}/geometry-uneven.png")
+medvis_render_test(GeometryUnevenRaw
+  MATCH "^geometry: raw slice stack \\(--raw-geometry\\): uneven slice spacing 1\\.0-2\\.5 mm not resampled \\(raw stack at the mean 1\\.29 mm\\)$"
+        "input: uneven, 96x96x63 short"
+  CHECKS --roundness "${out}/geometry-uneven-raw.png" ${not_round}
+  ARGS "${odd}/uneven" --azimuth 90 --size 256x256 --raw-geometry -o "${out}/geometry-uneven-raw.png")
+# With --raw-geometry the "geometry:" line replaces the reader's warning (which names its C++
+# switches); by default no warning at all.
+medvis_render_test(GeometryRawNoReaderWarning
+  CHECKS --no-match "CorrectGantryTiltOn|warning"
+  ARGS "${odd}/tilted" --size 64x64 --raw-geometry -o "${out}/geometry-tilted-small.png")
+foreach(t IN ITEMS Tilted TiltedRaw TiltedOblique TiltedObliqueRaw Uneven UnevenRaw RawNoReaderWarning)
+  set_tests_properties(MedVis.Render.Geometry${t} PROPERTIES
+    FIXTURES_REQUIRED medvis_odd_series LABELS "render;geometry;headless"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};DISPLAY=")
+endforeach()
