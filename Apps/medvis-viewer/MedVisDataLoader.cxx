@@ -201,6 +201,8 @@ bool MedVisDataLoader::ReadDICOMSeries(int index, MedVisVolume& out, QString& er
   vtkNew<MessageCatcher> catcher;
   catcher->Watch(this->Reader);
   this->Reader->SetSeriesIndex(index);
+  this->Reader->SetCorrectGantryTilt(!this->RawGeometry);
+  this->Reader->SetResampleToUniformSpacing(!this->RawGeometry);
   this->Reader->Update();
   vtkImageData* image = this->Reader->GetOutput();
   QString why;
@@ -220,6 +222,7 @@ bool MedVisDataLoader::ReadDICOMSeries(int index, MedVisVolume& out, QString& er
                  s.Modality)
                .arg(s.Columns).arg(s.Rows).arg(s.Slices);
   out.Hounsfield = (s.Modality == "CT");
+  out.GeometryNote = QString::fromUtf8(this->Reader->GetGeometrySummary());
   if (this->Reader->GetNumberOfWindowPresets() > 0 && this->Reader->GetWindowWidth(0) > 0)
   {
     out.SliceWindow = this->Reader->GetWindowWidth(0);

@@ -10,6 +10,10 @@
  * printed and never fatal; the output is checked (points, one scalar component) and deep-copied so
  * that nothing re-executes behind the viewer's back.
  *
+ * A DICOM series is read in its true geometry unless SetRawGeometry(true): the reader's
+ * CorrectGantryTilt and ResampleToUniformSpacing are on, and what they did is the volume's
+ * GeometryNote (one line, empty when the series needed nothing).
+ *
  * Not done here: rendering, or choosing a transfer function (the viewer does that).
  * Cost: a deep copy of the volume on top of the reader's own output while loading.
  */
@@ -46,6 +50,9 @@ struct MedVisVolume
   // the data range otherwise (width 0: not known yet).
   double SliceWindow = 0.0;
   double SliceLevel = 0.0;
+  // DICOM only: what the reader corrected (gantry tilt, uneven spacing) or, raw, left as stored;
+  // vtkMedVisDICOMSeriesReader::GetGeometrySummary(). Empty when nothing needed correcting.
+  QString GeometryNote;
 };
 
 class MedVisDataLoader
@@ -62,6 +69,16 @@ public:
   int GetDefaultSeries() const;
   /** Decodes series `index` of the folder opened last. */
   bool ReadDICOMSeries(int index, MedVisVolume& out, QString& error);
+  /** The folder opened last ("" after a failed open). */
+  QString GetFolder() const { return this->Folder; }
+
+  /**
+   * Raw geometry: DICOM slices as stored, stacked along their normal, with no gantry-tilt
+   * correction and no resampling of uneven spacing. Off by default (true geometry). Applies to
+   * the next ReadDICOMSeries().
+   */
+  void SetRawGeometry(bool raw) { this->RawGeometry = raw; }
+  bool GetRawGeometry() const { return this->RawGeometry; }
 
   /** A single-file volume: .vti (VTK XML), .mha/.mhd (MetaImage), .nrrd/.nhdr. */
   static bool ReadVolumeFile(const QString& path, MedVisVolume& out, QString& error);
@@ -80,6 +97,7 @@ private:
   vtkSmartPointer<vtkMedVisDICOMSeriesReader> Reader;
   QString Folder;
   std::vector<MedVisSeriesInfo> Series;
+  bool RawGeometry = false;
 };
 
 #endif

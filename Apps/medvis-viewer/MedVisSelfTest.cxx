@@ -12,6 +12,7 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCylinderSource.h"
+#include "vtkDataArray.h"
 #include "vtkMath.h"
 #include "vtkImageData.h"
 #include "vtkImageSlice.h"
@@ -19,6 +20,7 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
+#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkMetaImageWriter.h"
@@ -30,6 +32,7 @@
 #include "vtkTriangleFilter.h"
 #include "vtkVolumeProperty.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -40,6 +43,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 namespace
@@ -640,6 +644,115 @@ int MedVisSelfTest::run()
               .arg(median * 1000.0, 0, 'f', 1)
               .arg(times.empty() ? 0.0 : times.back() * 1000.0, 0, 'f', 1)
               .arg(total.elapsed() / 1000.0));
+  this->log(QString("%1 checks, %2 failed").arg(this->Checks).arg(this->Failures));
+  return this->Failures == 0 ? 0 : 1;
+}
+
+namespace
+{
+// The same dimensions and voxel for voxel the same values.
+bool SameVolume(vtkImageData* a, vtkImageData* b)
+{
+  if (!a || !b)
+  {
+    return false;
+  }
+  int da[3], db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  vtkDataArray* sa = a->GetPointData()->GetScalars();
+  vtkDataArray* sb = b->GetPointData()->GetScalars();
+  return da[0] == db[0] && da[1] == db[1] && da[2] == db[2] && sa && sb &&
+    sa->GetDataType() == sb->GetDataType() && sa->GetNumberOfValues() == sb->GetNumberOfValues() &&
+    std::memcmp(sa->GetVoidPointer(0), sb->GetVoidPointer(0),
+      static_cast<size_t>(sa->GetNumberOfValues()) * sa->GetDataTypeSize()) == 0;
+}
+
+bool SaysRaw(const QString& note)
+{
+  return note.contains("not corrected") || note.contains("not resampled");
+}
+
+bool SaysCorrected(const QString& note)
+{
+  return (note.startsWith("corrected") || note.startsWith("resampled")) && !SaysRaw(note);
+}
+}
+
+int MedVisSelfTest::runGeometry()
+{
+  if (!QDir().mkpath(this->OutDir))
+  {
+    std::cerr << "ERROR: cannot create " << this->OutDir.toStdString() << std::endl;
+    return 2;
+  }
+  if (!this->waitForView())
+  {
+    std::cerr << "ERROR: the OpenGL view did not initialise (no GL 3.2 context?)" << std::endl;
+    return 2;
+  }
+  vtkMedVisRaycastMapper* mapper = this->Window->mapper();
+  QAction* rawSwitch = this->Window->rawGeometryAction();
+  const bool rawAtStart = this->Window->rawGeometry();
+  this->log(QString("geometry test on %1, raw geometry %2 at start")
+              .arg(this->Data, rawAtStart ? "on" : "off"));
+  this->check(rawSwitch && rawSwitch->isCheckable() && rawSwitch->isChecked() == rawAtStart,
+    "View > Show raw slice stack shows the command line's choice");
+
+  // 1. Open: the note says what was corrected (or, raw, what was left as stored).
+  if (!this->Window->openPath(this->Data))
+  {
+    std::cerr << "ERROR: cannot load " << this->Data.toStdString() << ": "
+              << this->Window->lastError().toStdString() << std::endl;
+    return 2;
+  }
+  const QString note0 = this->Window->geometryNote();
+  this->log(QString("status bar: %1").arg(this->Window->geometryStatusText()));
+  this->check(!note0.isEmpty(), "the series needed a geometry correction: a note is shown");
+  this->check(rawAtStart ? SaysRaw(note0) : SaysCorrected(note0),
+    QString("the note says the geometry was %1: \"%2\"")
+      .arg(rawAtStart ? "left as stored" : "corrected", note0));
+  this->check(!note0.isEmpty() && this->Window->geometryStatusText().contains(note0),
+    "the status bar shows the note");
+  vtkSmartPointer<vtkImageData> first = vtkImageData::SafeDownCast(mapper->GetInput());
+  this->Window->resetCamera(MedVisViewerWindow::LeftLateral);
+  this->screenshot("geometry-start", "geometry: opened");
+  double position0[3];
+  this->Window->renderer()->GetActiveCamera()->GetPosition(position0);
+  const vtkIdType uploads0 = mapper->GetVolumeUploadCount();
+
+  // 2. The menu switch, as a click on it: the series is read again the other way.
+  rawSwitch->trigger();
+  const QString note1 = this->Window->geometryNote();
+  this->log(QString("status bar after the switch: %1").arg(this->Window->geometryStatusText()));
+  this->check(this->Window->rawGeometry() == !rawAtStart && rawSwitch->isChecked() == !rawAtStart,
+    "the switch flipped the raw geometry");
+  this->check(rawAtStart ? SaysCorrected(note1) : SaysRaw(note1),
+    QString("the note follows the switch: \"%1\"").arg(note1));
+  this->check(this->Window->geometryStatusText().contains(note1), "the status bar shows the new note");
+  auto* second = vtkImageData::SafeDownCast(mapper->GetInput());
+  this->check(second && second != first && !SameVolume(first, second),
+    "the series was read again into a different volume");
+  double position1[3];
+  this->Window->renderer()->GetActiveCamera()->GetPosition(position1);
+  this->check(std::sqrt(vtkMath::Distance2BetweenPoints(position0, position1)) < 1e-9,
+    "the camera stayed where it was");
+  this->screenshot("geometry-toggled", "geometry: switched");
+  this->check(mapper->GetVolumeUploadCount() > uploads0, "the new volume was uploaded");
+
+  // 3. Back: the first volume again, voxel for voxel.
+  rawSwitch->trigger();
+  this->check(this->Window->rawGeometry() == rawAtStart, "the switch flipped back");
+  this->check(this->Window->geometryNote() == note0, "the first note is back");
+  this->check(SameVolume(first, vtkImageData::SafeDownCast(mapper->GetInput())),
+    "switching back gives the first volume voxel for voxel");
+  this->render("geometry: switched back");
+
+  // 4. A volume that is not DICOM has nothing to correct: no note.
+  this->check(this->Window->openPhantom(32), "the phantom opened");
+  this->check(this->Window->geometryNote().isEmpty() && this->Window->geometryStatusText().isEmpty(),
+    "no geometry note for the phantom");
+
   this->log(QString("%1 checks, %2 failed").arg(this->Checks).arg(this->Failures));
   return this->Failures == 0 ? 0 : 1;
 }

@@ -32,6 +32,15 @@ public:
   /** Runs every step; the process exit code (0 when every check passed). */
   int run();
 
+  /**
+   * The geometry switch on a DICOM series that needs a correction (gantry tilt, uneven spacing):
+   * opens it (raw or not, as the command line set), checks the note in the status bar, takes
+   * the screenshot "geometry-start" from the left, flips View > Show raw slice stack and takes
+   * "geometry-toggled" (same camera), flips it back and checks the first volume returns. ctest
+   * measures the ball's roundness in both screenshots. Exit code as run().
+   */
+  int runGeometry();
+
   /** The screenshots run() writes, without folder and extension. */
   static QStringList screenshotNames();
 

@@ -310,9 +310,14 @@ void MedVisViewerWindow::buildControls()
   this->WindowLevelLabel = new QLabel(this);
   this->FrameLabel = new QLabel(this);
   this->CounterLabel = new QLabel(this);
+  this->GeometryLabel = new QLabel(this);
+  this->GeometryLabel->setToolTip("How the DICOM series' geometry was corrected; "
+                                  "View > Show raw slice stack shows the slices as stored");
+  this->GeometryLabel->hide();
   this->FrameLabel->setMinimumWidth(110);
   this->statusBar()->addWidget(this->WindowLevelLabel);
   this->statusBar()->addWidget(this->FrameLabel);
+  this->statusBar()->addWidget(this->GeometryLabel, 1);
   this->statusBar()->addPermanentWidget(this->CounterLabel);
 }
 
@@ -339,6 +344,19 @@ void MedVisViewerWindow::buildMenus()
   view->addAction("&Anterior", this, [this]() { this->resetCamera(Anterior); });
   view->addAction("&Left lateral", this, [this]() { this->resetCamera(LeftLateral); });
   view->addAction("&Superior", this, [this]() { this->resetCamera(Superior); });
+  view->addSeparator();
+  view->addSeparator();
+  this->RawGeometryAction = view->addAction("Show &raw slice stack (no tilt or spacing correction)");
+  this->RawGeometryAction->setCheckable(true);
+  this->RawGeometryAction->setStatusTip(
+    "DICOM: show the slices as stored, stacked along their normal, without correcting a gantry "
+    "tilt or resampling uneven slice spacing");
+  connect(this->RawGeometryAction, &QAction::toggled, this, [this](bool on) {
+    if (!this->Syncing)
+    {
+      this->setRawGeometry(on);
+    }
+  });
   view->addSeparator();
   this->SlicesAction = view->addAction("Show reslice &planes");
   this->SlicesAction->setCheckable(true);
@@ -467,7 +485,69 @@ bool MedVisViewerWindow::openDICOMFolder(const QString& folder)
     this->reportError("Cannot read the series", error);
     return false;
   }
-  return this->takeVolume(volume);
+  this->takeVolume(volume);
+  this->DICOMFolder = folder;
+  this->DICOMSeries = index;
+  return true;
+}
+
+bool MedVisViewerWindow::setRawGeometry(bool raw)
+{
+  const bool before = this->Loader.GetRawGeometry();
+  auto syncAction = [this](bool on) {
+    this->Syncing = true;
+    this->RawGeometryAction->setChecked(on);
+    this->Syncing = false;
+  };
+  syncAction(raw);
+  if (raw == before)
+  {
+    return true;
+  }
+  this->Loader.SetRawGeometry(raw);
+  if (this->DICOMSeries < 0)
+  {
+    return true; // applies to the next DICOM series opened
+  }
+  // Read the series on screen again with the other geometry; the camera stays where it is, so
+  // that the two can be compared.
+  QString error;
+  MedVisVolume volume;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  bool read = true;
+  if (this->Loader.GetFolder() != this->DICOMFolder)
+  {
+    read = this->Loader.OpenDICOMFolder(this->DICOMFolder, error); // another folder was tried since
+  }
+  read = read && this->Loader.ReadDICOMSeries(this->DICOMSeries, volume, error);
+  QApplication::restoreOverrideCursor();
+  if (!read)
+  {
+    this->Loader.SetRawGeometry(before);
+    syncAction(before);
+    this->reportError("Cannot read the series again", error);
+    return false;
+  }
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  double position[3], focal[3], up[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  camera->GetViewUp(up);
+  const double angle = camera->GetViewAngle();
+  const double scale = camera->GetParallelScale();
+  this->takeVolume(volume);
+  camera->SetPosition(position);
+  camera->SetFocalPoint(focal);
+  camera->SetViewUp(up);
+  camera->SetViewAngle(angle);
+  camera->SetParallelScale(scale);
+  this->requestRender();
+  return true;
+}
+
+QString MedVisViewerWindow::geometryStatusText() const
+{
+  return this->GeometryLabel->isHidden() ? QString() : this->GeometryLabel->text();
 }
 
 bool MedVisViewerWindow::openVolumeFile(const QString& path)
@@ -482,6 +562,7 @@ bool MedVisViewerWindow::openVolumeFile(const QString& path)
     this->reportError("Cannot open the file", error);
     return false;
   }
+  this->DICOMSeries = -1;
   return this->takeVolume(volume);
 }
 
@@ -494,6 +575,7 @@ bool MedVisViewerWindow::openPhantom(int size)
     this->reportError("Cannot build the phantom", error);
     return false;
   }
+  this->DICOMSeries = -1;
   return this->takeVolume(volume);
 }
 
@@ -546,6 +628,12 @@ bool MedVisViewerWindow::takeVolume(MedVisVolume& volume)
 {
   this->Image = volume.Image;
   this->VolumeName = volume.Name;
+  this->GeometryNote = volume.GeometryNote;
+  this->GeometryLabel->setText(this->GeometryNote.isEmpty()
+      ? QString()
+      : QString("geometry: %1%2")
+          .arg(this->Loader.GetRawGeometry() ? "raw slice stack: " : "", this->GeometryNote));
+  this->GeometryLabel->setVisible(!this->GeometryNote.isEmpty());
   this->Image->GetScalarRange(this->DataRange);
   if (!(this->DataRange[1] > this->DataRange[0]))
   {

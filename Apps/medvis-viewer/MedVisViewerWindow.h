@@ -11,6 +11,10 @@
  * the same code as the menus. Errors go to a message box, or, when not interactive (self-test),
  * to stderr and lastError(); they never end the program.
  *
+ * A DICOM series opens in its true geometry (gantry tilt corrected, uneven slice spacing
+ * resampled); the status bar says what was corrected. View > "Show raw slice stack" (and
+ * `--raw-geometry` on the command line) shows the slices as stored instead.
+ *
  * Renders are coalesced: requestRender() schedules one render on the next event-loop turn however
  * many changes arrive. The status bar shows the window/level, the last frame time and the mapper's
  * upload counters after every render.
@@ -68,6 +72,18 @@ public:
   bool openPhantom(int size = 128);
   bool loadMesh(const QString& path);
   bool hasVolume() const;
+  /**
+   * Raw geometry (the "Show raw slice stack" menu switch): DICOM slices as stored, without the
+   * gantry-tilt correction and the resampling of uneven spacing. A DICOM series on screen is
+   * read again at once (the camera stays); false, with the switch unchanged, when that fails.
+   */
+  bool setRawGeometry(bool raw);
+  bool rawGeometry() const { return this->Loader.GetRawGeometry(); }
+  QAction* rawGeometryAction() const { return this->RawGeometryAction; }
+  /** What the reader corrected in the series on screen, or left as stored (raw); "" if nothing. */
+  QString geometryNote() const { return this->GeometryNote; }
+  /** The status bar's geometry field as shown. */
+  QString geometryStatusText() const;
   ///@}
 
   ///@{
@@ -170,6 +186,11 @@ private:
   MedVisTransferFunctionEditor* Editor = nullptr;
   QString VolumeName;
   double DataRange[2] = { 0.0, 1.0 };
+  QString GeometryNote;
+  // The DICOM series on screen (folder, index), read again when the raw switch changes; -1: the
+  // volume did not come from a DICOM folder.
+  QString DICOMFolder;
+  int DICOMSeries = -1;
 
   // Controls kept in step with the state.
   std::vector<QAction*> ModeActions;
@@ -186,6 +207,8 @@ private:
   QSlider* SliceSliders[3] = { nullptr, nullptr, nullptr };
   QAction* SlicesAction = nullptr;
   QAction* CutAwayAction = nullptr;
+  QAction* RawGeometryAction = nullptr;
+  QLabel* GeometryLabel = nullptr;
   QLabel* WindowLevelLabel = nullptr;
   QLabel* FrameLabel = nullptr;
   QLabel* CounterLabel = nullptr;

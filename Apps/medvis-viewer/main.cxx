@@ -1,8 +1,13 @@
 // medvis-viewer: a desktop volume viewer on vtkMedVisRaycastMapper.
 //
-//   medvis-viewer [DICOM-folder | volume.vti/.mha/.nrrd]      (no argument: the built-in phantom)
+//   medvis-viewer [--raw-geometry] [DICOM-folder | volume.vti/.mha/.nrrd]  (no argument: the phantom)
 //   medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]
 //                 scripted test of every action (MedVisSelfTest), exit code 0 = passed
+//   medvis-viewer --self-test OUTDIR --geometry-test [--raw-geometry] DICOM-folder
+//                 scripted test of the raw-geometry switch on a tilted or unevenly spaced series
+//
+// --raw-geometry starts with View > "Show raw slice stack" on: DICOM slices as stored, without
+// the gantry-tilt correction and the resampling of uneven spacing that are on by default.
 #include "MedVisSelfTest.h"
 #include "MedVisViewerWindow.h"
 
@@ -26,8 +31,11 @@ int Usage(const char* why)
     std::fprintf(stderr, "medvis-viewer: %s\n", why);
   }
   std::fprintf(stderr,
-    "usage: medvis-viewer [DICOM-folder | volume.vti|.mha|.mhd|.nrrd]\n"
-    "       medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]\n");
+    "usage: medvis-viewer [--raw-geometry] [DICOM-folder | volume.vti|.mha|.mhd|.nrrd]\n"
+    "       medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]\n"
+    "       medvis-viewer --self-test OUTDIR --geometry-test [--raw-geometry] DICOM-folder\n"
+    "--raw-geometry: show DICOM slices as stored (no gantry-tilt correction, no resampling of\n"
+    "uneven slice spacing; both are on by default). View > Show raw slice stack switches it.\n");
   return why ? 2 : 0;
 }
 }
@@ -35,7 +43,7 @@ int Usage(const char* why)
 int main(int argc, char* argv[])
 {
   QString selfTestDir, data;
-  bool selfTest = false, skipMissing = false;
+  bool selfTest = false, skipMissing = false, rawGeometry = false, geometryTest = false;
   int viewWidth = 640, viewHeight = 480;
   for (int i = 1; i < argc; ++i)
   {
@@ -65,6 +73,14 @@ int main(int argc, char* argv[])
     {
       skipMissing = true;
     }
+    else if (!std::strcmp(argv[i], "--raw-geometry"))
+    {
+      rawGeometry = true;
+    }
+    else if (!std::strcmp(argv[i], "--geometry-test"))
+    {
+      geometryTest = true;
+    }
     else if (argv[i][0] == '-' && argv[i][1] == '-')
     {
       return Usage((std::string("unknown option ") + argv[i]).c_str());
@@ -77,6 +93,10 @@ int main(int argc, char* argv[])
     {
       return Usage("more than one data argument");
     }
+  }
+  if (geometryTest && (!selfTest || data.isEmpty()))
+  {
+    return Usage("--geometry-test needs --self-test OUTDIR and a DICOM folder");
   }
   if (selfTest && skipMissing && !data.isEmpty() && !QFileInfo::exists(data))
   {
@@ -92,6 +112,7 @@ int main(int argc, char* argv[])
   QApplication::setApplicationName("medvis-viewer");
 
   MedVisViewerWindow window;
+  window.setRawGeometry(rawGeometry);
   if (selfTest)
   {
     // Small fixed 3D view: stable screenshots, and Mesa's llvmpipe is slow.
@@ -101,7 +122,7 @@ int main(int argc, char* argv[])
     int code = 1;
     QTimer::singleShot(0, [&]() {
       MedVisSelfTest test(&window, selfTestDir, data);
-      code = test.run();
+      code = geometryTest ? test.runGeometry() : test.run();
       app.exit(code);
     });
     app.exec();

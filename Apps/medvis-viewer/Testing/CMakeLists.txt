@@ -63,3 +63,49 @@ add_test(NAME MedVis.Install.Viewer
 set_tests_properties(MedVis.Install.Viewer PROPERTIES
   FIXTURES_REQUIRED medvis_installed LABELS "install;viewer"
   PASS_REGULAR_EXPRESSION "usage: medvis-viewer")
+
+# True geometry by default: a gantry-tilted and an unevenly spaced CT series of a ball (written at
+# test time by Testing/MedVisMakeOddSeries, fixture medvis_odd_series) opened from the left, the
+# note in the status bar checked, then View > Show raw slice stack flipped (same camera) and back.
+# The ball's silhouette is measured in both screenshots (principal axes ratio): round (<= 1.03)
+# in true geometry, visibly not (>= 1.10) raw. The *Raw tests start with --raw-geometry.
+set(medvis_odd "${MEDVIS_ODD_SERIES_DIR}")
+foreach(case IN ITEMS Tilted TiltedRaw Uneven UnevenRaw)
+  if(case MATCHES "^Tilted")
+    set(folder "${medvis_odd}/tilted")
+    set(corrected "geometry: corrected gantry tilt of 20\\.0 deg \\(slices shifted in-plane by up to 28\\.4 mm")
+    set(raw "geometry: raw slice stack: gantry tilt of 20\\.0 deg not corrected")
+  else()
+    set(folder "${medvis_odd}/uneven")
+    set(corrected "geometry: resampled uneven slice spacing 1\\.0-2\\.5 mm to 1\\.0 mm \\(63 -> 81 slices\\)")
+    set(raw "geometry: raw slice stack: uneven slice spacing 1\\.0-2\\.5 mm not resampled")
+  endif()
+  if(case MATCHES "Raw$")
+    set(flags --raw-geometry)
+    set(first "${raw}")
+    set(second "${corrected}")
+    set(start_bounds 1.10 100)
+    set(toggled_bounds 1.0 1.03)
+  else()
+    set(flags "")
+    set(first "${corrected}")
+    set(second "${raw}")
+    set(start_bounds 1.0 1.03)
+    set(toggled_bounds 1.10 100)
+  endif()
+  string(TOLOWER "${case}" lower)
+  add_test(NAME MedVis.Viewer.Geometry.${case}
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+            --viewer "$<TARGET_FILE:medvis-viewer>"
+            --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-geometry-${lower}"
+            --geometry-test ${flags} --data "${folder}" --view-size 320x240
+            --match "status bar: ${first}"
+            --match "status bar after the switch: ${second}"
+            --match "checks, 0 failed"
+            --roundness geometry-start ${start_bounds}
+            --roundness geometry-toggled ${toggled_bounds})
+  set_tests_properties(MedVis.Viewer.Geometry.${case} PROPERTIES
+    LABELS "viewer;geometry" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 120
+    FIXTURES_REQUIRED medvis_odd_series
+    PASS_REGULAR_EXPRESSION "viewer geometry test passed")
+endforeach()

@@ -3,18 +3,26 @@
     run_viewer_test.py --viewer EXE --out DIR --baselines DIR --prefix NAME --compare compare_png.py
                        --shots a b c [--data PATH --skip-missing]
     run_viewer_test.py --viewer EXE --out DIR --expect-bad-input
+    run_viewer_test.py --viewer EXE --out DIR --geometry-test [--raw-geometry] --data FOLDER
+                       [--match REGEX ...] [--roundness SHOT LO HI ...]
     run_viewer_test.py --compare-only --expect-missing ...     (proof that a missing file fails)
 
 A screenshot OUT/<shot>.png is compared with BASELINES/<prefix><Shot>.png; a missing screenshot or
 baseline is a failure. Exit code 125 (skip) is passed through from the viewer.
+
+--geometry-test runs the viewer's geometry self-test (MedVisSelfTest::runGeometry) on a DICOM
+folder; --match checks its output, --roundness measures the ball's silhouette in OUT/<SHOT>.png
+(Testing/silhouette_roundness.py: principal axes ratio in [LO, HI]; a missing file fails).
 """
 import argparse
 import os
+import re
 import subprocess
 import sys
 import time
 
 SKIP = 125
+TESTING = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "Testing")
 
 
 def compare(args, shot):
@@ -53,7 +61,40 @@ def main():
     parser.add_argument("--expect-missing", action="store_true")
     parser.add_argument("--expect-bad-input", action="store_true")
     parser.add_argument("--timeout", type=float, default=220)
+    parser.add_argument("--geometry-test", action="store_true")
+    parser.add_argument("--raw-geometry", action="store_true")
+    parser.add_argument("--match", action="append", default=[])
+    parser.add_argument("--roundness", nargs=3, action="append", default=[],
+                        metavar=("SHOT", "LO", "HI"))
     args = parser.parse_args()
+
+    if args.geometry_test:
+        for shot, _, _ in args.roundness:
+            path = os.path.join(args.out, f"{shot}.png")
+            if os.path.exists(path):
+                os.remove(path)
+        extra = ["--geometry-test"] + (["--raw-geometry"] if args.raw_geometry else [])
+        if args.view_size:
+            extra += ["--view-size", args.view_size]
+        result = run_viewer(args, extra + [args.data])
+        output = result.stdout + result.stderr
+        failures = []
+        if result.returncode != 0:
+            failures.append(f"the geometry self-test exited with {result.returncode}")
+        for pattern in args.match:
+            if not re.search(pattern, output, re.MULTILINE):
+                failures.append(f"output does not match /{pattern}/")
+        sys.path.insert(0, TESTING)
+        import silhouette_roundness
+        for shot, lo, hi in args.roundness:
+            why = silhouette_roundness.check(os.path.join(args.out, f"{shot}.png"), float(lo),
+                                             float(hi), label=shot)
+            if why:
+                failures.append(why)
+        if failures:
+            sys.exit("FAILED: " + "; ".join(failures))
+        print(f"viewer geometry test passed: {len(args.roundness)} screenshots measured")
+        return
 
     if args.expect_bad_input:
         os.makedirs(args.out, exist_ok=True)
