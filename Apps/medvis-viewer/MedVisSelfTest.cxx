@@ -160,18 +160,27 @@ bool MedVisSelfTest::waitForView()
   return this->Window->view()->isValid();
 }
 
-int MedVisSelfTest::run()
+bool MedVisSelfTest::prepare()
 {
-  QElapsedTimer total;
-  total.start();
   if (!QDir().mkpath(this->OutDir))
   {
     std::cerr << "ERROR: cannot create " << this->OutDir.toStdString() << std::endl;
-    return 2;
+    return false;
   }
   if (!this->waitForView())
   {
     std::cerr << "ERROR: the OpenGL view did not initialise (no GL 3.2 context?)" << std::endl;
+    return false;
+  }
+  return true;
+}
+
+int MedVisSelfTest::run()
+{
+  QElapsedTimer total;
+  total.start();
+  if (!this->prepare())
+  {
     return 2;
   }
   vtkMedVisRaycastMapper* mapper = this->Window->mapper();
@@ -681,14 +690,8 @@ bool SaysCorrected(const QString& note)
 
 int MedVisSelfTest::runGeometry()
 {
-  if (!QDir().mkpath(this->OutDir))
+  if (!this->prepare())
   {
-    std::cerr << "ERROR: cannot create " << this->OutDir.toStdString() << std::endl;
-    return 2;
-  }
-  if (!this->waitForView())
-  {
-    std::cerr << "ERROR: the OpenGL view did not initialise (no GL 3.2 context?)" << std::endl;
     return 2;
   }
   vtkMedVisRaycastMapper* mapper = this->Window->mapper();

@@ -52,6 +52,8 @@ private:
   double render(const QString& step);
   void drag(QWidget* widget, Qt::MouseButton button, QPoint from, QPoint to, int steps);
   bool waitForView();
+  // The output folder exists and the GL view is up (messages on stderr otherwise).
+  bool prepare();
 
   MedVisViewerWindow* Window;
   QString OutDir;
