@@ -56,6 +56,12 @@ constexpr int TableSize = 4096;
 // Entries of the gradient-opacity table (over |gradient| from 0 to the function's last node).
 constexpr int GradientOpacitySize = 1024;
 
+// Shader variants kept compiled at once: a program holds megabytes of driver memory (about 2.3 MiB
+// each with llvmpipe, measured by bench/soak), and the feature combinations number in the
+// thousands, so the least recently used variant beyond this count is released (and rebuilt if
+// it is needed again: a recompile, or a hit in the driver's own shader cache).
+constexpr size_t MaxCompiledVariants = 16;
+
 // Clip planes are stored in rows of this many texels (the shader's MEDVIS_PLANE_ROW): any
 // number of planes fits a 2D texture far below GL_MAX_TEXTURE_SIZE in either direction.
 constexpr int PlaneRow = 1024;
@@ -232,8 +238,24 @@ public:
   bool TimerPending = false;
   double InteractiveFactor = 1.0;
 
-  // One program per shader variant (see VariantDefines), built once each.
+  // One program per shader variant (see VariantDefines), at most MaxCompiledVariants of them,
+  // with the use count of their last frame (the least recently used one is released first).
   std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
+  std::map<std::string, vtkIdType> ProgramLastUse;
+  vtkIdType ProgramUses = 0;
+
+  // Frees the GL program of a variant (the window's shader cache keeps only its source and
+  // recompiles it on demand) with its vertex array. The context must be current.
+  void ReleaseProgram(std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>>::iterator it,
+    vtkWindow* window)
+  {
+    if (it->second && it->second->Program)
+    {
+      it->second->Program->ReleaseGraphicsResources(window);
+    }
+    this->ProgramLastUse.erase(it->first);
+    this->Programs.erase(it);
+  }
 
   // Errors that would otherwise repeat every frame are reported once per cause.
   std::string LastReportedProblem;
@@ -319,7 +341,10 @@ public:
     this->VolumeTexture = nullptr;
     this->TableTexture = nullptr;
     this->DepthTexture = nullptr;
-    this->Programs.clear();
+    while (!this->Programs.empty())
+    {
+      this->ReleaseProgram(this->Programs.begin(), window);
+    }
     this->UploadedScalars = nullptr;
     this->UploadedScalarsMTime = 0;
     this->UploadedInterpolation = -1;
@@ -1473,9 +1498,28 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const std::string key = defines.str();
   auto found = in.Programs.find(key);
+  if (found != in.Programs.end() && (!found->second->Program || !found->second->Program->GetCompiled()))
+  {
+    // Released behind our back (the window's shader cache, or another mapper sharing the
+    // variant evicted it): rebuilt below, with a vertex array bound to the new program.
+    in.ReleaseProgram(found, renWin);
+    found = in.Programs.end();
+  }
   vtkOpenGLQuadHelper* quad = nullptr;
   if (found == in.Programs.end())
   {
+    while (in.Programs.size() >= MaxCompiledVariants)
+    {
+      auto oldest = in.Programs.begin();
+      for (auto it = in.Programs.begin(); it != in.Programs.end(); ++it)
+      {
+        if (in.ProgramLastUse[it->first] < in.ProgramLastUse[oldest->first])
+        {
+          oldest = it;
+        }
+      }
+      in.ReleaseProgram(oldest, renWin);
+    }
     std::string fs = medvis_raycast_fs;
     vtkShaderProgram::Substitute(fs, "//MEDVIS::Defines", key);
     std::unique_ptr<vtkOpenGLQuadHelper> helper(
@@ -1494,6 +1538,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     quad = found->second.get();
     renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
   }
+  in.ProgramLastUse[key] = ++in.ProgramUses;
   vtkShaderProgram* program = quad->Program;
   if (!program)
   {
