@@ -187,3 +187,40 @@ medvis_example_test(MeshInVolumeBadMesh RC 1 MATCH "not .stl, .ply or .obj"
           --snapshot "${medvis_example_out}/never.png")
 set_tests_properties(MedVis.Example.MeshInVolumeSTL MedVis.Example.PythonMeshInVolumeSTL
   PROPERTIES FIXTURES_REQUIRED medvis_example_stl)
+
+# ---- Soak test of the mapper (bench/soak.cxx, issue 12 part 6): one mapper, random changes every
+# frame, GL errors / garbage pixels / background outside the footprint / counters / resident memory
+# checked. The full 10,000-frame run is bench/soak.sh; ctest runs 300 frames headless (EGL), and
+# proves with injected faults that each kind of check can fail.
+add_executable(MedVisSoak "${PROJECT_SOURCE_DIR}/bench/soak.cxx")
+target_link_libraries(MedVisSoak PRIVATE
+  MedVis::VolumeRaycast MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::FiltersSources
+  VTK::CommonSystem VTK::opengl)
+vtk_module_autoinit(TARGETS MedVisSoak MODULES VTK::RenderingOpenGL2)
+# Warm-up: the first 50% of the frames (the mapper's 16 compiled shader variants and glibc's
+# arenas fill in the first 100-200 frames; the full run's 10% is 1000 frames).
+add_test(NAME MedVis.Soak
+  COMMAND MedVisSoak --frames 300 --seed 12 --warmup-fraction 0.5 --progress 100
+          --report "${CMAKE_BINARY_DIR}/Testing/Temporary/soak-300.md")
+set_tests_properties(MedVis.Soak PROPERTIES LABELS "soak;headless" TIMEOUT 400
+  ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "soak: passed")
+# The same checks on the window's own 8-bit framebuffer (no render pass).
+add_test(NAME MedVis.Soak.Plain
+  COMMAND MedVisSoak --frames 240 --seed 7 --warmup-fraction 0.5 --plain)
+set_tests_properties(MedVis.Soak.Plain PROPERTIES LABELS "soak;headless" TIMEOUT 300
+  ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "soak: passed")
+# Each check must be able to fail: a GL error during the frame, a NaN inside the footprint, a
+# wrong colour outside it, a 1 MiB-per-frame leak after the warm-up (30 MiB over 30 frames). The
+# first three isolate their check from the memory one (--max-rss-growth-mb 1e6); each passes only
+# if violations of its kind, and no other, were found.
+foreach(inject IN ITEMS glerror garbage background)
+  add_test(NAME MedVis.Soak.Detects.${inject}
+    COMMAND MedVisSoak --frames 30 --seed 3 --max-rss-growth-mb 1e6 --inject ${inject}
+            --expect-violation ${inject})
+endforeach()
+add_test(NAME MedVis.Soak.Detects.leak
+  COMMAND MedVisSoak --frames 60 --seed 3 --warmup-fraction 0.5 --inject leak
+          --expect-violation rss)
+set_tests_properties(MedVis.Soak.Detects.glerror MedVis.Soak.Detects.garbage
+  MedVis.Soak.Detects.background MedVis.Soak.Detects.leak PROPERTIES LABELS "soak;headless"
+  TIMEOUT 300 ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "-> ok")
