@@ -209,18 +209,20 @@ add_test(NAME MedVis.Soak.Plain
   COMMAND MedVisSoak --frames 240 --seed 7 --warmup-fraction 0.5 --plain)
 set_tests_properties(MedVis.Soak.Plain PROPERTIES LABELS "soak;headless" TIMEOUT 300
   ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "soak: passed")
-# Each check must be able to fail: a GL error during the frame, a NaN inside the footprint, a
-# wrong colour outside it, a 1 MiB-per-frame leak after the warm-up (30 MiB over 30 frames). The
-# first three isolate their check from the memory one (--max-rss-growth-mb 1e6); each passes only
-# if violations of its kind, and no other, were found.
-foreach(inject IN ITEMS glerror garbage background)
+# Each check must be able to fail: a GL error during the frame (left for glGetError, or consumed
+# by a glGetError inside the frame: only KHR_debug sees it), a NaN inside the footprint, a wrong
+# colour outside it, a 1 MiB-per-frame leak after the warm-up (30 MiB over 30 frames). The first
+# four isolate their check from the memory one (--max-rss-growth-mb 1e6); each passes only if
+# violations of its kind, and no other, were found.
+foreach(inject IN ITEMS glerror consumed-glerror garbage background)
+  string(REPLACE "consumed-glerror" "glerror" kind "${inject}")
   add_test(NAME MedVis.Soak.Detects.${inject}
     COMMAND MedVisSoak --frames 30 --seed 3 --max-rss-growth-mb 1e6 --inject ${inject}
-            --expect-violation ${inject})
+            --expect-violation ${kind})
 endforeach()
 add_test(NAME MedVis.Soak.Detects.leak
   COMMAND MedVisSoak --frames 60 --seed 3 --warmup-fraction 0.5 --inject leak
           --expect-violation rss)
-set_tests_properties(MedVis.Soak.Detects.glerror MedVis.Soak.Detects.garbage
-  MedVis.Soak.Detects.background MedVis.Soak.Detects.leak PROPERTIES LABELS "soak;headless"
+set_tests_properties(MedVis.Soak.Detects.glerror MedVis.Soak.Detects.consumed-glerror
+  MedVis.Soak.Detects.garbage MedVis.Soak.Detects.background MedVis.Soak.Detects.leak PROPERTIES LABELS "soak;headless"
   TIMEOUT 300 ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "-> ok")

@@ -5,7 +5,8 @@
 //   MedVisSoak [--frames N] [--seed S] [--min-size P] [--max-size P] [--warmup-fraction F]
 //              [--max-rss-growth-mb M] [--abort-rss-growth-mb M] [--report FILE.md] [--plain]
 //              [--progress K] [--stop-on-first]
-//              [--inject glerror|garbage|background|leak --expect-violation KIND]
+//              [--inject glerror|consumed-glerror|garbage|background|leak
+//               --expect-violation KIND]
 //
 // Changes (one per frame, weights in kChanges): blend mode (composite, MIP, MinIP, average,
 // additive, isosurface with 1-3 values, DRR); window (SetWindow, SetWindowLevel, ResetWindow,
@@ -57,7 +58,8 @@
 //    GetNumberOfGraphicsResources() are 0 (and were not before).
 //
 // --inject proves that the checks can fail: `glerror` raises GL_INVALID_ENUM during frames (a
-// renderer EndEvent observer), `garbage` puts a NaN into the read-back buffer on a pixel inside
+// renderer EndEvent observer; `consumed-glerror` clears it again with glGetError, so that only
+// the KHR_debug callback can see it), `garbage` puts a NaN into the read-back buffer on a pixel inside
 // the footprint, `background` a valid but wrong colour on a pixel outside it, `leak` allocates
 // and touches 1 MiB (1.05 MB) per frame after the warm-up and never frees it. With
 // --expect-violation KIND the program exits 0 only if violations of that kind (and no other)
@@ -213,11 +215,12 @@ bool ParseOptions(int argc, char* argv[], Options& o)
     else if (a == "--inject")
     {
       o.Inject = value("--inject");
-      if (o.Inject != "glerror" && o.Inject != "garbage" && o.Inject != "background" &&
-        o.Inject != "leak")
+      if (o.Inject != "glerror" && o.Inject != "consumed-glerror" && o.Inject != "garbage" &&
+        o.Inject != "background" && o.Inject != "leak")
       {
         std::fprintf(stderr,
-          "soak: --inject \"%s\": expected glerror, garbage, background or leak\n",
+          "soak: --inject \"%s\": expected glerror, consumed-glerror, garbage, background or "
+          "leak\n",
           o.Inject.c_str());
         return false;
       }
@@ -229,7 +232,7 @@ bool ParseOptions(int argc, char* argv[], Options& o)
       std::printf("usage: %s [--frames N] [--seed S] [--min-size P] [--max-size P] "
                   "[--warmup-fraction F] [--max-rss-growth-mb M] [--abort-rss-growth-mb M] "
                   "[--report FILE.md] [--plain] "
-                  "[--progress K] [--stop-on-first] [--inject glerror|garbage|background|leak "
+                  "[--progress K] [--stop-on-first] [--inject glerror|consumed-glerror|garbage|background|leak "
                   "--expect-violation KIND]\n",
         argv[0]);
       std::exit(0);
@@ -331,12 +334,24 @@ const char* GLErrorName(GLenum e)
   }
 }
 
-// --inject glerror: a bad enum during the frame, after the props have drawn.
+// --inject glerror: a bad enum during the frame, after the props have drawn; --inject
+// consumed-glerror: the same, then cleared with glGetError as code that checks its own calls
+// would (only the KHR_debug callback can see it).
 class InjectGLError : public vtkCommand
 {
 public:
   static InjectGLError* New() { return new InjectGLError; }
-  void Execute(vtkObject*, unsigned long, void*) override { glEnable(0x7FFF); }
+  void Execute(vtkObject*, unsigned long, void*) override
+  {
+    glEnable(0x7FFF);
+    if (this->Consume)
+    {
+      while (glGetError() != GL_NO_ERROR)
+      {
+      }
+    }
+  }
+  bool Consume = false;
 };
 
 //------------------------------------------------------------------------------------------------
@@ -1289,9 +1304,10 @@ int Soak::Run()
   this->RandomTransfer();
   this->PlaceMesh();
   this->RandomCamera();
-  if (this->Opt.Inject == "glerror")
+  if (this->Opt.Inject == "glerror" || this->Opt.Inject == "consumed-glerror")
   {
     vtkNew<InjectGLError> inject;
+    inject->Consume = this->Opt.Inject == "consumed-glerror";
     this->Renderer->AddObserver(vtkCommand::EndEvent, inject);
   }
 
