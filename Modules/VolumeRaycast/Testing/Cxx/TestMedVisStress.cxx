@@ -669,6 +669,53 @@ std::vector<Case> Cases()
       s.Image = Sphere();
       Plane(s, 30, 0, 0, 1, 0, 0);
     });
+  // Rays exactly parallel to clip planes: parallel projection along each axis and planes whose
+  // normals are perpendicular to it (the planes contain the view direction), so that n.d == 0
+  // exactly for every ray and each plane keeps or removes whole rays by their side alone. One
+  // plane through a line of pixel centres (rays lying in it are kept: side n.u + d >= 0), one
+  // between them; keep looking down -x, -y, -z, cut-away looking up +x, +y, +z.
+  static const char* const parallelKeep[] = { "clip-parallel-keep-x", "clip-parallel-keep-y",
+    "clip-parallel-keep-z" };
+  static const char* const parallelCut[] = { "clip-parallel-cutaway-x",
+    "clip-parallel-cutaway-y", "clip-parallel-cutaway-z" };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    add(parallelKeep[axis], "parallel view along an axis, 2 planes containing it, keep",
+      [axis](Scene& s)
+      {
+        AxisView(s, axis, 1);
+        const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+        double o[3] = { 31, 31, 31 }, n[3] = { 0, 0, 0 };
+        o[b] = 24.0; // through pixel centres
+        n[b] = 1.0;
+        Plane(s, o[0], o[1], o[2], n[0], n[1], n[2]);
+        o[b] = 31.0;
+        o[c] = 40.25; // between them
+        n[b] = 0.0;
+        n[c] = -1.0;
+        Plane(s, o[0], o[1], o[2], n[0], n[1], n[2]);
+        // Measured RMSE 0.29, max 0.6; a flipped side test for parallel rays gives 6.7 / 20.
+        s.MaxRMSE = 0.5;
+        s.MaxError = 2.0;
+      });
+    add(parallelCut[axis], "parallel view along an axis, 2 planes containing it, cut-away",
+      [axis](Scene& s)
+      {
+        AxisView(s, axis, -1);
+        const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+        double o[3] = { 31, 31, 31 }, n[3] = { 0, 0, 0 };
+        n[b] = 1.0; // x_b >= 31 (through pixel centres)...
+        Plane(s, o[0], o[1], o[2], n[0], n[1], n[2]);
+        o[c] = 20.5; // ...and x_c >= 20.5 removed
+        n[b] = 0.0;
+        n[c] = 1.0;
+        Plane(s, o[0], o[1], o[2], n[0], n[1], n[2]);
+        s.Mapper->SetClippingModeToCutAway();
+        // Measured RMSE 0.30, max 0.6; a flipped side test for parallel rays gives 18 / 71.
+        s.MaxRMSE = 0.5;
+        s.MaxError = 2.0;
+      });
+  }
   add("clip-mip-cutaway", "MIP, octant removed", [](Scene& s)
     {
       s.Image = Sphere();
