@@ -21,6 +21,8 @@ set(medvis_cxx_tests
   TestMedVisAnalyticPhantomSource.cxx
   TestMedVisReferenceSurfaces.cxx
   TestMedVisShadingParityVTK.cxx
+  TestMedVisBrickGrid.cxx
+  TestMedVisRaycastExtremes.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 target_include_directories(MedVisVolumeRaycastCxxTests PRIVATE
@@ -32,15 +34,27 @@ file(MAKE_DIRECTORY "${temporary}")
 # vtkTesting prints ERROR / "ERR|" lines for VTK errors; a test that did not expect one fails.
 set(medvis_fail_regex "ERR\\|;ERROR: In ;Failed Image Test")
 
-# medvis_scene_test(<name> <scene> [BASELINE <png name>] [WILL_FAIL] [NO_BASELINE])
+# medvis_scene_test(<name> <scene> RMSE <r> MAX <e> [BASELINE <png name>] [WILL_FAIL] [NO_BASELINE]
+#                   [NUMERIC_PROOF])
+# Besides vtkTesting's comparison (threshold 0.05, which lets 1-2% shader errors through), every
+# scene with a baseline is compared numerically with it: RMSE and largest channel error over the
+# footprint, in 8-bit steps, must stay within RMSE / MAX (bounds set a little above the measured
+# headroom; see bench/results/mutation.md). A scene with a baseline must state both.
 function(medvis_scene_test name scene)
-  cmake_parse_arguments(arg "WILL_FAIL;NO_BASELINE" "BASELINE" "" ${ARGN})
+  cmake_parse_arguments(arg "WILL_FAIL;NO_BASELINE;NUMERIC_PROOF" "BASELINE;RMSE;MAX" "" ${ARGN})
   if(NOT arg_BASELINE)
     set(arg_BASELINE "${name}")
   endif()
   set(valid -V "${MEDVIS_BASELINE_DIR}/${arg_BASELINE}.png")
   if(arg_NO_BASELINE)
     set(valid)
+  endif()
+  set(bounds)
+  if(NOT arg_NO_BASELINE)
+    if(NOT DEFINED arg_RMSE OR NOT DEFINED arg_MAX)
+      message(FATAL_ERROR "medvis_scene_test(${name}): RMSE and MAX bounds are required")
+    endif()
+    set(bounds -max-rmse ${arg_RMSE} -max-error ${arg_MAX})
   endif()
   # vtkTesting names its output after the baseline: a test borrowing another test's baseline
   # writes into a folder of its own so that it never overwrites that test's fresh image.
@@ -50,69 +64,85 @@ function(medvis_scene_test name scene)
     file(MAKE_DIRECTORY "${output}")
   endif()
   add_test(NAME MedVis.Image.${name}
-    COMMAND ${driver} TestMedVisRaycastScenes -scene ${scene} ${valid} -T "${output}")
+    COMMAND ${driver} TestMedVisRaycastScenes -scene ${scene} ${valid} ${bounds} -T "${output}")
   set_tests_properties(MedVis.Image.${name} PROPERTIES TIMEOUT 120 LABELS "image")
   if(arg_WILL_FAIL)
     # Proof tests: the comparison must run and must reject the image.
     set_tests_properties(MedVis.Image.${name} PROPERTIES WILL_FAIL TRUE)
+  elseif(arg_NUMERIC_PROOF)
+    # Proof test of the numeric comparison: it must reject the image, vtkTesting must accept it.
+    set_tests_properties(MedVis.Image.${name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "beyond the numeric bounds" FAIL_REGULAR_EXPRESSION "Failed Image Test")
   else()
     set_tests_properties(MedVis.Image.${name} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
   endif()
 endfunction()
 
-medvis_scene_test(TestMedVisComposite composite)
-medvis_scene_test(TestMedVisMaximumIntensity mip)
-medvis_scene_test(TestMedVisMinimumIntensity minip)
-medvis_scene_test(TestMedVisAverageIntensity average)
-medvis_scene_test(TestMedVisAdditive additive)
-medvis_scene_test(TestMedVisNearest nearest)
-medvis_scene_test(TestMedVisWindow window)
-medvis_scene_test(TestMedVisWindowOverrides window-overrides)
-medvis_scene_test(TestMedVisCameraInside inside)
-medvis_scene_test(TestMedVisParallel parallel)
-medvis_scene_test(TestMedVisOpaqueMesh mesh)
-medvis_scene_test(TestMedVisObliqueAnisotropic oblique)
+medvis_scene_test(TestMedVisComposite composite RMSE 0.15 MAX 2)
+medvis_scene_test(TestMedVisMaximumIntensity mip RMSE 0.11 MAX 2)
+medvis_scene_test(TestMedVisMinimumIntensity minip RMSE 0.03 MAX 2)
+medvis_scene_test(TestMedVisAverageIntensity average RMSE 0.06 MAX 2)
+medvis_scene_test(TestMedVisAdditive additive RMSE 0.06 MAX 2)
+medvis_scene_test(TestMedVisNearest nearest RMSE 0.4 MAX 19)
+medvis_scene_test(TestMedVisWindow window RMSE 0.11 MAX 3)
+medvis_scene_test(TestMedVisWindowOverrides window-overrides RMSE 0.67 MAX 29)
+medvis_scene_test(TestMedVisCameraInside inside RMSE 0.06 MAX 2)
+medvis_scene_test(TestMedVisParallel parallel RMSE 0.18 MAX 2)
+medvis_scene_test(TestMedVisOpaqueMesh mesh RMSE 0.15 MAX 2)
+medvis_scene_test(TestMedVisObliqueAnisotropic oblique RMSE 0.22 MAX 3)
 # Clip planes (issue 4): keep, cut-away (octant, wedge), 256 planes, a transformed volume, a mesh.
-medvis_scene_test(TestMedVisClipKeep clip-keep)
-medvis_scene_test(TestMedVisClipCutAway clip-cutaway)
-medvis_scene_test(TestMedVisClipWedge clip-wedge)
-medvis_scene_test(TestMedVisClipSphere256 clip-sphere)
-medvis_scene_test(TestMedVisClipVolumeMatrix clip-volume-matrix)
-medvis_scene_test(TestMedVisClipMesh clip-mesh)
+medvis_scene_test(TestMedVisClipKeep clip-keep RMSE 0.04 MAX 2)
+medvis_scene_test(TestMedVisClipCutAway clip-cutaway RMSE 0.09 MAX 2)
+medvis_scene_test(TestMedVisClipWedge clip-wedge RMSE 0.12 MAX 2)
+medvis_scene_test(TestMedVisClipSphere256 clip-sphere RMSE 0.04 MAX 2)
+medvis_scene_test(TestMedVisClipVolumeMatrix clip-volume-matrix RMSE 0.08 MAX 2)
+medvis_scene_test(TestMedVisClipMesh clip-mesh RMSE 0.09 MAX 2)
 # Surfaces (issue 7): shaded composite (headlight; two scene lights), gradient opacity,
 # isosurfaces (two values), an isosurface intersecting a mesh.
-medvis_scene_test(TestMedVisShaded shaded)
-medvis_scene_test(TestMedVisShadedLights shaded-lights)
-medvis_scene_test(TestMedVisGradientOpacity gradient-opacity)
-medvis_scene_test(TestMedVisIsoSurface iso)
-medvis_scene_test(TestMedVisIsoSurfaceMesh iso-mesh)
+# These five baselines predate the shading changes of ba013c1 (gradients one-sided at the faces,
+# n = -g, headlight along the rays, clamped colour): the pictures differ from them by an RMSE of
+# 2.9-12.1/255 (measured), well inside vtkTesting's 0.05 but far from tight. Their numeric
+# bounds are the measured error + 10% until the baselines are regenerated (then they can be
+# tightened like the others).
+medvis_scene_test(TestMedVisShaded shaded RMSE 4.3 MAX 25)
+medvis_scene_test(TestMedVisShadedLights shaded-lights RMSE 5.1 MAX 30)
+medvis_scene_test(TestMedVisGradientOpacity gradient-opacity RMSE 3.25 MAX 18)
+medvis_scene_test(TestMedVisIsoSurface iso RMSE 13.4 MAX 39)
+medvis_scene_test(TestMedVisIsoSurfaceMesh iso-mesh RMSE 11.1 MAX 25)
 # DRR (all tissue; bone window), a 2D transfer function isolating the skull's boundary, an
 # isosurface and a shaded composite with clip planes.
-medvis_scene_test(TestMedVisDRR drr)
-medvis_scene_test(TestMedVisDRRBone drr-bone)
-medvis_scene_test(TestMedVisBoundaryTF tf2d)
-medvis_scene_test(TestMedVisIsoSurfaceClip iso-clip)
-medvis_scene_test(TestMedVisShadedClip shaded-clip)
+medvis_scene_test(TestMedVisDRR drr RMSE 0.03 MAX 2)
+medvis_scene_test(TestMedVisDRRBone drr-bone RMSE 0.03 MAX 2)
+medvis_scene_test(TestMedVisBoundaryTF tf2d RMSE 0.04 MAX 2)
+medvis_scene_test(TestMedVisIsoSurfaceClip iso-clip RMSE 0.03 MAX 2)
+medvis_scene_test(TestMedVisShadedClip shaded-clip RMSE 0.03 MAX 2)
 # The same head 1e6 mm from the world origin must give the very same picture.
-medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
+medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite RMSE 0.15 MAX 2)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.
-medvis_scene_test(TestMedVisVolumeMatrix volume-matrix BASELINE TestMedVisComposite)
+medvis_scene_test(TestMedVisVolumeMatrix volume-matrix BASELINE TestMedVisComposite RMSE 0.15 MAX 2)
 # A wrong baseline must fail, and so must a missing one (vtkTesting's NOT_RUN is not a pass).
-medvis_scene_test(TestMedVisWrongBaselineFails composite BASELINE TestMedVisMaximumIntensity WILL_FAIL)
+medvis_scene_test(TestMedVisWrongBaselineFails composite BASELINE TestMedVisMaximumIntensity WILL_FAIL RMSE 0.15 MAX 2)
 medvis_scene_test(TestMedVisMissingBaselineFails composite NO_BASELINE WILL_FAIL)
-medvis_scene_test(TestMedVisAbsentBaselineFileFails composite BASELINE DoesNotExist WILL_FAIL)
+medvis_scene_test(TestMedVisAbsentBaselineFileFails composite BASELINE DoesNotExist WILL_FAIL RMSE 0.15 MAX 2)
+# The numeric comparison catches what vtkTesting's threshold lets through: the composite scene
+# with the opacity unit distance 2% shorter (the opacity-correction exponent 2% too large) must
+# pass vtkTesting against the composite baseline and fail the numeric bounds.
+medvis_scene_test(TestMedVisNumericCatchesOpacity2pc composite-opacity-2pc
+  BASELINE TestMedVisComposite RMSE 0.15 MAX 2 NUMERIC_PROOF)
 
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisSurfacesReference
-    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
+    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
+    TestMedVisBrickGrid TestMedVisRaycastExtremes)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
 # These tests provoke errors on purpose and check them with observers; the rest must be clean.
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastClipping TestMedVisRaycastSkipping
-    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
+    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
+    TestMedVisBrickGrid TestMedVisRaycastExtremes)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 

@@ -1,5 +1,12 @@
 // Baseline-image scenes of vtkMedVisRaycastMapper, one per ctest entry (-scene <name>).
-// Each renders the CT-like head phantom and compares with Testing/Baseline/<Test>.png.
+// Each renders the CT-like head phantom and compares with Testing/Baseline/<Test>.png twice:
+// vtkTesting's regression test (threshold 0.05), and a tight numeric comparison of the same
+// window image with the same baseline (vtkMedVisImageMetrics: RMSE and largest channel error
+// over the footprint, in 8-bit steps, bounds from -max-rmse R -max-error E). vtkTesting's
+// threshold lets a 1-2% shader error through; the numeric bounds, set a little above the
+// measured headroom, do not. A scene with a baseline (-V) must be given both bounds.
+//
+//   TestMedVisRaycastScenes -scene NAME -V BASELINE.png -T DIR -max-rmse R -max-error E
 #include "MedVisTestHelpers.h"
 #include "MedVisTransferFunction2D.h"
 
@@ -9,6 +16,7 @@
 #include "vtkImageChangeInformation.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisImageMetrics.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkLight.h"
@@ -16,6 +24,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkPlane.h"
+#include "vtkPNGReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -23,6 +32,8 @@
 #include "vtk_glew.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace
@@ -90,17 +101,78 @@ void AddSpherePlanes(vtkMedVisRaycastMapper* mapper, int count, double radius)
     AddPlane(mapper, radius * u[0], radius * u[1], radius * u[2], -u[0], -u[1], -u[2]);
   }
 }
+
+// The tight comparison: the window's RGB image against the baseline PNG, both in 8-bit steps.
+// Fails when either bound is exceeded, when the images cannot be compared, or when the
+// footprint is empty (nothing to compare is not a pass).
+int CompareNumerically(vtkRenderWindow* window, const std::string& baseline, double maxRmse,
+  double maxError)
+{
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(baseline.c_str()))
+  {
+    std::cerr << "ERROR: cannot read the baseline " << baseline << " for the numeric comparison\n";
+    return EXIT_FAILURE;
+  }
+  reader->SetFileName(baseline.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkImageData> shot = medvistest::Capture(window);
+  vtkNew<vtkMedVisImageMetrics> metrics;
+  if (!metrics->Compare(shot, reader->GetOutput()))
+  {
+    std::cerr << "ERROR: the image and " << baseline << " cannot be compared: "
+              << metrics->GetSummary() << "\n";
+    return EXIT_FAILURE;
+  }
+  const double rmse = 255.0 * metrics->GetRMSE();
+  const double worst = 255.0 * metrics->GetMaximumError();
+  std::printf("numeric comparison with %s: RMSE %.4f/255 (bound %g), max %.1f/255 (bound %g), "
+              "%.3f%% of pixels > 1/255, footprint %lld px\n",
+    baseline.c_str(), rmse, maxRmse, worst, maxError, 100.0 * metrics->GetFractionAbove1(),
+    static_cast<long long>(metrics->GetNumberOfFootprintPixels()));
+  if (metrics->GetNumberOfFootprintPixels() == 0)
+  {
+    std::cerr << "ERROR: empty footprint: neither image shows anything\n";
+    return EXIT_FAILURE;
+  }
+  if (!(rmse <= maxRmse) || !(worst <= maxError))
+  {
+    std::cerr << "ERROR: the image differs from " << baseline << " beyond the numeric bounds\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
+}
 }
 
 int TestMedVisRaycastScenes(int argc, char* argv[])
 {
   std::string scene = "composite";
+  std::string baseline;
+  double maxRmse = -1.0, maxError = -1.0;
   for (int i = 1; i + 1 < argc; ++i)
   {
     if (std::strcmp(argv[i], "-scene") == 0)
     {
       scene = argv[i + 1];
     }
+    else if (std::strcmp(argv[i], "-V") == 0)
+    {
+      baseline = argv[i + 1];
+    }
+    else if (std::strcmp(argv[i], "-max-rmse") == 0)
+    {
+      maxRmse = std::atof(argv[i + 1]);
+    }
+    else if (std::strcmp(argv[i], "-max-error") == 0)
+    {
+      maxError = std::atof(argv[i + 1]);
+    }
+  }
+  if (!baseline.empty() && (maxRmse < 0.0 || maxError < 0.0))
+  {
+    std::cerr << "ERROR: scene " << scene << " has a baseline but no numeric bounds "
+                 "(-max-rmse, -max-error)\n";
+    return EXIT_FAILURE;
   }
 
   vtkNew<vtkMedVisHeadPhantomSource> phantom;
@@ -127,6 +199,12 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
   bool framed = false;
   if (scene == "composite")
   {
+  }
+  else if (scene == "composite-opacity-2pc")
+  {
+    // The composite scene with every sample's opacity-correction exponent 2% too large (for the
+    // proof test of the numeric comparison): vtkTesting's threshold does not see it.
+    property->SetScalarOpacityUnitDistance(property->GetScalarOpacityUnitDistance() / 1.02);
   }
   else if (scene == "mip" || scene == "minip" || scene == "average" || scene == "additive")
   {
@@ -553,5 +631,11 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
     std::cerr << "ERROR: GL error 0x" << std::hex << glError << " left after rendering\n";
     return EXIT_FAILURE;
   }
-  return medvistest::CompareWithBaseline(argc, argv, window, 0.05);
+  // The numeric comparison reads the frame just drawn; then vtkTesting's (which writes the test
+  // image and the difference to -T). Both run, both must pass.
+  const int numeric = baseline.empty()
+    ? EXIT_SUCCESS
+    : CompareNumerically(window, baseline, maxRmse, maxError);
+  const int regression = medvistest::CompareWithBaseline(argc, argv, window, 0.05);
+  return regression == EXIT_SUCCESS && numeric == EXIT_SUCCESS ? EXIT_SUCCESS : EXIT_FAILURE;
 }
