@@ -30,6 +30,7 @@ vtk_module_add_module(MedVis::VolumeRaycast
   CLASSES         ${classes}
   SOURCES         ${shader_sources} vtkMedVisRayGeometry.cxx vtkMedVisClassification.cxx
                   vtkMedVisBrickGrid.cxx vtkMedVisClipPlanes.cxx vtkMedVisShading.cxx
+                  vtkMedVisRaycastProgram.cxx
   PRIVATE_HEADERS ${shader_headers} vtkMedVisRayGeometry.h vtkMedVisClassification.h
                   vtkMedVisBrickGrid.h vtkMedVisClipPlanes.h vtkMedVisShading.h
-                  vtkMedVisGLResourceGuard.h)
+                  vtkMedVisGLResourceGuard.h vtkMedVisRaycastProgram.h)

@@ -5,6 +5,7 @@
 #include "vtkMedVisClipPlanes.h"
 #include "vtkMedVisGLResourceGuard.h"
 #include "vtkMedVisRayGeometry.h"
+#include "vtkMedVisRaycastProgram.h"
 #include "medvis_raycast_fs.h"
 #include "medvis_raycast_vs.h"
 
@@ -20,7 +21,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
@@ -240,18 +240,19 @@ public:
 
   // One program per shader variant (see VariantDefines), at most MaxCompiledVariants of them,
   // with the use count of their last frame (the least recently used one is released first).
-  std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
+  std::map<std::string, std::unique_ptr<vtkMedVisRaycastProgram>> Programs;
   std::map<std::string, vtkIdType> ProgramLastUse;
   vtkIdType ProgramUses = 0;
 
-  // Frees the GL program of a variant (the window's shader cache keeps only its source and
-  // recompiles it on demand) with its vertex array. The context must be current.
-  void ReleaseProgram(std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>>::iterator it,
+  // Frees a variant entirely: its GL program and vertex array, and its sources (the programs
+  // are ours, not the window's shader cache's, which would keep them until the window dies).
+  // The context must be current.
+  void ReleaseProgram(std::map<std::string, std::unique_ptr<vtkMedVisRaycastProgram>>::iterator it,
     vtkWindow* window)
   {
-    if (it->second && it->second->Program)
+    if (it->second)
     {
-      it->second->Program->ReleaseGraphicsResources(window);
+      it->second->ReleaseGraphicsResources(window);
     }
     this->ProgramLastUse.erase(it->first);
     this->Programs.erase(it);
@@ -631,7 +632,7 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
   for (const auto& program : this->Internals->Programs)
   {
     // A program and its vertex array object.
-    count += program.second && program.second->Program ? 2 : 0;
+    count += program.second && program.second->IsReady() ? 2 : 0;
   }
   return count;
 }
@@ -1498,14 +1499,14 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const std::string key = defines.str();
   auto found = in.Programs.find(key);
-  if (found != in.Programs.end() && (!found->second->Program || !found->second->Program->GetCompiled()))
+  if (found != in.Programs.end() && !found->second->IsReady())
   {
-    // Released behind our back (the window's shader cache, or another mapper sharing the
-    // variant evicted it): rebuilt below, with a vertex array bound to the new program.
+    // Released behind our back (e.g. the context was torn down): rebuilt below, with a vertex
+    // array bound to the new program.
     in.ReleaseProgram(found, renWin);
     found = in.Programs.end();
   }
-  vtkOpenGLQuadHelper* quad = nullptr;
+  vtkMedVisRaycastProgram* quad = nullptr;
   if (found == in.Programs.end())
   {
     while (in.Programs.size() >= MaxCompiledVariants)
@@ -1522,11 +1523,11 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     std::string fs = medvis_raycast_fs;
     vtkShaderProgram::Substitute(fs, "//MEDVIS::Defines", key);
-    std::unique_ptr<vtkOpenGLQuadHelper> helper(
-      new vtkOpenGLQuadHelper(renWin, medvis_raycast_vs, fs.c_str(), ""));
+    std::unique_ptr<vtkMedVisRaycastProgram> helper(new vtkMedVisRaycastProgram);
     ++this->ShaderBuildCount;
-    if (!helper->Program || !helper->Program->GetCompiled())
+    if (!helper->Build(renWin, medvis_raycast_vs, fs))
     {
+      helper->ReleaseGraphicsResources(renWin);
       fail("The raycasting shader failed to compile or link (see the shader log above).");
       return;
     }
@@ -1536,10 +1537,10 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     quad = found->second.get();
-    renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
+    quad->Use(renWin);
   }
   in.ProgramLastUse[key] = ++in.ProgramUses;
-  vtkShaderProgram* program = quad->Program;
+  vtkShaderProgram* program = quad->GetProgram();
   if (!program)
   {
     fail("The raycasting shader program is not available.");

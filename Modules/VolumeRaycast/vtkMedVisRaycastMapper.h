@@ -44,7 +44,8 @@
  * rays once they leave the window; while the camera moves the step grows to meet the render
  * window's desired update rate (MaximumInteractiveSampleDistanceFactor). Each feature
  * combination is its own shader variant, built when first needed; the 16 most recently used stay
- * compiled, older ones are released (a program holds megabytes of driver memory).
+ * compiled, older ones are released entirely (a program holds megabytes of driver memory; the
+ * mapper owns its programs, so VTK's shader cache does not keep their sources either).
  *
  * Cost: the scalars are uploaded once in their native precision (1 byte per voxel for 8-bit
  * data, 2 for 16-bit, 4 for float, int32 and double are converted to float) and again only
