@@ -349,8 +349,18 @@ int TestMedVisRaycastSkipping(int, char*[])
     blocks.Renderer->ResetCamera();
     vtkMedVisRaycastMapper* m = blocks.Mapper;
     m->AutoAdjustSampleDistancesOff();
+    // Transparent between the cells (or additive would leap nothing) and faint enough inside
+    // them that additive sums stay below 1 (a saturated ray would hide a lost sample).
     vtkNew<vtkVolumeProperty> greyBlocks;
-    medvistest::MakeGreyProperty(greyBlocks, 0.0, 255.0, 0.02);
+    medvistest::MakeGreyProperty(greyBlocks, 0.0, 255.0, 0.005);
+    {
+      vtkNew<vtkPiecewiseFunction> cellsOnly;
+      cellsOnly->AddPoint(0.0, 0.0);
+      cellsOnly->AddPoint(40.0, 0.0);
+      cellsOnly->AddPoint(80.0, 0.005);
+      cellsOnly->AddPoint(255.0, 0.005);
+      greyBlocks->SetScalarOpacity(cellsOnly);
+    }
     for (double stepVoxels : { 1.5, 2.5, 4.0 })
     {
       m->SetSampleDistance(stepVoxels);
@@ -379,7 +389,7 @@ int TestMedVisRaycastSkipping(int, char*[])
     m->UseJitteringOff();
     m->AutoAdjustSampleDistancesOn();
     m->SetMaximumInteractiveSampleDistanceFactor(3.0);
-    window->SetDesiredUpdateRate(1e5);
+    window->SetDesiredUpdateRate(1e9); // see the LOD section below
     for (int i = 0; i < 12 && m->GetLastSampleDistanceFactor() != 3.0; ++i)
     {
       window->Render();
@@ -445,10 +455,12 @@ int TestMedVisRaycastSkipping(int, char*[])
   // ---- Skipping is exact at the interactive level of detail too ---------------------------
   // An update rate no renderer meets keeps the factor at its maximum, so that the frames with
   // and without skipping use the same (coarse) step: 2.5 and 4 (the default) voxel spacings.
+  // 1 ns per frame: the factor only shrinks when a measured draw takes under 9 ns (1e5, 10 us,
+  // let a quick frame on llvmpipe pull it back to 1 between the frames compared).
   for (double maxFactor : { 4.0, 2.5 })
   {
     mapper->SetMaximumInteractiveSampleDistanceFactor(maxFactor);
-    window->SetDesiredUpdateRate(1e5);
+    window->SetDesiredUpdateRate(1e9);
     for (int i = 0; i < 12 && mapper->GetLastSampleDistanceFactor() != maxFactor; ++i)
     {
       window->Render();
