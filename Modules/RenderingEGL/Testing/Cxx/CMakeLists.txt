@@ -49,9 +49,11 @@ foreach(case IN ITEMS
     FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
-# A representative subset of the X image tests, rendered through EGL against the SAME baselines
-# and threshold (the scene driver of MedVis::VolumeRaycast, which links this module).
+# A representative subset of the X image tests, rendered through EGL against the SAME baselines,
+# threshold and numeric bounds (the scene driver of MedVis::VolumeRaycast, which links this
+# module; it requires the bounds with a baseline).
 set(scene_driver "$<TARGET_FILE:MedVisVolumeRaycastCxxTests>")
+include("${PROJECT_SOURCE_DIR}/Modules/VolumeRaycast/Testing/Cxx/MedVisImageBounds.cmake")
 foreach(pair IN ITEMS
     "composite|TestMedVisComposite" "mip|TestMedVisMaximumIntensity"
     "minip|TestMedVisMinimumIntensity" "average|TestMedVisAverageIntensity"
@@ -62,9 +64,11 @@ foreach(pair IN ITEMS
   list(GET pair 0 scene)
   list(GET pair 1 baseline)
   string(REPLACE "TestMedVis" "" name "${baseline}")
+  medvis_image_bounds(${baseline} max_rmse max_error)
   add_test(NAME MedVis.Headless.${name}
     COMMAND ${scene_driver} TestMedVisRaycastScenes -scene ${scene}
-            -V "${MEDVIS_BASELINE_DIR}/${baseline}.png" -T "${temporary}/headless")
+            -V "${MEDVIS_BASELINE_DIR}/${baseline}.png" -max-rmse ${max_rmse}
+            -max-error ${max_error} -T "${temporary}/headless")
   set_tests_properties(MedVis.Headless.${name} PROPERTIES
     ENVIRONMENT "${headless_env}" LABELS "headless;image" TIMEOUT 120
     FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")

@@ -34,12 +34,13 @@ file(MAKE_DIRECTORY "${temporary}")
 # vtkTesting prints ERROR / "ERR|" lines for VTK errors; a test that did not expect one fails.
 set(medvis_fail_regex "ERR\\|;ERROR: In ;Failed Image Test")
 
-# medvis_scene_test(<name> <scene> RMSE <r> MAX <e> [BASELINE <png name>] [WILL_FAIL] [NO_BASELINE]
-#                   [NUMERIC_PROOF])
+# medvis_scene_test(<name> <scene> [BASELINE <png name>] [RMSE <r> MAX <e>] [WILL_FAIL]
+#                   [NO_BASELINE] [NUMERIC_PROOF])
 # Besides vtkTesting's comparison (threshold 0.05, which lets 1-2% shader errors through), every
 # scene with a baseline is compared numerically with it: RMSE and largest channel error over the
-# footprint, in 8-bit steps, must stay within RMSE / MAX (bounds set a little above the measured
-# headroom; see bench/results/mutation.md). A scene with a baseline must state both.
+# footprint, in 8-bit steps, must stay within the bounds of MedVisImageBounds.cmake (set a little
+# above the measured error, bench/results/image-bounds.md), or RMSE / MAX when given.
+include("${CMAKE_CURRENT_SOURCE_DIR}/MedVisImageBounds.cmake")
 function(medvis_scene_test name scene)
   cmake_parse_arguments(arg "WILL_FAIL;NO_BASELINE;NUMERIC_PROOF" "BASELINE;RMSE;MAX" "" ${ARGN})
   if(NOT arg_BASELINE)
@@ -52,7 +53,8 @@ function(medvis_scene_test name scene)
   set(bounds)
   if(NOT arg_NO_BASELINE)
     if(NOT DEFINED arg_RMSE OR NOT DEFINED arg_MAX)
-      message(FATAL_ERROR "medvis_scene_test(${name}): RMSE and MAX bounds are required")
+      # The scene's own bounds (MedVisImageBounds.cmake); a scene without any is an error.
+      medvis_image_bounds(${name} arg_RMSE arg_MAX)
     endif()
     set(bounds -max-rmse ${arg_RMSE} -max-error ${arg_MAX})
   endif()
@@ -78,25 +80,25 @@ function(medvis_scene_test name scene)
   endif()
 endfunction()
 
-medvis_scene_test(TestMedVisComposite composite RMSE 0.15 MAX 2)
-medvis_scene_test(TestMedVisMaximumIntensity mip RMSE 0.11 MAX 2)
-medvis_scene_test(TestMedVisMinimumIntensity minip RMSE 0.03 MAX 2)
-medvis_scene_test(TestMedVisAverageIntensity average RMSE 0.06 MAX 2)
-medvis_scene_test(TestMedVisAdditive additive RMSE 0.06 MAX 2)
-medvis_scene_test(TestMedVisNearest nearest RMSE 0.4 MAX 19)
-medvis_scene_test(TestMedVisWindow window RMSE 0.11 MAX 3)
-medvis_scene_test(TestMedVisWindowOverrides window-overrides RMSE 0.67 MAX 29)
-medvis_scene_test(TestMedVisCameraInside inside RMSE 0.06 MAX 2)
-medvis_scene_test(TestMedVisParallel parallel RMSE 0.18 MAX 2)
-medvis_scene_test(TestMedVisOpaqueMesh mesh RMSE 0.15 MAX 2)
-medvis_scene_test(TestMedVisObliqueAnisotropic oblique RMSE 0.22 MAX 3)
+medvis_scene_test(TestMedVisComposite composite)
+medvis_scene_test(TestMedVisMaximumIntensity mip)
+medvis_scene_test(TestMedVisMinimumIntensity minip)
+medvis_scene_test(TestMedVisAverageIntensity average)
+medvis_scene_test(TestMedVisAdditive additive)
+medvis_scene_test(TestMedVisNearest nearest)
+medvis_scene_test(TestMedVisWindow window)
+medvis_scene_test(TestMedVisWindowOverrides window-overrides)
+medvis_scene_test(TestMedVisCameraInside inside)
+medvis_scene_test(TestMedVisParallel parallel)
+medvis_scene_test(TestMedVisOpaqueMesh mesh)
+medvis_scene_test(TestMedVisObliqueAnisotropic oblique)
 # Clip planes (issue 4): keep, cut-away (octant, wedge), 256 planes, a transformed volume, a mesh.
-medvis_scene_test(TestMedVisClipKeep clip-keep RMSE 0.04 MAX 2)
-medvis_scene_test(TestMedVisClipCutAway clip-cutaway RMSE 0.09 MAX 2)
-medvis_scene_test(TestMedVisClipWedge clip-wedge RMSE 0.12 MAX 2)
-medvis_scene_test(TestMedVisClipSphere256 clip-sphere RMSE 0.04 MAX 2)
-medvis_scene_test(TestMedVisClipVolumeMatrix clip-volume-matrix RMSE 0.08 MAX 2)
-medvis_scene_test(TestMedVisClipMesh clip-mesh RMSE 0.09 MAX 2)
+medvis_scene_test(TestMedVisClipKeep clip-keep)
+medvis_scene_test(TestMedVisClipCutAway clip-cutaway)
+medvis_scene_test(TestMedVisClipWedge clip-wedge)
+medvis_scene_test(TestMedVisClipSphere256 clip-sphere)
+medvis_scene_test(TestMedVisClipVolumeMatrix clip-volume-matrix)
+medvis_scene_test(TestMedVisClipMesh clip-mesh)
 # Surfaces (issue 7): shaded composite (headlight; two scene lights), gradient opacity,
 # isosurfaces (two values), an isosurface intersecting a mesh.
 # These five baselines predate the shading changes of ba013c1 (gradients one-sided at the faces,
@@ -104,22 +106,22 @@ medvis_scene_test(TestMedVisClipMesh clip-mesh RMSE 0.09 MAX 2)
 # 2.9-12.1/255 (measured), well inside vtkTesting's 0.05 but far from tight. Their numeric
 # bounds are the measured error + 10% until the baselines are regenerated (then they can be
 # tightened like the others).
-medvis_scene_test(TestMedVisShaded shaded RMSE 4.3 MAX 25)
-medvis_scene_test(TestMedVisShadedLights shaded-lights RMSE 5.1 MAX 30)
-medvis_scene_test(TestMedVisGradientOpacity gradient-opacity RMSE 3.25 MAX 18)
-medvis_scene_test(TestMedVisIsoSurface iso RMSE 13.4 MAX 39)
-medvis_scene_test(TestMedVisIsoSurfaceMesh iso-mesh RMSE 11.1 MAX 25)
+medvis_scene_test(TestMedVisShaded shaded)
+medvis_scene_test(TestMedVisShadedLights shaded-lights)
+medvis_scene_test(TestMedVisGradientOpacity gradient-opacity)
+medvis_scene_test(TestMedVisIsoSurface iso)
+medvis_scene_test(TestMedVisIsoSurfaceMesh iso-mesh)
 # DRR (all tissue; bone window), a 2D transfer function isolating the skull's boundary, an
 # isosurface and a shaded composite with clip planes.
-medvis_scene_test(TestMedVisDRR drr RMSE 0.03 MAX 2)
-medvis_scene_test(TestMedVisDRRBone drr-bone RMSE 0.03 MAX 2)
-medvis_scene_test(TestMedVisBoundaryTF tf2d RMSE 0.04 MAX 2)
-medvis_scene_test(TestMedVisIsoSurfaceClip iso-clip RMSE 0.03 MAX 2)
-medvis_scene_test(TestMedVisShadedClip shaded-clip RMSE 0.03 MAX 2)
+medvis_scene_test(TestMedVisDRR drr)
+medvis_scene_test(TestMedVisDRRBone drr-bone)
+medvis_scene_test(TestMedVisBoundaryTF tf2d)
+medvis_scene_test(TestMedVisIsoSurfaceClip iso-clip)
+medvis_scene_test(TestMedVisShadedClip shaded-clip)
 # The same head 1e6 mm from the world origin must give the very same picture.
-medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite RMSE 0.15 MAX 2)
+medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.
-medvis_scene_test(TestMedVisVolumeMatrix volume-matrix BASELINE TestMedVisComposite RMSE 0.15 MAX 2)
+medvis_scene_test(TestMedVisVolumeMatrix volume-matrix BASELINE TestMedVisComposite)
 # A wrong baseline must fail, and so must a missing one (vtkTesting's NOT_RUN is not a pass).
 medvis_scene_test(TestMedVisWrongBaselineFails composite BASELINE TestMedVisMaximumIntensity WILL_FAIL RMSE 0.15 MAX 2)
 medvis_scene_test(TestMedVisMissingBaselineFails composite NO_BASELINE WILL_FAIL)
