@@ -11,9 +11,8 @@
 #include "vtkMedVisHeadlessFactory.h"
 #include "vtkMedVisPresetLibrary.h"
 #include "vtkMedVisRaycastMapper.h"
-#include "vtkMetaImageReader.h"
+#include "vtkMedVisVolumeFileReader.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
@@ -23,7 +22,6 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkXMLImageDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -154,13 +152,6 @@ bool ParseList(const std::string& text, size_t count, std::vector<double>& value
     start = comma + 1;
   }
   return values.size() == count;
-}
-
-std::string Lower(std::string text)
-{
-  std::transform(text.begin(), text.end(), text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
 }
 
 // Collects the errors (and keeps the warnings) an object reports, to print one clear message.
@@ -657,8 +648,8 @@ int main(int argc, char* argv[])
     }
     vtkSmartPointer<vtkAlgorithm> reader;
     vtkMedVisDICOMSeriesReader* dicom = nullptr;
+    vtkMedVisVolumeFileReader* volumeFile = nullptr;
     const std::string name = vtksys::SystemTools::GetFilenameName(opt.Input);
-    const std::string ext = Lower(vtksys::SystemTools::GetFilenameLastExtension(opt.Input));
     if (vtksys::SystemTools::FileIsDirectory(opt.Input))
     {
       auto r = vtkSmartPointer<vtkMedVisDICOMSeriesReader>::New();
@@ -673,22 +664,13 @@ int main(int argc, char* argv[])
       dicom = r;
       reader = r;
     }
-    else if (ext == ".vti")
+    else if (vtkMedVisVolumeFileReader::CanReadFileName(opt.Input.c_str()))
     {
-      auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
+      // Headers are checked against the file before VTK's readers see it (a corrupt or
+      // truncated file is an error here, never a crash).
+      auto r = vtkSmartPointer<vtkMedVisVolumeFileReader>::New();
       r->SetFileName(opt.Input.c_str());
-      reader = r;
-    }
-    else if (ext == ".mha" || ext == ".mhd")
-    {
-      auto r = vtkSmartPointer<vtkMetaImageReader>::New();
-      r->SetFileName(opt.Input.c_str());
-      reader = r;
-    }
-    else if (ext == ".nrrd" || ext == ".nhdr")
-    {
-      auto r = vtkSmartPointer<vtkNrrdReader>::New();
-      r->SetFileName(opt.Input.c_str());
+      volumeFile = r;
       reader = r;
     }
     else
@@ -712,6 +694,12 @@ int main(int argc, char* argv[])
     if (!opt.Quiet)
     {
       progress->Finish(ok);
+    }
+    if (!ok && volumeFile && *volumeFile->GetErrorMessage())
+    {
+      // "<file>: <why>", the first problem the header check or VTK's reader found.
+      return Fail(ExitNoVolume, std::string("could not read a volume from ") +
+          volumeFile->GetErrorMessage());
     }
     if (!ok)
     {

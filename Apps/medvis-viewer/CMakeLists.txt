@@ -20,7 +20,7 @@ set(medvis_viewer_sources
   vtkMedVisViewerInteractorStyle.cxx)
 add_executable(medvis-viewer ${medvis_viewer_sources})
 target_link_libraries(medvis-viewer PRIVATE
-  MedVis::VolumeRaycast MedVis::DICOMSeries
+  MedVis::VolumeRaycast MedVis::DICOMSeries MedVis::VolumeIO
   VTK::GUISupportQt VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::IOImage VTK::InteractionWidgets
   VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingImage
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::ImagingCore VTK::FiltersSources

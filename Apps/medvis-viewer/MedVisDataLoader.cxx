@@ -4,23 +4,17 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkInformation.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkMedVisDICOMSeriesReader.h"
 #include "vtkMedVisHeadPhantomSource.h"
-#include "vtkMetaImageReader.h"
+#include "vtkMedVisVolumeFileReader.h"
 #include "vtkNew.h"
-#include "vtkNrrdReader.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
-#include "vtkStringArray.h"
-#include "vtkXMLImageDataReader.h"
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 
 #include <cmath>
@@ -59,40 +53,6 @@ public:
   }
   QString Error;
 };
-
-// For raw NRRD data in the file itself or in one detached file: the file must hold at least the
-// bytes its header promises. Text encodings are not checked (their size says nothing).
-bool NrrdDataIsComplete(vtkNrrdReader* reader, const int extent[6], QString& error)
-{
-  QFile header(QString::fromUtf8(reader->GetFileName() ? reader->GetFileName() : ""));
-  if (header.open(QIODevice::ReadOnly))
-  {
-    const QByteArray head = header.read(4096).toLower();
-    if (head.contains("encoding: ascii") || head.contains("encoding: text") ||
-      head.contains("encoding: txt"))
-    {
-      return true;
-    }
-  }
-  if (reader->GetFileNames() && reader->GetFileNames()->GetNumberOfValues() > 1)
-  {
-    return true; // a list of detached slices: the reader checks each
-  }
-  const char* dataFile = reader->GetFileNames() && reader->GetFileNames()->GetNumberOfValues() == 1
-    ? reader->GetFileNames()->GetValue(0).c_str()
-    : reader->GetFileName();
-  const qint64 size = QFileInfo(QString::fromUtf8(dataFile ? dataFile : "")).size();
-  const qint64 samples = static_cast<qint64>(extent[1] - extent[0] + 1) *
-    (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
-  const qint64 expected = reader->GetHeaderSize() +
-    samples * reader->GetNumberOfScalarComponents() * vtkDataArray::GetDataTypeSize(reader->GetDataScalarType());
-  if (size < expected)
-  {
-    error = QString("the data holds %1 bytes where the header promises %2").arg(size).arg(expected);
-    return false;
-  }
-  return true;
-}
 
 QString Describe(const QString& what, const QString& why)
 {
@@ -236,68 +196,36 @@ bool MedVisDataLoader::ReadVolumeFile(const QString& path, MedVisVolume& out, QS
     error = QString("%1 is not a readable file").arg(path);
     return false;
   }
-  const QString suffix = info.suffix().toLower();
   const QByteArray name = info.absoluteFilePath().toUtf8();
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (suffix == "vti")
-  {
-    auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
-    r->SetFileName(name.constData());
-    reader = r;
-  }
-  else if (suffix == "mha" || suffix == "mhd")
-  {
-    auto r = vtkSmartPointer<vtkMetaImageReader>::New();
-    r->SetFileName(name.constData());
-    reader = r;
-  }
-  else if (suffix == "nrrd" || suffix == "nhdr")
-  {
-    auto r = vtkSmartPointer<vtkNrrdReader>::New();
-    r->SetFileName(name.constData());
-    reader = r;
-  }
-  else
+  if (!vtkMedVisVolumeFileReader::CanReadFileName(name.constData()))
   {
     error = QString("%1: unknown volume format (open a DICOM folder, or a .vti, .mha, .mhd, "
                     ".nrrd or .nhdr file)")
               .arg(path);
     return false;
   }
+  // The shared guarded reader (MedVis::VolumeIO) checks each header against the file before
+  // VTK's readers see it, exactly as medvis-render does: a bad file is an error, not a crash.
+  vtkNew<vtkMedVisVolumeFileReader> reader;
   vtkNew<MessageCatcher> catcher;
   catcher->Watch(reader);
-  // Headers first: VTK 9.1's vtkNrrdReader reads pixel data after a failed header (a crash on a
-  // file that starts with NRRD but is not one), so a bad header stops here.
-  reader->UpdateInformation();
-  int extent[6] = { 0, -1, 0, -1, 0, -1 };
-  vtkInformation* outInfo = reader->GetOutputInformation(0);
-  if (outInfo && outInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  }
-  if (!catcher->Error.isEmpty() || extent[1] <= extent[0] || extent[3] <= extent[2] ||
-    extent[5] <= extent[4])
-  {
-    error = Describe(QString("Could not read %1").arg(path),
-      catcher->Error.isEmpty() ? QString("the header describes no volume") : catcher->Error);
-    return false;
-  }
-  if (auto* nrrd = vtkNrrdReader::SafeDownCast(reader))
-  {
-    // VTK 9.1's vtkNrrdReader reads past the end of a short raw file (a crash): check the size.
-    if (!NrrdDataIsComplete(nrrd, extent, error))
-    {
-      error = Describe(QString("Could not read %1").arg(path), error);
-      return false;
-    }
-  }
+  reader->SetFileName(name.constData());
   reader->Update();
-  vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  vtkImageData* image = reader->GetOutput();
   QString why;
-  if (!catcher->Error.isEmpty() || !CheckVolume(image, why))
+  if (*reader->GetErrorMessage() || !catcher->Error.isEmpty() || !CheckVolume(image, why))
   {
-    error = Describe(QString("Could not read %1").arg(path),
-      catcher->Error.isEmpty() ? why : catcher->Error);
+    QString reason = QString::fromUtf8(reader->GetErrorMessage());
+    const QString prefix = QString::fromUtf8(name) + ": ";
+    if (reason.startsWith(prefix))
+    {
+      reason = reason.mid(prefix.size());
+    }
+    if (reason.isEmpty())
+    {
+      reason = catcher->Error.isEmpty() ? why : catcher->Error;
+    }
+    error = Describe(QString("Could not read %1").arg(path), reason);
     return false;
   }
   out.Image = vtkSmartPointer<vtkImageData>::New();

@@ -63,7 +63,8 @@ public:
   /** Decodes series `index` of the folder opened last. */
   bool ReadDICOMSeries(int index, MedVisVolume& out, QString& error);
 
-  /** A single-file volume: .vti (VTK XML), .mha/.mhd (MetaImage), .nrrd/.nhdr. */
+  /** A single-file volume: .vti (VTK XML), .mha/.mhd (MetaImage), .nrrd/.nhdr, read through
+   *  vtkMedVisVolumeFileReader (headers checked against the file before VTK reads it). */
   static bool ReadVolumeFile(const QString& path, MedVisVolume& out, QString& error);
   /** The built-in CT-like head (vtkMedVisHeadPhantomSource) with `size`^3 samples. */
   static bool MakePhantom(int size, MedVisVolume& out, QString& error);

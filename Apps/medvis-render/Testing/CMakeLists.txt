@@ -153,3 +153,27 @@ endforeach()
 medvis_render_test(ErrorCorruptFile RC 5 MATCH "error: could not read a volume from .*corrupt.mha"
   ARGS "${volumes}/corrupt.mha" --size 64x64 -o "${out}/never.png")
 set_tests_properties(MedVis.Render.ErrorCorruptFile PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+
+# ---- Corrupted headers and truncated payloads, one of each per format (make_test_volumes.py):
+# exit code 5 and the reason, never a crash. Before vtkMedVisVolumeFileReader, bad-header.nhdr
+# crashed medvis-render (a printf pattern as data file) and truncated.mha and bad-header.vti were
+# rendered as if nothing was wrong.
+set(medvis_bad_files
+  "vti.BadHeader|bad-header.vti|no Piece whose Extent is the WholeExtent"
+  "mha.BadHeader|bad-header.mha|DimSize \"32 32\" \\(needs 3 numbers\\)"
+  "nhdr.BadHeader|bad-header.nhdr|a list or a pattern of files is not supported"
+  "vti.Truncated|truncated.vti|the compressed blocks need [0-9]+ bytes past the header but the data hold [0-9]+ bytes \\(truncated\\?\\)"
+  "mha.Truncated|truncated.mha|promises 65536 bytes of samples but the file after its header holds [0-9]+ bytes \\(truncated\\?\\)"
+  "nhdr.Truncated|truncated.nhdr|promises 65536 bytes of samples but the data file .*truncated.raw holds 1000 bytes \\(truncated\\?\\)")
+foreach(entry IN LISTS medvis_bad_files)
+  string(REPLACE "|" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 file)
+  list(GET entry 2 reason)
+  medvis_render_test(File.${name} RC 5
+    MATCH "error: could not read a volume from .*${file}: .*${reason}"
+    CHECKS --absent "${out}/never.png"
+    ARGS "${volumes}/${file}" --size 64x64 -o "${out}/never.png")
+  set_tests_properties(MedVis.Render.File.${name} PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+endforeach()
+

@@ -1,5 +1,6 @@
 """Writes the small volumes the file-input tests of medvis-render read: the head phantom (32^3,
-int16 HU) as .vti, .mha and .nhdr (+ raw), and a corrupt .mha.
+int16 HU) as .vti, .mha and .nhdr (+ raw), a corrupt .mha, and per format one file with a
+corrupted header and one with a truncated payload (bad-header.*, truncated.*).
 
     make_test_volumes.py OUTDIR
 """
@@ -46,6 +47,29 @@ def main():
 
     with open(os.path.join(out, "corrupt.mha"), "w") as f:
         f.write("this is not a MetaImage header\n\x00\x01garbage\n")
+
+    # One corrupted header field and one truncated payload per format (each refused with exit
+    # code 5 and a message; several of these crash or hang VTK 9.1's own readers).
+    def read(name):
+        with open(os.path.join(out, name), "rb") as f:
+            return f.read()
+
+    def write(name, data):
+        with open(os.path.join(out, name), "wb") as f:
+            f.write(data)
+
+    def corrupt(data, old, new):
+        assert old in data, old
+        return data.replace(old, new, 1)
+
+    vti, mha, nhdr = read("phantom.vti"), read("phantom.mha"), read("phantom.nhdr")
+    write("bad-header.vti", corrupt(vti, b'WholeExtent="0 31 0 31 0 31"', b'WholeExtent="0 63 0 31 0 31"'))
+    write("bad-header.mha", corrupt(mha, b"DimSize = 32 32 32", b"DimSize = 32 32"))
+    write("bad-header.nhdr", corrupt(nhdr, b"data file: phantom.raw", b"data file: %s%s%n 1 3 1"))
+    write("truncated.vti", vti[:len(vti) * 2 // 3])
+    write("truncated.mha", mha[:len(mha) * 2 // 3])
+    write("truncated.raw", read("phantom.raw")[:1000])
+    write("truncated.nhdr", corrupt(nhdr, b"data file: phantom.raw", b"data file: truncated.raw"))
     print("wrote the test volumes in", out)
 
 

@@ -3,6 +3,7 @@
     from medvis import vtkMedVisRaycastMapper, vtkMedVisHeadPhantomSource
     from medvis import vtkMedVisDICOMSeriesReader
     from medvis import vtkMedVisPresetLibrary
+    from medvis import vtkMedVisVolumeFileReader
 
 The classes are VTK objects: they plug into pipelines built with Debian's `vtk` package.
 
@@ -19,6 +20,7 @@ import vtkmodules.vtkRenderingVolume  # noqa: F401
 from .vtkMedVisVolumeRaycast import *  # noqa: F401,F403
 from .vtkMedVisDICOMSeries import *  # noqa: F401,F403
 from .vtkMedVisPresets import *  # noqa: F401,F403
+from .vtkMedVisVolumeIO import *  # noqa: F401,F403
 # Loading this module registers the headless factory (a static initializer of the library).
 from .vtkMedVisRenderingEGL import *  # noqa: F401,F403
 

@@ -1,0 +1,5 @@
+set(classes
+  vtkMedVisVolumeFileReader)
+
+vtk_module_add_module(MedVis::VolumeIO
+  CLASSES ${classes})

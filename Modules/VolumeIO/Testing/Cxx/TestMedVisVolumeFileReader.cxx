@@ -1,0 +1,376 @@
+// vtkMedVisVolumeFileReader: the phantom written in every format and encoding it accepts is read
+// back sample for sample; each corrupted header and truncated payload is refused with an error
+// that names the problem, an empty output and no crash (several of these crash, leak or overflow
+// in VTK 9.1's own readers: docs/TESTING.md, "Fuzzing").
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisVolumeFileReader.h"
+#include "vtkMetaImageWriter.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkShortArray.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+int failures = 0;
+int checks = 0;
+#define CHECK_MSG(cond, what)                                                                      \
+  do                                                                                               \
+  {                                                                                                \
+    ++checks;                                                                                      \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      ++failures;                                                                                  \
+      std::ostringstream m;                                                                        \
+      m << what;                                                                                   \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond " -- " << m.str()      \
+                << "\n";                                                                           \
+    }                                                                                              \
+  } while (false)
+
+class Errors : public vtkCommand
+{
+public:
+  static Errors* New() { return new Errors; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    if (event == vtkCommand::ErrorEvent)
+    {
+      this->Texts.push_back(data ? static_cast<const char*>(data) : "");
+    }
+  }
+  std::vector<std::string> Texts;
+};
+
+std::string Slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void Spit(const std::string& path, const std::string& bytes)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to)
+{
+  const size_t at = text.find(from);
+  CHECK_MSG(at != std::string::npos, "\"" << from << "\" is not in the file to corrupt");
+  if (at != std::string::npos)
+  {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+struct Read
+{
+  vtkSmartPointer<vtkImageData> Image;
+  std::string Error;
+  std::vector<std::string> Reported;
+};
+
+Read ReadFile(const std::string& path)
+{
+  vtkNew<vtkMedVisVolumeFileReader> reader;
+  vtkNew<Errors> errors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  Read r;
+  r.Image = reader->GetOutput();
+  r.Error = reader->GetErrorMessage();
+  r.Reported = errors->Texts;
+  return r;
+}
+
+// The file reads without an error and holds the phantom's samples.
+void ExpectSame(const std::string& path, vtkImageData* phantom)
+{
+  const Read r = ReadFile(path);
+  CHECK_MSG(r.Error.empty() && r.Reported.empty(), path << ": unexpected error: " << r.Error);
+  int dims[3] = { 0, 0, 0 };
+  r.Image->GetDimensions(dims);
+  int expected[3];
+  phantom->GetDimensions(expected);
+  CHECK_MSG(dims[0] == expected[0] && dims[1] == expected[1] && dims[2] == expected[2],
+    path << ": dimensions " << dims[0] << "x" << dims[1] << "x" << dims[2]);
+  vtkDataArray* got = r.Image->GetPointData()->GetScalars();
+  vtkDataArray* want = phantom->GetPointData()->GetScalars();
+  CHECK_MSG(got && got->GetNumberOfTuples() == want->GetNumberOfTuples() &&
+      got->GetNumberOfComponents() == 1,
+    path << ": no scalars or a wrong count");
+  if (got && got->GetNumberOfTuples() == want->GetNumberOfTuples())
+  {
+    vtkIdType differ = 0;
+    for (vtkIdType i = 0; i < want->GetNumberOfTuples(); ++i)
+    {
+      differ += got->GetTuple1(i) != want->GetTuple1(i) ? 1 : 0;
+    }
+    CHECK_MSG(differ == 0, path << ": " << differ << " samples differ from the phantom");
+  }
+}
+
+// The file is refused: an error naming the file and containing `reason`, reported through
+// vtkErrorMacro too, and an empty output.
+void ExpectRefused(const std::string& path, const std::string& reason)
+{
+  const Read r = ReadFile(path);
+  CHECK_MSG(r.Error.find(path + ": ") == 0 && r.Error.find(reason) != std::string::npos,
+    path << ": the error \"" << r.Error << "\" does not say \"" << reason << "\"");
+  CHECK_MSG(!r.Reported.empty() && r.Reported[0].find(reason) != std::string::npos,
+    path << ": the error was not reported through vtkErrorMacro");
+  CHECK_MSG(r.Image->GetNumberOfPoints() == 0,
+    path << ": refused, but the output has " << r.Image->GetNumberOfPoints() << " points");
+}
+
+std::string NrrdHeader(const std::string& extra, const std::string& sizes = "20 18 16")
+{
+  return "NRRD0004\ntype: short\ndimension: 3\nsizes: " + sizes +
+    "\nendian: little\nspace directions: (1,0,0) (0,1,0) (0,0,1)\n" + extra;
+}
+}
+
+int TestMedVisVolumeFileReader(int argc, char* argv[])
+{
+  std::string root = std::filesystem::temp_directory_path().string();
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::string(argv[i]) == "-T")
+    {
+      root = argv[i + 1];
+    }
+  }
+  const std::string dir = root + "/volume-file-reader";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto at = [&](const std::string& name) { return dir + "/" + name; };
+
+  vtkNew<vtkMedVisHeadPhantomSource> source;
+  source->SetDimensions(20, 18, 16);
+  source->SetSupersampling(1);
+  source->Update();
+  vtkImageData* phantom = source->GetOutput();
+  CHECK_MSG(phantom->GetPointData()->GetScalars()->GetDataType() == VTK_SHORT, "phantom type");
+  const vtkIdType n = phantom->GetNumberOfPoints();
+  const std::string samples(
+    static_cast<const char*>(phantom->GetScalarPointer()), static_cast<size_t>(n) * 2);
+
+  // ---- Good files, every encoding the reader accepts.
+  struct XMLVariant
+  {
+    const char* Name;
+    int Mode;
+    bool Compress;
+  };
+  for (const XMLVariant& v : { XMLVariant{ "appended-raw.vti", vtkXMLWriter::Appended, false },
+         XMLVariant{ "appended-zlib.vti", vtkXMLWriter::Appended, true },
+         XMLVariant{ "binary-zlib.vti", vtkXMLWriter::Binary, true },
+         XMLVariant{ "binary-raw.vti", vtkXMLWriter::Binary, false },
+         XMLVariant{ "ascii.vti", vtkXMLWriter::Ascii, false } })
+  {
+    vtkNew<vtkXMLImageDataWriter> w;
+    w->SetInputData(phantom);
+    w->SetFileName(at(v.Name).c_str());
+    w->SetDataMode(v.Mode);
+    w->SetEncodeAppendedData(false);
+    if (!v.Compress)
+    {
+      w->SetCompressorTypeToNone();
+    }
+    CHECK_MSG(w->Write() == 1, "writing " << v.Name);
+    ExpectSame(at(v.Name), phantom);
+  }
+  {
+    vtkNew<vtkXMLImageDataWriter> w;
+    w->SetInputData(phantom);
+    w->SetFileName(at("appended-base64.vti").c_str());
+    w->SetEncodeAppendedData(true);
+    CHECK_MSG(w->Write() == 1, "writing appended-base64.vti");
+    ExpectSame(at("appended-base64.vti"), phantom);
+  }
+  for (bool compress : { false, true })
+  {
+    vtkNew<vtkMetaImageWriter> w;
+    w->SetInputData(phantom);
+    w->SetFileName(at(compress ? "zlib.mha" : "raw.mha").c_str());
+    w->SetCompression(compress);
+    w->Write();
+    ExpectSame(at(compress ? "zlib.mha" : "raw.mha"), phantom);
+  }
+  {
+    vtkNew<vtkMetaImageWriter> w;
+    w->SetInputData(phantom);
+    w->SetFileName(at("detached.mhd").c_str());
+    w->SetRAWFileName(at("detached.raw").c_str());
+    w->SetCompression(false);
+    w->Write();
+    ExpectSame(at("detached.mhd"), phantom);
+  }
+  Spit(at("attached.nrrd"), NrrdHeader("encoding: raw\n\n") + samples);
+  ExpectSame(at("attached.nrrd"), phantom);
+  Spit(at("detached.nhdr"), NrrdHeader("encoding: raw\ndata file: detached-nrrd.raw\n"));
+  Spit(at("detached-nrrd.raw"), samples);
+  ExpectSame(at("detached.nhdr"), phantom);
+  {
+    std::string text;
+    const short* v = static_cast<const short*>(phantom->GetScalarPointer());
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      text += std::to_string(v[i]) + (i % 20 == 19 ? "\n" : " ");
+    }
+    Spit(at("text.nhdr"), NrrdHeader("encoding: ascii\ndata file: text.txt\n"));
+    Spit(at("text.txt"), text);
+    ExpectSame(at("text.nhdr"), phantom);
+  }
+
+  // ---- Truncated payloads: each format, each encoding.
+  for (const char* name : { "appended-raw.vti", "appended-zlib.vti", "appended-base64.vti",
+         "raw.mha", "zlib.mha", "attached.nrrd" })
+  {
+    const std::string whole = Slurp(at(name));
+    const std::string cut = std::string("truncated-") + name;
+    Spit(at(cut), whole.substr(0, whole.size() * 2 / 3));
+    ExpectRefused(at(cut), "(truncated?)");
+  }
+  Spit(at("truncated-attached2.nrrd"), NrrdHeader("encoding: raw\n\n") + samples.substr(0, 999));
+  ExpectRefused(at("truncated-attached2.nrrd"), "holds 999 bytes (truncated?)");
+  Spit(at("short-data.nhdr"), NrrdHeader("encoding: raw\ndata file: short-nrrd.raw\n"));
+  Spit(at("short-nrrd.raw"), samples.substr(0, samples.size() - 2));
+  ExpectRefused(at("short-data.nhdr"), "(truncated?)");
+  Spit(at("short-raw.mhd"), Replace(Slurp(at("detached.mhd")), "detached.raw", "short-mhd.raw"));
+  Spit(at("short-mhd.raw"), samples.substr(0, 100));
+  ExpectRefused(at("short-raw.mhd"), "holds 100 bytes (truncated?)");
+  Spit(at("short-text.nhdr"), NrrdHeader("encoding: ascii\ndata file: short-text.txt\n"));
+  Spit(at("short-text.txt"), "1 2 3\n");
+  ExpectRefused(at("short-text.nhdr"), "values but the data file");
+
+  // ---- Corrupted NRRD headers (each of these crashes or misleads vtkNrrdReader 9.1).
+  const std::vector<std::pair<std::string, std::string>> nrrd = {
+    { "NRRD0004\nencoding: aicsi\n\n1 2 3 4 5\n", "unsupported encoding" },
+    { "NRRD0004\ntype: short\nencoding: raw\n\n1234", "no sizes field" },
+    { NrrdHeader("encoding: raw\ndata file: \n"), "an empty data file field" },
+    { NrrdHeader("encoding: raw\ndata file: %s%s%s%n 1 3 1\n"), "pattern of files" },
+    { NrrdHeader("encoding: raw\ndata file: LIST\nslice0.raw\n"), "list or a pattern" },
+    { NrrdHeader("encoding: raw\nspace origin: \n\n") + samples, "space origin" },
+    { "NRRD0004\ntype: short\ndimension: -7\nsizes: 2 2 2\n\n12345678", "dimension \"-7\"" },
+    { "NRRD0004\ntype: short\nspacings: 1 1 1\nsizes: 20 18 16\n\n", "with 0 dimensions" },
+    { NrrdHeader("encoding: raw\n\n", "20 18 99999") + samples, "(truncated?)" },
+    { NrrdHeader("encoding: raw\n\n", "20 18 16 9 9") + samples, "sizes \"20 18 16 9 9\"" },
+    { "NRRD0004\ntype: short\ndimension: 2\nsizes: 2 100000\n\n" + samples, "not a 2D or 3D image" },
+    { NrrdHeader("encoding: raw\nbyte skip: -1\n\n") + samples, "byte skip is not supported" },
+    { NrrdHeader("encoding: gzip\n\n") + "xx", "more than the codec can expand" },
+    { NrrdHeader("encoding: raw\ndata file: no-such.raw\n"), "does not exist" },
+    { NrrdHeader("encoding: raw\ntype: block\n\n") + samples, "unsupported type \"block\"" },
+    { NrrdHeader("encoding: raw\n\n", "20 18 2000000000") + samples, "more than the limit" },
+    { NrrdHeader(std::string("encoding: raw\n\0\n\n", 17)) + samples, "NUL byte" },
+    { NrrdHeader("encoding: ascii\n\n") + "1 2 3 4\n", "ascii samples in the header's own file" },
+    { NrrdHeader("encoding: raw\ndata file: x.raw"), "last line has no line end" },
+  };
+  for (size_t i = 0; i < nrrd.size(); ++i)
+  {
+    const std::string path = at("bad-" + std::to_string(i) + ".nrrd");
+    Spit(path, nrrd[i].first);
+    ExpectRefused(path, nrrd[i].second);
+  }
+
+  // ---- Corrupted MetaImage headers (MetaIO overflows its 255-byte buffers on long keys and
+  // values, formats data file patterns with sprintf, leaks on a missing data file).
+  const std::string mha = Slurp(at("raw.mha"));
+  const std::string mhaz = Slurp(at("zlib.mha"));
+  const std::vector<std::pair<std::string, std::string>> meta = {
+    { Replace(mha, "DimSize = 20 18 16", "DimSize = 20 18 1600"), "(truncated?)" },
+    { Replace(mha, "DimSize = 20 18 16", "DimSize = 20 18"), "needs 3 numbers" },
+    { Replace(mha, "DimSize = 20 18 16", "DimSize = 20 -18 16"), "whole numbers from 1" },
+    { Replace(mha, "NDims = 3", "NDims = 300"), "NDims \"300\"" },
+    { Replace(mha, "ElementType = MET_SHORT", "ElementType = MET_STRING"), "unsupported ElementType" },
+    { Replace(mha, "ElementDataFile = LOCAL", "ElementDataFile = missing.raw"), "does not exist" },
+    { Replace(mha, "ElementDataFile = LOCAL", "ElementDataFile = x%03d.raw 1 3 1"), "no lists or patterns" },
+    { Replace(mha, "ElementDataFile = LOCAL", "ElementDataFile = LIST 2D"), "no lists or patterns" },
+    { Replace(mha, "ObjectType = Image", std::string(300, 'K') + " = Image"), "is not a field name" },
+    { Replace(mha, "ObjectType = Image", "Comment = " + std::string(300, 'c')), "longer than 200" },
+    { Replace(mha, "ObjectType = Image", "False\nCompressedData = True\n\x18\xe5"), "not \"Key = Value\"" },
+    { Replace(mha, "BinaryData = True", "BinaryData = Maybe"), "(True or False)" },
+    { "ObjectType = Image\nNDims = 3\nElementType = MET_SHORT\nElementDataFile = LOCAL\n", "no NDims or DimSize" },
+    { Replace(mhaz, "CompressedDataSize = ", "CompressedDataSize = 9"), "CompressedDataSize 9" },
+    { Replace(mhaz, "DimSize = 20 18 16", "DimSize = 2000 1800 16"), "more than the codec can expand" },
+    { Replace(mha, "NDims = 3", "NDims = 3\nNDims = 3"), "given twice" },
+  };
+  for (size_t i = 0; i < meta.size(); ++i)
+  {
+    const std::string path = at("bad-" + std::to_string(i) + ".mha");
+    Spit(path, meta[i].first);
+    ExpectRefused(path, meta[i].second);
+  }
+  {
+    // A data file path too long for MetaIO's 255-byte buffer.
+    const std::string deep = at(std::string(120, 'd'));
+    std::filesystem::create_directories(deep + "/" + std::string(120, 'e'));
+    const std::string path = deep + "/" + std::string(120, 'e') + "/long.mha";
+    Spit(path, mha);
+    ExpectRefused(path, "MetaIO cannot hold it");
+  }
+
+  // ---- Corrupted .vti files (vtkXMLImageDataReader 9.1 leaks on a piece smaller than the
+  // whole extent and allocates what a compression header claims).
+  const std::string vtiRaw = Slurp(at("appended-raw.vti"));
+  const std::string vtiZ = Slurp(at("appended-zlib.vti"));
+  auto appendedStart = [](const std::string& file) { return file.find('_', file.find("<AppendedData")) + 1; };
+  const std::vector<std::pair<std::string, std::string>> vti = {
+    { Replace(vtiRaw, "Extent=\"0 19 0 17 0 15\"", "Extent=\"1 19 0 17 0 15\""), "no Piece whose Extent" },
+    { Replace(vtiRaw, "WholeExtent=\"0 19", "WholeExtent=\"0 1900"), "no Piece whose Extent" },
+    { Replace(vtiRaw, "type=\"Int16\"", "type=\"String\""), "numeric arrays only" },
+    { Replace(vtiRaw, "offset=\"0\"", "offset=\"99999999\""), "past the end of the file" },
+    { Replace(vtiRaw, "header_type=\"UInt32\"", "header_type=\"UInt16\""), "header_type \"UInt16\"" },
+    { Replace(vtiRaw, "<Piece", "<Piece Extent=\"0 19 0 17 0 15\"></Piece><Piece"), "more than one Piece" },
+    { Replace(vtiRaw, "format=\"appended\"", "format=\"appended\" NumberOfComponents=\"100000\""), "NumberOfComponents" },
+    { Replace(vtiZ, "compressor=\"vtkZLibDataCompressor\"", "compressor=\"vtkNoSuchCompressor\""), "unknown compressor" },
+  };
+  for (size_t i = 0; i < vti.size(); ++i)
+  {
+    const std::string path = at("bad-" + std::to_string(i) + ".vti");
+    Spit(path, vti[i].first);
+    ExpectRefused(path, vti[i].second);
+  }
+  {
+    // The byte count of the raw appended array, then the block table of the zlib one.
+    std::string sized = vtiRaw;
+    sized[appendedStart(sized) + 3] = '\x7f';
+    Spit(at("bad-size.vti"), sized);
+    ExpectRefused(at("bad-size.vti"), "(truncated?)");
+    std::string blocks = vtiZ;
+    blocks[appendedStart(blocks) + 3] = '\x40'; // 2^30 blocks
+    Spit(at("bad-blocks.vti"), blocks);
+    ExpectRefused(at("bad-blocks.vti"), "compressed blocks cannot fit");
+    std::string blockSize = vtiZ;
+    blockSize[appendedStart(blockSize) + 7] = '\x40';
+    Spit(at("bad-blocksize.vti"), blockSize);
+    ExpectRefused(at("bad-blocksize.vti"), "block size");
+  }
+
+  // ---- Not a volume file at all.
+  Spit(at("notes.txt"), "not a volume\n");
+  ExpectRefused(at("notes.txt"), "unknown volume format");
+  ExpectRefused(at("absent.vti"), "not a readable file");
+  std::filesystem::create_directories(at("folder.nrrd"));
+  ExpectRefused(at("folder.nrrd"), "not a readable file");
+
+  std::cout << checks << " checks, " << failures << " failed\n";
+  return failures == 0 ? 0 : 1;
+}
