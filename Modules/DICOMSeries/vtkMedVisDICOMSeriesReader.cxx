@@ -256,6 +256,60 @@ void ReadFrameGroups(DcmItem* groups, double* position, bool& hasPosition, doubl
   }
 }
 
+// Removes the elements (or items) whose length field claims more bytes than the whole file: a
+// corrupted length. Values over 4 KiB are loaded on first use, and DCMTK then allocates the claimed
+// length (4 GiB for a 266-byte file: Testing/Data/fuzz/dicom-padding-length-4gb.dcm, found by
+// fuzzing). Returns what was removed ("" if nothing); `removable` is false when such an object sits
+// where it cannot be taken out (then nothing of the file may be read).
+std::string RemoveImpossibleLengths(DcmItem* root, Uint32 fileSize, bool& removable)
+{
+  std::vector<std::pair<DcmObject*, DcmObject*>> found; // (container, object)
+  DcmStack stack;
+  while (root->nextObject(stack, OFTrue).good())
+  {
+    DcmObject* object = stack.top();
+    const Uint32 length = object->getLength();
+    if (length == DCM_UndefinedLength || length <= fileSize)
+    {
+      continue;
+    }
+    bool inside = false; // in an object already found: it goes with it
+    for (unsigned long i = 1; i < stack.card() && !inside; ++i)
+    {
+      for (const auto& f : found)
+      {
+        inside = inside || f.second == stack.elem(i);
+      }
+    }
+    if (!inside)
+    {
+      found.emplace_back(stack.card() > 1 ? stack.elem(1) : root, object);
+    }
+  }
+  std::string what;
+  for (const auto& f : found)
+  {
+    std::ostringstream text;
+    text << f.second->getTag() << " claims " << f.second->getLength() << " bytes";
+    what += (what.empty() ? "" : ", ") + text.str();
+    const DcmEVR container = f.first->ident();
+    if (f.first == root || container == EVR_item || container == EVR_dataset ||
+      container == EVR_metainfo)
+    {
+      delete static_cast<DcmItem*>(f.first)->remove(f.second);
+    }
+    else if (container == EVR_SQ && f.second->ident() == EVR_item)
+    {
+      delete static_cast<DcmSequenceOfItems*>(f.first)->remove(static_cast<DcmItem*>(f.second));
+    }
+    else
+    {
+      removable = false;
+    }
+  }
+  return what;
+}
+
 // Parses one file's header (pixel data is left on disk: values over 4 KiB are not loaded).
 FileHeader ReadHeader(const std::string& path)
 {
@@ -268,6 +322,29 @@ FileHeader ReadHeader(const std::string& path)
   DcmFileFormat file;
   OFCondition status = file.loadFile(path.c_str(), EXS_Unknown, EGL_noChange, 4096);
   DcmDataset* ds = file.getDataset();
+  std::string lengths; // corrupted length fields, removed before any value is read
+  {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    const Uint32 fileSize = ec ? 0 : static_cast<Uint32>(std::min<std::uintmax_t>(bytes, 0xFFFFFFFEu));
+    bool removable = true;
+    for (DcmItem* root : { static_cast<DcmItem*>(file.getMetaInfo()), static_cast<DcmItem*>(ds) })
+    {
+      const std::string removed = root ? RemoveImpossibleLengths(root, fileSize, removable) : "";
+      lengths += (lengths.empty() || removed.empty() ? "" : ", ") + removed;
+    }
+    if (!lengths.empty())
+    {
+      lengths = "corrupted length fields (" + lengths + ", the file has " +
+        std::to_string(fileSize) + " bytes)";
+    }
+    if (!removable)
+    {
+      h.Kind = FileKind::Unreadable;
+      h.Problem = lengths;
+      return h;
+    }
+  }
   if (status.bad())
   {
     // A file cut short after its header (the common truncation) still says which series it
@@ -282,9 +359,15 @@ FileHeader ReadHeader(const std::string& path)
     else
     {
       h.Kind = FileKind::Unreadable;
-      h.Problem = std::string("DCMTK cannot parse it (") + status.text() + ")";
+      h.Problem = std::string("DCMTK cannot parse it (") + status.text() + ")" +
+        (lengths.empty() ? "" : ": " + lengths);
       return h;
     }
+  }
+  if (!lengths.empty())
+  {
+    // The file stays in its series as broken: reading the series fails and says why.
+    h.Broken += (h.Broken.empty() ? "" : "; ") + lengths;
   }
   h.TransferSyntax = Str(file.getMetaInfo(), DCM_TransferSyntaxUID);
   if (h.TransferSyntax.empty())

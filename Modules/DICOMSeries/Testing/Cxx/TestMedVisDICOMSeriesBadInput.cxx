@@ -10,6 +10,8 @@
 #include "vtkStringArray.h"
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace
 {
@@ -73,6 +75,35 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
     auto h = read(head);
     check(obs->Any({ "s0.dcm" }) && (empty(h) || h->GetOutput()->GetDimensions()[2] == 2),
       "truncated-header: a message names s0.dcm, and no crash: " + obs->All());
+  }
+
+  // A length field that claims more than the whole file (found by fuzzing: a PixelPaddingValue of
+  // 4 GiB, which DCMTK allocated when the reader asked for the value): the element is dropped
+  // unread, and reading the series fails naming the file and the field.
+  {
+    const std::string dir = medvisdicom::Folder(root, "impossible-length");
+    std::vector<Image> stack = Stack(3);
+    stack[1].HasPadding = true;
+    check(WriteAll(dir, stack), "write impossible-length");
+    const std::string victim = dir + "/s1.dcm";
+    std::string bytes;
+    {
+      std::ifstream in(victim, std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    // (0028,0120) US, 2-byte length -> OW with the 4-byte length 0xF82F3002.
+    const std::string us("\x28\x00\x20\x01US\x02\x00", 8);
+    const size_t at = bytes.find(us);
+    check(at != std::string::npos, "impossible-length: PixelPaddingValue written");
+    if (at != std::string::npos)
+    {
+      bytes.replace(at, 8, std::string("\x28\x00\x20\x01OW\x00\x00\x02\x30\x2f\xf8", 12));
+      std::ofstream(victim, std::ios::binary | std::ios::trunc) << bytes;
+    }
+    auto r = read(dir);
+    check(obs->Errors.size() == 1 && obs->Any({ "s1.dcm", "(0028,0120) claims 4163842050 bytes" }),
+      "impossible-length: an error names s1.dcm and the field: " + obs->All());
+    check(empty(r), "impossible-length: no volume");
   }
 
   // Missing PixelData in one file: skipped with a warning naming it; the rest is read.
