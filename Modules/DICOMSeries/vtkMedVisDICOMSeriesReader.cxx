@@ -268,7 +268,9 @@ std::string RemoveImpossibleLengths(DcmItem* root, Uint32 fileSize, bool& remova
   while (root->nextObject(stack, OFTrue).good())
   {
     DcmObject* object = stack.top();
-    const Uint32 length = object->getLength();
+    // The length field as read from the file: getLength() would compute it, and for strings load
+    // the value first (the very allocation this prevents).
+    const Uint32 length = object->getLengthField();
     if (length == DCM_UndefinedLength || length <= fileSize)
     {
       continue;
@@ -290,7 +292,7 @@ std::string RemoveImpossibleLengths(DcmItem* root, Uint32 fileSize, bool& remova
   for (const auto& f : found)
   {
     std::ostringstream text;
-    text << f.second->getTag() << " claims " << f.second->getLength() << " bytes";
+    text << f.second->getTag() << " claims " << f.second->getLengthField() << " bytes";
     what += (what.empty() ? "" : ", ") + text.str();
     const DcmEVR container = f.first->ident();
     if (f.first == root || container == EVR_item || container == EVR_dataset ||
