@@ -130,6 +130,13 @@ count_tests() {
 }
 
 started=$(date +%s)
+# What is tested, recorded before anything is written (the report itself is in the tree).
+revision=$(cd "$here" && git rev-parse --short HEAD)
+exclude=()
+case "$report" in "$here"/*) exclude=(":(exclude)${report#"$here"/}") ;; esac
+if ! (cd "$here" && git diff --quiet HEAD -- . "${exclude[@]}"); then
+  revision="$revision plus uncommitted changes"
+fi
 echo "== scratch copy in $src"
 sync_copy
 restore
@@ -237,7 +244,7 @@ total=${#patches[@]}
   echo "# Mutation testing"
   echo
   echo "Written by \`scripts/mutate.sh\` on $(date -u '+%Y-%m-%d %H:%M UTC') from"
-  echo "\`$(cd "$here" && git rev-parse --short HEAD)\`$(cd "$here" && git diff --quiet HEAD -- . && echo '' || echo ' plus uncommitted changes')"
+  echo "\`$revision\`"
   echo "($(uname -m), $(nproc) cores, tests with DISPLAY unset through EGL, Mesa llvmpipe)."
   echo "Each mutant (scripts/mutants/*.patch) is applied alone to a scratch copy, built"
   echo "incrementally and checked with its tests (\`ctest -R\`); it is *killed* when one of them fails."
