@@ -9,6 +9,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMetaImageReader.h"
+#include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -904,7 +905,8 @@ bool CheckMeta(const std::string& path, Int64 maxBytes, MetaLayout& out, std::st
   std::string dataPath = path;
   Int64 offset = static_cast<Int64>(pos);
   std::string where = "the file after its header";
-  if (Lower(dataFile) != "local")
+  // MetaIO takes exactly these three spellings for data after the header (any other is a name).
+  if (dataFile != "LOCAL" && dataFile != "Local" && dataFile != "local")
   {
     if (dataFile.empty() || dataFile.find('%') != std::string::npos ||
       Lower(dataFile).compare(0, 4, "list") == 0 ||
@@ -1095,8 +1097,10 @@ Int64 Word(const std::string& bytes, size_t index, int wordSize, bool bigEndian)
 
 // The size header of one binary array: one word (the byte count) when uncompressed, or
 // [number of blocks, block size, last block size, compressed size of each block].
-bool CheckBinaryHeader(const BinaryStream& stream, Int64 bytes, int wordSize, bool bigEndian,
-  double ratio, const std::string& what, std::string& why)
+// `bytes` is what the array needs; `exact` is false for string arrays, whose size is only known
+// from below (one byte per string).
+bool CheckBinaryHeader(const BinaryStream& stream, Int64 bytes, bool exact, int wordSize,
+  bool bigEndian, double ratio, const std::string& what, std::string& why)
 {
   const Int64 available = stream.Available();
   const std::string where = what + " (" + (stream.Base64 ? "base64" : "raw") + " data at byte " +
@@ -1112,7 +1116,7 @@ bool CheckBinaryHeader(const BinaryStream& stream, Int64 bytes, int wordSize, bo
     const Int64 size = Word(h, 0, wordSize, bigEndian);
     if (size < bytes)
     {
-      why = where + ": " + Describe(size) + " of data where the extent needs " + Describe(bytes);
+      why = where + ": " + Describe(size) + " of data where the array needs " + Describe(bytes);
       return false;
     }
     return CheckPayload(Coding::Raw, size, 0, available - wordSize, 0.0, where, why);
@@ -1136,12 +1140,13 @@ bool CheckBinaryHeader(const BinaryStream& stream, Int64 bytes, int wordSize, bo
   {
     if (bytes > 0)
     {
-      why = where + ": no compressed blocks where the extent needs " + Describe(bytes);
+      why = where + ": no compressed blocks where the array needs " + Describe(bytes);
       return false;
     }
     return true;
   }
-  if (blockSize <= 0 || lastSize > blockSize || blockSize > std::max<Int64>(bytes, 1 << 24))
+  if (blockSize <= 0 || lastSize > blockSize ||
+    (exact && blockSize > std::max<Int64>(bytes, 1 << 24)) || blockSize > (Int64(1) << 31))
   {
     why = where + ": block size " + std::to_string(blockSize) + ", last block " +
       std::to_string(lastSize) + " for " + Describe(bytes);
@@ -1154,9 +1159,9 @@ bool CheckBinaryHeader(const BinaryStream& stream, Int64 bytes, int wordSize, bo
     return false;
   }
   total += lastSize > 0 ? lastSize : blockSize;
-  if (total < bytes || total - bytes > blockSize)
+  if (total < bytes || (exact && total - bytes > blockSize))
   {
-    why = where + ": the blocks hold " + Describe(total) + " where the extent needs " +
+    why = where + ": the blocks hold " + Describe(total) + " where the array needs " +
       Describe(bytes);
     return false;
   }
@@ -1229,11 +1234,44 @@ bool PrecheckVti(const std::string& path, std::string& why)
   return true;
 }
 
-bool CheckVti(vtkXMLImageDataReader* reader, const std::string& path, Int64 maxBytes,
-  std::string& why)
+// Collects the first error a VTK object reports (here: the XML parser's); warnings are dropped.
+class FirstError : public vtkCommand
 {
-  vtkXMLDataParser* parser = reader->GetXMLParser();
-  vtkXMLDataElement* root = parser ? parser->GetRootElement() : nullptr;
+public:
+  static FirstError* New() { return new FirstError; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    if (event == vtkCommand::ErrorEvent && this->Text.empty() && data)
+    {
+      this->Text = static_cast<const char*>(data);
+      const size_t cut = this->Text.find("): ");
+      this->Text = cut == std::string::npos ? this->Text : this->Text.substr(cut + 3);
+      while (!this->Text.empty() && std::isspace(static_cast<unsigned char>(this->Text.back())))
+      {
+        this->Text.pop_back();
+      }
+    }
+  }
+  std::string Text;
+};
+
+// The XML is parsed here, with VTK's own parser, before any vtkXMLImageDataReader exists: that
+// reader reads field data arrays already in its RequestInformation (a compression header at a
+// bad offset crashed it there), so every array is checked first.
+bool CheckVti(const std::string& path, Int64 maxBytes, std::string& why)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  vtkNew<vtkXMLDataParser> parser;
+  vtkNew<FirstError> errors;
+  parser->AddObserver(vtkCommand::ErrorEvent, errors);
+  parser->AddObserver(vtkCommand::WarningEvent, errors); // silenced: the checks below decide
+  parser->SetStream(&in);
+  if (!in || !parser->Parse())
+  {
+    why = "not well-formed XML" + (errors->Text.empty() ? std::string() : ": " + errors->Text);
+    return false;
+  }
+  vtkXMLDataElement* root = parser->GetRootElement();
   if (!root || !root->GetName() || std::strcmp(root->GetName(), "VTKFile") != 0)
   {
     why = "no VTKFile element";
@@ -1331,26 +1369,48 @@ bool CheckVti(vtkXMLImageDataReader* reader, const std::string& path, Int64 maxB
   }
   const Int64 fileSize = FileSize(path);
   Int64 total = 0;
-  for (const char* section : { "PointData", "CellData" })
+  // The arrays VTK reads: the piece's point and cell data, and the image's field data (whose
+  // arrays carry their own NumberOfTuples, allocated as given).
+  const struct
   {
-    vtkXMLDataElement* data = piece->FindNestedElementWithName(section);
+    const char* Name;
+    vtkXMLDataElement* Element;
+  } sections[] = { { "PointData", piece->FindNestedElementWithName("PointData") },
+    { "CellData", piece->FindNestedElementWithName("CellData") },
+    { "FieldData", image->FindNestedElementWithName("FieldData") } };
+  for (const auto& section : sections)
+  {
+    vtkXMLDataElement* data = section.Element;
     if (!data)
     {
       continue;
     }
-    const Int64 tuples = std::strcmp(section, "PointData") == 0 ? points : cells;
+    const bool field = std::strcmp(section.Name, "FieldData") == 0;
     for (int i = 0; i < data->GetNumberOfNestedElements(); ++i)
     {
       vtkXMLDataElement* array = data->GetNestedElement(i);
       const char* name = array->GetAttribute("Name");
-      const std::string what =
-        std::string(section) + " array " + std::to_string(i) + (name ? std::string(" \"") + name + "\"" : "");
-      const int size = XMLTypeSize(array->GetAttribute("type"));
+      const std::string what = std::string(section.Name) + " array " + std::to_string(i) +
+        (name ? std::string(" \"") + name + "\"" : "");
+      const char* type = array->GetAttribute("type");
+      // Field data may hold strings (one byte each at least); the volume's arrays are numbers.
+      const bool strings = field && type && std::strcmp(type, "String") == 0;
+      const int size = strings ? 1 : XMLTypeSize(type);
       if (size == 0)
       {
-        why = what + ": type " + (array->GetAttribute("type") ? array->GetAttribute("type") : "(none)") +
-          " (numeric arrays only)";
+        why = what + ": type " + (type ? type : "(none)") +
+          (field ? " (numeric or String arrays only)" : " (numeric arrays only)");
         return false;
+      }
+      Int64 tuples = std::strcmp(section.Name, "PointData") == 0 ? points : cells;
+      if (field)
+      {
+        const char* t = array->GetAttribute("NumberOfTuples");
+        if (!t || !ParseInt(t, 0, Int64Max / 64, tuples))
+        {
+          why = what + ": NumberOfTuples \"" + (t ? t : "") + "\"";
+          return false;
+        }
       }
       Int64 components = 1;
       if (const char* c = array->GetAttribute("NumberOfComponents"))
@@ -1418,7 +1478,7 @@ bool CheckVti(vtkXMLImageDataReader* reader, const std::string& path, Int64 maxB
         why = what + ": its data start past the end of the file (truncated?)";
         return false;
       }
-      if (!CheckBinaryHeader(stream, bytes, wordSize, bigEndian, ratio, what, why))
+      if (!CheckBinaryHeader(stream, bytes, !strings, wordSize, bigEndian, ratio, what, why))
       {
         return false;
       }
@@ -1587,7 +1647,7 @@ bool vtkMedVisVolumeFileReader::Check(vtkInformationVector* outputVector)
   }
   else
   {
-    if (!PrecheckVti(path, why))
+    if (!PrecheckVti(path, why) || !CheckVti(path, this->MaximumBytes, why))
     {
       return this->Fail(why);
     }
@@ -1618,14 +1678,7 @@ bool vtkMedVisVolumeFileReader::Check(vtkInformationVector* outputVector)
   {
     return this->Fail("the header describes no image");
   }
-  if (auto* xml = vtkXMLImageDataReader::SafeDownCast(this->Reader))
-  {
-    if (!CheckVti(xml, path, this->MaximumBytes, why))
-    {
-      return this->Fail(why);
-    }
-  }
-  else
+  if (!vtkXMLImageDataReader::SafeDownCast(this->Reader))
   {
     // VTK's reader must see the volume our parse saw: the bytes checked are the bytes it reads,
     // and its buffer (VTK's type size) is not smaller than what it reads into it.

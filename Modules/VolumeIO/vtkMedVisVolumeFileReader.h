@@ -8,7 +8,9 @@
  * with a printf pattern taken from the file, allocate what a size field claims, or leak. This
  * class parses each header itself first, strictly, and hands the file to VTK's reader only when:
  *  - every field that steers the reader's memory (dimensions, element type, channels, data file,
- *    header size, compression, block tables) is well formed and in range;
+ *    header size, compression, block tables) is well formed and in range; for .vti this covers
+ *    every array VTK reads, field data included (the XML is parsed here first, with VTK's own
+ *    parser, because vtkXMLImageDataReader reads field data already in RequestInformation);
  *  - uncompressed binary data: the file holds at least the bytes the header promises;
  *  - compressed data: the promised size is within the codec's largest ratio of the compressed
  *    bytes (zlib/gzip 1032:1), and every block the table lists lies inside the file;

@@ -10,7 +10,9 @@
 #include "vtkMetaImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkFieldData.h"
 #include "vtkShortArray.h"
+#include "vtkStringArray.h"
 #include "vtkXMLImageDataWriter.h"
 
 #include <cstdio>
@@ -205,6 +207,32 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
     CHECK_MSG(w->Write() == 1, "writing appended-base64.vti");
     ExpectSame(at("appended-base64.vti"), phantom);
   }
+  {
+    // Field data (a number and a string array) beside the scalars: read as well.
+    vtkNew<vtkImageData> withFields;
+    withFields->ShallowCopy(phantom);
+    vtkNew<vtkShortArray> numbers;
+    numbers->SetName("numbers");
+    numbers->InsertNextValue(7);
+    numbers->InsertNextValue(8);
+    vtkNew<vtkStringArray> names;
+    names->SetName("names");
+    names->InsertNextValue("head");
+    names->InsertNextValue("phantom");
+    withFields->GetFieldData()->AddArray(numbers);
+    withFields->GetFieldData()->AddArray(names);
+    for (int mode : { vtkXMLWriter::Appended, vtkXMLWriter::Binary, vtkXMLWriter::Ascii })
+    {
+      const std::string name = "fields-" + std::to_string(mode) + ".vti";
+      vtkNew<vtkXMLImageDataWriter> w;
+      w->SetInputData(withFields);
+      w->SetFileName(at(name).c_str());
+      w->SetDataMode(mode);
+      w->SetEncodeAppendedData(false);
+      CHECK_MSG(w->Write() == 1, "writing " << name);
+      ExpectSame(at(name), phantom);
+    }
+  }
   for (bool compress : { false, true })
   {
     vtkNew<vtkMetaImageWriter> w;
@@ -341,6 +369,11 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
     { Replace(vtiRaw, "<Piece", "<Piece Extent=\"0 19 0 17 0 15\"></Piece><Piece"), "more than one Piece" },
     { Replace(vtiRaw, "format=\"appended\"", "format=\"appended\" NumberOfComponents=\"100000\""), "NumberOfComponents" },
     { Replace(vtiZ, "compressor=\"vtkZLibDataCompressor\"", "compressor=\"vtkNoSuchCompressor\""), "unknown compressor" },
+    // Field data arrays are allocated with their own NumberOfTuples (7.2 GB here in VTK 9.1).
+    { Replace(vtiRaw, "<Piece", "<FieldData><DataArray type=\"Float64\" Name=\"f\" NumberOfTuples=\"900000000\" format=\"ascii\">1 2</DataArray></FieldData><Piece"),
+      "FieldData array 0 \"f\": the header promises 900000000 values" },
+    { Replace(vtiRaw, "<Piece", "<FieldData><DataArray type=\"Float64\" Name=\"f\" format=\"ascii\">1 2</DataArray></FieldData><Piece"),
+      "FieldData array 0 \"f\": NumberOfTuples \"\"" },
   };
   for (size_t i = 0; i < vti.size(); ++i)
   {
