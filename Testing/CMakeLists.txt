@@ -187,3 +187,6 @@ medvis_example_test(MeshInVolumeBadMesh RC 1 MATCH "not .stl, .ply or .obj"
           --snapshot "${medvis_example_out}/never.png")
 set_tests_properties(MedVis.Example.MeshInVolumeSTL MedVis.Example.PythonMeshInVolumeSTL
   PROPERTIES FIXTURES_REQUIRED medvis_example_stl)
+
+# Fuzzing: the libFuzzer targets of bench/, built with clang and run for a fixed budget.
+add_subdirectory(Fuzz)

@@ -1,6 +1,7 @@
-# Stand-alone build of the DICOM read benchmark (not a test, not part of the main build):
+# Stand-alone build of the benchmarks and the fuzz targets (not part of the main build):
 #   cmake -S bench -B <dir> -DMedVis_DIR=<build>/lib/cmake/MedVis && cmake --build <dir>
-# bench/dicom_read.sh does this and runs it.
+# bench/dicom_read.sh does this and runs it; the fuzz targets are built with clang by the ctest
+# fixture MedVis.Fuzz.Build (Testing/Fuzz/build_fuzzers.cmake) and bench/fuzz.sh.
 cmake_minimum_required(VERSION 3.16)
 project(MedVisBench LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
@@ -14,8 +15,11 @@ add_executable(dicom_read dicom_read.cxx)
 target_link_libraries(dicom_read PRIVATE MedVis::DICOMSeries VTK::IOImage VTK::CommonDataModel
   DCMTK::dcmdata)
 
-# libFuzzer target over the single-file decode path: only with clang whose libFuzzer runtime is
-# installed (Debian: clang + libclang-rt-14-dev); otherwise it is left out with a message.
+# libFuzzer targets (docs/TESTING.md, "Fuzzing"): dicom_fuzz over the DICOM reader's single-file
+# decode path, volume_fuzz over vtkMedVisVolumeFileReader (.vti/.mha/.nrrd). Only with clang whose
+# libFuzzer runtime is installed (Debian: clang + libclang-rt-14-dev); otherwise they are left out
+# with a message. The ctest entries MedVis.Fuzz.* build them here from the main build (with
+# CC=clang CXX=clang++, against the build tree's MedVis config) and run them.
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   include(CheckCXXSourceCompiles)
   set(CMAKE_REQUIRED_FLAGS "-fsanitize=fuzzer")
@@ -27,19 +31,28 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   unset(CMAKE_REQUIRED_LINK_OPTIONS)
 endif()
 if(MEDVIS_HAVE_LIBFUZZER)
-  # The reader's source is compiled into the target (not linked from the Release library) so
-  # that libFuzzer sees coverage inside it and ASan/UBSan check it.
-  get_target_property(medvis_dicom_includes MedVis::DICOMSeries INTERFACE_INCLUDE_DIRECTORIES)
-  add_executable(dicom_fuzz dicom_fuzz.cxx
-    "${CMAKE_CURRENT_SOURCE_DIR}/../Modules/DICOMSeries/vtkMedVisDICOMSeriesReader.cxx")
-  target_include_directories(dicom_fuzz PRIVATE ${medvis_dicom_includes})
-  target_compile_options(dicom_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g)
-  target_link_options(dicom_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  find_package(VTK REQUIRED COMPONENTS CommonExecutionModel CommonMath)
+  # The readers' sources are compiled into the targets (not linked from the Release libraries) so
+  # that libFuzzer sees coverage inside them and ASan/UBSan check them. VTK and DCMTK are not
+  # instrumented: their crashes (SEGV, aborts) and leaks still show, their coverage does not.
+  find_package(VTK REQUIRED COMPONENTS CommonExecutionModel CommonMath IOXML IOXMLParser vtksys)
+  function(medvis_fuzz_target name source module)
+    get_target_property(includes ${module} INTERFACE_INCLUDE_DIRECTORIES)
+    add_executable(${name} ${name}.cxx "${CMAKE_CURRENT_SOURCE_DIR}/../${source}")
+    target_include_directories(${name} PRIVATE ${includes})
+    # -O1 -g: the usual fuzzing build (fast to compile, readable stacks); it overrides -O3.
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  endfunction()
+  medvis_fuzz_target(dicom_fuzz Modules/DICOMSeries/vtkMedVisDICOMSeriesReader.cxx
+    MedVis::DICOMSeries)
   target_link_libraries(dicom_fuzz PRIVATE VTK::CommonExecutionModel VTK::CommonDataModel
     VTK::CommonMath DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
+  medvis_fuzz_target(volume_fuzz Modules/VolumeIO/vtkMedVisVolumeFileReader.cxx
+    MedVis::VolumeIO)
+  target_link_libraries(volume_fuzz PRIVATE VTK::CommonExecutionModel VTK::CommonDataModel
+    VTK::IOImage VTK::IOXML VTK::IOXMLParser VTK::vtksys)
 else()
-  message(STATUS "dicom_fuzz: not built (needs clang with libFuzzer)")
+  message(STATUS "dicom_fuzz, volume_fuzz: not built (needs clang with libFuzzer)")
 endif()
 
 # Clip-plane frame-time benchmark (bench/clip_planes.sh runs it).

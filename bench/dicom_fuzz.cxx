@@ -2,7 +2,8 @@
 // written to a file and read as a one-file series (header parse, grouping, geometry, pixel decode
 // through DCMTK's codecs, rescale). A crash, hang or sanitizer report is a bug; errors and
 // warnings are the expected answer to garbage and are silenced. Built only with clang
-// (bench/CMakeLists.txt), run by bench/dicom_fuzz.sh.
+// (bench/CMakeLists.txt), run by the ctest entry MedVis.Fuzz.DICOM and bench/dicom_fuzz.sh
+// (docs/TESTING.md, "Fuzzing"); seeds: Testing/Fuzz/make_fuzz_corpus.py.
 #include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkMedVisDICOMSeriesReader.h"
@@ -12,6 +13,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <unistd.h>
 
@@ -27,7 +29,10 @@ public:
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-  static const std::string path = "/tmp/medvis-dicom-fuzz-" + std::to_string(getpid()) + ".dcm";
+  // In memory where possible (/dev/shm): rewriting a file on ext4 flushes it to disk each time.
+  static const std::string path = std::string(access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") +
+    "/medvis-dicom-fuzz-" + std::to_string(getpid()) + ".dcm";
+  std::remove(path.c_str()); // a new file, not a truncated one
   if (FILE* f = std::fopen(path.c_str(), "wb"))
   {
     std::fwrite(data, 1, size, f);
@@ -49,10 +54,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   reader->Update();
   // Touch the output so that a wrong size shows up under ASan.
   vtkImageData* image = reader->GetOutput();
+  double range[2] = { 0.0, 0.0 };
   if (image->GetNumberOfPoints() > 0)
   {
-    double range[2];
     image->GetScalarRange(range);
+  }
+  static const bool verbose = std::getenv("MEDVIS_FUZZ_VERBOSE") != nullptr;
+  if (verbose)
+  {
+    // One line per input (for checking what the seeds do).
+    int dims[3];
+    image->GetDimensions(dims);
+    std::fprintf(stderr, "dicom_fuzz: %dx%dx%d, values %g..%g\n", dims[0], dims[1], dims[2],
+      range[0], range[1]);
   }
   return 0;
 }

@@ -11,6 +11,7 @@ packages=(
   libdcmtk-dev dcmtk                     # DICOM input (MedVis::DICOMSeries)
   xvfb xauth libgl1-mesa-dri libegl-dev  # headless OpenGL (Mesa llvmpipe)
   python3-dev python3-numpy python3-pytest
+  clang libclang-rt-14-dev llvm-14       # the fuzz tests (MedVis.Fuzz.*): libFuzzer, ASan, UBSan, symbolizer
 )
 missing=()
 for p in "${packages[@]}"; do

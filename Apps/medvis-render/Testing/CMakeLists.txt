@@ -177,3 +177,37 @@ foreach(entry IN LISTS medvis_bad_files)
   set_tests_properties(MedVis.Render.File.${name} PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
 endforeach()
 
+# ---- The fuzzers' findings (Testing/Data/fuzz/README.md): each crashed, hung, leaked or returned
+# garbage in VTK 9.1's reader (medvis-render before the guard: abort, SIGSEGV, an endless loop, a
+# rendered volume of uninitialized memory); now exit code 5 and the reason.
+set(medvis_fuzz_data "${PROJECT_SOURCE_DIR}/Testing/Data/fuzz")
+set(medvis_fuzz_cases
+  "mha-long-key-min.mha|header line 1 holds a control character"
+  "mha-long-key.mha|header line 1: \"K+\" is not a field name"
+  "mha-missing-data-file-min.mha|NDims \"1\" \\(needs 2 or 3\\)"
+  "mha-missing-data-file.mha|its data file .*no-such-file.raw does not exist"
+  "nrrd-ascii-attached.nrrd|ascii samples in the header's own file are not supported"
+  "nrrd-no-fields.nrrd|no sizes field"
+  "nrrd-unterminated-header.nrrd|the header's last line has no line end"
+  "vti-field-data-min.vti|a VTK XML file of type \\(none\\), not ImageData"
+  "vti-field-data-offset.vti|FieldData array 0 \"numbers\" \\(raw data at byte 983\\): no compressed blocks"
+  "vti-field-data-tuples.vti|FieldData array 0 \"f\": the header promises 900000000 values"
+  "vti-piece-extent-min.vti|a VTK XML file of type e, not ImageData"
+  "vti-piece-extent.vti|no Piece whose Extent is the WholeExtent")
+foreach(entry IN LISTS medvis_fuzz_cases)
+  string(REPLACE "|" ";" entry "${entry}")
+  list(GET entry 0 file)
+  list(GET entry 1 reason)
+  medvis_render_test(Fuzz.${file} RC 5
+    MATCH "error: could not read a volume from .*${file}: .*${reason}"
+    CHECKS --absent "${out}/never.png"
+    ARGS "${medvis_fuzz_data}/${file}" --size 64x64 -o "${out}/never.png")
+  # A regression that hangs must fail, not hold the suite.
+  set_tests_properties(MedVis.Render.Fuzz.${file} PROPERTIES TIMEOUT 60)
+endforeach()
+# The DICOM finding: a 266-byte file whose PixelPaddingValue claims 4 GiB (the reader asked DCMTK
+# for a 4 GiB buffer); alone in its folder it is no readable series.
+medvis_render_test(Fuzz.dicom RC 5
+  MATCH "error: no readable DICOM series in .*Testing/Data/fuzz/dicom"
+  CHECKS --absent "${out}/never.png"
+  ARGS "${medvis_fuzz_data}/dicom" --size 64x64 -o "${out}/never.png")
