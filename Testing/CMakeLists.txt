@@ -297,3 +297,6 @@ add_test(NAME MedVis.Soak.Detects.leak
 set_tests_properties(MedVis.Soak.Detects.glerror MedVis.Soak.Detects.consumed-glerror
   MedVis.Soak.Detects.garbage MedVis.Soak.Detects.background MedVis.Soak.Detects.leak PROPERTIES LABELS "soak;headless"
   TIMEOUT 300 ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "-> ok")
+
+# Fuzzing: the libFuzzer targets of bench/, built with clang and run for a fixed budget.
+add_subdirectory(Fuzz)
