@@ -32,6 +32,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   // In memory where possible (/dev/shm): rewriting a file on ext4 flushes it to disk each time.
   static const std::string path = std::string(access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") +
     "/medvis-dicom-fuzz-" + std::to_string(getpid()) + ".dcm";
+  static const struct Cleanup
+  {
+    ~Cleanup() { std::remove(path.c_str()); } // at a normal exit
+  } cleanup;
   std::remove(path.c_str()); // a new file, not a truncated one
   if (FILE* f = std::fopen(path.c_str(), "wb"))
   {

@@ -62,12 +62,25 @@ bool WriteFile(const std::string& path, const uint8_t* data, size_t size)
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
   // In memory where possible (/dev/shm): rewriting a file on ext4 flushes it to disk each time.
+  // The folder goes away when the process exits normally (not after a crash: the input is then
+  // in libFuzzer's artifact anyway).
   static const std::string dir = [] {
     const char* base = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
     std::string d = std::string(base) + "/medvis-volume-fuzz-" + std::to_string(getpid());
     mkdir(d.c_str(), 0700);
     return d;
   }();
+  static const struct Cleanup
+  {
+    ~Cleanup()
+    {
+      for (const char* name : { "/in.vti", "/in.mha", "/in.nrrd", "/in.nhdr", "/in.mhd", "/data.raw" })
+      {
+        std::remove((dir + name).c_str());
+      }
+      rmdir(dir.c_str());
+    }
+  } cleanup;
   if (size < 1)
   {
     return 0;
