@@ -2,6 +2,11 @@
 # The whole test suite, headless: install what is missing, build, run ctest under Xvfb.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+# --sanitize: ASan + UBSan in build-sanitize/ instead (scripts/test-sanitize.sh).
+if [ "${1:-}" = "--sanitize" ]; then
+  shift
+  exec "$here/scripts/test-sanitize.sh" "$@"
+fi
 "$here/scripts/install-deps.sh"
 "$here/scripts/build.sh"
 build=${MEDVIS_BUILD_DIR:-$here/build}

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# scripts/test.sh --sanitize: the test suite built with AddressSanitizer + UndefinedBehaviorSanitizer
+# (g++, RelWithDebInfo: VTK's test driver traps floating-point exceptions unless NDEBUG) in its own
+# folder, build-sanitize/ or $MEDVIS_SANITIZE_BUILD_DIR. Results: bench/results/sanitizers.md.
+#
+#   MEDVIS_TEST_TIMEOUT_MULTIPLIER  every test's TIMEOUT times this (default 4: llvmpipe and our
+#                                   code run several times slower instrumented); no bound inside
+#                                   a test changes.
+#   CMAKE_BUILD_PARALLEL_LEVEL, CTEST_PARALLEL_LEVEL  jobs (default: nproc).
+#   Other arguments go to ctest (e.g. -R Headless).
+#
+# Every test runs with DISPLAY unset (our EGL window), except the Qt viewer's (label `viewer`),
+# which need X: they run in a second pass under xvfb-run. Every sanitizer report, from any
+# process (also from programs that tests start and whose output they swallow, and from tests
+# that are expected to fail), is written to <build>/sanitizer-logs/; one report fails the run.
+# Suppressions for findings in VTK, Mesa, DCMTK, Python or Qt: Testing/sanitizers/*.supp.
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${MEDVIS_SANITIZE_BUILD_DIR:-$here/build-sanitize}
+multiplier=${MEDVIS_TEST_TIMEOUT_MULTIPLIER:-4}
+supp="$here/Testing/sanitizers"
+start=$(date +%s)
+
+"$here/scripts/install-deps.sh"
+
+flags="-fsanitize=address,undefined -fno-omit-frame-pointer"
+launcher=()
+if command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+# The tests' interpreter preloads the runtimes (our extension module is instrumented).
+cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ "${launcher[@]}" \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DMEDVIS_PYTHON_EXECUTABLE="$supp/python3"
+# Building runs no instrumented program, but the wrapper interpreter may run (FindPython).
+cmake --build "$build" --parallel "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
+built=$(date +%s)
+
+# Scale the generated test timeouts (cmake rewrites these files when it reconfigures; the marker
+# keeps a second run from scaling twice).
+find "$build" -name CTestTestfile.cmake -print0 | xargs -0 perl -0777 -pi -e '
+  unless (/^# medvis-sanitize: timeouts x/m) {
+    s/(\bTIMEOUT ")([0-9.]+)"/$1 . ($2 * '"$multiplier"') . "\""/ge;
+    $_ = "# medvis-sanitize: timeouts x'"$multiplier"'\n" . $_;
+  }'
+
+logs="$build/sanitizer-logs"
+rm -rf "$logs"
+mkdir -p "$logs"
+export MEDVIS_SANITIZER_PRELOAD
+MEDVIS_SANITIZER_PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libubsan.so)"
+# The downstream-project test configures a fresh CMake project: these make it instrumented too.
+export CFLAGS="$flags" CXXFLAGS="$flags" LDFLAGS="-fsanitize=address,undefined"
+export ASAN_OPTIONS="detect_leaks=1:log_path=$logs/asan:log_exe_name=1:check_initialization_order=1:suppressions=$supp/asan.supp"
+export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan:log_exe_name=1:suppressions=$supp/ubsan.supp"
+
+cd "$build"
+status=0
+jobs=${CTEST_PARALLEL_LEVEL:-$(nproc)}
+timeout=$((1500 * multiplier))
+env -u DISPLAY ctest --output-on-failure -j "$jobs" --timeout "$timeout" -LE viewer "$@" || status=1
+cp Testing/Temporary/LastTest.log Testing/Temporary/LastTest-sanitize-headless.log 2>/dev/null || true
+ran_headless=$(date +%s)
+if command -v xvfb-run >/dev/null; then
+  xvfb-run -a -s '-noreset -screen 0 1280x1024x24' \
+    ctest --output-on-failure -j "$jobs" --timeout "$timeout" -L viewer "$@" || status=1
+else
+  echo "test-sanitize: xvfb-run missing: the viewer tests (label viewer) did not run" >&2
+  status=1
+fi
+done_at=$(date +%s)
+
+reports=$(find "$logs" -type f | sort)
+echo
+echo "sanitizer build: $((built - start)) s; tests without X: $((ran_headless - built)) s;" \
+  "viewer tests under Xvfb: $((done_at - ran_headless)) s; timeouts x$multiplier"
+if [ -n "$reports" ]; then
+  echo "sanitizer reports ($(echo "$reports" | wc -l)) in $logs:"
+  for r in $reports; do
+    echo "==== $r"
+    cat "$r"
+  done
+  status=1
+else
+  echo "sanitizer reports: none"
+fi
+exit $status
