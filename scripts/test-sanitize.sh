@@ -24,6 +24,19 @@ start=$(date +%s)
 "$here/scripts/install-deps.sh"
 
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer"
+# Every instrumented program and library also NEEDS Mesa's driver, so that it stays loaded to the
+# end: Mesa dlcloses swrast_dri.so at eglTerminate, and the blocks its globals still pointed to
+# then read as leaks with <unknown module> stacks (80 blocks, 6287 bytes, in one EGL test) that no
+# suppression can name. Nothing else changes: the driver is loaded into these processes anyway.
+link="-fsanitize=address,undefined"
+# Its SONAME, libgallium_dri.so, names no file: a link of that name in the build folder, on the
+# rpath, is the driver (the loader sees that Mesa's later dlopen of it is the same file).
+mesa_driver="/usr/lib/$(gcc -print-multiarch)/dri/swrast_dri.so"
+if [ -f "$mesa_driver" ]; then
+  mkdir -p "$build/sanitizer-mesa"
+  ln -sf "$mesa_driver" "$build/sanitizer-mesa/libgallium_dri.so"
+  link="$link -Wl,--push-state,--no-as-needed,$mesa_driver,--pop-state -Wl,-rpath,$build/sanitizer-mesa"
+fi
 launcher=()
 if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -32,9 +45,8 @@ fi
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=gcc -DCMAKE_CXX_COMPILER=g++ "${launcher[@]}" \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DCMAKE_MODULE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_EXE_LINKER_FLAGS="$link" -DCMAKE_SHARED_LINKER_FLAGS="$link" \
+  -DCMAKE_MODULE_LINKER_FLAGS="$link" \
   -DMEDVIS_PYTHON_EXECUTABLE="$supp/python3"
 # Building runs no instrumented program, but the wrapper interpreter may run (FindPython).
 cmake --build "$build" --parallel "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
@@ -54,7 +66,7 @@ mkdir -p "$logs"
 export MEDVIS_SANITIZER_PRELOAD
 MEDVIS_SANITIZER_PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libubsan.so)"
 # The downstream-project test configures a fresh CMake project: these make it instrumented too.
-export CFLAGS="$flags" CXXFLAGS="$flags" LDFLAGS="-fsanitize=address,undefined"
+export CFLAGS="$flags" CXXFLAGS="$flags" LDFLAGS="$link"
 export ASAN_OPTIONS="detect_leaks=1:log_path=$logs/asan:log_exe_name=1:check_initialization_order=1:suppressions=$supp/asan.supp"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan:log_exe_name=1:suppressions=$supp/ubsan.supp"

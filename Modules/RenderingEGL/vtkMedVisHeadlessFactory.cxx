@@ -105,13 +105,17 @@ bool vtkMedVisHeadlessFactory::IsHeadless()
 bool vtkMedVisHeadlessFactory::Install()
 {
   std::lock_guard<std::recursive_mutex> lock(InstanceMutex);
-  if (!Instance)
-  {
-    Instance = vtkMedVisHeadlessFactory::New();
-  }
   vtkObjectFactoryCollection* factories = vtkObjectFactory::GetRegisteredFactories();
-  if (!factories->IsItemPresent(Instance))
+  if (!Instance || !factories->IsItemPresent(Instance))
   {
+    // A fresh factory each time: VTK 9.1's RegisterFactory() allocates the factory's library
+    // strings anew without freeing earlier ones, so registering the same factory again (after
+    // Uninstall()) leaked them (LeakSanitizer, TestMedVisEGLRenderWindow -mode window).
+    if (Instance)
+    {
+      Instance->Delete();
+    }
+    Instance = vtkMedVisHeadlessFactory::New();
     vtkObjectFactory::RegisterFactory(Instance);
   }
   // First in line: VTK takes the first factory's object, and this one declines with a display.
