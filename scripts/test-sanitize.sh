@@ -69,34 +69,64 @@ MEDVIS_SANITIZER_PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-n
 export CFLAGS="$flags" CXXFLAGS="$flags" LDFLAGS="$link"
 export ASAN_OPTIONS="detect_leaks=1:log_path=$logs/asan:log_exe_name=1:check_initialization_order=1:suppressions=$supp/asan.supp"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$logs/ubsan:log_exe_name=1:suppressions=$supp/ubsan.supp"
+# (With ASan in the process, GCC's UBSan ignores log_path and reports on stderr; halt_on_error
+# makes every report a failed exit, and the ctest logs are searched for reports below.)
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
 
 cd "$build"
 status=0
 jobs=${CTEST_PARALLEL_LEVEL:-$(nproc)}
 timeout=$((1500 * multiplier))
-env -u DISPLAY ctest --output-on-failure -j "$jobs" --timeout "$timeout" -LE viewer "$@" || status=1
-cp Testing/Temporary/LastTest.log Testing/Temporary/LastTest-sanitize-headless.log 2>/dev/null || true
-ran_headless=$(date +%s)
-if command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s '-noreset -screen 0 1280x1024x24' \
-    ctest --output-on-failure -j "$jobs" --timeout "$timeout" -L viewer "$@" || status=1
-else
-  echo "test-sanitize: xvfb-run missing: the viewer tests (label viewer) did not run" >&2
+temporary=Testing/Temporary
+rm -f "$temporary"/LastTest-sanitize-*.log
+xvfb=(xvfb-run -a -s '-noreset -screen 0 1280x1024x24')
+if ! command -v xvfb-run >/dev/null; then
+  echo "test-sanitize: xvfb-run missing: tests that need X cannot run" >&2
+  xvfb=(false)
   status=1
 fi
+# 1. Everything but the Qt viewer, DISPLAY unset.
+headless_failed=0
+env -u DISPLAY ctest --output-on-failure -j "$jobs" --timeout "$timeout" -LE viewer "$@" ||
+  headless_failed=1
+cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-headless.log"
+ran_headless=$(date +%s)
+# 2. What failed without X, again under Xvfb: programs that only know the X window (still
+#    instrumented). They are listed as needing X; a test that fails here too fails the run.
+needs_x=""
+if [ $headless_failed -ne 0 ]; then
+  needs_x=$(sed 's/^[0-9]*://' "$temporary/LastTestsFailed.log" | tr '\n' ' ')
+  "${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout "$timeout" --rerun-failed ||
+    status=1
+  cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-x.log"
+fi
+ran_x=$(date +%s)
+# 3. The Qt viewer's tests, under Xvfb.
+"${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout "$timeout" -L viewer "$@" || status=1
+cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-viewer.log" 2>/dev/null || true
 done_at=$(date +%s)
 
-reports=$(find "$logs" -type f | sort)
 echo
 echo "sanitizer build: $((built - start)) s; tests without X: $((ran_headless - built)) s;" \
-  "viewer tests under Xvfb: $((done_at - ran_headless)) s; timeouts x$multiplier"
-if [ -n "$reports" ]; then
-  echo "sanitizer reports ($(echo "$reports" | wc -l)) in $logs:"
+  "failed ones again under Xvfb: $((ran_x - ran_headless)) s; viewer tests under Xvfb:" \
+  "$((done_at - ran_x)) s; timeouts x$multiplier"
+if [ -n "$needs_x" ]; then
+  echo "failed with DISPLAY unset, rerun under Xvfb: $needs_x"
+fi
+reports=$(find "$logs" -type f | sort)
+# Reports on stderr (UBSan; anything a runtime could not write to its log file).
+inline=$(grep -n -E "runtime error:|ERROR: (AddressSanitizer|LeakSanitizer)|Sanitizer: failed to read suppressions" \
+  "$temporary"/LastTest-sanitize-*.log || true)
+if [ -n "$reports" ] || [ -n "$inline" ]; then
+  echo "SANITIZER REPORTS:"
   for r in $reports; do
     echo "==== $r"
     cat "$r"
   done
+  if [ -n "$inline" ]; then
+    echo "==== in the test output ($temporary/LastTest-sanitize-*.log):"
+    echo "$inline"
+  fi
   status=1
 else
   echo "sanitizer reports: none"
