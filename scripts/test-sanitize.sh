@@ -12,7 +12,7 @@
 # Every test runs with DISPLAY unset (our EGL window), except the Qt viewer's (label `viewer`),
 # which need X: they run in a second pass under xvfb-run. Every sanitizer report, from any
 # process (also from programs that tests start and whose output they swallow, and from tests
-# that are expected to fail), is written to <build>/sanitizer-logs/; one report fails the run.
+# that are expected to fail), is written to <build>/sanitizer-logs/<pass>/; one report fails the run.
 # Suppressions for findings in VTK, Mesa, DCMTK, Python or Qt: Testing/sanitizers/*.supp.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -67,7 +67,10 @@ export MEDVIS_SANITIZER_PRELOAD
 MEDVIS_SANITIZER_PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libubsan.so)"
 # The downstream-project test configures a fresh CMake project: these make it instrumented too.
 export CFLAGS="$flags" CXXFLAGS="$flags" LDFLAGS="$link"
-export ASAN_OPTIONS="detect_leaks=1:log_path=$logs/asan:log_exe_name=1:check_initialization_order=1:suppressions=$supp/asan.supp"
+mkdir -p "$logs/1-headless" "$logs/2-x" "$logs/3-viewer"
+asan_options() { # <log folder>
+  echo "detect_leaks=1:log_path=$1/asan:log_exe_name=1:check_initialization_order=1:suppressions=$supp/asan.supp"
+}
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 # (With ASan in the process, GCC's UBSan ignores log_path and reports on stderr; halt_on_error
 # makes every report a failed exit, and the ctest logs are searched for reports below.)
@@ -87,7 +90,8 @@ if ! command -v xvfb-run >/dev/null; then
 fi
 # 1. Everything but the Qt viewer, DISPLAY unset.
 headless_failed=0
-env -u DISPLAY ctest --output-on-failure -j "$jobs" --timeout "$timeout" -LE viewer "$@" ||
+ASAN_OPTIONS=$(asan_options "$logs/1-headless") \
+  env -u DISPLAY ctest --output-on-failure -j "$jobs" --timeout "$timeout" -LE viewer "$@" ||
   headless_failed=1
 cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-headless.log"
 ran_headless=$(date +%s)
@@ -96,13 +100,15 @@ ran_headless=$(date +%s)
 needs_x=""
 if [ $headless_failed -ne 0 ]; then
   needs_x=$(sed 's/^[0-9]*://' "$temporary/LastTestsFailed.log" | tr '\n' ' ')
-  "${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout "$timeout" --rerun-failed ||
+  ASAN_OPTIONS=$(asan_options "$logs/2-x") \
+    "${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout "$timeout" --rerun-failed ||
     status=1
   cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-x.log"
 fi
 ran_x=$(date +%s)
 # 3. The Qt viewer's tests, under Xvfb.
-"${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout "$timeout" -L viewer "$@" || status=1
+ASAN_OPTIONS=$(asan_options "$logs/3-viewer") \
+  "${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout "$timeout" -L viewer "$@" || status=1
 cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-viewer.log" 2>/dev/null || true
 done_at=$(date +%s)
 
@@ -113,13 +119,30 @@ echo "sanitizer build: $((built - start)) s; tests without X: $((ran_headless - 
 if [ -n "$needs_x" ]; then
   echo "failed with DISPLAY unset, rerun under Xvfb: $needs_x"
 fi
-reports=$(find "$logs" -type f | sort)
+# A program that only knows X, started in pass 1 without a display, dies in Xlib on the null
+# Display* (e.g. SEGV in XSync from vtkXRenderWindowInteractor::Initialize). Such a report, from
+# pass 1 only, with frame #0 or #1 in Xlib or a vtkX* class, is listed but not counted: that test
+# failed there and ran again under Xvfb (pass 2), where any report counts.
+no_display=()
+reports=()
+while IFS= read -r r; do
+  [ -n "$r" ] || continue
+  if [[ $r == "$logs/1-headless/"* ]] && grep -q "ERROR: AddressSanitizer: SEGV" "$r" &&
+    grep -q -E "^ +#[01] 0x[0-9a-f]+ in (X[A-Z][A-Za-z]*|vtkX[A-Za-z]*::)" "$r"; then
+    no_display+=("$r")
+  else
+    reports+=("$r")
+  fi
+done < <(find "$logs" -type f | sort)
+for r in "${no_display[@]}"; do
+  echo "no X display (pass 1; the test ran again under Xvfb): $r: $(grep -m1 -E '^ +#[01] .* in (X|vtkX)' "$r")"
+done
 # Reports on stderr (UBSan; anything a runtime could not write to its log file).
 inline=$(grep -n -E "runtime error:|ERROR: (AddressSanitizer|LeakSanitizer)|Sanitizer: failed to read suppressions" \
   "$temporary"/LastTest-sanitize-*.log || true)
-if [ -n "$reports" ] || [ -n "$inline" ]; then
+if [ ${#reports[@]} -gt 0 ] || [ -n "$inline" ]; then
   echo "SANITIZER REPORTS:"
-  for r in $reports; do
+  for r in "${reports[@]}"; do
     echo "==== $r"
     cat "$r"
   done
