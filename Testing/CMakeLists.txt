@@ -86,9 +86,12 @@ set(medvis_run "${PROJECT_SOURCE_DIR}/Apps/medvis-render/Testing/run_medvis_rend
 set(medvis_example_out "${CMAKE_BINARY_DIR}/Testing/Temporary/examples")
 file(MAKE_DIRECTORY "${medvis_example_out}")
 set(medvis_example_py "${PROJECT_SOURCE_DIR}/Examples/Python")
-# medvis_example_test(<name> [RC n] [HEADLESS] [MATCH regex...] [CHECKS ...] COMMAND ...)
+# medvis_example_test(<name> [RC n] [HEADLESS | X11] [MATCH regex...] [CHECKS ...] COMMAND ...)
+# HEADLESS: DISPLAY set empty (the EGL window even where ctest runs with a display); X11: an X
+# window inside an Xvfb of the test's own (MEDVIS_WITH_X). Otherwise the suite's environment
+# (scripts/test.sh: DISPLAY unset, the EGL window).
 function(medvis_example_test name)
-  cmake_parse_arguments(arg "HEADLESS" "RC" "MATCH;CHECKS;COMMAND" ${ARGN})
+  cmake_parse_arguments(arg "HEADLESS;X11" "RC" "MATCH;CHECKS;COMMAND" ${ARGN})
   if(NOT DEFINED arg_RC)
     set(arg_RC 0)
   endif()
@@ -96,14 +99,18 @@ function(medvis_example_test name)
   foreach(m IN LISTS arg_MATCH)
     list(APPEND checks --match "${m}")
   endforeach()
-  add_test(NAME MedVis.Example.${name}
-    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_run}" ${checks} ${arg_CHECKS} -- ${arg_COMMAND})
+  set(with_x)
   set(env "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}")
   set(labels "example;image")
   if(arg_HEADLESS)
     list(APPEND env "DISPLAY=") # empty DISPLAY: the EGL window, no X server
     list(APPEND labels headless)
+  elseif(arg_X11)
+    set(with_x ${MEDVIS_WITH_X})
+    list(APPEND labels x11)
   endif()
+  add_test(NAME MedVis.Example.${name}
+    COMMAND ${with_x} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_run}" ${checks} ${arg_CHECKS} -- ${arg_COMMAND})
   set_tests_properties(MedVis.Example.${name} PROPERTIES TIMEOUT 300 LABELS "${labels}"
     ENVIRONMENT "${env}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endfunction()
@@ -139,8 +146,9 @@ foreach(lang IN ITEMS Cxx Python)
     MATCH "no readable DICOM series in .*Presets"
     CHECKS --absent "${o}-never.png"
     COMMAND ${dicom} "${PROJECT_SOURCE_DIR}/Presets" -o "${o}-never.png")
-  # The instrument inside the head: composite and isosurface.
-  medvis_example_test(${prefix}MeshInVolume
+  # The instrument inside the head: composite (in an X window; the Headless twin below through
+  # EGL, and the two pictures must be identical) and isosurface.
+  medvis_example_test(${prefix}MeshInVolume X11
     MATCH "wrote .* \\(composite, vtkXOpenGLRenderWindow\\)"
     CHECKS --compare "${o}-mesh.png" "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolume.png"
     COMMAND ${mesh} --phantom-size 96 --snapshot "${o}-mesh.png")
@@ -157,6 +165,16 @@ foreach(lang IN ITEMS Cxx Python)
     MATCH "unchanged" "wrote .* \\(vtkMedVisEGLRenderWindow\\)"
     CHECKS --compare "${o}-windowing-egl.png" "${MEDVIS_BASELINE_DIR}/ExampleWindowing.png"
     COMMAND ${windowing} --phantom-size 96 -o "${o}-windowing-egl.png")
+  set_tests_properties(MedVis.Example.${prefix}MeshInVolume PROPERTIES
+    FIXTURES_SETUP medvis_${lang}_mesh_x11)
+  set_tests_properties(MedVis.Example.${prefix}MeshInVolumeHeadless PROPERTIES
+    FIXTURES_SETUP medvis_${lang}_mesh_egl)
+  add_test(NAME MedVis.Example.${prefix}MeshInVolumeXEqualsEGL
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/compare_png.py"
+            "${o}-mesh.png" "${o}-mesh-egl.png" --max-rmse 0 --max-error 0)
+  set_tests_properties(MedVis.Example.${prefix}MeshInVolumeXEqualsEGL PROPERTIES
+    LABELS "example;x11;image" FIXTURES_REQUIRED "medvis_${lang}_mesh_x11;medvis_${lang}_mesh_egl"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}")
 endforeach()
 # Proof that these comparisons catch a wrong picture: the composite mesh scene against the
 # isosurface baseline must fail.
@@ -187,3 +205,98 @@ medvis_example_test(MeshInVolumeBadMesh RC 1 MATCH "not .stl, .ply or .obj"
           --snapshot "${medvis_example_out}/never.png")
 set_tests_properties(MedVis.Example.MeshInVolumeSTL MedVis.Example.PythonMeshInVolumeSTL
   PROPERTIES FIXTURES_REQUIRED medvis_example_stl)
+
+# ---- True geometry by default: a gantry-tilted and an unevenly spaced CT series of a ball,
+# written at test time into the build tree (MedVisMakeOddSeries, DCMTK, through the DICOM tests'
+# generator MedVisDICOMTestWriter.h), opened by medvis-render, the DICOM examples and the viewer.
+# Each picture is measured: the ball's silhouette must be round (principal axes ratio <= 1.03)
+# by default and visibly not (>= 1.10) with --raw-geometry. The camera looks from the patient's
+# side (azimuth 90), across the tilt's shear.
+find_package(DCMTK REQUIRED)
+add_executable(MedVisMakeOddSeries MedVisMakeOddSeries.cxx)
+target_link_libraries(MedVisMakeOddSeries PRIVATE
+  DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls VTK::CommonCore)
+target_include_directories(MedVisMakeOddSeries PRIVATE
+  "${PROJECT_SOURCE_DIR}/Modules/DICOMSeries/Testing/Cxx")
+add_test(NAME MedVis.OddSeries.Generate
+  COMMAND MedVisMakeOddSeries "${MEDVIS_ODD_SERIES_DIR}" --tilt 20)
+set_tests_properties(MedVis.OddSeries.Generate PROPERTIES LABELS "dicom;geometry"
+  FIXTURES_SETUP medvis_odd_series PASS_REGULAR_EXPRESSION "wrote tilted \\(20 deg\\)")
+
+set(medvis_round 1.0 1.03)
+set(medvis_not_round 1.10 100)
+foreach(lang IN ITEMS Cxx Python)
+  if(lang STREQUAL "Cxx")
+    set(prefix "")
+    set(dicom "$<TARGET_FILE:MedVisDICOMToPNG>")
+  else()
+    set(prefix "Python")
+    set(dicom "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/dicom_to_png.py")
+  endif()
+  set(o "${medvis_example_out}/${lang}")
+  medvis_example_test(${prefix}DICOMToPNGTilted HEADLESS
+    MATCH "^geometry: corrected gantry tilt of 20\\.0 deg \\(slices shifted in-plane by up to 28\\.4 mm, resampled to an orthogonal 96x96x40 grid of 1x1x2 mm\\)$"
+          "preset CT-Bone: wrote "
+    CHECKS --roundness "${o}-tilted.png" ${medvis_round}
+    COMMAND ${dicom} "${MEDVIS_ODD_SERIES_DIR}/tilted" --azimuth 90 --size 256 -o "${o}-tilted.png")
+  medvis_example_test(${prefix}DICOMToPNGTiltedRaw HEADLESS
+    MATCH "^geometry: raw slice stack \\(--raw-geometry\\): gantry tilt of 20\\.0 deg not corrected"
+    CHECKS --roundness "${o}-tilted-raw.png" ${medvis_not_round}
+    COMMAND ${dicom} "${MEDVIS_ODD_SERIES_DIR}/tilted" --azimuth 90 --size 256 --raw-geometry
+            -o "${o}-tilted-raw.png")
+  medvis_example_test(${prefix}DICOMToPNGUneven HEADLESS
+    MATCH "^geometry: resampled uneven slice spacing 1\\.0-2\\.5 mm to 1\\.0 mm \\(63 -> 81 slices\\)$"
+    CHECKS --roundness "${o}-uneven.png" ${medvis_round}
+    COMMAND ${dicom} "${MEDVIS_ODD_SERIES_DIR}/uneven" --azimuth 90 --size 256 -o "${o}-uneven.png")
+  medvis_example_test(${prefix}DICOMToPNGUnevenRaw HEADLESS
+    MATCH "^geometry: raw slice stack \\(--raw-geometry\\): uneven slice spacing 1\\.0-2\\.5 mm not resampled \\(raw stack at the mean 1\\.29 mm\\)$"
+    CHECKS --roundness "${o}-uneven-raw.png" ${medvis_not_round}
+    COMMAND ${dicom} "${MEDVIS_ODD_SERIES_DIR}/uneven" --azimuth 90 --size 256 --raw-geometry
+            -o "${o}-uneven-raw.png")
+  foreach(t IN ITEMS Tilted TiltedRaw Uneven UnevenRaw)
+    set_tests_properties(MedVis.Example.${prefix}DICOMToPNG${t} PROPERTIES
+      FIXTURES_REQUIRED medvis_odd_series LABELS "example;geometry;headless")
+  endforeach()
+endforeach()
+
+# ---- Soak test of the mapper (bench/soak.cxx, issue 12 part 6): one mapper, random changes every
+# frame, GL errors / garbage pixels / background outside the footprint / counters / resident memory
+# checked. The full 10,000-frame run is bench/soak.sh; ctest runs 300 frames headless (EGL), and
+# proves with injected faults that each kind of check can fail.
+add_executable(MedVisSoak "${PROJECT_SOURCE_DIR}/bench/soak.cxx")
+target_link_libraries(MedVisSoak PRIVATE
+  MedVis::VolumeRaycast MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::FiltersSources
+  VTK::CommonSystem VTK::opengl)
+vtk_module_autoinit(TARGETS MedVisSoak MODULES VTK::RenderingOpenGL2)
+# Warm-up: the first 50% of the frames (the mapper's 16 compiled shader variants and glibc's
+# arenas fill in the first 100-200 frames; the full run's 10% is 1000 frames).
+add_test(NAME MedVis.Soak
+  COMMAND MedVisSoak --frames 300 --seed 12 --warmup-fraction 0.5 --progress 100
+          --report "${CMAKE_BINARY_DIR}/Testing/Temporary/soak-300.md")
+set_tests_properties(MedVis.Soak PROPERTIES LABELS "soak;headless" TIMEOUT 400
+  ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "soak: passed")
+# The same checks on the window's own 8-bit framebuffer (no render pass).
+add_test(NAME MedVis.Soak.Plain
+  COMMAND MedVisSoak --frames 240 --seed 7 --warmup-fraction 0.5 --plain)
+set_tests_properties(MedVis.Soak.Plain PROPERTIES LABELS "soak;headless" TIMEOUT 300
+  ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "soak: passed")
+# Each check must be able to fail: a GL error during the frame (left for glGetError, or consumed
+# by a glGetError inside the frame: only KHR_debug sees it), a NaN inside the footprint, a wrong
+# colour outside it, a 1 MiB-per-frame leak after the warm-up (30 MiB over 30 frames). The first
+# four isolate their check from the memory one (--max-rss-growth-mb 1e6); each passes only if
+# violations of its kind, and no other, were found.
+foreach(inject IN ITEMS glerror consumed-glerror garbage background)
+  string(REPLACE "consumed-glerror" "glerror" kind "${inject}")
+  add_test(NAME MedVis.Soak.Detects.${inject}
+    COMMAND MedVisSoak --frames 30 --seed 3 --max-rss-growth-mb 1e6 --inject ${inject}
+            --expect-violation ${kind})
+endforeach()
+add_test(NAME MedVis.Soak.Detects.leak
+  COMMAND MedVisSoak --frames 60 --seed 3 --warmup-fraction 0.5 --inject leak
+          --expect-violation rss)
+set_tests_properties(MedVis.Soak.Detects.glerror MedVis.Soak.Detects.consumed-glerror
+  MedVis.Soak.Detects.garbage MedVis.Soak.Detects.background MedVis.Soak.Detects.leak PROPERTIES LABELS "soak;headless"
+  TIMEOUT 300 ENVIRONMENT "DISPLAY=" PASS_REGULAR_EXPRESSION "-> ok")
+
+# Fuzzing: the libFuzzer targets of bench/, built with clang and run for a fixed budget.
+add_subdirectory(Fuzz)

@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -256,6 +257,62 @@ void ReadFrameGroups(DcmItem* groups, double* position, bool& hasPosition, doubl
   }
 }
 
+// Removes the elements (or items) whose length field claims more bytes than the whole file: a
+// corrupted length. Values over 4 KiB are loaded on first use, and DCMTK then allocates the claimed
+// length (4 GiB for a 266-byte file: Testing/Data/fuzz/dicom-padding-length-4gb.dcm, found by
+// fuzzing). Returns what was removed ("" if nothing); `removable` is false when such an object sits
+// where it cannot be taken out (then nothing of the file may be read).
+std::string RemoveImpossibleLengths(DcmItem* root, Uint32 fileSize, bool& removable)
+{
+  std::vector<std::pair<DcmObject*, DcmObject*>> found; // (container, object)
+  DcmStack stack;
+  while (root->nextObject(stack, OFTrue).good())
+  {
+    DcmObject* object = stack.top();
+    // The length field as read from the file: getLength() would compute it, and for strings load
+    // the value first (the very allocation this prevents).
+    const Uint32 length = object->getLengthField();
+    if (length == DCM_UndefinedLength || length <= fileSize)
+    {
+      continue;
+    }
+    bool inside = false; // in an object already found: it goes with it
+    for (unsigned long i = 1; i < stack.card() && !inside; ++i)
+    {
+      for (const auto& f : found)
+      {
+        inside = inside || f.second == stack.elem(i);
+      }
+    }
+    if (!inside)
+    {
+      found.emplace_back(stack.card() > 1 ? stack.elem(1) : root, object);
+    }
+  }
+  std::string what;
+  for (const auto& f : found)
+  {
+    std::ostringstream text;
+    text << f.second->getTag() << " claims " << f.second->getLengthField() << " bytes";
+    what += (what.empty() ? "" : ", ") + text.str();
+    const DcmEVR container = f.first->ident();
+    if (f.first == root || container == EVR_item || container == EVR_dataset ||
+      container == EVR_metainfo)
+    {
+      delete static_cast<DcmItem*>(f.first)->remove(f.second);
+    }
+    else if (container == EVR_SQ && f.second->ident() == EVR_item)
+    {
+      delete static_cast<DcmSequenceOfItems*>(f.first)->remove(static_cast<DcmItem*>(f.second));
+    }
+    else
+    {
+      removable = false;
+    }
+  }
+  return what;
+}
+
 // Parses one file's header (pixel data is left on disk: values over 4 KiB are not loaded).
 FileHeader ReadHeader(const std::string& path)
 {
@@ -268,6 +325,29 @@ FileHeader ReadHeader(const std::string& path)
   DcmFileFormat file;
   OFCondition status = file.loadFile(path.c_str(), EXS_Unknown, EGL_noChange, 4096);
   DcmDataset* ds = file.getDataset();
+  std::string lengths; // corrupted length fields, removed before any value is read
+  {
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    const Uint32 fileSize = ec ? 0 : static_cast<Uint32>(std::min<std::uintmax_t>(bytes, 0xFFFFFFFEu));
+    bool removable = true;
+    for (DcmItem* root : { static_cast<DcmItem*>(file.getMetaInfo()), static_cast<DcmItem*>(ds) })
+    {
+      const std::string removed = root ? RemoveImpossibleLengths(root, fileSize, removable) : "";
+      lengths += (lengths.empty() || removed.empty() ? "" : ", ") + removed;
+    }
+    if (!lengths.empty())
+    {
+      lengths = "corrupted length fields (" + lengths + ", the file has " +
+        std::to_string(fileSize) + " bytes)";
+    }
+    if (!removable)
+    {
+      h.Kind = FileKind::Unreadable;
+      h.Problem = lengths;
+      return h;
+    }
+  }
   if (status.bad())
   {
     // A file cut short after its header (the common truncation) still says which series it
@@ -282,9 +362,15 @@ FileHeader ReadHeader(const std::string& path)
     else
     {
       h.Kind = FileKind::Unreadable;
-      h.Problem = std::string("DCMTK cannot parse it (") + status.text() + ")";
+      h.Problem = std::string("DCMTK cannot parse it (") + status.text() + ")" +
+        (lengths.empty() ? "" : ": " + lengths);
       return h;
     }
+  }
+  if (!lengths.empty())
+  {
+    // The file stays in its series as broken: reading the series fails and says why.
+    h.Broken += (h.Broken.empty() ? "" : "; ") + lengths;
   }
   h.TransferSyntax = Str(file.getMetaInfo(), DCM_TransferSyntaxUID);
   if (h.TransferSyntax.empty())
@@ -542,6 +628,27 @@ bool IsInteger(double v)
 }
 }
 
+namespace
+{
+// A length for messages: at least one decimal ("1.0", "2.5"), up to three ("0.625"); `bare`
+// drops a trailing ".0" ("1", "2.5"), for grid spacings.
+std::string FormatMillimetres(double value, bool bare = false)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.3f", value);
+  std::string s = text;
+  while (s.size() > 1 && s.back() == '0' && s[s.size() - 2] != '.')
+  {
+    s.pop_back();
+  }
+  if (bare && s.size() > 2 && s.compare(s.size() - 2, 2, ".0") == 0)
+  {
+    s.resize(s.size() - 2);
+  }
+  return s == "-0.0" ? "0.0" : s;
+}
+}
+
 struct vtkMedVisDICOMSeriesReader::Internals
 {
   std::vector<FileHeader> Headers;
@@ -561,6 +668,8 @@ struct vtkMedVisDICOMSeriesReader::Internals
   std::vector<double> OutputPositions;
   bool Resample = false;
   bool CorrectTilt = false;
+  // GetGeometrySummary(): what the geometry options changed (or would have changed).
+  std::string GeometrySummary;
   std::vector<double> Window[2];
   std::string Modality, Description, PatientPosition, Photometric, TransferSyntax;
 };
@@ -619,6 +728,9 @@ void vtkMedVisDICOMSeriesReader::ResetResults()
   this->UnevenSpacing = false;
   this->GantryTiltAngle = 0.0;
   this->GantryTiltDetected = false;
+  this->GantryTiltShift = 0.0;
+  this->MinimumSliceGap = 0.0;
+  this->MaximumSliceGap = 0.0;
   this->RescaleSlope = 1.0;
   this->RescaleIntercept = 0.0;
   this->RescaleVaries = false;
@@ -631,6 +743,11 @@ void vtkMedVisDICOMSeriesReader::ResetResults()
   this->SortedFileNames->Reset();
   this->Impl->Frames.clear();
   this->Impl->OutputPositions.clear();
+  // Set again by each measurement: a resampled read followed by one with the option off must
+  // not keep resampling (onto no slices at all).
+  this->Impl->Resample = false;
+  this->Impl->CorrectTilt = false;
+  this->Impl->GeometrySummary.clear();
   this->Impl->Window[0].clear();
   this->Impl->Window[1].clear();
   this->Impl->Modality.clear();
@@ -989,6 +1106,8 @@ bool vtkMedVisDICOMSeriesReader::SelectAndMeasure()
     {
       const double gap = impl.Frames[k].Projection - impl.Frames[k - 1].Projection;
       gaps.push_back(gap);
+      this->MinimumSliceGap = k == 1 ? gap : std::min(this->MinimumSliceGap, gap);
+      this->MaximumSliceGap = std::max(this->MaximumSliceGap, gap);
       this->SpacingMaxDeviation = std::max(this->SpacingMaxDeviation, std::abs(gap - spacing));
     }
     this->UnevenSpacing = this->SpacingMaxDeviation > tol;
@@ -1011,6 +1130,7 @@ bool vtkMedVisDICOMSeriesReader::SelectAndMeasure()
     double inPlane[3] = { last[0] - along * n[0], last[1] - along * n[1], last[2] - along * n[2] };
     this->GantryTiltAngle = vtkMath::DegreesFromRadians(std::atan2(vtkMath::Norm(inPlane), along));
     this->GantryTiltDetected = drift > tol;
+    this->GantryTiltShift = drift;
     if (this->GantryTiltDetected && !this->CorrectGantryTilt)
     {
       vtkWarningMacro(<< "series " << series.UID << ": gantry tilt of " << this->GantryTiltAngle
@@ -1065,6 +1185,52 @@ bool vtkMedVisDICOMSeriesReader::SelectAndMeasure()
   impl.Spacing[1] = first.PixelSpacing[0];
   impl.Spacing[2] = spacing;
   std::copy(f0.Position, f0.Position + 3, impl.Origin);
+
+  // One line for applications: what the geometry options changed, or would have changed.
+  {
+    std::string& summary = impl.GeometrySummary;
+    auto add = [&summary](const std::string& part) {
+      summary += (summary.empty() ? "" : "; ") + part;
+    };
+    const double meanGap = count > 1 ? (fn.Projection - f0.Projection) / (count - 1) : spacing;
+    const std::string gapRange = FormatMillimetres(this->MinimumSliceGap) + "-" +
+      FormatMillimetres(this->MaximumSliceGap) + " mm";
+    if (this->GantryTiltDetected)
+    {
+      char angle[32], shift[32];
+      std::snprintf(angle, sizeof(angle), "%.1f", this->GantryTiltAngle);
+      std::snprintf(shift, sizeof(shift), "%.1f", this->GantryTiltShift);
+      if (impl.CorrectTilt)
+      {
+        add(std::string("corrected gantry tilt of ") + angle +
+          " deg (slices shifted in-plane by up to " + shift +
+          " mm, resampled to an orthogonal " + std::to_string(impl.Dimensions[0]) + "x" +
+          std::to_string(impl.Dimensions[1]) + "x" + std::to_string(impl.Dimensions[2]) +
+          " grid of " + FormatMillimetres(impl.Spacing[0], true) + "x" +
+          FormatMillimetres(impl.Spacing[1], true) + "x" +
+          FormatMillimetres(impl.Spacing[2], true) + " mm)");
+      }
+      else
+      {
+        add(std::string("gantry tilt of ") + angle +
+          " deg not corrected (raw sheared stack, in-plane error up to " + shift + " mm)");
+      }
+    }
+    if (this->UnevenSpacing)
+    {
+      if (impl.Resample)
+      {
+        add("resampled uneven slice spacing " + gapRange + " to " + FormatMillimetres(spacing) +
+          " mm (" + std::to_string(count) + " -> " + std::to_string(impl.Dimensions[2]) +
+          " slices)");
+      }
+      else
+      {
+        add("uneven slice spacing " + gapRange + " not resampled (raw stack at the mean " +
+          FormatMillimetres(meanGap) + " mm)");
+      }
+    }
+  }
 
   this->PatientMatrix->Identity();
   for (int r = 0; r < 3; ++r)
@@ -1572,6 +1738,11 @@ int vtkMedVisDICOMSeriesReader::RequestData(
   return 1;
 }
 
+const char* vtkMedVisDICOMSeriesReader::GetGeometrySummary()
+{
+  return this->Impl->GeometrySummary.c_str();
+}
+
 int vtkMedVisDICOMSeriesReader::GetNumberOfSeries()
 {
   return static_cast<int>(this->Impl->Series.size());
@@ -1675,6 +1846,10 @@ void vtkMedVisDICOMSeriesReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
   os << indent << "SpacingMaxDeviation: " << this->SpacingMaxDeviation << "\n";
   os << indent << "GantryTiltAngle: " << this->GantryTiltAngle << "\n";
+  os << indent << "GantryTiltShift: " << this->GantryTiltShift << "\n";
+  os << indent << "MinimumSliceGap: " << this->MinimumSliceGap << "\n";
+  os << indent << "MaximumSliceGap: " << this->MaximumSliceGap << "\n";
+  os << indent << "GeometrySummary: " << this->Impl->GeometrySummary << "\n";
   os << indent << "Modality: " << this->Impl->Modality << "\n";
   os << indent << "RescaleSlope/Intercept: " << this->RescaleSlope << " / "
      << this->RescaleIntercept << (this->RescaleVaries ? " (varies)" : "") << "\n";

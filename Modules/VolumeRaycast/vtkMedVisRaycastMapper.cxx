@@ -5,6 +5,7 @@
 #include "vtkMedVisClipPlanes.h"
 #include "vtkMedVisGLResourceGuard.h"
 #include "vtkMedVisRayGeometry.h"
+#include "vtkMedVisRaycastProgram.h"
 #include "medvis_raycast_fs.h"
 #include "medvis_raycast_vs.h"
 
@@ -20,7 +21,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
@@ -55,6 +55,12 @@ constexpr int TableSize = 4096;
 
 // Entries of the gradient-opacity table (over |gradient| from 0 to the function's last node).
 constexpr int GradientOpacitySize = 1024;
+
+// Shader variants kept compiled at once: a program holds megabytes of driver memory (about 2.3 MiB
+// each with llvmpipe, measured by bench/soak), and the feature combinations number in the
+// thousands, so the least recently used variant beyond this count is released (and rebuilt if
+// it is needed again: a recompile, or a hit in the driver's own shader cache).
+constexpr size_t MaxCompiledVariants = 16;
 
 // Clip planes are stored in rows of this many texels (the shader's MEDVIS_PLANE_ROW): any
 // number of planes fits a 2D texture far below GL_MAX_TEXTURE_SIZE in either direction.
@@ -232,8 +238,25 @@ public:
   bool TimerPending = false;
   double InteractiveFactor = 1.0;
 
-  // One program per shader variant (see VariantDefines), built once each.
-  std::map<std::string, std::unique_ptr<vtkOpenGLQuadHelper>> Programs;
+  // One program per shader variant (see VariantDefines), at most MaxCompiledVariants of them,
+  // with the use count of their last frame (the least recently used one is released first).
+  std::map<std::string, std::unique_ptr<vtkMedVisRaycastProgram>> Programs;
+  std::map<std::string, vtkIdType> ProgramLastUse;
+  vtkIdType ProgramUses = 0;
+
+  // Frees a variant entirely: its GL program and vertex array, and its sources (the programs
+  // are ours, not the window's shader cache's, which would keep them until the window dies).
+  // The context must be current.
+  void ReleaseProgram(std::map<std::string, std::unique_ptr<vtkMedVisRaycastProgram>>::iterator it,
+    vtkWindow* window)
+  {
+    if (it->second)
+    {
+      it->second->ReleaseGraphicsResources(window);
+    }
+    this->ProgramLastUse.erase(it->first);
+    this->Programs.erase(it);
+  }
 
   // Errors that would otherwise repeat every frame are reported once per cause.
   std::string LastReportedProblem;
@@ -319,7 +342,10 @@ public:
     this->VolumeTexture = nullptr;
     this->TableTexture = nullptr;
     this->DepthTexture = nullptr;
-    this->Programs.clear();
+    while (!this->Programs.empty())
+    {
+      this->ReleaseProgram(this->Programs.begin(), window);
+    }
     this->UploadedScalars = nullptr;
     this->UploadedScalarsMTime = 0;
     this->UploadedInterpolation = -1;
@@ -606,7 +632,7 @@ int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
   for (const auto& program : this->Internals->Programs)
   {
     // A program and its vertex array object.
-    count += program.second && program.second->Program ? 2 : 0;
+    count += program.second && program.second->IsReady() ? 2 : 0;
   }
   return count;
 }
@@ -1473,16 +1499,35 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   const std::string key = defines.str();
   auto found = in.Programs.find(key);
-  vtkOpenGLQuadHelper* quad = nullptr;
+  if (found != in.Programs.end() && !found->second->IsReady())
+  {
+    // Released behind our back (e.g. the context was torn down): rebuilt below, with a vertex
+    // array bound to the new program.
+    in.ReleaseProgram(found, renWin);
+    found = in.Programs.end();
+  }
+  vtkMedVisRaycastProgram* quad = nullptr;
   if (found == in.Programs.end())
   {
+    while (in.Programs.size() >= MaxCompiledVariants)
+    {
+      auto oldest = in.Programs.begin();
+      for (auto it = in.Programs.begin(); it != in.Programs.end(); ++it)
+      {
+        if (in.ProgramLastUse[it->first] < in.ProgramLastUse[oldest->first])
+        {
+          oldest = it;
+        }
+      }
+      in.ReleaseProgram(oldest, renWin);
+    }
     std::string fs = medvis_raycast_fs;
     vtkShaderProgram::Substitute(fs, "//MEDVIS::Defines", key);
-    std::unique_ptr<vtkOpenGLQuadHelper> helper(
-      new vtkOpenGLQuadHelper(renWin, medvis_raycast_vs, fs.c_str(), ""));
+    std::unique_ptr<vtkMedVisRaycastProgram> helper(new vtkMedVisRaycastProgram);
     ++this->ShaderBuildCount;
-    if (!helper->Program || !helper->Program->GetCompiled())
+    if (!helper->Build(renWin, medvis_raycast_vs, fs))
     {
+      helper->ReleaseGraphicsResources(renWin);
       fail("The raycasting shader failed to compile or link (see the shader log above).");
       return;
     }
@@ -1492,9 +1537,10 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     quad = found->second.get();
-    renWin->GetShaderCache()->ReadyShaderProgram(quad->Program);
+    quad->Use(renWin);
   }
-  vtkShaderProgram* program = quad->Program;
+  in.ProgramLastUse[key] = ++in.ProgramUses;
+  vtkShaderProgram* program = quad->GetProgram();
   if (!program)
   {
     fail("The raycasting shader program is not available.");

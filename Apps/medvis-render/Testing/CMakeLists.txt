@@ -4,13 +4,17 @@
 set(render "$<TARGET_FILE:medvis-render>")
 set(wrapper "${CMAKE_CURRENT_SOURCE_DIR}/run_medvis_render.py")
 set(out "${CMAKE_BINARY_DIR}/Testing/Temporary/medvis-render")
-file(MAKE_DIRECTORY "${out}")
+# (x11-clean/: a folder only MedVis.Render.Phantom writes, so that its --clean-dir check sees no
+# other test's temporary files.)
+file(MAKE_DIRECTORY "${out}" "${out}/x11" "${out}/x11-clean")
 set(ct "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca")
 set(mr "${MEDVIS_DATA_DIR}/mr-brain-t1post-btp")
 
-# medvis_render_test(<name> [RC n] [MATCH regex...] [CHECKS wrapper-args...] ARGS medvis-render-args...)
+# medvis_render_test(<name> [X11] [RC n] [MATCH regex...] [CHECKS wrapper-args...] ARGS medvis-render-args...)
+# X11: in an X window, inside an Xvfb of the test's own (MEDVIS_WITH_X); otherwise the suite's
+# DISPLAY-less environment gives the EGL window.
 function(medvis_render_test name)
-  cmake_parse_arguments(arg "" "RC" "MATCH;CHECKS;ARGS" ${ARGN})
+  cmake_parse_arguments(arg "X11" "RC" "MATCH;CHECKS;ARGS" ${ARGN})
   if(NOT DEFINED arg_RC)
     set(arg_RC 0)
   endif()
@@ -18,20 +22,28 @@ function(medvis_render_test name)
   foreach(m IN LISTS arg_MATCH)
     list(APPEND checks --match "${m}")
   endforeach()
+  set(with_x)
+  set(labels render)
+  if(arg_X11)
+    set(with_x ${MEDVIS_WITH_X})
+    list(APPEND labels x11)
+  endif()
   add_test(NAME MedVis.Render.${name}
-    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${wrapper}" ${checks} ${arg_CHECKS} -- ${render} ${arg_ARGS})
-  set_tests_properties(MedVis.Render.${name} PROPERTIES TIMEOUT 300 LABELS "render"
+    COMMAND ${with_x} "${MEDVIS_PYTHON_EXECUTABLE}" "${wrapper}" ${checks} ${arg_CHECKS} -- ${render} ${arg_ARGS})
+  set_tests_properties(MedVis.Render.${name} PROPERTIES TIMEOUT 300 LABELS "${labels}"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
     SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endfunction()
 
-# ---- Images against baselines.
-medvis_render_test(Phantom
+# ---- Images against baselines. Phantom and PhantomCutAway render in an X window (their own
+# Xvfb), the *Headless twins through EGL; both match the baselines, and *XEqualsEGL require the
+# two pictures to be identical, pixel for pixel.
+medvis_render_test(Phantom X11
   MATCH "preset: CT-Bone, composite" "render window: vtkXOpenGLRenderWindow" "wrote .*render-phantom.png"
-  CHECKS --compare "${out}/render-phantom.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantom.png"
-         --clean-dir "${out}"
+  CHECKS --compare "${out}/x11-clean/render-phantom.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantom.png"
+         --clean-dir "${out}/x11-clean"
   ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3
-       -o "${out}/render-phantom.png")
+       -o "${out}/x11-clean/render-phantom.png")
 # Proof that the comparison catches a wrong picture: the default phantom against the cut-away one.
 medvis_render_test(WrongBaselineFails
   CHECKS --compare "${out}/render-phantom-wrong.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
@@ -39,12 +51,13 @@ medvis_render_test(WrongBaselineFails
   ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3 --quiet
        -o "${out}/render-phantom-wrong.png")
 # A named preset at another window, an octant cut away, a background colour.
-medvis_render_test(PhantomCutAway
+medvis_render_test(PhantomCutAway X11
+  MATCH "render window: vtkXOpenGLRenderWindow"
   MATCH "preset: Muscle and Bone, composite, window -350..950 \\(W 1300, L 300\\)"
-  CHECKS --compare "${out}/render-phantom-cutaway.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
+  CHECKS --compare "${out}/x11/render-phantom-cutaway.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
   ARGS --phantom-size 96 --size 200x200 --preset "muscle and bone" --azimuth 40 --elevation 25
        --clip 0,0,0,1,0,0 --clip 0,0,0,0,-1,0 --clip 0,0,0,0,0,1 --cut-away --zoom 1.3
-       --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/render-phantom-cutaway.png")
+       --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/x11/render-phantom-cutaway.png")
 # The same pictures with DISPLAY empty: the EGL window (no X server), the X run's baselines.
 medvis_render_test(PhantomHeadless
   MATCH "render window: vtkMedVisEGLRenderWindow" "wrote .*render-phantom-egl.png"
@@ -57,9 +70,23 @@ medvis_render_test(PhantomCutAwayHeadless
   ARGS --phantom-size 96 --size 200x200 --preset "muscle and bone" --azimuth 40 --elevation 25
        --clip 0,0,0,1,0,0 --clip 0,0,0,0,-1,0 --clip 0,0,0,0,0,1 --cut-away --zoom 1.3
        --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/render-phantom-cutaway-egl.png")
-foreach(t IN ITEMS PhantomHeadless PhantomCutAwayHeadless)
-  set_tests_properties(MedVis.Render.${t} PROPERTIES LABELS "render;headless"
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};DISPLAY=")
+foreach(t IN ITEMS Phantom PhantomCutAway)
+  set_tests_properties(MedVis.Render.${t} PROPERTIES FIXTURES_SETUP medvis_render_${t}_x11)
+  set_tests_properties(MedVis.Render.${t}Headless PROPERTIES LABELS "render;headless"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};DISPLAY="
+    FIXTURES_SETUP medvis_render_${t}_egl)
+  string(TOLOWER "${t}" file)
+  string(REPLACE "phantomcutaway" "phantom-cutaway" file "${file}")
+  set(x11_png "${out}/x11/render-${file}.png")
+  if(t STREQUAL "Phantom")
+    set(x11_png "${out}/x11-clean/render-${file}.png")
+  endif()
+  add_test(NAME MedVis.Render.${t}XEqualsEGL
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
+            "${x11_png}" "${out}/render-${file}-egl.png" --max-rmse 0 --max-error 0)
+  set_tests_properties(MedVis.Render.${t}XEqualsEGL PROPERTIES LABELS "render;x11;image"
+    FIXTURES_REQUIRED "medvis_render_${t}_x11;medvis_render_${t}_egl"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}")
 endforeach()
 medvis_render_test(CTBone
   MATCH "modality CT" "preset: CT-Bone, composite" "loading ct-wholebody-tcga-thca \\[.*\\]"
@@ -79,7 +106,7 @@ medvis_render_test(ListPresets
         "^CT-Cardiac " "^CT-MIP +CT +mip" "^MR-Default +MR " "^MR-Angio " "^Cardiac " "^GE "
         "^Grayscale " "^Muscle and Bone " "^NIH " "^Red Vessels " "^Stern "
   ARGS --list-presets)
-medvis_render_test(Help MATCH "^usage: medvis-render" "Exit codes:" ARGS --help)
+medvis_render_test(Help MATCH "^usage: medvis-render" "Exit codes:" "--raw-geometry +show a DICOM series" ARGS --help)
 medvis_render_test(Benchmark
   MATCH "^benchmark: 4 frames 64x64 mip CT-MIP: min [0-9]+\\.[0-9]+ ms, median [0-9]+\\.[0-9]+ ms, mean [0-9]+\\.[0-9]+ ms, max [0-9]+\\.[0-9]+ ms \\(first frame [0-9]+\\.[0-9]+ ms\\)$"
   CHECKS --absent "${CMAKE_CURRENT_BINARY_DIR}/medvis-render.png"
@@ -153,3 +180,108 @@ endforeach()
 medvis_render_test(ErrorCorruptFile RC 5 MATCH "error: could not read a volume from .*corrupt.mha"
   ARGS "${volumes}/corrupt.mha" --size 64x64 -o "${out}/never.png")
 set_tests_properties(MedVis.Render.ErrorCorruptFile PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+
+# ---- True geometry by default (Testing/MedVisMakeOddSeries writes the series of a ball, fixture
+# medvis_odd_series): the silhouette is measured (Testing/silhouette_roundness.py, principal axes
+# ratio), round by default, visibly not with --raw-geometry. Seen from the side (azimuth 90), across
+# the shear of the tilt. Through EGL (DISPLAY empty): no X server involved.
+set(odd "${MEDVIS_ODD_SERIES_DIR}")
+set(round 1.0 1.03)
+set(not_round 1.10 100)
+medvis_render_test(GeometryTilted
+  MATCH "^geometry: corrected gantry tilt of 20\\.0 deg \\(slices shifted in-plane by up to 28\\.4 mm, resampled to an orthogonal 96x96x40 grid of 1x1x2 mm\\)$"
+  CHECKS --roundness "${out}/geometry-tilted.png" ${round}
+  ARGS "${odd}/tilted" --azimuth 90 --size 256x256 -o "${out}/geometry-tilted.png")
+medvis_render_test(GeometryTiltedRaw
+  MATCH "^geometry: raw slice stack \\(--raw-geometry\\): gantry tilt of 20\\.0 deg not corrected \\(raw sheared stack, in-plane error up to 28\\.4 mm\\)$"
+  CHECKS --roundness "${out}/geometry-tilted-raw.png" ${not_round}
+  ARGS "${odd}/tilted" --azimuth 90 --size 256x256 --raw-geometry -o "${out}/geometry-tilted-raw.png")
+# The same tilt written as a tilted ImageOrientationPatient: the volume's direction matrix is
+# oblique, the ball must still be round.
+medvis_render_test(GeometryTiltedOblique
+  MATCH "^geometry: corrected gantry tilt of 20\\.0 deg"
+  CHECKS --roundness "${out}/geometry-tilted-oblique.png" ${round}
+  ARGS "${odd}/tilted-oblique" --azimuth 90 --size 256x256 -o "${out}/geometry-tilted-oblique.png")
+medvis_render_test(GeometryTiltedObliqueRaw
+  MATCH "^geometry: raw slice stack \\(--raw-geometry\\): gantry tilt of 20\\.0 deg not corrected"
+  CHECKS --roundness "${out}/geometry-tilted-oblique-raw.png" ${not_round}
+  ARGS "${odd}/tilted-oblique" --azimuth 90 --size 256x256 --raw-geometry
+       -o "${out}/geometry-tilted-oblique-raw.png")
+medvis_render_test(GeometryUneven
+  MATCH "^geometry: resampled uneven slice spacing 1\\.0-2\\.5 mm to 1\\.0 mm \\(63 -> 81 slices\\)$"
+        "input: uneven, 96x96x81 short"
+  CHECKS --roundness "${out}/geometry-uneven.png" ${round}
+  ARGS "${odd}/uneven" --azimuth 90 --size 256x256 -o "${out}/geometry-uneven.png")
+medvis_render_test(GeometryUnevenRaw
+  MATCH "^geometry: raw slice stack \\(--raw-geometry\\): uneven slice spacing 1\\.0-2\\.5 mm not resampled \\(raw stack at the mean 1\\.29 mm\\)$"
+        "input: uneven, 96x96x63 short"
+  CHECKS --roundness "${out}/geometry-uneven-raw.png" ${not_round}
+  ARGS "${odd}/uneven" --azimuth 90 --size 256x256 --raw-geometry -o "${out}/geometry-uneven-raw.png")
+# With --raw-geometry the "geometry:" line replaces the reader's warning (which names its C++
+# switches); by default no warning at all.
+medvis_render_test(GeometryRawNoReaderWarning
+  CHECKS --no-match "CorrectGantryTiltOn|warning"
+  ARGS "${odd}/tilted" --size 64x64 --raw-geometry -o "${out}/geometry-tilted-small.png")
+foreach(t IN ITEMS Tilted TiltedRaw TiltedOblique TiltedObliqueRaw Uneven UnevenRaw RawNoReaderWarning)
+  set_tests_properties(MedVis.Render.Geometry${t} PROPERTIES
+    FIXTURES_REQUIRED medvis_odd_series LABELS "render;geometry;headless"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};DISPLAY=")
+endforeach()
+
+# ---- Corrupted headers and truncated payloads, one of each per format (make_test_volumes.py):
+# exit code 5 and the reason, never a crash. Before vtkMedVisVolumeFileReader, bad-header.nhdr
+# crashed medvis-render (a printf pattern as data file) and truncated.mha and bad-header.vti were
+# rendered as if nothing was wrong.
+set(medvis_bad_files
+  "vti.BadHeader|bad-header.vti|no Piece whose Extent is the WholeExtent"
+  "mha.BadHeader|bad-header.mha|DimSize \"32 32\" \\(needs 3 numbers\\)"
+  "nhdr.BadHeader|bad-header.nhdr|a list or a pattern of files is not supported"
+  "vti.Truncated|truncated.vti|the compressed blocks need [0-9]+ bytes past the header but the data hold [0-9]+ bytes \\(truncated\\?\\)"
+  "mha.Truncated|truncated.mha|promises 65536 bytes of samples but the file after its header holds [0-9]+ bytes \\(truncated\\?\\)"
+  "nhdr.Truncated|truncated.nhdr|promises 65536 bytes of samples but the data file .*truncated.raw holds 1000 bytes \\(truncated\\?\\)")
+foreach(entry IN LISTS medvis_bad_files)
+  string(REPLACE "|" ";" entry "${entry}")
+  list(GET entry 0 name)
+  list(GET entry 1 file)
+  list(GET entry 2 reason)
+  medvis_render_test(File.${name} RC 5
+    MATCH "error: could not read a volume from .*${file}: .*${reason}"
+    CHECKS --absent "${out}/never.png"
+    ARGS "${volumes}/${file}" --size 64x64 -o "${out}/never.png")
+  set_tests_properties(MedVis.Render.File.${name} PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+endforeach()
+
+# ---- The fuzzers' findings (Testing/Data/fuzz/README.md): each crashed, hung, leaked or returned
+# garbage in VTK 9.1's reader (medvis-render before the guard: abort, SIGSEGV, an endless loop, a
+# rendered volume of uninitialized memory); now exit code 5 and the reason.
+set(medvis_fuzz_data "${PROJECT_SOURCE_DIR}/Testing/Data/fuzz")
+set(medvis_fuzz_cases
+  "mha-long-key-min.mha|header line 1 holds a control character"
+  "mha-long-key.mha|header line 1: \"K+\" is not a field name"
+  "mha-missing-data-file-min.mha|NDims \"1\" \\(needs 2 or 3\\)"
+  "mha-missing-data-file.mha|its data file .*no-such-file.raw does not exist"
+  "nrrd-ascii-attached.nrrd|ascii samples in the header's own file are not supported"
+  "nrrd-no-fields.nrrd|no sizes field"
+  "nrrd-unterminated-header.nrrd|the header's last line has no line end"
+  "vti-field-data-min.vti|a VTK XML file of type \\(none\\), not ImageData"
+  "vti-field-data-offset.vti|FieldData array 0 \"numbers\" \\(raw data at byte 983\\): no compressed blocks"
+  "vti-field-data-tuples.vti|FieldData array 0 \"f\": the header promises 900000000 values"
+  "vti-piece-extent-min.vti|a VTK XML file of type e, not ImageData"
+  "vti-piece-extent.vti|no Piece whose Extent is the WholeExtent")
+foreach(entry IN LISTS medvis_fuzz_cases)
+  string(REPLACE "|" ";" entry "${entry}")
+  list(GET entry 0 file)
+  list(GET entry 1 reason)
+  medvis_render_test(Fuzz.${file} RC 5
+    MATCH "error: could not read a volume from .*${file}: .*${reason}"
+    CHECKS --absent "${out}/never.png"
+    ARGS "${medvis_fuzz_data}/${file}" --size 64x64 -o "${out}/never.png")
+  # A regression that hangs must fail, not hold the suite.
+  set_tests_properties(MedVis.Render.Fuzz.${file} PROPERTIES TIMEOUT 60)
+endforeach()
+# The DICOM finding: a 266-byte file whose PixelPaddingValue claims 4 GiB (the reader asked DCMTK
+# for a 4 GiB buffer); alone in its folder it is no readable series.
+medvis_render_test(Fuzz.dicom RC 5
+  MATCH "error: no readable DICOM series in .*Testing/Data/fuzz/dicom"
+  CHECKS --absent "${out}/never.png"
+  ARGS "${medvis_fuzz_data}/dicom" --size 64x64 -o "${out}/never.png")

@@ -21,6 +21,8 @@ set(medvis_cxx_tests
   TestMedVisAnalyticPhantomSource.cxx
   TestMedVisReferenceSurfaces.cxx
   TestMedVisShadingParityVTK.cxx
+  TestMedVisBrickGrid.cxx
+  TestMedVisRaycastExtremes.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 target_include_directories(MedVisVolumeRaycastCxxTests PRIVATE
@@ -32,15 +34,29 @@ file(MAKE_DIRECTORY "${temporary}")
 # vtkTesting prints ERROR / "ERR|" lines for VTK errors; a test that did not expect one fails.
 set(medvis_fail_regex "ERR\\|;ERROR: In ;Failed Image Test")
 
-# medvis_scene_test(<name> <scene> [BASELINE <png name>] [WILL_FAIL] [NO_BASELINE])
+# medvis_scene_test(<name> <scene> [BASELINE <png name>] [RMSE <r> MAX <e>] [WILL_FAIL]
+#                   [NO_BASELINE] [NUMERIC_PROOF])
+# Besides vtkTesting's comparison (threshold 0.05, which lets 1-2% shader errors through), every
+# scene with a baseline is compared numerically with it: RMSE and largest channel error over the
+# footprint, in 8-bit steps, must stay within the bounds of MedVisImageBounds.cmake (set a little
+# above the measured error, bench/results/image-bounds.md), or RMSE / MAX when given.
+include("${CMAKE_CURRENT_SOURCE_DIR}/MedVisImageBounds.cmake")
 function(medvis_scene_test name scene)
-  cmake_parse_arguments(arg "WILL_FAIL;NO_BASELINE" "BASELINE" "" ${ARGN})
+  cmake_parse_arguments(arg "WILL_FAIL;NO_BASELINE;NUMERIC_PROOF" "BASELINE;RMSE;MAX" "" ${ARGN})
   if(NOT arg_BASELINE)
     set(arg_BASELINE "${name}")
   endif()
   set(valid -V "${MEDVIS_BASELINE_DIR}/${arg_BASELINE}.png")
   if(arg_NO_BASELINE)
     set(valid)
+  endif()
+  set(bounds)
+  if(NOT arg_NO_BASELINE)
+    if(NOT DEFINED arg_RMSE OR NOT DEFINED arg_MAX)
+      # The scene's own bounds (MedVisImageBounds.cmake); a scene without any is an error.
+      medvis_image_bounds(${name} arg_RMSE arg_MAX)
+    endif()
+    set(bounds -max-rmse ${arg_RMSE} -max-error ${arg_MAX})
   endif()
   # vtkTesting names its output after the baseline: a test borrowing another test's baseline
   # writes into a folder of its own so that it never overwrites that test's fresh image.
@@ -50,11 +66,15 @@ function(medvis_scene_test name scene)
     file(MAKE_DIRECTORY "${output}")
   endif()
   add_test(NAME MedVis.Image.${name}
-    COMMAND ${driver} TestMedVisRaycastScenes -scene ${scene} ${valid} -T "${output}")
+    COMMAND ${driver} TestMedVisRaycastScenes -scene ${scene} ${valid} ${bounds} -T "${output}")
   set_tests_properties(MedVis.Image.${name} PROPERTIES TIMEOUT 120 LABELS "image")
   if(arg_WILL_FAIL)
     # Proof tests: the comparison must run and must reject the image.
     set_tests_properties(MedVis.Image.${name} PROPERTIES WILL_FAIL TRUE)
+  elseif(arg_NUMERIC_PROOF)
+    # Proof test of the numeric comparison: it must reject the image, vtkTesting must accept it.
+    set_tests_properties(MedVis.Image.${name} PROPERTIES
+      PASS_REGULAR_EXPRESSION "beyond the numeric bounds" FAIL_REGULAR_EXPRESSION "Failed Image Test")
   else()
     set_tests_properties(MedVis.Image.${name} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
   endif()
@@ -81,6 +101,11 @@ medvis_scene_test(TestMedVisClipVolumeMatrix clip-volume-matrix)
 medvis_scene_test(TestMedVisClipMesh clip-mesh)
 # Surfaces (issue 7): shaded composite (headlight; two scene lights), gradient opacity,
 # isosurfaces (two values), an isosurface intersecting a mesh.
+# These five baselines predate the shading changes of ba013c1 (gradients one-sided at the faces,
+# n = -g, headlight along the rays, clamped colour): the pictures differ from them by an RMSE of
+# 2.9-12.1/255 (measured), well inside vtkTesting's 0.05 but far from tight. Their numeric
+# bounds are the measured error + 10% until the baselines are regenerated (then they can be
+# tightened like the others).
 medvis_scene_test(TestMedVisShaded shaded)
 medvis_scene_test(TestMedVisShadedLights shaded-lights)
 medvis_scene_test(TestMedVisGradientOpacity gradient-opacity)
@@ -98,21 +123,28 @@ medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.
 medvis_scene_test(TestMedVisVolumeMatrix volume-matrix BASELINE TestMedVisComposite)
 # A wrong baseline must fail, and so must a missing one (vtkTesting's NOT_RUN is not a pass).
-medvis_scene_test(TestMedVisWrongBaselineFails composite BASELINE TestMedVisMaximumIntensity WILL_FAIL)
+medvis_scene_test(TestMedVisWrongBaselineFails composite BASELINE TestMedVisMaximumIntensity WILL_FAIL RMSE 0.15 MAX 2)
 medvis_scene_test(TestMedVisMissingBaselineFails composite NO_BASELINE WILL_FAIL)
-medvis_scene_test(TestMedVisAbsentBaselineFileFails composite BASELINE DoesNotExist WILL_FAIL)
+medvis_scene_test(TestMedVisAbsentBaselineFileFails composite BASELINE DoesNotExist WILL_FAIL RMSE 0.15 MAX 2)
+# The numeric comparison catches what vtkTesting's threshold lets through: the composite scene
+# with the opacity unit distance 2% shorter (the opacity-correction exponent 2% too large) must
+# pass vtkTesting against the composite baseline and fail the numeric bounds.
+medvis_scene_test(TestMedVisNumericCatchesOpacity2pc composite-opacity-2pc
+  BASELINE TestMedVisComposite RMSE 0.15 MAX 2 NUMERIC_PROOF)
 
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisSurfacesReference
-    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
+    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
+    TestMedVisBrickGrid TestMedVisRaycastExtremes)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
 # These tests provoke errors on purpose and check them with observers; the rest must be clean.
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastClipping TestMedVisRaycastSkipping
-    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource)
+    TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
+    TestMedVisBrickGrid TestMedVisRaycastExtremes)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
@@ -138,6 +170,3 @@ add_test(NAME MedVis.ParityVTK
   COMMAND ${driver} TestMedVisParityVTK -data "${MEDVIS_DATA_DIR}" -T "${temporary}")
 set_tests_properties(MedVis.ParityVTK PROPERTIES TIMEOUT 400 LABELS "numeric"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
-# Two X windows in one process: the Xvfb connection flake PLATFORM.md describes was seen twice in
-# 30 parallel runs; running it alone keeps the X server quiet while it does.
-set_tests_properties(MedVis.TestMedVisRaycastLifetime PROPERTIES RUN_SERIAL TRUE)
