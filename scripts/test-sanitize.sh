@@ -9,10 +9,9 @@
 #   CMAKE_BUILD_PARALLEL_LEVEL, CTEST_PARALLEL_LEVEL  jobs (default: nproc).
 #   Other arguments go to ctest (e.g. -R Headless).
 #
-# Every test runs with DISPLAY unset (our EGL window), except the Qt viewer's (label `viewer`),
-# which need X: they run in a second pass under xvfb-run. Every sanitizer report, from any
+# Every test runs as in scripts/test.sh, with DISPLAY unset. Every sanitizer report, from any
 # process (also from programs that tests start and whose output they swallow, and from tests
-# that are expected to fail), is written to <build>/sanitizer-logs/<pass>/; one report fails the run.
+# that are expected to fail), is written to <build>/sanitizer-logs/; one report fails the run.
 # Suppressions for findings in VTK, Mesa, DCMTK, Python or Qt: Testing/sanitizers/*.supp.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -67,7 +66,6 @@ export MEDVIS_SANITIZER_PRELOAD
 MEDVIS_SANITIZER_PRELOAD="$(g++ -print-file-name=libasan.so) $(g++ -print-file-name=libubsan.so)"
 # The downstream-project test configures a fresh CMake project: these make it instrumented too.
 export CFLAGS="$flags" CXXFLAGS="$flags" LDFLAGS="$link"
-mkdir -p "$logs/1-headless" "$logs/2-x" "$logs/3-viewer"
 asan_options() { # <log folder>
   echo "detect_leaks=1:log_path=$1/asan:log_exe_name=1:check_initialization_order=1:suppressions=$supp/asan.supp"
 }
@@ -81,73 +79,28 @@ status=0
 jobs=${CTEST_PARALLEL_LEVEL:-$(nproc)}
 timeout=$((1500 * multiplier))
 temporary=Testing/Temporary
-rm -f "$temporary"/LastTest-sanitize-*.log
-xvfb=(xvfb-run -a -s '-noreset -screen 0 1280x1024x24')
-if ! command -v xvfb-run >/dev/null; then
-  echo "test-sanitize: xvfb-run missing: tests that need X cannot run" >&2
-  xvfb=(false)
-  status=1
-fi
-# 1. Everything but the Qt viewer, DISPLAY unset.
-headless_failed=0
-ASAN_OPTIONS=$(asan_options "$logs/1-headless") \
-  env -u DISPLAY ctest --output-on-failure -j "$jobs" --timeout "$timeout" -LE viewer "$@" ||
-  headless_failed=1
-cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-headless.log"
-ran_headless=$(date +%s)
-# 2. What failed without X, again under Xvfb: programs that only know the X window (still
-#    instrumented). They are listed as needing X; a test that fails here too fails the run.
-needs_x=""
-if [ $headless_failed -ne 0 ]; then
-  needs_x=$(sed 's/^[0-9]*://' "$temporary/LastTestsFailed.log" | tr '\n' ' ')
-  ASAN_OPTIONS=$(asan_options "$logs/2-x") \
-    "${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout "$timeout" --rerun-failed ||
-    status=1
-  cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-x.log"
-fi
-ran_x=$(date +%s)
-# 3. The Qt viewer's tests, under Xvfb.
-ASAN_OPTIONS=$(asan_options "$logs/3-viewer") \
-  "${xvfb[@]}" ctest --output-on-failure -j "$jobs" --timeout "$timeout" -L viewer "$@" || status=1
-cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize-viewer.log" 2>/dev/null || true
+rm -f "$temporary"/LastTest-sanitize.log
+# Like scripts/test.sh: every test with DISPLAY unset (the EGL window); the tests that need X
+# start an Xvfb of their own (Testing/run_with_xvfb.py).
+ASAN_OPTIONS=$(asan_options "$logs") env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY \
+  ctest --output-on-failure -j "$jobs" --timeout "$timeout" "$@" || status=1
+cp "$temporary/LastTest.log" "$temporary/LastTest-sanitize.log"
 done_at=$(date +%s)
 
 echo
-echo "sanitizer build: $((built - start)) s; tests without X: $((ran_headless - built)) s;" \
-  "failed ones again under Xvfb: $((ran_x - ran_headless)) s; viewer tests under Xvfb:" \
-  "$((done_at - ran_x)) s; timeouts x$multiplier"
-if [ -n "$needs_x" ]; then
-  echo "failed with DISPLAY unset, rerun under Xvfb: $needs_x"
-fi
-# A program that only knows X, started in pass 1 without a display, dies in Xlib on the null
-# Display* (e.g. SEGV in XSync from vtkXRenderWindowInteractor::Initialize). Such a report, from
-# pass 1 only, with frame #0 or #1 in Xlib or a vtkX* class, is listed but not counted: that test
-# failed there and ran again under Xvfb (pass 2), where any report counts.
-no_display=()
-reports=()
-while IFS= read -r r; do
-  [ -n "$r" ] || continue
-  if [[ $r == "$logs/1-headless/"* ]] && grep -q "ERROR: AddressSanitizer: SEGV" "$r" &&
-    grep -q -E "^ +#[01] 0x[0-9a-f]+ in (X[A-Z][A-Za-z]*|vtkX[A-Za-z]*::)" "$r"; then
-    no_display+=("$r")
-  else
-    reports+=("$r")
-  fi
-done < <(find "$logs" -type f | sort)
-for r in "${no_display[@]}"; do
-  echo "no X display (pass 1; the test ran again under Xvfb): $r: $(grep -m1 -E '^ +#[01] .* in (X|vtkX)' "$r")"
-done
+echo "sanitizer build: $((built - start)) s; tests: $((done_at - built)) s; timeouts x$multiplier"
+reports=$(find "$logs" -type f | sort)
 # Reports on stderr (UBSan; anything a runtime could not write to its log file).
 inline=$(grep -n -E "runtime error:|ERROR: (AddressSanitizer|LeakSanitizer)|Sanitizer: failed to read suppressions" \
-  "$temporary"/LastTest-sanitize-*.log || true)
-if [ ${#reports[@]} -gt 0 ] || [ -n "$inline" ]; then
+  "$temporary/LastTest-sanitize.log" || true)
+if [ -n "$reports" ] || [ -n "$inline" ]; then
   echo "SANITIZER REPORTS:"
-  for r in "${reports[@]}"; do
+  for r in $reports; do
     echo "==== $r"
     cat "$r"
   done
   if [ -n "$inline" ]; then
-    echo "==== in the test output ($temporary/LastTest-sanitize-*.log):"
+    echo "==== in the test output ($temporary/LastTest-sanitize.log):"
     echo "$inline"
   fi
   status=1
