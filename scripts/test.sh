@@ -5,6 +5,11 @@
 # docs/HEADLESS.md says why the suite no longer runs inside one xvfb-run.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+# --sanitize: ASan + UBSan in build-sanitize/ instead (scripts/test-sanitize.sh).
+if [ "${1:-}" = "--sanitize" ]; then
+  shift
+  exec "$here/scripts/test-sanitize.sh" "$@"
+fi
 "$here/scripts/install-deps.sh"
 "$here/scripts/build.sh"
 build=${MEDVIS_BUILD_DIR:-$here/build}
