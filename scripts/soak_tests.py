@@ -100,7 +100,7 @@ def write_report(out_dir, rows, per_test, timeouts, machine):
              "| run | started (UTC) | commit | busy | wall time | tests | failed | not run | failed tests |",
              "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
-        lines.append(f"| {r['run']} | {r['started']} | {r['commit']} | {'yes' if r['busy'] == '1' else 'no'} | "
+        lines.append(f"| {r['run']} | {r['started']} | {r['commit']} | {'yes' if str(r['busy']) == '1' else 'no'} | "
                      f"{float(r['wall_s']):.0f} s | {r['tests']} | {r['failed']} | {r['not_run']} | "
                      f"{r['failed_tests'] or '-'} |")
     failing = {name: v for name, v in per_test.items() if v["failed"]}
