@@ -21,7 +21,8 @@ import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-FIELDS = ["run", "started", "busy", "wall_s", "tests", "failed", "not_run", "failed_tests", "commit"]
+FIELDS = ["run", "started", "busy", "wall_s", "tests", "failed", "not_run", "skipped", "failed_tests",
+          "commit"]
 
 
 def busy_loop():
@@ -97,11 +98,13 @@ def write_report(out_dir, rows, per_test, timeouts, machine):
              "one CPU-bound process beside the suite. Nothing here is typed by hand.", "",
              f"**{len(rows)} runs, {len(clean)} clean, "
              f"{sum(int(r['failed']) + int(r['not_run']) for r in rows)} test failures in all.**", "",
-             "| run | started (UTC) | commit | busy | wall time | tests | failed | not run | failed tests |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "*skipped* are tests that exit with the skip code because an optional input is missing (the",
+             "real DICOM series under MEDVIS_DATA_DIR); they neither pass nor fail.", "",
+             "| run | started (UTC) | commit | busy | wall time | tests | failed | not run | skipped | failed tests |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         lines.append(f"| {r['run']} | {r['started']} | {r['commit']} | {'yes' if str(r['busy']) == '1' else 'no'} | "
-                     f"{float(r['wall_s']):.0f} s | {r['tests']} | {r['failed']} | {r['not_run']} | "
+                     f"{float(r['wall_s']):.0f} s | {r['tests']} | {r['failed']} | {r['not_run']} | {r.get('skipped', '?')} | "
                      f"{r['failed_tests'] or '-'} |")
     failing = {name: v for name, v in per_test.items() if v["failed"]}
     lines += ["", "## Failures per test", ""]
@@ -175,6 +178,7 @@ def main():
         cases = read_junit(junit) if os.path.isfile(junit) else []
         failed = [n for n, s, _ in cases if s == "failed"]
         not_run = [n for n, s, _ in cases if s == "notrun"]
+        skipped = [n for n, s, _ in cases if s == "skipped"]
         if result.returncode != 0 and not failed and not not_run:
             failed = ["(ctest exit %d)" % result.returncode]
         for name, status, seconds in cases:
@@ -187,7 +191,7 @@ def main():
             with open(os.path.join(junit_dir, f"run-{number}.log"), "w") as f:
                 f.write(result.stdout + result.stderr)
         rows.append({"run": number, "started": started, "busy": int(busy), "wall_s": f"{wall:.1f}",
-                     "tests": len(cases), "failed": len(failed), "not_run": len(not_run),
+                     "tests": len(cases), "failed": len(failed), "not_run": len(not_run), "skipped": len(skipped),
                      "failed_tests": " ".join(failed + not_run), "commit": commit})
         print(f"run {number}: {wall:.0f} s, {len(cases)} tests, {len(failed)} failed, "
               f"{len(not_run)} not run{' (busy)' if busy else ''} {' '.join(failed + not_run)}",
