@@ -47,6 +47,9 @@ set(MEDVIS_SKIP_RETURN_CODE 125)
 set(MEDVIS_WITH_X "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.py" --)
 # Odd CT series (gantry tilt, uneven spacing) written at test time by Testing/MedVisMakeOddSeries
 # (test fixture medvis_odd_series) for the applications' geometry tests.
+# The DICOM fuzz findings, written at test time by Testing/Fuzz/make_dicom_findings.py (fixture
+# medvis_dicom_findings): no DICOM file is committed.
+set(MEDVIS_DICOM_FINDINGS_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary/fuzz-dicom-findings")
 set(MEDVIS_ODD_SERIES_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary/odd-series")
 set(MEDVIS_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
   "Interpreter that can import Debian's vtk (the first python3 on PATH may not)")

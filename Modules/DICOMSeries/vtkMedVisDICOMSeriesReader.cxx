@@ -259,7 +259,7 @@ void ReadFrameGroups(DcmItem* groups, double* position, bool& hasPosition, doubl
 
 // Removes the elements (or items) whose length field claims more bytes than the whole file: a
 // corrupted length. Values over 4 KiB are loaded on first use, and DCMTK then allocates the claimed
-// length (4 GiB for a 266-byte file: Testing/Data/fuzz/dicom-padding-length-4gb.dcm, found by
+// length (4 GiB for a 266-byte file: padding-length-4gb.dcm of Testing/Fuzz/make_dicom_findings.py, found by
 // fuzzing). Returns what was removed ("" if nothing); `removable` is false when such an object sits
 // where it cannot be taken out (then nothing of the file may be read).
 std::string RemoveImpossibleLengths(DcmItem* root, Uint32 fileSize, bool& removable)

@@ -60,9 +60,17 @@ file(GLOB medvis_fuzz_findings CONFIGURE_DEPENDS
 add_test(NAME MedVis.Fuzz.Regression.Volume
   COMMAND ${medvis_fuzz_run} --fuzzer "${medvis_fuzz_build}/volume_fuzz"
           --work "${medvis_fuzz_work}/regression-volume" --format-byte --inputs ${medvis_fuzz_findings})
-file(GLOB medvis_fuzz_dicom_findings CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/Testing/Data/fuzz/dicom/*.dcm")
+add_test(NAME MedVis.Fuzz.DICOMFindings
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/make_dicom_findings.py"
+          "${MEDVIS_DICOM_FINDINGS_DIR}")
+set_tests_properties(MedVis.Fuzz.DICOMFindings PROPERTIES LABELS "fuzz;dicom"
+  FIXTURES_SETUP medvis_dicom_findings PASS_REGULAR_EXPRESSION "wrote string-length-4gb.dcm")
 add_test(NAME MedVis.Fuzz.Regression.DICOM
   COMMAND ${medvis_fuzz_run} --fuzzer "${medvis_fuzz_build}/dicom_fuzz"
-          --work "${medvis_fuzz_work}/regression-dicom" --inputs ${medvis_fuzz_dicom_findings})
+          --work "${medvis_fuzz_work}/regression-dicom"
+          --inputs "${MEDVIS_DICOM_FINDINGS_DIR}/padding-length-4gb.dcm"
+                   "${MEDVIS_DICOM_FINDINGS_DIR}/string-length-4gb.dcm")
 set_tests_properties(MedVis.Fuzz.Regression.Volume MedVis.Fuzz.Regression.DICOM PROPERTIES
   FIXTURES_REQUIRED medvis_fuzzers TIMEOUT 120 LABELS "fuzz")
+set_tests_properties(MedVis.Fuzz.Regression.DICOM PROPERTIES
+  FIXTURES_REQUIRED "medvis_fuzzers;medvis_dicom_findings")

@@ -282,6 +282,7 @@ endforeach()
 # The DICOM finding: a 266-byte file whose PixelPaddingValue claims 4 GiB (the reader asked DCMTK
 # for a 4 GiB buffer); alone in its folder it is no readable series.
 medvis_render_test(Fuzz.dicom RC 5
-  MATCH "error: no readable DICOM series in .*Testing/Data/fuzz/dicom"
+  MATCH "error: no readable DICOM series in .*fuzz-dicom-findings"
   CHECKS --absent "${out}/never.png"
-  ARGS "${medvis_fuzz_data}/dicom" --size 64x64 -o "${out}/never.png")
+  ARGS "${MEDVIS_DICOM_FINDINGS_DIR}" --size 64x64 -o "${out}/never.png")
+set_tests_properties(MedVis.Render.Fuzz.dicom PROPERTIES FIXTURES_REQUIRED medvis_dicom_findings)
