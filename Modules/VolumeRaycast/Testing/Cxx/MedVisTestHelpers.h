@@ -24,7 +24,12 @@
 #include "vtkWindowToImageFilter.h"
 #include "vtkPointData.h"
 
+#include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -49,6 +54,93 @@ inline int& Checks()
 {
   static int checks = 0;
   return checks;
+}
+
+// Old-versus-new image comparison (scripts/compare-builds.py). With MEDVIS_CAPTURE_DIR set, every
+// capture and every baseline comparison of this process also writes its RGB image there as a PPM,
+// named after the process's arguments (paths reduced to their file names, so two build trees give
+// the same names) and a sequence number. Unset, nothing is written and nothing is read back twice.
+inline std::string CaptureName()
+{
+  std::ifstream cmdline("/proc/self/cmdline", std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
+  std::string readable;
+  std::uint64_t hash = 1469598103934665603ull; // FNV-1a over the reduced arguments
+  size_t start = all.find('\0'); // skip argv[0]: the driver's path differs between trees
+  while (start != std::string::npos && start + 1 < all.size())
+  {
+    const size_t end = all.find('\0', start + 1);
+    std::string arg = all.substr(start + 1, end == std::string::npos ? end : end - start - 1);
+    const size_t slash = arg.find_last_of('/');
+    if (slash != std::string::npos)
+    {
+      arg = arg.substr(slash + 1);
+    }
+    for (char c : arg)
+    {
+      hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    }
+    hash = (hash ^ 0xffu) * 1099511628211ull;
+    if (readable.size() < 60)
+    {
+      for (char c : arg)
+      {
+        readable += (std::isalnum(static_cast<unsigned char>(c)) || c == '.') ? c : '_';
+      }
+      readable += '-';
+    }
+    start = end;
+  }
+  std::ostringstream name;
+  name << readable.substr(0, 60) << std::hex << hash;
+  return name.str();
+}
+
+inline void KeepCapture(vtkImageData* image)
+{
+  const char* dir = std::getenv("MEDVIS_CAPTURE_DIR");
+  if (!dir || !*dir || !image)
+  {
+    return;
+  }
+  static int sequence = 0;
+  static const std::string base = CaptureName();
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  if (!scalars || scalars->GetNumberOfComponents() < 3)
+  {
+    return;
+  }
+  std::ostringstream path;
+  path << dir << "/" << base << "-" << sequence++ << ".ppm";
+  std::ofstream out(path.str(), std::ios::binary);
+  out << "P6\n" << dims[0] << " " << dims[1] << "\n255\n";
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const double v = scalars->GetComponent(i, c);
+      out.put(static_cast<char>(static_cast<unsigned char>(v < 0 ? 0 : (v > 255 ? 255 : v))));
+    }
+  }
+}
+}
+
+namespace medvistest
+{
+// RGB pixels of the window's back buffer after a render.
+inline vtkSmartPointer<vtkImageData> CaptureWindow(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  vtkSmartPointer<vtkImageData> image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
 }
 }
 
@@ -87,6 +179,10 @@ inline int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* window, 
     return EXIT_FAILURE;
   }
   testing->SetRenderWindow(window);
+  if (std::getenv("MEDVIS_CAPTURE_DIR"))
+  {
+    KeepCapture(CaptureWindow(window));
+  }
   const int result = testing->RegressionTestAndCaptureOutput(threshold, std::cout);
   if (result != vtkTesting::PASSED)
   {
@@ -133,17 +229,11 @@ public:
   std::string LastWarning;
 };
 
-// RGB pixels of the window's back buffer after a render.
+// RGB pixels of the window's back buffer after a render (kept for scripts/compare-builds.py).
 inline vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
 {
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  vtkSmartPointer<vtkImageData> image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  vtkSmartPointer<vtkImageData> image = CaptureWindow(window);
+  KeepCapture(image);
   return image;
 }
 
