@@ -111,8 +111,8 @@ uniform vec2 in_averageRange; // AverageIPScalarRange in t units
 // plane re-uploads this small texture and never rebuilds the shader.
 uniform sampler2D in_planes;
 uniform int in_planeCount;
-#define MEDVIS_PLANE_ROW 1024 // a power of two: row and column by mask and shift, no division
-#define MEDVIS_PLANE_ROW_SHIFT 10
+// MEDVIS_PLANE_ROW (a power of two: row and column by mask and shift, no division) and
+// MEDVIS_PLANE_ROW_SHIFT come from the C++ definition (Private/vtkMedVisShaderSource.h).
 
 // Interval [a, b] of the ray parameter where every plane's side holds (the planes' convex
 // region), computed once per ray: the loops below then march only over visible segments, and

@@ -30,7 +30,8 @@ vtk_module_add_module(MedVis::VolumeRaycast
   CLASSES         ${classes}
   SOURCES         ${shader_sources} vtkMedVisRayGeometry.cxx vtkMedVisClassification.cxx
                   vtkMedVisBrickGrid.cxx vtkMedVisClipPlanes.cxx vtkMedVisShading.cxx
-                  vtkMedVisRaycastProgram.cxx
+                  vtkMedVisRaycastProgram.cxx Private/vtkMedVisShaderSource.cxx
   PRIVATE_HEADERS ${shader_headers} vtkMedVisRayGeometry.h vtkMedVisClassification.h
                   vtkMedVisBrickGrid.h vtkMedVisClipPlanes.h vtkMedVisShading.h
-                  vtkMedVisGLResourceGuard.h vtkMedVisRaycastProgram.h)
+                  vtkMedVisGLResourceGuard.h vtkMedVisRaycastProgram.h
+                  Private/vtkMedVisShaderSource.h)

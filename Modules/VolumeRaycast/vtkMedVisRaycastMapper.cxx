@@ -6,8 +6,7 @@
 #include "vtkMedVisGLResourceGuard.h"
 #include "vtkMedVisRayGeometry.h"
 #include "vtkMedVisRaycastProgram.h"
-#include "medvis_raycast_fs.h"
-#include "medvis_raycast_vs.h"
+#include "Private/vtkMedVisShaderSource.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -49,9 +48,10 @@ vtkStandardNewMacro(vtkMedVisRaycastMapper);
 
 namespace
 {
-// Width of the colour+opacity table. 4096 entries resolve a 1 HU step over a 4000 HU CT
-// function; linear filtering between entries makes the lookup piecewise linear.
-constexpr int TableSize = 4096;
+// Width of the colour+opacity table (Private/vtkMedVisShaderSource.h): 4096 entries resolve a
+// 1 HU step over a 4000 HU CT function; linear filtering between entries makes the lookup
+// piecewise linear.
+using medvis::raycast::TableSize;
 
 // Entries of the gradient-opacity table (over |gradient| from 0 to the function's last node).
 constexpr int GradientOpacitySize = 1024;
@@ -64,7 +64,7 @@ constexpr size_t MaxCompiledVariants = 16;
 
 // Clip planes are stored in rows of this many texels (the shader's MEDVIS_PLANE_ROW): any
 // number of planes fits a 2D texture far below GL_MAX_TEXTURE_SIZE in either direction.
-constexpr int PlaneRow = 1024;
+using medvis::raycast::PlaneRow;
 
 // How the 3D texture stores the scalars, and the exact way back to data values:
 // value = sample * Scale + Offset (sample as the shader reads it).
@@ -1521,11 +1521,10 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       }
       in.ReleaseProgram(oldest, renWin);
     }
-    std::string fs = medvis_raycast_fs;
-    vtkShaderProgram::Substitute(fs, "//MEDVIS::Defines", key);
+    const std::string fs = medvis::RaycastFragmentShader(key);
     std::unique_ptr<vtkMedVisRaycastProgram> helper(new vtkMedVisRaycastProgram);
     ++this->ShaderBuildCount;
-    if (!helper->Build(renWin, medvis_raycast_vs, fs))
+    if (!helper->Build(renWin, medvis::RaycastVertexShader(), fs))
     {
       helper->ReleaseGraphicsResources(renWin);
       fail("The raycasting shader failed to compile or link (see the shader log above).");

@@ -1,0 +1,31 @@
+// The raycaster's GLSL, assembled for one shader variant, and the constants C++ and GLSL share.
+//
+// What it does: returns the vertex shader and, for a variant's `#define` lines, the fragment
+// shader with every shared constant below injected as a define, so no number is typed in both
+// languages. What it does not: compile anything (vtkMedVisRaycastProgram does) or decide the
+// variant (the mapper does). Cost: string work once per new variant.
+#ifndef vtkMedVisShaderSource_h
+#define vtkMedVisShaderSource_h
+
+#include <string>
+
+namespace medvis
+{
+namespace raycast
+{
+// Entries of the colour/opacity table (and of the visibility prefix built from it).
+constexpr int TableSize = 4096;
+// Clip planes are stored in rows of this many texels (a power of two: the shader finds row and
+// column with a mask and a shift). Any plane count fits as long as rows fit the texture height.
+constexpr int PlaneRowShift = 10;
+constexpr int PlaneRow = 1 << PlaneRowShift;
+}
+
+// The vertex shader (a full-viewport quad).
+const char* RaycastVertexShader();
+
+// The fragment shader for one variant: `variantDefines` holds its `#define MEDVIS_...` lines.
+std::string RaycastFragmentShader(const std::string& variantDefines);
+}
+
+#endif
