@@ -2,7 +2,7 @@
 """Renders every image the test suite makes with two build trees and compares them pixel by pixel.
 
     scripts/compare-builds.py OLD_BUILD NEW_BUILD [--out DIR] [--report FILE] [-j N]
-                              [-E REGEX] [--max-diff 1] [--min-zero 0.999]
+                              [-E REGEX] [--max-diff 1] [--min-zero 0.999] [--reuse | --reuse-old]
 
 Used to show that a change which must not change what users see (a refactor) kept every image: the
 suite runs in each tree with MEDVIS_CAPTURE_DIR set, so every C++ test capture and baseline
@@ -114,12 +114,14 @@ def main():
     parser.add_argument("--max-diff", type=int, default=1)
     parser.add_argument("--min-zero", type=float, default=0.999)
     parser.add_argument("--reuse", action="store_true", help="compare the captures of an earlier run")
+    parser.add_argument("--reuse-old", action="store_true",
+                        help="take the old tree's captures from an earlier run in --out, run only the new")
     args = parser.parse_args()
 
     sides = {}
     for label, build in (("old", args.old), ("new", args.new)):
         dest = os.path.join(args.out, label)
-        if args.reuse:
+        if args.reuse or (args.reuse_old and label == "old"):
             sides[label] = (None, None, images(dest))
             continue
         rc, seconds = run_suite(os.path.abspath(build), dest, args.j, args.E)
