@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Renders every image the test suite makes with two build trees and compares them pixel by pixel.
 
     scripts/compare-builds.py OLD_BUILD NEW_BUILD [--out DIR] [--report FILE] [-j N]
@@ -21,7 +21,12 @@ import subprocess
 import sys
 import time
 
-from vtkmodules.vtkIOImage import vtkPNGReader
+try:
+    from vtkmodules.vtkIOImage import vtkPNGReader
+except ImportError:  # another python3 first in PATH (pyenv): VTK's module is Debian's
+    if sys.executable != "/usr/bin/python3" and os.path.exists("/usr/bin/python3"):
+        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
+    raise
 
 # Tests that render no comparable image or only add time (fuzzers, soaks, mutation, installs).
 DEFAULT_EXCLUDE = "Fuzz|Soak|Mutat|Install|Downstream|Sanitiz"
