@@ -75,6 +75,15 @@ vtk_module_scan(
   PROVIDES_MODULES  medvis_modules
   ENABLE_TESTS      ${medvis_enable_tests})
 
+# Test helpers shared by every module's C++ tests (Testing/Cxx): each test driver links this
+# target, so no module's tests reach into another module's folder for them.
+if(BUILD_TESTING)
+  add_library(medvis_test_helpers INTERFACE)
+  target_include_directories(medvis_test_helpers INTERFACE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+  # The numeric bounds of every image test (read by each module's tests that compare images).
+  set(MEDVIS_IMAGE_BOUNDS "${PROJECT_SOURCE_DIR}/Testing/Cxx/MedVisImageBounds.cmake")
+endif()
+
 set(MEDVIS_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MedVis")
 # Set before vtk_module_build: the module's Testing/ folder (read by it) points tests here.
 set(MEDVIS_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")

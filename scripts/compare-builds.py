@@ -6,7 +6,7 @@
 
 Used to show that a change which must not change what users see (a refactor) kept every image: the
 suite runs in each tree with MEDVIS_CAPTURE_DIR set, so every C++ test capture and baseline
-comparison writes its image (Modules/VolumeRaycast/Testing/Cxx/MedVisTestHelpers.h); the PNGs the
+comparison writes its image (Testing/Cxx/MedVisTestHelpers.h); the PNGs the
 applications and examples write under Testing/Temporary are collected too. Each image of one tree
 is compared with the same-named image of the other: a pixel's difference is its largest channel
 difference in 8-bit steps. The run fails (exit 1) when an image exists on one side only, when any

@@ -11,9 +11,9 @@ set(medvis_dicom_tests
 vtk_test_cxx_executable(MedVisDICOMSeriesCxxTests medvis_dicom_tests RENDERING_FACTORY)
 find_package(DCMTK REQUIRED)
 target_link_libraries(MedVisDICOMSeriesCxxTests PRIVATE DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
-# MedVisTestHelpers.h (image comparison that cannot pass silently, error observer).
-target_include_directories(MedVisDICOMSeriesCxxTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Modules/VolumeRaycast/Testing/Cxx")
+# The shared test helpers (Testing/Cxx: image comparison that cannot pass silently, error
+# observer, the 2D transfer function).
+target_link_libraries(MedVisDICOMSeriesCxxTests PRIVATE medvis_test_helpers)
 
 set(driver "$<TARGET_FILE:MedVisDICOMSeriesCxxTests>")
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")

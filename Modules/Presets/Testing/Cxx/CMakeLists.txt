@@ -4,9 +4,8 @@ set(medvis_preset_tests
   TestMedVisPresetWindowing.cxx
   )
 vtk_test_cxx_executable(MedVisPresetsCxxTests medvis_preset_tests RENDERING_FACTORY)
-# MedVisTestHelpers.h (error observer, captures, the head framing).
-target_include_directories(MedVisPresetsCxxTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Modules/VolumeRaycast/Testing/Cxx")
+# The shared test helpers (Testing/Cxx: error observer, captures, the head framing).
+target_link_libraries(MedVisPresetsCxxTests PRIVATE medvis_test_helpers)
 
 set(driver "$<TARGET_FILE:MedVisPresetsCxxTests>")
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")

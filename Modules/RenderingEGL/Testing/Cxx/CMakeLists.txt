@@ -6,9 +6,9 @@ set(medvis_egl_tests
   TestMedVisEGLRenderWindow.cxx
   )
 vtk_test_cxx_executable(MedVisRenderingEGLCxxTests medvis_egl_tests RENDERING_FACTORY)
-# MedVisTestHelpers.h (image comparison that cannot pass silently, error observer, captures).
-target_include_directories(MedVisRenderingEGLCxxTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Modules/VolumeRaycast/Testing/Cxx")
+# The shared test helpers (Testing/Cxx: image comparison that cannot pass silently, error
+# observer, captures).
+target_link_libraries(MedVisRenderingEGLCxxTests PRIVATE medvis_test_helpers)
 
 set(driver "$<TARGET_FILE:MedVisRenderingEGLCxxTests>")
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -54,7 +54,7 @@ endforeach()
 # against the SAME baselines, threshold and numeric bounds (the scene driver of
 # MedVis::VolumeRaycast; it requires the bounds with a baseline).
 set(scene_driver "$<TARGET_FILE:MedVisVolumeRaycastCxxTests>")
-include("${PROJECT_SOURCE_DIR}/Modules/VolumeRaycast/Testing/Cxx/MedVisImageBounds.cmake")
+include("${MEDVIS_IMAGE_BOUNDS}")
 file(MAKE_DIRECTORY "${temporary}/x11")
 foreach(pair IN ITEMS
     "composite|TestMedVisComposite" "mip|TestMedVisMaximumIntensity"

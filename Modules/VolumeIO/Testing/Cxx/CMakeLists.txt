@@ -4,6 +4,7 @@ set(medvis_volumeio_tests
   TestMedVisVolumeFileReader.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeIOCxxTests medvis_volumeio_tests)
+target_link_libraries(MedVisVolumeIOCxxTests PRIVATE medvis_test_helpers)
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${temporary}")
 add_test(NAME MedVis.VolumeIO.Reader

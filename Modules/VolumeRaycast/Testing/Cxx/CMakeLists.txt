@@ -25,8 +25,10 @@ set(medvis_cxx_tests
   TestMedVisRaycastExtremes.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
+# The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
 target_include_directories(MedVisVolumeRaycastCxxTests PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}/../.." "${CMAKE_CURRENT_BINARY_DIR}/../..")
+target_link_libraries(MedVisVolumeRaycastCxxTests PRIVATE medvis_test_helpers)
 
 set(driver "$<TARGET_FILE:MedVisVolumeRaycastCxxTests>")
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -38,9 +40,9 @@ set(medvis_fail_regex "ERR\\|;ERROR: In ;Failed Image Test")
 #                   [NO_BASELINE] [NUMERIC_PROOF])
 # Besides vtkTesting's comparison (threshold 0.05, which lets 1-2% shader errors through), every
 # scene with a baseline is compared numerically with it: RMSE and largest channel error over the
-# footprint, in 8-bit steps, must stay within the bounds of MedVisImageBounds.cmake (set a little
+# footprint, in 8-bit steps, must stay within the bounds of Testing/Cxx/MedVisImageBounds.cmake (a little
 # above the measured error, bench/results/image-bounds.md), or RMSE / MAX when given.
-include("${CMAKE_CURRENT_SOURCE_DIR}/MedVisImageBounds.cmake")
+include("${MEDVIS_IMAGE_BOUNDS}")
 function(medvis_scene_test name scene)
   cmake_parse_arguments(arg "WILL_FAIL;NO_BASELINE;NUMERIC_PROOF" "BASELINE;RMSE;MAX" "" ${ARGN})
   if(NOT arg_BASELINE)
