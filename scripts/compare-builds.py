@@ -2,7 +2,8 @@
 """Renders every image the test suite makes with two build trees and compares them pixel by pixel.
 
     scripts/compare-builds.py OLD_BUILD NEW_BUILD [--out DIR] [--report FILE] [-j N]
-                              [-E REGEX] [--max-diff 1] [--min-zero 0.999] [--reuse | --reuse-old]
+                              [-E REGEX] [--ignore REGEX] [--max-diff 1] [--min-zero 0.999]
+                              [--reuse | --reuse-old]
 
 Used to show that a change which must not change what users see (a refactor) kept every image: the
 suite runs in each tree with MEDVIS_CAPTURE_DIR set, so every C++ test capture and baseline
@@ -16,20 +17,20 @@ ctest's business; both trees' ctest exit codes are reported.
 """
 import argparse
 import os
+import re
 import shutil
 import subprocess
 import sys
 import time
 
-try:
-    from vtkmodules.vtkIOImage import vtkPNGReader
-except ImportError:  # another python3 first in PATH (pyenv): VTK's module is Debian's
-    if sys.executable != "/usr/bin/python3" and os.path.exists("/usr/bin/python3"):
-        os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-    raise
+import struct
+import zlib
 
 # Tests that render no comparable image or only add time (fuzzers, soaks, mutation, installs).
 DEFAULT_EXCLUDE = "Fuzz|Soak|Mutat|Install|Downstream|Sanitiz"
+# Images that differ between two runs of the SAME build: the viewer's whole-window screenshots
+# show the measured frame time in the status bar. Listed in the report, never compared.
+DEFAULT_IGNORE = r"viewer-window\.png$"
 
 
 def run_suite(build, dest, jobs, exclude):
@@ -69,27 +70,78 @@ def images(dest):
     return found
 
 
+def decode_png(data):
+    """(width, height, channels, bytes) of an 8-bit, non-interlaced PNG; ValueError otherwise.
+
+    Plain Python (no VTK, no numpy): only images whose files differ are decoded."""
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError("not a PNG")
+    pos, idat, header = 8, [], None
+    while pos + 8 <= len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if len(body) != length:
+            raise ValueError("truncated chunk")
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat.append(body)
+        elif kind == b"IEND":
+            break
+        pos += 12 + length
+    if not header or not idat:
+        raise ValueError("no image header or data")
+    width, height, depth, colour, _, _, interlace = header
+    channels = {0: 1, 2: 3, 4: 2, 6: 4}.get(colour)
+    if depth != 8 or interlace or channels is None:
+        raise ValueError(f"unsupported PNG (depth {depth}, colour type {colour}, interlace {interlace})")
+    raw = zlib.decompress(b"".join(idat))
+    stride = width * channels
+    out = bytearray(stride * height)
+    previous = bytearray(stride)
+    for y in range(height):
+        kind = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            left = line[i - channels] if i >= channels else 0
+            up = previous[i]
+            if kind == 1:
+                line[i] = (line[i] + left) & 255
+            elif kind == 2:
+                line[i] = (line[i] + up) & 255
+            elif kind == 3:
+                line[i] = (line[i] + ((left + up) >> 1)) & 255
+            elif kind == 4:
+                corner = previous[i - channels] if i >= channels else 0
+                p = left + up - corner
+                pa, pb, pc = abs(p - left), abs(p - up), abs(p - corner)
+                line[i] = (line[i] + (left if pa <= pb and pa <= pc else up if pb <= pc else corner)) & 255
+        out[y * stride:(y + 1) * stride] = line
+        previous = line
+    return width, height, channels, bytes(out)
+
+
 def load(path):
     """(width, height, channels, bytes) of a PPM (P6) or PNG."""
+    with open(path, "rb") as f:
+        data = f.read()
     if path.endswith(".ppm"):
-        with open(path, "rb") as f:
-            data = f.read()
         parts = data.split(b"\n", 3)
         width, height = (int(v) for v in parts[1].split())
         return width, height, 3, parts[3]
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    scalars = image.GetPointData().GetScalars()
-    return width, height, scalars.GetNumberOfComponents(), bytes(memoryview(scalars))
+    return decode_png(data)
 
 
 def compare(a_path, b_path):
     """(pixels, identical, histogram {diff: count}, bounding box of differing pixels) or an error."""
-    wa, ha, ca, da = load(a_path)
-    wb, hb, cb, db = load(b_path)
+    with open(a_path, "rb") as fa, open(b_path, "rb") as fb:
+        if fa.read() == fb.read():  # the same file: the same image (also for a test's non-images)
+            return "same", None
+    try:
+        wa, ha, ca, da = load(a_path)
+        wb, hb, cb, db = load(b_path)
+    except (ValueError, zlib.error) as error:
+        return None, f"files differ and cannot be compared as images ({error})"
     if (wa, ha, ca) != (wb, hb, cb):
         return None, f"size {wa}x{ha}x{ca} against {wb}x{hb}x{cb}"
     pixels = wa * ha
@@ -116,6 +168,8 @@ def main():
     parser.add_argument("--report", default=None, help="markdown report to write")
     parser.add_argument("-j", type=int, default=os.cpu_count() or 2)
     parser.add_argument("-E", default=DEFAULT_EXCLUDE, help="ctest exclusion regex")
+    parser.add_argument("--ignore", default=DEFAULT_IGNORE,
+                        help="regex of image names not compared (they vary from run to run)")
     parser.add_argument("--max-diff", type=int, default=1)
     parser.add_argument("--min-zero", type=float, default=0.999)
     parser.add_argument("--reuse", action="store_true", help="compare the captures of an earlier run")
@@ -138,7 +192,11 @@ def main():
     rows = []
     total = identical_total = 0
     worst_total = 0
+    ignored = []
     for name in sorted(set(old) | set(new)):
+        if args.ignore and re.search(args.ignore, name):
+            ignored.append(name)
+            continue
         if name not in old or name not in new:
             problems.append(f"`{name}` exists only in the {'new' if name in new else 'old'} tree")
             continue
@@ -146,13 +204,22 @@ def main():
         if error:
             problems.append(f"`{name}`: {error}")
             continue
+        if result == "same":
+            try:
+                width, height, _, _ = load(old[name])
+            except (ValueError, zlib.error):  # a test's deliberately broken input: not an image
+                continue
+            result = (width * height, width * height, {}, None)
         pixels, identical, histogram, box = result
         total += pixels
         identical_total += identical
         worst = max(histogram) if histogram else 0
         worst_total = max(worst_total, worst)
         if histogram:
-            spread = ", ".join(f"{count} px at {diff}/255" for diff, count in sorted(histogram.items()))
+            items = sorted(histogram.items())
+            spread = ", ".join(f"{count} px at {diff}/255" for diff, count in items[:4])
+            if len(items) > 4:
+                spread += f", ... up to {items[-1][0]}/255"
             rows.append(f"| `{name}` | {pixels} | {pixels - identical} | {spread} | "
                         f"x {box[0]}-{box[2]}, y {box[1]}-{box[3]} |")
         if worst > args.max_diff:
@@ -165,10 +232,14 @@ def main():
 
     lines = ["# Old against new build: every test image", "",
              f"Made by `scripts/compare-builds.py {args.old} {args.new}`.", "",
-             f"- images compared: {len(set(old) & set(new))} (old tree {len(old)}, new tree {len(new)})",
+             f"- images compared: {len((set(old) & set(new)) - set(ignored))} "
+             f"(old tree {len(old)}, new tree {len(new)})",
              f"- pixels compared: {total}, identical: {identical_total} ({100 * zero_fraction:.4f}%)",
              f"- largest difference: {worst_total}/255 (bound {args.max_diff}/255, "
              f"at least {100 * args.min_zero:.1f}% identical)"]
+    if ignored:
+        lines.append(f"- not compared (they vary between two runs of one build): "
+                     + ", ".join(f"`{n}`" for n in ignored))
     for label in ("old", "new"):
         rc, seconds, _ = sides[label]
         if rc is not None:
@@ -177,7 +248,7 @@ def main():
     if rows:
         lines += ["| image | pixels | differing | differences | where |", "|---|---|---|---|---|"] + rows
     else:
-        lines.append("Every image is identical to the byte.")
+        lines.append("Every compared image is identical, pixel for pixel.")
     lines.append("")
     lines.append("Verdict: " + ("PASS" if not problems else "FAIL"))
     lines += [f"- {p}" for p in problems]
