@@ -35,16 +35,26 @@ if(MEDVIS_HAVE_LIBFUZZER)
   # that libFuzzer sees coverage inside them and ASan/UBSan check them. VTK and DCMTK are not
   # instrumented: their crashes (SEGV, aborts) and leaks still show, their coverage does not.
   find_package(VTK REQUIRED COMPONENTS CommonExecutionModel CommonMath IOXML IOXMLParser vtksys)
+  # Further arguments after the module: more sources of that module (the reader's private steps).
   function(medvis_fuzz_target name source module)
     get_target_property(includes ${module} INTERFACE_INCLUDE_DIRECTORIES)
-    add_executable(${name} ${name}.cxx "${CMAKE_CURRENT_SOURCE_DIR}/../${source}")
-    target_include_directories(${name} PRIVATE ${includes})
+    get_filename_component(folder "${CMAKE_CURRENT_SOURCE_DIR}/../${source}" DIRECTORY)
+    set(sources "${CMAKE_CURRENT_SOURCE_DIR}/../${source}")
+    foreach(extra IN LISTS ARGN)
+      list(APPEND sources "${CMAKE_CURRENT_SOURCE_DIR}/../${extra}")
+    endforeach()
+    add_executable(${name} ${name}.cxx ${sources})
+    target_include_directories(${name} PRIVATE ${includes} "${folder}")
     # -O1 -g: the usual fuzzing build (fast to compile, readable stacks); it overrides -O3.
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   endfunction()
+  set(dicom_steps)
+  foreach(step IN ITEMS OutputType PixelDecoder Scanner SliceGeometry StackCorrection)
+    list(APPEND dicom_steps Modules/DICOMSeries/Private/vtkMedVisDICOM${step}.cxx)
+  endforeach()
   medvis_fuzz_target(dicom_fuzz Modules/DICOMSeries/vtkMedVisDICOMSeriesReader.cxx
-    MedVis::DICOMSeries)
+    MedVis::DICOMSeries ${dicom_steps})
   target_link_libraries(dicom_fuzz PRIVATE VTK::CommonExecutionModel VTK::CommonDataModel
     VTK::CommonMath DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
   medvis_fuzz_target(volume_fuzz Modules/VolumeIO/vtkMedVisVolumeFileReader.cxx

@@ -48,9 +48,12 @@
 
 #include "vtkImageAlgorithm.h"
 #include "vtkMedVisDICOMSeriesModule.h" // For export macro
+#include "vtkSmartPointer.h"            // For the private steps' arrays
 
 #include <memory> // For std::unique_ptr
 
+class vtkDataArray;
+class vtkImageData;
 class vtkMatrix4x4;
 class vtkStringArray;
 
@@ -242,10 +245,21 @@ private:
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
+  // The steps of RequestInformation (each reports its own errors and warnings). The work is done
+  // by the classes of Private/ (scanner, slice geometry, pixel decoder, output type, stack
+  // correction); these methods feed them the reader's options and publish their results.
   // Scans the files again only when the file list or the folder changed.
   bool ScanIfNeeded();
-  bool SelectAndMeasure();
+  bool SelectSeries();
+  bool CollectFrames();
+  bool MeasureGeometry();
+  void PublishSeries();
+  void SetOutputInformation(vtkInformation* outInfo);
   void ResetResults();
+  // The steps of RequestData.
+  bool DecodeSeries(unsigned short* buffer);
+  vtkSmartPointer<vtkDataArray> CorrectGeometry(vtkDataArray* scalars);
+  void AddFieldData(vtkImageData* output);
 };
 
 #endif
