@@ -7,13 +7,20 @@ set(medvis_dicom_tests
   TestMedVisDICOMSeriesRealData.cxx
   TestMedVisDICOMSeriesRender.cxx
   TestMedVisDICOMSurfaceScenes.cxx
+  TestMedVisDICOMSliceGeometry.cxx
+  TestMedVisDICOMScanner.cxx
+  TestMedVisDICOMPixelDecoder.cxx
+  TestMedVisDICOMOutputType.cxx
+  TestMedVisDICOMResample.cxx
   )
 vtk_test_cxx_executable(MedVisDICOMSeriesCxxTests medvis_dicom_tests RENDERING_FACTORY)
 find_package(DCMTK REQUIRED)
 target_link_libraries(MedVisDICOMSeriesCxxTests PRIVATE DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
-# MedVisTestHelpers.h (image comparison that cannot pass silently, error observer).
+# MedVisTestHelpers.h (image comparison that cannot pass silently, error observer); the
+# reader's private steps ("Private/vtkMedVisDICOM*.h"), which the step tests call directly.
 target_include_directories(MedVisDICOMSeriesCxxTests PRIVATE
-  "${PROJECT_SOURCE_DIR}/Modules/VolumeRaycast/Testing/Cxx")
+  "${PROJECT_SOURCE_DIR}/Modules/VolumeRaycast/Testing/Cxx"
+  "${PROJECT_SOURCE_DIR}/Modules/DICOMSeries")
 
 set(driver "$<TARGET_FILE:MedVisDICOMSeriesCxxTests>")
 set(temporary "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -25,6 +32,13 @@ foreach(test IN ITEMS Generated BadInput)
   add_test(NAME MedVis.DICOM.${test}
     COMMAND ${driver} TestMedVisDICOMSeries${test} -T "${temporary}")
   set_tests_properties(MedVis.DICOM.${test} PROPERTIES TIMEOUT 180 LABELS "dicom"
+    FAIL_REGULAR_EXPRESSION "CHECK FAILED")
+endforeach()
+# One test per step of the reader (Private/): small generated inputs, no real data.
+foreach(step IN ITEMS SliceGeometry Scanner PixelDecoder OutputType Resample)
+  add_test(NAME MedVis.DICOM.Step.${step}
+    COMMAND ${driver} TestMedVisDICOM${step} -T "${temporary}")
+  set_tests_properties(MedVis.DICOM.Step.${step} PROPERTIES TIMEOUT 60 LABELS "dicom"
     FAIL_REGULAR_EXPRESSION "CHECK FAILED")
 endforeach()
 add_test(NAME MedVis.DICOM.RealData
