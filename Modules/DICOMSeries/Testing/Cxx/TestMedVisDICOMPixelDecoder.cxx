@@ -276,41 +276,33 @@ int TestMedVisDICOMPixelDecoder(int argc, char* argv[])
     frames[0].Slope = 2;
     frames[0].Intercept = -1024;
     frames[1].File = 1; // signed, identity
-    auto fill = [](VolumeBuffer& b) {
+    // Rescales the values 0, 1000, -5 (0xFFFB), 7 as two slices of two and compares.
+    auto rescaled = [&](int type, const double (&expected)[4], const std::string& what) {
+      VolumeBuffer buffer = PixelDecoder::Allocate(4);
+      if (!check(buffer != nullptr, what + ": allocated 4 voxels"))
+      {
+        return;
+      }
       const std::uint16_t values[4] = { 0, 1000, static_cast<std::uint16_t>(-5), 7 };
-      std::memcpy(b.get(), values, sizeof(values));
+      std::memcpy(buffer.get(), values, sizeof(values));
+      vtkSmartPointer<vtkDataArray> a = PixelDecoder::MakeScalars(buffer, frames, headers, 2, type);
+      check(!buffer && a && a->GetDataType() == type && a->GetNumberOfTuples() == 4,
+        what + ": an array of the type asked, the buffer taken over or freed");
+      for (int p = 0; a && p < 4 && a->GetNumberOfTuples() == 4; ++p)
+      {
+        check.Near(a->GetComponent(p, 0), expected[p], 0, what + ": value " + std::to_string(p));
+      }
     };
-    VolumeBuffer buffer = PixelDecoder::Allocate(4);
-    check(buffer != nullptr, "allocated 4 voxels");
-    fill(buffer);
-    vtkSmartPointer<vtkDataArray> s = PixelDecoder::MakeScalars(buffer, frames, headers, 2, VTK_SHORT);
-    check(!buffer && s && s->GetDataType() == VTK_SHORT && s->GetNumberOfTuples() == 4,
-      "short: the buffer became the array");
-    check(s && s->GetComponent(0, 0) == -1024 && s->GetComponent(1, 0) == 976 &&
-        s->GetComponent(2, 0) == -5 && s->GetComponent(3, 0) == 7,
-      "short: 2 v - 1024 on slice 0, signed identity on slice 1");
-
-    buffer = PixelDecoder::Allocate(4);
-    fill(buffer);
+    rescaled(VTK_SHORT, { -1024, 976, -5, 7 }, "short: 2 v - 1024, then signed identity");
     frames[0].Slope = 0.5;
     frames[0].Intercept = 0.25;
     frames[1].Intercept = 0.5;
-    vtkSmartPointer<vtkDataArray> f = PixelDecoder::MakeScalars(buffer, frames, headers, 2, VTK_FLOAT);
-    check(!buffer && f && f->GetDataType() == VTK_FLOAT, "float: a new array, the buffer freed");
-    check(f && f->GetComponent(0, 0) == 0.25 && f->GetComponent(1, 0) == 500.25 &&
-        f->GetComponent(2, 0) == -4.5 && f->GetComponent(3, 0) == 7.5,
-      "float: 0.5 v + 0.25 on slice 0, signed v + 0.5 on slice 1");
-
-    buffer = PixelDecoder::Allocate(4);
-    fill(buffer);
+    rescaled(VTK_FLOAT, { 0.25, 500.25, -4.5, 7.5 }, "float: 0.5 v + 0.25, then signed v + 0.5");
     frames[0].Slope = 1;
     frames[0].Intercept = 0;
     frames[1].File = 0; // both unsigned now
     frames[1].Intercept = 0;
-    vtkSmartPointer<vtkDataArray> u =
-      PixelDecoder::MakeScalars(buffer, frames, headers, 2, VTK_UNSIGNED_SHORT);
-    check(u && u->GetDataType() == VTK_UNSIGNED_SHORT && u->GetComponent(2, 0) == 65531,
-      "unsigned short: stored values as they are");
+    rescaled(VTK_UNSIGNED_SHORT, { 0, 1000, 65531, 7 }, "unsigned short: stored values as they are");
   }
   return check.Done("TestMedVisDICOMPixelDecoder", 30);
 }

@@ -51,6 +51,15 @@ bool Compute(SliceGeometry& g, Stack& s)
 {
   return g.Compute(s.Headers[0], s.Headers, s.Frames);
 }
+
+// Exactly one warning, containing `warning`, and the summary line `summary`.
+void CheckMessages(medvisdicom::StepChecker& check, const SliceGeometry& g,
+  const std::string& warning, const std::string& summary, const std::string& what)
+{
+  check(g.Warnings.size() == 1 && Contains(g.Warnings[0], warning),
+    what + ": one warning with '" + warning + "'");
+  check(g.Summary == summary, what + ": summary '" + g.Summary + "'");
+}
 }
 
 int TestMedVisDICOMSliceGeometry(int, char*[])
@@ -139,10 +148,8 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     check.Near(g.MinimumSliceGap, 1.0, 1e-12, "uneven: smallest gap");
     check.Near(g.MaximumSliceGap, 2.5, 1e-12, "uneven: largest gap");
     check(!g.Resample && g.Dimensions[2] == 5, "uneven, not resampled: 5 slices");
-    check(g.Warnings.size() == 1 && Contains(g.Warnings[0], "series 9.9: uneven slice spacing"),
-      "uneven: one warning");
-    check(g.Summary == "uneven slice spacing 1.0-2.5 mm not resampled (raw stack at the mean 1.375 mm)",
-      "uneven: summary '" + g.Summary + "'");
+    CheckMessages(check, g, "series 9.9: uneven slice spacing",
+      "uneven slice spacing 1.0-2.5 mm not resampled (raw stack at the mean 1.375 mm)", "uneven");
 
     Stack r = Make(p);
     SliceGeometry rg;
@@ -153,7 +160,8 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
       "resampled: 7 output slices");
     check.Near(rg.SliceSpacing, 5.5 / 6, 1e-12, "resampled: spacing");
     check.Near(rg.Spacing[2], 5.5 / 6, 1e-12, "resampled: grid spacing");
-    check.Near(rg.OutputPositions.back(), 5.5, 1e-12, "resampled: last output position");
+    check.Near(rg.OutputPositions.empty() ? -1.0 : rg.OutputPositions.back(), 5.5, 1e-12,
+      "resampled: last output position");
     check(rg.Warnings.empty(), "resampled: no warning");
     check(rg.Summary == "resampled uneven slice spacing 1.0-2.5 mm to 0.917 mm (5 -> 7 slices)",
       "resampled: summary '" + rg.Summary + "'");
@@ -166,6 +174,44 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     check(Compute(tg, t) && tg.OutputPositions.size() == 5, "tiny gaps: 5 slices kept (" +
         std::to_string(tg.OutputPositions.size()) + ")");
     check.Near(tg.SliceSpacing, 5.0, 1e-12, "tiny gaps: mean spacing");
+  }
+
+  // The tolerance decides "uneven" and "tilted": just above it is, just below it is not.
+  {
+    struct Case
+    {
+      const char* What;
+      std::vector<std::vector<double>> Positions;
+      double Tolerance;
+      bool Uneven, Tilt;
+      double Deviation, Shift;
+    };
+    const std::vector<std::vector<double>> uneven = { { 0, 0, 0 }, { 0, 0, 1 }, { 0, 0, 2.03 } };
+    const std::vector<std::vector<double>> drift = { { 0, 0, 0 }, { 0.01, 0, 1 }, { 0.02, 0, 2 } };
+    const std::vector<Case> cases = {
+      { "gaps 1 and 1.03, tolerance 0.01", uneven, 0.01, true, false, 0.015, 0 },
+      { "gaps 1 and 1.03, tolerance 0.02", uneven, 0.02, false, false, 0.015, 0 },
+      { "drift 0.02 mm, tolerance 0.01", drift, 0.01, false, true, 0, 0.02 },
+      { "drift 0.02 mm, tolerance 0.05", drift, 0.05, false, false, 0, 0.02 },
+      { "drift 0.008 mm, tolerance 0.01", { { 0, 0, 0 }, { 0.004, 0, 1 }, { 0.008, 0, 2 } }, 0.01,
+        false, false, 0, 0.008 },
+    };
+    int ran = 0;
+    for (const Case& c : cases)
+    {
+      Stack st = Make(c.Positions);
+      SliceGeometry g;
+      g.Tolerance = c.Tolerance;
+      check(Compute(g, st), std::string(c.What) + ": computed");
+      check(g.UnevenSpacing == c.Uneven, std::string(c.What) + ": uneven " + (c.Uneven ? "yes" : "no"));
+      check(g.GantryTiltDetected == c.Tilt, std::string(c.What) + ": tilt " + (c.Tilt ? "yes" : "no"));
+      check.Near(g.SpacingMaxDeviation, c.Deviation, 1e-12, std::string(c.What) + ": deviation");
+      check.Near(g.GantryTiltShift, c.Shift, 1e-12, std::string(c.What) + ": shift");
+      // An angle is measured even where it stays below the tolerance.
+      check(c.Shift == 0 || g.GantryTiltAngle > 0, std::string(c.What) + ": angle measured");
+      ++ran;
+    }
+    check(ran == 5, "tolerance cases: all 5 ran");
   }
 
   // Gantry tilt of 20 degrees: positions drift along y (the column direction) by tan(20) per mm.
@@ -185,10 +231,9 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     check.Near(g.GantryTiltShift, 8.0 * t, 1e-9, "tilt: largest shift");
     check.Near(g.SliceSpacing, 2.0, 1e-12, "tilt: spacing along the normal");
     check(!g.CorrectTilt, "tilt, option off: not corrected");
-    check(g.Warnings.size() == 1 && Contains(g.Warnings[0], "series 7.7: gantry tilt of 20"),
-      "tilt: one warning with the angle");
-    check(g.Summary == "gantry tilt of 20.0 deg not corrected (raw sheared stack, in-plane error up to 2.9 mm)",
-      "tilt: summary '" + g.Summary + "'");
+    CheckMessages(check, g, "series 7.7: gantry tilt of 20",
+      "gantry tilt of 20.0 deg not corrected (raw sheared stack, in-plane error up to 2.9 mm)",
+      "tilt");
 
     Stack c = Make(p);
     SliceGeometry cg;
@@ -197,12 +242,6 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     check(cg.Summary == "corrected gantry tilt of 20.0 deg (slices shifted in-plane by up to 2.9 mm, "
                         "resampled to an orthogonal 5x6x5 grid of 0.5x0.8x2 mm)",
       "tilt corrected: summary '" + cg.Summary + "'");
-
-    // Drift below the tolerance is no tilt.
-    Stack d = Make({ { 0, 0, 0 }, { 0.004, 0, 1 }, { 0.008, 0, 2 } });
-    SliceGeometry dg;
-    check(Compute(dg, d) && !dg.GantryTiltDetected, "drift 0.008 mm: no tilt");
-    check(dg.GantryTiltAngle > 0.0, "drift 0.008 mm: the angle is still measured");
   }
 
   // Tilt measured against an oblique orientation: sagittal slices (normal along x) drifting in z.
