@@ -109,11 +109,13 @@ VolumeBuffer PixelDecoder::Allocate(vtkIdType voxels)
     static_cast<std::uint16_t*>(malloc(static_cast<size_t>(voxels) * sizeof(std::uint16_t))));
 }
 
-void PixelDecoder::Normalise(const StoredFormat& format, int bitsAllocated, std::uint16_t* slot,
-  vtkIdType plane, int& lo, int& hi)
+void PixelDecoder::Normalise(const StoredFormat& storedFormat, int bitsAllocated,
+  std::uint16_t* slot, vtkIdType plane, int& lowest, int& highest)
 {
-  lo = std::numeric_limits<int>::max();
-  hi = std::numeric_limits<int>::min();
+  // Locals, not the references: a store through an int& could alias the format's fields and the
+  // range, which would keep the compiler from holding them in registers in this hot loop.
+  const StoredFormat format = storedFormat;
+  int lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
   if (bitsAllocated == 8)
   {
     // Widen bytes to 16 bits from the end backwards, so that nothing is overwritten early.
@@ -136,6 +138,8 @@ void PixelDecoder::Normalise(const StoredFormat& format, int bitsAllocated, std:
       slot[p] = static_cast<std::uint16_t>(v); // two's complement for signed values
     }
   }
+  lowest = lo;
+  highest = hi;
 }
 
 std::string PixelDecoder::DecodeFile(const FileHeader& h, std::vector<Frame>& frames,
