@@ -236,16 +236,20 @@ bool Scanner::LooksLikeDICOM(const std::string& path)
   return false;
 }
 
-// Parses one file's header (pixel data is left on disk: values over 4 KiB are not loaded).
-FileHeader Scanner::ReadHeader(const std::string& path)
+namespace
 {
-  FileHeader h;
-  h.Path = path;
-  if (!LooksLikeDICOM(path))
-  {
-    return h;
-  }
-  DcmFileFormat file;
+bool Skip(FileHeader& h, FileKind kind, const std::string& problem)
+{
+  h.Kind = kind;
+  h.Problem = problem;
+  return false;
+}
+
+// Loads the header (values over 4 KiB stay on disk) and removes corrupted length fields before
+// any value is read. False when the file is to be skipped (h says why); a damaged file that still
+// names its series goes on, marked Broken.
+bool Load(const std::string& path, DcmFileFormat& file, FileHeader& h)
+{
   OFCondition status = file.loadFile(path.c_str(), EXS_Unknown, EGL_noChange, 4096);
   DcmDataset* ds = file.getDataset();
   std::string lengths; // corrupted length fields, removed before any value is read
@@ -266,9 +270,7 @@ FileHeader Scanner::ReadHeader(const std::string& path)
     }
     if (!removable)
     {
-      h.Kind = FileKind::Unreadable;
-      h.Problem = lengths;
-      return h;
+      return Skip(h, FileKind::Unreadable, lengths);
     }
   }
   if (status.bad())
@@ -284,10 +286,9 @@ FileHeader Scanner::ReadHeader(const std::string& path)
     }
     else
     {
-      h.Kind = FileKind::Unreadable;
-      h.Problem = std::string("DCMTK cannot parse it (") + status.text() + ")" +
-        (lengths.empty() ? "" : ": " + lengths);
-      return h;
+      return Skip(h, FileKind::Unreadable,
+        std::string("DCMTK cannot parse it (") + status.text() + ")" +
+          (lengths.empty() ? "" : ": " + lengths));
     }
   }
   if (!lengths.empty())
@@ -295,6 +296,13 @@ FileHeader Scanner::ReadHeader(const std::string& path)
     // The file stays in its series as broken: reading the series fails and says why.
     h.Broken += (h.Broken.empty() ? "" : "; ") + lengths;
   }
+  return true;
+}
+
+// Transfer syntax, identity, matrix, bit layout, frame count, window presets, padding.
+bool ReadImageAttributes(DcmFileFormat& file, FileHeader& h)
+{
+  DcmDataset* ds = file.getDataset();
   h.TransferSyntax = Str(file.getMetaInfo(), DCM_TransferSyntaxUID);
   if (h.TransferSyntax.empty())
   {
@@ -302,9 +310,8 @@ FileHeader Scanner::ReadHeader(const std::string& path)
   }
   if (h.Broken.empty() && !ds->tagExists(DCM_PixelData))
   {
-    h.Kind = FileKind::NoImage;
-    h.Problem = "it has no PixelData (not an image: a report, a presentation state, ...)";
-    return h;
+    return Skip(h, FileKind::NoImage,
+      "it has no PixelData (not an image: a report, a presentation state, ...)");
   }
   h.Kind = FileKind::Image;
   h.SeriesUID = Str(ds, DCM_SeriesInstanceUID);
@@ -325,9 +332,7 @@ FileHeader Scanner::ReadHeader(const std::string& path)
   if (!getU16(DCM_Rows, h.Rows) || !getU16(DCM_Columns, h.Columns) || h.Rows == 0 ||
     h.Columns == 0)
   {
-    h.Kind = FileKind::NoImage;
-    h.Problem = "Rows or Columns is missing or zero";
-    return h;
+    return Skip(h, FileKind::NoImage, "Rows or Columns is missing or zero");
   }
   getU16(DCM_BitsAllocated, h.BitsAllocated);
   if (!getU16(DCM_BitsStored, h.BitsStored))
@@ -365,89 +370,114 @@ FileHeader Scanner::ReadHeader(const std::string& path)
     h.HasPadding = true;
     h.Padding = u16;
   }
+  return true;
+}
 
-  // Classic (single-frame) attributes first; an enhanced file's functional groups override them.
-  double position[3] = { 0, 0, 0 };
-  bool hasPosition = ReadVector(ds, DCM_ImagePositionPatient, position, 3);
-  bool hasOrientation = ReadVector(ds, DCM_ImageOrientationPatient, h.Orientation, 6);
+// What the classic attributes and the shared functional groups say for every frame.
+struct FrameDefaults
+{
+  double Position[3] = { 0, 0, 0 };
+  bool HasPosition = false;
+  bool HasOrientation = false;
+  double Slope = 1.0, Intercept = 0.0;
+  bool HasRescale = false;
+};
+
+// One frame of an enhanced file: its functional groups override the defaults; the first frame's
+// orientation, pixel spacing and thickness stand for the file, later ones must agree.
+bool ReadEnhancedFrame(DcmItem* groups, int f, FrameDefaults& defaults, FileHeader& h,
+  Frame& frame, bool& hasPosition)
+{
+  double orientation[6];
+  bool frameOrientation = false;
+  std::copy(h.Orientation, h.Orientation + 6, orientation);
+  double spacing[2] = { h.PixelSpacing[0], h.PixelSpacing[1] };
+  double thickness = h.SliceThickness;
+  hasPosition = false;
+  ReadFrameGroups(groups, frame.Position, hasPosition, orientation, frameOrientation, spacing,
+    thickness, frame.Slope, frame.Intercept, defaults.HasRescale);
+  if (frameOrientation)
+  {
+    if (f == 0)
+    {
+      std::copy(orientation, orientation + 6, h.Orientation);
+      defaults.HasOrientation = true;
+    }
+    else
+    {
+      for (int i = 0; i < 6; ++i)
+      {
+        if (std::abs(orientation[i] - h.Orientation[i]) > 1e-4)
+        {
+          return Skip(h, FileKind::NoImage,
+            "its frames have different orientations (frame " + std::to_string(f) + ")");
+        }
+      }
+    }
+  }
+  if (f == 0)
+  {
+    h.PixelSpacing[0] = spacing[0];
+    h.PixelSpacing[1] = spacing[1];
+    h.SliceThickness = thickness;
+  }
+  return true;
+}
+
+// Position, orientation, pixel spacing and rescale of each frame: classic attributes first, an
+// enhanced file's functional groups override them; a classic multi-frame file's frames are
+// stacked along the normal from its one position.
+bool ReadFrames(DcmDataset* ds, FileHeader& h)
+{
+  FrameDefaults defaults;
+  defaults.HasPosition = ReadVector(ds, DCM_ImagePositionPatient, defaults.Position, 3);
+  defaults.HasOrientation = ReadVector(ds, DCM_ImageOrientationPatient, h.Orientation, 6);
   ReadVector(ds, DCM_PixelSpacing, h.PixelSpacing, 2);
   Num(ds, DCM_SliceThickness, h.SliceThickness);
   Num(ds, DCM_SpacingBetweenSlices, h.SpacingBetweenSlices);
-  double slope = 1.0, intercept = 0.0;
-  bool hasRescale = false;
-  if (Num(ds, DCM_RescaleSlope, slope))
+  if (Num(ds, DCM_RescaleSlope, defaults.Slope))
   {
-    hasRescale = true;
+    defaults.HasRescale = true;
   }
-  Num(ds, DCM_RescaleIntercept, intercept);
+  Num(ds, DCM_RescaleIntercept, defaults.Intercept);
 
   DcmItem* shared = Nested(ds, DCM_SharedFunctionalGroupsSequence);
-  ReadFrameGroups(shared, position, hasPosition, h.Orientation, hasOrientation, h.PixelSpacing,
-    h.SliceThickness, slope, intercept, hasRescale);
+  ReadFrameGroups(shared, defaults.Position, defaults.HasPosition, h.Orientation,
+    defaults.HasOrientation, h.PixelSpacing, h.SliceThickness, defaults.Slope,
+    defaults.Intercept, defaults.HasRescale);
 
   DcmSequenceOfItems* perFrame = nullptr;
   ds->findAndGetSequence(DCM_PerFrameFunctionalGroupsSequence, perFrame);
   const bool enhanced = perFrame && perFrame->card() > 0;
   if (enhanced && static_cast<int>(perFrame->card()) != h.NumberOfFrames)
   {
-    h.Kind = FileKind::NoImage;
-    h.Problem = "PerFrameFunctionalGroupsSequence has " + std::to_string(perFrame->card()) +
-      " items for " + std::to_string(h.NumberOfFrames) + " frames";
-    return h;
+    return Skip(h, FileKind::NoImage,
+      "PerFrameFunctionalGroupsSequence has " + std::to_string(perFrame->card()) + " items for " +
+        std::to_string(h.NumberOfFrames) + " frames");
   }
   for (int f = 0; f < h.NumberOfFrames; ++f)
   {
     Frame frame;
     frame.Index = f;
-    std::copy(position, position + 3, frame.Position);
-    bool framePosition = hasPosition;
-    double frameSlope = slope, frameIntercept = intercept;
+    std::copy(defaults.Position, defaults.Position + 3, frame.Position);
+    bool framePosition = defaults.HasPosition;
+    frame.Slope = defaults.Slope;
+    frame.Intercept = defaults.Intercept;
     if (enhanced)
     {
-      double orientation[6];
-      bool frameOrientation = false;
-      std::copy(h.Orientation, h.Orientation + 6, orientation);
-      double spacing[2] = { h.PixelSpacing[0], h.PixelSpacing[1] };
-      double thickness = h.SliceThickness;
-      framePosition = false;
-      ReadFrameGroups(perFrame->getItem(f), frame.Position, framePosition, orientation,
-        frameOrientation, spacing, thickness, frameSlope, frameIntercept, hasRescale);
-      if (frameOrientation)
+      if (!ReadEnhancedFrame(perFrame->getItem(f), f, defaults, h, frame, framePosition))
       {
-        if (f == 0)
-        {
-          std::copy(orientation, orientation + 6, h.Orientation);
-          hasOrientation = true;
-        }
-        else
-        {
-          for (int i = 0; i < 6; ++i)
-          {
-            if (std::abs(orientation[i] - h.Orientation[i]) > 1e-4)
-            {
-              h.Kind = FileKind::NoImage;
-              h.Problem = "its frames have different orientations (frame " + std::to_string(f) + ")";
-              return h;
-            }
-          }
-        }
-      }
-      if (f == 0)
-      {
-        h.PixelSpacing[0] = spacing[0];
-        h.PixelSpacing[1] = spacing[1];
-        h.SliceThickness = thickness;
+        return false;
       }
     }
-    else if (h.NumberOfFrames > 1 && hasPosition)
+    else if (h.NumberOfFrames > 1 && defaults.HasPosition)
     {
       // Classic multi-frame (e.g. NM): frames are stacked along the normal from one position.
       const double step = h.SpacingBetweenSlices > 0 ? h.SpacingBetweenSlices : h.SliceThickness;
       if (step <= 0)
       {
-        h.Kind = FileKind::NoImage;
-        h.Problem = "a multi-frame image without per-frame positions or SpacingBetweenSlices";
-        return h;
+        return Skip(h, FileKind::NoImage,
+          "a multi-frame image without per-frame positions or SpacingBetweenSlices");
       }
       double normal[3];
       vtkMath::Cross(h.Orientation, h.Orientation + 3, normal);
@@ -458,25 +488,25 @@ FileHeader Scanner::ReadHeader(const std::string& path)
     }
     if (!framePosition)
     {
-      h.Kind = FileKind::NoImage;
-      h.Problem = "ImagePositionPatient is missing" +
-        (h.NumberOfFrames > 1 ? " for frame " + std::to_string(f) : std::string());
-      return h;
+      return Skip(h, FileKind::NoImage,
+        "ImagePositionPatient is missing" +
+          (h.NumberOfFrames > 1 ? " for frame " + std::to_string(f) : std::string()));
     }
     // Slope 0 would flatten the image to the intercept: it is always a writer's bug, read as 1.
-    frame.Slope = frameSlope == 0.0 ? 1.0 : frameSlope;
-    frame.Intercept = frameIntercept;
+    frame.Slope = frame.Slope == 0.0 ? 1.0 : frame.Slope;
     h.Frames.push_back(frame);
   }
-  (void)hasRescale;
-  if (!hasOrientation)
+  if (!defaults.HasOrientation)
   {
-    h.Kind = FileKind::NoImage;
-    h.Problem = "ImageOrientationPatient is missing";
-    return h;
+    return Skip(h, FileKind::NoImage, "ImageOrientationPatient is missing");
   }
-  // Declared length of uncompressed pixel data against what the image needs: a short element is
-  // found here, before anything is decoded.
+  return true;
+}
+
+// Declared length of uncompressed pixel data against what the image needs: a short element is
+// found here, before anything is decoded.
+void CheckPixelLength(DcmDataset* ds, FileHeader& h)
+{
   DcmElement* pixels = nullptr;
   if (h.Broken.empty() && !DcmXfer(ds->getOriginalXfer()).isEncapsulated() &&
     ds->findAndGetElement(DCM_PixelData, pixels).good() && pixels && h.BitsAllocated > 0)
@@ -491,6 +521,23 @@ FileHeader Scanner::ReadHeader(const std::string& path)
       h.Broken = "PixelData holds " + std::to_string(have) + " bytes, the image needs " +
         std::to_string(need) + " (truncated file?)";
     }
+  }
+}
+}
+
+// Parses one file's header (pixel data is left on disk: values over 4 KiB are not loaded).
+FileHeader Scanner::ReadHeader(const std::string& path)
+{
+  FileHeader h;
+  h.Path = path;
+  if (!LooksLikeDICOM(path))
+  {
+    return h;
+  }
+  DcmFileFormat file;
+  if (Load(path, file, h) && ReadImageAttributes(file, h) && ReadFrames(file.getDataset(), h))
+  {
+    CheckPixelLength(file.getDataset(), h);
   }
   return h;
 }
