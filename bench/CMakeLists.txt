@@ -49,10 +49,10 @@ if(MEDVIS_HAVE_LIBFUZZER)
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   endfunction()
-  set(dicom_steps)
-  foreach(step IN ITEMS OutputType PixelDecoder Scanner SliceGeometry StackCorrection)
-    list(APPEND dicom_steps Modules/DICOMSeries/Private/vtkMedVisDICOM${step}.cxx)
-  endforeach()
+  # Every source of the reader's Private/ folder: the module's CMakeLists is the one list of
+  # them, this glob follows it without a second list to keep in step.
+  file(GLOB dicom_steps RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}/.."
+    "${CMAKE_CURRENT_SOURCE_DIR}/../Modules/DICOMSeries/Private/*.cxx")
   medvis_fuzz_target(dicom_fuzz Modules/DICOMSeries/vtkMedVisDICOMSeriesReader.cxx
     MedVis::DICOMSeries ${dicom_steps})
   target_link_libraries(dicom_fuzz PRIVATE VTK::CommonExecutionModel VTK::CommonDataModel
