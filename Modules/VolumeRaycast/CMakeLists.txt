@@ -8,10 +8,21 @@ set(classes
 
 # Every GLSL file lives in the top-level Shaders/ folder and is embedded at build time
 # (no shader source in C++ string literals). Symbols carry the medvis_ prefix because
-# vtk_encode_string makes them global.
+# vtk_encode_string makes them global. medvis_raycast_fs holds the ray loop; the other
+# medvis_raycast_* parts are joined into it at its //MEDVIS:: tags (Private/vtkMedVisShaderSource).
 set(shaders
   medvis_raycast_vs
-  medvis_raycast_fs)
+  medvis_raycast_fs
+  medvis_raycast_common
+  medvis_raycast_clipping
+  medvis_raycast_bricks
+  medvis_raycast_shading
+  medvis_raycast_composite
+  medvis_raycast_mip
+  medvis_raycast_average
+  medvis_raycast_additive
+  medvis_raycast_isosurface
+  medvis_raycast_drr)
 set(shader_sources)
 set(shader_headers)
 foreach(shader IN LISTS shaders)

@@ -1,0 +1,53 @@
+// medvis_raycast_additive.glsl: additive blending (MEDVIS_BLEND_Additive): the sum of
+// intensities weighted by opacity per unit distance times the interval each sample stands for
+// (up to the next sample or the exit), grey. One blend mode of the ray loop in
+// medvis_raycast_fs.glsl (the blend* functions it calls are described there). Joined in at
+// the tag MEDVIS::Blend.
+
+#ifdef MEDVIS_BLEND_Additive
+#define MEDVIS_SAMPLES_EXIT 0 // samples up to (not including) the exit
+
+float g_sum;
+float g_kStep; // one step in opacity unit distances
+
+void blendBegin()
+{
+  g_sum = 0.0;
+  g_kStep = in_stepWorld * in_invUnitDistance;
+}
+
+// A sum of 1 is white: nothing further can change the pixel.
+bool blendGoesOn()
+{
+  return g_sum < 1.0;
+}
+
+int blendEnterSegment(float sStart)
+{
+  return 0;
+}
+
+#ifdef MEDVIS_BRICKS
+// Transparent bricks add nothing.
+bool blendSkipsBrick(vec2 tr)
+{
+  return !brickVisible(tr);
+}
+#endif
+
+bool blendSample(int i, float s, float sStart, float sEnd)
+{
+  float t = sampleT(g_origin + s * g_dir);
+  if (!MEDVIS_IS_NAN(t))
+  {
+    float sNext = min(i == 0 ? sStart + g_jitter * g_ds : s + g_ds, sEnd);
+    g_sum += classify(t).a * g_kStep * ((sNext - s) / g_ds) * clamp(t, 0.0, 1.0);
+  }
+  return g_sum < 1.0;
+}
+
+void blendEnd()
+{
+  gl_FragData[0] = vec4(vec3(clamp(g_sum, 0.0, 1.0)), 1.0);
+}
+#endif

@@ -1,0 +1,55 @@
+// medvis_raycast_average.glsl: average intensity projection (MEDVIS_BLEND_AverageIntensity): the
+// mean of opacity-weighted intensities over the samples inside AverageIPScalarRange, grey. One
+// blend mode of the ray loop in medvis_raycast_fs.glsl (the blend* functions it calls are
+// described there). Joined in at its tag MEDVIS::Blend.
+
+#ifdef MEDVIS_BLEND_AverageIntensity
+// Samples at sStart + i*ds up to (not including) the exit, as VTK's mapper does; bricks whose
+// range misses AverageIPScalarRange hold no sample that counts.
+#define MEDVIS_SAMPLES_EXIT 0
+uniform vec2 in_averageRange; // AverageIPScalarRange in t units
+
+float g_sum;
+float g_count;
+
+void blendBegin()
+{
+  g_sum = 0.0;
+  g_count = 0.0;
+}
+
+bool blendGoesOn()
+{
+  return true;
+}
+
+int blendEnterSegment(float sStart)
+{
+  return 0;
+}
+
+bool blendSkipsBrick(vec2 tr)
+{
+  return !(tr.x <= tr.y) || tr.y < in_averageRange.x || tr.x > in_averageRange.y;
+}
+
+bool blendSample(int i, float s, float sStart, float sEnd)
+{
+  float t = sampleT(g_origin + s * g_dir);
+  if (!MEDVIS_IS_NAN(t) && t >= in_averageRange.x && t <= in_averageRange.y)
+  {
+    g_sum += classify(t).a * clamp(t, 0.0, 1.0);
+    g_count += 1.0;
+  }
+  return true;
+}
+
+void blendEnd()
+{
+  if (g_count == 0.0)
+  {
+    discard;
+  }
+  gl_FragData[0] = vec4(vec3(clamp(g_sum / g_count, 0.0, 1.0)), 1.0);
+}
+#endif

@@ -1,0 +1,80 @@
+// medvis_raycast_bricks.glsl: empty-space skipping (MEDVIS_BRICKS). The brick grid's uniforms,
+// the ray in index coordinates (brickRayBegin), the brick under a ray position and where the ray
+// leaves it (brickAt), a brick's value range in window-normalised t (brickRangeT), and whether
+// any value of a range is visible under the table (brickVisible, for composite and additive).
+// What a brick means for a blend mode is that mode's blendSkipsBrick(); the leap itself is in
+// main(). Joined into medvis_raycast_fs.glsl at its tag MEDVIS::Bricks.
+
+#ifdef MEDVIS_BRICKS
+// Each texel of in_bricks holds the (min, max) sample value, in the volume texture's own units,
+// of the voxels a trilinear (or nearest) sample inside one brick of in_brickSize^3 voxels can
+// read, plus a one-voxel margin. Built once per volume upload; what a brick means for the
+// picture is decided per frame from the window and the transfer function.
+uniform sampler3D in_bricks;
+uniform vec3 in_volumeDims;    // voxels along each axis
+uniform vec3 in_brickCount;    // bricks along each axis
+uniform float in_brickSize;    // voxels per brick edge
+#if defined(MEDVIS_BLEND_Composite) || defined(MEDVIS_BLEND_Additive)
+// prefix[k] = number of table entries 0..k whose opacity is not zero: a range of entries is all
+// transparent when the difference of two prefix values is zero (exact, window-independent).
+uniform sampler1D in_visiblePrefix;
+#define MEDVIS_TABLE_LAST (MEDVIS_TABLE_SIZE - 1)
+#endif
+
+// The ray in volume index coordinates (voxel centres at integers), where bricks are axis-aligned
+// boxes [b, b+1] * in_brickSize. Set once per ray by brickRayBegin().
+vec3 g_originIndex;
+vec3 g_dirIndex;
+vec3 g_invDirIndex;
+
+void brickRayBegin(vec3 origin, vec3 dir)
+{
+  g_originIndex = origin * in_volumeDims - 0.5;
+  g_dirIndex = dir * in_volumeDims;
+  vec3 sgn = mix(vec3(1.0), vec3(-1.0), lessThan(g_dirIndex, vec3(0.0)));
+  g_invDirIndex = sgn / max(abs(g_dirIndex), vec3(1e-30));
+}
+
+// (min, max) of the brick holding ray parameter s, and the ray parameter where the ray leaves
+// that brick. A sample on a brick face belongs to both bricks (their ranges overlap), so the
+// brick chosen by floor() is always a valid answer.
+vec2 brickAt(float s, out float sExit)
+{
+  vec3 x = g_originIndex + s * g_dirIndex;
+  vec3 b = clamp(floor(x / in_brickSize), vec3(0.0), in_brickCount - 1.0);
+  vec3 lo = b * in_brickSize;
+  vec3 farFace = mix(lo, lo + in_brickSize, step(0.0, g_dirIndex));
+  vec3 tFar = (farFace - g_originIndex) * g_invDirIndex;
+  sExit = min(min(tFar.x, tFar.y), tFar.z);
+  return texelFetch(in_bricks, ivec3(b), 0).rg;
+}
+
+// The brick's value range in window-normalised t (monotonic in the sample value).
+vec2 brickRangeT(vec2 minMax)
+{
+  return (minMax * in_valueToT.x + in_valueToT.y) * in_valueToT.z;
+}
+
+#if defined(MEDVIS_BLEND_Composite) || defined(MEDVIS_BLEND_Additive)
+// Whether any value in [tr.x, tr.y] can have a non-zero opacity. Conservative by one table entry
+// on each side (float rounding of t); an all-NaN brick (min > max) is empty.
+bool brickVisible(vec2 tr)
+{
+  if (!(tr.x <= tr.y))
+  {
+    return false;
+  }
+  float x0 = clamp(tr.x, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
+  float x1 = clamp(tr.y, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
+  int i0 = clamp(int(floor(x0)) - 1, 0, MEDVIS_TABLE_LAST);
+  int i1 = clamp(int(ceil(x1)) + 1, 0, MEDVIS_TABLE_LAST);
+  float before = i0 > 0 ? texelFetch(in_visiblePrefix, i0 - 1, 0).r : 0.0;
+  float visible = texelFetch(in_visiblePrefix, i1, 0).r - before;
+#ifdef MEDVIS_WINDOW_OVERRIDES
+  visible += (tr.x < 0.0 ? in_belowValue.a * in_belowMask.a : 0.0) +
+    (tr.y > 1.0 ? in_aboveValue.a * in_aboveMask.a : 0.0);
+#endif
+  return visible > 0.0;
+}
+#endif
+#endif

@@ -1,0 +1,109 @@
+// medvis_raycast_common.glsl: what every shader variant uses. The uniforms of the ray and of the
+// classification, the NaN rule, sampling (sampleT) and classification (classify) of one value,
+// the ray's construction (unproject, intersectBox), the ray's per-pixel state shared by the loop
+// and the blend modes (g_*), and the sample positions of a segment (sampleAt, firstIndexAfter).
+// Joined into medvis_raycast_fs.glsl at its tag MEDVIS::Common.
+
+uniform sampler3D in_volume;   // scalars, one channel, in their native precision
+uniform sampler1D in_table;    // RGBA over the functions' range, t in [0,1] end to end
+uniform mat4 in_ndcToTexture;  // NDC -> texture space, composed in double on the CPU
+uniform mat3 in_textureToWorldLinear; // texture-space vector -> world-space vector
+uniform vec3 in_boxMin;        // data box in texture space (texel centres of the first...
+uniform vec3 in_boxMax;        // ...and last voxels)
+uniform vec4 in_viewport;      // x, y, width, height of the renderer's viewport in pixels
+uniform float in_stepWorld;    // sample distance, world units
+uniform int in_maxSteps;       // bound on the loop, from the box diagonal and the step
+uniform float in_invUnitDistance; // 1 / ScalarOpacityUnitDistance, per world unit
+uniform vec3 in_valueToT;      // (Scale, Offset - lo, 1/(hi - lo)): sample -> window-normalised t
+uniform vec2 in_tableMap;      // t -> table coordinate on texel centres
+uniform float in_ertThreshold; // early ray termination opacity
+
+#ifdef MEDVIS_SCENE_DEPTH
+uniform sampler2D in_sceneDepth; // window depth of the opaque geometry drawn before us
+#endif
+#ifdef MEDVIS_WINDOW_OVERRIDES
+uniform vec4 in_belowValue; // colour and opacity for t < 0 ...
+uniform vec4 in_aboveValue; // ... and for t > 1
+uniform vec4 in_belowMask;  // 1 where the override replaces the table's end value
+uniform vec4 in_aboveMask;
+#endif
+
+// NaN samples (float data only: integer textures cannot hold NaN) are transparent and ignored
+// by the projections; +-Inf classify as above / below the window. The reference raycaster
+// follows the same rule.
+#ifdef MEDVIS_CHECK_NAN
+#define MEDVIS_IS_NAN(t) isnan(t)
+#else
+#define MEDVIS_IS_NAN(t) false
+#endif
+
+// Window-normalised value of the sample at texture position p.
+float sampleT(vec3 p)
+{
+  // data value - lo first, then the division: keeps narrow windows on large values exact.
+  return (texture(in_volume, p).r * in_valueToT.x + in_valueToT.y) * in_valueToT.z;
+}
+
+// Colour (rgb, not premultiplied) and opacity (per unit distance) of a window-normalised value.
+vec4 classify(float t)
+{
+  vec4 c = texture(in_table, clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y);
+#ifdef MEDVIS_WINDOW_OVERRIDES
+  if (t < 0.0)
+  {
+    c = mix(c, in_belowValue, in_belowMask);
+  }
+  else if (t > 1.0)
+  {
+    c = mix(c, in_aboveValue, in_aboveMask);
+  }
+#endif
+  return c;
+}
+
+// Point on the pixel's ray at NDC depth z, in texture space.
+vec3 unproject(vec2 ndcXY, float ndcZ)
+{
+  vec4 p = in_ndcToTexture * vec4(ndcXY, ndcZ, 1.0);
+  return p.xyz / p.w;
+}
+
+// Williams et al. 2005 slab test in texture space. Zero direction components get a huge
+// reciprocal of the right sign (GLSL gives no portable signed infinity), which keeps rays
+// parallel to a face exact: their slab interval is the whole line or empty, never NaN.
+vec2 intersectBox(vec3 origin, vec3 dir)
+{
+  vec3 sgn = mix(vec3(1.0), vec3(-1.0), lessThan(dir, vec3(0.0)));
+  vec3 invDir = sgn / max(abs(dir), vec3(1e-30));
+  vec3 t0 = (in_boxMin - origin) * invDir;
+  vec3 t1 = (in_boxMax - origin) * invDir;
+  vec3 tNear = min(t0, t1);
+  vec3 tFar = max(t0, t1);
+  return vec2(max(max(tNear.x, tNear.y), tNear.z), min(min(tFar.x, tFar.y), tFar.z));
+}
+
+// The pixel's ray, set once by main() before the march: position origin + s * dir in texture
+// space, s = 0 on the near plane and 1 on the far plane.
+vec3 g_origin;
+vec3 g_dir;
+float g_rayStart;  // where the ray enters the box (or starts on the near plane)
+float g_worldPerS; // world units per unit of s
+float g_ds;        // one sample step (in_stepWorld) in units of s
+float g_jitter;    // fraction of a step from a segment's entry to its second sample, in (0, 1]
+#ifdef MEDVIS_SHADE
+vec3 g_toEye;      // from a sample towards the eye, world space
+#endif
+
+// Sample positions of a segment [sStart, sEnd]: index 0 on the entry point, index i >= 1 at
+// sStart + (i - 1 + jitter) * ds, clamped to the exit point. Positions come from the index (never
+// accumulated), so skipping empty space lands on exactly the samples a full march would take.
+float sampleAt(int i, float sStart, float sEnd, float ds, float jitter)
+{
+  return i <= 0 ? sStart : min(sStart + (float(i) - 1.0 + jitter) * ds, sEnd);
+}
+
+// The first sample index whose position lies beyond ray parameter s (at least `atLeast`).
+int firstIndexAfter(float s, float sStart, float ds, float jitter, int atLeast)
+{
+  return max(atLeast, int(floor((s - sStart) / ds + 1.0 - jitter)) + 1);
+}
