@@ -27,13 +27,7 @@ int blendEnterSegment(float sStart)
   return 0;
 }
 
-#ifdef MEDVIS_BRICKS
-// Transparent bricks add nothing.
-bool blendSkipsBrick(vec2 tr)
-{
-  return !brickVisible(tr);
-}
-#endif
+// blendSkipsBrick: a brick where every value is transparent (medvis_raycast_bricks.glsl).
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {

@@ -1,9 +1,10 @@
 // medvis_raycast_bricks.glsl: empty-space skipping (MEDVIS_BRICKS). The brick grid's uniforms,
 // the ray in index coordinates (brickRayBegin), the brick under a ray position and where the ray
 // leaves it (brickAt), a brick's value range in window-normalised t (brickRangeT), and whether
-// any value of a range is visible under the table (brickVisible, for composite and additive).
-// What a brick means for a blend mode is that mode's blendSkipsBrick(); the leap itself is in
-// main(). Joined into medvis_raycast_fs.glsl at its tag MEDVIS::Bricks.
+// any value of a range is visible under the table (brickVisible), which is what
+// blendSkipsBrick() means for composite and additive blending; the other modes define their own
+// in their files. The leap itself is in main(). Joined into medvis_raycast_fs.glsl at its tag
+// MEDVIS::Bricks.
 
 #ifdef MEDVIS_BRICKS
 // Each texel of in_bricks holds the (min, max) sample value, in the volume texture's own units,
@@ -75,6 +76,12 @@ bool brickVisible(vec2 tr)
     (tr.y > 1.0 ? in_aboveValue.a * in_aboveMask.a : 0.0);
 #endif
   return visible > 0.0;
+}
+
+// Composite and additive blending: a brick where every value is transparent adds nothing.
+bool blendSkipsBrick(vec2 tr)
+{
+  return !brickVisible(tr);
 }
 #endif
 #endif
