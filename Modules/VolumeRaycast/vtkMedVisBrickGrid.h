@@ -11,7 +11,7 @@
  * and a brick's range compares exactly with the samples inside it.
  *
  * What the grid does not know: the transfer function and the window. The shader turns a brick's
- * range into "anything visible?" per frame (see Shaders/medvis_raycast_fs.glsl), so a window or
+ * range into "anything visible?" per frame (see Shaders/medvis_raycast_bricks.glsl), so a window or
  * transfer-function change never rebuilds it.
  *
  * The mapper keeps a pyramid of such grids (BrickSize, 2x, 4x, 8x, each derived from the previous

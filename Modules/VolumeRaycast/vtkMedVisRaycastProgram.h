@@ -2,7 +2,8 @@
  * @class   vtkMedVisRaycastProgram
  * @brief   One compiled variant of the raycasting shader and the proxy quad it draws (private).
  *
- * What it does: turns our GLSL (Shaders/medvis_raycast_{vs,fs}.glsl with the variant's defines)
+ * What it does: turns our GLSL (Shaders/medvis_raycast_vs.glsl, and medvis_raycast_fs.glsl with
+ * its parts and the variant's defines joined in by Private/vtkMedVisShaderSource)
  * into a linked vtkShaderProgram that this object owns, binds it through the window's shader
  * cache (so VTK's other programs are unbound and re-bound as usual), and draws the viewport quad
  * (the window's shared 2D quad buffer) with a vertex array of its own.
