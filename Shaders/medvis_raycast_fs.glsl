@@ -49,7 +49,7 @@ in vec2 texCoord; // [0,1] across the viewport (the quad spans it)
 //MEDVIS::Blend
 
 #ifndef MEDVIS_SAMPLES_EXIT
-#error "no blend mode: the variant defines no MEDVIS_BLEND_<mode> that a blend file handles"
+#error no blend mode: the variant defines no MEDVIS_BLEND_ mode that a blend file handles
 #endif
 
 void main()
