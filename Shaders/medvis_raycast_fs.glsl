@@ -113,11 +113,12 @@ void main()
   {
     float sStart = segments[k].x;
     float sEnd = segments[k].y;
-    float brickEnd = -3.4e38; // the current brick (one that matters) ends here
+    float brickEnd = -3.4e38; // samples up to here lie in a brick that matters: no lookup
     for (int i = blendEnterSegment(sStart); i <= lastIndex; ++i)
     {
       float s = sampleAt(i, sStart, sEnd, g_ds, g_jitter);
 #if !MEDVIS_SAMPLES_EXIT
+      // The exit point itself is not a sample of this mode.
       if (s >= sEnd)
       {
         break;
