@@ -26,12 +26,33 @@ foreach(shader IN LISTS shaders)
   list(APPEND shader_headers "${header}")
 endforeach()
 
+# The mapper's stages and helpers: private headers in Private/, not wrapped, not installed.
+set(private_classes
+  vtkMedVisBrickGrid
+  vtkMedVisBrickPyramid
+  vtkMedVisClassification
+  vtkMedVisClipPlanes
+  vtkMedVisFrameTimer
+  vtkMedVisGLResourceRegistry
+  vtkMedVisGLStateGuard
+  vtkMedVisLookupTexture
+  vtkMedVisRaycastProgram
+  vtkMedVisRaycastUniforms
+  vtkMedVisRayGeometry
+  vtkMedVisRenderRequest
+  vtkMedVisSceneDepth
+  vtkMedVisShaderSource
+  vtkMedVisShaderVariantCache
+  vtkMedVisShading
+  vtkMedVisVolumeTexture)
+set(private_sources)
+set(private_headers Private/vtkMedVisGLResourceGuard.h)
+foreach(class IN LISTS private_classes)
+  list(APPEND private_sources "Private/${class}.cxx")
+  list(APPEND private_headers "Private/${class}.h")
+endforeach()
+
 vtk_module_add_module(MedVis::VolumeRaycast
   CLASSES         ${classes}
-  SOURCES         ${shader_sources} vtkMedVisRayGeometry.cxx vtkMedVisClassification.cxx
-                  vtkMedVisBrickGrid.cxx vtkMedVisClipPlanes.cxx vtkMedVisShading.cxx
-                  vtkMedVisRaycastProgram.cxx Private/vtkMedVisShaderSource.cxx
-  PRIVATE_HEADERS ${shader_headers} vtkMedVisRayGeometry.h vtkMedVisClassification.h
-                  vtkMedVisBrickGrid.h vtkMedVisClipPlanes.h vtkMedVisShading.h
-                  vtkMedVisGLResourceGuard.h vtkMedVisRaycastProgram.h
-                  Private/vtkMedVisShaderSource.h)
+  SOURCES         ${shader_sources} ${private_sources}
+  PRIVATE_HEADERS ${shader_headers} ${private_headers})

@@ -1,7 +1,7 @@
 #include "vtkMedVisGradientHistogram.h"
 
-#include "vtkMedVisRayGeometry.h"
-#include "vtkMedVisShading.h"
+#include "Private/vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisShading.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"

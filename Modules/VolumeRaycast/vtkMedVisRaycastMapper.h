@@ -375,10 +375,6 @@ private:
   vtkMedVisRaycastMapper(const vtkMedVisRaycastMapper&) = delete;
   void operator=(const vtkMedVisRaycastMapper&) = delete;
 
-  // Resolves the opaque scene's depth (multisampled or not) into a texture; false when that is
-  // impossible (warned once), and the volume is then drawn without occlusion.
-  bool CopySceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);
-
   class vtkInternals;
   std::unique_ptr<vtkInternals> Internals;
 };

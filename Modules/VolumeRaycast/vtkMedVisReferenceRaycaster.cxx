@@ -1,10 +1,10 @@
 #include "vtkMedVisReferenceRaycaster.h"
 
-#include "vtkMedVisClassification.h"
-#include "vtkMedVisClipPlanes.h"
-#include "vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisClassification.h"
+#include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisRayGeometry.h"
 #include "vtkMedVisRaycastMapper.h"
-#include "vtkMedVisShading.h"
+#include "Private/vtkMedVisShading.h"
 
 #include "vtkCamera.h"
 #include "vtkContourValues.h"

@@ -16,7 +16,7 @@
 // range. Codes follow the texture's encoding (short data: value + 32768 as unsigned short; 8-bit
 // data as is; float data as float, NaN voxels ignored, an all-NaN brick min > max).
 #include "MedVisTestHelpers.h"
-#include "vtkMedVisBrickGrid.h"
+#include "Private/vtkMedVisBrickGrid.h"
 
 #include "vtkFloatArray.h"
 #include "vtkShortArray.h"

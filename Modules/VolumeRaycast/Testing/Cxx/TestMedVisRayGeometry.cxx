@@ -4,7 +4,7 @@
 // by hand or by VTK itself (vtkImageData::TransformIndexToPhysicalPoint,
 // vtkMatrix4x4::MultiplyPoint).
 #include "MedVisTestHelpers.h"
-#include "vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisRayGeometry.h"
 
 #include "vtkImageData.h"
 #include "vtkMath.h"

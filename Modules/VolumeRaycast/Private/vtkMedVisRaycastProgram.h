@@ -24,12 +24,12 @@
 
 #include "vtkNew.h"
 #include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShaderProgram.h" // for GetProgram
 #include "vtkSmartPointer.h"
 
 #include <string>
 
 class vtkOpenGLRenderWindow;
-class vtkShaderProgram;
 class vtkWindow;
 
 class vtkMedVisRaycastProgram

@@ -1,4 +1,4 @@
-#include "vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisRayGeometry.h"
 
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"

@@ -99,6 +99,7 @@ glm::dvec3 IndexGradient(const SampleFunction& sample, const glm::dvec3& p, cons
 struct Light
 {
   bool Headlight = false;
+  bool Automatic = false; // the headlight vtkRenderer would create (no light switched on)
   bool Positional = false;
   glm::dvec3 Diffuse{ 1.0 };  // intensity * diffuse colour
   glm::dvec3 Specular{ 1.0 }; // intensity * specular colour

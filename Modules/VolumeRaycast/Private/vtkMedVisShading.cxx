@@ -1,4 +1,4 @@
-#include "vtkMedVisShading.h"
+#include "Private/vtkMedVisShading.h"
 
 #include "vtkCamera.h"
 #include "vtkLight.h"
@@ -89,6 +89,7 @@ void SetUpLighting(vtkVolumeProperty* property, vtkRenderer* renderer, vtkLightC
   {
     Light headlight;
     headlight.Headlight = true;
+    headlight.Automatic = true;
     out.Lights.push_back(headlight);
   }
 }

@@ -1,4 +1,4 @@
-#include "vtkMedVisRaycastProgram.h"
+#include "Private/vtkMedVisRaycastProgram.h"
 
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"

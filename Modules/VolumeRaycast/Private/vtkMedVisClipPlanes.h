@@ -14,6 +14,11 @@
  *             keeps up to two segments, before and after it.
  * Both are exact per ray: one interval [a, b] of the convex region is computed from the planes
  * and subtracted from or intersected with the ray's box interval, never tested per sample.
+ *
+ * For the mapper, the set of one frame is prepared on the CPU (PrepareClipPlanes: transform,
+ * drop degenerate planes, leave out the planes that cannot change a ray) and packed into the
+ * texels of its plane texture (PackClipPlanes). None of this needs OpenGL
+ * (Testing/Cxx/TestMedVisClipPlaneSet.cxx). Cost: 8 dot products per plane per frame.
  */
 #ifndef vtkMedVisClipPlanes_h
 #define vtkMedVisClipPlanes_h
@@ -41,6 +46,32 @@ struct ClipPlaneSet
  */
 void TransformClipPlanes(vtkPlaneCollection* planes, const glm::dmat4& frameToWorld,
   ClipPlaneSet& out);
+
+/**
+ * Leaves out of `set` the planes that change nothing for the box [boxMin, boxMax] (same frame)
+ * in `mode` (0 keep, 1 cut-away): planes whose side holds the whole box, as long as another
+ * plane remains (the box bounds every ray). If all of them hold the box, keep removes nothing,
+ * but cut-away removes everything: one plane is kept for the shader to say so per ray. A plane
+ * whose side misses the box entirely makes the planes' region miss it: cut-away then removes
+ * nothing at all and every plane is left out (keep removes everything, which the per-ray
+ * intervals already give). Ignored and Problem are kept.
+ */
+void CullClipPlanes(ClipPlaneSet& set, const glm::dvec3& boxMin, const glm::dvec3& boxMax, int mode);
+
+/**
+ * The clip planes of one frame: TransformClipPlanes into the frame, then CullClipPlanes for the
+ * box.
+ */
+void PrepareClipPlanes(vtkPlaneCollection* planes, const glm::dmat4& frameToWorld,
+  const glm::dvec3& boxMin, const glm::dvec3& boxMax, int mode, ClipPlaneSet& out);
+
+/**
+ * The RGBA float texels of a plane texture holding `planes` in rows of `rowLength` texels:
+ * width min(count, rowLength), height ceil(count / rowLength); padding texels hold (0, 0, 0, 1),
+ * a plane every point satisfies.
+ */
+void PackClipPlanes(const std::vector<glm::dvec4>& planes, int rowLength, int& width, int& height,
+  std::vector<float>& texels);
 
 /**
  * Visible segments of the ray origin + s*dir within [s0, s1] for the given planes and mode

@@ -1,4 +1,4 @@
-#include "vtkMedVisClassification.h"
+#include "Private/vtkMedVisClassification.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkMedVisRaycastMapper.h"

@@ -1,4 +1,4 @@
-#include "vtkMedVisBrickGrid.h"
+#include "Private/vtkMedVisBrickGrid.h"
 
 #include "vtkDataArray.h"
 #include "vtkSMPTools.h"

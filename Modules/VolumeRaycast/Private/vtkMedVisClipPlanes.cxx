@@ -1,4 +1,4 @@
-#include "vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisClipPlanes.h"
 
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
@@ -70,6 +70,69 @@ void TransformClipPlanes(
     problem << (out.Ignored > 1 ? " (and " + std::to_string(out.Ignored - 1) + " more)" : "")
             << ": ignored.";
     out.Problem = problem.str();
+  }
+}
+
+//------------------------------------------------------------------------------
+void CullClipPlanes(ClipPlaneSet& set, const glm::dvec3& boxMin, const glm::dvec3& boxMax, int mode)
+{
+  std::vector<glm::dvec4> useful;
+  bool regionMissesBox = false;
+  for (const glm::dvec4& p : set.Planes)
+  {
+    int inside = 0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const glm::dvec3 c((corner & 1) ? boxMax.x : boxMin.x, (corner & 2) ? boxMax.y : boxMin.y,
+        (corner & 4) ? boxMax.z : boxMin.z);
+      inside += glm::dot(glm::dvec3(p), c) + p.w >= 0.0 ? 1 : 0;
+    }
+    regionMissesBox = regionMissesBox || inside == 0;
+    if (inside < 8)
+    {
+      useful.push_back(p);
+    }
+  }
+  if (mode == 1)
+  {
+    if (regionMissesBox)
+    {
+      useful.clear();
+    }
+    else if (useful.empty() && !set.Planes.empty())
+    {
+      useful.push_back(set.Planes.front()); // the region holds the whole box
+    }
+  }
+  set.Planes.swap(useful);
+}
+
+//------------------------------------------------------------------------------
+void PrepareClipPlanes(vtkPlaneCollection* planes, const glm::dmat4& frameToWorld,
+  const glm::dvec3& boxMin, const glm::dvec3& boxMax, int mode, ClipPlaneSet& out)
+{
+  TransformClipPlanes(planes, frameToWorld, out);
+  CullClipPlanes(out, boxMin, boxMax, mode);
+}
+
+//------------------------------------------------------------------------------
+void PackClipPlanes(const std::vector<glm::dvec4>& planes, int rowLength, int& width, int& height,
+  std::vector<float>& texels)
+{
+  const int count = static_cast<int>(planes.size());
+  width = std::min(count, rowLength);
+  height = (count + rowLength - 1) / rowLength;
+  texels.assign(static_cast<size_t>(width) * height * 4, 0.f);
+  for (size_t i = 3; i < texels.size(); i += 4)
+  {
+    texels[i] = 1.f;
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      texels[4 * static_cast<size_t>(i) + c] = static_cast<float>(planes[i][c]);
+    }
   }
 }
 

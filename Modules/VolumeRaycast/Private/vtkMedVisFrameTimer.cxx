@@ -1,0 +1,77 @@
+#include "Private/vtkMedVisFrameTimer.h"
+
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+
+//------------------------------------------------------------------------------
+double vtkMedVisFrameTimer::UpdateFactor(double allocated, double lastDrawTime, double maxFactor)
+{
+  // Frame time scales about as 1/step, so the factor follows the ratio of the measured GPU time
+  // to the time the renderer allocated to this volume (damped by a square root, since the
+  // measurement lags a frame). Still renders use the full quality.
+  const bool interactive = allocated > 0.0 && allocated < 1.0;
+  if (!interactive)
+  {
+    this->Factor = 1.0;
+  }
+  else if (lastDrawTime > 0.0)
+  {
+    this->Factor =
+      std::min(maxFactor, std::max(1.0, this->Factor * std::sqrt(lastDrawTime / allocated)));
+  }
+  return interactive ? this->Factor : 1.0;
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisFrameTimer::Begin(double& lastDrawTime)
+{
+  // The previous frame's query is read once its result is there (no stall); a new one is
+  // started only when none is pending.
+  const bool timers = GLEW_VERSION_3_3 || GLEW_ARB_timer_query;
+  if (timers && this->Query && this->Pending)
+  {
+    GLint available = 0;
+    glGetQueryObjectiv(this->Query, GL_QUERY_RESULT_AVAILABLE, &available);
+    if (available)
+    {
+      GLuint64 nanoseconds = 0;
+      glGetQueryObjectui64v(this->Query, GL_QUERY_RESULT, &nanoseconds);
+      lastDrawTime = static_cast<double>(nanoseconds) * 1e-9;
+      this->Pending = false;
+    }
+  }
+  if (timers && !this->Query)
+  {
+    glGenQueries(1, &this->Query);
+  }
+  this->Timing = timers && this->Query && !this->Pending;
+  if (this->Timing)
+  {
+    glBeginQuery(GL_TIME_ELAPSED, this->Query);
+  }
+}
+
+void vtkMedVisFrameTimer::End()
+{
+  if (this->Timing)
+  {
+    glEndQuery(GL_TIME_ELAPSED);
+    this->Pending = true;
+    this->Timing = false;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisFrameTimer::ReleaseGraphicsResources(vtkWindow*)
+{
+  if (this->Query)
+  {
+    // The guard calls this with the owning context current.
+    glDeleteQueries(1, &this->Query);
+    this->Query = 0;
+  }
+  this->Pending = false;
+  this->Timing = false;
+}

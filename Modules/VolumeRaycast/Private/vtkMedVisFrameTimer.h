@@ -1,0 +1,50 @@
+/**
+ * @class   vtkMedVisFrameTimer
+ * @brief   GPU time of the ray-casting pass and the interactive level of detail it steers
+ *          (private).
+ *
+ * What it does: wraps the draw in one GL_TIME_ELAPSED query, read back a frame later once its
+ * result is available (never stalls; a new query starts only when none is pending), and turns
+ * the measured time and the vtkVolume's allocated render time into the sample-distance factor
+ * of interactive frames (damped by a square root, capped by the mapper's maximum; still frames
+ * use 1).
+ *
+ * What it does not: choose the base sample distance (vtkMedVisRenderRequest does) or draw.
+ *
+ * Cost: one query object; per frame at most one availability check, one result read and one
+ * query begin/end.
+ */
+#ifndef vtkMedVisFrameTimer_h
+#define vtkMedVisFrameTimer_h
+
+#include "Private/vtkMedVisGLResourceRegistry.h"
+
+class vtkMedVisFrameTimer : public vtkMedVisGLResource
+{
+public:
+  /**
+   * The sample-distance factor of this frame for `allocated` seconds of render time (interactive
+   * when in (0, 1)), `lastDrawTime` the last measured pass (<= 0: none yet) and `maxFactor`.
+   */
+  double UpdateFactor(double allocated, double lastDrawTime, double maxFactor);
+
+  /**
+   * Reads the pending result into `lastDrawTime` when it is there, and starts a query for this
+   * pass when none is pending (GL 3.3 or ARB_timer_query).
+   */
+  void Begin(double& lastDrawTime);
+  /** Ends the query Begin started, if any. */
+  void End();
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  vtkIdType GetGPUMemoryBytes() const override { return 0; }
+  int GetNumberOfGraphicsResources() const override { return this->Query ? 1 : 0; }
+
+private:
+  unsigned int Query = 0;
+  bool Pending = false;
+  bool Timing = false;
+  double Factor = 1.0;
+};
+
+#endif

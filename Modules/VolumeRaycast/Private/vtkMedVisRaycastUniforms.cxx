@@ -1,0 +1,283 @@
+#include "Private/vtkMedVisRaycastUniforms.h"
+
+#include "Private/vtkMedVisGLResourceRegistry.h"
+#include "Private/vtkMedVisRenderRequest.h"
+#include "Private/vtkMedVisShaderSource.h"
+
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace
+{
+using medvis::raycast::TableSize;
+
+// The shader's per-light layout (Shaders/medvis_raycast_fs.glsl): z of ConeExponentPositional
+// is 2 for a headlight (l = toward the eye), 1 for a positional light, 0 for a directional one;
+// x is the cosine of a spot's cone angle, or -2 for no cone.
+struct LightUniforms
+{
+  std::vector<float> Toward, Position, Attenuation, ConeExponentPositional, Diffuse, Specular;
+
+  void Add(const float toward[3], const float position[3], const float attenuation[3],
+    const float cone[3], const float diffuse[3], const float specular[3])
+  {
+    this->Toward.insert(this->Toward.end(), toward, toward + 3);
+    this->Position.insert(this->Position.end(), position, position + 3);
+    this->Attenuation.insert(this->Attenuation.end(), attenuation, attenuation + 3);
+    this->ConeExponentPositional.insert(this->ConeExponentPositional.end(), cone, cone + 3);
+    this->Diffuse.insert(this->Diffuse.end(), diffuse, diffuse + 3);
+    this->Specular.insert(this->Specular.end(), specular, specular + 3);
+  }
+};
+
+LightUniforms ToUniforms(const medvis::Lighting& lighting)
+{
+  LightUniforms u;
+  for (const medvis::Light& light : lighting.Lights)
+  {
+    float toward[3] = { 0, 0, 0 }, position[3] = { 0, 0, 0 }, attenuation[3] = { 0, 0, 0 },
+          cone[3] = { 0, 0, 0 }, diffuse[3], specular[3];
+    if (light.Automatic)
+    {
+      // What vtkRenderer would create: a white headlight of intensity 1.
+      cone[0] = -2.f;
+      cone[2] = 2.f;
+      std::fill(diffuse, diffuse + 3, 1.f);
+      std::fill(specular, specular + 3, 1.f);
+    }
+    else
+    {
+      const glm::dvec3 towardLight = -light.Direction;
+      for (int c = 0; c < 3; ++c)
+      {
+        toward[c] = static_cast<float>(towardLight[c]);
+        position[c] = static_cast<float>(light.Position[c]);
+        attenuation[c] = static_cast<float>(light.Attenuation[c]);
+        diffuse[c] = static_cast<float>(light.Diffuse[c]);
+        specular[c] = static_cast<float>(light.Specular[c]);
+      }
+      cone[0] = light.ConeAngle < 90.0
+        ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(light.ConeAngle)))
+        : -2.f;
+      cone[1] = static_cast<float>(light.Exponent);
+      cone[2] = light.Headlight ? 2.f : (light.Positional ? 1.f : 0.f);
+    }
+    u.Add(toward, position, attenuation, cone, diffuse, specular);
+  }
+  if (lighting.Lights.empty())
+  {
+    // No light on and no automatic light creation: no light at all (the ambient term alone).
+    const float zero[3] = { 0, 0, 0 };
+    u.Add(zero, zero, zero, zero, zero, zero);
+  }
+  return u;
+}
+
+void SetUniform3fv(vtkShaderProgram* program, const char* name, const std::vector<float>& v)
+{
+  program->SetUniform3fv(
+    name, static_cast<int>(v.size() / 3), reinterpret_cast<const float(*)[3]>(v.data()));
+}
+
+void ToFloat3(const glm::dvec3& v, float out[3])
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    out[c] = static_cast<float>(v[c]);
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
+  vtkShaderProgram* program, const vtkMedVisRenderRequest& request, const Textures& textures)
+{
+  registry.Bind(program, "in_volume", textures.Volume);
+  registry.Bind(program, "in_table", textures.Table);
+  if (request.UseDepth)
+  {
+    registry.Bind(program, "in_sceneDepth", textures.SceneDepth);
+  }
+  if (request.Clipping)
+  {
+    registry.Bind(program, "in_planes", textures.Planes);
+  }
+  if (request.In.GradientOpacity)
+  {
+    registry.Bind(program, "in_gradientOpacity", textures.GradientOpacity);
+  }
+  if (request.In.TwoD)
+  {
+    registry.Bind(program, "in_tf2d", textures.Table2D);
+  }
+  if (request.Skipping)
+  {
+    registry.Bind(program, "in_bricks", textures.Bricks);
+  }
+  if (request.UsePrefix)
+  {
+    registry.Bind(program, "in_visiblePrefix", textures.Prefix);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRenderRequest& r,
+  const Textures& textures, vtkMedVisRaycastMapper* mapper, vtkRenderer* renderer)
+{
+  const medvis::VolumeFrames& frames = r.Geo.Frames;
+  const int* dims = r.In.Dims;
+  const glm::dmat3 texToWorldLinear(frames.TextureToWorld);
+  const double width = r.Width;
+  const double* window = r.Window;
+  vtkVolumeProperty* property = r.In.Property;
+  if (r.Clipping)
+  {
+    program->SetUniformi("in_planeCount", static_cast<int>(r.Geo.Clip.Planes.size()));
+  }
+  if (r.NeedGradient)
+  {
+    const float texel[3] = { 1.f / dims[0], 1.f / dims[1], 1.f / dims[2] };
+    program->SetUniform3f("in_texelSize", texel);
+    // Index-space derivatives -> world-space gradient: the inverse transpose of the linear part
+    // of index -> world (spacing, direction matrix, the vtkVolume's matrix).
+    glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(frames.IndexToWorld))));
+    program->SetUniformMatrix3x3("in_indexToWorldNormal", &normalMatrix[0][0]);
+    program->SetUniformf("in_valueScale", static_cast<float>(textures.Encoding.Scale));
+  }
+  if (r.In.Shade)
+  {
+    const LightUniforms lights = ToUniforms(r.Lighting);
+    SetUniform3fv(program, "in_lightToward", lights.Toward);
+    SetUniform3fv(program, "in_lightPosition", lights.Position);
+    SetUniform3fv(program, "in_lightAttenuation", lights.Attenuation);
+    SetUniform3fv(program, "in_lightConeExponentPositional", lights.ConeExponentPositional);
+    SetUniform3fv(program, "in_lightDiffuse", lights.Diffuse);
+    SetUniform3fv(program, "in_lightSpecular", lights.Specular);
+    const float material[4] = { static_cast<float>(r.Lighting.Ambient),
+      static_cast<float>(r.Lighting.Diffuse), static_cast<float>(r.Lighting.Specular),
+      static_cast<float>(r.Lighting.SpecularPower) };
+    program->SetUniform4f("in_material", material);
+    program->SetUniformi("in_twoSidedLighting", r.Lighting.TwoSided ? 1 : 0);
+    glm::mat4 textureToWorld(frames.TextureToWorld);
+    program->SetUniformMatrix4x4("in_textureToWorld", &textureToWorld[0][0]);
+  }
+  if (r.In.GradientOpacity)
+  {
+    program->SetUniformf("in_gradientRange", static_cast<float>(textures.GradientRange));
+    // |g| in the functions' units: stretched by the window as the values are.
+    program->SetUniformf("in_gradientScale",
+      static_cast<float>((textures.TableDomain[1] - textures.TableDomain[0]) / width));
+  }
+  if (r.In.TwoD)
+  {
+    double spacing[3];
+    r.In.Image->GetSpacing(spacing);
+    const double avgSpacing =
+      (std::abs(spacing[0]) + std::abs(spacing[1]) + std::abs(spacing[2])) / 3.0;
+    program->SetUniformf("in_tf2dGradientMax",
+      static_cast<float>(0.25 * width / (avgSpacing > 0.0 ? avgSpacing : 1.0)));
+    int tdims[3];
+    r.In.Table2D->GetDimensions(tdims);
+    const float map[4] = { static_cast<float>((tdims[0] - 1.0) / tdims[0]),
+      static_cast<float>((tdims[1] - 1.0) / tdims[1]), static_cast<float>(0.5 / tdims[0]),
+      static_cast<float>(0.5 / tdims[1]) };
+    program->SetUniform4f("in_tf2dMap", map);
+  }
+  const float volumeDims[3] = { static_cast<float>(dims[0]), static_cast<float>(dims[1]),
+    static_cast<float>(dims[2]) };
+  if (r.CutFaces)
+  {
+    const float cut[2] = { static_cast<float>(mapper->GetCutFaceThickness()), 0.f };
+    program->SetUniform2f("in_cutFace", cut);
+    program->SetUniform3f("in_cutDims", volumeDims);
+    glm::mat3 planeNormal(glm::transpose(glm::inverse(texToWorldLinear)));
+    program->SetUniformMatrix3x3("in_textureToWorldNormal", &planeNormal[0][0]);
+  }
+  if (r.DRR)
+  {
+    const float drr[4] = { static_cast<float>(mapper->GetMuWater()),
+      static_cast<float>(window[0]), static_cast<float>(window[1]),
+      mapper->GetWindowIsSet() ? 1.f : 0.f };
+    program->SetUniform4f("in_drr", drr);
+  }
+  if (r.Iso)
+  {
+    std::vector<float> isoT;
+    for (double v : r.In.IsoValues)
+    {
+      isoT.push_back(static_cast<float>((v - window[0]) / width));
+    }
+    program->SetUniform1fv("in_isoT", static_cast<int>(isoT.size()), isoT.data());
+    glm::mat4 textureToNdc(r.Geo.TextureToNdc);
+    program->SetUniformMatrix4x4("in_textureToNdc", &textureToNdc[0][0]);
+  }
+  if (r.Skipping)
+  {
+    program->SetUniform3f("in_volumeDims", volumeDims);
+    const medvis::BrickGrid& level = *textures.BrickLevel;
+    const float brickCount[3] = { static_cast<float>(level.Dims[0]),
+      static_cast<float>(level.Dims[1]), static_cast<float>(level.Dims[2]) };
+    program->SetUniform3f("in_brickCount", brickCount);
+    program->SetUniformf("in_brickSize", static_cast<float>(level.BrickSize));
+  }
+
+  glm::mat4 ndcToTexture(r.Geo.NdcToTexture);
+  program->SetUniformMatrix4x4("in_ndcToTexture", &ndcToTexture[0][0]);
+  glm::mat3 texToWorldF(texToWorldLinear);
+  program->SetUniformMatrix3x3("in_textureToWorldLinear", &texToWorldF[0][0]);
+  float boxMin[3], boxMax[3];
+  ToFloat3(frames.TextureBoxMin, boxMin);
+  ToFloat3(frames.TextureBoxMax, boxMax);
+  program->SetUniform3f("in_boxMin", boxMin);
+  program->SetUniform3f("in_boxMax", boxMax);
+  const int* vp = r.Geo.Viewport;
+  const float viewport[4] = { static_cast<float>(vp[2]), static_cast<float>(vp[3]),
+    static_cast<float>(vp[0]), static_cast<float>(vp[1]) };
+  program->SetUniform4f("in_viewport", viewport);
+  program->SetUniformf("in_stepWorld", static_cast<float>(r.Res.Step));
+  program->SetUniformi("in_maxSteps", r.MaxSteps);
+  program->SetUniformf("in_invUnitDistance",
+    static_cast<float>(1.0 / std::max(1e-12, property->GetScalarOpacityUnitDistance(0))));
+  // Window: sample -> t in [0, 1] over the window, computed in double.
+  const float valueToT[3] = { static_cast<float>(textures.Encoding.Scale),
+    static_cast<float>(textures.Encoding.Offset - window[0]), static_cast<float>(1.0 / width) };
+  program->SetUniform3f("in_valueToT", valueToT);
+  // Texel centres of the table: t = 0 -> first entry, t = 1 -> last entry.
+  const float tableMap[2] = { static_cast<float>((TableSize - 1.0) / TableSize),
+    static_cast<float>(0.5 / TableSize) };
+  program->SetUniform2f("in_tableMap", tableMap);
+  program->SetUniformf(
+    "in_ertThreshold", static_cast<float>(mapper->GetEarlyRayTerminationThreshold()));
+  if (r.Average)
+  {
+    // The averaged range, in the same window-normalised units as t.
+    const double* avg = mapper->GetAverageIPScalarRange();
+    const float avgRange[2] = { static_cast<float>((avg[0] - window[0]) / width),
+      static_cast<float>((avg[1] - window[0]) / width) };
+    program->SetUniform2f("in_averageRange", avgRange);
+  }
+  if (r.Classification.HasOverrides)
+  {
+    float below[4], above[4], belowMask[4], aboveMask[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      below[i] = static_cast<float>(r.Classification.Below[i]);
+      above[i] = static_cast<float>(r.Classification.Above[i]);
+      belowMask[i] = static_cast<float>(r.Classification.BelowMask[i]);
+      aboveMask[i] = static_cast<float>(r.Classification.AboveMask[i]);
+    }
+    program->SetUniform4f("in_belowValue", below);
+    program->SetUniform4f("in_aboveValue", above);
+    program->SetUniform4f("in_belowMask", belowMask);
+    program->SetUniform4f("in_aboveMask", aboveMask);
+  }
+  (void)renderer;
+}

@@ -1,0 +1,347 @@
+#include "Private/vtkMedVisRenderRequest.h"
+
+#include "vtkCamera.h"
+#include "vtkContourValues.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace
+{
+// A gradient-opacity function that is 1 everywhere changes nothing: no gradients for it (VTK
+// creates such a default one, e.g. in vtkVolumeProperty::DeepCopy).
+bool IsConstantOne(vtkPiecewiseFunction* f)
+{
+  double node[4];
+  for (int i = 0; f && i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return false;
+    }
+  }
+  return f != nullptr && f->GetSize() > 0;
+}
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMedVisRenderRequest::BlendModeName(int mode)
+{
+  switch (mode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      return "Composite";
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return "MaximumIntensity";
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return "MinimumIntensity";
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return "AverageIntensity";
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return "Additive";
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      return "IsoSurface";
+    case vtkVolumeMapper::SLICE_BLEND:
+      return "Slice";
+    case vtkMedVisRaycastMapper::DRR_BLEND:
+      return "DRR";
+    default:
+      return "Unknown";
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisRenderRequest::CheckInput(
+  vtkMedVisRaycastMapper* mapper, vtkVolume* volume, Input& out, std::string& problem)
+{
+  out = Input();
+  // ---- The input ----
+  if (mapper->GetNumberOfInputConnections(0) == 0)
+  {
+    problem = "No input: connect a vtkImageData with SetInputConnection or SetInputData.";
+    return false;
+  }
+  mapper->GetInputAlgorithm()->Update();
+  vtkImageData* image = vtkImageData::SafeDownCast(mapper->GetInput());
+  if (!image)
+  {
+    problem = "The input is not a vtkImageData: only image data can be raycast.";
+    return false;
+  }
+  out.Image = image;
+  int* extent = out.Extent;
+  image->GetExtent(extent);
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  {
+    problem = "The input image has an empty extent: nothing to render.";
+    return false;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(image, mapper->GetScalarMode(),
+    mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
+  if (!scalars)
+  {
+    problem = "The input image has no scalars to render.";
+    return false;
+  }
+  if (cellFlag)
+  {
+    problem = "Cell scalars are not supported: the raycaster needs point scalars.";
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    std::ostringstream msg;
+    msg << "The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
+        << scalars->GetNumberOfComponents()
+        << " components: only single-component data is supported so far.";
+    problem = msg.str();
+    return false;
+  }
+  if (!medvis::ChooseEncoding(scalars->GetDataType(), out.Encoding))
+  {
+    std::ostringstream msg;
+    msg << "Unsupported scalar type " << scalars->GetDataTypeAsString()
+        << ": use 8/16/32/64-bit integers, float or double.";
+    problem = msg.str();
+    return false;
+  }
+  out.Scalars = scalars;
+  out.Dims[0] = extent[1] - extent[0] + 1;
+  out.Dims[1] = extent[3] - extent[2] + 1;
+  out.Dims[2] = extent[5] - extent[4] + 1;
+  out.Voxels = static_cast<vtkIdType>(out.Dims[0]) * out.Dims[1] * out.Dims[2];
+  if (scalars->GetNumberOfTuples() < out.Voxels)
+  {
+    problem = "The scalars hold fewer values than the image extent has points.";
+    return false;
+  }
+
+  // ---- The property and the mode ----
+  vtkVolumeProperty* property = volume->GetProperty();
+  if (!property)
+  {
+    problem = "The volume has no vtkVolumeProperty.";
+    return false;
+  }
+  out.Property = property;
+  const int blendMode = mapper->GetBlendMode();
+  out.BlendMode = blendMode;
+  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+    blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
+    blendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
+    blendMode != vtkVolumeMapper::ADDITIVE_BLEND && blendMode != vtkVolumeMapper::ISOSURFACE_BLEND &&
+    blendMode != vtkMedVisRaycastMapper::DRR_BLEND)
+  {
+    problem = std::string("Blend mode ") + BlendModeName(blendMode) +
+      " is not supported yet: use composite, maximum, minimum, average, additive, isosurface "
+      "or DRR.";
+    return false;
+  }
+  if (blendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    vtkContourValues* contours = property->GetIsoSurfaceValues();
+    for (int i = 0; contours && i < contours->GetNumberOfContours(); ++i)
+    {
+      if (std::isfinite(contours->GetValue(i)))
+      {
+        out.IsoValues.push_back(contours->GetValue(i));
+      }
+    }
+    if (out.IsoValues.empty())
+    {
+      problem = "Isosurface blending needs at least one finite iso value: "
+                "property->GetIsoSurfaceValues()->SetValue(0, value).";
+      return false;
+    }
+  }
+  // 2D transfer functions (value x |gradient|) drive composite blending; other modes use the
+  // 1D functions, as the reference raycaster does.
+  const bool composite = blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  const bool iso = blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  out.TwoD = composite && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  out.Table2D = out.TwoD ? property->GetTransferFunction2D(0) : nullptr;
+  if (out.TwoD)
+  {
+    int tdims[3] = { 0, 0, 0 };
+    if (out.Table2D)
+    {
+      out.Table2D->GetDimensions(tdims);
+    }
+    vtkDataArray* t2 = out.Table2D ? out.Table2D->GetPointData()->GetScalars() : nullptr;
+    if (!t2 || t2->GetDataType() != VTK_FLOAT || t2->GetNumberOfComponents() != 4 ||
+      tdims[0] < 1 || tdims[1] < 1 || tdims[2] != 1)
+    {
+      problem = "The 2D transfer function (TF_2D) must be a float RGBA vtkImageData of nx x ny x 1.";
+      return false;
+    }
+  }
+  // Shading and gradient opacity apply where VTK applies them: shading to composite and
+  // isosurface blending, gradient opacity to composite (projections ignore both, as VTK's do).
+  out.Shade = property->GetShade(0) && (composite || iso);
+  out.GradientOpacity = (composite || iso) && !out.TwoD && property->HasGradientOpacity(0) &&
+    !property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetGradientOpacity(0));
+  if (mapper->GetCropping())
+  {
+    problem = "Cropping is not supported yet: turn it off (clip planes do the same and more).";
+    return false;
+  }
+  // (A 2D transfer function's visibility depends on the gradient too: no leaping there.)
+  out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisRenderRequest::CheckLimits(const Input& input, vtkIdType budget, std::string& problem)
+{
+  const int* dims = input.Dims;
+  GLint max3D = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3D);
+  if (dims[0] > max3D || dims[1] > max3D || dims[2] > max3D)
+  {
+    std::ostringstream msg;
+    msg << "The volume (" << dims[0] << "x" << dims[1] << "x" << dims[2]
+        << ") exceeds GL_MAX_3D_TEXTURE_SIZE = " << max3D << " of this OpenGL implementation.";
+    problem = msg.str();
+    return false;
+  }
+  const vtkIdType volumeBytes = input.Voxels * input.Encoding.BytesPerVoxel;
+  if (budget > 0 && volumeBytes > budget)
+  {
+    std::ostringstream msg;
+    msg << "The volume needs " << volumeBytes << " bytes of texture memory, more than the "
+        << "budget MaximumTextureMemory = " << budget << " bytes.";
+    problem = msg.str();
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper,
+  vtkRenderer* renderer, vtkVolume* volume, const Input& input, Geometry& out)
+{
+  out.Frames = medvis::ComputeVolumeFrames(input.Image, volume->GetMatrix());
+  const medvis::VolumeFrames& frames = out.Frames;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double aspect = renderer->GetTiledAspectRatio();
+  const glm::dmat4 worldToNdc =
+    medvis::ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  out.TextureToNdc = worldToNdc * frames.TextureToWorld;
+  out.NdcToTexture = glm::inverse(out.TextureToNdc);
+
+  // Clip planes, world -> texture space in double (they follow the vtkVolume's matrix because
+  // TextureToWorld includes it), degenerate ones dropped, useless ones left out.
+  medvis::PrepareClipPlanes(mapper->GetClippingPlanes(), frames.TextureToWorld,
+    frames.TextureBoxMin, frames.TextureBoxMax,
+    mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY ? 1 : 0,
+    out.Clip);
+
+  int* vp = out.Viewport;
+  renderer->GetTiledSizeAndOrigin(&vp[0], &vp[1], &vp[2], &vp[3]);
+  if (vp[0] <= 0 || vp[1] <= 0 ||
+    !medvis::ProjectBoxToViewport(
+      out.TextureToNdc, frames.TextureBoxMin, frames.TextureBoxMax, vp[0], vp[1], out.Rect))
+  {
+    return false; // nothing of the volume is in view
+  }
+  out.MinSpacing = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    // World length of one voxel step along each index axis (includes the volume's scale).
+    out.MinSpacing =
+      std::min(out.MinSpacing, glm::length(glm::dvec3(frames.IndexToWorld[axis])));
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* mapper,
+  vtkRenderer* renderer, Input input, const medvis::Classification& classification,
+  Geometry geometry, const Resources& resources)
+{
+  vtkMedVisRenderRequest r;
+  r.In = std::move(input);
+  r.Classification = classification;
+  r.Geo = std::move(geometry);
+  r.Res = resources;
+  const int blend = r.In.BlendMode;
+  const bool composite = blend == vtkVolumeMapper::COMPOSITE_BLEND;
+  const bool prefixModes = composite || blend == vtkVolumeMapper::ADDITIVE_BLEND;
+  r.Iso = blend == vtkVolumeMapper::ISOSURFACE_BLEND;
+  r.DRR = blend == vtkMedVisRaycastMapper::DRR_BLEND;
+  r.Average = blend == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
+  // Composite and additive rays decide a brick's visibility with the table's prefix: no
+  // prefix, no leaping.
+  r.Skipping = r.In.WantSkipping && resources.Bricks && (resources.Prefix || !prefixModes);
+  r.UsePrefix = r.Skipping && prefixModes;
+  r.UseDepth = resources.SceneDepth;
+  r.Clipping = !r.Geo.Clip.Planes.empty();
+  r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
+  r.CutFaces =
+    r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
+  r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso;
+  r.CheckNaN = r.In.Encoding.IsFloat();
+  r.Jitter = mapper->GetUseJittering() != 0;
+  if (r.In.Shade)
+  {
+    medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);
+  }
+
+  const glm::dvec3 boxDiagonal = glm::dmat3(r.Geo.Frames.TextureToWorld) *
+    (r.Geo.Frames.TextureBoxMax - r.Geo.Frames.TextureBoxMin);
+  r.MaxSteps = static_cast<int>(
+    std::min(1e7, std::ceil(glm::length(boxDiagonal) / resources.Step) + 2.0));
+
+  // Window: the classification's (set, or the functions' range); the 2D table's value axis
+  // spans the data's finite range when no window is set (VTK's).
+  r.Window[0] = classification.Window[0];
+  r.Window[1] = classification.Window[1];
+  if (r.In.TwoD && !mapper->GetWindowIsSet())
+  {
+    double range[2];
+    r.In.Scalars->GetFiniteRange(range, 0);
+    r.Window[0] = range[0];
+    r.Window[1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+  }
+  r.Width = r.Window[1] - r.Window[0];
+  return r;
+}
+
+//------------------------------------------------------------------------------
+vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
+{
+  // Only the features this frame uses are compiled in. Outside the window a value takes the
+  // functions' end entries, unless overridden (vtkMedVisClassification.h): a variant of its
+  // own, so plain scenes skip the test.
+  vtkMedVisShaderVariant v;
+  v.BlendName = BlendModeName(this->In.BlendMode);
+  v.SceneDepth = this->UseDepth;
+  v.WindowOverrides = this->Classification.HasOverrides;
+  v.CheckNaN = this->CheckNaN; // only float textures can hold NaN
+  v.ClipCutAway = this->Clipping && this->CutAway;
+  v.ClipKeep = this->Clipping && !this->CutAway;
+  v.Bricks = this->Skipping;
+  v.Jitter = this->Jitter;
+  // Lights (VTK's, in world coordinates): the count is part of the variant; with none switched
+  // on and no automatic headlight, one dark light (the ambient term alone).
+  v.Lights = this->In.Shade ? std::max<int>(1, static_cast<int>(this->Lighting.Lights.size())) : 0;
+  v.GradientOpacity = this->In.GradientOpacity;
+  v.IsoCount = this->Iso ? static_cast<int>(this->In.IsoValues.size()) : 0;
+  v.TransferFunction2D = this->In.TwoD;
+  v.CutFaces = this->CutFaces;
+  return v;
+}

@@ -1,0 +1,133 @@
+/**
+ * @class   vtkMedVisRenderRequest
+ * @brief   Everything one frame of vtkMedVisRaycastMapper draws with, decided once (private).
+ *
+ * What it does: checks the input and the property (CheckInput, CheckLimits: the mapper reports
+ * their messages once per cause), places the volume for the camera (ComputeGeometry: frames,
+ * clip planes, screen rectangle), and then, once the GPU stages have said what they could
+ * provide (bricks, visibility prefix, scene depth), resolves every feature flag of the frame
+ * into one value: Resolve(). The shader variant (Variant()), the uniforms
+ * (vtkMedVisRaycastUniforms) and the texture bindings all read that one const request, so the
+ * three cannot disagree about a feature.
+ *
+ * What it does not: touch OpenGL (except CheckLimits' one glGet of the 3D texture size), own
+ * resources, or report (it returns messages).
+ *
+ * Cost: per frame a walk over the input's properties, the lights and the clip planes; no
+ * allocation beyond small vectors.
+ */
+#ifndef vtkMedVisRenderRequest_h
+#define vtkMedVisRenderRequest_h
+
+#include "Private/vtkMedVisClassification.h"
+#include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisShaderVariantCache.h"
+#include "Private/vtkMedVisShading.h"
+#include "Private/vtkMedVisVolumeTexture.h"
+
+#include "vtkType.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkMedVisRaycastMapper;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeProperty;
+
+class vtkMedVisRenderRequest
+{
+public:
+  /** The validated input of a frame (before any GL work). */
+  struct Input
+  {
+    vtkImageData* Image = nullptr;
+    vtkDataArray* Scalars = nullptr;
+    int Extent[6] = { 0, -1, 0, -1, 0, -1 };
+    int Dims[3] = { 0, 0, 0 };
+    vtkIdType Voxels = 0;
+    medvis::TextureEncoding Encoding; // how the scalars go to the GPU
+    vtkVolumeProperty* Property = nullptr;
+    int BlendMode = 0;
+    std::vector<double> IsoValues; // finite iso values (isosurface blending)
+    bool TwoD = false;             // composite with a 2D transfer function
+    vtkImageData* Table2D = nullptr;
+    bool Shade = false;           // shading applies (composite, isosurface)
+    bool GradientOpacity = false; // a non-constant gradient-opacity function applies
+    bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D
+  };
+
+  /** Where the volume is this frame. */
+  struct Geometry
+  {
+    medvis::VolumeFrames Frames;
+    glm::dmat4 TextureToNdc{ 1.0 };
+    glm::dmat4 NdcToTexture{ 1.0 };
+    medvis::ClipPlaneSet Clip; // texture space, culled for the data box
+    int Viewport[4] = { 0, 0, 0, 0 }; // width, height, x, y (tiled)
+    int Rect[4] = { 0, 0, 0, 0 };     // the volume's screen rectangle in the viewport
+    double MinSpacing = 1.0;          // smallest voxel step in world units
+  };
+
+  /** What the GPU stages provide this frame. */
+  struct Resources
+  {
+    bool Bricks = false;     // the brick pyramid is on the GPU
+    bool Prefix = false;     // the visibility prefix matches the table
+    bool SceneDepth = false; // the scene's depth was copied
+    size_t BrickLevel = 0;   // the pyramid level to leap with
+    double Step = 1.0;       // world sample distance (level of detail included)
+  };
+
+  /** Input and property checks, in the order the mapper has always made them. */
+  static bool CheckInput(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, Input& out,
+    std::string& problem);
+  /** GL_MAX_3D_TEXTURE_SIZE and the mapper's texture budget (context current). */
+  static bool CheckLimits(const Input& input, vtkIdType budget, std::string& problem);
+  /**
+   * The frames, clip planes and screen rectangle; false when nothing of the volume is in view
+   * (out.Clip is computed either way).
+   */
+  static bool ComputeGeometry(vtkMedVisRaycastMapper* mapper, vtkRenderer* renderer,
+    vtkVolume* volume, const Input& input, Geometry& out);
+  /** The frame's flags and values from all of the above. */
+  static vtkMedVisRenderRequest Resolve(vtkMedVisRaycastMapper* mapper, vtkRenderer* renderer,
+    Input input, const medvis::Classification& classification, Geometry geometry,
+    const Resources& resources);
+
+  static const char* BlendModeName(int mode);
+
+  /** The shader variant these flags need. */
+  vtkMedVisShaderVariant Variant() const;
+
+  Input In;
+  medvis::Classification Classification;
+  Geometry Geo;
+  Resources Res;
+
+  // Feature flags (each read by the variant, the uniforms and the bindings alike).
+  bool Skipping = false;        // leap with the brick pyramid
+  bool UsePrefix = false;       // ... deciding visibility with the table's prefix
+  bool UseDepth = false;        // rays stop at the opaque scene's depth
+  bool Clipping = false;        // at least one useful clip plane
+  bool CutAway = false;         // cut-away clipping mode (else keep)
+  bool CutFaces = false;        // cut faces shaded with the plane's normal
+  bool NeedGradient = false;    // shading, gradient opacity, 2D table or isosurfaces
+  bool Iso = false;             // isosurface blending
+  bool DRR = false;             // DRR blending
+  bool Average = false;         // average-intensity blending
+  bool CheckNaN = false;        // float texture: NaN samples are skipped
+  bool Jitter = false;          // jittered ray starts
+
+  medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
+  int MaxSteps = 0;
+  double Window[2] = { 0.0, 1.0 }; // the value window, data units
+  double Width = 1.0;               // Window[1] - Window[0]
+};
+
+#endif

@@ -1,0 +1,145 @@
+#include "Private/vtkMedVisShaderVariantCache.h"
+
+#include "Private/vtkMedVisShaderSource.h"
+
+#include "vtkOpenGLRenderWindow.h"
+
+#include <sstream>
+
+//------------------------------------------------------------------------------
+std::string vtkMedVisShaderVariant::Defines() const
+{
+  std::ostringstream defines;
+  defines << "#define MEDVIS_BLEND_" << this->BlendName << " 1\n";
+  if (this->SceneDepth)
+  {
+    defines << "#define MEDVIS_SCENE_DEPTH 1\n";
+  }
+  if (this->WindowOverrides)
+  {
+    defines << "#define MEDVIS_WINDOW_OVERRIDES 1\n";
+  }
+  if (this->CheckNaN)
+  {
+    defines << "#define MEDVIS_CHECK_NAN 1\n";
+  }
+  // Clipping: one coarse bucket per mode, never per plane count (the count is a uniform).
+  if (this->ClipCutAway)
+  {
+    defines << "#define MEDVIS_CLIP_CUTAWAY 1\n";
+  }
+  else if (this->ClipKeep)
+  {
+    defines << "#define MEDVIS_CLIP_KEEP 1\n";
+  }
+  if (this->Bricks)
+  {
+    defines << "#define MEDVIS_BRICKS 1\n";
+  }
+  if (this->Jitter)
+  {
+    defines << "#define MEDVIS_JITTER 1\n";
+  }
+  if (this->Lights > 0)
+  {
+    defines << "#define MEDVIS_SHADE 1\n#define MEDVIS_LIGHTS " << this->Lights << "\n";
+  }
+  if (this->GradientOpacity)
+  {
+    defines << "#define MEDVIS_GRADIENT_OPACITY 1\n";
+  }
+  if (this->IsoCount > 0)
+  {
+    defines << "#define MEDVIS_ISO_COUNT " << this->IsoCount << "\n";
+  }
+  if (this->TransferFunction2D)
+  {
+    defines << "#define MEDVIS_TF2D 1\n";
+  }
+  if (this->CutFaces)
+  {
+    defines << "#define MEDVIS_CUT_FACES 1\n";
+  }
+  return defines.str();
+}
+
+//------------------------------------------------------------------------------
+vtkMedVisRaycastProgram* vtkMedVisShaderVariantCache::Use(
+  vtkOpenGLRenderWindow* window, const std::string& defines, bool& built)
+{
+  built = false;
+  auto found = this->Programs.find(defines);
+  if (found != this->Programs.end() && !found->second->IsReady())
+  {
+    // Released behind our back (e.g. the context was torn down): rebuilt below, with a vertex
+    // array bound to the new program.
+    this->Release(found, window);
+    found = this->Programs.end();
+  }
+  vtkMedVisRaycastProgram* program = nullptr;
+  if (found == this->Programs.end())
+  {
+    while (this->Programs.size() >= MaxVariants)
+    {
+      auto oldest = this->Programs.begin();
+      for (auto it = this->Programs.begin(); it != this->Programs.end(); ++it)
+      {
+        if (this->LastUse[it->first] < this->LastUse[oldest->first])
+        {
+          oldest = it;
+        }
+      }
+      this->Release(oldest, window);
+    }
+    const std::string fs = medvis::RaycastFragmentShader(defines);
+    std::unique_ptr<vtkMedVisRaycastProgram> fresh(new vtkMedVisRaycastProgram);
+    built = true;
+    if (!fresh->Build(window, medvis::RaycastVertexShader(), fs))
+    {
+      fresh->ReleaseGraphicsResources(window);
+      return nullptr;
+    }
+    program = fresh.get();
+    this->Programs[defines] = std::move(fresh);
+  }
+  else
+  {
+    program = found->second.get();
+    program->Use(window);
+  }
+  this->LastUse[defines] = ++this->Uses;
+  return program;
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisShaderVariantCache::Release(ProgramMap::iterator it, vtkWindow* window)
+{
+  // Frees a variant entirely: its GL program and vertex array, and its sources (the programs
+  // are ours, not the window's shader cache's, which would keep them until the window dies).
+  // The context must be current.
+  if (it->second)
+  {
+    it->second->ReleaseGraphicsResources(window);
+  }
+  this->LastUse.erase(it->first);
+  this->Programs.erase(it);
+}
+
+void vtkMedVisShaderVariantCache::ReleaseGraphicsResources(vtkWindow* window)
+{
+  while (!this->Programs.empty())
+  {
+    this->Release(this->Programs.begin(), window);
+  }
+}
+
+int vtkMedVisShaderVariantCache::GetNumberOfGraphicsResources() const
+{
+  int count = 0;
+  for (const auto& program : this->Programs)
+  {
+    // A program and its vertex array object.
+    count += program.second && program.second->IsReady() ? 2 : 0;
+  }
+  return count;
+}
