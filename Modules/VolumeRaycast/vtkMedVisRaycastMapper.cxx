@@ -84,6 +84,16 @@ public:
   vtkMedVisShaderVariantCache Programs;
   vtkMedVisGLResourceRegistry Registry; // all of the above
 
+  // Stages of Render() that only move data between the mapper and the stages above.
+  bool UploadVolume(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
+    const vtkMedVisRenderRequest::Input& input, std::string& problem);
+  bool UpdateTables(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
+    const vtkMedVisRenderRequest::Input& input, const medvis::Classification& classification,
+    bool wantPrefix, std::string& problem);
+  double SampleDistance(vtkMedVisRaycastMapper* self, vtkVolume* volume,
+    const vtkMedVisRenderRequest::Input& input, double minSpacing);
+  vtkMedVisRaycastUniforms::Textures Textures(const vtkMedVisRenderRequest& request) const;
+
   // Errors (and warnings) that would otherwise repeat every frame are reported once per cause.
   std::string LastReportedProblem;
   std::string LastClipProblem;
@@ -458,6 +468,128 @@ void vtkMedVisRaycastMapper::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
+bool vtkMedVisRaycastMapper::vtkInternals::UploadVolume(vtkMedVisRaycastMapper* self,
+  vtkOpenGLRenderWindow* window, const vtkMedVisRenderRequest::Input& input, std::string& problem)
+{
+  if (input.Encoding.LossyConversion &&
+    this->Volume.NeedsUpload(input.Scalars, input.Dims, input.Encoding))
+  {
+    vtkWarningWithObjectMacro(self, "Scalars of type " << input.Scalars->GetDataTypeAsString()
+                                 << " are converted to 32-bit float for the GPU; values"
+                                    " beyond 2^24 in magnitude lose precision.");
+  }
+  const vtkMedVisVolumeTexture::Result upload = this->Volume.Update(window, input.Scalars,
+    input.Dims, input.Encoding, input.Property->GetInterpolationType(), problem);
+  if (upload == vtkMedVisVolumeTexture::Failed)
+  {
+    return false;
+  }
+  self->VolumeUploadCount += upload == vtkMedVisVolumeTexture::Uploaded ? 1 : 0;
+  // Brick pyramid: once per volume upload (and brick size), never for a window or TF change.
+  if (input.WantSkipping)
+  {
+    const medvis::TextureEncoding& encoding = this->Volume.GetEncoding();
+    const vtkMedVisBrickPyramid::Result bricks = this->Bricks.Update(window, input.Scalars,
+      input.Dims, self->BrickSize, encoding.UploadType, encoding.Offset, self->VolumeUploadCount);
+    if (bricks == vtkMedVisBrickPyramid::Built)
+    {
+      self->LastBrickGridBuildTime = this->Bricks.BuildSeconds;
+      ++self->BrickGridBuildCount;
+    }
+    else if (bricks == vtkMedVisBrickPyramid::Failed)
+    {
+      vtkWarningWithObjectMacro(
+        self, "Could not build the empty-space brick grid: rendering without skipping.");
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* self,
+  vtkOpenGLRenderWindow* window, const vtkMedVisRenderRequest::Input& input,
+  const medvis::Classification& classification, bool wantPrefix, std::string& problem)
+{
+  bool uploaded = false;
+  if (!UpdateColorTable(window, this->Table, this->Prefix, classification, wantPrefix, uploaded,
+        problem))
+  {
+    return false;
+  }
+  self->TransferFunctionUploadCount += uploaded ? 1 : 0;
+  self->LastFunctionRange[0] = this->Table.Domain[0];
+  self->LastFunctionRange[1] = this->Table.Domain[1];
+  if (input.TwoD && !UpdateTable2D(window, this->Table2D, input.Table2D, uploaded, problem))
+  {
+    return false;
+  }
+  self->TransferFunctionUploadCount += input.TwoD && uploaded ? 1 : 0;
+  if (input.GradientOpacity &&
+    !UpdateGradientTable(window, this->GradientOpacity,
+      input.Property->GetGradientOpacity(0), uploaded, problem))
+  {
+    return false;
+  }
+  self->TransferFunctionUploadCount += input.GradientOpacity && uploaded ? 1 : 0;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+double vtkMedVisRaycastMapper::vtkInternals::SampleDistance(vtkMedVisRaycastMapper* self,
+  vtkVolume* volume, const vtkMedVisRenderRequest::Input& input, double minSpacing)
+{
+  // As vtkOpenGLGPUVolumeRayCastMapper does for a still render: AutoAdjust steps one smallest
+  // voxel spacing; Lock snaps to vtkVolumeMapper's spacing-adjusted distance (half the mean
+  // spacing, shortened for small volumes) unless SampleDistance already equals it.
+  double step = self->AutoAdjustSampleDistances ? minSpacing : self->SampleDistance;
+  if (!self->AutoAdjustSampleDistances && self->LockSampleDistanceToInputSpacing)
+  {
+    double spacing[3];
+    input.Image->GetSpacing(spacing);
+    int extent[6];
+    std::copy(input.Extent, input.Extent + 6, extent);
+    const double adjusted = self->SpacingAdjustedSampleDistance(spacing, extent);
+    const double ratio = step / adjusted;
+    if (ratio < 0.999 || ratio > 1.001)
+    {
+      step = adjusted;
+    }
+  }
+  // Interactive level of detail (AutoAdjust only): the step grows while frames are interactive.
+  self->LastSampleDistanceFactor = self->AutoAdjustSampleDistances
+    ? this->Timer.UpdateFactor(volume->GetAllocatedRenderTime(), self->LastDrawTime,
+        self->MaximumInteractiveSampleDistanceFactor)
+    : 1.0;
+  step *= self->LastSampleDistanceFactor;
+  self->ActualSampleDistance = step;
+  return step;
+}
+
+//------------------------------------------------------------------------------
+vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Textures(
+  const vtkMedVisRenderRequest& request) const
+{
+  vtkMedVisRaycastUniforms::Textures textures;
+  textures.Volume = this->Volume.GetTexture();
+  textures.Encoding = this->Volume.GetEncoding();
+  textures.Table = this->Table.GetTexture();
+  textures.TableDomain[0] = this->Table.Domain[0];
+  textures.TableDomain[1] = this->Table.Domain[1];
+  textures.SceneDepth = this->SceneDepth.GetTexture();
+  textures.Planes = this->Planes.GetTexture();
+  textures.GradientOpacity = this->GradientOpacity.GetTexture();
+  textures.GradientRange = this->GradientOpacity.Domain[1];
+  textures.Table2D = this->Table2D.GetTexture();
+  textures.Prefix = this->Prefix.GetTexture();
+  if (request.Skipping)
+  {
+    textures.Bricks = this->Bricks.GetTexture(request.Res.BrickLevel);
+    textures.BrickLevel = &this->Bricks.GetLevel(request.Res.BrickLevel);
+  }
+  return textures;
+}
+
+//------------------------------------------------------------------------------
 // The frame as named stages: request (checks), volume texture, brick pyramid, lookup tables,
 // geometry and clip planes, level of detail, scene depth, resolved request, shader variant,
 // plane texture, bindings and uniforms, the draw under a GL-state guard and the frame timer.
@@ -496,66 +628,22 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return fail(problem);
   }
 
-  // Volume texture: uploaded when the scalars change, never for a window change.
-  if (input.Encoding.LossyConversion && in.Volume.NeedsUpload(input.Scalars, input.Dims, input.Encoding))
-  {
-    vtkWarningMacro("Scalars of type " << input.Scalars->GetDataTypeAsString()
-                                       << " are converted to 32-bit float for the GPU; values"
-                                          " beyond 2^24 in magnitude lose precision.");
-  }
-  const vtkMedVisVolumeTexture::Result upload = in.Volume.Update(renWin, input.Scalars,
-    input.Dims, input.Encoding, input.Property->GetInterpolationType(), problem);
-  if (upload == vtkMedVisVolumeTexture::Failed)
+  // Volume texture (uploaded when the scalars change, never for a window change), brick
+  // pyramid, lookup tables (rebuilt when their functions change, not for a window).
+  if (!in.UploadVolume(this, renWin, input, problem))
   {
     return fail(problem);
   }
-  this->VolumeUploadCount += upload == vtkMedVisVolumeTexture::Uploaded ? 1 : 0;
-
-  // Brick pyramid: once per volume upload (and brick size), never for a window or TF change.
-  if (input.WantSkipping)
-  {
-    const vtkMedVisBrickPyramid::Result bricks = in.Bricks.Update(renWin, input.Scalars,
-      input.Dims, this->BrickSize, in.Volume.GetEncoding().UploadType,
-      in.Volume.GetEncoding().Offset, this->VolumeUploadCount);
-    if (bricks == vtkMedVisBrickPyramid::Built)
-    {
-      this->LastBrickGridBuildTime = in.Bricks.BuildSeconds;
-      ++this->BrickGridBuildCount;
-    }
-    else if (bricks == vtkMedVisBrickPyramid::Failed)
-    {
-      vtkWarningMacro("Could not build the empty-space brick grid: rendering without skipping.");
-    }
-  }
   const bool bricksReady = input.WantSkipping && in.Bricks.IsReady();
-
-  // Lookup tables: rebuilt when their functions change, not for a window.
   medvis::Classification classification;
   if (!medvis::SetUpClassification(input.Property, this, classification))
   {
     return fail("The volume property has no colour or scalar opacity function.");
   }
-  bool uploaded = false;
-  if (!UpdateColorTable(
-        renWin, in.Table, in.Prefix, classification, bricksReady, uploaded, problem))
+  if (!in.UpdateTables(this, renWin, input, classification, bricksReady, problem))
   {
     return fail(problem);
   }
-  this->TransferFunctionUploadCount += uploaded ? 1 : 0;
-  this->LastFunctionRange[0] = in.Table.Domain[0];
-  this->LastFunctionRange[1] = in.Table.Domain[1];
-  if (input.TwoD && !UpdateTable2D(renWin, in.Table2D, input.Table2D, uploaded, problem))
-  {
-    return fail(problem);
-  }
-  this->TransferFunctionUploadCount += input.TwoD && uploaded ? 1 : 0;
-  if (input.GradientOpacity &&
-    !UpdateGradientTable(renWin, in.GradientOpacity, input.Property->GetGradientOpacity(0),
-      uploaded, problem))
-  {
-    return fail(problem);
-  }
-  this->TransferFunctionUploadCount += input.GradientOpacity && uploaded ? 1 : 0;
 
   // Geometry and clip planes (degenerate planes warned about once per cause).
   vtkMedVisRenderRequest::Geometry geometry;
@@ -572,28 +660,9 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return; // nothing of the volume is in view
   }
 
-  // Sample distance with VTK's knobs (as vtkOpenGLGPUVolumeRayCastMapper does for a still
-  // render: AutoAdjust steps one smallest voxel spacing; Lock snaps to vtkVolumeMapper's
-  // spacing-adjusted distance unless SampleDistance already equals it), then the interactive
-  // level of detail.
+  // Sample distance (with the interactive level of detail) and the scene's depth.
   vtkMedVisRenderRequest::Resources resources;
-  double step = this->AutoAdjustSampleDistances ? geometry.MinSpacing : this->SampleDistance;
-  if (!this->AutoAdjustSampleDistances && this->LockSampleDistanceToInputSpacing)
-  {
-    double spacing[3];
-    input.Image->GetSpacing(spacing);
-    const double adjusted = this->SpacingAdjustedSampleDistance(spacing, input.Extent);
-    const double ratio = step / adjusted;
-    step = ratio < 0.999 || ratio > 1.001 ? adjusted : step;
-  }
-  this->LastSampleDistanceFactor = this->AutoAdjustSampleDistances
-    ? in.Timer.UpdateFactor(vol->GetAllocatedRenderTime(), this->LastDrawTime,
-        this->MaximumInteractiveSampleDistanceFactor)
-    : 1.0;
-  resources.Step = step * this->LastSampleDistanceFactor;
-  this->ActualSampleDistance = resources.Step;
-
-  // Opaque geometry: copy the depth buffer only when something can occlude the volume.
+  resources.Step = in.SampleDistance(this, vol, input, geometry.MinSpacing);
   const int* vp = geometry.Viewport;
   if (vtkMedVisSceneDepth::SceneHasOpaqueGeometry(ren))
   {
@@ -606,7 +675,8 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   resources.Bricks = bricksReady;
   resources.Prefix = in.Prefix.IsValid();
-  resources.BrickLevel = bricksReady ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step) : 0;
+  resources.BrickLevel =
+    bricksReady ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step) : 0;
 
   // Every feature flag of the frame, decided once.
   const vtkMedVisRenderRequest request = vtkMedVisRenderRequest::Resolve(
@@ -625,6 +695,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return fail("The raycasting shader program is not available.");
   }
+  bool uploaded = false;
   if (request.Clipping &&
     !UpdatePlaneTexture(renWin, in.Planes, request.Geo.Clip.Planes, uploaded, problem))
   {
@@ -633,31 +704,19 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->ClippingPlaneUploadCount += request.Clipping && uploaded ? 1 : 0;
 
   // Bindings and uniforms, all read from the one request.
-  vtkMedVisRaycastUniforms::Textures textures;
-  textures.Volume = in.Volume.GetTexture();
-  textures.Encoding = in.Volume.GetEncoding();
-  textures.Table = in.Table.GetTexture();
-  textures.TableDomain[0] = in.Table.Domain[0];
-  textures.TableDomain[1] = in.Table.Domain[1];
-  textures.SceneDepth = in.SceneDepth.GetTexture();
-  textures.Planes = in.Planes.GetTexture();
-  textures.GradientOpacity = in.GradientOpacity.GetTexture();
-  textures.GradientRange = in.GradientOpacity.Domain[1];
-  textures.Table2D = in.Table2D.GetTexture();
-  textures.Prefix = in.Prefix.GetTexture();
+  const vtkMedVisRaycastUniforms::Textures textures = in.Textures(request);
   if (request.Skipping)
   {
-    textures.Bricks = in.Bricks.GetTexture(request.Res.BrickLevel);
-    textures.BrickLevel = &in.Bricks.GetLevel(request.Res.BrickLevel);
     this->LastBrickSize = textures.BrickLevel->BrickSize;
   }
   vtkMedVisRaycastUniforms::Bind(in.Registry, program, request, textures);
-  vtkMedVisRaycastUniforms::Set(program, request, textures, this, ren);
+  vtkMedVisRaycastUniforms::Set(program, request, textures, this);
 
   // Draw: the GL state of the pass restored when the guard goes, GPU time measured.
   {
-    const int scissor[4] = { vp[2] + request.Geo.Rect[0], vp[3] + request.Geo.Rect[1],
-      request.Geo.Rect[2], request.Geo.Rect[3] };
+    const int* rect = request.Geo.Rect;
+    const int scissor[4] = { request.Geo.Viewport[2] + rect[0], request.Geo.Viewport[3] + rect[1],
+      rect[2], rect[3] };
     const vtkMedVisGLStateGuard state(renWin->GetState(), request.Iso, scissor);
     in.Timer.Begin(this->LastDrawTime);
     quad->Render();

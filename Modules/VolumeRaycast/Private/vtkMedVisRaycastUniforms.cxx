@@ -7,7 +7,6 @@
 #include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMedVisRaycastMapper.h"
-#include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkVolumeProperty.h"
 
@@ -130,7 +129,7 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
 
 //------------------------------------------------------------------------------
 void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRenderRequest& r,
-  const Textures& textures, vtkMedVisRaycastMapper* mapper, vtkRenderer* renderer)
+  const Textures& textures, vtkMedVisRaycastMapper* mapper)
 {
   const medvis::VolumeFrames& frames = r.Geo.Frames;
   const int* dims = r.In.Dims;
@@ -279,5 +278,4 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     program->SetUniform4f("in_belowMask", belowMask);
     program->SetUniform4f("in_aboveMask", aboveMask);
   }
-  (void)renderer;
 }

@@ -23,7 +23,6 @@
 class vtkMedVisGLResourceRegistry;
 class vtkMedVisRaycastMapper;
 class vtkMedVisRenderRequest;
-class vtkRenderer;
 class vtkShaderProgram;
 class vtkTextureObject;
 
@@ -53,7 +52,7 @@ public:
 
   /** Sets every other uniform. */
   static void Set(vtkShaderProgram* program, const vtkMedVisRenderRequest& request,
-    const Textures& textures, vtkMedVisRaycastMapper* mapper, vtkRenderer* renderer);
+    const Textures& textures, vtkMedVisRaycastMapper* mapper);
 };
 
 #endif

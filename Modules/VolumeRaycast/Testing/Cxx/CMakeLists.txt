@@ -22,6 +22,7 @@ set(medvis_cxx_tests
   TestMedVisReferenceSurfaces.cxx
   TestMedVisShadingParityVTK.cxx
   TestMedVisBrickGrid.cxx
+  TestMedVisClipPlaneSet.cxx
   TestMedVisRaycastExtremes.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
@@ -136,7 +137,7 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisSurfacesReference
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
-    TestMedVisBrickGrid TestMedVisRaycastExtremes)
+    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -144,7 +145,7 @@ endforeach()
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastClipping TestMedVisRaycastSkipping
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
-    TestMedVisBrickGrid TestMedVisRaycastExtremes)
+    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
