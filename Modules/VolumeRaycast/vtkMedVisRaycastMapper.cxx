@@ -106,131 +106,61 @@ public:
 //------------------------------------------------------------------------------
 namespace
 {
-// The colour/opacity table and, when the frame may leap, its visibility prefix: rebuilt when
-// the functions change, never for a window. False (with `error`) when the table upload fails.
-bool UpdateColorTable(vtkOpenGLRenderWindow* window, vtkMedVisLookupTexture& table,
-  vtkMedVisLookupTexture& prefixTable, const medvis::Classification& classification,
-  bool wantPrefix, bool& uploaded, std::string& error)
+using Texels = vtkMedVisLookupTexture::Texels;
+
+// Counts an upload into `count`, or says why it failed.
+bool Counted(vtkMedVisLookupTexture::Result result, const char* error, vtkIdType& count,
+  std::string& problem)
 {
-  uploaded = false;
-  vtkMedVisLookupTexture::Key key;
-  key.Sources = { classification.ColorFunction, classification.OpacityFunction };
-  key.Variant = classification.ColorChannels;
-  if (!table.NeedsUpload(key) && !(wantPrefix && !prefixTable.IsValid()))
+  if (result == vtkMedVisLookupTexture::Failed)
   {
-    return true;
-  }
-  std::vector<float> rgba(TableSize * 4);
-  medvis::SampleFunctions(classification, TableSize, rgba.data());
-  if (!table.Upload(window, TableSize, 1, 4, rgba.data(), std::move(key)))
-  {
-    error = "Uploading the transfer-function table failed.";
+    problem = error;
     return false;
   }
-  // Visibility prefix of the very table the shader reads: prefix[k] counts the entries 0..k
-  // with non-zero opacity (exact in float up to 2^24 entries).
-  prefixTable.Invalidate();
-  if (wantPrefix)
-  {
-    std::vector<float> prefix(TableSize);
-    float count = 0.f;
-    for (int k = 0; k < TableSize; ++k)
-    {
-      count += rgba[4 * k + 3] > 0.f ? 1.f : 0.f;
-      prefix[k] = count;
-    }
-    if (!prefixTable.Upload(window, TableSize, 1, 1, prefix.data(), {}))
-    {
-      vtkOpenGLClearErrorMacro();
-    }
-  }
-  table.Domain[0] = classification.FunctionRange[0];
-  table.Domain[1] = classification.FunctionRange[1];
-  uploaded = true;
+  count += result == vtkMedVisLookupTexture::Uploaded ? 1 : 0;
   return true;
 }
 
-// The 2D transfer function's RGBA image, re-uploaded when the image changes.
-bool UpdateTable2D(vtkOpenGLRenderWindow* window, vtkMedVisLookupTexture& table,
-  vtkImageData* image, bool& uploaded, std::string& error)
+// Visibility prefix of the very table the shader reads: prefix[k] counts the entries 0..k with
+// non-zero opacity (exact in float up to 2^24 entries).
+void FillPrefix(const std::vector<float>& rgba, Texels& t)
 {
-  vtkMedVisLookupTexture::Key key;
-  key.Sources = { image };
-  uploaded = false;
-  if (!table.NeedsUpload(key))
+  t.Width = TableSize;
+  t.Values.resize(TableSize);
+  float count = 0.f;
+  for (int k = 0; k < TableSize; ++k)
   {
-    return true;
+    count += rgba[4 * k + 3] > 0.f ? 1.f : 0.f;
+    t.Values[k] = count;
   }
-  int tdims[3];
-  image->GetDimensions(tdims);
-  if (!table.Upload(window, tdims[0], tdims[1], 4,
-        static_cast<const float*>(image->GetPointData()->GetScalars()->GetVoidPointer(0)),
-        std::move(key)))
-  {
-    error = "Uploading the 2D transfer function (TF_2D) failed.";
-    return false;
-  }
-  uploaded = true;
-  return true;
 }
 
 // The gradient-opacity table over [0, last node] (beyond it the last value holds: clamped
-// lookup), rebuilt when the function changes.
-bool UpdateGradientTable(vtkOpenGLRenderWindow* window, vtkMedVisLookupTexture& table,
-  vtkPiecewiseFunction* function, bool& uploaded, std::string& error)
+// lookup); `range` gets the last node.
+void FillGradientTable(vtkPiecewiseFunction* function, Texels& t, double& gradientRange)
 {
-  vtkMedVisLookupTexture::Key key;
-  key.Sources = { function };
-  uploaded = false;
-  if (!table.NeedsUpload(key))
-  {
-    return true;
-  }
   double range[2];
   function->GetRange(range);
-  const double gradientRange = range[1] > 0.0 ? range[1] : 1.0;
-  std::vector<float> values(GradientOpacitySize);
+  gradientRange = range[1] > 0.0 ? range[1] : 1.0;
+  t.Width = GradientOpacitySize;
+  t.Values.resize(GradientOpacitySize);
   for (int i = 0; i < GradientOpacitySize; ++i)
   {
-    values[i] = static_cast<float>(
+    t.Values[i] = static_cast<float>(
       function->GetValue(gradientRange * i / static_cast<double>(GradientOpacitySize - 1)));
   }
-  table.Domain[0] = 0.0;
-  table.Domain[1] = gradientRange;
-  if (!table.Upload(window, GradientOpacitySize, 1, 1, values.data(), std::move(key)))
-  {
-    error = "Uploading the gradient-opacity table failed.";
-    return false;
-  }
-  uploaded = true;
-  return true;
 }
 
-// The clip-plane texture, re-uploaded only when the texture-space planes change (compared in
-// double: an unchanged set, even after a Modified() on a plane, costs nothing).
-bool UpdatePlaneTexture(vtkOpenGLRenderWindow* window, vtkMedVisLookupTexture& texture,
-  const std::vector<glm::dvec4>& planes, bool& uploaded, std::string& error)
+// The key of the clip-plane texture: the texture-space planes compared in double (an unchanged
+// set, even after a Modified() on a plane, costs nothing).
+vtkMedVisLookupTexture::Key PlaneKey(const std::vector<glm::dvec4>& planes)
 {
   vtkMedVisLookupTexture::Key key;
   for (const glm::dvec4& p : planes)
   {
     key.Values.insert(key.Values.end(), { p.x, p.y, p.z, p.w });
   }
-  uploaded = false;
-  if (!texture.NeedsUpload(key))
-  {
-    return true;
-  }
-  int width = 0, height = 0;
-  std::vector<float> texels;
-  medvis::PackClipPlanes(planes, PlaneRow, width, height, texels);
-  if (!texture.Upload(window, width, height, 4, texels.data(), std::move(key)))
-  {
-    error = "Uploading the clip-plane texture failed.";
-    return false;
-  }
-  uploaded = true;
-  return true;
+  return key;
 }
 }
 
@@ -510,28 +440,60 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
   vtkOpenGLRenderWindow* window, const vtkMedVisRenderRequest::Input& input,
   const medvis::Classification& classification, bool wantPrefix, std::string& problem)
 {
-  bool uploaded = false;
-  if (!UpdateColorTable(window, this->Table, this->Prefix, classification, wantPrefix, uploaded,
-        problem))
+  // The colour/opacity table (and, when the frame may leap, its visibility prefix): rebuilt
+  // when the functions change, never for a window.
+  std::vector<float> rgba;
+  const vtkMedVisLookupTexture::Result table = this->Table.Update(window,
+    { { classification.ColorFunction, classification.OpacityFunction },
+      classification.ColorChannels, {} },
+    [&](Texels& t)
+    {
+      rgba.resize(TableSize * 4);
+      medvis::SampleFunctions(classification, TableSize, rgba.data());
+      t = { TableSize, 1, 4, {}, rgba.data() };
+    },
+    wantPrefix && !this->Prefix.IsValid());
+  if (!Counted(table, "Uploading the transfer-function table failed.",
+        self->TransferFunctionUploadCount, problem))
   {
     return false;
   }
-  self->TransferFunctionUploadCount += uploaded ? 1 : 0;
+  if (table == vtkMedVisLookupTexture::Uploaded)
+  {
+    this->Prefix.Invalidate();
+    if (wantPrefix &&
+      this->Prefix.Update(window, {}, [&](Texels& t) { FillPrefix(rgba, t); }, true) ==
+        vtkMedVisLookupTexture::Failed)
+    {
+      vtkOpenGLClearErrorMacro();
+    }
+    this->Table.Domain[0] = classification.FunctionRange[0];
+    this->Table.Domain[1] = classification.FunctionRange[1];
+  }
   self->LastFunctionRange[0] = this->Table.Domain[0];
   self->LastFunctionRange[1] = this->Table.Domain[1];
-  if (input.TwoD && !UpdateTable2D(window, this->Table2D, input.Table2D, uploaded, problem))
+  // The 2D transfer function's RGBA image, re-uploaded when the image changes.
+  vtkImageData* image = input.Table2D;
+  if (input.TwoD &&
+    !Counted(this->Table2D.Update(window, { { image }, 0, {} },
+               [&](Texels& t)
+               {
+                 int tdims[3];
+                 image->GetDimensions(tdims);
+                 t = { tdims[0], tdims[1], 4, {},
+                   static_cast<const float*>(image->GetPointData()->GetScalars()->GetVoidPointer(0)) };
+               }),
+      "Uploading the 2D transfer function (TF_2D) failed.", self->TransferFunctionUploadCount,
+      problem))
   {
     return false;
   }
-  self->TransferFunctionUploadCount += input.TwoD && uploaded ? 1 : 0;
-  if (input.GradientOpacity &&
-    !UpdateGradientTable(window, this->GradientOpacity,
-      input.Property->GetGradientOpacity(0), uploaded, problem))
-  {
-    return false;
-  }
-  self->TransferFunctionUploadCount += input.GradientOpacity && uploaded ? 1 : 0;
-  return true;
+  // The gradient-opacity table, rebuilt when the function changes.
+  vtkPiecewiseFunction* go = input.Property->GetGradientOpacity(0);
+  return !input.GradientOpacity ||
+    Counted(this->GradientOpacity.Update(window, { { go }, 0, {} },
+              [&](Texels& t) { FillGradientTable(go, t, this->GradientOpacity.Domain[1]); }),
+      "Uploading the gradient-opacity table failed.", self->TransferFunctionUploadCount, problem);
 }
 
 //------------------------------------------------------------------------------
@@ -695,13 +657,19 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return fail("The raycasting shader program is not available.");
   }
-  bool uploaded = false;
+  // The clip-plane texture: re-uploaded only when the texture-space planes change.
+  const std::vector<glm::dvec4>& planes = request.Geo.Clip.Planes;
   if (request.Clipping &&
-    !UpdatePlaneTexture(renWin, in.Planes, request.Geo.Clip.Planes, uploaded, problem))
+    !Counted(in.Planes.Update(renWin, PlaneKey(planes),
+               [&](Texels& t)
+               {
+                 t.Components = 4;
+                 medvis::PackClipPlanes(planes, PlaneRow, t.Width, t.Height, t.Values);
+               }),
+      "Uploading the clip-plane texture failed.", this->ClippingPlaneUploadCount, problem))
   {
     return fail(problem);
   }
-  this->ClippingPlaneUploadCount += request.Clipping && uploaded ? 1 : 0;
 
   // Bindings and uniforms, all read from the one request.
   const vtkMedVisRaycastUniforms::Textures textures = in.Textures(request);

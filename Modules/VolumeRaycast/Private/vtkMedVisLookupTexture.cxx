@@ -67,6 +67,22 @@ bool vtkMedVisLookupTexture::Upload(vtkOpenGLRenderWindow* window, int width, in
 }
 
 //------------------------------------------------------------------------------
+vtkMedVisLookupTexture::Result vtkMedVisLookupTexture::Update(vtkOpenGLRenderWindow* window,
+  Key key, const std::function<void(Texels&)>& fill, bool force)
+{
+  if (!force && !this->NeedsUpload(key))
+  {
+    return Unchanged;
+  }
+  Texels texels;
+  fill(texels);
+  const float* data = texels.Data ? texels.Data : texels.Values.data();
+  return this->Upload(window, texels.Width, texels.Height, texels.Components, data, std::move(key))
+    ? Uploaded
+    : Failed;
+}
+
+//------------------------------------------------------------------------------
 void vtkMedVisLookupTexture::Invalidate()
 {
   this->Valid = false;

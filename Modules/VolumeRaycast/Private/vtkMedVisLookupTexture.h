@@ -25,6 +25,7 @@
 #include "vtkTextureObject.h" // for the getters
 #include "vtkTimeStamp.h"
 
+#include <functional>
 #include <vector>
 
 class vtkObject;
@@ -39,6 +40,23 @@ public:
     std::vector<vtkObject*> Sources; // identity, and MTime against the build time
     int Variant = 0;                 // e.g. the number of colour channels
     std::vector<double> Values;      // content compared exactly (e.g. clip planes)
+  };
+
+  /** The texels of one upload, computed by the stage that fills the table. */
+  struct Texels
+  {
+    int Width = 0;
+    int Height = 1; // 1 for a 1D table
+    int Components = 1;
+    std::vector<float> Values;
+    const float* Data = nullptr; // texels held elsewhere; Values when nullptr
+  };
+
+  enum Result
+  {
+    Failed = -1,
+    Unchanged = 0,
+    Uploaded = 1
   };
 
   /**
@@ -56,6 +74,12 @@ public:
    */
   bool Upload(vtkOpenGLRenderWindow* window, int width, int height, int components,
     const float* texels, Key key);
+
+  /**
+   * Uploads what `fill` computes when NeedsUpload(key) or `force`; `fill` runs only then.
+   */
+  Result Update(vtkOpenGLRenderWindow* window, Key key, const std::function<void(Texels&)>& fill,
+    bool force = false);
 
   /** Marks the content stale while keeping the GL texture (it still counts as held). */
   void Invalidate();
