@@ -488,9 +488,14 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
   {
     return false;
   }
-  // The gradient-opacity table, rebuilt when the function changes.
+  // The gradient-opacity table, rebuilt when the function changes. (Only asked for when it
+  // applies: GetGradientOpacity creates a default function on a property that has none.)
+  if (!input.GradientOpacity)
+  {
+    return true;
+  }
   vtkPiecewiseFunction* go = input.Property->GetGradientOpacity(0);
-  return !input.GradientOpacity ||
+  return
     Counted(this->GradientOpacity.Update(window, { { go }, 0, {} },
               [&](Texels& t) { FillGradientTable(go, t, this->GradientOpacity.Domain[1]); }),
       "Uploading the gradient-opacity table failed.", self->TransferFunctionUploadCount, problem);
