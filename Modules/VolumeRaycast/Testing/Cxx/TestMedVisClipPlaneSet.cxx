@@ -7,12 +7,14 @@
 //    in one Problem string (the mapper warns with it once per cause: its text is checked here);
 //  - CullClipPlanes: planes whose side holds the whole box are left out, except the one cut-away
 //    keeps when all of them hold it; a plane missing the box empties the cut-away set. The
-//    semantic check does not use the rule: for random rays through the box, ClipSegments gives
+//    semantic check does not use the rule: for random rays through the box (their box interval
+//    from medvis::IntersectRayBox, tested in TestMedVisRayGeometry), ClipSegments gives
 //    the same segments with the culled set as with the full one, in both modes;
 //  - PackClipPlanes: the texture layout (rows of PlaneRow texels, padding that every point
 //    satisfies).
 #include "MedVisTestHelpers.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShaderSource.h"
 
 #include "vtkNew.h"
@@ -40,33 +42,6 @@ void AddPlane(vtkPlaneCollection* planes, double nx, double ny, double nz, doubl
   planes->AddItem(plane);
 }
 
-// [s0, s1] of the ray o + s d inside the box; false when it misses.
-bool BoxInterval(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& lo,
-  const glm::dvec3& hi, double& s0, double& s1)
-{
-  s0 = -std::numeric_limits<double>::infinity();
-  s1 = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a)
-  {
-    if (d[a] == 0.0)
-    {
-      if (o[a] < lo[a] || o[a] > hi[a])
-      {
-        return false;
-      }
-      continue;
-    }
-    double t0 = (lo[a] - o[a]) / d[a], t1 = (hi[a] - o[a]) / d[a];
-    if (t0 > t1)
-    {
-      std::swap(t0, t1);
-    }
-    s0 = std::max(s0, t0);
-    s1 = std::min(s1, t1);
-  }
-  return s1 > s0;
-}
-
 // Culling must not change any ray's visible segments.
 void CheckCullingKeepsRays(const std::string& what, const std::vector<glm::dvec4>& planes,
   const glm::dvec3& lo, const glm::dvec3& hi, std::mt19937& rng)
@@ -85,7 +60,8 @@ void CheckCullingKeepsRays(const std::string& what, const std::vector<glm::dvec4
         target + 5.0 * glm::dvec3(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
       const glm::dvec3 dir = target - origin;
       double s0, s1;
-      if (glm::length(dir) == 0.0 || !BoxInterval(origin, dir, lo, hi, s0, s1))
+      if (glm::length(dir) == 0.0 || !medvis::IntersectRayBox(origin, dir, lo, hi, s0, s1) ||
+        !(s1 > s0))
       {
         continue;
       }
