@@ -797,27 +797,12 @@ void MedVisViewerWindow::onWindowLevelEdited()
 
 void MedVisViewerWindow::currentWindow(double window[2]) const
 {
-  if (this->Mapper->GetWindowIsSet())
+  // The mapper's own definition (the window set, or the functions' shared range).
+  if (!this->Mapper->GetEffectiveWindow(this->Property, window))
   {
-    this->Mapper->GetWindow(window);
-    return;
+    window[0] = 0.0;
+    window[1] = 1.0;
   }
-  // No window set: the mapper uses the functions' shared range.
-  double lo = 1e300, hi = -1e300;
-  vtkColorTransferFunction* color = this->Property->GetRGBTransferFunction(0);
-  vtkPiecewiseFunction* opacity = this->Property->GetScalarOpacity(0);
-  if (color && color->GetSize() > 0)
-  {
-    lo = std::min(lo, color->GetRange()[0]);
-    hi = std::max(hi, color->GetRange()[1]);
-  }
-  if (opacity && opacity->GetSize() > 0)
-  {
-    lo = std::min(lo, opacity->GetRange()[0]);
-    hi = std::max(hi, opacity->GetRange()[1]);
-  }
-  window[0] = lo <= hi ? lo : 0.0;
-  window[1] = lo < hi ? hi : window[0] + 1.0;
 }
 
 QString MedVisViewerWindow::overlayText() const

@@ -269,6 +269,18 @@ double* vtkMedVisRaycastMapper::GetWindow()
   return this->WindowIsSet ? this->Window : this->LastFunctionRange;
 }
 
+bool vtkMedVisRaycastMapper::GetEffectiveWindow(vtkVolumeProperty* property, double window[2])
+{
+  medvis::Classification classification;
+  if (!property || !medvis::SetUpClassification(property, this, classification))
+  {
+    return false;
+  }
+  window[0] = classification.Window[0];
+  window[1] = classification.Window[1];
+  return true;
+}
+
 //------------------------------------------------------------------------------
 namespace
 {

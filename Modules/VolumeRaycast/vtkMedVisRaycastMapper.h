@@ -68,9 +68,9 @@
 #include <memory> // For std::unique_ptr
 
 class vtkImageData;
-class vtkOpenGLRenderWindow;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeProperty;
 class vtkWindow;
 
 class VTKMEDVISVOLUMERAYCAST_EXPORT vtkMedVisRaycastMapper : public vtkVolumeMapper
@@ -235,6 +235,13 @@ public:
   /** The window last set, or the functions' range used by the last render when none is. */
   void GetWindow(double window[2]) const;
   double* GetWindow() VTK_SIZEHINT(2);
+  /**
+   * The window this mapper applies to `property` now: the one set, or else the range of the
+   * property's colour and opacity functions together (what t in [0, 1] spans), worked out as
+   * the renderer does (vtkMedVisClassification), before any render. False, window untouched,
+   * when the property lacks a colour or scalar opacity function.
+   */
+  bool GetEffectiveWindow(vtkVolumeProperty* property, double window[2]);
   ///@}
 
   ///@{

@@ -62,6 +62,14 @@ int TestMedVisRaycastWindowing(int, char*[])
   vtkNew<medvistest::ErrorObserver> observer;
   observer->Watch(mapper);
 
+  // ---- The effective window, known before any render: the functions' shared range ----------
+  double effective[2] = { 0.0, 0.0 };
+  CHECK(mapper->GetEffectiveWindow(property, effective));
+  CHECK(effective[0] == -1000.0 && effective[1] == 1000.0);
+  double untouched[2] = { 7.0, 8.0 };
+  CHECK(!mapper->GetEffectiveWindow(nullptr, untouched));
+  CHECK(untouched[0] == 7.0 && untouched[1] == 8.0);
+
   // ---- Default window = the functions' range = no window at all --------------------------
   window->Render();
   CHECK(mapper->GetLastRenderDrew());
@@ -70,6 +78,10 @@ int TestMedVisRaycastWindowing(int, char*[])
   mapper->GetWindow(range);
   CHECK(!mapper->GetWindowIsSet());
   CHECK(range[0] == -1000.0 && range[1] == 1000.0);
+  mapper->SetWindow(range[0], range[1]);
+  mapper->SetWindowLevel(400.0, 40.0);
+  CHECK(mapper->GetEffectiveWindow(property, effective));
+  CHECK(effective[0] == -160.0 && effective[1] == 240.0);
   mapper->SetWindow(range[0], range[1]);
   window->Render();
   const double sameDiff = medvistest::MaxDifference(noWindow, medvistest::Capture(window));
