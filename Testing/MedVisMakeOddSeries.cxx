@@ -31,8 +31,8 @@
 
 namespace
 {
-constexpr int Size = 96;            // rows = columns
-constexpr double Pixel = 1.0;       // mm
+constexpr int Size = 96;      // rows = columns
+constexpr double Pixel = 1.0; // mm
 constexpr double BallHU = 1000.0;
 constexpr double AirHU = -1000.0;
 
@@ -40,9 +40,18 @@ struct Vec
 {
   double X, Y, Z;
 };
-Vec operator+(Vec a, Vec b) { return { a.X + b.X, a.Y + b.Y, a.Z + b.Z }; }
-Vec operator*(double s, Vec a) { return { s * a.X, s * a.Y, s * a.Z }; }
-double Dot(Vec a, Vec b) { return a.X * b.X + a.Y * b.Y + a.Z * b.Z; }
+Vec operator+(Vec a, Vec b)
+{
+  return { a.X + b.X, a.Y + b.Y, a.Z + b.Z };
+}
+Vec operator*(double s, Vec a)
+{
+  return { s * a.X, s * a.Y, s * a.Z };
+}
+double Dot(Vec a, Vec b)
+{
+  return a.X * b.X + a.Y * b.Y + a.Z * b.Z;
+}
 
 // One series: slice k has its first pixel at positions[k]; rows run along `row`, columns along
 // `col`. The pixel values sample a ball of `radius` mm at the origin.
@@ -118,8 +127,8 @@ bool WriteTilted(const std::string& dir, double tilt, bool obliqueOrientation)
     // displacement expressed in the tilted frame, which is gap / cos(t) along z alone.
     positions.push_back(first + (k * gap) * normal + (k * gap * std::tan(t)) * col);
   }
-  return WriteSeries(dir, obliqueOrientation ? "1.2.826.0.1.3680043.9.7777.902"
-                                             : "1.2.826.0.1.3680043.9.7777.901",
+  return WriteSeries(dir,
+    obliqueOrientation ? "1.2.826.0.1.3680043.9.7777.902" : "1.2.826.0.1.3680043.9.7777.901",
     "ball, gantry tilt", row, col, positions, 25.0);
 }
 

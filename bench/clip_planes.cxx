@@ -179,8 +179,8 @@ int main(int argc, char* argv[])
         const size_t at = caps.find("OpenGL renderer string:");
         if (at != std::string::npos)
         {
-          std::fprintf(stderr, "renderer: %s\n",
-            caps.substr(at + 24, caps.find('\n', at) - at - 24).c_str());
+          std::fprintf(
+            stderr, "renderer: %s\n", caps.substr(at + 24, caps.find('\n', at) - at - 24).c_str());
         }
       }
       window->WaitForCompletion(); // glFinish: the frame is really done

@@ -90,7 +90,8 @@ double ReadDCMTK(const std::string& dir)
     {
       volume.resize(count * files.size());
     }
-    std::memcpy(volume.data() + offset, pixels, std::min<size_t>(count, volume.size() - offset) * 2);
+    std::memcpy(
+      volume.data() + offset, pixels, std::min<size_t>(count, volume.size() - offset) * 2);
     offset += count;
   }
   return volume.size() * 2 / (1024.0 * 1024.0);
@@ -106,8 +107,10 @@ int main(int argc, char* argv[])
   }
   const std::string method = argv[1], dir = argv[2];
   const int runs = std::max(1, std::atoi(argv[3]));
-  double (*read)(const std::string&) =
-    method == "ours" ? ReadOurs : method == "vtk" ? ReadVTK : method == "dcmtk" ? ReadDCMTK : nullptr;
+  double (*read)(const std::string&) = method == "ours" ? ReadOurs
+    : method == "vtk"                                   ? ReadVTK
+    : method == "dcmtk"                                 ? ReadDCMTK
+                                                        : nullptr;
   if (!read)
   {
     std::cerr << "unknown method " << method << "\n";

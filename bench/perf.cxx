@@ -87,9 +87,11 @@ struct Options
 
 int Usage(const char* why)
 {
-  std::fprintf(stderr, "perf: %s\nusage: perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu "
-                       "--mode composite|mip|minip [--steps a,b,..] [--frames N] [--size W] "
-                       "[--ref-size W] [--ref-cache DIR] [--window-latency N] [--no-skipping] [--brick N] [--header]\n",
+  std::fprintf(stderr,
+    "perf: %s\nusage: perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu "
+    "--mode composite|mip|minip [--steps a,b,..] [--frames N] [--size W] "
+    "[--ref-size W] [--ref-cache DIR] [--window-latency N] [--no-skipping] [--brick N] "
+    "[--header]\n",
     why);
   return 2;
 }
@@ -347,8 +349,8 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkImageData> image = LoadScene(o, hu0, perHU);
   if (!image)
   {
-    std::fprintf(stderr, "perf: cannot load scene %s (data folder '%s')\n", o.Scene.c_str(),
-      o.Data.c_str());
+    std::fprintf(
+      stderr, "perf: cannot load scene %s (data folder '%s')\n", o.Scene.c_str(), o.Data.c_str());
     return 1;
   }
   int dims[3];
@@ -404,10 +406,9 @@ int main(int argc, char* argv[])
   mapper->SetInputData(image);
   mapper->SetBlendMode(o.Mode == "composite" || o.Mode == "shaded"
       ? vtkVolumeMapper::COMPOSITE_BLEND
-      : (o.Mode == "iso"
-            ? vtkVolumeMapper::ISOSURFACE_BLEND
-            : (o.Mode == "mip" ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
-                               : vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)));
+      : (o.Mode == "iso" ? vtkVolumeMapper::ISOSURFACE_BLEND
+                         : (o.Mode == "mip" ? vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
+                                            : vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)));
   if (o.Mode == "minip")
   {
     // A coronal slab, 20% of the y extent thick, through the centre.
@@ -464,8 +465,8 @@ int main(int argc, char* argv[])
       const size_t at = caps.find("OpenGL renderer string:");
       if (at != std::string::npos)
       {
-        std::fprintf(stderr, "renderer: %s\n",
-          caps.substr(at + 24, caps.find('\n', at) - at - 24).c_str());
+        std::fprintf(
+          stderr, "renderer: %s\n", caps.substr(at + 24, caps.find('\n', at) - at - 24).c_str());
       }
     }
     std::vector<double> times;
@@ -486,8 +487,8 @@ int main(int argc, char* argv[])
     window->Render();
     window->WaitForCompletion();
     vtkSmartPointer<vtkImageData> shot = Capture(window);
-    const std::string cacheFile = o.RefCache + "/" + o.Scene + "-" + o.Mode + "-" +
-      std::to_string(o.RefSize) + ".vti";
+    const std::string cacheFile =
+      o.RefCache + "/" + o.Scene + "-" + o.Mode + "-" + std::to_string(o.RefSize) + ".vti";
     vtkSmartPointer<vtkImageData> reference;
     {
       std::ifstream probe(cacheFile);
@@ -531,7 +532,8 @@ int main(int argc, char* argv[])
     const long long gpuBytes = ours ? static_cast<long long>(ours->GetGPUMemoryBytes()) : -1;
     const long long textureBytes =
       ours ? static_cast<long long>(ours->GetVolumeTextureBytes()) : -1;
-    std::printf("%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,%d,%.3f,%.1f,%lld,%lld,%lld,%lld,%.0f,frame,\n",
+    std::printf(
+      "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,%d,%.3f,%.1f,%lld,%lld,%lld,%lld,%.0f,frame,\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
       ours ? (o.Skipping ? 1 : 0) : -1, stepVoxels, o.Size, o.Frames, medianMs, minMs, o.RefSize,
       metrics->GetRMSE() * 255.0, metrics->GetMaximumError() * 255.0,
@@ -564,7 +566,8 @@ int main(int argc, char* argv[])
     const double w0 = hu0 + perHU * windowHU[0], w1 = hu0 + perHU * windowHU[1];
     const double wMin = std::min(range[0], w0), wMax = std::max(range[1], w1);
     std::vector<double> times;
-    const vtkIdType uploads = ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
+    const vtkIdType uploads =
+      ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
     for (int i = 0; i < o.WindowLatency; ++i)
     {
       // Windows sliding up by 1% of the range each time, width varying.
@@ -593,8 +596,8 @@ int main(int argc, char* argv[])
       ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
     std::printf("%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
-      ours ? (o.Skipping ? 1 : 0) : -1, 1.0, o.Size, o.WindowLatency,
-      1e3 * Median(times), 1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
+      ours ? (o.Skipping ? 1 : 0) : -1, 1.0, o.Size, o.WindowLatency, 1e3 * Median(times),
+      1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
       ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL);
   }
   return 0;

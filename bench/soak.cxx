@@ -59,9 +59,9 @@
 //
 // --inject proves that the checks can fail: `glerror` raises GL_INVALID_ENUM during frames (a
 // renderer EndEvent observer; `consumed-glerror` clears it again with glGetError, so that only
-// the KHR_debug callback can see it), `garbage` puts a NaN into the read-back buffer on a pixel inside
-// the footprint, `background` a valid but wrong colour on a pixel outside it, `leak` allocates
-// and touches 1 MiB (1.05 MB) per frame after the warm-up and never frees it. With
+// the KHR_debug callback can see it), `garbage` puts a NaN into the read-back buffer on a pixel
+// inside the footprint, `background` a valid but wrong colour on a pixel outside it, `leak`
+// allocates and touches 1 MiB (1.05 MB) per frame after the warm-up and never frees it. With
 // --expect-violation KIND the program exits 0 only if violations of that kind (and no other)
 // were found. (MB here is 10^6 bytes.)
 //
@@ -173,7 +173,8 @@ bool ParseOptions(int argc, char* argv[], Options& o)
       const long n = std::strtol(v, &end, 10);
       if (!end || *end || n < lo || n > hi)
       {
-        std::fprintf(stderr, "soak: %s \"%s\": expected an integer in [%ld, %ld]\n", name, v, lo, hi);
+        std::fprintf(
+          stderr, "soak: %s \"%s\": expected an integer in [%ld, %ld]\n", name, v, lo, hi);
         std::exit(2);
       }
       return n;
@@ -232,7 +233,8 @@ bool ParseOptions(int argc, char* argv[], Options& o)
       std::printf("usage: %s [--frames N] [--seed S] [--min-size P] [--max-size P] "
                   "[--warmup-fraction F] [--max-rss-growth-mb M] [--abort-rss-growth-mb M] "
                   "[--report FILE.md] [--plain] "
-                  "[--progress K] [--stop-on-first] [--inject glerror|consumed-glerror|garbage|background|leak "
+                  "[--progress K] [--stop-on-first] [--inject "
+                  "glerror|consumed-glerror|garbage|background|leak "
                   "--expect-violation KIND]\n",
         argv[0]);
       std::exit(0);
@@ -410,8 +412,8 @@ struct Input
 {
   std::string Name;
   vtkSmartPointer<vtkImageData> Image;
-  double Range[2] = { 0, 1 };   // the values transfer functions and windows are drawn over
-  vtkIdType TextureBytes = 0;   // voxels x bytes per voxel in the texture
+  double Range[2] = { 0, 1 }; // the values transfer functions and windows are drawn over
+  vtkIdType TextureBytes = 0; // voxels x bytes per voxel in the texture
   double MinSpacing = 1;
 };
 
@@ -505,7 +507,8 @@ double Percentile(std::vector<double> v, double p)
     return 0.0;
   }
   std::sort(v.begin(), v.end());
-  const size_t i = static_cast<size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)));
+  const size_t i =
+    static_cast<size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)));
   return v[i];
 }
 
@@ -523,7 +526,10 @@ public:
 
 private:
   // Random helpers.
-  double U(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(this->Rng); }
+  double U(double lo, double hi)
+  {
+    return std::uniform_real_distribution<double>(lo, hi)(this->Rng);
+  }
   int I(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(this->Rng); }
   bool P(double p) { return U(0.0, 1.0) < p; }
   void RandomUnit(double v[3])
@@ -611,8 +617,8 @@ std::string Soak::RandomBlend()
     vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND,
     vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND,
     vtkVolumeMapper::ISOSURFACE_BLEND, vtkMedVisRaycastMapper::DRR_BLEND };
-  static const char* names[] = { "composite", "MIP", "MinIP", "average", "additive",
-    "isosurface", "DRR" };
+  static const char* names[] = { "composite", "MIP", "MinIP", "average", "additive", "isosurface",
+    "DRR" };
   const int i = I(0, 6);
   this->Mapper->SetBlendMode(modes[i]);
   return names[i];
@@ -710,8 +716,8 @@ std::string Soak::RandomTransfer()
   if (P(0.25))
   {
     vtkNew<vtkPiecewiseFunction> go;
-    const double g = (this->Current().Range[1] - this->Current().Range[0]) /
-      this->Current().MinSpacing;
+    const double g =
+      (this->Current().Range[1] - this->Current().Range[0]) / this->Current().MinSpacing;
     go->AddPoint(0.0, U(0.0, 0.5));
     go->AddPoint(g * U(0.01, 0.5), U(0.3, 1.0));
     this->Property->SetGradientOpacity(go);
@@ -822,8 +828,9 @@ std::string Soak::RandomCamera()
   double b[6];
   this->WorldBox(b);
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double r = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                           (b[5] - b[4]) * (b[5] - b[4]));
+  const double r = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
   double dir[3], up[3];
   this->RandomUnit(dir);
   do
@@ -838,7 +845,8 @@ std::string Soak::RandomCamera()
     double eye[3];
     for (int i = 0; i < 3; ++i)
     {
-      eye[i] = U(b[2 * i] + 0.05 * (b[2 * i + 1] - b[2 * i]), b[2 * i + 1] - 0.05 * (b[2 * i + 1] - b[2 * i]));
+      eye[i] = U(b[2 * i] + 0.05 * (b[2 * i + 1] - b[2 * i]),
+        b[2 * i + 1] - 0.05 * (b[2 * i + 1] - b[2 * i]));
     }
     camera->SetPosition(eye);
     camera->SetFocalPoint(eye[0] + r * dir[0], eye[1] + r * dir[1], eye[2] + r * dir[2]);
@@ -855,7 +863,8 @@ std::string Soak::RandomCamera()
       focal[i] = c[i] + r * U(-0.3, 0.3);
     }
     camera->SetFocalPoint(focal);
-    camera->SetPosition(focal[0] + dist * dir[0], focal[1] + dist * dir[1], focal[2] + dist * dir[2]);
+    camera->SetPosition(
+      focal[0] + dist * dir[0], focal[1] + dist * dir[1], focal[2] + dist * dir[2]);
     camera->SetViewAngle(U(10.0, 60.0));
     camera->SetParallelScale(r * U(0.3, 1.5));
     d << "outside, " << dist / r << " radii";
@@ -974,8 +983,8 @@ std::string Soak::RandomPose()
     }
     const double* o = this->Volume->GetOrientation();
     const double* s = this->Volume->GetScale();
-    d << "rotated (" << o[0] << ", " << o[1] << ", " << o[2] << "), scale (" << s[0] << ", "
-      << s[1] << ", " << s[2] << ")";
+    d << "rotated (" << o[0] << ", " << o[1] << ", " << o[2] << "), scale (" << s[0] << ", " << s[1]
+      << ", " << s[2] << ")";
   }
   this->PlaceMesh();
   d << "; camera " << this->RandomCamera();
@@ -1069,7 +1078,7 @@ std::string Soak::Apply(Change c)
           ? VTK_NEAREST_INTERPOLATION
           : VTK_LINEAR_INTERPOLATION);
       return this->Property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION ? "linear"
-                                                                                 : "nearest";
+                                                                                : "nearest";
     case kMesh:
       this->Mesh->SetVisibility(!this->Mesh->GetVisibility());
       return this->Mesh->GetVisibility() ? "shown" : "hidden";
@@ -1099,13 +1108,14 @@ std::string Soak::State() const
   double w[2];
   this->Mapper->GetWindow(w);
   s << "input " << this->Current().Name << ", blend " << this->Mapper->GetBlendMode()
-    << ", window [" << w[0] << ", " << w[1] << "]" << (this->Mapper->GetWindowIsSet() ? "" : " (functions' range)")
-    << ", " << this->Planes->GetNumberOfItems() << " planes ("
-    << (this->Mapper->GetClippingMode() ? "cut-away" : "keep") << ", " << this->Mapper->GetLastClippingPlaneCount()
-    << " in shader), shade " << this->Property->GetShade() << ", jitter "
-    << this->Mapper->GetUseJittering() << ", skipping " << this->Mapper->GetEmptySpaceSkipping()
-    << " (bricks " << this->Mapper->GetBrickSize() << "), TF mode "
-    << this->Property->GetTransferFunctionMode() << ", interpolation "
+    << ", window [" << w[0] << ", " << w[1] << "]"
+    << (this->Mapper->GetWindowIsSet() ? "" : " (functions' range)") << ", "
+    << this->Planes->GetNumberOfItems() << " planes ("
+    << (this->Mapper->GetClippingMode() ? "cut-away" : "keep") << ", "
+    << this->Mapper->GetLastClippingPlaneCount() << " in shader), shade "
+    << this->Property->GetShade() << ", jitter " << this->Mapper->GetUseJittering() << ", skipping "
+    << this->Mapper->GetEmptySpaceSkipping() << " (bricks " << this->Mapper->GetBrickSize()
+    << "), TF mode " << this->Property->GetTransferFunctionMode() << ", interpolation "
     << this->Property->GetInterpolationType() << ", mesh " << this->Mesh->GetVisibility()
     << ", step " << this->Mapper->GetActualSampleDistance() << ", size " << this->Width << "x"
     << this->Height << ", camera " << (cam->GetParallelProjection() ? "parallel" : "perspective")
@@ -1177,8 +1187,8 @@ void Soak::Footprint(int width, int height, std::vector<unsigned char>& mask)
   vtkMatrix4x4::Invert(dataToNdc, ndcToData);
   double b[6];
   this->Current().Image->GetBounds(b);
-  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
+  const double diag = std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
   const double margin = 1e-6 * diag;
   for (int i = 0; i < 3; ++i)
   {
@@ -1253,8 +1263,8 @@ void Soak::Report(int frame, const std::string& kind, const std::string& message
   ++this->ViolationKinds[kind];
   if (this->Violations.size() < 20)
   {
-    std::fprintf(stderr, "soak: VIOLATION (%s) at frame %d: %s\n", kind.c_str(), frame,
-      message.c_str());
+    std::fprintf(
+      stderr, "soak: VIOLATION (%s) at frame %d: %s\n", kind.c_str(), frame, message.c_str());
   }
   this->Violations.push_back({ frame, kind, message });
 }
@@ -1353,8 +1363,8 @@ int Soak::Run()
       const double want = this->Opt.Plain ? expected[c] : static_cast<float>(expected[c]);
       if (std::abs(this->Background[c] - want) > tolerance)
       {
-        std::fprintf(stderr, "soak: calibration: background channel %d is %.9g, expected %.9g\n",
-          c, this->Background[c], want);
+        std::fprintf(stderr, "soak: calibration: background channel %d is %.9g, expected %.9g\n", c,
+          this->Background[c], want);
         return 1;
       }
     }
@@ -1378,7 +1388,8 @@ int Soak::Run()
     vtkMedVisHeadlessFactory::IsHeadless() ? 1 : 0);
   std::fflush(stdout);
 
-  const int warmup = std::max(1, static_cast<int>(std::lround(this->Opt.WarmupFraction * this->Opt.Frames)));
+  const int warmup =
+    std::max(1, static_cast<int>(std::lround(this->Opt.WarmupFraction * this->Opt.Frames)));
   const long long rssStart = ResidentBytes();
   long long rssWarm = rssStart, rssPeak = rssStart;
   double maxGrowth = 0.0;
@@ -1391,7 +1402,9 @@ int Soak::Run()
   }
   std::discrete_distribution<int> pick(weights.begin(), weights.end());
   const vtkIdType maxVolumeBytes = std::max_element(this->Inputs.begin(), this->Inputs.end(),
-    [](const Input& a, const Input& b) { return a.TextureBytes < b.TextureBytes; })->TextureBytes;
+    [](const Input& a, const Input& b) {
+      return a.TextureBytes < b.TextureBytes;
+    })->TextureBytes;
   std::vector<float> rgba;
   std::vector<unsigned char> mask;
   this->LastBuilds = this->Mapper->GetShaderBuildCount();
@@ -1403,12 +1416,14 @@ int Soak::Run()
     const std::string what = this->Apply(change);
     const long long vtkErrors0 = this->Output->Errors, vtkWarnings0 = this->Output->Warnings;
     const long long debug0 = this->GLDebug.Count;
-    auto context = [&]() { return std::string(kChanges[change].Name) + " (" + what + "); " + this->State(); };
+    auto context = [&]()
+    { return std::string(kChanges[change].Name) + " (" + what + "); " + this->State(); };
 
     if (change == kRelease)
     {
       ++this->ReleasesChecked;
-      if (this->Mapper->GetNumberOfGraphicsResources() != 0 || this->Mapper->GetGPUMemoryBytes() != 0)
+      if (this->Mapper->GetNumberOfGraphicsResources() != 0 ||
+        this->Mapper->GetGPUMemoryBytes() != 0)
       {
         this->Report(frame, "release", "after ReleaseGraphicsResources: " + what);
       }
@@ -1418,7 +1433,8 @@ int Soak::Run()
     const auto t0 = std::chrono::steady_clock::now();
     this->Window->Render();
     glFinish();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const vtkIdType builds = this->Mapper->GetShaderBuildCount();
     const bool built = builds != this->LastBuilds;
     this->BuildsSinceRelease += builds - this->LastBuilds;
@@ -1515,8 +1531,9 @@ int Soak::Run()
       };
       if (garbage)
       {
-        this->Report(frame, "garbage", std::to_string(garbage) +
-            " pixels non-finite or outside [0, 1], first " + pixel(firstGarbage) + "; " + context());
+        this->Report(frame, "garbage",
+          std::to_string(garbage) + " pixels non-finite or outside [0, 1], first " +
+            pixel(firstGarbage) + "; " + context());
       }
       if (background)
       {
@@ -1585,10 +1602,9 @@ int Soak::Run()
       {
         rssViolated = true;
         std::ostringstream m;
-        m << "resident memory " << MB(rss) << " MB is " << growth << " MB above its "
-          << MB(rssWarm) << " MB at the end of the warm-up (frame " << warmup - 1
-          << "), more than " << this->Opt.MaxRSSGrowthMB << " MB; " << builds
-          << " shader variants built so far";
+        m << "resident memory " << MB(rss) << " MB is " << growth << " MB above its " << MB(rssWarm)
+          << " MB at the end of the warm-up (frame " << warmup - 1 << "), more than "
+          << this->Opt.MaxRSSGrowthMB << " MB; " << builds << " shader variants built so far";
         this->Report(frame, "rss", m.str());
       }
     }
@@ -1623,13 +1639,14 @@ int Soak::Run()
   const int resourcesBefore = this->Mapper->GetNumberOfGraphicsResources();
   const long long memoryBefore = this->Mapper->GetGPUMemoryBytes();
   this->Mapper->ReleaseGraphicsResources(this->Window);
-  const bool releaseOk = this->Mapper->GetNumberOfGraphicsResources() == 0 &&
-    this->Mapper->GetGPUMemoryBytes() == 0;
+  const bool releaseOk =
+    this->Mapper->GetNumberOfGraphicsResources() == 0 && this->Mapper->GetGPUMemoryBytes() == 0;
   if (!releaseOk)
   {
     std::ostringstream m;
-    m << "after the final ReleaseGraphicsResources: " << this->Mapper->GetNumberOfGraphicsResources()
-      << " GL objects and " << this->Mapper->GetGPUMemoryBytes() << " bytes left";
+    m << "after the final ReleaseGraphicsResources: "
+      << this->Mapper->GetNumberOfGraphicsResources() << " GL objects and "
+      << this->Mapper->GetGPUMemoryBytes() << " bytes left";
     this->Report(this->Opt.Frames, "release", m.str());
   }
   if (resourcesBefore == 0 && this->Stats.FramesDrawn > 0)
@@ -1638,11 +1655,13 @@ int Soak::Run()
       "the mapper reported 0 GL objects before the final release although it drew");
   }
   const long long rssEnd = ResidentBytes();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  const double wall =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
   // Summary.
   const int frames = static_cast<int>(this->Stats.Seconds.size());
-  std::printf("soak: summary: %d frames (%lld drew the volume), warm-up %d frames, seed %u, wall %.1f s\n",
+  std::printf(
+    "soak: summary: %d frames (%lld drew the volume), warm-up %d frames, seed %u, wall %.1f s\n",
     frames, this->Stats.FramesDrawn, warmup, this->Opt.Seed, wall);
   for (int c = 0; c < kChangeCount; ++c)
   {
@@ -1686,8 +1705,8 @@ int Soak::Run()
 
   if (!this->Opt.Report.empty())
   {
-    this->WriteReport(wall, rssStart, rssWarm, rssEnd, rssPeak, maxGrowth, maxGrowthFrame,
-      renderer, releaseOk, resourcesBefore, memoryBefore);
+    this->WriteReport(wall, rssStart, rssWarm, rssEnd, rssPeak, maxGrowth, maxGrowthFrame, renderer,
+      releaseOk, resourcesBefore, memoryBefore);
   }
 
   this->Renderer->RemoveAllViewProps();
@@ -1706,7 +1725,8 @@ int Soak::Run()
       other += k.first == this->Opt.ExpectViolation ? 0 : k.second;
     const long long expected = this->ViolationKinds[this->Opt.ExpectViolation];
     std::printf("soak: expected violations of kind %s: %lld found, %lld of other kinds -> %s\n",
-      this->Opt.ExpectViolation.c_str(), expected, other, expected > 0 && other == 0 ? "ok" : "NOT ok");
+      this->Opt.ExpectViolation.c_str(), expected, other,
+      expected > 0 && other == 0 ? "ok" : "NOT ok");
     return expected > 0 && other == 0 ? 0 : 1;
   }
   if (!this->Violations.empty())
@@ -1731,16 +1751,19 @@ void Soak::WriteReport(double wall, long long rssStart, long long rssWarm, long 
     return;
   }
   const int frames = static_cast<int>(this->Stats.Seconds.size());
-  const int warmup = std::max(1, static_cast<int>(std::lround(this->Opt.WarmupFraction * this->Opt.Frames)));
+  const int warmup =
+    std::max(1, static_cast<int>(std::lround(this->Opt.WarmupFraction * this->Opt.Frames)));
   char buf[512];
   md << "# Soak test of vtkMedVisRaycastMapper (`bench/soak.sh`)\n\n";
   md << "Written by `" << this->Opt.CommandLine << "`. " << frames << " frames, seed "
-     << this->Opt.Seed << ", window " << this->Opt.MinSize << "-" << this->Opt.MaxSize
-     << " px, " << (this->Opt.Plain ? "the window's 8-bit framebuffer" : "an RGBA32F colour target (vtkFramebufferPass)")
+     << this->Opt.Seed << ", window " << this->Opt.MinSize << "-" << this->Opt.MaxSize << " px, "
+     << (this->Opt.Plain ? "the window's 8-bit framebuffer"
+                         : "an RGBA32F colour target (vtkFramebufferPass)")
      << ", renderer " << renderer << ", " << std::thread::hardware_concurrency()
      << " CPU cores, wall time " << std::fixed;
   md.precision(1);
-  md << wall << " s. Every frame one random change (seeded std::mt19937), then the checks listed "
+  md << wall
+     << " s. Every frame one random change (seeded std::mt19937), then the checks listed "
         "in the header of `bench/soak.cxx`: no GL error (glGetError and KHR_debug), no VTK "
         "error or warning, every read-back pixel finite and in [0, 1], every pixel whose ray "
         "misses the volume's box (computed per pixel in double, dilated by one pixel) exactly "
@@ -1757,33 +1780,41 @@ void Soak::WriteReport(double wall, long long rssStart, long long rssWarm, long 
   }
   md << "\n| figure | value |\n|---|---|\n";
   md << "| frames run / drew the volume | " << frames << " / " << this->Stats.FramesDrawn << " |\n";
-  std::snprintf(buf, sizeof buf, "| frame time (Render + glFinish) median / p90 / max | %.2f / %.2f / %.2f ms |\n",
+  std::snprintf(buf, sizeof buf,
+    "| frame time (Render + glFinish) median / p90 / max | %.2f / %.2f / %.2f ms |\n",
     1e3 * Percentile(this->Stats.Seconds, 0.5), 1e3 * Percentile(this->Stats.Seconds, 0.9),
     1e3 * Percentile(this->Stats.Seconds, 1.0));
   md << buf;
-  std::snprintf(buf, sizeof buf, "| frames that built a shader variant / their median | %zu / %.1f ms |\n",
+  std::snprintf(buf, sizeof buf,
+    "| frames that built a shader variant / their median | %zu / %.1f ms |\n",
     this->Stats.BuildSeconds.size(), 1e3 * Percentile(this->Stats.BuildSeconds, 0.5));
   md << buf;
-  std::snprintf(buf, sizeof buf, "| RSS start / after warm-up / end / peak | %.1f / %.1f / %.1f / %.1f MB |\n",
-    MB(rssStart), MB(rssWarm), MB(rssEnd), MB(rssPeak));
+  std::snprintf(buf, sizeof buf,
+    "| RSS start / after warm-up / end / peak | %.1f / %.1f / %.1f / %.1f MB |\n", MB(rssStart),
+    MB(rssWarm), MB(rssEnd), MB(rssPeak));
   md << buf;
-  std::snprintf(buf, sizeof buf, "| largest RSS growth after warm-up (limit %.0f MB) | %.2f MB (frame %d) |\n",
+  std::snprintf(buf, sizeof buf,
+    "| largest RSS growth after warm-up (limit %.0f MB) | %.2f MB (frame %d) |\n",
     this->Opt.MaxRSSGrowthMB, maxGrowth, maxGrowthFrame);
   md << buf;
-  md << "| GL errors (glGetError after each frame, KHR_debug during it) | " << this->ViolationKinds["glerror"]
-     << (this->HaveDebugOutput ? "" : " (KHR_debug unavailable)") << " |\n";
-  md << "| VTK errors / warnings | " << this->Output->Errors << " / " << this->Output->Warnings << " |\n";
+  md << "| GL errors (glGetError after each frame, KHR_debug during it) | "
+     << this->ViolationKinds["glerror"] << (this->HaveDebugOutput ? "" : " (KHR_debug unavailable)")
+     << " |\n";
+  md << "| VTK errors / warnings | " << this->Output->Errors << " / " << this->Output->Warnings
+     << " |\n";
   md << "| pixels checked (in footprint / outside) | " << this->Stats.CheckedPixels << " ("
      << this->Stats.FootprintPixels << " / " << this->Stats.OutsidePixels << ") |\n";
   md << "| frames with garbage pixels / with non-background pixels outside the footprint | "
      << this->ViolationKinds["garbage"] << " / " << this->ViolationKinds["background"] << " |\n";
   md << "| shader builds / volume uploads / TF uploads / brick grids / plane uploads | "
-     << this->Mapper->GetShaderBuildCount() << " / " << this->Mapper->GetVolumeUploadCount() << " / "
-     << this->Mapper->GetTransferFunctionUploadCount() << " / " << this->Mapper->GetBrickGridBuildCount()
-     << " / " << this->Mapper->GetClippingPlaneUploadCount() << " |\n";
-  md << "| largest GL object count / GPU memory | " << this->MaxResources << " / " << this->MaxGPUBytes
-     << " bytes |\n";
-  md << "| mid-run ReleaseGraphicsResources (each checked for 0 / 0) | " << this->ReleasesChecked << " |\n";
+     << this->Mapper->GetShaderBuildCount() << " / " << this->Mapper->GetVolumeUploadCount()
+     << " / " << this->Mapper->GetTransferFunctionUploadCount() << " / "
+     << this->Mapper->GetBrickGridBuildCount() << " / "
+     << this->Mapper->GetClippingPlaneUploadCount() << " |\n";
+  md << "| largest GL object count / GPU memory | " << this->MaxResources << " / "
+     << this->MaxGPUBytes << " bytes |\n";
+  md << "| mid-run ReleaseGraphicsResources (each checked for 0 / 0) | " << this->ReleasesChecked
+     << " |\n";
   md << "| final ReleaseGraphicsResources: GL objects, GPU bytes | " << resourcesBefore << ", "
      << memoryBefore << " -> " << this->Mapper->GetNumberOfGraphicsResources() << ", "
      << this->Mapper->GetGPUMemoryBytes() << (releaseOk ? " (ok)" : " (NOT zero)") << " |\n";

@@ -64,7 +64,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   // In memory where possible (/dev/shm): rewriting a file on ext4 flushes it to disk each time.
   // The folder goes away when the process exits normally (not after a crash: the input is then
   // in libFuzzer's artifact anyway).
-  static const std::string dir = [] {
+  static const std::string dir = []
+  {
     const char* base = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
     std::string d = std::string(base) + "/medvis-volume-fuzz-" + std::to_string(getpid());
     mkdir(d.c_str(), 0700);
@@ -74,7 +75,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     ~Cleanup()
     {
-      for (const char* name : { "/in.vti", "/in.mha", "/in.nrrd", "/in.nhdr", "/in.mhd", "/data.raw" })
+      for (const char* name :
+        { "/in.vti", "/in.mha", "/in.nrrd", "/in.nhdr", "/in.mhd", "/data.raw" })
       {
         std::remove((dir + name).c_str());
       }
@@ -119,7 +121,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   {
     return 0;
   }
-  static const bool silenced = [] {
+  static const bool silenced = []
+  {
     vtkNew<SilentOutput> output;
     vtkOutputWindow::SetInstance(output);
     return true;
@@ -145,7 +148,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     std::fprintf(stderr, "volume_fuzz: %s %s\n", extensions[format],
       failed ? reader->GetErrorMessage()
              : (std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
-                 std::to_string(dims[2]) + " read").c_str());
+                 std::to_string(dims[2]) + " read")
+                 .c_str());
   }
   if (!failed)
   {

@@ -44,13 +44,13 @@ namespace
 enum ExitCode
 {
   ExitOK = 0,
-  ExitRenderFailed = 1,   // no display, OpenGL or mapper error
-  ExitUsage = 2,          // unknown option, missing value, extra argument
-  ExitBadValue = 3,       // a value that does not parse or is out of range
-  ExitMissingPath = 4,    // the input path does not exist
-  ExitNoVolume = 5,       // no DICOM series in the folder, unreadable or unsupported file
-  ExitUnknownPreset = 6,  // unknown preset name, or the presets could not be loaded
-  ExitUnwritable = 7      // the output file cannot be written
+  ExitRenderFailed = 1,  // no display, OpenGL or mapper error
+  ExitUsage = 2,         // unknown option, missing value, extra argument
+  ExitBadValue = 3,      // a value that does not parse or is out of range
+  ExitMissingPath = 4,   // the input path does not exist
+  ExitNoVolume = 5,      // no DICOM series in the folder, unreadable or unsupported file
+  ExitUnknownPreset = 6, // unknown preset name, or the presets could not be loaded
+  ExitUnwritable = 7     // the output file cannot be written
 };
 
 const char* const UsageText =
@@ -95,8 +95,7 @@ const char* const UsageText =
 
 double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 int Fail(int code, const std::string& message)
@@ -389,7 +388,8 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
     const std::string arg = argv[i];
     // A value that looks like an option ("--mode --preset X") means the value was forgotten;
     // a single '-' stays allowed for negative numbers ("--azimuth -30").
-    auto value = [&](std::string& out) -> bool {
+    auto value = [&](std::string& out) -> bool
+    {
       if (i + 1 >= argc || std::strncmp(argv[i + 1], "--", 2) == 0)
       {
         return false;
@@ -398,9 +398,7 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
       return true;
     };
     std::string v;
-    auto needValue = [&]() -> int {
-      return Fail(ExitUsage, "option " + arg + " needs a value");
-    };
+    auto needValue = [&]() -> int { return Fail(ExitUsage, "option " + arg + " needs a value"); };
     if (arg == "-h" || arg == "--help")
     {
       help = true;
@@ -428,8 +426,8 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
         return needValue();
       o.Mode = vtkMedVisPresetLibrary::BlendModeFromString(v.c_str());
       if (o.Mode < 0)
-        return Fail(ExitBadValue,
-          "--mode \"" + v + "\": use composite, mip, minip, average or additive");
+        return Fail(
+          ExitBadValue, "--mode \"" + v + "\": use composite, mip, minip, average or additive");
     }
     else if (arg == "--preset")
     {
@@ -449,8 +447,8 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
       if (!value(v))
         return needValue();
       if (!ParseList(v, 2, wl) || !(wl[0] > 0.0))
-        return Fail(ExitBadValue,
-          "--window-level \"" + v + "\": needs W,L with a width W > 0, e.g. 400,40");
+        return Fail(
+          ExitBadValue, "--window-level \"" + v + "\": needs W,L with a width W > 0, e.g. 400,40");
       o.Window = wl[0];
       o.Level = wl[1];
     }
@@ -497,8 +495,8 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
       const size_t x = v.find('x');
       if (x == std::string::npos || !ParseInt(v.substr(0, x), 16, 8192, o.Width) ||
         !ParseInt(v.substr(x + 1), 16, 8192, o.Height))
-        return Fail(ExitBadValue,
-          "--size \"" + v + "\": needs WxH with 16..8192 pixels each, e.g. 512x512");
+        return Fail(
+          ExitBadValue, "--size \"" + v + "\": needs WxH with 16..8192 pixels each, e.g. 512x512");
     }
     else if (arg == "--background")
     {
@@ -561,8 +559,8 @@ void ListPresets(vtkMedVisPresetLibrary* presets)
 {
   const char* dir = presets->GetBuiltInPresetDirectory();
   std::printf("%d presets from %s\n", presets->GetNumberOfPresets(), dir ? dir : "(none)");
-  std::printf("%-20s %-5s %-10s %8s %8s  %s\n", "name", "mod.", "blend", "width", "level",
-    "description");
+  std::printf(
+    "%-20s %-5s %-10s %8s %8s  %s\n", "name", "mod.", "blend", "width", "level", "description");
   for (int i = 0; i < presets->GetNumberOfPresets(); ++i)
   {
     const char* name = presets->GetPresetName(i);
@@ -589,7 +587,8 @@ int main(int argc, char* argv[])
     std::fputs(UsageText, stdout);
     return ExitOK;
   }
-  auto info = [&](const char* format, auto... args) {
+  auto info = [&](const char* format, auto... args)
+  {
     if (!opt.Quiet)
     {
       std::printf(format, args...);
@@ -610,8 +609,8 @@ int main(int argc, char* argv[])
     presetMessages->Errors.clear();
     if (!presets->LoadFile(file.c_str()))
     {
-      return Fail(ExitUnknownPreset, "cannot load presets from " + file + ": " +
-          presetMessages->Joined());
+      return Fail(
+        ExitUnknownPreset, "cannot load presets from " + file + ": " + presetMessages->Joined());
     }
   }
   if (opt.ListPresets)
@@ -686,7 +685,8 @@ int main(int argc, char* argv[])
       r->UpdateInformation();
       if (r->GetNumberOfSeries() == 0 || !readMessages->Errors.empty())
       {
-        return Fail(ExitNoVolume, "no readable DICOM series in " + opt.Input +
+        return Fail(ExitNoVolume,
+          "no readable DICOM series in " + opt.Input +
             (readMessages->Errors.empty() ? "" : ": " + readMessages->Joined()));
       }
       dicom = r;
@@ -703,8 +703,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      return Fail(ExitNoVolume, opt.Input +
-          ": not a DICOM folder nor a .vti/.mha/.mhd/.nrrd/.nhdr file");
+      return Fail(
+        ExitNoVolume, opt.Input + ": not a DICOM folder nor a .vti/.mha/.mhd/.nrrd/.nhdr file");
     }
     if (!dicom)
     {
@@ -726,12 +726,13 @@ int main(int argc, char* argv[])
     if (!ok && volumeFile && *volumeFile->GetErrorMessage())
     {
       // "<file>: <why>", the first problem the header check or VTK's reader found.
-      return Fail(ExitNoVolume, std::string("could not read a volume from ") +
-          volumeFile->GetErrorMessage());
+      return Fail(
+        ExitNoVolume, std::string("could not read a volume from ") + volumeFile->GetErrorMessage());
     }
     if (!ok)
     {
-      return Fail(ExitNoVolume, "could not read a volume from " + opt.Input +
+      return Fail(ExitNoVolume,
+        "could not read a volume from " + opt.Input +
           (readMessages->Errors.empty() ? "" : ": " + readMessages->Joined()));
     }
     if (dicom)
@@ -755,8 +756,8 @@ int main(int argc, char* argv[])
   }
   if (image->GetNumberOfScalarComponents() != 1)
   {
-    return Fail(ExitNoVolume, opt.Input + " has " +
-        std::to_string(image->GetNumberOfScalarComponents()) +
+    return Fail(ExitNoVolume,
+      opt.Input + " has " + std::to_string(image->GetNumberOfScalarComponents()) +
         " components per voxel; medvis-render renders single-component volumes");
   }
   int dims[3];
@@ -793,8 +794,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkVolumeProperty> property;
   if (!presets->Apply(presetName.c_str(), property, mapper, opt.Window, opt.Level))
   {
-    return Fail(ExitUnknownPreset, "cannot apply preset " + presetName + ": " +
-        presetMessages->Joined());
+    return Fail(
+      ExitUnknownPreset, "cannot apply preset " + presetName + ": " + presetMessages->Joined());
   }
   if (opt.Mode >= 0)
   {
@@ -878,8 +879,8 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr, "medvis-render: warning: nothing of the volume is in view\n");
   }
-  info("rendered %dx%d in %.1f ms (first frame: upload and shader build)\n", opt.Width,
-    opt.Height, first * 1000.0);
+  info("rendered %dx%d in %.1f ms (first frame: upload and shader build)\n", opt.Width, opt.Height,
+    first * 1000.0);
   if (writeImage)
   {
     if (!WritePNG(renderWindow, opt.Output, why))

@@ -191,8 +191,8 @@ void MedVisClipPlaneManager::OnInteraction(vtkObject* caller, unsigned long even
   this->Active = index;
   if (event == vtkCommand::InteractionEvent)
   {
-    auto* rep = vtkImplicitPlaneRepresentation::SafeDownCast(
-      this->Planes[index].Widget->GetRepresentation());
+    auto* rep =
+      vtkImplicitPlaneRepresentation::SafeDownCast(this->Planes[index].Widget->GetRepresentation());
     rep->GetPlane(this->Planes[index].Plane); // Modified() on the plane is all the mapper needs
     emit planesChanged();
   }

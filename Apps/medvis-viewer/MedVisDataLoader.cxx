@@ -75,7 +75,9 @@ bool MedVisDataLoader::CheckVolume(vtkImageData* image, QString& error)
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
   {
     error = QString("the image is %1x%2x%3: a volume needs at least 2 samples along each axis")
-              .arg(dims[0]).arg(dims[1]).arg(dims[2]);
+              .arg(dims[0])
+              .arg(dims[1])
+              .arg(dims[2]);
     return false;
   }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
@@ -176,11 +178,13 @@ bool MedVisDataLoader::ReadDICOMSeries(int index, MedVisVolume& out, QString& er
   out.Image->DeepCopy(image);
   const MedVisSeriesInfo& s = this->Series[index];
   out.Modality = s.Modality;
-  out.Name = QString("%1 — %2 (%3, %4x%5x%6)")
-               .arg(QFileInfo(this->Folder).fileName(),
-                 s.Description.isEmpty() ? QString("series %1").arg(index + 1) : s.Description,
-                 s.Modality)
-               .arg(s.Columns).arg(s.Rows).arg(s.Slices);
+  out.Name =
+    QString("%1 — %2 (%3, %4x%5x%6)")
+      .arg(QFileInfo(this->Folder).fileName(),
+        s.Description.isEmpty() ? QString("series %1").arg(index + 1) : s.Description, s.Modality)
+      .arg(s.Columns)
+      .arg(s.Rows)
+      .arg(s.Slices);
   out.Hounsfield = (s.Modality == "CT");
   out.GeometryNote = QString::fromUtf8(this->Reader->GetGeometrySummary());
   if (this->Reader->GetNumberOfWindowPresets() > 0 && this->Reader->GetWindowWidth(0) > 0)
@@ -249,7 +253,8 @@ bool MedVisDataLoader::MakePhantom(int size, MedVisVolume& out, QString& error)
   QString why;
   if (!catcher->Error.isEmpty() || !CheckVolume(head->GetOutput(), why))
   {
-    error = Describe("Could not build the head phantom", catcher->Error.isEmpty() ? why : catcher->Error);
+    error =
+      Describe("Could not build the head phantom", catcher->Error.isEmpty() ? why : catcher->Error);
     return false;
   }
   out.Image = vtkSmartPointer<vtkImageData>::New();

@@ -42,8 +42,8 @@ struct MedVisSeriesInfo
 struct MedVisVolume
 {
   vtkSmartPointer<vtkImageData> Image;
-  QString Name;     // shown in the title bar
-  QString Modality; // "CT", "MR", ... ("" when unknown)
+  QString Name;            // shown in the title bar
+  QString Modality;        // "CT", "MR", ... ("" when unknown)
   bool Hounsfield = false; // values are CT numbers (CT DICOM, the phantom)
   bool Phantom = false;    // the built-in head (it has its own tuned look)
   // Grey window of the reslice planes: the series' first DICOM window, 400/40 for other CT data,

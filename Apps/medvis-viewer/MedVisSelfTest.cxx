@@ -13,24 +13,24 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkCylinderSource.h"
 #include "vtkDataArray.h"
-#include "vtkMath.h"
 #include "vtkImageData.h"
 #include "vtkImageSlice.h"
+#include "vtkMath.h"
 #include "vtkMedVisRaycastMapper.h"
+#include "vtkMetaImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkMetaImageWriter.h"
 #include "vtkSTLWriter.h"
 #include "vtkSmartPointer.h"
-#include "vtkXMLImageDataWriter.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
 #include "vtkVolumeProperty.h"
+#include "vtkXMLImageDataWriter.h"
 
 #include <QAction>
 #include <QApplication>
@@ -61,7 +61,8 @@ void Pump(int milliseconds = 0)
 }
 }
 
-MedVisSelfTest::MedVisSelfTest(MedVisViewerWindow* window, const QString& outDir, const QString& data)
+MedVisSelfTest::MedVisSelfTest(
+  MedVisViewerWindow* window, const QString& outDir, const QString& data)
   : Window(window)
   , OutDir(outDir)
   , Data(data)
@@ -129,22 +130,23 @@ bool MedVisSelfTest::screenshot(const QString& name, const QString& step)
   return ok;
 }
 
-void MedVisSelfTest::drag(QWidget* widget, Qt::MouseButton button, QPoint from, QPoint to, int steps)
+void MedVisSelfTest::drag(
+  QWidget* widget, Qt::MouseButton button, QPoint from, QPoint to, int steps)
 {
-  QMouseEvent press(QEvent::MouseButtonPress, from, widget->mapToGlobal(from), button, button,
-    Qt::NoModifier);
+  QMouseEvent press(
+    QEvent::MouseButtonPress, from, widget->mapToGlobal(from), button, button, Qt::NoModifier);
   QApplication::sendEvent(widget, &press);
   Pump();
   for (int s = 1; s <= steps; ++s)
   {
     const QPoint p = from + (to - from) * s / steps;
-    QMouseEvent move(QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton, button,
-      Qt::NoModifier);
+    QMouseEvent move(
+      QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton, button, Qt::NoModifier);
     QApplication::sendEvent(widget, &move);
     Pump();
   }
-  QMouseEvent release(QEvent::MouseButtonRelease, to, widget->mapToGlobal(to), button,
-    Qt::NoButton, Qt::NoModifier);
+  QMouseEvent release(
+    QEvent::MouseButtonRelease, to, widget->mapToGlobal(to), button, Qt::NoButton, Qt::NoModifier);
   QApplication::sendEvent(widget, &release);
   Pump();
 }
@@ -194,11 +196,14 @@ int MedVisSelfTest::run()
     this->Data.isEmpty() ? this->Window->openPhantom(128) : this->Window->openPath(this->Data);
   if (!loaded)
   {
-    std::cerr << "ERROR: cannot load " << (this->Data.isEmpty() ? "the phantom" : this->Data.toStdString())
-              << ": " << this->Window->lastError().toStdString() << std::endl;
+    std::cerr << "ERROR: cannot load "
+              << (this->Data.isEmpty() ? "the phantom" : this->Data.toStdString()) << ": "
+              << this->Window->lastError().toStdString() << std::endl;
     return 2;
   }
-  this->log(QString("loaded %1 in %2 s").arg(this->Window->windowTitle()).arg(loadTimer.elapsed() / 1000.0));
+  this->log(QString("loaded %1 in %2 s")
+              .arg(this->Window->windowTitle())
+              .arg(loadTimer.elapsed() / 1000.0));
   this->screenshot("composite", "load");
   this->check(mapper->GetVolumeUploadCount() == 1, "one volume upload after loading");
 
@@ -215,8 +220,11 @@ int MedVisSelfTest::run()
       this->render(QString("mode %1").arg(ModeNames[mode]));
     }
     this->check(mapper->GetBlendMode() == mode, QString("blend mode %1 set").arg(ModeNames[mode]));
-    this->check(this->Window->overlayText().contains(mode == 0 ? "Composite" : mode == 1 ? "MIP"
-                                                      : mode == 2 ? "MinIP" : mode == 3 ? "Average" : "Additive"),
+    this->check(this->Window->overlayText().contains(mode == 0 ? "Composite"
+                    : mode == 1                                ? "MIP"
+                    : mode == 2                                ? "MinIP"
+                    : mode == 3                                ? "Average"
+                                                               : "Additive"),
       "the overlay names the mode");
   }
   this->check(mapper->GetVolumeUploadCount() == 1, "mode switches upload no volume");
@@ -245,7 +253,10 @@ int MedVisSelfTest::run()
       double value1, opacity1;
       editor->opacityPoint(inner, value1, opacity1);
       this->log(QString("editor: point %1 at %2 dragged from opacity %3 to %4")
-                  .arg(inner).arg(value0, 0, 'f', 1).arg(opacity0, 0, 'f', 4).arg(opacity1, 0, 'f', 4));
+                  .arg(inner)
+                  .arg(value0, 0, 'f', 1)
+                  .arg(opacity0, 0, 'f', 4)
+                  .arg(opacity1, 0, 'f', 4));
       this->check(opacity1 > opacity0, "dragging an opacity point up raises its opacity");
       this->render("opacity edited");
       this->check(mapper->GetTransferFunctionUploadCount() > tf0,
@@ -267,7 +278,8 @@ int MedVisSelfTest::run()
       editor->colorPoint(1, value0, before);
       this->check(editor->setColorPoint(1, value0, QColor(0, 255, 0)), "colour point 1 recoloured");
       color->GetNodeValue(1, node);
-      this->check(node[2] > 0.99 && node[1] < 0.01 && node[3] < 0.01, "the colour point turned green");
+      this->check(
+        node[2] > 0.99 && node[1] < 0.01 && node[3] < 0.01, "the colour point turned green");
       editor->setColorPoint(1, value0, before);
       double lo = 0, hi = 0;
       editor->opacityPoint(0, lo, dummy);
@@ -277,7 +289,8 @@ int MedVisSelfTest::run()
       this->check(editor->removeColorPoint(added) && editor->colorPointCount() == n,
         "the colour point was removed");
       this->render("colour edited");
-      this->check(mapper->GetTransferFunctionUploadCount() > tf0, "the colour edit reached the mapper");
+      this->check(
+        mapper->GetTransferFunctionUploadCount() > tf0, "the colour edit reached the mapper");
     }
   }
 
@@ -312,7 +325,8 @@ int MedVisSelfTest::run()
         std::abs((applied2[1] - applied2[0]) - presetW) < 1e-6 * presetW &&
         std::abs(0.5 * (applied2[0] + applied2[1]) - presetL) < 1e-6 * std::max(1.0, presetW),
       QString("the preset's window/level (%1/%2) is the mapper's").arg(presetW).arg(presetL));
-    this->check(mapper->GetBlendMode() == presets.GetBlendMode(chosen), "the preset's blend mode is set");
+    this->check(
+      mapper->GetBlendMode() == presets.GetBlendMode(chosen), "the preset's blend mode is set");
     this->screenshot("preset", QString("preset %1").arg(chosen));
     this->log(QString("preset %1: %2").arg(chosen, this->Window->overlayText().replace('\n', ' ')));
   }
@@ -359,11 +373,20 @@ int MedVisSelfTest::run()
     this->log(QString("window/level drag: W/L %1/%2 -> %3/%4 (expected %5/%6), %7 renders in %8 s; "
                       "volume uploads %9 -> %10, transfer-function uploads %11 -> %12, shader "
                       "builds %13 -> %14")
-                .arg(w0, 0, 'f', 1).arg(l0, 0, 'f', 1).arg(w1, 0, 'f', 1).arg(l1, 0, 'f', 1)
-                .arg(expectW, 0, 'f', 1).arg(expectL, 0, 'f', 1).arg(dragRenders).arg(dragSeconds)
-                .arg(vol0).arg(mapper->GetVolumeUploadCount())
-                .arg(tf0).arg(mapper->GetTransferFunctionUploadCount())
-                .arg(shaders0).arg(mapper->GetShaderBuildCount()));
+                .arg(w0, 0, 'f', 1)
+                .arg(l0, 0, 'f', 1)
+                .arg(w1, 0, 'f', 1)
+                .arg(l1, 0, 'f', 1)
+                .arg(expectW, 0, 'f', 1)
+                .arg(expectL, 0, 'f', 1)
+                .arg(dragRenders)
+                .arg(dragSeconds)
+                .arg(vol0)
+                .arg(mapper->GetVolumeUploadCount())
+                .arg(tf0)
+                .arg(mapper->GetTransferFunctionUploadCount())
+                .arg(shaders0)
+                .arg(mapper->GetShaderBuildCount()));
     const double tolerance = 1e-6 * (range[1] - range[0]) + 1e-9;
     this->check(mapper->GetWindowIsSet(), "the drag set a window");
     this->check(std::abs(w1 - expectW) <= tolerance, "width follows the horizontal motion");
@@ -389,11 +412,13 @@ int MedVisSelfTest::run()
     camera->GetFocalPoint(focal);
     const double distance0 = camera->GetDistance();
     const QPoint centre(view->width() / 2, view->height() / 2);
-    this->drag(view, Qt::LeftButton, centre, centre + QPoint(view->width() / 8, -view->height() / 16), 2);
+    this->drag(
+      view, Qt::LeftButton, centre, centre + QPoint(view->width() / 8, -view->height() / 16), 2);
     double after[3];
     camera->GetPosition(after);
     const double moved = std::sqrt(vtkMath::Distance2BetweenPoints(before, after));
-    this->log(QString("left drag: camera moved %1 mm around the focal point").arg(moved, 0, 'f', 1));
+    this->log(
+      QString("left drag: camera moved %1 mm around the focal point").arg(moved, 0, 'f', 1));
     this->check(moved > 1e-3 * distance0, "left drag rotated the camera");
     this->check(std::abs(camera->GetDistance() - distance0) < 1e-6 * distance0,
       "rotation kept the distance to the focal point");
@@ -408,7 +433,9 @@ int MedVisSelfTest::run()
       QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false); // one notch back
     QApplication::sendEvent(view, &wheel);
     this->render("wheel zoom");
-    this->log(QString("wheel: distance %1 -> %2 mm").arg(distance0, 0, 'f', 1).arg(camera->GetDistance(), 0, 'f', 1));
+    this->log(QString("wheel: distance %1 -> %2 mm")
+                .arg(distance0, 0, 'f', 1)
+                .arg(camera->GetDistance(), 0, 'f', 1));
     this->check(camera->GetDistance() > distance0, "the wheel zoomed out");
   }
 
@@ -431,7 +458,8 @@ int MedVisSelfTest::run()
     this->check(mapper->GetClippingPlaneUploadCount() > planes0, "moving the plane re-uploaded it");
     this->check(mapper->GetShaderBuildCount() == shaders0, "moving the plane built no shader");
     this->check(mapper->GetLastClippingPlaneCount() == 1, "the shader clipped with one plane");
-    // The whole window (menus, panel, editor over the histogram) in this state: the README's picture.
+    // The whole window (menus, panel, editor over the histogram) in this state: the README's
+    // picture.
     const QString whole = QDir(this->OutDir).filePath("viewer-window.png");
     this->check(this->Window->saveWindowScreenshot(whole), "window screenshot written");
 
@@ -471,7 +499,8 @@ int MedVisSelfTest::run()
     clip->GetNormal(n1);
     first->GetNormal(n2);
     const double dot = std::abs(n1[0] * n2[0] + n1[1] * n2[1] + n1[2] * n2[2]) /
-      std::sqrt((n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]) * (n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2]));
+      std::sqrt((n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]) *
+        (n2[0] * n2[0] + n2[1] * n2[1] + n2[2] * n2[2]));
     this->check(std::abs(dot - 1.0) < 1e-9, "the first slice lies on the clip plane");
     this->Window->setSlicesFollowClipPlane(false);
   }
@@ -480,13 +509,15 @@ int MedVisSelfTest::run()
   {
     double bounds[6];
     mapper->GetInput()->GetBounds(bounds);
-    const double extent = std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+    const double extent =
+      std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
     vtkNew<vtkCylinderSource> rod;
     rod->SetRadius(0.04 * extent);
     rod->SetHeight(1.3 * extent);
     rod->SetResolution(32);
     vtkNew<vtkTransform> place;
-    place->Translate(0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
+    place->Translate(
+      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5]));
     place->RotateZ(35.0);
     place->RotateX(60.0);
     vtkNew<vtkTransformPolyDataFilter> moved;
@@ -565,13 +596,20 @@ int MedVisSelfTest::run()
       double spacing[3], origin[3];
       original->GetSpacing(spacing);
       original->GetOrigin(origin);
-      const QString header = QString("NRRD0004\ntype: %1\ndimension: 3\nsizes: %2 %3 %4\n"
-                                     "space dimension: 3\nspace directions: (%5,0,0) (0,%6,0) (0,0,%7)\n"
-                                     "space origin: (%8,%9,%10)\nencoding: raw\nendian: little\n\n")
-                               .arg(original->GetScalarType() == VTK_SHORT ? "short" : "unknown")
-                               .arg(dims[0]).arg(dims[1]).arg(dims[2])
-                               .arg(spacing[0]).arg(spacing[1]).arg(spacing[2])
-                               .arg(origin[0]).arg(origin[1]).arg(origin[2]);
+      const QString header =
+        QString("NRRD0004\ntype: %1\ndimension: 3\nsizes: %2 %3 %4\n"
+                "space dimension: 3\nspace directions: (%5,0,0) (0,%6,0) (0,0,%7)\n"
+                "space origin: (%8,%9,%10)\nencoding: raw\nendian: little\n\n")
+          .arg(original->GetScalarType() == VTK_SHORT ? "short" : "unknown")
+          .arg(dims[0])
+          .arg(dims[1])
+          .arg(dims[2])
+          .arg(spacing[0])
+          .arg(spacing[1])
+          .arg(spacing[2])
+          .arg(origin[0])
+          .arg(origin[1])
+          .arg(origin[2]);
       f.write(header.toLatin1());
       f.write(static_cast<const char*>(original->GetScalarPointer()),
         static_cast<qint64>(original->GetNumberOfPoints()) * original->GetScalarSize());
@@ -593,8 +631,17 @@ int MedVisSelfTest::run()
       this->check(d[0] == dims[0] && d[1] == dims[1] && d[2] == dims[2] && r[0] == range[0] &&
           r[1] == range[1],
         QString("%1 holds the same %2x%3x%4 volume, range %5..%6 (got %7x%8x%9, %10..%11)")
-          .arg(QFileInfo(path).fileName()).arg(dims[0]).arg(dims[1]).arg(dims[2]).arg(range[0])
-          .arg(range[1]).arg(d[0]).arg(d[1]).arg(d[2]).arg(r[0]).arg(r[1]));
+          .arg(QFileInfo(path).fileName())
+          .arg(dims[0])
+          .arg(dims[1])
+          .arg(dims[2])
+          .arg(range[0])
+          .arg(range[1])
+          .arg(d[0])
+          .arg(d[1])
+          .arg(d[2])
+          .arg(r[0])
+          .arg(r[1]));
     }
     this->render("after opening volume.nrrd");
   }
@@ -609,7 +656,8 @@ int MedVisSelfTest::run()
     const QString mixed = QDir(this->OutDir).filePath("two-series");
     QDir(mixed).removeRecursively();
     QDir().mkpath(mixed);
-    const QStringList body = QDir(this->Data).entryList({ "*.dcm" }, QDir::Files, QDir::Name).mid(100, 3);
+    const QStringList body =
+      QDir(this->Data).entryList({ "*.dcm" }, QDir::Files, QDir::Name).mid(100, 3);
     const QStringList lungs = chest.entryList({ "*.dcm" }, QDir::Files, QDir::Name).mid(100, 5);
     for (const QString& f : body)
     {
@@ -623,11 +671,13 @@ int MedVisSelfTest::run()
     QString error;
     const bool scanned = loader.OpenDICOMFolder(mixed, error);
     this->check(scanned && loader.GetSeries().size() == 2,
-      QString("two series found in the mixed folder (%1)").arg(scanned ? loader.GetSeries().size() : 0));
+      QString("two series found in the mixed folder (%1)")
+        .arg(scanned ? loader.GetSeries().size() : 0));
     if (scanned && loader.GetSeries().size() == 2)
     {
       const int preferred = loader.GetDefaultSeries();
-      this->check(loader.GetSeries()[preferred].Slices == 5, "the default series is the larger one");
+      this->check(
+        loader.GetSeries()[preferred].Slices == 5, "the default series is the larger one");
       MedVisSeriesChooserDialog dialog(loader.GetSeries(), preferred, this->Window);
       dialog.show();
       Pump();
@@ -635,8 +685,11 @@ int MedVisSelfTest::run()
       dialog.accept();
       for (const MedVisSeriesInfo& info : loader.GetSeries())
       {
-        this->log(QString("series: %1 (%2, %3x%4x%5)").arg(info.Description, info.Modality)
-                    .arg(info.Columns).arg(info.Rows).arg(info.Slices));
+        this->log(QString("series: %1 (%2, %3x%4x%5)")
+                    .arg(info.Description, info.Modality)
+                    .arg(info.Columns)
+                    .arg(info.Rows)
+                    .arg(info.Slices));
       }
       this->check(this->Window->openDICOMFolder(mixed), "the mixed folder opened");
       int d[3];
@@ -732,7 +785,8 @@ int MedVisSelfTest::runGeometry()
     "the switch flipped the raw geometry");
   this->check(rawAtStart ? SaysCorrected(note1) : SaysRaw(note1),
     QString("the note follows the switch: \"%1\"").arg(note1));
-  this->check(this->Window->geometryStatusText().contains(note1), "the status bar shows the new note");
+  this->check(
+    this->Window->geometryStatusText().contains(note1), "the status bar shows the new note");
   auto* second = vtkImageData::SafeDownCast(mapper->GetInput());
   this->check(second && second != first && !SameVolume(first, second),
     "the series was read again into a different volume");
@@ -753,7 +807,8 @@ int MedVisSelfTest::runGeometry()
 
   // 4. A volume that is not DICOM has nothing to correct: no note.
   this->check(this->Window->openPhantom(32), "the phantom opened");
-  this->check(this->Window->geometryNote().isEmpty() && this->Window->geometryStatusText().isEmpty(),
+  this->check(
+    this->Window->geometryNote().isEmpty() && this->Window->geometryStatusText().isEmpty(),
     "no geometry note for the phantom");
 
   this->log(QString("%1 checks, %2 failed").arg(this->Checks).arg(this->Failures));

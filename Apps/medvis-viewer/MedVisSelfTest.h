@@ -16,8 +16,8 @@
 #ifndef MedVisSelfTest_h
 #define MedVisSelfTest_h
 
-#include <QString>
 #include <QPoint>
+#include <QString>
 #include <QStringList>
 #include <vector>
 

@@ -23,7 +23,8 @@ MedVisSeriesChooserDialog::MedVisSeriesChooserDialog(
   for (int i = 0; i < static_cast<int>(series.size()); ++i)
   {
     const MedVisSeriesInfo& s = series[i];
-    const QStringList cells = { s.Description.isEmpty() ? QString("(no description)") : s.Description,
+    const QStringList cells = { s.Description.isEmpty() ? QString("(no description)")
+                                                        : s.Description,
       s.Modality, QString("%1 x %2").arg(s.Columns).arg(s.Rows), QString::number(s.Slices), s.UID };
     for (int c = 0; c < cells.size(); ++c)
     {
@@ -40,7 +41,8 @@ MedVisSeriesChooserDialog::MedVisSeriesChooserDialog(
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
-  connect(this->Table, &QTableWidget::cellDoubleClicked, this, [this](int, int) { this->accept(); });
+  connect(
+    this->Table, &QTableWidget::cellDoubleClicked, this, [this](int, int) { this->accept(); });
   layout->addWidget(buttons);
   this->resize(720, 320);
 }

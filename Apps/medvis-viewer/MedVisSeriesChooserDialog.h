@@ -18,8 +18,8 @@ class MedVisSeriesChooserDialog : public QDialog
 {
   Q_OBJECT
 public:
-  MedVisSeriesChooserDialog(const std::vector<MedVisSeriesInfo>& series, int preselected,
-    QWidget* parent = nullptr);
+  MedVisSeriesChooserDialog(
+    const std::vector<MedVisSeriesInfo>& series, int preselected, QWidget* parent = nullptr);
 
   /** The row chosen (-1 when none). */
   int selectedSeries() const;

@@ -106,13 +106,15 @@ QRectF MedVisTransferFunctionEditor::colorBarRect() const
 double MedVisTransferFunctionEditor::valueToX(double v) const
 {
   const QRectF r = this->plotRect();
-  return r.left() + (v - this->AxisRange[0]) / (this->AxisRange[1] - this->AxisRange[0]) * r.width();
+  return r.left() +
+    (v - this->AxisRange[0]) / (this->AxisRange[1] - this->AxisRange[0]) * r.width();
 }
 
 double MedVisTransferFunctionEditor::xToValue(double x) const
 {
   const QRectF r = this->plotRect();
-  return this->AxisRange[0] + (x - r.left()) / r.width() * (this->AxisRange[1] - this->AxisRange[0]);
+  return this->AxisRange[0] +
+    (x - r.left()) / r.width() * (this->AxisRange[1] - this->AxisRange[0]);
 }
 
 double MedVisTransferFunctionEditor::opacityToY(double a) const
@@ -131,13 +133,15 @@ double MedVisTransferFunctionEditor::yToOpacity(double y) const
 double MedVisTransferFunctionEditor::functionToValue(double f) const
 {
   return this->Window[0] +
-    (f - this->Domain[0]) / (this->Domain[1] - this->Domain[0]) * (this->Window[1] - this->Window[0]);
+    (f - this->Domain[0]) / (this->Domain[1] - this->Domain[0]) *
+    (this->Window[1] - this->Window[0]);
 }
 
 double MedVisTransferFunctionEditor::valueToFunction(double v) const
 {
   return this->Domain[0] +
-    (v - this->Window[0]) / (this->Window[1] - this->Window[0]) * (this->Domain[1] - this->Domain[0]);
+    (v - this->Window[0]) / (this->Window[1] - this->Window[0]) *
+    (this->Domain[1] - this->Domain[0]);
 }
 
 int MedVisTransferFunctionEditor::opacityPointCount() const

@@ -136,10 +136,12 @@ void MedVisViewerWindow::buildScene()
 
   this->Slices.reset(new MedVisTriPlanarSlices(this->Renderer));
   this->ClipPlanes = new MedVisClipPlaneManager(this->Mapper, this->View->interactor(), this);
-  connect(this->ClipPlanes, &MedVisClipPlaneManager::planesChanged, this, [this]() {
-    this->syncSlicesToClipPlane();
-    this->requestRender();
-  });
+  connect(this->ClipPlanes, &MedVisClipPlaneManager::planesChanged, this,
+    [this]()
+    {
+      this->syncSlicesToClipPlane();
+      this->requestRender();
+    });
 
   this->setCentralWidget(this->View);
 }
@@ -158,7 +160,8 @@ void MedVisViewerWindow::buildControls()
     this->ModeBox->addItem(name);
   }
   connect(this->ModeBox, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
-    [this](int mode) {
+    [this](int mode)
+    {
       if (!this->Syncing)
       {
         this->setBlendMode(mode);
@@ -166,12 +169,14 @@ void MedVisViewerWindow::buildControls()
     });
   form->addRow("Mode", this->ModeBox);
   this->ShadingBox = new QCheckBox("Shading (gradient lighting)", rendering);
-  connect(this->ShadingBox, &QCheckBox::toggled, this, [this](bool on) {
-    if (!this->Syncing)
+  connect(this->ShadingBox, &QCheckBox::toggled, this,
+    [this](bool on)
     {
-      this->setShading(on);
-    }
-  });
+      if (!this->Syncing)
+      {
+        this->setShading(on);
+      }
+    });
   form->addRow(this->ShadingBox);
   this->WindowBox = new QDoubleSpinBox(rendering);
   this->WindowBox->setRange(1e-3, 1e7);
@@ -189,7 +194,8 @@ void MedVisViewerWindow::buildControls()
   connect(resetWL, &QPushButton::clicked, this, &MedVisViewerWindow::resetWindowLevel);
   form->addRow(resetWL);
   form->addRow(new QLabel("<small>Right drag in the view: horizontal = width, "
-                          "vertical = level</small>", rendering));
+                          "vertical = level</small>",
+    rendering));
   layout->addWidget(rendering);
 
   // Clip planes.
@@ -204,12 +210,14 @@ void MedVisViewerWindow::buildControls()
   clipButtons->addWidget(remove);
   clipLayout->addLayout(clipButtons);
   this->CutAwayBox = new QCheckBox("Cut away (remove the region)", clipping);
-  connect(this->CutAwayBox, &QCheckBox::toggled, this, [this](bool on) {
-    if (!this->Syncing)
+  connect(this->CutAwayBox, &QCheckBox::toggled, this,
+    [this](bool on)
     {
-      this->setCutAway(on);
-    }
-  });
+      if (!this->Syncing)
+      {
+        this->setCutAway(on);
+      }
+    });
   clipLayout->addWidget(this->CutAwayBox);
   this->HandlesBox = new QCheckBox("Show plane handles", clipping);
   this->HandlesBox->setChecked(true);
@@ -222,20 +230,24 @@ void MedVisViewerWindow::buildControls()
   auto* slicing = new QGroupBox("Reslice planes", panel);
   auto* sliceLayout = new QVBoxLayout(slicing);
   this->SlicesBox = new QCheckBox("Show three planes", slicing);
-  connect(this->SlicesBox, &QCheckBox::toggled, this, [this](bool on) {
-    if (!this->Syncing)
+  connect(this->SlicesBox, &QCheckBox::toggled, this,
+    [this](bool on)
     {
-      this->setSlicesVisible(on);
-    }
-  });
+      if (!this->Syncing)
+      {
+        this->setSlicesVisible(on);
+      }
+    });
   sliceLayout->addWidget(this->SlicesBox);
   this->FollowBox = new QCheckBox("Follow the active clip plane", slicing);
-  connect(this->FollowBox, &QCheckBox::toggled, this, [this](bool on) {
-    if (!this->Syncing)
+  connect(this->FollowBox, &QCheckBox::toggled, this,
+    [this](bool on)
     {
-      this->setSlicesFollowClipPlane(on);
-    }
-  });
+      if (!this->Syncing)
+      {
+        this->setSlicesFollowClipPlane(on);
+      }
+    });
   sliceLayout->addWidget(this->FollowBox);
   auto* sliceWL = new QHBoxLayout;
   this->SliceWindowBox = new QDoubleSpinBox(slicing);
@@ -244,7 +256,8 @@ void MedVisViewerWindow::buildControls()
   this->SliceLevelBox = new QDoubleSpinBox(slicing);
   this->SliceLevelBox->setRange(-1e7, 1e7);
   this->SliceLevelBox->setDecimals(0);
-  auto sliceEdited = [this]() {
+  auto sliceEdited = [this]()
+  {
     if (!this->Syncing)
     {
       this->setSliceWindowLevel(this->SliceWindowBox->value(), this->SliceLevelBox->value());
@@ -263,21 +276,25 @@ void MedVisViewerWindow::buildControls()
     auto* visible = new QCheckBox(slicing);
     visible->setChecked(true);
     visible->setToolTip("Show this plane");
-    connect(visible, &QCheckBox::toggled, this, [this, a](bool on) {
-      this->Slices->SetPlaneVisible(a, on);
-      this->requestRender();
-    });
+    connect(visible, &QCheckBox::toggled, this,
+      [this, a](bool on)
+      {
+        this->Slices->SetPlaneVisible(a, on);
+        this->requestRender();
+      });
     row->addWidget(visible);
     row->addWidget(new QLabel(SliceNames[a], slicing));
     this->SliceSliders[a] = new QSlider(Qt::Horizontal, slicing);
     this->SliceSliders[a]->setRange(0, SliderSteps);
     this->SliceSliders[a]->setValue(SliderSteps / 2);
-    connect(this->SliceSliders[a], &QSlider::valueChanged, this, [this, a](int v) {
-      if (!this->Syncing)
+    connect(this->SliceSliders[a], &QSlider::valueChanged, this,
+      [this, a](int v)
       {
-        this->setSlicePosition(a, static_cast<double>(v) / SliderSteps);
-      }
-    });
+        if (!this->Syncing)
+        {
+          this->setSlicePosition(a, static_cast<double>(v) / SliderSteps);
+        }
+      });
     row->addWidget(this->SliceSliders[a], 1);
     sliceLayout->addLayout(row);
   }
@@ -301,7 +318,8 @@ void MedVisViewerWindow::buildControls()
   this->Editor = new MedVisTransferFunctionEditor(this);
   connect(this->Editor, &MedVisTransferFunctionEditor::functionsChanged, this,
     &MedVisViewerWindow::requestRender);
-  auto* tf = new QDockWidget("Transfer function (opacity over the log histogram; colour bar)", this);
+  auto* tf =
+    new QDockWidget("Transfer function (opacity over the log histogram; colour bar)", this);
   tf->setObjectName("transfer-function");
   tf->setWidget(this->Editor);
   tf->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -324,15 +342,17 @@ void MedVisViewerWindow::buildControls()
 void MedVisViewerWindow::buildMenus()
 {
   QMenu* file = this->menuBar()->addMenu("&File");
-  file->addAction("Open &folder (DICOM)...", this, &MedVisViewerWindow::onOpenFolder,
-    QKeySequence("Ctrl+O"));
+  file->addAction(
+    "Open &folder (DICOM)...", this, &MedVisViewerWindow::onOpenFolder, QKeySequence("Ctrl+O"));
   file->addAction("Open &volume file (.vti .mha .nrrd)...", this, &MedVisViewerWindow::onOpenFile);
-  file->addAction("Load built-in &phantom", this, [this]() {
-    if (this->openPhantom())
+  file->addAction("Load built-in &phantom", this,
+    [this]()
     {
-      this->requestRender();
-    }
-  });
+      if (this->openPhantom())
+      {
+        this->requestRender();
+      }
+    });
   file->addAction("Load &mesh (STL/OBJ/PLY)...", this, &MedVisViewerWindow::onLoadMesh);
   file->addSeparator();
   file->addAction("Save &screenshot (PNG)...", this, &MedVisViewerWindow::onSaveScreenshot,
@@ -346,26 +366,31 @@ void MedVisViewerWindow::buildMenus()
   view->addAction("&Superior", this, [this]() { this->resetCamera(Superior); });
   view->addSeparator();
   view->addSeparator();
-  this->RawGeometryAction = view->addAction("Show &raw slice stack (no tilt or spacing correction)");
+  this->RawGeometryAction =
+    view->addAction("Show &raw slice stack (no tilt or spacing correction)");
   this->RawGeometryAction->setCheckable(true);
   this->RawGeometryAction->setStatusTip(
     "DICOM: show the slices as stored, stacked along their normal, without correcting a gantry "
     "tilt or resampling uneven slice spacing");
-  connect(this->RawGeometryAction, &QAction::toggled, this, [this](bool on) {
-    if (!this->Syncing)
+  connect(this->RawGeometryAction, &QAction::toggled, this,
+    [this](bool on)
     {
-      this->setRawGeometry(on);
-    }
-  });
+      if (!this->Syncing)
+      {
+        this->setRawGeometry(on);
+      }
+    });
   view->addSeparator();
   this->SlicesAction = view->addAction("Show reslice &planes");
   this->SlicesAction->setCheckable(true);
-  connect(this->SlicesAction, &QAction::toggled, this, [this](bool on) {
-    if (!this->Syncing)
+  connect(this->SlicesAction, &QAction::toggled, this,
+    [this](bool on)
     {
-      this->setSlicesVisible(on);
-    }
-  });
+      if (!this->Syncing)
+      {
+        this->setSlicesVisible(on);
+      }
+    });
 
   QMenu* mode = this->menuBar()->addMenu("&Mode");
   auto* group = new QActionGroup(this);
@@ -411,17 +436,20 @@ void MedVisViewerWindow::buildMenus()
   }
 
   QMenu* clip = this->menuBar()->addMenu("&Clip");
-  clip->addAction("&Add plane", this, [this]() { this->addClipPlane(); }, QKeySequence("Ctrl+P"));
+  clip->addAction(
+    "&Add plane", this, [this]() { this->addClipPlane(); }, QKeySequence("Ctrl+P"));
   clip->addAction("&Remove active plane", this, &MedVisViewerWindow::removeActiveClipPlane);
   clip->addAction("Remove a&ll planes", this, [this]() { this->ClipPlanes->RemoveAllPlanes(); });
   this->CutAwayAction = clip->addAction("&Cut away");
   this->CutAwayAction->setCheckable(true);
-  connect(this->CutAwayAction, &QAction::toggled, this, [this](bool on) {
-    if (!this->Syncing)
+  connect(this->CutAwayAction, &QAction::toggled, this,
+    [this](bool on)
     {
-      this->setCutAway(on);
-    }
-  });
+      if (!this->Syncing)
+      {
+        this->setCutAway(on);
+      }
+    });
 
   QMenu* help = this->menuBar()->addMenu("&Help");
   help->addAction("&Controls and about", this, &MedVisViewerWindow::onAbout);
@@ -494,7 +522,8 @@ bool MedVisViewerWindow::openDICOMFolder(const QString& folder)
 bool MedVisViewerWindow::setRawGeometry(bool raw)
 {
   const bool before = this->Loader.GetRawGeometry();
-  auto syncAction = [this](bool on) {
+  auto syncAction = [this](bool on)
+  {
     this->Syncing = true;
     this->RawGeometryAction->setChecked(on);
     this->Syncing = false;
@@ -595,7 +624,9 @@ void MedVisViewerWindow::setDefaultProperty(const MedVisVolume& volume)
     return;
   }
   // Real data: the preset a radiologist starts from for the modality, when presets are built in.
-  const QString preset = volume.Hounsfield ? "CT-Bone" : volume.Modality == "MR" ? "MR-Default" : "";
+  const QString preset = volume.Hounsfield ? "CT-Bone"
+    : volume.Modality == "MR"              ? "MR-Default"
+                                           : "";
   QString error;
   if (!preset.isEmpty() && this->Presets.HasPreset(preset) &&
     this->Presets.Apply(preset, this->Property, this->Mapper, error))
@@ -651,8 +682,8 @@ bool MedVisViewerWindow::takeVolume(MedVisVolume& volume)
   MedVisHistogram histogram;
   histogram.Compute(this->Image, 256);
   this->Editor->setHistogram(histogram);
-  this->Editor->setFunctions(this->Property->GetRGBTransferFunction(0),
-    this->Property->GetScalarOpacity(0));
+  this->Editor->setFunctions(
+    this->Property->GetRGBTransferFunction(0), this->Property->GetScalarOpacity(0));
 
   double bounds[6];
   this->Image->GetBounds(bounds);
@@ -748,8 +779,8 @@ bool MedVisViewerWindow::applyPreset(const QString& name)
     return false;
   }
   // The preset may have replaced the function objects: edit the ones the property holds now.
-  this->Editor->setFunctions(this->Property->GetRGBTransferFunction(0),
-    this->Property->GetScalarOpacity(0));
+  this->Editor->setFunctions(
+    this->Property->GetRGBTransferFunction(0), this->Property->GetScalarOpacity(0));
   this->syncModeControls();
   this->updateWindowLevelDisplay();
   this->Syncing = true;
@@ -877,7 +908,8 @@ void MedVisViewerWindow::onRenderEvent(vtkObject*, unsigned long event, void*)
     this->FrameTimer.start();
     return;
   }
-  this->LastFrameSeconds = this->FrameTimer.isValid() ? this->FrameTimer.nsecsElapsed() * 1e-9 : 0.0;
+  this->LastFrameSeconds =
+    this->FrameTimer.isValid() ? this->FrameTimer.nsecsElapsed() * 1e-9 : 0.0;
   ++this->RenderCount;
   this->updateStatus();
 }
@@ -996,7 +1028,8 @@ void MedVisViewerWindow::setSlicesFollowClipPlane(bool follow)
   }
   if (follow)
   {
-    this->Slices->FollowPlane(this->ClipPlanes->GetPlane(this->ClipPlanes->GetActivePlane())->GetOrigin(),
+    this->Slices->FollowPlane(
+      this->ClipPlanes->GetPlane(this->ClipPlanes->GetActivePlane())->GetOrigin(),
       this->ClipPlanes->GetPlane(this->ClipPlanes->GetActivePlane())->GetNormal());
   }
   this->requestRender();
@@ -1027,15 +1060,17 @@ void MedVisViewerWindow::requestRender()
     return;
   }
   this->RenderPending = true;
-  QTimer::singleShot(0, this, [this]() {
-    if (!this->RenderPending)
+  QTimer::singleShot(0, this,
+    [this]()
     {
-      return; // renderNow() came first
-    }
-    this->RenderPending = false;
-    this->Renderer->ResetCameraClippingRange();
-    this->RenderWindow->Render();
-  });
+      if (!this->RenderPending)
+      {
+        return; // renderNow() came first
+      }
+      this->RenderPending = false;
+      this->Renderer->ResetCameraClippingRange();
+      this->RenderWindow->Render();
+    });
 }
 
 double MedVisViewerWindow::renderNow()
@@ -1082,8 +1117,8 @@ void MedVisViewerWindow::onOpenFolder()
 
 void MedVisViewerWindow::onOpenFile()
 {
-  const QString path = QFileDialog::getOpenFileName(this, "Open a volume", QString(),
-    "Volumes (*.vti *.mha *.mhd *.nrrd *.nhdr);;All files (*)");
+  const QString path = QFileDialog::getOpenFileName(
+    this, "Open a volume", QString(), "Volumes (*.vti *.mha *.mhd *.nrrd *.nhdr);;All files (*)");
   if (!path.isEmpty() && this->openVolumeFile(path))
   {
     this->requestRender();

@@ -1,7 +1,7 @@
 // medvis-viewer: a desktop volume viewer on vtkMedVisRaycastMapper.
 //
-//   medvis-viewer [--raw-geometry] [DICOM-folder | volume.vti/.mha/.nrrd]  (no argument: the phantom)
-//   medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]
+//   medvis-viewer [--raw-geometry] [DICOM-folder | volume.vti/.mha/.nrrd]  (no argument: the
+//   phantom) medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]
 //                 scripted test of every action (MedVisSelfTest), exit code 0 = passed
 //   medvis-viewer --self-test OUTDIR --geometry-test [--raw-geometry] DICOM-folder
 //                 scripted test of the raw-geometry switch on a tilted or unevenly spaced series
@@ -131,27 +131,31 @@ int main(int argc, char* argv[])
     window.view()->setFixedSize(viewWidth, viewHeight);
     window.show();
     int code = 1;
-    QTimer::singleShot(0, [&]() {
-      MedVisSelfTest test(&window, selfTestDir, data);
-      code = geometryTest ? test.runGeometry() : test.run();
-      app.exit(code);
-    });
+    QTimer::singleShot(0,
+      [&]()
+      {
+        MedVisSelfTest test(&window, selfTestDir, data);
+        code = geometryTest ? test.runGeometry() : test.run();
+        app.exit(code);
+      });
     app.exec();
     return code;
   }
 
   window.resize(1200, 850);
   window.show();
-  QTimer::singleShot(0, [&]() {
-    if (data.isEmpty())
+  QTimer::singleShot(0,
+    [&]()
     {
-      window.openPhantom(160);
-    }
-    else
-    {
-      window.openPath(data);
-    }
-    window.requestRender();
-  });
+      if (data.isEmpty())
+      {
+        window.openPhantom(160);
+      }
+      else
+      {
+        window.openPath(data);
+      }
+      window.requestRender();
+    });
   return app.exec();
 }

@@ -48,7 +48,8 @@ void ShowCounters(Scene* scene)
 {
   char title[256];
   std::snprintf(title, sizeof(title),
-    "MedVis clip plane (%s, 'c' toggles): plane uploads %lld, shader builds %lld, volume uploads %lld",
+    "MedVis clip plane (%s, 'c' toggles): plane uploads %lld, shader builds %lld, volume uploads "
+    "%lld",
     scene->Mapper->GetClippingMode() ? "cut-away" : "keep",
     static_cast<long long>(scene->Mapper->GetClippingPlaneUploadCount()),
     static_cast<long long>(scene->Mapper->GetShaderBuildCount()),
@@ -80,8 +81,10 @@ void OnKey(vtkObject* caller, unsigned long, void* clientData, void*)
 
 int Usage(const char* why)
 {
-  std::fprintf(stderr, "MedVisClipPlaneWidget: %s\nusage: MedVisClipPlaneWidget "
-                       "[--phantom-size N] [--snapshot out.png]\n", why);
+  std::fprintf(stderr,
+    "MedVisClipPlaneWidget: %s\nusage: MedVisClipPlaneWidget "
+    "[--phantom-size N] [--snapshot out.png]\n",
+    why);
   return EXIT_FAILURE;
 }
 }

@@ -1,14 +1,15 @@
 // A DICOM folder to a PNG: vtkMedVisDICOMSeriesReader -> vtkMedVisRaycastMapper with a preset.
 //
-//   MedVisDICOMToPNG FOLDER [-o out.png] [--preset NAME] [--size N] [--azimuth DEG] [--raw-geometry]
+//   MedVisDICOMToPNG FOLDER [-o out.png] [--preset NAME] [--size N] [--azimuth DEG]
+//   [--raw-geometry]
 //
 // The reader groups the folder's files into series and reads the longest one, slices sorted by
 // position, in patient coordinates (LPS), in its true geometry: a gantry tilt is corrected and
 // uneven slice spacing resampled (CorrectGantryTiltOn, ResampleToUniformSpacingOn), and one line
 // says what was done; --raw-geometry shows the slices as stored instead. --azimuth turns the
-// camera about the head-feet axis (90: from the patient's side, where a tilt's shear shows). The picture is written atomically: into a temporary
-// file beside the output, renamed over it only once it is complete, so a failed or interrupted
-// run never leaves half a PNG under the output's name.
+// camera about the head-feet axis (90: from the patient's side, where a tilt's shear shows). The
+// picture is written atomically: into a temporary file beside the output, renamed over it only once
+// it is complete, so a failed or interrupted run never leaves half a PNG under the output's name.
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkMedVisDICOMSeriesReader.h"

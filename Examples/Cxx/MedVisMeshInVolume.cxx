@@ -7,8 +7,8 @@
 //
 // --mesh loads your own surface (in the phantom's millimetre frame, centred on 0) in place of
 // the generated instrument. --iso renders the skull as an isosurface at 500 HU instead of the
-// composite rendering (a clip plane opens the skull). With --snapshot the scene is rendered once off screen, written as PNG and
-// the program exits; without it the window is interactive.
+// composite rendering (a clip plane opens the skull). With --snapshot the scene is rendered once
+// off screen, written as PNG and the program exits; without it the window is interactive.
 #include "vtkActor.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
@@ -97,8 +97,9 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: MedVisMeshInVolume [--phantom-size N] [--mesh file.stl] "
-                           "[--iso] [--snapshot out.png]\n");
+      std::fprintf(stderr,
+        "usage: MedVisMeshInVolume [--phantom-size N] [--mesh file.stl] "
+        "[--iso] [--snapshot out.png]\n");
       return EXIT_FAILURE;
     }
   }

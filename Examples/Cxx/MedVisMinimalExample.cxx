@@ -12,16 +12,16 @@
 
 int main()
 {
-  vtkMedVisHeadlessFactory::Install();                      // no DISPLAY: an EGL window
-  vtkNew<vtkMedVisHeadPhantomSource> head;                  // CT-like phantom in HU
-  vtkNew<vtkMedVisRaycastMapper> mapper;                    // instead of vtkGPUVolumeRayCastMapper
+  vtkMedVisHeadlessFactory::Install();     // no DISPLAY: an EGL window
+  vtkNew<vtkMedVisHeadPhantomSource> head; // CT-like phantom in HU
+  vtkNew<vtkMedVisRaycastMapper> mapper;   // instead of vtkGPUVolumeRayCastMapper
   mapper->SetInputConnection(head->GetOutputPort());
-  mapper->SetWindowLevel(2000, 500);                        // windowing: no texture rebuild
+  mapper->SetWindowLevel(2000, 500); // windowing: no texture rebuild
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(0, 0, 0, 0);
   color->AddRGBPoint(1, 1, 0.9, 0.8);
-  vtkNew<vtkPiecewiseFunction> opacity;                     // functions on [0, 1], stretched
-  opacity->AddPoint(0.5, 0);                                //   over the window at render time
+  vtkNew<vtkPiecewiseFunction> opacity; // functions on [0, 1], stretched
+  opacity->AddPoint(0.5, 0);            //   over the window at render time
   opacity->AddPoint(1, 0.3);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

@@ -219,8 +219,8 @@ int main(int argc, char* argv[])
     const double first = Now() - start;
     if (!mapper->GetLastRenderDrew())
     {
-      std::fprintf(stderr, "error: the mapper drew nothing in %s mode (see the errors above)\n",
-        mode.Name);
+      std::fprintf(
+        stderr, "error: the mapper drew nothing in %s mode (see the errors above)\n", mode.Name);
       return 1;
     }
     const std::string path = outDir + "/phantom-" + mode.Name + ".png";

@@ -51,7 +51,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::fprintf(stderr, "usage: MedVisWindowing [--phantom-size N] [--preset NAME] [-o out.png]\n");
+      std::fprintf(
+        stderr, "usage: MedVisWindowing [--phantom-size N] [--preset NAME] [-o out.png]\n");
       return EXIT_FAILURE;
     }
   }
@@ -138,7 +139,8 @@ int main(int argc, char* argv[])
   writer->Write();
   const bool unchanged = mapper->GetVolumeUploadCount() == volumeUploads &&
     mapper->GetTransferFunctionUploadCount() == tableUploads;
-  std::printf("preset %s; volume uploads %lld -> %lld, transfer function uploads %lld -> %lld: %s\n",
+  std::printf(
+    "preset %s; volume uploads %lld -> %lld, transfer function uploads %lld -> %lld: %s\n",
     presetName.c_str(), static_cast<long long>(volumeUploads),
     static_cast<long long>(mapper->GetVolumeUploadCount()), static_cast<long long>(tableUploads),
     static_cast<long long>(mapper->GetTransferFunctionUploadCount()),

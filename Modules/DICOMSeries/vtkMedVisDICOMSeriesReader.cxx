@@ -14,8 +14,8 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix4x4.h"
-#include "vtkObjectFactory.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -288,8 +288,7 @@ void vtkMedVisDICOMSeriesReader::SetOutputInformation(vtkInformation* outInfo)
 {
   const Internals& impl = *this->Impl;
   const SliceGeometry& g = impl.Geometry;
-  const int extent[6] = { 0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0,
-    g.Dimensions[2] - 1 };
+  const int extent[6] = { 0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::SPACING(), g.Spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), g.Origin, 3);
@@ -352,7 +351,8 @@ bool vtkMedVisDICOMSeriesReader::DecodeSeries(unsigned short* buffer)
     files.push_back(entry.first);
   }
   std::vector<std::string> errors(files.size());
-  auto decode = [&](size_t u) {
+  auto decode = [&](size_t u)
+  {
     errors[u] = PixelDecoder::DecodeFile(
       impl.Headers[files[u]], impl.Frames, framesOfFile[files[u]], buffer, plane);
   };
@@ -364,7 +364,8 @@ bool vtkMedVisDICOMSeriesReader::DecodeSeries(unsigned short* buffer)
     if (this->ParallelDecode)
     {
       vtkSMPTools::For(static_cast<vtkIdType>(begin), static_cast<vtkIdType>(end), 1,
-        [&](vtkIdType b, vtkIdType e) {
+        [&](vtkIdType b, vtkIdType e)
+        {
           for (vtkIdType u = b; u < e; ++u)
           {
             decode(static_cast<size_t>(u));
@@ -434,13 +435,15 @@ void vtkMedVisDICOMSeriesReader::AddFieldData(vtkImageData* output)
 {
   const Internals& impl = *this->Impl;
   vtkFieldData* field = output->GetFieldData();
-  auto addString = [field](const char* name, const std::string& value) {
+  auto addString = [field](const char* name, const std::string& value)
+  {
     vtkNew<vtkStringArray> a;
     a->SetName(name);
     a->InsertNextValue(value);
     field->AddArray(a);
   };
-  auto addDoubles = [field](const char* name, const double* values, int n) {
+  auto addDoubles = [field](const char* name, const double* values, int n)
+  {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
     for (int i = 0; i < n; ++i)

@@ -1,6 +1,7 @@
 /**
  * @class   vtkMedVisDICOMSeriesReader
- * @brief   Reads one DICOM image series (a folder or a list of files) into a vtkImageData, on DCMTK.
+ * @brief   Reads one DICOM image series (a folder or a list of files) into a vtkImageData, on
+ * DCMTK.
  *
  * What it does:
  * - Scans the files (SetDirectoryName or SetFileNames), skips those that are not DICOM (one

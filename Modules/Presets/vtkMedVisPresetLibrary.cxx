@@ -45,7 +45,7 @@ struct Preset
   int Interpolation = VTK_LINEAR_INTERPOLATION;
   int ColorSpace = VTK_CTF_RGB;
   double UnitDistance = 1.0;
-  std::vector<std::array<double, 4>> Color; // t, r, g, b
+  std::vector<std::array<double, 4>> Color;   // t, r, g, b
   std::vector<std::array<double, 2>> Opacity; // t, a
   bool HasBelowColor = false, HasAboveColor = false;
   bool HasBelowOpacity = false, HasAboveOpacity = false;
@@ -120,8 +120,8 @@ std::string String(const Json::Value& value, const std::string& field)
   return value.asString();
 }
 
-void CheckKeys(const Json::Value& object, const std::string& field,
-  const std::set<std::string>& allowed)
+void CheckKeys(
+  const Json::Value& object, const std::string& field, const std::set<std::string>& allowed)
 {
   for (const std::string& key : object.getMemberNames())
   {
@@ -132,8 +132,7 @@ void CheckKeys(const Json::Value& object, const std::string& field,
   }
 }
 
-const Json::Value& Required(const Json::Value& object, const std::string& field,
-  const char* key)
+const Json::Value& Required(const Json::Value& object, const std::string& field, const char* key)
 {
   if (!object.isMember(key))
   {
@@ -147,8 +146,8 @@ int ParseBlendMode(const Json::Value& value, const std::string& field)
   const int mode = vtkMedVisPresetLibrary::BlendModeFromString(String(value, field).c_str());
   if (mode < 0)
   {
-    Fail(field, "must be one of composite, mip, minip, average, additive (is \"" +
-        value.asString() + "\")");
+    Fail(field,
+      "must be one of composite, mip, minip, average, additive (is \"" + value.asString() + "\")");
   }
   return mode;
 }
@@ -213,8 +212,8 @@ std::vector<std::array<double, N>> ParsePoints(const Json::Value& value, const s
     if (!points.empty() && !(point[0] > points.back()[0]))
     {
       std::ostringstream msg;
-      msg << "t must increase from point to point (" << point[0] << " after "
-          << points.back()[0] << ")";
+      msg << "t must increase from point to point (" << point[0] << " after " << points.back()[0]
+          << ")";
       Fail(Index(f, 0), msg.str());
     }
     points.push_back(point);
@@ -239,8 +238,7 @@ Preset ParsePreset(const Json::Value& value, const std::string& field, bool topL
   Preset p;
   p.Name = String(Required(value, field, "name"), Join(field, "name"));
   if (p.Name.empty() || p.Name.size() > 64 ||
-    std::any_of(p.Name.begin(), p.Name.end(),
-      [](unsigned char c) { return !std::isprint(c); }))
+    std::any_of(p.Name.begin(), p.Name.end(), [](unsigned char c) { return !std::isprint(c); }))
   {
     Fail(Join(field, "name"), "must be 1 to 64 printable characters");
   }
@@ -792,7 +790,8 @@ bool vtkMedVisPresetLibrary::ApplyToProperty(const char* name, vtkVolumeProperty
 
   // Points closer than this (in window units) to an edge are represented by the edge point.
   const double eps = 1e-9;
-  auto dataValue = [&](double t) { return t >= 1.0 ? p->Level + 0.5 * p->Width : lo + t * p->Width; };
+  auto dataValue = [&](double t)
+  { return t >= 1.0 ? p->Level + 0.5 * p->Width : lo + t * p->Width; };
 
   vtkNew<vtkColorTransferFunction> color;
   color->SetColorSpace(p->ColorSpace);

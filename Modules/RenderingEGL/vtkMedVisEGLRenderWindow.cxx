@@ -55,18 +55,30 @@ std::string EGLErrorName(EGLint code)
 {
   switch (code)
   {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    case EGL_BAD_SURFACE: return "EGL_BAD_SURFACE";
-    default: break;
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    case EGL_BAD_SURFACE:
+      return "EGL_BAD_SURFACE";
+    default:
+      break;
   }
   std::ostringstream name;
   name << "EGL error 0x" << std::hex << code;
@@ -309,7 +321,8 @@ public:
       devices = QueryDevices();
     }
     EGLint code = EGL_SUCCESS;
-    auto tryDisplay = [&](EGLDisplay display, const std::string& platform) {
+    auto tryDisplay = [&](EGLDisplay display, const std::string& platform)
+    {
       if (display == EGL_NO_DISPLAY)
       {
         code = eglGetError();
@@ -323,7 +336,8 @@ public:
       this->Platform = platform;
       return true;
     };
-    auto deviceName = [](size_t i) {
+    auto deviceName = [](size_t i)
+    {
       std::ostringstream name;
       name << "device " << i;
       return name.str();
@@ -361,8 +375,8 @@ public:
     for (size_t i = 0; i < devices.size(); ++i)
     {
       if (!IsSoftwareDevice(devices[i]) &&
-        tryDisplay(egl.GetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr),
-          deviceName(i)))
+        tryDisplay(
+          egl.GetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr), deviceName(i)))
       {
         return true;
       }
@@ -377,8 +391,8 @@ public:
     for (size_t i = 0; i < devices.size(); ++i)
     {
       if (IsSoftwareDevice(devices[i]) &&
-        tryDisplay(egl.GetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr),
-          deviceName(i)))
+        tryDisplay(
+          egl.GetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr), deviceName(i)))
       {
         return true;
       }
@@ -483,8 +497,8 @@ bool vtkMedVisEGLRenderWindow::CreateContext()
   {
     const EGLint code = eglGetError();
     in.CloseDisplay();
-    return this->ReportFailureOnce("this EGL does not offer desktop OpenGL (" +
-      EGLErrorName(code) + ")");
+    return this->ReportFailureOnce(
+      "this EGL does not offer desktop OpenGL (" + EGLErrorName(code) + ")");
   }
 
   const char* displayExtensions = eglQueryString(in.Display, EGL_EXTENSIONS);
@@ -551,8 +565,8 @@ bool vtkMedVisEGLRenderWindow::CreateContext()
   if (in.Context == EGL_NO_CONTEXT)
   {
     in.CloseDisplay();
-    return this->ReportFailureOnce("no OpenGL 3.2+ core context on " + in.Platform + " (" +
-      EGLErrorName(lastError) + ")");
+    return this->ReportFailureOnce(
+      "no OpenGL 3.2+ core context on " + in.Platform + " (" + EGLErrorName(lastError) + ")");
   }
   if (shared && shareContext != EGL_NO_CONTEXT)
   {
@@ -570,8 +584,8 @@ bool vtkMedVisEGLRenderWindow::CreateContext()
       eglDestroyContext(in.Display, in.Context);
       in.Context = EGL_NO_CONTEXT;
       in.CloseDisplay();
-      return this->ReportFailureOnce("no surfaceless contexts and no pbuffer on " +
-        in.Platform + " (" + EGLErrorName(code) + ")");
+      return this->ReportFailureOnce("no surfaceless contexts and no pbuffer on " + in.Platform +
+        " (" + EGLErrorName(code) + ")");
     }
   }
   if (eglMakeCurrent(in.Display, in.Surface, in.Surface, in.Context) != EGL_TRUE)
@@ -585,8 +599,8 @@ bool vtkMedVisEGLRenderWindow::CreateContext()
     eglDestroyContext(in.Display, in.Context);
     in.Context = EGL_NO_CONTEXT;
     in.CloseDisplay();
-    return this->ReportFailureOnce("eglMakeCurrent failed on " + in.Platform + " (" +
-      EGLErrorName(code) + ")");
+    return this->ReportFailureOnce(
+      "eglMakeCurrent failed on " + in.Platform + " (" + EGLErrorName(code) + ")");
   }
   {
     std::lock_guard<std::mutex> lock(LiveContextsMutex);
@@ -669,8 +683,8 @@ void vtkMedVisEGLRenderWindow::OpenGLInitContext()
 
   GLfloat range[2] = { 1.0f, 1.0f };
   this->MaximumHardwareLineWidth = 1.0f;
-  glGetFloatv(this->LineSmoothing ? GL_SMOOTH_LINE_WIDTH_RANGE : GL_ALIASED_LINE_WIDTH_RANGE,
-    range);
+  glGetFloatv(
+    this->LineSmoothing ? GL_SMOOTH_LINE_WIDTH_RANGE : GL_ALIASED_LINE_WIDTH_RANGE, range);
   if (glGetError() == GL_NO_ERROR)
   {
     this->MaximumHardwareLineWidth = range[1];
@@ -890,8 +904,8 @@ int vtkMedVisEGLRenderWindow::ReadPixels(
     const size_t bytes = glType == GL_FLOAT ? sizeof(float) : 1;
     if (data && rect.GetWidth() > 0 && rect.GetHeight() > 0)
     {
-      std::memset(data, 0,
-        static_cast<size_t>(rect.GetWidth()) * rect.GetHeight() * components * bytes);
+      std::memset(
+        data, 0, static_cast<size_t>(rect.GetWidth()) * rect.GetHeight() * components * bytes);
     }
     this->ReportFailureOnce("no context to read pixels from");
     return VTK_ERROR;
@@ -1066,8 +1080,7 @@ const char* vtkMedVisEGLRenderWindow::ReportCapabilities()
     glGetIntegerv(GL_NUM_EXTENSIONS, &count);
     for (GLint i = 0; i < count; ++i)
     {
-      report << "  " << text(reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i)))
-             << "\n";
+      report << "  " << text(reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i))) << "\n";
     }
   }
   const std::string text = report.str();

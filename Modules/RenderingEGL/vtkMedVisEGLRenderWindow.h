@@ -192,8 +192,8 @@ protected:
   ~vtkMedVisEGLRenderWindow() override;
 
   void OpenGLInitContext() override;
-  int ReadPixels(const vtkRecti& rect, int front, int glFormat, int glType, void* data,
-    int right = 0) override;
+  int ReadPixels(
+    const vtkRecti& rect, int front, int glFormat, int glType, void* data, int right = 0) override;
   void CreateAWindow() override;
   void DestroyWindow() override;
 

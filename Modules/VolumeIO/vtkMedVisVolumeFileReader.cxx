@@ -203,8 +203,8 @@ bool CheckPayload(Coding coding, Int64 bytes, Int64 samples, Int64 available, do
     case Coding::Compressed:
       if (bytes > 0 && (available <= 0 || static_cast<double>(bytes) > ratio * available + 1024.0))
       {
-        why = "the header promises " + Describe(bytes) + " of samples from " +
-          Describe(available) + " of compressed data in " + where +
+        why = "the header promises " + Describe(bytes) + " of samples from " + Describe(available) +
+          " of compressed data in " + where +
           ", more than the codec can expand (truncated or corrupt)";
         return false;
       }
@@ -226,8 +226,8 @@ bool CheckVolumeBytes(Int64 bytes, Int64 maximum, std::string& why)
 {
   if (bytes > maximum)
   {
-    why = "the volume would take " + Describe(bytes) + ", more than the limit of " +
-      Describe(maximum);
+    why =
+      "the volume would take " + Describe(bytes) + ", more than the limit of " + Describe(maximum);
     return false;
   }
   return true;
@@ -355,7 +355,8 @@ bool CheckNrrd(const std::string& path, Int64 maxBytes, NrrdLayout& out, std::st
   bool haveSizes = false;
   std::vector<double> spacing;
   int dataFiles = 0;
-  auto dimensionsOK = [&](const char* field) {
+  auto dimensionsOK = [&](const char* field)
+  {
     if (numDimensions < 1 || numDimensions > 4)
     {
       why = std::string("field \"") + field + "\" with " + std::to_string(numDimensions) +
@@ -551,8 +552,7 @@ bool CheckNrrd(const std::string& path, Int64 maxBytes, NrrdLayout& out, std::st
   }
   if (spatial.size() < 2 || spatial.size() > 3)
   {
-    why = "not a 2D or 3D image (sizes give " + std::to_string(spatial.size()) +
-      " spatial axes)";
+    why = "not a 2D or 3D image (sizes give " + std::to_string(spatial.size()) + " spatial axes)";
     return false;
   }
   Int64 samples = 1;
@@ -604,8 +604,9 @@ bool CheckNrrd(const std::string& path, Int64 maxBytes, NrrdLayout& out, std::st
     return false;
   }
   const Int64 available = FileSize(dataPath) - offset;
-  const Coding coding = out.Encoding == "raw" ? Coding::Raw
-                                              : (out.Encoding == "gzip" ? Coding::Compressed : Coding::Text);
+  const Coding coding = out.Encoding == "raw"
+    ? Coding::Raw
+    : (out.Encoding == "gzip" ? Coding::Compressed : Coding::Text);
   return CheckPayload(coding, out.Bytes, samples, available, ZlibRatio, where, why);
 }
 
@@ -721,7 +722,8 @@ bool CheckMeta(const std::string& path, Int64 maxBytes, MetaLayout& out, std::st
     }
     const std::string key = Trim(line.substr(0, eq));
     const std::string value = Trim(line.substr(eq + 1));
-    bool identifier = !key.empty() && key.size() <= 64 && std::isalpha(static_cast<unsigned char>(key[0]));
+    bool identifier =
+      !key.empty() && key.size() <= 64 && std::isalpha(static_cast<unsigned char>(key[0]));
     for (unsigned char c : key)
     {
       identifier = identifier && (std::isalnum(c) || c == '_');
@@ -739,7 +741,8 @@ bool CheckMeta(const std::string& path, Int64 maxBytes, MetaLayout& out, std::st
     }
     seen.push_back(k);
     const std::vector<std::string> tokens = Split(value);
-    auto numbers = [&](size_t count) {
+    auto numbers = [&](size_t count)
+    {
       if (ndims == 0)
       {
         why = where + ": " + key + " before NDims";
@@ -910,8 +913,8 @@ bool CheckMeta(const std::string& path, Int64 maxBytes, MetaLayout& out, std::st
   {
     if (dataFile.empty() || dataFile.find('%') != std::string::npos ||
       Lower(dataFile).compare(0, 4, "list") == 0 ||
-      std::any_of(dataFile.begin(), dataFile.end(),
-        [](unsigned char c) { return std::isspace(c) != 0; }))
+      std::any_of(
+        dataFile.begin(), dataFile.end(), [](unsigned char c) { return std::isspace(c) != 0; }))
     {
       why = "ElementDataFile \"" + dataFile.substr(0, 80) +
         "\": only LOCAL or one file name without spaces is supported (no lists or patterns)";
@@ -1161,8 +1164,8 @@ bool CheckBinaryHeader(const BinaryStream& stream, Int64 bytes, bool exact, int 
   total += lastSize > 0 ? lastSize : blockSize;
   if (total < bytes || (exact && total - bytes > blockSize))
   {
-    why = where + ": the blocks hold " + Describe(total) + " where the array needs " +
-      Describe(bytes);
+    why =
+      where + ": the blocks hold " + Describe(total) + " where the array needs " + Describe(bytes);
     return false;
   }
   const Int64 headerBytes = (3 + blocks) * wordSize;
@@ -1187,8 +1190,7 @@ bool CheckBinaryHeader(const BinaryStream& stream, Int64 bytes, bool exact, int 
     if (compressedTotal > available - headerBytes)
     {
       why = where + ": the compressed blocks need " + Describe(compressedTotal) +
-        " past the header but the data hold " + Describe(available - headerBytes) +
-        " (truncated?)";
+        " past the header but the data hold " + Describe(available - headerBytes) + " (truncated?)";
       return false;
     }
   }
@@ -1208,7 +1210,8 @@ bool PrecheckVti(const std::string& path, std::string& why)
     return false;
   }
   const std::string tag = head.substr(start, end - start);
-  auto attribute = [&](const char* name, std::string& value) {
+  auto attribute = [&](const char* name, std::string& value)
+  {
     const size_t at = tag.find(std::string(" ") + name + "=\"");
     if (at == std::string::npos)
     {
@@ -1579,8 +1582,8 @@ bool vtkMedVisVolumeFileReader::Fail(const std::string& why)
 {
   if (this->ErrorMessage.empty())
   {
-    this->ErrorMessage = (this->FileName ? std::string(this->FileName) : std::string("(no file)")) +
-      ": " + why;
+    this->ErrorMessage =
+      (this->FileName ? std::string(this->FileName) : std::string("(no file)")) + ": " + why;
   }
   vtkErrorMacro(<< this->ErrorMessage);
   return false;

@@ -164,8 +164,7 @@ int vtkMedVisAnalyticPhantomSource::RequestInformation(
     if (!(this->PhysicalSize[a] > 0.0) || !std::isfinite(this->PhysicalSize[a]))
     {
       vtkErrorMacro("PhysicalSize must be positive and finite, got "
-        << this->PhysicalSize[0] << " " << this->PhysicalSize[1] << " "
-        << this->PhysicalSize[2]);
+        << this->PhysicalSize[0] << " " << this->PhysicalSize[1] << " " << this->PhysicalSize[2]);
       return 0;
     }
   }
@@ -281,10 +280,10 @@ void vtkMedVisAnalyticPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Phantom: " << this->GetPhantomAsString() << "\n";
   os << indent << "Dimensions: " << this->Dimensions[0] << " " << this->Dimensions[1] << " "
      << this->Dimensions[2] << "\n";
-  os << indent << "PhysicalSize: " << this->PhysicalSize[0] << " " << this->PhysicalSize[1]
-     << " " << this->PhysicalSize[2] << "\n";
-  os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << " "
-     << this->Center[2] << "\n";
+  os << indent << "PhysicalSize: " << this->PhysicalSize[0] << " " << this->PhysicalSize[1] << " "
+     << this->PhysicalSize[2] << "\n";
+  os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << " " << this->Center[2]
+     << "\n";
   os << indent << "OutputScalarType: " << vtkImageScalarTypeNameMacro(this->OutputScalarType)
      << "\n";
   os << indent << "ScalarScale: " << this->ScalarScale << "\n";

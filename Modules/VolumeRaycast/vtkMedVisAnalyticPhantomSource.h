@@ -155,8 +155,8 @@ public:
   ///@}
 
   /** Marschner-Lobb rho at a point of its normalised frame [-1, 1]^3 (formula in the doc). */
-  static double EvaluateMarschnerLobb(double x, double y, double z, double frequency = 6.0,
-    double alpha = 0.25);
+  static double EvaluateMarschnerLobb(
+    double x, double y, double z, double frequency = 6.0, double alpha = 0.25);
 
   /** The sphere's radial profile s(r) for radius R and shell width W (formula in the doc). */
   static double EvaluateSphereProfile(double r, double radius, double shellWidth);

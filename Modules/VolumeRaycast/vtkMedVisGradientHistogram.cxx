@@ -49,8 +49,8 @@ void ForEachVoxel(const T* values, const glm::ivec3& dims, const glm::dmat3& gra
 
 template <typename T>
 void Compute(const T* values, const glm::ivec3& dims, const glm::dmat3& gradientToWorld,
-  double valueRange[2], double gradientRange[2], bool autoValue, bool autoGradient, int nv,
-  int ng, std::vector<double>& counts, vtkIdType& counted)
+  double valueRange[2], double gradientRange[2], bool autoValue, bool autoGradient, int nv, int ng,
+  std::vector<double>& counts, vtkIdType& counted)
 {
   const vtkIdType n = static_cast<vtkIdType>(dims.x) * dims.y * dims.z;
   if (autoValue || autoGradient)
@@ -118,8 +118,8 @@ void Compute(const T* values, const glm::ivec3& dims, const glm::dmat3& gradient
       ForEachVoxel(values, dims, gradientToWorld, begin, end,
         [&](vtkIdType, double v, double g)
         {
-          if (!std::isfinite(v) || !std::isfinite(g) || v < valueRange[0] ||
-            v > valueRange[1] || g < gradientRange[0] || g > gradientRange[1])
+          if (!std::isfinite(v) || !std::isfinite(g) || v < valueRange[0] || v > valueRange[1] ||
+            g < gradientRange[0] || g > gradientRange[1])
           {
             return;
           }

@@ -249,7 +249,7 @@ void vtkMedVisHeadPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Dimensions: " << this->Dimensions[0] << " " << this->Dimensions[1] << " "
      << this->Dimensions[2] << "\n";
   os << indent << "PhysicalSize: " << this->PhysicalSize << "\n";
-  os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << " "
-     << this->Center[2] << "\n";
+  os << indent << "Center: " << this->Center[0] << " " << this->Center[1] << " " << this->Center[2]
+     << "\n";
   os << indent << "Supersampling: " << this->Supersampling << "\n";
 }

@@ -275,9 +275,8 @@ int vtkMedVisImageMetrics::Compare(vtkImageData* test, vtkImageData* reference)
     this->FractionAbove1 = static_cast<double>(above1) / footprint;
     this->FractionAbove4 = static_cast<double>(above4) / footprint;
   }
-  this->PSNR = this->RMSE > 0.0
-    ? std::min(GetMaximumPSNR(), 20.0 * std::log10(1.0 / this->RMSE))
-    : GetMaximumPSNR();
+  this->PSNR = this->RMSE > 0.0 ? std::min(GetMaximumPSNR(), 20.0 * std::log10(1.0 / this->RMSE))
+                                : GetMaximumPSNR();
 
   std::ostringstream line;
   line << std::setprecision(4) << "RMSE " << this->RMSE << " max " << this->MaximumError << " at ("

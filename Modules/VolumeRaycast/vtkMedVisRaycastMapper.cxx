@@ -109,8 +109,8 @@ namespace
 using Texels = vtkMedVisLookupTexture::Texels;
 
 // Counts an upload into `count`, or says why it failed.
-bool Counted(vtkMedVisLookupTexture::Result result, const char* error, vtkIdType& count,
-  std::string& problem)
+bool Counted(
+  vtkMedVisLookupTexture::Result result, const char* error, vtkIdType& count, std::string& problem)
 {
   if (result == vtkMedVisLookupTexture::Failed)
   {
@@ -416,9 +416,10 @@ bool vtkMedVisRaycastMapper::vtkInternals::UploadVolume(vtkMedVisRaycastMapper* 
   if (input.Encoding.LossyConversion &&
     this->Volume.NeedsUpload(input.Scalars, input.Dims, input.Encoding))
   {
-    vtkWarningWithObjectMacro(self, "Scalars of type " << input.Scalars->GetDataTypeAsString()
-                                 << " are converted to 32-bit float for the GPU; values"
-                                    " beyond 2^24 in magnitude lose precision.");
+    vtkWarningWithObjectMacro(self,
+      "Scalars of type " << input.Scalars->GetDataTypeAsString()
+                         << " are converted to 32-bit float for the GPU; values"
+                            " beyond 2^24 in magnitude lose precision.");
   }
   const vtkMedVisVolumeTexture::Result upload = this->Volume.Update(window, input.Scalars,
     input.Dims, input.Encoding, input.Property->GetInterpolationType(), problem);
@@ -455,7 +456,8 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
   // The colour/opacity table (and, when the frame may leap, its visibility prefix): rebuilt
   // when the functions change, never for a window.
   std::vector<float> rgba;
-  const vtkMedVisLookupTexture::Result table = this->Table.Update(window,
+  const vtkMedVisLookupTexture::Result table = this->Table.Update(
+    window,
     { { classification.ColorFunction, classification.OpacityFunction },
       classification.ColorChannels, {} },
     [&](Texels& t)
@@ -474,7 +476,8 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
   {
     this->Prefix.Invalidate();
     if (wantPrefix &&
-      this->Prefix.Update(window, {}, [&](Texels& t) { FillPrefix(rgba, t); }, true) ==
+      this->Prefix.Update(
+        window, {}, [&](Texels& t) { FillPrefix(rgba, t); }, true) ==
         vtkMedVisLookupTexture::Failed)
     {
       vtkOpenGLClearErrorMacro();
@@ -493,7 +496,8 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
                  int tdims[3];
                  image->GetDimensions(tdims);
                  t = { tdims[0], tdims[1], 4, {},
-                   static_cast<const float*>(image->GetPointData()->GetScalars()->GetVoidPointer(0)) };
+                   static_cast<const float*>(
+                     image->GetPointData()->GetScalars()->GetVoidPointer(0)) };
                }),
       "Uploading the 2D transfer function (TF_2D) failed.", self->TransferFunctionUploadCount,
       problem))
@@ -507,10 +511,9 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
     return true;
   }
   vtkPiecewiseFunction* go = input.Property->GetGradientOpacity(0);
-  return
-    Counted(this->GradientOpacity.Update(window, { { go }, 0, {} },
-              [&](Texels& t) { FillGradientTable(go, t, this->GradientOpacity.Domain[1]); }),
-      "Uploading the gradient-opacity table failed.", self->TransferFunctionUploadCount, problem);
+  return Counted(this->GradientOpacity.Update(window, { { go }, 0, {} },
+                   [&](Texels& t) { FillGradientTable(go, t, this->GradientOpacity.Domain[1]); }),
+    "Uploading the gradient-opacity table failed.", self->TransferFunctionUploadCount, problem);
 }
 
 //------------------------------------------------------------------------------
@@ -730,8 +733,9 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CutFaceShading: " << this->CutFaceShading << "\n";
   os << indent << "CutFaceThickness: " << this->CutFaceThickness << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
-  os << indent << "MaximumInteractiveSampleDistanceFactor: "
-     << this->MaximumInteractiveSampleDistanceFactor << "\n";
+  os << indent
+     << "MaximumInteractiveSampleDistanceFactor: " << this->MaximumInteractiveSampleDistanceFactor
+     << "\n";
   os << indent << "LastSampleDistanceFactor: " << this->LastSampleDistanceFactor << "\n";
   os << indent << "LastDrawTime: " << this->LastDrawTime << "\n";
   os << indent << "BrickGridBuildCount: " << this->BrickGridBuildCount << "\n";
@@ -757,8 +761,9 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TransferFunctionUploadCount: " << this->TransferFunctionUploadCount << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
-  os << indent << "ClippingMode: "
-     << (this->ClippingMode == CLIPPING_MODE_CUT_AWAY ? "cut-away" : "keep") << "\n";
+  os << indent
+     << "ClippingMode: " << (this->ClippingMode == CLIPPING_MODE_CUT_AWAY ? "cut-away" : "keep")
+     << "\n";
   os << indent << "ClippingPlaneUploadCount: " << this->ClippingPlaneUploadCount << "\n";
   os << indent << "LastClippingPlaneCount: " << this->LastClippingPlaneCount << "\n";
   os << indent << "GPUMemoryBytes: " << this->GetGPUMemoryBytes() << "\n";

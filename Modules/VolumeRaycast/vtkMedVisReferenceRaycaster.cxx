@@ -3,18 +3,18 @@
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisRayGeometry.h"
-#include "vtkMedVisRaycastMapper.h"
 #include "Private/vtkMedVisShading.h"
+#include "vtkMedVisRaycastMapper.h"
 
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
-#include "vtkLightCollection.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
@@ -167,7 +167,8 @@ public:
       ++level;
     }
     const float* a = &this->Sparse[(static_cast<size_t>(level) * Cells + c0) * 8];
-    const float* b = &this->Sparse[(static_cast<size_t>(level) * Cells + c1 - (1 << level) + 1) * 8];
+    const float* b =
+      &this->Sparse[(static_cast<size_t>(level) * Cells + c1 - (1 << level) + 1) * 8];
     for (int k = 0; k < 4; ++k)
     {
       mn[k] = std::min(mn[k], static_cast<double>(std::min(a[k], b[k])));
@@ -219,7 +220,7 @@ private:
   static constexpr int CellSize = 16;
   static constexpr int Cells = TableSize / CellSize;
   static constexpr int Levels = 13; // 2^12 = Cells
-  std::vector<float> Sparse; // [level][cell] -> min rgba, max rgba
+  std::vector<float> Sparse;        // [level][cell] -> min rgba, max rgba
   const medvis::Classification& C;
   std::vector<double> Table;
   std::vector<double> BlockMax;
@@ -327,8 +328,10 @@ struct Bricks
           const int bk = static_cast<int>(b / (this->Count[0] * this->Count[1]));
           double vmin = Inf, vmax = -Inf;
           bool nonFinite = false;
-          for (int k = bk * BrickCells; k <= std::min(field.Dims[2] - 1, (bk + 1) * BrickCells); ++k)
-            for (int j = bj * BrickCells; j <= std::min(field.Dims[1] - 1, (bj + 1) * BrickCells); ++j)
+          for (int k = bk * BrickCells; k <= std::min(field.Dims[2] - 1, (bk + 1) * BrickCells);
+               ++k)
+            for (int j = bj * BrickCells; j <= std::min(field.Dims[1] - 1, (bj + 1) * BrickCells);
+                 ++j)
               for (int i = bi * BrickCells; i <= std::min(field.Dims[0] - 1, (bi + 1) * BrickCells);
                    ++i)
               {
@@ -355,14 +358,17 @@ struct Bricks
   }
 
   // If the brick holding index point p is transparent, the parameter where the ray leaves it.
-  bool Leap(const glm::dvec3& p, const glm::dvec3& origin, const glm::dvec3& dir, double& sExit) const
+  bool Leap(
+    const glm::dvec3& p, const glm::dvec3& origin, const glm::dvec3& dir, double& sExit) const
   {
     int b[3];
     for (int a = 0; a < 3; ++a)
     {
-      b[a] = std::min(this->Count[a] - 1, std::max(0, static_cast<int>(std::floor(p[a] / BrickCells))));
+      b[a] =
+        std::min(this->Count[a] - 1, std::max(0, static_cast<int>(std::floor(p[a] / BrickCells))));
     }
-    if (!this->Transparent[(static_cast<size_t>(b[2]) * this->Count[1] + b[1]) * this->Count[0] + b[0]])
+    if (!this->Transparent[(static_cast<size_t>(b[2]) * this->Count[1] + b[1]) * this->Count[0] +
+          b[0]])
     {
       return false;
     }
@@ -563,7 +569,8 @@ bool vtkMedVisReferenceRaycaster::Render()
     return false;
   }
   const int blend = settings ? settings->GetBlendMode() : volumeMapper->GetBlendMode();
-  if (blend != vtkVolumeMapper::COMPOSITE_BLEND && blend != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+  if (blend != vtkVolumeMapper::COMPOSITE_BLEND &&
+    blend != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blend != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
     blend != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND && blend != vtkVolumeMapper::ADDITIVE_BLEND &&
     blend != vtkVolumeMapper::ISOSURFACE_BLEND && blend != DRR_BLEND)
@@ -894,8 +901,8 @@ bool vtkMedVisReferenceRaycaster::Render()
             // Composite segments are halved while the transfer functions vary enough over the
             // values the segment spans to move the pixel by more than SegmentTolerance (narrow
             // features crossed by steep edges); elsewhere the midpoint rule is already exact.
-            auto refine = [&](auto& self, double sa, double sb, double ta, double tb, int depth)
-              -> void
+            auto refine = [&](auto& self, double sa, double sb, double ta, double tb,
+                            int depth) -> void
             {
               if (done)
               {

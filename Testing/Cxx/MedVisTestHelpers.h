@@ -14,6 +14,7 @@
 #endif
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -22,15 +23,14 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
-#include "vtkPointData.h"
 
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -156,7 +156,7 @@ inline vtkSmartPointer<vtkImageData> CaptureWindow(vtkRenderWindow* window)
       std::ostringstream medvisCheckMessage;                                                       \
       medvisCheckMessage << what;                                                                  \
       std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond << " -- "               \
-                << medvisCheckMessage.str() << "\n";                                              \
+                << medvisCheckMessage.str() << "\n";                                               \
     }                                                                                              \
   } while (false)
 #define CHECK(cond) MEDVIS_CHECK_MSG(cond, "")
@@ -259,8 +259,8 @@ inline double MaxDifference(vtkImageData* a, vtkImageData* b)
   double worst = 0.0;
   for (vtkIdType i = 0; i < sa->GetNumberOfValues(); ++i)
   {
-    worst = std::max(worst, std::abs(sa->GetVariantValue(i).ToDouble() -
-                              sb->GetVariantValue(i).ToDouble()) / 255.0);
+    worst = std::max(worst,
+      std::abs(sa->GetVariantValue(i).ToDouble() - sb->GetVariantValue(i).ToDouble()) / 255.0);
   }
   return worst;
 }

@@ -39,9 +39,9 @@ inline double BoxRamp(double x, double a, double b, double ramp)
 
 // An nx x ny RGBA float table: colour `rgb` and opacity `alpha` inside the box
 // [v0, v1] x [g0, g1] (values, |g|), falling off linearly over vRamp / gRamp, zero elsewhere.
-inline vtkSmartPointer<vtkImageData> MakeBoxTransferFunction2D(int nx, int ny, double lo,
-  double hi, double gradientTop, double v0, double v1, double vRamp, double g0, double g1,
-  double gRamp, const double rgb[3], double alpha)
+inline vtkSmartPointer<vtkImageData> MakeBoxTransferFunction2D(int nx, int ny, double lo, double hi,
+  double gradientTop, double v0, double v1, double vRamp, double g0, double g1, double gRamp,
+  const double rgb[3], double alpha)
 {
   auto table = vtkSmartPointer<vtkImageData>::New();
   table->SetDimensions(nx, ny, 1);

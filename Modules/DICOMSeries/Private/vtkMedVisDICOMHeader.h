@@ -19,8 +19,8 @@ namespace dicom
 // One image plane: a single-frame file or one frame of a multi-frame file.
 struct Frame
 {
-  int File = -1;  // index of its file in the scan's list of headers
-  int Index = 0;  // frame number inside the file
+  int File = -1; // index of its file in the scan's list of headers
+  int Index = 0; // frame number inside the file
   double Position[3] = { 0, 0, 0 };
   double Slope = 1.0;
   double Intercept = 0.0;

@@ -38,7 +38,8 @@ enum class RangeSource
 /** VTK_SHORT, VTK_UNSIGNED_SHORT or VTK_FLOAT for these slices. */
 int ChooseScalarType(const std::vector<StoredRange>& slices, RangeSource source);
 
-/** The stored range BitsStored and PixelRepresentation allow: [-2^(b-1), 2^(b-1)-1] or [0, 2^b-1]. */
+/** The stored range BitsStored and PixelRepresentation allow: [-2^(b-1), 2^(b-1)-1] or [0, 2^b-1].
+ */
 StoredRange DeclaredRange(int bitsStored, bool isSigned, double slope, double intercept);
 }
 }

@@ -29,7 +29,8 @@ namespace dicom
 // The registration functions are idempotent, so a host that registered them too is fine.
 void PixelDecoder::RegisterCodecs()
 {
-  static const bool registered = []() {
+  static const bool registered = []()
+  {
     DcmRLEDecoderRegistration::registerCodecs();
     DJDecoderRegistration::registerCodecs();
     DJLSDecoderRegistration::registerCodecs();
@@ -195,37 +196,39 @@ vtkSmartPointer<vtkDataArray> PixelDecoder::MakeScalars(VolumeBuffer& buffer,
   }
   float* floatOut = floats ? floats->GetPointer(0) : nullptr;
   std::uint16_t* data = buffer.get();
-  vtkSMPTools::For(0, count, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType k = b; k < e; ++k)
+  vtkSMPTools::For(0, count,
+    [&](vtkIdType b, vtkIdType e)
     {
-      const Frame& fr = frames[k];
-      const bool isSigned = headers[fr.File].PixelRepresentation == 1;
-      std::uint16_t* slot = data + k * plane;
-      if (floatOut)
+      for (vtkIdType k = b; k < e; ++k)
       {
-        float* o = floatOut + k * plane;
-        for (vtkIdType p = 0; p < plane; ++p)
+        const Frame& fr = frames[k];
+        const bool isSigned = headers[fr.File].PixelRepresentation == 1;
+        std::uint16_t* slot = data + k * plane;
+        if (floatOut)
         {
-          const double v = isSigned ? static_cast<std::int16_t>(slot[p]) : slot[p];
-          o[p] = static_cast<float>(v * fr.Slope + fr.Intercept);
+          float* o = floatOut + k * plane;
+          for (vtkIdType p = 0; p < plane; ++p)
+          {
+            const double v = isSigned ? static_cast<std::int16_t>(slot[p]) : slot[p];
+            o[p] = static_cast<float>(v * fr.Slope + fr.Intercept);
+          }
+        }
+        else
+        {
+          const long long slope = std::llround(fr.Slope), intercept = std::llround(fr.Intercept);
+          if (slope == 1 && intercept == 0)
+          {
+            continue; // the normalised stored values already are the output values
+          }
+          for (vtkIdType p = 0; p < plane; ++p)
+          {
+            const long long v = isSigned ? static_cast<std::int16_t>(slot[p]) : slot[p];
+            // Same width in and out: rescaling in place needs no second volume.
+            slot[p] = static_cast<std::uint16_t>(v * slope + intercept);
+          }
         }
       }
-      else
-      {
-        const long long slope = std::llround(fr.Slope), intercept = std::llround(fr.Intercept);
-        if (slope == 1 && intercept == 0)
-        {
-          continue; // the normalised stored values already are the output values
-        }
-        for (vtkIdType p = 0; p < plane; ++p)
-        {
-          const long long v = isSigned ? static_cast<std::int16_t>(slot[p]) : slot[p];
-          // Same width in and out: rescaling in place needs no second volume.
-          slot[p] = static_cast<std::uint16_t>(v * slope + intercept);
-        }
-      }
-    }
-  });
+    });
   if (floats)
   {
     buffer.reset(); // release the 16-bit volume before anything else is allocated
@@ -235,8 +238,8 @@ vtkSmartPointer<vtkDataArray> PixelDecoder::MakeScalars(VolumeBuffer& buffer,
   {
     // The buffer becomes the output array: no copy.
     vtkNew<vtkShortArray> shorts;
-    shorts->SetArray(reinterpret_cast<short*>(buffer.release()), voxels, 0,
-      vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+    shorts->SetArray(
+      reinterpret_cast<short*>(buffer.release()), voxels, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
     return vtkSmartPointer<vtkDataArray>(shorts.GetPointer());
   }
   vtkNew<vtkUnsignedShortArray> ushorts;

@@ -129,9 +129,9 @@ void ReadFrameGroups(DcmItem* groups, double* position, bool& hasPosition, doubl
 
 // Removes the elements (or items) whose length field claims more bytes than the whole file: a
 // corrupted length. Values over 4 KiB are loaded on first use, and DCMTK then allocates the claimed
-// length (4 GiB for a 266-byte file: padding-length-4gb.dcm of Testing/Fuzz/make_dicom_findings.py, found by
-// fuzzing). Returns what was removed ("" if nothing); `removable` is false when such an object sits
-// where it cannot be taken out (then nothing of the file may be read).
+// length (4 GiB for a 266-byte file: padding-length-4gb.dcm of Testing/Fuzz/make_dicom_findings.py,
+// found by fuzzing). Returns what was removed ("" if nothing); `removable` is false when such an
+// object sits where it cannot be taken out (then nothing of the file may be read).
 std::string RemoveImpossibleLengths(DcmItem* root, Uint32 fileSize, bool& removable)
 {
   std::vector<std::pair<DcmObject*, DcmObject*>> found; // (container, object)
@@ -256,7 +256,8 @@ bool Load(const std::string& path, DcmFileFormat& file, FileHeader& h)
   {
     std::error_code ec;
     const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-    const Uint32 fileSize = ec ? 0 : static_cast<Uint32>(std::min<std::uintmax_t>(bytes, 0xFFFFFFFEu));
+    const Uint32 fileSize =
+      ec ? 0 : static_cast<Uint32>(std::min<std::uintmax_t>(bytes, 0xFFFFFFFEu));
     bool removable = true;
     for (DcmItem* root : { static_cast<DcmItem*>(file.getMetaInfo()), static_cast<DcmItem*>(ds) })
     {
@@ -321,7 +322,8 @@ bool ReadImageAttributes(DcmFileFormat& file, FileHeader& h)
   h.PatientPosition = Str(ds, DCM_PatientPosition);
   h.Photometric = Str(ds, DCM_PhotometricInterpretation);
   Uint16 u16 = 0;
-  auto getU16 = [&](const DcmTagKey& tag, int& out) {
+  auto getU16 = [&](const DcmTagKey& tag, int& out)
+  {
     if (ds->findAndGetUint16(tag, u16).good())
     {
       out = u16;
@@ -329,8 +331,7 @@ bool ReadImageAttributes(DcmFileFormat& file, FileHeader& h)
     }
     return false;
   };
-  if (!getU16(DCM_Rows, h.Rows) || !getU16(DCM_Columns, h.Columns) || h.Rows == 0 ||
-    h.Columns == 0)
+  if (!getU16(DCM_Rows, h.Rows) || !getU16(DCM_Columns, h.Columns) || h.Rows == 0 || h.Columns == 0)
   {
     return Skip(h, FileKind::NoImage, "Rows or Columns is missing or zero");
   }
@@ -385,8 +386,8 @@ struct FrameDefaults
 
 // One frame of an enhanced file: its functional groups override the defaults; the first frame's
 // orientation, pixel spacing and thickness stand for the file, later ones must agree.
-bool ReadEnhancedFrame(DcmItem* groups, int f, FrameDefaults& defaults, FileHeader& h,
-  Frame& frame, bool& hasPosition)
+bool ReadEnhancedFrame(
+  DcmItem* groups, int f, FrameDefaults& defaults, FileHeader& h, Frame& frame, bool& hasPosition)
 {
   double orientation[6];
   bool frameOrientation = false;
@@ -443,8 +444,8 @@ bool ReadFrames(DcmDataset* ds, FileHeader& h)
 
   DcmItem* shared = Nested(ds, DCM_SharedFunctionalGroupsSequence);
   ReadFrameGroups(shared, defaults.Position, defaults.HasPosition, h.Orientation,
-    defaults.HasOrientation, h.PixelSpacing, h.SliceThickness, defaults.Slope,
-    defaults.Intercept, defaults.HasRescale);
+    defaults.HasOrientation, h.PixelSpacing, h.SliceThickness, defaults.Slope, defaults.Intercept,
+    defaults.HasRescale);
 
   DcmSequenceOfItems* perFrame = nullptr;
   ds->findAndGetSequence(DCM_PerFrameFunctionalGroupsSequence, perFrame);
@@ -588,7 +589,8 @@ Scanner::Result Scanner::Scan(
   }
   std::vector<FileHeader>& headers = result.Headers;
   headers.resize(paths.size());
-  auto parse = [&](vtkIdType begin, vtkIdType end) {
+  auto parse = [&](vtkIdType begin, vtkIdType end)
+  {
     for (vtkIdType i = begin; i < end; ++i)
     {
       headers[i] = ReadHeader(paths[i]);
@@ -744,8 +746,8 @@ int Scanner::Choose(
   {
     if (index >= static_cast<int>(series.size()))
     {
-      error = "SeriesIndex " + std::to_string(index) + " is out of range: " +
-        std::to_string(series.size()) + " series found";
+      error = "SeriesIndex " + std::to_string(index) +
+        " is out of range: " + std::to_string(series.size()) + " series found";
       return -1;
     }
     chosen = index;

@@ -54,8 +54,8 @@ public:
     std::vector<std::string>& paths, std::string& source);
 
   /** Reads every header, reports the skipped files and groups the images. */
-  static Result Scan(const std::vector<std::string>& paths, const std::string& source,
-    bool parallel);
+  static Result Scan(
+    const std::vector<std::string>& paths, const std::string& source, bool parallel);
 
   /** One file's header (never throws; a file that is not DICOM comes back as NotDICOM). */
   static FileHeader ReadHeader(const std::string& path);
@@ -77,8 +77,8 @@ public:
    * The series to read: the largest group with SeriesInstanceUID `uid` (any UID when empty),
    * or, with no UID, group `index` when it is >= 0. -1 and `error` set when there is none.
    */
-  static int Choose(const std::vector<SeriesGroup>& series, const std::string& uid, int index,
-    std::string& error);
+  static int Choose(
+    const std::vector<SeriesGroup>& series, const std::string& uid, int index, std::string& error);
 };
 }
 }

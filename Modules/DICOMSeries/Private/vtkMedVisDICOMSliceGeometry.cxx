@@ -66,9 +66,8 @@ bool SliceGeometry::Compute(
   this->Spacing[1] = first.PixelSpacing[0];
   this->Spacing[2] = this->SliceSpacing;
   std::copy(f0.Position, f0.Position + 3, this->Origin);
-  const double meanGap = count > 1
-    ? (frames.back().Projection - f0.Projection) / (count - 1)
-    : this->SliceSpacing;
+  const double meanGap =
+    count > 1 ? (frames.back().Projection - f0.Projection) / (count - 1) : this->SliceSpacing;
   this->Summarize(count, meanGap);
   return true;
 }
@@ -122,8 +121,7 @@ bool SliceGeometry::RemoveDuplicates(
     }
     const FileHeader& ha = headers[a.File];
     const FileHeader& hb = headers[b.File];
-    if (!ha.SOPInstanceUID.empty() && ha.SOPInstanceUID == hb.SOPInstanceUID &&
-      a.Index == b.Index)
+    if (!ha.SOPInstanceUID.empty() && ha.SOPInstanceUID == hb.SOPInstanceUID && a.Index == b.Index)
     {
       this->Warnings.push_back("'" + hb.Path + "' is the same image as '" + ha.Path +
         "' (same SOPInstanceUID); it was read once");
@@ -241,9 +239,8 @@ void SliceGeometry::PlanSpacing(const std::vector<Frame>& frames, const std::vec
 void SliceGeometry::Summarize(int count, double meanGap)
 {
   std::string& summary = this->Summary;
-  auto add = [&summary](const std::string& part) {
-    summary += (summary.empty() ? "" : "; ") + part;
-  };
+  auto add = [&summary](const std::string& part)
+  { summary += (summary.empty() ? "" : "; ") + part; };
   const std::string gapRange = FormatMillimetres(this->MinimumSliceGap) + "-" +
     FormatMillimetres(this->MaximumSliceGap) + " mm";
   if (this->GantryTiltDetected)

@@ -35,10 +35,10 @@ class SliceGeometry
 {
 public:
   ///@{ Inputs (the reader's options).
-  double Tolerance = 0.01;     // mm: "same position", "evenly spaced", "no tilt"
+  double Tolerance = 0.01; // mm: "same position", "evenly spaced", "no tilt"
   bool ResampleToUniformSpacing = false;
   bool CorrectGantryTilt = false;
-  std::string SeriesUID;       // names the series in messages
+  std::string SeriesUID; // names the series in messages
   ///@}
 
   /**
@@ -47,13 +47,13 @@ public:
    * thickness stand for the series. False (and Error set) when the orientation is not made of
    * orthogonal unit vectors or two different images share a position.
    */
-  bool Compute(const FileHeader& first, const std::vector<FileHeader>& headers,
-    std::vector<Frame>& frames);
+  bool Compute(
+    const FileHeader& first, const std::vector<FileHeader>& headers, std::vector<Frame>& frames);
 
   ///@{ Results, valid after Compute() returned true.
   double Normal[3] = { 0, 0, 1 };
   double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }; // columns: row, column, normal
-  double Origin[3] = { 0, 0, 0 };                       // the first (lowest) slice's position
+  double Origin[3] = { 0, 0, 0 };                      // the first (lowest) slice's position
   double Spacing[3] = { 1, 1, 1 };
   int Dimensions[3] = { 0, 0, 0 };
   double SliceSpacing = 0.0; // the output's spacing along the normal

@@ -19,24 +19,27 @@ template <typename T>
 void ResampleSlices(const T* in, T* out, vtkIdType plane, const std::vector<double>& inPos,
   const std::vector<double>& outPos)
 {
-  vtkSMPTools::For(0, static_cast<vtkIdType>(outPos.size()), [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType m = b; m < e; ++m)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(outPos.size()),
+    [&](vtkIdType b, vtkIdType e)
     {
-      const double z = outPos[m];
-      size_t k = std::upper_bound(inPos.begin(), inPos.end(), z) - inPos.begin();
-      k = std::min(std::max<size_t>(k, 1), inPos.size() - 1);
-      const double t = std::min(1.0, std::max(0.0, (z - inPos[k - 1]) / (inPos[k] - inPos[k - 1])));
-      const T* a = in + (k - 1) * plane;
-      const T* c = in + k * plane;
-      T* o = out + m * plane;
-      for (vtkIdType p = 0; p < plane; ++p)
+      for (vtkIdType m = b; m < e; ++m)
       {
-        const double v = (1.0 - t) * a[p] + t * c[p];
-        o[p] = std::is_floating_point<T>::value ? static_cast<T>(v)
-                                                : static_cast<T>(std::floor(v + 0.5));
+        const double z = outPos[m];
+        size_t k = std::upper_bound(inPos.begin(), inPos.end(), z) - inPos.begin();
+        k = std::min(std::max<size_t>(k, 1), inPos.size() - 1);
+        const double t =
+          std::min(1.0, std::max(0.0, (z - inPos[k - 1]) / (inPos[k] - inPos[k - 1])));
+        const T* a = in + (k - 1) * plane;
+        const T* c = in + k * plane;
+        T* o = out + m * plane;
+        for (vtkIdType p = 0; p < plane; ++p)
+        {
+          const double v = (1.0 - t) * a[p] + t * c[p];
+          o[p] = std::is_floating_point<T>::value ? static_cast<T>(v)
+                                                  : static_cast<T>(std::floor(v + 0.5));
+        }
       }
-    }
-  });
+    });
 }
 
 // Bilinear in-plane shift of each slice by (dx[k], dy[k]) pixels: out(i, j) = in(i - dx, j - dy).
@@ -44,44 +47,46 @@ template <typename T>
 void ShiftSlices(const T* in, T* out, int nx, int ny, int nz, const std::vector<double>& dx,
   const std::vector<double>& dy, T fill)
 {
-  vtkSMPTools::For(0, nz, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType k = b; k < e; ++k)
+  vtkSMPTools::For(0, nz,
+    [&](vtkIdType b, vtkIdType e)
     {
-      const T* s = in + k * vtkIdType(nx) * ny;
-      T* o = out + k * vtkIdType(nx) * ny;
-      for (int j = 0; j < ny; ++j)
+      for (vtkIdType k = b; k < e; ++k)
       {
-        const double y = j - dy[k];
-        const int y0 = static_cast<int>(std::floor(y));
-        const double ty = y - y0;
-        for (int i = 0; i < nx; ++i)
+        const T* s = in + k * vtkIdType(nx) * ny;
+        T* o = out + k * vtkIdType(nx) * ny;
+        for (int j = 0; j < ny; ++j)
         {
-          const double x = i - dx[k];
-          const int x0 = static_cast<int>(std::floor(x));
-          const double tx = x - x0;
-          if (x0 < 0 || y0 < 0 || x0 + 1 > nx - 1 || y0 + 1 > ny - 1)
+          const double y = j - dy[k];
+          const int y0 = static_cast<int>(std::floor(y));
+          const double ty = y - y0;
+          for (int i = 0; i < nx; ++i)
           {
-            // Exactly on the last row/column is still inside.
-            if (x0 >= 0 && y0 >= 0 && x0 <= nx - 1 && y0 <= ny - 1 && tx == 0 && ty == 0)
+            const double x = i - dx[k];
+            const int x0 = static_cast<int>(std::floor(x));
+            const double tx = x - x0;
+            if (x0 < 0 || y0 < 0 || x0 + 1 > nx - 1 || y0 + 1 > ny - 1)
             {
-              o[vtkIdType(j) * nx + i] = s[vtkIdType(y0) * nx + x0];
+              // Exactly on the last row/column is still inside.
+              if (x0 >= 0 && y0 >= 0 && x0 <= nx - 1 && y0 <= ny - 1 && tx == 0 && ty == 0)
+              {
+                o[vtkIdType(j) * nx + i] = s[vtkIdType(y0) * nx + x0];
+              }
+              else
+              {
+                o[vtkIdType(j) * nx + i] = fill;
+              }
+              continue;
             }
-            else
-            {
-              o[vtkIdType(j) * nx + i] = fill;
-            }
-            continue;
+            const T* p = s + vtkIdType(y0) * nx + x0;
+            const double v =
+              (1 - ty) * ((1 - tx) * p[0] + tx * p[1]) + ty * ((1 - tx) * p[nx] + tx * p[nx + 1]);
+            o[vtkIdType(j) * nx + i] = std::is_floating_point<T>::value
+              ? static_cast<T>(v)
+              : static_cast<T>(std::floor(v + 0.5));
           }
-          const T* p = s + vtkIdType(y0) * nx + x0;
-          const double v = (1 - ty) * ((1 - tx) * p[0] + tx * p[1]) +
-            ty * ((1 - tx) * p[nx] + tx * p[nx + 1]);
-          o[vtkIdType(j) * nx + i] = std::is_floating_point<T>::value
-            ? static_cast<T>(v)
-            : static_cast<T>(std::floor(v + 0.5));
         }
       }
-    }
-  });
+    });
 }
 }
 
@@ -104,8 +109,8 @@ std::vector<double> StackCorrection::Heights() const
   std::vector<double> heights;
   for (const auto& p : this->Positions)
   {
-    heights.push_back(vtkMath::Dot(p.data(), this->Normal) -
-      vtkMath::Dot(this->Positions[0].data(), this->Normal));
+    heights.push_back(
+      vtkMath::Dot(p.data(), this->Normal) - vtkMath::Dot(this->Positions[0].data(), this->Normal));
   }
   return heights;
 }
@@ -127,8 +132,8 @@ vtkSmartPointer<vtkDataArray> StackCorrection::operator()(vtkDataArray* slices) 
     switch (scalars->GetDataType())
     {
       vtkTemplateMacro(ShiftSlices(static_cast<VTK_TT*>(scalars->GetVoidPointer(0)),
-        static_cast<VTK_TT*>(shifted->GetVoidPointer(0)), this->Columns, this->Rows, count, dx,
-        dy, static_cast<VTK_TT>(range[0])));
+        static_cast<VTK_TT*>(shifted->GetVoidPointer(0)), this->Columns, this->Rows, count, dx, dy,
+        static_cast<VTK_TT>(range[0])));
     }
     scalars = shifted;
   }

@@ -35,8 +35,8 @@ namespace dicom
 struct StackCorrection
 {
   int Columns = 0, Rows = 0;
-  double Spacing[2] = { 1, 1 }; // mm between columns (x, along a row) and between rows (y)
-  double Row[3] = { 1, 0, 0 };  // unit direction along a row (i)
+  double Spacing[2] = { 1, 1 };   // mm between columns (x, along a row) and between rows (y)
+  double Row[3] = { 1, 0, 0 };    // unit direction along a row (i)
   double Column[3] = { 0, 1, 0 }; // unit direction along a column (j)
   double Normal[3] = { 0, 0, 1 };
   std::vector<std::array<double, 3>> Positions; // ImagePositionPatient of each input slice

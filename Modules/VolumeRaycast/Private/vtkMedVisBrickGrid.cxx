@@ -81,8 +81,10 @@ void Build(const T* voxels, const int dims[3], int brickSize, double offset, med
           if (std::is_floating_point<C>::value)
           {
             // Empty (all NaN): min > max, which the shader reads as "nothing here".
-            out[0] = any ? static_cast<C>(lo) : static_cast<C>(std::numeric_limits<float>::infinity());
-            out[1] = any ? static_cast<C>(hi) : static_cast<C>(-std::numeric_limits<float>::infinity());
+            out[0] =
+              any ? static_cast<C>(lo) : static_cast<C>(std::numeric_limits<float>::infinity());
+            out[1] =
+              any ? static_cast<C>(hi) : static_cast<C>(-std::numeric_limits<float>::infinity());
           }
           else
           {
@@ -95,14 +97,15 @@ void Build(const T* voxels, const int dims[3], int brickSize, double offset, med
 }
 
 template <typename T, typename C>
-void BuildTyped(void* raw, const int dims[3], int brickSize, double offset, medvis::BrickGrid& g, C*)
+void BuildTyped(
+  void* raw, const int dims[3], int brickSize, double offset, medvis::BrickGrid& g, C*)
 {
   Build<T, C>(static_cast<const T*>(raw), dims, brickSize, offset, g);
 }
 
 template <typename C>
-bool BuildForCode(vtkDataArray* scalars, const int dims[3], int brickSize, double offset,
-  medvis::BrickGrid& g)
+bool BuildForCode(
+  vtkDataArray* scalars, const int dims[3], int brickSize, double offset, medvis::BrickGrid& g)
 {
   void* raw = scalars->GetVoidPointer(0);
   switch (scalars->GetDataType())
@@ -116,8 +119,8 @@ bool BuildForCode(vtkDataArray* scalars, const int dims[3], int brickSize, doubl
 }
 }
 
-bool medvis::BuildBrickGrid(vtkDataArray* scalars, const int dims[3], int brickSize,
-  int codeType, double codeOffset, BrickGrid& out)
+bool medvis::BuildBrickGrid(vtkDataArray* scalars, const int dims[3], int brickSize, int codeType,
+  double codeOffset, BrickGrid& out)
 {
   if (!scalars || scalars->GetNumberOfComponents() != 1 || brickSize < 1)
   {
@@ -225,9 +228,8 @@ void medvis::CoarsenBrickGrid(const BrickGrid& fine, BrickGrid& coarse)
   {
     coarse.Dims[a] = (fine.Dims[a] + 1) / 2;
   }
-  const size_t codeBytes = fine.CodeType == VTK_UNSIGNED_CHAR
-    ? 1
-    : (fine.CodeType == VTK_UNSIGNED_SHORT ? 2 : 4);
+  const size_t codeBytes =
+    fine.CodeType == VTK_UNSIGNED_CHAR ? 1 : (fine.CodeType == VTK_UNSIGNED_SHORT ? 2 : 4);
   coarse.Codes.assign(
     static_cast<size_t>(coarse.Dims[0]) * coarse.Dims[1] * coarse.Dims[2] * 2 * codeBytes, 0);
   switch (fine.CodeType)

@@ -34,8 +34,8 @@ namespace medvis
 struct BrickGrid
 {
   int BrickSize = 8;
-  int Dims[3] = { 0, 0, 0 }; // bricks along each axis
-  int CodeType = 0;          // VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT or VTK_FLOAT
+  int Dims[3] = { 0, 0, 0 };        // bricks along each axis
+  int CodeType = 0;                 // VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT or VTK_FLOAT
   std::vector<unsigned char> Codes; // (min, max) per brick, x fastest, in CodeType
   double BuildSeconds = 0.0;
   long long Bytes = 0; // size of Codes as built (kept when Codes is freed after the upload)

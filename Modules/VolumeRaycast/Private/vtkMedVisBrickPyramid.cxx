@@ -77,8 +77,7 @@ size_t vtkMedVisBrickPyramid::SelectLevel(double samplesPerVoxel) const
   // A brick lookup costs about what a few samples do; bricks much larger skip less; 8 was the
   // fastest of 8, 16 and 32 on the real CT with llvmpipe.
   size_t level = 0;
-  while (level + 1 < this->Levels.size() &&
-    this->Levels[level].BrickSize * samplesPerVoxel < 8.0)
+  while (level + 1 < this->Levels.size() && this->Levels[level].BrickSize * samplesPerVoxel < 8.0)
   {
     ++level;
   }

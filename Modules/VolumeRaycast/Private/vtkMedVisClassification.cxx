@@ -11,8 +11,8 @@
 namespace medvis
 {
 //------------------------------------------------------------------------------
-bool SetUpClassification(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
-  Classification& out)
+bool SetUpClassification(
+  vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper, Classification& out)
 {
   out = Classification();
   out.ColorChannels = property->GetColorChannels(0);

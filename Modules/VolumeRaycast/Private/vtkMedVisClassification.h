@@ -40,8 +40,8 @@ struct Classification
  * Reads the property's component-0 functions, their shared range, and the window and overrides
  * of `mapper` (nullptr: no window, no overrides). False when a function is missing.
  */
-bool SetUpClassification(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
-  Classification& out);
+bool SetUpClassification(
+  vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper, Classification& out);
 
 /** Samples colour and opacity at `n` points spanning FunctionRange end to end, RGBA interleaved. */
 void SampleFunctions(const Classification& c, int n, float* rgba);

@@ -45,9 +45,10 @@ void TransformClipPlanes(
     {
       if (out.Ignored++ == 0)
       {
-        problem << "clip plane " << i << " has " << (finite ? "a zero normal" : "a NaN or Inf component")
-                << " (normal " << n[0] << " " << n[1] << " " << n[2] << ", origin " << o[0] << " "
-                << o[1] << " " << o[2] << ")";
+        problem << "clip plane " << i << " has "
+                << (finite ? "a zero normal" : "a NaN or Inf component") << " (normal " << n[0]
+                << " " << n[1] << " " << n[2] << ", origin " << o[0] << " " << o[1] << " " << o[2]
+                << ")";
       }
       continue;
     }

@@ -44,8 +44,8 @@ struct ClipPlaneSet
  * `frameToWorld`. A plane with a zero normal or a non-finite normal/origin is ignored and
  * described in Problem (the caller decides how loudly to say it).
  */
-void TransformClipPlanes(vtkPlaneCollection* planes, const glm::dmat4& frameToWorld,
-  ClipPlaneSet& out);
+void TransformClipPlanes(
+  vtkPlaneCollection* planes, const glm::dmat4& frameToWorld, ClipPlaneSet& out);
 
 /**
  * Leaves out of `set` the planes that change nothing for the box [boxMin, boxMax] (same frame)
@@ -56,7 +56,8 @@ void TransformClipPlanes(vtkPlaneCollection* planes, const glm::dmat4& frameToWo
  * nothing at all and every plane is left out (keep removes everything, which the per-ray
  * intervals already give). Ignored and Problem are kept.
  */
-void CullClipPlanes(ClipPlaneSet& set, const glm::dvec3& boxMin, const glm::dvec3& boxMax, int mode);
+void CullClipPlanes(
+  ClipPlaneSet& set, const glm::dvec3& boxMin, const glm::dvec3& boxMax, int mode);
 
 /**
  * The clip planes of one frame: TransformClipPlanes into the frame, then CullClipPlanes for the

@@ -67,8 +67,8 @@ bool vtkMedVisLookupTexture::Upload(vtkOpenGLRenderWindow* window, int width, in
 }
 
 //------------------------------------------------------------------------------
-vtkMedVisLookupTexture::Result vtkMedVisLookupTexture::Update(vtkOpenGLRenderWindow* window,
-  Key key, const std::function<void(Texels&)>& fill, bool force)
+vtkMedVisLookupTexture::Result vtkMedVisLookupTexture::Update(
+  vtkOpenGLRenderWindow* window, Key key, const std::function<void(Texels&)>& fill, bool force)
 {
   if (!force && !this->NeedsUpload(key))
   {

@@ -38,8 +38,8 @@ VolumeFrames ComputeVolumeFrames(vtkImageData* image, const vtkMatrix4x4* volume
   image->GetSpacing(spacing);
   const vtkMatrix3x3* direction = image->GetDirectionMatrix();
 
-  frames.Dimensions = glm::ivec3(
-    extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1);
+  frames.Dimensions =
+    glm::ivec3(extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1);
   frames.Spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
 
   // data = origin + Direction * diag(spacing) * (index + extentMin)
@@ -53,8 +53,8 @@ VolumeFrames ComputeVolumeFrames(vtkImageData* image, const vtkMatrix4x4* volume
   }
   const glm::dvec3 extentMin(extent[0], extent[2], extent[4]);
   const glm::dvec3 shifted = glm::dmat3(indexToData) * extentMin;
-  indexToData[3] = glm::dvec4(origin[0] + shifted.x, origin[1] + shifted.y,
-    origin[2] + shifted.z, 1.0);
+  indexToData[3] =
+    glm::dvec4(origin[0] + shifted.x, origin[1] + shifted.y, origin[2] + shifted.z, 1.0);
 
   // index = texture * dim - 0.5
   const glm::dvec3 dims(frames.Dimensions);
@@ -106,8 +106,8 @@ bool IntersectRayBox(const glm::dvec3& origin, const glm::dvec3& direction,
 bool ProjectBoxToViewport(const glm::dmat4& toNdc, const glm::dvec3& boxMin,
   const glm::dvec3& boxMax, int viewportWidth, int viewportHeight, int rect[4])
 {
-  double lo[3] = { std::numeric_limits<double>::infinity(),
-    std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  double lo[3] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
   double hi[3] = { -lo[0], -lo[1], -lo[2] };
   bool behindEye = false;
   for (int corner = 0; corner < 8; ++corner)

@@ -50,10 +50,10 @@ bool vtkMedVisRaycastProgram::Build(
   }
   vtkOpenGLBufferObject* quad = window->GetTQuad2DVBO(); // x, y, s, t per corner, a strip
   this->QuadArray->Bind();
-  const bool bound = this->QuadArray->AddAttributeArray(
-                       this->Program, quad, "ndCoordIn", 0, 4 * sizeof(float), VTK_FLOAT, 2, false) &&
-    this->QuadArray->AddAttributeArray(this->Program, quad, "texCoordIn", 2 * sizeof(float),
-      4 * sizeof(float), VTK_FLOAT, 2, false);
+  const bool bound = this->QuadArray->AddAttributeArray(this->Program, quad, "ndCoordIn", 0,
+                       4 * sizeof(float), VTK_FLOAT, 2, false) &&
+    this->QuadArray->AddAttributeArray(
+      this->Program, quad, "texCoordIn", 2 * sizeof(float), 4 * sizeof(float), VTK_FLOAT, 2, false);
   this->QuadArray->Release();
   return bound;
 }

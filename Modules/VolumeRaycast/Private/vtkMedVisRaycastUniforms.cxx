@@ -202,9 +202,8 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   }
   if (r.DRR)
   {
-    const float drr[4] = { static_cast<float>(mapper->GetMuWater()),
-      static_cast<float>(window[0]), static_cast<float>(window[1]),
-      mapper->GetWindowIsSet() ? 1.f : 0.f };
+    const float drr[4] = { static_cast<float>(mapper->GetMuWater()), static_cast<float>(window[0]),
+      static_cast<float>(window[1]), mapper->GetWindowIsSet() ? 1.f : 0.f };
     program->SetUniform4f("in_drr", drr);
   }
   if (r.Iso)

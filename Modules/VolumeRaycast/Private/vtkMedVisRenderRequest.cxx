@@ -143,7 +143,8 @@ bool vtkMedVisRenderRequest::CheckInput(
     blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
-    blendMode != vtkVolumeMapper::ADDITIVE_BLEND && blendMode != vtkVolumeMapper::ISOSURFACE_BLEND &&
+    blendMode != vtkVolumeMapper::ADDITIVE_BLEND &&
+    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND &&
     blendMode != vtkMedVisRaycastMapper::DRR_BLEND)
   {
     problem = std::string("Blend mode ") + BlendModeName(blendMode) +
@@ -182,10 +183,11 @@ bool vtkMedVisRenderRequest::CheckInput(
       out.Table2D->GetDimensions(tdims);
     }
     vtkDataArray* t2 = out.Table2D ? out.Table2D->GetPointData()->GetScalars() : nullptr;
-    if (!t2 || t2->GetDataType() != VTK_FLOAT || t2->GetNumberOfComponents() != 4 ||
-      tdims[0] < 1 || tdims[1] < 1 || tdims[2] != 1)
+    if (!t2 || t2->GetDataType() != VTK_FLOAT || t2->GetNumberOfComponents() != 4 || tdims[0] < 1 ||
+      tdims[1] < 1 || tdims[2] != 1)
     {
-      problem = "The 2D transfer function (TF_2D) must be a float RGBA vtkImageData of nx x ny x 1.";
+      problem =
+        "The 2D transfer function (TF_2D) must be a float RGBA vtkImageData of nx x ny x 1.";
       return false;
     }
   }
@@ -231,8 +233,8 @@ bool vtkMedVisRenderRequest::CheckLimits(const Input& input, vtkIdType budget, s
 }
 
 //------------------------------------------------------------------------------
-bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper,
-  vtkRenderer* renderer, vtkVolume* volume, const Input& input, Geometry& out)
+bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper, vtkRenderer* renderer,
+  vtkVolume* volume, const Input& input, Geometry& out)
 {
   out.Frames = medvis::ComputeVolumeFrames(input.Image, volume->GetMatrix());
   const medvis::VolumeFrames& frames = out.Frames;
@@ -247,8 +249,7 @@ bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper,
   // TextureToWorld includes it), degenerate ones dropped, useless ones left out.
   medvis::PrepareClipPlanes(mapper->GetClippingPlanes(), frames.TextureToWorld,
     frames.TextureBoxMin, frames.TextureBoxMax,
-    mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY ? 1 : 0,
-    out.Clip);
+    mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY ? 1 : 0, out.Clip);
 
   int* vp = out.Viewport;
   renderer->GetTiledSizeAndOrigin(&vp[0], &vp[1], &vp[2], &vp[3]);
@@ -262,8 +263,7 @@ bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper,
   for (int axis = 0; axis < 3; ++axis)
   {
     // World length of one voxel step along each index axis (includes the volume's scale).
-    out.MinSpacing =
-      std::min(out.MinSpacing, glm::length(glm::dvec3(frames.IndexToWorld[axis])));
+    out.MinSpacing = std::min(out.MinSpacing, glm::length(glm::dvec3(frames.IndexToWorld[axis])));
   }
   return true;
 }
@@ -291,8 +291,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.UseDepth = resources.SceneDepth;
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
-  r.CutFaces =
-    r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
+  r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
   r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso;
   r.CheckNaN = r.In.Encoding.IsFloat();
   r.Jitter = mapper->GetUseJittering() != 0;
@@ -303,8 +302,8 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
 
   const glm::dvec3 boxDiagonal = glm::dmat3(r.Geo.Frames.TextureToWorld) *
     (r.Geo.Frames.TextureBoxMax - r.Geo.Frames.TextureBoxMin);
-  r.MaxSteps = static_cast<int>(
-    std::min(1e7, std::ceil(glm::length(boxDiagonal) / resources.Step) + 2.0));
+  r.MaxSteps =
+    static_cast<int>(std::min(1e7, std::ceil(glm::length(boxDiagonal) / resources.Step) + 2.0));
 
   // Window: the classification's (set, or the functions' range); the 2D table's value axis
   // spans the data's finite range when no window is set (VTK's).

@@ -68,7 +68,7 @@ public:
     medvis::VolumeFrames Frames;
     glm::dmat4 TextureToNdc{ 1.0 };
     glm::dmat4 NdcToTexture{ 1.0 };
-    medvis::ClipPlaneSet Clip; // texture space, culled for the data box
+    medvis::ClipPlaneSet Clip;        // texture space, culled for the data box
     int Viewport[4] = { 0, 0, 0, 0 }; // width, height, x, y (tiled)
     int Rect[4] = { 0, 0, 0, 0 };     // the volume's screen rectangle in the viewport
     double MinSpacing = 1.0;          // smallest voxel step in world units
@@ -85,8 +85,8 @@ public:
   };
 
   /** Input and property checks, in the order the mapper has always made them. */
-  static bool CheckInput(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, Input& out,
-    std::string& problem);
+  static bool CheckInput(
+    vtkMedVisRaycastMapper* mapper, vtkVolume* volume, Input& out, std::string& problem);
   /** GL_MAX_3D_TEXTURE_SIZE and the mapper's texture budget (context current). */
   static bool CheckLimits(const Input& input, vtkIdType budget, std::string& problem);
   /**
@@ -111,23 +111,23 @@ public:
   Resources Res;
 
   // Feature flags (each read by the variant, the uniforms and the bindings alike).
-  bool Skipping = false;        // leap with the brick pyramid
-  bool UsePrefix = false;       // ... deciding visibility with the table's prefix
-  bool UseDepth = false;        // rays stop at the opaque scene's depth
-  bool Clipping = false;        // at least one useful clip plane
-  bool CutAway = false;         // cut-away clipping mode (else keep)
-  bool CutFaces = false;        // cut faces shaded with the plane's normal
-  bool NeedGradient = false;    // shading, gradient opacity, 2D table or isosurfaces
-  bool Iso = false;             // isosurface blending
-  bool DRR = false;             // DRR blending
-  bool Average = false;         // average-intensity blending
-  bool CheckNaN = false;        // float texture: NaN samples are skipped
-  bool Jitter = false;          // jittered ray starts
+  bool Skipping = false;     // leap with the brick pyramid
+  bool UsePrefix = false;    // ... deciding visibility with the table's prefix
+  bool UseDepth = false;     // rays stop at the opaque scene's depth
+  bool Clipping = false;     // at least one useful clip plane
+  bool CutAway = false;      // cut-away clipping mode (else keep)
+  bool CutFaces = false;     // cut faces shaded with the plane's normal
+  bool NeedGradient = false; // shading, gradient opacity, 2D table or isosurfaces
+  bool Iso = false;          // isosurface blending
+  bool DRR = false;          // DRR blending
+  bool Average = false;      // average-intensity blending
+  bool CheckNaN = false;     // float texture: NaN samples are skipped
+  bool Jitter = false;       // jittered ray starts
 
   medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
   int MaxSteps = 0;
   double Window[2] = { 0.0, 1.0 }; // the value window, data units
-  double Width = 1.0;               // Window[1] - Window[0]
+  double Width = 1.0;              // Window[1] - Window[0]
 };
 
 #endif

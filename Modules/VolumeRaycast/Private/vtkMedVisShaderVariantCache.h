@@ -58,8 +58,8 @@ public:
    * The bound program of `defines`, built if needed (`built` then true); nullptr when the build
    * failed.
    */
-  vtkMedVisRaycastProgram* Use(vtkOpenGLRenderWindow* window, const std::string& defines,
-    bool& built);
+  vtkMedVisRaycastProgram* Use(
+    vtkOpenGLRenderWindow* window, const std::string& defines, bool& built);
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
   vtkIdType GetGPUMemoryBytes() const override { return 0; }

@@ -34,8 +34,8 @@ glm::dvec3 TransformPoint(vtkMatrix4x4* m, const glm::dvec3& p)
 }
 
 //------------------------------------------------------------------------------
-void SetUpLighting(vtkVolumeProperty* property, vtkRenderer* renderer, vtkLightCollection* lights,
-  Lighting& out)
+void SetUpLighting(
+  vtkVolumeProperty* property, vtkRenderer* renderer, vtkLightCollection* lights, Lighting& out)
 {
   out = Lighting();
   out.Shade = property->GetShade(0) != 0;

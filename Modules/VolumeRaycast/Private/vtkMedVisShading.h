@@ -127,8 +127,8 @@ struct Lighting
  * nullptr, else the renderer's (with the automatic headlight as documented), placed with the
  * renderer's active camera.
  */
-void SetUpLighting(vtkVolumeProperty* property, vtkRenderer* renderer, vtkLightCollection* lights,
-  Lighting& out);
+void SetUpLighting(
+  vtkVolumeProperty* property, vtkRenderer* renderer, vtkLightCollection* lights, Lighting& out);
 
 /**
  * The shaded colour (formula in the file doc) of colour c with unit normal n (or 0) at world

@@ -132,8 +132,8 @@ vtkMedVisVolumeTexture::Result vtkMedVisVolumeTexture::Update(vtkOpenGLRenderWin
     else
     {
       // Allocate, then convert and upload slab by slab: the CPU copy never exceeds a slab.
-      ok = this->Texture->Create3DFromRaw(
-        dims[0], dims[1], dims[2], 1, encoding.UploadType, nullptr);
+      ok =
+        this->Texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1, encoding.UploadType, nullptr);
       if (ok)
       {
         this->Texture->Bind();
@@ -148,8 +148,8 @@ vtkMedVisVolumeTexture::Result vtkMedVisVolumeTexture::Update(vtkOpenGLRenderWin
         {
           const int n = std::min(slabSlices, dims[2] - z);
           ConvertVoxels(scalars, encoding, z * sliceVoxels, (z + n) * sliceVoxels, buffer);
-          glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, dims[0], dims[1], n, GL_RED, glType,
-            buffer.data());
+          glTexSubImage3D(
+            GL_TEXTURE_3D, 0, 0, 0, z, dims[0], dims[1], n, GL_RED, glType, buffer.data());
         }
         this->Texture->Deactivate();
       }
@@ -160,8 +160,8 @@ vtkMedVisVolumeTexture::Result vtkMedVisVolumeTexture::Update(vtkOpenGLRenderWin
     if (!ok || uploadError != GL_NO_ERROR)
     {
       std::ostringstream msg;
-      msg << "Uploading the " << dims[0] << "x" << dims[1] << "x" << dims[2]
-          << " volume texture (" << bytes << " bytes) failed"
+      msg << "Uploading the " << dims[0] << "x" << dims[1] << "x" << dims[2] << " volume texture ("
+          << bytes << " bytes) failed"
           << (uploadError == GL_OUT_OF_MEMORY ? ": out of GPU memory." : ".");
       error = msg.str();
       this->Texture->ReleaseGraphicsResources(window);

@@ -42,7 +42,7 @@ struct TextureEncoding
   int BytesPerVoxel = 0;
   bool Converted = false; // the CPU rewrites the values while uploading
   bool LossyConversion = false;
-  bool IsFloat() const;   // stored as 32-bit float (the only encoding that can hold NaN)
+  bool IsFloat() const; // stored as 32-bit float (the only encoding that can hold NaN)
 };
 
 // The encoding of `scalarType`; false for an unsupported type.

@@ -37,8 +37,8 @@ struct StepChecker
   {
     if (this->Checks < minimum)
     {
-      std::cerr << "CHECK FAILED: " << test << " ran " << this->Checks << " checks, expected at least "
-                << minimum << "\n";
+      std::cerr << "CHECK FAILED: " << test << " ran " << this->Checks
+                << " checks, expected at least " << minimum << "\n";
       ++this->Failures;
     }
     std::cout << test << ": " << this->Checks << " checks, " << this->Failures << " failed\n";

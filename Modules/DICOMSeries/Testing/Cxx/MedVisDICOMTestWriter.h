@@ -19,13 +19,13 @@
 #include "vtkCommand.h"
 
 #include <cstdint>
-#include <initializer_list>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <sstream>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -73,8 +73,10 @@ public:
       for (const std::string& m : *list)
       {
         bool all = true;
-        for (const char* p : parts) all = all && m.find(p) != std::string::npos;
-        if (all) return true;
+        for (const char* p : parts)
+          all = all && m.find(p) != std::string::npos;
+        if (all)
+          return true;
       }
     return false;
   }
@@ -82,7 +84,8 @@ public:
   {
     std::string s;
     for (const auto* list : { &this->Errors, &this->Warnings })
-      for (const std::string& m : *list) s += m + " | ";
+      for (const std::string& m : *list)
+        s += m + " | ";
     return s;
   }
   std::vector<std::string> Errors, Warnings;

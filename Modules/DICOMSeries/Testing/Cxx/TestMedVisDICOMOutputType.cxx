@@ -15,9 +15,10 @@ using namespace medvis::dicom;
 
 const char* Name(int type)
 {
-  return type == VTK_SHORT ? "short"
+  return type == VTK_SHORT       ? "short"
     : type == VTK_UNSIGNED_SHORT ? "unsigned short"
-    : type == VTK_FLOAT ? "float" : "other";
+    : type == VTK_FLOAT          ? "float"
+                                 : "other";
 }
 }
 
@@ -53,8 +54,7 @@ int TestMedVisDICOMOutputType(int, char*[])
       VTK_UNSIGNED_SHORT },
     { "unsigned 16 bit, low values only", { { 0, 30000, 1, 0 } }, VTK_SHORT, VTK_SHORT },
     // The one case where the two sources differ: an integer range wider than both 16-bit types.
-    { "signed 16 bit plus intercept -1024", { { -32768, 32767, 1, -1024 } }, VTK_SHORT,
-      VTK_FLOAT },
+    { "signed 16 bit plus intercept -1024", { { -32768, 32767, 1, -1024 } }, VTK_SHORT, VTK_FLOAT },
     { "unsigned 16 bit, slope 2", { { 0, 65535, 2, 0 } }, VTK_SHORT, VTK_FLOAT },
     { "fractional slope", { { 0, 100, 0.5, 0 } }, VTK_FLOAT, VTK_FLOAT },
     { "fractional intercept", { { 0, 100, 1, 0.5 } }, VTK_FLOAT, VTK_FLOAT },
@@ -75,10 +75,11 @@ int TestMedVisDICOMOutputType(int, char*[])
   {
     const int declared = ChooseScalarType(row.Slices, RangeSource::Declared);
     const int decoded = ChooseScalarType(row.Slices, RangeSource::Decoded);
-    check(declared == row.Declared, std::string(row.What) + ": declared -> " + Name(declared) +
-        ", expected " + Name(row.Declared));
-    check(decoded == row.Decoded, std::string(row.What) + ": decoded -> " + Name(decoded) +
-        ", expected " + Name(row.Decoded));
+    check(declared == row.Declared,
+      std::string(row.What) + ": declared -> " + Name(declared) + ", expected " +
+        Name(row.Declared));
+    check(decoded == row.Decoded,
+      std::string(row.What) + ": decoded -> " + Name(decoded) + ", expected " + Name(row.Decoded));
     ++rows;
   }
   check(rows == 15, "all 15 rows of the table ran");

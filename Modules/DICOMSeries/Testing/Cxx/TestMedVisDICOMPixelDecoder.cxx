@@ -77,12 +77,14 @@ int TestMedVisDICOMPixelDecoder(int argc, char* argv[])
     check(PixelDecoder::CheckSupported(h).empty(), "supported: 16/12/11 MONOCHROME2");
     FileHeader b = h;
     b.Broken = "PixelData holds 4 bytes";
-    check(PixelDecoder::CheckSupported(b) == "'x.dcm': PixelData holds 4 bytes; no volume is produced",
+    check(
+      PixelDecoder::CheckSupported(b) == "'x.dcm': PixelData holds 4 bytes; no volume is produced",
       "broken: named");
     FileHeader j = h;
     j.TransferSyntax = "1.2.840.10008.1.2.4.90";
-    check(Contains(PixelDecoder::CheckSupported(j), "'x.dcm' is JPEG 2000 compressed (transfer "
-                                                    "syntax 1.2.840.10008.1.2.4.90)"),
+    check(Contains(PixelDecoder::CheckSupported(j),
+            "'x.dcm' is JPEG 2000 compressed (transfer "
+            "syntax 1.2.840.10008.1.2.4.90)"),
       "JPEG 2000: refused");
     check(PixelDecoder::IsJPEG2000("1.2.840.10008.1.2.4.202") &&
         !PixelDecoder::IsJPEG2000("1.2.840.10008.1.2.4.70"),
@@ -162,8 +164,8 @@ int TestMedVisDICOMPixelDecoder(int argc, char* argv[])
       for (int j = 0; j < rows; ++j)
         for (int i = 0; i < columns; ++i, ++compared)
           wrong += buffer[j * columns + i] != patternAt(3, j, i);
-      check(compared == 30 && wrong == 0, "u12: the pattern, masked (" + std::to_string(wrong) +
-          " wrong)");
+      check(compared == 30 && wrong == 0,
+        "u12: the pattern, masked (" + std::to_string(wrong) + " wrong)");
       check(frames[0].StoredMin == patternAt(3, 0, 0) && frames[0].StoredMax == patternAt(3, 5, 4),
         "u12: stored range recorded");
     }
@@ -221,10 +223,10 @@ int TestMedVisDICOMPixelDecoder(int argc, char* argv[])
         }
         check(wrong == 0, name + ": widened to 16 bits (" + std::to_string(wrong) + " wrong)");
         // Signed: 135 (p = 16) is -121, the lowest; 127 (p = 15) the highest.
-        check(frames[0].StoredMin == (sign ? -121 : 7), name + ": stored minimum (" +
-            std::to_string(frames[0].StoredMin) + ")");
-        check(frames[0].StoredMax == (sign ? 127 : 239), name + ": stored maximum (" +
-            std::to_string(frames[0].StoredMax) + ")");
+        check(frames[0].StoredMin == (sign ? -121 : 7),
+          name + ": stored minimum (" + std::to_string(frames[0].StoredMin) + ")");
+        check(frames[0].StoredMax == (sign ? 127 : 239),
+          name + ": stored maximum (" + std::to_string(frames[0].StoredMax) + ")");
       }
     }
   }
@@ -242,15 +244,15 @@ int TestMedVisDICOMPixelDecoder(int argc, char* argv[])
     std::vector<std::uint16_t> buffer;
     if (Decode(check, at("rle-multiframe.dcm"), im, h, frames, buffer, true, 3))
     {
-      check(h.TransferSyntax == "1.2.840.10008.1.2.5", "multi-frame: RLE ('" + h.TransferSyntax +
-          "')");
+      check(
+        h.TransferSyntax == "1.2.840.10008.1.2.5", "multi-frame: RLE ('" + h.TransferSyntax + "')");
       int wrong = 0, compared = 0;
       for (int slot = 0; slot < 3; ++slot)
         for (int j = 0; j < rows; ++j)
           for (int i = 0; i < columns; ++i, ++compared)
             wrong += buffer[(slot * rows + j) * columns + i] != patternAt(2 - slot, j, i);
-      check(compared == 90 && wrong == 0, "multi-frame: frame f in slot 2 - f (" +
-          std::to_string(wrong) + " wrong)");
+      check(compared == 90 && wrong == 0,
+        "multi-frame: frame f in slot 2 - f (" + std::to_string(wrong) + " wrong)");
       check(frames[0].Index == 2 && frames[0].StoredMin == patternAt(2, 0, 0),
         "multi-frame: each frame's own range");
     }
@@ -277,7 +279,8 @@ int TestMedVisDICOMPixelDecoder(int argc, char* argv[])
     frames[0].Intercept = -1024;
     frames[1].File = 1; // signed, identity
     // Rescales the values 0, 1000, -5 (0xFFFB), 7 as two slices of two and compares.
-    auto rescaled = [&](int type, const double (&expected)[4], const std::string& what) {
+    auto rescaled = [&](int type, const double(&expected)[4], const std::string& what)
+    {
       VolumeBuffer buffer = PixelDecoder::Allocate(4);
       if (!check(buffer != nullptr, what + ": allocated 4 voxels"))
       {
@@ -302,7 +305,8 @@ int TestMedVisDICOMPixelDecoder(int argc, char* argv[])
     frames[0].Intercept = 0;
     frames[1].File = 0; // both unsigned now
     frames[1].Intercept = 0;
-    rescaled(VTK_UNSIGNED_SHORT, { 0, 1000, 65531, 7 }, "unsigned short: stored values as they are");
+    rescaled(
+      VTK_UNSIGNED_SHORT, { 0, 1000, 65531, 7 }, "unsigned short: stored values as they are");
   }
   return check.Done("TestMedVisDICOMPixelDecoder", 30);
 }

@@ -76,15 +76,17 @@ int TestMedVisDICOMResample(int, char*[])
         {
           if (++wrong <= 5)
           {
-            check.Near(v, expected, 1e-4, "tilt: voxel (" + std::to_string(i) + "," +
-                std::to_string(j) + "," + std::to_string(k) + ")");
+            check.Near(v, expected, 1e-4,
+              "tilt: voxel (" + std::to_string(i) + "," + std::to_string(j) + "," +
+                std::to_string(k) + ")");
           }
         }
       }
   check(wrong == 0, "tilt: " + std::to_string(wrong) + " voxels differ from the analytic field");
   // Slice 0 is not shifted; slices 1-3 lose their first 1, 1 and 2 columns and 1 row each.
-  check(inside > nx * ny && outside > 0, "tilt: both inside (" + std::to_string(inside) +
-      ") and shifted-in (" + std::to_string(outside) + ") voxels were compared");
+  check(inside > nx * ny && outside > 0,
+    "tilt: both inside (" + std::to_string(inside) + ") and shifted-in (" +
+      std::to_string(outside) + ") voxels were compared");
   check(inside + outside == nx * ny * nz, "tilt: every voxel compared");
 
   // Integer arrays are rounded to nearest: half a pixel between 3 i + 1 and 3 i + 4 is 3 i + 2.5,
@@ -109,11 +111,12 @@ int TestMedVisDICOMResample(int, char*[])
     int compared = 0;
     for (int p = 0; out && p < 8; ++p, ++compared)
     {
-      check(out->GetComponent(8 + p, 0) == expected[p], "half shift: value " + std::to_string(p) +
-          " = " + std::to_string(out->GetComponent(8 + p, 0)) + ", expected " +
+      check(out->GetComponent(8 + p, 0) == expected[p],
+        "half shift: value " + std::to_string(p) + " = " +
+          std::to_string(out->GetComponent(8 + p, 0)) + ", expected " +
           std::to_string(expected[p]));
-      check(out->GetComponent(p, 0) == 3 * (p % 4) + 1 + 20 * (p / 4),
-        "half shift: slice 0 unchanged");
+      check(
+        out->GetComponent(p, 0) == 3 * (p % 4) + 1 + 20 * (p / 4), "half shift: slice 0 unchanged");
     }
     check(compared == 8, "half shift: 8 values compared");
   }

@@ -68,7 +68,8 @@ int TestMedVisDICOMScanner(int argc, char* argv[])
       pixels.insert(pixels.end(), p.begin(), p.end());
     }
     im.Pixels = pixels;
-    written = medvisdicom::WriteEnhanced(at("e.dcm"), im, { { 0, 0, 0 }, { 0, 0, 2 }, { 0, 0, 4 } }) &&
+    written =
+      medvisdicom::WriteEnhanced(at("e.dcm"), im, { { 0, 0, 0 }, { 0, 0, 2 }, { 0, 0, 4 } }) &&
       written;
   }
   {
@@ -140,8 +141,8 @@ int TestMedVisDICOMScanner(int argc, char* argv[])
     const Scanner::Result r = Scanner::Scan(paths, source, parallel);
     check(r.Error.empty(), how + "no error ('" + r.Error + "')");
     check(r.Headers.size() == 9, how + "one header per file");
-    check(r.NumberOfSkippedFiles == 2, how + "2 files skipped (" +
-        std::to_string(r.NumberOfSkippedFiles) + ")");
+    check(r.NumberOfSkippedFiles == 2,
+      how + "2 files skipped (" + std::to_string(r.NumberOfSkippedFiles) + ")");
     check(r.Series.size() == 4, how + "4 groups (" + std::to_string(r.Series.size()) + ")");
     check(CountFiles(r.Series, UIDA) == 4 && CountFiles(r.Series, UIDB) == 2 &&
         CountFiles(r.Series, UIDE) == 1,
@@ -155,19 +156,23 @@ int TestMedVisDICOMScanner(int argc, char* argv[])
       check(r.Series[3].UID == UIDE && r.Series[3].NumberOfFrames == 3,
         how + "group 3: the enhanced file counts 3 slices");
     }
-    const std::string all = [&r]() {
+    const std::string all = [&r]()
+    {
       std::string s;
-      for (const auto& w : r.Warnings) s += w + " | ";
+      for (const auto& w : r.Warnings)
+        s += w + " | ";
       return s;
     }();
     check(r.Warnings.size() == 3, how + "3 warnings: " + all);
-    check(Contains(all, "skipped 1 file(s) that are not DICOM in directory '" + dir + "': notes.txt"),
+    check(
+      Contains(all, "skipped 1 file(s) that are not DICOM in directory '" + dir + "': notes.txt"),
       how + "the text file is named");
     check(Contains(all, "skipped DICOM file '" + at("nopixels.dcm") + "': it has no PixelData"),
       how + "the file without pixels is named");
-    check(Contains(all, std::string("series ") + UIDA +
-            " mixes images that cannot share one volume; it was split: '" + at("a3-rows.dcm") +
-            "' has 5x7 pixels where the rest has 5x6"),
+    check(Contains(all,
+            std::string("series ") + UIDA +
+              " mixes images that cannot share one volume; it was split: '" + at("a3-rows.dcm") +
+              "' has 5x7 pixels where the rest has 5x6"),
       how + "the split is explained");
 
     // Choosing: the largest (first of equals), by UID, by index; UID wins over index.

@@ -48,7 +48,8 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
   medvisdicom::Checker check;
   const std::string root = medvisdicom::Folder(medvisdicom::TempRoot(argc, argv), "dicom-bad");
   vtkNew<medvisdicom::Messages> obs;
-  auto read = [&](const std::string& dir) {
+  auto read = [&](const std::string& dir)
+  {
     auto reader = vtkSmartPointer<vtkMedVisDICOMSeriesReader>::New();
     obs->Reset();
     obs->Watch(reader);
@@ -56,7 +57,8 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
     reader->Update();
     return reader;
   };
-  auto empty = [](vtkMedVisDICOMSeriesReader* r) { return r->GetOutput()->GetNumberOfPoints() == 0; };
+  auto empty = [](vtkMedVisDICOMSeriesReader* r)
+  { return r->GetOutput()->GetNumberOfPoints() == 0; };
 
   // Truncated file: the pixel data ends early. Error naming the file, no volume.
   {
@@ -115,15 +117,18 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
     auto r = read(dir);
     check(obs->Errors.empty() && obs->Any({ "s1.dcm", "no PixelData" }),
       "no-pixels: a warning names s1.dcm and the missing PixelData: " + obs->All());
-    check(r->GetOutput()->GetDimensions()[2] == 3 && r->GetNumberOfSkippedFiles() == 1, "no-pixels: 3 slices read, 1 skipped");
+    check(r->GetOutput()->GetDimensions()[2] == 3 && r->GetNumberOfSkippedFiles() == 1,
+      "no-pixels: 3 slices read, 1 skipped");
     check(r->GetUnevenSpacing(), "no-pixels: the gap it leaves is reported");
     // A folder of nothing but such files: an error.
     const std::string only = medvisdicom::Folder(root, "only-no-pixels");
     std::vector<Image> bare = Stack(2);
-    for (auto& im : bare) im.WritePixelData = false;
+    for (auto& im : bare)
+      im.WritePixelData = false;
     check(WriteAll(only, bare), "write only-no-pixels");
     auto r2 = read(only);
-    check(obs->Errors.size() == 1 && obs->Any({ "no DICOM image" }) && empty(r2), "only-no-pixels: error, no volume: " + obs->All());
+    check(obs->Errors.size() == 1 && obs->Any({ "no DICOM image" }) && empty(r2),
+      "only-no-pixels: error, no volume: " + obs->All());
   }
 
   // Rows/columns differ within a series: the odd file is split off with a warning naming it.
@@ -151,7 +156,8 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
     auto r = read(dir);
     check(obs->Errors.size() == 1 && obs->Any({ "s1.dcm", "s3.dcm", "same position" }),
       "duplicate: error names s1.dcm and s3.dcm: " + obs->All());
-    check(empty(r) && r->GetErrorCode() != vtkErrorCode::NoError, "duplicate: no volume, error code set");
+    check(empty(r) && r->GetErrorCode() != vtkErrorCode::NoError,
+      "duplicate: no volume, error code set");
     // The same file twice (same SOPInstanceUID) is read once, with a warning.
     const std::string same = medvisdicom::Folder(root, "same-image");
     std::vector<Image> s = Stack(3);
@@ -159,7 +165,8 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
     check(WriteAll(same, s), "write same-image");
     check(medvisdicom::Write(same + "/copy.dcm", s[1]), "write copy");
     auto r2 = read(same);
-    check(obs->Warnings.size() == 1 && obs->Any({ "copy.dcm", "same image" }) && r2->GetOutput()->GetDimensions()[2] == 3,
+    check(obs->Warnings.size() == 1 && obs->Any({ "copy.dcm", "same image" }) &&
+        r2->GetOutput()->GetDimensions()[2] == 3,
       "same-image: read once with a warning: " + obs->All());
   }
 
@@ -167,19 +174,23 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
   {
     const std::string dir = medvisdicom::Folder(root, "empty");
     auto r = read(dir);
-    check(obs->Errors.size() == 1 && obs->Any({ "empty" }) && empty(r), "empty: error says the folder is empty: " + obs->All());
+    check(obs->Errors.size() == 1 && obs->Any({ "empty" }) && empty(r),
+      "empty: error says the folder is empty: " + obs->All());
     auto m = read(root + "/does-not-exist");
-    check(obs->Errors.size() == 1 && obs->Any({ "does-not-exist" }) && empty(m), "missing dir: error names it: " + obs->All());
+    check(obs->Errors.size() == 1 && obs->Any({ "does-not-exist" }) && empty(m),
+      "missing dir: error names it: " + obs->All());
     auto none = vtkSmartPointer<vtkMedVisDICOMSeriesReader>::New();
     obs->Reset();
     obs->Watch(none);
     none->Update();
-    check(obs->Errors.size() == 1 && obs->Any({ "SetDirectoryName" }) && empty(none), "no input: error: " + obs->All());
+    check(obs->Errors.size() == 1 && obs->Any({ "SetDirectoryName" }) && empty(none),
+      "no input: error: " + obs->All());
     // Only non-DICOM files.
     const std::string junk = medvisdicom::Folder(root, "junk");
     std::ofstream(junk + "/a.txt") << "hello";
     auto j = read(junk);
-    check(obs->Errors.size() == 1 && obs->Warnings.size() == 1 && obs->Any({ "not DICOM", "a.txt" }) && empty(j),
+    check(obs->Errors.size() == 1 && obs->Warnings.size() == 1 &&
+        obs->Any({ "not DICOM", "a.txt" }) && empty(j),
       "junk: one warning (skipped) and one error (no image): " + obs->All());
   }
 
@@ -192,7 +203,8 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
     auto r = read(dir);
     check(obs->Warnings.size() == 1 && obs->Any({ "s0.dcm", "modality MR" }),
       "modalities: warning names s0.dcm and its modality: " + obs->All());
-    check(r->GetOutput()->GetDimensions()[2] == 3 && std::string(r->GetModality()) == "CT", "modalities: the CT part read");
+    check(r->GetOutput()->GetDimensions()[2] == 3 && std::string(r->GetModality()) == "CT",
+      "modalities: the CT part read");
   }
 
   // JPEG 2000: a clear error that the free DCMTK cannot decode it.
@@ -216,11 +228,13 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
     r->SetDirectoryName(dir.c_str());
     r->SetSeriesInstanceUID("9.9.9");
     r->Update();
-    check(obs->Errors.size() == 1 && obs->Any({ "9.9.9" }) && empty(r), "uid: error names the missing UID: " + obs->All());
+    check(obs->Errors.size() == 1 && obs->Any({ "9.9.9" }) && empty(r),
+      "uid: error names the missing UID: " + obs->All());
 
     const std::string bad = medvisdicom::Folder(root, "corrupt-jpeg");
     std::vector<Image> stack = Stack(2);
-    for (auto& im : stack) im.Transfer = EXS_JPEGProcess14SV1;
+    for (auto& im : stack)
+      im.Transfer = EXS_JPEGProcess14SV1;
     check(WriteAll(bad, stack), "write corrupt-jpeg");
     // Overwrite the middle of the last file's compressed stream with garbage.
     const std::string victim = bad + "/s1.dcm";

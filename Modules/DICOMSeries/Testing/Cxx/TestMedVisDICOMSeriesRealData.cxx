@@ -10,8 +10,8 @@
 // - HU range: min/max over all files' raw PixelData the same way, then rescaled.
 // Slice index k: whole-body CT file 1-NNN lies at z = -798 - 2.5 (NNN - 1), so k = 269 - NNN;
 // chest CT file 1-NNN at z = -31.75 - 1.25 (NNN - 1), k = 255 - NNN; MR file 1-NN, k = NN - 1.
-#include "MedVisTestHelpers.h" // ErrorObserver
 #include "MedVisDICOMTestWriter.h" // Checker
+#include "MedVisTestHelpers.h"     // ErrorObserver
 
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -111,13 +111,15 @@ int TestMedVisDICOMSeriesRealData(int argc, char* argv[])
     int d[3];
     im->GetDimensions(d);
     check(d[0] == e.Dims[0] && d[1] == e.Dims[1] && d[2] == e.Dims[2],
-      name + ": dimensions " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]));
+      name + ": dimensions " + std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" +
+        std::to_string(d[2]));
     const double* s = im->GetSpacing();
-    // In-plane spacing is exact (PixelSpacing); z comes from IPP differences (1e-5 mm allows for the
-    // MR's oblique, 14-digit positions).
+    // In-plane spacing is exact (PixelSpacing); z comes from IPP differences (1e-5 mm allows for
+    // the MR's oblique, 14-digit positions).
     check(std::abs(s[0] - e.Spacing[0]) < 1e-12 && std::abs(s[1] - e.Spacing[1]) < 1e-12 &&
         std::abs(s[2] - e.Spacing[2]) < 1e-5,
-      name + ": spacing " + std::to_string(s[0]) + ", " + std::to_string(s[1]) + ", " + std::to_string(s[2]));
+      name + ": spacing " + std::to_string(s[0]) + ", " + std::to_string(s[1]) + ", " +
+        std::to_string(s[2]));
     const double* o = im->GetOrigin();
     check(std::abs(o[0] - e.Origin[0]) < 1e-9 && std::abs(o[1] - e.Origin[1]) < 1e-9 &&
         std::abs(o[2] - e.Origin[2]) < 1e-9,
@@ -137,9 +139,12 @@ int TestMedVisDICOMSeriesRealData(int argc, char* argv[])
     for (const Voxel& v : e.Voxels)
     {
       const double got = im->GetScalarComponentAsDouble(v.I, v.J, v.K, 0);
-      check(got == v.HU, name + ": voxel from " + v.How + " -> " + std::to_string(v.HU) + ", got " + std::to_string(got));
+      check(got == v.HU,
+        name + ": voxel from " + v.How + " -> " + std::to_string(v.HU) + ", got " +
+          std::to_string(got));
     }
-    check(!reader->GetUnevenSpacing() && !reader->GetGantryTiltDetected(), name + ": even, untilted");
+    check(
+      !reader->GetUnevenSpacing() && !reader->GetGantryTiltDetected(), name + ": even, untilted");
     check(std::string(reader->GetModality()) == e.Modality, name + ": modality");
     check(std::string(reader->GetPatientPosition()) == "HFS", name + ": patient position HFS");
   }
@@ -152,16 +157,20 @@ int TestMedVisDICOMSeriesRealData(int argc, char* argv[])
     wb->SetDirectoryName((data + "/ct-wholebody-tcga-thca").c_str());
     wb->UpdateInformation();
     check(wb->GetNumberOfSeries() == 1 && wb->GetSeriesNumberOfSlices(0) == 269 &&
-        std::string(wb->GetSeriesUID(0)) == "1.3.6.1.4.1.14519.5.2.1.8421.4019.300005422129984897627436835056",
+        std::string(wb->GetSeriesUID(0)) ==
+          "1.3.6.1.4.1.14519.5.2.1.8421.4019.300005422129984897627436835056",
       "whole-body: one series of 269 slices, its UID");
-    check(std::string(wb->GetSeriesDescription()) == "CT_Skull_To_Thigh  5.0  B30f", "whole-body: description (dcmdump: two spaces each)");
-    check(wb->GetNumberOfWindowPresets() == 2 && wb->GetWindowCenter(0) == 40 && wb->GetWindowWidth(0) == 300 &&
-        wb->GetWindowCenter(1) == 300 && wb->GetWindowWidth(1) == 1500,
+    check(std::string(wb->GetSeriesDescription()) == "CT_Skull_To_Thigh  5.0  B30f",
+      "whole-body: description (dcmdump: two spaces each)");
+    check(wb->GetNumberOfWindowPresets() == 2 && wb->GetWindowCenter(0) == 40 &&
+        wb->GetWindowWidth(0) == 300 && wb->GetWindowCenter(1) == 300 &&
+        wb->GetWindowWidth(1) == 1500,
       "whole-body: window presets 40/300 and 300/1500");
-    check(wb->GetRescaleIntercept() == -1024 && wb->GetRescaleSlope() == 1 && wb->GetBitsStored() == 12 &&
-        wb->GetPixelRepresentation() == 0 && !wb->GetHasPixelPadding(),
+    check(wb->GetRescaleIntercept() == -1024 && wb->GetRescaleSlope() == 1 &&
+        wb->GetBitsStored() == 12 && wb->GetPixelRepresentation() == 0 && !wb->GetHasPixelPadding(),
       "whole-body: rescale 1/-1024, 12 bits unsigned, no padding");
-    check(std::abs(wb->GetSliceSpacing() - 2.5) < 1e-9, "whole-body: 2.5 mm from IPP, not the 5 mm SliceThickness");
+    check(std::abs(wb->GetSliceSpacing() - 2.5) < 1e-9,
+      "whole-body: 2.5 mm from IPP, not the 5 mm SliceThickness");
     check(std::string(wb->GetSortedFileNames()->GetValue(0)).find("1-269.dcm") != std::string::npos,
       "whole-body: first slice is 1-269.dcm (file names run downwards)");
 
@@ -169,7 +178,8 @@ int TestMedVisDICOMSeriesRealData(int argc, char* argv[])
     obs->Watch(chest);
     chest->SetDirectoryName((data + "/ct-chest-midrc-ricord-1a").c_str());
     chest->UpdateInformation();
-    check(std::string(chest->GetTransferSyntaxUID()) == "1.2.840.10008.1.2.4.70", "chest: JPEG lossless SV1");
+    check(std::string(chest->GetTransferSyntaxUID()) == "1.2.840.10008.1.2.4.70",
+      "chest: JPEG lossless SV1");
     check(chest->GetHasPixelPadding() && chest->GetPixelPaddingValue() == -2000 &&
         chest->GetRescaledPixelPaddingValue() == -3024 && chest->GetPixelRepresentation() == 1,
       "chest: padding -2000 stored, -3024 HU, signed");

@@ -21,8 +21,8 @@ struct Stack
 };
 
 // One single-frame file per position, orientation `o`, 5 columns x 6 rows, PixelSpacing 0.8\0.5.
-Stack Make(const std::vector<std::vector<double>>& positions,
-  const double o[6] = nullptr, const std::vector<std::string>& sops = {})
+Stack Make(const std::vector<std::vector<double>>& positions, const double o[6] = nullptr,
+  const std::vector<std::string>& sops = {})
 {
   static const double axial[6] = { 1, 0, 0, 0, 1, 0 };
   Stack s;
@@ -75,10 +75,11 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     int compared = 0;
     for (int k = 0; k < 5 && k < static_cast<int>(s.Frames.size()); ++k, ++compared)
     {
-      check(s.Frames[k].File == files[k], "shuffled: slice " + std::to_string(k) + " is file " +
-          std::to_string(s.Frames[k].File) + ", expected " + std::to_string(files[k]));
-      check.Near(s.Frames[k].Projection, 2.0 * k, 1e-12, "shuffled: projection of slice " +
-          std::to_string(k));
+      check(s.Frames[k].File == files[k],
+        "shuffled: slice " + std::to_string(k) + " is file " + std::to_string(s.Frames[k].File) +
+          ", expected " + std::to_string(files[k]));
+      check.Near(s.Frames[k].Projection, 2.0 * k, 1e-12,
+        "shuffled: projection of slice " + std::to_string(k));
     }
     check(compared == 5, "shuffled: 5 slices compared");
     check.Near(g.SliceSpacing, 2.0, 1e-12, "shuffled: slice spacing");
@@ -104,8 +105,8 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     SliceGeometry g;
     check(Compute(g, s), "reversed: computed (" + g.Error + ")");
     check.Near(g.Normal[2], -1.0, 1e-12, "reversed: normal z");
-    check(s.Frames.front().File == 2 && s.Frames.back().File == 0,
-      "reversed: z = 6 first, z = 0 last");
+    check(
+      s.Frames.front().File == 2 && s.Frames.back().File == 0, "reversed: z = 6 first, z = 0 last");
     check.Near(g.Origin[2], 6.0, 0, "reversed: origin z");
     check.Near(g.SliceSpacing, 3.0, 1e-12, "reversed: spacing positive");
     // Direction columns: row, column, normal.
@@ -115,8 +116,8 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
 
   // The same image twice is read once (a warning); two images at one position are an error.
   {
-    Stack s = Make({ { 0, 0, 0 }, { 0, 0, 1 }, { 0, 0, 1 }, { 0, 0, 2 } }, nullptr,
-      { "a", "b", "b", "c" });
+    Stack s =
+      Make({ { 0, 0, 0 }, { 0, 0, 1 }, { 0, 0, 1 }, { 0, 0, 2 } }, nullptr, { "a", "b", "b", "c" });
     SliceGeometry g;
     check(Compute(g, s), "same image twice: computed (" + g.Error + ")");
     check(s.Frames.size() == 3, "same image twice: 3 slices left");
@@ -171,8 +172,8 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     Stack t = Make({ { 0, 0, 0 }, { 0, 0, 0.1 }, { 0, 0, 0.2 }, { 0, 0, 0.3 }, { 0, 0, 20 } });
     SliceGeometry tg;
     tg.ResampleToUniformSpacing = true;
-    check(Compute(tg, t) && tg.OutputPositions.size() == 5, "tiny gaps: 5 slices kept (" +
-        std::to_string(tg.OutputPositions.size()) + ")");
+    check(Compute(tg, t) && tg.OutputPositions.size() == 5,
+      "tiny gaps: 5 slices kept (" + std::to_string(tg.OutputPositions.size()) + ")");
     check.Near(tg.SliceSpacing, 5.0, 1e-12, "tiny gaps: mean spacing");
   }
 
@@ -203,8 +204,10 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
       SliceGeometry g;
       g.Tolerance = c.Tolerance;
       check(Compute(g, st), std::string(c.What) + ": computed");
-      check(g.UnevenSpacing == c.Uneven, std::string(c.What) + ": uneven " + (c.Uneven ? "yes" : "no"));
-      check(g.GantryTiltDetected == c.Tilt, std::string(c.What) + ": tilt " + (c.Tilt ? "yes" : "no"));
+      check(
+        g.UnevenSpacing == c.Uneven, std::string(c.What) + ": uneven " + (c.Uneven ? "yes" : "no"));
+      check(
+        g.GantryTiltDetected == c.Tilt, std::string(c.What) + ": tilt " + (c.Tilt ? "yes" : "no"));
       check.Near(g.SpacingMaxDeviation, c.Deviation, 1e-12, std::string(c.What) + ": deviation");
       check.Near(g.GantryTiltShift, c.Shift, 1e-12, std::string(c.What) + ": shift");
       // An angle is measured even where it stays below the tolerance.
@@ -239,8 +242,9 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     SliceGeometry cg;
     cg.CorrectGantryTilt = true;
     check(Compute(cg, c) && cg.CorrectTilt && cg.Warnings.empty(), "tilt corrected: no warning");
-    check(cg.Summary == "corrected gantry tilt of 20.0 deg (slices shifted in-plane by up to 2.9 mm, "
-                        "resampled to an orthogonal 5x6x5 grid of 0.5x0.8x2 mm)",
+    check(cg.Summary ==
+        "corrected gantry tilt of 20.0 deg (slices shifted in-plane by up to 2.9 mm, "
+        "resampled to an orthogonal 5x6x5 grid of 0.5x0.8x2 mm)",
       "tilt corrected: summary '" + cg.Summary + "'");
   }
 
@@ -260,8 +264,10 @@ int TestMedVisDICOMSliceGeometry(int, char*[])
     const double o[6] = { 1, 0, 0, 0.5, 1, 0 };
     Stack s = Make({ { 0, 0, 0 }, { 0, 0, 1 } }, o);
     SliceGeometry g;
-    check(!Compute(g, s) && Contains(g.Error, "'file0' has an ImageOrientationPatient whose rows "
-                                              "and columns are not orthogonal unit vectors"),
+    check(!Compute(g, s) &&
+        Contains(g.Error,
+          "'file0' has an ImageOrientationPatient whose rows "
+          "and columns are not orthogonal unit vectors"),
       "skewed orientation: refused ('" + g.Error + "')");
   }
 

@@ -144,8 +144,8 @@ int TestMedVisPresetLibrary(int argc, char* argv[])
     // The functions span exactly the default window: what SetWindowLevel stretches later.
     MEDVIS_CHECK_MSG(Near(cr[0], l - w / 2, 1e-9 * w) && Near(cr[1], l + w / 2, 1e-9 * w) &&
         Near(orng[0], cr[0], 1e-9 * w) && Near(orng[1], cr[1], 1e-9 * w),
-      name << ": function range " << cr[0] << ".." << cr[1] << " / " << orng[0] << ".."
-           << orng[1] << ", window " << l - w / 2 << ".." << l + w / 2);
+      name << ": function range " << cr[0] << ".." << cr[1] << " / " << orng[0] << ".." << orng[1]
+           << ", window " << l - w / 2 << ".." << l + w / 2);
     CHECK(property->GetScalarOpacityUnitDistance(0) > 0);
 
     vtkNew<vtkMedVisRaycastMapper> mapper;
@@ -195,8 +195,10 @@ int TestMedVisPresetLibrary(int argc, char* argv[])
         worst = std::max(worst, std::abs(a[c] - b[c]));
       }
     }
-    MEDVIS_CHECK_MSG(worst < 1e-6, name << ": shifted window differs from the hand-built "
-                                         "functions by " << worst);
+    MEDVIS_CHECK_MSG(worst < 1e-6,
+      name << ": shifted window differs from the hand-built "
+              "functions by "
+           << worst);
     // ... and the window really moved the preset: the default-window picture differs.
     double at[4], atDefault[4];
     const double defaultWindow[2] = { l - w / 2, l + w / 2 };
@@ -228,8 +230,8 @@ int TestMedVisPresetLibrary(int argc, char* argv[])
   CHECK(library->GetPresetBlendMode("CT-Bone") == vtkVolumeMapper::COMPOSITE_BLEND);
   CHECK(library->GetPresetWindowLevel("ct-bone", w, l) && w > 0);
   const char* ctComposite = library->GetDefaultPresetName("ct", vtkVolumeMapper::COMPOSITE_BLEND);
-  CHECK(ctComposite && library->GetPresetModality(library->FindPreset(ctComposite)) ==
-      std::string("CT"));
+  CHECK(ctComposite &&
+    library->GetPresetModality(library->FindPreset(ctComposite)) == std::string("CT"));
   const char* mrMip = library->GetDefaultPresetName("MR", vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
   CHECK(mrMip && library->GetPresetBlendMode(mrMip) == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
   CHECK(vtkMedVisPresetLibrary::BlendModeFromString("MinIP") ==
@@ -240,8 +242,8 @@ int TestMedVisPresetLibrary(int argc, char* argv[])
   {
     vtkNew<vtkMedVisPresetLibrary> lib;
     const std::string file = WriteFile("exact.json",
-      Replace(Replace(Preset("Exact"), "[[0, 0], [0.5, 1], [1, 0.5]]",
-                "[[-0.5, 0], [0.5, 1], [1.5, 0]]"),
+      Replace(
+        Replace(Preset("Exact"), "[[0, 0], [0.5, 1], [1, 0.5]]", "[[-0.5, 0], [0.5, 1], [1.5, 0]]"),
         "[[0, 0, 0, 0], [0.5, 1, 0, 0], [1, 1, 1, 1]]", "[[0.25, 0, 0, 1], [0.75, 1, 0, 0]]"));
     CHECK(lib->LoadFile(file.c_str()));
     vtkNew<vtkVolumeProperty> property;
@@ -275,11 +277,10 @@ int TestMedVisPresetLibrary(int argc, char* argv[])
   // ---- Overrides, nearest interpolation, collections, replacing by name ----------------------
   {
     vtkNew<vtkMedVisPresetLibrary> lib;
-    const std::string overrides =
-      Replace(Preset("Over"), "\"blendMode\": \"composite\",",
-        "\"blendMode\": \"mip\", \"interpolation\": \"nearest\", \"colorSpace\": \"lab\","
-        " \"belowWindow\": {\"opacity\": 0}, \"aboveWindow\": {\"color\": [0, 1, 0],"
-        " \"opacity\": 0.25},");
+    const std::string overrides = Replace(Preset("Over"), "\"blendMode\": \"composite\",",
+      "\"blendMode\": \"mip\", \"interpolation\": \"nearest\", \"colorSpace\": \"lab\","
+      " \"belowWindow\": {\"opacity\": 0}, \"aboveWindow\": {\"color\": [0, 1, 0],"
+      " \"opacity\": 0.25},");
     const std::string collection = "{\"formatVersion\": 1, \"presets\": [" +
       Replace(Preset("Plain"), "\"formatVersion\": 1,", "") + "," +
       Replace(overrides, "\"formatVersion\": 1,", "") + "]}";
@@ -301,8 +302,9 @@ int TestMedVisPresetLibrary(int argc, char* argv[])
       !mapper->GetUseAboveWindowColor());
     CHECK(mapper->GetBlendMode() == vtkVolumeMapper::COMPOSITE_BLEND);
     // A later file with the same name (any case) replaces the preset.
-    CHECK(lib->LoadFile(WriteFile("replace.json",
-      Replace(Preset("PLAIN"), "\"width\": 100", "\"width\": 300")).c_str()));
+    CHECK(lib->LoadFile(
+      WriteFile("replace.json", Replace(Preset("PLAIN"), "\"width\": 100", "\"width\": 300"))
+        .c_str()));
     CHECK(lib->GetNumberOfPresets() == 2);
     CHECK(lib->GetPresetWindowLevel("Plain", w, l) && w == 300);
     lib->RemoveAllPresets();
@@ -327,17 +329,20 @@ int TestMedVisPresetLibrary(int argc, char* argv[])
   const std::string good = Preset();
   ExpectLoadError("malformed", Replace(good, "}\n", ""), "malformed JSON");
   ExpectLoadError("trailing-comma", Replace(good, "[1, 0.5]]", "[1, 0.5],]"), "malformed JSON");
-  ExpectLoadError("duplicate-key", Replace(good, "\"modality\": \"CT\",",
-    "\"modality\": \"CT\", \"modality\": \"MR\","), "malformed JSON");
+  ExpectLoadError("duplicate-key",
+    Replace(good, "\"modality\": \"CT\",", "\"modality\": \"CT\", \"modality\": \"MR\","),
+    "malformed JSON");
   ExpectLoadError("empty-file", "", "malformed JSON");
   ExpectLoadError("not-object", "[1, 2]", "top level");
   ExpectLoadError("no-version", Replace(good, "\"formatVersion\": 1,", ""), "formatVersion");
-  ExpectLoadError("version-2", Replace(good, "\"formatVersion\": 1", "\"formatVersion\": 2"),
-    "formatVersion");
+  ExpectLoadError(
+    "version-2", Replace(good, "\"formatVersion\": 1", "\"formatVersion\": 2"), "formatVersion");
   ExpectLoadError("missing-opacity",
-    Replace(good, ",\n  \"opacity\": [[0, 0], [0.5, 1], [1, 0.5]]", ""), "field opacity: is missing");
+    Replace(good, ",\n  \"opacity\": [[0, 0], [0.5, 1], [1, 0.5]]", ""),
+    "field opacity: is missing");
   ExpectLoadError("missing-window",
-    Replace(good, "  \"window\": {\"width\": 100, \"level\": 50},\n", ""), "field window: is missing");
+    Replace(good, "  \"window\": {\"width\": 100, \"level\": 50},\n", ""),
+    "field window: is missing");
   ExpectLoadError("missing-level", Replace(good, ", \"level\": 50", ""), "window.level");
   ExpectLoadError("missing-unit", Replace(good, "  \"scalarOpacityUnitDistance\": 2.5,\n", ""),
     "scalarOpacityUnitDistance");
@@ -346,32 +351,32 @@ int TestMedVisPresetLibrary(int argc, char* argv[])
   ExpectLoadError("empty-name", Replace(good, "\"name\": \"Test\"", "\"name\": \"\""), "name");
   ExpectLoadError("modality", Replace(good, "\"CT\"", "\"PET\""), "modality");
   ExpectLoadError("blend", Replace(good, "\"composite\"", "\"isosurface\""), "blendMode");
-  ExpectLoadError("interpolation", Replace(good, "\"blendMode\"",
-    "\"interpolation\": \"cubic\", \"blendMode\""), "interpolation");
-  ExpectLoadError("color-space", Replace(good, "\"blendMode\"",
-    "\"colorSpace\": \"diverging\", \"blendMode\""), "colorSpace");
+  ExpectLoadError("interpolation",
+    Replace(good, "\"blendMode\"", "\"interpolation\": \"cubic\", \"blendMode\""), "interpolation");
+  ExpectLoadError("color-space",
+    Replace(good, "\"blendMode\"", "\"colorSpace\": \"diverging\", \"blendMode\""), "colorSpace");
   ExpectLoadError("width-zero", Replace(good, "\"width\": 100", "\"width\": 0"), "window.width");
-  ExpectLoadError("width-negative", Replace(good, "\"width\": 100", "\"width\": -10"),
-    "window.width");
-  ExpectLoadError("width-string", Replace(good, "\"width\": 100", "\"width\": \"100\""),
-    "window.width");
+  ExpectLoadError(
+    "width-negative", Replace(good, "\"width\": 100", "\"width\": -10"), "window.width");
+  ExpectLoadError(
+    "width-string", Replace(good, "\"width\": 100", "\"width\": \"100\""), "window.width");
   ExpectLoadError("unit-zero", Replace(good, "2.5", "0"), "scalarOpacityUnitDistance");
-  ExpectLoadError("non-increasing", Replace(good, "[0.5, 1, 0, 0]", "[0, 1, 0, 0]"),
-    "color[1][0]");
+  ExpectLoadError("non-increasing", Replace(good, "[0.5, 1, 0, 0]", "[0, 1, 0, 0]"), "color[1][0]");
   ExpectLoadError("decreasing", Replace(good, "[0.5, 1]", "[-0.5, 1]"), "opacity[1][0]");
   ExpectLoadError("opacity-range", Replace(good, "[0.5, 1]", "[0.5, 1.5]"), "opacity[1][1]");
-  ExpectLoadError("color-range", Replace(good, "[0.5, 1, 0, 0]", "[0.5, 1, -0.1, 0]"),
-    "color[1][2]");
+  ExpectLoadError(
+    "color-range", Replace(good, "[0.5, 1, 0, 0]", "[0.5, 1, -0.1, 0]"), "color[1][2]");
   ExpectLoadError("point-size", Replace(good, "[0.5, 1, 0, 0]", "[0.5, 1, 0]"), "color[1]");
-  ExpectLoadError("empty-points", Replace(good, "[[0, 0], [0.5, 1], [1, 0.5]]", "[]"),
-    "opacity");
+  ExpectLoadError("empty-points", Replace(good, "[[0, 0], [0.5, 1], [1, 0.5]]", "[]"), "opacity");
   ExpectLoadError("bool-number", Replace(good, "[0.5, 1]", "[0.5, true]"), "opacity[1][1]");
-  ExpectLoadError("override-empty", Replace(good, "\"blendMode\"",
-    "\"belowWindow\": {}, \"blendMode\""), "belowWindow");
-  ExpectLoadError("override-range", Replace(good, "\"blendMode\"",
-    "\"aboveWindow\": {\"opacity\": 2}, \"blendMode\""), "aboveWindow.opacity");
-  ExpectLoadError("default-for", Replace(good, "\"blendMode\"",
-    "\"defaultFor\": [\"mip\", \"slice\"], \"blendMode\""), "defaultFor[1]");
+  ExpectLoadError("override-empty",
+    Replace(good, "\"blendMode\"", "\"belowWindow\": {}, \"blendMode\""), "belowWindow");
+  ExpectLoadError("override-range",
+    Replace(good, "\"blendMode\"", "\"aboveWindow\": {\"opacity\": 2}, \"blendMode\""),
+    "aboveWindow.opacity");
+  ExpectLoadError("default-for",
+    Replace(good, "\"blendMode\"", "\"defaultFor\": [\"mip\", \"slice\"], \"blendMode\""),
+    "defaultFor[1]");
   // One bad preset in a collection rejects the whole file; so do two presets of one name.
   ExpectLoadError("collection-bad-second",
     "{\"formatVersion\": 1, \"presets\": [" + Replace(Preset("A"), "\"formatVersion\": 1,", "") +

@@ -12,8 +12,8 @@
 namespace
 {
 // A copy of the property's functions with their nodes moved from [r0, r1] to [lo, hi].
-void Rebuild(vtkVolumeProperty* from, vtkVolumeProperty* to, double r0, double r1, double lo,
-  double hi)
+void Rebuild(
+  vtkVolumeProperty* from, vtkVolumeProperty* to, double r0, double r1, double lo, double hi)
 {
   auto move = [&](double x) { return lo + (x - r0) / (r1 - r0) * (hi - lo); };
   vtkNew<vtkColorTransferFunction> color;

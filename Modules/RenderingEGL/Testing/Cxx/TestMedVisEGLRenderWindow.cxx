@@ -87,8 +87,8 @@ bool NoGLError(const char* where)
 }
 
 // Renders `scene` in `window` at `size` and returns the RGB capture.
-vtkSmartPointer<vtkImageData> RenderScene(vtkRenderWindow* window, Scene& scene, int size,
-  int multiSamples = 0)
+vtkSmartPointer<vtkImageData> RenderScene(
+  vtkRenderWindow* window, Scene& scene, int size, int multiSamples = 0)
 {
   window->SetMultiSamples(multiSamples);
   window->SetSize(size, size);
@@ -137,8 +137,7 @@ void CheckSelection()
   // The factory is registered and first in line (it declines when a display exists).
   CHECK(vtkMedVisHeadlessFactory::IsInstalled());
   vtkObjectFactoryCollection* factories = vtkObjectFactory::GetRegisteredFactories();
-  MEDVIS_CHECK_MSG(
-    vtkMedVisHeadlessFactory::SafeDownCast(factories->GetItemAsObject(0)) != nullptr,
+  MEDVIS_CHECK_MSG(vtkMedVisHeadlessFactory::SafeDownCast(factories->GetItemAsObject(0)) != nullptr,
     "the headless factory is not the first registered factory");
 
   const char* saved = std::getenv("DISPLAY");
@@ -158,15 +157,15 @@ void CheckSelection()
   setenv("DISPLAY", "", 1);
   {
     vtkNew<vtkRenderWindow> window;
-    MEDVIS_CHECK_MSG(window->IsA("vtkMedVisEGLRenderWindow"),
-      "DISPLAY empty gives " << window->GetClassName());
+    MEDVIS_CHECK_MSG(
+      window->IsA("vtkMedVisEGLRenderWindow"), "DISPLAY empty gives " << window->GetClassName());
   }
   // A display name (never connected to here: the window is not rendered) gives VTK's own window.
   setenv("DISPLAY", ":4242", 1);
   {
     vtkNew<vtkRenderWindow> window;
-    MEDVIS_CHECK_MSG(window->IsA("vtkXOpenGLRenderWindow"),
-      "DISPLAY set gives " << window->GetClassName());
+    MEDVIS_CHECK_MSG(
+      window->IsA("vtkXOpenGLRenderWindow"), "DISPLAY set gives " << window->GetClassName());
     std::printf("DISPLAY=:4242: %s\n", window->GetClassName());
   }
   // Unregistered, the factory no longer answers; registered again, it answers first again.
@@ -373,8 +372,8 @@ int TestWindow()
     std::printf("multisampled vs single-sampled mesh scene: %.2f%% of the pixels differ > 0.1\n",
       100.0 * different);
     MEDVIS_CHECK_MSG(different < 0.03, 100.0 * different << "% of the pixels differ");
-    MEDVIS_CHECK_MSG(medvistest::MaxDifference(image0, image8) > 0.0,
-      "multisampling changed nothing (is it on?)");
+    MEDVIS_CHECK_MSG(
+      medvistest::MaxDifference(image0, image8) > 0.0, "multisampling changed nothing (is it on?)");
   }
   CHECK(vtkMedVisEGLRenderWindow::GetNumberOfLiveContexts() == baseContexts);
 
@@ -406,7 +405,7 @@ int TestErrors(const std::string& expected)
   std::printf("MEDVIS_EGL_DEVICE_INDEX=%s __EGL_VENDOR_LIBRARY_FILENAMES=%s\n",
     std::getenv("MEDVIS_EGL_DEVICE_INDEX") ? std::getenv("MEDVIS_EGL_DEVICE_INDEX") : "(unset)",
     std::getenv("__EGL_VENDOR_LIBRARY_FILENAMES") ? std::getenv("__EGL_VENDOR_LIBRARY_FILENAMES")
-                                                   : "(unset)");
+                                                  : "(unset)");
   vtkSmartPointer<vtkImageData> head = MakeHead(32);
   for (int attempt = 0; attempt < 2; ++attempt)
   {
@@ -422,8 +421,8 @@ int TestErrors(const std::string& expected)
     MEDVIS_CHECK_MSG(errors->Errors == 1, errors->Errors << " errors");
     // (Printed from the message on: the "ERROR: In" header would trip ctest's error regex.)
     const size_t start = errors->LastError.find("Cannot render");
-    std::printf("error: %s\n",
-      errors->LastError.substr(start == std::string::npos ? 0 : start).c_str());
+    std::printf(
+      "error: %s\n", errors->LastError.substr(start == std::string::npos ? 0 : start).c_str());
     MEDVIS_CHECK_MSG(errors->LastError.find(expected) != std::string::npos,
       "the error does not say '" << expected << "'");
     auto* egl = vtkMedVisEGLRenderWindow::SafeDownCast(window);

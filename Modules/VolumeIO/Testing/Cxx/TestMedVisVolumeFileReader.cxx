@@ -4,13 +4,13 @@
 // in VTK 9.1's own readers: docs/TESTING.md, "Fuzzing").
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisVolumeFileReader.h"
 #include "vtkMetaImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkFieldData.h"
 #include "vtkShortArray.h"
 #include "vtkStringArray.h"
 #include "vtkXMLImageDataWriter.h"
@@ -37,7 +37,7 @@ int checks = 0;
       ++failures;                                                                                  \
       std::ostringstream m;                                                                        \
       m << what;                                                                                   \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond " -- " << m.str()      \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond " -- " << m.str()       \
                 << "\n";                                                                           \
     }                                                                                              \
   } while (false)
@@ -301,7 +301,8 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
     { "NRRD0004\ntype: short\nspacings: 1 1 1\nsizes: 20 18 16\n\n", "with 0 dimensions" },
     { NrrdHeader("encoding: raw\n\n", "20 18 99999") + samples, "(truncated?)" },
     { NrrdHeader("encoding: raw\n\n", "20 18 16 9 9") + samples, "sizes \"20 18 16 9 9\"" },
-    { "NRRD0004\ntype: short\ndimension: 2\nsizes: 2 100000\n\n" + samples, "not a 2D or 3D image" },
+    { "NRRD0004\ntype: short\ndimension: 2\nsizes: 2 100000\n\n" + samples,
+      "not a 2D or 3D image" },
     { NrrdHeader("encoding: raw\nbyte skip: -1\n\n") + samples, "byte skip is not supported" },
     { NrrdHeader("encoding: gzip\n\n") + "xx", "more than the codec can expand" },
     { NrrdHeader("encoding: raw\ndata file: no-such.raw\n"), "does not exist" },
@@ -327,17 +328,24 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
     { Replace(mha, "DimSize = 20 18 16", "DimSize = 20 18"), "needs 3 numbers" },
     { Replace(mha, "DimSize = 20 18 16", "DimSize = 20 -18 16"), "whole numbers from 1" },
     { Replace(mha, "NDims = 3", "NDims = 300"), "NDims \"300\"" },
-    { Replace(mha, "ElementType = MET_SHORT", "ElementType = MET_STRING"), "unsupported ElementType" },
+    { Replace(mha, "ElementType = MET_SHORT", "ElementType = MET_STRING"),
+      "unsupported ElementType" },
     { Replace(mha, "ElementDataFile = LOCAL", "ElementDataFile = missing.raw"), "does not exist" },
-    { Replace(mha, "ElementDataFile = LOCAL", "ElementDataFile = x%03d.raw 1 3 1"), "no lists or patterns" },
-    { Replace(mha, "ElementDataFile = LOCAL", "ElementDataFile = LIST 2D"), "no lists or patterns" },
-    { Replace(mha, "ObjectType = Image", std::string(300, 'K') + " = Image"), "is not a field name" },
+    { Replace(mha, "ElementDataFile = LOCAL", "ElementDataFile = x%03d.raw 1 3 1"),
+      "no lists or patterns" },
+    { Replace(mha, "ElementDataFile = LOCAL", "ElementDataFile = LIST 2D"),
+      "no lists or patterns" },
+    { Replace(mha, "ObjectType = Image", std::string(300, 'K') + " = Image"),
+      "is not a field name" },
     { Replace(mha, "ObjectType = Image", "Comment = " + std::string(300, 'c')), "longer than 200" },
-    { Replace(mha, "ObjectType = Image", "False\nCompressedData = True\n\x18\xe5"), "not \"Key = Value\"" },
+    { Replace(mha, "ObjectType = Image", "False\nCompressedData = True\n\x18\xe5"),
+      "not \"Key = Value\"" },
     { Replace(mha, "BinaryData = True", "BinaryData = Maybe"), "(True or False)" },
-    { "ObjectType = Image\nNDims = 3\nElementType = MET_SHORT\nElementDataFile = LOCAL\n", "no NDims or DimSize" },
+    { "ObjectType = Image\nNDims = 3\nElementType = MET_SHORT\nElementDataFile = LOCAL\n",
+      "no NDims or DimSize" },
     { Replace(mhaz, "CompressedDataSize = ", "CompressedDataSize = 9"), "CompressedDataSize 9" },
-    { Replace(mhaz, "DimSize = 20 18 16", "DimSize = 2000 1800 16"), "more than the codec can expand" },
+    { Replace(mhaz, "DimSize = 20 18 16", "DimSize = 2000 1800 16"),
+      "more than the codec can expand" },
     { Replace(mha, "NDims = 3", "NDims = 3\nNDims = 3"), "given twice" },
   };
   for (size_t i = 0; i < meta.size(); ++i)
@@ -359,20 +367,30 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
   // whole extent and allocates what a compression header claims).
   const std::string vtiRaw = Slurp(at("appended-raw.vti"));
   const std::string vtiZ = Slurp(at("appended-zlib.vti"));
-  auto appendedStart = [](const std::string& file) { return file.find('_', file.find("<AppendedData")) + 1; };
+  auto appendedStart = [](const std::string& file)
+  { return file.find('_', file.find("<AppendedData")) + 1; };
   const std::vector<std::pair<std::string, std::string>> vti = {
-    { Replace(vtiRaw, "Extent=\"0 19 0 17 0 15\"", "Extent=\"1 19 0 17 0 15\""), "no Piece whose Extent" },
+    { Replace(vtiRaw, "Extent=\"0 19 0 17 0 15\"", "Extent=\"1 19 0 17 0 15\""),
+      "no Piece whose Extent" },
     { Replace(vtiRaw, "WholeExtent=\"0 19", "WholeExtent=\"0 1900"), "no Piece whose Extent" },
     { Replace(vtiRaw, "type=\"Int16\"", "type=\"String\""), "numeric arrays only" },
     { Replace(vtiRaw, "offset=\"0\"", "offset=\"99999999\""), "past the end of the file" },
-    { Replace(vtiRaw, "header_type=\"UInt32\"", "header_type=\"UInt16\""), "header_type \"UInt16\"" },
-    { Replace(vtiRaw, "<Piece", "<Piece Extent=\"0 19 0 17 0 15\"></Piece><Piece"), "more than one Piece" },
-    { Replace(vtiRaw, "format=\"appended\"", "format=\"appended\" NumberOfComponents=\"100000\""), "NumberOfComponents" },
-    { Replace(vtiZ, "compressor=\"vtkZLibDataCompressor\"", "compressor=\"vtkNoSuchCompressor\""), "unknown compressor" },
+    { Replace(vtiRaw, "header_type=\"UInt32\"", "header_type=\"UInt16\""),
+      "header_type \"UInt16\"" },
+    { Replace(vtiRaw, "<Piece", "<Piece Extent=\"0 19 0 17 0 15\"></Piece><Piece"),
+      "more than one Piece" },
+    { Replace(vtiRaw, "format=\"appended\"", "format=\"appended\" NumberOfComponents=\"100000\""),
+      "NumberOfComponents" },
+    { Replace(vtiZ, "compressor=\"vtkZLibDataCompressor\"", "compressor=\"vtkNoSuchCompressor\""),
+      "unknown compressor" },
     // Field data arrays are allocated with their own NumberOfTuples (7.2 GB here in VTK 9.1).
-    { Replace(vtiRaw, "<Piece", "<FieldData><DataArray type=\"Float64\" Name=\"f\" NumberOfTuples=\"900000000\" format=\"ascii\">1 2</DataArray></FieldData><Piece"),
+    { Replace(vtiRaw, "<Piece",
+        "<FieldData><DataArray type=\"Float64\" Name=\"f\" NumberOfTuples=\"900000000\" "
+        "format=\"ascii\">1 2</DataArray></FieldData><Piece"),
       "FieldData array 0 \"f\": the header promises 900000000 values" },
-    { Replace(vtiRaw, "<Piece", "<FieldData><DataArray type=\"Float64\" Name=\"f\" format=\"ascii\">1 2</DataArray></FieldData><Piece"),
+    { Replace(vtiRaw, "<Piece",
+        "<FieldData><DataArray type=\"Float64\" Name=\"f\" format=\"ascii\">1 "
+        "2</DataArray></FieldData><Piece"),
       "FieldData array 0 \"f\": NumberOfTuples \"\"" },
   };
   for (size_t i = 0; i < vti.size(); ++i)

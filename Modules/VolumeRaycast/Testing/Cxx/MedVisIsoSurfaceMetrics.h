@@ -18,12 +18,12 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
-#include "vtkNew.h"
-#include "vtkRenderWindow.h"
-#include "vtkSmartPointer.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,8 +45,8 @@ struct SphereHitErrors
   {
     std::printf("%s: %d hits, radial error max %.5f rms %.5f mean %+.5f voxel, along-ray max "
                 "%.5f rms %.5f voxel (%d scored), %d missing, %d extra\n",
-      what, this->Hits, this->MaxRadial, this->RMSRadial, this->MeanSignedRadial,
-      this->MaxAlongRay, this->RMSAlongRay, this->ScoredAlongRay, this->Missing, this->Extra);
+      what, this->Hits, this->MaxRadial, this->RMSRadial, this->MeanSignedRadial, this->MaxAlongRay,
+      this->RMSAlongRay, this->ScoredAlongRay, this->Missing, this->Extra);
   }
 };
 
@@ -61,8 +61,8 @@ inline SphereHitErrors MeasureSphereHits(vtkImageData* depth, vtkCamera* camera,
   depth->GetDimensions(dims);
   vtkDataArray* z = depth->GetPointData()->GetScalars();
   const int width = dims[0], height = dims[1];
-  vtkMatrix4x4* worldToNdc = camera->GetCompositeProjectionTransformMatrix(
-    static_cast<double>(width) / height, -1.0, 1.0);
+  vtkMatrix4x4* worldToNdc =
+    camera->GetCompositeProjectionTransformMatrix(static_cast<double>(width) / height, -1.0, 1.0);
   double inverse[16];
   vtkMatrix4x4::Invert(&worldToNdc->Element[0][0], inverse);
   auto unproject = [&](double nx, double ny, double nz, double p[3])

@@ -129,9 +129,9 @@ void CheckSamples(const char* label, vtkMedVisAnalyticPhantomSource* source, vtk
     const double value = source->EvaluateAt(p);
     if (v != stored && bad++ < 3)
     {
-      PHANTOM_CHECK(v == stored, label << ": sample " << id << " at " << p[0] << " " << p[1]
-                                       << " " << p[2] << " is " << v
-                                       << ", EvaluateStoredAt gives " << stored);
+      PHANTOM_CHECK(v == stored,
+        label << ": sample " << id << " at " << p[0] << " " << p[1] << " " << p[2] << " is " << v
+              << ", EvaluateStoredAt gives " << stored);
     }
     // The value stored against the exact value: float rounding, or half a quantisation step.
     double allowed = 0.0;
@@ -155,8 +155,9 @@ void CheckSamples(const char* label, vtkMedVisAnalyticPhantomSource* source, vtk
     }
     if (!(std::abs(v - scaled) <= allowed) && badExact++ < 3)
     {
-      PHANTOM_CHECK(false, label << ": sample " << id << " is " << v << ", exact value "
-                                 << scaled << " (allowed " << allowed << ")");
+      PHANTOM_CHECK(false,
+        label << ": sample " << id << " is " << v << ", exact value " << scaled << " (allowed "
+              << allowed << ")");
     }
     if (exact)
     {
@@ -164,14 +165,14 @@ void CheckSamples(const char* label, vtkMedVisAnalyticPhantomSource* source, vtk
       worstFormula = std::max(worstFormula, e);
       if (!(e <= tol) && badFormula++ < 3)
       {
-        PHANTOM_CHECK(false, label << ": EvaluateAt " << value << " vs the formula "
-                                   << exact(p) << " at " << p[0] << " " << p[1] << " " << p[2]);
+        PHANTOM_CHECK(false,
+          label << ": EvaluateAt " << value << " vs the formula " << exact(p) << " at " << p[0]
+                << " " << p[1] << " " << p[2]);
       }
     }
   }
   std::cout << label << ": " << image->GetNumberOfPoints()
-            << " samples, largest difference from the written-out formula " << worstFormula
-            << "\n";
+            << " samples, largest difference from the written-out formula " << worstFormula << "\n";
   PHANTOM_CHECK(bad == 0, label << ": " << bad << " samples differ from EvaluateStoredAt");
   PHANTOM_CHECK(badExact == 0, label << ": " << badExact << " samples off the exact value");
   PHANTOM_CHECK(badFormula == 0, label << ": " << badFormula << " values off the formula");
@@ -196,13 +197,13 @@ void TestDefaults()
   PHANTOM_CHECK(source->GetOutputScalarType() == VTK_FLOAT, "default type not float");
   PHANTOM_CHECK(source->GetScalarScale() == 255.0, "default ScalarScale");
   PHANTOM_CHECK(source->GetValue() == 1.0, "default Value");
-  PHANTOM_CHECK(source->GetRampOffset() == 0.5 && source->GetRampSlope() == 0.5 &&
-      source->GetRampAxis() == 0,
+  PHANTOM_CHECK(
+    source->GetRampOffset() == 0.5 && source->GetRampSlope() == 0.5 && source->GetRampAxis() == 0,
     "default ramp");
-  PHANTOM_CHECK(source->GetSphereRadius() == 0.5 && source->GetSphereShellWidth() == 0.25,
-    "default sphere");
-  PHANTOM_CHECK(source->GetMarschnerLobbFrequency() == 6.0 &&
-      source->GetMarschnerLobbAlpha() == 0.25,
+  PHANTOM_CHECK(
+    source->GetSphereRadius() == 0.5 && source->GetSphereShellWidth() == 0.25, "default sphere");
+  PHANTOM_CHECK(
+    source->GetMarschnerLobbFrequency() == 6.0 && source->GetMarschnerLobbAlpha() == 0.25,
     "default Marschner-Lobb parameters");
   source->SetPhantom(17);
   PHANTOM_CHECK(source->GetPhantom() == vtkMedVisAnalyticPhantomSource::MARSCHNER_LOBB,
@@ -215,7 +216,8 @@ void TestDefaults()
   source->Print(printed);
   PHANTOM_CHECK(printed.str().find("MarschnerLobbFrequency: 6") != std::string::npos &&
       printed.str().find("OutputScalarType: float") != std::string::npos,
-    "PrintSelf:\n" << printed.str());
+    "PrintSelf:\n"
+      << printed.str());
 }
 
 //------------------------------------------------------------------------------
@@ -232,13 +234,14 @@ void TestMarschnerLobb()
     "Marschner-Lobb: " << image->GetNumberOfPoints() << " points");
   for (int a = 0; a < 3; ++a)
   {
-    PHANTOM_CHECK(bounds[2 * a] == -1.0 && Near(bounds[2 * a + 1], 1.0, 1e-15) &&
-        Near(spacing[a], 0.05, 1e-17),
+    PHANTOM_CHECK(
+      bounds[2 * a] == -1.0 && Near(bounds[2 * a + 1], 1.0, 1e-15) && Near(spacing[a], 0.05, 1e-17),
       "Marschner-Lobb: axis " << a << " spans " << bounds[2 * a] << ".." << bounds[2 * a + 1]
                               << " at spacing " << spacing[a]);
   }
   // The grid point i of 41 is at -1 + i / 20: compare with the paper's formula there.
-  CheckSamples("Marschner-Lobb float", source, image,
+  CheckSamples(
+    "Marschner-Lobb float", source, image,
     [](const double* p) { return MarschnerLobb(p[0], p[1], p[2]); }, 1e-14);
   double range[2];
   image->GetPointData()->GetScalars()->GetRange(range);
@@ -280,7 +283,8 @@ void TestMarschnerLobb()
   source->SetOutputScalarTypeToDouble();
   PHANTOM_CHECK(Run(source) == 0, "moved run reported errors");
   CheckGeometry("Marschner-Lobb moved", source, source->GetOutput());
-  CheckSamples("Marschner-Lobb moved double", source, source->GetOutput(),
+  CheckSamples(
+    "Marschner-Lobb moved double", source, source->GetOutput(),
     [](const double* p)
     { return MarschnerLobb((p[0] - 100.0) / 20.5, (p[1] + 50.0) / 10.0, (p[2] - 7.0) / 5.0); },
     1e-12);
@@ -288,9 +292,9 @@ void TestMarschnerLobb()
   source->SetMarschnerLobbFrequency(3.0);
   source->SetMarschnerLobbAlpha(1.0);
   const double p[3] = { 100.0 + 0.3 * 20.5, -50.0, 7.0 - 0.4 * 5.0 };
-  PHANTOM_CHECK(Near(source->EvaluateAt(p),
-                  vtkMedVisAnalyticPhantomSource::EvaluateMarschnerLobb(0.3, 0.0, -0.4, 3.0, 1.0),
-                  1e-12),
+  PHANTOM_CHECK(
+    Near(source->EvaluateAt(p),
+      vtkMedVisAnalyticPhantomSource::EvaluateMarschnerLobb(0.3, 0.0, -0.4, 3.0, 1.0), 1e-12),
     "Marschner-Lobb f_M 3, alpha 1: " << source->EvaluateAt(p));
 }
 
@@ -304,7 +308,8 @@ void TestConstantBox()
   source->SetCenter(-4.0, 2.0, 1e5);
   PHANTOM_CHECK(Run(source) == 0, "box run reported errors");
   CheckGeometry("box", source, source->GetOutput());
-  CheckSamples("box 1.0", source, source->GetOutput(), [](const double*) { return 1.0; }, 0.0);
+  CheckSamples(
+    "box 1.0", source, source->GetOutput(), [](const double*) { return 1.0; }, 0.0);
   double range[2];
   source->GetOutput()->GetPointData()->GetScalars()->GetRange(range);
   PHANTOM_CHECK(range[0] == 1.0 && range[1] == 1.0, "box range " << range[0] << " " << range[1]);
@@ -338,8 +343,9 @@ void TestLinearRamp()
     vtkImageData* image = source->GetOutput();
     const std::string label = "ramp axis " + std::to_string(axis);
     CheckGeometry(label.c_str(), source, image);
-    CheckSamples(label.c_str(), source, image,
-      [axis](const double* p) { return -3.0 + 0.25 * p[axis]; }, 1e-15);
+    CheckSamples(
+      label.c_str(), source, image, [axis](const double* p) { return -3.0 + 0.25 * p[axis]; },
+      1e-15);
     // Exactly linear: constant across the other axes, a constant step along the axis.
     double spacing[3];
     image->GetSpacing(spacing);
@@ -369,15 +375,15 @@ void TestLinearRamp()
           {
             int prev[3] = { i, j, k };
             --prev[axis];
-            worstStep = std::max(
-              worstStep, std::abs(v - Sample(image, image->ComputePointId(prev)) - step));
+            worstStep =
+              std::max(worstStep, std::abs(v - Sample(image, image->ComputePointId(prev)) - step));
           }
         }
       }
     }
     PHANTOM_CHECK(constantAcross, label << ": values vary across the other axes");
-    PHANTOM_CHECK(worstStep <= 1e-14,
-      label << ": steps differ from " << step << " by up to " << worstStep);
+    PHANTOM_CHECK(
+      worstStep <= 1e-14, label << ": steps differ from " << step << " by up to " << worstStep);
     // The end values: a + b * (Center -+ Size / 2).
     double range[2];
     image->GetPointData()->GetScalars()->GetRange(range);
@@ -390,12 +396,13 @@ void TestLinearRamp()
   vtkNew<vtkMedVisAnalyticPhantomSource> source;
   source->SetPhantomToLinearRamp();
   Run(source);
-  CheckSamples("default ramp float", source, source->GetOutput(),
+  CheckSamples(
+    "default ramp float", source, source->GetOutput(),
     [](const double* p) { return 0.5 + 0.5 * p[0]; }, 1e-15);
   double range[2];
   source->GetOutput()->GetPointData()->GetScalars()->GetRange(range);
-  PHANTOM_CHECK(range[0] == 0.0 && range[1] == 1.0,
-    "default ramp range " << range[0] << ".." << range[1]);
+  PHANTOM_CHECK(
+    range[0] == 0.0 && range[1] == 1.0, "default ramp range " << range[0] << ".." << range[1]);
 }
 
 //------------------------------------------------------------------------------
@@ -487,8 +494,8 @@ void TestQuantised()
     clampedHigh += expect == 32767.0 ? 1 : 0;
     if (Sample(image, id) != expect && bad++ < 3)
     {
-      PHANTOM_CHECK(false, "ramp short: sample " << id << " is " << Sample(image, id)
-                                                 << ", expected " << expect);
+      PHANTOM_CHECK(false,
+        "ramp short: sample " << id << " is " << Sample(image, id) << ", expected " << expect);
     }
   }
   PHANTOM_CHECK(bad == 0, "ramp short: " << bad << " samples off round(value * 1000)");
@@ -569,8 +576,8 @@ void TestBadParameters()
   PHANTOM_CHECK(Run(slice) == 0 && slice->GetOutput()->GetNumberOfPoints() == 64,
     "1x8x8: " << slice->GetOutput()->GetNumberOfPoints() << " points");
   CheckGeometry("1x8x8", slice, slice->GetOutput());
-  CheckSamples("1x8x8 ramp", slice, slice->GetOutput(),
-    [](const double*) { return 0.5 + 0.5 * 0.25; }, 1e-15);
+  CheckSamples(
+    "1x8x8 ramp", slice, slice->GetOutput(), [](const double*) { return 0.5 + 0.5 * 0.25; }, 1e-15);
   slice->SetDimensions(1, 1, 1);
   slice->SetPhantomToSphere();
   PHANTOM_CHECK(Run(slice) == 0 && slice->GetOutput()->GetNumberOfPoints() == 1 &&

@@ -138,8 +138,8 @@ void CheckLevel(const std::string& label, const Volume& v, const medvis::BrickGr
   double offset, std::mt19937& rng, Stats& stats)
 {
   ++stats.Levels;
-  MEDVIS_CHECK_MSG(g.BrickSize == edge, label << ": brick size " << g.BrickSize << ", expected "
-                                              << edge);
+  MEDVIS_CHECK_MSG(
+    g.BrickSize == edge, label << ": brick size " << g.BrickSize << ", expected " << edge);
   int expectDims[3];
   for (int a = 0; a < 3; ++a)
   {
@@ -228,10 +228,9 @@ void CheckLevel(const std::string& label, const Volume& v, const medvis::BrickGr
             const double slack = g.CodeType == VTK_FLOAT ? 1e-6 * (1.0 + std::abs(x)) : 1e-9;
             const bool inside = gotLo - slack <= c && c <= gotHi + slack;
             Expect(inside, reported,
-              label << ": " << (nearest ? "nearest" : "trilinear") << " sample at (" << p[0]
-                    << "," << p[1] << "," << p[2] << ") = code " << c << " outside brick ("
-                    << bx << "," << by << "," << bz << ") range (" << gotLo << ", " << gotHi
-                    << ")");
+              label << ": " << (nearest ? "nearest" : "trilinear") << " sample at (" << p[0] << ","
+                    << p[1] << "," << p[2] << ") = code " << c << " outside brick (" << bx << ","
+                    << by << "," << bz << ") range (" << gotLo << ", " << gotHi << ")");
           }
         }
       }

@@ -33,8 +33,8 @@ namespace
 {
 int& Failures = medvistest::Failures();
 
-void AddPlane(vtkPlaneCollection* planes, double nx, double ny, double nz, double ox, double oy,
-  double oz)
+void AddPlane(
+  vtkPlaneCollection* planes, double nx, double ny, double nz, double ox, double oy, double oz)
 {
   vtkNew<vtkPlane> plane;
   plane->SetNormal(nx, ny, nz);
@@ -151,10 +151,10 @@ int TestMedVisClipPlaneSet(int, char*[])
 
   // ---- Culling for the box [0, 1] x [0, 2] x [0, 3] ----
   const glm::dvec3 lo(0.0), hi(1.0, 2.0, 3.0);
-  const glm::dvec4 holdsBox(1, 0, 0, 1);       // x >= -1: the whole box
-  const glm::dvec4 cutsBox(1, 0, 0, -0.5);     // x >= 0.5
+  const glm::dvec4 holdsBox(1, 0, 0, 1);        // x >= -1: the whole box
+  const glm::dvec4 cutsBox(1, 0, 0, -0.5);      // x >= 0.5
   const glm::dvec4 cutsBox2(0, 0.6, 0.8, -1.0); // oblique
-  const glm::dvec4 missesBox(1, 0, 0, -2);     // x >= 2: none of the box
+  const glm::dvec4 missesBox(1, 0, 0, -2);      // x >= 2: none of the box
   {
     medvis::ClipPlaneSet set;
     set.Planes = { holdsBox, cutsBox, cutsBox2 };
@@ -210,7 +210,8 @@ int TestMedVisClipPlaneSet(int, char*[])
       {
         glm::dvec3 n(unit(rng), unit(rng), unit(rng));
         n = glm::length(n) > 1e-3 ? glm::normalize(n) : glm::dvec3(1, 0, 0);
-        const glm::dvec3 point = glm::dvec3(0.5, 1.0, 1.5) + 2.5 * glm::dvec3(unit(rng), unit(rng), unit(rng));
+        const glm::dvec3 point =
+          glm::dvec3(0.5, 1.0, 1.5) + 2.5 * glm::dvec3(unit(rng), unit(rng), unit(rng));
         planes.emplace_back(n, -glm::dot(n, point));
       }
       CheckCullingKeepsRays("random " + std::to_string(trial), planes, lo, hi, rng);

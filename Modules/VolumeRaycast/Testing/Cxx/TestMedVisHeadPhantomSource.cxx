@@ -59,8 +59,8 @@ void CheckGeometry(const char* label, vtkMedVisHeadPhantomSource* source, vtkIma
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   PHANTOM_CHECK(scalars && scalars->GetDataType() == VTK_SHORT,
     label << ": point scalars missing or not a short array");
-  PHANTOM_CHECK(scalars && scalars->GetNumberOfTuples() ==
-      static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2],
+  PHANTOM_CHECK(
+    scalars && scalars->GetNumberOfTuples() == static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2],
     label << ": " << (scalars ? scalars->GetNumberOfTuples() : -1) << " scalar tuples");
 
   int outDims[3], extent[6];
@@ -127,12 +127,12 @@ void TestDefaults()
   source->GetCenter(center);
   PHANTOM_CHECK(dims[0] == 128 && dims[1] == 128 && dims[2] == 128,
     "default Dimensions " << dims[0] << "x" << dims[1] << "x" << dims[2]);
-  PHANTOM_CHECK(source->GetPhysicalSize() == 200.0,
-    "default PhysicalSize " << source->GetPhysicalSize());
+  PHANTOM_CHECK(
+    source->GetPhysicalSize() == 200.0, "default PhysicalSize " << source->GetPhysicalSize());
   PHANTOM_CHECK(center[0] == 0.0 && center[1] == 0.0 && center[2] == 0.0,
     "default Center " << center[0] << " " << center[1] << " " << center[2]);
-  PHANTOM_CHECK(source->GetSupersampling() == 2,
-    "default Supersampling " << source->GetSupersampling());
+  PHANTOM_CHECK(
+    source->GetSupersampling() == 2, "default Supersampling " << source->GetSupersampling());
   // Clamps as documented.
   source->SetSupersampling(0);
   PHANTOM_CHECK(source->GetSupersampling() == 1, "Supersampling 0 not clamped to 1");
@@ -174,29 +174,28 @@ void TestKnownValues()
   };
   // Normalised coordinate of index n is n/64 - 1. Each point lies well inside its region:
   const Expect expectations[] = {
-    { "centre (brain)", 64, 64, 64, 40 },              // (0, 0, 0)
-    { "skull, anterior", 64, 121, 64, 1000 },          // y = 0.890625 in (0.8556, 0.92)
-    { "skull, lateral", 107, 64, 64, 1000 },           // x = 0.671875 in (0.6623, 0.69)
-    { "skull, top", 64, 64, 115, 1000 },               // z = 0.796875 in (0.7798, 0.81)
-    { "scalp, lateral", 110, 64, 64, 40 },             // x = 0.71875 in (0.69, 0.72)
-    { "air beside the head", 112, 64, 64, -1000 },     // x = 0.75 > 0.72
-    { "right ventricle", 78, 64, 64, 5 },              // x = 0.21875, centre 0.22
-    { "left ventricle", 50, 64, 64, 5 },               // x = -0.21875, centre -0.22
-    { "lesion", 64, 86, 54, 70 },                      // (0, 0.34375, -0.15625)
-    { "small lesion", 64, 70, 80, 60 },                // (0, 0.09375, 0.25)
-    { "calcification", 59, 25, 64, 640 },              // (-0.078125, -0.609375, 0)
-    { "brain between ventricles", 64, 64, 70, 40 },    // (0, 0, 0.09375)
+    { "centre (brain)", 64, 64, 64, 40 },           // (0, 0, 0)
+    { "skull, anterior", 64, 121, 64, 1000 },       // y = 0.890625 in (0.8556, 0.92)
+    { "skull, lateral", 107, 64, 64, 1000 },        // x = 0.671875 in (0.6623, 0.69)
+    { "skull, top", 64, 64, 115, 1000 },            // z = 0.796875 in (0.7798, 0.81)
+    { "scalp, lateral", 110, 64, 64, 40 },          // x = 0.71875 in (0.69, 0.72)
+    { "air beside the head", 112, 64, 64, -1000 },  // x = 0.75 > 0.72
+    { "right ventricle", 78, 64, 64, 5 },           // x = 0.21875, centre 0.22
+    { "left ventricle", 50, 64, 64, 5 },            // x = -0.21875, centre -0.22
+    { "lesion", 64, 86, 54, 70 },                   // (0, 0.34375, -0.15625)
+    { "small lesion", 64, 70, 80, 60 },             // (0, 0.09375, 0.25)
+    { "calcification", 59, 25, 64, 640 },           // (-0.078125, -0.609375, 0)
+    { "brain between ventricles", 64, 64, 70, 40 }, // (0, 0, 0.09375)
   };
   for (const Expect& e : expectations)
   {
     const int got = Value(image, e.I, e.J, e.K);
     PHANTOM_CHECK(got == e.HU,
       e.What << " at sample (" << e.I << "," << e.J << "," << e.K << ") = normalised ("
-             << Normalized(e.I, 129) << ", " << Normalized(e.J, 129) << ", "
-             << Normalized(e.K, 129) << ") is " << got << " HU, expected " << e.HU);
-    const double evaluated =
-      vtkMedVisHeadPhantomSource::EvaluateNormalized(Normalized(e.I, 129), Normalized(e.J, 129),
-        Normalized(e.K, 129));
+             << Normalized(e.I, 129) << ", " << Normalized(e.J, 129) << ", " << Normalized(e.K, 129)
+             << ") is " << got << " HU, expected " << e.HU);
+    const double evaluated = vtkMedVisHeadPhantomSource::EvaluateNormalized(
+      Normalized(e.I, 129), Normalized(e.J, 129), Normalized(e.K, 129));
     PHANTOM_CHECK(evaluated == e.HU,
       e.What << ": EvaluateNormalized gives " << evaluated << ", expected " << e.HU);
   }
@@ -246,9 +245,8 @@ void TestAgreesWithEvaluate()
         if (got != expected && bad++ < 5)
         {
           PHANTOM_CHECK(got == expected,
-            "sample (" << i << "," << j << "," << k << ") is " << got
-                       << " HU, EvaluateNormalized(" << x << ", " << y << ", " << z << ") gives "
-                       << expected);
+            "sample (" << i << "," << j << "," << k << ") is " << got << " HU, EvaluateNormalized("
+                       << x << ", " << y << ", " << z << ") gives " << expected);
         }
         // The sample's world position maps to the same normalised point:
         // (world - Center) / (PhysicalSize / 2).
@@ -260,8 +258,8 @@ void TestAgreesWithEvaluate()
           badWorld++ < 5)
         {
           PHANTOM_CHECK(false,
-            "sample (" << i << "," << j << "," << k << ") at world " << w[0] << " " << w[1]
-                       << " " << w[2] << " is normalised " << n[0] << " " << n[1] << " " << n[2]
+            "sample (" << i << "," << j << "," << k << ") at world " << w[0] << " " << w[1] << " "
+                       << w[2] << " is normalised " << n[0] << " " << n[1] << " " << n[2]
                        << ", expected " << x << " " << y << " " << z);
         }
       }
@@ -310,8 +308,8 @@ void TestPartialVolume()
     }
   }
   std::cout << "Supersampling 2: " << intermediate << " partial-volume voxels on the line y=z=0\n";
-  PHANTOM_CHECK(intermediate >= 2, "Supersampling 2: only " << intermediate
-                                                            << " partial-volume voxels on a line");
+  PHANTOM_CHECK(intermediate >= 2,
+    "Supersampling 2: only " << intermediate << " partial-volume voxels on a line");
 }
 
 //------------------------------------------------------------------------------
@@ -385,7 +383,6 @@ int TestMedVisHeadPhantomSource(int, char*[])
   TestPartialVolume();
   TestBadDimensions();
   TestSpeed();
-  std::cout << "TestMedVisHeadPhantomSource: " << Checks << " checks, " << Failures
-            << " failed\n";
+  std::cout << "TestMedVisHeadPhantomSource: " << Checks << " checks, " << Failures << " failed\n";
   return Failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

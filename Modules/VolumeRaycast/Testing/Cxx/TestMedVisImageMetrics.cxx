@@ -96,8 +96,8 @@ struct Results
 void CheckSame(const char* label, const Results& a, const Results& b, double tol)
 {
   METRICS_CHECK(Near(a.RMSE, b.RMSE, tol) && Near(a.Max, b.Max, tol) &&
-      Near(a.PSNR, b.PSNR, tol * 1e6) && a.F1 == b.F1 && a.F4 == b.F4 &&
-      a.Garbage == b.Garbage && a.Footprint == b.Footprint && a.Position[0] == b.Position[0] &&
+      Near(a.PSNR, b.PSNR, tol * 1e6) && a.F1 == b.F1 && a.F4 == b.F4 && a.Garbage == b.Garbage &&
+      a.Footprint == b.Footprint && a.Position[0] == b.Position[0] &&
       a.Position[1] == b.Position[1],
     label << ": RMSE " << a.RMSE << " vs " << b.RMSE << ", max " << a.Max << " vs " << b.Max
           << ", PSNR " << a.PSNR << " vs " << b.PSNR << ", fractions " << a.F1 << "/" << a.F4
@@ -171,7 +171,8 @@ void TestIdentical()
   metrics->Print(printed);
   METRICS_CHECK(printed.str().find("NumberOfFootprintPixels: 0") != std::string::npos &&
       printed.str().find("PSNR: 999") != std::string::npos,
-    "PrintSelf output lacks the results:\n" << printed.str());
+    "PrintSelf output lacks the results:\n"
+      << printed.str());
 }
 
 //------------------------------------------------------------------------------
@@ -251,8 +252,8 @@ void TestPerturbation()
   Set(tie, 3, 2, 1, 80.0);
   metrics->Compare(tie, reference);
   metrics->GetMaximumErrorPosition(pos);
-  METRICS_CHECK(pos[0] == 3 && pos[1] == 2, "tie: max at " << pos[0] << "," << pos[1]
-                                                           << ", expected the first, (3, 2)");
+  METRICS_CHECK(pos[0] == 3 && pos[1] == 2,
+    "tie: max at " << pos[0] << "," << pos[1] << ", expected the first, (3, 2)");
 
   // Every uchar pair differing by exactly one level stays out of FractionAbove1, and by four
   // levels out of FractionAbove4, whatever the rounding of k/255 - m/255.
@@ -269,14 +270,13 @@ void TestPerturbation()
     }
   }
   metrics->Compare(levelsUp1, levels);
-  METRICS_CHECK(metrics->GetFractionAbove1() == 0.0 &&
-      Near(metrics->GetMaximumError(), 1.0 / 255.0, 1e-15),
+  METRICS_CHECK(
+    metrics->GetFractionAbove1() == 0.0 && Near(metrics->GetMaximumError(), 1.0 / 255.0, 1e-15),
     "one level everywhere: FractionAbove1 " << metrics->GetFractionAbove1() << ", max "
                                             << metrics->GetMaximumError());
   metrics->Compare(levelsUp4, levels);
   METRICS_CHECK(metrics->GetFractionAbove4() == 0.0 && metrics->GetFractionAbove1() > 0.98,
-    "four levels everywhere: FractionAbove4 " << metrics->GetFractionAbove4()
-                                              << ", FractionAbove1 "
+    "four levels everywhere: FractionAbove4 " << metrics->GetFractionAbove4() << ", FractionAbove1 "
                                               << metrics->GetFractionAbove1());
   // ... while a little more than one or four levels (1e-5, a 400th of a level) counts.
   auto base = MakeImage(2, 1, 3, VTK_DOUBLE, 0.5);
@@ -328,13 +328,13 @@ void TestGarbage()
   const double inf = std::numeric_limits<double>::infinity();
   auto reference = MakeImage(16, 16, 4, VTK_FLOAT, 0.5);
   auto test = MakeImage(16, 16, 4, VTK_FLOAT, 0.5);
-  Set(test, 1, 1, 0, nan);     // garbage
-  Set(test, 2, 2, 1, inf);     // garbage
-  Set(test, 3, 3, 2, -inf);    // garbage
-  Set(test, 4, 4, 3, 1.5);     // garbage (alpha)
-  Set(test, 5, 5, 0, -0.01);   // garbage
+  Set(test, 1, 1, 0, nan);      // garbage
+  Set(test, 2, 2, 1, inf);      // garbage
+  Set(test, 3, 3, 2, -inf);     // garbage
+  Set(test, 4, 4, 3, 1.5);      // garbage (alpha)
+  Set(test, 5, 5, 0, -0.01);    // garbage
   Set(test, 6, 6, 0, 1 + 5e-7); // within 1e-6 of [0, 1]: not garbage
-  Set(test, 7, 7, 1, -5e-7);   // not garbage
+  Set(test, 7, 7, 1, -5e-7);    // not garbage
   METRICS_CHECK(metrics->Compare(test, reference) == 1, "garbage: Compare failed");
   std::cout << "garbage: " << metrics->GetSummary() << "\n";
   METRICS_CHECK(metrics->GetNumberOfGarbagePixels() == 5,
@@ -359,8 +359,8 @@ void TestGarbage()
 
   // Swapped, the garbage is the reference's.
   metrics->Compare(reference, test);
-  METRICS_CHECK(metrics->GetNumberOfGarbagePixels() == 0 &&
-      metrics->GetNumberOfReferenceGarbagePixels() == 5,
+  METRICS_CHECK(
+    metrics->GetNumberOfGarbagePixels() == 0 && metrics->GetNumberOfReferenceGarbagePixels() == 5,
     "swapped garbage: test " << metrics->GetNumberOfGarbagePixels() << ", reference "
                              << metrics->GetNumberOfReferenceGarbagePixels());
 
@@ -382,8 +382,8 @@ void TestGarbage()
   Set(blackTest, 8, 8, 2, nan);
   Set(blackTest, 9, 9, 0, -2.0);
   metrics->Compare(blackTest, blackReference);
-  METRICS_CHECK(metrics->GetNumberOfGarbagePixels() == 2 &&
-      metrics->GetNumberOfFootprintPixels() == 6,
+  METRICS_CHECK(
+    metrics->GetNumberOfGarbagePixels() == 2 && metrics->GetNumberOfFootprintPixels() == 6,
     "garbage on background: garbage " << metrics->GetNumberOfGarbagePixels() << ", footprint "
                                       << metrics->GetNumberOfFootprintPixels()
                                       << " (expected 2 and 4 + 2)");
@@ -438,8 +438,7 @@ void TestFootprint()
   Set(test, 9, 0, 2, 3.0 / 512.0);
   metrics->Compare(test, reference);
   METRICS_CHECK(metrics->GetNumberOfFootprintPixels() == 17,
-    "lit in the test only: footprint " << metrics->GetNumberOfFootprintPixels()
-                                       << ", expected 17");
+    "lit in the test only: footprint " << metrics->GetNumberOfFootprintPixels() << ", expected 17");
 
   // Threshold 0: every nonzero pixel counts, the 1/1024 one too.
   metrics->SetBackgroundThreshold(0.0);
@@ -452,10 +451,10 @@ void TestFootprint()
 
   // A mask: exactly its nonzero pixels, black or not, error or not.
   auto mask = MakeImage(10, 10, 1, VTK_UNSIGNED_CHAR, 0.0);
-  Set(mask, 4, 4, 0, 255.0);  // the 0.1 error
-  Set(mask, 5, 5, 0, 1.0);    // no error
-  Set(mask, 0, 9, 0, 7.0);    // black, 1/1024 error
-  Set(mask, 1, 1, 0, 1.0);    // black both
+  Set(mask, 4, 4, 0, 255.0); // the 0.1 error
+  Set(mask, 5, 5, 0, 1.0);   // no error
+  Set(mask, 0, 9, 0, 7.0);   // black, 1/1024 error
+  Set(mask, 1, 1, 0, 1.0);   // black both
   metrics->SetFootprintMask(mask);
   METRICS_CHECK(metrics->GetFootprintMask() == mask, "GetFootprintMask is not the mask set");
   METRICS_CHECK(metrics->Compare(test, reference) == 1, "mask: Compare failed");
@@ -488,7 +487,7 @@ void TestFootprint()
   Set(rgba, 1, 1, 0, 0.5);
   Set(rgbaOther, 1, 1, 0, 0.5);
   Set(rgb, 1, 1, 0, 0.5);
-  Set(rgba, 2, 2, 3, 0.75);  // alpha only
+  Set(rgba, 2, 2, 3, 0.75); // alpha only
   Set(rgba, 1, 1, 3, 1.0);
   metrics->Compare(rgba, rgb);
   METRICS_CHECK(metrics->GetNumberOfComparedComponents() == 3 &&
@@ -565,13 +564,13 @@ void TestBadInput()
     metrics->SetFootprintMask(c.Mask);
     const int result = metrics->Compare(c.Test, c.Reference);
     METRICS_CHECK(result == 0, c.What << ": Compare returned " << result << ", expected 0");
-    METRICS_CHECK(errors->Errors == 1,
-      c.What << ": " << errors->Errors << " errors reported, expected 1");
+    METRICS_CHECK(
+      errors->Errors == 1, c.What << ": " << errors->Errors << " errors reported, expected 1");
     METRICS_CHECK(errors->LastError.find(c.Expect) != std::string::npos,
       c.What << ": error text '" << errors->LastError << "' lacks '" << c.Expect << "'");
     const std::string summary = metrics->GetSummary();
-    METRICS_CHECK(summary.rfind("comparison failed", 0) == 0,
-      c.What << ": summary '" << summary << "'");
+    METRICS_CHECK(
+      summary.rfind("comparison failed", 0) == 0, c.What << ": summary '" << summary << "'");
     METRICS_CHECK(metrics->GetNumberOfFootprintPixels() == 0 && metrics->GetRMSE() == 0.0 &&
         metrics->GetMaximumError() == 0.0 && metrics->GetNumberOfComparedComponents() == 0,
       c.What << ": results not reset (footprint " << metrics->GetNumberOfFootprintPixels()
@@ -612,8 +611,8 @@ void TestCost()
             << "\n";
   METRICS_CHECK(seconds < 2.0, "812x812 took " << seconds << " s");
   // Rounding to uchar: at most half a level off.
-  METRICS_CHECK(metrics->GetMaximumError() <= 0.5 / 255.0 + 1e-7 &&
-      metrics->GetFractionAbove1() == 0.0,
+  METRICS_CHECK(
+    metrics->GetMaximumError() <= 0.5 / 255.0 + 1e-7 && metrics->GetFractionAbove1() == 0.0,
     "quantisation: max " << metrics->GetMaximumError() << ", FractionAbove1 "
                          << metrics->GetFractionAbove1());
 }

@@ -20,9 +20,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace

@@ -134,8 +134,8 @@ void TestIntersectRayBox()
   // Scaled direction: t is a line parameter, not a distance.
   ExpectRay("scaled direction", { -5, 0, 0 }, { 4, 0, 0 }, lo, hi, true, 1.0, 1.5, eps);
   // Asymmetric box.
-  ExpectRay("asymmetric box", { 0, 0, 0 }, { 0, 0, 1 }, { -1, -2, 3 }, { 2, 5, 7 }, true, 3.0,
-    7.0, eps);
+  ExpectRay(
+    "asymmetric box", { 0, 0, 0 }, { 0, 0, 1 }, { -1, -2, 3 }, { 2, 5, 7 }, true, 3.0, 7.0, eps);
 
   // Direction components exactly +0.0 and -0.0 (ray parallel to faces), inside and outside
   // the slab of that axis.
@@ -167,8 +167,8 @@ void TestIntersectRayBox()
     ExpectRay("on x-max face", { 1, 0.3, -5 }, { zero, 0.0, 1.0 }, lo, hi, true, 4.0, 6.0, eps);
     // On a face, the origin also inside the box's face: interval around 0.
     ExpectRay("on face, inside", { -1, 0, 0 }, { zero, 0.0, 1.0 }, lo, hi, true, -1.0, 1.0, eps);
-    ExpectRay("on face, inside, -z", { 1, 0, 0.5 }, { zero, -0.0, -1.0 }, lo, hi, true, -0.5,
-      1.5, eps);
+    ExpectRay(
+      "on face, inside, -z", { 1, 0, 0.5 }, { zero, -0.0, -1.0 }, lo, hi, true, -0.5, 1.5, eps);
     // On an edge (two zero components on faces).
     ExpectRay("on edge", { -1, 1, -5 }, { zero, -zero, 1.0 }, lo, hi, true, 4.0, 6.0, eps);
     ExpectRay("on edge, other", { 1, -1, 5 }, { -zero, zero, -1.0 }, lo, hi, true, 4.0, 6.0, eps);
@@ -189,8 +189,8 @@ void TestIntersectRayBox()
     ExpectRay("on z-max face", { 5, 0.3, 1 }, { -1.0, 0.0, zero }, lo, hi, true, 4.0, 6.0, eps);
     ExpectRay("on y-max face", { 0.3, 1, -5 }, { 0.0, zero, 1.0 }, lo, hi, true, 4.0, 6.0, eps);
     ExpectRay("on y/z edge", { -5, -1, 1 }, { 1.0, zero, -zero }, lo, hi, true, 4.0, 6.0, eps);
-    ExpectRay("on z face, moving in y", { 0.5, -5, 1 }, { -zero, 2.0, zero }, lo, hi, true, 2.0,
-      3.0, eps);
+    ExpectRay(
+      "on z face, moving in y", { 0.5, -5, 1 }, { -zero, 2.0, zero }, lo, hi, true, 2.0, 3.0, eps);
   }
   // A ray starting on a face moving perpendicular to it.
   ExpectRay("on face, entering", { -1, 0, 0 }, { 1, 0, 0 }, lo, hi, true, 0.0, 2.0, eps);
@@ -217,8 +217,8 @@ void TestIntersectRayBox()
   ExpectRay("diagonal", { -2, -2, -2 }, { 1, 1, 1 }, lo, hi, true, 1.0, 3.0, eps);
   {
     const double s = std::sqrt(3.0);
-    ExpectRay("diagonal unit", { -2, -2, -2 }, glm::dvec3(1.0 / s), lo, hi, true, s, 3.0 * s,
-      1e-14);
+    ExpectRay(
+      "diagonal unit", { -2, -2, -2 }, glm::dvec3(1.0 / s), lo, hi, true, s, 3.0 * s, 1e-14);
     ExpectRay("diagonal reverse", { 2, -2, 2 }, glm::dvec3(-1.0 / s, 1.0 / s, -1.0 / s), lo, hi,
       true, s, 3.0 * s, 1e-14);
   }
@@ -237,14 +237,14 @@ void TestIntersectRayBox()
     const glm::dvec3 blo = c - 100.0, bhi = c + 100.0;
     ExpectRay("far, axis", c + glm::dvec3(-1000, 10, -20), { 1, 0, 0 }, blo, bhi, true, 900.0,
       1100.0, 1e-9);
-    ExpectRay("far, axis miss", c + glm::dvec3(-1000, 150, -20), { 1, 0, 0 }, blo, bhi, false, 0,
-      0, 0);
-    ExpectRay("far, parallel on face", c + glm::dvec3(100, 100, -1000), { -0.0, 0.0, 1 }, blo,
-      bhi, true, 900.0, 1100.0, 1e-9);
+    ExpectRay(
+      "far, axis miss", c + glm::dvec3(-1000, 150, -20), { 1, 0, 0 }, blo, bhi, false, 0, 0, 0);
+    ExpectRay("far, parallel on face", c + glm::dvec3(100, 100, -1000), { -0.0, 0.0, 1 }, blo, bhi,
+      true, 900.0, 1100.0, 1e-9);
     const double s = std::sqrt(3.0);
     // From a camera 300 mm off each axis: enters at 200*sqrt3, leaves at 400*sqrt3.
-    ExpectRay("far, diagonal", c - 300.0, glm::dvec3(1.0 / s), blo, bhi, true, 200.0 * s,
-      400.0 * s, 1e-9);
+    ExpectRay(
+      "far, diagonal", c - 300.0, glm::dvec3(1.0 / s), blo, bhi, true, 200.0 * s, 400.0 * s, 1e-9);
     // A huge box (1e6 mm half-size) seen from the world origin.
     const glm::dvec3 hlo(-1.0e6), hhi(1.0e6);
     ExpectRay("huge box, inside", { 0, 0, 0 }, { 0, 0, 1 }, hlo, hhi, true, -1.0e6, 1.0e6, 1e-6);
@@ -290,16 +290,32 @@ void TestIntersectRayBox()
         // Independent choices, so that a zero component often meets an origin on that face.
         switch (pick(rng))
         {
-          case 0: case 1: d[a] = +0.0; break;
-          case 2: case 3: d[a] = -0.0; break;
-          default: break;
+          case 0:
+          case 1:
+            d[a] = +0.0;
+            break;
+          case 2:
+          case 3:
+            d[a] = -0.0;
+            break;
+          default:
+            break;
         }
         switch (pick(rng))
         {
-          case 0: case 1: o[a] = blo[a]; break; // on a face plane
-          case 2: case 3: o[a] = bhi[a]; break;
-          case 4: o[a] = 0.5 * (blo[a] + bhi[a]); break;
-          default: break;
+          case 0:
+          case 1:
+            o[a] = blo[a];
+            break; // on a face plane
+          case 2:
+          case 3:
+            o[a] = bhi[a];
+            break;
+          case 4:
+            o[a] = 0.5 * (blo[a] + bhi[a]);
+            break;
+          default:
+            break;
         }
       }
       if (d.x == 0.0 && d.y == 0.0 && d.z == 0.0)
@@ -363,8 +379,8 @@ void TestIntersectRayBox()
         }
       }
     }
-    std::cout << "random sweep: " << rays << " rays, " << hits << " hits, " << nanCount
-              << " NaN, " << mismatches << " mismatches\n";
+    std::cout << "random sweep: " << rays << " rays, " << hits << " hits, " << nanCount << " NaN, "
+              << mismatches << " mismatches\n";
     GEO_CHECK(nanCount == 0, nanCount << " rays gave a NaN interval");
     GEO_CHECK(mismatches == 0, mismatches << " rays disagree with the reference slab test");
     GEO_CHECK(hits > rays / 20, "suspiciously few hits: " << hits);
@@ -417,14 +433,13 @@ void TestToGlm()
 
 //------------------------------------------------------------------------------
 // World point of the local sample (i, j, k) (counted from the extent minimum) per VTK.
-glm::dvec3 VtkWorldPoint(vtkImageData* image, const vtkMatrix4x4* volumeMatrix, double i, double j,
-  double k)
+glm::dvec3 VtkWorldPoint(
+  vtkImageData* image, const vtkMatrix4x4* volumeMatrix, double i, double j, double k)
 {
   int extent[6];
   image->GetExtent(extent);
   double p[3];
-  image->TransformContinuousIndexToPhysicalPoint(
-    i + extent[0], j + extent[2], k + extent[4], p);
+  image->TransformContinuousIndexToPhysicalPoint(i + extent[0], j + extent[2], k + extent[4], p);
   if (!volumeMatrix)
   {
     return { p[0], p[1], p[2] };
@@ -580,8 +595,8 @@ glm::dvec3 ToPixels(const glm::dmat4& toNdc, const glm::dvec3& p, int w, int h)
 
 void CheckRectInViewport(const char* label, const int rect[4], int w, int h)
 {
-  GEO_CHECK(rect[0] >= 0 && rect[1] >= 0 && rect[2] > 0 && rect[3] > 0 &&
-      rect[0] + rect[2] <= w && rect[1] + rect[3] <= h,
+  GEO_CHECK(rect[0] >= 0 && rect[1] >= 0 && rect[2] > 0 && rect[3] > 0 && rect[0] + rect[2] <= w &&
+      rect[1] + rect[3] <= h,
     label << ": rect " << rect[0] << " " << rect[1] << " " << rect[2] << " " << rect[3]
           << " not within the " << w << "x" << h << " viewport");
 }
@@ -589,8 +604,7 @@ void CheckRectInViewport(const char* label, const int rect[4], int w, int h)
 void TestProjectBoxToViewport()
 {
   const int w = 800, h = 600;
-  const glm::dmat4 proj =
-    glm::perspective(glm::radians(40.0), double(w) / double(h), 0.5, 100.0);
+  const glm::dmat4 proj = glm::perspective(glm::radians(40.0), double(w) / double(h), 0.5, 100.0);
   const glm::dmat4 view =
     glm::lookAt(glm::dvec3(1.0, 2.0, 10.0), glm::dvec3(0.0), glm::dvec3(0.0, 1.0, 0.0));
   const glm::dmat4 toNdc = proj * view;
@@ -605,8 +619,8 @@ void TestProjectBoxToViewport()
     double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
     for (int corner = 0; corner < 8; ++corner)
     {
-      const glm::dvec3 p((corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y,
-        (corner & 4) ? hi.z : lo.z);
+      const glm::dvec3 p(
+        (corner & 1) ? hi.x : lo.x, (corner & 2) ? hi.y : lo.y, (corner & 4) ? hi.z : lo.z);
       const glm::dvec3 px = ToPixels(toNdc, p, w, h);
       GEO_CHECK(px.x >= 0 && px.x <= w && px.y >= 0 && px.y <= h && px.z > -1 && px.z < 1,
         "test setup: corner " << corner << " not in view: " << Str(px));
@@ -623,8 +637,8 @@ void TestProjectBoxToViewport()
     GEO_CHECK(rect[0] >= std::floor(minX) - 2 && rect[1] >= std::floor(minY) - 2 &&
         rect[0] + rect[2] <= std::ceil(maxX) + 2 && rect[1] + rect[3] <= std::ceil(maxY) + 2,
       "in view: rect " << rect[0] << " " << rect[1] << " " << rect[2] << " " << rect[3]
-                       << " not tight around [" << minX << ", " << maxX << "] x [" << minY
-                       << ", " << maxY << "]");
+                       << " not tight around [" << minX << ", " << maxX << "] x [" << minY << ", "
+                       << maxY << "]");
     GEO_CHECK(rect[2] < w && rect[3] < h, "in view: the rect is the whole viewport");
   }
 

@@ -73,7 +73,8 @@ struct Rig
     camera->SetFocalPoint(centre[0], centre[1], centre[2]);
     camera->SetPosition(
       centre[0] + 200 * along[0], centre[1] + 200 * along[1], centre[2] + 200 * along[2]);
-    camera->SetViewUp(std::abs(along[1]) > 0.9 ? 1.0 : 0.0, std::abs(along[1]) > 0.9 ? 0.0 : 1.0, 0);
+    camera->SetViewUp(
+      std::abs(along[1]) > 0.9 ? 1.0 : 0.0, std::abs(along[1]) > 0.9 ? 0.0 : 1.0, 0);
     camera->SetParallelProjection(parallel);
     camera->SetParallelScale(40.0);
     camera->SetViewAngle(20.0);
@@ -228,9 +229,9 @@ int TestMedVisRaycastAnalytic(int, char*[])
     const Case cases[] = { { VTK_UNSIGNED_CHAR, 0, false }, { VTK_UNSIGNED_CHAR, 255, false },
       { VTK_SIGNED_CHAR, -128, false }, { VTK_SIGNED_CHAR, 127, false },
       { VTK_UNSIGNED_SHORT, 0, false }, { VTK_UNSIGNED_SHORT, 65535, false },
-      { VTK_UNSIGNED_SHORT, 1234, false }, { VTK_SHORT, -32768, false }, { VTK_SHORT, 32767, false },
-      { VTK_SHORT, -1024, false }, { VTK_FLOAT, -123456.5, false }, { VTK_FLOAT, 3.25e-3, false },
-      { VTK_INT, 100000, true }, { VTK_DOUBLE, 12345.25, true } };
+      { VTK_UNSIGNED_SHORT, 1234, false }, { VTK_SHORT, -32768, false },
+      { VTK_SHORT, 32767, false }, { VTK_SHORT, -1024, false }, { VTK_FLOAT, -123456.5, false },
+      { VTK_FLOAT, 3.25e-3, false }, { VTK_INT, 100000, true }, { VTK_DOUBLE, 12345.25, true } };
     const double centre[3] = { 3.5, 3.5, 3.5 };
     mapper->SetBlendModeToMaximumIntensity();
     for (const Case& c : cases)
@@ -247,7 +248,8 @@ int TestMedVisRaycastAnalytic(int, char*[])
       medvistest::MakeGreyProperty(rig.Property, c.Value - 1.0, c.Value + 1.0, 1.0);
       observer->Reset();
       char label[96];
-      std::snprintf(label, sizeof(label), "%s constant %.6g", image->GetScalarTypeAsString(), c.Value);
+      std::snprintf(
+        label, sizeof(label), "%s constant %.6g", image->GetScalarTypeAsString(), c.Value);
       CheckNear(label, rig.Centre(centre, zAxis, true), 0.5);
       CHECK(observer->Errors == 0);
       CHECK((observer->Warnings > 0) == c.Warns);

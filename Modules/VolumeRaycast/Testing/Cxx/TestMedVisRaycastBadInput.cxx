@@ -8,8 +8,8 @@
 #include "vtk_glew.h"
 
 #include <cstdio>
-#include <limits>
 #include <functional>
+#include <limits>
 
 namespace
 {
@@ -219,8 +219,8 @@ int TestMedVisRaycastBadInput(int, char*[])
     renderer->ResetCamera();
     window->Render();
     window->Render();
-    std::printf("shading on: drew %d, warnings %d, errors %d\n", mapper->GetLastRenderDrew() ? 1 : 0,
-      observer->Warnings, observer->Errors);
+    std::printf("shading on: drew %d, warnings %d, errors %d\n",
+      mapper->GetLastRenderDrew() ? 1 : 0, observer->Warnings, observer->Errors);
     CHECK(mapper->GetLastRenderDrew());
     CHECK(observer->Warnings == 0 && observer->Errors == 0);
     CHECK(glGetError() == GL_NO_ERROR);
@@ -256,8 +256,8 @@ int TestMedVisRaycastBadInput(int, char*[])
     window->Render();
     window->Render();
     std::printf("degenerate clip planes: drew %d, planes used %d, warnings %d: %s\n",
-      mapper->GetLastRenderDrew() ? 1 : 0, mapper->GetLastClippingPlaneCount(),
-      observer->Warnings, observer->LastWarning.c_str());
+      mapper->GetLastRenderDrew() ? 1 : 0, mapper->GetLastClippingPlaneCount(), observer->Warnings,
+      observer->LastWarning.c_str());
     CHECK(mapper->GetLastRenderDrew());
     CHECK(mapper->GetLastClippingPlaneCount() == 0);
     CHECK(observer->Warnings == 1 && observer->Errors == 0);

@@ -73,7 +73,8 @@ int TestMedVisRaycastClipping(int, char*[])
   vtkSmartPointer<vtkImageData> unclipped = medvistest::Capture(window);
   CHECK(mapper->GetClippingPlaneUploadCount() == 0); // no planes, no plane texture
 
-  // ---- 100 plane moves: one plane-texture upload each, no shader build, no volume upload ---------
+  // ---- 100 plane moves: one plane-texture upload each, no shader build, no volume upload
+  // ---------
   vtkNew<vtkPlane> plane;
   plane->SetNormal(0.6, -0.5, 0.3);
   plane->SetOrigin(0.0, 0.0, 0.0);
@@ -202,8 +203,8 @@ int TestMedVisRaycastClipping(int, char*[])
       uncovered += (sa == 0 && sb == 0) ? 1 : 0;
     }
   }
-  std::printf("keep + cut-away of one plane: %lld of %lld covered pixels left dark\n", uncovered,
-    covered);
+  std::printf(
+    "keep + cut-away of one plane: %lld of %lld covered pixels left dark\n", uncovered, covered);
   CHECK(covered > 1000 && uncovered == 0);
 
   CHECK(observer->Errors == 0 && observer->Warnings == 0);

@@ -51,8 +51,8 @@ vtkSmartPointer<vtkImageData> MakeRamp(double lo, double width, bool mirrored)
       for (int i = 0; i < NX; ++i)
       {
         const double t = mirrored ? 1.0 - RampT(i, k) : RampT(i, k);
-        values->SetValue((static_cast<vtkIdType>(k) * NY + j) * NX + i,
-          static_cast<float>(lo + width * t));
+        values->SetValue(
+          (static_cast<vtkIdType>(k) * NY + j) * NX + i, static_cast<float>(lo + width * t));
       }
   image->GetPointData()->SetScalars(values);
   return image;
@@ -198,8 +198,7 @@ int TestMedVisRaycastExtremes(int, char*[])
       MEDVIS_CHECK_MSG(compared, what << ": " << metrics->GetSummary());
       long long mapperCount = 0, mapperLit = 0, refCount = 0, refLit = 0;
       const double mapperShare = OverrideShare(shot, proj.Channel, mapperCount, mapperLit);
-      const double refShare =
-        OverrideShare(reference->GetOutput(), proj.Channel, refCount, refLit);
+      const double refShare = OverrideShare(reference->GetOutput(), proj.Channel, refCount, refLit);
       std::printf("%-50s override colour on %5.1f%% of %lld px (reference %5.1f%% of %lld); "
                   "%.2f%% of pixels off by > 4/255; RMSE %.2f/255\n",
         what.c_str(), 100.0 * mapperShare, mapperLit, 100.0 * refShare, refLit,
@@ -211,8 +210,7 @@ int TestMedVisRaycastExtremes(int, char*[])
       // (Measured: identical shares, no pixel off by more than 4/255, RMSE 0.02-0.24/255.)
       MEDVIS_CHECK_MSG(std::abs(mapperShare - refShare) < 0.005,
         what << ": override share " << mapperShare << " vs reference " << refShare);
-      MEDVIS_CHECK_MSG(metrics->GetFractionAbove4() < 0.005,
-        what << ": " << metrics->GetSummary());
+      MEDVIS_CHECK_MSG(metrics->GetFractionAbove4() < 0.005, what << ": " << metrics->GetSummary());
       MEDVIS_CHECK_MSG(255.0 * metrics->GetRMSE() < 1.0, what << ": " << metrics->GetSummary());
     }
     CHECK(observer->Errors == 0);

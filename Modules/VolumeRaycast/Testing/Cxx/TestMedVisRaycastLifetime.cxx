@@ -142,8 +142,8 @@ int TestMedVisRaycastLifetime(int, char*[])
     CHECK(mapper->GetNumberOfGraphicsResources() == 0);
     CHECK(mapper->GetGPUMemoryBytes() == 0);
   }
-  std::printf("after the first window is gone: %d GL objects held\n",
-    mapper->GetNumberOfGraphicsResources());
+  std::printf(
+    "after the first window is gone: %d GL objects held\n", mapper->GetNumberOfGraphicsResources());
 
   // The mapper outlives its window: destroying it now must not touch the dead window or its
   // context (the guard forgot both when the window released it). A second window is not opened:

@@ -11,20 +11,20 @@
 #include "MedVisTransferFunction2D.h"
 
 #include "vtkActor.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkCylinderSource.h"
+#include "vtkDataArray.h"
 #include "vtkExtractVOI.h"
 #include "vtkImageChangeInformation.h"
+#include "vtkLight.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisImageMetrics.h"
-#include "vtkContourValues.h"
-#include "vtkDataArray.h"
-#include "vtkLight.h"
 #include "vtkMedVisRaycastMapper.h"
-#include "vtkPiecewiseFunction.h"
-#include "vtkColorTransferFunction.h"
-#include "vtkPlane.h"
 #include "vtkPNGReader.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -63,8 +63,8 @@ void MakeCutFaceProperty(vtkVolumeProperty* property)
 }
 
 // A clip plane through `origin` keeping the side `normal` points to.
-void AddPlane(vtkMedVisRaycastMapper* mapper, double ox, double oy, double oz, double nx, double ny,
-  double nz)
+void AddPlane(
+  vtkMedVisRaycastMapper* mapper, double ox, double oy, double oz, double nx, double ny, double nz)
 {
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(ox, oy, oz);
@@ -105,8 +105,8 @@ void AddSpherePlanes(vtkMedVisRaycastMapper* mapper, int count, double radius)
 // The tight comparison: the window's RGB image against the baseline PNG, both in 8-bit steps.
 // Fails when either bound is exceeded, when the images cannot be compared, or when the
 // footprint is empty (nothing to compare is not a pass).
-int CompareNumerically(vtkRenderWindow* window, const std::string& baseline, double maxRmse,
-  double maxError)
+int CompareNumerically(
+  vtkRenderWindow* window, const std::string& baseline, double maxRmse, double maxError)
 {
   vtkNew<vtkPNGReader> reader;
   if (!reader->CanReadFile(baseline.c_str()))
@@ -120,8 +120,8 @@ int CompareNumerically(vtkRenderWindow* window, const std::string& baseline, dou
   vtkNew<vtkMedVisImageMetrics> metrics;
   if (!metrics->Compare(shot, reader->GetOutput()))
   {
-    std::cerr << "ERROR: the image and " << baseline << " cannot be compared: "
-              << metrics->GetSummary() << "\n";
+    std::cerr << "ERROR: the image and " << baseline
+              << " cannot be compared: " << metrics->GetSummary() << "\n";
     return EXIT_FAILURE;
   }
   const double rmse = 255.0 * metrics->GetRMSE();
@@ -170,7 +170,8 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
   }
   if (!baseline.empty() && (maxRmse < 0.0 || maxError < 0.0))
   {
-    std::cerr << "ERROR: scene " << scene << " has a baseline but no numeric bounds "
+    std::cerr << "ERROR: scene " << scene
+              << " has a baseline but no numeric bounds "
                  "(-max-rmse, -max-error)\n";
     return EXIT_FAILURE;
   }
@@ -633,9 +634,8 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
   }
   // The numeric comparison reads the frame just drawn; then vtkTesting's (which writes the test
   // image and the difference to -T). Both run, both must pass.
-  const int numeric = baseline.empty()
-    ? EXIT_SUCCESS
-    : CompareNumerically(window, baseline, maxRmse, maxError);
+  const int numeric =
+    baseline.empty() ? EXIT_SUCCESS : CompareNumerically(window, baseline, maxRmse, maxError);
   const int regression = medvistest::CompareWithBaseline(argc, argv, window, 0.05);
   return regression == EXIT_SUCCESS && numeric == EXIT_SUCCESS ? EXIT_SUCCESS : EXIT_FAILURE;
 }

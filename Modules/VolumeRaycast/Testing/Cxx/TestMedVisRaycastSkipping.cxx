@@ -6,12 +6,12 @@
 // asks for interactive frames and restores it for a still render.
 #include "MedVisTestHelpers.h"
 
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisRaycastMapper.h"
-#include "vtkCamera.h"
-#include "vtkColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
@@ -66,7 +66,8 @@ void CheckSkippingExact(const char* what, vtkRenderWindow* window, vtkMedVisRayc
   double worst = 0.0;
   long long differing = 0;
   std::string levels; // brick edge the pyramid picked for each brick size
-  const std::vector<int> bricks = coarse ? std::vector<int>{ 8, 32 } : std::vector<int>{ 8, 4, 16, 32 };
+  const std::vector<int> bricks =
+    coarse ? std::vector<int>{ 8, 32 } : std::vector<int>{ 8, 4, 16, 32 };
   for (int brick : bricks)
   {
     mapper->EmptySpaceSkippingOn();
@@ -312,8 +313,8 @@ int TestMedVisRaycastSkipping(int, char*[])
       mapper->SetBlendMode(mode.Blend);
       mapper->SetWindow(mode.Window[0], mode.Window[1]);
       mapper->SetAverageIPScalarRange(20.0, 2000.0);
-      CheckSkippingExact((std::string(mode.Name) + " at 2.5 voxels").c_str(), window, mapper, 0.0,
-        true);
+      CheckSkippingExact(
+        (std::string(mode.Name) + " at 2.5 voxels").c_str(), window, mapper, 0.0, true);
     }
     mapper->ResetWindow();
     mapper->SetAverageIPScalarRange(VTK_DOUBLE_MIN, VTK_DOUBLE_MAX);
@@ -416,10 +417,10 @@ int TestMedVisRaycastSkipping(int, char*[])
   vtkSmartPointer<vtkImageData> jitteredAgain = medvistest::Capture(window);
   const double plainRms = RmsDifference(fine, plain);
   const double jitterRms = RmsDifference(fine, jittered);
-  std::printf("step 2 voxels vs 0.25: RMS %.2f/255 plain, %.2f/255 jittered\n", plainRms,
-    jitterRms);
-  CHECK(RmsDifference(plain, jittered) > 0.0);             // it does something...
-  CHECK(jitterRms < 1.5 * plainRms + 1.0);                  // ...that costs little accuracy
+  std::printf(
+    "step 2 voxels vs 0.25: RMS %.2f/255 plain, %.2f/255 jittered\n", plainRms, jitterRms);
+  CHECK(RmsDifference(plain, jittered) > 0.0);                      // it does something...
+  CHECK(jitterRms < 1.5 * plainRms + 1.0);                          // ...that costs little accuracy
   CHECK(medvistest::MaxDifference(jittered, jitteredAgain) == 0.0); // and does not flicker
   mapper->SetBrickSize(4);
   CheckSkippingExact("composite, jittered", window, mapper);
@@ -440,7 +441,8 @@ int TestMedVisRaycastSkipping(int, char*[])
     1e3 * mapper->GetLastDrawTime(), mapper->GetLastSampleDistanceFactor(), still);
   CHECK(mapper->GetLastDrawTime() > 0.0);
   CHECK(mapper->GetLastSampleDistanceFactor() > 1.0);
-  CHECK(mapper->GetLastSampleDistanceFactor() <= mapper->GetMaximumInteractiveSampleDistanceFactor());
+  CHECK(
+    mapper->GetLastSampleDistanceFactor() <= mapper->GetMaximumInteractiveSampleDistanceFactor());
   CHECK(mapper->GetActualSampleDistance() > still);
   window->SetDesiredUpdateRate(0.0001);
   window->Render();

@@ -34,7 +34,8 @@ struct HitError
 
 // Unprojects every pixel of the depth buffer that holds a surface and measures its distance to
 // the sphere |p| = radius, in units of `voxel`.
-HitError MeasureSphereHits(vtkRenderWindow* window, vtkRenderer* renderer, double radius, double voxel)
+HitError MeasureSphereHits(
+  vtkRenderWindow* window, vtkRenderer* renderer, double radius, double voxel)
 {
   int* size = window->GetSize();
   vtkNew<vtkFloatArray> z;

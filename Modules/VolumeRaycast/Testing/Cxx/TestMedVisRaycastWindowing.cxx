@@ -14,21 +14,21 @@ namespace
 int& failures = medvistest::Failures();
 
 // A copy of `src` whose nodes over [r0, r1] are moved to [lo, hi]: the window "by hand".
-void RemapColor(vtkColorTransferFunction* src, vtkColorTransferFunction* dst, double r0,
-  double r1, double lo, double hi)
+void RemapColor(vtkColorTransferFunction* src, vtkColorTransferFunction* dst, double r0, double r1,
+  double lo, double hi)
 {
   dst->RemoveAllPoints();
   double node[6];
   for (int i = 0; i < src->GetSize(); ++i)
   {
     src->GetNodeValue(i, node);
-    dst->AddRGBPoint(lo + (node[0] - r0) / (r1 - r0) * (hi - lo), node[1], node[2], node[3],
-      node[4], node[5]);
+    dst->AddRGBPoint(
+      lo + (node[0] - r0) / (r1 - r0) * (hi - lo), node[1], node[2], node[3], node[4], node[5]);
   }
 }
 
-void RemapOpacity(vtkPiecewiseFunction* src, vtkPiecewiseFunction* dst, double r0, double r1,
-  double lo, double hi)
+void RemapOpacity(
+  vtkPiecewiseFunction* src, vtkPiecewiseFunction* dst, double r0, double r1, double lo, double hi)
 {
   dst->RemoveAllPoints();
   double node[4];
@@ -176,7 +176,7 @@ int TestMedVisRaycastWindowing(int, char*[])
     window->Render();
     CHECK(mapper->GetVolumeUploadCount() == u0 + 1);
     CHECK(mapper->GetTransferFunctionUploadCount() == t0 + 1);
-    property->SetInterpolationTypeToNearest(); // sampler state only
+    property->SetInterpolationTypeToNearest();   // sampler state only
     property->SetScalarOpacityUnitDistance(3.0); // a uniform
     mapper->SetSampleDistance(0.7);
     window->Render();
@@ -250,7 +250,8 @@ int TestMedVisRaycastWindowing(int, char*[])
     window->Render();
     shot = medvistest::Capture(window);
     const double r2 = medvistest::Pixel(shot, 80, 80, 0), g2 = medvistest::Pixel(shot, 80, 80, 1);
-    std::printf("MinIP below the window with override: rgb (%.4f, %.4f) expected (0, 0.5)\n", r2, g2);
+    std::printf(
+      "MinIP below the window with override: rgb (%.4f, %.4f) expected (0, 0.5)\n", r2, g2);
     CHECK(r2 <= 1.0 / 255 && std::abs(g2 - 0.5) <= 1.5 / 255);
     // Without overrides: the functions' end entries (grey 1 above, black 0 below).
     mapper->ClearBelowWindowColor();

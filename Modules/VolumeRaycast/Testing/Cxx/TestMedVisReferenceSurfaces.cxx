@@ -11,6 +11,8 @@
 #include "MedVisIsoSurfaceMetrics.h"
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisShading.h"
 #include "vtkContourValues.h"
 #include "vtkFloatArray.h"
 #include "vtkLight.h"
@@ -19,10 +21,8 @@
 #include "vtkMedVisAnalyticPhantomSource.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisImageMetrics.h"
-#include "Private/vtkMedVisRayGeometry.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
-#include "Private/vtkMedVisShading.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkTransform.h"
@@ -42,7 +42,8 @@ void CheckNear(const char* what, double got, double expected, double tol)
 {
   const bool ok = std::abs(got - expected) <= tol;
   std::printf("%-60s got %.7f expected %.7f %s\n", what, got, expected, ok ? "ok" : "FAIL");
-  MEDVIS_CHECK_MSG(ok, what << ": got " << got << ", expected " << expected << " (tol " << tol << ")");
+  MEDVIS_CHECK_MSG(
+    ok, what << ": got " << got << ", expected " << expected << " (tol " << tol << ")");
 }
 
 void CheckBelow(const char* what, double got, double bound)
@@ -100,8 +101,8 @@ struct Scene
   }
 };
 
-void ConstantColor(vtkVolumeProperty* p, double r, double g, double b, double alpha, double lo = 0,
-  double hi = 1)
+void ConstantColor(
+  vtkVolumeProperty* p, double r, double g, double b, double alpha, double lo = 0, double hi = 1)
 {
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(lo, r, g, b);
@@ -158,7 +159,8 @@ void TestGradientDefinition()
         double p[3];
         const int ijk[3] = { i, j, k };
         image->TransformIndexToPhysicalPoint(ijk, p);
-        image->SetScalarComponentFromDouble(i, j, k, 0, glm::dot(a, glm::dvec3(p[0], p[1], p[2])) + b);
+        image->SetScalarComponentFromDouble(
+          i, j, k, 0, glm::dot(a, glm::dvec3(p[0], p[1], p[2])) + b);
       }
   vtkNew<vtkTransform> placement;
   placement->Translate(10, 20, 30);
@@ -183,9 +185,10 @@ void TestGradientDefinition()
     double v = 0.0;
     for (int c = 0; c < 8; ++c)
     {
-      const int ii = (c & 1) ? i1[0] : i0[0], jj = (c & 2) ? i1[1] : i0[1], kk = (c & 4) ? i1[2] : i0[2];
-      const double weight = ((c & 1) ? w[0] : 1 - w[0]) * ((c & 2) ? w[1] : 1 - w[1]) *
-        ((c & 4) ? w[2] : 1 - w[2]);
+      const int ii = (c & 1) ? i1[0] : i0[0], jj = (c & 2) ? i1[1] : i0[1],
+                kk = (c & 4) ? i1[2] : i0[2];
+      const double weight =
+        ((c & 1) ? w[0] : 1 - w[0]) * ((c & 2) ? w[1] : 1 - w[1]) * ((c & 4) ? w[2] : 1 - w[2]);
       v += weight * image->GetScalarComponentAsDouble(ii, jj, kk, 0);
     }
     return v;
@@ -293,8 +296,8 @@ void TestShading()
     for (int k = 0; k < 3; ++k)
     {
       diffuse[k] += intensity * light->GetDiffuseColor()[k] * std::abs(glm::dot(n, l));
-      specular[k] += intensity * light->GetSpecularColor()[k] *
-        std::pow(std::abs(glm::dot(n, h)), power);
+      specular[k] +=
+        intensity * light->GetSpecularColor()[k] * std::pow(std::abs(glm::dot(n, h)), power);
     }
   }
   for (int k = 0; k < 3; ++k)
@@ -340,8 +343,8 @@ void TestGradientOpacity()
   const double dir[3] = { 0, 0, 1 };
   s.Look(focal, dir, true);
   s.Render();
-  CheckNear("gradient opacity GO(|g|) = 0.5 on the ramp", Channel(s.Reference->GetOutput(), 20, 20, 3),
-    1.0 - std::pow(1.0 - 0.05, 7.0 / 4.0), 1e-6);
+  CheckNear("gradient opacity GO(|g|) = 0.5 on the ramp",
+    Channel(s.Reference->GetOutput(), 20, 20, 3), 1.0 - std::pow(1.0 - 0.05, 7.0 / 4.0), 1e-6);
   // A window half the functions' width stretches gradients by 2: GO(2/31) = 1.
   s.Mapper->SetWindow(0.0, 0.5);
   s.Render();
@@ -432,8 +435,8 @@ void TestIsoSurface()
     medvistest::MeasureSphereHits(s.Reference->GetDepth(), s.Camera, sphere.Center, r, 1.0);
   coarse.Print("reference iso 0.5, 1 step/voxel");
   CheckBelow("iso hit radial error at 1 step/voxel, max (voxel)", coarse.MaxRadial, 0.03);
-  report << "- the same with bracketing at 1 step/voxel: radial max " << coarse.MaxRadial
-         << " rms " << coarse.RMSRadial << " voxel, " << coarse.Missing << " missing\n";
+  report << "- the same with bracketing at 1 step/voxel: radial max " << coarse.MaxRadial << " rms "
+         << coarse.RMSRadial << " voxel, " << coarse.Missing << " missing\n";
   s.Reference->SetStepsPerVoxel(16);
 
   // The floor is the trilinear field's own error: halving the voxel size (81^3 over the same
@@ -443,10 +446,11 @@ void TestIsoSurface()
     ConstantColor(fine.S.Property, 1, 1, 1, 1);
     fine.S.Property->GetIsoSurfaceValues()->SetValue(0, 0.5);
     fine.S.Render();
-    const medvistest::SphereHitErrors f =
-      medvistest::MeasureSphereHits(fine.S.Reference->GetDepth(), fine.S.Camera, fine.Center, r, 0.5);
+    const medvistest::SphereHitErrors f = medvistest::MeasureSphereHits(
+      fine.S.Reference->GetDepth(), fine.S.Camera, fine.Center, r, 0.5);
     f.Print("reference iso 0.5, same sphere on 81^3 (0.5 mm voxels)");
-    CheckBelow("iso hit radial error on the finer grid, max (its voxels)", f.MaxRadial, 0.5 * e.MaxRadial + 0.005);
+    CheckBelow("iso hit radial error on the finer grid, max (its voxels)", f.MaxRadial,
+      0.5 * e.MaxRadial + 0.005);
     report << "- the same sphere sampled at 0.5 mm (81^3): radial max " << f.MaxRadial << " rms "
            << f.RMSRadial << " (its) voxel, i.e. " << 0.5 * f.MaxRadial << " mm against "
            << e.MaxRadial << " mm at 1 mm: the trilinear interpolation floor, O(h^2)\n";
@@ -478,8 +482,8 @@ void TestIsoSurface()
         continue; // near the silhouette, where the cosine is steep in the angle
       const double got = Channel(out, x, y, 0);
       worstShade = std::max(worstShade, std::abs(got - expected));
-      worstAngle = std::max(worstAngle,
-        std::abs(std::acos(std::min(1.0, got)) - std::acos(std::min(1.0, expected))));
+      worstAngle = std::max(
+        worstAngle, std::abs(std::acos(std::min(1.0, got)) - std::acos(std::min(1.0, expected))));
     }
   std::printf("iso normals: worst |n.v| error %.6f, worst angle error %.4f degrees\n", worstShade,
     worstAngle * 180.0 / 3.14159265358979323846);
@@ -513,7 +517,8 @@ void TestIsoSurface()
       const double nb[4] = { na[0], na[1], 1, 1 };
       vtkMatrix4x4::MultiplyPoint(inverse, na, a);
       vtkMatrix4x4::MultiplyPoint(inverse, nb, b);
-      glm::dvec3 pa(a[0] / a[3], a[1] / a[3], a[2] / a[3]), pb(b[0] / b[3], b[1] / b[3], b[2] / b[3]);
+      glm::dvec3 pa(a[0] / a[3], a[1] / a[3], a[2] / a[3]),
+        pb(b[0] / b[3], b[1] / b[3], b[2] / b[3]);
       const glm::dvec3 d = glm::normalize(pb - pa), oc = glm::dvec3(20, 20, 20) - pa;
       const double closest = glm::length(oc - glm::dot(oc, d) * d);
       out = s.Reference->GetOutput();
@@ -553,8 +558,8 @@ void TestIsoSurface()
   }
   CheckNear("iso under a window: depth unchanged (max difference)", depthChange, 0.0, 0.0);
   // The centre ray crosses the surface twice: c a (1 + (1 - a)).
-  CheckNear("iso under a window: colour of t(iso) (red)", Channel(s.Reference->GetOutput(), 48, 48, 0),
-    0.75 * 0.5 * 1.5, 1e-6);
+  CheckNear("iso under a window: colour of t(iso) (red)",
+    Channel(s.Reference->GetOutput(), 48, 48, 0), 0.75 * 0.5 * 1.5, 1e-6);
   CheckNear("iso without window: colour of t(iso) (red)", noWindow, 0.5 * 0.75 * 1.25, 1e-6);
   s.Mapper->ResetWindow();
 }
@@ -639,14 +644,17 @@ void TestTransferFunction2D()
   const double dir[3] = { 0, 0, 1 };
   s.Look(focal, dir, true);
   s.Render();
-  const double y = (1.0 / 31.0) / vtkMedVisReferenceRaycaster::TransferFunction2DGradientMax(1.0, 1.0);
+  const double y =
+    (1.0 / 31.0) / vtkMedVisReferenceRaycaster::TransferFunction2DGradientMax(1.0, 1.0);
   const double wy = y * 8 - 0.5; // between rows 0 and 1
   const double a = 0.2 * (1 - wy) + 0.6 * wy;
   const double alpha = 1.0 - std::pow(1.0 - a, 7.0 / 4.0);
   vtkImageData* out = s.Reference->GetOutput();
   CheckNear("2D TF on a ramp: opacity from the |g| axis", Channel(out, 20, 20, 3), alpha, 1e-6);
-  CheckNear("2D TF on a ramp: red from the value axis (v = 0.5)", Channel(out, 20, 20, 0) / alpha, 0.5, 1e-6);
-  CheckNear("2D TF on a ramp: green from the |g| axis", Channel(out, 20, 20, 1) / alpha, wy / 7.0, 1e-6);
+  CheckNear("2D TF on a ramp: red from the value axis (v = 0.5)", Channel(out, 20, 20, 0) / alpha,
+    0.5, 1e-6);
+  CheckNear(
+    "2D TF on a ramp: green from the |g| axis", Channel(out, 20, 20, 1) / alpha, wy / 7.0, 1e-6);
   // Value axis under a window [0, 2]: v = 0.5 reads x = 0.25, and the y axis doubles (y / 2).
   s.Mapper->SetWindow(0.0, 2.0);
   s.Render();
@@ -655,7 +663,8 @@ void TestTransferFunction2D()
   const double a2 = wy2 < 0 ? 0.2 : 0.2 * (1 - wy2) + 0.6 * wy2;
   const double alpha2 = 1.0 - std::pow(1.0 - a2, 7.0 / 4.0);
   CheckNear("2D TF under a window: opacity", Channel(out, 20, 20, 3), alpha2, 1e-6);
-  CheckNear("2D TF under a window: red = x of v in the window", Channel(out, 20, 20, 0) / alpha2, 0.25, 1e-6);
+  CheckNear("2D TF under a window: red = x of v in the window", Channel(out, 20, 20, 0) / alpha2,
+    0.25, 1e-6);
   s.Mapper->ResetWindow();
 
   // A table constant along y equals the 1D functions through its texel centres.
@@ -692,7 +701,8 @@ void TestTransferFunction2D()
   vtkNew<vtkMedVisImageMetrics> metrics;
   metrics->Compare(t.Reference->GetOutput(), oneD);
   std::printf("2D TF constant in y vs 1D functions: %s\n", metrics->GetSummary());
-  CheckBelow("2D TF constant in y = the 1D functions (max error)", metrics->GetMaximumError(), 2e-4);
+  CheckBelow(
+    "2D TF constant in y = the 1D functions (max error)", metrics->GetMaximumError(), 2e-4);
   MEDVIS_CHECK_MSG(metrics->GetNumberOfFootprintPixels() > 2000, "2D/1D comparison is empty");
 
   // Selecting the boundary: opacity only at high |g| (the shell), none at |g| = 0.
@@ -748,14 +758,16 @@ void TestCutFace()
   auto T = [](double d) { return std::pow(0.9, d / 4.0); };
   // Centre ray: enters the kept region at z = 15.5 on the plane, leaves at z = 0.
   s.Render();
-  CheckNear("clipped constant box, gradient 0: ambient only", Channel(s.Reference->GetOutput(), 20, 20, 0),
-    0.3 * (1 - T(15.5)), 1e-6);
+  CheckNear("clipped constant box, gradient 0: ambient only",
+    Channel(s.Reference->GetOutput(), 20, 20, 0), 0.3 * (1 - T(15.5)), 1e-6);
   s.Reference->CutFaceShadingOn();
   s.Render();
   const double c1 = 0.3 + 0.7 * std::cos(phi);
-  CheckNear("cut face shaded with the plane normal (1 voxel)", Channel(s.Reference->GetOutput(), 20, 20, 0),
-    c1 * (1 - T(1.0)) + T(1.0) * 0.3 * (1 - T(14.5)), 1e-6);
-  CheckNear("cut face: alpha unchanged", Channel(s.Reference->GetOutput(), 20, 20, 3), 1 - T(15.5), 1e-6);
+  CheckNear("cut face shaded with the plane normal (1 voxel)",
+    Channel(s.Reference->GetOutput(), 20, 20, 0), c1 * (1 - T(1.0)) + T(1.0) * 0.3 * (1 - T(14.5)),
+    1e-6);
+  CheckNear(
+    "cut face: alpha unchanged", Channel(s.Reference->GetOutput(), 20, 20, 3), 1 - T(15.5), 1e-6);
 }
 
 // ---- 8. Convergence of the new modes on the head ------------------------------------------

@@ -9,13 +9,13 @@
 #include "MedVisIsoSurfaceMetrics.h"
 #include "MedVisTestHelpers.h"
 
+#include "vtkActor.h"
 #include "vtkContourValues.h"
 #include "vtkGPUVolumeRayCastMapper.h"
 #include "vtkMedVisAnalyticPhantomSource.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisReferenceRaycaster.h"
-#include "vtkActor.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkSphereSource.h"
 
@@ -72,7 +72,8 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
     bool Shade;
     double Ambient, Diffuse, Specular, Power;
   };
-  const Case cases[] = { { "composite, unshaded", vtkVolumeMapper::COMPOSITE_BLEND, false, 0, 0, 0, 1 },
+  const Case cases[] = { { "composite, unshaded", vtkVolumeMapper::COMPOSITE_BLEND, false, 0, 0, 0,
+                           1 },
     { "composite, shaded (VTK defaults Ka .1 Kd .7 Ks .2 p 10)", vtkVolumeMapper::COMPOSITE_BLEND,
       true, 0.1, 0.7, 0.2, 10 },
     { "composite, shaded (Ka .3 Kd .6 Ks .5 p 20)", vtkVolumeMapper::COMPOSITE_BLEND, true, 0.3,
@@ -154,14 +155,16 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
       window->Render();
       vtkSmartPointer<vtkImageData> depth = medvistest::CaptureDepth(window);
       const double center[3] = { 20, 20, 20 };
-      const medvistest::SphereHitErrors e = medvistest::MeasureSphereHits(depth, camera, center,
-        medvistest::SphereIsoRadius(0.5, 1.0, 10.0, 8.0), 1.0);
+      const medvistest::SphereHitErrors e = medvistest::MeasureSphereHits(
+        depth, camera, center, medvistest::SphereIsoRadius(0.5, 1.0, 10.0, 8.0), 1.0);
       char what[128];
-      std::snprintf(what, sizeof(what), "VTK GPU iso 0.5 on the sphere, step %.2f voxel (its depth buffer)", step);
+      std::snprintf(what, sizeof(what),
+        "VTK GPU iso 0.5 on the sphere, step %.2f voxel (its depth buffer)", step);
       if (e.Hits == 0)
       {
         // VTK 9.1 keeps the isosurface depth to itself: nothing reaches the window's z-buffer.
-        std::printf("%s: no isosurface depth in the z-buffer (%d pixels would hit)\n", what, e.Missing);
+        std::printf(
+          "%s: no isosurface depth in the z-buffer (%d pixels would hit)\n", what, e.Missing);
       }
       else
       {
@@ -171,11 +174,13 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
       {
         char line[256];
         if (e.Hits == 0)
-          std::snprintf(line, sizeof(line), "- %s: VTK 9.1 writes no isosurface depth into the z-buffer (%d pixels would hit)\n",
+          std::snprintf(line, sizeof(line),
+            "- %s: VTK 9.1 writes no isosurface depth into the z-buffer (%d pixels would hit)\n",
             what, e.Missing);
         else
-          std::snprintf(line, sizeof(line), "- %s: %d hits, radial error max %.4f rms %.4f voxel, %d missing, %d extra\n",
-            what, e.Hits, e.MaxRadial, e.RMSRadial, e.Missing, e.Extra);
+          std::snprintf(line, sizeof(line),
+            "- %s: %d hits, radial error max %.4f rms %.4f voxel, %d missing, %d extra\n", what,
+            e.Hits, e.MaxRadial, e.RMSRadial, e.Missing, e.Extra);
         isoLines += line;
       }
     }
@@ -197,12 +202,15 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
     const medvistest::SphereHitErrors mesh = medvistest::MeasureSphereHits(
       medvistest::CaptureDepth(window), camera, center, ball->GetRadius(), 1.0);
     mesh.Print("tessellated sphere through the z-buffer (checks the measuring chain)");
-    MEDVIS_CHECK_MSG(mesh.Hits > 2000 && mesh.MaxRadial < 0.01 && mesh.Missing == 0 && mesh.Extra == 0,
+    MEDVIS_CHECK_MSG(
+      mesh.Hits > 2000 && mesh.MaxRadial < 0.01 && mesh.Missing == 0 && mesh.Extra == 0,
       "the depth measuring chain is off: " << mesh.Hits << " hits, max radial " << mesh.MaxRadial);
     if (!reportFile.empty())
     {
       char line[256];
-      std::snprintf(line, sizeof(line), "- the measuring chain on a real z-buffer (polygonal sphere, 512x512 facets): %d hits, radial max %.4f rms %.4f voxel\n",
+      std::snprintf(line, sizeof(line),
+        "- the measuring chain on a real z-buffer (polygonal sphere, 512x512 facets): %d hits, "
+        "radial max %.4f rms %.4f voxel\n",
         mesh.Hits, mesh.MaxRadial, mesh.RMSRadial);
       isoLines += line;
     }
@@ -211,7 +219,8 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
   window->Finalize();
   // Shading must not open a gap between VTK and the reference much beyond VTK's own floor.
   MEDVIS_CHECK_MSG(rows[1].RMSE <= rows[0].RMSE + 1.5 && rows[2].RMSE <= rows[0].RMSE + 1.5,
-    "shaded RMSE " << rows[1].RMSE << " / " << rows[2].RMSE << " against unshaded " << rows[0].RMSE);
+    "shaded RMSE " << rows[1].RMSE << " / " << rows[2].RMSE << " against unshaded "
+                   << rows[0].RMSE);
   if (!reportFile.empty())
   {
     std::ofstream md(reportFile);
@@ -222,8 +231,8 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
     for (const Row& r : rows)
     {
       char line[256];
-      std::snprintf(line, sizeof(line), "| %s | %.2f | %.1f | %d |\n", r.Name.c_str(), r.RMSE,
-        r.Max, r.Pixels);
+      std::snprintf(
+        line, sizeof(line), "| %s | %.2f | %.1f | %d |\n", r.Name.c_str(), r.RMSE, r.Max, r.Pixels);
       md << line;
     }
     md << "\n" << isoLines;

@@ -39,10 +39,10 @@ struct Scene
   vtkRenderer* Renderer = nullptr;
   vtkCamera* Camera = nullptr;
   int Width = 64, Height = 64;
-  bool ResetCamera = true;    // frame the volume from the default direction
-  double StepVoxels = 0.25;   // mapper sample distance in units of the smallest spacing
-  int ReferenceSteps = 16;    // reference samples per voxel
-  double MaxRMSE = 1.5;       // bounds, in 8-bit steps (1/255)
+  bool ResetCamera = true;  // frame the volume from the default direction
+  double StepVoxels = 0.25; // mapper sample distance in units of the smallest spacing
+  int ReferenceSteps = 16;  // reference samples per voxel
+  double MaxRMSE = 1.5;     // bounds, in 8-bit steps (1/255)
   double MaxError = 12.0;
 };
 
@@ -134,8 +134,8 @@ void AxisView(Scene& s, int axis, double sign)
   View(s, position, focal, up, true, 32.0);
   s.Camera->SetFocalPoint(focal[0] + (axis == 0 ? 0 : 0.5), focal[1] + (axis == 1 ? 0 : 0.5),
     focal[2] + (axis == 2 ? 0 : 0.5));
-  s.Camera->SetPosition(position[0] + (axis == 0 ? 0 : 0.5),
-    position[1] + (axis == 1 ? 0 : 0.5), position[2] + (axis == 2 ? 0 : 0.5));
+  s.Camera->SetPosition(position[0] + (axis == 0 ? 0 : 0.5), position[1] + (axis == 1 ? 0 : 0.5),
+    position[2] + (axis == 2 ? 0 : 0.5));
   s.Renderer->ResetCameraClippingRange();
 }
 
@@ -175,11 +175,13 @@ std::vector<Case> Cases()
 {
   using P = vtkMedVisAnalyticPhantomSource;
   std::vector<Case> cases;
-  auto add = [&](const char* name, const char* what, std::function<void(Scene&)> f)
-  { cases.push_back({ name, what, std::move(f) }); };
+  auto add = [&](const char* name, const char* what, std::function<void(Scene&)> f) {
+    cases.push_back({ name, what, std::move(f) });
+  };
 
   // ---- Rays parallel to faces ---------------------------------------------------------------
-  add("axis+x", "parallel rays along +x, centres on face planes", [](Scene& s) { AxisView(s, 0, -1); });
+  add("axis+x", "parallel rays along +x, centres on face planes",
+    [](Scene& s) { AxisView(s, 0, -1); });
   add("axis-x", "parallel rays along -x", [](Scene& s) { AxisView(s, 0, 1); });
   add("axis+y", "parallel rays along +y", [](Scene& s) { AxisView(s, 1, -1); });
   add("axis-y", "parallel rays along -y", [](Scene& s) { AxisView(s, 1, 1); });
@@ -225,7 +227,8 @@ std::vector<Case> Cases()
       View(s, p, f, u, false, 70);
       s.Camera->SetClippingRange(0.001, 200);
     });
-  add("camera-inside-centre", "eye at the centre looking out", [](Scene& s)
+  add("camera-inside-centre", "eye at the centre looking out",
+    [](Scene& s)
     {
       s.Image = Sphere();
       const double p[3] = { 31, 31, 31 }, f[3] = { 31, 80, 31 }, u[3] = { 0, 0, 1 };
@@ -301,7 +304,8 @@ std::vector<Case> Cases()
       s.Image = src->GetOutput();
       s.Image->SetSpacing(1000, 1000, 1);
       s.Image->SetOrigin(0, 0, 0);
-      const double p[3] = { 15500, -40000, 40000 }, f[3] = { 15500, 15500, 0.5 }, u[3] = { 0, 1, 1 };
+      const double p[3] = { 15500, -40000, 40000 }, f[3] = { 15500, 15500, 0.5 },
+                   u[3] = { 0, 1, 1 };
       View(s, p, f, u, true, 22000);
     });
   add("spacing-1e-4", "voxels of 1e-4",
@@ -554,18 +558,21 @@ std::vector<Case> Cases()
   // ---- Clip planes (issue 4): the mapper's per-ray intervals against the reference's ---------
   // The sphere [0, 62]^3 (centre 31) unless said otherwise; planes in world coordinates.
   static const double centre[3] = { 31.0, 31.0, 31.0 };
-  add("clip-0", "empty plane collection", [](Scene& s)
+  add("clip-0", "empty plane collection",
+    [](Scene& s)
     {
       s.Image = Sphere();
       vtkNew<vtkPlaneCollection> none;
       s.Mapper->SetClippingPlanes(none);
     });
-  add("clip-1", "one oblique plane through the centre, keep", [](Scene& s)
+  add("clip-1", "one oblique plane through the centre, keep",
+    [](Scene& s)
     {
       s.Image = Sphere();
       Plane(s, 31, 31, 31, 1.0, 0.4, -0.3);
     });
-  add("clip-6", "oblique box of 6 planes inside the data, keep", [](Scene& s)
+  add("clip-6", "oblique box of 6 planes inside the data, keep",
+    [](Scene& s)
     {
       s.Image = Sphere();
       vtkNew<vtkTransform> r;
@@ -595,7 +602,8 @@ std::vector<Case> Cases()
         SpherePlanes(s, count, centre, 22.0);
       });
   }
-  add("clip-cutaway-slab", "slab across the view removed: two segments per ray", [](Scene& s)
+  add("clip-cutaway-slab", "slab across the view removed: two segments per ray",
+    [](Scene& s)
     {
       s.Image = Sphere();
       const double v[3] = { 0.6 / 0.877, -0.5 / 0.877, 0.4 / 0.877 };
@@ -603,7 +611,8 @@ std::vector<Case> Cases()
       Plane(s, 31 + 5 * v[0], 31 + 5 * v[1], 31 + 5 * v[2], -v[0], -v[1], -v[2]);
       s.Mapper->SetClippingModeToCutAway();
     });
-  add("clip-cutaway-octant", "octant towards the eye removed", [](Scene& s)
+  add("clip-cutaway-octant", "octant towards the eye removed",
+    [](Scene& s)
     {
       s.Image = Sphere();
       Plane(s, 31, 31, 31, 1, 0, 0);
@@ -611,13 +620,15 @@ std::vector<Case> Cases()
       Plane(s, 31, 31, 31, 0, 0, 1);
       s.Mapper->SetClippingModeToCutAway();
     });
-  add("clip-cutaway-1024", "ball of 1024 planes removed from the centre", [](Scene& s)
+  add("clip-cutaway-1024", "ball of 1024 planes removed from the centre",
+    [](Scene& s)
     {
       s.Image = Sphere();
       SpherePlanes(s, 1024, centre, 15.0);
       s.Mapper->SetClippingModeToCutAway();
     });
-  add("clip-degenerate", "zero-normal, NaN and Inf planes ignored, one valid plane", [](Scene& s)
+  add("clip-degenerate", "zero-normal, NaN and Inf planes ignored, one valid plane",
+    [](Scene& s)
     {
       s.Image = Sphere();
       const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -627,13 +638,15 @@ std::vector<Case> Cases()
       Plane(s, 31, 31, 31, 0, inf, 0);
       Plane(s, 31, 31, 31, 0.3, 1.0, 0.2);
     });
-  add("clip-everything", "two disjoint half-spaces: nothing left", [](Scene& s)
+  add("clip-everything", "two disjoint half-spaces: nothing left",
+    [](Scene& s)
     {
       s.Image = Sphere();
       Plane(s, 20, 0, 0, -1, 0, 0);
       Plane(s, 40, 0, 0, 1, 0, 0);
     });
-  add("clip-cutaway-everything", "cut-away region containing the whole box", [](Scene& s)
+  add("clip-cutaway-everything", "cut-away region containing the whole box",
+    [](Scene& s)
     {
       s.Image = Sphere();
       for (int axis = 0; axis < 3; ++axis)
@@ -647,7 +660,8 @@ std::vector<Case> Cases()
       }
       s.Mapper->SetClippingModeToCutAway();
     });
-  add("clip-on-faces", "six planes exactly on the box faces, keep (nothing removed)", [](Scene& s)
+  add("clip-on-faces", "six planes exactly on the box faces, keep (nothing removed)",
+    [](Scene& s)
     {
       s.Image = Sphere();
       for (int axis = 0; axis < 3; ++axis)
@@ -659,12 +673,14 @@ std::vector<Case> Cases()
         Plane(s, o[0], o[1], o[2], -n[0], -n[1], -n[2]);
       }
     });
-  add("clip-voxel-centres", "plane through a layer of voxel centres, rays along -z", [](Scene& s)
+  add("clip-voxel-centres", "plane through a layer of voxel centres, rays along -z",
+    [](Scene& s)
     {
       AxisView(s, 2, 1);
       Plane(s, 0, 0, 30, 0, 0, -1); // voxel centres at even z: the first sample sits on them
     });
-  add("clip-voxel-centres-oblique", "plane x = 30 through voxel centres, oblique view", [](Scene& s)
+  add("clip-voxel-centres-oblique", "plane x = 30 through voxel centres, oblique view",
+    [](Scene& s)
     {
       s.Image = Sphere();
       Plane(s, 30, 0, 0, 1, 0, 0);
@@ -676,8 +692,8 @@ std::vector<Case> Cases()
   // between them; keep looking down -x, -y, -z, cut-away looking up +x, +y, +z.
   static const char* const parallelKeep[] = { "clip-parallel-keep-x", "clip-parallel-keep-y",
     "clip-parallel-keep-z" };
-  static const char* const parallelCut[] = { "clip-parallel-cutaway-x",
-    "clip-parallel-cutaway-y", "clip-parallel-cutaway-z" };
+  static const char* const parallelCut[] = { "clip-parallel-cutaway-x", "clip-parallel-cutaway-y",
+    "clip-parallel-cutaway-z" };
   for (int axis = 0; axis < 3; ++axis)
   {
     add(parallelKeep[axis], "parallel view along an axis, 2 planes containing it, keep",
@@ -716,7 +732,8 @@ std::vector<Case> Cases()
         s.MaxError = 2.0;
       });
   }
-  add("clip-mip-cutaway", "MIP, octant removed", [](Scene& s)
+  add("clip-mip-cutaway", "MIP, octant removed",
+    [](Scene& s)
     {
       s.Image = Sphere();
       medvistest::MakeGreyProperty(s.Property, 0, 1, 1);
@@ -726,7 +743,8 @@ std::vector<Case> Cases()
       Plane(s, 31, 31, 31, 0, 0, 1);
       s.Mapper->SetClippingModeToCutAway();
     });
-  add("clip-minip-keep", "MinIP inside a 64-plane ball cut into the sphere's shell", [](Scene& s)
+  add("clip-minip-keep", "MinIP inside a 64-plane ball cut into the sphere's shell",
+    [](Scene& s)
     {
       // Over the whole box the minimum is the empty corners' 0: kept inside the ball, it is the
       // shell's value where the cut faces reach it.
@@ -735,7 +753,8 @@ std::vector<Case> Cases()
       s.Mapper->SetBlendModeToMinimumIntensity();
       SpherePlanes(s, 64, centre, 24.0);
     });
-  add("clip-average-cutaway", "average, slab removed (two segments)", [](Scene& s)
+  add("clip-average-cutaway", "average, slab removed (two segments)",
+    [](Scene& s)
     {
       s.Image = Sphere();
       medvistest::MakeGreyProperty(s.Property, 0, 1, 1);
@@ -744,7 +763,8 @@ std::vector<Case> Cases()
       Plane(s, 37, 0, 0, -1, 0, 0);
       s.Mapper->SetClippingModeToCutAway();
     });
-  add("clip-additive-cutaway", "additive, slab removed (two segments)", [](Scene& s)
+  add("clip-additive-cutaway", "additive, slab removed (two segments)",
+    [](Scene& s)
     {
       s.Image = Sphere();
       medvistest::MakeGreyProperty(s.Property, 0, 1, 1);
@@ -754,14 +774,16 @@ std::vector<Case> Cases()
       Plane(s, 37, 0, 0, -1, 0, 0);
       s.Mapper->SetClippingModeToCutAway();
     });
-  add("clip-head-keep", "head, oblique plane through the skull, keep", [](Scene& s)
+  add("clip-head-keep", "head, oblique plane through the skull, keep",
+    [](Scene& s)
     {
       s.Image = Head();
       s.StepVoxels = 1.0 / 16;
       medvistest::MakeHeadProperty(s.Property);
       Plane(s, 0, 0, 0, 0.6, -0.5, 0.3);
     });
-  add("clip-head-cutaway", "head, octant removed", [](Scene& s)
+  add("clip-head-cutaway", "head, octant removed",
+    [](Scene& s)
     {
       s.Image = Head();
       s.StepVoxels = 1.0 / 16;
@@ -771,7 +793,8 @@ std::vector<Case> Cases()
       Plane(s, 0, 0, 0, 0, 0, 1);
       s.Mapper->SetClippingModeToCutAway();
     });
-  add("clip-volume-matrix", "vtkVolume scaled and rotated, planes in world", [](Scene& s)
+  add("clip-volume-matrix", "vtkVolume scaled and rotated, planes in world",
+    [](Scene& s)
     {
       s.Image = Head(48);
       s.StepVoxels = 1.0 / 16;
@@ -888,7 +911,8 @@ int TestMedVisStress(int argc, char* argv[])
     {
       r.RMSE = metrics->GetRMSE() * 255.0;
       r.MaxError = metrics->GetMaximumError() * 255.0;
-      r.Garbage = metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels();
+      r.Garbage =
+        metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels();
       r.Footprint = metrics->GetNumberOfFootprintPixels();
     }
     r.Passed = compared && !r.GLError && observer->Errors == 0 && r.Garbage == 0 &&
@@ -920,32 +944,35 @@ int TestMedVisStress(int argc, char* argv[])
   if (!report.empty())
   {
     std::ofstream md(report);
-    md << "# Stress suite: vtkMedVisRaycastMapper against vtkMedVisReferenceRaycaster\n\n"
-       << "Written by `TestMedVisStress -report` (see `bench/accuracy.sh`). Errors are in 8-bit "
-          "steps (1/255) over the footprint; `step` is the mapper's sample distance in units of the "
-          "smallest voxel spacing; the reference is converged (see vtkMedVisReferenceRaycaster.h); "
-          "Mesa llvmpipe.\n\n"
-       << "| case | what | step | RMSE | bound | max | bound | garbage px | footprint px | mapper s | "
-          "reference s | result |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    md
+      << "# Stress suite: vtkMedVisRaycastMapper against vtkMedVisReferenceRaycaster\n\n"
+      << "Written by `TestMedVisStress -report` (see `bench/accuracy.sh`). Errors are in 8-bit "
+         "steps (1/255) over the footprint; `step` is the mapper's sample distance in units of the "
+         "smallest voxel spacing; the reference is converged (see vtkMedVisReferenceRaycaster.h); "
+         "Mesa llvmpipe.\n\n"
+      << "| case | what | step | RMSE | bound | max | bound | garbage px | footprint px | mapper s "
+         "| "
+         "reference s | result |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Result& r : results)
     {
       char line[512];
       std::snprintf(line, sizeof(line),
-        "| %s | %s | %g | %.2f | %g | %.1f | %g | %lld | %lld | %.2f | %.2f | %s |\n", r.Name.c_str(),
-        r.What.c_str(), r.StepVoxels, r.RMSE, r.MaxRMSE, r.MaxError, r.MaxAllowed, r.Garbage, r.Footprint,
-        r.MapperSeconds, r.ReferenceSeconds, r.Passed ? "pass" : "FAIL");
+        "| %s | %s | %g | %.2f | %g | %.1f | %g | %lld | %lld | %.2f | %.2f | %s |\n",
+        r.Name.c_str(), r.What.c_str(), r.StepVoxels, r.RMSE, r.MaxRMSE, r.MaxError, r.MaxAllowed,
+        r.Garbage, r.Footprint, r.MapperSeconds, r.ReferenceSeconds, r.Passed ? "pass" : "FAIL");
       md << line;
     }
   }
   if (!csv.empty())
   {
     std::ofstream out(csv);
-    out << "case,rmse_255,rmse_bound,max_255,max_bound,garbage,footprint,mapper_s,reference_s,passed\n";
+    out << "case,rmse_255,rmse_bound,max_255,max_bound,garbage,footprint,mapper_s,reference_s,"
+           "passed\n";
     for (const Result& r : results)
     {
-      out << r.Name << "," << r.RMSE << "," << r.MaxRMSE << "," << r.MaxError << ","
-          << r.MaxAllowed << "," << r.Garbage << "," << r.Footprint << "," << r.MapperSeconds
-          << "," << r.ReferenceSeconds << "," << (r.Passed ? 1 : 0) << "\n";
+      out << r.Name << "," << r.RMSE << "," << r.MaxRMSE << "," << r.MaxError << "," << r.MaxAllowed
+          << "," << r.Garbage << "," << r.Footprint << "," << r.MapperSeconds << ","
+          << r.ReferenceSeconds << "," << (r.Passed ? 1 : 0) << "\n";
     }
   }
   std::printf("%d case(s), %d failed\n", ran, failures);

@@ -2,8 +2,8 @@
 // phantom, camera, property and mapper settings (SetSettingsFrom), the mapper at an eighth of a
 // voxel, the reference converged; RMSE and maximum error over the footprint, in 8-bit steps.
 // Modes: shaded composite under the headlight and under two scene lights (one a positional
-// spot), a cut face lit by its plane's normal, gradient opacity, two shaded isosurfaces, DRR without and with a window, and a 2D
-// transfer function that keeps only strong boundaries.
+// spot), a cut face lit by its plane's normal, gradient opacity, two shaded isosurfaces, DRR
+// without and with a window, and a 2D transfer function that keeps only strong boundaries.
 //   TestMedVisSurfacesReference [-report FILE.md]
 #include "MedVisTestHelpers.h"
 
@@ -199,8 +199,8 @@ int TestMedVisSurfacesReference(int argc, char* argv[])
     const bool ok = rmse <= c.RmseBound && maxErr <= c.MaxBound &&
       metrics->GetNumberOfGarbagePixels() == 0 && metrics->GetNumberOfFootprintPixels() > 500;
     char line[256];
-    std::snprintf(line, sizeof(line), "| %s | %.2f | %.1f | %lld | %.1f / %.0f | %s |", c.Name, rmse,
-      maxErr, static_cast<long long>(metrics->GetNumberOfFootprintPixels()), c.RmseBound,
+    std::snprintf(line, sizeof(line), "| %s | %.2f | %.1f | %lld | %.1f / %.0f | %s |", c.Name,
+      rmse, maxErr, static_cast<long long>(metrics->GetNumberOfFootprintPixels()), c.RmseBound,
       c.MaxBound, ok ? "ok" : "FAIL");
     std::printf("%s\n", line);
     lines.push_back(line);
@@ -238,11 +238,12 @@ int TestMedVisSurfacesReference(int argc, char* argv[])
   if (!report.empty())
   {
     std::ofstream out(report);
-    out << "# Surface modes: vtkMedVisRaycastMapper against vtkMedVisReferenceRaycaster\n\n"
-        << "Written by `TestMedVisSurfacesReference -report`. Head phantom 64^3, 100x100 px, "
-           "mapper at 1/8 voxel, reference at 8 steps per voxel (adaptive), same settings. "
-           "Errors in 8-bit steps over the footprint.\n\n"
-        << "| mode | RMSE | max | footprint px | bound (RMSE / max) | |\n|---|---|---|---|---|---|\n";
+    out
+      << "# Surface modes: vtkMedVisRaycastMapper against vtkMedVisReferenceRaycaster\n\n"
+      << "Written by `TestMedVisSurfacesReference -report`. Head phantom 64^3, 100x100 px, "
+         "mapper at 1/8 voxel, reference at 8 steps per voxel (adaptive), same settings. "
+         "Errors in 8-bit steps over the footprint.\n\n"
+      << "| mode | RMSE | max | footprint px | bound (RMSE / max) | |\n|---|---|---|---|---|---|\n";
     for (const std::string& l : lines)
     {
       out << l << "\n";
