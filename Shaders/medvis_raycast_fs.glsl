@@ -131,16 +131,18 @@ void main()
         vec2 tr = brickRangeT(brickAt(s, sExit));
         if (blendSkipsBrick(tr))
         {
-          // Leap: the loop's ++i goes on with the first sample beyond the brick.
-          i = firstIndexAfter(sExit, sStart, g_ds, g_jitter, i + 1) - 1;
 #ifdef MEDVIS_LEAP_TAKES_LAST
-          // ... after taking the last sample inside it.
+          // Leap: the loop's ++i goes on with the first sample beyond the brick, after taking
+          // the last sample inside it.
+          i = firstIndexAfter(sExit, sStart, g_ds, g_jitter, i + 1) - 1;
           s = sampleAt(i, sStart, sEnd, g_ds, g_jitter);
 #else
           if (sExit >= sEnd)
           {
-            break;
+            break; // the segment ends inside the brick
           }
+          // Leap: the loop's ++i goes on with the first sample beyond the brick.
+          i = firstIndexAfter(sExit, sStart, g_ds, g_jitter, i + 1) - 1;
           continue;
 #endif
         }

@@ -5,7 +5,8 @@
 # builds alternating (old, new, old, new, ...) so that the run-to-run noise is measured in the
 # same session as the difference. For a change that must not make frames slower (a refactor).
 #   bench/compare_perf.sh OLD_BUILD NEW_BUILD [ROUNDS]   (default 3)
-# Knobs: FRAMES [5], SIZE [812], DATA [../shared/data], OUT [bench/results/compare_perf]: writes
+# Knobs: FRAMES [5], SIZE [812], MODES [composite mip minip shaded iso], DATA [../shared/data],
+# OUT [bench/results/compare_perf]: writes
 # OUT.csv (every run) and OUT.md (bench/compare_perf_report.py). The error columns use a 16-pixel
 # reference image (cheap: only the times are compared; the error must be the same in both builds).
 set -euo pipefail
@@ -43,7 +44,7 @@ for round in $(seq 1 "$rounds"); do
   for label in old new; do
     build=$old
     [[ $label == new ]] && build=$new
-    for mode in composite mip minip shaded iso; do
+    for mode in ${MODES:-composite mip minip shaded iso}; do
       args=(--data "$data" --scene ct --mapper medvis --mode "$mode" --frames "$frames" --size "$size"
         --ref-size 16 --ref-cache "$work/refcache")
       run "$build" "$work/$label/perf" "${args[@]}" --steps 1,2 | sed "s/^/$label,$round,/" |
