@@ -35,7 +35,10 @@ def rows(path):
                 "change", "figure", "frame") and not TIMED.search(cells[0]):
             if re.fullmatch(r"\d+", cells[0]):  # the RSS-over-the-run table's frame numbers
                 continue
-            found[cells[0]] = cells[1]
+            value = cells[1]
+            if re.search(r"\bms\b", value):  # "count / median time": the count only (the
+                value = value.split(" / ")[0] + " (time left out)"  # driver's shader cache)
+            found[cells[0]] = value
     return found
 a, b = rows(old_md), rows(new_md)
 lines = ["# The mapper's counters: old against new build, one soak", "",
