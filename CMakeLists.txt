@@ -15,7 +15,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   ImagingCore FiltersSources FiltersCore IOImage IOXML InteractionStyle InteractionWidgets
-  TestingRendering WrappingPythonCore jsoncpp)
+  TestingRendering WrappingPythonCore jsoncpp zlib)
 find_package(glm REQUIRED)
 # The Qt viewer's VTK modules. Found here, in the top-level scope, because VTK's imported targets
 # live here and their link interfaces (Qt5::OpenGL, JsonCpp::JsonCpp) must resolve in this scope.

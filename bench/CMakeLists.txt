@@ -34,7 +34,7 @@ if(MEDVIS_HAVE_LIBFUZZER)
   # The readers' sources are compiled into the targets (not linked from the Release libraries) so
   # that libFuzzer sees coverage inside them and ASan/UBSan check them. VTK and DCMTK are not
   # instrumented: their crashes (SEGV, aborts) and leaks still show, their coverage does not.
-  find_package(VTK REQUIRED COMPONENTS CommonExecutionModel CommonMath IOXML IOXMLParser vtksys)
+  find_package(VTK REQUIRED COMPONENTS CommonExecutionModel CommonMath IOXML IOXMLParser vtksys zlib)
   # Further arguments after the module: more sources of that module (the reader's private steps).
   function(medvis_fuzz_target name source module)
     get_target_property(includes ${module} INTERFACE_INCLUDE_DIRECTORIES)
@@ -60,7 +60,7 @@ if(MEDVIS_HAVE_LIBFUZZER)
   medvis_fuzz_target(volume_fuzz Modules/VolumeIO/vtkMedVisVolumeFileReader.cxx
     MedVis::VolumeIO)
   target_link_libraries(volume_fuzz PRIVATE VTK::CommonExecutionModel VTK::CommonDataModel
-    VTK::IOImage VTK::IOXML VTK::IOXMLParser VTK::vtksys)
+    VTK::IOImage VTK::IOXML VTK::IOXMLParser VTK::vtksys VTK::zlib)
 else()
   message(STATUS "dicom_fuzz, volume_fuzz: not built (needs clang with libFuzzer)")
 endif()

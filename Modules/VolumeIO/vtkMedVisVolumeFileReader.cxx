@@ -17,6 +17,7 @@
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
 #include "vtkXMLImageDataReader.h"
+#include "vtk_zlib.h"
 
 #include <vtksys/SystemTools.hxx>
 
@@ -220,6 +221,90 @@ bool CheckPayload(Coding coding, Int64 bytes, Int64 samples, Int64 available, do
       return true;
   }
   return false;
+}
+
+// A MetaImage's zlib stream, inflated once here in pieces (the output is counted, not kept): it
+// must be a complete stream that ends exactly at the promised size. MetaIO (VTK 9.1) does not
+// check this itself and loops forever on a stream that asks for a preset dictionary (its inflate
+// loop only stops on Z_STREAM_END or a negative code); a corrupt stream may also inflate to more
+// or fewer bytes than the header says. Cost: one extra pass of zlib over the compressed bytes.
+bool CheckZlibStream(const std::string& path, Int64 offset, Int64 compressedBytes, Int64 bytes,
+  const std::string& where, std::string& why)
+{
+  std::ifstream in(path, std::ios::in | std::ios::binary);
+  in.seekg(offset);
+  if (!in)
+  {
+    why = "cannot read the compressed data in " + where;
+    return false;
+  }
+  z_stream stream{};
+  if (inflateInit(&stream) != Z_OK)
+  {
+    why = "zlib could not start";
+    return false;
+  }
+  constexpr size_t chunk = 1 << 20;
+  std::vector<unsigned char> input(chunk), output(chunk);
+  Int64 left = compressedBytes, inflated = 0;
+  int code = Z_OK;
+  while (code == Z_OK)
+  {
+    if (stream.avail_in == 0 && left > 0)
+    {
+      in.read(reinterpret_cast<char*>(input.data()),
+        static_cast<std::streamsize>(std::min<Int64>(left, chunk)));
+      const Int64 got = in.gcount();
+      if (got <= 0)
+      {
+        break;
+      }
+      left -= got;
+      stream.next_in = input.data();
+      stream.avail_in = static_cast<uInt>(got);
+    }
+    stream.next_out = output.data();
+    stream.avail_out = static_cast<uInt>(chunk);
+    code = inflate(&stream, Z_NO_FLUSH);
+    inflated += static_cast<Int64>(chunk - stream.avail_out);
+    if (inflated > bytes)
+    {
+      break;
+    }
+    if (code == Z_BUF_ERROR && stream.avail_in == 0 && left > 0)
+    {
+      code = Z_OK; // more input to come
+    }
+  }
+  const std::string message = stream.msg ? stream.msg : "";
+  inflateEnd(&stream);
+  if (code == Z_NEED_DICT)
+  {
+    why = "the compressed data in " + where +
+      " ask for a preset dictionary, which a MetaImage cannot give (corrupt)";
+    return false;
+  }
+  if (inflated > bytes)
+  {
+    why = "the compressed data in " + where + " inflate to more than the " + Describe(bytes) +
+      " the header promises (corrupt)";
+    return false;
+  }
+  if (code != Z_STREAM_END)
+  {
+    why = "the compressed data in " + where +
+      (code < 0 && code != Z_BUF_ERROR && !message.empty()
+          ? " are corrupt (zlib: " + message + ")"
+          : " end before their stream does (truncated or corrupt)");
+    return false;
+  }
+  if (inflated != bytes)
+  {
+    why = "the compressed data in " + where + " inflate to " + Describe(inflated) +
+      " but the header promises " + Describe(bytes) + " (corrupt)";
+    return false;
+  }
+  return true;
 }
 
 bool CheckVolumeBytes(Int64 bytes, Int64 maximum, std::string& why)
@@ -961,7 +1046,13 @@ bool CheckMeta(const std::string& path, Int64 maxBytes, MetaLayout& out, std::st
     }
   }
   const Coding coding = compressed ? Coding::Compressed : (binary ? Coding::Raw : Coding::Text);
-  return CheckPayload(coding, out.Bytes, samples, available, ZlibRatio, where, why);
+  if (!CheckPayload(coding, out.Bytes, samples, available, ZlibRatio, where, why))
+  {
+    return false;
+  }
+  return !compressed ||
+    CheckZlibStream(
+      dataPath, offset + std::max<Int64>(headerSize, 0), available, out.Bytes, where, why);
 }
 
 // ---------------------------------------------------------------------------------------------

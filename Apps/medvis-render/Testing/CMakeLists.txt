@@ -260,6 +260,8 @@ set(medvis_fuzz_cases
   "mha-long-key.mha|header line 1: \"K+\" is not a field name"
   "mha-missing-data-file-min.mha|NDims \"1\" \\(needs 2 or 3\\)"
   "mha-missing-data-file.mha|its data file .*no-such-file.raw does not exist"
+  "mha-zlib-dictionary-min.mha|header line 1 holds a control character"
+  "mha-zlib-dictionary.mha|the compressed data in the file after its header ask for a preset dictionary"
   "nrrd-ascii-attached.nrrd|ascii samples in the header's own file are not supported"
   "nrrd-no-fields.nrrd|no sizes field"
   "nrrd-unterminated-header.nrrd|the header's last line has no line end"

@@ -323,7 +323,7 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
   // values, formats data file patterns with sprintf, leaks on a missing data file).
   const std::string mha = Slurp(at("raw.mha"));
   const std::string mhaz = Slurp(at("zlib.mha"));
-  const std::vector<std::pair<std::string, std::string>> meta = {
+  std::vector<std::pair<std::string, std::string>> meta = {
     { Replace(mha, "DimSize = 20 18 16", "DimSize = 20 18 1600"), "(truncated?)" },
     { Replace(mha, "DimSize = 20 18 16", "DimSize = 20 18"), "needs 3 numbers" },
     { Replace(mha, "DimSize = 20 18 16", "DimSize = 20 -18 16"), "whole numbers from 1" },
@@ -348,6 +348,22 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
       "more than the codec can expand" },
     { Replace(mha, "NDims = 3", "NDims = 3\nNDims = 3"), "given twice" },
   };
+  // The zlib stream itself (MetaIO loops forever on one that asks for a preset dictionary, and
+  // believes the header's size whatever the stream inflates to).
+  const std::string local = "ElementDataFile = LOCAL\n";
+  const size_t stream = mhaz.find(local) + local.size();
+  CHECK_MSG(mhaz.find(local) != std::string::npos && stream + 16 < mhaz.size(), "no zlib stream");
+  std::string dictionary = mhaz;
+  dictionary[stream] = '\x78';
+  dictionary[stream + 1] = '\x3f'; // FDICT set, header check still valid
+  meta.push_back({ dictionary, "ask for a preset dictionary" });
+  std::string flipped = mhaz;
+  flipped[stream + (mhaz.size() - stream) / 2] ^= 0x5a;
+  meta.push_back({ flipped, "corrupt" });
+  meta.push_back({ Replace(mhaz, "DimSize = 20 18 16", "DimSize = 20 18 15"),
+    "inflate to more than the 10800 bytes the header promises" });
+  meta.push_back({ Replace(mhaz, "DimSize = 20 18 16", "DimSize = 20 18 17"),
+    "inflate to 11520 bytes but the header promises 12240 bytes" });
   for (size_t i = 0; i < meta.size(); ++i)
   {
     const std::string path = at("bad-" + std::to_string(i) + ".mha");
