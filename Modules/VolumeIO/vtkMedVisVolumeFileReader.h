@@ -13,7 +13,10 @@
  *    parser, because vtkXMLImageDataReader reads field data already in RequestInformation);
  *  - uncompressed binary data: the file holds at least the bytes the header promises;
  *  - compressed data: the promised size is within the codec's largest ratio of the compressed
- *    bytes (zlib/gzip 1032:1), and every block the table lists lies inside the file;
+ *    bytes (zlib/gzip 1032:1), and every block the table lists lies inside the file; a
+ *    MetaImage's zlib stream is inflated once (counted, not kept: one extra pass over the
+ *    compressed bytes) and must end exactly at the promised size, since MetaIO loops forever on
+ *    a stream that asks for a preset dictionary;
  *  - text data: the file holds at least two characters per value;
  *  - the volume is at most MaximumBytes.
  * What it cannot vouch for is refused with a message, not guessed at: multi-piece .vti files,
