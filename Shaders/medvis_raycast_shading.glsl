@@ -54,7 +54,8 @@ float gradientOpacity(vec3 g)
 uniform vec3 in_lightToward[MEDVIS_LIGHTS];
 uniform vec3 in_lightPosition[MEDVIS_LIGHTS];
 uniform vec3 in_lightAttenuation[MEDVIS_LIGHTS];
-// cos(cone angle) (-2: no cone), exponent, kind (0 directional, 1 positional, 2 headlight)
+// cos(cone angle) (MEDVIS_LIGHT_NO_CONE: no cone), exponent, kind (MEDVIS_LIGHT_DIRECTIONAL,
+// _POSITIONAL, _HEADLIGHT: the C++ definitions, injected)
 uniform vec3 in_lightConeExponentPositional[MEDVIS_LIGHTS];
 uniform vec3 in_lightDiffuse[MEDVIS_LIGHTS];
 uniform vec3 in_lightSpecular[MEDVIS_LIGHTS];
@@ -67,6 +68,9 @@ uniform mat4 in_textureToWorld;      // sample position for positional lights an
 // (x)+ = |x| with two-sided lighting (VTK's default), max(x, 0) otherwise; a headlight shines
 // along each ray. With VTK's default headlight this is what VTK's own mapper computes.
 // `toEye` points from the sample to the eye.
+// A light's kind (a whole number sent as a float) is `code`.
+#define MEDVIS_LIGHT_IS(kind, code) (abs((kind) - float(code)) < 0.5)
+
 vec3 shade(vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
 {
   float len = length(gradient);
@@ -76,17 +80,19 @@ vec3 shade(vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
   vec3 specular = vec3(0.0);
   for (int i = 0; i < MEDVIS_LIGHTS; ++i)
   {
-    vec3 l = in_lightConeExponentPositional[i].z > 1.5 ? toEye : in_lightToward[i];
+    float kind = in_lightConeExponentPositional[i].z;
+    vec3 l = MEDVIS_LIGHT_IS(kind, MEDVIS_LIGHT_HEADLIGHT) ? toEye : in_lightToward[i];
     float attenuation = 1.0;
-    if (in_lightConeExponentPositional[i].z > 0.5 && in_lightConeExponentPositional[i].z < 1.5)
+    if (MEDVIS_LIGHT_IS(kind, MEDVIS_LIGHT_POSITIONAL))
     {
       vec3 d = in_lightPosition[i] - posWorld;
       float dist = length(d);
       vec3 lp = dist > 0.0 ? d / dist : l;
       vec3 att = in_lightAttenuation[i];
       attenuation = 1.0 / max(1e-20, att.x + att.y * dist + att.z * dist * dist);
-      // Spot light: inside the cone (cos of the angle between the light's axis and the sample).
-      if (in_lightConeExponentPositional[i].x > -1.0)
+      // Spot light: inside the cone (cos of the angle between the light's axis and the sample);
+      // a cosine is at least -1, the no-cone marker below it.
+      if (in_lightConeExponentPositional[i].x >= -1.0)
       {
         float coneDot = dot(-lp, -l);
         attenuation *= coneDot >= in_lightConeExponentPositional[i].x

@@ -300,3 +300,8 @@ set_tests_properties(MedVis.Soak.Detects.glerror MedVis.Soak.Detects.consumed-gl
 
 # Fuzzing: the libFuzzer targets of bench/, built with clang and run for a fixed budget.
 add_subdirectory(Fuzz)
+
+# ---- Style: every tracked C++ file as the project's .clang-format (VTK's style) writes it
+# (scripts/format.sh applies it; this test lists the files that differ).
+add_test(NAME MedVis.Style.Format COMMAND "${PROJECT_SOURCE_DIR}/scripts/format.sh" --check)
+set_tests_properties(MedVis.Style.Format PROPERTIES LABELS "style")

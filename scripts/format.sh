@@ -10,7 +10,16 @@ if [[ -z "$formatter" ]]; then
   echo "format.sh: clang-format not found (Debian: apt-get install clang-format-14)" >&2
   exit 2
 fi
-mapfile -t files < <(git ls-files '*.h' '*.cxx' '*.h.in' '*.cxx.in')
+if git rev-parse --git-dir >/dev/null 2>&1; then
+  mapfile -t files < <(git ls-files '*.h' '*.cxx' '*.h.in' '*.cxx.in')
+else # a source tree without git (an archive): the project's own folders
+  mapfile -t files < <(find Apps Examples Modules Testing bench -type f \( -name '*.h' -o \
+    -name '*.cxx' -o -name '*.h.in' -o -name '*.cxx.in' \) | sort)
+fi
+if [[ ${#files[@]} -eq 0 ]]; then
+  echo "format.sh: no C++ files found" >&2
+  exit 2
+fi
 if [[ "${1:-}" == --check ]]; then
   bad=0
   for f in "${files[@]}"; do

@@ -13,6 +13,7 @@ packages=(
   libx11-dev                             # the viewer checks its X display before Qt can abort
   python3-dev python3-numpy python3-pytest
   clang libclang-rt-14-dev llvm-14       # the fuzz tests (MedVis.Fuzz.*): libFuzzer, ASan, UBSan, symbolizer
+  clang-format-14                        # MedVis.Style.Format: every C++ file in .clang-format's style
 )
 missing=()
 for p in "${packages[@]}"; do

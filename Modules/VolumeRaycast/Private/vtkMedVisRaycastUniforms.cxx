@@ -18,9 +18,9 @@ namespace
 {
 using medvis::raycast::TableSize;
 
-// The shader's per-light layout (Shaders/medvis_raycast_fs.glsl): z of ConeExponentPositional
-// is 2 for a headlight (l = toward the eye), 1 for a positional light, 0 for a directional one;
-// x is the cosine of a spot's cone angle, or -2 for no cone.
+// The shader's per-light layout (Shaders/medvis_raycast_shading.glsl): z of
+// ConeExponentPositional is the light's kind (medvis::raycast::Light*, injected into the shader
+// as MEDVIS_LIGHT_*); x is the cosine of a spot's cone angle, or LightNoCone.
 struct LightUniforms
 {
   std::vector<float> Toward, Position, Attenuation, ConeExponentPositional, Diffuse, Specular;
@@ -47,8 +47,8 @@ LightUniforms ToUniforms(const medvis::Lighting& lighting)
     if (light.Automatic)
     {
       // What vtkRenderer would create: a white headlight of intensity 1.
-      cone[0] = -2.f;
-      cone[2] = 2.f;
+      cone[0] = static_cast<float>(medvis::raycast::LightNoCone);
+      cone[2] = static_cast<float>(medvis::raycast::LightHeadlight);
       std::fill(diffuse, diffuse + 3, 1.f);
       std::fill(specular, specular + 3, 1.f);
     }
@@ -65,9 +65,12 @@ LightUniforms ToUniforms(const medvis::Lighting& lighting)
       }
       cone[0] = light.ConeAngle < 90.0
         ? static_cast<float>(std::cos(vtkMath::RadiansFromDegrees(light.ConeAngle)))
-        : -2.f;
+        : static_cast<float>(medvis::raycast::LightNoCone);
       cone[1] = static_cast<float>(light.Exponent);
-      cone[2] = light.Headlight ? 2.f : (light.Positional ? 1.f : 0.f);
+      cone[2] = static_cast<float>(light.Headlight
+          ? medvis::raycast::LightHeadlight
+          : (light.Positional ? medvis::raycast::LightPositional
+                              : medvis::raycast::LightDirectional));
     }
     u.Add(toward, position, attenuation, cone, diffuse, specular);
   }

@@ -30,6 +30,10 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   defines << "#define MEDVIS_TABLE_SIZE " << raycast::TableSize << "\n"
           << "#define MEDVIS_PLANE_ROW " << raycast::PlaneRow << "\n"
           << "#define MEDVIS_PLANE_ROW_SHIFT " << raycast::PlaneRowShift << "\n"
+          << "#define MEDVIS_LIGHT_DIRECTIONAL " << raycast::LightDirectional << "\n"
+          << "#define MEDVIS_LIGHT_POSITIONAL " << raycast::LightPositional << "\n"
+          << "#define MEDVIS_LIGHT_HEADLIGHT " << raycast::LightHeadlight << "\n"
+          << "#define MEDVIS_LIGHT_NO_CONE " << raycast::LightNoCone << "\n"
           << variantDefines;
   // Every blend mode's file goes in: each is wrapped in #ifdef MEDVIS_BLEND_<mode>, so the
   // preprocessor keeps the variant's own.

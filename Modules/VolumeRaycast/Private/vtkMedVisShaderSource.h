@@ -19,6 +19,12 @@ constexpr int TableSize = 4096;
 // column with a mask and a shift). Any plane count fits as long as rows fit the texture height.
 constexpr int PlaneRowShift = 10;
 constexpr int PlaneRow = 1 << PlaneRowShift;
+// A light's kind in the shader's per-light layout (z of in_lightConeExponentPositional).
+constexpr int LightDirectional = 0;
+constexpr int LightPositional = 1;
+constexpr int LightHeadlight = 2; // shines along each ray, from the eye
+// x of that layout for a light without a cone: below every cosine.
+constexpr int LightNoCone = -2;
 }
 
 // The vertex shader (a full-viewport quad).
