@@ -72,8 +72,12 @@ target_link_libraries(clip_planes PRIVATE MedVis::VolumeRaycast VTK::RenderingOp
 vtk_module_autoinit(TARGETS clip_planes MODULES VTK::RenderingOpenGL2)
 
 # Run time against error, ours against VTK's mappers (bench/perf.sh runs it).
-find_package(VTK REQUIRED COMPONENTS RenderingVolumeOpenGL2 RenderingVolume ImagingCore IOXML)
+find_package(VTK REQUIRED COMPONENTS RenderingVolumeOpenGL2 RenderingVolume ImagingCore IOXML
+  TestingRendering)
 add_executable(perf perf.cxx)
 target_link_libraries(perf PRIVATE MedVis::VolumeRaycast MedVis::DICOMSeries VTK::RenderingOpenGL2
-  VTK::RenderingVolumeOpenGL2 VTK::RenderingVolume VTK::ImagingCore VTK::IOXML)
+  VTK::RenderingVolumeOpenGL2 VTK::RenderingVolume VTK::ImagingCore VTK::IOXML
+  VTK::TestingRendering)
+# The read-back the tests use (Testing/Cxx/MedVisTestHelpers.h), not a copy of it.
+target_include_directories(perf PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Testing/Cxx")
 vtk_module_autoinit(TARGETS perf MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -26,6 +26,7 @@
 // window. --latency-only skips the frame timings.
 //
 // Output: one CSV line per step on stdout (header with --header), diagnostics on stderr.
+#include "MedVisTestHelpers.h" // CaptureWindow: the tests' own read-back (Testing/Cxx)
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -48,7 +49,6 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
 
@@ -253,19 +253,6 @@ void RewindowProperty(vtkVolumeProperty* property, vtkVolumeProperty* original, 
     srcO->GetNodeValue(i, node);
     dstO->AddPoint(map(node[0]), node[1]);
   }
-}
-
-vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
 }
 
 void PlaceCamera(vtkRenderer* renderer, double azimuth)
@@ -486,7 +473,7 @@ int main(int argc, char* argv[])
     PlaceCamera(renderer, 0.0);
     window->Render();
     window->WaitForCompletion();
-    vtkSmartPointer<vtkImageData> shot = Capture(window);
+    vtkSmartPointer<vtkImageData> shot = medvistest::CaptureWindow(window);
     const std::string cacheFile =
       o.RefCache + "/" + o.Scene + "-" + o.Mode + "-" + std::to_string(o.RefSize) + ".vti";
     vtkSmartPointer<vtkImageData> reference;

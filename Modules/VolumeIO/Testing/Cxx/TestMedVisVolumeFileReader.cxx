@@ -2,6 +2,7 @@
 // back sample for sample; each corrupted header and truncated payload is refused with an error
 // that names the problem, an empty output and no crash (several of these crash, leak or overflow
 // in VTK 9.1's own readers: docs/TESTING.md, "Fuzzing").
+#include "MedVisTestHelpers.h" // MEDVIS_CHECK_MSG: checks that count and report
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -26,21 +27,6 @@
 
 namespace
 {
-int failures = 0;
-int checks = 0;
-#define CHECK_MSG(cond, what)                                                                      \
-  do                                                                                               \
-  {                                                                                                \
-    ++checks;                                                                                      \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      ++failures;                                                                                  \
-      std::ostringstream m;                                                                        \
-      m << what;                                                                                   \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #cond " -- " << m.str()       \
-                << "\n";                                                                           \
-    }                                                                                              \
-  } while (false)
 
 class Errors : public vtkCommand
 {
@@ -73,7 +59,7 @@ void Spit(const std::string& path, const std::string& bytes)
 std::string Replace(std::string text, const std::string& from, const std::string& to)
 {
   const size_t at = text.find(from);
-  CHECK_MSG(at != std::string::npos, "\"" << from << "\" is not in the file to corrupt");
+  MEDVIS_CHECK_MSG(at != std::string::npos, "\"" << from << "\" is not in the file to corrupt");
   if (at != std::string::npos)
   {
     text.replace(at, from.size(), to);
@@ -106,16 +92,17 @@ Read ReadFile(const std::string& path)
 void ExpectSame(const std::string& path, vtkImageData* phantom)
 {
   const Read r = ReadFile(path);
-  CHECK_MSG(r.Error.empty() && r.Reported.empty(), path << ": unexpected error: " << r.Error);
+  MEDVIS_CHECK_MSG(
+    r.Error.empty() && r.Reported.empty(), path << ": unexpected error: " << r.Error);
   int dims[3] = { 0, 0, 0 };
   r.Image->GetDimensions(dims);
   int expected[3];
   phantom->GetDimensions(expected);
-  CHECK_MSG(dims[0] == expected[0] && dims[1] == expected[1] && dims[2] == expected[2],
+  MEDVIS_CHECK_MSG(dims[0] == expected[0] && dims[1] == expected[1] && dims[2] == expected[2],
     path << ": dimensions " << dims[0] << "x" << dims[1] << "x" << dims[2]);
   vtkDataArray* got = r.Image->GetPointData()->GetScalars();
   vtkDataArray* want = phantom->GetPointData()->GetScalars();
-  CHECK_MSG(got && got->GetNumberOfTuples() == want->GetNumberOfTuples() &&
+  MEDVIS_CHECK_MSG(got && got->GetNumberOfTuples() == want->GetNumberOfTuples() &&
       got->GetNumberOfComponents() == 1,
     path << ": no scalars or a wrong count");
   if (got && got->GetNumberOfTuples() == want->GetNumberOfTuples())
@@ -125,7 +112,7 @@ void ExpectSame(const std::string& path, vtkImageData* phantom)
     {
       differ += got->GetTuple1(i) != want->GetTuple1(i) ? 1 : 0;
     }
-    CHECK_MSG(differ == 0, path << ": " << differ << " samples differ from the phantom");
+    MEDVIS_CHECK_MSG(differ == 0, path << ": " << differ << " samples differ from the phantom");
   }
 }
 
@@ -134,11 +121,11 @@ void ExpectSame(const std::string& path, vtkImageData* phantom)
 void ExpectRefused(const std::string& path, const std::string& reason)
 {
   const Read r = ReadFile(path);
-  CHECK_MSG(r.Error.find(path + ": ") == 0 && r.Error.find(reason) != std::string::npos,
+  MEDVIS_CHECK_MSG(r.Error.find(path + ": ") == 0 && r.Error.find(reason) != std::string::npos,
     path << ": the error \"" << r.Error << "\" does not say \"" << reason << "\"");
-  CHECK_MSG(!r.Reported.empty() && r.Reported[0].find(reason) != std::string::npos,
+  MEDVIS_CHECK_MSG(!r.Reported.empty() && r.Reported[0].find(reason) != std::string::npos,
     path << ": the error was not reported through vtkErrorMacro");
-  CHECK_MSG(r.Image->GetNumberOfPoints() == 0,
+  MEDVIS_CHECK_MSG(r.Image->GetNumberOfPoints() == 0,
     path << ": refused, but the output has " << r.Image->GetNumberOfPoints() << " points");
 }
 
@@ -169,7 +156,8 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
   source->SetSupersampling(1);
   source->Update();
   vtkImageData* phantom = source->GetOutput();
-  CHECK_MSG(phantom->GetPointData()->GetScalars()->GetDataType() == VTK_SHORT, "phantom type");
+  MEDVIS_CHECK_MSG(
+    phantom->GetPointData()->GetScalars()->GetDataType() == VTK_SHORT, "phantom type");
   const vtkIdType n = phantom->GetNumberOfPoints();
   const std::string samples(
     static_cast<const char*>(phantom->GetScalarPointer()), static_cast<size_t>(n) * 2);
@@ -196,7 +184,7 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
     {
       w->SetCompressorTypeToNone();
     }
-    CHECK_MSG(w->Write() == 1, "writing " << v.Name);
+    MEDVIS_CHECK_MSG(w->Write() == 1, "writing " << v.Name);
     ExpectSame(at(v.Name), phantom);
   }
   {
@@ -204,7 +192,7 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
     w->SetInputData(phantom);
     w->SetFileName(at("appended-base64.vti").c_str());
     w->SetEncodeAppendedData(true);
-    CHECK_MSG(w->Write() == 1, "writing appended-base64.vti");
+    MEDVIS_CHECK_MSG(w->Write() == 1, "writing appended-base64.vti");
     ExpectSame(at("appended-base64.vti"), phantom);
   }
   {
@@ -229,7 +217,7 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
       w->SetFileName(at(name).c_str());
       w->SetDataMode(mode);
       w->SetEncodeAppendedData(false);
-      CHECK_MSG(w->Write() == 1, "writing " << name);
+      MEDVIS_CHECK_MSG(w->Write() == 1, "writing " << name);
       ExpectSame(at(name), phantom);
     }
   }
@@ -352,7 +340,8 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
   // believes the header's size whatever the stream inflates to).
   const std::string local = "ElementDataFile = LOCAL\n";
   const size_t stream = mhaz.find(local) + local.size();
-  CHECK_MSG(mhaz.find(local) != std::string::npos && stream + 16 < mhaz.size(), "no zlib stream");
+  MEDVIS_CHECK_MSG(
+    mhaz.find(local) != std::string::npos && stream + 16 < mhaz.size(), "no zlib stream");
   std::string dictionary = mhaz;
   dictionary[stream] = '\x78';
   dictionary[stream + 1] = '\x3f'; // FDICT set, header check still valid
@@ -438,6 +427,6 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
   std::filesystem::create_directories(at("folder.nrrd"));
   ExpectRefused(at("folder.nrrd"), "not a readable file");
 
-  std::cout << checks << " checks, " << failures << " failed\n";
-  return failures == 0 ? 0 : 1;
+  std::cout << medvistest::Checks() << " checks, " << medvistest::Failures() << " failed\n";
+  return medvistest::Failures() == 0 ? 0 : 1;
 }
