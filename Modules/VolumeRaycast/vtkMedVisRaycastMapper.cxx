@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -202,8 +203,16 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , ClippingMode(CLIPPING_MODE_KEEP)
   , LastClippingPlaneCount(0)
   , LastRenderDrew(false)
+  , WorkCounting(false)
   , Internals(new vtkInternals)
 {
+  std::fill(std::begin(this->LastWorkCounts), std::end(this->LastWorkCounts), vtkIdType(-1));
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMedVisRaycastMapper::GetLastWorkCount(int counter) const
+{
+  return counter >= 0 && counter < WORK_COUNTER_COUNT ? this->LastWorkCounts[counter] : -1;
 }
 
 //------------------------------------------------------------------------------

@@ -329,6 +329,35 @@ public:
   /** Number of OpenGL objects (textures, programs, vertex arrays) this mapper holds now. */
   int GetNumberOfGraphicsResources() const;
 
+  /** What the instrumented shader counts per frame (GetLastWorkCount). */
+  enum WorkCounters
+  {
+    WORK_FRAGMENTS = 0,   ///< fragments the ray pass ran for (the pixels of its rectangle)
+    WORK_RAYS,            ///< fragments whose ray has a visible segment and was marched
+    WORK_SAMPLES,         ///< samples taken (fetched and blended)
+    WORK_VISIBLE_SAMPLES, ///< samples that changed the pixel (composite: opacity > 0; MIP/MinIP:
+                          ///< a new extreme; average, additive, DRR: every sample not NaN)
+    WORK_BRICKS_VISITED,  ///< brick look-ups of empty-space skipping
+    WORK_BRICKS_LEAPT,    ///< of those, bricks leapt over
+    WORK_COUNTER_COUNT
+  };
+
+  ///@{
+  /**
+   * Work measurement, for benchmarks and tests (default off). With it on, each frame is drawn by
+   * an instrumented variant of the shader that also adds its per-ray counts (WorkCounters) into
+   * a GPU buffer with atomics; the buffer is read back after the pass, which stalls the
+   * pipeline, so a counted frame's time is not the uncounted frame's. The picture is the same.
+   * Needs GL_ARB_shader_storage_buffer_object (OpenGL 4.3; Mesa's llvmpipe has it); without it
+   * a warning is given once and the frame is drawn uncounted.
+   */
+  vtkSetMacro(WorkCounting, bool);
+  vtkGetMacro(WorkCounting, bool);
+  vtkBooleanMacro(WorkCounting, bool);
+  ///@}
+  /** A counter of the last frame, or -1 when that frame was not counted. */
+  vtkIdType GetLastWorkCount(int counter) const;
+
   /** Whether the last Render() drew the volume (false after an error or an empty view). */
   vtkGetMacro(LastRenderDrew, bool);
 
@@ -377,6 +406,8 @@ protected:
   int ClippingMode;
   int LastClippingPlaneCount;
   bool LastRenderDrew;
+  bool WorkCounting;
+  vtkIdType LastWorkCounts[WORK_COUNTER_COUNT];
 
 private:
   vtkMedVisRaycastMapper(const vtkMedVisRaycastMapper&) = delete;
