@@ -4,7 +4,8 @@
 //   perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu
 //        --mode composite|shaded|iso|mip|minip
 //        [--steps 0.5,1,2] [--frames N] [--size W] [--ref-size W] [--ref-cache DIR]
-//        [--window-latency N] [--no-skipping]
+//        [--window-latency N] [--latency-only] [--no-skipping] [--brick N] [--no-count]
+//        [--interactive] [--expect-window egl|x] [--header]
 //
 // Scenes: phantom128 (128^3), phantom256 (256^3), phantom512x128, phantom512x256, phantom512x460
 // (the seed paper's sizes: the CT head phantom converted to bytes, (HU + 1000) / 8), and ct (the
@@ -21,9 +22,32 @@
 // camera, scored with vtkMedVisImageMetrics against vtkMedVisReferenceRaycaster at the same size
 // (cached in --ref-cache, computed by the first run that needs it): RMSE and maximum error over
 // the footprint, in 8-bit steps.
+// Work counts (the cost model; --no-count leaves them out): one more untimed frame per step at
+// size x size from the first camera. Ours draws it with SetWorkCounting(true), its instrumented
+// shader variant, and reports the six WorkCounters (count_kind "counted"); the timed frames are
+// never instrumented. VTK's mappers cannot be instrumented: a hidden vtkMedVisRaycastMapper on
+// the same volume, property, clip planes and camera in the same window, without empty-space
+// skipping, at the same step and with VTK's early-ray-termination threshold, marches what VTK's
+// GPU mapper marches (count_kind "full-march-estimate"; for the CPU mapper an upper bound, its
+// space leaping being invisible to us). The counting frames of all steps come after every timed
+// and error frame of the process (and before the window changes), so that neither the counting
+// buffer nor the hidden mapper's textures show in a row's GPU bytes or peak RSS. A counter the
+// mapper does not report (-1) leaves its CSV cell empty.
 // --window-latency N: N window changes at a step of one voxel, each timed from the change to the
 // finished frame; ours by SetWindow, VTK's GPU mapper by rebuilding its functions over the new
 // window. --latency-only skips the frame timings.
+// --interactive (instead of the steps): the render window asks for 10 frames per second
+// (SetDesiredUpdateRate(10)) and each mapper adjusts itself (AutoAdjustSampleDistances on: ours
+// and VTK's GPU mapper lengthen the step from one smallest voxel spacing, VTK's CPU mapper casts
+// fewer rays, ImageSampleDistance); the camera turns 2 degrees per frame at size x size, 10
+// untimed frames to let the adjustment settle, then N timed frames. The last frame is at the
+// first camera; it is read back and scored against the reference at size x size (same cache).
+// The row (kind "interactive") gives in column lod what the mapper chose for that last frame:
+// ours GetLastSampleDistanceFactor(), VTK's GPU mapper the factor on its sample distance
+// (1 / ReductionFactor), VTK's CPU mapper its ImageSampleDistance.
+// --expect-window egl|x: fail unless vtkRenderWindow::New() gave that window (the EGL window of
+// MedVis::RenderingEGL, which its factory hands out with DISPLAY unset, or VTK's X window). The
+// window's class is printed on stderr and its kind written in column window.
 //
 // Output: one CSV line per step on stdout (header with --header), diagnostics on stderr.
 #include "MedVisTestHelpers.h" // CaptureWindow: the tests' own read-back (Testing/Cxx)
@@ -40,6 +64,8 @@
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
@@ -83,15 +109,55 @@ struct Options
   int BrickSize = 0; // 0: the mapper's default
   bool Header = false;
   bool LatencyOnly = false;
+  bool Count = true;        // --no-count: no work-counting frame
+  bool Interactive = false; // --interactive: the 10 fps run instead of the steps
+  std::string ExpectWindow; // --expect-window egl|x
+};
+
+// VTK's GPU mapper as vtkGPUVolumeRayCastMapper::New() makes it (the OpenGL2 implementation),
+// with one read-only accessor: the factor it divides its sample distance by while adjusting
+// itself to the allocated render time (protected in VTK 9.1, vtkOpenGLGPUVolumeRayCastMapper.h:281
+// "double ReductionFactor;"; applied in vtkOpenGLGPUVolumeRayCastMapper.cxx:1507-1509,
+// "this->ActualSampleDistance /= static_cast<GLfloat>(this->Parent->ReductionFactor);").
+class ProbedGPUMapper : public vtkOpenGLGPUVolumeRayCastMapper
+{
+public:
+  static ProbedGPUMapper* New();
+  vtkTypeMacro(ProbedGPUMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  double GetReductionFactor() const { return this->ReductionFactor; }
+
+protected:
+  ProbedGPUMapper() = default;
+  ~ProbedGPUMapper() override = default;
+
+private:
+  ProbedGPUMapper(const ProbedGPUMapper&) = delete;
+  void operator=(const ProbedGPUMapper&) = delete;
+};
+vtkStandardNewMacro(ProbedGPUMapper);
+
+// One CSV row of kind frame or interactive (the columns of --header).
+struct Row
+{
+  double StepVoxels = 0.0;
+  double MedianMs = 0.0, MinMs = 0.0;
+  int RefSize = 0;
+  double RMSE = 0.0, MaxErr = 0.0;
+  long long Footprint = 0, GPUBytes = -1, TextureBytes = -1;
+  double RSS = 0.0;
+  std::string Kind = "frame";
+  long long Work[vtkMedVisRaycastMapper::WORK_COUNTER_COUNT] = { -1, -1, -1, -1, -1, -1 };
+  std::string CountKind; // empty: not counted
+  double LOD = -1.0;     // interactive rows only
 };
 
 int Usage(const char* why)
 {
   std::fprintf(stderr,
     "perf: %s\nusage: perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu "
-    "--mode composite|mip|minip [--steps a,b,..] [--frames N] [--size W] "
-    "[--ref-size W] [--ref-cache DIR] [--window-latency N] [--no-skipping] [--brick N] "
-    "[--header]\n",
+    "--mode composite|shaded|iso|mip|minip [--steps a,b,..] [--frames N] [--size W] "
+    "[--ref-size W] [--ref-cache DIR] [--window-latency N] [--latency-only] [--no-skipping] "
+    "[--brick N] [--no-count] [--interactive] [--expect-window egl|x] [--header]\n",
     why);
   return 2;
 }
@@ -266,6 +332,79 @@ void PlaceCamera(vtkRenderer* renderer, double azimuth)
   renderer->ResetCamera();
   camera->Zoom(1.3);
 }
+
+// The reference image for the renderer's current camera at size x size (the window must be at
+// that size): read from the cache (--ref-cache, named scene-mode-size.vti, for the first camera)
+// or computed by vtkMedVisReferenceRaycaster and written there.
+vtkSmartPointer<vtkImageData> Reference(
+  const Options& o, vtkRenderer* renderer, vtkVolume* volume, int size)
+{
+  const std::string cacheFile =
+    o.RefCache + "/" + o.Scene + "-" + o.Mode + "-" + std::to_string(size) + ".vti";
+  {
+    std::ifstream probe(cacheFile);
+    if (probe.good())
+    {
+      vtkNew<vtkXMLImageDataReader> reader;
+      reader->SetFileName(cacheFile.c_str());
+      reader->Update();
+      vtkSmartPointer<vtkImageData> cached = reader->GetOutput();
+      int dims[3] = { 0, 0, 0 };
+      if (cached)
+      {
+        cached->GetDimensions(dims);
+      }
+      if (dims[0] == size && dims[1] == size)
+      {
+        return cached;
+      }
+      std::fprintf(stderr, "perf: ignoring %s (not %dx%d); computing it again\n", cacheFile.c_str(),
+        size, size);
+    }
+  }
+  vtkNew<vtkMedVisReferenceRaycaster> raycaster;
+  raycaster->SetRenderer(renderer);
+  raycaster->SetVolume(volume);
+  raycaster->SetStepsPerVoxel(8);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!raycaster->Render())
+  {
+    std::fprintf(stderr, "perf: the reference raycaster failed\n");
+    return nullptr;
+  }
+  std::fprintf(stderr, "reference %s %s %dx%d: %.1f s\n", o.Scene.c_str(), o.Mode.c_str(), size,
+    size, Seconds(t0, std::chrono::steady_clock::now()));
+  auto reference = vtkSmartPointer<vtkImageData>::New();
+  reference->DeepCopy(raycaster->GetOutput());
+  // Written under a temporary name and renamed: a killed run leaves no half-written cache.
+  vtkNew<vtkXMLImageDataWriter> writer;
+  writer->SetInputData(reference);
+  const std::string partial = cacheFile + ".partial";
+  writer->SetFileName(partial.c_str());
+  if (writer->Write())
+  {
+    std::rename(partial.c_str(), cacheFile.c_str());
+  }
+  return reference;
+}
+
+// The six work counters of the mapper's last frame, -1 where it reports none.
+bool ReadWorkCounts(vtkMedVisRaycastMapper* m, Row& row, const char* kind)
+{
+  bool any = false;
+  for (int c = 0; c < vtkMedVisRaycastMapper::WORK_COUNTER_COUNT; ++c)
+  {
+    row.Work[c] = static_cast<long long>(m->GetLastWorkCount(c));
+    any = any || row.Work[c] >= 0;
+  }
+  row.CountKind = any ? kind : "";
+  return any;
+}
+
+std::string Cell(long long v)
+{
+  return v < 0 ? std::string() : std::to_string(v);
+}
 }
 
 int main(int argc, char* argv[])
@@ -282,6 +421,10 @@ int main(int argc, char* argv[])
       o.Skipping = false;
     else if (a == "--latency-only")
       o.LatencyOnly = true;
+    else if (a == "--no-count")
+      o.Count = false;
+    else if (a == "--interactive")
+      o.Interactive = true;
     else if (!(v = next()))
       return Usage(("missing value for " + a).c_str());
     else if (a == "--scene")
@@ -304,6 +447,8 @@ int main(int argc, char* argv[])
       o.BrickSize = std::atoi(v);
     else if (a == "--window-latency")
       o.WindowLatency = std::atoi(v);
+    else if (a == "--expect-window")
+      o.ExpectWindow = v;
     else if (a == "--steps")
     {
       o.Steps.clear();
@@ -319,7 +464,8 @@ int main(int argc, char* argv[])
   {
     std::printf("scene,dims,type,mapper,mode,skipping,step_voxels,size,frames,median_ms,min_ms,"
                 "ref_size,rmse,max_err,footprint_px,gpu_bytes,volume_texture_bytes,voxel_bytes,"
-                "peak_rss_mb,kind,uploads\n");
+                "peak_rss_mb,kind,uploads,fragments,rays,samples,visible_samples,bricks_visited,"
+                "bricks_leapt,count_kind,lod,window\n");
     return 0;
   }
   if (o.Mode != "composite" && o.Mode != "shaded" && o.Mode != "iso" && o.Mode != "mip" &&
@@ -331,6 +477,15 @@ int main(int argc, char* argv[])
     return Usage("unknown mapper");
   if (o.Frames < 1 || o.Size < 16 || o.RefSize < 16 || o.Steps.empty())
     return Usage("bad numbers");
+  for (double step : o.Steps)
+  {
+    if (!(step > 0.0))
+      return Usage("steps must be positive numbers");
+  }
+  if (!o.ExpectWindow.empty() && o.ExpectWindow != "egl" && o.ExpectWindow != "x")
+    return Usage("--expect-window takes egl or x");
+  if (o.Interactive && (o.LatencyOnly || o.WindowLatency > 0))
+    return Usage("--interactive runs alone (no --window-latency, --latency-only)");
 
   double hu0 = 0.0, perHU = 1.0;
   vtkSmartPointer<vtkImageData> image = LoadScene(o, hu0, perHU);
@@ -360,7 +515,7 @@ int main(int argc, char* argv[])
 
   vtkSmartPointer<vtkVolumeMapper> mapper;
   vtkMedVisRaycastMapper* ours = nullptr;
-  vtkGPUVolumeRayCastMapper* gpu = nullptr;
+  ProbedGPUMapper* gpu = nullptr;
   vtkFixedPointVolumeRayCastMapper* cpu = nullptr;
   if (o.Mapper == "medvis")
   {
@@ -376,7 +531,7 @@ int main(int argc, char* argv[])
   }
   else if (o.Mapper == "vtkgpu")
   {
-    auto m = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+    auto m = vtkSmartPointer<ProbedGPUMapper>::New();
     m->AutoAdjustSampleDistancesOff();
     m->LockSampleDistanceToInputSpacingOff();
     gpu = m;
@@ -418,6 +573,21 @@ int main(int argc, char* argv[])
   window->SetMultiSamples(0);
   window->SetOffScreenRendering(1);
   window->AddRenderer(renderer);
+  // Which window vtkRenderWindow::New() gave: with MedVis::RenderingEGL linked and DISPLAY unset
+  // our EGL window, under an X server VTK's (the factory declines when DISPLAY is set).
+  const std::string windowClass = window->GetClassName();
+  const std::string windowKind = windowClass == "vtkMedVisEGLRenderWindow"
+    ? "egl"
+    : (windowClass == "vtkXOpenGLRenderWindow" ? "x" : windowClass);
+  std::fprintf(stderr, "window: %s (%s)\n", windowClass.c_str(), windowKind.c_str());
+  if (!o.ExpectWindow.empty() && o.ExpectWindow != windowKind)
+  {
+    std::fprintf(stderr,
+      "perf: asked for the %s window but vtkRenderWindow::New() gave %s (DISPLAY %s)\n",
+      o.ExpectWindow.c_str(), windowClass.c_str(),
+      std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "unset");
+    return 1;
+  }
 
   char typeName[32];
   std::snprintf(typeName, sizeof(typeName), "%s", image->GetScalarTypeAsString());
@@ -428,6 +598,149 @@ int main(int argc, char* argv[])
     return usage.ru_maxrss / 1024.0; // KiB -> MiB
   };
 
+  auto printRow = [&](const Row& r)
+  {
+    std::string work;
+    for (long long v : r.Work)
+    {
+      work += Cell(v) + ",";
+    }
+    char lod[32] = "";
+    if (r.LOD > 0.0)
+    {
+      std::snprintf(lod, sizeof(lod), "%.3g", r.LOD);
+    }
+    std::printf(
+      "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,%d,%.3f,%.1f,%lld,%lld,%lld,%lld,%.0f,%s,,"
+      "%s%s,%s,%s\n",
+      o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
+      ours ? (o.Skipping ? 1 : 0) : -1, r.StepVoxels, o.Size, o.Frames, r.MedianMs, r.MinMs,
+      r.RefSize, r.RMSE, r.MaxErr, r.Footprint, r.GPUBytes, r.TextureBytes, voxelBytes, r.RSS,
+      r.Kind.c_str(), work.c_str(), r.CountKind.c_str(), lod, windowKind.c_str());
+    std::fflush(stdout);
+  };
+  // The error of the frame now in the window against the reference for the current camera at
+  // size x size (the window must be at that size).
+  auto score = [&](int size, Row& r) -> bool
+  {
+    vtkSmartPointer<vtkImageData> shot = medvistest::CaptureWindow(window);
+    vtkSmartPointer<vtkImageData> reference = Reference(o, renderer, volume, size);
+    if (!reference)
+    {
+      return false;
+    }
+    vtkNew<vtkMedVisImageMetrics> metrics;
+    metrics->Compare(shot, reference);
+    r.RefSize = size;
+    r.RMSE = metrics->GetRMSE() * 255.0;
+    r.MaxErr = metrics->GetMaximumError() * 255.0;
+    r.Footprint = static_cast<long long>(metrics->GetNumberOfFootprintPixels());
+    r.GPUBytes = ours ? static_cast<long long>(ours->GetGPUMemoryBytes()) : -1;
+    r.TextureBytes = ours ? static_cast<long long>(ours->GetVolumeTextureBytes()) : -1;
+    return true;
+  };
+  // The OpenGL renderer string on stderr (bench/perf.sh puts it in the report).
+  auto reportRenderer = [&]()
+  {
+    const std::string caps = window->ReportCapabilities();
+    const size_t at = caps.find("OpenGL renderer string:");
+    if (at != std::string::npos)
+    {
+      std::fprintf(
+        stderr, "renderer: %s\n", caps.substr(at + 24, caps.find('\n', at) - at - 24).c_str());
+    }
+  };
+  const bool compositeLike = o.Mode == "composite" || o.Mode == "shaded" || o.Mode == "iso";
+
+  // ---- Interactive frame time: 10 frames per second asked -------------------------------------
+  if (o.Interactive)
+  {
+    // Every mapper adjusts itself; the still quality is a step of one smallest voxel spacing.
+    // The allocated time reaches the volume as in an interactor's interactive render: VTK 9.1's
+    // vtkRenderWindow::SetDesiredUpdateRate gives each renderer 1 / (rate * renderers)
+    // (Rendering/Core/vtkRenderWindow.cxx:200, "aren->SetAllocatedRenderTime(1.0 / (rate *
+    // this->Renderers->GetNumberOfItems()));") and vtkRenderer::AllocateTime shares that among
+    // its props (Rendering/Core/vtkRenderer.cxx:611, "aProp->SetAllocatedRenderTime((renderTime
+    // / totalTime) * this->AllocatedRenderTime, this);").
+    if (ours)
+    {
+      // Still step: the smallest voxel spacing (AutoAdjust), lengthened by the measured GPU time.
+      ours->AutoAdjustSampleDistancesOn();
+    }
+    if (gpu)
+    {
+      // VTK 9.1 with AutoAdjust: the step is the smallest world spacing divided by ReductionFactor
+      // (1, 0.5, 0.2 or 0.1, from the last frame's time; vtkOpenGLGPUVolumeRayCastMapper.cxx
+      // 1479-1510 and ComputeReductionFactor, 2774-2840); ImageSampleDistance stays 1.
+      gpu->AutoAdjustSampleDistancesOn();
+    }
+    if (cpu)
+    {
+      // VTK 9.1 with AutoAdjust: ImageSampleDistance from the last frame's time (between 1 and
+      // 10; vtkFixedPointVolumeRayCastMapper.cxx:1059-1062), and below one second allocated the
+      // step becomes InteractiveSampleDistance (1066-1069), here the same one voxel.
+      cpu->AutoAdjustSampleDistancesOn();
+      cpu->SetSampleDistance(static_cast<float>(minSpacing));
+      cpu->SetInteractiveSampleDistance(static_cast<float>(minSpacing));
+    }
+    window->SetDesiredUpdateRate(10.0);
+    window->SetSize(o.Size, o.Size);
+    const int warmUp = 10;
+    const int total = warmUp + o.Frames;
+    auto lodNow = [&]() -> double
+    {
+      if (ours)
+        return ours->GetLastSampleDistanceFactor();
+      if (gpu)
+        return gpu->GetReductionFactor() > 0.0 ? 1.0 / gpu->GetReductionFactor() : -1.0;
+      return cpu->GetImageSampleDistance();
+    };
+    std::vector<double> times;
+    for (int f = 0; f < total; ++f)
+    {
+      // The last frame is at the first camera (azimuth 0), where the reference is.
+      PlaceCamera(renderer, 2.0 * (f - total + 1));
+      const auto t0 = std::chrono::steady_clock::now();
+      window->Render();
+      window->WaitForCompletion();
+      const double t = Seconds(t0, std::chrono::steady_clock::now());
+      if (f == 0)
+      {
+        reportRenderer();
+      }
+      if (f >= warmUp)
+      {
+        times.push_back(t);
+      }
+      std::fprintf(stderr, "interactive %s frame %d%s: %.1f ms, lod %.3g\n", o.Mapper.c_str(), f,
+        f < warmUp ? " (warm-up)" : "", 1e3 * t, lodNow());
+    }
+    Row r;
+    r.Kind = "interactive";
+    r.StepVoxels = 1.0;
+    r.MedianMs = 1e3 * Median(times);
+    r.MinMs = 1e3 * *std::min_element(times.begin(), times.end());
+    r.LOD = lodNow();
+    if (ours && r.LOD <= 1.0 && r.MedianMs > 1.5 * 1e3 * volume->GetAllocatedRenderTime())
+    {
+      // Ours lengthens its step from the GPU time its timer query measured for the last frame;
+      // a driver whose query misses the real work (llvmpipe: microseconds for frames of hundreds
+      // of milliseconds) leaves it at full quality.
+      std::fprintf(stderr,
+        "perf: ours kept its full-quality step (factor %g) although frames took %.0f ms against "
+        "%.0f ms allocated: its GPU timer query does not see the frame's time on this driver?\n",
+        r.LOD, r.MedianMs, 1e3 * volume->GetAllocatedRenderTime());
+    }
+    if (!score(o.Size, r))
+    {
+      return 1;
+    }
+    r.RSS = rss();
+    printRow(r);
+    return 0;
+  }
+
+  std::vector<Row> rows;
   for (double stepVoxels : o.LatencyOnly ? std::vector<double>() : o.Steps)
   {
     const double step = stepVoxels * minSpacing;
@@ -448,13 +761,7 @@ int main(int argc, char* argv[])
     window->WaitForCompletion();
     if (stepVoxels == o.Steps.front())
     {
-      const std::string caps = window->ReportCapabilities();
-      const size_t at = caps.find("OpenGL renderer string:");
-      if (at != std::string::npos)
-      {
-        std::fprintf(
-          stderr, "renderer: %s\n", caps.substr(at + 24, caps.find('\n', at) - at - 24).c_str());
-      }
+      reportRenderer();
     }
     std::vector<double> times;
     for (int f = 0; f < o.Frames; ++f)
@@ -465,68 +772,87 @@ int main(int argc, char* argv[])
       window->WaitForCompletion();
       times.push_back(Seconds(t0, std::chrono::steady_clock::now()));
     }
-    const double medianMs = 1e3 * Median(times);
-    const double minMs = 1e3 * *std::min_element(times.begin(), times.end());
+    Row r;
+    r.StepVoxels = stepVoxels;
+    r.MedianMs = 1e3 * Median(times);
+    r.MinMs = 1e3 * *std::min_element(times.begin(), times.end());
 
     // ---- Error at ref-size x ref-size, first camera ------------------------------------------
     window->SetSize(o.RefSize, o.RefSize);
     PlaceCamera(renderer, 0.0);
     window->Render();
     window->WaitForCompletion();
-    vtkSmartPointer<vtkImageData> shot = medvistest::CaptureWindow(window);
-    const std::string cacheFile =
-      o.RefCache + "/" + o.Scene + "-" + o.Mode + "-" + std::to_string(o.RefSize) + ".vti";
-    vtkSmartPointer<vtkImageData> reference;
+    if (!score(o.RefSize, r))
     {
-      std::ifstream probe(cacheFile);
-      if (probe.good())
-      {
-        vtkNew<vtkXMLImageDataReader> reader;
-        reader->SetFileName(cacheFile.c_str());
-        reader->Update();
-        reference = reader->GetOutput();
-      }
+      return 1;
     }
-    if (!reference)
-    {
-      vtkNew<vtkMedVisReferenceRaycaster> raycaster;
-      raycaster->SetRenderer(renderer);
-      raycaster->SetVolume(volume);
-      raycaster->SetStepsPerVoxel(8);
-      const auto t0 = std::chrono::steady_clock::now();
-      if (!raycaster->Render())
-      {
-        std::fprintf(stderr, "perf: the reference raycaster failed\n");
-        return 1;
-      }
-      std::fprintf(stderr, "reference %s %s %dx%d: %.1f s\n", o.Scene.c_str(), o.Mode.c_str(),
-        o.RefSize, o.RefSize, Seconds(t0, std::chrono::steady_clock::now()));
-      reference = vtkSmartPointer<vtkImageData>::New();
-      reference->DeepCopy(raycaster->GetOutput());
-      // Written under a temporary name and renamed: a killed run leaves no half-written cache.
-      vtkNew<vtkXMLImageDataWriter> writer;
-      writer->SetInputData(reference);
-      const std::string partial = cacheFile + ".partial";
-      writer->SetFileName(partial.c_str());
-      if (writer->Write())
-      {
-        std::rename(partial.c_str(), cacheFile.c_str());
-      }
-    }
-    vtkNew<vtkMedVisImageMetrics> metrics;
-    metrics->Compare(shot, reference);
+    r.RSS = rss();
+    rows.push_back(r);
+  }
 
-    const long long gpuBytes = ours ? static_cast<long long>(ours->GetGPUMemoryBytes()) : -1;
-    const long long textureBytes =
-      ours ? static_cast<long long>(ours->GetVolumeTextureBytes()) : -1;
-    std::printf(
-      "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,%d,%.3f,%.1f,%lld,%lld,%lld,%lld,%.0f,frame,\n",
-      o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
-      ours ? (o.Skipping ? 1 : 0) : -1, stepVoxels, o.Size, o.Frames, medianMs, minMs, o.RefSize,
-      metrics->GetRMSE() * 255.0, metrics->GetMaximumError() * 255.0,
-      static_cast<long long>(metrics->GetNumberOfFootprintPixels()), gpuBytes, textureBytes,
-      voxelBytes, rss());
-    std::fflush(stdout);
+  // ---- Work counts: one more untimed frame per step at size x size, first camera -------------
+  // After every timed and error frame of the process (and before the window changes, which
+  // change the window and the functions): the counting buffer and, for VTK's mappers, the hidden
+  // mapper's textures would otherwise show in the GPU bytes and the peak RSS of the frame rows.
+  // Ours draws its instrumented variant; the timed frames never do.
+  if (ours && o.Count && !rows.empty())
+  {
+    window->SetSize(o.Size, o.Size);
+    PlaceCamera(renderer, 0.0);
+    ours->SetWorkCounting(true);
+    for (Row& r : rows)
+    {
+      ours->SetSampleDistance(r.StepVoxels * minSpacing);
+      window->Render();
+      window->WaitForCompletion();
+      if (!ReadWorkCounts(ours, r, "counted"))
+      {
+        std::fprintf(stderr, "perf: the mapper reported no work counts (-1); cells left empty\n");
+      }
+    }
+    ours->SetWorkCounting(false);
+  }
+  // VTK's mappers: the full march of a hidden mapper of ours.
+  if (!ours && o.Count && !rows.empty())
+  {
+    vtkNew<vtkMedVisRaycastMapper> counter;
+    counter->SetInputData(image);
+    counter->SetBlendMode(mapper->GetBlendMode());
+    counter->SetClippingPlanes(mapper->GetClippingPlanes());
+    counter->AutoAdjustSampleDistancesOff();
+    counter->SetEmptySpaceSkipping(false);
+    if (compositeLike)
+    {
+      // VTK 9.1's GPU mapper stops a ray once its opacity exceeds 1 - 1/255, in composite and
+      // isosurface blending alike (Rendering/VolumeOpenGL2/vtkVolumeShaderComposer.h:2485,
+      // "const float g_opacityThreshold = 1.0 - 1.0 / 255.0;", tested at 2592, "if((g_fragColor.a
+      // > g_opacityThreshold) || ..."); ours tests the same way (opacity > threshold).
+      counter->SetEarlyRayTerminationThreshold(1.0 - 1.0 / 255.0);
+    }
+    // MIP and MinIP: ours also stops a ray at a value beyond the window, which VTK does not; the
+    // functions here span the data range, so no value lies beyond it and no ray stops early.
+    counter->SetWorkCounting(true);
+    window->SetSize(o.Size, o.Size);
+    PlaceCamera(renderer, 0.0);
+    volume->SetMapper(counter);
+    for (Row& r : rows)
+    {
+      counter->SetSampleDistance(r.StepVoxels * minSpacing);
+      window->Render();
+      window->WaitForCompletion();
+      if (!ReadWorkCounts(counter, r, "full-march-estimate"))
+      {
+        std::fprintf(stderr,
+          "perf: the counting mapper reported no work counts (-1); cells left "
+          "empty\n");
+      }
+    }
+    volume->SetMapper(mapper);
+    counter->ReleaseGraphicsResources(window);
+  }
+  for (const Row& r : rows)
+  {
+    printRow(r);
   }
 
   // ---- Window-change latency ------------------------------------------------------------------
@@ -581,11 +907,13 @@ int main(int argc, char* argv[])
     }
     const long long uploadsAfter =
       ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
-    std::printf("%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld\n",
+    std::printf(
+      "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld,,,,,,,,,%s\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
       ours ? (o.Skipping ? 1 : 0) : -1, 1.0, o.Size, o.WindowLatency, 1e3 * Median(times),
       1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
-      ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL);
+      ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL, windowKind.c_str());
   }
+
   return 0;
 }
