@@ -1,9 +1,11 @@
 #!/usr/bin/python3
-"""Turns bench/results/perf.csv (bench/perf.sh) into perf.md and perf_time_vs_error.png.
+"""Turns bench/results/perf.csv (bench/perf.sh) into perf.md, perf_time_vs_error.png and, when
+the CSV has interactive rows, perf_interactive.png.
 
     perf_report.py perf.csv <results dir> <cores> <renderer> <frames>
 
-Every number in perf.md comes from the CSV; the targets are those of issue 5.
+Every number in perf.md comes from the CSV; the targets are those of issue 5, the cost model,
+the interactive frame time and the two windows those of issue 14.
 """
 import csv
 import math
@@ -17,11 +19,28 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 csv_path, out_dir, cores, renderer, frames = sys.argv[1:6]
 rows = list(csv.DictReader(open(csv_path)))
-frames_rows = [r for r in rows if r["kind"] == "frame"]
+for r in rows:
+    # Rows of CSVs older than the column: every process ran under xvfb-run, VTK's X window.
+    r["window"] = r.get("window") or "x"
+WINDOW_NAMES = {"egl": "EGL window (vtkMedVisEGLRenderWindow, no X server)",
+                "x": "X window (vtkXOpenGLRenderWindow under xvfb-run)"}
+WINDOWS = [w for w in ("egl", "x") if any(r["window"] == w for r in rows)]
+WINDOWS += sorted({r["window"] for r in rows} - set(WINDOWS))
+# The window the sections after the targets describe (egl when there are rows of it).
+PRIMARY = WINDOWS[0] if WINDOWS else "egl"
+all_frames_rows = [r for r in rows if r["kind"] == "frame"]
 window_rows = [r for r in rows if r["kind"] == "window"]
-for r in frames_rows:
+inter_rows = [r for r in rows if r["kind"] == "interactive"]
+for r in all_frames_rows + inter_rows:
     for k in ("step_voxels", "median_ms", "min_ms", "rmse", "max_err"):
         r[k] = float(r[k])
+frames_rows = [r for r in all_frames_rows if r["window"] == PRIMARY]
+
+
+def count(r, key):
+    """A work counter of the row, None where it was not measured (empty cell)."""
+    v = r.get(key)
+    return float(v) if v not in (None, "") and float(v) >= 0 else None
 
 MAPPERS = {"medvis": "vtkMedVisRaycastMapper", "vtkgpu": "vtkGPUVolumeRayCastMapper",
            "vtkcpu": "vtkFixedPointVolumeRayCastMapper"}
@@ -30,7 +49,7 @@ SURFACE_MODES = ["shaded", "iso"]
 MODE_NAMES = {"composite": "composite (CT bone)", "mip": "MIP", "minip": "MinIP (coronal slab)",
               "shaded": "shaded composite", "iso": "isosurface 300 HU"}
 SCENES = []
-for r in frames_rows:
+for r in all_frames_rows:
     if r["scene"] not in SCENES:
         SCENES.append(r["scene"])
 TARGETS = {("composite", "vtkgpu"): 0.5, ("composite", "vtkcpu"): 0.8,
@@ -38,16 +57,18 @@ TARGETS = {("composite", "vtkgpu"): 0.5, ("composite", "vtkcpu"): 0.8,
            ("minip", "vtkgpu"): 0.7, ("minip", "vtkcpu"): 0.7}
 
 
-def curve(scene, mode, mapper, skipping="1"):
-    out = [r for r in frames_rows if r["scene"] == scene and r["mode"] == mode and r["mapper"] == mapper]
+def curve(scene, mode, mapper, skipping="1", window=None):
+    window = window or PRIMARY
+    out = [r for r in all_frames_rows if r["scene"] == scene and r["mode"] == mode and r["mapper"] == mapper
+           and r["window"] == window]
     if mapper == "medvis":
         out = [r for r in out if r["skipping"] == skipping]
     return sorted(out, key=lambda r: r["step_voxels"])
 
 
-def best_ours_at(scene, mode, max_rmse):
+def best_ours_at(scene, mode, max_rmse, window=None):
     """Our fastest configuration whose RMSE is at most max_rmse (None if none is)."""
-    candidates = [r for r in curve(scene, mode, "medvis") if r["rmse"] <= max_rmse + 1e-9]
+    candidates = [r for r in curve(scene, mode, "medvis", window=window) if r["rmse"] <= max_rmse + 1e-9]
     return min(candidates, key=lambda r: r["median_ms"]) if candidates else None
 
 
@@ -71,32 +92,60 @@ w("Scenes: `ct` is the real 512x512x269 16-bit whole-body CT (`../shared/data/ct
   "grey ramp over [-200, 1200] HU, MinIP a grey ramp over [-1000, 100] HU inside a coronal slab 20% of the "
   "volume thick (two clip planes; the MinIP of a whole volume surrounded by air is air).\n")
 
+# ---- Windows ------------------------------------------------------------------------------------
+if len(WINDOWS) > 1:
+    w("Windows: the CSV has rows from %s. The target tables come once per window; every other "
+      "section uses the rows of the %s.\n" % (" and ".join(WINDOW_NAMES.get(x, x) for x in WINDOWS),
+                                               WINDOW_NAMES.get(PRIMARY, PRIMARY)))
+elif WINDOWS:
+    w("Window: every row was rendered in the %s.\n" % WINDOW_NAMES.get(PRIMARY, PRIMARY))
+
 # ---- Targets ------------------------------------------------------------------------------------
 w("## Targets (issue 5), on the real CT\n")
 w("For each operating point (step) of a peer: our fastest configuration with an RMSE no larger than "
   "the peer's, and the ratio of the median frame times (ours / peer). Target: composite at most 0.5x "
   "VTK's GPU mapper and 0.8x VTK's fixed-point CPU mapper; MIP and MinIP at most 0.7x both.\n")
-w("| mode | peer | peer step | peer ms | peer RMSE | our step | our ms | our RMSE | ratio | target | |")
-w("|---|---|---|---|---|---|---|---|---|---|---|")
-verdicts = []
-for mode in MODES:
-    for peer in ("vtkgpu", "vtkcpu"):
-        for p in curve("ct", mode, peer):
-            ours = best_ours_at("ct", mode, p["rmse"])
-            target = TARGETS[(mode, peer)]
-            if ours is None:
-                w("| %s | %s | %g | %.0f | %.2f | - | - | - | - | %.1fx | NOT met: no configuration of ours is as accurate |"
-                  % (mode, peer, p["step_voxels"], p["median_ms"], p["rmse"], target))
-                verdicts.append((mode, peer, p["step_voxels"], None, target))
-                continue
-            ratio = ours["median_ms"] / p["median_ms"]
-            ok = ratio <= target
-            verdicts.append((mode, peer, p["step_voxels"], ratio, target))
-            w("| %s | %s | %g | %.0f | %.2f | %g | %.0f | %.2f | %.2fx | %.1fx | %s |"
-              % (mode, peer, p["step_voxels"], p["median_ms"], p["rmse"], ours["step_voxels"],
-                 ours["median_ms"], ours["rmse"], ratio, target, "met" if ok else "NOT met"))
-met = sum(1 for v in verdicts if v[3] is not None and v[3] <= v[4])
-w("\n%d of %d operating points meet their target.\n" % (met, len(verdicts)))
+ratios = {}  # (window, mode, peer, peer step) -> ratio (None: no configuration of ours as accurate)
+for window in WINDOWS or [PRIMARY]:
+    if len(WINDOWS) > 1:
+        w("### %s\n" % WINDOW_NAMES.get(window, window))
+    w("| mode | peer | peer step | peer ms | peer RMSE | our step | our ms | our RMSE | ratio | target | |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
+    verdicts = []
+    for mode in MODES:
+        for peer in ("vtkgpu", "vtkcpu"):
+            for p in curve("ct", mode, peer, window=window):
+                ours = best_ours_at("ct", mode, p["rmse"], window=window)
+                target = TARGETS[(mode, peer)]
+                if ours is None:
+                    w("| %s | %s | %g | %.0f | %.2f | - | - | - | - | %.1fx | NOT met: no configuration of ours is as accurate |"
+                      % (mode, peer, p["step_voxels"], p["median_ms"], p["rmse"], target))
+                    verdicts.append((mode, peer, p["step_voxels"], None, target))
+                    ratios[(window, mode, peer, p["step_voxels"])] = None
+                    continue
+                ratio = ours["median_ms"] / p["median_ms"]
+                ok = ratio <= target
+                verdicts.append((mode, peer, p["step_voxels"], ratio, target))
+                ratios[(window, mode, peer, p["step_voxels"])] = ratio
+                w("| %s | %s | %g | %.0f | %.2f | %g | %.0f | %.2f | %.2fx | %.1fx | %s |"
+                  % (mode, peer, p["step_voxels"], p["median_ms"], p["rmse"], ours["step_voxels"],
+                     ours["median_ms"], ours["rmse"], ratio, target, "met" if ok else "NOT met"))
+    met = sum(1 for v in verdicts if v[3] is not None and v[3] <= v[4])
+    w("\n%d of %d operating points meet their target.\n" % (met, len(verdicts)))
+
+if "egl" in WINDOWS and "x" in WINDOWS:
+    w("### Same ratios in both windows?\n")
+    w("The ratio (ours / peer) of each operating point in the two windows, and their quotient "
+      "(x / egl; 1 = the window does not change the comparison).\n")
+    w("| mode | peer | peer step | ratio egl | ratio x | x / egl |\n|---|---|---|---|---|---|")
+    for (window, mode, peer, step) in [k for k in ratios if k[0] == "egl"]:
+        if ("x", mode, peer, step) not in ratios:
+            continue
+        re_, rx = ratios[("egl", mode, peer, step)], ratios[("x", mode, peer, step)]
+        fmt = lambda v: "-" if v is None else "%.2fx" % v
+        w("| %s | %s | %g | %s | %s | %s |" % (mode, peer, step, fmt(re_), fmt(rx),
+                                              "%.2f" % (rx / re_) if re_ and rx else "-"))
+    w("")
 
 # ---- Skipping ----------------------------------------------------------------------------------------
 skip_lines = []
@@ -115,15 +164,18 @@ if skip_lines:
 
 # ---- All measurements -----------------------------------------------------------------------------
 w("## All measurements\n")
-w("| scene | mode | mapper | step | median ms | min ms | RMSE | max err |\n|---|---|---|---|---|---|---|---|")
+w("| scene | mode | mapper | window | step | median ms | min ms | RMSE | max err |\n"
+  "|---|---|---|---|---|---|---|---|---|")
 for scene in SCENES:
     for mode in MODES + SURFACE_MODES:
         for mapper in MAPPERS:
             for skipping in (("1", "0") if mapper == "medvis" else ("-1",)):
-                for r in curve(scene, mode, mapper, skipping) if mapper == "medvis" else curve(scene, mode, mapper):
-                    label = MAPPERS[mapper] + (" (no skipping)" if skipping == "0" else "")
-                    w("| %s | %s | %s | %g | %.0f | %.0f | %.2f | %.1f |" % (
-                        scene, mode, label, r["step_voxels"], r["median_ms"], r["min_ms"], r["rmse"], r["max_err"]))
+                for window in WINDOWS:
+                    for r in curve(scene, mode, mapper, skipping, window):
+                        label = MAPPERS[mapper] + (" (no skipping)" if skipping == "0" else "")
+                        w("| %s | %s | %s | %s | %g | %.0f | %.0f | %.2f | %.1f |" % (
+                            scene, mode, label, window, r["step_voxels"], r["median_ms"], r["min_ms"], r["rmse"],
+                            r["max_err"]))
 w("")
 
 # ---- Surfaces (issue 7) --------------------------------------------------------------------------
@@ -186,40 +238,211 @@ if window_rows:
       "`SetWindow` (two uniforms); VTK's GPU mapper: its colour and opacity functions rebuilt over "
       "the new window, as a VTK application must. Uploads = volume + table uploads our mapper counted "
       "during the changes (target: 0).\n")
-    w("| mapper | step | changes | median ms | min ms | uploads |\n|---|---|---|---|---|---|")
+    w("| mapper | window | step | changes | median ms | min ms | uploads |\n|---|---|---|---|---|---|---|")
     for r in window_rows:
-        w("| %s | %s | %s | %s | %s | %s |" % (MAPPERS[r["mapper"]], r["step_voxels"], r["frames"],
-                                              r["median_ms"], r["min_ms"],
-                                              r["uploads"] if r["mapper"] == "medvis" else "n/a"))
+        w("| %s | %s | %s | %s | %s | %s | %s |" % (MAPPERS[r["mapper"]], r["window"], r["step_voxels"], r["frames"],
+                                                   r["median_ms"], r["min_ms"],
+                                                   r["uploads"] if r["mapper"] == "medvis" else "n/a"))
     w("")
+
+# ---- Cost model (issue 14) --------------------------------------------------------------------------
+COUNT_NAMES = {"counted": "counted", "full-march-estimate": "full-march estimate"}
+
+
+def human(v):
+    """A count in k / M / G."""
+    for div, unit in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
+        if v >= div:
+            return "%.2f%s" % (v / div, unit)
+    return "%.0f" % v
+
+
+def ns_per_sample(r):
+    samples = count(r, "samples")
+    return r["median_ms"] * 1e6 / samples if samples else None
+
+
+def floor_reference(scene, mode):
+    """Our ns per sample without empty-space skipping at step 1 (None if not measured)."""
+    for r in curve(scene, mode, "medvis", "0"):
+        if r["step_voxels"] == 1.0 and ns_per_sample(r) is not None:
+            return ns_per_sample(r)
+    return None
+
+
+def cost_lines(scenes, with_scene):
+    lines = []
+    for scene in scenes:
+        for mode in MODES + SURFACE_MODES:
+            reference = floor_reference(scene, mode)
+            for mapper in MAPPERS:
+                for skipping in (("1", "0") if mapper == "medvis" else ("-1",)):
+                    for r in curve(scene, mode, mapper, skipping):
+                        label = MAPPERS[mapper] + (" (no skipping)" if skipping == "0" else "")
+                        head = ("| %s " % scene if with_scene else "") + "| %s | %s | %g | %.0f |" % (
+                            mode, label, r["step_voxels"], r["median_ms"])
+                        samples, rays = count(r, "samples"), count(r, "rays")
+                        visible = count(r, "visible_samples")
+                        if samples is None or rays is None or visible is None:
+                            lines.append(head + " not measured |" + " |" * 8)
+                            continue
+                        visited, leapt = count(r, "bricks_visited"), count(r, "bricks_leapt")
+                        own = ns_per_sample(r)
+                        per_sample = reference if reference is not None else own
+                        floor_ms = visible * per_sample / 1e6 if per_sample else None
+                        lines.append(head + " %s | %s | %.2f | %.2f | %s | %s | %s | %s | %s |" % (
+                            COUNT_NAMES.get(r["count_kind"], r["count_kind"]), human(rays), samples / 1e6,
+                            visible / 1e6,
+                            "%s / %s" % (human(visited), human(leapt)) if visited is not None and leapt is not None
+                            else "-",
+                            "%.2f" % own if own is not None else "-",
+                            "%.0f" % (r["median_ms"] * 1e6 / rays) if rays else "-",
+                            "%.1f" % floor_ms if floor_ms else "-",
+                            "%.1fx" % (r["median_ms"] / floor_ms) if floor_ms else "-"))
+    return lines
+
+
+cost_header = ("| mode | mapper | step | median ms | counts | rays | samples (M) | visible samples (M) | "
+               "bricks visited / leapt | ns / sample | ns / ray | floor ms | x floor |")
+cost_rule = "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+ct_cost = cost_lines(["ct"], False) if "ct" in SCENES else []
+phantom_scenes = [sc for sc in SCENES if sc != "ct"]
+phantom_cost = cost_lines(phantom_scenes, True)
+if ct_cost or phantom_cost:
+    cost_intro = (
+        "What a frame costs, counted. For our mapper the counts come from one more frame per step, "
+        "untimed, at the timed size from the first camera, drawn by its instrumented shader variant "
+        "(`SetWorkCounting(true)`: every ray adds its counts into a GPU buffer with atomics; the timed "
+        "frames run the uninstrumented variant): rays = fragments whose ray has a visible segment and "
+        "was marched, samples = samples taken, visible samples = samples that changed the pixel "
+        "(composite: opacity > 0; MIP/MinIP: a new extreme), bricks = look-ups of the empty-space "
+        "skipping grid and how many of them were leapt over. VTK's mappers cannot be instrumented: "
+        "their counts are a full-march estimate, the same frame drawn by a hidden instance of our "
+        "mapper on the same volume, property, clip planes and camera in the same window, without "
+        "empty-space skipping, at the same step, stopping rays at VTK's early-termination opacity "
+        "(1 - 1/255). VTK 9.1's GPU mapper skips no empty space, so this is its sample count up to "
+        "where the samples fall; for the fixed-point CPU mapper it is an upper bound, since its own "
+        "space leaping (min/max blocks) is invisible to us. ns / sample and ns / ray = median frame "
+        "time / samples (rays). The floor is the frame time of a mapper that took only the samples "
+        "that change the pixel, at our per-sample cost: visible samples x our ns / sample without "
+        "skipping at step 1 in the same scene and mode (the row's own ns / sample where that step-1 row "
+        "is missing or not counted); x floor = median frame time / floor. Rows whose counters were not reported "
+        "say \"not measured\".\n")
+    if ct_cost:
+        w("## Cost model (real CT)\n")
+        w(cost_intro)
+        w(cost_header)
+        w(cost_rule)
+        md.extend(ct_cost)
+        w("")
+    if phantom_cost:
+        w("## Cost model (phantoms)\n")
+        w("As for the real CT above.\n" if ct_cost else cost_intro)
+        w("| scene " + cost_header)
+        w("|---" + cost_rule)
+        md.extend(phantom_cost)
+        w("")
+
+# ---- Interactive frame time (issue 14) ------------------------------------------------------------
+LOD_NAMES = {"medvis": "sample-distance factor (GetLastSampleDistanceFactor)",
+             "vtkgpu": "sample-distance factor (1 / ReductionFactor)",
+             "vtkcpu": "ImageSampleDistance (pixels per ray, each way)"}
+if inter_rows:
+    w("## Interactive frame time (10 fps asked)\n")
+    w("The render window asks for 10 frames per second (`SetDesiredUpdateRate(10)`: the volume is "
+      "allocated 0.1 s) and every mapper adjusts itself (`AutoAdjustSampleDistancesOn()`) from a "
+      "still quality of one smallest voxel spacing: ours lengthens its step by up to "
+      "MaximumInteractiveSampleDistanceFactor from its GPU timer's frame time; VTK's GPU mapper divides "
+      "its step by a ReductionFactor of 1, 0.5, 0.2 or 0.1 from its last frame's time; VTK's CPU mapper "
+      "casts fewer rays (ImageSampleDistance 1 to 10) and steps at its InteractiveSampleDistance (set "
+      "to the same one voxel). The camera turns 2 degrees per frame; 10 untimed frames let the "
+      "adjustment settle, then the timed frames (median, minimum). Error: the last timed frame itself "
+      "(at the first camera), against the reference at the frame size, so these RMSEs are at %s px "
+      "while the still rows above are scored at %s px. lod = what the mapper chose for that last "
+      "frame.\n" % ("/".join(sorted({r["size"] for r in inter_rows})),
+                    "/".join(sorted({r["ref_size"] for r in all_frames_rows})) or "-"))
+    w("| scene | mode | mapper | window | frames | median ms | min ms | achieved fps | RMSE | max err | lod | lod is |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in inter_rows:
+        w("| %s | %s | %s | %s | %s | %.0f | %.0f | %.1f | %.2f | %.1f | %s | %s |" % (
+            r["scene"], r["mode"], MAPPERS[r["mapper"]], r["window"], r["frames"], r["median_ms"], r["min_ms"],
+            1e3 / r["median_ms"] if r["median_ms"] > 0 else 0.0, r["rmse"], r["max_err"], r["lod"] or "-",
+            LOD_NAMES[r["mapper"]]))
+    w("")
+    for r in inter_rows:
+        if r["mapper"] == "medvis" and r["lod"] and float(r["lod"]) <= 1.0 and r["median_ms"] > 100.0:
+            w("Ours (%s, %s window) kept its full-quality step although its frames took %.0f ms, more than "
+              "the 100 ms allocated: its adjustment did not engage (it reads the frame's GPU time from a "
+              "timer query; see perf.log).\n" % (r["scene"], r["window"], r["median_ms"]))
+    w("![interactive frame time against error](perf_interactive.png)\n")
 
 w("![time against error](perf_time_vs_error.png)\n")
 open(os.path.join(out_dir, "perf.md"), "w").write("\n".join(md) + "\n")
 
 # ---- Plot ----------------------------------------------------------------------------------------
 PLOT_MODES = [m for m in MODES + SURFACE_MODES if any(r["mode"] == m for r in frames_rows)]
-fig, axes = plt.subplots(len(SCENES), len(PLOT_MODES), figsize=(4.3 * len(PLOT_MODES), 3.3 * len(SCENES)),
-                         squeeze=False)
 colors = {"medvis": "tab:blue", "vtkgpu": "tab:orange", "vtkcpu": "tab:green"}
-for i, scene in enumerate(SCENES):
-    for j, mode in enumerate(PLOT_MODES):
-        ax = axes[i][j]
+PLOT_SCENES = [sc for sc in SCENES if any(r["scene"] == sc for r in frames_rows)]
+if PLOT_SCENES and PLOT_MODES:
+    fig, axes = plt.subplots(len(PLOT_SCENES), len(PLOT_MODES),
+                             figsize=(4.3 * len(PLOT_MODES), 3.3 * len(PLOT_SCENES)), squeeze=False)
+    for i, scene in enumerate(PLOT_SCENES):
+        for j, mode in enumerate(PLOT_MODES):
+            ax = axes[i][j]
+            for mapper in MAPPERS:
+                c = curve(scene, mode, mapper)
+                if not c:
+                    continue
+                ax.plot([r["rmse"] for r in c], [r["median_ms"] for r in c], "o-", color=colors[mapper],
+                        label=MAPPERS[mapper])
+                for r in c:
+                    ax.annotate("%g" % r["step_voxels"], (r["rmse"], r["median_ms"]), fontsize=7,
+                                textcoords="offset points", xytext=(3, 3))
+            ax.set_title("%s, %s" % (scene, MODE_NAMES[mode]), fontsize=9)
+            ax.set_xlabel("RMSE vs reference (8-bit steps)", fontsize=8)
+            ax.set_ylabel("median frame (ms)", fontsize=8)
+            ax.set_yscale("log")
+            ax.grid(True, alpha=0.3)
+            ax.tick_params(labelsize=7)
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle("Frame time against error (labels: step in voxels, %s); lower left is better"
+                 % WINDOW_NAMES.get(PRIMARY, PRIMARY), fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "perf_time_vs_error.png"), dpi=80)
+    plt.close(fig)
+
+# ---- Interactive plot: the 10 fps points over the still composite curves of the same scene -----------
+if inter_rows:
+    panels = []
+    for r in inter_rows:
+        if (r["scene"], r["mode"], r["window"]) not in panels:
+            panels.append((r["scene"], r["mode"], r["window"]))
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.5 * len(panels), 4.2), squeeze=False)
+    for j, (scene, mode, window) in enumerate(panels):
+        ax = axes[0][j]
         for mapper in MAPPERS:
-            c = curve(scene, mode, mapper)
-            if not c:
-                continue
-            ax.plot([r["rmse"] for r in c], [r["median_ms"] for r in c], "o-", color=colors[mapper],
-                    label=MAPPERS[mapper])
-            for r in c:
-                ax.annotate("%g" % r["step_voxels"], (r["rmse"], r["median_ms"]), fontsize=7,
-                            textcoords="offset points", xytext=(3, 3))
-        ax.set_title("%s, %s" % (scene, MODE_NAMES[mode]), fontsize=9)
+            c = curve(scene, mode, mapper, window=window)
+            if c:
+                ax.plot([r["rmse"] for r in c], [r["median_ms"] for r in c], "o-", color=colors[mapper],
+                        alpha=0.6, label="%s, still (RMSE at %s px)" % (MAPPERS[mapper], c[0]["ref_size"]))
+                for r in c:
+                    ax.annotate("%g" % r["step_voxels"], (r["rmse"], r["median_ms"]), fontsize=7,
+                                textcoords="offset points", xytext=(3, 3))
+            for r in [x for x in inter_rows if (x["scene"], x["mode"], x["window"], x["mapper"]) ==
+                      (scene, mode, window, mapper)]:
+                ax.plot([r["rmse"]], [r["median_ms"]], "*", markersize=14, color=colors[mapper],
+                        markeredgecolor="black",
+                        label="%s, 10 fps asked (RMSE at %s px, lod %s)" % (MAPPERS[mapper], r["size"],
+                                                                           r["lod"] or "-"))
+        ax.axhline(100.0, color="grey", linestyle="--", linewidth=0.8)
+        ax.set_title("%s, %s, %s window" % (scene, MODE_NAMES.get(mode, mode), window), fontsize=9)
         ax.set_xlabel("RMSE vs reference (8-bit steps)", fontsize=8)
-        ax.set_ylabel("median frame (ms)", fontsize=8)
+        ax.set_ylabel("median frame (ms); dashed: 100 ms", fontsize=8)
         ax.set_yscale("log")
         ax.grid(True, alpha=0.3)
         ax.tick_params(labelsize=7)
-axes[0][0].legend(fontsize=7)
-fig.suptitle("Frame time against error (labels: step in voxels); lower left is better", fontsize=10)
-fig.tight_layout()
-fig.savefig(os.path.join(out_dir, "perf_time_vs_error.png"), dpi=80)
+        ax.legend(fontsize=6)
+    fig.suptitle("Interactive frame time (stars) over the still curves (labels: step in voxels)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, "perf_interactive.png"), dpi=80)
+    plt.close(fig)
