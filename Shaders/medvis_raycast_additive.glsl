@@ -34,6 +34,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   float t = sampleT(g_origin + s * g_dir);
   if (!MEDVIS_IS_NAN(t))
   {
+    MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
     float sNext = min(i == 0 ? sStart + g_jitter * g_ds : s + g_ds, sEnd);
     g_sum += classify(t).a * g_kStep * ((sNext - s) / g_ds) * clamp(t, 0.0, 1.0);
   }

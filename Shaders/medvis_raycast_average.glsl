@@ -38,6 +38,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   float t = sampleT(g_origin + s * g_dir);
   if (!MEDVIS_IS_NAN(t) && t >= in_averageRange.x && t <= in_averageRange.y)
   {
+    MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
     g_sum += classify(t).a * clamp(t, 0.0, 1.0);
     g_count += 1.0;
   }

@@ -15,6 +15,12 @@ uniform sampler3D in_bricks;
 uniform vec3 in_volumeDims;    // voxels along each axis
 uniform vec3 in_brickCount;    // bricks along each axis
 uniform float in_brickSize;    // voxels per brick edge
+#ifdef MEDVIS_PROXY
+// Per pixel, the ray parameters of the first entry into / exit from the visible bricks and
+// (negated) of the last exit / entry (Shaders/medvis_proxy_fs.glsl, vtkMedVisBrickProxy).
+uniform sampler2D in_proxy;
+uniform int in_proxyFallback; // 1: the near plane cuts the box, rays without crossings march
+#endif
 #if defined(MEDVIS_BLEND_Composite) || defined(MEDVIS_BLEND_Additive)
 // prefix[k] = number of table entries 0..k whose opacity is not zero: a range of entries is all
 // transparent when the difference of two prefix values is zero (exact, window-independent).

@@ -28,6 +28,46 @@ uniform vec4 in_belowMask;  // 1 where the override replaces the table's end val
 uniform vec4 in_aboveMask;
 #endif
 
+// Work counters (MEDVIS_COUNT_WORK, vtkMedVisRaycastMapper::WorkCounting): each ray counts in
+// registers (MEDVIS_COUNT) and adds its counts to the frame's totals once, at its end
+// (workFlush). Each total is two words, low then high, carried here: a frame may take more than
+// 2^32 samples. Without the define both are nothing.
+#ifdef MEDVIS_COUNT_WORK
+buffer MedVisWork
+{
+  uint medvisWork[2 * MEDVIS_WORK_COUNT];
+};
+uint g_work[MEDVIS_WORK_COUNT];
+#define MEDVIS_COUNT(k) ++g_work[k]
+void workBegin()
+{
+  for (int k = 0; k < MEDVIS_WORK_COUNT; ++k)
+  {
+    g_work[k] = 0u;
+  }
+  g_work[MEDVIS_WORK_FRAGMENTS] = 1u;
+}
+void workFlush()
+{
+  for (int k = 0; k < MEDVIS_WORK_COUNT; ++k)
+  {
+    uint n = g_work[k];
+    if (n > 0u)
+    {
+      uint before = atomicAdd(medvisWork[2 * k], n);
+      if (before + n < before)
+      {
+        atomicAdd(medvisWork[2 * k + 1], 1u);
+      }
+    }
+  }
+}
+#else
+#define MEDVIS_COUNT(k)
+#define workBegin()
+#define workFlush()
+#endif
+
 // NaN samples (float data only: integer textures cannot hold NaN) are transparent and ignored
 // by the projections; +-Inf classify as above / below the window. The reference raycaster
 // follows the same rule.

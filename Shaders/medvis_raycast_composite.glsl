@@ -90,6 +90,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 #endif
   if (c.a > 0.0)
   {
+    MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
     float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
     float sNext = sampleAt(i + 1, sStart, sEnd, g_ds, g_jitter);
     float weight = 0.5 * (sNext - sPrev) / g_ds; // in steps

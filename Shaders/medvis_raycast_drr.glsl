@@ -43,6 +43,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   float mu = 0.0;
   if (!MEDVIS_IS_NAN(t) && !(in_drr.w > 0.5 && t < 0.0))
   {
+    MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
     mu = in_drr.x * max(0.0, 1.0 + (in_drr.w > 0.5 ? min(v, in_drr.z) : v) / 1000.0);
   }
   float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);

@@ -54,6 +54,7 @@ in vec2 texCoord; // [0,1] across the viewport (the quad spans it)
 
 void main()
 {
+  workBegin();
   vec2 ndcXY = texCoord * 2.0 - 1.0;
   // Ray parameter s: 0 on the near plane, 1 on the far plane.
   g_origin = unproject(ndcXY, -1.0);
@@ -72,12 +73,34 @@ void main()
 #endif
   if (!(rayEnd > g_rayStart))
   {
+    workFlush();
     discard;
   }
+#ifdef MEDVIS_PROXY
+  // The span of the visible bricks on this ray (vtkMedVisBrickProxy): one voxel wider on each
+  // side. A ray that meets no visible brick shows nothing, unless the near plane cuts the box
+  // (it may start inside the union without crossing a face; it then marches in full).
+  float visibleFrom = g_rayStart;
+  float visibleTo = rayEnd;
+  vec4 crossings = texelFetch(in_proxy, ivec2(gl_FragCoord.xy - in_viewport.xy), 0);
+  if (crossings.x < MEDVIS_PROXY_NONE || crossings.y < MEDVIS_PROXY_NONE)
+  {
+    float voxel = 1.0 / length(g_dir * in_volumeDims);
+    // First crossing an exit: the ray starts inside; last crossing an entry: it ends inside.
+    visibleFrom = crossings.y < crossings.x ? g_rayStart : crossings.x - voxel;
+    visibleTo = -crossings.w > -crossings.z ? rayEnd : -crossings.z + voxel;
+  }
+  else if (in_proxyFallback == 0)
+  {
+    workFlush();
+    discard;
+  }
+#endif
   vec2 segments[2];
   int segmentCount = visibleSegments(g_origin, g_dir, g_rayStart, rayEnd, segments);
   if (segmentCount == 0)
   {
+    workFlush();
     discard;
   }
 
@@ -114,9 +137,27 @@ void main()
     float sStart = segments[k].x;
     float sEnd = segments[k].y;
     float brickEnd = -3.4e38; // samples up to here lie in a brick that matters: no lookup
-    for (int i = blendEnterSegment(sStart); i <= lastIndex; ++i)
+    int first = blendEnterSegment(sStart);
+#ifdef MEDVIS_PROXY
+    if (sEnd < visibleFrom || sStart > visibleTo)
+    {
+      continue; // the segment holds no visible brick
+    }
+    if (visibleFrom > sStart)
+    {
+      // As a leap: on with the first grid sample beyond the span's start.
+      first = max(first, firstIndexAfter(visibleFrom, sStart, g_ds, g_jitter, 0));
+    }
+#endif
+    for (int i = first; i <= lastIndex; ++i)
     {
       float s = sampleAt(i, sStart, sEnd, g_ds, g_jitter);
+#ifdef MEDVIS_PROXY
+      if (s > visibleTo)
+      {
+        break; // beyond the last visible brick
+      }
+#endif
 #if !MEDVIS_SAMPLES_EXIT
       // The exit point itself is not a sample of this mode.
       if (s >= sEnd)
@@ -129,8 +170,10 @@ void main()
       {
         float sExit;
         vec2 tr = brickRangeT(brickAt(s, sExit));
+        MEDVIS_COUNT(MEDVIS_WORK_BRICKS);
         if (blendSkipsBrick(tr))
         {
+          MEDVIS_COUNT(MEDVIS_WORK_LEAPS);
 #ifdef MEDVIS_LEAP_TAKES_LAST
           // Leap: the loop's ++i goes on with the first sample beyond the brick, after taking
           // the last sample inside it.
@@ -152,6 +195,7 @@ void main()
         }
       }
 #endif
+      MEDVIS_COUNT(MEDVIS_WORK_SAMPLES);
       if (!blendSample(i, s, sStart, sEnd))
       {
         break;
@@ -164,5 +208,7 @@ void main()
 #endif
     }
   }
+  MEDVIS_COUNT(MEDVIS_WORK_RAYS);
+  workFlush();
   blendEnd();
 }

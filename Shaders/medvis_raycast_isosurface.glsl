@@ -108,6 +108,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 #endif
     if (c.a > 0.0)
     {
+      MEDVIS_COUNT(MEDVIS_WORK_VISIBLE); // a visible crossing
       g_hitS = g_hitS < 0.0 ? best : g_hitS;
       g_acc += (1.0 - g_acc.a) * vec4(c.rgb * c.a, c.a);
       if (g_acc.a > in_ertThreshold)

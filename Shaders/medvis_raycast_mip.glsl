@@ -14,6 +14,7 @@ bool g_found; // a sample that is not NaN was taken
 #ifdef MEDVIS_BLEND_MaximumIntensity
 #define MEDVIS_EXTREME_START -3.4e38
 #define MEDVIS_TAKE(t) g_extreme = max(g_extreme, t)
+#define MEDVIS_BEATS(t) (t > g_extreme)
 #define MEDVIS_SATURATED (g_extreme > 1.0)
 // A brick cannot change the pixel if its maximum does not beat the current one, or if both lie
 // below the window (where every value classifies alike).
@@ -21,6 +22,7 @@ bool g_found; // a sample that is not NaN was taken
 #else
 #define MEDVIS_EXTREME_START 3.4e38
 #define MEDVIS_TAKE(t) g_extreme = min(g_extreme, t)
+#define MEDVIS_BEATS(t) (t < g_extreme)
 #define MEDVIS_SATURATED (g_extreme < 0.0)
 #define MEDVIS_BRICK_USELESS(tr) (tr.x >= g_extreme || (tr.x > 1.0 && g_extreme > 1.0))
 #endif
@@ -52,6 +54,12 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   float t = sampleT(g_origin + s * g_dir);
   if (!MEDVIS_IS_NAN(t))
   {
+#ifdef MEDVIS_COUNT_WORK
+    if (!g_found || MEDVIS_BEATS(t))
+    {
+      MEDVIS_COUNT(MEDVIS_WORK_VISIBLE); // the first value or a new extreme
+    }
+#endif
     MEDVIS_TAKE(t);
     g_found = true;
     if (MEDVIS_SATURATED)

@@ -1559,14 +1559,18 @@ int Soak::Run()
       const long long gpu = this->Mapper->GetGPUMemoryBytes();
       const long long resources = this->Mapper->GetNumberOfGraphicsResources();
       // Volume + its brick grid (at most one code pair per voxel, coarser levels an eighth each)
-      // + colour table and prefix + gradient-opacity table + 2D table + 64 planes + depth copy.
-      const long long bound = 2LL * maxVolumeBytes + 4096 * 16 + 4096 * 4 + 1024 * 4 +
-        64LL * 32 * 16 + 1024 * 16 + 4LL * this->Opt.MaxSize * this->Opt.MaxSize;
+      // + colour table and prefix + gradient-opacity table + 2D table + 64 planes + depth copy
+      // + the brick proxy's target (16 bytes per pixel) and faces (at most 6 faces of 96 bytes
+      // per brick of 4^3 voxels or more: below one byte per voxel) + the work counters.
+      const long long bound = 3LL * maxVolumeBytes + 4096 * 16 + 4096 * 4 + 1024 * 4 +
+        64LL * 32 * 16 + 1024 * 16 + 20LL * this->Opt.MaxSize * this->Opt.MaxSize + 64;
       this->MaxGPUBytes = std::max(this->MaxGPUBytes, gpu);
       this->MaxResources = std::max(this->MaxResources, resources);
-      // GL objects: 13 textures, framebuffer and timer query at most, and a program with its
-      // vertex array per compiled variant (at most 16 are kept compiled).
-      const long long objectBound = 13 + 2 * std::min<long long>(16, this->BuildsSinceRelease);
+      // GL objects: 13 textures, framebuffer and timer query at most, the brick proxy's program,
+      // vertex array, vertex buffer, target and framebuffer, the work-counter buffer, and a
+      // program with its vertex array per compiled variant (at most 16 are kept compiled).
+      const long long objectBound =
+        13 + 5 + 1 + 2 * std::min<long long>(16, this->BuildsSinceRelease);
       if (!known || gpu > bound || resources > objectBound)
       {
         std::ostringstream m;

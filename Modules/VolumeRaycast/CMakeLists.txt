@@ -22,7 +22,9 @@ set(shaders
   medvis_raycast_average
   medvis_raycast_additive
   medvis_raycast_isosurface
-  medvis_raycast_drr)
+  medvis_raycast_drr
+  medvis_proxy_vs
+  medvis_proxy_fs)
 set(shader_sources)
 set(shader_headers)
 foreach(shader IN LISTS shaders)
@@ -40,6 +42,7 @@ endforeach()
 # The mapper's stages and helpers: private headers in Private/, not wrapped, not installed.
 set(private_classes
   vtkMedVisBrickGrid
+  vtkMedVisBrickProxy
   vtkMedVisBrickPyramid
   vtkMedVisClassification
   vtkMedVisClipPlanes
@@ -55,7 +58,8 @@ set(private_classes
   vtkMedVisShaderSource
   vtkMedVisShaderVariantCache
   vtkMedVisShading
-  vtkMedVisVolumeTexture)
+  vtkMedVisVolumeTexture
+  vtkMedVisWorkCounters)
 set(private_sources)
 set(private_headers Private/vtkMedVisGLResourceGuard.h)
 foreach(class IN LISTS private_classes)

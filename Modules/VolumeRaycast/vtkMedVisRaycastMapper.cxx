@@ -1,5 +1,6 @@
 #include "vtkMedVisRaycastMapper.h"
 
+#include "Private/vtkMedVisBrickProxy.h"
 #include "Private/vtkMedVisBrickPyramid.h"
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
@@ -15,6 +16,7 @@
 #include "Private/vtkMedVisShaderSource.h"
 #include "Private/vtkMedVisShaderVariantCache.h"
 #include "Private/vtkMedVisVolumeTexture.h"
+#include "Private/vtkMedVisWorkCounters.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -65,9 +67,10 @@ public:
     , Planes(GL_RGBA32F, false, true)
     , Guard([this](vtkWindow* window) { this->Registry.ReleaseAll(window); })
   {
-    for (vtkMedVisGLResource* resource : std::initializer_list<vtkMedVisGLResource*>{ &this->Volume,
-           &this->Table, &this->SceneDepth, &this->Planes, &this->Bricks, &this->Prefix,
-           &this->GradientOpacity, &this->Table2D, &this->Timer, &this->Programs })
+    for (vtkMedVisGLResource* resource :
+      std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
+        &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
+        &this->Timer, &this->Programs, &this->Work, &this->Proxy })
     {
       this->Registry.Add(resource);
     }
@@ -83,6 +86,9 @@ public:
   vtkMedVisSceneDepth SceneDepth;
   vtkMedVisFrameTimer Timer;
   vtkMedVisShaderVariantCache Programs;
+  vtkMedVisWorkCounters Work;           // WorkCounting only
+  vtkMedVisBrickProxy Proxy;            // ProxyGeometry
+  std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
   vtkMedVisGLResourceRegistry Registry; // all of the above
 
   // Stages of Render() that only move data between the mapper and the stages above.
@@ -94,10 +100,13 @@ public:
   double SampleDistance(vtkMedVisRaycastMapper* self, vtkVolume* volume,
     const vtkMedVisRenderRequest::Input& input, double minSpacing);
   vtkMedVisRaycastUniforms::Textures Textures(const vtkMedVisRenderRequest& request) const;
+  bool DrawProxy(
+    vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest& request, std::string& problem);
 
   // Errors (and warnings) that would otherwise repeat every frame are reported once per cause.
   std::string LastReportedProblem;
   std::string LastClipProblem;
+  bool WarnedNoWorkCounting = false;
 
   // Knows the window whose context holds our objects, and frees them when it goes away
   // (declared last: destroyed first, while the stages it releases still exist).
@@ -204,6 +213,9 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , LastClippingPlaneCount(0)
   , LastRenderDrew(false)
   , WorkCounting(false)
+  , ProxyGeometry(true)
+  , LastProxyFaceCount(0)
+  , LastProxyVisibleBricks(0)
   , Internals(new vtkInternals)
 {
   std::fill(std::begin(this->LastWorkCounts), std::end(this->LastWorkCounts), vtkIdType(-1));
@@ -486,8 +498,13 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
     this->Prefix.Invalidate();
     if (wantPrefix &&
       this->Prefix.Update(
-        window, {}, [&](Texels& t) { FillPrefix(rgba, t); }, true) ==
-        vtkMedVisLookupTexture::Failed)
+        window, {},
+        [&](Texels& t)
+        {
+          FillPrefix(rgba, t);
+          this->PrefixValues = t.Values;
+        },
+        true) == vtkMedVisLookupTexture::Failed)
     {
       vtkOpenGLClearErrorMacro();
     }
@@ -572,12 +589,38 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.GradientRange = this->GradientOpacity.Domain[1];
   textures.Table2D = this->Table2D.GetTexture();
   textures.Prefix = this->Prefix.GetTexture();
+  textures.Proxy = this->Proxy.GetTexture();
   if (request.Skipping)
   {
     textures.Bricks = this->Bricks.GetTexture(request.Res.BrickLevel);
     textures.BrickLevel = &this->Bricks.GetLevel(request.Res.BrickLevel);
   }
   return textures;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisRaycastMapper::vtkInternals::DrawProxy(
+  vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest& request, std::string& problem)
+{
+  vtkMedVisBrickProxy::Visibility v;
+  v.Level = &this->Bricks.GetLevel(request.Res.BrickLevel);
+  v.LevelBuild = self->BrickGridBuildCount;
+  std::copy(request.In.Dims, request.In.Dims + 3, v.VolumeDims);
+  // The brick codes are the volume texture's: value = code * (Scale / full scale) + Offset.
+  const medvis::TextureEncoding& enc = this->Volume.GetEncoding();
+  v.CodeScale = enc.IsFloat() ? enc.Scale : 1.0;
+  v.CodeOffset = enc.Offset;
+  v.Window[0] = request.Window[0];
+  v.Window[1] = request.Window[1];
+  v.Prefix = &this->PrefixValues;
+  v.PrefixVersion = self->TransferFunctionUploadCount;
+  const medvis::Classification& c = request.Classification;
+  v.BelowOpacity = c.HasOverrides ? c.Below[3] * c.BelowMask[3] : 0.0;
+  v.AboveOpacity = c.HasOverrides ? c.Above[3] * c.AboveMask[3] : 0.0;
+  vtkOpenGLRenderWindow* window = this->Guard.GetWindow();
+  return this->Proxy.Update(window, v, problem) &&
+    this->Proxy.Draw(window, request.Geo.TextureToNdc, request.Geo.NdcToTexture,
+      request.Geo.Viewport[0], request.Geo.Viewport[1], problem);
 }
 
 //------------------------------------------------------------------------------
@@ -666,12 +709,37 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   resources.Bricks = bricksReady;
   resources.Prefix = in.Prefix.IsValid();
+  resources.Proxy = this->ProxyGeometry && bricksReady && !in.PrefixValues.empty();
   resources.BrickLevel =
     bricksReady ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step) : 0;
+  std::fill(std::begin(this->LastWorkCounts), std::end(this->LastWorkCounts), vtkIdType(-1));
+  if (this->WorkCounting)
+  {
+    resources.WorkCounters = vtkMedVisWorkCounters::IsSupported(renWin);
+    if (!resources.WorkCounters && !in.WarnedNoWorkCounting)
+    {
+      vtkWarningMacro("WorkCounting needs GL_ARB_shader_storage_buffer_object, which this "
+                      "context lacks: frames are drawn uncounted.");
+      in.WarnedNoWorkCounting = true;
+    }
+  }
 
   // Every feature flag of the frame, decided once.
   const vtkMedVisRenderRequest request = vtkMedVisRenderRequest::Resolve(
     this, ren, std::move(input), classification, std::move(geometry), resources);
+
+  // Proxy pass: where each ray meets the visible bricks (before the ray pass binds its program).
+  this->LastProxyFaceCount = 0;
+  this->LastProxyVisibleBricks = 0;
+  if (request.Proxy)
+  {
+    if (!in.DrawProxy(this, request, problem))
+    {
+      return fail(problem);
+    }
+    this->LastProxyFaceCount = in.Proxy.GetFaceCount();
+    this->LastProxyVisibleBricks = in.Proxy.GetVisibleBrickCount();
+  }
 
   // Shader variant: only the features this frame uses are compiled in.
   bool built = false;
@@ -715,9 +783,17 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     const int scissor[4] = { request.Geo.Viewport[2] + rect[0], request.Geo.Viewport[3] + rect[1],
       rect[2], rect[3] };
     const vtkMedVisGLStateGuard state(renWin->GetState(), request.Iso, scissor);
+    if (request.CountWork && !in.Work.Begin(WORK_COUNTER_COUNT, problem))
+    {
+      return fail(problem);
+    }
     in.Timer.Begin(this->LastDrawTime);
     quad->Render();
     in.Timer.End();
+    if (request.CountWork && !in.Work.End(this->LastWorkCounts, problem))
+    {
+      return fail(problem);
+    }
   }
   in.Registry.UnbindAll();
   vtkOpenGLCheckErrorMacro("failed after raycasting the volume");

@@ -187,6 +187,25 @@ public:
 
   ///@{
   /**
+   * Proxy geometry of the visible bricks (default on; used by composite and additive blending
+   * with EmptySpaceSkipping). Before the rays, the faces bounding the bricks that can show
+   * anything under the table and the window are rasterised, so that each ray starts one voxel
+   * before its first visible brick and stops one voxel after its last, and a pixel whose ray
+   * meets none costs one texel fetch instead of a march through empty bricks. The picture is
+   * the one of a full march. The faces are rebuilt on the CPU when the table, the window or
+   * the brick level changes (one pass over the bricks, no texture); each frame draws them into
+   * a 16-byte-per-pixel target.
+   */
+  vtkSetMacro(ProxyGeometry, bool);
+  vtkGetMacro(ProxyGeometry, bool);
+  vtkBooleanMacro(ProxyGeometry, bool);
+  ///@}
+  /** Faces the last frame's proxy drew (0 when the frame drew none) and its visible bricks. */
+  vtkGetMacro(LastProxyFaceCount, vtkIdType);
+  vtkGetMacro(LastProxyVisibleBricks, vtkIdType);
+
+  ///@{
+  /**
    * Jittered ray starts (default off, as vtkGPUVolumeRayCastMapper's UseJittering): each pixel
    * starts its samples at its own fraction of a step (interleaved gradient noise, a fixed
    * pattern so that a still scene does not flicker), trading the wood-grain banding of coarse
@@ -203,9 +222,11 @@ public:
    * Interactive level of detail, with AutoAdjustSampleDistances on. While the render window
    * asks for interactive frames (the vtkVolume's allocated render time, set from
    * vtkRenderWindow::DesiredUpdateRate as for VTK's mappers, is below one second), the sample
-   * distance grows by up to this factor (default 4; 1 disables) until the measured GPU time of a
-   * frame fits the allocated time; a still render (the interactor's StillUpdateRate) is drawn at
-   * full quality. GetLastSampleDistanceFactor() says what the last frame used.
+   * distance grows by up to this factor (default 4; 1 disables) until the measured time of a
+   * frame fits the allocated time (the GPU time, or the wall-clock period between consecutive
+   * interactive frames where that is longer: llvmpipe's timer queries miss its work); a still
+   * render (the interactor's StillUpdateRate) is drawn at full quality.
+   * GetLastSampleDistanceFactor() says what the last frame used.
    */
   vtkSetClampMacro(MaximumInteractiveSampleDistanceFactor, double, 1.0, 16.0);
   vtkGetMacro(MaximumInteractiveSampleDistanceFactor, double);
@@ -407,6 +428,9 @@ protected:
   int LastClippingPlaneCount;
   bool LastRenderDrew;
   bool WorkCounting;
+  bool ProxyGeometry;
+  vtkIdType LastProxyFaceCount;
+  vtkIdType LastProxyVisibleBricks;
   vtkIdType LastWorkCounts[WORK_COUNTER_COUNT];
 
 private:

@@ -57,11 +57,8 @@ vtkMedVisBrickPyramid::Result vtkMedVisBrickPyramid::Update(vtkOpenGLRenderWindo
   }
   this->Upload = upload;
   this->BuildSeconds = seconds;
-  for (medvis::BrickGrid& grid : levels)
-  {
-    grid.Codes.clear(); // the GPU holds them; the sizes stay for the memory report
-    grid.Codes.shrink_to_fit();
-  }
+  // The CPU keeps its copy of the codes: the brick proxy (vtkMedVisBrickProxy) decides from
+  // them which bricks are visible.
   this->Levels = std::move(levels);
   return Built;
 }

@@ -11,17 +11,37 @@ double vtkMedVisFrameTimer::UpdateFactor(double allocated, double lastDrawTime, 
   // Frame time scales about as 1/step, so the factor follows the ratio of the measured GPU time
   // to the time the renderer allocated to this volume (damped by a square root, since the
   // measurement lags a frame). Still renders use the full quality.
+  //
+  // The GPU time alone can miss the work: Mesa's llvmpipe rasterises after the query has ended
+  // (it measured 1 us to 0.9 ms for frames of 185 ms). So between consecutive interactive frames
+  // less than a second apart, the wall-clock period from one frame's start to the next stands in
+  // when it is longer: what an interacting user waits for. (It also counts the rest of the
+  // scene, so a volume beside heavy geometry coarsens more than its own cost asks; VTK's mappers
+  // measure wall-clock time as well.)
+  const auto now = std::chrono::steady_clock::now();
+  const double period =
+    this->HaveLastStart ? std::chrono::duration<double>(now - this->LastStart).count() : 0.0;
+  this->LastStart = now;
+  this->HaveLastStart = true;
   const bool interactive = allocated > 0.0 && allocated < 1.0;
   if (!interactive)
   {
     this->Factor = 1.0;
+    this->WasInteractive = false;
+    return 1.0;
   }
-  else if (lastDrawTime > 0.0)
+  double measured = lastDrawTime;
+  if (this->WasInteractive && period < 1.0)
+  {
+    measured = std::max(measured, period);
+  }
+  this->WasInteractive = true;
+  if (measured > 0.0)
   {
     this->Factor =
-      std::min(maxFactor, std::max(1.0, this->Factor * std::sqrt(lastDrawTime / allocated)));
+      std::min(maxFactor, std::max(1.0, this->Factor * std::sqrt(measured / allocated)));
   }
-  return interactive ? this->Factor : 1.0;
+  return this->Factor;
 }
 
 //------------------------------------------------------------------------------

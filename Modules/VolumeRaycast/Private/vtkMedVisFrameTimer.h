@@ -7,7 +7,8 @@
  * result is available (never stalls; a new query starts only when none is pending), and turns
  * the measured time and the vtkVolume's allocated render time into the sample-distance factor
  * of interactive frames (damped by a square root, capped by the mapper's maximum; still frames
- * use 1).
+ * use 1). Where the wall-clock period between consecutive interactive frames is longer than the
+ * GPU time, the period counts: some renderers' timer queries miss the work (llvmpipe).
  *
  * What it does not: choose the base sample distance (vtkMedVisRenderRequest does) or draw.
  *
@@ -18,6 +19,8 @@
 #define vtkMedVisFrameTimer_h
 
 #include "Private/vtkMedVisGLResourceRegistry.h"
+
+#include <chrono>
 
 class vtkMedVisFrameTimer : public vtkMedVisGLResource
 {
@@ -45,6 +48,9 @@ private:
   bool Pending = false;
   bool Timing = false;
   double Factor = 1.0;
+  std::chrono::steady_clock::time_point LastStart; // of the previous frame's UpdateFactor
+  bool HaveLastStart = false;
+  bool WasInteractive = false; // the previous frame was interactive
 };
 
 #endif

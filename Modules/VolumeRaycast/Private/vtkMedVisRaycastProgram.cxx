@@ -1,30 +1,13 @@
 #include "Private/vtkMedVisRaycastProgram.h"
 
+#include "Private/vtkMedVisShaderSource.h"
+
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtk_glew.h"
-
-namespace
-{
-// Our shaders' system header: desktop GLSL 1.50 (OpenGL 3.2 core, the least the EGL and the X
-// windows create). The shaders use `texture()`, `in`/`out` and no precision qualifiers, so the
-// version line is all they need of what VTK's cache would insert.
-const char* const SystemHeader = "#version 150\n";
-
-// VTK binds fragment output N of a program with N outputs to the name fragOutputN
-// (vtkShaderProgram::Link); our fragment shader writes gl_FragData[0] only.
-void ResolveTags(std::string& vertex, std::string& fragment, unsigned int& outputs)
-{
-  vtkShaderProgram::Substitute(vertex, "//VTK::System::Dec", SystemHeader);
-  vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec", SystemHeader);
-  vtkShaderProgram::Substitute(fragment, "gl_FragData[0]", "fragOutput0");
-  vtkShaderProgram::Substitute(fragment, "//VTK::Output::Dec", "out vec4 fragOutput0;\n");
-  outputs = 1;
-}
-}
 
 //------------------------------------------------------------------------------
 vtkMedVisRaycastProgram::vtkMedVisRaycastProgram() = default;
@@ -37,8 +20,7 @@ bool vtkMedVisRaycastProgram::Build(
   vtkOpenGLRenderWindow* window, const std::string& vertex, const std::string& fragment)
 {
   std::string vs = vertex, fs = fragment;
-  unsigned int outputs = 0;
-  ResolveTags(vs, fs, outputs);
+  const unsigned int outputs = medvis::ResolveVTKTags(vs, fs);
   this->Program = vtkSmartPointer<vtkShaderProgram>::New();
   this->Program->GetVertexShader()->SetSource(vs);
   this->Program->GetFragmentShader()->SetSource(fs);

@@ -128,6 +128,10 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
   {
     registry.Bind(program, "in_visiblePrefix", textures.Prefix);
   }
+  if (request.Proxy)
+  {
+    registry.Bind(program, "in_proxy", textures.Proxy);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -228,6 +232,10 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
       static_cast<float>(level.Dims[1]), static_cast<float>(level.Dims[2]) };
     program->SetUniform3f("in_brickCount", brickCount);
     program->SetUniformf("in_brickSize", static_cast<float>(level.BrickSize));
+  }
+  if (r.Proxy)
+  {
+    program->SetUniformi("in_proxyFallback", r.ProxyFallback ? 1 : 0);
   }
 
   glm::mat4 ndcToTexture(r.Geo.NdcToTexture);

@@ -269,6 +269,29 @@ bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper, vtk
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Whether some of the data box lies at or before the near plane: a ray may then start inside
+// the visible bricks without crossing any of their faces.
+bool NearPlaneCutsBox(const vtkMedVisRenderRequest::Geometry& geo)
+{
+  const glm::dvec3& lo = geo.Frames.TextureBoxMin;
+  const glm::dvec3& hi = geo.Frames.TextureBoxMax;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec4 p(
+      corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z, 1.0);
+    const glm::dvec4 ndc = geo.TextureToNdc * p;
+    if (!(ndc.w > 0.0) || ndc.z / ndc.w <= -1.0 + 1e-6)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+//------------------------------------------------------------------------------
 vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* mapper,
   vtkRenderer* renderer, Input input, const medvis::Classification& classification,
   Geometry geometry, const Resources& resources)
@@ -289,6 +312,10 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Skipping = r.In.WantSkipping && resources.Bricks && (resources.Prefix || !prefixModes);
   r.UsePrefix = r.Skipping && prefixModes;
   r.UseDepth = resources.SceneDepth;
+  r.CountWork = resources.WorkCounters;
+  // The proxy knows which bricks are visible from the table alone: composite and additive.
+  r.Proxy = r.UsePrefix && resources.Proxy;
+  r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
   r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
@@ -342,5 +369,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.IsoCount = this->Iso ? static_cast<int>(this->In.IsoValues.size()) : 0;
   v.TransferFunction2D = this->In.TwoD;
   v.CutFaces = this->CutFaces;
+  v.CountWork = this->CountWork;
+  v.Proxy = this->Proxy;
   return v;
 }

@@ -77,11 +77,13 @@ public:
   /** What the GPU stages provide this frame. */
   struct Resources
   {
-    bool Bricks = false;     // the brick pyramid is on the GPU
-    bool Prefix = false;     // the visibility prefix matches the table
-    bool SceneDepth = false; // the scene's depth was copied
-    size_t BrickLevel = 0;   // the pyramid level to leap with
-    double Step = 1.0;       // world sample distance (level of detail included)
+    bool Bricks = false;       // the brick pyramid is on the GPU
+    bool Prefix = false;       // the visibility prefix matches the table
+    bool SceneDepth = false;   // the scene's depth was copied
+    bool WorkCounters = false; // the work counters are bound (WorkCounting)
+    bool Proxy = false;        // the brick proxy may be drawn (ProxyGeometry)
+    size_t BrickLevel = 0;     // the pyramid level to leap with
+    double Step = 1.0;         // world sample distance (level of detail included)
   };
 
   /** Input and property checks, in the order the mapper has always made them. */
@@ -111,18 +113,21 @@ public:
   Resources Res;
 
   // Feature flags (each read by the variant, the uniforms and the bindings alike).
-  bool Skipping = false;     // leap with the brick pyramid
-  bool UsePrefix = false;    // ... deciding visibility with the table's prefix
-  bool UseDepth = false;     // rays stop at the opaque scene's depth
-  bool Clipping = false;     // at least one useful clip plane
-  bool CutAway = false;      // cut-away clipping mode (else keep)
-  bool CutFaces = false;     // cut faces shaded with the plane's normal
-  bool NeedGradient = false; // shading, gradient opacity, 2D table or isosurfaces
-  bool Iso = false;          // isosurface blending
-  bool DRR = false;          // DRR blending
-  bool Average = false;      // average-intensity blending
-  bool CheckNaN = false;     // float texture: NaN samples are skipped
-  bool Jitter = false;       // jittered ray starts
+  bool Skipping = false;      // leap with the brick pyramid
+  bool UsePrefix = false;     // ... deciding visibility with the table's prefix
+  bool UseDepth = false;      // rays stop at the opaque scene's depth
+  bool Clipping = false;      // at least one useful clip plane
+  bool CutAway = false;       // cut-away clipping mode (else keep)
+  bool CutFaces = false;      // cut faces shaded with the plane's normal
+  bool NeedGradient = false;  // shading, gradient opacity, 2D table or isosurfaces
+  bool Iso = false;           // isosurface blending
+  bool DRR = false;           // DRR blending
+  bool Average = false;       // average-intensity blending
+  bool CheckNaN = false;      // float texture: NaN samples are skipped
+  bool Jitter = false;        // jittered ray starts
+  bool CountWork = false;     // the instrumented variant counts the frame's work
+  bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)
+  bool ProxyFallback = false; // ... but the near plane cuts the box: rays the proxy misses march
 
   medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
   int MaxSteps = 0;

@@ -1,5 +1,7 @@
 #include "Private/vtkMedVisShaderSource.h"
 
+#include "medvis_proxy_fs.h"
+#include "medvis_proxy_vs.h"
 #include "medvis_raycast_additive.h"
 #include "medvis_raycast_average.h"
 #include "medvis_raycast_bricks.h"
@@ -13,12 +15,54 @@
 #include "medvis_raycast_shading.h"
 #include "medvis_raycast_vs.h"
 
+#include "vtkMedVisRaycastMapper.h" // WorkCounters
 #include "vtkShaderProgram.h"
 
 #include <sstream>
 
+namespace
+{
+// raycast::ProxyNone as a GLSL literal that reads back as the very same float.
+std::string ProxyNoneLiteral()
+{
+  std::ostringstream s;
+  s.precision(9);
+  s << std::scientific << medvis::raycast::ProxyNone;
+  return s.str();
+}
+
+// Our shaders' system header: desktop GLSL 1.50 (OpenGL 3.2 core, the least the EGL and the X
+// windows create). The shaders use `texture()`, `in`/`out` and no precision qualifiers, so the
+// version line is all they need of what VTK's cache would insert.
+const char* const SystemHeader = "#version 150\n";
+}
+
 namespace medvis
 {
+unsigned int ResolveVTKTags(std::string& vertex, std::string& fragment)
+{
+  // VTK binds fragment output N of a program with N outputs to the name fragOutputN
+  // (vtkShaderProgram::Link); our fragment shaders write gl_FragData[0] only.
+  vtkShaderProgram::Substitute(vertex, "//VTK::System::Dec", SystemHeader);
+  vtkShaderProgram::Substitute(fragment, "//VTK::System::Dec", SystemHeader);
+  vtkShaderProgram::Substitute(fragment, "gl_FragData[0]", "fragOutput0");
+  vtkShaderProgram::Substitute(fragment, "//VTK::Output::Dec", "out vec4 fragOutput0;\n");
+  return 1;
+}
+
+std::string ProxyVertexShader()
+{
+  return medvis_proxy_vs;
+}
+
+std::string ProxyFragmentShader()
+{
+  std::string source = medvis_proxy_fs;
+  vtkShaderProgram::Substitute(source, "//VTK::Output::Dec",
+    "#define MEDVIS_PROXY_NONE " + ProxyNoneLiteral() + "\n//VTK::Output::Dec");
+  return source;
+}
+
 const char* RaycastVertexShader()
 {
   return medvis_raycast_vs;
@@ -34,7 +78,20 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
           << "#define MEDVIS_LIGHT_POSITIONAL " << raycast::LightPositional << "\n"
           << "#define MEDVIS_LIGHT_HEADLIGHT " << raycast::LightHeadlight << "\n"
           << "#define MEDVIS_LIGHT_NO_CONE " << raycast::LightNoCone << "\n"
-          << variantDefines;
+          << "#define MEDVIS_PROXY_NONE " << ProxyNoneLiteral() << "\n"
+          << "#define MEDVIS_WORK_FRAGMENTS " << vtkMedVisRaycastMapper::WORK_FRAGMENTS << "\n"
+          << "#define MEDVIS_WORK_RAYS " << vtkMedVisRaycastMapper::WORK_RAYS << "\n"
+          << "#define MEDVIS_WORK_SAMPLES " << vtkMedVisRaycastMapper::WORK_SAMPLES << "\n"
+          << "#define MEDVIS_WORK_VISIBLE " << vtkMedVisRaycastMapper::WORK_VISIBLE_SAMPLES << "\n"
+          << "#define MEDVIS_WORK_BRICKS " << vtkMedVisRaycastMapper::WORK_BRICKS_VISITED << "\n"
+          << "#define MEDVIS_WORK_LEAPS " << vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT << "\n"
+          << "#define MEDVIS_WORK_COUNT " << vtkMedVisRaycastMapper::WORK_COUNTER_COUNT << "\n"
+          << variantDefines
+          // An extension directive must precede every other token of the shader: here, before
+          // the first declaration.
+          << "#ifdef MEDVIS_COUNT_WORK\n"
+          << "#extension GL_ARB_shader_storage_buffer_object : require\n"
+          << "#endif\n";
   // Every blend mode's file goes in: each is wrapped in #ifdef MEDVIS_BLEND_<mode>, so the
   // preprocessor keeps the variant's own.
   std::string blend;

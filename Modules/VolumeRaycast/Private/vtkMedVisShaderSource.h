@@ -25,6 +25,9 @@ constexpr int LightPositional = 1;
 constexpr int LightHeadlight = 2; // shines along each ray, from the eye
 // x of that layout for a light without a cone: below every cosine.
 constexpr int LightNoCone = -2;
+// What the proxy pass writes where no face crossed a pixel's ray (vtkMedVisBrickProxy): above
+// every ray parameter, below float's maximum so that it survives MIN blending exactly.
+constexpr float ProxyNone = 3.0e38f;
 }
 
 // The vertex shader (a full-viewport quad).
@@ -32,6 +35,15 @@ const char* RaycastVertexShader();
 
 // The fragment shader for one variant: `variantDefines` holds its `#define MEDVIS_...` lines.
 std::string RaycastFragmentShader(const std::string& variantDefines);
+
+// The proxy pass's shaders (vtkMedVisBrickProxy), with their constants injected.
+std::string ProxyVertexShader();
+std::string ProxyFragmentShader();
+
+// Resolves the VTK tags our shaders use (`//VTK::System::Dec`, `//VTK::Output::Dec`,
+// gl_FragData[0]) for a program VTK's cache did not write; returns the number of fragment
+// outputs to give vtkShaderProgram::SetNumberOfOutputs.
+unsigned int ResolveVTKTags(std::string& vertex, std::string& fragment);
 }
 
 #endif

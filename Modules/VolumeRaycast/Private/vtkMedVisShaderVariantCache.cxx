@@ -36,6 +36,14 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_BRICKS 1\n";
   }
+  if (this->Proxy)
+  {
+    defines << "#define MEDVIS_PROXY 1\n";
+  }
+  if (this->CountWork)
+  {
+    defines << "#define MEDVIS_COUNT_WORK 1\n";
+  }
   if (this->Jitter)
   {
     defines << "#define MEDVIS_JITTER 1\n";

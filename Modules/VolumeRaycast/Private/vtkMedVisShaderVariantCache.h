@@ -44,6 +44,8 @@ struct vtkMedVisShaderVariant
   int IsoCount = 0;                    // MEDVIS_ISO_COUNT when > 0
   bool TransferFunction2D = false;     // MEDVIS_TF2D
   bool CutFaces = false;               // MEDVIS_CUT_FACES
+  bool CountWork = false;              // MEDVIS_COUNT_WORK (vtkMedVisWorkCounters)
+  bool Proxy = false;                  // MEDVIS_PROXY (vtkMedVisBrickProxy)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;

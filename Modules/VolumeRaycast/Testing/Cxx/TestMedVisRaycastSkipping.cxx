@@ -211,6 +211,31 @@ int TestMedVisRaycastSkipping(int, char*[])
   mapper->RemoveAllClippingPlanes();
   mapper->SetClippingModeToKeep();
 
+  // ---- The brick proxy (composite): camera inside the head, rays along brick faces ----------
+  {
+    CHECK(mapper->GetLastProxyFaceCount() > 0);
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    vtkNew<vtkCamera> saved;
+    saved->DeepCopy(camera);
+    // The near plane inside the box: rays may start inside the visible bricks, and with the far
+    // plane inside too, some cross no face of them at all (they must still be marched).
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(2.0, -10.0, 5.0);
+    camera->SetClippingRange(0.5, 400.0);
+    CheckSkippingExact("composite, camera inside the head", window, mapper);
+    camera->SetClippingRange(0.5, 6.0);
+    CheckSkippingExact("composite, near and far planes inside", window, mapper);
+    // Parallel rays straight down an axis: pixel centres on brick faces and on the box's faces.
+    camera->ParallelProjectionOn();
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(0.0, 0.0, 500.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    camera->SetParallelScale(48.0);
+    scene.Renderer->ResetCameraClippingRange();
+    CheckSkippingExact("composite, parallel rays along an axis", window, mapper);
+    camera->DeepCopy(saved);
+  }
+
   // ---- Projections ------------------------------------------------------------------------
   struct Mode
   {

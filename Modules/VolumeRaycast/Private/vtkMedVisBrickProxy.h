@@ -1,0 +1,119 @@
+/**
+ * @class   vtkMedVisBrickProxy
+ * @brief   Where each pixel's ray meets the visible bricks: a pass over the proxy geometry of
+ *          the union of visible bricks before the ray pass (private).
+ *
+ * What it does: decides on the CPU which bricks of the frame's pyramid level can show anything
+ * under the table and the window (the shader's own test, brickVisible in
+ * Shaders/medvis_raycast_bricks.glsl, widened by one more table entry on each side so that it
+ * never says less than the shader would), and keeps the faces on the boundary of their union:
+ * a face between two visible bricks is left out, so each pixel sees only the crossings of that
+ * boundary. Those faces are drawn (Shaders/medvis_proxy_*.glsl) into an RGBA32F target of the
+ * viewport's size with MIN blending, which leaves per pixel the ray parameter of the first entry,
+ * first exit, last exit and last entry. The ray pass then starts each ray one voxel before its
+ * first visible brick and stops it one voxel after its last, and a pixel whose ray meets no
+ * visible brick costs one texel fetch. Outside the union every sample is transparent (its brick
+ * says so), so the picture is the very one of a full march.
+ *
+ * What it does not: leap over empty bricks between visible ones (the ray loop does, with the
+ * same level), apply to modes whose "visible" depends on the ray (MIP, MinIP, isosurfaces,
+ * average, DRR) or to the 2D transfer function, or handle rays that start inside the union
+ * without crossing any face (camera inside the data box): the ray pass marches those in full
+ * (in_proxyFallback).
+ *
+ * Cost: when the level, the table or the window changes, one pass over the level's bricks and
+ * a vertex upload of 6 vertices per boundary face; per frame one draw of those faces (no depth
+ * test, MIN blending) into 16 bytes per viewport pixel.
+ */
+#ifndef vtkMedVisBrickProxy_h
+#define vtkMedVisBrickProxy_h
+
+#include "Private/vtkMedVisBrickGrid.h"
+#include "Private/vtkMedVisGLResourceRegistry.h"
+
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h" // for the getters
+#include "vtkType.h"
+
+#include <glm/mat4x4.hpp>
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkOpenGLBufferObject;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexArrayObject;
+class vtkShaderProgram;
+
+class vtkMedVisBrickProxy : public vtkMedVisGLResource
+{
+public:
+  /** What decides which bricks are visible: the level, and how its codes become table entries. */
+  struct Visibility
+  {
+    const medvis::BrickGrid* Level = nullptr;
+    vtkIdType LevelBuild = -1;   // changes whenever the pyramid is rebuilt
+    int VolumeDims[3] = { 0, 0, 0 };
+    double CodeScale = 1.0;      // data value = code * CodeScale + CodeOffset
+    double CodeOffset = 0.0;
+    double Window[2] = { 0.0, 1.0 };
+    const std::vector<float>* Prefix = nullptr; // the table's visibility prefix
+    vtkIdType PrefixVersion = -1;               // changes whenever the prefix does
+    double BelowOpacity = 0.0; // override opacity for t < 0 (0 when none)
+    double AboveOpacity = 0.0; // ... and for t > 1
+  };
+
+  /**
+   * Rebuilds the boundary faces when `visibility` differs from the last call's; false (with
+   * `problem`) when the vertex upload failed.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, const Visibility& visibility, std::string& problem);
+
+  /**
+   * Draws the faces into the target of `width` x `height` pixels (the viewport) for the camera
+   * of `textureToNdc` / `ndcToTexture`; the caller's framebuffer, viewport and blending are
+   * restored. False (with `problem`) on a GL failure.
+   */
+  bool Draw(vtkOpenGLRenderWindow* window, const glm::dmat4& textureToNdc,
+    const glm::dmat4& ndcToTexture, int width, int height, std::string& problem);
+
+  /** The per-pixel crossings of the last Draw (RGBA32F, nearest). */
+  vtkTextureObject* GetTexture() const { return this->Texture; }
+
+  /** Boundary faces of the last Update, and visible bricks among the level's. */
+  vtkIdType GetFaceCount() const { return this->FaceCount; }
+  vtkIdType GetVisibleBrickCount() const { return this->VisibleBricks; }
+
+  /**
+   * Whether bricks of (code) range [lo, hi] may show anything: the CPU side of the shader's
+   * brickVisible, one table entry wider on each side. Public for the tests.
+   */
+  static bool BrickMayBeVisible(const Visibility& v, double lo, double hi);
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  vtkIdType GetGPUMemoryBytes() const override;
+  int GetNumberOfGraphicsResources() const override;
+
+private:
+  bool SameAs(const Visibility& v) const;
+  void BuildFaces(const Visibility& v, std::vector<float>& vertices);
+  bool PrepareTarget(vtkOpenGLRenderWindow* window, int width, int height, std::string& problem);
+  bool PrepareProgram(vtkOpenGLRenderWindow* window, std::string& problem);
+
+  Visibility Last;
+  std::vector<float> LastPrefix; // copy of the prefix the faces were built from
+  bool Built = false;
+  vtkIdType FaceCount = 0;
+  vtkIdType VisibleBricks = 0;
+  vtkSmartPointer<vtkOpenGLBufferObject> Vertices;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> Array;
+  vtkSmartPointer<vtkShaderProgram> Program;
+  bool ArrayBound = false;
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
+  int Size[2] = { 0, 0 };
+};
+
+#endif
