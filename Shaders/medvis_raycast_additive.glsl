@@ -6,6 +6,7 @@
 
 #ifdef MEDVIS_BLEND_Additive
 #define MEDVIS_SAMPLES_EXIT 0 // samples up to (not including) the exit
+#define MEDVIS_PROXY_EMPTY_DISCARDS // a ray that crosses no visible brick adds nothing
 
 float g_sum;
 float g_kStep; // one step in opacity unit distances

@@ -28,6 +28,7 @@ uniform sampler1D in_visiblePrefix;
 #define MEDVIS_TABLE_LAST (MEDVIS_TABLE_SIZE - 1)
 #endif
 
+#ifdef MEDVIS_LEAP
 // The ray in volume index coordinates (voxel centres at integers), where bricks are axis-aligned
 // boxes [b, b+1] * in_brickSize. Set once per ray by brickRayBegin().
 vec3 g_originIndex;
@@ -55,6 +56,7 @@ vec2 brickAt(float s, out float sExit)
   sExit = min(min(tFar.x, tFar.y), tFar.z);
   return texelFetch(in_bricks, ivec3(b), 0).rg;
 }
+#endif
 
 // The brick's value range in window-normalised t (monotonic in the sample value).
 vec2 brickRangeT(vec2 minMax)

@@ -5,6 +5,7 @@
 
 #ifdef MEDVIS_BLEND_Composite
 #define MEDVIS_SAMPLES_EXIT 1 // the exit point is a segment's last sample
+#define MEDVIS_PROXY_EMPTY_DISCARDS // a ray that crosses no visible brick adds nothing
 
 #ifdef MEDVIS_TF2D
 // 2D transfer function over (value, |gradient|): x = t over the window (or the data's range),

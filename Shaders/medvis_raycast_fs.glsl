@@ -36,6 +36,14 @@
 //   MEDVIS_LEAP_TAKES_LAST          defined: a leap over a skipped brick lands on the brick's last
 //                                   sample and takes it (for a mode that compares consecutive
 //                                   samples); otherwise it skips every sample inside the brick
+// and, for modes that use the proxy of visible bricks (MEDVIS_PROXY, vtkMedVisBrickProxy: each
+// ray spans only the visible bricks it crosses), through
+//   MEDVIS_PROXY_EMPTY_DISCARDS     defined: a ray that crosses no visible brick draws nothing
+//   MEDVIS_PROXY_OUTSIDE()          what the samples outside the visible span add to the pixel
+//                                   (MIP, MinIP: a value beyond the window, all classify alike)
+//
+// Empty-space skipping (MEDVIS_BRICKS) leaps over bricks inside the loop where MEDVIS_LEAP is
+// defined; the proxy restricts each ray before the loop.
 //MEDVIS::Defines
 
 //VTK::Output::Dec
@@ -55,6 +63,20 @@ in vec2 texCoord; // [0,1] across the viewport (the quad spans it)
 void main()
 {
   workBegin();
+#ifdef MEDVIS_PROXY
+  // The visible bricks' crossings on this ray (vtkMedVisBrickProxy), first: a ray that meets no
+  // visible brick shows nothing and costs this one fetch, unless the near plane cuts the box (it
+  // may start inside them without crossing a face; it then marches in full).
+  vec4 crossings = texelFetch(in_proxy, ivec2(gl_FragCoord.xy - in_viewport.xy), 0);
+  bool crossesVisible = crossings.x < MEDVIS_PROXY_NONE || crossings.y < MEDVIS_PROXY_NONE;
+#ifdef MEDVIS_PROXY_EMPTY_DISCARDS
+  if (!crossesVisible && in_proxyFallback == 0)
+  {
+    workFlush();
+    discard;
+  }
+#endif
+#endif
   vec2 ndcXY = texCoord * 2.0 - 1.0;
   // Ray parameter s: 0 on the near plane, 1 on the far plane.
   g_origin = unproject(ndcXY, -1.0);
@@ -77,23 +99,21 @@ void main()
     discard;
   }
 #ifdef MEDVIS_PROXY
-  // The span of the visible bricks on this ray (vtkMedVisBrickProxy): one voxel wider on each
-  // side. A ray that meets no visible brick shows nothing, unless the near plane cuts the box
-  // (it may start inside the union without crossing a face; it then marches in full).
+  // The span of the visible bricks on this ray, one voxel wider on each side (the whole ray
+  // where it crosses none: the fallback above).
   float visibleFrom = g_rayStart;
   float visibleTo = rayEnd;
-  vec4 crossings = texelFetch(in_proxy, ivec2(gl_FragCoord.xy - in_viewport.xy), 0);
-  if (crossings.x < MEDVIS_PROXY_NONE || crossings.y < MEDVIS_PROXY_NONE)
+  if (!crossesVisible && in_proxyFallback == 0)
+  {
+    visibleFrom = 3.4e38; // no sample of this ray can change the pixel
+    visibleTo = -3.4e38;
+  }
+  else if (crossesVisible)
   {
     float voxel = 1.0 / length(g_dir * in_volumeDims);
     // First crossing an exit: the ray starts inside; last crossing an entry: it ends inside.
     visibleFrom = crossings.y < crossings.x ? g_rayStart : crossings.x - voxel;
     visibleTo = -crossings.w > -crossings.z ? rayEnd : -crossings.z + voxel;
-  }
-  else if (in_proxyFallback == 0)
-  {
-    workFlush();
-    discard;
   }
 #endif
   vec2 segments[2];
@@ -119,7 +139,7 @@ void main()
 #else
   g_jitter = 1.0;
 #endif
-#ifdef MEDVIS_BRICKS
+#ifdef MEDVIS_LEAP
   brickRayBegin(g_origin, g_dir);
 #endif
 #if MEDVIS_SAMPLES_EXIT
@@ -139,6 +159,12 @@ void main()
     float brickEnd = -3.4e38; // samples up to here lie in a brick that matters: no lookup
     int first = blendEnterSegment(sStart);
 #ifdef MEDVIS_PROXY
+#ifdef MEDVIS_PROXY_OUTSIDE
+    if (sStart < visibleFrom || sEnd > visibleTo)
+    {
+      MEDVIS_PROXY_OUTSIDE(); // what the samples outside the span add
+    }
+#endif
     if (sEnd < visibleFrom || sStart > visibleTo)
     {
       continue; // the segment holds no visible brick
@@ -165,7 +191,7 @@ void main()
         break;
       }
 #endif
-#ifdef MEDVIS_BRICKS
+#ifdef MEDVIS_LEAP
       if (s > brickEnd)
       {
         float sExit;

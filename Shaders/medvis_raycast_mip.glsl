@@ -15,17 +15,23 @@ bool g_found; // a sample that is not NaN was taken
 #define MEDVIS_EXTREME_START -3.4e38
 #define MEDVIS_TAKE(t) g_extreme = max(g_extreme, t)
 #define MEDVIS_BEATS(t) (t > g_extreme)
+#define MEDVIS_REACHES_WINDOW(t) (t >= 0.0)
 #define MEDVIS_SATURATED (g_extreme > 1.0)
-// A brick cannot change the pixel if its maximum does not beat the current one, or if both lie
-// below the window (where every value classifies alike).
-#define MEDVIS_BRICK_USELESS(tr) (tr.y <= g_extreme || (tr.y < 0.0 && g_extreme < 0.0))
+#define MEDVIS_BEYOND_WINDOW -1.0 // below it: every such value classifies alike
 #else
 #define MEDVIS_EXTREME_START 3.4e38
 #define MEDVIS_TAKE(t) g_extreme = min(g_extreme, t)
 #define MEDVIS_BEATS(t) (t < g_extreme)
+#define MEDVIS_REACHES_WINDOW(t) (t <= 1.0)
 #define MEDVIS_SATURATED (g_extreme < 0.0)
-#define MEDVIS_BRICK_USELESS(tr) (tr.x >= g_extreme || (tr.x > 1.0 && g_extreme > 1.0))
+#define MEDVIS_BEYOND_WINDOW 2.0
 #endif
+
+// The proxy of visible bricks (MEDVIS_PROXY) keeps the bricks that can reach into the window;
+// every sample outside them lies beyond the window on the far side (below it for MIP, above for
+// MinIP), where all values classify alike: those samples count as one such value. (Float data,
+// whose NaN samples must not count, does not use the proxy.)
+#define MEDVIS_PROXY_OUTSIDE() (MEDVIS_TAKE(MEDVIS_BEYOND_WINDOW), g_found = true)
 
 void blendBegin()
 {
@@ -43,11 +49,10 @@ int blendEnterSegment(float sStart)
   return 0;
 }
 
-// An all-NaN brick (min > max) holds nothing; otherwise only once a value was found.
-bool blendSkipsBrick(vec2 tr)
-{
-  return !(tr.x <= tr.y) || (g_found && MEDVIS_BRICK_USELESS(tr));
-}
+// No blendSkipsBrick: MIP and MinIP do not leap inside the loop (MEDVIS_LEAP). Deciding per
+// brick whether it can beat the ray's extreme cost more than it saved at every step measured on
+// the real CT (bench/results/perf.md); the proxy of the bricks that reach into the window
+// (MEDVIS_PROXY) cuts the rays before the loop instead.
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
@@ -55,9 +60,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   if (!MEDVIS_IS_NAN(t))
   {
 #ifdef MEDVIS_COUNT_WORK
-    if (!g_found || MEDVIS_BEATS(t))
+    if (MEDVIS_BEATS(t) && MEDVIS_REACHES_WINDOW(t))
     {
-      MEDVIS_COUNT(MEDVIS_WORK_VISIBLE); // the first value or a new extreme
+      MEDVIS_COUNT(MEDVIS_WORK_VISIBLE); // a new extreme that can show
     }
 #endif
     MEDVIS_TAKE(t);

@@ -4,7 +4,8 @@
 //   perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu
 //        --mode composite|shaded|iso|mip|minip
 //        [--steps 0.5,1,2] [--frames N] [--size W] [--ref-size W] [--ref-cache DIR]
-//        [--window-latency N] [--latency-only] [--no-skipping] [--brick N] [--no-count]
+//        [--window-latency N] [--latency-only] [--no-skipping] [--no-proxy] [--brick N]
+//        [--no-count]
 //        [--interactive] [--expect-window egl|x] [--header]
 //
 // Scenes: phantom128 (128^3), phantom256 (256^3), phantom512x128, phantom512x256, phantom512x460
@@ -106,6 +107,7 @@ struct Options
   std::string RefCache = ".";
   int WindowLatency = 0;
   bool Skipping = true;
+  bool Proxy = true; // the brick proxy (ProxyGeometry), with skipping
   int BrickSize = 0; // 0: the mapper's default
   bool Header = false;
   bool LatencyOnly = false;
@@ -157,6 +159,7 @@ int Usage(const char* why)
     "perf: %s\nusage: perf --scene NAME [--data DIR] --mapper medvis|vtkgpu|vtkcpu "
     "--mode composite|shaded|iso|mip|minip [--steps a,b,..] [--frames N] [--size W] "
     "[--ref-size W] [--ref-cache DIR] [--window-latency N] [--latency-only] [--no-skipping] "
+    "[--no-proxy] "
     "[--brick N] [--no-count] [--interactive] [--expect-window egl|x] [--header]\n",
     why);
   return 2;
@@ -419,6 +422,8 @@ int main(int argc, char* argv[])
       o.Header = true;
     else if (a == "--no-skipping")
       o.Skipping = false;
+    else if (a == "--no-proxy")
+      o.Proxy = false;
     else if (a == "--latency-only")
       o.LatencyOnly = true;
     else if (a == "--no-count")
@@ -522,6 +527,7 @@ int main(int argc, char* argv[])
     auto m = vtkSmartPointer<vtkMedVisRaycastMapper>::New();
     m->AutoAdjustSampleDistancesOff();
     m->SetEmptySpaceSkipping(o.Skipping);
+    m->SetProxyGeometry(o.Proxy);
     if (o.BrickSize > 0)
     {
       m->SetBrickSize(o.BrickSize);
@@ -614,9 +620,9 @@ int main(int argc, char* argv[])
       "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,%d,%.3f,%.1f,%lld,%lld,%lld,%lld,%.0f,%s,,"
       "%s%s,%s,%s\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
-      ours ? (o.Skipping ? 1 : 0) : -1, r.StepVoxels, o.Size, o.Frames, r.MedianMs, r.MinMs,
-      r.RefSize, r.RMSE, r.MaxErr, r.Footprint, r.GPUBytes, r.TextureBytes, voxelBytes, r.RSS,
-      r.Kind.c_str(), work.c_str(), r.CountKind.c_str(), lod, windowKind.c_str());
+      ours ? (o.Skipping ? (o.Proxy ? 1 : 2) : 0) : -1, r.StepVoxels, o.Size, o.Frames, r.MedianMs,
+      r.MinMs, r.RefSize, r.RMSE, r.MaxErr, r.Footprint, r.GPUBytes, r.TextureBytes, voxelBytes,
+      r.RSS, r.Kind.c_str(), work.c_str(), r.CountKind.c_str(), lod, windowKind.c_str());
     std::fflush(stdout);
   };
   // The error of the frame now in the window against the reference for the current camera at
@@ -910,8 +916,8 @@ int main(int argc, char* argv[])
     std::printf(
       "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld,,,,,,,,,%s\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
-      ours ? (o.Skipping ? 1 : 0) : -1, 1.0, o.Size, o.WindowLatency, 1e3 * Median(times),
-      1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
+      ours ? (o.Skipping ? (o.Proxy ? 1 : 2) : 0) : -1, 1.0, o.Size, o.WindowLatency,
+      1e3 * Median(times), 1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
       ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL, windowKind.c_str());
   }
 

@@ -126,8 +126,11 @@ else
       # (vtkFixedPointVolumeRayCastMapper has no isosurface mode.)
       [[ "$mode" != iso ]] && run --scene "$scene" --mode "$mode" --mapper vtkcpu --steps "$cpu_steps"
       if [[ "$scene" == ct ]]; then
-        # What the skipping buys: ours without it, at the default step.
+        # What the skipping buys: ours without it, at the default step, and (composite and
+        # additive use it) skipping without the brick proxy.
         run --scene "$scene" --mode "$mode" --mapper medvis --steps 1 --no-skipping
+        [[ "$mode" == composite || "$mode" == shaded ]] &&
+          run --scene "$scene" --mode "$mode" --mapper medvis --steps 1,2 --no-proxy
       fi
     done
   done

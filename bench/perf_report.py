@@ -149,16 +149,22 @@ if "egl" in WINDOWS and "x" in WINDOWS:
 
 # ---- Skipping ----------------------------------------------------------------------------------------
 skip_lines = []
-for mode in MODES:
+for mode in MODES + SURFACE_MODES:
     on = [r for r in curve("ct", mode, "medvis", "1") if r["step_voxels"] == 1.0]
     off = [r for r in curve("ct", mode, "medvis", "0") if r["step_voxels"] == 1.0]
+    noproxy = [r for r in curve("ct", mode, "medvis", "2") if r["step_voxels"] == 1.0]
     if on and off:
-        skip_lines.append("| %s | %.0f | %.0f | %.2fx | %.2f / %.2f |" % (
-            mode, off[0]["median_ms"], on[0]["median_ms"], off[0]["median_ms"] / on[0]["median_ms"],
-            off[0]["rmse"], on[0]["rmse"]))
+        skip_lines.append("| %s | %.0f | %s | %.0f | %.2fx | %.2f / %.2f |" % (
+            mode, off[0]["median_ms"],
+            "%.0f" % noproxy[0]["median_ms"] if noproxy else "-", on[0]["median_ms"],
+            off[0]["median_ms"] / on[0]["median_ms"], off[0]["rmse"], on[0]["rmse"]))
 if skip_lines:
     w("## What empty-space skipping buys (real CT, step 1)\n")
-    w("| mode | skipping off (ms) | on (ms) | speed-up | RMSE off / on |\n|---|---|---|---|---|")
+    w("Skipping on is the default configuration: leaping over empty bricks and, for composite "
+      "blending, the proxy of the visible bricks (rays span only them); the middle column leaps "
+      "without the proxy.\n")
+    w("| mode | skipping off (ms) | leaping, no proxy (ms) | on (ms) | speed-up off / on | RMSE off / on |\n"
+      "|---|---|---|---|---|---|")
     md.extend(skip_lines)
     w("")
 
@@ -169,10 +175,10 @@ w("| scene | mode | mapper | window | step | median ms | min ms | RMSE | max err
 for scene in SCENES:
     for mode in MODES + SURFACE_MODES:
         for mapper in MAPPERS:
-            for skipping in (("1", "0") if mapper == "medvis" else ("-1",)):
+            for skipping in (("1", "2", "0") if mapper == "medvis" else ("-1",)):
                 for window in WINDOWS:
                     for r in curve(scene, mode, mapper, skipping, window):
-                        label = MAPPERS[mapper] + (" (no skipping)" if skipping == "0" else "")
+                        label = MAPPERS[mapper] + {"0": " (no skipping)", "2": " (no proxy)"}.get(skipping, "")
                         w("| %s | %s | %s | %s | %g | %.0f | %.0f | %.2f | %.1f |" % (
                             scene, mode, label, window, r["step_voxels"], r["median_ms"], r["min_ms"], r["rmse"],
                             r["max_err"]))
@@ -276,9 +282,9 @@ def cost_lines(scenes, with_scene):
         for mode in MODES + SURFACE_MODES:
             reference = floor_reference(scene, mode)
             for mapper in MAPPERS:
-                for skipping in (("1", "0") if mapper == "medvis" else ("-1",)):
+                for skipping in (("1", "2", "0") if mapper == "medvis" else ("-1",)):
                     for r in curve(scene, mode, mapper, skipping):
-                        label = MAPPERS[mapper] + (" (no skipping)" if skipping == "0" else "")
+                        label = MAPPERS[mapper] + {"0": " (no skipping)", "2": " (no proxy)"}.get(skipping, "")
                         head = ("| %s " % scene if with_scene else "") + "| %s | %s | %g | %.0f |" % (
                             mode, label, r["step_voxels"], r["median_ms"])
                         samples, rays = count(r, "samples"), count(r, "rays")

@@ -89,6 +89,8 @@ public:
   vtkMedVisWorkCounters Work;           // WorkCounting only
   vtkMedVisBrickProxy Proxy;            // ProxyGeometry
   std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
+  int FlatBelow = 0;                    // last table entry equal to the first (for the proxy)
+  int FlatAbove = 0;                    // first table entry equal to the last
   vtkMedVisGLResourceRegistry Registry; // all of the above
 
   // Stages of Render() that only move data between the mapper and the stages above.
@@ -100,8 +102,8 @@ public:
   double SampleDistance(vtkMedVisRaycastMapper* self, vtkVolume* volume,
     const vtkMedVisRenderRequest::Input& input, double minSpacing);
   vtkMedVisRaycastUniforms::Textures Textures(const vtkMedVisRenderRequest& request) const;
-  bool DrawProxy(
-    vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest& request, std::string& problem);
+  bool UpdateProxy(vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest::Input& input,
+    const medvis::Classification& classification, size_t level, bool& pays, std::string& problem);
 
   // Errors (and warnings) that would otherwise repeat every frame are reported once per cause.
   std::string LastReportedProblem;
@@ -142,6 +144,23 @@ void FillPrefix(const std::vector<float>& rgba, Texels& t)
   {
     count += rgba[4 * k + 3] > 0.f ? 1.f : 0.f;
     t.Values[k] = count;
+  }
+}
+
+// The table's flat ends: the last entry equal to the first, and the first equal to the last.
+void FlatEnds(const std::vector<float>& rgba, int& below, int& above)
+{
+  auto same = [&](int a, int b)
+  { return std::equal(&rgba[4 * a], &rgba[4 * a] + 4, &rgba[4 * b]); };
+  below = 0;
+  while (below + 1 < TableSize && same(below + 1, 0))
+  {
+    ++below;
+  }
+  above = TableSize - 1;
+  while (above > 0 && same(above - 1, TableSize - 1))
+  {
+    --above;
   }
 }
 
@@ -495,6 +514,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
   }
   if (table == vtkMedVisLookupTexture::Uploaded)
   {
+    FlatEnds(rgba, this->FlatBelow, this->FlatAbove);
     this->Prefix.Invalidate();
     if (wantPrefix &&
       this->Prefix.Update(
@@ -599,28 +619,41 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
 }
 
 //------------------------------------------------------------------------------
-bool vtkMedVisRaycastMapper::vtkInternals::DrawProxy(
-  vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest& request, std::string& problem)
+bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* self,
+  const vtkMedVisRenderRequest::Input& input, const medvis::Classification& c, size_t level,
+  bool& pays, std::string& problem)
 {
+  pays = false;
   vtkMedVisBrickProxy::Visibility v;
-  v.Level = &this->Bricks.GetLevel(request.Res.BrickLevel);
+  if (!vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), v.Rule) ||
+    (v.Rule == vtkMedVisBrickProxy::Opacity && this->PrefixValues.empty()))
+  {
+    return true; // a mode the proxy does not serve (or no prefix: no skipping either)
+  }
+  v.Level = &this->Bricks.GetLevel(level);
   v.LevelBuild = self->BrickGridBuildCount;
-  std::copy(request.In.Dims, request.In.Dims + 3, v.VolumeDims);
+  std::copy(input.Dims, input.Dims + 3, v.VolumeDims);
   // The brick codes are the volume texture's: value = code * (Scale / full scale) + Offset.
   const medvis::TextureEncoding& enc = this->Volume.GetEncoding();
   v.CodeScale = enc.IsFloat() ? enc.Scale : 1.0;
   v.CodeOffset = enc.Offset;
-  v.Window[0] = request.Window[0];
-  v.Window[1] = request.Window[1];
+  v.Window[0] = c.Window[0];
+  v.Window[1] = c.Window[1];
   v.Prefix = &this->PrefixValues;
   v.PrefixVersion = self->TransferFunctionUploadCount;
-  const medvis::Classification& c = request.Classification;
   v.BelowOpacity = c.HasOverrides ? c.Below[3] * c.BelowMask[3] : 0.0;
   v.AboveOpacity = c.HasOverrides ? c.Above[3] * c.AboveMask[3] : 0.0;
-  vtkOpenGLRenderWindow* window = this->Guard.GetWindow();
-  return this->Proxy.Update(window, v, problem) &&
-    this->Proxy.Draw(window, request.Geo.TextureToNdc, request.Geo.NdcToTexture,
-      request.Geo.Viewport[0], request.Geo.Viewport[1], problem);
+  // Up to the entry before the flat end's last (texel interpolation reaches one entry on),
+  // unless an override makes the values beyond the window classify otherwise.
+  const double last = TableSize - 1;
+  v.FlatBelow = c.HasOverrides ? 0.0 : std::max(0.0, (this->FlatBelow - 1) / last);
+  v.FlatAbove = c.HasOverrides ? 1.0 : std::min(1.0, (this->FlatAbove + 1) / last);
+  if (!this->Proxy.Update(this->Guard.GetWindow(), v, problem))
+  {
+    return false;
+  }
+  pays = this->Proxy.Pays();
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -709,9 +742,15 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   resources.Bricks = bricksReady;
   resources.Prefix = in.Prefix.IsValid();
-  resources.Proxy = this->ProxyGeometry && bricksReady && !in.PrefixValues.empty();
   resources.BrickLevel =
     bricksReady ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step) : 0;
+  // The proxy's faces for this level, table and window (CPU, only when one of them changed), and
+  // whether they leave few enough visible bricks to be worth their pass.
+  if (this->ProxyGeometry && bricksReady &&
+    !in.UpdateProxy(this, input, classification, resources.BrickLevel, resources.Proxy, problem))
+  {
+    return fail(problem);
+  }
   std::fill(std::begin(this->LastWorkCounts), std::end(this->LastWorkCounts), vtkIdType(-1));
   if (this->WorkCounting)
   {
@@ -733,7 +772,8 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastProxyVisibleBricks = 0;
   if (request.Proxy)
   {
-    if (!in.DrawProxy(this, request, problem))
+    if (!in.Proxy.Draw(renWin, request.Geo.TextureToNdc, request.Geo.NdcToTexture,
+          request.Geo.Viewport[0], request.Geo.Viewport[1], problem))
     {
       return fail(problem);
     }

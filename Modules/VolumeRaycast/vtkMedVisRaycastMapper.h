@@ -181,26 +181,29 @@ public:
 
   /**
    * Bricks of the pyramid (BrickSize and up to three levels twice as coarse each) the last frame
-   * leapt with: the level whose bricks hold about 8 samples at the frame's step.
+   * leapt with: the level whose bricks hold about 2 samples at the frame's step.
    */
   vtkGetMacro(LastBrickSize, int);
 
   ///@{
   /**
-   * Proxy geometry of the visible bricks (default on; used by composite and additive blending
-   * with EmptySpaceSkipping). Before the rays, the faces bounding the bricks that can show
-   * anything under the table and the window are rasterised, so that each ray starts one voxel
-   * before its first visible brick and stops one voxel after its last, and a pixel whose ray
-   * meets none costs one texel fetch instead of a march through empty bricks. The picture is
-   * the one of a full march. The faces are rebuilt on the CPU when the table, the window or
-   * the brick level changes (one pass over the bricks, no texture); each frame draws them into
-   * a 16-byte-per-pixel target.
+   * Proxy geometry of the visible bricks (default on; used with EmptySpaceSkipping by composite
+   * and additive blending, and by MIP and MinIP of integer data). Before the rays, the faces
+   * bounding the bricks that can show anything under the table and the window are rasterised,
+   * so that each ray starts one voxel before its first visible brick and stops one voxel after
+   * its last, and a pixel whose ray meets none costs one texel fetch instead of a march through
+   * empty bricks. For MIP and MinIP a brick "shows" when a value in it reaches past the table's
+   * flat end beyond the window. The picture is the one of a full march. The faces are rebuilt on
+   * the CPU when the table, the window or the brick level changes (one pass over the bricks, no
+   * texture); a frame draws them into a 16-byte-per-pixel target, unless more than 90% of the
+   * bricks are visible (the pass would cost more than it saves). MIP and MinIP do not leap
+   * inside the ray loop: it cost more than it saved at every step measured.
    */
   vtkSetMacro(ProxyGeometry, bool);
   vtkGetMacro(ProxyGeometry, bool);
   vtkBooleanMacro(ProxyGeometry, bool);
   ///@}
-  /** Faces the last frame's proxy drew (0 when the frame drew none) and its visible bricks. */
+  /** Faces the last frame's proxy drew and its visible bricks (0 when the frame drew none). */
   vtkGetMacro(LastProxyFaceCount, vtkIdType);
   vtkGetMacro(LastProxyVisibleBricks, vtkIdType);
 
@@ -357,7 +360,9 @@ public:
     WORK_RAYS,            ///< fragments whose ray has a visible segment and was marched
     WORK_SAMPLES,         ///< samples taken (fetched and blended)
     WORK_VISIBLE_SAMPLES, ///< samples that changed the pixel (composite: opacity > 0; MIP/MinIP:
-                          ///< a new extreme; average, additive, DRR: every sample not NaN)
+                          ///< a new extreme not beyond the window's far side (below it for
+                          ///< MIP); isosurface: a visible crossing; average, additive, DRR: every
+                          ///< sample taken into the sum)
     WORK_BRICKS_VISITED,  ///< brick look-ups of empty-space skipping
     WORK_BRICKS_LEAPT,    ///< of those, bricks leapt over
     WORK_COUNTER_COUNT

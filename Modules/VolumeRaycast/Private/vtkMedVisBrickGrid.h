@@ -15,7 +15,7 @@
  * transfer-function change never rebuilds it.
  *
  * The mapper keeps a pyramid of such grids (BrickSize, 2x, 4x, 8x, each derived from the previous
- * by CoarsenBrickGrid) and leaps with the level whose bricks hold about 8 samples along a ray at
+ * by CoarsenBrickGrid) and leaps with the level whose bricks hold about 2 samples along a ray at
  * the frame's step: fine bricks skip more precisely, coarse ones cost fewer lookups per ray.
  *
  * Cost: one pass over the voxels (about 1.4x of them for 8^3 bricks, because of the overlap),

@@ -11,6 +11,7 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
+#include "vtkVolumeMapper.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -50,6 +51,32 @@ void BrickCodes(const medvis::BrickGrid& grid, size_t i, double& lo, double& hi)
 }
 
 //------------------------------------------------------------------------------
+bool vtkMedVisBrickProxy::RuleFor(int blendMode, bool mayHoldNaN, int& rule)
+{
+  switch (blendMode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      rule = Opacity;
+      return true;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      rule = ReachesAbove;
+      return !mayHoldNaN;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      rule = ReachesBelow;
+      return !mayHoldNaN;
+    default:
+      return false;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisBrickProxy::Pays() const
+{
+  return this->Built && this->VisibleBricks <= MaxVisibleFraction * this->Bricks;
+}
+
+//------------------------------------------------------------------------------
 bool vtkMedVisBrickProxy::BrickMayBeVisible(const Visibility& v, double lo, double hi)
 {
   if (!(lo <= hi)) // all NaN: empty, as in the shader
@@ -59,6 +86,15 @@ bool vtkMedVisBrickProxy::BrickMayBeVisible(const Visibility& v, double lo, doub
   const double width = v.Window[1] - v.Window[0];
   const double t0 = (lo * v.CodeScale + v.CodeOffset - v.Window[0]) / width;
   const double t1 = (hi * v.CodeScale + v.CodeOffset - v.Window[0]) / width;
+  // MIP and MinIP: a margin of 1e-5 for the shader's float rounding of t.
+  if (v.Rule == ReachesAbove)
+  {
+    return t1 >= v.FlatBelow - 1e-5;
+  }
+  if (v.Rule == ReachesBelow)
+  {
+    return t0 <= v.FlatAbove + 1e-5;
+  }
   // The shader rounds t in float: a margin of 1e-6 on the window's ends, one more table entry
   // than the shader's own on each side.
   if ((t0 < 1e-6 && v.BelowOpacity > 0.0) || (t1 > 1.0 - 1e-6 && v.AboveOpacity > 0.0))
@@ -79,11 +115,12 @@ bool vtkMedVisBrickProxy::BrickMayBeVisible(const Visibility& v, double lo, doub
 bool vtkMedVisBrickProxy::SameAs(const Visibility& v) const
 {
   const Visibility& o = this->Last;
-  return this->Built && o.Level == v.Level && o.LevelBuild == v.LevelBuild &&
+  return this->Built && o.Rule == v.Rule && o.Level == v.Level && o.LevelBuild == v.LevelBuild &&
     std::equal(o.VolumeDims, o.VolumeDims + 3, v.VolumeDims) && o.CodeScale == v.CodeScale &&
     o.CodeOffset == v.CodeOffset && o.Window[0] == v.Window[0] && o.Window[1] == v.Window[1] &&
     o.PrefixVersion == v.PrefixVersion && o.BelowOpacity == v.BelowOpacity &&
-    o.AboveOpacity == v.AboveOpacity && v.Prefix && this->LastPrefix == *v.Prefix;
+    o.AboveOpacity == v.AboveOpacity && o.FlatBelow == v.FlatBelow && o.FlatAbove == v.FlatAbove &&
+    (v.Rule != Opacity || (v.Prefix && this->LastPrefix == *v.Prefix));
 }
 
 //------------------------------------------------------------------------------
@@ -111,6 +148,7 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
   const size_t count = static_cast<size_t>(n[0]) * n[1] * n[2];
   std::vector<unsigned char> visible(count, 0);
   this->VisibleBricks = 0;
+  this->Bricks = static_cast<vtkIdType>(count);
   for (int k = 0; k < n[2]; ++k)
   {
     for (int j = 0; j < n[1]; ++j)
@@ -139,8 +177,7 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
   };
   // Index coordinate -> texture coordinate, the same expression for every corner: faces that
   // share a corner share it bit for bit, so the boundary is watertight for the rasteriser.
-  auto tex = [&](int axis, double x)
-  { return static_cast<float>((x + 0.5) / v.VolumeDims[axis]); };
+  auto tex = [&](int axis, double x) { return static_cast<float>((x + 0.5) / v.VolumeDims[axis]); };
   vertices.clear();
   for (int k = 0; k < n[2]; ++k)
   {
@@ -192,8 +229,8 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
 bool vtkMedVisBrickProxy::Update(
   vtkOpenGLRenderWindow* window, const Visibility& visibility, std::string& problem)
 {
-  if (!visibility.Level || !visibility.Prefix || visibility.Prefix->empty() ||
-    visibility.Level->Codes.empty())
+  if (!visibility.Level || visibility.Level->Codes.empty() ||
+    (visibility.Rule == Opacity && (!visibility.Prefix || visibility.Prefix->empty())))
   {
     problem = "Brick proxy: no brick codes or visibility prefix on the CPU.";
     return false;
@@ -202,21 +239,12 @@ bool vtkMedVisBrickProxy::Update(
   {
     return true;
   }
-  std::vector<float> vertices;
-  this->BuildFaces(visibility, vertices);
-  if (!this->Vertices)
-  {
-    this->Vertices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-  }
-  if (!vertices.empty() && !this->Vertices->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer))
-  {
-    problem = "Brick proxy: uploading the faces failed.";
-    this->Built = false;
-    return false;
-  }
+  this->BuildFaces(visibility, this->PendingVertices);
+  this->Uploaded = false; // Draw uploads them, when the proxy is drawn at all
   (void)window;
+  (void)problem;
   this->Last = visibility;
-  this->LastPrefix = *visibility.Prefix;
+  this->LastPrefix = visibility.Rule == Opacity ? *visibility.Prefix : std::vector<float>();
   this->Built = true;
   return true;
 }
@@ -267,8 +295,7 @@ bool vtkMedVisBrickProxy::PrepareProgram(vtkOpenGLRenderWindow* window, std::str
     this->Program->SetNumberOfOutputs(outputs);
     this->ArrayBound = false;
   }
-  if (!window->GetShaderCache()->ReadyShaderProgram(this->Program) ||
-    !this->Program->GetCompiled())
+  if (!window->GetShaderCache()->ReadyShaderProgram(this->Program) || !this->Program->GetCompiled())
   {
     problem = "Brick proxy: the proxy shader failed to compile or link (see the log above).";
     return false;
@@ -312,6 +339,19 @@ bool vtkMedVisBrickProxy::Draw(vtkOpenGLRenderWindow* window, const glm::dmat4& 
         (status ? status : "?") + ").";
       ok = false;
     }
+  }
+  if (ok && !this->Uploaded && this->FaceCount > 0)
+  {
+    if (!this->Vertices)
+    {
+      this->Vertices = vtkSmartPointer<vtkOpenGLBufferObject>::New();
+    }
+    if (!this->Vertices->Upload(this->PendingVertices, vtkOpenGLBufferObject::ArrayBuffer))
+    {
+      problem = "Brick proxy: uploading the faces failed.";
+      ok = false;
+    }
+    this->Uploaded = ok;
   }
   ok = ok && this->PrepareProgram(window, problem);
   if (ok)
@@ -394,6 +434,7 @@ void vtkMedVisBrickProxy::ReleaseGraphicsResources(vtkWindow* window)
   this->Framebuffer = nullptr;
   this->ArrayBound = false;
   this->Built = false;
+  this->Uploaded = false;
   this->FaceCount = 0;
   this->Size[0] = this->Size[1] = 0;
 }
@@ -404,7 +445,7 @@ vtkIdType vtkMedVisBrickProxy::GetGPUMemoryBytes() const
   vtkIdType bytes = this->Texture && this->Texture->GetHandle()
     ? static_cast<vtkIdType>(this->Size[0]) * this->Size[1] * 16
     : 0;
-  return bytes + (this->Vertices && this->Built ? this->FaceCount * 6 * 16 : 0);
+  return bytes + (this->Vertices && this->Uploaded ? this->FaceCount * 6 * 16 : 0);
 }
 
 //------------------------------------------------------------------------------

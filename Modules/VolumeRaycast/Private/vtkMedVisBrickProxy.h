@@ -15,15 +15,23 @@
  * visible brick costs one texel fetch. Outside the union every sample is transparent (its brick
  * says so), so the picture is the very one of a full march.
  *
+ * For MIP and MinIP a brick is "visible" when some value in it reaches past the table's flat end
+ * beyond the window (below it for MIP, above for MinIP): every value outside such bricks
+ * classifies as that flat end does, so the ray pass counts the samples outside the span as one
+ * such value (RuleFor, Rule).
+ *
  * What it does not: leap over empty bricks between visible ones (the ray loop does, with the
- * same level), apply to modes whose "visible" depends on the ray (MIP, MinIP, isosurfaces,
- * average, DRR) or to the 2D transfer function, or handle rays that start inside the union
- * without crossing any face (camera inside the data box): the ray pass marches those in full
+ * same level), serve the modes where every sample or the ray's shape counts (average, DRR,
+ * isosurfaces) or the 2D transfer function, or handle rays that start inside the union without
+ * crossing any face (camera inside the data box): the ray pass marches those in full
  * (in_proxyFallback).
  *
- * Cost: when the level, the table or the window changes, one pass over the level's bricks and
- * a vertex upload of 6 vertices per boundary face; per frame one draw of those faces (no depth
- * test, MIN blending) into 16 bytes per viewport pixel.
+ * Where more than MaxVisibleFraction of the bricks are visible the pass saves less than it
+ * costs (about 30 ms at 812x812 on llvmpipe), and the mapper does without it (Pays()).
+ *
+ * Cost: when the level, the table or the window changes, one pass over the level's bricks (CPU)
+ * and, when next drawn, a vertex upload of 6 vertices per boundary face; per frame one draw of
+ * those faces (no depth test, MIN blending) into 16 bytes per viewport pixel.
  */
 #ifndef vtkMedVisBrickProxy_h
 #define vtkMedVisBrickProxy_h
@@ -51,19 +59,44 @@ class vtkMedVisBrickProxy : public vtkMedVisGLResource
 {
 public:
   /** What decides which bricks are visible: the level, and how its codes become table entries. */
+  /** What makes a brick visible. */
+  enum Rule
+  {
+    Opacity = 0,      // some value has a non-zero opacity (composite, additive)
+    ReachesAbove = 1, // some value lies at or above the window's bottom (MIP)
+    ReachesBelow = 2  // some value lies at or below the window's top (MinIP)
+  };
+
   struct Visibility
   {
+    int Rule = Opacity;
     const medvis::BrickGrid* Level = nullptr;
-    vtkIdType LevelBuild = -1;   // changes whenever the pyramid is rebuilt
+    vtkIdType LevelBuild = -1; // changes whenever the pyramid is rebuilt
     int VolumeDims[3] = { 0, 0, 0 };
-    double CodeScale = 1.0;      // data value = code * CodeScale + CodeOffset
+    double CodeScale = 1.0; // data value = code * CodeScale + CodeOffset
     double CodeOffset = 0.0;
     double Window[2] = { 0.0, 1.0 };
     const std::vector<float>* Prefix = nullptr; // the table's visibility prefix
     vtkIdType PrefixVersion = -1;               // changes whenever the prefix does
-    double BelowOpacity = 0.0; // override opacity for t < 0 (0 when none)
-    double AboveOpacity = 0.0; // ... and for t > 1
+    double BelowOpacity = 0.0;                  // override opacity for t < 0 (0 when none)
+    double AboveOpacity = 0.0;                  // ... and for t > 1
+    // MIP and MinIP: t up to which (MIP), or from which (MinIP), every value classifies as the
+    // values beyond the window on that side do: the table's flat ends, or 0 and 1 where an
+    // override makes the values beyond the window classify otherwise.
+    double FlatBelow = 0.0;
+    double FlatAbove = 1.0;
   };
+
+  /**
+   * The rule for `blendMode` (a vtkVolumeMapper or vtkMedVisRaycastMapper blend mode) on a
+   * texture that holds NaN or not; false for the modes the proxy does not serve (average, DRR,
+   * isosurfaces: every sample or the ray's shape counts) and for MIP and MinIP of float data
+   * (NaN samples must not count as values beyond the window).
+   */
+  static bool RuleFor(int blendMode, bool mayHoldNaN, int& rule);
+
+  /** Above this fraction of visible bricks the proxy saves less than its pass costs. */
+  static constexpr double MaxVisibleFraction = 0.9;
 
   /**
    * Rebuilds the boundary faces when `visibility` differs from the last call's; false (with
@@ -81,6 +114,9 @@ public:
 
   /** The per-pixel crossings of the last Draw (RGBA32F, nearest). */
   vtkTextureObject* GetTexture() const { return this->Texture; }
+
+  /** Whether the last Update left few enough visible bricks to be worth a pass. */
+  bool Pays() const;
 
   /** Boundary faces of the last Update, and visible bricks among the level's. */
   vtkIdType GetFaceCount() const { return this->FaceCount; }
@@ -107,10 +143,13 @@ private:
   bool Built = false;
   vtkIdType FaceCount = 0;
   vtkIdType VisibleBricks = 0;
+  vtkIdType Bricks = 0;
   vtkSmartPointer<vtkOpenGLBufferObject> Vertices;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> Array;
   vtkSmartPointer<vtkShaderProgram> Program;
   bool ArrayBound = false;
+  std::vector<float> PendingVertices; // the faces as built, 4 floats per vertex
+  bool Uploaded = false;              // ... and on the GPU
   vtkSmartPointer<vtkTextureObject> Texture;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   int Size[2] = { 0, 0 };

@@ -71,10 +71,13 @@ bool vtkMedVisBrickPyramid::IsReady() const
 
 size_t vtkMedVisBrickPyramid::SelectLevel(double samplesPerVoxel) const
 {
-  // A brick lookup costs about what a few samples do; bricks much larger skip less; 8 was the
-  // fastest of 8, 16 and 32 on the real CT with llvmpipe.
+  // Bricks of about 2 samples along a ray: with the proxy of visible bricks (the rays start and
+  // stop at the visible ones), the finest bricks were the fastest at steps of 1-4 voxels on the
+  // real CT with llvmpipe, 8^3 over 4^3 (more lookups) and over 16^3 and 32^3 (more samples in
+  // partly visible bricks): 213 / 175 / 155 ms at steps 2 / 3 / 4 against 239 / 243 / 194 ms
+  // with the earlier rule of about 8 samples per brick.
   size_t level = 0;
-  while (level + 1 < this->Levels.size() && this->Levels[level].BrickSize * samplesPerVoxel < 8.0)
+  while (level + 1 < this->Levels.size() && this->Levels[level].BrickSize * samplesPerVoxel < 2.0)
   {
     ++level;
   }

@@ -49,7 +49,7 @@ public:
   /** True when the pyramid's finest level is on the GPU. */
   bool IsReady() const;
 
-  /** The level whose bricks hold about 8 samples along a ray at `samplesPerVoxel`. */
+  /** The level whose bricks hold about 2 samples along a ray at `samplesPerVoxel`. */
   size_t SelectLevel(double samplesPerVoxel) const;
 
   const medvis::BrickGrid& GetLevel(size_t level) const { return this->Levels[level]; }

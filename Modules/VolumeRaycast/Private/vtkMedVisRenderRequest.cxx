@@ -313,8 +313,13 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.UsePrefix = r.Skipping && prefixModes;
   r.UseDepth = resources.SceneDepth;
   r.CountWork = resources.WorkCounters;
-  // The proxy knows which bricks are visible from the table alone: composite and additive.
-  r.Proxy = r.UsePrefix && resources.Proxy;
+  // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
+  r.Proxy = resources.Proxy && r.Skipping && (r.UsePrefix || !prefixModes);
+  // Leaping inside the loop: not for MIP and MinIP, where deciding per brick whether it can beat
+  // the ray's extreme cost more than it saved at every step measured (bench/results/perf.md).
+  const bool extremes = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+    blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
+  r.Leap = r.Skipping && !extremes;
   r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
@@ -361,6 +366,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.ClipCutAway = this->Clipping && this->CutAway;
   v.ClipKeep = this->Clipping && !this->CutAway;
   v.Bricks = this->Skipping;
+  v.Leap = this->Leap;
   v.Jitter = this->Jitter;
   // Lights (VTK's, in world coordinates): the count is part of the variant; with none switched
   // on and no automatic headlight, one dark light (the ambient term alone).

@@ -126,6 +126,7 @@ public:
   bool CheckNaN = false;      // float texture: NaN samples are skipped
   bool Jitter = false;        // jittered ray starts
   bool CountWork = false;     // the instrumented variant counts the frame's work
+  bool Leap = false;          // ... and leaps over bricks inside the ray loop
   bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)
   bool ProxyFallback = false; // ... but the near plane cuts the box: rays the proxy misses march
 

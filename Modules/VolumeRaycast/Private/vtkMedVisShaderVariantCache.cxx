@@ -36,6 +36,10 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_BRICKS 1\n";
   }
+  if (this->Leap)
+  {
+    defines << "#define MEDVIS_LEAP 1\n";
+  }
   if (this->Proxy)
   {
     defines << "#define MEDVIS_PROXY 1\n";

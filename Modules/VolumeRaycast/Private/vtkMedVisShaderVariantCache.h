@@ -37,7 +37,8 @@ struct vtkMedVisShaderVariant
   bool CheckNaN = false;               // MEDVIS_CHECK_NAN (float textures only)
   bool ClipKeep = false;               // MEDVIS_CLIP_KEEP
   bool ClipCutAway = false;            // MEDVIS_CLIP_CUTAWAY
-  bool Bricks = false;                 // MEDVIS_BRICKS
+  bool Bricks = false;                 // MEDVIS_BRICKS (the brick uniforms)
+  bool Leap = false;                   // MEDVIS_LEAP (leaps inside the ray loop)
   bool Jitter = false;                 // MEDVIS_JITTER
   int Lights = 0;                      // MEDVIS_SHADE and MEDVIS_LIGHTS when > 0
   bool GradientOpacity = false;        // MEDVIS_GRADIENT_OPACITY

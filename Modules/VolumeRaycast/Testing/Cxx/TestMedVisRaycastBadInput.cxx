@@ -119,15 +119,13 @@ int TestMedVisRaycastBadInput(int, char*[])
   std::printf("graphics resources held after a render: %d, GPU bytes %lld\n", held,
     static_cast<long long>(good->GetGPUMemoryBytes()));
   CHECK(held >= 6); // volume, table, visibility prefix, brick grid, program, vertex array
-  // Voxels, the RGBA32F table, its R32F visibility prefix, one brick's (min, max) bytes, the
-  // brick proxy's RGBA32F target (one texel per pixel) and its faces (6 vertices of 16 bytes).
-  const int* size = window->GetSize();
-  MEDVIS_CHECK_MSG(good->GetLastProxyFaceCount() == 6, good->GetLastProxyFaceCount() << " faces");
-  CHECK(good->GetGPUMemoryBytes() ==
-    8 * 8 * 8 + 4096 * 16 + 4096 * 4 + 2 + 16LL * size[0] * size[1] + 6 * 6 * 16);
+  // Voxels, the RGBA32F table, its R32F visibility prefix, one brick's (min, max) bytes. (The
+  // one brick is visible: no brick proxy is drawn, it would save nothing.)
+  MEDVIS_CHECK_MSG(good->GetLastProxyFaceCount() == 0, good->GetLastProxyFaceCount() << " faces");
+  CHECK(good->GetGPUMemoryBytes() == 8 * 8 * 8 + 4096 * 16 + 4096 * 4 + 2);
   CHECK(good->GetVolumeTextureBytes() == 8 * 8 * 8);
-  // Live GL texture names before and after the release: the mapper's volume, table, prefix,
-  // brick and proxy textures must be gone (the window keeps textures of its own).
+  // Live GL texture names before and after the release: the mapper's volume, table, prefix and
+  // brick textures must be gone (the window keeps textures of its own).
   auto liveTextures = []()
   {
     int live = 0;
@@ -147,7 +145,7 @@ int TestMedVisRaycastBadInput(int, char*[])
   const int texturesAfter = liveTextures();
   std::printf("live GL textures: %d before ReleaseGraphicsResources, %d after\n", texturesBefore,
     texturesAfter);
-  CHECK(texturesBefore - texturesAfter == 5);
+  CHECK(texturesBefore - texturesAfter == 4);
   window->Render();
   CHECK(good->GetLastRenderDrew());
   CHECK(good->GetVolumeUploadCount() == uploads + 1);

@@ -101,8 +101,9 @@ void CheckVariantCap(vtkAlgorithm* source)
     mapper->GetNumberOfGraphicsResources());
   CHECK(variants == 24);
   CHECK(mapper->GetShaderBuildCount() == builds + 23);
-  // The cap of 16 ray-pass variants, and the brick proxy's one program.
-  MEDVIS_CHECK_MSG(peak == 16 + 1, peak << " programs alive, expected the cap of 16 + 1");
+  // The cap of 16 ray-pass variants, and the brick proxy's one program where a frame drew it.
+  MEDVIS_CHECK_MSG(
+    peak == 16 || peak == 16 + 1, peak << " programs alive, expected the cap of 16 (+ 1)");
   CHECK(mapper->GetNumberOfGraphicsResources() <= 13 + 5 + 2 * 16);
 
   // The first variant was the least recently used: rebuilt, and the same picture.

@@ -48,7 +48,8 @@ void Print(const char* what, const Counts& c)
 {
   std::printf("%-34s fragments %lld rays %lld samples %lld visible %lld bricks %lld leapt %lld\n",
     what, static_cast<long long>(c.V[Mapper::WORK_FRAGMENTS]),
-    static_cast<long long>(c.V[Mapper::WORK_RAYS]), static_cast<long long>(c.V[Mapper::WORK_SAMPLES]),
+    static_cast<long long>(c.V[Mapper::WORK_RAYS]),
+    static_cast<long long>(c.V[Mapper::WORK_SAMPLES]),
     static_cast<long long>(c.V[Mapper::WORK_VISIBLE_SAMPLES]),
     static_cast<long long>(c.V[Mapper::WORK_BRICKS_VISITED]),
     static_cast<long long>(c.V[Mapper::WORK_BRICKS_LEAPT]));
@@ -73,19 +74,30 @@ vtkIdType LitPixels(vtkImageData* image)
 
 // A uniform 40x30x20 box seen straight down its z axis in parallel projection: every pixel of
 // its footprint casts one ray through the whole depth of 19 voxels, and every sample is visible.
-void CheckBox()
+// `halfEmpty`: the voxels from x = 24 on are 0 and transparent, so that the brick proxy is drawn;
+// then only the picture is checked (rays along the box's faces and along the empty half's face).
+void CheckBox(bool halfEmpty)
 {
   vtkNew<vtkImageData> image;
   image->SetDimensions(40, 30, 20);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
   auto* v = static_cast<unsigned char*>(image->GetScalarPointer());
-  std::fill(v, v + 40 * 30 * 20, static_cast<unsigned char>(100));
+  for (int i = 0; i < 40 * 30 * 20; ++i)
+  {
+    v[i] = halfEmpty && i % 40 >= 24 ? 0 : 100;
+  }
   vtkNew<Mapper> mapper;
   mapper->SetInputData(image);
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetSampleDistance(0.5);
   vtkNew<vtkVolumeProperty> property;
   medvistest::MakeGreyProperty(property, 0.0, 255.0, 0.02); // faint: no ray terminates early
+  if (halfEmpty)
+  {
+    vtkPiecewiseFunction* opacity = property->GetScalarOpacity();
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(50.0, 0.0);
+  }
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);
@@ -114,7 +126,17 @@ void CheckBox()
   MEDVIS_CHECK_MSG(medvistest::MaxDifference(plain, noProxy) == 0.0,
     "box: the proxy changed the picture by " << 255.0 * medvistest::MaxDifference(plain, noProxy)
                                              << "/255");
-  CHECK(mapper->GetLastProxyFaceCount() > 0);
+  std::printf("box%s: %lld proxy faces, %lld lit pixels\n", halfEmpty ? ", half empty" : "",
+    static_cast<long long>(mapper->GetLastProxyFaceCount()),
+    static_cast<long long>(LitPixels(plain)));
+  if (halfEmpty)
+  {
+    CHECK(mapper->GetLastProxyFaceCount() > 0);
+    CHECK(LitPixels(plain) > 500);
+    return;
+  }
+  // Every brick visible: the proxy would save nothing and is not drawn.
+  CHECK(mapper->GetLastProxyFaceCount() == 0);
   vtkSmartPointer<vtkImageData> counted;
   const Counts c = CountedFrame(window, mapper, &counted);
   Print("box, straight on", c);
@@ -122,8 +144,8 @@ void CheckBox()
     "counting changed the picture by " << 255.0 * medvistest::MaxDifference(plain, counted));
   // One fragment per pixel of the pass's rectangle, one ray per lit pixel.
   const vtkIdType lit = LitPixels(plain);
-  MEDVIS_CHECK_MSG(c.V[Mapper::WORK_RAYS] == lit,
-    "rays " << c.V[Mapper::WORK_RAYS] << ", lit pixels " << lit);
+  MEDVIS_CHECK_MSG(
+    c.V[Mapper::WORK_RAYS] == lit, "rays " << c.V[Mapper::WORK_RAYS] << ", lit pixels " << lit);
   CHECK(lit > 1000);
   CHECK(c.V[Mapper::WORK_FRAGMENTS] >= c.V[Mapper::WORK_RAYS]);
   CHECK(c.V[Mapper::WORK_FRAGMENTS] <= 120 * 100);
@@ -146,9 +168,11 @@ void CheckBox()
 }
 
 // The head: skipping on and off take the very same visible samples; skipping takes fewer in all.
-// `proxy`: the mode uses the proxy of visible bricks, which also saves rays and brick visits.
+// `proxy` 1: the frame draws the proxy of visible bricks, which also saves rays and brick visits;
+// 0: it does not (every brick visible, or a mode it does not serve); -1: either.
+// `extremes`: MIP or MinIP, which leap inside the loop only without the proxy.
 void CheckHead(const char* what, vtkRenderWindow* window, Mapper* mapper, bool expectLeaps,
-  bool proxy = false)
+  int proxy, bool extremes = false)
 {
   mapper->EmptySpaceSkippingOff();
   vtkSmartPointer<vtkImageData> fullShot;
@@ -160,7 +184,7 @@ void CheckHead(const char* what, vtkRenderWindow* window, Mapper* mapper, bool e
   CHECK(mapper->GetLastProxyFaceCount() == 0);
   mapper->ProxyGeometryOn();
   window->Render();
-  MEDVIS_CHECK_MSG((mapper->GetLastProxyFaceCount() > 0) == proxy,
+  MEDVIS_CHECK_MSG(proxy < 0 || (mapper->GetLastProxyFaceCount() > 0) == (proxy == 1),
     what << ": proxy faces " << mapper->GetLastProxyFaceCount());
   vtkSmartPointer<vtkImageData> plain = medvistest::Capture(window);
   vtkSmartPointer<vtkImageData> skipShot;
@@ -172,26 +196,42 @@ void CheckHead(const char* what, vtkRenderWindow* window, Mapper* mapper, bool e
     what << ": the proxy changed the picture");
   // Without the proxy every ray in the box is marched; with it, only those meeting visible bricks.
   CHECK(noProxy.V[Mapper::WORK_RAYS] == full.V[Mapper::WORK_RAYS]);
-  CHECK(noProxy.V[Mapper::WORK_SAMPLES] == skip.V[Mapper::WORK_SAMPLES]);
-  CHECK(noProxy.V[Mapper::WORK_VISIBLE_SAMPLES] == skip.V[Mapper::WORK_VISIBLE_SAMPLES]);
-  if (proxy && expectLeaps)
+  if (!extremes)
+  {
+    CHECK(noProxy.V[Mapper::WORK_SAMPLES] == skip.V[Mapper::WORK_SAMPLES]);
+  }
+  else
+  {
+    // The proxy cuts the rays to the bricks that reach into the window; no leaps inside.
+    CHECK(skip.V[Mapper::WORK_SAMPLES] <= full.V[Mapper::WORK_SAMPLES]);
+    CHECK(skip.V[Mapper::WORK_BRICKS_VISITED] == 0);
+  }
+  // (MIP and MinIP count a new extreme inside the window as visible; with the proxy, values in
+  // the table's flat end are not taken at all, so they may count fewer.)
+  CHECK(
+    extremes || noProxy.V[Mapper::WORK_VISIBLE_SAMPLES] == skip.V[Mapper::WORK_VISIBLE_SAMPLES]);
+  if (proxy == 1 && expectLeaps && !extremes)
   {
     MEDVIS_CHECK_MSG(skip.V[Mapper::WORK_RAYS] < noProxy.V[Mapper::WORK_RAYS] &&
         skip.V[Mapper::WORK_BRICKS_VISITED] < noProxy.V[Mapper::WORK_BRICKS_VISITED],
       what << ": the proxy saved no rays or brick visits");
   }
-  MEDVIS_CHECK_MSG(medvistest::MaxDifference(plain, skipShot) == 0.0, what << ": counting changed the picture");
-  MEDVIS_CHECK_MSG(medvistest::MaxDifference(fullShot, skipShot) == 0.0, what << ": skipping changed the picture");
+  MEDVIS_CHECK_MSG(
+    medvistest::MaxDifference(plain, skipShot) == 0.0, what << ": counting changed the picture");
+  MEDVIS_CHECK_MSG(
+    medvistest::MaxDifference(fullShot, skipShot) == 0.0, what << ": skipping changed the picture");
   CHECK(full.V[Mapper::WORK_FRAGMENTS] == skip.V[Mapper::WORK_FRAGMENTS]);
   CHECK(skip.V[Mapper::WORK_RAYS] <= full.V[Mapper::WORK_RAYS]);
-  MEDVIS_CHECK_MSG(full.V[Mapper::WORK_VISIBLE_SAMPLES] == skip.V[Mapper::WORK_VISIBLE_SAMPLES],
+  MEDVIS_CHECK_MSG(extremes
+      ? skip.V[Mapper::WORK_VISIBLE_SAMPLES] <= full.V[Mapper::WORK_VISIBLE_SAMPLES]
+      : full.V[Mapper::WORK_VISIBLE_SAMPLES] == skip.V[Mapper::WORK_VISIBLE_SAMPLES],
     what << ": visible samples " << full.V[Mapper::WORK_VISIBLE_SAMPLES] << " full, "
          << skip.V[Mapper::WORK_VISIBLE_SAMPLES] << " skipping");
   CHECK(skip.V[Mapper::WORK_VISIBLE_SAMPLES] <= skip.V[Mapper::WORK_SAMPLES]);
   CHECK(skip.V[Mapper::WORK_VISIBLE_SAMPLES] > 0);
   CHECK(full.V[Mapper::WORK_BRICKS_VISITED] == 0 && full.V[Mapper::WORK_BRICKS_LEAPT] == 0);
   CHECK(skip.V[Mapper::WORK_BRICKS_LEAPT] <= skip.V[Mapper::WORK_BRICKS_VISITED]);
-  if (expectLeaps)
+  if (expectLeaps && !extremes)
   {
     CHECK(skip.V[Mapper::WORK_BRICKS_LEAPT] > 0);
     MEDVIS_CHECK_MSG(skip.V[Mapper::WORK_SAMPLES] < full.V[Mapper::WORK_SAMPLES],
@@ -203,7 +243,8 @@ void CheckHead(const char* what, vtkRenderWindow* window, Mapper* mapper, bool e
 
 int TestMedVisWorkCounters(int, char*[])
 {
-  CheckBox();
+  CheckBox(false);
+  CheckBox(true);
 
   vtkNew<vtkMedVisHeadPhantomSource> phantom;
   phantom->SetDimensions(80, 88, 72);
@@ -223,19 +264,26 @@ int TestMedVisWorkCounters(int, char*[])
   window->AddRenderer(renderer);
   medvistest::FrameHead(renderer);
 
-  CheckHead("composite, CT look", window, mapper, true, true);
+  CheckHead("composite, CT look", window, mapper, true, 1);
   mapper->SetWindow(300.0, 1500.0);
-  CheckHead("composite, bone window", window, mapper, true, true);
+  CheckHead("composite, bone window", window, mapper, true, 1);
   mapper->ResetWindow();
   vtkNew<vtkVolumeProperty> grey;
   medvistest::MakeGreyProperty(grey, -1000.0, 1100.0, 0.05);
   volume->SetProperty(grey);
   mapper->SetBlendMode(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
-  CheckHead("MIP", window, mapper, false);
+  CheckHead("MIP", window, mapper, false, 0, true); // every brick reaches into the window
+  // A bone window: only the bricks reaching above 300 HU are kept, the rays are cut to them.
+  mapper->SetWindow(300.0, 1100.0);
+  CheckHead("MIP, bone window", window, mapper, false, 1, true);
+  mapper->ResetWindow();
   mapper->SetBlendMode(vtkVolumeMapper::MINIMUM_INTENSITY_BLEND);
-  CheckHead("MinIP", window, mapper, false);
+  CheckHead("MinIP", window, mapper, false, 0, true);
+  mapper->SetWindow(-1000.0, -500.0);
+  CheckHead("MinIP, air window", window, mapper, false, -1, true);
+  mapper->ResetWindow();
   mapper->SetBlendMode(vtkVolumeMapper::ADDITIVE_BLEND);
-  CheckHead("additive", window, mapper, false, true); // every brick visible: nothing to save
+  CheckHead("additive", window, mapper, false, 0); // every brick visible: nothing to save
   // Not counting again: the counters say so.
   window->Render();
   CHECK(mapper->GetLastWorkCount(Mapper::WORK_RAYS) == -1);
