@@ -108,6 +108,7 @@ struct Options
   int WindowLatency = 0;
   bool Skipping = true;
   bool Proxy = true; // the brick proxy (ProxyGeometry), with skipping
+  bool Jitter = false; // ours with jittered ray starts (UseJittering)
   int BrickSize = 0; // 0: the mapper's default
   bool Header = false;
   bool LatencyOnly = false;
@@ -424,6 +425,8 @@ int main(int argc, char* argv[])
       o.Skipping = false;
     else if (a == "--no-proxy")
       o.Proxy = false;
+    else if (a == "--jitter")
+      o.Jitter = true;
     else if (a == "--latency-only")
       o.LatencyOnly = true;
     else if (a == "--no-count")
@@ -470,7 +473,7 @@ int main(int argc, char* argv[])
     std::printf("scene,dims,type,mapper,mode,skipping,step_voxels,size,frames,median_ms,min_ms,"
                 "ref_size,rmse,max_err,footprint_px,gpu_bytes,volume_texture_bytes,voxel_bytes,"
                 "peak_rss_mb,kind,uploads,fragments,rays,samples,visible_samples,bricks_visited,"
-                "bricks_leapt,count_kind,lod,window\n");
+                "bricks_leapt,count_kind,lod,window,jitter\n");
     return 0;
   }
   if (o.Mode != "composite" && o.Mode != "shaded" && o.Mode != "iso" && o.Mode != "mip" &&
@@ -528,6 +531,7 @@ int main(int argc, char* argv[])
     m->AutoAdjustSampleDistancesOff();
     m->SetEmptySpaceSkipping(o.Skipping);
     m->SetProxyGeometry(o.Proxy);
+    m->SetUseJittering(o.Jitter ? 1 : 0);
     if (o.BrickSize > 0)
     {
       m->SetBrickSize(o.BrickSize);
@@ -618,11 +622,12 @@ int main(int argc, char* argv[])
     }
     std::printf(
       "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,%d,%.3f,%.1f,%lld,%lld,%lld,%lld,%.0f,%s,,"
-      "%s%s,%s,%s\n",
+      "%s%s,%s,%s,%s\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
       ours ? (o.Skipping ? (o.Proxy ? 1 : 2) : 0) : -1, r.StepVoxels, o.Size, o.Frames, r.MedianMs,
       r.MinMs, r.RefSize, r.RMSE, r.MaxErr, r.Footprint, r.GPUBytes, r.TextureBytes, voxelBytes,
-      r.RSS, r.Kind.c_str(), work.c_str(), r.CountKind.c_str(), lod, windowKind.c_str());
+      r.RSS, r.Kind.c_str(), work.c_str(), r.CountKind.c_str(), lod, windowKind.c_str(),
+      ours ? (o.Jitter ? "1" : "0") : "");
     std::fflush(stdout);
   };
   // The error of the frame now in the window against the reference for the current camera at
@@ -914,11 +919,12 @@ int main(int argc, char* argv[])
     const long long uploadsAfter =
       ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
     std::printf(
-      "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld,,,,,,,,,%s\n",
+      "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld,,,,,,,,,%s,%s\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
       ours ? (o.Skipping ? (o.Proxy ? 1 : 2) : 0) : -1, 1.0, o.Size, o.WindowLatency,
       1e3 * Median(times), 1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
-      ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL, windowKind.c_str());
+      ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL, windowKind.c_str(),
+      ours ? (o.Jitter ? "1" : "0") : "");
   }
 
   return 0;

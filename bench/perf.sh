@@ -11,7 +11,7 @@
 # phantom512x460), paper-large (the three 512x512 ones), interactive (the real CT, composite, the
 # three mappers at 10 frames per second asked, each adjusting itself: rows of kind interactive).
 # Environment knobs (defaults in brackets): FRAMES [5] timed frames per step, SIZE [812] frame
-# size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,4], GPU_STEPS [0.5,1,2],
+# size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,3,4], GPU_STEPS [0.5,1,2],
 # CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings; the same for every mode and set),
 # DATA [../shared/data], MODES [composite mip minip, plus shaded and iso on ct and phantom256],
 # SCENES [the set's] to run only some of a set's scenes, WINDOW [egl]: egl runs each process
@@ -29,7 +29,7 @@ set_name=${1:-all}
 frames=${FRAMES:-5}
 size=${SIZE:-812}
 ref_size=${REF_SIZE:-406}
-ours_steps=${OURS_STEPS:-0.5,1,2,4}
+ours_steps=${OURS_STEPS:-0.5,1,2,3,4}
 gpu_steps=${GPU_STEPS:-0.5,1,2}
 cpu_steps=${CPU_STEPS:-0.5,1,2,4}
 data=${DATA:-$here/../shared/data}
