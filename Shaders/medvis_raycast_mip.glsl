@@ -6,9 +6,12 @@
 #if defined(MEDVIS_BLEND_MaximumIntensity) || defined(MEDVIS_BLEND_MinimumIntensity)
 // The extreme of the window-normalised value (monotonic in the data value), classified once.
 // Samples on the grid and on the exit point itself (a ramp's extreme often sits there).
-// Every value beyond the top (MIP) or bottom (MinIP) of the window classifies the same, so a
-// ray that has found one stops: nothing further can change its pixel.
+// Every value in the table's flat end at the top (MIP) or bottom (MinIP), or beyond the window
+// there, classifies the same, so a ray that has found one stops: nothing further can change its
+// pixel. in_saturation is where that flat end starts (from the table, one entry inside; the
+// window's end where an override makes the values beyond it classify otherwise).
 #define MEDVIS_SAMPLES_EXIT 1
+uniform float in_saturation;
 float g_extreme;
 bool g_found; // a sample that is not NaN was taken
 #ifdef MEDVIS_BLEND_MaximumIntensity
@@ -16,14 +19,14 @@ bool g_found; // a sample that is not NaN was taken
 #define MEDVIS_TAKE(t) g_extreme = max(g_extreme, t)
 #define MEDVIS_BEATS(t) (t > g_extreme)
 #define MEDVIS_REACHES_WINDOW(t) (t >= 0.0)
-#define MEDVIS_SATURATED (g_extreme > 1.0)
+#define MEDVIS_SATURATED (g_extreme > in_saturation)
 #define MEDVIS_BEYOND_WINDOW -1.0 // below it: every such value classifies alike
 #else
 #define MEDVIS_EXTREME_START 3.4e38
 #define MEDVIS_TAKE(t) g_extreme = min(g_extreme, t)
 #define MEDVIS_BEATS(t) (t < g_extreme)
 #define MEDVIS_REACHES_WINDOW(t) (t <= 1.0)
-#define MEDVIS_SATURATED (g_extreme < 0.0)
+#define MEDVIS_SATURATED (g_extreme < in_saturation)
 #define MEDVIS_BEYOND_WINDOW 2.0
 #endif
 

@@ -107,9 +107,9 @@ struct Options
   std::string RefCache = ".";
   int WindowLatency = 0;
   bool Skipping = true;
-  bool Proxy = true; // the brick proxy (ProxyGeometry), with skipping
+  bool Proxy = true;   // the brick proxy (ProxyGeometry), with skipping
   bool Jitter = false; // ours with jittered ray starts (UseJittering)
-  int BrickSize = 0; // 0: the mapper's default
+  int BrickSize = 0;   // 0: the mapper's default
   bool Header = false;
   bool LatencyOnly = false;
   bool Count = true;        // --no-count: no work-counting frame
@@ -646,7 +646,10 @@ int main(int argc, char* argv[])
     r.RMSE = metrics->GetRMSE() * 255.0;
     r.MaxErr = metrics->GetMaximumError() * 255.0;
     r.Footprint = static_cast<long long>(metrics->GetNumberOfFootprintPixels());
-    r.GPUBytes = ours ? static_cast<long long>(ours->GetGPUMemoryBytes()) : -1;
+    // What the volume costs: the viewport-sized buffers (proxy target, depth copy) left out.
+    r.GPUBytes = ours
+      ? static_cast<long long>(ours->GetGPUMemoryBytes() - ours->GetViewportBufferBytes())
+      : -1;
     r.TextureBytes = ours ? static_cast<long long>(ours->GetVolumeTextureBytes()) : -1;
     return true;
   };

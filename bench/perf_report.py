@@ -211,8 +211,11 @@ if surface_lines:
 
 # ---- Memory ---------------------------------------------------------------------------------------
 w("## Memory\n")
-w("GPU texture bytes are what our mapper reports it allocated (`GetGPUMemoryBytes()`: volume, "
-  "colour/opacity table and its visibility prefix, brick grid, clip planes), against the voxel bytes. "
+w("GPU bytes are what our mapper reports it allocated for the volume (`GetGPUMemoryBytes()` less "
+  "`GetViewportBufferBytes()`: volume, colour/opacity table and its visibility prefix, brick grid and "
+  "the brick proxy's faces, clip planes), against the voxel bytes. Left out, because they scale with "
+  "the viewport and not with the volume: the brick proxy's per-pixel target (16 bytes per pixel "
+  "where a frame draws it) and the scene-depth copy (4 bytes per pixel). "
   "Target: at most 1.05x. Peak RSS is the process's (on llvmpipe the \"GPU\" textures live in process "
   "memory too), largest over the modes. For comparison, the seed paper's Table 4 (GPU memory of its "
   "renderers on byte data, MB): Jogl GLSL 6 / 20 / 36 / 68 and WildMagic 18 / 80 / 153 / 296 for "

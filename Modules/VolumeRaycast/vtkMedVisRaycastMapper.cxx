@@ -147,6 +147,13 @@ void FillPrefix(const std::vector<float>& rgba, Texels& t)
   }
 }
 
+// Whether the brick proxy serves the frame's blend mode (it then picks the finer brick level).
+bool ProxyServes(const vtkMedVisRenderRequest::Input& input)
+{
+  int rule = 0;
+  return vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule);
+}
+
 // The table's flat ends: the last entry equal to the first, and the first equal to the last.
 void FlatEnds(const std::vector<float>& rgba, int& below, int& above)
 {
@@ -424,6 +431,12 @@ vtkIdType vtkMedVisRaycastMapper::GetGPUMemoryBytes() const
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkMedVisRaycastMapper::GetViewportBufferBytes() const
+{
+  return this->Internals->Proxy.GetTargetBytes() + this->Internals->SceneDepth.GetGPUMemoryBytes();
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkMedVisRaycastMapper::GetVolumeTextureBytes() const
 {
   return this->Internals->Volume.GetBytes();
@@ -601,6 +614,8 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Volume = this->Volume.GetTexture();
   textures.Encoding = this->Volume.GetEncoding();
   textures.Table = this->Table.GetTexture();
+  textures.TableFlat[0] = this->FlatBelow;
+  textures.TableFlat[1] = this->FlatAbove;
   textures.TableDomain[0] = this->Table.Domain[0];
   textures.TableDomain[1] = this->Table.Domain[1];
   textures.SceneDepth = this->SceneDepth.GetTexture();
@@ -742,8 +757,11 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   resources.Bricks = bricksReady;
   resources.Prefix = in.Prefix.IsValid();
-  resources.BrickLevel =
-    bricksReady ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step) : 0;
+  resources.BrickLevel = bricksReady
+    ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step,
+        this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
+                                                  : vtkMedVisBrickPyramid::SamplesPerBrick)
+    : 0;
   // The proxy's faces for this level, table and window (CPU, only when one of them changed), and
   // whether they leave few enough visible bricks to be worth their pass.
   if (this->ProxyGeometry && bricksReady &&

@@ -181,7 +181,8 @@ public:
 
   /**
    * Bricks of the pyramid (BrickSize and up to three levels twice as coarse each) the last frame
-   * leapt with: the level whose bricks hold about 2 samples at the frame's step.
+   * leapt with: the level whose bricks hold about 2 samples at the frame's step (8 for the modes
+   * the brick proxy does not serve).
    */
   vtkGetMacro(LastBrickSize, int);
 
@@ -343,10 +344,16 @@ public:
   vtkGetMacro(LastClippingPlaneCount, int);
 
   /**
-   * Bytes of GPU texture memory this mapper holds now: volume, colour/opacity table and its
-   * visibility prefix, brick grid, clip planes, depth copy.
+   * Bytes of GPU memory this mapper holds now: volume, colour/opacity table and its visibility
+   * prefix, brick grid, clip planes, depth copy, the brick proxy's target and faces, the work
+   * counters.
    */
   vtkIdType GetGPUMemoryBytes() const;
+  /**
+   * Of those, the bytes that scale with the viewport, not with the volume: the brick proxy's
+   * target (16 bytes per pixel, where a frame drew it) and the scene-depth copy (4 per pixel).
+   */
+  vtkIdType GetViewportBufferBytes() const;
   /** Bytes of the volume texture alone (the voxel bytes, in the texture's precision). */
   vtkIdType GetVolumeTextureBytes() const;
 

@@ -16,7 +16,8 @@
  *
  * The mapper keeps a pyramid of such grids (BrickSize, 2x, 4x, 8x, each derived from the previous
  * by CoarsenBrickGrid) and leaps with the level whose bricks hold about 2 samples along a ray at
- * the frame's step: fine bricks skip more precisely, coarse ones cost fewer lookups per ray.
+ * the frame's step where the brick proxy cuts the rays first, about 8 where it does not: fine
+ * bricks skip more precisely, coarse ones cost fewer lookups per ray.
  *
  * Cost: one pass over the voxels (about 1.4x of them for 8^3 bricks, because of the overlap),
  * split over vtkSMPTools threads; 2 codes per brick (for 8^3 bricks of 16-bit data 0.4% of the

@@ -440,12 +440,17 @@ void vtkMedVisBrickProxy::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
-vtkIdType vtkMedVisBrickProxy::GetGPUMemoryBytes() const
+vtkIdType vtkMedVisBrickProxy::GetTargetBytes() const
 {
-  vtkIdType bytes = this->Texture && this->Texture->GetHandle()
+  return this->Texture && this->Texture->GetHandle()
     ? static_cast<vtkIdType>(this->Size[0]) * this->Size[1] * 16
     : 0;
-  return bytes + (this->Vertices && this->Uploaded ? this->FaceCount * 6 * 16 : 0);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkMedVisBrickProxy::GetGPUMemoryBytes() const
+{
+  return this->GetTargetBytes() + (this->Vertices && this->Uploaded ? this->FaceCount * 6 * 16 : 0);
 }
 
 //------------------------------------------------------------------------------

@@ -115,6 +115,9 @@ public:
   /** The per-pixel crossings of the last Draw (RGBA32F, nearest). */
   vtkTextureObject* GetTexture() const { return this->Texture; }
 
+  /** Bytes of the per-pixel target (16 per pixel once drawn). */
+  vtkIdType GetTargetBytes() const;
+
   /** Whether the last Update left few enough visible bricks to be worth a pass. */
   bool Pays() const;
 

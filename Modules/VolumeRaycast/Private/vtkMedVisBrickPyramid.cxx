@@ -69,15 +69,16 @@ bool vtkMedVisBrickPyramid::IsReady() const
   return !this->Textures.empty() && this->Textures[0]->GetHandle() && !this->Levels.empty();
 }
 
-size_t vtkMedVisBrickPyramid::SelectLevel(double samplesPerVoxel) const
+size_t vtkMedVisBrickPyramid::SelectLevel(double samplesPerVoxel, double samplesPerBrick) const
 {
-  // Bricks of about 2 samples along a ray: with the proxy of visible bricks (the rays start and
-  // stop at the visible ones), the finest bricks were the fastest at steps of 1-4 voxels on the
-  // real CT with llvmpipe, 8^3 over 4^3 (more lookups) and over 16^3 and 32^3 (more samples in
-  // partly visible bricks): 213 / 175 / 155 ms at steps 2 / 3 / 4 against 239 / 243 / 194 ms
-  // with the earlier rule of about 8 samples per brick.
+  // Measured on the real CT with llvmpipe. With the proxy of visible bricks, 8^3 bricks (about 2
+  // samples per brick at a 4-voxel step) were the fastest at steps of 1-4 voxels: 213 / 175 /
+  // 155 ms at steps 2 / 3 / 4 against 239 / 243 / 194 ms with about 8 samples per brick (more
+  // samples in partly visible bricks), and 4^3 bricks were slower again (more lookups). Without
+  // the proxy about 8 samples per brick was the fastest of 8, 16 and 32.
   size_t level = 0;
-  while (level + 1 < this->Levels.size() && this->Levels[level].BrickSize * samplesPerVoxel < 2.0)
+  while (level + 1 < this->Levels.size() &&
+    this->Levels[level].BrickSize * samplesPerVoxel < samplesPerBrick)
   {
     ++level;
   }

@@ -49,8 +49,16 @@ public:
   /** True when the pyramid's finest level is on the GPU. */
   bool IsReady() const;
 
-  /** The level whose bricks hold about 2 samples along a ray at `samplesPerVoxel`. */
-  size_t SelectLevel(double samplesPerVoxel) const;
+  /**
+   * Samples along a ray per brick the level is chosen for: with the brick proxy (the rays start
+   * and stop at the visible bricks) the finest bricks pay best; a mode without it leaps more
+   * often and takes a sample at each leap (isosurfaces), so coarser bricks pay there.
+   */
+  static constexpr double SamplesPerBrickWithProxy = 2.0;
+  static constexpr double SamplesPerBrick = 8.0;
+
+  /** The level whose bricks hold about `samplesPerBrick` samples at `samplesPerVoxel`. */
+  size_t SelectLevel(double samplesPerVoxel, double samplesPerBrick) const;
 
   const medvis::BrickGrid& GetLevel(size_t level) const { return this->Levels[level]; }
   vtkTextureObject* GetTexture(size_t level) const { return this->Textures[level]; }

@@ -265,6 +265,20 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   program->SetUniform2f("in_tableMap", tableMap);
   program->SetUniformf(
     "in_ertThreshold", static_cast<float>(mapper->GetEarlyRayTerminationThreshold()));
+  const int blend = r.In.BlendMode;
+  if (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+    blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
+  {
+    // Where the table's flat end starts, one entry inside it (texel interpolation reaches one
+    // entry on); beyond the window only, where an override makes those values differ.
+    const double last = TableSize - 1;
+    const bool mip = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+    const bool overrides = r.Classification.HasOverrides;
+    const double saturation = mip
+      ? (overrides ? 1.0 : std::min(1.0, (textures.TableFlat[1] + 1) / last))
+      : (overrides ? 0.0 : std::max(0.0, (textures.TableFlat[0] - 1) / last));
+    program->SetUniformf("in_saturation", static_cast<float>(saturation));
+  }
   if (r.Average)
   {
     // The averaged range, in the same window-normalised units as t.

@@ -44,6 +44,7 @@ public:
     const medvis::BrickGrid* BrickLevel = nullptr;
     medvis::TextureEncoding Encoding; // of the volume texture as uploaded
     double TableDomain[2] = { 0.0, 1.0 };
+    int TableFlat[2] = { 0, 0 }; // last entry equal to the first, first entry equal to the last
     double GradientRange = 1.0;
   };
 
