@@ -843,8 +843,12 @@ int main(int argc, char* argv[])
       // > g_opacityThreshold) || ..."); ours tests the same way (opacity > threshold).
       counter->SetEarlyRayTerminationThreshold(1.0 - 1.0 / 255.0);
     }
-    // MIP and MinIP: ours also stops a ray at a value beyond the window, which VTK does not; the
-    // functions here span the data range, so no value lies beyond it and no ray stops early.
+    // MIP and MinIP: ours also stops a ray at a value in the table's flat end (or beyond the
+    // window), which VTK does not. With any window override set, ours stops only beyond the
+    // window; the functions here span the data range, so no value lies beyond it, no ray stops
+    // early, and the overrides (for values beyond the window) change nothing else.
+    counter->SetBelowWindowOpacity(0.0);
+    counter->SetAboveWindowOpacity(0.0);
     counter->SetWorkCounting(true);
     window->SetSize(o.Size, o.Size);
     PlaceCamera(renderer, 0.0);

@@ -324,7 +324,8 @@ if ct_cost or phantom_cost:
         "(`SetWorkCounting(true)`: every ray adds its counts into a GPU buffer with atomics; the timed "
         "frames run the uninstrumented variant): rays = fragments whose ray has a visible segment and "
         "was marched, samples = samples taken, visible samples = samples that changed the pixel "
-        "(composite: opacity > 0; MIP/MinIP: a new extreme), bricks = look-ups of the empty-space "
+        "(composite: opacity > 0; MIP/MinIP: a new extreme inside the window, so this floor is only a "
+        "hint for them: a projection must look at every sample that might be the extreme), bricks = look-ups of the empty-space "
         "skipping grid and how many of them were leapt over. VTK's mappers cannot be instrumented: "
         "their counts are a full-march estimate, the same frame drawn by a hidden instance of our "
         "mapper on the same volume, property, clip planes and camera in the same window, without "
@@ -361,7 +362,8 @@ if inter_rows:
     w("The render window asks for 10 frames per second (`SetDesiredUpdateRate(10)`: the volume is "
       "allocated 0.1 s) and every mapper adjusts itself (`AutoAdjustSampleDistancesOn()`) from a "
       "still quality of one smallest voxel spacing: ours lengthens its step by up to "
-      "MaximumInteractiveSampleDistanceFactor from its GPU timer's frame time; VTK's GPU mapper divides "
+      "MaximumInteractiveSampleDistanceFactor (4) from the last frame's time (its GPU timer's, or the "
+      "wall-clock period between interactive frames where longer); VTK's GPU mapper divides "
       "its step by a ReductionFactor of 1, 0.5, 0.2 or 0.1 from its last frame's time; VTK's CPU mapper "
       "casts fewer rays (ImageSampleDistance 1 to 10) and steps at its InteractiveSampleDistance (set "
       "to the same one voxel). The camera turns 2 degrees per frame; 10 untimed frames let the "
@@ -381,8 +383,7 @@ if inter_rows:
     for r in inter_rows:
         if r["mapper"] == "medvis" and r["lod"] and float(r["lod"]) <= 1.0 and r["median_ms"] > 100.0:
             w("Ours (%s, %s window) kept its full-quality step although its frames took %.0f ms, more than "
-              "the 100 ms allocated: its adjustment did not engage (it reads the frame's GPU time from a "
-              "timer query; see perf.log).\n" % (r["scene"], r["window"], r["median_ms"]))
+              "the 100 ms allocated: its adjustment did not engage (see perf.log).\n" % (r["scene"], r["window"], r["median_ms"]))
     w("![interactive frame time against error](perf_interactive.png)\n")
 
 w("![time against error](perf_time_vs_error.png)\n")
