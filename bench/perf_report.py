@@ -101,7 +101,7 @@ elif WINDOWS:
     w("Window: every row was rendered in the %s.\n" % WINDOW_NAMES.get(PRIMARY, PRIMARY))
 
 # ---- Targets ------------------------------------------------------------------------------------
-w("## Targets (issue 5), on the real CT\n")
+w("## Targets (issues 5 and 14), on the real CT\n")
 w("For each operating point (step) of a peer: our fastest configuration with an RMSE no larger than "
   "the peer's, and the ratio of the median frame times (ours / peer). Target: composite at most 0.5x "
   "VTK's GPU mapper and 0.8x VTK's fixed-point CPU mapper; MIP and MinIP at most 0.7x both.\n")
@@ -147,6 +147,35 @@ if "egl" in WINDOWS and "x" in WINDOWS:
                                               "%.2f" % (rx / re_) if re_ and rx else "-"))
     w("")
 
+# ---- The same targets on the seed paper's sizes (issue 14) -------------------------------------------
+paper_lines, paper_verdicts = [], []
+for scene in [sc for sc in SCENES if sc != "ct"]:
+    for mode in MODES:
+        for peer in ("vtkgpu", "vtkcpu"):
+            for p in curve(scene, mode, peer):
+                ours = best_ours_at(scene, mode, p["rmse"])
+                target = TARGETS[(mode, peer)]
+                if ours is None:
+                    paper_lines.append("| %s | %s | %s | %g | %.0f | %.2f | - | - | - | - | %.1fx | NOT met: "
+                                       "no configuration of ours is as accurate |"
+                                       % (scene, mode, peer, p["step_voxels"], p["median_ms"], p["rmse"], target))
+                    paper_verdicts.append(False)
+                    continue
+                ratio = ours["median_ms"] / p["median_ms"]
+                paper_verdicts.append(ratio <= target)
+                paper_lines.append("| %s | %s | %s | %g | %.0f | %.2f | %g | %.0f | %.2f | %.2fx | %.1fx | %s |"
+                                   % (scene, mode, peer, p["step_voxels"], p["median_ms"], p["rmse"],
+                                      ours["step_voxels"], ours["median_ms"], ours["rmse"], ratio, target,
+                                      "met" if ratio <= target else "NOT met"))
+if paper_lines:
+    w("## The same targets on the seed paper's sizes\n")
+    w("As on the real CT (%s), for the byte phantoms. Their error is against the reference at the "
+      "same size, so the RMSEs are of smaller, smoother pictures than the CT's.\n" % WINDOW_NAMES.get(PRIMARY, PRIMARY))
+    w("| scene | mode | peer | peer step | peer ms | peer RMSE | our step | our ms | our RMSE | ratio | target | |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    md.extend(paper_lines)
+    w("\n%d of %d operating points meet their target.\n" % (sum(paper_verdicts), len(paper_verdicts)))
+
 # ---- Skipping ----------------------------------------------------------------------------------------
 skip_lines = []
 for mode in MODES + SURFACE_MODES:
@@ -191,21 +220,29 @@ for scene in SCENES:
         for peer in ("vtkgpu", "vtkcpu"):
             for p in curve(scene, mode, peer):
                 ours = best_ours_at(scene, mode, p["rmse"])
+                # Issue 14: at most 0.5x VTK's GPU mapper; none against the CPU mapper.
+                target = 0.5 if peer == "vtkgpu" else None
                 if ours is None:
-                    surface_lines.append("| %s | %s | %s | %g | %.0f | %.2f | - | - | - | - |" % (
-                        scene, MODE_NAMES[mode], MAPPERS[peer], p["step_voxels"], p["median_ms"], p["rmse"]))
+                    surface_lines.append("| %s | %s | %s | %g | %.0f | %.2f | - | - | - | - | %s | %s |" % (
+                        scene, MODE_NAMES[mode], MAPPERS[peer], p["step_voxels"], p["median_ms"], p["rmse"],
+                        "%.1fx" % target if target else "-",
+                        "NOT met: no configuration of ours is as accurate" if target else ""))
                     continue
-                surface_lines.append("| %s | %s | %s | %g | %.0f | %.2f | %g | %.0f | %.2f | %.2fx |" % (
+                ratio = ours["median_ms"] / p["median_ms"]
+                surface_lines.append("| %s | %s | %s | %g | %.0f | %.2f | %g | %.0f | %.2f | %.2fx | %s | %s |" % (
                     scene, MODE_NAMES[mode], MAPPERS[peer], p["step_voxels"], p["median_ms"], p["rmse"],
-                    ours["step_voxels"], ours["median_ms"], ours["rmse"], ours["median_ms"] / p["median_ms"]))
+                    ours["step_voxels"], ours["median_ms"], ours["rmse"], ratio,
+                    "%.1fx" % target if target else "-",
+                    ("met" if ratio <= target else "NOT met") if target else ""))
 if surface_lines:
-    w("## Shaded composite and isosurface (issue 7)\n")
+    w("## Shaded composite and isosurface (issues 7 and 14)\n")
     w("Shading on (headlight, Ka 0.2, Kd 0.7, Ks 0.3, power 20) for every mapper; the isosurface is an "
       "opaque shaded surface at 300 HU (VTK's GPU mapper in its VTK_ISO_SURFACE mode; VTK's CPU mapper has "
-      "none). As above: for each peer operating point, our fastest configuration at no larger RMSE. No "
-      "target was set for these.\n")
-    w("| scene | mode | peer | peer step | peer ms | peer RMSE | our step | our ms | our RMSE | ratio |")
-    w("|---|---|---|---|---|---|---|---|---|---|")
+      "none). As above: for each peer operating point, our fastest configuration at no larger RMSE. "
+      "Target (issue 14): at most 0.5x VTK's GPU mapper; none against the CPU mapper, whose shading "
+      "(its gradients are quantised to a fixed set of normals) is far less accurate.\n")
+    w("| scene | mode | peer | peer step | peer ms | peer RMSE | our step | our ms | our RMSE | ratio | target | |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
     md.extend(surface_lines)
     w("")
 
