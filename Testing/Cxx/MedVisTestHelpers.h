@@ -21,6 +21,7 @@
 #include "vtkTesting.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -271,6 +272,24 @@ inline void SetUpWindow(vtkRenderWindow* window, int width, int height)
   window->SetMultiSamples(0);
   window->SetSize(width, height);
 }
+
+// One volume in one renderer in one window of `width` x `height` (SetUpWindow): the scene most
+// tests draw. The caller keeps the mapper and the property; the camera is the renderer's.
+struct VolumeScene
+{
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+
+  VolumeScene(vtkVolumeMapper* mapper, vtkVolumeProperty* property, int width, int height)
+  {
+    this->Volume->SetMapper(mapper);
+    this->Volume->SetProperty(property);
+    this->Renderer->AddVolume(this->Volume);
+    SetUpWindow(this->Window, width, height);
+    this->Window->AddRenderer(this->Renderer);
+  }
+};
 
 // The CT property the head phantom is always shown with (one definition, in the library).
 inline void MakeHeadProperty(vtkVolumeProperty* property)

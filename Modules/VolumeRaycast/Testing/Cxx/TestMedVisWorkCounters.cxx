@@ -98,14 +98,9 @@ void CheckBox(bool halfEmpty)
     opacity->AddPoint(0.0, 0.0);
     opacity->AddPoint(50.0, 0.0);
   }
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  medvistest::SetUpWindow(window, 120, 100);
-  window->AddRenderer(renderer);
+  medvistest::VolumeScene scene(mapper, property, 120, 100);
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->ParallelProjectionOn();
   camera->SetFocalPoint(19.5, 14.5, 9.5);
@@ -254,15 +249,10 @@ int TestMedVisWorkCounters(int, char*[])
   mapper->SetSampleDistance(0.8);
   vtkNew<vtkVolumeProperty> property;
   medvistest::MakeHeadProperty(property);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  medvistest::SetUpWindow(window, 140, 140);
-  window->AddRenderer(renderer);
-  medvistest::FrameHead(renderer);
+  medvistest::VolumeScene scene(mapper, property, 140, 140);
+  vtkRenderWindow* window = scene.Window;
+  vtkVolume* volume = scene.Volume;
+  medvistest::FrameHead(scene.Renderer);
 
   CheckHead("composite, CT look", window, mapper, true, 1);
   mapper->SetWindow(300.0, 1500.0);
