@@ -40,9 +40,11 @@
  * normal (SetCutFaceShading).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
- * (EmptySpaceSkipping, exact); composite rays stop at EarlyRayTerminationThreshold, MIP/MinIP
- * rays once they leave the window; while the camera moves the step grows to meet the render
- * window's desired update rate (MaximumInteractiveSampleDistanceFactor). Each feature
+ * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
+ * the bricks that can show anything (ProxyGeometry, exact); composite rays stop at
+ * EarlyRayTerminationThreshold, MIP/MinIP rays once they reach the table's flat end (or leave
+ * the window, where an override is set); while the camera moves the step grows to meet the
+ * render window's desired update rate (MaximumInteractiveSampleDistanceFactor). Each feature
  * combination is its own shader variant, built when first needed; the 16 most recently used stay
  * compiled, older ones are released entirely (a program holds megabytes of driver memory; the
  * mapper owns its programs, so VTK's shader cache does not keep their sources either).
