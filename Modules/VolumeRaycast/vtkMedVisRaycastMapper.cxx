@@ -102,6 +102,7 @@ public:
   double SampleDistance(vtkMedVisRaycastMapper* self, vtkVolume* volume,
     const vtkMedVisRenderRequest::Input& input, double minSpacing);
   vtkMedVisRaycastUniforms::Textures Textures(const vtkMedVisRenderRequest& request) const;
+  void FlatEndsT(bool overrides, double t[2]) const;
   bool UpdateProxy(vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest::Input& input,
     const medvis::Classification& classification, size_t level, bool& pays, std::string& problem);
 
@@ -614,8 +615,7 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Volume = this->Volume.GetTexture();
   textures.Encoding = this->Volume.GetEncoding();
   textures.Table = this->Table.GetTexture();
-  textures.TableFlat[0] = this->FlatBelow;
-  textures.TableFlat[1] = this->FlatAbove;
+  this->FlatEndsT(request.Classification.HasOverrides, textures.TableFlat);
   textures.TableDomain[0] = this->Table.Domain[0];
   textures.TableDomain[1] = this->Table.Domain[1];
   textures.SceneDepth = this->SceneDepth.GetTexture();
@@ -631,6 +631,18 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
     textures.BrickLevel = &this->Bricks.GetLevel(request.Res.BrickLevel);
   }
   return textures;
+}
+
+//------------------------------------------------------------------------------
+// The t up to which (t[0]) and from which (t[1]) every value classifies as the table's first /
+// last entry does: the flat ends, one entry inside them (texel interpolation reaches one entry
+// on), or the window's ends where an override makes the values beyond it classify otherwise.
+// MIP and MinIP stop there, and the proxy keeps the bricks that reach past them.
+void vtkMedVisRaycastMapper::vtkInternals::FlatEndsT(bool overrides, double t[2]) const
+{
+  const double last = TableSize - 1;
+  t[0] = overrides ? 0.0 : std::max(0.0, (this->FlatBelow - 1) / last);
+  t[1] = overrides ? 1.0 : std::min(1.0, (this->FlatAbove + 1) / last);
 }
 
 //------------------------------------------------------------------------------
@@ -658,12 +670,11 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
   v.PrefixVersion = self->TransferFunctionUploadCount;
   v.BelowOpacity = c.HasOverrides ? c.Below[3] * c.BelowMask[3] : 0.0;
   v.AboveOpacity = c.HasOverrides ? c.Above[3] * c.AboveMask[3] : 0.0;
-  // Up to the entry before the flat end's last (texel interpolation reaches one entry on),
-  // unless an override makes the values beyond the window classify otherwise.
-  const double last = TableSize - 1;
-  v.FlatBelow = c.HasOverrides ? 0.0 : std::max(0.0, (this->FlatBelow - 1) / last);
-  v.FlatAbove = c.HasOverrides ? 1.0 : std::min(1.0, (this->FlatAbove + 1) / last);
-  if (!this->Proxy.Update(this->Guard.GetWindow(), v, problem))
+  double flat[2];
+  this->FlatEndsT(c.HasOverrides, flat);
+  v.FlatBelow = flat[0];
+  v.FlatAbove = flat[1];
+  if (!this->Proxy.Update(v, problem))
   {
     return false;
   }

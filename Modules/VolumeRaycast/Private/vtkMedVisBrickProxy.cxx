@@ -119,8 +119,7 @@ bool vtkMedVisBrickProxy::SameAs(const Visibility& v) const
     std::equal(o.VolumeDims, o.VolumeDims + 3, v.VolumeDims) && o.CodeScale == v.CodeScale &&
     o.CodeOffset == v.CodeOffset && o.Window[0] == v.Window[0] && o.Window[1] == v.Window[1] &&
     o.PrefixVersion == v.PrefixVersion && o.BelowOpacity == v.BelowOpacity &&
-    o.AboveOpacity == v.AboveOpacity && o.FlatBelow == v.FlatBelow && o.FlatAbove == v.FlatAbove &&
-    (v.Rule != Opacity || (v.Prefix && this->LastPrefix == *v.Prefix));
+    o.AboveOpacity == v.AboveOpacity && o.FlatBelow == v.FlatBelow && o.FlatAbove == v.FlatAbove;
 }
 
 //------------------------------------------------------------------------------
@@ -226,8 +225,7 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
 }
 
 //------------------------------------------------------------------------------
-bool vtkMedVisBrickProxy::Update(
-  vtkOpenGLRenderWindow* window, const Visibility& visibility, std::string& problem)
+bool vtkMedVisBrickProxy::Update(const Visibility& visibility, std::string& problem)
 {
   if (!visibility.Level || visibility.Level->Codes.empty() ||
     (visibility.Rule == Opacity && (!visibility.Prefix || visibility.Prefix->empty())))
@@ -241,10 +239,7 @@ bool vtkMedVisBrickProxy::Update(
   }
   this->BuildFaces(visibility, this->PendingVertices);
   this->Uploaded = false; // Draw uploads them, when the proxy is drawn at all
-  (void)window;
-  (void)problem;
   this->Last = visibility;
-  this->LastPrefix = visibility.Rule == Opacity ? *visibility.Prefix : std::vector<float>();
   this->Built = true;
   return true;
 }

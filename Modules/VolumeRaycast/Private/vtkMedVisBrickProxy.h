@@ -27,7 +27,8 @@
  * (in_proxyFallback).
  *
  * Where more than MaxVisibleFraction of the bricks are visible the pass saves less than it
- * costs (about 30 ms at 812x812 on llvmpipe), and the mapper does without it (Pays()).
+ * costs (a clear of the viewport-sized target and a fetch per pixel), and the mapper does
+ * without it (Pays()).
  *
  * Cost: when the level, the table or the window changes, one pass over the level's bricks (CPU)
  * and, when next drawn, a vertex upload of 6 vertices per boundary face; per frame one draw of
@@ -77,9 +78,9 @@ public:
     double CodeOffset = 0.0;
     double Window[2] = { 0.0, 1.0 };
     const std::vector<float>* Prefix = nullptr; // the table's visibility prefix
-    vtkIdType PrefixVersion = -1;               // changes whenever the prefix does
-    double BelowOpacity = 0.0;                  // override opacity for t < 0 (0 when none)
-    double AboveOpacity = 0.0;                  // ... and for t > 1
+    vtkIdType PrefixVersion = -1; // changes whenever the prefix does (the only thing compared)
+    double BelowOpacity = 0.0;    // override opacity for t < 0 (0 when none)
+    double AboveOpacity = 0.0;    // ... and for t > 1
     // MIP and MinIP: t up to which (MIP), or from which (MinIP), every value classifies as the
     // values beyond the window on that side do: the table's flat ends, or 0 and 1 where an
     // override makes the values beyond the window classify otherwise.
@@ -99,10 +100,10 @@ public:
   static constexpr double MaxVisibleFraction = 0.9;
 
   /**
-   * Rebuilds the boundary faces when `visibility` differs from the last call's; false (with
-   * `problem`) when the vertex upload failed.
+   * Rebuilds the boundary faces (on the CPU; Draw uploads them) when `visibility` differs from
+   * the last call's; false (with `problem`) when the brick codes or the prefix are missing.
    */
-  bool Update(vtkOpenGLRenderWindow* window, const Visibility& visibility, std::string& problem);
+  bool Update(const Visibility& visibility, std::string& problem);
 
   /**
    * Draws the faces into the target of `width` x `height` pixels (the viewport) for the camera
@@ -142,7 +143,6 @@ private:
   bool PrepareProgram(vtkOpenGLRenderWindow* window, std::string& problem);
 
   Visibility Last;
-  std::vector<float> LastPrefix; // copy of the prefix the faces were built from
   bool Built = false;
   vtkIdType FaceCount = 0;
   vtkIdType VisibleBricks = 0;

@@ -71,11 +71,11 @@ bool vtkMedVisBrickPyramid::IsReady() const
 
 size_t vtkMedVisBrickPyramid::SelectLevel(double samplesPerVoxel, double samplesPerBrick) const
 {
-  // Measured on the real CT with llvmpipe. With the proxy of visible bricks, 8^3 bricks (about 2
-  // samples per brick at a 4-voxel step) were the fastest at steps of 1-4 voxels: 213 / 175 /
-  // 155 ms at steps 2 / 3 / 4 against 239 / 243 / 194 ms with about 8 samples per brick (more
-  // samples in partly visible bricks), and 4^3 bricks were slower again (more lookups). Without
-  // the proxy about 8 samples per brick was the fastest of 8, 16 and 32.
+  // Measured on the real CT with llvmpipe (bench/perf --brick, issue 14's closing note). With the
+  // proxy of visible bricks, 8^3 bricks (about 2 samples per brick at a 4-voxel step) were the
+  // fastest at steps of 1-4 voxels: coarser bricks take more samples in partly visible bricks,
+  // 4^3 bricks more lookups. Without the proxy about 8 samples per brick was the fastest of 8,
+  // 16 and 32.
   size_t level = 0;
   while (level + 1 < this->Levels.size() &&
     this->Levels[level].BrickSize * samplesPerVoxel < samplesPerBrick)

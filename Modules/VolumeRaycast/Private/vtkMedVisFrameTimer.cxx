@@ -13,11 +13,11 @@ double vtkMedVisFrameTimer::UpdateFactor(double allocated, double lastDrawTime, 
   // measurement lags a frame). Still renders use the full quality.
   //
   // The GPU time alone can miss the work: Mesa's llvmpipe rasterises after the query has ended
-  // (it measured 1 us to 0.9 ms for frames of 185 ms). So between consecutive interactive frames
-  // less than a second apart, the wall-clock period from one frame's start to the next stands in
-  // when it is longer: what an interacting user waits for. (It also counts the rest of the
-  // scene, so a volume beside heavy geometry coarsens more than its own cost asks; VTK's mappers
-  // measure wall-clock time as well.)
+  // (a fraction of a millisecond for frames of well over 100 ms). So between consecutive
+  // interactive frames less than a second apart, the wall-clock period from one frame's start to
+  // the next stands in when it is longer: what an interacting user waits for. (It also counts the
+  // rest of the scene, so a volume beside heavy geometry coarsens more than its own cost asks;
+  // VTK's mappers measure wall-clock time as well.)
   const auto now = std::chrono::steady_clock::now();
   const double period =
     this->HaveLastStart ? std::chrono::duration<double>(now - this->LastStart).count() : 0.0;

@@ -269,15 +269,9 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   if (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
     blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
   {
-    // Where the table's flat end starts, one entry inside it (texel interpolation reaches one
-    // entry on); beyond the window only, where an override makes those values differ.
-    const double last = TableSize - 1;
+    // Where the table's flat end at the top (MIP) or bottom (MinIP) starts.
     const bool mip = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
-    const bool overrides = r.Classification.HasOverrides;
-    const double saturation = mip
-      ? (overrides ? 1.0 : std::min(1.0, (textures.TableFlat[1] + 1) / last))
-      : (overrides ? 0.0 : std::max(0.0, (textures.TableFlat[0] - 1) / last));
-    program->SetUniformf("in_saturation", static_cast<float>(saturation));
+    program->SetUniformf("in_saturation", static_cast<float>(textures.TableFlat[mip ? 1 : 0]));
   }
   if (r.Average)
   {

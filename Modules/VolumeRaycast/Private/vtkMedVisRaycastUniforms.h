@@ -44,7 +44,7 @@ public:
     const medvis::BrickGrid* BrickLevel = nullptr;
     medvis::TextureEncoding Encoding; // of the volume texture as uploaded
     double TableDomain[2] = { 0.0, 1.0 };
-    int TableFlat[2] = { 0, 0 }; // last entry equal to the first, first entry equal to the last
+    double TableFlat[2] = { 0.0, 1.0 }; // t of the table's flat ends (MIP and MinIP stop there)
     double GradientRange = 1.0;
   };
 

@@ -314,7 +314,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.UseDepth = resources.SceneDepth;
   r.CountWork = resources.WorkCounters;
   // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
-  r.Proxy = resources.Proxy && r.Skipping && (r.UsePrefix || !prefixModes);
+  r.Proxy = resources.Proxy && r.Skipping;
   // Leaping inside the loop: not for MIP and MinIP, where deciding per brick whether it can beat
   // the ray's extreme cost more than it saved at every step measured (bench/results/perf.md).
   const bool extremes = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
