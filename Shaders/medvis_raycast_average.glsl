@@ -25,6 +25,9 @@ bool blendGoesOn()
 
 int blendEnterSegment(float sStart)
 {
+#ifdef MEDVIS_DEPTH_OUT
+  g_depthS = g_depthS < 0.0 ? sStart : g_depthS; // the first visible segment's entry
+#endif
   return 0;
 }
 
@@ -52,5 +55,8 @@ void blendEnd()
     discard;
   }
   gl_FragData[0] = vec4(vec3(clamp(g_sum / g_count, 0.0, 1.0)), 1.0);
+#ifdef MEDVIS_DEPTH_OUT
+  writeDepth();
+#endif
 }
 #endif

@@ -134,6 +134,26 @@ float g_jitter;    // fraction of a step from a segment's entry to its second sa
 vec3 g_toEye;      // from a sample towards the eye, world space
 #endif
 
+// Window depth (0.5 z_ndc + 0.5, the value gl_FragDepth takes) of ray parameter s. With
+// MEDVIS_DEPTH_OUT (RenderToImage) every blend mode writes one: that of g_depthS, the sample its
+// blend file names (composite: the first visible sample; MIP, MinIP: the extreme's; average,
+// additive, DRR: the first visible segment's entry), or 1 where it names none.
+#if defined(MEDVIS_DEPTH_OUT) || defined(MEDVIS_BLEND_IsoSurface)
+uniform mat4 in_textureToNdc;
+float windowDepthAt(float s)
+{
+  vec4 ndc = in_textureToNdc * vec4(g_origin + s * g_dir, 1.0);
+  return clamp(0.5 * ndc.z / ndc.w + 0.5, 0.0, 1.0);
+}
+#endif
+#ifdef MEDVIS_DEPTH_OUT
+float g_depthS = -1.0;
+void writeDepth()
+{
+  gl_FragDepth = g_depthS < 0.0 ? 1.0 : windowDepthAt(g_depthS);
+}
+#endif
+
 // Sample positions of a segment [sStart, sEnd]: index 0 on the entry point, index i >= 1 at
 // sStart + (i - 1 + jitter) * ds, clamped to the exit point. Positions come from the index (never
 // accumulated), so skipping empty space lands on exactly the samples a full march would take.

@@ -92,6 +92,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   if (c.a > 0.0)
   {
     MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
+#ifdef MEDVIS_DEPTH_OUT
+    g_depthS = g_depthS < 0.0 ? s : g_depthS; // the first visible sample
+#endif
     float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
     float sNext = sampleAt(i + 1, sStart, sEnd, g_ds, g_jitter);
     float weight = 0.5 * (sNext - sPrev) / g_ds; // in steps
@@ -110,5 +113,8 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 void blendEnd()
 {
   gl_FragData[0] = g_acc;
+#ifdef MEDVIS_DEPTH_OUT
+  writeDepth();
+#endif
 }
 #endif

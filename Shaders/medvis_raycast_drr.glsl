@@ -27,6 +27,9 @@ bool blendGoesOn()
 
 int blendEnterSegment(float sStart)
 {
+#ifdef MEDVIS_DEPTH_OUT
+  g_depthS = g_depthS < 0.0 ? sStart : g_depthS; // the first visible segment's entry
+#endif
   return 0;
 }
 
@@ -56,5 +59,8 @@ void blendEnd()
 {
   float a = 1.0 - exp(-g_tau);
   gl_FragData[0] = vec4(a, a, a, a);
+#ifdef MEDVIS_DEPTH_OUT
+  writeDepth();
+#endif
 }
 #endif

@@ -15,7 +15,6 @@
 #define MEDVIS_SAMPLES_EXIT 1 // the exit point is a segment's last sample
 #define MEDVIS_LEAP_TAKES_LAST 1
 uniform float in_isoT[MEDVIS_ISO_COUNT]; // the property's iso values, window-normalised
-uniform mat4 in_textureToNdc;            // hit point -> depth written for the opaque pass
 
 vec4 g_acc;    // premultiplied colour and opacity so far
 float g_hitS;  // ray parameter of the first visible hit, -1 before one
@@ -128,8 +127,7 @@ void blendEnd()
   {
     discard;
   }
-  vec4 hitNdc = in_textureToNdc * vec4(g_origin + g_hitS * g_dir, 1.0);
-  gl_FragDepth = clamp(0.5 * hitNdc.z / hitNdc.w + 0.5, 0.0, 1.0);
+  gl_FragDepth = windowDepthAt(g_hitS);
   gl_FragData[0] = g_acc;
 }
 #endif

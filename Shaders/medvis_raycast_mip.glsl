@@ -30,6 +30,12 @@ bool g_found; // a sample that is not NaN was taken
 #define MEDVIS_BEYOND_WINDOW 2.0
 #endif
 
+#ifdef MEDVIS_DEPTH_OUT
+// The depth image wants the extreme's own sample: rays do not stop at the table's flat end.
+#undef MEDVIS_SATURATED
+#define MEDVIS_SATURATED false
+#endif
+
 // The proxy of visible bricks (MEDVIS_PROXY) keeps the bricks that can reach into the window;
 // every sample outside them lies beyond the window on the far side (below it for MIP, above for
 // MinIP), where all values classify alike: those samples count as one such value. (Float data,
@@ -68,6 +74,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       MEDVIS_COUNT(MEDVIS_WORK_VISIBLE); // a new extreme that can show
     }
 #endif
+#ifdef MEDVIS_DEPTH_OUT
+    g_depthS = MEDVIS_BEATS(t) ? s : g_depthS; // the first sample of the extreme
+#endif
     MEDVIS_TAKE(t);
     g_found = true;
     if (MEDVIS_SATURATED)
@@ -86,5 +95,9 @@ void blendEnd()
   }
   vec4 c = classify(g_extreme);
   gl_FragData[0] = vec4(c.rgb * c.a, c.a);
+#ifdef MEDVIS_DEPTH_OUT
+  g_depthS = c.a > 0.0 ? g_depthS : -1.0; // a transparent extreme shows nothing
+  writeDepth();
+#endif
 }
 #endif

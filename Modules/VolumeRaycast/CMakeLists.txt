@@ -24,7 +24,8 @@ set(shaders
   medvis_raycast_isosurface
   medvis_raycast_drr
   medvis_proxy_vs
-  medvis_proxy_fs)
+  medvis_proxy_fs
+  medvis_upscale_fs)
 set(shader_sources)
 set(shader_headers)
 foreach(shader IN LISTS shaders)
@@ -50,6 +51,7 @@ set(private_classes
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
   vtkMedVisLookupTexture
+  vtkMedVisOffscreenTarget
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry

@@ -9,6 +9,7 @@
 #include "Private/vtkMedVisGLResourceRegistry.h"
 #include "Private/vtkMedVisGLStateGuard.h"
 #include "Private/vtkMedVisLookupTexture.h"
+#include "Private/vtkMedVisOffscreenTarget.h"
 #include "Private/vtkMedVisRaycastProgram.h"
 #include "Private/vtkMedVisRaycastUniforms.h"
 #include "Private/vtkMedVisRenderRequest.h"
@@ -20,6 +21,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -70,7 +72,7 @@ public:
     for (vtkMedVisGLResource* resource :
       std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
         &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
-        &this->Timer, &this->Programs, &this->Work, &this->Proxy })
+        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Target })
     {
       this->Registry.Add(resource);
     }
@@ -86,8 +88,11 @@ public:
   vtkMedVisSceneDepth SceneDepth;
   vtkMedVisFrameTimer Timer;
   vtkMedVisShaderVariantCache Programs;
-  vtkMedVisWorkCounters Work;           // WorkCounting only
-  vtkMedVisBrickProxy Proxy;            // ProxyGeometry
+  vtkMedVisWorkCounters Work;      // WorkCounting only
+  vtkMedVisBrickProxy Proxy;       // ProxyGeometry
+  vtkMedVisOffscreenTarget Target; // RenderToImage, ImageSampleDistance != 1
+  vtkNew<vtkImageData> ColorImage; // RenderToImage's last frame
+  vtkNew<vtkImageData> DepthImage;
   std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
   int FlatBelow = 0;                    // last table entry equal to the first (for the proxy)
   int FlatAbove = 0;                    // first table entry equal to the last
@@ -105,6 +110,10 @@ public:
   void FlatEndsT(bool overrides, double t[2]) const;
   bool UpdateProxy(vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest::Input& input,
     const medvis::Classification& classification, size_t level, bool& pays, std::string& problem);
+  bool PlaceRayGrid(vtkMedVisRaycastMapper* self, vtkMedVisRenderRequest::Geometry& geometry);
+  bool FinishOffscreen(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
+    const vtkMedVisRenderRequest& request, const int windowViewport[4], const int windowRect[4],
+    std::string& problem);
 
   // Errors (and warnings) that would otherwise repeat every frame are reported once per cause.
   std::string LastReportedProblem;
@@ -202,6 +211,24 @@ vtkMedVisLookupTexture::Key PlaneKey(const std::vector<glm::dvec4>& planes)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Keeps the offscreen target bound for the ray pass (none: nothing to do).
+struct TargetBinding
+{
+  vtkMedVisOffscreenTarget* Target;
+  vtkOpenGLRenderWindow* Window;
+  ~TargetBinding()
+  {
+    if (this->Target)
+    {
+      this->Target->End(this->Window);
+    }
+  }
+};
+}
+
+//------------------------------------------------------------------------------
 vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   : SampleDistance(1.0)
   , AutoAdjustSampleDistances(1)
@@ -217,6 +244,12 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , UseJittering(0)
   , MaximumInteractiveSampleDistanceFactor(4.0)
   , LastSampleDistanceFactor(1.0)
+  , ImageSampleDistance(1.0f)
+  , MinimumImageSampleDistance(1.0f)
+  , MaximumImageSampleDistance(10.0f)
+  , LastImageSampleDistance(1.0)
+  , RenderToImage(0)
+  , DepthImageScalarType(VTK_FLOAT)
   , LastDrawTime(-1.0)
   , LastBrickGridBuildTime(0.0)
   , BrickGridBuildCount(0)
@@ -434,7 +467,25 @@ vtkIdType vtkMedVisRaycastMapper::GetGPUMemoryBytes() const
 //------------------------------------------------------------------------------
 vtkIdType vtkMedVisRaycastMapper::GetViewportBufferBytes() const
 {
-  return this->Internals->Proxy.GetTargetBytes() + this->Internals->SceneDepth.GetGPUMemoryBytes();
+  return this->Internals->Proxy.GetTargetBytes() + this->Internals->SceneDepth.GetGPUMemoryBytes() +
+    this->Internals->Target.GetGPUMemoryBytes();
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisRaycastMapper::GetColorImage(vtkImageData* image)
+{
+  if (image)
+  {
+    image->DeepCopy(this->Internals->ColorImage);
+  }
+}
+
+void vtkMedVisRaycastMapper::GetDepthImage(vtkImageData* image)
+{
+  if (image)
+  {
+    image->DeepCopy(this->Internals->DepthImage);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -597,11 +648,24 @@ double vtkMedVisRaycastMapper::vtkInternals::SampleDistance(vtkMedVisRaycastMapp
       step = adjusted;
     }
   }
-  // Interactive level of detail (AutoAdjust only): the step grows while frames are interactive.
-  self->LastSampleDistanceFactor = self->AutoAdjustSampleDistances
-    ? this->Timer.UpdateFactor(volume->GetAllocatedRenderTime(), self->LastDrawTime,
-        self->MaximumInteractiveSampleDistanceFactor)
-    : 1.0;
+  // Level of detail. With AutoAdjust, interactive frames get a work reduction from the frame
+  // timer, shared between the step and the image sample distance (vtkMedVisFrameTimer::Share);
+  // still frames use neither. Without it, every frame uses the set ImageSampleDistance (VTK's).
+  vtkMedVisFrameTimer::Levels lod;
+  lod.ImageDistance = self->ImageSampleDistance;
+  if (self->AutoAdjustSampleDistances)
+  {
+    const double maxStep = self->MaximumInteractiveSampleDistanceFactor;
+    const double maxImage = std::max(1.0, static_cast<double>(self->MaximumImageSampleDistance));
+    const double reduction = this->Timer.UpdateFactor(
+      volume->GetAllocatedRenderTime(), self->LastDrawTime, maxStep * maxImage * maxImage);
+    lod = this->Timer.IsInteractive()
+      ? vtkMedVisFrameTimer::Share(
+          reduction, maxStep, self->MinimumImageSampleDistance, self->MaximumImageSampleDistance)
+      : vtkMedVisFrameTimer::Levels();
+  }
+  self->LastSampleDistanceFactor = lod.StepFactor;
+  self->LastImageSampleDistance = lod.ImageDistance;
   step *= self->LastSampleDistanceFactor;
   self->ActualSampleDistance = step;
   return step;
@@ -683,9 +747,58 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
 }
 
 //------------------------------------------------------------------------------
+// The ray grid: the window's viewport, or (RenderToImage, an image sample distance other than
+// 1) the offscreen target's, floor(viewport / distance) pixels. On the target the geometry's
+// viewport becomes (width, height, 0, 0) and the rectangle is scaled onto it, one texel wider on
+// each side (the upscale's bilinear lookups at the rectangle's edge read them), so that every
+// stage after this one (scene depth, proxy, uniforms, scissor) works on the grid unchanged.
+bool vtkMedVisRaycastMapper::vtkInternals::PlaceRayGrid(
+  vtkMedVisRaycastMapper* self, vtkMedVisRenderRequest::Geometry& geometry)
+{
+  if (!self->RenderToImage && self->LastImageSampleDistance == 1.0)
+  {
+    return false;
+  }
+  int* vp = geometry.Viewport;
+  int* rect = geometry.Rect;
+  int grid[2];
+  vtkMedVisOffscreenTarget::GridSize(vp[0], vp[1], self->LastImageSampleDistance, grid);
+  for (int axis = 0; axis < 2; ++axis)
+  {
+    const double scale = grid[axis] / static_cast<double>(vp[axis]);
+    const int lo = std::max(0, static_cast<int>(std::floor(rect[axis] * scale)) - 1);
+    const int hi =
+      std::min(grid[axis], static_cast<int>(std::ceil((rect[axis] + rect[axis + 2]) * scale)) + 1);
+    rect[axis] = lo;
+    rect[axis + 2] = std::max(0, hi - lo);
+    vp[axis] = grid[axis];
+    vp[axis + 2] = 0;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// After the ray pass into the offscreen target: read it back (RenderToImage) or upscale it into
+// the window's viewport (bilinear, "over", the isosurfaces' depth too).
+bool vtkMedVisRaycastMapper::vtkInternals::FinishOffscreen(vtkMedVisRaycastMapper* self,
+  vtkOpenGLRenderWindow* window, const vtkMedVisRenderRequest& request, const int vp[4],
+  const int rect[4], std::string& problem)
+{
+  if (self->RenderToImage)
+  {
+    return this->Target.ReadBack(
+      this->ColorImage, this->DepthImage, self->DepthImageScalarType, problem);
+  }
+  const int viewport[4] = { vp[2], vp[3], vp[0], vp[1] };
+  const int scissor[4] = { vp[2] + rect[0], vp[3] + rect[1], rect[2], rect[3] };
+  return this->Target.Composite(window, viewport, scissor, request.Iso, problem);
+}
+
+//------------------------------------------------------------------------------
 // The frame as named stages: request (checks), volume texture, brick pyramid, lookup tables,
-// geometry and clip planes, level of detail, scene depth, resolved request, shader variant,
-// plane texture, bindings and uniforms, the draw under a GL-state guard and the frame timer.
+// geometry and clip planes, level of detail, ray grid, scene depth, resolved request, shader
+// variant, plane texture, bindings and uniforms, the draw under a GL-state guard and the frame
+// timer (into the offscreen target when there is one), and the target's read-back or upscale.
 void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   this->LastRenderDrew = false;
@@ -707,6 +820,11 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   };
   std::string problem;
+  if (this->RenderToImage)
+  {
+    in.ColorImage->Initialize(); // empty unless this frame draws
+    in.DepthImage->Initialize();
+  }
   vtkMedVisRenderRequest::Input input;
   if (!vtkMedVisRenderRequest::CheckInput(this, vol, input, problem))
   {
@@ -756,10 +874,17 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Sample distance (with the interactive level of detail) and the scene's depth.
   vtkMedVisRenderRequest::Resources resources;
   resources.Step = in.SampleDistance(this, vol, input, geometry.MinSpacing);
-  const int* vp = geometry.Viewport;
+  // The ray grid (the window, or the offscreen target) and the window's viewport and rectangle.
+  int windowViewport[4], windowRect[4];
+  std::copy(geometry.Viewport, geometry.Viewport + 4, windowViewport);
+  std::copy(geometry.Rect, geometry.Rect + 4, windowRect);
+  const bool offscreen = in.PlaceRayGrid(this, geometry);
+  resources.DepthOut = this->RenderToImage != 0;
+  const int* vp = windowViewport;
   if (vtkMedVisSceneDepth::SceneHasOpaqueGeometry(ren))
   {
-    resources.SceneDepth = in.SceneDepth.Copy(renWin, vp[2], vp[3], vp[0], vp[1], problem);
+    resources.SceneDepth = in.SceneDepth.Copy(
+      renWin, vp[2], vp[3], vp[0], vp[1], geometry.Viewport[0], geometry.Viewport[1], problem);
     if (!resources.SceneDepth && problem != in.LastReportedProblem)
     {
       vtkWarningMacro(<< problem); // the volume is drawn without occlusion
@@ -846,12 +971,19 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMedVisRaycastUniforms::Bind(in.Registry, program, request, textures);
   vtkMedVisRaycastUniforms::Set(program, request, textures, this);
 
-  // Draw: the GL state of the pass restored when the guard goes, GPU time measured.
+  // Draw: the GL state of the pass restored when the guard goes, GPU time measured; into the
+  // offscreen target when there is one (bound until `binding` goes, after the guard).
   {
+    if (offscreen &&
+      !in.Target.Begin(renWin, request.Geo.Viewport[0], request.Geo.Viewport[1], problem))
+    {
+      return fail(problem);
+    }
+    const TargetBinding binding{ offscreen ? &in.Target : nullptr, renWin };
     const int* rect = request.Geo.Rect;
     const int scissor[4] = { request.Geo.Viewport[2] + rect[0], request.Geo.Viewport[3] + rect[1],
       rect[2], rect[3] };
-    const vtkMedVisGLStateGuard state(renWin->GetState(), request.Iso, scissor);
+    const vtkMedVisGLStateGuard state(renWin->GetState(), request.Iso || request.DepthOut, scissor);
     if (request.CountWork && !in.Work.Begin(WORK_COUNTER_COUNT, problem))
     {
       return fail(problem);
@@ -865,6 +997,10 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
   in.Registry.UnbindAll();
+  if (offscreen && !in.FinishOffscreen(this, renWin, request, windowViewport, windowRect, problem))
+  {
+    return fail(problem);
+  }
   vtkOpenGLCheckErrorMacro("failed after raycasting the volume");
   in.LastReportedProblem.clear();
   this->LastRenderDrew = true;
@@ -891,6 +1027,12 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "MaximumInteractiveSampleDistanceFactor: " << this->MaximumInteractiveSampleDistanceFactor
      << "\n";
   os << indent << "LastSampleDistanceFactor: " << this->LastSampleDistanceFactor << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
+  os << indent << "RenderToImage: " << this->RenderToImage << "\n";
+  os << indent << "DepthImageScalarType: " << this->DepthImageScalarType << "\n";
   os << indent << "LastDrawTime: " << this->LastDrawTime << "\n";
   os << indent << "BrickGridBuildCount: " << this->BrickGridBuildCount << "\n";
   os << indent << "LastBrickGridBuildTime: " << this->LastBrickGridBuildTime << "\n";

@@ -239,6 +239,66 @@ public:
   vtkGetMacro(LastSampleDistanceFactor, double);
   ///@}
 
+  ///@{
+  /**
+   * Image-space level of detail, as vtkGPUVolumeRayCastMapper's (same defaults and clamps):
+   * pixels between rays. With AutoAdjustSampleDistances off, every frame casts its rays on a
+   * grid ImageSampleDistance pixels apart (default 1: one ray per pixel; 2: one per 2 x 2
+   * pixels; below 1 several per pixel), into an offscreen target of floor(viewport /
+   * distance) pixels that is upscaled bilinearly into the window (premultiplied "over" what
+   * is drawn there). With it on, ImageSampleDistance is not used: still frames cast one ray
+   * per pixel, and interactive frames share the frame timer's work reduction between the step
+   * (up to MaximumInteractiveSampleDistanceFactor) and the image distance, within
+   * [MinimumImageSampleDistance, MaximumImageSampleDistance] (defaults 1 and 10): the step
+   * grows first, to twice the still step, then the image distance on the ladder 1.5, 2, 3, 4,
+   * 6, 8, ..., then the step again (see the class doc for why in that order).
+   * GetLastImageSampleDistance() says what the last frame used. At distance 1 without
+   * RenderToImage the rays are drawn straight into the window, as before.
+   */
+  vtkSetClampMacro(ImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(ImageSampleDistance, float);
+  vtkSetClampMacro(MinimumImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(MinimumImageSampleDistance, float);
+  vtkSetClampMacro(MaximumImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(MaximumImageSampleDistance, float);
+  vtkGetMacro(LastImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Render to image (default off), as vtkGPUVolumeRayCastMapper's: the volume is drawn into the
+   * mapper's own target instead of the window (the window's framebuffer is left untouched), and
+   * after the render GetColorImage() holds its premultiplied RGBA (4 x unsigned char, over
+   * transparent black: the volume alone, VTK's "ignores other props"; opaque geometry in the
+   * renderer still occludes it) and GetDepthImage() its window depth (0.5 z_ndc + 0.5 with the
+   * camera's clipping range, the value the depth buffer would hold): composite, the first
+   * sample whose opacity after the transfer functions (and gradient opacity) is > 0;
+   * isosurface, the first visible crossing (as the depth the window path writes); MIP and
+   * MinIP, the first sample that gave the extreme, where the extreme's colour is not fully
+   * transparent (rays then do not stop at the table's flat end); average, additive and DRR, the
+   * entry of the ray's first visible segment (box face, clip plane or near plane); 1 where the
+   * ray shows nothing. The images have the ray grid's size: the viewport's, or
+   * floor(viewport / image sample distance). Each frame reads both back (a pipeline stall).
+   * DepthImageScalarType: VTK_FLOAT (default, depth in [0, 1]), VTK_UNSIGNED_SHORT or
+   * VTK_UNSIGNED_CHAR (scaled to the type's maximum, rounded). VTK's ClampDepthToBackface is not
+   * offered. After a render that drew nothing both images are empty.
+   */
+  vtkSetMacro(RenderToImage, vtkTypeBool);
+  vtkGetMacro(RenderToImage, vtkTypeBool);
+  vtkBooleanMacro(RenderToImage, vtkTypeBool);
+  vtkSetMacro(DepthImageScalarType, int);
+  vtkGetMacro(DepthImageScalarType, int);
+  void SetDepthImageScalarTypeToUnsignedChar() { this->SetDepthImageScalarType(VTK_UNSIGNED_CHAR); }
+  void SetDepthImageScalarTypeToUnsignedShort()
+  {
+    this->SetDepthImageScalarType(VTK_UNSIGNED_SHORT);
+  }
+  void SetDepthImageScalarTypeToFloat() { this->SetDepthImageScalarType(VTK_FLOAT); }
+  /** Copies the last RenderToImage frame's colour (or depth) image into `image`. */
+  void GetColorImage(vtkImageData* image);
+  void GetDepthImage(vtkImageData* image);
+  ///@}
+
   /**
    * GPU time of the last measured ray-casting pass in seconds (an OpenGL timer query, read back
    * without stalling one frame later), or -1 where the implementation has no timer queries.
@@ -417,6 +477,12 @@ protected:
   vtkTypeBool UseJittering;
   double MaximumInteractiveSampleDistanceFactor;
   double LastSampleDistanceFactor;
+  float ImageSampleDistance;
+  float MinimumImageSampleDistance;
+  float MaximumImageSampleDistance;
+  double LastImageSampleDistance;
+  vtkTypeBool RenderToImage;
+  int DepthImageScalarType;
   double LastDrawTime;
   double LastBrickGridBuildTime;
   vtkIdType BrickGridBuildCount;

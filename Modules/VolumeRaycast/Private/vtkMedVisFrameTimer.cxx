@@ -45,6 +45,31 @@ double vtkMedVisFrameTimer::UpdateFactor(double allocated, double lastDrawTime, 
 }
 
 //------------------------------------------------------------------------------
+vtkMedVisFrameTimer::Levels vtkMedVisFrameTimer::Share(
+  double reduction, double maxStep, double minImage, double maxImage)
+{
+  Levels levels;
+  const double r = std::max(1.0, reduction);
+  levels.StepFactor = std::min({ r, std::max(1.0, maxStep), StepFirst });
+  // The largest rung whose pixel saving the rest of the reduction asks for.
+  const double rest = r / levels.StepFactor;
+  double image = 1.0;
+  for (double rung : { 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0, 96.0 })
+  {
+    if (rung * rung > rest || rung > maxImage)
+    {
+      break;
+    }
+    image = rung;
+  }
+  image = std::min(std::max(image, minImage), maxImage);
+  levels.ImageDistance = image;
+  const double pixels = std::max(1.0, image * image);
+  levels.StepFactor = std::min(std::max(1.0, maxStep), std::max(levels.StepFactor, r / pixels));
+  return levels;
+}
+
+//------------------------------------------------------------------------------
 void vtkMedVisFrameTimer::Begin(double& lastDrawTime)
 {
   // The previous frame's query is read once its result is there (no stall); a new one is

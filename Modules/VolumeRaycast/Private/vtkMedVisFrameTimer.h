@@ -31,6 +31,25 @@ public:
    */
   double UpdateFactor(double allocated, double lastDrawTime, double maxFactor);
 
+  /** The two levers of an interactive frame (vtkMedVisRaycastMapper's level of detail). */
+  struct Levels
+  {
+    double StepFactor = 1.0;    // the sample distance along the rays grows by this
+    double ImageDistance = 1.0; // pixels between rays (the image sample distance)
+  };
+  /**
+   * Shares out a work reduction `reduction` (the UpdateFactor of an interactive frame, work
+   * taken as proportional to StepFactor * ImageDistance^2) between the two levers: the step
+   * first, up to StepFirst (it costs the least error per work saved, measured on the head
+   * phantom: see vtkMedVisRaycastMapper's class doc), then the image distance on the ladder
+   * 1, 1.5, 2, 3, 4, 6, 8, ... (few target sizes: the offscreen target is not reallocated each
+   * frame) within [minImage, maxImage], then the step again up to maxStep.
+   */
+  static Levels Share(double reduction, double maxStep, double minImage, double maxImage);
+  static constexpr double StepFirst = 2.0;
+  /** Whether the last UpdateFactor was for an interactive frame. */
+  bool IsInteractive() const { return this->WasInteractive; }
+
   /**
    * Reads the pending result into `lastDrawTime` when it is there, and starts a query for this
    * pass when none is pending (GL 3.3 or ARB_timer_query).

@@ -221,6 +221,9 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
       isoT.push_back(static_cast<float>((v - window[0]) / width));
     }
     program->SetUniform1fv("in_isoT", static_cast<int>(isoT.size()), isoT.data());
+  }
+  if (r.Iso || r.DepthOut)
+  {
     glm::mat4 textureToNdc(r.Geo.TextureToNdc);
     program->SetUniformMatrix4x4("in_textureToNdc", &textureToNdc[0][0]);
   }

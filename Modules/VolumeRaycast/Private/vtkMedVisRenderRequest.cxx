@@ -313,6 +313,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.UsePrefix = r.Skipping && prefixModes;
   r.UseDepth = resources.SceneDepth;
   r.CountWork = resources.WorkCounters;
+  r.DepthOut = resources.DepthOut;
   // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
   r.Proxy = resources.Proxy && r.Skipping;
   // Leaping inside the loop: not for MIP and MinIP, where deciding per brick whether it can beat
@@ -377,5 +378,6 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.CutFaces = this->CutFaces;
   v.CountWork = this->CountWork;
   v.Proxy = this->Proxy;
+  v.DepthOut = this->DepthOut;
   return v;
 }

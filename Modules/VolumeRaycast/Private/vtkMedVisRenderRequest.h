@@ -82,6 +82,7 @@ public:
     bool SceneDepth = false;   // the scene's depth was copied
     bool WorkCounters = false; // the work counters are bound (WorkCounting)
     bool Proxy = false;        // the brick proxy may be drawn (ProxyGeometry)
+    bool DepthOut = false;     // every mode writes its depth (RenderToImage's depth image)
     size_t BrickLevel = 0;     // the pyramid level to leap with
     double Step = 1.0;         // world sample distance (level of detail included)
   };
@@ -129,6 +130,7 @@ public:
   bool Leap = false;          // ... and leaps over bricks inside the ray loop
   bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)
   bool ProxyFallback = false; // ... but the near plane cuts the box: rays the proxy misses march
+  bool DepthOut = false;      // the first visible sample's depth is written (RenderToImage)
 
   medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
   int MaxSteps = 0;

@@ -30,8 +30,8 @@ bool vtkMedVisSceneDepth::SceneHasOpaqueGeometry(vtkRenderer* renderer)
 }
 
 //------------------------------------------------------------------------------
-bool vtkMedVisSceneDepth::Copy(
-  vtkOpenGLRenderWindow* window, int x, int y, int width, int height, std::string& problem)
+bool vtkMedVisSceneDepth::Copy(vtkOpenGLRenderWindow* window, int x, int y, int width, int height,
+  int targetWidth, int targetHeight, std::string& problem)
 {
   // The depth of the framebuffer being rendered (VTK 9.1 renders into its own, multisampled
   // when the window asks for it). A multisampled buffer cannot be copied into a texture, but
@@ -90,22 +90,22 @@ bool vtkMedVisSceneDepth::Copy(
   vtkOpenGLState* state = window->GetState();
   state->PushDrawFramebufferBinding();
   this->Framebuffer->Bind(GL_DRAW_FRAMEBUFFER);
-  if (!this->Texture->GetHandle() || this->Size[0] != width || this->Size[1] != height ||
-    this->Format != format)
+  if (!this->Texture->GetHandle() || this->Size[0] != targetWidth ||
+    this->Size[1] != targetHeight || this->Format != format)
   {
     this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
     this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
     this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    this->Texture->AllocateDepth(width, height, format);
+    this->Texture->AllocateDepth(targetWidth, targetHeight, format);
     this->Framebuffer->AddDepthAttachment(this->Texture);
     glDrawBuffer(GL_NONE); // depth only
-    this->Size[0] = width;
-    this->Size[1] = height;
+    this->Size[0] = targetWidth;
+    this->Size[1] = targetHeight;
     this->Format = format;
   }
   glBlitFramebuffer(
-    x, y, x + width, y + height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    x, y, x + width, y + height, 0, 0, targetWidth, targetHeight, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   const GLenum error = glGetError();
   state->PopDrawFramebufferBinding();
   if (error != GL_NO_ERROR)

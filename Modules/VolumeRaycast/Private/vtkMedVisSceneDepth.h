@@ -38,7 +38,16 @@ public:
    * false when that is impossible, with `problem` saying why.
    */
   bool Copy(
-    vtkOpenGLRenderWindow* window, int x, int y, int width, int height, std::string& problem);
+    vtkOpenGLRenderWindow* window, int x, int y, int width, int height, std::string& problem)
+  {
+    return this->Copy(window, x, y, width, height, width, height, problem);
+  }
+  /**
+   * The same into a texture of `targetWidth` x `targetHeight` (the ray grid of an offscreen
+   * target): each texel takes the depth of the viewport pixel nearest its centre.
+   */
+  bool Copy(vtkOpenGLRenderWindow* window, int x, int y, int width, int height, int targetWidth,
+    int targetHeight, std::string& problem);
 
   vtkTextureObject* GetTexture() const { return this->Texture; }
 

@@ -44,6 +44,10 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_PROXY 1\n";
   }
+  if (this->DepthOut)
+  {
+    defines << "#define MEDVIS_DEPTH_OUT 1\n";
+  }
   if (this->CountWork)
   {
     defines << "#define MEDVIS_COUNT_WORK 1\n";

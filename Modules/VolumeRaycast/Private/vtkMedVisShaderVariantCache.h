@@ -47,6 +47,7 @@ struct vtkMedVisShaderVariant
   bool CutFaces = false;               // MEDVIS_CUT_FACES
   bool CountWork = false;              // MEDVIS_COUNT_WORK (vtkMedVisWorkCounters)
   bool Proxy = false;                  // MEDVIS_PROXY (vtkMedVisBrickProxy)
+  bool DepthOut = false;               // MEDVIS_DEPTH_OUT (RenderToImage)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;
