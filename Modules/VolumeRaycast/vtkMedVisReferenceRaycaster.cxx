@@ -794,6 +794,12 @@ bool vtkMedVisReferenceRaycaster::Render()
           auto worldAt = [&](double s)
           { return glm::dvec3(frames.IndexToWorld * glm::dvec4(origin + s * dir, 1.0)); };
           auto tAt = [&](double s) { return (field.Sample(origin + s * dir) - lo) * invWidth; };
+          // The window depth of ray parameter s (GetDepth(): one definition for every mode).
+          auto setDepth = [&](double s)
+          {
+            const glm::dvec4 ndc = indexToNdc * glm::dvec4(origin + s * dir, 1.0);
+            depthOut[pixel] = static_cast<float>(0.5 * ndc.z / ndc.w + 0.5);
+          };
           // The shading normal of the cut face a segment starts on, if it does.
           bool onCutFace = false;
           double cutStart = 0.0;
@@ -888,6 +894,10 @@ bool vtkMedVisReferenceRaycaster::Render()
               if (!sampleColor(sMid, t, c))
               {
                 return;
+              }
+              if (alpha == 0.0 && depthOut[pixel] == 1.f)
+              {
+                setDepth(sMid); // the first visible sample
               }
               const double distance = len * worldPerS * invUnit;
               const double a = c[3] >= 1.0 ? 1.0 : 1.0 - std::pow(1.0 - c[3], distance);
@@ -989,6 +999,7 @@ bool vtkMedVisReferenceRaycaster::Render()
                 const float g = static_cast<float>(std::min(1.0, weighted / length));
                 px[0] = px[1] = px[2] = g;
                 px[3] = 1.f;
+                setDepth(segments[0]); // the first visible segment's entry
               }
             }
             else if (blend == vtkVolumeMapper::ADDITIVE_BLEND)
@@ -996,6 +1007,7 @@ bool vtkMedVisReferenceRaycaster::Render()
               const float g = static_cast<float>(std::min(1.0, sum));
               px[0] = px[1] = px[2] = g;
               px[3] = 1.f;
+              setDepth(segments[0]); // the first visible segment's entry
             }
             else
             {
@@ -1023,6 +1035,7 @@ bool vtkMedVisReferenceRaycaster::Render()
             }
             const float g = static_cast<float>(1.0 - std::exp(-integral));
             px[0] = px[1] = px[2] = px[3] = g;
+            setDepth(segments[0]); // the first visible segment's entry
           }
           else if (iso)
           {
@@ -1160,26 +1173,31 @@ bool vtkMedVisReferenceRaycaster::Render()
           {
             const bool maximum = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
             double extreme = maximum ? -Inf : Inf;
+            double extremeS = 0.0; // the first sample (in ray order) of the extreme
             bool any = false;
-            auto take = [&](double t)
+            auto take = [&](double t, double s)
             {
               if (!std::isnan(t))
               {
-                extreme = maximum ? std::max(extreme, t) : std::min(extreme, t);
+                if (maximum ? t > extreme : t < extreme)
+                {
+                  extreme = t;
+                  extremeS = s;
+                }
                 any = true;
               }
             };
             for (int k = 0; k < segmentCount; ++k)
             {
               const double s0 = segments[2 * k], s1 = segments[2 * k + 1];
-              take(tAt(s0));
-              take(tAt(s1));
+              take(tAt(s0), s0);
               for (double s = s0; s < s1;)
               {
                 const double len = std::min(ds, s1 - s);
-                take(tAt(s + 0.5 * len));
+                take(tAt(s + 0.5 * len), s + 0.5 * len);
                 s += len;
               }
+              take(tAt(s1), s1);
             }
             if (any)
             {
@@ -1190,6 +1208,10 @@ bool vtkMedVisReferenceRaycaster::Render()
                 px[k] = static_cast<float>(c[k] * c[3]);
               }
               px[3] = static_cast<float>(c[3]);
+              if (c[3] > 0.0)
+              {
+                setDepth(extremeS);
+              }
             }
           }
         }

@@ -198,8 +198,13 @@ public:
   vtkImageData* GetOutput();
 
   /**
-   * Window depth of the last picture (float, one component "Depth", same size): the first
-   * visible isosurface crossing in VTK_ISO_SURFACE mode, 1 elsewhere and in the other modes.
+   * Window depth of the last picture (float, one component "Depth", same size; 0.5 z_ndc + 0.5
+   * with the camera's clipping range), the definition of the mapper's RenderToImage depth image:
+   * composite, the first sample whose opacity is > 0 (the midpoint of the first visible
+   * segment of the integration); isosurface, the first visible crossing; MIP and MinIP, the
+   * first sample (in ray order) of the extreme, where its colour has opacity > 0; average,
+   * additive and DRR, the entry of the first visible segment where the pixel is drawn; 1 where
+   * the ray shows nothing.
    */
   vtkImageData* GetDepth();
 
