@@ -36,8 +36,37 @@
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
  * Slice blending, cropping and multi-component data are not supported: they are reported
- * with an error and nothing is drawn. Cut faces of clip planes can be shaded with the plane's
- * normal (SetCutFaceShading).
+ * with an error and nothing is drawn (nor is vtkGPUVolumeRayCastMapper's ClampDepthToBackface). Cut
+ * faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
+ *
+ * Render to image and image-space level of detail (as vtkGPUVolumeRayCastMapper's
+ * RenderToImage, GetColorImage, GetDepthImage, ImageSampleDistance and its minimum and maximum):
+ * both draw the ray pass into an offscreen target of the mapper's own (colour and depth, sized to
+ * the ray grid, floor(viewport / image sample distance)). With RenderToImage the window is left
+ * untouched and the target is read back into the colour and depth images (the depth of the first
+ * visible sample, per mode: see SetRenderToImage; vtkMedVisReferenceRaycaster::GetDepth has the
+ * same definition). Otherwise a grid coarser (or finer) than the pixels is upscaled bilinearly
+ * into the window, premultiplied "over" what is drawn there; isosurfaces write the depth of the
+ * four texels read (their bilinear blend where all four hit, else the nearest), so geometry drawn
+ * later still intersects them, though at the coarse grid's precision (on the head phantom at
+ * distance 2 the median depth differs from the full-resolution one by 0.7 voxel). Opaque
+ * geometry occludes on the coarse grid (its depth resolved to the grid's texels, nearest), so
+ * the volume may bleed up to one ray spacing over an occluder's edge; a multisampled window
+ * cannot be resolved onto a coarser grid, and there the volume is drawn without occlusion (with
+ * a warning). At image sample distance 1 without RenderToImage no target is used: the rays go
+ * straight into the window, bit for bit as before. While interacting (AutoAdjustSampleDistances)
+ * the frame timer's work reduction is shared between the two levers: the step grows first, up to
+ * twice the still step, then the image distance takes the rest, then the step again
+ * (vtkMedVisFrameTimer::Share). Measured on the head phantom (64^3, 120 x 100 pixels, composite,
+ * RMSE in 8-bit steps against the picture at a quarter of the still step, samples taken as the
+ * work; TestMedVisImageSampleDistance -measure): still 2.8 (269k samples); at a quarter of the
+ * work, step x4 16.9 (70k), distance 2 8.8 (67k), step x2 with distance 1.5 8.0 (60k); at an
+ * eighth, step x8 26.6 (66k: fewer rays stop early), distance 3 12.6 (30k), step x2 with
+ * distance 2 9.7 (34k); at a sixteenth, distance 4 14.9 (17k), step x4 with distance 2 14.2
+ * (18k), step x2 with distance 3 13.5 (15k). So the step alone is the cheapest lever only up to
+ * twice the still step; past it a coarser grid with a step of two wins. (Wall-clock times on
+ * llvmpipe favour the step somewhat more, since a coarse frame pays the upscale pass and fixed
+ * per-ray costs: distance 2 took 11 ms where step x4 took 8 ms in that run.)
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
@@ -54,11 +83,13 @@
  * when the input changes; the colour+opacity table is 4096 RGBA floats (64 KiB), rebuilt only
  * when the functions change (with a 16 KiB visibility prefix of it); the brick grid adds 2
  * codes per brick (0.4% of 16-bit voxel bytes at 8^3) and one CPU pass over the voxels per
- * upload. Per frame: one blit of the depth buffer when opaque geometry is in the renderer
- * (multisampled windows included), one full-screen pass clipped to the volume's screen
- * rectangle, and per ray one loop over the clip planes (when there are any), one grid fetch
- * per brick crossed and one texture fetch and one table fetch per sample in visible bricks;
- * six more texture fetches per visible sample when a gradient is needed (shading, gradient
+ * upload; the offscreen target (RenderToImage or an image sample distance other than 1) 8 bytes
+ * per pixel of the ray grid, and per frame one clear and either one textured quad over the
+ * volume's rectangle or one read-back of both images. Per frame: one blit of the depth buffer when
+ * opaque geometry is in the renderer (multisampled windows included), one full-screen pass clipped
+ * to the volume's screen rectangle, and per ray one loop over the clip planes (when there are any),
+ * one grid fetch per brick crossed and one texture fetch and one table fetch per sample in visible
+ * bricks; six more texture fetches per visible sample when a gradient is needed (shading, gradient
  * opacity, 2D transfer function), and about a dozen per surface crossing for refinement.
  */
 #ifndef vtkMedVisRaycastMapper_h

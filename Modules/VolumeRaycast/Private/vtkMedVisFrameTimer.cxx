@@ -48,15 +48,19 @@ double vtkMedVisFrameTimer::UpdateFactor(double allocated, double lastDrawTime, 
 vtkMedVisFrameTimer::Levels vtkMedVisFrameTimer::Share(
   double reduction, double maxStep, double minImage, double maxImage)
 {
+  // The step first, up to StepFirst; the image distance takes the rest, on the rung nearest (in
+  // ratio) to the distance the rest asks for; the step then makes up the difference either way
+  // (down to 1 where the rung saves more than asked, up to maxStep where the image distance is
+  // at its maximum).
   Levels levels;
   const double r = std::max(1.0, reduction);
-  levels.StepFactor = std::min({ r, std::max(1.0, maxStep), StepFirst });
-  // The largest rung whose pixel saving the rest of the reduction asks for.
-  const double rest = r / levels.StepFactor;
+  const double steps = std::max(1.0, maxStep);
+  const double first = std::min({ r, steps, StepFirst });
+  const double wanted = std::sqrt(r / first);
   double image = 1.0;
   for (double rung : { 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0, 96.0 })
   {
-    if (rung * rung > rest || rung > maxImage)
+    if (rung > maxImage || std::sqrt(image * rung) > wanted)
     {
       break;
     }
@@ -64,8 +68,7 @@ vtkMedVisFrameTimer::Levels vtkMedVisFrameTimer::Share(
   }
   image = std::min(std::max(image, minImage), maxImage);
   levels.ImageDistance = image;
-  const double pixels = std::max(1.0, image * image);
-  levels.StepFactor = std::min(std::max(1.0, maxStep), std::max(levels.StepFactor, r / pixels));
+  levels.StepFactor = std::min(steps, std::max(1.0, r / std::max(1.0, image * image)));
   return levels;
 }
 

@@ -39,11 +39,13 @@ public:
   };
   /**
    * Shares out a work reduction `reduction` (the UpdateFactor of an interactive frame, work
-   * taken as proportional to StepFactor * ImageDistance^2) between the two levers: the step
-   * first, up to StepFirst (it costs the least error per work saved, measured on the head
-   * phantom: see vtkMedVisRaycastMapper's class doc), then the image distance on the ladder
-   * 1, 1.5, 2, 3, 4, 6, 8, ... (few target sizes: the offscreen target is not reallocated each
-   * frame) within [minImage, maxImage], then the step again up to maxStep.
+   * taken as inversely proportional to StepFactor * ImageDistance^2) between the two levers:
+   * the step first, up to StepFirst; the rest goes to the image distance, on the rung of the
+   * ladder 1, 1.5, 2, 3, 4, 6, 8, ... nearest to it (few target sizes: the offscreen target is
+   * not reallocated every frame) within [minImage, maxImage]; the step then makes up the
+   * difference, down to 1 or up to maxStep. Why in that order: at equal work the step of twice
+   * the still step costs the least error, beyond it a coarser grid costs less than a longer
+   * step (measured on the head phantom, vtkMedVisRaycastMapper's class doc).
    */
   static Levels Share(double reduction, double maxStep, double minImage, double maxImage);
   static constexpr double StepFirst = 2.0;

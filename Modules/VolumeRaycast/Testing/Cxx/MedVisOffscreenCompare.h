@@ -124,8 +124,8 @@ struct DepthError
 };
 
 // World point of pixel (x, y) of a width x height view at window depth z.
-inline void Unproject(vtkRenderer* renderer, int width, int height, int x, int y, double z,
-  double world[3])
+inline void Unproject(
+  vtkRenderer* renderer, int width, int height, int x, int y, double z, double world[3])
 {
   vtkCamera* camera = renderer->GetActiveCamera();
   vtkNew<vtkMatrix4x4> m;

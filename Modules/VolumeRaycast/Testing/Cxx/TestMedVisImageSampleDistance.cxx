@@ -9,6 +9,7 @@
 //   TestMedVisImageSampleDistance [-measure]  (-measure: the two levers at equal work, printed)
 #include "MedVisOffscreenCompare.h"
 #include "MedVisTestHelpers.h"
+#include "Private/vtkMedVisFrameTimer.h"
 
 #include "vtkContourValues.h"
 #include "vtkFloatArray.h"
@@ -122,6 +123,26 @@ int TestMedVisImageSampleDistance(int argc, char* argv[])
     return EXIT_SUCCESS;
   }
 
+  // How the frame timer's reduction is shared: the step to 2 first, then the image distance on
+  // its ladder (nearest rung), then the step; the clamps hold.
+  using Timer = vtkMedVisFrameTimer;
+  auto shares =
+    [](double r, double maxStep, double minImage, double maxImage, double step, double image)
+  {
+    const Timer::Levels l = Timer::Share(r, maxStep, minImage, maxImage);
+    MEDVIS_CHECK_MSG(std::abs(l.StepFactor - step) < 1e-9 && l.ImageDistance == image,
+      "Share(" << r << ", " << maxStep << ", " << minImage << ", " << maxImage << ") = step "
+               << l.StepFactor << ", image " << l.ImageDistance);
+  };
+  shares(1.0, 4.0, 1.0, 10.0, 1.0, 1.0);
+  shares(2.0, 4.0, 1.0, 10.0, 2.0, 1.0);
+  shares(4.0, 4.0, 1.0, 10.0, 4.0 / 2.25, 1.5);
+  shares(8.0, 4.0, 1.0, 10.0, 2.0, 2.0);
+  shares(400.0, 4.0, 1.0, 10.0, 4.0, 8.0);
+  shares(8.0, 4.0, 1.0, 1.0, 4.0, 1.0);  // no image-space level of detail: the step alone
+  shares(8.0, 1.0, 1.0, 10.0, 1.0, 3.0); // no step level of detail: the grid alone (9 >= 8)
+  shares(1.0, 4.0, 2.0, 10.0, 1.0, 2.0); // the minimum distance holds while interacting
+
   // Distance 1 is today's path: the same picture and work, before and after coarser frames.
   CHECK(mapper->GetImageSampleDistance() == 1.0f);
   const Frame full = Counted(window, mapper);
@@ -141,8 +162,8 @@ int TestMedVisImageSampleDistance(int argc, char* argv[])
   MEDVIS_CHECK_MSG(medvistest::MaxDifference(full.Shot, again.Shot) == 0.0,
     "distance 1 after coarser frames differs by "
       << 255.0 * medvistest::MaxDifference(full.Shot, again.Shot) << "/255");
-  CHECK(again.Fragments == full.Fragments && again.Rays == full.Rays &&
-    again.Samples == full.Samples);
+  CHECK(
+    again.Fragments == full.Fragments && again.Rays == full.Rays && again.Samples == full.Samples);
   CHECK(mapper->GetViewportBufferBytes() >= directBytes);
 
   // Rays and fragments drop by about distance^2 (the footprint's edge adds a rim of rays).
@@ -188,8 +209,8 @@ int TestMedVisImageSampleDistance(int argc, char* argv[])
   CHECK(fullReference->Render());
   const medvistest::ColorError fullError =
     medvistest::CompareColor(full.Shot, fullReference->GetOutput());
-  std::printf("distance 1 vs reference: RMSE %.2f max %.0f (8-bit)\n", fullError.Rmse,
-    fullError.Max);
+  std::printf(
+    "distance 1 vs reference: RMSE %.2f max %.0f (8-bit)\n", fullError.Rmse, fullError.Max);
   CHECK(fullError.Pixels == Width * Height && fullError.Rmse > 0.0);
   const double rmseBound = 1.25 * fullError.Rmse, maxBound = 1.25 * fullError.Max;
   for (int k = 0; k < 2; ++k)
@@ -226,11 +247,10 @@ int TestMedVisImageSampleDistance(int argc, char* argv[])
     std::printf("distance %.0f vs reference: grid %dx%d RMSE %.2f max %.0f; window RMSE %.2f max "
                 "%.0f (8-bit)\n",
       distances[k], gw, gh, onGrid.Rmse, onGrid.Max, inWindow.Rmse, inWindow.Max);
-    MEDVIS_CHECK_MSG(
-      onGrid.Pixels == gw * gh && onGrid.Rmse <= rmseBound && onGrid.Max <= maxBound,
+    MEDVIS_CHECK_MSG(onGrid.Pixels == gw * gh && onGrid.Rmse <= rmseBound && onGrid.Max <= maxBound,
       "grid vs reference: RMSE " << onGrid.Rmse << " max " << onGrid.Max);
-    MEDVIS_CHECK_MSG(inWindow.Pixels == Width * Height && inWindow.Rmse <= rmseBound &&
-        inWindow.Max <= maxBound,
+    MEDVIS_CHECK_MSG(
+      inWindow.Pixels == Width * Height && inWindow.Rmse <= rmseBound && inWindow.Max <= maxBound,
       "window vs upscaled reference: RMSE " << inWindow.Rmse << " max " << inWindow.Max);
   }
   mapper->SetImageSampleDistance(1.0f);
@@ -283,7 +303,8 @@ int TestMedVisImageSampleDistance(int argc, char* argv[])
         const int cx = std::min(gd[0] - 1, std::max(0, bx + (k & 1)));
         const int cy = std::min(gd[1] - 1, std::max(0, by + (k >> 1)));
         const double z = gz->GetComponent(static_cast<vtkIdType>(cy) * gd[0] + cx, 0);
-        blended += ((k & 1) ? px - bx : 1.0 - (px - bx)) * ((k >> 1) ? py - by : 1.0 - (py - by)) * z;
+        blended +=
+          ((k & 1) ? px - bx : 1.0 - (px - bx)) * ((k >> 1) ? py - by : 1.0 - (py - by)) * z;
         hits += z < 1.0 ? 1 : 0;
         nearest = std::min(nearest, z);
       }
@@ -324,7 +345,8 @@ int TestMedVisImageSampleDistance(int argc, char* argv[])
   CHECK(mapper->GetLastImageSampleDistance() == 2.0);
   window->SetDesiredUpdateRate(0.0001);
   window->Render();
-  CHECK(mapper->GetLastImageSampleDistance() == 1.0 && mapper->GetLastSampleDistanceFactor() == 1.0);
+  CHECK(
+    mapper->GetLastImageSampleDistance() == 1.0 && mapper->GetLastSampleDistanceFactor() == 1.0);
   MEDVIS_CHECK_MSG(medvistest::MaxDifference(still, medvistest::Capture(window)) == 0.0,
     "the still frame after interaction differs from the one before");
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

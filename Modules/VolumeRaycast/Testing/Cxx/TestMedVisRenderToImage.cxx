@@ -70,8 +70,8 @@ int TestMedVisRenderToImage(int, char*[])
   // (rays grazing a surface, plateaus of the maximum) find their hit on another layer.
   const double none = 1e9;
   const std::vector<Case> cases = {
-    { "composite", [](Mapper* m, vtkVolumeProperty*) { m->SetBlendModeToComposite(); }, 1.5,
-      21.0, 1.0, 1.0 + 1e-3, 0.0 },
+    { "composite", [](Mapper* m, vtkVolumeProperty*) { m->SetBlendModeToComposite(); }, 1.5, 21.0,
+      1.0, 1.0 + 1e-3, 0.0 },
     { "maximum intensity",
       [](Mapper* m, vtkVolumeProperty* p)
       {
@@ -163,11 +163,9 @@ int TestMedVisRenderToImage(int, char*[])
       c.Name << ": colour vs reference RMSE " << e.Rmse << " max " << e.Max);
     const double step = mapper->GetSampleDistance();
     MEDVIS_CHECK_MSG(d.Both > 1000 && d.P95World <= c.DepthP95 * step &&
-        d.MaxWorld <= c.DepthMax * step &&
-        d.OnlyOne <= c.DepthOnlyOne * d.Both,
+        d.MaxWorld <= c.DepthMax * step && d.OnlyOne <= c.DepthOnlyOne * d.Both,
       c.Name << ": depth vs reference, mean " << d.MeanWorld << " mm over " << d.Both
-             << " pixels, 95% within " << d.P95World << ", " << d.OnlyOne
-             << " hit by one only");
+             << " pixels, 95% within " << d.P95World << ", " << d.OnlyOne << " hit by one only");
   }
 
   // The window is untouched while RenderToImage is on: its picture is the scene without the
@@ -249,12 +247,15 @@ int TestMedVisRenderToImage(int, char*[])
   vtkDataArray* f = asFloat->GetPointData()->GetScalars();
   vtkDataArray* s = asShort->GetPointData()->GetScalars();
   vtkDataArray* u = asChar->GetPointData()->GetScalars();
-  CHECK(f && s && u && s->GetDataType() == VTK_UNSIGNED_SHORT && u->GetDataType() == VTK_UNSIGNED_CHAR);
+  CHECK(
+    f && s && u && s->GetDataType() == VTK_UNSIGNED_SHORT && u->GetDataType() == VTK_UNSIGNED_CHAR);
   double worstShort = 0.0, worstChar = 0.0;
   for (vtkIdType i = 0; f && s && u && i < f->GetNumberOfTuples(); ++i)
   {
-    worstShort = std::max(worstShort, std::abs(s->GetComponent(i, 0) / 65535.0 - f->GetComponent(i, 0)));
-    worstChar = std::max(worstChar, std::abs(u->GetComponent(i, 0) / 255.0 - f->GetComponent(i, 0)));
+    worstShort =
+      std::max(worstShort, std::abs(s->GetComponent(i, 0) / 65535.0 - f->GetComponent(i, 0)));
+    worstChar =
+      std::max(worstChar, std::abs(u->GetComponent(i, 0) / 255.0 - f->GetComponent(i, 0)));
   }
   MEDVIS_CHECK_MSG(worstShort <= 0.5 / 65535.0 + 1e-7 && worstChar <= 0.5 / 255.0 + 1e-7,
     "depth types: " << worstShort * 65535.0 << " / " << worstChar * 255.0 << " steps off");
