@@ -11,13 +11,18 @@
 #include "MedVisTestHelpers.h"
 #include "Private/vtkMedVisFrameTimer.h"
 
+#include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkContourValues.h"
+#include "vtkCubeSource.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
@@ -321,6 +326,73 @@ int TestMedVisImageSampleDistance(int argc, char* argv[])
   CHECK(d.Both > 2000 && d.OnlyOne < 0.1 * d.Both && d.MedianWorld < voxel);
   mapper->SetImageSampleDistance(1.0f);
   mapper->SetBlendModeToComposite();
+
+  // Opaque geometry occludes on the coarse grid: inside a box in front of the head (more than
+  // one ray spacing from its edge) the window shows the box alone, as without the volume.
+  {
+    vtkNew<vtkCubeSource> cube;
+    double focal[3], position[3], between[3];
+    renderer->GetActiveCamera()->GetFocalPoint(focal);
+    renderer->GetActiveCamera()->GetPosition(position);
+    for (int k = 0; k < 3; ++k)
+    {
+      between[k] = focal[k] + 0.45 * (position[k] - focal[k]);
+    }
+    cube->SetCenter(between);
+    cube->SetXLength(40.0);
+    cube->SetYLength(40.0);
+    cube->SetZLength(40.0);
+    vtkNew<vtkPolyDataMapper> cubeMapper;
+    cubeMapper->SetInputConnection(cube->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(cubeMapper);
+    actor->GetProperty()->SetColor(0.2, 0.8, 0.3);
+    renderer->AddActor(actor);
+    renderer->ResetCameraClippingRange();
+    scene.Volume->VisibilityOff();
+    window->Render();
+    vtkSmartPointer<vtkImageData> boxOnly = medvistest::Capture(window);
+    scene.Volume->VisibilityOn();
+    mapper->SetImageSampleDistance(2.0f);
+    window->Render();
+    vtkSmartPointer<vtkImageData> withVolume = medvistest::Capture(window);
+    mapper->SetImageSampleDistance(1.0f);
+    long long inside = 0, changed = 0, outside = 0;
+    auto box = [&](int x, int y)
+    {
+      return x >= 0 && y >= 0 && x < Width && y < Height &&
+        medvistest::Pixel(boxOnly, x, y, 1) > 0.5 && medvistest::Pixel(boxOnly, x, y, 0) < 0.5;
+    };
+    for (int y = 0; y < Height; ++y)
+    {
+      for (int x = 0; x < Width; ++x)
+      {
+        bool deep = true;
+        for (int dy = -3; dy <= 3 && deep; ++dy)
+        {
+          for (int dx = -3; dx <= 3 && deep; ++dx)
+          {
+            deep = box(x + dx, y + dy);
+          }
+        }
+        bool differs = false;
+        for (int c = 0; c < 3; ++c)
+        {
+          differs = differs ||
+            medvistest::Pixel(boxOnly, x, y, c) != medvistest::Pixel(withVolume, x, y, c);
+        }
+        inside += deep ? 1 : 0;
+        changed += deep && differs ? 1 : 0;
+        outside += !box(x, y) && differs ? 1 : 0;
+      }
+    }
+    std::printf("occlusion at distance 2: %lld pixels deep inside the box, %lld changed; %lld "
+                "pixels outside show the volume\n",
+      inside, changed, outside);
+    CHECK(inside > 200 && changed == 0 && outside > 1000);
+    renderer->RemoveActor(actor);
+    renderer->ResetCameraClippingRange();
+  }
 
   // AutoAdjust: an interactive frame (10 us asked: no renderer makes it) casts fewer rays, a
   // still one casts one per pixel again.
