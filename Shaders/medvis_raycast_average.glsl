@@ -52,7 +52,7 @@ void blendEnd()
 {
   if (g_count == 0.0)
   {
-    discard;
+    MEDVIS_SHOWS_NOTHING();
   }
   gl_FragData[0] = vec4(vec3(clamp(g_sum / g_count, 0.0, 1.0)), 1.0);
 #ifdef MEDVIS_DEPTH_OUT

@@ -146,12 +146,28 @@ float windowDepthAt(float s)
   return clamp(0.5 * ndc.z / ndc.w + 0.5, 0.0, 1.0);
 }
 #endif
+// Where a ray that meets the box shows nothing, the depth is 1, or with ClampDepthToBackface
+// (in_clampDepth) that of the box's far face (or the far plane) on the ray; a blend file's
+// "nothing to draw" is MEDVIS_SHOWS_NOTHING() (a discard in every other variant).
 #ifdef MEDVIS_DEPTH_OUT
+uniform int in_clampDepth;
 float g_depthS = -1.0;
+float nothingDepth()
+{
+  return in_clampDepth != 0 ? windowDepthAt(min(intersectBox(g_origin, g_dir).y, 1.0)) : 1.0;
+}
 void writeDepth()
 {
-  gl_FragDepth = g_depthS < 0.0 ? 1.0 : windowDepthAt(g_depthS);
+  gl_FragDepth = g_depthS < 0.0 ? nothingDepth() : windowDepthAt(g_depthS);
 }
+#define MEDVIS_SHOWS_NOTHING()                                                                     \
+  {                                                                                                \
+    gl_FragData[0] = vec4(0.0);                                                                    \
+    gl_FragDepth = nothingDepth();                                                                 \
+    return;                                                                                        \
+  }
+#else
+#define MEDVIS_SHOWS_NOTHING() discard
 #endif
 
 // Sample positions of a segment [sStart, sEnd]: index 0 on the entry point, index i >= 1 at

@@ -125,7 +125,7 @@ void blendEnd()
 {
   if (g_hitS < 0.0)
   {
-    discard;
+    MEDVIS_SHOWS_NOTHING();
   }
   gl_FragDepth = windowDepthAt(g_hitS);
   gl_FragData[0] = g_acc;

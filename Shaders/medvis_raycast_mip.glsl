@@ -91,7 +91,7 @@ void blendEnd()
 {
   if (!g_found)
   {
-    discard;
+    MEDVIS_SHOWS_NOTHING();
   }
   vec4 c = classify(g_extreme);
   gl_FragData[0] = vec4(c.rgb * c.a, c.a);

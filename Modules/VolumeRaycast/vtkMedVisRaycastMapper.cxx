@@ -250,6 +250,7 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , LastImageSampleDistance(1.0)
   , RenderToImage(0)
   , DepthImageScalarType(VTK_FLOAT)
+  , ClampDepthToBackface(0)
   , LastDrawTime(-1.0)
   , LastBrickGridBuildTime(0.0)
   , BrickGridBuildCount(0)
@@ -900,7 +901,9 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     : 0;
   // The proxy's faces for this level, table and window (CPU, only when one of them changed), and
   // whether they leave few enough visible bricks to be worth their pass.
-  if (this->ProxyGeometry && bricksReady &&
+  // (The proxy discards the rays that cross no visible brick: not with ClampDepthToBackface.)
+  const bool clampsDepth = this->RenderToImage && this->ClampDepthToBackface;
+  if (this->ProxyGeometry && bricksReady && !clampsDepth &&
     !in.UpdateProxy(this, input, classification, resources.BrickLevel, resources.Proxy, problem))
   {
     return fail(problem);
@@ -1033,6 +1036,7 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
   os << indent << "RenderToImage: " << this->RenderToImage << "\n";
   os << indent << "DepthImageScalarType: " << this->DepthImageScalarType << "\n";
+  os << indent << "ClampDepthToBackface: " << this->ClampDepthToBackface << "\n";
   os << indent << "LastDrawTime: " << this->LastDrawTime << "\n";
   os << indent << "BrickGridBuildCount: " << this->BrickGridBuildCount << "\n";
   os << indent << "LastBrickGridBuildTime: " << this->LastBrickGridBuildTime << "\n";

@@ -36,7 +36,7 @@
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
  * Slice blending, cropping and multi-component data are not supported: they are reported
- * with an error and nothing is drawn (nor is vtkGPUVolumeRayCastMapper's ClampDepthToBackface). Cut
+ * with an error and nothing is drawn. Cut
  * faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
  *
  * Render to image and image-space level of detail (as vtkGPUVolumeRayCastMapper's
@@ -311,8 +311,11 @@ public:
    * ray shows nothing. The images have the ray grid's size: the viewport's, or
    * floor(viewport / image sample distance). Each frame reads both back (a pipeline stall).
    * DepthImageScalarType: VTK_FLOAT (default, depth in [0, 1]), VTK_UNSIGNED_SHORT or
-   * VTK_UNSIGNED_CHAR (scaled to the type's maximum, rounded). VTK's ClampDepthToBackface is not
-   * offered. After a render that drew nothing both images are empty.
+   * VTK_UNSIGNED_CHAR (scaled to the type's maximum, rounded). ClampDepthToBackface (default
+   * off, VTK's): a ray that meets the data box but shows nothing gets the depth of the box's far
+   * face (or the far plane) instead of 1; the brick proxy is then not used (it discards such
+   * rays). Rays that miss the box, or whose box segment is clipped away entirely or hidden by
+   * opaque geometry, keep 1. After a render that drew nothing both images are empty.
    */
   vtkSetMacro(RenderToImage, vtkTypeBool);
   vtkGetMacro(RenderToImage, vtkTypeBool);
@@ -325,6 +328,9 @@ public:
     this->SetDepthImageScalarType(VTK_UNSIGNED_SHORT);
   }
   void SetDepthImageScalarTypeToFloat() { this->SetDepthImageScalarType(VTK_FLOAT); }
+  vtkSetMacro(ClampDepthToBackface, vtkTypeBool);
+  vtkGetMacro(ClampDepthToBackface, vtkTypeBool);
+  vtkBooleanMacro(ClampDepthToBackface, vtkTypeBool);
   /** Copies the last RenderToImage frame's colour (or depth) image into `image`. */
   void GetColorImage(vtkImageData* image);
   void GetDepthImage(vtkImageData* image);
@@ -514,6 +520,7 @@ protected:
   double LastImageSampleDistance;
   vtkTypeBool RenderToImage;
   int DepthImageScalarType;
+  vtkTypeBool ClampDepthToBackface;
   double LastDrawTime;
   double LastBrickGridBuildTime;
   vtkIdType BrickGridBuildCount;

@@ -227,6 +227,10 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     glm::mat4 textureToNdc(r.Geo.TextureToNdc);
     program->SetUniformMatrix4x4("in_textureToNdc", &textureToNdc[0][0]);
   }
+  if (r.DepthOut)
+  {
+    program->SetUniformi("in_clampDepth", mapper->GetClampDepthToBackface() ? 1 : 0);
+  }
   if (r.Skipping)
   {
     program->SetUniform3f("in_volumeDims", volumeDims);

@@ -12,6 +12,7 @@
 #include "vtkContourValues.h"
 #include "vtkCubeSource.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
@@ -166,6 +167,77 @@ int TestMedVisRenderToImage(int, char*[])
         d.MaxWorld <= c.DepthMax * step && d.OnlyOne <= c.DepthOnlyOne * d.Both,
       c.Name << ": depth vs reference, mean " << d.MeanWorld << " mm over " << d.Both
              << " pixels, 95% within " << d.P95World << ", " << d.OnlyOne << " hit by one only");
+  }
+
+  // ClampDepthToBackface: rays that meet the box but show nothing get the depth of the box's far
+  // face (computed here on the CPU from the image's bounds), the others keep theirs.
+  {
+    medvistest::MakeHeadProperty(property);
+    mapper->SetBlendModeToComposite();
+    mapper->RenderToImageOn();
+    window->Render();
+    vtkNew<vtkImageData> plain, clamped;
+    mapper->GetDepthImage(plain);
+    mapper->ClampDepthToBackfaceOn();
+    window->Render();
+    mapper->GetDepthImage(clamped);
+    mapper->ClampDepthToBackfaceOff();
+    double bounds[6];
+    head->GetOutput()->GetBounds(bounds);
+    vtkNew<vtkMatrix4x4> toNdc;
+    toNdc->DeepCopy(
+      renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(1.0, -1.0, 1.0));
+    long long kept = 0, clampedCount = 0, wrong = 0;
+    double worst = 0.0;
+    vtkDataArray* zp = plain->GetPointData()->GetScalars();
+    vtkDataArray* zc = clamped->GetPointData()->GetScalars();
+    for (int y = 0; y < 100 && zp && zc; ++y)
+    {
+      for (int x = 0; x < 100; ++x)
+      {
+        const vtkIdType i = y * 100 + x;
+        double p0[3], p1[3];
+        medvistest::Unproject(renderer, 100, 100, x, y, 0.0, p0);
+        medvistest::Unproject(renderer, 100, 100, x, y, 1.0, p1);
+        // Slab test for the far face of the bounds along p0 -> p1 (s in [0, 1]).
+        double sNear = 0.0, sFar = 1.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double d = p1[a] - p0[a];
+          double s0 = (bounds[2 * a] - p0[a]) / d, s1 = (bounds[2 * a + 1] - p0[a]) / d;
+          if (s0 > s1)
+          {
+            std::swap(s0, s1);
+          }
+          sNear = std::max(sNear, s0);
+          sFar = std::min(sFar, s1);
+        }
+        const double zPlain = zp->GetComponent(i, 0), zClamped = zc->GetComponent(i, 0);
+        if (zPlain < 1.0)
+        {
+          kept += zClamped == zPlain ? 1 : 0;
+          wrong += zClamped == zPlain ? 0 : 1;
+          continue;
+        }
+        if (!(sFar > sNear + 1e-3)) // misses the box (or grazes it): 1 stays
+        {
+          wrong += zClamped == 1.0 || sFar > sNear - 1e-3 ? 0 : 1;
+          continue;
+        }
+        double exit[4] = { p0[0] + sFar * (p1[0] - p0[0]), p0[1] + sFar * (p1[1] - p0[1]),
+          p0[2] + sFar * (p1[2] - p0[2]), 1.0 };
+        double ndc[4];
+        toNdc->MultiplyPoint(exit, ndc);
+        const double expected = 0.5 * ndc[2] / ndc[3] + 0.5;
+        worst = std::max(worst, std::abs(zClamped - expected));
+        ++clampedCount;
+      }
+    }
+    std::printf("ClampDepthToBackface: %lld depths kept, %lld clamped to the far face (worst "
+                "%.2e), %lld wrong\n",
+      kept, clampedCount, worst, wrong);
+    CHECK(kept > 1000 && clampedCount > 500 && wrong == 0 && worst < 1e-4);
+    mapper->RenderToImageOff();
   }
 
   // The window is untouched while RenderToImage is on: its picture is the scene without the
