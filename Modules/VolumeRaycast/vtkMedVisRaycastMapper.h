@@ -36,8 +36,8 @@
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
  * Slice blending, cropping and multi-component data are not supported: they are reported
- * with an error and nothing is drawn. Cut
- * faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
+ * with an error and nothing is drawn. Cut faces of clip planes can be shaded with the plane's
+ * normal (SetCutFaceShading).
  *
  * Render to image and image-space level of detail (as vtkGPUVolumeRayCastMapper's
  * RenderToImage, GetColorImage, GetDepthImage, ImageSampleDistance and its minimum and maximum):
