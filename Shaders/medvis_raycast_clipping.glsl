@@ -3,6 +3,15 @@
 // all of it without clipping), and the clip plane a cut face lies on (cutFaceAt).
 // Joined into medvis_raycast_fs.glsl at its tag MEDVIS::Clipping.
 
+// The most visible segments a ray can have: up to 2 from the clip planes (cut-away), each cut
+// into up to MEDVIS_CROP_MAX_SEGMENTS by cropping (medvis::MaxRaySegments,
+// Private/vtkMedVisCropping.h). Without cropping the ray's arrays stay at 2.
+#ifdef MEDVIS_CROP
+#define MEDVIS_MAX_SEGMENTS (2 * MEDVIS_CROP_MAX_SEGMENTS)
+#else
+#define MEDVIS_MAX_SEGMENTS 2
+#endif
+
 #if defined(MEDVIS_CLIP_KEEP) || defined(MEDVIS_CLIP_CUTAWAY)
 // Clip planes in texture space, one RGBA32F texel (n.xyz, d) per plane, side n.u + d >= 0, laid
 // out row by row MEDVIS_PLANE_ROW wide. The count is a uniform: moving, adding or removing a
@@ -45,7 +54,8 @@ vec2 intersectPlanes(vec3 origin, vec3 dir)
 // The visible segments of the ray's [sStart, sEnd], written to `segments`: the whole of it, the
 // part inside the planes' region (keep), or one or two parts outside it (cut-away: two where the
 // region lies inside). Returns how many; 0 when nothing is visible.
-int visibleSegments(vec3 origin, vec3 dir, float sStart, float sEnd, out vec2 segments[2])
+int visibleSegments(
+  vec3 origin, vec3 dir, float sStart, float sEnd, out vec2 segments[MEDVIS_MAX_SEGMENTS])
 {
   int count = 1;
   segments[0] = vec2(sStart, sEnd);

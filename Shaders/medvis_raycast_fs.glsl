@@ -12,10 +12,11 @@
 //   medvis_raycast_common.glsl    uniforms, sampling, classification, the ray's state and its
 //                                 sample positions
 //   medvis_raycast_clipping.glsl  clip planes: the ray's visible segments, cut faces
+//   medvis_raycast_cropping.glsl  cropping: the visible regions cut those segments further
 //   medvis_raycast_bricks.glsl    empty-space skipping: bricks and their value ranges
 //   medvis_raycast_shading.glsl   gradients, gradient opacity, lighting
 //   medvis_raycast_<mode>.glsl    one per blend mode (composite, mip for MIP and MinIP, average,
-//                                 additive, isosurface, drr); the variant's MEDVIS_BLEND_<mode>
+//                                 additive, isosurface, drr, slice); the variant's MEDVIS_BLEND_<mode>
 //                                 define keeps exactly one
 //
 // The blend mode plugs into the one loop of main() through these functions (all inlined by the
@@ -52,6 +53,7 @@ in vec2 texCoord; // [0,1] across the viewport (the quad spans it)
 
 //MEDVIS::Common
 //MEDVIS::Clipping
+//MEDVIS::Cropping
 //MEDVIS::Bricks
 //MEDVIS::Shading
 //MEDVIS::Blend
@@ -116,8 +118,11 @@ void main()
     visibleTo = -crossings.w > -crossings.z ? rayEnd : -crossings.z + voxel;
   }
 #endif
-  vec2 segments[2];
+  vec2 segments[MEDVIS_MAX_SEGMENTS];
   int segmentCount = visibleSegments(g_origin, g_dir, g_rayStart, rayEnd, segments);
+#ifdef MEDVIS_CROP
+  segmentCount = cropSegments(g_origin, g_dir, segments, segmentCount);
+#endif
   if (segmentCount == 0)
   {
     workFlush();

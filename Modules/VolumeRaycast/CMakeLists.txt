@@ -15,6 +15,7 @@ set(shaders
   medvis_raycast_fs
   medvis_raycast_common
   medvis_raycast_clipping
+  medvis_raycast_cropping
   medvis_raycast_bricks
   medvis_raycast_shading
   medvis_raycast_composite
@@ -23,6 +24,7 @@ set(shaders
   medvis_raycast_additive
   medvis_raycast_isosurface
   medvis_raycast_drr
+  medvis_raycast_slice
   medvis_proxy_vs
   medvis_proxy_fs)
 set(shader_sources)
@@ -46,6 +48,7 @@ set(private_classes
   vtkMedVisBrickPyramid
   vtkMedVisClassification
   vtkMedVisClipPlanes
+  vtkMedVisCropping
   vtkMedVisFrameTimer
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
@@ -58,6 +61,7 @@ set(private_classes
   vtkMedVisShaderSource
   vtkMedVisShaderVariantCache
   vtkMedVisShading
+  vtkMedVisSlicePlane
   vtkMedVisVolumeTexture
   vtkMedVisWorkCounters)
 set(private_sources)

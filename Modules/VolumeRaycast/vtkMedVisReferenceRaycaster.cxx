@@ -2,8 +2,10 @@
 
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisCropping.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShading.h"
+#include "Private/vtkMedVisSlicePlane.h"
 #include "vtkMedVisRaycastMapper.h"
 
 #include "vtkCamera.h"
@@ -573,7 +575,8 @@ bool vtkMedVisReferenceRaycaster::Render()
     blend != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blend != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
     blend != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND && blend != vtkVolumeMapper::ADDITIVE_BLEND &&
-    blend != vtkVolumeMapper::ISOSURFACE_BLEND && blend != DRR_BLEND)
+    blend != vtkVolumeMapper::ISOSURFACE_BLEND && blend != vtkVolumeMapper::SLICE_BLEND &&
+    blend != DRR_BLEND)
   {
     vtkErrorMacro("Blend mode " << blend << " is not modelled by the reference.");
     return false;
@@ -581,6 +584,7 @@ bool vtkMedVisReferenceRaycaster::Render()
   const bool composite = blend == vtkVolumeMapper::COMPOSITE_BLEND;
   const bool iso = blend == vtkVolumeMapper::ISOSURFACE_BLEND;
   const bool drr = blend == DRR_BLEND;
+  const bool slice = blend == vtkVolumeMapper::SLICE_BLEND;
   vtkVolumeProperty* property = this->Volume->GetProperty();
   medvis::Classification classification;
   if (!medvis::SetUpClassification(property, settings, classification))
@@ -748,6 +752,21 @@ bool vtkMedVisReferenceRaycaster::Render()
   const double cutThickness =
     ownCutFaces || !settings ? this->CutFaceThickness : settings->GetCutFaceThickness();
 
+  // Cropping (the volume's mapper's) and the slice plane, in index space: the definitions of
+  // vtkMedVisCropping.h and vtkMedVisSlicePlane.h, as the mapper uses them.
+  const medvis::CropRegions crop = medvis::CropRegionsInIndex(volumeMapper, image);
+  glm::dvec4 slicePlane(0.0);
+  if (slice)
+  {
+    std::string problem;
+    if (!medvis::SlicePlaneIn(
+          property->GetSliceFunction(), frames.IndexToWorld, slicePlane, problem))
+    {
+      vtkErrorMacro(<< problem);
+      return false;
+    }
+  }
+
   vtkNew<vtkFloatArray> pixels;
   pixels->SetNumberOfComponents(4);
   pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
@@ -780,11 +799,41 @@ bool vtkMedVisReferenceRaycaster::Render()
           {
             continue;
           }
-          double segments[4];
-          const int segmentCount = medvis::ClipSegments(clip.Planes, clipMode, origin, dir,
+          double segments[2 * medvis::MaxRaySegments];
+          int segmentCount = medvis::ClipSegments(clip.Planes, clipMode, origin, dir,
             std::max(0.0, sNear), std::min(1.0, sFar), segments);
+          segmentCount = medvis::CropAllSegments(crop, origin, dir, segments, segmentCount);
           if (segmentCount == 0)
           {
+            continue;
+          }
+          if (slice)
+          {
+            // The ray's crossing with the slice plane, if visible: its value, classified (the
+            // opacity not corrected for any distance), premultiplied; NaN is transparent.
+            double sCross;
+            if (!medvis::SliceCrossing(slicePlane, origin, dir, sCross))
+            {
+              continue;
+            }
+            for (int k = 0; k < segmentCount; ++k)
+            {
+              if (sCross >= segments[2 * k] && sCross <= segments[2 * k + 1])
+              {
+                const double t = (field.Sample(origin + sCross * dir) - lo) * invWidth;
+                if (!std::isnan(t))
+                {
+                  double c[4];
+                  classifier.Classify(t, c);
+                  for (int ch = 0; ch < 3; ++ch)
+                  {
+                    px[ch] = static_cast<float>(c[ch] * c[3]);
+                  }
+                  px[3] = static_cast<float>(c[3]);
+                }
+                break;
+              }
+            }
             continue;
           }
           const double indexPerS = glm::length(dir);

@@ -237,6 +237,22 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   {
     program->SetUniformi("in_proxyFallback", r.ProxyFallback ? 1 : 0);
   }
+  if (r.Cropping)
+  {
+    float cropLo[3], cropHi[3];
+    ToFloat3(r.Geo.Crop.Lo, cropLo);
+    ToFloat3(r.Geo.Crop.Hi, cropHi);
+    program->SetUniform3f("in_cropLo", cropLo);
+    program->SetUniform3f("in_cropHi", cropHi);
+    program->SetUniformi("in_cropFlags", r.Geo.Crop.Flags);
+  }
+  if (r.Slice)
+  {
+    const float slice[4] = { static_cast<float>(r.Geo.SlicePlane.x),
+      static_cast<float>(r.Geo.SlicePlane.y), static_cast<float>(r.Geo.SlicePlane.z),
+      static_cast<float>(r.Geo.SlicePlane.w) };
+    program->SetUniform4f("in_slicePlane", slice);
+  }
 
   glm::mat4 ndcToTexture(r.Geo.NdcToTexture);
   program->SetUniformMatrix4x4("in_ndcToTexture", &ndcToTexture[0][0]);

@@ -1,5 +1,7 @@
 #include "Private/vtkMedVisRenderRequest.h"
 
+#include "Private/vtkMedVisSlicePlane.h"
+
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
@@ -144,13 +146,22 @@ bool vtkMedVisRenderRequest::CheckInput(
     blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::ADDITIVE_BLEND &&
-    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND &&
+    blendMode != vtkVolumeMapper::ISOSURFACE_BLEND && blendMode != vtkVolumeMapper::SLICE_BLEND &&
     blendMode != vtkMedVisRaycastMapper::DRR_BLEND)
   {
     problem = std::string("Blend mode ") + BlendModeName(blendMode) +
-      " is not supported yet: use composite, maximum, minimum, average, additive, isosurface "
-      "or DRR.";
+      " is not supported yet: use composite, maximum, minimum, average, additive, isosurface, "
+      "slice or DRR.";
     return false;
+  }
+  if (blendMode == vtkVolumeMapper::SLICE_BLEND)
+  {
+    // A missing, non-plane or degenerate slice function draws nothing (checked in world space).
+    glm::dvec4 plane;
+    if (!medvis::SlicePlaneIn(property->GetSliceFunction(), glm::dmat4(1.0), plane, problem))
+    {
+      return false;
+    }
   }
   if (blendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
@@ -196,13 +207,10 @@ bool vtkMedVisRenderRequest::CheckInput(
   out.Shade = property->GetShade(0) && (composite || iso);
   out.GradientOpacity = (composite || iso) && !out.TwoD && property->HasGradientOpacity(0) &&
     !property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetGradientOpacity(0));
-  if (mapper->GetCropping())
-  {
-    problem = "Cropping is not supported yet: turn it off (clip planes do the same and more).";
-    return false;
-  }
-  // (A 2D transfer function's visibility depends on the gradient too: no leaping there.)
-  out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD;
+  // (A 2D transfer function's visibility depends on the gradient too: no leaping there; a slice
+  // takes one sample per ray: nothing to leap over.)
+  out.WantSkipping =
+    mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD && blendMode != vtkVolumeMapper::SLICE_BLEND;
   return true;
 }
 
@@ -250,6 +258,16 @@ bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper, vtk
   medvis::PrepareClipPlanes(mapper->GetClippingPlanes(), frames.TextureToWorld,
     frames.TextureBoxMin, frames.TextureBoxMax,
     mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY ? 1 : 0, out.Clip);
+  // Cropping regions and the slice plane, in texture space (their one definition each:
+  // vtkMedVisCropping.h, vtkMedVisSlicePlane.h).
+  out.Crop = medvis::CropRegionsInTexture(
+    medvis::CropRegionsInIndex(mapper, input.Image), frames.Dimensions);
+  if (input.BlendMode == vtkVolumeMapper::SLICE_BLEND)
+  {
+    std::string unused; // CheckInput reported the plane's problems
+    medvis::SlicePlaneIn(
+      input.Property->GetSliceFunction(), frames.TextureToWorld, out.SlicePlane, unused);
+  }
 
   int* vp = out.Viewport;
   renderer->GetTiledSizeAndOrigin(&vp[0], &vp[1], &vp[2], &vp[3]);
@@ -325,6 +343,8 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
   r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
   r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso;
+  r.Cropping = r.Geo.Crop.Enabled;
+  r.Slice = blend == vtkVolumeMapper::SLICE_BLEND;
   r.CheckNaN = r.In.Encoding.IsFloat();
   r.Jitter = mapper->GetUseJittering() != 0;
   if (r.In.Shade)
@@ -375,6 +395,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.IsoCount = this->Iso ? static_cast<int>(this->In.IsoValues.size()) : 0;
   v.TransferFunction2D = this->In.TwoD;
   v.CutFaces = this->CutFaces;
+  v.Crop = this->Cropping;
   v.CountWork = this->CountWork;
   v.Proxy = this->Proxy;
   return v;

@@ -21,6 +21,7 @@
 
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisCropping.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShaderVariantCache.h"
 #include "Private/vtkMedVisShading.h"
@@ -59,7 +60,7 @@ public:
     vtkImageData* Table2D = nullptr;
     bool Shade = false;           // shading applies (composite, isosurface)
     bool GradientOpacity = false; // a non-constant gradient-opacity function applies
-    bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D
+    bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D or slice
   };
 
   /** Where the volume is this frame. */
@@ -69,6 +70,8 @@ public:
     glm::dmat4 TextureToNdc{ 1.0 };
     glm::dmat4 NdcToTexture{ 1.0 };
     medvis::ClipPlaneSet Clip;        // texture space, culled for the data box
+    medvis::CropRegions Crop;         // texture space (vtkMedVisCropping.h)
+    glm::dvec4 SlicePlane{ 0.0 };     // texture space, slice blending (vtkMedVisSlicePlane.h)
     int Viewport[4] = { 0, 0, 0, 0 }; // width, height, x, y (tiled)
     int Rect[4] = { 0, 0, 0, 0 };     // the volume's screen rectangle in the viewport
     double MinSpacing = 1.0;          // smallest voxel step in world units
@@ -119,6 +122,8 @@ public:
   bool Clipping = false;      // at least one useful clip plane
   bool CutAway = false;       // cut-away clipping mode (else keep)
   bool CutFaces = false;      // cut faces shaded with the plane's normal
+  bool Cropping = false;      // the cropping regions cut the rays (vtkMedVisCropping.h)
+  bool Slice = false;         // slice blending: one point per ray on the slice plane
   bool NeedGradient = false;  // shading, gradient opacity, 2D table or isosurfaces
   bool Iso = false;           // isosurface blending
   bool DRR = false;           // DRR blending

@@ -8,14 +8,17 @@
 #include "medvis_raycast_clipping.h"
 #include "medvis_raycast_common.h"
 #include "medvis_raycast_composite.h"
+#include "medvis_raycast_cropping.h"
 #include "medvis_raycast_drr.h"
 #include "medvis_raycast_fs.h"
 #include "medvis_raycast_isosurface.h"
 #include "medvis_raycast_mip.h"
 #include "medvis_raycast_shading.h"
+#include "medvis_raycast_slice.h"
 #include "medvis_raycast_vs.h"
 
-#include "vtkMedVisRaycastMapper.h" // WorkCounters
+#include "Private/vtkMedVisCropping.h" // CropMaxSegments
+#include "vtkMedVisRaycastMapper.h"    // WorkCounters
 #include "vtkShaderProgram.h"
 
 #include <sstream>
@@ -79,6 +82,7 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
           << "#define MEDVIS_LIGHT_HEADLIGHT " << raycast::LightHeadlight << "\n"
           << "#define MEDVIS_LIGHT_NO_CONE " << raycast::LightNoCone << "\n"
           << "#define MEDVIS_PROXY_NONE " << ProxyNoneLiteral() << "\n"
+          << "#define MEDVIS_CROP_MAX_SEGMENTS " << CropMaxSegments << "\n"
           << "#define MEDVIS_WORK_FRAGMENTS " << vtkMedVisRaycastMapper::WORK_FRAGMENTS << "\n"
           << "#define MEDVIS_WORK_RAYS " << vtkMedVisRaycastMapper::WORK_RAYS << "\n"
           << "#define MEDVIS_WORK_SAMPLES " << vtkMedVisRaycastMapper::WORK_SAMPLES << "\n"
@@ -95,8 +99,9 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   // Every blend mode's file goes in: each is wrapped in #ifdef MEDVIS_BLEND_<mode>, so the
   // preprocessor keeps the variant's own.
   std::string blend;
-  for (const char* part : { medvis_raycast_composite, medvis_raycast_mip, medvis_raycast_average,
-         medvis_raycast_additive, medvis_raycast_isosurface, medvis_raycast_drr })
+  for (const char* part :
+    { medvis_raycast_composite, medvis_raycast_mip, medvis_raycast_average, medvis_raycast_additive,
+      medvis_raycast_isosurface, medvis_raycast_drr, medvis_raycast_slice })
   {
     blend += part;
     blend += "\n";
@@ -105,6 +110,7 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   vtkShaderProgram::Substitute(source, "//MEDVIS::Defines", defines.str());
   vtkShaderProgram::Substitute(source, "//MEDVIS::Common", medvis_raycast_common);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Clipping", medvis_raycast_clipping);
+  vtkShaderProgram::Substitute(source, "//MEDVIS::Cropping", medvis_raycast_cropping);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Bricks", medvis_raycast_bricks);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Shading", medvis_raycast_shading);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Blend", blend);

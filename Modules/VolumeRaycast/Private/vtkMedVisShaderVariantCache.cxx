@@ -72,6 +72,10 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_CUT_FACES 1\n";
   }
+  if (this->Crop)
+  {
+    defines << "#define MEDVIS_CROP 1\n";
+  }
   return defines.str();
 }
 

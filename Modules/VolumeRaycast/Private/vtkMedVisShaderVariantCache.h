@@ -45,6 +45,7 @@ struct vtkMedVisShaderVariant
   int IsoCount = 0;                    // MEDVIS_ISO_COUNT when > 0
   bool TransferFunction2D = false;     // MEDVIS_TF2D
   bool CutFaces = false;               // MEDVIS_CUT_FACES
+  bool Crop = false;                   // MEDVIS_CROP (vtkMedVisCropping.h)
   bool CountWork = false;              // MEDVIS_COUNT_WORK (vtkMedVisWorkCounters)
   bool Proxy = false;                  // MEDVIS_PROXY (vtkMedVisBrickProxy)
 

@@ -8,6 +8,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastWindowing.cxx
   TestMedVisRaycastBadInput.cxx
   TestMedVisRaycastClipping.cxx
+  TestMedVisRaycastCropping.cxx
   TestMedVisRaycastSkipping.cxx
   TestMedVisRaycastSurfaces.cxx
   TestMedVisSurfacesReference.cxx
@@ -151,6 +152,13 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
+
+# Cropping and slice blending (issue 15): every preset, slices, grazing rays, clip planes, against
+# the reference with the stress suite's bounds; exact equalities (skipping, all-on, extracted VOI).
+add_test(NAME MedVis.TestMedVisRaycastCropping
+  COMMAND ${driver} TestMedVisRaycastCropping -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisRaycastCropping PROPERTIES TIMEOUT 400 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # The numerical-stability stress suite: every case against the reference raycaster.
 add_test(NAME MedVis.Stress COMMAND ${driver} TestMedVisStress -T "${temporary}")

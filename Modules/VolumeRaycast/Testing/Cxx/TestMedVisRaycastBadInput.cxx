@@ -188,17 +188,12 @@ int TestMedVisRaycastBadInput(int, char*[])
       m->SetMaximumTextureMemory(4096);
     });
   // (Isosurface blending without an iso value: TestMedVisRaycastSurfaces.)
-  expectError("slice blend", "not supported",
+  // (Slice blending with a non-plane function and cropping: TestMedVisRaycastCropping.)
+  expectError("slice blend without a slice function", "slice function",
     [](vtkMedVisRaycastMapper* m)
     {
       m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR));
       m->SetBlendModeToSlice();
-    });
-  expectError("cropping", "Cropping",
-    [](vtkMedVisRaycastMapper* m)
-    {
-      m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR));
-      m->CroppingOn();
     });
 
   expectError("2D transfer function 8x8x2", "TF_2D",

@@ -407,10 +407,10 @@ def test_bad_window_is_rejected(lo, hi):
     assert mapper.GetWindowIsSet()
 
 
-def test_unsupported_blend_mode_draws_nothing(scene):
+def test_slice_without_slice_function_draws_nothing(scene):
     scene.mapper.SetBlendModeToSlice()
     pixels = scene.render()
-    assert scene.errors.errors, "an unsupported blend mode must be reported"
+    assert scene.errors.errors, "slice blending without a slice function must be reported"
     assert scene.mapper.GetLastRenderDrew() is False
     assert pixels.max() == 0.0
 
