@@ -16,6 +16,13 @@ target_link_libraries(MedVisClipPlaneWidget PRIVATE
   VTK::IOImage)
 vtk_module_autoinit(TARGETS MedVisClipPlaneWidget
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::InteractionWidgets)
+# The cropping example drives the cropping region planes with a vtkBoxWidget2.
+add_executable(MedVisCroppingBoxWidget Cxx/MedVisCroppingBoxWidget.cxx)
+target_link_libraries(MedVisCroppingBoxWidget PRIVATE
+  MedVis::VolumeRaycast MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::InteractionWidgets VTK::InteractionStyle
+  VTK::IOImage)
+vtk_module_autoinit(TARGETS MedVisCroppingBoxWidget
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::InteractionWidgets)
 install(TARGETS MedVisRenderPhantom RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 
 # Windowing, DICOM to PNG and a mesh inside the volume. Each links MedVis::RenderingEGL, so that

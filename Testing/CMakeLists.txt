@@ -62,9 +62,26 @@ set_tests_properties(MedVis.Example.PythonClipPlaneWidget PROPERTIES LABELS "exa
 set_tests_properties(MedVis.Example.ClipPlaneWidget PROPERTIES FIXTURES_SETUP medvis_clip_snapshot)
 set_tests_properties(MedVis.Example.PythonClipPlaneWidget PROPERTIES
   FIXTURES_SETUP medvis_clip_snapshot_py)
+# The cropping-box examples: a vtkBoxWidget2 drives the cropping region planes.
+add_test(NAME MedVis.Example.CroppingBoxWidget
+  COMMAND MedVisCroppingBoxWidget --phantom-size 64
+          --snapshot "${CMAKE_BINARY_DIR}/Testing/Temporary/example-cropping-box-widget.png")
+set_tests_properties(MedVis.Example.CroppingBoxWidget PROPERTIES LABELS "example"
+  PASS_REGULAR_EXPRESSION "wrote .*example-cropping-box-widget.png"
+  FIXTURES_SETUP medvis_crop_snapshot)
+add_test(NAME MedVis.Example.PythonCroppingBoxWidget
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/cropping_box_widget.py"
+          --phantom-size 64
+          --snapshot "${CMAKE_BINARY_DIR}/Testing/Temporary/example-cropping-box-widget-py.png")
+set_tests_properties(MedVis.Example.PythonCroppingBoxWidget PROPERTIES LABELS "example;python"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
+  PASS_REGULAR_EXPRESSION "wrote .*example-cropping-box-widget-py.png"
+  FIXTURES_SETUP medvis_crop_snapshot_py)
 # ... and the snapshots are compared with their baselines (a missing file fails).
 foreach(pair IN ITEMS "ClipPlaneWidget|example-clip-plane-widget|medvis_clip_snapshot"
-                      "PythonClipPlaneWidget|example-clip-plane-widget-py|medvis_clip_snapshot_py")
+                      "PythonClipPlaneWidget|example-clip-plane-widget-py|medvis_clip_snapshot_py"
+                      "CroppingBoxWidget|example-cropping-box-widget|medvis_crop_snapshot"
+                      "PythonCroppingBoxWidget|example-cropping-box-widget-py|medvis_crop_snapshot_py")
   string(REPLACE "|" ";" pair "${pair}")
   list(GET pair 0 name)
   list(GET pair 1 file)

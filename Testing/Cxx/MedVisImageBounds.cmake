@@ -35,6 +35,8 @@ set(medvis_image_bounds
   TestMedVisBoundaryTF               0.04  2
   TestMedVisIsoSurfaceClip           0.03  2
   TestMedVisShadedClip               0.03  2
+  TestMedVisCropCross                0.03  2
+  TestMedVisSliceOblique             0.03  2
   TestMedVisFarOrigin                0.15  2
   TestMedVisVolumeMatrix             0.15  2
   )

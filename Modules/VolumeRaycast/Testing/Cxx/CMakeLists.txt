@@ -123,6 +123,9 @@ medvis_scene_test(TestMedVisDRRBone drr-bone)
 medvis_scene_test(TestMedVisBoundaryTF tf2d)
 medvis_scene_test(TestMedVisIsoSurfaceClip iso-clip)
 medvis_scene_test(TestMedVisShadedClip shaded-clip)
+# Cropping (VTK's cross preset) and slice blending (an oblique slice, windowed, clipped).
+medvis_scene_test(TestMedVisCropCross crop-cross)
+medvis_scene_test(TestMedVisSliceOblique slice-oblique)
 # The same head 1e6 mm from the world origin must give the very same picture.
 medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.

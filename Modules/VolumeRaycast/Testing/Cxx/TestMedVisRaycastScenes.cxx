@@ -609,6 +609,39 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
     property->SetSpecularPower(16.0);
     AddPlane(mapper, 0.0, -10.0, 0.0, 0.35, 1.0, 0.25);
   }
+  else if (scene == "crop-cross")
+  {
+    // Cropping (issue 15): VTK's cross preset with region planes around the centre of the head;
+    // the crop faces show the data exactly on the planes.
+    MakeCutFaceProperty(property);
+    double b[6];
+    image->GetBounds(b);
+    mapper->CroppingOn();
+    mapper->SetCroppingRegionPlanes(b[0] + 0.3 * (b[1] - b[0]), b[0] + 0.7 * (b[1] - b[0]),
+      b[2] + 0.25 * (b[3] - b[2]), b[2] + 0.6 * (b[3] - b[2]), b[4] + 0.35 * (b[5] - b[4]),
+      b[4] + 0.8 * (b[5] - b[4]));
+    mapper->SetCroppingRegionFlagsToCross();
+  }
+  else if (scene == "slice-oblique")
+  {
+    // Slice blending (issue 15): an oblique plane through the head, a soft-tissue window, a
+    // clip plane cutting the slice.
+    vtkNew<vtkColorTransferFunction> gray;
+    gray->AddRGBPoint(-1000.0, 0.0, 0.0, 0.0);
+    gray->AddRGBPoint(1000.0, 1.0, 1.0, 1.0);
+    vtkNew<vtkPiecewiseFunction> opaque;
+    opaque->AddPoint(-1000.0, 1.0);
+    opaque->AddPoint(1000.0, 1.0);
+    property->SetColor(gray);
+    property->SetScalarOpacity(opaque);
+    vtkNew<vtkPlane> slice;
+    slice->SetOrigin(0.0, 0.0, 10.0);
+    slice->SetNormal(0.2, -0.35, 0.9);
+    property->SetSliceFunction(slice);
+    mapper->SetBlendModeToSlice();
+    mapper->SetWindowLevel(400.0, 40.0);
+    AddPlane(mapper, 40.0, 0.0, 0.0, -1.0, 0.3, 0.0);
+  }
   else
   {
     std::cerr << "ERROR: unknown scene " << scene << "\n";
