@@ -40,8 +40,8 @@
 
 namespace
 {
-const int Presets[] = { VTK_CROP_SUBVOLUME, VTK_CROP_FENCE, VTK_CROP_INVERTED_FENCE,
-  VTK_CROP_CROSS, VTK_CROP_INVERTED_CROSS };
+const int Presets[] = { VTK_CROP_SUBVOLUME, VTK_CROP_FENCE, VTK_CROP_INVERTED_FENCE, VTK_CROP_CROSS,
+  VTK_CROP_INVERTED_CROSS };
 const char* const PresetNames[] = { "sub-volume", "fence", "inverted fence", "cross",
   "inverted cross" };
 
@@ -232,9 +232,9 @@ int main(int argc, char* argv[])
       same = same && std::abs(planes[i] - box[i]) <= 1e-9 * (b[1] - b[0]);
     }
     const bool ok = mapper->GetLastRenderDrew() && same;
-    std::printf("%s %s (cropping %s, region planes %s the box, drew %d)\n",
-      ok ? "wrote" : "FAILED", snapshot.c_str(), PresetNames[scene.Preset],
-      same ? "equal to" : "DIFFERENT from", mapper->GetLastRenderDrew() ? 1 : 0);
+    std::printf("%s %s (cropping %s, region planes %s the box, drew %d)\n", ok ? "wrote" : "FAILED",
+      snapshot.c_str(), PresetNames[scene.Preset], same ? "equal to" : "DIFFERENT from",
+      mapper->GetLastRenderDrew() ? 1 : 0);
     widget->Off();
     return ok ? EXIT_SUCCESS : EXIT_FAILURE;
   }
