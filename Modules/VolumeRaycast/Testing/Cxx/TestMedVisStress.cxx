@@ -805,6 +805,26 @@ std::vector<Case> Cases()
       Plane(s, 0, 0, 0, 0.2, -1.0, 0.3);
       Plane(s, 0, 0, 20, 0, 0, -1);
     });
+  // ---- Cropping and slices (issue 15; more in TestMedVisRaycastCropping) --------------------
+  add("crop-grazing", "cross crop, parallel rays along x inside the region planes",
+    [](Scene& s)
+    {
+      AxisView(s, 0, -1);
+      s.Mapper->CroppingOn();
+      s.Mapper->SetCroppingRegionPlanes(20, 42, 20, 42, 20, 42);
+      s.Mapper->SetCroppingRegionFlagsToCross();
+    });
+  add("slice-corner", "slice through a corner of the box",
+    [](Scene& s)
+    {
+      s.Image = Sphere();
+      medvistest::MakeGreyProperty(s.Property, -1, 1, 0.8); // the low values outside show grey
+      vtkNew<vtkPlane> plane;
+      plane->SetOrigin(10, 10, 10);
+      plane->SetNormal(1, 1, 1);
+      s.Property->SetSliceFunction(plane);
+      s.Mapper->SetBlendModeToSlice();
+    });
   return cases;
 }
 
