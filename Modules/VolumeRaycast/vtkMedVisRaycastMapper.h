@@ -35,9 +35,25 @@
  * Ambient, Diffuse, Specular, SpecularPower with the renderer's lights: headlight, camera and
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
- * Slice blending, cropping and multi-component data are not supported: they are reported
- * with an error and nothing is drawn. Cut faces of clip planes can be shaded with the plane's
- * normal (SetCutFaceShading).
+ * Multi-component data is not supported: it is reported with an error and nothing is drawn.
+ * Cut faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
+ *
+ * Cropping (vtkVolumeMapper's SetCropping, SetCroppingRegionPlanes, SetCroppingRegionFlags,
+ * every preset and any set of the 27 flags), VTK 9.1's meaning: region planes in the data
+ * frame along the index axes (origin + spacing * index), region x + 3y + 9z visible where its
+ * bit is set (Private/vtkMedVisCropping.h). Exact like clip planes: each ray's visible
+ * segments (box, near plane, clip planes) are cut at the region planes before marching,
+ * adjacent visible cells merged (an all-on crop samples exactly as none), the first sample of
+ * a segment on its crop face; skipping and the proxy only restrict further (images identical
+ * with them on or off). Moving the planes or changing the flags sets uniforms only.
+ *
+ * Slice blending (SetBlendModeToSlice, vtkVolumeProperty::SetSliceFunction with a vtkPlane in
+ * world coordinates): each ray shows the value where it crosses the plane, if that point is
+ * visible (box, clip planes, cropping, opaque geometry), sampled with the property's
+ * interpolation and classified with the window: (rgb * a, a), a the scalar opacity not
+ * corrected for any distance, as VTK 9.1's GPU mapper; unlike VTK's, no shading and the
+ * crossing clipped and cropped (Shaders/medvis_raycast_slice.glsl). A missing, non-plane or
+ * degenerate slice function is an error and draws nothing.
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at

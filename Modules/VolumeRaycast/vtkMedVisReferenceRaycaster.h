@@ -90,8 +90,18 @@
  * plane's normal (facing the eye) instead of the data gradient, so that a cut shows a flat lit
  * face.
  *
- * Not modelled (yet): cropping, opaque scene geometry, multi-component data, label maps:
- * Render() refuses what the mapper refuses.
+ * Cropping (the volume's mapper's SetCropping, region planes and flags): the definition of
+ * Private/vtkMedVisCropping.h, in index space and double; each ray's clipped segments are cut by
+ * the visible regions (adjacent cells merged) and integrated one after the other, as the mapper
+ * does.
+ *
+ * Slice (SLICE_BLEND, the property's slice function, a vtkPlane in world coordinates;
+ * Private/vtkMedVisSlicePlane.h): the ray's crossing with the plane, if it lies in a visible
+ * segment, sampled exactly (trilinear or nearest) and classified: (rgb * a, a) with the
+ * opacity not corrected for any distance, no shading. A missing or non-plane function: an error.
+ *
+ * Not modelled (yet): opaque scene geometry, multi-component data, label maps: Render()
+ * refuses what the mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h
