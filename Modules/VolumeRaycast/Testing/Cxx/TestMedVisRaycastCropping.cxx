@@ -18,6 +18,7 @@
 
 #include "Private/vtkMedVisCropping.h"
 
+#include "vtkContourValues.h"
 #include "vtkExtractVOI.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMedVisAnalyticPhantomSource.h"
@@ -209,6 +210,39 @@ std::vector<Case> Cases()
     {
       CropDefault(s, VTK_CROP_INVERTED_CROSS);
       s.Mapper->SetBlendModeToMaximumIntensity();
+    });
+  add("crop-additive",
+    [](Scene& s)
+    {
+      CropDefault(s, VTK_CROP_FENCE);
+      s.Mapper->SetBlendModeToAdditive();
+      s.Property->SetScalarOpacityUnitDistance(200.0);
+    });
+  add("crop-average",
+    [](Scene& s)
+    {
+      CropDefault(s, VTK_CROP_INVERTED_CROSS);
+      s.Mapper->SetBlendModeToAverageIntensity();
+      // The mapper's average counts samples (VTK's rule), so every segment's entry sample
+      // weighs a whole step, the reference weighs by length: cropping cuts rays into short
+      // segments, where that difference shows at a quarter voxel (max 17.7/255 measured). At
+      // 1/16 voxel what is measured is the crop geometry.
+      s.StepVoxels = 1.0 / 16;
+    });
+  add("crop-iso",
+    [](Scene& s)
+    {
+      CropDefault(s, VTK_CROP_CROSS);
+      s.Mapper->SetBlendModeToIsoSurface();
+      s.Property->GetIsoSurfaceValues()->SetValue(0, 0.5);
+    });
+  add("crop-shaded-cutfaces",
+    [](Scene& s)
+    {
+      CropDefault(s, VTK_CROP_FENCE);
+      Plane(s, 31, 31, 31, 0.4, -0.7, 0.3);
+      s.Property->ShadeOn();
+      s.Mapper->CutFaceShadingOn();
     });
   // ---- Grazing: rays along region planes (planes on integer pixel-centre coordinates) -----
   add("crop-grazing-x",
