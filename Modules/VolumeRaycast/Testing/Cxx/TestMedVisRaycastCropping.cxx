@@ -202,7 +202,7 @@ std::vector<Case> Cases()
     [](Scene& s) { Crop(s, 27.0, 35.3, 26.2, 37.1, 12.9, 47.6, VTK_CROP_INVERTED_FENCE); });
   add("crop-cross", [](Scene& s) { CropDefault(s, VTK_CROP_CROSS); });
   add("crop-inverted-cross", [](Scene& s) { CropDefault(s, VTK_CROP_INVERTED_CROSS); });
-  add("crop-arbitrary", [](Scene& s) { CropDefault(s, 0x5a5a5a5 & 0x7ffffff); });
+  add("crop-arbitrary", [](Scene& s) { CropDefault(s, 0x1492822); });
   add("crop-reversed-planes", // p0 > p1 on x: VTK's test leaves the middle cell empty
     [](Scene& s) { Crop(s, 40.0, 20.0, 19.7, 40.2, 12.9, 47.6, 0x7fffffe & ~0x10); });
   add("crop-mip",
@@ -651,7 +651,7 @@ void CheckEqualities(vtkRenderWindow* window, vtkRenderer* renderer)
 
   // Skipping and the proxy on/off: identical images with every preset, composite and MIP.
   const int presets[] = { VTK_CROP_SUBVOLUME, VTK_CROP_FENCE, VTK_CROP_INVERTED_FENCE,
-    VTK_CROP_CROSS, VTK_CROP_INVERTED_CROSS, 0x5a5a5a5 };
+    VTK_CROP_CROSS, VTK_CROP_INVERTED_CROSS, 0x1492822 };
   for (int blend : { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND })
   {
     v.Mapper->SetBlendMode(blend);
