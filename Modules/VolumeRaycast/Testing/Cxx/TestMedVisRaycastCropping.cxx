@@ -679,6 +679,32 @@ void CheckEqualities(vtkRenderWindow* window, vtkRenderer* renderer)
   v.Mapper->EmptySpaceSkippingOn();
   v.Mapper->ProxyGeometryOn();
 
+  // The work counters with cropping: a sub-volume takes fewer samples than the whole head, and
+  // a slice takes one sample per segment of each ray (the instrumented variants compile too).
+  v.Mapper->WorkCountingOn();
+  v.Mapper->CroppingOff();
+  v.Shot();
+  const vtkIdType wholeSamples = v.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_SAMPLES);
+  v.Mapper->CroppingOn();
+  v.Mapper->SetCroppingRegionFlagsToSubVolume();
+  v.Shot();
+  const vtkIdType cropSamples = v.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_SAMPLES);
+  v.Mapper->SetBlendModeToSlice();
+  vtkNew<vtkPlane> countedSlice;
+  countedSlice->SetOrigin(v.At(0, 32), v.At(1, 32), v.At(2, 32));
+  countedSlice->SetNormal(0.2, 0.9, 0.1);
+  v.Property->SetSliceFunction(countedSlice);
+  v.Shot();
+  const vtkIdType sliceRays = v.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_RAYS);
+  const vtkIdType sliceSamples = v.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_SAMPLES);
+  std::printf("samples: whole head %lld, sub-volume crop %lld; slice: rays %lld, samples %lld\n",
+    static_cast<long long>(wholeSamples), static_cast<long long>(cropSamples),
+    static_cast<long long>(sliceRays), static_cast<long long>(sliceSamples));
+  CHECK(cropSamples > 0 && cropSamples < wholeSamples / 2);
+  CHECK(sliceRays > 0 && sliceSamples >= sliceRays && sliceSamples <= 8 * sliceRays);
+  v.Mapper->WorkCountingOff();
+  v.Mapper->SetBlendModeToComposite();
+
   // Moving the region planes and changing the flags: uniforms only.
   v.Shot();
   const vtkIdType builds = v.Mapper->GetShaderBuildCount();
