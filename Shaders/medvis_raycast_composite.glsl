@@ -70,7 +70,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   }
 #endif
 #else
-  vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0) : classify(t);
+  vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0) : MEDVIS_CLASSIFY(t, p);
 #endif
 #if defined(MEDVIS_GRADIENT) && !defined(MEDVIS_TF2D)
   if (c.a > 0.0)

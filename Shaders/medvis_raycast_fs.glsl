@@ -11,6 +11,7 @@
 // (Private/vtkMedVisShaderSource.cxx), in this order:
 //   medvis_raycast_common.glsl    uniforms, sampling, classification, the ray's state and its
 //                                 sample positions
+//   medvis_raycast_mask.glsl      masks and label maps: the label at a sample, MEDVIS_CLASSIFY
 //   medvis_raycast_clipping.glsl  clip planes: the ray's visible segments, cut faces
 //   medvis_raycast_bricks.glsl    empty-space skipping: bricks and their value ranges
 //   medvis_raycast_shading.glsl   gradients, gradient opacity, lighting
@@ -51,6 +52,7 @@
 in vec2 texCoord; // [0,1] across the viewport (the quad spans it)
 
 //MEDVIS::Common
+//MEDVIS::Mask
 //MEDVIS::Clipping
 //MEDVIS::Bricks
 //MEDVIS::Shading

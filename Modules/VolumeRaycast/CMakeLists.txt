@@ -14,6 +14,7 @@ set(shaders
   medvis_raycast_vs
   medvis_raycast_fs
   medvis_raycast_common
+  medvis_raycast_mask
   medvis_raycast_clipping
   medvis_raycast_bricks
   medvis_raycast_shading
@@ -50,6 +51,8 @@ set(private_classes
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
   vtkMedVisLookupTexture
+  vtkMedVisMask
+  vtkMedVisMaskTexture
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry

@@ -9,6 +9,7 @@
 #include "Private/vtkMedVisGLResourceRegistry.h"
 #include "Private/vtkMedVisGLStateGuard.h"
 #include "Private/vtkMedVisLookupTexture.h"
+#include "Private/vtkMedVisMaskTexture.h"
 #include "Private/vtkMedVisRaycastProgram.h"
 #include "Private/vtkMedVisRaycastUniforms.h"
 #include "Private/vtkMedVisRenderRequest.h"
@@ -70,7 +71,7 @@ public:
     for (vtkMedVisGLResource* resource :
       std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
         &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
-        &this->Timer, &this->Programs, &this->Work, &this->Proxy })
+        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Mask })
     {
       this->Registry.Add(resource);
     }
@@ -88,6 +89,8 @@ public:
   vtkMedVisShaderVariantCache Programs;
   vtkMedVisWorkCounters Work;           // WorkCounting only
   vtkMedVisBrickProxy Proxy;            // ProxyGeometry
+  vtkMedVisMaskTexture Mask;            // MaskInput: labels and label table
+  vtkIdType PrefixUnionVersion = 0;     // the Mask union the prefix was built with
   std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
   int FlatBelow = 0;                    // last table entry equal to the first (for the proxy)
   int FlatAbove = 0;                    // first table entry equal to the last
@@ -135,15 +138,16 @@ bool Counted(
 }
 
 // Visibility prefix of the very table the shader reads: prefix[k] counts the entries 0..k with
-// non-zero opacity (exact in float up to 2^24 entries).
-void FillPrefix(const std::vector<float>& rgba, Texels& t)
+// non-zero opacity (exact in float up to 2^24 entries), here or in any label row (`labels`, the
+// largest label opacity per entry; empty without a label map).
+void FillPrefix(const std::vector<float>& rgba, const std::vector<float>& labels, Texels& t)
 {
   t.Width = TableSize;
   t.Values.resize(TableSize);
   float count = 0.f;
   for (int k = 0; k < TableSize; ++k)
   {
-    count += rgba[4 * k + 3] > 0.f ? 1.f : 0.f;
+    count += rgba[4 * k + 3] > 0.f || (!labels.empty() && labels[k] > 0.f) ? 1.f : 0.f;
     t.Values[k] = count;
   }
 }
@@ -243,6 +247,11 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , ProxyGeometry(true)
   , LastProxyFaceCount(0)
   , LastProxyVisibleBricks(0)
+  , MaskInput(nullptr)
+  , MaskType(LabelMapMaskType)
+  , MaskBlendFactor(1.0f)
+  , SmoothLabelBoundaries(true)
+  , MaskUploadCount(0)
   , Internals(new vtkInternals)
 {
   std::fill(std::begin(this->LastWorkCounts), std::end(this->LastWorkCounts), vtkIdType(-1));
@@ -259,7 +268,11 @@ vtkMedVisRaycastMapper::~vtkMedVisRaycastMapper()
 {
   // The guard frees the GL objects with their context current, if that window still lives.
   this->Internals->Guard.Release();
+  this->SetMaskInput(nullptr);
 }
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkMedVisRaycastMapper, MaskInput, vtkImageData);
 
 //------------------------------------------------------------------------------
 void vtkMedVisRaycastMapper::SetWindow(double lo, double hi)
@@ -535,7 +548,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
         window, {},
         [&](Texels& t)
         {
-          FillPrefix(rgba, t);
+          FillPrefix(rgba, this->Mask.GetVisibleUnion(), t);
           this->PrefixValues = t.Values;
         },
         true) == vtkMedVisLookupTexture::Failed)
@@ -625,6 +638,8 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Table2D = this->Table2D.GetTexture();
   textures.Prefix = this->Prefix.GetTexture();
   textures.Proxy = this->Proxy.GetTexture();
+  textures.Mask = this->Mask.GetTexture();
+  textures.LabelTable = this->Mask.GetLabelTable();
   if (request.Skipping)
   {
     textures.Bricks = this->Bricks.GetTexture(request.Res.BrickLevel);
@@ -732,6 +747,25 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!medvis::SetUpClassification(input.Property, this, classification))
   {
     return fail("The volume property has no colour or scalar opacity function.");
+  }
+  // The mask's labels and label table (vtkMedVisMaskTexture); the visibility prefix is rebuilt
+  // when what the label rows make visible changes.
+  if (input.Mask.Enabled)
+  {
+    if (!in.Mask.Update(renWin, input.Mask, input.Property, classification, this->MaskUploadCount,
+          this->TransferFunctionUploadCount, problem))
+    {
+      return fail(problem);
+    }
+  }
+  else
+  {
+    in.Mask.Disable();
+  }
+  if (in.Mask.GetUnionVersion() != in.PrefixUnionVersion)
+  {
+    in.Prefix.Invalidate();
+    in.PrefixUnionVersion = in.Mask.GetUnionVersion();
   }
   if (!in.UpdateTables(this, renWin, input, classification, bricksReady, problem))
   {
@@ -920,5 +954,11 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ClippingPlaneUploadCount: " << this->ClippingPlaneUploadCount << "\n";
   os << indent << "LastClippingPlaneCount: " << this->LastClippingPlaneCount << "\n";
+  os << indent << "MaskInput: " << this->MaskInput << "\n";
+  os << indent << "MaskType: " << (this->MaskType == BinaryMaskType ? "binary" : "label map")
+     << "\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
+  os << indent << "SmoothLabelBoundaries: " << this->SmoothLabelBoundaries << "\n";
+  os << indent << "MaskUploadCount: " << this->MaskUploadCount << "\n";
   os << indent << "GPUMemoryBytes: " << this->GetGPUMemoryBytes() << "\n";
 }

@@ -36,8 +36,26 @@
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
  * Slice blending, cropping and multi-component data are not supported: they are reported
- * with an error and nothing is drawn. Cut faces of clip planes can be shaded with the plane's
- * normal (SetCutFaceShading).
+ * with an error and nothing is drawn.
+ *
+ * Masks and label maps (composite blending, VTK 9.1's API: SetMaskInput, SetMaskType,
+ * MaskBlendFactor, vtkVolumeProperty::SetLabelColor / SetLabelScalarOpacity per label, label 0
+ * meaning "not masked"; the definition is in Private/vtkMedVisMask.h). Supported geometry: a
+ * mask with one 8- or 16-bit integer component (values >= 0) and the volume's direction matrix
+ * whose first and last points are the volume's (the same world box): on the volume's grid, or
+ * with its own dimensions and spacing, sampled in its own index frame. Any other mask (another
+ * box, direction or type), a mask with another blend mode or a 2D transfer function, and a
+ * label function on a label outside 1..255 are refused with an error and nothing is drawn. A
+ * label without functions (or without one of them) uses the property's own (VTK's fallback).
+ * Beyond VTK: label boundaries at sub-voxel precision (SmoothLabelBoundaries, default on; the
+ * label whose trilinearly interpolated indicator is largest, 8 integer fetches per sample
+ * instead of 1), and MaskBlendFactor on binary masks (outside opacity times 1 - factor; VTK
+ * ignores it there, its default 1 gives VTK's picture). Empty-space skipping and the brick
+ * proxy stay exact: a brick is visible when any label row or the property's table is visible
+ * for its value range (conservative: a brick holding only hidden labels is not leapt). Not
+ * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
+ * label), and window overrides (Below/AboveWindow*) on label rows. Cut faces of clip planes can be
+ * shaded with the plane's normal (SetCutFaceShading).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
@@ -393,6 +411,41 @@ public:
   /** A counter of the last frame, or -1 when that frame was not counted. */
   vtkIdType GetLastWorkCount(int counter) const;
 
+  ///@{
+  /**
+   * Mask input, as vtkGPUVolumeRayCastMapper's (see the class doc): a binary mask (0 outside,
+   * anything else inside) or a label map (label 0: the property's functions; label L > 0: the
+   * property's label functions, blended with MaskBlendFactor). nullptr (default): no mask.
+   */
+  void SetMaskInput(vtkImageData* mask);
+  vtkGetObjectMacro(MaskInput, vtkImageData);
+  enum
+  {
+    BinaryMaskType = 0,
+    LabelMapMaskType
+  };
+  /** Default LabelMapMaskType, as VTK's. */
+  vtkSetClampMacro(MaskType, int, BinaryMaskType, LabelMapMaskType);
+  vtkGetMacro(MaskType, int);
+  void SetMaskTypeToBinary() { this->SetMaskType(BinaryMaskType); }
+  void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
+  /**
+   * Label maps: (1 - f) * property + f * label functions, on colour and opacity (VTK's); binary
+   * masks: opacity outside times (1 - f). Default 1.
+   */
+  vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
+  vtkGetMacro(MaskBlendFactor, float);
+  /**
+   * Sub-voxel label boundaries (default on): the label whose trilinearly interpolated
+   * indicator is largest among the 8 voxels around a sample; off: the nearest voxel's (VTK's).
+   */
+  vtkSetMacro(SmoothLabelBoundaries, bool);
+  vtkGetMacro(SmoothLabelBoundaries, bool);
+  vtkBooleanMacro(SmoothLabelBoundaries, bool);
+  /** Mask texture uploads (once per mask and change of its values). */
+  vtkGetMacro(MaskUploadCount, vtkIdType);
+  ///@}
+
   /** Whether the last Render() drew the volume (false after an error or an empty view). */
   vtkGetMacro(LastRenderDrew, bool);
 
@@ -446,6 +499,11 @@ protected:
   vtkIdType LastProxyFaceCount;
   vtkIdType LastProxyVisibleBricks;
   vtkIdType LastWorkCounts[WORK_COUNTER_COUNT];
+  vtkImageData* MaskInput;
+  int MaskType;
+  float MaskBlendFactor;
+  bool SmoothLabelBoundaries;
+  vtkIdType MaskUploadCount;
 
 private:
   vtkMedVisRaycastMapper(const vtkMedVisRaycastMapper&) = delete;

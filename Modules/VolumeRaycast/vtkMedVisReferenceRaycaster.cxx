@@ -2,6 +2,7 @@
 
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisMask.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShading.h"
 #include "vtkMedVisRaycastMapper.h"
@@ -27,6 +28,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -618,6 +620,27 @@ bool vtkMedVisReferenceRaycaster::Render()
   }
 
   const Classifier classifier(classification);
+  // The mask (vtkMedVisMask.h: the same checks, label rule and classification as the mapper's).
+  medvis::MaskSetUp mask;
+  std::string maskProblem;
+  if (!medvis::SetUpMask(settings, image, property, blend, mask, maskProblem))
+  {
+    vtkErrorMacro(<< maskProblem);
+    return false;
+  }
+  std::vector<medvis::Classification> labelClassifications;
+  std::vector<std::unique_ptr<Classifier>> labelClassifiers;
+  if (mask.Enabled && mask.Labels)
+  {
+    labelClassifications.reserve(mask.Rows); // Classifier keeps a reference: no reallocation
+    for (int label = 0; label < mask.Rows; ++label)
+    {
+      labelClassifications.push_back(
+        medvis::LabelClassification(property, classification, std::max(1, label)));
+      labelClassifiers.emplace_back(new Classifier(labelClassifications.back()));
+    }
+  }
+  const double maskBlend = mask.BlendFactor;
   const double lo = classification.Window[0];
   const double invWidth = 1.0 / (classification.Window[1] - classification.Window[0]);
   const double invUnit = 1.0 / std::max(1e-12, property->GetScalarOpacityUnitDistance(0));
@@ -691,7 +714,8 @@ bool vtkMedVisReferenceRaycaster::Render()
   auto gradientAt = [&](const glm::dvec3& p)
   { return gradientToWorld * medvis::IndexGradient(sampleAt, p, dims); };
   Bricks bricks;
-  const bool leap = (composite && !twoD) || blend == vtkVolumeMapper::ADDITIVE_BLEND || iso;
+  const bool leap =
+    ((composite && !twoD) || blend == vtkVolumeMapper::ADDITIVE_BLEND || iso) && !mask.Enabled;
   if (iso)
   {
     bricks.Build(field,
@@ -812,6 +836,24 @@ bool vtkMedVisReferenceRaycaster::Render()
             else
             {
               classifier.Classify(t, c);
+              if (mask.Enabled)
+              {
+                // Index point -> mask index in the mask's own frame, then its label.
+                const int label = medvis::LabelAt(mask, (origin + s * dir) * mask.IndexScale);
+                if (!mask.Labels && label == 0)
+                {
+                  c[3] *= 1.0 - maskBlend;
+                }
+                else if (mask.Labels && label > 0 && label < mask.Rows)
+                {
+                  double l[4];
+                  labelClassifiers[label]->Classify(t, l);
+                  for (int k = 0; k < 4; ++k)
+                  {
+                    c[k] = (1.0 - maskBlend) * c[k] + maskBlend * l[k];
+                  }
+                }
+              }
               if (c[3] <= 0.0)
               {
                 return false;

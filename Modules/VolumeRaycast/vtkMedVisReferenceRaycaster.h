@@ -90,8 +90,13 @@
  * plane's normal (facing the eye) instead of the data gradient, so that a cut shows a flat lit
  * face.
  *
- * Not modelled (yet): cropping, opaque scene geometry, multi-component data, label maps:
- * Render() refuses what the mapper refuses.
+ * Masks and label maps (composite): the mapper's mask input, type, MaskBlendFactor and
+ * SmoothLabelBoundaries, by the definition of Private/vtkMedVisMask.h (label at the sample's
+ * point in the mask's own index frame, nearest or largest interpolated indicator; label rows
+ * blended with the property's functions). No space leaping with a mask.
+ *
+ * Not modelled (yet): cropping, opaque scene geometry, multi-component data, label gradient
+ * opacity: Render() refuses what the mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h

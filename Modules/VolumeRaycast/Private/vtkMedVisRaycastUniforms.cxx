@@ -132,6 +132,14 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
   {
     registry.Bind(program, "in_proxy", textures.Proxy);
   }
+  if (request.Masked)
+  {
+    registry.Bind(program, "in_mask", textures.Mask);
+    if (request.In.Mask.Labels)
+    {
+      registry.Bind(program, "in_labelTable", textures.LabelTable);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -236,6 +244,27 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   if (r.Proxy)
   {
     program->SetUniformi("in_proxyFallback", r.ProxyFallback ? 1 : 0);
+  }
+  if (r.Masked)
+  {
+    // Texture position -> mask index (vtkMedVisMask.h): m = (p * dims - 0.5) * IndexScale.
+    const medvis::MaskSetUp& mask = r.In.Mask;
+    float scale[3], offset[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      scale[a] = static_cast<float>(dims[a] * mask.IndexScale[a]);
+      offset[a] = static_cast<float>(-0.5 * mask.IndexScale[a]);
+    }
+    program->SetUniform3f("in_maskScale", scale);
+    program->SetUniform3f("in_maskOffset", offset);
+    const float maskDims[3] = { static_cast<float>(mask.Dims[0]), static_cast<float>(mask.Dims[1]),
+      static_cast<float>(mask.Dims[2]) };
+    program->SetUniform3f("in_maskDims", maskDims);
+    program->SetUniformf("in_maskBlend", static_cast<float>(mask.BlendFactor));
+    if (mask.Labels)
+    {
+      program->SetUniformi("in_labelRows", mask.Rows);
+    }
   }
 
   glm::mat4 ndcToTexture(r.Geo.NdcToTexture);

@@ -203,7 +203,7 @@ bool vtkMedVisRenderRequest::CheckInput(
   }
   // (A 2D transfer function's visibility depends on the gradient too: no leaping there.)
   out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD;
-  return true;
+  return medvis::SetUpMask(mapper, image, property, blendMode, out.Mask, problem);
 }
 
 //------------------------------------------------------------------------------
@@ -327,6 +327,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso;
   r.CheckNaN = r.In.Encoding.IsFloat();
   r.Jitter = mapper->GetUseJittering() != 0;
+  r.Masked = r.In.Mask.Enabled;
   if (r.In.Shade)
   {
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);
@@ -377,5 +378,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.CutFaces = this->CutFaces;
   v.CountWork = this->CountWork;
   v.Proxy = this->Proxy;
+  v.Mask = this->Masked ? (this->In.Mask.Labels ? 2 : 1) : 0;
+  v.MaskSmooth = this->Masked && this->In.Mask.Smooth;
   return v;
 }

@@ -21,6 +21,7 @@
 
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisMask.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShaderVariantCache.h"
 #include "Private/vtkMedVisShading.h"
@@ -60,6 +61,7 @@ public:
     bool Shade = false;           // shading applies (composite, isosurface)
     bool GradientOpacity = false; // a non-constant gradient-opacity function applies
     bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D
+    medvis::MaskSetUp Mask;       // the mask input (Mask.Enabled: one applies)
   };
 
   /** Where the volume is this frame. */
@@ -129,6 +131,7 @@ public:
   bool Leap = false;          // ... and leaps over bricks inside the ray loop
   bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)
   bool ProxyFallback = false; // ... but the near plane cuts the box: rays the proxy misses march
+  bool Masked = false;        // a mask or label map classifies the samples (vtkMedVisMask.h)
 
   medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
   int MaxSteps = 0;

@@ -11,6 +11,7 @@
 #include "medvis_raycast_drr.h"
 #include "medvis_raycast_fs.h"
 #include "medvis_raycast_isosurface.h"
+#include "medvis_raycast_mask.h"
 #include "medvis_raycast_mip.h"
 #include "medvis_raycast_shading.h"
 #include "medvis_raycast_vs.h"
@@ -104,6 +105,7 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   std::string source = medvis_raycast_fs;
   vtkShaderProgram::Substitute(source, "//MEDVIS::Defines", defines.str());
   vtkShaderProgram::Substitute(source, "//MEDVIS::Common", medvis_raycast_common);
+  vtkShaderProgram::Substitute(source, "//MEDVIS::Mask", medvis_raycast_mask);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Clipping", medvis_raycast_clipping);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Bricks", medvis_raycast_bricks);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Shading", medvis_raycast_shading);

@@ -72,6 +72,12 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_CUT_FACES 1\n";
   }
+  if (this->Mask > 0)
+  {
+    defines << "#define MEDVIS_MASK 1\n"
+            << (this->Mask == 2 ? "#define MEDVIS_MASK_LABELS 1\n" : "")
+            << (this->MaskSmooth ? "#define MEDVIS_MASK_SMOOTH 1\n" : "");
+  }
   return defines.str();
 }
 

@@ -47,6 +47,8 @@ struct vtkMedVisShaderVariant
   bool CutFaces = false;               // MEDVIS_CUT_FACES
   bool CountWork = false;              // MEDVIS_COUNT_WORK (vtkMedVisWorkCounters)
   bool Proxy = false;                  // MEDVIS_PROXY (vtkMedVisBrickProxy)
+  int Mask = 0;                        // MEDVIS_MASK: 1 binary, 2 label map (_LABELS)
+  bool MaskSmooth = false;             // MEDVIS_MASK_SMOOTH (sub-voxel label boundaries)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;

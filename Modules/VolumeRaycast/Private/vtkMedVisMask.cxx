@@ -1,0 +1,227 @@
+#include "Private/vtkMedVisMask.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace medvis
+{
+//------------------------------------------------------------------------------
+bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumeProperty* property,
+  int blend, MaskSetUp& out, std::string& problem)
+{
+  out = MaskSetUp();
+  vtkImageData* mask = mapper ? mapper->GetMaskInput() : nullptr;
+  if (!mask)
+  {
+    return true;
+  }
+  if (blend != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    problem = "Masks and label maps are supported with composite blending only.";
+    return false;
+  }
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    problem = "Masks and label maps are not supported with 2D transfer functions (TF_2D).";
+    return false;
+  }
+  vtkDataArray* values = mask->GetPointData()->GetScalars();
+  if (!values || values->GetNumberOfComponents() != 1)
+  {
+    problem = "The mask input needs one component of point scalars.";
+    return false;
+  }
+  const int type = values->GetDataType();
+  if (type != VTK_UNSIGNED_CHAR && type != VTK_UNSIGNED_SHORT && type != VTK_CHAR &&
+    type != VTK_SIGNED_CHAR && type != VTK_SHORT)
+  {
+    problem = std::string("The mask's scalars are ") + values->GetDataTypeAsString() +
+      ": masks and label maps must be 8- or 16-bit integers.";
+    return false;
+  }
+  if (type != VTK_UNSIGNED_CHAR && type != VTK_UNSIGNED_SHORT && values->GetRange(0)[0] < 0.0)
+  {
+    problem = "The mask holds negative values: labels must be >= 0.";
+    return false;
+  }
+  int vext[6], mext[6];
+  volume->GetExtent(vext);
+  mask->GetExtent(mext);
+  int vdims[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    vdims[a] = vext[2 * a + 1] - vext[2 * a] + 1;
+    out.Dims[a] = mext[2 * a + 1] - mext[2 * a] + 1;
+    if (out.Dims[a] < 1)
+    {
+      problem = "The mask input has an empty extent.";
+      return false;
+    }
+  }
+  if (values->GetNumberOfTuples() < static_cast<vtkIdType>(out.Dims[0]) * out.Dims[1] * out.Dims[2])
+  {
+    problem = "The mask's scalars hold fewer values than its extent has points.";
+    return false;
+  }
+  // The same direction, the same first and last points (the same world box).
+  double* vd = volume->GetDirectionMatrix()->GetData();
+  double* md = mask->GetDirectionMatrix()->GetData();
+  double spacing[3];
+  volume->GetSpacing(spacing);
+  const double tolerance =
+    1e-3 * std::min(std::abs(spacing[0]), std::min(std::abs(spacing[1]), std::abs(spacing[2])));
+  bool fits = true;
+  for (int i = 0; i < 9; ++i)
+  {
+    fits = fits && std::abs(vd[i] - md[i]) < 1e-6;
+  }
+  double v0[3], v1[3], m0[3], m1[3];
+  volume->TransformIndexToPhysicalPoint(vext[0], vext[2], vext[4], v0);
+  volume->TransformIndexToPhysicalPoint(vext[1], vext[3], vext[5], v1);
+  mask->TransformIndexToPhysicalPoint(mext[0], mext[2], mext[4], m0);
+  mask->TransformIndexToPhysicalPoint(mext[1], mext[3], mext[5], m1);
+  for (int a = 0; a < 3; ++a)
+  {
+    fits = fits && std::abs(v0[a] - m0[a]) <= tolerance && std::abs(v1[a] - m1[a]) <= tolerance;
+  }
+  if (!fits)
+  {
+    std::ostringstream msg;
+    msg << "The mask does not cover the volume's world box: its direction and its first and "
+           "last points must be the volume's (volume from ("
+        << v0[0] << ", " << v0[1] << ", " << v0[2] << ") to (" << v1[0] << ", " << v1[1] << ", "
+        << v1[2] << "), mask from (" << m0[0] << ", " << m0[1] << ", " << m0[2] << ") to (" << m1[0]
+        << ", " << m1[1] << ", " << m1[2] << ")).";
+    problem = msg.str();
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    out.IndexScale[a] = vdims[a] > 1 ? (out.Dims[a] - 1.0) / (vdims[a] - 1.0) : 0.0;
+  }
+  out.Labels = mapper->GetMaskType() == vtkMedVisRaycastMapper::LabelMapMaskType;
+  out.Smooth = mapper->GetSmoothLabelBoundaries();
+  out.BlendFactor = mapper->GetMaskBlendFactor();
+  out.Image = mask;
+  out.Values = values;
+  out.Rows = 1;
+  if (out.Labels)
+  {
+    for (int label : property->GetLabelMapLabels())
+    {
+      if (label < 1 || label > MaxFunctionLabel)
+      {
+        std::ostringstream msg;
+        msg << "Label " << label << " has functions: labels with their own functions must lie in"
+            << " 1.." << MaxFunctionLabel << " (label 0 is the property's own functions).";
+        problem = msg.str();
+        return false;
+      }
+      out.Rows = std::max(out.Rows, label + 1);
+    }
+  }
+  out.Enabled = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+Classification LabelClassification(
+  vtkVolumeProperty* property, const Classification& main, int label)
+{
+  Classification c = main;
+  // Label rows are read at t clamped to [0, 1]: no window overrides.
+  for (int k = 0; k < 4; ++k)
+  {
+    c.BelowMask[k] = c.AboveMask[k] = 0.0;
+  }
+  c.HasOverrides = false;
+  if (vtkColorTransferFunction* color = property->GetLabelColor(label))
+  {
+    c.ColorFunction = color;
+    c.ColorChannels = 3;
+  }
+  if (vtkPiecewiseFunction* opacity = property->GetLabelScalarOpacity(label))
+  {
+    c.OpacityFunction = opacity;
+  }
+  return c;
+}
+
+//------------------------------------------------------------------------------
+void SampleLabelTable(
+  vtkVolumeProperty* property, const Classification& main, int rows, int width, float* rgba)
+{
+  for (int row = 0; row < rows; ++row)
+  {
+    // Row 0 is never read (label 0 is the property's own table): the property's values.
+    SampleFunctions(LabelClassification(property, main, std::max(1, row)), width,
+      rgba + static_cast<size_t>(row) * width * 4);
+  }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+int ValueAt(const MaskSetUp& mask, int i, int j, int k)
+{
+  i = std::min(mask.Dims[0] - 1, std::max(0, i));
+  j = std::min(mask.Dims[1] - 1, std::max(0, j));
+  k = std::min(mask.Dims[2] - 1, std::max(0, k));
+  const vtkIdType id = (static_cast<vtkIdType>(k) * mask.Dims[1] + j) * mask.Dims[0] + i;
+  const int v = static_cast<int>(mask.Values->GetComponent(id, 0));
+  return mask.Labels ? v : (v != 0 ? 1 : 0);
+}
+}
+
+int LabelAt(const MaskSetUp& mask, const glm::dvec3& m)
+{
+  glm::dvec3 x;
+  for (int a = 0; a < 3; ++a)
+  {
+    x[a] = std::min<double>(mask.Dims[a] - 1, std::max(0.0, m[a]));
+  }
+  if (!mask.Smooth)
+  {
+    return ValueAt(mask, static_cast<int>(std::floor(x.x + 0.5)),
+      static_cast<int>(std::floor(x.y + 0.5)), static_cast<int>(std::floor(x.z + 0.5)));
+  }
+  const glm::dvec3 f0 = glm::floor(x);
+  const glm::dvec3 w = x - f0;
+  int labels[8];
+  double weights[8];
+  for (int c = 0; c < 8; ++c)
+  {
+    const int o[3] = { c & 1, (c >> 1) & 1, c >> 2 };
+    labels[c] = ValueAt(mask, static_cast<int>(f0.x) + o[0], static_cast<int>(f0.y) + o[1],
+      static_cast<int>(f0.z) + o[2]);
+    weights[c] = (o[0] ? w.x : 1.0 - w.x) * (o[1] ? w.y : 1.0 - w.y) * (o[2] ? w.z : 1.0 - w.z);
+  }
+  int best = labels[0];
+  double bestWeight = -1.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    double sum = 0.0;
+    for (int d = 0; d < 8; ++d)
+    {
+      sum += labels[d] == labels[c] ? weights[d] : 0.0;
+    }
+    if (sum > bestWeight)
+    {
+      bestWeight = sum;
+      best = labels[c];
+    }
+  }
+  return best;
+}
+}

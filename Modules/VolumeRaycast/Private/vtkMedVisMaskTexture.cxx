@@ -1,0 +1,161 @@
+#include "Private/vtkMedVisMaskTexture.h"
+
+#include "Private/vtkMedVisShaderSource.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <sstream>
+
+using medvis::raycast::TableSize;
+
+//------------------------------------------------------------------------------
+vtkMedVisMaskTexture::vtkMedVisMaskTexture()
+  : Table(GL_RGBA32F, true, true)
+{
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::MaskSetUp& mask,
+  vtkVolumeProperty* property, const medvis::Classification& main, vtkIdType& maskUploads,
+  vtkIdType& tableUploads, std::string& problem)
+{
+  vtkDataArray* values = mask.Values;
+  const bool sixteen = values->GetDataTypeSize() == 2;
+  if (!this->Texture || !this->Texture->GetHandle() || this->Values != values ||
+    values->GetMTime() > this->BuildTime.GetMTime() || this->Dims[0] != mask.Dims[0] ||
+    this->Dims[1] != mask.Dims[1] || this->Dims[2] != mask.Dims[2] ||
+    this->Bytes !=
+      static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] * (sixteen ? 2 : 1))
+  {
+    if (this->Texture)
+    {
+      this->Texture->ReleaseGraphicsResources(window);
+    }
+    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
+    this->Texture->SetContext(window);
+    // Integer texels (labels are read exactly, never filtered); values >= 0 checked before, so
+    // signed 8/16-bit labels upload as the same bits unsigned.
+    this->Texture->SetInternalFormat(sixteen ? GL_R16UI : GL_R8UI);
+    this->Texture->SetFormat(GL_RED_INTEGER);
+    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
+    this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const bool ok = this->Texture->Create3DFromRaw(mask.Dims[0], mask.Dims[1], mask.Dims[2], 1,
+      sixteen ? VTK_UNSIGNED_SHORT : VTK_UNSIGNED_CHAR, values->GetVoidPointer(0));
+    const GLenum error = glGetError();
+    if (!ok || error != GL_NO_ERROR)
+    {
+      std::ostringstream msg;
+      msg << "Uploading the " << mask.Dims[0] << "x" << mask.Dims[1] << "x" << mask.Dims[2]
+          << " mask texture failed" << (error == GL_OUT_OF_MEMORY ? ": out of GPU memory." : ".");
+      problem = msg.str();
+      this->ReleaseGraphicsResources(window);
+      vtkOpenGLClearErrorMacro();
+      return false;
+    }
+    this->Values = values;
+    std::copy(mask.Dims, mask.Dims + 3, this->Dims);
+    this->Bytes =
+      static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] * (sixteen ? 2 : 1);
+    this->BuildTime.Modified();
+    ++maskUploads;
+  }
+  if (!mask.Labels)
+  {
+    if (this->UnionFromLabels || !this->Union.empty())
+    {
+      this->Union.clear();
+      this->UnionFromLabels = false;
+      ++this->UnionVersion;
+    }
+    return true;
+  }
+  // The label table: rebuilt when a label's function, the property's functions, or the rows
+  // change; never for a window (rows span t in [0, 1] like the property's table).
+  vtkMedVisLookupTexture::Key key;
+  key.Sources = { main.ColorFunction, main.OpacityFunction };
+  for (int label = 1; label < mask.Rows; ++label)
+  {
+    key.Sources.push_back(property->GetLabelColor(label));
+    key.Sources.push_back(property->GetLabelScalarOpacity(label));
+  }
+  key.Variant = mask.Rows;
+  key.Values = { main.FunctionRange[0], main.FunctionRange[1] };
+  std::vector<float> rgba;
+  const vtkMedVisLookupTexture::Result result = this->Table.Update(
+    window, key,
+    [&](vtkMedVisLookupTexture::Texels& t)
+    {
+      rgba.resize(static_cast<size_t>(mask.Rows) * TableSize * 4);
+      medvis::SampleLabelTable(property, main, mask.Rows, TableSize, rgba.data());
+      t = { TableSize, mask.Rows, 4, {}, rgba.data() };
+    },
+    !this->UnionFromLabels);
+  if (result == vtkMedVisLookupTexture::Failed)
+  {
+    problem = "Uploading the label table failed.";
+    return false;
+  }
+  if (result == vtkMedVisLookupTexture::Uploaded)
+  {
+    ++tableUploads;
+    this->Union.assign(TableSize, 0.f);
+    for (int row = 1; row < mask.Rows; ++row)
+    {
+      for (int k = 0; k < TableSize; ++k)
+      {
+        this->Union[k] =
+          std::max(this->Union[k], rgba[(static_cast<size_t>(row) * TableSize + k) * 4 + 3]);
+      }
+    }
+    this->UnionFromLabels = true;
+    ++this->UnionVersion;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisMaskTexture::Disable()
+{
+  if (this->UnionFromLabels || !this->Union.empty())
+  {
+    this->Union.clear();
+    this->UnionFromLabels = false;
+    ++this->UnionVersion;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisMaskTexture::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Texture)
+  {
+    this->Texture->ReleaseGraphicsResources(window);
+  }
+  this->Texture = nullptr;
+  this->Values = nullptr;
+  this->Bytes = 0;
+  this->Table.ReleaseGraphicsResources(window);
+  this->Disable();
+}
+
+vtkIdType vtkMedVisMaskTexture::GetGPUMemoryBytes() const
+{
+  return this->Bytes + this->Table.GetGPUMemoryBytes();
+}
+
+int vtkMedVisMaskTexture::GetNumberOfGraphicsResources() const
+{
+  return (this->Texture && this->Texture->GetHandle() ? 1 : 0) +
+    this->Table.GetNumberOfGraphicsResources();
+}

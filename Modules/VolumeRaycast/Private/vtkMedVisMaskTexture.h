@@ -1,0 +1,78 @@
+/**
+ * @class   vtkMedVisMaskTexture
+ * @brief   The mask input on the GPU: an integer 3D texture and the label table (private).
+ *
+ * What it does: uploads the mask's values in their native integer precision (GL_R8UI or
+ * GL_R16UI, read with texelFetch: exact labels, no filtering) when the mask, its dimensions or
+ * its values change; builds the label table (one row of colour + opacity per label up to the
+ * largest label with functions, TableSize RGBA floats each, vtkMedVisMask.h) when a label's
+ * function, the property's functions or the number of rows change, never for a window; and
+ * keeps, for empty-space skipping, the largest opacity any label row has at each table entry
+ * (VisibleUnion), with a version that changes whenever what it says changes.
+ *
+ * What it does not: check the mask (medvis::SetUpMask does), bind itself, or report.
+ *
+ * Cost: the mask's voxel bytes (1 or 2 per voxel) and Rows x 64 KiB of table; per frame a few
+ * comparisons.
+ */
+#ifndef vtkMedVisMaskTexture_h
+#define vtkMedVisMaskTexture_h
+
+#include "Private/vtkMedVisGLResourceRegistry.h"
+#include "Private/vtkMedVisLookupTexture.h"
+#include "Private/vtkMedVisMask.h"
+
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkTimeStamp.h"
+
+#include <string>
+#include <vector>
+
+class vtkOpenGLRenderWindow;
+class vtkVolumeProperty;
+
+class vtkMedVisMaskTexture : public vtkMedVisGLResource
+{
+public:
+  vtkMedVisMaskTexture();
+
+  /**
+   * Brings the texture and the label table up to date with `mask` (Enabled) for `property` and
+   * its classification `main`. `maskUploads` and `tableUploads` count what was uploaded. False
+   * with `problem` when OpenGL refuses.
+   */
+  bool Update(vtkOpenGLRenderWindow* window, const medvis::MaskSetUp& mask,
+    vtkVolumeProperty* property, const medvis::Classification& main, vtkIdType& maskUploads,
+    vtkIdType& tableUploads, std::string& problem);
+
+  /** Marks the frame maskless (the union no longer applies; GL objects are kept). */
+  void Disable();
+
+  vtkTextureObject* GetTexture() const { return this->Texture; }
+  vtkTextureObject* GetLabelTable() const { return this->Table.GetTexture(); }
+
+  /**
+   * Per table entry, the largest opacity of any label row (empty when no label map applies):
+   * the visibility prefix ORs it in. Version: changes whenever the union does.
+   */
+  const std::vector<float>& GetVisibleUnion() const { return this->Union; }
+  vtkIdType GetUnionVersion() const { return this->UnionVersion; }
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  vtkIdType GetGPUMemoryBytes() const override;
+  int GetNumberOfGraphicsResources() const override;
+
+private:
+  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkMedVisLookupTexture Table;
+  vtkDataArray* Values = nullptr; // identity only
+  vtkTimeStamp BuildTime;
+  int Dims[3] = { 0, 0, 0 };
+  vtkIdType Bytes = 0;
+  std::vector<float> Union;
+  vtkIdType UnionVersion = 0;
+  bool UnionFromLabels = false;
+};
+
+#endif

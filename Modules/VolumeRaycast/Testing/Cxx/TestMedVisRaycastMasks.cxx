@@ -1,0 +1,354 @@
+// Masks and label maps (issue 15 item 2): every mode held to the reference raycaster with the
+// stress suite's bounds (RMSE 1.5, max 12, in 8-bit steps): binary masks with blend factors 0,
+// 0.5 and 1; a label map of four labels, one hidden, one cut by a clip plane, blended at 1 and
+// 0.5, nearest (VTK's) and sub-voxel boundaries, under several cameras; a mask on its own finer
+// grid. Then: skipping on and off give the same picture (labels visible where the property's
+// functions are transparent); what changes cost (window: nothing; a label function: one table);
+// bad input: a clear error and nothing drawn, or the documented fallback.
+#include "MedVisTestHelpers.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMedVisImageMetrics.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisReferenceRaycaster.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtk_glew.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+namespace
+{
+constexpr int N = 32; // voxels per axis of the volume, spacing 1, origin 0
+
+// A smooth field: 1000 at the centre falling off as a Gaussian.
+vtkSmartPointer<vtkImageData> Field()
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(N, N, N);
+  vtkNew<vtkFloatArray> v;
+  v->SetNumberOfTuples(static_cast<vtkIdType>(N) * N * N);
+  const double c = 0.5 * (N - 1), sigma = 0.4 * N;
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < N; ++j)
+      for (int i = 0; i < N; ++i)
+      {
+        const double r2 = (i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c);
+        v->SetValue((static_cast<vtkIdType>(k) * N + j) * N + i,
+          static_cast<float>(1000.0 * std::exp(-r2 / (2.0 * sigma * sigma))));
+      }
+  image->GetPointData()->SetScalars(v);
+  return image;
+}
+
+// Labels on a grid of `n` points spanning the volume's box [0, N-1]^3: 1 a ball, 2 the slab
+// x > 0.62, 3 the slab z < 0.3, 4 a small ball (hidden by its opacity), 0 elsewhere; positions
+// as fractions of the box. `binary`: 255 wherever a label is.
+vtkSmartPointer<vtkImageData> Labels(int n, bool binary = false, int extraLabel = 0)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n, n, n);
+  const double spacing = (N - 1.0) / (n - 1.0);
+  image->SetSpacing(spacing, spacing, spacing);
+  vtkNew<vtkUnsignedCharArray> v;
+  v->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = i / (n - 1.0), y = j / (n - 1.0), z = k / (n - 1.0);
+        auto in = [&](double cx, double cy, double cz, double r)
+        { return (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz) < r * r; };
+        int label = 0;
+        if (in(0.4, 0.45, 0.55, 0.22))
+          label = 1;
+        else if (x > 0.62)
+          label = 2;
+        else if (z < 0.3)
+          label = 3;
+        if (in(0.45, 0.7, 0.55, 0.12))
+          label = 4;
+        if (extraLabel && in(0.2, 0.8, 0.8, 0.1))
+          label = extraLabel;
+        v->SetValue((static_cast<vtkIdType>(k) * n + j) * n + i,
+          static_cast<unsigned char>(binary ? (label ? 255 : 0) : label));
+      }
+  image->GetPointData()->SetScalars(v);
+  return image;
+}
+
+void LabelFunctions(
+  vtkVolumeProperty* property, int label, double r, double g, double b, double opacity, double from)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.3 * r, 0.3 * g, 0.3 * b);
+  color->AddRGBPoint(1000.0, r, g, b);
+  vtkNew<vtkPiecewiseFunction> alpha;
+  alpha->AddPoint(from, 0.0);
+  alpha->AddPoint(std::max(from + 1.0, 600.0), opacity);
+  alpha->AddPoint(1000.0, opacity);
+  property->SetLabelColor(label, color);
+  property->SetLabelScalarOpacity(label, alpha);
+}
+
+struct Scene
+{
+  vtkNew<vtkMedVisRaycastMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  medvistest::VolumeScene View{ Mapper, Property, 64, 64 };
+  vtkNew<medvistest::ErrorObserver> Observer;
+  vtkSmartPointer<vtkImageData> Volume = Field();
+
+  Scene()
+  {
+    this->Mapper->SetInputData(this->Volume);
+    this->Mapper->AutoAdjustSampleDistancesOff();
+    // An eighth of a voxel: label boundaries are discontinuities of the opacity, where the
+    // mapper's trapezoidal steps err by about a step's optical depth (a quarter voxel gave up to
+    // 14 8-bit steps on one pixel of the cut label ball, this case's definition error is below).
+    this->Mapper->SetSampleDistance(0.125);
+    vtkNew<vtkColorTransferFunction> gray;
+    gray->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+    gray->AddRGBPoint(1000.0, 1.0, 1.0, 1.0);
+    vtkNew<vtkPiecewiseFunction> alpha;
+    alpha->AddPoint(0.0, 0.0);
+    alpha->AddPoint(300.0, 0.0);
+    alpha->AddPoint(1000.0, 0.08);
+    this->Property->SetColor(gray);
+    this->Property->SetScalarOpacity(alpha);
+    this->Property->SetInterpolationTypeToLinear();
+    this->Property->ShadeOff();
+    LabelFunctions(this->Property, 1, 1.0, 0.2, 0.1, 0.5, 0.0);
+    LabelFunctions(this->Property, 2, 0.1, 1.0, 0.2, 0.15, 100.0);
+    LabelFunctions(this->Property, 3, 0.2, 0.3, 1.0, 0.3, 0.0);
+    LabelFunctions(this->Property, 4, 1.0, 1.0, 0.0, 0.0, 0.0); // hidden
+    this->Observer->Watch(this->Mapper);
+    this->Camera(0.6, -0.5, 0.4);
+  }
+
+  void Camera(double x, double y, double z)
+  {
+    vtkCamera* camera = this->View.Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetPosition(x, y, z);
+    camera->SetViewUp(
+      std::abs(z) > 0.9 ? 0 : 0, std::abs(z) > 0.9 ? 1 : 0, std::abs(z) > 0.9 ? 0 : 1);
+    this->View.Renderer->ResetCamera();
+  }
+
+  vtkSmartPointer<vtkImageData> Shot()
+  {
+    this->View.Window->Render();
+    return medvistest::Capture(this->View.Window);
+  }
+
+  // The mapper against the reference with the stress suite's bounds.
+  void Compare(const char* name, double maxRMSE = 1.5, double maxError = 12.0)
+  {
+    this->Observer->Reset();
+    vtkSmartPointer<vtkImageData> shot = this->Shot();
+    const bool drew = this->Mapper->GetLastRenderDrew();
+    const bool glError = glGetError() != GL_NO_ERROR;
+    vtkNew<vtkMedVisReferenceRaycaster> reference;
+    reference->SetRenderer(this->View.Renderer);
+    reference->SetVolume(this->View.Volume);
+    reference->SetSize(64, 64);
+    const bool referenced = reference->Render();
+    vtkNew<vtkMedVisImageMetrics> metrics;
+    const bool compared = referenced && metrics->Compare(shot, reference->GetOutput());
+    const double rmse = metrics->GetRMSE() * 255.0, maxErr = metrics->GetMaximumError() * 255.0;
+    std::printf("%-34s rmse %6.3f/%g max %6.2f/%g footprint %lld\n", name, rmse, maxRMSE, maxErr,
+      maxError, static_cast<long long>(metrics->GetNumberOfFootprintPixels()));
+    MEDVIS_CHECK_MSG(drew && compared && !glError && this->Observer->Errors == 0 &&
+        metrics->GetNumberOfFootprintPixels() > 200 && rmse <= maxRMSE && maxErr <= maxError,
+      name << ": drew " << drew << " compared " << compared << " GL error " << glError << " errors "
+           << this->Observer->Errors << " (" << this->Observer->LastError << ") rmse " << rmse
+           << " max " << maxErr);
+  }
+};
+}
+
+int TestMedVisRaycastMasks(int, char*[])
+{
+  // ---- API defaults (VTK's) ---------------------------------------------------------------------
+  {
+    vtkNew<vtkMedVisRaycastMapper> m;
+    CHECK(m->GetMaskInput() == nullptr);
+    CHECK(m->GetMaskType() == vtkMedVisRaycastMapper::LabelMapMaskType);
+    CHECK(m->GetMaskBlendFactor() == 1.0f);
+    CHECK(m->GetSmoothLabelBoundaries());
+    m->SetMaskTypeToBinary();
+    CHECK(m->GetMaskType() == vtkMedVisRaycastMapper::BinaryMaskType);
+    m->SetMaskBlendFactor(3.0f);
+    CHECK(m->GetMaskBlendFactor() == 1.0f);
+  }
+
+  Scene s;
+  vtkSmartPointer<vtkImageData> labels = Labels(N);
+  vtkSmartPointer<vtkImageData> binary = Labels(N, true);
+
+  // ---- Binary masks, blend factors 0, 0.5, 1 ----------------------------------------------------
+  s.Mapper->SetMaskTypeToBinary();
+  s.Mapper->SetMaskInput(binary);
+  vtkSmartPointer<vtkImageData> byFactor[3];
+  const float factors[3] = { 0.0f, 0.5f, 1.0f };
+  for (int f = 0; f < 3; ++f)
+  {
+    s.Mapper->SetMaskBlendFactor(factors[f]);
+    char name[64];
+    std::snprintf(name, sizeof(name), "binary, factor %.1f", factors[f]);
+    s.Compare(name);
+    byFactor[f] = s.Shot();
+  }
+  CHECK(medvistest::MaxDifference(byFactor[0], byFactor[2]) > 0.1); // the mask does something
+  s.Mapper->SmoothLabelBoundariesOff();
+  s.Compare("binary, factor 1, nearest");
+  s.Mapper->SmoothLabelBoundariesOn();
+
+  // ---- Label map: 4 labels (4 hidden), factor 1 and 0.5, one label cut by a clip plane --------
+  s.Mapper->SetMaskTypeToLabelMap();
+  s.Mapper->SetMaskInput(labels);
+  s.Mapper->SetMaskBlendFactor(1.0f);
+  s.Compare("labels, factor 1");
+  vtkSmartPointer<vtkImageData> plain = s.Shot();
+  s.Mapper->SetMaskBlendFactor(0.5f);
+  s.Compare("labels, factor 0.5");
+  s.Mapper->SetMaskBlendFactor(1.0f);
+  s.Mapper->SmoothLabelBoundariesOff();
+  s.Compare("labels, nearest (VTK's)");
+  vtkSmartPointer<vtkImageData> nearest = s.Shot();
+  s.Mapper->SmoothLabelBoundariesOn();
+  CHECK(medvistest::MaxDifference(plain, nearest) > 0.02); // the boundaries do differ
+  vtkNew<vtkPlane> plane;                                  // through label 1's ball
+  plane->SetOrigin(0.4 * (N - 1), 0.0, 0.0);
+  plane->SetNormal(-1.0, 0.2, 0.1);
+  s.Mapper->AddClippingPlane(plane);
+  s.Compare("labels, clip plane through label 1");
+  s.Mapper->SetClippingModeToCutAway();
+  s.Compare("labels, cut-away");
+  s.Mapper->SetClippingModeToKeep();
+  s.Mapper->RemoveAllClippingPlanes();
+
+  // ---- Label boundaries under several cameras (axis-parallel included) -------------------------
+  const double cameras[4][3] = { { 1, 0, 0 }, { 0, 0, 1 }, { -0.3, 0.8, -0.5 }, { 0.7, 0.7, 0.1 } };
+  for (const auto& c : cameras)
+  {
+    s.Camera(c[0], c[1], c[2]);
+    char name[64];
+    std::snprintf(name, sizeof(name), "labels, camera (%.1f, %.1f, %.1f)", c[0], c[1], c[2]);
+    s.Compare(name);
+  }
+  s.Camera(0.6, -0.5, 0.4);
+
+  // ---- A mask on its own, finer grid over the same box ------------------------------------------
+  s.Mapper->SetMaskInput(Labels(2 * N - 1));
+  s.Compare("labels on a 2x finer grid");
+  s.Mapper->SetMaskInput(Labels(N / 2 + 1));
+  s.Compare("labels on a 2x coarser grid");
+  s.Mapper->SetMaskInput(labels);
+
+  // ---- Skipping on / off: the same picture (label 2 is visible from 100 where the property's
+  // functions are transparent up to 300: bricks there must not be leapt) ----------------------
+  {
+    vtkSmartPointer<vtkImageData> on = s.Shot();
+    CHECK(s.Mapper->GetLastBrickSize() > 0);
+    s.Mapper->EmptySpaceSkippingOff();
+    vtkSmartPointer<vtkImageData> off = s.Shot();
+    s.Mapper->EmptySpaceSkippingOn();
+    const double d = medvistest::MaxDifference(on, off);
+    std::printf("skipping on vs off: max difference %g\n", d);
+    CHECK(d == 0.0);
+    s.Mapper->ProxyGeometryOff();
+    CHECK(medvistest::MaxDifference(on, s.Shot()) == 0.0);
+    s.Mapper->ProxyGeometryOn();
+  }
+
+  // ---- What changes cost ------------------------------------------------------------------------
+  {
+    s.Shot();
+    const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+    const vtkIdType volumes = s.Mapper->GetVolumeUploadCount();
+    const vtkIdType masks = s.Mapper->GetMaskUploadCount();
+    const vtkIdType tables = s.Mapper->GetTransferFunctionUploadCount();
+    s.Mapper->SetWindow(100.0, 900.0);
+    s.Shot();
+    s.Mapper->SetWindow(0.0, 700.0);
+    s.Shot();
+    CHECK(s.Mapper->GetTransferFunctionUploadCount() == tables);
+    CHECK(s.Mapper->GetMaskUploadCount() == masks);
+    CHECK(s.Mapper->GetShaderBuildCount() == builds);
+    s.Compare("labels, window [0, 700]");
+    s.Mapper->ResetWindow();
+    s.Property->GetLabelScalarOpacity(1)->AddPoint(500.0, 0.9);
+    s.Shot();
+    std::printf("label function change: tables +%lld, masks +%lld, volumes +%lld, builds +%lld\n",
+      static_cast<long long>(s.Mapper->GetTransferFunctionUploadCount() - tables),
+      static_cast<long long>(s.Mapper->GetMaskUploadCount() - masks),
+      static_cast<long long>(s.Mapper->GetVolumeUploadCount() - volumes),
+      static_cast<long long>(s.Mapper->GetShaderBuildCount() - builds));
+    CHECK(s.Mapper->GetMaskUploadCount() == masks);
+    CHECK(s.Mapper->GetVolumeUploadCount() == volumes);
+    CHECK(s.Mapper->GetShaderBuildCount() == builds);
+    CHECK(s.Mapper->GetTransferFunctionUploadCount() > tables);
+    s.Compare("labels, label 1 function changed");
+  }
+
+  // ---- Fallback: a label without functions takes the property's ------------------------------
+  {
+    s.Mapper->SetMaskInput(Labels(N, false, 7));
+    vtkSmartPointer<vtkImageData> withSeven = s.Shot();
+    s.Mapper->SetMaskInput(labels);
+    vtkSmartPointer<vtkImageData> without = s.Shot();
+    CHECK(s.Mapper->GetLastRenderDrew());
+    CHECK(medvistest::MaxDifference(withSeven, without) == 0.0);
+  }
+
+  // ---- Bad input: a clear error, nothing drawn
+  // ---------------------------------------------------
+  auto refused =
+    [&](const char* what, const std::function<void()>& setUp, const std::function<void()>& undo)
+  {
+    setUp();
+    s.Observer->Reset();
+    s.Shot();
+    MEDVIS_CHECK_MSG(
+      !s.Mapper->GetLastRenderDrew() && s.Observer->Errors == 1 && glGetError() == GL_NO_ERROR,
+      what << ": drew " << s.Mapper->GetLastRenderDrew() << ", errors " << s.Observer->Errors);
+    // The message without vtkErrorMacro's "ERROR: In file, line" prefix (ctest's fail pattern).
+    const std::string& e = s.Observer->LastError;
+    const size_t at = e.find("): ");
+    std::printf("%s: %s", what, at == std::string::npos ? e.c_str() : e.c_str() + at + 3);
+    if (undo)
+    {
+      undo();
+      s.Observer->Reset();
+      s.Shot();
+      MEDVIS_CHECK_MSG(s.Mapper->GetLastRenderDrew() && s.Observer->Errors == 0, what << " undone");
+    }
+  };
+  vtkNew<vtkImageData> shifted;
+  shifted->DeepCopy(labels);
+  shifted->SetOrigin(2.0, 0.0, 0.0);
+  refused(
+    "mask on another box", [&] { s.Mapper->SetMaskInput(shifted); },
+    [&] { s.Mapper->SetMaskInput(labels); });
+  vtkNew<vtkImageData> floats;
+  floats->SetDimensions(N, N, N);
+  floats->AllocateScalars(VTK_FLOAT, 1);
+  refused(
+    "float mask", [&] { s.Mapper->SetMaskInput(floats); }, [&] { s.Mapper->SetMaskInput(labels); });
+  refused(
+    "mask with MIP", [&] { s.Mapper->SetBlendModeToMaximumIntensity(); },
+    [&] { s.Mapper->SetBlendModeToComposite(); });
+  vtkNew<vtkPiecewiseFunction> stray;
+  stray->AddPoint(0.0, 1.0);
+  // (Last: vtkVolumeProperty keeps a label once it was given a function.)
+  refused("label 300 with functions", [&] { s.Property->SetLabelScalarOpacity(300, stray); }, {});
+  return medvistest::Failures() == 0 ? 0 : 1;
+}
