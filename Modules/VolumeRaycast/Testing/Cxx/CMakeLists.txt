@@ -27,6 +27,7 @@ set(medvis_cxx_tests
   TestMedVisWorkCounters.cxx
   TestMedVisRaycastMasks.cxx
   TestMedVisLabelBoundaryVTK.cxx
+  TestMedVisLabelMapCT.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -177,4 +178,12 @@ set_tests_properties(MedVis.ShadingParityVTK PROPERTIES TIMEOUT 300 LABELS "nume
 add_test(NAME MedVis.ParityVTK
   COMMAND ${driver} TestMedVisParityVTK -data "${MEDVIS_DATA_DIR}" -T "${temporary}")
 set_tests_properties(MedVis.ParityVTK PROPERTIES TIMEOUT 400 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+# A label map derived from the real CT at test time, over the CT (TestMedVisLabelMapCT.cxx says
+# how), against its baseline.
+add_test(NAME MedVis.Image.TestMedVisLabelMapCT
+  COMMAND ${driver} TestMedVisLabelMapCT -data "${MEDVIS_DATA_DIR}"
+    -V "${MEDVIS_BASELINE_DIR}/TestMedVisLabelMapCT.png" -T "${temporary}"
+    -max-rmse 0.3 -max-error 4)
+set_tests_properties(MedVis.Image.TestMedVisLabelMapCT PROPERTIES TIMEOUT 300 LABELS "image"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
