@@ -3,6 +3,7 @@
 // optionally times a rotating camera. Run `medvis-render --help` for the options and the exit
 // codes; docs/PRESETS.md describes the presets.
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -72,6 +73,10 @@ const char* const UsageText =
   "  --clip px,py,pz,nx,ny,nz  a clip plane through p with normal n (world coordinates, mm);\n"
   "                          repeatable; keeps the normal's side\n"
   "  --cut-away              remove the region bounded by the planes instead\n"
+  "  --labels FILE           a label map over the volume (.vti/.mha/.mhd/.nrrd/.nhdr, 8- or\n"
+  "                          16-bit integers, the volume's box): each label 1..255 present\n"
+  "                          in colour (a fixed palette), with the preset's opacity; label 0\n"
+  "                          as the preset shows it"
   "  --azimuth DEG           rotate the camera about the view-up axis (default 0: the front)\n"
   "  --elevation DEG         rotate the camera up (default 0)\n"
   "  --zoom F                zoom factor after framing the volume (default 1)\n"
@@ -368,6 +373,7 @@ struct Options
   double Window = 0.0, Level = 0.0;
   std::vector<std::vector<double>> Clips;
   bool CutAway = false;
+  std::string Labels;
   double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
   int Width = 512, Height = 512;
   double SampleDistance = 0.0;
@@ -440,6 +446,13 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
       if (!value(v))
         return needValue();
       o.PresetFiles.push_back(v);
+    }
+    else if (arg == "--labels")
+    {
+      if (!value(o.Labels))
+      {
+        return Fail(ExitUsage, "option --labels needs a value");
+      }
     }
     else if (arg == "--window-level")
     {
@@ -817,6 +830,66 @@ int main(int argc, char* argv[])
   if (opt.CutAway)
   {
     mapper->SetClippingModeToCutAway();
+  }
+  vtkSmartPointer<vtkImageData> labels;
+  if (!opt.Labels.empty())
+  {
+    // A label map over the volume: read with the same header checks as a volume; the mapper
+    // checks its type and geometry (an error at the first render otherwise).
+    if (!vtksys::SystemTools::FileExists(opt.Labels))
+    {
+      return Fail(ExitMissingPath, opt.Labels + " does not exist");
+    }
+    if (!vtkMedVisVolumeFileReader::CanReadFileName(opt.Labels.c_str()))
+    {
+      return Fail(ExitNoVolume, opt.Labels + ": not a .vti/.mha/.mhd/.nrrd/.nhdr file");
+    }
+    vtkNew<vtkMedVisVolumeFileReader> labelReader;
+    labelReader->SetFileName(opt.Labels.c_str());
+    readMessages->Watch(labelReader);
+    labelReader->Update();
+    labels = labelReader->GetOutput();
+    vtkDataArray* values = labels ? labels->GetPointData()->GetScalars() : nullptr;
+    if (!readMessages->Errors.empty() || !values)
+    {
+      return Fail(ExitNoVolume,
+        std::string("could not read a label map from ") +
+          (*labelReader->GetErrorMessage() ? labelReader->GetErrorMessage() : opt.Labels.c_str()));
+    }
+    // Every label 1..255 present gets a colour of its own; the opacity stays the preset's.
+    static const double palette[8][3] = { { 0.9, 0.3, 0.25 }, { 0.3, 0.75, 0.3 }, { 0.3, 0.5, 1.0 },
+      { 0.95, 0.8, 0.3 }, { 0.8, 0.4, 0.9 }, { 0.3, 0.85, 0.85 }, { 1.0, 0.6, 0.3 },
+      { 0.6, 0.6, 0.6 } };
+    std::vector<bool> present(256, false);
+    for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+    {
+      const double v = values->GetComponent(i, 0);
+      if (v >= 1.0 && v <= 255.0)
+      {
+        present[static_cast<int>(v)] = true;
+      }
+    }
+    std::string list;
+    int count = 0;
+    double range[2];
+    mapper->GetEffectiveWindow(property, range);
+    for (int label = 1; label < 256; ++label)
+    {
+      if (!present[label])
+      {
+        continue;
+      }
+      const double* c = palette[(label - 1) % 8];
+      vtkNew<vtkColorTransferFunction> color;
+      color->AddRGBPoint(range[0], c[0], c[1], c[2]);
+      color->AddRGBPoint(range[1], c[0], c[1], c[2]);
+      property->SetLabelColor(label, color);
+      list += (count++ ? ", " : "") + std::to_string(label);
+    }
+    mapper->SetMaskInput(labels);
+    mapper->SetMaskTypeToLabelMap();
+    info("labels: %s, %d labels (%s)\n", vtksys::SystemTools::GetFilenameName(opt.Labels).c_str(),
+      count, list.c_str());
   }
   double window[2];
   mapper->GetWindow(window);

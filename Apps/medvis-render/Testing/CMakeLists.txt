@@ -177,6 +177,22 @@ foreach(ext IN ITEMS vti mha nhdr)
     ARGS "${volumes}/phantom.${ext}" --size 64x64 -o "${out}/render-file-${ext}.png")
   set_tests_properties(MedVis.Render.File.${ext} PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
 endforeach()
+# --labels: a label map over the volume (NRRD as Slicer writes it, and .vti), each label in its
+# colour; the two files give the same picture; a label map on another box is refused.
+foreach(ext IN ITEMS nhdr vti)
+  medvis_render_test(Labels.${ext}
+    MATCH "labels: phantom-labels.${ext}, 2 labels \\(1, 2\\)" "wrote "
+    CHECKS --compare "${out}/render-labels-${ext}.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderLabels.png"
+    ARGS "${volumes}/phantom.vti" --labels "${volumes}/phantom-labels.${ext}" --size 128x128 --zoom 1.6
+         -o "${out}/render-labels-${ext}.png")
+  set_tests_properties(MedVis.Render.Labels.${ext} PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+endforeach()
+medvis_render_test(ErrorLabelsOtherBox RC 1 MATCH "error: rendering failed: The mask does not cover the volume's world box"
+  ARGS "${volumes}/phantom.vti" --labels "${volumes}/labels-shifted.vti" --size 64x64
+       -o "${out}/never.png")
+set_tests_properties(MedVis.Render.ErrorLabelsOtherBox PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+medvis_render_test(ErrorLabelsMissing RC 4 MATCH "error: /no/such/labels.nrrd does not exist"
+  ARGS --labels /no/such/labels.nrrd --size 64x64 -o "${out}/never.png")
 medvis_render_test(ErrorCorruptFile RC 5 MATCH "error: could not read a volume from .*corrupt.mha"
   ARGS "${volumes}/corrupt.mha" --size 64x64 -o "${out}/never.png")
 set_tests_properties(MedVis.Render.ErrorCorruptFile PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)

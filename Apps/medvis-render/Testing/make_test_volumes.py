@@ -70,6 +70,33 @@ def main():
     write("truncated.mha", mha[:len(mha) * 2 // 3])
     write("truncated.raw", read("phantom.raw")[:1000])
     write("truncated.nhdr", corrupt(nhdr, b"data file: phantom.raw", b"data file: truncated.raw"))
+    # A label map of the phantom for --labels (as Slicer writes one: an unsigned char NRRD with
+    # the volume's geometry): 1 bone (HU > 300), 2 soft tissue (0 < HU <= 300), 0 elsewhere;
+    # the same as .vti, and one on another box (refused).
+    import numpy
+    hu = vtk_to_numpy(image.GetPointData().GetScalars())
+    labels = numpy.where(hu > 300, 1, numpy.where(hu > 0, 2, 0)).astype("u1")
+    with open(os.path.join(out, "phantom-labels.raw"), "wb") as f:
+        f.write(labels.tobytes())
+    with open(os.path.join(out, "phantom-labels.nhdr"), "w") as f:
+        f.write("NRRD0004\ntype: unsigned char\ndimension: 3\nsizes: 32 32 32\n"
+                "encoding: raw\nspace: left-posterior-superior\n"
+                f"space directions: ({spacing[0]},0,0) (0,{spacing[1]},0) (0,0,{spacing[2]})\n"
+                f"space origin: ({origin[0]},{origin[1]},{origin[2]})\n"
+                "data file: phantom-labels.raw\n")
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    label_image = vtkImageData()
+    label_image.CopyStructure(image)
+    array = numpy_to_vtk(labels, deep=True)
+    array.SetName("labels")
+    label_image.GetPointData().SetScalars(array)
+    for name, shift in (("phantom-labels.vti", 0.0), ("labels-shifted.vti", 20.0)):
+        label_image.SetOrigin(origin[0] + shift, origin[1], origin[2])
+        xml = vtkXMLImageDataWriter()
+        xml.SetFileName(os.path.join(out, name))
+        xml.SetInputData(label_image)
+        assert xml.Write() == 1
     print("wrote the test volumes in", out)
 
 
