@@ -758,9 +758,9 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       return fail(problem);
     }
   }
-  else
+  else if (in.Mask.GetNumberOfGraphicsResources() > 0)
   {
-    in.Mask.Disable();
+    in.Mask.ReleaseGraphicsResources(renWin); // the mask was removed: its memory goes with it
   }
   if (in.Mask.GetUnionVersion() != in.PrefixUnionVersion)
   {

@@ -299,6 +299,42 @@ int TestMedVisRaycastMasks(int, char*[])
     s.Compare("labels, label 1 function changed");
   }
 
+  // ---- 16-bit labels (unsigned and signed): the same picture as 8-bit; the GPU memory holds
+  // the mask's voxel bytes and the label table (5 rows of 4096 RGBA floats) ---------------------
+  {
+    vtkSmartPointer<vtkImageData> eight = s.Shot();
+    const vtkIdType bytes8 = s.Mapper->GetGPUMemoryBytes();
+    for (int type : { VTK_UNSIGNED_SHORT, VTK_SHORT })
+    {
+      vtkNew<vtkImageData> wide;
+      wide->SetDimensions(N, N, N);
+      wide->AllocateScalars(type, 1);
+      for (vtkIdType i = 0; i < static_cast<vtkIdType>(N) * N * N; ++i)
+      {
+        wide->GetPointData()->GetScalars()->SetComponent(
+          i, 0, labels->GetPointData()->GetScalars()->GetComponent(i, 0));
+      }
+      s.Mapper->SetMaskInput(wide);
+      vtkSmartPointer<vtkImageData> sixteen = s.Shot();
+      MEDVIS_CHECK_MSG(s.Mapper->GetLastRenderDrew() &&
+          medvistest::MaxDifference(eight, sixteen) == 0.0 &&
+          s.Mapper->GetGPUMemoryBytes() == bytes8 + static_cast<vtkIdType>(N) * N * N,
+        "16-bit labels of type " << type << ": memory " << s.Mapper->GetGPUMemoryBytes()
+                                 << " against " << bytes8 << " with 8-bit labels");
+    }
+    // (Viewport buffers aside: the brick proxy's target depends on what the frame skips.)
+    auto volumeBytes = [&]
+    { return s.Mapper->GetGPUMemoryBytes() - s.Mapper->GetViewportBufferBytes(); };
+    s.Mapper->SetMaskInput(nullptr); // removing the mask frees its texture and table
+    s.Shot();
+    const vtkIdType none = volumeBytes();
+    s.Mapper->SetMaskInput(labels);
+    s.Shot();
+    std::printf("GPU bytes (viewport buffers aside): %lld without the mask, %lld with it\n",
+      static_cast<long long>(none), static_cast<long long>(volumeBytes()));
+    CHECK(volumeBytes() == none + static_cast<vtkIdType>(N) * N * N + 5 * 4096 * 16);
+  }
+
   // ---- Fallback: a label without functions takes the property's ------------------------------
   {
     s.Mapper->SetMaskInput(Labels(N, false, 7));
