@@ -253,6 +253,30 @@ int TestMedVisRaycastMasks(int, char*[])
   s.Compare("labels on a 2x coarser grid");
   s.Mapper->SetMaskInput(labels);
 
+  // ---- A rotated, moved vtkVolume and images whose extents do not start at 0: the labels stay
+  // in the volume's frame --------------------------------------------------------------------
+  {
+    vtkNew<vtkImageData> offsetVolume, offsetLabels;
+    offsetVolume->DeepCopy(s.Volume);
+    offsetLabels->DeepCopy(labels);
+    for (vtkImageData* image : { offsetVolume.GetPointer(), offsetLabels.GetPointer() })
+    {
+      image->SetExtent(10, 10 + N - 1, -5, -5 + N - 1, 3, 3 + N - 1);
+      image->SetOrigin(-10.0, 5.0, -3.0); // the same points in space as before
+    }
+    s.Mapper->SetInputData(offsetVolume);
+    s.Mapper->SetMaskInput(offsetLabels);
+    s.View.Volume->SetOrientation(20.0, 35.0, -10.0);
+    s.View.Volume->SetPosition(4.0, -3.0, 2.0);
+    s.View.Renderer->ResetCamera();
+    s.Compare("labels, rotated volume, offset extents");
+    s.View.Volume->SetOrientation(0.0, 0.0, 0.0);
+    s.View.Volume->SetPosition(0.0, 0.0, 0.0);
+    s.Mapper->SetInputData(s.Volume);
+    s.Mapper->SetMaskInput(labels);
+    s.Camera(0.6, -0.5, 0.4);
+  }
+
   // ---- Skipping on / off: the same picture (label 2 is visible from 100 where the property's
   // functions are transparent up to 300: bricks there must not be leapt) ----------------------
   {
