@@ -34,6 +34,7 @@ uniform sampler1D in_visiblePrefix;
 vec3 g_originIndex;
 vec3 g_dirIndex;
 vec3 g_invDirIndex;
+ivec3 g_brickIndex; // the brick of the last brickAt()
 
 void brickRayBegin(vec3 origin, vec3 dir)
 {
@@ -54,6 +55,7 @@ vec2 brickAt(float s, out float sExit)
   vec3 farFace = mix(lo, lo + in_brickSize, step(0.0, g_dirIndex));
   vec3 tFar = (farFace - g_originIndex) * g_invDirIndex;
   sExit = min(min(tFar.x, tFar.y), tFar.z);
+  g_brickIndex = ivec3(b);
   return texelFetch(in_bricks, ivec3(b), 0).rg;
 }
 #endif
@@ -86,10 +88,70 @@ bool brickVisible(vec2 tr)
   return visible > 0.0;
 }
 
+#ifdef MEDVIS_MASK_BRICKS
+// Masks and label maps (vtkMedVisLabelBricks): the labels each brick can read (bit L for label
+// L < 31, bit 31 for the others) and 32 prefix rows (0 the property's table, 1..30 the labels'
+// rows, 31 the largest of the rows of labels >= 31).
+uniform usampler3D in_labelBricks;
+uniform sampler2D in_labelPrefix;
+
+// Entries of prefix row `row` with non-zero opacity among entries i0..i1.
+float prefixCount(int row, int i0, int i1)
+{
+  float before = i0 > 0 ? texelFetch(in_labelPrefix, ivec2(i0 - 1, row), 0).r : 0.0;
+  return texelFetch(in_labelPrefix, ivec2(i1, row), 0).r - before;
+}
+
+// Whether any sample of the brick can be visible: some label of its set has a visible entry
+// over [tr.x, tr.y], weighted as the classification mixes them (medvis_raycast_mask.glsl).
+bool brickVisibleLabels(vec2 tr, uint labels)
+{
+  if (!(tr.x <= tr.y))
+  {
+    return false;
+  }
+  float x0 = clamp(tr.x, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
+  float x1 = clamp(tr.y, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
+  int i0 = clamp(int(floor(x0)) - 1, 0, MEDVIS_TABLE_LAST);
+  int i1 = clamp(int(ceil(x1)) + 1, 0, MEDVIS_TABLE_LAST);
+  float property = prefixCount(0, i0, i1);
+#ifdef MEDVIS_WINDOW_OVERRIDES
+  property += (tr.x < 0.0 ? in_belowValue.a * in_belowMask.a : 0.0) +
+    (tr.y > 1.0 ? in_aboveValue.a * in_aboveMask.a : 0.0);
+#endif
+  float mixed = in_maskBlend < 1.0 ? property : 0.0; // the property's part of a mixed label
+  float visible = 0.0;
+#ifdef MEDVIS_MASK_LABELS
+  visible += (labels & 1u) != 0u ? property : 0.0; // label 0: the property's functions
+  for (int label = 1; label < 32; ++label)
+  {
+    if ((labels & (1u << uint(label))) != 0u)
+    {
+      bool own = label == 31 || label < in_labelRows; // a row of its own (else the property's)
+      visible += own ? mixed + (in_maskBlend > 0.0 ? prefixCount(label, i0, i1) : 0.0)
+                     : property;
+      if (label == 31)
+      {
+        visible += property; // labels >= 31 without rows take the property's
+      }
+    }
+  }
+#else
+  visible += (labels & 1u) != 0u ? mixed : 0.0;    // outside: opacity x (1 - factor)
+  visible += (labels & 2u) != 0u ? property : 0.0; // inside
+#endif
+  return visible > 0.0;
+}
+#endif
+
 // Composite and additive blending: a brick where every value is transparent adds nothing.
 bool blendSkipsBrick(vec2 tr)
 {
+#if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
+  return !brickVisibleLabels(tr, texelFetch(in_labelBricks, g_brickIndex, 0).r);
+#else
   return !brickVisible(tr);
+#endif
 }
 #endif
 #endif

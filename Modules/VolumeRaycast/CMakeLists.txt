@@ -50,6 +50,7 @@ set(private_classes
   vtkMedVisFrameTimer
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
+  vtkMedVisLabelBricks
   vtkMedVisLookupTexture
   vtkMedVisMask
   vtkMedVisMaskTexture

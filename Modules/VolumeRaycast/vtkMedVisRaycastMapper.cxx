@@ -8,6 +8,7 @@
 #include "Private/vtkMedVisGLResourceGuard.h"
 #include "Private/vtkMedVisGLResourceRegistry.h"
 #include "Private/vtkMedVisGLStateGuard.h"
+#include "Private/vtkMedVisLabelBricks.h"
 #include "Private/vtkMedVisLookupTexture.h"
 #include "Private/vtkMedVisMaskTexture.h"
 #include "Private/vtkMedVisRaycastProgram.h"
@@ -71,7 +72,7 @@ public:
     for (vtkMedVisGLResource* resource :
       std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
         &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
-        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Mask })
+        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Mask, &this->LabelBricks })
     {
       this->Registry.Add(resource);
     }
@@ -90,6 +91,7 @@ public:
   vtkMedVisWorkCounters Work;           // WorkCounting only
   vtkMedVisBrickProxy Proxy;            // ProxyGeometry
   vtkMedVisMaskTexture Mask;            // MaskInput: labels and label table
+  vtkMedVisLabelBricks LabelBricks;     // ... and the bricks' label sets (leaping)
   vtkIdType PrefixUnionVersion = 0;     // the Mask union the prefix was built with
   std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
   int FlatBelow = 0;                    // last table entry equal to the first (for the proxy)
@@ -549,6 +551,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
         [&](Texels& t)
         {
           FillPrefix(rgba, this->Mask.GetVisibleUnion(), t);
+          this->LabelBricks.SetMainOpacity(rgba);
           this->PrefixValues = t.Values;
         },
         true) == vtkMedVisLookupTexture::Failed)
@@ -640,6 +643,8 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Proxy = this->Proxy.GetTexture();
   textures.Mask = this->Mask.GetTexture();
   textures.LabelTable = this->Mask.GetLabelTable();
+  textures.LabelBricks = this->LabelBricks.GetSets();
+  textures.LabelPrefix = this->LabelBricks.GetPrefix();
   if (request.Skipping)
   {
     textures.Bricks = this->Bricks.GetTexture(request.Res.BrickLevel);
@@ -761,6 +766,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else if (in.Mask.GetNumberOfGraphicsResources() > 0)
   {
     in.Mask.ReleaseGraphicsResources(renWin); // the mask was removed: its memory goes with it
+    in.LabelBricks.ReleaseGraphicsResources(renWin);
   }
   if (in.Mask.GetUnionVersion() != in.PrefixUnionVersion)
   {
@@ -807,6 +813,18 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
                                                   : vtkMedVisBrickPyramid::SamplesPerBrick)
     : 0;
+  // With a mask, the label sets of this level's bricks and the labels' visibility prefixes.
+  if (bricksReady && input.Mask.Enabled && resources.Prefix)
+  {
+    const vtkIdType maskVersion = 2 * this->MaskUploadCount + (input.Mask.Labels ? 1 : 0);
+    resources.LabelBricks = in.LabelBricks.Update(renWin, input.Mask, maskVersion, input.Dims,
+      in.Bricks.GetLevel(resources.BrickLevel), in.Mask.GetLabelRows(), in.Mask.GetUnionVersion(),
+      problem);
+    if (!resources.LabelBricks)
+    {
+      return fail(problem);
+    }
+  }
   // The proxy's faces for this level, table and window (CPU, only when one of them changed), and
   // whether they leave few enough visible bricks to be worth their pass.
   if (this->ProxyGeometry && bricksReady &&

@@ -50,9 +50,12 @@
  * Beyond VTK: label boundaries at sub-voxel precision (SmoothLabelBoundaries, default on; the
  * label whose trilinearly interpolated indicator is largest, 8 integer fetches per sample
  * instead of 1), and MaskBlendFactor on binary masks (outside opacity times 1 - factor; VTK
- * ignores it there, its default 1 gives VTK's picture). Empty-space skipping and the brick
- * proxy stay exact: a brick is visible when any label row or the property's table is visible
- * for its value range (conservative: a brick holding only hidden labels is not leapt). Not
+ * ignores it there, its default 1 gives VTK's picture). Empty-space skipping stays exact and
+ * label-aware: each brick knows the labels its samples can read (a 32-bit set per brick, built
+ * once per mask upload and brick level), and is leapt only when every one of them is
+ * transparent over the brick's value range (labels >= 31 share one conservative bit). The brick
+ * proxy stays exact but coarser: it counts a brick visible when the property's table or any
+ * label row is visible for its values. Not
  * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
  * label), and window overrides (Below/AboveWindow*) on label rows. Cut faces of clip planes can be
  * shaded with the plane's normal (SetCutFaceShading).

@@ -74,6 +74,7 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
   {
     if (this->UnionFromLabels || !this->Union.empty())
     {
+      this->Rows.clear();
       this->Union.clear();
       this->UnionFromLabels = false;
       ++this->UnionVersion;
@@ -119,6 +120,7 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
       }
     }
     this->UnionFromLabels = true;
+    this->Rows = rgba;
     ++this->UnionVersion;
   }
   return true;
@@ -129,6 +131,7 @@ void vtkMedVisMaskTexture::Disable()
 {
   if (this->UnionFromLabels || !this->Union.empty())
   {
+    this->Rows.clear();
     this->Union.clear();
     this->UnionFromLabels = false;
     ++this->UnionVersion;

@@ -58,6 +58,8 @@ public:
    */
   const std::vector<float>& GetVisibleUnion() const { return this->Union; }
   vtkIdType GetUnionVersion() const { return this->UnionVersion; }
+  /** The label table's rows as uploaded (RGBA, TableSize per row; empty for binary masks). */
+  const std::vector<float>& GetLabelRows() const { return this->Rows; }
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
   vtkIdType GetGPUMemoryBytes() const override;
@@ -71,6 +73,7 @@ private:
   int Dims[3] = { 0, 0, 0 };
   vtkIdType Bytes = 0;
   std::vector<float> Union;
+  std::vector<float> Rows;
   vtkIdType UnionVersion = 0;
   bool UnionFromLabels = false;
 };

@@ -139,6 +139,11 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
     {
       registry.Bind(program, "in_labelTable", textures.LabelTable);
     }
+    if (request.MaskBricks)
+    {
+      registry.Bind(program, "in_labelBricks", textures.LabelBricks);
+      registry.Bind(program, "in_labelPrefix", textures.LabelPrefix);
+    }
   }
 }
 

@@ -40,9 +40,11 @@ public:
     vtkTextureObject* Table2D = nullptr;
     vtkTextureObject* Bricks = nullptr; // the request's pyramid level
     vtkTextureObject* Prefix = nullptr;
-    vtkTextureObject* Proxy = nullptr;      // the visible bricks' span per pixel
-    vtkTextureObject* Mask = nullptr;       // the mask's labels (vtkMedVisMaskTexture)
-    vtkTextureObject* LabelTable = nullptr; // ... and its label table
+    vtkTextureObject* Proxy = nullptr;       // the visible bricks' span per pixel
+    vtkTextureObject* Mask = nullptr;        // the mask's labels (vtkMedVisMaskTexture)
+    vtkTextureObject* LabelTable = nullptr;  // ... and its label table
+    vtkTextureObject* LabelBricks = nullptr; // the bricks' label sets (vtkMedVisLabelBricks)
+    vtkTextureObject* LabelPrefix = nullptr; // ... and the labels' visibility prefixes
     const medvis::BrickGrid* BrickLevel = nullptr;
     medvis::TextureEncoding Encoding; // of the volume texture as uploaded
     double TableDomain[2] = { 0.0, 1.0 };

@@ -328,6 +328,9 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.CheckNaN = r.In.Encoding.IsFloat();
   r.Jitter = mapper->GetUseJittering() != 0;
   r.Masked = r.In.Mask.Enabled;
+  // With a mask, leaping reads each brick's labels (without them it decides with the union of
+  // every label's visibility: exact, coarser).
+  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks;
   if (r.In.Shade)
   {
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);
@@ -380,5 +383,6 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Proxy = this->Proxy;
   v.Mask = this->Masked ? (this->In.Mask.Labels ? 2 : 1) : 0;
   v.MaskSmooth = this->Masked && this->In.Mask.Smooth;
+  v.MaskBricks = this->MaskBricks;
   return v;
 }

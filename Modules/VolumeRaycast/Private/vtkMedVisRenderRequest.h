@@ -84,6 +84,7 @@ public:
     bool SceneDepth = false;   // the scene's depth was copied
     bool WorkCounters = false; // the work counters are bound (WorkCounting)
     bool Proxy = false;        // the brick proxy may be drawn (ProxyGeometry)
+    bool LabelBricks = false;  // the bricks' label sets match the mask (vtkMedVisLabelBricks)
     size_t BrickLevel = 0;     // the pyramid level to leap with
     double Step = 1.0;         // world sample distance (level of detail included)
   };
@@ -132,6 +133,7 @@ public:
   bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)
   bool ProxyFallback = false; // ... but the near plane cuts the box: rays the proxy misses march
   bool Masked = false;        // a mask or label map classifies the samples (vtkMedVisMask.h)
+  bool MaskBricks = false;    // ... and leaping reads the bricks' label sets
 
   medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
   int MaxSteps = 0;

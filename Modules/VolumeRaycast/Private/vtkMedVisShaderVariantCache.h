@@ -49,6 +49,7 @@ struct vtkMedVisShaderVariant
   bool Proxy = false;                  // MEDVIS_PROXY (vtkMedVisBrickProxy)
   int Mask = 0;                        // MEDVIS_MASK: 1 binary, 2 label map (_LABELS)
   bool MaskSmooth = false;             // MEDVIS_MASK_SMOOTH (sub-voxel label boundaries)
+  bool MaskBricks = false;             // MEDVIS_MASK_BRICKS (label-aware leaping)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;

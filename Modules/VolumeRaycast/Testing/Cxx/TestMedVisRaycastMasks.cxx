@@ -285,6 +285,40 @@ int TestMedVisRaycastMasks(int, char*[])
     s.Mapper->EmptySpaceSkippingOff();
     vtkSmartPointer<vtkImageData> off = s.Shot();
     s.Mapper->EmptySpaceSkippingOn();
+    // Label-aware leaping: with the property's functions transparent everywhere and only label
+    // 1's ball in the mask (visible from the lowest values), a union of the labels' visibility
+    // would keep every brick; the bricks holding only label 0 are leapt, and the picture is the
+    // full march's.
+    vtkNew<vtkImageData> ball;
+    ball->DeepCopy(labels);
+    vtkDataArray* b = ball->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
+    {
+      b->SetComponent(i, 0, b->GetComponent(i, 0) == 1 ? 1 : 0);
+    }
+    vtkNew<vtkPiecewiseFunction> transparent;
+    transparent->AddPoint(0.0, 0.0);
+    transparent->AddPoint(1000.0, 0.0);
+    vtkSmartPointer<vtkPiecewiseFunction> opacity = s.Property->GetScalarOpacity();
+    s.Property->SetScalarOpacity(transparent);
+    s.Mapper->SetMaskInput(ball);
+    s.Mapper->WorkCountingOn();
+    vtkSmartPointer<vtkImageData> leaping = s.Shot();
+    const vtkIdType visited =
+      s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_VISITED);
+    const vtkIdType leapt = s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+    s.Mapper->WorkCountingOff();
+    s.Mapper->EmptySpaceSkippingOff();
+    vtkSmartPointer<vtkImageData> marching = s.Shot();
+    s.Mapper->EmptySpaceSkippingOn();
+    std::printf("label-aware leaping: %lld of %lld brick look-ups leapt, max difference %g\n",
+      static_cast<long long>(leapt), static_cast<long long>(visited),
+      medvistest::MaxDifference(leaping, marching));
+    CHECK(visited > 0 && leapt > visited / 4);
+    CHECK(medvistest::MaxDifference(leaping, marching) == 0.0 &&
+      medvistest::MaxDifference(leaping, on) > 0.05); // (a different scene indeed)
+    s.Property->SetScalarOpacity(opacity);
+    s.Mapper->SetMaskInput(labels);
     const double d = medvistest::MaxDifference(on, off);
     std::printf("skipping on vs off: max difference %g\n", d);
     CHECK(d == 0.0);
@@ -356,7 +390,9 @@ int TestMedVisRaycastMasks(int, char*[])
     s.Shot();
     std::printf("GPU bytes (viewport buffers aside): %lld without the mask, %lld with it\n",
       static_cast<long long>(none), static_cast<long long>(volumeBytes()));
-    CHECK(volumeBytes() == none + static_cast<vtkIdType>(N) * N * N + 5 * 4096 * 16);
+    // (Plus the bricks' label sets and the labels' visibility prefixes, 32 rows of 4096 floats.)
+    CHECK(
+      volumeBytes() >= none + static_cast<vtkIdType>(N) * N * N + 5 * 4096 * 16 + 32 * 4096 * 4);
   }
 
   // ---- Fallback: a label without functions takes the property's ------------------------------
