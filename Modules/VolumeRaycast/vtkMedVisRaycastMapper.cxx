@@ -817,7 +817,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (bricksReady && input.Mask.Enabled && resources.Prefix)
   {
     const vtkIdType maskVersion = 2 * this->MaskUploadCount + (input.Mask.Labels ? 1 : 0);
-    resources.LabelBricks = in.LabelBricks.Update(renWin, input.Mask, maskVersion, input.Dims,
+    resources.LabelBricks = in.LabelBricks.Update(renWin, input.Mask, maskVersion,
       in.Bricks.GetLevel(resources.BrickLevel), in.Mask.GetLabelRows(), in.Mask.GetUnionVersion(),
       problem);
     if (!resources.LabelBricks)

@@ -79,10 +79,9 @@ void BuildSets(
 
 //------------------------------------------------------------------------------
 bool vtkMedVisLabelBricks::Update(vtkOpenGLRenderWindow* window, const medvis::MaskSetUp& mask,
-  vtkIdType maskVersion, const int volumeDims[3], const medvis::BrickGrid& level,
-  const std::vector<float>& labelRgba, vtkIdType labelVersion, std::string& problem)
+  vtkIdType maskVersion, const medvis::BrickGrid& level, const std::vector<float>& labelRgba,
+  vtkIdType labelVersion, std::string& problem)
 {
-  (void)volumeDims;
   Sets& sets = this->Levels[level.BrickSize];
   if (!sets.Texture || !sets.Texture->GetHandle() || sets.MaskVersion != maskVersion ||
     !std::equal(level.Dims, level.Dims + 3, sets.Dims))

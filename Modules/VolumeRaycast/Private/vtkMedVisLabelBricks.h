@@ -51,8 +51,8 @@ public:
    * False with `problem` when OpenGL refuses.
    */
   bool Update(vtkOpenGLRenderWindow* window, const medvis::MaskSetUp& mask, vtkIdType maskVersion,
-    const int volumeDims[3], const medvis::BrickGrid& level, const std::vector<float>& labelRgba,
-    vtkIdType labelVersion, std::string& problem);
+    const medvis::BrickGrid& level, const std::vector<float>& labelRgba, vtkIdType labelVersion,
+    std::string& problem);
 
   vtkTextureObject* GetSets() const { return this->Current; }
   vtkTextureObject* GetPrefix() const { return this->Prefix.GetTexture(); }
