@@ -14,6 +14,7 @@ set(shaders
   medvis_raycast_vs
   medvis_raycast_fs
   medvis_raycast_common
+  medvis_raycast_mask
   medvis_raycast_clipping
   medvis_raycast_cropping
   medvis_raycast_bricks
@@ -52,7 +53,10 @@ set(private_classes
   vtkMedVisFrameTimer
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
+  vtkMedVisLabelBricks
   vtkMedVisLookupTexture
+  vtkMedVisMask
+  vtkMedVisMaskTexture
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry

@@ -211,7 +211,7 @@ bool vtkMedVisRenderRequest::CheckInput(
   // takes one sample per ray: nothing to leap over.)
   out.WantSkipping =
     mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD && blendMode != vtkVolumeMapper::SLICE_BLEND;
-  return true;
+  return medvis::SetUpMask(mapper, image, property, blendMode, out.Mask, problem);
 }
 
 //------------------------------------------------------------------------------
@@ -347,6 +347,10 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Slice = blend == vtkVolumeMapper::SLICE_BLEND;
   r.CheckNaN = r.In.Encoding.IsFloat();
   r.Jitter = mapper->GetUseJittering() != 0;
+  r.Masked = r.In.Mask.Enabled;
+  // With a mask, leaping reads each brick's labels (without them it decides with the union of
+  // every label's visibility: exact, coarser).
+  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks;
   if (r.In.Shade)
   {
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);
@@ -398,5 +402,8 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Crop = this->Cropping;
   v.CountWork = this->CountWork;
   v.Proxy = this->Proxy;
+  v.Mask = this->Masked ? (this->In.Mask.Labels ? 2 : 1) : 0;
+  v.MaskSmooth = this->Masked && this->In.Mask.Smooth;
+  v.MaskBricks = this->MaskBricks;
   return v;
 }

@@ -22,6 +22,7 @@
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisCropping.h"
+#include "Private/vtkMedVisMask.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShaderVariantCache.h"
 #include "Private/vtkMedVisShading.h"
@@ -61,6 +62,7 @@ public:
     bool Shade = false;           // shading applies (composite, isosurface)
     bool GradientOpacity = false; // a non-constant gradient-opacity function applies
     bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D or slice
+    medvis::MaskSetUp Mask;       // the mask input (Mask.Enabled: one applies)
   };
 
   /** Where the volume is this frame. */
@@ -85,6 +87,7 @@ public:
     bool SceneDepth = false;   // the scene's depth was copied
     bool WorkCounters = false; // the work counters are bound (WorkCounting)
     bool Proxy = false;        // the brick proxy may be drawn (ProxyGeometry)
+    bool LabelBricks = false;  // the bricks' label sets match the mask (vtkMedVisLabelBricks)
     size_t BrickLevel = 0;     // the pyramid level to leap with
     double Step = 1.0;         // world sample distance (level of detail included)
   };
@@ -134,6 +137,8 @@ public:
   bool Leap = false;          // ... and leaps over bricks inside the ray loop
   bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)
   bool ProxyFallback = false; // ... but the near plane cuts the box: rays the proxy misses march
+  bool Masked = false;        // a mask or label map classifies the samples (vtkMedVisMask.h)
+  bool MaskBricks = false;    // ... and leaping reads the bricks' label sets
 
   medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
   int MaxSteps = 0;

@@ -26,6 +26,9 @@ set(medvis_cxx_tests
   TestMedVisClipPlaneSet.cxx
   TestMedVisRaycastExtremes.cxx
   TestMedVisWorkCounters.cxx
+  TestMedVisRaycastMasks.cxx
+  TestMedVisLabelBoundaryVTK.cxx
+  TestMedVisLabelMapCT.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -144,7 +147,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisSurfacesReference
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
-    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters)
+    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
+    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -152,7 +156,8 @@ endforeach()
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastClipping TestMedVisRaycastSkipping
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
-    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters)
+    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
+    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
@@ -184,4 +189,12 @@ set_tests_properties(MedVis.ShadingParityVTK PROPERTIES TIMEOUT 300 LABELS "nume
 add_test(NAME MedVis.ParityVTK
   COMMAND ${driver} TestMedVisParityVTK -data "${MEDVIS_DATA_DIR}" -T "${temporary}")
 set_tests_properties(MedVis.ParityVTK PROPERTIES TIMEOUT 400 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+# A label map derived from the real CT at test time, over the CT (TestMedVisLabelMapCT.cxx says
+# how), against its baseline.
+add_test(NAME MedVis.Image.TestMedVisLabelMapCT
+  COMMAND ${driver} TestMedVisLabelMapCT -data "${MEDVIS_DATA_DIR}"
+    -V "${MEDVIS_BASELINE_DIR}/TestMedVisLabelMapCT.png" -T "${temporary}"
+    -max-rmse 0.3 -max-error 4)
+set_tests_properties(MedVis.Image.TestMedVisLabelMapCT PROPERTIES TIMEOUT 300 LABELS "image"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
