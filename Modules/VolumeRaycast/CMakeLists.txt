@@ -14,7 +14,9 @@ set(shaders
   medvis_raycast_vs
   medvis_raycast_fs
   medvis_raycast_common
+  medvis_raycast_mask
   medvis_raycast_clipping
+  medvis_raycast_cropping
   medvis_raycast_bricks
   medvis_raycast_shading
   medvis_raycast_composite
@@ -23,6 +25,7 @@ set(shaders
   medvis_raycast_additive
   medvis_raycast_isosurface
   medvis_raycast_drr
+  medvis_raycast_slice
   medvis_proxy_vs
   medvis_proxy_fs
   medvis_upscale_fs)
@@ -47,10 +50,14 @@ set(private_classes
   vtkMedVisBrickPyramid
   vtkMedVisClassification
   vtkMedVisClipPlanes
+  vtkMedVisCropping
   vtkMedVisFrameTimer
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
+  vtkMedVisLabelBricks
   vtkMedVisLookupTexture
+  vtkMedVisMask
+  vtkMedVisMaskTexture
   vtkMedVisOffscreenTarget
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
@@ -60,6 +67,7 @@ set(private_classes
   vtkMedVisShaderSource
   vtkMedVisShaderVariantCache
   vtkMedVisShading
+  vtkMedVisSlicePlane
   vtkMedVisVolumeTexture
   vtkMedVisWorkCounters)
 set(private_sources)

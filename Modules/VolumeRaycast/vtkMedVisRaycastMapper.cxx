@@ -8,7 +8,9 @@
 #include "Private/vtkMedVisGLResourceGuard.h"
 #include "Private/vtkMedVisGLResourceRegistry.h"
 #include "Private/vtkMedVisGLStateGuard.h"
+#include "Private/vtkMedVisLabelBricks.h"
 #include "Private/vtkMedVisLookupTexture.h"
+#include "Private/vtkMedVisMaskTexture.h"
 #include "Private/vtkMedVisOffscreenTarget.h"
 #include "Private/vtkMedVisRaycastProgram.h"
 #include "Private/vtkMedVisRaycastUniforms.h"
@@ -69,10 +71,10 @@ public:
     , Planes(GL_RGBA32F, false, true)
     , Guard([this](vtkWindow* window) { this->Registry.ReleaseAll(window); })
   {
-    for (vtkMedVisGLResource* resource :
-      std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
-        &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
-        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Target })
+    for (vtkMedVisGLResource* resource : std::initializer_list<vtkMedVisGLResource*>{ &this->Volume,
+           &this->Table, &this->SceneDepth, &this->Planes, &this->Bricks, &this->Prefix,
+           &this->GradientOpacity, &this->Table2D, &this->Timer, &this->Programs, &this->Work,
+           &this->Proxy, &this->Mask, &this->LabelBricks, &this->Target })
     {
       this->Registry.Add(resource);
     }
@@ -88,10 +90,15 @@ public:
   vtkMedVisSceneDepth SceneDepth;
   vtkMedVisFrameTimer Timer;
   vtkMedVisShaderVariantCache Programs;
-  vtkMedVisWorkCounters Work;      // WorkCounting only
-  vtkMedVisBrickProxy Proxy;       // ProxyGeometry
-  vtkMedVisOffscreenTarget Target; // RenderToImage, ImageSampleDistance != 1
-  vtkNew<vtkImageData> ColorImage; // RenderToImage's last frame
+  vtkMedVisWorkCounters Work;       // WorkCounting only
+  vtkMedVisBrickProxy Proxy;        // ProxyGeometry
+  vtkMedVisMaskTexture Mask;        // MaskInput: labels and label table
+  vtkMedVisLabelBricks LabelBricks; // ... and the bricks' label sets (leaping)
+  vtkIdType PrefixUnionVersion = 0; // the Mask union the prefix was built with
+  vtkMedVisWorkCounters Work;       // WorkCounting only
+  vtkMedVisBrickProxy Proxy;        // ProxyGeometry
+  vtkMedVisOffscreenTarget Target;  // RenderToImage, ImageSampleDistance != 1
+  vtkNew<vtkImageData> ColorImage;  // RenderToImage's last frame
   vtkNew<vtkImageData> DepthImage;
   std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
   int FlatBelow = 0;                    // last table entry equal to the first (for the proxy)
@@ -144,15 +151,16 @@ bool Counted(
 }
 
 // Visibility prefix of the very table the shader reads: prefix[k] counts the entries 0..k with
-// non-zero opacity (exact in float up to 2^24 entries).
-void FillPrefix(const std::vector<float>& rgba, Texels& t)
+// non-zero opacity (exact in float up to 2^24 entries), here or in any label row (`labels`, the
+// largest label opacity per entry; empty without a label map).
+void FillPrefix(const std::vector<float>& rgba, const std::vector<float>& labels, Texels& t)
 {
   t.Width = TableSize;
   t.Values.resize(TableSize);
   float count = 0.f;
   for (int k = 0; k < TableSize; ++k)
   {
-    count += rgba[4 * k + 3] > 0.f ? 1.f : 0.f;
+    count += rgba[4 * k + 3] > 0.f || (!labels.empty() && labels[k] > 0.f) ? 1.f : 0.f;
     t.Values[k] = count;
   }
 }
@@ -277,6 +285,11 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , ProxyGeometry(true)
   , LastProxyFaceCount(0)
   , LastProxyVisibleBricks(0)
+  , MaskInput(nullptr)
+  , MaskType(LabelMapMaskType)
+  , MaskBlendFactor(1.0f)
+  , SmoothLabelBoundaries(true)
+  , MaskUploadCount(0)
   , Internals(new vtkInternals)
 {
   std::fill(std::begin(this->LastWorkCounts), std::end(this->LastWorkCounts), vtkIdType(-1));
@@ -293,7 +306,11 @@ vtkMedVisRaycastMapper::~vtkMedVisRaycastMapper()
 {
   // The guard frees the GL objects with their context current, if that window still lives.
   this->Internals->Guard.Release();
+  this->SetMaskInput(nullptr);
 }
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkMedVisRaycastMapper, MaskInput, vtkImageData);
 
 //------------------------------------------------------------------------------
 void vtkMedVisRaycastMapper::SetWindow(double lo, double hi)
@@ -587,7 +604,8 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
         window, {},
         [&](Texels& t)
         {
-          FillPrefix(rgba, t);
+          FillPrefix(rgba, this->Mask.GetVisibleUnion(), t);
+          this->LabelBricks.SetMainOpacity(rgba);
           this->PrefixValues = t.Values;
         },
         true) == vtkMedVisLookupTexture::Failed)
@@ -690,6 +708,10 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Table2D = this->Table2D.GetTexture();
   textures.Prefix = this->Prefix.GetTexture();
   textures.Proxy = this->Proxy.GetTexture();
+  textures.Mask = this->Mask.GetTexture();
+  textures.LabelTable = this->Mask.GetLabelTable();
+  textures.LabelBricks = this->LabelBricks.GetSets();
+  textures.LabelPrefix = this->LabelBricks.GetPrefix();
   if (request.Skipping)
   {
     textures.Bricks = this->Bricks.GetTexture(request.Res.BrickLevel);
@@ -852,6 +874,26 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return fail("The volume property has no colour or scalar opacity function.");
   }
+  // The mask's labels and label table (vtkMedVisMaskTexture); the visibility prefix is rebuilt
+  // when what the label rows make visible changes.
+  if (input.Mask.Enabled)
+  {
+    if (!in.Mask.Update(renWin, input.Mask, input.Property, classification, this->MaskUploadCount,
+          this->TransferFunctionUploadCount, problem))
+    {
+      return fail(problem);
+    }
+  }
+  else if (in.Mask.GetNumberOfGraphicsResources() > 0)
+  {
+    in.Mask.ReleaseGraphicsResources(renWin); // the mask was removed: its memory goes with it
+    in.LabelBricks.ReleaseGraphicsResources(renWin);
+  }
+  if (in.Mask.GetUnionVersion() != in.PrefixUnionVersion)
+  {
+    in.Prefix.Invalidate();
+    in.PrefixUnionVersion = in.Mask.GetUnionVersion();
+  }
   if (!in.UpdateTables(this, renWin, input, classification, bricksReady, problem))
   {
     return fail(problem);
@@ -899,6 +941,18 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
                                                   : vtkMedVisBrickPyramid::SamplesPerBrick)
     : 0;
+  // With a mask, the label sets of this level's bricks and the labels' visibility prefixes.
+  if (bricksReady && input.Mask.Enabled && resources.Prefix)
+  {
+    const vtkIdType maskVersion = 2 * this->MaskUploadCount + (input.Mask.Labels ? 1 : 0);
+    resources.LabelBricks = in.LabelBricks.Update(renWin, input.Mask, maskVersion,
+      in.Bricks.GetLevel(resources.BrickLevel), in.Mask.GetLabelRows(), in.Mask.GetUnionVersion(),
+      problem);
+    if (!resources.LabelBricks)
+    {
+      return fail(problem);
+    }
+  }
   // The proxy's faces for this level, table and window (CPU, only when one of them changed), and
   // whether they leave few enough visible bricks to be worth their pass.
   // (The proxy discards the rays that cross no visible brick: not with ClampDepthToBackface.)
@@ -1066,5 +1120,11 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ClippingPlaneUploadCount: " << this->ClippingPlaneUploadCount << "\n";
   os << indent << "LastClippingPlaneCount: " << this->LastClippingPlaneCount << "\n";
+  os << indent << "MaskInput: " << this->MaskInput << "\n";
+  os << indent << "MaskType: " << (this->MaskType == BinaryMaskType ? "binary" : "label map")
+     << "\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
+  os << indent << "SmoothLabelBoundaries: " << this->SmoothLabelBoundaries << "\n";
+  os << indent << "MaskUploadCount: " << this->MaskUploadCount << "\n";
   os << indent << "GPUMemoryBytes: " << this->GetGPUMemoryBytes() << "\n";
 }

@@ -35,9 +35,46 @@
  * Ambient, Diffuse, Specular, SpecularPower with the renderer's lights: headlight, camera and
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
- * Slice blending, cropping and multi-component data are not supported: they are reported
- * with an error and nothing is drawn. Cut faces of clip planes can be shaded with the plane's
- * normal (SetCutFaceShading).
+ * Multi-component data is not supported: it is reported with an error and nothing is drawn.
+ * Cut faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
+ *
+ * Cropping (vtkVolumeMapper's SetCropping, SetCroppingRegionPlanes, SetCroppingRegionFlags,
+ * every preset and any set of the 27 flags), VTK 9.1's meaning: region planes in the data
+ * frame along the index axes (origin + spacing * index), region x + 3y + 9z visible where its
+ * bit is set (Private/vtkMedVisCropping.h). Exact like clip planes: each ray's visible
+ * segments (box, near plane, clip planes) are cut at the region planes before marching,
+ * adjacent visible cells merged (an all-on crop samples exactly as none), the first sample of
+ * a segment on its crop face; skipping and the proxy only restrict further (images identical
+ * with them on or off). Moving the planes or changing the flags sets uniforms only.
+ *
+ * Slice blending (SetBlendModeToSlice, vtkVolumeProperty::SetSliceFunction with a vtkPlane in
+ * world coordinates): each ray shows the value where it crosses the plane, if that point is
+ * visible (box, clip planes, cropping, opaque geometry), sampled with the property's
+ * interpolation and classified with the window: (rgb * a, a), a the scalar opacity not
+ * corrected for any distance, as VTK 9.1's GPU mapper; unlike VTK's, no shading and the
+ * crossing clipped and cropped (Shaders/medvis_raycast_slice.glsl). A missing, non-plane or
+ * degenerate slice function is an error and draws nothing.
+ *
+ * Masks and label maps (composite blending, VTK 9.1's API: SetMaskInput, SetMaskType,
+ * MaskBlendFactor, vtkVolumeProperty::SetLabelColor / SetLabelScalarOpacity per label, label 0
+ * meaning "not masked"; the definition is in Private/vtkMedVisMask.h). Supported geometry: a
+ * mask with one 8- or 16-bit integer component (values >= 0) and the volume's direction matrix
+ * whose first and last points are the volume's (the same world box): on the volume's grid, or
+ * with its own dimensions and spacing, sampled in its own index frame. Any other mask (another
+ * box, direction or type), a mask with another blend mode or a 2D transfer function, and a
+ * label function on a label outside 1..255 are refused with an error and nothing is drawn. A
+ * label without functions (or without one of them) uses the property's own (VTK's fallback).
+ * Beyond VTK: label boundaries at sub-voxel precision (SmoothLabelBoundaries, default on; the
+ * label whose trilinearly interpolated indicator is largest, 8 integer fetches per sample
+ * instead of 1), and MaskBlendFactor on binary masks (outside opacity times 1 - factor; VTK
+ * ignores it there, its default 1 gives VTK's picture). Empty-space skipping stays exact and
+ * label-aware: each brick knows the labels its samples can read (a 32-bit set per brick, built
+ * once per mask upload and brick level), and is leapt only when every one of them is
+ * transparent over the brick's value range (labels >= 31 share one conservative bit). The brick
+ * proxy stays exact but coarser: it counts a brick visible when the property's table or any
+ * label row is visible for its values. Not
+ * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
+ * label), and window overrides (Below/AboveWindow*) on label rows.
  *
  * Render to image and image-space level of detail (as vtkGPUVolumeRayCastMapper's
  * RenderToImage, GetColorImage, GetDepthImage, ImageSampleDistance and its minimum and maximum):
@@ -490,6 +527,41 @@ public:
   /** A counter of the last frame, or -1 when that frame was not counted. */
   vtkIdType GetLastWorkCount(int counter) const;
 
+  ///@{
+  /**
+   * Mask input, as vtkGPUVolumeRayCastMapper's (see the class doc): a binary mask (0 outside,
+   * anything else inside) or a label map (label 0: the property's functions; label L > 0: the
+   * property's label functions, blended with MaskBlendFactor). nullptr (default): no mask.
+   */
+  void SetMaskInput(vtkImageData* mask);
+  vtkGetObjectMacro(MaskInput, vtkImageData);
+  enum
+  {
+    BinaryMaskType = 0,
+    LabelMapMaskType
+  };
+  /** Default LabelMapMaskType, as VTK's. */
+  vtkSetClampMacro(MaskType, int, BinaryMaskType, LabelMapMaskType);
+  vtkGetMacro(MaskType, int);
+  void SetMaskTypeToBinary() { this->SetMaskType(BinaryMaskType); }
+  void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
+  /**
+   * Label maps: (1 - f) * property + f * label functions, on colour and opacity (VTK's); binary
+   * masks: opacity outside times (1 - f). Default 1.
+   */
+  vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
+  vtkGetMacro(MaskBlendFactor, float);
+  /**
+   * Sub-voxel label boundaries (default on): the label whose trilinearly interpolated
+   * indicator is largest among the 8 voxels around a sample; off: the nearest voxel's (VTK's).
+   */
+  vtkSetMacro(SmoothLabelBoundaries, bool);
+  vtkGetMacro(SmoothLabelBoundaries, bool);
+  vtkBooleanMacro(SmoothLabelBoundaries, bool);
+  /** Mask texture uploads (once per mask and change of its values). */
+  vtkGetMacro(MaskUploadCount, vtkIdType);
+  ///@}
+
   /** Whether the last Render() drew the volume (false after an error or an empty view). */
   vtkGetMacro(LastRenderDrew, bool);
 
@@ -550,6 +622,11 @@ protected:
   vtkIdType LastProxyFaceCount;
   vtkIdType LastProxyVisibleBricks;
   vtkIdType LastWorkCounts[WORK_COUNTER_COUNT];
+  vtkImageData* MaskInput;
+  int MaskType;
+  float MaskBlendFactor;
+  bool SmoothLabelBoundaries;
+  vtkIdType MaskUploadCount;
 
 private:
   vtkMedVisRaycastMapper(const vtkMedVisRaycastMapper&) = delete;

@@ -2,8 +2,11 @@
 
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisCropping.h"
+#include "Private/vtkMedVisMask.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShading.h"
+#include "Private/vtkMedVisSlicePlane.h"
 #include "vtkMedVisRaycastMapper.h"
 
 #include "vtkCamera.h"
@@ -27,6 +30,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -573,7 +577,8 @@ bool vtkMedVisReferenceRaycaster::Render()
     blend != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blend != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
     blend != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND && blend != vtkVolumeMapper::ADDITIVE_BLEND &&
-    blend != vtkVolumeMapper::ISOSURFACE_BLEND && blend != DRR_BLEND)
+    blend != vtkVolumeMapper::ISOSURFACE_BLEND && blend != vtkVolumeMapper::SLICE_BLEND &&
+    blend != DRR_BLEND)
   {
     vtkErrorMacro("Blend mode " << blend << " is not modelled by the reference.");
     return false;
@@ -581,6 +586,7 @@ bool vtkMedVisReferenceRaycaster::Render()
   const bool composite = blend == vtkVolumeMapper::COMPOSITE_BLEND;
   const bool iso = blend == vtkVolumeMapper::ISOSURFACE_BLEND;
   const bool drr = blend == DRR_BLEND;
+  const bool slice = blend == vtkVolumeMapper::SLICE_BLEND;
   vtkVolumeProperty* property = this->Volume->GetProperty();
   medvis::Classification classification;
   if (!medvis::SetUpClassification(property, settings, classification))
@@ -618,6 +624,27 @@ bool vtkMedVisReferenceRaycaster::Render()
   }
 
   const Classifier classifier(classification);
+  // The mask (vtkMedVisMask.h: the same checks, label rule and classification as the mapper's).
+  medvis::MaskSetUp mask;
+  std::string maskProblem;
+  if (!medvis::SetUpMask(settings, image, property, blend, mask, maskProblem))
+  {
+    vtkErrorMacro(<< maskProblem);
+    return false;
+  }
+  std::vector<medvis::Classification> labelClassifications;
+  std::vector<std::unique_ptr<Classifier>> labelClassifiers;
+  if (mask.Enabled && mask.Labels)
+  {
+    labelClassifications.reserve(mask.Rows); // Classifier keeps a reference: no reallocation
+    for (int label = 0; label < mask.Rows; ++label)
+    {
+      labelClassifications.push_back(
+        medvis::LabelClassification(property, classification, std::max(1, label)));
+      labelClassifiers.emplace_back(new Classifier(labelClassifications.back()));
+    }
+  }
+  const double maskBlend = mask.BlendFactor;
   const double lo = classification.Window[0];
   const double invWidth = 1.0 / (classification.Window[1] - classification.Window[0]);
   const double invUnit = 1.0 / std::max(1e-12, property->GetScalarOpacityUnitDistance(0));
@@ -691,7 +718,8 @@ bool vtkMedVisReferenceRaycaster::Render()
   auto gradientAt = [&](const glm::dvec3& p)
   { return gradientToWorld * medvis::IndexGradient(sampleAt, p, dims); };
   Bricks bricks;
-  const bool leap = (composite && !twoD) || blend == vtkVolumeMapper::ADDITIVE_BLEND || iso;
+  const bool leap =
+    ((composite && !twoD) || blend == vtkVolumeMapper::ADDITIVE_BLEND || iso) && !mask.Enabled;
   if (iso)
   {
     bricks.Build(field,
@@ -748,6 +776,21 @@ bool vtkMedVisReferenceRaycaster::Render()
   const double cutThickness =
     ownCutFaces || !settings ? this->CutFaceThickness : settings->GetCutFaceThickness();
 
+  // Cropping (the volume's mapper's) and the slice plane, in index space: the definitions of
+  // vtkMedVisCropping.h and vtkMedVisSlicePlane.h, as the mapper uses them.
+  const medvis::CropRegions crop = medvis::CropRegionsInIndex(volumeMapper, image);
+  glm::dvec4 slicePlane(0.0);
+  if (slice)
+  {
+    std::string problem;
+    if (!medvis::SlicePlaneIn(
+          property->GetSliceFunction(), frames.IndexToWorld, slicePlane, problem))
+    {
+      vtkErrorMacro(<< problem);
+      return false;
+    }
+  }
+
   vtkNew<vtkFloatArray> pixels;
   pixels->SetNumberOfComponents(4);
   pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
@@ -780,11 +823,41 @@ bool vtkMedVisReferenceRaycaster::Render()
           {
             continue;
           }
-          double segments[4];
-          const int segmentCount = medvis::ClipSegments(clip.Planes, clipMode, origin, dir,
+          double segments[2 * medvis::MaxRaySegments];
+          int segmentCount = medvis::ClipSegments(clip.Planes, clipMode, origin, dir,
             std::max(0.0, sNear), std::min(1.0, sFar), segments);
+          segmentCount = medvis::CropAllSegments(crop, origin, dir, segments, segmentCount);
           if (segmentCount == 0)
           {
+            continue;
+          }
+          if (slice)
+          {
+            // The ray's crossing with the slice plane, if visible: its value, classified (the
+            // opacity not corrected for any distance), premultiplied; NaN is transparent.
+            double sCross;
+            if (!medvis::SliceCrossing(slicePlane, origin, dir, sCross))
+            {
+              continue;
+            }
+            for (int k = 0; k < segmentCount; ++k)
+            {
+              if (sCross >= segments[2 * k] && sCross <= segments[2 * k + 1])
+              {
+                const double t = (field.Sample(origin + sCross * dir) - lo) * invWidth;
+                if (!std::isnan(t))
+                {
+                  double c[4];
+                  classifier.Classify(t, c);
+                  for (int ch = 0; ch < 3; ++ch)
+                  {
+                    px[ch] = static_cast<float>(c[ch] * c[3]);
+                  }
+                  px[3] = static_cast<float>(c[3]);
+                }
+                break;
+              }
+            }
             continue;
           }
           const double indexPerS = glm::length(dir);
@@ -818,6 +891,24 @@ bool vtkMedVisReferenceRaycaster::Render()
             else
             {
               classifier.Classify(t, c);
+              if (mask.Enabled)
+              {
+                // Index point -> mask index in the mask's own frame, then its label.
+                const int label = medvis::LabelAt(mask, (origin + s * dir) * mask.IndexScale);
+                if (!mask.Labels && label == 0)
+                {
+                  c[3] *= 1.0 - maskBlend;
+                }
+                else if (mask.Labels && label > 0 && label < mask.Rows)
+                {
+                  double l[4];
+                  labelClassifiers[label]->Classify(t, l);
+                  for (int k = 0; k < 4; ++k)
+                  {
+                    c[k] = (1.0 - maskBlend) * c[k] + maskBlend * l[k];
+                  }
+                }
+              }
               if (c[3] <= 0.0)
               {
                 return false;

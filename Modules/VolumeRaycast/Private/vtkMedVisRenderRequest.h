@@ -21,6 +21,8 @@
 
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisCropping.h"
+#include "Private/vtkMedVisMask.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShaderVariantCache.h"
 #include "Private/vtkMedVisShading.h"
@@ -59,7 +61,8 @@ public:
     vtkImageData* Table2D = nullptr;
     bool Shade = false;           // shading applies (composite, isosurface)
     bool GradientOpacity = false; // a non-constant gradient-opacity function applies
-    bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D
+    bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D or slice
+    medvis::MaskSetUp Mask;       // the mask input (Mask.Enabled: one applies)
   };
 
   /** Where the volume is this frame. */
@@ -69,6 +72,8 @@ public:
     glm::dmat4 TextureToNdc{ 1.0 };
     glm::dmat4 NdcToTexture{ 1.0 };
     medvis::ClipPlaneSet Clip;        // texture space, culled for the data box
+    medvis::CropRegions Crop;         // texture space (vtkMedVisCropping.h)
+    glm::dvec4 SlicePlane{ 0.0 };     // texture space, slice blending (vtkMedVisSlicePlane.h)
     int Viewport[4] = { 0, 0, 0, 0 }; // width, height, x, y (tiled)
     int Rect[4] = { 0, 0, 0, 0 };     // the volume's screen rectangle in the viewport
     double MinSpacing = 1.0;          // smallest voxel step in world units
@@ -82,6 +87,7 @@ public:
     bool SceneDepth = false;   // the scene's depth was copied
     bool WorkCounters = false; // the work counters are bound (WorkCounting)
     bool Proxy = false;        // the brick proxy may be drawn (ProxyGeometry)
+    bool LabelBricks = false;  // the bricks' label sets match the mask (vtkMedVisLabelBricks)
     bool DepthOut = false;     // every mode writes its depth (RenderToImage's depth image)
     size_t BrickLevel = 0;     // the pyramid level to leap with
     double Step = 1.0;         // world sample distance (level of detail included)
@@ -120,6 +126,8 @@ public:
   bool Clipping = false;      // at least one useful clip plane
   bool CutAway = false;       // cut-away clipping mode (else keep)
   bool CutFaces = false;      // cut faces shaded with the plane's normal
+  bool Cropping = false;      // the cropping regions cut the rays (vtkMedVisCropping.h)
+  bool Slice = false;         // slice blending: one point per ray on the slice plane
   bool NeedGradient = false;  // shading, gradient opacity, 2D table or isosurfaces
   bool Iso = false;           // isosurface blending
   bool DRR = false;           // DRR blending
@@ -130,6 +138,8 @@ public:
   bool Leap = false;          // ... and leaps over bricks inside the ray loop
   bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)
   bool ProxyFallback = false; // ... but the near plane cuts the box: rays the proxy misses march
+  bool Masked = false;        // a mask or label map classifies the samples (vtkMedVisMask.h)
+  bool MaskBricks = false;    // ... and leaping reads the bricks' label sets
   bool DepthOut = false;      // the first visible sample's depth is written (RenderToImage)
 
   medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)

@@ -8,6 +8,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastWindowing.cxx
   TestMedVisRaycastBadInput.cxx
   TestMedVisRaycastClipping.cxx
+  TestMedVisRaycastCropping.cxx
   TestMedVisRaycastSkipping.cxx
   TestMedVisRaycastSurfaces.cxx
   TestMedVisSurfacesReference.cxx
@@ -25,6 +26,9 @@ set(medvis_cxx_tests
   TestMedVisClipPlaneSet.cxx
   TestMedVisRaycastExtremes.cxx
   TestMedVisWorkCounters.cxx
+  TestMedVisRaycastMasks.cxx
+  TestMedVisLabelBoundaryVTK.cxx
+  TestMedVisLabelMapCT.cxx
   TestMedVisRenderToImage.cxx
   TestMedVisImageSampleDistance.cxx
   )
@@ -124,6 +128,9 @@ medvis_scene_test(TestMedVisDRRBone drr-bone)
 medvis_scene_test(TestMedVisBoundaryTF tf2d)
 medvis_scene_test(TestMedVisIsoSurfaceClip iso-clip)
 medvis_scene_test(TestMedVisShadedClip shaded-clip)
+# Cropping (VTK's cross preset) and slice blending (an oblique slice, windowed, clipped).
+medvis_scene_test(TestMedVisCropCross crop-cross)
+medvis_scene_test(TestMedVisSliceOblique slice-oblique)
 # The same head 1e6 mm from the world origin must give the very same picture.
 medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.
@@ -143,6 +150,7 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisSurfacesReference
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
+    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
     TestMedVisRenderToImage TestMedVisImageSampleDistance)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
@@ -152,9 +160,17 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisRaycastClipping TestMedVisRaycastSkipping
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
+    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
     TestMedVisRenderToImage TestMedVisImageSampleDistance)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
+
+# Cropping and slice blending (issue 15): every preset, slices, grazing rays, clip planes, against
+# the reference with the stress suite's bounds; exact equalities (skipping, all-on, extracted VOI).
+add_test(NAME MedVis.TestMedVisRaycastCropping
+  COMMAND ${driver} TestMedVisRaycastCropping -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisRaycastCropping PROPERTIES TIMEOUT 400 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # The numerical-stability stress suite: every case against the reference raycaster.
 add_test(NAME MedVis.Stress COMMAND ${driver} TestMedVisStress -T "${temporary}")
@@ -177,4 +193,12 @@ set_tests_properties(MedVis.ShadingParityVTK PROPERTIES TIMEOUT 300 LABELS "nume
 add_test(NAME MedVis.ParityVTK
   COMMAND ${driver} TestMedVisParityVTK -data "${MEDVIS_DATA_DIR}" -T "${temporary}")
 set_tests_properties(MedVis.ParityVTK PROPERTIES TIMEOUT 400 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+# A label map derived from the real CT at test time, over the CT (TestMedVisLabelMapCT.cxx says
+# how), against its baseline.
+add_test(NAME MedVis.Image.TestMedVisLabelMapCT
+  COMMAND ${driver} TestMedVisLabelMapCT -data "${MEDVIS_DATA_DIR}"
+    -V "${MEDVIS_BASELINE_DIR}/TestMedVisLabelMapCT.png" -T "${temporary}"
+    -max-rmse 0.3 -max-error 4)
+set_tests_properties(MedVis.Image.TestMedVisLabelMapCT PROPERTIES TIMEOUT 300 LABELS "image"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
