@@ -57,8 +57,12 @@ void blendEnd()
 {
   if (!g_sliceDrawn)
   {
-    discard;
+    MEDVIS_SHOWS_NOTHING();
   }
   gl_FragData[0] = g_sliceColor;
+#ifdef MEDVIS_DEPTH_OUT
+  g_depthS = g_sliceColor.a > 0.0 ? g_sliceS : -1.0; // the crossing, where it shows
+  writeDepth();
+#endif
 }
 #endif

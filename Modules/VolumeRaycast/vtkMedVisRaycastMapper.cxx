@@ -95,8 +95,6 @@ public:
   vtkMedVisMaskTexture Mask;        // MaskInput: labels and label table
   vtkMedVisLabelBricks LabelBricks; // ... and the bricks' label sets (leaping)
   vtkIdType PrefixUnionVersion = 0; // the Mask union the prefix was built with
-  vtkMedVisWorkCounters Work;       // WorkCounting only
-  vtkMedVisBrickProxy Proxy;        // ProxyGeometry
   vtkMedVisOffscreenTarget Target;  // RenderToImage, ImageSampleDistance != 1
   vtkNew<vtkImageData> ColorImage;  // RenderToImage's last frame
   vtkNew<vtkImageData> DepthImage;

@@ -344,15 +344,16 @@ public:
    * isosurface, the first visible crossing (as the depth the window path writes); MIP and
    * MinIP, the first sample that gave the extreme, where the extreme's colour is not fully
    * transparent (rays then do not stop at the table's flat end); average, additive and DRR, the
-   * entry of the ray's first visible segment (box face, clip plane or near plane); 1 where the
-   * ray shows nothing. The images have the ray grid's size: the viewport's, or
-   * floor(viewport / image sample distance). Each frame reads both back (a pipeline stall).
-   * DepthImageScalarType: VTK_FLOAT (default, depth in [0, 1]), VTK_UNSIGNED_SHORT or
-   * VTK_UNSIGNED_CHAR (scaled to the type's maximum, rounded). ClampDepthToBackface (default
-   * off, VTK's): a ray that meets the data box but shows nothing gets the depth of the box's far
-   * face (or the far plane) instead of 1; the brick proxy is then not used (it discards such
-   * rays). Rays that miss the box, or whose box segment is clipped away entirely or hidden by
-   * opaque geometry, keep 1. After a render that drew nothing both images are empty.
+   * entry of the ray's first visible segment (box face, clip plane or near plane); slice, the
+   * plane's crossing where its colour is not fully transparent; 1 where the ray shows nothing. The
+   * images have the ray grid's size: the viewport's, or floor(viewport / image sample distance).
+   * Each frame reads both back (a pipeline stall). DepthImageScalarType: VTK_FLOAT (default, depth
+   * in [0, 1]), VTK_UNSIGNED_SHORT or VTK_UNSIGNED_CHAR (scaled to the type's maximum, rounded).
+   * ClampDepthToBackface (default off, VTK's): a ray that meets the data box but shows nothing gets
+   * the depth of the box's far face (or the far plane) instead of 1; the brick proxy is then not
+   * used (it discards such rays). Rays that miss the box, or whose box segment is clipped away
+   * entirely or hidden by opaque geometry, keep 1. After a render that drew nothing both images are
+   * empty.
    */
   vtkSetMacro(RenderToImage, vtkTypeBool);
   vtkGetMacro(RenderToImage, vtkTypeBool);

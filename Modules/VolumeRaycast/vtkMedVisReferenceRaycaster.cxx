@@ -854,6 +854,11 @@ bool vtkMedVisReferenceRaycaster::Render()
                     px[ch] = static_cast<float>(c[ch] * c[3]);
                   }
                   px[3] = static_cast<float>(c[3]);
+                  if (c[3] > 0.0)
+                  {
+                    const glm::dvec4 ndc = indexToNdc * glm::dvec4(origin + sCross * dir, 1.0);
+                    depthOut[pixel] = static_cast<float>(0.5 * ndc.z / ndc.w + 0.5);
+                  }
                 }
                 break;
               }

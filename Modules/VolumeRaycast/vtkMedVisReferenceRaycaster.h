@@ -218,8 +218,8 @@ public:
    * composite, the first sample whose opacity is > 0 (the midpoint of the first visible
    * segment of the integration); isosurface, the first visible crossing; MIP and MinIP, the
    * first sample (in ray order) of the extreme, where its colour has opacity > 0; average,
-   * additive and DRR, the entry of the first visible segment where the pixel is drawn; 1 where
-   * the ray shows nothing.
+   * additive and DRR, the entry of the first visible segment where the pixel is drawn; slice,
+   * the plane's crossing where its colour has opacity > 0; 1 where the ray shows nothing.
    */
   vtkImageData* GetDepth();
 

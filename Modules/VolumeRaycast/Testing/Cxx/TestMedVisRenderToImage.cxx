@@ -16,6 +16,7 @@
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -107,6 +108,17 @@ int TestMedVisRenderToImage(int, char*[])
         p->GetIsoSurfaceValues()->SetValue(0, 500.0);
       },
       2.5, 46.0, 0.1, none, 0.002 },
+    { "slice",
+      [&head](Mapper* m, vtkVolumeProperty* p)
+      {
+        m->SetBlendModeToSlice();
+        medvistest::MakeGreyProperty(p, -1000.0, 2000.0, 1.0);
+        vtkNew<vtkPlane> plane; // oblique, through the head's centre
+        plane->SetOrigin(head->GetOutput()->GetCenter());
+        plane->SetNormal(0.3, 1.0, 0.2); // facing the camera, obliquely
+        p->SetSliceFunction(plane);
+      },
+      1.0, 12.0, 0.01, 0.01, 0.002 },
   };
 
   std::printf("| mode | colour RMSE / max (8-bit) | depth max / mean (window) | depth "
