@@ -11,6 +11,17 @@
 // Scenes: phantom128 (128^3), phantom256 (256^3), phantom512x128, phantom512x256, phantom512x460
 // (the seed paper's sizes: the CT head phantom converted to bytes, (HU + 1000) / 8), and ct (the
 // real 512x512x269 16-bit whole-body CT in DIR/ct-wholebody-tcga-thca, read with our reader).
+// Issue 15's variants of the CT, composite only, ours and VTK's GPU mapper given the same input
+// through VTK's own API: ct-base (the CT as it is, the baseline of the variants' run), ct-labels
+// (a label map over it, MaskInput + LabelMapMaskType: label 1 bone (HU >= 200) with the bone look,
+// 2 soft tissue (-200 <= HU < 200) hidden, 3 lung and airways (-950 <= HU < -200) faint blue; 0 is
+// everything else and takes the property's own functions; plain thresholds, no connected
+// components: a benchmark needs a realistic label layout, not an anatomically right one),
+// ct-comp2 (two independent int16 components: the CT and the CT mirrored left-right, the second
+// with the bone look tinted blue), ct-comp4 (dependent RGBA bytes: RGB the bone look's colour of
+// the voxel, A = (HU + 1000) / 8 through the bone look's opacity), ct-crop (cropping to the
+// sub-volume of the middle 50% x 60% x 60% of the box), ct-isd2 (ImageSampleDistance 2: rays on
+// every second pixel in each direction, upscaled).
 // Properties: composite with a CT bone look, shaded: the same lit by the headlight, iso: an
 // opaque shaded bone isosurface at 300 HU, MIP with a grey ramp, MinIP with a grey ramp over a
 // 20%-thick coronal slab (two clip planes: MinIP of a whole volume surrounded by air is air).
@@ -178,11 +189,17 @@ double Median(std::vector<double> v)
   return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
 }
 
+// The real CT or one of its issue-15 variants (ct-*).
+bool IsCT(const std::string& scene)
+{
+  return scene == "ct" || scene.rfind("ct-", 0) == 0;
+}
+
 // The scene's volume: the phantom as bytes at the paper's sizes, or the real CT in HU.
 vtkSmartPointer<vtkImageData> LoadScene(const Options& o, double& valueOfHU0, double& perHU)
 {
   int dims[3] = { 0, 0, 0 };
-  if (o.Scene == "ct")
+  if (IsCT(o.Scene))
   {
     vtkNew<vtkMedVisDICOMSeriesReader> reader;
     reader->SetDirectoryName((o.Data + "/ct-wholebody-tcga-thca").c_str());
@@ -298,6 +315,198 @@ void MakeProperty(const Options& o, double hu0, double perHU, const double range
     a->AddPoint(range[1], 1.0);
     property->GetIsoSurfaceValues()->SetValue(0, v(300.0));
   }
+}
+
+// ---- Issue 15's variants of the CT (ct-*) -------------------------------------------------------
+// The label map of ct-labels: thresholds on HU (see the scene list at the top).
+vtkSmartPointer<vtkImageData> MakeLabels(vtkImageData* ct)
+{
+  auto labels = vtkSmartPointer<vtkImageData>::New();
+  labels->CopyStructure(ct);
+  labels->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  vtkDataArray* hu = ct->GetPointData()->GetScalars();
+  auto* out = static_cast<unsigned char*>(labels->GetScalarPointer());
+  const vtkIdType n = ct->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = hu->GetTuple1(i);
+    out[i] = v >= 200.0 ? 1 : (v >= -200.0 ? 2 : (v >= -950.0 ? 3 : 0));
+  }
+  return labels;
+}
+
+// ct-comp2: the CT and its left-right mirror image as two int16 components.
+vtkSmartPointer<vtkImageData> MakeTwoComponents(vtkImageData* ct)
+{
+  int dims[3];
+  ct->GetDimensions(dims);
+  auto two = vtkSmartPointer<vtkImageData>::New();
+  two->CopyStructure(ct);
+  two->AllocateScalars(VTK_SHORT, 2);
+  vtkDataArray* hu = ct->GetPointData()->GetScalars();
+  auto* out = static_cast<short*>(two->GetScalarPointer());
+  for (vtkIdType k = 0; k < dims[2]; ++k)
+    for (vtkIdType j = 0; j < dims[1]; ++j)
+      for (vtkIdType i = 0; i < dims[0]; ++i)
+      {
+        const vtkIdType row = (k * dims[1] + j) * dims[0];
+        out[2 * (row + i)] = static_cast<short>(hu->GetTuple1(row + i));
+        out[2 * (row + i) + 1] = static_cast<short>(hu->GetTuple1(row + dims[0] - 1 - i));
+      }
+  return two;
+}
+
+// ct-comp4: RGBA bytes, RGB the colour `color` gives the voxel's HU, A = (HU + 1000) / 8.
+vtkSmartPointer<vtkImageData> MakeRGBA(vtkImageData* ct, vtkColorTransferFunction* color)
+{
+  auto rgba = vtkSmartPointer<vtkImageData>::New();
+  rgba->CopyStructure(ct);
+  rgba->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  vtkDataArray* hu = ct->GetPointData()->GetScalars();
+  auto* out = static_cast<unsigned char*>(rgba->GetScalarPointer());
+  const vtkIdType n = ct->GetNumberOfPoints();
+  auto byte = [](double x)
+  { return static_cast<unsigned char>(std::min(255.0, std::max(0.0, x))); };
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = hu->GetTuple1(i);
+    double c[3];
+    color->GetColor(v, c);
+    out[4 * i] = byte(255.0 * c[0] + 0.5);
+    out[4 * i + 1] = byte(255.0 * c[1] + 0.5);
+    out[4 * i + 2] = byte(255.0 * c[2] + 0.5);
+    out[4 * i + 3] = byte((v + 1000.0) / 8.0 + 0.5);
+  }
+  return rgba;
+}
+
+// The functions of `property` (component 0, HU) copied with a colour tint, for another
+// component or a label.
+void CopyFunctions(vtkVolumeProperty* from, double tint[3], vtkColorTransferFunction* color,
+  vtkPiecewiseFunction* opacity, double (*x)(double) = nullptr)
+{
+  vtkColorTransferFunction* c = from->GetRGBTransferFunction();
+  vtkPiecewiseFunction* a = from->GetScalarOpacity();
+  double node[6];
+  for (int i = 0; i < c->GetSize(); ++i)
+  {
+    c->GetNodeValue(i, node);
+    color->AddRGBPoint(
+      x ? x(node[0]) : node[0], node[1] * tint[0], node[2] * tint[1], node[3] * tint[2]);
+  }
+  for (int i = 0; i < a->GetSize(); ++i)
+  {
+    a->GetNodeValue(i, node);
+    opacity->AddPoint(x ? x(node[0]) : node[0], node[1]);
+  }
+}
+
+// The variant's data, property and mapper settings (both mappers take them through the same
+// vtkGPUVolumeRayCastMapper API). Returns false for an unknown variant. `image` may be replaced.
+struct Variant
+{
+  vtkSmartPointer<vtkImageData> Mask; // ct-labels
+  bool Crop = false;                  // ct-crop
+  double CropPlanes[6] = { 0, 0, 0, 0, 0, 0 };
+  float ImageSampleDistance = 1.0f; // ct-isd2
+};
+
+bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
+  vtkVolumeProperty* property, Variant& v)
+{
+  if (scene == "ct" || scene == "ct-base")
+  {
+    return true;
+  }
+  if (scene == "ct-labels")
+  {
+    v.Mask = MakeLabels(image);
+    double white[3] = { 1.0, 1.0, 1.0 };
+    vtkNew<vtkColorTransferFunction> boneColor;
+    vtkNew<vtkPiecewiseFunction> boneOpacity;
+    CopyFunctions(property, white, boneColor, boneOpacity);
+    property->SetLabelColor(1, boneColor);
+    property->SetLabelScalarOpacity(1, boneOpacity);
+    vtkNew<vtkColorTransferFunction> softColor;
+    vtkNew<vtkPiecewiseFunction> softOpacity;
+    softColor->AddRGBPoint(-1000.0, 0.8, 0.4, 0.3);
+    softOpacity->AddPoint(-1000.0, 0.0); // hidden
+    property->SetLabelColor(2, softColor);
+    property->SetLabelScalarOpacity(2, softOpacity);
+    vtkNew<vtkColorTransferFunction> lungColor;
+    vtkNew<vtkPiecewiseFunction> lungOpacity;
+    lungColor->AddRGBPoint(-950.0, 0.3, 0.5, 1.0);
+    lungColor->AddRGBPoint(-200.0, 0.3, 0.5, 1.0);
+    lungOpacity->AddPoint(-950.0, 0.0);
+    lungOpacity->AddPoint(-700.0, 0.03);
+    lungOpacity->AddPoint(-200.0, 0.0);
+    property->SetLabelColor(3, lungColor);
+    property->SetLabelScalarOpacity(3, lungOpacity);
+    return true;
+  }
+  if (scene == "ct-comp2")
+  {
+    image = MakeTwoComponents(image);
+    double blue[3] = { 0.5, 0.7, 1.0 };
+    vtkNew<vtkColorTransferFunction> color;
+    vtkNew<vtkPiecewiseFunction> opacity;
+    CopyFunctions(property, blue, color, opacity);
+    property->IndependentComponentsOn();
+    property->SetColor(1, color);
+    property->SetScalarOpacity(1, opacity);
+    property->SetScalarOpacityUnitDistance(1, property->GetScalarOpacityUnitDistance(0));
+    return true;
+  }
+  if (scene == "ct-comp4")
+  {
+    image = MakeRGBA(image, property->GetRGBTransferFunction());
+    double white[3] = { 1.0, 1.0, 1.0 };
+    vtkNew<vtkColorTransferFunction> color;
+    vtkNew<vtkPiecewiseFunction> opacity;
+    CopyFunctions(property, white, color, opacity,
+      [](double hu) { return std::min(255.0, std::max(0.0, (hu + 1000.0) / 8.0)); });
+    property->IndependentComponentsOff();
+    property->SetColor(color);
+    property->SetScalarOpacity(opacity);
+    return true;
+  }
+  if (scene == "ct-crop")
+  {
+    double b[6];
+    image->GetBounds(b);
+    const double f[6] = { 0.25, 0.75, 0.2, 0.8, 0.3, 0.9 };
+    for (int i = 0; i < 6; ++i)
+    {
+      const int axis = i / 2;
+      v.CropPlanes[i] = b[2 * axis] + f[i] * (b[2 * axis + 1] - b[2 * axis]);
+    }
+    v.Crop = true;
+    return true;
+  }
+  if (scene == "ct-isd2")
+  {
+    v.ImageSampleDistance = 2.0f;
+    return true;
+  }
+  return false;
+}
+
+// The variant's mapper settings, the same calls on ours and on VTK's GPU mapper.
+template <typename Mapper>
+void ApplyVariant(const Variant& v, Mapper* m)
+{
+  if (v.Mask)
+  {
+    m->SetMaskInput(v.Mask);
+    m->SetMaskTypeToLabelMap();
+  }
+  if (v.Crop)
+  {
+    m->CroppingOn();
+    m->SetCroppingRegionPlanes(const_cast<double*>(v.CropPlanes));
+    m->SetCroppingRegionFlagsToSubVolume();
+  }
+  m->SetImageSampleDistance(v.ImageSampleDistance);
 }
 
 // Rebuilds the property's functions so that [lo, hi] (data values) takes the place of the
@@ -514,12 +723,21 @@ int main(int argc, char* argv[])
   image->GetOrigin(origin);
   image->SetOrigin(origin[0] - center[0], origin[1] - center[1], origin[2] - center[2]);
   const double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
-  const long long voxelBytes = static_cast<long long>(image->GetNumberOfPoints()) *
-    image->GetPointData()->GetScalars()->GetDataTypeSize();
 
   vtkNew<vtkVolumeProperty> property;
   double windowHU[2];
   MakeProperty(o, hu0, perHU, range, property, windowHU);
+  // Issue 15's variants of the CT: their data (after the recentring: a label map shares the
+  // CT's geometry), functions and mapper settings.
+  Variant variant;
+  if (IsCT(o.Scene) && (o.Mode != "composite" || o.Mapper == "vtkcpu" || o.Interactive) &&
+    o.Scene != "ct")
+    return Usage("the ct-* variants run composite, ours and VTK's GPU mapper, not --interactive");
+  if (!MakeVariant(o.Scene, image, property, variant))
+    return Usage("unknown scene");
+  const long long voxelBytes = static_cast<long long>(image->GetNumberOfPoints()) *
+    image->GetPointData()->GetScalars()->GetNumberOfComponents() *
+    image->GetPointData()->GetScalars()->GetDataTypeSize();
 
   vtkSmartPointer<vtkVolumeMapper> mapper;
   vtkMedVisRaycastMapper* ours = nullptr;
@@ -556,6 +774,10 @@ int main(int argc, char* argv[])
     mapper = m;
   }
   mapper->SetInputData(image);
+  if (ours)
+    ApplyVariant(variant, ours);
+  if (gpu)
+    ApplyVariant(variant, gpu);
   mapper->SetBlendMode(o.Mode == "composite" || o.Mode == "shaded"
       ? vtkVolumeMapper::COMPOSITE_BLEND
       : (o.Mode == "iso" ? vtkVolumeMapper::ISOSURFACE_BLEND
@@ -831,6 +1053,7 @@ int main(int argc, char* argv[])
   {
     vtkNew<vtkMedVisRaycastMapper> counter;
     counter->SetInputData(image);
+    ApplyVariant(variant, counter.GetPointer());
     counter->SetBlendMode(mapper->GetBlendMode());
     counter->SetClippingPlanes(mapper->GetClippingPlanes());
     counter->AutoAdjustSampleDistancesOff();

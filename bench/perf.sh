@@ -9,7 +9,10 @@
 # composite), ct-targets (the same without the window-change latency: what the target tables
 # need), paper (the seed paper's sizes: phantom128 phantom256 phantom512x128 phantom512x256
 # phantom512x460), paper-large (the three 512x512 ones), interactive (the real CT, composite, the
-# three mappers at 10 frames per second asked, each adjusting itself: rows of kind interactive).
+# three mappers at 10 frames per second asked, each adjusting itself: rows of kind interactive),
+# issue15 (the real CT's variants of issue 15, composite, ours and VTK's GPU mapper: ct-base,
+# ct-labels, ct-comp2, ct-comp4, ct-crop, ct-isd2; see bench/perf.cxx; run it with APPEND=1 to add
+# its rows to an earlier run's perf.csv: its ratios only compare rows of this set).
 # Environment knobs (defaults in brackets): FRAMES [5] timed frames per step, SIZE [812] frame
 # size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,3,4], GPU_STEPS [0.5,1,2],
 # CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings; the same for every mode and set),
@@ -53,10 +56,11 @@ fi
 
 case "$set_name" in
   ct|ct-targets|interactive) scenes="ct" ;;
+  issue15) scenes="ct-base ct-labels ct-comp2 ct-comp4 ct-crop ct-isd2" ;;
   paper) scenes="phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
   paper-large) scenes="phantom512x128 phantom512x256 phantom512x460" ;;
   all) scenes="ct phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
-  *) echo "perf.sh: unknown set '$set_name' (all, ct, ct-targets, paper, paper-large, interactive)" >&2
+  *) echo "perf.sh: unknown set '$set_name' (all, ct, ct-targets, paper, paper-large, interactive, issue15)" >&2
      exit 2 ;;
 esac
 if [[ -n "${SCENES:-}" ]]; then
@@ -68,7 +72,7 @@ if [[ -n "${SCENES:-}" ]]; then
   done
   scenes=$SCENES
 fi
-if [[ " $scenes " == *" ct "* && ! -d "$data/ct-wholebody-tcga-thca" ]]; then
+if [[ " $scenes " == *" ct"* && ! -d "$data/ct-wholebody-tcga-thca" ]]; then
   echo "perf.sh: the real CT is not in $data; run with 'paper' or set DATA" >&2
   exit 1
 fi
@@ -111,6 +115,12 @@ if [[ "$set_name" == interactive ]]; then
   # CT at 812 px; cached).
   for mapper in medvis vtkgpu vtkcpu; do
     run --scene ct --mode composite --mapper "$mapper" --interactive
+  done
+elif [[ "$set_name" == issue15 ]]; then
+  for scene in $scenes; do
+    # Ours first: it computes the reference image VTK's GPU mapper is scored against.
+    run --scene "$scene" --mode composite --mapper medvis --steps "$ours_steps"
+    run --scene "$scene" --mode composite --mapper vtkgpu --steps "$gpu_steps"
   done
 else
   for scene in $scenes; do

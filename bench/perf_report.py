@@ -149,7 +149,7 @@ if "egl" in WINDOWS and "x" in WINDOWS:
 
 # ---- The same targets on the seed paper's sizes (issue 14) -------------------------------------------
 paper_lines, paper_verdicts = [], []
-for scene in [sc for sc in SCENES if sc != "ct"]:
+for scene in [sc for sc in SCENES if sc.startswith("phantom")]:
     for mode in MODES:
         for peer in ("vtkgpu", "vtkcpu"):
             for p in curve(scene, mode, peer):
@@ -196,6 +196,66 @@ if skip_lines:
       "|---|---|---|---|---|---|")
     md.extend(skip_lines)
     w("")
+
+# ---- Issue 15: what vtkGPUVolumeRayCastMapper accepts, on the real CT ------------------------------
+VARIANTS = {"ct-labels": "label map over the CT (3 labels)", "ct-comp2": "2 independent components (int16)",
+            "ct-comp4": "4 dependent components (RGBA bytes)", "ct-crop": "cropping (sub-volume)",
+            "ct-isd2": "ImageSampleDistance 2"}
+variant_scenes = [sc for sc in VARIANTS if sc in SCENES]
+if variant_scenes:
+    w("## Issue 15: multi-component data, label maps, cropping, image-space level of detail (real CT)\n")
+    w("The variants of the CT that `bench/perf.sh issue15` renders, composite with the CT bone look, ours and "
+      "VTK's GPU mapper given the same input through VTK's API (see `bench/perf.cxx` for how each is made); "
+      "`ct-base` is the CT itself in the same run. As above: for each of VTK's operating points, our fastest "
+      "configuration at no larger RMSE; target (issue 15): at most 0.5x VTK's GPU mapper.\n")
+    w("| scene | peer step | peer ms | peer RMSE | our step | our ms | our RMSE | ratio | target | |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    v_met, v_all = 0, 0
+    for scene in variant_scenes:
+        for p in curve(scene, "composite", "vtkgpu"):
+            ours = best_ours_at(scene, "composite", p["rmse"])
+            v_all += 1
+            if ours is None:
+                w("| %s | %g | %.0f | %.2f | - | - | - | - | 0.5x | NOT met: no configuration of ours is as accurate |"
+                  % (VARIANTS[scene], p["step_voxels"], p["median_ms"], p["rmse"]))
+                continue
+            ratio = ours["median_ms"] / p["median_ms"]
+            v_met += ratio <= 0.5
+            w("| %s | %g | %.0f | %.2f | %g | %.0f | %.2f | %.2fx | 0.5x | %s |"
+              % (VARIANTS[scene], p["step_voxels"], p["median_ms"], p["rmse"], ours["step_voxels"],
+                 ours["median_ms"], ours["rmse"], ratio, "met" if ratio <= 0.5 else "NOT met"))
+    w("\n%d of %d operating points meet their target.\n" % (v_met, v_all))
+    base = {r["step_voxels"]: r for r in curve("ct-base", "composite", "medvis")}
+    lab = curve("ct-labels", "composite", "medvis")
+    if base and lab:
+        w("### A label map over the CT against the CT alone (ours, same step)\n")
+        w("Target (issue 15): at most 1.3x the CT alone. The label map also changes what is visible (soft "
+          "tissue hidden, lungs shown), so part of the difference is the picture, not the mask.\n")
+        w("| step | CT alone ms | with labels ms | ratio | target | |\n|---|---|---|---|---|---|")
+        for r in lab:
+            b = base.get(r["step_voxels"])
+            if b:
+                ratio = r["median_ms"] / b["median_ms"]
+                w("| %g | %.0f | %.0f | %.2fx | 1.3x | %s |" % (r["step_voxels"], b["median_ms"], r["median_ms"], ratio,
+                                                             "met" if ratio <= 1.3 else "NOT met"))
+        w("")
+    isd = curve("ct-isd2", "composite", "medvis")
+    if base and isd:
+        w("### Image-space against step-based level of detail (ours)\n")
+        w("For each of ours at ImageSampleDistance 2: the fastest full-resolution configuration (longer steps "
+          "instead) at no larger RMSE. A ratio below 1 means the longer step is the cheaper lever for that "
+          "error.\n")
+        w("| ISD 2 step | ms | RMSE | full-res step | ms | RMSE | full-res / ISD 2 |\n|---|---|---|---|---|---|---|")
+        for r in isd:
+            f = best_ours_at("ct-base", "composite", r["rmse"])
+            if f is None:
+                w("| %g | %.0f | %.2f | - | - | - | no full-resolution step is as accurate |"
+                  % (r["step_voxels"], r["median_ms"], r["rmse"]))
+            else:
+                w("| %g | %.0f | %.2f | %g | %.0f | %.2f | %.2fx |" % (r["step_voxels"], r["median_ms"], r["rmse"],
+                                                                   f["step_voxels"], f["median_ms"], f["rmse"],
+                                                                   f["median_ms"] / r["median_ms"]))
+        w("")
 
 # ---- All measurements -----------------------------------------------------------------------------
 w("## All measurements\n")
@@ -352,7 +412,7 @@ cost_header = ("| mode | mapper | step | median ms | counts | rays | samples (M)
                "bricks visited / leapt | ns / sample | ns / ray | floor ms | x floor |")
 cost_rule = "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 ct_cost = cost_lines(["ct"], False) if "ct" in SCENES else []
-phantom_scenes = [sc for sc in SCENES if sc != "ct"]
+phantom_scenes = [sc for sc in SCENES if sc.startswith("phantom")]
 phantom_cost = cost_lines(phantom_scenes, True)
 if ct_cost or phantom_cost:
     cost_intro = (
