@@ -1,5 +1,5 @@
-// medvis-render: renders a volume (a DICOM folder, a .vti/.mha/.mhd/.nrrd/.nhdr file, or the
-// built-in head phantom) with vtkMedVisRaycastMapper and a preset into a PNG, offscreen, and
+// medvis-render: renders a volume (a DICOM folder, a .vti/.mha/.mhd/.nrrd/.nhdr/.nii/.nii.gz file,
+// or the built-in head phantom) with vtkMedVisRaycastMapper and a preset into a PNG, offscreen, and
 // optionally times a rotating camera. Run `medvis-render --help` for the options and the exit
 // codes; docs/PRESETS.md describes the presets.
 #include "vtkCamera.h"
@@ -57,8 +57,9 @@ enum ExitCode
 const char* const UsageText =
   "usage: medvis-render [INPUT] [options]\n"
   "\n"
-  "INPUT: a DICOM folder, a .vti/.mha/.mhd/.nrrd/.nhdr file, or nothing for the built-in CT\n"
-  "head phantom (vtkMedVisHeadPhantomSource, Hounsfield units). A DICOM series is shown in its\n"
+  "INPUT: a DICOM folder, a .vti/.mha/.mhd/.nrrd/.nhdr/.nii/.nii.gz file, or nothing for the\n"
+  "built-in CT head phantom (vtkMedVisHeadPhantomSource, Hounsfield units). NIfTI's RAS frame\n"
+  "is turned into DICOM's LPS, the world of all inputs. A DICOM series is shown in its\n"
   "true geometry: a gantry tilt is corrected and uneven slice spacing resampled, and one line\n"
   "(\"geometry: ...\") says what was done.\n"
   "\n"
@@ -73,10 +74,10 @@ const char* const UsageText =
   "  --clip px,py,pz,nx,ny,nz  a clip plane through p with normal n (world coordinates, mm);\n"
   "                          repeatable; keeps the normal's side\n"
   "  --cut-away              remove the region bounded by the planes instead\n"
-  "  --labels FILE           a label map over the volume (.vti/.mha/.mhd/.nrrd/.nhdr, 8- or\n"
-  "                          16-bit integers, the volume's box): each label 1..255 present\n"
-  "                          in colour (a fixed palette), with the preset's opacity; label 0\n"
-  "                          as the preset shows it"
+  "  --labels FILE           a label map over the volume (.vti/.mha/.mhd/.nrrd/.nhdr/.nii/\n"
+  "                          .nii.gz, 8- or 16-bit integers, the volume's box): each label\n"
+  "                          1..255 present in colour (a fixed palette), with the preset's\n"
+  "                          opacity; label 0 as the preset shows it\n"
   "  --azimuth DEG           rotate the camera about the view-up axis (default 0: the front)\n"
   "  --elevation DEG         rotate the camera up (default 0)\n"
   "  --zoom F                zoom factor after framing the volume (default 1)\n"
@@ -716,8 +717,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      return Fail(
-        ExitNoVolume, opt.Input + ": not a DICOM folder nor a .vti/.mha/.mhd/.nrrd/.nhdr file");
+      return Fail(ExitNoVolume,
+        opt.Input + ": not a DICOM folder nor a .vti/.mha/.mhd/.nrrd/.nhdr/.nii/.nii.gz file");
     }
     if (!dicom)
     {
@@ -842,7 +843,8 @@ int main(int argc, char* argv[])
     }
     if (!vtkMedVisVolumeFileReader::CanReadFileName(opt.Labels.c_str()))
     {
-      return Fail(ExitNoVolume, opt.Labels + ": not a .vti/.mha/.mhd/.nrrd/.nhdr file");
+      return Fail(
+        ExitNoVolume, opt.Labels + ": not a .vti/.mha/.mhd/.nrrd/.nhdr/.nii/.nii.gz file");
     }
     vtkNew<vtkMedVisVolumeFileReader> labelReader;
     labelReader->SetFileName(opt.Labels.c_str());

@@ -207,7 +207,7 @@ bool MedVisDataLoader::ReadVolumeFile(const QString& path, MedVisVolume& out, QS
   if (!vtkMedVisVolumeFileReader::CanReadFileName(name.constData()))
   {
     error = QString("%1: unknown volume format (open a DICOM folder, or a .vti, .mha, .mhd, "
-                    ".nrrd or .nhdr file)")
+                    ".nrrd, .nhdr, .nii or .nii.gz file)")
               .arg(path);
     return false;
   }

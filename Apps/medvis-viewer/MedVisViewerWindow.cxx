@@ -344,7 +344,8 @@ void MedVisViewerWindow::buildMenus()
   QMenu* file = this->menuBar()->addMenu("&File");
   file->addAction(
     "Open &folder (DICOM)...", this, &MedVisViewerWindow::onOpenFolder, QKeySequence("Ctrl+O"));
-  file->addAction("Open &volume file (.vti .mha .nrrd)...", this, &MedVisViewerWindow::onOpenFile);
+  file->addAction(
+    "Open &volume file (.vti .mha .nrrd .nii)...", this, &MedVisViewerWindow::onOpenFile);
   file->addAction("Load built-in &phantom", this,
     [this]()
     {
@@ -1117,8 +1118,8 @@ void MedVisViewerWindow::onOpenFolder()
 
 void MedVisViewerWindow::onOpenFile()
 {
-  const QString path = QFileDialog::getOpenFileName(
-    this, "Open a volume", QString(), "Volumes (*.vti *.mha *.mhd *.nrrd *.nhdr);;All files (*)");
+  const QString path = QFileDialog::getOpenFileName(this, "Open a volume", QString(),
+    "Volumes (*.vti *.mha *.mhd *.nrrd *.nhdr *.nii *.nii.gz);;All files (*)");
   if (!path.isEmpty() && this->openVolumeFile(path))
   {
     this->requestRender();

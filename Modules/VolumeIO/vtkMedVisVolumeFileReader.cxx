@@ -8,11 +8,16 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMetaImageReader.h"
+#include "vtkNIFTIImageHeader.h"
+#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkXMLDataElement.h"
 #include "vtkXMLDataParser.h"
@@ -25,6 +30,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -1580,6 +1586,328 @@ bool CheckVti(const std::string& path, Int64 maxBytes, std::string& why)
   }
   return true;
 }
+
+// ---------------------------------------------------------------------------------------------
+// NIfTI-1, one file (.nii, or .nii.gz read through zlib's gz stream as VTK 9.1's
+// vtkNIFTIImageReader reads it): the 348-byte header parsed here, in either byte order, and the
+// samples it promises counted in the (inflated) file.
+struct NiftiLayout
+{
+  Int64 Dims[3] = { 1, 1, 1 };
+  int Components = 1;
+  int ScalarType = VTK_VOID;
+  Int64 VoxOffset = 352;
+  Int64 Bytes = 0;
+};
+
+bool IsGzipName(const std::string& path)
+{
+  return Lower(vtksys::SystemTools::GetFilenameLastExtension(path)) == ".gz";
+}
+
+int NiftiType(int datatype, int& bytes)
+{
+  static const struct
+  {
+    int Code, Type, Bytes;
+  } types[] = { { 2, VTK_UNSIGNED_CHAR, 1 }, { 4, VTK_SHORT, 2 }, { 8, VTK_INT, 4 },
+    { 16, VTK_FLOAT, 4 }, { 64, VTK_DOUBLE, 8 }, { 256, VTK_SIGNED_CHAR, 1 },
+    { 512, VTK_UNSIGNED_SHORT, 2 }, { 768, VTK_UNSIGNED_INT, 4 }, { 1024, VTK_TYPE_INT64, 8 },
+    { 1280, VTK_TYPE_UINT64, 8 } };
+  for (const auto& t : types)
+  {
+    if (t.Code == datatype)
+    {
+      bytes = t.Bytes;
+      return t.Type;
+    }
+  }
+  return VTK_VOID;
+}
+
+bool CheckNifti(const std::string& path, Int64 maxBytes, NiftiLayout& out, std::string& why)
+{
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file)
+  {
+    why = "cannot open the file";
+    return false;
+  }
+  unsigned char header[348];
+  const int got = gzread(file, header, sizeof(header));
+  if (got != static_cast<int>(sizeof(header)))
+  {
+    gzclose(file);
+    why = "the file holds fewer than the 348 bytes of a NIfTI-1 header (truncated?)";
+    return false;
+  }
+  auto raw32 = [&](int at)
+  {
+    std::uint32_t v;
+    std::memcpy(&v, header + at, 4);
+    return v;
+  };
+  auto swap32 = [](std::uint32_t v)
+  { return (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24); };
+  bool swap = false;
+  if (raw32(0) != 348u)
+  {
+    swap = swap32(raw32(0)) == 348u;
+    if (!swap)
+    {
+      gzclose(file);
+      why = raw32(0) == 540u || swap32(raw32(0)) == 540u
+        ? "a NIfTI-2 header (only NIfTI-1 is supported)"
+        : "not a NIfTI-1 file (sizeof_hdr is not 348)";
+      return false;
+    }
+  }
+  auto int16 = [&](int at)
+  {
+    std::uint16_t v;
+    std::memcpy(&v, header + at, 2);
+    if (swap)
+    {
+      v = static_cast<std::uint16_t>((v >> 8) | (v << 8));
+    }
+    return static_cast<int>(static_cast<std::int16_t>(v));
+  };
+  auto float32 = [&](int at)
+  {
+    std::uint32_t v = raw32(at);
+    if (swap)
+    {
+      v = swap32(v);
+    }
+    float f;
+    std::memcpy(&f, &v, 4);
+    return static_cast<double>(f);
+  };
+  const std::string magic(reinterpret_cast<const char*>(header + 344), 4);
+  if (magic != std::string("n+1\0", 4))
+  {
+    gzclose(file);
+    why = magic == std::string("ni1\0", 4)
+      ? "a header whose samples are in a separate .img file (only single .nii files are supported)"
+      : "no NIfTI-1 magic \"n+1\" (Analyze 7.5 files are not supported)";
+    return false;
+  }
+  const int rank = int16(40);
+  if (rank < 2 || rank > 7)
+  {
+    gzclose(file);
+    why = "dim[0] = " + std::to_string(rank) + " (needs 2 to 7)";
+    return false;
+  }
+  Int64 dim[8] = { rank, 1, 1, 1, 1, 1, 1, 1 };
+  for (int i = 1; i <= rank; ++i)
+  {
+    dim[i] = int16(40 + 2 * i);
+    if (dim[i] < 1)
+    {
+      gzclose(file);
+      why = "dim[" + std::to_string(i) + "] = " + std::to_string(dim[i]) + " (needs 1 or more)";
+      return false;
+    }
+  }
+  if (dim[4] > 1 || dim[6] > 1 || dim[7] > 1)
+  {
+    gzclose(file);
+    why = "a time series or more than 5 dimensions (dim " + std::to_string(dim[4]) + ", " +
+      std::to_string(dim[6]) + ", " + std::to_string(dim[7]) + " past z; not supported)";
+    return false;
+  }
+  if (dim[5] > 64)
+  {
+    gzclose(file);
+    why = "dim[5] = " + std::to_string(dim[5]) + " vector components (1 to 64)";
+    return false;
+  }
+  const int datatype = int16(70);
+  int size = 0;
+  out.ScalarType = NiftiType(datatype, size);
+  if (out.ScalarType == VTK_VOID)
+  {
+    gzclose(file);
+    why = "datatype " + std::to_string(datatype) +
+      " (integer or real samples only: no binary, complex or RGB)";
+    return false;
+  }
+  if (int16(72) != 8 * size)
+  {
+    gzclose(file);
+    why = "bitpix " + std::to_string(int16(72)) + " for datatype " + std::to_string(datatype);
+    return false;
+  }
+  for (int i = 1; i <= 3; ++i)
+  {
+    const double d = float32(76 + 4 * i);
+    if (!std::isfinite(d) || (i <= rank && d == 0.0))
+    {
+      gzclose(file);
+      why =
+        "pixdim[" + std::to_string(i) + "] = " + std::to_string(d) + " (needs a non-zero spacing)";
+      return false;
+    }
+  }
+  const double voxOffset = float32(108);
+  if (!std::isfinite(voxOffset) || voxOffset < 352.0 || voxOffset > 1e9 ||
+    voxOffset != std::floor(voxOffset))
+  {
+    gzclose(file);
+    why = "vox_offset " + std::to_string(voxOffset) + " (a whole number from 352)";
+    return false;
+  }
+  // scl_slope, scl_inter, the quaternion, its offsets and the sform rows: finite numbers.
+  for (int at : { 112, 116, 256, 260, 264, 268, 272, 276, 280, 284, 288, 292, 296, 300, 304, 308,
+         312, 316, 320, 324 })
+  {
+    if (!std::isfinite(float32(at)))
+    {
+      gzclose(file);
+      why = "a scaling or orientation field (byte " + std::to_string(at) + ") is not a number";
+      return false;
+    }
+  }
+  out.VoxOffset = static_cast<Int64>(voxOffset);
+  out.Components = static_cast<int>(dim[5]);
+  Int64 samples = 1;
+  for (int i = 1; i <= 5; ++i)
+  {
+    if (!MulCapped(samples, dim[i], Int64Max / 16, samples))
+    {
+      gzclose(file);
+      why = "the dimensions overflow";
+      return false;
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    out.Dims[a] = dim[a + 1];
+  }
+  if (!MulCapped(samples, size, Int64Max / 16, out.Bytes) ||
+    !CheckVolumeBytes(out.Bytes, maxBytes, why))
+  {
+    gzclose(file);
+    if (why.empty())
+    {
+      why = "the dimensions overflow";
+    }
+    return false;
+  }
+  // The samples: counted in the file (one pass of zlib over a .nii.gz, nothing kept).
+  Int64 available = 0;
+  if (gzdirect(file))
+  {
+    available = FileSize(path) - static_cast<Int64>(sizeof(header));
+  }
+  else
+  {
+    std::vector<char> chunk(1 << 20);
+    const Int64 wanted = out.VoxOffset + out.Bytes - static_cast<Int64>(sizeof(header));
+    int n = 0;
+    while (available < wanted &&
+      (n = gzread(file, chunk.data(), static_cast<unsigned>(chunk.size()))) > 0)
+    {
+      available += n;
+    }
+    int code = Z_OK;
+    const char* message = gzerror(file, &code);
+    if (n < 0 || (code != Z_OK && code != Z_BUF_ERROR))
+    {
+      gzclose(file);
+      why = std::string("the compressed data are corrupt (zlib: ") + (message ? message : "") + ")";
+      return false;
+    }
+  }
+  gzclose(file);
+  available -= out.VoxOffset - static_cast<Int64>(sizeof(header));
+  return CheckPayload(Coding::Raw, out.Bytes, samples, std::max<Int64>(available, 0), 0.0,
+    IsGzipName(path) ? "the inflated file after vox_offset" : "the file after vox_offset", why);
+}
+
+// NIfTI's world (RAS: x right, y anterior, z superior) as ours (LPS, DICOM's patient frame, in
+// which vtkMedVisDICOMSeriesReader orients and NRRD files from Slicer are written): x and y
+// negated. The one place this conversion is made; see the class doc.
+void NiftiIndexToLPS(vtkNIFTIImageReader* reader, vtkInformation* readerInfo, double origin[3],
+  double spacing[3], double direction[9], std::string& source)
+{
+  double dataSpacing[3] = { 1.0, 1.0, 1.0 };
+  double dataOrigin[3] = { 0.0, 0.0, 0.0 };
+  if (readerInfo->Has(vtkDataObject::SPACING()))
+  {
+    readerInfo->Get(vtkDataObject::SPACING(), dataSpacing);
+  }
+  if (readerInfo->Has(vtkDataObject::ORIGIN()))
+  {
+    readerInfo->Get(vtkDataObject::ORIGIN(), dataOrigin);
+  }
+  // VTK data coordinates (origin + index * spacing, slices already reversed when qfac is -1)
+  // -> RAS: the sform when the file has one (sform_code > 0), else the qform, else none (the
+  // index axes scaled by pixdim, NIfTI's "method 1", taken as they are).
+  vtkMatrix4x4* toRAS = reader->GetSFormMatrix();
+  source = "sform";
+  if (!toRAS || reader->GetNIFTIHeader()->GetSFormCode() <= 0)
+  {
+    toRAS = reader->GetQFormMatrix();
+    source = "qform";
+    if (!toRAS || reader->GetNIFTIHeader()->GetQFormCode() <= 0)
+    {
+      toRAS = nullptr;
+      source = "none";
+    }
+  }
+  const double flip[3] = { toRAS ? -1.0 : 1.0, toRAS ? -1.0 : 1.0, 1.0 };
+  for (int r = 0; r < 3; ++r)
+  {
+    double o = toRAS ? toRAS->GetElement(r, 3) : 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      o += (toRAS ? toRAS->GetElement(r, c) : (r == c ? 1.0 : 0.0)) * dataOrigin[c];
+    }
+    origin[r] = flip[r] * o;
+  }
+  // index -> LPS is flip * M * diag(spacing): split into unit columns (direction) and their
+  // lengths (spacing).
+  for (int c = 0; c < 3; ++c)
+  {
+    double column[3];
+    double length = 0.0;
+    for (int r = 0; r < 3; ++r)
+    {
+      column[r] =
+        flip[r] * (toRAS ? toRAS->GetElement(r, c) : (r == c ? 1.0 : 0.0)) * dataSpacing[c];
+      length += column[r] * column[r];
+    }
+    length = std::sqrt(length);
+    spacing[c] = length;
+    for (int r = 0; r < 3; ++r)
+    {
+      direction[3 * r + c] = length > 0.0 ? column[r] / length : (r == c ? 1.0 : 0.0);
+    }
+  }
+}
+
+// Whether the direction's columns are orthonormal (a rotation or a reflection, no shear).
+bool Orthonormal(const double d[9])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      double dot = 0.0;
+      for (int r = 0; r < 3; ++r)
+      {
+        dot += d[3 * r + a] * d[3 * r + b];
+      }
+      if (std::abs(dot - (a == b ? 1.0 : 0.0)) > 1e-4)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
 }
 
 //----------------------------------------------------------------------------------------------
@@ -1628,6 +1956,14 @@ const char* vtkMedVisVolumeFileReader::GetFormatOfFileName(const char* fileName)
   if (ext == ".nrrd" || ext == ".nhdr")
   {
     return "nrrd";
+  }
+  if (ext == ".nii" ||
+    (ext == ".gz" &&
+      Lower(vtksys::SystemTools::GetFilenameWithoutLastExtension(fileName)).size() > 4 &&
+      Lower(vtksys::SystemTools::GetFilenameLastExtension(
+        vtksys::SystemTools::GetFilenameWithoutLastExtension(fileName))) == ".nii"))
+  {
+    return "nii";
   }
   return nullptr;
 }
@@ -1710,7 +2046,7 @@ bool vtkMedVisVolumeFileReader::Check(vtkInformationVector* outputVector)
   const char* format = GetFormatOfFileName(this->FileName);
   if (!format)
   {
-    return this->Fail("unknown volume format (.vti, .mha, .mhd, .nrrd or .nhdr)");
+    return this->Fail("unknown volume format (.vti, .mha, .mhd, .nrrd, .nhdr, .nii or .nii.gz)");
   }
   if (vtksys::SystemTools::FileIsDirectory(path) || !IsRegularFile(path))
   {
@@ -1719,7 +2055,20 @@ bool vtkMedVisVolumeFileReader::Check(vtkInformationVector* outputVector)
   std::string why;
   NrrdLayout nrrdLayout;
   MetaLayout metaLayout;
-  if (std::strcmp(format, "nrrd") == 0)
+  NiftiLayout niftiLayout;
+  this->Nifti = false;
+  if (std::strcmp(format, "nii") == 0)
+  {
+    if (!CheckNifti(path, this->MaximumBytes, niftiLayout, why))
+    {
+      return this->Fail(why);
+    }
+    auto* r = vtkNIFTIImageReader::New();
+    r->SetFileName(this->FileName);
+    this->Reader = r;
+    this->Nifti = true;
+  }
+  else if (std::strcmp(format, "nrrd") == 0)
   {
     if (!CheckNrrd(path, this->MaximumBytes, nrrdLayout, why))
     {
@@ -1784,8 +2133,10 @@ bool vtkMedVisVolumeFileReader::Check(vtkInformationVector* outputVector)
     }
     const Int64 vtkBytes = points * image->GetNumberOfScalarComponents() *
       vtkDataArray::GetDataTypeSize(image->GetDataScalarType());
-    const Int64 checked = nrrdLayout.Bytes > 0 ? nrrdLayout.Bytes : metaLayout.Bytes;
-    if (vtkBytes < checked || (nrrdLayout.Bytes > 0 && vtkBytes != checked))
+    const Int64 checked = nrrdLayout.Bytes > 0 ? nrrdLayout.Bytes
+      : niftiLayout.Bytes > 0                  ? niftiLayout.Bytes
+                                               : metaLayout.Bytes;
+    if (vtkBytes < checked || ((nrrdLayout.Bytes > 0 || this->Nifti) && vtkBytes != checked))
     {
       return this->Fail("VTK's reader sees a volume of " + Describe(vtkBytes) +
         " where the header describes " + Describe(checked));
@@ -1815,6 +2166,35 @@ bool vtkMedVisVolumeFileReader::Check(vtkInformationVector* outputVector)
   if (readerInfo->Has(vtkDataObject::POINT_DATA_VECTOR()))
   {
     outInfo->CopyEntry(readerInfo, vtkDataObject::POINT_DATA_VECTOR(), 1);
+  }
+  if (this->Nifti)
+  {
+    auto* nifti = static_cast<vtkNIFTIImageReader*>(this->Reader);
+    std::string source;
+    NiftiIndexToLPS(
+      nifti, readerInfo, this->NiftiOrigin, this->NiftiSpacing, this->NiftiDirection, source);
+    if (!Orthonormal(this->NiftiDirection))
+    {
+      return this->Fail("the " + source + " has a shear (non-orthogonal axes are not supported)");
+    }
+    outInfo->Set(vtkDataObject::SPACING(), this->NiftiSpacing, 3);
+    outInfo->Set(vtkDataObject::ORIGIN(), this->NiftiOrigin, 3);
+    outInfo->Set(vtkDataObject::DIRECTION(), this->NiftiDirection, 9);
+    // scl_slope 0 means "no scaling"; otherwise the values are slope * stored + intercept, in
+    // float (double for 64-bit and double samples).
+    const double slope = nifti->GetRescaleSlope();
+    const double intercept = nifti->GetRescaleIntercept();
+    this->NiftiRescale = slope != 0.0 && (slope != 1.0 || intercept != 0.0);
+    this->NiftiSlope = slope;
+    this->NiftiIntercept = intercept;
+    if (this->NiftiRescale)
+    {
+      const int stored = nifti->GetDataScalarType();
+      const bool wide =
+        stored == VTK_DOUBLE || stored == VTK_TYPE_INT64 || stored == VTK_TYPE_UINT64;
+      vtkDataObject::SetPointDataActiveScalarInfo(
+        outInfo, wide ? VTK_DOUBLE : VTK_FLOAT, nifti->GetNumberOfScalarComponents());
+    }
   }
   return true;
 }
@@ -1854,5 +2234,31 @@ int vtkMedVisVolumeFileReader::RequestData(
     return 1;
   }
   output->ShallowCopy(image);
+  if (this->Nifti)
+  {
+    output->SetOrigin(this->NiftiOrigin);
+    output->SetSpacing(this->NiftiSpacing);
+    output->SetDirectionMatrix(this->NiftiDirection);
+    if (this->NiftiRescale)
+    {
+      const bool wide = scalars->GetDataType() == VTK_DOUBLE ||
+        scalars->GetDataType() == VTK_TYPE_INT64 || scalars->GetDataType() == VTK_TYPE_UINT64;
+      vtkSmartPointer<vtkDataArray> scaled = vtkSmartPointer<vtkDataArray>::Take(
+        vtkDataArray::CreateDataArray(wide ? VTK_DOUBLE : VTK_FLOAT));
+      scaled->SetName(scalars->GetName());
+      const int components = scalars->GetNumberOfComponents();
+      scaled->SetNumberOfComponents(components);
+      scaled->SetNumberOfTuples(scalars->GetNumberOfTuples());
+      for (vtkIdType t = 0; t < scalars->GetNumberOfTuples(); ++t)
+      {
+        for (int c = 0; c < components; ++c)
+        {
+          scaled->SetComponent(
+            t, c, scalars->GetComponent(t, c) * this->NiftiSlope + this->NiftiIntercept);
+        }
+      }
+      output->GetPointData()->SetScalars(scaled);
+    }
+  }
   return 1;
 }

@@ -170,16 +170,17 @@ add_test(NAME MedVis.Render.MakeVolumes
 set_tests_properties(MedVis.Render.MakeVolumes PROPERTIES LABELS "render"
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
   FIXTURES_SETUP medvis_render_volumes)
-foreach(ext IN ITEMS vti mha nhdr)
+foreach(ext IN ITEMS vti mha nhdr nii nii.gz)
   medvis_render_test(File.${ext}
     MATCH "input: phantom.${ext}, 32x32x32 short, values -1000\\.\\.1000, modality CT"
           "preset: CT-Bone, composite" "wrote "
     ARGS "${volumes}/phantom.${ext}" --size 64x64 -o "${out}/render-file-${ext}.png")
   set_tests_properties(MedVis.Render.File.${ext} PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
 endforeach()
-# --labels: a label map over the volume (NRRD as Slicer writes it, and .vti), each label in its
-# colour; the two files give the same picture; a label map on another box is refused.
-foreach(ext IN ITEMS nhdr vti)
+# --labels: a label map over the volume (NRRD as Slicer writes it, .vti, and NIfTI with a RAS
+# qform/sform and reversed slices), each label in its colour; the files give the same picture;
+# a label map on another box is refused.
+foreach(ext IN ITEMS nhdr vti nii.gz)
   medvis_render_test(Labels.${ext}
     MATCH "labels: phantom-labels.${ext}, 2 labels \\(1, 2\\)" "wrote "
     CHECKS --compare "${out}/render-labels-${ext}.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderLabels.png"
@@ -191,6 +192,13 @@ medvis_render_test(ErrorLabelsOtherBox RC 1 MATCH "error: rendering failed: The 
   ARGS "${volumes}/phantom.vti" --labels "${volumes}/labels-shifted.vti" --size 64x64
        -o "${out}/never.png")
 set_tests_properties(MedVis.Render.ErrorLabelsOtherBox PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+medvis_render_test(ErrorLabelsTruncatedNifti RC 5
+  MATCH "error: could not read a label map from .*truncated.nii.gz: .*\\(truncated\\?\\)"
+  CHECKS --absent "${out}/never.png"
+  ARGS "${volumes}/phantom.vti" --labels "${volumes}/truncated.nii.gz" --size 64x64
+       -o "${out}/never.png")
+set_tests_properties(MedVis.Render.ErrorLabelsTruncatedNifti PROPERTIES
+  FIXTURES_REQUIRED medvis_render_volumes)
 medvis_render_test(ErrorLabelsMissing RC 4 MATCH "error: /no/such/labels.nrrd does not exist"
   ARGS --labels /no/such/labels.nrrd --size 64x64 -o "${out}/never.png")
 medvis_render_test(ErrorCorruptFile RC 5 MATCH "error: could not read a volume from .*corrupt.mha"
@@ -254,7 +262,10 @@ set(medvis_bad_files
   "nhdr.BadHeader|bad-header.nhdr|a list or a pattern of files is not supported"
   "vti.Truncated|truncated.vti|the compressed blocks need [0-9]+ bytes past the header but the data hold [0-9]+ bytes \\(truncated\\?\\)"
   "mha.Truncated|truncated.mha|promises 65536 bytes of samples but the file after its header holds [0-9]+ bytes \\(truncated\\?\\)"
-  "nhdr.Truncated|truncated.nhdr|promises 65536 bytes of samples but the data file .*truncated.raw holds 1000 bytes \\(truncated\\?\\)")
+  "nhdr.Truncated|truncated.nhdr|promises 65536 bytes of samples but the data file .*truncated.raw holds 1000 bytes \\(truncated\\?\\)"
+  "nii.BadHeader|bad-header.nii|no NIfTI-1 magic"
+  "nii.Truncated|truncated.nii|promises 65536 bytes of samples but the file after vox_offset holds [0-9]+ bytes \\(truncated\\?\\)"
+  "nii.gz.Truncated|truncated.nii.gz|promises 65536 bytes of samples but the inflated file after vox_offset holds [0-9]+ bytes \\(truncated\\?\\)")
 foreach(entry IN LISTS medvis_bad_files)
   string(REPLACE "|" ";" entry "${entry}")
   list(GET entry 0 name)

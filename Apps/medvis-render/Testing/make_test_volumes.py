@@ -97,6 +97,36 @@ def main():
         xml.SetFileName(os.path.join(out, name))
         xml.SetInputData(label_image)
         assert xml.Write() == 1
+    label_image.SetOrigin(origin)
+
+    # NIfTI, as a RAS tool writes the same LPS box: the qform and sform map index to RAS, which is
+    # LPS turned half a turn about z (x and y negated); the slices are stored reversed (qfac -1,
+    # a left-handed index). The reader must undo both to give the NRRD's picture.
+    from vtkmodules.vtkCommonMath import vtkMatrix4x4
+    from vtkmodules.vtkIOImage import vtkNIFTIImageWriter
+    to_ras = vtkMatrix4x4()
+    to_ras.SetElement(0, 0, -1.0)
+    to_ras.SetElement(1, 1, -1.0)
+    to_ras.SetElement(0, 3, -origin[0])
+    to_ras.SetElement(1, 3, -origin[1])
+    to_ras.SetElement(2, 3, origin[2])
+    for name, source in (("phantom-labels.nii.gz", label_image), ("phantom.nii.gz", image),
+                         ("phantom.nii", image)):
+        at_zero = vtkImageData()
+        at_zero.ShallowCopy(source)
+        at_zero.SetOrigin(0.0, 0.0, 0.0)  # the whole placement is in the matrices
+        nifti = vtkNIFTIImageWriter()
+        nifti.SetFileName(os.path.join(out, name))
+        nifti.SetInputData(at_zero)
+        nifti.SetQFac(-1.0)
+        nifti.SetQFormMatrix(to_ras)
+        nifti.SetSFormMatrix(to_ras)
+        nifti.Write()
+        assert nifti.GetErrorCode() == 0, name
+    nii, niiz = read("phantom.nii"), read("phantom.nii.gz")
+    write("truncated.nii", nii[:len(nii) * 2 // 3])
+    write("truncated.nii.gz", niiz[:len(niiz) // 2])
+    write("bad-header.nii", nii[:344] + b"abc\0" + nii[348:])
     print("wrote the test volumes in", out)
 
 

@@ -7,15 +7,20 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisVolumeFileReader.h"
 #include "vtkMetaImageWriter.h"
+#include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkShortArray.h"
 #include "vtkStringArray.h"
 #include "vtkXMLImageDataWriter.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -420,9 +425,154 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
     ExpectRefused(at("bad-blocksize.vti"), "block size");
   }
 
+  // ---- NIfTI (.nii, .nii.gz): the samples back, the geometry from the qform/sform (RAS)
+  // converted to our LPS world, each corruption refused.
+  {
+    // The phantom's LPS box written as NIfTI does: RAS = flip * LPS (flip = diag(-1, -1, 1), a
+    // half turn about z), slices reversed in the file (qfac -1) and both forms given.
+    double o[3];
+    phantom->GetOrigin(o);
+    vtkNew<vtkImageData> atZero;
+    atZero->ShallowCopy(phantom);
+    atZero->SetOrigin(0.0, 0.0, 0.0);
+    vtkNew<vtkMatrix4x4> toRAS;
+    toRAS->SetElement(0, 0, -1.0);
+    toRAS->SetElement(1, 1, -1.0);
+    toRAS->SetElement(0, 3, -o[0]);
+    toRAS->SetElement(1, 3, -o[1]);
+    toRAS->SetElement(2, 3, o[2]);
+    auto expectGeometry =
+      [&](const std::string& path, std::function<double(int, int, int, int)> corner)
+    {
+      const Read r = ReadFile(path);
+      if (r.Image->GetNumberOfPoints() == 0)
+      {
+        MEDVIS_CHECK_MSG(false, path << ": not read: " << r.Error);
+        return;
+      }
+      int dims[3];
+      r.Image->GetDimensions(dims);
+      double worst = 0.0;
+      for (int k : { 0, dims[2] - 1 })
+        for (int j : { 0, dims[1] - 1 })
+          for (int i : { 0, dims[0] - 1 })
+          {
+            double p[3];
+            r.Image->TransformIndexToPhysicalPoint(i, j, k, p);
+            for (int a = 0; a < 3; ++a)
+            {
+              worst = std::max(worst, std::abs(p[a] - corner(i, j, k, a)));
+            }
+          }
+      MEDVIS_CHECK_MSG(worst < 1e-4, path << ": a corner lies " << worst << " mm off in LPS");
+    };
+    static double so[3], ss[3];
+    phantom->GetOrigin(so);
+    phantom->GetSpacing(ss);
+    auto phantomCorner = [](int i, int j, int k, int a)
+    {
+      const int ijk[3] = { i, j, k };
+      return so[a] + ijk[a] * ss[a];
+    };
+    for (const char* name : { "phantom.nii", "phantom.nii.gz" })
+    {
+      vtkNew<vtkNIFTIImageWriter> w;
+      w->SetInputData(atZero);
+      w->SetFileName(at(name).c_str());
+      w->SetQFac(-1.0);
+      w->SetQFormMatrix(toRAS);
+      w->SetSFormMatrix(toRAS);
+      w->Write();
+      MEDVIS_CHECK_MSG(w->GetErrorCode() == 0, "writing " << name);
+      ExpectSame(at(name), phantom);
+      expectGeometry(at(name), phantomCorner);
+    }
+    {
+      // An oblique qform only (30 degrees about x, shifted): index -> LPS follows it.
+      vtkNew<vtkMatrix4x4> oblique;
+      const double c = std::cos(vtkMath::RadiansFromDegrees(30.0));
+      const double s = std::sin(vtkMath::RadiansFromDegrees(30.0));
+      oblique->SetElement(1, 1, c);
+      oblique->SetElement(1, 2, -s);
+      oblique->SetElement(2, 1, s);
+      oblique->SetElement(2, 2, c);
+      oblique->SetElement(0, 3, 10.0);
+      oblique->SetElement(1, 3, -20.0);
+      oblique->SetElement(2, 3, 30.0);
+      vtkNew<vtkNIFTIImageWriter> w;
+      w->SetInputData(atZero);
+      w->SetFileName(at("oblique.nii").c_str());
+      w->SetQFormMatrix(oblique);
+      w->Write();
+      auto obliqueCorner = [](int i, int j, int k, int a)
+      {
+        const double x = i * ss[0], y = j * ss[1], z = k * ss[2];
+        const double cc = std::cos(vtkMath::RadiansFromDegrees(30.0));
+        const double sn = std::sin(vtkMath::RadiansFromDegrees(30.0));
+        const double ras[3] = { x + 10.0, cc * y - sn * z - 20.0, sn * y + cc * z + 30.0 };
+        return a < 2 ? -ras[a] : ras[a];
+      };
+      ExpectSame(at("oblique.nii"), phantom);
+      expectGeometry(at("oblique.nii"), obliqueCorner);
+    }
+    {
+      // scl_slope / scl_inter are applied (float output).
+      vtkNew<vtkNIFTIImageWriter> w;
+      w->SetInputData(atZero);
+      w->SetFileName(at("scaled.nii").c_str());
+      w->SetRescaleSlope(2.0);
+      w->SetRescaleIntercept(-5.0);
+      w->Write();
+      const Read r = ReadFile(at("scaled.nii"));
+      vtkDataArray* got = r.Image->GetPointData()->GetScalars();
+      vtkDataArray* want = phantom->GetPointData()->GetScalars();
+      MEDVIS_CHECK_MSG(got && got->GetDataType() == VTK_FLOAT &&
+          got->GetNumberOfTuples() == want->GetNumberOfTuples(),
+        "scaled.nii: float values expected");
+      if (got && got->GetNumberOfTuples() == want->GetNumberOfTuples())
+      {
+        vtkIdType differ = 0;
+        for (vtkIdType i = 0; i < want->GetNumberOfTuples(); ++i)
+        {
+          differ += got->GetTuple1(i) != 2.0 * want->GetTuple1(i) - 5.0 ? 1 : 0;
+        }
+        MEDVIS_CHECK_MSG(differ == 0, "scaled.nii: " << differ << " values not 2 v - 5");
+      }
+    }
+    const std::string nii = Slurp(at("phantom.nii"));
+    const std::string niiz = Slurp(at("phantom.nii.gz"));
+    auto patched = [&](size_t offset, const std::string& bytes)
+    {
+      std::string b = nii;
+      b.replace(offset, bytes.size(), bytes);
+      return b;
+    };
+    const std::vector<std::pair<std::string, std::string>> bad = {
+      { nii.substr(0, nii.size() * 2 / 3), "the file after vox_offset holds" },
+      { nii.substr(0, 200), "fewer than the 348 bytes" },
+      { patched(344, std::string("ni1\0", 4)), "separate .img file" },
+      { patched(344, std::string("abc\0", 4)), "no NIfTI-1 magic" },
+      { patched(40, std::string("\4\0", 2)).replace(48, 2, std::string("\2\0", 2)),
+        "a time series" },
+      { patched(70, std::string("\x20\0", 2)), "datatype 32" },
+      { patched(0, std::string("\x1c\2\0\0", 4)), "NIfTI-2" },
+      { patched(42, std::string("\0\x80", 2)), "dim[1] = -32768" },
+    };
+    for (size_t i = 0; i < bad.size(); ++i)
+    {
+      const std::string path = at("bad-" + std::to_string(i) + ".nii");
+      Spit(path, bad[i].first);
+      ExpectRefused(path, bad[i].second);
+    }
+    Spit(at("truncated.nii.gz"), niiz.substr(0, niiz.size() / 2));
+    ExpectRefused(at("truncated.nii.gz"), "the inflated file after vox_offset holds");
+  }
+
   // ---- Not a volume file at all.
   Spit(at("notes.txt"), "not a volume\n");
   ExpectRefused(at("notes.txt"), "unknown volume format");
+  Spit(at("notes.gz"), "not a volume\n");
+  ExpectRefused(at("notes.gz"), "unknown volume format");
   ExpectRefused(at("absent.vti"), "not a readable file");
   std::filesystem::create_directories(at("folder.nrrd"));
   ExpectRefused(at("folder.nrrd"), "not a readable file");
