@@ -7,9 +7,11 @@
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkMedVisDICOMSeriesReader.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisHeadlessFactory.h"
+#include "vtkMedVisLabelPalette.h"
 #include "vtkMedVisPresetLibrary.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisVolumeFileReader.h"
@@ -858,35 +860,17 @@ int main(int argc, char* argv[])
         std::string("could not read a label map from ") +
           (*labelReader->GetErrorMessage() ? labelReader->GetErrorMessage() : opt.Labels.c_str()));
     }
-    // Every label 1..255 present gets a colour of its own; the opacity stays the preset's.
-    static const double palette[8][3] = { { 0.9, 0.3, 0.25 }, { 0.3, 0.75, 0.3 }, { 0.3, 0.5, 1.0 },
-      { 0.95, 0.8, 0.3 }, { 0.8, 0.4, 0.9 }, { 0.3, 0.85, 0.85 }, { 1.0, 0.6, 0.3 },
-      { 0.6, 0.6, 0.6 } };
-    std::vector<bool> present(256, false);
-    for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
-    {
-      const double v = values->GetComponent(i, 0);
-      if (v >= 1.0 && v <= 255.0)
-      {
-        present[static_cast<int>(v)] = true;
-      }
-    }
-    std::string list;
-    int count = 0;
+    // Every label 1..255 present gets its palette colour (vtkMedVisLabelPalette, shared with
+    // medvis-viewer and the examples); the opacity stays the preset's.
     double range[2];
     mapper->GetEffectiveWindow(property, range);
-    for (int label = 1; label < 256; ++label)
+    vtkNew<vtkIntArray> present;
+    const int count =
+      vtkMedVisLabelPalette::SetColors(property, values, range[0], range[1], present);
+    std::string list;
+    for (vtkIdType i = 0; i < present->GetNumberOfValues(); ++i)
     {
-      if (!present[label])
-      {
-        continue;
-      }
-      const double* c = palette[(label - 1) % 8];
-      vtkNew<vtkColorTransferFunction> color;
-      color->AddRGBPoint(range[0], c[0], c[1], c[2]);
-      color->AddRGBPoint(range[1], c[0], c[1], c[2]);
-      property->SetLabelColor(label, color);
-      list += (count++ ? ", " : "") + std::to_string(label);
+      list += (i ? ", " : "") + std::to_string(present->GetValue(i));
     }
     mapper->SetMaskInput(labels);
     mapper->SetMaskTypeToLabelMap();

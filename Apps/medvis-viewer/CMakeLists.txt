@@ -14,6 +14,7 @@ set(medvis_viewer_sources
   MedVisHistogram.cxx
   MedVisTransferFunctionEditor.cxx
   MedVisClipPlaneManager.cxx
+  MedVisLabelPanel.cxx
   MedVisTriPlanarSlices.cxx
   MedVisPresetAdapter.cxx
   MedVisScreenshot.cxx

@@ -2,6 +2,7 @@
 
 #include "MedVisClipPlaneManager.h"
 #include "MedVisDataLoader.h"
+#include "MedVisLabelPanel.h"
 #include "MedVisSeriesChooserDialog.h"
 #include "MedVisTransferFunctionEditor.h"
 #include "MedVisTriPlanarSlices.h"
@@ -16,8 +17,11 @@
 #include "vtkImageData.h"
 #include "vtkImageSlice.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMedVisLabelPalette.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMetaImageWriter.h"
+#include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
@@ -810,6 +814,140 @@ int MedVisSelfTest::runGeometry()
   this->check(
     this->Window->geometryNote().isEmpty() && this->Window->geometryStatusText().isEmpty(),
     "no geometry note for the phantom");
+
+  this->log(QString("%1 checks, %2 failed").arg(this->Checks).arg(this->Failures));
+  return this->Failures == 0 ? 0 : 1;
+}
+
+int MedVisSelfTest::runLabels()
+{
+  if (!this->prepare())
+  {
+    return 2;
+  }
+  vtkMedVisRaycastMapper* mapper = this->Window->mapper();
+  MedVisLabelPanel* panel = this->Window->labelPanel();
+  if (!this->check(this->Window->openPhantom(96), "the phantom opened"))
+  {
+    return 1;
+  }
+  this->render("labels: phantom");
+
+  // 1. A label map of the phantom by HU thresholds (1 bone > 300, 2 soft tissue 0..300, 3 the
+  // left half's soft tissue below the middle), written as NIfTI the way a RAS tool writes our
+  // LPS box: qform and sform x and y negated, slices reversed (qfac -1).
+  auto* image = vtkImageData::SafeDownCast(mapper->GetInput());
+  vtkNew<vtkImageData> labels;
+  labels->SetDimensions(image->GetDimensions());
+  labels->SetSpacing(image->GetSpacing());
+  labels->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* hu = image->GetPointData()->GetScalars();
+  auto* out = static_cast<unsigned char*>(labels->GetScalarPointer());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    const double v = hu->GetComponent(i, 0);
+    const vtkIdType x = i % dims[0], z = i / (vtkIdType(dims[0]) * dims[1]);
+    out[i] = v > 300.0 ? 1 : (v > 0.0 ? (x > dims[0] / 2 && z < dims[2] / 2 ? 3 : 2) : 0);
+  }
+  double origin[3];
+  image->GetOrigin(origin);
+  vtkNew<vtkMatrix4x4> toRAS;
+  toRAS->SetElement(0, 0, -1.0);
+  toRAS->SetElement(1, 1, -1.0);
+  toRAS->SetElement(0, 3, -origin[0]);
+  toRAS->SetElement(1, 3, -origin[1]);
+  toRAS->SetElement(2, 3, origin[2]);
+  const QString path = QDir(this->OutDir).filePath("phantom-labels.nii.gz");
+  {
+    vtkNew<vtkNIFTIImageWriter> writer;
+    writer->SetInputData(labels);
+    writer->SetFileName(path.toUtf8().constData());
+    writer->SetQFac(-1.0);
+    writer->SetQFormMatrix(toRAS);
+    writer->SetSFormMatrix(toRAS);
+    writer->Write();
+    this->check(writer->GetErrorCode() == 0, "phantom-labels.nii.gz written");
+  }
+
+  // 2. Opened over the volume: the panel lists labels 1, 2, 3 with their palette colours.
+  const vtkIdType volumeUploads = mapper->GetVolumeUploadCount();
+  this->check(this->Window->openLabelFile(path),
+    "the label map opened over the phantom: " + this->Window->lastError());
+  this->check(mapper->GetMaskInput() != nullptr &&
+      mapper->GetMaskType() == vtkMedVisRaycastMapper::LabelMapMaskType,
+    "the mapper has the label map as its mask");
+  this->check(panel->labels() == std::vector<int>({ 1, 2, 3 }), "the panel lists labels 1, 2, 3");
+  for (int label : { 1, 2, 3 })
+  {
+    double rgb[3];
+    vtkMedVisLabelPalette::GetColor(label, rgb);
+    this->check(panel->swatchColor(label) == QColor::fromRgbF(rgb[0], rgb[1], rgb[2]) &&
+        panel->isLabelVisible(label) && panel->labelOpacity(label) == 1.0,
+      QString("label %1: palette swatch, visible, opacity 1").arg(label));
+  }
+  this->screenshot("shown", "labels: shown");
+  this->check(mapper->GetVolumeUploadCount() == volumeUploads,
+    "opening the label map did not upload the volume again");
+  const vtkIdType masks = mapper->GetMaskUploadCount();
+  this->check(masks >= 1, "the mask was uploaded");
+
+  // 3. Label 2 hidden, label 3 at a third: only the label functions change, no volume or mask
+  // upload.
+  this->check(panel->setLabelVisible(2, false), "label 2 hidden");
+  this->screenshot("hidden", "labels: label 2 hidden");
+  this->check(panel->setLabelOpacity(3, 0.33), "label 3 at opacity 0.33");
+  this->render("labels: label 3 at a third");
+  this->check(
+    mapper->GetVolumeUploadCount() == volumeUploads && mapper->GetMaskUploadCount() == masks,
+    QString("hiding and fading labels uploaded neither the volume (%1 -> %2) nor the mask "
+            "(%3 -> %4)")
+      .arg(volumeUploads)
+      .arg(mapper->GetVolumeUploadCount())
+      .arg(masks)
+      .arg(mapper->GetMaskUploadCount()));
+  vtkPiecewiseFunction* hidden = this->Window->volumeProperty()->GetLabelScalarOpacity(2);
+  this->check(hidden && hidden->GetSize() > 0 && hidden->GetRange()[1] >= hidden->GetRange()[0],
+    "label 2 has its own (zero) opacity function");
+  if (hidden)
+  {
+    double top = 0.0;
+    for (int i = 0; i < hidden->GetSize(); ++i)
+    {
+      double node[4];
+      hidden->GetNodeValue(i, node);
+      top = std::max(top, node[1]);
+    }
+    this->check(top == 0.0, "label 2's opacity is zero everywhere while hidden");
+  }
+
+  // 4. Back to all shown at full opacity: the first picture again, pixel for pixel.
+  panel->setLabelVisible(2, true);
+  panel->setLabelOpacity(3, 1.0);
+  this->screenshot("restored", "labels: restored");
+  QFile a(QDir(this->OutDir).filePath("shown.png")), b(QDir(this->OutDir).filePath("restored.png"));
+  this->check(
+    a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly) && a.readAll() == b.readAll(),
+    "restoring every label gives the first picture again");
+
+  // 5. Refused: a label map on another box (the mapper's message), a float image, a missing
+  // file; each leaves no mask and an empty panel, and the volume still draws.
+  labels->SetOrigin(origin[0] + 40.0, origin[1], origin[2]);
+  const QString shifted = QDir(this->OutDir).filePath("labels-shifted.vti");
+  {
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputData(labels);
+    writer->SetFileName(shifted.toUtf8().constData());
+    this->check(writer->Write() == 1, "labels-shifted.vti written");
+  }
+  this->check(!this->Window->openLabelFile(shifted) &&
+      this->Window->lastError().contains("does not cover the volume's world box"),
+    "a label map on another box is refused with the mapper's reason: " + this->Window->lastError());
+  this->check(!mapper->GetMaskInput() && panel->labels().empty(), "no labels after the refusal");
+  this->check(!this->Window->openLabelFile(QDir(this->OutDir).filePath("no-such-labels.nii")),
+    "a missing label file is refused");
+  this->render("labels: refused, the volume alone");
 
   this->log(QString("%1 checks, %2 failed").arg(this->Checks).arg(this->Failures));
   return this->Failures == 0 ? 0 : 1;

@@ -41,6 +41,15 @@ public:
    */
   int runGeometry();
 
+  /**
+   * The label map over the phantom (96^3): writes a NIfTI label map derived by HU thresholds
+   * (RAS qform/sform, reversed slices), opens it through the window as the menu does, checks the
+   * panel (labels, swatches), takes "shown", hides label 2 ("hidden"), fades label 3, checks that
+   * neither the volume nor the mask was uploaded again, restores (the "shown" picture again, byte
+   * for byte), then refuses a label map on another box and a missing file. Exit code as run().
+   */
+  int runLabels();
+
   /** The screenshots run() writes, without folder and extension. */
   static QStringList screenshotNames();
 

@@ -2,6 +2,7 @@
 
 #include "MedVisClipPlaneManager.h"
 #include "MedVisHistogram.h"
+#include "MedVisLabelPanel.h"
 #include "MedVisScreenshot.h"
 #include "MedVisSeriesChooserDialog.h"
 #include "MedVisTransferFunctionEditor.h"
@@ -10,15 +11,19 @@
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisLabelPalette.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -300,6 +305,18 @@ void MedVisViewerWindow::buildControls()
   }
   layout->addWidget(slicing);
 
+  // Label map over the volume.
+  auto* labels = new QGroupBox("Labels", panel);
+  auto* labelLayout = new QVBoxLayout(labels);
+  auto* openLabels = new QPushButton("Open label map...", labels);
+  connect(openLabels, &QPushButton::clicked, this, &MedVisViewerWindow::onOpenLabels);
+  labelLayout->addWidget(openLabels);
+  this->LabelPanel = new MedVisLabelPanel(labels);
+  connect(
+    this->LabelPanel, &MedVisLabelPanel::labelsChanged, this, &MedVisViewerWindow::requestRender);
+  labelLayout->addWidget(this->LabelPanel);
+  layout->addWidget(labels);
+
   // Surfaces.
   auto* surfaces = new QGroupBox("Surfaces", panel);
   auto* surfaceLayout = new QVBoxLayout(surfaces);
@@ -318,6 +335,9 @@ void MedVisViewerWindow::buildControls()
   this->Editor = new MedVisTransferFunctionEditor(this);
   connect(this->Editor, &MedVisTransferFunctionEditor::functionsChanged, this,
     &MedVisViewerWindow::requestRender);
+  // The label opacities are scaled copies of the volume's: follow its edits.
+  connect(this->Editor, &MedVisTransferFunctionEditor::functionsChanged, this->LabelPanel,
+    &MedVisLabelPanel::refresh);
   auto* tf =
     new QDockWidget("Transfer function (opacity over the log histogram; colour bar)", this);
   tf->setObjectName("transfer-function");
@@ -354,6 +374,7 @@ void MedVisViewerWindow::buildMenus()
         this->requestRender();
       }
     });
+  file->addAction("Open &label map over the volume...", this, &MedVisViewerWindow::onOpenLabels);
   file->addAction("Load &mesh (STL/OBJ/PLY)...", this, &MedVisViewerWindow::onLoadMesh);
   file->addSeparator();
   file->addAction("Save &screenshot (PNG)...", this, &MedVisViewerWindow::onSaveScreenshot,
@@ -596,6 +617,83 @@ bool MedVisViewerWindow::openVolumeFile(const QString& path)
   return this->takeVolume(volume);
 }
 
+void MedVisViewerWindow::clearLabels()
+{
+  this->Mapper->SetMaskInput(nullptr);
+  this->LabelPanel->clear();
+}
+
+bool MedVisViewerWindow::openLabelFile(const QString& path)
+{
+  const QString title = "Cannot show the label map";
+  if (!this->hasVolume())
+  {
+    this->reportError(title, "Open a volume first: a label map goes over one.");
+    return false;
+  }
+  MedVisVolume labels;
+  QString error;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const bool read = MedVisDataLoader::ReadVolumeFile(path, labels, error);
+  QApplication::restoreOverrideCursor();
+  if (!read)
+  {
+    this->reportError(title, error);
+    return false;
+  }
+  const int type = labels.Image->GetPointData()->GetScalars()->GetDataType();
+  if (type != VTK_UNSIGNED_CHAR && type != VTK_SIGNED_CHAR && type != VTK_CHAR &&
+    type != VTK_UNSIGNED_SHORT && type != VTK_SHORT)
+  {
+    this->reportError(title,
+      QString("%1: a label map holds 8- or 16-bit integers, not %2")
+        .arg(path, labels.Image->GetPointData()->GetScalars()->GetDataTypeAsString()));
+    return false;
+  }
+  this->clearLabels();
+  vtkNew<vtkIntArray> found;
+  vtkMedVisLabelPalette::FindLabels(labels.Image->GetPointData()->GetScalars(), found);
+  std::vector<int> present;
+  for (vtkIdType i = 0; i < found->GetNumberOfValues(); ++i)
+  {
+    present.push_back(found->GetValue(i));
+  }
+  double range[2];
+  this->Mapper->GetEffectiveWindow(this->Property, range);
+  this->Mapper->SetMaskInput(labels.Image);
+  this->Mapper->SetMaskTypeToLabelMap();
+  this->LabelPanel->setLabels(this->Property, present, range[0], range[1]);
+  // The mapper is the one judge of the geometry (the volume's box and direction): render once
+  // and take its message when it refuses the mask.
+  QString refused;
+  auto catcher = vtkSmartPointer<vtkCallbackCommand>::New();
+  catcher->SetClientData(&refused);
+  catcher->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* data)
+    {
+      auto* text = static_cast<QString*>(client);
+      if (text->isEmpty())
+      {
+        *text = QString::fromUtf8(data ? static_cast<const char*>(data) : "the mapper failed");
+      }
+    });
+  const unsigned long tag = this->Mapper->AddObserver(vtkCommand::ErrorEvent, catcher);
+  this->renderNow();
+  this->Mapper->RemoveObserver(tag);
+  if (!refused.isEmpty() || !this->Mapper->GetLastRenderDrew())
+  {
+    this->clearLabels();
+    const int cut = refused.indexOf("): ");
+    this->reportError(
+      title, QString("%1: %2").arg(path, cut >= 0 ? refused.mid(cut + 3).trimmed() : refused));
+    this->requestRender();
+    return false;
+  }
+  this->statusBar()->showMessage(
+    QString("labels: %1, %2 labels").arg(QFileInfo(path).fileName()).arg(present.size()), 4000);
+  return true;
+}
+
 bool MedVisViewerWindow::openPhantom(int size)
 {
   MedVisVolume volume;
@@ -671,6 +769,7 @@ bool MedVisViewerWindow::takeVolume(MedVisVolume& volume)
   {
     this->DataRange[1] = this->DataRange[0] + 1.0;
   }
+  this->clearLabels(); // a label map belongs to the volume it was opened over
   this->Mapper->SetInputData(this->Image);
   this->setDefaultProperty(volume);
   this->syncModeControls();
@@ -782,6 +881,7 @@ bool MedVisViewerWindow::applyPreset(const QString& name)
   // The preset may have replaced the function objects: edit the ones the property holds now.
   this->Editor->setFunctions(
     this->Property->GetRGBTransferFunction(0), this->Property->GetScalarOpacity(0));
+  this->LabelPanel->refresh();
   this->syncModeControls();
   this->updateWindowLevelDisplay();
   this->Syncing = true;
@@ -1121,6 +1221,16 @@ void MedVisViewerWindow::onOpenFile()
   const QString path = QFileDialog::getOpenFileName(this, "Open a volume", QString(),
     "Volumes (*.vti *.mha *.mhd *.nrrd *.nhdr *.nii *.nii.gz);;All files (*)");
   if (!path.isEmpty() && this->openVolumeFile(path))
+  {
+    this->requestRender();
+  }
+}
+
+void MedVisViewerWindow::onOpenLabels()
+{
+  const QString path = QFileDialog::getOpenFileName(this, "Open a label map over the volume",
+    QString(), "Label maps (*.nii *.nii.gz *.nrrd *.nhdr *.vti *.mha *.mhd);;All files (*)");
+  if (!path.isEmpty() && this->openLabelFile(path))
   {
     this->requestRender();
   }

@@ -15,6 +15,10 @@
  * resampled); the status bar says what was corrected. View > "Show raw slice stack" (and
  * `--raw-geometry` on the command line) shows the slices as stored instead.
  *
+ * A label map (File > Open label map, `--labels FILE` on the command line) goes over the volume
+ * as the mapper's label-map mask; MedVisLabelPanel lists its labels (swatch, visibility,
+ * opacity) and changes only the property's label functions.
+ *
  * Renders are coalesced: requestRender() schedules one render on the next event-loop turn however
  * many changes arrive. The status bar shows the window/level, the last frame time and the mapper's
  * upload counters after every render.
@@ -34,6 +38,7 @@
 #include <vector>
 
 class MedVisClipPlaneManager;
+class MedVisLabelPanel;
 class MedVisTransferFunctionEditor;
 class MedVisTriPlanarSlices;
 class QAction;
@@ -72,6 +77,14 @@ public:
   bool openPhantom(int size = 128);
   bool loadMesh(const QString& path);
   bool hasVolume() const;
+  /**
+   * A label map over the volume (same formats; 8- or 16-bit integers on the volume's box, which
+   * the mapper checks at once): labels in the palette colours (vtkMedVisLabelPalette) and listed
+   * in the label panel. False (error reported, no labels) when it cannot be shown.
+   */
+  bool openLabelFile(const QString& path);
+  void clearLabels();
+  MedVisLabelPanel* labelPanel() const { return this->LabelPanel; }
   /**
    * Raw geometry (the "Show raw slice stack" menu switch): DICOM slices as stored, without the
    * gantry-tilt correction and the resampling of uneven spacing. A DICOM series on screen is
@@ -147,6 +160,7 @@ public:
 private slots:
   void onOpenFolder();
   void onOpenFile();
+  void onOpenLabels();
   void onLoadMesh();
   void onSaveScreenshot();
   void onWindowLevelEdited();
@@ -184,6 +198,7 @@ private:
   std::unique_ptr<MedVisTriPlanarSlices> Slices;
   MedVisClipPlaneManager* ClipPlanes = nullptr;
   MedVisTransferFunctionEditor* Editor = nullptr;
+  MedVisLabelPanel* LabelPanel = nullptr;
   QString VolumeName;
   double DataRange[2] = { 0.0, 1.0 };
   QString GeometryNote;

@@ -1,10 +1,13 @@
 // medvis-viewer: a desktop volume viewer on vtkMedVisRaycastMapper.
 //
-//   medvis-viewer [--raw-geometry] [DICOM-folder | volume.vti/.mha/.nrrd]  (no argument: the
-//   phantom) medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]
+//   medvis-viewer [--raw-geometry] [--labels FILE] [DICOM-folder | volume file]  (no argument:
+//   the phantom)
+//   medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]
 //                 scripted test of every action (MedVisSelfTest), exit code 0 = passed
 //   medvis-viewer --self-test OUTDIR --geometry-test [--raw-geometry] DICOM-folder
 //                 scripted test of the raw-geometry switch on a tilted or unevenly spaced series
+//   medvis-viewer --self-test OUTDIR --labels-test
+//                 scripted test of a label map over the phantom (label panel, counters)
 //
 // --raw-geometry starts with View > "Show raw slice stack" on: DICOM slices as stored, without
 // the gantry-tilt correction and the resampling of uneven spacing that are on by default.
@@ -34,9 +37,13 @@ int Usage(const char* why)
     std::fprintf(stderr, "medvis-viewer: %s\n", why);
   }
   std::fprintf(stderr,
-    "usage: medvis-viewer [--raw-geometry] [DICOM-folder | volume.vti|.mha|.mhd|.nrrd]\n"
+    "usage: medvis-viewer [--raw-geometry] [--labels FILE]\n"
+    "                     [DICOM-folder | volume.vti|.mha|.mhd|.nrrd|.nhdr|.nii|.nii.gz]\n"
     "       medvis-viewer --self-test OUTDIR [--view-size WxH] [--skip-missing] [DATA]\n"
     "       medvis-viewer --self-test OUTDIR --geometry-test [--raw-geometry] DICOM-folder\n"
+    "       medvis-viewer --self-test OUTDIR --labels-test\n"
+    "--labels FILE: a label map over the volume (8- or 16-bit integers on its box), listed in\n"
+    "the Labels panel (colour, visibility, opacity per label).\n"
     "--raw-geometry: show DICOM slices as stored (no gantry-tilt correction, no resampling of\n"
     "uneven slice spacing; both are on by default). View > Show raw slice stack switches it.\n");
   return why ? 2 : 0;
@@ -45,8 +52,9 @@ int Usage(const char* why)
 
 int main(int argc, char* argv[])
 {
-  QString selfTestDir, data;
+  QString selfTestDir, data, labels;
   bool selfTest = false, skipMissing = false, rawGeometry = false, geometryTest = false;
+  bool labelsTest = false;
   int viewWidth = 640, viewHeight = 480;
   for (int i = 1; i < argc; ++i)
   {
@@ -83,6 +91,18 @@ int main(int argc, char* argv[])
     else if (!std::strcmp(argv[i], "--geometry-test"))
     {
       geometryTest = true;
+    }
+    else if (!std::strcmp(argv[i], "--labels-test"))
+    {
+      labelsTest = true;
+    }
+    else if (!std::strcmp(argv[i], "--labels"))
+    {
+      if (i + 1 >= argc)
+      {
+        return Usage("--labels needs a label map file");
+      }
+      labels = QString::fromLocal8Bit(argv[++i]);
     }
     else if (argv[i][0] == '-' && argv[i][1] == '-')
     {
@@ -135,7 +155,7 @@ int main(int argc, char* argv[])
       [&]()
       {
         MedVisSelfTest test(&window, selfTestDir, data);
-        code = geometryTest ? test.runGeometry() : test.run();
+        code = geometryTest ? test.runGeometry() : labelsTest ? test.runLabels() : test.run();
         app.exit(code);
       });
     app.exec();
@@ -154,6 +174,10 @@ int main(int argc, char* argv[])
       else
       {
         window.openPath(data);
+      }
+      if (!labels.isEmpty() && window.hasVolume())
+      {
+        window.openLabelFile(labels);
       }
       window.requestRender();
     });

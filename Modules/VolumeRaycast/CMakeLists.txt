@@ -3,6 +3,7 @@ set(classes
   vtkMedVisGradientHistogram
   vtkMedVisHeadPhantomSource
   vtkMedVisImageMetrics
+  vtkMedVisLabelPalette
   vtkMedVisRaycastMapper
   vtkMedVisReferenceRaycaster)
 

@@ -31,6 +31,21 @@ set_tests_properties(MedVis.Viewer.SelfTest.Phantom MedVis.Viewer.SelfTest.RealC
   SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE}
   PASS_REGULAR_EXPRESSION "viewer test passed")
 
+# A label map over the phantom (MedVisSelfTest::runLabels): written as NIfTI with a RAS qform,
+# opened as File > Open label map does, the panel's rows checked, label 2 hidden and label 3
+# faded without a volume or mask upload (the mapper's counters), restored byte for byte, and a
+# label map on another box refused. Both pictures against baselines.
+add_test(NAME MedVis.Viewer.SelfTest.Labels
+  COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-labels"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerLabels
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --view-size 320x240
+          --labels-test --shots shown hidden)
+set_tests_properties(MedVis.Viewer.SelfTest.Labels PROPERTIES
+  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "viewer test passed")
+
 # Bad data on the command line: a message and exit code 2, never a crash and never a pass.
 add_test(NAME MedVis.Viewer.BadInput
   COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
