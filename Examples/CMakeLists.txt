@@ -23,6 +23,12 @@ target_link_libraries(MedVisCroppingBoxWidget PRIVATE
   VTK::IOImage)
 vtk_module_autoinit(TARGETS MedVisCroppingBoxWidget
   MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::InteractionWidgets)
+# A label map over the phantom (thresholds, or a label file through MedVis::VolumeIO).
+add_executable(MedVisLabelMap Cxx/MedVisLabelMap.cxx)
+target_link_libraries(MedVisLabelMap PRIVATE
+  MedVis::VolumeRaycast MedVis::VolumeIO MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::IOImage
+  VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS MedVisLabelMap MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS MedVisRenderPhantom RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 
 # Windowing, DICOM to PNG and a mesh inside the volume. Each links MedVis::RenderingEGL, so that

@@ -138,11 +138,13 @@ foreach(lang IN ITEMS Cxx Python)
     set(windowing "$<TARGET_FILE:MedVisWindowing>")
     set(dicom "$<TARGET_FILE:MedVisDICOMToPNG>")
     set(mesh "$<TARGET_FILE:MedVisMeshInVolume>")
+    set(labelmap "$<TARGET_FILE:MedVisLabelMap>")
   else()
     set(prefix "Python")
     set(windowing "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/windowing.py")
     set(dicom "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/dicom_to_png.py")
     set(mesh "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/mesh_in_volume.py")
+    set(labelmap "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/label_map.py")
   endif()
   set(o "${medvis_example_out}/${lang}")
   # A preset, then three windows: the counters must not move.
@@ -158,6 +160,17 @@ foreach(lang IN ITEMS Cxx Python)
     CHECKS --requires "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca"
            --compare "${o}-dicom.png" "${MEDVIS_BASELINE_DIR}/ExampleDICOMToPNG.png"
     COMMAND ${dicom} "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca" --size 200 -o "${o}-dicom.png")
+  # A label map by thresholds over the phantom (palette colours, an opacity of their own for the
+  # small structures), cut open; a missing label file is refused.
+  medvis_example_test(${prefix}LabelMap
+    MATCH "^labels: 1, 2, 3 \\(3\\)" "wrote .* \\(drew 1, mask uploads 1\\)"
+    CHECKS --compare "${o}-labelmap.png" "${MEDVIS_BASELINE_DIR}/ExampleLabelMap.png"
+    COMMAND ${labelmap} --phantom-size 96 --snapshot "${o}-labelmap.png")
+  medvis_example_test(${prefix}LabelMapMissingFile RC 1
+    MATCH "no-such-labels.nii.gz: not a readable file"
+    CHECKS --absent "${o}-never.png"
+    COMMAND ${labelmap} --phantom-size 32 --labels "${o}-no-such-labels.nii.gz"
+            --snapshot "${o}-never.png")
   # Not a DICOM folder: a message and exit code 1, and no output file.
   medvis_example_test(${prefix}DICOMToPNGNoSeries RC 1
     MATCH "no readable DICOM series in .*Presets"

@@ -55,8 +55,8 @@ void MedVisLabelPanel::setLabels(
     line->setContentsMargins(0, 0, 0, 0);
     row.Swatch = new QLabel(row.Widget);
     row.Swatch->setFixedSize(16, 16);
-    row.Swatch->setStyleSheet(QString("background-color: %1; border: 1px solid black;")
-                                .arg(row.Color.name()));
+    row.Swatch->setStyleSheet(
+      QString("background-color: %1; border: 1px solid black;").arg(row.Color.name()));
     row.Visible = new QCheckBox(QString("label %1").arg(label), row.Widget);
     row.Visible->setChecked(true);
     row.Opacity = new QSlider(Qt::Horizontal, row.Widget);
