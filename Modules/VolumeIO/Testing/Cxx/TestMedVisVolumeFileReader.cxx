@@ -516,6 +516,19 @@ int TestMedVisVolumeFileReader(int argc, char* argv[])
       expectGeometry(at("oblique.nii"), obliqueCorner);
     }
     {
+      // Both forms, different: the sform wins (sform_code > 0), as the class doc says.
+      vtkNew<vtkMatrix4x4> shifted;
+      shifted->DeepCopy(toRAS);
+      shifted->SetElement(2, 3, o[2] + 50.0);
+      vtkNew<vtkNIFTIImageWriter> w;
+      w->SetInputData(atZero);
+      w->SetFileName(at("both-forms.nii").c_str());
+      w->SetQFormMatrix(shifted);
+      w->SetSFormMatrix(toRAS);
+      w->Write();
+      expectGeometry(at("both-forms.nii"), phantomCorner);
+    }
+    {
       // scl_slope / scl_inter are applied (float output).
       vtkNew<vtkNIFTIImageWriter> w;
       w->SetInputData(atZero);
