@@ -5,7 +5,8 @@
 // (MEDVIS_CLASSIFY, used by the composite blend in place of classify()). Joined into
 // medvis_raycast_fs.glsl at its tag MEDVIS::Mask.
 //
-// Cost per sample: one integer texel fetch (nearest), or 8 fetches and 64 comparisons (smooth);
+// Cost per sample: one integer texel fetch (nearest), or 8 fetches and 64 comparisons (smooth,
+// no loops: see maskLabel);
 // a label map adds one fetch of the label table where the label is not 0.
 
 #ifdef MEDVIS_MASK
@@ -34,33 +35,54 @@ uint maskLabel(vec3 p)
 {
   vec3 x = clamp(p * in_maskScale + in_maskOffset, vec3(0.0), in_maskDims - 1.0);
 #ifdef MEDVIS_MASK_SMOOTH
+  // Written out without loops: Mesa's llvmpipe ends the loops of a shader invocation after
+  // 65535 iterations in all, and 8 + 64 loop iterations per sample used that budget up on long
+  // rays at fine steps (the march itself then stopped early). The same corners (x fastest, the
+  // order of vtkMedVisMask.h), weights and sums, in the same order, as the loop would give.
   vec3 f0 = floor(x);
   vec3 w = x - f0;
+  vec3 v = vec3(1.0) - w;
   ivec3 i0 = ivec3(f0);
-  uint labels[8];
-  float weights[8];
-  for (int c = 0; c < 8; ++c)
-  {
-    ivec3 o = ivec3(c & 1, (c >> 1) & 1, c >> 2);
-    labels[c] = maskValueAt(i0 + o);
-    vec3 wc = mix(vec3(1.0) - w, w, vec3(o));
-    weights[c] = wc.x * wc.y * wc.z;
+  uint l0 = maskValueAt(i0);
+  uint l1 = maskValueAt(i0 + ivec3(1, 0, 0));
+  uint l2 = maskValueAt(i0 + ivec3(0, 1, 0));
+  uint l3 = maskValueAt(i0 + ivec3(1, 1, 0));
+  uint l4 = maskValueAt(i0 + ivec3(0, 0, 1));
+  uint l5 = maskValueAt(i0 + ivec3(1, 0, 1));
+  uint l6 = maskValueAt(i0 + ivec3(0, 1, 1));
+  uint l7 = maskValueAt(i0 + ivec3(1, 1, 1));
+  float w0 = v.x * v.y * v.z;
+  float w1 = w.x * v.y * v.z;
+  float w2 = v.x * w.y * v.z;
+  float w3 = w.x * w.y * v.z;
+  float w4 = v.x * v.y * w.z;
+  float w5 = w.x * v.y * w.z;
+  float w6 = v.x * w.y * w.z;
+  float w7 = w.x * w.y * w.z;
+#define MEDVIS_LABEL_WEIGHT(l)                                                                    \
+  ((l0 == (l) ? w0 : 0.0) + (l1 == (l) ? w1 : 0.0) + (l2 == (l) ? w2 : 0.0) +                      \
+    (l3 == (l) ? w3 : 0.0) + (l4 == (l) ? w4 : 0.0) + (l5 == (l) ? w5 : 0.0) +                     \
+    (l6 == (l) ? w6 : 0.0) + (l7 == (l) ? w7 : 0.0))
+  uint best = l0;
+  float bestWeight = MEDVIS_LABEL_WEIGHT(l0);
+#define MEDVIS_LABEL_CANDIDATE(l)                                                                 \
+  {                                                                                               \
+    float sum = MEDVIS_LABEL_WEIGHT(l);                                                           \
+    if (sum > bestWeight)                                                                         \
+    {                                                                                             \
+      bestWeight = sum;                                                                           \
+      best = (l);                                                                                 \
+    }                                                                                             \
   }
-  uint best = labels[0];
-  float bestWeight = -1.0;
-  for (int c = 0; c < 8; ++c)
-  {
-    float sum = 0.0;
-    for (int d = 0; d < 8; ++d)
-    {
-      sum += labels[d] == labels[c] ? weights[d] : 0.0;
-    }
-    if (sum > bestWeight)
-    {
-      bestWeight = sum;
-      best = labels[c];
-    }
-  }
+  MEDVIS_LABEL_CANDIDATE(l1)
+  MEDVIS_LABEL_CANDIDATE(l2)
+  MEDVIS_LABEL_CANDIDATE(l3)
+  MEDVIS_LABEL_CANDIDATE(l4)
+  MEDVIS_LABEL_CANDIDATE(l5)
+  MEDVIS_LABEL_CANDIDATE(l6)
+  MEDVIS_LABEL_CANDIDATE(l7)
+#undef MEDVIS_LABEL_CANDIDATE
+#undef MEDVIS_LABEL_WEIGHT
   return best;
 #else
   return maskValueAt(ivec3(floor(x + 0.5)));

@@ -916,13 +916,10 @@ std::vector<Case> Cases()
   // smooth indicators tie (0.5 each): which label such a ray reads is then float rounding
   // (measured RMSE 25, max 238 on axis+-y/z). Their twins take a 33^3 label grid instead, whose
   // midway planes (31 (2j + 1) / 32) hold no ray.
-  // Not here: actor-scale-rotation. Its twin (smooth labels with a scaled, rotated vtkVolume on
-  // the head) fails: RMSE 6.4, max 33 (nearest labels pass: 0.36 / 1.6; the sphere with the
-  // same scale passes); an open mapper/reference disagreement, reported, to be fixed first.
   static const char* const cameraCases[] = { "axis+x", "axis-x", "axis+y", "axis-y", "axis+z",
     "axis-z", "camera-on-face", "camera-on-edge", "camera-on-corner", "camera-inside-near-face",
     "camera-inside-centre", "camera-far", "camera-near", "view-angle-tiny", "view-angle-wide",
-    "direction-oblique", "direction-mirrored" };
+    "direction-oblique", "direction-mirrored", "actor-scale-rotation" };
   static std::vector<std::string> labelNames;
   labelNames.clear();
   labelNames.reserve(std::size(cameraCases) + 1);
@@ -947,6 +944,19 @@ std::vector<Case> Cases()
         AddLabels(s, axis ? own : nullptr);
       });
   }
+  // Long rays: 48^3 head at 1/32 voxel, about 2700 samples a ray. With the smooth label rule
+  // written as loops, Mesa's llvmpipe cut the march short (its loop budget per shader
+  // invocation, 65535 iterations, went to the 72 per sample): RMSE 54, max 177, even with
+  // MaskBlendFactor 0 where labels change nothing (this case), against 0.43 / 2.0 now.
+  add("labels-long-rays", "label map at 1/32 voxel on the head, MaskBlendFactor 0",
+    [](Scene& s)
+    {
+      s.Image = Head(48);
+      medvistest::MakeHeadProperty(s.Property);
+      AddLabels(s);
+      s.StepVoxels = 1.0 / 32;
+      s.Mapper->SetMaskBlendFactor(0.0);
+    });
   add("labels-default-camera", "label map (one label hidden), the default view",
     [](Scene& s)
     {
@@ -1127,9 +1137,9 @@ int TestMedVisStress(int argc, char* argv[])
   // Every camera case got its label twin (a renamed camera case would silently drop one).
   const long long labelCases = std::count_if(results.begin(), results.end(),
     [](const Result& r) { return r.Name.rfind("labels-", 0) == 0; });
-  if (only.empty() && labelCases != 20)
+  if (only.empty() && labelCases != 22)
   {
-    std::cerr << "ERROR: " << labelCases << " label-map stress cases ran, 20 expected\n";
+    std::cerr << "ERROR: " << labelCases << " label-map stress cases ran, 22 expected\n";
     ++failures;
   }
   if (!report.empty())
