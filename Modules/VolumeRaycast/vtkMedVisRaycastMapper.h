@@ -76,9 +76,9 @@
  * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
  * label), and window overrides (Below/AboveWindow*) on label rows.
  * Platform limit seen on Mesa's llvmpipe: it ends a shader invocation's loops after 65535
- * iterations in all, so a ray of more samples than that is cut short there; the per-sample code
- * has no loops of its own for this reason (the smooth label rule is written out,
- * TestMedVisStress "labels-long-rays").
+ * iterations in all, so a ray of more samples than that is cut short there. Loops per sample
+ * count too: the smooth label rule is written out for this reason (TestMedVisStress
+ * "labels-long-rays"); shading's gradient and light loops and the isosurface loops still count.
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
