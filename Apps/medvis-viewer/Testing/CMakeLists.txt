@@ -73,6 +73,15 @@ set_tests_properties(MedVis.Viewer.MissingBaselineFails MedVis.Viewer.MissingScr
   PROPERTIES LABELS "viewer" ENVIRONMENT "${medvis_viewer_env}"
   PASS_REGULAR_EXPRESSION "failed as expected")
 
+# --labels without a file: the usage message and exit code 2, before any display is needed.
+add_test(NAME MedVis.Viewer.LabelsNeedFile
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}"
+          "${PROJECT_SOURCE_DIR}/Apps/medvis-render/Testing/run_medvis_render.py" --rc 2
+          --match "^medvis-viewer: --labels needs a label map file"
+          -- "$<TARGET_FILE:medvis-viewer>" --labels)
+set_tests_properties(MedVis.Viewer.LabelsNeedFile PROPERTIES LABELS "viewer;headless" TIMEOUT 60
+  ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=xcb")
+
 # The installed viewer starts from bin/ (it finds the MedVis libraries through its RPATH).
 add_test(NAME MedVis.Install.Viewer
   COMMAND "${CMAKE_BINARY_DIR}/test-install/${CMAKE_INSTALL_BINDIR}/medvis-viewer" --help)
