@@ -80,6 +80,35 @@
  * count too: the smooth label rule is written out for this reason (TestMedVisStress
  * "labels-long-rays"); shading's gradient and light loops and the isosurface loops still count.
  *
+ * Render to image and image-space level of detail (as vtkGPUVolumeRayCastMapper's
+ * RenderToImage, GetColorImage, GetDepthImage, ImageSampleDistance and its minimum and maximum):
+ * both draw the ray pass into an offscreen target of the mapper's own (colour and depth, sized to
+ * the ray grid, floor(viewport / image sample distance)). With RenderToImage the window is left
+ * untouched and the target is read back into the colour and depth images (the depth of the first
+ * visible sample, per mode: see SetRenderToImage; vtkMedVisReferenceRaycaster::GetDepth has the
+ * same definition). Otherwise a grid coarser (or finer) than the pixels is upscaled bilinearly
+ * into the window, premultiplied "over" what is drawn there; isosurfaces write the depth of the
+ * four texels read (their bilinear blend where all four hit, else the nearest), so geometry drawn
+ * later still intersects them, though at the coarse grid's precision (on the head phantom at
+ * distance 2 the median depth differs from the full-resolution one by 0.7 voxel). Opaque
+ * geometry occludes on the coarse grid (its depth resolved to the grid's texels, nearest), so
+ * the volume may bleed up to one ray spacing over an occluder's edge; a multisampled window
+ * cannot be resolved onto a coarser grid, and there the volume is drawn without occlusion (with
+ * a warning). At image sample distance 1 without RenderToImage no target is used: the rays go
+ * straight into the window, bit for bit as before. While interacting (AutoAdjustSampleDistances)
+ * the frame timer's work reduction is shared between the two levers: the step grows first, up to
+ * twice the still step, then the image distance takes the rest, then the step again
+ * (vtkMedVisFrameTimer::Share). Measured on the head phantom (64^3, 120 x 100 pixels, composite,
+ * RMSE in 8-bit steps against the picture at a quarter of the still step, samples taken as the
+ * work; TestMedVisImageSampleDistance -measure): still 2.8 (269k samples); at a quarter of the
+ * work, step x4 16.9 (70k), distance 2 8.8 (67k), step x2 with distance 1.5 8.0 (60k); at an
+ * eighth, step x8 26.6 (66k: fewer rays stop early), distance 3 12.6 (30k), step x2 with
+ * distance 2 9.7 (34k); at a sixteenth, distance 4 14.9 (17k), step x4 with distance 2 14.2
+ * (18k), step x2 with distance 3 13.5 (15k). So the step alone is the cheapest lever only up to
+ * twice the still step; past it a coarser grid with a step of two wins. (Wall-clock times on
+ * llvmpipe favour the step somewhat more, since a coarse frame pays the upscale pass and fixed
+ * per-ray costs: distance 2 took 11 ms where step x4 took 8 ms in that run.)
+ *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
  * the bricks that can show anything (ProxyGeometry, exact); composite rays stop at
@@ -95,11 +124,13 @@
  * when the input changes; the colour+opacity table is 4096 RGBA floats (64 KiB), rebuilt only
  * when the functions change (with a 16 KiB visibility prefix of it); the brick grid adds 2
  * codes per brick (0.4% of 16-bit voxel bytes at 8^3) and one CPU pass over the voxels per
- * upload. Per frame: one blit of the depth buffer when opaque geometry is in the renderer
- * (multisampled windows included), one full-screen pass clipped to the volume's screen
- * rectangle, and per ray one loop over the clip planes (when there are any), one grid fetch
- * per brick crossed and one texture fetch and one table fetch per sample in visible bricks;
- * six more texture fetches per visible sample when a gradient is needed (shading, gradient
+ * upload; the offscreen target (RenderToImage or an image sample distance other than 1) 8 bytes
+ * per pixel of the ray grid, and per frame one clear and either one textured quad over the
+ * volume's rectangle or one read-back of both images. Per frame: one blit of the depth buffer when
+ * opaque geometry is in the renderer (multisampled windows included), one full-screen pass clipped
+ * to the volume's screen rectangle, and per ray one loop over the clip planes (when there are any),
+ * one grid fetch per brick crossed and one texture fetch and one table fetch per sample in visible
+ * bricks; six more texture fetches per visible sample when a gradient is needed (shading, gradient
  * opacity, 2D transfer function), and about a dozen per surface crossing for refinement.
  */
 #ifndef vtkMedVisRaycastMapper_h
@@ -278,6 +309,73 @@ public:
   vtkSetClampMacro(MaximumInteractiveSampleDistanceFactor, double, 1.0, 16.0);
   vtkGetMacro(MaximumInteractiveSampleDistanceFactor, double);
   vtkGetMacro(LastSampleDistanceFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Image-space level of detail, as vtkGPUVolumeRayCastMapper's (same defaults and clamps):
+   * pixels between rays. With AutoAdjustSampleDistances off, every frame casts its rays on a
+   * grid ImageSampleDistance pixels apart (default 1: one ray per pixel; 2: one per 2 x 2
+   * pixels; below 1 several per pixel), into an offscreen target of floor(viewport /
+   * distance) pixels that is upscaled bilinearly into the window (premultiplied "over" what
+   * is drawn there). With it on, ImageSampleDistance is not used: still frames cast one ray
+   * per pixel, and interactive frames share the frame timer's work reduction between the step
+   * (up to MaximumInteractiveSampleDistanceFactor) and the image distance, within
+   * [MinimumImageSampleDistance, MaximumImageSampleDistance] (defaults 1 and 10): the step
+   * grows first, to twice the still step, then the image distance on the ladder 1.5, 2, 3, 4,
+   * 6, 8, ..., then the step again (see the class doc for why in that order).
+   * GetLastImageSampleDistance() says what the last frame used. At distance 1 without
+   * RenderToImage the rays are drawn straight into the window, as before.
+   */
+  vtkSetClampMacro(ImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(ImageSampleDistance, float);
+  vtkSetClampMacro(MinimumImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(MinimumImageSampleDistance, float);
+  vtkSetClampMacro(MaximumImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(MaximumImageSampleDistance, float);
+  vtkGetMacro(LastImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Render to image (default off), as vtkGPUVolumeRayCastMapper's: the volume is drawn into the
+   * mapper's own target instead of the window (the window's framebuffer is left untouched), and
+   * after the render GetColorImage() holds its premultiplied RGBA (4 x unsigned char, over
+   * transparent black: the volume alone, VTK's "ignores other props"; opaque geometry in the
+   * renderer still occludes it) and GetDepthImage() its window depth (0.5 z_ndc + 0.5 with the
+   * camera's clipping range, the value the depth buffer would hold): composite, the first
+   * sample whose opacity after the transfer functions (and gradient opacity) is > 0;
+   * isosurface, the first visible crossing (as the depth the window path writes); MIP and
+   * MinIP, the first sample that gave the extreme, where the extreme's colour is not fully
+   * transparent (rays then do not stop at the table's flat end); average, additive and DRR, the
+   * entry of the ray's first visible segment (box face, clip plane or near plane); slice, the
+   * plane's crossing where its colour is not fully transparent; 1 where the ray shows nothing. The
+   * images have the ray grid's size: the viewport's, or floor(viewport / image sample distance).
+   * Each frame reads both back (a pipeline stall). DepthImageScalarType: VTK_FLOAT (default, depth
+   * in [0, 1]), VTK_UNSIGNED_SHORT or VTK_UNSIGNED_CHAR (scaled to the type's maximum, rounded).
+   * ClampDepthToBackface (default off, VTK's): a ray that meets the data box but shows nothing gets
+   * the depth of the box's far face (or the far plane) instead of 1; the brick proxy is then not
+   * used (it discards such rays). Rays that miss the box, or whose box segment is clipped away
+   * entirely or hidden by opaque geometry, keep 1. After a render that drew nothing both images are
+   * empty.
+   */
+  vtkSetMacro(RenderToImage, vtkTypeBool);
+  vtkGetMacro(RenderToImage, vtkTypeBool);
+  vtkBooleanMacro(RenderToImage, vtkTypeBool);
+  vtkSetMacro(DepthImageScalarType, int);
+  vtkGetMacro(DepthImageScalarType, int);
+  void SetDepthImageScalarTypeToUnsignedChar() { this->SetDepthImageScalarType(VTK_UNSIGNED_CHAR); }
+  void SetDepthImageScalarTypeToUnsignedShort()
+  {
+    this->SetDepthImageScalarType(VTK_UNSIGNED_SHORT);
+  }
+  void SetDepthImageScalarTypeToFloat() { this->SetDepthImageScalarType(VTK_FLOAT); }
+  vtkSetMacro(ClampDepthToBackface, vtkTypeBool);
+  vtkGetMacro(ClampDepthToBackface, vtkTypeBool);
+  vtkBooleanMacro(ClampDepthToBackface, vtkTypeBool);
+  /** Copies the last RenderToImage frame's colour (or depth) image into `image`. */
+  void GetColorImage(vtkImageData* image);
+  void GetDepthImage(vtkImageData* image);
   ///@}
 
   /**
@@ -493,6 +591,13 @@ protected:
   vtkTypeBool UseJittering;
   double MaximumInteractiveSampleDistanceFactor;
   double LastSampleDistanceFactor;
+  float ImageSampleDistance;
+  float MinimumImageSampleDistance;
+  float MaximumImageSampleDistance;
+  double LastImageSampleDistance;
+  vtkTypeBool RenderToImage;
+  int DepthImageScalarType;
+  vtkTypeBool ClampDepthToBackface;
   double LastDrawTime;
   double LastBrickGridBuildTime;
   vtkIdType BrickGridBuildCount;

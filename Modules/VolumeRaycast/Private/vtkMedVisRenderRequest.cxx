@@ -331,6 +331,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.UsePrefix = r.Skipping && prefixModes;
   r.UseDepth = resources.SceneDepth;
   r.CountWork = resources.WorkCounters;
+  r.DepthOut = resources.DepthOut;
   // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
   r.Proxy = resources.Proxy && r.Skipping;
   // Leaping inside the loop: not for MIP and MinIP, where deciding per brick whether it can beat
@@ -405,5 +406,6 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Mask = this->Masked ? (this->In.Mask.Labels ? 2 : 1) : 0;
   v.MaskSmooth = this->Masked && this->In.Mask.Smooth;
   v.MaskBricks = this->MaskBricks;
+  v.DepthOut = this->DepthOut;
   return v;
 }

@@ -51,6 +51,7 @@ struct vtkMedVisShaderVariant
   int Mask = 0;                        // MEDVIS_MASK: 1 binary, 2 label map (_LABELS)
   bool MaskSmooth = false;             // MEDVIS_MASK_SMOOTH (sub-voxel label boundaries)
   bool MaskBricks = false;             // MEDVIS_MASK_BRICKS (label-aware leaping)
+  bool DepthOut = false;               // MEDVIS_DEPTH_OUT (RenderToImage)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;
