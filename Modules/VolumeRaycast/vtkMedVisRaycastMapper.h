@@ -75,6 +75,10 @@
  * label row is visible for its values. Not
  * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
  * label), and window overrides (Below/AboveWindow*) on label rows.
+ * Platform limit seen on Mesa's llvmpipe: it ends a shader invocation's loops after 65535
+ * iterations in all, so a ray of more samples than that is cut short there. Loops per sample
+ * count too: the smooth label rule is written out for this reason (TestMedVisStress
+ * "labels-long-rays"); shading's gradient and light loops and the isosurface loops still count.
  *
  * Render to image and image-space level of detail (as vtkGPUVolumeRayCastMapper's
  * RenderToImage, GetColorImage, GetDepthImage, ImageSampleDistance and its minimum and maximum):

@@ -31,6 +31,21 @@ set_tests_properties(MedVis.Viewer.SelfTest.Phantom MedVis.Viewer.SelfTest.RealC
   SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE}
   PASS_REGULAR_EXPRESSION "viewer test passed")
 
+# A label map over the phantom (MedVisSelfTest::runLabels): written as NIfTI with a RAS qform,
+# opened as File > Open label map does, the panel's rows checked, label 2 hidden and label 3
+# faded without a volume or mask upload (the mapper's counters), restored byte for byte, and a
+# label map on another box refused. Both pictures against baselines.
+add_test(NAME MedVis.Viewer.SelfTest.Labels
+  COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-labels"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerLabels
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py" --view-size 320x240
+          --labels-test --shots shown hidden)
+set_tests_properties(MedVis.Viewer.SelfTest.Labels PROPERTIES
+  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "viewer test passed")
+
 # Bad data on the command line: a message and exit code 2, never a crash and never a pass.
 add_test(NAME MedVis.Viewer.BadInput
   COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
@@ -57,6 +72,15 @@ add_test(NAME MedVis.Viewer.MissingScreenshotFails
 set_tests_properties(MedVis.Viewer.MissingBaselineFails MedVis.Viewer.MissingScreenshotFails
   PROPERTIES LABELS "viewer" ENVIRONMENT "${medvis_viewer_env}"
   PASS_REGULAR_EXPRESSION "failed as expected")
+
+# --labels without a file: the usage message and exit code 2, before any display is needed.
+add_test(NAME MedVis.Viewer.LabelsNeedFile
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}"
+          "${PROJECT_SOURCE_DIR}/Apps/medvis-render/Testing/run_medvis_render.py" --rc 2
+          --match "^medvis-viewer: --labels needs a label map file"
+          -- "$<TARGET_FILE:medvis-viewer>" --labels)
+set_tests_properties(MedVis.Viewer.LabelsNeedFile PROPERTIES LABELS "viewer;headless" TIMEOUT 60
+  ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=xcb")
 
 # The installed viewer starts from bin/ (it finds the MedVis libraries through its RPATH).
 add_test(NAME MedVis.Install.Viewer
