@@ -123,7 +123,9 @@ bool brickVisibleLabels(vec2 tr, uint labels)
   float visible = 0.0;
 #ifdef MEDVIS_MASK_LABELS
   visible += (labels & 1u) != 0u ? property : 0.0; // label 0: the property's functions
-  for (int label = 1; label < 32; ++label)
+  // Up to the brick's highest label only, and out at the first visible one: a loop over all 31
+  // bits cost more per brick look-up than the leap saved (llvmpipe runs every lane's iterations).
+  for (int label = 1; label < 32 && (labels >> uint(label)) != 0u && !(visible > 0.0); ++label)
   {
     if ((labels & (1u << uint(label))) != 0u)
     {
@@ -148,7 +150,8 @@ bool brickVisibleLabels(vec2 tr, uint labels)
 bool blendSkipsBrick(vec2 tr)
 {
 #if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
-  return !brickVisibleLabels(tr, texelFetch(in_labelBricks, g_brickIndex, 0).r);
+  g_brickLabels = texelFetch(in_labelBricks, g_brickIndex, 0).r; // also for maskLabel()
+  return !brickVisibleLabels(tr, g_brickLabels);
 #else
   return !brickVisible(tr);
 #endif

@@ -5,9 +5,12 @@
 // (MEDVIS_CLASSIFY, used by the composite blend in place of classify()). Joined into
 // medvis_raycast_fs.glsl at its tag MEDVIS::Mask.
 //
-// Cost per sample: one integer texel fetch (nearest), or 8 fetches and 64 comparisons (smooth,
-// no loops: see maskLabel);
-// a label map adds one fetch of the label table where the label is not 0.
+// Cost per sample: one integer texel fetch (nearest), or 8 fetches and 64 comparisons (sub-voxel
+// boundaries, no loops: see maskLabel); none in a brick of one label (with label-aware leaping);
+// a label map reads the label table instead of the property's where the label is not 0 (both at
+// a blend factor below 1). (Measured on the whole-body CT: a flag per cell "one label
+// throughout", read first to spare the other 7 fetches, doubled the mask's memory and changed
+// nothing on llvmpipe, where a group of neighbouring rays pays for its slowest lane.)
 
 #ifdef MEDVIS_MASK
 uniform usampler3D in_mask;  // labels (binary: 0 outside), native 8/16-bit integers
@@ -30,9 +33,30 @@ uint maskValueAt(ivec3 i)
 #endif
 }
 
+#if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
+// The label set of the brick the loop last looked up (medvis_raycast_bricks.glsl sets it), which
+// holds the sample being classified: every label its samples can read, so a brick of one label
+// (bit 31 stands for several) gives every sample's label without a fetch. Most samples of a
+// segmentation lie in such bricks.
+uint g_brickLabels = 0u;
+#endif
+
 // The label at texture position p.
 uint maskLabel(vec3 p)
 {
+#if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
+  if (g_brickLabels != 0u && (g_brickLabels & (g_brickLabels - 1u)) == 0u &&
+    g_brickLabels != 0x80000000u)
+  {
+    // One bit: its index (exact: log2 of a power of two below 2^31).
+    uint only = uint(log2(float(g_brickLabels)) + 0.5);
+#ifdef MEDVIS_MASK_LABELS
+    return only;
+#else
+    return only != 0u ? 1u : 0u;
+#endif
+  }
+#endif
   vec3 x = clamp(p * in_maskScale + in_maskOffset, vec3(0.0), in_maskDims - 1.0);
 #ifdef MEDVIS_MASK_SMOOTH
   // Written out without loops: Mesa's llvmpipe ends the loops of a shader invocation after
@@ -92,16 +116,20 @@ uint maskLabel(vec3 p)
 // Colour and opacity of window-normalised value t at texture position p, with the mask.
 vec4 classifyMasked(float t, vec3 p)
 {
-  vec4 c = classify(t);
   uint label = maskLabel(p);
 #ifdef MEDVIS_MASK_LABELS
   if (label != 0u && int(label) < in_labelRows)
   {
     vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
       (float(label) + 0.5) / float(in_labelRows));
-    c = mix(c, texture(in_labelTable, at), in_maskBlend);
+    vec4 own = texture(in_labelTable, at);
+    // The property's table only where the blend factor keeps some of it: one table fetch per
+    // sample at the default factor 1.
+    return in_maskBlend < 1.0 ? mix(classify(t), own, in_maskBlend) : own;
   }
+  vec4 c = classify(t);
 #else
+  vec4 c = classify(t);
   if (label == 0u)
   {
     c.a *= 1.0 - in_maskBlend;
