@@ -23,6 +23,7 @@ set(shaders
   medvis_raycast_additive
   medvis_raycast_isosurface
   medvis_raycast_drr
+  medvis_raycast_components
   medvis_proxy_vs
   medvis_proxy_fs)
 set(shader_sources)
@@ -46,6 +47,7 @@ set(private_classes
   vtkMedVisBrickPyramid
   vtkMedVisClassification
   vtkMedVisClipPlanes
+  vtkMedVisComponents
   vtkMedVisFrameTimer
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
@@ -53,6 +55,7 @@ set(private_classes
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry
+  vtkMedVisReferenceComponents
   vtkMedVisRenderRequest
   vtkMedVisSceneDepth
   vtkMedVisShaderSource

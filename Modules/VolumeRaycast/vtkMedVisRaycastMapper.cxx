@@ -4,6 +4,7 @@
 #include "Private/vtkMedVisBrickPyramid.h"
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisComponents.h"
 #include "Private/vtkMedVisFrameTimer.h"
 #include "Private/vtkMedVisGLResourceGuard.h"
 #include "Private/vtkMedVisGLResourceRegistry.h"
@@ -65,12 +66,13 @@ public:
     , GradientOpacity(GL_R32F, true, false)
     , Table2D(GL_RGBA32F, true, true)
     , Planes(GL_RGBA32F, false, true)
+    , ComponentTables(GL_RGBA32F, true, true)
     , Guard([this](vtkWindow* window) { this->Registry.ReleaseAll(window); })
   {
     for (vtkMedVisGLResource* resource :
       std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
         &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
-        &this->Timer, &this->Programs, &this->Work, &this->Proxy })
+        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->ComponentTables })
     {
       this->Registry.Add(resource);
     }
@@ -82,6 +84,7 @@ public:
   vtkMedVisLookupTexture GradientOpacity; // over |gradient| in [0, Domain[1]]
   vtkMedVisLookupTexture Table2D;         // the 2D transfer function's RGBA image
   vtkMedVisLookupTexture Planes;          // clip planes in texture space
+  vtkMedVisLookupTexture ComponentTables; // multi-component: one table row per component
   vtkMedVisBrickPyramid Bricks;
   vtkMedVisSceneDepth SceneDepth;
   vtkMedVisFrameTimer Timer;
@@ -99,6 +102,8 @@ public:
   bool UpdateTables(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
     const vtkMedVisRenderRequest::Input& input, const medvis::Classification& classification,
     bool wantPrefix, std::string& problem);
+  bool UpdateComponentTables(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
+    const medvis::Components& components, std::string& problem);
   double SampleDistance(vtkMedVisRaycastMapper* self, vtkVolume* volume,
     const vtkMedVisRenderRequest::Input& input, double minSpacing);
   vtkMedVisRaycastUniforms::Textures Textures(const vtkMedVisRenderRequest& request) const;
@@ -223,6 +228,9 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , WindowIsSet(false)
   , Window{ 0.0, 1.0 }
   , LastFunctionRange{ 0.0, 1.0 }
+  , ComponentWindowIsSet{ false, false, false, false }
+  , ComponentWindow{ { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 } }
+  , LastComponentWindow{ { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 } }
   , UseBelowWindowOpacity(false)
   , UseAboveWindowOpacity(false)
   , UseBelowWindowColor(false)
@@ -279,6 +287,72 @@ void vtkMedVisRaycastMapper::SetWindow(double lo, double hi)
   this->Window[1] = hi;
   this->WindowIsSet = true;
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisRaycastMapper::SetWindow(int component, double lo, double hi)
+{
+  if (component < 0 || component > 3)
+  {
+    vtkErrorMacro("SetWindow(" << component << ", ...): components are 0 to 3.");
+    return;
+  }
+  if (component == 0)
+  {
+    this->SetWindow(lo, hi);
+    return;
+  }
+  double* w = this->ComponentWindow[component];
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+  {
+    vtkErrorMacro("SetWindow(" << component << ", " << lo << ", " << hi
+                               << "): the window needs finite bounds with lo < hi; keeping ["
+                               << w[0] << ", " << w[1] << "].");
+    return;
+  }
+  if (this->ComponentWindowIsSet[component] && w[0] == lo && w[1] == hi)
+  {
+    return;
+  }
+  w[0] = lo;
+  w[1] = hi;
+  this->ComponentWindowIsSet[component] = true;
+  this->Modified();
+}
+
+void vtkMedVisRaycastMapper::ResetWindow(int component)
+{
+  if (component == 0)
+  {
+    this->ResetWindow();
+  }
+  else if (component > 0 && component < 4 && this->ComponentWindowIsSet[component])
+  {
+    this->ComponentWindowIsSet[component] = false;
+    this->Modified();
+  }
+}
+
+bool vtkMedVisRaycastMapper::GetWindowIsSet(int component) const
+{
+  if (component == 0)
+  {
+    return this->WindowIsSet;
+  }
+  return component > 0 && component < 4 && this->ComponentWindowIsSet[component];
+}
+
+void vtkMedVisRaycastMapper::GetWindow(int component, double window[2]) const
+{
+  if (component <= 0 || component > 3)
+  {
+    this->GetWindow(window);
+    return;
+  }
+  const double* w = this->ComponentWindowIsSet[component] ? this->ComponentWindow[component]
+                                                          : this->LastComponentWindow[component];
+  window[0] = w[0];
+  window[1] = w[1];
 }
 
 //------------------------------------------------------------------------------
@@ -608,6 +682,41 @@ double vtkMedVisRaycastMapper::vtkInternals::SampleDistance(vtkMedVisRaycastMapp
 }
 
 //------------------------------------------------------------------------------
+// Multi-component data: one colour+opacity row per component (one for dependent components),
+// rebuilt when a function changes, never for a window; the windows the frame uses are kept for
+// GetWindow(component).
+bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycastMapper* self,
+  vtkOpenGLRenderWindow* window, const medvis::Components& c, std::string& problem)
+{
+  vtkMedVisLookupTexture::Key key;
+  key.Variant = c.Rows;
+  for (int r = 0; r < c.Rows; ++r)
+  {
+    key.Sources.push_back(c.Tables[r].ColorFunction);
+    key.Sources.push_back(c.Tables[r].OpacityFunction);
+    key.Variant = 8 * key.Variant + c.Tables[r].ColorChannels;
+  }
+  for (int i = 1; i < c.Count; ++i)
+  {
+    std::copy(c.Window[i], c.Window[i] + 2, self->LastComponentWindow[i]);
+  }
+  return Counted(this->ComponentTables.Update(window, key,
+                   [&](Texels& t)
+                   {
+                     t.Width = TableSize;
+                     t.Height = c.Rows;
+                     t.Components = 4;
+                     t.Values.resize(static_cast<size_t>(TableSize) * 4 * c.Rows);
+                     for (int r = 0; r < c.Rows; ++r)
+                     {
+                       medvis::SampleFunctions(
+                         c.Tables[r], TableSize, &t.Values[static_cast<size_t>(TableSize) * 4 * r]);
+                     }
+                   }),
+    "Uploading the component lookup tables failed.", self->TransferFunctionUploadCount, problem);
+}
+
+//------------------------------------------------------------------------------
 vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Textures(
   const vtkMedVisRenderRequest& request) const
 {
@@ -625,6 +734,7 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Table2D = this->Table2D.GetTexture();
   textures.Prefix = this->Prefix.GetTexture();
   textures.Proxy = this->Proxy.GetTexture();
+  textures.ComponentTables = this->ComponentTables.GetTexture();
   if (request.Skipping)
   {
     textures.Bricks = this->Bricks.GetTexture(request.Res.BrickLevel);
@@ -734,6 +844,13 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return fail("The volume property has no colour or scalar opacity function.");
   }
   if (!in.UpdateTables(this, renWin, input, classification, bricksReady, problem))
+  {
+    return fail(problem);
+  }
+  // Multi-component data: each component's functions and window, one table row each.
+  if (input.Components > 1 &&
+    (!medvis::SetUpComponents(input.Property, this, input.Scalars, input.Comp, problem) ||
+      !in.UpdateComponentTables(this, renWin, input.Comp, problem)))
   {
     return fail(problem);
   }

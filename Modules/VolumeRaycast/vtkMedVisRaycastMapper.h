@@ -273,6 +273,24 @@ public:
 
   ///@{
   /**
+   * Per-component windows of multi-component data (component 0..3; component 0 is the window
+   * above: SetWindow(0, lo, hi) == SetWindow(lo, hi)). Each component's values map to its own
+   * t = (v - lo) / (hi - lo); changing any of them costs two uniforms per component, no upload
+   * and no shader build. Unset, a component's window is the range of the functions it reads
+   * (its own with IndependentComponents, the property's component-0 functions otherwise), or
+   * for the RGB components of dependent 4-component data the scalar type's range for 8- and
+   * 16-bit integers and [0, 1] for other types (vtkMedVisComponents.h). A bad component index
+   * or window is rejected with an error.
+   */
+  void SetWindow(int component, double lo, double hi);
+  void ResetWindow(int component);
+  bool GetWindowIsSet(int component) const;
+  /** The window set for `component`, or the one the last render used when none is. */
+  void GetWindow(int component, double window[2]) const;
+  ///@}
+
+  ///@{
+  /**
    * Overrides for values below / above the window. Unset (the default), such values take
    * the functions' first / last entry (or 0 opacity where the opacity function's Clamping
    * is off, as VTK does outside a function's range).
@@ -424,6 +442,9 @@ protected:
   bool WindowIsSet;
   double Window[2];
   double LastFunctionRange[2];
+  bool ComponentWindowIsSet[4];     // components 1..3 (0: WindowIsSet)
+  double ComponentWindow[4][2];     // components 1..3 (0: Window)
+  double LastComponentWindow[4][2]; // what the last render used, per component
   bool UseBelowWindowOpacity;
   bool UseAboveWindowOpacity;
   bool UseBelowWindowColor;

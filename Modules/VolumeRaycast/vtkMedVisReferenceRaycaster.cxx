@@ -3,6 +3,7 @@
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisReferenceComponents.h"
 #include "Private/vtkMedVisShading.h"
 #include "vtkMedVisRaycastMapper.h"
 
@@ -563,9 +564,9 @@ bool vtkMedVisReferenceRaycaster::Render()
   }
   vtkImageData* image = vtkImageData::SafeDownCast(volumeMapper->GetInput());
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
-  if (!scalars || scalars->GetNumberOfComponents() != 1)
+  if (!scalars || scalars->GetNumberOfComponents() < 1 || scalars->GetNumberOfComponents() > 4)
   {
-    vtkErrorMacro("The reference needs single-component point scalars on vtkImageData.");
+    vtkErrorMacro("The reference needs point scalars of 1 to 4 components on vtkImageData.");
     return false;
   }
   const int blend = settings ? settings->GetBlendMode() : volumeMapper->GetBlendMode();
@@ -577,6 +578,13 @@ bool vtkMedVisReferenceRaycaster::Render()
   {
     vtkErrorMacro("Blend mode " << blend << " is not modelled by the reference.");
     return false;
+  }
+  if (scalars->GetNumberOfComponents() > 1)
+  {
+    const bool rendered = this->RenderComponents(volumeMapper, settings, image, scalars, blend);
+    this->RenderTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return rendered;
   }
   const bool composite = blend == vtkVolumeMapper::COMPOSITE_BLEND;
   const bool iso = blend == vtkVolumeMapper::ISOSURFACE_BLEND;
@@ -1204,6 +1212,57 @@ bool vtkMedVisReferenceRaycaster::Render()
   this->Depth->GetPointData()->SetScalars(depthValues);
   this->RenderTime =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Multi-component data: Private/vtkMedVisReferenceComponents.h.
+bool vtkMedVisReferenceRaycaster::RenderComponents(vtkVolumeMapper* mapper,
+  vtkMedVisRaycastMapper* settings, vtkImageData* image, vtkDataArray* scalars, int blend)
+{
+  medvis::ReferenceComponentsScene scene;
+  scene.Renderer = this->Renderer;
+  scene.Volume = this->Volume;
+  scene.Mapper = mapper;
+  scene.Settings = settings;
+  scene.Image = image;
+  scene.Scalars = scalars;
+  scene.BlendMode = blend;
+  scene.StepsPerVoxel = this->StepsPerVoxel;
+  scene.Width = this->Size[0];
+  scene.Height = this->Size[1];
+  if (scene.Width <= 0 || scene.Height <= 0)
+  {
+    int x, y;
+    this->Renderer->GetTiledSizeAndOrigin(&scene.Width, &scene.Height, &x, &y);
+  }
+  if (scene.Width <= 0 || scene.Height <= 0)
+  {
+    vtkErrorMacro("The output size is empty.");
+    return false;
+  }
+  const vtkIdType pixelCount = static_cast<vtkIdType>(scene.Width) * scene.Height;
+  vtkNew<vtkFloatArray> pixels;
+  pixels->SetNumberOfComponents(4);
+  pixels->SetNumberOfTuples(pixelCount);
+  pixels->SetName("RGBA");
+  std::string problem;
+  if (!medvis::RenderComponentsReference(scene, pixels->GetPointer(0), problem))
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  vtkNew<vtkFloatArray> depthValues;
+  depthValues->SetNumberOfComponents(1);
+  depthValues->SetNumberOfTuples(pixelCount);
+  depthValues->SetName("Depth");
+  depthValues->FillValue(1.f);
+  this->Output = vtkSmartPointer<vtkImageData>::New();
+  this->Output->SetDimensions(scene.Width, scene.Height, 1);
+  this->Output->GetPointData()->SetScalars(pixels);
+  this->Depth = vtkSmartPointer<vtkImageData>::New();
+  this->Depth->SetDimensions(scene.Width, scene.Height, 1);
+  this->Depth->GetPointData()->SetScalars(depthValues);
   return true;
 }
 

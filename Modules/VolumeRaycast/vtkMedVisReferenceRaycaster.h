@@ -100,11 +100,13 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For the output
 
+class vtkDataArray;
 class vtkImageData;
 class vtkLightCollection;
 class vtkMedVisRaycastMapper;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeMapper;
 
 class VTKMEDVISVOLUMERAYCAST_EXPORT vtkMedVisReferenceRaycaster : public vtkObject
 {
@@ -224,6 +226,9 @@ protected:
   vtkSmartPointer<vtkImageData> Depth;
 
 private:
+  bool RenderComponents(vtkVolumeMapper* mapper, vtkMedVisRaycastMapper* settings,
+    vtkImageData* image, vtkDataArray* scalars, int blend);
+
   vtkMedVisReferenceRaycaster(const vtkMedVisReferenceRaycaster&) = delete;
   void operator=(const vtkMedVisReferenceRaycaster&) = delete;
 };

@@ -12,14 +12,14 @@ namespace medvis
 {
 //------------------------------------------------------------------------------
 bool SetUpClassification(
-  vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper, Classification& out)
+  vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper, Classification& out, int functions)
 {
   out = Classification();
-  out.ColorChannels = property->GetColorChannels(0);
+  out.ColorChannels = property->GetColorChannels(functions);
   out.ColorFunction = out.ColorChannels == 1
-    ? static_cast<vtkObject*>(property->GetGrayTransferFunction(0))
-    : static_cast<vtkObject*>(property->GetRGBTransferFunction(0));
-  out.OpacityFunction = property->GetScalarOpacity(0);
+    ? static_cast<vtkObject*>(property->GetGrayTransferFunction(functions))
+    : static_cast<vtkObject*>(property->GetRGBTransferFunction(functions));
+  out.OpacityFunction = property->GetScalarOpacity(functions);
   if (!out.ColorFunction || !out.OpacityFunction)
   {
     return false;

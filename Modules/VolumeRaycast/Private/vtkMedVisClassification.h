@@ -39,9 +39,11 @@ struct Classification
 /**
  * Reads the property's component-0 functions, their shared range, and the window and overrides
  * of `mapper` (nullptr: no window, no overrides). False when a function is missing.
+ * `functions` picks the property's functions of another component index (multi-component data
+ * with IndependentComponents, vtkMedVisComponents.h); the window is still component 0's.
  */
-bool SetUpClassification(
-  vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper, Classification& out);
+bool SetUpClassification(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
+  Classification& out, int functions = 0);
 
 /** Samples colour and opacity at `n` points spanning FunctionRange end to end, RGBA interleaved. */
 void SampleFunctions(const Classification& c, int n, float* rgba);

@@ -96,6 +96,37 @@ void ToFloat3(const glm::dvec3& v, float out[3])
     out[c] = static_cast<float>(v[c]);
   }
 }
+
+// Multi-component data (Shaders/medvis_raycast_components.glsl): per component its window (two
+// values: a window change costs these uniforms only), weight, unit distance and averaged range.
+void SetComponentUniforms(vtkShaderProgram* program, const vtkMedVisRenderRequest& r,
+  const vtkMedVisRaycastUniforms::Textures& textures, vtkMedVisRaycastMapper* mapper)
+{
+  const medvis::Components& c = r.In.Comp;
+  float shift[4] = { 0, 0, 0, 0 }, invWidth[4] = { 1, 1, 1, 1 }, weight[4] = { 0, 0, 0, 0 },
+        sigmaScale[4] = { 1, 1, 1, 1 }, step[4] = { 0, 0, 0, 0 }, averageLo[4] = { 0, 0, 0, 0 },
+        averageHi[4] = { 0, 0, 0, 0 };
+  const double* average = mapper->GetAverageIPScalarRange();
+  for (int i = 0; i < c.Count; ++i)
+  {
+    const double lo = c.Window[i][0];
+    const double width = c.Window[i][1] - lo;
+    shift[i] = static_cast<float>(textures.Encoding.Offset - lo);
+    invWidth[i] = static_cast<float>(1.0 / width);
+    weight[i] = static_cast<float>(c.Weight[i]);
+    sigmaScale[i] = static_cast<float>(c.SigmaScale[i]);
+    step[i] = static_cast<float>(r.Res.Step / c.UnitDistance[i]);
+    averageLo[i] = static_cast<float>((std::min(average[0], average[1]) - lo) / width);
+    averageHi[i] = static_cast<float>((std::max(average[0], average[1]) - lo) / width);
+  }
+  program->SetUniform4f("in_componentShift", shift);
+  program->SetUniform4f("in_componentInvWidth", invWidth);
+  program->SetUniform4f("in_componentWeight", weight);
+  program->SetUniform4f("in_componentSigmaScale", sigmaScale);
+  program->SetUniform4f("in_componentStep", step);
+  program->SetUniform4f("in_componentAverageLo", averageLo);
+  program->SetUniform4f("in_componentAverageHi", averageHi);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -131,6 +162,10 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
   if (request.Proxy)
   {
     registry.Bind(program, "in_proxy", textures.Proxy);
+  }
+  if (request.In.Components > 1)
+  {
+    registry.Bind(program, "in_tables", textures.ComponentTables);
   }
 }
 
@@ -295,5 +330,9 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     program->SetUniform4f("in_aboveValue", above);
     program->SetUniform4f("in_belowMask", belowMask);
     program->SetUniform4f("in_aboveMask", aboveMask);
+  }
+  if (r.In.Components > 1)
+  {
+    SetComponentUniforms(program, r, textures, mapper);
   }
 }

@@ -40,7 +40,8 @@ public:
     vtkTextureObject* Table2D = nullptr;
     vtkTextureObject* Bricks = nullptr; // the request's pyramid level
     vtkTextureObject* Prefix = nullptr;
-    vtkTextureObject* Proxy = nullptr; // the visible bricks' span per pixel
+    vtkTextureObject* Proxy = nullptr;           // the visible bricks' span per pixel
+    vtkTextureObject* ComponentTables = nullptr; // multi-component: a table row per component
     const medvis::BrickGrid* BrickLevel = nullptr;
     medvis::TextureEncoding Encoding; // of the volume texture as uploaded
     double TableDomain[2] = { 0.0, 1.0 };

@@ -101,12 +101,12 @@ bool vtkMedVisRenderRequest::CheckInput(
     problem = "Cell scalars are not supported: the raycaster needs point scalars.";
     return false;
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  out.Components = scalars->GetNumberOfComponents();
+  if (out.Components < 1 || out.Components > 4)
   {
     std::ostringstream msg;
     msg << "The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
-        << scalars->GetNumberOfComponents()
-        << " components: only single-component data is supported so far.";
+        << scalars->GetNumberOfComponents() << " components: 1 to 4 are supported.";
     problem = msg.str();
     return false;
   }
@@ -201,8 +201,16 @@ bool vtkMedVisRenderRequest::CheckInput(
     problem = "Cropping is not supported yet: turn it off (clip planes do the same and more).";
     return false;
   }
-  // (A 2D transfer function's visibility depends on the gradient too: no leaping there.)
-  out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD;
+  // What multi-component data supports (vtkMedVisComponents.h).
+  if (out.Components > 1 &&
+    !medvis::CheckComponents(
+      property, out.Components, blendMode, out.TwoD, problem, scalars->GetName()))
+  {
+    return false;
+  }
+  // (A 2D transfer function's visibility depends on the gradient too: no leaping there. The
+  // brick ranges are component 0's: no leaping for multi-component data either.)
+  out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD && out.Components == 1;
   return true;
 }
 
@@ -220,7 +228,7 @@ bool vtkMedVisRenderRequest::CheckLimits(const Input& input, vtkIdType budget, s
     problem = msg.str();
     return false;
   }
-  const vtkIdType volumeBytes = input.Voxels * input.Encoding.BytesPerVoxel;
+  const vtkIdType volumeBytes = input.Voxels * input.Encoding.BytesPerVoxel * input.Components;
   if (budget > 0 && volumeBytes > budget)
   {
     std::ostringstream msg;
@@ -377,5 +385,11 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.CutFaces = this->CutFaces;
   v.CountWork = this->CountWork;
   v.Proxy = this->Proxy;
+  v.Components = this->In.Components;
+  v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
+  if (v.Components > 1)
+  {
+    v.BlendName = medvis::ComponentsBlendName(this->In.BlendMode);
+  }
   return v;
 }

@@ -21,6 +21,7 @@
 
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisComponents.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShaderVariantCache.h"
 #include "Private/vtkMedVisShading.h"
@@ -60,6 +61,8 @@ public:
     bool Shade = false;           // shading applies (composite, isosurface)
     bool GradientOpacity = false; // a non-constant gradient-opacity function applies
     bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D
+    int Components = 1;           // of the scalars (1-4)
+    medvis::Components Comp;      // Components > 1: functions, windows, weights per component
   };
 
   /** Where the volume is this frame. */

@@ -7,6 +7,7 @@
 #include "medvis_raycast_bricks.h"
 #include "medvis_raycast_clipping.h"
 #include "medvis_raycast_common.h"
+#include "medvis_raycast_components.h"
 #include "medvis_raycast_composite.h"
 #include "medvis_raycast_drr.h"
 #include "medvis_raycast_fs.h"
@@ -95,8 +96,9 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   // Every blend mode's file goes in: each is wrapped in #ifdef MEDVIS_BLEND_<mode>, so the
   // preprocessor keeps the variant's own.
   std::string blend;
-  for (const char* part : { medvis_raycast_composite, medvis_raycast_mip, medvis_raycast_average,
-         medvis_raycast_additive, medvis_raycast_isosurface, medvis_raycast_drr })
+  for (const char* part :
+    { medvis_raycast_composite, medvis_raycast_mip, medvis_raycast_average, medvis_raycast_additive,
+      medvis_raycast_isosurface, medvis_raycast_drr, medvis_raycast_components })
   {
     blend += part;
     blend += "\n";

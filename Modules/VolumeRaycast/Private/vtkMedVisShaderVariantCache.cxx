@@ -72,6 +72,14 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_CUT_FACES 1\n";
   }
+  if (this->Components > 1)
+  {
+    defines << "#define MEDVIS_COMPONENTS " << this->Components << "\n";
+    if (!this->Independent)
+    {
+      defines << "#define MEDVIS_DEPENDENT 1\n";
+    }
+  }
   return defines.str();
 }
 

@@ -47,6 +47,8 @@ struct vtkMedVisShaderVariant
   bool CutFaces = false;               // MEDVIS_CUT_FACES
   bool CountWork = false;              // MEDVIS_COUNT_WORK (vtkMedVisWorkCounters)
   bool Proxy = false;                  // MEDVIS_PROXY (vtkMedVisBrickProxy)
+  int Components = 1;                  // MEDVIS_COMPONENTS when > 1 (vtkMedVisComponents.h)
+  bool Independent = true;             // MEDVIS_DEPENDENT when false
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;

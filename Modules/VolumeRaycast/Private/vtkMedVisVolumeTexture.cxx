@@ -58,10 +58,31 @@ bool ChooseEncoding(int scalarType, TextureEncoding& enc)
 
 namespace
 {
-// Converts voxels [begin, end) of `array` into `out` following `enc`.
+// The internal format of `components` channels of the one-channel format `red` (the encoding is
+// per channel: multi-component data keeps every component in the scalar's native precision).
+GLenum ChannelsFormat(unsigned int red, int components)
+{
+  static const GLenum r8[4] = { GL_R8, GL_RG8, GL_RGB8, GL_RGBA8 };
+  static const GLenum r16[4] = { GL_R16, GL_RG16, GL_RGB16, GL_RGBA16 };
+  static const GLenum r32f[4] = { GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F };
+  const int c = std::min(4, std::max(1, components)) - 1;
+  return red == GL_R8 ? r8[c] : (red == GL_R16 ? r16[c] : r32f[c]);
+}
+
+GLenum ChannelsPixelFormat(int components)
+{
+  static const GLenum formats[4] = { GL_RED, GL_RG, GL_RGB, GL_RGBA };
+  return formats[std::min(4, std::max(1, components)) - 1];
+}
+
+// Converts voxels [begin, end) of `array` into `out` following `enc` (all components,
+// interleaved as the array holds them).
 void ConvertVoxels(vtkDataArray* array, const medvis::TextureEncoding& enc, vtkIdType begin,
   vtkIdType end, std::vector<unsigned char>& out)
 {
+  const int components = array->GetNumberOfComponents();
+  begin *= components;
+  end *= components;
   const vtkIdType count = end - begin;
   out.resize(static_cast<size_t>(count * enc.BytesPerVoxel));
   const int type = array->GetDataType();
@@ -88,7 +109,9 @@ void ConvertVoxels(vtkDataArray* array, const medvis::TextureEncoding& enc, vtkI
     float* dst = reinterpret_cast<float*>(out.data());
     for (vtkIdType i = 0; i < count; ++i)
     {
-      dst[i] = static_cast<float>(array->GetComponent(begin + i, 0));
+      const vtkIdType v = begin + i;
+      dst[i] =
+        static_cast<float>(array->GetComponent(v / components, static_cast<int>(v % components)));
     }
   }
 }
@@ -102,7 +125,8 @@ bool vtkMedVisVolumeTexture::NeedsUpload(
     scalars->GetMTime() > this->BuildTime.GetMTime() || this->Dims[0] != dims[0] ||
     this->Dims[1] != dims[1] || this->Dims[2] != dims[2] ||
     this->Encoding.InternalFormat != encoding.InternalFormat ||
-    this->Encoding.Offset != encoding.Offset;
+    this->Encoding.Offset != encoding.Offset ||
+    this->Components != scalars->GetNumberOfComponents();
 }
 
 //------------------------------------------------------------------------------
@@ -119,7 +143,8 @@ vtkMedVisVolumeTexture::Result vtkMedVisVolumeTexture::Update(vtkOpenGLRenderWin
     }
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
     this->Texture->SetContext(window);
-    this->Texture->SetInternalFormat(encoding.InternalFormat);
+    const int components = scalars->GetNumberOfComponents();
+    this->Texture->SetInternalFormat(ChannelsFormat(encoding.InternalFormat, components));
     this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
     this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
@@ -127,13 +152,13 @@ vtkMedVisVolumeTexture::Result vtkMedVisVolumeTexture::Update(vtkOpenGLRenderWin
     if (!encoding.Converted)
     {
       ok = this->Texture->Create3DFromRaw(
-        dims[0], dims[1], dims[2], 1, encoding.UploadType, scalars->GetVoidPointer(0));
+        dims[0], dims[1], dims[2], components, encoding.UploadType, scalars->GetVoidPointer(0));
     }
     else
     {
       // Allocate, then convert and upload slab by slab: the CPU copy never exceeds a slab.
-      ok =
-        this->Texture->Create3DFromRaw(dims[0], dims[1], dims[2], 1, encoding.UploadType, nullptr);
+      ok = this->Texture->Create3DFromRaw(
+        dims[0], dims[1], dims[2], components, encoding.UploadType, nullptr);
       if (ok)
       {
         this->Texture->Bind();
@@ -148,14 +173,14 @@ vtkMedVisVolumeTexture::Result vtkMedVisVolumeTexture::Update(vtkOpenGLRenderWin
         {
           const int n = std::min(slabSlices, dims[2] - z);
           ConvertVoxels(scalars, encoding, z * sliceVoxels, (z + n) * sliceVoxels, buffer);
-          glTexSubImage3D(
-            GL_TEXTURE_3D, 0, 0, 0, z, dims[0], dims[1], n, GL_RED, glType, buffer.data());
+          glTexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, z, dims[0], dims[1], n,
+            ChannelsPixelFormat(components), glType, buffer.data());
         }
         this->Texture->Deactivate();
       }
     }
     const vtkIdType bytes =
-      static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * encoding.BytesPerVoxel;
+      static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2] * encoding.BytesPerVoxel * components;
     const GLenum uploadError = glGetError();
     if (!ok || uploadError != GL_NO_ERROR)
     {
@@ -172,6 +197,7 @@ vtkMedVisVolumeTexture::Result vtkMedVisVolumeTexture::Update(vtkOpenGLRenderWin
     }
     this->Encoding = encoding;
     this->Scalars = scalars;
+    this->Components = components;
     this->BuildTime.Modified();
     std::copy(dims, dims + 3, this->Dims);
     this->Interpolation = -1;

@@ -64,7 +64,8 @@ public:
     vtkDataArray* scalars, const int dims[3], const medvis::TextureEncoding& encoding) const;
 
   /**
-   * Uploads `scalars` (`dims` voxels, one component) with `encoding` unless that very upload
+   * Uploads `scalars` (`dims` voxels, 1-4 components as 1-4 channels of the encoding's
+   * precision) with `encoding` unless that very upload
    * is current; then sets the filter for `interpolation` (VTK_NEAREST/LINEAR_INTERPOLATION).
    * On failure `error` says why and the texture is gone.
    */
@@ -88,6 +89,7 @@ private:
   vtkTimeStamp BuildTime;          // when the scalars were uploaded
   int Dims[3] = { 0, 0, 0 };
   int Interpolation = -1;
+  int Components = 1; // channels of the texture (the scalars' components)
   vtkIdType Bytes = 0;
 };
 

@@ -25,6 +25,7 @@ set(medvis_cxx_tests
   TestMedVisClipPlaneSet.cxx
   TestMedVisRaycastExtremes.cxx
   TestMedVisWorkCounters.cxx
+  TestMedVisRaycastComponents.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -150,6 +151,22 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+endforeach()
+
+# Multi-component data (issue 15): each group against the reference, and two baseline scenes.
+foreach(group IN ITEMS independent dependent windows bad)
+  add_test(NAME MedVis.TestMedVisRaycastComponents.${group}
+    COMMAND ${driver} TestMedVisRaycastComponents -group ${group} -T "${temporary}")
+  set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 300
+    LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+endforeach()
+foreach(scene IN ITEMS rgba independent)
+  set(name TestMedVisComponents-${scene})
+  add_test(NAME MedVis.Image.${name}
+    COMMAND ${driver} TestMedVisRaycastComponents -scene ${scene}
+      -V "${MEDVIS_BASELINE_DIR}/${name}.png" -T "${temporary}")
+  set_tests_properties(MedVis.Image.${name} PROPERTIES TIMEOUT 120 LABELS "image"
+    FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
 # The numerical-stability stress suite: every case against the reference raycaster.

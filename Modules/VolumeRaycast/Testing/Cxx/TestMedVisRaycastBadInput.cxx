@@ -169,8 +169,9 @@ int TestMedVisRaycastBadInput(int, char*[])
       bare->SetDimensions(4, 4, 4);
       m->SetInputData(bare);
     });
-  expectError("three components", "components",
-    [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR, 3)); });
+  // (1-4 components render since issue 15: TestMedVisRaycastComponents; five do not.)
+  expectError("five components", "components",
+    [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR, 5)); });
   expectError("bit scalars", "Unsupported scalar type",
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_BIT)); });
   expectError("above GL_MAX_3D_TEXTURE_SIZE", "GL_MAX_3D_TEXTURE_SIZE",
@@ -299,7 +300,7 @@ int TestMedVisRaycastBadInput(int, char*[])
     vtkNew<vtkMedVisRaycastMapper> mapper;
     vtkNew<medvistest::ErrorObserver> observer;
     observer->Watch(mapper);
-    mapper->SetInputData(Cube(8, VTK_UNSIGNED_CHAR, 3));
+    mapper->SetInputData(Cube(8, VTK_UNSIGNED_CHAR, 5));
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);
     volume->SetProperty(property);

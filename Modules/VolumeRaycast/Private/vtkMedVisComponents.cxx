@@ -1,0 +1,183 @@
+#include "Private/vtkMedVisComponents.h"
+
+#include "vtkDataArray.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+
+#include <sstream>
+
+namespace medvis
+{
+namespace
+{
+// As vtkMedVisRenderRequest's: a gradient-opacity function that is 1 everywhere changes nothing.
+bool IsConstantOne(vtkPiecewiseFunction* f)
+{
+  double node[4];
+  for (int i = 0; f && i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return false;
+    }
+  }
+  return f != nullptr && f->GetSize() > 0;
+}
+}
+
+//------------------------------------------------------------------------------
+bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool twoD,
+  std::string& problem, const char* arrayName)
+{
+  std::ostringstream msg;
+  msg << "The scalars '" << (arrayName ? arrayName : "") << "' have " << count << " components";
+  if (count < 1 || count > 4)
+  {
+    problem = msg.str() + ": 1 to 4 components are supported.";
+    return false;
+  }
+  if (count == 1)
+  {
+    return true;
+  }
+  const bool independent = property->GetIndependentComponents() != 0;
+  if (!independent && count == 3)
+  {
+    problem = msg.str() +
+      " with IndependentComponents off: dependent components are 2 (colour, opacity) or 4 "
+      "(RGB, opacity). Turn IndependentComponents on, or add an opacity component.";
+    return false;
+  }
+  const bool composite = blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  if (!independent && !composite)
+  {
+    problem = msg.str() +
+      " with IndependentComponents off: only composite blending is supported for them so far.";
+    return false;
+  }
+  if (!composite && blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+    blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
+    blendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
+    blendMode != vtkVolumeMapper::ADDITIVE_BLEND)
+  {
+    problem = msg.str() +
+      ": only composite, maximum, minimum, average and additive blending support multi-component "
+      "data so far.";
+    return false;
+  }
+  if (twoD)
+  {
+    problem = msg.str() + ": 2D transfer functions are not supported with multi-component data.";
+    return false;
+  }
+  const int functions = independent ? count : 1;
+  for (int i = 0; i < functions; ++i)
+  {
+    const bool gradientOpacity = property->HasGradientOpacity(i) &&
+      !property->GetDisableGradientOpacity(i) && !IsConstantOne(property->GetGradientOpacity(i));
+    if (composite && (property->GetShade(i) || gradientOpacity))
+    {
+      problem = msg.str() +
+        ": shading and gradient opacity are not supported with multi-component data so far "
+        "(turn Shade off and remove the gradient-opacity functions).";
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+const char* ComponentsBlendName(int blendMode)
+{
+  switch (blendMode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      return "ComponentsComposite";
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return "ComponentsMaximumIntensity";
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return "ComponentsMinimumIntensity";
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return "ComponentsAverageIntensity";
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return "ComponentsAdditive";
+    default:
+      return nullptr;
+  }
+}
+
+//------------------------------------------------------------------------------
+void DirectColorRange(int scalarType, double range[2])
+{
+  switch (scalarType)
+  {
+    case VTK_UNSIGNED_CHAR:
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+    case VTK_UNSIGNED_SHORT:
+    case VTK_SHORT:
+      range[0] = vtkDataArray::GetDataTypeMin(scalarType);
+      range[1] = vtkDataArray::GetDataTypeMax(scalarType);
+      return;
+    default:
+      range[0] = 0.0;
+      range[1] = 1.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
+  vtkDataArray* scalars, Components& out, std::string& problem)
+{
+  out = Components();
+  out.Count = scalars->GetNumberOfComponents();
+  out.Independent = out.Count == 1 || property->GetIndependentComponents() != 0;
+  out.Rows = out.Independent ? out.Count : 1;
+  out.DirectColor = !out.Independent && out.Count == 4;
+  for (int r = 0; r < out.Rows; ++r)
+  {
+    if (!SetUpClassification(property, mapper, out.Tables[r], r))
+    {
+      std::ostringstream msg;
+      msg << "The volume property has no colour or scalar opacity function for component " << r
+          << ".";
+      problem = msg.str();
+      return false;
+    }
+    if (out.Count > 1 && out.Tables[r].HasOverrides)
+    {
+      problem = "Below/Above window colours and opacities, and functions with Clamping off, are "
+                "not supported with multi-component data so far.";
+      return false;
+    }
+  }
+  const double u0 = std::max(1e-12, property->GetScalarOpacityUnitDistance(0));
+  for (int i = 0; i < out.Count; ++i)
+  {
+    // Defaults: the range of the functions the component reads.
+    const Classification& table = out.Tables[out.Independent ? i : 0];
+    out.Window[i][0] = table.FunctionRange[0];
+    out.Window[i][1] = table.FunctionRange[1];
+    if (out.DirectColor && i < 3)
+    {
+      DirectColorRange(scalars->GetDataType(), out.Window[i]);
+    }
+    if (mapper && mapper->GetWindowIsSet(i))
+    {
+      mapper->GetWindow(i, out.Window[i]);
+    }
+    out.Weight[i] = out.Independent ? property->GetComponentWeight(i) : 1.0;
+    out.UnitDistance[i] = std::max(1e-12, property->GetScalarOpacityUnitDistance(i));
+    out.SigmaScale[i] = out.Independent ? u0 / out.UnitDistance[i] : 1.0;
+  }
+  for (int r = 0; r < out.Rows; ++r)
+  {
+    out.Tables[r].Window[0] = out.Window[r][0];
+    out.Tables[r].Window[1] = out.Window[r][1];
+  }
+  return true;
+}
+}

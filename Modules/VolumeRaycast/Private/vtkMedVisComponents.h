@@ -1,0 +1,215 @@
+/**
+ * @file   vtkMedVisComponents.h
+ * @brief  Multi-component data (2-4 components): which functions and window each component
+ *         reads, and how one sample's components combine (private; mapper and reference).
+ *
+ * What it does: checks what the mapper supports for data of 2-4 components (CheckComponents),
+ * reads each component's functions and window (SetUpComponents), and defines per sample how the
+ * components combine (ClassifySample, CombineProjection), in double for
+ * vtkMedVisReferenceRaycaster; Shaders/medvis_raycast_components.glsl computes the same in float.
+ *
+ * The definitions (VTK 9.1's vtkVolumeProperty meaning; vtkVolumeShaderComposer.h's rules):
+ *  - IndependentComponents on: component i reads the property's functions of index i (colour or
+ *    gray, scalar opacity) over its own window, giving colour c_i and opacity a_i per
+ *    ScalarOpacityUnitDistance(i). Composite: with sigma_i = -ln(1 - a_i) * u0 / u_i (optical
+ *    depth per unit distance of component 0) and w_i = ComponentWeight(i), a sample has
+ *    extinction sigma = sum_{w_i > 0} sigma_i^2 / sum_i w_i sigma_i and emits
+ *    sum_i w_i sigma_i c_i, i.e. colour min(1, emission / sigma) and opacity per unit distance
+ *    1 - exp(-sigma). That is VTK's per-sample combination (alpha = sum a_i^2 / sum w_i a_i,
+ *    premultiplied colour = sum w_i a_i c_i over step-corrected a_i) in the limit of small steps,
+ *    so that, as for one component, the picture does not depend on the step (a component of
+ *    opacity 1 makes the sample opaque, as that limit does). Differences: VTK
+ *    combines step-corrected opacities (its result changes with the step), and lets a sample's
+ *    premultiplied colour exceed its opacity; we clamp the colour to [0, 1].
+ *    MIP / MinIP: the extreme of each component along the ray, each classified by its own
+ *    functions; premultiplied colour sum w_i a_i c_i and opacity sum w_i a_i, clamped to 1
+ *    (VTK's MIP; VTK's MinIP adds a_i^2 w_i to the blue channel instead of the opacity, which we
+ *    take for a slip and do not copy).
+ *    Average: per component the mean of a_i t_i over its samples inside AverageIPScalarRange;
+ *    grey = clamp(sum w_i mean_i, 0, 1) over the components that have such samples.
+ *    Additive: per component the sum of a_i t_i over the ray (per its unit distance);
+ *    grey = clamp(sum w_i sum_i, 0, 1).
+ *  - IndependentComponents off (composite): 2 components: colour from component 0 and opacity
+ *    from component 1, both through the component-0 functions, each over its own window;
+ *    4 components: RGB = components 0-2 over their windows (clamped to [0, 1]), opacity from
+ *    component 3 through the component-0 opacity function. 3 dependent components: refused (VTK
+ *    has no meaning for them either).
+ * Not yet with more than one component (refused with a clear error, nothing drawn): shading,
+ * gradient opacity, isosurface, DRR and 2D transfer functions; dependent components with other
+ * blend modes than composite; window overrides (Below/Above window colour or opacity) and
+ * functions with Clamping off. Empty-space skipping and the brick proxy are switched off for
+ * multi-component frames (exact, and slower).
+ *
+ * What it does not: touch OpenGL, or report (it returns messages).
+ *
+ * Cost: per frame one classification set-up per component; no allocation beyond small vectors.
+ */
+#ifndef vtkMedVisComponents_h
+#define vtkMedVisComponents_h
+
+#include "Private/vtkMedVisClassification.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkMedVisRaycastMapper;
+class vtkVolumeProperty;
+
+namespace medvis
+{
+struct Components
+{
+  int Count = 1;
+  bool Independent = true;
+  int Rows = 1;             // lookup-table rows: Count (independent) or 1
+  Classification Tables[4]; // row r: the functions of property index r
+  double Window[4][2] = { { 0, 1 }, { 0, 1 }, { 0, 1 }, { 0, 1 } }; // per component, data units
+  double Weight[4] = { 1, 1, 1, 1 };
+  double SigmaScale[4] = { 1, 1, 1, 1 }; // u0 / u_i
+  double UnitDistance[4] = { 1, 1, 1, 1 };
+  bool DirectColor = false; // dependent 4 components: components 0-2 are RGB
+};
+
+/** Whether the mapper supports `count` components in this mode; `problem` says why not. */
+bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool twoD,
+  std::string& problem, const char* arrayName);
+
+/**
+ * Each component's functions and window (the mapper's per-component windows, or the defaults of
+ * SetWindow(int, ...)); false with `problem` when a function is missing or overrides are set.
+ */
+bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
+  vtkDataArray* scalars, Components& out, std::string& problem);
+
+/**
+ * The shader's blend mode name for multi-component data (MEDVIS_BLEND_Components<mode>,
+ * Shaders/medvis_raycast_components.glsl), nullptr for a mode it lacks.
+ */
+const char* ComponentsBlendName(int blendMode);
+
+/** The default window of a direct-colour component (dependent RGBA) of `scalarType`. */
+void DirectColorRange(int scalarType, double range[2]);
+
+/** Composite's optical depth per unit distance of an opacity per unit distance (finite). */
+inline double OpticalDepth(double alpha)
+{
+  return -std::log(std::max(1.0 - alpha, 1e-30));
+}
+
+/**
+ * Composite: the colour (not premultiplied) and the optical depth sigma per unit distance of
+ * component 0 (+inf: opaque) of one sample whose window-normalised component values are t (NaN:
+ * that component is transparent). `lookup(row, t, rgba)` classifies t through the table row.
+ * A component of opacity 1 has infinite sigma: the sample is opaque, with the colour the limit
+ * gives (w_sum * sum w_j c_j / n over the n opaque components j of weight sum w_sum).
+ */
+template <typename Lookup>
+void ClassifySample(const Components& c, const double t[4], const Lookup& lookup, double out[4])
+{
+  out[0] = out[1] = out[2] = out[3] = 0.0;
+  double rgba[4];
+  if (!c.Independent)
+  {
+    const int alphaFrom = c.Count - 1;
+    if (std::isnan(t[alphaFrom]))
+    {
+      return;
+    }
+    lookup(0, t[alphaFrom], rgba);
+    out[3] = rgba[3] >= 1.0 ? HUGE_VAL : OpticalDepth(rgba[3]);
+    if (c.DirectColor)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        out[k] = std::isnan(t[k]) ? 0.0 : std::min(1.0, std::max(0.0, t[k]));
+      }
+    }
+    else if (!std::isnan(t[0]))
+    {
+      lookup(0, t[0], rgba);
+      std::copy(rgba, rgba + 3, out);
+    }
+    return;
+  }
+  double weighted = 0.0, squares = 0.0, emission[3] = { 0, 0, 0 };
+  double opaque = 0.0, opaqueWeight = 0.0, opaqueEmission[3] = { 0, 0, 0 };
+  for (int i = 0; i < c.Count; ++i)
+  {
+    const double w = c.Weight[i];
+    if (std::isnan(t[i]) || w <= 0.0)
+    {
+      continue;
+    }
+    lookup(i, t[i], rgba);
+    if (rgba[3] >= 1.0)
+    {
+      opaque += 1.0;
+      opaqueWeight += w;
+      for (int k = 0; k < 3; ++k)
+      {
+        opaqueEmission[k] += w * rgba[k];
+      }
+      continue;
+    }
+    const double sigma = OpticalDepth(rgba[3]) * c.SigmaScale[i];
+    weighted += w * sigma;
+    squares += sigma * sigma;
+    for (int k = 0; k < 3; ++k)
+    {
+      emission[k] += w * sigma * rgba[k];
+    }
+  }
+  if (opaque > 0.0)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = std::min(1.0, std::max(0.0, opaqueWeight * opaqueEmission[k] / opaque));
+    }
+    out[3] = HUGE_VAL;
+    return;
+  }
+  if (!(weighted > 0.0) || !(squares > 0.0))
+  {
+    return;
+  }
+  const double sigma = squares / weighted;
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = std::min(1.0, std::max(0.0, emission[k] / sigma));
+  }
+  out[3] = sigma;
+}
+
+/**
+ * MIP / MinIP: the premultiplied pixel of per-component extremes t (NaN: the component had no
+ * sample), each classified through its own row.
+ */
+template <typename Lookup>
+void CombineProjection(const Components& c, const double t[4], const Lookup& lookup, double out[4])
+{
+  out[0] = out[1] = out[2] = out[3] = 0.0;
+  for (int i = 0; i < c.Count; ++i)
+  {
+    if (std::isnan(t[i]))
+    {
+      continue;
+    }
+    double rgba[4];
+    lookup(i, t[i], rgba);
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] += c.Weight[i] * rgba[3] * rgba[k];
+    }
+    out[3] += c.Weight[i] * rgba[3];
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    out[k] = std::min(1.0, out[k]);
+  }
+}
+}
+
+#endif

@@ -1,0 +1,335 @@
+#include "Private/vtkMedVisReferenceComponents.h"
+
+#include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisComponents.h"
+#include "Private/vtkMedVisRayGeometry.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace medvis
+{
+namespace
+{
+constexpr int TableSize = 65536;
+constexpr double Inf = std::numeric_limits<double>::infinity();
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+
+// Every component's exact field, interpolated as the GPU filters (a * (1 - w) + b * w).
+struct ComponentField
+{
+  std::vector<double> Values; // voxel-major, components interleaved
+  int Dims[3] = { 0, 0, 0 };
+  int Count = 1;
+  bool Nearest = false;
+
+  const double* At(int i, int j, int k) const
+  {
+    return &this->Values[((static_cast<size_t>(k) * this->Dims[1] + j) * this->Dims[0] + i) *
+      this->Count];
+  }
+
+  void Sample(const glm::dvec3& p, double out[4]) const
+  {
+    if (this->Nearest)
+    {
+      int idx[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        idx[a] = std::min(this->Dims[a] - 1, std::max(0, static_cast<int>(std::floor(p[a] + 0.5))));
+      }
+      std::copy_n(this->At(idx[0], idx[1], idx[2]), this->Count, out);
+      return;
+    }
+    int i0[3], i1[3];
+    double w[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = std::min<double>(this->Dims[a] - 1, std::max(0.0, p[a]));
+      i0[a] = std::min(this->Dims[a] - 1, static_cast<int>(std::floor(x)));
+      i1[a] = std::min(this->Dims[a] - 1, i0[a] + 1);
+      w[a] = x - i0[a];
+    }
+    auto lerp = [](double a, double b, double t) { return a * (1.0 - t) + b * t; };
+    for (int c = 0; c < this->Count; ++c)
+    {
+      auto v = [&](int x, int y, int z) { return this->At(x, y, z)[c]; };
+      const double c00 = lerp(v(i0[0], i0[1], i0[2]), v(i1[0], i0[1], i0[2]), w[0]);
+      const double c10 = lerp(v(i0[0], i1[1], i0[2]), v(i1[0], i1[1], i0[2]), w[0]);
+      const double c01 = lerp(v(i0[0], i0[1], i1[2]), v(i1[0], i0[1], i1[2]), w[0]);
+      const double c11 = lerp(v(i0[0], i1[1], i1[2]), v(i1[0], i1[1], i1[2]), w[0]);
+      out[c] = lerp(lerp(c00, c10, w[1]), lerp(c01, c11, w[1]), w[2]);
+    }
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+bool RenderComponentsReference(
+  const ReferenceComponentsScene& scene, float* out, std::string& problem)
+{
+  vtkVolumeProperty* property = scene.Volume->GetProperty();
+  const int count = scene.Scalars->GetNumberOfComponents();
+  const bool twoD = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D &&
+    scene.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND;
+  if (!CheckComponents(property, count, scene.BlendMode, twoD, problem, scene.Scalars->GetName()))
+  {
+    return false;
+  }
+  Components comp;
+  if (!SetUpComponents(property, scene.Settings, scene.Scalars, comp, problem))
+  {
+    return false;
+  }
+  // One fine table per row, read linearly between entries (as the single-component reference).
+  std::vector<std::vector<double>> tables(comp.Rows);
+  for (int r = 0; r < comp.Rows; ++r)
+  {
+    tables[r].resize(static_cast<size_t>(TableSize) * 4);
+    SampleFunctions(comp.Tables[r], TableSize, tables[r].data());
+  }
+  auto lookup = [&](int row, double t, double rgba[4])
+  {
+    const double x = std::min(1.0, std::max(0.0, t)) * (TableSize - 1);
+    const int i = std::min(TableSize - 2, static_cast<int>(x));
+    const double f = x - i;
+    const double* a = &tables[row][4 * static_cast<size_t>(i)];
+    for (int k = 0; k < 4; ++k)
+    {
+      rgba[k] = a[k] + f * (a[k + 4] - a[k]);
+    }
+  };
+
+  ComponentField field;
+  const VolumeFrames frames = ComputeVolumeFrames(scene.Image, scene.Volume->GetMatrix());
+  for (int a = 0; a < 3; ++a)
+  {
+    field.Dims[a] = frames.Dimensions[a];
+  }
+  field.Count = count;
+  field.Nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
+  const vtkIdType voxels = static_cast<vtkIdType>(field.Dims[0]) * field.Dims[1] * field.Dims[2];
+  field.Values.resize(static_cast<size_t>(voxels) * count);
+  vtkSMPTools::For(0, voxels,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        for (int c = 0; c < count; ++c)
+        {
+          field.Values[static_cast<size_t>(v) * count + c] = scene.Scalars->GetComponent(v, c);
+        }
+      }
+    });
+
+  const int blend = scene.BlendMode;
+  double averageLo[4] = { 0, 0, 0, 0 }, averageHi[4] = { 0, 0, 0, 0 };
+  const double* average =
+    (scene.Settings ? static_cast<vtkVolumeMapper*>(scene.Settings) : scene.Mapper)
+      ->GetAverageIPScalarRange();
+  double lo[4], invWidth[4];
+  for (int c = 0; c < count; ++c)
+  {
+    lo[c] = comp.Window[c][0];
+    invWidth[c] = 1.0 / (comp.Window[c][1] - comp.Window[c][0]);
+    averageLo[c] = (std::min(average[0], average[1]) - lo[c]) * invWidth[c];
+    averageHi[c] = (std::max(average[0], average[1]) - lo[c]) * invWidth[c];
+  }
+  const double invUnit0 = 1.0 / comp.UnitDistance[0];
+
+  const double aspect = static_cast<double>(scene.Width) / scene.Height;
+  const glm::dmat4 worldToNdc = ToGlm(
+    scene.Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
+  const glm::dmat4 ndcToIndex = glm::inverse(worldToNdc * frames.IndexToWorld);
+  const glm::dmat3 indexToWorldLinear(frames.IndexToWorld);
+  const glm::dvec3 boxMax(field.Dims[0] - 1, field.Dims[1] - 1, field.Dims[2] - 1);
+  const double stepIndex = 1.0 / scene.StepsPerVoxel;
+  ClipPlaneSet clip;
+  TransformClipPlanes(scene.Mapper->GetClippingPlanes(), frames.IndexToWorld, clip);
+  vtkMedVisRaycastMapper* clipSettings = vtkMedVisRaycastMapper::SafeDownCast(scene.Mapper);
+  const int clipMode = clipSettings ? clipSettings->GetClippingMode() : 0;
+
+  vtkSMPTools::For(0, scene.Height,
+    [&](vtkIdType yBegin, vtkIdType yEnd)
+    {
+      for (vtkIdType y = yBegin; y < yEnd; ++y)
+      {
+        for (int x = 0; x < scene.Width; ++x)
+        {
+          float* px = out + 4 * (y * static_cast<vtkIdType>(scene.Width) + x);
+          px[0] = px[1] = px[2] = px[3] = 0.f;
+          const double nx = (x + 0.5) / scene.Width * 2.0 - 1.0;
+          const double ny = (y + 0.5) / scene.Height * 2.0 - 1.0;
+          const glm::dvec4 n = ndcToIndex * glm::dvec4(nx, ny, -1.0, 1.0);
+          const glm::dvec4 f = ndcToIndex * glm::dvec4(nx, ny, 1.0, 1.0);
+          const glm::dvec3 origin = glm::dvec3(n) / n.w;
+          const glm::dvec3 dir = glm::dvec3(f) / f.w - origin;
+          double sNear, sFar;
+          if (!IntersectRayBox(origin, dir, glm::dvec3(0.0), boxMax, sNear, sFar))
+          {
+            continue;
+          }
+          double segments[4];
+          const int segmentCount = ClipSegments(clip.Planes, clipMode, origin, dir,
+            std::max(0.0, sNear), std::min(1.0, sFar), segments);
+          const double ds = stepIndex / glm::length(dir);
+          const double worldPerS = glm::length(indexToWorldLinear * dir);
+          // Window-normalised component values at s.
+          auto tAt = [&](double s, double t[4])
+          {
+            double v[4];
+            field.Sample(origin + s * dir, v);
+            for (int c = 0; c < 4; ++c)
+            {
+              t[c] = c < count ? (v[c] - lo[c]) * invWidth[c] : NaN;
+            }
+          };
+          double t[4], rgba[4];
+          if (blend == vtkVolumeMapper::COMPOSITE_BLEND)
+          {
+            double rgb[3] = { 0, 0, 0 }, alpha = 0.0;
+            for (int k = 0; k < segmentCount && alpha <= 1.0 - 1e-9; ++k)
+            {
+              for (double s = segments[2 * k]; s < segments[2 * k + 1] && alpha <= 1.0 - 1e-9;)
+              {
+                const double next = std::min(s + ds, segments[2 * k + 1]);
+                tAt(0.5 * (s + next), t);
+                ClassifySample(comp, t, lookup, rgba);
+                if (rgba[3] > 0.0)
+                {
+                  const double a = std::isinf(rgba[3])
+                    ? 1.0
+                    : 1.0 - std::exp(-rgba[3] * (next - s) * worldPerS * invUnit0);
+                  for (int c = 0; c < 3; ++c)
+                  {
+                    rgb[c] += (1.0 - alpha) * a * rgba[c];
+                  }
+                  alpha += (1.0 - alpha) * a;
+                }
+                s = next;
+              }
+            }
+            for (int c = 0; c < 3; ++c)
+            {
+              px[c] = static_cast<float>(rgb[c]);
+            }
+            px[3] = static_cast<float>(alpha);
+          }
+          else if (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+            blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
+          {
+            const bool maximum = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+            double extreme[4] = { NaN, NaN, NaN, NaN };
+            bool any = false;
+            auto take = [&](double s)
+            {
+              tAt(s, t);
+              for (int c = 0; c < count; ++c)
+              {
+                if (!std::isnan(t[c]))
+                {
+                  extreme[c] = std::isnan(extreme[c])
+                    ? t[c]
+                    : (maximum ? std::max(extreme[c], t[c]) : std::min(extreme[c], t[c]));
+                  any = true;
+                }
+              }
+            };
+            for (int k = 0; k < segmentCount; ++k)
+            {
+              const double s0 = segments[2 * k], s1 = segments[2 * k + 1];
+              take(s0);
+              take(s1);
+              for (double s = s0; s < s1;)
+              {
+                const double len = std::min(ds, s1 - s);
+                take(s + 0.5 * len);
+                s += len;
+              }
+            }
+            if (any)
+            {
+              CombineProjection(comp, extreme, lookup, rgba);
+              std::copy(rgba, rgba + 4, px);
+            }
+          }
+          else
+          {
+            // Average and additive: per component, over the visible segments (midpoint rule).
+            double weighted[4] = { 0, 0, 0, 0 }, length[4] = { 0, 0, 0, 0 };
+            double sum[4] = { 0, 0, 0, 0 };
+            auto total = [&]()
+            {
+              double g = 0.0;
+              for (int c = 0; c < count; ++c)
+              {
+                g += comp.Weight[c] * sum[c];
+              }
+              return g;
+            };
+            const bool additive = blend == vtkVolumeMapper::ADDITIVE_BLEND;
+            for (int k = 0; k < segmentCount && !(additive && total() >= 1.0); ++k)
+            {
+              for (double s = segments[2 * k]; s < segments[2 * k + 1];)
+              {
+                const double next = std::min(s + ds, segments[2 * k + 1]);
+                tAt(0.5 * (s + next), t);
+                for (int c = 0; c < count; ++c)
+                {
+                  if (std::isnan(t[c]))
+                  {
+                    continue;
+                  }
+                  lookup(c, t[c], rgba);
+                  const double value = std::min(1.0, std::max(0.0, t[c]));
+                  if (additive)
+                  {
+                    sum[c] += rgba[3] * (next - s) * worldPerS / comp.UnitDistance[c] * value;
+                  }
+                  else if (t[c] >= averageLo[c] && t[c] <= averageHi[c])
+                  {
+                    weighted[c] += (next - s) * rgba[3] * value;
+                    length[c] += next - s;
+                  }
+                }
+                s = next;
+                if (additive && total() >= 1.0)
+                {
+                  break;
+                }
+              }
+            }
+            double grey = 0.0;
+            bool any = additive;
+            for (int c = 0; c < count && !additive; ++c)
+            {
+              if (length[c] > 0.0)
+              {
+                grey += comp.Weight[c] * weighted[c] / length[c];
+                any = true;
+              }
+            }
+            grey = additive ? total() : grey;
+            if (any && segmentCount > 0)
+            {
+              px[0] = px[1] = px[2] = static_cast<float>(std::min(1.0, std::max(0.0, grey)));
+              px[3] = 1.f;
+            }
+          }
+        }
+      }
+    });
+  return true;
+}
+}

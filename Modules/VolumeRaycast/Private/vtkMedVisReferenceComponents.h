@@ -1,0 +1,54 @@
+/**
+ * @file   vtkMedVisReferenceComponents.h
+ * @brief  vtkMedVisReferenceRaycaster's rays for multi-component data (private).
+ *
+ * What it does: the continuum limit, in double, of the mapper's multi-component modes as
+ * vtkMedVisComponents.h defines them: every component's exact trilinear (or nearest) field,
+ * its own table (65536 entries per row, linear between them) and window; rays from the camera
+ * through each pixel, cut to the data box and to the clip planes (medvis::ClipSegments), and
+ * integrated with the midpoint rule at 1/StepsPerVoxel voxel (projections also take the entry
+ * and exit points). Composite: front to back, opacity 1 - exp(-sigma * d / u0) per segment of
+ * world length d; MIP / MinIP: per-component extremes, combined once; average: per-component
+ * length-weighted mean of a_i t_i inside AverageIPScalarRange; additive: per-component integral
+ * of a_i / u_i t_i.
+ *
+ * What it does not: leap over empty space, refine segments adaptively (the single-component
+ * reference does), shade, or report (it returns a message).
+ *
+ * Cost: one double copy of all components; per pixel one ray of (length in voxels) x
+ * StepsPerVoxel samples, each N interpolations and table lookups; rows in parallel.
+ */
+#ifndef vtkMedVisReferenceComponents_h
+#define vtkMedVisReferenceComponents_h
+
+#include <string>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkMedVisRaycastMapper;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
+
+namespace medvis
+{
+struct ReferenceComponentsScene
+{
+  vtkRenderer* Renderer = nullptr;
+  vtkVolume* Volume = nullptr;
+  vtkVolumeMapper* Mapper = nullptr;          // the volume's (clip planes and mode)
+  vtkMedVisRaycastMapper* Settings = nullptr; // windows, AverageIPScalarRange (may be nullptr)
+  vtkImageData* Image = nullptr;
+  vtkDataArray* Scalars = nullptr; // 2-4 components
+  int BlendMode = 0;
+  int StepsPerVoxel = 16;
+  int Width = 0;
+  int Height = 0;
+};
+
+/** Renders premultiplied RGBA floats (Width x Height x 4); false with `problem` otherwise. */
+bool RenderComponentsReference(
+  const ReferenceComponentsScene& scene, float* rgba, std::string& problem);
+}
+
+#endif

@@ -1,0 +1,528 @@
+// Multi-component data (issue 15 item 1): 2-, 3- and 4-component volumes, IndependentComponents
+// on (composite, MIP, MinIP, average, additive) and off (2: colour + opacity, 4: RGBA), 8-bit,
+// 16-bit and float, each picture held to vtkMedVisReferenceRaycaster with the stress suite's
+// bounds (mapper step 1/4 voxel, RMSE <= 1.5/255, largest error <= 12/255, no garbage pixel);
+// axis-parallel rays; per-component windows that cost no upload and no shader build; component
+// weights; a 4-component RGBA volume; bad input (5 components, 3 dependent components).
+//
+// The test volume (MakeComponents): analytic fields on [-1, 1]^3 packed as components, in the
+// scalar type's range: 0 a soft ball, 1 a ramp along x, 2 a spherical shell, 3 a ramp along z.
+//
+// Groups (-group NAME, one ctest entry each): independent, dependent, windows, bad; -scene NAME
+// renders one baseline scene (rgba, independent) and compares it with -V.
+#include "MedVisTestHelpers.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMedVisImageMetrics.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisReferenceRaycaster.h"
+#include "vtkPointData.h"
+#include "vtk_glew.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace
+{
+int& failures = medvistest::Failures();
+const int N = 20;    // voxels per axis
+const int Size = 48; // pixels per side
+
+// Data value of v = 0 and v = 1 for a scalar type.
+void TypeRange(int type, double& lo, double& hi)
+{
+  switch (type)
+  {
+    case VTK_UNSIGNED_CHAR:
+      lo = 0.0;
+      hi = 255.0;
+      return;
+    case VTK_SHORT:
+      lo = -1000.0;
+      hi = 3000.0;
+      return;
+    default:
+      lo = -20.0;
+      hi = 80.0;
+  }
+}
+
+double Field(int component, double x, double y, double z)
+{
+  const double r = std::sqrt(x * x + y * y + z * z);
+  switch (component)
+  {
+    case 0:
+      return std::min(1.0, std::max(0.0, 1.0 - r / 0.95));
+    case 1:
+      return 0.5 + 0.5 * x;
+    case 2:
+      return std::exp(-std::pow((r - 0.6) / 0.2, 2.0));
+    default:
+      return 0.5 + 0.45 * z;
+  }
+}
+
+vtkSmartPointer<vtkImageData> MakeComponents(int type, int count)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(N, N, N);
+  image->SetSpacing(1.0, 1.0, 1.0);
+  image->SetOrigin(0.0, 0.0, 0.0);
+  vtkSmartPointer<vtkDataArray> values =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
+  values->SetNumberOfComponents(count);
+  values->SetNumberOfTuples(static_cast<vtkIdType>(N) * N * N);
+  values->SetName("components");
+  double lo, hi;
+  TypeRange(type, lo, hi);
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < N; ++j)
+      for (int i = 0; i < N; ++i)
+      {
+        const double x = 2.0 * i / (N - 1) - 1.0, y = 2.0 * j / (N - 1) - 1.0,
+                     z = 2.0 * k / (N - 1) - 1.0;
+        for (int c = 0; c < count; ++c)
+        {
+          double v = lo + (hi - lo) * Field(c, x, y, z);
+          if (type != VTK_FLOAT)
+          {
+            v = std::round(v);
+          }
+          values->SetComponent((static_cast<vtkIdType>(k) * N + j) * N + i, c, v);
+        }
+      }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+// Independent components: component c red, green, grey (a gray function), yellow over the type's
+// range, opacity ramping up from 30% of it.
+void MakeIndependentProperty(vtkVolumeProperty* property, int type, int count, double alpha)
+{
+  double lo, hi;
+  TypeRange(type, lo, hi);
+  const double colours[4][3] = { { 1, 0.1, 0.1 }, { 0.1, 1, 0.2 }, { 1, 1, 1 }, { 1, 0.9, 0.1 } };
+  property->SetIndependentComponents(1);
+  for (int c = 0; c < count; ++c)
+  {
+    if (c == 2)
+    {
+      vtkNew<vtkPiecewiseFunction> gray;
+      gray->AddPoint(lo, 0.2);
+      gray->AddPoint(hi, 1.0);
+      property->SetColor(c, gray);
+    }
+    else
+    {
+      vtkNew<vtkColorTransferFunction> color;
+      color->AddRGBPoint(lo, 0.3 * colours[c][0], 0.3 * colours[c][1], 0.3 * colours[c][2]);
+      color->AddRGBPoint(hi, colours[c][0], colours[c][1], colours[c][2]);
+      property->SetColor(c, color);
+    }
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(lo, 0.0);
+    opacity->AddPoint(lo + 0.3 * (hi - lo), 0.0);
+    opacity->AddPoint(hi, alpha);
+    property->SetScalarOpacity(c, opacity);
+  }
+  property->SetInterpolationTypeToLinear();
+}
+
+// Dependent components: the component-0 functions (a colour ramp, an opacity ramp).
+void MakeDependentProperty(vtkVolumeProperty* property, int type, double alpha)
+{
+  double lo, hi;
+  TypeRange(type, lo, hi);
+  property->SetIndependentComponents(0);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(lo, 0.1, 0.2, 0.9);
+  color->AddRGBPoint(0.5 * (lo + hi), 0.2, 0.9, 0.3);
+  color->AddRGBPoint(hi, 1.0, 0.3, 0.1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(lo, 0.0);
+  opacity->AddPoint(lo + 0.2 * (hi - lo), 0.0);
+  opacity->AddPoint(hi, alpha);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+}
+
+void Oblique(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double c = 0.5 * (N - 1);
+  camera->SetFocalPoint(c, c, c);
+  camera->SetPosition(c + 40.0, c - 25.0, c + 50.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->ParallelProjectionOff();
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange();
+}
+
+// Rays exactly along -z through the voxel grid (the stress suite's axis-parallel case).
+void AxisParallel(vtkRenderer* renderer)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double c = 0.5 * (N - 1);
+  camera->SetFocalPoint(c, c, c);
+  camera->SetPosition(c, c, c + 100.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(0.5 * N);
+  renderer->ResetCameraClippingRange();
+}
+
+// The mapper's picture against the reference's, with the stress suite's bounds.
+void CheckAgainstReference(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
+  vtkMedVisRaycastMapper* mapper, const std::string& what)
+{
+  window->Render();
+  MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew(), what << ": the mapper drew nothing");
+  MEDVIS_CHECK_MSG(glGetError() == GL_NO_ERROR, what << ": GL error");
+  vtkSmartPointer<vtkImageData> shot = medvistest::Capture(window);
+  vtkNew<vtkMedVisReferenceRaycaster> reference;
+  reference->SetRenderer(renderer);
+  reference->SetVolume(volume);
+  reference->SetStepsPerVoxel(16);
+  const bool referenced = reference->Render();
+  MEDVIS_CHECK_MSG(referenced, what << ": the reference did not render");
+  if (!referenced)
+  {
+    return;
+  }
+  vtkNew<vtkMedVisImageMetrics> metrics;
+  const bool compared = metrics->Compare(shot, reference->GetOutput()) != 0;
+  MEDVIS_CHECK_MSG(compared, what << ": no comparison");
+  const double rmse = 255.0 * metrics->GetRMSE(), worst = 255.0 * metrics->GetMaximumError();
+  const vtkIdType garbage =
+    metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels();
+  std::printf("%-58s rmse %5.2f max %5.1f footprint %5lld garbage %lld\n", what.c_str(), rmse,
+    worst, static_cast<long long>(metrics->GetNumberOfFootprintPixels()),
+    static_cast<long long>(garbage));
+  // The scene has something to compare: a footprint of a good part of the picture.
+  MEDVIS_CHECK_MSG(metrics->GetNumberOfFootprintPixels() > Size * Size / 10, what << ": footprint");
+  MEDVIS_CHECK_MSG(compared && rmse <= 1.5 && worst <= 12.0 && garbage == 0,
+    what << ": " << metrics->GetSummary());
+}
+
+const int Blends[] = { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+  vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, vtkVolumeMapper::AVERAGE_INTENSITY_BLEND,
+  vtkVolumeMapper::ADDITIVE_BLEND };
+const char* BlendNames[] = { "composite", "MIP", "MinIP", "average", "additive" };
+const int Types[] = { VTK_UNSIGNED_CHAR, VTK_SHORT, VTK_FLOAT };
+const char* TypeNames[] = { "uint8", "int16", "float" };
+
+struct Scene
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkMedVisRaycastMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<medvistest::ErrorObserver> Observer;
+
+  Scene()
+  {
+    medvistest::SetUpWindow(this->Window, Size, Size);
+    this->Renderer->SetBackground(0.0, 0.0, 0.0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Observer->Watch(this->Mapper);
+    this->Mapper->AutoAdjustSampleDistancesOff();
+    this->Mapper->SetSampleDistance(0.25);
+    this->Mapper->SetAverageIPScalarRange(-1e9, 1e9);
+  }
+};
+
+void Independent()
+{
+  Scene s;
+  for (int count = 2; count <= 4; ++count)
+  {
+    for (int ti = 0; ti < 3; ++ti)
+    {
+      vtkSmartPointer<vtkImageData> image = MakeComponents(Types[ti], count);
+      s.Mapper->SetInputData(image);
+      MakeIndependentProperty(s.Property, Types[ti], count, 0.3);
+      for (int b = 0; b < 5; ++b)
+      {
+        s.Mapper->SetBlendMode(Blends[b]);
+        Oblique(s.Renderer);
+        CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+          std::to_string(count) + " independent, " + TypeNames[ti] + ", " + BlendNames[b]);
+      }
+      // Native precision per component: the texture holds exactly the voxel bytes.
+      const vtkIdType voxelBytes = static_cast<vtkIdType>(N) * N * N * count *
+        image->GetPointData()->GetScalars()->GetDataTypeSize();
+      MEDVIS_CHECK_MSG(s.Mapper->GetVolumeTextureBytes() == voxelBytes,
+        "texture bytes " << s.Mapper->GetVolumeTextureBytes() << " vs voxel bytes " << voxelBytes);
+    }
+  }
+  // Axis-parallel rays through the grid (4 components, float), composite and MIP.
+  s.Mapper->SetInputData(MakeComponents(VTK_FLOAT, 4));
+  MakeIndependentProperty(s.Property, VTK_FLOAT, 4, 0.3);
+  for (int b = 0; b < 2; ++b)
+  {
+    s.Mapper->SetBlendMode(Blends[b]);
+    AxisParallel(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+      std::string("4 independent, float, axis-parallel rays, ") + BlendNames[b]);
+  }
+  // Component weights (VTK's): 0.25 and 0 change the picture, and still match the reference.
+  s.Mapper->SetInputData(MakeComponents(VTK_UNSIGNED_CHAR, 3));
+  MakeIndependentProperty(s.Property, VTK_UNSIGNED_CHAR, 3, 0.3);
+  s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  Oblique(s.Renderer);
+  s.Window->Render();
+  vtkSmartPointer<vtkImageData> full = medvistest::Capture(s.Window);
+  for (int b = 0; b < 5; b += 1)
+  {
+    s.Mapper->SetBlendMode(Blends[b]);
+    s.Property->SetComponentWeight(0, 0.25);
+    s.Property->SetComponentWeight(2, 0.0);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+      std::string("3 independent, uint8, weights 0.25 1 0, ") + BlendNames[b]);
+    s.Property->SetComponentWeight(0, 1.0);
+    s.Property->SetComponentWeight(2, 1.0);
+  }
+  s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  s.Property->SetComponentWeight(2, 0.0);
+  s.Window->Render();
+  vtkSmartPointer<vtkImageData> weighted = medvistest::Capture(s.Window);
+  MEDVIS_CHECK_MSG(medvistest::MaxDifference(full, weighted) > 0.1,
+    "a weight of 0 must remove the component: max difference "
+      << medvistest::MaxDifference(full, weighted));
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+}
+
+void Dependent()
+{
+  Scene s;
+  for (int count : { 2, 4 })
+  {
+    for (int ti = 0; ti < 3; ++ti)
+    {
+      s.Mapper->SetInputData(MakeComponents(Types[ti], count));
+      MakeDependentProperty(s.Property, Types[ti], 0.4);
+      s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+      if (count == 4)
+      {
+        // RGB direct over each component's window: the type's range for integers, [lo, hi]
+        // of the test's encoding for float.
+        double lo, hi;
+        TypeRange(Types[ti], lo, hi);
+        for (int c = 0; c < 3; ++c)
+        {
+          if (Types[ti] == VTK_FLOAT)
+          {
+            s.Mapper->SetWindow(c, lo, hi);
+          }
+          else
+          {
+            s.Mapper->ResetWindow(c);
+          }
+        }
+      }
+      else
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          s.Mapper->ResetWindow(c);
+        }
+      }
+      Oblique(s.Renderer);
+      CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+        std::to_string(count) + " dependent, " + TypeNames[ti] + ", composite");
+      AxisParallel(s.Renderer);
+      CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+        std::to_string(count) + " dependent, " + TypeNames[ti] + ", axis-parallel rays");
+    }
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+}
+
+// A per-component window change costs two uniforms per component: no upload, no shader build;
+// the picture changes, and matches the reference with the new window.
+void Windows()
+{
+  Scene s;
+  s.Mapper->SetInputData(MakeComponents(VTK_SHORT, 3));
+  MakeIndependentProperty(s.Property, VTK_SHORT, 3, 0.3);
+  for (int b = 0; b < 5; ++b)
+  {
+    s.Mapper->SetBlendMode(Blends[b]);
+    for (int c = 0; c < 3; ++c)
+    {
+      s.Mapper->ResetWindow(c);
+    }
+    Oblique(s.Renderer);
+    s.Window->Render();
+    s.Window->Render();
+    vtkSmartPointer<vtkImageData> before = medvistest::Capture(s.Window);
+    const vtkIdType uploads = s.Mapper->GetVolumeUploadCount();
+    const vtkIdType tables = s.Mapper->GetTransferFunctionUploadCount();
+    const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+    double w[2];
+    s.Mapper->GetWindow(1, w);
+    MEDVIS_CHECK_MSG(w[0] == -1000.0 && w[1] == 3000.0,
+      "component 1's default window [" << w[0] << ", " << w[1] << "]");
+    s.Mapper->SetWindow(1, -200.0, 2000.0);
+    s.Mapper->SetWindow(2, 0.0, 2500.0);
+    const std::string what =
+      std::string("3 independent, int16, windows 1 and 2 set, ") + BlendNames[b];
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what);
+    vtkSmartPointer<vtkImageData> after = medvistest::Capture(s.Window);
+    MEDVIS_CHECK_MSG(s.Mapper->GetVolumeUploadCount() == uploads, what << ": volume uploads");
+    MEDVIS_CHECK_MSG(
+      s.Mapper->GetTransferFunctionUploadCount() == tables, what << ": table uploads");
+    MEDVIS_CHECK_MSG(s.Mapper->GetShaderBuildCount() == builds, what << ": shader builds");
+    MEDVIS_CHECK_MSG(medvistest::MaxDifference(before, after) > 0.02,
+      what << ": the window changed nothing (" << medvistest::MaxDifference(before, after) << ")");
+    // Component 0's window is today's SetWindow.
+    s.Mapper->SetWindow(0, -500.0, 2500.0);
+    s.Mapper->GetWindow(w);
+    MEDVIS_CHECK_MSG(w[0] == -500.0 && w[1] == 2500.0 && s.Mapper->GetWindowIsSet(),
+      "SetWindow(0, ...) is SetWindow(...)");
+    s.Mapper->ResetWindow();
+  }
+  // Bad per-component windows are refused (an error each), the window kept.
+  vtkNew<medvistest::ErrorObserver> observer;
+  observer->Watch(s.Mapper);
+  s.Mapper->SetWindow(1, 5.0, 5.0);
+  s.Mapper->SetWindow(4, 0.0, 1.0);
+  MEDVIS_CHECK_MSG(observer->Errors == 2, "bad windows: " << observer->Errors << " errors");
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 2, "errors: " << s.Observer->LastError);
+}
+
+void Bad()
+{
+  Scene s;
+  vtkNew<medvistest::ErrorObserver> referenceObserver;
+  struct Case
+  {
+    const char* What;
+    int Count;
+    bool Independent;
+    const char* Expect;
+  };
+  const Case cases[] = {
+    { "5 components", 5, true, "1 to 4" },
+    { "3 dependent components", 3, false, "IndependentComponents off" },
+  };
+  // A good frame first: a refused one must not draw over it.
+  for (const Case& c : cases)
+  {
+    s.Observer->Reset();
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(N, N, N);
+    vtkNew<vtkFloatArray> values;
+    values->SetNumberOfComponents(c.Count);
+    values->SetNumberOfTuples(static_cast<vtkIdType>(N) * N * N);
+    values->Fill(10.0);
+    image->GetPointData()->SetScalars(values);
+    s.Mapper->SetInputData(image);
+    MakeDependentProperty(s.Property, VTK_FLOAT, 0.4);
+    s.Property->SetIndependentComponents(c.Independent);
+    Oblique(s.Renderer);
+    s.Window->Render();
+    MEDVIS_CHECK_MSG(!s.Mapper->GetLastRenderDrew(), c.What << ": drew");
+    MEDVIS_CHECK_MSG(glGetError() == GL_NO_ERROR, c.What << ": GL error");
+    MEDVIS_CHECK_MSG(
+      s.Observer->Errors == 1 && s.Observer->LastError.find(c.Expect) != std::string::npos,
+      c.What << ": " << s.Observer->Errors << " errors, last: " << s.Observer->LastError);
+    vtkSmartPointer<vtkImageData> shot = medvistest::Capture(s.Window);
+    double lit = 0.0;
+    for (int y = 0; y < Size; ++y)
+      for (int x = 0; x < Size; ++x)
+        lit = std::max(lit, medvistest::Pixel(shot, x, y, 0) + medvistest::Pixel(shot, x, y, 1));
+    MEDVIS_CHECK_MSG(lit == 0.0, c.What << ": something was drawn");
+    // Reported once per cause, not once per frame.
+    s.Window->Render();
+    MEDVIS_CHECK_MSG(s.Observer->Errors == 1, c.What << ": reported again");
+    vtkNew<vtkMedVisReferenceRaycaster> reference;
+    referenceObserver->Reset();
+    referenceObserver->Watch(reference);
+    reference->SetRenderer(s.Renderer);
+    reference->SetVolume(s.Volume);
+    MEDVIS_CHECK_MSG(!reference->Render() && referenceObserver->Errors == 1,
+      c.What << ": the reference must refuse it too");
+  }
+}
+
+// Baseline scenes: a 4-component RGBA volume, and 3 independent components (composite).
+int BaselineScene(const std::string& name, int argc, char* argv[])
+{
+  Scene s;
+  vtkNew<vtkRenderWindow>& window = s.Window;
+  window->SetSize(160, 160);
+  if (name == "rgba")
+  {
+    s.Mapper->SetInputData(MakeComponents(VTK_UNSIGNED_CHAR, 4));
+    MakeDependentProperty(s.Property, VTK_UNSIGNED_CHAR, 0.4);
+  }
+  else
+  {
+    s.Mapper->SetInputData(MakeComponents(VTK_SHORT, 3));
+    MakeIndependentProperty(s.Property, VTK_SHORT, 3, 0.3);
+  }
+  Oblique(s.Renderer);
+  window->Render();
+  if (!s.Mapper->GetLastRenderDrew() || s.Observer->Errors != 0)
+  {
+    std::cerr << "ERROR: the scene did not render: " << s.Observer->LastError << "\n";
+    return EXIT_FAILURE;
+  }
+  return medvistest::CompareWithBaseline(argc, argv, window, 0.05);
+}
+}
+
+int TestMedVisRaycastComponents(int argc, char* argv[])
+{
+  std::string group, scene;
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "-group") == 0)
+    {
+      group = argv[i + 1];
+    }
+    if (std::strcmp(argv[i], "-scene") == 0)
+    {
+      scene = argv[i + 1];
+    }
+  }
+  if (!scene.empty())
+  {
+    return BaselineScene(scene, argc, argv);
+  }
+  if (group == "independent")
+  {
+    Independent();
+  }
+  else if (group == "dependent")
+  {
+    Dependent();
+  }
+  else if (group == "windows")
+  {
+    Windows();
+  }
+  else if (group == "bad")
+  {
+    Bad();
+  }
+  else
+  {
+    std::cerr << "ERROR: no group named '" << group << "'\n";
+    return EXIT_FAILURE;
+  }
+  std::printf("%d checks, %d failure(s)\n", medvistest::Checks(), failures);
+  return failures == 0 && medvistest::Checks() > 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

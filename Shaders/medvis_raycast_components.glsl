@@ -1,0 +1,319 @@
+// medvis_raycast_components.glsl: multi-component data (MEDVIS_COMPONENTS 2..4, one 2-4 channel
+// texture in the scalars' native precision): each component's window-normalised value
+// (sampleTs), its table row (lookupRow), and the blend modes of such data
+// (MEDVIS_BLEND_Components<mode>: composite, MIP, MinIP, average, additive), as
+// Private/vtkMedVisComponents.h defines them (the reference raycaster computes the same in
+// double). MEDVIS_DEPENDENT: IndependentComponents off (2: colour + opacity, 4: RGB + opacity,
+// one table row). One blend mode of the ray loop in medvis_raycast_fs.glsl (the blend*
+// functions it calls are described there). Joined in at its tag MEDVIS::Blend. Variants without
+// MEDVIS_COMPONENTS compile none of it.
+
+#ifdef MEDVIS_COMPONENTS
+#ifdef MEDVIS_DEPENDENT
+#define MEDVIS_TABLE_ROWS 1
+#else
+#define MEDVIS_TABLE_ROWS MEDVIS_COMPONENTS
+#endif
+uniform sampler2D in_tables;          // row r: TableSize RGBA entries, t in [0,1] end to end
+uniform vec4 in_componentShift;       // per component: encoding offset - window lo (data units)
+uniform vec4 in_componentInvWidth;    // per component: 1 / window width
+uniform vec4 in_componentWeight;      // vtkVolumeProperty::GetComponentWeight (independent)
+uniform vec4 in_componentSigmaScale;  // u0 / u_i: optical depth in component 0's unit distance
+uniform vec4 in_componentStep;        // step / u_i (additive)
+uniform vec4 in_componentAverageLo;   // AverageIPScalarRange in each component's t
+uniform vec4 in_componentAverageHi;
+
+// An optical depth that makes any step opaque (a component of opacity 1).
+#define MEDVIS_OPAQUE_SIGMA 1e30
+
+// Window-normalised value of every component at texture position p (unused channels: junk,
+// never read).
+vec4 sampleTs(vec3 p)
+{
+  return (texture(in_volume, p) * in_valueToT.x + in_componentShift) * in_componentInvWidth;
+}
+
+// Colour (not premultiplied) and opacity per unit distance of t through table row `row`.
+vec4 lookupRow(int row, float t)
+{
+  return texture(in_tables,
+    vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
+      (float(row) + 0.5) / float(MEDVIS_TABLE_ROWS)));
+}
+
+float opticalDepth(float alpha)
+{
+  return alpha >= 1.0 ? MEDVIS_OPAQUE_SIGMA : -log(max(1.0 - alpha, 1e-30));
+}
+
+#ifdef MEDVIS_BLEND_ComponentsComposite
+// Composite: colour and optical depth per unit distance (of component 0) of one sample.
+vec4 classifyComponents(vec4 t)
+{
+#ifdef MEDVIS_DEPENDENT
+  float ta = t[MEDVIS_COMPONENTS - 1];
+  if (MEDVIS_IS_NAN(ta))
+  {
+    return vec4(0.0);
+  }
+  vec4 c = vec4(0.0, 0.0, 0.0, opticalDepth(lookupRow(0, ta).a));
+#if MEDVIS_COMPONENTS == 4
+  for (int k = 0; k < 3; ++k)
+  {
+    c[k] = MEDVIS_IS_NAN(t[k]) ? 0.0 : clamp(t[k], 0.0, 1.0); // RGB direct
+  }
+#else
+  c.rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookupRow(0, t.x).rgb;
+#endif
+  return c;
+#else
+  // Independent: extinction sum_{w>0} sigma_i^2 / sum w_i sigma_i, emission sum w_i sigma_i c_i
+  // (VTK's combination in the limit of small steps); components of opacity 1 make the sample
+  // opaque, with the colour that limit gives.
+  float weighted = 0.0, squares = 0.0, opaque = 0.0, opaqueWeight = 0.0;
+  vec3 emission = vec3(0.0), opaqueEmission = vec3(0.0);
+  for (int i = 0; i < MEDVIS_COMPONENTS; ++i)
+  {
+    float ti = t[i];
+    float w = in_componentWeight[i];
+    if (MEDVIS_IS_NAN(ti) || w <= 0.0)
+    {
+      continue; // NaN is transparent; a weight of 0 removes the component
+    }
+    vec4 c = lookupRow(i, ti);
+    if (c.a >= 1.0)
+    {
+      opaque += 1.0;
+      opaqueWeight += w;
+      opaqueEmission += w * c.rgb;
+      continue;
+    }
+    float sigma = -log(max(1.0 - c.a, 1e-30)) * in_componentSigmaScale[i];
+    weighted += w * sigma;
+    squares += sigma * sigma;
+    emission += w * sigma * c.rgb;
+  }
+  if (opaque > 0.0)
+  {
+    return vec4(clamp(opaqueWeight * opaqueEmission / opaque, 0.0, 1.0), MEDVIS_OPAQUE_SIGMA);
+  }
+  if (!(weighted > 0.0) || !(squares > 0.0))
+  {
+    return vec4(0.0);
+  }
+  float sigma = squares / weighted;
+  return vec4(clamp(emission / sigma, 0.0, 1.0), sigma);
+#endif
+}
+
+#define MEDVIS_SAMPLES_EXIT 1 // the exit point is a segment's last sample
+vec4 g_acc;    // premultiplied colour and opacity so far
+float g_kStep; // one step in opacity unit distances (component 0's)
+
+void blendBegin()
+{
+  g_acc = vec4(0.0);
+  g_kStep = in_stepWorld * in_invUnitDistance;
+}
+
+bool blendGoesOn()
+{
+  return g_acc.a <= in_ertThreshold;
+}
+
+int blendEnterSegment(float sStart)
+{
+  return 0;
+}
+
+bool blendSample(int i, float s, float sStart, float sEnd)
+{
+  vec4 c = classifyComponents(sampleTs(g_origin + s * g_dir));
+  if (c.a > 0.0)
+  {
+    MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
+    // The trapezoidal rule of medvis_raycast_composite.glsl; the opacity of the interval from
+    // its optical depth (step-independent, as the single-component correction).
+    float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
+    float sNext = sampleAt(i + 1, sStart, sEnd, g_ds, g_jitter);
+    float weight = 0.5 * (sNext - sPrev) / g_ds; // in steps
+    float a = 1.0 - exp(-c.a * g_kStep * weight);
+    g_acc += (1.0 - g_acc.a) * vec4(c.rgb * a, a);
+    if (g_acc.a > in_ertThreshold)
+    {
+      return false; // early ray termination
+    }
+  }
+  return true;
+}
+
+void blendEnd()
+{
+  gl_FragData[0] = g_acc;
+}
+#endif
+
+#if defined(MEDVIS_BLEND_ComponentsMaximumIntensity) || defined(MEDVIS_BLEND_ComponentsMinimumIntensity)
+// The extreme of each component along the ray (entry and exit included), each classified once
+// by its own row: premultiplied colour sum w_i a_i c_i, opacity sum w_i a_i (VTK's).
+#define MEDVIS_SAMPLES_EXIT 1
+#ifdef MEDVIS_BLEND_ComponentsMaximumIntensity
+#define MEDVIS_EXTREME_START -3.4e38
+#define MEDVIS_EXTREME(a, b) max(a, b)
+#else
+#define MEDVIS_EXTREME_START 3.4e38
+#define MEDVIS_EXTREME(a, b) min(a, b)
+#endif
+vec4 g_extreme;
+vec4 g_found; // 1 where the component had a sample that is not NaN
+
+void blendBegin()
+{
+  g_extreme = vec4(MEDVIS_EXTREME_START);
+  g_found = vec4(0.0);
+}
+
+bool blendGoesOn()
+{
+  return true;
+}
+
+int blendEnterSegment(float sStart)
+{
+  return 0;
+}
+
+bool blendSample(int i, float s, float sStart, float sEnd)
+{
+  vec4 t = sampleTs(g_origin + s * g_dir);
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    if (!MEDVIS_IS_NAN(t[k]))
+    {
+      g_extreme[k] = MEDVIS_EXTREME(g_extreme[k], t[k]);
+      g_found[k] = 1.0;
+    }
+  }
+  return true;
+}
+
+void blendEnd()
+{
+  if (g_found == vec4(0.0))
+  {
+    discard;
+  }
+  vec4 pixel = vec4(0.0);
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    if (g_found[k] > 0.0)
+    {
+      vec4 c = lookupRow(k, g_extreme[k]);
+      pixel += in_componentWeight[k] * c.a * vec4(c.rgb, 1.0);
+    }
+  }
+  gl_FragData[0] = min(pixel, vec4(1.0));
+}
+#endif
+
+#ifdef MEDVIS_BLEND_ComponentsAverageIntensity
+// Per component the mean of a_i t_i over its samples inside AverageIPScalarRange (samples up to,
+// not including, the exit, as medvis_raycast_average.glsl); grey = clamp(sum w_i mean_i).
+#define MEDVIS_SAMPLES_EXIT 0
+vec4 g_sum;
+vec4 g_count;
+
+void blendBegin()
+{
+  g_sum = vec4(0.0);
+  g_count = vec4(0.0);
+}
+
+bool blendGoesOn()
+{
+  return true;
+}
+
+int blendEnterSegment(float sStart)
+{
+  return 0;
+}
+
+bool blendSample(int i, float s, float sStart, float sEnd)
+{
+  vec4 t = sampleTs(g_origin + s * g_dir);
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    float tk = t[k];
+    if (!MEDVIS_IS_NAN(tk) && tk >= in_componentAverageLo[k] && tk <= in_componentAverageHi[k])
+    {
+      g_sum[k] += lookupRow(k, tk).a * clamp(tk, 0.0, 1.0);
+      g_count[k] += 1.0;
+    }
+  }
+  return true;
+}
+
+void blendEnd()
+{
+  if (g_count == vec4(0.0))
+  {
+    discard;
+  }
+  float grey = 0.0;
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    grey += g_count[k] > 0.0 ? in_componentWeight[k] * g_sum[k] / g_count[k] : 0.0;
+  }
+  gl_FragData[0] = vec4(vec3(clamp(grey, 0.0, 1.0)), 1.0);
+}
+#endif
+
+#ifdef MEDVIS_BLEND_ComponentsAdditive
+// Per component the integral of a_i / u_i t_i along the ray, with the trapezoidal rule of
+// composite (each sample stands for half of the intervals on either side, the exit point is a
+// sample): second order in the step, where the single-component mode's rectangles (VTK's) are
+// first order at faces the integrand does not vanish on. grey = clamp(sum w_i sum_i); a grey of
+// 1 ends the ray.
+#define MEDVIS_SAMPLES_EXIT 1
+vec4 g_sum;
+
+void blendBegin()
+{
+  g_sum = vec4(0.0);
+}
+
+bool blendGoesOn()
+{
+  return dot(g_sum, in_componentWeight) < 1.0;
+}
+
+int blendEnterSegment(float sStart)
+{
+  return 0;
+}
+
+bool blendSample(int i, float s, float sStart, float sEnd)
+{
+  vec4 t = sampleTs(g_origin + s * g_dir);
+  float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
+  float sNext = sampleAt(i + 1, sStart, sEnd, g_ds, g_jitter);
+  float steps = 0.5 * (sNext - sPrev) / g_ds;
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    float tk = t[k];
+    if (!MEDVIS_IS_NAN(tk))
+    {
+      g_sum[k] += lookupRow(k, tk).a * in_componentStep[k] * steps * clamp(tk, 0.0, 1.0);
+    }
+  }
+  MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
+  return dot(g_sum, in_componentWeight) < 1.0;
+}
+
+void blendEnd()
+{
+  gl_FragData[0] = vec4(vec3(clamp(dot(g_sum, in_componentWeight), 0.0, 1.0)), 1.0);
+}
+#endif
+#endif
