@@ -47,8 +47,66 @@ float opticalDepth(float alpha)
 }
 
 #ifdef MEDVIS_BLEND_ComponentsComposite
-// Composite: colour and optical depth per unit distance (of component 0) of one sample.
-vec4 classifyComponents(vec4 t)
+#if defined(MEDVIS_SHADE) || defined(MEDVIS_COMPONENT_GO)
+#define MEDVIS_COMPONENT_SURFACES 1
+#endif
+#ifdef MEDVIS_SHADE
+uniform vec4 in_componentShade;       // 1 where the component is shaded
+uniform vec4 in_componentMaterial[4]; // ambient, diffuse, specular, specular power
+#endif
+#ifdef MEDVIS_COMPONENT_GO
+uniform sampler2D in_componentGradientOpacity; // row k: factor over |g| in [0, range k]
+uniform vec4 in_componentGradientOn;    // 1 where the component has a gradient opacity
+uniform vec4 in_componentGradientRange; // |g| each row spans (its function's last node)
+uniform vec4 in_componentGradientScale; // functions' range / window width: |g| in their units
+#endif
+
+#ifdef MEDVIS_COMPONENT_SURFACES
+// World-space gradient of every component at p (gradientAt's definition, per channel).
+void componentGradients(vec3 p, out vec3 g[4])
+{
+  vec4 d[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    vec3 plus = p;
+    vec3 minus = p;
+    plus[a] = min(p[a] + in_texelSize[a], in_boxMax[a]);
+    minus[a] = max(p[a] - in_texelSize[a], in_boxMin[a]);
+    float span = (plus[a] - minus[a]) / in_texelSize[a]; // in voxels
+    d[a] = span > 0.0 ? (texture(in_volume, plus) - texture(in_volume, minus)) / span : vec4(0.0);
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    g[k] = in_indexToWorldNormal * (in_valueScale * vec3(d[0][k], d[1][k], d[2][k]));
+    g[k] = any(isnan(g[k])) ? vec3(0.0) : g[k];
+  }
+}
+
+// Component k's gradient opacity and shading (the single-component order: opacity first).
+vec4 componentSurface(int k, vec4 c, vec3 g, vec3 p)
+{
+#ifdef MEDVIS_COMPONENT_GO
+  if (in_componentGradientOn[k] > 0.0)
+  {
+    float x = clamp(length(g) * in_componentGradientScale[k] / in_componentGradientRange[k], 0.0, 1.0);
+    c.a *= texture(in_componentGradientOpacity,
+      vec2(x * (float(MEDVIS_GRADIENT_TABLE_SIZE) - 1.0) / float(MEDVIS_GRADIENT_TABLE_SIZE) +
+          0.5 / float(MEDVIS_GRADIENT_TABLE_SIZE),
+        (float(k) + 0.5) / float(MEDVIS_COMPONENTS))).r;
+  }
+#endif
+#ifdef MEDVIS_SHADE
+  if (in_componentShade[k] > 0.0 && c.a > 0.0)
+  {
+    c.rgb = shadeWith(in_componentMaterial[k], c.rgb, g, p, g_toEye);
+  }
+#endif
+  return c;
+}
+#endif
+
+// Composite: colour and optical depth per unit distance (of component 0) of one sample at p.
+vec4 classifyComponents(vec4 t, vec3 p)
 {
 #ifdef MEDVIS_DEPENDENT
   float ta = t[MEDVIS_COMPONENTS - 1];
@@ -56,7 +114,11 @@ vec4 classifyComponents(vec4 t)
   {
     return vec4(0.0);
   }
-  vec4 c = vec4(0.0, 0.0, 0.0, opticalDepth(lookupRow(0, ta).a));
+  vec4 c = vec4(0.0, 0.0, 0.0, lookupRow(0, ta).a);
+  if (!(c.a > 0.0))
+  {
+    return vec4(0.0);
+  }
 #if MEDVIS_COMPONENTS == 4
   for (int k = 0; k < 3; ++k)
   {
@@ -65,22 +127,46 @@ vec4 classifyComponents(vec4 t)
 #else
   c.rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookupRow(0, t.x).rgb;
 #endif
-  return c;
+#ifdef MEDVIS_COMPONENT_SURFACES
+  vec3 g[4];
+  componentGradients(p, g);
+  c = componentSurface(MEDVIS_COMPONENTS - 1, c, g[MEDVIS_COMPONENTS - 1], p);
+#endif
+  return c.a > 0.0 ? vec4(c.rgb, opticalDepth(c.a)) : vec4(0.0);
 #else
   // Independent: extinction sum_{w>0} sigma_i^2 / sum w_i sigma_i, emission sum w_i sigma_i c_i
   // (VTK's combination in the limit of small steps); components of opacity 1 make the sample
   // opaque, with the colour that limit gives.
+  vec4 cs[MEDVIS_COMPONENTS];
+  bool visible = false;
+  for (int i = 0; i < MEDVIS_COMPONENTS; ++i)
+  {
+    // NaN is transparent; a weight of 0 removes the component.
+    cs[i] = MEDVIS_IS_NAN(t[i]) || in_componentWeight[i] <= 0.0 ? vec4(0.0) : lookupRow(i, t[i]);
+    visible = visible || cs[i].a > 0.0;
+  }
+  if (!visible)
+  {
+    return vec4(0.0);
+  }
+#ifdef MEDVIS_COMPONENT_SURFACES
+  vec3 g[4];
+  componentGradients(p, g);
+  for (int i = 0; i < MEDVIS_COMPONENTS; ++i)
+  {
+    cs[i] = cs[i].a > 0.0 ? componentSurface(i, cs[i], g[i], p) : cs[i];
+  }
+#endif
   float weighted = 0.0, squares = 0.0, opaque = 0.0, opaqueWeight = 0.0;
   vec3 emission = vec3(0.0), opaqueEmission = vec3(0.0);
   for (int i = 0; i < MEDVIS_COMPONENTS; ++i)
   {
-    float ti = t[i];
+    vec4 c = cs[i];
     float w = in_componentWeight[i];
-    if (MEDVIS_IS_NAN(ti) || w <= 0.0)
+    if (!(c.a > 0.0))
     {
-      continue; // NaN is transparent; a weight of 0 removes the component
+      continue;
     }
-    vec4 c = lookupRow(i, ti);
     if (c.a >= 1.0)
     {
       opaque += 1.0;
@@ -128,7 +214,8 @@ int blendEnterSegment(float sStart)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  vec4 c = classifyComponents(sampleTs(g_origin + s * g_dir));
+  vec3 p = g_origin + s * g_dir;
+  vec4 c = classifyComponents(sampleTs(p), p);
   if (c.a > 0.0)
   {
     MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);

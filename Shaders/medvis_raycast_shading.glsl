@@ -3,7 +3,7 @@
 // with the lights' and the material's uniforms. Composite and isosurface blending use them.
 // Joined into medvis_raycast_fs.glsl at its tag MEDVIS::Shading.
 
-#if defined(MEDVIS_SHADE) || defined(MEDVIS_GRADIENT_OPACITY) || defined(MEDVIS_BLEND_IsoSurface) || defined(MEDVIS_TF2D)
+#if defined(MEDVIS_SHADE) || defined(MEDVIS_GRADIENT_OPACITY) || defined(MEDVIS_BLEND_IsoSurface) || defined(MEDVIS_TF2D) || defined(MEDVIS_COMPONENT_GO)
 #define MEDVIS_GRADIENT 1
 // On-the-fly gradients (no gradient volume): central differences of the interpolated field one
 // voxel away along each index axis, in data units per world unit (vtkMedVisShading.h defines
@@ -71,7 +71,8 @@ uniform mat4 in_textureToWorld;      // sample position for positional lights an
 // A light's kind (a whole number sent as a float) is `code`.
 #define MEDVIS_LIGHT_IS(kind, code) (abs((kind) - float(code)) < 0.5)
 
-vec3 shade(vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
+// shadeWith: the same with a material of its own (multi-component data: each component's).
+vec3 shadeWith(vec4 material, vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
 {
   float len = length(gradient);
   vec3 n = len > 0.0 ? -gradient / len : vec3(0.0);
@@ -116,10 +117,14 @@ vec3 shade(vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
     }
     diffuse += attenuation * max(nDotL, 0.0) * in_lightDiffuse[i];
     specular += (lit && nDotH > 0.0)
-      ? attenuation * pow(nDotH, in_material.w) * in_lightSpecular[i]
+      ? attenuation * pow(nDotH, material.w) * in_lightSpecular[i]
       : vec3(0.0);
   }
-  return clamp(in_material.x * rgb + in_material.y * diffuse * rgb + in_material.z * specular,
-    0.0, 1.0);
+  return clamp(material.x * rgb + material.y * diffuse * rgb + material.z * specular, 0.0, 1.0);
+}
+
+vec3 shade(vec3 rgb, vec3 gradient, vec3 p, vec3 toEye)
+{
+  return shadeWith(in_material, rgb, gradient, p, toEye);
 }
 #endif

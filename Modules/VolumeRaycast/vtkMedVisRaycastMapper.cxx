@@ -47,8 +47,8 @@ namespace
 // piecewise linear.
 using medvis::raycast::TableSize;
 
-// Entries of the gradient-opacity table (over |gradient| from 0 to the function's last node).
-constexpr int GradientOpacitySize = 1024;
+// Entries of the gradient-opacity table (Private/vtkMedVisShaderSource.h).
+constexpr int GradientOpacitySize = medvis::raycast::GradientTableSize;
 
 // Clip planes are stored in rows of this many texels (the shader's MEDVIS_PLANE_ROW): any
 // number of planes fits a 2D texture far below GL_MAX_TEXTURE_SIZE in either direction.
@@ -67,24 +67,27 @@ public:
     , Table2D(GL_RGBA32F, true, true)
     , Planes(GL_RGBA32F, false, true)
     , ComponentTables(GL_RGBA32F, true, true)
+    , ComponentGradientOpacity(GL_R32F, true, true)
     , Guard([this](vtkWindow* window) { this->Registry.ReleaseAll(window); })
   {
-    for (vtkMedVisGLResource* resource :
-      std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
-        &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
-        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->ComponentTables })
+    for (vtkMedVisGLResource* resource : std::initializer_list<vtkMedVisGLResource*>{ &this->Volume,
+           &this->Table, &this->SceneDepth, &this->Planes, &this->Bricks, &this->Prefix,
+           &this->GradientOpacity, &this->Table2D, &this->Timer, &this->Programs, &this->Work,
+           &this->Proxy, &this->ComponentTables, &this->ComponentGradientOpacity })
     {
       this->Registry.Add(resource);
     }
   }
 
   vtkMedVisVolumeTexture Volume;
-  vtkMedVisLookupTexture Table;           // colour + opacity, TableSize RGBA entries
-  vtkMedVisLookupTexture Prefix;          // visibility prefix of Table (skipping)
-  vtkMedVisLookupTexture GradientOpacity; // over |gradient| in [0, Domain[1]]
-  vtkMedVisLookupTexture Table2D;         // the 2D transfer function's RGBA image
-  vtkMedVisLookupTexture Planes;          // clip planes in texture space
-  vtkMedVisLookupTexture ComponentTables; // multi-component: one table row per component
+  vtkMedVisLookupTexture Table;                      // colour + opacity, TableSize RGBA entries
+  vtkMedVisLookupTexture Prefix;                     // visibility prefix of Table (skipping)
+  vtkMedVisLookupTexture GradientOpacity;            // over |gradient| in [0, Domain[1]]
+  vtkMedVisLookupTexture Table2D;                    // the 2D transfer function's RGBA image
+  vtkMedVisLookupTexture Planes;                     // clip planes in texture space
+  vtkMedVisLookupTexture ComponentTables;            // multi-component: one table row per component
+  vtkMedVisLookupTexture ComponentGradientOpacity;   // ... one gradient-opacity row per component
+  double ComponentGradientRange[4] = { 1, 1, 1, 1 }; // |gradient| each row spans
   vtkMedVisBrickPyramid Bricks;
   vtkMedVisSceneDepth SceneDepth;
   vtkMedVisFrameTimer Timer;
@@ -700,6 +703,39 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycas
   {
     std::copy(c.Window[i], c.Window[i] + 2, self->LastComponentWindow[i]);
   }
+  // Gradient opacity: one row of GradientOpacitySize entries per component over [0, its last
+  // node] (a row of ones where a component has none), rebuilt when a function changes.
+  vtkMedVisLookupTexture::Key goKey;
+  goKey.Variant = c.Count;
+  for (int i = 0; i < c.Count; ++i)
+  {
+    goKey.Sources.push_back(c.GradientOpacity[i]);
+  }
+  if (c.AnyGradientOpacity &&
+    !Counted(this->ComponentGradientOpacity.Update(window, goKey,
+               [&](Texels& t)
+               {
+                 t.Width = GradientOpacitySize;
+                 t.Height = c.Count;
+                 t.Components = 1;
+                 t.Values.assign(static_cast<size_t>(GradientOpacitySize) * c.Count, 1.f);
+                 for (int i = 0; i < c.Count; ++i)
+                 {
+                   this->ComponentGradientRange[i] = 1.0;
+                   if (c.GradientOpacity[i])
+                   {
+                     Texels row;
+                     FillGradientTable(c.GradientOpacity[i], row, this->ComponentGradientRange[i]);
+                     std::copy(row.Values.begin(), row.Values.end(),
+                       t.Values.begin() + static_cast<size_t>(GradientOpacitySize) * i);
+                   }
+                 }
+               }),
+      "Uploading the component gradient-opacity tables failed.", self->TransferFunctionUploadCount,
+      problem))
+  {
+    return false;
+  }
   return Counted(this->ComponentTables.Update(window, key,
                    [&](Texels& t)
                    {
@@ -735,6 +771,9 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Prefix = this->Prefix.GetTexture();
   textures.Proxy = this->Proxy.GetTexture();
   textures.ComponentTables = this->ComponentTables.GetTexture();
+  textures.ComponentGradientOpacity = this->ComponentGradientOpacity.GetTexture();
+  std::copy(this->ComponentGradientRange, this->ComponentGradientRange + 4,
+    textures.ComponentGradientRange);
   if (request.Skipping)
   {
     textures.Bricks = this->Bricks.GetTexture(request.Res.BrickLevel);
@@ -849,7 +888,8 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   // Multi-component data: each component's functions and window, one table row each.
   if (input.Components > 1 &&
-    (!medvis::SetUpComponents(input.Property, this, input.Scalars, input.Comp, problem) ||
+    (!medvis::SetUpComponents(
+       input.Property, this, input.Scalars, input.BlendMode, input.Comp, problem) ||
       !in.UpdateComponentTables(this, renWin, input.Comp, problem)))
   {
     return fail(problem);

@@ -2,7 +2,7 @@
  * @class   vtkMedVisRaycastMapper
  * @brief   Volume mapper running MedVis's own GLSL raycaster, with windowed opacity.
  *
- * A drop-in replacement for vtkGPUVolumeRayCastMapper on single-component vtkImageData:
+ * A drop-in replacement for vtkGPUVolumeRayCastMapper on vtkImageData of 1-4 components:
  * the same vtkVolume, vtkVolumeProperty (colour or gray function, scalar opacity,
  * ScalarOpacityUnitDistance, nearest/linear interpolation), camera and blend mode give the
  * same picture. It is not built on VTK's GPU mapper: it owns its OpenGL objects and its ray
@@ -35,9 +35,22 @@
  * Ambient, Diffuse, Specular, SpecularPower with the renderer's lights: headlight, camera and
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
- * Slice blending, cropping and multi-component data are not supported: they are reported
- * with an error and nothing is drawn. Cut faces of clip planes can be shaded with the plane's
- * normal (SetCutFaceShading).
+ * Multi-component data (2-4 components, every scalar type above, one 2-4 channel texture in the
+ * scalars' native precision): with the property's IndependentComponents on, each component
+ * goes through its own functions (vtkVolumeProperty index 0-3) over its own window
+ * (SetWindow(component, lo, hi)), weighted by ComponentWeight, in composite, MIP, MinIP,
+ * average and additive blending; off, 2 components are colour (component 0) + opacity
+ * (component 1) and 4 are RGB + opacity, composite. How the components combine per sample
+ * (VTK's rules, and where and why we differ: composite combines optical depths so that the
+ * picture does not depend on the step, colours are clamped) is defined in
+ * Private/vtkMedVisComponents.h; the reference raycaster computes the same. Not yet with more
+ * than one component, refused with an error: shading, gradient opacity, isosurface, DRR, 2D
+ * transfer functions, window overrides, dependent components in other modes than composite;
+ * 3 dependent components (VTK has no meaning for them) and more than 4 components are errors.
+ * Multi-component frames march without empty-space skipping or the brick proxy (exact; the
+ * brick ranges are component 0's).
+ * Slice blending and cropping are not supported: they are reported with an error and nothing
+ * is drawn. Cut faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
@@ -50,9 +63,11 @@
  * mapper owns its programs, so VTK's shader cache does not keep their sources either).
  *
  * Cost: the scalars are uploaded once in their native precision (1 byte per voxel for 8-bit
- * data, 2 for 16-bit, 4 for float, int32 and double are converted to float) and again only
+ * data, 2 for 16-bit, 4 for float, int32 and double are converted to float; times the number
+ * of components) and again only
  * when the input changes; the colour+opacity table is 4096 RGBA floats (64 KiB), rebuilt only
- * when the functions change (with a 16 KiB visibility prefix of it); the brick grid adds 2
+ * when the functions change (with a 16 KiB visibility prefix of it; multi-component data adds
+ * 64 KiB per component, one row each); the brick grid adds 2
  * codes per brick (0.4% of 16-bit voxel bytes at 8^3) and one CPU pass over the voxels per
  * upload. Per frame: one blit of the depth buffer when opaque geometry is in the renderer
  * (multisampled windows included), one full-screen pass clipped to the volume's screen

@@ -1229,6 +1229,7 @@ bool vtkMedVisReferenceRaycaster::RenderComponents(vtkVolumeMapper* mapper,
   scene.Scalars = scalars;
   scene.BlendMode = blend;
   scene.StepsPerVoxel = this->StepsPerVoxel;
+  scene.Lights = this->Lights;
   scene.Width = this->Size[0];
   scene.Height = this->Size[1];
   if (scene.Width <= 0 || scene.Height <= 0)

@@ -90,8 +90,14 @@
  * plane's normal (facing the eye) instead of the data gradient, so that a cut shows a flat lit
  * face.
  *
- * Not modelled (yet): cropping, opaque scene geometry, multi-component data, label maps:
- * Render() refuses what the mapper refuses.
+ * Multi-component data (2-4 components): the definitions of Private/vtkMedVisComponents.h
+ * (per-component functions, windows and ComponentWeight with IndependentComponents on;
+ * colour + opacity and RGBA with it off), integrated by Private/vtkMedVisReferenceComponents.h:
+ * midpoint rule at the step, no adaptive refinement and no leaping there.
+ *
+ * Not modelled (yet): cropping, opaque scene geometry, label maps, and for multi-component data
+ * shading, gradient opacity, isosurfaces, DRR and 2D transfer functions: Render() refuses what
+ * the mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h

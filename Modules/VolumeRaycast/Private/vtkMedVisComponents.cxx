@@ -73,20 +73,21 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
     problem = msg.str() + ": 2D transfer functions are not supported with multi-component data.";
     return false;
   }
-  const int functions = independent ? count : 1;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool ComponentsShade(vtkVolumeProperty* property, int count)
+{
+  const int functions = property->GetIndependentComponents() ? count : 1;
   for (int i = 0; i < functions; ++i)
   {
-    const bool gradientOpacity = property->HasGradientOpacity(i) &&
-      !property->GetDisableGradientOpacity(i) && !IsConstantOne(property->GetGradientOpacity(i));
-    if (composite && (property->GetShade(i) || gradientOpacity))
+    if (property->GetShade(i))
     {
-      problem = msg.str() +
-        ": shading and gradient opacity are not supported with multi-component data so far "
-        "(turn Shade off and remove the gradient-opacity functions).";
-      return false;
+      return true;
     }
   }
-  return true;
+  return false;
 }
 
 //------------------------------------------------------------------------------
@@ -130,7 +131,7 @@ void DirectColorRange(int scalarType, double range[2])
 
 //------------------------------------------------------------------------------
 bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
-  vtkDataArray* scalars, Components& out, std::string& problem)
+  vtkDataArray* scalars, int blendMode, Components& out, std::string& problem)
 {
   out = Components();
   out.Count = scalars->GetNumberOfComponents();
@@ -177,6 +178,33 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
   {
     out.Tables[r].Window[0] = out.Window[r][0];
     out.Tables[r].Window[1] = out.Window[r][1];
+  }
+  // Surfaces: composite only (the projections ignore them, as for one component).
+  if (out.Count > 1 && blendMode == vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    for (int i = 0; i < out.Count; ++i)
+    {
+      if (!out.Independent && i != out.Count - 1)
+      {
+        continue; // dependent: the opacity component carries the sample's surface
+      }
+      const int from = out.Independent ? i : 0;
+      out.Shade[i] = property->GetShade(from) != 0;
+      out.Material[i][0] = property->GetAmbient(from);
+      out.Material[i][1] = property->GetDiffuse(from);
+      out.Material[i][2] = property->GetSpecular(from);
+      out.Material[i][3] = property->GetSpecularPower(from);
+      if (property->HasGradientOpacity(from) && !property->GetDisableGradientOpacity(from) &&
+        !IsConstantOne(property->GetGradientOpacity(from)))
+      {
+        out.GradientOpacity[i] = property->GetGradientOpacity(from);
+      }
+      const Classification& table = out.Tables[from];
+      out.GradientScale[i] =
+        (table.FunctionRange[1] - table.FunctionRange[0]) / (out.Window[i][1] - out.Window[i][0]);
+      out.AnyShade = out.AnyShade || out.Shade[i];
+      out.AnyGradientOpacity = out.AnyGradientOpacity || out.GradientOpacity[i];
+    }
   }
   return true;
 }

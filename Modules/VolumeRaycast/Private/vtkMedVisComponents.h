@@ -27,15 +27,22 @@
  *    take for a slip and do not copy).
  *    Average: per component the mean of a_i t_i over its samples inside AverageIPScalarRange;
  *    grey = clamp(sum w_i mean_i, 0, 1) over the components that have such samples.
- *    Additive: per component the sum of a_i t_i over the ray (per its unit distance);
- *    grey = clamp(sum w_i sum_i, 0, 1).
+ *    Additive: per component the integral of a_i / u_i t_i along the ray;
+ *    grey = clamp(sum w_i sum_i, 0, 1). (The mapper integrates it with composite's trapezoidal
+ *    rule, second order in the step, where the single-component mode keeps VTK's rectangles.)
  *  - IndependentComponents off (composite): 2 components: colour from component 0 and opacity
  *    from component 1, both through the component-0 functions, each over its own window;
  *    4 components: RGB = components 0-2 over their windows (clamped to [0, 1]), opacity from
  *    component 3 through the component-0 opacity function. 3 dependent components: refused (VTK
  *    has no meaning for them either).
- * Not yet with more than one component (refused with a clear error, nothing drawn): shading,
- * gradient opacity, isosurface, DRR and 2D transfer functions; dependent components with other
+ *  - Surfaces (composite): each component's gradient g_i (central differences of its own field,
+ *    as vtkMedVisShading.h defines them for one), its gradient opacity a_i *= GO_i(|g_i| s_i)
+ *    (s_i its functions' range / its window's width) and its shading (the property's Shade(i),
+ *    Ambient(i), Diffuse(i), Specular(i), SpecularPower(i), normal -g_i / |g_i|) apply to c_i
+ *    and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does; dependent
+ *    components take the opacity component's gradient and the component-0 settings.
+ * Not yet with more than one component (refused with a clear error, nothing drawn):
+ * isosurface, DRR and 2D transfer functions; dependent components with other
  * blend modes than composite; window overrides (Below/Above window colour or opacity) and
  * functions with Clamping off. Empty-space skipping and the brick proxy are switched off for
  * multi-component frames (exact, and slower).
@@ -56,6 +63,7 @@
 
 class vtkDataArray;
 class vtkMedVisRaycastMapper;
+class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
 namespace medvis
@@ -71,6 +79,17 @@ struct Components
   double SigmaScale[4] = { 1, 1, 1, 1 }; // u0 / u_i
   double UnitDistance[4] = { 1, 1, 1, 1 };
   bool DirectColor = false; // dependent 4 components: components 0-2 are RGB
+  // Surfaces (composite): per component whether it is shaded and with which material (ambient,
+  // diffuse, specular, specular power), and its gradient-opacity function (nullptr: none)
+  // looked up at |g| * GradientScale (|g| in its functions' units). Dependent components: only
+  // the opacity component (Count - 1) has them, from the property's component-0 settings.
+  bool Shade[4] = { false, false, false, false };
+  double Material[4][4] = { { 0.1, 0.7, 0.2, 10 }, { 0.1, 0.7, 0.2, 10 }, { 0.1, 0.7, 0.2, 10 },
+    { 0.1, 0.7, 0.2, 10 } };
+  vtkPiecewiseFunction* GradientOpacity[4] = { nullptr, nullptr, nullptr, nullptr };
+  double GradientScale[4] = { 1, 1, 1, 1 };
+  bool AnyShade = false;
+  bool AnyGradientOpacity = false;
 };
 
 /** Whether the mapper supports `count` components in this mode; `problem` says why not. */
@@ -79,10 +98,14 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
 
 /**
  * Each component's functions and window (the mapper's per-component windows, or the defaults of
- * SetWindow(int, ...)); false with `problem` when a function is missing or overrides are set.
+ * SetWindow(int, ...)), and for composite blending its shading and gradient opacity; false with
+ * `problem` when a function is missing or overrides are set.
  */
 bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
-  vtkDataArray* scalars, Components& out, std::string& problem);
+  vtkDataArray* scalars, int blendMode, Components& out, std::string& problem);
+
+/** Whether some component of `count` is shaded (composite blending applies it). */
+bool ComponentsShade(vtkVolumeProperty* property, int count);
 
 /**
  * The shader's blend mode name for multi-component data (MEDVIS_BLEND_Components<mode>,
@@ -102,12 +125,16 @@ inline double OpticalDepth(double alpha)
 /**
  * Composite: the colour (not premultiplied) and the optical depth sigma per unit distance of
  * component 0 (+inf: opaque) of one sample whose window-normalised component values are t (NaN:
- * that component is transparent). `lookup(row, t, rgba)` classifies t through the table row.
+ * that component is transparent). `lookup(row, t, rgba)` classifies t through the table row;
+ * `surface(component, rgba)` then applies that component's gradient opacity and shading (for
+ * dependent components once, to the sample's colour and opacity, as the opacity component's),
+ * where the component is visible.
  * A component of opacity 1 has infinite sigma: the sample is opaque, with the colour the limit
  * gives (w_sum * sum w_j c_j / n over the n opaque components j of weight sum w_sum).
  */
-template <typename Lookup>
-void ClassifySample(const Components& c, const double t[4], const Lookup& lookup, double out[4])
+template <typename Lookup, typename Surface>
+void ClassifySample(const Components& c, const double t[4], const Lookup& lookup,
+  const Surface& surface, double out[4])
 {
   out[0] = out[1] = out[2] = out[3] = 0.0;
   double rgba[4];
@@ -119,19 +146,30 @@ void ClassifySample(const Components& c, const double t[4], const Lookup& lookup
       return;
     }
     lookup(0, t[alphaFrom], rgba);
-    out[3] = rgba[3] >= 1.0 ? HUGE_VAL : OpticalDepth(rgba[3]);
+    const double alpha = rgba[3];
+    if (!(alpha > 0.0))
+    {
+      return;
+    }
     if (c.DirectColor)
     {
       for (int k = 0; k < 3; ++k)
       {
-        out[k] = std::isnan(t[k]) ? 0.0 : std::min(1.0, std::max(0.0, t[k]));
+        rgba[k] = std::isnan(t[k]) ? 0.0 : std::min(1.0, std::max(0.0, t[k]));
       }
     }
     else if (!std::isnan(t[0]))
     {
       lookup(0, t[0], rgba);
-      std::copy(rgba, rgba + 3, out);
     }
+    else
+    {
+      rgba[0] = rgba[1] = rgba[2] = 0.0;
+    }
+    rgba[3] = alpha;
+    surface(alphaFrom, rgba);
+    std::copy(rgba, rgba + 3, out);
+    out[3] = !(rgba[3] > 0.0) ? 0.0 : (rgba[3] >= 1.0 ? HUGE_VAL : OpticalDepth(rgba[3]));
     return;
   }
   double weighted = 0.0, squares = 0.0, emission[3] = { 0, 0, 0 };
@@ -144,6 +182,14 @@ void ClassifySample(const Components& c, const double t[4], const Lookup& lookup
       continue;
     }
     lookup(i, t[i], rgba);
+    if (rgba[3] > 0.0)
+    {
+      surface(i, rgba);
+    }
+    if (!(rgba[3] > 0.0))
+    {
+      continue;
+    }
     if (rgba[3] >= 1.0)
     {
       opaque += 1.0;

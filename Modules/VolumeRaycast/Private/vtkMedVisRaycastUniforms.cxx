@@ -126,6 +126,35 @@ void SetComponentUniforms(vtkShaderProgram* program, const vtkMedVisRenderReques
   program->SetUniform4f("in_componentStep", step);
   program->SetUniform4f("in_componentAverageLo", averageLo);
   program->SetUniform4f("in_componentAverageHi", averageHi);
+  if (r.In.Shade)
+  {
+    float shade[4] = { 0, 0, 0, 0 };
+    float material[16];
+    for (int i = 0; i < 4; ++i)
+    {
+      shade[i] = i < c.Count && c.Shade[i] ? 1.f : 0.f;
+      for (int k = 0; k < 4; ++k)
+      {
+        material[4 * i + k] = static_cast<float>(c.Material[i][k]);
+      }
+    }
+    program->SetUniform4f("in_componentShade", shade);
+    program->SetUniform4fv(
+      "in_componentMaterial", 4, reinterpret_cast<const float(*)[4]>(material));
+  }
+  if (c.AnyGradientOpacity)
+  {
+    float on[4] = { 0, 0, 0, 0 }, range[4] = { 1, 1, 1, 1 }, scale[4] = { 1, 1, 1, 1 };
+    for (int i = 0; i < c.Count; ++i)
+    {
+      on[i] = c.GradientOpacity[i] ? 1.f : 0.f;
+      range[i] = static_cast<float>(textures.ComponentGradientRange[i]);
+      scale[i] = static_cast<float>(c.GradientScale[i]);
+    }
+    program->SetUniform4f("in_componentGradientOn", on);
+    program->SetUniform4f("in_componentGradientRange", range);
+    program->SetUniform4f("in_componentGradientScale", scale);
+  }
 }
 }
 
@@ -166,6 +195,10 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
   if (request.In.Components > 1)
   {
     registry.Bind(program, "in_tables", textures.ComponentTables);
+  }
+  if (request.In.Components > 1 && request.In.Comp.AnyGradientOpacity)
+  {
+    registry.Bind(program, "in_componentGradientOpacity", textures.ComponentGradientOpacity);
   }
 }
 

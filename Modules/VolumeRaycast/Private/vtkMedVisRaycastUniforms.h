@@ -42,6 +42,8 @@ public:
     vtkTextureObject* Prefix = nullptr;
     vtkTextureObject* Proxy = nullptr;           // the visible bricks' span per pixel
     vtkTextureObject* ComponentTables = nullptr; // multi-component: a table row per component
+    vtkTextureObject* ComponentGradientOpacity = nullptr; // ... a gradient-opacity row each
+    double ComponentGradientRange[4] = { 1, 1, 1, 1 };    // |gradient| each row spans
     const medvis::BrickGrid* BrickLevel = nullptr;
     medvis::TextureEncoding Encoding; // of the volume texture as uploaded
     double TableDomain[2] = { 0.0, 1.0 };

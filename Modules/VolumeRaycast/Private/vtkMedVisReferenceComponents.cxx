@@ -3,11 +3,13 @@
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisComponents.h"
 #include "Private/vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisShading.h"
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMedVisRaycastMapper.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkVolume.h"
@@ -88,7 +90,7 @@ bool RenderComponentsReference(
     return false;
   }
   Components comp;
-  if (!SetUpComponents(property, scene.Settings, scene.Scalars, comp, problem))
+  if (!SetUpComponents(property, scene.Settings, scene.Scalars, scene.BlendMode, comp, problem))
   {
     return false;
   }
@@ -110,6 +112,38 @@ bool RenderComponentsReference(
       rgba[k] = a[k] + f * (a[k + 4] - a[k]);
     }
   };
+
+  // Surfaces: per component its lighting (the renderer's lights, its own material) and its
+  // gradient-opacity table over [0, last node].
+  Lighting lightings[4];
+  std::vector<double> goTables[4];
+  double goRange[4] = { 1, 1, 1, 1 };
+  for (int c = 0; c < count; ++c)
+  {
+    SetUpLighting(property, scene.Renderer, scene.Lights, lightings[c]);
+    lightings[c].Ambient = comp.Material[c][0];
+    lightings[c].Diffuse = comp.Material[c][1];
+    lightings[c].Specular = comp.Material[c][2];
+    lightings[c].SpecularPower = comp.Material[c][3];
+    if (comp.GradientOpacity[c])
+    {
+      double range[2];
+      comp.GradientOpacity[c]->GetRange(range);
+      goRange[c] = range[1] > 0.0 ? range[1] : 1.0;
+      goTables[c].resize(TableSize);
+      for (int j = 0; j < TableSize; ++j)
+      {
+        goTables[c][j] = comp.GradientOpacity[c]->GetValue(goRange[c] * j / (TableSize - 1.0));
+      }
+    }
+  }
+  auto goLookup = [&](int c, double g)
+  {
+    const double x = std::min(1.0, std::max(0.0, g / goRange[c])) * (TableSize - 1);
+    const int i = std::min(TableSize - 2, static_cast<int>(x));
+    return goTables[c][i] + (x - i) * (goTables[c][i + 1] - goTables[c][i]);
+  };
+  const bool surfaces = comp.AnyShade || comp.AnyGradientOpacity;
 
   ComponentField field;
   const VolumeFrames frames = ComputeVolumeFrames(scene.Image, scene.Volume->GetMatrix());
@@ -153,6 +187,8 @@ bool RenderComponentsReference(
     scene.Renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
   const glm::dmat4 ndcToIndex = glm::inverse(worldToNdc * frames.IndexToWorld);
   const glm::dmat3 indexToWorldLinear(frames.IndexToWorld);
+  const glm::dmat3 gradientToWorld = IndexGradientToWorld(frames.IndexToWorld);
+  const glm::ivec3 dims(field.Dims[0], field.Dims[1], field.Dims[2]);
   const glm::dvec3 boxMax(field.Dims[0] - 1, field.Dims[1] - 1, field.Dims[2] - 1);
   const double stepIndex = 1.0 / scene.StepsPerVoxel;
   ClipPlaneSet clip;
@@ -185,6 +221,7 @@ bool RenderComponentsReference(
             std::max(0.0, sNear), std::min(1.0, sFar), segments);
           const double ds = stepIndex / glm::length(dir);
           const double worldPerS = glm::length(indexToWorldLinear * dir);
+          const glm::dvec3 toEye = -glm::normalize(indexToWorldLinear * dir);
           // Window-normalised component values at s.
           auto tAt = [&](double s, double t[4])
           {
@@ -204,8 +241,39 @@ bool RenderComponentsReference(
               for (double s = segments[2 * k]; s < segments[2 * k + 1] && alpha <= 1.0 - 1e-9;)
               {
                 const double next = std::min(s + ds, segments[2 * k + 1]);
-                tAt(0.5 * (s + next), t);
-                ClassifySample(comp, t, lookup, rgba);
+                const double mid = 0.5 * (s + next);
+                tAt(mid, t);
+                const glm::dvec3 p = origin + mid * dir;
+                auto surface = [&](int c, double color[4])
+                {
+                  if (!surfaces)
+                  {
+                    return;
+                  }
+                  auto sampleC = [&](const glm::dvec3& q)
+                  {
+                    double v[4];
+                    field.Sample(q, v);
+                    return v[c];
+                  };
+                  const glm::dvec3 g = gradientToWorld * IndexGradient(sampleC, p, dims);
+                  if (comp.GradientOpacity[c])
+                  {
+                    color[3] *= goLookup(c, glm::length(g) * comp.GradientScale[c]);
+                  }
+                  if (comp.Shade[c] && color[3] > 0.0)
+                  {
+                    const glm::dvec3 normal =
+                      glm::length(g) > 0.0 ? -glm::normalize(g) : glm::dvec3(0.0);
+                    const glm::dvec3 world(frames.IndexToWorld * glm::dvec4(p, 1.0));
+                    const glm::dvec3 shaded = Shade(
+                      lightings[c], glm::dvec3(color[0], color[1], color[2]), normal, world, toEye);
+                    color[0] = shaded.x;
+                    color[1] = shaded.y;
+                    color[2] = shaded.z;
+                  }
+                };
+                ClassifySample(comp, t, lookup, surface, rgba);
                 if (rgba[3] > 0.0)
                 {
                   const double a = std::isinf(rgba[3])

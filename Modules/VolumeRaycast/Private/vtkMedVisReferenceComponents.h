@@ -12,8 +12,12 @@
  * length-weighted mean of a_i t_i inside AverageIPScalarRange; additive: per-component integral
  * of a_i / u_i t_i.
  *
+ * Surfaces (composite): each component's gradient (medvis::IndexGradient of its own field),
+ * gradient opacity (its function read through a 65536-entry table over [0, last node], as the
+ * mapper's 1024-entry one) and shading (medvis::Shade with the component's material).
+ *
  * What it does not: leap over empty space, refine segments adaptively (the single-component
- * reference does), shade, or report (it returns a message).
+ * reference does), or report (it returns a message).
  *
  * Cost: one double copy of all components; per pixel one ray of (length in voxels) x
  * StepsPerVoxel samples, each N interpolations and table lookups; rows in parallel.
@@ -25,6 +29,7 @@
 
 class vtkDataArray;
 class vtkImageData;
+class vtkLightCollection;
 class vtkMedVisRaycastMapper;
 class vtkRenderer;
 class vtkVolume;
@@ -39,7 +44,8 @@ struct ReferenceComponentsScene
   vtkVolumeMapper* Mapper = nullptr;          // the volume's (clip planes and mode)
   vtkMedVisRaycastMapper* Settings = nullptr; // windows, AverageIPScalarRange (may be nullptr)
   vtkImageData* Image = nullptr;
-  vtkDataArray* Scalars = nullptr; // 2-4 components
+  vtkDataArray* Scalars = nullptr;      // 2-4 components
+  vtkLightCollection* Lights = nullptr; // nullptr: the renderer's (vtkMedVisShading.h)
   int BlendMode = 0;
   int StepsPerVoxel = 16;
   int Width = 0;

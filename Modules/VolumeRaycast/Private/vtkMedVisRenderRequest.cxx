@@ -208,6 +208,13 @@ bool vtkMedVisRenderRequest::CheckInput(
   {
     return false;
   }
+  if (out.Components > 1)
+  {
+    // Per component (vtkMedVisComponents.h): any shaded component brings the lights; the
+    // gradient opacities are the components' own (In.Comp), not the single table's.
+    out.Shade = composite && medvis::ComponentsShade(property, out.Components);
+    out.GradientOpacity = false;
+  }
   // (A 2D transfer function's visibility depends on the gradient too: no leaping there. The
   // brick ranges are component 0's: no leaping for multi-component data either.)
   out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD && out.Components == 1;
@@ -331,8 +338,10 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
-  r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
-  r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso;
+  r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading() &&
+    r.In.Components == 1;
+  r.NeedGradient =
+    r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso || r.In.Comp.AnyGradientOpacity;
   r.CheckNaN = r.In.Encoding.IsFloat();
   r.Jitter = mapper->GetUseJittering() != 0;
   if (r.In.Shade)
@@ -387,6 +396,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Proxy = this->Proxy;
   v.Components = this->In.Components;
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
+  v.ComponentGradientOpacity = this->In.Components > 1 && this->In.Comp.AnyGradientOpacity;
   if (v.Components > 1)
   {
     v.BlendName = medvis::ComponentsBlendName(this->In.BlendMode);

@@ -74,6 +74,7 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   std::ostringstream defines;
   defines << "#define MEDVIS_TABLE_SIZE " << raycast::TableSize << "\n"
           << "#define MEDVIS_PLANE_ROW " << raycast::PlaneRow << "\n"
+          << "#define MEDVIS_GRADIENT_TABLE_SIZE " << raycast::GradientTableSize << "\n"
           << "#define MEDVIS_PLANE_ROW_SHIFT " << raycast::PlaneRowShift << "\n"
           << "#define MEDVIS_LIGHT_DIRECTIONAL " << raycast::LightDirectional << "\n"
           << "#define MEDVIS_LIGHT_POSITIONAL " << raycast::LightPositional << "\n"

@@ -15,6 +15,8 @@ namespace raycast
 {
 // Entries of the colour/opacity table (and of the visibility prefix built from it).
 constexpr int TableSize = 4096;
+// Entries of a gradient-opacity table (over |gradient| from 0 to the function's last node).
+constexpr int GradientTableSize = 1024;
 // Clip planes are stored in rows of this many texels (a power of two: the shader finds row and
 // column with a mask and a shift). Any plane count fits as long as rows fit the texture height.
 constexpr int PlaneRowShift = 10;

@@ -79,6 +79,10 @@ std::string vtkMedVisShaderVariant::Defines() const
     {
       defines << "#define MEDVIS_DEPENDENT 1\n";
     }
+    if (this->ComponentGradientOpacity)
+    {
+      defines << "#define MEDVIS_COMPONENT_GO 1\n";
+    }
   }
   return defines.str();
 }

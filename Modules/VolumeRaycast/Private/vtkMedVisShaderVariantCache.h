@@ -31,24 +31,25 @@ class vtkOpenGLRenderWindow;
 /** The features compiled into one variant of the raycasting shader. */
 struct vtkMedVisShaderVariant
 {
-  const char* BlendName = "Composite"; // MEDVIS_BLEND_<name>
-  bool SceneDepth = false;             // MEDVIS_SCENE_DEPTH
-  bool WindowOverrides = false;        // MEDVIS_WINDOW_OVERRIDES
-  bool CheckNaN = false;               // MEDVIS_CHECK_NAN (float textures only)
-  bool ClipKeep = false;               // MEDVIS_CLIP_KEEP
-  bool ClipCutAway = false;            // MEDVIS_CLIP_CUTAWAY
-  bool Bricks = false;                 // MEDVIS_BRICKS (the brick uniforms)
-  bool Leap = false;                   // MEDVIS_LEAP (leaps inside the ray loop)
-  bool Jitter = false;                 // MEDVIS_JITTER
-  int Lights = 0;                      // MEDVIS_SHADE and MEDVIS_LIGHTS when > 0
-  bool GradientOpacity = false;        // MEDVIS_GRADIENT_OPACITY
-  int IsoCount = 0;                    // MEDVIS_ISO_COUNT when > 0
-  bool TransferFunction2D = false;     // MEDVIS_TF2D
-  bool CutFaces = false;               // MEDVIS_CUT_FACES
-  bool CountWork = false;              // MEDVIS_COUNT_WORK (vtkMedVisWorkCounters)
-  bool Proxy = false;                  // MEDVIS_PROXY (vtkMedVisBrickProxy)
-  int Components = 1;                  // MEDVIS_COMPONENTS when > 1 (vtkMedVisComponents.h)
-  bool Independent = true;             // MEDVIS_DEPENDENT when false
+  const char* BlendName = "Composite";   // MEDVIS_BLEND_<name>
+  bool SceneDepth = false;               // MEDVIS_SCENE_DEPTH
+  bool WindowOverrides = false;          // MEDVIS_WINDOW_OVERRIDES
+  bool CheckNaN = false;                 // MEDVIS_CHECK_NAN (float textures only)
+  bool ClipKeep = false;                 // MEDVIS_CLIP_KEEP
+  bool ClipCutAway = false;              // MEDVIS_CLIP_CUTAWAY
+  bool Bricks = false;                   // MEDVIS_BRICKS (the brick uniforms)
+  bool Leap = false;                     // MEDVIS_LEAP (leaps inside the ray loop)
+  bool Jitter = false;                   // MEDVIS_JITTER
+  int Lights = 0;                        // MEDVIS_SHADE and MEDVIS_LIGHTS when > 0
+  bool GradientOpacity = false;          // MEDVIS_GRADIENT_OPACITY
+  int IsoCount = 0;                      // MEDVIS_ISO_COUNT when > 0
+  bool TransferFunction2D = false;       // MEDVIS_TF2D
+  bool CutFaces = false;                 // MEDVIS_CUT_FACES
+  bool CountWork = false;                // MEDVIS_COUNT_WORK (vtkMedVisWorkCounters)
+  bool Proxy = false;                    // MEDVIS_PROXY (vtkMedVisBrickProxy)
+  int Components = 1;                    // MEDVIS_COMPONENTS when > 1 (vtkMedVisComponents.h)
+  bool Independent = true;               // MEDVIS_DEPENDENT when false
+  bool ComponentGradientOpacity = false; // MEDVIS_COMPONENT_GO (per-component tables)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;

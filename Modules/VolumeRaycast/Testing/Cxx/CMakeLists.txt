@@ -154,7 +154,7 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
 endforeach()
 
 # Multi-component data (issue 15): each group against the reference, and two baseline scenes.
-foreach(group IN ITEMS independent dependent windows bad)
+foreach(group IN ITEMS independent dependent surfaces windows bad)
   add_test(NAME MedVis.TestMedVisRaycastComponents.${group}
     COMMAND ${driver} TestMedVisRaycastComponents -group ${group} -T "${temporary}")
   set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 300

@@ -8,8 +8,8 @@
 // The test volume (MakeComponents): analytic fields on [-1, 1]^3 packed as components, in the
 // scalar type's range: 0 a soft ball, 1 a ramp along x, 2 a spherical shell, 3 a ramp along z.
 //
-// Groups (-group NAME, one ctest entry each): independent, dependent, windows, bad; -scene NAME
-// renders one baseline scene (rgba, independent) and compares it with -V.
+// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, windows, bad;
+// -scene NAME renders one baseline scene (rgba, independent) and compares it with -V.
 #include "MedVisTestHelpers.h"
 
 #include "vtkCamera.h"
@@ -349,6 +349,73 @@ void Dependent()
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
 }
 
+// Shading and gradient opacity per component (composite): independent components with their own
+// Shade, material and gradient-opacity function, dependent ones with the opacity component's
+// gradient; each changes the picture, and the picture matches the reference.
+void Surfaces()
+{
+  Scene s;
+  struct Case
+  {
+    int Count;
+    bool Independent;
+    int Type;
+  };
+  const Case cases[] = { { 3, true, VTK_SHORT }, { 2, true, VTK_UNSIGNED_CHAR },
+    { 4, true, VTK_FLOAT }, { 2, false, VTK_FLOAT }, { 4, false, VTK_UNSIGNED_CHAR } };
+  for (const Case& c : cases)
+  {
+    double lo, hi;
+    TypeRange(c.Type, lo, hi);
+    s.Mapper->SetInputData(MakeComponents(c.Type, c.Count));
+    vtkNew<vtkVolumeProperty> property;
+    s.Volume->SetProperty(property);
+    if (c.Independent)
+    {
+      MakeIndependentProperty(property, c.Type, c.Count, 0.5);
+    }
+    else
+    {
+      MakeDependentProperty(property, c.Type, 0.5);
+    }
+    s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    Oblique(s.Renderer);
+    s.Window->Render();
+    vtkSmartPointer<vtkImageData> flat = medvistest::Capture(s.Window);
+    const std::string what = std::to_string(c.Count) +
+      (c.Independent ? " independent, " : " dependent, ") +
+      TypeNames[c.Type == VTK_FLOAT ? 2 : (c.Type == VTK_SHORT ? 1 : 0)];
+    for (int i = 0; i < (c.Independent ? c.Count : 1); ++i)
+    {
+      if (i % 2 == 0)
+      {
+        property->SetShade(i, 1);
+        property->SetAmbient(i, 0.1 + 0.1 * i);
+        property->SetDiffuse(i, 0.7 - 0.1 * i);
+        property->SetSpecular(i, 0.3);
+        property->SetSpecularPower(i, 12.0 + 8.0 * i);
+      }
+      if (i % 2 == 1 || !c.Independent)
+      {
+        vtkNew<vtkPiecewiseFunction> go;
+        go->AddPoint(0.0, 0.1);
+        go->AddPoint(0.08 * (hi - lo), 1.0);
+        property->SetGradientOpacity(i, go);
+      }
+    }
+    CheckAgainstReference(
+      s.Window, s.Renderer, s.Volume, s.Mapper, what + ", shaded, gradient opacity");
+    vtkSmartPointer<vtkImageData> surfaces = medvistest::Capture(s.Window);
+    MEDVIS_CHECK_MSG(medvistest::MaxDifference(flat, surfaces) > 0.05,
+      what << ": shading and gradient opacity changed nothing ("
+           << medvistest::MaxDifference(flat, surfaces) << ")");
+    AxisParallel(s.Renderer);
+    CheckAgainstReference(
+      s.Window, s.Renderer, s.Volume, s.Mapper, what + ", shaded, gradient opacity, axis-parallel");
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+}
+
 // A per-component window change costs two uniforms per component: no upload, no shader build;
 // the picture changes, and matches the reference with the new window.
 void Windows()
@@ -509,6 +576,10 @@ int TestMedVisRaycastComponents(int argc, char* argv[])
   else if (group == "dependent")
   {
     Dependent();
+  }
+  else if (group == "surfaces")
+  {
+    Surfaces();
   }
   else if (group == "windows")
   {
