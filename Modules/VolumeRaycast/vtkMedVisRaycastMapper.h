@@ -43,9 +43,11 @@
  * (component 1) and 4 are RGB + opacity, composite. How the components combine per sample
  * (VTK's rules, and where and why we differ: composite combines optical depths so that the
  * picture does not depend on the step, colours are clamped) is defined in
- * Private/vtkMedVisComponents.h; the reference raycaster computes the same. Not yet with more
- * than one component, refused with an error: shading, gradient opacity, isosurface, DRR, 2D
- * transfer functions, window overrides, dependent components in other modes than composite;
+ * Private/vtkMedVisComponents.h; the reference raycaster computes the same. Composite shades
+ * each component with its own gradient, material and gradient-opacity function (dependent
+ * components: the opacity component's gradient). Not yet with more than one component, refused
+ * with an error: isosurface, DRR, 2D transfer functions, window overrides, cut-face shading
+ * (ignored), dependent components in other modes than composite;
  * 3 dependent components (VTK has no meaning for them) and more than 4 components are errors.
  * Multi-component frames march without empty-space skipping or the brick proxy (exact; the
  * brick ranges are component 0's).

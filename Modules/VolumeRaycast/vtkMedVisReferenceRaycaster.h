@@ -92,12 +92,13 @@
  *
  * Multi-component data (2-4 components): the definitions of Private/vtkMedVisComponents.h
  * (per-component functions, windows and ComponentWeight with IndependentComponents on;
- * colour + opacity and RGBA with it off), integrated by Private/vtkMedVisReferenceComponents.h:
- * midpoint rule at the step, no adaptive refinement and no leaping there.
+ * colour + opacity and RGBA with it off; shading and gradient opacity per component in
+ * composite), integrated by Private/vtkMedVisReferenceComponents.h: midpoint rule at the step,
+ * no adaptive refinement and no leaping there.
  *
  * Not modelled (yet): cropping, opaque scene geometry, label maps, and for multi-component data
- * shading, gradient opacity, isosurfaces, DRR and 2D transfer functions: Render() refuses what
- * the mapper refuses.
+ * isosurfaces, DRR, 2D transfer functions and window overrides: Render() refuses what the mapper
+ * refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h

@@ -7,6 +7,7 @@
 #include "MedVisTestHelpers.h"
 
 #include "vtkExtractVOI.h"
+#include "vtkFloatArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMedVisAnalyticPhantomSource.h"
 #include "vtkMedVisHeadPhantomSource.h"
@@ -139,6 +140,62 @@ void AxisView(Scene& s, int axis, double sign)
   s.Renderer->ResetCameraClippingRange();
 }
 
+// Multi-component data (issue 15): `s.Image` (one component v in [0, 1], 0 at the box faces)
+// packed with derived fields that vanish there too, v, v times the x ramp, 4 v (1 - v) (a shell)
+// and v times the z ramp, each component with functions of its own (IndependentComponents on)
+// or, `rgba`, as RGB + opacity (off). (Content on the faces would measure something else: rays
+// lying exactly in a face plane are dropped by the mapper and kept by the reference, with one
+// component as with several.)
+void PackComponents(Scene& s, int count, bool rgba)
+{
+  vtkImageData* in = s.Image;
+  int dims[3];
+  in->GetDimensions(dims);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfComponents(count);
+  values->SetNumberOfTuples(in->GetNumberOfPoints());
+  vtkDataArray* v = in->GetPointData()->GetScalars();
+  for (vtkIdType p = 0; p < in->GetNumberOfPoints(); ++p)
+  {
+    const int i = static_cast<int>(p % dims[0]);
+    const int k = static_cast<int>(p / (static_cast<vtkIdType>(dims[0]) * dims[1]));
+    const double value = v->GetTuple1(p);
+    const double fields[4] = { value, value * i / std::max(1.0, dims[0] - 1.0),
+      4.0 * value * (1.0 - value), value * k / std::max(1.0, dims[2] - 1.0) };
+    for (int c = 0; c < count; ++c)
+    {
+      values->SetComponent(p, c, fields[c]);
+    }
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->CopyStructure(in);
+  image->GetPointData()->SetScalars(values);
+  s.Image = image;
+  s.Property->SetIndependentComponents(!rgba);
+  const double colours[4][3] = { { 0.9, 0.4, 0.1 }, { 0.2, 0.9, 0.3 }, { 0.3, 0.4, 1.0 },
+    { 1.0, 1.0, 0.2 } };
+  for (int c = 0; c < (rgba ? 1 : count); ++c)
+  {
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(0.0, colours[c][0], colours[c][1], colours[c][2]);
+    color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(0.3, 0.02);
+    opacity->AddPoint(1.0, 0.25);
+    s.Property->SetColor(c, color);
+    s.Property->SetScalarOpacity(c, opacity);
+    s.Property->SetScalarOpacityUnitDistance(c, 2.0);
+  }
+  if (rgba)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      s.Mapper->SetWindow(c, 0.0, 1.0);
+    }
+  }
+}
+
 void Direction(vtkImageData* image, vtkTransform* rotation)
 {
   vtkNew<vtkMatrix3x3> d;
@@ -192,6 +249,27 @@ std::vector<Case> Cases()
     {
       AxisView(s, 2, 1);
       s.Mapper->SetBlendModeToMaximumIntensity();
+    });
+
+  // ---- Multi-component data along axis-parallel rays (issue 15) ------------------------------
+  add("components-axis-z", "3 independent components (sphere, x ramp, shell), along -z",
+    [](Scene& s)
+    {
+      AxisView(s, 2, 1);
+      PackComponents(s, 3, false);
+    });
+  add("components-axis+x-mip", "3 independent components, MIP along +x",
+    [](Scene& s)
+    {
+      AxisView(s, 0, -1);
+      PackComponents(s, 3, false);
+      s.Mapper->SetBlendModeToMaximumIntensity();
+    });
+  add("components-rgba-axis-y", "4 dependent components (RGB + opacity), along -y",
+    [](Scene& s)
+    {
+      AxisView(s, 1, 1);
+      PackComponents(s, 4, true);
     });
 
   // ---- Camera placement ----------------------------------------------------------------------
