@@ -33,12 +33,29 @@ vec4 sampleTs(vec3 p)
   return (texture(in_volume, p) * in_valueToT.x + in_componentShift) * in_componentInvWidth;
 }
 
-// Colour (not premultiplied) and opacity per unit distance of t through table row `row`.
+#ifdef MEDVIS_WINDOW_OVERRIDES
+uniform vec4 in_rowBelowMask[4]; // per row: 1 where in_belowValue replaces the end value
+uniform vec4 in_rowAboveMask[4];
+#endif
+
+// Colour (not premultiplied) and opacity per unit distance of t through table row `row`
+// (classify()'s rule, per row).
 vec4 lookupRow(int row, float t)
 {
-  return texture(in_tables,
+  vec4 c = texture(in_tables,
     vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
       (float(row) + 0.5) / float(MEDVIS_TABLE_ROWS)));
+#ifdef MEDVIS_WINDOW_OVERRIDES
+  if (t < 0.0)
+  {
+    c = mix(c, in_belowValue, in_rowBelowMask[row]);
+  }
+  else if (t > 1.0)
+  {
+    c = mix(c, in_aboveValue, in_rowAboveMask[row]);
+  }
+#endif
+  return c;
 }
 
 float opticalDepth(float alpha)

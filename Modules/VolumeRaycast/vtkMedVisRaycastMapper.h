@@ -46,8 +46,8 @@
  * Private/vtkMedVisComponents.h; the reference raycaster computes the same. Composite shades
  * each component with its own gradient, material and gradient-opacity function (dependent
  * components: the opacity component's gradient). Not yet with more than one component, refused
- * with an error: isosurface, DRR, 2D transfer functions, window overrides, cut-face shading
- * (ignored), dependent components in other modes than composite;
+ * with an error: isosurface, DRR, 2D transfer functions, cut-face shading (ignored), dependent
+ * components in other modes than composite; the window overrides apply to every component;
  * 3 dependent components (VTK has no meaning for them) and more than 4 components are errors.
  * Multi-component frames march without empty-space skipping or the brick proxy (exact; the
  * brick ranges are component 0's).

@@ -97,8 +97,7 @@
  * no adaptive refinement and no leaping there.
  *
  * Not modelled (yet): cropping, opaque scene geometry, label maps, and for multi-component data
- * isosurfaces, DRR, 2D transfer functions and window overrides: Render() refuses what the mapper
- * refuses.
+ * isosurfaces, DRR and 2D transfer functions: Render() refuses what the mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h

@@ -148,12 +148,7 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
       problem = msg.str();
       return false;
     }
-    if (out.Count > 1 && out.Tables[r].HasOverrides)
-    {
-      problem = "Below/Above window colours and opacities, and functions with Clamping off, are "
-                "not supported with multi-component data so far.";
-      return false;
-    }
+    out.AnyOverrides = out.AnyOverrides || out.Tables[r].HasOverrides;
   }
   const double u0 = std::max(1e-12, property->GetScalarOpacityUnitDistance(0));
   for (int i = 0; i < out.Count; ++i)

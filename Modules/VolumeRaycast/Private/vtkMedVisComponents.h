@@ -42,10 +42,9 @@
  *    and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does; dependent
  *    components take the opacity component's gradient and the component-0 settings.
  * Not yet with more than one component (refused with a clear error, nothing drawn):
- * isosurface, DRR and 2D transfer functions; dependent components with other
- * blend modes than composite; window overrides (Below/Above window colour or opacity) and
- * functions with Clamping off. Empty-space skipping and the brick proxy are switched off for
- * multi-component frames (exact, and slower).
+ * isosurface (VTK 9.1 tests component 0 only), DRR and 2D transfer functions; dependent
+ * components with other blend modes than composite. Empty-space skipping and the brick proxy
+ * are switched off for multi-component frames (exact, and slower).
  *
  * What it does not: touch OpenGL, or report (it returns messages).
  *
@@ -90,6 +89,7 @@ struct Components
   double GradientScale[4] = { 1, 1, 1, 1 };
   bool AnyShade = false;
   bool AnyGradientOpacity = false;
+  bool AnyOverrides = false; // some row's values beyond its window are overridden
 };
 
 /** Whether the mapper supports `count` components in this mode; `problem` says why not. */
@@ -99,7 +99,9 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
 /**
  * Each component's functions and window (the mapper's per-component windows, or the defaults of
  * SetWindow(int, ...)), and for composite blending its shading and gradient opacity; false with
- * `problem` when a function is missing or overrides are set.
+ * `problem` when a function is missing. Values beyond a component's window take the mapper's
+ * Below/Above window colour and opacity where set, or 0 where the row's function has Clamping
+ * off (vtkMedVisClassification.h, per row).
  */
 bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
   vtkDataArray* scalars, int blendMode, Components& out, std::string& problem);

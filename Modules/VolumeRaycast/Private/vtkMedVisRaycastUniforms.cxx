@@ -126,6 +126,29 @@ void SetComponentUniforms(vtkShaderProgram* program, const vtkMedVisRenderReques
   program->SetUniform4f("in_componentStep", step);
   program->SetUniform4f("in_componentAverageLo", averageLo);
   program->SetUniform4f("in_componentAverageHi", averageHi);
+  if (c.AnyOverrides)
+  {
+    // The override values are the mapper's (every row's alike); which channel each row
+    // overrides depends on its functions' clamping.
+    float below[4], above[4], belowMask[16] = { 0 }, aboveMask[16] = { 0 };
+    for (int k = 0; k < 4; ++k)
+    {
+      below[k] = static_cast<float>(c.Tables[0].Below[k]);
+      above[k] = static_cast<float>(c.Tables[0].Above[k]);
+    }
+    for (int row = 0; row < c.Rows; ++row)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        belowMask[4 * row + k] = static_cast<float>(c.Tables[row].BelowMask[k]);
+        aboveMask[4 * row + k] = static_cast<float>(c.Tables[row].AboveMask[k]);
+      }
+    }
+    program->SetUniform4f("in_belowValue", below);
+    program->SetUniform4f("in_aboveValue", above);
+    program->SetUniform4fv("in_rowBelowMask", 4, reinterpret_cast<const float(*)[4]>(belowMask));
+    program->SetUniform4fv("in_rowAboveMask", 4, reinterpret_cast<const float(*)[4]>(aboveMask));
+  }
   if (r.In.Shade)
   {
     float shade[4] = { 0, 0, 0, 0 };

@@ -111,6 +111,17 @@ bool RenderComponentsReference(
     {
       rgba[k] = a[k] + f * (a[k + 4] - a[k]);
     }
+    // Beyond the window: the overrides of the row (vtkMedVisClassification.h).
+    if (t < 0.0 || t > 1.0)
+    {
+      const Classification& cl = comp.Tables[row];
+      const double* value = t < 0.0 ? cl.Below : cl.Above;
+      const double* mask = t < 0.0 ? cl.BelowMask : cl.AboveMask;
+      for (int k = 0; k < 4; ++k)
+      {
+        rgba[k] = mask[k] > 0.0 ? value[k] : rgba[k];
+      }
+    }
   };
 
   // Surfaces: per component its lighting (the renderer's lights, its own material) and its

@@ -378,7 +378,8 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   vtkMedVisShaderVariant v;
   v.BlendName = BlendModeName(this->In.BlendMode);
   v.SceneDepth = this->UseDepth;
-  v.WindowOverrides = this->Classification.HasOverrides;
+  v.WindowOverrides =
+    this->Classification.HasOverrides || (this->In.Components > 1 && this->In.Comp.AnyOverrides);
   v.CheckNaN = this->CheckNaN; // only float textures can hold NaN
   v.ClipCutAway = this->Clipping && this->CutAway;
   v.ClipKeep = this->Clipping && !this->CutAway;

@@ -460,6 +460,37 @@ void Windows()
       "SetWindow(0, ...) is SetWindow(...)");
     s.Mapper->ResetWindow();
   }
+  // Beyond each component's window: the mapper's overrides (every component alike) and, for a
+  // function with Clamping off, 0 (per component), in every mode.
+  s.Mapper->SetWindow(0, 0.0, 2500.0);
+  s.Mapper->SetWindow(1, 0.0, 2000.0);
+  s.Mapper->SetWindow(2, -500.0, 1500.0);
+  s.Mapper->SetBelowWindowOpacity(0.0);
+  s.Mapper->SetAboveWindowColor(1.0, 0.0, 1.0);
+  s.Mapper->SetAboveWindowOpacity(0.15);
+  s.Property->GetScalarOpacity(2)->ClampingOff();
+  for (int b = 0; b < 5; ++b)
+  {
+    s.Mapper->SetBlendMode(Blends[b]);
+    s.Window->Render();
+    vtkSmartPointer<vtkImageData> before = medvistest::Capture(s.Window);
+    const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+      std::string("3 independent, int16, overrides and an unclamped function, ") + BlendNames[b]);
+    // Moving a window with overrides on is still two uniforms per component.
+    s.Mapper->SetWindow(1, 200.0, 1800.0);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+      std::string("3 independent, int16, overrides, window 1 moved, ") + BlendNames[b]);
+    MEDVIS_CHECK_MSG(s.Mapper->GetShaderBuildCount() == builds, "overrides: shader builds");
+    MEDVIS_CHECK_MSG(medvistest::MaxDifference(before, medvistest::Capture(s.Window)) > 0.02,
+      "overrides: the window changed nothing");
+    s.Mapper->SetWindow(1, 0.0, 2000.0);
+  }
+  s.Mapper->ClearBelowWindowOpacity();
+  s.Mapper->ClearAboveWindowColor();
+  s.Mapper->ClearAboveWindowOpacity();
+  s.Property->GetScalarOpacity(2)->ClampingOn();
+
   // Bad per-component windows are refused (an error each), the window kept.
   vtkNew<medvistest::ErrorObserver> observer;
   observer->Watch(s.Mapper);
