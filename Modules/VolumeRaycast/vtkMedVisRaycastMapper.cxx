@@ -9,7 +9,9 @@
 #include "Private/vtkMedVisGLResourceGuard.h"
 #include "Private/vtkMedVisGLResourceRegistry.h"
 #include "Private/vtkMedVisGLStateGuard.h"
+#include "Private/vtkMedVisLabelBricks.h"
 #include "Private/vtkMedVisLookupTexture.h"
+#include "Private/vtkMedVisMaskTexture.h"
 #include "Private/vtkMedVisRaycastProgram.h"
 #include "Private/vtkMedVisRaycastUniforms.h"
 #include "Private/vtkMedVisRenderRequest.h"
@@ -70,10 +72,11 @@ public:
     , ComponentGradientOpacity(GL_R32F, true, true)
     , Guard([this](vtkWindow* window) { this->Registry.ReleaseAll(window); })
   {
-    for (vtkMedVisGLResource* resource : std::initializer_list<vtkMedVisGLResource*>{ &this->Volume,
-           &this->Table, &this->SceneDepth, &this->Planes, &this->Bricks, &this->Prefix,
-           &this->GradientOpacity, &this->Table2D, &this->Timer, &this->Programs, &this->Work,
-           &this->Proxy, &this->ComponentTables, &this->ComponentGradientOpacity })
+    for (vtkMedVisGLResource* resource :
+      std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
+        &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
+        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Mask, &this->LabelBricks,
+        &this->ComponentTables, &this->ComponentGradientOpacity })
     {
       this->Registry.Add(resource);
     }
@@ -94,6 +97,9 @@ public:
   vtkMedVisShaderVariantCache Programs;
   vtkMedVisWorkCounters Work;           // WorkCounting only
   vtkMedVisBrickProxy Proxy;            // ProxyGeometry
+  vtkMedVisMaskTexture Mask;            // MaskInput: labels and label table
+  vtkMedVisLabelBricks LabelBricks;     // ... and the bricks' label sets (leaping)
+  vtkIdType PrefixUnionVersion = 0;     // the Mask union the prefix was built with
   std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
   int FlatBelow = 0;                    // last table entry equal to the first (for the proxy)
   int FlatAbove = 0;                    // first table entry equal to the last
@@ -143,15 +149,16 @@ bool Counted(
 }
 
 // Visibility prefix of the very table the shader reads: prefix[k] counts the entries 0..k with
-// non-zero opacity (exact in float up to 2^24 entries).
-void FillPrefix(const std::vector<float>& rgba, Texels& t)
+// non-zero opacity (exact in float up to 2^24 entries), here or in any label row (`labels`, the
+// largest label opacity per entry; empty without a label map).
+void FillPrefix(const std::vector<float>& rgba, const std::vector<float>& labels, Texels& t)
 {
   t.Width = TableSize;
   t.Values.resize(TableSize);
   float count = 0.f;
   for (int k = 0; k < TableSize; ++k)
   {
-    count += rgba[4 * k + 3] > 0.f ? 1.f : 0.f;
+    count += rgba[4 * k + 3] > 0.f || (!labels.empty() && labels[k] > 0.f) ? 1.f : 0.f;
     t.Values[k] = count;
   }
 }
@@ -254,6 +261,11 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , ProxyGeometry(true)
   , LastProxyFaceCount(0)
   , LastProxyVisibleBricks(0)
+  , MaskInput(nullptr)
+  , MaskType(LabelMapMaskType)
+  , MaskBlendFactor(1.0f)
+  , SmoothLabelBoundaries(true)
+  , MaskUploadCount(0)
   , Internals(new vtkInternals)
 {
   std::fill(std::begin(this->LastWorkCounts), std::end(this->LastWorkCounts), vtkIdType(-1));
@@ -270,7 +282,11 @@ vtkMedVisRaycastMapper::~vtkMedVisRaycastMapper()
 {
   // The guard frees the GL objects with their context current, if that window still lives.
   this->Internals->Guard.Release();
+  this->SetMaskInput(nullptr);
 }
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkMedVisRaycastMapper, MaskInput, vtkImageData);
 
 //------------------------------------------------------------------------------
 void vtkMedVisRaycastMapper::SetWindow(double lo, double hi)
@@ -612,7 +628,8 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
         window, {},
         [&](Texels& t)
         {
-          FillPrefix(rgba, t);
+          FillPrefix(rgba, this->Mask.GetVisibleUnion(), t);
+          this->LabelBricks.SetMainOpacity(rgba);
           this->PrefixValues = t.Values;
         },
         true) == vtkMedVisLookupTexture::Failed)
@@ -770,6 +787,10 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Table2D = this->Table2D.GetTexture();
   textures.Prefix = this->Prefix.GetTexture();
   textures.Proxy = this->Proxy.GetTexture();
+  textures.Mask = this->Mask.GetTexture();
+  textures.LabelTable = this->Mask.GetLabelTable();
+  textures.LabelBricks = this->LabelBricks.GetSets();
+  textures.LabelPrefix = this->LabelBricks.GetPrefix();
   textures.ComponentTables = this->ComponentTables.GetTexture();
   textures.ComponentGradientOpacity = this->ComponentGradientOpacity.GetTexture();
   std::copy(this->ComponentGradientRange, this->ComponentGradientRange + 4,
@@ -882,6 +903,26 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return fail("The volume property has no colour or scalar opacity function.");
   }
+  // The mask's labels and label table (vtkMedVisMaskTexture); the visibility prefix is rebuilt
+  // when what the label rows make visible changes.
+  if (input.Mask.Enabled)
+  {
+    if (!in.Mask.Update(renWin, input.Mask, input.Property, classification, this->MaskUploadCount,
+          this->TransferFunctionUploadCount, problem))
+    {
+      return fail(problem);
+    }
+  }
+  else if (in.Mask.GetNumberOfGraphicsResources() > 0)
+  {
+    in.Mask.ReleaseGraphicsResources(renWin); // the mask was removed: its memory goes with it
+    in.LabelBricks.ReleaseGraphicsResources(renWin);
+  }
+  if (in.Mask.GetUnionVersion() != in.PrefixUnionVersion)
+  {
+    in.Prefix.Invalidate();
+    in.PrefixUnionVersion = in.Mask.GetUnionVersion();
+  }
   if (!in.UpdateTables(this, renWin, input, classification, bricksReady, problem))
   {
     return fail(problem);
@@ -930,6 +971,18 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
                                                   : vtkMedVisBrickPyramid::SamplesPerBrick)
     : 0;
+  // With a mask, the label sets of this level's bricks and the labels' visibility prefixes.
+  if (bricksReady && input.Mask.Enabled && resources.Prefix)
+  {
+    const vtkIdType maskVersion = 2 * this->MaskUploadCount + (input.Mask.Labels ? 1 : 0);
+    resources.LabelBricks = in.LabelBricks.Update(renWin, input.Mask, maskVersion,
+      in.Bricks.GetLevel(resources.BrickLevel), in.Mask.GetLabelRows(), in.Mask.GetUnionVersion(),
+      problem);
+    if (!resources.LabelBricks)
+    {
+      return fail(problem);
+    }
+  }
   // The proxy's faces for this level, table and window (CPU, only when one of them changed), and
   // whether they leave few enough visible bricks to be worth their pass.
   if (this->ProxyGeometry && bricksReady &&
@@ -1077,5 +1130,11 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "ClippingPlaneUploadCount: " << this->ClippingPlaneUploadCount << "\n";
   os << indent << "LastClippingPlaneCount: " << this->LastClippingPlaneCount << "\n";
+  os << indent << "MaskInput: " << this->MaskInput << "\n";
+  os << indent << "MaskType: " << (this->MaskType == BinaryMaskType ? "binary" : "label map")
+     << "\n";
+  os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
+  os << indent << "SmoothLabelBoundaries: " << this->SmoothLabelBoundaries << "\n";
+  os << indent << "MaskUploadCount: " << this->MaskUploadCount << "\n";
   os << indent << "GPUMemoryBytes: " << this->GetGPUMemoryBytes() << "\n";
 }

@@ -90,14 +90,30 @@
  * plane's normal (facing the eye) instead of the data gradient, so that a cut shows a flat lit
  * face.
  *
+ * Cropping (the volume's mapper's SetCropping, region planes and flags): the definition of
+ * Private/vtkMedVisCropping.h, in index space and double; each ray's clipped segments are cut by
+ * the visible regions (adjacent cells merged) and integrated one after the other, as the mapper
+ * does.
+ *
+ * Slice (SLICE_BLEND, the property's slice function, a vtkPlane in world coordinates;
+ * Private/vtkMedVisSlicePlane.h): the ray's crossing with the plane, if it lies in a visible
+ * segment, sampled exactly (trilinear or nearest) and classified: (rgb * a, a) with the
+ * opacity not corrected for any distance, no shading. A missing or non-plane function: an error.
+ *
+ * Masks and label maps (composite): the mapper's mask input, type, MaskBlendFactor and
+ * SmoothLabelBoundaries, by the definition of Private/vtkMedVisMask.h (label at the sample's
+ * point in the mask's own index frame, nearest or largest interpolated indicator; label rows
+ * blended with the property's functions). No space leaping with a mask.
+ *
  * Multi-component data (2-4 components): the definitions of Private/vtkMedVisComponents.h
  * (per-component functions, windows and ComponentWeight with IndependentComponents on;
  * colour + opacity and RGBA with it off; shading and gradient opacity per component in
  * composite), integrated by Private/vtkMedVisReferenceComponents.h: midpoint rule at the step,
  * no adaptive refinement and no leaping there.
  *
- * Not modelled (yet): cropping, opaque scene geometry, label maps, and for multi-component data
- * isosurfaces, DRR and 2D transfer functions: Render() refuses what the mapper refuses.
+ * Not modelled (yet): opaque scene geometry, label gradient opacity, and for multi-component
+ * data isosurfaces, DRR, 2D transfer functions, cropping and masks: Render() refuses what the
+ * mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h

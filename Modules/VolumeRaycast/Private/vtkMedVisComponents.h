@@ -42,7 +42,8 @@
  *    and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does; dependent
  *    components take the opacity component's gradient and the component-0 settings.
  * Not yet with more than one component (refused with a clear error, nothing drawn):
- * isosurface (VTK 9.1 tests component 0 only), DRR and 2D transfer functions; dependent
+ * isosurface (VTK 9.1 tests component 0 only), DRR, slice, 2D transfer functions and masks
+ * (vtkMedVisRenderRequest refuses those); dependent
  * components with other blend modes than composite. Empty-space skipping and the brick proxy
  * are switched off for multi-component frames (exact, and slower).
  *

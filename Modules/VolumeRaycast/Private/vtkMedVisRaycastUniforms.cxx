@@ -215,6 +215,19 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
   {
     registry.Bind(program, "in_proxy", textures.Proxy);
   }
+  if (request.Masked)
+  {
+    registry.Bind(program, "in_mask", textures.Mask);
+    if (request.In.Mask.Labels)
+    {
+      registry.Bind(program, "in_labelTable", textures.LabelTable);
+    }
+    if (request.MaskBricks)
+    {
+      registry.Bind(program, "in_labelBricks", textures.LabelBricks);
+      registry.Bind(program, "in_labelPrefix", textures.LabelPrefix);
+    }
+  }
   if (request.In.Components > 1)
   {
     registry.Bind(program, "in_tables", textures.ComponentTables);
@@ -327,6 +340,43 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   if (r.Proxy)
   {
     program->SetUniformi("in_proxyFallback", r.ProxyFallback ? 1 : 0);
+  }
+  if (r.Cropping)
+  {
+    float cropLo[3], cropHi[3];
+    ToFloat3(r.Geo.Crop.Lo, cropLo);
+    ToFloat3(r.Geo.Crop.Hi, cropHi);
+    program->SetUniform3f("in_cropLo", cropLo);
+    program->SetUniform3f("in_cropHi", cropHi);
+    program->SetUniformi("in_cropFlags", r.Geo.Crop.Flags);
+  }
+  if (r.Slice)
+  {
+    const float slice[4] = { static_cast<float>(r.Geo.SlicePlane.x),
+      static_cast<float>(r.Geo.SlicePlane.y), static_cast<float>(r.Geo.SlicePlane.z),
+      static_cast<float>(r.Geo.SlicePlane.w) };
+    program->SetUniform4f("in_slicePlane", slice);
+  }
+  if (r.Masked)
+  {
+    // Texture position -> mask index (vtkMedVisMask.h): m = (p * dims - 0.5) * IndexScale.
+    const medvis::MaskSetUp& mask = r.In.Mask;
+    float scale[3], offset[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      scale[a] = static_cast<float>(dims[a] * mask.IndexScale[a]);
+      offset[a] = static_cast<float>(-0.5 * mask.IndexScale[a]);
+    }
+    program->SetUniform3f("in_maskScale", scale);
+    program->SetUniform3f("in_maskOffset", offset);
+    const float maskDims[3] = { static_cast<float>(mask.Dims[0]), static_cast<float>(mask.Dims[1]),
+      static_cast<float>(mask.Dims[2]) };
+    program->SetUniform3f("in_maskDims", maskDims);
+    program->SetUniformf("in_maskBlend", static_cast<float>(mask.BlendFactor));
+    if (mask.Labels)
+    {
+      program->SetUniformi("in_labelRows", mask.Rows);
+    }
   }
 
   glm::mat4 ndcToTexture(r.Geo.NdcToTexture);

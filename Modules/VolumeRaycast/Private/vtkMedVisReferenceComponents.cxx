@@ -2,6 +2,7 @@
 
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisComponents.h"
+#include "Private/vtkMedVisCropping.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShading.h"
 
@@ -206,6 +207,7 @@ bool RenderComponentsReference(
   TransformClipPlanes(scene.Mapper->GetClippingPlanes(), frames.IndexToWorld, clip);
   vtkMedVisRaycastMapper* clipSettings = vtkMedVisRaycastMapper::SafeDownCast(scene.Mapper);
   const int clipMode = clipSettings ? clipSettings->GetClippingMode() : 0;
+  const CropRegions crop = CropRegionsInIndex(scene.Mapper, scene.Image);
 
   vtkSMPTools::For(0, scene.Height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
@@ -227,9 +229,10 @@ bool RenderComponentsReference(
           {
             continue;
           }
-          double segments[4];
-          const int segmentCount = ClipSegments(clip.Planes, clipMode, origin, dir,
-            std::max(0.0, sNear), std::min(1.0, sFar), segments);
+          double segments[2 * MaxRaySegments];
+          int segmentCount = ClipSegments(clip.Planes, clipMode, origin, dir, std::max(0.0, sNear),
+            std::min(1.0, sFar), segments);
+          segmentCount = CropAllSegments(crop, origin, dir, segments, segmentCount);
           const double ds = stepIndex / glm::length(dir);
           const double worldPerS = glm::length(indexToWorldLinear * dir);
           const glm::dvec3 toEye = -glm::normalize(indexToWorldLinear * dir);

@@ -5,7 +5,8 @@
  * What it does: the continuum limit, in double, of the mapper's multi-component modes as
  * vtkMedVisComponents.h defines them: every component's exact trilinear (or nearest) field,
  * its own table (65536 entries per row, linear between them) and window; rays from the camera
- * through each pixel, cut to the data box and to the clip planes (medvis::ClipSegments), and
+ * through each pixel, cut to the data box, to the clip planes (medvis::ClipSegments) and by the
+ * cropping regions (medvis::CropAllSegments), and
  * integrated with the midpoint rule at 1/StepsPerVoxel voxel (projections also take the entry
  * and exit points). Composite: front to back, opacity 1 - exp(-sigma * d / u0) per segment of
  * world length d; MIP / MinIP: per-component extremes, combined once; average: per-component

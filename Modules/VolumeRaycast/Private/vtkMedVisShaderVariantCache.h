@@ -45,8 +45,12 @@ struct vtkMedVisShaderVariant
   int IsoCount = 0;                      // MEDVIS_ISO_COUNT when > 0
   bool TransferFunction2D = false;       // MEDVIS_TF2D
   bool CutFaces = false;                 // MEDVIS_CUT_FACES
+  bool Crop = false;                     // MEDVIS_CROP (vtkMedVisCropping.h)
   bool CountWork = false;                // MEDVIS_COUNT_WORK (vtkMedVisWorkCounters)
   bool Proxy = false;                    // MEDVIS_PROXY (vtkMedVisBrickProxy)
+  int Mask = 0;                          // MEDVIS_MASK: 1 binary, 2 label map (_LABELS)
+  bool MaskSmooth = false;               // MEDVIS_MASK_SMOOTH (sub-voxel label boundaries)
+  bool MaskBricks = false;               // MEDVIS_MASK_BRICKS (label-aware leaping)
   int Components = 1;                    // MEDVIS_COMPONENTS when > 1 (vtkMedVisComponents.h)
   bool Independent = true;               // MEDVIS_DEPENDENT when false
   bool ComponentGradientOpacity = false; // MEDVIS_COMPONENT_GO (per-component tables)

@@ -8,6 +8,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastWindowing.cxx
   TestMedVisRaycastBadInput.cxx
   TestMedVisRaycastClipping.cxx
+  TestMedVisRaycastCropping.cxx
   TestMedVisRaycastSkipping.cxx
   TestMedVisRaycastSurfaces.cxx
   TestMedVisSurfacesReference.cxx
@@ -25,6 +26,9 @@ set(medvis_cxx_tests
   TestMedVisClipPlaneSet.cxx
   TestMedVisRaycastExtremes.cxx
   TestMedVisWorkCounters.cxx
+  TestMedVisRaycastMasks.cxx
+  TestMedVisLabelBoundaryVTK.cxx
+  TestMedVisLabelMapCT.cxx
   TestMedVisRaycastComponents.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
@@ -123,6 +127,9 @@ medvis_scene_test(TestMedVisDRRBone drr-bone)
 medvis_scene_test(TestMedVisBoundaryTF tf2d)
 medvis_scene_test(TestMedVisIsoSurfaceClip iso-clip)
 medvis_scene_test(TestMedVisShadedClip shaded-clip)
+# Cropping (VTK's cross preset) and slice blending (an oblique slice, windowed, clipped).
+medvis_scene_test(TestMedVisCropCross crop-cross)
+medvis_scene_test(TestMedVisSliceOblique slice-oblique)
 # The same head 1e6 mm from the world origin must give the very same picture.
 medvis_scene_test(TestMedVisFarOrigin faraway BASELINE TestMedVisComposite)
 # The same head moved by a vtkVolume matrix (rotation + translation) with the camera following.
@@ -141,7 +148,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastBadInput TestMedVisRaycastClipping TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisSurfacesReference
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
-    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters)
+    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
+    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -149,9 +157,17 @@ endforeach()
 foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMedVisRayGeometry
     TestMedVisRaycastClipping TestMedVisRaycastSkipping
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
-    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters)
+    TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
+    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
+
+# Cropping and slice blending (issue 15): every preset, slices, grazing rays, clip planes, against
+# the reference with the stress suite's bounds; exact equalities (skipping, all-on, extracted VOI).
+add_test(NAME MedVis.TestMedVisRaycastCropping
+  COMMAND ${driver} TestMedVisRaycastCropping -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisRaycastCropping PROPERTIES TIMEOUT 400 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # Multi-component data (issue 15): each group against the reference, and two baseline scenes.
 foreach(group IN ITEMS independent dependent surfaces windows bad)
@@ -190,4 +206,12 @@ set_tests_properties(MedVis.ShadingParityVTK PROPERTIES TIMEOUT 300 LABELS "nume
 add_test(NAME MedVis.ParityVTK
   COMMAND ${driver} TestMedVisParityVTK -data "${MEDVIS_DATA_DIR}" -T "${temporary}")
 set_tests_properties(MedVis.ParityVTK PROPERTIES TIMEOUT 400 LABELS "numeric"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+# A label map derived from the real CT at test time, over the CT (TestMedVisLabelMapCT.cxx says
+# how), against its baseline.
+add_test(NAME MedVis.Image.TestMedVisLabelMapCT
+  COMMAND ${driver} TestMedVisLabelMapCT -data "${MEDVIS_DATA_DIR}"
+    -V "${MEDVIS_BASELINE_DIR}/TestMedVisLabelMapCT.png" -T "${temporary}"
+    -max-rmse 0.3 -max-error 4)
+set_tests_properties(MedVis.Image.TestMedVisLabelMapCT PROPERTIES TIMEOUT 300 LABELS "image"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})

@@ -276,6 +276,32 @@ void Independent()
     CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
       std::string("4 independent, float, axis-parallel rays, ") + BlendNames[b]);
   }
+  // Cropping (the mapper's segments, every mode alike): a cross and a sub-volume.
+  s.Mapper->SetInputData(MakeComponents(VTK_SHORT, 2));
+  MakeIndependentProperty(s.Property, VTK_SHORT, 2, 0.3);
+  s.Mapper->SetCropping(1);
+  s.Mapper->SetCroppingRegionPlanes(2.5, 16.0, 3.0, 17.5, 1.0, 15.0);
+  for (int preset = 0; preset < 2; ++preset)
+  {
+    if (preset == 0)
+    {
+      s.Mapper->SetCroppingRegionFlagsToCross();
+    }
+    else
+    {
+      s.Mapper->SetCroppingRegionFlagsToSubVolume();
+    }
+    for (int b = 0; b < 5; ++b)
+    {
+      s.Mapper->SetBlendMode(Blends[b]);
+      Oblique(s.Renderer);
+      CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+        std::string("2 independent, int16, cropped (") + (preset == 0 ? "cross" : "sub-volume") +
+          "), " + BlendNames[b]);
+    }
+  }
+  s.Mapper->SetCropping(0);
+
   // Component weights (VTK's): 0.25 and 0 change the picture, and still match the reference.
   s.Mapper->SetInputData(MakeComponents(VTK_UNSIGNED_CHAR, 3));
   MakeIndependentProperty(s.Property, VTK_UNSIGNED_CHAR, 3, 0.3);
@@ -514,6 +540,7 @@ void Bad()
   const Case cases[] = {
     { "5 components", 5, true, "1 to 4" },
     { "3 dependent components", 3, false, "IndependentComponents off" },
+    { "a mask over 2 components", 2, true, "Masks and label maps" },
   };
   // A good frame first: a refused one must not draw over it.
   for (const Case& c : cases)
@@ -527,6 +554,10 @@ void Bad()
     values->Fill(10.0);
     image->GetPointData()->SetScalars(values);
     s.Mapper->SetInputData(image);
+    vtkNew<vtkImageData> mask;
+    mask->SetDimensions(N, N, N);
+    mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    s.Mapper->SetMaskInput(std::strstr(c.Expect, "Mask") ? mask.Get() : nullptr);
     MakeDependentProperty(s.Property, VTK_FLOAT, 0.4);
     s.Property->SetIndependentComponents(c.Independent);
     Oblique(s.Renderer);
