@@ -198,14 +198,15 @@ vec4 classifyComponents(vec4 t, vec3 p)
   }
   if (opaque > 0.0)
   {
-    return vec4(clamp(opaqueWeight * opaqueEmission / opaque, 0.0, 1.0), MEDVIS_OPAQUE_SIGMA);
+    return vec4(opaqueWeight * opaqueEmission / opaque, MEDVIS_OPAQUE_SIGMA);
   }
   if (!(weighted > 0.0) || !(squares > 0.0))
   {
     return vec4(0.0);
   }
+  // Not clamped, as VTK's: the framebuffer clamps the pixel.
   float sigma = squares / weighted;
-  return vec4(clamp(emission / sigma, 0.0, 1.0), sigma);
+  return vec4(emission / sigma, sigma);
 #endif
 }
 

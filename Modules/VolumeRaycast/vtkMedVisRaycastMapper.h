@@ -42,7 +42,7 @@
  * average and additive blending; off, 2 components are colour (component 0) + opacity
  * (component 1) and 4 are RGB + opacity, composite. How the components combine per sample
  * (VTK's rules, and where and why we differ: composite combines optical depths so that the
- * picture does not depend on the step, colours are clamped) is defined in
+ * picture does not depend on the step, and reaches VTK's as its step shrinks) is defined in
  * Private/vtkMedVisComponents.h; the reference raycaster computes the same. Composite shades
  * each component with its own gradient, material and gradient-opacity function (dependent
  * components: the opacity component's gradient). Not yet with more than one component, refused

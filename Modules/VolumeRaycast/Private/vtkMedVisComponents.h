@@ -14,13 +14,16 @@
  *    ScalarOpacityUnitDistance(i). Composite: with sigma_i = -ln(1 - a_i) * u0 / u_i (optical
  *    depth per unit distance of component 0) and w_i = ComponentWeight(i), a sample has
  *    extinction sigma = sum_{w_i > 0} sigma_i^2 / sum_i w_i sigma_i and emits
- *    sum_i w_i sigma_i c_i, i.e. colour min(1, emission / sigma) and opacity per unit distance
+ *    sum_i w_i sigma_i c_i, i.e. colour emission / sigma and opacity per unit distance
  *    1 - exp(-sigma). That is VTK's per-sample combination (alpha = sum a_i^2 / sum w_i a_i,
  *    premultiplied colour = sum w_i a_i c_i over step-corrected a_i) in the limit of small steps,
  *    so that, as for one component, the picture does not depend on the step (a component of
- *    opacity 1 makes the sample opaque, as that limit does). Differences: VTK
- *    combines step-corrected opacities (its result changes with the step), and lets a sample's
- *    premultiplied colour exceed its opacity; we clamp the colour to [0, 1].
+ *    opacity 1 makes the sample opaque, as that limit does). As VTK's, a sample's colour is not
+ *    clamped (with several components its premultiplied colour may exceed its opacity, and the
+ *    accumulated colour 1: the pixel is clamped to [0, 1] when written). The difference: VTK
+ *    combines step-corrected opacities, so its picture changes with the step and reaches ours
+ *    as the step shrinks (bench/results/components-parity.md: 0.44-0.59/255 RMSE at 0.1 voxel
+ *    for 2-4 components).
  *    MIP / MinIP: the extreme of each component along the ray, each classified by its own
  *    functions; premultiplied colour sum w_i a_i c_i and opacity sum w_i a_i, clamped to 1
  *    (VTK's MIP; VTK's MinIP adds a_i^2 w_i to the blue channel instead of the opacity, which we
@@ -215,7 +218,7 @@ void ClassifySample(const Components& c, const double t[4], const Lookup& lookup
   {
     for (int k = 0; k < 3; ++k)
     {
-      out[k] = std::min(1.0, std::max(0.0, opaqueWeight * opaqueEmission[k] / opaque));
+      out[k] = opaqueWeight * opaqueEmission[k] / opaque;
     }
     out[3] = HUGE_VAL;
     return;
@@ -227,7 +230,7 @@ void ClassifySample(const Components& c, const double t[4], const Lookup& lookup
   const double sigma = squares / weighted;
   for (int k = 0; k < 3; ++k)
   {
-    out[k] = std::min(1.0, std::max(0.0, emission[k] / sigma));
+    out[k] = emission[k] / sigma; // not clamped, as VTK's (the pixel is, when written)
   }
   out[3] = sigma;
 }

@@ -304,7 +304,8 @@ bool RenderComponentsReference(
             }
             for (int c = 0; c < 3; ++c)
             {
-              px[c] = static_cast<float>(rgb[c]);
+              // Clamped as the framebuffer clamps it: the samples' colours are not.
+              px[c] = static_cast<float>(std::min(1.0, rgb[c]));
             }
             px[3] = static_cast<float>(alpha);
           }

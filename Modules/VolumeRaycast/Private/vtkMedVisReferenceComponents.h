@@ -9,9 +9,9 @@
  * cropping regions (medvis::CropAllSegments), and
  * integrated with the midpoint rule at 1/StepsPerVoxel voxel (projections also take the entry
  * and exit points). Composite: front to back, opacity 1 - exp(-sigma * d / u0) per segment of
- * world length d; MIP / MinIP: per-component extremes, combined once; average: per-component
- * length-weighted mean of a_i t_i inside AverageIPScalarRange; additive: per-component integral
- * of a_i / u_i t_i.
+ * world length d, the pixel's colour clamped to 1 at the end (the samples' are not); MIP / MinIP:
+ * per-component extremes, combined once; average: per-component length-weighted mean of a_i t_i
+ * inside AverageIPScalarRange; additive: per-component integral of a_i / u_i t_i.
  *
  * Surfaces (composite): each component's gradient (medvis::IndexGradient of its own field),
  * gradient opacity (its function read through a 65536-entry table over [0, last node], as the

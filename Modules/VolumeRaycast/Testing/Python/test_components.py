@@ -81,8 +81,9 @@ def test_two_independent_components_combine_as_defined():
     s0, s1 = -math.log(1 - a0), -math.log(1 - a1)
     sigma = (s0 * s0 + s1 * s1) / (s0 + s1)
     alpha = 1 - math.exp(-sigma * (N - 1) / u)
-    red = min(1.0, (s0 + s1) / sigma) * alpha
-    green = min(1.0, s0 / sigma) * alpha
+    # The sample's colour is not clamped (VTK's); the pixel is.
+    red = min(1.0, (s0 + s1) / sigma * alpha)
+    green = min(1.0, s0 / sigma * alpha)
     assert abs(px[3] - alpha) < 1e-6
     assert abs(px[0] - red) < 1e-6
     assert abs(px[1] - green) < 1e-6
