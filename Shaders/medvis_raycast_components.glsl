@@ -237,6 +237,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   if (c.a > 0.0)
   {
     MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
+#ifdef MEDVIS_DEPTH_OUT
+    g_depthS = g_depthS < 0.0 ? s : g_depthS; // the first visible sample
+#endif
     // The trapezoidal rule of medvis_raycast_composite.glsl; the opacity of the interval from
     // its optical depth (step-independent, as the single-component correction).
     float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
@@ -255,6 +258,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 void blendEnd()
 {
   gl_FragData[0] = g_acc;
+#ifdef MEDVIS_DEPTH_OUT
+  writeDepth();
+#endif
 }
 #endif
 
@@ -285,6 +291,10 @@ bool blendGoesOn()
 
 int blendEnterSegment(float sStart)
 {
+#ifdef MEDVIS_DEPTH_OUT
+  // Projections of several components: the first visible segment's entry (as average).
+  g_depthS = g_depthS < 0.0 ? sStart : g_depthS;
+#endif
   return 0;
 }
 
@@ -306,7 +316,12 @@ void blendEnd()
 {
   if (g_found == vec4(0.0))
   {
-    discard;
+    MEDVIS_SHOWS_NOTHING();
+#ifdef MEDVIS_DEPTH_OUT
+    g_depthS = -1.0; // nothing shown: the depth of nothing
+    writeDepth();
+#endif
+    return;
   }
   vec4 pixel = vec4(0.0);
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
@@ -318,6 +333,9 @@ void blendEnd()
     }
   }
   gl_FragData[0] = min(pixel, vec4(1.0));
+#ifdef MEDVIS_DEPTH_OUT
+  writeDepth();
+#endif
 }
 #endif
 
@@ -341,6 +359,10 @@ bool blendGoesOn()
 
 int blendEnterSegment(float sStart)
 {
+#ifdef MEDVIS_DEPTH_OUT
+  // Projections of several components: the first visible segment's entry (as average).
+  g_depthS = g_depthS < 0.0 ? sStart : g_depthS;
+#endif
   return 0;
 }
 
@@ -363,7 +385,12 @@ void blendEnd()
 {
   if (g_count == vec4(0.0))
   {
-    discard;
+    MEDVIS_SHOWS_NOTHING();
+#ifdef MEDVIS_DEPTH_OUT
+    g_depthS = -1.0; // nothing shown: the depth of nothing
+    writeDepth();
+#endif
+    return;
   }
   float grey = 0.0;
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
@@ -371,6 +398,9 @@ void blendEnd()
     grey += g_count[k] > 0.0 ? in_componentWeight[k] * g_sum[k] / g_count[k] : 0.0;
   }
   gl_FragData[0] = vec4(vec3(clamp(grey, 0.0, 1.0)), 1.0);
+#ifdef MEDVIS_DEPTH_OUT
+  writeDepth();
+#endif
 }
 #endif
 
@@ -395,6 +425,10 @@ bool blendGoesOn()
 
 int blendEnterSegment(float sStart)
 {
+#ifdef MEDVIS_DEPTH_OUT
+  // Projections of several components: the first visible segment's entry (as average).
+  g_depthS = g_depthS < 0.0 ? sStart : g_depthS;
+#endif
   return 0;
 }
 
@@ -419,6 +453,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 void blendEnd()
 {
   gl_FragData[0] = vec4(vec3(clamp(dot(g_sum, in_componentWeight), 0.0, 1.0)), 1.0);
+#ifdef MEDVIS_DEPTH_OUT
+  writeDepth();
+#endif
 }
 #endif
 #endif

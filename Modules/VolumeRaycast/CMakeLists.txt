@@ -28,7 +28,8 @@ set(shaders
   medvis_raycast_slice
   medvis_raycast_components
   medvis_proxy_vs
-  medvis_proxy_fs)
+  medvis_proxy_fs
+  medvis_upscale_fs)
 set(shader_sources)
 set(shader_headers)
 foreach(shader IN LISTS shaders)
@@ -59,6 +60,7 @@ set(private_classes
   vtkMedVisLookupTexture
   vtkMedVisMask
   vtkMedVisMaskTexture
+  vtkMedVisOffscreenTarget
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry

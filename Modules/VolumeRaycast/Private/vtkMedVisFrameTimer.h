@@ -31,6 +31,27 @@ public:
    */
   double UpdateFactor(double allocated, double lastDrawTime, double maxFactor);
 
+  /** The two levers of an interactive frame (vtkMedVisRaycastMapper's level of detail). */
+  struct Levels
+  {
+    double StepFactor = 1.0;    // the sample distance along the rays grows by this
+    double ImageDistance = 1.0; // pixels between rays (the image sample distance)
+  };
+  /**
+   * Shares out a work reduction `reduction` (the UpdateFactor of an interactive frame, work
+   * taken as inversely proportional to StepFactor * ImageDistance^2) between the two levers:
+   * the step first, up to StepFirst; the rest goes to the image distance, on the rung of the
+   * ladder 1, 1.5, 2, 3, 4, 6, 8, ... nearest to it (few target sizes: the offscreen target is
+   * not reallocated every frame) within [minImage, maxImage]; the step then makes up the
+   * difference, down to 1 or up to maxStep. Why in that order: at equal work the step of twice
+   * the still step costs the least error, beyond it a coarser grid costs less than a longer
+   * step (measured on the head phantom, vtkMedVisRaycastMapper's class doc).
+   */
+  static Levels Share(double reduction, double maxStep, double minImage, double maxImage);
+  static constexpr double StepFirst = 2.0;
+  /** Whether the last UpdateFactor was for an interactive frame. */
+  bool IsInteractive() const { return this->WasInteractive; }
+
   /**
    * Reads the pending result into `lastDrawTime` when it is there, and starts a query for this
    * pass when none is pending (GL 3.3 or ARB_timer_query).

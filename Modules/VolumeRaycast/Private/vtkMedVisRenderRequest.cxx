@@ -351,6 +351,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.UsePrefix = r.Skipping && prefixModes;
   r.UseDepth = resources.SceneDepth;
   r.CountWork = resources.WorkCounters;
+  r.DepthOut = resources.DepthOut;
   // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
   r.Proxy = resources.Proxy && r.Skipping;
   // Leaping inside the loop: not for MIP and MinIP, where deciding per brick whether it can beat
@@ -428,6 +429,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Mask = this->Masked ? (this->In.Mask.Labels ? 2 : 1) : 0;
   v.MaskSmooth = this->Masked && this->In.Mask.Smooth;
   v.MaskBricks = this->MaskBricks;
+  v.DepthOut = this->DepthOut;
   v.Components = this->In.Components;
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
   v.ComponentGradientOpacity = this->In.Components > 1 && this->In.Comp.AnyGradientOpacity;

@@ -91,6 +91,7 @@ public:
     bool WorkCounters = false; // the work counters are bound (WorkCounting)
     bool Proxy = false;        // the brick proxy may be drawn (ProxyGeometry)
     bool LabelBricks = false;  // the bricks' label sets match the mask (vtkMedVisLabelBricks)
+    bool DepthOut = false;     // every mode writes its depth (RenderToImage's depth image)
     size_t BrickLevel = 0;     // the pyramid level to leap with
     double Step = 1.0;         // world sample distance (level of detail included)
   };
@@ -142,6 +143,7 @@ public:
   bool ProxyFallback = false; // ... but the near plane cuts the box: rays the proxy misses march
   bool Masked = false;        // a mask or label map classifies the samples (vtkMedVisMask.h)
   bool MaskBricks = false;    // ... and leaping reads the bricks' label sets
+  bool DepthOut = false;      // the first visible sample's depth is written (RenderToImage)
 
   medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
   int MaxSteps = 0;

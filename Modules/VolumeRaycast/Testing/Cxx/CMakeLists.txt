@@ -29,6 +29,8 @@ set(medvis_cxx_tests
   TestMedVisRaycastMasks.cxx
   TestMedVisLabelBoundaryVTK.cxx
   TestMedVisLabelMapCT.cxx
+  TestMedVisRenderToImage.cxx
+  TestMedVisImageSampleDistance.cxx
   TestMedVisRaycastComponents.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
@@ -149,7 +151,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisRaycastSkipping TestMedVisRaycastSurfaces TestMedVisSurfacesReference
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
-    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK)
+    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
+    TestMedVisRenderToImage TestMedVisImageSampleDistance)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -158,7 +161,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisRaycastClipping TestMedVisRaycastSkipping
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
-    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK)
+    TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
+    TestMedVisRenderToImage TestMedVisImageSampleDistance)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
