@@ -27,6 +27,7 @@ set(shaders
   medvis_raycast_isosurface
   medvis_raycast_drr
   medvis_raycast_slice
+  medvis_raycast_components
   medvis_proxy_vs
   medvis_proxy_fs
   medvis_upscale_fs)
@@ -52,6 +53,7 @@ set(private_classes
   vtkMedVisClassification
   vtkMedVisClipPlanes
   vtkMedVisCropping
+  vtkMedVisComponents
   vtkMedVisFrameTimer
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
@@ -63,6 +65,7 @@ set(private_classes
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry
+  vtkMedVisReferenceComponents
   vtkMedVisRenderRequest
   vtkMedVisSceneDepth
   vtkMedVisShaderSource

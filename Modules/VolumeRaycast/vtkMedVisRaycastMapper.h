@@ -2,7 +2,7 @@
  * @class   vtkMedVisRaycastMapper
  * @brief   Volume mapper running MedVis's own GLSL raycaster, with windowed opacity.
  *
- * A drop-in replacement for vtkGPUVolumeRayCastMapper on single-component vtkImageData:
+ * A drop-in replacement for vtkGPUVolumeRayCastMapper on vtkImageData of 1-4 components:
  * the same vtkVolume, vtkVolumeProperty (colour or gray function, scalar opacity,
  * ScalarOpacityUnitDistance, nearest/linear interpolation), camera and blend mode give the
  * same picture. It is not built on VTK's GPU mapper: it owns its OpenGL objects and its ray
@@ -35,7 +35,23 @@
  * Ambient, Diffuse, Specular, SpecularPower with the renderer's lights: headlight, camera and
  * scene lights, positional and spot lights), gradient-magnitude opacity, and 2D transfer
  * functions over value x |gradient| (vtkVolumeProperty::SetTransferFunction2D, composite).
- * Multi-component data is not supported: it is reported with an error and nothing is drawn.
+ * Multi-component data (2-4 components, every scalar type above, one 2-4 channel texture in the
+ * scalars' native precision): with the property's IndependentComponents on, each component
+ * goes through its own functions (vtkVolumeProperty index 0-3) over its own window
+ * (SetWindow(component, lo, hi)), weighted by ComponentWeight, in composite, MIP, MinIP,
+ * average and additive blending; off, 2 components are colour (component 0) + opacity
+ * (component 1) and 4 are RGB + opacity, composite. How the components combine per sample
+ * (VTK's rules, and where and why we differ: composite combines optical depths so that the
+ * picture does not depend on the step, and reaches VTK's as its step shrinks) is defined in
+ * Private/vtkMedVisComponents.h; the reference raycaster computes the same. Composite shades
+ * each component with its own gradient, material and gradient-opacity function (dependent
+ * components: the opacity component's gradient). Not yet with more than one component, refused
+ * with an error: isosurface, DRR, slice, 2D transfer functions, masks and label maps, cut-face
+ * shading (ignored), dependent components in other modes than composite; the window overrides
+ * and cropping apply to every component;
+ * 3 dependent components (VTK has no meaning for them) and more than 4 components are errors.
+ * Multi-component frames march without empty-space skipping or the brick proxy (exact; the
+ * brick ranges are component 0's).
  * Cut faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
  *
  * Cropping (vtkVolumeMapper's SetCropping, SetCroppingRegionPlanes, SetCroppingRegionFlags,
@@ -120,9 +136,11 @@
  * mapper owns its programs, so VTK's shader cache does not keep their sources either).
  *
  * Cost: the scalars are uploaded once in their native precision (1 byte per voxel for 8-bit
- * data, 2 for 16-bit, 4 for float, int32 and double are converted to float) and again only
+ * data, 2 for 16-bit, 4 for float, int32 and double are converted to float; times the number
+ * of components) and again only
  * when the input changes; the colour+opacity table is 4096 RGBA floats (64 KiB), rebuilt only
- * when the functions change (with a 16 KiB visibility prefix of it); the brick grid adds 2
+ * when the functions change (with a 16 KiB visibility prefix of it; multi-component data adds
+ * 64 KiB per component, one row each); the brick grid adds 2
  * codes per brick (0.4% of 16-bit voxel bytes at 8^3) and one CPU pass over the voxels per
  * upload; the offscreen target (RenderToImage or an image sample distance other than 1) 8 bytes
  * per pixel of the ray grid, and per frame one clear and either one textured quad over the
@@ -412,6 +430,24 @@ public:
 
   ///@{
   /**
+   * Per-component windows of multi-component data (component 0..3; component 0 is the window
+   * above: SetWindow(0, lo, hi) == SetWindow(lo, hi)). Each component's values map to its own
+   * t = (v - lo) / (hi - lo); changing any of them costs two uniforms per component, no upload
+   * and no shader build. Unset, a component's window is the range of the functions it reads
+   * (its own with IndependentComponents, the property's component-0 functions otherwise), or
+   * for the RGB components of dependent 4-component data the scalar type's range for 8- and
+   * 16-bit integers and [0, 1] for other types (vtkMedVisComponents.h). A bad component index
+   * or window is rejected with an error.
+   */
+  void SetWindow(int component, double lo, double hi);
+  void ResetWindow(int component);
+  bool GetWindowIsSet(int component) const;
+  /** The window set for `component`, or the one the last render used when none is. */
+  void GetWindow(int component, double window[2]) const;
+  ///@}
+
+  ///@{
+  /**
    * Overrides for values below / above the window. Unset (the default), such values take
    * the functions' first / last entry (or 0 opacity where the opacity function's Clamping
    * is off, as VTK does outside a function's range).
@@ -605,6 +641,9 @@ protected:
   bool WindowIsSet;
   double Window[2];
   double LastFunctionRange[2];
+  bool ComponentWindowIsSet[4];     // components 1..3 (0: WindowIsSet)
+  double ComponentWindow[4][2];     // components 1..3 (0: Window)
+  double LastComponentWindow[4][2]; // what the last render used, per component
   bool UseBelowWindowOpacity;
   bool UseAboveWindowOpacity;
   bool UseBelowWindowColor;

@@ -105,8 +105,15 @@
  * point in the mask's own index frame, nearest or largest interpolated indicator; label rows
  * blended with the property's functions). No space leaping with a mask.
  *
- * Not modelled (yet): opaque scene geometry, multi-component data, label gradient
- * opacity: Render() refuses what the mapper refuses.
+ * Multi-component data (2-4 components): the definitions of Private/vtkMedVisComponents.h
+ * (per-component functions, windows and ComponentWeight with IndependentComponents on;
+ * colour + opacity and RGBA with it off; shading and gradient opacity per component in
+ * composite), integrated by Private/vtkMedVisReferenceComponents.h: midpoint rule at the step,
+ * no adaptive refinement and no leaping there.
+ *
+ * Not modelled (yet): opaque scene geometry, label gradient opacity, and for multi-component
+ * data isosurfaces, DRR, 2D transfer functions, cropping and masks: Render() refuses what the
+ * mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h
@@ -115,11 +122,13 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For the output
 
+class vtkDataArray;
 class vtkImageData;
 class vtkLightCollection;
 class vtkMedVisRaycastMapper;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeMapper;
 
 class VTKMEDVISVOLUMERAYCAST_EXPORT vtkMedVisReferenceRaycaster : public vtkObject
 {
@@ -244,6 +253,9 @@ protected:
   vtkSmartPointer<vtkImageData> Depth;
 
 private:
+  bool RenderComponents(vtkVolumeMapper* mapper, vtkMedVisRaycastMapper* settings,
+    vtkImageData* image, vtkDataArray* scalars, int blend);
+
   vtkMedVisReferenceRaycaster(const vtkMedVisReferenceRaycaster&) = delete;
   void operator=(const vtkMedVisReferenceRaycaster&) = delete;
 };

@@ -96,6 +96,89 @@ void ToFloat3(const glm::dvec3& v, float out[3])
     out[c] = static_cast<float>(v[c]);
   }
 }
+
+// Multi-component data (Shaders/medvis_raycast_components.glsl): per component its window (two
+// values: a window change costs these uniforms only), weight, unit distance and averaged range.
+void SetComponentUniforms(vtkShaderProgram* program, const vtkMedVisRenderRequest& r,
+  const vtkMedVisRaycastUniforms::Textures& textures, vtkMedVisRaycastMapper* mapper)
+{
+  const medvis::Components& c = r.In.Comp;
+  float shift[4] = { 0, 0, 0, 0 }, invWidth[4] = { 1, 1, 1, 1 }, weight[4] = { 0, 0, 0, 0 },
+        sigmaScale[4] = { 1, 1, 1, 1 }, step[4] = { 0, 0, 0, 0 }, averageLo[4] = { 0, 0, 0, 0 },
+        averageHi[4] = { 0, 0, 0, 0 };
+  const double* average = mapper->GetAverageIPScalarRange();
+  for (int i = 0; i < c.Count; ++i)
+  {
+    const double lo = c.Window[i][0];
+    const double width = c.Window[i][1] - lo;
+    shift[i] = static_cast<float>(textures.Encoding.Offset - lo);
+    invWidth[i] = static_cast<float>(1.0 / width);
+    weight[i] = static_cast<float>(c.Weight[i]);
+    sigmaScale[i] = static_cast<float>(c.SigmaScale[i]);
+    step[i] = static_cast<float>(r.Res.Step / c.UnitDistance[i]);
+    averageLo[i] = static_cast<float>((std::min(average[0], average[1]) - lo) / width);
+    averageHi[i] = static_cast<float>((std::max(average[0], average[1]) - lo) / width);
+  }
+  program->SetUniform4f("in_componentShift", shift);
+  program->SetUniform4f("in_componentInvWidth", invWidth);
+  program->SetUniform4f("in_componentWeight", weight);
+  program->SetUniform4f("in_componentSigmaScale", sigmaScale);
+  program->SetUniform4f("in_componentStep", step);
+  program->SetUniform4f("in_componentAverageLo", averageLo);
+  program->SetUniform4f("in_componentAverageHi", averageHi);
+  if (c.AnyOverrides)
+  {
+    // The override values are the mapper's (every row's alike); which channel each row
+    // overrides depends on its functions' clamping.
+    float below[4], above[4], belowMask[16] = { 0 }, aboveMask[16] = { 0 };
+    for (int k = 0; k < 4; ++k)
+    {
+      below[k] = static_cast<float>(c.Tables[0].Below[k]);
+      above[k] = static_cast<float>(c.Tables[0].Above[k]);
+    }
+    for (int row = 0; row < c.Rows; ++row)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        belowMask[4 * row + k] = static_cast<float>(c.Tables[row].BelowMask[k]);
+        aboveMask[4 * row + k] = static_cast<float>(c.Tables[row].AboveMask[k]);
+      }
+    }
+    program->SetUniform4f("in_belowValue", below);
+    program->SetUniform4f("in_aboveValue", above);
+    program->SetUniform4fv("in_rowBelowMask", 4, reinterpret_cast<const float(*)[4]>(belowMask));
+    program->SetUniform4fv("in_rowAboveMask", 4, reinterpret_cast<const float(*)[4]>(aboveMask));
+  }
+  if (r.In.Shade)
+  {
+    float shade[4] = { 0, 0, 0, 0 };
+    float material[16];
+    for (int i = 0; i < 4; ++i)
+    {
+      shade[i] = i < c.Count && c.Shade[i] ? 1.f : 0.f;
+      for (int k = 0; k < 4; ++k)
+      {
+        material[4 * i + k] = static_cast<float>(c.Material[i][k]);
+      }
+    }
+    program->SetUniform4f("in_componentShade", shade);
+    program->SetUniform4fv(
+      "in_componentMaterial", 4, reinterpret_cast<const float(*)[4]>(material));
+  }
+  if (c.AnyGradientOpacity)
+  {
+    float on[4] = { 0, 0, 0, 0 }, range[4] = { 1, 1, 1, 1 }, scale[4] = { 1, 1, 1, 1 };
+    for (int i = 0; i < c.Count; ++i)
+    {
+      on[i] = c.GradientOpacity[i] ? 1.f : 0.f;
+      range[i] = static_cast<float>(textures.ComponentGradientRange[i]);
+      scale[i] = static_cast<float>(c.GradientScale[i]);
+    }
+    program->SetUniform4f("in_componentGradientOn", on);
+    program->SetUniform4f("in_componentGradientRange", range);
+    program->SetUniform4f("in_componentGradientScale", scale);
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -144,6 +227,14 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
       registry.Bind(program, "in_labelBricks", textures.LabelBricks);
       registry.Bind(program, "in_labelPrefix", textures.LabelPrefix);
     }
+  }
+  if (request.In.Components > 1)
+  {
+    registry.Bind(program, "in_tables", textures.ComponentTables);
+  }
+  if (request.In.Components > 1 && request.In.Comp.AnyGradientOpacity)
+  {
+    registry.Bind(program, "in_componentGradientOpacity", textures.ComponentGradientOpacity);
   }
 }
 
@@ -352,5 +443,9 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     program->SetUniform4f("in_aboveValue", above);
     program->SetUniform4f("in_belowMask", belowMask);
     program->SetUniform4f("in_aboveMask", aboveMask);
+  }
+  if (r.In.Components > 1)
+  {
+    SetComponentUniforms(program, r, textures, mapper);
   }
 }

@@ -40,11 +40,14 @@ public:
     vtkTextureObject* Table2D = nullptr;
     vtkTextureObject* Bricks = nullptr; // the request's pyramid level
     vtkTextureObject* Prefix = nullptr;
-    vtkTextureObject* Proxy = nullptr;       // the visible bricks' span per pixel
-    vtkTextureObject* Mask = nullptr;        // the mask's labels (vtkMedVisMaskTexture)
-    vtkTextureObject* LabelTable = nullptr;  // ... and its label table
-    vtkTextureObject* LabelBricks = nullptr; // the bricks' label sets (vtkMedVisLabelBricks)
-    vtkTextureObject* LabelPrefix = nullptr; // ... and the labels' visibility prefixes
+    vtkTextureObject* Proxy = nullptr;           // the visible bricks' span per pixel
+    vtkTextureObject* Mask = nullptr;            // the mask's labels (vtkMedVisMaskTexture)
+    vtkTextureObject* LabelTable = nullptr;      // ... and its label table
+    vtkTextureObject* LabelBricks = nullptr;     // the bricks' label sets (vtkMedVisLabelBricks)
+    vtkTextureObject* LabelPrefix = nullptr;     // ... and the labels' visibility prefixes
+    vtkTextureObject* ComponentTables = nullptr; // multi-component: a table row per component
+    vtkTextureObject* ComponentGradientOpacity = nullptr; // ... a gradient-opacity row each
+    double ComponentGradientRange[4] = { 1, 1, 1, 1 };    // |gradient| each row spans
     const medvis::BrickGrid* BrickLevel = nullptr;
     medvis::TextureEncoding Encoding; // of the volume texture as uploaded
     double TableDomain[2] = { 0.0, 1.0 };

@@ -103,12 +103,12 @@ bool vtkMedVisRenderRequest::CheckInput(
     problem = "Cell scalars are not supported: the raycaster needs point scalars.";
     return false;
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  out.Components = scalars->GetNumberOfComponents();
+  if (out.Components < 1 || out.Components > 4)
   {
     std::ostringstream msg;
     msg << "The scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
-        << scalars->GetNumberOfComponents()
-        << " components: only single-component data is supported so far.";
+        << scalars->GetNumberOfComponents() << " components: 1 to 4 are supported.";
     problem = msg.str();
     return false;
   }
@@ -207,10 +207,30 @@ bool vtkMedVisRenderRequest::CheckInput(
   out.Shade = property->GetShade(0) && (composite || iso);
   out.GradientOpacity = (composite || iso) && !out.TwoD && property->HasGradientOpacity(0) &&
     !property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetGradientOpacity(0));
+  // What multi-component data supports (vtkMedVisComponents.h).
+  if (out.Components > 1 &&
+    !medvis::CheckComponents(
+      property, out.Components, blendMode, out.TwoD, problem, scalars->GetName()))
+  {
+    return false;
+  }
+  if (out.Components > 1)
+  {
+    // Per component (vtkMedVisComponents.h): any shaded component brings the lights; the
+    // gradient opacities are the components' own (In.Comp), not the single table's.
+    out.Shade = composite && medvis::ComponentsShade(property, out.Components);
+    out.GradientOpacity = false;
+  }
   // (A 2D transfer function's visibility depends on the gradient too: no leaping there; a slice
-  // takes one sample per ray: nothing to leap over.)
-  out.WantSkipping =
-    mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD && blendMode != vtkVolumeMapper::SLICE_BLEND;
+  // takes one sample per ray: nothing to leap over. The brick ranges are component 0's: no
+  // leaping for multi-component data either.)
+  out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD &&
+    blendMode != vtkVolumeMapper::SLICE_BLEND && out.Components == 1;
+  if (out.Components > 1 && mapper->GetMaskInput())
+  {
+    problem = "Masks and label maps are not supported with multi-component data so far.";
+    return false;
+  }
   return medvis::SetUpMask(mapper, image, property, blendMode, out.Mask, problem);
 }
 
@@ -228,7 +248,7 @@ bool vtkMedVisRenderRequest::CheckLimits(const Input& input, vtkIdType budget, s
     problem = msg.str();
     return false;
   }
-  const vtkIdType volumeBytes = input.Voxels * input.Encoding.BytesPerVoxel;
+  const vtkIdType volumeBytes = input.Voxels * input.Encoding.BytesPerVoxel * input.Components;
   if (budget > 0 && volumeBytes > budget)
   {
     std::ostringstream msg;
@@ -342,8 +362,10 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
-  r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
-  r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso;
+  r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading() &&
+    r.In.Components == 1;
+  r.NeedGradient =
+    r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso || r.In.Comp.AnyGradientOpacity;
   r.Cropping = r.Geo.Crop.Enabled;
   r.Slice = blend == vtkVolumeMapper::SLICE_BLEND;
   r.CheckNaN = r.In.Encoding.IsFloat();
@@ -386,7 +408,8 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   vtkMedVisShaderVariant v;
   v.BlendName = BlendModeName(this->In.BlendMode);
   v.SceneDepth = this->UseDepth;
-  v.WindowOverrides = this->Classification.HasOverrides;
+  v.WindowOverrides =
+    this->Classification.HasOverrides || (this->In.Components > 1 && this->In.Comp.AnyOverrides);
   v.CheckNaN = this->CheckNaN; // only float textures can hold NaN
   v.ClipCutAway = this->Clipping && this->CutAway;
   v.ClipKeep = this->Clipping && !this->CutAway;
@@ -407,5 +430,12 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.MaskSmooth = this->Masked && this->In.Mask.Smooth;
   v.MaskBricks = this->MaskBricks;
   v.DepthOut = this->DepthOut;
+  v.Components = this->In.Components;
+  v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
+  v.ComponentGradientOpacity = this->In.Components > 1 && this->In.Comp.AnyGradientOpacity;
+  if (v.Components > 1)
+  {
+    v.BlendName = medvis::ComponentsBlendName(this->In.BlendMode);
+  }
   return v;
 }

@@ -21,6 +21,7 @@
 
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
+#include "Private/vtkMedVisComponents.h"
 #include "Private/vtkMedVisCropping.h"
 #include "Private/vtkMedVisMask.h"
 #include "Private/vtkMedVisRayGeometry.h"
@@ -63,6 +64,8 @@ public:
     bool GradientOpacity = false; // a non-constant gradient-opacity function applies
     bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D or slice
     medvis::MaskSetUp Mask;       // the mask input (Mask.Enabled: one applies)
+    int Components = 1;           // of the scalars (1-4)
+    medvis::Components Comp;      // Components > 1: functions, windows, weights per component
   };
 
   /** Where the volume is this frame. */

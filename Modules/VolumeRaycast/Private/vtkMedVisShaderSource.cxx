@@ -7,6 +7,7 @@
 #include "medvis_raycast_bricks.h"
 #include "medvis_raycast_clipping.h"
 #include "medvis_raycast_common.h"
+#include "medvis_raycast_components.h"
 #include "medvis_raycast_composite.h"
 #include "medvis_raycast_cropping.h"
 #include "medvis_raycast_drr.h"
@@ -77,6 +78,7 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   std::ostringstream defines;
   defines << "#define MEDVIS_TABLE_SIZE " << raycast::TableSize << "\n"
           << "#define MEDVIS_PLANE_ROW " << raycast::PlaneRow << "\n"
+          << "#define MEDVIS_GRADIENT_TABLE_SIZE " << raycast::GradientTableSize << "\n"
           << "#define MEDVIS_PLANE_ROW_SHIFT " << raycast::PlaneRowShift << "\n"
           << "#define MEDVIS_LIGHT_DIRECTIONAL " << raycast::LightDirectional << "\n"
           << "#define MEDVIS_LIGHT_POSITIONAL " << raycast::LightPositional << "\n"
@@ -100,9 +102,9 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   // Every blend mode's file goes in: each is wrapped in #ifdef MEDVIS_BLEND_<mode>, so the
   // preprocessor keeps the variant's own.
   std::string blend;
-  for (const char* part :
-    { medvis_raycast_composite, medvis_raycast_mip, medvis_raycast_average, medvis_raycast_additive,
-      medvis_raycast_isosurface, medvis_raycast_drr, medvis_raycast_slice })
+  for (const char* part : { medvis_raycast_composite, medvis_raycast_mip, medvis_raycast_average,
+         medvis_raycast_additive, medvis_raycast_isosurface, medvis_raycast_drr,
+         medvis_raycast_slice, medvis_raycast_components })
   {
     blend += part;
     blend += "\n";

@@ -87,6 +87,18 @@ std::string vtkMedVisShaderVariant::Defines() const
             << (this->MaskSmooth ? "#define MEDVIS_MASK_SMOOTH 1\n" : "")
             << (this->MaskBricks ? "#define MEDVIS_MASK_BRICKS 1\n" : "");
   }
+  if (this->Components > 1)
+  {
+    defines << "#define MEDVIS_COMPONENTS " << this->Components << "\n";
+    if (!this->Independent)
+    {
+      defines << "#define MEDVIS_DEPENDENT 1\n";
+    }
+    if (this->ComponentGradientOpacity)
+    {
+      defines << "#define MEDVIS_COMPONENT_GO 1\n";
+    }
+  }
   return defines.str();
 }
 
