@@ -112,7 +112,7 @@
  * no adaptive refinement and no leaping there.
  *
  * Not modelled (yet): opaque scene geometry, label gradient opacity, and for multi-component
- * data isosurfaces, DRR, 2D transfer functions, cropping and masks: Render() refuses what the
+ * data isosurfaces, DRR, slices, 2D transfer functions and masks: Render() refuses what the
  * mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
