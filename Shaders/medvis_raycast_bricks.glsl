@@ -56,7 +56,13 @@ vec2 brickAt(float s, out float sExit)
   vec3 tFar = (farFace - g_originIndex) * g_invDirIndex;
   sExit = min(min(tFar.x, tFar.y), tFar.z);
   g_brickIndex = ivec3(b);
+#ifdef MEDVIS_COMPONENTS
+  // Multi-component data: the bricks' components lie side by side along x (component 0 here;
+  // medvis_raycast_components.glsl's blendSkipsBrick reads them all).
+  return texelFetch(in_bricks, ivec3(g_brickIndex.x * MEDVIS_COMPONENTS, g_brickIndex.yz), 0).rg;
+#else
   return texelFetch(in_bricks, ivec3(b), 0).rg;
+#endif
 }
 #endif
 

@@ -63,6 +63,59 @@ float opticalDepth(float alpha)
   return alpha >= 1.0 ? MEDVIS_OPAQUE_SIGMA : -log(max(1.0 - alpha, 1e-30));
 }
 
+#if defined(MEDVIS_LEAP) && \
+  (defined(MEDVIS_BLEND_ComponentsComposite) || defined(MEDVIS_BLEND_ComponentsAdditive))
+// Empty-space skipping (medvis_raycast_bricks.glsl): row r of in_visiblePrefix counts the
+// entries 0..k of table row r whose opacity is not zero (rebuilt with the tables only; a window
+// change moves the ranges through in_componentShift / in_componentInvWidth, no upload).
+uniform sampler2D in_visiblePrefix;
+
+// Whether any value of component k in the brick of the last brickAt() can have a non-zero
+// opacity through table row `row`. Conservative by one table entry on each side (float rounding
+// of t, the table's interpolation); an all-NaN component (min > max) is transparent.
+bool componentBrickVisible(int k, int row)
+{
+  vec2 mm =
+    texelFetch(in_bricks, ivec3(g_brickIndex.x * MEDVIS_COMPONENTS + k, g_brickIndex.yz), 0).rg;
+  if (!(mm.x <= mm.y))
+  {
+    return false;
+  }
+  // sampleTs()'s very expression, so that every sample of the brick lies inside [t0, t1].
+  vec2 tr = (mm * in_valueToT.x + in_componentShift[k]) * in_componentInvWidth[k];
+  float t0 = min(tr.x, tr.y), t1 = max(tr.x, tr.y);
+  int last = MEDVIS_TABLE_SIZE - 1;
+  int i0 = clamp(int(floor(clamp(t0, 0.0, 1.0) * float(last))) - 1, 0, last);
+  int i1 = clamp(int(ceil(clamp(t1, 0.0, 1.0) * float(last))) + 1, 0, last);
+  float before = i0 > 0 ? texelFetch(in_visiblePrefix, ivec2(i0 - 1, row), 0).r : 0.0;
+  float visible = texelFetch(in_visiblePrefix, ivec2(i1, row), 0).r - before;
+#ifdef MEDVIS_WINDOW_OVERRIDES
+  visible += (t0 < 0.0 ? in_belowValue.a * in_rowBelowMask[row].a : 0.0) +
+    (t1 > 1.0 ? in_aboveValue.a * in_rowAboveMask[row].a : 0.0);
+#endif
+  return visible > 0.0;
+}
+
+// A brick is skipped when every component that can add opacity is transparent over its own
+// range under its own row and window (vtkMedVisComponents.h: independent, every component of
+// weight > 0; dependent, the opacity component through row 0). `tr` (component 0's) is unused.
+bool blendSkipsBrick(vec2 tr)
+{
+#ifdef MEDVIS_DEPENDENT
+  return !componentBrickVisible(MEDVIS_COMPONENTS - 1, 0);
+#else
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    if (in_componentWeight[k] > 0.0 && componentBrickVisible(k, k))
+    {
+      return false;
+    }
+  }
+  return true;
+#endif
+}
+#endif
+
 #ifdef MEDVIS_BLEND_ComponentsComposite
 #if defined(MEDVIS_SHADE) || defined(MEDVIS_COMPONENT_GO)
 #define MEDVIS_COMPONENT_SURFACES 1

@@ -71,26 +71,28 @@ public:
     , Table2D(GL_RGBA32F, true, true)
     , Planes(GL_RGBA32F, false, true)
     , ComponentTables(GL_RGBA32F, true, true)
+    , ComponentPrefix(GL_R32F, false, true)
     , ComponentGradientOpacity(GL_R32F, true, true)
     , Guard([this](vtkWindow* window) { this->Registry.ReleaseAll(window); })
   {
-    for (vtkMedVisGLResource* resource :
-      std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
-        &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
-        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Mask, &this->LabelBricks,
-        &this->Target, &this->ComponentTables, &this->ComponentGradientOpacity })
+    for (vtkMedVisGLResource* resource : std::initializer_list<vtkMedVisGLResource*>{ &this->Volume,
+           &this->Table, &this->SceneDepth, &this->Planes, &this->Bricks, &this->Prefix,
+           &this->GradientOpacity, &this->Table2D, &this->Timer, &this->Programs, &this->Work,
+           &this->Proxy, &this->Mask, &this->LabelBricks, &this->Target, &this->ComponentTables,
+           &this->ComponentGradientOpacity, &this->ComponentPrefix })
     {
       this->Registry.Add(resource);
     }
   }
 
   vtkMedVisVolumeTexture Volume;
-  vtkMedVisLookupTexture Table;                      // colour + opacity, TableSize RGBA entries
-  vtkMedVisLookupTexture Prefix;                     // visibility prefix of Table (skipping)
-  vtkMedVisLookupTexture GradientOpacity;            // over |gradient| in [0, Domain[1]]
-  vtkMedVisLookupTexture Table2D;                    // the 2D transfer function's RGBA image
-  vtkMedVisLookupTexture Planes;                     // clip planes in texture space
-  vtkMedVisLookupTexture ComponentTables;            // multi-component: one table row per component
+  vtkMedVisLookupTexture Table;           // colour + opacity, TableSize RGBA entries
+  vtkMedVisLookupTexture Prefix;          // visibility prefix of Table (skipping)
+  vtkMedVisLookupTexture GradientOpacity; // over |gradient| in [0, Domain[1]]
+  vtkMedVisLookupTexture Table2D;         // the 2D transfer function's RGBA image
+  vtkMedVisLookupTexture Planes;          // clip planes in texture space
+  vtkMedVisLookupTexture ComponentTables; // multi-component: one table row per component
+  vtkMedVisLookupTexture ComponentPrefix; // ... and each row's visibility prefix (skipping)
   vtkMedVisLookupTexture ComponentGradientOpacity;   // ... one gradient-opacity row per component
   double ComponentGradientRange[4] = { 1, 1, 1, 1 }; // |gradient| each row spans
   vtkMedVisBrickPyramid Bricks;
@@ -117,7 +119,7 @@ public:
     const vtkMedVisRenderRequest::Input& input, const medvis::Classification& classification,
     bool wantPrefix, std::string& problem);
   bool UpdateComponentTables(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
-    const medvis::Components& components, std::string& problem);
+    const medvis::Components& components, bool wantPrefix, std::string& problem);
   double SampleDistance(vtkMedVisRaycastMapper* self, vtkVolume* volume,
     const vtkMedVisRenderRequest::Input& input, double minSpacing);
   vtkMedVisRaycastUniforms::Textures Textures(const vtkMedVisRenderRequest& request) const;
@@ -176,7 +178,9 @@ void FillPrefix(const std::vector<float>& rgba, const std::vector<float>& labels
 bool ProxyServes(const vtkMedVisRenderRequest::Input& input)
 {
   int rule = 0;
-  return vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule);
+  // (Multi-component data: no proxy; its bricks' visibility is per component, in the shader.)
+  return input.Components == 1 &&
+    vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule);
 }
 
 // The table's flat ends: the last entry equal to the first, and the first equal to the last.
@@ -771,7 +775,7 @@ double vtkMedVisRaycastMapper::vtkInternals::SampleDistance(vtkMedVisRaycastMapp
 // rebuilt when a function changes, never for a window; the windows the frame uses are kept for
 // GetWindow(component).
 bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycastMapper* self,
-  vtkOpenGLRenderWindow* window, const medvis::Components& c, std::string& problem)
+  vtkOpenGLRenderWindow* window, const medvis::Components& c, bool wantPrefix, std::string& problem)
 {
   vtkMedVisLookupTexture::Key key;
   key.Variant = c.Rows;
@@ -818,20 +822,58 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycas
   {
     return false;
   }
-  return Counted(this->ComponentTables.Update(window, key,
-                   [&](Texels& t)
-                   {
-                     t.Width = TableSize;
-                     t.Height = c.Rows;
-                     t.Components = 4;
-                     t.Values.resize(static_cast<size_t>(TableSize) * 4 * c.Rows);
-                     for (int r = 0; r < c.Rows; ++r)
-                     {
-                       medvis::SampleFunctions(
-                         c.Tables[r], TableSize, &t.Values[static_cast<size_t>(TableSize) * 4 * r]);
-                     }
-                   }),
-    "Uploading the component lookup tables failed.", self->TransferFunctionUploadCount, problem);
+  std::vector<float> rgba; // the rows as uploaded, for their visibility prefixes
+  const vtkMedVisLookupTexture::Result tables = this->ComponentTables.Update(
+    window, key,
+    [&](Texels& t)
+    {
+      t.Width = TableSize;
+      t.Height = c.Rows;
+      t.Components = 4;
+      t.Values.resize(static_cast<size_t>(TableSize) * 4 * c.Rows);
+      for (int r = 0; r < c.Rows; ++r)
+      {
+        medvis::SampleFunctions(
+          c.Tables[r], TableSize, &t.Values[static_cast<size_t>(TableSize) * 4 * r]);
+      }
+      rgba = t.Values;
+    },
+    wantPrefix && !this->ComponentPrefix.IsValid());
+  if (!Counted(tables, "Uploading the component lookup tables failed.",
+        self->TransferFunctionUploadCount, problem))
+  {
+    return false;
+  }
+  // One visibility prefix row per table row (FillPrefix's, per row): with the tables only.
+  if (tables == vtkMedVisLookupTexture::Uploaded)
+  {
+    this->ComponentPrefix.Invalidate();
+    if (wantPrefix &&
+      this->ComponentPrefix.Update(
+        window, {},
+        [&](Texels& t)
+        {
+          t.Width = TableSize;
+          t.Height = c.Rows;
+          t.Components = 1;
+          t.Values.resize(static_cast<size_t>(TableSize) * c.Rows);
+          for (int r = 0; r < c.Rows; ++r)
+          {
+            float count = 0.f;
+            for (int k = 0; k < TableSize; ++k)
+            {
+              const size_t e = static_cast<size_t>(TableSize) * r + k;
+              count += rgba[4 * e + 3] > 0.f ? 1.f : 0.f;
+              t.Values[e] = count;
+            }
+          }
+        },
+        true) == vtkMedVisLookupTexture::Failed)
+    {
+      vtkOpenGLClearErrorMacro();
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -850,7 +892,8 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.GradientOpacity = this->GradientOpacity.GetTexture();
   textures.GradientRange = this->GradientOpacity.Domain[1];
   textures.Table2D = this->Table2D.GetTexture();
-  textures.Prefix = this->Prefix.GetTexture();
+  textures.Prefix =
+    request.In.Components > 1 ? this->ComponentPrefix.GetTexture() : this->Prefix.GetTexture();
   textures.Proxy = this->Proxy.GetTexture();
   textures.Mask = this->Mask.GetTexture();
   textures.LabelTable = this->Mask.GetLabelTable();
@@ -1050,7 +1093,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (input.Components > 1 &&
     (!medvis::SetUpComponents(
        input.Property, this, input.Scalars, input.BlendMode, input.Comp, problem) ||
-      !in.UpdateComponentTables(this, renWin, input.Comp, problem)))
+      !in.UpdateComponentTables(this, renWin, input.Comp, bricksReady, problem)))
   {
     return fail(problem);
   }
@@ -1091,7 +1134,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
   resources.Bricks = bricksReady;
-  resources.Prefix = in.Prefix.IsValid();
+  resources.Prefix = input.Components > 1 ? in.ComponentPrefix.IsValid() : in.Prefix.IsValid();
   resources.BrickLevel = bricksReady
     ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step,
         this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
@@ -1113,7 +1156,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // whether they leave few enough visible bricks to be worth their pass.
   // (The proxy discards the rays that cross no visible brick: not with ClampDepthToBackface.)
   const bool clampsDepth = this->RenderToImage && this->ClampDepthToBackface;
-  if (this->ProxyGeometry && bricksReady && !clampsDepth &&
+  if (this->ProxyGeometry && bricksReady && !clampsDepth && input.Components == 1 &&
     !in.UpdateProxy(this, input, classification, resources.BrickLevel, resources.Proxy, problem))
   {
     return fail(problem);

@@ -50,8 +50,11 @@
  * shading (ignored), dependent components in other modes than composite; the window overrides
  * and cropping apply to every component;
  * 3 dependent components (VTK has no meaning for them) and more than 4 components are errors.
- * Multi-component frames march without empty-space skipping or the brick proxy (exact; the
- * brick ranges are component 0's).
+ * Multi-component frames skip empty space in composite and additive blending (exact: the brick
+ * grid holds each component's range, and a brick is leapt only where every component that adds
+ * opacity is transparent over its range under its own table row and window; one visibility
+ * prefix row per table row, rebuilt with the tables); MIP, MinIP and average march every sample,
+ * and the brick proxy is not used with more than one component.
  * Cut faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
  *
  * Cropping (vtkVolumeMapper's SetCropping, SetCroppingRegionPlanes, SetCroppingRegionFlags,
@@ -140,10 +143,10 @@
  * of components) and again only
  * when the input changes; the colour+opacity table is 4096 RGBA floats (64 KiB), rebuilt only
  * when the functions change (with a 16 KiB visibility prefix of it; multi-component data adds
- * 64 KiB per component, one row each); the brick grid adds 2
- * codes per brick (0.4% of 16-bit voxel bytes at 8^3) and one CPU pass over the voxels per
- * upload; the offscreen target (RenderToImage or an image sample distance other than 1) 8 bytes
- * per pixel of the ray grid, and per frame one clear and either one textured quad over the
+ * 64 KiB per component, one row each, and 16 KiB of prefix per row); the brick grid adds 2
+ * codes per brick and component (0.4% of 16-bit voxel bytes at 8^3) and one CPU pass over the
+ * voxels per upload; the offscreen target (RenderToImage or an image sample distance other than 1)
+ * 8 bytes per pixel of the ray grid, and per frame one clear and either one textured quad over the
  * volume's rectangle or one read-back of both images. Per frame: one blit of the depth buffer when
  * opaque geometry is in the renderer (multisampled windows included), one full-screen pass clipped
  * to the volume's screen rectangle, and per ray one loop over the clip planes (when there are any),

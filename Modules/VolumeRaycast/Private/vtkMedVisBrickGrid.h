@@ -20,8 +20,8 @@
  * bricks skip more precisely, coarse ones cost fewer lookups per ray.
  *
  * Cost: one pass over the voxels (about 1.4x of them for 8^3 bricks, because of the overlap),
- * split over vtkSMPTools threads; 2 codes per brick (for 8^3 bricks of 16-bit data 0.4% of the
- * voxel bytes). NaN voxels are ignored; a brick of only NaN gets min > max (empty).
+ * split over vtkSMPTools threads; 2 codes per brick and component (for 8^3 bricks of 16-bit data
+ * 0.4% of the voxel bytes). NaN voxels are ignored; a brick of only NaN gets min > max (empty).
  */
 #ifndef vtkMedVisBrickGrid_h
 #define vtkMedVisBrickGrid_h
@@ -37,7 +37,8 @@ struct BrickGrid
   int BrickSize = 8;
   int Dims[3] = { 0, 0, 0 };        // bricks along each axis
   int CodeType = 0;                 // VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT or VTK_FLOAT
-  std::vector<unsigned char> Codes; // (min, max) per brick, x fastest, in CodeType
+  int Components = 1;               // (min, max) pairs per brick: one per scalar component
+  std::vector<unsigned char> Codes; // (min, max) per brick and component, x fastest, in CodeType
   double BuildSeconds = 0.0;
   long long Bytes = 0; // size of Codes as built (kept when Codes is freed after the upload)
 
@@ -45,7 +46,10 @@ struct BrickGrid
 };
 
 /**
- * Builds the grid of `scalars` (one component, contiguous, `dims` voxels) for a texture that
+ * Builds the grid of `scalars` (1-4 interleaved components, contiguous, `dims` voxels; each
+ * brick holds one (min, max) pair per component, component c of brick (x, y, z) at pair
+ * ((z * Dims[1] + y) * Dims[0] + x) * Components + c, i.e. an RG texture Components times as
+ * wide along x) for a texture that
  * stores value - codeOffset as CodeType (VTK_UNSIGNED_CHAR / VTK_UNSIGNED_SHORT, integer codes)
  * or VTK_FLOAT (the value cast to float, codeOffset 0). False for an unsupported combination.
  */

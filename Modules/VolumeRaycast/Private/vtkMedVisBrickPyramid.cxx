@@ -44,8 +44,8 @@ vtkMedVisBrickPyramid::Result vtkMedVisBrickPyramid::Update(vtkOpenGLRenderWindo
     texture->SetMinificationFilter(vtkTextureObject::Nearest);
     texture->SetMagnificationFilter(vtkTextureObject::Nearest);
     const medvis::BrickGrid& grid = levels[l];
-    ok = texture->Create3DFromRaw(grid.Dims[0], grid.Dims[1], grid.Dims[2], 2, codeType,
-           const_cast<unsigned char*>(grid.Codes.data())) &&
+    ok = texture->Create3DFromRaw(grid.Dims[0] * grid.Components, grid.Dims[1], grid.Dims[2], 2,
+           codeType, const_cast<unsigned char*>(grid.Codes.data())) &&
       glGetError() == GL_NO_ERROR;
     this->Textures.push_back(texture);
   }

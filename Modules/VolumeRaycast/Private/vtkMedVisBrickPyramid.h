@@ -4,7 +4,8 @@
  *
  * What it does: builds the pyramid (vtkMedVisBrickGrid: BrickSize, then up to three levels
  * twice as coarse while a level has several bricks) on the CPU once per volume upload and brick
- * size, uploads each level as an RG texture in the volume texture's own codes, keeps the CPU
+ * size, uploads each level as an RG texture in the volume texture's own codes (multi-component
+ * data: one texel per component, side by side along x), keeps the CPU
  * codes for the brick proxy (vtkMedVisBrickProxy: 2 codes per brick, for 8^3 bricks of 16-bit
  * data 0.4% of the voxel bytes), and picks the level for a frame's step.
  *

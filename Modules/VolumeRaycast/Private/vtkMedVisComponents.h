@@ -47,8 +47,10 @@
  * Not yet with more than one component (refused with a clear error, nothing drawn):
  * isosurface (VTK 9.1 tests component 0 only), DRR, slice, 2D transfer functions and masks
  * (vtkMedVisRenderRequest refuses those); dependent
- * components with other blend modes than composite. Empty-space skipping and the brick proxy
- * are switched off for multi-component frames (exact, and slower).
+ * components with other blend modes than composite. Empty-space skipping: composite and
+ * additive only (a brick is transparent when every component of weight > 0, or the dependent
+ * opacity component, is transparent over its range; medvis_raycast_components.glsl), without
+ * the brick proxy; MIP, MinIP and average do not skip.
  *
  * What it does not: touch OpenGL, or report (it returns messages).
  *

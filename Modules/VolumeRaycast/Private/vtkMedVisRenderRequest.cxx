@@ -222,10 +222,11 @@ bool vtkMedVisRenderRequest::CheckInput(
     out.GradientOpacity = false;
   }
   // (A 2D transfer function's visibility depends on the gradient too: no leaping there; a slice
-  // takes one sample per ray: nothing to leap over. The brick ranges are component 0's: no
-  // leaping for multi-component data either.)
+  // takes one sample per ray: nothing to leap over. Multi-component data leaps in composite and
+  // additive blending only, with per-component brick ranges: medvis_raycast_components.glsl.)
   out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD &&
-    blendMode != vtkVolumeMapper::SLICE_BLEND && out.Components == 1;
+    blendMode != vtkVolumeMapper::SLICE_BLEND &&
+    (out.Components == 1 || composite || blendMode == vtkVolumeMapper::ADDITIVE_BLEND);
   if (out.Components > 1 && mapper->GetMaskInput())
   {
     problem = "Masks and label maps are not supported with multi-component data so far.";

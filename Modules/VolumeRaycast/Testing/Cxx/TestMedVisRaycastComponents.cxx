@@ -8,7 +8,8 @@
 // The test volume (MakeComponents): analytic fields on [-1, 1]^3 packed as components, in the
 // scalar type's range: 0 a soft ball, 1 a ramp along x, 2 a spherical shell, 3 a ramp along z.
 //
-// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, windows, bad;
+// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, windows,
+// skipping (empty-space skipping on = off, with leaps), bad;
 // -scene NAME renders one baseline scene (rgba, independent) and compares it with -V.
 #include "MedVisTestHelpers.h"
 
@@ -526,6 +527,180 @@ void Windows()
   MEDVIS_CHECK_MSG(s.Observer->Errors == 2, "errors: " << s.Observer->LastError);
 }
 
+// Empty-space skipping with several components (-group skipping): a volume of four balls, one per
+// component at its own place, so that a brick is empty only where every component that adds
+// opacity is transparent. Skipping on and off give the same picture (max difference 0) in every
+// mode, and composite and additive leap and take fewer samples; a test of component 0 only would
+// leap over the other components' balls and change the picture.
+vtkSmartPointer<vtkImageData> MakeBalls(int type, int count)
+{
+  const int n = 40;
+  const double centres[4][3] = { { -0.45, -0.45, 0.0 }, { 0.45, 0.45, 0.0 }, { -0.45, 0.45, 0.3 },
+    { 0.45, -0.45, -0.3 } };
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(0.5, 0.5, 0.5);
+  image->SetOrigin(0.0, 0.0, 0.0);
+  vtkSmartPointer<vtkDataArray> values =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(type));
+  values->SetNumberOfComponents(count);
+  values->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  double lo, hi;
+  TypeRange(type, lo, hi);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double p[3] = { 2.0 * i / (n - 1) - 1.0, 2.0 * j / (n - 1) - 1.0,
+          2.0 * k / (n - 1) - 1.0 };
+        for (int c = 0; c < count; ++c)
+        {
+          const double d = std::sqrt(std::pow(p[0] - centres[c][0], 2.0) +
+            std::pow(p[1] - centres[c][1], 2.0) + std::pow(p[2] - centres[c][2], 2.0));
+          double v = lo + (hi - lo) * std::max(0.0, 1.0 - d / 0.45);
+          values->SetComponent(
+            (static_cast<vtkIdType>(k) * n + j) * n + i, c, type == VTK_FLOAT ? v : std::round(v));
+        }
+      }
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+struct Work
+{
+  vtkSmartPointer<vtkImageData> Image;
+  vtkIdType Samples = 0, Leaps = 0;
+};
+
+Work RenderWork(Scene& s, bool skipping)
+{
+  s.Mapper->SetEmptySpaceSkipping(skipping ? 1 : 0);
+  s.Window->Render();
+  Work w;
+  w.Image = medvistest::Capture(s.Window);
+  w.Samples = s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_SAMPLES);
+  w.Leaps = s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  return w;
+}
+
+// Skipping on equals skipping off; `leaps`: the modes that leap (composite, additive) did.
+void CheckSkipping(Scene& s, const std::string& what, bool leaps)
+{
+  const Work off = RenderWork(s, false);
+  const Work on = RenderWork(s, true);
+  const double diff = medvistest::MaxDifference(on.Image, off.Image);
+  std::printf("%-58s leaps %7lld samples %9lld of %9lld diff %g\n", what.c_str(),
+    static_cast<long long>(on.Leaps), static_cast<long long>(on.Samples),
+    static_cast<long long>(off.Samples), diff);
+  MEDVIS_CHECK_MSG(diff == 0.0, what << ": skipping changed the picture by " << diff);
+  MEDVIS_CHECK_MSG(
+    medvistest::MaxDifference(on.Image, medvistest::Capture(s.Window)) == 0.0 && off.Samples > 0,
+    what << ": nothing rendered");
+  if (leaps)
+  {
+    MEDVIS_CHECK_MSG(on.Leaps > 0 && on.Samples < off.Samples,
+      what << ": no leap (" << on.Leaps << ") or no fewer samples (" << on.Samples << " of "
+           << off.Samples << ")");
+  }
+}
+
+void Skipping()
+{
+  Scene s;
+  s.Mapper->SetWorkCounting(1);
+  s.Mapper->SetSampleDistance(0.125);
+  for (int ti = 0; ti < 3; ++ti)
+  {
+    for (int count = 2; count <= 4; ++count)
+    {
+      s.Mapper->SetInputData(MakeBalls(Types[ti], count));
+      MakeIndependentProperty(s.Property, Types[ti], count, 0.5);
+      for (int c = 0; c < 4; ++c)
+      {
+        s.Mapper->ResetWindow(c);
+      }
+      Oblique(s.Renderer);
+      for (int b = 0; b < 5; ++b)
+      {
+        s.Mapper->SetBlendMode(Blends[b]);
+        const bool leaps = Blends[b] == vtkVolumeMapper::COMPOSITE_BLEND ||
+          Blends[b] == vtkVolumeMapper::ADDITIVE_BLEND;
+        for (int proxy = 0; proxy < 2; ++proxy)
+        {
+          s.Mapper->SetProxyGeometry(proxy);
+          CheckSkipping(s,
+            std::to_string(count) + " independent, " + TypeNames[ti] + ", " + BlendNames[b] +
+              (proxy ? ", proxy on" : ", proxy off"),
+            leaps);
+        }
+      }
+    }
+    for (int count : { 2, 4 })
+    {
+      s.Mapper->SetInputData(MakeBalls(Types[ti], count));
+      MakeDependentProperty(s.Property, Types[ti], 0.5);
+      double lo, hi;
+      TypeRange(Types[ti], lo, hi);
+      for (int c = 0; c < 4; ++c)
+      {
+        s.Mapper->SetWindow(c, lo, hi);
+      }
+      s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+      for (int proxy = 0; proxy < 2; ++proxy)
+      {
+        s.Mapper->SetProxyGeometry(proxy);
+        CheckSkipping(s,
+          std::to_string(count) + " dependent, " + TypeNames[ti] +
+            (proxy ? ", composite, proxy on" : ", composite, proxy off"),
+          true);
+      }
+    }
+  }
+
+  // A component without opacity leaps over its own ball; a visible one stops the leap there
+  // (component 1's weight 0: more leaps than with it, the picture still exact).
+  s.Mapper->SetInputData(MakeBalls(VTK_SHORT, 2));
+  MakeIndependentProperty(s.Property, VTK_SHORT, 2, 0.5);
+  for (int c = 0; c < 4; ++c)
+  {
+    s.Mapper->ResetWindow(c);
+  }
+  s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  s.Mapper->SetProxyGeometry(1);
+  CheckSkipping(s, "2 independent, int16, both weights 1", true);
+  const vtkIdType bothLeaps = s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  s.Property->SetComponentWeight(1, 0.0);
+  CheckSkipping(s, "2 independent, int16, weight 1 = 0", true);
+  const vtkIdType aloneLeaps =
+    s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  MEDVIS_CHECK_MSG(aloneLeaps > bothLeaps,
+    "component 1 of weight 0 leaps no more: " << aloneLeaps << " vs " << bothLeaps);
+  s.Property->SetComponentWeight(1, 1.0);
+
+  // A window change on component 1 moves its bricks' visibility with two uniforms: no volume or
+  // table upload, no brick-grid or shader build, and the picture is still exact.
+  s.Mapper->SetEmptySpaceSkipping(1);
+  s.Window->Render();
+  const vtkIdType uploads = s.Mapper->GetVolumeUploadCount();
+  const vtkIdType tables = s.Mapper->GetTransferFunctionUploadCount();
+  const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+  const vtkIdType grids = s.Mapper->GetBrickGridBuildCount();
+  const vtkIdType leapsBefore =
+    s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  s.Mapper->SetWindow(1, 8000.0, 20000.0); // component 1 mostly below its window's opacity ramp
+  s.Window->Render();
+  const vtkIdType leapsAfter =
+    s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  MEDVIS_CHECK_MSG(s.Mapper->GetVolumeUploadCount() == uploads, "window 1: volume uploads");
+  MEDVIS_CHECK_MSG(s.Mapper->GetTransferFunctionUploadCount() == tables, "window 1: table uploads");
+  MEDVIS_CHECK_MSG(s.Mapper->GetShaderBuildCount() == builds, "window 1: shader builds");
+  MEDVIS_CHECK_MSG(s.Mapper->GetBrickGridBuildCount() == grids, "window 1: brick-grid builds");
+  MEDVIS_CHECK_MSG(leapsAfter > leapsBefore,
+    "window 1: no more leaps (" << leapsAfter << " vs " << leapsBefore << ")");
+  CheckSkipping(s, "2 independent, int16, window 1 narrowed", true);
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+}
+
 void Bad()
 {
   Scene s;
@@ -646,6 +821,10 @@ int TestMedVisRaycastComponents(int argc, char* argv[])
   else if (group == "windows")
   {
     Windows();
+  }
+  else if (group == "skipping")
+  {
+    Skipping();
   }
   else if (group == "bad")
   {
