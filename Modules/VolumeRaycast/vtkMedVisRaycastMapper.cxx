@@ -107,10 +107,11 @@ public:
   vtkMedVisOffscreenTarget Target;  // RenderToImage, ImageSampleDistance != 1
   vtkNew<vtkImageData> ColorImage;  // RenderToImage's last frame
   vtkNew<vtkImageData> DepthImage;
-  std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
-  int FlatBelow = 0;                    // last table entry equal to the first (for the proxy)
-  int FlatAbove = 0;                    // first table entry equal to the last
-  vtkMedVisGLResourceRegistry Registry; // all of the above
+  std::vector<float> PrefixValues;          // the visibility prefix on the CPU, for the proxy
+  std::vector<float> ComponentPrefixValues; // ... of each component row (multi-component)
+  int FlatBelow = 0;                        // last table entry equal to the first (for the proxy)
+  int FlatAbove = 0;                        // first table entry equal to the last
+  vtkMedVisGLResourceRegistry Registry;     // all of the above
 
   // Stages of Render() that only move data between the mapper and the stages above.
   bool UploadVolume(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
@@ -178,9 +179,7 @@ void FillPrefix(const std::vector<float>& rgba, const std::vector<float>& labels
 bool ProxyServes(const vtkMedVisRenderRequest::Input& input)
 {
   int rule = 0;
-  // (Multi-component data: no proxy; its bricks' visibility is per component, in the shader.)
-  return input.Components == 1 &&
-    vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule);
+  return vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule);
 }
 
 // The table's flat ends: the last entry equal to the first, and the first equal to the last.
@@ -867,6 +866,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycas
               t.Values[e] = count;
             }
           }
+          this->ComponentPrefixValues = t.Values;
         },
         true) == vtkMedVisLookupTexture::Failed)
     {
@@ -930,8 +930,10 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
 {
   pays = false;
   vtkMedVisBrickProxy::Visibility v;
+  const std::vector<float>& prefix =
+    input.Components > 1 ? this->ComponentPrefixValues : this->PrefixValues;
   if (!vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), v.Rule) ||
-    (v.Rule == vtkMedVisBrickProxy::Opacity && this->PrefixValues.empty()))
+    (v.Rule == vtkMedVisBrickProxy::Opacity && prefix.empty()))
   {
     return true; // a mode the proxy does not serve (or no prefix: no skipping either)
   }
@@ -952,6 +954,31 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
   this->FlatEndsT(c.HasOverrides, flat);
   v.FlatBelow = flat[0];
   v.FlatAbove = flat[1];
+  if (input.Components > 1)
+  {
+    // Per component (medvis_raycast_components.glsl's blendSkipsBrick): independent, every
+    // component of weight > 0 under its own row; dependent, the opacity component under row 0.
+    const medvis::Components& comp = input.Comp;
+    v.Prefix = &this->ComponentPrefixValues;
+    v.PrefixSize = TableSize;
+    for (int k = comp.Independent ? 0 : comp.Count - 1; k < comp.Count; ++k)
+    {
+      if (comp.Independent && !(comp.Weight[k] > 0.0))
+      {
+        continue;
+      }
+      const int row = comp.Independent ? k : 0;
+      const medvis::Classification& t = comp.Tables[row];
+      vtkMedVisBrickProxy::Visibility::Part part;
+      part.Component = k;
+      part.Window[0] = comp.Window[k][0];
+      part.Window[1] = comp.Window[k][1];
+      part.PrefixOffset = static_cast<size_t>(TableSize) * row;
+      part.BelowOpacity = comp.AnyOverrides ? comp.Tables[0].Below[3] * t.BelowMask[3] : 0.0;
+      part.AboveOpacity = comp.AnyOverrides ? comp.Tables[0].Above[3] * t.AboveMask[3] : 0.0;
+      v.Parts.push_back(part);
+    }
+  }
   if (!this->Proxy.Update(v, problem))
   {
     return false;
@@ -1156,7 +1183,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // whether they leave few enough visible bricks to be worth their pass.
   // (The proxy discards the rays that cross no visible brick: not with ClampDepthToBackface.)
   const bool clampsDepth = this->RenderToImage && this->ClampDepthToBackface;
-  if (this->ProxyGeometry && bricksReady && !clampsDepth && input.Components == 1 &&
+  if (this->ProxyGeometry && bricksReady && !clampsDepth &&
     !in.UpdateProxy(this, input, classification, resources.BrickLevel, resources.Proxy, problem))
   {
     return fail(problem);

@@ -53,8 +53,8 @@
  * Multi-component frames skip empty space in composite and additive blending (exact: the brick
  * grid holds each component's range, and a brick is leapt only where every component that adds
  * opacity is transparent over its range under its own table row and window; one visibility
- * prefix row per table row, rebuilt with the tables); MIP, MinIP and average march every sample,
- * and the brick proxy is not used with more than one component.
+ * prefix row per table row, rebuilt with the tables), and the brick proxy keeps the bricks the
+ * same rule leaves visible; MIP, MinIP and average march every sample.
  * Cut faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
  *
  * Cropping (vtkVolumeMapper's SetCropping, SetCroppingRegionPlanes, SetCroppingRegionFlags,

@@ -101,8 +101,8 @@ bool vtkMedVisBrickProxy::BrickMayBeVisible(const Visibility& v, double lo, doub
   {
     return true;
   }
-  const std::vector<float>& prefix = *v.Prefix;
-  const int last = static_cast<int>(prefix.size()) - 1;
+  const float* prefix = v.Prefix->data() + v.PrefixOffset;
+  const int last = (v.PrefixSize > 0 ? v.PrefixSize : static_cast<int>(v.Prefix->size())) - 1;
   const double x0 = std::min(std::max(t0, 0.0), 1.0) * last;
   const double x1 = std::min(std::max(t1, 0.0), 1.0) * last;
   const int i0 = std::min(std::max(static_cast<int>(std::floor(x0)) - 2, 0), last);
@@ -119,7 +119,15 @@ bool vtkMedVisBrickProxy::SameAs(const Visibility& v) const
     std::equal(o.VolumeDims, o.VolumeDims + 3, v.VolumeDims) && o.CodeScale == v.CodeScale &&
     o.CodeOffset == v.CodeOffset && o.Window[0] == v.Window[0] && o.Window[1] == v.Window[1] &&
     o.PrefixVersion == v.PrefixVersion && o.BelowOpacity == v.BelowOpacity &&
-    o.AboveOpacity == v.AboveOpacity && o.FlatBelow == v.FlatBelow && o.FlatAbove == v.FlatAbove;
+    o.AboveOpacity == v.AboveOpacity && o.FlatBelow == v.FlatBelow && o.FlatAbove == v.FlatAbove &&
+    o.PrefixOffset == v.PrefixOffset && o.PrefixSize == v.PrefixSize &&
+    std::equal(o.Parts.begin(), o.Parts.end(), v.Parts.begin(), v.Parts.end(),
+      [](const Visibility::Part& a, const Visibility::Part& b)
+      {
+        return a.Component == b.Component && a.Window[0] == b.Window[0] &&
+          a.Window[1] == b.Window[1] && a.PrefixOffset == b.PrefixOffset &&
+          a.BelowOpacity == b.BelowOpacity && a.AboveOpacity == b.AboveOpacity;
+      });
 }
 
 //------------------------------------------------------------------------------
@@ -146,6 +154,42 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
   };
   const size_t count = static_cast<size_t>(n[0]) * n[1] * n[2];
   std::vector<unsigned char> visible(count, 0);
+  // Multi-component data: one visibility per part, each reading its component's codes.
+  const size_t components = static_cast<size_t>(std::max(1, grid.Components));
+  std::vector<Visibility> parts;
+  for (const Visibility::Part& part : v.Parts)
+  {
+    Visibility pv;
+    pv.Rule = v.Rule;
+    pv.CodeScale = v.CodeScale;
+    pv.CodeOffset = v.CodeOffset;
+    pv.Prefix = v.Prefix;
+    pv.PrefixSize = v.PrefixSize;
+    pv.Window[0] = part.Window[0];
+    pv.Window[1] = part.Window[1];
+    pv.PrefixOffset = part.PrefixOffset;
+    pv.BelowOpacity = part.BelowOpacity;
+    pv.AboveOpacity = part.AboveOpacity;
+    parts.push_back(pv);
+  }
+  auto brickVisible = [&](size_t at)
+  {
+    double cmin, cmax;
+    if (components == 1)
+    {
+      BrickCodes(grid, at, cmin, cmax);
+      return BrickMayBeVisible(v, cmin, cmax);
+    }
+    for (size_t p = 0; p < parts.size(); ++p)
+    {
+      BrickCodes(grid, at * components + static_cast<size_t>(v.Parts[p].Component), cmin, cmax);
+      if (BrickMayBeVisible(parts[p], cmin, cmax))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   this->VisibleBricks = 0;
   this->Bricks = static_cast<vtkIdType>(count);
   for (int k = 0; k < n[2]; ++k)
@@ -162,9 +206,7 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
           ok = ok && extent(b[a], a, lo, hi);
         }
         const size_t at = (static_cast<size_t>(k) * n[1] + j) * n[0] + i;
-        double cmin, cmax;
-        BrickCodes(grid, at, cmin, cmax);
-        visible[at] = ok && BrickMayBeVisible(v, cmin, cmax) ? 1 : 0;
+        visible[at] = ok && brickVisible(at) ? 1 : 0;
         this->VisibleBricks += visible[at];
       }
     }

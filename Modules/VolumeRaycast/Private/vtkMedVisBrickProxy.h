@@ -6,7 +6,9 @@
  * What it does: decides on the CPU which bricks of the frame's pyramid level can show anything
  * under the table and the window (the shader's own test, brickVisible in
  * Shaders/medvis_raycast_bricks.glsl, widened by one more table entry on each side so that it
- * never says less than the shader would), and keeps the faces on the boundary of their union:
+ * never says less than the shader would; multi-component data: visible where one of the
+ * Visibility's parts is, the CPU side of medvis_raycast_components.glsl's blendSkipsBrick), and
+ * keeps the faces on the boundary of their union:
  * a face between two visible bricks is left out, so each pixel sees only the crossings of that
  * boundary. Those faces are drawn (Shaders/medvis_proxy_*.glsl) into an RGBA32F target of the
  * viewport's size with MIN blending, which leaves per pixel the ray parameter of the first entry,
@@ -86,6 +88,21 @@ public:
     // override makes the values beyond the window classify otherwise.
     double FlatBelow = 0.0;
     double FlatAbove = 1.0;
+    // Prefix rows: the row starts at PrefixOffset and has PrefixSize entries (0: all of Prefix).
+    size_t PrefixOffset = 0;
+    int PrefixSize = 0;
+    // Multi-component data (Level->Components > 1; composite and additive): a brick is visible
+    // where one part is (component Component's codes over its own window, prefix row and
+    // overrides: the fields above, per part); no part, nothing is visible.
+    struct Part
+    {
+      int Component = 0;
+      double Window[2] = { 0.0, 1.0 };
+      size_t PrefixOffset = 0;
+      double BelowOpacity = 0.0;
+      double AboveOpacity = 0.0;
+    };
+    std::vector<Part> Parts;
   };
 
   /**

@@ -49,8 +49,8 @@
  * (vtkMedVisRenderRequest refuses those); dependent
  * components with other blend modes than composite. Empty-space skipping: composite and
  * additive only (a brick is transparent when every component of weight > 0, or the dependent
- * opacity component, is transparent over its range; medvis_raycast_components.glsl), without
- * the brick proxy; MIP, MinIP and average do not skip.
+ * opacity component, is transparent over its range; medvis_raycast_components.glsl, and the
+ * brick proxy's parts on the CPU); MIP, MinIP and average do not skip.
  *
  * What it does not: touch OpenGL, or report (it returns messages).
  *

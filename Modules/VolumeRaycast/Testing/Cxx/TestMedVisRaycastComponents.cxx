@@ -666,15 +666,25 @@ void Skipping()
     s.Mapper->ResetWindow(c);
   }
   s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
-  s.Mapper->SetProxyGeometry(1);
-  CheckSkipping(s, "2 independent, int16, both weights 1", true);
-  const vtkIdType bothLeaps = s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
-  s.Property->SetComponentWeight(1, 0.0);
-  CheckSkipping(s, "2 independent, int16, weight 1 = 0", true);
-  const vtkIdType aloneLeaps =
-    s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
-  MEDVIS_CHECK_MSG(aloneLeaps > bothLeaps,
-    "component 1 of weight 0 leaps no more: " << aloneLeaps << " vs " << bothLeaps);
+  // (Leaps counted without the proxy, which cuts the rays to the visible bricks first; with it,
+  // its visible bricks follow the same rule.)
+  vtkIdType leaps[2], proxyBricks[2];
+  for (int alone = 0; alone < 2; ++alone)
+  {
+    s.Property->SetComponentWeight(1, alone ? 0.0 : 1.0);
+    const std::string what =
+      std::string("2 independent, int16, ") + (alone ? "weight 1 = 0" : "both weights 1");
+    s.Mapper->SetProxyGeometry(1);
+    CheckSkipping(s, what + ", proxy on", true);
+    proxyBricks[alone] = s.Mapper->GetLastProxyVisibleBricks();
+    s.Mapper->SetProxyGeometry(0);
+    CheckSkipping(s, what + ", proxy off", true);
+    leaps[alone] = s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  }
+  MEDVIS_CHECK_MSG(leaps[1] > leaps[0],
+    "component 1 of weight 0 leaps no more: " << leaps[1] << " vs " << leaps[0]);
+  MEDVIS_CHECK_MSG(proxyBricks[1] > 0 && proxyBricks[1] < proxyBricks[0],
+    "component 1 of weight 0: proxy bricks " << proxyBricks[1] << " vs " << proxyBricks[0]);
   s.Property->SetComponentWeight(1, 1.0);
 
   // A window change on component 1 moves its bricks' visibility with two uniforms: no volume or
