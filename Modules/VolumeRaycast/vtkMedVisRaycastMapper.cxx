@@ -71,26 +71,28 @@ public:
     , Table2D(GL_RGBA32F, true, true)
     , Planes(GL_RGBA32F, false, true)
     , ComponentTables(GL_RGBA32F, true, true)
+    , ComponentPrefix(GL_R32F, false, true)
     , ComponentGradientOpacity(GL_R32F, true, true)
     , Guard([this](vtkWindow* window) { this->Registry.ReleaseAll(window); })
   {
-    for (vtkMedVisGLResource* resource :
-      std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
-        &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
-        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Mask, &this->LabelBricks,
-        &this->Target, &this->ComponentTables, &this->ComponentGradientOpacity })
+    for (vtkMedVisGLResource* resource : std::initializer_list<vtkMedVisGLResource*>{ &this->Volume,
+           &this->Table, &this->SceneDepth, &this->Planes, &this->Bricks, &this->Prefix,
+           &this->GradientOpacity, &this->Table2D, &this->Timer, &this->Programs, &this->Work,
+           &this->Proxy, &this->Mask, &this->LabelBricks, &this->Target, &this->ComponentTables,
+           &this->ComponentGradientOpacity, &this->ComponentPrefix })
     {
       this->Registry.Add(resource);
     }
   }
 
   vtkMedVisVolumeTexture Volume;
-  vtkMedVisLookupTexture Table;                      // colour + opacity, TableSize RGBA entries
-  vtkMedVisLookupTexture Prefix;                     // visibility prefix of Table (skipping)
-  vtkMedVisLookupTexture GradientOpacity;            // over |gradient| in [0, Domain[1]]
-  vtkMedVisLookupTexture Table2D;                    // the 2D transfer function's RGBA image
-  vtkMedVisLookupTexture Planes;                     // clip planes in texture space
-  vtkMedVisLookupTexture ComponentTables;            // multi-component: one table row per component
+  vtkMedVisLookupTexture Table;           // colour + opacity, TableSize RGBA entries
+  vtkMedVisLookupTexture Prefix;          // visibility prefix of Table (skipping)
+  vtkMedVisLookupTexture GradientOpacity; // over |gradient| in [0, Domain[1]]
+  vtkMedVisLookupTexture Table2D;         // the 2D transfer function's RGBA image
+  vtkMedVisLookupTexture Planes;          // clip planes in texture space
+  vtkMedVisLookupTexture ComponentTables; // multi-component: one table row per component
+  vtkMedVisLookupTexture ComponentPrefix; // ... and each row's visibility prefix (skipping)
   vtkMedVisLookupTexture ComponentGradientOpacity;   // ... one gradient-opacity row per component
   double ComponentGradientRange[4] = { 1, 1, 1, 1 }; // |gradient| each row spans
   vtkMedVisBrickPyramid Bricks;
@@ -105,10 +107,11 @@ public:
   vtkMedVisOffscreenTarget Target;  // RenderToImage, ImageSampleDistance != 1
   vtkNew<vtkImageData> ColorImage;  // RenderToImage's last frame
   vtkNew<vtkImageData> DepthImage;
-  std::vector<float> PrefixValues;      // the visibility prefix on the CPU, for the proxy
-  int FlatBelow = 0;                    // last table entry equal to the first (for the proxy)
-  int FlatAbove = 0;                    // first table entry equal to the last
-  vtkMedVisGLResourceRegistry Registry; // all of the above
+  std::vector<float> PrefixValues;          // the visibility prefix on the CPU, for the proxy
+  std::vector<float> ComponentPrefixValues; // ... of each component row (multi-component)
+  int FlatBelow = 0;                        // last table entry equal to the first (for the proxy)
+  int FlatAbove = 0;                        // first table entry equal to the last
+  vtkMedVisGLResourceRegistry Registry;     // all of the above
 
   // Stages of Render() that only move data between the mapper and the stages above.
   bool UploadVolume(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
@@ -117,7 +120,7 @@ public:
     const vtkMedVisRenderRequest::Input& input, const medvis::Classification& classification,
     bool wantPrefix, std::string& problem);
   bool UpdateComponentTables(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
-    const medvis::Components& components, std::string& problem);
+    const medvis::Components& components, bool wantPrefix, std::string& problem);
   double SampleDistance(vtkMedVisRaycastMapper* self, vtkVolume* volume,
     const vtkMedVisRenderRequest::Input& input, double minSpacing);
   vtkMedVisRaycastUniforms::Textures Textures(const vtkMedVisRenderRequest& request) const;
@@ -771,7 +774,7 @@ double vtkMedVisRaycastMapper::vtkInternals::SampleDistance(vtkMedVisRaycastMapp
 // rebuilt when a function changes, never for a window; the windows the frame uses are kept for
 // GetWindow(component).
 bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycastMapper* self,
-  vtkOpenGLRenderWindow* window, const medvis::Components& c, std::string& problem)
+  vtkOpenGLRenderWindow* window, const medvis::Components& c, bool wantPrefix, std::string& problem)
 {
   vtkMedVisLookupTexture::Key key;
   key.Variant = c.Rows;
@@ -818,20 +821,59 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycas
   {
     return false;
   }
-  return Counted(this->ComponentTables.Update(window, key,
-                   [&](Texels& t)
-                   {
-                     t.Width = TableSize;
-                     t.Height = c.Rows;
-                     t.Components = 4;
-                     t.Values.resize(static_cast<size_t>(TableSize) * 4 * c.Rows);
-                     for (int r = 0; r < c.Rows; ++r)
-                     {
-                       medvis::SampleFunctions(
-                         c.Tables[r], TableSize, &t.Values[static_cast<size_t>(TableSize) * 4 * r]);
-                     }
-                   }),
-    "Uploading the component lookup tables failed.", self->TransferFunctionUploadCount, problem);
+  std::vector<float> rgba; // the rows as uploaded, for their visibility prefixes
+  const vtkMedVisLookupTexture::Result tables = this->ComponentTables.Update(
+    window, key,
+    [&](Texels& t)
+    {
+      t.Width = TableSize;
+      t.Height = c.Rows;
+      t.Components = 4;
+      t.Values.resize(static_cast<size_t>(TableSize) * 4 * c.Rows);
+      for (int r = 0; r < c.Rows; ++r)
+      {
+        medvis::SampleFunctions(
+          c.Tables[r], TableSize, &t.Values[static_cast<size_t>(TableSize) * 4 * r]);
+      }
+      rgba = t.Values;
+    },
+    wantPrefix && !this->ComponentPrefix.IsValid());
+  if (!Counted(tables, "Uploading the component lookup tables failed.",
+        self->TransferFunctionUploadCount, problem))
+  {
+    return false;
+  }
+  // One visibility prefix row per table row (FillPrefix's, per row): with the tables only.
+  if (tables == vtkMedVisLookupTexture::Uploaded)
+  {
+    this->ComponentPrefix.Invalidate();
+    if (wantPrefix &&
+      this->ComponentPrefix.Update(
+        window, {},
+        [&](Texels& t)
+        {
+          t.Width = TableSize;
+          t.Height = c.Rows;
+          t.Components = 1;
+          t.Values.resize(static_cast<size_t>(TableSize) * c.Rows);
+          for (int r = 0; r < c.Rows; ++r)
+          {
+            float count = 0.f;
+            for (int k = 0; k < TableSize; ++k)
+            {
+              const size_t e = static_cast<size_t>(TableSize) * r + k;
+              count += rgba[4 * e + 3] > 0.f ? 1.f : 0.f;
+              t.Values[e] = count;
+            }
+          }
+          this->ComponentPrefixValues = t.Values;
+        },
+        true) == vtkMedVisLookupTexture::Failed)
+    {
+      vtkOpenGLClearErrorMacro();
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -850,7 +892,8 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.GradientOpacity = this->GradientOpacity.GetTexture();
   textures.GradientRange = this->GradientOpacity.Domain[1];
   textures.Table2D = this->Table2D.GetTexture();
-  textures.Prefix = this->Prefix.GetTexture();
+  textures.Prefix =
+    request.In.Components > 1 ? this->ComponentPrefix.GetTexture() : this->Prefix.GetTexture();
   textures.Proxy = this->Proxy.GetTexture();
   textures.Mask = this->Mask.GetTexture();
   textures.LabelTable = this->Mask.GetLabelTable();
@@ -887,8 +930,10 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
 {
   pays = false;
   vtkMedVisBrickProxy::Visibility v;
+  const std::vector<float>& prefix =
+    input.Components > 1 ? this->ComponentPrefixValues : this->PrefixValues;
   if (!vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), v.Rule) ||
-    (v.Rule == vtkMedVisBrickProxy::Opacity && this->PrefixValues.empty()))
+    (v.Rule == vtkMedVisBrickProxy::Opacity && prefix.empty()))
   {
     return true; // a mode the proxy does not serve (or no prefix: no skipping either)
   }
@@ -909,6 +954,31 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
   this->FlatEndsT(c.HasOverrides, flat);
   v.FlatBelow = flat[0];
   v.FlatAbove = flat[1];
+  if (input.Components > 1)
+  {
+    // Per component (medvis_raycast_components.glsl's blendSkipsBrick): independent, every
+    // component of weight > 0 under its own row; dependent, the opacity component under row 0.
+    const medvis::Components& comp = input.Comp;
+    v.Prefix = &this->ComponentPrefixValues;
+    v.PrefixSize = TableSize;
+    for (int k = comp.Independent ? 0 : comp.Count - 1; k < comp.Count; ++k)
+    {
+      if (comp.Independent && !(comp.Weight[k] > 0.0))
+      {
+        continue;
+      }
+      const int row = comp.Independent ? k : 0;
+      const medvis::Classification& t = comp.Tables[row];
+      vtkMedVisBrickProxy::Visibility::Part part;
+      part.Component = k;
+      part.Window[0] = comp.Window[k][0];
+      part.Window[1] = comp.Window[k][1];
+      part.PrefixOffset = static_cast<size_t>(TableSize) * row;
+      part.BelowOpacity = comp.AnyOverrides ? comp.Tables[0].Below[3] * t.BelowMask[3] : 0.0;
+      part.AboveOpacity = comp.AnyOverrides ? comp.Tables[0].Above[3] * t.AboveMask[3] : 0.0;
+      v.Parts.push_back(part);
+    }
+  }
   if (!this->Proxy.Update(v, problem))
   {
     return false;
@@ -1050,7 +1120,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (input.Components > 1 &&
     (!medvis::SetUpComponents(
        input.Property, this, input.Scalars, input.BlendMode, input.Comp, problem) ||
-      !in.UpdateComponentTables(this, renWin, input.Comp, problem)))
+      !in.UpdateComponentTables(this, renWin, input.Comp, bricksReady, problem)))
   {
     return fail(problem);
   }
@@ -1091,7 +1161,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
   }
   resources.Bricks = bricksReady;
-  resources.Prefix = in.Prefix.IsValid();
+  resources.Prefix = input.Components > 1 ? in.ComponentPrefix.IsValid() : in.Prefix.IsValid();
   resources.BrickLevel = bricksReady
     ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step,
         this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
