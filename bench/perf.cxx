@@ -13,10 +13,12 @@
 // real 512x512x269 16-bit whole-body CT in DIR/ct-wholebody-tcga-thca, read with our reader).
 // Issue 15's variants of the CT, composite only, ours and VTK's GPU mapper given the same input
 // through VTK's own API: ct-base (the CT as it is, the baseline of the variants' run), ct-labels
-// (a label map over it, MaskInput + LabelMapMaskType: label 1 bone (HU >= 200) with the bone look,
-// 2 soft tissue (-200 <= HU < 200) hidden, 3 lung and airways (-950 <= HU < -200) faint blue; 0 is
-// everything else and takes the property's own functions; plain thresholds, no connected
-// components: a benchmark needs a realistic label layout, not an anatomically right one),
+// and ct-labels-lungs (a label map over it, MaskInput + LabelMapMaskType: label 1 bone
+// (HU >= 200), 2 soft tissue (-200 <= HU < 200), 3 lung and airways (-950 <= HU < -200), 0
+// everything else (the property's own functions); plain thresholds, no connected components: a
+// benchmark needs a realistic label layout, not an anatomically right one. ct-labels keeps the
+// bone look's opacity for every label and tints the colours: what the labels cost; in
+// ct-labels-lungs soft tissue is hidden and the lungs a faint blue haze),
 // ct-comp2 (two independent int16 components: the CT and the CT mirrored left-right, the second
 // with the bone look tinted blue), ct-comp4 (dependent RGBA bytes: RGB the bone look's colour of
 // the voxel, A = (HU + 1000) / 8 through the bone look's opacity), ct-crop (cropping to the
@@ -420,6 +422,30 @@ bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
   }
   if (scene == "ct-labels")
   {
+    // What the label machinery costs: every label keeps the bone look's opacity (the same
+    // visible samples as ct-base), bone tinted ivory, soft tissue red, the lungs hidden (the bone
+    // look shows nothing there either).
+    v.Mask = MakeLabels(image);
+    double ivory[3] = { 1.0, 1.0, 0.85 };
+    double red[3] = { 1.0, 0.55, 0.5 };
+    double none[3] = { 1.0, 1.0, 1.0 };
+    vtkNew<vtkColorTransferFunction> boneColor, softColor, lungColor;
+    vtkNew<vtkPiecewiseFunction> boneOpacity, softOpacity, lungOpacity;
+    CopyFunctions(property, ivory, boneColor, boneOpacity);
+    CopyFunctions(property, red, softColor, softOpacity);
+    CopyFunctions(property, none, lungColor, lungOpacity);
+    property->SetLabelColor(1, boneColor);
+    property->SetLabelScalarOpacity(1, boneOpacity);
+    property->SetLabelColor(2, softColor);
+    property->SetLabelScalarOpacity(2, softOpacity);
+    property->SetLabelColor(3, lungColor);
+    property->SetLabelScalarOpacity(3, lungOpacity);
+    return true;
+  }
+  if (scene == "ct-labels-lungs")
+  {
+    // Labels that change the picture: soft tissue hidden, the lungs a faint blue haze (rays no
+    // longer stop early in the chest: several times the samples of ct-base).
     v.Mask = MakeLabels(image);
     double white[3] = { 1.0, 1.0, 1.0 };
     vtkNew<vtkColorTransferFunction> boneColor;

@@ -11,7 +11,7 @@
 # phantom512x460), paper-large (the three 512x512 ones), interactive (the real CT, composite, the
 # three mappers at 10 frames per second asked, each adjusting itself: rows of kind interactive),
 # issue15 (the real CT's variants of issue 15, composite, ours and VTK's GPU mapper: ct-base,
-# ct-labels, ct-comp2, ct-comp4, ct-crop, ct-isd2; see bench/perf.cxx; run it with APPEND=1 to add
+# ct-labels, ct-labels-lungs, ct-comp2, ct-comp4, ct-crop, ct-isd2; see bench/perf.cxx; run it with APPEND=1 to add
 # its rows to an earlier run's perf.csv: its ratios only compare rows of this set).
 # Environment knobs (defaults in brackets): FRAMES [5] timed frames per step, SIZE [812] frame
 # size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,3,4], GPU_STEPS [0.5,1,2],
@@ -56,7 +56,7 @@ fi
 
 case "$set_name" in
   ct|ct-targets|interactive) scenes="ct" ;;
-  issue15) scenes="ct-base ct-labels ct-comp2 ct-comp4 ct-crop ct-isd2" ;;
+  issue15) scenes="ct-base ct-labels ct-labels-lungs ct-comp2 ct-comp4 ct-crop ct-isd2" ;;
   paper) scenes="phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
   paper-large) scenes="phantom512x128 phantom512x256 phantom512x460" ;;
   all) scenes="ct phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;

@@ -198,16 +198,23 @@ if skip_lines:
     w("")
 
 # ---- Issue 15: what vtkGPUVolumeRayCastMapper accepts, on the real CT ------------------------------
-VARIANTS = {"ct-labels": "label map over the CT (3 labels)", "ct-comp2": "2 independent components (int16)",
+VARIANTS = {"ct-labels": "label map over the CT (3 labels, tinted)",
+            "ct-labels-lungs": "label map over the CT (soft tissue hidden, lungs shown)", "ct-comp2": "2 independent components (int16)",
             "ct-comp4": "4 dependent components (RGBA bytes)", "ct-crop": "cropping (sub-volume)",
             "ct-isd2": "ImageSampleDistance 2"}
 variant_scenes = [sc for sc in VARIANTS if sc in SCENES]
 if variant_scenes:
     w("## Issue 15: multi-component data, label maps, cropping, image-space level of detail (real CT)\n")
+    vrows = [r for r in all_frames_rows if r["scene"] in variant_scenes or r["scene"] == "ct-base"]
     w("The variants of the CT that `bench/perf.sh issue15` renders, composite with the CT bone look, ours and "
       "VTK's GPU mapper given the same input through VTK's API (see `bench/perf.cxx` for how each is made); "
-      "`ct-base` is the CT itself in the same run. As above: for each of VTK's operating points, our fastest "
-      "configuration at no larger RMSE; target (issue 15): at most 0.5x VTK's GPU mapper.\n")
+      "`ct-base` is the CT itself in the same run. Frames at %s px (median of %s), errors at %s px. As above: "
+      "for each of VTK's operating points, our fastest configuration at no larger RMSE; target (issue 15): at "
+      "most 0.5x VTK's GPU mapper. VTK's label maps take their label's opacity per sample without correcting "
+      "it for the step (ours, like its own 1D opacity, per ScalarOpacityUnitDistance), so part of VTK's error "
+      "on `ct-labels` is that definition, not accuracy.\n"
+      % ("/".join(sorted({r["size"] for r in vrows})), "/".join(sorted({r["frames"] for r in vrows})),
+         "/".join(sorted({r["ref_size"] for r in vrows}))))
     w("| scene | peer step | peer ms | peer RMSE | our step | our ms | our RMSE | ratio | target | |")
     w("|---|---|---|---|---|---|---|---|---|---|")
     v_met, v_all = 0, 0
@@ -226,18 +233,22 @@ if variant_scenes:
                  ours["median_ms"], ours["rmse"], ratio, "met" if ratio <= 0.5 else "NOT met"))
     w("\n%d of %d operating points meet their target.\n" % (v_met, v_all))
     base = {r["step_voxels"]: r for r in curve("ct-base", "composite", "medvis")}
-    lab = curve("ct-labels", "composite", "medvis")
-    if base and lab:
-        w("### A label map over the CT against the CT alone (ours, same step)\n")
-        w("Target (issue 15): at most 1.3x the CT alone. The label map also changes what is visible (soft "
-          "tissue hidden, lungs shown), so part of the difference is the picture, not the mask.\n")
-        w("| step | CT alone ms | with labels ms | ratio | target | |\n|---|---|---|---|---|---|")
-        for r in lab:
+    lab_lines = []
+    for scene in ("ct-labels", "ct-labels-lungs"):
+        for r in curve(scene, "composite", "medvis"):
             b = base.get(r["step_voxels"])
             if b:
                 ratio = r["median_ms"] / b["median_ms"]
-                w("| %g | %.0f | %.0f | %.2fx | 1.3x | %s |" % (r["step_voxels"], b["median_ms"], r["median_ms"], ratio,
-                                                             "met" if ratio <= 1.3 else "NOT met"))
+                lab_lines.append("| %s | %g | %.0f | %.0f | %.2fx | 1.3x | %s |" % (
+                    scene, r["step_voxels"], b["median_ms"], r["median_ms"], ratio, "met" if ratio <= 1.3 else "NOT met"))
+    if lab_lines:
+        w("### A label map over the CT against the CT alone (ours, same step)\n")
+        w("Target (issue 15): at most 1.3x the CT alone. `ct-labels` keeps the visible samples of the CT "
+          "alone (every label the bone look's opacity, colours tinted): what the mask costs. "
+          "`ct-labels-lungs` changes what is visible (soft tissue hidden, the lungs a haze that rays march "
+          "through), so most of its difference is the picture.\n")
+        w("| scene | step | CT alone ms | with labels ms | ratio | target | |\n|---|---|---|---|---|---|---|")
+        md.extend(lab_lines)
         w("")
     isd = curve("ct-isd2", "composite", "medvis")
     if base and isd:
@@ -458,9 +469,12 @@ if inter_rows:
     w("## Interactive frame time (10 fps asked)\n")
     w("The render window asks for 10 frames per second (`SetDesiredUpdateRate(10)`: the volume is "
       "allocated 0.1 s) and every mapper adjusts itself (`AutoAdjustSampleDistancesOn()`) from a "
-      "still quality of one smallest voxel spacing: ours lengthens its step by up to "
-      "MaximumInteractiveSampleDistanceFactor (4) from the last frame's time (its GPU timer's, or the "
-      "wall-clock period between interactive frames where longer); VTK's GPU mapper divides "
+      "still quality of one smallest voxel spacing: ours shares the reduction the last frame's time "
+      "asks for (its GPU timer's, or the wall-clock period between interactive frames where longer) "
+      "between a longer step (up to MaximumInteractiveSampleDistanceFactor, 4) and a coarser ray grid "
+      "(ImageSampleDistance between its Minimum and Maximum, 1 and 10, upscaled; "
+      "vtkMedVisFrameTimer::Share: the step first up to 2x, then the grid), and the column lod gives "
+      "its step factor only; VTK's GPU mapper divides "
       "its step by a ReductionFactor of 1, 0.5, 0.2 or 0.1 from its last frame's time; VTK's CPU mapper "
       "casts fewer rays (ImageSampleDistance 1 to 10) and steps at its InteractiveSampleDistance (set "
       "to the same one voxel). The camera turns 2 degrees per frame; 10 untimed frames let the "
