@@ -194,6 +194,11 @@ bool vtkMedVisOffscreenTarget::ReadBack(
   const int w = this->Size[0], h = this->Size[1];
   const vtkIdType n = static_cast<vtkIdType>(w) * h;
   vtkOpenGLState* state = this->Color->GetContext()->GetState();
+  // Wait for the ray pass first. glReadPixels should do that itself, but on Mesa's llvmpipe it
+  // returned a depth attachment still being rasterised: about 1 read in 15 on a busy machine gave
+  // a partial isosurface depth image (TestMedVisImageSampleDistance). One glFinish per
+  // RenderToImage frame; the window path never reads back.
+  glFinish();
   state->PushReadFramebufferBinding();
   this->Framebuffer->Bind(GL_READ_FRAMEBUFFER);
   this->Framebuffer->ActivateReadBuffer(0);
