@@ -108,8 +108,8 @@
  * same definition). Otherwise a grid coarser (or finer) than the pixels is upscaled bilinearly
  * into the window, premultiplied "over" what is drawn there; isosurfaces write the depth of the
  * four texels read (their bilinear blend where all four hit, else the nearest), so geometry drawn
- * later still intersects them, though at the coarse grid's precision (on the head phantom at
- * distance 2 the median depth differs from the full-resolution one by 0.7 voxel). Opaque
+ * later still intersects them, though at the coarse grid's precision (TestMedVisImageSampleDistance
+ * prints the median and 95th-percentile depth difference against full resolution). Opaque
  * geometry occludes on the coarse grid (its depth resolved to the grid's texels, nearest), so
  * the volume may bleed up to one ray spacing over an occluder's edge; a multisampled window
  * cannot be resolved onto a coarser grid, and there the volume is drawn without occlusion (with
@@ -117,16 +117,10 @@
  * straight into the window, bit for bit as before. While interacting (AutoAdjustSampleDistances)
  * the frame timer's work reduction is shared between the two levers: the step grows first, up to
  * twice the still step, then the image distance takes the rest, then the step again
- * (vtkMedVisFrameTimer::Share). Measured on the head phantom (64^3, 120 x 100 pixels, composite,
- * RMSE in 8-bit steps against the picture at a quarter of the still step, samples taken as the
- * work; TestMedVisImageSampleDistance -measure): still 2.8 (269k samples); at a quarter of the
- * work, step x4 16.9 (70k), distance 2 8.8 (67k), step x2 with distance 1.5 8.0 (60k); at an
- * eighth, step x8 26.6 (66k: fewer rays stop early), distance 3 12.6 (30k), step x2 with
- * distance 2 9.7 (34k); at a sixteenth, distance 4 14.9 (17k), step x4 with distance 2 14.2
- * (18k), step x2 with distance 3 13.5 (15k). So the step alone is the cheapest lever only up to
- * twice the still step; past it a coarser grid with a step of two wins. (Wall-clock times on
- * llvmpipe favour the step somewhat more, since a coarse frame pays the upscale pass and fixed
- * per-ray costs: distance 2 took 11 ms where step x4 took 8 ms in that run.)
+ * (vtkMedVisFrameTimer::Share): at equal work, past about twice the still step a coarser grid
+ * with a step of two gave a smaller error than a longer step alone (TestMedVisImageSampleDistance
+ * -measure prints the comparison on the head phantom; bench/results/perf.md, "Image-space against
+ * step-based level of detail", compares the two on the real CT).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
