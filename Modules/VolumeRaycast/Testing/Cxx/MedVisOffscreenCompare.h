@@ -6,7 +6,9 @@
 #ifndef MedVisOffscreenCompare_h
 #define MedVisOffscreenCompare_h
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCubeSource.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -14,6 +16,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
@@ -189,6 +193,31 @@ inline DepthError CompareDepth(vtkRenderer* renderer, vtkImageData* test, vtkIma
     e.P95World = worlds[std::min(worlds.size() - 1, worlds.size() * 95 / 100)];
   }
   return e;
+}
+
+// An opaque green box of 40 mm, 45% of the way from the focal point to the camera: the occluder
+// both offscreen tests hide part of the head behind. Added to `renderer`; returned to remove it.
+inline vtkSmartPointer<vtkActor> AddOccluderBox(vtkRenderer* renderer)
+{
+  double focal[3], position[3], between[3];
+  renderer->GetActiveCamera()->GetFocalPoint(focal);
+  renderer->GetActiveCamera()->GetPosition(position);
+  for (int k = 0; k < 3; ++k)
+  {
+    between[k] = focal[k] + 0.45 * (position[k] - focal[k]);
+  }
+  vtkNew<vtkCubeSource> cube;
+  cube->SetCenter(between);
+  cube->SetXLength(40.0);
+  cube->SetYLength(40.0);
+  cube->SetZLength(40.0);
+  vtkNew<vtkPolyDataMapper> cubeMapper;
+  cubeMapper->SetInputConnection(cube->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(cubeMapper);
+  actor->GetProperty()->SetColor(0.2, 0.8, 0.3);
+  renderer->AddActor(actor);
+  return actor;
 }
 }
 

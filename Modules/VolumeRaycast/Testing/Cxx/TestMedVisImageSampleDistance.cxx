@@ -330,24 +330,7 @@ int TestMedVisImageSampleDistance(int argc, char* argv[])
   // Opaque geometry occludes on the coarse grid: inside a box in front of the head (more than
   // one ray spacing from its edge) the window shows the box alone, as without the volume.
   {
-    vtkNew<vtkCubeSource> cube;
-    double focal[3], position[3], between[3];
-    renderer->GetActiveCamera()->GetFocalPoint(focal);
-    renderer->GetActiveCamera()->GetPosition(position);
-    for (int k = 0; k < 3; ++k)
-    {
-      between[k] = focal[k] + 0.45 * (position[k] - focal[k]);
-    }
-    cube->SetCenter(between);
-    cube->SetXLength(40.0);
-    cube->SetYLength(40.0);
-    cube->SetZLength(40.0);
-    vtkNew<vtkPolyDataMapper> cubeMapper;
-    cubeMapper->SetInputConnection(cube->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(cubeMapper);
-    actor->GetProperty()->SetColor(0.2, 0.8, 0.3);
-    renderer->AddActor(actor);
+    vtkSmartPointer<vtkActor> actor = medvistest::AddOccluderBox(renderer);
     renderer->ResetCameraClippingRange();
     scene.Volume->VisibilityOff();
     window->Render();

@@ -256,25 +256,7 @@ int TestMedVisRenderToImage(int, char*[])
   // volume, to the bit; an opaque box in front of the head still occludes the images.
   medvistest::MakeHeadProperty(property);
   mapper->SetBlendModeToComposite();
-  vtkNew<vtkCubeSource> cube;
-  double focal[3], position[3];
-  renderer->GetActiveCamera()->GetFocalPoint(focal);
-  renderer->GetActiveCamera()->GetPosition(position);
-  double between[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    between[k] = focal[k] + 0.45 * (position[k] - focal[k]);
-  }
-  cube->SetCenter(between);
-  cube->SetXLength(40.0);
-  cube->SetYLength(40.0);
-  cube->SetZLength(40.0);
-  vtkNew<vtkPolyDataMapper> cubeMapper;
-  cubeMapper->SetInputConnection(cube->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(cubeMapper);
-  actor->GetProperty()->SetColor(0.2, 0.8, 0.3);
-  renderer->AddActor(actor);
+  vtkSmartPointer<vtkActor> actor = medvistest::AddOccluderBox(renderer);
   renderer->SetBackground(0.1, 0.2, 0.4);
   renderer->ResetCameraClippingRange();
   scene.Volume->VisibilityOff();
