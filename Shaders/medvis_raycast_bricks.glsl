@@ -136,7 +136,8 @@ bool brickVisibleLabels(vec2 tr, uint labels)
     if ((labels & (1u << uint(label))) != 0u)
     {
       bool own = label == 31 || label < in_labelRows; // a row of its own (else the property's)
-      visible += own ? mixed + (in_maskBlend > 0.0 ? prefixCount(label, i0, i1) : 0.0)
+      visible += own ? mixed +
+          (in_maskBlend > 0.0 ? prefixCount(label, i0, i1) + MEDVIS_LABEL_OUTSIDE_VISIBLE(tr) : 0.0)
                      : property;
       if (label == 31)
       {

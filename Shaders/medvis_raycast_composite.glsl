@@ -77,7 +77,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   {
     // The gradient only where the sample is visible at all.
     vec3 g = gradientAt(p);
-#ifdef MEDVIS_GRADIENT_OPACITY
+#if defined(MEDVIS_LABEL_GO)
+    c.a = labelGradientOpacity(c.a, g); // per label (medvis_raycast_mask.glsl)
+#elif defined(MEDVIS_GRADIENT_OPACITY)
     c.a *= gradientOpacity(g);
 #endif
 #ifdef MEDVIS_SHADE

@@ -113,16 +113,80 @@ uint maskLabel(vec3 p)
 #endif
 }
 
+// Label rows' extras (vtkMedVisMask.h), each only in the variants that use it:
+// MEDVIS_LABEL_OUTSIDE: a label row's values outside the window, resolved per row on the CPU
+// (the mapper's Below/Above overrides, 0 where the row's function does not clamp, else its end
+// entry): one fetch for a sample outside the window, none inside it.
+// MEDVIS_LABEL_GO: label gradient opacity. classifyMasked records the sample's label and the
+// label's share f * a_label of the mixed opacity; the blend mode then weighs the property's
+// share with row 0 (the property's gradient opacity, or 1) and the label's with its own row:
+// two filtered fetches per visible sample.
+#ifdef MEDVIS_LABEL_OUTSIDE
+uniform sampler2D in_labelOutside;   // row L: (below, above) the window, RGBA, nearest
+uniform vec2 in_labelOutsideOpacity; // the largest row opacity below (x) and above (y) it
+
+vec4 labelOutside(vec4 own, float t, uint label)
+{
+  if (t < 0.0)
+  {
+    return texelFetch(in_labelOutside, ivec2(0, int(label)), 0);
+  }
+  if (t > 1.0)
+  {
+    return texelFetch(in_labelOutside, ivec2(1, int(label)), 0);
+  }
+  return own;
+}
+// For leaping (medvis_raycast_bricks.glsl): what a label row can add over a brick's range tr
+// beyond its entries (conservative: the largest row's).
+#define MEDVIS_LABEL_OUTSIDE_VISIBLE(tr)                                                          \
+  (((tr).x < 0.0 ? in_labelOutsideOpacity.x : 0.0) + ((tr).y > 1.0 ? in_labelOutsideOpacity.y : 0.0))
+#else
+#define labelOutside(own, t, label) (own)
+#define MEDVIS_LABEL_OUTSIDE_VISIBLE(tr) 0.0
+#endif
+
+#ifdef MEDVIS_LABEL_GO
+uniform sampler2D in_labelGradient;  // row L: label L's factor over |g| in [0, domain]
+uniform float in_labelGradientScale; // |g| -> [0, 1] along a row
+uint g_sampleLabel = 0u;             // the label of the sample classifyMasked classified last
+float g_labelShare = 0.0;            // ... and its label row's share of the opacity
+#define MEDVIS_LABEL_BEGIN(label)                                                                 \
+  g_sampleLabel = (label);                                                                        \
+  g_labelShare = 0.0
+#define MEDVIS_LABEL_SHARE(own) g_labelShare = in_maskBlend * (own).a
+
+// Opacity a of the sample classifyMasked classified last, with gradient g (functions' units
+// after in_labelGradientScale): (a - share) * go_0(|g|) + share * go_label(|g|).
+float labelGradientOpacity(float a, vec3 g)
+{
+  float rows = float(in_labelRows);
+  float x = clamp(length(g) * in_labelGradientScale, 0.0, 1.0) *
+      (float(MEDVIS_GRADIENT_TABLE_SIZE) - 1.0) / float(MEDVIS_GRADIENT_TABLE_SIZE) +
+    0.5 / float(MEDVIS_GRADIENT_TABLE_SIZE);
+  float property = texture(in_labelGradient, vec2(x, 0.5 / rows)).r;
+  float own = g_labelShare > 0.0
+    ? texture(in_labelGradient, vec2(x, (float(g_sampleLabel) + 0.5) / rows)).r
+    : 0.0;
+  return max(a - g_labelShare, 0.0) * property + g_labelShare * own;
+}
+#else
+#define MEDVIS_LABEL_BEGIN(label)
+#define MEDVIS_LABEL_SHARE(own)
+#endif
+
 // Colour and opacity of window-normalised value t at texture position p, with the mask.
 vec4 classifyMasked(float t, vec3 p)
 {
   uint label = maskLabel(p);
+  MEDVIS_LABEL_BEGIN(label);
 #ifdef MEDVIS_MASK_LABELS
   if (label != 0u && int(label) < in_labelRows)
   {
     vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
       (float(label) + 0.5) / float(in_labelRows));
-    vec4 own = texture(in_labelTable, at);
+    vec4 own = labelOutside(texture(in_labelTable, at), t, label);
+    MEDVIS_LABEL_SHARE(own);
     // The property's table only where the blend factor keeps some of it: one table fetch per
     // sample at the default factor 1.
     return in_maskBlend < 1.0 ? mix(classify(t), own, in_maskBlend) : own;

@@ -61,6 +61,7 @@ set(private_classes
   vtkMedVisLookupTexture
   vtkMedVisMask
   vtkMedVisMaskTexture
+  vtkMedVisMaskUniforms
   vtkMedVisOffscreenTarget
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms

@@ -897,6 +897,11 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
   textures.Proxy = this->Proxy.GetTexture();
   textures.Mask = this->Mask.GetTexture();
   textures.LabelTable = this->Mask.GetLabelTable();
+  textures.LabelOutside = this->Mask.GetLabelOutside();
+  textures.LabelGradient = this->Mask.GetLabelGradient();
+  textures.LabelGradientDomain = this->Mask.GetLabelGradientDomain();
+  std::copy(this->Mask.GetOutsideOpacity(), this->Mask.GetOutsideOpacity() + 2,
+    textures.LabelOutsideOpacity);
   textures.LabelBricks = this->LabelBricks.GetSets();
   textures.LabelPrefix = this->LabelBricks.GetPrefix();
   textures.ComponentTables = this->ComponentTables.GetTexture();

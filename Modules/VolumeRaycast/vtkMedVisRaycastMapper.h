@@ -91,9 +91,17 @@
  * once per mask upload and brick level), and is leapt only when every one of them is
  * transparent over the brick's value range (labels >= 31 share one conservative bit). The brick
  * proxy stays exact but coarser: it counts a brick visible when the property's table or any
- * label row is visible for its values. Not
- * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
- * label), and window overrides (Below/AboveWindow*) on label rows.
+ * label row is visible for its values.
+ * vtkVolumeProperty::SetLabelGradientOpacity: each label's gradient-magnitude opacity, VTK's
+ * formula (each part of the MaskBlendFactor mix takes its own before mixing); a label without
+ * one keeps the property's gradient opacity where that applies (VTK gives such a label none),
+ * DisableGradientOpacity turns off both (VTK's). One row per label in a gradient-opacity table,
+ * rebuilt only when a label's or the property's function changes; a shader variant of its own
+ * (two more filtered fetches per visible sample). Window overrides (Below/AboveWindowColor and
+ * Opacity) act on label rows as on the property's table, and a label's own function without
+ * Clamping gives 0 outside the window (its rows' outside values, resolved per row, re-sampled
+ * when an override changes, never for a window). TestMedVisRaycastMasks holds both to the
+ * reference raycaster.
  * Platform limit seen on Mesa's llvmpipe: it ends a shader invocation's loops after 65535
  * iterations in all, so a ray of more samples than that is cut short there. Loops per sample
  * count too: the smooth label rule is written out for this reason (TestMedVisStress

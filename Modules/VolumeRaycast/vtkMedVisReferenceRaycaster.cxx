@@ -648,7 +648,7 @@ bool vtkMedVisReferenceRaycaster::Render()
     for (int label = 0; label < mask.Rows; ++label)
     {
       labelClassifications.push_back(
-        medvis::LabelClassification(property, classification, std::max(1, label)));
+        medvis::LabelClassification(property, classification, mask, std::max(1, label)));
       labelClassifiers.emplace_back(new Classifier(labelClassifications.back()));
     }
   }
@@ -676,11 +676,21 @@ bool vtkMedVisReferenceRaycaster::Render()
   }
   const double gradientScale = (classification.FunctionRange[1] - classification.FunctionRange[0]) /
     (classification.Window[1] - classification.Window[0]);
+  // Label gradient opacity (vtkMedVisMask.h): each label row's own function, or the property's.
+  const bool labelGradientOpacity = mask.Enabled && mask.GradientOpacity;
+  std::vector<std::unique_ptr<FunctionTable>> labelGradientTables(mask.Rows);
+  for (int label = 0; labelGradientOpacity && label < mask.Rows; ++label)
+  {
+    if (vtkPiecewiseFunction* f = medvis::LabelGradientOpacity(property, mask, label))
+    {
+      labelGradientTables[label].reset(new FunctionTable(f));
+    }
+  }
 
   medvis::Lighting lighting;
   medvis::SetUpLighting(property, this->Renderer, this->Lights, lighting);
   const bool shade = lighting.Shade && (composite || iso);
-  const bool needGradient = shade || gradientOpacity || twoD;
+  const bool needGradient = shade || gradientOpacity || twoD || labelGradientOpacity;
 
   // Isosurface values, in data units (the window only changes their colour and opacity).
   std::vector<double> isoValues;
@@ -904,10 +914,12 @@ bool vtkMedVisReferenceRaycaster::Render()
             else
             {
               classifier.Classify(t, c);
+              int label = 0;
+              double labelShare = 0.0; // the label row's part of the opacity
               if (mask.Enabled)
               {
                 // Index point -> mask index in the mask's own frame, then its label.
-                const int label = medvis::LabelAt(mask, (origin + s * dir) * mask.IndexScale);
+                label = medvis::LabelAt(mask, (origin + s * dir) * mask.IndexScale);
                 if (!mask.Labels && label == 0)
                 {
                   c[3] *= 1.0 - maskBlend;
@@ -920,6 +932,7 @@ bool vtkMedVisReferenceRaycaster::Render()
                   {
                     c[k] = (1.0 - maskBlend) * c[k] + maskBlend * l[k];
                   }
+                  labelShare = maskBlend * l[3];
                 }
               }
               if (c[3] <= 0.0)
@@ -930,7 +943,18 @@ bool vtkMedVisReferenceRaycaster::Render()
               {
                 g = gradientAt(origin + s * dir);
               }
-              if (gradientOpacity)
+              if (labelGradientOpacity)
+              {
+                // Each part of the mix with its own gradient opacity (vtkMedVisMask.h).
+                const double x = glm::length(g) * gradientScale;
+                const double property =
+                  labelGradientTables[0] ? labelGradientTables[0]->At(x) : 1.0;
+                const double own = labelShare > 0.0 && labelGradientTables[label]
+                  ? labelGradientTables[label]->At(x)
+                  : 1.0;
+                c[3] = std::max(0.0, c[3] - labelShare) * property + labelShare * own;
+              }
+              else if (gradientOpacity)
               {
                 c[3] *= gradientTable->At(glm::length(g) * gradientScale);
               }

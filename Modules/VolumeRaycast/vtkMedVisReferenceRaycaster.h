@@ -103,7 +103,8 @@
  * Masks and label maps (composite): the mapper's mask input, type, MaskBlendFactor and
  * SmoothLabelBoundaries, by the definition of Private/vtkMedVisMask.h (label at the sample's
  * point in the mask's own index frame, nearest or largest interpolated indicator; label rows
- * blended with the property's functions). No space leaping with a mask.
+ * blended with the property's functions, with the window overrides of label rows and label
+ * gradient opacity). No space leaping with a mask.
  *
  * Multi-component data (2-4 components): the definitions of Private/vtkMedVisComponents.h
  * (per-component functions, windows and ComponentWeight with IndependentComponents on;
@@ -111,7 +112,7 @@
  * composite), integrated by Private/vtkMedVisReferenceComponents.h: midpoint rule at the step,
  * no adaptive refinement and no leaping there.
  *
- * Not modelled (yet): opaque scene geometry, label gradient opacity, and for multi-component
+ * Not modelled (yet): opaque scene geometry, and for multi-component
  * data isosurfaces, DRR, slices, 2D transfer functions and masks: Render() refuses what the
  * mapper refuses.
  */

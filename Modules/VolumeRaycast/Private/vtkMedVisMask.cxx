@@ -131,21 +131,55 @@ bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumePr
       out.Rows = std::max(out.Rows, label + 1);
     }
   }
+  out.Mapper = mapper;
+  if (out.Labels)
+  {
+    // Gradient opacity applies where the property's would (composite, 1D functions; isosurface
+    // blending never reaches here with a mask), and DisableGradientOpacity turns off both.
+    const bool gradientModes = blend == vtkVolumeMapper::COMPOSITE_BLEND &&
+      property->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D &&
+      !property->GetDisableGradientOpacity(0);
+    out.PropertyGradientOpacity = gradientModes && property->HasGradientOpacity(0);
+    for (int label = 1; label < out.Rows && gradientModes; ++label)
+    {
+      out.GradientOpacity = out.GradientOpacity || property->GetLabelGradientOpacity(label);
+    }
+    // Rows whose values outside the window are not simply their end entries.
+    Classification main;
+    if (SetUpClassification(property, mapper, main))
+    {
+      for (int label = 1; label < out.Rows && !out.Outside; ++label)
+      {
+        const Classification c = LabelClassification(property, main, out, label);
+        for (int k = 0; k < 4; ++k)
+        {
+          out.Outside = out.Outside || c.BelowMask[k] > 0.0 || c.AboveMask[k] > 0.0;
+        }
+      }
+    }
+  }
   out.Enabled = true;
   return true;
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Whether a colour function (vtkColorTransferFunction or gray vtkPiecewiseFunction) clamps.
+bool ColorClamped(vtkObject* function, int channels)
+{
+  if (channels == 1)
+  {
+    return static_cast<vtkPiecewiseFunction*>(function)->GetClamping() != 0;
+  }
+  return static_cast<vtkColorTransferFunction*>(function)->GetClamping() != 0;
+}
+}
+
 Classification LabelClassification(
-  vtkVolumeProperty* property, const Classification& main, int label)
+  vtkVolumeProperty* property, const Classification& main, const MaskSetUp& mask, int label)
 {
   Classification c = main;
-  // Label rows are read at t clamped to [0, 1]: no window overrides.
-  for (int k = 0; k < 4; ++k)
-  {
-    c.BelowMask[k] = c.AboveMask[k] = 0.0;
-  }
-  c.HasOverrides = false;
   if (vtkColorTransferFunction* color = property->GetLabelColor(label))
   {
     c.ColorFunction = color;
@@ -155,18 +189,105 @@ Classification LabelClassification(
   {
     c.OpacityFunction = opacity;
   }
+  // Window overrides as the property's table has them (vtkMedVisClassification.h), from the
+  // mapper's settings and the row's own functions' clamping.
+  vtkMedVisRaycastMapper* mapper = mask.Mapper;
+  const bool colorClamped = ColorClamped(c.ColorFunction, c.ColorChannels);
+  const bool opacityClamped = c.OpacityFunction->GetClamping() != 0;
+  const bool belowColor = mapper && mapper->GetUseBelowWindowColor();
+  const bool aboveColor = mapper && mapper->GetUseAboveWindowColor();
+  const bool belowOpacity = mapper && mapper->GetUseBelowWindowOpacity();
+  const bool aboveOpacity = mapper && mapper->GetUseAboveWindowOpacity();
+  for (int k = 0; k < 3; ++k)
+  {
+    c.Below[k] = belowColor ? mapper->GetBelowWindowColor()[k] : 0.0;
+    c.Above[k] = aboveColor ? mapper->GetAboveWindowColor()[k] : 0.0;
+    c.BelowMask[k] = belowColor || !colorClamped ? 1.0 : 0.0;
+    c.AboveMask[k] = aboveColor || !colorClamped ? 1.0 : 0.0;
+  }
+  c.Below[3] = belowOpacity ? mapper->GetBelowWindowOpacity() : 0.0;
+  c.Above[3] = aboveOpacity ? mapper->GetAboveWindowOpacity() : 0.0;
+  c.BelowMask[3] = belowOpacity || !opacityClamped ? 1.0 : 0.0;
+  c.AboveMask[3] = aboveOpacity || !opacityClamped ? 1.0 : 0.0;
+  c.HasOverrides = false;
+  for (int k = 0; k < 4; ++k)
+  {
+    c.HasOverrides = c.HasOverrides || c.BelowMask[k] > 0.0 || c.AboveMask[k] > 0.0;
+  }
   return c;
 }
 
 //------------------------------------------------------------------------------
-void SampleLabelTable(
-  vtkVolumeProperty* property, const Classification& main, int rows, int width, float* rgba)
+void SampleLabelTable(vtkVolumeProperty* property, const Classification& main,
+  const MaskSetUp& mask, int width, float* rgba)
 {
-  for (int row = 0; row < rows; ++row)
+  for (int row = 0; row < mask.Rows; ++row)
   {
     // Row 0 is never read (label 0 is the property's own table): the property's values.
-    SampleFunctions(LabelClassification(property, main, std::max(1, row)), width,
+    SampleFunctions(LabelClassification(property, main, mask, std::max(1, row)), width,
       rgba + static_cast<size_t>(row) * width * 4);
+  }
+}
+
+//------------------------------------------------------------------------------
+void SampleLabelOutside(vtkVolumeProperty* property, const Classification& main,
+  const MaskSetUp& mask, const float* rows, int width, float* outside)
+{
+  for (int row = 0; row < mask.Rows; ++row)
+  {
+    const int label = std::max(1, row);
+    const Classification c = LabelClassification(property, main, mask, label);
+    const float* first = rows + static_cast<size_t>(label) * width * 4;
+    const float* last = first + static_cast<size_t>(width - 1) * 4;
+    float* below = outside + static_cast<size_t>(row) * 8;
+    for (int k = 0; k < 4; ++k)
+    {
+      below[k] = c.BelowMask[k] > 0.0 ? static_cast<float>(c.Below[k]) : first[k];
+      below[4 + k] = c.AboveMask[k] > 0.0 ? static_cast<float>(c.Above[k]) : last[k];
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseFunction* LabelGradientOpacity(
+  vtkVolumeProperty* property, const MaskSetUp& mask, int label)
+{
+  vtkPiecewiseFunction* own =
+    label >= 1 && label < mask.Rows ? property->GetLabelGradientOpacity(label) : nullptr;
+  if (own)
+  {
+    return own;
+  }
+  return mask.PropertyGradientOpacity ? property->GetGradientOpacity(0) : nullptr;
+}
+
+double LabelGradientDomain(vtkVolumeProperty* property, const MaskSetUp& mask)
+{
+  double domain = 0.0;
+  for (int label = 0; label < mask.Rows; ++label)
+  {
+    if (vtkPiecewiseFunction* f = LabelGradientOpacity(property, mask, label))
+    {
+      double range[2];
+      f->GetRange(range);
+      domain = std::max(domain, range[1]);
+    }
+  }
+  return domain > 0.0 ? domain : 1.0;
+}
+
+void SampleLabelGradientTable(
+  vtkVolumeProperty* property, const MaskSetUp& mask, int width, double domain, float* values)
+{
+  for (int row = 0; row < mask.Rows; ++row)
+  {
+    float* out = values + static_cast<size_t>(row) * width;
+    vtkPiecewiseFunction* f = LabelGradientOpacity(property, mask, row);
+    for (int i = 0; i < width; ++i)
+    {
+      // GetValue: beyond a function's last node its last value holds (or 0 without Clamping).
+      out[i] = f ? static_cast<float>(f->GetValue(domain * i / (width - 1.0))) : 1.f;
+    }
   }
 }
 

@@ -24,8 +24,22 @@
  *    (1 - f) * property(t) + f * label_L(t) on colour and opacity (f = MaskBlendFactor, VTK's
  *    formula), label_L being the label's colour and scalar-opacity functions sampled over the
  *    property's function range (VTK samples them over the volume's range), read at t clamped to
- *    [0, 1] (window overrides apply to the property's functions only). A label missing one of its
- *    functions uses the property's for it (VTK's fallback).
+ *    [0, 1]. A label missing one of its functions uses the property's for it (VTK's fallback).
+ *  - Window overrides on label rows (the same meaning as the property's table,
+ *    vtkMedVisClassification.h): outside the window (t < 0, t > 1) a label row takes its first /
+ *    last entry, unless overridden per channel by the mapper's Below/Above window colour and
+ *    opacity, or by 0 where that label's own function (its colour or its scalar opacity; the
+ *    property's where it has none) has Clamping off. Resolved per row on the CPU
+ *    (SampleLabelOutside): two RGBA values per row.
+ *  - Label gradient opacity (vtkVolumeProperty::SetLabelGradientOpacity, composite, 1D transfer
+ *    functions, not with DisableGradientOpacity): with g the sample's gradient in the functions'
+ *    units (as the property's gradient opacity reads it), the opacity is
+ *    (1 - f) * a_property * go_property(|g|) + f * a_label * go_label(|g|), VTK's formula: each
+ *    part of the mix takes its own gradient opacity before mixing. go_label is the label's own
+ *    function; a label without one (and label 0) takes the property's gradient opacity where it
+ *    applies, else none (factor 1). VTK gives a label without its own function no gradient
+ *    opacity at all (and never the property's to a label > 0); ours keeps the property's, as for
+ *    colour and scalar opacity, so that one function set on one label changes only that label.
  */
 #ifndef vtkMedVisMask_h
 #define vtkMedVisMask_h
@@ -40,6 +54,7 @@
 class vtkDataArray;
 class vtkImageData;
 class vtkMedVisRaycastMapper;
+class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
 namespace medvis
@@ -56,8 +71,13 @@ struct MaskSetUp
   vtkImageData* Image = nullptr;
   vtkDataArray* Values = nullptr;
   int Dims[3] = { 0, 0, 0 };
-  glm::dvec3 IndexScale{ 1.0 }; // volume index -> mask index: m = i * IndexScale
-  int Rows = 1;                 // label table rows: labels 0 .. Rows - 1 (row 0 unused)
+  glm::dvec3 IndexScale{ 1.0 };             // volume index -> mask index: m = i * IndexScale
+  int Rows = 1;                             // label table rows: labels 0 .. Rows - 1 (row 0 unused)
+  vtkMedVisRaycastMapper* Mapper = nullptr; // whose window overrides label rows take
+  // Label maps only (false for binary masks):
+  bool GradientOpacity = false;         // some label row has its own gradient opacity
+  bool PropertyGradientOpacity = false; // ... and the property's applies (label 0, fallback)
+  bool Outside = false; // some row's values outside the window are not its end entries
 };
 
 /**
@@ -67,13 +87,37 @@ struct MaskSetUp
 bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumeProperty* property,
   int blend, MaskSetUp& out, std::string& problem);
 
-/** The classification of label `label` (1 .. Rows - 1): its functions, or the property's. */
+/**
+ * The classification of label `label` (1 .. Rows - 1): its functions, or the property's, with
+ * the window overrides of label rows (above).
+ */
 Classification LabelClassification(
-  vtkVolumeProperty* property, const Classification& main, int label);
+  vtkVolumeProperty* property, const Classification& main, const MaskSetUp& mask, int label);
 
 /** The label table: Rows rows of `width` RGBA entries over the property's function range. */
-void SampleLabelTable(
-  vtkVolumeProperty* property, const Classification& main, int rows, int width, float* rgba);
+void SampleLabelTable(vtkVolumeProperty* property, const Classification& main,
+  const MaskSetUp& mask, int width, float* rgba);
+
+/**
+ * Per row of the label table `rows` (Rows x `width` RGBA), its values below and above the
+ * window: 2 RGBA per row (below, above), row 0 a copy of row 1 (never read).
+ */
+void SampleLabelOutside(vtkVolumeProperty* property, const Classification& main,
+  const MaskSetUp& mask, const float* rows, int width, float* outside);
+
+/**
+ * Label `label`'s gradient-opacity function (1 .. Rows - 1; 0 and others: the property's): its
+ * own, else the property's where that applies, else nullptr (factor 1).
+ */
+vtkPiecewiseFunction* LabelGradientOpacity(
+  vtkVolumeProperty* property, const MaskSetUp& mask, int label);
+
+/** The |gradient| (functions' units) the label gradient-opacity table spans: [0, domain]. */
+double LabelGradientDomain(vtkVolumeProperty* property, const MaskSetUp& mask);
+
+/** The label gradient-opacity table: Rows rows of `width` factors over [0, domain]. */
+void SampleLabelGradientTable(
+  vtkVolumeProperty* property, const MaskSetUp& mask, int width, double domain, float* values);
 
 /** The label (0 outside for binary masks) at mask index m, as defined above (double). */
 int LabelAt(const MaskSetUp& mask, const glm::dvec3& maskIndex);

@@ -4,6 +4,7 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkMedVisRaycastMapper.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
@@ -18,6 +19,8 @@ using medvis::raycast::TableSize;
 //------------------------------------------------------------------------------
 vtkMedVisMaskTexture::vtkMedVisMaskTexture()
   : Table(GL_RGBA32F, true, true)
+  , Outside(GL_RGBA32F, false, true)
+  , Gradient(GL_R32F, true, true)
 {
 }
 
@@ -98,7 +101,7 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     [&](vtkMedVisLookupTexture::Texels& t)
     {
       rgba.resize(static_cast<size_t>(mask.Rows) * TableSize * 4);
-      medvis::SampleLabelTable(property, main, mask.Rows, TableSize, rgba.data());
+      medvis::SampleLabelTable(property, main, mask, TableSize, rgba.data());
       t = { TableSize, mask.Rows, 4, {}, rgba.data() };
     },
     !this->UnionFromLabels);
@@ -123,6 +126,99 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     this->Rows = rgba;
     ++this->UnionVersion;
   }
+  return this->UpdateOutside(window, mask, property, main, result, tableUploads, problem) &&
+    this->UpdateGradient(window, mask, property, tableUploads, problem);
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisMaskTexture::UpdateOutside(vtkOpenGLRenderWindow* window,
+  const medvis::MaskSetUp& mask, vtkVolumeProperty* property, const medvis::Classification& main,
+  int tableResult, vtkIdType& tableUploads, std::string& problem)
+{
+  if (!mask.Outside)
+  {
+    // Not kept up to date meanwhile: rebuilt when next needed.
+    this->Outside.Invalidate();
+    this->OutsideOpacity[0] = this->OutsideOpacity[1] = 0.f;
+    return true;
+  }
+  // The rows' end entries and the mapper's overrides: rebuilt with the table, or when an
+  // override changes (a window alone changes neither).
+  vtkMedVisRaycastMapper* m = mask.Mapper;
+  vtkMedVisLookupTexture::Key key;
+  key.Variant = mask.Rows;
+  key.Values = { m->GetUseBelowWindowColor() ? 1.0 : 0.0, m->GetUseAboveWindowColor() ? 1.0 : 0.0,
+    m->GetUseBelowWindowOpacity() ? 1.0 : 0.0, m->GetUseAboveWindowOpacity() ? 1.0 : 0.0,
+    m->GetBelowWindowOpacity(), m->GetAboveWindowOpacity() };
+  for (int k = 0; k < 3; ++k)
+  {
+    key.Values.push_back(m->GetBelowWindowColor()[k]);
+    key.Values.push_back(m->GetAboveWindowColor()[k]);
+  }
+  std::vector<float> outside;
+  const vtkMedVisLookupTexture::Result result = this->Outside.Update(
+    window, key,
+    [&](vtkMedVisLookupTexture::Texels& t)
+    {
+      outside.resize(static_cast<size_t>(mask.Rows) * 8);
+      medvis::SampleLabelOutside(
+        property, main, mask, this->Rows.data(), TableSize, outside.data());
+      t = { 2, mask.Rows, 4, {}, outside.data() };
+    },
+    tableResult == vtkMedVisLookupTexture::Uploaded);
+  if (result == vtkMedVisLookupTexture::Failed)
+  {
+    problem = "Uploading the label rows' values outside the window failed.";
+    return false;
+  }
+  if (result == vtkMedVisLookupTexture::Uploaded)
+  {
+    ++tableUploads;
+    this->OutsideOpacity[0] = this->OutsideOpacity[1] = 0.f;
+    for (int row = 1; row < mask.Rows; ++row)
+    {
+      this->OutsideOpacity[0] = std::max(this->OutsideOpacity[0], outside[row * 8 + 3]);
+      this->OutsideOpacity[1] = std::max(this->OutsideOpacity[1], outside[row * 8 + 7]);
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisMaskTexture::UpdateGradient(vtkOpenGLRenderWindow* window,
+  const medvis::MaskSetUp& mask, vtkVolumeProperty* property, vtkIdType& tableUploads,
+  std::string& problem)
+{
+  if (!mask.GradientOpacity)
+  {
+    return true;
+  }
+  // Rebuilt when a label's or the property's gradient-opacity function changes; the window
+  // only changes the uniform that scales |g| (zero uploads).
+  vtkMedVisLookupTexture::Key key;
+  key.Variant = mask.Rows;
+  key.Values = { mask.PropertyGradientOpacity ? 1.0 : 0.0 };
+  for (int label = 0; label < mask.Rows; ++label)
+  {
+    key.Sources.push_back(medvis::LabelGradientOpacity(property, mask, label));
+  }
+  std::vector<float> values;
+  const vtkMedVisLookupTexture::Result result = this->Gradient.Update(window, key,
+    [&](vtkMedVisLookupTexture::Texels& t)
+    {
+      const int width = medvis::raycast::GradientTableSize;
+      const double domain = medvis::LabelGradientDomain(property, mask);
+      values.resize(static_cast<size_t>(mask.Rows) * width);
+      medvis::SampleLabelGradientTable(property, mask, width, domain, values.data());
+      this->Gradient.Domain[1] = domain;
+      t = { width, mask.Rows, 1, {}, values.data() };
+    });
+  if (result == vtkMedVisLookupTexture::Failed)
+  {
+    problem = "Uploading the label gradient-opacity table failed.";
+    return false;
+  }
+  tableUploads += result == vtkMedVisLookupTexture::Uploaded ? 1 : 0;
   return true;
 }
 
@@ -149,16 +245,20 @@ void vtkMedVisMaskTexture::ReleaseGraphicsResources(vtkWindow* window)
   this->Values = nullptr;
   this->Bytes = 0;
   this->Table.ReleaseGraphicsResources(window);
+  this->Outside.ReleaseGraphicsResources(window);
+  this->Gradient.ReleaseGraphicsResources(window);
   this->Disable();
 }
 
 vtkIdType vtkMedVisMaskTexture::GetGPUMemoryBytes() const
 {
-  return this->Bytes + this->Table.GetGPUMemoryBytes();
+  return this->Bytes + this->Table.GetGPUMemoryBytes() + this->Outside.GetGPUMemoryBytes() +
+    this->Gradient.GetGPUMemoryBytes();
 }
 
 int vtkMedVisMaskTexture::GetNumberOfGraphicsResources() const
 {
   return (this->Texture && this->Texture->GetHandle() ? 1 : 0) +
-    this->Table.GetNumberOfGraphicsResources();
+    this->Table.GetNumberOfGraphicsResources() + this->Outside.GetNumberOfGraphicsResources() +
+    this->Gradient.GetNumberOfGraphicsResources();
 }

@@ -8,11 +8,17 @@
  * largest label with functions, TableSize RGBA floats each, vtkMedVisMask.h) when a label's
  * function, the property's functions or the number of rows change, never for a window; and
  * keeps, for empty-space skipping, the largest opacity any label row has at each table entry
- * (VisibleUnion), with a version that changes whenever what it says changes.
+ * (VisibleUnion), with a version that changes whenever what it says changes. With label maps,
+ * when they apply (vtkMedVisMask.h): the label rows' values outside the window (2 RGBA per row,
+ * rebuilt with the table or when the mapper's window overrides change, never for a window) and
+ * the label gradient-opacity table (one row of GradientTableSize factors per label over a
+ * shared |gradient| domain, rebuilt when a label's or the property's gradient-opacity function
+ * changes, never for a window).
  *
  * What it does not: check the mask (medvis::SetUpMask does), bind itself, or report.
  *
- * Cost: the mask's voxel bytes (1 or 2 per voxel) and Rows x 64 KiB of table; per frame a few
+ * Cost: the mask's voxel bytes (1 or 2 per voxel) and Rows x 64 KiB of table (plus Rows x
+ * 32 bytes with window overrides, Rows x 4 KiB with label gradient opacity); per frame a few
  * comparisons.
  */
 #ifndef vtkMedVisMaskTexture_h
@@ -60,14 +66,30 @@ public:
   vtkIdType GetUnionVersion() const { return this->UnionVersion; }
   /** The label table's rows as uploaded (RGBA, TableSize per row; empty for binary masks). */
   const std::vector<float>& GetLabelRows() const { return this->Rows; }
+  /** Label rows' values below / above the window (mask.Outside), 2 x Rows RGBA. */
+  vtkTextureObject* GetLabelOutside() const { return this->Outside.GetTexture(); }
+  /** The largest opacity of any row below (x) and above (y) the window (for leaping). */
+  const float* GetOutsideOpacity() const { return this->OutsideOpacity; }
+  /** The label gradient-opacity table (mask.GradientOpacity) and the |g| it spans. */
+  vtkTextureObject* GetLabelGradient() const { return this->Gradient.GetTexture(); }
+  double GetLabelGradientDomain() const { return this->Gradient.Domain[1]; }
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
   vtkIdType GetGPUMemoryBytes() const override;
   int GetNumberOfGraphicsResources() const override;
 
 private:
+  bool UpdateOutside(vtkOpenGLRenderWindow* window, const medvis::MaskSetUp& mask,
+    vtkVolumeProperty* property, const medvis::Classification& main, int tableResult,
+    vtkIdType& tableUploads, std::string& problem);
+  bool UpdateGradient(vtkOpenGLRenderWindow* window, const medvis::MaskSetUp& mask,
+    vtkVolumeProperty* property, vtkIdType& tableUploads, std::string& problem);
+
   vtkSmartPointer<vtkTextureObject> Texture;
   vtkMedVisLookupTexture Table;
+  vtkMedVisLookupTexture Outside;  // nearest: texelFetch per row
+  vtkMedVisLookupTexture Gradient; // linear along |g|
+  float OutsideOpacity[2] = { 0.f, 0.f };
   vtkDataArray* Values = nullptr; // identity only
   vtkTimeStamp BuildTime;
   int Dims[3] = { 0, 0, 0 };

@@ -1,6 +1,7 @@
 #include "Private/vtkMedVisRaycastUniforms.h"
 
 #include "Private/vtkMedVisGLResourceRegistry.h"
+#include "Private/vtkMedVisMaskUniforms.h"
 #include "Private/vtkMedVisRenderRequest.h"
 #include "Private/vtkMedVisShaderSource.h"
 
@@ -222,6 +223,7 @@ void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
     {
       registry.Bind(program, "in_labelTable", textures.LabelTable);
     }
+    medvis::BindLabelExtras(registry, program, request.In.Mask, textures);
     if (request.MaskBricks)
     {
       registry.Bind(program, "in_labelBricks", textures.LabelBricks);
@@ -384,6 +386,8 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     {
       program->SetUniformi("in_labelRows", mask.Rows);
     }
+    medvis::SetLabelExtras(
+      program, mask, textures, (textures.TableDomain[1] - textures.TableDomain[0]) / width);
   }
 
   glm::mat4 ndcToTexture(r.Geo.NdcToTexture);

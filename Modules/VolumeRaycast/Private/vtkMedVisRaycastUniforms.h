@@ -43,6 +43,10 @@ public:
     vtkTextureObject* Proxy = nullptr;           // the visible bricks' span per pixel
     vtkTextureObject* Mask = nullptr;            // the mask's labels (vtkMedVisMaskTexture)
     vtkTextureObject* LabelTable = nullptr;      // ... and its label table
+    vtkTextureObject* LabelOutside = nullptr;    // ... its rows' values outside the window
+    vtkTextureObject* LabelGradient = nullptr;   // ... its rows' gradient opacities
+    double LabelGradientDomain = 1.0;            // ... over |g| in [0, domain]
+    float LabelOutsideOpacity[2] = { 0.f, 0.f }; // largest row opacity below, above the window
     vtkTextureObject* LabelBricks = nullptr;     // the bricks' label sets (vtkMedVisLabelBricks)
     vtkTextureObject* LabelPrefix = nullptr;     // ... and the labels' visibility prefixes
     vtkTextureObject* ComponentTables = nullptr; // multi-component: a table row per component

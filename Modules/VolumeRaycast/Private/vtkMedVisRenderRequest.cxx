@@ -365,8 +365,8 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
   r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading() &&
     r.In.Components == 1;
-  r.NeedGradient =
-    r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso || r.In.Comp.AnyGradientOpacity;
+  r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso ||
+    r.In.Comp.AnyGradientOpacity || (r.In.Mask.Enabled && r.In.Mask.GradientOpacity);
   r.Cropping = r.Geo.Crop.Enabled;
   r.Slice = blend == vtkVolumeMapper::SLICE_BLEND;
   r.CheckNaN = r.In.Encoding.IsFloat();
@@ -430,6 +430,8 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Mask = this->Masked ? (this->In.Mask.Labels ? 2 : 1) : 0;
   v.MaskSmooth = this->Masked && this->In.Mask.Smooth;
   v.MaskBricks = this->MaskBricks;
+  v.LabelOutside = this->Masked && this->In.Mask.Outside;
+  v.LabelGradientOpacity = this->Masked && this->In.Mask.GradientOpacity;
   v.DepthOut = this->DepthOut;
   v.Components = this->In.Components;
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;

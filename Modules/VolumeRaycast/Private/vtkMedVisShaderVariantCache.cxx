@@ -85,7 +85,9 @@ std::string vtkMedVisShaderVariant::Defines() const
     defines << "#define MEDVIS_MASK 1\n"
             << (this->Mask == 2 ? "#define MEDVIS_MASK_LABELS 1\n" : "")
             << (this->MaskSmooth ? "#define MEDVIS_MASK_SMOOTH 1\n" : "")
-            << (this->MaskBricks ? "#define MEDVIS_MASK_BRICKS 1\n" : "");
+            << (this->MaskBricks ? "#define MEDVIS_MASK_BRICKS 1\n" : "")
+            << (this->LabelOutside ? "#define MEDVIS_LABEL_OUTSIDE 1\n" : "")
+            << (this->LabelGradientOpacity ? "#define MEDVIS_LABEL_GO 1\n" : "");
   }
   if (this->Components > 1)
   {

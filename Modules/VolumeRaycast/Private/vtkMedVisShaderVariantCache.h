@@ -51,6 +51,8 @@ struct vtkMedVisShaderVariant
   int Mask = 0;                          // MEDVIS_MASK: 1 binary, 2 label map (_LABELS)
   bool MaskSmooth = false;               // MEDVIS_MASK_SMOOTH (sub-voxel label boundaries)
   bool MaskBricks = false;               // MEDVIS_MASK_BRICKS (label-aware leaping)
+  bool LabelOutside = false;             // MEDVIS_LABEL_OUTSIDE (label rows' window overrides)
+  bool LabelGradientOpacity = false;     // MEDVIS_LABEL_GO (label gradient opacity)
   bool DepthOut = false;                 // MEDVIS_DEPTH_OUT (RenderToImage)
   int Components = 1;                    // MEDVIS_COMPONENTS when > 1 (vtkMedVisComponents.h)
   bool Independent = true;               // MEDVIS_DEPENDENT when false

@@ -405,6 +405,153 @@ int TestMedVisRaycastMasks(int, char*[])
     CHECK(medvistest::MaxDifference(withSeven, without) == 0.0);
   }
 
+  // ---- Label gradient opacity (vtkVolumeProperty::SetLabelGradientOpacity) -------------------
+  // The field's |gradient| peaks near 47 per voxel (at r = sigma): label 1 gets a steep function
+  // (nothing below 20, all from 30), label 3 none of its own (the property's, here none).
+  {
+    s.Mapper->SetMaskInput(labels);
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    vtkSmartPointer<vtkImageData> none = s.Shot();
+    const vtkIdType buildsBefore = s.Mapper->GetShaderBuildCount();
+    vtkNew<vtkPiecewiseFunction> steep;
+    steep->AddPoint(0.0, 0.0);
+    steep->AddPoint(20.0, 0.0);
+    steep->AddPoint(30.0, 1.0);
+    steep->AddPoint(60.0, 1.0);
+    s.Property->SetLabelGradientOpacity(1, steep);
+    s.Compare("label 1 steep gradient opacity");
+    vtkSmartPointer<vtkImageData> steepShot = s.Shot();
+    CHECK(s.Mapper->GetShaderBuildCount() > buildsBefore); // a variant of its own
+    CHECK(medvistest::MaxDifference(none, steepShot) > 0.05);
+    s.Mapper->SetMaskBlendFactor(0.5f);
+    s.Compare("label gradient opacity, factor 0.5");
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    // The property's gradient opacity too: label 0 and label 3 (no function of its own) take it.
+    vtkNew<vtkPiecewiseFunction> soft;
+    soft->AddPoint(0.0, 0.2);
+    soft->AddPoint(40.0, 1.0);
+    s.Property->SetGradientOpacity(soft);
+    s.Compare("label and property gradient opacity");
+    s.Mapper->SetMaskBlendFactor(0.5f);
+    s.Compare("label and property gradient opacity, 0.5");
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    s.Property->ShadeOn();
+    s.Compare("label gradient opacity, shaded");
+    s.Property->ShadeOff();
+    // Skipping on / off and the proxy: the same picture.
+    vtkSmartPointer<vtkImageData> on = s.Shot();
+    s.Mapper->EmptySpaceSkippingOff();
+    const double skipDifference = medvistest::MaxDifference(on, s.Shot());
+    s.Mapper->EmptySpaceSkippingOn();
+    std::printf("label gradient opacity, skipping on vs off: max difference %g\n", skipDifference);
+    CHECK(skipDifference == 0.0);
+    // A window changes no table; a label's gradient-opacity function one, and no shader.
+    const vtkIdType tables = s.Mapper->GetTransferFunctionUploadCount();
+    const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+    s.Mapper->SetWindow(100.0, 900.0);
+    s.Shot();
+    s.Compare("label gradient opacity, window [100, 900]");
+    s.Mapper->ResetWindow();
+    s.Shot();
+    CHECK(s.Mapper->GetTransferFunctionUploadCount() == tables);
+    steep->AddPoint(25.0, 0.2);
+    s.Shot();
+    std::printf("label gradient-opacity change: tables +%lld, builds +%lld\n",
+      static_cast<long long>(s.Mapper->GetTransferFunctionUploadCount() - tables),
+      static_cast<long long>(s.Mapper->GetShaderBuildCount() - builds));
+    CHECK(s.Mapper->GetTransferFunctionUploadCount() == tables + 1);
+    CHECK(s.Mapper->GetShaderBuildCount() == builds);
+    // DisableGradientOpacity turns off the labels' too (VTK's): the picture without any.
+    s.Property->SetGradientOpacity(nullptr);
+    s.Property->DisableGradientOpacityOn();
+    CHECK(medvistest::MaxDifference(none, s.Shot()) == 0.0);
+    s.Property->DisableGradientOpacityOff();
+    s.Property->SetLabelGradientOpacity(1, nullptr);
+    CHECK(medvistest::MaxDifference(none, s.Shot()) == 0.0);
+  }
+
+  // ---- Window overrides on label rows (Below/AboveWindowColor/Opacity) -------------------------
+  // The same meaning as the property's table: outside the window a label row takes its end
+  // entry (the window maps the functions' range onto it: below it, every function here is
+  // transparent) unless overridden, or 0 where its own function does not clamp.
+  {
+    s.Mapper->SetMaskInput(labels);
+    s.Mapper->SetWindow(300.0, 800.0);
+    s.Compare("labels, window [300, 800]");
+    vtkSmartPointer<vtkImageData> plainWindow = s.Shot();
+    s.Mapper->SetBelowWindowOpacity(0.2);
+    s.Compare("labels, below-window opacity 0.2");
+    CHECK(medvistest::MaxDifference(plainWindow, s.Shot()) > 0.05);
+    s.Mapper->SetAboveWindowColor(1.0, 0.0, 1.0);
+    s.Compare("labels, above-window colour");
+    s.Mapper->SetMaskBlendFactor(0.5f);
+    s.Compare("labels, overrides, factor 0.5");
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    // Changing an override's value re-samples the rows' outside values only (no shader).
+    const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+    const vtkIdType tables = s.Mapper->GetTransferFunctionUploadCount();
+    s.Mapper->SetWindow(250.0, 750.0);
+    s.Shot();
+    CHECK(s.Mapper->GetTransferFunctionUploadCount() == tables); // a window: nothing
+    s.Mapper->SetAboveWindowColor(0.0, 1.0, 1.0);
+    s.Compare("labels, above-window colour changed");
+    CHECK(s.Mapper->GetShaderBuildCount() == builds);
+    s.Mapper->ClearBelowWindowOpacity();
+    s.Mapper->ClearAboveWindowColor();
+    s.Mapper->SetWindow(300.0, 800.0);
+    CHECK(medvistest::MaxDifference(plainWindow, s.Shot()) == 0.0);
+    // A label's own opacity function without clamping: 0 outside the window for that row (above
+    // 600, label 3's slab would take its last opacity, 0.3).
+    s.Mapper->SetWindow(200.0, 600.0);
+    vtkSmartPointer<vtkImageData> clamped = s.Shot();
+    s.Property->GetLabelScalarOpacity(3)->ClampingOff();
+    s.Compare("labels, label 3 opacity not clamped");
+    CHECK(medvistest::MaxDifference(clamped, s.Shot()) > 0.02);
+    s.Property->GetLabelScalarOpacity(3)->ClampingOn();
+    // Leaping stays exact: the property transparent, label 1 on the half x > 15.5, its row
+    // transparent below 950 and the window [950, 1000]: most of that half shows only through
+    // the below-window opacity, in bricks of label 1 alone whose values all lie below the window
+    // (label 0 takes the override too: a faint haze of 0.05 per unit over the other half).
+    vtkNew<vtkImageData> half;
+    half->DeepCopy(labels);
+    vtkDataArray* b = half->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
+    {
+      b->SetComponent(i, 0, i % N > N / 2 ? 1 : 0);
+    }
+    vtkNew<vtkPiecewiseFunction> transparent;
+    transparent->AddPoint(0.0, 0.0);
+    transparent->AddPoint(1000.0, 0.0);
+    vtkSmartPointer<vtkPiecewiseFunction> opacity = s.Property->GetScalarOpacity();
+    vtkSmartPointer<vtkPiecewiseFunction> labelOpacity = s.Property->GetLabelScalarOpacity(1);
+    vtkNew<vtkPiecewiseFunction> high;
+    high->AddPoint(0.0, 0.0);
+    high->AddPoint(950.0, 0.0);
+    high->AddPoint(1000.0, 0.5);
+    s.Property->SetScalarOpacity(transparent);
+    s.Property->SetLabelScalarOpacity(1, high);
+    s.Mapper->SetMaskInput(half);
+    s.Mapper->SetWindow(950.0, 1000.0);
+    vtkSmartPointer<vtkImageData> noOverride = s.Shot();
+    s.Mapper->SetBelowWindowOpacity(0.05);
+    s.Mapper->SetBelowWindowColor(0.8, 0.8, 0.2);
+    s.Compare("label rows only visible below the window");
+    vtkSmartPointer<vtkImageData> leaping = s.Shot();
+    s.Mapper->EmptySpaceSkippingOff();
+    vtkSmartPointer<vtkImageData> marching = s.Shot();
+    s.Mapper->EmptySpaceSkippingOn();
+    std::printf("label rows below the window, skipping on vs off: max difference %g\n",
+      medvistest::MaxDifference(leaping, marching));
+    CHECK(medvistest::MaxDifference(leaping, marching) == 0.0);
+    CHECK(medvistest::MaxDifference(leaping, noOverride) > 0.05);
+    s.Mapper->ClearBelowWindowOpacity();
+    s.Mapper->ClearBelowWindowColor();
+    s.Mapper->ResetWindow();
+    s.Property->SetScalarOpacity(opacity);
+    s.Property->SetLabelScalarOpacity(1, labelOpacity);
+    s.Mapper->SetMaskInput(labels);
+  }
+
   // ---- Bad input: a clear error, nothing drawn
   // ---------------------------------------------------
   auto refused =
