@@ -1061,6 +1061,34 @@ std::vector<Case> Cases()
       const int dims[3] = { 30, 30, 30 };
       AddLabels(s, dims);
     });
+  // Label gradient opacity and window overrides on label rows (vtkMedVisMask.h).
+  add("mask-label-gradient-opacity",
+    "label map on the head, label 3 with a steep gradient opacity, the others the property's",
+    [](Scene& s)
+    {
+      s.Image = Head(48);
+      medvistest::MakeHeadProperty(s.Property);
+      AddLabels(s);
+      s.StepVoxels = 1.0 / 16;
+      vtkNew<vtkPiecewiseFunction> steep, soft;
+      steep->AddPoint(0.0, 0.0);
+      steep->AddPoint(100.0, 0.0);
+      steep->AddPoint(200.0, 1.0);
+      soft->AddPoint(0.0, 0.3);
+      soft->AddPoint(300.0, 1.0);
+      s.Property->SetLabelGradientOpacity(3, steep);
+      s.Property->SetGradientOpacity(soft);
+    });
+  add("mask-label-window-overrides",
+    "label map on the sphere, a narrow window, below-window opacity, above-window colour",
+    [](Scene& s)
+    {
+      s.Image = Sphere();
+      AddLabels(s);
+      s.Mapper->SetWindow(0.3, 0.7);
+      s.Mapper->SetBelowWindowOpacity(0.05);
+      s.Mapper->SetAboveWindowColor(1.0, 0.0, 1.0);
+    });
   add("mask-binary-other-grid", "binary mask on its own 17x40x23 grid, axis view along -y",
     [](Scene& s)
     {
