@@ -35,12 +35,14 @@ int blendEnterSegment(float sStart)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  float t = sampleT(g_origin + s * g_dir);
+  vec3 p = g_origin + s * g_dir;
+  float t = sampleT(p);
   if (!MEDVIS_IS_NAN(t))
   {
     MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
     float sNext = min(i == 0 ? sStart + g_jitter * g_ds : s + g_ds, sEnd);
-    g_sum += classify(t).a * g_kStep * ((sNext - s) / g_ds) * clamp(t, 0.0, 1.0);
+    g_sum += MEDVIS_MASK_WEIGHT(p) * classify(t).a * g_kStep * ((sNext - s) / g_ds) *
+      clamp(t, 0.0, 1.0);
   }
   return g_sum < 1.0;
 }

@@ -38,12 +38,14 @@ bool blendSkipsBrick(vec2 tr)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  float t = sampleT(g_origin + s * g_dir);
+  vec3 p = g_origin + s * g_dir;
+  float t = sampleT(p);
   if (!MEDVIS_IS_NAN(t) && t >= in_averageRange.x && t <= in_averageRange.y)
   {
     MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
-    g_sum += classify(t).a * clamp(t, 0.0, 1.0);
-    g_count += 1.0;
+    float w = MEDVIS_MASK_WEIGHT(p); // a binary mask's weight (medvis_raycast_mask.glsl)
+    g_sum += w * classify(t).a * clamp(t, 0.0, 1.0);
+    g_count += w;
   }
   return true;
 }

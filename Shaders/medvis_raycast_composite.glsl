@@ -63,6 +63,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0)
                             : texture(in_tf2d, vec2(t, length(g) / in_tf2dGradientMax) *
                                 in_tf2dMap.xy + in_tf2dMap.zw);
+  c.a *= MEDVIS_MASK_WEIGHT(p); // a binary mask (medvis_raycast_mask.glsl)
 #ifdef MEDVIS_SHADE
   if (c.a > 0.0)
   {

@@ -41,13 +41,15 @@ bool blendSkipsBrick(vec2 tr)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  float t = sampleT(g_origin + s * g_dir);
+  vec3 p = g_origin + s * g_dir;
+  float t = sampleT(p);
   float v = in_drr.y + t * g_width; // data value (HU)
   float mu = 0.0;
   if (!MEDVIS_IS_NAN(t) && !(in_drr.w > 0.5 && t < 0.0))
   {
     MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
-    mu = in_drr.x * max(0.0, 1.0 + (in_drr.w > 0.5 ? min(v, in_drr.z) : v) / 1000.0);
+    mu = in_drr.x * max(0.0, 1.0 + (in_drr.w > 0.5 ? min(v, in_drr.z) : v) / 1000.0) *
+      MEDVIS_MASK_WEIGHT(p); // a binary mask's weight (medvis_raycast_mask.glsl)
   }
   float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
   float sNext = sampleAt(i + 1, sStart, sEnd, g_ds, g_jitter);

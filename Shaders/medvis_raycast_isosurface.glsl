@@ -94,7 +94,8 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       bestIso = j;
     }
   }
-  if (bestIso >= 0)
+  // A crossing outside a binary mask is no surface (medvis_raycast_mask.glsl).
+  if (bestIso >= 0 && MEDVIS_MASK_KEEPS(g_origin + best * g_dir))
   {
     vec3 hit = g_origin + best * g_dir;
     vec4 c = classify(in_isoT[bestIso]);

@@ -205,3 +205,16 @@ vec4 classifyMasked(float t, vec3 p)
 #else
 #define MEDVIS_CLASSIFY(t, p) classify(t)
 #endif
+
+// Binary masks in the other modes (vtkMedVisMask.h): where a mode sums its samples (average,
+// additive, DRR, and composite's opacity from a 2D transfer function) a sample outside weighs
+// 1 - MaskBlendFactor (0 at VTK's default 1: left out, VTK's meaning); where a sample counts
+// whole (MIP, MinIP, an isosurface crossing, the slice point) one outside is left out, whatever
+// the factor. Label maps reach no mode but composite (refused before).
+#if defined(MEDVIS_MASK) && !defined(MEDVIS_MASK_LABELS)
+#define MEDVIS_MASK_WEIGHT(p) (maskLabel(p) != 0u ? 1.0 : 1.0 - in_maskBlend)
+#define MEDVIS_MASK_KEEPS(p) (maskLabel(p) != 0u)
+#else
+#define MEDVIS_MASK_WEIGHT(p) 1.0
+#define MEDVIS_MASK_KEEPS(p) true
+#endif

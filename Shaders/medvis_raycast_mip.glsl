@@ -65,8 +65,9 @@ int blendEnterSegment(float sStart)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  float t = sampleT(g_origin + s * g_dir);
-  if (!MEDVIS_IS_NAN(t))
+  vec3 p = g_origin + s * g_dir;
+  float t = sampleT(p);
+  if (!MEDVIS_IS_NAN(t) && MEDVIS_MASK_KEEPS(p)) // a binary mask leaves samples outside out
   {
 #ifdef MEDVIS_COUNT_WORK
     if (MEDVIS_BEATS(t) && MEDVIS_REACHES_WINDOW(t))

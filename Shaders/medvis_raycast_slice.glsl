@@ -42,8 +42,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   if (g_sliceS >= sStart && g_sliceS <= sEnd)
   {
     g_sliceDrawn = true;
-    float t = sampleT(g_origin + g_sliceS * g_dir);
-    if (!MEDVIS_IS_NAN(t)) // NaN is transparent
+    vec3 p = g_origin + g_sliceS * g_dir;
+    float t = sampleT(p);
+    if (!MEDVIS_IS_NAN(t) && MEDVIS_MASK_KEEPS(p)) // NaN, and outside a binary mask: transparent
     {
       vec4 c = classify(t);
       g_sliceColor = vec4(c.rgb * c.a, c.a);

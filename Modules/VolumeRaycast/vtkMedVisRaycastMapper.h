@@ -74,19 +74,28 @@
  * crossing clipped and cropped (Shaders/medvis_raycast_slice.glsl). A missing, non-plane or
  * degenerate slice function is an error and draws nothing.
  *
- * Masks and label maps (composite blending, VTK 9.1's API: SetMaskInput, SetMaskType,
- * MaskBlendFactor, vtkVolumeProperty::SetLabelColor / SetLabelScalarOpacity per label, label 0
- * meaning "not masked"; the definition is in Private/vtkMedVisMask.h). Supported geometry: a
+ * Masks and label maps (VTK 9.1's API: SetMaskInput, SetMaskType, MaskBlendFactor,
+ * vtkVolumeProperty::SetLabelColor / SetLabelScalarOpacity / SetLabelGradientOpacity per label,
+ * label 0 meaning "not masked"; the definition is in Private/vtkMedVisMask.h). Binary masks
+ * apply in every blend mode, as VTK 9.1's: composite multiplies the opacity outside by
+ * 1 - MaskBlendFactor (1D or 2D transfer functions); average, additive and DRR weigh a sample
+ * outside by 1 - MaskBlendFactor; MIP, MinIP, isosurface and slice leave a sample (crossing,
+ * slice point) outside out, whatever the factor; at the default factor 1 every mode is VTK's
+ * (VTK ignores the factor for binary masks). Label maps apply in composite blending with 1D
+ * transfer functions, as in VTK 9.1's GPU mapper, whose other modes ignore the labels: ours
+ * refuses a label map with another mode or a 2D transfer function (an error, nothing drawn).
+ * Masks with multi-component data are refused (not yet). Supported geometry: a
  * mask with one 8- or 16-bit integer component (values >= 0) and the volume's direction matrix
  * whose first and last points are the volume's (the same world box): on the volume's grid, or
  * with its own dimensions and spacing, sampled in its own index frame. Any other mask (another
- * box, direction or type), a mask with another blend mode or a 2D transfer function, and a
- * label function on a label outside 1..255 are refused with an error and nothing is drawn. A
- * label without functions (or without one of them) uses the property's own (VTK's fallback).
+ * box, direction or type) and a label function on a label outside 1..255 are refused with an
+ * error and nothing is drawn. A label without functions (or without one of them) uses the
+ * property's own (VTK's fallback).
  * Beyond VTK: label boundaries at sub-voxel precision (SmoothLabelBoundaries, default on; the
  * label whose trilinearly interpolated indicator is largest, 8 integer fetches per sample
- * instead of 1), and MaskBlendFactor on binary masks (outside opacity times 1 - factor; VTK
- * ignores it there, its default 1 gives VTK's picture). Empty-space skipping stays exact and
+ * instead of 1), and MaskBlendFactor on binary masks (above; VTK ignores it there, its default
+ * 1 gives VTK's picture). Empty-space skipping stays exact (images identical with it on or off,
+ * in every mode with a binary mask; MIP and MinIP with a mask do without the brick proxy) and
  * label-aware: each brick knows the labels its samples can read (a 32-bit set per brick, built
  * once per mask upload and brick level), and is leapt only when every one of them is
  * transparent over the brick's value range (labels >= 31 share one conservative bit). The brick
@@ -593,7 +602,8 @@ public:
   void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
   /**
    * Label maps: (1 - f) * property + f * label functions, on colour and opacity (VTK's); binary
-   * masks: opacity outside times (1 - f). Default 1.
+   * masks: opacity outside times (1 - f) in composite, a sample outside weighs (1 - f) in
+   * average, additive and DRR; MIP, MinIP, isosurface and slice ignore it. Default 1.
    */
   vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
   vtkGetMacro(MaskBlendFactor, float);

@@ -653,6 +653,9 @@ bool vtkMedVisReferenceRaycaster::Render()
     }
   }
   const double maskBlend = mask.BlendFactor;
+  // A binary mask in the modes that sum or take samples whole (vtkMedVisMask.h).
+  auto labelAtS = [&](const glm::dvec3& origin, const glm::dvec3& dir, double s)
+  { return mask.Enabled ? medvis::LabelAt(mask, (origin + s * dir) * mask.IndexScale) : 0; };
   const double lo = classification.Window[0];
   const double invWidth = 1.0 / (classification.Window[1] - classification.Window[0]);
   const double invUnit = 1.0 / std::max(1e-12, property->GetScalarOpacityUnitDistance(0));
@@ -863,7 +866,7 @@ bool vtkMedVisReferenceRaycaster::Render()
               if (sCross >= segments[2 * k] && sCross <= segments[2 * k + 1])
               {
                 const double t = (field.Sample(origin + sCross * dir) - lo) * invWidth;
-                if (!std::isnan(t))
+                if (!std::isnan(t) && medvis::SampleKept(mask, labelAtS(origin, dir, sCross)))
                 {
                   double c[4];
                   classifier.Classify(t, c);
@@ -910,6 +913,7 @@ bool vtkMedVisReferenceRaycaster::Render()
             {
               g = gradientAt(origin + s * dir);
               table2D.Lookup(t, glm::length(g) / gradientAxisMax, c);
+              c[3] *= medvis::SampleWeight(mask, labelAtS(origin, dir, s));
             }
             else
             {
@@ -1002,8 +1006,9 @@ bool vtkMedVisReferenceRaycaster::Render()
                 {
                   double c[4];
                   classifier.Classify(t, c);
-                  weighted += len * c[3] * std::min(1.0, std::max(0.0, t));
-                  length += len;
+                  const double w = medvis::SampleWeight(mask, labelAtS(origin, dir, sMid));
+                  weighted += w * len * c[3] * std::min(1.0, std::max(0.0, t));
+                  length += w * len;
                 }
                 return;
               }
@@ -1015,7 +1020,8 @@ bool vtkMedVisReferenceRaycaster::Render()
                 {
                   return;
                 }
-                sum += c[3] * len * worldPerS * invUnit * std::min(1.0, std::max(0.0, t));
+                sum += medvis::SampleWeight(mask, labelAtS(origin, dir, sMid)) * c[3] * len *
+                  worldPerS * invUnit * std::min(1.0, std::max(0.0, t));
                 done = sum >= 1.0;
                 return;
               }
@@ -1156,7 +1162,8 @@ bool vtkMedVisReferenceRaycaster::Render()
               for (double s = s0; s < s1;)
               {
                 const double next = std::min(s + ds, s1);
-                const double mu = muOf(field.Sample(origin + 0.5 * (s + next) * dir));
+                const double mu = muOf(field.Sample(origin + 0.5 * (s + next) * dir)) *
+                  medvis::SampleWeight(mask, labelAtS(origin, dir, 0.5 * (s + next)));
                 integral += mu * (next - s) * worldPerS;
                 s = next;
               }
@@ -1174,6 +1181,10 @@ bool vtkMedVisReferenceRaycaster::Render()
             auto valueAt = [&](double s) { return field.Sample(origin + s * dir); };
             auto surface = [&](double s, double value)
             {
+              if (!medvis::SampleKept(mask, labelAtS(origin, dir, s)))
+              {
+                return; // a crossing outside a binary mask is no surface
+              }
               double c[4];
               if (!sampleColor(s, (value - lo) * invWidth, c))
               {
@@ -1305,7 +1316,7 @@ bool vtkMedVisReferenceRaycaster::Render()
             bool any = false;
             auto take = [&](double t, double s)
             {
-              if (!std::isnan(t))
+              if (!std::isnan(t) && medvis::SampleKept(mask, labelAtS(origin, dir, s)))
               {
                 if (maximum ? t > extreme : t < extreme)
                 {

@@ -100,7 +100,8 @@
  * segment, sampled exactly (trilinear or nearest) and classified: (rgb * a, a) with the
  * opacity not corrected for any distance, no shading. A missing or non-plane function: an error.
  *
- * Masks and label maps (composite): the mapper's mask input, type, MaskBlendFactor and
+ * Masks (binary: every mode; label maps: composite): the mapper's mask input, type,
+ * MaskBlendFactor and
  * SmoothLabelBoundaries, by the definition of Private/vtkMedVisMask.h (label at the sample's
  * point in the mask's own index frame, nearest or largest interpolated indicator; label rows
  * blended with the property's functions, with the window overrides of label rows and label

@@ -26,14 +26,19 @@ bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumePr
   {
     return true;
   }
-  if (blend != vtkVolumeMapper::COMPOSITE_BLEND)
+  // Binary masks apply in every mode (VTK 9.1's); label maps in composite blending with 1D
+  // functions only (VTK 9.1's GPU mapper classifies with labels in composite only).
+  const bool labels = mapper->GetMaskType() == vtkMedVisRaycastMapper::LabelMapMaskType;
+  if (labels && blend != vtkVolumeMapper::COMPOSITE_BLEND)
   {
-    problem = "Masks and label maps are supported with composite blending only.";
+    problem = "Label maps are supported with composite blending only (as VTK's GPU mapper); "
+              "binary masks with every mode.";
     return false;
   }
-  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  if (labels && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {
-    problem = "Masks and label maps are not supported with 2D transfer functions (TF_2D).";
+    problem = "Label maps are not supported with 2D transfer functions (TF_2D); binary masks "
+              "are.";
     return false;
   }
   vtkDataArray* values = mask->GetPointData()->GetScalars();
@@ -110,7 +115,7 @@ bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumePr
   {
     out.IndexScale[a] = vdims[a] > 1 ? (out.Dims[a] - 1.0) / (vdims[a] - 1.0) : 0.0;
   }
-  out.Labels = mapper->GetMaskType() == vtkMedVisRaycastMapper::LabelMapMaskType;
+  out.Labels = labels;
   out.Smooth = mapper->GetSmoothLabelBoundaries();
   out.BlendFactor = mapper->GetMaskBlendFactor();
   out.Image = mask;
@@ -303,6 +308,16 @@ int ValueAt(const MaskSetUp& mask, int i, int j, int k)
   const int v = static_cast<int>(mask.Values->GetComponent(id, 0));
   return mask.Labels ? v : (v != 0 ? 1 : 0);
 }
+}
+
+double SampleWeight(const MaskSetUp& mask, int label)
+{
+  return !mask.Enabled || mask.Labels || label != 0 ? 1.0 : 1.0 - mask.BlendFactor;
+}
+
+bool SampleKept(const MaskSetUp& mask, int label)
+{
+  return !mask.Enabled || mask.Labels || label != 0;
 }
 
 int LabelAt(const MaskSetUp& mask, const glm::dvec3& m)

@@ -17,9 +17,18 @@
  *    largest among the labels of the 8 voxels around m (ties: the first in corner order x, y, z
  *    fastest first), so that a label's boundary is its indicator's level set instead of VTK's
  *    nearest-voxel staircase; without, the nearest voxel's label (VTK's).
- *  - Classification (composite): binary masks multiply the opacity outside by
- *    1 - MaskBlendFactor (VTK ignores the factor for binary masks; at its default 1 the two agree:
- *    outside is invisible). Label maps: label 0, and labels above the largest label with
+ *  - Binary masks in every mode. VTK 9.1's GPU mapper skips every sample outside a binary mask,
+ *    whatever the mode, and ignores MaskBlendFactor for them; ours: composite multiplies the
+ *    opacity outside by 1 - MaskBlendFactor (with 1D or 2D transfer functions); the modes that
+ *    sum samples weigh a sample outside by 1 - MaskBlendFactor (average: in its sum and its
+ *    count; additive: its term; DRR: its attenuation); the modes where a sample counts whole
+ *    leave a sample outside out, whatever the factor (MIP, MinIP: it is no candidate; an
+ *    isosurface crossing outside is no surface; a slice point outside shows nothing). At the
+ *    default factor 1 every mode is VTK's (SampleWeight, SampleKept).
+ *  - Label maps: composite blending with 1D transfer functions only (VTK 9.1's GPU mapper
+ *    classifies with labels in composite only; other modes ignore the labels there): other
+ *    modes, and 2D transfer functions, are refused with a message.
+ *  - Classification (composite): label maps: label 0, and labels above the largest label with
  *    functions, take the property's functions; a label L > 0 takes
  *    (1 - f) * property(t) + f * label_L(t) on colour and opacity (f = MaskBlendFactor, VTK's
  *    formula), label_L being the label's colour and scalar-opacity functions sampled over the
@@ -118,6 +127,15 @@ double LabelGradientDomain(vtkVolumeProperty* property, const MaskSetUp& mask);
 /** The label gradient-opacity table: Rows rows of `width` factors over [0, domain]. */
 void SampleLabelGradientTable(
   vtkVolumeProperty* property, const MaskSetUp& mask, int width, double domain, float* values);
+
+/**
+ * Binary masks in the other modes: the weight of a sample of label `label` where the mode sums
+ * samples (average, additive, DRR; composite's opacity with a 2D transfer function): 1 inside,
+ * 1 - MaskBlendFactor outside. 1 without a mask or with a label map.
+ */
+double SampleWeight(const MaskSetUp& mask, int label);
+/** ... and whether it counts where a sample counts whole (MIP, MinIP, isosurface, slice). */
+bool SampleKept(const MaskSetUp& mask, int label);
 
 /** The label (0 outside for binary masks) at mask index m, as defined above (double). */
 int LabelAt(const MaskSetUp& mask, const glm::dvec3& maskIndex);

@@ -354,7 +354,12 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.CountWork = resources.WorkCounters;
   r.DepthOut = resources.DepthOut;
   // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
-  r.Proxy = resources.Proxy && r.Skipping;
+  // (Not for MIP and MinIP with a mask: the proxy counts the samples outside its span as one
+  // value beyond the window, which a mask may leave out: vtkMedVisMask.h.)
+  r.Proxy = resources.Proxy && r.Skipping &&
+    !(r.In.Mask.Enabled &&
+      (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+        blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND));
   // Leaping inside the loop: not for MIP and MinIP, where deciding per brick whether it can beat
   // the ray's extreme cost more than it saved at every step measured (bench/results/perf.md).
   const bool extremes = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
@@ -374,7 +379,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Masked = r.In.Mask.Enabled;
   // With a mask, leaping reads each brick's labels (without them it decides with the union of
   // every label's visibility: exact, coarser).
-  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks;
+  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks && prefixModes;
   if (r.In.Shade)
   {
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);

@@ -8,6 +8,7 @@
 #include "MedVisTestHelpers.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMedVisImageMetrics.h"
@@ -21,6 +22,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 
 namespace
@@ -552,6 +554,115 @@ int TestMedVisRaycastMasks(int, char*[])
     s.Mapper->SetMaskInput(labels);
   }
 
+  // ---- Binary masks in every other mode (vtkMedVisMask.h): samples outside weigh
+  // 1 - MaskBlendFactor where the mode sums them (average, additive, DRR, composite with a 2D
+  // transfer function), and are left out where a sample counts whole (MIP, MinIP, isosurface,
+  // slice). Each against the reference, with skipping (and the proxy) on and off identical.
+  {
+    s.Mapper->SetMaskTypeToBinary();
+    s.Mapper->SetMaskInput(binary);
+    vtkSmartPointer<vtkPiecewiseFunction> opacity = s.Property->GetScalarOpacity();
+    vtkNew<vtkPiecewiseFunction> ramp; // bright enough for the projections to show
+    ramp->AddPoint(0.0, 0.0);
+    ramp->AddPoint(200.0, 0.1);
+    ramp->AddPoint(1000.0, 1.0);
+    vtkNew<vtkPlane> slicePlane;
+    slicePlane->SetOrigin(15.0, 16.0, 15.5);
+    slicePlane->SetNormal(0.3, -0.5, 0.8);
+    s.Property->SetSliceFunction(slicePlane);
+    s.Property->GetIsoSurfaceValues()->SetValue(0, 600.0);
+    struct Mode
+    {
+      const char* Name;
+      std::function<void()> Set;
+      bool Bright; // the ramp's opacity (else the scene's faint one)
+      bool Weighs; // MaskBlendFactor changes it
+    };
+    const Mode modes[] = {
+      { "MIP", [&] { s.Mapper->SetBlendModeToMaximumIntensity(); }, true, false },
+      { "MinIP", [&] { s.Mapper->SetBlendModeToMinimumIntensity(); }, true, false },
+      { "average", [&] { s.Mapper->SetBlendModeToAverageIntensity(); }, true, true },
+      { "additive", [&] { s.Mapper->SetBlendModeToAdditive(); }, false, true },
+      { "isosurface", [&] { s.Mapper->SetBlendModeToIsoSurface(); }, true, false },
+      { "slice", [&] { s.Mapper->SetBlendModeToSlice(); }, true, false },
+      { "DRR", [&] { s.Mapper->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND); }, false, true },
+    };
+    for (const Mode& m : modes)
+    {
+      m.Set();
+      // Average: a ray that grazes the mask takes no sample inside it, or a few, where the
+      // reference integrates the short length inside: the mean of a short piece jumps from
+      // nothing to its value (measured at 1/8 voxel: max 33 8-bit steps on one silhouette
+      // pixel). A finer step narrows that band of rays.
+      s.Mapper->SetSampleDistance(std::strcmp(m.Name, "average") == 0 ? 1.0 / 32 : 0.125);
+      s.Property->SetScalarOpacity(m.Bright ? ramp.GetPointer() : opacity.GetPointer());
+      s.Mapper->SetMaskInput(nullptr);
+      vtkSmartPointer<vtkImageData> unmasked = s.Shot();
+      s.Mapper->SetMaskInput(binary);
+      for (float factor : { 1.0f, 0.5f })
+      {
+        s.Mapper->SetMaskBlendFactor(factor);
+        char name[64];
+        std::snprintf(name, sizeof(name), "binary, %s, factor %.1f", m.Name, factor);
+        s.Compare(name);
+        vtkSmartPointer<vtkImageData> on = s.Shot();
+        s.Mapper->EmptySpaceSkippingOff();
+        vtkSmartPointer<vtkImageData> off = s.Shot();
+        s.Mapper->EmptySpaceSkippingOn();
+        s.Mapper->ProxyGeometryOff();
+        vtkSmartPointer<vtkImageData> noProxy = s.Shot();
+        s.Mapper->ProxyGeometryOn();
+        MEDVIS_CHECK_MSG(medvistest::MaxDifference(on, off) == 0.0 &&
+            medvistest::MaxDifference(on, noProxy) == 0.0,
+          name << ": skipping on / off " << medvistest::MaxDifference(on, off)
+               << ", proxy on / off " << medvistest::MaxDifference(on, noProxy));
+        MEDVIS_CHECK_MSG(
+          medvistest::MaxDifference(on, unmasked) > 0.02, name << ": the mask changes nothing");
+        if (factor == 1.0f)
+        {
+          byFactor[0] = on;
+        }
+        else
+        {
+          const double d = medvistest::MaxDifference(byFactor[0], on);
+          MEDVIS_CHECK_MSG(
+            m.Weighs ? d > 0.02 : d == 0.0, name << ": factor 1 against 0.5 differ by " << d);
+        }
+      }
+    }
+    // Composite with a 2D transfer function: the opacity outside times 1 - MaskBlendFactor.
+    s.Mapper->SetSampleDistance(0.125);
+    s.Mapper->SetBlendModeToComposite();
+    s.Property->SetScalarOpacity(opacity);
+    vtkNew<vtkImageData> table2D;
+    table2D->SetDimensions(64, 32, 1);
+    table2D->AllocateScalars(VTK_FLOAT, 4);
+    auto* texels = static_cast<float*>(table2D->GetScalarPointer());
+    for (int j = 0; j < 32; ++j)
+    {
+      for (int i = 0; i < 64; ++i, texels += 4)
+      {
+        texels[0] = i / 63.f;
+        texels[1] = 0.5f;
+        texels[2] = 1.f - i / 63.f;
+        texels[3] = i > 20 ? 0.1f * i / 63.f * (0.3f + j / 31.f) : 0.f;
+      }
+    }
+    s.Property->SetTransferFunction2D(table2D);
+    s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    for (float factor : { 1.0f, 0.5f })
+    {
+      s.Mapper->SetMaskBlendFactor(factor);
+      char name[64];
+      std::snprintf(name, sizeof(name), "binary, 2D transfer function, factor %.1f", factor);
+      s.Compare(name);
+    }
+    s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    s.Mapper->SetMaskTypeToLabelMap();
+    s.Mapper->SetMaskInput(labels);
+  }
+
   // ---- Bad input: a clear error, nothing drawn
   // ---------------------------------------------------
   auto refused =
@@ -587,8 +698,12 @@ int TestMedVisRaycastMasks(int, char*[])
   refused(
     "float mask", [&] { s.Mapper->SetMaskInput(floats); }, [&] { s.Mapper->SetMaskInput(labels); });
   refused(
-    "mask with MIP", [&] { s.Mapper->SetBlendModeToMaximumIntensity(); },
+    "label map with MIP", [&] { s.Mapper->SetBlendModeToMaximumIntensity(); },
     [&] { s.Mapper->SetBlendModeToComposite(); });
+  refused(
+    "label map with a 2D transfer function",
+    [&] { s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D); },
+    [&] { s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D); });
   vtkNew<vtkPiecewiseFunction> stray;
   stray->AddPoint(0.0, 1.0);
   // (Last: vtkVolumeProperty keeps a label once it was given a function.)
