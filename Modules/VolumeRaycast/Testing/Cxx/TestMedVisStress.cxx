@@ -6,6 +6,7 @@
 //   TestMedVisStress [-case NAME] [-report FILE.md] [-csv FILE.csv]
 #include "MedVisTestHelpers.h"
 
+#include "vtkContourValues.h"
 #include "vtkExtractVOI.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix3x3.h"
@@ -1088,6 +1089,81 @@ std::vector<Case> Cases()
       s.Mapper->SetWindow(0.3, 0.7);
       s.Mapper->SetBelowWindowOpacity(0.05);
       s.Mapper->SetAboveWindowColor(1.0, 0.0, 1.0);
+    });
+  // Binary masks in the other modes (vtkMedVisMask.h: samples outside left out or weighed).
+  // HalfMask: AddLabels' binary mask made the half f_x > 0.4 (cuts the sphere's shell).
+  auto halfMask = [](Scene& s)
+  {
+    AddLabels(s, nullptr, true);
+    vtkImageData* m = s.Mapper->GetMaskInput();
+    int d[3];
+    m->GetDimensions(d);
+    auto* v = static_cast<unsigned char*>(m->GetScalarPointer());
+    for (vtkIdType id = 0; id < static_cast<vtkIdType>(d[0]) * d[1] * d[2]; ++id)
+    {
+      v[id] = id % d[0] > 0.4 * (d[0] - 1) ? 1 : 0;
+    }
+    m->Modified();
+  };
+  add("mask-binary-mip-axis", "binary mask on a 33^3 grid, MIP along -z, rays on face planes",
+    [](Scene& s)
+    {
+      AxisView(s, 2, 1);
+      const int dims[3] = { 33, 33, 33 };
+      AddLabels(s, dims, true);
+      s.Mapper->SetBlendModeToMaximumIntensity();
+    });
+  add("mask-binary-minip-oblique", "binary mask on its own 30^3 grid, MinIP, oblique head",
+    [](Scene& s)
+    {
+      s.Image = Head(48);
+      s.StepVoxels = 1.0 / 16;
+      vtkNew<vtkTransform> r;
+      r->RotateZ(27);
+      r->RotateX(-41);
+      Direction(s.Image, r);
+      medvistest::MakeHeadProperty(s.Property);
+      const int dims[3] = { 30, 30, 30 };
+      AddLabels(s, dims, true);
+      s.Mapper->SetBlendModeToMinimumIntensity();
+    });
+  add("mask-binary-drr", "binary mask on the head's grid, DRR, MaskBlendFactor 0.5",
+    [](Scene& s)
+    {
+      s.Image = Head(48);
+      s.StepVoxels = 1.0 / 16;
+      medvistest::MakeHeadProperty(s.Property);
+      AddLabels(s, nullptr, true);
+      s.Mapper->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND);
+      s.Mapper->SetMaskBlendFactor(0.5);
+    });
+  add("mask-binary-additive", "binary mask on its own 20x24x41 grid, additive",
+    [](Scene& s)
+    {
+      s.Image = Sphere();
+      const int dims[3] = { 20, 24, 41 };
+      AddLabels(s, dims, true);
+      s.Mapper->SetBlendModeToAdditive();
+    });
+  add("mask-binary-isosurface", "binary mask (half the box) cutting the sphere's isosurface 0.5",
+    [halfMask](Scene& s)
+    {
+      s.Image = Sphere();
+      halfMask(s);
+      s.Property->GetIsoSurfaceValues()->SetValue(0, 0.5);
+      s.Mapper->SetBlendModeToIsoSurface();
+    });
+  add("mask-binary-slice", "binary mask (half the box), oblique slice through the centre",
+    [halfMask](Scene& s)
+    {
+      s.Image = Sphere();
+      medvistest::MakeGreyProperty(s.Property, -1, 1, 0.8);
+      vtkNew<vtkPlane> plane;
+      plane->SetOrigin(31, 30, 32);
+      plane->SetNormal(1, 0.7, 1.3);
+      s.Property->SetSliceFunction(plane);
+      s.Mapper->SetBlendModeToSlice();
+      halfMask(s);
     });
   add("mask-binary-other-grid", "binary mask on its own 17x40x23 grid, axis view along -y",
     [](Scene& s)
