@@ -1063,20 +1063,19 @@ std::vector<Case> Cases()
       AddLabels(s, dims);
     });
   // Label gradient opacity and window overrides on label rows (vtkMedVisMask.h).
+  // (The sphere's shell: |gradient| up to about 0.17 per world unit.)
   add("mask-label-gradient-opacity",
-    "label map on the head, label 3 with a steep gradient opacity, the others the property's",
+    "label map on the sphere, label 3 with a steep gradient opacity, the others the property's",
     [](Scene& s)
     {
-      s.Image = Head(48);
-      medvistest::MakeHeadProperty(s.Property);
+      s.Image = Sphere();
       AddLabels(s);
-      s.StepVoxels = 1.0 / 16;
       vtkNew<vtkPiecewiseFunction> steep, soft;
       steep->AddPoint(0.0, 0.0);
-      steep->AddPoint(100.0, 0.0);
-      steep->AddPoint(200.0, 1.0);
+      steep->AddPoint(0.05, 0.0);
+      steep->AddPoint(0.1, 1.0);
       soft->AddPoint(0.0, 0.3);
-      soft->AddPoint(300.0, 1.0);
+      soft->AddPoint(0.15, 1.0);
       s.Property->SetLabelGradientOpacity(3, steep);
       s.Property->SetGradientOpacity(soft);
     });
@@ -1127,12 +1126,10 @@ std::vector<Case> Cases()
       AddLabels(s, dims, true);
       s.Mapper->SetBlendModeToMinimumIntensity();
     });
-  add("mask-binary-drr", "binary mask on the head's grid, DRR, MaskBlendFactor 0.5",
+  add("mask-binary-drr", "binary mask on the sphere's grid, DRR, MaskBlendFactor 0.5",
     [](Scene& s)
     {
-      s.Image = Head(48);
-      s.StepVoxels = 1.0 / 16;
-      medvistest::MakeHeadProperty(s.Property);
+      s.Image = Sphere();
       AddLabels(s, nullptr, true);
       s.Mapper->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND);
       s.Mapper->SetMaskBlendFactor(0.5);
