@@ -34,18 +34,24 @@ vec2 intersectPlanes(vec3 origin, vec3 dir)
 {
   float a = -3.4e38;
   float b = 3.4e38;
+  vec3 eps = rayRounding(origin, dir);
   for (int i = 0; i < in_planeCount; ++i)
   {
     vec4 p = planeAt(i);
     float num = dot(p.xyz, origin) + p.w;
     float den = dot(p.xyz, dir);
     // Selects rather than branches: a software rasteriser runs every branch of a SIMD group
-    // anyway. den == 0 (parallel) gives t = +-Inf or NaN, which no select below keeps; a parallel
-    // line outside the plane misses the region (a = +big).
+    // anyway. A ray whose distance to the plane changes by less than its rounding (rayRounding)
+    // over s in [0, 1] is parallel to it: it is on the plane's side as a whole where its
+    // midpoint is, within that rounding (a ray lying in the plane keeps its side, n.u + d >= 0,
+    // as in double), and a parallel line outside the plane misses the region (a = +big). den == 0
+    // gives t = +-Inf or NaN, which no select below keeps.
+    float tol = dot(abs(p.xyz), eps);
+    bool parallel = abs(den) <= tol;
     float t = -num / den;
-    a = den > 0.0 ? max(a, t) : a;
-    b = den < 0.0 ? min(b, t) : b;
-    a = (den == 0.0 && num < 0.0) ? 3.4e38 : a;
+    a = (den > 0.0 && !parallel) ? max(a, t) : a;
+    b = (den < 0.0 && !parallel) ? min(b, t) : b;
+    a = (parallel && num + 0.5 * den < -tol) ? 3.4e38 : a;
   }
   return vec2(a, b);
 }

@@ -108,9 +108,24 @@ vec3 unproject(vec2 ndcXY, float ndcZ)
   return p.xyz / p.w;
 }
 
+// How far (texture units, per axis) float rounding may have moved the ray origin + s * dir,
+// s in [0, 1], off the exact ray: the unprojection rounds each coordinate of the near and far
+// points to a few ulps (2e-6 is some 16). A ray lying in a plane (a box face, a clip or a crop
+// plane) comes out up to this far on either side of it, and moves less than this along the
+// plane's normal. Per axis, as texture space may be anisotropic by 1000 and more.
+vec3 rayRounding(vec3 origin, vec3 dir)
+{
+  return 2e-6 * (1.0 + max(abs(origin), abs(origin + dir)));
+}
+
 // Williams et al. 2005 slab test in texture space. Zero direction components get a huge
 // reciprocal of the right sign (GLSL gives no portable signed infinity), which keeps rays
 // parallel to a face exact: their slab interval is the whole line or empty, never NaN.
+// The box is closed, as in vtkMedVisReferenceRaycaster (double): a ray lying in a face plane
+// sees that face's voxels. In float such a ray is rounded a hair outside the face or across
+// it, so an axis along which the ray moves less than rayRounding over s in [0, 1] counts as
+// parallel: its slab holds the whole line when the ray's midpoint lies in the box widened by
+// that rounding, otherwise nothing. Every other ray is tested exactly as before.
 vec2 intersectBox(vec3 origin, vec3 dir)
 {
   vec3 sgn = mix(vec3(1.0), vec3(-1.0), lessThan(dir, vec3(0.0)));
@@ -119,6 +134,13 @@ vec2 intersectBox(vec3 origin, vec3 dir)
   vec3 t1 = (in_boxMax - origin) * invDir;
   vec3 tNear = min(t0, t1);
   vec3 tFar = max(t0, t1);
+  vec3 eps = rayRounding(origin, dir);
+  vec3 mid = origin + 0.5 * dir;
+  bvec3 parallel = lessThanEqual(abs(dir), eps);
+  // 1 where the parallel line lies in the (widened) slab, 0 where it misses it.
+  vec3 inSlab = step(in_boxMin - eps, mid) * step(mid, in_boxMax + eps);
+  tNear = mix(tNear, mix(vec3(3.4e38), vec3(-3.4e38), inSlab), parallel);
+  tFar = mix(tFar, mix(vec3(-3.4e38), vec3(3.4e38), inSlab), parallel);
   return vec2(max(max(tNear.x, tNear.y), tNear.z), min(min(tFar.x, tFar.y), tFar.z));
 }
 

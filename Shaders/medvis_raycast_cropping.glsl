@@ -11,10 +11,12 @@ uniform vec3 in_cropLo;  // per axis the lower region plane, texture space (in_c
 uniform vec3 in_cropHi;  // ... and the upper one
 uniform int in_cropFlags; // bit x + 3y + 9z: region (x, y, z) visible
 
-// The region index of texture position p.
-int cropRegionAt(vec3 p)
+// The region index of texture position p, with the region planes moved down by `snap` (the ray's
+// rounding along the axes it is parallel to, 0 along the others).
+int cropRegionAt(vec3 p, vec3 snap)
 {
-  ivec3 cell = ivec3(step(in_cropLo, p) + step(in_cropHi, p)); // VTK's < / >= test per axis
+  // VTK's < / >= test per axis.
+  ivec3 cell = ivec3(step(in_cropLo - snap, p) + step(in_cropHi - snap, p));
   return cell.x + 3 * cell.y + 9 * cell.z;
 }
 
@@ -28,6 +30,14 @@ int cropSegments(vec3 origin, vec3 dir, inout vec2 segments[MEDVIS_MAX_SEGMENTS]
   vec3 invDir = sgn / max(abs(dir), vec3(1e-30));
   vec3 tLo = (in_cropLo - origin) * invDir;
   vec3 tHi = (in_cropHi - origin) * invDir;
+  // Along an axis where the ray moves less than its rounding (rayRounding) it is parallel to
+  // that axis's planes: no crossing, and a ray lying in a plane (rounded to either side of it)
+  // takes the cell above it, as VTK's >= test gives in double.
+  vec3 eps = rayRounding(origin, dir);
+  bvec3 parallel = lessThanEqual(abs(dir), eps);
+  tLo = mix(tLo, vec3(-3.4e38), parallel);
+  tHi = mix(tHi, vec3(-3.4e38), parallel);
+  vec3 snap = mix(vec3(0.0), eps, parallel);
   vec2 inputs[2];
   int inputCount = min(count, 2);
   for (int k = 0; k < inputCount; ++k)
@@ -69,7 +79,8 @@ int cropSegments(vec3 origin, vec3 dir, inout vec2 segments[MEDVIS_MAX_SEGMENTS]
       {
         continue; // an empty piece neither adds nor separates
       }
-      bool visible = ((in_cropFlags >> cropRegionAt(origin + (0.5 * (a + b)) * dir)) & 1) != 0;
+      int region = cropRegionAt(origin + (0.5 * (a + b)) * dir, snap);
+      bool visible = ((in_cropFlags >> region) & 1) != 0;
       if (visible && previousVisible)
       {
         segments[n - 1].y = b; // adjacent visible cells: one segment

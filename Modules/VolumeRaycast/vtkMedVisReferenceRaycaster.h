@@ -40,6 +40,9 @@
  * Clip planes: the mapper's planes and clipping mode (keep / cut-away), moved into index space
  * in double; each ray's visible segments are computed exactly (medvis::ClipSegments) and
  * integrated one after the other, as the mapper does. Degenerate planes are left out.
+ * The data box is closed: a ray lying in a face plane samples that face's voxels; a ray lying in
+ * a clip or crop plane takes the plane's side the definitions give (medvis::RayRounding: within
+ * double rounding), and the mapper's float rays do the same (TestMedVisStress face-* cases).
  *
  * Surfaces inside the volume (issue 7). Definitions in one place, vtkMedVisShading.h:
  *  - gradient g: central differences of the interpolated field over +-1 voxel along each index

@@ -1,5 +1,7 @@
 #include "Private/vtkMedVisClipPlanes.h"
 
+#include "Private/vtkMedVisRayGeometry.h"
+
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 
@@ -150,10 +152,22 @@ int ClipSegments(const std::vector<glm::dvec4>& planes, int mode, const glm::dve
   // [a, b]: where the line lies on every plane's side (the convex region).
   const double inf = std::numeric_limits<double>::infinity();
   double a = -inf, b = inf;
+  const glm::dvec3 rounding = RayRounding(origin, dir);
   for (const glm::dvec4& p : planes)
   {
     const double num = glm::dot(glm::dvec3(p), origin) + p.w;
-    const double den = glm::dot(glm::dvec3(p), dir);
+    double den = glm::dot(glm::dvec3(p), dir);
+    // Parallel within rounding (RayRounding): the side of the ray's midpoint, a ray lying in the
+    // plane on its side.
+    const double tolerance = glm::dot(glm::abs(glm::dvec3(p)), rounding);
+    if (std::abs(den) <= tolerance)
+    {
+      den = 0.0;
+      if (num + 0.5 * glm::dot(glm::dvec3(p), dir) >= -tolerance)
+      {
+        continue;
+      }
+    }
     if (den > 0.0)
     {
       a = std::max(a, -num / den);

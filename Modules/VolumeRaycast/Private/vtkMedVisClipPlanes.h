@@ -77,7 +77,9 @@ void PackClipPlanes(const std::vector<glm::dvec4>& planes, int rowLength, int& w
 /**
  * Visible segments of the ray origin + s*dir within [s0, s1] for the given planes and mode
  * (0 keep, 1 cut-away). Writes up to two [begin, end] pairs into `segments` (begin < end) and
- * returns how many. No planes: [s0, s1] itself.
+ * returns how many. No planes: [s0, s1] itself. A ray parallel to a plane within its rounding
+ * (RayRounding, vtkMedVisRayGeometry.h; s in [0, 1] from the near to the far plane) is on the
+ * plane's side as a whole where its midpoint is: a ray lying in the plane is on its side.
  */
 int ClipSegments(const std::vector<glm::dvec4>& planes, int mode, const glm::dvec3& origin,
   const glm::dvec3& dir, double s0, double s1, double segments[4]);

@@ -1,9 +1,12 @@
 #include "Private/vtkMedVisCropping.h"
 
+#include "Private/vtkMedVisRayGeometry.h"
+
 #include "vtkImageData.h"
 #include "vtkVolumeMapper.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace medvis
@@ -103,15 +106,21 @@ int CropSegments(const CropRegions& crop, const glm::dvec3& origin, const glm::d
   }
   // The ray's crossings with the six planes, inside [s0, s1] (a ray parallel to a plane never
   // crosses it: its piece is classified as a whole).
+  // Along an axis where the ray moves less than its rounding (RayRounding) it is parallel to the
+  // planes: no crossing, and a ray lying in a plane takes the cell above it (the >= test).
+  const glm::dvec3 rounding = RayRounding(origin, dir);
+  glm::dvec3 snap(0.0);
   double cuts[8];
   cuts[0] = s0;
   int n = 1;
   for (int a = 0; a < 3; ++a)
   {
+    const bool parallel = std::abs(dir[a]) <= rounding[a];
+    snap[a] = parallel ? rounding[a] : 0.0;
     for (double plane : { crop.Lo[a], crop.Hi[a] })
     {
       double s = s0;
-      if (dir[a] != 0.0)
+      if (!parallel)
       {
         s = (plane - origin[a]) / dir[a];
       }
@@ -129,7 +138,8 @@ int CropSegments(const CropRegions& crop, const glm::dvec3& origin, const glm::d
     {
       continue; // an empty piece neither adds nor separates
     }
-    const bool visible = (crop.Flags >> CropRegionAt(crop, origin + (0.5 * (a + b)) * dir)) & 1;
+    const bool visible =
+      (crop.Flags >> CropRegionAt(crop, origin + (0.5 * (a + b)) * dir + snap)) & 1;
     if (visible && previousVisible)
     {
       segments[2 * count - 1] = b; // adjacent visible cells: one segment

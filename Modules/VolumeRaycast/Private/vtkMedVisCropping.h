@@ -20,8 +20,11 @@
  * piece takes the region of its midpoint, and consecutive visible pieces are merged, so that a
  * crop whose visible cells are contiguous along a ray yields the ray's interval itself (an
  * all-on crop samples as no crop). A piece is visible or not as a whole; a ray lying in a region
- * plane belongs to the cell the >= test gives. A ray crosses at most 7 cells, so at most 4
- * visible segments come out of one input interval (CropMaxSegments).
+ * plane belongs to the cell the >= test gives, i.e. the cell above the plane, also where the
+ * ray comes out a rounding off it (RayRounding, vtkMedVisRayGeometry.h; the GLSL the same at
+ * float precision). So a region plane on the box's lower face keeps the rays in that face and
+ * one on its upper face crops them away (TestMedVisStress face-crop). A ray crosses at most 7
+ * cells, so at most 4 visible segments come out of one input interval (CropMaxSegments).
  *
  * Cost: 6 divisions and a sort of 6 values per ray and input segment. No OpenGL
  * (Testing/Cxx/TestMedVisRaycastCropping.cxx tests it directly too).

@@ -103,6 +103,12 @@ bool IntersectRayBox(const glm::dvec3& origin, const glm::dvec3& direction,
 }
 
 //------------------------------------------------------------------------------
+glm::dvec3 RayRounding(const glm::dvec3& origin, const glm::dvec3& direction)
+{
+  return 1e-12 * (1.0 + glm::max(glm::abs(origin), glm::abs(origin + direction)));
+}
+
+//------------------------------------------------------------------------------
 bool ProjectBoxToViewport(const glm::dmat4& toNdc, const glm::dvec3& boxMin,
   const glm::dvec3& boxMax, int viewportWidth, int viewportHeight, int rect[4])
 {

@@ -52,6 +52,19 @@ bool IntersectRayBox(const glm::dvec3& origin, const glm::dvec3& direction,
   const glm::dvec3& boxMin, const glm::dvec3& boxMax, double& tNear, double& tFar);
 
 /**
+ * How far (per axis, in the ray's frame) double rounding may have moved the pixel ray
+ * origin + s * direction, s in [0, 1] from the near to the far plane, off the exact ray:
+ * 1e-12 of each coordinate's size on the ray, and at least 1e-12. A ray that moves less than
+ * this along an axis, or along a plane's normal, is parallel to it: it lies in the plane, or off
+ * it, as a whole, decided at its midpoint within this rounding (ClipSegments, CropSegments). Rays
+ * lying exactly in a plane (a camera looking along a clip or crop plane, the eye in it) then
+ * get the plane's side that the definitions give in exact arithmetic instead of a cut at an
+ * arbitrary s. The shaders' twin, rayRounding (Shaders/medvis_raycast_common.glsl), is the same
+ * rule at float precision (2e-6), and also closes the box's faces there.
+ */
+glm::dvec3 RayRounding(const glm::dvec3& origin, const glm::dvec3& direction);
+
+/**
  * Pixel rectangle (x, y, width, height, relative to the viewport's lower-left corner) that
  * covers the projection of a box given in a frame mapped to NDC by `toNdc`. When a corner
  * lies on or behind the eye plane the whole viewport is returned (the camera may be inside).

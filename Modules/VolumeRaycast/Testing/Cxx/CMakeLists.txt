@@ -191,7 +191,7 @@ endforeach()
 
 # The numerical-stability stress suite: every case against the reference raycaster.
 add_test(NAME MedVis.Stress COMMAND ${driver} TestMedVisStress -T "${temporary}")
-set_tests_properties(MedVis.Stress PROPERTIES TIMEOUT 400 LABELS "stress"
+set_tests_properties(MedVis.Stress PROPERTIES TIMEOUT 600 LABELS "stress"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 add_test(NAME MedVis.TestMedVisReferenceRaycaster
   COMMAND ${driver} TestMedVisReferenceRaycaster -T "${temporary}")

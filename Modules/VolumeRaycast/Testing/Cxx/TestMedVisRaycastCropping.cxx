@@ -14,7 +14,7 @@
 // One window for all (see PLATFORM.md on Xvfb).
 //
 //   TestMedVisRaycastCropping [-case NAME]
-#include "MedVisTestHelpers.h"
+#include "MedVisReferenceCase.h"
 
 #include "Private/vtkMedVisCropping.h"
 
@@ -42,66 +42,19 @@ namespace
 {
 int& failures = medvistest::Failures();
 
-struct Scene
-{
-  vtkSmartPointer<vtkImageData> Image;
-  vtkVolumeProperty* Property = nullptr;
-  vtkMedVisRaycastMapper* Mapper = nullptr;
-  vtkVolume* Volume = nullptr;
-  vtkRenderer* Renderer = nullptr;
-  vtkCamera* Camera = nullptr;
-  int Width = 64, Height = 64;
-  bool ResetCamera = true;
-  bool KeepClippingRange = false; // the case set the camera's clipping range itself
-  double StepVoxels = 0.25;
-  int ReferenceSteps = 16;
-  double MaxRMSE = 1.5; // the stress suite's bounds (TestMedVisStress.cxx)
-  double MaxError = 12.0;
-};
+using Scene = medvistest::ReferenceScene;
+using medvistest::AxisView;
+using medvistest::ClippingRange;
+using medvistest::Head;
+using medvistest::Plane;
+using medvistest::Sphere;
+using medvistest::View;
 
 struct Case
 {
   const char* Name;
   std::function<void(Scene&)> SetUp;
 };
-
-vtkSmartPointer<vtkImageData> Sphere(int n = 32)
-{
-  vtkNew<vtkMedVisAnalyticPhantomSource> source;
-  const double size = 2.0 * (n - 1);
-  source->SetPhantom(vtkMedVisAnalyticPhantomSource::SPHERE);
-  source->SetDimensions(n, n, n);
-  source->SetPhysicalSize(size, size, size);
-  source->SetCenter(0.5 * size, 0.5 * size, 0.5 * size); // the box spans [0, 62]^3
-  source->SetOutputScalarType(VTK_FLOAT);
-  source->SetSphereRadius(0.3 * size);
-  source->SetSphereShellWidth(0.15 * size);
-  source->Update();
-  return source->GetOutput();
-}
-
-vtkSmartPointer<vtkImageData> Head(int n = 64)
-{
-  vtkNew<vtkMedVisHeadPhantomSource> head;
-  head->SetDimensions(n, n, n);
-  head->Update();
-  return head->GetOutput();
-}
-
-void SmoothProperty(vtkVolumeProperty* p)
-{
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.9, 0.4, 0.1);
-  color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(0.3, 0.02);
-  opacity->AddPoint(1.0, 0.25);
-  p->SetColor(color);
-  p->SetScalarOpacity(opacity);
-  p->SetInterpolationTypeToLinear();
-  p->SetScalarOpacityUnitDistance(2.0);
-}
 
 // For slices: every value visible, colour and opacity varying across the range.
 void SliceProperty(vtkVolumeProperty* p, double lo = 0.0, double hi = 1.0)
@@ -118,45 +71,6 @@ void SliceProperty(vtkVolumeProperty* p, double lo = 0.0, double hi = 1.0)
   p->SetInterpolationTypeToLinear();
 }
 
-void View(Scene& s, const double p[3], const double f[3], const double up[3], bool parallel,
-  double scaleOrAngle)
-{
-  s.Camera->SetPosition(p[0], p[1], p[2]);
-  s.Camera->SetFocalPoint(f[0], f[1], f[2]);
-  s.Camera->SetViewUp(up[0], up[1], up[2]);
-  s.Camera->SetParallelProjection(parallel);
-  if (parallel)
-  {
-    s.Camera->SetParallelScale(scaleOrAngle);
-  }
-  else
-  {
-    s.Camera->SetViewAngle(scaleOrAngle);
-  }
-  s.Renderer->ResetCameraClippingRange();
-  s.ResetCamera = false;
-}
-
-// Parallel rays along `axis` with pixel centres on integer world coordinates (the sphere's
-// box [0, 62]^3): rays run exactly inside region planes placed on integers.
-void AxisView(Scene& s, int axis, double sign)
-{
-  s.Image = Sphere(32);
-  const double c = 31.0;
-  double p[3] = { c, c, c }, f[3] = { c, c, c }, up[3] = { 0, 0, 0 };
-  p[axis] = c + sign * 500.0;
-  up[(axis + 1) % 3] = 1.0;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (a != axis)
-    {
-      p[a] += 0.5;
-      f[a] += 0.5;
-    }
-  }
-  View(s, p, f, up, true, 32.0);
-}
-
 void Crop(Scene& s, double x0, double x1, double y0, double y1, double z0, double z1, int flags)
 {
   s.Mapper->CroppingOn();
@@ -168,14 +82,6 @@ void Crop(Scene& s, double x0, double x1, double y0, double y1, double z0, doubl
 void CropDefault(Scene& s, int flags)
 {
   Crop(s, 15.3, 44.1, 19.7, 40.2, 12.9, 47.6, flags);
-}
-
-void Plane(Scene& s, double ox, double oy, double oz, double nx, double ny, double nz)
-{
-  vtkNew<vtkPlane> plane;
-  plane->SetOrigin(ox, oy, oz);
-  plane->SetNormal(nx, ny, nz);
-  s.Mapper->AddClippingPlane(plane);
 }
 
 void Slice(Scene& s, double ox, double oy, double oz, double nx, double ny, double nz)
@@ -273,8 +179,7 @@ std::vector<Case> Cases()
       s.Image = Sphere();
       const double p[3] = { 31, 31, 31 }, f[3] = { 31, 80, 40 }, up[3] = { 0, 0, 1 };
       View(s, p, f, up, false, 90);
-      s.Camera->SetClippingRange(0.01, 200);
-      s.KeepClippingRange = true;
+      ClippingRange(s, 0.01, 200);
       CropDefault(s, VTK_CROP_INVERTED_CROSS);
     });
   add("crop-clip-keep",
@@ -392,8 +297,7 @@ std::vector<Case> Cases()
       s.Image = Sphere();
       const double p[3] = { 31, 20, 31 }, f[3] = { 35, 80, 40 }, up[3] = { 0, 0, 1 };
       View(s, p, f, up, false, 90);
-      s.Camera->SetClippingRange(0.01, 200);
-      s.KeepClippingRange = true;
+      ClippingRange(s, 0.01, 200);
       Slice(s, 31, 40, 31, 0.2, 1.0, -0.1);
     });
   add("slice-volume-matrix",
@@ -406,94 +310,35 @@ std::vector<Case> Cases()
   return cases;
 }
 
-// Renders `s` with the mapper and the reference and compares them; false when it fails.
+// Renders the case with the mapper and the reference and compares them; false when it fails.
 bool RunCase(const Case& c, vtkRenderWindow* window, vtkRenderer* renderer)
 {
-  vtkNew<vtkMedVisRaycastMapper> mapper;
-  vtkNew<vtkVolumeProperty> property;
-  SmoothProperty(property);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  vtkNew<vtkCamera> camera;
-  renderer->RemoveAllViewProps();
-  renderer->SetActiveCamera(camera);
-  renderer->AddVolume(volume);
-  vtkNew<medvistest::ErrorObserver> observer;
-  observer->Watch(mapper);
-
   Scene s;
-  s.Property = property;
-  s.Mapper = mapper;
-  s.Volume = volume;
-  s.Renderer = renderer;
-  s.Camera = camera;
-  s.Image = Sphere();
-  c.SetUp(s);
-  mapper->SetInputData(s.Image);
-  window->SetSize(s.Width, s.Height);
-  if (s.ResetCamera)
-  {
-    camera->SetPosition(0.6, -0.5, 0.4);
-    camera->SetFocalPoint(0, 0, 0);
-    camera->SetViewUp(0, 0, 1);
-    renderer->ResetCamera();
-  }
-  else if (!s.KeepClippingRange)
-  {
-    renderer->ResetCameraClippingRange(); // now that the volume has its input
-  }
-  double spacing[3];
-  s.Image->GetSpacing(spacing);
-  const double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
-  mapper->AutoAdjustSampleDistancesOff();
-  mapper->SetSampleDistance(s.StepVoxels * minSpacing);
-
-  window->Render();
-  const bool drew = mapper->GetLastRenderDrew();
-  const bool glError = glGetError() != GL_NO_ERROR;
-  vtkSmartPointer<vtkImageData> shot = medvistest::Capture(window);
-
-  vtkNew<vtkMedVisReferenceRaycaster> reference;
-  reference->SetRenderer(renderer);
-  reference->SetVolume(volume);
-  reference->SetStepsPerVoxel(s.ReferenceSteps);
-  reference->SetSize(s.Width, s.Height);
-  const bool referenced = reference->Render();
-  vtkNew<vtkMedVisImageMetrics> metrics;
-  const bool compared = referenced && metrics->Compare(shot, reference->GetOutput());
-  double rmse = -1, maxError = -1;
-  long long garbage = -1, footprint = 0;
-  if (compared)
-  {
-    rmse = metrics->GetRMSE() * 255.0;
-    maxError = metrics->GetMaximumError() * 255.0;
-    garbage = metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels();
-    footprint = metrics->GetNumberOfFootprintPixels();
-  }
+  const medvistest::ReferenceResult m =
+    medvistest::RenderAgainstReference(c.SetUp, window, renderer, s);
+  const double rmse = m.Compared ? m.RMSE : -1, maxError = m.Compared ? m.MaxError : -1;
+  const long long garbage = m.Compared ? m.Garbage : -1, footprint = m.Footprint;
   // A case whose footprint is empty would compare nothing: it must show something.
-  const bool passed = compared && drew && !glError && observer->Errors == 0 && garbage == 0 &&
+  const bool passed = m.Compared && m.Drew && !m.GLError && m.Errors == 0 && garbage == 0 &&
     footprint > 50 && rmse <= s.MaxRMSE && maxError <= s.MaxError;
   std::printf("%-26s rmse %6.3f/%-4g max %6.1f/%-4g garbage %lld footprint %6lld %s\n", c.Name,
     rmse, s.MaxRMSE, maxError, s.MaxError, garbage, footprint, passed ? "ok" : "FAIL");
   std::fflush(stdout);
-  if (!passed && compared)
+  if (!passed && m.Compared)
   {
-    const int* at = metrics->GetMaximumErrorPosition();
-    vtkImageData* ref = reference->GetOutput();
-    const float* r = static_cast<float*>(ref->GetScalarPointer(at[0], at[1], 0));
+    const int* at = m.Worst;
+    const float* r = static_cast<float*>(m.Reference->GetScalarPointer(at[0], at[1], 0));
     std::printf("  worst pixel (%d, %d): mapper %.3f %.3f %.3f, reference %.3f %.3f %.3f %.3f\n",
-      at[0], at[1], medvistest::Pixel(shot, at[0], at[1], 0),
-      medvistest::Pixel(shot, at[0], at[1], 1), medvistest::Pixel(shot, at[0], at[1], 2), r[0],
+      at[0], at[1], medvistest::Pixel(m.Shot, at[0], at[1], 0),
+      medvistest::Pixel(m.Shot, at[0], at[1], 1), medvistest::Pixel(m.Shot, at[0], at[1], 2), r[0],
       r[1], r[2], r[3]);
   }
   if (!passed)
   {
-    std::cerr << "case " << c.Name << " failed: compared " << compared << ", drew " << drew
-              << ", GL error " << glError << ", mapper errors " << observer->Errors << " ("
-              << observer->LastError << ")\n";
+    std::cerr << "case " << c.Name << " failed: compared " << m.Compared << ", drew " << m.Drew
+              << ", GL error " << m.GLError << ", mapper errors " << m.Errors << " (" << m.LastError
+              << ")\n";
   }
-  renderer->RemoveAllViewProps();
   return passed;
 }
 

@@ -4,7 +4,7 @@
 // error, no NaN/garbage pixel and no crash. One window for all cases (see PLATFORM.md on Xvfb).
 //
 //   TestMedVisStress [-case NAME] [-report FILE.md] [-csv FILE.csv]
-#include "MedVisTestHelpers.h"
+#include "MedVisReferenceCase.h"
 
 #include "vtkExtractVOI.h"
 #include "vtkFloatArray.h"
@@ -33,25 +33,17 @@
 
 namespace
 {
-// What a case may change; defaults give a 64x64 view of a smooth sphere, composite.
-struct Scene
-{
-  vtkSmartPointer<vtkImageData> Image;
-  vtkVolumeProperty* Property = nullptr;
-  vtkMedVisRaycastMapper* Mapper = nullptr;
-  vtkVolume* Volume = nullptr;
-  vtkRenderer* Renderer = nullptr;
-  vtkCamera* Camera = nullptr;
-  int Width = 64, Height = 64;
-  bool ResetCamera = true;  // frame the volume from the default direction
-  double StepVoxels = 0.25; // mapper sample distance in units of the smallest spacing
-  int ReferenceSteps = 16;  // reference samples per voxel
-  double MaxRMSE = 1.5;     // bounds, in 8-bit steps (1/255)
-  double MaxError = 12.0;
-  // A case's own near/far planes (near > 0); otherwise the driver resets the clipping range to
-  // the data once the mapper has its input (before, the range was fitted to no bounds at all).
-  double NearFar[2] = { 0.0, 0.0 };
-};
+using Scene = medvistest::ReferenceScene;
+using medvistest::Analytic;
+using medvistest::AxisView;
+using medvistest::ClippingRange;
+using medvistest::Head;
+using medvistest::Plane;
+using medvistest::SmoothProperty;
+using medvistest::Sphere;
+using medvistest::View;
+// The head's edges jump 960 HU within a voxel across narrow transfer-function features: cases on
+// it sample at 1/16 voxel so that what is measured is the geometry, not the sampling.
 
 struct Case
 {
@@ -60,102 +52,26 @@ struct Case
   std::function<void(Scene&)> SetUp;
 };
 
-vtkSmartPointer<vtkImageData> Analytic(int phantom, int n, double size = 2.0, int type = VTK_FLOAT)
+// A ball reaching past the box faces: content on every face (only the corners are empty).
+vtkSmartPointer<vtkImageData> FaceSphere(int n = 32)
 {
-  vtkNew<vtkMedVisAnalyticPhantomSource> source;
-  source->SetPhantom(phantom);
-  source->SetDimensions(n, n, n);
-  source->SetPhysicalSize(size, size, size);
-  source->SetCenter(0.5 * size, 0.5 * size, 0.5 * size); // the box spans [0, size]^3
-  source->SetOutputScalarType(type);
-  source->SetSphereRadius(0.3 * size); // a soft ball filling most of the box
-  source->SetSphereShellWidth(0.15 * size);
-  source->Update();
-  return source->GetOutput();
+  return Analytic(vtkMedVisAnalyticPhantomSource::SPHERE, n, 2.0 * (n - 1), VTK_FLOAT, 0.4, 0.3);
 }
 
-vtkSmartPointer<vtkImageData> Sphere(int n = 32)
+// Perspective from z = -100 with the eye in the plane x = `x`, looking along it at FaceSphere: the
+// 65 pixels' middle column holds the rays that lie in that plane.
+void EyeInPlaneX(Scene& s, double x)
 {
-  return Analytic(vtkMedVisAnalyticPhantomSource::SPHERE, n, 2.0 * (n - 1));
-}
-
-// The head's edges jump 960 HU within a voxel across narrow transfer-function features:
-// cases on it sample at 1/16 voxel so that what is measured is the geometry, not the sampling.
-vtkSmartPointer<vtkImageData> Head(int n = 64)
-{
-  vtkNew<vtkMedVisHeadPhantomSource> head;
-  head->SetDimensions(n, n, n);
-  head->Update();
-  return head->GetOutput();
-}
-
-// Translucent orange-to-white over [0, 1]: every value visible, nothing saturating.
-void SmoothProperty(vtkVolumeProperty* p, double lo = 0.0, double hi = 1.0)
-{
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(lo, 0.9, 0.4, 0.1);
-  color->AddRGBPoint(hi, 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(lo, 0.0);
-  opacity->AddPoint(lo + 0.3 * (hi - lo), 0.02);
-  opacity->AddPoint(hi, 0.25);
-  p->SetColor(color);
-  p->SetScalarOpacity(opacity);
-  p->SetInterpolationTypeToLinear();
-  p->SetScalarOpacityUnitDistance(2.0);
-}
-
-void View(Scene& s, const double position[3], const double focal[3], const double up[3],
-  bool parallel, double scaleOrAngle)
-{
-  s.Camera->SetPosition(position[0], position[1], position[2]);
-  s.Camera->SetFocalPoint(focal[0], focal[1], focal[2]);
-  s.Camera->SetViewUp(up[0], up[1], up[2]);
-  s.Camera->SetParallelProjection(parallel);
-  if (parallel)
-  {
-    s.Camera->SetParallelScale(scaleOrAngle);
-  }
-  else
-  {
-    s.Camera->SetViewAngle(scaleOrAngle);
-  }
-  s.ResetCamera = false; // the driver fits the clipping range once the input is set
-}
-
-void ClippingRange(Scene& s, double nearPlane, double farPlane)
-{
-  s.NearFar[0] = nearPlane;
-  s.NearFar[1] = farPlane;
-}
-
-// Looks along `axis` (+-x/y/z) in parallel projection at the sphere [0, 62]^3 with pixel
-// centres on integer coordinates: some rays run exactly inside the box's face planes.
-void AxisView(Scene& s, int axis, double sign)
-{
-  s.Image = Sphere(32);
-  const double c = 31.0;
-  double position[3] = { c, c, c }, up[3] = { 0, 0, 0 };
-  position[axis] = c + sign * 500.0;
-  up[(axis + 1) % 3] = 1.0;
-  const double focal[3] = { c, c, c };
-  s.Width = s.Height = 64;
-  // 64 pixels over 2 * 32 world units: pixel centres at c +- (k + 0.5), shifted half a pixel
-  // by the odd extent below so that centres land on integers.
-  s.Camera->SetPosition(position);
-  View(s, position, focal, up, true, 32.0);
-  s.Camera->SetFocalPoint(focal[0] + (axis == 0 ? 0 : 0.5), focal[1] + (axis == 1 ? 0 : 0.5),
-    focal[2] + (axis == 2 ? 0 : 0.5));
-  s.Camera->SetPosition(position[0] + (axis == 0 ? 0 : 0.5), position[1] + (axis == 1 ? 0 : 0.5),
-    position[2] + (axis == 2 ? 0 : 0.5));
+  s.Image = FaceSphere();
+  s.Width = s.Height = 65;
+  const double p[3] = { x, 31, -100 }, f[3] = { x, 31, 31 }, u[3] = { 0, 1, 0 };
+  View(s, p, f, u, false, 40);
 }
 
 // Multi-component data (issue 15): `s.Image` (one component v in [0, 1], 0 at the box faces)
 // packed with derived fields that vanish there too, v, v times the x ramp, 4 v (1 - v) (a shell)
 // and v times the z ramp, each component with functions of its own (IndependentComponents on)
-// or, `rgba`, as RGB + opacity (off). (Content on the faces would measure something else: rays
-// lying exactly in a face plane are dropped by the mapper and kept by the reference, with one
-// component as with several.)
+// or, `rgba`, as RGB + opacity (off). (Content on the faces: the face-* cases.)
 void PackComponents(Scene& s, int count, bool rgba)
 {
   vtkImageData* in = s.Image;
@@ -213,15 +129,6 @@ void Direction(vtkImageData* image, vtkTransform* rotation)
     for (int c = 0; c < 3; ++c)
       d->SetElement(r, c, rotation->GetMatrix()->GetElement(r, c));
   image->SetDirectionMatrix(d);
-}
-
-// Clip plane through `o` keeping the side `n` points to.
-void Plane(Scene& s, double ox, double oy, double oz, double nx, double ny, double nz)
-{
-  vtkNew<vtkPlane> plane;
-  plane->SetOrigin(ox, oy, oz);
-  plane->SetNormal(nx, ny, nz);
-  s.Mapper->AddClippingPlane(plane);
 }
 
 // `count` planes tangent to the sphere (centre c, radius r), Fibonacci directions, normals
@@ -1068,6 +975,90 @@ std::vector<Case> Cases()
       const int dims[3] = { 17, 40, 23 };
       AddLabels(s, dims, true);
     });
+  // ---- Rays in the box's face planes, content on the faces ----------------------------------
+  // The box is closed: a ray lying in a face plane sees that face's voxels (the reference, in
+  // double). The mapper's float rays come out a hair off such planes; intersectBox and the clip
+  // and crop cuts take a ray parallel to a plane within its rounding as lying in it
+  // (Shaders/medvis_raycast_common.glsl). Before, every ray in a far face plane was dropped
+  // (RMSE 21, max 225 measured on face-axis+z). The axis views put rays on both faces of the two
+  // axes across the view.
+  static const char* const faceCases[] = { "face-axis+x", "face-axis-x", "face-axis+y",
+    "face-axis-y", "face-axis+z", "face-axis-z" };
+  for (int k = 0; k < 6; ++k)
+  {
+    const int axis = k / 2;
+    const double sign = k % 2 ? 1.0 : -1.0;
+    add(faceCases[k], "ball past the faces, parallel rays in the face planes",
+      [axis, sign](Scene& s)
+      {
+        AxisView(s, axis, sign);
+        s.Image = FaceSphere();
+      });
+  }
+  add("face-axis-mip", "ball past the faces, MIP along -z, rays in the face planes",
+    [](Scene& s)
+    {
+      AxisView(s, 2, 1);
+      s.Image = FaceSphere();
+      medvistest::MakeGreyProperty(s.Property, 0, 1, 1);
+      s.Mapper->SetBlendModeToMaximumIntensity();
+    });
+  add("face-perspective", "eye in the x=62 face plane looking along it, a column of rays in it",
+    [](Scene& s) { EyeInPlaneX(s, 62); });
+  add("face-crop", "sub-volume crop with planes on the faces x=0, x=62, y=0, rays in them",
+    [](Scene& s)
+    {
+      // VTK's >= test: a ray in a lower plane lies in the cell above it (kept), a ray in an
+      // upper plane in the cell beyond it (cropped away), in the mapper as in the reference.
+      AxisView(s, 2, 1);
+      s.Image = FaceSphere();
+      s.Mapper->CroppingOn();
+      s.Mapper->SetCroppingRegionPlanes(0, 62, 0, 44, 10, 62);
+      s.Mapper->SetCroppingRegionFlagsToSubVolume();
+    });
+  add("face-clip-keep", "clip planes in the faces x=0 and x=62 (keep), rays in them",
+    [](Scene& s)
+    {
+      AxisView(s, 1, 1);
+      s.Image = FaceSphere();
+      Plane(s, 0, 0, 0, 1, 0, 0);
+      Plane(s, 62, 0, 0, -1, 0, 0);
+    });
+  add("face-clip-cutaway", "cut-away x >= 62 (a plane in the face x=62), rays in both x faces",
+    [](Scene& s)
+    {
+      // The removed region is closed: the rays in the face x = 62 go; those in x = 0 stay.
+      AxisView(s, 1, -1);
+      s.Image = FaceSphere();
+      Plane(s, 62, 0, 0, 1, 0, 0);
+      s.Mapper->SetClippingModeToCutAway();
+    });
+  // Rays in a clip or crop plane inside the box. In double too a ray in a plane came out a
+  // rounding off it, and the reference cut it there: plane-perspective-clip measured RMSE 51,
+  // max 252 (the reference dropped the column the mapper drew), before medvis::RayRounding.
+  add("plane-perspective-clip", "eye in a clip plane x=40 (keep x >= 40), a column of rays in it",
+    [](Scene& s)
+    {
+      EyeInPlaneX(s, 40);
+      Plane(s, 40, 0, 0, 1, 0, 0);
+    });
+  add("plane-perspective-crop", "eye in a crop plane x=40 (x >= 40 kept), a column of rays in it",
+    [](Scene& s)
+    {
+      EyeInPlaneX(s, 40);
+      s.Mapper->CroppingOn();
+      s.Mapper->SetCroppingRegionPlanes(40, 70, -1, 70, -1, 70);
+      s.Mapper->SetCroppingRegionFlagsToSubVolume();
+    });
+  add("plane-parallel-crop-hi", "rays along -z in a crop plane x=40 (x < 40 kept)",
+    [](Scene& s)
+    {
+      AxisView(s, 2, 1);
+      s.Image = FaceSphere();
+      s.Mapper->CroppingOn();
+      s.Mapper->SetCroppingRegionPlanes(-1, 40, -1, 70, -1, 70);
+      s.Mapper->SetCroppingRegionFlagsToSubVolume();
+    });
   return cases;
 }
 
@@ -1110,92 +1101,33 @@ int TestMedVisStress(int argc, char* argv[])
       continue;
     }
     ++ran;
-    vtkNew<vtkMedVisRaycastMapper> mapper;
-    vtkNew<vtkVolumeProperty> property;
-    SmoothProperty(property);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(property);
-    vtkNew<vtkCamera> camera;
-    renderer->RemoveAllViewProps();
-    renderer->SetActiveCamera(camera);
-    renderer->AddVolume(volume);
-    vtkNew<medvistest::ErrorObserver> observer;
-    observer->Watch(mapper);
-
     Scene s;
-    s.Property = property;
-    s.Mapper = mapper;
-    s.Volume = volume;
-    s.Renderer = renderer;
-    s.Camera = camera;
-    c.SetUp(s);
-    mapper->SetInputData(s.Image);
-    window->SetSize(s.Width, s.Height);
-    if (s.ResetCamera)
-    {
-      camera->SetPosition(0.6, -0.5, 0.4);
-      camera->SetFocalPoint(0, 0, 0);
-      camera->SetViewUp(0, 0, 1);
-      renderer->ResetCamera();
-    }
-    else if (s.NearFar[0] > 0.0)
-    {
-      camera->SetClippingRange(s.NearFar);
-    }
-    else
-    {
-      renderer->ResetCameraClippingRange(); // now that the mapper has its input's bounds
-    }
-    double spacing[3];
-    s.Image->GetSpacing(spacing);
-    double minSpacing = std::min(spacing[0], std::min(spacing[1], spacing[2]));
-    const double* scale = volume->GetScale();
-    minSpacing *= std::min(scale[0], std::min(scale[1], scale[2]));
-    mapper->AutoAdjustSampleDistancesOff();
-    mapper->SetSampleDistance(s.StepVoxels * minSpacing);
-
+    const medvistest::ReferenceResult m =
+      medvistest::RenderAgainstReference(c.SetUp, window, renderer, s);
     Result r;
     r.Name = c.Name;
     r.What = c.What;
     r.MaxRMSE = s.MaxRMSE;
     r.MaxAllowed = s.MaxError;
     r.StepVoxels = s.StepVoxels;
-    auto t0 = std::chrono::steady_clock::now();
-    window->Render();
-    r.MapperSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.Drew = mapper->GetLastRenderDrew();
-    r.GLError = glGetError() != GL_NO_ERROR;
-    vtkSmartPointer<vtkImageData> shot = medvistest::Capture(window);
-
-    vtkNew<vtkMedVisReferenceRaycaster> reference;
-    reference->SetRenderer(renderer);
-    reference->SetVolume(volume);
-    reference->SetStepsPerVoxel(s.ReferenceSteps);
-    reference->SetSize(s.Width, s.Height);
-    const bool referenced = reference->Render();
-    r.ReferenceSeconds = reference->GetRenderTime();
-
-    vtkNew<vtkMedVisImageMetrics> metrics;
-    const bool compared = referenced && metrics->Compare(shot, reference->GetOutput());
-    if (compared)
-    {
-      r.RMSE = metrics->GetRMSE() * 255.0;
-      r.MaxError = metrics->GetMaximumError() * 255.0;
-      r.Garbage =
-        metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels();
-      r.Footprint = metrics->GetNumberOfFootprintPixels();
-    }
-    r.Passed = compared && !r.GLError && observer->Errors == 0 && r.Garbage == 0 &&
-      r.RMSE <= s.MaxRMSE && r.MaxError <= s.MaxError;
+    r.MapperSeconds = m.MapperSeconds;
+    r.ReferenceSeconds = m.ReferenceSeconds;
+    r.Drew = m.Drew;
+    r.GLError = m.GLError;
+    const bool compared = m.Compared;
+    r.RMSE = m.RMSE;
+    r.MaxError = m.MaxError;
+    r.Garbage = m.Garbage;
+    r.Footprint = m.Footprint;
+    r.Passed = compared && !r.GLError && m.Errors == 0 && r.Garbage == 0 && r.RMSE <= s.MaxRMSE &&
+      r.MaxError <= s.MaxError;
     if (!r.Passed)
     {
       ++failures;
       std::cerr << "ERROR: stress case " << c.Name << " failed: compared " << compared
-                << ", GL error " << r.GLError << ", mapper errors " << observer->Errors << " ("
-                << observer->LastError << "), garbage " << r.Garbage << ", RMSE " << r.RMSE
-                << " (bound " << s.MaxRMSE << "), max " << r.MaxError << " (bound " << s.MaxError
-                << ")\n";
+                << ", GL error " << r.GLError << ", mapper errors " << m.Errors << " ("
+                << m.LastError << "), garbage " << r.Garbage << ", RMSE " << r.RMSE << " (bound "
+                << s.MaxRMSE << "), max " << r.MaxError << " (bound " << s.MaxError << ")\n";
     }
     std::printf("%-26s rmse %6.2f/%-5g max %6.1f/%-5g garbage %lld footprint %7lld  mapper %.2fs "
                 "ref %.2fs %s\n",
