@@ -43,7 +43,9 @@ def fields(count):
     return image
 
 
-def make_property(volume, count, independent):
+def make_property(volume, count, independent, every_unit=False):
+    """every_unit: the unit distance on every index, not only on those of the functions read
+    (VTK's GPU mapper corrects dependent components' opacity with the opacity component's)."""
     p = volume.GetProperty()
     p.SetIndependentComponents(1 if independent else 0)
     p.SetInterpolationTypeToLinear()
@@ -59,6 +61,9 @@ def make_property(volume, count, independent):
         p.SetScalarOpacityUnitDistance(c, 0.1)
         p.SetColor(c, ct)
         p.SetScalarOpacity(c, op)
+    if every_unit:
+        for c in range(4):
+            p.SetScalarOpacityUnitDistance(c, 0.1)
 
 
 def capture(window):
@@ -75,8 +80,9 @@ def capture(window):
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("-o", "--output")
-    parser.add_argument("--scenes", nargs="+", default=["1i", "2i", "3i", "4i", "4d"],
-                        help="component count and i(ndependent) or d(ependent), e.g. 2i 4d")
+    parser.add_argument("--scenes", nargs="+", default=["1i", "2i", "3i", "4i", "4d", "4du"],
+                        help="component count and i(ndependent) or d(ependent), e.g. 2i 4d; "
+                        "a trailing u sets the unit distance on every property index")
     args = parser.parse_args()
     window = vtkRenderWindow()
     window.SetSize(SIZE, SIZE)
@@ -84,8 +90,8 @@ def main():
     renderer = vtkRenderer()
     window.AddRenderer(renderer)
     rows = []
-    scenes = [(int(c[0]), c[1] == "i") for c in args.scenes]
-    for count, independent in scenes:
+    scenes = [(int(c[0]), c[1] == "i", c.endswith("u")) for c in args.scenes]
+    for count, independent, every_unit in scenes:
         image = fields(count)
         for blend, blend_name in [(0, "composite"), (1, "MIP")]:
             if not independent and blend != 0:
@@ -110,7 +116,7 @@ def main():
                             mapper.SetWindow(c, 0.0, 1.0)
                     volume = vtkVolume()
                     volume.SetMapper(mapper)
-                    make_property(volume, count, independent)
+                    make_property(volume, count, independent, every_unit)
                     renderer.RemoveAllViewProps()
                     renderer.AddVolume(volume)
                     camera = renderer.GetActiveCamera()
@@ -136,6 +142,8 @@ def main():
                     errors += [255 * metrics.GetRMSE(), 255 * metrics.GetMaximumError()]
                 kind = "single" if count == 1 else \
                     ("independent" if independent else "dependent (RGBA)")
+                if every_unit:
+                    kind += ", unit distance on every index"
                 rows.append((f"{count} {kind}",
                              blend_name, step, *errors))
     lines = ["# Multi-component parity: ours and VTK's GPU mapper against the reference", "",

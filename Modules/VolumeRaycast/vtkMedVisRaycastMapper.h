@@ -50,6 +50,9 @@
  * shading (ignored), dependent components in other modes than composite; the window overrides
  * and cropping apply to every component;
  * 3 dependent components (VTK has no meaning for them) and more than 4 components are errors.
+ * Dependent components take the component-0 ScalarOpacityUnitDistance, VTK's GPU mapper that of
+ * the opacity component (1 or 3), and it stretches RGB over the data's range: see
+ * vtkMedVisComponents.h.
  * Multi-component frames skip empty space in composite and additive blending (exact: the brick
  * grid holds each component's range, and a brick is leapt only where every component that adds
  * opacity is transparent over its range under its own table row and window; one visibility

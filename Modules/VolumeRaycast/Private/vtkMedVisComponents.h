@@ -37,7 +37,13 @@
  *    from component 1, both through the component-0 functions, each over its own window;
  *    4 components: RGB = components 0-2 over their windows (clamped to [0, 1]), opacity from
  *    component 3 through the component-0 opacity function. 3 dependent components: refused (VTK
- *    has no meaning for them either).
+ *    has no meaning for them either). The opacity is corrected with the component-0
+ *    ScalarOpacityUnitDistance, as vtkFixedPointVolumeRayCastMapper does; VTK 9.1's GPU mapper
+ *    takes that of the opacity component's index instead (1 or 3, default 1:
+ *    vtkVolumeInputHelper::UpdateOpacityTransferFunction), and maps each RGB component over
+ *    its finite data range (vtkVolumeTexture's scale and bias) where ours reads its window
+ *    (SetWindow(c, ...)): set the unit distance on both indices and the windows to the data
+ *    ranges to compare (bench/components_parity.py, scene 4du).
  *  - Surfaces (composite): each component's gradient g_i (central differences of its own field,
  *    as vtkMedVisShading.h defines them for one), its gradient opacity a_i *= GO_i(|g_i| s_i)
  *    (s_i its functions' range / its window's width) and its shading (the property's Shade(i),
