@@ -33,17 +33,18 @@
 
 namespace
 {
+// The scene, phantoms, views and driver shared with TestMedVisRaycastCropping.
 using Scene = medvistest::ReferenceScene;
 using medvistest::Analytic;
 using medvistest::AxisView;
 using medvistest::ClippingRange;
+// The head's edges jump 960 HU within a voxel across narrow transfer-function features: cases on
+// it sample at 1/16 voxel so that what is measured is the geometry, not the sampling.
 using medvistest::Head;
 using medvistest::Plane;
 using medvistest::SmoothProperty;
 using medvistest::Sphere;
 using medvistest::View;
-// The head's edges jump 960 HU within a voxel across narrow transfer-function features: cases on
-// it sample at 1/16 voxel so that what is measured is the geometry, not the sampling.
 
 struct Case
 {
