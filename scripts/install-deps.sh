@@ -2,6 +2,7 @@
 # Installs the Debian 12 packages the build, the tests and the examples need (as root), and
 # nothing when they are all present already.
 set -euo pipefail
+"$(dirname "$0")/install-web-deps.sh" # medvis-web: chromium(-driver), its pinned venv
 packages=(
   build-essential cmake ninja-build
   libvtk9-dev vtk9 python3-vtk9          # VTK 9.1 with its wrapping tools and Python module

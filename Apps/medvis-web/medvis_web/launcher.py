@@ -24,6 +24,15 @@ from .session import READY_LINE
 HERE = Path(__file__).resolve().parent
 
 
+def die_with_parent():
+    """In the child, before exec: SIGTERM when the launcher dies, even by SIGKILL (Linux)."""
+    try:
+        import ctypes
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
 class Launcher:
     def __init__(self, args):
         self.args = args
@@ -43,7 +52,8 @@ class Launcher:
             sys.executable, "-m", "medvis_web.session", "--data", self.args.data,
             "--host", self.args.host, "--port", "0", "--server",
             "--timeout", str(self.args.idle_timeout),
-            stdout=asyncio.subprocess.PIPE, stderr=None, env=env, start_new_session=True)
+            stdout=asyncio.subprocess.PIPE, stderr=None, env=env, start_new_session=True,
+            preexec_fn=die_with_parent)
         self.sessions.append(proc)
         try:
             port = await asyncio.wait_for(self._ready_port(proc), self.args.start_timeout)

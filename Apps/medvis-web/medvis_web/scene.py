@@ -105,8 +105,9 @@ def read_volume(path, kind, progress=None):
     out = image.NewInstance()
     out.ShallowCopy(image)
     dims = out.GetDimensions()
+    lo, hi = out.GetPointData().GetScalars().GetRange()
     text = (f"{path.name}: {dims[0]}x{dims[1]}x{dims[2]} {out.GetScalarTypeAsString()}, "
-            f"{modality}")
+            f"{modality}, values {lo:g}..{hi:g}")
     return out, modality, text
 
 

@@ -70,6 +70,7 @@ class Session:
         s.clip_axis = "y"
         s.clip_position = 50
         s.clip_mode = "keep"
+        s.clip_text = "no clip plane"
         s.frame_text = "no frame yet"
         s.frame_count = 0
         s.frame_ms = 0
@@ -138,6 +139,7 @@ class Session:
                             html.Option("cut away", value="cut-away")
                     html.Input(type="range", min=0, max=100, step=1, id="medvis-clip-position",
                                v_model_number=("clip_position",))
+                    html.Div("{{ clip_text }}", id="medvis-clip-text", classes="text-caption")
                     with html.Div(classes="d-flex", style="gap: 8px"):
                         v3.VBtn("Screenshot", id="medvis-screenshot", size="small",
                                 click="utils.download('medvis-web.png', "
@@ -206,6 +208,7 @@ class Session:
                 self.state.blend = self.scene.blend_mode()
                 self.state.clip_enabled = False
                 self.update_wl_text()
+                self.update_clip_text()
         except (SceneError, OSError) as e:
             with self.state:
                 self.state.error = str(e)
@@ -251,7 +254,16 @@ class Session:
             position = 0.5
         self.scene.set_clip(enabled=bool(clip_enabled), axis=clip_axis, position=position,
                             mode=clip_mode)
+        self.update_clip_text()
         self.schedule_render()
+
+    def update_clip_text(self):
+        if not self.scene.clip["enabled"] or self.scene.image is None:
+            self.state.clip_text = "no clip plane"
+            return
+        origin, normal = self.scene.clip_origin_normal()
+        self.state.clip_text = ("plane through ({:.4f}, {:.4f}, {:.4f}) mm, normal ({:g}, {:g}, "
+                                "{:g}), {}").format(*origin, *normal, self.scene.clip["mode"])
 
     def reset_view(self):
         if self.scene.image is not None:
