@@ -1,4 +1,4 @@
-# Applications built on the MedVis modules, installed to bin/: the command-line renderer and the
+# Applications built on the MedVis modules, installed to bin/: the command-line renderer, the
 # Qt viewer and the browser viewer (medvis-web, Python).
 add_subdirectory(medvis-render)
 add_subdirectory(medvis-viewer)

@@ -154,32 +154,41 @@ def bad_launcher(bad_data):
     assert server.stop() == 0, "".join(server.log[-40:])
 
 
+def make_browser(name, window=WINDOW):
+    """A headless chromium window that downloads into OUTPUT/downloads-<name>/."""
+    downloads = OUTPUT / f"downloads-{name}"
+    downloads.mkdir(parents=True, exist_ok=True)
+    for old in downloads.iterdir():
+        old.unlink()
+    options = webdriver.ChromeOptions()
+    options.binary_location = os.environ.get("MEDVIS_CHROMIUM", "/usr/bin/chromium")
+    for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+                f"--window-size={window[0]},{window[1]}", "--force-device-scale-factor=1",
+                "--hide-scrollbars"):
+        options.add_argument(arg)
+    options.add_experimental_option("prefs", {
+        "download.default_directory": str(downloads), "download.prompt_for_download": False})
+    driver = webdriver.Chrome(
+        service=Service(os.environ.get("MEDVIS_CHROMEDRIVER", "/usr/bin/chromedriver")),
+        options=options)
+    try:
+        driver.execute_cdp_cmd("Browser.setDownloadBehavior",
+                               {"behavior": "allow", "downloadPath": str(downloads)})
+    except BaseException:
+        driver.quit()
+        raise
+    driver.downloads = downloads
+    return driver
+
+
 @pytest.fixture(scope="module")
 def browsers():
     """Makes headless chromium windows; all of them quit at the end, failed or not."""
     made = []
 
     def make(name):
-        downloads = OUTPUT / f"downloads-{name}"
-        downloads.mkdir(parents=True, exist_ok=True)
-        for old in downloads.iterdir():
-            old.unlink()
-        options = webdriver.ChromeOptions()
-        options.binary_location = os.environ.get("MEDVIS_CHROMIUM", "/usr/bin/chromium")
-        for arg in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                    f"--window-size={WINDOW[0]},{WINDOW[1]}", "--force-device-scale-factor=1",
-                    "--hide-scrollbars"):
-            options.add_argument(arg)
-        options.add_experimental_option("prefs", {
-            "download.default_directory": str(downloads), "download.prompt_for_download": False})
-        driver = webdriver.Chrome(
-            service=Service(os.environ.get("MEDVIS_CHROMEDRIVER", "/usr/bin/chromedriver")),
-            options=options)
-        made.append(driver)
-        driver.execute_cdp_cmd("Browser.setDownloadBehavior",
-                               {"behavior": "allow", "downloadPath": str(downloads)})
-        driver.downloads = downloads
-        return driver
+        made.append(make_browser(name))
+        return made[-1]
 
     yield make
     for driver in made:

@@ -147,6 +147,11 @@ class Session:
                         v3.VBtn("Reset view", id="medvis-reset", size="small",
                                 click=(self.reset_view,))
                     html.Div("{{ stream_text }}", id="medvis-stream", classes="text-caption")
+                    # The counters as numbers, for scripts (bench/web.py).
+                    with html.Div(id="medvis-stats", style="display: none"):
+                        for key in ("stream_frames", "stream_bytes", "stream_last_bytes",
+                                    "frame_count", "frame_ms"):
+                            html.Span(f"{{{{ {key} }}}}", id=f"medvis-{key}")
             layout.footer.hide()
             # v-main pads itself for the bar and the drawer: border-box height is the view's.
             layout.content.style = "height: 100vh"
