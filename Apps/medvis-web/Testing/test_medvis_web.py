@@ -142,6 +142,9 @@ def bad_data(tmp_path_factory):
     (root / "truncated.mha").write_text(
         "ObjectType = Image\nNDims = 3\nDimSize = 64 64 64\nElementType = MET_SHORT\n"
         "ElementDataFile = LOCAL\n" + "x" * 100)
+    (root / "outside.mhd").write_text(
+        "ObjectType = Image\nNDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"
+        "ElementDataFile = /etc/passwd\n")
     (root / "escape").symlink_to("/etc")
     (root / "escape.nrrd").symlink_to("/etc/passwd")
     return root
@@ -330,6 +333,9 @@ def ct_page(launcher, browsers):
     ids = [o.get_attribute("value") for o in Select(driver.find_element(By.ID, "medvis-volume")).options]
     assert CT in ids and MR in ids, ids
     open_volume(driver, CT)
+    # The progress bar ran up to the end while the series loaded (it is hidden now).
+    wait(driver, lambda: driver.find_element(By.ID, "medvis-progress").get_attribute(
+        "aria-valuenow") == "100", 60, "the progress bar at 100%")
     return driver
 
 
@@ -467,6 +473,7 @@ def test_bad_inputs_give_messages_not_crashes(bad_launcher, bad_data, browsers):
         "escape": "points outside the data folder",
         "escape.nrrd": "points outside the data folder",
         "escape/passwd": "points outside the data folder",
+        "outside.mhd": "its data file '/etc/passwd' is outside the data folder",
         "no-such-series": "unknown volume id",
         "corrupt.vti": "could not read a volume from corrupt.vti",
         "truncated.mha": "could not read a volume from truncated.mha",

@@ -111,4 +111,55 @@ class Catalog:
             entry = self.entries.get(candidate.as_posix())
         if entry is None or not real.exists():
             raise CatalogError(f"unknown volume id {shown!r}: not in the data folder's list")
+        if entry["kind"] == "file":
+            self._check_detached_data(real, shown)
         return real, entry["kind"]
+
+    def dicom_files(self, folder):
+        """The regular files of a DICOM folder that stay inside the root (a link out is left
+        out, so the reader never opens it)."""
+        files = []
+        for child in sorted(os.scandir(folder), key=lambda e: e.name):
+            if child.name.startswith("."):
+                continue
+            try:
+                real = self._inside(Path(child.path))
+            except CatalogError:
+                continue
+            if real.is_file():
+                files.append(str(real))
+        return files
+
+    def _check_detached_data(self, header, shown):
+        """MetaImage (.mhd) and NRRD (.nhdr) headers name their data file: it must be inside the
+        root too. Lists and patterns of files are refused rather than checked one by one."""
+        lower = header.name.lower()
+        if lower.endswith(".mhd"):
+            keys = ("elementdatafile",)
+            sep = "="
+        elif lower.endswith(".nhdr"):
+            keys = ("data file", "datafile")
+            sep = ":"
+        else:
+            return
+        try:
+            with open(header, "rb") as f:
+                head = f.read(65536).decode("latin-1")
+        except OSError as e:
+            raise CatalogError(f"cannot read {shown!r}: {e.strerror}") from None
+        for line in head.splitlines():
+            key, found, value = line.partition(sep)
+            if not found or key.strip().lower() not in keys:
+                continue
+            value = value.strip()
+            if lower.endswith(".mhd") and value.upper() == "LOCAL":
+                return
+            if not value or value.upper().startswith("LIST") or "%" in value or " " in value:
+                raise CatalogError(f"refused {shown!r}: its header names a list or pattern of "
+                                   "data files, which the web viewer does not open")
+            try:
+                self._inside(header.parent / value)
+            except CatalogError:
+                raise CatalogError(f"refused {shown!r}: its data file {value!r} is outside the "
+                                   "data folder") from None
+            return

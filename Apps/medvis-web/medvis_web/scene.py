@@ -18,7 +18,7 @@ import medvis
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkCommonCore import vtkCommand, vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkPlane
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkRenderer, vtkVolume, vtkVolumeProperty,
@@ -60,15 +60,23 @@ def _guess_modality(image):
     return "CT" if lo <= -500.0 else "MR"
 
 
-def read_volume(path, kind, progress=None):
+def read_volume(path, kind, progress=None, files=None):
     """Reads a volume (runs in a worker thread: no GL). Returns (vtkImageData, modality, text).
 
-    progress(fraction) is called from that thread. Raises SceneError with a clear message.
+    files: for a DICOM folder, the files the reader may open (Catalog.dicom_files); by default
+    the reader lists the folder itself. progress(fraction) is called from that thread. Raises
+    SceneError with a clear message.
     """
     errors = _Errors()
     if kind == "dicom":
         reader = medvis.vtkMedVisDICOMSeriesReader()
-        reader.SetDirectoryName(str(path))
+        if files is None:
+            reader.SetDirectoryName(str(path))
+        else:
+            names = vtkStringArray()
+            for name in files:
+                names.InsertNextValue(name)
+            reader.SetFileNames(names)
         reader.SetCorrectGantryTilt(True)
         reader.SetResampleToUniformSpacing(True)
         errors.watch(reader)

@@ -203,8 +203,9 @@ class Session:
             loop.call_soon_threadsafe(self._set_progress, fraction)
 
         try:
+            files = self.catalog.dicom_files(path) if kind == "dicom" else None
             image, modality, text = await loop.run_in_executor(
-                None, read_volume, path, kind, progress)
+                None, read_volume, path, kind, progress, files)
             self.scene.set_image(image, modality)
             with self.state:
                 self.state.loaded = text
