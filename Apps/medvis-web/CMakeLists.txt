@@ -14,8 +14,11 @@ set(medvis_web_pythonpath "${CMAKE_CURRENT_SOURCE_DIR}:${MEDVIS_PYTHON_BUILD_DIR
 configure_file(medvis-web.in "${CMAKE_BINARY_DIR}/bin/medvis-web" @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
   WORLD_READ WORLD_EXECUTE)
-# Install tree: the package beside `medvis` in the Python site folder.
-set(medvis_web_pythonpath "${CMAKE_INSTALL_PREFIX}/${MEDVIS_PYTHON_SITE}")
+# Install tree: the package beside `medvis` in the Python site folder, found from the script's
+# own place (so that `cmake --install --prefix P` works for any P).
+file(RELATIVE_PATH medvis_web_bin_to_site "/prefix/${CMAKE_INSTALL_BINDIR}"
+  "/prefix/${MEDVIS_PYTHON_SITE}")
+set(medvis_web_pythonpath "$(dirname \"$(readlink -f \"$0\")\")/${medvis_web_bin_to_site}")
 configure_file(medvis-web.in "${CMAKE_CURRENT_BINARY_DIR}/install/medvis-web" @ONLY)
 install(DIRECTORY medvis_web DESTINATION "${MEDVIS_PYTHON_SITE}" COMPONENT python
   PATTERN "__pycache__" EXCLUDE)
