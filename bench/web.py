@@ -126,8 +126,11 @@ def main():
              "",
              f"Headless chromium, view {VIEW[0]}x{VIEW[1]}, the whole-body CT (512x512x269), "
              "CT-Bone, composite; llvmpipe on "
-             f"{os.cpu_count()} cores shared with other work: wall-clock numbers are noisy, "
-             "the CPU time per frame less so.", "", "| what | measured |", "|---|---|"]
+             f"{os.cpu_count()} cores shared with other work (load average at the end "
+             f"{os.getloadavg()[0]:.1f}): wall-clock numbers are noisy, the CPU time per frame "
+             "less so. The drag's rate is wall-clock: the browser, the websocket round trips "
+             "(one render at a time) and this process's share of a loaded CPU; the session's "
+             "CPU time per render is what a frame costs.", "", "| what | measured |", "|---|---|"]
     lines += [f"| {a} | {b} |" for a, b in rows]
     out.write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
