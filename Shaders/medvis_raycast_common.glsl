@@ -77,11 +77,15 @@ void workFlush()
 #define MEDVIS_IS_NAN(t) false
 #endif
 
+// The volume at texture position p: sampleVolume (medvis_raycast_atlas.glsl), one texture or
+// the brick atlas.
+//MEDVIS::Atlas
+
 // Window-normalised value of the sample at texture position p.
 float sampleT(vec3 p)
 {
   // data value - lo first, then the division: keeps narrow windows on large values exact.
-  return (texture(in_volume, p).r * in_valueToT.x + in_valueToT.y) * in_valueToT.z;
+  return (sampleVolume(p).r * in_valueToT.x + in_valueToT.y) * in_valueToT.z;
 }
 
 // Colour (rgb, not premultiplied) and opacity (per unit distance) of a window-normalised value.

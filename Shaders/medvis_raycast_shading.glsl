@@ -26,7 +26,7 @@ vec3 gradientAt(vec3 p)
     minus[a] = max(p[a] - in_texelSize[a], in_boxMin[a]);
     float span = (plus[a] - minus[a]) / in_texelSize[a]; // in voxels
     g[a] = span > 0.0
-      ? (texture(in_volume, plus).r - texture(in_volume, minus).r) / span
+      ? (sampleVolume(plus).r - sampleVolume(minus).r) / span
       : 0.0;
   }
   g = in_indexToWorldNormal * (in_valueScale * g);

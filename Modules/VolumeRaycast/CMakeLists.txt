@@ -28,6 +28,7 @@ set(shaders
   medvis_raycast_drr
   medvis_raycast_slice
   medvis_raycast_components
+  medvis_raycast_atlas
   medvis_proxy_vs
   medvis_proxy_fs
   medvis_upscale_fs)
@@ -47,6 +48,7 @@ endforeach()
 
 # The mapper's stages and helpers: private headers in Private/, not wrapped, not installed.
 set(private_classes
+  vtkMedVisBrickAtlas
   vtkMedVisBrickGrid
   vtkMedVisBrickProxy
   vtkMedVisBrickPyramid

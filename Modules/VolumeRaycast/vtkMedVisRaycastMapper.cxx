@@ -1,5 +1,6 @@
 #include "vtkMedVisRaycastMapper.h"
 
+#include "Private/vtkMedVisBrickAtlas.h"
 #include "Private/vtkMedVisBrickProxy.h"
 #include "Private/vtkMedVisBrickPyramid.h"
 #include "Private/vtkMedVisClassification.h"
@@ -79,13 +80,14 @@ public:
            &this->Table, &this->SceneDepth, &this->Planes, &this->Bricks, &this->Prefix,
            &this->GradientOpacity, &this->Table2D, &this->Timer, &this->Programs, &this->Work,
            &this->Proxy, &this->Mask, &this->LabelBricks, &this->Target, &this->ComponentTables,
-           &this->ComponentGradientOpacity, &this->ComponentPrefix })
+           &this->ComponentGradientOpacity, &this->ComponentPrefix, &this->Atlas })
     {
       this->Registry.Add(resource);
     }
   }
 
   vtkMedVisVolumeTexture Volume;
+  vtkMedVisBrickAtlas Atlas;              // instead of Volume when the request bricks the volume
   vtkMedVisLookupTexture Table;           // colour + opacity, TableSize RGBA entries
   vtkMedVisLookupTexture Prefix;          // visibility prefix of Table (skipping)
   vtkMedVisLookupTexture GradientOpacity; // over |gradient| in [0, Domain[1]]
@@ -112,6 +114,12 @@ public:
   int FlatBelow = 0;                        // last table entry equal to the first (for the proxy)
   int FlatAbove = 0;                        // first table entry equal to the last
   vtkMedVisGLResourceRegistry Registry;     // all of the above
+
+  // The encoding of the volume as uploaded (one texture or the atlas).
+  const medvis::TextureEncoding& VolumeEncoding() const
+  {
+    return this->Atlas.GetBytes() > 0 ? this->Atlas.GetEncoding() : this->Volume.GetEncoding();
+  }
 
   // Stages of Render() that only move data between the mapper and the stages above.
   bool UploadVolume(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
@@ -287,6 +295,7 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , BelowWindowColor{ 0.0, 0.0, 0.0 }
   , AboveWindowColor{ 1.0, 1.0, 1.0 }
   , MaximumTextureMemory(0)
+  , BrickSizeForTesting(0)
   , VolumeUploadCount(0)
   , TransferFunctionUploadCount(0)
   , ShaderBuildCount(0)
@@ -588,7 +597,18 @@ void vtkMedVisRaycastMapper::GetDepthImage(vtkImageData* image)
 //------------------------------------------------------------------------------
 vtkIdType vtkMedVisRaycastMapper::GetVolumeTextureBytes() const
 {
-  return this->Internals->Volume.GetBytes();
+  return this->Internals->Volume.GetBytes() + this->Internals->Atlas.GetBytes();
+}
+
+vtkIdType vtkMedVisRaycastMapper::GetResidentBrickCount() const
+{
+  return this->Internals->Atlas.GetResidentBricks();
+}
+
+int vtkMedVisRaycastMapper::GetAtlasBrickSize() const
+{
+  const vtkMedVisBrickAtlas& atlas = this->Internals->Atlas;
+  return atlas.GetBytes() > 0 ? atlas.GetLayout().BrickSize : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -615,16 +635,24 @@ void vtkMedVisRaycastMapper::ReleaseGraphicsResources(vtkWindow* window)
 bool vtkMedVisRaycastMapper::vtkInternals::UploadVolume(vtkMedVisRaycastMapper* self,
   vtkOpenGLRenderWindow* window, const vtkMedVisRenderRequest::Input& input, std::string& problem)
 {
+  const bool bricked = input.Atlas.Bricked;
   if (input.Encoding.LossyConversion &&
-    this->Volume.NeedsUpload(input.Scalars, input.Dims, input.Encoding))
+    (bricked ? this->Atlas.NeedsUpload(input.Scalars, input.Dims, input.Encoding, input.Atlas)
+             : this->Volume.NeedsUpload(input.Scalars, input.Dims, input.Encoding)))
   {
     vtkWarningWithObjectMacro(self,
       "Scalars of type " << input.Scalars->GetDataTypeAsString()
                          << " are converted to 32-bit float for the GPU; values"
                             " beyond 2^24 in magnitude lose precision.");
   }
-  const vtkMedVisVolumeTexture::Result upload = this->Volume.Update(window, input.Scalars,
-    input.Dims, input.Encoding, input.Property->GetInterpolationType(), problem);
+  // One texture or the brick atlas (the request decided); the other's memory goes.
+  (bricked ? static_cast<vtkMedVisGLResource&>(this->Volume) : this->Atlas)
+    .ReleaseGraphicsResources(window);
+  const int interpolation = input.Property->GetInterpolationType();
+  const int upload = bricked ? static_cast<int>(this->Atlas.Update(window, input.Scalars,
+                                 input.Dims, input.Encoding, input.Atlas, interpolation, problem))
+                             : static_cast<int>(this->Volume.Update(window, input.Scalars,
+                                 input.Dims, input.Encoding, interpolation, problem));
   if (upload == vtkMedVisVolumeTexture::Failed)
   {
     return false;
@@ -633,7 +661,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UploadVolume(vtkMedVisRaycastMapper* 
   // Brick pyramid: once per volume upload (and brick size), never for a window or TF change.
   if (input.WantSkipping)
   {
-    const medvis::TextureEncoding& encoding = this->Volume.GetEncoding();
+    const medvis::TextureEncoding& encoding = this->VolumeEncoding();
     const vtkMedVisBrickPyramid::Result bricks = this->Bricks.Update(window, input.Scalars,
       input.Dims, self->BrickSize, encoding.UploadType, encoding.Offset, self->VolumeUploadCount);
     if (bricks == vtkMedVisBrickPyramid::Built)
@@ -882,7 +910,9 @@ vtkMedVisRaycastUniforms::Textures vtkMedVisRaycastMapper::vtkInternals::Texture
 {
   vtkMedVisRaycastUniforms::Textures textures;
   textures.Volume = this->Volume.GetTexture();
-  textures.Encoding = this->Volume.GetEncoding();
+  textures.Encoding = this->VolumeEncoding();
+  textures.Atlas = this->Atlas.GetAtlas();
+  textures.PageTable = this->Atlas.GetPageTable();
   textures.Table = this->Table.GetTexture();
   this->FlatEndsT(request.Classification.HasOverrides, textures.TableFlat);
   textures.TableDomain[0] = this->Table.Domain[0];
@@ -941,7 +971,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
   v.LevelBuild = self->BrickGridBuildCount;
   std::copy(input.Dims, input.Dims + 3, v.VolumeDims);
   // The brick codes are the volume texture's: value = code * (Scale / full scale) + Offset.
-  const medvis::TextureEncoding& enc = this->Volume.GetEncoding();
+  const medvis::TextureEncoding& enc = this->VolumeEncoding();
   v.CodeScale = enc.IsFloat() ? enc.Scale : 1.0;
   v.CodeOffset = enc.Offset;
   v.Window[0] = c.Window[0];
@@ -1075,8 +1105,11 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   in.Guard.RegisterGraphicsResources(renWin);
   renWin->MakeCurrent();
   vtkOpenGLClearErrorMacro();
-  if (!vtkMedVisRenderRequest::CheckLimits(input, this->MaximumTextureMemory, problem))
+  if (!vtkMedVisRenderRequest::CheckLimits(
+        input, this->MaximumTextureMemory, this->BrickSizeForTesting, problem))
   {
+    in.Volume.ReleaseGraphicsResources(renWin); // what they hold is not what was asked for
+    in.Atlas.ReleaseGraphicsResources(renWin);
     return fail(problem);
   }
 
@@ -1338,6 +1371,7 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseBelowWindowColor: " << this->UseBelowWindowColor << "\n";
   os << indent << "UseAboveWindowColor: " << this->UseAboveWindowColor << "\n";
   os << indent << "MaximumTextureMemory: " << this->MaximumTextureMemory << "\n";
+  os << indent << "BrickSizeForTesting: " << this->BrickSizeForTesting << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TransferFunctionUploadCount: " << this->TransferFunctionUploadCount << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";

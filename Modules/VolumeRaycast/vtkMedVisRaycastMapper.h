@@ -470,10 +470,24 @@ public:
   ///@{
   /**
    * Budget for the volume texture in bytes (default 0: only the OpenGL limits apply).
-   * A volume above the budget or above GL_MAX_3D_TEXTURE_SIZE is refused with an error.
+   * A volume above GL_MAX_3D_TEXTURE_SIZE (or above the budget) is drawn from a brick atlas
+   * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), one-component
+   * scalars only; when the atlas exceeds the budget or the GL limit too, the volume is refused
+   * with an error. Every brick is resident at full resolution: the atlas is never smaller than
+   * the volume.
    */
   vtkSetClampMacro(MaximumTextureMemory, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumTextureMemory, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Testing knob: > 0 draws every one-component volume from a brick atlas of bricks of this many
+   * core voxels per axis, even where one texture would do (default 0: bricks only where needed).
+   * Bricked images equal single-texture images (TestMedVisRaycastBricking).
+   */
+  vtkSetClampMacro(BrickSizeForTesting, int, 0, 4096);
+  vtkGetMacro(BrickSizeForTesting, int);
   ///@}
 
   enum ClippingModes
@@ -528,8 +542,15 @@ public:
    * target (16 bytes per pixel, where a frame drew it) and the scene-depth copy (4 per pixel).
    */
   vtkIdType GetViewportBufferBytes() const;
-  /** Bytes of the volume texture alone (the voxel bytes, in the texture's precision). */
+  /**
+   * Bytes of the volume texture alone (the voxel bytes, in the texture's precision), or of the
+   * brick atlas and its page table when the volume is bricked.
+   */
   vtkIdType GetVolumeTextureBytes() const;
+  /** Bricks resident in the brick atlas now (0: the volume is one texture, or none). */
+  vtkIdType GetResidentBrickCount() const;
+  /** Core voxels per axis of the atlas's bricks (0 when the volume is not bricked). */
+  int GetAtlasBrickSize() const;
 
   /** Number of OpenGL objects (textures, programs, vertex arrays) this mapper holds now. */
   int GetNumberOfGraphicsResources() const;
@@ -651,6 +672,7 @@ protected:
   double AboveWindowColor[3];
 
   vtkIdType MaximumTextureMemory;
+  int BrickSizeForTesting;
   vtkIdType VolumeUploadCount;
   vtkIdType TransferFunctionUploadCount;
   vtkIdType ShaderBuildCount;

@@ -185,7 +185,15 @@ void SetComponentUniforms(vtkShaderProgram* program, const vtkMedVisRenderReques
 void vtkMedVisRaycastUniforms::Bind(vtkMedVisGLResourceRegistry& registry,
   vtkShaderProgram* program, const vtkMedVisRenderRequest& request, const Textures& textures)
 {
-  registry.Bind(program, "in_volume", textures.Volume);
+  if (request.In.Atlas.Bricked)
+  {
+    registry.Bind(program, "in_atlas", textures.Atlas);
+    registry.Bind(program, "in_pageTable", textures.PageTable);
+  }
+  else
+  {
+    registry.Bind(program, "in_volume", textures.Volume);
+  }
   registry.Bind(program, "in_table", textures.Table);
   if (request.UseDepth)
   {
@@ -334,6 +342,17 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   if (r.DepthOut)
   {
     program->SetUniformi("in_clampDepth", mapper->GetClampDepthToBackface() ? 1 : 0);
+  }
+  if (r.In.Atlas.Bricked)
+  {
+    const medvis::AtlasLayout& atlas = r.In.Atlas;
+    program->SetUniform3f("in_atlasVolumeDims", volumeDims);
+    const float invSize[3] = { 1.f / atlas.AtlasDims[0], 1.f / atlas.AtlasDims[1],
+      1.f / atlas.AtlasDims[2] };
+    program->SetUniform3f("in_atlasInvSize", invSize);
+    const float brick[3] = { static_cast<float>(atlas.BrickDims[0]),
+      static_cast<float>(atlas.BrickDims[1]), static_cast<float>(atlas.BrickDims[2]) };
+    program->SetUniform3f("in_atlasBrick", brick);
   }
   if (r.Skipping)
   {

@@ -33,6 +33,8 @@ public:
   struct Textures
   {
     vtkTextureObject* Volume = nullptr;
+    vtkTextureObject* Atlas = nullptr;     // ... or the brick atlas (vtkMedVisBrickAtlas)
+    vtkTextureObject* PageTable = nullptr; // ... and its page table
     vtkTextureObject* Table = nullptr;
     vtkTextureObject* SceneDepth = nullptr;
     vtkTextureObject* Planes = nullptr;

@@ -236,28 +236,73 @@ bool vtkMedVisRenderRequest::CheckInput(
 }
 
 //------------------------------------------------------------------------------
-bool vtkMedVisRenderRequest::CheckLimits(const Input& input, vtkIdType budget, std::string& problem)
+bool vtkMedVisRenderRequest::CheckLimits(
+  Input& input, vtkIdType budget, int testingBrickSize, std::string& problem)
 {
   const int* dims = input.Dims;
   GLint max3D = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3D);
-  if (dims[0] > max3D || dims[1] > max3D || dims[2] > max3D)
-  {
-    std::ostringstream msg;
-    msg << "The volume (" << dims[0] << "x" << dims[1] << "x" << dims[2]
-        << ") exceeds GL_MAX_3D_TEXTURE_SIZE = " << max3D << " of this OpenGL implementation.";
-    problem = msg.str();
-    return false;
-  }
   const vtkIdType volumeBytes = input.Voxels * input.Encoding.BytesPerVoxel * input.Components;
-  if (budget > 0 && volumeBytes > budget)
+  const bool overGL = dims[0] > max3D || dims[1] > max3D || dims[2] > max3D;
+  const bool overBudget = budget > 0 && volumeBytes > budget;
+  input.Atlas = medvis::AtlasLayout();
+  if (!overGL && !overBudget && testingBrickSize <= 0)
   {
-    std::ostringstream msg;
-    msg << "The volume needs " << volumeBytes << " bytes of texture memory, more than the "
-        << "budget MaximumTextureMemory = " << budget << " bytes.";
-    problem = msg.str();
+    return true; // one 3D texture
+  }
+  std::ostringstream why;
+  why << "The volume (" << dims[0] << "x" << dims[1] << "x" << dims[2] << ", " << volumeBytes
+      << " bytes)";
+  if (overGL)
+  {
+    why << " exceeds GL_MAX_3D_TEXTURE_SIZE = " << max3D << " of this OpenGL implementation";
+  }
+  else if (overBudget)
+  {
+    why << " needs more than the budget MaximumTextureMemory = " << budget << " bytes";
+  }
+  else
+  {
+    why << " is bricked for testing";
+  }
+  // Bricks in one atlas (vtkMedVisBrickAtlas.h). Texture positions are 32-bit floats: beyond
+  // 2^16 voxels along an axis their step exceeds 1/256 voxel, and the page table's integer math
+  // would no longer be exact, so such volumes are refused rather than drawn wrong.
+  constexpr int MaxAxis = 1 << 16;
+  if (dims[0] > MaxAxis || dims[1] > MaxAxis || dims[2] > MaxAxis)
+  {
+    why << ", and an axis of more than " << MaxAxis
+        << " voxels cannot be addressed exactly by 32-bit texture positions, bricked or not.";
+    problem = why.str();
     return false;
   }
+  if (input.Components > 1)
+  {
+    why << ": only one-component scalars can be drawn in bricks.";
+    problem = why.str();
+    return false;
+  }
+  // 256-voxel bricks: 1.2% overlap, and a page table of a few hundred texels for 1-2 GB volumes.
+  const int brickSize = testingBrickSize > 0 ? testingBrickSize : std::min(256, max3D - 1);
+  std::string atlasProblem;
+  if (!medvis::PlanAtlas(
+        dims, brickSize, max3D, input.Encoding.BytesPerVoxel, input.Atlas, atlasProblem))
+  {
+    why << "; in bricks: " << atlasProblem;
+    problem = why.str();
+    return false;
+  }
+  const vtkIdType atlasBytes = input.Atlas.Bytes + input.Atlas.BrickCount() * 16;
+  if (budget > 0 && atlasBytes > budget)
+  {
+    why << "; its " << input.Atlas.BrickCount() << " bricks of " << brickSize << "^3 need "
+        << atlasBytes << " bytes, more than the budget MaximumTextureMemory = " << budget
+        << " bytes (every brick is resident at full resolution).";
+    problem = why.str();
+    input.Atlas = medvis::AtlasLayout();
+    return false;
+  }
+  input.Atlas.Bricked = true;
   return true;
 }
 
@@ -434,6 +479,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Components = this->In.Components;
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
   v.ComponentGradientOpacity = this->In.Components > 1 && this->In.Comp.AnyGradientOpacity;
+  v.Atlas = this->In.Atlas.Bricked;
   if (v.Components > 1)
   {
     v.BlendName = medvis::ComponentsBlendName(this->In.BlendMode);

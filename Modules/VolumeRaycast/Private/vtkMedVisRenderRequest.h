@@ -19,6 +19,7 @@
 #ifndef vtkMedVisRenderRequest_h
 #define vtkMedVisRenderRequest_h
 
+#include "Private/vtkMedVisBrickAtlas.h"
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisComponents.h"
@@ -66,6 +67,7 @@ public:
     medvis::MaskSetUp Mask;       // the mask input (Mask.Enabled: one applies)
     int Components = 1;           // of the scalars (1-4)
     medvis::Components Comp;      // Components > 1: functions, windows, weights per component
+    medvis::AtlasLayout Atlas;    // CheckLimits: Atlas.Bricked when the volume goes in bricks
   };
 
   /** Where the volume is this frame. */
@@ -99,8 +101,13 @@ public:
   /** Input and property checks, in the order the mapper has always made them. */
   static bool CheckInput(
     vtkMedVisRaycastMapper* mapper, vtkVolume* volume, Input& out, std::string& problem);
-  /** GL_MAX_3D_TEXTURE_SIZE and the mapper's texture budget (context current). */
-  static bool CheckLimits(const Input& input, vtkIdType budget, std::string& problem);
+  /**
+   * GL_MAX_3D_TEXTURE_SIZE and the mapper's texture budget (context current). A volume beyond
+   * either (or any volume, when `testingBrickSize` > 0) goes into a brick atlas: input.Atlas says
+   * how (vtkMedVisBrickAtlas.h); false when even the atlas cannot hold it.
+   */
+  static bool CheckLimits(
+    Input& input, vtkIdType budget, int testingBrickSize, std::string& problem);
   /**
    * The frames, clip planes and screen rectangle; false when nothing of the volume is in view
    * (out.Clip is computed either way).

@@ -3,6 +3,7 @@
 #include "medvis_proxy_fs.h"
 #include "medvis_proxy_vs.h"
 #include "medvis_raycast_additive.h"
+#include "medvis_raycast_atlas.h"
 #include "medvis_raycast_average.h"
 #include "medvis_raycast_bricks.h"
 #include "medvis_raycast_clipping.h"
@@ -112,6 +113,7 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   std::string source = medvis_raycast_fs;
   vtkShaderProgram::Substitute(source, "//MEDVIS::Defines", defines.str());
   vtkShaderProgram::Substitute(source, "//MEDVIS::Common", medvis_raycast_common);
+  vtkShaderProgram::Substitute(source, "//MEDVIS::Atlas", medvis_raycast_atlas);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Mask", medvis_raycast_mask);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Clipping", medvis_raycast_clipping);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Cropping", medvis_raycast_cropping);

@@ -36,6 +36,10 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_BRICKS 1\n";
   }
+  if (this->Atlas)
+  {
+    defines << "#define MEDVIS_ATLAS 1\n";
+  }
   if (this->Leap)
   {
     defines << "#define MEDVIS_LEAP 1\n";

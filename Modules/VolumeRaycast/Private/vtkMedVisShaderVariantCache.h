@@ -55,6 +55,7 @@ struct vtkMedVisShaderVariant
   int Components = 1;                    // MEDVIS_COMPONENTS when > 1 (vtkMedVisComponents.h)
   bool Independent = true;               // MEDVIS_DEPENDENT when false
   bool ComponentGradientOpacity = false; // MEDVIS_COMPONENT_GO (per-component tables)
+  bool Atlas = false;                    // MEDVIS_ATLAS (vtkMedVisBrickAtlas)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;

@@ -80,16 +80,26 @@ GLenum ChannelsPixelFormat(int components)
 void ConvertVoxels(vtkDataArray* array, const medvis::TextureEncoding& enc, vtkIdType begin,
   vtkIdType end, std::vector<unsigned char>& out)
 {
+  const vtkIdType count = (end - begin) * array->GetNumberOfComponents();
+  out.resize(static_cast<size_t>(count * enc.BytesPerVoxel));
+  medvis::ConvertVoxels(array, enc, begin, end, out.data());
+}
+}
+
+namespace medvis
+{
+void ConvertVoxels(vtkDataArray* array, const TextureEncoding& enc, vtkIdType begin, vtkIdType end,
+  unsigned char* out)
+{
   const int components = array->GetNumberOfComponents();
   begin *= components;
   end *= components;
   const vtkIdType count = end - begin;
-  out.resize(static_cast<size_t>(count * enc.BytesPerVoxel));
   const int type = array->GetDataType();
   if (type == VTK_SHORT)
   {
     const short* src = static_cast<const short*>(array->GetVoidPointer(0)) + begin;
-    unsigned short* dst = reinterpret_cast<unsigned short*>(out.data());
+    unsigned short* dst = reinterpret_cast<unsigned short*>(out);
     for (vtkIdType i = 0; i < count; ++i)
     {
       dst[i] = static_cast<unsigned short>(static_cast<int>(src[i]) + 32768);
@@ -98,7 +108,7 @@ void ConvertVoxels(vtkDataArray* array, const medvis::TextureEncoding& enc, vtkI
   else if (type == VTK_CHAR || type == VTK_SIGNED_CHAR)
   {
     const signed char* src = static_cast<const signed char*>(array->GetVoidPointer(0)) + begin;
-    unsigned char* dst = out.data();
+    unsigned char* dst = out;
     for (vtkIdType i = 0; i < count; ++i)
     {
       dst[i] = static_cast<unsigned char>(static_cast<int>(src[i]) + 128);
@@ -106,7 +116,7 @@ void ConvertVoxels(vtkDataArray* array, const medvis::TextureEncoding& enc, vtkI
   }
   else
   {
-    float* dst = reinterpret_cast<float*>(out.data());
+    float* dst = reinterpret_cast<float*>(out);
     for (vtkIdType i = 0; i < count; ++i)
     {
       const vtkIdType v = begin + i;

@@ -47,6 +47,12 @@ struct TextureEncoding
 
 // The encoding of `scalarType`; false for an unsupported type.
 bool ChooseEncoding(int scalarType, TextureEncoding& enc);
+
+// Converts voxels [begin, end) of `array` (all components, interleaved) following `enc` into
+// `out` ((end - begin) * components * enc.BytesPerVoxel bytes), for the encodings that rewrite
+// values (enc.Converted).
+void ConvertVoxels(vtkDataArray* array, const TextureEncoding& enc, vtkIdType begin, vtkIdType end,
+  unsigned char* out);
 }
 
 class vtkMedVisVolumeTexture : public vtkMedVisGLResource

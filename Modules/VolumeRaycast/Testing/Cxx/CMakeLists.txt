@@ -32,6 +32,7 @@ set(medvis_cxx_tests
   TestMedVisRenderToImage.cxx
   TestMedVisImageSampleDistance.cxx
   TestMedVisRaycastComponents.cxx
+  TestMedVisRaycastBricking.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -187,6 +188,17 @@ foreach(scene IN ITEMS rgba independent)
       -V "${MEDVIS_BASELINE_DIR}/${name}.png" -T "${temporary}")
   set_tests_properties(MedVis.Image.${name} PROPERTIES TIMEOUT 120 LABELS "image"
     FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+endforeach()
+
+# Bricked volumes (issue 16): bricked against one texture (max 1/255) on the phantom, stress
+# views and the real CT; a volume beyond GL_MAX_3D_TEXTURE_SIZE against the reference; bad input.
+foreach(group IN ITEMS phantom stress ct limits)
+  add_test(NAME MedVis.TestMedVisRaycastBricking.${group}
+    COMMAND ${driver} TestMedVisRaycastBricking -group ${group} -data "${MEDVIS_DATA_DIR}"
+      -T "${temporary}")
+  set_tests_properties(MedVis.TestMedVisRaycastBricking.${group} PROPERTIES TIMEOUT 400
+    LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
+    SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endforeach()
 
 # The numerical-stability stress suite: every case against the reference raycaster.

@@ -174,12 +174,14 @@ int TestMedVisRaycastBadInput(int, char*[])
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR, 5)); });
   expectError("bit scalars", "Unsupported scalar type",
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_BIT)); });
+  // (One component beyond the limit is drawn in bricks since issue 16: TestMedVisRaycastBricking;
+  // two components are not.)
   expectError("above GL_MAX_3D_TEXTURE_SIZE", "GL_MAX_3D_TEXTURE_SIZE",
     [max3D](vtkMedVisRaycastMapper* m)
     {
       vtkNew<vtkImageData> wide;
       wide->SetDimensions(max3D + 1, 2, 2);
-      wide->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+      wide->AllocateScalars(VTK_UNSIGNED_CHAR, 2);
       m->SetInputData(wide);
     });
   expectError("above the memory budget", "MaximumTextureMemory",

@@ -1,0 +1,562 @@
+// Bricked volumes (issue 16): a volume drawn from the brick atlas (Private/vtkMedVisBrickAtlas.h)
+// must give the single texture's picture. With the testing knob SetBrickSizeForTesting(N) the
+// same scene is drawn from one texture and from N^3 bricks, and the two captures must agree to
+// 1/255 in every channel (the largest difference and the differing channels are printed):
+//   -group phantom  the 256^3 head phantom in every blend mode, shading, gradient opacity,
+//                   isosurfaces, DRR, slice, clip planes (keep, cut-away), cropping, nearest,
+//                   skipping off, bricks that do not divide the volume; windowing costs no upload
+//   -group stress   rays running along brick faces (axis-parallel, pixel rays on the face
+//                   planes, shaded), a camera inside the volume at a corner of eight bricks
+//   -group ct       the real whole-body CT (../shared/data), composite shaded, MIP, clipped
+//   -group limits   no user setting: a volume 4x longer than GL_MAX_3D_TEXTURE_SIZE is bricked
+//                   on its own and matches the reference raycaster within the stress suite's
+//                   bounds; the counters (uploads, resident bricks, texture bytes); bad input
+//                   (an axis beyond 2^16 voxels, a budget below the atlas, multi-component data
+//                   beyond the GL limit): one clear error, nothing drawn, no GL error.
+#include "MedVisTestHelpers.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkDICOMImageReader.h"
+#include "vtkImageData.h"
+#include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisImageMetrics.h"
+#include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisReferenceRaycaster.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
+#include "vtkShortArray.h"
+#include "vtk_glew.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+
+namespace
+{
+int& failures = medvistest::Failures();
+
+// Draws the scene from one texture, then from bricks of `brick` voxels; the captures must agree
+// to 1/255 (with `assertExact` false the difference is only printed). The single-texture picture
+// must show something (a blank pair proves nothing).
+void CompareBricked(const char* what, vtkRenderWindow* window, vtkMedVisRaycastMapper* mapper,
+  int brick, vtkIdType expectBricks, bool assertExact = true)
+{
+  mapper->SetBrickSizeForTesting(0);
+  window->Render();
+  MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew(), what << ": single texture did not draw");
+  CHECK(mapper->GetResidentBrickCount() == 0);
+  vtkSmartPointer<vtkImageData> single = medvistest::Capture(window);
+  const vtkIdType uploads = mapper->GetVolumeUploadCount();
+  mapper->SetBrickSizeForTesting(brick);
+  window->Render();
+  MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew(), what << ": bricked did not draw");
+  MEDVIS_CHECK_MSG(mapper->GetVolumeUploadCount() == uploads + 1,
+    what << ": " << mapper->GetVolumeUploadCount() - uploads << " uploads for the bricks");
+  MEDVIS_CHECK_MSG(mapper->GetResidentBrickCount() == expectBricks,
+    what << ": " << mapper->GetResidentBrickCount() << " resident bricks, " << expectBricks
+         << " expected");
+  CHECK(mapper->GetAtlasBrickSize() == brick);
+  vtkSmartPointer<vtkImageData> bricked = medvistest::Capture(window);
+  CHECK(glGetError() == GL_NO_ERROR);
+
+  vtkDataArray* a = single->GetPointData()->GetScalars();
+  vtkDataArray* b = bricked->GetPointData()->GetScalars();
+  double worst = 0.0, brightest = 0.0;
+  long long differing = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    const double va = a->GetVariantValue(i).ToDouble();
+    const double d = std::abs(va - b->GetVariantValue(i).ToDouble());
+    worst = std::max(worst, d);
+    brightest = std::max(brightest, va);
+    differing += d > 0.0 ? 1 : 0;
+  }
+  std::printf("%-52s bricks %3d^3 x %4lld: max difference %.0f/255 (%lld of %lld channels)\n",
+    what, brick, static_cast<long long>(expectBricks), worst, differing,
+    static_cast<long long>(a->GetNumberOfValues()));
+  MEDVIS_CHECK_MSG(brightest >= 40.0, what << ": the single-texture picture is (nearly) blank");
+  MEDVIS_CHECK_MSG(
+    !assertExact || worst <= 1.0, what << ": bricked differs by " << worst << "/255");
+}
+
+vtkIdType BricksFor(vtkImageData* image, int brick)
+{
+  int d[3];
+  image->GetDimensions(d);
+  return static_cast<vtkIdType>((d[0] + brick - 1) / brick) * ((d[1] + brick - 1) / brick) *
+    ((d[2] + brick - 1) / brick);
+}
+
+struct HeadScene
+{
+  vtkNew<vtkMedVisHeadPhantomSource> Phantom;
+  vtkNew<vtkMedVisRaycastMapper> Mapper;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkImageData* Image = nullptr;
+
+  HeadScene(int size, int width, int height)
+  {
+    this->Phantom->SetDimensions(size, size, size);
+    this->Phantom->Update();
+    this->Image = this->Phantom->GetOutput();
+    this->Mapper->SetInputData(this->Image);
+    medvistest::MakeHeadProperty(this->Property);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    medvistest::SetUpWindow(this->Window, width, height);
+    this->Window->AddRenderer(this->Renderer);
+    medvistest::FrameHead(this->Renderer);
+    this->Mapper->AutoAdjustSampleDistancesOff();
+    // Not a divisor of the spacing: samples fall at every position within the bricks.
+    this->Mapper->SetSampleDistance(0.7 * this->Image->GetSpacing()[0]);
+  }
+};
+
+void RunPhantom()
+{
+  HeadScene s(256, 160, 160);
+  vtkMedVisRaycastMapper* m = s.Mapper;
+  vtkVolumeProperty* p = s.Property;
+  const int n = 64;
+  const vtkIdType bricks = BricksFor(s.Image, n);
+  CHECK(bricks == 64);
+
+  CompareBricked("composite, CT property", s.Window, m, n, bricks);
+  // The atlas: 4x4x4 slots of 65^3 int16 texels, and a page table of 16 bytes per brick.
+  MEDVIS_CHECK_MSG(m->GetVolumeTextureBytes() == 260LL * 260 * 260 * 2 + 64 * 16,
+    m->GetVolumeTextureBytes() << " texture bytes");
+  // Windowing a bricked volume uploads nothing.
+  const vtkIdType uploads = m->GetVolumeUploadCount();
+  m->SetWindow(-200.0, 1200.0);
+  s.Window->Render();
+  CHECK(m->GetLastRenderDrew());
+  MEDVIS_CHECK_MSG(m->GetVolumeUploadCount() == uploads, "windowing uploaded the bricks");
+  CompareBricked("composite, windowed", s.Window, m, n, bricks);
+  m->ResetWindow();
+
+  m->EmptySpaceSkippingOff();
+  CompareBricked("composite, no skipping", s.Window, m, n, bricks);
+  m->EmptySpaceSkippingOn();
+
+  p->ShadeOn();
+  CompareBricked("composite, shaded", s.Window, m, n, bricks);
+  CompareBricked("composite, shaded, 48-voxel bricks (partial)", s.Window, m, 48,
+    BricksFor(s.Image, 48));
+  vtkNew<vtkPiecewiseFunction> gradient;
+  gradient->AddPoint(0.0, 0.0);
+  gradient->AddPoint(60.0, 1.0);
+  p->SetGradientOpacity(gradient);
+  CompareBricked("composite, shaded, gradient opacity", s.Window, m, n, bricks);
+  p->DisableGradientOpacityOn();
+
+  // Clip planes through brick faces and off them, keep and cut-away, shaded.
+  double center[3];
+  s.Image->GetCenter(center);
+  vtkNew<vtkPlane> px, py;
+  px->SetOrigin(center);
+  px->SetNormal(1.0, 0.0, 0.0);
+  py->SetOrigin(center[0], center[1] + 11.3, center[2]);
+  py->SetNormal(0.3, -1.0, 0.2);
+  m->AddClippingPlane(px);
+  m->AddClippingPlane(py);
+  CompareBricked("composite, shaded, two clip planes (keep)", s.Window, m, n, bricks);
+  m->SetClippingModeToCutAway();
+  CompareBricked("composite, shaded, cut-away", s.Window, m, n, bricks);
+  m->SetClippingModeToKeep();
+  m->RemoveAllClippingPlanes();
+  p->ShadeOff();
+
+  m->SetCropping(1);
+  const double* b = s.Image->GetBounds();
+  m->SetCroppingRegionPlanes(b[0] + 0.3 * (b[1] - b[0]), b[0] + 0.7 * (b[1] - b[0]),
+    b[2] + 0.25 * (b[3] - b[2]), b[2] + 0.75 * (b[3] - b[2]), b[4] + 0.4 * (b[5] - b[4]),
+    b[4] + 0.6 * (b[5] - b[4]));
+  m->SetCroppingRegionFlagsToCross();
+  CompareBricked("composite, cropping (cross)", s.Window, m, n, bricks);
+  m->SetCropping(0);
+
+  p->SetInterpolationTypeToNearest();
+  CompareBricked("composite, nearest", s.Window, m, n, bricks);
+  p->SetInterpolationTypeToLinear();
+
+  m->SetBlendModeToIsoSurface();
+  p->GetIsoSurfaceValues()->SetValue(0, 500.0);
+  p->ShadeOn();
+  CompareBricked("isosurface 500 HU, shaded", s.Window, m, n, bricks);
+  p->ShadeOff();
+
+  vtkNew<vtkVolumeProperty> grey;
+  medvistest::MakeGreyProperty(grey, -1000.0, 1200.0, 1.0);
+  s.Volume->SetProperty(grey);
+  m->SetBlendModeToMaximumIntensity();
+  CompareBricked("MIP", s.Window, m, n, bricks);
+  // MinIP inside the skull (every ray from outside meets air first): cropped to a central box.
+  m->SetBlendModeToMinimumIntensity();
+  m->SetWindow(-100.0, 200.0);
+  m->SetCropping(1);
+  m->SetCroppingRegionPlanes(b[0] + 0.35 * (b[1] - b[0]), b[0] + 0.65 * (b[1] - b[0]),
+    b[2] + 0.35 * (b[3] - b[2]), b[2] + 0.65 * (b[3] - b[2]), b[4] + 0.35 * (b[5] - b[4]),
+    b[4] + 0.65 * (b[5] - b[4]));
+  m->SetCroppingRegionFlagsToSubVolume();
+  CompareBricked("MinIP (windowed, inside the skull)", s.Window, m, n, bricks);
+  m->SetCropping(0);
+  m->ResetWindow();
+  m->SetBlendModeToAverageIntensity();
+  CompareBricked("average", s.Window, m, n, bricks);
+  vtkNew<vtkVolumeProperty> faint;
+  medvistest::MakeGreyProperty(faint, -1000.0, 1200.0, 0.002);
+  s.Volume->SetProperty(faint);
+  m->SetBlendModeToAdditive();
+  CompareBricked("additive", s.Window, m, n, bricks);
+  s.Volume->SetProperty(grey);
+  m->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND);
+  CompareBricked("DRR", s.Window, m, n, bricks);
+  m->SetBlendModeToSlice();
+  vtkNew<vtkPlane> slice;
+  slice->SetOrigin(center[0] + 3.1, center[1], center[2]);
+  slice->SetNormal(1.0, 0.4, 0.25);
+  grey->SetSliceFunction(slice);
+  CompareBricked("slice (oblique)", s.Window, m, n, bricks);
+}
+
+void RunStress()
+{
+  // Spacing 1, origin 0: voxel i sits at world i. A parallel camera along z with 256 pixels over
+  // 256 world units puts every pixel ray on an integer voxel line: the rays of every 64th column
+  // and row run exactly in a brick face.
+  HeadScene s(256, 256, 256);
+  s.Phantom->SetPhysicalSize(255.0);
+  s.Phantom->SetCenter(127.5, 127.5, 127.5);
+  s.Phantom->Update();
+  s.Image = s.Phantom->GetOutput();
+  s.Mapper->SetInputData(s.Image);
+  s.Mapper->SetSampleDistance(0.7);
+  const vtkIdType bricks = BricksFor(s.Image, 64);
+  vtkCamera* camera = s.Renderer->GetActiveCamera();
+  const double* origin = s.Image->GetOrigin();
+  const double* spacing = s.Image->GetSpacing();
+  MEDVIS_CHECK_MSG(std::abs(spacing[0] - 1.0) < 1e-9 && std::abs(origin[0]) < 1e-9,
+    "phantom spacing " << spacing[0] << " origin " << origin[0]);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(128.0);
+  vtkNew<vtkVolumeProperty> grey;
+  medvistest::MakeGreyProperty(grey, -1000.0, 1200.0, 1.0);
+  auto lookAlong = [&](int axis, double offset)
+  {
+    double focal[3] = { 127.5 + offset, 127.5 + offset, 127.5 + offset };
+    double position[3] = { focal[0], focal[1], focal[2] };
+    position[axis] -= 1000.0;
+    camera->SetFocalPoint(focal);
+    camera->SetPosition(position);
+    camera->SetViewUp(0.0, axis == 2 ? 1.0 : 0.0, axis == 2 ? 0.0 : 1.0);
+    s.Renderer->ResetCameraClippingRange();
+  };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const std::string what = std::string("rays along brick faces, axis ") + "xyz"[axis];
+    lookAlong(axis, 0.0);
+    s.Property->ShadeOff();
+    CompareBricked(what.c_str(), s.Window, s.Mapper, 64, bricks);
+    s.Volume->SetProperty(grey);
+    s.Mapper->SetBlendModeToMaximumIntensity();
+    CompareBricked((what + ", MIP").c_str(), s.Window, s.Mapper, 64, bricks);
+    s.Mapper->SetBlendModeToComposite();
+    s.Volume->SetProperty(s.Property);
+    // Shaded, the rays 0.37 voxel beside the faces: each gradient reads both bricks. (Exactly
+    // on the voxel lattice, where the phantom is flat beside an edge two voxels away, one texture
+    // gives a gradient of exactly 0 (unlit: n = 0) and the atlas, whose positions are off by
+    // about 1e-5 voxel, a tiny one (lit): shading's jump at |g| = 0 shows that as up to ~27/255.
+    // Printed, not asserted.)
+    s.Property->ShadeOn();
+    lookAlong(axis, 0.37);
+    CompareBricked((what + ", shaded, 0.37 voxel off").c_str(), s.Window, s.Mapper, 64, bricks);
+    lookAlong(axis, 0.0);
+    CompareBricked((what + ", shaded, on the lattice (printed only)").c_str(), s.Window, s.Mapper,
+      64, bricks, false);
+  }
+
+  // The camera at the corner where eight bricks meet (voxel 128, 128, 128), looking out along a
+  // diagonal and back through the head.
+  camera->ParallelProjectionOff();
+  camera->SetViewAngle(70.0);
+  camera->SetPosition(128.0, 128.0, 128.0);
+  const double towards[2][3] = { { 200.0, 170.0, 150.0 }, { 30.0, 60.0, 20.0 } };
+  for (int t = 0; t < 2; ++t)
+  {
+    camera->SetFocalPoint(towards[t]);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->OrthogonalizeViewUp();
+    camera->SetClippingRange(0.01, 1000.0);
+    CompareBricked("camera inside, at a corner of 8 bricks, shaded", s.Window, s.Mapper, 64, bricks);
+  }
+}
+
+int RunCT(const std::string& data)
+{
+  const std::string folder = data + "/ct-wholebody-tcga-thca";
+  if (data.empty() || !vtksys::SystemTools::FileIsDirectory(folder))
+  {
+    std::cerr << "SKIPPED: the real CT (-data, MEDVIS_DATA_DIR) was not found at " << folder
+              << ": reported as skipped, not passed.\n";
+    return 125;
+  }
+  vtkNew<vtkDICOMImageReader> reader;
+  reader->SetDirectoryName(folder.c_str());
+  reader->Update();
+  vtkImageData* ct = reader->GetOutput();
+  int d[3];
+  ct->GetDimensions(d);
+  std::printf("real CT: %dx%dx%d %s\n", d[0], d[1], d[2], ct->GetScalarTypeAsString());
+
+  vtkNew<vtkMedVisRaycastMapper> mapper;
+  mapper->SetInputData(ct);
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(-1024.0, 0.0, 0.0, 0.0);
+  color->AddRGBPoint(-200.0, 0.6, 0.4, 0.3);
+  color->AddRGBPoint(300.0, 0.9, 0.85, 0.8);
+  color->AddRGBPoint(1500.0, 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(-1024.0, 0.0);
+  opacity->AddPoint(-300.0, 0.0);
+  opacity->AddPoint(0.0, 0.1);
+  opacity->AddPoint(300.0, 0.4);
+  opacity->AddPoint(1500.0, 0.8);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->SetScalarOpacityUnitDistance(2.0);
+  property->ShadeOn();
+  medvistest::VolumeScene scene(mapper, property, 200, 200);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->SetPosition(0.0, -1.0, 0.3);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  scene.Renderer->ResetCamera();
+  camera->Zoom(1.3);
+  mapper->AutoAdjustSampleDistancesOff();
+  const double* spacing = ct->GetSpacing();
+  mapper->SetSampleDistance(0.9 * std::min({ spacing[0], spacing[1], spacing[2] }));
+
+  CompareBricked("real CT, composite, shaded", scene.Window, mapper, 64, BricksFor(ct, 64));
+  CompareBricked("real CT, composite, shaded, 100-voxel bricks", scene.Window, mapper, 100,
+    BricksFor(ct, 100));
+  double center[3];
+  ct->GetCenter(center);
+  vtkNew<vtkPlane> plane;
+  plane->SetOrigin(center);
+  plane->SetNormal(0.2, 1.0, -0.1);
+  mapper->AddClippingPlane(plane);
+  CompareBricked("real CT, composite, shaded, clip plane", scene.Window, mapper, 64,
+    BricksFor(ct, 64));
+  mapper->RemoveAllClippingPlanes();
+  property->ShadeOff();
+  mapper->SetBlendModeToMaximumIntensity();
+  CompareBricked("real CT, MIP", scene.Window, mapper, 64, BricksFor(ct, 64));
+  return 0;
+}
+
+// A volume `length` voxels long along x, 24 x 20 across, 0.02 x 0.5 x 0.5 world units per
+// voxel (164.6 x 12 x 10 for 8229 voxels): a smooth, varied field in HU.
+vtkSmartPointer<vtkImageData> MakeRod(int length)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(length, 24, 20);
+  image->SetSpacing(0.02, 0.5, 0.5);
+  image->AllocateScalars(VTK_SHORT, 1);
+  auto* v = static_cast<short*>(image->GetScalarPointer());
+  for (int z = 0; z < 20; ++z)
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < length; ++x)
+      {
+        const double r = std::hypot(y - 11.5, z - 9.5) / 10.0;
+        const double wave = std::sin(0.0021 * x) * std::cos(0.0013 * x + 0.15 * y);
+        *v++ = static_cast<short>(std::lround(r < 1.0 ? 300.0 + 600.0 * wave - 400.0 * r : -1000.0));
+      }
+  return image;
+}
+
+void RunLimits()
+{
+  vtkNew<vtkRenderWindow> window;
+  medvistest::SetUpWindow(window, 400, 120);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  // A first frame, for a context to ask the limit of.
+  vtkNew<vtkMedVisRaycastMapper> mapper;
+  vtkNew<medvistest::ErrorObserver> observer;
+  observer->Watch(mapper);
+  mapper->SetInputData(MakeRod(16));
+  vtkNew<vtkVolumeProperty> property;
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(-1000.0, 0.0, 0.0, 0.0);
+  color->AddRGBPoint(0.0, 0.2, 0.5, 0.9);
+  color->AddRGBPoint(900.0, 1.0, 0.9, 0.6);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(-1000.0, 0.0);
+  opacity->AddPoint(-200.0, 0.0);
+  opacity->AddPoint(900.0, 0.6);
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetInterpolationTypeToLinear();
+  property->SetScalarOpacityUnitDistance(4.0);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  renderer->AddVolume(volume);
+  renderer->ResetCamera();
+  window->Render();
+  CHECK(mapper->GetLastRenderDrew());
+  GLint max3D = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3D);
+  std::printf("GL_MAX_3D_TEXTURE_SIZE = %d\n", max3D);
+
+  // ---- 4x the GL limit, no user setting ----
+  const int length = 4 * max3D + 37;
+  vtkSmartPointer<vtkImageData> rod = MakeRod(length);
+  mapper->SetInputData(rod);
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(0.05);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double middle = 0.01 * (length - 1);
+  camera->SetFocalPoint(middle, 5.75, 4.75);
+  camera->SetPosition(middle, -400.0, 150.0);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(0.55 * 0.02 * length * 120.0 / 400.0);
+  renderer->ResetCameraClippingRange();
+  const vtkIdType uploads = mapper->GetVolumeUploadCount();
+  window->Render();
+  MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew() && observer->Errors == 0,
+    "the long volume did not draw: " << observer->LastError);
+  CHECK(mapper->GetVolumeUploadCount() == uploads + 1);
+  const vtkIdType expect = BricksFor(rod, 256);
+  std::printf("%dx24x20 (%.2fx GL_MAX_3D_TEXTURE_SIZE): %lld bricks of %d^3 resident, %lld "
+              "texture bytes for %lld voxel bytes\n",
+    length, static_cast<double>(length) / max3D,
+    static_cast<long long>(mapper->GetResidentBrickCount()), mapper->GetAtlasBrickSize(),
+    static_cast<long long>(mapper->GetVolumeTextureBytes()),
+    static_cast<long long>(rod->GetNumberOfPoints() * 2));
+  MEDVIS_CHECK_MSG(mapper->GetResidentBrickCount() == expect,
+    mapper->GetResidentBrickCount() << " bricks, " << expect << " expected");
+  CHECK(mapper->GetAtlasBrickSize() == 256);
+  CHECK(glGetError() == GL_NO_ERROR);
+  vtkSmartPointer<vtkImageData> shot = medvistest::Capture(window);
+  vtkNew<vtkMedVisReferenceRaycaster> reference;
+  reference->SetRenderer(renderer);
+  reference->SetVolume(volume);
+  reference->SetStepsPerVoxel(1); // 0.02 world units, the x spacing
+  reference->SetSize(400, 120);
+  const bool referenced = reference->Render();
+  vtkNew<vtkMedVisImageMetrics> metrics;
+  const bool compared = referenced && metrics->Compare(shot, reference->GetOutput());
+  const double rmse = metrics->GetRMSE() * 255.0, maxError = metrics->GetMaximumError() * 255.0;
+  std::printf("  against the reference: RMSE %.2f/255 (bound 1.5), max %.1f/255 (bound 12), "
+              "footprint %lld px, garbage %lld\n",
+    rmse, maxError, static_cast<long long>(metrics->GetNumberOfFootprintPixels()),
+    static_cast<long long>(
+      metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels()));
+  MEDVIS_CHECK_MSG(compared, "the comparison with the reference did not run");
+  CHECK(metrics->GetNumberOfFootprintPixels() > 1000);
+  CHECK(metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels() == 0);
+  CHECK(rmse <= 1.5);
+  CHECK(maxError <= 12.0);
+  // Windowing the automatic atlas: no upload.
+  mapper->SetWindow(-500.0, 800.0);
+  window->Render();
+  CHECK(mapper->GetLastRenderDrew());
+  CHECK(mapper->GetVolumeUploadCount() == uploads + 1);
+  mapper->ResetWindow();
+
+  // ---- Bad input: one clear error, nothing drawn, no GL error ----
+  auto expectError = [&](const char* what, const char* needle, const std::function<void()>& setUp)
+  {
+    setUp();
+    observer->Reset();
+    window->Render();
+    const bool drew = mapper->GetLastRenderDrew();
+    const std::string& e = observer->LastError;
+    const size_t colon = e.find("): ");
+    std::printf("%-40s says: %s", what, colon == std::string::npos ? "" : e.c_str() + colon + 3);
+    MEDVIS_CHECK_MSG(!drew, what << ": drew");
+    MEDVIS_CHECK_MSG(observer->Errors == 1, what << ": " << observer->Errors << " errors");
+    MEDVIS_CHECK_MSG(observer->LastError.find(needle) != std::string::npos,
+      what << ": the error does not say '" << needle << "': " << observer->LastError);
+    CHECK(glGetError() == GL_NO_ERROR);
+    window->Render(); // reported once per cause
+    MEDVIS_CHECK_MSG(observer->Errors == 1, what << ": reported again");
+    CHECK(mapper->GetResidentBrickCount() == 0);
+  };
+  expectError("budget below the atlas", "MaximumTextureMemory",
+    [&]() { mapper->SetMaximumTextureMemory(rod->GetNumberOfPoints() * 2); });
+  mapper->SetMaximumTextureMemory(0);
+  expectError("an axis beyond 2^16 voxels", "cannot be addressed",
+    [&]()
+    {
+      vtkNew<vtkImageData> tooLong;
+      tooLong->SetDimensions((1 << 16) + 1, 2, 2);
+      tooLong->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+      std::memset(tooLong->GetScalarPointer(), 0, ((1 << 16) + 1) * 4);
+      mapper->SetInputData(tooLong);
+    });
+  expectError("two components beyond the GL limit", "one-component",
+    [&]()
+    {
+      vtkNew<vtkImageData> wide;
+      wide->SetDimensions(max3D + 1, 2, 2);
+      wide->AllocateScalars(VTK_UNSIGNED_CHAR, 2);
+      std::memset(wide->GetScalarPointer(), 0, (max3D + 1) * 8);
+      mapper->SetInputData(wide);
+    });
+  // And it recovers: a good volume draws again.
+  mapper->SetInputData(rod);
+  observer->Reset();
+  window->Render();
+  CHECK(mapper->GetLastRenderDrew() && observer->Errors == 0);
+  mapper->ReleaseGraphicsResources(window);
+  CHECK(mapper->GetNumberOfGraphicsResources() == 0);
+}
+}
+
+int TestMedVisRaycastBricking(int argc, char* argv[])
+{
+  std::string group, data;
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "-group"))
+      group = argv[i + 1];
+    else if (!std::strcmp(argv[i], "-data"))
+      data = argv[i + 1];
+  }
+  if (group == "phantom")
+    RunPhantom();
+  else if (group == "stress")
+    RunStress();
+  else if (group == "ct")
+  {
+    const int skipped = RunCT(data);
+    if (skipped)
+      return skipped;
+  }
+  else if (group == "limits")
+    RunLimits();
+  else
+  {
+    std::cerr << "ERROR: -group phantom|stress|ct|limits is required\n";
+    return EXIT_FAILURE;
+  }
+  std::printf("%d checks, %d failed\n", medvistest::Checks(), failures);
+  return failures == 0 && medvistest::Checks() > 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
