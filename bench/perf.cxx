@@ -23,7 +23,9 @@
 // with the bone look tinted blue), ct-comp4 (dependent RGBA bytes: RGB the bone look's colour of
 // the voxel, A = (HU + 1000) / 8 through the bone look's opacity), ct-crop (cropping to the
 // sub-volume of the middle 50% x 60% x 60% of the box), ct-isd2 (ImageSampleDistance 2: rays on
-// every second pixel in each direction, upscaled).
+// every second pixel in each direction, upscaled), ct-stack1/2/4/8 (issue 16: the CT repeated
+// 1, 2, 4, 8 times along z in memory, 512x512x2152 at 8: ours bricks beyond
+// GL_MAX_3D_TEXTURE_SIZE on its own, VTK's GPU mapper gets z partitions by hand).
 // Properties: composite with a CT bone look, shaded: the same lit by the headlight, iso: an
 // opaque shaded bone isosurface at 300 HU, MIP with a grey ramp, MinIP with a grey ramp over a
 // 20%-thick coronal slab (two clip planes: MinIP of a whole volume surrounded by air is air).
@@ -103,6 +105,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace
@@ -411,7 +414,30 @@ struct Variant
   bool Crop = false;                  // ct-crop
   double CropPlanes[6] = { 0, 0, 0, 0, 0, 0 };
   float ImageSampleDistance = 1.0f; // ct-isd2
+  int Partitions = 0;               // ct-stackN: VTK's GPU mapper's z partitions (by hand)
 };
+
+// The CT repeated `n` times along z (issue 16's real-scale volumes: 512x512x2152 for n = 8, built
+// in memory, never written).
+vtkSmartPointer<vtkImageData> StackZ(vtkImageData* image, int n)
+{
+  int d[3];
+  image->GetDimensions(d);
+  auto stacked = vtkSmartPointer<vtkImageData>::New();
+  stacked->SetOrigin(image->GetOrigin());
+  stacked->SetSpacing(image->GetSpacing());
+  stacked->SetDimensions(d[0], d[1], d[2] * n);
+  vtkDataArray* src = image->GetPointData()->GetScalars();
+  stacked->AllocateScalars(src->GetDataType(), src->GetNumberOfComponents());
+  const size_t bytes =
+    static_cast<size_t>(src->GetNumberOfValues()) * static_cast<size_t>(src->GetDataTypeSize());
+  auto* dst = static_cast<unsigned char*>(stacked->GetScalarPointer());
+  for (int i = 0; i < n; ++i)
+  {
+    std::memcpy(dst + i * bytes, src->GetVoidPointer(0), bytes);
+  }
+  return stacked;
+}
 
 bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
   vtkVolumeProperty* property, Variant& v)
@@ -514,6 +540,22 @@ bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
     v.ImageSampleDistance = 2.0f;
     return true;
   }
+  // ct-stack1, 2, 4, 8: the CT stacked along z. Ours bricks on its own beyond
+  // GL_MAX_3D_TEXTURE_SIZE; VTK's GPU mapper gets ceil(z / 2048) partitions by hand (it refuses
+  // larger textures), plus one so that no partition is at the limit.
+  if (scene.rfind("ct-stack", 0) == 0)
+  {
+    const int n = std::atoi(scene.c_str() + 8);
+    if (n < 1 || n > 16)
+    {
+      return false;
+    }
+    image = StackZ(image, n);
+    int d[3];
+    image->GetDimensions(d);
+    v.Partitions = d[2] > 2048 ? d[2] / 2048 + 1 : 0;
+    return true;
+  }
   return false;
 }
 
@@ -533,6 +575,13 @@ void ApplyVariant(const Variant& v, Mapper* m)
     m->SetCroppingRegionFlagsToSubVolume();
   }
   m->SetImageSampleDistance(v.ImageSampleDistance);
+  if constexpr (std::is_base_of<vtkOpenGLGPUVolumeRayCastMapper, Mapper>::value)
+  {
+    if (v.Partitions > 1)
+    {
+      m->SetPartitions(1, 1, static_cast<unsigned short>(v.Partitions));
+    }
+  }
 }
 
 // Rebuilds the property's functions so that [lo, hi] (data values) takes the place of the

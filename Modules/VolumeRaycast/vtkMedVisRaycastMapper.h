@@ -94,6 +94,20 @@
  * label row is visible for its values. Not
  * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
  * label), and window overrides (Below/AboveWindow*) on label rows.
+ * Volumes larger than one 3D texture (issue 16): a one-component volume beyond
+ * GL_MAX_3D_TEXTURE_SIZE along any axis (2048 on llvmpipe) is drawn, with no user setting, from
+ * a brick atlas: bricks of 256^3 voxels with one voxel of overlap in one atlas texture in the
+ * scalars' precision, and a page table the one ray loop reads per fetch (Private/
+ * vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and what it costs).
+ * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
+ * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
+ * texture's within 1/255 and prints the differences. Not supported yet: multi-component data in
+ * bricks (refused with an error), keeping only the visible bricks resident, coarser levels when
+ * the atlas exceeds MaximumTextureMemory (refused with an error: the atlas is never smaller than
+ * the volume), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
+ * atlas exceeds the GL limit cubed is refused). A shading caveat: exactly on the voxel lattice
+ * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of exactly
+ * 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress prints that case.
  * Platform limit seen on Mesa's llvmpipe: it ends a shader invocation's loops after 65535
  * iterations in all, so a ray of more samples than that is cut short there. Loops per sample
  * count too: the smooth label rule is written out for this reason (TestMedVisStress

@@ -38,8 +38,7 @@ bool PlanAtlas(const int dims[3], int brickSize, int maxTexture, int bytesPerVox
     out.Bricks[a] = (dims[a] + out.BrickDims[a] - 1) / out.BrickDims[a];
   }
   const vtkIdType count = out.BrickCount();
-  const vtkIdType perAxis[3] = { maxTexture / slot[0], maxTexture / slot[1],
-    maxTexture / slot[2] };
+  const vtkIdType perAxis[3] = { maxTexture / slot[0], maxTexture / slot[1], maxTexture / slot[2] };
   // The slot grid of fewest slots that holds every brick, each side within the GL limit (the
   // most cubic of equals: the smallest largest side).
   vtkIdType best = std::numeric_limits<vtkIdType>::max();
@@ -66,7 +65,8 @@ bool PlanAtlas(const int dims[3], int brickSize, int maxTexture, int bytesPerVox
     std::ostringstream msg;
     msg << "The volume (" << dims[0] << "x" << dims[1] << "x" << dims[2] << ") needs " << count
         << " bricks of " << brickSize << "^3 voxels, more than the "
-        << perAxis[0] * perAxis[1] * perAxis[2] << " slots of one atlas within GL_MAX_3D_TEXTURE_SIZE = " << maxTexture << ".";
+        << perAxis[0] * perAxis[1] * perAxis[2]
+        << " slots of one atlas within GL_MAX_3D_TEXTURE_SIZE = " << maxTexture << ".";
     problem = msg.str();
     return false;
   }
@@ -83,9 +83,9 @@ bool PlanAtlas(const int dims[3], int brickSize, int maxTexture, int bytesPerVox
 bool vtkMedVisBrickAtlas::NeedsUpload(vtkDataArray* scalars, const int dims[3],
   const medvis::TextureEncoding& encoding, const medvis::AtlasLayout& layout) const
 {
-  return !this->Atlas || !this->Atlas->GetHandle() || !this->PageTable || this->Scalars != scalars ||
-    scalars->GetMTime() > this->BuildTime.GetMTime() || this->Dims[0] != dims[0] ||
-    this->Dims[1] != dims[1] || this->Dims[2] != dims[2] ||
+  return !this->Atlas || !this->Atlas->GetHandle() || !this->PageTable ||
+    this->Scalars != scalars || scalars->GetMTime() > this->BuildTime.GetMTime() ||
+    this->Dims[0] != dims[0] || this->Dims[1] != dims[1] || this->Dims[2] != dims[2] ||
     this->Encoding.InternalFormat != encoding.InternalFormat ||
     this->Encoding.Offset != encoding.Offset || this->Layout.BrickSize != layout.BrickSize ||
     !std::equal(layout.Slots, layout.Slots + 3, this->Layout.Slots) ||
@@ -112,7 +112,8 @@ bool vtkMedVisBrickAtlas::Upload(vtkDataArray* scalars, const int dims[3],
   std::vector<float> pages(static_cast<size_t>(count) * 4, 0.f);
   this->Atlas->Bind();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const vtkIdType slots = static_cast<vtkIdType>(layout.Slots[0]) * layout.Slots[1] * layout.Slots[2];
+  const vtkIdType slots =
+    static_cast<vtkIdType>(layout.Slots[0]) * layout.Slots[1] * layout.Slots[2];
   for (vtkIdType k = 0; k < slots; ++k)
   {
     const int origin[3] = { static_cast<int>(k % layout.Slots[0]) * s[0],

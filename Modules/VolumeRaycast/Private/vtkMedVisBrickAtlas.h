@@ -57,13 +57,13 @@ namespace medvis
 // Where each brick goes: decided once per frame by vtkMedVisRenderRequest::CheckLimits.
 struct AtlasLayout
 {
-  bool Bricked = false;          // the volume is drawn from the atlas (else one texture)
-  int BrickSize = 0;             // N: core voxels of a brick along each axis (at most)
+  bool Bricked = false;           // the volume is drawn from the atlas (else one texture)
+  int BrickSize = 0;              // N: core voxels of a brick along each axis (at most)
   int BrickDims[3] = { 0, 0, 0 }; // core voxels of a brick along each axis: min(N, dims)
-  int Bricks[3] = { 0, 0, 0 };   // bricks along each axis: ceil(dims / BrickDims)
-  int Slots[3] = { 0, 0, 0 };    // slots of the atlas along each axis
+  int Bricks[3] = { 0, 0, 0 };    // bricks along each axis: ceil(dims / BrickDims)
+  int Slots[3] = { 0, 0, 0 };     // slots of the atlas along each axis
   int AtlasDims[3] = { 0, 0, 0 }; // texels of the atlas: Slots * (BrickDims + 1)
-  vtkIdType Bytes = 0;           // bytes of the atlas texture (page table not included)
+  vtkIdType Bytes = 0;            // bytes of the atlas texture (page table not included)
   vtkIdType BrickCount() const
   {
     return static_cast<vtkIdType>(this->Bricks[0]) * this->Bricks[1] * this->Bricks[2];
@@ -88,8 +88,8 @@ public:
   };
 
   /** True when Update would upload (the scalars, dimensions, encoding or layout changed). */
-  bool NeedsUpload(vtkDataArray* scalars, const int dims[3], const medvis::TextureEncoding& encoding,
-    const medvis::AtlasLayout& layout) const;
+  bool NeedsUpload(vtkDataArray* scalars, const int dims[3],
+    const medvis::TextureEncoding& encoding, const medvis::AtlasLayout& layout) const;
 
   /**
    * Uploads the bricks of `scalars` (one component, `dims` voxels) with `encoding` into the atlas
