@@ -1,7 +1,8 @@
 // medvis_raycast_atlas.glsl: the one function that reads the volume, sampleVolume(p) at a texture
 // position p of the whole volume ([0,1]^3, texel centres at (i + 0.5) / dims). Every fetch of
 // the scalars goes through it: values (sampleT), gradients, isosurface refinement, slices.
-// Joined into medvis_raycast_common.glsl at its tag MEDVIS::Atlas.
+// Joined into medvis_raycast_common.glsl at its tag MEDVIS::Atlas. (A coarser level over the
+// budget: the index is that level's, vtkMedVisBrickAtlas.h; clamped to its last voxel centre.)
 //
 // Without MEDVIS_ATLAS it is the one 3D texture's texture(), exactly as before. With it the volume
 // lives in bricks (vtkMedVisBrickAtlas.h): the page table gives the atlas texel origin of the
@@ -16,12 +17,16 @@
 uniform sampler3D in_atlas;     // the bricks' slots, one channel, native precision
 uniform sampler3D in_pageTable; // one texel per brick: xyz = atlas texel origin of its slot
 uniform vec3 in_atlasVolumeDims; // voxels of the whole volume along each axis
+uniform vec3 in_atlasLevelLast;  // the last voxel index of the stored level along each axis
+uniform vec2 in_atlasLevel;      // (s, (s - 1) / 2): level voxel j is on fine index s j + (s-1)/2
 uniform vec3 in_atlasInvSize;    // 1 / texels of the atlas along each axis
 uniform vec3 in_atlasBrick;      // core voxels of a brick along each axis (N, or the axis)
 
 vec4 sampleVolume(vec3 p)
 {
-  vec3 x = clamp(p * in_atlasVolumeDims - 0.5, vec3(0.0), in_atlasVolumeDims - 1.0);
+  // The index of the stored level (s = 1: the volume's own, the same value as p * dims - 0.5).
+  vec3 x = clamp((p * in_atlasVolumeDims - 0.5 - in_atlasLevel.y) / in_atlasLevel.x, vec3(0.0),
+    in_atlasLevelLast);
   ivec3 n = ivec3(in_atlasBrick);         // integers, exact in float
   ivec3 brick = ivec3(x) / n;             // x >= 0: the conversion is floor
   vec3 slot = texelFetch(in_pageTable, brick, 0).xyz;

@@ -611,6 +611,12 @@ int vtkMedVisRaycastMapper::GetAtlasBrickSize() const
   return atlas.GetBytes() > 0 ? atlas.GetLayout().BrickSize : 0;
 }
 
+int vtkMedVisRaycastMapper::GetAtlasLevel() const
+{
+  const vtkMedVisBrickAtlas& atlas = this->Internals->Atlas;
+  return atlas.GetBytes() > 0 ? atlas.GetLayout().Level : 0;
+}
+
 //------------------------------------------------------------------------------
 int vtkMedVisRaycastMapper::GetNumberOfGraphicsResources() const
 {

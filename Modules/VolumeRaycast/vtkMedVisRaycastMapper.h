@@ -100,18 +100,19 @@
  * scalars' precision, and a page table the one ray loop reads per fetch (Private/
  * vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and what it costs).
  * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
- * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
- * texture's within 1/255 and prints the differences. Not supported yet: multi-component data in
- * bricks (refused with an error), keeping only the visible bricks resident, coarser levels when
- * the atlas exceeds MaximumTextureMemory (refused with an error: the atlas is never smaller than
- * the volume), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
- * atlas exceeds the GL limit cubed is refused). A shading caveat: exactly on the voxel lattice
- * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of exactly
- * 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress prints that case.
- * Platform limit seen on Mesa's llvmpipe: it ends a shader invocation's loops after 65535
- * iterations in all, so a ray of more samples than that is cut short there. Loops per sample
- * count too: the smooth label rule is written out for this reason (TestMedVisStress
- * "labels-long-rays"); shading's gradient and light loops and the isosurface loops still count.
+ * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single * texture's
+ * within 1/255 and prints the differences. Over MaximumTextureMemory the whole volume goes to a
+ * coarser level (GetAtlasLevel; TestMedVisRaycastBricking prints the image error against full
+ * resolution). Not supported yet: multi-component data in bricks (refused with an error), keeping
+ * only the visible bricks resident, a level per brick (far bricks coarser), axes beyond 2^16 voxels
+ * (refused), and more than one atlas texture (a volume whose atlas exceeds the GL limit cubed is
+ * refused). A shading caveat: exactly on the voxel lattice next to an edge, an atlas position about
+ * 1e-5 voxel off turns one texture's gradient of exactly 0 (unlit) into a tiny one (lit);
+ * TestMedVisRaycastBricking -group stress prints that case. Platform limit seen on Mesa's llvmpipe:
+ * it ends a shader invocation's loops after 65535 iterations in all, so a ray of more samples than
+ * that is cut short there. Loops per sample count too: the smooth label rule is written out for
+ * this reason (TestMedVisStress "labels-long-rays"); shading's gradient and light loops and the
+ * isosurface loops still count.
  *
  * Render to image and image-space level of detail (as vtkGPUVolumeRayCastMapper's
  * RenderToImage, GetColorImage, GetDepthImage, ImageSampleDistance and its minimum and maximum):
@@ -484,11 +485,12 @@ public:
   ///@{
   /**
    * Budget for the volume texture in bytes (default 0: only the OpenGL limits apply).
-   * A volume above GL_MAX_3D_TEXTURE_SIZE (or above the budget) is drawn from a brick atlas
-   * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), one-component
-   * scalars only; when the atlas exceeds the budget or the GL limit too, the volume is refused
-   * with an error. Every brick is resident at full resolution: the atlas is never smaller than
-   * the volume.
+   * A volume above GL_MAX_3D_TEXTURE_SIZE (or above the budget) is drawn from a brick atlas   *
+   * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), one-component scalars
+   * only. When the full-resolution atlas exceeds the budget, the whole volume is stored at the
+   * first coarser level (1/2, 1/4 or 1/8 per axis, min/max preserving) that fits (GetAtlasLevel);
+   * when even 1/8 does not fit, or the atlas exceeds the GL limit cubed, the volume is refused with
+   * an error.
    */
   vtkSetClampMacro(MaximumTextureMemory, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumTextureMemory, vtkIdType);
@@ -562,9 +564,14 @@ public:
    */
   vtkIdType GetVolumeTextureBytes() const;
   /** Bricks resident in the brick atlas now (0: the volume is one texture, or none). */
-  vtkIdType GetResidentBrickCount() const;
-  /** Core voxels per axis of the atlas's bricks (0 when the volume is not bricked). */
+  vtkIdType GetResidentBrickCount()
+    const; /** Core voxels per axis of the atlas's bricks (0 when the volume is not bricked). */
   int GetAtlasBrickSize() const;
+  /**
+   * The level the atlas holds: 1 full resolution, 2, 4 or 8 (1/2, 1/4, 1/8 per axis, min/max
+   * preserving) when the full-resolution atlas exceeds MaximumTextureMemory; 0 when not bricked.
+   */
+  int GetAtlasLevel() const;
 
   /** Number of OpenGL objects (textures, programs, vertex arrays) this mapper holds now. */
   int GetNumberOfGraphicsResources() const;

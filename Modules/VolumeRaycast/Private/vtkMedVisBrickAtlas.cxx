@@ -80,6 +80,40 @@ bool PlanAtlas(const int dims[3], int brickSize, int maxTexture, int bytesPerVox
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Level `s` of the scalars (vtkMedVisBrickAtlas.h, AtlasLayout::Level): per block of s^3 fine
+// voxels (fewer at the high faces) the min or the max, whichever lies further from the mean.
+template <typename T>
+void DownsampleMinMax(const T* in, const int d[3], int s, const int c[3], T* out)
+{
+  for (int z = 0; z < c[2]; ++z)
+    for (int y = 0; y < c[1]; ++y)
+      for (int x = 0; x < c[0]; ++x)
+      {
+        T lo = T(), hi = T();
+        double sum = 0.0;
+        int count = 0;
+        for (int k = z * s; k < std::min(z * s + s, d[2]); ++k)
+          for (int j = y * s; j < std::min(y * s + s, d[1]); ++j)
+          {
+            const T* row = in + (static_cast<vtkIdType>(k) * d[1] + j) * d[0];
+            for (int i = x * s; i < std::min(x * s + s, d[0]); ++i)
+            {
+              const T v = row[i];
+              lo = count == 0 || v < lo ? v : lo;
+              hi = count == 0 || v > hi ? v : hi;
+              sum += static_cast<double>(v);
+              ++count;
+            }
+          }
+        const double mean = sum / count;
+        *out++ = static_cast<double>(hi) - mean > mean - static_cast<double>(lo) ? hi : lo;
+      }
+}
+}
+
+//------------------------------------------------------------------------------
 bool vtkMedVisBrickAtlas::NeedsUpload(vtkDataArray* scalars, const int dims[3],
   const medvis::TextureEncoding& encoding, const medvis::AtlasLayout& layout) const
 {
@@ -89,7 +123,8 @@ bool vtkMedVisBrickAtlas::NeedsUpload(vtkDataArray* scalars, const int dims[3],
     this->Encoding.InternalFormat != encoding.InternalFormat ||
     this->Encoding.Offset != encoding.Offset || this->Layout.BrickSize != layout.BrickSize ||
     !std::equal(layout.Slots, layout.Slots + 3, this->Layout.Slots) ||
-    !std::equal(layout.BrickDims, layout.BrickDims + 3, this->Layout.BrickDims);
+    !std::equal(layout.BrickDims, layout.BrickDims + 3, this->Layout.BrickDims) ||
+    layout.Level != this->Layout.Level;
 }
 
 //------------------------------------------------------------------------------
@@ -187,8 +222,27 @@ vtkMedVisBrickAtlas::Result vtkMedVisBrickAtlas::Update(vtkOpenGLRenderWindow* w
     this->Atlas->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Atlas->SetWrapR(vtkTextureObject::ClampToEdge);
     const int* ad = layout.AtlasDims;
-    bool ok = this->Atlas->Create3DFromRaw(ad[0], ad[1], ad[2], 1, encoding.UploadType, nullptr);
-    ok = ok && glGetError() == GL_NO_ERROR && this->Upload(scalars, dims, encoding, layout);
+    bool ok = this->Atlas->Create3DFromRaw(ad[0], ad[1], ad[2], 1, encoding.UploadType,
+      nullptr); // A coarser level: downsampled on the CPU (1/s^3 of the voxels), then bricked as
+                // usual.
+    vtkSmartPointer<vtkDataArray> level;
+    if (ok && layout.Level > 1)
+    {
+      level = vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
+      level->SetNumberOfComponents(1);
+      level->SetNumberOfTuples(
+        static_cast<vtkIdType>(layout.LevelDims[0]) * layout.LevelDims[1] * layout.LevelDims[2]);
+      switch (scalars->GetDataType())
+      {
+        vtkTemplateMacro(DownsampleMinMax(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
+          dims, layout.Level, layout.LevelDims, static_cast<VTK_TT*>(level->GetVoidPointer(0))));
+        default:
+          ok = false;
+      }
+    }
+    ok = ok && glGetError() == GL_NO_ERROR &&
+      this->Upload(level ? level.Get() : scalars, layout.Level > 1 ? layout.LevelDims : dims,
+        encoding, layout);
     const vtkIdType pageBytes = layout.BrickCount() * 16;
     const GLenum uploadError = glGetError();
     if (!ok || uploadError != GL_NO_ERROR)

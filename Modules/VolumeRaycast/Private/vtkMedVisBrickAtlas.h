@@ -25,11 +25,16 @@
  * fetch never reads past its brick's high neighbour: position x (voxel index, clamped to the
  * texel centres as CLAMP_TO_EDGE does) lies in brick floor(x / N), and linear interpolation reads
  * floor(x) and floor(x) + 1 <= the brick's N-th texel.
+ * * Over the budget (MaximumTextureMemory): the whole volume is stored at the first coarser level
+ * s = 2, 4 or 8 whose atlas fits (AtlasLayout::Level: a min/max-preserving downsampled copy,
+ * built on the CPU), every brick at that one level; a still frame with enough budget is full
+ * resolution.
  *
- * What it does not: decide when to brick or with which N (vtkMedVisRenderRequest::CheckLimits
- * plans the layout, medvis::PlanAtlas), keep only visible bricks or coarser levels resident
- * (every brick is resident at full resolution: issue 16's item 2 is not done), or brick
- * multi-component data (medvis_raycast_components.glsl samples in_volume directly).
+ * What it does not: decide when to brick, with which N or at which level
+ * (vtkMedVisRenderRequest::CheckLimits plans the layout, medvis::PlanAtlas), keep only visible
+ * bricks resident or choose a level per brick (issue 16's item 2 is not done: one level for the
+ * whole volume), or brick multi-component data (medvis_raycast_components.glsl samples in_volume
+ * directly).
  *
  * Cost: memory (N+1)^3/N^3 of the voxels (about 1.2% more for N = 256, 4.7% for N = 64) plus
  * unused slots and partial bricks' padding (GetBytes() says what it is); an upload copies every
@@ -64,6 +69,12 @@ struct AtlasLayout
   int Slots[3] = { 0, 0, 0 };     // slots of the atlas along each axis
   int AtlasDims[3] = { 0, 0, 0 }; // texels of the atlas: Slots * (BrickDims + 1)
   vtkIdType Bytes = 0;            // bytes of the atlas texture (page table not included)
+  // The stored level: 1 full resolution; s = 2, 4, 8 when the full atlas exceeds the budget:
+  // voxel j of the level, the min or the max of fine voxels [s j, s j + s) (whichever lies
+  // further from their mean: extremes survive, for MIP and MinIP), is centred on fine index
+  // s j + (s - 1) / 2. LevelDims: the level's voxels, ceil(dims / s); the bricks are the level's.
+  int Level = 1;
+  int LevelDims[3] = { 0, 0, 0 };
   vtkIdType BrickCount() const
   {
     return static_cast<vtkIdType>(this->Bricks[0]) * this->Bricks[1] * this->Bricks[2];

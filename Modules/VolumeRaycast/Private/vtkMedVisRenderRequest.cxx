@@ -292,12 +292,32 @@ bool vtkMedVisRenderRequest::CheckLimits(
     problem = why.str();
     return false;
   }
-  const vtkIdType atlasBytes = input.Atlas.Bytes + input.Atlas.BrickCount() * 16;
-  if (budget > 0 && atlasBytes > budget)
+  input.Atlas.Level = 1;
+  std::copy(dims, dims + 3, input.Atlas.LevelDims);
+  auto bytesOf = [](const medvis::AtlasLayout& a) { return a.Bytes + a.BrickCount() * 16; };
+  const vtkIdType fullBytes = bytesOf(input.Atlas);
+  // Over the budget: the first coarser level (1/2, 1/4, 1/8 per axis) whose atlas fits.
+  for (int level = 2; budget > 0 && bytesOf(input.Atlas) > budget && level <= 8; level *= 2)
   {
-    why << "; its " << input.Atlas.BrickCount() << " bricks of " << brickSize << "^3 need "
-        << atlasBytes << " bytes, more than the budget MaximumTextureMemory = " << budget
-        << " bytes (every brick is resident at full resolution).";
+    int levelDims[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      levelDims[a] = (dims[a] + level - 1) / level;
+    }
+    medvis::AtlasLayout coarse;
+    if (medvis::PlanAtlas(
+          levelDims, brickSize, max3D, input.Encoding.BytesPerVoxel, coarse, atlasProblem))
+    {
+      coarse.Level = level;
+      std::copy(levelDims, levelDims + 3, coarse.LevelDims);
+      input.Atlas = coarse;
+    }
+  }
+  if (budget > 0 && bytesOf(input.Atlas) > budget)
+  {
+    why << "; its bricks need " << fullBytes << " bytes at full resolution and "
+        << bytesOf(input.Atlas) << " at the coarsest level (1/" << input.Atlas.Level
+        << " per axis), more than the budget MaximumTextureMemory = " << budget << " bytes.";
     problem = why.str();
     input.Atlas = medvis::AtlasLayout();
     return false;

@@ -188,7 +188,9 @@ int TestMedVisRaycastBadInput(int, char*[])
     [](vtkMedVisRaycastMapper* m)
     {
       m->SetInputData(Cube(16, VTK_UNSIGNED_SHORT));
-      m->SetMaximumTextureMemory(4096);
+      // (Since issue 16 a volume over the budget goes to a coarser level of bricks when one fits:
+      // 64 bytes is below even the 1/8 level's atlas of 2^3 voxels, 70 bytes.)
+      m->SetMaximumTextureMemory(64);
     });
   // (Isosurface blending without an iso value: TestMedVisRaycastSurfaces.)
   // (Slice blending with a non-plane function and cropping: TestMedVisRaycastCropping.)

@@ -125,6 +125,9 @@ struct HeadScene
   }
 };
 
+void CheckBudget(const char* what, vtkRenderWindow* window, vtkMedVisRaycastMapper* mapper,
+  vtkIdType budget, int expectLevel);
+
 void RunPhantom()
 {
   HeadScene s(256, 160, 160);
@@ -223,13 +226,55 @@ void RunPhantom()
   CompareBricked("additive", s.Window, m, n, bricks);
   s.Volume->SetProperty(grey);
   m->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND);
-  CompareBricked("DRR", s.Window, m, n, bricks);
+  CompareBricked("DRR", s.Window, m, n,
+    bricks); // Budgets below the volume (32 MiB of int16): a coarser level instead of an error.
+  m->SetBlendModeToComposite();
+  s.Volume->SetProperty(p);
+  const vtkIdType voxelBytes = s.Image->GetNumberOfPoints() * 2;
+  CheckBudget("phantom composite, budget 1/4", s.Window, m, voxelBytes / 4, 2);
+  CheckBudget("phantom composite, budget 1/40", s.Window, m, voxelBytes / 40, 4);
+  s.Volume->SetProperty(grey);
+  m->SetBlendModeToMaximumIntensity();
+  CheckBudget("phantom MIP, budget 1/4", s.Window, m, voxelBytes / 4, 2);
   m->SetBlendModeToSlice();
   vtkNew<vtkPlane> slice;
   slice->SetOrigin(center[0] + 3.1, center[1], center[2]);
   slice->SetNormal(1.0, 0.4, 0.25);
   grey->SetSliceFunction(slice);
   CompareBricked("slice (oblique)", s.Window, m, n, bricks);
+}
+
+// Over the budget: the coarser level that fits, its memory under the budget, its image error
+// against full resolution measured and printed (a level of detail: no bound but "it draws").
+void CheckBudget(const char* what, vtkRenderWindow* window, vtkMedVisRaycastMapper* mapper,
+  vtkIdType budget, int expectLevel)
+{
+  mapper->SetMaximumTextureMemory(0);
+  window->Render();
+  vtkSmartPointer<vtkImageData> full = medvistest::Capture(window);
+  const int fullLevel = mapper->GetAtlasLevel();
+  mapper->SetMaximumTextureMemory(budget);
+  window->Render();
+  MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew(), what << ": did not draw");
+  MEDVIS_CHECK_MSG(mapper->GetAtlasLevel() == expectLevel,
+    what << ": level " << mapper->GetAtlasLevel() << ", " << expectLevel << " expected");
+  MEDVIS_CHECK_MSG(mapper->GetVolumeTextureBytes() <= budget &&
+      mapper->GetGPUMemoryBytes() - mapper->GetVolumeTextureBytes() < budget,
+    what << ": " << mapper->GetVolumeTextureBytes() << " texture bytes over the budget " << budget);
+  CHECK(glGetError() == GL_NO_ERROR);
+  vtkSmartPointer<vtkImageData> coarse = medvistest::Capture(window);
+  vtkNew<vtkMedVisImageMetrics> metrics;
+  const bool compared = metrics->Compare(coarse, full);
+  MEDVIS_CHECK_MSG(compared, what << ": the comparison did not run");
+  std::printf("%-40s budget %lld bytes: level 1/%d, %lld texture bytes (full resolution level %d);"
+              " against full resolution RMSE %.2f/255, max %.0f/255, footprint %lld px\n",
+    what, static_cast<long long>(budget), mapper->GetAtlasLevel(),
+    static_cast<long long>(mapper->GetVolumeTextureBytes()), fullLevel, 255.0 * metrics->GetRMSE(),
+    255.0 * metrics->GetMaximumError(),
+    static_cast<long long>(metrics->GetNumberOfFootprintPixels()));
+  mapper->SetMaximumTextureMemory(0);
+  window->Render();
+  CHECK(mapper->GetAtlasLevel() == fullLevel); // enough budget again: full resolution
 }
 
 void RunStress()
@@ -479,11 +524,16 @@ void RunLimits()
   CHECK(metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels() == 0);
   CHECK(rmse <= 1.5);
   CHECK(maxError <= 12.0);
+  CheckBudget(
+    "4x the GL limit, budget = voxel bytes", window, mapper, rod->GetNumberOfPoints() * 2, 2);
+  const vtkIdType uploadsBefore = mapper->GetVolumeUploadCount();
+  window->Render();
+  CHECK(mapper->GetVolumeUploadCount() == uploadsBefore);
   // Windowing the automatic atlas: no upload.
   mapper->SetWindow(-500.0, 800.0);
   window->Render();
   CHECK(mapper->GetLastRenderDrew());
-  CHECK(mapper->GetVolumeUploadCount() == uploads + 1);
+  CHECK(mapper->GetVolumeUploadCount() == uploadsBefore);
   mapper->ResetWindow();
 
   // ---- Bad input: one clear error, nothing drawn, no GL error ----
@@ -505,8 +555,8 @@ void RunLimits()
     MEDVIS_CHECK_MSG(observer->Errors == 1, what << ": reported again");
     CHECK(mapper->GetResidentBrickCount() == 0);
   };
-  expectError("budget below the atlas", "MaximumTextureMemory",
-    [&]() { mapper->SetMaximumTextureMemory(rod->GetNumberOfPoints() * 2); });
+  expectError("budget below the 1/8 level", "coarsest level",
+    [&]() { mapper->SetMaximumTextureMemory(4096); });
   mapper->SetMaximumTextureMemory(0);
   expectError("an axis beyond 2^16 voxels", "cannot be addressed",
     [&]()
