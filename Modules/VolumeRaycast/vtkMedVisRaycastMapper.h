@@ -94,25 +94,10 @@
  * label row is visible for its values. Not
  * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
  * label), and window overrides (Below/AboveWindow*) on label rows.
- * Volumes larger than one 3D texture (issue 16): a one-component volume beyond
- * GL_MAX_3D_TEXTURE_SIZE along any axis (2048 on llvmpipe) is drawn, with no user setting, from
- * a brick atlas: bricks of 256^3 voxels with one voxel of overlap in one atlas texture in the
- * scalars' precision, and a page table the one ray loop reads per fetch (Private/
- * vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and what it costs).
- * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
- * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single * texture's
- * within 1/255 and prints the differences. Over MaximumTextureMemory the whole volume goes to a
- * coarser level (GetAtlasLevel; TestMedVisRaycastBricking prints the image error against full
- * resolution). Not supported yet: multi-component data in bricks (refused with an error), keeping
- * only the visible bricks resident, a level per brick (far bricks coarser), axes beyond 2^16 voxels
- * (refused), and more than one atlas texture (a volume whose atlas exceeds the GL limit cubed is
- * refused). A shading caveat: exactly on the voxel lattice next to an edge, an atlas position about
- * 1e-5 voxel off turns one texture's gradient of exactly 0 (unlit) into a tiny one (lit);
- * TestMedVisRaycastBricking -group stress prints that case. Platform limit seen on Mesa's llvmpipe:
- * it ends a shader invocation's loops after 65535 iterations in all, so a ray of more samples than
- * that is cut short there. Loops per sample count too: the smooth label rule is written out for
- * this reason (TestMedVisStress "labels-long-rays"); shading's gradient and light loops and the
- * isosurface loops still count.
+ * Platform limit seen on Mesa's llvmpipe: it ends a shader invocation's loops after 65535
+ * iterations in all, so a ray of more samples than that is cut short there. Loops per sample
+ * count too: the smooth label rule is written out for this reason (TestMedVisStress
+ * "labels-long-rays"); shading's gradient and light loops and the isosurface loops still count.
  *
  * Render to image and image-space level of detail (as vtkGPUVolumeRayCastMapper's
  * RenderToImage, GetColorImage, GetDepthImage, ImageSampleDistance and its minimum and maximum):
@@ -146,6 +131,22 @@
  * combination is its own shader variant, built when first needed; the 16 most recently used stay
  * compiled, older ones are released entirely (a program holds megabytes of driver memory; the
  * mapper owns its programs, so VTK's shader cache does not keep their sources either).
+ *
+ * Volumes larger than one 3D texture (issue 16): a one-component volume beyond
+ * GL_MAX_3D_TEXTURE_SIZE along any axis (2048 on llvmpipe) is drawn, with no user setting,
+ * from a brick atlas: bricks of 256^3 voxels with one voxel of overlap in one atlas texture in
+ * the scalars' precision, and a page table the one ray loop reads per fetch
+ * (Private/vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and its cost).
+ * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
+ * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
+ * texture's within 1/255 and prints the differences. Over MaximumTextureMemory the whole
+ * volume goes to a coarser level (GetAtlasLevel; TestMedVisRaycastBricking prints the image
+ * error against full resolution). Not supported yet: multi-component data in bricks (refused
+ * with an error), keeping only the visible bricks resident, a level per brick (far bricks
+ * coarser), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
+ * atlas exceeds the GL limit cubed is refused). A shading caveat: exactly on the voxel lattice
+ * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of
+ * exactly 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress prints it.
  *
  * Cost: the scalars are uploaded once in their native precision (1 byte per voxel for 8-bit
  * data, 2 for 16-bit, 4 for float, int32 and double are converted to float; times the number
@@ -485,12 +486,12 @@ public:
   ///@{
   /**
    * Budget for the volume texture in bytes (default 0: only the OpenGL limits apply).
-   * A volume above GL_MAX_3D_TEXTURE_SIZE (or above the budget) is drawn from a brick atlas   *
-   * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), one-component scalars
-   * only. When the full-resolution atlas exceeds the budget, the whole volume is stored at the
-   * first coarser level (1/2, 1/4 or 1/8 per axis, min/max preserving) that fits (GetAtlasLevel);
-   * when even 1/8 does not fit, or the atlas exceeds the GL limit cubed, the volume is refused with
-   * an error.
+   * A volume above GL_MAX_3D_TEXTURE_SIZE (or above the budget) is drawn from a brick atlas
+   * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), one-component
+   * scalars only. When the full-resolution atlas exceeds the budget, the whole volume is stored
+   * at the first coarser level (1/2, 1/4 or 1/8 per axis, min/max preserving) that fits
+   * (GetAtlasLevel); when even 1/8 does not fit, or the atlas exceeds the GL limit cubed, the
+   * volume is refused with an error.
    */
   vtkSetClampMacro(MaximumTextureMemory, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumTextureMemory, vtkIdType);
@@ -564,8 +565,8 @@ public:
    */
   vtkIdType GetVolumeTextureBytes() const;
   /** Bricks resident in the brick atlas now (0: the volume is one texture, or none). */
-  vtkIdType GetResidentBrickCount()
-    const; /** Core voxels per axis of the atlas's bricks (0 when the volume is not bricked). */
+  vtkIdType GetResidentBrickCount() const;
+  /** Core voxels per axis of the atlas's bricks (0 when the volume is not bricked). */
   int GetAtlasBrickSize() const;
   /**
    * The level the atlas holds: 1 full resolution, 2, 4 or 8 (1/2, 1/4, 1/8 per axis, min/max

@@ -222,9 +222,8 @@ vtkMedVisBrickAtlas::Result vtkMedVisBrickAtlas::Update(vtkOpenGLRenderWindow* w
     this->Atlas->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Atlas->SetWrapR(vtkTextureObject::ClampToEdge);
     const int* ad = layout.AtlasDims;
-    bool ok = this->Atlas->Create3DFromRaw(ad[0], ad[1], ad[2], 1, encoding.UploadType,
-      nullptr); // A coarser level: downsampled on the CPU (1/s^3 of the voxels), then bricked as
-                // usual.
+    bool ok = this->Atlas->Create3DFromRaw(ad[0], ad[1], ad[2], 1, encoding.UploadType, nullptr);
+    // A coarser level: downsampled on the CPU (1/s^3 of the voxels), then bricked as usual.
     vtkSmartPointer<vtkDataArray> level;
     if (ok && layout.Level > 1)
     {

@@ -24,8 +24,12 @@
  * Why one overlap voxel and not two: each fetch looks its own brick up (gradients included), so a
  * fetch never reads past its brick's high neighbour: position x (voxel index, clamped to the
  * texel centres as CLAMP_TO_EDGE does) lies in brick floor(x / N), and linear interpolation reads
- * floor(x) and floor(x) + 1 <= the brick's N-th texel.
- * * Over the budget (MaximumTextureMemory): the whole volume is stored at the first coarser level
+ * floor(x) and floor(x) + 1 <= the brick's N-th texel. (Leaving invisible bricks out of the
+ * atlas, issue 16's item 2, would need two voxels of overlap on both sides and one lookup per
+ * sample, gradients from the sample's own brick: a visible sample's gradient must not read a
+ * missing brick.)
+ *
+ * Over the budget (MaximumTextureMemory): the whole volume is stored at the first coarser level
  * s = 2, 4 or 8 whose atlas fits (AtlasLayout::Level: a min/max-preserving downsampled copy,
  * built on the CPU), every brick at that one level; a still frame with enough budget is full
  * resolution.

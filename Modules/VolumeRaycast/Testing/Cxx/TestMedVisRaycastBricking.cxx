@@ -226,8 +226,8 @@ void RunPhantom()
   CompareBricked("additive", s.Window, m, n, bricks);
   s.Volume->SetProperty(grey);
   m->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND);
-  CompareBricked("DRR", s.Window, m, n,
-    bricks); // Budgets below the volume (32 MiB of int16): a coarser level instead of an error.
+  CompareBricked("DRR", s.Window, m, n, bricks);
+  // Budgets below the volume (32 MiB of int16): a coarser level instead of an error.
   m->SetBlendModeToComposite();
   s.Volume->SetProperty(p);
   const vtkIdType voxelBytes = s.Image->GetNumberOfPoints() * 2;
@@ -258,8 +258,9 @@ void CheckBudget(const char* what, vtkRenderWindow* window, vtkMedVisRaycastMapp
   MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew(), what << ": did not draw");
   MEDVIS_CHECK_MSG(mapper->GetAtlasLevel() == expectLevel,
     what << ": level " << mapper->GetAtlasLevel() << ", " << expectLevel << " expected");
-  MEDVIS_CHECK_MSG(mapper->GetVolumeTextureBytes() <= budget &&
-      mapper->GetGPUMemoryBytes() - mapper->GetVolumeTextureBytes() < budget,
+  // (The budget is the volume texture's, MaximumTextureMemory's meaning: tables and the like
+  // are not in it.)
+  MEDVIS_CHECK_MSG(mapper->GetVolumeTextureBytes() <= budget,
     what << ": " << mapper->GetVolumeTextureBytes() << " texture bytes over the budget " << budget);
   CHECK(glGetError() == GL_NO_ERROR);
   vtkSmartPointer<vtkImageData> coarse = medvistest::Capture(window);
