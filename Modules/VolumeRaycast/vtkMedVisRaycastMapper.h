@@ -152,6 +152,22 @@
  * compiled, older ones are released entirely (a program holds megabytes of driver memory; the
  * mapper owns its programs, so VTK's shader cache does not keep their sources either).
  *
+ * Volumes larger than one 3D texture (issue 16): a one-component volume beyond
+ * GL_MAX_3D_TEXTURE_SIZE along any axis (2048 on llvmpipe) is drawn, with no user setting,
+ * from a brick atlas: bricks of 256^3 voxels with one voxel of overlap in one atlas texture in
+ * the scalars' precision, and a page table the one ray loop reads per fetch
+ * (Private/vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and its cost).
+ * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
+ * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
+ * texture's within 1/255 and prints the differences. Over MaximumTextureMemory the whole
+ * volume goes to a coarser level (GetAtlasLevel; TestMedVisRaycastBricking prints the image
+ * error against full resolution). Not supported yet: multi-component data in bricks (refused
+ * with an error), keeping only the visible bricks resident, a level per brick (far bricks
+ * coarser), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
+ * atlas exceeds the GL limit cubed is refused). A shading caveat: exactly on the voxel lattice
+ * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of
+ * exactly 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress prints it.
+ *
  * Cost: the scalars are uploaded once in their native precision (1 byte per voxel for 8-bit
  * data, 2 for 16-bit, 4 for float, int32 and double are converted to float; times the number
  * of components) and again only
@@ -490,10 +506,25 @@ public:
   ///@{
   /**
    * Budget for the volume texture in bytes (default 0: only the OpenGL limits apply).
-   * A volume above the budget or above GL_MAX_3D_TEXTURE_SIZE is refused with an error.
+   * A volume above GL_MAX_3D_TEXTURE_SIZE (or above the budget) is drawn from a brick atlas
+   * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), one-component
+   * scalars only. When the full-resolution atlas exceeds the budget, the whole volume is stored
+   * at the first coarser level (1/2, 1/4 or 1/8 per axis, min/max preserving) that fits
+   * (GetAtlasLevel); when even 1/8 does not fit, or the atlas exceeds the GL limit cubed, the
+   * volume is refused with an error.
    */
   vtkSetClampMacro(MaximumTextureMemory, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumTextureMemory, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Testing knob: > 0 draws every one-component volume from a brick atlas of bricks of this many
+   * core voxels per axis, even where one texture would do (default 0: bricks only where needed).
+   * Bricked images equal single-texture images (TestMedVisRaycastBricking).
+   */
+  vtkSetClampMacro(BrickSizeForTesting, int, 0, 4096);
+  vtkGetMacro(BrickSizeForTesting, int);
   ///@}
 
   enum ClippingModes
@@ -548,8 +579,20 @@ public:
    * target (16 bytes per pixel, where a frame drew it) and the scene-depth copy (4 per pixel).
    */
   vtkIdType GetViewportBufferBytes() const;
-  /** Bytes of the volume texture alone (the voxel bytes, in the texture's precision). */
+  /**
+   * Bytes of the volume texture alone (the voxel bytes, in the texture's precision), or of the
+   * brick atlas and its page table when the volume is bricked.
+   */
   vtkIdType GetVolumeTextureBytes() const;
+  /** Bricks resident in the brick atlas now (0: the volume is one texture, or none). */
+  vtkIdType GetResidentBrickCount() const;
+  /** Core voxels per axis of the atlas's bricks (0 when the volume is not bricked). */
+  int GetAtlasBrickSize() const;
+  /**
+   * The level the atlas holds: 1 full resolution, 2, 4 or 8 (1/2, 1/4, 1/8 per axis, min/max
+   * preserving) when the full-resolution atlas exceeds MaximumTextureMemory; 0 when not bricked.
+   */
+  int GetAtlasLevel() const;
 
   /** Number of OpenGL objects (textures, programs, vertex arrays) this mapper holds now. */
   int GetNumberOfGraphicsResources() const;
@@ -672,6 +715,7 @@ protected:
   double AboveWindowColor[3];
 
   vtkIdType MaximumTextureMemory;
+  int BrickSizeForTesting;
   vtkIdType VolumeUploadCount;
   vtkIdType TransferFunctionUploadCount;
   vtkIdType ShaderBuildCount;

@@ -236,28 +236,93 @@ bool vtkMedVisRenderRequest::CheckInput(
 }
 
 //------------------------------------------------------------------------------
-bool vtkMedVisRenderRequest::CheckLimits(const Input& input, vtkIdType budget, std::string& problem)
+bool vtkMedVisRenderRequest::CheckLimits(
+  Input& input, vtkIdType budget, int testingBrickSize, std::string& problem)
 {
   const int* dims = input.Dims;
   GLint max3D = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3D);
-  if (dims[0] > max3D || dims[1] > max3D || dims[2] > max3D)
-  {
-    std::ostringstream msg;
-    msg << "The volume (" << dims[0] << "x" << dims[1] << "x" << dims[2]
-        << ") exceeds GL_MAX_3D_TEXTURE_SIZE = " << max3D << " of this OpenGL implementation.";
-    problem = msg.str();
-    return false;
-  }
   const vtkIdType volumeBytes = input.Voxels * input.Encoding.BytesPerVoxel * input.Components;
-  if (budget > 0 && volumeBytes > budget)
+  const bool overGL = dims[0] > max3D || dims[1] > max3D || dims[2] > max3D;
+  const bool overBudget = budget > 0 && volumeBytes > budget;
+  input.Atlas = medvis::AtlasLayout();
+  if (!overGL && !overBudget && testingBrickSize <= 0)
   {
-    std::ostringstream msg;
-    msg << "The volume needs " << volumeBytes << " bytes of texture memory, more than the "
-        << "budget MaximumTextureMemory = " << budget << " bytes.";
-    problem = msg.str();
+    return true; // one 3D texture
+  }
+  std::ostringstream why;
+  why << "The volume (" << dims[0] << "x" << dims[1] << "x" << dims[2] << ", " << volumeBytes
+      << " bytes)";
+  if (overGL)
+  {
+    why << " exceeds GL_MAX_3D_TEXTURE_SIZE = " << max3D << " of this OpenGL implementation";
+  }
+  else if (overBudget)
+  {
+    why << " needs more than the budget MaximumTextureMemory = " << budget << " bytes";
+  }
+  else
+  {
+    why << " is bricked for testing";
+  }
+  // Bricks in one atlas (vtkMedVisBrickAtlas.h). Texture positions are 32-bit floats: beyond
+  // 2^16 voxels along an axis their step exceeds 1/256 voxel, and the page table's integer math
+  // would no longer be exact, so such volumes are refused rather than drawn wrong.
+  constexpr int MaxAxis = 1 << 16;
+  if (dims[0] > MaxAxis || dims[1] > MaxAxis || dims[2] > MaxAxis)
+  {
+    why << ", and an axis of more than " << MaxAxis
+        << " voxels cannot be addressed exactly by 32-bit texture positions, bricked or not.";
+    problem = why.str();
     return false;
   }
+  if (input.Components > 1)
+  {
+    why << ": only one-component scalars can be drawn in bricks.";
+    problem = why.str();
+    return false;
+  }
+  // 256-voxel bricks: 1.2% overlap, and a page table of a few hundred texels for 1-2 GB volumes.
+  const int brickSize = testingBrickSize > 0 ? testingBrickSize : std::min(256, max3D - 1);
+  std::string atlasProblem;
+  if (!medvis::PlanAtlas(
+        dims, brickSize, max3D, input.Encoding.BytesPerVoxel, input.Atlas, atlasProblem))
+  {
+    why << "; in bricks: " << atlasProblem;
+    problem = why.str();
+    return false;
+  }
+  input.Atlas.Level = 1;
+  std::copy(dims, dims + 3, input.Atlas.LevelDims);
+  auto bytesOf = [](const medvis::AtlasLayout& a) { return a.Bytes + a.BrickCount() * 16; };
+  const vtkIdType fullBytes = bytesOf(input.Atlas);
+  // Over the budget: the first coarser level (1/2, 1/4, 1/8 per axis) whose atlas fits.
+  for (int level = 2; budget > 0 && bytesOf(input.Atlas) > budget && level <= 8; level *= 2)
+  {
+    int levelDims[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      levelDims[a] = (dims[a] + level - 1) / level;
+    }
+    medvis::AtlasLayout coarse;
+    if (medvis::PlanAtlas(
+          levelDims, brickSize, max3D, input.Encoding.BytesPerVoxel, coarse, atlasProblem))
+    {
+      coarse.Level = level;
+      std::copy(levelDims, levelDims + 3, coarse.LevelDims);
+      input.Atlas = coarse;
+    }
+  }
+  if (budget > 0 && bytesOf(input.Atlas) > budget)
+  {
+    why << "; its bricks need " << fullBytes << " bytes at full resolution and "
+        << bytesOf(input.Atlas) << " at the coarsest level (1/" << input.Atlas.Level
+        << " per axis), more than the budget MaximumTextureMemory = " << budget << " bytes.";
+    problem = why.str();
+    input.Atlas = medvis::AtlasLayout();
+    return false;
+  }
+  input.Atlas.Bricked = true;
   return true;
 }
 
@@ -441,6 +506,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Components = this->In.Components;
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
   v.ComponentGradientOpacity = this->In.Components > 1 && this->In.Comp.AnyGradientOpacity;
+  v.Atlas = this->In.Atlas.Bricked;
   if (v.Components > 1)
   {
     v.BlendName = medvis::ComponentsBlendName(this->In.BlendMode);

@@ -174,19 +174,23 @@ int TestMedVisRaycastBadInput(int, char*[])
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR, 5)); });
   expectError("bit scalars", "Unsupported scalar type",
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_BIT)); });
+  // (One component beyond the limit is drawn in bricks since issue 16: TestMedVisRaycastBricking;
+  // two components are not.)
   expectError("above GL_MAX_3D_TEXTURE_SIZE", "GL_MAX_3D_TEXTURE_SIZE",
     [max3D](vtkMedVisRaycastMapper* m)
     {
       vtkNew<vtkImageData> wide;
       wide->SetDimensions(max3D + 1, 2, 2);
-      wide->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+      wide->AllocateScalars(VTK_UNSIGNED_CHAR, 2);
       m->SetInputData(wide);
     });
   expectError("above the memory budget", "MaximumTextureMemory",
     [](vtkMedVisRaycastMapper* m)
     {
       m->SetInputData(Cube(16, VTK_UNSIGNED_SHORT));
-      m->SetMaximumTextureMemory(4096);
+      // (Since issue 16 a volume over the budget goes to a coarser level of bricks when one fits:
+      // 64 bytes is below even the 1/8 level's atlas of 2^3 voxels, 70 bytes.)
+      m->SetMaximumTextureMemory(64);
     });
   // (Isosurface blending without an iso value: TestMedVisRaycastSurfaces.)
   // (Slice blending with a non-plane function and cropping: TestMedVisRaycastCropping.)
