@@ -5,15 +5,18 @@
 // (MEDVIS_CLASSIFY, used by the composite blend in place of classify()). Joined into
 // medvis_raycast_fs.glsl at its tag MEDVIS::Mask.
 //
-// Cost per sample: one integer texel fetch (nearest), or 8 fetches and 64 comparisons (sub-voxel
-// boundaries, no loops: see maskLabel); none in a brick of one label (with label-aware leaping);
-// a label map reads the label table instead of the property's where the label is not 0 (both at
-// a blend factor below 1). (Measured on the whole-body CT: a flag per cell "one label
-// throughout", read first to spare the other 7 fetches, doubled the mask's memory and changed
-// nothing on llvmpipe, where a group of neighbouring rays pays for its slowest lane.)
+// Cost per sample: one integer texel fetch (nearest), or two 4-texel gathers and 64 comparisons
+// (sub-voxel boundaries; 8 texel fetches where GL_ARB_texture_gather is missing; no loops: see
+// maskLabel); a label map reads the label table instead of the property's where the label is
+// not 0 (both at a blend factor below 1). A brick of one label (label-aware leaping) gives the
+// label without a fetch on a GPU whose lanes branch together; llvmpipe runs both sides of every
+// branch with masks (measured on the whole-body CT: the shortcut saved nothing there, and
+// neither did a flag per cell "one label throughout", nor a loop of zero iterations around the
+// vote), so on llvmpipe what counts is the fetches every sample takes: the 8 texel fetches were
+// most of the vote's cost, the 64 comparisons little.
 
 #ifdef MEDVIS_MASK
-uniform usampler3D in_mask;  // labels (binary: 0 outside), native 8/16-bit integers
+uniform usampler2DArray in_mask; // labels (binary: 0 outside), native 8/16-bit integers, layer = z
 uniform vec3 in_maskScale;   // texture position -> mask index: p * in_maskScale + in_maskOffset
 uniform vec3 in_maskOffset;
 uniform vec3 in_maskDims;    // voxels along each axis
@@ -23,14 +26,17 @@ uniform sampler2D in_labelTable; // row L: label L's colour and opacity over t i
 uniform int in_labelRows;
 #endif
 
+// A stored value as a label: itself (label maps), or 1 inside and 0 outside (binary masks).
+#ifdef MEDVIS_MASK_LABELS
+#define MEDVIS_MASK_VALUE(v) (v)
+#else
+#define MEDVIS_MASK_VALUE(v) ((v) != 0u ? 1u : 0u)
+#endif
+
 uint maskValueAt(ivec3 i)
 {
-  uint v = texelFetch(in_mask, clamp(i, ivec3(0), ivec3(in_maskDims) - 1), 0).r;
-#ifdef MEDVIS_MASK_LABELS
-  return v;
-#else
-  return v != 0u ? 1u : 0u;
-#endif
+  return MEDVIS_MASK_VALUE(
+    texelFetch(in_mask, clamp(i, ivec3(0), ivec3(in_maskDims) - 1), 0).r);
 }
 
 #if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
@@ -67,6 +73,23 @@ uint maskLabel(vec3 p)
   vec3 w = x - f0;
   vec3 v = vec3(1.0) - w;
   ivec3 i0 = ivec3(f0);
+#ifdef GL_ARB_texture_gather
+  // The 8 corners in two gathers, one per z slice (texture coordinates on the shared corner
+  // of the 2x2 footprint: exactly between texel centres i0 and i0 + 1; edges clamp like
+  // maskValueAt). Gather order: (0,1) (1,1) (1,0) (0,0) in (x, y). On llvmpipe the fetches are
+  // what the vote costs: two gathers cost about a third of 8 fetches (the comparisons little).
+  vec2 g = (vec2(i0.xy) + 1.0) / in_maskDims.xy;
+  uvec4 s0 = textureGather(in_mask, vec3(g, float(i0.z)));
+  uvec4 s1 = textureGather(in_mask, vec3(g, float(min(i0.z + 1, int(in_maskDims.z) - 1))));
+  uint l0 = MEDVIS_MASK_VALUE(s0.w);
+  uint l1 = MEDVIS_MASK_VALUE(s0.z);
+  uint l2 = MEDVIS_MASK_VALUE(s0.x);
+  uint l3 = MEDVIS_MASK_VALUE(s0.y);
+  uint l4 = MEDVIS_MASK_VALUE(s1.w);
+  uint l5 = MEDVIS_MASK_VALUE(s1.z);
+  uint l6 = MEDVIS_MASK_VALUE(s1.x);
+  uint l7 = MEDVIS_MASK_VALUE(s1.y);
+#else
   uint l0 = maskValueAt(i0);
   uint l1 = maskValueAt(i0 + ivec3(1, 0, 0));
   uint l2 = maskValueAt(i0 + ivec3(0, 1, 0));
@@ -75,6 +98,7 @@ uint maskLabel(vec3 p)
   uint l5 = maskValueAt(i0 + ivec3(1, 0, 1));
   uint l6 = maskValueAt(i0 + ivec3(0, 1, 1));
   uint l7 = maskValueAt(i0 + ivec3(1, 1, 1));
+#endif
   float w0 = v.x * v.y * v.z;
   float w1 = w.x * v.y * v.z;
   float w2 = v.x * w.y * v.z;

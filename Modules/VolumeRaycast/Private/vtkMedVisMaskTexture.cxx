@@ -34,24 +34,31 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     this->Bytes !=
       static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] * (sixteen ? 2 : 1))
   {
-    if (this->Texture)
-    {
-      this->Texture->ReleaseGraphicsResources(window);
-    }
+    this->ReleaseMaskTexture(window);
+    // A 2D array texture (one layer per z slice) of integer texels: labels are read exactly,
+    // never filtered (values >= 0 checked before, so signed 8/16-bit labels upload as the same
+    // bits unsigned). An array rather than a 3D texture for textureGather: the smooth label vote
+    // reads its 8 corners with two gathers (one per slice) instead of 8 texel fetches, which on
+    // llvmpipe is most of what the vote costs. vtkTextureObject (VTK 9.1) creates no array
+    // textures: the handle is ours, the texture object only binds it.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    GLuint handle = 0;
+    glGenTextures(1, &handle);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, handle);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, sixteen ? GL_R16UI : GL_R8UI, mask.Dims[0], mask.Dims[1],
+      mask.Dims[2], 0, GL_RED_INTEGER, sixteen ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
+      values->GetVoidPointer(0));
+    glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+    this->Handle = handle;
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
     this->Texture->SetContext(window);
-    // Integer texels (labels are read exactly, never filtered); values >= 0 checked before, so
-    // signed 8/16-bit labels upload as the same bits unsigned.
-    this->Texture->SetInternalFormat(sixteen ? GL_R16UI : GL_R8UI);
-    this->Texture->SetFormat(GL_RED_INTEGER);
-    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->Texture->SetWrapR(vtkTextureObject::ClampToEdge);
-    this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    const bool ok = this->Texture->Create3DFromRaw(mask.Dims[0], mask.Dims[1], mask.Dims[2], 1,
-      sixteen ? VTK_UNSIGNED_SHORT : VTK_UNSIGNED_CHAR, values->GetVoidPointer(0));
+    this->Texture->AssignToExistingTexture(handle, GL_TEXTURE_2D_ARRAY);
+    const bool ok = handle != 0;
     const GLenum error = glGetError();
     if (!ok || error != GL_NO_ERROR)
     {
@@ -139,13 +146,30 @@ void vtkMedVisMaskTexture::Disable()
 }
 
 //------------------------------------------------------------------------------
-void vtkMedVisMaskTexture::ReleaseGraphicsResources(vtkWindow* window)
+void vtkMedVisMaskTexture::ReleaseMaskTexture(vtkWindow* window)
 {
   if (this->Texture)
   {
-    this->Texture->ReleaseGraphicsResources(window);
+    this->Texture->ReleaseGraphicsResources(window); // does not delete a handle it was given
   }
   this->Texture = nullptr;
+  if (this->Handle != 0)
+  {
+    auto* renWin = vtkOpenGLRenderWindow::SafeDownCast(window);
+    if (renWin)
+    {
+      renWin->MakeCurrent();
+      GLuint handle = this->Handle;
+      glDeleteTextures(1, &handle);
+    }
+    this->Handle = 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisMaskTexture::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->ReleaseMaskTexture(window);
   this->Values = nullptr;
   this->Bytes = 0;
   this->Table.ReleaseGraphicsResources(window);

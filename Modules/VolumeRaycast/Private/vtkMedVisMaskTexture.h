@@ -3,7 +3,8 @@
  * @brief   The mask input on the GPU: an integer 3D texture and the label table (private).
  *
  * What it does: uploads the mask's values in their native integer precision (GL_R8UI or
- * GL_R16UI, read with texelFetch: exact labels, no filtering) when the mask, its dimensions or
+ * GL_R16UI, a 2D array texture of one layer per z slice, read with texelFetch and, for smooth
+ * boundaries, textureGather: exact labels, no filtering) when the mask, its dimensions or
  * its values change; builds the label table (one row of colour + opacity per label up to the
  * largest label with functions, TableSize RGBA floats each, vtkMedVisMask.h) when a label's
  * function, the property's functions or the number of rows change, never for a window; and
@@ -66,7 +67,10 @@ public:
   int GetNumberOfGraphicsResources() const override;
 
 private:
-  vtkSmartPointer<vtkTextureObject> Texture;
+  void ReleaseMaskTexture(vtkWindow* window);
+
+  vtkSmartPointer<vtkTextureObject> Texture; // binds Handle (GL_TEXTURE_2D_ARRAY)
+  unsigned int Handle = 0;                   // ours: deleted by ReleaseMaskTexture
   vtkMedVisLookupTexture Table;
   vtkDataArray* Values = nullptr; // identity only
   vtkTimeStamp BuildTime;

@@ -98,7 +98,10 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
           // the first declaration.
           << "#ifdef MEDVIS_COUNT_WORK\n"
           << "#extension GL_ARB_shader_storage_buffer_object : require\n"
-          << "#endif\n";
+          << "#endif\n"
+          // Smooth label boundaries gather the mask's corners where the driver can
+          // (medvis_raycast_mask.glsl; core in GL 4.0, 8 texel fetches without).
+          << "#ifdef MEDVIS_MASK_SMOOTH\n#extension GL_ARB_texture_gather : enable\n#endif\n";
   // Every blend mode's file goes in: each is wrapped in #ifdef MEDVIS_BLEND_<mode>, so the
   // preprocessor keeps the variant's own.
   std::string blend;
@@ -112,6 +115,7 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   std::string source = medvis_raycast_fs;
   vtkShaderProgram::Substitute(source, "//MEDVIS::Defines", defines.str());
   vtkShaderProgram::Substitute(source, "//MEDVIS::Common", medvis_raycast_common);
+
   vtkShaderProgram::Substitute(source, "//MEDVIS::Mask", medvis_raycast_mask);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Clipping", medvis_raycast_clipping);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Cropping", medvis_raycast_cropping);
