@@ -95,22 +95,19 @@ bool brickVisible(vec2 tr)
 }
 
 #ifdef MEDVIS_MASK_BRICKS
-// Masks and label maps (vtkMedVisLabelBricks): the labels each brick can read (bit L for label
-// L < 31, bit 31 for the others) and 32 prefix rows (0 the property's table, 1..30 the labels'
-// rows, 31 the largest of the rows of labels >= 31).
+// Masks and label maps (vtkMedVisLabelBricks): per brick the labels it can read (bit L for label
+// L < 31, bit 31 for the others) and the row of that set in in_labelPrefix, whose texels hold
+// the prefix counts of visible entries of (R) the set's own label rows, (G) the property's
+// opacity where the set takes it in full, (B) the same where it is mixed in at a blend factor
+// below 1, and (A) those two flags (1 full, 2 mixed).
 uniform usampler3D in_labelBricks;
 uniform sampler2D in_labelPrefix;
-
-// Entries of prefix row `row` with non-zero opacity among entries i0..i1.
-float prefixCount(int row, int i0, int i1)
-{
-  float before = i0 > 0 ? texelFetch(in_labelPrefix, ivec2(i0 - 1, row), 0).r : 0.0;
-  return texelFetch(in_labelPrefix, ivec2(i1, row), 0).r - before;
-}
+uint g_brickRow = 0u; // the row of the brick the loop last looked up
 
 // Whether any sample of the brick can be visible: some label of its set has a visible entry
 // over [tr.x, tr.y], weighted as the classification mixes them (medvis_raycast_mask.glsl).
-bool brickVisibleLabels(vec2 tr, uint labels)
+// Two fetches of the set's row, whatever the number of labels in it.
+bool brickVisibleLabels(vec2 tr)
 {
   if (!(tr.x <= tr.y))
   {
@@ -120,33 +117,19 @@ bool brickVisibleLabels(vec2 tr, uint labels)
   float x1 = clamp(tr.y, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
   int i0 = clamp(int(floor(x0)) - 1, 0, MEDVIS_TABLE_LAST);
   int i1 = clamp(int(ceil(x1)) + 1, 0, MEDVIS_TABLE_LAST);
-  float property = prefixCount(0, i0, i1);
+  int row = int(g_brickRow);
+  vec4 after = texelFetch(in_labelPrefix, ivec2(i1, row), 0);
+  vec4 before = i0 > 0 ? texelFetch(in_labelPrefix, ivec2(i0 - 1, row), 0) : vec4(0.0);
+  vec3 counts = after.rgb - before.rgb;
+  float mixedIn = in_maskBlend < 1.0 ? 1.0 : 0.0;
+  float visible = (in_maskBlend > 0.0 ? counts.r : 0.0) + counts.g + mixedIn * counts.b;
 #ifdef MEDVIS_WINDOW_OVERRIDES
-  property += (tr.x < 0.0 ? in_belowValue.a * in_belowMask.a : 0.0) +
-    (tr.y > 1.0 ? in_aboveValue.a * in_aboveMask.a : 0.0);
-#endif
-  float mixed = in_maskBlend < 1.0 ? property : 0.0; // the property's part of a mixed label
-  float visible = 0.0;
-#ifdef MEDVIS_MASK_LABELS
-  visible += (labels & 1u) != 0u ? property : 0.0; // label 0: the property's functions
-  // Up to the brick's highest label only, and out at the first visible one: a loop over all 31
-  // bits cost more per brick look-up than the leap saved (llvmpipe runs every lane's iterations).
-  for (int label = 1; label < 32 && (labels >> uint(label)) != 0u && !(visible > 0.0); ++label)
-  {
-    if ((labels & (1u << uint(label))) != 0u)
-    {
-      bool own = label == 31 || label < in_labelRows; // a row of its own (else the property's)
-      visible += own ? mixed + (in_maskBlend > 0.0 ? prefixCount(label, i0, i1) : 0.0)
-                     : property;
-      if (label == 31)
-      {
-        visible += property; // labels >= 31 without rows take the property's
-      }
-    }
-  }
-#else
-  visible += (labels & 1u) != 0u ? mixed : 0.0;    // outside: opacity x (1 - factor)
-  visible += (labels & 2u) != 0u ? property : 0.0; // inside
+  // The overrides belong to the property's functions: where the set takes them.
+  float full = mod(after.a, 2.0);
+  float mixed = floor(after.a * 0.5);
+  visible += (full + mixedIn * mixed) *
+    ((tr.x < 0.0 ? in_belowValue.a * in_belowMask.a : 0.0) +
+      (tr.y > 1.0 ? in_aboveValue.a * in_aboveMask.a : 0.0));
 #endif
   return visible > 0.0;
 }
@@ -156,8 +139,10 @@ bool brickVisibleLabels(vec2 tr, uint labels)
 bool blendSkipsBrick(vec2 tr)
 {
 #if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
-  g_brickLabels = texelFetch(in_labelBricks, g_brickIndex, 0).r; // also for maskLabel()
-  return !brickVisibleLabels(tr, g_brickLabels);
+  uvec2 brick = texelFetch(in_labelBricks, g_brickIndex, 0).rg;
+  g_brickLabels = brick.r; // also for maskLabel()
+  g_brickRow = brick.g;
+  return !brickVisibleLabels(tr);
 #else
   return !brickVisible(tr);
 #endif

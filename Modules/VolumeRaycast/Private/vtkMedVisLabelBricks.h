@@ -5,18 +5,22 @@
  * What it does: for the brick level the frame leaps with, the set of labels each brick can read
  * (a 32-bit mask per brick: bit L for label L < 31, bit 31 for every label >= 31; binary masks
  * use bits 0 outside and 1 inside), from the mask voxels a sample inside the brick (plus the
- * brick grid's one-voxel margin) can touch, nearest or smooth, in the mask's own index frame;
- * and 32 rows of visibility prefixes over the table's entries: row 0 the property's opacity,
- * rows 1..30 those labels' own rows, row 31 the largest of the rows of labels >= 31. The shader
- * (medvis_raycast_bricks.glsl, MEDVIS_MASK_BRICKS) skips a brick only when every label in its
- * set is transparent over the brick's value range, with the blend factor's weights (the
- * property's part where the factor is below 1, the label's where it is above 0).
+ * brick grid's one-voxel margin) can touch, nearest or smooth, in the mask's own index frame,
+ * stored with the row of that set (RG32UI); and one row of visibility prefixes over the table's
+ * entries per distinct set (at most MaxSetRows; the sets beyond share row 0, every label:
+ * conservative): where one of the set's own label rows is visible, where the property's opacity
+ * is, for a set that takes the property's functions in full or only mixed in at a blend factor
+ * below 1. The shader (medvis_raycast_bricks.glsl, MEDVIS_MASK_BRICKS) skips a brick only when
+ * every label in its set is transparent over the brick's value range, with the blend factor's
+ * weights, from two fetches of its row (a loop over the set's labels, two fetches per label,
+ * cost llvmpipe more than the leap saved on the whole-body CT).
  *
  * What it does not: decide whether the frame leaps (the request does), or serve the brick proxy
  * (it keeps the conservative union prefix: exact, coarser).
  *
  * Cost: per mask upload and brick level one CPU pass over the mask (about 1.4x its voxels for
- * 8^3 bricks), 4 bytes per brick; the prefix rows are 512 KiB, rebuilt when a table changes.
+ * 8^3 bricks), 8 bytes per brick; 64 KiB of prefix per distinct set (a segmentation of a few
+ * labels has a few dozen), rebuilt when a table changes or a level brings new sets.
  */
 #ifndef vtkMedVisLabelBricks_h
 #define vtkMedVisLabelBricks_h
@@ -38,7 +42,8 @@ class vtkOpenGLRenderWindow;
 class vtkMedVisLabelBricks : public vtkMedVisGLResource
 {
 public:
-  static constexpr int PrefixRows = 32;
+  /** Rows of distinct label sets at most (beyond: the conservative row of every label). */
+  static constexpr int MaxSetRows = 64;
 
   vtkMedVisLabelBricks();
 
@@ -75,6 +80,13 @@ private:
   vtkIdType MainVersion = 0;
   vtkIdType BuiltMain = -1;
   vtkIdType BuiltLabels = -1;
+  // The distinct label sets of the current mask's levels: row of each, and the set of each row
+  // (row 0: every label).
+  std::map<unsigned int, int> SetRows;
+  std::vector<unsigned int> SetList;
+  vtkIdType SetListVersion = 0;
+  vtkIdType BuiltSetList = -1;
+  vtkIdType SetsMaskVersion = -1;
 };
 
 #endif
