@@ -4,7 +4,9 @@
 // 0.5, nearest (VTK's) and sub-voxel boundaries, under several cameras; a mask on its own finer
 // grid. Then: skipping on and off give the same picture (labels visible where the property's
 // functions are transparent); what changes cost (window: nothing; a label function: one table);
-// bad input: a clear error and nothing drawn, or the documented fallback.
+// labels far apart in value (3 and 200, 16-bit 3 and 40000: the smooth vote's gathered corners)
+// and more distinct brick label sets than vtkMedVisLabelBricks has rows for; bad input: a clear
+// error and nothing drawn, or the documented fallback.
 #include "MedVisTestHelpers.h"
 
 #include "vtkColorTransferFunction.h"
@@ -403,6 +405,74 @@ int TestMedVisRaycastMasks(int, char*[])
     vtkSmartPointer<vtkImageData> without = s.Shot();
     CHECK(s.Mapper->GetLastRenderDrew());
     CHECK(medvistest::MaxDifference(withSeven, without) == 0.0);
+  }
+
+  // ---- Label values far apart (3 and 200; 16-bit 3 and 40000, the latter without functions),
+  // and many distinct label sets (more than vtkMedVisLabelBricks keeps rows for): held to the
+  // reference, and skipping on and off give the same picture (after the fallback case: label 200
+  // keeps its functions, VTK's property has no way to remove them) --------------------------
+  {
+    auto twoLabels = [&](int type, int high)
+    {
+      vtkNew<vtkImageData> two;
+      two->SetDimensions(N, N, N);
+      two->AllocateScalars(type, 1);
+      vtkDataArray* v = two->GetPointData()->GetScalars();
+      for (int k = 0; k < N; ++k)
+        for (int j = 0; j < N; ++j)
+          for (int i = 0; i < N; ++i)
+          {
+            const double x = i / (N - 1.0) - 0.45, y = j / (N - 1.0) - 0.5, z = k / (N - 1.0) - 0.5;
+            v->SetComponent((static_cast<vtkIdType>(k) * N + j) * N + i, 0,
+              x * x + y * y + z * z < 0.3 * 0.3 ? high : 3);
+          }
+      return vtkSmartPointer<vtkImageData>(two.GetPointer());
+    };
+    LabelFunctions(s.Property, 200, 1.0, 0.8, 0.1, 0.6, 0.0);
+    s.Mapper->SetMaskInput(twoLabels(VTK_UNSIGNED_CHAR, 200));
+    s.Compare("labels 3 and 200 (8-bit)");
+    s.Mapper->SmoothLabelBoundariesOff();
+    s.Compare("labels 3 and 200, nearest");
+    s.Mapper->SmoothLabelBoundariesOn();
+    s.Mapper->SetMaskInput(twoLabels(VTK_UNSIGNED_SHORT, 40000));
+    s.Compare("labels 3 and 40000 (16-bit)");
+    s.Camera(0.0, 0.0, 1.0);
+    s.Compare("labels 3 and 40000, axis-parallel");
+    s.Camera(0.6, -0.5, 0.4);
+
+    // Labels 5..28 (5-12 with faint functions of their own, visible where the property's are
+    // not; the others the property's), two per 4^3 cell (split at x), on 4-voxel bricks:
+    // hundreds of distinct brick label sets.
+    for (int label = 5; label <= 12; ++label)
+    {
+      LabelFunctions(s.Property, label, 0.2 + 0.1 * (label - 5), 0.6, 0.9 - 0.1 * (label - 5), 0.03,
+        label % 2 ? 0.0 : 100.0);
+    }
+    vtkNew<vtkImageData> many;
+    many->SetDimensions(N, N, N);
+    many->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    vtkDataArray* m = many->GetPointData()->GetScalars();
+    for (int k = 0; k < N; ++k)
+      for (int j = 0; j < N; ++j)
+        for (int i = 0; i < N; ++i)
+        {
+          const unsigned cell = (i / 4) * 73856093u ^ (j / 4) * 19349663u ^ (k / 4) * 83492791u;
+          const unsigned pick = i % 4 < 2 ? cell % 24u : (cell / 24u) % 24u;
+          m->SetComponent((static_cast<vtkIdType>(k) * N + j) * N + i, 0, 5 + pick);
+        }
+    s.Mapper->SetBrickSize(4);
+    s.Mapper->SetMaskInput(many);
+    s.Compare("many label sets, 4-voxel bricks");
+    vtkSmartPointer<vtkImageData> on = s.Shot();
+    CHECK(s.Mapper->GetLastBrickSize() == 4);
+    s.Mapper->EmptySpaceSkippingOff();
+    vtkSmartPointer<vtkImageData> off = s.Shot();
+    s.Mapper->EmptySpaceSkippingOn();
+    std::printf("many label sets, skipping on vs off: max difference %g\n",
+      medvistest::MaxDifference(on, off));
+    CHECK(medvistest::MaxDifference(on, off) == 0.0);
+    s.Mapper->SetBrickSize(8);
+    s.Mapper->SetMaskInput(labels);
   }
 
   // ---- Bad input: a clear error, nothing drawn
