@@ -84,12 +84,16 @@
  * label function on a label outside 1..255 are refused with an error and nothing is drawn. A
  * label without functions (or without one of them) uses the property's own (VTK's fallback).
  * Beyond VTK: label boundaries at sub-voxel precision (SmoothLabelBoundaries, default on; the
- * label whose trilinearly interpolated indicator is largest, 8 integer fetches per sample
- * instead of 1), and MaskBlendFactor on binary masks (outside opacity times 1 - factor; VTK
- * ignores it there, its default 1 gives VTK's picture). Empty-space skipping stays exact and
+ * label whose trilinearly interpolated indicator is largest: the 8 corner labels in two
+ * textureGather calls per sample instead of 1 texel fetch, 8 fetches without
+ * GL_ARB_texture_gather), and MaskBlendFactor on binary masks (outside opacity times 1 - factor;
+ * VTK ignores it there, its default 1 gives VTK's picture). Empty-space skipping stays exact and
  * label-aware: each brick knows the labels its samples can read (a 32-bit set per brick, built
- * once per mask upload and brick level), and is leapt only when every one of them is
- * transparent over the brick's value range (labels >= 31 share one conservative bit). The brick
+ * once per mask upload and brick level, with a visibility-prefix row per distinct set: two
+ * fetches per brick look-up), and is leapt only when every one of them is transparent over the
+ * brick's value range (labels >= 31 share one conservative bit, beyond 64 distinct sets a brick
+ * takes the row of every label). What a label map costs against the volume alone:
+ * bench/results/perf.md, "A label map over the CT against the CT alone". The brick
  * proxy stays exact but coarser: it counts a brick visible when the property's table or any
  * label row is visible for its values. Not
  * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
