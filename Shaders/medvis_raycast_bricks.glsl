@@ -121,12 +121,15 @@ bool brickVisibleLabels(vec2 tr)
   vec4 after = texelFetch(in_labelPrefix, ivec2(i1, row), 0);
   vec4 before = i0 > 0 ? texelFetch(in_labelPrefix, ivec2(i0 - 1, row), 0) : vec4(0.0);
   vec3 counts = after.rgb - before.rgb;
+  float full = mod(after.a, 2.0);      // the set takes the property's functions in full
+  float mixed = floor(after.a * 0.5);  // ... or mixes them in (labels with rows of their own)
   float mixedIn = in_maskBlend < 1.0 ? 1.0 : 0.0;
-  float visible = (in_maskBlend > 0.0 ? counts.r : 0.0) + counts.g + mixedIn * counts.b;
+  // Own rows (with their outside-the-window opacity where they have some, MEDVIS_LABEL_OUTSIDE).
+  float visible =
+    (in_maskBlend > 0.0 ? counts.r + mixed * MEDVIS_LABEL_OUTSIDE_VISIBLE(tr) : 0.0) + counts.g +
+    mixedIn * counts.b;
 #ifdef MEDVIS_WINDOW_OVERRIDES
   // The overrides belong to the property's functions: where the set takes them.
-  float full = mod(after.a, 2.0);
-  float mixed = floor(after.a * 0.5);
   visible += (full + mixedIn * mixed) *
     ((tr.x < 0.0 ? in_belowValue.a * in_belowMask.a : 0.0) +
       (tr.y > 1.0 ? in_aboveValue.a * in_aboveMask.a : 0.0));

@@ -63,6 +63,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0)
                             : texture(in_tf2d, vec2(t, length(g) / in_tf2dGradientMax) *
                                 in_tf2dMap.xy + in_tf2dMap.zw);
+  c.a *= MEDVIS_MASK_WEIGHT(p); // a binary mask (medvis_raycast_mask.glsl)
 #ifdef MEDVIS_SHADE
   if (c.a > 0.0)
   {
@@ -77,7 +78,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   {
     // The gradient only where the sample is visible at all.
     vec3 g = gradientAt(p);
-#ifdef MEDVIS_GRADIENT_OPACITY
+#if defined(MEDVIS_LABEL_GO)
+    c.a = labelGradientOpacity(c.a, g); // per label (medvis_raycast_mask.glsl)
+#elif defined(MEDVIS_GRADIENT_OPACITY)
     c.a *= gradientOpacity(g);
 #endif
 #ifdef MEDVIS_SHADE

@@ -10,6 +10,7 @@
 #include "MedVisTestHelpers.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMedVisImageMetrics.h"
@@ -23,6 +24,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 
 namespace
@@ -407,6 +409,262 @@ int TestMedVisRaycastMasks(int, char*[])
     CHECK(medvistest::MaxDifference(withSeven, without) == 0.0);
   }
 
+  // ---- Label gradient opacity (vtkVolumeProperty::SetLabelGradientOpacity) -------------------
+  // The field's |gradient| peaks near 47 per voxel (at r = sigma): label 1 gets a steep function
+  // (nothing below 20, all from 30), label 3 none of its own (the property's, here none).
+  {
+    s.Mapper->SetMaskInput(labels);
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    vtkSmartPointer<vtkImageData> none = s.Shot();
+    const vtkIdType buildsBefore = s.Mapper->GetShaderBuildCount();
+    vtkNew<vtkPiecewiseFunction> steep;
+    steep->AddPoint(0.0, 0.0);
+    steep->AddPoint(20.0, 0.0);
+    steep->AddPoint(30.0, 1.0);
+    steep->AddPoint(60.0, 1.0);
+    s.Property->SetLabelGradientOpacity(1, steep);
+    s.Compare("label 1 steep gradient opacity");
+    vtkSmartPointer<vtkImageData> steepShot = s.Shot();
+    CHECK(s.Mapper->GetShaderBuildCount() > buildsBefore); // a variant of its own
+    CHECK(medvistest::MaxDifference(none, steepShot) > 0.05);
+    s.Mapper->SetMaskBlendFactor(0.5f);
+    s.Compare("label gradient opacity, factor 0.5");
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    // The property's gradient opacity too: label 0 and label 3 (no function of its own) take it.
+    vtkNew<vtkPiecewiseFunction> soft;
+    soft->AddPoint(0.0, 0.2);
+    soft->AddPoint(40.0, 1.0);
+    s.Property->SetGradientOpacity(soft);
+    s.Compare("label and property gradient opacity");
+    s.Mapper->SetMaskBlendFactor(0.5f);
+    s.Compare("label and property gradient opacity, 0.5");
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    s.Property->ShadeOn();
+    s.Compare("label gradient opacity, shaded");
+    s.Property->ShadeOff();
+    // Skipping on / off and the proxy: the same picture.
+    vtkSmartPointer<vtkImageData> on = s.Shot();
+    s.Mapper->EmptySpaceSkippingOff();
+    const double skipDifference = medvistest::MaxDifference(on, s.Shot());
+    s.Mapper->EmptySpaceSkippingOn();
+    std::printf("label gradient opacity, skipping on vs off: max difference %g\n", skipDifference);
+    CHECK(skipDifference == 0.0);
+    // A window changes no table; a label's gradient-opacity function one, and no shader.
+    const vtkIdType tables = s.Mapper->GetTransferFunctionUploadCount();
+    const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+    s.Mapper->SetWindow(100.0, 900.0);
+    s.Shot();
+    s.Compare("label gradient opacity, window [100, 900]");
+    s.Mapper->ResetWindow();
+    s.Shot();
+    CHECK(s.Mapper->GetTransferFunctionUploadCount() == tables);
+    steep->AddPoint(25.0, 0.2);
+    s.Shot();
+    std::printf("label gradient-opacity change: tables +%lld, builds +%lld\n",
+      static_cast<long long>(s.Mapper->GetTransferFunctionUploadCount() - tables),
+      static_cast<long long>(s.Mapper->GetShaderBuildCount() - builds));
+    CHECK(s.Mapper->GetTransferFunctionUploadCount() == tables + 1);
+    CHECK(s.Mapper->GetShaderBuildCount() == builds);
+    // DisableGradientOpacity turns off the labels' too (VTK's): the picture without any.
+    s.Property->SetGradientOpacity(nullptr);
+    s.Property->DisableGradientOpacityOn();
+    CHECK(medvistest::MaxDifference(none, s.Shot()) == 0.0);
+    s.Property->DisableGradientOpacityOff();
+    s.Property->SetLabelGradientOpacity(1, nullptr);
+    CHECK(medvistest::MaxDifference(none, s.Shot()) == 0.0);
+  }
+
+  // ---- Window overrides on label rows (Below/AboveWindowColor/Opacity) -------------------------
+  // The same meaning as the property's table: outside the window a label row takes its end
+  // entry (the window maps the functions' range onto it: below it, every function here is
+  // transparent) unless overridden, or 0 where its own function does not clamp.
+  {
+    s.Mapper->SetMaskInput(labels);
+    s.Mapper->SetWindow(300.0, 800.0);
+    s.Compare("labels, window [300, 800]");
+    vtkSmartPointer<vtkImageData> plainWindow = s.Shot();
+    s.Mapper->SetBelowWindowOpacity(0.2);
+    s.Compare("labels, below-window opacity 0.2");
+    CHECK(medvistest::MaxDifference(plainWindow, s.Shot()) > 0.05);
+    s.Mapper->SetAboveWindowColor(1.0, 0.0, 1.0);
+    s.Compare("labels, above-window colour");
+    s.Mapper->SetMaskBlendFactor(0.5f);
+    s.Compare("labels, overrides, factor 0.5");
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    // Changing an override's value re-samples the rows' outside values only (no shader).
+    const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+    const vtkIdType tables = s.Mapper->GetTransferFunctionUploadCount();
+    s.Mapper->SetWindow(250.0, 750.0);
+    s.Shot();
+    CHECK(s.Mapper->GetTransferFunctionUploadCount() == tables); // a window: nothing
+    s.Mapper->SetAboveWindowColor(0.0, 1.0, 1.0);
+    s.Compare("labels, above-window colour changed");
+    CHECK(s.Mapper->GetShaderBuildCount() == builds);
+    s.Mapper->ClearBelowWindowOpacity();
+    s.Mapper->ClearAboveWindowColor();
+    s.Mapper->SetWindow(300.0, 800.0);
+    CHECK(medvistest::MaxDifference(plainWindow, s.Shot()) == 0.0);
+    // A label's own opacity function without clamping: 0 outside the window for that row (above
+    // 600, label 3's slab would take its last opacity, 0.3).
+    s.Mapper->SetWindow(200.0, 600.0);
+    vtkSmartPointer<vtkImageData> clamped = s.Shot();
+    s.Property->GetLabelScalarOpacity(3)->ClampingOff();
+    s.Compare("labels, label 3 opacity not clamped");
+    CHECK(medvistest::MaxDifference(clamped, s.Shot()) > 0.02);
+    s.Property->GetLabelScalarOpacity(3)->ClampingOn();
+    // Leaping stays exact: the property transparent, label 1 on the half x > 15.5, its row
+    // transparent below 950 and the window [950, 1000]: most of that half shows only through
+    // the below-window opacity, in bricks of label 1 alone whose values all lie below the window
+    // (label 0 takes the override too: a faint haze of 0.05 per unit over the other half).
+    vtkNew<vtkImageData> half;
+    half->DeepCopy(labels);
+    vtkDataArray* b = half->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < b->GetNumberOfTuples(); ++i)
+    {
+      b->SetComponent(i, 0, i % N > N / 2 ? 1 : 0);
+    }
+    vtkNew<vtkPiecewiseFunction> transparent;
+    transparent->AddPoint(0.0, 0.0);
+    transparent->AddPoint(1000.0, 0.0);
+    vtkSmartPointer<vtkPiecewiseFunction> opacity = s.Property->GetScalarOpacity();
+    vtkSmartPointer<vtkPiecewiseFunction> labelOpacity = s.Property->GetLabelScalarOpacity(1);
+    vtkNew<vtkPiecewiseFunction> high;
+    high->AddPoint(0.0, 0.0);
+    high->AddPoint(950.0, 0.0);
+    high->AddPoint(1000.0, 0.5);
+    s.Property->SetScalarOpacity(transparent);
+    s.Property->SetLabelScalarOpacity(1, high);
+    s.Mapper->SetMaskInput(half);
+    s.Mapper->SetWindow(950.0, 1000.0);
+    vtkSmartPointer<vtkImageData> noOverride = s.Shot();
+    s.Mapper->SetBelowWindowOpacity(0.05);
+    s.Mapper->SetBelowWindowColor(0.8, 0.8, 0.2);
+    s.Compare("label rows only visible below the window");
+    vtkSmartPointer<vtkImageData> leaping = s.Shot();
+    s.Mapper->EmptySpaceSkippingOff();
+    vtkSmartPointer<vtkImageData> marching = s.Shot();
+    s.Mapper->EmptySpaceSkippingOn();
+    std::printf("label rows below the window, skipping on vs off: max difference %g\n",
+      medvistest::MaxDifference(leaping, marching));
+    CHECK(medvistest::MaxDifference(leaping, marching) == 0.0);
+    CHECK(medvistest::MaxDifference(leaping, noOverride) > 0.05);
+    s.Mapper->ClearBelowWindowOpacity();
+    s.Mapper->ClearBelowWindowColor();
+    s.Mapper->ResetWindow();
+    s.Property->SetScalarOpacity(opacity);
+    s.Property->SetLabelScalarOpacity(1, labelOpacity);
+    s.Mapper->SetMaskInput(labels);
+  }
+
+  // ---- Binary masks in every other mode (vtkMedVisMask.h): samples outside weigh
+  // 1 - MaskBlendFactor where the mode sums them (average, additive, DRR, composite with a 2D
+  // transfer function), and are left out where a sample counts whole (MIP, MinIP, isosurface,
+  // slice). Each against the reference, with skipping (and the proxy) on and off identical.
+  {
+    s.Mapper->SetMaskTypeToBinary();
+    s.Mapper->SetMaskInput(binary);
+    vtkSmartPointer<vtkPiecewiseFunction> opacity = s.Property->GetScalarOpacity();
+    vtkNew<vtkPiecewiseFunction> ramp; // bright enough for the projections to show
+    ramp->AddPoint(0.0, 0.0);
+    ramp->AddPoint(200.0, 0.1);
+    ramp->AddPoint(1000.0, 1.0);
+    vtkNew<vtkPlane> slicePlane;
+    slicePlane->SetOrigin(15.0, 16.0, 15.5);
+    slicePlane->SetNormal(0.3, -0.5, 0.8);
+    s.Property->SetSliceFunction(slicePlane);
+    s.Property->GetIsoSurfaceValues()->SetValue(0, 600.0);
+    struct Mode
+    {
+      const char* Name;
+      std::function<void()> Set;
+      bool Bright; // the ramp's opacity (else the scene's faint one)
+      bool Weighs; // MaskBlendFactor changes it
+    };
+    const Mode modes[] = {
+      { "MIP", [&] { s.Mapper->SetBlendModeToMaximumIntensity(); }, true, false },
+      { "MinIP", [&] { s.Mapper->SetBlendModeToMinimumIntensity(); }, true, false },
+      { "average", [&] { s.Mapper->SetBlendModeToAverageIntensity(); }, true, true },
+      { "additive", [&] { s.Mapper->SetBlendModeToAdditive(); }, false, true },
+      { "isosurface", [&] { s.Mapper->SetBlendModeToIsoSurface(); }, true, false },
+      { "slice", [&] { s.Mapper->SetBlendModeToSlice(); }, true, false },
+      { "DRR", [&] { s.Mapper->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND); }, false, true },
+    };
+    for (const Mode& m : modes)
+    {
+      m.Set();
+      // Average: a ray that grazes the mask takes no sample inside it, or a few, where the
+      // reference integrates the short length inside: the mean of a short piece jumps from
+      // nothing to its value (measured at 1/8 voxel: max 33 8-bit steps on one silhouette
+      // pixel). A finer step narrows that band of rays.
+      s.Mapper->SetSampleDistance(std::strcmp(m.Name, "average") == 0 ? 1.0 / 32 : 0.125);
+      s.Property->SetScalarOpacity(m.Bright ? ramp.GetPointer() : opacity.GetPointer());
+      s.Mapper->SetMaskInput(nullptr);
+      vtkSmartPointer<vtkImageData> unmasked = s.Shot();
+      s.Mapper->SetMaskInput(binary);
+      for (float factor : { 1.0f, 0.5f })
+      {
+        s.Mapper->SetMaskBlendFactor(factor);
+        char name[64];
+        std::snprintf(name, sizeof(name), "binary, %s, factor %.1f", m.Name, factor);
+        s.Compare(name);
+        vtkSmartPointer<vtkImageData> on = s.Shot();
+        s.Mapper->EmptySpaceSkippingOff();
+        vtkSmartPointer<vtkImageData> off = s.Shot();
+        s.Mapper->EmptySpaceSkippingOn();
+        s.Mapper->ProxyGeometryOff();
+        vtkSmartPointer<vtkImageData> noProxy = s.Shot();
+        s.Mapper->ProxyGeometryOn();
+        MEDVIS_CHECK_MSG(medvistest::MaxDifference(on, off) == 0.0 &&
+            medvistest::MaxDifference(on, noProxy) == 0.0,
+          name << ": skipping on / off " << medvistest::MaxDifference(on, off)
+               << ", proxy on / off " << medvistest::MaxDifference(on, noProxy));
+        MEDVIS_CHECK_MSG(
+          medvistest::MaxDifference(on, unmasked) > 0.02, name << ": the mask changes nothing");
+        if (factor == 1.0f)
+        {
+          byFactor[0] = on;
+        }
+        else
+        {
+          const double d = medvistest::MaxDifference(byFactor[0], on);
+          MEDVIS_CHECK_MSG(
+            m.Weighs ? d > 0.02 : d == 0.0, name << ": factor 1 against 0.5 differ by " << d);
+        }
+      }
+    }
+    // Composite with a 2D transfer function: the opacity outside times 1 - MaskBlendFactor.
+    s.Mapper->SetSampleDistance(0.125);
+    s.Mapper->SetBlendModeToComposite();
+    s.Property->SetScalarOpacity(opacity);
+    vtkNew<vtkImageData> table2D;
+    table2D->SetDimensions(64, 32, 1);
+    table2D->AllocateScalars(VTK_FLOAT, 4);
+    auto* texels = static_cast<float*>(table2D->GetScalarPointer());
+    for (int j = 0; j < 32; ++j)
+    {
+      for (int i = 0; i < 64; ++i, texels += 4)
+      {
+        texels[0] = i / 63.f;
+        texels[1] = 0.5f;
+        texels[2] = 1.f - i / 63.f;
+        texels[3] = i > 20 ? 0.1f * i / 63.f * (0.3f + j / 31.f) : 0.f;
+      }
+    }
+    s.Property->SetTransferFunction2D(table2D);
+    s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    for (float factor : { 1.0f, 0.5f })
+    {
+      s.Mapper->SetMaskBlendFactor(factor);
+      char name[64];
+      std::snprintf(name, sizeof(name), "binary, 2D transfer function, factor %.1f", factor);
+      s.Compare(name);
+    }
+    s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D);
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    s.Mapper->SetMaskTypeToLabelMap();
+    s.Mapper->SetMaskInput(labels);
+  }
+
   // ---- Label values far apart (3 and 200; 16-bit 3 and 40000, the latter without functions),
   // and many distinct label sets (more than vtkMedVisLabelBricks keeps rows for): held to the
   // reference, and skipping on and off give the same picture (after the fallback case: label 200
@@ -510,8 +768,12 @@ int TestMedVisRaycastMasks(int, char*[])
   refused(
     "float mask", [&] { s.Mapper->SetMaskInput(floats); }, [&] { s.Mapper->SetMaskInput(labels); });
   refused(
-    "mask with MIP", [&] { s.Mapper->SetBlendModeToMaximumIntensity(); },
+    "label map with MIP", [&] { s.Mapper->SetBlendModeToMaximumIntensity(); },
     [&] { s.Mapper->SetBlendModeToComposite(); });
+  refused(
+    "label map with a 2D transfer function",
+    [&] { s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D); },
+    [&] { s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D); });
   vtkNew<vtkPiecewiseFunction> stray;
   stray->AddPoint(0.0, 1.0);
   // (Last: vtkVolumeProperty keeps a label once it was given a function.)
