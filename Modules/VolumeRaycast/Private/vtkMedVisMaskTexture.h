@@ -3,7 +3,8 @@
  * @brief   The mask input on the GPU: an integer 3D texture and the label table (private).
  *
  * What it does: uploads the mask's values in their native integer precision (GL_R8UI or
- * GL_R16UI, read with texelFetch: exact labels, no filtering) when the mask, its dimensions or
+ * GL_R16UI, a 2D array texture of one layer per z slice, read with texelFetch and, for smooth
+ * boundaries, textureGather: exact labels, no filtering) when the mask, its dimensions or
  * its values change; builds the label table (one row of colour + opacity per label up to the
  * largest label with functions, TableSize RGBA floats each, vtkMedVisMask.h) when a label's
  * function, the property's functions or the number of rows change, never for a window; and
@@ -79,13 +80,15 @@ public:
   int GetNumberOfGraphicsResources() const override;
 
 private:
+  void ReleaseMaskTexture(vtkWindow* window);
   bool UpdateOutside(vtkOpenGLRenderWindow* window, const medvis::MaskSetUp& mask,
     vtkVolumeProperty* property, const medvis::Classification& main, int tableResult,
     vtkIdType& tableUploads, std::string& problem);
   bool UpdateGradient(vtkOpenGLRenderWindow* window, const medvis::MaskSetUp& mask,
     vtkVolumeProperty* property, vtkIdType& tableUploads, std::string& problem);
 
-  vtkSmartPointer<vtkTextureObject> Texture;
+  vtkSmartPointer<vtkTextureObject> Texture; // binds Handle (GL_TEXTURE_2D_ARRAY)
+  unsigned int Handle = 0;                   // ours: deleted by ReleaseMaskTexture
   vtkMedVisLookupTexture Table;
   vtkMedVisLookupTexture Outside;  // nearest: texelFetch per row
   vtkMedVisLookupTexture Gradient; // linear along |g|
