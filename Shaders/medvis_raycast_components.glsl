@@ -116,7 +116,9 @@ bool blendSkipsBrick(vec2 tr)
 }
 #endif
 
-#ifdef MEDVIS_BLEND_ComponentsComposite
+#if defined(MEDVIS_BLEND_ComponentsComposite) || defined(MEDVIS_BLEND_IsoSurface)
+// Surfaces of composite and isosurface blending: each component's own gradient, material and
+// gradient-opacity function (vtkMedVisComponents.h).
 #if defined(MEDVIS_SHADE) || defined(MEDVIS_COMPONENT_GO)
 #define MEDVIS_COMPONENT_SURFACES 1
 #endif
@@ -174,7 +176,33 @@ vec4 componentSurface(int k, vec4 c, vec3 g, vec3 p)
   return c;
 }
 #endif
+#endif
 
+#ifdef MEDVIS_BLEND_IsoSurface
+// Isosurface blending (medvis_raycast_isosurface.glsl's loop): the surface of one component
+// (in_isoComponent, VTK 9.1's: the largest ComponentWeight), its iso values over its window
+// (in_isoT), coloured by its own row, shaded with its own gradient and material, and its
+// gradient opacity; the other components play no part (as in VTK).
+uniform int in_isoComponent;
+
+float isoSampleT(vec3 p)
+{
+  return sampleTs(p)[in_isoComponent];
+}
+
+vec4 isoSurface(float t, vec3 hit)
+{
+  vec4 c = lookupRow(in_isoComponent, t);
+#ifdef MEDVIS_COMPONENT_SURFACES
+  vec3 g[4];
+  componentGradients(hit, g);
+  c = componentSurface(in_isoComponent, c, g[in_isoComponent], hit);
+#endif
+  return c;
+}
+#endif
+
+#ifdef MEDVIS_BLEND_ComponentsComposite
 // Composite: colour and optical depth per unit distance (of component 0) of one sample at p.
 vec4 classifyComponents(vec4 t, vec3 p)
 {

@@ -21,6 +21,29 @@ float g_hitS;  // ray parameter of the first visible hit, -1 before one
 float g_sPrev; // the previous sample's position ...
 float g_tPrev; // ... and value
 
+#ifndef MEDVIS_COMPONENTS
+// The value the iso values are crossed by, and the surface's colour and opacity at a crossing of
+// the value t at texture position hit (multi-component data: medvis_raycast_components.glsl's,
+// the surface of one component).
+float isoSampleT(vec3 p)
+{
+  return sampleT(p);
+}
+
+vec4 isoSurface(float t, vec3 hit)
+{
+  vec4 c = classify(t);
+  vec3 g = gradientAt(hit);
+#ifdef MEDVIS_GRADIENT_OPACITY
+  c.a *= gradientOpacity(g);
+#endif
+#ifdef MEDVIS_SHADE
+  c.rgb = shade(c.rgb, g, hit, g_toEye);
+#endif
+  return c;
+}
+#endif
+
 void blendBegin()
 {
   g_acc = vec4(0.0);
@@ -36,7 +59,7 @@ bool blendGoesOn()
 int blendEnterSegment(float sStart)
 {
   g_sPrev = sStart;
-  g_tPrev = sampleT(g_origin + sStart * g_dir);
+  g_tPrev = isoSampleT(g_origin + sStart * g_dir);
   return 1;
 }
 
@@ -52,7 +75,7 @@ bool blendSkipsBrick(vec2 tr)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  float t = sampleT(g_origin + s * g_dir);
+  float t = isoSampleT(g_origin + s * g_dir);
   // The nearest crossing in (sPrev, s] over all iso values.
   float best = 3.4e38;
   int bestIso = -1;
@@ -70,7 +93,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       // False position, falling back to bisection when it would not shrink the bracket.
       float m = fhi != flo ? lo + (hi - lo) * (flo / (flo - fhi)) : 0.5 * (lo + hi);
       m = (m <= lo || m >= hi || (it & 1) == 1) ? 0.5 * (lo + hi) : m;
-      float fm = sampleT(g_origin + m * g_dir) - in_isoT[j];
+      float fm = isoSampleT(g_origin + m * g_dir) - in_isoT[j];
       if (fm == 0.0)
       {
         lo = hi = m;
@@ -97,14 +120,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   if (bestIso >= 0)
   {
     vec3 hit = g_origin + best * g_dir;
-    vec4 c = classify(in_isoT[bestIso]);
-    vec3 g = gradientAt(hit);
-#ifdef MEDVIS_GRADIENT_OPACITY
-    c.a *= gradientOpacity(g);
-#endif
-#ifdef MEDVIS_SHADE
-    c.rgb = shade(c.rgb, g, hit, g_toEye);
-#endif
+    vec4 c = isoSurface(in_isoT[bestIso], hit);
     if (c.a > 0.0)
     {
       MEDVIS_COUNT(MEDVIS_WORK_VISIBLE); // a visible crossing

@@ -1365,6 +1365,17 @@ bool vtkMedVisReferenceRaycaster::RenderComponents(vtkVolumeMapper* mapper,
     vtkErrorMacro("The output size is empty.");
     return false;
   }
+  if (blend == vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    // One component's surface: that component's one-component isosurface.
+    std::string problem;
+    if (!medvis::RenderComponentsIsoSurface(scene, this->Output, this->Depth, problem))
+    {
+      vtkErrorMacro(<< problem);
+      return false;
+    }
+    return true;
+  }
   const vtkIdType pixelCount = static_cast<vtkIdType>(scene.Width) * scene.Height;
   vtkNew<vtkFloatArray> pixels;
   pixels->SetNumberOfComponents(4);

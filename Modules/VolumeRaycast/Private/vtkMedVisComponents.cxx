@@ -52,20 +52,33 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
     return false;
   }
   const bool composite = blendMode == vtkVolumeMapper::COMPOSITE_BLEND;
-  if (!independent && !composite)
+  const bool iso = blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  if (!independent && iso)
   {
+    // VTK 9.1's GPU mapper tests component 0 (a colour component) against the iso values and
+    // colours the crossing as if every component held the iso value, so that the opacity
+    // component plays no part: nothing meaningful to reproduce.
     problem = msg.str() +
-      " with IndependentComponents off: only composite blending is supported for them so far.";
+      " with IndependentComponents off: isosurfaces of dependent components have no meaning "
+      "(VTK 9.1 has none either). Turn IndependentComponents on: the surface is then the one "
+      "of the component of largest ComponentWeight.";
     return false;
   }
-  if (!composite && blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+  if (!independent && !composite && !DependentProjection(blendMode))
+  {
+    problem = msg.str() +
+      " with IndependentComponents off: only composite, maximum, minimum, average and additive "
+      "blending are supported for them.";
+    return false;
+  }
+  if (!composite && !iso && blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::ADDITIVE_BLEND)
   {
     problem = msg.str() +
-      ": only composite, maximum, minimum, average and additive blending support multi-component "
-      "data so far.";
+      ": only composite, maximum, minimum, average, additive and isosurface blending support "
+      "multi-component data so far.";
     return false;
   }
   if (twoD)
@@ -77,8 +90,38 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
 }
 
 //------------------------------------------------------------------------------
-bool ComponentsShade(vtkVolumeProperty* property, int count)
+int IsoSurfaceComponent(vtkVolumeProperty* property, int count)
 {
+  int best = 0;
+  for (int i = 1; i < count; ++i)
+  {
+    if (property->GetComponentWeight(i) > property->GetComponentWeight(best))
+    {
+      best = i;
+    }
+  }
+  return best;
+}
+
+//------------------------------------------------------------------------------
+bool DependentProjection(int blendMode)
+{
+  // Filled in with the dependent projections (vtkMedVisComponents.h).
+  (void)blendMode;
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool ComponentsShade(vtkVolumeProperty* property, int count, int blendMode)
+{
+  if (blendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    return property->GetShade(IsoSurfaceComponent(property, count)) != 0;
+  }
+  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return false;
+  }
   const int functions = property->GetIndependentComponents() ? count : 1;
   for (int i = 0; i < functions; ++i)
   {
@@ -105,6 +148,9 @@ const char* ComponentsBlendName(int blendMode)
       return "ComponentsAverageIntensity";
     case vtkVolumeMapper::ADDITIVE_BLEND:
       return "ComponentsAdditive";
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      // medvis_raycast_isosurface.glsl's loop, with the hooks of medvis_raycast_components.glsl
+      return "IsoSurface";
     default:
       return nullptr;
   }
@@ -174,14 +220,20 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
     out.Tables[r].Window[0] = out.Window[r][0];
     out.Tables[r].Window[1] = out.Window[r][1];
   }
-  // Surfaces: composite only (the projections ignore them, as for one component).
-  if (out.Count > 1 && blendMode == vtkVolumeMapper::COMPOSITE_BLEND)
+  // Surfaces: composite and isosurface (the projections ignore them, as for one component).
+  const bool iso = blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  out.IsoComponent = iso && out.Independent ? IsoSurfaceComponent(property, out.Count) : 0;
+  if (out.Count > 1 && (blendMode == vtkVolumeMapper::COMPOSITE_BLEND || iso))
   {
     for (int i = 0; i < out.Count; ++i)
     {
       if (!out.Independent && i != out.Count - 1)
       {
         continue; // dependent: the opacity component carries the sample's surface
+      }
+      if (iso && i != out.IsoComponent)
+      {
+        continue; // the surface is that of one component
       }
       const int from = out.Independent ? i : 0;
       out.Shade[i] = property->GetShade(from) != 0;

@@ -96,6 +96,7 @@ struct Components
   bool AnyShade = false;
   bool AnyGradientOpacity = false;
   bool AnyOverrides = false; // some row's values beyond its window are overridden
+  int IsoComponent = 0;      // isosurface blending: the component whose surface is drawn
 };
 
 /** Whether the mapper supports `count` components in this mode; `problem` says why not. */
@@ -112,8 +113,18 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
 bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
   vtkDataArray* scalars, int blendMode, Components& out, std::string& problem);
 
-/** Whether some component of `count` is shaded (composite blending applies it). */
-bool ComponentsShade(vtkVolumeProperty* property, int count);
+/** Whether some component of `count` that `blendMode` shades is shaded (composite: any;
+ * isosurface: the surface's component; the projections shade nothing). */
+bool ComponentsShade(vtkVolumeProperty* property, int count, int blendMode);
+
+/**
+ * Isosurface blending of independent components: the component whose surface is drawn, VTK
+ * 9.1's choice (the largest ComponentWeight, the first of equal ones).
+ */
+int IsoSurfaceComponent(vtkVolumeProperty* property, int count);
+
+/** Whether dependent components support `blendMode` beyond composite (the projections). */
+bool DependentProjection(int blendMode);
 
 /**
  * The shader's blend mode name for multi-component data (MEDVIS_BLEND_Components<mode>,

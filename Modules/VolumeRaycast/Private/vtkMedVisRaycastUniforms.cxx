@@ -126,6 +126,18 @@ void SetComponentUniforms(vtkShaderProgram* program, const vtkMedVisRenderReques
   program->SetUniform4f("in_componentStep", step);
   program->SetUniform4f("in_componentAverageLo", averageLo);
   program->SetUniform4f("in_componentAverageHi", averageHi);
+  if (r.Iso)
+  {
+    // The surface's component: the iso values over its own window (in place of component 0's).
+    const int k = c.IsoComponent;
+    std::vector<float> isoT;
+    for (double v : r.In.IsoValues)
+    {
+      isoT.push_back(static_cast<float>((v - c.Window[k][0]) / (c.Window[k][1] - c.Window[k][0])));
+    }
+    program->SetUniform1fv("in_isoT", static_cast<int>(isoT.size()), isoT.data());
+    program->SetUniformi("in_isoComponent", k);
+  }
   if (c.AnyOverrides)
   {
     // The override values are the mapper's (every row's alike); which channel each row

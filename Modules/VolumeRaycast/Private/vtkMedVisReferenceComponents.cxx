@@ -7,10 +7,17 @@
 #include "Private/vtkMedVisShading.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisReferenceRaycaster.h"
+#include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkVolume.h"
@@ -413,6 +420,115 @@ bool RenderComponentsReference(
         }
       }
     });
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool RenderComponentsIsoSurface(const ReferenceComponentsScene& scene,
+  vtkSmartPointer<vtkImageData>& rgba, vtkSmartPointer<vtkImageData>& depth, std::string& problem)
+{
+  vtkVolumeProperty* property = scene.Volume->GetProperty();
+  const int count = scene.Scalars->GetNumberOfComponents();
+  if (!CheckComponents(property, count, scene.BlendMode, false, problem, scene.Scalars->GetName()))
+  {
+    return false;
+  }
+  Components comp;
+  if (!SetUpComponents(property, scene.Settings, scene.Scalars, scene.BlendMode, comp, problem))
+  {
+    return false;
+  }
+  const int m = comp.IsoComponent;
+
+  // The component alone, on the same grid.
+  vtkNew<vtkImageData> image;
+  image->CopyStructure(scene.Image);
+  vtkSmartPointer<vtkDataArray> values = vtkSmartPointer<vtkDataArray>::Take(
+    vtkDataArray::CreateDataArray(scene.Scalars->GetDataType()));
+  values->SetNumberOfComponents(1);
+  values->SetNumberOfTuples(scene.Scalars->GetNumberOfTuples());
+  values->CopyComponent(0, scene.Scalars, m);
+  values->SetName("component");
+  image->GetPointData()->SetScalars(values);
+
+  // Its functions and material at index 0.
+  vtkNew<vtkVolumeProperty> one;
+  if (property->GetColorChannels(m) == 1)
+  {
+    one->SetColor(0, property->GetGrayTransferFunction(m));
+  }
+  else
+  {
+    one->SetColor(0, property->GetRGBTransferFunction(m));
+  }
+  one->SetScalarOpacity(0, property->GetScalarOpacity(m));
+  one->SetScalarOpacityUnitDistance(0, property->GetScalarOpacityUnitDistance(m));
+  if (comp.GradientOpacity[m])
+  {
+    one->SetGradientOpacity(0, comp.GradientOpacity[m]);
+  }
+  one->SetShade(0, property->GetShade(m));
+  one->SetAmbient(0, property->GetAmbient(m));
+  one->SetDiffuse(0, property->GetDiffuse(m));
+  one->SetSpecular(0, property->GetSpecular(m));
+  one->SetSpecularPower(0, property->GetSpecularPower(m));
+  one->SetInterpolationType(property->GetInterpolationType());
+  one->GetIsoSurfaceValues()->DeepCopy(property->GetIsoSurfaceValues());
+
+  // The scene's clip planes, cropping, the component's window and the window overrides.
+  vtkNew<vtkMedVisRaycastMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+  mapper->SetClippingPlanes(scene.Mapper->GetClippingPlanes());
+  mapper->SetCropping(scene.Mapper->GetCropping());
+  mapper->SetCroppingRegionPlanes(scene.Mapper->GetCroppingRegionPlanes());
+  mapper->SetCroppingRegionFlags(scene.Mapper->GetCroppingRegionFlags());
+  if (auto* own = vtkMedVisRaycastMapper::SafeDownCast(scene.Mapper))
+  {
+    mapper->SetClippingMode(own->GetClippingMode());
+  }
+  mapper->SetWindow(comp.Window[m][0], comp.Window[m][1]);
+  if (vtkMedVisRaycastMapper* s = scene.Settings)
+  {
+    if (s->GetUseBelowWindowOpacity())
+    {
+      mapper->SetBelowWindowOpacity(s->GetBelowWindowOpacity());
+    }
+    if (s->GetUseAboveWindowOpacity())
+    {
+      mapper->SetAboveWindowOpacity(s->GetAboveWindowOpacity());
+    }
+    if (s->GetUseBelowWindowColor())
+    {
+      const double* c = s->GetBelowWindowColor();
+      mapper->SetBelowWindowColor(c[0], c[1], c[2]);
+    }
+    if (s->GetUseAboveWindowColor())
+    {
+      const double* c = s->GetAboveWindowColor();
+      mapper->SetAboveWindowColor(c[0], c[1], c[2]);
+    }
+  }
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkMatrix4x4> matrix;
+  matrix->DeepCopy(scene.Volume->GetMatrix());
+  volume->SetUserMatrix(matrix);
+  volume->SetMapper(mapper);
+  volume->SetProperty(one);
+
+  vtkNew<vtkMedVisReferenceRaycaster> reference;
+  reference->SetRenderer(scene.Renderer);
+  reference->SetVolume(volume);
+  reference->SetLights(scene.Lights);
+  reference->SetStepsPerVoxel(scene.StepsPerVoxel);
+  reference->SetSize(scene.Width, scene.Height);
+  if (!reference->Render())
+  {
+    problem = "The reference of the component's isosurface did not render.";
+    return false;
+  }
+  rgba = reference->GetOutput();
+  depth = reference->GetDepth();
   return true;
 }
 }

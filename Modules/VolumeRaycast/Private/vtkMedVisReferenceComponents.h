@@ -26,6 +26,8 @@
 #ifndef vtkMedVisReferenceComponents_h
 #define vtkMedVisReferenceComponents_h
 
+#include "vtkSmartPointer.h"
+
 #include <string>
 
 class vtkDataArray;
@@ -56,6 +58,18 @@ struct ReferenceComponentsScene
 /** Renders premultiplied RGBA floats (Width x Height x 4); false with `problem` otherwise. */
 bool RenderComponentsReference(
   const ReferenceComponentsScene& scene, float* rgba, std::string& problem);
+
+/**
+ * Isosurface blending of independent components (vtkMedVisComponents.h): by definition the
+ * one-component isosurface of the surface's component, so it is rendered as that: a nested
+ * vtkMedVisReferenceRaycaster on a one-component copy of that component, with a property whose
+ * index 0 holds its functions, material, gradient opacity and unit distance, and a mapper with
+ * the scene's clip planes, cropping, its window and the window overrides. Sets `rgba` and
+ * `depth` (the first visible crossing's, as for one component); false with `problem` otherwise.
+ * Cost: one copy of one component, and the single-component reference's iso rays.
+ */
+bool RenderComponentsIsoSurface(const ReferenceComponentsScene& scene,
+  vtkSmartPointer<vtkImageData>& rgba, vtkSmartPointer<vtkImageData>& depth, std::string& problem);
 }
 
 #endif

@@ -218,7 +218,7 @@ bool vtkMedVisRenderRequest::CheckInput(
   {
     // Per component (vtkMedVisComponents.h): any shaded component brings the lights; the
     // gradient opacities are the components' own (In.Comp), not the single table's.
-    out.Shade = composite && medvis::ComponentsShade(property, out.Components);
+    out.Shade = medvis::ComponentsShade(property, out.Components, blendMode);
     out.GradientOpacity = false;
   }
   // (A 2D transfer function's visibility depends on the gradient too: no leaping there; a slice

@@ -102,9 +102,10 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   // Every blend mode's file goes in: each is wrapped in #ifdef MEDVIS_BLEND_<mode>, so the
   // preprocessor keeps the variant's own.
   std::string blend;
-  for (const char* part : { medvis_raycast_composite, medvis_raycast_mip, medvis_raycast_average,
-         medvis_raycast_additive, medvis_raycast_isosurface, medvis_raycast_drr,
-         medvis_raycast_slice, medvis_raycast_components })
+  // (components first: it also holds the isosurface's hooks for multi-component data.)
+  for (const char* part : { medvis_raycast_components, medvis_raycast_composite, medvis_raycast_mip,
+         medvis_raycast_average, medvis_raycast_additive, medvis_raycast_isosurface,
+         medvis_raycast_drr, medvis_raycast_slice })
   {
     blend += part;
     blend += "\n";

@@ -8,12 +8,14 @@
 // The test volume (MakeComponents): analytic fields on [-1, 1]^3 packed as components, in the
 // scalar type's range: 0 a soft ball, 1 a ramp along x, 2 a spherical shell, 3 a ramp along z.
 //
-// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, windows,
-// skipping (empty-space skipping on = off, with leaps), bad;
-// -scene NAME renders one baseline scene (rgba, independent) and compares it with -V.
+// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, isosurface,
+// windows, skipping (empty-space skipping on = off, with leaps), bad; -scene NAME renders one
+// baseline scene (rgba, independent) and compares it with -V.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisComponents.h"
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -27,6 +29,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -181,7 +184,7 @@ void AxisParallel(vtkRenderer* renderer)
 
 // The mapper's picture against the reference's, with the stress suite's bounds.
 void CheckAgainstReference(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
-  vtkMedVisRaycastMapper* mapper, const std::string& what)
+  vtkMedVisRaycastMapper* mapper, const std::string& what, bool depth = false)
 {
   window->Render();
   MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew(), what << ": the mapper drew nothing");
@@ -210,6 +213,36 @@ void CheckAgainstReference(vtkRenderWindow* window, vtkRenderer* renderer, vtkVo
   MEDVIS_CHECK_MSG(metrics->GetNumberOfFootprintPixels() > Size * Size / 10, what << ": footprint");
   MEDVIS_CHECK_MSG(compared && rmse <= 1.5 && worst <= 12.0 && garbage == 0,
     what << ": " << metrics->GetSummary());
+  if (depth)
+  {
+    // Isosurfaces write the depth of the first visible crossing: the window's depth buffer
+    // against the reference's, where both hit; pixels only one of them hits are silhouette
+    // pixels, a few.
+    std::vector<float> z(static_cast<size_t>(Size) * Size);
+    glFinish();
+    window->GetZbufferData(0, 0, Size - 1, Size - 1, z.data());
+    vtkDataArray* zr = reference->GetDepth()->GetPointData()->GetScalars();
+    int both = 0, one = 0;
+    double worstZ = 0.0;
+    for (int i = 0; i < Size * Size; ++i)
+    {
+      const bool hitOurs = z[i] < 1.f, hitReference = zr->GetComponent(i, 0) < 1.0;
+      if (hitOurs && hitReference)
+      {
+        ++both;
+        worstZ = std::max(worstZ, std::abs(z[i] - zr->GetComponent(i, 0)));
+      }
+      else if (hitOurs != hitReference)
+      {
+        ++one;
+      }
+    }
+    std::printf("%-58s depth: %d pixels hit, %d by one only, largest difference %.2e\n",
+      what.c_str(), both, one, worstZ);
+    MEDVIS_CHECK_MSG(both > Size * Size / 10 && one <= both / 20 && worstZ <= 2e-3,
+      what << ": depth: " << both << " hit, " << one << " by one only, largest difference "
+           << worstZ);
+  }
 }
 
 const int Blends[] = { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
@@ -441,6 +474,112 @@ void Surfaces()
       s.Window, s.Renderer, s.Volume, s.Mapper, what + ", shaded, gradient opacity, axis-parallel");
   }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+}
+
+// Isosurface blending of independent components (VTK 9.1's rule: the surface of the component of
+// largest ComponentWeight, the first of equal ones, at the property's iso values in that
+// component's data units), coloured by its own functions, shaded with its own material and
+// gradient, its gradient opacity: against the reference (that component's one-component
+// isosurface), depth included; another weight picks another surface; dependent components are
+// refused with an error.
+void IsoSurfaces()
+{
+  Scene s;
+  struct Case
+  {
+    int Count;
+    int Type;
+    double Weights[4];
+    int Expect; // the component whose surface is drawn
+    bool Shade;
+    bool GradientOpacity;
+  };
+  const Case cases[] = { { 2, VTK_SHORT, { 1.0, 0.5, 0, 0 }, 0, true, false },
+    { 2, VTK_FLOAT, { 0.5, 1.0, 0, 0 }, 1, false, true },
+    { 3, VTK_SHORT, { 0.5, 0.5, 0.5, 0 }, 0, true, true },
+    { 4, VTK_SHORT, { 0.3, 0.5, 1.0, 1.0 }, 2, true, false },
+    { 4, VTK_FLOAT, { 0.2, 0.2, 0.2, 0.9 }, 3, true, true } };
+  for (const Case& c : cases)
+  {
+    double lo, hi;
+    TypeRange(c.Type, lo, hi);
+    s.Mapper->SetInputData(MakeComponents(c.Type, c.Count));
+    vtkNew<vtkVolumeProperty> property;
+    s.Volume->SetProperty(property);
+    MakeIndependentProperty(property, c.Type, c.Count, 0.8);
+    for (int i = 0; i < c.Count; ++i)
+    {
+      // Every surface visible: opacity 0.4 at lo to 1 at hi (no kink at an iso value).
+      vtkNew<vtkPiecewiseFunction> opacity;
+      opacity->AddPoint(lo, 0.4);
+      opacity->AddPoint(hi, 1.0);
+      property->SetScalarOpacity(i, opacity);
+      property->SetComponentWeight(i, c.Weights[i]);
+      property->SetShade(i, c.Shade ? 1 : 0);
+      property->SetAmbient(i, 0.15 + 0.05 * i);
+      property->SetDiffuse(i, 0.7);
+      property->SetSpecular(i, 0.1 + 0.1 * i);
+      property->SetSpecularPower(i, 10.0 + 6.0 * i);
+      if (c.GradientOpacity)
+      {
+        vtkNew<vtkPiecewiseFunction> go;
+        go->AddPoint(0.0, 0.2);
+        go->AddPoint(0.1 * (hi - lo), 1.0);
+        property->SetGradientOpacity(i, go);
+      }
+    }
+    // Two surfaces (the outer one translucent where the opacity function is below 1).
+    property->GetIsoSurfaceValues()->SetValue(0, lo + 0.15 * (hi - lo));
+    property->GetIsoSurfaceValues()->SetValue(1, lo + 0.55 * (hi - lo));
+    s.Mapper->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+    const std::string what = std::to_string(c.Count) + " independent, " +
+      TypeNames[c.Type == VTK_FLOAT ? 2 : (c.Type == VTK_SHORT ? 1 : 0)] +
+      ", isosurface of component " + std::to_string(c.Expect);
+    MEDVIS_CHECK_MSG(medvis::IsoSurfaceComponent(property, c.Count) == c.Expect,
+      what << ": chose component " << medvis::IsoSurfaceComponent(property, c.Count));
+    Oblique(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what, true);
+    vtkSmartPointer<vtkImageData> chosen = medvistest::Capture(s.Window);
+    if (c.Expect != 1) // (rays along z are parallel to the planes of component 1, a ramp in x)
+    {
+      AxisParallel(s.Renderer);
+      CheckAgainstReference(
+        s.Window, s.Renderer, s.Volume, s.Mapper, what + ", axis-parallel", true);
+    }
+    // Another component's weight raised above (weights are clamped to [0, 1]): its surface.
+    const int other = c.Expect == 0 ? 1 : 0;
+    property->SetComponentWeight(other, 1.0);
+    property->SetComponentWeight(c.Expect, 0.1);
+    Oblique(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+      what + ", weight moved to component " + std::to_string(other), true);
+    vtkSmartPointer<vtkImageData> moved = medvistest::Capture(s.Window);
+    MEDVIS_CHECK_MSG(medvistest::MaxDifference(chosen, moved) > 0.2,
+      what << ": another component's weight changed nothing ("
+           << medvistest::MaxDifference(chosen, moved) << ")");
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+
+  // Dependent components: refused, once, nothing drawn; the reference refuses too.
+  s.Observer->Reset();
+  s.Mapper->SetInputData(MakeComponents(VTK_UNSIGNED_CHAR, 2));
+  vtkNew<vtkVolumeProperty> dependent;
+  MakeDependentProperty(dependent, VTK_UNSIGNED_CHAR, 0.8);
+  dependent->GetIsoSurfaceValues()->SetValue(0, 100.0);
+  s.Volume->SetProperty(dependent);
+  s.Window->Render();
+  s.Window->Render();
+  MEDVIS_CHECK_MSG(!s.Mapper->GetLastRenderDrew(), "dependent isosurface: drew");
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 1 &&
+      s.Observer->LastError.find("isosurfaces of dependent components") != std::string::npos,
+    "dependent isosurface: " << s.Observer->Errors << " errors, last: " << s.Observer->LastError);
+  vtkNew<vtkMedVisReferenceRaycaster> reference;
+  vtkNew<medvistest::ErrorObserver> referenceObserver;
+  referenceObserver->Watch(reference);
+  reference->SetRenderer(s.Renderer);
+  reference->SetVolume(s.Volume);
+  MEDVIS_CHECK_MSG(!reference->Render() && referenceObserver->Errors == 1,
+    "dependent isosurface: the reference must refuse it too");
 }
 
 // A per-component window change costs two uniforms per component: no upload, no shader build;
@@ -827,6 +966,10 @@ int TestMedVisRaycastComponents(int argc, char* argv[])
   else if (group == "surfaces")
   {
     Surfaces();
+  }
+  else if (group == "isosurface")
+  {
+    IsoSurfaces();
   }
   else if (group == "windows")
   {
