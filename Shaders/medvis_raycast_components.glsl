@@ -358,11 +358,19 @@ void blendEnd()
 #endif
 vec4 g_extreme;
 vec4 g_found; // 1 where the component had a sample that is not NaN
+#ifdef MEDVIS_DEPENDENT
+// Dependent components (vtkMedVisComponents.h): the first sample whose opacity component is the
+// extreme one, all its components (its colour).
+vec4 g_at;
+#endif
 
 void blendBegin()
 {
   g_extreme = vec4(MEDVIS_EXTREME_START);
   g_found = vec4(0.0);
+#ifdef MEDVIS_DEPENDENT
+  g_at = vec4(0.0);
+#endif
 }
 
 bool blendGoesOn()
@@ -382,6 +390,15 @@ int blendEnterSegment(float sStart)
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec4 t = sampleTs(g_origin + s * g_dir);
+#ifdef MEDVIS_DEPENDENT
+  float ta = t[MEDVIS_COMPONENTS - 1];
+  if (!MEDVIS_IS_NAN(ta) && (g_found.x == 0.0 || MEDVIS_EXTREME(ta, g_extreme.x) != g_extreme.x))
+  {
+    g_extreme.x = ta;
+    g_at = t;
+    g_found.x = 1.0;
+  }
+#else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
   {
     if (!MEDVIS_IS_NAN(t[k]))
@@ -390,6 +407,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       g_found[k] = 1.0;
     }
   }
+#endif
   return true;
 }
 
@@ -405,6 +423,21 @@ void blendEnd()
     return;
   }
   vec4 pixel = vec4(0.0);
+#ifdef MEDVIS_DEPENDENT
+  // That sample's colour (2: component 0 through row 0; 4: RGB direct) at the opacity of the
+  // extreme, premultiplied (VTK's).
+  float a = lookupRow(0, g_extreme.x).a;
+#if MEDVIS_COMPONENTS == 4
+  vec3 rgb = vec3(0.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    rgb[k] = MEDVIS_IS_NAN(g_at[k]) ? 0.0 : clamp(g_at[k], 0.0, 1.0);
+  }
+#else
+  vec3 rgb = MEDVIS_IS_NAN(g_at.x) ? vec3(0.0) : lookupRow(0, g_at.x).rgb;
+#endif
+  pixel = vec4(rgb * a, a);
+#else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
   {
     if (g_found[k] > 0.0)
@@ -413,6 +446,7 @@ void blendEnd()
       pixel += in_componentWeight[k] * c.a * vec4(c.rgb, 1.0);
     }
   }
+#endif
   gl_FragData[0] = min(pixel, vec4(1.0));
 #ifdef MEDVIS_DEPTH_OUT
   writeDepth();
@@ -450,6 +484,16 @@ int blendEnterSegment(float sStart)
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec4 t = sampleTs(g_origin + s * g_dir);
+#ifdef MEDVIS_DEPENDENT
+  // Component 0's value inside the range, weighted by the opacity component's opacity (VTK's).
+  float t0 = t.x, ta = t[MEDVIS_COMPONENTS - 1];
+  if (!MEDVIS_IS_NAN(t0) && !MEDVIS_IS_NAN(ta) && t0 >= in_componentAverageLo.x &&
+    t0 <= in_componentAverageHi.x)
+  {
+    g_sum.x += lookupRow(0, ta).a * clamp(t0, 0.0, 1.0);
+    g_count.x += 1.0;
+  }
+#else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
   {
     float tk = t[k];
@@ -459,6 +503,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       g_count[k] += 1.0;
     }
   }
+#endif
   return true;
 }
 
@@ -519,6 +564,14 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
   float sNext = sampleAt(i + 1, sStart, sEnd, g_ds, g_jitter);
   float steps = 0.5 * (sNext - sPrev) / g_ds;
+#ifdef MEDVIS_DEPENDENT
+  // Component 0's value weighted by the opacity component's opacity (VTK's), per unit distance.
+  float t0 = t.x, ta = t[MEDVIS_COMPONENTS - 1];
+  if (!MEDVIS_IS_NAN(t0) && !MEDVIS_IS_NAN(ta))
+  {
+    g_sum.x += lookupRow(0, ta).a * in_componentStep.x * steps * clamp(t0, 0.0, 1.0);
+  }
+#else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
   {
     float tk = t[k];
@@ -527,6 +580,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       g_sum[k] += lookupRow(k, tk).a * in_componentStep[k] * steps * clamp(tk, 0.0, 1.0);
     }
   }
+#endif
   MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
   return dot(g_sum, in_componentWeight) < 1.0;
 }

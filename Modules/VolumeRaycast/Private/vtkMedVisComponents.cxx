@@ -106,9 +106,10 @@ int IsoSurfaceComponent(vtkVolumeProperty* property, int count)
 //------------------------------------------------------------------------------
 bool DependentProjection(int blendMode)
 {
-  // Filled in with the dependent projections (vtkMedVisComponents.h).
-  (void)blendMode;
-  return false;
+  return blendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+    blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ||
+    blendMode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND ||
+    blendMode == vtkVolumeMapper::ADDITIVE_BLEND;
 }
 
 //------------------------------------------------------------------------------

@@ -275,6 +275,41 @@ void CombineProjection(const Components& c, const double t[4], const Lookup& loo
     out[k] = std::min(1.0, out[k]);
   }
 }
+
+/**
+ * MIP / MinIP of dependent components: the premultiplied pixel of the first sample whose opacity
+ * component is the extreme `extreme` (t of the opacity component), `at` all its components' t:
+ * opacity through row 0 at the extreme, colour that sample's (2 components: component 0 through
+ * row 0; 4: RGB direct, clamped to [0, 1]; NaN: black).
+ */
+template <typename Lookup>
+void CombineDependentProjection(
+  const Components& c, double extreme, const double at[4], const Lookup& lookup, double out[4])
+{
+  double rgba[4];
+  lookup(0, extreme, rgba);
+  const double alpha = rgba[3];
+  if (c.DirectColor)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      rgba[k] = std::isnan(at[k]) ? 0.0 : std::min(1.0, std::max(0.0, at[k]));
+    }
+  }
+  else if (!std::isnan(at[0]))
+  {
+    lookup(0, at[0], rgba);
+  }
+  else
+  {
+    rgba[0] = rgba[1] = rgba[2] = 0.0;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = std::min(1.0, rgba[k] * alpha);
+  }
+  out[3] = std::min(1.0, alpha);
+}
 }
 
 #endif

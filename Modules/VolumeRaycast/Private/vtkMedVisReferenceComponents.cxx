@@ -321,10 +321,24 @@ bool RenderComponentsReference(
           {
             const bool maximum = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
             double extreme[4] = { NaN, NaN, NaN, NaN };
+            double at[4] = { NaN, NaN, NaN, NaN }; // dependent: the extreme sample's values
             bool any = false;
+            // Samples in ray order (the first of equal extremes is the dependent colour's).
             auto take = [&](double s)
             {
               tAt(s, t);
+              if (!comp.Independent)
+              {
+                const double ta = t[count - 1];
+                if (!std::isnan(ta) &&
+                  (std::isnan(extreme[0]) || (maximum ? ta > extreme[0] : ta < extreme[0])))
+                {
+                  extreme[0] = ta;
+                  std::copy(t, t + 4, at);
+                  any = true;
+                }
+                return;
+              }
               for (int c = 0; c < count; ++c)
               {
                 if (!std::isnan(t[c]))
@@ -340,17 +354,24 @@ bool RenderComponentsReference(
             {
               const double s0 = segments[2 * k], s1 = segments[2 * k + 1];
               take(s0);
-              take(s1);
               for (double s = s0; s < s1;)
               {
                 const double len = std::min(ds, s1 - s);
                 take(s + 0.5 * len);
                 s += len;
               }
+              take(s1);
             }
             if (any)
             {
-              CombineProjection(comp, extreme, lookup, rgba);
+              if (comp.Independent)
+              {
+                CombineProjection(comp, extreme, lookup, rgba);
+              }
+              else
+              {
+                CombineDependentProjection(comp, extreme[0], at, lookup, rgba);
+              }
               std::copy(rgba, rgba + 4, px);
             }
           }
@@ -375,13 +396,27 @@ bool RenderComponentsReference(
               {
                 const double next = std::min(s + ds, segments[2 * k + 1]);
                 tAt(0.5 * (s + next), t);
+                if (!comp.Independent)
+                {
+                  // Dependent (vtkMedVisComponents.h): component 0's value weighted by the
+                  // opacity component's opacity, as component 0 of the independent rule.
+                  const double ta = t[count - 1];
+                  lookup(0, std::isnan(ta) ? 0.0 : ta, rgba);
+                  const double alpha = std::isnan(ta) ? 0.0 : rgba[3];
+                  t[1] = t[2] = t[3] = NaN;
+                  t[0] = std::isnan(ta) ? NaN : t[0];
+                  rgba[3] = alpha;
+                }
                 for (int c = 0; c < count; ++c)
                 {
                   if (std::isnan(t[c]))
                   {
                     continue;
                   }
-                  lookup(c, t[c], rgba);
+                  if (comp.Independent)
+                  {
+                    lookup(c, t[c], rgba);
+                  }
                   const double value = std::min(1.0, std::max(0.0, t[c]));
                   if (additive)
                   {

@@ -3,7 +3,9 @@
 // 16-bit and float, each picture held to vtkMedVisReferenceRaycaster with the stress suite's
 // bounds (mapper step 1/4 voxel, RMSE <= 1.5/255, largest error <= 12/255, no garbage pixel);
 // axis-parallel rays; per-component windows that cost no upload and no shader build; component
-// weights; a 4-component RGBA volume; bad input (5 components, 3 dependent components).
+// weights; a 4-component RGBA volume; dependent components in MIP, MinIP, average and additive;
+// isosurfaces of independent components; bad input (5 components, 3 dependent components,
+// dependent isosurfaces).
 //
 // The test volume (MakeComponents): analytic fields on [-1, 1]^3 packed as components, in the
 // scalar type's range: 0 a soft ball, 1 a ramp along x, 2 a spherical shell, 3 a ramp along z.
@@ -404,6 +406,35 @@ void Dependent()
       AxisParallel(s.Renderer);
       CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
         std::to_string(count) + " dependent, " + TypeNames[ti] + ", axis-parallel rays");
+      // The projections (VTK 9.1's meaning, vtkMedVisComponents.h): MIP / MinIP take the sample
+      // whose opacity component is extreme and show its colour; average and additive weight
+      // component 0's value with the opacity component's opacity.
+      for (int bi = 1; bi < 5; ++bi)
+      {
+        double lo, hi;
+        TypeRange(Types[ti], lo, hi);
+        MakeDependentProperty(s.Property, Types[ti], 0.6);
+        if (Blends[bi] == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
+        {
+          // Low opacity values must show: opaque at the bottom, clear at the top.
+          vtkNew<vtkPiecewiseFunction> opacity;
+          opacity->AddPoint(lo, 0.9);
+          opacity->AddPoint(hi, 0.1);
+          s.Property->SetScalarOpacity(opacity);
+        }
+        s.Mapper->SetBlendMode(Blends[bi]);
+        const std::string what =
+          std::to_string(count) + " dependent, " + TypeNames[ti] + ", " + BlendNames[bi];
+        Oblique(s.Renderer);
+        CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what);
+        // (2 components: the opacity component, a ramp in x, is constant along rays in z, where
+        // every sample ties for the extreme and float rounding picks the colour shown.)
+        if (count == 4 || bi > 2)
+        {
+          AxisParallel(s.Renderer);
+          CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what + ", axis-parallel");
+        }
+      }
     }
   }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
