@@ -6,6 +6,7 @@
 //   TestMedVisStress [-case NAME] [-report FILE.md] [-csv FILE.csv]
 #include "MedVisTestHelpers.h"
 
+#include "vtkContourValues.h"
 #include "vtkExtractVOI.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix3x3.h"
@@ -353,6 +354,26 @@ std::vector<Case> Cases()
     {
       AxisView(s, 1, 1);
       PackComponents(s, 4, true);
+    });
+  add("components-iso-axis+x", "3 independent components, isosurface of the shell, along +x",
+    [](Scene& s)
+    {
+      AxisView(s, 0, -1);
+      PackComponents(s, 3, false);
+      s.Property->SetComponentWeight(0, 0.3);
+      s.Property->SetComponentWeight(1, 0.3);
+      s.Property->SetComponentWeight(2, 1.0); // VTK's rule: the shell's surface
+      s.Property->GetIsoSurfaceValues()->SetValue(0, 0.5);
+      s.Property->GetIsoSurfaceValues()->SetValue(1, 0.9);
+      s.Property->SetShade(2, 1);
+      s.Mapper->SetBlendModeToIsoSurface();
+    });
+  add("components-rgba-mip-axis-z", "4 dependent components, MIP of the opacity, along -z",
+    [](Scene& s)
+    {
+      AxisView(s, 2, 1);
+      PackComponents(s, 4, true);
+      s.Mapper->SetBlendModeToMaximumIntensity();
     });
 
   // ---- Camera placement ----------------------------------------------------------------------
