@@ -63,6 +63,23 @@ float opticalDepth(float alpha)
   return alpha >= 1.0 ? MEDVIS_OPAQUE_SIGMA : -log(max(1.0 - alpha, 1e-30));
 }
 
+#ifdef MEDVIS_LEAP
+// The (min, max) t of component k over the brick of the last brickAt() (medvis_raycast_bricks.glsl;
+// the components lie side by side along x), sampleTs()'s very expression, so that every sample
+// of the brick lies inside it; min > max: the component is NaN all over the brick.
+vec2 componentBrickT(int k)
+{
+  vec2 mm =
+    texelFetch(in_bricks, ivec3(g_brickIndex.x * MEDVIS_COMPONENTS + k, g_brickIndex.yz), 0).rg;
+  if (!(mm.x <= mm.y))
+  {
+    return vec2(1.0, -1.0);
+  }
+  vec2 tr = (mm * in_valueToT.x + in_componentShift[k]) * in_componentInvWidth[k];
+  return vec2(min(tr.x, tr.y), max(tr.x, tr.y));
+}
+#endif
+
 #if defined(MEDVIS_LEAP) && \
   (defined(MEDVIS_BLEND_ComponentsComposite) || defined(MEDVIS_BLEND_ComponentsAdditive))
 // Empty-space skipping (medvis_raycast_bricks.glsl): row r of in_visiblePrefix counts the
@@ -188,6 +205,16 @@ uniform int in_isoComponent;
 float isoSampleT(vec3 p)
 {
   return sampleTs(p)[in_isoComponent];
+}
+
+// The t range of the surface's component over the brick (the isosurface's leap test).
+vec2 isoBrickRangeT(vec2 tr)
+{
+#ifdef MEDVIS_LEAP
+  return componentBrickT(in_isoComponent);
+#else
+  return tr;
+#endif
 }
 
 vec4 isoSurface(float t, vec3 hit)
@@ -387,6 +414,35 @@ int blendEnterSegment(float sStart)
   return 0;
 }
 
+#ifdef MEDVIS_LEAP
+// Empty-space skipping, exact: a brick is leapt when none of its samples can change the running
+// extremes (vtkMedVisComponents.h): every component (dependent: the opacity component, whose
+// first extreme sample gives the colour; a tie does not replace it) has found a value and the
+// brick's range cannot beat it, or is NaN all over the brick.
+#ifdef MEDVIS_BLEND_ComponentsMaximumIntensity
+#define MEDVIS_BRICK_BEATS(r, e) (r.y > e)
+#else
+#define MEDVIS_BRICK_BEATS(r, e) (r.x < e)
+#endif
+bool blendSkipsBrick(vec2 tr)
+{
+#ifdef MEDVIS_DEPENDENT
+  vec2 r = componentBrickT(MEDVIS_COMPONENTS - 1);
+  return !(r.x <= r.y) || (g_found.x > 0.0 && !MEDVIS_BRICK_BEATS(r, g_extreme.x));
+#else
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    vec2 r = componentBrickT(k);
+    if (r.x <= r.y && (g_found[k] == 0.0 || MEDVIS_BRICK_BEATS(r, g_extreme[k])))
+    {
+      return false;
+    }
+  }
+  return true;
+#endif
+}
+#endif
+
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec4 t = sampleTs(g_origin + s * g_dir);
@@ -480,6 +536,34 @@ int blendEnterSegment(float sStart)
 #endif
   return 0;
 }
+
+#ifdef MEDVIS_LEAP
+// Empty-space skipping, exact: a brick is leapt when none of its samples counts, i.e. every
+// component's range misses its AverageIPScalarRange (dependent: component 0's, or either
+// component is NaN all over the brick).
+bool componentBrickMissesAverage(int k)
+{
+  vec2 r = componentBrickT(k);
+  return !(r.x <= r.y) || r.y < in_componentAverageLo[k] || r.x > in_componentAverageHi[k];
+}
+
+bool blendSkipsBrick(vec2 tr)
+{
+#ifdef MEDVIS_DEPENDENT
+  vec2 ra = componentBrickT(MEDVIS_COMPONENTS - 1);
+  return componentBrickMissesAverage(0) || !(ra.x <= ra.y);
+#else
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    if (!componentBrickMissesAverage(k))
+    {
+      return false;
+    }
+  }
+  return true;
+#endif
+}
+#endif
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {

@@ -22,12 +22,18 @@ float g_sPrev; // the previous sample's position ...
 float g_tPrev; // ... and value
 
 #ifndef MEDVIS_COMPONENTS
-// The value the iso values are crossed by, and the surface's colour and opacity at a crossing of
+// The value the iso values are crossed by, its range over a brick (tr: brickRangeT's), and the
+// surface's colour and opacity at a crossing of
 // the value t at texture position hit (multi-component data: medvis_raycast_components.glsl's,
 // the surface of one component).
 float isoSampleT(vec3 p)
 {
   return sampleT(p);
+}
+
+vec2 isoBrickRangeT(vec2 tr)
+{
+  return tr;
 }
 
 vec4 isoSurface(float t, vec3 hit)
@@ -65,6 +71,7 @@ int blendEnterSegment(float sStart)
 
 bool blendSkipsBrick(vec2 tr)
 {
+  tr = isoBrickRangeT(tr);
   bool holdsIso = false;
   for (int j = 0; j < MEDVIS_ISO_COUNT; ++j)
   {

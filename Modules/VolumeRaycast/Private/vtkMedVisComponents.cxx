@@ -113,6 +113,14 @@ bool DependentProjection(int blendMode)
 }
 
 //------------------------------------------------------------------------------
+bool ComponentsLeap(int blendMode)
+{
+  return blendMode == vtkVolumeMapper::COMPOSITE_BLEND ||
+    blendMode == vtkVolumeMapper::ADDITIVE_BLEND || DependentProjection(blendMode) ||
+    blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+}
+
+//------------------------------------------------------------------------------
 bool ComponentsShade(vtkVolumeProperty* property, int count, int blendMode)
 {
   if (blendMode == vtkVolumeMapper::ISOSURFACE_BLEND)

@@ -127,6 +127,15 @@ int IsoSurfaceComponent(vtkVolumeProperty* property, int count);
 bool DependentProjection(int blendMode);
 
 /**
+ * Whether multi-component data leaps over empty space in `blendMode` (exact, inside the ray loop,
+ * medvis_raycast_components.glsl): composite and additive (transparent bricks; the brick proxy
+ * too), MIP and MinIP (bricks that cannot beat the running extremes), average (bricks whose
+ * samples all miss AverageIPScalarRange) and isosurface (bricks whose range of the surface's
+ * component holds no iso value). The proxy serves composite and additive only.
+ */
+bool ComponentsLeap(int blendMode);
+
+/**
  * The shader's blend mode name for multi-component data (MEDVIS_BLEND_Components<mode>,
  * Shaders/medvis_raycast_components.glsl), nullptr for a mode it lacks.
  */

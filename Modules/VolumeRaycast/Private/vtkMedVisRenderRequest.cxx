@@ -222,11 +222,11 @@ bool vtkMedVisRenderRequest::CheckInput(
     out.GradientOpacity = false;
   }
   // (A 2D transfer function's visibility depends on the gradient too: no leaping there; a slice
-  // takes one sample per ray: nothing to leap over. Multi-component data leaps in composite and
-  // additive blending only, with per-component brick ranges: medvis_raycast_components.glsl.)
+  // takes one sample per ray: nothing to leap over. Multi-component data leaps in every mode it
+  // has, with per-component brick ranges: medvis_raycast_components.glsl.)
   out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD &&
     blendMode != vtkVolumeMapper::SLICE_BLEND &&
-    (out.Components == 1 || composite || blendMode == vtkVolumeMapper::ADDITIVE_BLEND);
+    (out.Components == 1 || medvis::ComponentsLeap(blendMode));
   if (out.Components > 1 && mapper->GetMaskInput())
   {
     problem = "Masks and label maps are not supported with multi-component data so far.";
@@ -354,12 +354,12 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.CountWork = resources.WorkCounters;
   r.DepthOut = resources.DepthOut;
   // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
-  r.Proxy = resources.Proxy && r.Skipping;
+  r.Proxy = resources.Proxy && r.Skipping && (r.In.Components == 1 || prefixModes);
   // Leaping inside the loop: not for MIP and MinIP, where deciding per brick whether it can beat
   // the ray's extreme cost more than it saved at every step measured (bench/results/perf.md).
   const bool extremes = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
     blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
-  r.Leap = r.Skipping && !extremes;
+  r.Leap = r.Skipping && (!extremes || r.In.Components > 1); // (several: vtkMedVisComponents.h)
   r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;

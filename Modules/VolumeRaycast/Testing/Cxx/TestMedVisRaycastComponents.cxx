@@ -774,6 +774,29 @@ void CheckSkipping(Scene& s, const std::string& what, bool leaps)
   }
 }
 
+// Mode b of the skipping test: Blends[b], or 5 the isosurface of component 1 (its weight the
+// largest) at two values; average over values above a tenth of the type's range (the balls'
+// background then holds no sample that counts).
+void SetSkippingMode(Scene& s, int b, int type)
+{
+  double lo, hi;
+  TypeRange(type, lo, hi);
+  s.Mapper->SetAverageIPScalarRange(lo + 0.1 * (hi - lo), hi + 1.0);
+  for (int c = 0; c < 4; ++c)
+  {
+    s.Property->SetComponentWeight(c, b == 5 && c != 1 ? 0.5 : 1.0);
+  }
+  if (b == 5)
+  {
+    s.Property->GetIsoSurfaceValues()->SetValue(0, lo + 0.3 * (hi - lo));
+    s.Property->GetIsoSurfaceValues()->SetValue(1, lo + 0.7 * (hi - lo));
+    s.Mapper->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+    return;
+  }
+  s.Property->GetIsoSurfaceValues()->SetNumberOfContours(0);
+  s.Mapper->SetBlendMode(Blends[b]);
+}
+
 void Skipping()
 {
   Scene s;
@@ -790,17 +813,16 @@ void Skipping()
         s.Mapper->ResetWindow(c);
       }
       Oblique(s.Renderer);
-      for (int b = 0; b < 5; ++b)
+      for (int b = 0; b < 6; ++b)
       {
-        s.Mapper->SetBlendMode(Blends[b]);
-        const bool leaps = Blends[b] == vtkVolumeMapper::COMPOSITE_BLEND ||
-          Blends[b] == vtkVolumeMapper::ADDITIVE_BLEND;
+        SetSkippingMode(s, b, Types[ti]);
+        const bool leaps = true; // every mode of several components leaps
         for (int proxy = 0; proxy < 2; ++proxy)
         {
           s.Mapper->SetProxyGeometry(proxy);
           CheckSkipping(s,
-            std::to_string(count) + " independent, " + TypeNames[ti] + ", " + BlendNames[b] +
-              (proxy ? ", proxy on" : ", proxy off"),
+            std::to_string(count) + " independent, " + TypeNames[ti] + ", " +
+              (b == 5 ? "isosurface" : BlendNames[b]) + (proxy ? ", proxy on" : ", proxy off"),
             leaps);
         }
       }
@@ -815,17 +837,21 @@ void Skipping()
       {
         s.Mapper->SetWindow(c, lo, hi);
       }
-      s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
-      for (int proxy = 0; proxy < 2; ++proxy)
+      for (int b = 0; b < 5; ++b)
       {
-        s.Mapper->SetProxyGeometry(proxy);
-        CheckSkipping(s,
-          std::to_string(count) + " dependent, " + TypeNames[ti] +
-            (proxy ? ", composite, proxy on" : ", composite, proxy off"),
-          true);
+        SetSkippingMode(s, b, Types[ti]);
+        for (int proxy = 0; proxy < 2; ++proxy)
+        {
+          s.Mapper->SetProxyGeometry(proxy);
+          CheckSkipping(s,
+            std::to_string(count) + " dependent, " + TypeNames[ti] + ", " + BlendNames[b] +
+              (proxy ? ", proxy on" : ", proxy off"),
+            true);
+        }
       }
     }
   }
+  s.Mapper->SetAverageIPScalarRange(-1e9, 1e9);
 
   // A component without opacity leaps over its own ball; a visible one stops the leap there
   // (component 1's weight 0: more leaps than with it, the picture still exact).
