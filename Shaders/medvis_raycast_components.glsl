@@ -372,6 +372,65 @@ void blendEnd()
 }
 #endif
 
+#if defined(MEDVIS_BLEND_ComponentsMaximumIntensity) || \
+  defined(MEDVIS_BLEND_ComponentsMinimumIntensity) || defined(MEDVIS_BLEND_Slice)
+#ifdef MEDVIS_DEPENDENT
+// Dependent components, one sample's values t (vtkMedVisComponents.h,
+// CombineDependentProjection): its colour (2: component 0 through row 0; 4: RGB direct) at the
+// opacity of ta (the opacity component's t) through row 0, premultiplied (VTK's).
+vec4 dependentPixel(float ta, vec4 t)
+{
+  float a = lookupRow(0, ta).a;
+#if MEDVIS_COMPONENTS == 4
+  vec3 rgb = vec3(0.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    rgb[k] = MEDVIS_IS_NAN(t[k]) ? 0.0 : clamp(t[k], 0.0, 1.0);
+  }
+#else
+  vec3 rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookupRow(0, t.x).rgb;
+#endif
+  return min(vec4(rgb * a, a), vec4(1.0));
+}
+#else
+// Independent components (CombineProjection): premultiplied colour sum w_i a_i c_i and opacity
+// sum w_i a_i over the components found (t their values), clamped to 1 (VTK's MIP).
+vec4 projectionPixel(vec4 t, vec4 found)
+{
+  vec4 pixel = vec4(0.0);
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    if (found[k] > 0.0)
+    {
+      vec4 c = lookupRow(k, t[k]);
+      pixel += in_componentWeight[k] * c.a * vec4(c.rgb, 1.0);
+    }
+  }
+  return min(pixel, vec4(1.0));
+}
+#endif
+#endif
+
+#ifdef MEDVIS_BLEND_Slice
+// Slices (medvis_raycast_slice.glsl's): the crossing's one sample, combined as the projections
+// combine their extremes (vtkMedVisComponents.h); NaN components are transparent.
+vec4 sliceColor(vec3 p)
+{
+  vec4 t = sampleTs(p);
+#ifdef MEDVIS_DEPENDENT
+  return MEDVIS_IS_NAN(t[MEDVIS_COMPONENTS - 1]) ? vec4(0.0)
+                                                 : dependentPixel(t[MEDVIS_COMPONENTS - 1], t);
+#else
+  vec4 found = vec4(0.0);
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    found[k] = MEDVIS_IS_NAN(t[k]) ? 0.0 : 1.0;
+  }
+  return projectionPixel(t, found);
+#endif
+}
+#endif
+
 #if defined(MEDVIS_BLEND_ComponentsMaximumIntensity) || defined(MEDVIS_BLEND_ComponentsMinimumIntensity)
 // The extreme of each component along the ray (entry and exit included), each classified once
 // by its own row: premultiplied colour sum w_i a_i c_i, opacity sum w_i a_i (VTK's).
@@ -478,32 +537,11 @@ void blendEnd()
 #endif
     return;
   }
-  vec4 pixel = vec4(0.0);
 #ifdef MEDVIS_DEPENDENT
-  // That sample's colour (2: component 0 through row 0; 4: RGB direct) at the opacity of the
-  // extreme, premultiplied (VTK's).
-  float a = lookupRow(0, g_extreme.x).a;
-#if MEDVIS_COMPONENTS == 4
-  vec3 rgb = vec3(0.0);
-  for (int k = 0; k < 3; ++k)
-  {
-    rgb[k] = MEDVIS_IS_NAN(g_at[k]) ? 0.0 : clamp(g_at[k], 0.0, 1.0);
-  }
+  gl_FragData[0] = dependentPixel(g_extreme.x, g_at);
 #else
-  vec3 rgb = MEDVIS_IS_NAN(g_at.x) ? vec3(0.0) : lookupRow(0, g_at.x).rgb;
+  gl_FragData[0] = projectionPixel(g_extreme, g_found);
 #endif
-  pixel = vec4(rgb * a, a);
-#else
-  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
-  {
-    if (g_found[k] > 0.0)
-    {
-      vec4 c = lookupRow(k, g_extreme[k]);
-      pixel += in_componentWeight[k] * c.a * vec4(c.rgb, 1.0);
-    }
-  }
-#endif
-  gl_FragData[0] = min(pixel, vec4(1.0));
 #ifdef MEDVIS_DEPTH_OUT
   writeDepth();
 #endif

@@ -19,6 +19,20 @@ float g_sliceS;             // the ray parameter of the crossing (never in a seg
 bool g_sliceDrawn;
 vec4 g_sliceColor;
 
+#ifndef MEDVIS_COMPONENTS
+// The premultiplied colour at the crossing p (multi-component data: medvis_raycast_components.glsl's).
+vec4 sliceColor(vec3 p)
+{
+  float t = sampleT(p);
+  if (MEDVIS_IS_NAN(t)) // NaN is transparent
+  {
+    return vec4(0.0);
+  }
+  vec4 c = classify(t);
+  return vec4(c.rgb * c.a, c.a);
+}
+#endif
+
 void blendBegin()
 {
   float den = dot(in_slicePlane.xyz, g_dir);
@@ -42,13 +56,8 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   if (g_sliceS >= sStart && g_sliceS <= sEnd)
   {
     g_sliceDrawn = true;
-    float t = sampleT(g_origin + g_sliceS * g_dir);
-    if (!MEDVIS_IS_NAN(t)) // NaN is transparent
-    {
-      vec4 c = classify(t);
-      g_sliceColor = vec4(c.rgb * c.a, c.a);
-      MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
-    }
+    g_sliceColor = sliceColor(g_origin + g_sliceS * g_dir);
+    MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
   }
   return false; // the segment holds no further sample of this mode
 }

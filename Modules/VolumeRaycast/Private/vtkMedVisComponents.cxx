@@ -71,19 +71,31 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
       "blending are supported for them.";
     return false;
   }
-  if (!composite && !iso && blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+  if (blendMode == vtkMedVisRaycastMapper::DRR_BLEND)
+  {
+    // Our own mode: the attenuation of one field of Hounsfield units; several components have
+    // no attenuation to add up.
+    problem = msg.str() +
+      ": DRR integrates one attenuation field (Hounsfield units). Render one component "
+      "(vtkImageExtractComponents) or use another blend mode.";
+    return false;
+  }
+  if (!composite && !iso && blendMode != vtkVolumeMapper::SLICE_BLEND &&
+    blendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
     blendMode != vtkVolumeMapper::ADDITIVE_BLEND)
   {
     problem = msg.str() +
-      ": only composite, maximum, minimum, average, additive and isosurface blending support "
-      "multi-component data so far.";
+      ": only composite, maximum, minimum, average, additive, isosurface and slice blending "
+      "support multi-component data.";
     return false;
   }
   if (twoD)
   {
-    problem = msg.str() + ": 2D transfer functions are not supported with multi-component data.";
+    problem = msg.str() +
+      ": 2D transfer functions (one per component in VTK 9.1) are not supported with "
+      "multi-component data yet.";
     return false;
   }
   return true;
@@ -106,6 +118,10 @@ int IsoSurfaceComponent(vtkVolumeProperty* property, int count)
 //------------------------------------------------------------------------------
 bool DependentProjection(int blendMode)
 {
+  if (blendMode == vtkVolumeMapper::SLICE_BLEND)
+  {
+    return true; // (the slice's one sample, as the projections' extreme)
+  }
   return blendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
     blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ||
     blendMode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND ||
@@ -116,7 +132,10 @@ bool DependentProjection(int blendMode)
 bool ComponentsLeap(int blendMode)
 {
   return blendMode == vtkVolumeMapper::COMPOSITE_BLEND ||
-    blendMode == vtkVolumeMapper::ADDITIVE_BLEND || DependentProjection(blendMode) ||
+    blendMode == vtkVolumeMapper::ADDITIVE_BLEND ||
+    blendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+    blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ||
+    blendMode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND ||
     blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
 }
 
@@ -160,6 +179,8 @@ const char* ComponentsBlendName(int blendMode)
     case vtkVolumeMapper::ISOSURFACE_BLEND:
       // medvis_raycast_isosurface.glsl's loop, with the hooks of medvis_raycast_components.glsl
       return "IsoSurface";
+    case vtkVolumeMapper::SLICE_BLEND:
+      return "Slice"; // medvis_raycast_slice.glsl's, with its sliceColor hook
     default:
       return nullptr;
   }

@@ -5,6 +5,7 @@
 #include "Private/vtkMedVisCropping.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShading.h"
+#include "Private/vtkMedVisSlicePlane.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -215,6 +216,14 @@ bool RenderComponentsReference(
   vtkMedVisRaycastMapper* clipSettings = vtkMedVisRaycastMapper::SafeDownCast(scene.Mapper);
   const int clipMode = clipSettings ? clipSettings->GetClippingMode() : 0;
   const CropRegions crop = CropRegionsInIndex(scene.Mapper, scene.Image);
+  // Slices: the plane in index space (vtkMedVisSlicePlane.h), as for one component.
+  const bool slice = blend == vtkVolumeMapper::SLICE_BLEND;
+  glm::dvec4 slicePlane(0.0);
+  if (slice &&
+    !SlicePlaneIn(property->GetSliceFunction(), frames.IndexToWorld, slicePlane, problem))
+  {
+    return false;
+  }
 
   vtkSMPTools::For(0, scene.Height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
@@ -254,7 +263,38 @@ bool RenderComponentsReference(
             }
           };
           double t[4], rgba[4];
-          if (blend == vtkVolumeMapper::COMPOSITE_BLEND)
+          double sCross;
+          if (slice)
+          {
+            // The crossing's one sample, if visible, combined as the projections' extremes
+            // (NaN components transparent).
+            if (!SliceCrossing(slicePlane, origin, dir, sCross))
+            {
+              continue;
+            }
+            for (int k = 0; k < segmentCount; ++k)
+            {
+              if (sCross >= segments[2 * k] && sCross <= segments[2 * k + 1])
+              {
+                tAt(sCross, t);
+                if (comp.Independent)
+                {
+                  CombineProjection(comp, t, lookup, rgba);
+                }
+                else if (std::isnan(t[count - 1]))
+                {
+                  rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
+                }
+                else
+                {
+                  CombineDependentProjection(comp, t[count - 1], t, lookup, rgba);
+                }
+                std::copy(rgba, rgba + 4, px);
+                break;
+              }
+            }
+          }
+          else if (blend == vtkVolumeMapper::COMPOSITE_BLEND)
           {
             double rgb[3] = { 0, 0, 0 }, alpha = 0.0;
             for (int k = 0; k < segmentCount && alpha <= 1.0 - 1e-9; ++k)

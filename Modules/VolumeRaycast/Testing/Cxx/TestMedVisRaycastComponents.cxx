@@ -10,7 +10,7 @@
 // The test volume (MakeComponents): analytic fields on [-1, 1]^3 packed as components, in the
 // scalar type's range: 0 a soft ball, 1 a ramp along x, 2 a spherical shell, 3 a ramp along z.
 //
-// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, isosurface,
+// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, isosurface, slice,
 // windows, skipping (empty-space skipping on = off, with leaps), bad; -scene NAME renders one
 // baseline scene (rgba, independent) and compares it with -V.
 #include "MedVisTestHelpers.h"
@@ -24,6 +24,7 @@
 #include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtk_glew.h"
 
@@ -613,6 +614,110 @@ void IsoSurfaces()
     "dependent isosurface: the reference must refuse it too");
 }
 
+// Slice blending with several components (-group slice): the plane's one sample per ray,
+// combined as the projections combine their extremes (independent: sum w_i a_i c_i over
+// sum w_i a_i; dependent: its colour at the opacity component's opacity), oblique planes, against
+// the reference; a plane outside the box shows nothing. DRR and 2D transfer functions are
+// refused with an error (nothing drawn).
+void Slices()
+{
+  Scene s;
+  struct Case
+  {
+    int Count;
+    bool Independent;
+    int Type;
+  };
+  const Case cases[] = { { 2, true, VTK_UNSIGNED_CHAR }, { 3, true, VTK_SHORT },
+    { 4, true, VTK_FLOAT }, { 2, false, VTK_SHORT }, { 4, false, VTK_UNSIGNED_CHAR },
+    { 4, false, VTK_FLOAT } };
+  const double c = 0.5 * (N - 1);
+  for (const Case& k : cases)
+  {
+    double lo, hi;
+    TypeRange(k.Type, lo, hi);
+    s.Mapper->SetInputData(MakeComponents(k.Type, k.Count));
+    vtkNew<vtkVolumeProperty> property;
+    s.Volume->SetProperty(property);
+    for (int i = 0; i < 4; ++i)
+    {
+      s.Mapper->ResetWindow(i);
+    }
+    if (k.Independent)
+    {
+      MakeIndependentProperty(property, k.Type, k.Count, 0.8);
+      property->SetComponentWeight(0, 0.7);
+    }
+    else
+    {
+      MakeDependentProperty(property, k.Type, 0.9);
+      if (k.Count == 4 && k.Type == VTK_FLOAT)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          s.Mapper->SetWindow(i, lo, hi);
+        }
+      }
+    }
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(c + 1.3, c - 0.7, c + 0.4);
+    plane->SetNormal(0.4, -0.3, 1.0);
+    property->SetSliceFunction(plane);
+    s.Mapper->SetBlendMode(vtkVolumeMapper::SLICE_BLEND);
+    const std::string what = std::to_string(k.Count) +
+      (k.Independent ? " independent, " : " dependent, ") +
+      TypeNames[k.Type == VTK_FLOAT ? 2 : (k.Type == VTK_SHORT ? 1 : 0)] + ", slice";
+    Oblique(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what);
+    AxisParallel(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what + ", axis-parallel");
+    // Outside the box: nothing.
+    plane->SetOrigin(c, c, c + 3.0 * N);
+    s.Window->Render();
+    vtkSmartPointer<vtkImageData> shot = medvistest::Capture(s.Window);
+    double lit = 0.0;
+    for (int y = 0; y < Size; ++y)
+      for (int x = 0; x < Size; ++x)
+        lit = std::max(lit,
+          medvistest::Pixel(shot, x, y, 0) + medvistest::Pixel(shot, x, y, 1) +
+            medvistest::Pixel(shot, x, y, 2));
+    MEDVIS_CHECK_MSG(lit == 0.0, what << ": a plane outside the box drew " << lit);
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+
+  // Refused with several components: DRR (one attenuation field), 2D transfer functions.
+  for (int which = 0; which < 2; ++which)
+  {
+    s.Observer->Reset();
+    s.Mapper->SetInputData(MakeComponents(VTK_SHORT, 2));
+    vtkNew<vtkVolumeProperty> property;
+    MakeIndependentProperty(property, VTK_SHORT, 2, 0.5);
+    s.Volume->SetProperty(property);
+    vtkNew<vtkImageData> table;
+    if (which == 0)
+    {
+      s.Mapper->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND);
+    }
+    else
+    {
+      table->SetDimensions(8, 8, 1);
+      table->AllocateScalars(VTK_FLOAT, 4);
+      property->SetTransferFunction2D(0, table);
+      property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+      s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    }
+    const char* expect =
+      which == 0 ? "DRR integrates one attenuation field" : "2D transfer functions";
+    s.Window->Render();
+    s.Window->Render();
+    MEDVIS_CHECK_MSG(!s.Mapper->GetLastRenderDrew(), expect << ": drew");
+    MEDVIS_CHECK_MSG(glGetError() == GL_NO_ERROR, expect << ": GL error");
+    MEDVIS_CHECK_MSG(
+      s.Observer->Errors == 1 && s.Observer->LastError.find(expect) != std::string::npos,
+      expect << ": " << s.Observer->Errors << " errors, last: " << s.Observer->LastError);
+  }
+}
+
 // A per-component window change costs two uniforms per component: no upload, no shader build;
 // the picture changes, and matches the reference with the new window.
 void Windows()
@@ -1023,6 +1128,10 @@ int TestMedVisRaycastComponents(int argc, char* argv[])
   else if (group == "surfaces")
   {
     Surfaces();
+  }
+  else if (group == "slice")
+  {
+    Slices();
   }
   else if (group == "isosurface")
   {
