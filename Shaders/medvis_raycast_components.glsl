@@ -150,6 +150,15 @@ uniform vec4 in_componentGradientRange; // |g| each row spans (its function's la
 uniform vec4 in_componentGradientScale; // functions' range / window width: |g| in their units
 #endif
 
+#ifdef MEDVIS_CUT_FACES
+// Composite's cut faces (medvis_raycast_composite.glsl's rule): within in_cutFace.x voxels of a
+// segment's start on a clip plane, shading takes the plane's normal for every component.
+bool g_onCutFace;  // the segment starts on a clip plane ...
+vec3 g_cutNormal;  // ... of this normal (world space, facing the eye)
+float g_indexPerS; // voxels per unit of s along the ray
+bool g_cutShade;   // the current sample is shaded with g_cutNormal
+#endif
+
 #ifdef MEDVIS_COMPONENT_SURFACES
 // World-space gradient of every component at p (gradientAt's definition, per channel).
 void componentGradients(vec3 p, out vec3 g[4])
@@ -187,6 +196,9 @@ vec4 componentSurface(int k, vec4 c, vec3 g, vec3 p)
 #ifdef MEDVIS_SHADE
   if (in_componentShade[k] > 0.0 && c.a > 0.0)
   {
+#ifdef MEDVIS_CUT_FACES
+    g = g_cutShade ? -g_cutNormal : g; // shadeWith() takes a gradient (n = -g / |g|)
+#endif
     c.rgb = shadeWith(in_componentMaterial[k], c.rgb, g, p, g_toEye);
   }
 #endif
@@ -335,12 +347,24 @@ bool blendGoesOn()
 
 int blendEnterSegment(float sStart)
 {
+#ifdef MEDVIS_CUT_FACES
+  g_onCutFace = false;
+  g_cutNormal = vec3(0.0);
+  if (sStart > g_rayStart + 1e-6)
+  {
+    g_onCutFace = cutFaceAt(g_origin + sStart * g_dir, g_cutNormal);
+  }
+  g_indexPerS = length(g_dir * in_cutDims);
+#endif
   return 0;
 }
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec3 p = g_origin + s * g_dir;
+#ifdef MEDVIS_CUT_FACES
+  g_cutShade = g_onCutFace && (s - sStart) * g_indexPerS < in_cutFace.x;
+#endif
   vec4 c = classifyComponents(sampleTs(p), p);
   if (c.a > 0.0)
   {

@@ -39,22 +39,39 @@
  * scalars' native precision): with the property's IndependentComponents on, each component
  * goes through its own functions (vtkVolumeProperty index 0-3) over its own window
  * (SetWindow(component, lo, hi)), weighted by ComponentWeight, in composite, MIP, MinIP,
- * average and additive blending; off, 2 components are colour (component 0) + opacity
- * (component 1) and 4 are RGB + opacity, composite. How the components combine per sample
- * (VTK's rules, and where and why we differ: composite combines optical depths so that the
- * picture does not depend on the step, and reaches VTK's as its step shrinks) is defined in
- * Private/vtkMedVisComponents.h; the reference raycaster computes the same. Composite shades
- * each component with its own gradient, material and gradient-opacity function (dependent
- * components: the opacity component's gradient). Not yet with more than one component, refused
- * with an error: isosurface, DRR, slice, 2D transfer functions, masks and label maps, cut-face
- * shading (ignored), dependent components in other modes than composite; the window overrides
- * and cropping apply to every component;
- * 3 dependent components (VTK has no meaning for them) and more than 4 components are errors.
- * Multi-component frames skip empty space in composite and additive blending (exact: the brick
- * grid holds each component's range, and a brick is leapt only where every component that adds
- * opacity is transparent over its range under its own table row and window; one visibility
- * prefix row per table row, rebuilt with the tables), and the brick proxy keeps the bricks the
- * same rule leaves visible; MIP, MinIP and average march every sample.
+ * average, additive, isosurface and slice blending; off, 2 components are colour (component 0)
+ * + opacity (component 1) and 4 are RGB + opacity, in composite, MIP, MinIP (the sample whose
+ * opacity component is extreme, in its own colour), average, additive (component 0's value
+ * weighted by the opacity component's opacity) and slice blending. How the components combine
+ * per sample (VTK's rules, and where and why we differ: composite combines optical depths so
+ * that the picture does not depend on the step, and reaches VTK's as its step shrinks; VTK's
+ * MinIP colour slip and its 2-component dependent MIP, which compares a channel the texture
+ * does not hold, are not copied) is defined in Private/vtkMedVisComponents.h; the reference
+ * raycaster computes the same. Composite shades each component with its own gradient,
+ * material and gradient-opacity function (dependent components: the opacity component's
+ * gradient). Isosurfaces of independent components are VTK 9.1's: the surface of the
+ * component of largest ComponentWeight (the first of equal ones) at the property's iso
+ * values in that component's data units (VTK normalises them with component 0's range, the
+ * same where the ranges agree), refined, shaded and depth-written as for one component with
+ * that component's row, material, gradient and gradient opacity. Slices of independent
+ * components (VTK 9.1's slice shader has no independent-component path: our definition)
+ * combine the plane's one sample as MIP combines its extremes. The window overrides and
+ * cropping apply to every component. Refused with an error, nothing drawn: isosurfaces of
+ * dependent components (VTK 9.1 tests component 0, a colour, against the iso values: no
+ * meaning, refused as VTK has none), DRR (our own mode integrates one attenuation field in
+ * Hounsfield units; extract one component), 3 dependent components (VTK has no meaning for
+ * them either) and more than 4 components. Not yet with more than one component, refused with
+ * an error: 2D transfer functions (VTK 9.1 takes one per component), masks and label maps.
+ * Cut-face shading (composite) shades every shaded component with the plane's normal near the
+ * cut, as for one component.
+ * Multi-component frames skip empty space in every mode above but slice, exact, inside the ray
+ * loop (the brick grid holds each component's range): composite and additive leap where every
+ * component that adds opacity is transparent over its range under its own table row and window
+ * (one visibility prefix row per table row, rebuilt with the tables; the brick proxy keeps the
+ * bricks the same rule leaves visible), MIP and MinIP where no component's range can beat its
+ * running extreme (dependent: the opacity component's; a tie keeps the first sample), average
+ * where every component's range misses AverageIPScalarRange (dependent: component 0's), and
+ * isosurfaces where the surface's component's range holds no iso value.
  * Cut faces of clip planes can be shaded with the plane's normal (SetCutFaceShading).
  *
  * Cropping (vtkVolumeMapper's SetCropping, SetCroppingRegionPlanes, SetCroppingRegionFlags,

@@ -1052,22 +1052,8 @@ bool vtkMedVisReferenceRaycaster::Render()
               if (cutFaces && s0 > std::max(0.0, sNear) + 1e-12)
               {
                 // The plane the segment starts on: its normal, facing the eye, in world space.
-                const glm::dvec3 p0 = origin + s0 * dir;
-                double best = 1e-6;
-                for (const glm::dvec4& plane : clip.Planes)
-                {
-                  const double distance = std::abs(glm::dot(glm::dvec3(plane), p0) + plane.w);
-                  if (distance < best)
-                  {
-                    best = distance;
-                    cutNormal = glm::normalize(gradientToWorld * glm::dvec3(plane));
-                    onCutFace = true;
-                  }
-                }
-                if (onCutFace && glm::dot(cutNormal, toEye) < 0.0)
-                {
-                  cutNormal = -cutNormal;
-                }
+                onCutFace = medvis::CutFaceNormal(
+                  clip.Planes, origin + s0 * dir, gradientToWorld, toEye, cutNormal);
                 cutStart = s0;
               }
               double s = s0;
@@ -1353,6 +1339,10 @@ bool vtkMedVisReferenceRaycaster::RenderComponents(vtkVolumeMapper* mapper,
   scene.BlendMode = blend;
   scene.StepsPerVoxel = this->StepsPerVoxel;
   scene.Lights = this->Lights;
+  // Cut faces: the reference's own switch, or the mapper's with its thickness (as for one).
+  scene.CutFaces = this->CutFaceShading || (settings && settings->GetCutFaceShading());
+  scene.CutFaceThickness =
+    this->CutFaceShading || !settings ? this->CutFaceThickness : settings->GetCutFaceThickness();
   scene.Width = this->Size[0];
   scene.Height = this->Size[1];
   if (scene.Width <= 0 || scene.Height <= 0)

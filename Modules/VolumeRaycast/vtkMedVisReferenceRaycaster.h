@@ -108,12 +108,15 @@
  * Multi-component data (2-4 components): the definitions of Private/vtkMedVisComponents.h
  * (per-component functions, windows and ComponentWeight with IndependentComponents on;
  * colour + opacity and RGBA with it off; shading and gradient opacity per component in
- * composite), integrated by Private/vtkMedVisReferenceComponents.h: midpoint rule at the step,
- * no adaptive refinement and no leaping there.
+ * composite and isosurface blending), integrated by Private/vtkMedVisReferenceComponents.h:
+ * midpoint rule at the step, no adaptive refinement and no leaping there, slices on the plane;
+ * isosurfaces of independent components are, by definition, the one-component isosurface of
+ * the surface's component (rendered by this class's own iso rays, depth included).
  *
  * Not modelled (yet): opaque scene geometry, label gradient opacity, and for multi-component
- * data isosurfaces, DRR, slices, 2D transfer functions and masks: Render() refuses what the
- * mapper refuses.
+ * data 2D transfer functions, masks and the depth image outside isosurfaces
+ * (DRR and dependent isosurfaces have no meaning there): Render() refuses what the mapper
+ * refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h

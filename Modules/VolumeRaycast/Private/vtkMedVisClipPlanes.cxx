@@ -193,4 +193,27 @@ int ClipSegments(const std::vector<glm::dvec4>& planes, int mode, const glm::dve
   }
   return n;
 }
+
+//------------------------------------------------------------------------------
+bool CutFaceNormal(const std::vector<glm::dvec4>& planes, const glm::dvec3& p0,
+  const glm::dmat3& gradientToWorld, const glm::dvec3& toEye, glm::dvec3& normal)
+{
+  bool onPlane = false;
+  double best = 1e-6;
+  for (const glm::dvec4& plane : planes)
+  {
+    const double distance = std::abs(glm::dot(glm::dvec3(plane), p0) + plane.w);
+    if (distance < best)
+    {
+      best = distance;
+      normal = glm::normalize(gradientToWorld * glm::dvec3(plane));
+      onPlane = true;
+    }
+  }
+  if (onPlane && glm::dot(normal, toEye) < 0.0)
+  {
+    normal = -normal;
+  }
+  return onPlane;
+}
 }

@@ -81,6 +81,14 @@ void PackClipPlanes(const std::vector<glm::dvec4>& planes, int rowLength, int& w
  */
 int ClipSegments(const std::vector<glm::dvec4>& planes, int mode, const glm::dvec3& origin,
   const glm::dvec3& dir, double s0, double s1, double segments[4]);
+
+/**
+ * Cut faces (the reference raycasters'): whether p0 (a segment's start, in the planes' frame)
+ * lies on one of `planes` (within 1e-6); if so `normal` is the nearest plane's, to world by
+ * `gradientToWorld`, normalised and facing `toEye` (the shader's cutFaceAt is the same).
+ */
+bool CutFaceNormal(const std::vector<glm::dvec4>& planes, const glm::dvec3& p0,
+  const glm::dmat3& gradientToWorld, const glm::dvec3& toEye, glm::dvec3& normal);
 }
 
 #endif

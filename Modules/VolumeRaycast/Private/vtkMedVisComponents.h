@@ -5,7 +5,8 @@
  *
  * What it does: checks what the mapper supports for data of 2-4 components (CheckComponents),
  * reads each component's functions and window (SetUpComponents), and defines per sample how the
- * components combine (ClassifySample, CombineProjection), in double for
+ * components combine (ClassifySample, CombineProjection, CombineDependentProjection,
+ * IsoSurfaceComponent), in double for
  * vtkMedVisReferenceRaycaster; Shaders/medvis_raycast_components.glsl computes the same in float.
  *
  * The definitions (VTK 9.1's vtkVolumeProperty meaning; vtkVolumeShaderComposer.h's rules):
@@ -33,24 +34,47 @@
  *    Additive: per component the integral of a_i / u_i t_i along the ray;
  *    grey = clamp(sum w_i sum_i, 0, 1). (The mapper integrates it with composite's trapezoidal
  *    rule, second order in the step, where the single-component mode keeps VTK's rectangles.)
- *  - IndependentComponents off (composite): 2 components: colour from component 0 and opacity
+ *    Isosurface (VTK 9.1's rule): the surface of one component m, the one of largest
+ *    ComponentWeight (the first of equal ones; IsoSurfaceComponent), where its value crosses
+ *    one of the property's iso values (one list, vtkVolumeProperty::GetIsoSurfaceValues, in
+ *    m's data units; VTK normalises them with component 0's scalar range, the same where the
+ *    components' ranges agree), i.e. m's one-component isosurface: crossings refined, m's row,
+ *    gradient, shading and gradient opacity, the depth of the first visible crossing. The other
+ *    components play no part (as in VTK).
+ *    Slice: the plane's one sample combined as MIP combines its extremes (our definition: VTK
+ *    9.1's slice shader has no independent-component path).
+ *  - IndependentComponents off: 2 components: colour from component 0 and opacity
  *    from component 1, both through the component-0 functions, each over its own window;
  *    4 components: RGB = components 0-2 over their windows (clamped to [0, 1]), opacity from
- *    component 3 through the component-0 opacity function. 3 dependent components: refused (VTK
- *    has no meaning for them either).
- *  - Surfaces (composite): each component's gradient g_i (central differences of its own field,
- *    as vtkMedVisShading.h defines them for one), its gradient opacity a_i *= GO_i(|g_i| s_i)
- *    (s_i its functions' range / its window's width) and its shading (the property's Shade(i),
- *    Ambient(i), Diffuse(i), Specular(i), SpecularPower(i), normal -g_i / |g_i|) apply to c_i
- *    and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does; dependent
- *    components take the opacity component's gradient and the component-0 settings.
- * Not yet with more than one component (refused with a clear error, nothing drawn):
- * isosurface (VTK 9.1 tests component 0 only), DRR, slice, 2D transfer functions and masks
- * (vtkMedVisRenderRequest refuses those); dependent
- * components with other blend modes than composite. Empty-space skipping: composite and
- * additive only (a brick is transparent when every component of weight > 0, or the dependent
- * opacity component, is transparent over its range; medvis_raycast_components.glsl, and the
- * brick proxy's parts on the CPU); MIP, MinIP and average do not skip.
+ *    component 3 through the component-0 opacity function. Composite as above; MIP / MinIP
+ *    (VTK's): the first sample whose opacity component is the extreme, in that sample's colour
+ *    at the opacity of the extreme, premultiplied (CombineDependentProjection; VTK 9.1 compares
+ *    the fourth channel, which for 2 components is a 2-channel texture's constant 1, and so
+ *    shows the first sample: we take the opacity component for 2 as for 4); average and
+ *    additive (VTK's): component 0's value t_0 (clamped to [0, 1]) weighted by the opacity
+ *    component's opacity, averaged over the samples whose component 0 lies inside
+ *    AverageIPScalarRange, or integrated per unit distance of component 0; slice: the plane's
+ *    sample as MIP's extreme (VTK's). 3 dependent components: refused (VTK has no meaning for
+ *    them either); isosurfaces: refused (VTK 9.1 tests component 0, a colour component, and
+ *    colours the crossing as if every component held the iso value: no meaning to copy).
+ *  - Surfaces (composite; isosurface: component m's alone): each component's gradient g_i (central
+ * differences of its own field, as vtkMedVisShading.h defines them for one), its gradient opacity
+ * a_i *= GO_i(|g_i| s_i) (s_i its functions' range / its window's width) and its shading (the
+ * property's Shade(i), Ambient(i), Diffuse(i), Specular(i), SpecularPower(i), normal -g_i / |g_i|)
+ * apply to c_i and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does;
+ * dependent components take the opacity component's gradient and the component-0 settings. Refused
+ * with several components (a clear error, nothing drawn): DRR (our own mode integrates one
+ * attenuation field), and not yet: 2D transfer functions (VTK 9.1 takes one per component) and
+ * masks (vtkMedVisRenderRequest refuses those). Cut faces (composite, SetCutFaceShading): within
+ * the thickness every shaded component takes the clip plane's normal for its shading (its gradient
+ * opacity keeps its gradient), as for one component. Empty-space skipping,
+ * exact (ComponentsLeap; medvis_raycast_components.glsl): composite and additive leap a brick when
+ * every component of weight > 0, or the dependent opacity component, is transparent over its range
+ * (also the brick proxy's parts on the CPU); MIP / MinIP when every component (dependent: the
+ * opacity component) has found a value its range over the brick cannot beat, or is NaN all over it;
+ * average when every component's range misses its AverageIPScalarRange (dependent: component 0's,
+ * or a component is NaN all over); isosurface when the surface's component's range holds no iso
+ * value. Slices take no samples to leap.
  *
  * What it does not: touch OpenGL, or report (it returns messages).
  *

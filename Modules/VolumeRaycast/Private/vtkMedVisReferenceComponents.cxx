@@ -299,6 +299,14 @@ bool RenderComponentsReference(
             double rgb[3] = { 0, 0, 0 }, alpha = 0.0;
             for (int k = 0; k < segmentCount && alpha <= 1.0 - 1e-9; ++k)
             {
+              // A segment that starts after the box entry on a clip plane: its samples within
+              // the thickness are shaded with the plane's normal (vtkMedVisClipPlanes.h).
+              glm::dvec3 cutNormal(0.0);
+              const double cutStart = segments[2 * k];
+              const bool onCutFace = scene.CutFaces && comp.AnyShade &&
+                cutStart > std::max(0.0, sNear) + 1e-12 &&
+                CutFaceNormal(
+                  clip.Planes, origin + cutStart * dir, gradientToWorld, toEye, cutNormal);
               for (double s = segments[2 * k]; s < segments[2 * k + 1] && alpha <= 1.0 - 1e-9;)
               {
                 const double next = std::min(s + ds, segments[2 * k + 1]);
@@ -325,7 +333,9 @@ bool RenderComponentsReference(
                   if (comp.Shade[c] && color[3] > 0.0)
                   {
                     const glm::dvec3 normal =
-                      glm::length(g) > 0.0 ? -glm::normalize(g) : glm::dvec3(0.0);
+                      onCutFace && (mid - cutStart) * glm::length(dir) < scene.CutFaceThickness
+                      ? cutNormal
+                      : (glm::length(g) > 0.0 ? -glm::normalize(g) : glm::dvec3(0.0));
                     const glm::dvec3 world(frames.IndexToWorld * glm::dvec4(p, 1.0));
                     const glm::dvec3 shaded = Shade(
                       lightings[c], glm::dvec3(color[0], color[1], color[2]), normal, world, toEye);

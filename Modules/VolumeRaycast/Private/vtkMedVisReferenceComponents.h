@@ -10,12 +10,17 @@
  * integrated with the midpoint rule at 1/StepsPerVoxel voxel (projections also take the entry
  * and exit points). Composite: front to back, opacity 1 - exp(-sigma * d / u0) per segment of
  * world length d, the pixel's colour clamped to 1 at the end (the samples' are not); MIP / MinIP:
- * per-component extremes, combined once; average: per-component length-weighted mean of a_i t_i
- * inside AverageIPScalarRange; additive: per-component integral of a_i / u_i t_i.
+ * per-component extremes, combined once (dependent: the first extreme sample of the opacity
+ * component, in its colour); average: per-component length-weighted mean of a_i t_i inside
+ * AverageIPScalarRange; additive: per-component integral of a_i / u_i t_i (dependent: component
+ * 0's value weighted by the opacity component's opacity); slice: the plane's sample at each
+ * ray's crossing, combined as MIP's extremes. Isosurfaces: RenderComponentsIsoSurface.
  *
  * Surfaces (composite): each component's gradient (medvis::IndexGradient of its own field),
  * gradient opacity (its function read through a 65536-entry table over [0, last node], as the
- * mapper's 1024-entry one) and shading (medvis::Shade with the component's material).
+ * mapper's 1024-entry one) and shading (medvis::Shade with the component's material; within
+ * CutFaceThickness voxels of a segment's start on a clip plane, with the plane's normal, as for
+ * one component).
  *
  * What it does not: leap over empty space, refine segments adaptively (the single-component
  * reference does), or report (it returns a message).
@@ -51,6 +56,8 @@ struct ReferenceComponentsScene
   vtkLightCollection* Lights = nullptr; // nullptr: the renderer's (vtkMedVisShading.h)
   int BlendMode = 0;
   int StepsPerVoxel = 16;
+  bool CutFaces = false;         // composite: shade near clip planes with their normal
+  double CutFaceThickness = 1.0; // voxels along the ray
   int Width = 0;
   int Height = 0;
 };

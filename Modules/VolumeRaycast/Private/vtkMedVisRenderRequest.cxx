@@ -363,8 +363,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
-  r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading() &&
-    r.In.Components == 1;
+  r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
   r.NeedGradient =
     r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso || r.In.Comp.AnyGradientOpacity;
   r.Cropping = r.Geo.Crop.Enabled;

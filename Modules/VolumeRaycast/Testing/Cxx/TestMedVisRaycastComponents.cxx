@@ -25,6 +25,7 @@
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtk_glew.h"
 
@@ -504,6 +505,32 @@ void Surfaces()
     AxisParallel(s.Renderer);
     CheckAgainstReference(
       s.Window, s.Renderer, s.Volume, s.Mapper, what + ", shaded, gradient opacity, axis-parallel");
+    // Cut faces: a clip plane through the data, its face shaded with the plane's normal for
+    // every shaded component (SetCutFaceShading); the picture changes and matches the reference.
+    Oblique(s.Renderer);
+    vtkNew<vtkPlane> cut;
+    const double centre = 0.5 * (N - 1);
+    cut->SetOrigin(centre + 1.5, centre, centre);
+    cut->SetNormal(-0.8, 0.3, -0.5);
+    vtkNew<vtkPlaneCollection> planes;
+    planes->AddItem(cut);
+    s.Mapper->SetClippingPlanes(planes);
+    s.Mapper->SetCutFaceShading(0);
+    s.Window->Render();
+    vtkSmartPointer<vtkImageData> gradientShaded = medvistest::Capture(s.Window);
+    s.Mapper->SetCutFaceShading(1);
+    s.Mapper->SetCutFaceThickness(1.5);
+    // (Steps of 1/8 voxel, as the one-component cut-face test: the band's end is sharp, and
+    // falls within a step of where the reference's fine steps put it.)
+    s.Mapper->SetSampleDistance(0.125);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what + ", cut face shaded");
+    s.Mapper->SetSampleDistance(0.25);
+    MEDVIS_CHECK_MSG(
+      medvistest::MaxDifference(gradientShaded, medvistest::Capture(s.Window)) > 0.02,
+      what << ": cut-face shading changed nothing ("
+           << medvistest::MaxDifference(gradientShaded, medvistest::Capture(s.Window)) << ")");
+    s.Mapper->SetCutFaceShading(0);
+    s.Mapper->RemoveAllClippingPlanes();
   }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
 }
