@@ -23,9 +23,8 @@ float g_tPrev; // ... and value
 
 #ifndef MEDVIS_COMPONENTS
 // The value the iso values are crossed by, its range over a brick (tr: brickRangeT's), and the
-// surface's colour and opacity at a crossing of
-// the value t at texture position hit (multi-component data: medvis_raycast_components.glsl's,
-// the surface of one component).
+// surface's colour and opacity at a crossing of the value t at texture position hit
+// (multi-component data: medvis_raycast_components.glsl's, the surface of one component).
 float isoSampleT(vec3 p)
 {
   return sampleT(p);
@@ -124,7 +123,8 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       bestIso = j;
     }
   }
-  if (bestIso >= 0)
+  // A crossing outside a binary mask is no surface (medvis_raycast_mask.glsl).
+  if (bestIso >= 0 && MEDVIS_MASK_KEEPS(g_origin + best * g_dir))
   {
     vec3 hit = g_origin + best * g_dir;
     vec4 c = isoSurface(in_isoT[bestIso], hit);

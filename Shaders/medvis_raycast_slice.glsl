@@ -24,7 +24,7 @@ vec4 g_sliceColor;
 vec4 sliceColor(vec3 p)
 {
   float t = sampleT(p);
-  if (MEDVIS_IS_NAN(t)) // NaN is transparent
+  if (MEDVIS_IS_NAN(t) || !MEDVIS_MASK_KEEPS(p)) // NaN, and outside a binary mask: transparent
   {
     return vec4(0.0);
   }

@@ -64,6 +64,9 @@
  * an error: 2D transfer functions (VTK 9.1 takes one per component), masks and label maps.
  * Cut-face shading (composite) shades every shaded component with the plane's normal near the
  * cut, as for one component.
+ * Dependent components take the component-0 ScalarOpacityUnitDistance, VTK's GPU mapper that of
+ * the opacity component (1 or 3), and it stretches RGB over the data's range: see
+ * vtkMedVisComponents.h.
  * Multi-component frames skip empty space in every mode above but slice, exact, inside the ray
  * loop (the brick grid holds each component's range): composite and additive leap where every
  * component that adds opacity is transparent over its range under its own table row and window
@@ -91,26 +94,43 @@
  * crossing clipped and cropped (Shaders/medvis_raycast_slice.glsl). A missing, non-plane or
  * degenerate slice function is an error and draws nothing.
  *
- * Masks and label maps (composite blending, VTK 9.1's API: SetMaskInput, SetMaskType,
- * MaskBlendFactor, vtkVolumeProperty::SetLabelColor / SetLabelScalarOpacity per label, label 0
- * meaning "not masked"; the definition is in Private/vtkMedVisMask.h). Supported geometry: a
+ * Masks and label maps (VTK 9.1's API: SetMaskInput, SetMaskType, MaskBlendFactor,
+ * vtkVolumeProperty::SetLabelColor / SetLabelScalarOpacity / SetLabelGradientOpacity per label,
+ * label 0 meaning "not masked"; the definition is in Private/vtkMedVisMask.h). Binary masks
+ * apply in every blend mode, as VTK 9.1's: composite multiplies the opacity outside by
+ * 1 - MaskBlendFactor (1D or 2D transfer functions); average, additive and DRR weigh a sample
+ * outside by 1 - MaskBlendFactor; MIP, MinIP, isosurface and slice leave a sample (crossing,
+ * slice point) outside out, whatever the factor; at the default factor 1 every mode is VTK's
+ * (VTK ignores the factor for binary masks). Label maps apply in composite blending with 1D
+ * transfer functions, as in VTK 9.1's GPU mapper, whose other modes ignore the labels: ours
+ * refuses a label map with another mode or a 2D transfer function (an error, nothing drawn).
+ * Masks with multi-component data are refused (not yet). Supported geometry: a
  * mask with one 8- or 16-bit integer component (values >= 0) and the volume's direction matrix
  * whose first and last points are the volume's (the same world box): on the volume's grid, or
  * with its own dimensions and spacing, sampled in its own index frame. Any other mask (another
- * box, direction or type), a mask with another blend mode or a 2D transfer function, and a
- * label function on a label outside 1..255 are refused with an error and nothing is drawn. A
- * label without functions (or without one of them) uses the property's own (VTK's fallback).
+ * box, direction or type) and a label function on a label outside 1..255 are refused with an
+ * error and nothing is drawn. A label without functions (or without one of them) uses the
+ * property's own (VTK's fallback).
  * Beyond VTK: label boundaries at sub-voxel precision (SmoothLabelBoundaries, default on; the
  * label whose trilinearly interpolated indicator is largest, 8 integer fetches per sample
- * instead of 1), and MaskBlendFactor on binary masks (outside opacity times 1 - factor; VTK
- * ignores it there, its default 1 gives VTK's picture). Empty-space skipping stays exact and
+ * instead of 1), and MaskBlendFactor on binary masks (above; VTK ignores it there, its default
+ * 1 gives VTK's picture). Empty-space skipping stays exact (images identical with it on or off,
+ * in every mode with a binary mask; MIP and MinIP with a mask do without the brick proxy) and
  * label-aware: each brick knows the labels its samples can read (a 32-bit set per brick, built
  * once per mask upload and brick level), and is leapt only when every one of them is
  * transparent over the brick's value range (labels >= 31 share one conservative bit). The brick
  * proxy stays exact but coarser: it counts a brick visible when the property's table or any
- * label row is visible for its values. Not
- * supported yet: SetLabelGradientOpacity (the property's gradient opacity applies to every
- * label), and window overrides (Below/AboveWindow*) on label rows.
+ * label row is visible for its values.
+ * vtkVolumeProperty::SetLabelGradientOpacity: each label's gradient-magnitude opacity, VTK's
+ * formula (each part of the MaskBlendFactor mix takes its own before mixing); a label without
+ * one keeps the property's gradient opacity where that applies (VTK gives such a label none),
+ * DisableGradientOpacity turns off both (VTK's). One row per label in a gradient-opacity table,
+ * rebuilt only when a label's or the property's function changes; a shader variant of its own
+ * (two more filtered fetches per visible sample). Window overrides (Below/AboveWindowColor and
+ * Opacity) act on label rows as on the property's table, and a label's own function without
+ * Clamping gives 0 outside the window (its rows' outside values, resolved per row, re-sampled
+ * when an override changes, never for a window). TestMedVisRaycastMasks holds both to the
+ * reference raycaster.
  * Platform limit seen on Mesa's llvmpipe: it ends a shader invocation's loops after 65535
  * iterations in all, so a ray of more samples than that is cut short there. Loops per sample
  * count too: the smooth label rule is written out for this reason (TestMedVisStress
@@ -602,7 +622,8 @@ public:
   void SetMaskTypeToLabelMap() { this->SetMaskType(LabelMapMaskType); }
   /**
    * Label maps: (1 - f) * property + f * label functions, on colour and opacity (VTK's); binary
-   * masks: opacity outside times (1 - f). Default 1.
+   * masks: opacity outside times (1 - f) in composite, a sample outside weighs (1 - f) in
+   * average, additive and DRR; MIP, MinIP, isosurface and slice ignore it. Default 1.
    */
   vtkSetClampMacro(MaskBlendFactor, float, 0.0f, 1.0f);
   vtkGetMacro(MaskBlendFactor, float);

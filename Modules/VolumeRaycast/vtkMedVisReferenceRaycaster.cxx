@@ -648,11 +648,14 @@ bool vtkMedVisReferenceRaycaster::Render()
     for (int label = 0; label < mask.Rows; ++label)
     {
       labelClassifications.push_back(
-        medvis::LabelClassification(property, classification, std::max(1, label)));
+        medvis::LabelClassification(property, classification, mask, std::max(1, label)));
       labelClassifiers.emplace_back(new Classifier(labelClassifications.back()));
     }
   }
   const double maskBlend = mask.BlendFactor;
+  // A binary mask in the modes that sum or take samples whole (vtkMedVisMask.h).
+  auto labelAtS = [&](const glm::dvec3& origin, const glm::dvec3& dir, double s)
+  { return mask.Enabled ? medvis::LabelAt(mask, (origin + s * dir) * mask.IndexScale) : 0; };
   const double lo = classification.Window[0];
   const double invWidth = 1.0 / (classification.Window[1] - classification.Window[0]);
   const double invUnit = 1.0 / std::max(1e-12, property->GetScalarOpacityUnitDistance(0));
@@ -676,11 +679,21 @@ bool vtkMedVisReferenceRaycaster::Render()
   }
   const double gradientScale = (classification.FunctionRange[1] - classification.FunctionRange[0]) /
     (classification.Window[1] - classification.Window[0]);
+  // Label gradient opacity (vtkMedVisMask.h): each label row's own function, or the property's.
+  const bool labelGradientOpacity = mask.Enabled && mask.GradientOpacity;
+  std::vector<std::unique_ptr<FunctionTable>> labelGradientTables(mask.Rows);
+  for (int label = 0; labelGradientOpacity && label < mask.Rows; ++label)
+  {
+    if (vtkPiecewiseFunction* f = medvis::LabelGradientOpacity(property, mask, label))
+    {
+      labelGradientTables[label].reset(new FunctionTable(f));
+    }
+  }
 
   medvis::Lighting lighting;
   medvis::SetUpLighting(property, this->Renderer, this->Lights, lighting);
   const bool shade = lighting.Shade && (composite || iso);
-  const bool needGradient = shade || gradientOpacity || twoD;
+  const bool needGradient = shade || gradientOpacity || twoD || labelGradientOpacity;
 
   // Isosurface values, in data units (the window only changes their colour and opacity).
   std::vector<double> isoValues;
@@ -853,7 +866,7 @@ bool vtkMedVisReferenceRaycaster::Render()
               if (sCross >= segments[2 * k] && sCross <= segments[2 * k + 1])
               {
                 const double t = (field.Sample(origin + sCross * dir) - lo) * invWidth;
-                if (!std::isnan(t))
+                if (!std::isnan(t) && medvis::SampleKept(mask, labelAtS(origin, dir, sCross)))
                 {
                   double c[4];
                   classifier.Classify(t, c);
@@ -900,14 +913,17 @@ bool vtkMedVisReferenceRaycaster::Render()
             {
               g = gradientAt(origin + s * dir);
               table2D.Lookup(t, glm::length(g) / gradientAxisMax, c);
+              c[3] *= medvis::SampleWeight(mask, labelAtS(origin, dir, s));
             }
             else
             {
               classifier.Classify(t, c);
+              int label = 0;
+              double labelShare = 0.0; // the label row's part of the opacity
               if (mask.Enabled)
               {
                 // Index point -> mask index in the mask's own frame, then its label.
-                const int label = medvis::LabelAt(mask, (origin + s * dir) * mask.IndexScale);
+                label = medvis::LabelAt(mask, (origin + s * dir) * mask.IndexScale);
                 if (!mask.Labels && label == 0)
                 {
                   c[3] *= 1.0 - maskBlend;
@@ -920,6 +936,7 @@ bool vtkMedVisReferenceRaycaster::Render()
                   {
                     c[k] = (1.0 - maskBlend) * c[k] + maskBlend * l[k];
                   }
+                  labelShare = maskBlend * l[3];
                 }
               }
               if (c[3] <= 0.0)
@@ -930,7 +947,18 @@ bool vtkMedVisReferenceRaycaster::Render()
               {
                 g = gradientAt(origin + s * dir);
               }
-              if (gradientOpacity)
+              if (labelGradientOpacity)
+              {
+                // Each part of the mix with its own gradient opacity (vtkMedVisMask.h).
+                const double x = glm::length(g) * gradientScale;
+                const double property =
+                  labelGradientTables[0] ? labelGradientTables[0]->At(x) : 1.0;
+                const double own = labelShare > 0.0 && labelGradientTables[label]
+                  ? labelGradientTables[label]->At(x)
+                  : 1.0;
+                c[3] = std::max(0.0, c[3] - labelShare) * property + labelShare * own;
+              }
+              else if (gradientOpacity)
               {
                 c[3] *= gradientTable->At(glm::length(g) * gradientScale);
               }
@@ -978,8 +1006,9 @@ bool vtkMedVisReferenceRaycaster::Render()
                 {
                   double c[4];
                   classifier.Classify(t, c);
-                  weighted += len * c[3] * std::min(1.0, std::max(0.0, t));
-                  length += len;
+                  const double w = medvis::SampleWeight(mask, labelAtS(origin, dir, sMid));
+                  weighted += w * len * c[3] * std::min(1.0, std::max(0.0, t));
+                  length += w * len;
                 }
                 return;
               }
@@ -991,7 +1020,8 @@ bool vtkMedVisReferenceRaycaster::Render()
                 {
                   return;
                 }
-                sum += c[3] * len * worldPerS * invUnit * std::min(1.0, std::max(0.0, t));
+                sum += medvis::SampleWeight(mask, labelAtS(origin, dir, sMid)) * c[3] * len *
+                  worldPerS * invUnit * std::min(1.0, std::max(0.0, t));
                 done = sum >= 1.0;
                 return;
               }
@@ -1118,7 +1148,8 @@ bool vtkMedVisReferenceRaycaster::Render()
               for (double s = s0; s < s1;)
               {
                 const double next = std::min(s + ds, s1);
-                const double mu = muOf(field.Sample(origin + 0.5 * (s + next) * dir));
+                const double mu = muOf(field.Sample(origin + 0.5 * (s + next) * dir)) *
+                  medvis::SampleWeight(mask, labelAtS(origin, dir, 0.5 * (s + next)));
                 integral += mu * (next - s) * worldPerS;
                 s = next;
               }
@@ -1136,6 +1167,10 @@ bool vtkMedVisReferenceRaycaster::Render()
             auto valueAt = [&](double s) { return field.Sample(origin + s * dir); };
             auto surface = [&](double s, double value)
             {
+              if (!medvis::SampleKept(mask, labelAtS(origin, dir, s)))
+              {
+                return; // a crossing outside a binary mask is no surface
+              }
               double c[4];
               if (!sampleColor(s, (value - lo) * invWidth, c))
               {
@@ -1267,7 +1302,7 @@ bool vtkMedVisReferenceRaycaster::Render()
             bool any = false;
             auto take = [&](double t, double s)
             {
-              if (!std::isnan(t))
+              if (!std::isnan(t) && medvis::SampleKept(mask, labelAtS(origin, dir, s)))
               {
                 if (maximum ? t > extreme : t < extreme)
                 {

@@ -40,6 +40,9 @@
  * Clip planes: the mapper's planes and clipping mode (keep / cut-away), moved into index space
  * in double; each ray's visible segments are computed exactly (medvis::ClipSegments) and
  * integrated one after the other, as the mapper does. Degenerate planes are left out.
+ * The data box is closed: a ray lying in a face plane samples that face's voxels; a ray lying in
+ * a clip or crop plane takes the plane's side the definitions give (medvis::RayRounding: within
+ * double rounding), and the mapper's float rays do the same (TestMedVisStress face-* cases).
  *
  * Surfaces inside the volume (issue 7). Definitions in one place, vtkMedVisShading.h:
  *  - gradient g: central differences of the interpolated field over +-1 voxel along each index
@@ -100,10 +103,12 @@
  * segment, sampled exactly (trilinear or nearest) and classified: (rgb * a, a) with the
  * opacity not corrected for any distance, no shading. A missing or non-plane function: an error.
  *
- * Masks and label maps (composite): the mapper's mask input, type, MaskBlendFactor and
+ * Masks (binary: every mode; label maps: composite): the mapper's mask input, type,
+ * MaskBlendFactor and
  * SmoothLabelBoundaries, by the definition of Private/vtkMedVisMask.h (label at the sample's
  * point in the mask's own index frame, nearest or largest interpolated indicator; label rows
- * blended with the property's functions). No space leaping with a mask.
+ * blended with the property's functions, with the window overrides of label rows and label
+ * gradient opacity). No space leaping with a mask.
  *
  * Multi-component data (2-4 components): the definitions of Private/vtkMedVisComponents.h
  * (per-component functions, windows and ComponentWeight with IndependentComponents on;
@@ -113,7 +118,7 @@
  * isosurfaces of independent components are, by definition, the one-component isosurface of
  * the surface's component (rendered by this class's own iso rays, depth included).
  *
- * Not modelled (yet): opaque scene geometry, label gradient opacity, and for multi-component
+ * Not modelled (yet): opaque scene geometry, and for multi-component
  * data 2D transfer functions, masks and the depth image outside isosurfaces
  * (DRR and dependent isosurfaces have no meaning there): Render() refuses what the mapper
  * refuses.

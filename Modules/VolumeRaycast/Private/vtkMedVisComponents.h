@@ -57,6 +57,13 @@
  *    sample as MIP's extreme (VTK's). 3 dependent components: refused (VTK has no meaning for
  *    them either); isosurfaces: refused (VTK 9.1 tests component 0, a colour component, and
  *    colours the crossing as if every component held the iso value: no meaning to copy).
+ *    The opacity is corrected with the component-0
+ *    ScalarOpacityUnitDistance, as vtkFixedPointVolumeRayCastMapper does; VTK 9.1's GPU mapper
+ *    takes that of the opacity component's index instead (1 or 3, default 1:
+ *    vtkVolumeInputHelper::UpdateOpacityTransferFunction), and maps each RGB component over
+ *    its finite data range (vtkVolumeTexture's scale and bias) where ours reads its window
+ *    (SetWindow(c, ...)): set the unit distance on both indices and the windows to the data
+ *    ranges to compare (bench/components_parity.py, scene 4du).
  *  - Surfaces (composite; isosurface: component m's alone): each component's gradient g_i (central
  * differences of its own field, as vtkMedVisShading.h defines them for one), its gradient opacity
  * a_i *= GO_i(|g_i| s_i) (s_i its functions' range / its window's width) and its shading (the

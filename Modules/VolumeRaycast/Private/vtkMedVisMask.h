@@ -17,15 +17,38 @@
  *    largest among the labels of the 8 voxels around m (ties: the first in corner order x, y, z
  *    fastest first), so that a label's boundary is its indicator's level set instead of VTK's
  *    nearest-voxel staircase; without, the nearest voxel's label (VTK's).
- *  - Classification (composite): binary masks multiply the opacity outside by
- *    1 - MaskBlendFactor (VTK ignores the factor for binary masks; at its default 1 the two agree:
- *    outside is invisible). Label maps: label 0, and labels above the largest label with
+ *  - Binary masks in every mode. VTK 9.1's GPU mapper skips every sample outside a binary mask,
+ *    whatever the mode, and ignores MaskBlendFactor for them; ours: composite multiplies the
+ *    opacity outside by 1 - MaskBlendFactor (with 1D or 2D transfer functions); the modes that
+ *    sum samples weigh a sample outside by 1 - MaskBlendFactor (average: in its sum and its
+ *    count; additive: its term; DRR: its attenuation); the modes where a sample counts whole
+ *    leave a sample outside out, whatever the factor (MIP, MinIP: it is no candidate; an
+ *    isosurface crossing outside is no surface; a slice point outside shows nothing). At the
+ *    default factor 1 every mode is VTK's (SampleWeight, SampleKept).
+ *  - Label maps: composite blending with 1D transfer functions only (VTK 9.1's GPU mapper
+ *    classifies with labels in composite only; other modes ignore the labels there): other
+ *    modes, and 2D transfer functions, are refused with a message.
+ *  - Classification (composite): label maps: label 0, and labels above the largest label with
  *    functions, take the property's functions; a label L > 0 takes
  *    (1 - f) * property(t) + f * label_L(t) on colour and opacity (f = MaskBlendFactor, VTK's
  *    formula), label_L being the label's colour and scalar-opacity functions sampled over the
  *    property's function range (VTK samples them over the volume's range), read at t clamped to
- *    [0, 1] (window overrides apply to the property's functions only). A label missing one of its
- *    functions uses the property's for it (VTK's fallback).
+ *    [0, 1]. A label missing one of its functions uses the property's for it (VTK's fallback).
+ *  - Window overrides on label rows (the same meaning as the property's table,
+ *    vtkMedVisClassification.h): outside the window (t < 0, t > 1) a label row takes its first /
+ *    last entry, unless overridden per channel by the mapper's Below/Above window colour and
+ *    opacity, or by 0 where that label's own function (its colour or its scalar opacity; the
+ *    property's where it has none) has Clamping off. Resolved per row on the CPU
+ *    (SampleLabelOutside): two RGBA values per row.
+ *  - Label gradient opacity (vtkVolumeProperty::SetLabelGradientOpacity, composite, 1D transfer
+ *    functions, not with DisableGradientOpacity): with g the sample's gradient in the functions'
+ *    units (as the property's gradient opacity reads it), the opacity is
+ *    (1 - f) * a_property * go_property(|g|) + f * a_label * go_label(|g|), VTK's formula: each
+ *    part of the mix takes its own gradient opacity before mixing. go_label is the label's own
+ *    function; a label without one (and label 0) takes the property's gradient opacity where it
+ *    applies, else none (factor 1). VTK gives a label without its own function no gradient
+ *    opacity at all (and never the property's to a label > 0); ours keeps the property's, as for
+ *    colour and scalar opacity, so that one function set on one label changes only that label.
  */
 #ifndef vtkMedVisMask_h
 #define vtkMedVisMask_h
@@ -40,6 +63,7 @@
 class vtkDataArray;
 class vtkImageData;
 class vtkMedVisRaycastMapper;
+class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
 namespace medvis
@@ -56,8 +80,13 @@ struct MaskSetUp
   vtkImageData* Image = nullptr;
   vtkDataArray* Values = nullptr;
   int Dims[3] = { 0, 0, 0 };
-  glm::dvec3 IndexScale{ 1.0 }; // volume index -> mask index: m = i * IndexScale
-  int Rows = 1;                 // label table rows: labels 0 .. Rows - 1 (row 0 unused)
+  glm::dvec3 IndexScale{ 1.0 };             // volume index -> mask index: m = i * IndexScale
+  int Rows = 1;                             // label table rows: labels 0 .. Rows - 1 (row 0 unused)
+  vtkMedVisRaycastMapper* Mapper = nullptr; // whose window overrides label rows take
+  // Label maps only (false for binary masks):
+  bool GradientOpacity = false;         // some label row has its own gradient opacity
+  bool PropertyGradientOpacity = false; // ... and the property's applies (label 0, fallback)
+  bool Outside = false; // some row's values outside the window are not its end entries
 };
 
 /**
@@ -67,13 +96,46 @@ struct MaskSetUp
 bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumeProperty* property,
   int blend, MaskSetUp& out, std::string& problem);
 
-/** The classification of label `label` (1 .. Rows - 1): its functions, or the property's. */
+/**
+ * The classification of label `label` (1 .. Rows - 1): its functions, or the property's, with
+ * the window overrides of label rows (above).
+ */
 Classification LabelClassification(
-  vtkVolumeProperty* property, const Classification& main, int label);
+  vtkVolumeProperty* property, const Classification& main, const MaskSetUp& mask, int label);
 
 /** The label table: Rows rows of `width` RGBA entries over the property's function range. */
-void SampleLabelTable(
-  vtkVolumeProperty* property, const Classification& main, int rows, int width, float* rgba);
+void SampleLabelTable(vtkVolumeProperty* property, const Classification& main,
+  const MaskSetUp& mask, int width, float* rgba);
+
+/**
+ * Per row of the label table `rows` (Rows x `width` RGBA), its values below and above the
+ * window: 2 RGBA per row (below, above), row 0 a copy of row 1 (never read).
+ */
+void SampleLabelOutside(vtkVolumeProperty* property, const Classification& main,
+  const MaskSetUp& mask, const float* rows, int width, float* outside);
+
+/**
+ * Label `label`'s gradient-opacity function (1 .. Rows - 1; 0 and others: the property's): its
+ * own, else the property's where that applies, else nullptr (factor 1).
+ */
+vtkPiecewiseFunction* LabelGradientOpacity(
+  vtkVolumeProperty* property, const MaskSetUp& mask, int label);
+
+/** The |gradient| (functions' units) the label gradient-opacity table spans: [0, domain]. */
+double LabelGradientDomain(vtkVolumeProperty* property, const MaskSetUp& mask);
+
+/** The label gradient-opacity table: Rows rows of `width` factors over [0, domain]. */
+void SampleLabelGradientTable(
+  vtkVolumeProperty* property, const MaskSetUp& mask, int width, double domain, float* values);
+
+/**
+ * Binary masks in the other modes: the weight of a sample of label `label` where the mode sums
+ * samples (average, additive, DRR; composite's opacity with a 2D transfer function): 1 inside,
+ * 1 - MaskBlendFactor outside. 1 without a mask or with a label map.
+ */
+double SampleWeight(const MaskSetUp& mask, int label);
+/** ... and whether it counts where a sample counts whole (MIP, MinIP, isosurface, slice). */
+bool SampleKept(const MaskSetUp& mask, int label);
 
 /** The label (0 outside for binary masks) at mask index m, as defined above (double). */
 int LabelAt(const MaskSetUp& mask, const glm::dvec3& maskIndex);

@@ -354,7 +354,13 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.CountWork = resources.WorkCounters;
   r.DepthOut = resources.DepthOut;
   // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
-  r.Proxy = resources.Proxy && r.Skipping && (r.In.Components == 1 || prefixModes);
+  // (Not for MIP and MinIP with a mask: the proxy counts the samples outside its span as one
+  // value beyond the window, which a mask may leave out: vtkMedVisMask.h. Multi-component data:
+  // composite and additive only.)
+  r.Proxy = resources.Proxy && r.Skipping && (r.In.Components == 1 || prefixModes) &&
+    !(r.In.Mask.Enabled &&
+      (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+        blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND));
   // Leaping inside the loop: not for MIP and MinIP, where deciding per brick whether it can beat
   // the ray's extreme cost more than it saved at every step measured (bench/results/perf.md).
   const bool extremes = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
@@ -364,8 +370,8 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
   r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
-  r.NeedGradient =
-    r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso || r.In.Comp.AnyGradientOpacity;
+  r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso ||
+    r.In.Comp.AnyGradientOpacity || (r.In.Mask.Enabled && r.In.Mask.GradientOpacity);
   r.Cropping = r.Geo.Crop.Enabled;
   r.Slice = blend == vtkVolumeMapper::SLICE_BLEND;
   r.CheckNaN = r.In.Encoding.IsFloat();
@@ -373,7 +379,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Masked = r.In.Mask.Enabled;
   // With a mask, leaping reads each brick's labels (without them it decides with the union of
   // every label's visibility: exact, coarser).
-  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks;
+  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks && prefixModes;
   if (r.In.Shade)
   {
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);
@@ -429,6 +435,8 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Mask = this->Masked ? (this->In.Mask.Labels ? 2 : 1) : 0;
   v.MaskSmooth = this->Masked && this->In.Mask.Smooth;
   v.MaskBricks = this->MaskBricks;
+  v.LabelOutside = this->Masked && this->In.Mask.Outside;
+  v.LabelGradientOpacity = this->Masked && this->In.Mask.GradientOpacity;
   v.DepthOut = this->DepthOut;
   v.Components = this->In.Components;
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
