@@ -63,6 +63,23 @@ float opticalDepth(float alpha)
   return alpha >= 1.0 ? MEDVIS_OPAQUE_SIGMA : -log(max(1.0 - alpha, 1e-30));
 }
 
+#ifdef MEDVIS_LEAP
+// The (min, max) t of component k over the brick of the last brickAt() (medvis_raycast_bricks.glsl;
+// the components lie side by side along x), sampleTs()'s very expression, so that every sample
+// of the brick lies inside it; min > max: the component is NaN all over the brick.
+vec2 componentBrickT(int k)
+{
+  vec2 mm =
+    texelFetch(in_bricks, ivec3(g_brickIndex.x * MEDVIS_COMPONENTS + k, g_brickIndex.yz), 0).rg;
+  if (!(mm.x <= mm.y))
+  {
+    return vec2(1.0, -1.0);
+  }
+  vec2 tr = (mm * in_valueToT.x + in_componentShift[k]) * in_componentInvWidth[k];
+  return vec2(min(tr.x, tr.y), max(tr.x, tr.y));
+}
+#endif
+
 #if defined(MEDVIS_LEAP) && \
   (defined(MEDVIS_BLEND_ComponentsComposite) || defined(MEDVIS_BLEND_ComponentsAdditive))
 // Empty-space skipping (medvis_raycast_bricks.glsl): row r of in_visiblePrefix counts the
@@ -116,7 +133,9 @@ bool blendSkipsBrick(vec2 tr)
 }
 #endif
 
-#ifdef MEDVIS_BLEND_ComponentsComposite
+#if defined(MEDVIS_BLEND_ComponentsComposite) || defined(MEDVIS_BLEND_IsoSurface)
+// Surfaces of composite and isosurface blending: each component's own gradient, material and
+// gradient-opacity function (vtkMedVisComponents.h).
 #if defined(MEDVIS_SHADE) || defined(MEDVIS_COMPONENT_GO)
 #define MEDVIS_COMPONENT_SURFACES 1
 #endif
@@ -129,6 +148,15 @@ uniform sampler2D in_componentGradientOpacity; // row k: factor over |g| in [0, 
 uniform vec4 in_componentGradientOn;    // 1 where the component has a gradient opacity
 uniform vec4 in_componentGradientRange; // |g| each row spans (its function's last node)
 uniform vec4 in_componentGradientScale; // functions' range / window width: |g| in their units
+#endif
+
+#ifdef MEDVIS_CUT_FACES
+// Composite's cut faces (medvis_raycast_composite.glsl's rule): within in_cutFace.x voxels of a
+// segment's start on a clip plane, shading takes the plane's normal for every component.
+bool g_onCutFace;  // the segment starts on a clip plane ...
+vec3 g_cutNormal;  // ... of this normal (world space, facing the eye)
+float g_indexPerS; // voxels per unit of s along the ray
+bool g_cutShade;   // the current sample is shaded with g_cutNormal
 #endif
 
 #ifdef MEDVIS_COMPONENT_SURFACES
@@ -168,13 +196,52 @@ vec4 componentSurface(int k, vec4 c, vec3 g, vec3 p)
 #ifdef MEDVIS_SHADE
   if (in_componentShade[k] > 0.0 && c.a > 0.0)
   {
+#ifdef MEDVIS_CUT_FACES
+    g = g_cutShade ? -g_cutNormal : g; // shadeWith() takes a gradient (n = -g / |g|)
+#endif
     c.rgb = shadeWith(in_componentMaterial[k], c.rgb, g, p, g_toEye);
   }
 #endif
   return c;
 }
 #endif
+#endif
 
+#ifdef MEDVIS_BLEND_IsoSurface
+// Isosurface blending (medvis_raycast_isosurface.glsl's loop): the surface of one component
+// (in_isoComponent, VTK 9.1's: the largest ComponentWeight), its iso values over its window
+// (in_isoT), coloured by its own row, shaded with its own gradient and material, and its
+// gradient opacity; the other components play no part (as in VTK).
+uniform int in_isoComponent;
+
+float isoSampleT(vec3 p)
+{
+  return sampleTs(p)[in_isoComponent];
+}
+
+// The t range of the surface's component over the brick (the isosurface's leap test).
+vec2 isoBrickRangeT(vec2 tr)
+{
+#ifdef MEDVIS_LEAP
+  return componentBrickT(in_isoComponent);
+#else
+  return tr;
+#endif
+}
+
+vec4 isoSurface(float t, vec3 hit)
+{
+  vec4 c = lookupRow(in_isoComponent, t);
+#ifdef MEDVIS_COMPONENT_SURFACES
+  vec3 g[4];
+  componentGradients(hit, g);
+  c = componentSurface(in_isoComponent, c, g[in_isoComponent], hit);
+#endif
+  return c;
+}
+#endif
+
+#ifdef MEDVIS_BLEND_ComponentsComposite
 // Composite: colour and optical depth per unit distance (of component 0) of one sample at p.
 vec4 classifyComponents(vec4 t, vec3 p)
 {
@@ -280,12 +347,24 @@ bool blendGoesOn()
 
 int blendEnterSegment(float sStart)
 {
+#ifdef MEDVIS_CUT_FACES
+  g_onCutFace = false;
+  g_cutNormal = vec3(0.0);
+  if (sStart > g_rayStart + 1e-6)
+  {
+    g_onCutFace = cutFaceAt(g_origin + sStart * g_dir, g_cutNormal);
+  }
+  g_indexPerS = length(g_dir * in_cutDims);
+#endif
   return 0;
 }
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec3 p = g_origin + s * g_dir;
+#ifdef MEDVIS_CUT_FACES
+  g_cutShade = g_onCutFace && (s - sStart) * g_indexPerS < in_cutFace.x;
+#endif
   vec4 c = classifyComponents(sampleTs(p), p);
   if (c.a > 0.0)
   {
@@ -317,6 +396,65 @@ void blendEnd()
 }
 #endif
 
+#if defined(MEDVIS_BLEND_ComponentsMaximumIntensity) || \
+  defined(MEDVIS_BLEND_ComponentsMinimumIntensity) || defined(MEDVIS_BLEND_Slice)
+#ifdef MEDVIS_DEPENDENT
+// Dependent components, one sample's values t (vtkMedVisComponents.h,
+// CombineDependentProjection): its colour (2: component 0 through row 0; 4: RGB direct) at the
+// opacity of ta (the opacity component's t) through row 0, premultiplied (VTK's).
+vec4 dependentPixel(float ta, vec4 t)
+{
+  float a = lookupRow(0, ta).a;
+#if MEDVIS_COMPONENTS == 4
+  vec3 rgb = vec3(0.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    rgb[k] = MEDVIS_IS_NAN(t[k]) ? 0.0 : clamp(t[k], 0.0, 1.0);
+  }
+#else
+  vec3 rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookupRow(0, t.x).rgb;
+#endif
+  return min(vec4(rgb * a, a), vec4(1.0));
+}
+#else
+// Independent components (CombineProjection): premultiplied colour sum w_i a_i c_i and opacity
+// sum w_i a_i over the components found (t their values), clamped to 1 (VTK's MIP).
+vec4 projectionPixel(vec4 t, vec4 found)
+{
+  vec4 pixel = vec4(0.0);
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    if (found[k] > 0.0)
+    {
+      vec4 c = lookupRow(k, t[k]);
+      pixel += in_componentWeight[k] * c.a * vec4(c.rgb, 1.0);
+    }
+  }
+  return min(pixel, vec4(1.0));
+}
+#endif
+#endif
+
+#ifdef MEDVIS_BLEND_Slice
+// Slices (medvis_raycast_slice.glsl's): the crossing's one sample, combined as the projections
+// combine their extremes (vtkMedVisComponents.h); NaN components are transparent.
+vec4 sliceColor(vec3 p)
+{
+  vec4 t = sampleTs(p);
+#ifdef MEDVIS_DEPENDENT
+  return MEDVIS_IS_NAN(t[MEDVIS_COMPONENTS - 1]) ? vec4(0.0)
+                                                 : dependentPixel(t[MEDVIS_COMPONENTS - 1], t);
+#else
+  vec4 found = vec4(0.0);
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    found[k] = MEDVIS_IS_NAN(t[k]) ? 0.0 : 1.0;
+  }
+  return projectionPixel(t, found);
+#endif
+}
+#endif
+
 #if defined(MEDVIS_BLEND_ComponentsMaximumIntensity) || defined(MEDVIS_BLEND_ComponentsMinimumIntensity)
 // The extreme of each component along the ray (entry and exit included), each classified once
 // by its own row: premultiplied colour sum w_i a_i c_i, opacity sum w_i a_i (VTK's).
@@ -330,11 +468,19 @@ void blendEnd()
 #endif
 vec4 g_extreme;
 vec4 g_found; // 1 where the component had a sample that is not NaN
+#ifdef MEDVIS_DEPENDENT
+// Dependent components (vtkMedVisComponents.h): the first sample whose opacity component is the
+// extreme one, all its components (its colour).
+vec4 g_at;
+#endif
 
 void blendBegin()
 {
   g_extreme = vec4(MEDVIS_EXTREME_START);
   g_found = vec4(0.0);
+#ifdef MEDVIS_DEPENDENT
+  g_at = vec4(0.0);
+#endif
 }
 
 bool blendGoesOn()
@@ -351,9 +497,47 @@ int blendEnterSegment(float sStart)
   return 0;
 }
 
+#ifdef MEDVIS_LEAP
+// Empty-space skipping, exact: a brick is leapt when none of its samples can change the running
+// extremes (vtkMedVisComponents.h): every component (dependent: the opacity component, whose
+// first extreme sample gives the colour; a tie does not replace it) has found a value and the
+// brick's range cannot beat it, or is NaN all over the brick.
+#ifdef MEDVIS_BLEND_ComponentsMaximumIntensity
+#define MEDVIS_BRICK_BEATS(r, e) (r.y > e)
+#else
+#define MEDVIS_BRICK_BEATS(r, e) (r.x < e)
+#endif
+bool blendSkipsBrick(vec2 tr)
+{
+#ifdef MEDVIS_DEPENDENT
+  vec2 r = componentBrickT(MEDVIS_COMPONENTS - 1);
+  return !(r.x <= r.y) || (g_found.x > 0.0 && !MEDVIS_BRICK_BEATS(r, g_extreme.x));
+#else
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    vec2 r = componentBrickT(k);
+    if (r.x <= r.y && (g_found[k] == 0.0 || MEDVIS_BRICK_BEATS(r, g_extreme[k])))
+    {
+      return false;
+    }
+  }
+  return true;
+#endif
+}
+#endif
+
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec4 t = sampleTs(g_origin + s * g_dir);
+#ifdef MEDVIS_DEPENDENT
+  float ta = t[MEDVIS_COMPONENTS - 1];
+  if (!MEDVIS_IS_NAN(ta) && (g_found.x == 0.0 || MEDVIS_EXTREME(ta, g_extreme.x) != g_extreme.x))
+  {
+    g_extreme.x = ta;
+    g_at = t;
+    g_found.x = 1.0;
+  }
+#else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
   {
     if (!MEDVIS_IS_NAN(t[k]))
@@ -362,6 +546,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       g_found[k] = 1.0;
     }
   }
+#endif
   return true;
 }
 
@@ -376,16 +561,11 @@ void blendEnd()
 #endif
     return;
   }
-  vec4 pixel = vec4(0.0);
-  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
-  {
-    if (g_found[k] > 0.0)
-    {
-      vec4 c = lookupRow(k, g_extreme[k]);
-      pixel += in_componentWeight[k] * c.a * vec4(c.rgb, 1.0);
-    }
-  }
-  gl_FragData[0] = min(pixel, vec4(1.0));
+#ifdef MEDVIS_DEPENDENT
+  gl_FragData[0] = dependentPixel(g_extreme.x, g_at);
+#else
+  gl_FragData[0] = projectionPixel(g_extreme, g_found);
+#endif
 #ifdef MEDVIS_DEPTH_OUT
   writeDepth();
 #endif
@@ -419,9 +599,47 @@ int blendEnterSegment(float sStart)
   return 0;
 }
 
+#ifdef MEDVIS_LEAP
+// Empty-space skipping, exact: a brick is leapt when none of its samples counts, i.e. every
+// component's range misses its AverageIPScalarRange (dependent: component 0's, or either
+// component is NaN all over the brick).
+bool componentBrickMissesAverage(int k)
+{
+  vec2 r = componentBrickT(k);
+  return !(r.x <= r.y) || r.y < in_componentAverageLo[k] || r.x > in_componentAverageHi[k];
+}
+
+bool blendSkipsBrick(vec2 tr)
+{
+#ifdef MEDVIS_DEPENDENT
+  vec2 ra = componentBrickT(MEDVIS_COMPONENTS - 1);
+  return componentBrickMissesAverage(0) || !(ra.x <= ra.y);
+#else
+  for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
+  {
+    if (!componentBrickMissesAverage(k))
+    {
+      return false;
+    }
+  }
+  return true;
+#endif
+}
+#endif
+
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec4 t = sampleTs(g_origin + s * g_dir);
+#ifdef MEDVIS_DEPENDENT
+  // Component 0's value inside the range, weighted by the opacity component's opacity (VTK's).
+  float t0 = t.x, ta = t[MEDVIS_COMPONENTS - 1];
+  if (!MEDVIS_IS_NAN(t0) && !MEDVIS_IS_NAN(ta) && t0 >= in_componentAverageLo.x &&
+    t0 <= in_componentAverageHi.x)
+  {
+    g_sum.x += lookupRow(0, ta).a * clamp(t0, 0.0, 1.0);
+    g_count.x += 1.0;
+  }
+#else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
   {
     float tk = t[k];
@@ -431,6 +649,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       g_count[k] += 1.0;
     }
   }
+#endif
   return true;
 }
 
@@ -491,6 +710,14 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
   float sNext = sampleAt(i + 1, sStart, sEnd, g_ds, g_jitter);
   float steps = 0.5 * (sNext - sPrev) / g_ds;
+#ifdef MEDVIS_DEPENDENT
+  // Component 0's value weighted by the opacity component's opacity (VTK's), per unit distance.
+  float t0 = t.x, ta = t[MEDVIS_COMPONENTS - 1];
+  if (!MEDVIS_IS_NAN(t0) && !MEDVIS_IS_NAN(ta))
+  {
+    g_sum.x += lookupRow(0, ta).a * in_componentStep.x * steps * clamp(t0, 0.0, 1.0);
+  }
+#else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
   {
     float tk = t[k];
@@ -499,6 +726,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       g_sum[k] += lookupRow(k, tk).a * in_componentStep[k] * steps * clamp(tk, 0.0, 1.0);
     }
   }
+#endif
   MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
   return dot(g_sum, in_componentWeight) < 1.0;
 }

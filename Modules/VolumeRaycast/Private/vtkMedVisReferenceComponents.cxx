@@ -5,12 +5,20 @@
 #include "Private/vtkMedVisCropping.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShading.h"
+#include "Private/vtkMedVisSlicePlane.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisReferenceRaycaster.h"
+#include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkVolume.h"
@@ -208,6 +216,14 @@ bool RenderComponentsReference(
   vtkMedVisRaycastMapper* clipSettings = vtkMedVisRaycastMapper::SafeDownCast(scene.Mapper);
   const int clipMode = clipSettings ? clipSettings->GetClippingMode() : 0;
   const CropRegions crop = CropRegionsInIndex(scene.Mapper, scene.Image);
+  // Slices: the plane in index space (vtkMedVisSlicePlane.h), as for one component.
+  const bool slice = blend == vtkVolumeMapper::SLICE_BLEND;
+  glm::dvec4 slicePlane(0.0);
+  if (slice &&
+    !SlicePlaneIn(property->GetSliceFunction(), frames.IndexToWorld, slicePlane, problem))
+  {
+    return false;
+  }
 
   vtkSMPTools::For(0, scene.Height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
@@ -247,11 +263,50 @@ bool RenderComponentsReference(
             }
           };
           double t[4], rgba[4];
-          if (blend == vtkVolumeMapper::COMPOSITE_BLEND)
+          double sCross;
+          if (slice)
+          {
+            // The crossing's one sample, if visible, combined as the projections' extremes
+            // (NaN components transparent).
+            if (!SliceCrossing(slicePlane, origin, dir, sCross))
+            {
+              continue;
+            }
+            for (int k = 0; k < segmentCount; ++k)
+            {
+              if (sCross >= segments[2 * k] && sCross <= segments[2 * k + 1])
+              {
+                tAt(sCross, t);
+                if (comp.Independent)
+                {
+                  CombineProjection(comp, t, lookup, rgba);
+                }
+                else if (std::isnan(t[count - 1]))
+                {
+                  rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
+                }
+                else
+                {
+                  CombineDependentProjection(comp, t[count - 1], t, lookup, rgba);
+                }
+                std::copy(rgba, rgba + 4, px);
+                break;
+              }
+            }
+          }
+          else if (blend == vtkVolumeMapper::COMPOSITE_BLEND)
           {
             double rgb[3] = { 0, 0, 0 }, alpha = 0.0;
             for (int k = 0; k < segmentCount && alpha <= 1.0 - 1e-9; ++k)
             {
+              // A segment that starts after the box entry on a clip plane: its samples within
+              // the thickness are shaded with the plane's normal (vtkMedVisClipPlanes.h).
+              glm::dvec3 cutNormal(0.0);
+              const double cutStart = segments[2 * k];
+              const bool onCutFace = scene.CutFaces && comp.AnyShade &&
+                cutStart > std::max(0.0, sNear) + 1e-12 &&
+                CutFaceNormal(
+                  clip.Planes, origin + cutStart * dir, gradientToWorld, toEye, cutNormal);
               for (double s = segments[2 * k]; s < segments[2 * k + 1] && alpha <= 1.0 - 1e-9;)
               {
                 const double next = std::min(s + ds, segments[2 * k + 1]);
@@ -278,7 +333,9 @@ bool RenderComponentsReference(
                   if (comp.Shade[c] && color[3] > 0.0)
                   {
                     const glm::dvec3 normal =
-                      glm::length(g) > 0.0 ? -glm::normalize(g) : glm::dvec3(0.0);
+                      onCutFace && (mid - cutStart) * glm::length(dir) < scene.CutFaceThickness
+                      ? cutNormal
+                      : (glm::length(g) > 0.0 ? -glm::normalize(g) : glm::dvec3(0.0));
                     const glm::dvec3 world(frames.IndexToWorld * glm::dvec4(p, 1.0));
                     const glm::dvec3 shaded = Shade(
                       lightings[c], glm::dvec3(color[0], color[1], color[2]), normal, world, toEye);
@@ -314,10 +371,24 @@ bool RenderComponentsReference(
           {
             const bool maximum = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
             double extreme[4] = { NaN, NaN, NaN, NaN };
+            double at[4] = { NaN, NaN, NaN, NaN }; // dependent: the extreme sample's values
             bool any = false;
+            // Samples in ray order (the first of equal extremes is the dependent colour's).
             auto take = [&](double s)
             {
               tAt(s, t);
+              if (!comp.Independent)
+              {
+                const double ta = t[count - 1];
+                if (!std::isnan(ta) &&
+                  (std::isnan(extreme[0]) || (maximum ? ta > extreme[0] : ta < extreme[0])))
+                {
+                  extreme[0] = ta;
+                  std::copy(t, t + 4, at);
+                  any = true;
+                }
+                return;
+              }
               for (int c = 0; c < count; ++c)
               {
                 if (!std::isnan(t[c]))
@@ -333,17 +404,24 @@ bool RenderComponentsReference(
             {
               const double s0 = segments[2 * k], s1 = segments[2 * k + 1];
               take(s0);
-              take(s1);
               for (double s = s0; s < s1;)
               {
                 const double len = std::min(ds, s1 - s);
                 take(s + 0.5 * len);
                 s += len;
               }
+              take(s1);
             }
             if (any)
             {
-              CombineProjection(comp, extreme, lookup, rgba);
+              if (comp.Independent)
+              {
+                CombineProjection(comp, extreme, lookup, rgba);
+              }
+              else
+              {
+                CombineDependentProjection(comp, extreme[0], at, lookup, rgba);
+              }
               std::copy(rgba, rgba + 4, px);
             }
           }
@@ -368,13 +446,27 @@ bool RenderComponentsReference(
               {
                 const double next = std::min(s + ds, segments[2 * k + 1]);
                 tAt(0.5 * (s + next), t);
+                if (!comp.Independent)
+                {
+                  // Dependent (vtkMedVisComponents.h): component 0's value weighted by the
+                  // opacity component's opacity, as component 0 of the independent rule.
+                  const double ta = t[count - 1];
+                  lookup(0, std::isnan(ta) ? 0.0 : ta, rgba);
+                  const double alpha = std::isnan(ta) ? 0.0 : rgba[3];
+                  t[1] = t[2] = t[3] = NaN;
+                  t[0] = std::isnan(ta) ? NaN : t[0];
+                  rgba[3] = alpha;
+                }
                 for (int c = 0; c < count; ++c)
                 {
                   if (std::isnan(t[c]))
                   {
                     continue;
                   }
-                  lookup(c, t[c], rgba);
+                  if (comp.Independent)
+                  {
+                    lookup(c, t[c], rgba);
+                  }
                   const double value = std::min(1.0, std::max(0.0, t[c]));
                   if (additive)
                   {
@@ -413,6 +505,115 @@ bool RenderComponentsReference(
         }
       }
     });
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool RenderComponentsIsoSurface(const ReferenceComponentsScene& scene,
+  vtkSmartPointer<vtkImageData>& rgba, vtkSmartPointer<vtkImageData>& depth, std::string& problem)
+{
+  vtkVolumeProperty* property = scene.Volume->GetProperty();
+  const int count = scene.Scalars->GetNumberOfComponents();
+  if (!CheckComponents(property, count, scene.BlendMode, false, problem, scene.Scalars->GetName()))
+  {
+    return false;
+  }
+  Components comp;
+  if (!SetUpComponents(property, scene.Settings, scene.Scalars, scene.BlendMode, comp, problem))
+  {
+    return false;
+  }
+  const int m = comp.IsoComponent;
+
+  // The component alone, on the same grid.
+  vtkNew<vtkImageData> image;
+  image->CopyStructure(scene.Image);
+  vtkSmartPointer<vtkDataArray> values = vtkSmartPointer<vtkDataArray>::Take(
+    vtkDataArray::CreateDataArray(scene.Scalars->GetDataType()));
+  values->SetNumberOfComponents(1);
+  values->SetNumberOfTuples(scene.Scalars->GetNumberOfTuples());
+  values->CopyComponent(0, scene.Scalars, m);
+  values->SetName("component");
+  image->GetPointData()->SetScalars(values);
+
+  // Its functions and material at index 0.
+  vtkNew<vtkVolumeProperty> one;
+  if (property->GetColorChannels(m) == 1)
+  {
+    one->SetColor(0, property->GetGrayTransferFunction(m));
+  }
+  else
+  {
+    one->SetColor(0, property->GetRGBTransferFunction(m));
+  }
+  one->SetScalarOpacity(0, property->GetScalarOpacity(m));
+  one->SetScalarOpacityUnitDistance(0, property->GetScalarOpacityUnitDistance(m));
+  if (comp.GradientOpacity[m])
+  {
+    one->SetGradientOpacity(0, comp.GradientOpacity[m]);
+  }
+  one->SetShade(0, property->GetShade(m));
+  one->SetAmbient(0, property->GetAmbient(m));
+  one->SetDiffuse(0, property->GetDiffuse(m));
+  one->SetSpecular(0, property->GetSpecular(m));
+  one->SetSpecularPower(0, property->GetSpecularPower(m));
+  one->SetInterpolationType(property->GetInterpolationType());
+  one->GetIsoSurfaceValues()->DeepCopy(property->GetIsoSurfaceValues());
+
+  // The scene's clip planes, cropping, the component's window and the window overrides.
+  vtkNew<vtkMedVisRaycastMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+  mapper->SetClippingPlanes(scene.Mapper->GetClippingPlanes());
+  mapper->SetCropping(scene.Mapper->GetCropping());
+  mapper->SetCroppingRegionPlanes(scene.Mapper->GetCroppingRegionPlanes());
+  mapper->SetCroppingRegionFlags(scene.Mapper->GetCroppingRegionFlags());
+  if (auto* own = vtkMedVisRaycastMapper::SafeDownCast(scene.Mapper))
+  {
+    mapper->SetClippingMode(own->GetClippingMode());
+  }
+  mapper->SetWindow(comp.Window[m][0], comp.Window[m][1]);
+  if (vtkMedVisRaycastMapper* s = scene.Settings)
+  {
+    if (s->GetUseBelowWindowOpacity())
+    {
+      mapper->SetBelowWindowOpacity(s->GetBelowWindowOpacity());
+    }
+    if (s->GetUseAboveWindowOpacity())
+    {
+      mapper->SetAboveWindowOpacity(s->GetAboveWindowOpacity());
+    }
+    if (s->GetUseBelowWindowColor())
+    {
+      const double* c = s->GetBelowWindowColor();
+      mapper->SetBelowWindowColor(c[0], c[1], c[2]);
+    }
+    if (s->GetUseAboveWindowColor())
+    {
+      const double* c = s->GetAboveWindowColor();
+      mapper->SetAboveWindowColor(c[0], c[1], c[2]);
+    }
+  }
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkMatrix4x4> matrix;
+  matrix->DeepCopy(scene.Volume->GetMatrix());
+  volume->SetUserMatrix(matrix);
+  volume->SetMapper(mapper);
+  volume->SetProperty(one);
+
+  vtkNew<vtkMedVisReferenceRaycaster> reference;
+  reference->SetRenderer(scene.Renderer);
+  reference->SetVolume(volume);
+  reference->SetLights(scene.Lights);
+  reference->SetStepsPerVoxel(scene.StepsPerVoxel);
+  reference->SetSize(scene.Width, scene.Height);
+  if (!reference->Render())
+  {
+    problem = "The reference of the component's isosurface did not render.";
+    return false;
+  }
+  rgba = reference->GetOutput();
+  depth = reference->GetDepth();
   return true;
 }
 }

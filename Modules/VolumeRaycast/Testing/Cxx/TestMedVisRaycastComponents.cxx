@@ -3,23 +3,29 @@
 // 16-bit and float, each picture held to vtkMedVisReferenceRaycaster with the stress suite's
 // bounds (mapper step 1/4 voxel, RMSE <= 1.5/255, largest error <= 12/255, no garbage pixel);
 // axis-parallel rays; per-component windows that cost no upload and no shader build; component
-// weights; a 4-component RGBA volume; bad input (5 components, 3 dependent components).
+// weights; a 4-component RGBA volume; dependent components in MIP, MinIP, average and additive;
+// isosurfaces of independent components; bad input (5 components, 3 dependent components,
+// dependent isosurfaces).
 //
 // The test volume (MakeComponents): analytic fields on [-1, 1]^3 packed as components, in the
 // scalar type's range: 0 a soft ball, 1 a ramp along x, 2 a spherical shell, 3 a ramp along z.
 //
-// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, windows,
-// skipping (empty-space skipping on = off, with leaps), bad;
-// -scene NAME renders one baseline scene (rgba, independent) and compares it with -V.
+// Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, isosurface, slice,
+// windows, skipping (empty-space skipping on = off, with leaps), bad; -scene NAME renders one
+// baseline scene (rgba, independent) and compares it with -V.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisComponents.h"
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtk_glew.h"
 
@@ -27,6 +33,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -181,7 +188,7 @@ void AxisParallel(vtkRenderer* renderer)
 
 // The mapper's picture against the reference's, with the stress suite's bounds.
 void CheckAgainstReference(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
-  vtkMedVisRaycastMapper* mapper, const std::string& what)
+  vtkMedVisRaycastMapper* mapper, const std::string& what, bool depth = false)
 {
   window->Render();
   MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew(), what << ": the mapper drew nothing");
@@ -210,6 +217,36 @@ void CheckAgainstReference(vtkRenderWindow* window, vtkRenderer* renderer, vtkVo
   MEDVIS_CHECK_MSG(metrics->GetNumberOfFootprintPixels() > Size * Size / 10, what << ": footprint");
   MEDVIS_CHECK_MSG(compared && rmse <= 1.5 && worst <= 12.0 && garbage == 0,
     what << ": " << metrics->GetSummary());
+  if (depth)
+  {
+    // Isosurfaces write the depth of the first visible crossing: the window's depth buffer
+    // against the reference's, where both hit; pixels only one of them hits are silhouette
+    // pixels, a few.
+    std::vector<float> z(static_cast<size_t>(Size) * Size);
+    glFinish();
+    window->GetZbufferData(0, 0, Size - 1, Size - 1, z.data());
+    vtkDataArray* zr = reference->GetDepth()->GetPointData()->GetScalars();
+    int both = 0, one = 0;
+    double worstZ = 0.0;
+    for (int i = 0; i < Size * Size; ++i)
+    {
+      const bool hitOurs = z[i] < 1.f, hitReference = zr->GetComponent(i, 0) < 1.0;
+      if (hitOurs && hitReference)
+      {
+        ++both;
+        worstZ = std::max(worstZ, std::abs(z[i] - zr->GetComponent(i, 0)));
+      }
+      else if (hitOurs != hitReference)
+      {
+        ++one;
+      }
+    }
+    std::printf("%-58s depth: %d pixels hit, %d by one only, largest difference %.2e\n",
+      what.c_str(), both, one, worstZ);
+    MEDVIS_CHECK_MSG(both > Size * Size / 10 && one <= both / 20 && worstZ <= 2e-3,
+      what << ": depth: " << both << " hit, " << one << " by one only, largest difference "
+           << worstZ);
+  }
 }
 
 const int Blends[] = { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
@@ -371,6 +408,35 @@ void Dependent()
       AxisParallel(s.Renderer);
       CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
         std::to_string(count) + " dependent, " + TypeNames[ti] + ", axis-parallel rays");
+      // The projections (VTK 9.1's meaning, vtkMedVisComponents.h): MIP / MinIP take the sample
+      // whose opacity component is extreme and show its colour; average and additive weight
+      // component 0's value with the opacity component's opacity.
+      for (int bi = 1; bi < 5; ++bi)
+      {
+        double lo, hi;
+        TypeRange(Types[ti], lo, hi);
+        MakeDependentProperty(s.Property, Types[ti], 0.6);
+        if (Blends[bi] == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
+        {
+          // Low opacity values must show: opaque at the bottom, clear at the top.
+          vtkNew<vtkPiecewiseFunction> opacity;
+          opacity->AddPoint(lo, 0.9);
+          opacity->AddPoint(hi, 0.1);
+          s.Property->SetScalarOpacity(opacity);
+        }
+        s.Mapper->SetBlendMode(Blends[bi]);
+        const std::string what =
+          std::to_string(count) + " dependent, " + TypeNames[ti] + ", " + BlendNames[bi];
+        Oblique(s.Renderer);
+        CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what);
+        // (2 components: the opacity component, a ramp in x, is constant along rays in z, where
+        // every sample ties for the extreme and float rounding picks the colour shown.)
+        if (count == 4 || bi > 2)
+        {
+          AxisParallel(s.Renderer);
+          CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what + ", axis-parallel");
+        }
+      }
     }
   }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
@@ -439,8 +505,244 @@ void Surfaces()
     AxisParallel(s.Renderer);
     CheckAgainstReference(
       s.Window, s.Renderer, s.Volume, s.Mapper, what + ", shaded, gradient opacity, axis-parallel");
+    // Cut faces: a clip plane through the data, its face shaded with the plane's normal for
+    // every shaded component (SetCutFaceShading); the picture changes and matches the reference.
+    Oblique(s.Renderer);
+    vtkNew<vtkPlane> cut;
+    const double centre = 0.5 * (N - 1);
+    cut->SetOrigin(centre + 1.5, centre, centre);
+    cut->SetNormal(-0.8, 0.3, -0.5);
+    vtkNew<vtkPlaneCollection> planes;
+    planes->AddItem(cut);
+    s.Mapper->SetClippingPlanes(planes);
+    s.Mapper->SetCutFaceShading(0);
+    s.Window->Render();
+    vtkSmartPointer<vtkImageData> gradientShaded = medvistest::Capture(s.Window);
+    s.Mapper->SetCutFaceShading(1);
+    s.Mapper->SetCutFaceThickness(1.5);
+    // (Steps of 1/8 voxel, as the one-component cut-face test: the band's end is sharp, and
+    // falls within a step of where the reference's fine steps put it.)
+    s.Mapper->SetSampleDistance(0.125);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what + ", cut face shaded");
+    s.Mapper->SetSampleDistance(0.25);
+    MEDVIS_CHECK_MSG(
+      medvistest::MaxDifference(gradientShaded, medvistest::Capture(s.Window)) > 0.02,
+      what << ": cut-face shading changed nothing ("
+           << medvistest::MaxDifference(gradientShaded, medvistest::Capture(s.Window)) << ")");
+    s.Mapper->SetCutFaceShading(0);
+    s.Mapper->RemoveAllClippingPlanes();
   }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+}
+
+// Isosurface blending of independent components (VTK 9.1's rule: the surface of the component of
+// largest ComponentWeight, the first of equal ones, at the property's iso values in that
+// component's data units), coloured by its own functions, shaded with its own material and
+// gradient, its gradient opacity: against the reference (that component's one-component
+// isosurface), depth included; another weight picks another surface; dependent components are
+// refused with an error.
+void IsoSurfaces()
+{
+  Scene s;
+  struct Case
+  {
+    int Count;
+    int Type;
+    double Weights[4];
+    int Expect; // the component whose surface is drawn
+    bool Shade;
+    bool GradientOpacity;
+  };
+  const Case cases[] = { { 2, VTK_SHORT, { 1.0, 0.5, 0, 0 }, 0, true, false },
+    { 2, VTK_FLOAT, { 0.5, 1.0, 0, 0 }, 1, false, true },
+    { 3, VTK_SHORT, { 0.5, 0.5, 0.5, 0 }, 0, true, true },
+    { 4, VTK_SHORT, { 0.3, 0.5, 1.0, 1.0 }, 2, true, false },
+    { 4, VTK_FLOAT, { 0.2, 0.2, 0.2, 0.9 }, 3, true, true } };
+  for (const Case& c : cases)
+  {
+    double lo, hi;
+    TypeRange(c.Type, lo, hi);
+    s.Mapper->SetInputData(MakeComponents(c.Type, c.Count));
+    vtkNew<vtkVolumeProperty> property;
+    s.Volume->SetProperty(property);
+    MakeIndependentProperty(property, c.Type, c.Count, 0.8);
+    for (int i = 0; i < c.Count; ++i)
+    {
+      // Every surface visible: opacity 0.4 at lo to 1 at hi (no kink at an iso value).
+      vtkNew<vtkPiecewiseFunction> opacity;
+      opacity->AddPoint(lo, 0.4);
+      opacity->AddPoint(hi, 1.0);
+      property->SetScalarOpacity(i, opacity);
+      property->SetComponentWeight(i, c.Weights[i]);
+      property->SetShade(i, c.Shade ? 1 : 0);
+      property->SetAmbient(i, 0.15 + 0.05 * i);
+      property->SetDiffuse(i, 0.7);
+      property->SetSpecular(i, 0.1 + 0.1 * i);
+      property->SetSpecularPower(i, 10.0 + 6.0 * i);
+      if (c.GradientOpacity)
+      {
+        vtkNew<vtkPiecewiseFunction> go;
+        go->AddPoint(0.0, 0.2);
+        go->AddPoint(0.1 * (hi - lo), 1.0);
+        property->SetGradientOpacity(i, go);
+      }
+    }
+    // Two surfaces (the outer one translucent where the opacity function is below 1).
+    property->GetIsoSurfaceValues()->SetValue(0, lo + 0.15 * (hi - lo));
+    property->GetIsoSurfaceValues()->SetValue(1, lo + 0.55 * (hi - lo));
+    s.Mapper->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+    const std::string what = std::to_string(c.Count) + " independent, " +
+      TypeNames[c.Type == VTK_FLOAT ? 2 : (c.Type == VTK_SHORT ? 1 : 0)] +
+      ", isosurface of component " + std::to_string(c.Expect);
+    MEDVIS_CHECK_MSG(medvis::IsoSurfaceComponent(property, c.Count) == c.Expect,
+      what << ": chose component " << medvis::IsoSurfaceComponent(property, c.Count));
+    Oblique(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what, true);
+    vtkSmartPointer<vtkImageData> chosen = medvistest::Capture(s.Window);
+    if (c.Expect != 1) // (rays along z are parallel to the planes of component 1, a ramp in x)
+    {
+      AxisParallel(s.Renderer);
+      CheckAgainstReference(
+        s.Window, s.Renderer, s.Volume, s.Mapper, what + ", axis-parallel", true);
+    }
+    // Another component's weight raised above (weights are clamped to [0, 1]): its surface.
+    const int other = c.Expect == 0 ? 1 : 0;
+    property->SetComponentWeight(other, 1.0);
+    property->SetComponentWeight(c.Expect, 0.1);
+    Oblique(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+      what + ", weight moved to component " + std::to_string(other), true);
+    vtkSmartPointer<vtkImageData> moved = medvistest::Capture(s.Window);
+    MEDVIS_CHECK_MSG(medvistest::MaxDifference(chosen, moved) > 0.2,
+      what << ": another component's weight changed nothing ("
+           << medvistest::MaxDifference(chosen, moved) << ")");
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+
+  // Dependent components: refused, once, nothing drawn; the reference refuses too.
+  s.Observer->Reset();
+  s.Mapper->SetInputData(MakeComponents(VTK_UNSIGNED_CHAR, 2));
+  vtkNew<vtkVolumeProperty> dependent;
+  MakeDependentProperty(dependent, VTK_UNSIGNED_CHAR, 0.8);
+  dependent->GetIsoSurfaceValues()->SetValue(0, 100.0);
+  s.Volume->SetProperty(dependent);
+  s.Window->Render();
+  s.Window->Render();
+  MEDVIS_CHECK_MSG(!s.Mapper->GetLastRenderDrew(), "dependent isosurface: drew");
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 1 &&
+      s.Observer->LastError.find("isosurfaces of dependent components") != std::string::npos,
+    "dependent isosurface: " << s.Observer->Errors << " errors, last: " << s.Observer->LastError);
+  vtkNew<vtkMedVisReferenceRaycaster> reference;
+  vtkNew<medvistest::ErrorObserver> referenceObserver;
+  referenceObserver->Watch(reference);
+  reference->SetRenderer(s.Renderer);
+  reference->SetVolume(s.Volume);
+  MEDVIS_CHECK_MSG(!reference->Render() && referenceObserver->Errors == 1,
+    "dependent isosurface: the reference must refuse it too");
+}
+
+// Slice blending with several components (-group slice): the plane's one sample per ray,
+// combined as the projections combine their extremes (independent: sum w_i a_i c_i over
+// sum w_i a_i; dependent: its colour at the opacity component's opacity), oblique planes, against
+// the reference; a plane outside the box shows nothing. DRR and 2D transfer functions are
+// refused with an error (nothing drawn).
+void Slices()
+{
+  Scene s;
+  struct Case
+  {
+    int Count;
+    bool Independent;
+    int Type;
+  };
+  const Case cases[] = { { 2, true, VTK_UNSIGNED_CHAR }, { 3, true, VTK_SHORT },
+    { 4, true, VTK_FLOAT }, { 2, false, VTK_SHORT }, { 4, false, VTK_UNSIGNED_CHAR },
+    { 4, false, VTK_FLOAT } };
+  const double c = 0.5 * (N - 1);
+  for (const Case& k : cases)
+  {
+    double lo, hi;
+    TypeRange(k.Type, lo, hi);
+    s.Mapper->SetInputData(MakeComponents(k.Type, k.Count));
+    vtkNew<vtkVolumeProperty> property;
+    s.Volume->SetProperty(property);
+    for (int i = 0; i < 4; ++i)
+    {
+      s.Mapper->ResetWindow(i);
+    }
+    if (k.Independent)
+    {
+      MakeIndependentProperty(property, k.Type, k.Count, 0.8);
+      property->SetComponentWeight(0, 0.7);
+    }
+    else
+    {
+      MakeDependentProperty(property, k.Type, 0.9);
+      if (k.Count == 4 && k.Type == VTK_FLOAT)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          s.Mapper->SetWindow(i, lo, hi);
+        }
+      }
+    }
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(c + 1.3, c - 0.7, c + 0.4);
+    plane->SetNormal(0.4, -0.3, 1.0);
+    property->SetSliceFunction(plane);
+    s.Mapper->SetBlendMode(vtkVolumeMapper::SLICE_BLEND);
+    const std::string what = std::to_string(k.Count) +
+      (k.Independent ? " independent, " : " dependent, ") +
+      TypeNames[k.Type == VTK_FLOAT ? 2 : (k.Type == VTK_SHORT ? 1 : 0)] + ", slice";
+    Oblique(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what);
+    AxisParallel(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what + ", axis-parallel");
+    // Outside the box: nothing.
+    plane->SetOrigin(c, c, c + 3.0 * N);
+    s.Window->Render();
+    vtkSmartPointer<vtkImageData> shot = medvistest::Capture(s.Window);
+    double lit = 0.0;
+    for (int y = 0; y < Size; ++y)
+      for (int x = 0; x < Size; ++x)
+        lit = std::max(lit,
+          medvistest::Pixel(shot, x, y, 0) + medvistest::Pixel(shot, x, y, 1) +
+            medvistest::Pixel(shot, x, y, 2));
+    MEDVIS_CHECK_MSG(lit == 0.0, what << ": a plane outside the box drew " << lit);
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+
+  // Refused with several components: DRR (one attenuation field), 2D transfer functions.
+  for (int which = 0; which < 2; ++which)
+  {
+    s.Observer->Reset();
+    s.Mapper->SetInputData(MakeComponents(VTK_SHORT, 2));
+    vtkNew<vtkVolumeProperty> property;
+    MakeIndependentProperty(property, VTK_SHORT, 2, 0.5);
+    s.Volume->SetProperty(property);
+    vtkNew<vtkImageData> table;
+    if (which == 0)
+    {
+      s.Mapper->SetBlendMode(vtkMedVisRaycastMapper::DRR_BLEND);
+    }
+    else
+    {
+      table->SetDimensions(8, 8, 1);
+      table->AllocateScalars(VTK_FLOAT, 4);
+      property->SetTransferFunction2D(0, table);
+      property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+      s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    }
+    const char* expect =
+      which == 0 ? "DRR integrates one attenuation field" : "2D transfer functions";
+    s.Window->Render();
+    s.Window->Render();
+    MEDVIS_CHECK_MSG(!s.Mapper->GetLastRenderDrew(), expect << ": drew");
+    MEDVIS_CHECK_MSG(glGetError() == GL_NO_ERROR, expect << ": GL error");
+    MEDVIS_CHECK_MSG(
+      s.Observer->Errors == 1 && s.Observer->LastError.find(expect) != std::string::npos,
+      expect << ": " << s.Observer->Errors << " errors, last: " << s.Observer->LastError);
+  }
 }
 
 // A per-component window change costs two uniforms per component: no upload, no shader build;
@@ -604,6 +906,29 @@ void CheckSkipping(Scene& s, const std::string& what, bool leaps)
   }
 }
 
+// Mode b of the skipping test: Blends[b], or 5 the isosurface of component 1 (its weight the
+// largest) at two values; average over values above a tenth of the type's range (the balls'
+// background then holds no sample that counts).
+void SetSkippingMode(Scene& s, int b, int type)
+{
+  double lo, hi;
+  TypeRange(type, lo, hi);
+  s.Mapper->SetAverageIPScalarRange(lo + 0.1 * (hi - lo), hi + 1.0);
+  for (int c = 0; c < 4; ++c)
+  {
+    s.Property->SetComponentWeight(c, b == 5 && c != 1 ? 0.5 : 1.0);
+  }
+  if (b == 5)
+  {
+    s.Property->GetIsoSurfaceValues()->SetValue(0, lo + 0.3 * (hi - lo));
+    s.Property->GetIsoSurfaceValues()->SetValue(1, lo + 0.7 * (hi - lo));
+    s.Mapper->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+    return;
+  }
+  s.Property->GetIsoSurfaceValues()->SetNumberOfContours(0);
+  s.Mapper->SetBlendMode(Blends[b]);
+}
+
 void Skipping()
 {
   Scene s;
@@ -620,17 +945,16 @@ void Skipping()
         s.Mapper->ResetWindow(c);
       }
       Oblique(s.Renderer);
-      for (int b = 0; b < 5; ++b)
+      for (int b = 0; b < 6; ++b)
       {
-        s.Mapper->SetBlendMode(Blends[b]);
-        const bool leaps = Blends[b] == vtkVolumeMapper::COMPOSITE_BLEND ||
-          Blends[b] == vtkVolumeMapper::ADDITIVE_BLEND;
+        SetSkippingMode(s, b, Types[ti]);
+        const bool leaps = true; // every mode of several components leaps
         for (int proxy = 0; proxy < 2; ++proxy)
         {
           s.Mapper->SetProxyGeometry(proxy);
           CheckSkipping(s,
-            std::to_string(count) + " independent, " + TypeNames[ti] + ", " + BlendNames[b] +
-              (proxy ? ", proxy on" : ", proxy off"),
+            std::to_string(count) + " independent, " + TypeNames[ti] + ", " +
+              (b == 5 ? "isosurface" : BlendNames[b]) + (proxy ? ", proxy on" : ", proxy off"),
             leaps);
         }
       }
@@ -645,17 +969,21 @@ void Skipping()
       {
         s.Mapper->SetWindow(c, lo, hi);
       }
-      s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
-      for (int proxy = 0; proxy < 2; ++proxy)
+      for (int b = 0; b < 5; ++b)
       {
-        s.Mapper->SetProxyGeometry(proxy);
-        CheckSkipping(s,
-          std::to_string(count) + " dependent, " + TypeNames[ti] +
-            (proxy ? ", composite, proxy on" : ", composite, proxy off"),
-          true);
+        SetSkippingMode(s, b, Types[ti]);
+        for (int proxy = 0; proxy < 2; ++proxy)
+        {
+          s.Mapper->SetProxyGeometry(proxy);
+          CheckSkipping(s,
+            std::to_string(count) + " dependent, " + TypeNames[ti] + ", " + BlendNames[b] +
+              (proxy ? ", proxy on" : ", proxy off"),
+            true);
+        }
       }
     }
   }
+  s.Mapper->SetAverageIPScalarRange(-1e9, 1e9);
 
   // A component without opacity leaps over its own ball; a visible one stops the leap there
   // (component 1's weight 0: more leaps than with it, the picture still exact).
@@ -827,6 +1155,14 @@ int TestMedVisRaycastComponents(int argc, char* argv[])
   else if (group == "surfaces")
   {
     Surfaces();
+  }
+  else if (group == "slice")
+  {
+    Slices();
+  }
+  else if (group == "isosurface")
+  {
+    IsoSurfaces();
   }
   else if (group == "windows")
   {
