@@ -19,6 +19,20 @@ float g_sliceS;             // the ray parameter of the crossing (never in a seg
 bool g_sliceDrawn;
 vec4 g_sliceColor;
 
+#ifndef MEDVIS_COMPONENTS
+// The premultiplied colour at the crossing p (multi-component data: medvis_raycast_components.glsl's).
+vec4 sliceColor(vec3 p)
+{
+  float t = sampleT(p);
+  if (MEDVIS_IS_NAN(t)) // NaN is transparent
+  {
+    return vec4(0.0);
+  }
+  vec4 c = classify(t);
+  return vec4(c.rgb * c.a, c.a);
+}
+#endif
+
 void blendBegin()
 {
   float den = dot(in_slicePlane.xyz, g_dir);
@@ -43,11 +57,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   {
     g_sliceDrawn = true;
     vec3 p = g_origin + g_sliceS * g_dir;
-    float t = sampleT(p);
-    if (!MEDVIS_IS_NAN(t) && MEDVIS_MASK_KEEPS(p)) // NaN, and outside a binary mask: transparent
+    if (MEDVIS_MASK_KEEPS(p)) // outside a binary mask: transparent
     {
-      vec4 c = classify(t);
-      g_sliceColor = vec4(c.rgb * c.a, c.a);
+      g_sliceColor = sliceColor(p);
       MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
     }
   }

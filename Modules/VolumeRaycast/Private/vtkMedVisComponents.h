@@ -96,6 +96,7 @@ struct Components
   bool AnyShade = false;
   bool AnyGradientOpacity = false;
   bool AnyOverrides = false; // some row's values beyond its window are overridden
+  int IsoComponent = 0;      // isosurface blending: the component whose surface is drawn
 };
 
 /** Whether the mapper supports `count` components in this mode; `problem` says why not. */
@@ -112,8 +113,27 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
 bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
   vtkDataArray* scalars, int blendMode, Components& out, std::string& problem);
 
-/** Whether some component of `count` is shaded (composite blending applies it). */
-bool ComponentsShade(vtkVolumeProperty* property, int count);
+/** Whether some component of `count` that `blendMode` shades is shaded (composite: any;
+ * isosurface: the surface's component; the projections shade nothing). */
+bool ComponentsShade(vtkVolumeProperty* property, int count, int blendMode);
+
+/**
+ * Isosurface blending of independent components: the component whose surface is drawn, VTK
+ * 9.1's choice (the largest ComponentWeight, the first of equal ones).
+ */
+int IsoSurfaceComponent(vtkVolumeProperty* property, int count);
+
+/** Whether dependent components support `blendMode` beyond composite (the projections). */
+bool DependentProjection(int blendMode);
+
+/**
+ * Whether multi-component data leaps over empty space in `blendMode` (exact, inside the ray loop,
+ * medvis_raycast_components.glsl): composite and additive (transparent bricks; the brick proxy
+ * too), MIP and MinIP (bricks that cannot beat the running extremes), average (bricks whose
+ * samples all miss AverageIPScalarRange) and isosurface (bricks whose range of the surface's
+ * component holds no iso value). The proxy serves composite and additive only.
+ */
+bool ComponentsLeap(int blendMode);
 
 /**
  * The shader's blend mode name for multi-component data (MEDVIS_BLEND_Components<mode>,
@@ -263,6 +283,41 @@ void CombineProjection(const Components& c, const double t[4], const Lookup& loo
   {
     out[k] = std::min(1.0, out[k]);
   }
+}
+
+/**
+ * MIP / MinIP of dependent components: the premultiplied pixel of the first sample whose opacity
+ * component is the extreme `extreme` (t of the opacity component), `at` all its components' t:
+ * opacity through row 0 at the extreme, colour that sample's (2 components: component 0 through
+ * row 0; 4: RGB direct, clamped to [0, 1]; NaN: black).
+ */
+template <typename Lookup>
+void CombineDependentProjection(
+  const Components& c, double extreme, const double at[4], const Lookup& lookup, double out[4])
+{
+  double rgba[4];
+  lookup(0, extreme, rgba);
+  const double alpha = rgba[3];
+  if (c.DirectColor)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      rgba[k] = std::isnan(at[k]) ? 0.0 : std::min(1.0, std::max(0.0, at[k]));
+    }
+  }
+  else if (!std::isnan(at[0]))
+  {
+    lookup(0, at[0], rgba);
+  }
+  else
+  {
+    rgba[0] = rgba[1] = rgba[2] = 0.0;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = std::min(1.0, rgba[k] * alpha);
+  }
+  out[3] = std::min(1.0, alpha);
 }
 }
 

@@ -218,15 +218,15 @@ bool vtkMedVisRenderRequest::CheckInput(
   {
     // Per component (vtkMedVisComponents.h): any shaded component brings the lights; the
     // gradient opacities are the components' own (In.Comp), not the single table's.
-    out.Shade = composite && medvis::ComponentsShade(property, out.Components);
+    out.Shade = medvis::ComponentsShade(property, out.Components, blendMode);
     out.GradientOpacity = false;
   }
   // (A 2D transfer function's visibility depends on the gradient too: no leaping there; a slice
-  // takes one sample per ray: nothing to leap over. Multi-component data leaps in composite and
-  // additive blending only, with per-component brick ranges: medvis_raycast_components.glsl.)
+  // takes one sample per ray: nothing to leap over. Multi-component data leaps in every mode it
+  // has, with per-component brick ranges: medvis_raycast_components.glsl.)
   out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD &&
     blendMode != vtkVolumeMapper::SLICE_BLEND &&
-    (out.Components == 1 || composite || blendMode == vtkVolumeMapper::ADDITIVE_BLEND);
+    (out.Components == 1 || medvis::ComponentsLeap(blendMode));
   if (out.Components > 1 && mapper->GetMaskInput())
   {
     problem = "Masks and label maps are not supported with multi-component data so far.";
@@ -356,7 +356,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   // The proxy of visible bricks (it knows which modes it serves: vtkMedVisBrickProxy::RuleFor).
   // (Not for MIP and MinIP with a mask: the proxy counts the samples outside its span as one
   // value beyond the window, which a mask may leave out: vtkMedVisMask.h.)
-  r.Proxy = resources.Proxy && r.Skipping &&
+  r.Proxy = resources.Proxy && r.Skipping && (r.In.Components == 1 || prefixModes) &&
     !(r.In.Mask.Enabled &&
       (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
         blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND));
@@ -364,7 +364,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   // the ray's extreme cost more than it saved at every step measured (bench/results/perf.md).
   const bool extremes = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
     blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
-  r.Leap = r.Skipping && !extremes;
+  r.Leap = r.Skipping && (!extremes || r.In.Components > 1); // (several: vtkMedVisComponents.h)
   r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
