@@ -55,7 +55,7 @@ vec4 lookupRow(int row, float t)
     c = mix(c, in_aboveValue, in_rowAboveMask[row]);
   }
 #endif
-  return c;
+  return MEDVIS_LABEL_ROW(row, c, t); // a label map's row (medvis_raycast_mask.glsl)
 }
 
 float opticalDepth(float alpha)
@@ -233,6 +233,7 @@ vec4 isoSurface(float t, vec3 hit)
 // Composite: colour and optical depth per unit distance (of component 0) of one sample at p.
 vec4 classifyComponents(vec4 t, vec3 p)
 {
+  MEDVIS_COMPONENT_LABEL(p); // a label map's label at p (medvis_raycast_mask.glsl)
 #ifdef MEDVIS_DEPENDENT
   float ta = t[MEDVIS_COMPONENTS - 1];
   if (MEDVIS_IS_NAN(ta))
@@ -342,6 +343,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec3 p = g_origin + s * g_dir;
   vec4 c = classifyComponents(sampleTs(p), p);
+  c.a = c.a > 0.0 ? MEDVIS_MASK_SIGMA(c.a, p) : c.a; // a binary mask (medvis_raycast_mask.glsl)
   if (c.a > 0.0)
   {
     MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
@@ -504,7 +506,12 @@ bool blendSkipsBrick(vec2 tr)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  vec4 t = sampleTs(g_origin + s * g_dir);
+  vec3 p = g_origin + s * g_dir;
+  if (!MEDVIS_MASK_KEEPS(p))
+  {
+    return true; // outside a binary mask: no candidate (medvis_raycast_mask.glsl)
+  }
+  vec4 t = sampleTs(p);
 #ifdef MEDVIS_DEPENDENT
   float ta = t[MEDVIS_COMPONENTS - 1];
   if (!MEDVIS_IS_NAN(ta) && (g_found.x == 0.0 || MEDVIS_EXTREME(ta, g_extreme.x) != g_extreme.x))
@@ -605,15 +612,17 @@ bool blendSkipsBrick(vec2 tr)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  vec4 t = sampleTs(g_origin + s * g_dir);
+  vec3 p = g_origin + s * g_dir;
+  vec4 t = sampleTs(p);
+  float w = MEDVIS_MASK_WEIGHT(p); // a binary mask's weight (medvis_raycast_mask.glsl)
 #ifdef MEDVIS_DEPENDENT
   // Component 0's value inside the range, weighted by the opacity component's opacity (VTK's).
   float t0 = t.x, ta = t[MEDVIS_COMPONENTS - 1];
   if (!MEDVIS_IS_NAN(t0) && !MEDVIS_IS_NAN(ta) && t0 >= in_componentAverageLo.x &&
     t0 <= in_componentAverageHi.x)
   {
-    g_sum.x += lookupRow(0, ta).a * clamp(t0, 0.0, 1.0);
-    g_count.x += 1.0;
+    g_sum.x += w * lookupRow(0, ta).a * clamp(t0, 0.0, 1.0);
+    g_count.x += w;
   }
 #else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
@@ -621,8 +630,8 @@ bool blendSample(int i, float s, float sStart, float sEnd)
     float tk = t[k];
     if (!MEDVIS_IS_NAN(tk) && tk >= in_componentAverageLo[k] && tk <= in_componentAverageHi[k])
     {
-      g_sum[k] += lookupRow(k, tk).a * clamp(tk, 0.0, 1.0);
-      g_count[k] += 1.0;
+      g_sum[k] += w * lookupRow(k, tk).a * clamp(tk, 0.0, 1.0);
+      g_count[k] += w;
     }
   }
 #endif
@@ -682,10 +691,11 @@ int blendEnterSegment(float sStart)
 
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
-  vec4 t = sampleTs(g_origin + s * g_dir);
+  vec3 p = g_origin + s * g_dir;
+  vec4 t = sampleTs(p);
   float sPrev = sampleAt(i - 1, sStart, sEnd, g_ds, g_jitter);
   float sNext = sampleAt(i + 1, sStart, sEnd, g_ds, g_jitter);
-  float steps = 0.5 * (sNext - sPrev) / g_ds;
+  float steps = 0.5 * (sNext - sPrev) / g_ds * MEDVIS_MASK_WEIGHT(p); // a binary mask's weight
 #ifdef MEDVIS_DEPENDENT
   // Component 0's value weighted by the opacity component's opacity (VTK's), per unit distance.
   float t0 = t.x, ta = t[MEDVIS_COMPONENTS - 1];

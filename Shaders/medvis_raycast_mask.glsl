@@ -206,6 +206,32 @@ vec4 classifyMasked(float t, vec3 p)
 #define MEDVIS_CLASSIFY(t, p) classify(t)
 #endif
 
+// Label maps over independent components, composite (vtkMedVisMask.h): a sample of label L > 0
+// (with a row) reads component 0's row as (1 - f) * row_0(t) + f * label_L(t), the other rows as
+// they are; medvis_raycast_components.glsl records the sample's label (MEDVIS_COMPONENT_LABEL)
+// before it looks its rows up (MEDVIS_LABEL_ROW).
+#if defined(MEDVIS_MASK_LABELS) && defined(MEDVIS_COMPONENTS)
+uint g_componentLabel = 0u;
+#define MEDVIS_COMPONENT_LABEL(p) g_componentLabel = maskLabel(p)
+
+vec4 labelRow(int row, vec4 own, float t)
+{
+  uint label = g_componentLabel;
+  if (row != 0 || label == 0u || int(label) >= in_labelRows)
+  {
+    return own;
+  }
+  vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
+    (float(label) + 0.5) / float(in_labelRows));
+  vec4 l = labelOutside(texture(in_labelTable, at), t, label);
+  return in_maskBlend < 1.0 ? mix(own, l, in_maskBlend) : l;
+}
+#define MEDVIS_LABEL_ROW(row, c, t) labelRow(row, c, t)
+#else
+#define MEDVIS_COMPONENT_LABEL(p)
+#define MEDVIS_LABEL_ROW(row, c, t) (c)
+#endif
+
 // Binary masks in the other modes (vtkMedVisMask.h): where a mode sums its samples (average,
 // additive, DRR, and composite's opacity from a 2D transfer function) a sample outside weighs
 // 1 - MaskBlendFactor (0 at VTK's default 1: left out, VTK's meaning); where a sample counts
@@ -214,7 +240,17 @@ vec4 classifyMasked(float t, vec3 p)
 #if defined(MEDVIS_MASK) && !defined(MEDVIS_MASK_LABELS)
 #define MEDVIS_MASK_WEIGHT(p) (maskLabel(p) != 0u ? 1.0 : 1.0 - in_maskBlend)
 #define MEDVIS_MASK_KEEPS(p) (maskLabel(p) != 0u)
+// Multi-component composite (medvis_raycast_components.glsl), whose sample is an optical depth
+// sigma per unit distance: the opacity per unit distance 1 - exp(-sigma) weighed as above, as
+// one component's is (vtkMedVisMask.h), back to an optical depth.
+float maskSigma(float sigma, vec3 p)
+{
+  float w = MEDVIS_MASK_WEIGHT(p);
+  return w >= 1.0 ? sigma : (w > 0.0 ? -log(max(1.0 - w * (1.0 - exp(-sigma)), 1e-30)) : 0.0);
+}
+#define MEDVIS_MASK_SIGMA(sigma, p) maskSigma(sigma, p)
 #else
 #define MEDVIS_MASK_WEIGHT(p) 1.0
 #define MEDVIS_MASK_KEEPS(p) true
+#define MEDVIS_MASK_SIGMA(sigma, p) (sigma)
 #endif

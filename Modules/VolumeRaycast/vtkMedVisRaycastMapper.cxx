@@ -1172,8 +1172,9 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
                                                   : vtkMedVisBrickPyramid::SamplesPerBrick)
     : 0;
-  // With a mask, the label sets of this level's bricks and the labels' visibility prefixes.
-  if (bricksReady && input.Mask.Enabled && resources.Prefix)
+  // With a mask, the label sets of this level's bricks and the labels' visibility prefixes
+  // (one component only: vtkMedVisRenderRequest's MaskBricks).
+  if (bricksReady && input.Mask.Enabled && resources.Prefix && input.Components == 1)
   {
     const vtkIdType maskVersion = 2 * this->MaskUploadCount + (input.Mask.Labels ? 1 : 0);
     resources.LabelBricks = in.LabelBricks.Update(renWin, input.Mask, maskVersion,

@@ -46,9 +46,9 @@
  * Private/vtkMedVisComponents.h; the reference raycaster computes the same. Composite shades
  * each component with its own gradient, material and gradient-opacity function (dependent
  * components: the opacity component's gradient). Not yet with more than one component, refused
- * with an error: isosurface, DRR, slice, 2D transfer functions, masks and label maps, cut-face
+ * with an error: isosurface, DRR, slice, 2D transfer functions, cut-face
  * shading (ignored), dependent components in other modes than composite; the window overrides
- * and cropping apply to every component;
+ * and cropping apply to every component; masks: see the masks paragraph below;
  * 3 dependent components (VTK has no meaning for them) and more than 4 components are errors.
  * Multi-component frames skip empty space in composite and additive blending (exact: the brick
  * grid holds each component's range, and a brick is leapt only where every component that adds
@@ -84,7 +84,18 @@
  * (VTK ignores the factor for binary masks). Label maps apply in composite blending with 1D
  * transfer functions, as in VTK 9.1's GPU mapper, whose other modes ignore the labels: ours
  * refuses a label map with another mode or a 2D transfer function (an error, nothing drawn).
- * Masks with multi-component data are refused (not yet). Supported geometry: a
+ * With multi-component data (Private/vtkMedVisMask.h): binary masks in every mode the
+ * components support (composite, MIP, MinIP, average, additive, isosurface, slice; independent
+ * and dependent components), by the same rule applied to the combined sample (composite: its
+ * opacity per unit distance times 1 - MaskBlendFactor outside; average and additive: each
+ * component's terms weighed so; the others leave samples outside out); label maps over
+ * independent components in composite, the label's colour and scalar opacity taking the place
+ * of component 0's functions at component 0's value (mixed by MaskBlendFactor), the other
+ * components as without labels (VTK 9.1 reads the label's functions at component 0's value
+ * too). Refused with an error: label maps over dependent components, label gradient opacity
+ * with several components. Label maps over several components do without empty-space skipping
+ * (binary masks keep it, exact). TestMedVisRaycastMaskComponents holds them to the reference.
+ * Supported geometry: a
  * mask with one 8- or 16-bit integer component (values >= 0) and the volume's direction matrix
  * whose first and last points are the volume's (the same world box): on the volume's grid, or
  * with its own dimensions and spacing, sampled in its own index frame. Any other mask (another

@@ -1373,11 +1373,6 @@ bool vtkMedVisReferenceRaycaster::Render()
 bool vtkMedVisReferenceRaycaster::RenderComponents(vtkVolumeMapper* mapper,
   vtkMedVisRaycastMapper* settings, vtkImageData* image, vtkDataArray* scalars, int blend)
 {
-  if (settings && settings->GetMaskInput())
-  {
-    vtkErrorMacro("Masks and label maps are not supported with multi-component data so far.");
-    return false;
-  }
   medvis::ReferenceComponentsScene scene;
   scene.Renderer = this->Renderer;
   scene.Volume = this->Volume;

@@ -111,11 +111,12 @@
  * (per-component functions, windows and ComponentWeight with IndependentComponents on;
  * colour + opacity and RGBA with it off; shading and gradient opacity per component in
  * composite), integrated by Private/vtkMedVisReferenceComponents.h: midpoint rule at the step,
- * no adaptive refinement and no leaping there.
+ * no adaptive refinement and no leaping there; binary masks and label maps over them as
+ * Private/vtkMedVisMask.h defines them (the mask's label at each midpoint).
  *
  * Not modelled (yet): opaque scene geometry, and for multi-component
- * data isosurfaces, DRR, slices, 2D transfer functions and masks: Render() refuses what the
- * mapper refuses.
+ * data isosurfaces, DRR, slices, 2D transfer functions, label maps over dependent components
+ * and label gradient opacity: Render() refuses what the mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h

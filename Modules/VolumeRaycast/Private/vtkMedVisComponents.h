@@ -45,8 +45,8 @@
  *    and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does; dependent
  *    components take the opacity component's gradient and the component-0 settings.
  * Not yet with more than one component (refused with a clear error, nothing drawn):
- * isosurface (VTK 9.1 tests component 0 only), DRR, slice, 2D transfer functions and masks
- * (vtkMedVisRenderRequest refuses those); dependent
+ * isosurface (VTK 9.1 tests component 0 only), DRR, slice, 2D transfer functions
+ * (vtkMedVisRenderRequest refuses those; masks: vtkMedVisMask.h); dependent
  * components with other blend modes than composite. Empty-space skipping: composite and
  * additive only (a brick is transparent when every component of weight > 0, or the dependent
  * opacity component, is transparent over its range; medvis_raycast_components.glsl, and the

@@ -17,6 +17,29 @@
 namespace medvis
 {
 //------------------------------------------------------------------------------
+bool CheckMaskComponents(
+  const MaskSetUp& mask, vtkVolumeProperty* property, int components, std::string& problem)
+{
+  if (components < 2 || !mask.Enabled || !mask.Labels)
+  {
+    return true;
+  }
+  if (!property->GetIndependentComponents())
+  {
+    problem = "Label maps are not supported with dependent components (IndependentComponents "
+              "off); with independent components and binary masks they are.";
+    return false;
+  }
+  if (mask.GradientOpacity)
+  {
+    problem = "Label gradient opacity is not supported with multi-component data; label colour "
+              "and scalar opacity are.";
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumeProperty* property,
   int blend, MaskSetUp& out, std::string& problem)
 {

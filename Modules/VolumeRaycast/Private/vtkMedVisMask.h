@@ -25,6 +25,21 @@
  *    leave a sample outside out, whatever the factor (MIP, MinIP: it is no candidate; an
  *    isosurface crossing outside is no surface; a slice point outside shows nothing). At the
  *    default factor 1 every mode is VTK's (SampleWeight, SampleKept).
+ *  - Multi-component data (2-4 components, vtkMedVisComponents.h): binary masks in every mode
+ *    the components support, by the same rule applied to the combined sample (composite: the
+ *    sample's opacity per unit distance 1 - exp(-sigma) times 1 - MaskBlendFactor outside;
+ *    average, additive: each component's term and count weighed so; MIP, MinIP, isosurface,
+ *    slice: samples outside left out), VTK 9.1's meaning at the default factor 1 (its GPU mapper
+ *    skips samples outside a binary mask whatever the number of components). Label maps over
+ *    independent components (composite): a sample of label L > 0 reads component 0's row as
+ *    (1 - f) * row_0(t_0) + f * label_L(t_0), label_L sampled over component 0's window as above,
+ *    the other components' rows as they are, and the components then combine as without labels
+ *    (label 0: the components' own combination). VTK 9.1's GPU mapper looks the label's
+ *    functions up at component 0's value too ("single component scalar for label texture
+ *    lookup"); ours defines what happens to the other components: they keep their own rows,
+ *    so that a label recolours component 0 only. Refused (CheckMaskComponents): label maps over
+ * dependent components and label gradient opacity with several components. Empty-space skipping is
+ * off for label maps over several components (the component bricks know no label rows).
  *  - Label maps: composite blending with 1D transfer functions only (VTK 9.1's GPU mapper
  *    classifies with labels in composite only; other modes ignore the labels there): other
  *    modes, and 2D transfer functions, are refused with a message.
@@ -95,6 +110,14 @@ struct MaskSetUp
  */
 bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumeProperty* property,
   int blend, MaskSetUp& out, std::string& problem);
+
+/**
+ * Whether the mask `mask` (SetUpMask's) goes with data of `components` components under
+ * `property` (above): binary masks with 1-4, label maps with 1, or with 2-4 independent
+ * components without label gradient opacity; false with `problem` otherwise.
+ */
+bool CheckMaskComponents(
+  const MaskSetUp& mask, vtkVolumeProperty* property, int components, std::string& problem);
 
 /**
  * The classification of label `label` (1 .. Rows - 1): its functions, or the property's, with

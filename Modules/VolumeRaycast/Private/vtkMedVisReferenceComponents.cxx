@@ -3,6 +3,7 @@
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisComponents.h"
 #include "Private/vtkMedVisCropping.h"
+#include "Private/vtkMedVisMask.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShading.h"
 #include "Private/vtkMedVisSlicePlane.h"
@@ -103,6 +104,14 @@ bool RenderComponentsReference(
   {
     return false;
   }
+  // A binary mask (vtkMedVisMask.h: the same checks and label rule as the mapper's), applied to
+  // the combined sample.
+  MaskSetUp mask;
+  if (!SetUpMask(scene.Settings, scene.Image, property, scene.BlendMode, mask, problem) ||
+    !CheckMaskComponents(mask, property, count, problem))
+  {
+    return false;
+  }
   // One fine table per row, read linearly between entries (as the single-component reference).
   std::vector<std::vector<double>> tables(comp.Rows);
   for (int r = 0; r < comp.Rows; ++r)
@@ -110,12 +119,23 @@ bool RenderComponentsReference(
     tables[r].resize(static_cast<size_t>(TableSize) * 4);
     SampleFunctions(comp.Tables[r], TableSize, tables[r].data());
   }
-  auto lookup = [&](int row, double t, double rgba[4])
+  // Label maps (vtkMedVisMask.h): label L's row over component 0's window, with its overrides.
+  const int labelRows = mask.Enabled && mask.Labels ? mask.Rows : 0;
+  std::vector<Classification> labelClassifications(labelRows);
+  std::vector<std::vector<double>> labelTables(labelRows);
+  for (int label = 1; label < labelRows; ++label)
+  {
+    labelClassifications[label] = LabelClassification(property, comp.Tables[0], mask, label);
+    labelTables[label].resize(static_cast<size_t>(TableSize) * 4);
+    SampleFunctions(labelClassifications[label], TableSize, labelTables[label].data());
+  }
+  auto lookupIn =
+    [&](const std::vector<double>& table, const Classification& cl, double t, double rgba[4])
   {
     const double x = std::min(1.0, std::max(0.0, t)) * (TableSize - 1);
     const int i = std::min(TableSize - 2, static_cast<int>(x));
     const double f = x - i;
-    const double* a = &tables[row][4 * static_cast<size_t>(i)];
+    const double* a = &table[4 * static_cast<size_t>(i)];
     for (int k = 0; k < 4; ++k)
     {
       rgba[k] = a[k] + f * (a[k + 4] - a[k]);
@@ -123,15 +143,16 @@ bool RenderComponentsReference(
     // Beyond the window: the overrides of the row (vtkMedVisClassification.h).
     if (t < 0.0 || t > 1.0)
     {
-      const Classification& cl = comp.Tables[row];
       const double* value = t < 0.0 ? cl.Below : cl.Above;
-      const double* mask = t < 0.0 ? cl.BelowMask : cl.AboveMask;
+      const double* overridden = t < 0.0 ? cl.BelowMask : cl.AboveMask;
       for (int k = 0; k < 4; ++k)
       {
-        rgba[k] = mask[k] > 0.0 ? value[k] : rgba[k];
+        rgba[k] = overridden[k] > 0.0 ? value[k] : rgba[k];
       }
     }
   };
+  auto lookup = [&](int row, double t, double rgba[4])
+  { lookupIn(tables[row], comp.Tables[row], t, rgba); };
 
   // Surfaces: per component its lighting (the renderer's lights, its own material) and its
   // gradient-opacity table over [0, last node].
@@ -252,6 +273,9 @@ bool RenderComponentsReference(
           const double ds = stepIndex / glm::length(dir);
           const double worldPerS = glm::length(indexToWorldLinear * dir);
           const glm::dvec3 toEye = -glm::normalize(indexToWorldLinear * dir);
+          // The mask's label at s (index point -> the mask's own index frame).
+          auto labelAt = [&](double s)
+          { return mask.Enabled ? LabelAt(mask, (origin + s * dir) * mask.IndexScale) : 0; };
           // Window-normalised component values at s.
           auto tAt = [&](double s, double t[4])
           {
@@ -276,6 +300,10 @@ bool RenderComponentsReference(
             {
               if (sCross >= segments[2 * k] && sCross <= segments[2 * k + 1])
               {
+                if (!SampleKept(mask, labelAt(sCross)))
+                {
+                  break; // outside a binary mask: transparent
+                }
                 tAt(sCross, t);
                 if (comp.Independent)
                 {
@@ -334,7 +362,33 @@ bool RenderComponentsReference(
                     color[2] = shaded.z;
                   }
                 };
-                ClassifySample(comp, t, lookup, surface, rgba);
+                // A label L > 0 mixes its row into component 0's (vtkMedVisMask.h).
+                const int label = labelRows > 0 ? labelAt(mid) : 0;
+                auto labelled = [&](int row, double tt, double color[4])
+                {
+                  lookup(row, tt, color);
+                  if (row == 0 && label > 0 && label < labelRows)
+                  {
+                    double l[4];
+                    lookupIn(labelTables[label], labelClassifications[label], tt, l);
+                    for (int k = 0; k < 4; ++k)
+                    {
+                      color[k] = (1.0 - mask.BlendFactor) * color[k] + mask.BlendFactor * l[k];
+                    }
+                  }
+                };
+                ClassifySample(comp, t, labelled, surface, rgba);
+                if (rgba[3] > 0.0)
+                {
+                  // A binary mask weighs the sample's opacity per unit distance (vtkMedVisMask.h).
+                  const double w = SampleWeight(mask, labelAt(mid));
+                  if (w < 1.0)
+                  {
+                    rgba[3] = w > 0.0
+                      ? OpticalDepth(w * (std::isinf(rgba[3]) ? 1.0 : 1.0 - std::exp(-rgba[3])))
+                      : 0.0;
+                  }
+                }
                 if (rgba[3] > 0.0)
                 {
                   const double a = std::isinf(rgba[3])
@@ -366,6 +420,10 @@ bool RenderComponentsReference(
             // Samples in ray order (the first of equal extremes is the dependent colour's).
             auto take = [&](double s)
             {
+              if (!SampleKept(mask, labelAt(s)))
+              {
+                return; // outside a binary mask: no candidate
+              }
               tAt(s, t);
               if (!comp.Independent)
               {
@@ -436,6 +494,8 @@ bool RenderComponentsReference(
               {
                 const double next = std::min(s + ds, segments[2 * k + 1]);
                 tAt(0.5 * (s + next), t);
+                // A binary mask's weight of the sample's term and length (vtkMedVisMask.h).
+                const double w = SampleWeight(mask, labelAt(0.5 * (s + next)));
                 if (!comp.Independent)
                 {
                   // Dependent (vtkMedVisComponents.h): component 0's value weighted by the
@@ -460,12 +520,12 @@ bool RenderComponentsReference(
                   const double value = std::min(1.0, std::max(0.0, t[c]));
                   if (additive)
                   {
-                    sum[c] += rgba[3] * (next - s) * worldPerS / comp.UnitDistance[c] * value;
+                    sum[c] += w * rgba[3] * (next - s) * worldPerS / comp.UnitDistance[c] * value;
                   }
                   else if (t[c] >= averageLo[c] && t[c] <= averageHi[c])
                   {
-                    weighted[c] += (next - s) * rgba[3] * value;
-                    length[c] += next - s;
+                    weighted[c] += w * (next - s) * rgba[3] * value;
+                    length[c] += w * (next - s);
                   }
                 }
                 s = next;
@@ -565,6 +625,11 @@ bool RenderComponentsIsoSurface(const ReferenceComponentsScene& scene,
   mapper->SetWindow(comp.Window[m][0], comp.Window[m][1]);
   if (vtkMedVisRaycastMapper* s = scene.Settings)
   {
+    // A binary mask: a crossing outside is no surface, as for one component (vtkMedVisMask.h).
+    mapper->SetMaskInput(s->GetMaskInput());
+    mapper->SetMaskType(s->GetMaskType());
+    mapper->SetMaskBlendFactor(s->GetMaskBlendFactor());
+    mapper->SetSmoothLabelBoundaries(s->GetSmoothLabelBoundaries());
     if (s->GetUseBelowWindowOpacity())
     {
       mapper->SetBelowWindowOpacity(s->GetBelowWindowOpacity());

@@ -227,12 +227,14 @@ bool vtkMedVisRenderRequest::CheckInput(
   out.WantSkipping = mapper->GetEmptySpaceSkipping() != 0 && !out.TwoD &&
     blendMode != vtkVolumeMapper::SLICE_BLEND &&
     (out.Components == 1 || medvis::ComponentsLeap(blendMode));
-  if (out.Components > 1 && mapper->GetMaskInput())
+  if (!medvis::SetUpMask(mapper, image, property, blendMode, out.Mask, problem) ||
+    !medvis::CheckMaskComponents(out.Mask, property, out.Components, problem))
   {
-    problem = "Masks and label maps are not supported with multi-component data so far.";
     return false;
   }
-  return medvis::SetUpMask(mapper, image, property, blendMode, out.Mask, problem);
+  // Label maps over several components: no skipping (vtkMedVisMask.h).
+  out.WantSkipping = out.WantSkipping && !(out.Components > 1 && out.Mask.Labels);
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -379,7 +381,8 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Masked = r.In.Mask.Enabled;
   // With a mask, leaping reads each brick's labels (without them it decides with the union of
   // every label's visibility: exact, coarser).
-  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks && prefixModes;
+  // (Multi-component data leaps by its components' ranges alone: a binary mask only takes away.)
+  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks && prefixModes && r.In.Components == 1;
   if (r.In.Shade)
   {
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);

@@ -32,6 +32,7 @@ set(medvis_cxx_tests
   TestMedVisRenderToImage.cxx
   TestMedVisImageSampleDistance.cxx
   TestMedVisRaycastComponents.cxx
+  TestMedVisRaycastMaskComponents.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -180,6 +181,11 @@ foreach(group IN ITEMS independent dependent surfaces isosurface slice windows s
   set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 300
     LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
+# Binary masks (and refused label maps) over multi-component data, every mode, against the reference.
+add_test(NAME MedVis.TestMedVisRaycastMaskComponents
+  COMMAND ${driver} TestMedVisRaycastMaskComponents -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisRaycastMaskComponents PROPERTIES TIMEOUT 300
+  LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 foreach(scene IN ITEMS rgba independent)
   set(name TestMedVisComponents-${scene})
   add_test(NAME MedVis.Image.${name}

@@ -1026,7 +1026,7 @@ void Bad()
   const Case cases[] = {
     { "5 components", 5, true, "1 to 4" },
     { "3 dependent components", 3, false, "IndependentComponents off" },
-    { "a mask over 2 components", 2, true, "Masks and label maps" },
+    { "a label map over 2 components", 2, true, "Label maps are not supported with multi" },
   };
   // A good frame first: a refused one must not draw over it.
   for (const Case& c : cases)
@@ -1043,7 +1043,7 @@ void Bad()
     vtkNew<vtkImageData> mask;
     mask->SetDimensions(N, N, N);
     mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-    s.Mapper->SetMaskInput(std::strstr(c.Expect, "Mask") ? mask.Get() : nullptr);
+    s.Mapper->SetMaskInput(std::strstr(c.Expect, "Label maps") ? mask.Get() : nullptr);
     MakeDependentProperty(s.Property, VTK_FLOAT, 0.4);
     s.Property->SetIndependentComponents(c.Independent);
     Oblique(s.Renderer);
