@@ -1026,7 +1026,7 @@ void Bad()
   const Case cases[] = {
     { "5 components", 5, true, "1 to 4" },
     { "3 dependent components", 3, false, "IndependentComponents off" },
-    { "a label map over 2 components", 2, true, "Label maps are not supported with multi" },
+    { "a label map over 2 dependent components", 2, false, "Label maps are not supported with" },
   };
   // A good frame first: a refused one must not draw over it.
   for (const Case& c : cases)

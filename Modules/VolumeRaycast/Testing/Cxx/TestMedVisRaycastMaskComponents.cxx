@@ -361,8 +361,12 @@ void Case(Scene& s, int count, bool independent, const Mode& mode, vtkImageData*
     s.Mapper->EmptySpaceSkippingOff();
     vtkSmartPointer<vtkImageData> unskipped = s.Shot();
     s.Mapper->EmptySpaceSkippingOn();
-    MEDVIS_CHECK_MSG(Difference(masked, unskipped) == 0.0,
-      at << ": skipping on and off differ by " << Difference(masked, unskipped));
+    s.Mapper->ProxyGeometryOff();
+    vtkSmartPointer<vtkImageData> noProxy = s.Shot();
+    s.Mapper->ProxyGeometryOn();
+    MEDVIS_CHECK_MSG(Difference(masked, unskipped) == 0.0 && Difference(masked, noProxy) == 0.0,
+      at << ": skipping on / off differ by " << Difference(masked, unskipped)
+         << ", proxy on / off by " << Difference(masked, noProxy));
     if (factor == 1.0)
     {
       atOne = masked;
