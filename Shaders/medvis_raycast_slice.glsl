@@ -56,8 +56,12 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   if (g_sliceS >= sStart && g_sliceS <= sEnd)
   {
     g_sliceDrawn = true;
-    g_sliceColor = sliceColor(g_origin + g_sliceS * g_dir);
-    MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
+    vec3 p = g_origin + g_sliceS * g_dir;
+    if (MEDVIS_MASK_KEEPS(p)) // outside a binary mask: transparent
+    {
+      g_sliceColor = sliceColor(p);
+      MEDVIS_COUNT(MEDVIS_WORK_VISIBLE);
+    }
   }
   return false; // the segment holds no further sample of this mode
 }

@@ -116,12 +116,14 @@
  * composite and isosurface blending), integrated by Private/vtkMedVisReferenceComponents.h:
  * midpoint rule at the step, no adaptive refinement and no leaping there, slices on the plane;
  * isosurfaces of independent components are, by definition, the one-component isosurface of
- * the surface's component (rendered by this class's own iso rays, depth included).
+ * the surface's component (rendered by this class's own iso rays, depth included); binary masks
+ * and label maps over them as Private/vtkMedVisMask.h defines them (the mask's label at each
+ * midpoint).
  *
  * Not modelled (yet): opaque scene geometry, and for multi-component
- * data 2D transfer functions, masks and the depth image outside isosurfaces
- * (DRR and dependent isosurfaces have no meaning there): Render() refuses what the mapper
- * refuses.
+ * data 2D transfer functions, label maps over dependent components, label gradient opacity
+ * and the depth image outside isosurfaces (DRR and dependent isosurfaces have no meaning
+ * there): Render() refuses what the mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h

@@ -71,8 +71,8 @@
  * apply to c_i and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does;
  * dependent components take the opacity component's gradient and the component-0 settings. Refused
  * with several components (a clear error, nothing drawn): DRR (our own mode integrates one
- * attenuation field), and not yet: 2D transfer functions (VTK 9.1 takes one per component) and
- * masks (vtkMedVisRenderRequest refuses those). Cut faces (composite, SetCutFaceShading): within
+ * attenuation field), and not yet: 2D transfer functions (VTK 9.1 takes one per component). Masks
+ * and label maps over several components: vtkMedVisMask.h. Cut faces (composite, SetCutFaceShading): within
  * the thickness every shaded component takes the clip plane's normal for its shading (its gradient
  * opacity keeps its gradient), as for one component. Empty-space skipping,
  * exact (ComponentsLeap; medvis_raycast_components.glsl): composite and additive leap a brick when
