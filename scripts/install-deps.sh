@@ -14,12 +14,44 @@ packages=(
   python3-dev python3-numpy python3-pytest
   clang libclang-rt-14-dev llvm-14       # the fuzz tests (MedVis.Fuzz.*): libFuzzer, ASan, UBSan, symbolizer
   clang-format-14                        # MedVis.Style.Format: every C++ file in .clang-format's style
+  paraview paraview-dev                  # the ParaView plugin (Plugins/ParaView): ParaView 5.11, its own VTK 9.2
+  openmpi-bin                            # mpiexec for the plugin's multi-rank tests
 )
+# python3-paraview (pvbatch's and pvpython's `paraview` package) conflicts with python3-vtk9 (both
+# ship `vtkmodules`): installing it would remove python3-vtk9 and libvtk9-dev. It is unpacked
+# instead, never installed, into this private prefix (docs/PARAVIEW.md).
+paraview_prefix=${MEDVIS_PARAVIEW_PYTHON_PREFIX:-/opt/medvis-paraview}
+paraview_python_ok() {
+  [ -f "$paraview_prefix/usr/lib/python3/dist-packages/paraview/simple.py" ] &&
+    [ "$(cat "$paraview_prefix/version" 2>/dev/null)" = \
+      "$(dpkg-query -W -f='${Version}' paraview 2>/dev/null)" ]
+}
+unpack_paraview_python() {
+  paraview_python_ok && return 0
+  local version tmp
+  version=$(dpkg-query -W -f='${Version}' paraview)
+  tmp=$(mktemp -d)
+  chmod a+rwx "$tmp" # apt-get download fetches as the _apt user
+  echo "unpacking python3-paraview $version into $paraview_prefix (not installed: it conflicts with python3-vtk9)"
+  (cd "$tmp" && apt-get download -q "python3-paraview=$version")
+  rm -rf "$paraview_prefix"
+  mkdir -p "$paraview_prefix"
+  dpkg-deb -x "$tmp"/python3-paraview_*.deb "$paraview_prefix"
+  echo "$version" >"$paraview_prefix/version"
+  rm -rf "$tmp"
+}
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
+  if ! paraview_python_ok; then
+    if [ "$(id -u)" -ne 0 ]; then
+      echo "error: python3-paraview is not unpacked in $paraview_prefix; run as root" >&2
+      exit 1
+    fi
+    unpack_paraview_python
+  fi
   exit 0
 fi
 if [ "$(id -u)" -ne 0 ]; then
@@ -30,3 +62,4 @@ echo "installing: ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 apt-get install -y -q --no-install-recommends "${missing[@]}"
+unpack_paraview_python

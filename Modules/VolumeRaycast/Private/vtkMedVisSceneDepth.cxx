@@ -51,8 +51,17 @@ bool vtkMedVisSceneDepth::Copy(vtkOpenGLRenderWindow* window, int x, int y, int 
     glGetFramebufferAttachmentParameteriv(
       GL_READ_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &componentType);
   }
+  // A blit copies depth only between identical formats, so the copy takes the framebuffer's.
+  // -2: packed 24-bit depth + 8-bit stencil (ParaView's framebuffer, VTK's window when it is
+  // stencil capable); the stencil is copied along but never read, and sampling the texture
+  // returns its depth (GL_DEPTH_STENCIL_TEXTURE_MODE is GL_DEPTH_COMPONENT by default).
+  const int depthStencil24 = -2;
   int format = -1;
-  if (stencilBits == 0)
+  if (stencilBits == 8 && depthBits == 24 && componentType != GL_FLOAT)
+  {
+    format = depthStencil24;
+  }
+  else if (stencilBits == 0)
   {
     if (depthBits == 32)
     {
@@ -76,7 +85,7 @@ bool vtkMedVisSceneDepth::Copy(vtkOpenGLRenderWindow* window, int x, int y, int 
     vtkOpenGLClearErrorMacro();
     return false;
   };
-  if (format < 0)
+  if (format == -1)
   {
     return unsupported();
   }
@@ -97,7 +106,14 @@ bool vtkMedVisSceneDepth::Copy(vtkOpenGLRenderWindow* window, int x, int y, int 
     this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
     this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    this->Texture->AllocateDepth(targetWidth, targetHeight, format);
+    if (format == depthStencil24)
+    {
+      this->Texture->AllocateDepthStencil(targetWidth, targetHeight);
+    }
+    else
+    {
+      this->Texture->AllocateDepth(targetWidth, targetHeight, format);
+    }
     this->Framebuffer->AddDepthAttachment(this->Texture);
     glDrawBuffer(GL_NONE); // depth only
     this->Size[0] = targetWidth;

@@ -5,13 +5,14 @@
  * What it does: says whether the renderer holds visible opaque geometry (only then is a copy
  * needed), and resolves the depth of the framebuffer being rendered (multisampled or not) into
  * a depth texture of the very same format by a blit, reallocating only when the viewport size
- * or the format changes.
+ * or the format changes. Formats: 16, 24, 32-bit fixed and 32-bit float depth, and packed 24-bit
+ * depth + 8-bit stencil (ParaView's framebuffer; VTK's with SetStencilCapable(1)).
  *
  * What it does not: bind itself for the draw (the registry does) or report (a failure returns
  * the message; the volume is then drawn without occlusion).
  *
  * Cost: per frame with opaque geometry a few framebuffer queries and one depth blit of the
- * viewport; 4 bytes per pixel of GPU memory.
+ * viewport; 4 bytes per pixel of GPU memory (also for depth + stencil).
  */
 #ifndef vtkMedVisSceneDepth_h
 #define vtkMedVisSceneDepth_h

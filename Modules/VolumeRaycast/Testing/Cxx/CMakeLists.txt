@@ -32,6 +32,7 @@ set(medvis_cxx_tests
   TestMedVisRenderToImage.cxx
   TestMedVisImageSampleDistance.cxx
   TestMedVisRaycastComponents.cxx
+  TestMedVisSceneDepthStencil.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -152,7 +153,7 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
-    TestMedVisRenderToImage TestMedVisImageSampleDistance)
+    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -162,7 +163,7 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
-    TestMedVisRenderToImage TestMedVisImageSampleDistance)
+    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
