@@ -335,3 +335,7 @@ add_subdirectory(Fuzz)
 # (scripts/format.sh applies it; this test lists the files that differ).
 add_test(NAME MedVis.Style.Format COMMAND "${PROJECT_SOURCE_DIR}/scripts/format.sh" --check)
 set_tests_properties(MedVis.Style.Format PROPERTIES LABELS "style")
+
+# The ParaView plugin (Plugins/ParaView): built and driven through pvbatch with 1, 2 and 4 ranks
+# when ParaView 5.11 is installed, one "Skipped" test otherwise.
+include("${PROJECT_SOURCE_DIR}/Plugins/ParaView/Testing/MedVisParaViewTests.cmake")

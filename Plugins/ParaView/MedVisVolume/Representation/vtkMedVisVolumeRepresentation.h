@@ -1,0 +1,91 @@
+/**
+ * @class   vtkMedVisVolumeRepresentation
+ * @brief   ParaView's "MedVis Volume": image data drawn by vtkMedVisRaycastMapper.
+ *
+ * What it does: ParaView's image volume representation (data delivery, ordered compositing of
+ * the ranks' pieces, the colour and opacity functions, shading, isosurface values, cropping, all
+ * shared with ParaView's own "Volume") with our mapper in place of ParaView's, and the mapper's
+ * own settings as proxy properties (MedVisVolumeRepresentation.xml): the window [lo, hi] with
+ * below/above overrides, the blend mode (composite, MIP, MinIP, average, additive, isosurface,
+ * DRR), the sample distance, empty-space skipping, jittering, clip planes in keep or cut-away mode.
+ *
+ * What it does not: composite modes other than "over" across ranks. ParaView 5.11 blends the
+ * ranks' images front to back with "over", which is right for composite and isosurface and wrong
+ * for MIP, MinIP, average, additive and DRR (each rank's projection of its piece is not what
+ * "over" can combine); with more than one rank those modes are refused with an error and the
+ * volume is not drawn. Pieces are cropped to their non-ghost extent by ParaView (0 ghost levels),
+ * so gradients and sample positions are not continuous across piece boundaries: seams of a few
+ * 8-bit steps remain (measured by the plugin's tests, docs/PARAVIEW.md).
+ *
+ * Cost: what the mapper costs on each rank's piece; setting a property costs what the mapper's
+ * setter costs (the window: two uniforms).
+ */
+#ifndef vtkMedVisVolumeRepresentation_h
+#define vtkMedVisVolumeRepresentation_h
+
+#include "vtkImageVolumeRepresentation.h"
+#include "vtkMedVisParaViewVolumeModule.h" // for the export macro
+
+#include <string>
+
+class vtkMedVisRaycastMapper;
+
+class VTKMEDVISPARAVIEWVOLUME_EXPORT vtkMedVisVolumeRepresentation
+  : public vtkImageVolumeRepresentation
+{
+public:
+  static vtkMedVisVolumeRepresentation* New();
+  vtkTypeMacro(vtkMedVisVolumeRepresentation, vtkImageVolumeRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** The window [lo, hi] (vtkMedVisRaycastMapper::SetWindow); lo >= hi: the functions' range. */
+  void SetMedVisWindow(double lo, double hi);
+  /** Overrides below / above the window; a negative value (or red) unsets the override. */
+  void SetMedVisBelowWindowOpacity(double opacity);
+  void SetMedVisAboveWindowOpacity(double opacity);
+  void SetMedVisBelowWindowColor(double r, double g, double b);
+  void SetMedVisAboveWindowColor(double r, double g, double b);
+  /**
+   * The blend mode: vtkVolumeMapper's values (composite 0, MIP 1, MinIP 2, average 3, additive
+   * 4, isosurface 5) or vtkMedVisRaycastMapper::DRR_BLEND. ParaView's own BlendMode property of
+   * the shared volume settings is ignored by this representation (SetBlendMode).
+   */
+  void SetMedVisBlendMode(int mode);
+  /** DRR attenuation of water per world unit (vtkMedVisRaycastMapper::SetMuWater). */
+  void SetMedVisMuWater(double mu);
+  /** Sample distance in world units; 0 or less: the smallest voxel spacing (the default). */
+  void SetMedVisSampleDistance(double distance);
+  void SetMedVisEmptySpaceSkipping(int on);
+  void SetMedVisJittering(int on);
+  /** Clip planes in world coordinates: origin and normal, any number; keep (0) or cut away (1). */
+  void AddMedVisClipPlane(double ox, double oy, double oz, double nx, double ny, double nz);
+  void RemoveAllMedVisClipPlanes();
+  void SetMedVisClippingMode(int mode);
+
+  /** Ignored: the blend mode of this representation is MedVisBlendMode (DRR is not in VTK's). */
+  void SetBlendMode(int) {}
+
+  vtkMedVisRaycastMapper* GetMedVisMapper() const { return this->MedVisMapper; }
+
+  /**
+   * True when `mode` cannot be composited across `ranks` ranks by ParaView's "over" blending
+   * (everything but composite and isosurface when ranks > 1); `why` then says so.
+   */
+  static bool IsRefusedInParallel(int mode, int ranks, std::string& why);
+
+protected:
+  vtkMedVisVolumeRepresentation();
+  ~vtkMedVisVolumeRepresentation() override;
+
+  void UpdateMapperParameters() override;
+
+  vtkMedVisRaycastMapper* MedVisMapper = nullptr; // owned by Superclass::VolumeMapper
+  int MedVisBlendMode = 0;
+  std::string LastRefusal; // reported once per cause
+
+private:
+  vtkMedVisVolumeRepresentation(const vtkMedVisVolumeRepresentation&) = delete;
+  void operator=(const vtkMedVisVolumeRepresentation&) = delete;
+};
+
+#endif

@@ -1,0 +1,103 @@
+# Tests of the ParaView plugin (issue 17), included by the top-level Testing/CMakeLists.txt.
+# They need Debian's ParaView 5.11 (paraview, paraview-dev), python3-paraview unpacked privately,
+# mpiexec and xvfb-run (scripts/install-deps.sh installs them all; CI runs them). Without them one
+# test says so and reports "Skipped" (exit code 125), never "Passed".
+# The plugin is configured and built by two fixture tests (like the downstream project), into
+# <build>/paraview-plugin, from the same sources as the standalone build.
+set(MEDVIS_PARAVIEW_PYTHON_PREFIX "/opt/medvis-paraview" CACHE PATH
+  "Where scripts/install-deps.sh unpacked python3-paraview (not installed: it conflicts with python3-vtk9)")
+set(medvis_paraview_config "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/paraview-config.cmake")
+set(medvis_paraview_python "${MEDVIS_PARAVIEW_PYTHON_PREFIX}/usr/lib/python3/dist-packages")
+find_program(MEDVIS_PVBATCH pvbatch)
+find_program(MEDVIS_MPIEXEC mpiexec)
+find_program(MEDVIS_XVFB_RUN xvfb-run)
+set(medvis_paraview_missing)
+if(NOT EXISTS "${medvis_paraview_config}")
+  list(APPEND medvis_paraview_missing "ParaView 5.11's CMake config (paraview-dev)")
+endif()
+if(NOT EXISTS "${medvis_paraview_python}/paraview/simple.py")
+  list(APPEND medvis_paraview_missing "python3-paraview unpacked in ${MEDVIS_PARAVIEW_PYTHON_PREFIX}")
+endif()
+foreach(program IN ITEMS PVBATCH MPIEXEC XVFB_RUN)
+  if(NOT MEDVIS_${program})
+    list(APPEND medvis_paraview_missing "${program}")
+  endif()
+endforeach()
+
+if(medvis_paraview_missing)
+  string(REPLACE ";" ", " missing "${medvis_paraview_missing}")
+  add_test(NAME MedVis.ParaView.Skipped
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -c "import sys; print('ParaView plugin tests skipped: missing ${missing} (run scripts/install-deps.sh as root)'); sys.exit(125)")
+  set_tests_properties(MedVis.ParaView.Skipped PROPERTIES
+    SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE} LABELS "paraview")
+  return()
+endif()
+
+set(medvis_plugin_build "${CMAKE_BINARY_DIR}/paraview-plugin")
+file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+set(medvis_plugin_launcher)
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(medvis_plugin_launcher "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}")
+endif()
+add_test(NAME MedVis.ParaView.Configure
+  COMMAND "${CMAKE_COMMAND}" -S "${PROJECT_SOURCE_DIR}/Plugins/ParaView" -B "${medvis_plugin_build}"
+          -G "${CMAKE_GENERATOR}" -DCMAKE_BUILD_TYPE=Release ${medvis_plugin_launcher}
+          "-DMEDVIS_PARAVIEW_PYTHON_PREFIX=${MEDVIS_PARAVIEW_PYTHON_PREFIX}")
+add_test(NAME MedVis.ParaView.Build COMMAND "${CMAKE_COMMAND}" --build "${medvis_plugin_build}")
+set_tests_properties(MedVis.ParaView.Configure PROPERTIES
+  FIXTURES_SETUP medvis_paraview_configured LABELS "paraview")
+set_tests_properties(MedVis.ParaView.Build PROPERTIES
+  FIXTURES_REQUIRED medvis_paraview_configured FIXTURES_SETUP medvis_paraview_plugin
+  LABELS "paraview" TIMEOUT 1200)
+
+# medvis_pvbatch_test(<name> RANKS <n> SCENE <scene> [SOURCE phantom|wavelet] [REFUSAL])
+# One Xvfb per test (xvfb-run -a): Debian's ParaView renders through X only.
+function(medvis_pvbatch_test name)
+  cmake_parse_arguments(arg "REFUSAL" "RANKS;SCENE;SOURCE" "" ${ARGN})
+  if(NOT arg_SOURCE)
+    set(arg_SOURCE phantom)
+  endif()
+  set(extra)
+  if(arg_REFUSAL)
+    set(extra --expect-refusal)
+  endif()
+  add_test(NAME MedVis.ParaView.${name}
+    COMMAND "${MEDVIS_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+      "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
+      --pvbatch "${MEDVIS_PVBATCH}" --mpiexec "${MEDVIS_MPIEXEC}"
+      --paraview-pythonpath "${medvis_paraview_python}"
+      --ranks ${arg_RANKS} --scene ${arg_SCENE} --source ${arg_SOURCE} ${extra}
+      --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+  set_tests_properties(MedVis.ParaView.${name} PROPERTIES
+    FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 600
+    ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
+    PASS_REGULAR_EXPRESSION "medvis-pvbatch-test: passed"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endfunction()
+
+# N ranks against 1 rank, issue 17's bounds (max 2/255, mean 0.02/255).
+foreach(ranks IN ITEMS 2 4)
+  foreach(scene IN ITEMS composite shaded clip)
+    medvis_pvbatch_test(Ranks${ranks}.${scene} RANKS ${ranks} SCENE ${scene})
+  endforeach()
+endforeach()
+medvis_pvbatch_test(Ranks2.wavelet-composite RANKS 2 SCENE composite SOURCE wavelet)
+# MIP and MinIP cannot be composited by "over": refused with a message on 2 ranks, drawn on 1.
+medvis_pvbatch_test(Ranks2.mip-refused RANKS 2 SCENE mip REFUSAL)
+medvis_pvbatch_test(Ranks2.minip-refused RANKS 2 SCENE minip REFUSAL)
+# The window with overrides from pvpython, and an opaque ParaView sphere in front of the volume
+# (ParaView's framebuffer has depth + stencil), on 1 rank.
+medvis_pvbatch_test(Ranks1.window RANKS 1 SCENE window)
+medvis_pvbatch_test(Ranks1.sphere RANKS 1 SCENE sphere)
+
+# The example pvbatch script (Examples/ParaView) on 2 ranks.
+add_test(NAME MedVis.ParaView.Example
+  COMMAND "${MEDVIS_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+    "${MEDVIS_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
+    "${MEDVIS_PVBATCH}" --force-offscreen-rendering
+    "${PROJECT_SOURCE_DIR}/Examples/ParaView/medvis_pvbatch.py" --size 256 --shade
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/example-medvis-pvbatch.png")
+set_tests_properties(MedVis.ParaView.Example PROPERTIES
+  FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview;example" TIMEOUT 600
+  ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume;PYTHONPATH=${medvis_paraview_python}"
+  PASS_REGULAR_EXPRESSION "wrote .*example-medvis-pvbatch.png")

@@ -1,0 +1,118 @@
+"""One scene drawn with the "MedVis Volume" representation, saved as a PNG (run by pvbatch on any
+number of ranks; the plugin is loaded from PV_PLUGIN_PATH).
+
+    pvbatch --force-offscreen-rendering medvis_pvbatch_scene.py --scene composite --out a.png
+
+Scenes: composite, shaded, mip, clip (two planes, cut away), window (a narrow window with
+below/above overrides), sphere (an opaque ParaView sphere half inside the volume).
+"""
+
+import argparse
+import sys
+
+from paraview import servermanager
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFunction,
+                             GetOpacityTransferFunction, Render, SaveScreenshot, Show, Sphere,
+                             Wavelet)
+import paraview.simple as simple
+
+SCENES = ("composite", "shaded", "mip", "minip", "clip", "window", "sphere")
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--scene", choices=SCENES, default="composite")
+parser.add_argument("--source", choices=("phantom", "wavelet"), default="phantom")
+parser.add_argument("--dimensions", type=int, default=96, help="phantom samples per axis")
+parser.add_argument("--size", type=int, default=300, help="image width and height in pixels")
+parser.add_argument("--out", required=True)
+args = parser.parse_args()
+
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+print("medvis-pvbatch: ranks %d, scene %s, source %s" % (ranks, args.scene, args.source))
+
+view = GetActiveViewOrCreate("RenderView")
+view.ViewSize = [args.size, args.size]
+view.OrientationAxesVisibility = 0
+if hasattr(view, "UseColorPaletteForBackground"):
+    view.UseColorPaletteForBackground = 0
+view.Background = [0.0, 0.0, 0.0]
+
+if args.source == "phantom":
+    if not hasattr(servermanager.sources, "MedVisHeadPhantom"):
+        sys.exit("medvis-pvbatch: the MedVisVolume plugin is not loaded (set PV_PLUGIN_PATH)")
+    source = servermanager.sources.MedVisHeadPhantom(
+        Dimensions=[args.dimensions] * 3, PhysicalSize=200.0)
+    simple.SetActiveSource(source)
+    array = "HU"
+    # The CT look of the project's tests (vtkMedVisHeadPhantomSource::ApplyCTProperty).
+    rgb = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 60, 0.85, 0.45, 0.35,
+           300, 0.95, 0.9, 0.8, 1000, 1.0, 1.0, 0.95]
+    opacity = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0, 20, 0.004, 0.5, 0.0,
+               75, 0.006, 0.5, 0.0, 100, 0.0, 0.5, 0.0, 400, 0.02, 0.5, 0.0,
+               1000, 0.15, 0.5, 0.0]
+    window = [300.0, 1000.0]
+    centre = [0.0, 0.0, 0.0]
+    extent_half = 100.0
+else:
+    source = Wavelet(WholeExtent=[-40, 40, -40, 40, -40, 40])
+    array = "RTData"
+    rgb = [37, 0.0, 0.0, 0.3, 150, 0.9, 0.5, 0.1, 277, 1.0, 1.0, 0.9]
+    opacity = [37, 0.0, 0.5, 0.0, 150, 0.02, 0.5, 0.0, 277, 0.2, 0.5, 0.0]
+    window = [150.0, 230.0]
+    centre = [0.0, 0.0, 0.0]
+    extent_half = 40.0
+
+display = Show(source, view)
+display.SetRepresentationType("MedVis Volume")
+ColorBy(display, ("POINTS", array))
+lut = GetColorTransferFunction(array)
+lut.AutomaticRescaleRangeMode = "Never"
+lut.RGBPoints = rgb
+pwf = GetOpacityTransferFunction(array)
+pwf.Points = opacity
+lut.ScalarRangeInitialized = 1
+pwf.ScalarRangeInitialized = 1
+display.ScalarOpacityUnitDistance = 2.0 if args.source == "phantom" else 1.0
+# A quarter of a voxel, as the standalone image tests (the default, one voxel, shows wood grain).
+display.MedVisSampleDistance = 0.25 * (200.0 / (args.dimensions - 1) if args.source == "phantom" else 1.0)
+
+if args.scene == "shaded":
+    display.Shade = 1
+elif args.scene == "mip":
+    display.MedVisBlendMode = "Maximum Intensity"
+elif args.scene == "minip":
+    display.MedVisBlendMode = "Minimum Intensity"
+elif args.scene == "clip":
+    # Two planes through the centre, the quadrant they bound cut away (world coordinates).
+    display.MedVisClipPlanes = centre + [1.0, 0.0, 0.0] + centre + [0.0, -1.0, 0.0]
+    display.MedVisClippingMode = "Cut Away"
+elif args.scene == "window":
+    display.MedVisWindow = window
+    display.MedVisBelowWindowOpacity = 0.0
+    display.MedVisAboveWindowColor = [1.0, 1.0, 1.0]
+elif args.scene == "sphere":
+    sphere = Sphere(Center=[centre[0], centre[1] - 0.6 * extent_half, centre[2]],
+                    Radius=0.35 * extent_half, ThetaResolution=48, PhiResolution=48)
+    sphere_display = Show(sphere, view)
+    sphere_display.AmbientColor = [1.0, 0.0, 0.0]
+    sphere_display.DiffuseColor = [1.0, 0.0, 0.0]
+    sphere_display.Ambient = 1.0
+    sphere_display.Diffuse = 0.0
+    sphere_display.Specular = 0.0
+    simple.ColorBy(sphere_display, None)
+
+# A fixed camera: from the front (-y), a little to the left and above, head up (+z).
+view.CameraFocalPoint = centre
+view.CameraPosition = [centre[0] - 2.2 * extent_half, centre[1] - 3.6 * extent_half,
+                       centre[2] + 1.4 * extent_half]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.CameraViewAngle = 30.0
+Render(view)
+if args.scene == "sphere":
+    # The pixel of the sphere's centre: its nearest point lies in front of the volume.
+    renderer = view.GetRenderer()
+    renderer.SetWorldPoint(*sphere.Center, 1.0)
+    renderer.WorldToDisplay()
+    x, y, _ = renderer.GetDisplayPoint()
+    print("medvis-pvbatch: sphere centre pixel %d %d" % (int(x), int(y)))
+SaveScreenshot(args.out, view, ImageResolution=[args.size, args.size])
+print("medvis-pvbatch: wrote %s" % args.out)

@@ -1,0 +1,134 @@
+"""A ctest of the ParaView plugin: pvbatch renders one scene on 1 rank and on N ranks (mpiexec)
+and the two PNGs are compared (run by /usr/bin/python3 under one `xvfb-run -a` per test).
+
+    medvis_pvbatch_test.py --ranks 2 --scene composite --outdir DIR [--max 2 --mean 0.02]
+    medvis_pvbatch_test.py --ranks 2 --scene mip --expect-refusal --outdir DIR
+    medvis_pvbatch_test.py --ranks 1 --scene sphere --outdir DIR
+
+Bounds are in 8-bit steps: the largest channel difference (--max) and the mean over every channel
+of every pixel (--mean). Each image must show the volume (else a comparison proves nothing).
+--expect-refusal: the N-rank run must print the representation's refusal and draw no volume.
+With --ranks 1 and --scene sphere: the opaque sphere's nearest pixel keeps its pure red (the
+volume stops at the scene depth, which ParaView keeps in a depth + stencil buffer).
+"""
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+
+import numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+here = os.path.dirname(os.path.abspath(__file__))
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--pvbatch", default="pvbatch")
+parser.add_argument("--mpiexec", default="mpiexec")
+parser.add_argument("--ranks", type=int, required=True)
+parser.add_argument("--scene", required=True)
+parser.add_argument("--source", default="phantom")
+parser.add_argument("--size", type=int, default=300)
+parser.add_argument("--outdir", required=True)
+parser.add_argument("--max", type=float, default=2.0, help="largest difference, 8-bit steps")
+parser.add_argument("--mean", type=float, default=0.02, help="mean difference, 8-bit steps")
+parser.add_argument("--expect-refusal", action="store_true")
+parser.add_argument("--paraview-pythonpath", default="",
+                    help="where python3-paraview was unpacked (pvbatch's PYTHONPATH only)")
+args = parser.parse_args()
+os.makedirs(args.outdir, exist_ok=True)
+
+
+def render(ranks):
+    """Runs pvbatch on `ranks` ranks; returns (png path, its output)."""
+    out = os.path.join(args.outdir, "%s-%s-%dranks.png" % (args.source, args.scene, ranks))
+    if os.path.exists(out):
+        os.remove(out)
+    command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
+               args.pvbatch, "--force-offscreen-rendering",
+               os.path.join(here, "medvis_pvbatch_scene.py"), "--scene", args.scene,
+               "--source", args.source, "--size", str(args.size), "--out", out]
+    print("running:", " ".join(command), flush=True)
+    environment = dict(os.environ)
+    if args.paraview_pythonpath:
+        # For pvbatch only: this interpreter imports Debian's VTK 9.1, pvbatch ParaView's VTK.
+        environment["PYTHONPATH"] = args.paraview_pythonpath
+    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, timeout=600, env=environment)
+    print(result.stdout, flush=True)
+    if result.returncode != 0 or not os.path.exists(out):
+        sys.exit("FAILED: pvbatch on %d ranks returned %d without %s"
+                 % (ranks, result.returncode, out))
+    return out, result.stdout
+
+
+def read(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
+    return pixels.reshape(h, w, -1)[:, :, :3].astype(numpy.float64)
+
+
+def volume_pixels(image):
+    return int(numpy.count_nonzero(image.max(axis=2) > 8))
+
+
+failures = []
+reference_path, reference_log = render(1)
+reference = read(reference_path)
+drawn = volume_pixels(reference)
+print("1 rank: %d of %d pixels show the scene" % (drawn, reference.shape[0] * reference.shape[1]))
+if drawn < 0.05 * reference.shape[0] * reference.shape[1]:
+    failures.append("the 1-rank image shows almost nothing (%d pixels)" % drawn)
+
+if args.scene == "sphere":
+    match = re.search(r"sphere centre pixel (\d+) (\d+)", reference_log)
+    if not match:
+        failures.append("the scene did not say where the sphere's centre is")
+    else:
+        x, y = int(match.group(1)), int(match.group(2))
+        pixel = reference[y, x]
+        print("sphere centre pixel (%d, %d) = %s" % (x, y, pixel))
+        if not (pixel[0] >= 254 and pixel[1] <= 1 and pixel[2] <= 1):
+            failures.append("the opaque sphere in front of the volume is not pure red: the "
+                            "volume was drawn over it (%s)" % pixel)
+    if "Cannot read the scene's depth buffer" in reference_log:
+        failures.append("the mapper could not copy ParaView's depth buffer")
+
+if args.ranks > 1:
+    path, log = render(args.ranks)
+    image = read(path)
+    if args.expect_refusal:
+        if "is not drawn with %d ranks" % args.ranks not in log:
+            failures.append("no refusal message on %d ranks" % args.ranks)
+        shown = volume_pixels(image)
+        print("%d ranks: %d pixels show anything" % (args.ranks, shown))
+        if shown != 0:
+            failures.append("the refused mode still drew %d pixels" % shown)
+    else:
+        if image.shape != reference.shape:
+            failures.append("image sizes differ: %s and %s" % (image.shape, reference.shape))
+        else:
+            difference = numpy.abs(image - reference)
+            largest = difference.max()
+            mean = difference.mean()
+            over = int(numpy.count_nonzero(difference.max(axis=2) > args.max))
+            print("%d ranks against 1 rank (%s, %s): max %.0f/255, mean %.4f/255, %d pixels "
+                  "beyond %g (bounds: max %g, mean %g)"
+                  % (args.ranks, args.source, args.scene, largest, mean, over, args.max,
+                     args.max, args.mean))
+            if volume_pixels(image) < 0.05 * image.shape[0] * image.shape[1]:
+                failures.append("the %d-rank image shows almost nothing" % args.ranks)
+            if largest > args.max:
+                failures.append("max difference %.0f/255 > %g/255" % (largest, args.max))
+            if mean > args.mean:
+                failures.append("mean difference %.4f/255 > %g/255" % (mean, args.mean))
+
+for failure in failures:
+    print("FAILED:", failure)
+print("medvis-pvbatch-test: %s" % ("failed" if failures else "passed"))
+sys.exit(1 if failures else 0)
