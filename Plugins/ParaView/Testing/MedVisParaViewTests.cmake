@@ -1,6 +1,6 @@
 # Tests of the ParaView plugin (issue 17), included by the top-level Testing/CMakeLists.txt.
 # They need Debian's ParaView 5.11 (paraview, paraview-dev), python3-paraview unpacked privately,
-# mpiexec and xvfb-run (scripts/install-deps.sh installs them all; CI runs them). Without them one
+# mpiexec and Xvfb (scripts/install-deps.sh installs them all; CI runs them). Without them one
 # test says so and reports "Skipped" (exit code 125), never "Passed".
 # The plugin is configured and built by two fixture tests (like the downstream project), into
 # <build>/paraview-plugin, from the same sources as the standalone build.
@@ -10,7 +10,7 @@ set(medvis_paraview_config "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paravie
 set(medvis_paraview_python "${MEDVIS_PARAVIEW_PYTHON_PREFIX}/usr/lib/python3/dist-packages")
 find_program(MEDVIS_PVBATCH pvbatch)
 find_program(MEDVIS_MPIEXEC mpiexec)
-find_program(MEDVIS_XVFB_RUN xvfb-run)
+find_program(MEDVIS_XVFB Xvfb)
 set(medvis_paraview_missing)
 if(NOT EXISTS "${medvis_paraview_config}")
   list(APPEND medvis_paraview_missing "ParaView 5.11's CMake config (paraview-dev)")
@@ -18,7 +18,7 @@ endif()
 if(NOT EXISTS "${medvis_paraview_python}/paraview/simple.py")
   list(APPEND medvis_paraview_missing "python3-paraview unpacked in ${MEDVIS_PARAVIEW_PYTHON_PREFIX}")
 endif()
-foreach(program IN ITEMS PVBATCH MPIEXEC XVFB_RUN)
+foreach(program IN ITEMS PVBATCH MPIEXEC XVFB)
   if(NOT MEDVIS_${program})
     list(APPEND medvis_paraview_missing "${program}")
   endif()
@@ -51,7 +51,10 @@ set_tests_properties(MedVis.ParaView.Build PROPERTIES
   LABELS "paraview" TIMEOUT 1200)
 
 # medvis_pvbatch_test(<name> RANKS <n> SCENE <scene> [SOURCE phantom|wavelet] [REFUSAL])
-# One Xvfb per test (xvfb-run -a): Debian's ParaView renders through X only.
+# One Xvfb per test, the project's (MEDVIS_WITH_X, Testing/run_with_xvfb.py): Debian's ParaView
+# renders through X only, and under `xvfb-run -a` pvbatch aborted with "bad X server connection"
+# (its second window met Xvfb's reset after the first closed; tests starting together can pick one
+# display number): the wrapper runs Xvfb with -noreset and -displayfd.
 function(medvis_pvbatch_test name)
   cmake_parse_arguments(arg "REFUSAL" "RANKS;SCENE;SOURCE" "" ${ARGN})
   if(NOT arg_SOURCE)
@@ -62,7 +65,7 @@ function(medvis_pvbatch_test name)
     set(extra --expect-refusal)
   endif()
   add_test(NAME MedVis.ParaView.${name}
-    COMMAND "${MEDVIS_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+    COMMAND ${MEDVIS_WITH_X}
       "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
       --pvbatch "${MEDVIS_PVBATCH}" --mpiexec "${MEDVIS_MPIEXEC}"
       --paraview-pythonpath "${medvis_paraview_python}"
@@ -92,7 +95,7 @@ medvis_pvbatch_test(Ranks1.sphere RANKS 1 SCENE sphere)
 
 # The example pvbatch script (Examples/ParaView) on 2 ranks.
 add_test(NAME MedVis.ParaView.Example
-  COMMAND "${MEDVIS_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+  COMMAND ${MEDVIS_WITH_X}
     "${MEDVIS_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
     "${MEDVIS_PVBATCH}" --force-offscreen-rendering
     "${PROJECT_SOURCE_DIR}/Examples/ParaView/medvis_pvbatch.py" --size 256 --shade

@@ -16,7 +16,7 @@ from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFun
                              Wavelet)
 import paraview.simple as simple
 
-SCENES = ("composite", "shaded", "mip", "minip", "clip", "window", "sphere")
+SCENES = ("composite", "faint", "shaded", "mip", "minip", "clip", "window", "sphere")
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--scene", choices=SCENES, default="composite")
@@ -24,6 +24,8 @@ parser.add_argument("--source", choices=("phantom", "wavelet"), default="phantom
 parser.add_argument("--dimensions", type=int, default=96, help="phantom samples per axis")
 parser.add_argument("--size", type=int, default=300, help="image width and height in pixels")
 parser.add_argument("--out", required=True)
+parser.add_argument("--representation", default="MedVis Volume",
+                    help="diagnostics: ParaView's own \"Volume\" for comparison")
 args = parser.parse_args()
 
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -62,7 +64,7 @@ else:
     extent_half = 40.0
 
 display = Show(source, view)
-display.SetRepresentationType("MedVis Volume")
+display.SetRepresentationType(args.representation)
 ColorBy(display, ("POINTS", array))
 lut = GetColorTransferFunction(array)
 lut.AutomaticRescaleRangeMode = "Never"
@@ -73,8 +75,12 @@ lut.ScalarRangeInitialized = 1
 pwf.ScalarRangeInitialized = 1
 display.ScalarOpacityUnitDistance = 2.0 if args.source == "phantom" else 1.0
 # A quarter of a voxel, as the standalone image tests (the default, one voxel, shows wood grain).
-display.MedVisSampleDistance = 0.25 * (200.0 / (args.dimensions - 1) if args.source == "phantom" else 1.0)
+if args.representation == "MedVis Volume":
+    display.MedVisSampleDistance = 0.25 * (200.0 / (args.dimensions - 1) if args.source == "phantom" else 1.0)
 
+if args.scene == "faint":
+    # Diagnostic: a tenth of the opacity, so that every rank's piece shows through the others.
+    pwf.Points = [v * 0.1 if i % 4 == 1 else v for i, v in enumerate(opacity)]
 if args.scene == "shaded":
     display.Shade = 1
 elif args.scene == "mip":

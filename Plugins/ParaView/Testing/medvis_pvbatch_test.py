@@ -1,5 +1,5 @@
 """A ctest of the ParaView plugin: pvbatch renders one scene on 1 rank and on N ranks (mpiexec)
-and the two PNGs are compared (run by /usr/bin/python3 under one `xvfb-run -a` per test).
+and the two PNGs are compared (run by /usr/bin/python3 inside one Xvfb of its own per test).
 
     medvis_pvbatch_test.py --ranks 2 --scene composite --outdir DIR [--max 2 --mean 0.02]
     medvis_pvbatch_test.py --ranks 2 --scene mip --expect-refusal --outdir DIR
