@@ -33,7 +33,9 @@ unpack_paraview_python() {
   tmp=$(mktemp -d)
   chmod a+rwx "$tmp" # apt-get download fetches as the _apt user
   echo "unpacking python3-paraview $version into $paraview_prefix (not installed: it conflicts with python3-vtk9)"
-  (cd "$tmp" && apt-get download -q "python3-paraview=$version")
+  # (apt-get update first when the package lists are gone, as in a slimmed container image.)
+  (cd "$tmp" && { apt-get download -q "python3-paraview=$version" ||
+    { apt-get update -q && apt-get download -q "python3-paraview=$version"; }; })
   rm -rf "$paraview_prefix"
   mkdir -p "$paraview_prefix"
   dpkg-deb -x "$tmp"/python3-paraview_*.deb "$paraview_prefix"
