@@ -3,8 +3,10 @@ number of ranks; the plugin is loaded from PV_PLUGIN_PATH).
 
     pvbatch --force-offscreen-rendering medvis_pvbatch_scene.py --scene composite --out a.png
 
-Scenes: composite, shaded, mip, clip (two planes, cut away), window (a narrow window with
-below/above overrides), sphere (an opaque ParaView sphere half inside the volume).
+Scenes: composite, shaded, mip, minip, clip (two planes, cut away), window (a narrow window with
+below/above overrides), sphere (an opaque ParaView sphere half inside the volume), and for
+diagnostics faint (a tenth of the opacity). --representation Volume draws the same scene with
+ParaView's own volume representation, for comparison.
 """
 
 import argparse
