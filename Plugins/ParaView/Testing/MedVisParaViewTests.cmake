@@ -87,7 +87,8 @@ endforeach()
 medvis_pvbatch_test(Ranks2.wavelet-composite RANKS 2 SCENE composite SOURCE wavelet)
 # MIP and MinIP cannot be composited by "over": refused with a message on 2 ranks, drawn on 1.
 medvis_pvbatch_test(Ranks2.mip-refused RANKS 2 SCENE mip REFUSAL)
-medvis_pvbatch_test(Ranks2.minip-refused RANKS 2 SCENE minip REFUSAL)
+# (MinIP on the Wavelet: every ray through the phantom's box meets air, a black MinIP.)
+medvis_pvbatch_test(Ranks2.minip-refused RANKS 2 SCENE minip SOURCE wavelet REFUSAL)
 # The window with overrides from pvpython, and an opaque ParaView sphere in front of the volume
 # (ParaView's framebuffer has depth + stencil), on 1 rank.
 medvis_pvbatch_test(Ranks1.window RANKS 1 SCENE window)

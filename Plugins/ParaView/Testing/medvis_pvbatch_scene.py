@@ -65,6 +65,12 @@ else:
     centre = [0.0, 0.0, 0.0]
     extent_half = 40.0
 
+if args.scene in ("mip", "minip"):
+    # Projections: a grey ramp over the data's range at full opacity (the tests' MakeGreyProperty).
+    lo, hi = (-1000.0, 1000.0) if args.source == "phantom" else (37.0, 277.0)
+    rgb = [lo, 0.0, 0.0, 0.0, hi, 1.0, 1.0, 1.0]
+    opacity = [lo, 1.0, 0.5, 0.0, hi, 1.0, 0.5, 0.0]
+
 display = Show(source, view)
 display.SetRepresentationType(args.representation)
 ColorBy(display, ("POINTS", array))
@@ -106,7 +112,7 @@ elif args.scene == "sphere":
     sphere_display.Ambient = 1.0
     sphere_display.Diffuse = 0.0
     sphere_display.Specular = 0.0
-    simple.ColorBy(sphere_display, None)
+    sphere_display.ColorArrayName = ["POINTS", ""]  # solid colour
 
 # A fixed camera: from the front (-y), a little to the left and above, head up (+z).
 view.CameraFocalPoint = centre

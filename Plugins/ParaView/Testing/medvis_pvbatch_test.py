@@ -8,8 +8,8 @@ and the two PNGs are compared (run by /usr/bin/python3 inside one Xvfb of its ow
 Bounds are in 8-bit steps: the largest channel difference (--max) and the mean over every channel
 of every pixel (--mean). Each image must show the volume (else a comparison proves nothing).
 --expect-refusal: the N-rank run must print the representation's refusal and draw no volume.
-With --ranks 1 and --scene sphere: the opaque sphere's nearest pixel keeps its pure red (the
-volume stops at the scene depth, which ParaView keeps in a depth + stencil buffer).
+With --ranks 1 and --scene sphere: the opaque sphere's nearest pixel keeps its red (the volume
+stops at the scene depth, which ParaView keeps in a depth + stencil buffer).
 """
 
 import argparse
@@ -93,8 +93,11 @@ if args.scene == "sphere":
         x, y = int(match.group(1)), int(match.group(2))
         pixel = reference[y, x]
         print("sphere centre pixel (%d, %d) = %s" % (x, y, pixel))
-        if not (pixel[0] >= 254 and pixel[1] <= 1 and pixel[2] <= 1):
-            failures.append("the opaque sphere in front of the volume is not pure red: the "
+        # Within 20/255 of pure red: ParaView's light kit tints the unlit sphere by a few steps;
+        # the skull behind it, drawn over it when the depth is ignored, adds about a hundred
+        # (TestMedVisSceneDepthStencil saw (238, 119, 101) there before the depth-stencil fix).
+        if not (pixel[0] >= 235 and pixel[1] <= 20 and pixel[2] <= 20):
+            failures.append("the opaque sphere in front of the volume is not red: the "
                             "volume was drawn over it (%s)" % pixel)
     if "Cannot read the scene's depth buffer" in reference_log:
         failures.append("the mapper could not copy ParaView's depth buffer")

@@ -2,7 +2,7 @@
   <ProxyGroup name="sources">
     <!-- The project's CT-like head phantom (values in HU, array "HU"); it computes only the
          extent a rank asks for, so each rank of a parallel run makes its own piece. -->
-    <SourceProxy name="MedVisHeadPhantom" class="vtkMedVisHeadPhantomSource"
+    <SourceProxy name="MedVisHeadPhantom" class="vtkMedVisParaViewHeadPhantomSource"
                  label="MedVis Head Phantom">
       <Documentation>A CT-like head phantom in Hounsfield units.</Documentation>
       <IntVectorProperty name="Dimensions" command="SetDimensions" number_of_elements="3"
