@@ -14,8 +14,8 @@
  * for MIP, MinIP, average, additive and DRR (each rank's projection of its piece is not what
  * "over" can combine); with more than one rank those modes are refused with an error and the
  * volume is not drawn. Pieces are cropped to their non-ghost extent by ParaView (0 ghost levels),
- * so gradients and sample positions are not continuous across piece boundaries: seams of a few
- * 8-bit steps remain (measured by the plugin's tests, docs/PARAVIEW.md).
+ * so gradients and sample positions are not continuous across piece boundaries: N-rank images
+ * differ from the 1-rank one (measured by the plugin's tests; docs/PARAVIEW.md says where).
  *
  * Cost: what the mapper costs on each rank's piece; setting a property costs what the mapper's
  * setter costs (the window: two uniforms).
