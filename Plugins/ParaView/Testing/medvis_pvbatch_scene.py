@@ -5,7 +5,7 @@ number of ranks; the plugin is loaded from PV_PLUGIN_PATH).
 
 Scenes: composite, shaded, mip, minip, clip (two planes, cut away), window (a narrow window with
 below/above overrides), sphere (an opaque ParaView sphere half inside the volume), and for
-diagnostics faint (a tenth of the opacity). --representation Volume draws the same scene with
+diagnostics faint (a tenth of the opacity). --whole-on-rank0: the phantom on rank 0 only. --representation Volume draws the same scene with
 ParaView's own volume representation, for comparison.
 """
 
@@ -26,6 +26,9 @@ parser.add_argument("--source", choices=("phantom", "wavelet"), default="phantom
 parser.add_argument("--dimensions", type=int, default=96, help="phantom samples per axis")
 parser.add_argument("--size", type=int, default=300, help="image width and height in pixels")
 parser.add_argument("--out", required=True)
+parser.add_argument("--whole-on-rank0", action="store_true",
+                    help="the phantom made whole on rank 0 (SplitAcrossRanks off): a parallel "
+                         "reference that shares ParaView's IceT compositing with the split image")
 parser.add_argument("--representation", default="MedVis Volume",
                     help="diagnostics: ParaView's own \"Volume\" for comparison")
 args = parser.parse_args()
@@ -44,7 +47,8 @@ if args.source == "phantom":
     if not hasattr(servermanager.sources, "MedVisHeadPhantom"):
         sys.exit("medvis-pvbatch: the MedVisVolume plugin is not loaded (set PV_PLUGIN_PATH)")
     source = servermanager.sources.MedVisHeadPhantom(
-        Dimensions=[args.dimensions] * 3, PhysicalSize=200.0)
+        Dimensions=[args.dimensions] * 3, PhysicalSize=200.0,
+        SplitAcrossRanks=0 if args.whole_on_rank0 else 1)
     simple.SetActiveSource(source)
     array = "HU"
     # The CT look of the project's tests (vtkMedVisHeadPhantomSource::ApplyCTProperty).

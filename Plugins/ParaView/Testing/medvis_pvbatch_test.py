@@ -18,9 +18,8 @@ import re
 import subprocess
 import sys
 
-import numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.util.numpy_support import vtk_to_numpy
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from medvis_image_compare import BOUND_MAX, BOUND_MEAN, difference, read, volume_pixels  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -31,8 +30,8 @@ parser.add_argument("--scene", required=True)
 parser.add_argument("--source", default="phantom")
 parser.add_argument("--size", type=int, default=300)
 parser.add_argument("--outdir", required=True)
-parser.add_argument("--max", type=float, default=2.0, help="largest difference, 8-bit steps")
-parser.add_argument("--mean", type=float, default=0.02, help="mean difference, 8-bit steps")
+parser.add_argument("--max", type=float, default=BOUND_MAX, help="largest difference, 8-bit steps")
+parser.add_argument("--mean", type=float, default=BOUND_MEAN, help="mean difference, 8-bit steps")
 parser.add_argument("--expect-refusal", action="store_true")
 parser.add_argument("--paraview-pythonpath", default="",
                     help="where python3-paraview was unpacked (pvbatch's PYTHONPATH only)")
@@ -61,20 +60,6 @@ def render(ranks):
         sys.exit("FAILED: pvbatch on %d ranks returned %d without %s"
                  % (ranks, result.returncode, out))
     return out, result.stdout
-
-
-def read(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    pixels = vtk_to_numpy(image.GetPointData().GetScalars())
-    return pixels.reshape(h, w, -1)[:, :, :3].astype(numpy.float64)
-
-
-def volume_pixels(image):
-    return int(numpy.count_nonzero(image.max(axis=2) > 8))
 
 
 failures = []
@@ -116,10 +101,7 @@ if args.ranks > 1:
         if image.shape != reference.shape:
             failures.append("image sizes differ: %s and %s" % (image.shape, reference.shape))
         else:
-            difference = numpy.abs(image - reference)
-            largest = difference.max()
-            mean = difference.mean()
-            over = int(numpy.count_nonzero(difference.max(axis=2) > args.max))
+            largest, mean, over = difference(image, reference, args.max)
             print("%d ranks against 1 rank (%s, %s): max %.0f/255, mean %.4f/255, %d pixels "
                   "beyond %g (bounds: max %g, mean %g)"
                   % (args.ranks, args.source, args.scene, largest, mean, over, args.max,

@@ -17,6 +17,12 @@
                          default_values="2">
         <IntRangeDomain name="range" min="1" max="8" />
       </IntVectorProperty>
+      <IntVectorProperty name="SplitAcrossRanks" command="SetSplitAcrossRanks"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>On: each rank makes its own piece. Off: rank 0 makes the whole volume (a
+        reference that goes through the same parallel compositing).</Documentation>
+      </IntVectorProperty>
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="representations">

@@ -16,6 +16,16 @@ int vtkMedVisParaViewHeadPhantomSource::RequestInformation(
     return 0;
   }
   // ExecuteDataWithInformation fills exactly the update extent from global indices.
-  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  if (this->SplitAcrossRanks)
+  {
+    outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisParaViewHeadPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SplitAcrossRanks: " << this->SplitAcrossRanks << "\n";
 }
