@@ -146,6 +146,11 @@ void main()
 #else
   g_jitter = 1.0;
 #endif
+#ifdef MEDVIS_GLOBAL_LATTICE
+  // Samples at whole steps from the near plane (s = 0, the same for every piece of a volume),
+  // shifted by the pixel's jitter: each segment's g_jitter is set below.
+  float latticeShift = 1.0 - g_jitter; // in steps
+#endif
 #ifdef MEDVIS_LEAP
   brickRayBegin(g_origin, g_dir);
 #endif
@@ -164,6 +169,10 @@ void main()
     float sStart = segments[k].x;
     float sEnd = segments[k].y;
     float brickEnd = -3.4e38; // samples up to here lie in a brick that matters: no lookup
+#ifdef MEDVIS_GLOBAL_LATTICE
+    // Sample 1 on the first lattice point beyond the entry, in (0, 1] steps (sampleAt).
+    g_jitter = 1.0 - fract(sStart / g_ds - latticeShift);
+#endif
     int first = blendEnterSegment(sStart);
 #ifdef MEDVIS_PROXY
 #ifdef MEDVIS_PROXY_OUTSIDE

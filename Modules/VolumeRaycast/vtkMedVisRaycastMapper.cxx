@@ -1306,6 +1306,7 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CutFaceShading: " << this->CutFaceShading << "\n";
   os << indent << "CutFaceThickness: " << this->CutFaceThickness << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
+  os << indent << "GlobalSampleLattice: " << this->GlobalSampleLattice << "\n";
   os << indent
      << "MaximumInteractiveSampleDistanceFactor: " << this->MaximumInteractiveSampleDistanceFactor
      << "\n";

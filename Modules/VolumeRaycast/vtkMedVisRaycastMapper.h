@@ -312,6 +312,19 @@ public:
 
   ///@{
   /**
+   * Global sample lattice (default off: each segment's samples start at its entry point). On,
+   * every ray's samples lie at whole steps from the near plane (shifted by the pixel's jitter
+   * when UseJittering is on), whatever box the ray enters: pieces of one volume drawn by
+   * separate mappers (ParaView's ranks) sample the points one mapper would sample for the whole.
+   * The entry and exit samples stay exact (the trapezoidal rule keeps the thickness).
+   */
+  vtkSetClampMacro(GlobalSampleLattice, vtkTypeBool, 0, 1);
+  vtkGetMacro(GlobalSampleLattice, vtkTypeBool);
+  vtkBooleanMacro(GlobalSampleLattice, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Interactive level of detail, with AutoAdjustSampleDistances on. While the render window
    * asks for interactive frames (the vtkVolume's allocated render time, set from
    * vtkRenderWindow::DesiredUpdateRate as for VTK's mappers, is below one second), the sample
@@ -622,6 +635,7 @@ protected:
   vtkTypeBool CutFaceShading;
   double CutFaceThickness;
   vtkTypeBool UseJittering;
+  vtkTypeBool GlobalSampleLattice = 0;
   double MaximumInteractiveSampleDistanceFactor;
   double LastSampleDistanceFactor;
   float ImageSampleDistance;

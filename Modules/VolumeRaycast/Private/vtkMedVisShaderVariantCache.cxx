@@ -56,6 +56,10 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_JITTER 1\n";
   }
+  if (this->GlobalLattice)
+  {
+    defines << "#define MEDVIS_GLOBAL_LATTICE 1\n";
+  }
   if (this->Lights > 0)
   {
     defines << "#define MEDVIS_SHADE 1\n#define MEDVIS_LIGHTS " << this->Lights << "\n";

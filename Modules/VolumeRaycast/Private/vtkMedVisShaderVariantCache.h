@@ -40,6 +40,7 @@ struct vtkMedVisShaderVariant
   bool Bricks = false;                   // MEDVIS_BRICKS (the brick uniforms)
   bool Leap = false;                     // MEDVIS_LEAP (leaps inside the ray loop)
   bool Jitter = false;                   // MEDVIS_JITTER
+  bool GlobalLattice = false;            // MEDVIS_GLOBAL_LATTICE
   int Lights = 0;                        // MEDVIS_SHADE and MEDVIS_LIGHTS when > 0
   bool GradientOpacity = false;          // MEDVIS_GRADIENT_OPACITY
   int IsoCount = 0;                      // MEDVIS_ISO_COUNT when > 0

@@ -2,11 +2,15 @@
 and the two PNGs are compared (run by /usr/bin/python3 inside one Xvfb of its own per test).
 
     medvis_pvbatch_test.py --ranks 2 --scene composite --outdir DIR [--max 2 --mean 0.02]
+    medvis_pvbatch_test.py --ranks 2 --scene composite --reference whole --outdir DIR
     medvis_pvbatch_test.py --ranks 2 --scene mip --expect-refusal --outdir DIR
     medvis_pvbatch_test.py --ranks 1 --scene sphere --outdir DIR
 
 Bounds are in 8-bit steps: the largest channel difference (--max) and the mean over every channel
-of every pixel (--mean). Each image must show the volume (else a comparison proves nothing).
+of every pixel (--mean). --reference whole: the reference is not the 1-rank image but the N-rank
+image of the phantom made whole on rank 0 (pvbatch composites through IceT only with more than
+one rank, so that only this reference shares the split image's path). Each image must show the
+volume (else a comparison proves nothing).
 --expect-refusal: the N-rank run must print the representation's refusal and draw no volume.
 With --ranks 1 and --scene sphere: the opaque sphere's nearest pixel keeps its red (the volume
 stops at the scene depth, which ParaView keeps in a depth + stencil buffer).
@@ -33,21 +37,27 @@ parser.add_argument("--outdir", required=True)
 parser.add_argument("--max", type=float, default=BOUND_MAX, help="largest difference, 8-bit steps")
 parser.add_argument("--mean", type=float, default=BOUND_MEAN, help="mean difference, 8-bit steps")
 parser.add_argument("--expect-refusal", action="store_true")
+parser.add_argument("--reference", choices=("1rank", "whole"), default="1rank",
+                    help="whole: the reference is the N-rank image of the phantom made whole on "
+                         "rank 0 (the same IceT path; only our pieces' seams differ)")
 parser.add_argument("--paraview-pythonpath", default="",
                     help="where python3-paraview was unpacked (pvbatch's PYTHONPATH only)")
 args = parser.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
 
 
-def render(ranks):
+def render(ranks, whole=False):
     """Runs pvbatch on `ranks` ranks; returns (png path, its output)."""
-    out = os.path.join(args.outdir, "%s-%s-%dranks.png" % (args.source, args.scene, ranks))
+    out = os.path.join(args.outdir, "%s-%s-%dranks%s.png"
+                       % (args.source, args.scene, ranks, "-whole" if whole else ""))
     if os.path.exists(out):
         os.remove(out)
     command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
                args.pvbatch, "--force-offscreen-rendering",
                os.path.join(here, "medvis_pvbatch_scene.py"), "--scene", args.scene,
                "--source", args.source, "--size", str(args.size), "--out", out]
+    if whole:
+        command.append("--whole-on-rank0")
     print("running:", " ".join(command), flush=True)
     environment = dict(os.environ)
     if args.paraview_pythonpath:
@@ -63,12 +73,17 @@ def render(ranks):
 
 
 failures = []
-reference_path, reference_log = render(1)
+if args.reference == "whole":
+    if args.source != "phantom" or args.ranks < 2:
+        sys.exit("FAILED: --reference whole needs the phantom and more than one rank")
+    reference_path, reference_log = render(args.ranks, whole=True)
+else:
+    reference_path, reference_log = render(1)
 reference = read(reference_path)
 drawn = volume_pixels(reference)
-print("1 rank: %d of %d pixels show the scene" % (drawn, reference.shape[0] * reference.shape[1]))
+print("reference: %d of %d pixels show the scene" % (drawn, reference.shape[0] * reference.shape[1]))
 if drawn < 0.05 * reference.shape[0] * reference.shape[1]:
-    failures.append("the 1-rank image shows almost nothing (%d pixels)" % drawn)
+    failures.append("the reference image shows almost nothing (%d pixels)" % drawn)
 
 if args.scene == "sphere":
     match = re.search(r"sphere centre pixel (\d+) (\d+)", reference_log)
@@ -102,9 +117,10 @@ if args.ranks > 1:
             failures.append("image sizes differ: %s and %s" % (image.shape, reference.shape))
         else:
             largest, mean, over = difference(image, reference, args.max)
-            print("%d ranks against 1 rank (%s, %s): max %.0f/255, mean %.4f/255, %d pixels "
+            print("%d ranks against %s (%s, %s): max %.0f/255, mean %.4f/255, %d pixels "
                   "beyond %g (bounds: max %g, mean %g)"
-                  % (args.ranks, args.source, args.scene, largest, mean, over, args.max,
+                  % (args.ranks, "1 rank" if args.reference == "1rank" else "the whole on rank 0",
+                     args.source, args.scene, largest, mean, over, args.max,
                      args.max, args.mean))
             if volume_pixels(image) < 0.05 * image.shape[0] * image.shape[1]:
                 failures.append("the %d-rank image shows almost nothing" % args.ranks)

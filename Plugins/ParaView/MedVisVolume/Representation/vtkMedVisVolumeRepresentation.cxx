@@ -21,6 +21,10 @@ vtkMedVisVolumeRepresentation::vtkMedVisVolumeRepresentation()
   auto mapper = vtkSmartPointer<vtkMedVisRaycastMapper>::New();
   this->MedVisMapper = mapper;
   this->VolumeMapper = mapper;
+  // Every rank samples its piece on the lattice one mapper would use for the whole volume (on
+  // one rank too, so that 1 and N ranks sample the same points): no seam from restarting the
+  // samples at each piece's entry.
+  mapper->GlobalSampleLatticeOn();
 }
 
 //------------------------------------------------------------------------------
