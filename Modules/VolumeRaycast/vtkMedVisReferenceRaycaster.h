@@ -111,9 +111,10 @@
  * composite), integrated by Private/vtkMedVisReferenceComponents.h: midpoint rule at the step,
  * no adaptive refinement and no leaping there.
  *
- * Not modelled (yet): opaque scene geometry, label gradient opacity, and for multi-component
- * data isosurfaces, DRR, slices, 2D transfer functions and masks: Render() refuses what the
- * mapper refuses.
+ * Not modelled (yet): opaque scene geometry, label gradient opacity, the mapper's
+ * GlobalSampleLattice (samples start at each segment's entry, the mapper's default), and for
+ * multi-component data isosurfaces, DRR, slices, 2D transfer functions and masks: Render() refuses
+ * what the mapper refuses.
  */
 #ifndef vtkMedVisReferenceRaycaster_h
 #define vtkMedVisReferenceRaycaster_h
