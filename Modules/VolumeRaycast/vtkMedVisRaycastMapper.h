@@ -316,7 +316,9 @@ public:
    * every ray's samples lie at whole steps from the near plane (shifted by the pixel's jitter
    * when UseJittering is on), whatever box the ray enters: pieces of one volume drawn by
    * separate mappers (ParaView's ranks) sample the points one mapper would sample for the whole.
-   * The entry and exit samples stay exact (the trapezoidal rule keeps the thickness).
+   * The entry and exit samples stay exact (the trapezoidal rule keeps the thickness). Like
+   * jitter, it moves the samples against the data, so at coarse steps the picture changes about
+   * as much as with UseJittering (the composite test scene at its one-voxel step).
    */
   vtkSetClampMacro(GlobalSampleLattice, vtkTypeBool, 0, 1);
   vtkGetMacro(GlobalSampleLattice, vtkTypeBool);
