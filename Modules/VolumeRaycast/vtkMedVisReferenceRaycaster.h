@@ -120,7 +120,8 @@
  * and label maps over them as Private/vtkMedVisMask.h defines them (the mask's label at each
  * midpoint).
  *
- * Not modelled (yet): opaque scene geometry, and for multi-component
+ * Not modelled (yet): opaque scene geometry, the mapper's GlobalSampleLattice (samples start
+ * at each segment's entry, the mapper's default), and for multi-component
  * data 2D transfer functions, label maps over dependent components, label gradient opacity
  * and the depth image outside isosurfaces (DRR and dependent isosurfaces have no meaning
  * there): Render() refuses what the mapper refuses.
