@@ -341,8 +341,14 @@ def ct_page(launcher, browsers):
 
 def test_first_frame_is_the_offline_render(ct_page):
     driver = ct_page
-    src, first = wait(driver, lambda: displayed(driver), FRAME_TIMEOUT, "the first frame")
-    assert first.max() > 0, "the first frame is black"
+    # The view streams the empty scene (black) from the page's start; the CT's first frame
+    # replaces it a moment after the series has loaded, so wait for a frame that is not black
+    # (a mapper that draws nothing still fails here, after the timeout).
+    def first_ct_frame():
+        got = displayed(driver)
+        return got if got is not None and got[1].max() > 0 else None
+
+    src, first = wait(driver, first_ct_frame, FRAME_TIMEOUT, "the CT's first frame (not black)")
     size = (first.shape[1], first.shape[0])
     assert size[0] >= 400 and size[1] >= 300, size
     w, l = wl(driver)
