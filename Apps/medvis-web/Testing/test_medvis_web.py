@@ -18,6 +18,7 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 import queue
 import urllib.request
 from pathlib import Path
@@ -269,6 +270,20 @@ def displayed(driver):
     return got[0], np.asarray(Image.open(io.BytesIO(data)).convert("RGB"))
 
 
+def first_picture(driver, what):
+    """Waits for a frame that is not black and returns (blob URL, RGB array).
+
+    The view streams the empty scene (black) from the page's start and keeps showing it
+    until a volume's first frame replaces it, a moment after the volume has loaded; in a
+    busy suite a test can look before that. A mapper that draws nothing still fails here,
+    after the timeout."""
+    def picture():
+        got = displayed(driver)
+        return got if got is not None and got[1].max() > 0 else None
+
+    return wait(driver, picture, FRAME_TIMEOUT, f"{what} (a frame that is not black)")
+
+
 def rmse(a, b):
     if a is None or b is None or a.shape != b.shape:
         return float("inf")
@@ -341,14 +356,7 @@ def ct_page(launcher, browsers):
 
 def test_first_frame_is_the_offline_render(ct_page):
     driver = ct_page
-    # The view streams the empty scene (black) from the page's start; the CT's first frame
-    # replaces it a moment after the series has loaded, so wait for a frame that is not black
-    # (a mapper that draws nothing still fails here, after the timeout).
-    def first_ct_frame():
-        got = displayed(driver)
-        return got if got is not None and got[1].max() > 0 else None
-
-    src, first = wait(driver, first_ct_frame, FRAME_TIMEOUT, "the CT's first frame (not black)")
+    src, first = first_picture(driver, "the CT's first frame")
     size = (first.shape[1], first.shape[0])
     assert size[0] >= 400 and size[1] >= 300, size
     w, l = wl(driver)
@@ -361,7 +369,7 @@ def test_first_frame_is_the_offline_render(ct_page):
 
 def test_window_level_drag_matches_offline(ct_page):
     driver = ct_page
-    first = wait(driver, lambda: displayed(driver), FRAME_TIMEOUT, "a frame")[1]
+    first = first_picture(driver, "the CT's frame")[1]
     size = (first.shape[1], first.shape[0])
     w0, l0 = wl(driver)
     m = re.search(r"values (\S+)\.\.(\S+)$", text(driver, "medvis-loaded"))
@@ -384,7 +392,7 @@ def test_window_level_drag_matches_offline(ct_page):
 
 def test_rotate_and_clip_plane(ct_page):
     driver = ct_page
-    first = wait(driver, lambda: displayed(driver), FRAME_TIMEOUT, "a frame")[1]
+    first = first_picture(driver, "the CT's frame")[1]
     size = (first.shape[1], first.shape[0])
     w, l = wl(driver)
     drag(driver, 100, 0, button=MouseButton.LEFT)
@@ -442,13 +450,23 @@ def test_screenshot_download_matches_baseline(ct_page):
 
 def test_two_sessions_are_independent(ct_page, launcher, browsers):
     a = ct_page
-    before = wait(a, lambda: displayed(a), FRAME_TIMEOUT, "a frame in A")
+    # A's last still frame, once no newer frame follows it (a still frame may still be on its
+    # way after the previous test's last interaction).
+    def settled():
+        if not text(a, "medvis-frame").startswith("still frame"):
+            return None
+        first = displayed(a)
+        time.sleep(1.0)
+        again = displayed(a)
+        return again if first is not None and again is not None and first[0] == again[0] else None
+
+    before = wait(a, settled, FRAME_TIMEOUT, "a settled still frame in A")
     a_wl, a_blend = text(a, "medvis-wl"), Select(a.find_element(By.ID, "medvis-blend")).first_selected_option.text
     b = browsers("second")
     open_page(b, launcher.url)
     assert b.current_url != a.current_url, "each page gets its own session"
     open_volume(b, MR)
-    wait(b, lambda: displayed(b), FRAME_TIMEOUT, "B's first frame")
+    first_picture(b, "B's first frame")
     Select(b.find_element(By.ID, "medvis-blend")).select_by_value("mip")
     wait(b, lambda: "still" in text(b, "medvis-frame") and
          Select(b.find_element(By.ID, "medvis-blend")).first_selected_option.text == "mip",
@@ -489,6 +507,6 @@ def test_bad_inputs_give_messages_not_crashes(bad_launcher, bad_data, browsers):
         assert text(driver, "medvis-loaded") == ""
     # The session is alive and still opens a good volume; the launcher answers.
     open_volume(driver, "phantom.vti")
-    frame = wait(driver, lambda: displayed(driver), FRAME_TIMEOUT, "the phantom's frame")[1]
-    assert frame.max() > 0
+    # Only the empty scene was shown before: the phantom's frame must replace it.
+    first_picture(driver, "the phantom's frame")
     assert "sessions" in bad_launcher.health()
