@@ -87,6 +87,10 @@ const char* const UsageText =
   "  --sample-distance D     ray step in mm (default: the smallest voxel spacing)\n"
   "  --background r,g,b      background colour, each in [0, 1] (default 0,0,0)\n"
   "  --phantom-size N        phantom samples per axis, 16..512 (default 128)\n"
+  "  --stack-z N             a testing and benchmark aid: repeat the input N times along z\n"
+  "                          (1..16), in memory, e.g. the 512x512x269 CT 8x: 512x512x2152,\n"
+  "                          1.1 GB; a volume beyond the GL limit or the memory budget is\n"
+  "                          drawn in bricks, and one line (\"bricks: ...\") says how\n"
   "  --raw-geometry          show a DICOM series' slices as stored, stacked along their\n"
   "                          normal: no gantry-tilt correction, no resampling of uneven\n"
   "                          spacing (a tilted series then looks sheared)\n"
@@ -382,6 +386,7 @@ struct Options
   double SampleDistance = 0.0;
   double Background[3] = { 0, 0, 0 };
   int PhantomSize = 128;
+  int StackZ = 1;
   bool RawGeometry = false;
   std::string Output;
   int Benchmark = 0;
@@ -532,6 +537,13 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
       if (!ParseInt(v, 16, 512, o.PhantomSize))
         return Fail(ExitBadValue, "--phantom-size \"" + v + "\": needs an integer in 16..512");
     }
+    else if (arg == "--stack-z")
+    {
+      if (!value(v))
+        return needValue();
+      if (!ParseInt(v, 1, 16, o.StackZ))
+        return Fail(ExitBadValue, "--stack-z \"" + v + "\": needs a repeat count in 1..16");
+    }
     else if (arg == "-o" || arg == "--output")
     {
       if (!value(v))
@@ -561,6 +573,39 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
     }
   }
   return -1;
+}
+
+// `image` repeated `n` times along z (--stack-z, issue 16's real-scale volumes built in memory):
+// the same origin, spacing and orientation, copy i at z indices [i d, (i + 1) d). Null when the
+// memory cannot be had.
+vtkSmartPointer<vtkImageData> StackZ(vtkImageData* image, int n)
+{
+  int d[3];
+  image->GetDimensions(d);
+  vtkDataArray* src = image->GetPointData()->GetScalars();
+  const size_t bytes =
+    static_cast<size_t>(src->GetNumberOfValues()) * static_cast<size_t>(src->GetDataTypeSize());
+  auto stacked = vtkSmartPointer<vtkImageData>::New();
+  stacked->SetOrigin(image->GetOrigin());
+  stacked->SetSpacing(image->GetSpacing());
+  stacked->SetDirectionMatrix(image->GetDirectionMatrix());
+  stacked->SetDimensions(d[0], d[1], d[2] * n);
+  vtkSmartPointer<vtkDataArray> values;
+  values.TakeReference(src->NewInstance());
+  values->SetNumberOfComponents(src->GetNumberOfComponents());
+  values->SetName(src->GetName());
+  if (!values->Allocate(static_cast<vtkIdType>(src->GetNumberOfValues()) * n))
+  {
+    return nullptr;
+  }
+  values->SetNumberOfTuples(src->GetNumberOfTuples() * n);
+  auto* dst = static_cast<unsigned char*>(values->GetVoidPointer(0));
+  for (int i = 0; i < n; ++i)
+  {
+    std::memcpy(dst + i * bytes, src->GetVoidPointer(0), bytes);
+  }
+  stacked->GetPointData()->SetScalars(values);
+  return stacked;
 }
 
 // The modality of data without DICOM tags: CT when it holds Hounsfield-like air values.
@@ -776,6 +821,17 @@ int main(int argc, char* argv[])
       opt.Input + " has " + std::to_string(image->GetNumberOfScalarComponents()) +
         " components per voxel; medvis-render renders single-component volumes");
   }
+  if (opt.StackZ > 1)
+  {
+    vtkSmartPointer<vtkImageData> stacked = StackZ(image, opt.StackZ);
+    if (!stacked)
+    {
+      return Fail(ExitRenderFailed,
+        "--stack-z " + std::to_string(opt.StackZ) + ": not enough memory for the stacked volume");
+    }
+    image = stacked;
+    what += " stacked " + std::to_string(opt.StackZ) + "x along z (--stack-z)";
+  }
   int dims[3];
   image->GetDimensions(dims);
   double range[2];
@@ -940,6 +996,15 @@ int main(int argc, char* argv[])
   }
   info("rendered %dx%d in %.1f ms (first frame: upload and shader build)\n", opt.Width, opt.Height,
     first * 1000.0);
+  if (mapper->GetResidentBrickCount() > 0)
+  {
+    const vtkIdType voxelBytes = image->GetNumberOfPoints() *
+      image->GetPointData()->GetScalars()->GetDataTypeSize();
+    info("bricks: %lld of %d^3 voxels at level 1/%d, %lld texture bytes for %lld voxel bytes\n",
+      static_cast<long long>(mapper->GetResidentBrickCount()), mapper->GetAtlasBrickSize(),
+      mapper->GetAtlasLevel(), static_cast<long long>(mapper->GetVolumeTextureBytes()),
+      static_cast<long long>(voxelBytes));
+  }
   if (writeImage)
   {
     if (!WritePNG(renderWindow, opt.Output, why))

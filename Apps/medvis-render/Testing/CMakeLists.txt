@@ -94,6 +94,18 @@ medvis_render_test(CTBone
          --compare "${out}/render-ct-bone.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderCTBone.png"
   ARGS "${ct}" --preset ct-bone --size 200x200 --zoom 1.4 --clip 0,-45,0,0,-1,0
        -o "${out}/render-ct-bone.png")
+# Issue 16's real scale: the CT stacked 8x along z in memory (--stack-z 8: 512x512x2152, 1.1 GB of
+# int16, beyond GL_MAX_3D_TEXTURE_SIZE = 2048 of llvmpipe) renders with no other setting, drawn
+# from 36 bricks of 256^3 at full resolution. About 20 s and 2.5 GB peak RSS here (2 cores).
+# The baseline is this run's own picture (eight copies of the CT, one above the other); that the
+# stack's image is right is TestMedVisStackedCT.py's check (one copy of the 8x stack against
+# the 1x CT's image of the same view).
+medvis_render_test(CTStack8
+  MATCH "input: ct-wholebody-tcga-thca stacked 8x along z \\(--stack-z\\), 512x512x2152 short"
+        "^bricks: 36 of 256\\^3 voxels at level 1/1, [0-9]+ texture bytes for 1128267776 voxel bytes$"
+  CHECKS --requires "${ct}"
+         --compare "${out}/render-ct-stack8.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderCTStack8.png"
+  ARGS "${ct}" --stack-z 8 --size 100x400 --zoom 3.4 -o "${out}/render-ct-stack8.png")
 # The modality comes from the DICOM tags and picks the MR preset.
 medvis_render_test(MRDefault
   MATCH "modality MR" "preset: MR-Default, composite"
@@ -128,6 +140,7 @@ medvis_render_test(ErrorBadSizeText RC 3 MATCH "error: --size \"12xfoo\"" ARGS -
 medvis_render_test(ErrorBadWindowLevel RC 3 MATCH "error: --window-level \"abc\"" ARGS --window-level abc)
 medvis_render_test(ErrorZeroWindow RC 3 MATCH "error: --window-level \"0,40\"" ARGS --window-level 0,40)
 medvis_render_test(ErrorBadZoom RC 3 MATCH "error: --zoom \"-2\"" ARGS --zoom -2)
+medvis_render_test(ErrorBadStackZ RC 3 MATCH "error: --stack-z \"17\": needs a repeat count in 1..16" ARGS --stack-z 17)
 medvis_render_test(ErrorBadClip RC 3 MATCH "error: --clip \"1,2,3\": needs px,py,pz,nx,ny,nz" ARGS --clip 1,2,3)
 medvis_render_test(ErrorZeroNormal RC 3 MATCH "the normal must not be zero" ARGS --clip 0,0,0,0,0,0)
 medvis_render_test(ErrorBadMode RC 3 MATCH "error: --mode \"isosurface\"" ARGS --mode isosurface)
