@@ -998,8 +998,8 @@ int main(int argc, char* argv[])
     first * 1000.0);
   if (mapper->GetResidentBrickCount() > 0)
   {
-    const vtkIdType voxelBytes = image->GetNumberOfPoints() *
-      image->GetPointData()->GetScalars()->GetDataTypeSize();
+    const vtkIdType voxelBytes =
+      image->GetNumberOfPoints() * image->GetPointData()->GetScalars()->GetDataTypeSize();
     info("bricks: %lld of %d^3 voxels at level 1/%d, %lld texture bytes for %lld voxel bytes\n",
       static_cast<long long>(mapper->GetResidentBrickCount()), mapper->GetAtlasBrickSize(),
       mapper->GetAtlasLevel(), static_cast<long long>(mapper->GetVolumeTextureBytes()),
