@@ -98,8 +98,8 @@ medvis_render_test(CTBone
 # int16, beyond GL_MAX_3D_TEXTURE_SIZE = 2048 of llvmpipe) renders with no other setting, drawn
 # from 36 bricks of 256^3 at full resolution. About 20 s and 2.5 GB peak RSS here (2 cores).
 # The baseline is this run's own picture (eight copies of the CT, one above the other); that the
-# stack's image is right is TestMedVisStackedCT.py's check (one copy of the 8x stack against
-# the 1x CT's image of the same view).
+# stack's image is right is MedVis.Python.StackedCT's check (one copy of the 8x stack against the
+# 1x CT's image of the same view, within 1/255).
 medvis_render_test(CTStack8
   MATCH "input: ct-wholebody-tcga-thca stacked 8x along z \\(--stack-z\\), 512x512x2152 short"
         "^bricks: 36 of 256\\^3 voxels at level 1/1, [0-9]+ texture bytes for 1128267776 voxel bytes$"

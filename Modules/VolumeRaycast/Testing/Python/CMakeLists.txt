@@ -8,3 +8,15 @@ set_tests_properties(MedVis.Python PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};MEDVIS_BASELINE_DIR=${MEDVIS_BASELINE_DIR};MEDVIS_TEMP_DIR=${CMAKE_BINARY_DIR}/Testing/Temporary"
   TIMEOUT 300
   LABELS "python")
+
+# Issue 16's real scale through the package: the CT stacked 8x along z in memory (512x512x2152,
+# 1.1 GB), bricked with no setting, one copy against the 1x CT (stacked_ct.py says what). Its own
+# entry, headless (DISPLAY empty: the EGL window): about 50 s and 3 GB of memory here (2 cores).
+add_test(NAME MedVis.Python.StackedCT
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
+          "${CMAKE_CURRENT_SOURCE_DIR}/stacked_ct.py"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_tests_properties(MedVis.Python.StackedCT PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};MEDVIS_DATA_DIR=${MEDVIS_DATA_DIR};DISPLAY="
+  TIMEOUT 600
+  LABELS "python;headless")
