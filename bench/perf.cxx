@@ -65,6 +65,13 @@
 // MedVis::RenderingEGL, which its factory hands out with DISPLAY unset, or VTK's X window). The
 // window's class is printed on stderr and its kind written in column window.
 //
+// first_frame_ms: the process's first frame (untimed otherwise: the warm-up frame of the first
+// step, or the first interactive frame), Render() + WaitForCompletion() after the input was set:
+// the volume's upload (for ours the bricks' too), the shader build and one frame; the same in
+// every row of the process. Upload and build alone: first_frame_ms minus a frame's time.
+// peak_rss_mb: ru_maxrss of the process after the row's frames (one process per scene and
+// mapper in bench/perf.sh, so that a row's peak is its own).
+//
 // Output: one CSV line per step on stdout (header with --header), diagnostics on stderr.
 #include "MedVisTestHelpers.h" // CaptureWindow: the tests' own read-back (Testing/Cxx)
 #include "vtkCamera.h"
@@ -551,6 +558,11 @@ bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
       return false;
     }
     image = StackZ(image, n);
+    // Centred on the world origin again, as every scene (the camera helpers look there).
+    double centre[3], origin[3];
+    image->GetCenter(centre);
+    image->GetOrigin(origin);
+    image->SetOrigin(origin[0] - centre[0], origin[1] - centre[1], origin[2] - centre[2]);
     int d[3];
     image->GetDimensions(d);
     v.Partitions = d[2] > 2048 ? d[2] / 2048 + 1 : 0;
@@ -757,7 +769,7 @@ int main(int argc, char* argv[])
     std::printf("scene,dims,type,mapper,mode,skipping,step_voxels,size,frames,median_ms,min_ms,"
                 "ref_size,rmse,max_err,footprint_px,gpu_bytes,volume_texture_bytes,voxel_bytes,"
                 "peak_rss_mb,kind,uploads,fragments,rays,samples,visible_samples,bricks_visited,"
-                "bricks_leapt,count_kind,lod,window,jitter\n");
+                "bricks_leapt,count_kind,lod,window,jitter,first_frame_ms\n");
     return 0;
   }
   if (o.Mode != "composite" && o.Mode != "shaded" && o.Mode != "iso" && o.Mode != "mip" &&
@@ -810,6 +822,7 @@ int main(int argc, char* argv[])
     return Usage("the ct-* variants run composite, ours and VTK's GPU mapper, not --interactive");
   if (!MakeVariant(o.Scene, image, property, variant))
     return Usage("unknown scene");
+  image->GetDimensions(dims); // a variant may have replaced the image (ct-stackN)
   const long long voxelBytes = static_cast<long long>(image->GetNumberOfPoints()) *
     image->GetPointData()->GetScalars()->GetNumberOfComponents() *
     image->GetPointData()->GetScalars()->GetDataTypeSize();
@@ -905,6 +918,28 @@ int main(int argc, char* argv[])
     return usage.ru_maxrss / 1024.0; // KiB -> MiB
   };
 
+  double firstFrameMs = -1.0; // the process's first frame (upload, shader build, one frame)
+  auto firstFrameCell = [&]()
+  {
+    char cell[32] = "";
+    if (firstFrameMs >= 0.0)
+    {
+      std::snprintf(cell, sizeof(cell), "%.1f", firstFrameMs);
+    }
+    return std::string(cell);
+  };
+  // Render() + WaitForCompletion(); the first one of the process is timed (first_frame_ms).
+  auto renderFrame = [&]()
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    window->Render();
+    window->WaitForCompletion();
+    if (firstFrameMs < 0.0)
+    {
+      firstFrameMs = 1e3 * Seconds(t0, std::chrono::steady_clock::now());
+    }
+  };
+
   auto printRow = [&](const Row& r)
   {
     std::string work;
@@ -919,12 +954,12 @@ int main(int argc, char* argv[])
     }
     std::printf(
       "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,%d,%.3f,%.1f,%lld,%lld,%lld,%lld,%.0f,%s,,"
-      "%s%s,%s,%s,%s\n",
+      "%s%s,%s,%s,%s,%s\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
       ours ? (o.Skipping ? (o.Proxy ? 1 : 2) : 0) : -1, r.StepVoxels, o.Size, o.Frames, r.MedianMs,
       r.MinMs, r.RefSize, r.RMSE, r.MaxErr, r.Footprint, r.GPUBytes, r.TextureBytes, voxelBytes,
       r.RSS, r.Kind.c_str(), work.c_str(), r.CountKind.c_str(), lod, windowKind.c_str(),
-      ours ? (o.Jitter ? "1" : "0") : "");
+      ours ? (o.Jitter ? "1" : "0") : "", firstFrameCell().c_str());
     std::fflush(stdout);
   };
   // The error of the frame now in the window against the reference for the current camera at
@@ -1012,8 +1047,7 @@ int main(int argc, char* argv[])
       // The last frame is at the first camera (azimuth 0), where the reference is.
       PlaceCamera(renderer, 2.0 * (f - total + 1));
       const auto t0 = std::chrono::steady_clock::now();
-      window->Render();
-      window->WaitForCompletion();
+      renderFrame();
       const double t = Seconds(t0, std::chrono::steady_clock::now());
       if (f == 0)
       {
@@ -1068,8 +1102,7 @@ int main(int argc, char* argv[])
     // ---- Timing at size x size, camera turning --------------------------------------------
     window->SetSize(o.Size, o.Size);
     PlaceCamera(renderer, 0.0);
-    window->Render();
-    window->WaitForCompletion();
+    renderFrame();
     if (stepVoxels == o.Steps.front())
     {
       reportRenderer();
@@ -1181,8 +1214,7 @@ int main(int argc, char* argv[])
       gpu->SetSampleDistance(static_cast<float>(minSpacing));
     window->SetSize(o.Size, o.Size);
     PlaceCamera(renderer, 0.0);
-    window->Render();
-    window->WaitForCompletion();
+    renderFrame();
     // Copies of the functions only (vtkVolumeProperty::DeepCopy would give the source property a
     // gradient-opacity function, and VTK's mapper would then compute gradients).
     vtkNew<vtkVolumeProperty> original;
@@ -1224,12 +1256,12 @@ int main(int argc, char* argv[])
     const long long uploadsAfter =
       ours ? ours->GetVolumeUploadCount() + ours->GetTransferFunctionUploadCount() : 0;
     std::printf(
-      "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld,,,,,,,,,%s,%s\n",
+      "%s,%dx%dx%d,%s,%s,%s,%d,%g,%d,%d,%.1f,%.1f,,,,,,,%lld,%.0f,window,%lld,,,,,,,,,%s,%s,%s\n",
       o.Scene.c_str(), dims[0], dims[1], dims[2], typeName, o.Mapper.c_str(), o.Mode.c_str(),
       ours ? (o.Skipping ? (o.Proxy ? 1 : 2) : 0) : -1, 1.0, o.Size, o.WindowLatency,
       1e3 * Median(times), 1e3 * *std::min_element(times.begin(), times.end()), voxelBytes, rss(),
       ours ? static_cast<long long>(uploadsAfter - uploads) : -1LL, windowKind.c_str(),
-      ours ? (o.Jitter ? "1" : "0") : "");
+      ours ? (o.Jitter ? "1" : "0") : "", firstFrameCell().c_str());
   }
 
   return 0;

@@ -12,7 +12,12 @@
 # three mappers at 10 frames per second asked, each adjusting itself: rows of kind interactive),
 # issue15 (the real CT's variants of issue 15, composite, ours and VTK's GPU mapper: ct-base,
 # ct-labels, ct-labels-lungs, ct-comp2, ct-comp4, ct-crop, ct-isd2; see bench/perf.cxx; run it with APPEND=1 to add
-# its rows to an earlier run's perf.csv: its ratios only compare rows of this set).
+# its rows to an earlier run's perf.csv: its ratios only compare rows of this set),
+# issue16 (real scale: the CT stacked 1, 2, 4 and 8 times along z in memory, ct-stack1..8, up to
+# 512x512x2152 and 1.1 GB; composite, ours bricking on its own and VTK's GPU mapper with z
+# partitions set by hand, at STACK_STEPS [1]; each scene and mapper in its own process, so that
+# peak_rss_mb is the row's own; columns first_frame_ms (upload, shader build and one frame),
+# volume_texture_bytes and voxel_bytes; APPEND=1 as for issue15).
 # Environment knobs (defaults in brackets): FRAMES [5] timed frames per step, SIZE [812] frame
 # size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,3,4], GPU_STEPS [0.5,1,2],
 # CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings; the same for every mode and set),
@@ -57,10 +62,11 @@ fi
 case "$set_name" in
   ct|ct-targets|interactive) scenes="ct" ;;
   issue15) scenes="ct-base ct-labels ct-labels-lungs ct-comp2 ct-comp4 ct-crop ct-isd2" ;;
+  issue16) scenes="ct-stack1 ct-stack2 ct-stack4 ct-stack8" ;;
   paper) scenes="phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
   paper-large) scenes="phantom512x128 phantom512x256 phantom512x460" ;;
   all) scenes="ct phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
-  *) echo "perf.sh: unknown set '$set_name' (all, ct, ct-targets, paper, paper-large, interactive, issue15)" >&2
+  *) echo "perf.sh: unknown set '$set_name' (all, ct, ct-targets, paper, paper-large, interactive, issue15, issue16)" >&2
      exit 2 ;;
 esac
 if [[ -n "${SCENES:-}" ]]; then
@@ -121,6 +127,20 @@ elif [[ "$set_name" == issue15 ]]; then
     # Ours first: it computes the reference image VTK's GPU mapper is scored against.
     run --scene "$scene" --mode composite --mapper medvis --steps "$ours_steps"
     run --scene "$scene" --mode composite --mapper vtkgpu --steps "$gpu_steps"
+  done
+elif [[ "$set_name" == issue16 ]]; then
+  for scene in $scenes; do
+    # The reference image first, in a process of its own whose rows are dropped: the reference
+    # raycaster's memory (on ct-stack2 about 4x the int16 voxel bytes) would otherwise be in the
+    # peak RSS of the first row.
+    launcher=(env -u DISPLAY)
+    [[ "$window" == x ]] && launcher=(xvfb-run -a -s '-noreset -screen 0 1280x1024x24')
+    echo "== perf --scene $scene (the reference only, rows dropped)" >>"$log"
+    "${launcher[@]}" "$exe" --expect-window "$window" --data "$data" --frames 1 --size "$ref_size" \
+      --ref-size "$ref_size" --ref-cache "$cache" --no-count --scene "$scene" --mode composite \
+      --mapper medvis --steps 1 2>>"$log" >/dev/null
+    run --scene "$scene" --mode composite --mapper medvis --steps "${STACK_STEPS:-1}"
+    run --scene "$scene" --mode composite --mapper vtkgpu --steps "${STACK_STEPS:-1}"
   done
 else
   for scene in $scenes; do

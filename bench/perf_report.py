@@ -268,6 +268,45 @@ if variant_scenes:
                                                                    f["median_ms"] / r["median_ms"]))
         w("")
 
+# ---- Issue 16: real scale, the CT stacked along z ------------------------------------------------------
+STACKS = [sc for sc in ("ct-stack1", "ct-stack2", "ct-stack4", "ct-stack8") if sc in SCENES]
+if STACKS:
+    w("## Issue 16: real scale, the CT stacked 1, 2, 4 and 8 times along z\n")
+    srows = [r for r in frames_rows if r["scene"] in STACKS]
+    w("`bench/perf.sh issue16`: the real CT repeated N times along z in memory (never written; 8x is "
+      "512x512x2152, 1.1 GB of int16, beyond GL_MAX_3D_TEXTURE_SIZE = 2048 of llvmpipe), composite with the "
+      "CT bone look. Ours bricks on its own where needed (atlas: texture bytes above the voxel bytes); VTK's "
+      "GPU mapper gets z partitions by hand beyond 2048 slices (`bench/perf.cxx`, MakeVariant). Each scene "
+      "and mapper ran in its own process: the peak RSS (ru_maxrss) is the row's own; the reference image was "
+      "computed beforehand in another process. First frame: the process's first Render() + "
+      "WaitForCompletion(), i.e. the upload, the shader build and one frame; upload and build: the first "
+      "frame less the median frame. Frames at %s px (median of %s), errors at %s px against the reference "
+      "raycaster.\n"
+      % ("/".join(sorted({r["size"] for r in srows})), "/".join(sorted({r["frames"] for r in srows})),
+         "/".join(sorted({r["ref_size"] for r in srows}))))
+    w("| scene | dims | mapper | step | median ms | first frame ms | upload+build ms | texture bytes | "
+      "voxel bytes | texture / voxel | peak RSS MB | RMSE | max err |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for scene in STACKS:
+        for mapper in ("medvis", "vtkgpu"):
+            mrows = [r for r in srows if r["scene"] == scene and r["mapper"] == mapper]
+            if not mrows:
+                w("| %s | | %s | | no row: the process failed or did not run (see the benchmark log) "
+                  "| | | | | | | | |" % (scene, MAPPERS[mapper]))
+                continue
+            for r in mrows:
+                first = float(r["first_frame_ms"]) if r.get("first_frame_ms") else None
+                tex = int(r["volume_texture_bytes"]) if r["volume_texture_bytes"] not in ("", "-1") else None
+                vox = int(r["voxel_bytes"])
+                w("| %s | %s | %s | %g | %.0f | %s | %s | %s | %d | %s | %s | %.2f | %.0f |" % (
+                    scene, r["dims"], MAPPERS[mapper], r["step_voxels"], r["median_ms"],
+                    "%.0f" % first if first is not None else "-",
+                    "%.0f" % (first - r["median_ms"]) if first is not None else "-",
+                    "%d" % tex if tex is not None else "- (not reported)", vox,
+                    "%.3f" % (tex / vox) if tex is not None else "-", r["peak_rss_mb"], r["rmse"],
+                    r["max_err"]))
+    w("")
+
 # ---- All measurements -----------------------------------------------------------------------------
 w("## All measurements\n")
 w("| scene | mode | mapper | window | step | median ms | min ms | RMSE | max err |\n"
