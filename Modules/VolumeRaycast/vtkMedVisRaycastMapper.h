@@ -198,7 +198,9 @@
  * error against full resolution). Not supported yet: multi-component data in bricks (refused
  * with an error), keeping only the visible bricks resident, a level per brick (far bricks
  * coarser), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
- * atlas exceeds the GL limit cubed is refused). A shading caveat: exactly on the voxel lattice
+ * atlas exceeds the GL limit cubed, or one texture of more than 2^31 - 1 bytes, whose texel
+ * offsets overflow 32-bit index math, is refused; a budget below that stores a coarser level;
+ * TestMedVisRaycastBrickingLimits). A shading caveat: exactly on the voxel lattice
  * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of
  * exactly 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress prints it.
  *
@@ -559,8 +561,8 @@ public:
    * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), one-component
    * scalars only. When the full-resolution atlas exceeds the budget, the whole volume is stored
    * at the first coarser level (1/2, 1/4 or 1/8 per axis, min/max preserving) that fits
-   * (GetAtlasLevel); when even 1/8 does not fit, or the atlas exceeds the GL limit cubed, the
-   * volume is refused with an error.
+   * (GetAtlasLevel); when even 1/8 does not fit, or the atlas exceeds the GL limit cubed or
+   * 2^31 - 1 bytes (with no budget below that), the volume is refused with an error.
    */
   vtkSetClampMacro(MaximumTextureMemory, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumTextureMemory, vtkIdType);

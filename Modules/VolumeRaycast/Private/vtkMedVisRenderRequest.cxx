@@ -247,8 +247,13 @@ bool vtkMedVisRenderRequest::CheckLimits(
   const vtkIdType volumeBytes = input.Voxels * input.Encoding.BytesPerVoxel * input.Components;
   const bool overGL = dims[0] > max3D || dims[1] > max3D || dims[2] > max3D;
   const bool overBudget = budget > 0 && volumeBytes > budget;
+  // One texture (the volume's or the atlas) of more than 2^31 - 1 bytes is refused: texel byte
+  // offsets beyond that overflow the signed 32-bit index math of OpenGL implementations (Mesa's
+  // llvmpipe refuses such textures, lp_limits.h: "we always use 32bit offsets").
+  const vtkIdType maxTextureBytes = VTK_INT_MAX;
+  const bool overAddress = volumeBytes > maxTextureBytes;
   input.Atlas = medvis::AtlasLayout();
-  if (!overGL && !overBudget && testingBrickSize <= 0)
+  if (!overGL && !overBudget && !overAddress && testingBrickSize <= 0)
   {
     return true; // one 3D texture
   }
@@ -262,6 +267,10 @@ bool vtkMedVisRenderRequest::CheckLimits(
   else if (overBudget)
   {
     why << " needs more than the budget MaximumTextureMemory = " << budget << " bytes";
+  }
+  else if (overAddress)
+  {
+    why << " exceeds the " << maxTextureBytes << " bytes one texture can address";
   }
   else
   {
@@ -320,6 +329,16 @@ bool vtkMedVisRenderRequest::CheckLimits(
     why << "; its bricks need " << fullBytes << " bytes at full resolution and "
         << bytesOf(input.Atlas) << " at the coarsest level (1/" << input.Atlas.Level
         << " per axis), more than the budget MaximumTextureMemory = " << budget << " bytes.";
+    problem = why.str();
+    input.Atlas = medvis::AtlasLayout();
+    return false;
+  }
+  if (input.Atlas.Bytes > maxTextureBytes)
+  {
+    why << "; its atlas needs " << input.Atlas.Bytes << " bytes at level 1/" << input.Atlas.Level
+        << ", more than the " << maxTextureBytes
+        << " bytes one texture can address with 32-bit offsets (a budget MaximumTextureMemory "
+           "below that stores a coarser level).";
     problem = why.str();
     input.Atlas = medvis::AtlasLayout();
     return false;

@@ -33,6 +33,7 @@ set(medvis_cxx_tests
   TestMedVisImageSampleDistance.cxx
   TestMedVisRaycastComponents.cxx
   TestMedVisRaycastBricking.cxx
+  TestMedVisRaycastBrickingLimits.cxx
   TestMedVisRaycastMaskComponents.cxx
   TestMedVisSceneDepthStencil.cxx
   )
@@ -207,6 +208,13 @@ foreach(group IN ITEMS phantom stress ct limits)
     LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
     SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endforeach()
+
+# Bad input for bricks (issue 16, item 5): budgets below the coarsest level, axes beyond 2^16,
+# one texture beyond 2^31 - 1 bytes: one clear error, nothing drawn, no GL error.
+add_test(NAME MedVis.TestMedVisRaycastBrickingLimits
+  COMMAND ${driver} TestMedVisRaycastBrickingLimits -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisRaycastBrickingLimits PROPERTIES TIMEOUT 300
+  LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # The numerical-stability stress suite: every case against the reference raycaster.
 add_test(NAME MedVis.Stress COMMAND ${driver} TestMedVisStress -T "${temporary}")
