@@ -6,7 +6,9 @@
 //   - an axis of more than 2^16 voxels along y and along z (x: TestMedVisRaycastBricking -group
 //     limits), which 32-bit float texture positions and the page table cannot address exactly;
 //   - one texture of more than 2^31 - 1 bytes, whose texel offsets overflow 32-bit index math:
-//     65536 x 32769 x 1 bytes (more voxels than an int32 counts, every axis within 2^16) and
+//     2048 x 2048 x 513 bytes (every axis within the GL limit: one texture would be tried
+//     before), 65536 x 32769 x 1 bytes (more voxels than an int32 counts, every axis within 2^16)
+//     and
 //     65536 x 12288 x 2 bytes (1.5 GiB of voxels, but its atlas of bricks of 256 x 256 x 2 voxels
 //     in slots of 257 x 257 x 3 texels needs 2.43e9 bytes); with a budget below 2^31 bytes the
 //     latter draws at a coarser level instead.
@@ -75,8 +77,8 @@ struct ZeroVolume
       return;
     }
     vtkNew<vtkUnsignedCharArray> values;
-    values->SetArray(static_cast<unsigned char*>(this->Pages),
-      static_cast<vtkIdType>(this->Bytes), /*save: not VTK's to free*/ 1);
+    values->SetArray(static_cast<unsigned char*>(this->Pages), static_cast<vtkIdType>(this->Bytes),
+      /*save: not VTK's to free*/ 1);
     values->SetName("zero");
     this->Image = vtkSmartPointer<vtkImageData>::New();
     this->Image->SetDimensions(nx, ny, nz);
@@ -218,11 +220,21 @@ int TestMedVisRaycastBrickingLimits(int, char*[])
 
   // ---- One texture beyond 2^31 - 1 bytes ----
   {
+    ZeroVolume cube(2048, 2048, 513); // 2^31 + 2^22 voxels, every axis within the GL limit
+    MEDVIS_CHECK_MSG(cube.Image, "mmap of " << cube.Bytes << " bytes failed");
+    if (cube.Image)
+    {
+      expectRefused("2048 x 2048 x 513 bytes (> 2^31 bytes)",
+        "exceeds the 2147483647 bytes one texture can address", cube.Image);
+    }
+  }
+  {
     ZeroVolume huge(1 << 16, (1 << 15) + 1, 1); // 2^31 + 2^16 voxels
     MEDVIS_CHECK_MSG(huge.Image, "mmap of " << huge.Bytes << " bytes failed");
     if (huge.Image)
     {
-      expectRefused("65536 x 32769 x 1 bytes (> 2^31 voxels)", "one texture can address", huge.Image);
+      expectRefused(
+        "65536 x 32769 x 1 bytes (> 2^31 voxels)", "one texture can address", huge.Image);
     }
   }
   {
