@@ -103,8 +103,9 @@ public:
     vtkMedVisRaycastMapper* mapper, vtkVolume* volume, Input& out, std::string& problem);
   /**
    * GL_MAX_3D_TEXTURE_SIZE and the mapper's texture budget (context current). A volume beyond
-   * either (or any volume, when `testingBrickSize` > 0) goes into a brick atlas: input.Atlas says
-   * how (vtkMedVisBrickAtlas.h); false when even the atlas cannot hold it.
+   * either or beyond 2^31 - 1 bytes (or any volume, when `testingBrickSize` > 0) goes into a
+   * brick atlas: input.Atlas says how (vtkMedVisBrickAtlas.h); false when even the atlas cannot
+   * hold it, or when the atlas exceeds 2^31 - 1 bytes (32-bit texel offsets).
    */
   static bool CheckLimits(
     Input& input, vtkIdType budget, int testingBrickSize, std::string& problem);
