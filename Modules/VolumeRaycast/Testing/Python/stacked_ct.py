@@ -8,8 +8,9 @@ about 3 GB of memory and half a minute); ctest names the file.
 The stack (512x512x2152 int16, 1.1 GB) is built in memory with numpy and never written. It lies
 beyond GL_MAX_3D_TEXTURE_SIZE (2048 on llvmpipe) along z, so vtkMedVisRaycastMapper draws it from
 its brick atlas with no setting. What is checked:
-- it is bricked at full resolution: 2 x 2 x 9 bricks of 256^3 (GetResidentBrickCount,
-  GetAtlasBrickSize, GetAtlasLevel), texture bytes within the atlas' overlap of the voxel bytes;
+- it is bricked at full resolution: every brick resident, today 2 x 2 x 9 of 256^3
+  (GetResidentBrickCount, GetAtlasBrickSize, GetAtlasLevel), texture bytes within the atlas'
+  overlap and padding of the voxel bytes;
 - the picture is right: a parallel front view that shows the middle of copy 3 of the stack (its
   z bricks do not line up with the copies: brick faces at 256 k, copies at 269 k) equals the 1x
   CT's picture of the same view, one texture, within 1/255 (bricked against single texture, the
@@ -228,10 +229,13 @@ def test_stacked_ct_is_bricked_and_equals_one_copy(ct, window):
         print(f"{name}: 512x512x{nz} ({voxel_bytes} voxel bytes): {bricks} bricks of {brick}^3 "
               f"at level 1/{level}, {texture_bytes} texture bytes "
               f"({texture_bytes / voxel_bytes:.3f} of the voxel bytes)")
-        assert (bricks, brick, level) == (2 * 2 * 9, 256, 1)
-        # The atlas holds 36 slots of 257^3 texels and the page table: at most the overlap and
-        # the partial bricks' padding more than the voxels.
-        assert voxel_bytes < texture_bytes <= 36 * 257 ** 3 * 2 + 36 * 16 + 4096
+        # Today 2 x 2 x 9 bricks of 256^3 (the mapper's default size), every one resident.
+        assert brick > 0 and level == 1, "not bricked at full resolution"
+        expect = -(-nx // brick) * -(-ny // brick) * -(-nz // brick)
+        assert bricks == expect, f"{bricks} bricks resident, {expect} expected"
+        # The atlas' slots of (N + 1)^3 texels and the page table: at most the overlap and the
+        # partial bricks' padding more than the voxels.
+        assert voxel_bytes < texture_bytes <= expect * ((brick + 1) ** 3 * 2 + 16) + 4096
 
         one = View(window, ct, make_property(), blend, index_one, half)
         single = one.render()
