@@ -98,6 +98,11 @@ csv="$results/perf.csv"
 log="$bench_build/perf.log"
 header=$("$exe" --header)
 if [[ "${APPEND:-0}" == 1 && -s "$csv" ]]; then
+  # A file from before the last column (first_frame_ms) existed: its rows get that column empty,
+  # the one change to the columns since (perf_report.py reads an empty value as not measured).
+  if [[ "$(head -1 "$csv")" == "${header%,first_frame_ms}" && "$header" == *,first_frame_ms ]]; then
+    sed -i -e '1s/$/,first_frame_ms/' -e '2,$s/$/,/' "$csv"
+  fi
   if [[ "$(head -1 "$csv")" != "$header" ]]; then
     echo "perf.sh: $csv has other columns than this perf writes (an older run?); APPEND=1 would" \
       "mix them. Move it away or run without APPEND=1." >&2
