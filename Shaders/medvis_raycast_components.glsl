@@ -58,6 +58,21 @@ vec4 lookupRow(int row, float t)
   return MEDVIS_LABEL_ROW(row, c, t); // a label map's row (medvis_raycast_mask.glsl)
 }
 
+#if defined(MEDVIS_TF2D) && defined(MEDVIS_BLEND_ComponentsComposite)
+// 2D transfer functions, one per component (Private/vtkMedVisTransferFunction2D.h): the tables
+// stacked in one texture; component k's colour and opacity per unit distance at its t and
+// |gradient|, both axes clamped to [0, 1], bilinear between its table's texel centres.
+uniform sampler2D in_tf2d;
+uniform vec4 in_tf2dComponentMap[4]; // per component: (x scale, y scale, x offset, y offset)
+uniform vec4 in_tf2dGradientMax;     // per component: the top of its |g| axis (follows its window)
+
+vec4 lookup2D(int k, float t, float gradient)
+{
+  vec2 xy = clamp(vec2(t, gradient / in_tf2dGradientMax[k]), 0.0, 1.0);
+  return texture(in_tf2d, xy * in_tf2dComponentMap[k].xy + in_tf2dComponentMap[k].zw);
+}
+#endif
+
 float opticalDepth(float alpha)
 {
   return alpha >= 1.0 ? MEDVIS_OPAQUE_SIGMA : -log(max(1.0 - alpha, 1e-30));
@@ -159,7 +174,7 @@ float g_indexPerS; // voxels per unit of s along the ray
 bool g_cutShade;   // the current sample is shaded with g_cutNormal
 #endif
 
-#ifdef MEDVIS_COMPONENT_SURFACES
+#if defined(MEDVIS_COMPONENT_SURFACES) || defined(MEDVIS_TF2D)
 // World-space gradient of every component at p (gradientAt's definition, per channel).
 void componentGradients(vec3 p, out vec3 g[4])
 {
@@ -180,6 +195,9 @@ void componentGradients(vec3 p, out vec3 g[4])
   }
 }
 
+#endif
+
+#ifdef MEDVIS_COMPONENT_SURFACES
 // Component k's gradient opacity and shading (the single-component order: opacity first).
 vec4 componentSurface(int k, vec4 c, vec3 g, vec3 p)
 {
@@ -277,10 +295,20 @@ vec4 classifyComponents(vec4 t, vec3 p)
   // opaque, with the colour that limit gives.
   vec4 cs[MEDVIS_COMPONENTS];
   bool visible = false;
+#ifdef MEDVIS_TF2D
+  // 2D transfer functions: the opacity depends on the gradient, needed for every sample.
+  vec3 g[4];
+  componentGradients(p, g);
+#endif
   for (int i = 0; i < MEDVIS_COMPONENTS; ++i)
   {
     // NaN is transparent; a weight of 0 removes the component.
+#ifdef MEDVIS_TF2D
+    cs[i] = MEDVIS_IS_NAN(t[i]) || in_componentWeight[i] <= 0.0 ? vec4(0.0)
+                                                              : lookup2D(i, t[i], length(g[i]));
+#else
     cs[i] = MEDVIS_IS_NAN(t[i]) || in_componentWeight[i] <= 0.0 ? vec4(0.0) : lookupRow(i, t[i]);
+#endif
     visible = visible || cs[i].a > 0.0;
   }
   if (!visible)
@@ -288,8 +316,10 @@ vec4 classifyComponents(vec4 t, vec3 p)
     return vec4(0.0);
   }
 #ifdef MEDVIS_COMPONENT_SURFACES
+#ifndef MEDVIS_TF2D
   vec3 g[4];
   componentGradients(p, g);
+#endif
   for (int i = 0; i < MEDVIS_COMPONENTS; ++i)
   {
     cs[i] = cs[i].a > 0.0 ? componentSurface(i, cs[i], g[i], p) : cs[i];

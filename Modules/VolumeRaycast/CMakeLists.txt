@@ -75,6 +75,7 @@ set(private_classes
   vtkMedVisShaderVariantCache
   vtkMedVisShading
   vtkMedVisSlicePlane
+  vtkMedVisTransferFunction2D
   vtkMedVisVolumeTexture
   vtkMedVisWorkCounters)
 set(private_sources)

@@ -732,7 +732,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
   self->LastFunctionRange[1] = this->Table.Domain[1];
   // The 2D transfer function's RGBA image, re-uploaded when the image changes.
   vtkImageData* image = input.Table2D;
-  if (input.TwoD &&
+  if (input.TwoD && input.Components == 1 && // (several: UpdateComponentTables)
     !Counted(this->Table2D.Update(window, { { image }, 0, {} },
                [&](Texels& t)
                {
@@ -821,6 +821,22 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycas
   for (int i = 1; i < c.Count; ++i)
   {
     std::copy(c.Window[i], c.Window[i] + 2, self->LastComponentWindow[i]);
+  }
+  // 2D transfer functions: the components' tables stacked in one texture
+  // (vtkMedVisTransferFunction2D.h), re-uploaded when a table changes, never for a window.
+  if (c.TwoD &&
+    !Counted(this->Table2D.Update(window,
+               { std::vector<vtkObject*>(c.Tables2D.Images, c.Tables2D.Images + c.Tables2D.Count),
+                 c.Tables2D.Count, {} },
+               [&](Texels& t)
+               {
+                 t = { c.Tables2D.Width, c.Tables2D.Height, 4, {}, nullptr };
+                 medvis::StackTransferFunction2D(c.Tables2D, t.Values);
+               }),
+      "Uploading the components' 2D transfer functions (TF_2D) failed.",
+      self->TransferFunctionUploadCount, problem))
+  {
+    return false;
   }
   // Gradient opacity: one row of GradientOpacitySize entries per component over [0, its last
   // node] (a row of ones where a component has none), rebuilt when a function changes.

@@ -91,11 +91,13 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
       "support multi-component data.";
     return false;
   }
-  if (twoD)
+  if (twoD && !independent)
   {
     problem = msg.str() +
-      ": 2D transfer functions (one per component in VTK 9.1) are not supported with "
-      "multi-component data yet.";
+      " with IndependentComponents off: 2D transfer functions of dependent components are not "
+      "supported yet (VTK 9.1 reads its one table with the colour and the opacity component "
+      "against component 0's gradient). Turn IndependentComponents on (one table per "
+      "component), or use 1D transfer functions.";
     return false;
   }
   return true;
@@ -206,6 +208,32 @@ void DirectColorRange(int scalarType, double range[2])
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The tables of a 2D transfer function per component, and each unset window's default: the
+// component's finite data range (VTK's value axis), as for one component.
+bool SetUpComponentTables2D(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
+  vtkDataArray* scalars, Components& out, std::string& problem)
+{
+  if (!SetUpTransferFunction2D(property, out.Count, out.Tables2D, problem))
+  {
+    return false;
+  }
+  for (int i = 0; i < out.Count; ++i)
+  {
+    if (!(mapper && mapper->GetWindowIsSet(i)))
+    {
+      double range[2];
+      scalars->GetFiniteRange(range, i);
+      out.Window[i][0] = range[0];
+      out.Window[i][1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    }
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
 bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
   vtkDataArray* scalars, int blendMode, Components& out, std::string& problem)
 {
@@ -245,6 +273,14 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
     out.UnitDistance[i] = std::max(1e-12, property->GetScalarOpacityUnitDistance(i));
     out.SigmaScale[i] = out.Independent ? u0 / out.UnitDistance[i] : 1.0;
   }
+  // 2D transfer functions (composite, independent components; vtkMedVisTransferFunction2D.h):
+  // one table per component, whose value axis spans the window, else the finite data range.
+  out.TwoD = out.Count > 1 && out.Independent && blendMode == vtkVolumeMapper::COMPOSITE_BLEND &&
+    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  if (out.TwoD && !SetUpComponentTables2D(property, mapper, scalars, out, problem))
+  {
+    return false;
+  }
   for (int r = 0; r < out.Rows; ++r)
   {
     out.Tables[r].Window[0] = out.Window[r][0];
@@ -271,7 +307,8 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
       out.Material[i][1] = property->GetDiffuse(from);
       out.Material[i][2] = property->GetSpecular(from);
       out.Material[i][3] = property->GetSpecularPower(from);
-      if (property->HasGradientOpacity(from) && !property->GetDisableGradientOpacity(from) &&
+      if (!out.TwoD && property->HasGradientOpacity(from) &&
+        !property->GetDisableGradientOpacity(from) &&
         !IsConstantOne(property->GetGradientOpacity(from)))
       {
         out.GradientOpacity[i] = property->GetGradientOpacity(from);

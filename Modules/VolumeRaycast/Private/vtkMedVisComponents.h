@@ -91,6 +91,7 @@
 #define vtkMedVisComponents_h
 
 #include "Private/vtkMedVisClassification.h"
+#include "Private/vtkMedVisTransferFunction2D.h"
 
 #include <algorithm>
 #include <cmath>
@@ -128,6 +129,8 @@ struct Components
   bool AnyGradientOpacity = false;
   bool AnyOverrides = false; // some row's values beyond its window are overridden
   int IsoComponent = 0;      // isosurface blending: the component whose surface is drawn
+  bool TwoD = false;         // composite with 2D transfer functions (vtkMedVisTransferFunction2D.h)
+  TransferFunction2D Tables2D; // ... one per component
 };
 
 /** Whether the mapper supports `count` components in this mode; `problem` says why not. */

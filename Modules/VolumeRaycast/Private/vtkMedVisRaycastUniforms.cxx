@@ -8,6 +8,7 @@
 #include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisReferenceRaycaster.h" // TransferFunction2DGradientMax
 #include "vtkShaderProgram.h"
 #include "vtkVolumeProperty.h"
 
@@ -98,6 +99,29 @@ void ToFloat3(const glm::dvec3& v, float out[3])
   }
 }
 
+// 2D transfer functions of several components (vtkMedVisTransferFunction2D.h): where each
+// component's table lies in the stacked texture, and the top of its gradient axis, which follows
+// its window (uniforms only: a window change uploads nothing).
+void SetComponentTables2DUniforms(
+  vtkShaderProgram* program, const medvis::Components& c, vtkImageData* image)
+{
+  float maps[16] = { 0 }, gradientMax[4] = { 1, 1, 1, 1 };
+  const double meanSpacing = medvis::MeanSpacing(image);
+  for (int i = 0; i < c.Count; ++i)
+  {
+    double map[4];
+    medvis::TransferFunction2DMap(c.Tables2D, i, map);
+    for (int k = 0; k < 4; ++k)
+    {
+      maps[4 * i + k] = static_cast<float>(map[k]);
+    }
+    gradientMax[i] = static_cast<float>(vtkMedVisReferenceRaycaster::TransferFunction2DGradientMax(
+      c.Window[i][1] - c.Window[i][0], meanSpacing));
+  }
+  program->SetUniform4fv("in_tf2dComponentMap", 4, reinterpret_cast<const float(*)[4]>(maps));
+  program->SetUniform4f("in_tf2dGradientMax", gradientMax);
+}
+
 // Multi-component data (Shaders/medvis_raycast_components.glsl): per component its window (two
 // values: a window change costs these uniforms only), weight, unit distance and averaged range.
 void SetComponentUniforms(vtkShaderProgram* program, const vtkMedVisRenderRequest& r,
@@ -138,6 +162,10 @@ void SetComponentUniforms(vtkShaderProgram* program, const vtkMedVisRenderReques
     }
     program->SetUniform1fv("in_isoT", static_cast<int>(isoT.size()), isoT.data());
     program->SetUniformi("in_isoComponent", k);
+  }
+  if (c.TwoD)
+  {
+    SetComponentTables2DUniforms(program, c, r.In.Image);
   }
   if (c.AnyOverrides)
   {
@@ -308,7 +336,7 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     program->SetUniformf("in_gradientScale",
       static_cast<float>((textures.TableDomain[1] - textures.TableDomain[0]) / width));
   }
-  if (r.In.TwoD)
+  if (r.In.TwoD && r.In.Components == 1) // (several: SetComponentUniforms)
   {
     double spacing[3];
     r.In.Image->GetSpacing(spacing);

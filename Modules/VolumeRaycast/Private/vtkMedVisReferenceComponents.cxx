@@ -185,6 +185,19 @@ bool RenderComponentsReference(
     return goTables[c][i] + (x - i) * (goTables[c][i + 1] - goTables[c][i]);
   };
   const bool surfaces = comp.AnyShade || comp.AnyGradientOpacity;
+  // 2D transfer functions (vtkMedVisTransferFunction2D.h): the stacked tables, read as the GPU
+  // reads them, and each component's gradient axis over its window.
+  std::vector<float> texels2D;
+  double gradientMax2D[4] = { 1, 1, 1, 1 };
+  if (comp.TwoD)
+  {
+    StackTransferFunction2D(comp.Tables2D, texels2D);
+    for (int c = 0; c < count; ++c)
+    {
+      gradientMax2D[c] = vtkMedVisReferenceRaycaster::TransferFunction2DGradientMax(
+        comp.Window[c][1] - comp.Window[c][0], MeanSpacing(scene.Image));
+    }
+  }
 
   ComponentField field;
   const VolumeFrames frames = ComputeVolumeFrames(scene.Image, scene.Volume->GetMatrix());
@@ -387,7 +400,27 @@ bool RenderComponentsReference(
                     }
                   }
                 };
-                ClassifySample(comp, t, labelled, surface, rgba);
+                // 2D transfer functions: component c's table at its t and |gradient|.
+                auto lookup2D = [&](int c, double tt, double color[4])
+                {
+                  auto sampleC = [&](const glm::dvec3& q)
+                  {
+                    double v[4];
+                    field.Sample(q, v);
+                    return v[c];
+                  };
+                  const glm::dvec3 g = gradientToWorld * IndexGradient(sampleC, p, dims);
+                  LookupTransferFunction2D(
+                    comp.Tables2D, texels2D, c, tt, glm::length(g) / gradientMax2D[c], color);
+                };
+                if (comp.TwoD)
+                {
+                  ClassifySample(comp, t, lookup2D, surface, rgba);
+                }
+                else
+                {
+                  ClassifySample(comp, t, labelled, surface, rgba);
+                }
                 if (rgba[3] > 0.0)
                 {
                   // A binary mask weighs the sample's opacity per unit distance (vtkMedVisMask.h).

@@ -186,7 +186,7 @@ bool vtkMedVisRenderRequest::CheckInput(
   const bool iso = blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
   out.TwoD = composite && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
   out.Table2D = out.TwoD ? property->GetTransferFunction2D(0) : nullptr;
-  if (out.TwoD)
+  if (out.TwoD && out.Components == 1) // (several: one table each, medvis::SetUpComponents)
   {
     int tdims[3] = { 0, 0, 0 };
     if (out.Table2D)

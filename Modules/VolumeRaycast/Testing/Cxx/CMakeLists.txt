@@ -177,7 +177,8 @@ set_tests_properties(MedVis.TestMedVisRaycastCropping PROPERTIES TIMEOUT 400 LAB
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # Multi-component data (issue 15): each group against the reference, and two baseline scenes.
-foreach(group IN ITEMS independent dependent surfaces isosurface slice windows skipping bad)
+foreach(group IN ITEMS independent dependent surfaces isosurface slice windows skipping bad
+    tf2d)
   add_test(NAME MedVis.TestMedVisRaycastComponents.${group}
     COMMAND ${driver} TestMedVisRaycastComponents -group ${group} -T "${temporary}")
   set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 300

@@ -11,7 +11,8 @@
 // scalar type's range: 0 a soft ball, 1 a ramp along x, 2 a spherical shell, 3 a ramp along z.
 //
 // Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, isosurface, slice,
-// windows, skipping (empty-space skipping on = off, with leaps), bad; -scene NAME renders one
+// windows, skipping (empty-space skipping on = off, with leaps), bad, tf2d (2D transfer functions
+// of 2-4 independent components); -scene NAME renders one
 // baseline scene (rgba, independent) and compares it with -V.
 #include "MedVisTestHelpers.h"
 
@@ -644,8 +645,8 @@ void IsoSurfaces()
 // Slice blending with several components (-group slice): the plane's one sample per ray,
 // combined as the projections combine their extremes (independent: sum w_i a_i c_i over
 // sum w_i a_i; dependent: its colour at the opacity component's opacity), oblique planes, against
-// the reference; a plane outside the box shows nothing. DRR and 2D transfer functions are
-// refused with an error (nothing drawn).
+// the reference; a plane outside the box shows nothing. DRR, and 2D transfer functions with a
+// component's table missing, are refused with an error (nothing drawn).
 void Slices()
 {
   Scene s;
@@ -712,7 +713,8 @@ void Slices()
   }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
 
-  // Refused with several components: DRR (one attenuation field), 2D transfer functions.
+  // Refused with several components: DRR (one attenuation field), 2D transfer functions with
+  // component 1's table missing (-group tf2d holds the supported ones to the reference).
   for (int which = 0; which < 2; ++which)
   {
     s.Observer->Reset();
@@ -734,7 +736,7 @@ void Slices()
       s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
     }
     const char* expect =
-      which == 0 ? "DRR integrates one attenuation field" : "2D transfer functions";
+      which == 0 ? "DRR integrates one attenuation field" : "(TF_2D) of component 1 is missing";
     s.Window->Render();
     s.Window->Render();
     MEDVIS_CHECK_MSG(!s.Mapper->GetLastRenderDrew(), expect << ": drew");
@@ -1039,6 +1041,230 @@ void Skipping()
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
 }
 
+// 2D transfer functions with several components (-group tf2d; vtkMedVisTransferFunction2D.h):
+// one table per component (of its own size, so that the stacked texture's layout is exercised),
+// x over the component's window (or finite data range), y over its gradient magnitude; colour
+// and opacity both depend on y, so a gradient axis read wrong changes the picture.
+vtkSmartPointer<vtkImageData> MakeTable2D(int component, double alpha, bool useGradient)
+{
+  const double colours[4][3] = { { 1, 0.1, 0.1 }, { 0.1, 1, 0.2 }, { 0.2, 0.4, 1 },
+    { 1, 0.9, 0.1 } };
+  const int nx = 24 + 8 * component, ny = 6 + 5 * component;
+  auto table = vtkSmartPointer<vtkImageData>::New();
+  table->SetDimensions(nx, ny, 1);
+  table->AllocateScalars(VTK_FLOAT, 4);
+  float* texels = static_cast<float*>(table->GetScalarPointer());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+    {
+      const double x = i / (nx - 1.0), y = useGradient ? j / (ny - 1.0) : 0.5;
+      float* t = texels + 4 * (j * nx + i);
+      for (int k = 0; k < 3; ++k)
+      {
+        // Darker at low values, whiter at strong gradients.
+        t[k] = static_cast<float>((0.3 + 0.7 * x) * ((1.0 - y) * colours[component][k] + y));
+      }
+      // Opaque above 30% of the value axis, more so at strong gradients (edges).
+      t[3] = static_cast<float>(alpha * std::max(0.0, (x - 0.3) / 0.7) * (0.25 + 0.75 * y));
+    }
+  return table;
+}
+
+void MakeTables2D(vtkVolumeProperty* property, int type, int count, double alpha, bool gradient)
+{
+  MakeIndependentProperty(property, type, count, alpha); // (the 1D functions stay unused)
+  for (int c = 0; c < count; ++c)
+  {
+    property->SetTransferFunction2D(c, MakeTable2D(c, alpha, gradient));
+  }
+  property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+}
+
+void TwoD()
+{
+  Scene s;
+  // 2, 3 and 4 independent components, int16 and float (and 8-bit for 2), composite, oblique.
+  struct Case
+  {
+    int Count;
+    int Type;
+  };
+  const Case cases[] = { { 2, VTK_SHORT }, { 2, VTK_FLOAT }, { 2, VTK_UNSIGNED_CHAR },
+    { 3, VTK_SHORT }, { 3, VTK_FLOAT }, { 4, VTK_SHORT }, { 4, VTK_FLOAT } };
+  s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  for (const Case& c : cases)
+  {
+    s.Mapper->SetInputData(MakeComponents(c.Type, c.Count));
+    vtkNew<vtkVolumeProperty> property;
+    s.Volume->SetProperty(property);
+    MakeTables2D(property, c.Type, c.Count, 0.5, true);
+    const std::string what = std::to_string(c.Count) + " independent, " +
+      TypeNames[c.Type == VTK_FLOAT ? 2 : (c.Type == VTK_SHORT ? 1 : 0)] + ", 2D tables";
+    Oblique(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what);
+    vtkSmartPointer<vtkImageData> withGradient = medvistest::Capture(s.Window);
+    // The tables' gradient axis counts: the same tables read at one gradient row differ.
+    for (int k = 0; k < c.Count; ++k)
+    {
+      property->SetTransferFunction2D(k, MakeTable2D(k, 0.5, false));
+    }
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what + ", y constant");
+    MEDVIS_CHECK_MSG(medvistest::MaxDifference(withGradient, medvistest::Capture(s.Window)) > 0.05,
+      what << ": the gradient axis changed nothing ("
+           << medvistest::MaxDifference(withGradient, medvistest::Capture(s.Window)) << ")");
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+
+  // Weights (one component removed, one halved), shading per component with its own material,
+  // and the stress suite's axis-parallel rays through the grid.
+  s.Mapper->SetInputData(MakeComponents(VTK_FLOAT, 4));
+  vtkNew<vtkVolumeProperty> property;
+  s.Volume->SetProperty(property);
+  MakeTables2D(property, VTK_FLOAT, 4, 0.6, true);
+  property->SetComponentWeight(1, 0.0);
+  property->SetComponentWeight(2, 0.5);
+  Oblique(s.Renderer);
+  CheckAgainstReference(
+    s.Window, s.Renderer, s.Volume, s.Mapper, "4 independent, float, 2D, weights");
+  vtkSmartPointer<vtkImageData> flat = medvistest::Capture(s.Window);
+  for (int i = 0; i < 4; i += 2)
+  {
+    property->SetShade(i, 1);
+    property->SetAmbient(i, 0.15 + 0.1 * i);
+    property->SetDiffuse(i, 0.7 - 0.1 * i);
+    property->SetSpecular(i, 0.3);
+    property->SetSpecularPower(i, 12.0 + 8.0 * i);
+  }
+  CheckAgainstReference(
+    s.Window, s.Renderer, s.Volume, s.Mapper, "4 independent, float, 2D, weights, shaded");
+  MEDVIS_CHECK_MSG(medvistest::MaxDifference(flat, medvistest::Capture(s.Window)) > 0.05,
+    "2D: shading changed nothing");
+  AxisParallel(s.Renderer);
+  CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+    "4 independent, float, 2D, weights, shaded, axis-parallel rays");
+  // Stress: a grazing camera just off an axis, with a clip plane through the data.
+  {
+    vtkCamera* camera = s.Renderer->GetActiveCamera();
+    const double c = 0.5 * (N - 1);
+    camera->SetFocalPoint(c, c, c);
+    camera->SetPosition(c + 0.01, c + 1e-4, c + 100.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(0.5 * N);
+    s.Renderer->ResetCameraClippingRange();
+    vtkNew<vtkPlane> cut;
+    cut->SetOrigin(c + 1.5, c, c);
+    cut->SetNormal(-0.8, 0.3, -0.5);
+    vtkNew<vtkPlaneCollection> planes;
+    planes->AddItem(cut);
+    s.Mapper->SetClippingPlanes(planes);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+      "4 independent, float, 2D, near-axis rays, clip plane");
+    s.Mapper->RemoveAllClippingPlanes();
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+
+  // Windows: per component, two uniforms (no upload, no shader build); the value axis and the
+  // gradient axis of the component's table follow its window; the default is the data's
+  // finite range (VTK's axis), as for one component.
+  s.Mapper->SetInputData(MakeComponents(VTK_SHORT, 3));
+  vtkNew<vtkVolumeProperty> windowed;
+  s.Volume->SetProperty(windowed);
+  MakeTables2D(windowed, VTK_SHORT, 3, 0.5, true);
+  Oblique(s.Renderer);
+  s.Window->Render();
+  s.Window->Render();
+  double w[2];
+  s.Mapper->GetWindow(1, w);
+  vtkDataArray* scalars =
+    vtkImageData::SafeDownCast(s.Mapper->GetInput())->GetPointData()->GetScalars();
+  double range[2];
+  scalars->GetFiniteRange(range, 1);
+  MEDVIS_CHECK_MSG(w[0] == range[0] && w[1] == range[1],
+    "2D: component 1's default window [" << w[0] << ", " << w[1] << "], its data range ["
+                                         << range[0] << ", " << range[1] << "]");
+  vtkSmartPointer<vtkImageData> before = medvistest::Capture(s.Window);
+  const vtkIdType uploads = s.Mapper->GetVolumeUploadCount();
+  const vtkIdType tables = s.Mapper->GetTransferFunctionUploadCount();
+  const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+  s.Mapper->SetWindow(1, -200.0, 2000.0);
+  s.Mapper->SetWindow(2, 0.0, 2500.0);
+  CheckAgainstReference(
+    s.Window, s.Renderer, s.Volume, s.Mapper, "3 independent, int16, 2D, windows 1 and 2 set");
+  MEDVIS_CHECK_MSG(s.Mapper->GetVolumeUploadCount() == uploads, "2D windows: volume uploads");
+  MEDVIS_CHECK_MSG(
+    s.Mapper->GetTransferFunctionUploadCount() == tables, "2D windows: table uploads");
+  MEDVIS_CHECK_MSG(s.Mapper->GetShaderBuildCount() == builds, "2D windows: shader builds");
+  MEDVIS_CHECK_MSG(medvistest::MaxDifference(before, medvistest::Capture(s.Window)) > 0.02,
+    "2D windows: the window changed nothing");
+  // A table changed: one upload of the stacked tables, no shader build.
+  windowed->SetTransferFunction2D(1, MakeTable2D(1, 0.3, true));
+  CheckAgainstReference(
+    s.Window, s.Renderer, s.Volume, s.Mapper, "3 independent, int16, 2D, table 1 replaced");
+  MEDVIS_CHECK_MSG(s.Mapper->GetTransferFunctionUploadCount() == tables + 1,
+    "2D: a replaced table uploads once (" << s.Mapper->GetTransferFunctionUploadCount() - tables
+                                          << ")");
+  MEDVIS_CHECK_MSG(s.Mapper->GetShaderBuildCount() == builds, "2D: a table change built a shader");
+  for (int c = 0; c < 3; ++c)
+  {
+    s.Mapper->ResetWindow(c);
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+
+  // Bad input: a component's table missing, or not a 2D RGBA float image; 2D tables of
+  // dependent components. An error (once), nothing drawn, and the reference refuses it too.
+  vtkNew<medvistest::ErrorObserver> referenceObserver;
+  for (int which = 0; which < 3; ++which)
+  {
+    s.Observer->Reset();
+    s.Mapper->SetInputData(MakeComponents(VTK_SHORT, which == 2 ? 2 : 3));
+    vtkNew<vtkVolumeProperty> bad;
+    s.Volume->SetProperty(bad);
+    // (Component 2's table left unset for the first case: VTK 9.1 cannot unset one.)
+    MakeTables2D(bad, VTK_SHORT, which == 2 ? 2 : (which == 0 ? 2 : 3), 0.5, true);
+    const char* expect = "";
+    if (which == 0)
+    {
+      MakeIndependentProperty(bad, VTK_SHORT, 3, 0.5); // (which puts the property in TF_1D)
+      bad->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+      expect = "(TF_2D) of component 2 is missing";
+    }
+    else if (which == 1)
+    {
+      vtkNew<vtkImageData> thick; // two slices: not a 2D table (VTK 9.1 accepts it)
+      thick->SetDimensions(8, 8, 2);
+      thick->AllocateScalars(VTK_FLOAT, 4);
+      bad->SetTransferFunction2D(1, thick);
+      expect = "(TF_2D) of component 1 is not a float RGBA";
+    }
+    else
+    {
+      bad->SetIndependentComponents(0);
+      expect = "2D transfer functions of dependent components";
+    }
+    s.Window->Render();
+    s.Window->Render();
+    MEDVIS_CHECK_MSG(!s.Mapper->GetLastRenderDrew(), expect << ": drew");
+    MEDVIS_CHECK_MSG(glGetError() == GL_NO_ERROR, expect << ": GL error");
+    MEDVIS_CHECK_MSG(
+      s.Observer->Errors == 1 && s.Observer->LastError.find(expect) != std::string::npos,
+      expect << ": " << s.Observer->Errors << " errors, last: " << s.Observer->LastError);
+    vtkSmartPointer<vtkImageData> shot = medvistest::Capture(s.Window);
+    double lit = 0.0;
+    for (int y = 0; y < Size; ++y)
+      for (int x = 0; x < Size; ++x)
+        lit = std::max(lit, medvistest::Pixel(shot, x, y, 0) + medvistest::Pixel(shot, x, y, 1));
+    MEDVIS_CHECK_MSG(lit == 0.0, expect << ": something was drawn");
+    vtkNew<vtkMedVisReferenceRaycaster> reference;
+    referenceObserver->Reset();
+    referenceObserver->Watch(reference);
+    reference->SetRenderer(s.Renderer);
+    reference->SetVolume(s.Volume);
+    MEDVIS_CHECK_MSG(!reference->Render() && referenceObserver->Errors == 1,
+      expect << ": the reference must refuse it too");
+  }
+}
+
 void Bad()
 {
   Scene s;
@@ -1175,6 +1401,10 @@ int TestMedVisRaycastComponents(int argc, char* argv[])
   else if (group == "bad")
   {
     Bad();
+  }
+  else if (group == "tf2d")
+  {
+    TwoD();
   }
   else
   {
