@@ -1,6 +1,7 @@
 // medvis_raycast_components.glsl: multi-component data (MEDVIS_COMPONENTS 2..4, one 2-4 channel
 // texture in the scalars' native precision): each component's window-normalised value
-// (sampleTs), its table row (lookupRow), and the blend modes of such data
+// (sampleTs), its table row (lookupRow) or, composite with MEDVIS_TF2D, its 2D table (lookup2D),
+// and the blend modes of such data
 // (MEDVIS_BLEND_Components<mode>: composite, MIP, MinIP, average, additive), as
 // Private/vtkMedVisComponents.h defines them (the reference raycaster computes the same in
 // double). MEDVIS_DEPENDENT: IndependentComponents off (2: colour + opacity, 4: RGB + opacity,
@@ -59,16 +60,17 @@ vec4 lookupRow(int row, float t)
 }
 
 #if defined(MEDVIS_TF2D) && defined(MEDVIS_BLEND_ComponentsComposite)
-// 2D transfer functions, one per component (Private/vtkMedVisTransferFunction2D.h): the tables
-// stacked in one texture; component k's colour and opacity per unit distance at its t and
-// |gradient|, both axes clamped to [0, 1], bilinear between its table's texel centres.
+// 2D transfer functions, one per table row (Private/vtkMedVisTransferFunction2D.h): the tables
+// stacked in one texture; colour and opacity per unit distance of table k at x = t and
+// y = |gradient of component c| / in_tf2dGradientMax[c] (independent: c = k; dependent: table 0,
+// the opacity component's gradient), both clamped to [0, 1], bilinear between texel centres.
 uniform sampler2D in_tf2d;
-uniform vec4 in_tf2dComponentMap[4]; // per component: (x scale, y scale, x offset, y offset)
+uniform vec4 in_tf2dComponentMap[4]; // per table: (x scale, y scale, x offset, y offset)
 uniform vec4 in_tf2dGradientMax;     // per component: the top of its |g| axis (follows its window)
 
-vec4 lookup2D(int k, float t, float gradient)
+vec4 lookup2D(int k, float t, float y)
 {
-  vec2 xy = clamp(vec2(t, gradient / in_tf2dGradientMax[k]), 0.0, 1.0);
+  vec2 xy = clamp(vec2(t, y), 0.0, 1.0);
   return texture(in_tf2d, xy * in_tf2dComponentMap[k].xy + in_tf2dComponentMap[k].zw);
 }
 #endif
@@ -270,7 +272,15 @@ vec4 classifyComponents(vec4 t, vec3 p)
   {
     return vec4(0.0);
   }
+#ifdef MEDVIS_TF2D
+  // The one 2D table, at the opacity component's gradient for both (vtkMedVisComponents.h).
+  vec3 g[4];
+  componentGradients(p, g);
+  float y = length(g[MEDVIS_COMPONENTS - 1]) / in_tf2dGradientMax[MEDVIS_COMPONENTS - 1];
+  vec4 c = vec4(0.0, 0.0, 0.0, lookup2D(0, ta, y).a);
+#else
   vec4 c = vec4(0.0, 0.0, 0.0, lookupRow(0, ta).a);
+#endif
   if (!(c.a > 0.0))
   {
     return vec4(0.0);
@@ -280,12 +290,16 @@ vec4 classifyComponents(vec4 t, vec3 p)
   {
     c[k] = MEDVIS_IS_NAN(t[k]) ? 0.0 : clamp(t[k], 0.0, 1.0); // RGB direct
   }
+#elif defined(MEDVIS_TF2D)
+  c.rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookup2D(0, t.x, y).rgb;
 #else
   c.rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookupRow(0, t.x).rgb;
 #endif
 #ifdef MEDVIS_COMPONENT_SURFACES
+#ifndef MEDVIS_TF2D
   vec3 g[4];
   componentGradients(p, g);
+#endif
   c = componentSurface(MEDVIS_COMPONENTS - 1, c, g[MEDVIS_COMPONENTS - 1], p);
 #endif
   return c.a > 0.0 ? vec4(c.rgb, opticalDepth(c.a)) : vec4(0.0);
@@ -304,8 +318,9 @@ vec4 classifyComponents(vec4 t, vec3 p)
   {
     // NaN is transparent; a weight of 0 removes the component.
 #ifdef MEDVIS_TF2D
-    cs[i] = MEDVIS_IS_NAN(t[i]) || in_componentWeight[i] <= 0.0 ? vec4(0.0)
-                                                              : lookup2D(i, t[i], length(g[i]));
+    cs[i] = MEDVIS_IS_NAN(t[i]) || in_componentWeight[i] <= 0.0
+      ? vec4(0.0)
+      : lookup2D(i, t[i], length(g[i]) / in_tf2dGradientMax[i]);
 #else
     cs[i] = MEDVIS_IS_NAN(t[i]) || in_componentWeight[i] <= 0.0 ? vec4(0.0) : lookupRow(i, t[i]);
 #endif

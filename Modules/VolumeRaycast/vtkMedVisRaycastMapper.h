@@ -60,8 +60,17 @@
  * dependent components (VTK 9.1 tests component 0, a colour, against the iso values: no
  * meaning, refused as VTK has none), DRR (our own mode integrates one attenuation field in
  * Hounsfield units; extract one component), 3 dependent components (VTK has no meaning for
- * them either) and more than 4 components. Not yet with more than one component, refused with
- * an error: 2D transfer functions (VTK 9.1 takes one per component). Masks and label maps over
+ * them either) and more than 4 components. 2D transfer functions (composite) of independent
+ * components: one table per component (vtkVolumeProperty::SetTransferFunction2D(i, image), VTK
+ * 9.1's), read at the component's value over its window (default: its finite data range, as for
+ * one component) and its own gradient magnitude over 0 .. 0.25 window width / mean spacing (the
+ * window stretches both axes: two uniforms per component, no upload), combined with
+ * ComponentWeight and shaded per component as the 1D ones, no gradient-opacity function (the
+ * tables hold it, as in VTK); the tables are stacked in one RGBA32F texture, re-uploaded only
+ * when one changes (Private/vtkMedVisTransferFunction2D.h). A component without its table is an
+ * error (VTK 9.1 draws it with an unbound texture). Not yet, refused with an error: 2D transfer
+ * functions of dependent components (VTK 9.1 reads its one table for the colour and the opacity
+ * component against component 0's gradient magnitude). Masks and label maps over
  * several components: see the masks paragraph below.
  * Cut-face shading (composite) shades every shaded component with the plane's normal near the
  * cut, as for one component.

@@ -29,7 +29,8 @@ bool IsConstantOne(vtkPiecewiseFunction* f)
 }
 
 //------------------------------------------------------------------------------
-bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool twoD,
+bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode,
+  bool vtkNotUsed(twoD), // (2D transfer functions: every composite case below takes them)
   std::string& problem, const char* arrayName)
 {
   std::ostringstream msg;
@@ -89,15 +90,6 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
     problem = msg.str() +
       ": only composite, maximum, minimum, average, additive, isosurface and slice blending "
       "support multi-component data.";
-    return false;
-  }
-  if (twoD && !independent)
-  {
-    problem = msg.str() +
-      " with IndependentComponents off: 2D transfer functions of dependent components are not "
-      "supported yet (VTK 9.1 reads its one table with the colour and the opacity component "
-      "against component 0's gradient). Turn IndependentComponents on (one table per "
-      "component), or use 1D transfer functions.";
     return false;
   }
   return true;
@@ -210,18 +202,19 @@ void DirectColorRange(int scalarType, double range[2])
 //------------------------------------------------------------------------------
 namespace
 {
-// The tables of a 2D transfer function per component, and each unset window's default: the
-// component's finite data range (VTK's value axis), as for one component.
+// The 2D transfer functions' tables (one per component; dependent components: one), and each
+// unset window's default: the component's finite data range (VTK's value axis), as for one
+// component (direct RGB colour keeps its 1D default, read without a table).
 bool SetUpComponentTables2D(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
   vtkDataArray* scalars, Components& out, std::string& problem)
 {
-  if (!SetUpTransferFunction2D(property, out.Count, out.Tables2D, problem))
+  if (!SetUpTransferFunction2D(property, out.Rows, out.Tables2D, problem))
   {
     return false;
   }
   for (int i = 0; i < out.Count; ++i)
   {
-    if (!(mapper && mapper->GetWindowIsSet(i)))
+    if (!(mapper && mapper->GetWindowIsSet(i)) && !(out.DirectColor && i < 3))
     {
       double range[2];
       scalars->GetFiniteRange(range, i);
@@ -273,9 +266,9 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
     out.UnitDistance[i] = std::max(1e-12, property->GetScalarOpacityUnitDistance(i));
     out.SigmaScale[i] = out.Independent ? u0 / out.UnitDistance[i] : 1.0;
   }
-  // 2D transfer functions (composite, independent components; vtkMedVisTransferFunction2D.h):
-  // one table per component, whose value axis spans the window, else the finite data range.
-  out.TwoD = out.Count > 1 && out.Independent && blendMode == vtkVolumeMapper::COMPOSITE_BLEND &&
+  // 2D transfer functions (composite; vtkMedVisTransferFunction2D.h): one table per table row,
+  // whose value axis spans the window, else the finite data range.
+  out.TwoD = out.Count > 1 && blendMode == vtkVolumeMapper::COMPOSITE_BLEND &&
     property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
   if (out.TwoD && !SetUpComponentTables2D(property, mapper, scalars, out, problem))
   {

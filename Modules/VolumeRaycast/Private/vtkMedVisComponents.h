@@ -71,17 +71,20 @@
  * apply to c_i and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does;
  * dependent components take the opacity component's gradient and the component-0 settings. Refused
  * with several components (a clear error, nothing drawn): DRR (our own mode integrates one
- * attenuation field), and not yet: 2D transfer functions (VTK 9.1 takes one per component). Masks
- * and label maps over several components: vtkMedVisMask.h. Cut faces (composite,
- * SetCutFaceShading): within the thickness every shaded component takes the clip plane's normal for
- * its shading (its gradient opacity keeps its gradient), as for one component. Empty-space
- * skipping, exact (ComponentsLeap; medvis_raycast_components.glsl): composite and additive leap a
- * brick when every component of weight > 0, or the dependent opacity component, is transparent over
- * its range (also the brick proxy's parts on the CPU); MIP / MinIP when every component (dependent:
- * the opacity component) has found a value its range over the brick cannot beat, or is NaN all over
- * it; average when every component's range misses its AverageIPScalarRange (dependent: component
- * 0's, or a component is NaN all over); isosurface when the surface's component's range holds no
- * iso value. Slices take no samples to leap.
+ * attenuation field), and not yet: 2D transfer functions of dependent components. 2D transfer
+ * functions of independent components (composite): table i in place of component i's colour and
+ * opacity functions, read at its t and |g_i| (vtkMedVisTransferFunction2D.h defines the axes; the
+ * windows default to the finite data ranges there), no gradient-opacity function; shading and the
+ * combination as above. Masks and label maps over several components: vtkMedVisMask.h. Cut faces
+ * (composite, SetCutFaceShading): within the thickness every shaded component takes the clip
+ * plane's normal for its shading (its gradient opacity keeps its gradient), as for one component.
+ * Empty-space skipping, exact (ComponentsLeap; medvis_raycast_components.glsl): composite and
+ * additive leap a brick when every component of weight > 0, or the dependent opacity component, is
+ * transparent over its range (also the brick proxy's parts on the CPU); MIP / MinIP when every
+ * component (dependent: the opacity component) has found a value its range over the brick cannot
+ * beat, or is NaN all over it; average when every component's range misses its AverageIPScalarRange
+ * (dependent: component 0's, or a component is NaN all over); isosurface when the surface's
+ * component's range holds no iso value. Slices take no samples to leap.
  *
  * What it does not: touch OpenGL, or report (it returns messages).
  *

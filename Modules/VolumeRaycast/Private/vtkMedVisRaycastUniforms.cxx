@@ -109,8 +109,11 @@ void SetComponentTables2DUniforms(
   const double meanSpacing = medvis::MeanSpacing(image);
   for (int i = 0; i < c.Count; ++i)
   {
-    double map[4];
-    medvis::TransferFunction2DMap(c.Tables2D, i, map);
+    double map[4] = { 0, 0, 0, 0 };
+    if (i < c.Tables2D.Count) // (one table per row: dependent components have one)
+    {
+      medvis::TransferFunction2DMap(c.Tables2D, i, map);
+    }
     for (int k = 0; k < 4; ++k)
     {
       maps[4 * i + k] = static_cast<float>(map[k]);

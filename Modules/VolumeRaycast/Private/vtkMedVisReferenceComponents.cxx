@@ -400,9 +400,11 @@ bool RenderComponentsReference(
                     }
                   }
                 };
-                // 2D transfer functions: component c's table at its t and |gradient|.
-                auto lookup2D = [&](int c, double tt, double color[4])
+                // 2D transfer functions: table `row` at t and the |gradient| of its component
+                // (dependent components: the one table, at the opacity component's gradient).
+                auto lookup2D = [&](int row, double tt, double color[4])
                 {
+                  const int c = comp.Independent ? row : count - 1;
                   auto sampleC = [&](const glm::dvec3& q)
                   {
                     double v[4];
@@ -411,7 +413,7 @@ bool RenderComponentsReference(
                   };
                   const glm::dvec3 g = gradientToWorld * IndexGradient(sampleC, p, dims);
                   LookupTransferFunction2D(
-                    comp.Tables2D, texels2D, c, tt, glm::length(g) / gradientMax2D[c], color);
+                    comp.Tables2D, texels2D, row, tt, glm::length(g) / gradientMax2D[c], color);
                 };
                 if (comp.TwoD)
                 {

@@ -37,9 +37,9 @@ bool SetUpTransferFunction2D(
       }
       else
       {
-        msg << " is missing: with IndependentComponents on, each component reads its own "
-               "(vtkVolumeProperty::SetTransferFunction2D("
-            << i << ", image), a float RGBA vtkImageData of nx x ny x 1).";
+        msg << " is missing (vtkVolumeProperty::SetTransferFunction2D(" << i
+            << ", image), a float RGBA vtkImageData of nx x ny x 1; with IndependentComponents "
+               "on every component reads its own table, off all read table 0).";
       }
       problem = msg.str();
       return false;
@@ -95,9 +95,11 @@ void LookupTransferFunction2D(const TransferFunction2D& tables, const std::vecto
   // Texel coordinates of the (clamped) point: the table's texel centres span its columns
   // 0 .. nx - 1 and rows FirstRow .. FirstRow + ny - 1, so the bilinear footprint stays inside it.
   const double cx = std::min(1.0, std::max(0.0, x)) * (tables.Dims[k][0] - 1.0);
-  const double cy = tables.FirstRow[k] + std::min(1.0, std::max(0.0, y)) * (tables.Dims[k][1] - 1.0);
+  const double cy =
+    tables.FirstRow[k] + std::min(1.0, std::max(0.0, y)) * (tables.Dims[k][1] - 1.0);
   const int x0 = std::min(tables.Dims[k][0] - 1, static_cast<int>(std::floor(cx)));
-  const int y0 = std::min(tables.FirstRow[k] + tables.Dims[k][1] - 1, static_cast<int>(std::floor(cy)));
+  const int y0 =
+    std::min(tables.FirstRow[k] + tables.Dims[k][1] - 1, static_cast<int>(std::floor(cy)));
   const int x1 = std::min(tables.Dims[k][0] - 1, x0 + 1);
   const int y1 = std::min(tables.FirstRow[k] + tables.Dims[k][1] - 1, y0 + 1);
   const double wx = cx - x0, wy = cy - y0;

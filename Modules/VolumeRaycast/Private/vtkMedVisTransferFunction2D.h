@@ -44,7 +44,7 @@ namespace medvis
 {
 struct TransferFunction2D
 {
-  int Count = 0;                                           // tables (one per component)
+  int Count = 0;                                                    // tables (one per component)
   vtkImageData* Images[4] = { nullptr, nullptr, nullptr, nullptr }; // property index i
   int Dims[4][2] = { { 0, 0 }, { 0, 0 }, { 0, 0 }, { 0, 0 } };      // nx, ny
   int FirstRow[4] = { 0, 0, 0, 0 }; // table i's first row in the stacked texture

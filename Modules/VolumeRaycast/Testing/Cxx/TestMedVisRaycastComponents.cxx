@@ -12,7 +12,7 @@
 //
 // Groups (-group NAME, one ctest entry each): independent, dependent, surfaces, isosurface, slice,
 // windows, skipping (empty-space skipping on = off, with leaps), bad, tf2d (2D transfer functions
-// of 2-4 independent components); -scene NAME renders one
+// of 2-4 independent and of dependent components); -scene NAME renders one
 // baseline scene (rgba, independent) and compares it with -V.
 #include "MedVisTestHelpers.h"
 
@@ -1044,7 +1044,8 @@ void Skipping()
 // 2D transfer functions with several components (-group tf2d; vtkMedVisTransferFunction2D.h):
 // one table per component (of its own size, so that the stacked texture's layout is exercised),
 // x over the component's window (or finite data range), y over its gradient magnitude; colour
-// and opacity both depend on y, so a gradient axis read wrong changes the picture.
+// and opacity both depend on y, so a gradient axis read wrong changes the picture. Dependent
+// components (2: colour + opacity, 4: RGB + opacity) read the one table of index 0.
 vtkSmartPointer<vtkImageData> MakeTable2D(int component, double alpha, bool useGradient)
 {
   const double colours[4][3] = { { 1, 0.1, 0.1 }, { 0.1, 1, 0.2 }, { 0.2, 0.4, 1 },
@@ -1112,6 +1113,33 @@ void TwoD()
     MEDVIS_CHECK_MSG(medvistest::MaxDifference(withGradient, medvistest::Capture(s.Window)) > 0.05,
       what << ": the gradient axis changed nothing ("
            << medvistest::MaxDifference(withGradient, medvistest::Capture(s.Window)) << ")");
+  }
+  MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
+
+  // Dependent components: the one table (index 0) for the colour component (2) and the opacity
+  // component, at the opacity component's gradient (4: RGB direct), shaded with it.
+  const Case dependent[] = { { 2, VTK_SHORT }, { 4, VTK_FLOAT }, { 4, VTK_UNSIGNED_CHAR } };
+  for (const Case& c : dependent)
+  {
+    s.Mapper->SetInputData(MakeComponents(c.Type, c.Count));
+    vtkNew<vtkVolumeProperty> property;
+    s.Volume->SetProperty(property);
+    MakeDependentProperty(property, c.Type, 0.5);
+    property->SetTransferFunction2D(0, MakeTable2D(2, 0.5, true));
+    property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    const std::string what = std::to_string(c.Count) + " dependent, " +
+      TypeNames[c.Type == VTK_FLOAT ? 2 : (c.Type == VTK_SHORT ? 1 : 0)] + ", 2D table";
+    Oblique(s.Renderer);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what);
+    vtkSmartPointer<vtkImageData> withGradient = medvistest::Capture(s.Window);
+    property->SetTransferFunction2D(0, MakeTable2D(2, 0.5, false));
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper, what + ", y constant");
+    MEDVIS_CHECK_MSG(medvistest::MaxDifference(withGradient, medvistest::Capture(s.Window)) > 0.05,
+      what << ": the gradient axis changed nothing");
+    property->SetShade(0, 1);
+    AxisParallel(s.Renderer);
+    CheckAgainstReference(
+      s.Window, s.Renderer, s.Volume, s.Mapper, what + ", shaded, axis-parallel rays");
   }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
 
@@ -1211,8 +1239,8 @@ void TwoD()
   }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
 
-  // Bad input: a component's table missing, or not a 2D RGBA float image; 2D tables of
-  // dependent components. An error (once), nothing drawn, and the reference refuses it too.
+  // Bad input: a component's table missing, or not a 2D RGBA float image; dependent components
+  // without their one table. An error (once), nothing drawn, and the reference refuses it too.
   vtkNew<medvistest::ErrorObserver> referenceObserver;
   for (int which = 0; which < 3; ++which)
   {
@@ -1220,8 +1248,9 @@ void TwoD()
     s.Mapper->SetInputData(MakeComponents(VTK_SHORT, which == 2 ? 2 : 3));
     vtkNew<vtkVolumeProperty> bad;
     s.Volume->SetProperty(bad);
-    // (Component 2's table left unset for the first case: VTK 9.1 cannot unset one.)
-    MakeTables2D(bad, VTK_SHORT, which == 2 ? 2 : (which == 0 ? 2 : 3), 0.5, true);
+    // (A table left unset: component 2's in the first case, the dependent one in the last; VTK
+    // 9.1 cannot unset one.)
+    MakeTables2D(bad, VTK_SHORT, which == 2 ? 0 : (which == 0 ? 2 : 3), 0.5, true);
     const char* expect = "";
     if (which == 0)
     {
@@ -1239,8 +1268,9 @@ void TwoD()
     }
     else
     {
-      bad->SetIndependentComponents(0);
-      expect = "2D transfer functions of dependent components";
+      MakeDependentProperty(bad, VTK_SHORT, 0.5); // (which puts the property in TF_1D)
+      bad->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+      expect = "(TF_2D) of component 0 is missing";
     }
     s.Window->Render();
     s.Window->Render();

@@ -124,6 +124,35 @@ void PackComponents(Scene& s, int count, bool rgba)
   }
 }
 
+// 2D transfer functions for PackComponents' independent components (issue 15): component c's
+// table (its own size) over its value (x, the finite data range) and gradient magnitude (y), its
+// colour whitening and its opacity rising with both.
+void PackTables2D(Scene& s, int count)
+{
+  const double colours[4][3] = { { 0.9, 0.4, 0.1 }, { 0.2, 0.9, 0.3 }, { 0.3, 0.4, 1.0 },
+    { 1.0, 1.0, 0.2 } };
+  for (int c = 0; c < count; ++c)
+  {
+    const int nx = 16 + 16 * c, ny = 8 + 4 * c;
+    vtkNew<vtkImageData> table;
+    table->SetDimensions(nx, ny, 1);
+    table->AllocateScalars(VTK_FLOAT, 4);
+    float* t = static_cast<float*>(table->GetScalarPointer());
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i, t += 4)
+      {
+        const double x = i / (nx - 1.0), y = j / (ny - 1.0);
+        for (int k = 0; k < 3; ++k)
+        {
+          t[k] = static_cast<float>((1.0 - x) * colours[c][k] + x);
+        }
+        t[3] = static_cast<float>(0.25 * x * (0.3 + 0.7 * y));
+      }
+    s.Property->SetTransferFunction2D(c, table);
+  }
+  s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+}
+
 void Direction(vtkImageData* image, vtkTransform* rotation)
 {
   vtkNew<vtkMatrix3x3> d;
@@ -275,6 +304,13 @@ std::vector<Case> Cases()
       s.Property->GetIsoSurfaceValues()->SetValue(1, 0.9);
       s.Property->SetShade(2, 1);
       s.Mapper->SetBlendModeToIsoSurface();
+    });
+  add("components-tf2d-axis+y", "3 independent components, a 2D transfer function each, along +y",
+    [](Scene& s)
+    {
+      AxisView(s, 1, -1);
+      PackComponents(s, 3, false);
+      PackTables2D(s, 3);
     });
   add("components-rgba-mip-axis-z", "4 dependent components, MIP of the opacity, along -z",
     [](Scene& s)
