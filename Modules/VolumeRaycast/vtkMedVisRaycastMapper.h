@@ -68,9 +68,12 @@
  * ComponentWeight and shaded per component as the 1D ones, no gradient-opacity function (the
  * tables hold it, as in VTK); the tables are stacked in one RGBA32F texture, re-uploaded only
  * when one changes (Private/vtkMedVisTransferFunction2D.h). A component without its table is an
- * error (VTK 9.1 draws it with an unbound texture). Not yet, refused with an error: 2D transfer
- * functions of dependent components (VTK 9.1 reads its one table for the colour and the opacity
- * component against component 0's gradient magnitude). Masks and label maps over
+ * error (VTK 9.1 draws it with an unbound texture). Dependent components read the one table of
+ * index 0 (VTK 9.1's): 2 components the colour at component 0's value and the opacity at
+ * component 1's, 4 components RGB direct and the opacity at component 3's, both at the opacity
+ * component's gradient magnitude and shaded with it (our dependent definition; VTK 9.1 reads the
+ * table at component 0's gradient, and for 2 components takes the sample's opacity from the
+ * colour component's texel, which we take for a slip). Masks and label maps over
  * several components: see the masks paragraph below.
  * Cut-face shading (composite) shades every shaded component with the plane's normal near the
  * cut, as for one component.

@@ -113,19 +113,18 @@
  * Multi-component data (2-4 components): the definitions of Private/vtkMedVisComponents.h
  * (per-component functions, windows and ComponentWeight with IndependentComponents on;
  * colour + opacity and RGBA with it off; shading and gradient opacity per component in
- * composite and isosurface blending; 2D transfer functions of independent components, one table
- * each, Private/vtkMedVisTransferFunction2D.h, read bilinearly in double from the same stacked
- * texels the mapper uploads), integrated by Private/vtkMedVisReferenceComponents.h:
- * midpoint rule at the step, no adaptive refinement and no leaping there, slices on the plane;
- * isosurfaces of independent components are, by definition, the one-component isosurface of
- * the surface's component (rendered by this class's own iso rays, depth included); binary masks
- * and label maps over them as Private/vtkMedVisMask.h defines them (the mask's label at each
- * midpoint).
+ * composite and isosurface blending; 2D transfer functions, one table per independent component
+ * or one for dependent ones, Private/vtkMedVisTransferFunction2D.h, read bilinearly in double from
+ * the same stacked texels the mapper uploads), integrated by
+ * Private/vtkMedVisReferenceComponents.h: midpoint rule at the step, no adaptive refinement and no
+ * leaping there, slices on the plane; isosurfaces of independent components are, by definition, the
+ * one-component isosurface of the surface's component (rendered by this class's own iso rays, depth
+ * included); binary masks and label maps over them as Private/vtkMedVisMask.h defines them (the
+ * mask's label at each midpoint).
  *
  * Not modelled (yet): opaque scene geometry, the mapper's GlobalSampleLattice (samples start
  * at each segment's entry, the mapper's default), and for multi-component
- * data 2D transfer functions of dependent components, label maps over dependent components,
- * label gradient opacity
+ * data label maps over dependent components, label gradient opacity
  * and the depth image outside isosurfaces (DRR and dependent isosurfaces have no meaning
  * there): Render() refuses what the mapper refuses.
  */

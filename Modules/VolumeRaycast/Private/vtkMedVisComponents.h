@@ -71,20 +71,25 @@
  * apply to c_i and a_i before they combine, as VTK's computeColor(scalar, opacity, i) does;
  * dependent components take the opacity component's gradient and the component-0 settings. Refused
  * with several components (a clear error, nothing drawn): DRR (our own mode integrates one
- * attenuation field), and not yet: 2D transfer functions of dependent components. 2D transfer
- * functions of independent components (composite): table i in place of component i's colour and
- * opacity functions, read at its t and |g_i| (vtkMedVisTransferFunction2D.h defines the axes; the
- * windows default to the finite data ranges there), no gradient-opacity function; shading and the
- * combination as above. Masks and label maps over several components: vtkMedVisMask.h. Cut faces
- * (composite, SetCutFaceShading): within the thickness every shaded component takes the clip
- * plane's normal for its shading (its gradient opacity keeps its gradient), as for one component.
- * Empty-space skipping, exact (ComponentsLeap; medvis_raycast_components.glsl): composite and
- * additive leap a brick when every component of weight > 0, or the dependent opacity component, is
- * transparent over its range (also the brick proxy's parts on the CPU); MIP / MinIP when every
- * component (dependent: the opacity component) has found a value its range over the brick cannot
- * beat, or is NaN all over it; average when every component's range misses its AverageIPScalarRange
- * (dependent: component 0's, or a component is NaN all over); isosurface when the surface's
- * component's range holds no iso value. Slices take no samples to leap.
+ * attenuation field). 2D transfer functions (composite; vtkMedVisTransferFunction2D.h defines
+ * the axes, the windows default to the finite data ranges there): independent, table i in place
+ * of component i's colour and opacity functions, read at its t and |g_i|; dependent, table 0 in
+ * place of the component-0 functions, read at each component's t (2: colour from component 0,
+ * opacity from component 1; 4: RGB direct, opacity from component 3) and the opacity component's
+ * |g| (VTK 9.1 takes component 0's gradient, and for 2 components the colour texel's opacity: a
+ * slip, not copied); no gradient-opacity function (the table holds it); shading and the
+ * combination as above; as for one component, no cut-face shading and no empty-space skipping
+ * with them (the visibility depends on the gradient). Masks and label maps over several components:
+ * vtkMedVisMask.h. Cut faces (composite, SetCutFaceShading): within the thickness every shaded
+ * component takes the clip plane's normal for its shading (its gradient opacity keeps its
+ * gradient), as for one component. Empty-space skipping, exact (ComponentsLeap;
+ * medvis_raycast_components.glsl): composite and additive leap a brick when every component of
+ * weight > 0, or the dependent opacity component, is transparent over its range (also the brick
+ * proxy's parts on the CPU); MIP / MinIP when every component (dependent: the opacity component)
+ * has found a value its range over the brick cannot beat, or is NaN all over it; average when every
+ * component's range misses its AverageIPScalarRange (dependent: component 0's, or a component is
+ * NaN all over); isosurface when the surface's component's range holds no iso value. Slices take no
+ * samples to leap.
  *
  * What it does not: touch OpenGL, or report (it returns messages).
  *

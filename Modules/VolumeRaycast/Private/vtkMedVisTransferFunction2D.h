@@ -5,11 +5,11 @@
  *
  * What it does: checks and gathers the property's 2D tables (vtkVolumeProperty::
  * SetTransferFunction2D(i, image), float RGBA nx x ny x 1, VTK 9.1's meaning: x the component's
- * value, y its gradient magnitude) for data of 2-4 independent components
- * (SetUpTransferFunction2D), stacks them into one RGBA texture (StackTransferFunction2D: table i
- * in rows FirstRow[i] .. FirstRow[i] + ny_i - 1, columns 0 .. nx_i - 1, values clamped to [0, 1]),
- * and reads them in double as the GPU's bilinear filter does (LookupTransferFunction2D), for
- * vtkMedVisReferenceRaycaster.
+ * value, y its gradient magnitude) for data of 2-4 independent components, or the one table of
+ * dependent components (SetUpTransferFunction2D), stacks them into one RGBA texture
+ * (StackTransferFunction2D: table i in rows FirstRow[i] .. FirstRow[i] + ny_i - 1, columns 0 ..
+ * nx_i - 1, values clamped to [0, 1]), and reads them in double as the GPU's bilinear filter does
+ * (LookupTransferFunction2D), for vtkMedVisReferenceRaycaster.
  *
  * The definition (the one-component 2D transfer function's, per component, as VTK 9.1 reads table
  * i with component i's value and gradient, vtkVolumeShaderComposer.h's ComputeColor2D /
@@ -24,10 +24,12 @@
  * (value and gradient magnitude in units of the window), as for one component, and costs two
  * uniforms per component. The components' colours and opacities then combine with ComponentWeight
  * as the 1D ones do (vtkMedVisComponents.h, composite); shading per component with its own
- * gradient and material; no gradient-opacity function (the tables hold it, as in VTK).
+ * gradient and material; no gradient-opacity function (the tables hold it, as in VTK). Dependent
+ * components read table 0 at each component's x and the opacity component's y
+ * (vtkMedVisComponents.h).
  *
  * What it does not: upload (the mapper's vtkMedVisLookupTexture does), or report (it returns
- * messages). Dependent components are refused by CheckComponents (vtkMedVisComponents.h says why).
+ * messages).
  *
  * Cost: a pointer walk per frame; one copy of the tables' texels when they change.
  */
