@@ -1190,6 +1190,26 @@ void TwoD()
       "4 independent, float, 2D, near-axis rays, clip plane");
     s.Mapper->RemoveAllClippingPlanes();
   }
+  // A binary mask (the half x < 9.5 inside) weighs the combined sample outside by
+  // 1 - MaskBlendFactor, as with 1D functions (vtkMedVisMask.h).
+  {
+    Oblique(s.Renderer);
+    vtkNew<vtkImageData> mask;
+    mask->SetDimensions(N, N, N);
+    mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    unsigned char* m = static_cast<unsigned char*>(mask->GetScalarPointer());
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(N) * N * N; ++i)
+    {
+      m[i] = (i % N) < N / 2 ? 1 : 0;
+    }
+    s.Mapper->SetMaskInput(mask);
+    s.Mapper->SetMaskTypeToBinary();
+    s.Mapper->SetMaskBlendFactor(0.7f);
+    CheckAgainstReference(s.Window, s.Renderer, s.Volume, s.Mapper,
+      "4 independent, float, 2D, binary mask, blend factor 0.7");
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    s.Mapper->SetMaskInput(nullptr);
+  }
   MEDVIS_CHECK_MSG(s.Observer->Errors == 0, "errors: " << s.Observer->LastError);
 
   // Windows: per component, two uniforms (no upload, no shader build); the value axis and the
