@@ -21,17 +21,20 @@
  * differences); GradientMax(w) = 0.25 w / mean spacing
  * (vtkMedVisReferenceRaycaster::TransferFunction2DGradientMax: VTK's 0.25 * range in its
  * per-average-spacing gradient units). Windowing therefore stretches both axes of every table
- * (value and gradient magnitude in units of the window), as for one component, and costs two
- * uniforms per component. The components' colours and opacities then combine with ComponentWeight
- * as the 1D ones do (vtkMedVisComponents.h, composite); shading per component with its own
- * gradient and material; no gradient-opacity function (the tables hold it, as in VTK). Dependent
- * components read table 0 at each component's x and the opacity component's y
- * (vtkMedVisComponents.h).
+ * (value and gradient magnitude in units of the window), as for one component, and costs
+ * uniforms only (the window's two per component, and the top of its gradient axis). The components'
+ * colours and opacities then combine with ComponentWeight as the 1D ones do (vtkMedVisComponents.h,
+ * composite); shading per component with its own gradient and material; no gradient-opacity
+ * function (the tables hold it, as in VTK). Dependent components read table 0 at each component's x
+ * and the opacity component's y (vtkMedVisComponents.h).
  *
  * What it does not: upload (the mapper's vtkMedVisLookupTexture does), or report (it returns
  * messages).
  *
- * Cost: a pointer walk per frame; one copy of the tables' texels when they change.
+ * Cost: a pointer walk per frame; one copy of the tables' texels when they change (the texture
+ * holds the widest table's width times all tables' rows, RGBA floats). In the shader: every
+ * sample takes the gradients of all components (six fetches of the volume), visible or not,
+ * since the opacity depends on them; no empty-space skipping (as for one component).
  */
 #ifndef vtkMedVisTransferFunction2D_h
 #define vtkMedVisTransferFunction2D_h
