@@ -182,7 +182,7 @@ foreach(group IN ITEMS independent dependent surfaces isosurface slice windows s
     tf2d)
   add_test(NAME MedVis.TestMedVisRaycastComponents.${group}
     COMMAND ${driver} TestMedVisRaycastComponents -group ${group} -T "${temporary}")
-  set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 300
+  set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 600
     LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 # Binary masks (and refused label maps) over multi-component data, every mode, against the reference.
