@@ -88,10 +88,10 @@ float sampleT(vec3 p)
   return (sampleVolume(p).r * in_valueToT.x + in_valueToT.y) * in_valueToT.z;
 }
 
-// Colour (rgb, not premultiplied) and opacity (per unit distance) of a window-normalised value.
-vec4 classify(float t)
+// The property's table entry c of window-normalised value t with the window overrides applied
+// (classify; a label map's row 0, medvis_raycast_mask.glsl).
+vec4 windowOverrides(vec4 c, float t)
 {
-  vec4 c = texture(in_table, clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y);
 #ifdef MEDVIS_WINDOW_OVERRIDES
   if (t < 0.0)
   {
@@ -103,6 +103,12 @@ vec4 classify(float t)
   }
 #endif
   return c;
+}
+
+// Colour (rgb, not premultiplied) and opacity (per unit distance) of a window-normalised value.
+vec4 classify(float t)
+{
+  return windowOverrides(texture(in_table, clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y), t);
 }
 
 // Point on the pixel's ray at NDC depth z, in texture space.

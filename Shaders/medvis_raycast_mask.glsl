@@ -205,25 +205,35 @@ vec4 classifyMasked(float t, vec3 p)
   uint label = maskLabel(p);
   MEDVIS_LABEL_BEGIN(label);
 #ifdef MEDVIS_MASK_LABELS
-  if (label != 0u && int(label) < in_labelRows)
+  // One table fetch per sample whatever its label: row 0 of the label table is the property's
+  // own table (vtkMedVisMask.h), so label 0 and labels without a row read it there, with the
+  // property's window overrides, and in_table is not read at all (llvmpipe runs both sides of a
+  // branch: a fetch on either side is paid by every sample).
+  bool labelled = label != 0u && int(label) < in_labelRows;
+  vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
+    (float(labelled ? label : 0u) + 0.5) / float(in_labelRows));
+  vec4 entry = texture(in_labelTable, at);
+  if (!labelled)
   {
-    vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
-      (float(label) + 0.5) / float(in_labelRows));
-    vec4 own = labelOutside(texture(in_labelTable, at), t, label);
-    MEDVIS_LABEL_SHARE(own);
-    // The property's table only where the blend factor keeps some of it: one table fetch per
-    // sample at the default factor 1.
-    return in_maskBlend < 1.0 ? mix(classify(t), own, in_maskBlend) : own;
+    return windowOverrides(entry, t);
   }
-  vec4 c = classify(t);
+  vec4 own = labelOutside(entry, t, label);
+  MEDVIS_LABEL_SHARE(own);
+#ifdef MEDVIS_LABEL_MIX
+  // A blend factor below 1 keeps some of the property's table: a second fetch, only in this
+  // variant (vtkMedVisRenderRequest decides it from MaskBlendFactor).
+  return mix(classify(t), own, in_maskBlend);
+#else
+  return own;
+#endif
 #else
   vec4 c = classify(t);
   if (label == 0u)
   {
     c.a *= 1.0 - in_maskBlend;
   }
-#endif
   return c;
+#endif
 }
 #define MEDVIS_CLASSIFY(t, p) classifyMasked(t, p)
 #else

@@ -251,8 +251,10 @@ void SampleLabelTable(vtkVolumeProperty* property, const Classification& main,
 {
   for (int row = 0; row < mask.Rows; ++row)
   {
-    // Row 0 is never read (label 0 is the property's own table): the property's values.
-    SampleFunctions(LabelClassification(property, main, mask, std::max(1, row)), width,
+    // Row 0: the property's own table, as the mapper samples it (vtkMedVisRaycastMapper's
+    // UpdateTables): the shader classifies every sample of a label map through this one table,
+    // one fetch whatever the sample's label (medvis_raycast_mask.glsl, classifyMasked).
+    SampleFunctions(row == 0 ? main : LabelClassification(property, main, mask, row), width,
       rgba + static_cast<size_t>(row) * width * 4);
   }
 }

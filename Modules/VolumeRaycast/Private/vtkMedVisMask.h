@@ -95,8 +95,8 @@ struct MaskSetUp
   vtkImageData* Image = nullptr;
   vtkDataArray* Values = nullptr;
   int Dims[3] = { 0, 0, 0 };
-  glm::dvec3 IndexScale{ 1.0 };             // volume index -> mask index: m = i * IndexScale
-  int Rows = 1;                             // label table rows: labels 0 .. Rows - 1 (row 0 unused)
+  glm::dvec3 IndexScale{ 1.0 }; // volume index -> mask index: m = i * IndexScale
+  int Rows = 1;                 // label table rows: labels 0 .. Rows - 1 (row 0: the property's)
   vtkMedVisRaycastMapper* Mapper = nullptr; // whose window overrides label rows take
   // Label maps only (false for binary masks):
   bool GradientOpacity = false;         // some label row has its own gradient opacity
@@ -126,7 +126,10 @@ bool CheckMaskComponents(
 Classification LabelClassification(
   vtkVolumeProperty* property, const Classification& main, const MaskSetUp& mask, int label);
 
-/** The label table: Rows rows of `width` RGBA entries over the property's function range. */
+/**
+ * The label table: Rows rows of `width` RGBA entries over the property's function range; row 0
+ * the property's own table (SampleFunctions of `main`), row L label L's (LabelClassification).
+ */
 void SampleLabelTable(vtkVolumeProperty* property, const Classification& main,
   const MaskSetUp& mask, int width, float* rgba);
 

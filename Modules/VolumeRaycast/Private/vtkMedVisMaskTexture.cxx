@@ -100,7 +100,8 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     key.Sources.push_back(property->GetLabelColor(label));
     key.Sources.push_back(property->GetLabelScalarOpacity(label));
   }
-  key.Variant = mask.Rows;
+  // Row 0 is the property's table: what its key holds (the colour channels) is in this one too.
+  key.Variant = mask.Rows * 8 + main.ColorChannels;
   key.Values = { main.FunctionRange[0], main.FunctionRange[1] };
   std::vector<float> rgba;
   const vtkMedVisLookupTexture::Result result = this->Table.Update(

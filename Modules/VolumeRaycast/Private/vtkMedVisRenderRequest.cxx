@@ -507,6 +507,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.MaskBricks = this->MaskBricks;
   v.LabelOutside = this->Masked && this->In.Mask.Outside;
   v.LabelGradientOpacity = this->Masked && this->In.Mask.GradientOpacity;
+  v.LabelMix = this->Masked && this->In.Mask.Labels && this->In.Mask.BlendFactor < 1.0;
   v.DepthOut = this->DepthOut;
   v.Components = this->In.Components;
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;

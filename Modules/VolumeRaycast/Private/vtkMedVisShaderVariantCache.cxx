@@ -95,7 +95,8 @@ std::string vtkMedVisShaderVariant::Defines() const
             << (this->MaskSmooth ? "#define MEDVIS_MASK_SMOOTH 1\n" : "")
             << (this->MaskBricks ? "#define MEDVIS_MASK_BRICKS 1\n" : "")
             << (this->LabelOutside ? "#define MEDVIS_LABEL_OUTSIDE 1\n" : "")
-            << (this->LabelGradientOpacity ? "#define MEDVIS_LABEL_GO 1\n" : "");
+            << (this->LabelGradientOpacity ? "#define MEDVIS_LABEL_GO 1\n" : "")
+            << (this->LabelMix ? "#define MEDVIS_LABEL_MIX 1\n" : "");
   }
   if (this->Components > 1)
   {

@@ -54,6 +54,7 @@ struct vtkMedVisShaderVariant
   bool MaskBricks = false;               // MEDVIS_MASK_BRICKS (label-aware leaping)
   bool LabelOutside = false;             // MEDVIS_LABEL_OUTSIDE (label rows' window overrides)
   bool LabelGradientOpacity = false;     // MEDVIS_LABEL_GO (label gradient opacity)
+  bool LabelMix = false;                 // MEDVIS_LABEL_MIX (label map, MaskBlendFactor < 1)
   bool DepthOut = false;                 // MEDVIS_DEPTH_OUT (RenderToImage)
   int Components = 1;                    // MEDVIS_COMPONENTS when > 1 (vtkMedVisComponents.h)
   bool Independent = true;               // MEDVIS_DEPENDENT when false
