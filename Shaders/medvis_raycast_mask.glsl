@@ -21,6 +21,16 @@ uniform vec3 in_maskScale;   // texture position -> mask index: p * in_maskScale
 uniform vec3 in_maskOffset;
 uniform vec3 in_maskDims;    // voxels along each axis
 uniform float in_maskBlend;  // MaskBlendFactor
+#ifdef MEDVIS_MASK_SMOOTH
+// With smooth boundaries each texel holds a z pair (vtkMedVisMaskTexture): the label of its
+// own voxel in the low in_maskPairShift bits (8 or 16), of the voxel above it (z + 1, the last
+// slice: itself) in the bits above.
+uniform int in_maskPairShift;
+#define MEDVIS_MASK_LOW(v) ((v) & ((1u << uint(in_maskPairShift)) - 1u))
+#define MEDVIS_MASK_HIGH(v) ((v) >> uint(in_maskPairShift))
+#else
+#define MEDVIS_MASK_LOW(v) (v)
+#endif
 #ifdef MEDVIS_MASK_LABELS
 uniform sampler2D in_labelTable; // row L: label L's colour and opacity over t in [0, 1]
 uniform int in_labelRows;
@@ -36,7 +46,7 @@ uniform int in_labelRows;
 uint maskValueAt(ivec3 i)
 {
   return MEDVIS_MASK_VALUE(
-    texelFetch(in_mask, clamp(i, ivec3(0), ivec3(in_maskDims) - 1), 0).r);
+    MEDVIS_MASK_LOW(texelFetch(in_mask, clamp(i, ivec3(0), ivec3(in_maskDims) - 1), 0).r));
 }
 
 #if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
@@ -74,21 +84,21 @@ uint maskLabel(vec3 p)
   vec3 v = vec3(1.0) - w;
   ivec3 i0 = ivec3(f0);
 #ifdef GL_ARB_texture_gather
-  // The 8 corners in two gathers, one per z slice (texture coordinates on the shared corner
-  // of the 2x2 footprint: exactly between texel centres i0 and i0 + 1; edges clamp like
-  // maskValueAt). Gather order: (0,1) (1,1) (1,0) (0,0) in (x, y). On llvmpipe the fetches are
-  // what the vote costs: two gathers cost about a third of 8 fetches (the comparisons little).
+  // The 8 corners in one gather of slice i0.z, whose texels hold the z pairs (texture
+  // coordinates on the shared corner of the 2x2 footprint: exactly between texel centres i0
+  // and i0 + 1; edges clamp like maskValueAt). Gather order: (0,1) (1,1) (1,0) (0,0) in (x, y).
+  // On llvmpipe the fetches are what the vote costs: two gathers (one per slice) cost about a
+  // third of 8 fetches, and one gather of pairs less again (the comparisons little).
   vec2 g = (vec2(i0.xy) + 1.0) / in_maskDims.xy;
-  uvec4 s0 = textureGather(in_mask, vec3(g, float(i0.z)));
-  uvec4 s1 = textureGather(in_mask, vec3(g, float(min(i0.z + 1, int(in_maskDims.z) - 1))));
-  uint l0 = MEDVIS_MASK_VALUE(s0.w);
-  uint l1 = MEDVIS_MASK_VALUE(s0.z);
-  uint l2 = MEDVIS_MASK_VALUE(s0.x);
-  uint l3 = MEDVIS_MASK_VALUE(s0.y);
-  uint l4 = MEDVIS_MASK_VALUE(s1.w);
-  uint l5 = MEDVIS_MASK_VALUE(s1.z);
-  uint l6 = MEDVIS_MASK_VALUE(s1.x);
-  uint l7 = MEDVIS_MASK_VALUE(s1.y);
+  uvec4 s = textureGather(in_mask, vec3(g, float(i0.z)));
+  uint l0 = MEDVIS_MASK_VALUE(MEDVIS_MASK_LOW(s.w));
+  uint l1 = MEDVIS_MASK_VALUE(MEDVIS_MASK_LOW(s.z));
+  uint l2 = MEDVIS_MASK_VALUE(MEDVIS_MASK_LOW(s.x));
+  uint l3 = MEDVIS_MASK_VALUE(MEDVIS_MASK_LOW(s.y));
+  uint l4 = MEDVIS_MASK_VALUE(MEDVIS_MASK_HIGH(s.w));
+  uint l5 = MEDVIS_MASK_VALUE(MEDVIS_MASK_HIGH(s.z));
+  uint l6 = MEDVIS_MASK_VALUE(MEDVIS_MASK_HIGH(s.x));
+  uint l7 = MEDVIS_MASK_VALUE(MEDVIS_MASK_HIGH(s.y));
 #else
   uint l0 = maskValueAt(i0);
   uint l1 = maskValueAt(i0 + ivec3(1, 0, 0));

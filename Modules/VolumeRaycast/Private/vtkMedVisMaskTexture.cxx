@@ -16,6 +16,31 @@
 
 using medvis::raycast::TableSize;
 
+namespace
+{
+// Bytes of one mask texel: the label's own (1 or 2), twice that with z pairs.
+vtkIdType MaskTexelBytes(bool sixteen, bool pairs)
+{
+  return (sixteen ? 2 : 1) * (pairs ? 2 : 1);
+}
+
+// out[k slice + s] = in[k slice + s] | in[min(k + 1, layers - 1) slice + s] << shift.
+template <typename In, typename Out>
+void PackPairs(const In* in, size_t slice, int layers, int shift, Out* out)
+{
+  for (int k = 0; k < layers; ++k)
+  {
+    const In* low = in + static_cast<size_t>(k) * slice;
+    const In* high = in + static_cast<size_t>(std::min(k + 1, layers - 1)) * slice;
+    Out* o = out + static_cast<size_t>(k) * slice;
+    for (size_t s = 0; s < slice; ++s)
+    {
+      o[s] = static_cast<Out>(static_cast<Out>(low[s]) | (static_cast<Out>(high[s]) << shift));
+    }
+  }
+}
+}
+
 //------------------------------------------------------------------------------
 vtkMedVisMaskTexture::vtkMedVisMaskTexture()
   : Table(GL_RGBA32F, true, true)
@@ -31,11 +56,13 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
 {
   vtkDataArray* values = mask.Values;
   const bool sixteen = values->GetDataTypeSize() == 2;
+  // Smooth boundaries: each texel holds a z pair (MaskTexelBytes).
+  const vtkIdType bytes = static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] *
+    MaskTexelBytes(sixteen, mask.Smooth);
   if (!this->Texture || !this->Texture->GetHandle() || this->Values != values ||
     values->GetMTime() > this->BuildTime.GetMTime() || this->Dims[0] != mask.Dims[0] ||
-    this->Dims[1] != mask.Dims[1] || this->Dims[2] != mask.Dims[2] ||
-    this->Bytes !=
-      static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] * (sixteen ? 2 : 1))
+    this->Dims[1] != mask.Dims[1] || this->Dims[2] != mask.Dims[2] || this->Bytes != bytes ||
+    this->Pairs != mask.Smooth)
   {
     this->ReleaseMaskTexture(window);
     // A 2D array texture (one layer per z slice) of integer texels: labels are read exactly,
@@ -53,9 +80,37 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
-    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, sixteen ? GL_R16UI : GL_R8UI, mask.Dims[0], mask.Dims[1],
-      mask.Dims[2], 0, GL_RED_INTEGER, sixteen ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
-      values->GetVoidPointer(0));
+    if (mask.Smooth)
+    {
+      // Texel (i, j, k) holds the labels of (i, j, k) in its low half and of (i, j, k + 1) in
+      // its high half (the last slice twice, as the vote clamps): one gather then reads all 8
+      // corners of a sample (medvis_raycast_mask.glsl). GL_R16UI / GL_R32UI for 8 / 16-bit
+      // labels, exact.
+      const size_t slice = static_cast<size_t>(mask.Dims[0]) * mask.Dims[1];
+      const size_t count = slice * mask.Dims[2];
+      if (sixteen)
+      {
+        std::vector<GLuint> pairs(count);
+        const auto* in = static_cast<const unsigned short*>(values->GetVoidPointer(0));
+        PackPairs(in, slice, mask.Dims[2], 16, pairs.data());
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32UI, mask.Dims[0], mask.Dims[1], mask.Dims[2], 0,
+          GL_RED_INTEGER, GL_UNSIGNED_INT, pairs.data());
+      }
+      else
+      {
+        std::vector<GLushort> pairs(count);
+        const auto* in = static_cast<const unsigned char*>(values->GetVoidPointer(0));
+        PackPairs(in, slice, mask.Dims[2], 8, pairs.data());
+        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R16UI, mask.Dims[0], mask.Dims[1], mask.Dims[2], 0,
+          GL_RED_INTEGER, GL_UNSIGNED_SHORT, pairs.data());
+      }
+    }
+    else
+    {
+      glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, sixteen ? GL_R16UI : GL_R8UI, mask.Dims[0], mask.Dims[1],
+        mask.Dims[2], 0, GL_RED_INTEGER, sixteen ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
+        values->GetVoidPointer(0));
+    }
     glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
     this->Handle = handle;
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
@@ -75,8 +130,8 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     }
     this->Values = values;
     std::copy(mask.Dims, mask.Dims + 3, this->Dims);
-    this->Bytes =
-      static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] * (sixteen ? 2 : 1);
+    this->Bytes = bytes;
+    this->Pairs = mask.Smooth;
     this->BuildTime.Modified();
     ++maskUploads;
   }

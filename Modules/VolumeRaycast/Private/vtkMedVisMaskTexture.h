@@ -101,6 +101,7 @@ private:
   std::vector<float> Rows;
   vtkIdType UnionVersion = 0;
   bool UnionFromLabels = false;
+  bool Pairs = false; // texels hold z pairs (smooth boundaries)
 };
 
 #endif

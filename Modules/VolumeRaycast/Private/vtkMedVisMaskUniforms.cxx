@@ -2,6 +2,7 @@
 
 #include "Private/vtkMedVisGLResourceRegistry.h"
 
+#include "vtkDataArray.h"
 #include "vtkShaderProgram.h"
 
 namespace medvis
@@ -24,6 +25,11 @@ void BindLabelExtras(vtkMedVisGLResourceRegistry& registry, vtkShaderProgram* pr
 void SetLabelExtras(vtkShaderProgram* program, const MaskSetUp& mask,
   const vtkMedVisRaycastUniforms::Textures& textures, double gradientScale)
 {
+  if (mask.Smooth)
+  {
+    // Smooth boundaries read z pairs (vtkMedVisMaskTexture): the bits of one label.
+    program->SetUniformi("in_maskPairShift", 8 * mask.Values->GetDataTypeSize());
+  }
   if (mask.Labels && mask.Outside)
   {
     program->SetUniform2f("in_labelOutsideOpacity", textures.LabelOutsideOpacity);

@@ -27,7 +27,8 @@ void BindLabelExtras(vtkMedVisGLResourceRegistry& registry, vtkShaderProgram* pr
   const MaskSetUp& mask, const vtkMedVisRaycastUniforms::Textures& textures);
 
 /**
- * Sets their uniforms; `gradientScale` turns |g| (data units per world unit, over the window)
+ * Sets their uniforms (and, with smooth boundaries, the bits of one label in a z pair of the
+ * mask texture); `gradientScale` turns |g| (data units per world unit, over the window)
  * into the functions' units, as for the property's gradient opacity.
  */
 void SetLabelExtras(vtkShaderProgram* program, const MaskSetUp& mask,

@@ -362,10 +362,19 @@ int TestMedVisRaycastMasks(int, char*[])
   }
 
   // ---- 16-bit labels (unsigned and signed): the same picture as 8-bit; the GPU memory holds
-  // the mask's voxel bytes and the label table (5 rows of 4096 RGBA floats) ---------------------
+  // the mask's voxel bytes, twice with smooth boundaries (each texel a z pair,
+  // vtkMedVisMaskTexture), and the label table (5 rows of 4096 RGBA floats) -------------------
   {
+    CHECK(s.Mapper->GetSmoothLabelBoundaries());
     vtkSmartPointer<vtkImageData> eight = s.Shot();
     const vtkIdType bytes8 = s.Mapper->GetGPUMemoryBytes();
+    // Nearest boundaries keep the mask's own bytes (no pairs): N^3 less.
+    s.Mapper->SmoothLabelBoundariesOff();
+    s.Shot();
+    MEDVIS_CHECK_MSG(s.Mapper->GetGPUMemoryBytes() == bytes8 - static_cast<vtkIdType>(N) * N * N,
+      "8-bit labels, nearest: memory " << s.Mapper->GetGPUMemoryBytes() << " against " << bytes8
+                                       << " with smooth boundaries");
+    s.Mapper->SmoothLabelBoundariesOn();
     for (int type : { VTK_UNSIGNED_SHORT, VTK_SHORT })
     {
       vtkNew<vtkImageData> wide;
@@ -380,7 +389,7 @@ int TestMedVisRaycastMasks(int, char*[])
       vtkSmartPointer<vtkImageData> sixteen = s.Shot();
       MEDVIS_CHECK_MSG(s.Mapper->GetLastRenderDrew() &&
           medvistest::MaxDifference(eight, sixteen) == 0.0 &&
-          s.Mapper->GetGPUMemoryBytes() == bytes8 + static_cast<vtkIdType>(N) * N * N,
+          s.Mapper->GetGPUMemoryBytes() == bytes8 + 2 * static_cast<vtkIdType>(N) * N * N,
         "16-bit labels of type " << type << ": memory " << s.Mapper->GetGPUMemoryBytes()
                                  << " against " << bytes8 << " with 8-bit labels");
     }
@@ -395,8 +404,8 @@ int TestMedVisRaycastMasks(int, char*[])
     std::printf("GPU bytes (viewport buffers aside): %lld without the mask, %lld with it\n",
       static_cast<long long>(none), static_cast<long long>(volumeBytes()));
     // (Plus the bricks' label sets and the labels' visibility prefixes, 32 rows of 4096 floats.)
-    CHECK(
-      volumeBytes() >= none + static_cast<vtkIdType>(N) * N * N + 5 * 4096 * 16 + 32 * 4096 * 4);
+    CHECK(volumeBytes() >=
+      none + 2 * static_cast<vtkIdType>(N) * N * N + 5 * 4096 * 16 + 32 * 4096 * 4);
   }
 
   // ---- Fallback: a label without functions takes the property's ------------------------------
