@@ -5,15 +5,24 @@
 // (MEDVIS_CLASSIFY, used by the composite blend in place of classify()). Joined into
 // medvis_raycast_fs.glsl at its tag MEDVIS::Mask.
 //
-// Cost per sample: one integer texel fetch (nearest), or two 4-texel gathers and 64 comparisons
-// (sub-voxel boundaries; 8 texel fetches where GL_ARB_texture_gather is missing; no loops: see
-// maskLabel); a label map reads the label table instead of the property's where the label is
-// not 0 (both at a blend factor below 1). A brick of one label (label-aware leaping) gives the
-// label without a fetch on a GPU whose lanes branch together; llvmpipe runs both sides of every
-// branch with masks (measured on the whole-body CT: the shortcut saved nothing there, and
-// neither did a flag per cell "one label throughout", nor a loop of zero iterations around the
-// vote), so on llvmpipe what counts is the fetches every sample takes: the 8 texel fetches were
-// most of the vote's cost, the 64 comparisons little.
+// Cost per sample: one integer texel fetch (nearest), or one 4-texel gather and 64 comparisons
+// (sub-voxel boundaries: the mask texture's texels hold z pairs, so the gather of one slice
+// gives all 8 corners; 8 texel fetches where GL_ARB_texture_gather is missing; no loops: see
+// maskLabel); a label map classifies every sample with one fetch of the label table, whose row
+// 0 is the property's table (and the property's table too at a blend factor below 1, variant
+// MEDVIS_LABEL_MIX). A brick of one label (label-aware leaping) gives the label without a
+// fetch on a GPU whose lanes branch together; llvmpipe runs both sides of every branch with
+// masks (measured on the whole-body CT: the shortcut saved nothing there, and neither did a
+// flag per cell "one label throughout", nor a loop of zero iterations around the vote), so on
+// llvmpipe what counts is the fetches every sample takes. Measured on the whole-body CT with
+// ct-labels (A/B in one process, CPU time; bench/results/perf.md has the coordinator's runs):
+// 8 texel fetches cost about three times two gathers; one gather of pairs in place of two, and
+// one table fetch in place of two, each took a clear part off the frame; what is left of a
+// label map's cost on llvmpipe is, in this order, the one mask fetch per sample (an integer
+// fetch at a constant address already costs most of one at the real one: the instruction, not
+// the memory), the extra label-set fetch per brick look-up of label-aware leaping, and the
+// vote's comparisons (the least). Not tried: labels in the volume's texture (a 3D texture has
+// no gather, and a filtered fetch mixes the labels).
 
 #ifdef MEDVIS_MASK
 uniform usampler2DArray in_mask; // labels (binary: 0 outside), native 8/16-bit integers, layer = z

@@ -124,9 +124,10 @@
  * error and nothing is drawn. A label without functions (or without one of them) uses the
  * property's own (VTK's fallback).
  * Beyond VTK: label boundaries at sub-voxel precision (SmoothLabelBoundaries, default on; the
- * label whose trilinearly interpolated indicator is largest: the 8 corner labels in two
- * textureGather calls per sample instead of 1 texel fetch, 8 fetches without
- * GL_ARB_texture_gather), and MaskBlendFactor on binary masks (above; VTK ignores it there, its
+ * label whose trilinearly interpolated indicator is largest: the 8 corner labels in one
+ * textureGather call per sample instead of 1 texel fetch, 8 fetches without
+ * GL_ARB_texture_gather; for it the mask texture holds z pairs, twice the mask's voxel bytes,
+ * nearest boundaries once), and MaskBlendFactor on binary masks (above; VTK ignores it there, its
  * default 1 gives VTK's picture). Empty-space skipping stays exact (images identical with it on
  * or off, in every mode with a binary mask; MIP and MinIP with a mask do without the brick
  * proxy) and
@@ -134,8 +135,12 @@
  * once per mask upload and brick level, with a visibility-prefix row per distinct set: two
  * fetches per brick look-up), and is leapt only when every one of them is transparent over the
  * brick's value range (labels >= 31 share one conservative bit, beyond 64 distinct sets a brick
- * takes the row of every label). What a label map costs against the volume alone:
- * bench/results/perf.md, "A label map over the CT against the CT alone". The brick
+ * takes the row of every label). A label map classifies each sample with one table fetch (the
+ * label table's row 0 is the property's table; at a MaskBlendFactor below 1, a shader variant
+ * of its own, two). What a label map costs against the volume alone:
+ * bench/results/perf.md, "A label map over the CT against the CT alone" (on llvmpipe still
+ * above issue 15's 1.3x: the mask fetch and the per-brick label sets are paid by every
+ * sample and brick look-up, Shaders/medvis_raycast_mask.glsl). The brick
  * proxy stays exact but coarser: it counts a brick visible when the property's table or any
  * label row is visible for its values.
  * vtkVolumeProperty::SetLabelGradientOpacity: each label's gradient-magnitude opacity, VTK's

@@ -24,19 +24,23 @@ vtkIdType MaskTexelBytes(bool sixteen, bool pairs)
   return (sixteen ? 2 : 1) * (pairs ? 2 : 1);
 }
 
-// out[k slice + s] = in[k slice + s] | in[min(k + 1, layers - 1) slice + s] << shift.
+// Layer k of the bound 2D array texture (allocated): slice k | slice min(k + 1, last) << shift.
 template <typename In, typename Out>
-void PackPairs(const In* in, size_t slice, int layers, int shift, Out* out)
+void UploadPairs(vtkDataArray* values, const int dims[3], int shift, unsigned int type)
 {
-  for (int k = 0; k < layers; ++k)
+  const In* in = static_cast<const In*>(values->GetVoidPointer(0));
+  const size_t slice = static_cast<size_t>(dims[0]) * dims[1];
+  std::vector<Out> layer(slice);
+  for (int k = 0; k < dims[2]; ++k)
   {
     const In* low = in + static_cast<size_t>(k) * slice;
-    const In* high = in + static_cast<size_t>(std::min(k + 1, layers - 1)) * slice;
-    Out* o = out + static_cast<size_t>(k) * slice;
+    const In* high = in + static_cast<size_t>(std::min(k + 1, dims[2] - 1)) * slice;
     for (size_t s = 0; s < slice; ++s)
     {
-      o[s] = static_cast<Out>(static_cast<Out>(low[s]) | (static_cast<Out>(high[s]) << shift));
+      layer[s] = static_cast<Out>(static_cast<Out>(low[s]) | (static_cast<Out>(high[s]) << shift));
     }
+    glTexSubImage3D(
+      GL_TEXTURE_2D_ARRAY, 0, 0, 0, k, dims[0], dims[1], 1, GL_RED_INTEGER, type, layer.data());
   }
 }
 }
@@ -85,24 +89,17 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
       // Texel (i, j, k) holds the labels of (i, j, k) in its low half and of (i, j, k + 1) in
       // its high half (the last slice twice, as the vote clamps): one gather then reads all 8
       // corners of a sample (medvis_raycast_mask.glsl). GL_R16UI / GL_R32UI for 8 / 16-bit
-      // labels, exact.
-      const size_t slice = static_cast<size_t>(mask.Dims[0]) * mask.Dims[1];
-      const size_t count = slice * mask.Dims[2];
+      // labels, exact. Packed and uploaded one layer at a time (a CPU copy of one slice).
+      glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, sixteen ? GL_R32UI : GL_R16UI, mask.Dims[0],
+        mask.Dims[1], mask.Dims[2], 0, GL_RED_INTEGER,
+        sixteen ? GL_UNSIGNED_INT : GL_UNSIGNED_SHORT, nullptr);
       if (sixteen)
       {
-        std::vector<GLuint> pairs(count);
-        const auto* in = static_cast<const unsigned short*>(values->GetVoidPointer(0));
-        PackPairs(in, slice, mask.Dims[2], 16, pairs.data());
-        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R32UI, mask.Dims[0], mask.Dims[1], mask.Dims[2], 0,
-          GL_RED_INTEGER, GL_UNSIGNED_INT, pairs.data());
+        UploadPairs<unsigned short, GLuint>(values, mask.Dims, 16, GL_UNSIGNED_INT);
       }
       else
       {
-        std::vector<GLushort> pairs(count);
-        const auto* in = static_cast<const unsigned char*>(values->GetVoidPointer(0));
-        PackPairs(in, slice, mask.Dims[2], 8, pairs.data());
-        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_R16UI, mask.Dims[0], mask.Dims[1], mask.Dims[2], 0,
-          GL_RED_INTEGER, GL_UNSIGNED_SHORT, pairs.data());
+        UploadPairs<unsigned char, GLushort>(values, mask.Dims, 8, GL_UNSIGNED_SHORT);
       }
     }
     else

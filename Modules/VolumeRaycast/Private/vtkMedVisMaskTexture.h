@@ -3,11 +3,15 @@
  * @brief   The mask input on the GPU: an integer 3D texture and the label table (private).
  *
  * What it does: uploads the mask's values in their native integer precision (GL_R8UI or
- * GL_R16UI, a 2D array texture of one layer per z slice, read with texelFetch and, for smooth
- * boundaries, textureGather: exact labels, no filtering) when the mask, its dimensions or
- * its values change; builds the label table (one row of colour + opacity per label up to the
- * largest label with functions, TableSize RGBA floats each, vtkMedVisMask.h) when a label's
- * function, the property's functions or the number of rows change, never for a window; and
+ * GL_R16UI, a 2D array texture of one layer per z slice, read with texelFetch: exact labels, no
+ * filtering) when the mask, its dimensions, its values or SmoothLabelBoundaries change; with
+ * smooth boundaries each texel holds a z pair instead (its voxel's label in the low 8/16 bits,
+ * that of the voxel above in the next: GL_R16UI / GL_R32UI), so that one textureGather gives
+ * the vote's 8 corners; builds the label table (row 0 the property's own table, then one row
+ * of colour + opacity per label up to the largest label with functions, TableSize RGBA floats
+ * each, vtkMedVisMask.h: the shader classifies every sample through this one table) when a
+ * label's function, the property's functions or the number of rows change, never for a
+ * window; and
  * keeps, for empty-space skipping, the largest opacity any label row has at each table entry
  * (VisibleUnion), with a version that changes whenever what it says changes. With label maps,
  * when they apply (vtkMedVisMask.h): the label rows' values outside the window (2 RGBA per row,
@@ -18,7 +22,8 @@
  *
  * What it does not: check the mask (medvis::SetUpMask does), bind itself, or report.
  *
- * Cost: the mask's voxel bytes (1 or 2 per voxel) and Rows x 64 KiB of table (plus Rows x
+ * Cost: the mask's voxel bytes (1 or 2 per voxel; twice that with smooth boundaries, the z
+ * pairs, packed on the CPU one slice at a time) and Rows x 64 KiB of table (plus Rows x
  * 32 bytes with window overrides, Rows x 4 KiB with label gradient opacity); per frame a few
  * comparisons.
  */
