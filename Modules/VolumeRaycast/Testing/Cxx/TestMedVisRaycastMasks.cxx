@@ -706,6 +706,33 @@ int TestMedVisRaycastMasks(int, char*[])
     s.Camera(0.0, 0.0, 1.0);
     s.Compare("labels 3 and 40000, axis-parallel");
     s.Camera(0.6, -0.5, 0.4);
+    // Layers of two slices along z, 3 and 200 in turn, the label's bits shifted into the high
+    // half of every z pair (vtkMedVisMaskTexture): each layer face is a vote between the two
+    // halves of a texel. 8-bit (GL_R16UI pairs) and 16-bit (GL_R32UI) against the reference and
+    // pixel for pixel the same.
+    auto layers = [&](int type)
+    {
+      vtkNew<vtkImageData> layered;
+      layered->SetDimensions(N, N, N);
+      layered->AllocateScalars(type, 1);
+      vtkDataArray* v = layered->GetPointData()->GetScalars();
+      for (vtkIdType i = 0; i < static_cast<vtkIdType>(N) * N * N; ++i)
+      {
+        v->SetComponent(i, 0, (i / (N * N) / 2) % 2 ? 200 : 3);
+      }
+      return vtkSmartPointer<vtkImageData>(layered.GetPointer());
+    };
+    s.Mapper->SetMaskInput(layers(VTK_UNSIGNED_CHAR));
+    s.Compare("z layers of labels 3 and 200 (8-bit)");
+    vtkSmartPointer<vtkImageData> layers8 = s.Shot();
+    s.Mapper->SetMaskInput(layers(VTK_UNSIGNED_SHORT));
+    s.Compare("z layers of labels 3 and 200 (16-bit)");
+    std::printf("z layers, 8-bit against 16-bit labels: max difference %g\n",
+      medvistest::MaxDifference(layers8, s.Shot()));
+    CHECK(medvistest::MaxDifference(layers8, s.Shot()) == 0.0);
+    s.Camera(0.2, 0.9, -0.4);
+    s.Compare("z layers of labels 3 and 200, other camera");
+    s.Camera(0.6, -0.5, 0.4);
 
     // Labels 5..28 (5-12 with faint functions of their own, visible where the property's are
     // not; the others the property's), two per 4^3 cell (split at x), on 4-voxel bricks:
