@@ -5,15 +5,24 @@
 // (MEDVIS_CLASSIFY, used by the composite blend in place of classify()). Joined into
 // medvis_raycast_fs.glsl at its tag MEDVIS::Mask.
 //
-// Cost per sample: one integer texel fetch (nearest), or two 4-texel gathers and 64 comparisons
-// (sub-voxel boundaries; 8 texel fetches where GL_ARB_texture_gather is missing; no loops: see
-// maskLabel); a label map reads the label table instead of the property's where the label is
-// not 0 (both at a blend factor below 1). A brick of one label (label-aware leaping) gives the
-// label without a fetch on a GPU whose lanes branch together; llvmpipe runs both sides of every
-// branch with masks (measured on the whole-body CT: the shortcut saved nothing there, and
-// neither did a flag per cell "one label throughout", nor a loop of zero iterations around the
-// vote), so on llvmpipe what counts is the fetches every sample takes: the 8 texel fetches were
-// most of the vote's cost, the 64 comparisons little.
+// Cost per sample: one integer texel fetch (nearest), or one 4-texel gather and 64 comparisons
+// (sub-voxel boundaries: the mask texture's texels hold z pairs, so the gather of one slice
+// gives all 8 corners; 8 texel fetches where GL_ARB_texture_gather is missing; no loops: see
+// maskLabel); a label map classifies every sample with one fetch of the label table, whose row
+// 0 is the property's table (and the property's table too at a blend factor below 1, variant
+// MEDVIS_LABEL_MIX). A brick of one label (label-aware leaping) gives the label without a
+// fetch on a GPU whose lanes branch together; llvmpipe runs both sides of every branch with
+// masks (measured on the whole-body CT: the shortcut saved nothing there, and neither did a
+// flag per cell "one label throughout", nor a loop of zero iterations around the vote), so on
+// llvmpipe what counts is the fetches every sample takes. Measured on the whole-body CT with
+// ct-labels (A/B in one process, CPU time; bench/results/perf.md has the coordinator's runs):
+// 8 texel fetches cost about three times two gathers; one gather of pairs in place of two, and
+// one table fetch in place of two, each took a clear part off the frame; what is left of a
+// label map's cost on llvmpipe is, in this order, the one mask fetch per sample (an integer
+// fetch at a constant address already costs most of one at the real one: the instruction, not
+// the memory), the extra label-set fetch per brick look-up of label-aware leaping, and the
+// vote's comparisons (the least). Not tried: labels in the volume's texture (a 3D texture has
+// no gather, and a filtered fetch mixes the labels).
 
 #ifdef MEDVIS_MASK
 uniform usampler2DArray in_mask; // labels (binary: 0 outside), native 8/16-bit integers, layer = z
@@ -21,6 +30,16 @@ uniform vec3 in_maskScale;   // texture position -> mask index: p * in_maskScale
 uniform vec3 in_maskOffset;
 uniform vec3 in_maskDims;    // voxels along each axis
 uniform float in_maskBlend;  // MaskBlendFactor
+#ifdef MEDVIS_MASK_SMOOTH
+// With smooth boundaries each texel holds a z pair (vtkMedVisMaskTexture): the label of its
+// own voxel in the low in_maskPairShift bits (8 or 16), of the voxel above it (z + 1, the last
+// slice: itself) in the bits above.
+uniform int in_maskPairShift;
+#define MEDVIS_MASK_LOW(v) ((v) & ((1u << uint(in_maskPairShift)) - 1u))
+#define MEDVIS_MASK_HIGH(v) ((v) >> uint(in_maskPairShift))
+#else
+#define MEDVIS_MASK_LOW(v) (v)
+#endif
 #ifdef MEDVIS_MASK_LABELS
 uniform sampler2D in_labelTable; // row L: label L's colour and opacity over t in [0, 1]
 uniform int in_labelRows;
@@ -36,7 +55,7 @@ uniform int in_labelRows;
 uint maskValueAt(ivec3 i)
 {
   return MEDVIS_MASK_VALUE(
-    texelFetch(in_mask, clamp(i, ivec3(0), ivec3(in_maskDims) - 1), 0).r);
+    MEDVIS_MASK_LOW(texelFetch(in_mask, clamp(i, ivec3(0), ivec3(in_maskDims) - 1), 0).r));
 }
 
 #if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
@@ -74,21 +93,21 @@ uint maskLabel(vec3 p)
   vec3 v = vec3(1.0) - w;
   ivec3 i0 = ivec3(f0);
 #ifdef GL_ARB_texture_gather
-  // The 8 corners in two gathers, one per z slice (texture coordinates on the shared corner
-  // of the 2x2 footprint: exactly between texel centres i0 and i0 + 1; edges clamp like
-  // maskValueAt). Gather order: (0,1) (1,1) (1,0) (0,0) in (x, y). On llvmpipe the fetches are
-  // what the vote costs: two gathers cost about a third of 8 fetches (the comparisons little).
+  // The 8 corners in one gather of slice i0.z, whose texels hold the z pairs (texture
+  // coordinates on the shared corner of the 2x2 footprint: exactly between texel centres i0
+  // and i0 + 1; edges clamp like maskValueAt). Gather order: (0,1) (1,1) (1,0) (0,0) in (x, y).
+  // On llvmpipe the fetches are what the vote costs: two gathers (one per slice) cost about a
+  // third of 8 fetches, and one gather of pairs less again (the comparisons little).
   vec2 g = (vec2(i0.xy) + 1.0) / in_maskDims.xy;
-  uvec4 s0 = textureGather(in_mask, vec3(g, float(i0.z)));
-  uvec4 s1 = textureGather(in_mask, vec3(g, float(min(i0.z + 1, int(in_maskDims.z) - 1))));
-  uint l0 = MEDVIS_MASK_VALUE(s0.w);
-  uint l1 = MEDVIS_MASK_VALUE(s0.z);
-  uint l2 = MEDVIS_MASK_VALUE(s0.x);
-  uint l3 = MEDVIS_MASK_VALUE(s0.y);
-  uint l4 = MEDVIS_MASK_VALUE(s1.w);
-  uint l5 = MEDVIS_MASK_VALUE(s1.z);
-  uint l6 = MEDVIS_MASK_VALUE(s1.x);
-  uint l7 = MEDVIS_MASK_VALUE(s1.y);
+  uvec4 s = textureGather(in_mask, vec3(g, float(i0.z)));
+  uint l0 = MEDVIS_MASK_VALUE(MEDVIS_MASK_LOW(s.w));
+  uint l1 = MEDVIS_MASK_VALUE(MEDVIS_MASK_LOW(s.z));
+  uint l2 = MEDVIS_MASK_VALUE(MEDVIS_MASK_LOW(s.x));
+  uint l3 = MEDVIS_MASK_VALUE(MEDVIS_MASK_LOW(s.y));
+  uint l4 = MEDVIS_MASK_VALUE(MEDVIS_MASK_HIGH(s.w));
+  uint l5 = MEDVIS_MASK_VALUE(MEDVIS_MASK_HIGH(s.z));
+  uint l6 = MEDVIS_MASK_VALUE(MEDVIS_MASK_HIGH(s.x));
+  uint l7 = MEDVIS_MASK_VALUE(MEDVIS_MASK_HIGH(s.y));
 #else
   uint l0 = maskValueAt(i0);
   uint l1 = maskValueAt(i0 + ivec3(1, 0, 0));
@@ -205,25 +224,35 @@ vec4 classifyMasked(float t, vec3 p)
   uint label = maskLabel(p);
   MEDVIS_LABEL_BEGIN(label);
 #ifdef MEDVIS_MASK_LABELS
-  if (label != 0u && int(label) < in_labelRows)
+  // One table fetch per sample whatever its label: row 0 of the label table is the property's
+  // own table (vtkMedVisMask.h), so label 0 and labels without a row read it there, with the
+  // property's window overrides, and in_table is not read at all (llvmpipe runs both sides of a
+  // branch: a fetch on either side is paid by every sample).
+  bool labelled = label != 0u && int(label) < in_labelRows;
+  vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
+    (float(labelled ? label : 0u) + 0.5) / float(in_labelRows));
+  vec4 entry = texture(in_labelTable, at);
+  if (!labelled)
   {
-    vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
-      (float(label) + 0.5) / float(in_labelRows));
-    vec4 own = labelOutside(texture(in_labelTable, at), t, label);
-    MEDVIS_LABEL_SHARE(own);
-    // The property's table only where the blend factor keeps some of it: one table fetch per
-    // sample at the default factor 1.
-    return in_maskBlend < 1.0 ? mix(classify(t), own, in_maskBlend) : own;
+    return windowOverrides(entry, t);
   }
-  vec4 c = classify(t);
+  vec4 own = labelOutside(entry, t, label);
+  MEDVIS_LABEL_SHARE(own);
+#ifdef MEDVIS_LABEL_MIX
+  // A blend factor below 1 keeps some of the property's table: a second fetch, only in this
+  // variant (vtkMedVisRenderRequest decides it from MaskBlendFactor).
+  return mix(classify(t), own, in_maskBlend);
+#else
+  return own;
+#endif
 #else
   vec4 c = classify(t);
   if (label == 0u)
   {
     c.a *= 1.0 - in_maskBlend;
   }
-#endif
   return c;
+#endif
 }
 #define MEDVIS_CLASSIFY(t, p) classifyMasked(t, p)
 #else

@@ -16,6 +16,35 @@
 
 using medvis::raycast::TableSize;
 
+namespace
+{
+// Bytes of one mask texel: the label's own (1 or 2), twice that with z pairs.
+vtkIdType MaskTexelBytes(bool sixteen, bool pairs)
+{
+  return (sixteen ? 2 : 1) * (pairs ? 2 : 1);
+}
+
+// Layer k of the bound 2D array texture (allocated): slice k | slice min(k + 1, last) << shift.
+template <typename In, typename Out>
+void UploadPairs(vtkDataArray* values, const int dims[3], int shift, unsigned int type)
+{
+  const In* in = static_cast<const In*>(values->GetVoidPointer(0));
+  const size_t slice = static_cast<size_t>(dims[0]) * dims[1];
+  std::vector<Out> layer(slice);
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    const In* low = in + static_cast<size_t>(k) * slice;
+    const In* high = in + static_cast<size_t>(std::min(k + 1, dims[2] - 1)) * slice;
+    for (size_t s = 0; s < slice; ++s)
+    {
+      layer[s] = static_cast<Out>(static_cast<Out>(low[s]) | (static_cast<Out>(high[s]) << shift));
+    }
+    glTexSubImage3D(
+      GL_TEXTURE_2D_ARRAY, 0, 0, 0, k, dims[0], dims[1], 1, GL_RED_INTEGER, type, layer.data());
+  }
+}
+}
+
 //------------------------------------------------------------------------------
 vtkMedVisMaskTexture::vtkMedVisMaskTexture()
   : Table(GL_RGBA32F, true, true)
@@ -31,11 +60,13 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
 {
   vtkDataArray* values = mask.Values;
   const bool sixteen = values->GetDataTypeSize() == 2;
+  // Smooth boundaries: each texel holds a z pair (MaskTexelBytes).
+  const vtkIdType bytes = static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] *
+    MaskTexelBytes(sixteen, mask.Smooth);
   if (!this->Texture || !this->Texture->GetHandle() || this->Values != values ||
     values->GetMTime() > this->BuildTime.GetMTime() || this->Dims[0] != mask.Dims[0] ||
-    this->Dims[1] != mask.Dims[1] || this->Dims[2] != mask.Dims[2] ||
-    this->Bytes !=
-      static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] * (sixteen ? 2 : 1))
+    this->Dims[1] != mask.Dims[1] || this->Dims[2] != mask.Dims[2] || this->Bytes != bytes ||
+    this->Pairs != mask.Smooth)
   {
     this->ReleaseMaskTexture(window);
     // A 2D array texture (one layer per z slice) of integer texels: labels are read exactly,
@@ -53,9 +84,30 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
-    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, sixteen ? GL_R16UI : GL_R8UI, mask.Dims[0], mask.Dims[1],
-      mask.Dims[2], 0, GL_RED_INTEGER, sixteen ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
-      values->GetVoidPointer(0));
+    if (mask.Smooth)
+    {
+      // Texel (i, j, k) holds the labels of (i, j, k) in its low half and of (i, j, k + 1) in
+      // its high half (the last slice twice, as the vote clamps): one gather then reads all 8
+      // corners of a sample (medvis_raycast_mask.glsl). GL_R16UI / GL_R32UI for 8 / 16-bit
+      // labels, exact. Packed and uploaded one layer at a time (a CPU copy of one slice).
+      glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, sixteen ? GL_R32UI : GL_R16UI, mask.Dims[0],
+        mask.Dims[1], mask.Dims[2], 0, GL_RED_INTEGER,
+        sixteen ? GL_UNSIGNED_INT : GL_UNSIGNED_SHORT, nullptr);
+      if (sixteen)
+      {
+        UploadPairs<unsigned short, GLuint>(values, mask.Dims, 16, GL_UNSIGNED_INT);
+      }
+      else
+      {
+        UploadPairs<unsigned char, GLushort>(values, mask.Dims, 8, GL_UNSIGNED_SHORT);
+      }
+    }
+    else
+    {
+      glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, sixteen ? GL_R16UI : GL_R8UI, mask.Dims[0], mask.Dims[1],
+        mask.Dims[2], 0, GL_RED_INTEGER, sixteen ? GL_UNSIGNED_SHORT : GL_UNSIGNED_BYTE,
+        values->GetVoidPointer(0));
+    }
     glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
     this->Handle = handle;
     this->Texture = vtkSmartPointer<vtkTextureObject>::New();
@@ -75,8 +127,8 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     }
     this->Values = values;
     std::copy(mask.Dims, mask.Dims + 3, this->Dims);
-    this->Bytes =
-      static_cast<vtkIdType>(mask.Dims[0]) * mask.Dims[1] * mask.Dims[2] * (sixteen ? 2 : 1);
+    this->Bytes = bytes;
+    this->Pairs = mask.Smooth;
     this->BuildTime.Modified();
     ++maskUploads;
   }
@@ -100,7 +152,8 @@ bool vtkMedVisMaskTexture::Update(vtkOpenGLRenderWindow* window, const medvis::M
     key.Sources.push_back(property->GetLabelColor(label));
     key.Sources.push_back(property->GetLabelScalarOpacity(label));
   }
-  key.Variant = mask.Rows;
+  // Row 0 is the property's table: what its key holds (the colour channels) is in this one too.
+  key.Variant = mask.Rows * 8 + main.ColorChannels;
   key.Values = { main.FunctionRange[0], main.FunctionRange[1] };
   std::vector<float> rgba;
   const vtkMedVisLookupTexture::Result result = this->Table.Update(

@@ -362,10 +362,19 @@ int TestMedVisRaycastMasks(int, char*[])
   }
 
   // ---- 16-bit labels (unsigned and signed): the same picture as 8-bit; the GPU memory holds
-  // the mask's voxel bytes and the label table (5 rows of 4096 RGBA floats) ---------------------
+  // the mask's voxel bytes, twice with smooth boundaries (each texel a z pair,
+  // vtkMedVisMaskTexture), and the label table (5 rows of 4096 RGBA floats) -------------------
   {
+    CHECK(s.Mapper->GetSmoothLabelBoundaries());
     vtkSmartPointer<vtkImageData> eight = s.Shot();
     const vtkIdType bytes8 = s.Mapper->GetGPUMemoryBytes();
+    // Nearest boundaries keep the mask's own bytes (no pairs): N^3 less.
+    s.Mapper->SmoothLabelBoundariesOff();
+    s.Shot();
+    MEDVIS_CHECK_MSG(s.Mapper->GetGPUMemoryBytes() == bytes8 - static_cast<vtkIdType>(N) * N * N,
+      "8-bit labels, nearest: memory " << s.Mapper->GetGPUMemoryBytes() << " against " << bytes8
+                                       << " with smooth boundaries");
+    s.Mapper->SmoothLabelBoundariesOn();
     for (int type : { VTK_UNSIGNED_SHORT, VTK_SHORT })
     {
       vtkNew<vtkImageData> wide;
@@ -380,7 +389,7 @@ int TestMedVisRaycastMasks(int, char*[])
       vtkSmartPointer<vtkImageData> sixteen = s.Shot();
       MEDVIS_CHECK_MSG(s.Mapper->GetLastRenderDrew() &&
           medvistest::MaxDifference(eight, sixteen) == 0.0 &&
-          s.Mapper->GetGPUMemoryBytes() == bytes8 + static_cast<vtkIdType>(N) * N * N,
+          s.Mapper->GetGPUMemoryBytes() == bytes8 + 2 * static_cast<vtkIdType>(N) * N * N,
         "16-bit labels of type " << type << ": memory " << s.Mapper->GetGPUMemoryBytes()
                                  << " against " << bytes8 << " with 8-bit labels");
     }
@@ -395,8 +404,8 @@ int TestMedVisRaycastMasks(int, char*[])
     std::printf("GPU bytes (viewport buffers aside): %lld without the mask, %lld with it\n",
       static_cast<long long>(none), static_cast<long long>(volumeBytes()));
     // (Plus the bricks' label sets and the labels' visibility prefixes, 32 rows of 4096 floats.)
-    CHECK(
-      volumeBytes() >= none + static_cast<vtkIdType>(N) * N * N + 5 * 4096 * 16 + 32 * 4096 * 4);
+    CHECK(volumeBytes() >=
+      none + 2 * static_cast<vtkIdType>(N) * N * N + 5 * 4096 * 16 + 32 * 4096 * 4);
   }
 
   // ---- Fallback: a label without functions takes the property's ------------------------------
@@ -696,6 +705,33 @@ int TestMedVisRaycastMasks(int, char*[])
     s.Compare("labels 3 and 40000 (16-bit)");
     s.Camera(0.0, 0.0, 1.0);
     s.Compare("labels 3 and 40000, axis-parallel");
+    s.Camera(0.6, -0.5, 0.4);
+    // Layers of two slices along z, 3 and 200 in turn, the label's bits shifted into the high
+    // half of every z pair (vtkMedVisMaskTexture): each layer face is a vote between the two
+    // halves of a texel. 8-bit (GL_R16UI pairs) and 16-bit (GL_R32UI) against the reference and
+    // pixel for pixel the same.
+    auto layers = [&](int type)
+    {
+      vtkNew<vtkImageData> layered;
+      layered->SetDimensions(N, N, N);
+      layered->AllocateScalars(type, 1);
+      vtkDataArray* v = layered->GetPointData()->GetScalars();
+      for (vtkIdType i = 0; i < static_cast<vtkIdType>(N) * N * N; ++i)
+      {
+        v->SetComponent(i, 0, (i / (N * N) / 2) % 2 ? 200 : 3);
+      }
+      return vtkSmartPointer<vtkImageData>(layered.GetPointer());
+    };
+    s.Mapper->SetMaskInput(layers(VTK_UNSIGNED_CHAR));
+    s.Compare("z layers of labels 3 and 200 (8-bit)");
+    vtkSmartPointer<vtkImageData> layers8 = s.Shot();
+    s.Mapper->SetMaskInput(layers(VTK_UNSIGNED_SHORT));
+    s.Compare("z layers of labels 3 and 200 (16-bit)");
+    std::printf("z layers, 8-bit against 16-bit labels: max difference %g\n",
+      medvistest::MaxDifference(layers8, s.Shot()));
+    CHECK(medvistest::MaxDifference(layers8, s.Shot()) == 0.0);
+    s.Camera(0.2, 0.9, -0.4);
+    s.Compare("z layers of labels 3 and 200, other camera");
     s.Camera(0.6, -0.5, 0.4);
 
     // Labels 5..28 (5-12 with faint functions of their own, visible where the property's are
