@@ -168,8 +168,8 @@ void componentGradients(vec3 p, out vec3 g[4])
   {
     vec3 plus = p;
     vec3 minus = p;
-    plus[a] = min(p[a] + in_texelSize[a], in_boxMax[a]);
-    minus[a] = max(p[a] - in_texelSize[a], in_boxMin[a]);
+    plus[a] = min(p[a] + in_texelSize[a], in_gradientMax[a]);
+    minus[a] = max(p[a] - in_texelSize[a], in_gradientMin[a]);
     float span = (plus[a] - minus[a]) / in_texelSize[a]; // in voxels
     d[a] = span > 0.0 ? (texture(in_volume, plus) - texture(in_volume, minus)) / span : vec4(0.0);
   }

@@ -16,6 +16,7 @@
 //   medvis_raycast_cropping.glsl  cropping: the visible regions cut those segments further
 //   medvis_raycast_bricks.glsl    empty-space skipping: bricks and their value ranges
 //   medvis_raycast_shading.glsl   gradients, gradient opacity, lighting
+//   medvis_raycast_pieces.glsl    a distributed volume's piece: its cut faces on the lattice
 //   medvis_raycast_<mode>.glsl    one per blend mode (composite, mip for MIP and MinIP, average,
 //                                 additive, isosurface, drr, slice); the variant's MEDVIS_BLEND_<mode>
 //                                 define keeps exactly one
@@ -58,6 +59,7 @@ in vec2 texCoord; // [0,1] across the viewport (the quad spans it)
 //MEDVIS::Cropping
 //MEDVIS::Bricks
 //MEDVIS::Shading
+//MEDVIS::Pieces
 //MEDVIS::Blend
 
 #ifndef MEDVIS_SAMPLES_EXIT
@@ -169,6 +171,9 @@ void main()
     float sStart = segments[k].x;
     float sEnd = segments[k].y;
     float brickEnd = -3.4e38; // samples up to here lie in a brick that matters: no lookup
+#ifdef MEDVIS_GHOST_FACES
+    snapToCutFaces(sStart, sEnd, g_ds, latticeShift);
+#endif
 #ifdef MEDVIS_GLOBAL_LATTICE
     // Sample 1 on the first lattice point beyond the entry, in (0, 1] steps (sampleAt).
     g_jitter = 1.0 - fract(sStart / g_ds - latticeShift);

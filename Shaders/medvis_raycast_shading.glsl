@@ -9,11 +9,13 @@
 // voxel away along each index axis, in data units per world unit (vtkMedVisShading.h defines
 // them; the reference raycaster computes the same in double).
 uniform vec3 in_texelSize;           // one voxel along each axis, in texture units
+uniform vec3 in_gradientMin;         // texel centres of the texture's first and last voxels (a
+uniform vec3 in_gradientMax;         // piece's ghosts included; in_boxMin/Max may lie inside)
 uniform mat3 in_indexToWorldNormal;  // index-space gradient -> world-space gradient
 uniform float in_valueScale;         // texture sample -> data value (without the offset)
 
 // World-space gradient of the data value at texture position p: per axis, the difference over
-// +-1 voxel divided by the distance actually spanned, the outer point clamped to the face's texel
+// +-1 voxel divided by the distance actually spanned, the outer point clamped to the texture's outer texel
 // centres (one-sided at the faces, so a linear field has its exact gradient everywhere).
 vec3 gradientAt(vec3 p)
 {
@@ -22,8 +24,8 @@ vec3 gradientAt(vec3 p)
   {
     vec3 plus = p;
     vec3 minus = p;
-    plus[a] = min(p[a] + in_texelSize[a], in_boxMax[a]);
-    minus[a] = max(p[a] - in_texelSize[a], in_boxMin[a]);
+    plus[a] = min(p[a] + in_texelSize[a], in_gradientMax[a]);
+    minus[a] = max(p[a] - in_texelSize[a], in_gradientMin[a]);
     float span = (plus[a] - minus[a]) / in_texelSize[a]; // in voxels
     g[a] = span > 0.0
       ? (sampleVolume(plus).r - sampleVolume(minus).r) / span

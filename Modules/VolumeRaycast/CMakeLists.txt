@@ -29,6 +29,7 @@ set(shaders
   medvis_raycast_slice
   medvis_raycast_components
   medvis_raycast_atlas
+  medvis_raycast_pieces
   medvis_proxy_vs
   medvis_proxy_fs
   medvis_upscale_fs)
@@ -59,6 +60,7 @@ set(private_classes
   vtkMedVisFrameTimer
   vtkMedVisGLResourceRegistry
   vtkMedVisGLStateGuard
+  vtkMedVisGhostExtent
   vtkMedVisLabelBricks
   vtkMedVisLookupTexture
   vtkMedVisMask

@@ -389,6 +389,14 @@ public:
    * The entry and exit samples stay exact (the trapezoidal rule keeps the thickness). Like
    * jitter, it moves the samples against the data, so at coarse steps the picture changes about
    * as much as with UseJittering (the composite test scene at its one-voxel step).
+   * A piece of a distributed volume delivered with ghost cells (the cell ghost array
+   * vtkGhostType, DUPLICATECELL; or the point one) is drawn over its own cells only, the ghosts
+   * kept in the texture for gradients and interpolation (Private/vtkMedVisGhostExtent.h), with or
+   * without the lattice. With it, a face with ghosts beyond it (a cut between two pieces) takes
+   * no exact sample: the segment's end moves to the first lattice point at or beyond the face,
+   * which the neighbour's segment starts on, so the pieces composited front to back by "over"
+   * give the whole's picture (TestMedVisGhostPieces: two ghost layers for shading at steps up to
+   * one voxel, one without gradients).
    */
   vtkSetClampMacro(GlobalSampleLattice, vtkTypeBool, 0, 1);
   vtkGetMacro(GlobalSampleLattice, vtkTypeBool);

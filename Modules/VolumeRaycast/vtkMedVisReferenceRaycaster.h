@@ -121,7 +121,8 @@
  * midpoint).
  *
  * Not modelled (yet): opaque scene geometry, the mapper's GlobalSampleLattice (samples start
- * at each segment's entry, the mapper's default), and for multi-component
+ * at each segment's entry, the mapper's default), ghost cells (the mapper's rays span a piece's
+ * own cells only; here every cell is drawn), and for multi-component
  * data 2D transfer functions, label maps over dependent components, label gradient opacity
  * and the depth image outside isosurfaces (DRR and dependent isosurfaces have no meaning
  * there): Render() refuses what the mapper refuses.

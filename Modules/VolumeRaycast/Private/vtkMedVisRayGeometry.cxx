@@ -1,5 +1,7 @@
 #include "Private/vtkMedVisRayGeometry.h"
 
+#include "Private/vtkMedVisGhostExtent.h"
+
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -67,9 +69,34 @@ VolumeFrames ComputeVolumeFrames(vtkImageData* image, const vtkMatrix4x4* volume
   const glm::dmat4 dataToWorld = ToGlm(volumeMatrix);
   frames.IndexToWorld = dataToWorld * indexToData;
   frames.TextureToWorld = frames.IndexToWorld * textureToIndex;
-  frames.TextureBoxMin = 0.5 / dims;
-  frames.TextureBoxMax = 1.0 - 0.5 / dims;
+  frames.TextureBoxMin = frames.TextureDataMin = 0.5 / dims;
+  frames.TextureBoxMax = frames.TextureDataMax = 1.0 - 0.5 / dims;
+  // A piece with ghost layers: the box spans its own cells only (the rays' limits); the ghosts
+  // stay in the texture for gradients and interpolation. Index -> texture as above.
+  int own[6];
+  if (NonGhostExtent(image, own))
+  {
+    frames.TextureBoxMin = (glm::dvec3(own[0], own[2], own[4]) - extentMin + 0.5) / dims;
+    frames.TextureBoxMax = (glm::dvec3(own[1], own[3], own[5]) - extentMin + 0.5) / dims;
+  }
   return frames;
+}
+
+//------------------------------------------------------------------------------
+bool HasCutFaces(const VolumeFrames& frames, glm::dvec3* lower, glm::dvec3* upper)
+{
+  // Both boxes come from the same index -> texture expression: equal where no ghosts lie.
+  const glm::dvec3 lo(glm::greaterThan(frames.TextureBoxMin, frames.TextureDataMin));
+  const glm::dvec3 hi(glm::lessThan(frames.TextureBoxMax, frames.TextureDataMax));
+  if (lower)
+  {
+    *lower = lo;
+  }
+  if (upper)
+  {
+    *upper = hi;
+  }
+  return lo != glm::dvec3(0.0) || hi != glm::dvec3(0.0);
 }
 
 //------------------------------------------------------------------------------

@@ -34,11 +34,24 @@ struct VolumeFrames
   glm::dmat4 IndexToWorld{ 1.0 };
   glm::dvec3 TextureBoxMin{ 0.0 }; // data box in texture space
   glm::dvec3 TextureBoxMax{ 1.0 };
+  glm::dvec3 TextureDataMin{ 0.0 }; // every point of the texture, ghost layers included (where
+  glm::dvec3 TextureDataMax{ 1.0 }; // gradients may reach); the data box without ghosts
   glm::dvec3 Spacing{ 1.0 };
 };
 
-/** Frames of `image` placed in the world by `volumeMatrix` (nullptr = identity). */
+/**
+ * Frames of `image` placed in the world by `volumeMatrix` (nullptr = identity). The data box is
+ * the image's own part when it carries ghost cells (vtkMedVisGhostExtent.h): the texture holds
+ * every point, the box only the non-ghost extent.
+ */
 VolumeFrames ComputeVolumeFrames(vtkImageData* image, const vtkMatrix4x4* volumeMatrix);
+
+/**
+ * Whether the data box is smaller than the texture (a piece with ghost layers), and on which
+ * faces: 1 per axis where ghosts lie beyond the lower (upper) face, a cut between two pieces.
+ */
+bool HasCutFaces(
+  const VolumeFrames& frames, glm::dvec3* lower = nullptr, glm::dvec3* upper = nullptr);
 
 /**
  * Ray/axis-aligned box intersection after Williams et al., "An Efficient and Robust

@@ -278,6 +278,12 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   {
     const float texel[3] = { 1.f / dims[0], 1.f / dims[1], 1.f / dims[2] };
     program->SetUniform3f("in_texelSize", texel);
+    // Gradients reach over the whole texture: a piece's ghost layers too (vtkMedVisGhostExtent).
+    float dataMin[3], dataMax[3];
+    ToFloat3(frames.TextureDataMin, dataMin);
+    ToFloat3(frames.TextureDataMax, dataMax);
+    program->SetUniform3f("in_gradientMin", dataMin);
+    program->SetUniform3f("in_gradientMax", dataMax);
     // Index-space derivatives -> world-space gradient: the inverse transpose of the linear part
     // of index -> world (spacing, direction matrix, the vtkVolume's matrix).
     glm::mat3 normalMatrix(glm::transpose(glm::inverse(glm::dmat3(frames.IndexToWorld))));
@@ -435,6 +441,16 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   ToFloat3(frames.TextureBoxMax, boxMax);
   program->SetUniform3f("in_boxMin", boxMin);
   program->SetUniform3f("in_boxMax", boxMax);
+  if (r.GhostFaces)
+  {
+    glm::dvec3 lower, upper; // the box's cut faces (medvis_raycast_pieces.glsl)
+    medvis::HasCutFaces(frames, &lower, &upper);
+    float lo[3], hi[3];
+    ToFloat3(lower, lo);
+    ToFloat3(upper, hi);
+    program->SetUniform3f("in_ghostLo", lo);
+    program->SetUniform3f("in_ghostHi", hi);
+  }
   const int* vp = r.Geo.Viewport;
   const float viewport[4] = { static_cast<float>(vp[2]), static_cast<float>(vp[3]),
     static_cast<float>(vp[0]), static_cast<float>(vp[1]) };

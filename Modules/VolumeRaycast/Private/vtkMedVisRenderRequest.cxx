@@ -444,6 +444,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.CheckNaN = r.In.Encoding.IsFloat();
   r.Jitter = mapper->GetUseJittering() != 0;
   r.GlobalLattice = mapper->GetGlobalSampleLattice() != 0;
+  r.GhostFaces = r.GlobalLattice && medvis::HasCutFaces(r.Geo.Frames);
   r.Masked = r.In.Mask.Enabled;
   // With a mask, leaping reads each brick's labels (without them it decides with the union of
   // every label's visibility: exact, coarser).
@@ -492,6 +493,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Leap = this->Leap;
   v.Jitter = this->Jitter;
   v.GlobalLattice = this->GlobalLattice;
+  v.GhostFaces = this->GhostFaces;
   // Lights (VTK's, in world coordinates): the count is part of the variant; with none switched
   // on and no automatic headlight, one dark light (the ambient term alone).
   v.Lights = this->In.Shade ? std::max<int>(1, static_cast<int>(this->Lighting.Lights.size())) : 0;

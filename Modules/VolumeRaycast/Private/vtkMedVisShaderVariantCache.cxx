@@ -64,6 +64,10 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_GLOBAL_LATTICE 1\n";
   }
+  if (this->GhostFaces)
+  {
+    defines << "#define MEDVIS_GHOST_FACES 1\n";
+  }
   if (this->Lights > 0)
   {
     defines << "#define MEDVIS_SHADE 1\n#define MEDVIS_LIGHTS " << this->Lights << "\n";

@@ -41,6 +41,7 @@ struct vtkMedVisShaderVariant
   bool Leap = false;                     // MEDVIS_LEAP (leaps inside the ray loop)
   bool Jitter = false;                   // MEDVIS_JITTER
   bool GlobalLattice = false;            // MEDVIS_GLOBAL_LATTICE
+  bool GhostFaces = false;               // MEDVIS_GHOST_FACES (a piece's cut faces, lattice on)
   int Lights = 0;                        // MEDVIS_SHADE and MEDVIS_LIGHTS when > 0
   bool GradientOpacity = false;          // MEDVIS_GRADIENT_OPACITY
   int IsoCount = 0;                      // MEDVIS_ISO_COUNT when > 0

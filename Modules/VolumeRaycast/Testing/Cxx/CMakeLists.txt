@@ -35,6 +35,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastBricking.cxx
   TestMedVisRaycastMaskComponents.cxx
   TestMedVisSceneDepthStencil.cxx
+  TestMedVisGhostPieces.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -155,7 +156,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
-    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil)
+    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil
+    TestMedVisGhostPieces)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -165,7 +167,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
-    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil)
+    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil
+    TestMedVisGhostPieces)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
