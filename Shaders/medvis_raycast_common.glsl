@@ -12,6 +12,9 @@ uniform vec3 in_boxMin;        // data box in texture space (texel centres of th
 uniform vec3 in_boxMax;        // ...and last voxels)
 uniform vec4 in_viewport;      // x, y, width, height of the renderer's viewport in pixels
 uniform float in_stepWorld;    // sample distance, world units
+#ifdef MEDVIS_GLOBAL_LATTICE
+uniform float in_latticeEyeS;  // ray parameter of the eye, where the global lattice starts
+#endif
 uniform int in_maxSteps;       // bound on the loop, from the box diagonal and the step
 uniform float in_invUnitDistance; // 1 / ScalarOpacityUnitDistance, per world unit
 uniform vec3 in_valueToT;      // (Scale, Offset - lo, 1/(hi - lo)): sample -> window-normalised t

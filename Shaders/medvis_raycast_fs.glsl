@@ -149,9 +149,10 @@ void main()
   g_jitter = 1.0;
 #endif
 #ifdef MEDVIS_GLOBAL_LATTICE
-  // Samples at whole steps from the near plane (s = 0, the same for every piece of a volume),
-  // shifted by the pixel's jitter: each segment's g_jitter is set below.
-  float latticeShift = 1.0 - g_jitter; // in steps
+  // Samples at whole steps from the eye (s = in_latticeEyeS on every ray: the same world points
+  // for every piece of a volume and whatever the near plane), shifted by the pixel's jitter:
+  // each segment's g_jitter is set below.
+  float latticeShift = fract(1.0 - g_jitter + in_latticeEyeS / g_ds); // in steps
 #endif
 #ifdef MEDVIS_LEAP
   brickRayBegin(g_origin, g_dir);

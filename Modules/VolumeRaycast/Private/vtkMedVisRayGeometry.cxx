@@ -83,6 +83,18 @@ VolumeFrames ComputeVolumeFrames(vtkImageData* image, const vtkMatrix4x4* volume
 }
 
 //------------------------------------------------------------------------------
+double EyeRayParameter(const glm::dmat4& ndcToFrame, const glm::dvec4& eye)
+{
+  // The centre ray: every ray has the eye at the same s (the near and far planes are parallel).
+  const glm::dvec4 nearH = ndcToFrame * glm::dvec4(0.0, 0.0, -1.0, 1.0);
+  const glm::dvec4 farH = ndcToFrame * glm::dvec4(0.0, 0.0, 1.0, 1.0);
+  const glm::dvec3 nearP = glm::dvec3(nearH) / nearH.w;
+  const glm::dvec3 dir = glm::dvec3(farH) / farH.w - nearP;
+  const double length2 = glm::dot(dir, dir);
+  return length2 > 0.0 ? glm::dot(glm::dvec3(eye) / eye.w - nearP, dir) / length2 : 0.0;
+}
+
+//------------------------------------------------------------------------------
 bool HasCutFaces(const VolumeFrames& frames, glm::dvec3* lower, glm::dvec3* upper)
 {
   // Both boxes come from the same index -> texture expression: equal where no ghosts lie.

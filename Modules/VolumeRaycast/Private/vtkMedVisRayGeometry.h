@@ -47,6 +47,16 @@ struct VolumeFrames
 VolumeFrames ComputeVolumeFrames(vtkImageData* image, const vtkMatrix4x4* volumeMatrix);
 
 /**
+ * The ray parameter s (0 on the near plane, 1 on the far plane, every pixel's ray alike) of the
+ * eye: the camera's position for a perspective view (where every ray starts), the foot of the
+ * camera's position on the rays for a parallel one. The same for every ray, and independent of
+ * the clipping range, so the global sample lattice counts its steps from it: the same world
+ * points whatever near plane a view (or ParaView's IceT pass) gives. `eye` is in the frame
+ * `ndcToFrame` maps into, as a point (w = 1).
+ */
+double EyeRayParameter(const glm::dmat4& ndcToFrame, const glm::dvec4& eye);
+
+/**
  * Whether the data box is smaller than the texture (a piece with ghost layers), and on which
  * faces: 1 per axis where ghosts lie beyond the lower (upper) face, a cut between two pieces.
  */

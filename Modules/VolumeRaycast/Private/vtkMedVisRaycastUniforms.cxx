@@ -456,6 +456,10 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     static_cast<float>(vp[0]), static_cast<float>(vp[1]) };
   program->SetUniform4f("in_viewport", viewport);
   program->SetUniformf("in_stepWorld", static_cast<float>(r.Res.Step));
+  if (r.GlobalLattice)
+  {
+    program->SetUniformf("in_latticeEyeS", static_cast<float>(r.Geo.EyeS));
+  }
   program->SetUniformi("in_maxSteps", r.MaxSteps);
   program->SetUniformf("in_invUnitDistance",
     static_cast<float>(1.0 / std::max(1e-12, property->GetScalarOpacityUnitDistance(0))));

@@ -340,6 +340,9 @@ bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper, vtk
     medvis::ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
   out.TextureToNdc = worldToNdc * frames.TextureToWorld;
   out.NdcToTexture = glm::inverse(out.TextureToNdc);
+  const double* eye = camera->GetPosition();
+  out.EyeS = medvis::EyeRayParameter(out.NdcToTexture,
+    glm::inverse(frames.TextureToWorld) * glm::dvec4(eye[0], eye[1], eye[2], 1.0));
 
   // Clip planes, world -> texture space in double (they follow the vtkVolume's matrix because
   // TextureToWorld includes it), degenerate ones dropped, useless ones left out.

@@ -82,6 +82,7 @@ public:
     int Viewport[4] = { 0, 0, 0, 0 }; // width, height, x, y (tiled)
     int Rect[4] = { 0, 0, 0, 0 };     // the volume's screen rectangle in the viewport
     double MinSpacing = 1.0;          // smallest voxel step in world units
+    double EyeS = 0.0;                // ray parameter of the eye (the global lattice's origin)
   };
 
   /** What the GPU stages provide this frame. */

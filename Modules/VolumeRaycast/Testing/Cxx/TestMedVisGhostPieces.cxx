@@ -143,16 +143,19 @@ struct Drawer
     this->Renderer->GetActiveCamera()->GetClippingRange(this->ClippingRange);
   }
 
-  std::vector<double> Draw(vtkImageData* image, bool lattice)
+  // `nearFar` scales the near and far planes' distances (1: the whole volume's).
+  std::vector<double> Draw(vtkImageData* image, bool lattice, double nearScale = 1.0)
   {
     this->Mapper->SetInputData(image);
     this->Mapper->SetGlobalSampleLattice(lattice ? 1 : 0);
-    this->Renderer->GetActiveCamera()->SetClippingRange(this->ClippingRange);
+    const double wanted[2] = { nearScale * this->ClippingRange[0],
+      (2.0 - nearScale) * this->ClippingRange[1] };
+    this->Renderer->GetActiveCamera()->SetClippingRange(wanted);
     this->Window->Render();
     double range[2];
     this->Renderer->GetActiveCamera()->GetClippingRange(range);
-    MEDVIS_CHECK_MSG(range[0] == this->ClippingRange[0] && range[1] == this->ClippingRange[1],
-      "the clipping range stayed the whole volume's");
+    MEDVIS_CHECK_MSG(
+      range[0] == wanted[0] && range[1] == wanted[1], "the clipping range stayed the one set");
     return CaptureRGBA(this->Window);
   }
 
@@ -317,6 +320,11 @@ int TestMedVisGhostPieces(int, char*[])
     Report("lattice off: trimmed box vs whole box", off);
     MEDVIS_CHECK_MSG(on.Max <= 1.0, "with the lattice the trimmed box samples the whole's points");
     MEDVIS_CHECK_MSG(off.Max > 2.0, "without it the trimmed box samples other points");
+    // The lattice counts from the eye, not from the near plane: ParaView's parallel path gives
+    // other near and far planes than one rank does (IceT's projection), the samples stay put.
+    const Difference nearFar = Compare(drawer.Draw(whole, true, 0.7), drawer.Draw(whole, true));
+    Report("lattice on: near plane 30% closer, far 30% farther", nearFar);
+    MEDVIS_CHECK_MSG(nearFar.Max <= 1.0, "the lattice does not move with the clipping range");
   }
 
   std::printf("%d checks, %d failed\n", medvistest::Checks(), medvistest::Failures());
