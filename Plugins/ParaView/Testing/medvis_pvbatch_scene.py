@@ -29,6 +29,11 @@ parser.add_argument("--out", required=True)
 parser.add_argument("--whole-on-rank0", action="store_true",
                     help="the phantom made whole on rank 0 (SplitAcrossRanks off): a parallel "
                          "reference that shares ParaView's IceT compositing with the split image")
+parser.add_argument("--background", type=float, nargs=3, default=[0.0, 0.0, 0.0],
+                    help="diagnostics: the view's background colour")
+parser.add_argument("--transparent", action="store_true",
+                    help="diagnostics: save RGBA with a transparent background")
+parser.add_argument("--fxaa", action="store_true", help="diagnostics: the view's FXAA on")
 parser.add_argument("--representation", default="MedVis Volume",
                     help="diagnostics: ParaView's own \"Volume\" for comparison")
 args = parser.parse_args()
@@ -41,7 +46,9 @@ view.ViewSize = [args.size, args.size]
 view.OrientationAxesVisibility = 0
 if hasattr(view, "UseColorPaletteForBackground"):
     view.UseColorPaletteForBackground = 0
-view.Background = [0.0, 0.0, 0.0]
+view.Background = args.background
+if args.fxaa:
+    view.UseFXAA = 1
 
 if args.source == "phantom":
     if not hasattr(servermanager.sources, "MedVisHeadPhantom"):
@@ -132,5 +139,6 @@ if args.scene == "sphere":
     renderer.WorldToDisplay()
     x, y, _ = renderer.GetDisplayPoint()
     print("medvis-pvbatch: sphere centre pixel %d %d" % (int(x), int(y)))
-SaveScreenshot(args.out, view, ImageResolution=[args.size, args.size])
+SaveScreenshot(args.out, view, ImageResolution=[args.size, args.size],
+               TransparentBackground=1 if args.transparent else 0)
 print("medvis-pvbatch: wrote %s" % args.out)

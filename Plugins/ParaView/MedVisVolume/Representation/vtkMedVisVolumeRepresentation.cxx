@@ -1,5 +1,8 @@
 #include "vtkMedVisVolumeRepresentation.h"
 
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
@@ -7,8 +10,10 @@
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolumeMapper.h"
 
+#include <algorithm>
 #include <sstream>
 
 vtkStandardNewMacro(vtkMedVisVolumeRepresentation);
@@ -223,9 +228,52 @@ void vtkMedVisVolumeRepresentation::UpdateMapperParameters()
 }
 
 //------------------------------------------------------------------------------
+int vtkMedVisVolumeRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  for (int i = 0; i < inputVector[0]->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkInformation* info = inputVector[0]->GetInformationObject(i);
+    const int asked = info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+      ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+      : 0;
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+      std::max(asked, GhostLevels));
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMedVisVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The superclass crops the ghosts away (ParaView's volume mappers cannot use them) and takes
+  // the bounds of the rest for ordering the ranks; our mapper gets the uncropped piece.
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkImageData::GetData(inputVector[0], 0)
+    : nullptr;
+  if (input && input->HasAnyGhostCells() && this->Cache)
+  {
+    vtkNew<vtkImageData> piece;
+    piece->ShallowCopy(input);
+    this->Cache = piece.GetPointer();
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 void vtkMedVisVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MedVisBlendMode: " << this->MedVisBlendMode << "\n";
+  os << indent << "GhostLevels: " << GhostLevels << "\n";
   os << indent << "MedVisMapper: " << this->MedVisMapper << "\n";
 }

@@ -13,9 +13,16 @@
  * ranks' images front to back with "over", which is right for composite and isosurface and wrong
  * for MIP, MinIP, average, additive and DRR (each rank's projection of its piece is not what
  * "over" can combine); with more than one rank those modes are refused with an error and the
- * volume is not drawn. Pieces are cropped to their non-ghost extent by ParaView (0 ghost levels),
- * so gradients and sample positions are not continuous across piece boundaries: N-rank images
- * differ from the 1-rank one (measured by the plugin's tests; docs/PARAVIEW.md says where).
+ * volume is not drawn.
+ *
+ * Pieces: it asks the pipeline for GhostLevels (2) ghost layers and, unlike ParaView's own
+ * representation (which crops them away), hands the piece with its ghosts to the mapper: the
+ * mapper keeps them in the texture for gradients and interpolation and limits its rays to the
+ * piece's own cells, which it reads from the cell ghost array (vtkGhostType) the pipeline marks
+ * (Private/vtkMedVisGhostExtent.h); the bounds ParaView orders the ranks by stay the non-ghost
+ * ones. With the global sample lattice (on here) the pieces sample the whole volume's points and
+ * share one sample on each cut (TestMedVisGhostPieces). Two layers, not one: a piece's last
+ * sample lies up to one step beyond its cut and its gradient reaches one voxel further.
  *
  * Cost: what the mapper costs on each rank's piece; setting a property costs what the mapper's
  * setter costs (the window: two uniforms).
@@ -78,6 +85,14 @@ protected:
   ~vtkMedVisVolumeRepresentation() override;
 
   void UpdateMapperParameters() override;
+  /** Requests GhostLevels ghost layers on top of what the view asks for. */
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  /** The superclass's, then the piece with its ghost layers (not cropped) for the mapper. */
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  static constexpr int GhostLevels = 2;
 
   vtkMedVisRaycastMapper* MedVisMapper = nullptr; // owned by Superclass::VolumeMapper
   int MedVisBlendMode = 0;
