@@ -105,7 +105,7 @@ every channel of every pixel); "beyond" counts the pixels whose difference excee
 - whole vs 1 rank: the phantom whole on rank 0 (MedVisHeadPhantom SplitAcrossRanks = 0) drawn on
   N ranks: the same data through IceT's compositing, which pvbatch on one rank does not use.
 - split vs whole: both through IceT on N ranks; only the pieces' seams differ (the global sample
-  lattice on, no ghost level yet: see docs/PARAVIEW.md).
+  lattice on, two ghost levels: see docs/PARAVIEW.md).
 - ParaView's Volume: the same "whole vs 1 rank" with ParaView's own representation.
 
 | source | scene | ranks | comparison | max /255 | mean /255 | beyond | bound |

@@ -81,9 +81,10 @@ endfunction()
 # N ranks against 1 rank (composite, shaded, clip; the phantom and the Wavelet) is a measurement,
 # not a test, until it meets issue 17's bounds (max 2/255, mean 0.02/255): bench/paraview_parity.sh
 # writes bench/results/paraview-parity.md. Two things differ there: ParaView's path (IceT
-# composites N ranks, pvbatch on 1 rank does not: max 39/255 along the silhouette with the whole
-# volume on rank 0, ParaView's own Volume representation too) and our pieces' seams (no global
-# sample lattice, no ghost level yet). The bounds are not loosened to make them tests.
+# composites N ranks, pvbatch on 1 rank does not: the silhouette differs with the whole volume
+# on rank 0, ParaView's own Volume representation too; docs/PARAVIEW.md lists what was ruled out)
+# and our pieces' seams (two ghost levels and the global lattice now; without ParaView
+# MedVis.TestMedVisGhostPieces meets the max bound). The bounds are not loosened to make them tests.
 # MIP and MinIP cannot be composited by "over": refused with a message on 2 ranks, drawn on 1.
 medvis_pvbatch_test(Ranks2.mip-refused RANKS 2 SCENE mip REFUSAL)
 # (MinIP on the Wavelet: every ray through the phantom's box meets air, a black MinIP.)
