@@ -34,11 +34,34 @@ struct VolumeFrames
   glm::dmat4 IndexToWorld{ 1.0 };
   glm::dvec3 TextureBoxMin{ 0.0 }; // data box in texture space
   glm::dvec3 TextureBoxMax{ 1.0 };
+  glm::dvec3 TextureDataMin{ 0.0 }; // every point of the texture, ghost layers included (where
+  glm::dvec3 TextureDataMax{ 1.0 }; // gradients may reach); the data box without ghosts
   glm::dvec3 Spacing{ 1.0 };
 };
 
-/** Frames of `image` placed in the world by `volumeMatrix` (nullptr = identity). */
+/**
+ * Frames of `image` placed in the world by `volumeMatrix` (nullptr = identity). The data box is
+ * the image's own part when it carries ghost cells (vtkMedVisGhostExtent.h): the texture holds
+ * every point, the box only the non-ghost extent.
+ */
 VolumeFrames ComputeVolumeFrames(vtkImageData* image, const vtkMatrix4x4* volumeMatrix);
+
+/**
+ * The ray parameter s (0 on the near plane, 1 on the far plane, every pixel's ray alike) of the
+ * eye: the camera's position for a perspective view (where every ray starts), the foot of the
+ * camera's position on the rays for a parallel one. The same for every ray, and independent of
+ * the clipping range, so the global sample lattice counts its steps from it: the same world
+ * points whatever near plane a view (or ParaView's IceT pass) gives. `eye` is in the frame
+ * `ndcToFrame` maps into, as a point (w = 1).
+ */
+double EyeRayParameter(const glm::dmat4& ndcToFrame, const glm::dvec4& eye);
+
+/**
+ * Whether the data box is smaller than the texture (a piece with ghost layers), and on which
+ * faces: 1 per axis where ghosts lie beyond the lower (upper) face, a cut between two pieces.
+ */
+bool HasCutFaces(
+  const VolumeFrames& frames, glm::dvec3* lower = nullptr, glm::dvec3* upper = nullptr);
 
 /**
  * Ray/axis-aligned box intersection after Williams et al., "An Efficient and Robust

@@ -359,6 +359,9 @@ bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper, vtk
     medvis::ToGlm(camera->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0));
   out.TextureToNdc = worldToNdc * frames.TextureToWorld;
   out.NdcToTexture = glm::inverse(out.TextureToNdc);
+  const double* eye = camera->GetPosition();
+  out.EyeS = medvis::EyeRayParameter(out.NdcToTexture,
+    glm::inverse(frames.TextureToWorld) * glm::dvec4(eye[0], eye[1], eye[2], 1.0));
 
   // Clip planes, world -> texture space in double (they follow the vtkVolume's matrix because
   // TextureToWorld includes it), degenerate ones dropped, useless ones left out.
@@ -463,6 +466,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.CheckNaN = r.In.Encoding.IsFloat();
   r.Jitter = mapper->GetUseJittering() != 0;
   r.GlobalLattice = mapper->GetGlobalSampleLattice() != 0;
+  r.GhostFaces = r.GlobalLattice && medvis::HasCutFaces(r.Geo.Frames);
   r.Masked = r.In.Mask.Enabled;
   // With a mask, leaping reads each brick's labels (without them it decides with the union of
   // every label's visibility: exact, coarser).
@@ -511,6 +515,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Leap = this->Leap;
   v.Jitter = this->Jitter;
   v.GlobalLattice = this->GlobalLattice;
+  v.GhostFaces = this->GhostFaces;
   // Lights (VTK's, in world coordinates): the count is part of the variant; with none switched
   // on and no automatic headlight, one dark light (the ambient term alone).
   v.Lights = this->In.Shade ? std::max<int>(1, static_cast<int>(this->Lighting.Lights.size())) : 0;

@@ -82,6 +82,7 @@ public:
     int Viewport[4] = { 0, 0, 0, 0 }; // width, height, x, y (tiled)
     int Rect[4] = { 0, 0, 0, 0 };     // the volume's screen rectangle in the viewport
     double MinSpacing = 1.0;          // smallest voxel step in world units
+    double EyeS = 0.0;                // ray parameter of the eye (the global lattice's origin)
   };
 
   /** What the GPU stages provide this frame. */
@@ -146,6 +147,7 @@ public:
   bool CheckNaN = false;      // float texture: NaN samples are skipped
   bool Jitter = false;        // jittered ray starts
   bool GlobalLattice = false; // samples at whole steps from the near plane
+  bool GhostFaces = false;    // ... and the box has cut faces (ghosts beyond them)
   bool CountWork = false;     // the instrumented variant counts the frame's work
   bool Leap = false;          // ... and leaps over bricks inside the ray loop
   bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)

@@ -36,6 +36,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastBrickingLimits.cxx
   TestMedVisRaycastMaskComponents.cxx
   TestMedVisSceneDepthStencil.cxx
+  TestMedVisGhostPieces.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -156,7 +157,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
-    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil)
+    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil
+    TestMedVisGhostPieces)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -166,7 +168,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisHeadPhantomSource TestMedVisImageMetrics TestMedVisAnalyticPhantomSource
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
-    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil)
+    TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil
+    TestMedVisGhostPieces)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 
