@@ -106,6 +106,8 @@ medvis_render_test(CTStack8
   CHECKS --requires "${ct}"
          --compare "${out}/render-ct-stack8.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderCTStack8.png"
   ARGS "${ct}" --stack-z 8 --size 100x400 --zoom 3.4 -o "${out}/render-ct-stack8.png")
+# 2.5 GB at its peak: never beside the other real-scale test (MedVis.Python.StackedCT).
+set_tests_properties(MedVis.Render.CTStack8 PROPERTIES RESOURCE_LOCK medvis-real-scale-memory)
 # The modality comes from the DICOM tags and picks the MR preset.
 medvis_render_test(MRDefault
   MATCH "modality MR" "preset: MR-Default, composite"

@@ -19,4 +19,6 @@ add_test(NAME MedVis.Python.StackedCT
 set_tests_properties(MedVis.Python.StackedCT PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE};MEDVIS_DATA_DIR=${MEDVIS_DATA_DIR};DISPLAY="
   TIMEOUT 600
+  # About 3 GB at its peak: never beside the other real-scale test (MedVis.Render.CTStack8).
+  RESOURCE_LOCK medvis-real-scale-memory
   LABELS "python;headless")
