@@ -14,7 +14,7 @@
 // per axis: an axis shorter than N is one brick of its own length.)
 
 #ifdef MEDVIS_ATLAS
-uniform sampler3D in_atlas;     // the bricks' slots, one channel, native precision
+uniform sampler3D in_atlas;     // the bricks' slots, 1-4 channels (components), native precision
 uniform sampler3D in_pageTable; // one texel per brick: xyz = atlas texel origin of its slot
 uniform vec3 in_atlasVolumeDims; // voxels of the whole volume along each axis
 uniform vec3 in_atlasLevelLast;  // the last voxel index of the stored level along each axis

@@ -30,7 +30,7 @@ uniform vec4 in_componentAverageHi;
 // never read).
 vec4 sampleTs(vec3 p)
 {
-  return (texture(in_volume, p) * in_valueToT.x + in_componentShift) * in_componentInvWidth;
+  return (sampleVolume(p) * in_valueToT.x + in_componentShift) * in_componentInvWidth;
 }
 
 #ifdef MEDVIS_WINDOW_OVERRIDES
@@ -171,7 +171,7 @@ void componentGradients(vec3 p, out vec3 g[4])
     plus[a] = min(p[a] + in_texelSize[a], in_boxMax[a]);
     minus[a] = max(p[a] - in_texelSize[a], in_boxMin[a]);
     float span = (plus[a] - minus[a]) / in_texelSize[a]; // in voxels
-    d[a] = span > 0.0 ? (texture(in_volume, plus) - texture(in_volume, minus)) / span : vec4(0.0);
+    d[a] = span > 0.0 ? (sampleVolume(plus) - sampleVolume(minus)) / span : vec4(0.0);
   }
   for (int k = 0; k < 4; ++k)
   {

@@ -186,17 +186,18 @@
  * compiled, older ones are released entirely (a program holds megabytes of driver memory; the
  * mapper owns its programs, so VTK's shader cache does not keep their sources either).
  *
- * Volumes larger than one 3D texture (issue 16): a one-component volume beyond
+ * Volumes larger than one 3D texture (issue 16): a volume (1-4 components) beyond
  * GL_MAX_3D_TEXTURE_SIZE along any axis (2048 on llvmpipe) is drawn, with no user setting,
  * from a brick atlas: bricks of 256^3 voxels with one voxel of overlap in one atlas texture in
- * the scalars' precision, and a page table the one ray loop reads per fetch
+ * the scalars' precision (every component in the slot's channels), and a page table the one
+ * ray loop reads per fetch
  * (Private/vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and its cost).
  * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
  * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
  * texture's within 1/255 and prints the differences. Over MaximumTextureMemory the whole
  * volume goes to a coarser level (GetAtlasLevel; TestMedVisRaycastBricking prints the image
- * error against full resolution). Not supported yet: multi-component data in bricks (refused
- * with an error), keeping only the visible bricks resident, a level per brick (far bricks
+ * error against full resolution). Not supported yet: keeping only the visible bricks resident,
+ * a level per brick (far bricks
  * coarser), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
  * atlas exceeds the GL limit cubed is refused). A shading caveat: exactly on the voxel lattice
  * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of
@@ -556,8 +557,8 @@ public:
   /**
    * Budget for the volume texture in bytes (default 0: only the OpenGL limits apply).
    * A volume above GL_MAX_3D_TEXTURE_SIZE (or above the budget) is drawn from a brick atlas
-   * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), one-component
-   * scalars only. When the full-resolution atlas exceeds the budget, the whole volume is stored
+   * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), 1-4
+   * components. When the full-resolution atlas exceeds the budget, the whole volume is stored
    * at the first coarser level (1/2, 1/4 or 1/8 per axis, min/max preserving) that fits
    * (GetAtlasLevel); when even 1/8 does not fit, or the atlas exceeds the GL limit cubed, the
    * volume is refused with an error.
@@ -568,7 +569,7 @@ public:
 
   ///@{
   /**
-   * Testing knob: > 0 draws every one-component volume from a brick atlas of bricks of this many
+   * Testing knob: > 0 draws every volume from a brick atlas of bricks of this many
    * core voxels per axis, even where one texture would do (default 0: bricks only where needed).
    * Bricked images equal single-texture images (TestMedVisRaycastBricking).
    */

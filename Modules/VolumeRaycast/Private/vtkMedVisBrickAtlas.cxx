@@ -83,33 +83,35 @@ bool PlanAtlas(const int dims[3], int brickSize, int maxTexture, int bytesPerVox
 namespace
 {
 // Level `s` of the scalars (vtkMedVisBrickAtlas.h, AtlasLayout::Level): per block of s^3 fine
-// voxels (fewer at the high faces) the min or the max, whichever lies further from the mean.
+// voxels (fewer at the high faces) the min or the max, whichever lies further from the mean;
+// each of the `nc` interleaved components on its own.
 template <typename T>
-void DownsampleMinMax(const T* in, const int d[3], int s, const int c[3], T* out)
+void DownsampleMinMax(const T* in, const int d[3], int s, const int c[3], int nc, T* out)
 {
   for (int z = 0; z < c[2]; ++z)
     for (int y = 0; y < c[1]; ++y)
       for (int x = 0; x < c[0]; ++x)
-      {
-        T lo = T(), hi = T();
-        double sum = 0.0;
-        int count = 0;
-        for (int k = z * s; k < std::min(z * s + s, d[2]); ++k)
-          for (int j = y * s; j < std::min(y * s + s, d[1]); ++j)
-          {
-            const T* row = in + (static_cast<vtkIdType>(k) * d[1] + j) * d[0];
-            for (int i = x * s; i < std::min(x * s + s, d[0]); ++i)
+        for (int comp = 0; comp < nc; ++comp)
+        {
+          T lo = T(), hi = T();
+          double sum = 0.0;
+          int count = 0;
+          for (int k = z * s; k < std::min(z * s + s, d[2]); ++k)
+            for (int j = y * s; j < std::min(y * s + s, d[1]); ++j)
             {
-              const T v = row[i];
-              lo = count == 0 || v < lo ? v : lo;
-              hi = count == 0 || v > hi ? v : hi;
-              sum += static_cast<double>(v);
-              ++count;
+              const T* row = in + (static_cast<vtkIdType>(k) * d[1] + j) * d[0] * nc + comp;
+              for (int i = x * s; i < std::min(x * s + s, d[0]); ++i)
+              {
+                const T v = row[static_cast<vtkIdType>(i) * nc];
+                lo = count == 0 || v < lo ? v : lo;
+                hi = count == 0 || v > hi ? v : hi;
+                sum += static_cast<double>(v);
+                ++count;
+              }
             }
-          }
-        const double mean = sum / count;
-        *out++ = static_cast<double>(hi) - mean > mean - static_cast<double>(lo) ? hi : lo;
-      }
+          const double mean = sum / count;
+          *out++ = static_cast<double>(hi) - mean > mean - static_cast<double>(lo) ? hi : lo;
+        }
 }
 }
 
@@ -122,6 +124,7 @@ bool vtkMedVisBrickAtlas::NeedsUpload(vtkDataArray* scalars, const int dims[3],
     this->Dims[0] != dims[0] || this->Dims[1] != dims[1] || this->Dims[2] != dims[2] ||
     this->Encoding.InternalFormat != encoding.InternalFormat ||
     this->Encoding.Offset != encoding.Offset || this->Layout.BrickSize != layout.BrickSize ||
+    this->Components != scalars->GetNumberOfComponents() ||
     !std::equal(layout.Slots, layout.Slots + 3, this->Layout.Slots) ||
     !std::equal(layout.BrickDims, layout.BrickDims + 3, this->Layout.BrickDims) ||
     layout.Level != this->Layout.Level;
@@ -137,7 +140,8 @@ bool vtkMedVisBrickAtlas::Upload(vtkDataArray* scalars, const int dims[3],
 {
   const int* n = layout.BrickDims;
   const int s[3] = { n[0] + 1, n[1] + 1, n[2] + 1 };
-  const int bpv = encoding.BytesPerVoxel;
+  const int components = scalars->GetNumberOfComponents();
+  const int bpv = encoding.BytesPerVoxel * components; // every component, interleaved
   std::vector<unsigned char> brick(static_cast<size_t>(s[0]) * s[1] * s[2] * bpv);
   const GLenum glType = encoding.UploadType == VTK_UNSIGNED_CHAR
     ? GL_UNSIGNED_BYTE
@@ -193,8 +197,8 @@ bool vtkMedVisBrickAtlas::Upload(vtkDataArray* scalars, const int dims[3],
       page[1] = static_cast<float>(origin[1]);
       page[2] = static_cast<float>(origin[2]);
     }
-    glTexSubImage3D(GL_TEXTURE_3D, 0, origin[0], origin[1], origin[2], s[0], s[1], s[2], GL_RED,
-      glType, brick.data());
+    glTexSubImage3D(GL_TEXTURE_3D, 0, origin[0], origin[1], origin[2], s[0], s[1], s[2],
+      medvis::ChannelsPixelFormat(components), glType, brick.data());
   }
   this->Atlas->Deactivate();
   this->PageTable = vtkSmartPointer<vtkTextureObject>::New();
@@ -217,24 +221,27 @@ vtkMedVisBrickAtlas::Result vtkMedVisBrickAtlas::Update(vtkOpenGLRenderWindow* w
     this->ReleaseGraphicsResources(window);
     this->Atlas = vtkSmartPointer<vtkTextureObject>::New();
     this->Atlas->SetContext(window);
-    this->Atlas->SetInternalFormat(encoding.InternalFormat);
+    const int components = scalars->GetNumberOfComponents();
+    this->Atlas->SetInternalFormat(medvis::ChannelsFormat(encoding.InternalFormat, components));
     this->Atlas->SetWrapS(vtkTextureObject::ClampToEdge);
     this->Atlas->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Atlas->SetWrapR(vtkTextureObject::ClampToEdge);
     const int* ad = layout.AtlasDims;
-    bool ok = this->Atlas->Create3DFromRaw(ad[0], ad[1], ad[2], 1, encoding.UploadType, nullptr);
+    bool ok =
+      this->Atlas->Create3DFromRaw(ad[0], ad[1], ad[2], components, encoding.UploadType, nullptr);
     // A coarser level: downsampled on the CPU (1/s^3 of the voxels), then bricked as usual.
     vtkSmartPointer<vtkDataArray> level;
     if (ok && layout.Level > 1)
     {
       level = vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
-      level->SetNumberOfComponents(1);
+      level->SetNumberOfComponents(components);
       level->SetNumberOfTuples(
         static_cast<vtkIdType>(layout.LevelDims[0]) * layout.LevelDims[1] * layout.LevelDims[2]);
       switch (scalars->GetDataType())
       {
         vtkTemplateMacro(DownsampleMinMax(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)),
-          dims, layout.Level, layout.LevelDims, static_cast<VTK_TT*>(level->GetVoidPointer(0))));
+          dims, layout.Level, layout.LevelDims, components,
+          static_cast<VTK_TT*>(level->GetVoidPointer(0))));
         default:
           ok = false;
       }
@@ -259,6 +266,7 @@ vtkMedVisBrickAtlas::Result vtkMedVisBrickAtlas::Update(vtkOpenGLRenderWindow* w
     this->Encoding = encoding;
     this->Layout = layout;
     this->Scalars = scalars;
+    this->Components = components;
     this->BuildTime.Modified();
     std::copy(dims, dims + 3, this->Dims);
     this->Interpolation = -1;

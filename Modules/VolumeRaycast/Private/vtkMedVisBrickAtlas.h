@@ -8,13 +8,15 @@
  * brick with one more voxel on its high side of every axis (the neighbour
  * that trilinear interpolation between the brick's last core voxel and the next brick's first
  * needs; clamped copies of the last voxel at the volume's faces) in one slot of (N+1)^3 texels of
- * one atlas texture, in the scalars' native precision (the encoding of vtkMedVisVolumeTexture),
+ * one atlas texture, in the scalars' native precision (the encoding of vtkMedVisVolumeTexture;
+ * 1-4 components as 1-4 channels of each texel, as the single texture holds them),
  * and writes a page table: one RGBA32F texel per brick, xyz = the texel origin of its slot.
  * medvis_raycast_atlas.glsl's sampleVolume() turns a texture position of the whole volume into
  * the brick's atlas position; every sample of the ray loop (values, gradients, isosurface
- * refinement, slices) goes through it, so blend modes, clip planes, cropping, shading, skipping
- * and windowing (no upload) work unchanged and give what one texture gives. Unused slots are
- * zero. Changes of the interpolation are sampler state (no upload).
+ * refinement, slices, every component's values and gradients in
+ * medvis_raycast_components.glsl) goes through it, so blend modes, clip planes, cropping, shading,
+ * skipping and windowing (no upload) work unchanged and give what one texture gives. Unused slots
+ * are zero. Changes of the interpolation are sampler state (no upload).
  *
  * Why an atlas and not one pass per brick: one ray loop keeps every blend mode's definition in
  * one place (MIP, MinIP, average, additive, DRR, isosurfaces and early termination would each
@@ -31,14 +33,13 @@
  *
  * Over the budget (MaximumTextureMemory): the whole volume is stored at the first coarser level
  * s = 2, 4 or 8 whose atlas fits (AtlasLayout::Level: a min/max-preserving downsampled copy,
- * built on the CPU), every brick at that one level; a still frame with enough budget is full
- * resolution.
+ * built on the CPU, each component on its own), every brick at that one level; a still frame with
+ * enough budget is full resolution.
  *
  * What it does not: decide when to brick, with which N or at which level
  * (vtkMedVisRenderRequest::CheckLimits plans the layout, medvis::PlanAtlas), keep only visible
  * bricks resident or choose a level per brick (issue 16's item 2 is not done: one level for the
- * whole volume), or brick multi-component data (medvis_raycast_components.glsl samples in_volume
- * directly).
+ * whole volume).
  *
  * Cost: memory (N+1)^3/N^3 of the voxels (about 1.2% more for N = 256, 4.7% for N = 64) plus
  * unused slots and partial bricks' padding (GetBytes() says what it is); an upload copies every
@@ -107,7 +108,7 @@ public:
     const medvis::TextureEncoding& encoding, const medvis::AtlasLayout& layout) const;
 
   /**
-   * Uploads the bricks of `scalars` (one component, `dims` voxels) with `encoding` into the atlas
+   * Uploads the bricks of `scalars` (1-4 components, `dims` voxels) with `encoding` into the atlas
    * of `layout` unless that very upload is current; then sets the filter for `interpolation`.
    * On failure `error` says why and the textures are gone.
    */
@@ -139,6 +140,7 @@ private:
   vtkDataArray* Scalars = nullptr; // identity only, never dereferenced
   vtkTimeStamp BuildTime;
   int Dims[3] = { 0, 0, 0 };
+  int Components = 1; // channels of the atlas (the scalars' components)
   int Interpolation = -1;
   vtkIdType Bytes = 0;
 };

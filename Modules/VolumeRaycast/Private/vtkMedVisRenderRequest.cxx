@@ -278,17 +278,11 @@ bool vtkMedVisRenderRequest::CheckLimits(
     problem = why.str();
     return false;
   }
-  if (input.Components > 1)
-  {
-    why << ": only one-component scalars can be drawn in bricks.";
-    problem = why.str();
-    return false;
-  }
   // 256-voxel bricks: 1.2% overlap, and a page table of a few hundred texels for 1-2 GB volumes.
   const int brickSize = testingBrickSize > 0 ? testingBrickSize : std::min(256, max3D - 1);
   std::string atlasProblem;
-  if (!medvis::PlanAtlas(
-        dims, brickSize, max3D, input.Encoding.BytesPerVoxel, input.Atlas, atlasProblem))
+  const int texelBytes = input.Encoding.BytesPerVoxel * input.Components; // every component
+  if (!medvis::PlanAtlas(dims, brickSize, max3D, texelBytes, input.Atlas, atlasProblem))
   {
     why << "; in bricks: " << atlasProblem;
     problem = why.str();
@@ -307,8 +301,7 @@ bool vtkMedVisRenderRequest::CheckLimits(
       levelDims[a] = (dims[a] + level - 1) / level;
     }
     medvis::AtlasLayout coarse;
-    if (medvis::PlanAtlas(
-          levelDims, brickSize, max3D, input.Encoding.BytesPerVoxel, coarse, atlasProblem))
+    if (medvis::PlanAtlas(levelDims, brickSize, max3D, texelBytes, coarse, atlasProblem))
     {
       coarse.Level = level;
       std::copy(levelDims, levelDims + 3, coarse.LevelDims);

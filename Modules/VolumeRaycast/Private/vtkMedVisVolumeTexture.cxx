@@ -54,13 +54,10 @@ bool ChooseEncoding(int scalarType, TextureEncoding& enc)
       return false;
   }
 }
-}
 
-namespace
-{
 // The internal format of `components` channels of the one-channel format `red` (the encoding is
 // per channel: multi-component data keeps every component in the scalar's native precision).
-GLenum ChannelsFormat(unsigned int red, int components)
+unsigned int ChannelsFormat(unsigned int red, int components)
 {
   static const GLenum r8[4] = { GL_R8, GL_RG8, GL_RGB8, GL_RGBA8 };
   static const GLenum r16[4] = { GL_R16, GL_RG16, GL_RGB16, GL_RGBA16 };
@@ -69,11 +66,17 @@ GLenum ChannelsFormat(unsigned int red, int components)
   return red == GL_R8 ? r8[c] : (red == GL_R16 ? r16[c] : r32f[c]);
 }
 
-GLenum ChannelsPixelFormat(int components)
+unsigned int ChannelsPixelFormat(int components)
 {
   static const GLenum formats[4] = { GL_RED, GL_RG, GL_RGB, GL_RGBA };
   return formats[std::min(4, std::max(1, components)) - 1];
 }
+}
+
+namespace
+{
+using medvis::ChannelsFormat;
+using medvis::ChannelsPixelFormat;
 
 // Converts voxels [begin, end) of `array` into `out` following `enc` (all components,
 // interleaved as the array holds them).

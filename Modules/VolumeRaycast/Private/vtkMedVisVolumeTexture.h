@@ -48,6 +48,11 @@ struct TextureEncoding
 // The encoding of `scalarType`; false for an unsupported type.
 bool ChooseEncoding(int scalarType, TextureEncoding& enc);
 
+// The internal format, and the pixel format of an upload, of `components` (1-4) channels of the
+// one-channel format `red` (every component in the scalar's native precision).
+unsigned int ChannelsFormat(unsigned int red, int components);
+unsigned int ChannelsPixelFormat(int components);
+
 // Converts voxels [begin, end) of `array` (all components, interleaved) following `enc` into
 // `out` ((end - begin) * components * enc.BytesPerVoxel bytes), for the encodings that rewrite
 // values (enc.Converted).

@@ -4,7 +4,8 @@
 // 1/255 in every channel (the largest difference and the differing channels are printed):
 //   -group phantom  the 256^3 head phantom in every blend mode, shading, gradient opacity,
 //                   isosurfaces, DRR, slice, clip planes (keep, cut-away), cropping, nearest,
-//                   skipping off, bricks that do not divide the volume; windowing costs no upload
+//                   skipping off, bricks that do not divide the volume; windowing costs no upload;
+//                   two components (composite, windowed, shaded, MIP, over the budget)
 //   -group stress   rays running along brick faces (axis-parallel, pixel rays on the face
 //                   planes; composite, MIP; shaded only printed, see RunStress), a camera
 //                   inside the volume at a corner of eight bricks, shaded
@@ -12,8 +13,8 @@
 //   -group limits   no user setting: a volume 4x longer than GL_MAX_3D_TEXTURE_SIZE is bricked
 //                   on its own and matches the reference raycaster within the stress suite's
 //                   bounds; the counters (uploads, resident bricks, texture bytes); bad input
-//                   (an axis beyond 2^16 voxels, a budget below the atlas, multi-component data
-//                   beyond the GL limit): one clear error, nothing drawn, no GL error.
+//                   (an axis beyond 2^16 voxels, a budget below the atlas): one clear error,
+//                   nothing drawn, no GL error; two components beyond the GL limit draw.
 #include "MedVisTestHelpers.h"
 
 #include "vtkCamera.h"
@@ -242,6 +243,67 @@ void RunPhantom()
   slice->SetNormal(1.0, 0.4, 0.25);
   grey->SetSliceFunction(slice);
   CompareBricked("slice (oblique)", s.Window, m, n, bricks);
+}
+
+// Multi-component data in bricks: the 128^3 phantom (HU) as component 0 and a spherical shell
+// around the head's centre (0-1000) as component 1 (int16, every component in the atlas in its
+// native precision), independent components; 40-voxel bricks (partial at the high faces).
+void RunComponents()
+{
+  HeadScene s(128, 160, 160);
+  int d[3];
+  s.Image->GetDimensions(d);
+  vtkNew<vtkImageData> two;
+  two->CopyStructure(s.Image);
+  two->AllocateScalars(VTK_SHORT, 2);
+  const short* hu = static_cast<const short*>(s.Image->GetScalarPointer());
+  short* v = static_cast<short*>(two->GetScalarPointer());
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < d[1]; ++y)
+      for (int x = 0; x < d[0]; ++x)
+      {
+        const double r = std::sqrt(std::pow(x - 0.5 * d[0], 2.0) + std::pow(y - 0.45 * d[1], 2.0) +
+                           std::pow(z - 0.55 * d[2], 2.0)) /
+          d[0];
+        *v++ = *hu++;
+        *v++ = static_cast<short>(std::lround(1000.0 * std::exp(-std::pow((r - 0.3) / 0.05, 2.0))));
+      }
+  s.Mapper->SetInputData(two);
+  vtkMedVisRaycastMapper* m = s.Mapper;
+  vtkNew<vtkVolumeProperty> p;
+  p->SetIndependentComponents(1);
+  medvistest::MakeHeadProperty(p);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.1, 0.3, 0.1);
+  color->AddRGBPoint(1000.0, 0.2, 1.0, 0.3);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(300.0, 0.0);
+  opacity->AddPoint(1000.0, 0.3);
+  p->SetColor(1, color);
+  p->SetScalarOpacity(1, opacity);
+  s.Volume->SetProperty(p);
+  const int n = 40;
+  const vtkIdType bricks = BricksFor(two, n);
+  CHECK(bricks == 64);
+  CompareBricked("2 components, composite", s.Window, m, n, bricks);
+  // 4x4x4 slots of 41^3 texels of two int16 components, and the page table.
+  MEDVIS_CHECK_MSG(m->GetVolumeTextureBytes() == 164LL * 164 * 164 * 4 + 64 * 16,
+    m->GetVolumeTextureBytes() << " texture bytes");
+  const vtkIdType uploads = m->GetVolumeUploadCount();
+  m->SetWindow(1, 200.0, 800.0);
+  s.Window->Render();
+  MEDVIS_CHECK_MSG(m->GetVolumeUploadCount() == uploads, "windowing uploaded the bricks");
+  CompareBricked("2 components, composite, component 1 windowed", s.Window, m, n, bricks);
+  m->ResetWindow(1);
+  p->ShadeOn();
+  CompareBricked("2 components, composite, shaded", s.Window, m, n, bricks);
+  p->ShadeOff();
+  m->SetBlendModeToMaximumIntensity();
+  CompareBricked("2 components, MIP", s.Window, m, n, bricks);
+  m->SetBlendModeToComposite();
+  // Over the budget: both components at the coarser level.
+  CheckBudget("2 components, budget 1/3", s.Window, m, two->GetNumberOfPoints() * 4 / 3, 2);
 }
 
 // Over the budget: the coarser level that fits, its memory under the budget, its image error
@@ -568,15 +630,21 @@ void RunLimits()
       std::memset(tooLong->GetScalarPointer(), 0, ((1 << 16) + 1) * 4);
       mapper->SetInputData(tooLong);
     });
-  expectError("two components beyond the GL limit", "one-component",
-    [&]()
-    {
-      vtkNew<vtkImageData> wide;
-      wide->SetDimensions(max3D + 1, 2, 2);
-      wide->AllocateScalars(VTK_UNSIGNED_CHAR, 2);
-      std::memset(wide->GetScalarPointer(), 0, (max3D + 1) * 8);
-      mapper->SetInputData(wide);
-    });
+  // Two components beyond the GL limit: bricked like one (each slot holds both).
+  {
+    vtkNew<vtkImageData> wide;
+    wide->SetDimensions(max3D + 1, 2, 2);
+    wide->AllocateScalars(VTK_UNSIGNED_CHAR, 2);
+    std::memset(wide->GetScalarPointer(), 0, (max3D + 1) * 8);
+    mapper->SetInputData(wide);
+    property->SetIndependentComponents(1);
+    observer->Reset();
+    window->Render();
+    MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew() && observer->Errors == 0,
+      "two components beyond the GL limit did not draw: " << observer->LastError);
+    CHECK(mapper->GetResidentBrickCount() == BricksFor(wide, 256));
+    CHECK(glGetError() == GL_NO_ERROR);
+  }
   // And it recovers: a good volume draws again.
   mapper->SetInputData(rod);
   observer->Reset();
@@ -598,7 +666,10 @@ int TestMedVisRaycastBricking(int argc, char* argv[])
       data = argv[i + 1];
   }
   if (group == "phantom")
+  {
     RunPhantom();
+    RunComponents();
+  }
   else if (group == "stress")
     RunStress();
   else if (group == "ct")
