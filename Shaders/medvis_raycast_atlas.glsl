@@ -12,10 +12,14 @@
 // linear (or nearest) fetch reads, floor(x) and floor(x) + 1, are in that brick's slot (its N core
 // voxels and their high neighbour). Integer division picks the brick: exact at brick faces. (N
 // per axis: an axis shorter than N is one brick of its own length.)
+//
+// A brick that is not resident (vtkMedVisBrickAtlas.h, residency: every value in its slot is
+// transparent under the current table and window) has x = -1 in the page table and its minimum
+// in w: that value stands for every sample in it, transparent as all of them would be.
 
 #ifdef MEDVIS_ATLAS
 uniform sampler3D in_atlas;     // the bricks' slots, 1-4 channels (components), native precision
-uniform sampler3D in_pageTable; // one texel per brick: xyz = atlas texel origin of its slot
+uniform sampler3D in_pageTable; // per brick: xyz = atlas texel origin (x < 0: not resident, w)
 uniform vec3 in_atlasVolumeDims; // voxels of the whole volume along each axis
 uniform vec3 in_atlasLevelLast;  // the last voxel index of the stored level along each axis
 uniform vec2 in_atlasLevel;      // (s, (s - 1) / 2): level voxel j is on fine index s j + (s-1)/2
@@ -29,7 +33,12 @@ vec4 sampleVolume(vec3 p)
     in_atlasLevelLast);
   ivec3 n = ivec3(in_atlasBrick);         // integers, exact in float
   ivec3 brick = ivec3(x) / n;             // x >= 0: the conversion is floor
-  vec3 slot = texelFetch(in_pageTable, brick, 0).xyz;
+  vec4 page = texelFetch(in_pageTable, brick, 0);
+  if (page.x < 0.0)
+  {
+    return vec4(page.w);
+  }
+  vec3 slot = page.xyz;
   vec3 local = x - vec3(brick * n);       // in [0, N): exact (Sterbenz)
   return texture(in_atlas, (slot + local + 0.5) * in_atlasInvSize);
 }

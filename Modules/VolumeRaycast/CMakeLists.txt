@@ -51,6 +51,7 @@ set(private_classes
   vtkMedVisBrickAtlas
   vtkMedVisBrickGrid
   vtkMedVisBrickProxy
+  vtkMedVisBrickResidency
   vtkMedVisBrickPyramid
   vtkMedVisClassification
   vtkMedVisClipPlanes

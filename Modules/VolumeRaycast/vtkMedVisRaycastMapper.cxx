@@ -3,6 +3,7 @@
 #include "Private/vtkMedVisBrickAtlas.h"
 #include "Private/vtkMedVisBrickProxy.h"
 #include "Private/vtkMedVisBrickPyramid.h"
+#include "Private/vtkMedVisBrickResidency.h"
 #include "Private/vtkMedVisClassification.h"
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisComponents.h"
@@ -118,7 +119,7 @@ public:
   // The encoding of the volume as uploaded (one texture or the atlas).
   const medvis::TextureEncoding& VolumeEncoding() const
   {
-    return this->Atlas.GetBytes() > 0 ? this->Atlas.GetEncoding() : this->Volume.GetEncoding();
+    return this->Atlas.IsPrepared() ? this->Atlas.GetEncoding() : this->Volume.GetEncoding();
   }
 
   // Stages of Render() that only move data between the mapper and the stages above.
@@ -135,6 +136,9 @@ public:
   void FlatEndsT(bool overrides, double t[2]) const;
   bool UpdateProxy(vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest::Input& input,
     const medvis::Classification& classification, size_t level, bool& pays, std::string& problem);
+  bool UpdateResidency(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
+    const vtkMedVisRenderRequest::Input& input, const medvis::Classification& classification,
+    bool prefixReady, std::string& problem);
   bool PlaceRayGrid(vtkMedVisRaycastMapper* self, vtkMedVisRenderRequest::Geometry& geometry);
   bool FinishOffscreen(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
     const vtkMedVisRenderRequest& request, const int windowViewport[4], const int windowRect[4],
@@ -307,6 +311,7 @@ vtkMedVisRaycastMapper::vtkMedVisRaycastMapper()
   , ProxyGeometry(true)
   , LastProxyFaceCount(0)
   , LastProxyVisibleBricks(0)
+  , LastUploadedBrickCount(0)
   , MaskInput(nullptr)
   , MaskType(LabelMapMaskType)
   , MaskBlendFactor(1.0f)
@@ -655,10 +660,13 @@ bool vtkMedVisRaycastMapper::vtkInternals::UploadVolume(vtkMedVisRaycastMapper* 
   (bricked ? static_cast<vtkMedVisGLResource&>(this->Volume) : this->Atlas)
     .ReleaseGraphicsResources(window);
   const int interpolation = input.Property->GetInterpolationType();
-  const int upload = bricked ? static_cast<int>(this->Atlas.Update(window, input.Scalars,
-                                 input.Dims, input.Encoding, input.Atlas, interpolation, problem))
-                             : static_cast<int>(this->Volume.Update(window, input.Scalars,
-                                 input.Dims, input.Encoding, interpolation, problem));
+  // (The atlas's bricks go up in UpdateResidency, once the tables say which can be seen.)
+  const int upload = bricked
+    ? (this->Atlas.Prepare(window, input.Scalars, input.Dims, input.Encoding, input.Atlas)
+          ? vtkMedVisVolumeTexture::Uploaded
+          : vtkMedVisVolumeTexture::Unchanged)
+    : static_cast<int>(this->Volume.Update(
+        window, input.Scalars, input.Dims, input.Encoding, interpolation, problem));
   if (upload == vtkMedVisVolumeTexture::Failed)
   {
     return false;
@@ -1029,6 +1037,37 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
 }
 
 //------------------------------------------------------------------------------
+// Which bricks of the atlas must be resident (Private/vtkMedVisBrickResidency.h: the proxy's
+// Opacity rule for one component, over each brick's value range in data units), then the
+// atlas uploads the missing ones.
+bool vtkMedVisRaycastMapper::vtkInternals::UpdateResidency(vtkMedVisRaycastMapper* self,
+  vtkOpenGLRenderWindow* window, const vtkMedVisRenderRequest::Input& input,
+  const medvis::Classification& c, bool prefixReady, std::string& problem)
+{
+  int rule = -1;
+  const bool culls = input.Components == 1 && !input.Mask.Enabled && !input.TwoD && prefixReady &&
+    this->Prefix.IsValid() && !this->PrefixValues.empty() &&
+    vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule) &&
+    rule == vtkMedVisBrickProxy::Opacity;
+  vtkMedVisBrickProxy::Visibility v;
+  v.Rule = vtkMedVisBrickProxy::Opacity;
+  v.Window[0] = c.Window[0];
+  v.Window[1] = c.Window[1];
+  v.Prefix = &this->PrefixValues;
+  v.BelowOpacity = c.HasOverrides ? c.Below[3] * c.BelowMask[3] : 0.0;
+  v.AboveOpacity = c.HasOverrides ? c.Above[3] * c.AboveMask[3] : 0.0;
+  // Gradients read across brick faces: the visible bricks' neighbours, and the whole texture
+  // (vtkMedVisBrickAtlas.h, Residency).
+  const bool gradients = input.Shade || input.GradientOpacity;
+  std::vector<unsigned char> wanted;
+  medvis::WantedBricks(this->Atlas, culls ? &v : nullptr, gradients, wanted);
+  const int result =
+    this->Atlas.Update(window, wanted, gradients, input.Property->GetInterpolationType(), problem);
+  self->LastUploadedBrickCount = this->Atlas.GetLastUploadedBricks();
+  return result != vtkMedVisBrickAtlas::Failed;
+}
+
+//------------------------------------------------------------------------------
 // The ray grid: the window's viewport, or (RenderToImage, an image sample distance other than
 // 1) the offscreen target's, floor(viewport / distance) pixels. On the target the geometry's
 // viewport becomes (width, height, 0, 0) and the rectangle is scaled onto it, one texel wider on
@@ -1084,6 +1123,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::FinishOffscreen(vtkMedVisRaycastMappe
 void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   this->LastRenderDrew = false;
+  this->LastUploadedBrickCount = 0;
   vtkInternals& in = *this->Internals;
   vtkOpenGLRenderWindow* renWin =
     ren ? vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()) : nullptr;
@@ -1165,6 +1205,12 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     (!medvis::SetUpComponents(
        input.Property, this, input.Scalars, input.BlendMode, input.Comp, problem) ||
       !in.UpdateComponentTables(this, renWin, input.Comp, bricksReady, problem)))
+  {
+    return fail(problem);
+  }
+  // The atlas's resident bricks: those the table and the window may show (uploaded when missing).
+  if (input.Atlas.Bricked &&
+    !in.UpdateResidency(this, renWin, input, classification, bricksReady, problem))
   {
     return fail(problem);
   }
@@ -1385,6 +1431,7 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseAboveWindowColor: " << this->UseAboveWindowColor << "\n";
   os << indent << "MaximumTextureMemory: " << this->MaximumTextureMemory << "\n";
   os << indent << "BrickSizeForTesting: " << this->BrickSizeForTesting << "\n";
+  os << indent << "LastUploadedBrickCount: " << this->LastUploadedBrickCount << "\n";
   os << indent << "VolumeUploadCount: " << this->VolumeUploadCount << "\n";
   os << indent << "TransferFunctionUploadCount: " << this->TransferFunctionUploadCount << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";

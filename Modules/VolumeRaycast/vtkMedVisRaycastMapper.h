@@ -196,8 +196,14 @@
  * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
  * texture's within 1/255 and prints the differences. Over MaximumTextureMemory the whole
  * volume goes to a coarser level (GetAtlasLevel; TestMedVisRaycastBricking prints the image
- * error against full resolution). Not supported yet: keeping only the visible bricks resident,
- * a level per brick (far bricks
+ * error against full resolution). Only what can be seen is resident: for composite and additive
+ * of one component (no mask, no 2D table, skipping on) a brick whose values are all transparent
+ * under the table and the window is not uploaded (exact: it reads as its minimum; shaded, the
+ * visible bricks' face neighbours stay resident for the gradients, and the texture keeps every
+ * slot: shaded, uploads are saved, not memory); a window that reveals bricks
+ * uploads just those, one that hides uploads nothing (GetResidentBrickCount,
+ * GetLastUploadedBrickCount, GetVolumeTextureBytes; Private/vtkMedVisBrickResidency.h). Not
+ * supported yet: a level per brick (far bricks
  * coarser), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
  * atlas exceeds the GL limit cubed is refused). A shading caveat: exactly on the voxel lattice
  * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of
@@ -636,6 +642,8 @@ public:
   vtkIdType GetVolumeTextureBytes() const;
   /** Bricks resident in the brick atlas now (0: the volume is one texture, or none). */
   vtkIdType GetResidentBrickCount() const;
+  /** Bricks of the atlas the last frame uploaded (those it needed and lacked; 0 when none). */
+  vtkGetMacro(LastUploadedBrickCount, vtkIdType);
   /** Core voxels per axis of the atlas's bricks (0 when the volume is not bricked). */
   int GetAtlasBrickSize() const;
   /**
@@ -778,6 +786,7 @@ protected:
   bool ProxyGeometry;
   vtkIdType LastProxyFaceCount;
   vtkIdType LastProxyVisibleBricks;
+  vtkIdType LastUploadedBrickCount;
   vtkIdType LastWorkCounts[WORK_COUNTER_COUNT];
   vtkImageData* MaskInput;
   int MaskType;

@@ -361,8 +361,9 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
   {
     const medvis::AtlasLayout& atlas = r.In.Atlas;
     program->SetUniform3f("in_atlasVolumeDims", volumeDims);
-    const float invSize[3] = { 1.f / atlas.AtlasDims[0], 1.f / atlas.AtlasDims[1],
-      1.f / atlas.AtlasDims[2] };
+    // The atlas texture as allocated (it holds the resident bricks: fewer slots than the layout's).
+    const float invSize[3] = { 1.f / textures.Atlas->GetWidth(), 1.f / textures.Atlas->GetHeight(),
+      1.f / textures.Atlas->GetDepth() };
     program->SetUniform3f("in_atlasInvSize", invSize);
     const float brick[3] = { static_cast<float>(atlas.BrickDims[0]),
       static_cast<float>(atlas.BrickDims[1]), static_cast<float>(atlas.BrickDims[2]) };

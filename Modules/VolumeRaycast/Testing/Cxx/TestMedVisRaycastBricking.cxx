@@ -40,10 +40,36 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <utility>
 
 namespace
 {
 int& failures = medvistest::Failures();
+
+// The largest channel difference of two captures (printed); the first must show something (a
+// blank pair proves nothing).
+double PrintDifference(const char* what, vtkImageData* single, vtkImageData* bricked, int brick,
+  vtkIdType bricks, vtkIdType resident)
+{
+  vtkDataArray* a = single->GetPointData()->GetScalars();
+  vtkDataArray* b = bricked->GetPointData()->GetScalars();
+  double worst = 0.0, brightest = 0.0;
+  long long differing = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    const double va = a->GetVariantValue(i).ToDouble();
+    const double d = std::abs(va - b->GetVariantValue(i).ToDouble());
+    worst = std::max(worst, d);
+    brightest = std::max(brightest, va);
+    differing += d > 0.0 ? 1 : 0;
+  }
+  std::printf("%-52s bricks %3d^3 x %4lld (%4lld resident): max difference %.0f/255 (%lld of %lld "
+              "channels)\n",
+    what, brick, static_cast<long long>(bricks), static_cast<long long>(resident), worst, differing,
+    static_cast<long long>(a->GetNumberOfValues()));
+  MEDVIS_CHECK_MSG(brightest >= 40.0, what << ": the single-texture picture is (nearly) blank");
+  return worst;
+}
 
 // Draws the scene from one texture, then from bricks of `brick` voxels; the captures must agree
 // to 1/255 (with `assertExact` false the difference is only printed). The single-texture picture
@@ -62,29 +88,18 @@ void CompareBricked(const char* what, vtkRenderWindow* window, vtkMedVisRaycastM
   MEDVIS_CHECK_MSG(mapper->GetLastRenderDrew(), what << ": bricked did not draw");
   MEDVIS_CHECK_MSG(mapper->GetVolumeUploadCount() == uploads + 1,
     what << ": " << mapper->GetVolumeUploadCount() - uploads << " uploads for the bricks");
-  MEDVIS_CHECK_MSG(mapper->GetResidentBrickCount() == expectBricks,
-    what << ": " << mapper->GetResidentBrickCount() << " resident bricks, " << expectBricks
-         << " expected");
+  // Resident: every brick, or (composite and additive of one component) those the table and the
+  // window may show (Private/vtkMedVisBrickResidency.h), all uploaded by this frame.
+  const vtkIdType resident = mapper->GetResidentBrickCount();
+  MEDVIS_CHECK_MSG(resident > 0 && resident <= expectBricks,
+    what << ": " << resident << " resident bricks of " << expectBricks);
+  MEDVIS_CHECK_MSG(mapper->GetLastUploadedBrickCount() == resident,
+    what << ": " << mapper->GetLastUploadedBrickCount() << " bricks uploaded, " << resident
+         << " resident");
   CHECK(mapper->GetAtlasBrickSize() == brick);
   vtkSmartPointer<vtkImageData> bricked = medvistest::Capture(window);
   CHECK(glGetError() == GL_NO_ERROR);
-
-  vtkDataArray* a = single->GetPointData()->GetScalars();
-  vtkDataArray* b = bricked->GetPointData()->GetScalars();
-  double worst = 0.0, brightest = 0.0;
-  long long differing = 0;
-  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
-  {
-    const double va = a->GetVariantValue(i).ToDouble();
-    const double d = std::abs(va - b->GetVariantValue(i).ToDouble());
-    worst = std::max(worst, d);
-    brightest = std::max(brightest, va);
-    differing += d > 0.0 ? 1 : 0;
-  }
-  std::printf("%-52s bricks %3d^3 x %4lld: max difference %.0f/255 (%lld of %lld channels)\n", what,
-    brick, static_cast<long long>(expectBricks), worst, differing,
-    static_cast<long long>(a->GetNumberOfValues()));
-  MEDVIS_CHECK_MSG(brightest >= 40.0, what << ": the single-texture picture is (nearly) blank");
+  const double worst = PrintDifference(what, single, bricked, brick, expectBricks, resident);
   MEDVIS_CHECK_MSG(
     !assertExact || worst <= 1.0, what << ": bricked differs by " << worst << "/255");
 }
@@ -243,6 +258,116 @@ void RunPhantom()
   slice->SetNormal(1.0, 0.4, 0.25);
   grey->SetSliceFunction(slice);
   CompareBricked("slice (oblique)", s.Window, m, n, bricks);
+}
+
+// Only what can be seen is resident (composite, one component): a bone-only look keeps few of
+// the phantom's 64 bricks; a window that reveals soft tissue uploads just the bricks it reveals;
+// a window that hides uploads nothing; every picture equals the single texture's (1/255).
+void RunResidency()
+{
+  HeadScene s(256, 160, 160);
+  vtkMedVisRaycastMapper* m = s.Mapper;
+  vtkNew<vtkVolumeProperty> bone;
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(-1000.0, 0.3, 0.2, 0.1);
+  color->AddRGBPoint(2000.0, 1.0, 1.0, 0.9);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(-1000.0, 0.0);
+  opacity->AddPoint(400.0, 0.0);
+  opacity->AddPoint(1200.0, 0.6);
+  opacity->AddPoint(2000.0, 0.8);
+  bone->SetColor(color);
+  bone->SetScalarOpacity(opacity);
+  bone->SetInterpolationTypeToLinear();
+  s.Volume->SetProperty(bone);
+  const int n = 32;
+  const vtkIdType bricks = BricksFor(s.Image, n);
+  const vtkIdType fullBytes = 264LL * 264 * 264 * 2 + bricks * 16; // 8^3 slots of 33^3
+  // The window at `lo, hi` drawn from the bricks (already resident ones kept), then from one
+  // texture: the two must agree. Returns the bricks uploaded by the bricked frame.
+  auto windowed = [&](const char* what, double lo, double hi, vtkIdType& resident)
+  {
+    m->SetWindow(lo, hi);
+    s.Window->Render();
+    CHECK(m->GetLastRenderDrew());
+    const vtkIdType uploaded = m->GetLastUploadedBrickCount();
+    resident = m->GetResidentBrickCount();
+    vtkSmartPointer<vtkImageData> bricked = medvistest::Capture(s.Window);
+    std::printf(
+      "%-52s %lld bricks uploaded, %lld resident, %lld texture bytes (all bricks: %lld)\n", what,
+      static_cast<long long>(uploaded), static_cast<long long>(resident),
+      static_cast<long long>(m->GetVolumeTextureBytes()), static_cast<long long>(fullBytes));
+    MEDVIS_CHECK_MSG(m->GetVolumeTextureBytes() <= fullBytes, what << ": more bytes than all");
+    return std::make_pair(uploaded, bricked);
+  };
+  auto single = [&]()
+  {
+    const int knob = m->GetBrickSizeForTesting();
+    m->SetBrickSizeForTesting(0);
+    s.Window->Render();
+    vtkSmartPointer<vtkImageData> image = medvistest::Capture(s.Window);
+    m->SetBrickSizeForTesting(knob);
+    return image;
+  };
+  for (int shade = 0; shade < 2; ++shade)
+  {
+    bone->SetShade(shade);
+    const std::string look = shade ? "bone only, shaded" : "bone only";
+    // Bone only: few bricks resident, all uploaded by the first frame.
+    m->ResetWindow();
+    vtkSmartPointer<vtkImageData> reference = single();
+    m->SetBrickSizeForTesting(n);
+    vtkIdType boneResident = 0;
+    auto first = windowed(look.c_str(), -1000.0, 2000.0, boneResident);
+    CHECK(first.first == boneResident);
+    // (Shaded, the face neighbours of visible bricks are resident too: gradients read into them.)
+    MEDVIS_CHECK_MSG(boneResident > 0 && boneResident < (shade ? bricks : bricks / 2),
+      look << ": " << boneResident << " of " << bricks << " bricks resident");
+    // (Shaded, the texture keeps every slot: vtkMedVisBrickAtlas.h, Residency.)
+    MEDVIS_CHECK_MSG(
+      shade ? m->GetVolumeTextureBytes() == fullBytes : m->GetVolumeTextureBytes() < fullBytes,
+      look << ": " << m->GetVolumeTextureBytes() << " texture bytes");
+    CHECK(PrintDifference(look.c_str(), reference, first.second, n, bricks, boneResident) <= 1.0);
+    // A window that reveals soft tissue (400 HU of the table now falls on -67 HU).
+    vtkIdType revealed = 0;
+    auto reveal =
+      windowed((look + ", window revealing soft tissue").c_str(), -1000.0, 1000.0, revealed);
+    MEDVIS_CHECK_MSG(revealed > boneResident && reveal.first == revealed - boneResident,
+      look << ": revealing uploaded " << reveal.first << " bricks, resident " << boneResident
+           << " -> " << revealed);
+    // A window that hides (the table's 400 HU falls on 1333 HU): nothing uploaded, nothing evicted.
+    vtkIdType hidden = 0;
+    auto hide = windowed((look + ", window hiding").c_str(), -1000.0, 2600.0, hidden);
+    MEDVIS_CHECK_MSG(hide.first == 0 && hidden == revealed,
+      look << ": hiding uploaded " << hide.first << " bricks, resident " << hidden);
+    // A window that shows everything, air included (shaded: all but air, whose gradient of 0
+    // would leave the picture unlit): the rest goes up, the atlas grows (its resident slots
+    // copied on the GPU).
+    vtkIdType all = 0;
+    auto everything = windowed((look + ", window showing all").c_str(), shade ? -2000.0 : -3000.0,
+      shade ? 1000.0 : 0.0, all);
+    MEDVIS_CHECK_MSG((shade ? all > hidden : all == bricks) && everything.first == all - hidden,
+      look << ": showing all uploaded " << everything.first << " bricks, resident " << all);
+    CHECK(shade || m->GetVolumeTextureBytes() == fullBytes);
+    // Against one texture at the last three windows.
+    CHECK(PrintDifference((look + ", window showing all").c_str(), single(), everything.second, n,
+            bricks, all) <= 1.0);
+    m->SetWindow(-1000.0, 2600.0);
+    CHECK(PrintDifference(
+            (look + ", window hiding").c_str(), single(), hide.second, n, bricks, hidden) <= 1.0);
+    m->SetWindow(-1000.0, 1000.0);
+    CHECK(PrintDifference((look + ", window revealing soft tissue").c_str(), single(),
+            reveal.second, n, bricks, revealed) <= 1.0);
+    // Every brick for a mode where transparent values count (MIP).
+    m->SetBrickSizeForTesting(n);
+    m->SetBlendModeToMaximumIntensity();
+    s.Window->Render();
+    MEDVIS_CHECK_MSG(m->GetResidentBrickCount() == bricks,
+      look << ": MIP has " << m->GetResidentBrickCount() << " resident");
+    m->SetBlendModeToComposite();
+    m->SetBrickSizeForTesting(0);
+  }
+  m->ResetWindow();
 }
 
 // Multi-component data in bricks: the 128^3 phantom (HU) as component 0 and a spherical shell
@@ -669,6 +794,7 @@ int TestMedVisRaycastBricking(int argc, char* argv[])
   {
     RunPhantom();
     RunComponents();
+    RunResidency();
   }
   else if (group == "stress")
     RunStress();

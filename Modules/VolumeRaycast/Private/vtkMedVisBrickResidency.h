@@ -1,0 +1,49 @@
+/**
+ * @file   vtkMedVisBrickResidency.h
+ * @brief  Which bricks of the atlas must be resident this frame (private).
+ *
+ * What it does: the residency rule of issue 16's item 2. A brick of the atlas
+ * (vtkMedVisBrickAtlas) needs to be resident only when a value in its slot may show anything:
+ * where the brick proxy's Opacity rule (vtkMedVisBrickProxy::BrickMayBeVisible, one table entry
+ * wider than the shader's own test) says so over the slot's range, under the current table and
+ * window. A brick that is not resident reads as its minimum (medvis_raycast_atlas.glsl), which is
+ * transparent like every value of it, so the picture is the very one of a full atlas. When
+ * gradients are needed (shading, gradient opacity) a visible brick's six face neighbours are
+ * resident too: a gradient at a sample reads one voxel along each axis, into the neighbour.
+ *
+ * The rule applies to composite and additive on one component, without a mask or a 2D transfer
+ * function, with the visibility prefix at hand (empty-space skipping on); in every other case
+ * (MIP, MinIP, average, DRR, isosurfaces, slices, several components, masks) every brick is
+ * resident: there a transparent value still changes the picture, or the visibility is not the
+ * table's alone.
+ *
+ * What it does not: upload, evict or grow anything (vtkMedVisBrickAtlas::Update does). A window
+ * or table change that hides bricks evicts none (no upload; the memory stays until the volume
+ * changes); one that reveals bricks makes the atlas upload just those.
+ *
+ * Cost: per frame one prefix look-up per brick (a few dozen for 256^3 bricks of a 1 GB volume)
+ * and, shaded, six neighbour marks per visible brick; the upload of the bricks that go up.
+ */
+#ifndef vtkMedVisBrickResidency_h
+#define vtkMedVisBrickResidency_h
+
+#include "Private/vtkMedVisBrickProxy.h"
+
+#include <vector>
+
+class vtkMedVisBrickAtlas;
+
+namespace medvis
+{
+/**
+ * `wanted[k]` = 1 for each brick of `atlas` (prepared) that must be resident under
+ * `visibility` (the Opacity rule, values in data units: CodeScale 1, CodeOffset 0), widened by
+ * the face neighbours when `gradients`; `visibility` null: every brick (wanted left empty).
+ * Returns the count of wanted bricks.
+ */
+long long WantedBricks(const vtkMedVisBrickAtlas& atlas,
+  const vtkMedVisBrickProxy::Visibility* visibility, bool gradients,
+  std::vector<unsigned char>& wanted);
+}
+
+#endif
