@@ -174,8 +174,9 @@ int TestMedVisRaycastBadInput(int, char*[])
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_UNSIGNED_CHAR, 5)); });
   expectError("bit scalars", "Unsupported scalar type",
     [](vtkMedVisRaycastMapper* m) { m->SetInputData(Cube(8, VTK_BIT)); });
-  // (One component beyond the limit is drawn in bricks since issue 16: TestMedVisRaycastBricking;
-  // two components are not.)
+  // (A volume beyond the limit is drawn in bricks since issue 16, 1-4 components:
+  // TestMedVisRaycastBricking; not when even the coarsest level's bricks exceed the budget, as
+  // with 64 bytes here: the error says both.)
   expectError("above GL_MAX_3D_TEXTURE_SIZE", "GL_MAX_3D_TEXTURE_SIZE",
     [max3D](vtkMedVisRaycastMapper* m)
     {
@@ -183,6 +184,7 @@ int TestMedVisRaycastBadInput(int, char*[])
       wide->SetDimensions(max3D + 1, 2, 2);
       wide->AllocateScalars(VTK_UNSIGNED_CHAR, 2);
       m->SetInputData(wide);
+      m->SetMaximumTextureMemory(64);
     });
   expectError("above the memory budget", "MaximumTextureMemory",
     [](vtkMedVisRaycastMapper* m)
