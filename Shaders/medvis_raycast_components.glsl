@@ -1,6 +1,7 @@
 // medvis_raycast_components.glsl: multi-component data (MEDVIS_COMPONENTS 2..4, one 2-4 channel
 // texture in the scalars' native precision): each component's window-normalised value
-// (sampleTs), its table row (lookupRow), and the blend modes of such data
+// (sampleTs), its table row (lookupRow) or, composite with MEDVIS_TF2D, its 2D table (lookup2D),
+// and the blend modes of such data
 // (MEDVIS_BLEND_Components<mode>: composite, MIP, MinIP, average, additive), as
 // Private/vtkMedVisComponents.h defines them (the reference raycaster computes the same in
 // double). MEDVIS_DEPENDENT: IndependentComponents off (2: colour + opacity, 4: RGB + opacity,
@@ -57,6 +58,22 @@ vec4 lookupRow(int row, float t)
 #endif
   return MEDVIS_LABEL_ROW(row, c, t); // a label map's row (medvis_raycast_mask.glsl)
 }
+
+#if defined(MEDVIS_TF2D) && defined(MEDVIS_BLEND_ComponentsComposite)
+// 2D transfer functions, one per table row (Private/vtkMedVisTransferFunction2D.h): the tables
+// stacked in one texture; colour and opacity per unit distance of table k at x = t and
+// y = |gradient of component c| / in_tf2dGradientMax[c] (independent: c = k; dependent: table 0,
+// the opacity component's gradient), both clamped to [0, 1], bilinear between texel centres.
+uniform sampler2D in_tf2d;
+uniform vec4 in_tf2dComponentMap[4]; // per table: (x scale, y scale, x offset, y offset)
+uniform vec4 in_tf2dGradientMax;     // per component: the top of its |g| axis (follows its window)
+
+vec4 lookup2D(int k, float t, float y)
+{
+  vec2 xy = clamp(vec2(t, y), 0.0, 1.0);
+  return texture(in_tf2d, xy * in_tf2dComponentMap[k].xy + in_tf2dComponentMap[k].zw);
+}
+#endif
 
 float opticalDepth(float alpha)
 {
@@ -159,7 +176,7 @@ float g_indexPerS; // voxels per unit of s along the ray
 bool g_cutShade;   // the current sample is shaded with g_cutNormal
 #endif
 
-#ifdef MEDVIS_COMPONENT_SURFACES
+#if defined(MEDVIS_COMPONENT_SURFACES) || defined(MEDVIS_TF2D)
 // World-space gradient of every component at p (gradientAt's definition, per channel).
 void componentGradients(vec3 p, out vec3 g[4])
 {
@@ -180,6 +197,9 @@ void componentGradients(vec3 p, out vec3 g[4])
   }
 }
 
+#endif
+
+#ifdef MEDVIS_COMPONENT_SURFACES
 // Component k's gradient opacity and shading (the single-component order: opacity first).
 vec4 componentSurface(int k, vec4 c, vec3 g, vec3 p)
 {
@@ -252,7 +272,15 @@ vec4 classifyComponents(vec4 t, vec3 p)
   {
     return vec4(0.0);
   }
+#ifdef MEDVIS_TF2D
+  // The one 2D table, at the opacity component's gradient for both (vtkMedVisComponents.h).
+  vec3 g[4];
+  componentGradients(p, g);
+  float y = length(g[MEDVIS_COMPONENTS - 1]) / in_tf2dGradientMax[MEDVIS_COMPONENTS - 1];
+  vec4 c = vec4(0.0, 0.0, 0.0, lookup2D(0, ta, y).a);
+#else
   vec4 c = vec4(0.0, 0.0, 0.0, lookupRow(0, ta).a);
+#endif
   if (!(c.a > 0.0))
   {
     return vec4(0.0);
@@ -262,12 +290,16 @@ vec4 classifyComponents(vec4 t, vec3 p)
   {
     c[k] = MEDVIS_IS_NAN(t[k]) ? 0.0 : clamp(t[k], 0.0, 1.0); // RGB direct
   }
+#elif defined(MEDVIS_TF2D)
+  c.rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookup2D(0, t.x, y).rgb;
 #else
   c.rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookupRow(0, t.x).rgb;
 #endif
 #ifdef MEDVIS_COMPONENT_SURFACES
+#ifndef MEDVIS_TF2D
   vec3 g[4];
   componentGradients(p, g);
+#endif
   c = componentSurface(MEDVIS_COMPONENTS - 1, c, g[MEDVIS_COMPONENTS - 1], p);
 #endif
   return c.a > 0.0 ? vec4(c.rgb, opticalDepth(c.a)) : vec4(0.0);
@@ -277,10 +309,21 @@ vec4 classifyComponents(vec4 t, vec3 p)
   // opaque, with the colour that limit gives.
   vec4 cs[MEDVIS_COMPONENTS];
   bool visible = false;
+#ifdef MEDVIS_TF2D
+  // 2D transfer functions: the opacity depends on the gradient, needed for every sample.
+  vec3 g[4];
+  componentGradients(p, g);
+#endif
   for (int i = 0; i < MEDVIS_COMPONENTS; ++i)
   {
     // NaN is transparent; a weight of 0 removes the component.
+#ifdef MEDVIS_TF2D
+    cs[i] = MEDVIS_IS_NAN(t[i]) || in_componentWeight[i] <= 0.0
+      ? vec4(0.0)
+      : lookup2D(i, t[i], length(g[i]) / in_tf2dGradientMax[i]);
+#else
     cs[i] = MEDVIS_IS_NAN(t[i]) || in_componentWeight[i] <= 0.0 ? vec4(0.0) : lookupRow(i, t[i]);
+#endif
     visible = visible || cs[i].a > 0.0;
   }
   if (!visible)
@@ -288,8 +331,10 @@ vec4 classifyComponents(vec4 t, vec3 p)
     return vec4(0.0);
   }
 #ifdef MEDVIS_COMPONENT_SURFACES
+#ifndef MEDVIS_TF2D
   vec3 g[4];
   componentGradients(p, g);
+#endif
   for (int i = 0; i < MEDVIS_COMPONENTS; ++i)
   {
     cs[i] = cs[i].a > 0.0 ? componentSurface(i, cs[i], g[i], p) : cs[i];

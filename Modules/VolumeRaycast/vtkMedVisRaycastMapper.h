@@ -60,8 +60,20 @@
  * dependent components (VTK 9.1 tests component 0, a colour, against the iso values: no
  * meaning, refused as VTK has none), DRR (our own mode integrates one attenuation field in
  * Hounsfield units; extract one component), 3 dependent components (VTK has no meaning for
- * them either) and more than 4 components. Not yet with more than one component, refused with
- * an error: 2D transfer functions (VTK 9.1 takes one per component). Masks and label maps over
+ * them either) and more than 4 components. 2D transfer functions (composite) of independent
+ * components: one table per component (vtkVolumeProperty::SetTransferFunction2D(i, image), VTK
+ * 9.1's), read at the component's value over its window (default: its finite data range, as for
+ * one component) and its own gradient magnitude over 0 .. 0.25 window width / mean spacing (the
+ * window stretches both axes: two uniforms per component, no upload), combined with
+ * ComponentWeight and shaded per component as the 1D ones, no gradient-opacity function (the
+ * tables hold it, as in VTK); the tables are stacked in one RGBA32F texture, re-uploaded only
+ * when one changes (Private/vtkMedVisTransferFunction2D.h). A component without its table is an
+ * error (VTK 9.1 draws it with an unbound texture). Dependent components read the one table of
+ * index 0 (VTK 9.1's): 2 components the colour at component 0's value and the opacity at
+ * component 1's, 4 components RGB direct and the opacity at component 3's, both at the opacity
+ * component's gradient magnitude and shaded with it (our dependent definition; VTK 9.1 reads the
+ * table at component 0's gradient, and for 2 components takes the sample's opacity from the
+ * colour component's texel, which we take for a slip). Masks and label maps over
  * several components: see the masks paragraph below.
  * Cut-face shading (composite) shades every shaded component with the plane's normal near the
  * cut, as for one component.
@@ -205,7 +217,9 @@
  * GetLastUploadedBrickCount, GetVolumeTextureBytes; Private/vtkMedVisBrickResidency.h). Not
  * supported yet: a level per brick (far bricks
  * coarser), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
- * atlas exceeds the GL limit cubed is refused). A shading caveat: exactly on the voxel lattice
+ * atlas exceeds the GL limit cubed, or one texture of more than 2^31 - 1 bytes, whose texel
+ * offsets overflow 32-bit index math, is refused; a budget below that stores a coarser level;
+ * TestMedVisRaycastBrickingLimits). A shading caveat: exactly on the voxel lattice
  * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of
  * exactly 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress prints it.
  *
@@ -566,8 +580,8 @@ public:
    * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), 1-4
    * components. When the full-resolution atlas exceeds the budget, the whole volume is stored
    * at the first coarser level (1/2, 1/4 or 1/8 per axis, min/max preserving) that fits
-   * (GetAtlasLevel); when even 1/8 does not fit, or the atlas exceeds the GL limit cubed, the
-   * volume is refused with an error.
+   * (GetAtlasLevel); when even 1/8 does not fit, or the atlas exceeds the GL limit cubed or
+   * 2^31 - 1 bytes (with no budget below that), the volume is refused with an error.
    */
   vtkSetClampMacro(MaximumTextureMemory, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumTextureMemory, vtkIdType);

@@ -29,7 +29,8 @@ bool IsConstantOne(vtkPiecewiseFunction* f)
 }
 
 //------------------------------------------------------------------------------
-bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool twoD,
+bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode,
+  bool vtkNotUsed(twoD), // (2D transfer functions: every composite case below takes them)
   std::string& problem, const char* arrayName)
 {
   std::ostringstream msg;
@@ -89,13 +90,6 @@ bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode, bool
     problem = msg.str() +
       ": only composite, maximum, minimum, average, additive, isosurface and slice blending "
       "support multi-component data.";
-    return false;
-  }
-  if (twoD)
-  {
-    problem = msg.str() +
-      ": 2D transfer functions (one per component in VTK 9.1) are not supported with "
-      "multi-component data yet.";
     return false;
   }
   return true;
@@ -206,6 +200,33 @@ void DirectColorRange(int scalarType, double range[2])
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// The 2D transfer functions' tables (one per component; dependent components: one), and each
+// unset window's default: the component's finite data range (VTK's value axis), as for one
+// component (direct RGB colour keeps its 1D default, read without a table).
+bool SetUpComponentTables2D(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
+  vtkDataArray* scalars, Components& out, std::string& problem)
+{
+  if (!SetUpTransferFunction2D(property, out.Rows, out.Tables2D, problem))
+  {
+    return false;
+  }
+  for (int i = 0; i < out.Count; ++i)
+  {
+    if (!(mapper && mapper->GetWindowIsSet(i)) && !(out.DirectColor && i < 3))
+    {
+      double range[2];
+      scalars->GetFiniteRange(range, i);
+      out.Window[i][0] = range[0];
+      out.Window[i][1] = range[1] > range[0] ? range[1] : range[0] + 1.0;
+    }
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
 bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
   vtkDataArray* scalars, int blendMode, Components& out, std::string& problem)
 {
@@ -245,6 +266,14 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
     out.UnitDistance[i] = std::max(1e-12, property->GetScalarOpacityUnitDistance(i));
     out.SigmaScale[i] = out.Independent ? u0 / out.UnitDistance[i] : 1.0;
   }
+  // 2D transfer functions (composite; vtkMedVisTransferFunction2D.h): one table per table row,
+  // whose value axis spans the window, else the finite data range.
+  out.TwoD = out.Count > 1 && blendMode == vtkVolumeMapper::COMPOSITE_BLEND &&
+    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  if (out.TwoD && !SetUpComponentTables2D(property, mapper, scalars, out, problem))
+  {
+    return false;
+  }
   for (int r = 0; r < out.Rows; ++r)
   {
     out.Tables[r].Window[0] = out.Window[r][0];
@@ -271,7 +300,8 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
       out.Material[i][1] = property->GetDiffuse(from);
       out.Material[i][2] = property->GetSpecular(from);
       out.Material[i][3] = property->GetSpecularPower(from);
-      if (property->HasGradientOpacity(from) && !property->GetDisableGradientOpacity(from) &&
+      if (!out.TwoD && property->HasGradientOpacity(from) &&
+        !property->GetDisableGradientOpacity(from) &&
         !IsConstantOne(property->GetGradientOpacity(from)))
       {
         out.GradientOpacity[i] = property->GetGradientOpacity(from);

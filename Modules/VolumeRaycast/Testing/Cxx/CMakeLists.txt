@@ -33,6 +33,7 @@ set(medvis_cxx_tests
   TestMedVisImageSampleDistance.cxx
   TestMedVisRaycastComponents.cxx
   TestMedVisRaycastBricking.cxx
+  TestMedVisRaycastBrickingLimits.cxx
   TestMedVisRaycastMaskComponents.cxx
   TestMedVisSceneDepthStencil.cxx
   )
@@ -177,10 +178,11 @@ set_tests_properties(MedVis.TestMedVisRaycastCropping PROPERTIES TIMEOUT 400 LAB
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # Multi-component data (issue 15): each group against the reference, and two baseline scenes.
-foreach(group IN ITEMS independent dependent surfaces isosurface slice windows skipping bad)
+foreach(group IN ITEMS independent dependent surfaces isosurface slice windows skipping bad
+    tf2d)
   add_test(NAME MedVis.TestMedVisRaycastComponents.${group}
     COMMAND ${driver} TestMedVisRaycastComponents -group ${group} -T "${temporary}")
-  set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 300
+  set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 600
     LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 # Binary masks (and refused label maps) over multi-component data, every mode, against the reference.
@@ -207,6 +209,13 @@ foreach(group IN ITEMS phantom stress ct limits)
     LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
     SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endforeach()
+
+# Bad input for bricks (issue 16, item 5): budgets below the coarsest level, axes beyond 2^16,
+# one texture beyond 2^31 - 1 bytes: one clear error, nothing drawn, no GL error.
+add_test(NAME MedVis.TestMedVisRaycastBrickingLimits
+  COMMAND ${driver} TestMedVisRaycastBrickingLimits -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisRaycastBrickingLimits PROPERTIES TIMEOUT 300
+  LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 
 # The numerical-stability stress suite: every case against the reference raycaster.
 add_test(NAME MedVis.Stress COMMAND ${driver} TestMedVisStress -T "${temporary}")
