@@ -5,11 +5,13 @@
 //   -group phantom  the 256^3 head phantom in every blend mode, shading, gradient opacity,
 //                   isosurfaces, DRR, slice, clip planes (keep, cut-away), cropping, nearest,
 //                   skipping off, bricks that do not divide the volume; windowing costs no upload;
-//                   two components (composite, windowed, shaded, MIP, over the budget)
+//                   two components (composite, windowed, shaded, MIP, over the budget); only
+//                   what can be seen resident (a bone look; windows that reveal and hide)
 //   -group stress   rays running along brick faces (axis-parallel, pixel rays on the face
 //                   planes; composite, MIP; shaded only printed, see RunStress), a camera
 //                   inside the volume at a corner of eight bricks, shaded
-//   -group ct       the real whole-body CT (../shared/data), composite shaded, MIP, clipped
+//   -group ct       the real whole-body CT (../shared/data), composite shaded, MIP, clipped,
+//                   a bone look with fewer bricks resident
 //   -group limits   no user setting: a volume 4x longer than GL_MAX_3D_TEXTURE_SIZE is bricked
 //                   on its own and matches the reference raycaster within the stress suite's
 //                   bounds; the counters (uploads, resident bricks, texture bytes); bad input
@@ -603,6 +605,25 @@ int RunCT(const std::string& data)
   property->ShadeOff();
   mapper->SetBlendModeToMaximumIntensity();
   CompareBricked("real CT, MIP", scene.Window, mapper, 64, BricksFor(ct, 64));
+  // Only what can be seen is resident: a bone look (composite, unshaded) keeps few bricks.
+  mapper->SetBlendModeToComposite();
+  vtkNew<vtkPiecewiseFunction> bone;
+  bone->AddPoint(-1024.0, 0.0);
+  bone->AddPoint(250.0, 0.0);
+  bone->AddPoint(1000.0, 0.5);
+  bone->AddPoint(2000.0, 0.8);
+  property->SetScalarOpacity(bone);
+  const vtkIdType bricks = BricksFor(ct, 64);
+  CompareBricked("real CT, bone only", scene.Window, mapper, 64, bricks);
+  std::printf("real CT, bone only: %lld of %lld bricks resident, %lld texture bytes for %lld voxel "
+              "bytes\n",
+    static_cast<long long>(mapper->GetResidentBrickCount()), static_cast<long long>(bricks),
+    static_cast<long long>(mapper->GetVolumeTextureBytes()),
+    static_cast<long long>(ct->GetNumberOfPoints() * 2));
+  MEDVIS_CHECK_MSG(mapper->GetResidentBrickCount() < bricks / 2,
+    "real CT, bone only: " << mapper->GetResidentBrickCount() << " of " << bricks << " resident");
+  MEDVIS_CHECK_MSG(mapper->GetVolumeTextureBytes() < ct->GetNumberOfPoints() * 2,
+    "real CT, bone only: " << mapper->GetVolumeTextureBytes() << " texture bytes");
   return 0;
 }
 
