@@ -406,8 +406,10 @@ vtkMedVisBrickAtlas::Result vtkMedVisBrickAtlas::Update(vtkOpenGLRenderWindow* w
         }
         else
         {
-          const double lo =
-            this->Ranges[2 * k] <= this->Ranges[2 * k + 1] ? this->Ranges[2 * k] : 0.0;
+          // (A brick of only NaN, float data: NaN, transparent as its samples are.)
+          const double lo = this->Ranges[2 * k] <= this->Ranges[2 * k + 1]
+            ? this->Ranges[2 * k]
+            : std::numeric_limits<double>::quiet_NaN();
           page[0] = -1.f;
           page[3] = static_cast<float>((lo - this->Encoding.Offset) / this->Encoding.Scale);
         }
