@@ -52,6 +52,7 @@ set(private_classes
   vtkMedVisBrickAtlas
   vtkMedVisBrickGrid
   vtkMedVisBrickProxy
+  vtkMedVisBrickResidency
   vtkMedVisBrickPyramid
   vtkMedVisClassification
   vtkMedVisClipPlanes
