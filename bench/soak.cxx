@@ -67,6 +67,7 @@
 //
 // The summary (stdout, and --report as markdown) lists the frames, the per-change counts, RSS at
 // warm-up / end and the largest growth, the frame times, the GL errors and the mapper's counters.
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -99,7 +100,6 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
 
 #include <unistd.h>
 

@@ -9,7 +9,16 @@
 #include "vtkOpenGLState.h"
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
+#include "vtkVersionMacros.h"
+
+// VTK 9.4 replaced GLEW with glad: the loader header and the way GL is loaded differ (below).
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+#define MEDVIS_EGL_WINDOW_USES_GLAD 1
+#include "vtk_glad.h" // before any other GL header
+#else
+#define MEDVIS_EGL_WINDOW_USES_GLAD 0
 #include "vtk_glew.h" // before any other GL header
+#endif
 
 // No X11 types in the EGL headers: this window must not need X at all (and Xlib's macros clash
 // with VTK's names).
@@ -26,7 +35,7 @@
 #include <sstream>
 #include <vector>
 
-#ifndef GLEW_ERROR_NO_GLX_DISPLAY
+#if !MEDVIS_EGL_WINDOW_USES_GLAD && !defined(GLEW_ERROR_NO_GLX_DISPLAY)
 #define GLEW_ERROR_NO_GLX_DISPLAY 4
 #endif
 
@@ -653,6 +662,15 @@ void vtkMedVisEGLRenderWindow::Initialize()
 //------------------------------------------------------------------------------
 void vtkMedVisEGLRenderWindow::OpenGLInitContext()
 {
+#if MEDVIS_EGL_WINDOW_USES_GLAD
+  // VTK 9.4+ loads GL through glad from the loader its window names: eglGetProcAddress (Mesa
+  // and libglvnd resolve core entry points through it too). The superclass then checks the
+  // version and sets Initialized; no GLEW, so no GLX trap.
+  this->SetOpenGLSymbolLoader([](void*, const char* name) -> VTKOpenGLAPIProc
+    { return reinterpret_cast<VTKOpenGLAPIProc>(eglGetProcAddress(name)); },
+    nullptr);
+  this->Superclass::OpenGLInitContext();
+#else
   // vtkOpenGLRenderWindow::OpenGLInitContext rejects anything but GLEW_OK. Debian's GLEW is the
   // GLX build: glewInit() first loads every GL entry point (through libglvnd, which dispatches
   // to the current EGL context) and then fails in its GLX part for want of an X display. That
@@ -689,6 +707,7 @@ void vtkMedVisEGLRenderWindow::OpenGLInitContext()
   {
     this->MaximumHardwareLineWidth = range[1];
   }
+#endif
 }
 
 //------------------------------------------------------------------------------

@@ -30,7 +30,9 @@
  * Two traps of Debian's VTK handled here (docs/HEADLESS.md): glewInit() returns
  * GLEW_ERROR_NO_GLX_DISPLAY (no X display) after it has loaded every GL entry point through
  * libglvnd, which is accepted; and eglTerminate() on a display shared by windows would kill all
- * their contexts, hence the reference count.
+ * their contexts, hence the reference count. With VTK 9.4+ (glad instead of GLEW) the window
+ * hands eglGetProcAddress to SetOpenGLSymbolLoader instead; such a VTK has an EGL window of its
+ * own, so the 9.5 build does not need this module (docs/HEADLESS.md).
  */
 #ifndef vtkMedVisEGLRenderWindow_h
 #define vtkMedVisEGLRenderWindow_h

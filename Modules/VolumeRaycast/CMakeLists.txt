@@ -78,7 +78,7 @@ set(private_classes
   vtkMedVisVolumeTexture
   vtkMedVisWorkCounters)
 set(private_sources)
-set(private_headers Private/vtkMedVisGLResourceGuard.h)
+set(private_headers Private/vtkMedVisGLResourceGuard.h Private/vtkMedVisOpenGL.h)
 foreach(class IN LISTS private_classes)
   list(APPEND private_sources "Private/${class}.cxx")
   list(APPEND private_headers "Private/${class}.h")

@@ -23,6 +23,7 @@
 #include "Private/vtkMedVisVolumeTexture.h"
 #include "Private/vtkMedVisWorkCounters.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -35,7 +36,6 @@
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>

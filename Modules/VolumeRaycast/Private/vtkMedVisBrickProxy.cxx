@@ -2,6 +2,7 @@
 
 #include "Private/vtkMedVisShaderSource.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
@@ -12,7 +13,6 @@
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkVolumeMapper.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>

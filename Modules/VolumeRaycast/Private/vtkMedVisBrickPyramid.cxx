@@ -1,9 +1,9 @@
 #include "Private/vtkMedVisBrickPyramid.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <utility>

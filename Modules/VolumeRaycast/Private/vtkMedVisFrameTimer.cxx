@@ -1,6 +1,6 @@
 #include "Private/vtkMedVisFrameTimer.h"
 
-#include "vtk_glew.h"
+#include "Private/vtkMedVisOpenGL.h"
 
 #include <algorithm>
 #include <cmath>
@@ -77,7 +77,7 @@ void vtkMedVisFrameTimer::Begin(double& lastDrawTime)
 {
   // The previous frame's query is read once its result is there (no stall); a new one is
   // started only when none is pending.
-  const bool timers = GLEW_VERSION_3_3 || GLEW_ARB_timer_query;
+  const bool timers = MEDVIS_GL_HAS_VERSION_3_3 || MEDVIS_GL_HAS_ARB_timer_query;
   if (timers && this->Query && this->Pending)
   {
     GLint available = 0;

@@ -1,6 +1,6 @@
 #include "Private/vtkMedVisGLStateGuard.h"
 
-#include "vtk_glew.h"
+#include "Private/vtkMedVisOpenGL.h"
 
 //------------------------------------------------------------------------------
 vtkMedVisGLStateGuard::vtkMedVisGLStateGuard(

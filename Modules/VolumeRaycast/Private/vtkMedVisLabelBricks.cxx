@@ -2,11 +2,11 @@
 
 #include "Private/vtkMedVisShaderSource.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkDataArray.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkSMPTools.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,6 +2,7 @@
 
 #include "Private/vtkMedVisShaderSource.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkMedVisRaycastMapper.h"
@@ -9,7 +10,6 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <sstream>

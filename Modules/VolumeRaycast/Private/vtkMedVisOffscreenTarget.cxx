@@ -5,6 +5,7 @@
 
 #include "medvis_upscale_fs.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkOpenGLError.h"
@@ -15,7 +16,6 @@
 #include "vtkTextureObject.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>

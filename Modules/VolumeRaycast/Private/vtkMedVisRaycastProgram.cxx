@@ -2,12 +2,12 @@
 
 #include "Private/vtkMedVisShaderSource.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
-#include "vtk_glew.h"
 
 //------------------------------------------------------------------------------
 vtkMedVisRaycastProgram::vtkMedVisRaycastProgram() = default;

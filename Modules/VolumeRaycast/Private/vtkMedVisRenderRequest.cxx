@@ -2,6 +2,7 @@
 
 #include "Private/vtkMedVisSlicePlane.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
@@ -12,7 +13,6 @@
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,6 @@
 #include "Private/vtkMedVisSceneDepth.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -8,7 +9,6 @@
 #include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <sstream>
 

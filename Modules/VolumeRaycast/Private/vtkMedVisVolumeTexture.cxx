@@ -1,10 +1,10 @@
 #include "Private/vtkMedVisVolumeTexture.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkDataArray.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <sstream>

@@ -1,8 +1,8 @@
 #include "Private/vtkMedVisWorkCounters.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtk_glew.h"
 
 #include <cstdint>
 #include <vector>
@@ -16,9 +16,9 @@ bool vtkMedVisWorkCounters::IsSupported(vtkOpenGLRenderWindow* window)
   }
   int major = 0, minor = 0;
   window->GetOpenGLVersion(major, minor);
-  // glew resolves the entry points when either the version or the extension offers them.
+  // The loader resolves the entry points when either the version or the extension offers them.
   return (major > 4 || (major == 4 && minor >= 3)) ||
-    (GLEW_ARB_shader_storage_buffer_object && glBindBufferBase && glGetBufferSubData);
+    (MEDVIS_GL_HAS_ARB_shader_storage_buffer_object && glBindBufferBase && glGetBufferSubData);
 }
 
 //------------------------------------------------------------------------------

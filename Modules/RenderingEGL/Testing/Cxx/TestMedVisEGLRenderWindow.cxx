@@ -10,6 +10,7 @@
 //            every EGL driver): a clean error, no crash, no GL call, zeros read back.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkActor.h"
 #include "vtkCylinderSource.h"
 #include "vtkGenericRenderWindowInteractor.h"
@@ -20,7 +21,6 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindowInteractor.h"
-#include "vtk_glew.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -7,13 +7,13 @@
 
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkMedVisAnalyticPhantomSource.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkPlane.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <chrono>

@@ -4,12 +4,12 @@
 // is exact), average/additive closed forms, an opaque plane inside the box, a camera inside.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkActor.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtk_glew.h"
 
 #include <cstdio>
 #include <functional>

@@ -3,9 +3,9 @@
 // object it holds.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkPlane.h"
-#include "vtk_glew.h"
 
 #include <cstdio>
 #include <functional>

@@ -16,6 +16,7 @@
 //                   beyond the GL limit): one clear error, nothing drawn, no GL error.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -30,7 +31,6 @@
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkShortArray.h"
-#include "vtk_glew.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>

@@ -3,11 +3,11 @@
 // number of planes; any number of planes renders without GL error; the clipping-mode API.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>

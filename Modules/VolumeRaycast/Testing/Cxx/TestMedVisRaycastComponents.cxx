@@ -16,6 +16,7 @@
 #include "MedVisTestHelpers.h"
 
 #include "Private/vtkMedVisComponents.h"
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
@@ -27,7 +28,6 @@
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>

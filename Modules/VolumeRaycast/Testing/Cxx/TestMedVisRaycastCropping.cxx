@@ -18,6 +18,7 @@
 
 #include "Private/vtkMedVisCropping.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkContourValues.h"
 #include "vtkExtractVOI.h"
 #include "vtkMatrix3x3.h"
@@ -29,7 +30,6 @@
 #include "vtkPlane.h"
 #include "vtkSphere.h"
 #include "vtkTransform.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cmath>

@@ -14,13 +14,13 @@
 // must be the reference's, not empty.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkPointData.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>

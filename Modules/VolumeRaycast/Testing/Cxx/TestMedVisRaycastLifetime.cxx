@@ -5,9 +5,9 @@
 // least recently used is rebuilt when needed again, and ReleaseGraphicsResources frees them all.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisRaycastMapper.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <cstdio>

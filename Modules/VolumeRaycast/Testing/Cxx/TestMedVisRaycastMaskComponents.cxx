@@ -15,6 +15,7 @@
 // of the box, on the volume's grid (and one case on a finer grid of its own).
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -27,7 +28,6 @@
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>

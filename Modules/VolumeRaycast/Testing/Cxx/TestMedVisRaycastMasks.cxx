@@ -9,6 +9,7 @@
 // error and nothing drawn, or the documented fallback.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkFloatArray.h"
@@ -20,7 +21,6 @@
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>

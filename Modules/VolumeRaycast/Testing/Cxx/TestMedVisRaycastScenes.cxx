@@ -10,6 +10,7 @@
 #include "MedVisTestHelpers.h"
 #include "MedVisTransferFunction2D.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkActor.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -29,7 +30,6 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkTransform.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>

@@ -3,9 +3,9 @@
 // below/above the window, and the rejection of bad windows.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkMedVisHeadPhantomSource.h"
 #include "vtkMedVisRaycastMapper.h"
-#include "vtk_glew.h"
 
 #include <cstdio>
 

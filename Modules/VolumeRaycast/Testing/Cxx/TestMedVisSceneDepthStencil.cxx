@@ -5,6 +5,7 @@
 // and the sphere in front of the head drawn in its own colour (the rays stop at its depth).
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
@@ -19,7 +20,6 @@
 #include "vtkSphereSource.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
 
 #include <cstdio>
 

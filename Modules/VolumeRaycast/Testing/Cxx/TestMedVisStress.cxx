@@ -6,6 +6,7 @@
 //   TestMedVisStress [-case NAME] [-report FILE.md] [-csv FILE.csv]
 #include "MedVisReferenceCase.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkContourValues.h"
 #include "vtkExtractVOI.h"
 #include "vtkFloatArray.h"
@@ -18,7 +19,6 @@
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkTransform.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
 #include <chrono>
