@@ -296,7 +296,7 @@ endforeach()
 add_executable(MedVisSoak "${PROJECT_SOURCE_DIR}/bench/soak.cxx")
 target_link_libraries(MedVisSoak PRIVATE
   MedVis::VolumeRaycast MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::FiltersSources
-  VTK::CommonSystem VTK::opengl)
+  VTK::CommonSystem $<TARGET_NAME_IF_EXISTS:VTK::opengl> $<TARGET_NAME_IF_EXISTS:VTK::glad>)
 vtk_module_autoinit(TARGETS MedVisSoak MODULES VTK::RenderingOpenGL2)
 # Warm-up: the first 50% of the frames (the mapper's 16 compiled shader variants and glibc's
 # arenas fill in the first 100-200 frames; the full run's 10% is 1000 frames).

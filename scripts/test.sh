@@ -10,6 +10,12 @@ if [ "${1:-}" = "--sanitize" ]; then
   shift
   exec "$here/scripts/test-sanitize.sh" "$@"
 fi
+# --vtk 9.5: the suite against pip's VTK 9.5.0 in build-vtk95/ instead (scripts/test-vtk95.sh).
+if [ "${1:-}" = "--vtk" ]; then
+  [ "${2:-}" = "9.5" ] || { echo "usage: $0 --vtk 9.5 [ctest arguments]" >&2; exit 2; }
+  shift 2
+  exec "$here/scripts/test-vtk95.sh" "$@"
+fi
 "$here/scripts/install-deps.sh"
 "$here/scripts/build.sh"
 build=${MEDVIS_BUILD_DIR:-$here/build}
