@@ -62,6 +62,8 @@ int TestMedVisRaycastBadInput(int, char*[])
     table->SetDimensions(8, 8, 2);
     table->AllocateScalars(VTK_FLOAT, 4);
     twoD->SetTransferFunction2D(table);
+    // VTK 9.1's SetTransferFunction2D also switches the mode to TF_2D; 9.5's no longer does.
+    twoD->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
     const bool use2D = std::string(keyword) == "TF_2D";
     vtkNew<vtkMedVisRaycastMapper> mapper;
     vtkNew<medvistest::ErrorObserver> observer;
