@@ -21,6 +21,7 @@
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindowInteractor.h"
+#include "vtkVersionMacros.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -164,8 +165,15 @@ void CheckSelection()
   setenv("DISPLAY", ":4242", 1);
   {
     vtkNew<vtkRenderWindow> window;
-    MEDVIS_CHECK_MSG(
-      window->IsA("vtkXOpenGLRenderWindow"), "DISPLAY set gives " << window->GetClassName());
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+    // VTK 9.4+ tries the X display first and, when it cannot be opened, falls back to its own
+    // EGL window (9.1 has only the X window): either is VTK's own, never ours.
+    const bool vtkOwn = window->IsA("vtkXOpenGLRenderWindow") || window->IsA("vtkEGLRenderWindow");
+#else
+    const bool vtkOwn = window->IsA("vtkXOpenGLRenderWindow");
+#endif
+    MEDVIS_CHECK_MSG(vtkOwn && !window->IsA("vtkMedVisEGLRenderWindow"),
+      "DISPLAY set gives " << window->GetClassName());
     std::printf("DISPLAY=:4242: %s\n", window->GetClassName());
   }
   // Unregistered, the factory no longer answers; registered again, it answers first again.
