@@ -19,6 +19,7 @@
 //                   nothing drawn, no GL error; two components beyond the GL limit draw.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -33,7 +34,6 @@
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkShortArray.h"
-#include "vtk_glew.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
