@@ -295,7 +295,7 @@ bool vtkMedVisBrickAtlas::Allocate(vtkOpenGLRenderWindow* window, vtkIdType capa
     atlas->ReleaseGraphicsResources(window);
     return false;
   }
-  const bool copies = this->Atlas && (GLEW_VERSION_4_3 || GLEW_ARB_copy_image);
+  const bool copies = this->Atlas && (MEDVIS_GL_HAS_VERSION_4_3 || MEDVIS_GL_HAS_ARB_copy_image);
   std::vector<unsigned char> brick;
   for (vtkIdType k = 0; k < static_cast<vtkIdType>(this->SlotOf.size()); ++k)
   {

@@ -21,11 +21,15 @@
 #define MEDVIS_GL_HAS_ARB_timer_query (GLAD_GL_ARB_timer_query != 0)
 #define MEDVIS_GL_HAS_ARB_shader_storage_buffer_object                                             \
   (GLAD_GL_ARB_shader_storage_buffer_object != 0)
+#define MEDVIS_GL_HAS_VERSION_4_3 (GLAD_GL_VERSION_4_3 != 0)
+#define MEDVIS_GL_HAS_ARB_copy_image (GLAD_GL_ARB_copy_image != 0)
 #else
 #include "vtk_glew.h" // IWYU pragma: export
 #define MEDVIS_GL_HAS_VERSION_3_3 (GLEW_VERSION_3_3 != 0)
 #define MEDVIS_GL_HAS_ARB_timer_query (GLEW_ARB_timer_query != 0)
 #define MEDVIS_GL_HAS_ARB_shader_storage_buffer_object (GLEW_ARB_shader_storage_buffer_object != 0)
+#define MEDVIS_GL_HAS_VERSION_4_3 (GLEW_VERSION_4_3 != 0)
+#define MEDVIS_GL_HAS_ARB_copy_image (GLEW_ARB_copy_image != 0)
 #endif
 
 #endif

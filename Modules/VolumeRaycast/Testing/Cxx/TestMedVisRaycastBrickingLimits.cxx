@@ -16,6 +16,7 @@
 // memory.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisOpenGL.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
@@ -24,7 +25,6 @@
 #include "vtkPointData.h"
 #include "vtkShortArray.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdio>
