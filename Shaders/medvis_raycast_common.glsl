@@ -139,14 +139,23 @@ vec3 rayRounding(vec3 origin, vec3 dir)
 // it, so an axis along which the ray moves less than rayRounding over s in [0, 1] counts as
 // parallel: its slab holds the whole line when the ray's midpoint lies in the box widened by
 // that rounding, otherwise nothing. Every other ray is tested exactly as before.
-vec2 intersectBox(vec3 origin, vec3 dir)
+// The ray parameters at which origin + s * dir crosses each axis's two box faces, the nearer
+// and the farther per axis (an axis the ray does not move along gives +-1e30-scaled values).
+void boxSlabs(vec3 origin, vec3 dir, out vec3 tNear, out vec3 tFar)
 {
   vec3 sgn = mix(vec3(1.0), vec3(-1.0), lessThan(dir, vec3(0.0)));
   vec3 invDir = sgn / max(abs(dir), vec3(1e-30));
   vec3 t0 = (in_boxMin - origin) * invDir;
   vec3 t1 = (in_boxMax - origin) * invDir;
-  vec3 tNear = min(t0, t1);
-  vec3 tFar = max(t0, t1);
+  tNear = min(t0, t1);
+  tFar = max(t0, t1);
+}
+
+vec2 intersectBox(vec3 origin, vec3 dir)
+{
+  vec3 tNear;
+  vec3 tFar;
+  boxSlabs(origin, dir, tNear, tFar);
   vec3 eps = rayRounding(origin, dir);
   vec3 mid = origin + 0.5 * dir;
   bvec3 parallel = lessThanEqual(abs(dir), eps);

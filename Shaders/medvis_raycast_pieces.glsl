@@ -24,12 +24,9 @@ float latticeAtOrAfter(float s, float ds, float shift)
 // Moves the segment's ends that lie on cut faces of the box onto the lattice (see above).
 void snapToCutFaces(inout float sStart, inout float sEnd, float ds, float shift)
 {
-  vec3 sgn = mix(vec3(1.0), vec3(-1.0), lessThan(g_dir, vec3(0.0)));
-  vec3 invDir = sgn / max(abs(g_dir), vec3(1e-30));
-  vec3 tLo = (in_boxMin - g_origin) * invDir;
-  vec3 tHi = (in_boxMax - g_origin) * invDir;
-  vec3 tNear = min(tLo, tHi);
-  vec3 tFar = max(tLo, tHi);
+  vec3 tNear;
+  vec3 tFar;
+  boxSlabs(g_origin, g_dir, tNear, tFar);
   vec2 box = intersectBox(g_origin, g_dir);
   // The entry face: the axis whose slab the ray enters last; a lower face when it moves up.
   bool entersCut = false;
