@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages the build, the tests and the examples need (as root), and
 # nothing when they are all present already.
 set -euo pipefail
-"$(dirname "$0")/install-web-deps.sh" # medvis-web: chromium(-driver), its pinned venv
+here=$(dirname "$0")
 packages=(
   build-essential cmake ninja-build
   libvtk9-dev vtk9 python3-vtk9          # VTK 9.1 with its wrapping tools and Python module
@@ -56,7 +56,8 @@ if [ ${#missing[@]} -eq 0 ]; then
     fi
     unpack_paraview_python
   fi
-  exit 0
+  # medvis-web's venv last: it checks that it sees Debian's VTK (python3-vtk9, above).
+  exec "$here/install-web-deps.sh" # chromium(-driver), the pinned venv
 fi
 if [ "$(id -u)" -ne 0 ]; then
   echo "error: missing packages (${missing[*]}); run as root or install them with apt-get" >&2
@@ -67,3 +68,6 @@ export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 apt-get install -y -q --no-install-recommends "${missing[@]}"
 unpack_paraview_python
+# medvis-web's venv last: it checks that it sees Debian's VTK (python3-vtk9, above), which a fresh
+# machine has only now.
+exec "$here/install-web-deps.sh" # chromium(-driver), the pinned venv
