@@ -72,6 +72,60 @@ vec2 brickRangeT(vec2 minMax)
   return (minMax * in_valueToT.x + in_valueToT.y) * in_valueToT.z;
 }
 
+#if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
+#define MEDVIS_TABLE_LAST_ENTRY (MEDVIS_TABLE_SIZE - 1)
+// Masks and label maps (vtkMedVisLabelBricks; one component in composite or additive blending,
+// or label maps over several components in composite, medvis_raycast_components.glsl): per
+// brick the labels it can read (bit L for label L < 31, bit 31 for the others) and the row of
+// that set in in_labelPrefix, whose texels hold the prefix counts of visible entries of (R) the
+// set's own label rows, (G) the property's opacity (table row 0 of several components) where the
+// set takes it in full, (B) the same where it is mixed in at a blend factor below 1, and (A)
+// those two flags (1 full, 2 mixed).
+uniform usampler3D in_labelBricks;
+uniform sampler2D in_labelPrefix;
+uint g_brickRow = 0u; // the row of the brick the loop last looked up
+
+// The label set and its row of the brick of the last brickAt() (also for maskLabel()).
+void brickLabelsAt()
+{
+  uvec2 brick = texelFetch(in_labelBricks, g_brickIndex, 0).rg;
+  g_brickLabels = brick.r;
+  g_brickRow = brick.g;
+}
+
+// Whether any sample of the brick can be visible: some label of its set has a visible entry
+// over [tr.x, tr.y], weighted as the classification mixes them (medvis_raycast_mask.glsl).
+// Two fetches of the set's row, whatever the number of labels in it. `overrides`: the opacity
+// the property's own window overrides give below (x) and above (y) the window (its table row's:
+// one component's in_belowMask, or row 0's of several components).
+bool brickVisibleLabels(vec2 tr, vec2 overrides)
+{
+  if (!(tr.x <= tr.y))
+  {
+    return false;
+  }
+  float x0 = clamp(tr.x, 0.0, 1.0) * float(MEDVIS_TABLE_LAST_ENTRY);
+  float x1 = clamp(tr.y, 0.0, 1.0) * float(MEDVIS_TABLE_LAST_ENTRY);
+  int i0 = clamp(int(floor(x0)) - 1, 0, MEDVIS_TABLE_LAST_ENTRY);
+  int i1 = clamp(int(ceil(x1)) + 1, 0, MEDVIS_TABLE_LAST_ENTRY);
+  int row = int(g_brickRow);
+  vec4 after = texelFetch(in_labelPrefix, ivec2(i1, row), 0);
+  vec4 before = i0 > 0 ? texelFetch(in_labelPrefix, ivec2(i0 - 1, row), 0) : vec4(0.0);
+  vec3 counts = after.rgb - before.rgb;
+  float full = mod(after.a, 2.0);      // the set takes the property's functions in full
+  float mixed = floor(after.a * 0.5);  // ... or mixes them in (labels with rows of their own)
+  float mixedIn = in_maskBlend < 1.0 ? 1.0 : 0.0;
+  // Own rows (with their outside-the-window opacity where they have some, MEDVIS_LABEL_OUTSIDE).
+  float visible =
+    (in_maskBlend > 0.0 ? counts.r + mixed * MEDVIS_LABEL_OUTSIDE_VISIBLE(tr) : 0.0) + counts.g +
+    mixedIn * counts.b;
+  // The overrides belong to the property's functions: where the set takes them.
+  visible += (full + mixedIn * mixed) *
+    ((tr.x < 0.0 ? overrides.x : 0.0) + (tr.y > 1.0 ? overrides.y : 0.0));
+  return visible > 0.0;
+}
+#endif
+
 #if defined(MEDVIS_BLEND_Composite) || defined(MEDVIS_BLEND_Additive)
 // Whether any value in [tr.x, tr.y] can have a non-zero opacity. Conservative by one table entry
 // on each side (float rounding of t); an all-NaN brick (min > max) is empty.
@@ -94,58 +148,17 @@ bool brickVisible(vec2 tr)
   return visible > 0.0;
 }
 
-#ifdef MEDVIS_MASK_BRICKS
-// Masks and label maps (vtkMedVisLabelBricks): per brick the labels it can read (bit L for label
-// L < 31, bit 31 for the others) and the row of that set in in_labelPrefix, whose texels hold
-// the prefix counts of visible entries of (R) the set's own label rows, (G) the property's
-// opacity where the set takes it in full, (B) the same where it is mixed in at a blend factor
-// below 1, and (A) those two flags (1 full, 2 mixed).
-uniform usampler3D in_labelBricks;
-uniform sampler2D in_labelPrefix;
-uint g_brickRow = 0u; // the row of the brick the loop last looked up
-
-// Whether any sample of the brick can be visible: some label of its set has a visible entry
-// over [tr.x, tr.y], weighted as the classification mixes them (medvis_raycast_mask.glsl).
-// Two fetches of the set's row, whatever the number of labels in it.
-bool brickVisibleLabels(vec2 tr)
-{
-  if (!(tr.x <= tr.y))
-  {
-    return false;
-  }
-  float x0 = clamp(tr.x, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
-  float x1 = clamp(tr.y, 0.0, 1.0) * float(MEDVIS_TABLE_LAST);
-  int i0 = clamp(int(floor(x0)) - 1, 0, MEDVIS_TABLE_LAST);
-  int i1 = clamp(int(ceil(x1)) + 1, 0, MEDVIS_TABLE_LAST);
-  int row = int(g_brickRow);
-  vec4 after = texelFetch(in_labelPrefix, ivec2(i1, row), 0);
-  vec4 before = i0 > 0 ? texelFetch(in_labelPrefix, ivec2(i0 - 1, row), 0) : vec4(0.0);
-  vec3 counts = after.rgb - before.rgb;
-  float full = mod(after.a, 2.0);      // the set takes the property's functions in full
-  float mixed = floor(after.a * 0.5);  // ... or mixes them in (labels with rows of their own)
-  float mixedIn = in_maskBlend < 1.0 ? 1.0 : 0.0;
-  // Own rows (with their outside-the-window opacity where they have some, MEDVIS_LABEL_OUTSIDE).
-  float visible =
-    (in_maskBlend > 0.0 ? counts.r + mixed * MEDVIS_LABEL_OUTSIDE_VISIBLE(tr) : 0.0) + counts.g +
-    mixedIn * counts.b;
-#ifdef MEDVIS_WINDOW_OVERRIDES
-  // The overrides belong to the property's functions: where the set takes them.
-  visible += (full + mixedIn * mixed) *
-    ((tr.x < 0.0 ? in_belowValue.a * in_belowMask.a : 0.0) +
-      (tr.y > 1.0 ? in_aboveValue.a * in_aboveMask.a : 0.0));
-#endif
-  return visible > 0.0;
-}
-#endif
-
 // Composite and additive blending: a brick where every value is transparent adds nothing.
 bool blendSkipsBrick(vec2 tr)
 {
 #if defined(MEDVIS_MASK_BRICKS) && defined(MEDVIS_LEAP)
-  uvec2 brick = texelFetch(in_labelBricks, g_brickIndex, 0).rg;
-  g_brickLabels = brick.r; // also for maskLabel()
-  g_brickRow = brick.g;
-  return !brickVisibleLabels(tr);
+  brickLabelsAt();
+#ifdef MEDVIS_WINDOW_OVERRIDES
+  vec2 overrides = vec2(in_belowValue.a * in_belowMask.a, in_aboveValue.a * in_aboveMask.a);
+#else
+  vec2 overrides = vec2(0.0);
+#endif
+  return !brickVisibleLabels(tr, overrides);
 #else
   return !brickVisible(tr);
 #endif

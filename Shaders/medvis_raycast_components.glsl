@@ -130,17 +130,41 @@ bool componentBrickVisible(int k, int row)
   return visible > 0.0;
 }
 
+// Whether the component reading table row 0 (independent: component 0; dependent: the opacity
+// component) can be visible over the brick: with a label map (MEDVIS_MASK_BRICKS, composite) from
+// the brick's label set, as for one component (medvis_raycast_bricks.glsl, brickVisibleLabels:
+// row 0 is what the set's labels mix into), else from row 0 alone.
+bool rowZeroBrickVisible(int k)
+{
+#ifdef MEDVIS_MASK_BRICKS
+#ifdef MEDVIS_WINDOW_OVERRIDES
+  vec2 overrides =
+    vec2(in_belowValue.a * in_rowBelowMask[0].a, in_aboveValue.a * in_rowAboveMask[0].a);
+#else
+  vec2 overrides = vec2(0.0);
+#endif
+  return brickVisibleLabels(componentBrickT(k), overrides);
+#else
+  return componentBrickVisible(k, 0);
+#endif
+}
+
 // A brick is skipped when every component that can add opacity is transparent over its own
 // range under its own row and window (vtkMedVisComponents.h: independent, every component of
-// weight > 0; dependent, the opacity component through row 0). `tr` (component 0's) is unused.
+// weight > 0; dependent, the opacity component through row 0; a label map's rows mix into row
+// 0). `tr` (component 0's) is unused.
 bool blendSkipsBrick(vec2 tr)
 {
+#ifdef MEDVIS_MASK_BRICKS
+  brickLabelsAt(); // the brick's label set, first: maskLabel() reads it for the brick's samples
+#endif
 #ifdef MEDVIS_DEPENDENT
-  return !componentBrickVisible(MEDVIS_COMPONENTS - 1, 0);
+  return !rowZeroBrickVisible(MEDVIS_COMPONENTS - 1);
 #else
   for (int k = 0; k < MEDVIS_COMPONENTS; ++k)
   {
-    if (in_componentWeight[k] > 0.0 && componentBrickVisible(k, k))
+    if (in_componentWeight[k] > 0.0 &&
+      (k == 0 ? rowZeroBrickVisible(0) : componentBrickVisible(k, k)))
     {
       return false;
     }
@@ -153,8 +177,14 @@ bool blendSkipsBrick(vec2 tr)
 #if defined(MEDVIS_BLEND_ComponentsComposite) || defined(MEDVIS_BLEND_IsoSurface)
 // Surfaces of composite and isosurface blending: each component's own gradient, material and
 // gradient-opacity function (vtkMedVisComponents.h).
-#if defined(MEDVIS_SHADE) || defined(MEDVIS_COMPONENT_GO)
+#if defined(MEDVIS_SHADE) || defined(MEDVIS_COMPONENT_GO) || defined(MEDVIS_LABEL_GO)
 #define MEDVIS_COMPONENT_SURFACES 1
+#endif
+// The component a label map's rows mix into (row 0's: medvis_raycast_mask.glsl, labelRow).
+#ifdef MEDVIS_DEPENDENT
+#define MEDVIS_LABEL_COMPONENT (MEDVIS_COMPONENTS - 1)
+#else
+#define MEDVIS_LABEL_COMPONENT 0
 #endif
 #ifdef MEDVIS_SHADE
 uniform vec4 in_componentShade;       // 1 where the component is shaded
@@ -201,10 +231,21 @@ void componentGradients(vec3 p, out vec3 g[4])
 
 #ifdef MEDVIS_COMPONENT_SURFACES
 // Component k's gradient opacity and shading (the single-component order: opacity first).
+// With label gradient opacity the label's component takes the label rule in place of its own
+// (vtkMedVisMask.h: the property's part with row 0, the property's function, the label's share
+// with the label's row).
 vec4 componentSurface(int k, vec4 c, vec3 g, vec3 p)
 {
+  bool ownGradientOpacity = true;
+#ifdef MEDVIS_LABEL_GO
+  if (k == MEDVIS_LABEL_COMPONENT)
+  {
+    c.a = labelGradientOpacity(c.a, g);
+    ownGradientOpacity = false;
+  }
+#endif
 #ifdef MEDVIS_COMPONENT_GO
-  if (in_componentGradientOn[k] > 0.0)
+  if (ownGradientOpacity && in_componentGradientOn[k] > 0.0)
   {
     float x = clamp(length(g) * in_componentGradientScale[k] / in_componentGradientRange[k], 0.0, 1.0);
     c.a *= texture(in_componentGradientOpacity,
@@ -290,10 +331,14 @@ vec4 classifyComponents(vec4 t, vec3 p)
   {
     c[k] = MEDVIS_IS_NAN(t[k]) ? 0.0 : clamp(t[k], 0.0, 1.0); // RGB direct
   }
+  c.rgb = MEDVIS_LABEL_DIRECT(c.rgb); // a label's own colour (medvis_raycast_mask.glsl)
 #elif defined(MEDVIS_TF2D)
   c.rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookup2D(0, t.x, y).rgb;
 #else
+  // (A label's share of the opacity is the opacity lookup's, not the colour's.)
+  MEDVIS_LABEL_KEEP_SHARE;
   c.rgb = MEDVIS_IS_NAN(t.x) ? vec3(0.0) : lookupRow(0, t.x).rgb;
+  MEDVIS_LABEL_RESTORE_SHARE;
 #endif
 #ifdef MEDVIS_COMPONENT_SURFACES
 #ifndef MEDVIS_TF2D

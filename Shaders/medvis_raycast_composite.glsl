@@ -64,6 +64,10 @@ bool blendSample(int i, float s, float sStart, float sEnd)
                             : texture(in_tf2d, vec2(t, length(g) / in_tf2dGradientMax) *
                                 in_tf2dMap.xy + in_tf2dMap.zw);
   c.a *= MEDVIS_MASK_WEIGHT(p); // a binary mask (medvis_raycast_mask.glsl)
+  c = MEDVIS_IS_NAN(t) ? c : MEDVIS_CLASSIFY_2D(c, t, p); // a label map (the same file)
+#ifdef MEDVIS_LABEL_GO
+  c.a = c.a > 0.0 ? labelGradientOpacity(c.a, g) : c.a; // the label's share only
+#endif
 #ifdef MEDVIS_SHADE
   if (c.a > 0.0)
   {

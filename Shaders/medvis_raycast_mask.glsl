@@ -259,13 +259,59 @@ vec4 classifyMasked(float t, vec3 p)
 #define MEDVIS_CLASSIFY(t, p) classify(t)
 #endif
 
-// Label maps over independent components, composite (vtkMedVisMask.h): a sample of label L > 0
-// (with a row) reads component 0's row as (1 - f) * row_0(t) + f * label_L(t), the other rows as
-// they are; medvis_raycast_components.glsl records the sample's label (MEDVIS_COMPONENT_LABEL)
-// before it looks its rows up (MEDVIS_LABEL_ROW).
+// Labels with a colour / scalar-opacity function of their own: bit L % 32 of word L / 32 (labels
+// 0..255), for dependent RGBA data and 2D transfer functions (vtkMedVisMask.h).
+#if defined(MEDVIS_MASK_LABELS) &&                                                               \
+  ((defined(MEDVIS_COMPONENTS) && defined(MEDVIS_DEPENDENT) && MEDVIS_COMPONENTS == 4) ||         \
+    (defined(MEDVIS_TF2D) && !defined(MEDVIS_COMPONENTS)))
+uniform int in_labelOwnColor[8];
+uniform int in_labelOwnOpacity[8];
+#define MEDVIS_LABEL_OWNS(bits, label) (((bits[(label) >> 5u] >> int((label)&31u)) & 1) != 0)
+#endif
+
+#if defined(MEDVIS_MASK_LABELS) && defined(MEDVIS_TF2D) && !defined(MEDVIS_COMPONENTS)
+// 2D transfer functions (composite, one component; vtkMedVisMask.h): the table's colour and
+// opacity c of the sample (window-normalised t) at p, with its label: a label L > 0 with a row
+// gives (1 - f) * c + f * own, own its own colour and scalar opacity where it has them, else
+// c's; one label-table fetch. Records the label's share for label gradient opacity.
+vec4 classify2DMasked(vec4 c, float t, vec3 p)
+{
+  uint label = maskLabel(p);
+  MEDVIS_LABEL_BEGIN(label);
+  if (label == 0u || int(label) >= in_labelRows)
+  {
+    return c;
+  }
+  vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
+    (float(label) + 0.5) / float(in_labelRows));
+  vec4 l = labelOutside(texture(in_labelTable, at), t, label);
+  vec4 own = vec4(MEDVIS_LABEL_OWNS(in_labelOwnColor, label) ? l.rgb : c.rgb,
+    MEDVIS_LABEL_OWNS(in_labelOwnOpacity, label) ? l.a : c.a);
+  MEDVIS_LABEL_SHARE(own);
+  return in_maskBlend < 1.0 ? mix(c, own, in_maskBlend) : own;
+}
+#define MEDVIS_CLASSIFY_2D(c, t, p) classify2DMasked(c, t, p)
+#else
+#define MEDVIS_CLASSIFY_2D(c, t, p) (c)
+#endif
+
+// Label maps over several components, composite (vtkMedVisMask.h): a sample of label L > 0 (with
+// a row) reads table row 0 (independent: component 0's; dependent: the one row, at the colour and
+// the opacity component) as (1 - f) * row_0(t) + f * label_L(t), the other rows as they are;
+// medvis_raycast_components.glsl records the sample's label (MEDVIS_COMPONENT_LABEL) before it
+// looks its rows up (MEDVIS_LABEL_ROW). Dependent RGBA (4 components): a label with a colour
+// function of its own colours the sample by it, read at the opacity component's value, in place
+// of the direct RGB (MEDVIS_LABEL_DIRECT, mixed by f; the last label row fetched, no new fetch).
+// Label gradient opacity: the row-0 lookup records the label's share f * a_L of the opacity
+// (MEDVIS_LABEL_GO's g_labelShare) for labelGradientOpacity, which the component's surface then
+// applies in place of its own gradient opacity (dependent: the share of the opacity lookup, kept
+// over the colour lookup by MEDVIS_LABEL_KEEP_SHARE / MEDVIS_LABEL_RESTORE_SHARE).
 #if defined(MEDVIS_MASK_LABELS) && defined(MEDVIS_COMPONENTS)
 uint g_componentLabel = 0u;
-#define MEDVIS_COMPONENT_LABEL(p) g_componentLabel = maskLabel(p)
+vec4 g_labelEntry = vec4(0.0); // the label row's entry of the last labelled row-0 lookup
+#define MEDVIS_COMPONENT_LABEL(p)                                                                 \
+  g_componentLabel = maskLabel(p);                                                                \
+  MEDVIS_LABEL_BEGIN(g_componentLabel)
 
 vec4 labelRow(int row, vec4 own, float t)
 {
@@ -277,12 +323,39 @@ vec4 labelRow(int row, vec4 own, float t)
   vec2 at = vec2(clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y,
     (float(label) + 0.5) / float(in_labelRows));
   vec4 l = labelOutside(texture(in_labelTable, at), t, label);
+  g_labelEntry = l;
+  MEDVIS_LABEL_SHARE(l);
   return in_maskBlend < 1.0 ? mix(own, l, in_maskBlend) : l;
 }
 #define MEDVIS_LABEL_ROW(row, c, t) labelRow(row, c, t)
+
+#if defined(MEDVIS_DEPENDENT) && MEDVIS_COMPONENTS == 4
+// The direct RGB of a sample whose opacity lookup (the row-0 lookup just made) saw its label.
+vec3 labelDirect(vec3 rgb)
+{
+  uint label = g_componentLabel;
+  if (label == 0u || int(label) >= in_labelRows || !MEDVIS_LABEL_OWNS(in_labelOwnColor, label))
+  {
+    return rgb;
+  }
+  return in_maskBlend < 1.0 ? mix(rgb, g_labelEntry.rgb, in_maskBlend) : g_labelEntry.rgb;
+}
+#define MEDVIS_LABEL_DIRECT(rgb) labelDirect(rgb)
+#endif
+#ifdef MEDVIS_LABEL_GO
+#define MEDVIS_LABEL_KEEP_SHARE float keptShare = g_labelShare
+#define MEDVIS_LABEL_RESTORE_SHARE g_labelShare = keptShare
+#endif
 #else
 #define MEDVIS_COMPONENT_LABEL(p)
 #define MEDVIS_LABEL_ROW(row, c, t) (c)
+#endif
+#ifndef MEDVIS_LABEL_DIRECT
+#define MEDVIS_LABEL_DIRECT(rgb) (rgb)
+#endif
+#ifndef MEDVIS_LABEL_KEEP_SHARE
+#define MEDVIS_LABEL_KEEP_SHARE
+#define MEDVIS_LABEL_RESTORE_SHARE
 #endif
 
 // Binary masks in the other modes (vtkMedVisMask.h): where a mode sums its samples (average,

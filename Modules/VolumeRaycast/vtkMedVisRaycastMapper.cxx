@@ -901,7 +901,10 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycas
   {
     return false;
   }
-  // One visibility prefix row per table row (FillPrefix's, per row): with the tables only.
+  // One visibility prefix row per table row (FillPrefix's, per row): with the tables only. Row 0
+  // also counts the entries where a label row is visible (a label map's rows mix into row 0:
+  // vtkMedVisMask.h), as FillPrefix does for one component: exact for the proxy, coarser.
+  const std::vector<float>& labels = this->Mask.GetVisibleUnion();
   if (tables == vtkMedVisLookupTexture::Uploaded)
   {
     this->ComponentPrefix.Invalidate();
@@ -920,7 +923,8 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateComponentTables(vtkMedVisRaycas
             for (int k = 0; k < TableSize; ++k)
             {
               const size_t e = static_cast<size_t>(TableSize) * r + k;
-              count += rgba[4 * e + 3] > 0.f ? 1.f : 0.f;
+              count +=
+                rgba[4 * e + 3] > 0.f || (r == 0 && !labels.empty() && labels[k] > 0.f) ? 1.f : 0.f;
               t.Values[e] = count;
             }
           }
@@ -1210,6 +1214,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (in.Mask.GetUnionVersion() != in.PrefixUnionVersion)
   {
     in.Prefix.Invalidate();
+    in.ComponentPrefix.Invalidate(); // (row 0 takes the label rows' union too)
     in.PrefixUnionVersion = in.Mask.GetUnionVersion();
   }
   if (!in.UpdateTables(this, renWin, input, classification, bricksReady, problem))
@@ -1274,8 +1279,9 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                                   : vtkMedVisBrickPyramid::SamplesPerBrick)
     : 0;
   // With a mask, the label sets of this level's bricks and the labels' visibility prefixes
-  // (one component only: vtkMedVisRenderRequest's MaskBricks).
-  if (bricksReady && input.Mask.Enabled && resources.Prefix && input.Components == 1)
+  // (one component, or a label map over several: vtkMedVisRenderRequest's MaskBricks).
+  if (bricksReady && input.Mask.Enabled && resources.Prefix &&
+    (input.Components == 1 || input.Mask.Labels))
   {
     const vtkIdType maskVersion = 2 * this->MaskUploadCount + (input.Mask.Labels ? 1 : 0);
     resources.LabelBricks = in.LabelBricks.Update(renWin, input.Mask, maskVersion,

@@ -114,20 +114,32 @@
  * 1 - MaskBlendFactor (1D or 2D transfer functions); average, additive and DRR weigh a sample
  * outside by 1 - MaskBlendFactor; MIP, MinIP, isosurface and slice leave a sample (crossing,
  * slice point) outside out, whatever the factor; at the default factor 1 every mode is VTK's
- * (VTK ignores the factor for binary masks). Label maps apply in composite blending with 1D
- * transfer functions, as in VTK 9.1's GPU mapper, whose other modes ignore the labels: ours
- * refuses a label map with another mode or a 2D transfer function (an error, nothing drawn).
+ * (VTK ignores the factor for binary masks). Label maps apply in composite blending, as in VTK
+ * 9.1's GPU mapper, whose other modes ignore the labels: ours refuses a label map with another
+ * mode (an error, nothing drawn). With 1D transfer functions a label's functions mix into the
+ * property's; with a 2D transfer function (one component; several: refused) a label with a row
+ * takes its own colour and scalar opacity where it has them, else the table's, mixed by
+ * MaskBlendFactor, label rows read at the table's value axis (our definition,
+ * Private/vtkMedVisMask.h; label gradient opacity on the label's share only).
  * With multi-component data (Private/vtkMedVisMask.h): binary masks in every mode the
  * components support (composite, MIP, MinIP, average, additive, isosurface, slice; independent
  * and dependent components), by the same rule applied to the combined sample (composite: its
  * opacity per unit distance times 1 - MaskBlendFactor outside; average and additive: each
- * component's terms weighed so; the others leave samples outside out); label maps over
- * independent components in composite, the label's colour and scalar opacity taking the place
- * of component 0's functions at component 0's value (mixed by MaskBlendFactor), the other
- * components as without labels (VTK 9.1 reads the label's functions at component 0's value
- * too). Refused with an error: label maps over dependent components, label gradient opacity
- * with several components. Label maps over several components do without empty-space skipping
- * (binary masks keep it, exact). TestMedVisRaycastMaskComponents holds them to the reference.
+ * component's terms weighed so; the others leave samples outside out); label maps in composite
+ * over every layout the components support, a label's colour and scalar opacity taking the
+ * place of the property's functions of index 0 where those are read (mixed by
+ * MaskBlendFactor): independent, component 0's row at component 0's value, the other components
+ * as without labels; dependent 2 components, the colour at component 0's value and the opacity
+ * at component 1's; dependent RGBA, the opacity at component 3's value, and the colour, for a
+ * label with a colour function of its own, read at component 3's value in place of the direct
+ * RGB (without one the direct RGB stays: the property's colour is the direct RGB there). VTK 9.1
+ * reads the label's functions at component 0's value whatever the layout (for dependent data a
+ * colour channel): not copied. Label gradient opacity with several components: the component
+ * the labels mix into (independent: 0; dependent: the opacity component) takes the label rule
+ * with its own gradient, in place of its own gradient opacity. Empty-space skipping stays exact
+ * and label-aware with them (the labels' component reads the bricks' label sets, the others
+ * their own rows; images identical with skipping and the proxy on or off).
+ * TestMedVisRaycastMaskComponents (and its group labels) holds them to the reference.
  * Supported geometry: a
  * mask with one 8- or 16-bit integer component (values >= 0) and the volume's direction matrix
  * whose first and last points are the volume's (the same world box): on the volume's grid, or

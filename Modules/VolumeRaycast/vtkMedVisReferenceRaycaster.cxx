@@ -913,7 +913,35 @@ bool vtkMedVisReferenceRaycaster::Render()
             {
               g = gradientAt(origin + s * dir);
               table2D.Lookup(t, glm::length(g) / gradientAxisMax, c);
-              c[3] *= medvis::SampleWeight(mask, labelAtS(origin, dir, s));
+              const int label = mask.Enabled ? labelAtS(origin, dir, s) : 0;
+              c[3] *= medvis::SampleWeight(mask, label);
+              if (mask.Enabled && mask.Labels && label > 0 && label < mask.Rows)
+              {
+                // A label with a row: its own colour and opacity where it has them, else the
+                // table's, mixed in by the blend factor (vtkMedVisMask.h).
+                double l[4];
+                labelClassifiers[label]->Classify(t, l);
+                const bool ownColor = (mask.OwnColor[label >> 5] >> (label & 31) & 1u) != 0u;
+                const bool ownOpacity = (mask.OwnOpacity[label >> 5] >> (label & 31) & 1u) != 0u;
+                for (int k = 0; k < 3; ++k)
+                {
+                  l[k] = ownColor ? l[k] : c[k];
+                }
+                l[3] = ownOpacity ? l[3] : c[3];
+                for (int k = 0; k < 4; ++k)
+                {
+                  c[k] = (1.0 - maskBlend) * c[k] + maskBlend * l[k];
+                }
+                if (labelGradientOpacity && c[3] > 0.0)
+                {
+                  // The label's share with its own gradient opacity, the table's part with none.
+                  const double share = maskBlend * l[3];
+                  const double own = labelGradientTables[label]
+                    ? labelGradientTables[label]->At(glm::length(g) * gradientScale)
+                    : 1.0;
+                  c[3] = std::max(0.0, c[3] - share) + share * own;
+                }
+              }
             }
             else
             {

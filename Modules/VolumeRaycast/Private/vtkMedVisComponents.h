@@ -198,13 +198,14 @@ inline double OpticalDepth(double alpha)
  * that component is transparent). `lookup(row, t, rgba)` classifies t through the table row;
  * `surface(component, rgba)` then applies that component's gradient opacity and shading (for
  * dependent components once, to the sample's colour and opacity, as the opacity component's),
- * where the component is visible.
+ * where the component is visible. `direct(rgb)` (dependent RGBA only) may replace the direct
+ * colour before the surface applies (a label's colour, vtkMedVisMask.h).
  * A component of opacity 1 has infinite sigma: the sample is opaque, with the colour the limit
  * gives (w_sum * sum w_j c_j / n over the n opaque components j of weight sum w_sum).
  */
-template <typename Lookup, typename Surface>
+template <typename Lookup, typename Surface, typename Direct>
 void ClassifySample(const Components& c, const double t[4], const Lookup& lookup,
-  const Surface& surface, double out[4])
+  const Surface& surface, const Direct& direct, double out[4])
 {
   out[0] = out[1] = out[2] = out[3] = 0.0;
   double rgba[4];
@@ -227,6 +228,7 @@ void ClassifySample(const Components& c, const double t[4], const Lookup& lookup
       {
         rgba[k] = std::isnan(t[k]) ? 0.0 : std::min(1.0, std::max(0.0, t[k]));
       }
+      direct(rgba);
     }
     else if (!std::isnan(t[0]))
     {
@@ -297,6 +299,15 @@ void ClassifySample(const Components& c, const double t[4], const Lookup& lookup
     out[k] = emission[k] / sigma; // not clamped, as VTK's (the pixel is, when written)
   }
   out[3] = sigma;
+}
+
+/** ClassifySample without a `direct` colour hook (the direct RGB as it is). */
+template <typename Lookup, typename Surface>
+void ClassifySample(const Components& c, const double t[4], const Lookup& lookup,
+  const Surface& surface, double out[4])
+{
+  ClassifySample(
+    c, t, lookup, surface, [](double*) {}, out);
 }
 
 /**

@@ -20,20 +20,15 @@ namespace medvis
 bool CheckMaskComponents(
   const MaskSetUp& mask, vtkVolumeProperty* property, int components, std::string& problem)
 {
-  if (components < 2 || !mask.Enabled || !mask.Labels)
+  // Binary masks and label maps go with every component layout the components support
+  // (medvis::CheckComponents refuses the others), label maps with 2D transfer functions with
+  // one component.
+  if (components > 1 && mask.Enabled && mask.Labels &&
+    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {
-    return true;
-  }
-  if (!property->GetIndependentComponents())
-  {
-    problem = "Label maps are not supported with dependent components (IndependentComponents "
-              "off); with independent components and binary masks they are.";
-    return false;
-  }
-  if (mask.GradientOpacity)
-  {
-    problem = "Label gradient opacity is not supported with multi-component data; label colour "
-              "and scalar opacity are.";
+    problem = "Label maps with 2D transfer functions (TF_2D) are supported with one component; "
+              "with several components, label maps with 1D functions and binary masks with "
+              "either are.";
     return false;
   }
   return true;
@@ -56,12 +51,6 @@ bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumePr
   {
     problem = "Label maps are supported with composite blending only (as VTK's GPU mapper); "
               "binary masks with every mode.";
-    return false;
-  }
-  if (labels && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
-  {
-    problem = "Label maps are not supported with 2D transfer functions (TF_2D); binary masks "
-              "are.";
     return false;
   }
   vtkDataArray* values = mask->GetPointData()->GetScalars();
@@ -162,12 +151,28 @@ bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumePr
   out.Mapper = mapper;
   if (out.Labels)
   {
-    // Gradient opacity applies where the property's would (composite, 1D functions; isosurface
-    // blending never reaches here with a mask), and DisableGradientOpacity turns off both.
-    const bool gradientModes = blend == vtkVolumeMapper::COMPOSITE_BLEND &&
+    // Labels with a colour / scalar-opacity function of their own (dependent RGBA data reads
+    // their colour in place of the direct colour; 2D transfer functions theirs in place of the
+    // table's).
+    for (int label = 1; label < out.Rows; ++label)
+    {
+      if (property->GetLabelColor(label))
+      {
+        out.OwnColor[label >> 5] |= 1u << (label & 31);
+      }
+      if (property->GetLabelScalarOpacity(label))
+      {
+        out.OwnOpacity[label >> 5] |= 1u << (label & 31);
+      }
+    }
+    // Gradient opacity applies in composite (isosurface blending never reaches here with a
+    // mask), the property's with 1D functions only (a 2D table holds its own), and
+    // DisableGradientOpacity turns off both.
+    const bool gradientModes =
+      blend == vtkVolumeMapper::COMPOSITE_BLEND && !property->GetDisableGradientOpacity(0);
+    out.PropertyGradientOpacity = gradientModes &&
       property->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D &&
-      !property->GetDisableGradientOpacity(0);
-    out.PropertyGradientOpacity = gradientModes && property->HasGradientOpacity(0);
+      property->HasGradientOpacity(0);
     for (int label = 1; label < out.Rows && gradientModes; ++label)
     {
       out.GradientOpacity = out.GradientOpacity || property->GetLabelGradientOpacity(label);

@@ -31,18 +31,43 @@
  *    average, additive: each component's term and count weighed so; MIP, MinIP, isosurface,
  *    slice: samples outside left out), VTK 9.1's meaning at the default factor 1 (its GPU mapper
  *    skips samples outside a binary mask whatever the number of components). Label maps over
- *    independent components (composite): a sample of label L > 0 reads component 0's row as
- *    (1 - f) * row_0(t_0) + f * label_L(t_0), label_L sampled over component 0's window as above,
- *    the other components' rows as they are, and the components then combine as without labels
- *    (label 0: the components' own combination). VTK 9.1's GPU mapper looks the label's
- *    functions up at component 0's value too ("single component scalar for label texture
- *    lookup"); ours defines what happens to the other components: they keep their own rows,
- *    so that a label recolours component 0 only. Refused (CheckMaskComponents): label maps over
- * dependent components and label gradient opacity with several components. Empty-space skipping is
- * off for label maps over several components (the component bricks know no label rows).
- *  - Label maps: composite blending with 1D transfer functions only (VTK 9.1's GPU mapper
- *    classifies with labels in composite only; other modes ignore the labels there): other
- *    modes, and 2D transfer functions, are refused with a message.
+ *    several components (composite): a label's functions take the place of the functions table
+ *    row 0 holds, read where that row is read, so that a label recolours what the property's
+ *    component-0 functions colour, and the other components keep their own rows:
+ *     - independent components: a sample of label L > 0 reads component 0's row as
+ *       (1 - f) * row_0(t_0) + f * label_L(t_0), the other components' rows as they are, and the
+ *       components then combine as without labels (label 0: the components' own combination);
+ *     - dependent, 2 components: the one row is read twice, at the colour component's t_0 for
+ *       the colour and at the opacity component's t_1 for the opacity; a label L > 0 mixes its
+ *       row into both, (1 - f) * row_0 + f * label_L, each at its own component's value;
+ *     - dependent, 4 components (RGB direct): the opacity (1 - f) * a_0(t_3) + f * a_L(t_3); the
+ *       colour (1 - f) * rgb + f * c_L(t_3) for a label with a colour function of its own, read
+ *       at the opacity component's value (the only one the functions read), the direct RGB for a
+ *       label without one (the property's colour, VTK's fallback, is the direct RGB here).
+ *    VTK 9.1's GPU mapper looks the label's functions up at component 0's value whatever the
+ *    layout ("single component scalar for label texture lookup"), which for dependent data is a
+ *    colour channel (red for RGBA) read as if it were the opacity's: not copied. Label gradient
+ *    opacity with several components: the component row 0 belongs to (independent: component 0;
+ *    dependent: the opacity component) takes the label rule below, with its own gradient g
+ *    scaled into its functions' units as its own gradient opacity is, in place of its own
+ *    gradient opacity (the property's part with the property's function of index 0, the one
+ *    that component reads; the label's share with the label's); the other components keep
+ *    theirs. Empty-space skipping stays exact and label-aware: row 0's component is visible over
+ *    a brick where the brick's label set is (vtkMedVisLabelBricks, with row 0 as the property's
+ *    opacity), the other components by their own rows; the brick proxy ORs every label row's
+ *    opacity into row 0's visibility (exact, coarser).
+ *  - Label maps: composite blending only (VTK 9.1's GPU mapper classifies with labels in
+ *    composite only; other modes ignore the labels there): other modes are refused with a
+ *    message. With 2D transfer functions (one component; several: refused,
+ *    CheckMaskComponents): a sample of label L > 0 with a row takes
+ *    (1 - f) * table(t, |g|) + f * own, own being the label's colour function's colour where
+ *    it has one, else the table's colour, and the label's scalar opacity where it has one, else
+ *    the table's opacity; label rows are sampled over the property's function range and read at
+ *    the table's t (its value axis: the window, or the data's finite range), as the 1D functions
+ *    are stretched over the window (our definition: VTK 9.1's label look-up reads 1D label
+ *    tables beside the 1D functions, and we copy nothing of it for 2D tables). Label gradient
+ *    opacity there: the label's own function on its share (below), none on the table's part
+ *    (the table holds it).
  *  - Classification (composite): label maps: label 0, and labels above the largest label with
  *    functions, take the property's functions; a label L > 0 takes
  *    (1 - f) * property(t) + f * label_L(t) on colour and opacity (f = MaskBlendFactor, VTK's
@@ -55,11 +80,11 @@
  *    opacity, or by 0 where that label's own function (its colour or its scalar opacity; the
  *    property's where it has none) has Clamping off. Resolved per row on the CPU
  *    (SampleLabelOutside): two RGBA values per row.
- *  - Label gradient opacity (vtkVolumeProperty::SetLabelGradientOpacity, composite, 1D transfer
- *    functions, not with DisableGradientOpacity): with g the sample's gradient in the functions'
- *    units (as the property's gradient opacity reads it), the opacity is
- *    (1 - f) * a_property * go_property(|g|) + f * a_label * go_label(|g|), VTK's formula: each
- *    part of the mix takes its own gradient opacity before mixing. go_label is the label's own
+ *  - Label gradient opacity (vtkVolumeProperty::SetLabelGradientOpacity, composite, not with
+ *    DisableGradientOpacity; with 2D transfer functions the property's part takes none): with g the
+ * sample's gradient in the functions' units (as the property's gradient opacity reads it), the
+ * opacity is (1 - f) * a_property * go_property(|g|) + f * a_label * go_label(|g|), VTK's formula:
+ * each part of the mix takes its own gradient opacity before mixing. go_label is the label's own
  *    function; a label without one (and label 0) takes the property's gradient opacity where it
  *    applies, else none (factor 1). VTK gives a label without its own function no gradient
  *    opacity at all (and never the property's to a label > 0); ours keeps the property's, as for
@@ -102,6 +127,8 @@ struct MaskSetUp
   bool GradientOpacity = false;         // some label row has its own gradient opacity
   bool PropertyGradientOpacity = false; // ... and the property's applies (label 0, fallback)
   bool Outside = false; // some row's values outside the window are not its end entries
+  unsigned int OwnColor[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };   // bit L: label L has a colour function
+  unsigned int OwnOpacity[8] = { 0, 0, 0, 0, 0, 0, 0, 0 }; // ... a scalar-opacity function
 };
 
 /**
@@ -113,8 +140,8 @@ bool SetUpMask(vtkMedVisRaycastMapper* mapper, vtkImageData* volume, vtkVolumePr
 
 /**
  * Whether the mask `mask` (SetUpMask's) goes with data of `components` components under
- * `property` (above): binary masks with 1-4, label maps with 1, or with 2-4 independent
- * components without label gradient opacity; false with `problem` otherwise.
+ * `property` (above): binary masks and label maps go with every layout the components support;
+ * false with `problem` otherwise.
  */
 bool CheckMaskComponents(
   const MaskSetUp& mask, vtkVolumeProperty* property, int components, std::string& problem);

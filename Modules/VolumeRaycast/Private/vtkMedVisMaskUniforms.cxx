@@ -23,7 +23,7 @@ void BindLabelExtras(vtkMedVisGLResourceRegistry& registry, vtkShaderProgram* pr
 
 //------------------------------------------------------------------------------
 void SetLabelExtras(vtkShaderProgram* program, const MaskSetUp& mask,
-  const vtkMedVisRaycastUniforms::Textures& textures, double gradientScale)
+  const vtkMedVisRaycastUniforms::Textures& textures, double gradientScale, bool ownFunctions)
 {
   if (mask.Smooth)
   {
@@ -33,6 +33,19 @@ void SetLabelExtras(vtkShaderProgram* program, const MaskSetUp& mask,
   if (mask.Labels && mask.Outside)
   {
     program->SetUniform2f("in_labelOutsideOpacity", textures.LabelOutsideOpacity);
+  }
+  if (mask.Labels && ownFunctions)
+  {
+    // Which labels have their own colour / scalar opacity (vtkMedVisMask.h: dependent RGBA
+    // data and 2D transfer functions read them in place of the direct colour or the table).
+    int color[8], opacity[8];
+    for (int w = 0; w < 8; ++w)
+    {
+      color[w] = static_cast<int>(mask.OwnColor[w]); // the same 32 bits, as GLSL's int
+      opacity[w] = static_cast<int>(mask.OwnOpacity[w]);
+    }
+    program->SetUniform1iv("in_labelOwnColor", 8, color);
+    program->SetUniform1iv("in_labelOwnOpacity", 8, opacity);
   }
   if (mask.Labels && mask.GradientOpacity)
   {

@@ -5,11 +5,12 @@
  *
  * What it does: binds in_labelOutside and in_labelGradient and sets their uniforms when the
  * mask's set-up says they apply (medvis::MaskSetUp Outside, GradientOpacity: the same flags
- * the shader variant reads, MEDVIS_LABEL_OUTSIDE and MEDVIS_LABEL_GO).
+ * the shader variant reads, MEDVIS_LABEL_OUTSIDE and MEDVIS_LABEL_GO), and for dependent RGBA
+ * data and 2D transfer functions the labels that have functions of their own.
  *
  * What it does not: upload (vtkMedVisMaskTexture does) or decide anything.
  *
- * Cost: at most two bindings and three uniforms per frame.
+ * Cost: at most two bindings and four uniforms per frame.
  */
 #ifndef vtkMedVisMaskUniforms_h
 #define vtkMedVisMaskUniforms_h
@@ -29,10 +30,13 @@ void BindLabelExtras(vtkMedVisGLResourceRegistry& registry, vtkShaderProgram* pr
 /**
  * Sets their uniforms (and, with smooth boundaries, the bits of one label in a z pair of the
  * mask texture); `gradientScale` turns |g| (data units per world unit, over the window)
- * into the functions' units, as for the property's gradient opacity.
+ * into the functions' units, as for the property's gradient opacity (several components: that of
+ * the component the labels mix into). `ownFunctions`: the data is dependent RGBA, or the frame
+ * uses a 2D transfer function: which labels have a colour and a scalar-opacity function of their
+ * own (in_labelOwnColor, in_labelOwnOpacity).
  */
 void SetLabelExtras(vtkShaderProgram* program, const MaskSetUp& mask,
-  const vtkMedVisRaycastUniforms::Textures& textures, double gradientScale);
+  const vtkMedVisRaycastUniforms::Textures& textures, double gradientScale, bool ownFunctions);
 }
 
 #endif

@@ -460,8 +460,13 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     {
       program->SetUniformi("in_labelRows", mask.Rows);
     }
-    medvis::SetLabelExtras(
-      program, mask, textures, (textures.TableDomain[1] - textures.TableDomain[0]) / width);
+    // (Several components: the scale of the component the labels mix into, vtkMedVisMask.h.)
+    const medvis::Components& comp = r.In.Comp;
+    const bool several = r.In.Components > 1;
+    medvis::SetLabelExtras(program, mask, textures,
+      several ? comp.GradientScale[comp.Independent ? 0 : comp.Count - 1]
+              : (textures.TableDomain[1] - textures.TableDomain[0]) / width,
+      several ? comp.DirectColor : r.In.TwoD);
   }
 
   glm::mat4 ndcToTexture(r.Geo.NdcToTexture);

@@ -153,6 +153,38 @@ bool RenderComponentsReference(
   };
   auto lookup = [&](int row, double t, double rgba[4])
   { lookupIn(tables[row], comp.Tables[row], t, rgba); };
+  // Label gradient opacity (vtkMedVisMask.h): the component row 0 belongs to takes the label
+  // rule in place of its own gradient opacity; per label row its function (label 0: the
+  // property's, where it applies), through a table over [0, its last node] as goTables.
+  const bool labelGradientOpacity = labelRows > 0 && mask.GradientOpacity;
+  const int labelComponent = comp.Independent ? 0 : count - 1;
+  std::vector<std::vector<double>> labelGoTables(labelGradientOpacity ? labelRows : 0);
+  std::vector<double> labelGoRange(labelGoTables.size(), 1.0);
+  for (int label = 0; label < static_cast<int>(labelGoTables.size()); ++label)
+  {
+    if (vtkPiecewiseFunction* f = LabelGradientOpacity(property, mask, label))
+    {
+      double range[2];
+      f->GetRange(range);
+      labelGoRange[label] = range[1] > 0.0 ? range[1] : 1.0;
+      labelGoTables[label].resize(TableSize);
+      for (int j = 0; j < TableSize; ++j)
+      {
+        labelGoTables[label][j] = f->GetValue(labelGoRange[label] * j / (TableSize - 1.0));
+      }
+    }
+  }
+  auto labelGoLookup = [&](int label, double g)
+  {
+    const std::vector<double>& table = labelGoTables[label];
+    if (table.empty())
+    {
+      return 1.0; // no function: no gradient opacity
+    }
+    const double x = std::min(1.0, std::max(0.0, g / labelGoRange[label])) * (TableSize - 1);
+    const int i = std::min(TableSize - 2, static_cast<int>(x));
+    return table[i] + (x - i) * (table[i + 1] - table[i]);
+  };
 
   // Surfaces: per component its lighting (the renderer's lights, its own material) and its
   // gradient-opacity table over [0, last node].
@@ -354,9 +386,11 @@ bool RenderComponentsReference(
                 const double mid = 0.5 * (s + next);
                 tAt(mid, t);
                 const glm::dvec3 p = origin + mid * dir;
+                // A label L > 0 mixes its row into row 0 (vtkMedVisMask.h).
+                const int label = labelRows > 0 ? labelAt(mid) : 0;
                 auto surface = [&](int c, double color[4])
                 {
-                  if (!surfaces)
+                  if (!surfaces && !labelGradientOpacity)
                   {
                     return;
                   }
@@ -367,7 +401,22 @@ bool RenderComponentsReference(
                     return v[c];
                   };
                   const glm::dvec3 g = gradientToWorld * IndexGradient(sampleC, p, dims);
-                  if (comp.GradientOpacity[c])
+                  if (labelGradientOpacity && c == labelComponent)
+                  {
+                    // Each part of the label mix with its own gradient opacity: the label's
+                    // share f * a_L(t) of the opacity at this component's value.
+                    double share = 0.0;
+                    if (label > 0 && label < labelRows)
+                    {
+                      double l[4];
+                      lookupIn(labelTables[label], labelClassifications[label], t[c], l);
+                      share = mask.BlendFactor * l[3];
+                    }
+                    const double x = glm::length(g) * comp.GradientScale[c];
+                    color[3] = std::max(0.0, color[3] - share) * labelGoLookup(0, x) +
+                      (share > 0.0 ? share * labelGoLookup(label, x) : 0.0);
+                  }
+                  else if (comp.GradientOpacity[c])
                   {
                     color[3] *= goLookup(c, glm::length(g) * comp.GradientScale[c]);
                   }
@@ -385,8 +434,6 @@ bool RenderComponentsReference(
                     color[2] = shaded.z;
                   }
                 };
-                // A label L > 0 mixes its row into component 0's (vtkMedVisMask.h).
-                const int label = labelRows > 0 ? labelAt(mid) : 0;
                 auto labelled = [&](int row, double tt, double color[4])
                 {
                   lookup(row, tt, color);
@@ -421,7 +468,22 @@ bool RenderComponentsReference(
                 }
                 else
                 {
-                  ClassifySample(comp, t, labelled, surface, rgba);
+                  // Dependent RGBA: a label with a colour function of its own colours the sample
+                  // by it at the opacity component's value (vtkMedVisMask.h).
+                  auto direct = [&](double color[4])
+                  {
+                    if (label > 0 && label < labelRows &&
+                      (mask.OwnColor[label >> 5] >> (label & 31) & 1u) != 0u)
+                    {
+                      double l[4];
+                      lookupIn(labelTables[label], labelClassifications[label], t[count - 1], l);
+                      for (int k = 0; k < 3; ++k)
+                      {
+                        color[k] = (1.0 - mask.BlendFactor) * color[k] + mask.BlendFactor * l[k];
+                      }
+                    }
+                  };
+                  ClassifySample(comp, t, labelled, surface, direct, rgba);
                 }
                 if (rgba[3] > 0.0)
                 {

@@ -232,8 +232,6 @@ bool vtkMedVisRenderRequest::CheckInput(
   {
     return false;
   }
-  // Label maps over several components: no skipping (vtkMedVisMask.h).
-  out.WantSkipping = out.WantSkipping && !(out.Components > 1 && out.Mask.Labels);
   return true;
 }
 
@@ -463,8 +461,10 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Masked = r.In.Mask.Enabled;
   // With a mask, leaping reads each brick's labels (without them it decides with the union of
   // every label's visibility: exact, coarser).
-  // (Multi-component data leaps by its components' ranges alone: a binary mask only takes away.)
-  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks && prefixModes && r.In.Components == 1;
+  // (Multi-component data leaps by its components' ranges, a binary mask only takes away; a
+  // label map's rows mix into row 0, whose component reads the bricks' label sets.)
+  r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks && prefixModes &&
+    (r.In.Components == 1 || r.In.Mask.Labels);
   if (r.In.Shade)
   {
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);

@@ -188,10 +188,15 @@ foreach(group IN ITEMS independent dependent surfaces isosurface slice windows s
   set_tests_properties(MedVis.TestMedVisRaycastComponents.${group} PROPERTIES TIMEOUT 600
     LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
-# Binary masks (and refused label maps) over multi-component data, every mode, against the reference.
+# Binary masks and label maps over multi-component data, every mode, against the reference;
+# .labels: label maps over dependent components, label gradient opacity and label-aware skipping.
 add_test(NAME MedVis.TestMedVisRaycastMaskComponents
   COMMAND ${driver} TestMedVisRaycastMaskComponents -T "${temporary}")
 set_tests_properties(MedVis.TestMedVisRaycastMaskComponents PROPERTIES TIMEOUT 300
+  LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+add_test(NAME MedVis.TestMedVisRaycastMaskComponents.labels
+  COMMAND ${driver} TestMedVisRaycastMaskComponents -group labels -T "${temporary}")
+set_tests_properties(MedVis.TestMedVisRaycastMaskComponents.labels PROPERTIES TIMEOUT 300
   LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 foreach(scene IN ITEMS rgba independent)
   set(name TestMedVisComponents-${scene})

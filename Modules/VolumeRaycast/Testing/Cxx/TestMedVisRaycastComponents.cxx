@@ -1329,7 +1329,8 @@ void Bad()
   const Case cases[] = {
     { "5 components", 5, true, "1 to 4" },
     { "3 dependent components", 3, false, "IndependentComponents off" },
-    { "a label map over 2 dependent components", 2, false, "Label maps are not supported with" },
+    // (Label maps over dependent components are supported now: TestMedVisRaycastMaskComponents
+    // -group labels; it also checks the one label-map refusal left with several components.)
   };
   // A good frame first: a refused one must not draw over it.
   for (const Case& c : cases)
@@ -1343,10 +1344,6 @@ void Bad()
     values->Fill(10.0);
     image->GetPointData()->SetScalars(values);
     s.Mapper->SetInputData(image);
-    vtkNew<vtkImageData> mask;
-    mask->SetDimensions(N, N, N);
-    mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-    s.Mapper->SetMaskInput(std::strstr(c.Expect, "Label maps") ? mask.Get() : nullptr);
     MakeDependentProperty(s.Property, VTK_FLOAT, 0.4);
     s.Property->SetIndependentComponents(c.Independent);
     Oblique(s.Renderer);

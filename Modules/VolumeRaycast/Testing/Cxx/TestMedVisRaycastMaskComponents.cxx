@@ -7,8 +7,13 @@
 // off give the same picture. Label maps over 2 and 4 independent components (composite): the
 // label's functions mix into component 0's row (vtkMedVisMask.h) at factors 1 and 0.5, nearest
 // and sub-voxel boundaries, a label without functions, window overrides, against the reference;
-// skipping on = off. Label maps over dependent components and label gradient opacity with
-// several components: refused with a clear error and nothing drawn.
+// skipping on = off.
+// -group labels: label maps over dependent components (2: colour + opacity, 4: RGB + opacity,
+// a label with its own colour and one with only its own opacity), label gradient opacity over
+// 2 and 4 independent and dependent components (with and without the property's own gradient
+// opacity), each at factors 1 and 0.5 against the reference, and label-aware empty-space
+// skipping: skipping and the proxy on = off (max difference 0), and a hidden label's bricks
+// leapt (work counters).
 //
 // The volume: analytic fields on [-1, 1]^3 packed as components (0 a soft ball, 1 a ramp along
 // x, 2 a spherical shell, 3 a ramp along z); the mask: a ball off the centre and the slab z > 0.5
@@ -31,6 +36,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -411,9 +417,10 @@ void SetUpMode(Scene& s, const Mode& mode, int count, bool independent)
   plane->SetNormal(0.4, -0.3, 1.0);
   s.Property->SetSliceFunction(plane);
 }
-}
 
-int TestMedVisRaycastMaskComponents(int, char*[])
+// The default group: binary masks over every layout and mode, label maps over independent
+// components.
+void MasksAndIndependentLabels()
 {
   Scene s;
   vtkSmartPointer<vtkImageData> mask = MakeMask(N);
@@ -511,35 +518,247 @@ int TestMedVisRaycastMaskComponents(int, char*[])
     s.Mapper->SetMaskInput(nullptr);
     s.FreshProperty();
   }
+}
 
-  // Refused: label maps over dependent components, label gradient opacity with several
-  // components. A clear error, nothing drawn, no GL error; and so in the reference.
-  for (int which = 0; which < 2; ++which)
-  {
-    const char* what = which == 0 ? "label map over 2 dependent components"
-                                  : "label gradient opacity over 2 components";
-    const char* expect = which == 0 ? "not supported with dependent components"
-                                    : "Label gradient opacity is not supported with multi";
-    s.Mapper->SetInputData(MakeComponents(2));
-    s.FreshProperty();
-    SetUpMode(s, Modes[0], 2, which != 0);
-    LabelFunctions(s.Property, 1, 1.0, 0.2, 0.1, 0.6, 0.0);
-    if (which == 1)
+// A 2D transfer function over component 0's value and |gradient|: colour from blue to white
+// with the gradient, opacity from 30% of the value axis, more at strong gradients.
+vtkSmartPointer<vtkImageData> MakeTable2D()
+{
+  const int nx = 32, ny = 12;
+  auto table = vtkSmartPointer<vtkImageData>::New();
+  table->SetDimensions(nx, ny, 1);
+  table->AllocateScalars(VTK_FLOAT, 4);
+  float* texels = static_cast<float*>(table->GetScalarPointer());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
     {
-      vtkNew<vtkPiecewiseFunction> go;
-      go->AddPoint(0.0, 0.0);
-      go->AddPoint(10.0, 1.0);
-      s.Property->SetLabelGradientOpacity(1, go);
+      const double x = i / (nx - 1.0), y = j / (ny - 1.0);
+      float* t = texels + 4 * (j * nx + i);
+      t[0] = static_cast<float>((0.3 + 0.7 * x) * (0.2 + 0.8 * y));
+      t[1] = static_cast<float>((0.3 + 0.7 * x) * (0.4 + 0.6 * y));
+      t[2] = static_cast<float>(0.3 + 0.7 * x);
+      t[3] = static_cast<float>(0.4 * std::max(0.0, (x - 0.3) / 0.7) * (0.25 + 0.75 * y));
     }
+  return table;
+}
+
+// Skipping (and the proxy) on = off for the scene as set up; returns the leaps with skipping on.
+vtkIdType CheckLabelSkipping(Scene& s, vtkImageData* labelled, const std::string& at)
+{
+  s.Mapper->EmptySpaceSkippingOff();
+  vtkSmartPointer<vtkImageData> unskipped = s.Shot();
+  s.Mapper->EmptySpaceSkippingOn();
+  s.Mapper->ProxyGeometryOff();
+  vtkSmartPointer<vtkImageData> noProxy = s.Shot();
+  s.Mapper->ProxyGeometryOn();
+  s.Mapper->WorkCountingOn();
+  vtkSmartPointer<vtkImageData> counted = s.Shot();
+  const vtkIdType leaps = s.Mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  s.Mapper->WorkCountingOff();
+  const double dSkip = Difference(labelled, unskipped), dProxy = Difference(labelled, noProxy),
+               dCount = Difference(labelled, counted);
+  MEDVIS_CHECK_MSG(dSkip == 0.0 && dProxy == 0.0 && dCount == 0.0,
+    at << ": skipping on / off differ by " << dSkip << ", proxy on / off by " << dProxy
+       << ", counted / not by " << dCount);
+  return leaps;
+}
+
+// Label maps over dependent components, label gradient opacity over several components and
+// label-aware skipping (-group labels; vtkMedVisMask.h).
+void LabelsOverComponents()
+{
+  Scene s;
+  vtkSmartPointer<vtkImageData> labels = MakeLabels();
+  s.Camera(false);
+  // Dependent components: label 1 red and denser (colour and opacity), label 2 a green glow
+  // visible where the property's opacity is 0 (2 components: both functions; 4 components: its
+  // opacity only, so that it keeps the direct RGB), label 3 without functions.
+  for (int count : { 2, 4 })
+  {
+    s.Mapper->SetInputData(MakeComponents(count));
+    SetUpMode(s, Modes[0], count, false);
     s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    s.Mapper->SetMaskInput(nullptr);
+    vtkSmartPointer<vtkImageData> plain = s.Shot();
+    LabelFunctions(s.Property, 1, 1.0, 0.2, 0.1, 0.6, 0.0);
+    if (count == 2)
+    {
+      LabelFunctions(s.Property, 2, 0.1, 1.0, 0.2, 0.2, 5.0);
+    }
+    else
+    {
+      vtkNew<vtkPiecewiseFunction> glow;
+      glow->AddPoint(5.0, 0.0);
+      glow->AddPoint(60.0, 0.2);
+      glow->AddPoint(100.0, 0.2);
+      s.Property->SetLabelScalarOpacity(2, glow);
+    }
     s.Mapper->SetMaskInput(labels);
     s.Mapper->SetMaskTypeToLabelMap();
+    for (bool smooth : { true, false })
+    {
+      s.Mapper->SetSmoothLabelBoundaries(smooth);
+      for (double factor : { 1.0, 0.5 })
+      {
+        s.Mapper->SetMaskBlendFactor(static_cast<float>(factor));
+        const std::string at = std::to_string(count) + " dependent, label map, factor " +
+          (factor == 1.0 ? "1" : "0.5") + (smooth ? ", sub-voxel" : ", nearest");
+        vtkSmartPointer<vtkImageData> labelled = s.Compare(at);
+        const double change = Difference(labelled, plain);
+        MEDVIS_CHECK_MSG(change > 0.02, at << ": the labels change the picture by " << change);
+        CheckLabelSkipping(s, labelled, at);
+      }
+    }
+    // Window overrides reach the label rows (the opacity component's window narrowed, a colour
+    // above it).
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    s.Mapper->SetWindow(count - 1, 10.0, 70.0);
+    s.Mapper->SetAboveWindowColor(0.2, 0.4, 1.0);
+    vtkSmartPointer<vtkImageData> windowed =
+      s.Compare(std::to_string(count) + " dependent, label map, window 10..70, above colour");
+    CheckLabelSkipping(s, windowed, std::to_string(count) + " dependent, window");
+    s.Mapper->ClearAboveWindowColor();
+    s.Mapper->SetWindow(count - 1, 0.0, 100.0);
+    s.Mapper->SetMaskInput(nullptr);
+    s.FreshProperty();
+  }
+
+  // Label gradient opacity over several components: label 1 fades where component 0's (the
+  // opacity component's) gradient is small, label 2 where it is large; with and without the
+  // property's own gradient opacity of index 0 (the label component's, and label 0's).
+  for (bool independent : { true, false })
+  {
+    for (int count : { 2, 4 })
+    {
+      for (bool propertyGO : { false, true })
+      {
+        s.Mapper->SetInputData(MakeComponents(count));
+        SetUpMode(s, Modes[0], count, independent);
+        s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+        s.Mapper->SetMaskInput(nullptr);
+        LabelFunctions(s.Property, 1, 1.0, 0.2, 0.1, 0.6, 0.0);
+        LabelFunctions(s.Property, 2, 0.1, 1.0, 0.2, 0.4, 5.0);
+        vtkSmartPointer<vtkImageData> noGO;
+        s.Mapper->SetMaskInput(labels);
+        s.Mapper->SetMaskTypeToLabelMap();
+        s.Mapper->SetMaskBlendFactor(1.0f);
+        noGO = s.Shot();
+        vtkNew<vtkPiecewiseFunction> rises, falls, property;
+        rises->AddPoint(0.0, 0.0);
+        rises->AddPoint(12.0, 1.0);
+        falls->AddPoint(0.0, 1.0);
+        falls->AddPoint(15.0, 0.1);
+        property->AddPoint(0.0, 0.2);
+        property->AddPoint(20.0, 1.0);
+        s.Property->SetLabelGradientOpacity(1, rises);
+        s.Property->SetLabelGradientOpacity(2, falls);
+        if (propertyGO)
+        {
+          s.Property->SetGradientOpacity(0, property);
+        }
+        for (double factor : { 1.0, 0.5 })
+        {
+          s.Mapper->SetMaskBlendFactor(static_cast<float>(factor));
+          const std::string at = std::to_string(count) +
+            (independent ? " independent" : " dependent") + ", label gradient opacity" +
+            (propertyGO ? " + property's" : "") + ", factor " + (factor == 1.0 ? "1" : "0.5");
+          vtkSmartPointer<vtkImageData> labelled = s.Compare(at);
+          if (factor == 1.0)
+          {
+            const double change = Difference(labelled, noGO);
+            MEDVIS_CHECK_MSG(
+              change > 0.02, at << ": the gradient opacity changes the picture by " << change);
+          }
+          CheckLabelSkipping(s, labelled, at);
+        }
+        s.Mapper->SetMaskInput(nullptr);
+        s.Mapper->SetMaskBlendFactor(1.0f);
+        s.FreshProperty();
+      }
+    }
+  }
+
+  // Label-aware leaping: label 2 (the slab z > 0.6) hidden (opacity 0) over dependent
+  // components, whose opacity component is visible there without labels: the bricks inside the
+  // slab hold label 2 alone and are leapt, the picture is the one without skipping.
+  for (int count : { 2, 4 })
+  {
+    s.Mapper->SetInputData(MakeComponents(count));
+    SetUpMode(s, Modes[0], count, false);
+    s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    LabelFunctions(s.Property, 1, 1.0, 0.2, 0.1, 0.6, 0.0);
+    vtkNew<vtkPiecewiseFunction> hidden;
+    hidden->AddPoint(0.0, 0.0);
+    hidden->AddPoint(100.0, 0.0);
+    s.Property->SetLabelScalarOpacity(2, hidden);
+    s.Mapper->SetMaskInput(labels);
+    s.Mapper->SetMaskTypeToLabelMap();
+    const std::string at = std::to_string(count) + " dependent, label 2 hidden";
+    vtkSmartPointer<vtkImageData> labelled = s.Compare(at);
+    const vtkIdType leaps = CheckLabelSkipping(s, labelled, at);
+    std::printf("%-52s leaps %lld\n", at.c_str(), static_cast<long long>(leaps));
+    MEDVIS_CHECK_MSG(leaps > 0, at << ": no brick leapt (" << leaps << ")");
+    s.Mapper->SetMaskInput(nullptr);
+    s.FreshProperty();
+  }
+
+  // Label maps with a 2D transfer function (one component, composite; vtkMedVisMask.h): label 1
+  // with both functions, label 2 with its opacity only (the table's colour), label 3 with none
+  // (the table's), at factors 1 and 0.5, with and without label gradient opacity; over two
+  // components refused with a clear error, nothing drawn (and so in the reference).
+  s.Mapper->SetInputData(MakeComponents(1));
+  for (bool labelGO : { false, true })
+  {
+    SetUpMode(s, Modes[0], 1, true);
+    s.Property->SetTransferFunction2D(MakeTable2D());
+    s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    s.Mapper->SetMaskInput(nullptr);
+    vtkSmartPointer<vtkImageData> plain = s.Shot();
+    LabelFunctions(s.Property, 1, 1.0, 0.2, 0.1, 0.6, 0.0);
+    vtkNew<vtkPiecewiseFunction> glow, rises;
+    glow->AddPoint(5.0, 0.0);
+    glow->AddPoint(60.0, 0.3);
+    glow->AddPoint(100.0, 0.3);
+    s.Property->SetLabelScalarOpacity(2, glow);
+    if (labelGO)
+    {
+      rises->AddPoint(0.0, 0.0);
+      rises->AddPoint(12.0, 1.0);
+      s.Property->SetLabelGradientOpacity(1, rises);
+      s.Property->SetLabelGradientOpacity(2, rises);
+    }
+    s.Mapper->SetMaskInput(labels);
+    s.Mapper->SetMaskTypeToLabelMap();
+    for (double factor : { 1.0, 0.5 })
+    {
+      s.Mapper->SetMaskBlendFactor(static_cast<float>(factor));
+      const std::string at = std::string("1 component, 2D table, label map") +
+        (labelGO ? ", label gradient opacity" : "") + ", factor " + (factor == 1.0 ? "1" : "0.5");
+      vtkSmartPointer<vtkImageData> labelled = s.Compare(at);
+      const double change = Difference(labelled, plain);
+      MEDVIS_CHECK_MSG(change > 0.02, at << ": the labels change the picture by " << change);
+    }
+    s.Mapper->SetMaskBlendFactor(1.0f);
+    s.Mapper->SetMaskInput(nullptr);
+    s.FreshProperty();
+  }
+  {
+    s.Mapper->SetInputData(MakeComponents(2));
+    SetUpMode(s, Modes[0], 2, true);
+    s.Property->SetTransferFunction2D(0, MakeTable2D());
+    s.Property->SetTransferFunction2D(1, MakeTable2D());
+    s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D);
+    LabelFunctions(s.Property, 1, 1.0, 0.2, 0.1, 0.6, 0.0);
+    s.Mapper->SetMaskInput(labels);
+    s.Mapper->SetMaskTypeToLabelMap();
+    const char* what = "label map with 2D tables over 2 components";
     s.Observer->Reset();
     s.Window->Render();
     MEDVIS_CHECK_MSG(!s.Mapper->GetLastRenderDrew(), what << ": drew");
     MEDVIS_CHECK_MSG(glGetError() == GL_NO_ERROR, what << ": GL error");
-    MEDVIS_CHECK_MSG(
-      s.Observer->Errors == 1 && s.Observer->LastError.find(expect) != std::string::npos,
+    MEDVIS_CHECK_MSG(s.Observer->Errors == 1 &&
+        s.Observer->LastError.find("supported with one component") != std::string::npos,
       what << ": " << s.Observer->Errors << " errors, last " << s.Observer->LastError);
     vtkNew<vtkMedVisReferenceRaycaster> reference;
     vtkNew<medvistest::ErrorObserver> referenceObserver;
@@ -550,6 +769,32 @@ int TestMedVisRaycastMaskComponents(int, char*[])
       !reference->Render() && referenceObserver->Errors == 1, what << ": the reference rendered");
     s.Mapper->SetMaskInput(nullptr);
     s.FreshProperty();
+  }
+}
+}
+
+int TestMedVisRaycastMaskComponents(int argc, char* argv[])
+{
+  std::string group;
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "-group") == 0)
+    {
+      group = argv[i + 1];
+    }
+  }
+  if (group.empty())
+  {
+    MasksAndIndependentLabels();
+  }
+  else if (group == "labels")
+  {
+    LabelsOverComponents();
+  }
+  else
+  {
+    std::fprintf(stderr, "ERROR: no group named '%s'\n", group.c_str());
+    return EXIT_FAILURE;
   }
   std::printf("%d checks, %d failure(s)\n", medvistest::Checks(), failures);
   return failures == 0 && medvistest::Checks() > 0 ? EXIT_SUCCESS : EXIT_FAILURE;

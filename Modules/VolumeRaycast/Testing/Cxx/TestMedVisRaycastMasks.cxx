@@ -806,10 +806,8 @@ int TestMedVisRaycastMasks(int, char*[])
   refused(
     "label map with MIP", [&] { s.Mapper->SetBlendModeToMaximumIntensity(); },
     [&] { s.Mapper->SetBlendModeToComposite(); });
-  refused(
-    "label map with a 2D transfer function",
-    [&] { s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_2D); },
-    [&] { s.Property->SetTransferFunctionMode(vtkVolumeProperty::TF_1D); });
+  // (Label maps with a 2D transfer function are no longer refused: TestMedVisRaycastMaskComponents
+  // -group labels holds them to the reference.)
   vtkNew<vtkPiecewiseFunction> stray;
   stray->AddPoint(0.0, 1.0);
   // (Last: vtkVolumeProperty keeps a label once it was given a function.)
