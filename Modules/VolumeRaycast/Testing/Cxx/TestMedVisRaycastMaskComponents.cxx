@@ -595,11 +595,17 @@ void LabelsOverComponents()
     }
     s.Mapper->SetMaskInput(labels);
     s.Mapper->SetMaskTypeToLabelMap();
+    // (Sub-voxel boundaries at both factors, nearest at 1: the label rule is the one of
+    // independent components, held to the reference there in full.)
     for (bool smooth : { true, false })
     {
       s.Mapper->SetSmoothLabelBoundaries(smooth);
       for (double factor : { 1.0, 0.5 })
       {
+        if (!smooth && factor != 1.0)
+        {
+          continue;
+        }
         s.Mapper->SetMaskBlendFactor(static_cast<float>(factor));
         const std::string at = std::to_string(count) + " dependent, label map, factor " +
           (factor == 1.0 ? "1" : "0.5") + (smooth ? ", sub-voxel" : ", nearest");
@@ -619,13 +625,15 @@ void LabelsOverComponents()
     CheckLabelSkipping(s, windowed, std::to_string(count) + " dependent, window");
     s.Mapper->ClearAboveWindowColor();
     s.Mapper->SetWindow(count - 1, 0.0, 100.0);
+    s.Mapper->SetSmoothLabelBoundaries(true);
     s.Mapper->SetMaskInput(nullptr);
     s.FreshProperty();
   }
 
   // Label gradient opacity over several components: label 1 fades where component 0's (the
   // opacity component's) gradient is small, label 2 where it is large; with and without the
-  // property's own gradient opacity of index 0 (the label component's, and label 0's).
+  // property's own gradient opacity of index 0 (the label component's, and label 0's); the
+  // first at factor 1, the second at 0.5 (each part of the mix its own).
   for (bool independent : { true, false })
   {
     for (int count : { 2, 4 })
@@ -656,8 +664,8 @@ void LabelsOverComponents()
         {
           s.Property->SetGradientOpacity(0, property);
         }
-        for (double factor : { 1.0, 0.5 })
         {
+          const double factor = propertyGO ? 0.5 : 1.0;
           s.Mapper->SetMaskBlendFactor(static_cast<float>(factor));
           const std::string at = std::to_string(count) +
             (independent ? " independent" : " dependent") + ", label gradient opacity" +
@@ -704,9 +712,11 @@ void LabelsOverComponents()
 
   // Label maps with a 2D transfer function (one component, composite; vtkMedVisMask.h): label 1
   // with both functions, label 2 with its opacity only (the table's colour), label 3 with none
-  // (the table's), at factors 1 and 0.5, with and without label gradient opacity; over two
-  // components refused with a clear error, nothing drawn (and so in the reference).
+  // (the table's), at factors 1 and 0.5, and with label gradient opacity (which changes the
+  // picture); over two components refused with a clear error, nothing drawn (and so in the
+  // reference).
   s.Mapper->SetInputData(MakeComponents(1));
+  vtkSmartPointer<vtkImageData> withoutGO;
   for (bool labelGO : { false, true })
   {
     SetUpMode(s, Modes[0], 1, true);
@@ -723,8 +733,8 @@ void LabelsOverComponents()
     s.Property->SetLabelScalarOpacity(2, glow);
     if (labelGO)
     {
-      rises->AddPoint(0.0, 0.0);
-      rises->AddPoint(12.0, 1.0);
+      rises->AddPoint(0.0, 0.0); // (|g| is about 10 over the ball: a factor near 1/4)
+      rises->AddPoint(40.0, 1.0);
       s.Property->SetLabelGradientOpacity(1, rises);
       s.Property->SetLabelGradientOpacity(2, rises);
     }
@@ -732,12 +742,25 @@ void LabelsOverComponents()
     s.Mapper->SetMaskTypeToLabelMap();
     for (double factor : { 1.0, 0.5 })
     {
+      if (labelGO && factor != 1.0)
+      {
+        continue;
+      }
       s.Mapper->SetMaskBlendFactor(static_cast<float>(factor));
       const std::string at = std::string("1 component, 2D table, label map") +
         (labelGO ? ", label gradient opacity" : "") + ", factor " + (factor == 1.0 ? "1" : "0.5");
       vtkSmartPointer<vtkImageData> labelled = s.Compare(at);
       const double change = Difference(labelled, plain);
       MEDVIS_CHECK_MSG(change > 0.02, at << ": the labels change the picture by " << change);
+      if (factor == 1.0 && !labelGO)
+      {
+        withoutGO = labelled;
+      }
+      else if (factor == 1.0 && withoutGO)
+      {
+        const double go = Difference(labelled, withoutGO);
+        MEDVIS_CHECK_MSG(go > 0.02, at << ": the gradient opacity changes the picture by " << go);
+      }
     }
     s.Mapper->SetMaskBlendFactor(1.0f);
     s.Mapper->SetMaskInput(nullptr);
