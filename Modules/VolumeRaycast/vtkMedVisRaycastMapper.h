@@ -138,7 +138,10 @@
  * the labels mix into (independent: 0; dependent: the opacity component) takes the label rule
  * with its own gradient, in place of its own gradient opacity. Empty-space skipping stays exact
  * and label-aware with them (the labels' component reads the bricks' label sets, the others
- * their own rows; images identical with skipping and the proxy on or off).
+ * their own rows; images identical with skipping and the proxy on or off). Cost over the
+ * components alone: the mask fetch per sample, one label-table fetch per row-0 look-up of a
+ * labelled sample (dependent 2 components: two) and, leaping, one label-set and two prefix
+ * fetches per brick look-up.
  * TestMedVisRaycastMaskComponents (and its group labels) holds them to the reference.
  * Supported geometry: a
  * mask with one 8- or 16-bit integer component (values >= 0) and the volume's direction matrix
