@@ -710,6 +710,32 @@ void LabelsOverComponents()
     s.FreshProperty();
   }
 
+  // A label visible where the property's functions are not (dependent, opacity only above 90
+  // of 100, label 2 from 5): the brick proxy counts the label rows into row 0's visibility, so
+  // the slab's bricks stay in it (proxy on = off), and leaping reads their label sets.
+  {
+    s.Mapper->SetInputData(MakeComponents(2));
+    SetUpMode(s, Modes[0], 2, false);
+    vtkNew<vtkPiecewiseFunction> high;
+    high->AddPoint(0.0, 0.0);
+    high->AddPoint(90.0, 0.0);
+    high->AddPoint(100.0, 0.3);
+    s.Property->SetScalarOpacity(high);
+    s.Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    s.Mapper->SetMaskInput(nullptr);
+    vtkSmartPointer<vtkImageData> plain = s.Shot();
+    LabelFunctions(s.Property, 2, 0.1, 1.0, 0.2, 0.3, 5.0);
+    s.Mapper->SetMaskInput(labels);
+    s.Mapper->SetMaskTypeToLabelMap();
+    const std::string at = "2 dependent, label visible where the property is not";
+    vtkSmartPointer<vtkImageData> labelled = s.Compare(at);
+    MEDVIS_CHECK_MSG(Difference(labelled, plain) > 0.1,
+      at << ": the label changes the picture by " << Difference(labelled, plain));
+    CheckLabelSkipping(s, labelled, at);
+    s.Mapper->SetMaskInput(nullptr);
+    s.FreshProperty();
+  }
+
   // Label maps with a 2D transfer function (one component, composite; vtkMedVisMask.h): label 1
   // with both functions, label 2 with its opacity only (the table's colour), label 3 with none
   // (the table's), at factors 1 and 0.5, and with label gradient opacity (which changes the
