@@ -64,6 +64,7 @@ vtkMedVisDICOMSeriesReader::vtkMedVisDICOMSeriesReader()
   , CorrectGantryTilt(false)
   , PositionTolerance(0.01)
   , ParallelDecode(true)
+  , NumberOfDecodedSlices(0)
   , PatientMatrix(vtkMatrix4x4::New())
   , SortedFileNames(vtkStringArray::New())
   , Impl(new Internals)
@@ -328,20 +329,39 @@ int vtkMedVisDICOMSeriesReader::RequestInformation(
   }
   this->PublishSeries();
   this->SetOutputInformation(outInfo);
+  // Pieces (ParaView's ranks, vtkAlgorithm::UpdatePiece/UpdateExtent): RequestData reads only
+  // the slices of the update extent, each cut to its rectangle. Not with a tilt correction or a
+  // resampling, which mix neighbouring slices into each output slice: then the whole volume is
+  // read (by piece 0 only: the executive does not run a source for the other pieces).
+  const SliceGeometry& g = this->Impl->Geometry;
+  if (g.CorrectTilt || g.Resample)
+  {
+    outInfo->Remove(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT());
+  }
+  else
+  {
+    outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  }
   return 1;
 }
 
-// RequestData step 1: every file of the series decoded into `buffer` (in parallel, by batches:
-// progress and abort are handled on this thread between them, since observers of a GUI must not
-// be called from worker threads). False on an error (reported) or an abort.
-bool vtkMedVisDICOMSeriesReader::DecodeSeries(unsigned short* buffer)
+// RequestData step 1: the files of the slices ext[4]..ext[5] decoded into `buffer`, each slice
+// cut to [ext[0], ext[1]] x [ext[2], ext[3]] (in parallel, by batches: progress and abort are
+// handled on this thread between them, since observers of a GUI must not be called from worker
+// threads). False on an error (reported) or an abort.
+bool vtkMedVisDICOMSeriesReader::DecodeSeries(unsigned short* buffer, const int ext[6])
 {
   Internals& impl = *this->Impl;
   const SliceGeometry& g = impl.Geometry;
-  const vtkIdType plane = vtkIdType(g.Dimensions[0]) * g.Dimensions[1];
+  PixelDecoder::Slots slots;
+  slots.Buffer = buffer;
+  slots.Columns = g.Dimensions[0];
+  slots.Rows = g.Dimensions[1];
+  slots.FirstSlice = ext[4];
+  std::copy(ext, ext + 4, slots.Rect);
   // Work units are files (a multi-frame file decodes all its frames with one parse).
   std::map<int, std::vector<int>> framesOfFile; // file -> output slices
-  for (int k = 0; k < static_cast<int>(impl.Frames.size()); ++k)
+  for (int k = ext[4]; k <= ext[5]; ++k)
   {
     framesOfFile[impl.Frames[k].File].push_back(k);
   }
@@ -353,8 +373,8 @@ bool vtkMedVisDICOMSeriesReader::DecodeSeries(unsigned short* buffer)
   std::vector<std::string> errors(files.size());
   auto decode = [&](size_t u)
   {
-    errors[u] = PixelDecoder::DecodeFile(
-      impl.Headers[files[u]], impl.Frames, framesOfFile[files[u]], buffer, plane);
+    errors[u] =
+      PixelDecoder::DecodeFile(impl.Headers[files[u]], impl.Frames, framesOfFile[files[u]], slots);
   };
   const size_t batch = std::max<size_t>(16, files.size() / 20);
   this->UpdateProgress(0.0);
@@ -484,8 +504,37 @@ int vtkMedVisDICOMSeriesReader::RequestData(
     return 1; // RequestInformation has reported why
   }
   const SliceGeometry& g = impl.Geometry;
-  const vtkIdType plane = vtkIdType(g.Dimensions[0]) * g.Dimensions[1];
-  const vtkIdType voxels = plane * static_cast<vtkIdType>(impl.Frames.size());
+  const int whole[6] = { 0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1 };
+  // The extent to produce: the update extent (clamped to the whole) when pieces are possible
+  // (RequestInformation), else the whole volume.
+  int ext[6];
+  std::copy(whole, whole + 6, ext);
+  if (outInfo->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) &&
+    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+    for (int a = 0; a < 3; ++a)
+    {
+      ext[2 * a] = std::max(ext[2 * a], whole[2 * a]);
+      ext[2 * a + 1] = std::min(ext[2 * a + 1], whole[2 * a + 1]);
+    }
+    if (ext[0] > ext[1] || ext[2] > ext[3] || ext[4] > ext[5])
+    {
+      return 1; // an empty piece: nothing to read
+    }
+  }
+  const bool piece = !std::equal(ext, ext + 6, whole);
+  // The stored slices to decode: the piece's, or every frame (a resampled output has another
+  // number of slices than the stack: CorrectGeometry makes them from all the frames).
+  int read[6];
+  std::copy(ext, ext + 6, read);
+  if (!piece)
+  {
+    read[5] = static_cast<int>(impl.Frames.size()) - 1;
+  }
+  const vtkIdType plane = vtkIdType(read[1] - read[0] + 1) * (read[3] - read[2] + 1);
+  const int slices = read[5] - read[4] + 1;
+  const vtkIdType voxels = plane * slices;
 
   // The stored values are decoded straight into this buffer (16 bits per voxel), normalised in
   // place, then rescaled in place (short/ushort output) or into a float array.
@@ -496,24 +545,33 @@ int vtkMedVisDICOMSeriesReader::RequestData(
     this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
     return 1;
   }
-  if (!this->DecodeSeries(buffer.get()))
+  if (!this->DecodeSeries(buffer.get(), read))
   {
     output->Initialize();
     return 1;
   }
-  std::vector<StoredRange> decoded;
-  for (const Frame& fr : impl.Frames)
+  this->NumberOfDecodedSlices = slices;
+  // The piece's own frames, in its slice order.
+  const std::vector<Frame> frames(impl.Frames.begin() + read[4], impl.Frames.begin() + read[5] + 1);
+  // The whole volume takes the narrowest type its decoded values fit; a piece the type the
+  // headers of every frame allow (UpdateInformation's prediction), so that it does not depend on
+  // the piece: every rank's piece has the same type.
+  std::vector<StoredRange> ranges;
+  for (const Frame& fr : piece ? impl.Frames : frames)
   {
-    decoded.push_back({ double(fr.StoredMin), double(fr.StoredMax), fr.Slope, fr.Intercept });
+    const FileHeader& h = impl.Headers[fr.File];
+    ranges.push_back(piece
+        ? DeclaredRange(h.BitsStored, h.PixelRepresentation != 0, fr.Slope, fr.Intercept)
+        : StoredRange{ double(fr.StoredMin), double(fr.StoredMax), fr.Slope, fr.Intercept });
   }
-  const int type = ChooseScalarType(decoded, RangeSource::Decoded);
+  const int type = ChooseScalarType(ranges, piece ? RangeSource::Declared : RangeSource::Decoded);
   vtkSmartPointer<vtkDataArray> scalars =
-    PixelDecoder::MakeScalars(buffer, impl.Frames, impl.Headers, plane, type);
+    PixelDecoder::MakeScalars(buffer, frames, impl.Headers, plane, type);
   this->UpdateProgress(0.95);
   scalars = this->CorrectGeometry(scalars);
 
   scalars->SetName("DICOMImage");
-  output->SetExtent(0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1);
+  output->SetExtent(ext);
   output->SetSpacing(g.Spacing);
   output->SetOrigin(g.Origin);
   output->SetDirectionMatrix(g.Direction);
@@ -628,6 +686,7 @@ void vtkMedVisDICOMSeriesReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfSeries: " << this->Impl->Series.size() << "\n";
   os << indent << "SelectedSeries: " << this->SelectedSeries << "\n";
   os << indent << "NumberOfSkippedFiles: " << this->NumberOfSkippedFiles << "\n";
+  os << indent << "NumberOfDecodedSlices: " << this->NumberOfDecodedSlices << "\n";
   os << indent << "SliceSpacing: " << this->SliceSpacing << "\n";
   os << indent << "SpacingMaxDeviation: " << this->SpacingMaxDeviation << "\n";
   os << indent << "GantryTiltAngle: " << this->GantryTiltAngle << "\n";

@@ -33,6 +33,16 @@
  *   SeriesInstanceUID, PatientPosition, WindowCenter, WindowWidth, PatientMatrix, ...).
  * - ProgressEvent while decoding, AbortExecute honoured between batches of slices. Files are
  *   decoded in parallel with vtkSMPTools; pixel data is decoded straight into the output array.
+ * - Pieces: the reader can produce sub-extents (CAN_PRODUCE_SUB_EXTENT), so a piece request
+ *   (ParaView's ranks, UpdatePiece(piece, pieces, ghostLevels), UpdateExtent) reads only the files
+ *   of the update extent's slices (ghost slices included) and keeps of each slice only the
+ *   extent's rectangle: a rank's memory is its piece's. The values equal the whole read's at the
+ *   same indices; the type of a piece is the one the headers allow (the prediction of
+ *   UpdateInformation), the same for every piece, where the whole volume takes the narrowest type
+ *   of its decoded values (they differ only for e.g. 16-bit stored values whose rescaled range
+ *   could leave the short range but does not). Not with CorrectGantryTilt or
+ *   ResampleToUniformSpacing in effect (each output slice mixes stored ones): then piece 0 reads
+ *   the whole volume and the other pieces are empty (the executive does not run the reader).
  *
  * What it does not do: colour (SamplesPerPixel > 1), BitsAllocated other than 8 or 16, JPEG 2000
  * (not in the free DCMTK: a clear error), floating-point pixel data, DICOMDIR, 4D series (several
@@ -40,9 +50,10 @@
  * presentation states (window presets are only reported).
  *
  * Cost: one header parse of every file on the first update after the file list changes (pixel
- * data is not read then), then one decode of the chosen series' pixel data straight into the
- * output buffer. Extra memory beyond the output: one 16-bit copy of the volume only when the
- * output is float, one volume-sized copy when resampling or correcting a tilt.
+ * data is not read then), then one decode of the chosen series' pixel data (a piece's slices)
+ * straight into the output buffer (a piece cut in-plane: one scratch frame per decoding thread).
+ * Extra memory beyond the output: one 16-bit copy of the volume only when the output is float, one
+ * volume-sized copy when resampling or correcting a tilt.
  */
 #ifndef vtkMedVisDICOMSeriesReader_h
 #define vtkMedVisDICOMSeriesReader_h
@@ -104,6 +115,11 @@ public:
   vtkGetMacro(SelectedSeries, int);
   /** Files skipped by the last scan because they are not DICOM or hold no readable image. */
   vtkGetMacro(NumberOfSkippedFiles, int);
+  /**
+   * Slices (frames) the last update decoded: the whole stack, or a piece's own slices and its
+   * ghost slices (see "Pieces" in the class doc); 0 before the first update.
+   */
+  vtkGetMacro(NumberOfDecodedSlices, int);
   ///@}
 
   ///@{
@@ -221,6 +237,7 @@ protected:
 
   int SelectedSeries;
   int NumberOfSkippedFiles;
+  int NumberOfDecodedSlices;
   double SliceSpacing;
   double SpacingMaxDeviation;
   bool UnevenSpacing;
@@ -258,7 +275,7 @@ private:
   void SetOutputInformation(vtkInformation* outInfo);
   void ResetResults();
   // The steps of RequestData.
-  bool DecodeSeries(unsigned short* buffer);
+  bool DecodeSeries(unsigned short* buffer, const int slicesAndRect[6]);
   vtkSmartPointer<vtkDataArray> CorrectGeometry(vtkDataArray* scalars);
   void AddFieldData(vtkImageData* output);
 };

@@ -146,6 +146,17 @@ void PixelDecoder::Normalise(const StoredFormat& storedFormat, int bitsAllocated
 std::string PixelDecoder::DecodeFile(const FileHeader& h, std::vector<Frame>& frames,
   const std::vector<int>& slices, std::uint16_t* buffer, vtkIdType plane)
 {
+  // Whole frames from slice 0: the rectangle is empty, a slot is `plane` values.
+  Slots slots;
+  slots.Buffer = buffer;
+  slots.Columns = static_cast<int>(plane);
+  slots.Rows = 1;
+  return DecodeFile(h, frames, slices, slots);
+}
+
+std::string PixelDecoder::DecodeFile(const FileHeader& h, std::vector<Frame>& frames,
+  const std::vector<int>& slices, const Slots& slots)
+{
   RegisterCodecs();
   DcmFileFormat file;
   OFCondition status = file.loadFile(h.Path.c_str(), EXS_Unknown, EGL_noChange, 4096);
@@ -161,11 +172,24 @@ std::string PixelDecoder::DecodeFile(const FileHeader& h, std::vector<Frame>& fr
     return "'" + h.Path + "': cannot read its PixelData (" + status.text() + ")";
   }
   const StoredFormat format = StoredFormat::Of(h);
+  const vtkIdType plane = static_cast<vtkIdType>(slots.Columns) * slots.Rows;
+  const int* r = slots.Rect;
+  const bool cut = r[0] <= r[1] && r[2] <= r[3] &&
+    (r[0] > 0 || r[2] > 0 || r[1] < slots.Columns - 1 || r[3] < slots.Rows - 1);
+  const vtkIdType width = cut ? r[1] - r[0] + 1 : slots.Columns;
+  const vtkIdType slotSize = cut ? width * (r[3] - r[2] + 1) : plane;
+  // A cut frame is decoded whole into this plane first (DCMTK decodes whole frames).
+  VolumeBuffer scratch = cut ? Allocate(plane) : VolumeBuffer();
+  if (cut && !scratch)
+  {
+    return "'" + h.Path + "': cannot allocate one frame to decode";
+  }
   DcmFileCache cache;
   for (int k : slices)
   {
     Frame& fr = frames[k];
-    std::uint16_t* slot = buffer + k * plane;
+    std::uint16_t* out = slots.Buffer + (k - slots.FirstSlice) * slotSize;
+    std::uint16_t* slot = cut ? scratch.get() : out;
     Uint32 startFragment = 0;
     OFString colorModel;
     status = pixels->getUncompressedFrame(ds, static_cast<Uint32>(fr.Index), startFragment, slot,
@@ -178,6 +202,14 @@ std::string PixelDecoder::DecodeFile(const FileHeader& h, std::vector<Frame>& fr
         h.TransferSyntax + ")";
     }
     Normalise(format, h.BitsAllocated, slot, plane, fr.StoredMin, fr.StoredMax);
+    if (cut)
+    {
+      for (int j = r[2]; j <= r[3]; ++j)
+      {
+        std::copy(slot + static_cast<vtkIdType>(j) * slots.Columns + r[0],
+          slot + static_cast<vtkIdType>(j) * slots.Columns + r[1] + 1, out + (j - r[2]) * width);
+      }
+    }
   }
   return std::string();
 }

@@ -6,7 +6,8 @@
  * What it does: CheckSupported() says why a file's pixels cannot be read (damaged, JPEG 2000,
  * colour, BitsAllocated other than 8/16, inconsistent bit layout, not MONOCHROME1/2). DecodeFile()
  * parses one file with DCMTK and decodes the asked frames (any transfer syntax DCMTK's RLE, JPEG
- * and JPEG-LS codecs know) straight into their slots of the volume buffer, then Normalise()
+ * and JPEG-LS codecs know) straight into their slots of the volume buffer (or of a piece's
+ * buffer: a range of slices, each cut to a rectangle, through a scratch frame), then Normalise()
  * masks each value to BitsStored, sign-extends it and inverts MONOCHROME1 (8-bit frames are
  * widened to 16 bits in place) and records the frame's stored range. MakeScalars() turns the
  * buffer into the output array of the chosen type: in place for VTK_SHORT/VTK_UNSIGNED_SHORT
@@ -94,6 +95,29 @@ public:
    */
   static std::string DecodeFile(const FileHeader& h, std::vector<Frame>& frames,
     const std::vector<int>& slices, std::uint16_t* buffer, vtkIdType plane);
+
+  /**
+   * Where DecodeFile(h, frames, slices, slots) writes: frame k (an index into `frames`) goes to
+   * `Buffer + (k - FirstSlice) * width * height`, the rectangle [I0, I1] x [J0, J1] of its
+   * Columns x Rows pixels, rows in file order (a piece of the volume: vtkMedVisDICOMSeriesReader
+   * reading an update extent). An empty rectangle (the default) is the whole frame.
+   */
+  struct Slots
+  {
+    std::uint16_t* Buffer = nullptr;
+    int Columns = 0;
+    int Rows = 0;
+    int FirstSlice = 0;
+    int Rect[4] = { 0, -1, 0, -1 }; // I0, I1, J0, J1
+  };
+
+  /**
+   * DecodeFile into a piece's slots. A frame cut to a rectangle is decoded and normalised in a
+   * scratch plane of its own (one frame: DCMTK decodes whole frames) and its rectangle copied;
+   * StoredMin/StoredMax are then those of the whole frame.
+   */
+  static std::string DecodeFile(const FileHeader& h, std::vector<Frame>& frames,
+    const std::vector<int>& slices, const Slots& slots);
 
   /**
    * Normalises one decoded frame in place: `slot` holds `plane` values of h.BitsAllocated bits

@@ -9,6 +9,9 @@ set(MEDVIS_PARAVIEW_PYTHON_PREFIX "/opt/medvis-paraview" CACHE PATH
 set(medvis_paraview_config "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/paraview-config.cmake")
 set(medvis_paraview_python "${MEDVIS_PARAVIEW_PYTHON_PREFIX}/usr/lib/python3/dist-packages")
 find_program(MEDVIS_PVBATCH pvbatch)
+find_program(MEDVIS_PVSERVER pvserver)
+find_program(MEDVIS_PVPYTHON pvpython)
+find_program(MEDVIS_PARAVIEW paraview)
 find_program(MEDVIS_MPIEXEC mpiexec)
 find_program(MEDVIS_XVFB Xvfb)
 set(medvis_paraview_missing)
@@ -18,7 +21,7 @@ endif()
 if(NOT EXISTS "${medvis_paraview_python}/paraview/simple.py")
   list(APPEND medvis_paraview_missing "python3-paraview unpacked in ${MEDVIS_PARAVIEW_PYTHON_PREFIX}")
 endif()
-foreach(program IN ITEMS PVBATCH MPIEXEC XVFB)
+foreach(program IN ITEMS PVBATCH PVSERVER PVPYTHON PARAVIEW MPIEXEC XVFB)
   if(NOT MEDVIS_${program})
     list(APPEND medvis_paraview_missing "${program}")
   endif()
@@ -93,6 +96,30 @@ medvis_pvbatch_test(Ranks2.minip-refused RANKS 2 SCENE minip SOURCE wavelet REFU
 # (ParaView's framebuffer has depth + stencil), on 1 rank.
 medvis_pvbatch_test(Ranks1.window RANKS 1 SCENE window)
 medvis_pvbatch_test(Ranks1.sphere RANKS 1 SCENE sphere)
+
+# Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client gives pvbatch's 2-rank
+# picture (one Xvfb for the server and pvbatch; the client only receives the image).
+add_test(NAME MedVis.ParaView.Server2.composite
+  COMMAND ${MEDVIS_WITH_X}
+    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvserver_test.py"
+    --pvserver "${MEDVIS_PVSERVER}" --pvpython "${MEDVIS_PVPYTHON}" --pvbatch "${MEDVIS_PVBATCH}"
+    --mpiexec "${MEDVIS_MPIEXEC}" --paraview-pythonpath "${medvis_paraview_python}"
+    --ranks 2 --scene composite --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+set_tests_properties(MedVis.ParaView.Server2.composite PROPERTIES
+  FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 600
+  ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
+  PASS_REGULAR_EXPRESSION "medvis-pvserver-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
+
+# The `paraview` GUI (Qt) loads the plugin, offers "MedVis Volume" and draws with it.
+add_test(NAME MedVis.ParaView.GUI
+  COMMAND ${MEDVIS_WITH_X}
+    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_gui_test.py"
+    --paraview "${MEDVIS_PARAVIEW}" --paraview-pythonpath "${medvis_paraview_python}"
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/gui-medvis-volume.png")
+set_tests_properties(MedVis.ParaView.GUI PROPERTIES
+  FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 300
+  ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
+  PASS_REGULAR_EXPRESSION "medvis-gui-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
 
 # The example pvbatch script (Examples/ParaView) on 2 ranks.
 add_test(NAME MedVis.ParaView.Example

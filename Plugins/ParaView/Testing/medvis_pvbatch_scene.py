@@ -1,7 +1,9 @@
 """One scene drawn with the "MedVis Volume" representation, saved as a PNG (run by pvbatch on any
-number of ranks; the plugin is loaded from PV_PLUGIN_PATH).
+number of ranks, or by pvpython connected to a pvserver with --connect; the plugin is loaded from
+PV_PLUGIN_PATH).
 
     pvbatch --force-offscreen-rendering medvis_pvbatch_scene.py --scene composite --out a.png
+    pvpython --force-offscreen-rendering medvis_pvbatch_scene.py --connect localhost:11111 ...
 
 Scenes: composite, shaded, mip, minip, clip (two planes, cut away), window (a narrow window with
 below/above overrides), sphere (an opaque ParaView sphere half inside the volume), and for
@@ -36,9 +38,18 @@ parser.add_argument("--transparent", action="store_true",
 parser.add_argument("--fxaa", action="store_true", help="diagnostics: the view's FXAA on")
 parser.add_argument("--representation", default="MedVis Volume",
                     help="diagnostics: ParaView's own \"Volume\" for comparison")
+parser.add_argument("--connect", metavar="HOST:PORT",
+                    help="pvpython: draw on this pvserver (its ranks render, this client saves)")
 args = parser.parse_args()
 
-ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+if args.connect:
+    host, port = args.connect.rsplit(":", 1)
+    if not simple.Connect(host, int(port)):
+        sys.exit("medvis-pvbatch: FAILED to connect to pvserver at %s" % args.connect)
+    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    print("medvis-pvbatch: connected to %s" % args.connect)
+else:
+    ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 print("medvis-pvbatch: ranks %d, scene %s, source %s" % (ranks, args.scene, args.source))
 
 view = GetActiveViewOrCreate("RenderView")

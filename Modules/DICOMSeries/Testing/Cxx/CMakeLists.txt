@@ -12,6 +12,7 @@ set(medvis_dicom_tests
   TestMedVisDICOMPixelDecoder.cxx
   TestMedVisDICOMOutputType.cxx
   TestMedVisDICOMResample.cxx
+  TestMedVisDICOMSeriesPieces.cxx
   )
 vtk_test_cxx_executable(MedVisDICOMSeriesCxxTests medvis_dicom_tests RENDERING_FACTORY)
 find_package(DCMTK REQUIRED)
@@ -41,6 +42,12 @@ foreach(step IN ITEMS SliceGeometry Scanner PixelDecoder OutputType Resample)
   set_tests_properties(MedVis.DICOM.Step.${step} PROPERTIES TIMEOUT 60 LABELS "dicom"
     FAIL_REGULAR_EXPRESSION "CHECK FAILED")
 endforeach()
+# Pieces (issue 17): a piece request reads only its slices, its values equal the whole read's;
+# generated series, and the real CT when MEDVIS_DATA_DIR holds it.
+add_test(NAME MedVis.DICOM.Pieces
+  COMMAND ${driver} TestMedVisDICOMSeriesPieces -D "${medvis_dicom_data}" -T "${temporary}")
+set_tests_properties(MedVis.DICOM.Pieces PROPERTIES TIMEOUT 120 LABELS "dicom"
+  FAIL_REGULAR_EXPRESSION "CHECK FAILED")
 add_test(NAME MedVis.DICOM.RealData
   COMMAND ${driver} TestMedVisDICOMSeriesRealData -D "${medvis_dicom_data}")
 set_tests_properties(MedVis.DICOM.RealData PROPERTIES TIMEOUT 300 LABELS "dicom"

@@ -1,0 +1,42 @@
+"""Run inside the `paraview` GUI (paraview --test-script=this --exit; medvis_gui_test.py drives
+it): the plugin is loaded from PV_PLUGIN_PATH, "MedVis Volume" is among the image data's
+representations, the head phantom is drawn with it in the GUI's render view and saved to the
+PNG named by MEDVIS_GUI_SCREENSHOT. Prints what it finds, one line each, for the driver.
+"""
+
+import os
+
+from paraview import servermanager
+import paraview.simple as pv
+
+out = os.environ["MEDVIS_GUI_SCREENSHOT"]
+loaded = hasattr(servermanager.sources, "MedVisHeadPhantom")
+print("medvis-gui: plugin loaded %s" % ("yes" if loaded else "no"), flush=True)
+if loaded:
+    source = servermanager.sources.MedVisHeadPhantom(Dimensions=[64, 64, 64])
+    pv.SetActiveSource(source)
+    view = pv.GetActiveViewOrCreate("RenderView")
+    view.OrientationAxesVisibility = 0
+    # Black, so that the driver can count the volume's pixels (the GUI's palette is grey).
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    display = pv.Show(source, view)
+    available = list(display.GetProperty("Representation").Available)
+    print("medvis-gui: representations %s" % ", ".join(available), flush=True)
+    display.SetRepresentationType("MedVis Volume")
+    pv.ColorBy(display, ("POINTS", "HU"))
+    lut = pv.GetColorTransferFunction("HU")
+    lut.AutomaticRescaleRangeMode = "Never"
+    lut.RGBPoints = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 300, 0.95, 0.9, 0.8,
+                     1000, 1.0, 1.0, 0.95]
+    pv.GetOpacityTransferFunction("HU").Points = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0,
+                                                  300, 0.05, 0.5, 0.0, 1000, 0.3, 0.5, 0.0]
+    display.MedVisWindow = [-1000, 1000]
+    print("medvis-gui: representation %s" % display.Representation, flush=True)
+    view.CameraPosition = [-220, -360, 140]
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraViewUp = [0, 0, 1]
+    pv.Render(view)
+    pv.SaveScreenshot(out, view, ImageResolution=[300, 300])
+    print("medvis-gui: wrote %s" % out, flush=True)

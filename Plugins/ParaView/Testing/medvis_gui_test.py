@@ -1,0 +1,65 @@
+"""A ctest of the ParaView plugin in the `paraview` GUI (Qt), run by /usr/bin/python3 inside one
+Xvfb of its own: `paraview --dr --test-script=medvis_gui_script.py --exit` loads the plugin from
+PV_PLUGIN_PATH, offers "MedVis Volume" for image data, draws the head phantom with it and saves
+a screenshot, which must show the volume. --dr: the user's ParaView settings are neither read nor
+written.
+
+    medvis_gui_test.py --paraview paraview --out DIR/gui.png
+"""
+
+import argparse
+import os
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from medvis_image_compare import read, volume_pixels  # noqa: E402
+
+here = os.path.dirname(os.path.abspath(__file__))
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--paraview", default="paraview")
+parser.add_argument("--out", required=True)
+parser.add_argument("--paraview-pythonpath", default="")
+parser.add_argument("--timeout", type=float, default=180.0)
+args = parser.parse_args()
+
+environment = dict(os.environ)
+environment["MEDVIS_GUI_SCREENSHOT"] = args.out
+if args.paraview_pythonpath:
+    environment["PYTHONPATH"] = args.paraview_pythonpath
+if os.path.exists(args.out):
+    os.remove(args.out)
+command = [args.paraview, "--dr", "--test-script=%s" % os.path.join(here, "medvis_gui_script.py"),
+           "--exit"]
+print("running:", " ".join(command), flush=True)
+failures = []
+try:
+    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            timeout=args.timeout, env=environment)
+    log = result.stdout
+    print(log, flush=True)
+    if result.returncode != 0:
+        failures.append("paraview returned %d" % result.returncode)
+except subprocess.TimeoutExpired as e:
+    log = e.stdout.decode() if isinstance(e.stdout, bytes) else (e.stdout or "")
+    print(log, flush=True)
+    failures.append("paraview did not finish in %g s" % args.timeout)
+if "medvis-gui: plugin loaded yes" not in log:
+    failures.append("the GUI did not load the plugin")
+if not any(line.startswith("medvis-gui: representations") and "MedVis Volume" in line
+           for line in log.splitlines()):
+    failures.append("\"MedVis Volume\" is not among the image data's representations")
+if "medvis-gui: representation MedVis Volume" not in log:
+    failures.append("the display did not take the MedVis Volume representation")
+if not os.path.exists(args.out):
+    failures.append("no screenshot %s" % args.out)
+else:
+    image = read(args.out)
+    shown = volume_pixels(image)
+    print("screenshot: %d of %d pixels show the volume" % (shown, image.shape[0] * image.shape[1]))
+    if shown < 0.05 * image.shape[0] * image.shape[1]:
+        failures.append("the screenshot shows almost nothing (%d pixels)" % shown)
+for failure in failures:
+    print("FAILED:", failure)
+print("medvis-gui-test: %s" % ("failed" if failures else "passed"))
+sys.exit(1 if failures else 0)
