@@ -10,7 +10,8 @@ set(medvis_paraview_config "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paravie
 set(medvis_paraview_python "${MEDVIS_PARAVIEW_PYTHON_PREFIX}/usr/lib/python3/dist-packages")
 find_program(MEDVIS_PVBATCH pvbatch)
 find_program(MEDVIS_PVSERVER pvserver)
-find_program(MEDVIS_PVPYTHON pvpython)
+# pvpython comes with python3-paraview, unpacked privately (not installed: see above).
+find_program(MEDVIS_PVPYTHON pvpython HINTS "${MEDVIS_PARAVIEW_PYTHON_PREFIX}/usr/bin" NO_DEFAULT_PATH)
 find_program(MEDVIS_PARAVIEW paraview)
 find_program(MEDVIS_MPIEXEC mpiexec)
 find_program(MEDVIS_XVFB Xvfb)
@@ -59,13 +60,16 @@ set_tests_properties(MedVis.ParaView.Build PROPERTIES
 # (its second window met Xvfb's reset after the first closed; tests starting together can pick one
 # display number): the wrapper runs Xvfb with -noreset and -displayfd.
 function(medvis_pvbatch_test name)
-  cmake_parse_arguments(arg "REFUSAL" "RANKS;SCENE;SOURCE" "" ${ARGN})
+  cmake_parse_arguments(arg "REFUSAL;PIECES" "RANKS;SCENE;SOURCE" "" ${ARGN})
   if(NOT arg_SOURCE)
     set(arg_SOURCE phantom)
   endif()
   set(extra)
   if(arg_REFUSAL)
     set(extra --expect-refusal)
+  endif()
+  if(arg_PIECES)
+    list(APPEND extra --pieces)
   endif()
   add_test(NAME MedVis.ParaView.${name}
     COMMAND ${MEDVIS_WITH_X}
@@ -88,6 +92,16 @@ endfunction()
 # on rank 0, ParaView's own Volume representation too; docs/PARAVIEW.md lists what was ruled out)
 # and our pieces' seams (two ghost levels and the global lattice now; without ParaView
 # MedVis.TestMedVisGhostPieces meets the max bound). The bounds are not loosened to make them tests.
+# Our pieces' seams under ParaView, apart from ParaView's parallel image path: each of 2 ranks
+# saves what it drew (the representation's test hook MedVisPieceImagePrefix), the test
+# composites the pictures front to back (8-bit "over", as IceT) in visibility order and holds
+# them to the 1-rank picture with issue 17's bounds (max 2/255, mean 0.02/255). ParaView's own
+# parallel path changes the pictures it composites, by up to 55/255 at the silhouettes even when
+# rank 0 alone draws the whole volume (docs/PARAVIEW.md): that part is measured, not tested.
+# 4 ranks meet the max but not the mean (about 0.04/255: bench/results/paraview-parity.md).
+foreach(scene IN ITEMS composite shaded clip)
+  medvis_pvbatch_test(Ranks2.${scene}-pieces RANKS 2 SCENE ${scene} PIECES)
+endforeach()
 # MIP and MinIP cannot be composited by "over": refused with a message on 2 ranks, drawn on 1.
 medvis_pvbatch_test(Ranks2.mip-refused RANKS 2 SCENE mip REFUSAL)
 # (MinIP on the Wavelet: every ray through the phantom's box meets air, a black MinIP.)

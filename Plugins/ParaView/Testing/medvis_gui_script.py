@@ -1,17 +1,35 @@
 """Run inside the `paraview` GUI (paraview --test-script=this --exit; medvis_gui_test.py drives
 it): the plugin is loaded from PV_PLUGIN_PATH, "MedVis Volume" is among the image data's
 representations, the head phantom is drawn with it in the GUI's render view and saved to the
-PNG named by MEDVIS_GUI_SCREENSHOT. Prints what it finds, one line each, for the driver.
+PNG named by MEDVIS_GUI_SCREENSHOT. What it finds goes, one line each, to that name + ".log"
+for the driver (the GUI keeps a script's prints in its own output window).
 """
 
 import os
+import sys
+import traceback
 
-from paraview import servermanager
-import paraview.simple as pv
+# As in medvis_pvbatch_scene.py: PYTHONPATH's folders before Debian's VTK 9.1.
+sys.path[:0] = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
 
 out = os.environ["MEDVIS_GUI_SCREENSHOT"]
+log = open(out + ".log", "w")
+
+
+def say(line):
+    log.write(line + "\n")
+    log.flush()
+
+
+try:
+    from paraview import servermanager
+    import paraview.simple as pv
+except Exception:
+    say("medvis-gui: FAILED to import paraview: " + traceback.format_exc().replace("\n", " | "))
+    raise
+
 loaded = hasattr(servermanager.sources, "MedVisHeadPhantom")
-print("medvis-gui: plugin loaded %s" % ("yes" if loaded else "no"), flush=True)
+say("medvis-gui: plugin loaded %s" % ("yes" if loaded else "no"))
 if loaded:
     source = servermanager.sources.MedVisHeadPhantom(Dimensions=[64, 64, 64])
     pv.SetActiveSource(source)
@@ -23,7 +41,7 @@ if loaded:
     view.Background = [0.0, 0.0, 0.0]
     display = pv.Show(source, view)
     available = list(display.GetProperty("Representation").Available)
-    print("medvis-gui: representations %s" % ", ".join(available), flush=True)
+    say("medvis-gui: representations %s" % ", ".join(available))
     display.SetRepresentationType("MedVis Volume")
     pv.ColorBy(display, ("POINTS", "HU"))
     lut = pv.GetColorTransferFunction("HU")
@@ -33,10 +51,15 @@ if loaded:
     pv.GetOpacityTransferFunction("HU").Points = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0,
                                                   300, 0.05, 0.5, 0.0, 1000, 0.3, 0.5, 0.0]
     display.MedVisWindow = [-1000, 1000]
-    print("medvis-gui: representation %s" % display.Representation, flush=True)
+    say("medvis-gui: representation %s" % display.Representation)
     view.CameraPosition = [-220, -360, 140]
     view.CameraFocalPoint = [0, 0, 0]
     view.CameraViewUp = [0, 0, 1]
     pv.Render(view)
     pv.SaveScreenshot(out, view, ImageResolution=[300, 300])
-    print("medvis-gui: wrote %s" % out, flush=True)
+    say("medvis-gui: wrote %s" % out)
+log.close()
+if os.environ.get("MEDVIS_GUI_EXIT"):
+    # Run with --script (not --test-script): the GUI would stay open; leave it now, with the
+    # screenshot and the log written.
+    os._exit(0)

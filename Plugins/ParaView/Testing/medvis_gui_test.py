@@ -1,5 +1,5 @@
 """A ctest of the ParaView plugin in the `paraview` GUI (Qt), run by /usr/bin/python3 inside one
-Xvfb of its own: `paraview --dr --test-script=medvis_gui_script.py --exit` loads the plugin from
+Xvfb of its own: `paraview --dr --script=medvis_gui_script.py` loads the plugin from
 PV_PLUGIN_PATH, offers "MedVis Volume" for image data, draws the head phantom with it and saves
 a screenshot, which must show the volume. --dr: the user's ParaView settings are neither read nor
 written.
@@ -27,10 +27,13 @@ environment = dict(os.environ)
 environment["MEDVIS_GUI_SCREENSHOT"] = args.out
 if args.paraview_pythonpath:
     environment["PYTHONPATH"] = args.paraview_pythonpath
-if os.path.exists(args.out):
-    os.remove(args.out)
-command = [args.paraview, "--dr", "--test-script=%s" % os.path.join(here, "medvis_gui_script.py"),
-           "--exit"]
+for old in (args.out, args.out + ".log"):
+    if os.path.exists(old):
+        os.remove(old)
+# --script runs it in the GUI's Python once the GUI is up; the script then ends the process
+# (MEDVIS_GUI_EXIT), since --script leaves the GUI open.
+environment["MEDVIS_GUI_EXIT"] = "1"
+command = [args.paraview, "--dr", "--script=%s" % os.path.join(here, "medvis_gui_script.py")]
 print("running:", " ".join(command), flush=True)
 failures = []
 try:
@@ -44,12 +47,16 @@ except subprocess.TimeoutExpired as e:
     log = e.stdout.decode() if isinstance(e.stdout, bytes) else (e.stdout or "")
     print(log, flush=True)
     failures.append("paraview did not finish in %g s" % args.timeout)
+if os.path.exists(args.out + ".log"):
+    log += open(args.out + ".log").read()
+    print(open(args.out + ".log").read(), flush=True)
 if "medvis-gui: plugin loaded yes" not in log:
     failures.append("the GUI did not load the plugin")
 if not any(line.startswith("medvis-gui: representations") and "MedVis Volume" in line
            for line in log.splitlines()):
     failures.append("\"MedVis Volume\" is not among the image data's representations")
-if "medvis-gui: representation MedVis Volume" not in log:
+if not any(line.startswith("medvis-gui: representation ") and "MedVis Volume" in line
+           for line in log.splitlines()):
     failures.append("the display did not take the MedVis Volume representation")
 if not os.path.exists(args.out):
     failures.append("no screenshot %s" % args.out)

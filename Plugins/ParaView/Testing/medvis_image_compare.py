@@ -14,15 +14,15 @@ BOUND_MAX = 2.0
 BOUND_MEAN = 0.02
 
 
-def read(path):
-    """The PNG's RGB as float64, rows bottom up (VTK's order)."""
+def read(path, alpha=False):
+    """The PNG's RGB (with alpha: RGBA) as float64, rows bottom up (VTK's order)."""
     reader = vtkPNGReader()
     reader.SetFileName(path)
     reader.Update()
     image = reader.GetOutput()
     w, h, _ = image.GetDimensions()
     pixels = vtk_to_numpy(image.GetPointData().GetScalars())
-    return pixels.reshape(h, w, -1)[:, :, :3].astype(numpy.float64)
+    return pixels.reshape(h, w, -1)[:, :, :4 if alpha else 3].astype(numpy.float64)
 
 
 def volume_pixels(image):

@@ -12,13 +12,19 @@ ParaView's own volume representation, for comparison.
 """
 
 import argparse
+import os
 import sys
 
-from paraview import servermanager
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFunction,
-                             GetOpacityTransferFunction, Render, SaveScreenshot, Show, Sphere,
-                             Wavelet)
-import paraview.simple as simple
+# pvpython run from the private prefix of python3-paraview (docs/PARAVIEW.md) puts
+# "//lib/python3/dist-packages" first on sys.path, where Debian's VTK 9.1 has its vtkmodules:
+# importing that one into ParaView's process crashes it. PYTHONPATH's folders go in front.
+sys.path[:0] = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
+
+from paraview import servermanager  # noqa: E402
+from paraview.simple import (ColorBy, GetActiveViewOrCreate,  # noqa: E402
+                             GetColorTransferFunction, GetOpacityTransferFunction, Render,
+                             SaveScreenshot, Show, Sphere, Wavelet)
+import paraview.simple as simple  # noqa: E402
 
 SCENES = ("composite", "faint", "shaded", "mip", "minip", "clip", "window", "sphere")
 
@@ -38,6 +44,11 @@ parser.add_argument("--transparent", action="store_true",
 parser.add_argument("--fxaa", action="store_true", help="diagnostics: the view's FXAA on")
 parser.add_argument("--representation", default="MedVis Volume",
                     help="diagnostics: ParaView's own \"Volume\" for comparison")
+parser.add_argument("--piece-images", metavar="PREFIX",
+                    help="test hook: each rank saves what it drew to PREFIX-rankN.png")
+parser.add_argument("--set", action="append", default=[], metavar="PROPERTY=VALUE",
+                    help="diagnostics: a display property set last (a number), e.g. "
+                         "MedVisEmptySpaceSkipping=0")
 parser.add_argument("--connect", metavar="HOST:PORT",
                     help="pvpython: draw on this pvserver (its ranks render, this client saves)")
 args = parser.parse_args()
@@ -136,12 +147,19 @@ elif args.scene == "sphere":
     sphere_display.Specular = 0.0
     sphere_display.ColorArrayName = ["POINTS", ""]  # solid colour
 
+if args.piece_images:
+    display.MedVisPieceImagePrefix = args.piece_images
+for assignment in args.set:
+    name, value = assignment.split("=", 1)
+    setattr(display, name, int(value) if value.lstrip("-").isdigit() else float(value))
+
 # A fixed camera: from the front (-y), a little to the left and above, head up (+z).
 view.CameraFocalPoint = centre
 view.CameraPosition = [centre[0] - 2.2 * extent_half, centre[1] - 3.6 * extent_half,
                        centre[2] + 1.4 * extent_half]
 view.CameraViewUp = [0.0, 0.0, 1.0]
 view.CameraViewAngle = 30.0
+print("medvis-pvbatch: eye %r %r %r" % tuple(view.CameraPosition))
 Render(view)
 if args.scene == "sphere":
     # The pixel of the sphere's centre: its nearest point lies in front of the volume.

@@ -22,6 +22,8 @@ import re
 import subprocess
 import sys
 
+import numpy
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from medvis_image_compare import BOUND_MAX, BOUND_MEAN, difference, read, volume_pixels  # noqa: E402
 
@@ -40,24 +42,36 @@ parser.add_argument("--expect-refusal", action="store_true")
 parser.add_argument("--reference", choices=("1rank", "whole"), default="1rank",
                     help="whole: the reference is the N-rank image of the phantom made whole on "
                          "rank 0 (the same IceT path; only our pieces' seams differ)")
+parser.add_argument("--pieces", action="store_true",
+                    help="compare not ParaView's N-rank picture but what the N ranks drew "
+                         "(each saves it: the representation's test hook), composited front to "
+                         "back on the CPU, with the 1-rank picture: our pieces' seams alone")
 parser.add_argument("--paraview-pythonpath", default="",
                     help="where python3-paraview was unpacked (pvbatch's PYTHONPATH only)")
 args = parser.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
 
 
+def pieces_prefix(ranks):
+    return os.path.join(args.outdir, "%s-%s-%dranks-piece" % (args.source, args.scene, ranks))
+
+
 def render(ranks, whole=False):
     """Runs pvbatch on `ranks` ranks; returns (png path, its output)."""
     out = os.path.join(args.outdir, "%s-%s-%dranks%s.png"
                        % (args.source, args.scene, ranks, "-whole" if whole else ""))
-    if os.path.exists(out):
-        os.remove(out)
+    for old in [out] + [pieces_prefix(ranks) + "-rank%d.%s" % (r, e)
+                        for r in range(ranks) for e in ("png", "txt")]:
+        if os.path.exists(old):
+            os.remove(old)
     command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
                args.pvbatch, "--force-offscreen-rendering",
                os.path.join(here, "medvis_pvbatch_scene.py"), "--scene", args.scene,
                "--source", args.source, "--size", str(args.size), "--out", out]
     if whole:
         command.append("--whole-on-rank0")
+    if args.pieces and ranks > 1:
+        command += ["--piece-images", pieces_prefix(ranks)]
     print("running:", " ".join(command), flush=True)
     environment = dict(os.environ)
     if args.paraview_pythonpath:
@@ -102,9 +116,45 @@ if args.scene == "sphere":
     if "Cannot read the scene's depth buffer" in reference_log:
         failures.append("the mapper could not copy ParaView's depth buffer")
 
+def composite_pieces(ranks, log):
+    """What the ranks drew, composited front to back ("over", premultiplied, 8-bit after each
+    step as IceT does) in visibility order: a piece before its face neighbour on the eye's side.
+    RGB on black (the premultiplied colour), rows bottom up."""
+    match = re.search(r"eye (\S+) (\S+) (\S+)", log)
+    if not match:
+        sys.exit("FAILED: the scene did not say where the eye is")
+    eye = [float(v) for v in match.groups()]
+    pieces = []
+    for r in range(ranks):
+        png, txt = pieces_prefix(ranks) + "-rank%d.png" % r, pieces_prefix(ranks) + "-rank%d.txt" % r
+        if not (os.path.exists(png) and os.path.exists(txt)):
+            sys.exit("FAILED: rank %d saved no picture of its piece" % r)
+        pieces.append(([float(v) for v in open(txt).read().split()], read(png, alpha=True)))
+
+    def before(a, b):
+        for axis in range(3):
+            if a[0][2 * axis + 1] <= b[0][2 * axis] + 1e-6:  # a below b along axis
+                return eye[axis] < a[0][2 * axis + 1]
+            if b[0][2 * axis + 1] <= a[0][2 * axis] + 1e-6:
+                return not eye[axis] < b[0][2 * axis + 1]
+        return False
+    order = []
+    for piece in pieces:  # insertion by the pairwise rule (the pieces form a grid)
+        i = 0
+        while i < len(order) and before(order[i], piece):
+            i += 1
+        order.insert(i, piece)
+    result = numpy.zeros_like(order[0][1])
+    for _, rgba in order:
+        result = numpy.round(result + (1.0 - result[:, :, 3:4] / 255.0) * rgba)
+    return result[:, :, :3]
+
+
 if args.ranks > 1:
     path, log = render(args.ranks)
     image = read(path)
+    if args.pieces and not args.expect_refusal:
+        image = composite_pieces(args.ranks, log)
     if args.expect_refusal:
         if "is not drawn with %d ranks" % args.ranks not in log:
             failures.append("no refusal message on %d ranks" % args.ranks)
@@ -117,9 +167,10 @@ if args.ranks > 1:
             failures.append("image sizes differ: %s and %s" % (image.shape, reference.shape))
         else:
             largest, mean, over = difference(image, reference, args.max)
-            print("%d ranks against %s (%s, %s): max %.0f/255, mean %.4f/255, %d pixels "
+            print("%d ranks%s against %s (%s, %s): max %.0f/255, mean %.4f/255, %d pixels "
                   "beyond %g (bounds: max %g, mean %g)"
-                  % (args.ranks, "1 rank" if args.reference == "1rank" else "the whole on rank 0",
+                  % (args.ranks, " (what they drew, composited here)" if args.pieces else "",
+                     "1 rank" if args.reference == "1rank" else "the whole on rank 0",
                      args.source, args.scene, largest, mean, over, args.max,
                      args.max, args.mean))
             if volume_pixels(image) < 0.05 * image.shape[0] * image.shape[1]:

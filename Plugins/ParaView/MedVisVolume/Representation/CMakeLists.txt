@@ -1,4 +1,4 @@
 vtk_module_add_module(MedVis::ParaViewVolume
-  CLASSES vtkMedVisParaViewHeadPhantomSource vtkMedVisVolumeRepresentation)
+  CLASSES vtkMedVisParaViewHeadPhantomSource vtkMedVisParaViewRaycastMapper vtkMedVisVolumeRepresentation)
 paraview_add_server_manager_xmls(
   XMLS MedVisVolumeRepresentation.xml)

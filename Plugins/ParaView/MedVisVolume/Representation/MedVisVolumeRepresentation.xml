@@ -63,6 +63,11 @@
         <DoubleRangeDomain name="range" />
         <Documentation>Colour of values above the window; a negative red: unset.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="MedVisPieceImagePrefix" command="SetMedVisPieceImagePrefix"
+                            number_of_elements="1" default_values="" panel_visibility="never">
+        <Documentation>Test hook: each rank saves what it drew to PREFIX-rankN.png (and the
+        piece's bounds to PREFIX-rankN.txt); empty: nothing is saved.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="MedVisBlendMode" command="SetMedVisBlendMode"
                          number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -149,6 +154,7 @@
                                        property="Representation" value="MedVis Volume" />
             </Hints>
           </PropertyGroup>
+          <Property name="MedVisPieceImagePrefix" panel_visibility="never" />
         </ExposedProperties>
       </SubProxy>
     </Extension>

@@ -3,7 +3,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisParaViewRaycastMapper.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
@@ -23,7 +23,7 @@ vtkMedVisVolumeRepresentation::vtkMedVisVolumeRepresentation()
 {
   // The superclass made ParaView's own mapper; ours replaces it before any data arrives, and
   // every setting the superclass forwards (scalar array, cropping, the property) reaches it.
-  auto mapper = vtkSmartPointer<vtkMedVisRaycastMapper>::New();
+  auto mapper = vtkSmartPointer<vtkMedVisParaViewRaycastMapper>::New();
   this->MedVisMapper = mapper;
   this->VolumeMapper = mapper;
   // Every rank samples its piece on the lattice one mapper would use for the whole volume (on
@@ -168,6 +168,13 @@ void vtkMedVisVolumeRepresentation::SetMedVisClippingMode(int mode)
 }
 
 //------------------------------------------------------------------------------
+void vtkMedVisVolumeRepresentation::SetMedVisPieceImagePrefix(const char* prefix)
+{
+  static_cast<vtkMedVisParaViewRaycastMapper*>(this->MedVisMapper)->SetPieceImagePrefix(prefix);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 bool vtkMedVisVolumeRepresentation::IsRefusedInParallel(int mode, int ranks, std::string& why)
 {
   if (ranks <= 1 || mode == vtkVolumeMapper::COMPOSITE_BLEND ||
@@ -266,6 +273,9 @@ int vtkMedVisVolumeRepresentation::RequestData(
     piece->ShallowCopy(input);
     this->Cache = piece.GetPointer();
   }
+  // The piece's own bounds (the superclass's, without ghosts) for the test hook's pictures.
+  static_cast<vtkMedVisParaViewRaycastMapper*>(this->MedVisMapper)
+    ->SetPieceBounds(this->DataBounds);
   return 1;
 }
 

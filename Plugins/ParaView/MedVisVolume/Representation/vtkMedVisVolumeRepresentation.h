@@ -69,6 +69,12 @@ public:
   void RemoveAllMedVisClipPlanes();
   void SetMedVisClippingMode(int mode);
 
+  /**
+   * Test hook (vtkMedVisParaViewRaycastMapper): each rank saves what it drew to
+   * `<prefix>-rank<r>.png`; empty (the default): nothing is saved.
+   */
+  void SetMedVisPieceImagePrefix(const char* prefix);
+
   /** Ignored: the blend mode of this representation is MedVisBlendMode (DRR is not in VTK's). */
   void SetBlendMode(int) {}
 

@@ -1,0 +1,66 @@
+#include "vtkMedVisParaViewRaycastMapper.h"
+
+#include "vtkImageData.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtk_glew.h"
+
+#include <fstream>
+#include <string>
+
+vtkStandardNewMacro(vtkMedVisParaViewRaycastMapper);
+
+//------------------------------------------------------------------------------
+vtkMedVisParaViewRaycastMapper::~vtkMedVisParaViewRaycastMapper()
+{
+  this->SetPieceImagePrefix(nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisParaViewRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  this->Superclass::Render(ren, vol);
+  if (!this->PieceImagePrefix || !this->PieceImagePrefix[0] || !this->GetLastRenderDrew())
+  {
+    return;
+  }
+  // What this rank drew: the framebuffer ParaView renders into (under IceT, the one it reads
+  // back next), the renderer's viewport, before anything composites it.
+  int width, height, x, y;
+  ren->GetTiledSizeAndOrigin(&width, &height, &x, &y);
+  vtkNew<vtkUnsignedCharArray> pixels;
+  pixels->SetNumberOfComponents(4);
+  pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(x, y, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels->GetPointer(0));
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(width, height, 1);
+  image->GetPointData()->SetScalars(pixels);
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  const std::string base = std::string(this->PieceImagePrefix) + "-rank" + std::to_string(rank);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName((base + ".png").c_str());
+  writer->SetInputData(image);
+  writer->Write();
+  std::ofstream bounds(base + ".txt");
+  bounds.precision(17);
+  for (double b : this->PieceBounds)
+  {
+    bounds << b << " ";
+  }
+  bounds << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisParaViewRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PieceImagePrefix: " << (this->PieceImagePrefix ? this->PieceImagePrefix : "")
+     << "\n";
+}
