@@ -40,41 +40,49 @@ parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--data", required=True)
 parser.add_argument("--out")
 parser.add_argument("--pieces", type=int, nargs="+", default=[1, 2, 4])
-parser.add_argument("--ghosts", type=int, default=2)
+parser.add_argument("--ghosts", type=int, nargs="+", default=[0, 2])
 parser.add_argument("--one", type=int, nargs=2, metavar=("PIECE", "PIECES"), help=argparse.SUPPRESS)
 args = parser.parse_args()
 if args.one:
-    measure(args.data, args.one[0], args.one[1], args.ghosts)
+    measure(args.data, args.one[0], args.one[1], args.ghosts[0])
     sys.exit(0)
 
 rows = []
-for pieces in args.pieces:
-    for piece in sorted({0, pieces - 1}):
-        out = subprocess.run([sys.executable, __file__, "--data", args.data, "--ghosts",
-                              str(args.ghosts), "--one", str(piece), str(pieces)],
-                             check=True, stdout=subprocess.PIPE, text=True).stdout
-        row = json.loads(out.strip().splitlines()[-1])
-        print(row, flush=True)
-        rows.append(row)
+for ghosts in args.ghosts:
+    for pieces in args.pieces:
+        if pieces == 1 and ghosts != args.ghosts[0]:
+            continue  # one piece has no ghosts
+        for piece in sorted({0, pieces - 1}):
+            out = subprocess.run([sys.executable, __file__, "--data", args.data, "--ghosts",
+                                  str(ghosts), "--one", str(piece), str(pieces)],
+                                 check=True, stdout=subprocess.PIPE, text=True).stdout
+            row = json.loads(out.strip().splitlines()[-1])
+            row["ghosts"] = ghosts if pieces > 1 else 0
+            print(row, flush=True)
+            rows.append(row)
 load = open("/proc/loadavg").read().split()[:3]
 whole = next(r for r in rows if r["pieces"] == 1)
 lines = [
     "# DICOM reader: one rank's piece of the whole-body CT (issue 17, item 5)",
     "",
     "Written by `bench/dicom_pieces.sh` (bench/dicom_pieces.py): each row is a fresh process that",
-    "reads one piece with `vtkMedVisDICOMSeriesReader.UpdatePiece(piece, N, %d ghost levels)`;" % args.ghosts,
+    "reads one piece with `vtkMedVisDICOMSeriesReader.UpdatePiece(piece, N, ghost levels)`;",
     "peak = the process's peak resident memory above its state after UpdateInformation (the",
-    "header scan). The extent translator's block mode splits the longest axes first (x, y of",
-    "512 x 512 x 269), so each piece decodes every slice and keeps its rectangle of each.",
+    "header scan); output = the piece's GetActualMemorySize(). The extent translator's block mode",
+    "splits the longest axes first (x, y of 512 x 512 x 269), so each piece decodes every slice",
+    "and keeps its rectangle of each. With ghost levels VTK's executive adds a point and a cell",
+    "ghost array (vtkGhostType, one byte per point and per cell) to the 16-bit scalars: twice",
+    "the memory of the values alone, which no reader can avoid (ParaView's ranks need the cell",
+    "array).",
     "Machine: %d cores, load average %s when it ran (shared machine: rerun quietly)." % (
         os.cpu_count(), " ".join(load)),
     "",
-    "| pieces | piece | extent | slices decoded | output MiB | peak MiB | peak / whole | read s |",
-    "|---|---|---|---|---|---|---|---|",
+    "| pieces | ghost levels | piece | extent | slices decoded | output MiB | peak MiB | peak / whole | read s |",
+    "|---|---|---|---|---|---|---|---|---|",
 ]
 for r in rows:
-    lines.append("| %d | %d | %s | %d | %.1f | %.1f | %.2f | %.2f |" % (
-        r["pieces"], r["piece"], " ".join(str(v) for v in r["extent"]), r["slices"],
+    lines.append("| %d | %d | %d | %s | %d | %.1f | %.1f | %.2f | %.2f |" % (
+        r["pieces"], r["ghosts"], r["piece"], " ".join(str(v) for v in r["extent"]), r["slices"],
         r["output_mib"], r["peak_mib"], r["peak_mib"] / whole["peak_mib"], r["seconds"]))
 text = "\n".join(lines) + "\n"
 print(text)
