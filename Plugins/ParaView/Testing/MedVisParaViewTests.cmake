@@ -69,7 +69,8 @@ function(medvis_pvbatch_test name)
     set(extra --expect-refusal)
   endif()
   if(arg_PIECES)
-    list(APPEND extra --pieces)
+    # 200 x 200: a third less time than the default 300 under llvmpipe.
+    list(APPEND extra --pieces --size 200)
   endif()
   add_test(NAME MedVis.ParaView.${name}
     COMMAND ${MEDVIS_WITH_X}

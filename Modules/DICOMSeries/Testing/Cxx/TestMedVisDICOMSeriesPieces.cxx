@@ -18,6 +18,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <array>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -59,6 +60,21 @@ bool SameValues(vtkImageData* piece, vtkImageData* whole, std::string& where)
 {
   int e[6];
   piece->GetExtent(e);
+  if (piece->GetScalarType() == whole->GetScalarType())
+  {
+    // Same type: row by row as bytes (the real CT has 70 million voxels); a row that differs is
+    // then looked at voxel by voxel below.
+    const size_t rowBytes = static_cast<size_t>(e[1] - e[0] + 1) * piece->GetScalarSize();
+    bool same = true;
+    for (int k = e[4]; same && k <= e[5]; ++k)
+      for (int j = e[2]; same && j <= e[3]; ++j)
+        same = std::memcmp(piece->GetScalarPointer(e[0], j, k), whole->GetScalarPointer(e[0], j, k),
+                 rowBytes) == 0;
+    if (same)
+    {
+      return true;
+    }
+  }
   for (int k = e[4]; k <= e[5]; ++k)
     for (int j = e[2]; j <= e[3]; ++j)
       for (int i = e[0]; i <= e[1]; ++i)
