@@ -24,6 +24,11 @@
  * share one sample on each cut (TestMedVisGhostPieces). Two layers, not one: a piece's last
  * sample lies up to one step beyond its cut and its gradient reaches one voxel further.
  *
+ * The mapper is vtkMedVisParaViewRaycastMapper: vtkMedVisRaycastMapper plus a test hook
+ * (SetMedVisPieceImagePrefix) with which each rank saves what it drew, so that the tests can
+ * hold our pieces' seams to the 1-rank picture apart from ParaView's parallel image path
+ * (docs/PARAVIEW.md).
+ *
  * Cost: what the mapper costs on each rank's piece; setting a property costs what the mapper's
  * setter costs (the window: two uniforms).
  */
