@@ -9,6 +9,10 @@ set(MEDVIS_PARAVIEW_PYTHON_PREFIX "/opt/medvis-paraview" CACHE PATH
 set(medvis_paraview_config "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/paraview-config.cmake")
 set(medvis_paraview_python "${MEDVIS_PARAVIEW_PYTHON_PREFIX}/usr/lib/python3/dist-packages")
 find_program(MEDVIS_PVBATCH pvbatch)
+find_program(MEDVIS_PVSERVER pvserver)
+# pvpython comes with python3-paraview, unpacked privately (not installed: see above).
+find_program(MEDVIS_PVPYTHON pvpython HINTS "${MEDVIS_PARAVIEW_PYTHON_PREFIX}/usr/bin" NO_DEFAULT_PATH)
+find_program(MEDVIS_PARAVIEW paraview)
 find_program(MEDVIS_MPIEXEC mpiexec)
 find_program(MEDVIS_XVFB Xvfb)
 set(medvis_paraview_missing)
@@ -18,7 +22,7 @@ endif()
 if(NOT EXISTS "${medvis_paraview_python}/paraview/simple.py")
   list(APPEND medvis_paraview_missing "python3-paraview unpacked in ${MEDVIS_PARAVIEW_PYTHON_PREFIX}")
 endif()
-foreach(program IN ITEMS PVBATCH MPIEXEC XVFB)
+foreach(program IN ITEMS PVBATCH PVSERVER PVPYTHON PARAVIEW MPIEXEC XVFB)
   if(NOT MEDVIS_${program})
     list(APPEND medvis_paraview_missing "${program}")
   endif()
@@ -56,13 +60,17 @@ set_tests_properties(MedVis.ParaView.Build PROPERTIES
 # (its second window met Xvfb's reset after the first closed; tests starting together can pick one
 # display number): the wrapper runs Xvfb with -noreset and -displayfd.
 function(medvis_pvbatch_test name)
-  cmake_parse_arguments(arg "REFUSAL" "RANKS;SCENE;SOURCE" "" ${ARGN})
+  cmake_parse_arguments(arg "REFUSAL;PIECES" "RANKS;SCENE;SOURCE" "" ${ARGN})
   if(NOT arg_SOURCE)
     set(arg_SOURCE phantom)
   endif()
   set(extra)
   if(arg_REFUSAL)
     set(extra --expect-refusal)
+  endif()
+  if(arg_PIECES)
+    # 200 x 200: a third less time than the default 300 under llvmpipe.
+    list(APPEND extra --pieces --size 200)
   endif()
   add_test(NAME MedVis.ParaView.${name}
     COMMAND ${MEDVIS_WITH_X}
@@ -85,6 +93,16 @@ endfunction()
 # on rank 0, ParaView's own Volume representation too; docs/PARAVIEW.md lists what was ruled out)
 # and our pieces' seams (two ghost levels and the global lattice now; without ParaView
 # MedVis.TestMedVisGhostPieces meets the max bound). The bounds are not loosened to make them tests.
+# Our pieces' seams under ParaView, apart from ParaView's parallel image path: each of 2 ranks
+# saves what it drew (the representation's test hook MedVisPieceImagePrefix), the test
+# composites the pictures front to back (8-bit "over", as IceT) in visibility order and holds
+# them to the 1-rank picture with issue 17's bounds (max 2/255, mean 0.02/255). ParaView's own
+# parallel path changes the pictures it composites, by up to 55/255 at the silhouettes even when
+# rank 0 alone draws the whole volume (docs/PARAVIEW.md): that part is measured, not tested.
+# 4 ranks meet the max but not the mean (about 0.04/255: bench/results/paraview-parity.md).
+foreach(scene IN ITEMS composite shaded clip)
+  medvis_pvbatch_test(Ranks2.${scene}-pieces RANKS 2 SCENE ${scene} PIECES)
+endforeach()
 # MIP and MinIP cannot be composited by "over": refused with a message on 2 ranks, drawn on 1.
 medvis_pvbatch_test(Ranks2.mip-refused RANKS 2 SCENE mip REFUSAL)
 # (MinIP on the Wavelet: every ray through the phantom's box meets air, a black MinIP.)
@@ -93,6 +111,30 @@ medvis_pvbatch_test(Ranks2.minip-refused RANKS 2 SCENE minip SOURCE wavelet REFU
 # (ParaView's framebuffer has depth + stencil), on 1 rank.
 medvis_pvbatch_test(Ranks1.window RANKS 1 SCENE window)
 medvis_pvbatch_test(Ranks1.sphere RANKS 1 SCENE sphere)
+
+# Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client gives pvbatch's 2-rank
+# picture (one Xvfb for the server and pvbatch; the client only receives the image).
+add_test(NAME MedVis.ParaView.Server2.composite
+  COMMAND ${MEDVIS_WITH_X}
+    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvserver_test.py"
+    --pvserver "${MEDVIS_PVSERVER}" --pvpython "${MEDVIS_PVPYTHON}" --pvbatch "${MEDVIS_PVBATCH}"
+    --mpiexec "${MEDVIS_MPIEXEC}" --paraview-pythonpath "${medvis_paraview_python}"
+    --ranks 2 --scene composite --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+set_tests_properties(MedVis.ParaView.Server2.composite PROPERTIES
+  FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 600
+  ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
+  PASS_REGULAR_EXPRESSION "medvis-pvserver-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
+
+# The `paraview` GUI (Qt) loads the plugin, offers "MedVis Volume" and draws with it.
+add_test(NAME MedVis.ParaView.GUI
+  COMMAND ${MEDVIS_WITH_X}
+    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_gui_test.py"
+    --paraview "${MEDVIS_PARAVIEW}" --paraview-pythonpath "${medvis_paraview_python}"
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/gui-medvis-volume.png")
+set_tests_properties(MedVis.ParaView.GUI PROPERTIES
+  FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 300
+  ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
+  PASS_REGULAR_EXPRESSION "medvis-gui-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
 
 # The example pvbatch script (Examples/ParaView) on 2 ranks.
 add_test(NAME MedVis.ParaView.Example

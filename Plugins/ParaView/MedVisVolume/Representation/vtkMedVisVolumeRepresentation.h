@@ -24,6 +24,11 @@
  * share one sample on each cut (TestMedVisGhostPieces). Two layers, not one: a piece's last
  * sample lies up to one step beyond its cut and its gradient reaches one voxel further.
  *
+ * The mapper is vtkMedVisParaViewRaycastMapper: vtkMedVisRaycastMapper plus a test hook
+ * (SetMedVisPieceImagePrefix) with which each rank saves what it drew, so that the tests can
+ * hold our pieces' seams to the 1-rank picture apart from ParaView's parallel image path
+ * (docs/PARAVIEW.md).
+ *
  * Cost: what the mapper costs on each rank's piece; setting a property costs what the mapper's
  * setter costs (the window: two uniforms).
  */
@@ -68,6 +73,12 @@ public:
   void AddMedVisClipPlane(double ox, double oy, double oz, double nx, double ny, double nz);
   void RemoveAllMedVisClipPlanes();
   void SetMedVisClippingMode(int mode);
+
+  /**
+   * Test hook (vtkMedVisParaViewRaycastMapper): each rank saves what it drew to
+   * `<prefix>-rank<r>.png`; empty (the default): nothing is saved.
+   */
+  void SetMedVisPieceImagePrefix(const char* prefix);
 
   /** Ignored: the blend mode of this representation is MedVisBlendMode (DRR is not in VTK's). */
   void SetBlendMode(int) {}
