@@ -29,6 +29,12 @@ target_link_libraries(MedVisLabelMap PRIVATE
   MedVis::VolumeRaycast MedVis::VolumeIO MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::IOImage
   VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS MedVisLabelMap MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+# Two volumes in one picture: a synthetic PET over the phantom (the overlays of issue 19).
+add_executable(MedVisFusion Cxx/MedVisFusion.cxx)
+target_link_libraries(MedVisFusion PRIVATE
+  MedVis::VolumeRaycast MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::IOImage
+  VTK::InteractionStyle VTK::CommonTransforms)
+vtk_module_autoinit(TARGETS MedVisFusion MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS MedVisRenderPhantom RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)
 
 # Windowing, DICOM to PNG and a mesh inside the volume. Each links MedVis::RenderingEGL, so that

@@ -141,29 +141,41 @@ vec3 rayRounding(vec3 origin, vec3 dir)
 // that rounding, otherwise nothing. Every other ray is tested exactly as before.
 // The ray parameters at which origin + s * dir crosses each axis's two box faces, the nearer
 // and the farther per axis (an axis the ray does not move along gives +-1e30-scaled values).
-void boxSlabs(vec3 origin, vec3 dir, out vec3 tNear, out vec3 tFar)
+// (The box [boxMin, boxMax] is the data box, or with several inputs an overlay's box in its own
+// texture frame: medvis_raycast_overlays.glsl.)
+void boxSlabsIn(vec3 origin, vec3 dir, vec3 boxMin, vec3 boxMax, out vec3 tNear, out vec3 tFar)
 {
   vec3 sgn = mix(vec3(1.0), vec3(-1.0), lessThan(dir, vec3(0.0)));
   vec3 invDir = sgn / max(abs(dir), vec3(1e-30));
-  vec3 t0 = (in_boxMin - origin) * invDir;
-  vec3 t1 = (in_boxMax - origin) * invDir;
+  vec3 t0 = (boxMin - origin) * invDir;
+  vec3 t1 = (boxMax - origin) * invDir;
   tNear = min(t0, t1);
   tFar = max(t0, t1);
 }
 
-vec2 intersectBox(vec3 origin, vec3 dir)
+void boxSlabs(vec3 origin, vec3 dir, out vec3 tNear, out vec3 tFar)
+{
+  boxSlabsIn(origin, dir, in_boxMin, in_boxMax, tNear, tFar);
+}
+
+vec2 intersectBoxIn(vec3 origin, vec3 dir, vec3 boxMin, vec3 boxMax)
 {
   vec3 tNear;
   vec3 tFar;
-  boxSlabs(origin, dir, tNear, tFar);
+  boxSlabsIn(origin, dir, boxMin, boxMax, tNear, tFar);
   vec3 eps = rayRounding(origin, dir);
   vec3 mid = origin + 0.5 * dir;
   bvec3 parallel = lessThanEqual(abs(dir), eps);
   // 1 where the parallel line lies in the (widened) slab, 0 where it misses it.
-  vec3 inSlab = step(in_boxMin - eps, mid) * step(mid, in_boxMax + eps);
+  vec3 inSlab = step(boxMin - eps, mid) * step(mid, boxMax + eps);
   tNear = mix(tNear, mix(vec3(3.4e38), vec3(-3.4e38), inSlab), parallel);
   tFar = mix(tFar, mix(vec3(-3.4e38), vec3(3.4e38), inSlab), parallel);
   return vec2(max(max(tNear.x, tNear.y), tNear.z), min(min(tFar.x, tFar.y), tFar.z));
+}
+
+vec2 intersectBox(vec3 origin, vec3 dir)
+{
+  return intersectBoxIn(origin, dir, in_boxMin, in_boxMax);
 }
 
 // The pixel's ray, set once by main() before the march: position origin + s * dir in texture

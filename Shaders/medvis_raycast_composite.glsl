@@ -57,7 +57,12 @@ int blendEnterSegment(float sStart)
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec3 p = g_origin + s * g_dir;
+#ifdef MEDVIS_OVERLAYS
+  bool inMain = insideMainBox(p); // input 0 is sampled only where it covers p
+  float t = inMain ? sampleT(p) : 0.0;
+#else
   float t = sampleT(p);
+#endif
 #ifdef MEDVIS_TF2D
   vec3 g = gradientAt(p);
   vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0)
@@ -91,6 +96,10 @@ bool blendSample(int i, float s, float sStart, float sEnd)
     c.rgb = shade(c.rgb, g, p, g_toEye);
 #endif
   }
+#endif
+#ifdef MEDVIS_OVERLAYS
+  // Every input's sample at p, combined (medvis_raycast_overlays.glsl).
+  c = overlaysComposite(inMain ? c : vec4(0.0), p);
 #endif
   if (c.a > 0.0)
   {

@@ -17,6 +17,8 @@
 //   medvis_raycast_bricks.glsl    empty-space skipping: bricks and their value ranges
 //   medvis_raycast_shading.glsl   gradients, gradient opacity, lighting
 //   medvis_raycast_pieces.glsl    a distributed volume's piece: its cut faces on the lattice
+//   medvis_raycast_overlays.glsl  several inputs (MEDVIS_OVERLAYS): the ray's interval over all
+//                                 of their boxes, their samples combined per sample
 //   medvis_raycast_<mode>.glsl    one per blend mode (composite, mip for MIP and MinIP, average,
 //                                 additive, isosurface, drr, slice); the variant's MEDVIS_BLEND_<mode>
 //                                 define keeps exactly one
@@ -60,6 +62,7 @@ in vec2 texCoord; // [0,1] across the viewport (the quad spans it)
 //MEDVIS::Bricks
 //MEDVIS::Shading
 //MEDVIS::Pieces
+//MEDVIS::Overlays
 //MEDVIS::Blend
 
 #ifndef MEDVIS_SAMPLES_EXIT
@@ -89,6 +92,9 @@ void main()
   g_dir = unproject(ndcXY, 1.0) - g_origin;
 
   vec2 box = intersectBox(g_origin, g_dir);
+#ifdef MEDVIS_OVERLAYS
+  box = overlaysRayInterval(box); // the union of every input's box interval
+#endif
   g_rayStart = max(box.x, 0.0);
   float rayEnd = min(box.y, 1.0);
 #ifdef MEDVIS_SCENE_DEPTH

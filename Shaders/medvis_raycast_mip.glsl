@@ -35,6 +35,11 @@ bool g_found; // a sample that is not NaN was taken
 #undef MEDVIS_SATURATED
 #define MEDVIS_SATURATED false
 #endif
+#ifdef MEDVIS_OVERLAYS
+// Input 0's flat end says nothing about the overlays' extremes: rays go on.
+#undef MEDVIS_SATURATED
+#define MEDVIS_SATURATED false
+#endif
 
 // The proxy of visible bricks (MEDVIS_PROXY) keeps the bricks that can reach into the window;
 // every sample outside them lies beyond the window on the far side (below it for MIP, above for
@@ -46,6 +51,9 @@ void blendBegin()
 {
   g_extreme = MEDVIS_EXTREME_START;
   g_found = false;
+#ifdef MEDVIS_OVERLAYS
+  overlaysExtremeBegin();
+#endif
 }
 
 bool blendGoesOn()
@@ -66,6 +74,13 @@ int blendEnterSegment(float sStart)
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec3 p = g_origin + s * g_dir;
+#ifdef MEDVIS_OVERLAYS
+  overlaysExtremeSample(p); // each overlay's own extreme (medvis_raycast_overlays.glsl)
+  if (!insideMainBox(p))
+  {
+    return true; // input 0 does not cover p
+  }
+#endif
   float t = sampleT(p);
   if (!MEDVIS_IS_NAN(t) && MEDVIS_MASK_KEEPS(p)) // a binary mask leaves samples outside out
   {
@@ -90,12 +105,22 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 
 void blendEnd()
 {
+#ifdef MEDVIS_OVERLAYS
+  // Every input's classified extreme, combined into one pixel.
+  vec4 c = overlaysExtremeEnd(g_found, g_found ? classify(g_extreme) : vec4(0.0));
+  if (c.a < 0.0)
+  {
+    MEDVIS_SHOWS_NOTHING();
+  }
+  gl_FragData[0] = c;
+#else
   if (!g_found)
   {
     MEDVIS_SHOWS_NOTHING();
   }
   vec4 c = classify(g_extreme);
   gl_FragData[0] = vec4(c.rgb * c.a, c.a);
+#endif
 #ifdef MEDVIS_DEPTH_OUT
   g_depthS = c.a > 0.0 ? g_depthS : -1.0; // a transparent extreme shows nothing
   writeDepth();

@@ -214,6 +214,18 @@ medvis_example_test(MeshInVolumeWrongBaselineFails
   COMMAND "$<TARGET_FILE:MedVisMeshInVolume>" --phantom-size 96
           --snapshot "${medvis_example_out}/mesh-wrong.png")
 
+# Two volumes in one picture (issue 19): a synthetic PET over the head phantom, from Python.
+medvis_example_test(PythonFusion
+  MATCH "inputs: CT \\(96, 96, 96\\), PET \\(48, 48, 48\\), overlays 1" "wrote .* \\(drew 1, volume uploads 2\\)"
+  CHECKS --compare "${medvis_example_out}/fusion-py.png" "${MEDVIS_BASELINE_DIR}/ExampleFusion.png"
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_example_py}/fusion.py" --phantom-size 96
+          --snapshot "${medvis_example_out}/fusion-py.png")
+
+medvis_example_test(Fusion
+  MATCH "inputs: CT \\(96, 96, 96\\), PET \\(48, 48, 48\\), overlays 1" "wrote .* \\(drew 1, volume uploads 2\\)"
+  CHECKS --compare "${medvis_example_out}/fusion.png" "${MEDVIS_BASELINE_DIR}/ExampleFusion.png"
+  COMMAND "$<TARGET_FILE:MedVisFusion>" --phantom-size 96 --snapshot "${medvis_example_out}/fusion.png")
+
 # --mesh: a surface written as STL and read back (the same picture from C++ and Python).
 add_test(NAME MedVis.Example.WriteSTL
   COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/write_example_mesh.py"

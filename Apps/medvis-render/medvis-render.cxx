@@ -80,6 +80,13 @@ const char* const UsageText =
   "                          .nii.gz, 8- or 16-bit integers, the volume's box): each label\n"
   "                          1..255 present in colour (a fixed palette), with the preset's\n"
   "                          opacity; label 0 as the preset shows it\n"
+  "  --overlay FILE          a second volume fused over the input (a DICOM folder or a\n"
+  "                          volume file as INPUT, one component, in the same world frame:\n"
+  "                          LPS mm), e.g. a PET over a CT; composite, mip or minip,\n"
+  "                          unshaded (shading is not supported with an overlay yet)\n"
+  "  --overlay-preset NAME   the overlay's preset (default: one for its modality)\n"
+  "  --overlay-window W,L    the overlay's window width and level in its data units\n"
+  "                          (default: the overlay preset's)\n"
   "  --azimuth DEG           rotate the camera about the view-up axis (default 0: the front)\n"
   "  --elevation DEG         rotate the camera up (default 0)\n"
   "  --zoom F                zoom factor after framing the volume (default 1)\n"
@@ -381,6 +388,9 @@ struct Options
   std::vector<std::vector<double>> Clips;
   bool CutAway = false;
   std::string Labels;
+  std::string Overlay;
+  std::string OverlayPreset;
+  double OverlayWindow = 0.0, OverlayLevel = 0.0;
   double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
   int Width = 512, Height = 512;
   double SampleDistance = 0.0;
@@ -461,6 +471,23 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
       {
         return Fail(ExitUsage, "option --labels needs a value");
       }
+    }
+    else if (arg == "--overlay" || arg == "--overlay-preset")
+    {
+      if (!value(v))
+        return needValue();
+      (arg == "--overlay" ? o.Overlay : o.OverlayPreset) = v;
+    }
+    else if (arg == "--overlay-window")
+    {
+      std::vector<double> wl;
+      if (!value(v))
+        return needValue();
+      if (!ParseList(v, 2, wl) || !(wl[0] > 0.0))
+        return Fail(
+          ExitBadValue, "--overlay-window \"" + v + "\": needs W,L with a width W > 0, e.g. 8,4");
+      o.OverlayWindow = wl[0];
+      o.OverlayLevel = wl[1];
     }
     else if (arg == "--window-level")
     {
@@ -571,6 +598,10 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
     {
       return Fail(ExitUsage, "one input only (got " + o.Input + " and " + arg + ")");
     }
+  }
+  if (o.Overlay.empty() && (!o.OverlayPreset.empty() || o.OverlayWindow > 0.0))
+  {
+    return Fail(ExitUsage, "--overlay-preset and --overlay-window need --overlay FILE");
   }
   return -1;
 }
@@ -938,6 +969,94 @@ int main(int argc, char* argv[])
   info("preset: %s, %s, window %g..%g (W %g, L %g)\n", presetName.c_str(),
     vtkMedVisPresetLibrary::BlendModeToString(mapper->GetBlendMode()), window[0], window[1],
     window[1] - window[0], 0.5 * (window[0] + window[1]));
+  vtkSmartPointer<vtkImageData> overlay;
+  vtkNew<vtkVolumeProperty> overlayProperty;
+  if (!opt.Overlay.empty())
+  {
+    // A second volume over the input (vtkMedVisRaycastMapper's overlay, input 1), in the same
+    // world frame: no registration matrix. Read as INPUT is (DICOM folder or volume file).
+    if (!vtksys::SystemTools::FileExists(opt.Overlay))
+    {
+      return Fail(ExitMissingPath, opt.Overlay + " does not exist");
+    }
+    vtkSmartPointer<vtkAlgorithm> overlayReader;
+    std::string overlayModality;
+    vtkMedVisVolumeFileReader* overlayFile = nullptr;
+    if (vtksys::SystemTools::FileIsDirectory(opt.Overlay))
+    {
+      auto r = vtkSmartPointer<vtkMedVisDICOMSeriesReader>::New();
+      r->SetDirectoryName(opt.Overlay.c_str());
+      readMessages->Watch(r);
+      r->UpdateInformation();
+      if (r->GetNumberOfSeries() == 0 || !readMessages->Errors.empty())
+      {
+        return Fail(ExitNoVolume, "no readable DICOM series in " + opt.Overlay);
+      }
+      overlayReader = r;
+      r->Update();
+      overlayModality = r->GetModality() ? r->GetModality() : "";
+    }
+    else if (vtkMedVisVolumeFileReader::CanReadFileName(opt.Overlay.c_str()))
+    {
+      auto r = vtkSmartPointer<vtkMedVisVolumeFileReader>::New();
+      r->SetFileName(opt.Overlay.c_str());
+      readMessages->Watch(r);
+      r->Update();
+      overlayFile = r;
+      overlayReader = r;
+    }
+    else
+    {
+      return Fail(ExitNoVolume,
+        opt.Overlay + ": not a DICOM folder nor a .vti/.mha/.mhd/.nrrd/.nhdr/.nii/.nii.gz file");
+    }
+    overlay = vtkImageData::SafeDownCast(overlayReader->GetOutputDataObject(0));
+    if (!readMessages->Errors.empty() || !overlay || !overlay->GetPointData()->GetScalars())
+    {
+      return Fail(ExitNoVolume,
+        "could not read an overlay from " +
+          (overlayFile && *overlayFile->GetErrorMessage()
+              ? std::string(overlayFile->GetErrorMessage())
+              : opt.Overlay));
+    }
+    if (overlayModality != "CT" && overlayModality != "MR")
+    {
+      overlayModality = GuessModality(overlay);
+    }
+    std::string overlayPreset = opt.OverlayPreset;
+    if (overlayPreset.empty())
+    {
+      const char* name = presets->GetDefaultPresetName(overlayModality.c_str(), blendForDefault);
+      overlayPreset = name ? name : "";
+    }
+    if (presets->FindPreset(overlayPreset.c_str()) < 0)
+    {
+      return Fail(ExitUnknownPreset, "unknown overlay preset \"" + overlayPreset + "\"");
+    }
+    overlayPreset = presets->GetPresetName(presets->FindPreset(overlayPreset.c_str()));
+    // The preset's functions into the overlay's property, its window (or --overlay-window)
+    // through a mapper of its own, then onto the overlay.
+    vtkNew<vtkMedVisRaycastMapper> presetTarget;
+    if (!presets->Apply(overlayPreset.c_str(), overlayProperty, presetTarget, opt.OverlayWindow,
+          opt.OverlayLevel))
+    {
+      return Fail(ExitUnknownPreset, "cannot apply overlay preset " + overlayPreset);
+    }
+    overlayProperty->ShadeOff(); // (shading is not supported with overlays)
+    double overlayWindow[2];
+    presetTarget->GetWindow(overlayWindow);
+    mapper->SetOverlayInputData(1, overlay);
+    mapper->SetOverlayProperty(1, overlayProperty);
+    mapper->SetOverlayWindow(1, overlayWindow[0], overlayWindow[1]);
+    property->ShadeOff();
+    int overlayDims[3];
+    overlay->GetDimensions(overlayDims);
+    info("overlay: %s, %dx%dx%d %s, preset %s, window %g..%g (W %g, L %g)\n",
+      vtksys::SystemTools::GetFilenameName(opt.Overlay).c_str(), overlayDims[0], overlayDims[1],
+      overlayDims[2], overlay->GetScalarTypeAsString(), overlayPreset.c_str(), overlayWindow[0],
+      overlayWindow[1], overlayWindow[1] - overlayWindow[0],
+      0.5 * (overlayWindow[0] + overlayWindow[1]));
+  }
 
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);

@@ -30,6 +30,7 @@ set(shaders
   medvis_raycast_components
   medvis_raycast_atlas
   medvis_raycast_pieces
+  medvis_raycast_overlays
   medvis_proxy_vs
   medvis_proxy_fs
   medvis_upscale_fs)
@@ -68,10 +69,13 @@ set(private_classes
   vtkMedVisMaskTexture
   vtkMedVisMaskUniforms
   vtkMedVisOffscreenTarget
+  vtkMedVisOverlays
+  vtkMedVisOverlayTextures
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry
   vtkMedVisReferenceComponents
+  vtkMedVisReferenceOverlays
   vtkMedVisRenderRequest
   vtkMedVisSceneDepth
   vtkMedVisShaderSource

@@ -15,6 +15,8 @@
 #include "Private/vtkMedVisLookupTexture.h"
 #include "Private/vtkMedVisMaskTexture.h"
 #include "Private/vtkMedVisOffscreenTarget.h"
+#include "Private/vtkMedVisOverlayTextures.h"
+#include "Private/vtkMedVisOverlays.h"
 #include "Private/vtkMedVisRaycastProgram.h"
 #include "Private/vtkMedVisRaycastUniforms.h"
 #include "Private/vtkMedVisRenderRequest.h"
@@ -25,8 +27,13 @@
 #include "Private/vtkMedVisWorkCounters.h"
 
 #include "Private/vtkMedVisOpenGL.h"
+#include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkBoundingBox.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -77,11 +84,12 @@ public:
     , ComponentGradientOpacity(GL_R32F, true, true)
     , Guard([this](vtkWindow* window) { this->Registry.ReleaseAll(window); })
   {
-    for (vtkMedVisGLResource* resource : std::initializer_list<vtkMedVisGLResource*>{ &this->Volume,
-           &this->Table, &this->SceneDepth, &this->Planes, &this->Bricks, &this->Prefix,
-           &this->GradientOpacity, &this->Table2D, &this->Timer, &this->Programs, &this->Work,
-           &this->Proxy, &this->Mask, &this->LabelBricks, &this->Target, &this->ComponentTables,
-           &this->ComponentGradientOpacity, &this->ComponentPrefix, &this->Atlas })
+    for (vtkMedVisGLResource* resource :
+      std::initializer_list<vtkMedVisGLResource*>{ &this->Volume, &this->Table, &this->SceneDepth,
+        &this->Planes, &this->Bricks, &this->Prefix, &this->GradientOpacity, &this->Table2D,
+        &this->Timer, &this->Programs, &this->Work, &this->Proxy, &this->Mask, &this->LabelBricks,
+        &this->Target, &this->ComponentTables, &this->ComponentGradientOpacity,
+        &this->ComponentPrefix, &this->Atlas, &this->OverlayTextures })
     {
       this->Registry.Add(resource);
     }
@@ -114,7 +122,22 @@ public:
   std::vector<float> ComponentPrefixValues; // ... of each component row (multi-component)
   int FlatBelow = 0;                        // last table entry equal to the first (for the proxy)
   int FlatAbove = 0;                        // first table entry equal to the last
+  vtkMedVisOverlayTextures OverlayTextures; // inputs 1..3: a texture and a table each
   vtkMedVisGLResourceRegistry Registry;     // all of the above
+
+  // Inputs 1..3 as the API set them (vtkMedVisOverlays.h); slot = input - 1.
+  struct OverlaySlot
+  {
+    vtkSmartPointer<vtkImageData> Data;     // SetOverlayInputData, or ...
+    vtkSmartPointer<vtkAlgorithm> Producer; // ... SetOverlayInputConnection's producer and port
+    int Port = 0;
+    vtkSmartPointer<vtkVolumeProperty> Property;
+    vtkSmartPointer<vtkMatrix4x4> Matrix;
+    bool WindowIsSet = false;
+    double Window[2] = { 0.0, 1.0 };
+  };
+  OverlaySlot Overlays[medvis::MaxOverlays];
+  double UnionBounds[6] = { 0, -1, 0, -1, 0, -1 };
 
   // The encoding of the volume as uploaded (one texture or the atlas).
   const medvis::TextureEncoding& VolumeEncoding() const
@@ -1224,6 +1247,13 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return fail(problem);
   }
+  // Overlays (inputs 1..3): their textures and tables, uploaded when they change (never for a
+  // window); the slots of absent overlays are freed.
+  if (!in.OverlayTextures.Update(renWin, input.Overlays, this->VolumeUploadCount,
+        this->TransferFunctionUploadCount, problem))
+  {
+    return fail(problem);
+  }
   // The atlas's resident bricks: those the table and the window may show (uploaded when missing).
   if (input.Atlas.Bricked &&
     !in.UpdateResidency(this, renWin, input, classification, bricksReady, problem))
@@ -1360,6 +1390,12 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   vtkMedVisRaycastUniforms::Bind(in.Registry, program, request, textures);
   vtkMedVisRaycastUniforms::Set(program, request, textures, this);
+  if (request.In.Overlays.Enabled())
+  {
+    in.OverlayTextures.Bind(in.Registry, program, request.In.Overlays);
+    in.OverlayTextures.SetUniforms(program, request.In.Overlays,
+      std::max(1e-12, request.In.Property->GetScalarOpacityUnitDistance(0)));
+  }
 
   // Draw: the GL state of the pass restored when the guard goes, GPU time measured; into the
   // offscreen target when there is one (bound until `binding` goes, after the guard).
@@ -1394,6 +1430,214 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkOpenGLCheckErrorMacro("failed after raycasting the volume");
   in.LastReportedProblem.clear();
   this->LastRenderDrew = true;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+bool OverlayIndexOK(vtkMedVisRaycastMapper* self, int input, const char* call)
+{
+  if (input >= 1 && input <= medvis::MaxOverlays)
+  {
+    return true;
+  }
+  vtkErrorWithObjectMacro(self, << call << "(" << input << ", ...): overlays are inputs 1 to "
+                                << medvis::MaxOverlays << " (input 0 is SetInputData's).");
+  return false;
+}
+}
+
+void vtkMedVisRaycastMapper::SetOverlayInputData(int input, vtkImageData* image)
+{
+  if (!OverlayIndexOK(this, input, "SetOverlayInputData"))
+  {
+    return;
+  }
+  vtkInternals::OverlaySlot& slot = this->Internals->Overlays[input - 1];
+  slot.Data = image;
+  slot.Producer = nullptr;
+  this->Modified();
+}
+
+void vtkMedVisRaycastMapper::SetOverlayInputConnection(int input, vtkAlgorithmOutput* output)
+{
+  if (!OverlayIndexOK(this, input, "SetOverlayInputConnection"))
+  {
+    return;
+  }
+  vtkInternals::OverlaySlot& slot = this->Internals->Overlays[input - 1];
+  slot.Data = nullptr;
+  slot.Producer = output ? output->GetProducer() : nullptr;
+  slot.Port = output ? output->GetIndex() : 0;
+  this->Modified();
+}
+
+vtkImageData* vtkMedVisRaycastMapper::GetOverlayInput(int input)
+{
+  if (input < 1 || input > medvis::MaxOverlays)
+  {
+    return nullptr;
+  }
+  vtkInternals::OverlaySlot& slot = this->Internals->Overlays[input - 1];
+  if (slot.Producer)
+  {
+    slot.Producer->Update(slot.Port);
+    return vtkImageData::SafeDownCast(slot.Producer->GetOutputDataObject(slot.Port));
+  }
+  return slot.Data;
+}
+
+void vtkMedVisRaycastMapper::SetOverlayProperty(int input, vtkVolumeProperty* property)
+{
+  if (OverlayIndexOK(this, input, "SetOverlayProperty"))
+  {
+    this->Internals->Overlays[input - 1].Property = property;
+    this->Modified();
+  }
+}
+
+vtkVolumeProperty* vtkMedVisRaycastMapper::GetOverlayProperty(int input)
+{
+  return input >= 1 && input <= medvis::MaxOverlays ? this->Internals->Overlays[input - 1].Property
+                                                    : nullptr;
+}
+
+void vtkMedVisRaycastMapper::SetOverlayMatrix(int input, vtkMatrix4x4* registration)
+{
+  if (OverlayIndexOK(this, input, "SetOverlayMatrix"))
+  {
+    this->Internals->Overlays[input - 1].Matrix = registration;
+    this->Modified();
+  }
+}
+
+vtkMatrix4x4* vtkMedVisRaycastMapper::GetOverlayMatrix(int input)
+{
+  return input >= 1 && input <= medvis::MaxOverlays ? this->Internals->Overlays[input - 1].Matrix
+                                                    : nullptr;
+}
+
+void vtkMedVisRaycastMapper::SetOverlayWindow(int input, double lo, double hi)
+{
+  if (!OverlayIndexOK(this, input, "SetOverlayWindow"))
+  {
+    return;
+  }
+  vtkInternals::OverlaySlot& slot = this->Internals->Overlays[input - 1];
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+  {
+    vtkErrorMacro("SetOverlayWindow(" << input << ", " << lo << ", " << hi
+                                      << "): the window needs finite bounds with lo < hi; "
+                                         "keeping the previous one.");
+    return;
+  }
+  if (slot.WindowIsSet && slot.Window[0] == lo && slot.Window[1] == hi)
+  {
+    return;
+  }
+  slot.Window[0] = lo;
+  slot.Window[1] = hi;
+  slot.WindowIsSet = true;
+  this->Modified();
+}
+
+void vtkMedVisRaycastMapper::ResetOverlayWindow(int input)
+{
+  if (OverlayIndexOK(this, input, "ResetOverlayWindow"))
+  {
+    this->Internals->Overlays[input - 1].WindowIsSet = false;
+    this->Modified();
+  }
+}
+
+bool vtkMedVisRaycastMapper::GetOverlayWindowIsSet(int input)
+{
+  return input >= 1 && input <= medvis::MaxOverlays &&
+    this->Internals->Overlays[input - 1].WindowIsSet;
+}
+
+bool vtkMedVisRaycastMapper::GetOverlayWindow(int input, double window[2])
+{
+  if (input < 1 || input > medvis::MaxOverlays)
+  {
+    return false;
+  }
+  const vtkInternals::OverlaySlot& slot = this->Internals->Overlays[input - 1];
+  if (slot.WindowIsSet)
+  {
+    window[0] = slot.Window[0];
+    window[1] = slot.Window[1];
+    return true;
+  }
+  medvis::Classification c;
+  if (!slot.Property || !medvis::SetUpClassification(slot.Property, nullptr, c))
+  {
+    return false;
+  }
+  window[0] = c.Window[0]; // the functions' range
+  window[1] = c.Window[1];
+  return true;
+}
+
+void vtkMedVisRaycastMapper::RemoveOverlay(int input)
+{
+  if (OverlayIndexOK(this, input, "RemoveOverlay"))
+  {
+    this->Internals->Overlays[input - 1] = vtkInternals::OverlaySlot();
+    this->Modified();
+  }
+}
+
+int vtkMedVisRaycastMapper::GetNumberOfOverlays()
+{
+  int count = 0;
+  for (const vtkInternals::OverlaySlot& slot : this->Internals->Overlays)
+  {
+    count += slot.Data || slot.Producer ? 1 : 0;
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+double* vtkMedVisRaycastMapper::GetBounds()
+{
+  double* bounds = this->Superclass::GetBounds();
+  if (this->GetNumberOfOverlays() == 0)
+  {
+    return bounds;
+  }
+  // Input 0's data bounds grown by each overlay's box corners, registered into input 0's data
+  // frame (the vtkVolume's matrix then applies to all, as vtkVolume::GetBounds does).
+  vtkBoundingBox box;
+  if (vtkMath::AreBoundsInitialized(bounds))
+  {
+    box.SetBounds(bounds);
+  }
+  for (int input = 1; input <= medvis::MaxOverlays; ++input)
+  {
+    vtkImageData* image = this->GetOverlayInput(input);
+    if (!image)
+    {
+      continue;
+    }
+    const medvis::VolumeFrames frames =
+      medvis::ComputeVolumeFrames(image, this->GetOverlayMatrix(input));
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const glm::dvec3& lo = frames.TextureBoxMin;
+      const glm::dvec3& hi = frames.TextureBoxMax;
+      const glm::dvec4 q(
+        corner & 1 ? hi.x : lo.x, corner & 2 ? hi.y : lo.y, corner & 4 ? hi.z : lo.z, 1.0);
+      const glm::dvec4 p = frames.TextureToWorld * q;
+      box.AddPoint(p.x, p.y, p.z);
+    }
+  }
+  if (box.IsValid())
+  {
+    box.GetBounds(this->Internals->UnionBounds);
+    return this->Internals->UnionBounds;
+  }
+  return bounds;
 }
 
 //------------------------------------------------------------------------------
@@ -1462,5 +1706,6 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaskBlendFactor: " << this->MaskBlendFactor << "\n";
   os << indent << "SmoothLabelBoundaries: " << this->SmoothLabelBoundaries << "\n";
   os << indent << "MaskUploadCount: " << this->MaskUploadCount << "\n";
+  os << indent << "Overlays: " << this->GetNumberOfOverlays() << "\n";
   os << indent << "GPUMemoryBytes: " << this->GetGPUMemoryBytes() << "\n";
 }

@@ -193,6 +193,27 @@
  * -measure prints the comparison on the head phantom; bench/results/perf.md, "Image-space against
  * step-based level of detail", compares the two on the real CT).
  *
+ * Several inputs in one picture (issue 19: PET/CT, MR/CT fusion): besides its input (input 0,
+ * with the vtkVolume's property and matrix) the mapper takes up to 3 overlays (inputs 1..3:
+ * SetOverlayInputData / SetOverlayInputConnection), each with its own grid (origin, spacing,
+ * direction matrix, extent, scalar type), vtkVolumeProperty (SetOverlayProperty), registration
+ * matrix (SetOverlayMatrix: overlay data frame -> input 0's data frame; the vtkVolume's matrix
+ * then places the fused scene) and window (SetOverlayWindow: uniforms only, no upload). Every
+ * ray samples all inputs at the same positions on one step, each in its own texture frame, an
+ * input contributing only inside its own box (the ray spans the union of the boxes); composite
+ * adds the inputs' optical depths per sample (two identical inputs draw what one draws with half
+ * the unit distance), MIP and MinIP take each input's extreme and combine them into one pixel
+ * (Private/vtkMedVisOverlays.h defines both; vtkMedVisReferenceRaycaster renders the same). Clip
+ * planes (world) cut every input. Why not VTK's vtkMultiVolume with input ports: VTK 9.1's
+ * vtkMultiVolume computes its bounds only for a vtkGPUVolumeRayCastMapper (a SafeDownCast in
+ * vtkMultiVolume::GetBounds), so it cannot drive another mapper; the overlay calls are plain
+ * methods that also work from Python. With overlays, refused (an error, nothing drawn): blend
+ * modes other than composite, MIP and MinIP, multi-component inputs, masks, cropping, 2D transfer
+ * functions, shading and gradient opacity, bricked (atlas) volumes, an overlay without a
+ * property, with other than one component, or with a singular or non-affine registration
+ * matrix. Empty-space skipping and the brick proxy are off while overlays are present (exact,
+ * slower). The window overrides (Below/AboveWindow*) apply to input 0 only.
+ *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
  * the bricks that can show anything (ProxyGeometry, exact); composite rays stop at
@@ -252,7 +273,9 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkAlgorithmOutput;
 class vtkImageData;
+class vtkMatrix4x4;
 class vtkRenderer;
 class vtkVolume;
 class vtkVolumeProperty;
@@ -748,6 +771,38 @@ public:
   /** Mask texture uploads (once per mask and change of its values). */
   vtkGetMacro(MaskUploadCount, vtkIdType);
   ///@}
+
+  ///@{
+  /**
+   * Overlays: inputs 1..3 beside the mapper's input (see the class doc and
+   * Private/vtkMedVisOverlays.h). An overlay is present while it has data (SetOverlayInputData or
+   * SetOverlayInputConnection; nullptr removes the data); it then needs a property. Its
+   * registration matrix maps its data frame into input 0's data frame (nullptr: identity). Its
+   * window stretches its functions as SetWindow does input 0's (unset: its functions' range);
+   * changing it costs uniforms only. A bad input number is an error.
+   */
+  void SetOverlayInputData(int input, vtkImageData* image);
+  void SetOverlayInputConnection(int input, vtkAlgorithmOutput* output);
+  /** The overlay's image (its pipeline updated), or nullptr. */
+  vtkImageData* GetOverlayInput(int input);
+  void SetOverlayProperty(int input, vtkVolumeProperty* property);
+  vtkVolumeProperty* GetOverlayProperty(int input);
+  void SetOverlayMatrix(int input, vtkMatrix4x4* registration);
+  vtkMatrix4x4* GetOverlayMatrix(int input);
+  void SetOverlayWindow(int input, double lo, double hi);
+  void ResetOverlayWindow(int input);
+  bool GetOverlayWindowIsSet(int input);
+  /** The window set for the overlay, or its functions' range when none is (false: no such). */
+  bool GetOverlayWindow(int input, double window[2]);
+  /** Removes data, property, matrix and window of the overlay. */
+  void RemoveOverlay(int input);
+  /** Overlays that have data now. */
+  int GetNumberOfOverlays();
+  ///@}
+
+  /** Bounds of input 0, grown to hold every overlay's box (its registration applied). */
+  double* GetBounds() override;
+  void GetBounds(double bounds[6]) override { this->Superclass::GetBounds(bounds); }
 
   /** Whether the last Render() drew the volume (false after an error or an empty view). */
   vtkGetMacro(LastRenderDrew, bool);

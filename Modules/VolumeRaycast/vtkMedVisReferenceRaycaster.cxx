@@ -6,6 +6,7 @@
 #include "Private/vtkMedVisMask.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisReferenceComponents.h"
+#include "Private/vtkMedVisReferenceOverlays.h"
 #include "Private/vtkMedVisShading.h"
 #include "Private/vtkMedVisSlicePlane.h"
 #include "vtkMedVisRaycastMapper.h"
@@ -583,6 +584,14 @@ bool vtkMedVisReferenceRaycaster::Render()
   {
     vtkErrorMacro("Blend mode " << blend << " is not modelled by the reference.");
     return false;
+  }
+  if (settings && settings->GetNumberOfOverlays() > 0)
+  {
+    // Several inputs (Private/vtkMedVisReferenceOverlays.h).
+    const bool rendered = this->RenderOverlays(volumeMapper, settings, image, blend);
+    this->RenderTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return rendered;
   }
   if (scalars->GetNumberOfComponents() > 1)
   {
@@ -1408,6 +1417,55 @@ bool vtkMedVisReferenceRaycaster::RenderComponents(vtkVolumeMapper* mapper,
     return false;
   }
   vtkNew<vtkFloatArray> depthValues;
+  depthValues->SetNumberOfComponents(1);
+  depthValues->SetNumberOfTuples(pixelCount);
+  depthValues->SetName("Depth");
+  depthValues->FillValue(1.f);
+  this->Output = vtkSmartPointer<vtkImageData>::New();
+  this->Output->SetDimensions(scene.Width, scene.Height, 1);
+  this->Output->GetPointData()->SetScalars(pixels);
+  this->Depth = vtkSmartPointer<vtkImageData>::New();
+  this->Depth->SetDimensions(scene.Width, scene.Height, 1);
+  this->Depth->GetPointData()->SetScalars(depthValues);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisReferenceRaycaster::RenderOverlays(
+  vtkVolumeMapper* mapper, vtkMedVisRaycastMapper* settings, vtkImageData* image, int blend)
+{
+  medvis::ReferenceOverlaysScene scene;
+  scene.Renderer = this->Renderer;
+  scene.Volume = this->Volume;
+  scene.Mapper = mapper;
+  scene.Settings = settings;
+  scene.Image = image;
+  scene.BlendMode = blend;
+  scene.StepsPerVoxel = this->StepsPerVoxel;
+  scene.Width = this->Size[0];
+  scene.Height = this->Size[1];
+  if (scene.Width <= 0 || scene.Height <= 0)
+  {
+    int x, y;
+    this->Renderer->GetTiledSizeAndOrigin(&scene.Width, &scene.Height, &x, &y);
+  }
+  if (scene.Width <= 0 || scene.Height <= 0)
+  {
+    vtkErrorMacro("The output size is empty.");
+    return false;
+  }
+  const vtkIdType pixelCount = static_cast<vtkIdType>(scene.Width) * scene.Height;
+  vtkNew<vtkFloatArray> pixels;
+  pixels->SetNumberOfComponents(4);
+  pixels->SetNumberOfTuples(pixelCount);
+  pixels->SetName("RGBA");
+  std::string problem;
+  if (!medvis::RenderOverlaysReference(scene, pixels->GetPointer(0), problem))
+  {
+    vtkErrorMacro(<< problem);
+    return false;
+  }
+  vtkNew<vtkFloatArray> depthValues; // not modelled with several inputs
   depthValues->SetNumberOfComponents(1);
   depthValues->SetNumberOfTuples(pixelCount);
   depthValues->SetName("Depth");

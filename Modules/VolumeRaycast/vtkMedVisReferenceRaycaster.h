@@ -122,6 +122,12 @@
  * included); binary masks and label maps over them as Private/vtkMedVisMask.h defines them (the
  * mask's label at each midpoint).
  *
+ * Several inputs (the mapper's overlays, inputs 1..3; composite, MIP, MinIP): the definitions of
+ * Private/vtkMedVisOverlays.h (each input in its own index frame, its own functions, window and
+ * unit distance; optical depths added per sample; MIP/MinIP per-input extremes combined),
+ * integrated by Private/vtkMedVisReferenceOverlays.h at 1/StepsPerVoxel of the finest input's
+ * smallest spacing; no depth image there (all 1).
+ *
  * Not modelled (yet): opaque scene geometry, the mapper's GlobalSampleLattice (samples start
  * at each segment's entry, the mapper's default), ghost cells (the mapper's rays span a piece's
  * own cells only; here every cell is drawn), and for multi-component
@@ -269,6 +275,8 @@ protected:
 private:
   bool RenderComponents(vtkVolumeMapper* mapper, vtkMedVisRaycastMapper* settings,
     vtkImageData* image, vtkDataArray* scalars, int blend);
+  bool RenderOverlays(
+    vtkVolumeMapper* mapper, vtkMedVisRaycastMapper* settings, vtkImageData* image, int blend);
 
   vtkMedVisReferenceRaycaster(const vtkMedVisReferenceRaycaster&) = delete;
   void operator=(const vtkMedVisReferenceRaycaster&) = delete;

@@ -198,4 +198,15 @@ bool ProjectBoxToViewport(const glm::dmat4& toNdc, const glm::dvec3& boxMin,
   rect[3] = std::max(0, iy1 - iy0);
   return rect[2] > 0 && rect[3] > 0;
 }
+
+//------------------------------------------------------------------------------
+glm::dmat4 TextureToTexture(const VolumeFrames& from, const VolumeFrames& to)
+{
+  return glm::inverse(to.TextureToWorld) * from.TextureToWorld;
+}
+
+glm::dmat4 IndexToIndex(const VolumeFrames& from, const VolumeFrames& to)
+{
+  return glm::inverse(to.IndexToWorld) * from.IndexToWorld;
+}
 }

@@ -47,6 +47,13 @@ struct VolumeFrames
 VolumeFrames ComputeVolumeFrames(vtkImageData* image, const vtkMatrix4x4* volumeMatrix);
 
 /**
+ * The map from the texture (index) frame of `from` into that of `to`, both placed in one world
+ * (several inputs on their own grids, vtkMedVisOverlays.h): inverse(to) * from, in double.
+ */
+glm::dmat4 TextureToTexture(const VolumeFrames& from, const VolumeFrames& to);
+glm::dmat4 IndexToIndex(const VolumeFrames& from, const VolumeFrames& to);
+
+/**
  * The ray parameter s (0 on the near plane, 1 on the far plane, every pixel's ray alike) of the
  * eye: the camera's position for a perspective view (where every ray starts), the foot of the
  * camera's position on the rays for a parallel one. The same for every ray, and independent of

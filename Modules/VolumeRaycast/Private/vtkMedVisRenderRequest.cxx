@@ -234,6 +234,22 @@ bool vtkMedVisRenderRequest::CheckInput(
   }
   // Label maps over several components: no skipping (vtkMedVisMask.h).
   out.WantSkipping = out.WantSkipping && !(out.Components > 1 && out.Mask.Labels);
+  // Overlays (inputs 1..3, vtkMedVisOverlays.h): what they refuse, their frames; the bricks
+  // know input 0 only, so no skipping with them (exact, slower).
+  medvis::OverlayMainInput main;
+  main.Image = image;
+  main.Components = out.Components;
+  main.BlendMode = blendMode;
+  main.Mask = out.Mask.Enabled;
+  main.TwoD = out.TwoD;
+  main.Shade = out.Shade;
+  main.GradientOpacity = out.GradientOpacity;
+  main.Cropping = mapper->GetCropping() != 0;
+  if (!medvis::SetUpOverlays(mapper, volume, main, out.Overlays, problem))
+  {
+    return false;
+  }
+  out.WantSkipping = out.WantSkipping && !out.Overlays.Enabled();
   return true;
 }
 
@@ -336,6 +352,13 @@ bool vtkMedVisRenderRequest::CheckLimits(
     input.Atlas = medvis::AtlasLayout();
     return false;
   }
+  if (input.Overlays.Enabled())
+  {
+    why << "; bricked volumes are not supported with overlays (several inputs): resample it.";
+    problem = why.str();
+    input.Atlas = medvis::AtlasLayout();
+    return false;
+  }
   input.Atlas.Bricked = true;
   return true;
 }
@@ -358,8 +381,12 @@ bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper, vtk
 
   // Clip planes, world -> texture space in double (they follow the vtkVolume's matrix because
   // TextureToWorld includes it), degenerate ones dropped, useless ones left out.
-  medvis::PrepareClipPlanes(mapper->GetClippingPlanes(), frames.TextureToWorld,
-    frames.TextureBoxMin, frames.TextureBoxMax,
+  // (With overlays the rays span every input's box: the box holding them all, input 0's texture
+  // frame, is the one planes are culled against and the screen rectangle covers.)
+  const bool overlays = input.Overlays.Enabled();
+  const glm::dvec3 boxMin = overlays ? input.Overlays.BoxMin : frames.TextureBoxMin;
+  const glm::dvec3 boxMax = overlays ? input.Overlays.BoxMax : frames.TextureBoxMax;
+  medvis::PrepareClipPlanes(mapper->GetClippingPlanes(), frames.TextureToWorld, boxMin, boxMax,
     mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY ? 1 : 0, out.Clip);
   // Cropping regions and the slice plane, in texture space (their one definition each:
   // vtkMedVisCropping.h, vtkMedVisSlicePlane.h).
@@ -375,8 +402,7 @@ bool vtkMedVisRenderRequest::ComputeGeometry(vtkMedVisRaycastMapper* mapper, vtk
   int* vp = out.Viewport;
   renderer->GetTiledSizeAndOrigin(&vp[0], &vp[1], &vp[2], &vp[3]);
   if (vp[0] <= 0 || vp[1] <= 0 ||
-    !medvis::ProjectBoxToViewport(
-      out.TextureToNdc, frames.TextureBoxMin, frames.TextureBoxMax, vp[0], vp[1], out.Rect))
+    !medvis::ProjectBoxToViewport(out.TextureToNdc, boxMin, boxMax, vp[0], vp[1], out.Rect))
   {
     return false; // nothing of the volume is in view
   }
@@ -457,6 +483,10 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Cropping = r.Geo.Crop.Enabled;
   r.Slice = blend == vtkVolumeMapper::SLICE_BLEND;
   r.CheckNaN = r.In.Encoding.IsFloat();
+  for (const medvis::OverlayInput& o : r.In.Overlays.Inputs)
+  {
+    r.CheckNaN = r.CheckNaN || o.Encoding.IsFloat(); // an overlay's NaN samples too
+  }
   r.Jitter = mapper->GetUseJittering() != 0;
   r.GlobalLattice = mapper->GetGlobalSampleLattice() != 0;
   r.GhostFaces = r.GlobalLattice && medvis::HasCutFaces(r.Geo.Frames);
@@ -470,8 +500,10 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);
   }
 
+  const bool overlays = r.In.Overlays.Enabled();
   const glm::dvec3 boxDiagonal = glm::dmat3(r.Geo.Frames.TextureToWorld) *
-    (r.Geo.Frames.TextureBoxMax - r.Geo.Frames.TextureBoxMin);
+    (overlays ? r.In.Overlays.BoxMax - r.In.Overlays.BoxMin
+              : r.Geo.Frames.TextureBoxMax - r.Geo.Frames.TextureBoxMin);
   r.MaxSteps =
     static_cast<int>(std::min(1e7, std::ceil(glm::length(boxDiagonal) / resources.Step) + 2.0));
 
@@ -530,6 +562,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
   v.ComponentGradientOpacity = this->In.Components > 1 && this->In.Comp.AnyGradientOpacity;
   v.Atlas = this->In.Atlas.Bricked;
+  v.Overlays = static_cast<int>(this->In.Overlays.Inputs.size());
   if (v.Components > 1)
   {
     v.BlendName = medvis::ComponentsBlendName(this->In.BlendMode);

@@ -25,6 +25,7 @@
 #include "Private/vtkMedVisComponents.h"
 #include "Private/vtkMedVisCropping.h"
 #include "Private/vtkMedVisMask.h"
+#include "Private/vtkMedVisOverlays.h"
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShaderVariantCache.h"
 #include "Private/vtkMedVisShading.h"
@@ -61,13 +62,14 @@ public:
     std::vector<double> IsoValues; // finite iso values (isosurface blending)
     bool TwoD = false;             // composite with a 2D transfer function
     vtkImageData* Table2D = nullptr;
-    bool Shade = false;           // shading applies (composite, isosurface)
-    bool GradientOpacity = false; // a non-constant gradient-opacity function applies
-    bool WantSkipping = false;    // EmptySpaceSkipping, and not 2D or slice
-    medvis::MaskSetUp Mask;       // the mask input (Mask.Enabled: one applies)
-    int Components = 1;           // of the scalars (1-4)
-    medvis::Components Comp;      // Components > 1: functions, windows, weights per component
-    medvis::AtlasLayout Atlas;    // CheckLimits: Atlas.Bricked when the volume goes in bricks
+    bool Shade = false;            // shading applies (composite, isosurface)
+    bool GradientOpacity = false;  // a non-constant gradient-opacity function applies
+    bool WantSkipping = false;     // EmptySpaceSkipping, and not 2D or slice
+    medvis::MaskSetUp Mask;        // the mask input (Mask.Enabled: one applies)
+    int Components = 1;            // of the scalars (1-4)
+    medvis::Components Comp;       // Components > 1: functions, windows, weights per component
+    medvis::AtlasLayout Atlas;     // CheckLimits: Atlas.Bricked when the volume goes in bricks
+    medvis::OverlaySetUp Overlays; // inputs 1..3 (vtkMedVisOverlays.h); none: Enabled() false
   };
 
   /** Where the volume is this frame. */

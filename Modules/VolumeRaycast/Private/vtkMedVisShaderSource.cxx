@@ -16,6 +16,7 @@
 #include "medvis_raycast_isosurface.h"
 #include "medvis_raycast_mask.h"
 #include "medvis_raycast_mip.h"
+#include "medvis_raycast_overlays.h"
 #include "medvis_raycast_pieces.h"
 #include "medvis_raycast_shading.h"
 #include "medvis_raycast_slice.h"
@@ -125,6 +126,7 @@ std::string RaycastFragmentShader(const std::string& variantDefines)
   vtkShaderProgram::Substitute(source, "//MEDVIS::Bricks", medvis_raycast_bricks);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Shading", medvis_raycast_shading);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Pieces", medvis_raycast_pieces);
+  vtkShaderProgram::Substitute(source, "//MEDVIS::Overlays", medvis_raycast_overlays);
   vtkShaderProgram::Substitute(source, "//MEDVIS::Blend", blend);
   return source;
 }

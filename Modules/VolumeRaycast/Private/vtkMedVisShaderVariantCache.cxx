@@ -114,6 +114,10 @@ std::string vtkMedVisShaderVariant::Defines() const
       defines << "#define MEDVIS_COMPONENT_GO 1\n";
     }
   }
+  if (this->Overlays > 0)
+  {
+    defines << "#define MEDVIS_OVERLAYS " << this->Overlays << "\n";
+  }
   return defines.str();
 }
 

@@ -61,6 +61,7 @@ struct vtkMedVisShaderVariant
   bool Independent = true;               // MEDVIS_DEPENDENT when false
   bool ComponentGradientOpacity = false; // MEDVIS_COMPONENT_GO (per-component tables)
   bool Atlas = false;                    // MEDVIS_ATLAS (vtkMedVisBrickAtlas)
+  int Overlays = 0;                      // MEDVIS_OVERLAYS when > 0 (vtkMedVisOverlays.h)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;

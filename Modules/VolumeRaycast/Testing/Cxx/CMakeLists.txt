@@ -37,6 +37,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastMaskComponents.cxx
   TestMedVisSceneDepthStencil.cxx
   TestMedVisGhostPieces.cxx
+  TestMedVisRaycastOverlays.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -249,4 +250,22 @@ add_test(NAME MedVis.Image.TestMedVisLabelMapCT
     -V "${MEDVIS_BASELINE_DIR}/TestMedVisLabelMapCT.png" -T "${temporary}"
     -max-rmse 0.3 -max-error 4)
 set_tests_properties(MedVis.Image.TestMedVisLabelMapCT PROPERTIES TIMEOUT 300 LABELS "image"
+  FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+
+# Several inputs in one picture (issue 19): identical inputs against one, against the reference
+# (rotated, shifted, differently spaced grids, no overlap, camera inside, clip planes, MIP, MinIP,
+# three overlays), windowing without uploads, refused setups; a synthetic PET derived from the
+# real CT fused over it (TestMedVisRaycastOverlays.cxx says how) against its baseline and the
+# reference.
+foreach(group IN ITEMS same reference windowing bad)
+  add_test(NAME MedVis.TestMedVisRaycastOverlays.${group}
+    COMMAND ${driver} TestMedVisRaycastOverlays -group ${group} -T "${temporary}")
+  set_tests_properties(MedVis.TestMedVisRaycastOverlays.${group} PROPERTIES TIMEOUT 300
+    LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+endforeach()
+add_test(NAME MedVis.Image.TestMedVisOverlayPETCT
+  COMMAND ${driver} TestMedVisRaycastOverlays -group petct -data "${MEDVIS_DATA_DIR}"
+    -V "${MEDVIS_BASELINE_DIR}/TestMedVisOverlayPETCT.png" -T "${temporary}"
+    -max-rmse 0.3 -max-error 4)
+set_tests_properties(MedVis.Image.TestMedVisOverlayPETCT PROPERTIES TIMEOUT 300 LABELS "image"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})

@@ -1,0 +1,69 @@
+/**
+ * @class   vtkMedVisOverlayTextures
+ * @brief   The overlays' GPU side: one volume texture and one colour/opacity table per overlay,
+ *          their bindings and uniforms (private).
+ *
+ * What it does: for the frame's overlays (medvis::OverlaySetUp, Private/vtkMedVisOverlays.h)
+ * uploads each overlay's scalars into its own 3D texture (native precision, its own encoding;
+ * again only when they change) and its functions into its own 4096-entry RGBA table (again only
+ * when they change, never for a window), one slot per input number so that an overlay keeps its
+ * textures while another comes or goes; binds them to the overlay samplers of
+ * Shaders/medvis_raycast_overlays.glsl and sets their uniforms: the map from input 0's texture
+ * frame into the overlay's, its box, its value window, its unit distance ratio, its outside values.
+ *
+ * What it does not: validate the overlays (medvis::SetUpOverlays does), decide the variant, or
+ * report (it returns messages).
+ *
+ * Cost: per overlay its voxel bytes in the texture's precision plus a 64 KiB table; per frame a
+ * dozen uniforms per overlay; per sample of a covering overlay one 3D and one 1D fetch.
+ */
+#ifndef vtkMedVisOverlayTextures_h
+#define vtkMedVisOverlayTextures_h
+
+#include "Private/vtkMedVisGLResourceRegistry.h"
+#include "Private/vtkMedVisLookupTexture.h"
+#include "Private/vtkMedVisOverlays.h"
+#include "Private/vtkMedVisVolumeTexture.h"
+
+#include <memory>
+#include <string>
+
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+
+class vtkMedVisOverlayTextures : public vtkMedVisGLResource
+{
+public:
+  vtkMedVisOverlayTextures();
+
+  /**
+   * Uploads what changed for the frame's overlays (context current) and frees the slots of
+   * absent ones; counts uploads into the mapper's counters. False with `problem` (e.g. an
+   * overlay beyond GL_MAX_3D_TEXTURE_SIZE).
+   */
+  bool Update(vtkOpenGLRenderWindow* window, const medvis::OverlaySetUp& overlays,
+    vtkIdType& volumeUploads, vtkIdType& tableUploads, std::string& problem);
+
+  /** Binds overlay k's textures to in_overlayVolume<k> / in_overlayTable<k> (k in order). */
+  void Bind(vtkMedVisGLResourceRegistry& registry, vtkShaderProgram* program,
+    const medvis::OverlaySetUp& overlays);
+
+  /** Sets the overlay uniforms; `mainUnitDistance` is input 0's ScalarOpacityUnitDistance. */
+  void SetUniforms(
+    vtkShaderProgram* program, const medvis::OverlaySetUp& overlays, double mainUnitDistance);
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+  vtkIdType GetGPUMemoryBytes() const override;
+  int GetNumberOfGraphicsResources() const override;
+
+private:
+  struct Slot
+  {
+    Slot(); // the table: RGBA32F, linear, 1D
+    vtkMedVisVolumeTexture Volume;
+    vtkMedVisLookupTexture Table;
+  };
+  std::unique_ptr<Slot> Slots[medvis::MaxOverlays];
+};
+
+#endif

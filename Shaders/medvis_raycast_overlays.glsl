@@ -1,0 +1,256 @@
+// medvis_raycast_overlays.glsl: several inputs in one ray loop (MEDVIS_OVERLAYS = the number of
+// overlays, 1..3, beside input 0; only variants with overlays compile any of this). The
+// definitions are Private/vtkMedVisOverlays.h's; vtkMedVisReferenceRaycaster renders the same in
+// double. Each overlay k is read in its own texture frame, q = in_overlayFromMain[k] * p with p
+// the sample's position in input 0's texture frame (the ray's frame), and contributes only
+// inside its own closed box. Used by main() (the ray's interval: overlaysRayInterval) and by the
+// composite and MIP/MinIP blend files (overlaysComposite; overlaysExtreme*). Joined into
+// medvis_raycast_fs.glsl at its tag MEDVIS::Overlays.
+
+#ifdef MEDVIS_OVERLAYS
+uniform sampler3D in_overlayVolume0;
+uniform sampler1D in_overlayTable0;
+#if MEDVIS_OVERLAYS > 1
+uniform sampler3D in_overlayVolume1;
+uniform sampler1D in_overlayTable1;
+#endif
+#if MEDVIS_OVERLAYS > 2
+uniform sampler3D in_overlayVolume2;
+uniform sampler1D in_overlayTable2;
+#endif
+uniform mat4 in_overlayFromMain[MEDVIS_OVERLAYS]; // input 0's texture frame -> overlay k's
+uniform vec3 in_overlayBoxMin[MEDVIS_OVERLAYS];   // overlay k's data box, its texture frame
+uniform vec3 in_overlayBoxMax[MEDVIS_OVERLAYS];
+uniform vec3 in_overlayValueToT[MEDVIS_OVERLAYS]; // as in_valueToT, over overlay k's window
+uniform float in_overlayUnitRatio[MEDVIS_OVERLAYS]; // u0 / u_k (unit distances)
+uniform vec4 in_overlayBelow[MEDVIS_OVERLAYS];      // outside values (t < 0, t > 1) where the
+uniform vec4 in_overlayAbove[MEDVIS_OVERLAYS];      // masks are 1 (functions without Clamping)
+uniform vec4 in_overlayBelowMask[MEDVIS_OVERLAYS];
+uniform vec4 in_overlayAboveMask[MEDVIS_OVERLAYS];
+
+// Whether texture position q lies in the closed box [lo, hi] (a hair of float rounding wider,
+// as intersectBox closes the box's faces).
+bool overlayInside(vec3 q, vec3 lo, vec3 hi)
+{
+  vec3 eps = 2e-6 * (1.0 + abs(q));
+  return all(greaterThanEqual(q, lo - eps)) && all(lessThanEqual(q, hi + eps));
+}
+
+// Input 0 covers p (the ray's interval may now reach beyond its box).
+bool insideMainBox(vec3 p)
+{
+  return overlayInside(p, in_boxMin, in_boxMax);
+}
+
+// The union of input 0's box interval `box` with every overlay's (one ray parameter s for all:
+// the frames are affine). An empty interval has x > y.
+vec2 overlayUnion(vec2 box, int k)
+{
+  vec3 origin = (in_overlayFromMain[k] * vec4(g_origin, 1.0)).xyz;
+  vec3 dir = mat3(in_overlayFromMain[k]) * g_dir;
+  vec2 b = intersectBoxIn(origin, dir, in_overlayBoxMin[k], in_overlayBoxMax[k]);
+  if (!(b.y >= b.x))
+  {
+    return box;
+  }
+  return box.y >= box.x ? vec2(min(box.x, b.x), max(box.y, b.y)) : b;
+}
+
+vec2 overlaysRayInterval(vec2 box)
+{
+  for (int k = 0; k < MEDVIS_OVERLAYS; ++k)
+  {
+    box = overlayUnion(box, k);
+  }
+  return box;
+}
+
+// Overlay k's window-normalised value at p; false where it does not cover p.
+bool overlayT(int k, sampler3D volume, vec3 p, out float t)
+{
+  vec3 q = (in_overlayFromMain[k] * vec4(p, 1.0)).xyz;
+  t = 0.0;
+  if (!overlayInside(q, in_overlayBoxMin[k], in_overlayBoxMax[k]))
+  {
+    return false;
+  }
+  vec3 v = in_overlayValueToT[k];
+  t = (texture(volume, q).r * v.x + v.y) * v.z;
+  return true;
+}
+
+// Overlay k's colour (not premultiplied) and opacity per its unit distance at t.
+vec4 overlayClassify(int k, sampler1D table, float t)
+{
+  vec4 c = texture(table, clamp(t, 0.0, 1.0) * in_tableMap.x + in_tableMap.y);
+  if (t < 0.0)
+  {
+    c = mix(c, in_overlayBelow[k], in_overlayBelowMask[k]);
+  }
+  else if (t > 1.0)
+  {
+    c = mix(c, in_overlayAbove[k], in_overlayAboveMask[k]);
+  }
+  return c;
+}
+
+#ifdef MEDVIS_BLEND_Composite
+// Optical depths add (vtkMedVisOverlays.h): the sample's opacity per input 0's unit distance,
+// 1 - prod_i (1 - a_i)^(u0 / u_i), and its colour weighted by each input's optical depth
+// -ln(1 - a_i) u0 / u_i (an opaque input: a weight beyond every finite one).
+float g_overlayDepth;  // sum of the weights
+vec3 g_overlayColor;   // sum of weighted colours
+float g_overlayClear;  // prod (1 - a_i)^(u0 / u_i)
+int g_overlayCount;    // inputs with opacity > 0
+vec4 g_overlayOnly;    // the one such input's colour and opacity per u0, when there is one
+
+void overlayAdd(vec4 c, float ratio)
+{
+  if (c.a > 0.0)
+  {
+    float depth = c.a >= 1.0 ? 1e30 : -log(1.0 - c.a) * ratio;
+    float clear = c.a >= 1.0 ? 0.0 : pow(1.0 - c.a, ratio);
+    g_overlayDepth += depth;
+    g_overlayColor += c.rgb * min(depth, 1e30);
+    g_overlayClear *= clear;
+    g_overlayOnly = vec4(c.rgb, 1.0 - clear);
+    ++g_overlayCount;
+  }
+}
+
+void overlayCompositeOne(int k, sampler3D volume, sampler1D table, vec3 p)
+{
+  float t;
+  if (overlayT(k, volume, p, t) && !MEDVIS_IS_NAN(t))
+  {
+    overlayAdd(overlayClassify(k, table, t), in_overlayUnitRatio[k]);
+  }
+}
+
+// `c`: input 0's sample (zero where it does not cover p); returns the combined sample, its
+// opacity per input 0's unit distance. A sample only one input colours is that input's own.
+vec4 overlaysComposite(vec4 c, vec3 p)
+{
+  g_overlayDepth = 0.0;
+  g_overlayColor = vec3(0.0);
+  g_overlayClear = 1.0;
+  g_overlayCount = 0;
+  g_overlayOnly = vec4(0.0);
+  if (c.a > 0.0)
+  {
+    g_overlayDepth = c.a >= 1.0 ? 1e30 : -log(1.0 - c.a);
+    g_overlayColor = c.rgb * g_overlayDepth;
+    g_overlayClear = 1.0 - c.a;
+    g_overlayOnly = c;
+    g_overlayCount = 1;
+  }
+  overlayCompositeOne(0, in_overlayVolume0, in_overlayTable0, p);
+#if MEDVIS_OVERLAYS > 1
+  overlayCompositeOne(1, in_overlayVolume1, in_overlayTable1, p);
+#endif
+#if MEDVIS_OVERLAYS > 2
+  overlayCompositeOne(2, in_overlayVolume2, in_overlayTable2, p);
+#endif
+  if (g_overlayCount <= 1)
+  {
+    return g_overlayCount == 1 ? g_overlayOnly : vec4(0.0);
+  }
+  return vec4(g_overlayColor / g_overlayDepth, 1.0 - g_overlayClear);
+}
+#endif
+
+#if defined(MEDVIS_BLEND_MaximumIntensity) || defined(MEDVIS_BLEND_MinimumIntensity)
+// Each overlay's extreme over the samples it covers (MIP: largest t; MinIP: smallest).
+float g_overlayExtreme[MEDVIS_OVERLAYS];
+bool g_overlayFound[MEDVIS_OVERLAYS];
+
+void overlaysExtremeBegin()
+{
+  for (int k = 0; k < MEDVIS_OVERLAYS; ++k)
+  {
+    g_overlayFound[k] = false;
+#ifdef MEDVIS_BLEND_MaximumIntensity
+    g_overlayExtreme[k] = -3.4e38;
+#else
+    g_overlayExtreme[k] = 3.4e38;
+#endif
+  }
+}
+
+void overlayExtremeOne(int k, sampler3D volume, vec3 p)
+{
+  float t;
+  if (overlayT(k, volume, p, t) && !MEDVIS_IS_NAN(t))
+  {
+#ifdef MEDVIS_BLEND_MaximumIntensity
+    g_overlayExtreme[k] = max(g_overlayExtreme[k], t);
+#else
+    g_overlayExtreme[k] = min(g_overlayExtreme[k], t);
+#endif
+    g_overlayFound[k] = true;
+  }
+}
+
+void overlaysExtremeSample(vec3 p)
+{
+  overlayExtremeOne(0, in_overlayVolume0, p);
+#if MEDVIS_OVERLAYS > 1
+  overlayExtremeOne(1, in_overlayVolume1, p);
+#endif
+#if MEDVIS_OVERLAYS > 2
+  overlayExtremeOne(2, in_overlayVolume2, p);
+#endif
+}
+
+// The pixel from every input's classified extreme (vtkMedVisOverlays.h): opacity
+// 1 - prod (1 - a_i), colour the opacity-weighted mean, premultiplied; opacity < 0 where no
+// input covered any sample. `mainColor`: input 0's classified extreme (found: it covered one).
+float g_extremeWeight;
+vec3 g_extremeColor;
+float g_extremeClear;
+bool g_extremeAny;
+
+void overlayExtremeTake(vec4 c)
+{
+  g_extremeWeight += c.a;
+  g_extremeColor += c.rgb * c.a;
+  g_extremeClear *= 1.0 - clamp(c.a, 0.0, 1.0);
+  g_extremeAny = true;
+}
+
+vec4 overlaysExtremeEnd(bool mainFound, vec4 mainColor)
+{
+  g_extremeWeight = 0.0;
+  g_extremeColor = vec3(0.0);
+  g_extremeClear = 1.0;
+  g_extremeAny = false;
+  if (mainFound)
+  {
+    overlayExtremeTake(mainColor);
+  }
+  if (g_overlayFound[0])
+  {
+    overlayExtremeTake(overlayClassify(0, in_overlayTable0, g_overlayExtreme[0]));
+  }
+#if MEDVIS_OVERLAYS > 1
+  if (g_overlayFound[1])
+  {
+    overlayExtremeTake(overlayClassify(1, in_overlayTable1, g_overlayExtreme[1]));
+  }
+#endif
+#if MEDVIS_OVERLAYS > 2
+  if (g_overlayFound[2])
+  {
+    overlayExtremeTake(overlayClassify(2, in_overlayTable2, g_overlayExtreme[2]));
+  }
+#endif
+  if (!g_extremeAny)
+  {
+    return vec4(-1.0);
+  }
+  float a = 1.0 - g_extremeClear;
+  vec3 rgb = g_extremeWeight > 0.0 ? g_extremeColor / g_extremeWeight : vec3(0.0);
+  return vec4(rgb * a, a);
+}
+#endif
+#endif
