@@ -71,10 +71,36 @@ int blendEnterSegment(float sStart)
 // the real CT (bench/results/perf.md); the proxy of the bricks that reach into the window
 // (MEDVIS_PROXY) cuts the rays before the loop instead.
 
+#ifdef MEDVIS_OVERLAYS
+// Input 0's sample at s, where it covers it (its own box entry and exit on a segment).
+void mipTakeMain(float s)
+{
+  vec3 p = g_origin + s * g_dir;
+  float t = sampleT(p);
+  if (insideMainBox(p) && !MEDVIS_IS_NAN(t))
+  {
+    MEDVIS_TAKE(t);
+    g_found = true;
+  }
+}
+#endif
+
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec3 p = g_origin + s * g_dir;
 #ifdef MEDVIS_OVERLAYS
+  if (i == 0)
+  {
+    // Each input also on its own box entry and exit within the segment.
+    overlaysExtremeEnds(sStart, sEnd);
+    float a = max(g_mainInterval.x, sStart);
+    float b = min(g_mainInterval.y, sEnd);
+    if (a <= b)
+    {
+      mipTakeMain(a);
+      mipTakeMain(b);
+    }
+  }
   overlaysExtremeSample(p); // each overlay's own extreme (medvis_raycast_overlays.glsl)
   if (!insideMainBox(p))
   {

@@ -56,10 +56,19 @@ vec2 overlayUnion(vec2 box, int k)
   return box.y >= box.x ? vec2(min(box.x, b.x), max(box.y, b.y)) : b;
 }
 
+// Each input's own box interval on the ray (x > y: it misses it), for MIP and MinIP, which also
+// sample each input on its own box entry and exit (overlaysExtremeEnds).
+vec2 g_mainInterval;
+vec2 g_overlayInterval[MEDVIS_OVERLAYS];
+
 vec2 overlaysRayInterval(vec2 box)
 {
+  g_mainInterval = box;
   for (int k = 0; k < MEDVIS_OVERLAYS; ++k)
   {
+    vec3 origin = (in_overlayFromMain[k] * vec4(g_origin, 1.0)).xyz;
+    vec3 dir = mat3(in_overlayFromMain[k]) * g_dir;
+    g_overlayInterval[k] = intersectBoxIn(origin, dir, in_overlayBoxMin[k], in_overlayBoxMax[k]);
     box = overlayUnion(box, k);
   }
   return box;
@@ -189,6 +198,30 @@ void overlayExtremeOne(int k, sampler3D volume, vec3 p)
 #endif
     g_overlayFound[k] = true;
   }
+}
+
+// Overlay k's samples on its own box entry and exit within the segment [sStart, sEnd]: a ray that
+// crosses its box at all samples it there, as a single input's ray samples its entry and exit.
+void overlayExtremeEndsOne(int k, sampler3D volume, float sStart, float sEnd)
+{
+  float a = max(g_overlayInterval[k].x, sStart);
+  float b = min(g_overlayInterval[k].y, sEnd);
+  if (a <= b)
+  {
+    overlayExtremeOne(k, volume, g_origin + a * g_dir);
+    overlayExtremeOne(k, volume, g_origin + b * g_dir);
+  }
+}
+
+void overlaysExtremeEnds(float sStart, float sEnd)
+{
+  overlayExtremeEndsOne(0, in_overlayVolume0, sStart, sEnd);
+#if MEDVIS_OVERLAYS > 1
+  overlayExtremeEndsOne(1, in_overlayVolume1, sStart, sEnd);
+#endif
+#if MEDVIS_OVERLAYS > 2
+  overlayExtremeEndsOne(2, in_overlayVolume2, sStart, sEnd);
+#endif
 }
 
 void overlaysExtremeSample(vec3 p)

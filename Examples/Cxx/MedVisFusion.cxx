@@ -4,9 +4,11 @@
 // vtkMedVisRaycastMapper's overlays (inputs 1..3): SetOverlayInputData(1, image),
 // SetOverlayProperty(1, property), SetOverlayMatrix(1, registration) (overlay data frame -> the
 // CT's data frame) and SetOverlayWindow(1, lo, hi). The "PET": the phantom's HU on a grid of twice
-// the spacing; 0..300 HU uptake 1, 50..300 HU (lesions) 6, else 0.1; placed rotated 5 degrees about
-// z through the head's centre and shifted 3 mm along x.
+// the spacing; 0..100 HU uptake 1, 55..100 HU (the lesions) 6, else 0.1; placed rotated 5 degrees
+// about z through the head's centre and shifted 3 mm along x; the CT in the phantom's own CT look,
+// both opened by a clip plane.
 //   MedVisFusion [--phantom-size N] [--overlay-window LO,HI] [--snapshot out.png]
+#include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
@@ -16,6 +18,7 @@
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPiecewiseFunction.h>
+#include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
@@ -84,7 +87,7 @@ int main(int argc, char* argv[])
       {
         const double v =
           hu->GetComponent((static_cast<vtkIdType>(2 * k) * n + 2 * j) * n + 2 * i, 0);
-        const float u = v > 50.0 && v <= 300.0 ? 6.f : (v >= 0.0 && v <= 300.0 ? 1.f : 0.1f);
+        const float u = v > 55.0 && v <= 100.0 ? 6.f : (v >= 0.0 && v <= 100.0 ? 1.f : 0.1f);
         uptake->SetValue((static_cast<vtkIdType>(k) * m + j) * m + i, u);
       }
   pet->GetPointData()->SetScalars(uptake);
@@ -98,22 +101,10 @@ int main(int argc, char* argv[])
   registration->RotateZ(5.0);
   registration->Translate(centre[0] + 3.0, centre[1], centre[2]);
 
-  // The CT: grey, faint soft tissue, brighter bone.
-  vtkNew<vtkColorTransferFunction> grey;
-  grey->AddRGBPoint(-1000.0, 0.0, 0.0, 0.0);
-  grey->AddRGBPoint(0.0, 0.45, 0.45, 0.45);
-  grey->AddRGBPoint(1000.0, 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> ctOpacity;
-  ctOpacity->AddPoint(-1000.0, 0.0);
-  ctOpacity->AddPoint(-200.0, 0.0);
-  ctOpacity->AddPoint(0.0, 0.02);
-  ctOpacity->AddPoint(300.0, 0.15);
-  ctOpacity->AddPoint(1000.0, 0.6);
+  // The CT: the phantom's own CT look.
   vtkNew<vtkVolumeProperty> ctProperty;
-  ctProperty->SetColor(grey);
-  ctProperty->SetScalarOpacity(ctOpacity);
-  ctProperty->SetInterpolationTypeToLinear();
-  ctProperty->SetScalarOpacityUnitDistance(2.0);
+  vtkMedVisHeadPhantomSource::ApplyCTProperty(ctProperty);
+  ctProperty->ShadeOff(); // (shading is not supported with overlays yet)
   // The PET: hot iron over its window, transparent below a third of it.
   vtkNew<vtkColorTransferFunction> iron;
   iron->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
@@ -137,6 +128,10 @@ int main(int argc, char* argv[])
   mapper->SetOverlayProperty(1, petProperty);
   mapper->SetOverlayMatrix(1, registration->GetMatrix());
   mapper->SetOverlayWindow(1, lo, hi); // uniforms only: no upload, no shader build
+  vtkNew<vtkPlane> plane;              // open the head: a world plane cuts both inputs
+  plane->SetOrigin(0.0, 0.0, 0.0);
+  plane->SetNormal(-0.5, 0.6, -0.3);
+  mapper->AddClippingPlane(plane);
 
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
@@ -173,9 +168,8 @@ int main(int argc, char* argv[])
     writer->SetFileName(snapshot.c_str());
     writer->Write();
     const bool ok = mapper->GetLastRenderDrew() && writer->GetErrorCode() == 0;
-    std::printf("%s %s (drew %d, volume uploads %lld)\n", ok ? "wrote" : "FAILED",
-      snapshot.c_str(), mapper->GetLastRenderDrew() ? 1 : 0,
-      static_cast<long long>(mapper->GetVolumeUploadCount()));
+    std::printf("%s %s (drew %d, volume uploads %lld)\n", ok ? "wrote" : "FAILED", snapshot.c_str(),
+      mapper->GetLastRenderDrew() ? 1 : 0, static_cast<long long>(mapper->GetVolumeUploadCount()));
     return ok ? 0 : 1;
   }
   vtkNew<vtkRenderWindowInteractor> interactor;

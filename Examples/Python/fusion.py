@@ -3,10 +3,10 @@
 vtkMedVisRaycastMapper's overlays (inputs 1..3): mapper.SetOverlayInputData(1, image),
 SetOverlayProperty(1, property), SetOverlayMatrix(1, registration) (overlay data frame -> the
 CT's data frame) and SetOverlayWindow(1, lo, hi). The "PET" is derived from the phantom here: its
-Hounsfield units sampled on a grid of twice the spacing, soft tissue and lesions (0..300 HU) take
-an uptake of 1, lesions (50..300 HU) 6, everything else 0.1; it is placed rotated 5 degrees and
-shifted 3 mm by its registration matrix, as a second scan would be. Composite: the inputs'
-optical depths add per sample (Private/vtkMedVisOverlays.h).
+Hounsfield units sampled on a grid of twice the spacing, soft tissue (0..100 HU) takes an uptake
+of 1, the lesions (55..100 HU; the phantom's are 60..70) 6, everything else 0.1; it is placed rotated 5 degrees and
+shifted 3 mm by its registration matrix, as a second scan would be; a clip plane opens both.
+Composite: the inputs' optical depths add per sample (Private/vtkMedVisOverlays.h).
 
     fusion.py [--phantom-size N] [--overlay-window LO,HI] [--snapshot out.png]
 """
@@ -14,7 +14,7 @@ import argparse
 import sys
 
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction, vtkPlane
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow,
@@ -45,8 +45,8 @@ ct = head.GetOutput()
 n = args.phantom_size
 hu = vtk_to_numpy(ct.GetPointData().GetScalars()).astype(float).reshape(n, n, n)[::2, ::2, ::2]
 uptake = numpy.full(hu.shape, 0.1, dtype=numpy.float32)
-uptake[(hu >= 0.0) & (hu <= 300.0)] = 1.0
-uptake[(hu > 50.0) & (hu <= 300.0)] = 6.0
+uptake[(hu >= 0.0) & (hu <= 100.0)] = 1.0
+uptake[(hu > 55.0) & (hu <= 100.0)] = 6.0
 pet = vtkImageData()
 pet.SetDimensions(hu.shape[2], hu.shape[1], hu.shape[0])
 pet.SetSpacing(*(2.0 * s for s in ct.GetSpacing()))
@@ -63,19 +63,10 @@ registration.Translate(-centre[0], -centre[1], -centre[2])
 registration.RotateZ(5.0)
 registration.Translate(centre[0] + 3.0, centre[1], centre[2])
 
-# The CT: grey, faint soft tissue, brighter bone.
-grey = vtkColorTransferFunction()
-grey.AddRGBPoint(-1000.0, 0.0, 0.0, 0.0)
-grey.AddRGBPoint(0.0, 0.45, 0.45, 0.45)
-grey.AddRGBPoint(1000.0, 1.0, 1.0, 1.0)
-ct_opacity = vtkPiecewiseFunction()
-for x, y in [(-1000.0, 0.0), (-200.0, 0.0), (0.0, 0.02), (300.0, 0.15), (1000.0, 0.6)]:
-    ct_opacity.AddPoint(x, y)
+# The CT: the phantom's own CT look (vtkMedVisHeadPhantomSource.ApplyCTProperty).
 ct_property = vtkVolumeProperty()
-ct_property.SetColor(grey)
-ct_property.SetScalarOpacity(ct_opacity)
-ct_property.SetInterpolationTypeToLinear()
-ct_property.SetScalarOpacityUnitDistance(2.0)
+vtkMedVisHeadPhantomSource.ApplyCTProperty(ct_property)
+ct_property.ShadeOff()  # (shading is not supported with overlays yet)
 # The PET: hot iron over its window, transparent below a third of it.
 iron = vtkColorTransferFunction()
 iron.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
@@ -97,6 +88,10 @@ mapper.SetOverlayInputData(1, pet)
 mapper.SetOverlayProperty(1, pet_property)
 mapper.SetOverlayMatrix(1, registration.GetMatrix())
 mapper.SetOverlayWindow(1, lo, hi)  # uniforms only: no upload, no shader build
+plane = vtkPlane()  # open the head: a world plane cuts both inputs
+plane.SetOrigin(0.0, 0.0, 0.0)
+plane.SetNormal(-0.5, 0.6, -0.3)
+mapper.AddClippingPlane(plane)
 
 volume = vtkVolume()
 volume.SetMapper(mapper)

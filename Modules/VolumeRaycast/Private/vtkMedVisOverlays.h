@@ -30,8 +30,10 @@
  *    them per sample, but adds opacity-weighted colours of the already step-corrected opacities
  *    (the picture depends on the step); ours stays the step's continuum limit, as the
  *    multi-component composite does (vtkMedVisComponents.h).
- *  - MIP / MinIP: each input's extreme over its own covered samples (of its window-normalised
- *    value), classified by its own functions: (c_i, a_i). The pixel: opacity
+ *  - MIP / MinIP: each input's extreme (of its window-normalised value) over the ray's samples
+ *    it covers and its own box entry and exit on each visible segment (so that a ray crossing an
+ *    input's box at all samples it, as a single input's ray samples its entry and exit),
+ *    classified by its own functions: (c_i, a_i). The pixel: opacity
  *    1 - prod_i (1 - a_i), colour the opacity-weighted mean sum_i a_i c_i / sum_i a_i
  *    (premultiplied), independent of the inputs' order; an input that covers none of the ray's
  *    samples takes no part. (VTK 9.1's multi-volume has composite only.)

@@ -238,14 +238,17 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
           const glm::dvec3 dir = glm::dvec3(f) / f.w - origin;
           // The union of the inputs' box intervals (one s for all: the frames are affine).
           double s0 = Inf, s1 = -Inf;
-          for (const Input& in : inputs)
+          std::vector<glm::dvec2> own(inputs.size(), glm::dvec2(Inf, -Inf));
+          for (size_t i = 0; i < inputs.size(); ++i)
           {
+            const Input& in = inputs[i];
             const glm::dvec3 o = glm::dvec3(in.FromMainIndex * glm::dvec4(origin, 1.0));
             const glm::dvec3 d = glm::dmat3(in.FromMainIndex) * dir;
             double a, b;
             const glm::dvec3 hi(in.Dims[0] - 1, in.Dims[1] - 1, in.Dims[2] - 1);
             if (IntersectRayBox(o, d, glm::dvec3(0.0), hi, a, b) && b >= a)
             {
+              own[i] = glm::dvec2(a, b);
               s0 = std::min(s0, a);
               s1 = std::max(s1, b);
             }
@@ -284,6 +287,20 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
             {
               takeExtremes(a);
               takeExtremes(b);
+              // Each input also on its own box entry and exit within the segment.
+              for (size_t i = 0; i < inputs.size(); ++i)
+              {
+                const double lo = std::max(own[i].x, a), hi = std::min(own[i].y, b);
+                double t;
+                for (const double s : { lo, hi })
+                {
+                  if (lo <= hi && inputs[i].T(origin + s * dir, t))
+                  {
+                    extreme[i] = mip ? std::max(extreme[i], t) : std::min(extreme[i], t);
+                    found[i] = 1;
+                  }
+                }
+              }
             }
             for (int j = 0; j < steps; ++j)
             {

@@ -147,11 +147,13 @@ std::vector<Case> ReferenceCases()
         AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
         s.Mapper->SetBlendModeToMaximumIntensity();
       } },
-    { "minip", "minimum intensity, rotated and shifted overlay",
+    { "minip", "minimum intensity, rotated and shifted overlay, low values visible",
       [](ReferenceScene& s)
       {
         const double shift[3] = { 22, 12, -6 };
-        AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+        vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+        p->GetScalarOpacity()->AddPoint(0.0, 0.3); // the box faces' zeros show
+        s.Property->GetScalarOpacity()->AddPoint(0.0, 0.2);
         s.Mapper->SetBlendModeToMinimumIntensity();
       } },
     { "uchar-overlay", "an unsigned char overlay over float input 0, nearest interpolation",
@@ -415,9 +417,17 @@ int RunBad()
     s.Render();
     const bool glError = glGetError() != GL_NO_ERROR;
     const bool named = s.Observer->LastError.find(b.Expect) != std::string::npos;
+    // The message alone (the observer's text starts with VTK's "ERROR: In file, line" header,
+    // which ctest would take for an unexpected error).
+    std::string message = s.Observer->LastError;
+    const size_t colon = message.find("): ");
+    message = colon == std::string::npos ? std::string() : message.substr(colon + 3);
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+    {
+      message.pop_back();
+    }
     std::printf("%-24s drew %d, errors %d, GL error %d: %s\n", b.Name,
-      s.Mapper->GetLastRenderDrew() ? 1 : 0, s.Observer->Errors, glError ? 1 : 0,
-      s.Observer->LastError.c_str());
+      s.Mapper->GetLastRenderDrew() ? 1 : 0, s.Observer->Errors, glError ? 1 : 0, message.c_str());
     MEDVIS_CHECK_MSG(
       !s.Mapper->GetLastRenderDrew() && s.Observer->Errors >= 1 && named && !glError, b.Name);
     // The reference refuses it too.
@@ -452,10 +462,11 @@ int RunBad()
 //     0.4, soft tissue (-50..300) 1.0, bone (>= 300) 0.6 (SUV-like units);
 //  4. three hot spots where the anatomy puts soft tissue: in three axial bands (10-20%, 45-55%,
 //     75-85% of the CT's z extent) the centroid of the soft-tissue voxels, each a Gaussian of
-//     sigma 10 mm and height 8 times the soft-tissue indicator there (a lesion-like blob that
+//     sigma 14 mm and height 8 times the soft-tissue indicator there (a lesion-like blob that
 //     stays in tissue).
-// The PET is float; the CT short. Shown: grey CT, a hot-iron PET over SUV 0..10 (windowed
-// 1.5..9), a world clip plane removing the front half of both.
+// The PET is float; the CT short. Shown: grey CT, a hot-iron PET over SUV 0..10 (windowed 0..9:
+// only the hot spots are opaque enough to show), a world clip plane through the CT's centre
+// keeping the half z < centre of both inputs (it cuts through the middle hot spot).
 vtkSmartPointer<vtkImageData> ShrinkCT(vtkImageData* ct)
 {
   int dims[3];
@@ -588,7 +599,7 @@ vtkSmartPointer<vtkImageData> PetFromCT(vtkImageData* ct, vtkMatrix4x4* registra
     const double centre[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
     std::printf("hot spot at PET voxel (%.1f, %.1f, %.1f) from %.0f soft-tissue voxels\n",
       centre[0], centre[1], centre[2], count);
-    const double sigma = 10.0 / step; // voxels
+    const double sigma = 14.0 / step; // voxels
     for (vtkIdType id = 0; id < n; ++id)
     {
       const double d[3] = { id % dims[0] - centre[0], (id / dims[0]) % dims[1] - centre[1],
@@ -645,9 +656,9 @@ int RunPetCT(int argc, char* argv[], const std::string& data, const std::string&
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(-1024.0, 0.0);
   opacity->AddPoint(-300.0, 0.0);
-  opacity->AddPoint(0.0, 0.04);
-  opacity->AddPoint(300.0, 0.15);
-  opacity->AddPoint(1500.0, 0.5);
+  opacity->AddPoint(0.0, 0.08);
+  opacity->AddPoint(300.0, 0.25);
+  opacity->AddPoint(1500.0, 0.6);
   property->SetColor(grey);
   property->SetScalarOpacity(opacity);
   property->SetInterpolationTypeToLinear();
@@ -662,19 +673,20 @@ int RunPetCT(int argc, char* argv[], const std::string& data, const std::string&
   vtkNew<vtkPiecewiseFunction> uptake;
   uptake->AddPoint(0.0, 0.0);
   uptake->AddPoint(1.5, 0.0);
-  uptake->AddPoint(4.0, 0.3);
-  uptake->AddPoint(10.0, 0.9);
+  uptake->AddPoint(3.0, 0.5);
+  uptake->AddPoint(6.0, 0.9);
+  uptake->AddPoint(10.0, 1.0);
   hot->SetColor(iron);
   hot->SetScalarOpacity(uptake);
   hot->SetInterpolationTypeToLinear();
-  hot->SetScalarOpacityUnitDistance(4.0);
+  hot->SetScalarOpacityUnitDistance(2.0);
   mapper->SetOverlayInputData(1, pet);
   mapper->SetOverlayProperty(1, hot);
   mapper->SetOverlayMatrix(1, registration);
   mapper->SetOverlayWindow(1, 0.0, 9.0);
-  vtkNew<vtkPlane> plane; // removes the front half (-y in this series' frame) of both inputs
+  vtkNew<vtkPlane> plane; // keeps the half z < centre of both inputs: it cuts the middle hot spot
   plane->SetOrigin(centre);
-  plane->SetNormal(0.0, 1.0, 0.0);
+  plane->SetNormal(0.0, 0.0, -1.0);
   mapper->AddClippingPlane(plane);
 
   medvistest::VolumeScene scene(mapper, property, 200, 280);
@@ -724,12 +736,12 @@ int RunPetCT(int argc, char* argv[], const std::string& data, const std::string&
   const bool referenced = reference->Render() && refMetrics->Compare(shot, reference->GetOutput());
   const double refRmse = 255.0 * refMetrics->GetRMSE();
   const double refWorst = 255.0 * refMetrics->GetMaximumError();
-  std::printf("against the reference (%.1f s): RMSE %.2f/255 (bound 1.5), max %.1f/255 (bound "
-              "16), footprint %lld\n",
+  std::printf("against the reference (%.1f s): RMSE %.2f/255 (bound 1), max %.1f/255 (bound "
+              "8), footprint %lld\n",
     reference->GetRenderTime(), refRmse, refWorst,
     static_cast<long long>(refMetrics->GetNumberOfFootprintPixels()));
   MEDVIS_CHECK_MSG(referenced && refMetrics->GetNumberOfFootprintPixels() > 1000 &&
-      refRmse <= 1.5 && refWorst <= 16.0,
+      refRmse <= 1.0 && refWorst <= 8.0,
     "PET/CT against the reference");
   return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

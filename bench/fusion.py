@@ -1,0 +1,203 @@
+"""Cost of a second input (issue 19), not a test: the real CT alone and the CT with a synthetic
+PET fused over it, with vtkMedVisRaycastMapper (input 0 + overlay 1) and with VTK's
+vtkGPUVolumeRayCastMapper (one input; two through vtkMultiVolume, ports 0 and 1), same scene,
+camera, size and sample distance, in one process. Prints one CSV row per mapper and scene
+(median and min of N frames, Render + glFinish, the camera turned 1 degree per frame).
+
+The PET, derived at run time (numpy): the CT's HU block-averaged 4 x 4 x 2, sampled (nearest) at
+the centres of a 4 mm grid over the CT's box placed by a registration (4 degrees about z, 3 about
+x through the CT's centre, shifted (6, -4, 8) mm); uptake 0.1 below -400 HU, 0.4 to -50, 1.0 to
+300, 0.6 above, plus a Gaussian hot spot (sigma 10 mm, height 8) at the soft-tissue centroid of
+the 45-55% axial band. (TestMedVisRaycastOverlays derives its PET the same way in C++, with
+trilinear sampling and three hot spots.)
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/fusion.py DATA N SIZE STEP
+"""
+import statistics
+import sys
+import time
+
+import numpy
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkIOImage import vtkDICOMImageReader
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkVolume,
+                                         vtkVolumeProperty)
+from vtkmodules.vtkRenderingVolume import vtkMultiVolume
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401 (the OpenGL implementations)
+from vtkmodules.vtkRenderingVolume import vtkGPUVolumeRayCastMapper
+
+import medvis
+
+
+def ct_property():
+    grey = vtkColorTransferFunction()
+    for x, g in [(-1024, 0.0), (-200, 0.45), (300, 0.8), (1500, 1.0)]:
+        grey.AddRGBPoint(x, g, g, g)
+    opacity = vtkPiecewiseFunction()
+    for x, a in [(-1024, 0.0), (-300, 0.0), (0, 0.04), (300, 0.15), (1500, 0.5)]:
+        opacity.AddPoint(x, a)
+    p = vtkVolumeProperty()
+    p.SetColor(grey)
+    p.SetScalarOpacity(opacity)
+    p.SetInterpolationTypeToLinear()
+    p.SetScalarOpacityUnitDistance(4.0)
+    return p
+
+
+def pet_property():
+    iron = vtkColorTransferFunction()
+    for x, r, g, b in [(0, 0, 0, 0), (3, 0.8, 0, 0), (6, 1, 0.6, 0), (10, 1, 1, 0.8)]:
+        iron.AddRGBPoint(x, r, g, b)
+    opacity = vtkPiecewiseFunction()
+    for x, a in [(0, 0.0), (1.5, 0.0), (4, 0.3), (10, 0.9)]:
+        opacity.AddPoint(x, a)
+    p = vtkVolumeProperty()
+    p.SetColor(iron)
+    p.SetScalarOpacity(opacity)
+    p.SetInterpolationTypeToLinear()
+    p.SetScalarOpacityUnitDistance(4.0)
+    return p
+
+
+def make_pet(ct, registration):
+    nx, ny, nz = ct.GetDimensions()
+    hu = vtk_to_numpy(ct.GetPointData().GetScalars()).astype(numpy.float32).reshape(nz, ny, nx)
+    block = hu[: nz // 2 * 2, : ny // 4 * 4, : nx // 4 * 4].reshape(
+        nz // 2, 2, ny // 4, 4, nx // 4, 4).mean(axis=(1, 3, 5))
+    sx, sy, sz = ct.GetSpacing()
+    ox, oy, oz = ct.GetOrigin()
+    b = ct.GetBounds()
+    dims = [int((b[2 * a + 1] - b[2 * a]) // 4.0) + 1 for a in range(3)]
+    k, j, i = numpy.meshgrid(*(numpy.arange(d) for d in dims[::-1]), indexing="ij")
+    points = numpy.stack([b[0] + 4.0 * i, b[2] + 4.0 * j, b[4] + 4.0 * k,
+                          numpy.ones(i.shape)], axis=-1)
+    m = numpy.array([[registration.GetElement(r, c) for c in range(4)] for r in range(4)])
+    q = points @ m.T
+    bi = numpy.rint((q[..., 0] - ox - 1.5 * sx) / (4 * sx)).astype(int)
+    bj = numpy.rint((q[..., 1] - oy - 1.5 * sy) / (4 * sy)).astype(int)
+    bk = numpy.rint((q[..., 2] - oz - 0.5 * sz) / (2 * sz)).astype(int)
+    inside = ((bi >= 0) & (bi < block.shape[2]) & (bj >= 0) & (bj < block.shape[1]) &
+              (bk >= 0) & (bk < block.shape[0]))
+    values = numpy.full(i.shape, -1024.0, dtype=numpy.float32)
+    values[inside] = block[bk[inside], bj[inside], bi[inside]]
+    uptake = numpy.select([values < -400, values < -50, values < 300], [0.1, 0.4, 1.0], 0.6)
+    tissue = (values >= -50) & (values < 300)
+    band = tissue & (k >= 0.45 * (dims[2] - 1)) & (k <= 0.55 * (dims[2] - 1))
+    if band.any():
+        c = [axis[band].mean() for axis in (i, j, k)]
+        r2 = (i - c[0]) ** 2 + (j - c[1]) ** 2 + (k - c[2]) ** 2
+        uptake = uptake + tissue * 8.0 * numpy.exp(-0.5 * r2 / (10.0 / 4.0) ** 2)
+    pet = vtkImageData()
+    pet.SetDimensions(*dims)
+    pet.SetSpacing(4.0, 4.0, 4.0)
+    pet.SetOrigin(b[0], b[2], b[4])
+    array = numpy_to_vtk(uptake.astype(numpy.float32).ravel(), deep=True)
+    array.SetName("uptake")
+    pet.GetPointData().SetScalars(array)
+    return pet
+
+
+def time_frames(renderer, frames, size):
+    window = medvis.new_render_window(egl=True)
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.SetSize(size, size)
+    window.AddRenderer(renderer)
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(0.3, -1.0, 0.15)
+    camera.SetViewUp(0, 0, -1)
+    renderer.ResetCamera()
+    camera.Zoom(1.3)
+    start = time.perf_counter()
+    window.Render()
+    window.WaitForCompletion()
+    first = time.perf_counter() - start
+    times = []
+    for _ in range(frames):
+        camera.Azimuth(1.0)
+        start = time.perf_counter()
+        window.Render()
+        window.WaitForCompletion()
+        times.append(time.perf_counter() - start)
+    window.Finalize()
+    return statistics.median(times) * 1e3, min(times) * 1e3, first * 1e3
+
+
+def main():
+    data, frames, size, step = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
+    reader = vtkDICOMImageReader()
+    reader.SetDirectoryName(data + "/ct-wholebody-tcga-thca")
+    reader.Update()
+    ct = reader.GetOutput()
+    centre = ct.GetCenter()
+    t = vtkTransform()
+    t.PostMultiply()
+    t.Translate(-centre[0], -centre[1], -centre[2])
+    t.RotateZ(4.0)
+    t.RotateX(3.0)
+    t.Translate(centre[0] + 6.0, centre[1] - 4.0, centre[2] + 8.0)
+    registration = t.GetMatrix()
+    pet = make_pet(ct, registration)
+    print("mapper,scene,inputs,size,step_mm,median_ms,min_ms,first_frame_ms,ct_dims,pet_dims")
+    dims = "x".join(str(d) for d in ct.GetDimensions())
+    pdims = "x".join(str(d) for d in pet.GetDimensions())
+
+    def row(mapper_name, scene, inputs, renderer, check=None):
+        median, fastest, first = time_frames(renderer, frames, size)
+        if check is not None:
+            check()
+        print(f"{mapper_name},{scene},{inputs},{size},{step:g},{median:.1f},{fastest:.1f},"
+              f"{first:.1f},{dims},{pdims}", flush=True)
+
+    # ct-noskip: one input without empty-space skipping, as two inputs run (the overlays turn
+    # it off): the second input's own cost, apart from the skipping it loses.
+    for inputs, scene in ((1, "ct"), (1, "ct-noskip"), (2, "ct+pet")):
+        mapper = medvis.vtkMedVisRaycastMapper()
+        mapper.SetInputData(ct)
+        mapper.AutoAdjustSampleDistancesOff()
+        mapper.SetSampleDistance(step)
+        mapper.SetEmptySpaceSkipping(scene != "ct-noskip")
+        if inputs == 2:
+            mapper.SetOverlayInputData(1, pet)
+            mapper.SetOverlayProperty(1, pet_property())
+            mapper.SetOverlayMatrix(1, registration)
+            mapper.SetOverlayWindow(1, 0.0, 9.0)
+        volume = vtkVolume()
+        volume.SetMapper(mapper)
+        volume.SetProperty(ct_property())
+        renderer = vtkRenderer()
+        renderer.AddVolume(volume)
+
+        def drew(m=mapper):
+            assert m.GetLastRenderDrew(), "ours drew nothing"
+        row("medvis", scene, inputs, renderer, drew)
+    for inputs in (1, 2):
+        gpu = vtkGPUVolumeRayCastMapper()
+        gpu.AutoAdjustSampleDistancesOff()
+        gpu.SetSampleDistance(step)
+        gpu.SetInputDataObject(0, ct)
+        ct_volume = vtkVolume()
+        ct_volume.SetProperty(ct_property())
+        renderer = vtkRenderer()
+        if inputs == 1:
+            ct_volume.SetMapper(gpu)
+            renderer.AddVolume(ct_volume)
+        else:
+            # VTK's multi-volume: one vtkVolume per port, each placing its data in the world.
+            gpu.SetInputDataObject(1, pet)
+            pet_volume = vtkVolume()
+            pet_volume.SetProperty(pet_property())
+            pet_volume.SetUserMatrix(registration)
+            multi = vtkMultiVolume()
+            multi.SetMapper(gpu)
+            multi.SetVolume(ct_volume, 0)
+            multi.SetVolume(pet_volume, 1)
+            renderer.AddVolume(multi)
+        row("vtk-gpu", "ct" if inputs == 1 else "ct+pet", inputs, renderer)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Cost of a second input (issue 19), not a test: the real CT alone and with a synthetic PET fused
+# over it, ours (input 0 + overlay 1) against VTK's vtkGPUVolumeRayCastMapper (vtkMultiVolume for
+# two), in one process through the EGL window (bench/fusion.py says how the PET is derived).
+# Writes bench/results/fusion.csv and fusion.md, with the machine's load beside the numbers.
+#   MEDVIS_BUILD_DIR=<build> bench/fusion.sh      FRAMES [5], SIZE [512], STEP [1] (mm), DATA
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${MEDVIS_BUILD_DIR:-$here/build}
+frames=${FRAMES:-5}
+size=${SIZE:-512}
+step=${STEP:-1}
+data=${DATA:-$here/../shared/data}
+results=${RESULTS:-$here/bench/results}
+if [[ ! -d "$data/ct-wholebody-tcga-thca" ]]; then
+  echo "fusion.sh: the real CT is not at $data/ct-wholebody-tcga-thca" >&2
+  exit 1
+fi
+export PYTHONPATH="$build/lib/python3/dist-packages"
+load_before=$(cut -d' ' -f1-3 /proc/loadavg)
+csv="$results/fusion.csv"
+env -u DISPLAY /usr/bin/python3 "$here/bench/fusion.py" "$data" "$frames" "$size" "$step" > "$csv.tmp"
+load_after=$(cut -d' ' -f1-3 /proc/loadavg)
+mv "$csv.tmp" "$csv"
+/usr/bin/python3 - "$csv" "$results/fusion.md" "$load_before" "$load_after" "$(nproc)" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+by = {(r["mapper"], r["scene"]): float(r["median_ms"]) for r in rows}
+out = open(sys.argv[2], "w")
+out.write("# Two inputs against one (issue 19): the real CT and a synthetic PET\n\n")
+out.write("Written by bench/fusion.sh (do not edit by hand). %s cores; load average (1, 5, 15 min) "
+          "before %s, after %s: a loaded machine, rerun quietly before quoting.\n\n"
+          % (sys.argv[5], sys.argv[3], sys.argv[4]))
+r0 = rows[0]
+out.write("CT %s, PET %s (4 mm), %sx%s pixels, step %s mm, median of the timed frames.\n\n"
+          % (r0["ct_dims"], r0["pet_dims"], r0["size"], r0["size"], r0["step_mm"]))
+out.write("| mapper | scene | median ms | min ms | first frame ms |\n|---|---|---|---|---|\n")
+for r in rows:
+    out.write("| %s | %s | %s | %s | %s |\n" % (r["mapper"], r["scene"], r["median_ms"], r["min_ms"],
+                                             r["first_frame_ms"]))
+out.write("\n")
+for mapper in ("medvis", "vtk-gpu"):
+    if (mapper, "ct") in by and (mapper, "ct+pet") in by:
+        out.write("- %s: two inputs / one = %.2fx%s\n" % (mapper, by[(mapper, "ct+pet")] / by[(mapper, "ct")],
+                  " (target 1.6x)" if mapper == "medvis" else ""))
+if ("medvis", "ct-noskip") in by and ("medvis", "ct+pet") in by:
+    out.write("- medvis: two inputs / one without empty-space skipping (which overlays turn off) = "
+              "%.2fx\n" % (by[("medvis", "ct+pet")] / by[("medvis", "ct-noskip")]))
+if ("medvis", "ct+pet") in by and ("vtk-gpu", "ct+pet") in by:
+    out.write("- two inputs, ours / VTK's multi-volume = %.2fx\n"
+              % (by[("medvis", "ct+pet")] / by[("vtk-gpu", "ct+pet")]))
+PY
+cat "$results/fusion.md"
