@@ -106,23 +106,19 @@ vec4 overlayClassify(int k, sampler1D table, float t)
 #ifdef MEDVIS_BLEND_Composite
 // Optical depths add (vtkMedVisOverlays.h): the sample's opacity per input 0's unit distance,
 // 1 - prod_i (1 - a_i)^(u0 / u_i), and its colour weighted by each input's optical depth
-// -ln(1 - a_i) u0 / u_i (an opaque input: a weight beyond every finite one).
-float g_overlayDepth;  // sum of the weights
-vec3 g_overlayColor;   // sum of weighted colours
-float g_overlayClear;  // prod (1 - a_i)^(u0 / u_i)
-int g_overlayCount;    // inputs with opacity > 0
-vec4 g_overlayOnly;    // the one such input's colour and opacity per u0, when there is one
+// -ln(1 - a_i) u0 / u_i (an opaque input: a weight beyond every finite one). The inputs that
+// colour the sample are collected first: where only one does (most samples of a fusion), it is
+// that input's own, with no logarithm.
+vec4 g_overlayColor[MEDVIS_OVERLAYS + 1]; // colour and opacity of each input colouring p
+float g_overlayRatio[MEDVIS_OVERLAYS + 1]; // ... and its u0 / u_i
+int g_overlayCount;
 
 void overlayAdd(vec4 c, float ratio)
 {
   if (c.a > 0.0)
   {
-    float depth = c.a >= 1.0 ? 1e30 : -log(1.0 - c.a) * ratio;
-    float clear = c.a >= 1.0 ? 0.0 : pow(1.0 - c.a, ratio);
-    g_overlayDepth += depth;
-    g_overlayColor += c.rgb * min(depth, 1e30);
-    g_overlayClear *= clear;
-    g_overlayOnly = vec4(c.rgb, 1.0 - clear);
+    g_overlayColor[g_overlayCount] = c;
+    g_overlayRatio[g_overlayCount] = ratio;
     ++g_overlayCount;
   }
 }
@@ -137,22 +133,11 @@ void overlayCompositeOne(int k, sampler3D volume, sampler1D table, vec3 p)
 }
 
 // `c`: input 0's sample (zero where it does not cover p); returns the combined sample, its
-// opacity per input 0's unit distance. A sample only one input colours is that input's own.
+// opacity per input 0's unit distance.
 vec4 overlaysComposite(vec4 c, vec3 p)
 {
-  g_overlayDepth = 0.0;
-  g_overlayColor = vec3(0.0);
-  g_overlayClear = 1.0;
   g_overlayCount = 0;
-  g_overlayOnly = vec4(0.0);
-  if (c.a > 0.0)
-  {
-    g_overlayDepth = c.a >= 1.0 ? 1e30 : -log(1.0 - c.a);
-    g_overlayColor = c.rgb * g_overlayDepth;
-    g_overlayClear = 1.0 - c.a;
-    g_overlayOnly = c;
-    g_overlayCount = 1;
-  }
+  overlayAdd(c, 1.0);
   overlayCompositeOne(0, in_overlayVolume0, in_overlayTable0, p);
 #if MEDVIS_OVERLAYS > 1
   overlayCompositeOne(1, in_overlayVolume1, in_overlayTable1, p);
@@ -160,11 +145,28 @@ vec4 overlaysComposite(vec4 c, vec3 p)
 #if MEDVIS_OVERLAYS > 2
   overlayCompositeOne(2, in_overlayVolume2, in_overlayTable2, p);
 #endif
-  if (g_overlayCount <= 1)
+  if (g_overlayCount == 0)
   {
-    return g_overlayCount == 1 ? g_overlayOnly : vec4(0.0);
+    return vec4(0.0);
   }
-  return vec4(g_overlayColor / g_overlayDepth, 1.0 - g_overlayClear);
+  if (g_overlayCount == 1)
+  {
+    vec4 only = g_overlayColor[0];
+    float r = g_overlayRatio[0];
+    return r == 1.0 || only.a >= 1.0 ? only : vec4(only.rgb, 1.0 - pow(1.0 - only.a, r));
+  }
+  float depth = 0.0; // sum of the weights
+  vec3 color = vec3(0.0);
+  float clear = 1.0; // prod (1 - a_i)^(u0 / u_i)
+  for (int i = 0; i < g_overlayCount; ++i)
+  {
+    vec4 ci = g_overlayColor[i];
+    float w = ci.a >= 1.0 ? 1e30 : -log(1.0 - ci.a) * g_overlayRatio[i];
+    depth += w;
+    color += ci.rgb * w;
+    clear *= ci.a >= 1.0 ? 0.0 : pow(1.0 - ci.a, g_overlayRatio[i]);
+  }
+  return vec4(color / depth, 1.0 - clear);
 }
 #endif
 
