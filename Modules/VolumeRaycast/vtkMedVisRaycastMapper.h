@@ -212,7 +212,12 @@
  * functions, shading and gradient opacity, bricked (atlas) volumes, an overlay without a
  * property, with other than one component, or with a singular or non-affine registration
  * matrix. Empty-space skipping and the brick proxy are off while overlays are present (exact,
- * slower). The window overrides (Below/AboveWindow*) apply to input 0 only.
+ * slower). The window overrides (Below/AboveWindow*) apply to input 0 only. Cost per overlay: its
+ * voxels in their native precision and a 64 KiB table on the GPU; per sample a matrix product, a
+ * box test and, where it covers the sample, one 3D and one table fetch; the logarithms of the
+ * combination only where two or more inputs colour a sample (bench/results/fusion.md measures
+ * one input against two on the real CT; the 1.6x target is not met there yet, mostly because
+ * skipping is off with overlays).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at
