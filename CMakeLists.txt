@@ -11,15 +11,35 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The `pip install` build (pyproject.toml, scikit-build-core, sets it ON): only the libraries and
+# the Python package, laid out as a wheel (cmake/MedVisWheel.cmake). Off: the usual build.
+option(MEDVIS_WHEEL "Build the medvis Python wheel's layout (set by pyproject.toml)" OFF)
+
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
   ImagingCore FiltersSources FiltersCore IOImage IOXML InteractionStyle InteractionWidgets
   TestingRendering WrappingPythonCore jsoncpp zlib)
+if(MEDVIS_WHEEL)
+  # Before GNUInstallDirs: the wheel's folders replace lib/, share/ and dist-packages/.
+  include(cmake/MedVisWheel.cmake)
+endif()
 find_package(glm REQUIRED)
+# The render window that vtkRenderWindow::New() gives with DISPLAY unset or empty (tests match its
+# name). Debian's VTK 9.1 is built for X only: our MedVis::RenderingEGL supplies an EGL window.
+# VTK 9.4+ falls back to its own vtkEGLRenderWindow when no X display opens, so there that module
+# is not built (its vtk.module CONDITION) and nothing links it (docs/HEADLESS.md).
+if(VTK_VERSION VERSION_LESS 9.4)
+  set(MEDVIS_HEADLESS_WINDOW vtkMedVisEGLRenderWindow)
+else()
+  set(MEDVIS_HEADLESS_WINDOW vtkEGLRenderWindow)
+endif()
 # The Qt viewer's VTK modules. Found here, in the top-level scope, because VTK's imported targets
 # live here and their link interfaces (Qt5::OpenGL, JsonCpp::JsonCpp) must resolve in this scope.
 option(MEDVIS_BUILD_VIEWER "Build the Qt viewer medvis-viewer (needs libvtk9-qt-dev, Qt 5.15)" ON)
+if(MEDVIS_WHEEL)
+  set(MEDVIS_BUILD_VIEWER OFF)
+endif()
 if(MEDVIS_BUILD_VIEWER)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     GUISupportQt IOXML IOGeometry IOPLY RenderingAnnotation RenderingFreeType RenderingImage
@@ -51,13 +71,30 @@ set(MEDVIS_WITH_X "${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.py" --)
 # medvis_dicom_findings): no DICOM file is committed.
 set(MEDVIS_DICOM_FINDINGS_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary/fuzz-dicom-findings")
 set(MEDVIS_ODD_SERIES_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary/odd-series")
-set(MEDVIS_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
+if(MEDVIS_WHEEL)
+  # The interpreter pip builds the wheel for (scikit-build-core passes it).
+  set(medvis_default_python "${Python3_EXECUTABLE}")
+else()
+  set(medvis_default_python "/usr/bin/python3")
+endif()
+set(MEDVIS_PYTHON_EXECUTABLE "${medvis_default_python}" CACHE FILEPATH
   "Interpreter that can import Debian's vtk (the first python3 on PATH may not)")
 set(Python3_EXECUTABLE "${MEDVIS_PYTHON_EXECUTABLE}" CACHE FILEPATH "" FORCE)
 
 # Installed binaries find the library beside them: programs in bin/, the Python extension in
 # lib/python3/dist-packages/medvis/.
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../..")
+if(NOT MEDVIS_WHEEL) # (the wheel's RPATH: cmake/MedVisWheel.cmake)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../..")
+  # And the folders of the libraries linked from outside the system's: none with Debian's VTK
+  # (/usr/lib is an implicit folder, left out), the unpacked vtk wheel's vtkmodules/ in the 9.5 leg,
+  # whose installed tree would otherwise not find VTK (MedVis.Install.*, MedVis.Downstream.*).
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+endif()
+# Where the Python tests of the installed tree find the `vtkmodules` package of the VTK built
+# against, when it is not the interpreter's own: empty for Debian's python3-vtk9; the unpacked vtk
+# wheel in the 9.5 leg (scripts/test-vtk95.sh).
+set(MEDVIS_VTK_PYTHON_SITE "" CACHE PATH
+  "Folder holding the vtkmodules package of VTK_DIR's VTK, if /usr/bin/python3 does not have it")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -86,7 +123,9 @@ endif()
 
 set(MEDVIS_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MedVis")
 # Set before vtk_module_build: the module's Testing/ folder (read by it) points tests here.
-set(MEDVIS_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+if(NOT DEFINED MEDVIS_PYTHON_SITE) # (the wheel's: its root, cmake/MedVisWheel.cmake)
+  set(MEDVIS_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+endif()
 vtk_module_build(
   MODULES               ${medvis_modules}
   INSTALL_EXPORT        MedVis
@@ -112,6 +151,12 @@ vtk_module_wrap_python(
 add_subdirectory(Wrapping/Python)
 
 include(cmake/MedVisPackage.cmake)
+
+if(MEDVIS_WHEEL)
+  # The wheel holds the libraries and the package: no examples, applications or tests.
+  include(cmake/MedVisWheelRuntimeDeps.cmake)
+  return()
+endif()
 
 add_subdirectory(Examples)
 # Applications (medvis-render, the Qt viewer medvis-viewer).

@@ -7,10 +7,13 @@ add_test(NAME MedVis.Install
   COMMAND "${CMAKE_COMMAND}" --install "${CMAKE_BINARY_DIR}" --prefix "${medvis_prefix}")
 set_tests_properties(MedVis.Install PROPERTIES FIXTURES_SETUP medvis_installed LABELS "install")
 
+# (The same VTK and compiler flags as this build: VTK_DIR is Debian's 9.1 by default, the stand-in
+# 9.5 SDK with the wheel's libstdc++ ABI flag in the 9.5 leg.)
 add_test(NAME MedVis.Downstream.Configure
   COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_CURRENT_SOURCE_DIR}/Downstream" -B "${medvis_downstream}"
           -G "${CMAKE_GENERATOR}" -DCMAKE_BUILD_TYPE=Release
-          "-DMedVis_DIR=${medvis_prefix}/${MEDVIS_CMAKE_DESTINATION}")
+          "-DMedVis_DIR=${medvis_prefix}/${MEDVIS_CMAKE_DESTINATION}" "-DVTK_DIR=${VTK_DIR}"
+          "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}")
 add_test(NAME MedVis.Downstream.Build COMMAND "${CMAKE_COMMAND}" --build "${medvis_downstream}")
 add_test(NAME MedVis.Downstream.Run COMMAND "${medvis_downstream}/MedVisDownstream")
 set_tests_properties(MedVis.Downstream.Configure PROPERTIES
@@ -26,8 +29,12 @@ set_tests_properties(MedVis.Downstream.Run PROPERTIES
 add_test(NAME MedVis.Install.Python
   COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -c
     "import medvis, vtkmodules.vtkRenderingCore as rc; m = medvis.vtkMedVisRaycastMapper(); assert medvis.__file__.startswith('${medvis_prefix}'), medvis.__file__; assert m.IsA('vtkVolumeMapper'); print('installed python ok', medvis.__file__)")
+set(medvis_installed_pythonpath "${medvis_prefix}/${MEDVIS_PYTHON_SITE}")
+if(MEDVIS_VTK_PYTHON_SITE)
+  string(APPEND medvis_installed_pythonpath ":${MEDVIS_VTK_PYTHON_SITE}")
+endif()
 set_tests_properties(MedVis.Install.Python PROPERTIES
-  ENVIRONMENT "PYTHONPATH=${medvis_prefix}/${MEDVIS_PYTHON_SITE}"
+  ENVIRONMENT "PYTHONPATH=${medvis_installed_pythonpath}"
   FIXTURES_REQUIRED medvis_installed LABELS "install;python"
   PASS_REGULAR_EXPRESSION "installed python ok")
 
@@ -188,11 +195,11 @@ foreach(lang IN ITEMS Cxx Python)
     COMMAND ${mesh} --phantom-size 96 --iso --snapshot "${o}-mesh-iso.png")
   # With DISPLAY empty: the EGL window, the same pictures.
   medvis_example_test(${prefix}MeshInVolumeHeadless HEADLESS
-    MATCH "wrote .* \\(composite, vtkMedVisEGLRenderWindow\\)"
+    MATCH "wrote .* \\(composite, ${MEDVIS_HEADLESS_WINDOW}\\)"
     CHECKS --compare "${o}-mesh-egl.png" "${MEDVIS_BASELINE_DIR}/ExampleMeshInVolume.png"
     COMMAND ${mesh} --phantom-size 96 --snapshot "${o}-mesh-egl.png")
   medvis_example_test(${prefix}WindowingHeadless HEADLESS
-    MATCH "unchanged" "wrote .* \\(vtkMedVisEGLRenderWindow\\)"
+    MATCH "unchanged" "wrote .* \\(${MEDVIS_HEADLESS_WINDOW}\\)"
     CHECKS --compare "${o}-windowing-egl.png" "${MEDVIS_BASELINE_DIR}/ExampleWindowing.png"
     COMMAND ${windowing} --phantom-size 96 -o "${o}-windowing-egl.png")
   set_tests_properties(MedVis.Example.${prefix}MeshInVolume PROPERTIES
@@ -295,7 +302,7 @@ endforeach()
 # proves with injected faults that each kind of check can fail.
 add_executable(MedVisSoak "${PROJECT_SOURCE_DIR}/bench/soak.cxx")
 target_link_libraries(MedVisSoak PRIVATE
-  MedVis::VolumeRaycast MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::FiltersSources
+  MedVis::VolumeRaycast $<TARGET_NAME_IF_EXISTS:MedVis::RenderingEGL> VTK::RenderingOpenGL2 VTK::FiltersSources
   VTK::CommonSystem $<TARGET_NAME_IF_EXISTS:VTK::opengl> $<TARGET_NAME_IF_EXISTS:VTK::glad>)
 vtk_module_autoinit(TARGETS MedVisSoak MODULES VTK::RenderingOpenGL2)
 # Warm-up: the first 50% of the frames (the mapper's 16 compiled shader variants and glibc's
@@ -330,6 +337,13 @@ set_tests_properties(MedVis.Soak.Detects.glerror MedVis.Soak.Detects.consumed-gl
 
 # Fuzzing: the libFuzzer targets of bench/, built with clang and run for a fixed budget.
 add_subdirectory(Fuzz)
+
+# The installed medvis wheel in a fresh venv (VTK 9.5 leg: scripts/test-vtk95.sh sets the folders).
+set(MEDVIS_WHEEL_FIND_LINKS "" CACHE STRING
+  "Folders holding the built medvis wheel and its pinned dependencies (enables MedVis.Wheel.*)")
+if(MEDVIS_WHEEL_FIND_LINKS)
+  add_subdirectory(Wheel)
+endif()
 
 # ---- Style: every tracked C++ file as the project's .clang-format (VTK's style) writes it
 # (scripts/format.sh applies it; this test lists the files that differ).

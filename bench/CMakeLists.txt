@@ -75,10 +75,11 @@ vtk_module_autoinit(TARGETS clip_planes MODULES VTK::RenderingOpenGL2)
 find_package(VTK REQUIRED COMPONENTS RenderingVolumeOpenGL2 RenderingVolume ImagingCore IOXML
   TestingRendering)
 add_executable(perf perf.cxx)
-# MedVis::RenderingEGL: with DISPLAY unset, vtkRenderWindow::New() gives our EGL window (its
+# MedVis::RenderingEGL (VTK 9.1; on 9.4+ VTK's own EGL window, the module is not built): with
+# DISPLAY unset, vtkRenderWindow::New() gives our EGL window (its
 # include folder makes Testing/Cxx/MedVisTestHelpers.h include vtkMedVisHeadlessFactory.h and
 # install the factory); under an X server VTK's X window as before (bench/perf.sh WINDOW=egl|x).
-target_link_libraries(perf PRIVATE MedVis::VolumeRaycast MedVis::DICOMSeries MedVis::RenderingEGL
+target_link_libraries(perf PRIVATE MedVis::VolumeRaycast MedVis::DICOMSeries $<TARGET_NAME_IF_EXISTS:MedVis::RenderingEGL>
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingVolume VTK::ImagingCore
   VTK::IOXML VTK::TestingRendering)
 # The read-back the tests use (Testing/Cxx/MedVisTestHelpers.h), not a copy of it.

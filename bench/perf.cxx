@@ -894,9 +894,11 @@ int main(int argc, char* argv[])
   window->SetOffScreenRendering(1);
   window->AddRenderer(renderer);
   // Which window vtkRenderWindow::New() gave: with MedVis::RenderingEGL linked and DISPLAY unset
-  // our EGL window, under an X server VTK's (the factory declines when DISPLAY is set).
+  // our EGL window (VTK 9.4+: VTK's own), under an X server VTK's (the factory declines when
+  // DISPLAY is set).
   const std::string windowClass = window->GetClassName();
-  const std::string windowKind = windowClass == "vtkMedVisEGLRenderWindow"
+  const std::string windowKind =
+    (windowClass == "vtkMedVisEGLRenderWindow" || windowClass == "vtkEGLRenderWindow")
     ? "egl"
     : (windowClass == "vtkXOpenGLRenderWindow" ? "x" : windowClass);
   std::fprintf(stderr, "window: %s (%s)\n", windowClass.c_str(), windowKind.c_str());

@@ -79,7 +79,9 @@
 #include "vtkMatrix4x4.h"
 #include "vtkMedVisAnalyticPhantomSource.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
+#endif
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -1385,7 +1387,8 @@ int Soak::Run()
   std::printf("soak: %d frames, seed %u, %d-%d px, %s target, renderer %s, headless %d\n",
     this->Opt.Frames, this->Opt.Seed, this->Opt.MinSize, this->Opt.MaxSize,
     this->Opt.Plain ? "8-bit window" : "RGBA32F", renderer.c_str(),
-    vtkMedVisHeadlessFactory::IsHeadless() ? 1 : 0);
+    // (DISPLAY unset or empty: the EGL window, ours on VTK 9.1, VTK's own on 9.4+.)
+    (!std::getenv("DISPLAY") || !*std::getenv("DISPLAY")) ? 1 : 0);
   std::fflush(stdout);
 
   const int warmup =
@@ -1849,7 +1852,9 @@ int main(int argc, char* argv[])
     return 2;
   }
   // With DISPLAY unset or empty, vtkRenderWindow::New() gives the EGL window.
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install();
+#endif
   Soak soak(options);
   return soak.Run();
 }

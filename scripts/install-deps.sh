@@ -18,6 +18,7 @@ packages=(
   paraview paraview-dev                  # the ParaView plugin (Plugins/ParaView): ParaView 5.11, its own VTK 9.2
   openmpi-bin                            # mpiexec for the plugin's multi-rank tests
   curl dpkg-dev python3-pip python3-venv # the VTK 9.5 leg (scripts/vtk95-sdk.sh): wheels, DCMTK source
+  libosmesa6                             # the VTK 9.5 leg: pip VTK's OSMesa window (MedVis.OSMesa.*)
 )
 # python3-paraview (pvbatch's and pvpython's `paraview` package) conflicts with python3-vtk9 (both
 # ship `vtkmodules`): installing it would remove python3-vtk9 and libvtk9-dev. It is unpacked

@@ -6,6 +6,8 @@
 # the Python package, the applications and examples are built with -D_GLIBCXX_USE_CXX11_ABI=0 (the
 # wheel's libstdc++ ABI) and ctest runs, with DISPLAY unset, every test that applies to 9.5
 # against the 9.1 baselines. docs/TESTING.md lists the tests that do not apply and why.
+# scripts/build-wheel.sh builds the medvis wheel first (build-vtk95/dist): MedVis.Wheel.* install
+# it with pip's vtk==9.5.0 into a fresh venv and render the CT through it (EGL, OSMesa).
 #   CMAKE_BUILD_PARALLEL_LEVEL, CTEST_PARALLEL_LEVEL  jobs (default: nproc). Other arguments go
 #   to ctest (e.g. -R Raycast).
 set -euo pipefail
@@ -15,6 +17,9 @@ sdk=${MEDVIS_VTK95_SDK:-$here/build-vtk95/sdk}
 start=$(date +%s)
 "$here/scripts/install-deps.sh"
 "$here/scripts/vtk95-sdk.sh" "$sdk"
+dist=${MEDVIS_WHEEL_DIST:-$here/build-vtk95/dist}
+MEDVIS_VTK95_SDK=$sdk MEDVIS_WHEEL_DIST=$dist MEDVIS_JOBS=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
+  "$here/scripts/build-wheel.sh" >/dev/null
 # shellcheck source=/dev/null
 . "$sdk/sdk.env"
 launcher=()
@@ -24,7 +29,9 @@ command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DPython3_EXECUTABLE=/usr/bin/python3 "${launcher[@]}" \
   -DVTK_DIR="$VTK_DIR" -DDCMTK_DIR="$DCMTK_DIR" -DMEDVIS_BUILD_VIEWER=OFF \
-  -DCMAKE_CXX_FLAGS="-D_GLIBCXX_USE_CXX11_ABI=0" >"$build.configure.log" ||
+  -DCMAKE_CXX_FLAGS="-D_GLIBCXX_USE_CXX11_ABI=0" \
+  "-DMEDVIS_WHEEL_FIND_LINKS=$dist;$sdk/wheels" -DMEDVIS_VTK_PYTHON_SITE="$MEDVIS_VTK95_SITE" \
+  >"$build.configure.log" ||
   { cat "$build.configure.log"; exit 1; }
 cmake --build "$build" --parallel "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 built=$(date +%s)

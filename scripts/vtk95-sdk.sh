@@ -39,6 +39,17 @@ if ! ls "$wheels"/vtk_sdk-$vtk_version-*macosx*.whl >/dev/null 2>&1; then
   "$python" -m pip download -q --no-deps --platform macosx_11_0_arm64 --python-version 3.10 \
     --only-binary=:all: "vtk-sdk==$vtk_version" -d "$wheels"
 fi
+# The pinned wheels of the medvis wheel's build backend and of what `pip install medvis` brings
+# (requirements/wheel-build.txt, wheel-runtime.txt): downloaded once, so that
+# scripts/build-wheel.sh and the MedVis.Wheel.* tests install them with --no-index (no network).
+# Re-downloaded only when a requirements file changes (its checksum beside the wheels).
+pins=$(cat "$here/requirements/wheel-build.txt" "$here/requirements/wheel-runtime.txt" | sha256sum | cut -c1-16)
+if [ "$(cat "$wheels/.pins" 2>/dev/null)" != "$pins" ]; then
+  log "downloading the pinned wheels of requirements/wheel-build.txt and wheel-runtime.txt"
+  "$python" -m pip download -q --no-deps --only-binary=:all: -d "$wheels" \
+    -r "$here/requirements/wheel-build.txt" -r "$here/requirements/wheel-runtime.txt"
+  echo "$pins" >"$wheels/.pins"
+fi
 linux_wheel=$(ls "$wheels"/vtk-$vtk_version-cp$pyver-*manylinux*x86_64.whl | head -1)
 sdk_wheel=$(ls "$wheels"/vtk_sdk-$vtk_version-*macosx*.whl | head -1)
 

@@ -1,6 +1,6 @@
 add_executable(medvis-render medvis-render.cxx)
 target_link_libraries(medvis-render PRIVATE
-  MedVis::Presets MedVis::DICOMSeries MedVis::VolumeIO MedVis::VolumeRaycast MedVis::RenderingEGL
+  MedVis::Presets MedVis::DICOMSeries MedVis::VolumeIO MedVis::VolumeRaycast $<TARGET_NAME_IF_EXISTS:MedVis::RenderingEGL>
   VTK::RenderingOpenGL2 VTK::RenderingCore VTK::IOImage VTK::CommonDataModel
   VTK::CommonSystem)
 vtk_module_autoinit(TARGETS medvis-render MODULES VTK::RenderingOpenGL2)

@@ -10,7 +10,9 @@
 #include "vtkIntArray.h"
 #include "vtkMedVisDICOMSeriesReader.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
+#endif
 #include "vtkMedVisLabelPalette.h"
 #include "vtkMedVisPresetLibrary.h"
 #include "vtkMedVisRaycastMapper.h"
@@ -947,9 +949,12 @@ int main(int argc, char* argv[])
   renderer->AddVolume(volume);
 
   // vtkRenderWindow::New() goes through VTK's object factory: with DISPLAY set it gives the X
-  // window, with DISPLAY unset or empty MedVis::RenderingEGL's factory gives its EGL window (the
-  // library registers it when loaded; Install() also keeps it if the linker dropped the library).
+  // window, with DISPLAY unset or empty an EGL window: on VTK 9.1 MedVis::RenderingEGL's factory
+  // gives ours (the library registers it when loaded; Install() also keeps it if the linker
+  // dropped the library), on VTK 9.4+ VTK falls back to its own vtkEGLRenderWindow.
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install();
+#endif
   vtkNew<vtkRenderWindow> renderWindow;
   const char* display = std::getenv("DISPLAY");
   if (renderWindow->IsA("vtkXOpenGLRenderWindow") && (!display || !*display))

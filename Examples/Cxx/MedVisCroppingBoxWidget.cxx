@@ -18,7 +18,9 @@
 #include "vtkImageData.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
+#endif
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -168,7 +170,9 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.1, 0.1, 0.12);
   renderer->AddVolume(volume);
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install(); // no DISPLAY: render through EGL (the snapshot)
+#endif
   vtkNew<vtkRenderWindow> window;
   window->SetSize(600, 600);
   window->AddRenderer(renderer);

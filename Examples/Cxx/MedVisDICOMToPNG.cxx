@@ -13,7 +13,9 @@
 #include "vtkCamera.h"
 #include "vtkImageData.h"
 #include "vtkMedVisDICOMSeriesReader.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
+#endif
 #include "vtkMedVisPresetLibrary.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
@@ -82,7 +84,9 @@ int main(int argc, char* argv[])
       "                        [--azimuth DEG] [--raw-geometry]\n");
     return EXIT_FAILURE;
   }
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install(); // no DISPLAY: render through EGL
+#endif
 
   vtkNew<vtkMedVisDICOMSeriesReader> reader;
   reader->SetDirectoryName(folder.c_str());

@@ -19,7 +19,9 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
+#endif
 #include "vtkMedVisLabelPalette.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisVolumeFileReader.h"
@@ -201,7 +203,9 @@ int main(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.1, 0.1, 0.12);
   renderer->AddVolume(volume);
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install(); // no DISPLAY: render through EGL
+#endif
   vtkNew<vtkRenderWindow> renderWindow;
   renderWindow->SetSize(300, 300);
   renderWindow->SetMultiSamples(0);

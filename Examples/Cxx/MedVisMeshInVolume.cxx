@@ -17,7 +17,9 @@
 #include "vtkCylinderSource.h"
 #include "vtkInteractorStyleTrackballCamera.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
+#endif
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -108,7 +110,9 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "MedVisMeshInVolume: --phantom-size must lie in [2, 1024]\n");
     return EXIT_FAILURE;
   }
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install(); // no DISPLAY: render through EGL
+#endif
 
   // The instrument: a shaft along its own y axis and a ball at the tip, in millimetres.
   vtkSmartPointer<vtkPolyDataAlgorithm> mesh;

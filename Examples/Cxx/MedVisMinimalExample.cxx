@@ -1,7 +1,9 @@
 // The README's ten lines: vtkMedVisRaycastMapper dropped into a plain VTK volume pipeline.
 #include <vtkColorTransferFunction.h>
 #include <vtkMedVisHeadPhantomSource.h>
+#if __has_include(<vtkMedVisHeadlessFactory.h>) // MedVis::RenderingEGL: VTK < 9.4 only
 #include <vtkMedVisHeadlessFactory.h>
+#endif
 #include <vtkMedVisRaycastMapper.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
@@ -12,7 +14,9 @@
 
 int main()
 {
-  vtkMedVisHeadlessFactory::Install();     // no DISPLAY: an EGL window
+#if __has_include(<vtkMedVisHeadlessFactory.h>)
+  vtkMedVisHeadlessFactory::Install(); // no DISPLAY: an EGL window
+#endif
   vtkNew<vtkMedVisHeadPhantomSource> head; // CT-like phantom in HU
   vtkNew<vtkMedVisRaycastMapper> mapper;   // instead of vtkGPUVolumeRayCastMapper
   mapper->SetInputConnection(head->GetOutputPort());

@@ -9,7 +9,9 @@
 #include "vtkExtractVOI.h"
 #include "vtkImageData.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
+#endif
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
@@ -164,7 +166,9 @@ int main(int argc, char* argv[])
   brain->SetVOI(a, b, a, b, a, b);
   brain->Update();
 
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install(); // no DISPLAY: render through EGL
+#endif
   vtkNew<vtkRenderWindow> window;
   window->SetSize(width, height);
   window->SetMultiSamples(0);

@@ -13,7 +13,9 @@
 #include "vtkImageAppend.h"
 #include "vtkImageData.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
+#endif
 #include "vtkMedVisPresetLibrary.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
@@ -63,7 +65,9 @@ int main(int argc, char* argv[])
   }
   // With DISPLAY unset or empty, vtkRenderWindow::New() below then returns an EGL window
   // (linking MedVis::RenderingEGL already does this; the call makes it explicit).
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install();
+#endif
 
   vtkNew<vtkMedVisHeadPhantomSource> head; // a CT-like head in Hounsfield units
   head->SetDimensions(phantomSize, phantomSize, phantomSize);

@@ -4,7 +4,11 @@ set(classes
 # The preset files live in the top-level Presets/ folder (data, not code). The library finds them
 # in the source tree when run from the build tree, and beside itself once installed.
 set(MEDVIS_PRESET_SOURCE_DIR "${PROJECT_SOURCE_DIR}/Presets")
-set(medvis_preset_destination "${CMAKE_INSTALL_DATADIR}/medvis/presets")
+if(DEFINED MEDVIS_PRESET_DESTINATION) # (the wheel's: medvis/presets, beside the library)
+  set(medvis_preset_destination "${MEDVIS_PRESET_DESTINATION}")
+else()
+  set(medvis_preset_destination "${CMAKE_INSTALL_DATADIR}/medvis/presets")
+endif()
 set(MEDVIS_PRESET_INSTALL_DIR "${CMAKE_INSTALL_PREFIX}/${medvis_preset_destination}")
 file(RELATIVE_PATH MEDVIS_PRESET_RELATIVE_INSTALL_DIR
   "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}"

@@ -1,6 +1,8 @@
 // Renders the phantom with the installed mapper; prints a line the test looks for.
 #include <vtkMedVisHeadPhantomSource.h>
+#if __has_include(<vtkMedVisHeadlessFactory.h>) // MedVis::RenderingEGL: VTK < 9.4 only
 #include <vtkMedVisHeadlessFactory.h>
+#endif
 #include <vtkMedVisRaycastMapper.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
@@ -11,7 +13,9 @@
 
 int main()
 {
+#if __has_include(<vtkMedVisHeadlessFactory.h>)
   vtkMedVisHeadlessFactory::Install(); // ctest runs it with DISPLAY unset: an EGL window
+#endif
   vtkNew<vtkMedVisHeadPhantomSource> head;
   head->SetDimensions(32, 32, 32);
   vtkNew<vtkMedVisRaycastMapper> mapper;

@@ -60,12 +60,12 @@ medvis_render_test(PhantomCutAway X11
        --window-level 1300,300 --background 0.1,0.1,0.2 -o "${out}/x11/render-phantom-cutaway.png")
 # The same pictures with DISPLAY empty: the EGL window (no X server), the X run's baselines.
 medvis_render_test(PhantomHeadless
-  MATCH "render window: vtkMedVisEGLRenderWindow" "wrote .*render-phantom-egl.png"
+  MATCH "render window: ${MEDVIS_HEADLESS_WINDOW}" "wrote .*render-phantom-egl.png"
   CHECKS --compare "${out}/render-phantom-egl.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantom.png"
   ARGS --phantom-size 96 --size 200x200 --azimuth -35 --elevation 20 --zoom 1.3
        -o "${out}/render-phantom-egl.png")
 medvis_render_test(PhantomCutAwayHeadless
-  MATCH "render window: vtkMedVisEGLRenderWindow"
+  MATCH "render window: ${MEDVIS_HEADLESS_WINDOW}"
   CHECKS --compare "${out}/render-phantom-cutaway-egl.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderPhantomCutAway.png"
   ARGS --phantom-size 96 --size 200x200 --preset "muscle and bone" --azimuth 40 --elevation 25
        --clip 0,0,0,1,0,0 --clip 0,0,0,0,-1,0 --clip 0,0,0,0,0,1 --cut-away --zoom 1.3

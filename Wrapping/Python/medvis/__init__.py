@@ -7,9 +7,11 @@
 
 The classes are VTK objects: they plug into pipelines built with Debian's `vtk` package.
 
-Headless: importing this package registers vtkMedVisHeadlessFactory, so that with DISPLAY unset
-or empty `vtkRenderWindow()` is a vtkMedVisEGLRenderWindow (EGL, no X server) and with DISPLAY
-set the usual X window (docs/HEADLESS.md). `new_render_window()` makes one either way.
+Headless (docs/HEADLESS.md): with DISPLAY unset or empty `vtkRenderWindow()` is an EGL window
+(no X server), with DISPLAY set the usual X window. On Debian's VTK 9.1 (X only) importing this
+package registers vtkMedVisHeadlessFactory, which hands out our vtkMedVisEGLRenderWindow; on VTK
+9.4+ (pip's `vtk`) VTK falls back to its own vtkEGLRenderWindow and that module is not built.
+`new_render_window()` makes one either way.
 """
 # The wrapped base classes (vtkVolumeMapper, vtkImageAlgorithm, ...) must be loaded first.
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
@@ -21,13 +23,23 @@ from .vtkMedVisVolumeRaycast import *  # noqa: F401,F403
 from .vtkMedVisDICOMSeries import *  # noqa: F401,F403
 from .vtkMedVisPresets import *  # noqa: F401,F403
 from .vtkMedVisVolumeIO import *  # noqa: F401,F403
-# Loading this module registers the headless factory (a static initializer of the library).
-from .vtkMedVisRenderingEGL import *  # noqa: F401,F403
+from vtkmodules.vtkCommonCore import vtkVersion as _vtkVersion
+
+# VTK 9.4+ has an EGL window of its own: MedVis::RenderingEGL is built for older VTKs only (the
+# same rule as its vtk.module CONDITION), so a 9.1 build that lacks it fails here, loudly.
+_VTK_HAS_EGL_WINDOW = (_vtkVersion.GetVTKMajorVersion(), _vtkVersion.GetVTKMinorVersion()) >= (9, 4)
+if not _VTK_HAS_EGL_WINDOW:
+    # Loading this module registers the headless factory (a static initializer of the library).
+    from .vtkMedVisRenderingEGL import *  # noqa: F401,F403
 
 
 
 def is_headless():
     """True when there is no X display (DISPLAY unset or empty): render windows are EGL ones."""
+    if _VTK_HAS_EGL_WINDOW:
+        import os
+
+        return not os.environ.get("DISPLAY")
     return vtkMedVisHeadlessFactory.IsHeadless()
 
 
@@ -38,13 +50,21 @@ def new_render_window(offscreen=None, size=None, egl=None):
         window is shown), True renders offscreen, False asks for a visible window (ignored by
         EGL windows, which cannot be shown).
     size: optional (width, height).
-    egl: True gives a vtkMedVisEGLRenderWindow even where DISPLAY is set (offscreen renders on a
-        desktop without touching X); otherwise vtkRenderWindow() decides by DISPLAY.
+    egl: True gives an EGL window even where DISPLAY is set (offscreen renders on a desktop
+        without touching X): vtkMedVisEGLRenderWindow on VTK 9.1, VTK's vtkEGLRenderWindow on
+        9.4+; otherwise vtkRenderWindow() decides by DISPLAY.
     """
     # Imported here so that the module stays cheap to import.
     from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
-    window = vtkMedVisEGLRenderWindow() if egl else vtkRenderWindow()
+    if egl and _VTK_HAS_EGL_WINDOW:
+        from vtkmodules.vtkRenderingOpenGL2 import vtkEGLRenderWindow
+
+        window = vtkEGLRenderWindow()
+    elif egl:
+        window = vtkMedVisEGLRenderWindow()
+    else:
+        window = vtkRenderWindow()
     if window is None:
         raise RuntimeError("VTK has no render window class registered (vtkRenderingOpenGL2?)")
     if offscreen is not None:

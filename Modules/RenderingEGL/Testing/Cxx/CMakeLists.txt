@@ -49,26 +49,5 @@ foreach(case IN ITEMS
     ENVIRONMENT "${headless_env};${variable}" LABELS "headless" TIMEOUT 60
     FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
-
-# A representative subset of the image tests (which run through EGL), rendered in an X window
-# against the SAME baselines, threshold and numeric bounds (the scene driver of
-# MedVis::VolumeRaycast; it requires the bounds with a baseline).
-set(scene_driver "$<TARGET_FILE:MedVisVolumeRaycastCxxTests>")
-include("${MEDVIS_IMAGE_BOUNDS}")
-file(MAKE_DIRECTORY "${temporary}/x11")
-foreach(pair IN ITEMS
-    "composite|TestMedVisComposite" "mip|TestMedVisMaximumIntensity"
-    "minip|TestMedVisMinimumIntensity" "window|TestMedVisWindow" "mesh|TestMedVisOpaqueMesh"
-    "clip-cutaway|TestMedVisClipCutAway")
-  string(REPLACE "|" ";" pair "${pair}")
-  list(GET pair 0 scene)
-  list(GET pair 1 baseline)
-  string(REPLACE "TestMedVis" "" name "${baseline}")
-  medvis_image_bounds(${baseline} max_rmse max_error)
-  add_test(NAME MedVis.X11.${name}
-    COMMAND ${MEDVIS_WITH_X} ${scene_driver} TestMedVisRaycastScenes -scene ${scene}
-            -V "${MEDVIS_BASELINE_DIR}/${baseline}.png" -max-rmse ${max_rmse}
-            -max-error ${max_error} -T "${temporary}/x11")
-  set_tests_properties(MedVis.X11.${name} PROPERTIES LABELS "x11;image" TIMEOUT 120
-    FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
-endforeach()
+# (The X window copies of the image scenes, MedVis.X11.<Scene>, are in
+# Modules/VolumeRaycast/Testing/Cxx: they apply to every VTK, with or without this module.)

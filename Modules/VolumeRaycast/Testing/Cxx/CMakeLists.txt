@@ -250,3 +250,54 @@ add_test(NAME MedVis.Image.TestMedVisLabelMapCT
     -max-rmse 0.3 -max-error 4)
 set_tests_properties(MedVis.Image.TestMedVisLabelMapCT PROPERTIES TIMEOUT 300 LABELS "image"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+
+# A representative subset of the image scenes (which run through the EGL window: DISPLAY is
+# unset) rendered again in other windows against the SAME baselines, threshold and numeric bounds;
+# -window makes each fail unless that window drew it.
+# - MedVis.X11.<Scene>: VTK's X window, each in an Xvfb of its own (MEDVIS_WITH_X).
+# - MedVis.OSMesa.<Scene>: VTK's OSMesa window (vtkOSOpenGLRenderWindow, Mesa's libOSMesa, no X
+#   server and no EGL), chosen with VTK_DEFAULT_OPENGL_WINDOW. Only where VTK is built with OSMesa
+#   (pip's VTK 9.4+: the 9.5 leg installs libosmesa6); Debian's 9.1 is not (docs/HEADLESS.md).
+set(medvis_window_scenes
+  "composite|TestMedVisComposite" "mip|TestMedVisMaximumIntensity"
+  "minip|TestMedVisMinimumIntensity" "window|TestMedVisWindow" "mesh|TestMedVisOpaqueMesh"
+  "clip-cutaway|TestMedVisClipCutAway")
+set(medvis_window_kinds "X11|vtkXOpenGLRenderWindow")
+get_target_property(medvis_gl_includes VTK::RenderingOpenGL2 INTERFACE_INCLUDE_DIRECTORIES)
+foreach(dir IN LISTS medvis_gl_includes)
+  if(EXISTS "${dir}/vtkRenderingOpenGLConfigure.h")
+    file(STRINGS "${dir}/vtkRenderingOpenGLConfigure.h" medvis_has_osmesa
+      REGEX "^#define VTK_OPENGL_HAS_OSMESA")
+    if(medvis_has_osmesa)
+      list(APPEND medvis_window_kinds "OSMesa|vtkOSOpenGLRenderWindow")
+    endif()
+    break()
+  endif()
+endforeach()
+foreach(kind IN LISTS medvis_window_kinds)
+  string(REPLACE "|" ";" kind "${kind}")
+  list(GET kind 0 prefix)
+  list(GET kind 1 window_class)
+  string(TOLOWER "${prefix}" folder)
+  file(MAKE_DIRECTORY "${temporary}/${folder}")
+  foreach(pair IN LISTS medvis_window_scenes)
+    string(REPLACE "|" ";" pair "${pair}")
+    list(GET pair 0 scene)
+    list(GET pair 1 baseline)
+    string(REPLACE "TestMedVis" "" name "${baseline}")
+    medvis_image_bounds(${baseline} max_rmse max_error)
+    set(command ${driver} TestMedVisRaycastScenes -scene ${scene}
+      -V "${MEDVIS_BASELINE_DIR}/${baseline}.png" -max-rmse ${max_rmse} -max-error ${max_error}
+      -window ${window_class} -T "${temporary}/${folder}")
+    if(prefix STREQUAL "X11")
+      add_test(NAME MedVis.X11.${name} COMMAND ${MEDVIS_WITH_X} ${command})
+      set_tests_properties(MedVis.X11.${name} PROPERTIES LABELS "x11;image")
+    else()
+      add_test(NAME MedVis.${prefix}.${name} COMMAND ${command})
+      set_tests_properties(MedVis.${prefix}.${name} PROPERTIES LABELS "osmesa;image;headless"
+        ENVIRONMENT "DISPLAY=;VTK_DEFAULT_OPENGL_WINDOW=${window_class}")
+    endif()
+    set_tests_properties(MedVis.${prefix}.${name} PROPERTIES TIMEOUT 120
+      FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
+  endforeach()
+endforeach()

@@ -7,6 +7,9 @@
 // measured headroom, do not. A scene with a baseline (-V) must be given both bounds.
 //
 //   TestMedVisRaycastScenes -scene NAME -V BASELINE.png -T DIR -max-rmse R -max-error E
+//                           [-window CLASS]
+// -window: fail unless vtkRenderWindow::New() gave that class (the X, EGL and OSMesa copies of
+// the scenes prove which window drew them).
 #include "MedVisTestHelpers.h"
 #include "MedVisTransferFunction2D.h"
 
@@ -148,12 +151,17 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
 {
   std::string scene = "composite";
   std::string baseline;
+  std::string expectedWindow;
   double maxRmse = -1.0, maxError = -1.0;
   for (int i = 1; i + 1 < argc; ++i)
   {
     if (std::strcmp(argv[i], "-scene") == 0)
     {
       scene = argv[i + 1];
+    }
+    else if (std::strcmp(argv[i], "-window") == 0)
+    {
+      expectedWindow = argv[i + 1];
     }
     else if (std::strcmp(argv[i], "-V") == 0)
     {
@@ -194,6 +202,12 @@ int TestMedVisRaycastScenes(int argc, char* argv[])
   renderer->SetBackground(0.0, 0.0, 0.0);
   renderer->AddVolume(volume);
   vtkNew<vtkRenderWindow> window;
+  if (!expectedWindow.empty() && expectedWindow != window->GetClassName())
+  {
+    std::cerr << "ERROR: vtkRenderWindow::New() gave " << window->GetClassName() << ", not "
+              << expectedWindow << "\n";
+    return EXIT_FAILURE;
+  }
   medvistest::SetUpWindow(window, 300, 300);
   window->AddRenderer(renderer);
 

@@ -199,7 +199,9 @@ def window():
 
 
 def test_stacked_ct_is_bricked_and_equals_one_copy(ct, window):
-    assert medvis.is_headless() and window.GetClassName() == "vtkMedVisEGLRenderWindow", \
+    # (Ours on VTK 9.1, VTK's own on 9.4+.)
+    assert medvis.is_headless() and window.GetClassName() in (
+        "vtkMedVisEGLRenderWindow", "vtkEGLRenderWindow"), \
         "DISPLAY must be empty: the test renders through the EGL window"
     stack = stack_z(ct, COPIES)
     nx, ny, nz = stack.GetDimensions()
