@@ -122,6 +122,13 @@ if(BUILD_TESTING)
 endif()
 
 set(MEDVIS_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/MedVis")
+# Versioned library files and SONAMEs (libvtkMedVis*.so.0 -> .so.0.1.0), except in the wheel: a
+# wheel (a zip) holds no symbolic links, so there the file is its SONAME, libvtkMedVis*.so, as
+# in pip's vtk wheel.
+set(medvis_library_versions VERSION "${PROJECT_VERSION}" SOVERSION "0")
+if(MEDVIS_WHEEL)
+  set(medvis_library_versions)
+endif()
 # Set before vtk_module_build: the module's Testing/ folder (read by it) points tests here.
 if(NOT DEFINED MEDVIS_PYTHON_SITE) # (the wheel's: its root, cmake/MedVisWheel.cmake)
   set(MEDVIS_PYTHON_SITE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
@@ -132,8 +139,7 @@ vtk_module_build(
   CMAKE_DESTINATION     "${MEDVIS_CMAKE_DESTINATION}"
   HEADERS_DESTINATION   "${CMAKE_INSTALL_INCLUDEDIR}/medvis"
   HIERARCHY_DESTINATION "${CMAKE_INSTALL_LIBDIR}/vtk/hierarchy/MedVis"
-  VERSION               "${PROJECT_VERSION}"
-  SOVERSION             "0"
+  ${medvis_library_versions}
   TEST_DATA_TARGET      MedVisData)
 
 # Python wrapping: the package `medvis` holds the wrapped module and a small __init__.py.

@@ -30,12 +30,12 @@ mkdir -p "$dist"
 rm -f "$dist"/medvis-*.whl
 launcher=()
 command -v ccache >/dev/null &&
-  launcher=(-C cmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache -C cmake.define.CMAKE_C_COMPILER_LAUNCHER=ccache)
+  launcher=(--config-settings=cmake.define.CMAKE_CXX_COMPILER_LAUNCHER=ccache --config-settings=cmake.define.CMAKE_C_COMPILER_LAUNCHER=ccache)
 echo "build-wheel: pip wheel (VTK_DIR=$VTK_DIR)" >&2
 # (PIP_NO_INDEX: with --no-deps and no isolation pip needs no index; this makes sure of it.)
 (cd "$here" && PIP_NO_INDEX=1 CMAKE_BUILD_PARALLEL_LEVEL=${MEDVIS_JOBS:-2} \
   "$venv/bin/python" -m pip wheel -q --no-build-isolation --no-deps -w "$dist" \
-  -C cmake.define.VTK_DIR="$VTK_DIR" -C cmake.define.DCMTK_DIR="$DCMTK_DIR" \
-  -C cmake.define.Python3_EXECUTABLE="$venv/bin/python" "${launcher[@]}" . >&2)
+  --config-settings=cmake.define.VTK_DIR="$VTK_DIR" --config-settings=cmake.define.DCMTK_DIR="$DCMTK_DIR" \
+  --config-settings=cmake.define.Python3_EXECUTABLE="$venv/bin/python" "${launcher[@]}" . >&2)
 wheel=$(ls "$dist"/medvis-*.whl)
 echo "$wheel"
