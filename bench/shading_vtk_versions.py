@@ -7,7 +7,7 @@
 composite unshaded / shaded with VTK's defaults / shaded Ka .3 Kd .6 Ks .5 p 20, isosurface
 -300 + 500) with VTK's vtkGPUVolumeRayCastMapper (1/8 voxel), with our vtkMedVisRaycastMapper and
 with our vtkMedVisReferenceRaycaster (8 steps per voxel, the renderer's automatic headlight), and
-writes the 12 PNGs plus the VTK version. `compare` reports, per scene, each renderer's picture on
+writes the 8 PNGs, the 4 reference pictures (.vti, float) and the VTK version. `compare` reports, per scene, each renderer's picture on
 9.5 against its picture on 9.1, and VTK's GPU mapper against the reference on each version (the
 test's number). Errors in 8-bit steps over the footprint (vtkMedVisImageMetrics). Not a test:
 the evidence for the version-dependent bound in TestMedVisShadingParityVTK.cxx.
@@ -30,6 +30,7 @@ def render(out):
     from vtkmodules.vtkCommonCore import vtkVersion
     from vtkmodules.vtkCommonDataModel import vtkImageData
     from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
     from vtkmodules.vtkRenderingCore import (vtkRenderer, vtkRenderWindow, vtkVolume,
                                              vtkVolumeProperty, vtkWindowToImageFilter)
     from vtkmodules.vtkRenderingVolume import vtkVolumeMapper
@@ -108,7 +109,11 @@ def render(out):
         reference.SetStepsPerVoxel(8)
         if not reference.Render():
             sys.exit("ERROR: the reference failed")
-        write(reference.GetOutput(), f"{index}-reference")
+        # (Float RGBA: kept as it is, in a .vti, not rounded into a PNG.)
+        xml = vtkXMLImageDataWriter()
+        xml.SetFileName(os.path.join(out, f"{index}-reference.vti"))
+        xml.SetInputData(reference.GetOutput())
+        xml.Write()
     with open(os.path.join(out, "version.txt"), "w") as f:
         f.write(f"VTK {vtkVersion.GetVTKVersion()}, window {window.GetClassName()}\n")
     window.Finalize()
@@ -117,13 +122,17 @@ def render(out):
 
 def compare(old, new, report):
     from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 
     import medvis
 
     def load(folder, name):
-        reader = vtkPNGReader()
-        reader.SetFileName(os.path.join(folder, name + ".png"))
+        vti = os.path.join(folder, name + ".vti")
+        reader = vtkXMLImageDataReader() if os.path.isfile(vti) else vtkPNGReader()
+        reader.SetFileName(vti if os.path.isfile(vti) else os.path.join(folder, name + ".png"))
         reader.Update()
+        if reader.GetOutput().GetNumberOfPoints() == 0:
+            sys.exit(f"ERROR: {folder}/{name} is missing")
         return reader.GetOutput()
 
     def diff(a, b):

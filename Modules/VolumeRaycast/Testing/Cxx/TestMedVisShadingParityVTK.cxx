@@ -3,7 +3,8 @@
 // The RMSE is informational (VTK's own sampling and 8-bit tables set a floor, shown by the same
 // scene unshaded); what is asserted is only that the comparison ran on a non-empty picture and
 // that shading moved VTK's picture and the reference the same way (the shaded RMSE stays within
-// 1.5 8-bit steps of the unshaded one).
+// 1.5 8-bit steps of the unshaded one on VTK 9.1, 2.5 on VTK 9.4+: VTK 9.5's GPU mapper shades
+// differently, see the bound below).
 //
 //   TestMedVisShadingParityVTK [-report FILE.md]
 #include "MedVisIsoSurfaceMetrics.h"
@@ -18,6 +19,7 @@
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkSphereSource.h"
+#include "vtkVersionMacros.h"
 
 #include <cstdio>
 #include <cstring>
@@ -217,10 +219,21 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
     renderer->RemoveAllViewProps();
   }
   window->Finalize();
-  // Shading must not open a gap between VTK and the reference much beyond VTK's own floor.
-  MEDVIS_CHECK_MSG(rows[1].RMSE <= rows[0].RMSE + 1.5 && rows[2].RMSE <= rows[0].RMSE + 1.5,
-    "shaded RMSE " << rows[1].RMSE << " / " << rows[2].RMSE << " against unshaded "
-                   << rows[0].RMSE);
+  // Shading must not open a gap between VTK and the reference much beyond VTK's own floor. The
+  // gap is VTK's to open: VTK 9.5's GPU mapper shades differently from 9.1's, while our
+  // reference (and our mapper) draw these scenes identically on both (bench/results/
+  // shading-vtk-versions.md, bench/shading_vtk_versions.py: VTK's shaded pictures moved by RMSE
+  // 2.1 / 2.6 between the versions, its unshaded one, the reference's and ours by 0). Measured
+  // gaps: 9.1 0.16 / 0.20, 9.5 1.46 / 1.89 steps; the bounds sit above them.
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  const double shadingGap = 2.5;
+#else
+  const double shadingGap = 1.5;
+#endif
+  MEDVIS_CHECK_MSG(
+    rows[1].RMSE <= rows[0].RMSE + shadingGap && rows[2].RMSE <= rows[0].RMSE + shadingGap,
+    "shaded RMSE " << rows[1].RMSE << " / " << rows[2].RMSE << " against unshaded " << rows[0].RMSE
+                   << " (bound: unshaded + " << shadingGap << ")");
   if (!reportFile.empty())
   {
     std::ofstream md(reportFile);
