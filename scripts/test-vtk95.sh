@@ -42,7 +42,10 @@ ln -sfn "$MEDVIS_VTK95_SITE/vtkmodules" "$pysite/vtkmodules"
 ln -sf "$MEDVIS_VTK95_SITE/vtk.py" "$pysite/vtk.py"
 cd "$build"
 status=0
-env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY \
+# pip's VTK 9.5 runs vtkSMPTools sequentially by default (Debian's 9.1: TBB); STDThread, which the
+# wheel also has, lets the reference raycaster use every core as on 9.1 (the numeric tests would
+# otherwise take several times as long here).
+env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY VTK_SMP_BACKEND_IN_USE=STDThread \
   ctest --output-on-failure -j "${CTEST_PARALLEL_LEVEL:-$(nproc)}" "$@" || status=$?
 echo "VTK 9.5 leg: build $((built - start)) s, tests $(($(date +%s) - built)) s"
 exit $status

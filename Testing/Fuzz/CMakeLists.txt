@@ -19,7 +19,7 @@ add_test(NAME MedVis.Fuzz.Build
   COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DBINARY_DIR=${medvis_fuzz_build}"
           "-DMEDVIS_DIR=${CMAKE_BINARY_DIR}/${MEDVIS_CMAKE_DESTINATION}"
           "-DGENERATOR=${CMAKE_GENERATOR}" "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
-          "-DVTK_DIR=${VTK_DIR}" "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+          "-DVTK_DIR=${VTK_DIR}" "-DDCMTK_DIR=${DCMTK_DIR}" "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/build_fuzzers.cmake")
 set_tests_properties(MedVis.Fuzz.Build PROPERTIES FIXTURES_SETUP medvis_fuzzers
   TIMEOUT 900 LABELS "fuzz" PROCESSORS 2 PASS_REGULAR_EXPRESSION "built dicom_fuzz and volume_fuzz")

@@ -1,10 +1,11 @@
 # Builds the libFuzzer targets (bench/dicom_fuzz.cxx, bench/volume_fuzz.cxx) with clang, against
 # the main build tree's MedVis config: the ctest fixture MedVis.Fuzz.Build runs it.
 #   cmake -DSOURCE_DIR=<repo> -DBINARY_DIR=<build>/fuzz -DMEDVIS_DIR=<build>/lib/cmake/MedVis
-#         -DGENERATOR=<generator> [-DLAUNCHER=ccache] [-DVTK_DIR=<dir>] [-DCXX_FLAGS=<flags>]
-#         -P build_fuzzers.cmake
-# VTK_DIR and CXX_FLAGS: the main build's, so that the sub-build uses the same VTK (the 9.5 leg's
-# stand-in SDK, with the wheel's -D_GLIBCXX_USE_CXX11_ABI=0) and not whatever VTK it finds.
+#         -DGENERATOR=<generator> [-DLAUNCHER=ccache] [-DVTK_DIR=<dir>] [-DDCMTK_DIR=<dir>]
+#         [-DCXX_FLAGS=<flags>] -P build_fuzzers.cmake
+# VTK_DIR, DCMTK_DIR and CXX_FLAGS: the main build's, so that the sub-build uses the same VTK and
+# DCMTK (the 9.5 leg's stand-in SDK and static DCMTK, with the wheel's -D_GLIBCXX_USE_CXX11_ABI=0)
+# and not whatever it finds (Debian's VTK 9.1, Debian's DCMTK of the other libstdc++ ABI).
 # A sub-build of its own (the main build may use g++) configured at test time, so a missing or
 # broken clang fails these tests with a message and never the main build.
 foreach(var SOURCE_DIR BINARY_DIR MEDVIS_DIR GENERATOR)
@@ -21,9 +22,11 @@ endif()
 set(configure "${CMAKE_COMMAND}" -S "${SOURCE_DIR}/bench" -B "${BINARY_DIR}" -G "${GENERATOR}"
   -DCMAKE_BUILD_TYPE=Release "-DCMAKE_C_COMPILER=${MEDVIS_CLANG}"
   "-DCMAKE_CXX_COMPILER=${MEDVIS_CLANGXX}" "-DMedVis_DIR=${MEDVIS_DIR}")
-if(VTK_DIR)
-  list(APPEND configure "-DVTK_DIR=${VTK_DIR}")
-endif()
+foreach(var VTK_DIR DCMTK_DIR)
+  if(${var})
+    list(APPEND configure "-D${var}=${${var}}")
+  endif()
+endforeach()
 if(CXX_FLAGS)
   list(APPEND configure "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
 endif()

@@ -223,8 +223,9 @@ int TestMedVisShadingParityVTK(int argc, char* argv[])
   // gap is VTK's to open: VTK 9.5's GPU mapper shades differently from 9.1's, while our
   // reference (and our mapper) draw these scenes identically on both (bench/results/
   // shading-vtk-versions.md, bench/shading_vtk_versions.py: VTK's shaded pictures moved by RMSE
-  // 2.1 / 2.6 between the versions, its unshaded one, the reference's and ours by 0). Measured
-  // gaps: 9.1 0.16 / 0.20, 9.5 1.46 / 1.89 steps; the bounds sit above them.
+  // 2.1 / 2.6 between the versions, its unshaded one, the reference's and ours by 0). This
+  // test's rows: unshaded 1.00 on both, shaded 0.92 / 0.98 on 9.1 and 2.42 / 2.83 on 9.5, i.e.
+  // gaps of -0.08 / -0.02 and 1.42 / 1.83 steps; the bounds sit above them.
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
   const double shadingGap = 2.5;
 #else
