@@ -85,10 +85,21 @@ set(Python3_EXECUTABLE "${MEDVIS_PYTHON_EXECUTABLE}" CACHE FILEPATH "" FORCE)
 # lib/python3/dist-packages/medvis/.
 if(NOT MEDVIS_WHEEL) # (the wheel's RPATH: cmake/MedVisWheel.cmake)
   set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../..")
-  # And the folders of the libraries linked from outside the system's: none with Debian's VTK
-  # (/usr/lib is an implicit folder, left out), the unpacked vtk wheel's vtkmodules/ in the 9.5 leg,
-  # whose installed tree would otherwise not find VTK (MedVis.Install.*, MedVis.Downstream.*).
-  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+  # And VTK's library folder where the loader would not look by itself: nothing with Debian's VTK
+  # (/usr/lib/x86_64-linux-gnu is an implicit folder), the unpacked vtk wheel's vtkmodules/ in
+  # the 9.5 leg, whose installed tree would otherwise not find VTK (MedVis.Install.*,
+  # MedVis.Downstream.*). (CMAKE_INSTALL_RPATH_USE_LINK_PATH does not do it there: it leaves out
+  # folders inside the source tree, and build-vtk95/sdk is one.)
+  get_target_property(medvis_vtk_library VTK::CommonCore IMPORTED_LOCATION_RELEASE)
+  if(NOT medvis_vtk_library)
+    get_target_property(medvis_vtk_library VTK::CommonCore LOCATION)
+  endif()
+  get_filename_component(medvis_vtk_library_dir "${medvis_vtk_library}" DIRECTORY)
+  if(medvis_vtk_library_dir AND NOT medvis_vtk_library_dir IN_LIST
+      CMAKE_CXX_IMPLICIT_LINK_DIRECTORIES AND NOT medvis_vtk_library_dir IN_LIST
+      CMAKE_PLATFORM_IMPLICIT_LINK_DIRECTORIES)
+    list(APPEND CMAKE_INSTALL_RPATH "${medvis_vtk_library_dir}")
+  endif()
 endif()
 # Where the Python tests of the installed tree find the `vtkmodules` package of the VTK built
 # against, when it is not the interpreter's own: empty for Debian's python3-vtk9; the unpacked vtk
