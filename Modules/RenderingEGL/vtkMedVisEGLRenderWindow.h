@@ -4,6 +4,8 @@
  *
  * Debian's VTK 9.1 is built for X only; this window brings its own EGL context so that VTK (and
  * vtkMedVisRaycastMapper) render where no DISPLAY exists: a CI box, a container, a GPU server.
+ * Built with VTK < 9.4 only (the module's vtk.module CONDITION): VTK 9.4+ has its own
+ * vtkEGLRenderWindow and falls back to it without a display (docs/HEADLESS.md).
  *
  * What it does: it opens an EGL display, creates an OpenGL core context (4.5 down to 3.2, as the
  * X window asks) and makes it current without any EGL surface. VTK 9.1 renders every frame into
