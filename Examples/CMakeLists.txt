@@ -32,7 +32,7 @@ vtk_module_autoinit(TARGETS MedVisLabelMap MODULES VTK::RenderingOpenGL2 VTK::In
 # Two volumes in one picture: a synthetic PET over the phantom (the overlays of issue 19).
 add_executable(MedVisFusion Cxx/MedVisFusion.cxx)
 target_link_libraries(MedVisFusion PRIVATE
-  MedVis::VolumeRaycast MedVis::RenderingEGL VTK::RenderingOpenGL2 VTK::IOImage
+  MedVis::VolumeRaycast $<TARGET_NAME_IF_EXISTS:MedVis::RenderingEGL> VTK::RenderingOpenGL2 VTK::IOImage
   VTK::InteractionStyle VTK::CommonTransforms)
 vtk_module_autoinit(TARGETS MedVisFusion MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 install(TARGETS MedVisRenderPhantom RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" COMPONENT runtime)

@@ -13,7 +13,9 @@
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkMedVisHeadPhantomSource.h>
+#if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include <vtkMedVisHeadlessFactory.h>
+#endif
 #include <vtkMedVisRaycastMapper.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
@@ -63,7 +65,9 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "MedVisFusion: --phantom-size must lie in [8, 1024]\n");
     return 1;
   }
+#if __has_include("vtkMedVisHeadlessFactory.h")
   vtkMedVisHeadlessFactory::Install(); // no DISPLAY: an EGL window
+#endif
 
   vtkNew<vtkMedVisHeadPhantomSource> head; // a CT-like head in Hounsfield units
   head->SetDimensions(size, size, size);
