@@ -181,12 +181,13 @@ bool g_cutShade;   // the current sample is shaded with g_cutNormal
 void componentGradients(vec3 p, out vec3 g[4])
 {
   vec4 d[3];
+  vec3 h = in_texelSize * sampleLevel(p); // (a coarser brick level's own spacing, as gradientAt)
   for (int a = 0; a < 3; ++a)
   {
     vec3 plus = p;
     vec3 minus = p;
-    plus[a] = min(p[a] + in_texelSize[a], in_gradientMax[a]);
-    minus[a] = max(p[a] - in_texelSize[a], in_gradientMin[a]);
+    plus[a] = min(p[a] + h[a], in_gradientMax[a]);
+    minus[a] = max(p[a] - h[a], in_gradientMin[a]);
     float span = (plus[a] - minus[a]) / in_texelSize[a]; // in voxels
     d[a] = span > 0.0 ? (sampleVolume(plus) - sampleVolume(minus)) / span : vec4(0.0);
   }

@@ -15,17 +15,20 @@ uniform mat3 in_indexToWorldNormal;  // index-space gradient -> world-space grad
 uniform float in_valueScale;         // texture sample -> data value (without the offset)
 
 // World-space gradient of the data value at texture position p: per axis, the difference over
-// +-1 voxel divided by the distance actually spanned, the outer point clamped to the texture's outer texel
+// +-1 voxel (+-s at a coarser brick level) divided by the distance actually spanned, the outer point clamped to the texture's outer texel
 // centres (one-sided at the faces, so a linear field has its exact gradient everywhere).
 vec3 gradientAt(vec3 p)
 {
   vec3 g;
+  // Bricks drawn at a coarser level s (over the budget, medvis_raycast_atlas.glsl) difference
+  // over s voxels, their own spacing; 1 everywhere else (the same operations as without).
+  vec3 h = in_texelSize * sampleLevel(p);
   for (int a = 0; a < 3; ++a)
   {
     vec3 plus = p;
     vec3 minus = p;
-    plus[a] = min(p[a] + in_texelSize[a], in_gradientMax[a]);
-    minus[a] = max(p[a] - in_texelSize[a], in_gradientMin[a]);
+    plus[a] = min(p[a] + h[a], in_gradientMax[a]);
+    minus[a] = max(p[a] - h[a], in_gradientMin[a]);
     float span = (plus[a] - minus[a]) / in_texelSize[a]; // in voxels
     g[a] = span > 0.0
       ? (sampleVolume(plus).r - sampleVolume(minus).r) / span

@@ -25,6 +25,7 @@
 #include "Private/vtkMedVisWorkCounters.h"
 
 #include "Private/vtkMedVisOpenGL.h"
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -137,8 +138,8 @@ public:
   bool UpdateProxy(vtkMedVisRaycastMapper* self, const vtkMedVisRenderRequest::Input& input,
     const medvis::Classification& classification, size_t level, bool& pays, std::string& problem);
   bool UpdateResidency(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
-    const vtkMedVisRenderRequest::Input& input, const medvis::Classification& classification,
-    bool prefixReady, std::string& problem);
+    vtkRenderer* renderer, vtkVolume* volume, const vtkMedVisRenderRequest::Input& input,
+    const medvis::Classification& classification, bool prefixReady, std::string& problem);
   bool PlaceRayGrid(vtkMedVisRaycastMapper* self, vtkMedVisRenderRequest::Geometry& geometry);
   bool FinishOffscreen(vtkMedVisRaycastMapper* self, vtkOpenGLRenderWindow* window,
     const vtkMedVisRenderRequest& request, const int windowViewport[4], const int windowRect[4],
@@ -619,7 +620,33 @@ int vtkMedVisRaycastMapper::GetAtlasBrickSize() const
 int vtkMedVisRaycastMapper::GetAtlasLevel() const
 {
   const vtkMedVisBrickAtlas& atlas = this->Internals->Atlas;
-  return atlas.GetBytes() > 0 ? atlas.GetLayout().Level : 0;
+  return atlas.GetBytes() > 0 ? atlas.GetCoarsestDrawnLevel() : 0;
+}
+
+namespace
+{
+// Level index l of level s = 2^l (1, 2, 4, 8), -1 for any other s.
+int LevelIndex(int level)
+{
+  for (int l = 0; l < vtkMedVisBrickAtlas::MaxLevels; ++l)
+  {
+    if (level == 1 << l)
+    {
+      return l;
+    }
+  }
+  return -1;
+}
+}
+
+vtkIdType vtkMedVisRaycastMapper::GetResidentBrickCountAtLevel(int level) const
+{
+  return this->Internals->Atlas.GetResidentBricks(LevelIndex(level));
+}
+
+vtkIdType vtkMedVisRaycastMapper::GetDrawnBrickCountAtLevel(int level) const
+{
+  return this->Internals->Atlas.GetDrawnBricks(LevelIndex(level));
 }
 
 //------------------------------------------------------------------------------
@@ -1057,8 +1084,9 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
 // Opacity rule for one component, over each brick's value range in data units), then the
 // atlas uploads the missing ones.
 bool vtkMedVisRaycastMapper::vtkInternals::UpdateResidency(vtkMedVisRaycastMapper* self,
-  vtkOpenGLRenderWindow* window, const vtkMedVisRenderRequest::Input& input,
-  const medvis::Classification& c, bool prefixReady, std::string& problem)
+  vtkOpenGLRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
+  const vtkMedVisRenderRequest::Input& input, const medvis::Classification& c, bool prefixReady,
+  std::string& problem)
 {
   int rule = -1;
   const bool culls = input.Components == 1 && !input.Mask.Enabled && !input.TwoD && prefixReady &&
@@ -1077,8 +1105,17 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateResidency(vtkMedVisRaycastMappe
   const bool gradients = input.Shade || input.GradientOpacity;
   std::vector<unsigned char> wanted;
   medvis::WantedBricks(this->Atlas, culls ? &v : nullptr, gradients, wanted);
-  const int result =
-    this->Atlas.Update(window, wanted, gradients, input.Property->GetInterpolationType(), problem);
+  // Over the budget, the level each wanted brick is drawn at: the nearest finest.
+  std::vector<signed char> levels;
+  const medvis::VolumeFrames frames = medvis::ComputeVolumeFrames(input.Image, volume->GetMatrix());
+  if (medvis::AssignLevels(this->Atlas.GetLayout(), input.Dims, wanted, &frames.IndexToWorld[0][0],
+        renderer->GetActiveCamera()->GetPosition(), levels) < 0)
+  {
+    problem = "The bricks that can be seen exceed the atlas's slots even at the coarsest level.";
+    return false;
+  }
+  const int result = this->Atlas.Update(
+    window, wanted, levels, gradients, input.Property->GetInterpolationType(), problem);
   self->LastUploadedBrickCount = this->Atlas.GetLastUploadedBricks();
   return result != vtkMedVisBrickAtlas::Failed;
 }
@@ -1226,7 +1263,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   // The atlas's resident bricks: those the table and the window may show (uploaded when missing).
   if (input.Atlas.Bricked &&
-    !in.UpdateResidency(this, renWin, input, classification, bricksReady, problem))
+    !in.UpdateResidency(this, renWin, ren, vol, input, classification, bricksReady, problem))
   {
     return fail(problem);
   }

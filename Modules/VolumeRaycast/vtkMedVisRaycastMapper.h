@@ -211,20 +211,27 @@
  * (Private/vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and its cost).
  * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
  * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
- * texture's within 1/255 and prints the differences. Over MaximumTextureMemory the whole
- * volume goes to a coarser level (GetAtlasLevel; TestMedVisRaycastBricking prints the image
- * error against full resolution). Only what can be seen is resident: for composite and additive
+ * texture's within 1/255 and prints the differences. Over MaximumTextureMemory each brick is
+ * drawn at a level of its own (1/1, 1/2, 1/4 or 1/8 per axis; an octree whose coarser bricks
+ * cover 2^3 finer ones in slots of the same size): every visible brick at least at 1/8, then
+ * refined, the nearest and coarsest first, while the slots the budget holds last (far bricks
+ * stay coarser); the coarser voxels are means (MIP maxima, MinIP minima) of the finer ones, and
+ * gradients there difference over the level's own voxels. A still frame re-plans the same and
+ * uploads nothing; a moving camera uploads the bricks that became finer (a slot whose brick is
+ * no longer drawn is reused). GetAtlasLevel, GetResidentBrickCountAtLevel and
+ * GetDrawnBrickCountAtLevel report it; TestMedVisRaycastBricking prints the image error against
+ * full resolution. Only what can be seen is resident: for composite and additive
  * of one component (no mask, no 2D table, skipping on) a brick whose values are all transparent
  * under the table and the window is not uploaded (exact: it reads as its minimum; shaded, the
  * visible bricks' face neighbours stay resident for the gradients, and the texture keeps every
  * slot: shaded, uploads are saved, not memory); a window that reveals bricks
  * uploads just those, one that hides uploads nothing (GetResidentBrickCount,
  * GetLastUploadedBrickCount, GetVolumeTextureBytes; Private/vtkMedVisBrickResidency.h). Not
- * supported yet: a level per brick (far bricks
- * coarser), axes beyond 2^16 voxels (refused), and more than one atlas texture (a volume whose
- * atlas exceeds the GL limit cubed, or one texture of more than 2^31 - 1 bytes, whose texel
- * offsets overflow 32-bit index math, is refused; a budget below that stores a coarser level;
- * TestMedVisRaycastBrickingLimits). A shading caveat: exactly on the voxel lattice
+ * supported yet: filtering across level seams (where a fine brick meets a coarse one the field
+ * steps between their values), axes beyond 2^16 voxels (refused), and more than one atlas
+ * texture (a volume whose atlas exceeds the GL limit cubed, or one texture of more than
+ * 2^31 - 1 bytes, whose texel offsets overflow 32-bit index math, is refused; a budget below
+ * that stores coarser levels; TestMedVisRaycastBrickingLimits). A shading caveat: exactly on the voxel lattice
  * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of
  * exactly 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress prints it.
  *
@@ -591,10 +598,12 @@ public:
    * Budget for the volume texture in bytes (default 0: only the OpenGL limits apply).
    * A volume above GL_MAX_3D_TEXTURE_SIZE (or above the budget) is drawn from a brick atlas
    * (bricks of 256^3 voxels, no user setting; Private/vtkMedVisBrickAtlas.h), 1-4
-   * components. When the full-resolution atlas exceeds the budget, the whole volume is stored
-   * at the first coarser level (1/2, 1/4 or 1/8 per axis, min/max preserving) that fits
-   * (GetAtlasLevel); when even 1/8 does not fit, or the atlas exceeds the GL limit cubed or
-   * 2^31 - 1 bytes (with no budget below that), the volume is refused with an error.
+   * components. When the full-resolution atlas exceeds the budget, the atlas has as many
+   * slots as the budget holds and each brick is drawn at a level of its own (1/1, 1/2, 1/4 or
+   * 1/8 per axis; the near ones finest; GetAtlasLevel, GetDrawnBrickCountAtLevel); when even
+   * every brick at 1/8 does not fit (with bricks down to 16 voxels), or the atlas exceeds the GL
+   * limit cubed or 2^31 - 1 bytes (with no budget below that), the volume is refused with an
+   * error.
    */
   vtkSetClampMacro(MaximumTextureMemory, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(MaximumTextureMemory, vtkIdType);
@@ -667,15 +676,30 @@ public:
    * brick atlas and its page table when the volume is bricked.
    */
   vtkIdType GetVolumeTextureBytes() const;
-  /** Bricks resident in the brick atlas now (0: the volume is one texture, or none). */
+  /**
+   * Bricks resident in the brick atlas now, at any level (0: the volume is one texture, or
+   * none). Over the budget a slot holds one brick of one level (GetResidentBrickCountAtLevel).
+   */
   vtkIdType GetResidentBrickCount() const;
+  /**
+   * Of those, the bricks of level `level` (1 full resolution, 2, 4, 8: 1/2, 1/4, 1/8 per axis):
+   * over the budget each brick is drawn at a level of its own (far bricks coarser), and bricks
+   * no longer drawn stay resident until their slot is needed.
+   */
+  vtkIdType GetResidentBrickCountAtLevel(int level) const;
+  /**
+   * Bricks of level `level` the last frame drew from (each covers level^3 bricks of full
+   * resolution; resident bricks kept but not drawn left out).
+   */
+  vtkIdType GetDrawnBrickCountAtLevel(int level) const;
   /** Bricks of the atlas the last frame uploaded (those it needed and lacked; 0 when none). */
   vtkGetMacro(LastUploadedBrickCount, vtkIdType);
   /** Core voxels per axis of the atlas's bricks (0 when the volume is not bricked). */
   int GetAtlasBrickSize() const;
   /**
-   * The level the atlas holds: 1 full resolution, 2, 4 or 8 (1/2, 1/4, 1/8 per axis, min/max
-   * preserving) when the full-resolution atlas exceeds MaximumTextureMemory; 0 when not bricked.
+   * The coarsest level the last frame drew from: 1 full resolution, 2, 4 or 8 (1/2, 1/4, 1/8
+   * per axis) when the full-resolution atlas exceeds MaximumTextureMemory (a level per brick:
+   * GetDrawnBrickCountAtLevel); 0 when not bricked.
    */
   int GetAtlasLevel() const;
 

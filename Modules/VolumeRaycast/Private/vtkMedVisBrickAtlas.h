@@ -53,22 +53,36 @@
  * atlas needs no more overlap: a missing brick is transparent as a whole, and a visible sample's
  * gradient reads at most one voxel into a face neighbour, which is kept resident.)
  *
- * Over the budget (MaximumTextureMemory): the whole volume is stored at the first coarser level
- * s = 2, 4 or 8 whose atlas fits (AtlasLayout::Level: a min/max-preserving downsampled copy,
- * built on the CPU, each component on its own), every brick at that one level; a still frame with
- * enough budget is full resolution.
- *
- * What it does not: decide when to brick, with which N or at which level
- * (vtkMedVisRenderRequest::CheckLimits plans the layout, medvis::PlanAtlas), decide which
- * bricks are wanted (vtkMedVisBrickResidency), evict bricks, or choose a level per brick (one
- * level for the whole volume, decided with every brick counted: residency saves memory under
- * the budget, it does not buy a finer level).
+ * Over the budget (MaximumTextureMemory), a level per brick (issue 16's item 2): the bricks
+ * form an octree of up to four levels, s = 1, 2, 4, 8. A brick of level s covers s^3 bricks of
+ * the finest level (s N fine voxels per axis) with N voxels of level s's downsampled copy of the
+ * volume in a slot of the same (N+1)^3 texels, so one slot size serves every level. Level s's
+ * voxel j sits on fine index s j (not the block centre s j + (s-1)/2: then a fine brick's
+ * positions, divided by s, lie in [0, N) of its coarse brick's slot, and the slot's one high
+ * neighbour still covers interpolation; medvis_raycast_atlas.glsl). Its value filters the
+ * s + 1 fine voxels [s j - s/2, s j + s/2] of each axis (built level by level from the one
+ * below, 3 voxels of that level, each component on its own), by the blend mode
+ * (AtlasLayout::Rule): MIP the maximum, MinIP the minimum (the extreme a projection keeps
+ * survives every level), every other mode the mean with weights 1/4, 1/2, 1/4 per axis (a
+ * mean keeps what compositing sees: session 8's rule, the min or the max whichever lay further
+ * from the block's mean, picked the minority value of every block, so bone surfaces became a
+ * salt-and-pepper of bone and soft tissue with random normals: RMSE 53/255 on the 8x stacked
+ * CT at 512 MiB, TestMedVisRaycastBricking prints the phantom's before and after). The bricks'
+ * value ranges (residency, the brick proxy, skipping) stay those of the fine data. Each frame
+ * vtkMedVisBrickResidency's AssignLevels says which level each visible brick is drawn at (the
+ * nearest bricks and the coarsest first refined, within the atlas's slots); Update uploads the
+ * bricks that are not resident at their level, reusing the slots of bricks no longer drawn
+ * (lazily: only when no slot is free), and the page table of each finest brick points to the
+ * slot that covers it, its level in w. At full resolution (the atlas fits the budget) there is
+ * one level, and everything is as before: one slot per brick, nothing evicted.
  *
  * Cost: memory (N+1)^3/N^3 of the voxels (about 1.2% more for N = 256, 4.7% for N = 64) plus
  * free slots and partial bricks' padding, for the resident bricks only (GetBytes() says what it
- * is); Prepare one CPU pass over the voxels (the slots' ranges); an upload copies each brick it
- * uploads through one brick-sized CPU buffer; per sample one page-table texelFetch, a branch and
- * a few ALU operations more than a single texture.
+ * is); over the budget at most the layout's slots. Prepare one CPU pass over the voxels (the
+ * slots' ranges), over the budget one more for level 2 (vtkSMPTools) and 1/8 of one for levels 4
+ * and 8, which the CPU keeps (1/8 + 1/64 + 1/512 of the voxel bytes); an upload copies each brick
+ * it uploads through one brick-sized CPU buffer; per sample one page-table texelFetch, a branch
+ * and a few ALU operations more than a single texture.
  */
 #ifndef vtkMedVisBrickAtlas_h
 #define vtkMedVisBrickAtlas_h
@@ -92,22 +106,46 @@ namespace medvis
 // Where each brick goes: decided once per frame by vtkMedVisRenderRequest::CheckLimits.
 struct AtlasLayout
 {
+  // How a coarser level's voxel summarises the fine voxels around it (vtkMedVisBrickAtlas.h).
+  enum LevelRule
+  {
+    Mean = 0,    // weights 1/4, 1/2, 1/4 per axis (composite and every mode but MIP and MinIP)
+    Maximum = 1, // MIP
+    Minimum = 2  // MinIP
+  };
   bool Bricked = false;           // the volume is drawn from the atlas (else one texture)
   int BrickSize = 0;              // N: core voxels of a brick along each axis (at most)
   int BrickDims[3] = { 0, 0, 0 }; // core voxels of a brick along each axis: min(N, dims)
-  int Bricks[3] = { 0, 0, 0 };    // bricks along each axis: ceil(dims / BrickDims)
+  int Bricks[3] = { 0, 0, 0 };    // finest bricks along each axis: ceil(dims / BrickDims)
   int Slots[3] = { 0, 0, 0 };     // slots of the atlas along each axis
   int AtlasDims[3] = { 0, 0, 0 }; // texels of the atlas: Slots * (BrickDims + 1)
   vtkIdType Bytes = 0;            // bytes of the atlas texture (page table not included)
-  // The stored level: 1 full resolution; s = 2, 4, 8 when the full atlas exceeds the budget:
-  // voxel j of the level, the min or the max of fine voxels [s j, s j + s) (whichever lies
-  // further from their mean: extremes survive, for MIP and MinIP), is centred on fine index
-  // s j + (s - 1) / 2. LevelDims: the level's voxels, ceil(dims / s); the bricks are the level's.
-  int Level = 1;
-  int LevelDims[3] = { 0, 0, 0 };
+  // Levels of the octree: 1 when every brick at full resolution fits (a slot for each brick);
+  // 4 (s = 1, 2, 4, 8) when that exceeds the budget: the atlas then has the slots the budget
+  // holds, and each frame draws each brick at one of the levels (vtkMedVisBrickResidency.h).
+  int Levels = 1;
+  int Rule = Mean; // of the coarser levels
   vtkIdType BrickCount() const
   {
     return static_cast<vtkIdType>(this->Bricks[0]) * this->Bricks[1] * this->Bricks[2];
+  }
+  vtkIdType SlotCount() const
+  {
+    return static_cast<vtkIdType>(this->Slots[0]) * this->Slots[1] * this->Slots[2];
+  }
+  // Bricks of level index l (s = 2^l) along each axis: ceil(Bricks / s).
+  void LevelBricks(int l, int out[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      out[a] = (this->Bricks[a] + (1 << l) - 1) >> l;
+    }
+  }
+  vtkIdType LevelBrickCount(int l) const
+  {
+    int b[3];
+    this->LevelBricks(l, b);
+    return static_cast<vtkIdType>(b[0]) * b[1] * b[2];
   }
 };
 
@@ -116,6 +154,13 @@ struct AtlasLayout
 // exceeds the limit. (Slots and Bytes: room for every brick, the most the atlas ever holds.)
 bool PlanAtlas(const int dims[3], int brickSize, int maxTexture, int bytesPerVoxel,
   AtlasLayout& out, std::string& problem);
+
+// Over the budget: turns `layout` (PlanAtlas's, every brick at full resolution) into the
+// octree's (Levels 4, coarser voxels by `rule`) with the most slots whose atlas and page table
+// fit `budget` bytes (the atlas alone at most `maxTextureBytes`); false when even every brick at
+// the coarsest level does not fit, with `coarsestBytes` what that level needs.
+bool PlanLevels(AtlasLayout& layout, int maxTexture, int bytesPerVoxel, vtkIdType budget,
+  vtkIdType maxTextureBytes, int rule, vtkIdType& coarsestBytes);
 
 // The grid of fewest slots of `slot` texels that holds `count` slots, each side within
 // `maxTexture` (the most cubic of equals); false when none does.
@@ -132,22 +177,26 @@ public:
     Uploaded = 1
   };
 
+  /** Levels of the octree at most (s = 1, 2, 4, 8). */
+  static constexpr int MaxLevels = 4;
+
   /** True when Prepare would start over (the scalars, dimensions, encoding or layout changed). */
   bool NeedsUpload(vtkDataArray* scalars, const int dims[3],
     const medvis::TextureEncoding& encoding, const medvis::AtlasLayout& layout) const;
 
   /**
    * The CPU side, every frame before Update: when NeedsUpload, frees the textures (nothing is
-   * resident), builds the stored level (layout.Level > 1) and the value range of every brick's
-   * slot, and returns true. `scalars` (1-4 components, `dims` voxels) must live until Update.
+   * resident), builds the coarser levels (layout.Levels > 1) and the value range of every finest
+   * brick's slot, and returns true. `scalars` (1-4 components, `dims` voxels) must live until
+   * Update.
    */
   bool Prepare(vtkWindow* window, vtkDataArray* scalars, const int dims[3],
     const medvis::TextureEncoding& encoding, const medvis::AtlasLayout& layout);
 
   /**
-   * Data values [lo, hi] of every texel of brick k's slot (its core and its high neighbour:
-   * every value a fetch that looks brick k up can interpolate); lo > hi when all are NaN.
-   * Multi-component data: component 0's.
+   * Data values [lo, hi] of every texel of finest brick k's slot (its core and its high
+   * neighbour: every value a fetch that looks brick k up can interpolate at full resolution);
+   * lo > hi when all are NaN. Multi-component data: component 0's.
    */
   void GetBrickRange(vtkIdType k, double& lo, double& hi) const
   {
@@ -156,17 +205,20 @@ public:
   }
 
   /**
-   * Makes the bricks with wanted[k] != 0 resident (every brick when `wanted` is empty): those not
-   * resident yet are uploaded into free slots (the atlas grows, its resident slots copied on the
-   * GPU, when it is full); a resident brick stays resident until Prepare starts over. The page
-   * table marks each brick that is not resident with its minimum value, which sampleVolume
-   * returns for it (the caller wants every brick whose values could show anything). With
-   * `everySlot` the texture has the layout's every slot (Residency above: frames with
-   * gradients). Then sets the filter for `interpolation`. On failure `error` says why and the
-   * textures are gone.
+   * Makes the finest bricks with wanted[k] != 0 resident (every brick when `wanted` is empty),
+   * brick k at level index levels[k] (s = 2^levels[k]; all at full resolution when `levels` is
+   * empty): the (brick, level) pairs not resident yet are uploaded into free slots (the atlas
+   * grows, its resident slots copied on the GPU, while it has fewer slots than the layout's;
+   * then the slots of pairs this frame does not draw are reused); a resident pair stays
+   * resident until its slot is needed or Prepare starts over. The page table points each wanted
+   * brick at its pair's slot (w = s), each other brick resident at full resolution at its own
+   * slot, and marks the rest with their minimum value, which sampleVolume returns for them (the
+   * caller wants every brick whose values could show anything). With `everySlot` the texture
+   * has the layout's every slot (Residency above: frames with gradients). Then sets the filter
+   * for `interpolation`. On failure `error` says why and the textures are gone.
    */
   Result Update(vtkOpenGLRenderWindow* window, const std::vector<unsigned char>& wanted,
-    bool everySlot, int interpolation, std::string& error);
+    const std::vector<signed char>& levels, bool everySlot, int interpolation, std::string& error);
 
   vtkTextureObject* GetAtlas() const { return this->Atlas; }
   vtkTextureObject* GetPageTable() const { return this->PageTable; }
@@ -174,8 +226,20 @@ public:
   const medvis::AtlasLayout& GetLayout() const { return this->Layout; }
   /** Whether Prepare holds a volume (the encoding and layout are its). */
   bool IsPrepared() const { return this->Scalars != nullptr; }
-  /** Bricks resident in the atlas (0 when none is uploaded). */
+  /** Slots holding a brick (at any level; 0 when none is uploaded). */
   vtkIdType GetResidentBricks() const { return this->Bytes > 0 ? this->Resident : 0; }
+  /** Of those, the bricks of level index l (s = 2^l). */
+  vtkIdType GetResidentBricks(int l) const;
+  /**
+   * Bricks of level index l (s = 2^l) the page table of the last Update points at (the level
+   * each visible part of the volume is drawn at; resident bricks kept but not drawn left out).
+   */
+  vtkIdType GetDrawnBricks(int l) const
+  {
+    return this->Bytes > 0 && l >= 0 && l < MaxLevels ? this->Drawn[l] : 0;
+  }
+  /** The coarsest level s the last Update's page table points at (1 at full resolution). */
+  int GetCoarsestDrawnLevel() const;
   /** Bricks the last Update uploaded from the CPU. */
   vtkIdType GetLastUploadedBricks() const { return this->LastUploaded; }
   /** Bytes of the atlas and the page table (0 when none is uploaded). */
@@ -187,28 +251,34 @@ public:
 
 private:
   bool Allocate(vtkOpenGLRenderWindow* window, vtkIdType capacity);
-  void FillBrick(vtkIdType k, std::vector<unsigned char>& brick) const;
+  void FillBrick(int l, vtkIdType c, std::vector<unsigned char>& brick) const;
   void SlotOrigin(vtkIdType slot, const int grid[3], int origin[3]) const;
   void FreeTextures(vtkWindow* window);
+  // The pair (level index l, brick c of that level) as one index into SlotOf.
+  vtkIdType PairIndex(int l, vtkIdType c) const { return this->LevelStart[l] + c; }
 
   vtkSmartPointer<vtkTextureObject> Atlas;
   vtkSmartPointer<vtkTextureObject> PageTable;
   medvis::TextureEncoding Encoding;
   medvis::AtlasLayout Layout;
-  vtkDataArray* Scalars = nullptr;     // identity only, never dereferenced
-  vtkDataArray* Source = nullptr;      // what the bricks are cut from this frame (scalars or Level)
-  vtkSmartPointer<vtkDataArray> Level; // the stored level when Layout.Level > 1
-  int SourceDims[3] = { 0, 0, 0 };     // voxels of Source
+  vtkDataArray* Scalars = nullptr; // identity only, never dereferenced
+  // Level index l's voxels (l = 0: the scalars, not owned) and their dimensions.
+  vtkDataArray* Sources[MaxLevels] = { nullptr, nullptr, nullptr, nullptr };
+  vtkSmartPointer<vtkDataArray> Coarse[MaxLevels]; // owned copies of levels 1..3
+  int SourceDims[MaxLevels][3] = {};
   vtkTimeStamp BuildTime;
   int Dims[3] = { 0, 0, 0 };
   int Components = 1; // channels of the atlas (the scalars' components)
   int Interpolation = -1;
-  std::vector<double> Ranges;    // (lo, hi) per brick, data values
-  std::vector<vtkIdType> SlotOf; // slot of each brick, -1 when not resident
-  std::vector<float> Pages;      // the page table as uploaded
-  vtkIdType Capacity = 0;        // slots of the atlas texture
-  int SlotGrid[3] = { 0, 0, 0 }; // ... along each axis
+  std::vector<double> Ranges;               // (lo, hi) per finest brick, data values
+  vtkIdType LevelStart[MaxLevels + 1] = {}; // first pair index of each level
+  std::vector<vtkIdType> SlotOf;            // slot of each pair, -1 when not resident
+  std::vector<vtkIdType> Occupant;          // pair of each slot, -1 when free
+  std::vector<float> Pages;                 // the page table as uploaded
+  vtkIdType Capacity = 0;                   // slots of the atlas texture
+  int SlotGrid[3] = { 0, 0, 0 };            // ... along each axis
   vtkIdType Resident = 0;
+  vtkIdType Drawn[MaxLevels] = { 0, 0, 0, 0 };
   vtkIdType LastUploaded = 0;
   vtkIdType Bytes = 0;
 };

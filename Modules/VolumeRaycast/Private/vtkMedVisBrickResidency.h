@@ -17,12 +17,23 @@
  * resident: there a transparent value still changes the picture, or the visibility is not the
  * table's alone.
  *
+ * A level per brick (issue 16's item 2), when every brick at full resolution exceeds the budget
+ * (AtlasLayout::Levels > 1): AssignLevels draws every wanted brick at the coarsest level
+ * (s = 8: one slot per 8^3 finest bricks), then refines, most important first, while the
+ * atlas's slots last: a brick of level s splits into its wanted children of level s / 2 when
+ * the slots they take beyond its own fit. Importance is s over the distance from the eye to the
+ * brick's world box (the angle one of its voxels spans, up to the spacing: the eye inside a
+ * brick refines it first), so every brick goes a level finer before any goes two, except where
+ * it is much farther: far bricks stay coarser. Deterministic: a still frame draws what the last
+ * one did (no upload); a moving camera re-plans and uploads the bricks that became finer.
+ *
  * What it does not: upload, evict or grow anything (vtkMedVisBrickAtlas::Update does). A window
  * or table change that hides bricks evicts none (no upload; the memory stays until the volume
  * changes); one that reveals bricks makes the atlas upload just those.
  *
  * Cost: per frame one prefix look-up per brick (a few dozen for 256^3 bricks of a 1 GB volume)
- * and, shaded, six neighbour marks per visible brick; the upload of the bricks that go up.
+ * and, shaded, six neighbour marks per visible brick; over the budget a priority queue over the
+ * bricks of every level (n log n, n about 1.15x the bricks); the upload of the bricks that go up.
  */
 #ifndef vtkMedVisBrickResidency_h
 #define vtkMedVisBrickResidency_h
@@ -35,6 +46,8 @@ class vtkMedVisBrickAtlas;
 
 namespace medvis
 {
+struct AtlasLayout;
+
 /**
  * `wanted[k]` = 1 for each brick of `atlas` (prepared) that must be resident under
  * `visibility` (the Opacity rule, values in data units: CodeScale 1, CodeOffset 0), widened by
@@ -44,6 +57,18 @@ namespace medvis
 long long WantedBricks(const vtkMedVisBrickAtlas& atlas,
   const vtkMedVisBrickProxy::Visibility* visibility, bool gradients,
   std::vector<unsigned char>& wanted);
+
+/**
+ * Over the budget (layout.Levels > 1): `levels[k]` = the level index (s = 2^levels[k]) wanted
+ * finest brick k is drawn at, -1 for the others (`wanted` empty: every brick), within the
+ * layout's SlotCount() slots, most important bricks finest (above). `indexToWorld`: the
+ * volume's voxel index to world matrix (column-major 4x4), `eye` the camera's world position.
+ * Returns the slots the plan takes, -1 when even the coarsest level's wanted bricks do not fit.
+ * At full resolution (Levels 1): `levels` empty, returns the wanted count.
+ */
+long long AssignLevels(const AtlasLayout& layout, const int dims[3],
+  const std::vector<unsigned char>& wanted, const double indexToWorld[16], const double eye[3],
+  std::vector<signed char>& levels);
 }
 
 #endif

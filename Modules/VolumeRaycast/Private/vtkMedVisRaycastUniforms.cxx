@@ -405,11 +405,6 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     const float brick[3] = { static_cast<float>(atlas.BrickDims[0]),
       static_cast<float>(atlas.BrickDims[1]), static_cast<float>(atlas.BrickDims[2]) };
     program->SetUniform3f("in_atlasBrick", brick);
-    const float last[3] = { atlas.LevelDims[0] - 1.f, atlas.LevelDims[1] - 1.f,
-      atlas.LevelDims[2] - 1.f };
-    program->SetUniform3f("in_atlasLevelLast", last);
-    const float level[2] = { static_cast<float>(atlas.Level), 0.5f * (atlas.Level - 1) };
-    program->SetUniform2f("in_atlasLevel", level);
   }
   if (r.Skipping)
   {

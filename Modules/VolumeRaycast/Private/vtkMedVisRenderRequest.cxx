@@ -297,39 +297,47 @@ bool vtkMedVisRenderRequest::CheckLimits(
     problem = why.str();
     return false;
   }
-  input.Atlas.Level = 1;
-  std::copy(dims, dims + 3, input.Atlas.LevelDims);
   auto bytesOf = [](const medvis::AtlasLayout& a) { return a.Bytes + a.BrickCount() * 16; };
   const vtkIdType fullBytes = bytesOf(input.Atlas);
-  // Over the budget: the first coarser level (1/2, 1/4, 1/8 per axis) whose atlas fits.
-  for (int level = 2; budget > 0 && bytesOf(input.Atlas) > budget && level <= 8; level *= 2)
+  // Over the budget: a level per brick (vtkMedVisBrickAtlas.h) in the slots the budget holds,
+  // every brick at least at the coarsest level (1/8 per axis). A slot holds N^3 voxels at every
+  // level, so a volume of few bricks (one brick's slot over the budget) takes bricks half as
+  // large, down to 16 voxels, until its coarsest level fits.
+  if (budget > 0 && fullBytes > budget)
   {
-    int levelDims[3];
-    for (int a = 0; a < 3; ++a)
+    const int rule = input.BlendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
+      ? medvis::AtlasLayout::Maximum
+      : (input.BlendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? medvis::AtlasLayout::Minimum
+                                                                     : medvis::AtlasLayout::Mean);
+    vtkIdType coarsestBytes = 0;
+    bool planned = false;
+    for (int n = brickSize; !planned && n >= std::min(brickSize, 16); n /= 2)
     {
-      levelDims[a] = (dims[a] + level - 1) / level;
+      medvis::AtlasLayout levels;
+      vtkIdType needs = 0;
+      planned = medvis::PlanAtlas(dims, n, max3D, texelBytes, levels, atlasProblem) &&
+        medvis::PlanLevels(levels, max3D, texelBytes, budget, maxTextureBytes, rule, needs);
+      coarsestBytes = n == brickSize ? needs : coarsestBytes;
+      if (planned)
+      {
+        input.Atlas = levels;
+      }
     }
-    medvis::AtlasLayout coarse;
-    if (medvis::PlanAtlas(levelDims, brickSize, max3D, texelBytes, coarse, atlasProblem))
+    if (!planned)
     {
-      coarse.Level = level;
-      std::copy(levelDims, levelDims + 3, coarse.LevelDims);
-      input.Atlas = coarse;
+      why << "; its bricks need " << fullBytes << " bytes at full resolution and " << coarsestBytes
+          << " at the coarsest level (1/8 per axis), more than the budget "
+             "MaximumTextureMemory = "
+          << budget << " bytes.";
+      problem = why.str();
+      input.Atlas = medvis::AtlasLayout();
+      return false;
     }
-  }
-  if (budget > 0 && bytesOf(input.Atlas) > budget)
-  {
-    why << "; its bricks need " << fullBytes << " bytes at full resolution and "
-        << bytesOf(input.Atlas) << " at the coarsest level (1/" << input.Atlas.Level
-        << " per axis), more than the budget MaximumTextureMemory = " << budget << " bytes.";
-    problem = why.str();
-    input.Atlas = medvis::AtlasLayout();
-    return false;
   }
   if (input.Atlas.Bytes > maxTextureBytes)
   {
-    why << "; its atlas needs " << input.Atlas.Bytes << " bytes at level 1/" << input.Atlas.Level
-        << ", more than the " << maxTextureBytes
+    why << "; its atlas needs " << input.Atlas.Bytes << " bytes at full resolution, more than the "
+        << maxTextureBytes
         << " bytes one texture can address with 32-bit offsets (a budget MaximumTextureMemory "
            "below that stores a coarser level).";
     problem = why.str();

@@ -6,7 +6,9 @@
 //                   isosurfaces, DRR, slice, clip planes (keep, cut-away), cropping, nearest,
 //                   skipping off, bricks that do not divide the volume; windowing costs no upload;
 //                   two components (composite, windowed, shaded, MIP, over the budget); only
-//                   what can be seen resident (a bone look; windows that reveal and hide)
+//                   what can be seen resident (a bone look; windows that reveal and hide);
+//                   a level per brick under budgets below the full atlas (near bricks finer,
+//                   memory under the budget, counters per level, error printed)
 //   -group stress   rays running along brick faces (axis-parallel, pixel rays on the face
 //                   planes; composite, MIP; shaded only printed, see RunStress), a camera
 //                   inside the volume at a corner of eight bricks, shaded
@@ -19,6 +21,8 @@
 //                   nothing drawn, no GL error; two components beyond the GL limit draw.
 #include "MedVisTestHelpers.h"
 
+#include "Private/vtkMedVisBrickAtlas.h"
+#include "Private/vtkMedVisBrickResidency.h"
 #include "Private/vtkMedVisOpenGL.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -457,14 +461,182 @@ void CheckBudget(const char* what, vtkRenderWindow* window, vtkMedVisRaycastMapp
   const bool compared = metrics->Compare(coarse, full);
   MEDVIS_CHECK_MSG(compared, what << ": the comparison did not run");
   std::printf("%-40s budget %lld bytes: level 1/%d, %lld texture bytes (full resolution level %d);"
-              " against full resolution RMSE %.2f/255, max %.0f/255, footprint %lld px\n",
+              " against full resolution RMSE %.2f/255, max %.0f/255, footprint %lld px; bricks "
+              "drawn at 1/1, 1/2, 1/4, 1/8: %lld, %lld, %lld, %lld\n",
     what, static_cast<long long>(budget), mapper->GetAtlasLevel(),
     static_cast<long long>(mapper->GetVolumeTextureBytes()), fullLevel, 255.0 * metrics->GetRMSE(),
     255.0 * metrics->GetMaximumError(),
-    static_cast<long long>(metrics->GetNumberOfFootprintPixels()));
+    static_cast<long long>(metrics->GetNumberOfFootprintPixels()),
+    static_cast<long long>(mapper->GetDrawnBrickCountAtLevel(1)),
+    static_cast<long long>(mapper->GetDrawnBrickCountAtLevel(2)),
+    static_cast<long long>(mapper->GetDrawnBrickCountAtLevel(4)),
+    static_cast<long long>(mapper->GetDrawnBrickCountAtLevel(8)));
   mapper->SetMaximumTextureMemory(0);
   window->Render();
   CHECK(mapper->GetAtlasLevel() == fullLevel); // enough budget again: full resolution
+}
+
+// A level per brick (issue 16, item 2), the rule first (medvis::AssignLevels on a layout of
+// 4 x 4 x 4 bricks, the eye beyond one corner): every wanted brick at least at the coarsest
+// level, the bricks near the eye finer than the far ones, never more slots than the atlas has,
+// and with every slot all at full resolution.
+void CheckLevelRule()
+{
+  medvis::AtlasLayout layout;
+  layout.BrickSize = 64;
+  const int dims[3] = { 256, 256, 256 };
+  for (int a = 0; a < 3; ++a)
+  {
+    layout.BrickDims[a] = 64;
+    layout.Bricks[a] = 4;
+  }
+  layout.Levels = vtkMedVisBrickAtlas::MaxLevels;
+  const double identity[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  const double eye[3] = { -50.0, -50.0, -50.0 }; // beyond brick (0, 0, 0)
+  std::vector<signed char> levels;
+  const std::vector<unsigned char> all;
+  // 22 slots: the 8 bricks of level 2, two of them split into their 8 children (7 more each).
+  const int slots[3][3] = { { 2, 11, 1 }, { 64, 1, 1 }, { 1, 1, 1 } };
+  for (const auto& grid : slots)
+  {
+    std::copy(grid, grid + 3, layout.Slots);
+    const long long available = layout.SlotCount();
+    const long long used = medvis::AssignLevels(layout, dims, all, identity, eye, levels);
+    int coarsest = 0, nearest = levels.empty() ? -2 : levels[0],
+        farthest = levels.empty() ? -2 : levels[63];
+    long long fine = 0;
+    for (const signed char l : levels)
+    {
+      coarsest = std::max<int>(coarsest, l);
+      fine += l == 0 ? 1 : 0;
+    }
+    std::printf("level rule, %lld slots: %lld used, %lld bricks at 1/1, coarsest 1/%d; the brick "
+                "nearest the eye at 1/%d, the farthest at 1/%d\n",
+      available, used, fine, 1 << coarsest, 1 << nearest, 1 << farthest);
+    CHECK(levels.size() == 64 && used > 0 && used <= available);
+    if (available == 22)
+    {
+      MEDVIS_CHECK_MSG(nearest == 0 && farthest == 1 && coarsest == 1 && fine == 16,
+        "22 slots: nearest " << nearest << ", farthest " << farthest << ", " << fine << " fine");
+    }
+    else if (available == 64)
+    {
+      CHECK(used == 64 && fine == 64);
+    }
+    else
+    {
+      CHECK(used == 1 && coarsest == 2 && nearest == 2); // one slot: 1/4 covers the volume
+    }
+  }
+  // Only the wanted bricks count: with brick 0 alone wanted, 1 slot draws it at full resolution.
+  std::vector<unsigned char> one(64, 0);
+  one[0] = 1;
+  layout.Slots[0] = layout.Slots[1] = layout.Slots[2] = 1;
+  CHECK(medvis::AssignLevels(layout, dims, one, identity, eye, levels) == 1);
+  CHECK(levels.size() == 64 && levels[0] == 0 && levels[1] == -1);
+}
+
+// A level per brick on the GPU: the 256^3 phantom in 64 bricks of 64^3 under budgets of 36 and
+// 22 slots, seen from close by one corner (perspective): the texture under the budget, bricks
+// drawn at two levels (the counters per level add up to the resident count), a still frame
+// uploads nothing and draws the same picture, the camera at the opposite corner uploads the
+// bricks that became fine there; the error against full resolution printed; with enough budget
+// again every brick at full resolution, the picture equal to one texture's (1/255).
+void RunLevels()
+{
+  CheckLevelRule();
+  HeadScene s(256, 160, 160);
+  vtkMedVisRaycastMapper* m = s.Mapper;
+  const int n = 64;
+  const vtkIdType bricks = BricksFor(s.Image, n);
+  const vtkIdType slotBytes = 65LL * 65 * 65 * 2, pageBytes = bricks * 16;
+  vtkCamera* camera = s.Renderer->GetActiveCamera();
+  double center[3];
+  s.Image->GetCenter(center);
+  const double* b = s.Image->GetBounds();
+  const double size = b[1] - b[0];
+  auto corner = [&](double sign)
+  {
+    camera->SetFocalPoint(center);
+    camera->SetPosition(
+      center[0] + sign * 0.75 * size, center[1] - 0.75 * size, center[2] + sign * 0.45 * size);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(50.0);
+    s.Renderer->ResetCameraClippingRange();
+  };
+  corner(1.0);
+  s.Property->ShadeOn();
+  m->SetMaximumTextureMemory(0);
+  m->SetBrickSizeForTesting(0);
+  s.Window->Render();
+  vtkSmartPointer<vtkImageData> single = medvistest::Capture(s.Window);
+  m->SetBrickSizeForTesting(n);
+  s.Window->Render();
+  vtkSmartPointer<vtkImageData> full = medvistest::Capture(s.Window);
+  CHECK(m->GetAtlasLevel() == 1 && m->GetDrawnBrickCountAtLevel(2) == 0);
+  CHECK(m->GetResidentBrickCountAtLevel(1) == m->GetResidentBrickCount());
+  double previousRmse = 0.0;
+  for (const vtkIdType slots : { 36, 22 })
+  {
+    const vtkIdType budget = slots * slotBytes + pageBytes;
+    m->SetMaximumTextureMemory(budget);
+    s.Window->Render();
+    const std::string what = "level per brick, budget " + std::to_string(slots) + " slots";
+    MEDVIS_CHECK_MSG(m->GetLastRenderDrew(), what << ": did not draw");
+    CHECK(glGetError() == GL_NO_ERROR);
+    vtkSmartPointer<vtkImageData> mixed = medvistest::Capture(s.Window);
+    const vtkIdType drawn1 = m->GetDrawnBrickCountAtLevel(1),
+                    drawn2 = m->GetDrawnBrickCountAtLevel(2);
+    const vtkIdType resident = m->GetResidentBrickCount();
+    vtkIdType perLevel = 0;
+    for (const int level : { 1, 2, 4, 8 })
+    {
+      perLevel += m->GetResidentBrickCountAtLevel(level);
+    }
+    vtkNew<vtkMedVisImageMetrics> metrics;
+    MEDVIS_CHECK_MSG(metrics->Compare(mixed, full), what << ": the comparison did not run");
+    const double rmse = 255.0 * metrics->GetRMSE();
+    std::printf("%-40s %lld texture bytes (budget %lld): drawn %lld bricks at 1/1, %lld at 1/2 "
+                "(%lld resident); against full resolution RMSE %.2f/255, max %.0f/255\n",
+      what.c_str(), static_cast<long long>(m->GetVolumeTextureBytes()),
+      static_cast<long long>(budget), static_cast<long long>(drawn1),
+      static_cast<long long>(drawn2), static_cast<long long>(resident), rmse,
+      255.0 * metrics->GetMaximumError());
+    MEDVIS_CHECK_MSG(m->GetVolumeTextureBytes() <= budget,
+      what << ": " << m->GetVolumeTextureBytes() << " texture bytes over " << budget);
+    MEDVIS_CHECK_MSG(drawn1 > 0 && drawn2 > 0 && m->GetAtlasLevel() == 2,
+      what << ": drawn " << drawn1 << " at 1/1, " << drawn2 << " at 1/2, level "
+           << m->GetAtlasLevel());
+    CHECK(perLevel == resident && resident <= slots);
+    // Fewer slots, fewer fine bricks, no smaller error.
+    CHECK(rmse >= previousRmse);
+    previousRmse = rmse;
+    // A still frame: nothing uploaded, the same picture.
+    s.Window->Render();
+    CHECK(m->GetLastUploadedBrickCount() == 0);
+    CHECK(PrintDifference((what + ", still frame").c_str(), mixed, medvistest::Capture(s.Window), n,
+            bricks, m->GetResidentBrickCount()) == 0.0);
+    // The opposite corner: other bricks are near now, they go up at full resolution.
+    corner(-1.0);
+    s.Window->Render();
+    const vtkIdType uploaded = m->GetLastUploadedBrickCount();
+    std::printf("%-40s the opposite corner: %lld bricks uploaded, drawn %lld at 1/1, %lld at 1/2, "
+                "%lld texture bytes\n",
+      what.c_str(), static_cast<long long>(uploaded),
+      static_cast<long long>(m->GetDrawnBrickCountAtLevel(1)),
+      static_cast<long long>(m->GetDrawnBrickCountAtLevel(2)),
+      static_cast<long long>(m->GetVolumeTextureBytes()));
+    CHECK(uploaded > 0 && m->GetDrawnBrickCountAtLevel(1) > 0);
+    CHECK(m->GetVolumeTextureBytes() <= budget);
+    corner(1.0);
+  }
+  // Enough budget again: every brick at full resolution, as exact as before.
+  m->SetMaximumTextureMemory(0);
+  s.Window->Render();
+  CHECK(m->GetAtlasLevel() == 1 && m->GetDrawnBrickCountAtLevel(2) == 0);
+  CHECK(PrintDifference("level per brick, enough budget again", single,
+          medvistest::Capture(s.Window), n, bricks, m->GetResidentBrickCount()) <= 1.0);
+  s.Property->ShadeOff();
 }
 
 void RunStress()
@@ -816,6 +988,7 @@ int TestMedVisRaycastBricking(int argc, char* argv[])
     RunPhantom();
     RunComponents();
     RunResidency();
+    RunLevels();
   }
   else if (group == "stress")
     RunStress();

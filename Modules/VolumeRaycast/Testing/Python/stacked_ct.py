@@ -15,8 +15,9 @@ its brick atlas with no setting. What is checked:
   z bricks do not line up with the copies: brick faces at 256 k, copies at 269 k) equals the 1x
   CT's picture of the same view, one texture, within 1/255 (bricked against single texture, the
   bound of TestMedVisRaycastBricking), composite shaded and MIP;
-- with a budget below the volume (MaximumTextureMemory 512 MiB) it goes to the 1/2 level, the
-  texture bytes stay under the budget, and the image error against full resolution is printed.
+- with a budget below the volume (MaximumTextureMemory 512 MiB) its bricks are drawn at levels of
+  their own, 1/2 the coarsest, the texture bytes stay under the budget, and the image error
+  against full resolution is printed with the bricks drawn at each level.
 """
 import os
 from pathlib import Path
@@ -256,8 +257,11 @@ def test_stacked_ct_is_bricked_and_equals_one_copy(ct, window):
             assert mapper.GetLastRenderDrew()
             level, texture_bytes = mapper.GetAtlasLevel(), mapper.GetVolumeTextureBytes()
             rmse, worst, footprint = compare(coarse, shot)
+            drawn = ", ".join(f"{mapper.GetDrawnBrickCountAtLevel(s)} at 1/{s}"
+                              for s in (1, 2, 4, 8))
             print(f"{name}, budget {budget} bytes: level 1/{level}, "
-                  f"{mapper.GetResidentBrickCount()} bricks, {texture_bytes} texture bytes; "
+                  f"{mapper.GetResidentBrickCount()} bricks ({drawn}), "
+                  f"{texture_bytes} texture bytes; "
                   f"against full resolution RMSE {rmse:.2f}/255, max {worst:.0f}/255")
             assert level >= 2
             assert 0 < texture_bytes <= budget
