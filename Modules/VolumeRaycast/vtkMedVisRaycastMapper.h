@@ -231,9 +231,10 @@
  * steps between their values), axes beyond 2^16 voxels (refused), and more than one atlas
  * texture (a volume whose atlas exceeds the GL limit cubed, or one texture of more than
  * 2^31 - 1 bytes, whose texel offsets overflow 32-bit index math, is refused; a budget below
- * that stores coarser levels; TestMedVisRaycastBrickingLimits). A shading caveat: exactly on the voxel lattice
- * next to an edge, an atlas position about 1e-5 voxel off turns one texture's gradient of
- * exactly 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress prints it.
+ * that stores coarser levels; TestMedVisRaycastBrickingLimits). A shading caveat: exactly on the
+ * voxel lattice next to an edge, an atlas position about 1e-5 voxel off turns one texture's
+ * gradient of exactly 0 (unlit) into a tiny one (lit); TestMedVisRaycastBricking -group stress
+ * prints it.
  *
  * Cost: the scalars are uploaded once in their native precision (1 byte per voxel for 8-bit
  * data, 2 for 16-bit, 4 for float, int32 and double are converted to float; times the number
