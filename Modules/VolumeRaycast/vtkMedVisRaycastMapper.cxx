@@ -28,6 +28,7 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
@@ -1108,8 +1109,11 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateResidency(vtkMedVisRaycastMappe
   // Over the budget, the level each wanted brick is drawn at: the nearest finest.
   std::vector<signed char> levels;
   const medvis::VolumeFrames frames = medvis::ComputeVolumeFrames(input.Image, volume->GetMatrix());
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkMatrix4x4* worldToClip =
+    camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1.0, 1.0);
   if (medvis::AssignLevels(this->Atlas.GetLayout(), input.Dims, wanted, &frames.IndexToWorld[0][0],
-        renderer->GetActiveCamera()->GetPosition(), levels) < 0)
+        camera->GetPosition(), &worldToClip->Element[0][0], levels) < 0)
   {
     problem = "The bricks that can be seen exceed the atlas's slots even at the coarsest level.";
     return false;

@@ -140,62 +140,72 @@ namespace
 template <typename T>
 void Downsample(const T* in, const int d[3], const int c[3], int nc, int rule, T* out)
 {
-  const double weight[3] = { 0.25, 0.5, 0.25 };
+  // Integer weights 1, 2, 1 per axis (sum 64): exact sums for integer types (64-bit).
+  using Sum = typename std::conditional<std::is_integral<T>::value, long long, double>::type;
   vtkSMPTools::For(0, c[2],
     [&](vtkIdType z0, vtkIdType z1)
     {
-      for (vtkIdType z = z0; z < z1; ++z)
+      std::vector<vtkIdType> xs(static_cast<size_t>(3 * c[0]));
+      for (int x = 0; x < c[0]; ++x)
       {
-        vtkIdType zs[3], ys[3], xs[3];
         for (int t = 0; t < 3; ++t)
         {
-          zs[t] = std::min<vtkIdType>(std::max<vtkIdType>(2 * z - 1 + t, 0), d[2] - 1);
+          xs[3 * x + t] = std::min<vtkIdType>(std::max(2 * x - 1 + t, 0), d[0] - 1) * nc;
         }
+      }
+      for (vtkIdType z = z0; z < z1; ++z)
+      {
         for (int y = 0; y < c[1]; ++y)
         {
-          for (int t = 0; t < 3; ++t)
+          // The 9 input rows of output row (z, y), and their weights.
+          const T* rows[9];
+          Sum weights[9];
+          for (int k = 0; k < 3; ++k)
           {
-            ys[t] = std::min<vtkIdType>(std::max(2 * y - 1 + t, 0), d[1] - 1);
+            const vtkIdType zk =
+              std::min<vtkIdType>(std::max<vtkIdType>(2 * z - 1 + k, 0), d[2] - 1);
+            for (int j = 0; j < 3; ++j)
+            {
+              const vtkIdType yj = std::min<vtkIdType>(std::max(2 * y - 1 + j, 0), d[1] - 1);
+              rows[3 * k + j] = in + (zk * d[1] + yj) * d[0] * nc;
+              weights[3 * k + j] = static_cast<Sum>((k == 1 ? 2 : 1) * (j == 1 ? 2 : 1));
+            }
           }
           T* o = out + ((z * c[1] + y) * c[0]) * nc;
           for (int x = 0; x < c[0]; ++x)
           {
-            for (int t = 0; t < 3; ++t)
+            const vtkIdType* xi = xs.data() + 3 * x;
+            for (int comp = 0; comp < nc; ++comp, ++o)
             {
-              xs[t] = std::min<vtkIdType>(std::max(2 * x - 1 + t, 0), d[0] - 1);
-            }
-            for (int comp = 0; comp < nc; ++comp)
-            {
-              double sum = 0.0;
-              T lo = in[((zs[1] * d[1] + ys[1]) * d[0] + xs[1]) * nc + comp], hi = lo;
-              for (int k = 0; k < 3; ++k)
-                for (int j = 0; j < 3; ++j)
+              if (rule == medvis::AtlasLayout::Mean)
+              {
+                Sum sum = 0;
+                for (int r = 0; r < 9; ++r)
                 {
-                  const T* row = in + (zs[k] * d[1] + ys[j]) * d[0] * nc + comp;
-                  for (int i = 0; i < 3; ++i)
-                  {
-                    const T v = row[xs[i] * nc];
-                    sum += weight[k] * weight[j] * weight[i] * static_cast<double>(v);
-                    lo = v < lo ? v : lo; // NaN compares false: ignored by the extremes
-                    hi = v > hi ? v : hi;
-                  }
+                  const T* row = rows[r] + comp;
+                  sum += weights[r] *
+                    (static_cast<Sum>(row[xi[0]]) + 2 * static_cast<Sum>(row[xi[1]]) +
+                      static_cast<Sum>(row[xi[2]]));
                 }
-              if (rule == medvis::AtlasLayout::Maximum)
-              {
-                *o++ = hi;
-              }
-              else if (rule == medvis::AtlasLayout::Minimum)
-              {
-                *o++ = lo;
-              }
-              else if (std::is_integral<T>::value)
-              {
-                // Within [lo, hi]: representable.
-                *o++ = static_cast<T>(std::floor(sum + 0.5));
+                // Rounded to the nearest (halves up) for integer types: within the taps' range.
+                *o = std::is_integral<T>::value
+                  ? static_cast<T>(std::floor(static_cast<double>(sum + 32) / 64.0))
+                  : static_cast<T>(static_cast<double>(sum) / 64.0);
               }
               else
               {
-                *o++ = static_cast<T>(sum);
+                const bool max = rule == medvis::AtlasLayout::Maximum;
+                T best = rows[4][comp + xi[1]];
+                for (int r = 0; r < 9; ++r)
+                {
+                  const T* row = rows[r] + comp;
+                  for (int i = 0; i < 3; ++i)
+                  {
+                    const T v = row[xi[i]];
+                    best = (max ? v > best : v < best) ? v : best; // NaN: ignored
+                  }
+                }
+                *o = best;
               }
             }
           }

@@ -59,15 +59,18 @@
  * volume in a slot of the same (N+1)^3 texels, so one slot size serves every level. Level s's
  * voxel j sits on fine index s j (not the block centre s j + (s-1)/2: then a fine brick's
  * positions, divided by s, lie in [0, N) of its coarse brick's slot, and the slot's one high
- * neighbour still covers interpolation; medvis_raycast_atlas.glsl). Its value filters the
- * s + 1 fine voxels [s j - s/2, s j + s/2] of each axis (built level by level from the one
- * below, 3 voxels of that level, each component on its own), by the blend mode
- * (AtlasLayout::Rule): MIP the maximum, MinIP the minimum (the extreme a projection keeps
- * survives every level), every other mode the mean with weights 1/4, 1/2, 1/4 per axis (a
- * mean keeps what compositing sees: session 8's rule, the min or the max whichever lay further
- * from the block's mean, picked the minority value of every block, so bone surfaces became a
- * salt-and-pepper of bone and soft tissue with random normals: RMSE 53/255 on the 8x stacked
- * CT at 512 MiB, TestMedVisRaycastBricking prints the phantom's before and after). The bricks'
+ * neighbour still covers interpolation; medvis_raycast_atlas.glsl). Level 2s is built on the
+ * CPU from level s: its voxel j filters voxels 2j - 1, 2j, 2j + 1 of level s along each axis
+ * (27 voxels; level 2 from the fine voxels 2j - 1 .. 2j + 1), each component on its own, by the
+ * blend mode (AtlasLayout::Rule): MIP the maximum, MinIP the minimum (the extreme a projection
+ * keeps survives every level, at the price of a one-voxel dilation per level), every other mode
+ * the mean with weights 1/4, 1/2, 1/4 per axis. (Session 8's rule, the min or the max of each
+ * 2^3 block whichever lay further from the block's mean, picks the block's minority value: a
+ * block of 7 bone voxels and 1 soft tissue became soft tissue and one of 1 bone and 7 soft
+ * tissue bone, so surfaces turned to a salt-and-pepper with random normals; RMSE 53/255 on the
+ * 8x stacked CT at 512 MiB. Compositing needs what the samples average to.) Thin bright
+ * structures (a skull shell of a few voxels) still fade at 1/4 and 1/8: a value-domain
+ * downsample cannot keep their opacity (TestMedVisRaycastBricking prints the error). The bricks'
  * value ranges (residency, the brick proxy, skipping) stay those of the fine data. Each frame
  * vtkMedVisBrickResidency's AssignLevels says which level each visible brick is drawn at (the
  * nearest bricks and the coarsest first refined, within the atlas's slots); Update uploads the

@@ -66,23 +66,42 @@ namespace medvis
 {
 namespace
 {
-// Distance from `eye` to the world box of voxel index box [lo, hi] (0 inside).
-double DistanceToBox(
-  const double m[16], const double lo[3], const double hi[3], const double eye[3])
+// Distance from `eye` to the world box of voxel index box [lo, hi] (0 inside), and whether the
+// box may be in view: not all of its corners beyond one side of the clip volume of
+// `worldToClip` (row-major; null: every box is in view).
+double DistanceToBox(const double m[16], const double* worldToClip, const double lo[3],
+  const double hi[3], const double eye[3], bool& inView)
 {
   double wlo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, whi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+  int outside[6] = { 0, 0, 0, 0, 0, 0 }; // corners beyond -x, +x, -y, +y, -z, +z
   for (int corner = 0; corner < 8; ++corner)
   {
     const double i[3] = { corner & 1 ? hi[0] : lo[0], corner & 2 ? hi[1] : lo[1],
       corner & 4 ? hi[2] : lo[2] };
+    double w[3];
     for (int r = 0; r < 3; ++r)
     {
       // Column-major: element (r, c) at m[c * 4 + r].
-      const double w = m[r] * i[0] + m[4 + r] * i[1] + m[8 + r] * i[2] + m[12 + r];
-      wlo[r] = std::min(wlo[r], w);
-      whi[r] = std::max(whi[r], w);
+      w[r] = m[r] * i[0] + m[4 + r] * i[1] + m[8 + r] * i[2] + m[12 + r];
+      wlo[r] = std::min(wlo[r], w[r]);
+      whi[r] = std::max(whi[r], w[r]);
+    }
+    if (worldToClip)
+    {
+      double clip[4];
+      for (int r = 0; r < 4; ++r)
+      {
+        const double* row = worldToClip + 4 * r;
+        clip[r] = row[0] * w[0] + row[1] * w[1] + row[2] * w[2] + row[3];
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        outside[2 * a] += clip[a] < -clip[3] ? 1 : 0;
+        outside[2 * a + 1] += clip[a] > clip[3] ? 1 : 0;
+      }
     }
   }
+  inView = std::find(outside, outside + 6, 8) == outside + 6;
   double d2 = 0.0;
   for (int r = 0; r < 3; ++r)
   {
@@ -95,7 +114,7 @@ double DistanceToBox(
 
 long long AssignLevels(const AtlasLayout& layout, const int dims[3],
   const std::vector<unsigned char>& wanted, const double indexToWorld[16], const double eye[3],
-  std::vector<signed char>& levels)
+  const double* worldToClip, std::vector<signed char>& levels)
 {
   const vtkIdType count = layout.BrickCount();
   levels.clear();
@@ -110,87 +129,93 @@ long long AssignLevels(const AtlasLayout& layout, const int dims[3],
   }
   const int top = layout.Levels - 1;
   const int* fb = layout.Bricks;
-  // Per level: which of its bricks hold a wanted finest brick, and how many wanted children.
-  std::vector<std::vector<unsigned char>> any(layout.Levels);
-  std::vector<std::vector<int>> children(layout.Levels);
+  // Per level: the wanted finest bricks inside each brick, those drawn from it (users), and
+  // whether the refinement reached it (assigned: its wanted bricks are drawn from it or finer).
+  std::vector<std::vector<int>> inside(layout.Levels), users(layout.Levels);
+  std::vector<std::vector<unsigned char>> assigned(layout.Levels);
   int grids[8][3];
   for (int l = 0; l < layout.Levels; ++l)
   {
     layout.LevelBricks(l, grids[l]);
-    any[l].assign(static_cast<size_t>(layout.LevelBrickCount(l)), 0);
-    children[l].assign(any[l].size(), 0);
+    inside[l].assign(static_cast<size_t>(layout.LevelBrickCount(l)), 0);
+    users[l].assign(inside[l].size(), 0);
+    assigned[l].assign(inside[l].size(), 0);
   }
   auto index = [&](int l, const int b[3])
   { return (static_cast<vtkIdType>(b[2]) * grids[l][1] + b[1]) * grids[l][0] + b[0]; };
+  auto coords = [&](int l, vtkIdType c, int b[3])
+  {
+    b[0] = static_cast<int>(c % grids[l][0]);
+    b[1] = static_cast<int>((c / grids[l][0]) % grids[l][1]);
+    b[2] = static_cast<int>(c / (static_cast<vtkIdType>(grids[l][0]) * grids[l][1]));
+  };
   for (vtkIdType k = 0; k < count; ++k)
   {
-    if (!(wanted.empty() || wanted[k]))
+    if (wanted.empty() || wanted[k])
     {
-      continue;
-    }
-    const int f[3] = { static_cast<int>(k % fb[0]), static_cast<int>((k / fb[0]) % fb[1]),
-      static_cast<int>(k / (static_cast<vtkIdType>(fb[0]) * fb[1])) };
-    for (int l = 0; l < layout.Levels; ++l)
-    {
-      const int b[3] = { f[0] >> l, f[1] >> l, f[2] >> l };
-      unsigned char& mark = any[l][index(l, b)];
-      if (mark)
+      int f[3];
+      coords(0, k, f);
+      for (int l = 0; l < layout.Levels; ++l)
       {
-        break; // its coarser ancestors are marked and counted already
-      }
-      mark = 1;
-      if (l + 1 < layout.Levels)
-      {
-        const int parent[3] = { b[0] >> 1, b[1] >> 1, b[2] >> 1 };
-        ++children[l + 1][index(l + 1, parent)];
+        const int b[3] = { f[0] >> l, f[1] >> l, f[2] >> l };
+        ++inside[l][index(l, b)];
       }
     }
   }
-  // Every wanted brick at the coarsest level, then refinements by importance.
+  // Every wanted brick at the coarsest level.
   long long slots = 0;
-  for (const unsigned char mark : any[top])
+  for (size_t c = 0; c < inside[top].size(); ++c)
   {
-    slots += mark;
+    users[top][c] = inside[top][c];
+    assigned[top][c] = inside[top][c] > 0 ? 1 : 0;
+    slots += assigned[top][c];
   }
   const long long available = layout.SlotCount();
   if (slots > available)
   {
     return -1;
   }
-  // final[l][c]: drawn at level l.
-  std::vector<std::vector<unsigned char>> drawnAt(layout.Levels);
-  for (int l = 0; l < layout.Levels; ++l)
-  {
-    drawnAt[l].assign(any[l].size(), 0);
-  }
+  // Refinements, most important first: a child brick (level l) of a brick drawn at level l + 1
+  // takes its wanted bricks over: one slot more, none when it was the parent's last user. Its
+  // importance: 2^(l+1) over its distance from the eye, far below every brick in view when it
+  // is out of view.
   using Entry = std::tuple<double, int, vtkIdType>; // importance, level, -brick
   std::priority_queue<Entry> queue;
   const int* n = layout.BrickDims;
-  auto push = [&](int l, vtkIdType c)
+  auto pushChildren = [&](int l, vtkIdType c)
   {
-    drawnAt[l][c] = 1;
-    if (l == 0)
+    int b[3];
+    coords(l, c, b);
+    for (int corner = 0; corner < 8; ++corner)
     {
-      return;
+      const int ch[3] = { 2 * b[0] + (corner & 1), 2 * b[1] + ((corner >> 1) & 1),
+        2 * b[2] + ((corner >> 2) & 1) };
+      if (ch[0] >= grids[l - 1][0] || ch[1] >= grids[l - 1][1] || ch[2] >= grids[l - 1][2])
+      {
+        continue;
+      }
+      const vtkIdType child = index(l - 1, ch);
+      if (inside[l - 1][child] == 0)
+      {
+        continue;
+      }
+      double lo[3], hi[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = std::min(static_cast<double>(ch[a]) * (n[a] << (l - 1)), dims[a] - 1.0);
+        hi[a] = std::min(static_cast<double>(ch[a] + 1) * (n[a] << (l - 1)), dims[a] - 1.0);
+      }
+      bool inView = true;
+      const double d = DistanceToBox(indexToWorld, worldToClip, lo, hi, eye, inView);
+      const double importance = (d > 0.0 ? (1 << l) / d : HUGE_VAL) * (inView ? 1.0 : 1e-9);
+      queue.emplace(importance, l - 1, -child);
     }
-    const int b[3] = { static_cast<int>(c % grids[l][0]),
-      static_cast<int>((c / grids[l][0]) % grids[l][1]),
-      static_cast<int>(c / (static_cast<vtkIdType>(grids[l][0]) * grids[l][1])) };
-    double lo[3], hi[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      lo[a] = std::min(static_cast<double>(b[a]) * (n[a] << l), dims[a] - 1.0);
-      hi[a] = std::min(static_cast<double>(b[a] + 1) * (n[a] << l), dims[a] - 1.0);
-    }
-    const double d = DistanceToBox(indexToWorld, lo, hi, eye);
-    const double importance = d > 0.0 ? (1 << l) / d : HUGE_VAL;
-    queue.emplace(importance, l, -c);
   };
-  for (vtkIdType c = 0; c < static_cast<vtkIdType>(any[top].size()); ++c)
+  for (vtkIdType c = 0; c < static_cast<vtkIdType>(inside[top].size()); ++c)
   {
-    if (any[top][c])
+    if (assigned[top][c])
     {
-      push(top, c);
+      pushChildren(top, c);
     }
   }
   while (!queue.empty())
@@ -199,31 +224,25 @@ long long AssignLevels(const AtlasLayout& layout, const int dims[3],
     queue.pop();
     const int l = std::get<1>(e);
     const vtkIdType c = -std::get<2>(e);
-    const long long cost = children[l][c] - 1;
+    int b[3];
+    coords(l, c, b);
+    const int pb[3] = { b[0] >> 1, b[1] >> 1, b[2] >> 1 };
+    const vtkIdType parent = index(l + 1, pb);
+    const long long cost = users[l + 1][parent] == inside[l][c] ? 0 : 1;
     if (slots + cost > available)
     {
-      continue; // stays at level l; a cheaper brick may still fit
+      continue; // stays at level l + 1; a cheaper brick may still fit
     }
     slots += cost;
-    drawnAt[l][c] = 0;
-    const int b[3] = { static_cast<int>(c % grids[l][0]),
-      static_cast<int>((c / grids[l][0]) % grids[l][1]),
-      static_cast<int>(c / (static_cast<vtkIdType>(grids[l][0]) * grids[l][1])) };
-    for (int corner = 0; corner < 8; ++corner)
+    users[l + 1][parent] -= inside[l][c];
+    users[l][c] = inside[l][c];
+    assigned[l][c] = 1;
+    if (l > 0)
     {
-      const int ch[3] = { 2 * b[0] + (corner & 1), 2 * b[1] + ((corner >> 1) & 1),
-        2 * b[2] + ((corner >> 2) & 1) };
-      if (ch[0] < grids[l - 1][0] && ch[1] < grids[l - 1][1] && ch[2] < grids[l - 1][2])
-      {
-        const vtkIdType child = index(l - 1, ch);
-        if (any[l - 1][child])
-        {
-          push(l - 1, child);
-        }
-      }
+      pushChildren(l, c);
     }
   }
-  // Each wanted finest brick: the level of the one drawn brick that covers it.
+  // Each wanted finest brick: the finest level the refinement reached for it.
   levels.assign(static_cast<size_t>(count), -1);
   for (vtkIdType k = 0; k < count; ++k)
   {
@@ -231,12 +250,12 @@ long long AssignLevels(const AtlasLayout& layout, const int dims[3],
     {
       continue;
     }
-    const int f[3] = { static_cast<int>(k % fb[0]), static_cast<int>((k / fb[0]) % fb[1]),
-      static_cast<int>(k / (static_cast<vtkIdType>(fb[0]) * fb[1])) };
+    int f[3];
+    coords(0, k, f);
     for (int l = 0; l < layout.Levels; ++l)
     {
       const int b[3] = { f[0] >> l, f[1] >> l, f[2] >> l };
-      if (drawnAt[l][index(l, b)])
+      if (assigned[l][index(l, b)])
       {
         levels[k] = static_cast<signed char>(l);
         break;

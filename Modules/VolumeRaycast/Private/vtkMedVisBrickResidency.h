@@ -20,12 +20,15 @@
  * A level per brick (issue 16's item 2), when every brick at full resolution exceeds the budget
  * (AtlasLayout::Levels > 1): AssignLevels draws every wanted brick at the coarsest level
  * (s = 8: one slot per 8^3 finest bricks), then refines, most important first, while the
- * atlas's slots last: a brick of level s splits into its wanted children of level s / 2 when
- * the slots they take beyond its own fit. Importance is s over the distance from the eye to the
- * brick's world box (the angle one of its voxels spans, up to the spacing: the eye inside a
- * brick refines it first), so every brick goes a level finer before any goes two, except where
- * it is much farther: far bricks stay coarser. Deterministic: a still frame draws what the last
- * one did (no upload); a moving camera re-plans and uploads the bricks that became finer.
+ * atlas's slots last: one child of a brick drawn at level s (the level-s/2 brick over a
+ * 2^3 block of its bricks) takes the wanted bricks inside it over, for one slot more (none when
+ * it was the parent's last user: the parent's slot goes). Importance is s over the distance
+ * from the eye to the child's world box (the angle one of its voxels spans, up to the spacing:
+ * the eye inside a brick refines it first), a billion times less outside the view frustum, so
+ * the bricks in view refine first and every one goes a level finer before any goes two, except
+ * where it is much farther: far bricks stay coarser. Deterministic: a still frame draws what
+ * the last one did (no upload); a moving camera re-plans and uploads the bricks that became
+ * finer.
  *
  * What it does not: upload, evict or grow anything (vtkMedVisBrickAtlas::Update does). A window
  * or table change that hides bricks evicts none (no upload; the memory stays until the volume
@@ -62,13 +65,15 @@ long long WantedBricks(const vtkMedVisBrickAtlas& atlas,
  * Over the budget (layout.Levels > 1): `levels[k]` = the level index (s = 2^levels[k]) wanted
  * finest brick k is drawn at, -1 for the others (`wanted` empty: every brick), within the
  * layout's SlotCount() slots, most important bricks finest (above). `indexToWorld`: the
- * volume's voxel index to world matrix (column-major 4x4), `eye` the camera's world position.
+ * volume's voxel index to world matrix (column-major 4x4), `eye` the camera's world position,
+ * `worldToClip` its world to clip matrix (row-major 4x4, vtkCamera's composite projection;
+ * null: every brick in view).
  * Returns the slots the plan takes, -1 when even the coarsest level's wanted bricks do not fit.
  * At full resolution (Levels 1): `levels` empty, returns the wanted count.
  */
 long long AssignLevels(const AtlasLayout& layout, const int dims[3],
   const std::vector<unsigned char>& wanted, const double indexToWorld[16], const double eye[3],
-  std::vector<signed char>& levels);
+  const double* worldToClip, std::vector<signed char>& levels);
 }
 
 #endif

@@ -495,13 +495,13 @@ void CheckLevelRule()
   const double eye[3] = { -50.0, -50.0, -50.0 }; // beyond brick (0, 0, 0)
   std::vector<signed char> levels;
   const std::vector<unsigned char> all;
-  // 22 slots: the 8 bricks of level 2, two of them split into their 8 children (7 more each).
+  // 22, 64 and 1 slots.
   const int slots[3][3] = { { 2, 11, 1 }, { 64, 1, 1 }, { 1, 1, 1 } };
   for (const auto& grid : slots)
   {
     std::copy(grid, grid + 3, layout.Slots);
     const long long available = layout.SlotCount();
-    const long long used = medvis::AssignLevels(layout, dims, all, identity, eye, levels);
+    const long long used = medvis::AssignLevels(layout, dims, all, identity, eye, nullptr, levels);
     int coarsest = 0, nearest = levels.empty() ? -2 : levels[0],
         farthest = levels.empty() ? -2 : levels[63];
     long long fine = 0;
@@ -516,7 +516,9 @@ void CheckLevelRule()
     CHECK(levels.size() == 64 && used > 0 && used <= available);
     if (available == 22)
     {
-      MEDVIS_CHECK_MSG(nearest == 0 && farthest == 1 && coarsest == 1 && fine == 16,
+      // 8 bricks of level 2, then 14 slots for the bricks nearest the eye (a parent whose last
+      // brick goes over gives its slot back: at least 14).
+      MEDVIS_CHECK_MSG(nearest == 0 && farthest == 1 && coarsest == 1 && fine >= 14 && used == 22,
         "22 slots: nearest " << nearest << ", farthest " << farthest << ", " << fine << " fine");
     }
     else if (available == 64)
@@ -532,7 +534,7 @@ void CheckLevelRule()
   std::vector<unsigned char> one(64, 0);
   one[0] = 1;
   layout.Slots[0] = layout.Slots[1] = layout.Slots[2] = 1;
-  CHECK(medvis::AssignLevels(layout, dims, one, identity, eye, levels) == 1);
+  CHECK(medvis::AssignLevels(layout, dims, one, identity, eye, nullptr, levels) == 1);
   CHECK(levels.size() == 64 && levels[0] == 0 && levels[1] == -1);
 }
 
