@@ -214,8 +214,10 @@
  * texture's within 1/255 and prints the differences. Over MaximumTextureMemory each brick is
  * drawn at a level of its own (1/1, 1/2, 1/4 or 1/8 per axis; an octree whose coarser bricks
  * cover 2^3 finer ones in slots of the same size): every visible brick at least at 1/8, then
- * refined, the nearest and coarsest first, while the slots the budget holds last (far bricks
- * stay coarser); the coarser voxels are means (MIP maxima, MinIP minima) of the finer ones, and
+ * refined one child brick at a time, those in the view frustum, the nearest and the coarsest
+ * first, while the slots the budget holds last (far bricks stay coarser; Private/
+ * vtkMedVisBrickResidency.h); a coarser voxel is the finer voxel at its place (MIP the maximum,
+ * MinIP the minimum of its 3^3 neighbourhood), and
  * gradients there difference over the level's own voxels. A still frame re-plans the same and
  * uploads nothing; a moving camera uploads the bricks that became finer (a slot whose brick is
  * no longer drawn is reused). GetAtlasLevel, GetResidentBrickCountAtLevel and

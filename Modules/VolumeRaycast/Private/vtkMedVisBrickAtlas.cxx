@@ -133,15 +133,12 @@ bool PlanSlots(vtkIdType count, const int slot[3], int maxTexture, int grid[3])
 namespace
 {
 // The next coarser level of `in` (`d` voxels, `nc` interleaved components): voxel j of an axis
-// filters voxels 2j - 1, 2j, 2j + 1 of the level below (clamped to its faces, as CLAMP_TO_EDGE
-// reads), so that it sits on the position 2j of that level (vtkMedVisBrickAtlas.h): the mean
-// with weights 1/4, 1/2, 1/4 per axis (rounded to the nearest integer for integer types), the
-// maximum or the minimum; each component on its own. `c`: ceil((d - 1) / 2) + 1 per axis.
+// sits on voxel 2j of the level below (vtkMedVisBrickAtlas.h) and is that voxel (Sample), or the
+// maximum or the minimum of voxels 2j - 1, 2j, 2j + 1 along each axis (clamped to the faces, as
+// CLAMP_TO_EDGE reads); each component on its own. `c`: ceil((d - 1) / 2) + 1 per axis.
 template <typename T>
 void Downsample(const T* in, const int d[3], const int c[3], int nc, int rule, T* out)
 {
-  // Integer weights 1, 2, 1 per axis (sum 64): exact sums for integer types (64-bit).
-  using Sum = typename std::conditional<std::is_integral<T>::value, long long, double>::type;
   vtkSMPTools::For(0, c[2],
     [&](vtkIdType z0, vtkIdType z1)
     {
@@ -157,9 +154,8 @@ void Downsample(const T* in, const int d[3], const int c[3], int nc, int rule, T
       {
         for (int y = 0; y < c[1]; ++y)
         {
-          // The 9 input rows of output row (z, y), and their weights.
+          // The 9 input rows of output row (z, y); rows[4] is the centre's.
           const T* rows[9];
-          Sum weights[9];
           for (int k = 0; k < 3; ++k)
           {
             const vtkIdType zk =
@@ -168,7 +164,6 @@ void Downsample(const T* in, const int d[3], const int c[3], int nc, int rule, T
             {
               const vtkIdType yj = std::min<vtkIdType>(std::max(2 * y - 1 + j, 0), d[1] - 1);
               rows[3 * k + j] = in + (zk * d[1] + yj) * d[0] * nc;
-              weights[3 * k + j] = static_cast<Sum>((k == 1 ? 2 : 1) * (j == 1 ? 2 : 1));
             }
           }
           T* o = out + ((z * c[1] + y) * c[0]) * nc;
@@ -177,25 +172,10 @@ void Downsample(const T* in, const int d[3], const int c[3], int nc, int rule, T
             const vtkIdType* xi = xs.data() + 3 * x;
             for (int comp = 0; comp < nc; ++comp, ++o)
             {
-              if (rule == medvis::AtlasLayout::Mean)
-              {
-                Sum sum = 0;
-                for (int r = 0; r < 9; ++r)
-                {
-                  const T* row = rows[r] + comp;
-                  sum += weights[r] *
-                    (static_cast<Sum>(row[xi[0]]) + 2 * static_cast<Sum>(row[xi[1]]) +
-                      static_cast<Sum>(row[xi[2]]));
-                }
-                // Rounded to the nearest (halves up) for integer types: within the taps' range.
-                *o = std::is_integral<T>::value
-                  ? static_cast<T>(std::floor(static_cast<double>(sum + 32) / 64.0))
-                  : static_cast<T>(static_cast<double>(sum) / 64.0);
-              }
-              else
+              T best = rows[4][comp + xi[1]]; // the voxel at 2j itself
+              if (rule != medvis::AtlasLayout::Sample)
               {
                 const bool max = rule == medvis::AtlasLayout::Maximum;
-                T best = rows[4][comp + xi[1]];
                 for (int r = 0; r < 9; ++r)
                 {
                   const T* row = rows[r] + comp;
@@ -205,8 +185,8 @@ void Downsample(const T* in, const int d[3], const int c[3], int nc, int rule, T
                     best = (max ? v > best : v < best) ? v : best; // NaN: ignored
                   }
                 }
-                *o = best;
               }
+              *o = best;
             }
           }
         }

@@ -60,17 +60,21 @@
  * voxel j sits on fine index s j (not the block centre s j + (s-1)/2: then a fine brick's
  * positions, divided by s, lie in [0, N) of its coarse brick's slot, and the slot's one high
  * neighbour still covers interpolation; medvis_raycast_atlas.glsl). Level 2s is built on the
- * CPU from level s: its voxel j filters voxels 2j - 1, 2j, 2j + 1 of level s along each axis
- * (27 voxels; level 2 from the fine voxels 2j - 1 .. 2j + 1), each component on its own, by the
- * blend mode (AtlasLayout::Rule): MIP the maximum, MinIP the minimum (the extreme a projection
- * keeps survives every level, at the price of a one-voxel dilation per level), every other mode
- * the mean with weights 1/4, 1/2, 1/4 per axis. (Session 8's rule, the min or the max of each
- * 2^3 block whichever lay further from the block's mean, picks the block's minority value: a
- * block of 7 bone voxels and 1 soft tissue became soft tissue and one of 1 bone and 7 soft
- * tissue bone, so surfaces turned to a salt-and-pepper with random normals; RMSE 53/255 on the
- * 8x stacked CT at 512 MiB. Compositing needs what the samples average to.) Thin bright
- * structures (a skull shell of a few voxels) still fade at 1/4 and 1/8: a value-domain
- * downsample cannot keep their opacity (TestMedVisRaycastBricking prints the error). The bricks'
+ * CPU from level s, each component on its own, by the blend mode (AtlasLayout::Rule): MIP the
+ * maximum and MinIP the minimum of voxels 2j - 1, 2j, 2j + 1 of level s along each axis (the
+ * extreme a projection keeps survives every level, at the price of a one-voxel dilation per
+ * level), every other mode voxel 2j itself (a sample of the finer level: its values keep their
+ * distribution, so the transfer function sees the noise and the thin shells it sees at full
+ * resolution). Measured against full resolution (TestMedVisRaycastBricking, stacked_ct.py,
+ * everything at one coarser level): session 8's rule, the min or the max of each 2^3 block
+ * whichever lay further from the block's mean, picked the block's minority value (7 bone
+ * voxels and 1 soft tissue became soft tissue, 1 and 7 bone: surfaces became salt-and-pepper),
+ * RMSE 53/255 on the shaded 8x CT at 1/2, 49.9 on the phantom at 1/4; a mean (weights 1/4,
+ * 1/2, 1/4) 48.8 and 45.0: it averages the CT's soft-tissue noise below the bone look's 100 HU
+ * threshold (the haze of full resolution goes, the picture darkens) and thins the phantom's
+ * skull; the sample 29.8 and 27.7, at the price of aliasing (rings on the phantom's skull at
+ * 1/4). MIP's maximum: 22.7 on the phantom at 1/2 where session 8's rule gave 14.1 (the
+ * dilation brightens). The bricks'
  * value ranges (residency, the brick proxy, skipping) stay those of the fine data. Each frame
  * vtkMedVisBrickResidency's AssignLevels says which level each visible brick is drawn at (the
  * nearest bricks and the coarsest first refined, within the atlas's slots); Update uploads the
@@ -112,7 +116,7 @@ struct AtlasLayout
   // How a coarser level's voxel summarises the fine voxels around it (vtkMedVisBrickAtlas.h).
   enum LevelRule
   {
-    Mean = 0,    // weights 1/4, 1/2, 1/4 per axis (composite and every mode but MIP and MinIP)
+    Sample = 0,  // the finer level's voxel at the same place (every mode but MIP and MinIP)
     Maximum = 1, // MIP
     Minimum = 2  // MinIP
   };
@@ -127,7 +131,7 @@ struct AtlasLayout
   // 4 (s = 1, 2, 4, 8) when that exceeds the budget: the atlas then has the slots the budget
   // holds, and each frame draws each brick at one of the levels (vtkMedVisBrickResidency.h).
   int Levels = 1;
-  int Rule = Mean; // of the coarser levels
+  int Rule = Sample; // of the coarser levels
   vtkIdType BrickCount() const
   {
     return static_cast<vtkIdType>(this->Bricks[0]) * this->Bricks[1] * this->Bricks[2];

@@ -308,7 +308,7 @@ bool vtkMedVisRenderRequest::CheckLimits(
     const int rule = input.BlendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND
       ? medvis::AtlasLayout::Maximum
       : (input.BlendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND ? medvis::AtlasLayout::Minimum
-                                                                     : medvis::AtlasLayout::Mean);
+                                                                     : medvis::AtlasLayout::Sample);
     vtkIdType coarsestBytes = 0;
     bool planned = false;
     for (int n = brickSize; !planned && n >= std::min(brickSize, 16); n /= 2)

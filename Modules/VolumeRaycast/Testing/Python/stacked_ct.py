@@ -15,9 +15,9 @@ its brick atlas with no setting. What is checked:
   z bricks do not line up with the copies: brick faces at 256 k, copies at 269 k) equals the 1x
   CT's picture of the same view, one texture, within 1/255 (bricked against single texture, the
   bound of TestMedVisRaycastBricking), composite shaded and MIP;
-- with a budget below the volume (MaximumTextureMemory 512 MiB) its bricks are drawn at levels of
-  their own, 1/2 the coarsest, the texture bytes stay under the budget, and the image error
-  against full resolution is printed with the bricks drawn at each level.
+- with budgets below the volume (MaximumTextureMemory 512 MiB, and 5 slots: everything at 1/2)
+  its bricks are drawn at levels of their own, the texture bytes stay under the budget, and the
+  image error against full resolution is printed with the bricks drawn at each level.
 """
 import os
 from pathlib import Path
@@ -249,21 +249,30 @@ def test_stacked_ct_is_bricked_and_equals_one_copy(ct, window):
         assert worst <= 1.0, f"{name}: the stack's copy differs from the CT by {worst}/255"
 
         if blend == 0:
-            # Over the budget: the 1/2 level, the texture under the budget, the error printed.
-            budget = 512 * 1024 * 1024
-            mapper.SetMaximumTextureMemory(budget)
-            coarse = stacked.render()
-            assert not stacked.errors.messages, stacked.errors.messages
-            assert mapper.GetLastRenderDrew()
-            level, texture_bytes = mapper.GetAtlasLevel(), mapper.GetVolumeTextureBytes()
-            rmse, worst, footprint = compare(coarse, shot)
-            drawn = ", ".join(f"{mapper.GetDrawnBrickCountAtLevel(s)} at 1/{s}"
-                              for s in (1, 2, 4, 8))
-            print(f"{name}, budget {budget} bytes: level 1/{level}, "
-                  f"{mapper.GetResidentBrickCount()} bricks ({drawn}), "
-                  f"{texture_bytes} texture bytes; "
-                  f"against full resolution RMSE {rmse:.2f}/255, max {worst:.0f}/255")
-            assert level >= 2
-            assert 0 < texture_bytes <= budget
+            # Over the budget: a level per brick, the texture under the budget, the error
+            # printed. 512 MiB holds 15 slots of 257^3 int16: the bricks in view go to full
+            # resolution, the rest 1/2. 5 slots (the 5 bricks of level 1/2 and the page table)
+            # draw everything at 1/2: the coarse level's own error (session 8's min-or-max rule
+            # gave RMSE 53/255, max 177 at 1/2 everywhere).
+            slot = 257 ** 3 * 2
+            pages = expect * 16
+            for budget, pure in ((512 * 1024 * 1024, False), (5 * slot + pages, True)):
+                mapper.SetMaximumTextureMemory(budget)
+                coarse = stacked.render()
+                assert not stacked.errors.messages, stacked.errors.messages
+                assert mapper.GetLastRenderDrew()
+                level, texture_bytes = mapper.GetAtlasLevel(), mapper.GetVolumeTextureBytes()
+                rmse, worst, footprint = compare(coarse, shot)
+                drawn = ", ".join(f"{mapper.GetDrawnBrickCountAtLevel(s)} at 1/{s}"
+                                  for s in (1, 2, 4, 8))
+                print(f"{name}, budget {budget} bytes: level 1/{level}, "
+                      f"{mapper.GetResidentBrickCount()} bricks ({drawn}), "
+                      f"{texture_bytes} texture bytes; "
+                      f"against full resolution RMSE {rmse:.2f}/255, max {worst:.0f}/255")
+                assert level >= 2
+                assert 0 < texture_bytes <= budget
+                if pure:
+                    assert mapper.GetDrawnBrickCountAtLevel(1) == 0
+                    assert mapper.GetDrawnBrickCountAtLevel(2) == 5
         stacked.close()
         one.close()
