@@ -6,4 +6,8 @@ paraview_add_plugin(MedVisVolume
   MODULES           MedVis::VolumeRaycast MedVis::ParaViewVolume
   MODULE_FILES      "${MEDVIS_SOURCE_DIR}/Modules/VolumeRaycast/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
+  # The modules' own Testing/ folders belong to the standalone build (they use its helpers, e.g.
+  # MedVisImageBounds.cmake); BUILD_TESTING OFF does not keep vtk_module_build out of them once
+  # every TEST_DEPENDS module is found in ParaView's VTK (MedVis::RenderingEGL is only optional).
+  MODULE_ARGS       TEST_DIRECTORY_NAME NONE
   XML_DOCUMENTATION OFF)
