@@ -28,9 +28,12 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 by = {(r["mapper"], r["scene"]): float(r["median_ms"]) for r in rows}
 out = open(sys.argv[2], "w")
 out.write("# Two inputs against one (issue 19): the real CT and a synthetic PET\n\n")
+# Loaded: a 1-minute load average above the core count before or after the run.
+loaded = max(float(sys.argv[3].split()[0]), float(sys.argv[4].split()[0])) > int(sys.argv[5])
 out.write("Written by bench/fusion.sh (do not edit by hand). %s cores; load average (1, 5, 15 min) "
-          "before %s, after %s: a loaded machine, rerun quietly before quoting.\n\n"
-          % (sys.argv[5], sys.argv[3], sys.argv[4]))
+          "before %s, after %s: %s\n\n"
+          % (sys.argv[5], sys.argv[3], sys.argv[4],
+             "a loaded machine, rerun quietly before quoting." if loaded else "a quiet machine."))
 r0 = rows[0]
 out.write("CT %s, PET %s (4 mm), %sx%s pixels, step %s mm, median of the timed frames.\n\n"
           % (r0["ct_dims"], r0["pet_dims"], r0["size"], r0["size"], r0["step_mm"]))
