@@ -44,7 +44,7 @@ vtkCxxSetObjectMacro(vtkMedVisReferenceRaycaster, Lights, vtkLightCollection);
 
 namespace
 {
-constexpr int TableSize = 65536;
+constexpr int TableSize = medvis::ReferenceTableSize;
 constexpr int BrickCells = 8;
 // Adaptive refinement of composite rays: a base step is halved (at most MaxRefinement times)
 // while its estimated contribution error exceeds SegmentTolerance.
@@ -113,23 +113,7 @@ public:
   // Colour (not premultiplied) and opacity per unit distance of t; t must not be NaN.
   void Classify(double t, double rgba[4]) const
   {
-    const double x = std::min(1.0, std::max(0.0, t)) * (TableSize - 1);
-    const int i = std::min(TableSize - 2, static_cast<int>(x));
-    const double f = x - i;
-    const double* a = &this->Table[4 * i];
-    for (int k = 0; k < 4; ++k)
-    {
-      rgba[k] = a[k] + f * (a[k + 4] - a[k]);
-    }
-    if (t < 0.0 || t > 1.0)
-    {
-      const double* value = t < 0.0 ? this->C.Below : this->C.Above;
-      const double* mask = t < 0.0 ? this->C.BelowMask : this->C.AboveMask;
-      for (int k = 0; k < 4; ++k)
-      {
-        rgba[k] = mask[k] > 0.0 ? value[k] : rgba[k];
-      }
-    }
+    medvis::ClassifyReference(this->Table.data(), this->C, t, rgba);
   }
 
   // Smallest and largest value of each channel over t in [t0, t1] (conservative: whole coarse

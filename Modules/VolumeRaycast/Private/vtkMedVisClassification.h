@@ -48,6 +48,38 @@ bool SetUpClassification(vtkVolumeProperty* property, vtkMedVisRaycastMapper* ma
 /** Samples colour and opacity at `n` points spanning FunctionRange end to end, RGBA interleaved. */
 void SampleFunctions(const Classification& c, int n, float* rgba);
 void SampleFunctions(const Classification& c, int n, double* rgba);
+
+/** Entries of the reference raycaster's tables (SampleFunctions at this many points). */
+constexpr int ReferenceTableSize = 65536;
+
+/**
+ * The reference's classification of a window-normalised value t (not NaN): colour (not
+ * premultiplied) and opacity per unit distance, linear between the ReferenceTableSize entries
+ * of `table` (RGBA interleaved, from SampleFunctions), t clamped to [0, 1], then beyond the
+ * window the overrides of `c` where they are set.
+ */
+inline void ClassifyReference(
+  const double* table, const Classification& c, double t, double rgba[4])
+{
+  const double x = (t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t)) * (ReferenceTableSize - 1);
+  const int i =
+    static_cast<int>(x) < ReferenceTableSize - 2 ? static_cast<int>(x) : ReferenceTableSize - 2;
+  const double f = x - i;
+  const double* a = &table[4 * static_cast<long long>(i)];
+  for (int k = 0; k < 4; ++k)
+  {
+    rgba[k] = a[k] + f * (a[k + 4] - a[k]);
+  }
+  if (t < 0.0 || t > 1.0)
+  {
+    const double* value = t < 0.0 ? c.Below : c.Above;
+    const double* mask = t < 0.0 ? c.BelowMask : c.AboveMask;
+    for (int k = 0; k < 4; ++k)
+    {
+      rgba[k] = mask[k] > 0.0 ? value[k] : rgba[k];
+    }
+  }
+}
 }
 
 #endif

@@ -34,7 +34,7 @@ namespace medvis
 {
 namespace
 {
-constexpr int TableSize = 65536;
+constexpr int TableSize = medvis::ReferenceTableSize;
 constexpr double Inf = std::numeric_limits<double>::infinity();
 const double NaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -129,28 +129,8 @@ bool RenderComponentsReference(
     labelTables[label].resize(static_cast<size_t>(TableSize) * 4);
     SampleFunctions(labelClassifications[label], TableSize, labelTables[label].data());
   }
-  auto lookupIn =
-    [&](const std::vector<double>& table, const Classification& cl, double t, double rgba[4])
-  {
-    const double x = std::min(1.0, std::max(0.0, t)) * (TableSize - 1);
-    const int i = std::min(TableSize - 2, static_cast<int>(x));
-    const double f = x - i;
-    const double* a = &table[4 * static_cast<size_t>(i)];
-    for (int k = 0; k < 4; ++k)
-    {
-      rgba[k] = a[k] + f * (a[k + 4] - a[k]);
-    }
-    // Beyond the window: the overrides of the row (vtkMedVisClassification.h).
-    if (t < 0.0 || t > 1.0)
-    {
-      const double* value = t < 0.0 ? cl.Below : cl.Above;
-      const double* overridden = t < 0.0 ? cl.BelowMask : cl.AboveMask;
-      for (int k = 0; k < 4; ++k)
-      {
-        rgba[k] = overridden[k] > 0.0 ? value[k] : rgba[k];
-      }
-    }
-  };
+  auto lookupIn = [&](const std::vector<double>& table, const Classification& cl, double t,
+                    double rgba[4]) { ClassifyReference(table.data(), cl, t, rgba); };
   auto lookup = [&](int row, double t, double rgba[4])
   { lookupIn(tables[row], comp.Tables[row], t, rgba); };
   // Label gradient opacity (vtkMedVisMask.h): the component row 0 belongs to takes the label
