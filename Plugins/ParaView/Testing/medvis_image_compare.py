@@ -34,3 +34,49 @@ def difference(image, reference, beyond=BOUND_MAX):
     """(largest, mean, pixels whose largest channel difference exceeds `beyond`)."""
     d = numpy.abs(image - reference)
     return float(d.max()), float(d.mean()), int(numpy.count_nonzero(d.max(axis=2) > beyond))
+
+
+# Compositing the ranks' 8-bit premultiplied RGBA pictures (float64 arrays of 0..255, rows bottom
+# up), front to back in visibility order, with one of three arithmetics:
+#   "round"  exact "over", rounded to 8 bits after each step: an ideal 8-bit compositor (what
+#            the plugin's *-pieces tests assert on)
+#   "icet"   IceT's own (ICET_BLEND_UBYTE in IceT 2.x, which ParaView 5.11 uses for colour
+#            unless it renders values): back * (255 - front alpha) / 255 in integer division,
+#            plus front. The division truncates, so each step loses half a step on average.
+#   "float"  exact "over" without rounding in between (rounded once at the end by the caller)
+ARITHMETICS = ("round", "icet", "float")
+
+
+def over(front, back, arithmetic):
+    """`front` over `back` (both premultiplied RGBA in 8-bit steps)."""
+    if arithmetic == "icet":
+        return numpy.floor(back * (255.0 - front[:, :, 3:4]) / 255.0) + front
+    blended = front + (1.0 - front[:, :, 3:4] / 255.0) * back
+    return numpy.round(blended) if arithmetic == "round" else blended
+
+
+def composite(pictures, arithmetic="round"):
+    """The pictures (nearest first) composited front to back, one after another; RGBA."""
+    result = pictures[0]
+    for picture in pictures[1:]:
+        result = over(result, picture, arithmetic)
+    return numpy.round(result) if arithmetic == "float" else result
+
+
+def quantisation_alone(pictures, arithmetic="round", trials=8, seed=1):
+    """What 8-bit quantisation alone makes of these pictures, as a mean difference: each
+    picture's unknown exact values are taken as its 8-bit values plus a uniform (-0.5, 0.5)
+    (0 stays 0: a rank that drew nothing there), the exact values composited in float and
+    rounded once stand in for the one-rank picture, the rounded values composited with
+    `arithmetic` for the N-rank one. Their mean difference over `trials` draws, and its spread.
+    If it matches the measured mean, the pieces add nothing beyond the rounding of each
+    picture to 8 bits (seams, ghosts, gradients at the cuts would come on top)."""
+    rng = numpy.random.default_rng(seed)
+    means = []
+    for _ in range(trials):
+        exact = [numpy.where(p > 0, numpy.clip(p + rng.uniform(-0.5, 0.5, p.shape), 0.0, 255.0), 0.0)
+                 for p in pictures]
+        whole = composite(exact, "float")[:, :, :3]
+        split = composite([numpy.round(e) for e in exact], arithmetic)[:, :, :3]
+        means.append(float(numpy.abs(split - whole).mean()))
+    return float(numpy.mean(means)), float(numpy.std(means))
