@@ -146,6 +146,17 @@ void blendEnd()
   }
   vec4 c = classify(g_extreme);
   gl_FragData[0] = vec4(c.rgb * c.a, c.a);
+#ifdef MEDVIS_EXTREME_DEPTH
+  // The extreme as depth (vtkMedVisRaycastMapper::ExtremeInDepth): the nearer, the more
+  // extreme, so a compositor keeping the nearest depth keeps the extreme of every piece. In
+  // [0, 0.5]: below the cleared 1, so even the least extreme value is written.
+  float tDepth = clamp(g_extreme, 0.0, 1.0);
+#ifdef MEDVIS_BLEND_MaximumIntensity
+  gl_FragDepth = 0.5 * (1.0 - tDepth);
+#else
+  gl_FragDepth = 0.5 * tDepth;
+#endif
+#endif
 #endif
 #ifdef MEDVIS_DEPTH_OUT
   g_depthS = c.a > 0.0 ? g_depthS : -1.0; // a transparent extreme shows nothing

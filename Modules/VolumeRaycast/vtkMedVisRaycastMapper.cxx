@@ -1455,7 +1455,8 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     const int* rect = request.Geo.Rect;
     const int scissor[4] = { request.Geo.Viewport[2] + rect[0], request.Geo.Viewport[3] + rect[1],
       rect[2], rect[3] };
-    const vtkMedVisGLStateGuard state(renWin->GetState(), request.Iso || request.DepthOut, scissor);
+    const vtkMedVisGLStateGuard state(
+      renWin->GetState(), request.Iso || request.DepthOut || request.ExtremeDepth, scissor);
     if (request.CountWork && !in.Work.Begin(WORK_COUNTER_COUNT, problem))
     {
       return fail(problem);
@@ -1704,6 +1705,7 @@ void vtkMedVisRaycastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CutFaceThickness: " << this->CutFaceThickness << "\n";
   os << indent << "UseJittering: " << this->UseJittering << "\n";
   os << indent << "GlobalSampleLattice: " << this->GlobalSampleLattice << "\n";
+  os << indent << "ExtremeInDepth: " << this->ExtremeInDepth << "\n";
   os << indent
      << "MaximumInteractiveSampleDistanceFactor: " << this->MaximumInteractiveSampleDistanceFactor
      << "\n";

@@ -29,6 +29,8 @@
  * and additive intensity, isosurface (VTK_ISO_SURFACE: the property's iso values, several at
  * once, each crossing refined on the interpolated field to far below a step, shaded, writing
  * the depth buffer), and DRR_BLEND (a digitally reconstructed radiograph, SetMuWater).
+ * MIP and MinIP can write their extreme as depth instead (ExtremeInDepth, off by default), for
+ * compositors that keep the nearest depth (ParaView's ranks).
  * Surfaces without a gradient volume: gradients come from the 3D texture on the fly (central
  * differences, world-space through the spacing, direction and volume matrices;
  * vtkMedVisShading.h defines them and the lighting), for shading (the property's Shade,
@@ -484,6 +486,26 @@ public:
 
   ///@{
   /**
+   * ExtremeInDepth (default off): MIP and MinIP write the extreme they found as the fragment's
+   * depth instead of leaving the depth alone, so that a compositor that keeps the nearest
+   * depth per pixel keeps the extreme over all pieces of a distributed volume (IceT's z-buffer
+   * compositing under ParaView: the "MedVis Volume" representation turns it on with more than
+   * one rank). Depth = 0.5 (1 - t) for MIP, 0.5 t for MinIP, t the window-normalised extreme
+   * clamped to [0, 1] (every value beyond the window classifies alike, so ties show the same
+   * colour); always below the cleared depth 1, so a dark extreme is still written. The depth
+   * then means a value, not a place: opaque geometry in the same framebuffer would be hidden or
+   * shown wrongly by it, so the caller must keep other geometry out (the representation
+   * refuses that case). Ignored by the other modes, multi-component data, overlays and
+   * RenderToImage (whose depth image is the extreme's position). Its own shader variant
+   * (MEDVIS_EXTREME_DEPTH), compiled only when it is on.
+   */
+  vtkSetClampMacro(ExtremeInDepth, vtkTypeBool, 0, 1);
+  vtkGetMacro(ExtremeInDepth, vtkTypeBool);
+  vtkBooleanMacro(ExtremeInDepth, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Interactive level of detail, with AutoAdjustSampleDistances on. While the render window
    * asks for interactive frames (the vtkVolume's allocated render time, set from
    * vtkRenderWindow::DesiredUpdateRate as for VTK's mappers, is below one second), the sample
@@ -874,6 +896,7 @@ protected:
   double CutFaceThickness;
   vtkTypeBool UseJittering;
   vtkTypeBool GlobalSampleLattice = 0;
+  vtkTypeBool ExtremeInDepth = 0;
   double MaximumInteractiveSampleDistanceFactor;
   double LastSampleDistanceFactor;
   float ImageSampleDistance;

@@ -496,6 +496,11 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.Jitter = mapper->GetUseJittering() != 0;
   r.GlobalLattice = mapper->GetGlobalSampleLattice() != 0;
   r.GhostFaces = r.GlobalLattice && medvis::HasCutFaces(r.Geo.Frames);
+  // (One input of one component: other inputs and components composite their own extremes.)
+  r.ExtremeDepth = mapper->GetExtremeInDepth() != 0 && !r.DepthOut && r.In.Components == 1 &&
+    r.In.Overlays.Inputs.empty() &&
+    (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+      blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND);
   r.Masked = r.In.Mask.Enabled;
   // With a mask, leaping reads each brick's labels (without them it decides with the union of
   // every label's visibility: exact, coarser).
@@ -566,6 +571,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.LabelGradientOpacity = this->Masked && this->In.Mask.GradientOpacity;
   v.LabelMix = this->Masked && this->In.Mask.Labels && this->In.Mask.BlendFactor < 1.0;
   v.DepthOut = this->DepthOut;
+  v.ExtremeDepth = this->ExtremeDepth;
   v.Components = this->In.Components;
   v.Independent = this->In.Components == 1 || this->In.Comp.Independent;
   v.ComponentGradientOpacity = this->In.Components > 1 && this->In.Comp.AnyGradientOpacity;

@@ -150,6 +150,7 @@ public:
   bool Jitter = false;        // jittered ray starts
   bool GlobalLattice = false; // samples at whole steps from the near plane
   bool GhostFaces = false;    // ... and the box has cut faces (ghosts beyond them)
+  bool ExtremeDepth = false;  // MIP/MinIP write their extreme as depth (ExtremeInDepth)
   bool CountWork = false;     // the instrumented variant counts the frame's work
   bool Leap = false;          // ... and leaps over bricks inside the ray loop
   bool Proxy = false;         // rays span only the visible bricks (vtkMedVisBrickProxy)

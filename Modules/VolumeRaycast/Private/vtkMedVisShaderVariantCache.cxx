@@ -52,6 +52,10 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_DEPTH_OUT 1\n";
   }
+  if (this->ExtremeDepth)
+  {
+    defines << "#define MEDVIS_EXTREME_DEPTH 1\n";
+  }
   if (this->CountWork)
   {
     defines << "#define MEDVIS_COUNT_WORK 1\n";

@@ -57,6 +57,7 @@ struct vtkMedVisShaderVariant
   bool LabelGradientOpacity = false;     // MEDVIS_LABEL_GO (label gradient opacity)
   bool LabelMix = false;                 // MEDVIS_LABEL_MIX (label map, MaskBlendFactor < 1)
   bool DepthOut = false;                 // MEDVIS_DEPTH_OUT (RenderToImage)
+  bool ExtremeDepth = false;             // MEDVIS_EXTREME_DEPTH (MIP/MinIP, ExtremeInDepth)
   int Components = 1;                    // MEDVIS_COMPONENTS when > 1 (vtkMedVisComponents.h)
   bool Independent = true;               // MEDVIS_DEPENDENT when false
   bool ComponentGradientOpacity = false; // MEDVIS_COMPONENT_GO (per-component tables)

@@ -99,14 +99,25 @@ endfunction()
 # them to the 1-rank picture with issue 17's bounds (max 2/255, mean 0.02/255). ParaView's own
 # parallel path changes the pictures it composites, by up to 55/255 at the silhouettes even when
 # rank 0 alone draws the whole volume (docs/PARAVIEW.md): that part is measured, not tested.
-# 4 ranks meet the max but not the mean (about 0.04/255: bench/results/paraview-parity.md).
+# 4 ranks meet the max but not the mean (0.042, 0.042, 0.037/255): the 8-bit rounding of each
+# rank's picture alone gives that mean (bench/results/paraview-pieces.md), so they are no test.
 foreach(scene IN ITEMS composite shaded clip)
   medvis_pvbatch_test(Ranks2.${scene}-pieces RANKS 2 SCENE ${scene} PIECES)
 endforeach()
-# MIP and MinIP cannot be composited by "over": refused with a message on 2 ranks, drawn on 1.
-medvis_pvbatch_test(Ranks2.mip-refused RANKS 2 SCENE mip REFUSAL)
+# MIP and MinIP on several ranks: each rank writes its extreme as depth and IceT keeps the
+# nearest (the representation asks for no ordered compositing then); the test composites what
+# the ranks drew by their depth, as IceT's z-buffer compositing does, against 1 rank with issue
+# 17's bounds. ParaView's own saved picture is reported beside it (ParaView 5.11 changes the
+# composited picture afterwards, as for composite: docs/PARAVIEW.md).
+medvis_pvbatch_test(Ranks2.mip-pieces RANKS 2 SCENE mip PIECES)
+medvis_pvbatch_test(Ranks4.mip-pieces RANKS 4 SCENE mip PIECES)
 # (MinIP on the Wavelet: every ray through the phantom's box meets air, a black MinIP.)
-medvis_pvbatch_test(Ranks2.minip-refused RANKS 2 SCENE minip SOURCE wavelet REFUSAL)
+medvis_pvbatch_test(Ranks2.minip-pieces RANKS 2 SCENE minip SOURCE wavelet PIECES)
+# Refused with a message on 2 ranks (nothing drawn), drawn on 1: average intensity (neither
+# "over" nor the nearest depth combines it), and MIP beside an opaque sphere (the encoded depth
+# and the sphere's real depth cannot share IceT's z-buffer).
+medvis_pvbatch_test(Ranks2.average-refused RANKS 2 SCENE average REFUSAL)
+medvis_pvbatch_test(Ranks2.mipsphere-refused RANKS 2 SCENE mipsphere REFUSAL)
 # The window with overrides from pvpython, and an opaque ParaView sphere in front of the volume
 # (ParaView's framebuffer has depth + stencil), on 1 rank.
 medvis_pvbatch_test(Ranks1.window RANKS 1 SCENE window)

@@ -5,8 +5,9 @@ PV_PLUGIN_PATH).
     pvbatch --force-offscreen-rendering medvis_pvbatch_scene.py --scene composite --out a.png
     pvpython --force-offscreen-rendering medvis_pvbatch_scene.py --connect localhost:11111 ...
 
-Scenes: composite, shaded, mip, minip, clip (two planes, cut away), window (a narrow window with
-below/above overrides), sphere (an opaque ParaView sphere half inside the volume), and for
+Scenes: composite, shaded, mip, minip, average, clip (two planes, cut away), window (a narrow
+window with below/above overrides), sphere (an opaque ParaView sphere half inside the volume),
+mipsphere (MIP beside that sphere: refused on several ranks), and for
 diagnostics faint (a tenth of the opacity). --whole-on-rank0: the phantom on rank 0 only. --representation Volume draws the same scene with
 ParaView's own volume representation, for comparison.
 """
@@ -26,7 +27,8 @@ from paraview.simple import (ColorBy, GetActiveViewOrCreate,  # noqa: E402
                              SaveScreenshot, Show, Sphere, Wavelet)
 import paraview.simple as simple  # noqa: E402
 
-SCENES = ("composite", "faint", "shaded", "mip", "minip", "clip", "window", "sphere")
+SCENES = ("composite", "faint", "shaded", "mip", "minip", "average", "clip", "window", "sphere",
+          "mipsphere")
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--scene", choices=SCENES, default="composite")
@@ -98,7 +100,7 @@ else:
     centre = [0.0, 0.0, 0.0]
     extent_half = 40.0
 
-if args.scene in ("mip", "minip"):
+if args.scene in ("mip", "minip", "average", "mipsphere"):
     # Projections: a grey ramp over the data's range at full opacity (the tests' MakeGreyProperty).
     lo, hi = (-1000.0, 1000.0) if args.source == "phantom" else (37.0, 277.0)
     rgb = [lo, 0.0, 0.0, 0.0, hi, 1.0, 1.0, 1.0]
@@ -124,8 +126,10 @@ if args.scene == "faint":
     pwf.Points = [v * 0.1 if i % 4 == 1 else v for i, v in enumerate(opacity)]
 if args.scene == "shaded":
     display.Shade = 1
-elif args.scene == "mip":
+elif args.scene in ("mip", "mipsphere"):
     display.MedVisBlendMode = "Maximum Intensity"
+elif args.scene == "average":
+    display.MedVisBlendMode = "Average Intensity"
 elif args.scene == "minip":
     display.MedVisBlendMode = "Minimum Intensity"
 elif args.scene == "clip":
@@ -136,7 +140,7 @@ elif args.scene == "window":
     display.MedVisWindow = window
     display.MedVisBelowWindowOpacity = 0.0
     display.MedVisAboveWindowColor = [1.0, 1.0, 1.0]
-elif args.scene == "sphere":
+if args.scene in ("sphere", "mipsphere"):
     sphere = Sphere(Center=[centre[0], centre[1] - 0.6 * extent_half, centre[2]],
                     Radius=0.35 * extent_half, ThetaResolution=48, PhiResolution=48)
     sphere_display = Show(sphere, view)

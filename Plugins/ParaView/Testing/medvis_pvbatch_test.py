@@ -25,7 +25,8 @@ import sys
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from medvis_image_compare import BOUND_MAX, BOUND_MEAN, difference, read, volume_pixels  # noqa: E402
+from medvis_image_compare import (BOUND_MAX, BOUND_MEAN, composite, difference,  # noqa: E402
+                                  quantisation_alone, read, volume_pixels)
 
 here = os.path.dirname(os.path.abspath(__file__))
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -45,7 +46,12 @@ parser.add_argument("--reference", choices=("1rank", "whole"), default="1rank",
 parser.add_argument("--pieces", action="store_true",
                     help="compare not ParaView's N-rank picture but what the N ranks drew "
                          "(each saves it: the representation's test hook), composited front to "
-                         "back on the CPU, with the 1-rank picture: our pieces' seams alone")
+                         "back on the CPU by an ideal 8-bit compositor (exact 'over', rounded "
+                         "after each step), with the 1-rank picture: our pieces' seams plus the "
+                         "8-bit rounding of each rank's picture. IceT itself truncates in its "
+                         "8-bit blend (more error): that figure is printed, not asserted. MIP "
+                         "and MinIP: each pixel from the rank of the nearest depth, as IceT's "
+                         "z-buffer compositing")
 parser.add_argument("--paraview-pythonpath", default="",
                     help="where python3-paraview was unpacked (pvbatch's PYTHONPATH only)")
 args = parser.parse_args()
@@ -61,7 +67,7 @@ def render(ranks, whole=False):
     out = os.path.join(args.outdir, "%s-%s-%dranks%s.png"
                        % (args.source, args.scene, ranks, "-whole" if whole else ""))
     for old in [out] + [pieces_prefix(ranks) + "-rank%d.%s" % (r, e)
-                        for r in range(ranks) for e in ("png", "txt")]:
+                        for r in range(ranks) for e in ("png", "txt", "depth")]:
         if os.path.exists(old):
             os.remove(old)
     command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
@@ -116,10 +122,9 @@ if args.scene == "sphere":
     if "Cannot read the scene's depth buffer" in reference_log:
         failures.append("the mapper could not copy ParaView's depth buffer")
 
-def composite_pieces(ranks, log):
-    """What the ranks drew, composited front to back ("over", premultiplied, 8-bit after each
-    step as IceT does) in visibility order: a piece before its face neighbour on the eye's side.
-    RGB on black (the premultiplied colour), rows bottom up."""
+def piece_pictures(ranks, log):
+    """What the ranks drew (premultiplied RGBA, rows bottom up) in visibility order, nearest
+    first: a piece before its face neighbour on the eye's side."""
     match = re.search(r"eye (\S+) (\S+) (\S+)", log)
     if not match:
         sys.exit("FAILED: the scene did not say where the eye is")
@@ -144,22 +149,67 @@ def composite_pieces(ranks, log):
         while i < len(order) and before(order[i], piece):
             i += 1
         order.insert(i, piece)
-    result = numpy.zeros_like(order[0][1])
-    for _, rgba in order:
-        result = numpy.round(result + (1.0 - result[:, :, 3:4] / 255.0) * rgba)
-    return result[:, :, :3]
+    return [rgba for _, rgba in order]
+
+
+# Scenes whose ranks are composited by depth, not by "over" (vtkMedVisVolumeRepresentation).
+DEPTH_SCENES = ("mip", "minip")
+
+
+def depth_composite(ranks):
+    """Each pixel from the rank whose depth there is nearest (as IceT's z-buffer compositing;
+    a rank that drew nothing left the cleared depth 1 and colour 0). RGBA, rows bottom up."""
+    colours, depths = [], []
+    for r in range(ranks):
+        base = pieces_prefix(ranks) + "-rank%d" % r
+        if not (os.path.exists(base + ".png") and os.path.exists(base + ".depth")):
+            sys.exit("FAILED: rank %d saved no picture or depth of its piece" % r)
+        colour = read(base + ".png", alpha=True)
+        depth = numpy.fromfile(base + ".depth", dtype=numpy.float32)
+        if depth.size != colour.shape[0] * colour.shape[1]:
+            sys.exit("FAILED: rank %d's depth has %d values for %s pixels"
+                     % (r, depth.size, colour.shape[:2]))
+        colours.append(colour)
+        depths.append(depth.reshape(colour.shape[:2]))
+    nearest = numpy.argmin(numpy.stack(depths), axis=0)  # ties: the lower rank
+    return numpy.take_along_axis(numpy.stack(colours), nearest[None, :, :, None], axis=0)[0]
 
 
 if args.ranks > 1:
     path, log = render(args.ranks)
     image = read(path)
-    if args.pieces and not args.expect_refusal:
-        image = composite_pieces(args.ranks, log)
+    pictures = None
+    saved = image
+    if args.pieces and not args.expect_refusal and args.scene in DEPTH_SCENES:
+        # MIP and MinIP on several ranks: each rank wrote its extreme as depth and IceT keeps
+        # the nearest (z-buffer compositing, ICET_COMPOSITE_MODE_Z_BUFFER): done here alike.
+        image = depth_composite(args.ranks)[:, :, :3]
+        # That ParaView composited by depth indeed (the representation asked for no ordered
+        # compositing): its saved picture must be far nearer the depth composite than the
+        # "over" composite of the same pictures in visibility order (measured: 2-4 ranks,
+        # 0.08-0.18/255 against 0.9-7.8/255).
+        by_depth = difference(saved, image)[1]
+        by_over = difference(saved, composite(piece_pictures(args.ranks, log), "round")[:, :, :3])[1]
+        print("ParaView's saved picture against the depth composite: mean %.4f/255, against "
+              "\"over\" in visibility order: %.4f/255" % (by_depth, by_over))
+        if not by_depth < 0.25 * by_over:
+            failures.append("ParaView's saved picture is not the depth composite of the ranks' "
+                            "pictures (mean %.4f/255 from it, %.4f/255 from \"over\")"
+                            % (by_depth, by_over))
+    elif args.pieces and not args.expect_refusal:
+        # What is asserted: an ideal 8-bit compositor ("over", rounded after each step).
+        pictures = piece_pictures(args.ranks, log)
+        image = composite(pictures, "round")[:, :, :3]
     if args.expect_refusal:
         if "is not drawn with %d ranks" % args.ranks not in log:
             failures.append("no refusal message on %d ranks" % args.ranks)
-        shown = volume_pixels(image)
-        print("%d ranks: %d pixels show anything" % (args.ranks, shown))
+        if args.scene == "mipsphere":
+            # The opaque red sphere stays; the grey MIP must not show (green and blue > 24:
+            # the sphere's red gets at most a 20/255 tint, see the sphere scene).
+            shown = int(numpy.count_nonzero(image[:, :, 1:3].min(axis=2) > 24))
+        else:
+            shown = volume_pixels(image)
+        print("%d ranks: %d pixels show the volume" % (args.ranks, shown))
         if shown != 0:
             failures.append("the refused mode still drew %d pixels" % shown)
     else:
@@ -173,6 +223,22 @@ if args.ranks > 1:
                      "1 rank" if args.reference == "1rank" else "the whole on rank 0",
                      args.source, args.scene, largest, mean, over, args.max,
                      args.max, args.mean))
+            if args.pieces:
+                # Reported, not asserted: ParaView's own saved picture (ParaView 5.11 changes
+                # the composited picture afterwards, docs/PARAVIEW.md).
+                saved_max, saved_mean, saved_over = difference(saved, reference, args.max)
+                print("  reported, not tested: ParaView's saved %d-rank picture against 1 rank: "
+                      "max %.0f/255, mean %.4f/255, %d pixels beyond %g"
+                      % (args.ranks, saved_max, saved_mean, saved_over, args.max))
+            if pictures is not None:
+                # Reported, not asserted: IceT's own arithmetic (truncating) on the same
+                # pictures, and what the 8-bit rounding of each picture alone predicts.
+                icet = composite(pictures, "icet")[:, :, :3]
+                icet_max, icet_mean, _ = difference(icet, reference, args.max)
+                alone, spread = quantisation_alone(pictures, "round")
+                print("  reported, not tested: with IceT's truncating 8-bit blend max %.0f/255, "
+                      "mean %.4f/255; 8-bit rounding of each picture alone predicts mean "
+                      "%.4f/255 (+- %.4f)" % (icet_max, icet_mean, alone, spread))
             if volume_pixels(image) < 0.05 * image.shape[0] * image.shape[1]:
                 failures.append("the %d-rank image shows almost nothing" % args.ranks)
             if largest > args.max:

@@ -37,6 +37,7 @@ set(medvis_cxx_tests
   TestMedVisRaycastMaskComponents.cxx
   TestMedVisSceneDepthStencil.cxx
   TestMedVisGhostPieces.cxx
+  TestMedVisExtremeDepth.cxx
   TestMedVisRaycastOverlays.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
@@ -159,7 +160,7 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
     TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil
-    TestMedVisGhostPieces)
+    TestMedVisGhostPieces TestMedVisExtremeDepth)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -170,7 +171,7 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
     TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil
-    TestMedVisGhostPieces)
+    TestMedVisGhostPieces TestMedVisExtremeDepth)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 

@@ -79,8 +79,10 @@
           <Entry text="Isosurface" value="5" />
           <Entry text="DRR" value="32" />
         </EnumerationDomain>
-        <Documentation>How samples along a ray combine. With more than one rank only
-        Composite and Isosurface are drawn (ParaView composites ranks with "over").</Documentation>
+        <Documentation>How samples along a ray combine. With more than one rank, Composite
+        and Isosurface are composited with "over", Maximum and Minimum Intensity by depth (then
+        alone in the view: refused beside other visible objects); Average Intensity, Additive
+        and DRR are refused.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MedVisMuWater" command="SetMedVisMuWater"
                             number_of_elements="1" default_values="0.02">

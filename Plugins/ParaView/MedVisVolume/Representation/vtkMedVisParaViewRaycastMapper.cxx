@@ -12,6 +12,7 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMedVisParaViewRaycastMapper);
 
@@ -48,6 +49,13 @@ void vtkMedVisParaViewRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   writer->SetFileName((base + ".png").c_str());
   writer->SetInputData(image);
   writer->Write();
+  // The depth too (what IceT's z-buffer compositing compares: MIP and MinIP on several ranks
+  // write their extreme as depth), as raw 32-bit floats, rows bottom up.
+  std::vector<float> depth(static_cast<size_t>(width) * height);
+  glReadPixels(x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  std::ofstream depthFile(base + ".depth", std::ios::binary);
+  depthFile.write(reinterpret_cast<const char*>(depth.data()),
+    static_cast<std::streamsize>(depth.size() * sizeof(float)));
   std::ofstream bounds(base + ".txt");
   bounds.precision(17);
   for (double b : this->PieceBounds)

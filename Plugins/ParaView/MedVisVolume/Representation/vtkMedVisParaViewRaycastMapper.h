@@ -5,14 +5,16 @@
  *
  * What it does: renders exactly as vtkMedVisRaycastMapper. When PieceImagePrefix is set, after
  * each frame that drew the volume it reads this rank's viewport back (8-bit RGBA, premultiplied,
- * as the mapper blended it into a cleared buffer) and writes `<prefix>-rank<r>.png` and
- * `<prefix>-rank<r>.txt` (the piece's own bounds, for the visibility order). The tests composite
+ * as the mapper blended it into a cleared buffer) and writes `<prefix>-rank<r>.png`,
+ * `<prefix>-rank<r>.depth` (its depth buffer, raw 32-bit floats, rows bottom up: what IceT's
+ * z-buffer compositing compares for MIP and MinIP) and `<prefix>-rank<r>.txt` (the piece's own
+ * bounds, for the visibility order). The tests composite
  * those pictures front to back on the CPU and compare them with the 1-rank picture: our pieces'
  * seams measured apart from ParaView's parallel image path, which changes the pictures it
  * composites (docs/PARAVIEW.md, "How the ranks' pictures combine").
  *
  * What it does not: anything when PieceImagePrefix is empty (the default; users never set it).
- * Cost: none by default; with the hook one glReadPixels and one PNG per frame.
+ * Cost: none by default; with the hook two glReadPixels and two files per frame.
  */
 #ifndef vtkMedVisParaViewRaycastMapper_h
 #define vtkMedVisParaViewRaycastMapper_h

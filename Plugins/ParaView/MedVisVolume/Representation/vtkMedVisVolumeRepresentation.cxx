@@ -1,14 +1,20 @@
 #include "vtkMedVisVolumeRepresentation.h"
 
+#include "vtkCommunicator.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkMedVisParaViewRaycastMapper.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
+#include "vtkPVRenderView.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
+#include "vtkProp3D.h"
+#include "vtkPropCollection.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolumeMapper.h"
@@ -175,8 +181,35 @@ void vtkMedVisVolumeRepresentation::SetMedVisPieceImagePrefix(const char* prefix
 }
 
 //------------------------------------------------------------------------------
-bool vtkMedVisVolumeRepresentation::IsRefusedInParallel(int mode, int ranks, std::string& why)
+bool vtkMedVisVolumeRepresentation::ComposesByDepth(int mode, int ranks)
 {
+  return ranks > 1 &&
+    (mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+      mode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND);
+}
+
+//------------------------------------------------------------------------------
+bool vtkMedVisVolumeRepresentation::IsRefusedInParallel(
+  int mode, int ranks, int otherVisibleProps, std::string& why)
+{
+  if (ComposesByDepth(mode, ranks))
+  {
+    if (otherVisibleProps == 0)
+    {
+      return false;
+    }
+    std::ostringstream msg;
+    msg << "MedVis Volume: "
+        << (mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ? "maximum" : "minimum")
+        << " intensity projection is not drawn with " << ranks << " ranks beside "
+        << otherVisibleProps
+        << " other visible 3D object(s) in the view: on several ranks each rank writes its "
+           "extreme as depth and IceT keeps the nearest, which other geometry's depth would "
+           "corrupt (and which any ordered compositing they need would undo). Hide the other "
+           "objects, or use one rank.";
+    why = msg.str();
+    return true;
+  }
   if (ranks <= 1 || mode == vtkVolumeMapper::COMPOSITE_BLEND ||
     mode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
@@ -205,9 +238,10 @@ bool vtkMedVisVolumeRepresentation::IsRefusedInParallel(int mode, int ranks, std
   }
   std::ostringstream msg;
   msg << "MedVis Volume: " << name << " is not drawn with " << ranks
-      << " ranks: ParaView composites the ranks' images with \"over\", which is wrong for it "
-         "(each rank's projection of its piece cannot be blended into the whole one's). Use "
-         "composite or isosurface blending, or one rank.";
+      << " ranks: ParaView composites the ranks' images with \"over\" (or keeps the nearest "
+         "depth), which is wrong for it (each rank's projection of its piece cannot be "
+         "combined into the whole one's that way). Use composite, isosurface, maximum or "
+         "minimum intensity blending, or one rank.";
   why = msg.str();
   return true;
 }
@@ -218,8 +252,36 @@ void vtkMedVisVolumeRepresentation::UpdateMapperParameters()
   this->Superclass::UpdateMapperParameters();
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  // Other visible 3D objects of the view with something to draw on any rank (the
+  // depth-composited modes cannot share the view with them). A prop whose piece is empty here
+  // may hold geometry on another rank, so the count is reduced over the ranks, and every rank
+  // decides alike. (Every rank gets here: the representation requires distributed rendering,
+  // so all ranks render each frame together.)
+  int others = 0;
+  if (ComposesByDepth(this->MedVisBlendMode, ranks))
+  {
+    vtkPVRenderView* view = vtkPVRenderView::SafeDownCast(this->GetView());
+    vtkPropCollection* props =
+      view && view->GetRenderer() ? view->GetRenderer()->GetViewProps() : nullptr;
+    vtkCollectionSimpleIterator it;
+    if (props)
+    {
+      props->InitTraversal(it);
+    }
+    while (vtkProp* prop = props ? props->GetNextProp(it) : nullptr)
+    {
+      // (An empty prop, e.g. ParaView's selection representation without a selection, has
+      // uninitialised bounds.)
+      double* bounds = prop != this->Actor && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop)
+        ? prop->GetBounds()
+        : nullptr;
+      others += bounds && vtkMath::AreBoundsInitialized(bounds) ? 1 : 0;
+    }
+    int local = others;
+    controller->AllReduce(&local, &others, 1, vtkCommunicator::MAX_OP);
+  }
   std::string why;
-  if (IsRefusedInParallel(this->MedVisBlendMode, ranks, why))
+  if (IsRefusedInParallel(this->MedVisBlendMode, ranks, others, why))
   {
     if (why != this->LastRefusal)
     {
@@ -232,6 +294,29 @@ void vtkMedVisVolumeRepresentation::UpdateMapperParameters()
   }
   this->LastRefusal.clear();
   this->MedVisMapper->SetBlendMode(this->MedVisBlendMode);
+  // MIP and MinIP on several ranks: IceT keeps the nearest depth (ProcessViewRequest asks for
+  // no ordered compositing), so each rank writes its extreme as depth.
+  this->MedVisMapper->SetExtremeInDepth(ComposesByDepth(this->MedVisBlendMode, ranks) ? 1 : 0);
+}
+
+//------------------------------------------------------------------------------
+int vtkMedVisVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  if (request_type == vtkPVView::REQUEST_UPDATE() && ComposesByDepth(this->MedVisBlendMode, ranks))
+  {
+    // The superclass asked for ordered compositing ("over" in visibility order); MIP and MinIP
+    // want IceT's z-buffer compositing instead, which the view uses when no representation
+    // asks for ordered compositing (vtkPVRenderView::Update, vtkIceTCompositePass).
+    outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 0);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -9,11 +9,16 @@
  * below/above overrides, the blend mode (composite, MIP, MinIP, average, additive, isosurface,
  * DRR), the sample distance, empty-space skipping, jittering, clip planes in keep or cut-away mode.
  *
- * What it does not: composite modes other than "over" across ranks. ParaView 5.11 blends the
- * ranks' images front to back with "over", which is right for composite and isosurface and wrong
- * for MIP, MinIP, average, additive and DRR (each rank's projection of its piece is not what
- * "over" can combine); with more than one rank those modes are refused with an error and the
- * volume is not drawn.
+ * Across ranks: ParaView 5.11 blends the ranks' images front to back with "over" in visibility
+ * order (ordered compositing), which is right for composite and isosurface. MIP and MinIP on
+ * more than one rank ask the view for no ordered compositing (ProcessViewRequest), so IceT
+ * composites by depth (the nearest wins), and each rank writes its extreme as depth
+ * (vtkMedVisRaycastMapper::ExtremeInDepth): the nearest is the global extreme. That depth is a
+ * value, not a place, so MIP and MinIP on several ranks are refused beside any other visible 3D
+ * object with something to draw on any rank (its depth would be compared with values; and if
+ * it needs ordered compositing, the view would blend by "over"). Average, additive and DRR
+ * cannot be combined by either and are refused with more than one rank. A refusal is an error
+ * naming the cause, and the volume is not drawn.
  *
  * Pieces: it asks the pipeline for GhostLevels (2) ghost layers and, unlike ParaView's own
  * representation (which crops them away), hands the piece with its ghosts to the mapper: the
@@ -86,16 +91,26 @@ public:
   vtkMedVisRaycastMapper* GetMedVisMapper() const { return this->MedVisMapper; }
 
   /**
-   * True when `mode` cannot be composited across `ranks` ranks by ParaView's "over" blending
-   * (everything but composite and isosurface when ranks > 1); `why` then says so.
+   * True when `mode` cannot be drawn right across `ranks` ranks; `why` then says so. Composite
+   * and isosurface are composited by "over" in visibility order; MIP and MinIP by depth
+   * (ComposesByDepth), unless `otherVisibleProps` other 3D objects share the view; average,
+   * additive and DRR are refused on more than one rank.
    */
-  static bool IsRefusedInParallel(int mode, int ranks, std::string& why);
+  static bool IsRefusedInParallel(int mode, int ranks, int otherVisibleProps, std::string& why);
+  /**
+   * True for MIP and MinIP on more than one rank: each rank writes its extreme as depth
+   * (vtkMedVisRaycastMapper::ExtremeInDepth) and the view composites by depth, not by "over".
+   */
+  static bool ComposesByDepth(int mode, int ranks);
 
 protected:
   vtkMedVisVolumeRepresentation();
   ~vtkMedVisVolumeRepresentation() override;
 
   void UpdateMapperParameters() override;
+  /** The superclass's, without ordered compositing where the mode composites by depth. */
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
   /** Requests GhostLevels ghost layers on top of what the view asks for. */
   int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
