@@ -7,8 +7,9 @@
 
 Without --file it draws the project's head phantom (made piece by piece: each rank computes only
 its own part). With --file, any image file ParaView reads (.vti, .mha, .nrrd, ...) and its first
-point array. docs/PARAVIEW.md explains the set-up; with more than one rank only composite and
-isosurface blending are drawn (ParaView composites the ranks' images with "over").
+point array. docs/PARAVIEW.md explains the set-up; with more than one rank composite and
+isosurface blending are composited with "over", MIP and MinIP by depth (alone in the view), and
+average, additive and DRR are refused.
 """
 
 import argparse

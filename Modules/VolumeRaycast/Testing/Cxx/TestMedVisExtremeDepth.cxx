@@ -69,8 +69,8 @@ int TestMedVisExtremeDepth(int, char*[])
   source->Update();
   vtkImageData* head = source->GetOutput();
 
-  for (int mode : { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
-         vtkVolumeMapper::MINIMUM_INTENSITY_BLEND })
+  for (int mode :
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND })
   {
     const bool mip = mode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
     const char* name = mip ? "MIP" : "MinIP";
