@@ -258,6 +258,7 @@ void vtkMedVisVolumeRepresentation::UpdateMapperParameters()
   // decides alike. (Every rank gets here: the representation requires distributed rendering,
   // so all ranks render each frame together.)
   int others = 0;
+  std::string names; // of this rank's, for the message
   if (ComposesByDepth(this->MedVisBlendMode, ranks))
   {
     vtkPVRenderView* view = vtkPVRenderView::SafeDownCast(this->GetView());
@@ -275,7 +276,11 @@ void vtkMedVisVolumeRepresentation::UpdateMapperParameters()
       double* bounds = prop != this->Actor && prop->GetVisibility() && vtkProp3D::SafeDownCast(prop)
         ? prop->GetBounds()
         : nullptr;
-      others += bounds && vtkMath::AreBoundsInitialized(bounds) ? 1 : 0;
+      if (bounds && vtkMath::AreBoundsInitialized(bounds))
+      {
+        ++others;
+        names += std::string(names.empty() ? "" : ", ") + prop->GetClassName();
+      }
     }
     int local = others;
     controller->AllReduce(&local, &others, 1, vtkCommunicator::MAX_OP);
@@ -283,6 +288,10 @@ void vtkMedVisVolumeRepresentation::UpdateMapperParameters()
   std::string why;
   if (IsRefusedInParallel(this->MedVisBlendMode, ranks, others, why))
   {
+    if (!names.empty())
+    {
+      why += " (on this rank: " + names + ")";
+    }
     if (why != this->LastRefusal)
     {
       vtkErrorMacro(<< why);
