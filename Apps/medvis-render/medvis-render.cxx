@@ -13,17 +13,20 @@
 #if __has_include("vtkMedVisHeadlessFactory.h") // MedVis::RenderingEGL: VTK < 9.4 only
 #include "vtkMedVisHeadlessFactory.h"
 #endif
+#include "vtkMatrix3x3.h"
 #include "vtkMedVisLabelPalette.h"
 #include "vtkMedVisPresetLibrary.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisVolumeFileReader.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPNGWriter.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
@@ -36,6 +39,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -97,9 +101,13 @@ const char* const UsageText =
   "  --background r,g,b      background colour, each in [0, 1] (default 0,0,0)\n"
   "  --phantom-size N        phantom samples per axis, 16..512 (default 128)\n"
   "  --stack-z N             a testing and benchmark aid: repeat the input N times along z\n"
-  "                          (1..16), in memory, e.g. the 512x512x269 CT 8x: 512x512x2152,\n"
+  "                          (1..64), in memory, e.g. the 512x512x269 CT 8x: 512x512x2152,\n"
   "                          1.1 GB; a volume beyond the GL limit or the memory budget is\n"
   "                          drawn in bricks, and one line (\"bricks: ...\") says how\n"
+  "  --shrink-xy F           a testing and benchmark aid: reduce the input in plane (x and y)\n"
+  "                          F times (1..16), each voxel the mean of F x F voxels, before\n"
+  "                          --stack-z; e.g. --shrink-xy 4 --stack-z 31 turns the CT into\n"
+  "                          128x128x8339 (273 MB), 4x beyond a GL limit of 2048 along z\n"
   "  --raw-geometry          show a DICOM series' slices as stored, stacked along their\n"
   "                          normal: no gantry-tilt correction, no resampling of uneven\n"
   "                          spacing (a tilted series then looks sheared)\n"
@@ -399,6 +407,7 @@ struct Options
   double Background[3] = { 0, 0, 0 };
   int PhantomSize = 128;
   int StackZ = 1;
+  int ShrinkXY = 1;
   bool RawGeometry = false;
   std::string Output;
   int Benchmark = 0;
@@ -570,8 +579,15 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
     {
       if (!value(v))
         return needValue();
-      if (!ParseInt(v, 1, 16, o.StackZ))
-        return Fail(ExitBadValue, "--stack-z \"" + v + "\": needs a repeat count in 1..16");
+      if (!ParseInt(v, 1, 64, o.StackZ))
+        return Fail(ExitBadValue, "--stack-z \"" + v + "\": needs a repeat count in 1..64");
+    }
+    else if (arg == "--shrink-xy")
+    {
+      if (!value(v))
+        return needValue();
+      if (!ParseInt(v, 1, 16, o.ShrinkXY))
+        return Fail(ExitBadValue, "--shrink-xy \"" + v + "\": needs a factor in 1..16");
     }
     else if (arg == "-o" || arg == "--output")
     {
@@ -639,6 +655,63 @@ vtkSmartPointer<vtkImageData> StackZ(vtkImageData* image, int n)
   }
   stacked->GetPointData()->SetScalars(values);
   return stacked;
+}
+
+// `image` reduced `f` times in plane (--shrink-xy): each voxel the mean of an f x f block in x
+// and y (an edge block of fewer voxels averages those it has; integers rounded), z as it is;
+// spacing f times, the origin on the first block's centre. Null when the memory cannot be had.
+template <typename T>
+void ShrinkXYValues(const T* in, const int d[3], int f, int nx, int ny, T* out)
+{
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+      {
+        double sum = 0.0;
+        int count = 0;
+        for (int j = y * f; j < std::min(d[1], (y + 1) * f); ++j)
+          for (int i = x * f; i < std::min(d[0], (x + 1) * f); ++i, ++count)
+            sum += static_cast<double>(in[(static_cast<size_t>(z) * d[1] + j) * d[0] + i]);
+        const double mean = sum / count;
+        *out++ = static_cast<T>(std::numeric_limits<T>::is_integer ? std::round(mean) : mean);
+      }
+}
+
+vtkSmartPointer<vtkImageData> ShrinkXY(vtkImageData* image, int f)
+{
+  int d[3];
+  image->GetDimensions(d);
+  const int nx = (d[0] + f - 1) / f, ny = (d[1] + f - 1) / f;
+  vtkDataArray* src = image->GetPointData()->GetScalars();
+  vtkSmartPointer<vtkDataArray> values;
+  values.TakeReference(src->NewInstance());
+  values->SetName(src->GetName());
+  if (!values->Allocate(static_cast<vtkIdType>(nx) * ny * d[2]))
+  {
+    return nullptr;
+  }
+  values->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny * d[2]);
+  switch (src->GetDataType())
+  {
+    vtkTemplateMacro(ShrinkXYValues(static_cast<const VTK_TT*>(src->GetVoidPointer(0)), d, f, nx,
+      ny, static_cast<VTK_TT*>(values->GetVoidPointer(0))));
+    default:
+      return nullptr;
+  }
+  auto shrunk = vtkSmartPointer<vtkImageData>::New();
+  const double* s = image->GetSpacing();
+  const double* o = image->GetOrigin();
+  // (The block centre lies (f - 1) / 2 voxels along the direction matrix's first two columns.)
+  const double shift[2] = { 0.5 * (f - 1) * s[0], 0.5 * (f - 1) * s[1] };
+  vtkMatrix3x3* m = image->GetDirectionMatrix();
+  shrunk->SetOrigin(o[0] + m->GetElement(0, 0) * shift[0] + m->GetElement(0, 1) * shift[1],
+    o[1] + m->GetElement(1, 0) * shift[0] + m->GetElement(1, 1) * shift[1],
+    o[2] + m->GetElement(2, 0) * shift[0] + m->GetElement(2, 1) * shift[1]);
+  shrunk->SetSpacing(s[0] * f, s[1] * f, s[2]);
+  shrunk->SetDirectionMatrix(m);
+  shrunk->SetDimensions(nx, ny, d[2]);
+  shrunk->GetPointData()->SetScalars(values);
+  return shrunk;
 }
 
 // The modality of data without DICOM tags: CT when it holds Hounsfield-like air values.
@@ -854,6 +927,18 @@ int main(int argc, char* argv[])
       opt.Input + " has " + std::to_string(image->GetNumberOfScalarComponents()) +
         " components per voxel; medvis-render renders single-component volumes");
   }
+  if (opt.ShrinkXY > 1)
+  {
+    vtkSmartPointer<vtkImageData> shrunk = ShrinkXY(image, opt.ShrinkXY);
+    if (!shrunk)
+    {
+      return Fail(ExitRenderFailed,
+        "--shrink-xy " + std::to_string(opt.ShrinkXY) +
+          ": not enough memory for the reduced volume");
+    }
+    image = shrunk;
+    what += " shrunk " + std::to_string(opt.ShrinkXY) + "x in plane (--shrink-xy)";
+  }
   if (opt.StackZ > 1)
   {
     vtkSmartPointer<vtkImageData> stacked = StackZ(image, opt.StackZ);
@@ -863,7 +948,8 @@ int main(int argc, char* argv[])
         "--stack-z " + std::to_string(opt.StackZ) + ": not enough memory for the stacked volume");
     }
     image = stacked;
-    what += " stacked " + std::to_string(opt.StackZ) + "x along z (--stack-z)";
+    what += std::string(opt.ShrinkXY > 1 ? "," : "") + " stacked " + std::to_string(opt.StackZ) +
+      "x along z (--stack-z)";
   }
   int dims[3];
   image->GetDimensions(dims);
@@ -1128,6 +1214,13 @@ int main(int argc, char* argv[])
       static_cast<long long>(mapper->GetResidentBrickCount()), mapper->GetAtlasBrickSize(),
       mapper->GetAtlasLevel(), static_cast<long long>(mapper->GetVolumeTextureBytes()),
       static_cast<long long>(voxelBytes));
+    // How far beyond one texture the volume is (the limit asked of this OpenGL implementation).
+    const int max3D =
+      vtkTextureObject::GetMaximumTextureSize3D(vtkOpenGLRenderWindow::SafeDownCast(renderWindow));
+    info("texture limit: GL_MAX_3D_TEXTURE_SIZE = %d, the volume's longest axis %d voxels, %.2fx "
+         "the limit\n",
+      max3D, *std::max_element(dims, dims + 3),
+      max3D > 0 ? static_cast<double>(*std::max_element(dims, dims + 3)) / max3D : 0.0);
   }
   if (writeImage)
   {

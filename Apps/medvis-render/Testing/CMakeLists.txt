@@ -108,6 +108,26 @@ medvis_render_test(CTStack8
   ARGS "${ct}" --stack-z 8 --size 100x400 --zoom 3.4 -o "${out}/render-ct-stack8.png")
 # 2.5 GB at its peak: never beside the other real-scale test (MedVis.Python.StackedCT).
 set_tests_properties(MedVis.Render.CTStack8 PROPERTIES RESOURCE_LOCK medvis-real-scale-memory)
+# Issue 16's "Done when": a real volume 4x beyond GL_MAX_3D_TEXTURE_SIZE with no setting. The CT
+# reduced 4x in plane (--shrink-xy 4: each voxel the mean of 4x4, 128x128) and stacked 31x along z
+# (8339 slices, 273 MB of int16): 4.07x the 2048 of llvmpipe along z, drawn from 33 bricks of
+# 128x128x256 at full resolution. The line "texture limit: ..." says the ratio to the limit this
+# OpenGL implementation reports; the test asserts it is at least 4 (on an implementation with a
+# larger limit the volume is one texture and the test fails, saying so). About 11 s and 0.8 GB
+# peak RSS here. The baseline is this run's own picture (31 skeletons, one above the other), looked
+# at; that the bricked stack draws right is MedVis.TestMedVisRaycastBricking.beyond's check (the
+# whole stack against the reference raycaster, a part of it against one texture within 1/255).
+medvis_render_test(CTBeyond4
+  MATCH "input: ct-wholebody-tcga-thca shrunk 4x in plane \\(--shrink-xy\\), stacked 31x along z \\(--stack-z\\), 128x128x8339 short"
+        "^bricks: 33 of 256\\^3 voxels at level 1/1, [0-9]+ texture bytes for 273252352 voxel bytes$"
+        "^texture limit: GL_MAX_3D_TEXTURE_SIZE = [0-9]+, the volume's longest axis 8339 voxels, ([4-9]|[1-9][0-9]+)\\.[0-9]+x the limit$"
+  CHECKS --requires "${ct}"
+         --compare "${out}/render-ct-beyond4.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderCTBeyond4.png"
+  ARGS "${ct}" --shrink-xy 4 --stack-z 31 --size 40x1000 --zoom 24 -o "${out}/render-ct-beyond4.png")
+set_tests_properties(MedVis.Render.CTBeyond4 PROPERTIES RESOURCE_LOCK medvis-real-scale-memory)
+# --shrink-xy's bad values.
+medvis_render_test(ErrorBadShrink RC 3 MATCH "error: --shrink-xy \"0\": needs a factor in 1..16"
+  ARGS --shrink-xy 0)
 # The modality comes from the DICOM tags and picks the MR preset.
 medvis_render_test(MRDefault
   MATCH "modality MR" "preset: MR-Default, composite"
@@ -142,7 +162,7 @@ medvis_render_test(ErrorBadSizeText RC 3 MATCH "error: --size \"12xfoo\"" ARGS -
 medvis_render_test(ErrorBadWindowLevel RC 3 MATCH "error: --window-level \"abc\"" ARGS --window-level abc)
 medvis_render_test(ErrorZeroWindow RC 3 MATCH "error: --window-level \"0,40\"" ARGS --window-level 0,40)
 medvis_render_test(ErrorBadZoom RC 3 MATCH "error: --zoom \"-2\"" ARGS --zoom -2)
-medvis_render_test(ErrorBadStackZ RC 3 MATCH "error: --stack-z \"17\": needs a repeat count in 1..16" ARGS --stack-z 17)
+medvis_render_test(ErrorBadStackZ RC 3 MATCH "error: --stack-z \"65\": needs a repeat count in 1..64" ARGS --stack-z 65)
 medvis_render_test(ErrorBadClip RC 3 MATCH "error: --clip \"1,2,3\": needs px,py,pz,nx,ny,nz" ARGS --clip 1,2,3)
 medvis_render_test(ErrorZeroNormal RC 3 MATCH "the normal must not be zero" ARGS --clip 0,0,0,0,0,0)
 medvis_render_test(ErrorBadMode RC 3 MATCH "error: --mode \"isosurface\"" ARGS --mode isosurface)

@@ -209,8 +209,9 @@ foreach(scene IN ITEMS rgba independent)
 endforeach()
 
 # Bricked volumes (issue 16): bricked against one texture (max 1/255) on the phantom, stress
-# views and the real CT; a volume beyond GL_MAX_3D_TEXTURE_SIZE against the reference; bad input.
-foreach(group IN ITEMS phantom stress ct limits)
+# views and the real CT; a volume beyond GL_MAX_3D_TEXTURE_SIZE against the reference; bad input;
+# the real CT 4x beyond the GL limit (beyond).
+foreach(group IN ITEMS phantom stress ct limits beyond)
   add_test(NAME MedVis.TestMedVisRaycastBricking.${group}
     COMMAND ${driver} TestMedVisRaycastBricking -group ${group} -data "${MEDVIS_DATA_DIR}"
       -T "${temporary}")
@@ -218,6 +219,11 @@ foreach(group IN ITEMS phantom stress ct limits)
     LABELS "numeric" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
     SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endforeach()
+# A real volume 4x beyond the GL limit (.beyond): the CT reduced 4x in plane and stacked along z
+# to 4x GL_MAX_3D_TEXTURE_SIZE (8339 slices, 273 MB on llvmpipe) in memory; about 1.3 GB at its
+# peak (the reference raycaster's float copy included): never beside the other real-scale tests.
+set_tests_properties(MedVis.TestMedVisRaycastBricking.beyond PROPERTIES
+  RESOURCE_LOCK medvis-real-scale-memory)
 
 # Bad input for bricks (issue 16, item 5): budgets below the coarsest level, axes beyond 2^16,
 # one texture beyond 2^31 - 1 bytes: one clear error, nothing drawn, no GL error.

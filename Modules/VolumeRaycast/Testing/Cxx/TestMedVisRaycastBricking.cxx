@@ -19,6 +19,14 @@
 //                   bounds; the counters (uploads, resident bricks, texture bytes); bad input
 //                   (an axis beyond 2^16 voxels, a budget below the atlas): one clear error,
 //                   nothing drawn, no GL error; two components beyond the GL limit draw.
+//   -group beyond   a real volume 4x beyond GL_MAX_3D_TEXTURE_SIZE with no user setting: the
+//                   CT reduced in plane (mean of 4x4 voxels: 128x128) and stacked along z to at
+//                   least 4x the limit asked at run time (8339 slices, 273 MB of int16 on
+//                   llvmpipe), built in memory; bricked on its own (counters, texture bytes);
+//                   the whole stack against the reference raycaster (composite, MIP); windowing
+//                   uploads nothing; a budget of half the voxels: coarser bricks under it; a
+//                   part of the stack (a copy in the middle) drawn from its bricks equals the
+//                   same part drawn from one texture within 1/255 (shaded, MIP, oblique)
 #include "MedVisTestHelpers.h"
 
 #include "Private/vtkMedVisBrickAtlas.h"
@@ -41,6 +49,7 @@
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -973,6 +982,387 @@ void RunLimits()
   mapper->ReleaseGraphicsResources(window);
   CHECK(mapper->GetNumberOfGraphicsResources() == 0);
 }
+
+// ---- A real volume 4x beyond GL_MAX_3D_TEXTURE_SIZE, no user setting (-group beyond) ----
+
+// The CT reduced in plane: each output voxel is the mean (rounded) of an f x f block of CT
+// voxels in x and y (an edge block of fewer voxels averages those it has), z untouched; spacing
+// f times the CT's in x and y, the origin on the first block's centre. An average, not a point
+// sample: the picture of the reduced CT is the CT's at a coarser resolution, not an aliased one.
+vtkSmartPointer<vtkImageData> ShrinkXY(vtkImageData* ct, int f)
+{
+  int d[3];
+  ct->GetDimensions(d);
+  const int nx = (d[0] + f - 1) / f, ny = (d[1] + f - 1) / f;
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  const double* s = ct->GetSpacing();
+  const double* o = ct->GetOrigin();
+  out->SetSpacing(s[0] * f, s[1] * f, s[2]);
+  out->SetOrigin(o[0] + 0.5 * (f - 1) * s[0], o[1] + 0.5 * (f - 1) * s[1], o[2]);
+  out->SetDimensions(nx, ny, d[2]);
+  out->AllocateScalars(VTK_SHORT, 1);
+  const auto* in = static_cast<const short*>(ct->GetScalarPointer());
+  auto* v = static_cast<short*>(out->GetScalarPointer());
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+      {
+        double sum = 0.0;
+        int count = 0;
+        for (int j = y * f; j < std::min(d[1], (y + 1) * f); ++j)
+          for (int i = x * f; i < std::min(d[0], (x + 1) * f); ++i, ++count)
+            sum += in[(static_cast<size_t>(z) * d[1] + j) * d[0] + i];
+        *v++ = static_cast<short>(std::lround(sum / count));
+      }
+  return out;
+}
+
+// Slices [z0, z0 + length) of `image` repeated along z without end (slice z of the result is
+// slice (z0 + z) mod d of the image): the stack for z0 = 0, a part of the stack elsewhere, placed
+// where that part of the stack lies (same origin, spacing; the image's direction is the identity).
+vtkSmartPointer<vtkImageData> Repeat(vtkImageData* image, int z0, int length)
+{
+  int d[3];
+  image->GetDimensions(d);
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  const double* o = image->GetOrigin();
+  const double* s = image->GetSpacing();
+  out->SetSpacing(s[0], s[1], s[2]);
+  out->SetOrigin(o[0], o[1], o[2] + z0 * s[2]);
+  out->SetDimensions(d[0], d[1], length);
+  out->AllocateScalars(VTK_SHORT, 1);
+  const size_t slice = static_cast<size_t>(d[0]) * d[1];
+  const auto* in = static_cast<const short*>(image->GetScalarPointer());
+  auto* v = static_cast<short*>(out->GetScalarPointer());
+  for (int z = 0; z < length; ++z)
+  {
+    std::memcpy(v + z * slice, in + ((z0 + z) % d[2]) * slice, slice * sizeof(short));
+  }
+  return out;
+}
+
+int RunBeyond(const std::string& data)
+{
+  const std::string folder = data + "/ct-wholebody-tcga-thca";
+  if (data.empty() || !vtksys::SystemTools::FileIsDirectory(folder))
+  {
+    std::cerr << "SKIPPED: the real CT (-data, MEDVIS_DATA_DIR) was not found at " << folder
+              << ": reported as skipped, not passed.\n";
+    return 125;
+  }
+  vtkNew<vtkDICOMImageReader> reader;
+  reader->SetDirectoryName(folder.c_str());
+  reader->Update();
+  vtkImageData* ct = reader->GetOutput();
+  int d[3];
+  ct->GetDimensions(d);
+  MEDVIS_CHECK_MSG(ct->GetScalarType() == VTK_SHORT && d[2] > 1,
+    "the CT is " << ct->GetScalarTypeAsString() << ", " << d[2] << " slices");
+  if (ct->GetScalarType() != VTK_SHORT || d[2] < 2)
+  {
+    return 0;
+  }
+
+  // One window for every view (a suite that must never flake reuses its window).
+  vtkNew<vtkRenderWindow> window;
+  medvistest::SetUpWindow(window, 200, 200);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  vtkNew<vtkMedVisRaycastMapper> stackMapper, partMapper;
+  vtkNew<medvistest::ErrorObserver> observer;
+  observer->Watch(stackMapper);
+  observer->Watch(partMapper);
+  vtkNew<vtkVolumeProperty> tissue, grey;
+  {
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(-1024.0, 0.0, 0.0, 0.0);
+    color->AddRGBPoint(-200.0, 0.6, 0.4, 0.3);
+    color->AddRGBPoint(300.0, 0.9, 0.85, 0.8);
+    color->AddRGBPoint(1500.0, 1.0, 1.0, 1.0);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(-1024.0, 0.0);
+    opacity->AddPoint(-300.0, 0.0);
+    opacity->AddPoint(0.0, 0.1);
+    opacity->AddPoint(300.0, 0.4);
+    opacity->AddPoint(1500.0, 0.8);
+    tissue->SetColor(color);
+    tissue->SetScalarOpacity(opacity);
+    tissue->SetInterpolationTypeToLinear();
+    tissue->SetScalarOpacityUnitDistance(2.0);
+  }
+  medvistest::MakeGreyProperty(grey, -1000.0, 1500.0, 1.0);
+  vtkNew<vtkVolume> stackVolume, partVolume;
+  stackVolume->SetMapper(stackMapper);
+  partVolume->SetMapper(partMapper);
+  stackVolume->SetProperty(tissue);
+  partVolume->SetProperty(tissue);
+  renderer->AddVolume(stackVolume);
+  renderer->AddVolume(partVolume);
+  for (vtkMedVisRaycastMapper* m : { stackMapper.GetPointer(), partMapper.GetPointer() })
+  {
+    m->AutoAdjustSampleDistancesOff();
+  }
+
+  // A first frame (the CT reduced 4x, one texture) for a context to ask the limit of.
+  int shrink = 4;
+  vtkSmartPointer<vtkImageData> reduced = ShrinkXY(ct, shrink);
+  partMapper->SetInputData(reduced);
+  stackVolume->VisibilityOff();
+  renderer->ResetCamera();
+  window->Render();
+  MEDVIS_CHECK_MSG(partMapper->GetLastRenderDrew() && observer->Errors == 0,
+    "the reduced CT did not draw: " << observer->LastError);
+  GLint max3D = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3D);
+  // At least 4x the limit along z: whole copies of the CT, or (where they would pass the 2^16
+  // voxels an axis may have) exactly 4x the limit. Where that is more than 2^16 the mapper
+  // refuses it by design (vtkMedVisRenderRequest::CheckLimits): reported as skipped.
+  const int target = 4 * max3D;
+  const int copies = (target + d[2] - 1) / d[2];
+  const int length = copies * d[2] <= (1 << 16) ? copies * d[2] : target;
+  if (length > (1 << 16))
+  {
+    std::cerr << "SKIPPED: GL_MAX_3D_TEXTURE_SIZE = " << max3D << ": 4x that exceeds the 2^16 "
+              << "voxels per axis the atlas addresses: reported as skipped, not passed.\n";
+    return 125;
+  }
+  // About 270 MB: reduced further in plane where the limit is larger than llvmpipe's 2048.
+  const long long maxVoxelBytes = 400LL << 20;
+  while (
+    2LL * ((d[0] + shrink - 1) / shrink) * ((d[1] + shrink - 1) / shrink) * length > maxVoxelBytes)
+  {
+    shrink *= 2;
+  }
+  if (shrink != 4)
+  {
+    reduced = ShrinkXY(ct, shrink);
+  }
+  int r[3];
+  reduced->GetDimensions(r);
+  vtkSmartPointer<vtkImageData> stack = Repeat(reduced, 0, length);
+  const long long voxelBytes = 2LL * stack->GetNumberOfPoints();
+  std::printf("GL_MAX_3D_TEXTURE_SIZE = %d; the CT %dx%dx%d reduced %dx in plane (mean of %dx%d "
+              "voxels) to %dx%dx%d and stacked along z: %dx%dx%d short (%.2fx the limit), %lld "
+              "voxel bytes\n",
+    max3D, d[0], d[1], d[2], shrink, shrink, shrink, r[0], r[1], r[2], r[0], r[1], length,
+    static_cast<double>(length) / max3D, voxelBytes);
+  CHECK(length >= 4 * max3D);
+  stackMapper->SetInputData(stack);
+  const double* spacing = stack->GetSpacing();
+  double bounds[6], centre[3];
+  stack->GetBounds(bounds);
+  stack->GetCenter(centre);
+  vtkCamera* camera = renderer->GetActiveCamera();
+
+  // ---- The whole stack from the front (parallel, along +y), against the reference ----
+  // The window has the stack's aspect: about 16 x 512 pixels on llvmpipe (each pixel 16 slices
+  // high, the mapper and the reference sample the same rays), with the stress suite's steps
+  // (MedVisReferenceCase.h): the mapper at 1/4 of the smallest spacing, the reference at 16
+  // samples per voxel.
+  const int height = 512;
+  const double halfHeight = 0.51 * (bounds[5] - bounds[4]);
+  const double pixel = 2.0 * halfHeight / height;
+  const int width =
+    std::max(16, 2 * static_cast<int>(std::ceil(0.55 * (bounds[1] - bounds[0]) / pixel)));
+  auto front = [&](double zCentre, double half)
+  {
+    camera->ParallelProjectionOn();
+    camera->SetFocalPoint(centre[0], centre[1], zCentre);
+    camera->SetPosition(centre[0], centre[1] - 4000.0, zCentre);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetParallelScale(half);
+    camera->SetClippingRange(3000.0, 5000.0);
+  };
+  stackVolume->VisibilityOn();
+  partVolume->VisibilityOff();
+  window->SetSize(width, height);
+  front(centre[2], halfHeight);
+  stackMapper->SetSampleDistance(0.25 * std::min({ spacing[0], spacing[1], spacing[2] }));
+  vtkNew<vtkMedVisReferenceRaycaster> reference;
+  reference->SetRenderer(renderer);
+  reference->SetVolume(stackVolume);
+  reference->SetStepsPerVoxel(16);
+  const vtkIdType expect = BricksFor(stack, std::min(256, max3D - 1));
+  const vtkIdType slotBytes =
+    2LL * (std::min(256, r[0]) + 1) * (std::min(256, r[1]) + 1) * (std::min(256, max3D - 1) + 1);
+  const vtkIdType fullBytes = expect * (slotBytes + 16);
+  auto againstReference = [&](const char* what, vtkVolumeProperty* property, int blend)
+  {
+    stackVolume->SetProperty(property);
+    stackMapper->SetBlendMode(blend);
+    observer->Reset();
+    const vtkIdType uploads = stackMapper->GetVolumeUploadCount();
+    const auto start = std::chrono::steady_clock::now();
+    window->Render();
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    MEDVIS_CHECK_MSG(stackMapper->GetLastRenderDrew() && observer->Errors == 0,
+      what << ": the stack did not draw: " << observer->LastError);
+    CHECK(glGetError() == GL_NO_ERROR);
+    const vtkIdType resident = stackMapper->GetResidentBrickCount();
+    std::printf("%-44s %dx%d px: %lld of %lld bricks of %d^3 resident at level 1/%d, %lld "
+                "uploaded, %lld texture bytes for %lld voxel bytes (%.3f; all slots %lld), "
+                "frame %.1f s (%lld volume uploads; printed, not asserted)\n",
+      what, width, height, static_cast<long long>(resident), static_cast<long long>(expect),
+      stackMapper->GetAtlasBrickSize(), stackMapper->GetAtlasLevel(),
+      static_cast<long long>(stackMapper->GetLastUploadedBrickCount()),
+      static_cast<long long>(stackMapper->GetVolumeTextureBytes()), voxelBytes,
+      static_cast<double>(stackMapper->GetVolumeTextureBytes()) / voxelBytes,
+      static_cast<long long>(fullBytes), seconds,
+      static_cast<long long>(stackMapper->GetVolumeUploadCount() - uploads));
+    // Bricked on its own (no BrickSizeForTesting, no budget), at full resolution; MIP keeps
+    // every brick, composite those its table may show (all of them here: every brick holds
+    // tissue).
+    MEDVIS_CHECK_MSG(stackMapper->GetAtlasBrickSize() == std::min(256, max3D - 1) &&
+        stackMapper->GetAtlasLevel() == 1,
+      what << ": bricks of " << stackMapper->GetAtlasBrickSize() << ", level "
+           << stackMapper->GetAtlasLevel());
+    MEDVIS_CHECK_MSG(resident > 0 && resident <= expect &&
+        (blend != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND || resident == expect),
+      what << ": " << resident << " of " << expect << " bricks resident");
+    MEDVIS_CHECK_MSG(
+      stackMapper->GetVolumeTextureBytes() > 0 && stackMapper->GetVolumeTextureBytes() <= fullBytes,
+      what << ": " << stackMapper->GetVolumeTextureBytes() << " texture bytes, at most "
+           << fullBytes);
+    vtkSmartPointer<vtkImageData> shot = medvistest::Capture(window);
+    reference->SetSize(width, height);
+    const bool referenced = reference->Render();
+    vtkNew<vtkMedVisImageMetrics> metrics;
+    const bool compared = referenced && metrics->Compare(shot, reference->GetOutput());
+    const double rmse = metrics->GetRMSE() * 255.0, maxError = metrics->GetMaximumError() * 255.0;
+    std::printf("  against the reference raycaster: RMSE %.2f/255 (bound 1.5), max %.1f/255 "
+                "(bound 12), footprint %lld px, garbage %lld (reference %.1f s)\n",
+      rmse, maxError, static_cast<long long>(metrics->GetNumberOfFootprintPixels()),
+      static_cast<long long>(
+        metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels()),
+      reference->GetRenderTime());
+    MEDVIS_CHECK_MSG(compared, what << ": the comparison with the reference did not run");
+    // The body covers most of the stack's box: the picture is not blank.
+    MEDVIS_CHECK_MSG(metrics->GetNumberOfFootprintPixels() > width * height / 4,
+      what << ": footprint " << metrics->GetNumberOfFootprintPixels() << " px");
+    CHECK(metrics->GetNumberOfGarbagePixels() + metrics->GetNumberOfReferenceGarbagePixels() == 0);
+    MEDVIS_CHECK_MSG(rmse <= 1.5 && maxError <= 12.0,
+      what << ": RMSE " << rmse << ", max " << maxError << " against the reference");
+  };
+  againstReference("whole stack, composite", tissue, vtkVolumeMapper::COMPOSITE_BLEND);
+  CHECK(stackMapper->GetVolumeUploadCount() == 1);
+  againstReference("whole stack, MIP", grey, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+  // Windowing the automatic atlas uploads nothing.
+  {
+    const vtkIdType uploads = stackMapper->GetVolumeUploadCount();
+    stackMapper->SetWindow(-200.0, 1200.0);
+    window->Render();
+    CHECK(stackMapper->GetLastRenderDrew() && observer->Errors == 0);
+    CHECK(stackMapper->GetVolumeUploadCount() == uploads);
+    CHECK(stackMapper->GetLastUploadedBrickCount() == 0);
+    stackMapper->ResetWindow();
+  }
+
+  // ---- Over a budget (half the voxel bytes): coarser bricks, memory under the budget ----
+  {
+    stackVolume->SetProperty(tissue);
+    stackMapper->SetBlendModeToComposite();
+    window->Render();
+    vtkSmartPointer<vtkImageData> full = medvistest::Capture(window);
+    const vtkIdType budget = voxelBytes / 2;
+    stackMapper->SetMaximumTextureMemory(budget);
+    window->Render();
+    MEDVIS_CHECK_MSG(stackMapper->GetLastRenderDrew() && observer->Errors == 0,
+      "budget: did not draw: " << observer->LastError);
+    CHECK(glGetError() == GL_NO_ERROR);
+    vtkNew<vtkMedVisImageMetrics> metrics;
+    MEDVIS_CHECK_MSG(
+      metrics->Compare(medvistest::Capture(window), full), "budget: the comparison did not run");
+    std::printf("whole stack, composite, budget %lld bytes (1/2 of the voxels): coarsest level "
+                "1/%d, %lld texture bytes; bricks drawn at 1/1, 1/2, 1/4, 1/8: %lld, %lld, %lld, "
+                "%lld; against full resolution RMSE %.2f/255, max %.0f/255\n",
+      static_cast<long long>(budget), stackMapper->GetAtlasLevel(),
+      static_cast<long long>(stackMapper->GetVolumeTextureBytes()),
+      static_cast<long long>(stackMapper->GetDrawnBrickCountAtLevel(1)),
+      static_cast<long long>(stackMapper->GetDrawnBrickCountAtLevel(2)),
+      static_cast<long long>(stackMapper->GetDrawnBrickCountAtLevel(4)),
+      static_cast<long long>(stackMapper->GetDrawnBrickCountAtLevel(8)), 255.0 * metrics->GetRMSE(),
+      255.0 * metrics->GetMaximumError());
+    CHECK(stackMapper->GetAtlasLevel() >= 2);
+    MEDVIS_CHECK_MSG(
+      stackMapper->GetVolumeTextureBytes() > 0 && stackMapper->GetVolumeTextureBytes() <= budget,
+      "budget: " << stackMapper->GetVolumeTextureBytes() << " texture bytes over " << budget);
+    stackMapper->SetMaximumTextureMemory(0);
+    window->Render();
+    CHECK(stackMapper->GetAtlasLevel() == 1); // enough budget again: full resolution
+  }
+
+  // ---- A part of the stack: bricked equals one texture of that part (1/255) ----
+  // The middle copy and 256 slices on either side (1.1 times the box's width in z: every ray of
+  // the views below, oblique ones too, stays inside the part where it meets the copy), drawn
+  // from one texture, against the same view of the stack drawn from its bricks.
+  const int copy = std::min(copies, length / d[2]) / 2;
+  const int margin = 256, z0 = copy * d[2] - margin, partLength = d[2] + 2 * margin;
+  vtkSmartPointer<vtkImageData> part = Repeat(reduced, z0 % d[2], partLength);
+  {
+    double o[3];
+    part->GetOrigin(o);
+    part->SetOrigin(o[0], o[1], stack->GetOrigin()[2] + z0 * spacing[2]);
+  }
+  partMapper->SetInputData(part);
+  partVolume->SetProperty(tissue);
+  window->SetSize(200, 200);
+  const double copyMiddle = stack->GetOrigin()[2] + (copy * d[2] + 0.5 * (d[2] - 1)) * spacing[2];
+  const double copyHalf = 0.45 * (d[2] - 1) * spacing[2];
+  auto compareParts = [&](const char* what)
+  {
+    stackVolume->VisibilityOff();
+    partVolume->VisibilityOn();
+    window->Render();
+    MEDVIS_CHECK_MSG(partMapper->GetLastRenderDrew() && observer->Errors == 0,
+      what << ": the part did not draw: " << observer->LastError);
+    CHECK(partMapper->GetResidentBrickCount() == 0); // one texture
+    vtkSmartPointer<vtkImageData> single = medvistest::Capture(window);
+    stackVolume->VisibilityOn();
+    partVolume->VisibilityOff();
+    window->Render();
+    MEDVIS_CHECK_MSG(stackMapper->GetLastRenderDrew() && observer->Errors == 0,
+      what << ": the stack did not draw: " << observer->LastError);
+    CHECK(glGetError() == GL_NO_ERROR);
+    CHECK(stackMapper->GetAtlasLevel() == 1);
+    const double worst = PrintDifference(what, single, medvistest::Capture(window),
+      stackMapper->GetAtlasBrickSize(), expect, stackMapper->GetResidentBrickCount());
+    MEDVIS_CHECK_MSG(
+      worst <= 1.0, what << ": the stack differs from its part by " << worst << "/255");
+  };
+  const double step = 0.9 * std::min({ spacing[0], spacing[1], spacing[2] });
+  stackMapper->SetSampleDistance(step);
+  partMapper->SetSampleDistance(step);
+  front(copyMiddle, copyHalf);
+  tissue->ShadeOn();
+  compareParts("copy in the middle of the stack, composite, shaded");
+  stackVolume->SetProperty(grey);
+  partVolume->SetProperty(grey);
+  stackMapper->SetBlendModeToMaximumIntensity();
+  partMapper->SetBlendModeToMaximumIntensity();
+  compareParts("copy in the middle of the stack, MIP");
+  // Oblique (30 degrees azimuth, 20 elevation), perspective: rays cross z slices and bricks.
+  stackVolume->SetProperty(tissue);
+  partVolume->SetProperty(tissue);
+  stackMapper->SetBlendModeToComposite();
+  partMapper->SetBlendModeToComposite();
+  camera->ParallelProjectionOff();
+  camera->SetViewAngle(30.0);
+  camera->SetFocalPoint(centre[0], centre[1], copyMiddle);
+  camera->SetPosition(centre[0], centre[1] - 1500.0, copyMiddle);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->Azimuth(30.0);
+  camera->Elevation(20.0);
+  camera->OrthogonalizeViewUp();
+  camera->SetClippingRange(500.0, 3000.0);
+  compareParts("copy in the middle, oblique perspective, shaded");
+  tissue->ShadeOff();
+
+  stackMapper->ReleaseGraphicsResources(window);
+  partMapper->ReleaseGraphicsResources(window);
+  CHECK(stackMapper->GetNumberOfGraphicsResources() == 0);
+  return 0;
+}
 }
 
 int TestMedVisRaycastBricking(int argc, char* argv[])
@@ -1002,9 +1392,15 @@ int TestMedVisRaycastBricking(int argc, char* argv[])
   }
   else if (group == "limits")
     RunLimits();
+  else if (group == "beyond")
+  {
+    const int skipped = RunBeyond(data);
+    if (skipped)
+      return skipped;
+  }
   else
   {
-    std::cerr << "ERROR: -group phantom|stress|ct|limits is required\n";
+    std::cerr << "ERROR: -group phantom|stress|ct|limits|beyond is required\n";
     return EXIT_FAILURE;
   }
   std::printf("%d checks, %d failed\n", medvistest::Checks(), failures);
