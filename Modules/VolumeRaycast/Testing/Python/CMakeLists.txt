@@ -10,8 +10,9 @@ set_tests_properties(MedVis.Python PROPERTIES
   LABELS "python")
 
 # Issue 16's real scale through the package: the CT stacked 8x along z in memory (512x512x2152,
-# 1.1 GB), bricked with no setting, one copy against the 1x CT (stacked_ct.py says what). Its own
-# entry, headless (DISPLAY empty: the EGL window): about 50 s and 3 GB of memory here (2 cores).
+# 1.1 GB), bricked with no setting, one copy against the 1x CT, and the CT reduced 4x in plane and
+# stacked to 4x GL_MAX_3D_TEXTURE_SIZE (stacked_ct.py says what). Its own entry, headless (DISPLAY
+# empty: the EGL window): about 70 s and 3 GB of memory here (2 cores).
 add_test(NAME MedVis.Python.StackedCT
   COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -m pytest -q -s -p no:cacheprovider
           "${CMAKE_CURRENT_SOURCE_DIR}/stacked_ct.py"

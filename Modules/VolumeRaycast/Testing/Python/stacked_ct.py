@@ -18,6 +18,10 @@ its brick atlas with no setting. What is checked:
 - with budgets below the volume (MaximumTextureMemory 512 MiB, and 5 slots: everything at 1/2)
   its bricks are drawn at levels of their own, the texture bytes stay under the budget, and the
   image error against full resolution is printed with the bricks drawn at each level.
+And issue 16's "Done when" (test_ct_four_times_beyond_the_gl_limit): the CT reduced 4x in plane
+(mean of 4x4 voxels) and stacked along z to at least 4x GL_MAX_3D_TEXTURE_SIZE asked at run time
+(31 copies, 128x128x8339, 273 MB, 4.07x llvmpipe's 2048), bricked with no setting, a copy in the
+middle against the reduced 1x CT within 1/255 (about 20 s more).
 """
 import os
 from pathlib import Path
@@ -276,5 +280,89 @@ def test_stacked_ct_is_bricked_and_equals_one_copy(ct, window):
                 if pure:
                     assert mapper.GetDrawnBrickCountAtLevel(1) == 0
                     assert mapper.GetDrawnBrickCountAtLevel(2) == 5
+        stacked.close()
+        one.close()
+
+
+def shrink_xy(image, factor):
+    """`image` reduced `factor` times in plane: each voxel the mean of factor x factor voxels in
+    x and y (rounded; the dimensions must divide), z as it is; the origin on the first block's
+    centre (the direction is the identity here)."""
+    nx, ny, nz = image.GetDimensions()
+    assert nx % factor == 0 and ny % factor == 0
+    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+    blocks = values.reshape(nz, ny // factor, factor, nx // factor, factor).astype(np.float64)
+    reduced = np.ascontiguousarray(np.rint(blocks.mean(axis=(2, 4))).astype(values.dtype))
+    out = vtkImageData()
+    sx, sy, sz = image.GetSpacing()
+    ox, oy, oz = image.GetOrigin()
+    out.SetOrigin(ox + 0.5 * (factor - 1) * sx, oy + 0.5 * (factor - 1) * sy, oz)
+    out.SetSpacing(sx * factor, sy * factor, sz)
+    out.SetDirectionMatrix(image.GetDirectionMatrix())
+    out.SetDimensions(nx // factor, ny // factor, nz)
+    array = numpy_to_vtk(reduced.ravel(), deep=False)
+    array.SetName("scalars")
+    out.GetPointData().SetScalars(array)
+    out._keep = reduced
+    return out
+
+
+def test_ct_four_times_beyond_the_gl_limit(ct, window):
+    """Issue 16's "Done when": a real volume 4x beyond GL_MAX_3D_TEXTURE_SIZE (asked at run time)
+    with no setting. The CT reduced 4x in plane (mean of 4x4 voxels: 128x128) and stacked along z
+    to whole copies of at least 4x the limit (31 copies, 128x128x8339, 273 MB on llvmpipe), in
+    memory. Bricked at full resolution (every brick resident for MIP; texture bytes within the
+    atlas' overlap of the voxel bytes), and a copy in the middle equals the reduced 1x CT's
+    picture of the same view (one texture) within 1/255, composite shaded and MIP."""
+    from vtkmodules.vtkRenderingOpenGL2 import vtkTextureObject
+    reduced = shrink_xy(ct, 4)
+    nx, ny, nz1 = reduced.GetDimensions()
+    # A first frame for a context to ask the limit of: the reduced CT, one texture.
+    spacing = reduced.GetSpacing()
+    middle = 0.5 * (nz1 - 1)
+    half = 0.5 * (nz1 - 1) * spacing[2]
+    probe = View(window, reduced, bone_property(False), 0, (63.5, 63.5, middle), half)
+    probe.render()
+    assert probe.mapper.GetLastRenderDrew() and not probe.errors.messages
+    limit = vtkTextureObject.GetMaximumTextureSize3D(window)
+    probe.close()
+    copies = -(-4 * limit // nz1)
+    nz = copies * nz1
+    if nz > 1 << 16:
+        pytest.skip(f"GL_MAX_3D_TEXTURE_SIZE = {limit}: 4x that is beyond the 2^16 voxels an axis "
+                    "of the atlas may have")
+    stack = stack_z(reduced, copies)
+    voxel_bytes = nx * ny * nz * 2
+    print(f"GL_MAX_3D_TEXTURE_SIZE = {limit}: the CT reduced to {nx}x{ny}x{nz1}, stacked "
+          f"{copies}x: {nx}x{ny}x{nz} ({nz / limit:.2f}x the limit, {voxel_bytes} voxel bytes)")
+    assert nz >= 4 * limit
+    copy = copies // 2
+    cases = [("composite shaded", lambda: bone_property(True), 0), ("MIP", grey_property, 1)]
+    for name, make_property, blend in cases:
+        stacked = View(window, stack, make_property(), blend, (63.5, 63.5, copy * nz1 + middle),
+                       half)
+        shot = stacked.render()
+        mapper = stacked.mapper
+        assert not stacked.errors.messages, stacked.errors.messages
+        assert mapper.GetLastRenderDrew(), f"{name}: the stack did not draw"
+        bricks, brick, level = (mapper.GetResidentBrickCount(), mapper.GetAtlasBrickSize(),
+                                mapper.GetAtlasLevel())
+        texture_bytes = mapper.GetVolumeTextureBytes()
+        print(f"4x beyond, {name}: {bricks} bricks of {brick}^3 at level 1/{level}, "
+              f"{texture_bytes} texture bytes ({texture_bytes / voxel_bytes:.3f} of the voxels)")
+        assert brick == min(256, limit - 1) and level == 1, "not bricked at full resolution"
+        expect = -(-nz // brick)  # one brick across x and y (128 < 256)
+        assert 0 < bricks <= expect and (blend != 1 or bricks == expect), \
+            f"{bricks} bricks resident, {expect} expected"
+        assert 0 < texture_bytes <= expect * ((nx + 1) * (ny + 1) * (brick + 1) * 2 + 16)
+        one = View(window, reduced, make_property(), blend, (63.5, 63.5, middle), half)
+        single = one.render()
+        assert not one.errors.messages, one.errors.messages
+        assert one.mapper.GetResidentBrickCount() == 0, "the reduced CT should be one texture"
+        rmse, worst, footprint = compare(shot, single)
+        print(f"4x beyond, {name}: copy {copy} of the stack against the reduced 1x CT: RMSE "
+              f"{rmse:.3f}/255, max {worst:.0f}/255 over {footprint} px")
+        assert footprint > 0.3 * SIZE * SIZE, f"{name}: the picture is (nearly) empty"
+        assert worst <= 1.0, f"{name}: the stack's copy differs from the CT by {worst}/255"
         stacked.close()
         one.close()
