@@ -25,7 +25,10 @@
 // sub-volume of the middle 50% x 60% x 60% of the box), ct-isd2 (ImageSampleDistance 2: rays on
 // every second pixel in each direction, upscaled), ct-stack1/2/4/8 (issue 16: the CT repeated
 // 1, 2, 4, 8 times along z in memory, 512x512x2152 at 8: ours bricks beyond
-// GL_MAX_3D_TEXTURE_SIZE on its own, VTK's GPU mapper gets z partitions by hand).
+// GL_MAX_3D_TEXTURE_SIZE on its own, VTK's GPU mapper gets z partitions by hand), ct-beyond4
+// (issue 16's "Done when": the CT reduced 4x in plane, each voxel the mean of 4x4, and stacked
+// along z to whole copies of at least 4x GL_MAX_3D_TEXTURE_SIZE, asked of the OpenGL
+// implementation through a probe window: 128x128x8339 and 273 MB on llvmpipe).
 // Properties: composite with a CT bone look, shaded: the same lit by the headlight, iso: an
 // opaque shaded bone isosurface at 300 HU, MIP with a grey ramp, MinIP with a grey ramp over a
 // 20%-thick coronal slab (two clip planes: MinIP of a whole volume surrounded by air is air).
@@ -87,6 +90,7 @@
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkPiecewiseFunction.h"
@@ -95,6 +99,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -446,6 +451,53 @@ vtkSmartPointer<vtkImageData> StackZ(vtkImageData* image, int n)
   return stacked;
 }
 
+// The CT reduced `f` times in plane (ct-beyond4): each voxel the mean (rounded) of f x f voxels
+// in x and y, z as it is (int16 in, int16 out).
+vtkSmartPointer<vtkImageData> ShrinkXY(vtkImageData* image, int f)
+{
+  int d[3];
+  image->GetDimensions(d);
+  const int nx = (d[0] + f - 1) / f, ny = (d[1] + f - 1) / f;
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  const double* s = image->GetSpacing();
+  const double* o = image->GetOrigin();
+  out->SetSpacing(s[0] * f, s[1] * f, s[2]);
+  out->SetOrigin(o[0] + 0.5 * (f - 1) * s[0], o[1] + 0.5 * (f - 1) * s[1], o[2]);
+  out->SetDimensions(nx, ny, d[2]);
+  out->AllocateScalars(VTK_SHORT, 1);
+  vtkDataArray* in = image->GetPointData()->GetScalars();
+  auto* v = static_cast<short*>(out->GetScalarPointer());
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x)
+      {
+        double sum = 0.0;
+        int count = 0;
+        for (int j = y * f; j < std::min(d[1], (y + 1) * f); ++j)
+          for (int i = x * f; i < std::min(d[0], (x + 1) * f); ++i, ++count)
+            sum += in->GetComponent((static_cast<vtkIdType>(z) * d[1] + j) * d[0] + i, 0);
+        *v++ = static_cast<short>(std::lround(sum / count));
+      }
+  return out;
+}
+
+// GL_MAX_3D_TEXTURE_SIZE of the OpenGL implementation the benchmark's windows get (a probe
+// window of its own, rendered once: a context to ask).
+int MaximumTextureSize3D()
+{
+  vtkNew<vtkRenderWindow> probe;
+  probe->SetOffScreenRendering(1);
+  probe->SetMultiSamples(0);
+  probe->SetSize(16, 16);
+  vtkNew<vtkRenderer> renderer;
+  probe->AddRenderer(renderer);
+  probe->Render();
+  const int max3D =
+    vtkTextureObject::GetMaximumTextureSize3D(vtkOpenGLRenderWindow::SafeDownCast(probe));
+  probe->Finalize();
+  return max3D;
+}
+
 bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
   vtkVolumeProperty* property, Variant& v)
 {
@@ -550,6 +602,33 @@ bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
   // ct-stack1, 2, 4, 8: the CT stacked along z. Ours bricks on its own beyond
   // GL_MAX_3D_TEXTURE_SIZE; VTK's GPU mapper gets ceil(z / 2048) partitions by hand (it refuses
   // larger textures), plus one so that no partition is at the limit.
+  // ct-beyond4: the CT reduced 4x in plane and stacked along z to whole copies of at least 4x
+  // the GL limit; VTK's GPU mapper gets z partitions of less than the limit by hand.
+  if (scene == "ct-beyond4")
+  {
+    const int max3D = MaximumTextureSize3D();
+    int d[3];
+    image->GetDimensions(d);
+    const int copies = (4 * max3D + d[2] - 1) / d[2];
+    if (max3D <= 0 || copies * d[2] > (1 << 16))
+    {
+      std::fprintf(stderr, "perf: ct-beyond4: GL_MAX_3D_TEXTURE_SIZE = %d, 4x that is beyond the "
+                           "2^16 voxels an axis may have\n",
+        max3D);
+      return false;
+    }
+    image = StackZ(ShrinkXY(image, 4), copies);
+    double centre[3], origin[3];
+    image->GetCenter(centre);
+    image->GetOrigin(origin);
+    image->SetOrigin(origin[0] - centre[0], origin[1] - centre[1], origin[2] - centre[2]);
+    image->GetDimensions(d);
+    v.Partitions = d[2] / max3D + 1;
+    std::fprintf(stderr, "ct-beyond4: GL_MAX_3D_TEXTURE_SIZE = %d, %dx%dx%d (%.2fx the limit), "
+                         "VTK's GPU mapper in %d z partitions\n",
+      max3D, d[0], d[1], d[2], static_cast<double>(d[2]) / max3D, v.Partitions);
+    return true;
+  }
   if (scene.rfind("ct-stack", 0) == 0)
   {
     const int n = std::atoi(scene.c_str() + 8);

@@ -17,7 +17,9 @@
 # 512x512x2152 and 1.1 GB; composite, ours bricking on its own and VTK's GPU mapper with z
 # partitions set by hand, at STACK_STEPS [1]; each scene and mapper in its own process, so that
 # peak_rss_mb is the row's own; columns first_frame_ms (upload, shader build and one frame),
-# volume_texture_bytes and voxel_bytes; APPEND=1 as for issue15).
+# volume_texture_bytes and voxel_bytes; APPEND=1 as for issue15; ct-beyond4: the CT reduced 4x in
+# plane, mean of 4x4, and stacked along z to at least 4x GL_MAX_3D_TEXTURE_SIZE, 128x128x8339 on
+# llvmpipe: issue 16's "4x beyond the GL limit"; SCENES=ct-beyond4 runs it alone).
 # Environment knobs (defaults in brackets): FRAMES [5] timed frames per step, SIZE [812] frame
 # size, REF_SIZE [406] size of the error images, OURS_STEPS [0.5,1,2,3,4], GPU_STEPS [0.5,1,2],
 # CPU_STEPS [0.5,1,2,4] (in smallest voxel spacings; the same for every mode and set),
@@ -62,7 +64,7 @@ fi
 case "$set_name" in
   ct|ct-targets|interactive) scenes="ct" ;;
   issue15) scenes="ct-base ct-labels ct-labels-lungs ct-comp2 ct-comp4 ct-crop ct-isd2" ;;
-  issue16) scenes="ct-stack1 ct-stack2 ct-stack4 ct-stack8" ;;
+  issue16) scenes="ct-stack1 ct-stack2 ct-stack4 ct-stack8 ct-beyond4" ;;
   paper) scenes="phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
   paper-large) scenes="phantom512x128 phantom512x256 phantom512x460" ;;
   all) scenes="ct phantom128 phantom256 phantom512x128 phantom512x256 phantom512x460" ;;
@@ -113,13 +115,22 @@ else
 fi
 : >"$log"
 
+# The machine's load beside every process's rows: perf-load.csv gets the process's arguments and
+# the 1-minute load average before and after it (the report prints them beside the timings).
+loads="$results/perf-load.csv"
+if [[ "${APPEND:-0}" != 1 || ! -s "$loads" ]]; then
+  echo "args,load_before,load_after" >"$loads"
+fi
 run() {
   local launcher=(env -u DISPLAY)
   [[ "$window" == x ]] && launcher=(xvfb-run -a -s '-noreset -screen 0 1280x1024x24')
   echo "== perf $* (WINDOW=$window)" >>"$log"
+  local before
+  before=$(cut -d' ' -f1 /proc/loadavg)
   "${launcher[@]}" "$exe" --expect-window "$window" --data "$data" --frames "$frames" \
     --size "$size" --ref-size "$ref_size" --ref-cache "$cache" "${count_args[@]}" "$@" \
     2>>"$log" | tee -a "$csv"
+  echo "\"WINDOW=$window $*\",$before,$(cut -d' ' -f1 /proc/loadavg)" >>"$loads"
 }
 if [[ "$set_name" == interactive ]]; then
   # Ours first: it computes the reference at SIZE the others are scored against (minutes on the

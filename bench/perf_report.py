@@ -269,9 +269,19 @@ if variant_scenes:
         w("")
 
 # ---- Issue 16: real scale, the CT stacked along z ------------------------------------------------------
-STACKS = [sc for sc in ("ct-stack1", "ct-stack2", "ct-stack4", "ct-stack8") if sc in SCENES]
+STACKS = [sc for sc in ("ct-stack1", "ct-stack2", "ct-stack4", "ct-stack8", "ct-beyond4") if sc in SCENES]
+# The 1-minute load average before and after each process (perf.sh's perf-load.csv), by scene and
+# mapper (the last process of each).
+LOADS = {}
+load_path = os.path.join(os.path.dirname(csv_path), "perf-load.csv")
+if os.path.exists(load_path):
+    with open(load_path, newline="") as f:
+        for lr in csv.DictReader(f):
+            words = lr["args"].split()
+            key = tuple(words[words.index(k) + 1] if k in words[:-1] else "" for k in ("--scene", "--mapper"))
+            LOADS[key] = (lr["load_before"], lr["load_after"])
 if STACKS:
-    w("## Issue 16: real scale, the CT stacked 1, 2, 4 and 8 times along z\n")
+    w("## Issue 16: real scale, the CT stacked 1, 2, 4 and 8 times along z, and 4x beyond the GL limit\n")
     srows = [r for r in frames_rows if r["scene"] in STACKS]
     w("`bench/perf.sh issue16`: the real CT repeated N times along z in memory (never written; 8x is "
       "512x512x2152, 1.1 GB of int16, beyond GL_MAX_3D_TEXTURE_SIZE = 2048 of llvmpipe), composite with the "
@@ -281,30 +291,35 @@ if STACKS:
       "computed beforehand in another process. First frame: the process's first Render() + "
       "WaitForCompletion(), i.e. the upload, the shader build and one frame; upload and build: the first "
       "frame less the median frame. Frames at %s px (median of %s), errors at %s px against the reference "
-      "raycaster.\n"
+      "raycaster. ct-beyond4 is issue 16's \"4x beyond the GL limit\": the CT reduced 4x in plane (each "
+      "voxel the mean of 4x4) and stacked along z to whole copies of at least 4x GL_MAX_3D_TEXTURE_SIZE, "
+      "asked of the OpenGL implementation at run time (on llvmpipe 31 copies, 128x128x8339, 273 MB); VTK's "
+      "GPU mapper gets z partitions of less than the limit by hand. Load: the 1-minute load average before "
+      "and after the row's process (perf-load.csv); above %s the machine was loaded and the timings are "
+      "not to be quoted as quiet ones.\n"
       % ("/".join(sorted({r["size"] for r in srows})), "/".join(sorted({r["frames"] for r in srows})),
-         "/".join(sorted({r["ref_size"] for r in srows}))))
+         "/".join(sorted({r["ref_size"] for r in srows})), cores))
     w("| scene | dims | mapper | step | median ms | first frame ms | upload+build ms | texture bytes | "
-      "voxel bytes | texture / voxel | peak RSS MB | RMSE | max err |")
-    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "voxel bytes | texture / voxel | peak RSS MB | RMSE | max err | load before / after |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for scene in STACKS:
         for mapper in ("medvis", "vtkgpu"):
             mrows = [r for r in srows if r["scene"] == scene and r["mapper"] == mapper]
             if not mrows:
                 w("| %s | | %s | | no row: the process failed or did not run (see the benchmark log) "
-                  "| | | | | | | | |" % (scene, MAPPERS[mapper]))
+                  "| | | | | | | | | %s |" % (scene, MAPPERS[mapper], "/".join(LOADS.get((scene, mapper), ("-",)))))
                 continue
             for r in mrows:
                 first = float(r["first_frame_ms"]) if r.get("first_frame_ms") else None
                 tex = int(r["volume_texture_bytes"]) if r["volume_texture_bytes"] not in ("", "-1") else None
                 vox = int(r["voxel_bytes"])
-                w("| %s | %s | %s | %g | %.0f | %s | %s | %s | %d | %s | %s | %.2f | %.0f |" % (
+                w("| %s | %s | %s | %g | %.0f | %s | %s | %s | %d | %s | %s | %.2f | %.0f | %s |" % (
                     scene, r["dims"], MAPPERS[mapper], r["step_voxels"], r["median_ms"],
                     "%.0f" % first if first is not None else "-",
                     "%.0f" % (first - r["median_ms"]) if first is not None else "-",
                     "%d" % tex if tex is not None else "- (not reported)", vox,
                     "%.3f" % (tex / vox) if tex is not None else "-", r["peak_rss_mb"], r["rmse"],
-                    r["max_err"]))
+                    r["max_err"], " / ".join(LOADS.get((scene, mapper), ("not recorded",)))))
     w("")
 
 # ---- All measurements -----------------------------------------------------------------------------
