@@ -250,6 +250,11 @@
  * the scalars' precision (every component in the slot's channels), and a page table the one
  * ray loop reads per fetch
  * (Private/vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and its cost).
+ * The largest real volume rendered so far: the shared whole-body CT reduced 4x in plane (mean
+ * of 4x4 voxels) and stacked along z to 128x128x8339 int16 (273 MB), 4.07x llvmpipe's limit,
+ * from 33 bricks of 128x128x256 (texture 1.033x the voxel bytes), with no setting; it matches the
+ * reference raycaster (composite, MIP) and a part of it equals one texture of that part within
+ * 1/255 (TestMedVisRaycastBricking -group beyond); and 512x512x2152 (1.1 GB, 1.05x the limit).
  * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
  * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
  * texture's within 1/255 and prints the differences. Over MaximumTextureMemory each brick is
