@@ -90,9 +90,9 @@
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkNew.h"
-#include "vtkOpenGLRenderWindow.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
@@ -612,8 +612,9 @@ bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
     const int copies = (4 * max3D + d[2] - 1) / d[2];
     if (max3D <= 0 || copies * d[2] > (1 << 16))
     {
-      std::fprintf(stderr, "perf: ct-beyond4: GL_MAX_3D_TEXTURE_SIZE = %d, 4x that is beyond the "
-                           "2^16 voxels an axis may have\n",
+      std::fprintf(stderr,
+        "perf: ct-beyond4: GL_MAX_3D_TEXTURE_SIZE = %d, 4x that is beyond the "
+        "2^16 voxels an axis may have\n",
         max3D);
       return false;
     }
@@ -624,8 +625,9 @@ bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
     image->SetOrigin(origin[0] - centre[0], origin[1] - centre[1], origin[2] - centre[2]);
     image->GetDimensions(d);
     v.Partitions = d[2] / max3D + 1;
-    std::fprintf(stderr, "ct-beyond4: GL_MAX_3D_TEXTURE_SIZE = %d, %dx%dx%d (%.2fx the limit), "
-                         "VTK's GPU mapper in %d z partitions\n",
+    std::fprintf(stderr,
+      "ct-beyond4: GL_MAX_3D_TEXTURE_SIZE = %d, %dx%dx%d (%.2fx the limit), "
+      "VTK's GPU mapper in %d z partitions\n",
       max3D, d[0], d[1], d[2], static_cast<double>(d[2]) / max3D, v.Partitions);
     return true;
   }

@@ -276,7 +276,10 @@
  * uploads just those, one that hides uploads nothing (GetResidentBrickCount,
  * GetLastUploadedBrickCount, GetVolumeTextureBytes; Private/vtkMedVisBrickResidency.h). Not
  * supported yet: filtering across level seams (where a fine brick meets a coarse one the field
- * steps between their values), axes beyond 2^16 voxels (refused), and more than one atlas
+ * steps between their values; making the finer brick's face texels the coarser level's field,
+ * continuous across the seam, was tried and left out: on the phantom's level-per-brick views it
+ * changed the error against full resolution by +0.02/255 RMSE at most, the seams are not where
+ * the coarse levels' error lies), axes beyond 2^16 voxels (refused), and more than one atlas
  * texture (a volume whose atlas exceeds the GL limit cubed, or one texture of more than
  * 2^31 - 1 bytes, whose texel offsets overflow 32-bit index math, is refused; a budget below
  * that stores coarser levels; TestMedVisRaycastBrickingLimits). A shading caveat: exactly on the
