@@ -252,6 +252,11 @@
  * the scalars' precision (every component in the slot's channels), and a page table the one
  * ray loop reads per fetch
  * (Private/vtkMedVisBrickAtlas.h says why an atlas and not one pass per brick, and its cost).
+ * The largest real volume rendered so far: the shared whole-body CT reduced 4x in plane (mean
+ * of 4x4 voxels) and stacked along z to 128x128x8339 int16 (273 MB), 4.07x llvmpipe's limit,
+ * from 33 bricks of 128x128x256 (texture 1.033x the voxel bytes), with no setting; it matches the
+ * reference raycaster (composite, MIP) and a part of it equals one texture of that part within
+ * 1/255 (TestMedVisRaycastBricking -group beyond); and 512x512x2152 (1.1 GB, 1.05x the limit).
  * Every blend mode, clip planes, cropping, shading, isosurfaces, skipping and windowing (no
  * upload) work unchanged; TestMedVisRaycastBricking holds bricked images to the single
  * texture's within 1/255 and prints the differences. Over MaximumTextureMemory each brick is
@@ -273,7 +278,10 @@
  * uploads just those, one that hides uploads nothing (GetResidentBrickCount,
  * GetLastUploadedBrickCount, GetVolumeTextureBytes; Private/vtkMedVisBrickResidency.h). Not
  * supported yet: filtering across level seams (where a fine brick meets a coarse one the field
- * steps between their values), axes beyond 2^16 voxels (refused), and more than one atlas
+ * steps between their values; making the finer brick's face texels the coarser level's field,
+ * continuous across the seam, was tried and left out: on the phantom's level-per-brick views it
+ * changed the error against full resolution by +0.02/255 RMSE at most, the seams are not where
+ * the coarse levels' error lies), axes beyond 2^16 voxels (refused), and more than one atlas
  * texture (a volume whose atlas exceeds the GL limit cubed, or one texture of more than
  * 2^31 - 1 bytes, whose texel offsets overflow 32-bit index math, is refused; a budget below
  * that stores coarser levels; TestMedVisRaycastBrickingLimits). A shading caveat: exactly on the
