@@ -13,6 +13,7 @@ set(medvis_dicom_tests
   TestMedVisDICOMOutputType.cxx
   TestMedVisDICOMResample.cxx
   TestMedVisDICOMSeriesPieces.cxx
+  TestMedVisDICOMFusionMR.cxx
   )
 vtk_test_cxx_executable(MedVisDICOMSeriesCxxTests medvis_dicom_tests RENDERING_FACTORY)
 find_package(DCMTK REQUIRED)
@@ -21,6 +22,8 @@ target_link_libraries(MedVisDICOMSeriesCxxTests PRIVATE DCMTK::dcmdata DCMTK::dc
 # observer, the 2D transfer function), and the reader's private steps
 # ("Private/vtkMedVisDICOM*.h"), which the step tests call directly.
 target_link_libraries(MedVisDICOMSeriesCxxTests PRIVATE medvis_test_helpers)
+# vtkImageReslice for the MR + MR fusion's moved copy.
+target_link_libraries(MedVisDICOMSeriesCxxTests PRIVATE VTK::ImagingCore)
 target_include_directories(MedVisDICOMSeriesCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Modules/DICOMSeries")
 
 set(driver "$<TARGET_FILE:MedVisDICOMSeriesCxxTests>")
@@ -74,3 +77,13 @@ foreach(pair IN ITEMS Skin:skin Bone:bone ShadedBone:shaded-bone DRR:drr
     LABELS "image;dicom" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
     SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 endforeach()
+# MR + MR fusion (issue 19): the MR brain series over a copy of itself moved by a known rigid
+# motion and resampled onto another grid (TestMedVisDICOMFusionMR.cxx says how): a geometric
+# check that a 5 mm error fails, the fused scene (clip plane, overlay window) against the
+# reference and its baseline.
+add_test(NAME MedVis.Image.TestMedVisOverlayMRMR
+  COMMAND ${driver} TestMedVisDICOMFusionMR -D "${medvis_dicom_data}"
+          -V "${MEDVIS_BASELINE_DIR}/TestMedVisOverlayMRMR.png" -T "${temporary}")
+set_tests_properties(MedVis.Image.TestMedVisOverlayMRMR PROPERTIES TIMEOUT 300
+  LABELS "image;dicom" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
+  SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
