@@ -15,6 +15,7 @@ set(medvis_viewer_sources
   MedVisTransferFunctionEditor.cxx
   MedVisClipPlaneManager.cxx
   MedVisLabelPanel.cxx
+  MedVisOverlayPanel.cxx
   MedVisTriPlanarSlices.cxx
   MedVisPresetAdapter.cxx
   MedVisScreenshot.cxx

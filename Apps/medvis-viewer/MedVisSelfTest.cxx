@@ -3,6 +3,7 @@
 #include "MedVisClipPlaneManager.h"
 #include "MedVisDataLoader.h"
 #include "MedVisLabelPanel.h"
+#include "MedVisOverlayPanel.h"
 #include "MedVisSeriesChooserDialog.h"
 #include "MedVisTransferFunctionEditor.h"
 #include "MedVisTriPlanarSlices.h"
@@ -15,14 +16,19 @@
 #include "vtkCylinderSource.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkImageReslice.h"
 #include "vtkImageSlice.h"
 #include "vtkMath.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisLabelPalette.h"
 #include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisReferenceRaycaster.h"
 #include "vtkMetaImageWriter.h"
 #include "vtkNIFTIImageWriter.h"
 #include "vtkNew.h"
+#include "vtkPNGReader.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
@@ -33,6 +39,7 @@
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTriangleFilter.h"
+#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkXMLImageDataWriter.h"
 
@@ -948,6 +955,213 @@ int MedVisSelfTest::runLabels()
   this->check(!this->Window->openLabelFile(QDir(this->OutDir).filePath("no-such-labels.nii")),
     "a missing label file is refused");
   this->render("labels: refused, the volume alone");
+
+  this->log(QString("%1 checks, %2 failed").arg(this->Checks).arg(this->Failures));
+  return this->Failures == 0 ? 0 : 1;
+}
+
+//------------------------------------------------------------------------------
+bool MedVisSelfTest::againstReference(const QString& name, const QString& step)
+{
+  vtkNew<vtkPNGReader> png;
+  const QByteArray path = QDir(this->OutDir).filePath(name + ".png").toUtf8();
+  png->SetFileName(path.constData());
+  png->Update();
+  vtkNew<vtkMedVisReferenceRaycaster> reference;
+  reference->SetRenderer(this->Window->renderer());
+  reference->SetVolume(this->Window->volume());
+  reference->SetStepsPerVoxel(4);
+  int* size = this->Window->renderer()->GetRenderWindow()->GetSize();
+  reference->SetSize(size[0], size[1]);
+  vtkNew<vtkMedVisImageMetrics> metrics;
+  // The reference draws on black; the view's background is its own dark grey.
+  double background[3];
+  this->Window->renderer()->GetBackground(background);
+  const bool rendered = reference->Render();
+  bool compared = false;
+  if (rendered && png->GetOutput()->GetNumberOfPoints() > 0)
+  {
+    // Composite the reference (premultiplied RGBA) over the view's background, as the view does.
+    vtkImageData* ref = reference->GetOutput();
+    vtkNew<vtkImageData> over;
+    over->SetDimensions(ref->GetDimensions());
+    over->AllocateScalars(VTK_DOUBLE, 3);
+    vtkDataArray* in = ref->GetPointData()->GetScalars();
+    vtkDataArray* out = over->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < ref->GetNumberOfPoints(); ++i)
+    {
+      const double a = in->GetComponent(i, 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        out->SetComponent(i, c, in->GetComponent(i, c) + (1.0 - a) * background[c]);
+      }
+    }
+    metrics->SetBackgroundThreshold(
+      std::max({ background[0], background[1], background[2] }) + 2.0 / 255.0);
+    compared = metrics->Compare(png->GetOutput(), over) != 0;
+  }
+  const double rmse = 255.0 * metrics->GetRMSE(), worst = 255.0 * metrics->GetMaximumError();
+  this->log(QString("%1 against the reference (%2 s): RMSE %3/255 (bound 1.5), max %4/255 (bound "
+                    "12), footprint %5")
+              .arg(step)
+              .arg(reference->GetRenderTime(), 0, 'f', 1)
+              .arg(rmse, 0, 'f', 2)
+              .arg(worst, 0, 'f', 1)
+              .arg(metrics->GetNumberOfFootprintPixels()));
+  return this->check(
+    compared && metrics->GetNumberOfFootprintPixels() > 2000 && rmse <= 1.5 && worst <= 12.0,
+    step + ": the view against the reference raycaster");
+}
+
+int MedVisSelfTest::runOverlay()
+{
+  if (!this->prepare())
+  {
+    return 2;
+  }
+  if (!this->Window->openPath(this->Data))
+  {
+    std::cerr << "cannot load " << this->Data.toStdString() << ": "
+              << this->Window->lastError().toStdString() << std::endl;
+    return 2;
+  }
+  vtkMedVisRaycastMapper* mapper = this->Window->mapper();
+  MedVisOverlayPanel* panel = this->Window->overlayPanel();
+  // A fine fixed step, so that the view may be held to the reference (the viewer's own step is
+  // the mapper's default); the corner text is not part of the volume.
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(0.25);
+  this->Window->setAnnotationVisible(false);
+  this->screenshot("base", "overlay: the volume alone");
+
+  // 1. The copy: the volume resampled onto an axis-aligned grid of its own over its world box
+  // (vtkImageReslice of the volume handed over with an identity direction matrix and origin 0;
+  // reslice axes: the copy's points -> the volume's index-aligned frame).
+  auto* image = vtkImageData::SafeDownCast(mapper->GetInput());
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* sp = image->GetSpacing();
+  const double* o = image->GetOrigin();
+  vtkNew<vtkMatrix4x4> toWorld; // index-aligned frame -> world (the volume's data frame)
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      toWorld->SetElement(r, c, image->GetDirectionMatrix()->GetElement(r, c));
+    }
+    toWorld->SetElement(r, 3, o[r]);
+  }
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double a[4] = { (corner & 1) ? (dims[0] - 1) * sp[0] : 0.0,
+      (corner & 2) ? (dims[1] - 1) * sp[1] : 0.0, (corner & 4) ? (dims[2] - 1) * sp[2] : 0.0, 1.0 };
+    double w[4];
+    toWorld->MultiplyPoint(a, w);
+    for (int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], w[k]);
+      hi[k] = std::max(hi[k], w[k]);
+    }
+  }
+  const double spacing[3] = { 0.9, 1.1, 2.2 };
+  int extent[6];
+  for (int k = 0; k < 3; ++k)
+  {
+    extent[2 * k] = 0;
+    extent[2 * k + 1] = static_cast<int>(std::ceil((hi[k] - lo[k]) / spacing[k]));
+  }
+  vtkNew<vtkMatrix4x4> axes;
+  vtkMatrix4x4::Invert(toWorld, axes);
+  vtkNew<vtkImageData> aligned;
+  aligned->ShallowCopy(image);
+  aligned->SetOrigin(0.0, 0.0, 0.0);
+  const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  aligned->SetDirectionMatrix(identity);
+  vtkNew<vtkImageReslice> reslice;
+  reslice->SetInputData(aligned);
+  reslice->SetResliceAxes(axes);
+  reslice->SetInterpolationModeToLinear();
+  reslice->SetBackgroundLevel(0.0);
+  reslice->SetOutputSpacing(spacing[0], spacing[1], spacing[2]);
+  reslice->SetOutputOrigin(lo[0], lo[1], lo[2]);
+  reslice->SetOutputExtent(extent);
+  reslice->Update();
+  const QString copyPath = QDir(this->OutDir).filePath("overlay-copy.vti");
+  {
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetInputConnection(reslice->GetOutputPort());
+    writer->SetFileName(copyPath.toUtf8().constData());
+    this->check(writer->Write() == 1, "overlay-copy.vti written");
+  }
+
+  // 2. Opened as the menu does, with its own preset.
+  const vtkIdType volumeUploads = mapper->GetVolumeUploadCount();
+  this->check(this->Window->openOverlay(copyPath, "MR-Angio"),
+    "the copy opened as an overlay: " + this->Window->lastError());
+  this->check(this->Window->hasOverlay() && mapper->GetNumberOfOverlays() == 1 &&
+      mapper->GetOverlayProperty(1) == panel->property() && panel->preset() == "MR-Angio",
+    "the mapper has the copy as overlay 1 with the panel's property, preset MR-Angio");
+  this->screenshot("fused", "overlay: fused");
+  this->check(mapper->GetVolumeUploadCount() == volumeUploads + 1,
+    QString("the overlay was uploaded once, the volume not again (%1 -> %2 uploads)")
+      .arg(volumeUploads)
+      .arg(mapper->GetVolumeUploadCount()));
+  this->againstReference("fused", "overlay: fused");
+
+  // 3. The overlay's window through the panel: uniforms only.
+  double w[2];
+  panel->window(w);
+  this->log(QString("overlay window of the preset: %1..%2").arg(w[0]).arg(w[1]));
+  const vtkIdType volumes = mapper->GetVolumeUploadCount();
+  const vtkIdType tables = mapper->GetTransferFunctionUploadCount();
+  const vtkIdType shaders = mapper->GetShaderBuildCount();
+  this->check(panel->setWindowLevel(900.0, 1000.0), "the overlay window set to W 900, L 1000");
+  this->screenshot("windowed", "overlay: windowed");
+  panel->window(w);
+  this->check(w[0] == 550.0 && w[1] == 1450.0, "the mapper's overlay window is 550..1450");
+  this->check(mapper->GetVolumeUploadCount() == volumes &&
+      mapper->GetTransferFunctionUploadCount() == tables &&
+      mapper->GetShaderBuildCount() == shaders,
+    QString("the overlay window uploaded nothing and built no shader (volumes %1 -> %2, tables %3 "
+            "-> %4, shaders %5 -> %6)")
+      .arg(volumes)
+      .arg(mapper->GetVolumeUploadCount())
+      .arg(tables)
+      .arg(mapper->GetTransferFunctionUploadCount())
+      .arg(shaders)
+      .arg(mapper->GetShaderBuildCount()));
+  QFile fused(QDir(this->OutDir).filePath("fused.png"));
+  QFile windowed(QDir(this->OutDir).filePath("windowed.png"));
+  this->check(fused.open(QIODevice::ReadOnly) && windowed.open(QIODevice::ReadOnly) &&
+      fused.readAll() != windowed.readAll(),
+    "the overlay window changed the picture");
+  this->againstReference("windowed", "overlay: windowed");
+
+  // 4. A clip plane (world) cuts both inputs.
+  this->Window->addClipPlane();
+  this->Window->clipPlanes()->SetWidgetsVisible(false);
+  this->screenshot("clipped", "overlay: clip plane");
+  this->againstReference("clipped", "overlay: clip plane");
+
+  // 5. Opacity (a table upload, no volume upload), shading refused, removal.
+  panel->setOpacity(0.4);
+  this->render("overlay: opacity 0.4");
+  this->check(mapper->GetVolumeUploadCount() == volumes && panel->opacity() == 0.4,
+    "the opacity factor uploaded no volume");
+  this->Window->setShading(true);
+  this->check(!this->Window->volumeProperty()->GetShade() && mapper->GetLastRenderDrew(),
+    "shading is refused while the overlay is shown: " + this->Window->lastError());
+  this->Window->removeOverlay();
+  this->Window->removeActiveClipPlane();
+  this->check(
+    !this->Window->hasOverlay() && mapper->GetNumberOfOverlays() == 0, "the overlay is gone");
+  this->screenshot("removed", "overlay: removed");
+  QFile base(QDir(this->OutDir).filePath("base.png"));
+  QFile removed(QDir(this->OutDir).filePath("removed.png"));
+  this->check(base.open(QIODevice::ReadOnly) && removed.open(QIODevice::ReadOnly) &&
+      base.readAll() == removed.readAll(),
+    "without the overlay and the plane the first picture comes back byte for byte");
 
   this->log(QString("%1 checks, %2 failed").arg(this->Checks).arg(this->Failures));
   return this->Failures == 0 ? 0 : 1;

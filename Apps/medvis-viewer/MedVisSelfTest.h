@@ -50,6 +50,19 @@ public:
    */
   int runLabels();
 
+  /**
+   * A second series over the data given (the MR brain series in ctest): takes "base" (the
+   * volume alone), writes a copy of the volume resampled by vtkImageReslice onto another grid
+   * (axis-aligned, 0.9 x 1.1 x 2.2 mm, in the same patient frame) to OUTDIR/overlay-copy.vti,
+   * opens it as File > Open overlay does with the MR-Angio preset ("fused"), changes the
+   * overlay's window through the panel with no upload and no shader build ("windowed"), adds a
+   * clip plane ("clipped"); each of those three against vtkMedVisReferenceRaycaster (RMSE 1.5,
+   * max 12 of 255, the corner text and plane handles hidden). Then the opacity factor (the
+   * picture changes, the volume is not uploaded), shading refused while the overlay is shown, and
+   * removing the overlay and the plane gives "base" again byte for byte. Exit code as run().
+   */
+  int runOverlay();
+
   /** The screenshots run() writes, without folder and extension. */
   static QStringList screenshotNames();
 
@@ -63,6 +76,8 @@ private:
   bool waitForView();
   // The output folder exists and the GL view is up (messages on stderr otherwise).
   bool prepare();
+  // The view's last screenshot `name` against the reference raycaster of the scene now.
+  bool againstReference(const QString& name, const QString& step);
 
   MedVisViewerWindow* Window;
   QString OutDir;

@@ -3,6 +3,7 @@
 #include "MedVisClipPlaneManager.h"
 #include "MedVisHistogram.h"
 #include "MedVisLabelPanel.h"
+#include "MedVisOverlayPanel.h"
 #include "MedVisScreenshot.h"
 #include "MedVisSeriesChooserDialog.h"
 #include "MedVisTransferFunctionEditor.h"
@@ -89,6 +90,17 @@ MedVisViewerWindow::~MedVisViewerWindow()
 vtkMedVisRaycastMapper* MedVisViewerWindow::mapper() const
 {
   return this->Mapper;
+}
+
+vtkVolume* MedVisViewerWindow::volume() const
+{
+  return this->Volume;
+}
+
+void MedVisViewerWindow::setAnnotationVisible(bool visible)
+{
+  this->Overlay->SetVisibility(visible ? 1 : 0);
+  this->requestRender();
 }
 
 vtkVolumeProperty* MedVisViewerWindow::volumeProperty() const
@@ -317,6 +329,19 @@ void MedVisViewerWindow::buildControls()
   labelLayout->addWidget(this->LabelPanel);
   layout->addWidget(labels);
 
+  // A second series fused over the volume.
+  auto* fusion = new QGroupBox("Overlay (second series)", panel);
+  auto* fusionLayout = new QVBoxLayout(fusion);
+  this->OverlayPanel = new MedVisOverlayPanel(this->Mapper, &this->Presets, fusion);
+  connect(this->OverlayPanel, &MedVisOverlayPanel::overlayChanged, this,
+    &MedVisViewerWindow::requestRender);
+  connect(this->OverlayPanel, &MedVisOverlayPanel::openFolderRequested, this,
+    &MedVisViewerWindow::onOpenOverlayFolder);
+  connect(this->OverlayPanel, &MedVisOverlayPanel::openFileRequested, this,
+    &MedVisViewerWindow::onOpenOverlayFile);
+  fusionLayout->addWidget(this->OverlayPanel);
+  layout->addWidget(fusion);
+
   // Surfaces.
   auto* surfaces = new QGroupBox("Surfaces", panel);
   auto* surfaceLayout = new QVBoxLayout(surfaces);
@@ -375,6 +400,10 @@ void MedVisViewerWindow::buildMenus()
       }
     });
   file->addAction("Open &label map over the volume...", this, &MedVisViewerWindow::onOpenLabels);
+  file->addAction(
+    "Open &overlay series (DICOM folder)...", this, &MedVisViewerWindow::onOpenOverlayFolder);
+  file->addAction("Open overlay volume f&ile...", this, &MedVisViewerWindow::onOpenOverlayFile);
+  file->addAction("&Remove overlay", this, &MedVisViewerWindow::removeOverlay);
   file->addAction("Load &mesh (STL/OBJ/PLY)...", this, &MedVisViewerWindow::onLoadMesh);
   file->addSeparator();
   file->addAction("Save &screenshot (PNG)...", this, &MedVisViewerWindow::onSaveScreenshot,
@@ -631,6 +660,13 @@ bool MedVisViewerWindow::openLabelFile(const QString& path)
     this->reportError(title, "Open a volume first: a label map goes over one.");
     return false;
   }
+  if (this->hasOverlay())
+  {
+    this->reportError(title,
+      "Remove the overlay first: the mapper shows no label map together "
+      "with an overlay.");
+    return false;
+  }
   MedVisVolume labels;
   QString error;
   QApplication::setOverrideCursor(Qt::WaitCursor);
@@ -691,6 +727,77 @@ bool MedVisViewerWindow::openLabelFile(const QString& path)
   }
   this->statusBar()->showMessage(
     QString("labels: %1, %2 labels").arg(QFileInfo(path).fileName()).arg(present.size()), 4000);
+  return true;
+}
+
+bool MedVisViewerWindow::hasOverlay() const
+{
+  return this->OverlayPanel && this->OverlayPanel->hasOverlay();
+}
+
+void MedVisViewerWindow::removeOverlay()
+{
+  this->OverlayPanel->clear();
+  this->requestRender();
+}
+
+bool MedVisViewerWindow::openOverlay(const QString& path, const QString& preset)
+{
+  const QString title = "Cannot show the overlay";
+  if (!this->hasVolume())
+  {
+    this->reportError(title, "Open a volume first: an overlay goes over one.");
+    return false;
+  }
+  if (this->Mapper->GetMaskInput())
+  {
+    this->reportError(title,
+      "Remove the label map first: the mapper shows no label map "
+      "together with an overlay.");
+    return false;
+  }
+  MedVisVolume overlay;
+  QString error;
+  QFileInfo info(path);
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  bool read = false;
+  if (info.isDir())
+  {
+    this->OverlayLoader.SetRawGeometry(this->Loader.GetRawGeometry());
+    read = this->OverlayLoader.OpenDICOMFolder(path, error) &&
+      this->OverlayLoader.ReadDICOMSeries(this->OverlayLoader.GetDefaultSeries(), overlay, error);
+  }
+  else if (info.exists())
+  {
+    read = MedVisDataLoader::ReadVolumeFile(path, overlay, error);
+  }
+  else
+  {
+    error = QString("%1 does not exist").arg(path);
+  }
+  QApplication::restoreOverrideCursor();
+  if (!read)
+  {
+    this->reportError(title, error);
+    return false;
+  }
+  if (!this->OverlayPanel->setOverlay(overlay.Image, overlay.Name,
+        overlay.Hounsfield ? QString("CT") : overlay.Modality, preset, error))
+  {
+    this->reportError(title, error);
+    return false;
+  }
+  // What the mapper takes with an overlay: the volume unshaded, composite, MIP or MinIP.
+  if (this->Property->GetShade())
+  {
+    this->setShading(false);
+  }
+  if (this->Mapper->GetBlendMode() > vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
+  {
+    this->setBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  }
+  this->statusBar()->showMessage(QString("overlay: %1").arg(overlay.Name), 4000);
+  this->requestRender();
   return true;
 }
 
@@ -769,7 +876,8 @@ bool MedVisViewerWindow::takeVolume(MedVisVolume& volume)
   {
     this->DataRange[1] = this->DataRange[0] + 1.0;
   }
-  this->clearLabels(); // a label map belongs to the volume it was opened over
+  this->clearLabels();         // a label map belongs to the volume it was opened over
+  this->OverlayPanel->clear(); // and so does an overlay
   this->Mapper->SetInputData(this->Image);
   this->setDefaultProperty(volume);
   this->syncModeControls();
@@ -847,6 +955,13 @@ void MedVisViewerWindow::setBlendMode(int mode)
   {
     return;
   }
+  if (this->hasOverlay() && mode > vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
+  {
+    this->reportError("Cannot change the mode",
+      "With an overlay the mapper blends by composite, MIP or MinIP only.");
+    this->syncModeControls();
+    return;
+  }
   this->Mapper->SetBlendMode(mode);
   this->syncModeControls();
   this->updateWindowLevelDisplay();
@@ -878,6 +993,15 @@ bool MedVisViewerWindow::applyPreset(const QString& name)
     this->reportError("Cannot apply the preset", error);
     return false;
   }
+  if (this->hasOverlay())
+  {
+    // What the mapper takes with an overlay: unshaded, composite, MIP or MinIP.
+    this->Property->ShadeOff();
+    if (this->Mapper->GetBlendMode() > vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
+    {
+      this->Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+    }
+  }
   // The preset may have replaced the function objects: edit the ones the property holds now.
   this->Editor->setFunctions(
     this->Property->GetRGBTransferFunction(0), this->Property->GetScalarOpacity(0));
@@ -894,6 +1018,11 @@ bool MedVisViewerWindow::applyPreset(const QString& name)
 
 void MedVisViewerWindow::setShading(bool on)
 {
+  if (on && this->hasOverlay())
+  {
+    this->reportError("Cannot shade", "Shading is not supported with an overlay (yet).");
+    on = false;
+  }
   this->Property->SetShade(on ? 1 : 0);
   this->Syncing = true;
   this->ShadingBox->setChecked(on);
@@ -1231,6 +1360,25 @@ void MedVisViewerWindow::onOpenLabels()
   const QString path = QFileDialog::getOpenFileName(this, "Open a label map over the volume",
     QString(), "Label maps (*.nii *.nii.gz *.nrrd *.nhdr *.vti *.mha *.mhd);;All files (*)");
   if (!path.isEmpty() && this->openLabelFile(path))
+  {
+    this->requestRender();
+  }
+}
+
+void MedVisViewerWindow::onOpenOverlayFolder()
+{
+  const QString folder = QFileDialog::getExistingDirectory(this, "Open an overlay DICOM folder");
+  if (!folder.isEmpty() && this->openOverlay(folder))
+  {
+    this->requestRender();
+  }
+}
+
+void MedVisViewerWindow::onOpenOverlayFile()
+{
+  const QString path = QFileDialog::getOpenFileName(this, "Open an overlay volume", QString(),
+    "Volumes (*.vti *.mha *.mhd *.nrrd *.nhdr *.nii *.nii.gz);;All files (*)");
+  if (!path.isEmpty() && this->openOverlay(path))
   {
     this->requestRender();
   }

@@ -19,6 +19,13 @@
  * as the mapper's label-map mask; MedVisLabelPanel lists its labels (swatch, visibility,
  * opacity) and changes only the property's label functions.
  *
+ * A second series fused over the volume (File > Open overlay..., the Overlay group of the
+ * controls, `--overlay PATH` on the command line): the mapper's overlay input 1 in the same
+ * patient frame, with its own preset, window/level (no upload) and opacity (MedVisOverlayPanel).
+ * While it is shown the volume is unshaded and blended by composite, MIP or MinIP, and no label
+ * map goes over it (the mapper refuses those with overlays: the viewer says so instead). Opening
+ * another volume removes it.
+ *
  * Renders are coalesced: requestRender() schedules one render on the next event-loop turn however
  * many changes arrive. The status bar shows the window/level, the last frame time and the mapper's
  * upload counters after every render.
@@ -39,6 +46,7 @@
 
 class MedVisClipPlaneManager;
 class MedVisLabelPanel;
+class MedVisOverlayPanel;
 class MedVisTransferFunctionEditor;
 class MedVisTriPlanarSlices;
 class QAction;
@@ -100,6 +108,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * A second series over the volume (a DICOM folder or a volume file), its look the preset
+   * `preset` (empty: the modality's, see MedVisOverlayPanel). False (error reported, no
+   * overlay) without a volume, with a label map shown, or when it cannot be read.
+   */
+  bool openOverlay(const QString& path, const QString& preset = QString());
+  void removeOverlay();
+  bool hasOverlay() const;
+  MedVisOverlayPanel* overlayPanel() const { return this->OverlayPanel; }
+  ///@}
+
+  ///@{
   /** Rendering settings. */
   void setBlendMode(int mode); // vtkVolumeMapper::BlendModes, composite .. additive
   int blendMode() const;
@@ -148,6 +168,9 @@ public:
 
   QVTKOpenGLNativeWidget* view() const { return this->View; }
   vtkMedVisRaycastMapper* mapper() const;
+  vtkVolume* volume() const;
+  /** The corner text (window/level, mode); shown by default. */
+  void setAnnotationVisible(bool visible);
   vtkVolumeProperty* volumeProperty() const;
   vtkRenderer* renderer() const;
   vtkMedVisViewerInteractorStyle* interactorStyle() const;
@@ -161,6 +184,8 @@ private slots:
   void onOpenFolder();
   void onOpenFile();
   void onOpenLabels();
+  void onOpenOverlayFolder();
+  void onOpenOverlayFile();
   void onLoadMesh();
   void onSaveScreenshot();
   void onWindowLevelEdited();
@@ -199,6 +224,8 @@ private:
   MedVisClipPlaneManager* ClipPlanes = nullptr;
   MedVisTransferFunctionEditor* Editor = nullptr;
   MedVisLabelPanel* LabelPanel = nullptr;
+  MedVisOverlayPanel* OverlayPanel = nullptr;
+  MedVisDataLoader OverlayLoader; // its own scan state: the volume's folder stays re-readable
   QString VolumeName;
   double DataRange[2] = { 0.0, 1.0 };
   QString GeometryNote;

@@ -46,6 +46,24 @@ set_tests_properties(MedVis.Viewer.SelfTest.Labels PROPERTIES
   LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 120
   PASS_REGULAR_EXPRESSION "viewer test passed")
 
+# A second series over the MR brain series (MedVisSelfTest::runOverlay, issue 19): a copy of the
+# MR resampled onto another grid at test time opened as the overlay (MR-Angio preset), its window
+# changed through the overlay panel (no upload, no shader build), a clip plane; each picture
+# against the reference raycaster and its baseline; opacity, shading refused, removal (the first
+# picture again byte for byte). Skipped (125) when MEDVIS_DATA_DIR lacks the MR.
+add_test(NAME MedVis.Viewer.SelfTest.Overlay
+  COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
+          --viewer "$<TARGET_FILE:medvis-viewer>"
+          --out "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer-overlay"
+          --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerOverlay
+          --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
+          --data "${MEDVIS_DATA_DIR}/mr-brain-t1post-btp" --skip-missing
+          --view-size 320x240 --overlay-test --shots fused windowed clipped)
+set_tests_properties(MedVis.Viewer.SelfTest.Overlay PROPERTIES
+  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 180
+  SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE}
+  PASS_REGULAR_EXPRESSION "viewer test passed")
+
 # Bad data on the command line: a message and exit code 2, never a crash and never a pass.
 add_test(NAME MedVis.Viewer.BadInput
   COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
@@ -81,6 +99,21 @@ add_test(NAME MedVis.Viewer.LabelsNeedFile
           -- "$<TARGET_FILE:medvis-viewer>" --labels)
 set_tests_properties(MedVis.Viewer.LabelsNeedFile PROPERTIES LABELS "viewer;headless" TIMEOUT 60
   ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=xcb")
+
+# --overlay-window without --overlay, and a bad --overlay-opacity: the usage message and exit
+# code 2, before any display is needed.
+add_test(NAME MedVis.Viewer.OverlayNeedsPath
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}"
+          "${PROJECT_SOURCE_DIR}/Apps/medvis-render/Testing/run_medvis_render.py" --rc 2
+          --match "^medvis-viewer: --overlay-preset, --overlay-window and --overlay-opacity need --overlay PATH"
+          -- "$<TARGET_FILE:medvis-viewer>" --overlay-window 900,1000)
+add_test(NAME MedVis.Viewer.OverlayBadOpacity
+  COMMAND "${MEDVIS_PYTHON_EXECUTABLE}"
+          "${PROJECT_SOURCE_DIR}/Apps/medvis-render/Testing/run_medvis_render.py" --rc 2
+          --match "^medvis-viewer: --overlay-opacity wants a factor 0..1"
+          -- "$<TARGET_FILE:medvis-viewer>" --overlay x.vti --overlay-opacity 1.5)
+set_tests_properties(MedVis.Viewer.OverlayNeedsPath MedVis.Viewer.OverlayBadOpacity PROPERTIES
+  LABELS "viewer;headless" TIMEOUT 60 ENVIRONMENT "DISPLAY=;QT_QPA_PLATFORM=xcb")
 
 # The installed viewer starts from bin/ (it finds the MedVis libraries through its RPATH).
 add_test(NAME MedVis.Install.Viewer

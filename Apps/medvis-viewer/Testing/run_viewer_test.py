@@ -64,6 +64,7 @@ def main():
     parser.add_argument("--geometry-test", action="store_true")
     parser.add_argument("--raw-geometry", action="store_true")
     parser.add_argument("--labels-test", action="store_true")
+    parser.add_argument("--overlay-test", action="store_true")
     parser.add_argument("--match", action="append", default=[])
     parser.add_argument("--roundness", nargs=3, action="append", default=[],
                         metavar=("SHOT", "LO", "HI"))
@@ -129,6 +130,8 @@ def main():
             extra += ["--view-size", args.view_size]
         if args.labels_test:
             extra.append("--labels-test")
+        if args.overlay_test:
+            extra.append("--overlay-test")
         if args.data:
             extra.append(args.data)
         result = run_viewer(args, extra)
