@@ -225,7 +225,14 @@ void main()
         float sExit;
         vec2 tr = brickRangeT(brickAt(s, sExit));
         MEDVIS_COUNT(MEDVIS_WORK_BRICKS);
-        if (blendSkipsBrick(tr))
+#ifdef MEDVIS_OVERLAYS
+        overlaysBrickBegin(s); // which overlays can show anything in this brick
+#endif
+        if (blendSkipsBrick(tr)
+#ifdef MEDVIS_OVERLAYS
+          && overlaysSkipBrick() // and none of them does (medvis_raycast_overlays.glsl)
+#endif
+        )
         {
           MEDVIS_COUNT(MEDVIS_WORK_LEAPS);
 #ifdef MEDVIS_LEAP_TAKES_LAST

@@ -27,6 +27,9 @@ uniform vec4 in_overlayBelow[MEDVIS_OVERLAYS];      // outside values (t < 0, t 
 uniform vec4 in_overlayAbove[MEDVIS_OVERLAYS];      // masks are 1 (functions without Clamping)
 uniform vec4 in_overlayBelowMask[MEDVIS_OVERLAYS];
 uniform vec4 in_overlayAboveMask[MEDVIS_OVERLAYS];
+#ifdef MEDVIS_LEAP
+bool g_overlayInBrick[MEDVIS_OVERLAYS]; // overlay k may show something in the current brick
+#endif
 
 // Whether texture position q lies in the closed box [lo, hi] (a hair of float rounding wider,
 // as intersectBox closes the box's faces).
@@ -125,6 +128,12 @@ void overlayAdd(vec4 c, float ratio)
 
 void overlayCompositeOne(int k, sampler3D volume, sampler1D table, vec3 p)
 {
+#ifdef MEDVIS_LEAP
+  if (!g_overlayInBrick[k])
+  {
+    return; // invisible over the whole brick of this sample (overlaysBrickBegin)
+  }
+#endif
   float t;
   if (overlayT(k, volume, p, t) && !MEDVIS_IS_NAN(t))
   {
@@ -167,6 +176,91 @@ vec4 overlaysComposite(vec4 c, vec3 p)
     clear *= ci.a >= 1.0 ? 0.0 : pow(1.0 - ci.a, g_overlayRatio[i]);
   }
   return vec4(color / depth, 1.0 - clear);
+}
+#endif
+
+#ifdef MEDVIS_LEAP
+// Empty-space skipping with overlays (composite): input 0's brick under the sample may be leapt
+// over only where every overlay is invisible too. in_overlayBricks holds, per brick of input 0
+// (at the frame's level) and overlay k, the (min, max) of the values overlay k's sampler returns
+// anywhere a sample inside that brick can read (Private/vtkMedVisOverlayBricks.h; min > max: no
+// overlay voxel there), overlays side by side along x; in_overlayPrefix<k> is overlay k's
+// visibility prefix (entries 0..i of nonzero opacity). Window-independent: a window change
+// sets uniforms only.
+uniform sampler3D in_overlayBricks;
+#ifdef MEDVIS_BLEND_Composite
+uniform sampler1D in_overlayPrefix0;
+#if MEDVIS_OVERLAYS > 1
+uniform sampler1D in_overlayPrefix1;
+#endif
+#if MEDVIS_OVERLAYS > 2
+uniform sampler1D in_overlayPrefix2;
+#endif
+
+// Whether overlay k can colour any value of its sampler range `range` (as brickVisible for input
+// 0: one table entry wider each side, its outside values where their masks take them).
+bool overlayBrickVisible(int k, sampler1D prefix)
+{
+  vec2 range = texelFetch(
+    in_overlayBricks, ivec3(g_brickIndex.x * MEDVIS_OVERLAYS + k, g_brickIndex.yz), 0).rg;
+  vec3 v = in_overlayValueToT[k];
+  vec2 tr = (range * v.x + v.y) * v.z;
+  if (!(range.x <= range.y))
+  {
+    return false; // no voxel of overlay k under this brick
+  }
+  tr = vec2(min(tr.x, tr.y), max(tr.x, tr.y));
+  int last = MEDVIS_TABLE_SIZE - 1;
+  float x0 = clamp(tr.x, 0.0, 1.0) * float(last);
+  float x1 = clamp(tr.y, 0.0, 1.0) * float(last);
+  int i0 = clamp(int(floor(x0)) - 1, 0, last);
+  int i1 = clamp(int(ceil(x1)) + 1, 0, last);
+  float before = i0 > 0 ? texelFetch(prefix, i0 - 1, 0).r : 0.0;
+  float visible = texelFetch(prefix, i1, 0).r - before;
+  visible += (tr.x < 0.0 ? in_overlayBelow[k].a * in_overlayBelowMask[k].a : 0.0) +
+    (tr.y > 1.0 ? in_overlayAbove[k].a * in_overlayAboveMask[k].a : 0.0);
+  return visible > 0.0;
+}
+#endif
+
+// Which overlays can show anything in the brick of the last brickAt(s) (main() calls it at each
+// brick look-up; the answer holds until the loop leaves that brick): composite samples only
+// those overlays there (an overlay invisible over the whole brick adds nothing to any of its
+// samples, so leaving it out is exact). Outside the cover of input 0's bricks (a ray beyond input
+// 0's box, within an overlay's) brickAt() clamps to an edge brick that does not hold the sample:
+// every overlay counts as visible there (g_overlayInBrick is declared at the top).
+void overlaysBrickBegin(float s)
+{
+  vec3 x = g_originIndex + s * g_dirIndex;
+  bool outside = any(lessThan(x, vec3(0.0))) || any(greaterThan(x, in_brickCount * in_brickSize));
+#ifdef MEDVIS_BLEND_Composite
+  g_overlayInBrick[0] = outside || overlayBrickVisible(0, in_overlayPrefix0);
+#if MEDVIS_OVERLAYS > 1
+  g_overlayInBrick[1] = outside || overlayBrickVisible(1, in_overlayPrefix1);
+#endif
+#if MEDVIS_OVERLAYS > 2
+  g_overlayInBrick[2] = outside || overlayBrickVisible(2, in_overlayPrefix2);
+#endif
+#else
+  for (int k = 0; k < MEDVIS_OVERLAYS; ++k)
+  {
+    g_overlayInBrick[k] = true; // (only composite leaps with overlays)
+  }
+#endif
+}
+
+// Called by main() after input 0's own test said its brick can be skipped: true when no overlay
+// can show anything there either (overlaysBrickBegin ran for this brick).
+bool overlaysSkipBrick()
+{
+  for (int k = 0; k < MEDVIS_OVERLAYS; ++k)
+  {
+    if (g_overlayInBrick[k])
+    {
+      return false;
+    }
+  }
+  return true;
 }
 #endif
 

@@ -152,14 +152,17 @@ def main():
         print(f"{mapper_name},{scene},{inputs},{size},{step:g},{median:.1f},{fastest:.1f},"
               f"{first:.1f},{dims},{pdims}", flush=True)
 
-    # ct-noskip: one input without empty-space skipping, as two inputs run (the overlays turn
-    # it off): the second input's own cost, apart from the skipping it loses.
-    for inputs, scene in ((1, "ct"), (1, "ct-noskip"), (2, "ct+pet")):
+    # ct-noskip: one input without empty-space skipping; ct-noproxy: one input leaping without the
+    # brick proxy, as two inputs run (overlays leap over the bricks where no input shows anything,
+    # vtkMedVisOverlayBricks.h, but do not use the proxy); ct+pet-noskip: two inputs, no skipping.
+    for inputs, scene in ((1, "ct"), (1, "ct-noskip"), (1, "ct-noproxy"), (2, "ct+pet"),
+                          (2, "ct+pet-noskip")):
         mapper = medvis.vtkMedVisRaycastMapper()
         mapper.SetInputData(ct)
         mapper.AutoAdjustSampleDistancesOff()
         mapper.SetSampleDistance(step)
-        mapper.SetEmptySpaceSkipping(scene != "ct-noskip")
+        mapper.SetEmptySpaceSkipping(not scene.endswith("-noskip"))
+        mapper.SetProxyGeometry(scene != "ct-noproxy")
         if inputs == 2:
             mapper.SetOverlayInputData(1, pet)
             mapper.SetOverlayProperty(1, pet_property())

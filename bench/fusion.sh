@@ -46,9 +46,12 @@ for mapper in ("medvis", "vtk-gpu"):
     if (mapper, "ct") in by and (mapper, "ct+pet") in by:
         out.write("- %s: two inputs / one = %.2fx%s\n" % (mapper, by[(mapper, "ct+pet")] / by[(mapper, "ct")],
                   " (target 1.6x)" if mapper == "medvis" else ""))
-if ("medvis", "ct-noskip") in by and ("medvis", "ct+pet") in by:
-    out.write("- medvis: two inputs / one without empty-space skipping (which overlays turn off) = "
-              "%.2fx\n" % (by[("medvis", "ct+pet")] / by[("medvis", "ct-noskip")]))
+if ("medvis", "ct-noskip") in by and ("medvis", "ct+pet-noskip") in by:
+    out.write("- medvis: two inputs / one, both without empty-space skipping = %.2fx\n"
+              % (by[("medvis", "ct+pet-noskip")] / by[("medvis", "ct-noskip")]))
+if ("medvis", "ct-noproxy") in by and ("medvis", "ct+pet") in by:
+    out.write("- medvis: two inputs / one leaping without the brick proxy (overlays leap but do "
+              "not use the proxy) = %.2fx\n" % (by[("medvis", "ct+pet")] / by[("medvis", "ct-noproxy")]))
 if ("medvis", "ct+pet") in by and ("vtk-gpu", "ct+pet") in by:
     out.write("- two inputs, ours / VTK's multi-volume = %.2fx\n"
               % (by[("medvis", "ct+pet")] / by[("vtk-gpu", "ct+pet")]))

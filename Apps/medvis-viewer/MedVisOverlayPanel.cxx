@@ -5,8 +5,8 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
 #include "vtkMedVisRaycastMapper.h"
-#include "vtkPointData.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkVolumeProperty.h"
 
 #include <QComboBox>
@@ -78,10 +78,10 @@ MedVisOverlayPanel::MedVisOverlayPanel(
   this->LevelBox = new QDoubleSpinBox(this);
   this->LevelBox->setRange(-1e7, 1e7);
   this->LevelBox->setDecimals(1);
-  connect(
-    this->WindowBox, &QDoubleSpinBox::editingFinished, this, &MedVisOverlayPanel::onWindowLevelEdited);
-  connect(
-    this->LevelBox, &QDoubleSpinBox::editingFinished, this, &MedVisOverlayPanel::onWindowLevelEdited);
+  connect(this->WindowBox, &QDoubleSpinBox::editingFinished, this,
+    &MedVisOverlayPanel::onWindowLevelEdited);
+  connect(this->LevelBox, &QDoubleSpinBox::editingFinished, this,
+    &MedVisOverlayPanel::onWindowLevelEdited);
   form->addRow("Window", this->WindowBox);
   form->addRow("Level", this->LevelBox);
   this->OpacitySlider = new QSlider(Qt::Horizontal, this);

@@ -71,6 +71,7 @@ set(private_classes
   vtkMedVisOffscreenTarget
   vtkMedVisOverlays
   vtkMedVisOverlayTextures
+  vtkMedVisOverlayBricks
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry

@@ -1294,8 +1294,8 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   // Overlays (inputs 1..3): their textures and tables, uploaded when they change (never for a
   // window); the slots of absent overlays are freed.
-  if (!in.OverlayTextures.Update(renWin, input.Overlays, this->VolumeUploadCount,
-        this->TransferFunctionUploadCount, problem))
+  if (!in.OverlayTextures.Update(renWin, input.Overlays, input.WantSkipping,
+        this->VolumeUploadCount, this->TransferFunctionUploadCount, problem))
   {
     return fail(problem);
   }
@@ -1345,9 +1345,22 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   resources.Prefix = input.Components > 1 ? in.ComponentPrefix.IsValid() : in.Prefix.IsValid();
   resources.BrickLevel = bricksReady
     ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step,
-        this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
-                                                  : vtkMedVisBrickPyramid::SamplesPerBrick)
+        this->ProxyGeometry && ProxyServes(input) && !input.Overlays.Enabled()
+          ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
+          : vtkMedVisBrickPyramid::SamplesPerBrick)
     : 0;
+  // With overlays (composite): their value ranges over this level's bricks, so that a brick is
+  // leapt over only where no input shows anything (Private/vtkMedVisOverlayBricks.h); no proxy.
+  if (bricksReady && input.Overlays.Enabled())
+  {
+    std::string why;
+    resources.Bricks = in.OverlayTextures.UpdateBricks(
+      renWin, input.Overlays, in.Bricks.GetLevel(resources.BrickLevel), resources.BrickLevel, why);
+    if (!resources.Bricks && !why.empty())
+    {
+      return fail(why);
+    }
+  }
   // With a mask, the label sets of this level's bricks and the labels' visibility prefixes
   // (one component, or a label map over several: vtkMedVisRenderRequest's MaskBricks).
   if (bricksReady && input.Mask.Enabled && resources.Prefix &&
@@ -1366,7 +1379,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // whether they leave few enough visible bricks to be worth their pass.
   // (The proxy discards the rays that cross no visible brick: not with ClampDepthToBackface.)
   const bool clampsDepth = this->RenderToImage && this->ClampDepthToBackface;
-  if (this->ProxyGeometry && bricksReady && !clampsDepth &&
+  if (this->ProxyGeometry && bricksReady && !clampsDepth && !input.Overlays.Enabled() &&
     !in.UpdateProxy(this, input, classification, resources.BrickLevel, resources.Proxy, problem))
   {
     return fail(problem);
@@ -1438,7 +1451,7 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMedVisRaycastUniforms::Set(program, request, textures, this);
   if (request.In.Overlays.Enabled())
   {
-    in.OverlayTextures.Bind(in.Registry, program, request.In.Overlays);
+    in.OverlayTextures.Bind(in.Registry, program, request.In.Overlays, request.Leap);
     in.OverlayTextures.SetUniforms(program, request.In.Overlays,
       std::max(1e-12, request.In.Property->GetScalarOpacityUnitDistance(0)));
   }

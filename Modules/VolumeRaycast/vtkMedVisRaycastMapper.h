@@ -226,13 +226,17 @@
  * modes other than composite, MIP and MinIP, multi-component inputs, masks, cropping, 2D transfer
  * functions, shading and gradient opacity, bricked (atlas) volumes, an overlay without a
  * property, with other than one component, or with a singular or non-affine registration
- * matrix. Empty-space skipping and the brick proxy are off while overlays are present (exact,
- * slower). The window overrides (Below/AboveWindow*) apply to input 0 only. Cost per overlay: its
- * voxels in their native precision and a 64 KiB table on the GPU; per sample a matrix product, a
- * box test and, where it covers the sample, one 3D and one table fetch; the logarithms of the
- * combination only where two or more inputs colour a sample (bench/results/fusion.md measures
- * one input against two on the real CT; the 1.6x target is not met there yet, mostly because
- * skipping is off with overlays).
+ * matrix. Composite rays leap over a brick of input 0 only where input 0 and every overlay are
+ * invisible there (each overlay's value range over input 0's bricks, Private/
+ * vtkMedVisOverlayBricks.h, built when an overlay's data or registration changes, judged per
+ * frame by its own table and window: exact, a window change still uploads nothing); the brick
+ * proxy, and skipping in MIP and MinIP, are off while overlays are present (exact, slower). The
+ * window overrides (Below/AboveWindow*) apply to input 0 only. Cost per overlay: its voxels in
+ * their native precision, a 64 KiB table and its 16 KiB visibility prefix on the GPU, 8 bytes
+ * per brick of input 0; per sample a matrix product, a box test and, where it covers the sample,
+ * one 3D and one table fetch; the logarithms of the combination only where two or more inputs
+ * colour a sample (bench/results/fusion.md measures one input against two on the real CT
+ * against the 1.6x target).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at

@@ -1,14 +1,17 @@
 #include "Private/vtkMedVisOverlayTextures.h"
 
 #include "Private/vtkMedVisOpenGL.h"
+#include "Private/vtkMedVisOverlayBricks.h"
 #include "Private/vtkMedVisShaderSource.h"
 
+#include "vtkDataArray.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
 
+#include <cstdint>
 #include <sstream>
 #include <vector>
 
@@ -29,6 +32,7 @@ std::string Indexed(const char* name, int k)
 //------------------------------------------------------------------------------
 vtkMedVisOverlayTextures::Slot::Slot()
   : Table(GL_RGBA32F, true, false)
+  , Prefix(GL_R32F, false, false)
 {
 }
 
@@ -36,8 +40,8 @@ vtkMedVisOverlayTextures::vtkMedVisOverlayTextures() = default;
 
 //------------------------------------------------------------------------------
 bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
-  const medvis::OverlaySetUp& overlays, vtkIdType& volumeUploads, vtkIdType& tableUploads,
-  std::string& problem)
+  const medvis::OverlaySetUp& overlays, bool prefixes, vtkIdType& volumeUploads,
+  vtkIdType& tableUploads, std::string& problem)
 {
   bool present[medvis::MaxOverlays] = { false, false, false };
   GLint max3D = 0;
@@ -88,6 +92,36 @@ bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
       return false;
     }
     tableUploads += table == vtkMedVisLookupTexture::Uploaded ? 1 : 0;
+    // Its visibility prefix (skipping), from the same functions: rebuilt with the table.
+    if (!prefixes)
+    {
+      s.Prefix.ReleaseGraphicsResources(window);
+      continue;
+    }
+    std::vector<float> prefix;
+    const vtkMedVisLookupTexture::Result counted =
+      s.Prefix.Update(window, { { c.ColorFunction, c.OpacityFunction }, c.ColorChannels, {} },
+        [&](vtkMedVisLookupTexture::Texels& t)
+        {
+          if (rgba.empty())
+          {
+            rgba.resize(TableSize * 4);
+            medvis::SampleFunctions(c, TableSize, rgba.data());
+          }
+          prefix.resize(TableSize);
+          float count = 0.0f;
+          for (int i = 0; i < TableSize; ++i)
+          {
+            count += rgba[4 * i + 3] > 0.0f ? 1.0f : 0.0f;
+            prefix[i] = count;
+          }
+          t = { TableSize, 1, 1, {}, prefix.data() };
+        });
+    if (counted == vtkMedVisLookupTexture::Failed)
+    {
+      problem = "Overlay " + std::to_string(o.Input) + ": uploading its visibility prefix failed.";
+      return false;
+    }
   }
   for (int slot = 0; slot < medvis::MaxOverlays; ++slot)
   {
@@ -96,6 +130,7 @@ bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
       // The overlay went: its memory goes with it.
       this->Slots[slot]->Volume.ReleaseGraphicsResources(window);
       this->Slots[slot]->Table.ReleaseGraphicsResources(window);
+      this->Slots[slot]->Prefix.ReleaseGraphicsResources(window);
       this->Slots[slot].reset();
     }
   }
@@ -103,15 +138,76 @@ bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
 }
 
 //------------------------------------------------------------------------------
-void vtkMedVisOverlayTextures::Bind(vtkMedVisGLResourceRegistry& registry,
-  vtkShaderProgram* program, const medvis::OverlaySetUp& overlays)
+bool vtkMedVisOverlayTextures::UpdateBricks(vtkOpenGLRenderWindow* window,
+  const medvis::OverlaySetUp& overlays, const medvis::BrickGrid& mainLevel, size_t level,
+  std::string& problem)
 {
+  // What the ranges depend on: each overlay's scalars (identity, MTime) and index map, and input
+  // 0's grid at this level; not the functions, not the windows.
+  std::vector<double> key = { static_cast<double>(level), double(mainLevel.BrickSize),
+    double(mainLevel.Dims[0]), double(mainLevel.Dims[1]), double(mainLevel.Dims[2]) };
+  std::vector<medvis::TextureEncoding> encodings;
+  for (const medvis::OverlayInput& o : overlays.Inputs)
+  {
+    key.push_back(o.Input);
+    key.push_back(static_cast<double>(reinterpret_cast<std::uintptr_t>(o.Scalars)));
+    key.push_back(static_cast<double>(o.Scalars->GetMTime()));
+    const double* m = &o.FromMainIndex[0][0];
+    key.insert(key.end(), m, m + 16);
+    encodings.push_back(this->Slots[o.Input - 1]->Volume.GetEncoding());
+  }
+  if (this->Bricks && this->Bricks->GetHandle() && key == this->BricksKey)
+  {
+    return true;
+  }
+  this->BricksKey.clear();
+  medvis::BrickGrid grid;
+  if (!medvis::BuildOverlayBricks(overlays, encodings.data(), mainLevel, grid))
+  {
+    return false;
+  }
+  if (!this->Bricks)
+  {
+    this->Bricks = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  this->Bricks->SetContext(window);
+  this->Bricks->SetInternalFormat(GL_RG32F);
+  this->Bricks->SetFormat(GL_RG);
+  this->Bricks->SetDataType(GL_FLOAT);
+  this->Bricks->SetWrapS(vtkTextureObject::ClampToEdge);
+  this->Bricks->SetWrapT(vtkTextureObject::ClampToEdge);
+  this->Bricks->SetWrapR(vtkTextureObject::ClampToEdge);
+  this->Bricks->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->Bricks->SetMagnificationFilter(vtkTextureObject::Nearest);
+  if (!this->Bricks->Create3DFromRaw(grid.Dims[0] * grid.Components, grid.Dims[1], grid.Dims[2], 2,
+        VTK_FLOAT, grid.Codes.data()))
+  {
+    problem = "Uploading the overlays' brick ranges failed.";
+    this->Bricks->ReleaseGraphicsResources(window);
+    return false;
+  }
+  this->BricksKey = key;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisOverlayTextures::Bind(vtkMedVisGLResourceRegistry& registry,
+  vtkShaderProgram* program, const medvis::OverlaySetUp& overlays, bool leap)
+{
+  if (leap)
+  {
+    registry.Bind(program, "in_overlayBricks", this->Bricks);
+  }
   int k = 0;
   for (const medvis::OverlayInput& o : overlays.Inputs)
   {
     Slot& s = *this->Slots[o.Input - 1];
     registry.Bind(program, Indexed("in_overlayVolume", k).c_str(), s.Volume.GetTexture());
     registry.Bind(program, Indexed("in_overlayTable", k).c_str(), s.Table.GetTexture());
+    if (leap)
+    {
+      registry.Bind(program, Indexed("in_overlayPrefix", k).c_str(), s.Prefix.GetTexture());
+    }
     ++k;
   }
 }
@@ -172,9 +268,16 @@ void vtkMedVisOverlayTextures::ReleaseGraphicsResources(vtkWindow* window)
     {
       s->Volume.ReleaseGraphicsResources(window);
       s->Table.ReleaseGraphicsResources(window);
+      s->Prefix.ReleaseGraphicsResources(window);
       s.reset();
     }
   }
+  if (this->Bricks)
+  {
+    this->Bricks->ReleaseGraphicsResources(window);
+    this->Bricks = nullptr;
+  }
+  this->BricksKey.clear();
 }
 
 vtkIdType vtkMedVisOverlayTextures::GetGPUMemoryBytes() const
@@ -182,7 +285,14 @@ vtkIdType vtkMedVisOverlayTextures::GetGPUMemoryBytes() const
   vtkIdType bytes = 0;
   for (const std::unique_ptr<Slot>& s : this->Slots)
   {
-    bytes += s ? s->Volume.GetGPUMemoryBytes() + s->Table.GetGPUMemoryBytes() : 0;
+    bytes += s
+      ? s->Volume.GetGPUMemoryBytes() + s->Table.GetGPUMemoryBytes() + s->Prefix.GetGPUMemoryBytes()
+      : 0;
+  }
+  if (this->Bricks && this->Bricks->GetHandle())
+  {
+    bytes += static_cast<vtkIdType>(this->Bricks->GetWidth()) * this->Bricks->GetHeight() *
+      this->Bricks->GetDepth() * 8;
   }
   return bytes;
 }
@@ -192,8 +302,10 @@ int vtkMedVisOverlayTextures::GetNumberOfGraphicsResources() const
   int count = 0;
   for (const std::unique_ptr<Slot>& s : this->Slots)
   {
-    count +=
-      s ? s->Volume.GetNumberOfGraphicsResources() + s->Table.GetNumberOfGraphicsResources() : 0;
+    count += s ? s->Volume.GetNumberOfGraphicsResources() +
+        s->Table.GetNumberOfGraphicsResources() + s->Prefix.GetNumberOfGraphicsResources()
+               : 0;
   }
+  count += this->Bricks && this->Bricks->GetHandle() ? 1 : 0;
   return count;
 }

@@ -14,12 +14,19 @@
  * What it does not: validate the overlays (medvis::SetUpOverlays does), decide the variant, or
  * report (it returns messages).
  *
+ * For empty-space skipping with overlays (composite) it also holds each overlay's visibility
+ * prefix (built with its table: prefix[i] = entries 0..i of nonzero opacity) and the overlays'
+ * value ranges over input 0's bricks at the frame's level (Private/vtkMedVisOverlayBricks.h: one
+ * RG32F texel per brick and overlay, overlays side by side along x), built and uploaded when an
+ * overlay's data or registration, or input 0's brick level, changes; never for a window.
+ *
  * Cost: per overlay its voxel bytes in the texture's precision plus a 64 KiB table; per frame a
  * dozen uniforms per overlay; per sample of a covering overlay one 3D and one 1D fetch.
  */
 #ifndef vtkMedVisOverlayTextures_h
 #define vtkMedVisOverlayTextures_h
 
+#include "Private/vtkMedVisBrickGrid.h"
 #include "Private/vtkMedVisGLResourceRegistry.h"
 #include "Private/vtkMedVisLookupTexture.h"
 #include "Private/vtkMedVisOverlays.h"
@@ -27,9 +34,11 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
+class vtkTextureObject;
 
 class vtkMedVisOverlayTextures : public vtkMedVisGLResource
 {
@@ -38,15 +47,27 @@ public:
 
   /**
    * Uploads what changed for the frame's overlays (context current) and frees the slots of
-   * absent ones; counts uploads into the mapper's counters. False with `problem` (e.g. an
-   * overlay beyond GL_MAX_3D_TEXTURE_SIZE).
+   * absent ones; counts uploads into the mapper's counters; `prefixes`: the frame may leap, so
+   * each overlay's visibility prefix is kept too (released otherwise). False with `problem`
+   * (e.g. an overlay beyond GL_MAX_3D_TEXTURE_SIZE).
    */
-  bool Update(vtkOpenGLRenderWindow* window, const medvis::OverlaySetUp& overlays,
+  bool Update(vtkOpenGLRenderWindow* window, const medvis::OverlaySetUp& overlays, bool prefixes,
     vtkIdType& volumeUploads, vtkIdType& tableUploads, std::string& problem);
 
-  /** Binds overlay k's textures to in_overlayVolume<k> / in_overlayTable<k> (k in order). */
+  /**
+   * The overlays' ranges over the bricks of input 0's grid `mainLevel` (level `level` of its
+   * pyramid), uploaded when they change. False when they cannot be built (an array without the
+   * standard memory layout: the frame then does not leap) or uploaded (`problem` set).
+   */
+  bool UpdateBricks(vtkOpenGLRenderWindow* window, const medvis::OverlaySetUp& overlays,
+    const medvis::BrickGrid& mainLevel, size_t level, std::string& problem);
+
+  /**
+   * Binds overlay k's textures to in_overlayVolume<k> / in_overlayTable<k> (k in order), and
+   * where the frame leaps its prefix to in_overlayPrefix<k> and the ranges to in_overlayBricks.
+   */
   void Bind(vtkMedVisGLResourceRegistry& registry, vtkShaderProgram* program,
-    const medvis::OverlaySetUp& overlays);
+    const medvis::OverlaySetUp& overlays, bool leap);
 
   /** Sets the overlay uniforms; `mainUnitDistance` is input 0's ScalarOpacityUnitDistance. */
   void SetUniforms(
@@ -62,8 +83,11 @@ private:
     Slot(); // the table: RGBA32F, linear, 1D
     vtkMedVisVolumeTexture Volume;
     vtkMedVisLookupTexture Table;
+    vtkMedVisLookupTexture Prefix; // R32F, nearest: the table's visibility prefix
   };
   std::unique_ptr<Slot> Slots[medvis::MaxOverlays];
+  vtkSmartPointer<vtkTextureObject> Bricks; // RG32F 3D, the overlays' ranges per brick
+  std::vector<double> BricksKey;            // what Bricks was built from
 };
 
 #endif

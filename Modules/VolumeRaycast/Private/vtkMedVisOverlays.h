@@ -41,8 +41,10 @@
  *    data, masks and label maps, cropping, 2D transfer functions, shading and gradient opacity,
  *    bricked volumes (atlas); a missing overlay property or function, an overlay that is not
  *    image data or has no point scalars of one component, an empty extent, a singular or
- *    non-affine registration matrix. Empty-space skipping and the brick proxy are off (they know
- *    the first input's bricks only): images are exact, only slower.
+ *    non-affine registration matrix. Empty-space skipping: composite leaps over a brick of the
+ *    first input only where every overlay's value range over it is invisible too
+ *    (vtkMedVisOverlayBricks.h); the brick proxy (it knows the first input's bricks only) and
+ *    skipping in MIP/MinIP are off: images are exact, only slower.
  *  - The mapper's Below/Above window overrides apply to the first input; overlays take their
  *    functions' end values (0 opacity outside a function's range where its Clamping is off).
  */

@@ -232,8 +232,9 @@ bool vtkMedVisRenderRequest::CheckInput(
   {
     return false;
   }
-  // Overlays (inputs 1..3, vtkMedVisOverlays.h): what they refuse, their frames; the bricks
-  // know input 0 only, so no skipping with them (exact, slower).
+  // Overlays (inputs 1..3, vtkMedVisOverlays.h): what they refuse, their frames; skipping with
+  // them in composite only, where input 0's bricks are leapt over only where every overlay's
+  // range there is invisible too (vtkMedVisOverlayBricks.h); MIP and MinIP do not skip with them.
   medvis::OverlayMainInput main;
   main.Image = image;
   main.Components = out.Components;
@@ -247,7 +248,8 @@ bool vtkMedVisRenderRequest::CheckInput(
   {
     return false;
   }
-  out.WantSkipping = out.WantSkipping && !out.Overlays.Enabled();
+  out.WantSkipping =
+    out.WantSkipping && (!out.Overlays.Enabled() || blendMode == vtkVolumeMapper::COMPOSITE_BLEND);
   return true;
 }
 
@@ -471,7 +473,9 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   // (Not for MIP and MinIP with a mask: the proxy counts the samples outside its span as one
   // value beyond the window, which a mask may leave out: vtkMedVisMask.h. Multi-component data:
   // composite and additive only.)
+  // (Not with overlays: the proxy knows input 0's bricks only.)
   r.Proxy = resources.Proxy && r.Skipping && (r.In.Components == 1 || prefixModes) &&
+    !r.In.Overlays.Enabled() &&
     !(r.In.Mask.Enabled &&
       (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
         blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND));

@@ -259,10 +259,10 @@ set_tests_properties(MedVis.Image.TestMedVisLabelMapCT PROPERTIES TIMEOUT 300 LA
 
 # Several inputs in one picture (issue 19): identical inputs against one, against the reference
 # (rotated, shifted, differently spaced grids, no overlap, camera inside, clip planes, MIP, MinIP,
-# three overlays), windowing without uploads, refused setups; a synthetic PET derived from the
+# three overlays), windowing without uploads, skipping exact (on = off), refused setups; a synthetic PET derived from the
 # real CT fused over it (TestMedVisRaycastOverlays.cxx says how) against its baseline and the
 # reference.
-foreach(group IN ITEMS same reference windowing bad)
+foreach(group IN ITEMS same reference windowing skipping bad)
   add_test(NAME MedVis.TestMedVisRaycastOverlays.${group}
     COMMAND ${driver} TestMedVisRaycastOverlays -group ${group} -T "${temporary}")
   set_tests_properties(MedVis.TestMedVisRaycastOverlays.${group} PROPERTIES TIMEOUT 300

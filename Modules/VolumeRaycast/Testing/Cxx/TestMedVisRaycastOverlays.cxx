@@ -7,6 +7,9 @@
 //              (world, cutting every input), MIP and MinIP, another scalar type, three overlays
 //   windowing  SetOverlayWindow changes the picture with no upload and no shader build, and the
 //              result matches the reference
+//   skipping   empty-space skipping with overlays (composite) is exact: every reference case and
+//              a sparse one drawn with EmptySpaceSkipping on and off, max difference 0/255; the
+//              bricks leapt over and the samples taken printed (work counters)
 //   bad        refused setups: an error, nothing drawn, no GL error
 //   petct      a synthetic PET derived at test time from the shared whole-body CT, fused over the
 //              CT (see PetFromCT): its baseline (-V, -max-rmse, -max-error) and the reference
@@ -206,6 +209,128 @@ int RunReference()
       c.Name << ": drew " << m.Drew << ", compared " << m.Compared << ", mapper errors " << m.Errors
              << " (" << m.LastError << "), worst at " << m.Worst[0] << "," << m.Worst[1]);
   }
+  return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+// One case drawn with skipping on or off (the set-up of RenderAgainstReference, no reference):
+// the capture, and the work counters of the frame.
+struct SkipShot
+{
+  vtkSmartPointer<vtkImageData> Shot;
+  bool Drew = false;
+  int Errors = 0;
+  vtkIdType Samples = 0, Visited = 0, Leapt = 0;
+};
+
+SkipShot RenderSkipping(const std::function<void(ReferenceScene&)>& setUp, vtkRenderWindow* window,
+  vtkRenderer* renderer, bool skipping)
+{
+  vtkNew<vtkMedVisRaycastMapper> mapper;
+  vtkNew<vtkVolumeProperty> property;
+  medvistest::SmoothProperty(property);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkCamera> camera;
+  renderer->RemoveAllViewProps();
+  renderer->SetActiveCamera(camera);
+  renderer->AddVolume(volume);
+  vtkNew<medvistest::ErrorObserver> observer;
+  observer->Watch(mapper);
+  ReferenceScene s;
+  s.Property = property;
+  s.Mapper = mapper;
+  s.Volume = volume;
+  s.Renderer = renderer;
+  s.Camera = camera;
+  setUp(s);
+  if (!s.Image)
+  {
+    s.Image = medvistest::Sphere();
+  }
+  mapper->SetInputData(s.Image);
+  window->SetSize(s.Width, s.Height);
+  if (s.ResetCamera)
+  {
+    camera->SetPosition(0.6, -0.5, 0.4);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 0, 1);
+    renderer->ResetCamera();
+  }
+  else if (s.NearFar[0] > 0.0)
+  {
+    camera->SetClippingRange(s.NearFar);
+  }
+  else
+  {
+    renderer->ResetCameraClippingRange();
+  }
+  mapper->AutoAdjustSampleDistancesOff();
+  mapper->SetSampleDistance(0.5);
+  mapper->SetEmptySpaceSkipping(skipping ? 1 : 0);
+  mapper->WorkCountingOn();
+  window->Render();
+  SkipShot r;
+  r.Drew = mapper->GetLastRenderDrew();
+  r.Errors = observer->Errors;
+  r.Shot = medvistest::Capture(window);
+  r.Samples = mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_SAMPLES);
+  r.Visited = mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_VISITED);
+  r.Leapt = mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  renderer->RemoveAllViewProps();
+  return r;
+}
+
+int RunSkipping()
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  std::vector<Case> cases;
+  for (const Case& c : ReferenceCases())
+  {
+    if (std::strcmp(c.Name, "mip") && std::strcmp(c.Name, "minip"))
+    {
+      cases.push_back(c); // (MIP and MinIP do not skip with overlays)
+    }
+  }
+  // Sparse: both inputs transparent below half their range, the overlay rotated: most bricks of
+  // input 0 are empty, and where they are, the overlay's may not be.
+  cases.push_back({ "sparse", "both inputs transparent below 0.5, rotated overlay",
+    [](ReferenceScene& s)
+    {
+      static const double tilt[3] = { 1, 1, 0 }, c[3] = { 28.75, 28.75, 28.75 };
+      const double shift[3] = { 22, 12, -6 };
+      vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+      p->GetScalarOpacity()->RemoveAllPoints();
+      p->GetScalarOpacity()->AddPoint(0.0, 0.0);
+      p->GetScalarOpacity()->AddPoint(0.5, 0.0);
+      p->GetScalarOpacity()->AddPoint(1.0, 0.4);
+      s.Property->GetScalarOpacity()->RemoveAllPoints();
+      s.Property->GetScalarOpacity()->AddPoint(0.0, 0.0);
+      s.Property->GetScalarOpacity()->AddPoint(0.5, 0.0);
+      s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
+      s.Width = s.Height = 96;
+    } });
+  vtkIdType leaptInAll = 0;
+  for (const Case& c : cases)
+  {
+    const SkipShot on = RenderSkipping(c.SetUp, window, renderer, true);
+    const SkipShot off = RenderSkipping(c.SetUp, window, renderer, false);
+    const double diff = medvistest::MaxDifference(on.Shot, off.Shot);
+    const bool passed = on.Drew && off.Drew && on.Errors == 0 && off.Errors == 0 && diff == 0.0;
+    std::printf("%-16s skipping on against off: max %.0f/255 (must be 0); bricks visited %lld, "
+                "leapt %lld; samples %lld on, %lld off %s\n",
+      c.Name, 255.0 * diff, static_cast<long long>(on.Visited), static_cast<long long>(on.Leapt),
+      static_cast<long long>(on.Samples), static_cast<long long>(off.Samples),
+      passed ? "ok" : "FAIL");
+    MEDVIS_CHECK_MSG(passed, c.Name << ": skipping changes the picture with overlays");
+    leaptInAll += on.Leapt;
+  }
+  // The comparisons above mean something only where bricks were leapt over.
+  MEDVIS_CHECK_MSG(leaptInAll > 0, "no brick was leapt over with overlays");
   return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
@@ -708,6 +833,25 @@ int RunPetCT(int argc, char* argv[], const std::string& data, const std::string&
   {
     return EXIT_FAILURE;
   }
+  // Empty-space skipping with the overlay is exact: the same frame without it, pixel for pixel
+  // (and the bricks leapt over, so that the comparison means something).
+  mapper->WorkCountingOn();
+  scene.Window->Render();
+  const vtkIdType leapt = mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_BRICKS_LEAPT);
+  const vtkIdType samplesOn = mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_SAMPLES);
+  mapper->EmptySpaceSkippingOff();
+  scene.Window->Render();
+  const vtkIdType samplesOff = mapper->GetLastWorkCount(vtkMedVisRaycastMapper::WORK_SAMPLES);
+  vtkSmartPointer<vtkImageData> unskipped = medvistest::Capture(scene.Window);
+  const double skipDiff = medvistest::MaxDifference(shot, unskipped);
+  std::printf("skipping on against off: max %.0f/255 (must be 0), %lld bricks leapt, samples %lld "
+              "on, %lld off\n",
+    255.0 * skipDiff, static_cast<long long>(leapt), static_cast<long long>(samplesOn),
+    static_cast<long long>(samplesOff));
+  MEDVIS_CHECK_MSG(skipDiff == 0.0 && leapt > 0 && samplesOn < samplesOff,
+    "PET/CT: skipping with the overlay changes the picture or skips nothing");
+  mapper->EmptySpaceSkippingOn();
+  mapper->WorkCountingOff();
   vtkNew<vtkPNGReader> png;
   if (!png->CanReadFile(baseline.c_str()))
   {
@@ -772,8 +916,10 @@ int TestMedVisRaycastOverlays(int argc, char* argv[])
     return RunWindowing();
   if (group == "bad")
     return RunBad();
+  if (group == "skipping")
+    return RunSkipping();
   if (group == "petct")
     return RunPetCT(argc, argv, data, baseline, maxRmse, maxError);
-  std::cerr << "ERROR: -group same|reference|windowing|bad|petct is required\n";
+  std::cerr << "ERROR: -group same|reference|windowing|skipping|bad|petct is required\n";
   return EXIT_FAILURE;
 }
