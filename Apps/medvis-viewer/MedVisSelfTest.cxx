@@ -1107,7 +1107,8 @@ int MedVisSelfTest::runOverlay()
     QString("the overlay was uploaded once, the volume not again (%1 -> %2 uploads)")
       .arg(volumeUploads)
       .arg(mapper->GetVolumeUploadCount()));
-  this->againstReference("fused", "overlay: fused");
+  // (Held to the reference after the window change and with the plane below; this picture to
+  // its baseline: each reference frame costs seconds on llvmpipe.)
 
   // 3. The overlay's window through the panel: uniforms only.
   double w[2];

@@ -56,10 +56,11 @@ public:
    * (axis-aligned, 0.9 x 1.1 x 2.2 mm, in the same patient frame) to OUTDIR/overlay-copy.vti,
    * opens it as File > Open overlay does with the MR-Angio preset ("fused"), changes the
    * overlay's window through the panel with no upload and no shader build ("windowed"), adds a
-   * clip plane ("clipped"); each of those three against vtkMedVisReferenceRaycaster (RMSE 1.5,
-   * max 12 of 255, the corner text and plane handles hidden). Then the opacity factor (the
-   * picture changes, the volume is not uploaded), shading refused while the overlay is shown, and
-   * removing the overlay and the plane gives "base" again byte for byte. Exit code as run().
+   * clip plane ("clipped"); the last two against vtkMedVisReferenceRaycaster (RMSE 1.5, max 12
+   * of 255, the corner text and plane handles hidden), all three against baselines (ctest). Then
+   * the opacity factor (the picture changes, the volume is not uploaded), shading refused while the
+   * overlay is shown, and removing the overlay and the plane gives "base" again byte for byte. Exit
+   * code as run().
    */
   int runOverlay();
 

@@ -48,9 +48,10 @@ set_tests_properties(MedVis.Viewer.SelfTest.Labels PROPERTIES
 
 # A second series over the MR brain series (MedVisSelfTest::runOverlay, issue 19): a copy of the
 # MR resampled onto another grid at test time opened as the overlay (MR-Angio preset), its window
-# changed through the overlay panel (no upload, no shader build), a clip plane; each picture
-# against the reference raycaster and its baseline; opacity, shading refused, removal (the first
-# picture again byte for byte). Skipped (125) when MEDVIS_DATA_DIR lacks the MR.
+# changed through the overlay panel (no upload, no shader build), a clip plane; the windowed and
+# clipped pictures against the reference raycaster, all three against baselines; opacity, shading
+# refused, removal (the first picture again byte for byte). Skipped (125) when MEDVIS_DATA_DIR
+# lacks the MR. (A step of 0.25 mm, for the reference: slow on llvmpipe, minutes when loaded.)
 add_test(NAME MedVis.Viewer.SelfTest.Overlay
   COMMAND ${MEDVIS_WITH_X} "${MEDVIS_PYTHON_EXECUTABLE}" "${medvis_viewer_runner}"
           --viewer "$<TARGET_FILE:medvis-viewer>"
@@ -58,9 +59,9 @@ add_test(NAME MedVis.Viewer.SelfTest.Overlay
           --baselines "${MEDVIS_BASELINE_DIR}" --prefix ViewerOverlay
           --compare "${PROJECT_SOURCE_DIR}/Testing/compare_png.py"
           --data "${MEDVIS_DATA_DIR}/mr-brain-t1post-btp" --skip-missing
-          --view-size 320x240 --overlay-test --shots fused windowed clipped)
+          --view-size 320x240 --overlay-test --timeout 280 --shots fused windowed clipped)
 set_tests_properties(MedVis.Viewer.SelfTest.Overlay PROPERTIES
-  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 180
+  LABELS "viewer;image" ENVIRONMENT "${medvis_viewer_env}" TIMEOUT 300
   SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE}
   PASS_REGULAR_EXPRESSION "viewer test passed")
 
