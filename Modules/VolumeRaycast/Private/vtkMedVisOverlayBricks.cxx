@@ -106,7 +106,8 @@ void Ranges(const T* voxels, const medvis::OverlayInput& o, const medvis::Textur
           // Data -> the sampler's value, widened by a float step either way.
           const double a = (static_cast<double>(vlo) - enc.Offset) / enc.Scale;
           const double z = (static_cast<double>(vhi) - enc.Offset) / enc.Scale;
-          const float fa = static_cast<float>(std::min(a, z)), fz = static_cast<float>(std::max(a, z));
+          const float fa = static_cast<float>(std::min(a, z)),
+                      fz = static_cast<float>(std::max(a, z));
           pair[0] = std::nextafter(fa, -std::numeric_limits<float>::infinity());
           pair[1] = std::nextafter(fz, std::numeric_limits<float>::infinity());
         }
@@ -145,6 +146,7 @@ bool medvis::BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncod
     }
   }
   out.Bytes = static_cast<long long>(out.Codes.size());
-  out.BuildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.BuildSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
 }
