@@ -17,9 +17,11 @@ sdk=${MEDVIS_VTK95_SDK:-$here/build-vtk95/sdk}
 start=$(date +%s)
 "$here/scripts/install-deps.sh"
 "$here/scripts/vtk95-sdk.sh" "$sdk"
+sdk_done=$(date +%s)
 dist=${MEDVIS_WHEEL_DIST:-$here/build-vtk95/dist}
 MEDVIS_VTK95_SDK=$sdk MEDVIS_WHEEL_DIST=$dist MEDVIS_JOBS=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
   "$here/scripts/build-wheel.sh" >/dev/null
+wheel_done=$(date +%s)
 # shellcheck source=/dev/null
 . "$sdk/sdk.env"
 launcher=()
@@ -47,5 +49,7 @@ status=0
 # otherwise take several times as long here).
 env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY VTK_SMP_BACKEND_IN_USE=STDThread \
   ctest --output-on-failure -j "${CTEST_PARALLEL_LEVEL:-$(nproc)}" "$@" || status=$?
+# (build = SDK + wheel + modules; bench/vtk95-leg.sh parses both lines.)
 echo "VTK 9.5 leg: build $((built - start)) s, tests $(($(date +%s) - built)) s"
+echo "VTK 9.5 leg steps: sdk $((sdk_done - start)) s, wheel $((wheel_done - sdk_done)) s, modules $((built - wheel_done)) s"
 exit $status

@@ -18,15 +18,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 namespace medvis
 {
 namespace dicom
 {
-// DCMTK's decoders are registered once per process and never deregistered: deregistering while
-// another reader (or the host application) decodes would pull the codec from under it.
-// The registration functions are idempotent, so a host that registered them too is fine.
+// DCMTK's decoders are registered once per process, on the first read, and deregistered only at
+// exit: deregistering while another reader (or the host application) decodes would pull the codec
+// from under it. The registration functions are idempotent, so a host that registered them too
+// is fine (its own cleanup() at exit then finds nothing left to do).
+//
+// Why the exit-time cleanup, the way DCMTK's own tools end main() with cleanup(): DCMTK keeps each
+// codec in a DcmCodecList entry (operator new) that only its static list
+// DcmCodecList::registeredCodecs points to. That list is a static object constructed before ours
+// and destroyed at exit after the handlers registered later, so without this cleanup its
+// destructor frees the list nodes and leaves the nine entries unreachable: LeakSanitizer's
+// exit-time check reported them as "288 bytes in 9 allocations" from DcmCodecList::registerCodec
+// (MedVis.Fuzz.DICOM on the VTK 9.5 leg, DCMTK linked statically). Registered with std::atexit
+// after the registration, so it runs before that list (and DcmCodecList's lock) is destroyed.
+namespace
+{
+void CleanupCodecs()
+{
+  DJLSDecoderRegistration::cleanup();
+  DJDecoderRegistration::cleanup();
+  DcmRLEDecoderRegistration::cleanup();
+}
+}
+
 void PixelDecoder::RegisterCodecs()
 {
   static const bool registered = []()
@@ -34,6 +55,7 @@ void PixelDecoder::RegisterCodecs()
     DcmRLEDecoderRegistration::registerCodecs();
     DJDecoderRegistration::registerCodecs();
     DJLSDecoderRegistration::registerCodecs();
+    std::atexit(&CleanupCodecs);
     return true;
   }();
   (void)registered;

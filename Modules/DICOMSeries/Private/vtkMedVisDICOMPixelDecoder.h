@@ -76,7 +76,10 @@ using VolumeBuffer = std::unique_ptr<std::uint16_t, FreeDeleter>;
 class PixelDecoder
 {
 public:
-  /** Registers DCMTK's RLE, JPEG and JPEG-LS decoders, once per process (never deregistered). */
+  /**
+   * Registers DCMTK's RLE, JPEG and JPEG-LS decoders, once per process; they are deregistered
+   * at exit (std::atexit), never while the process runs.
+   */
   static void RegisterCodecs();
 
   /** True for the JPEG 2000 and HTJ2K transfer syntaxes (not in the free DCMTK). */
