@@ -32,8 +32,16 @@ sampler=$!
 trap 'kill "$sampler" 2>/dev/null' EXIT
 start=$(date +%s)
 start_load=$(cut -d' ' -f1-3 /proc/loadavg)
-"$here/scripts/test.sh" --vtk 9.5 "$@" >"$log" 2>&1
+# In a session of its own, so that an interrupted run (TERM, INT: a deadline) stops the whole
+# leg and still writes what it reached: the steps done, the tests run so far.
+interrupted=0
+setsid "$here/scripts/test.sh" --vtk 9.5 "$@" >"$log" 2>&1 &
+leg=$!
+trap 'interrupted=1; kill -TERM -- -"$leg" 2>/dev/null' TERM INT
+wait "$leg"
 status=$?
+while kill -0 "$leg" 2>/dev/null; do wait "$leg"; status=$?; done
+export interrupted
 end=$(date +%s)
 end_load=$(cut -d' ' -f1-3 /proc/loadavg)
 kill "$sampler" 2>/dev/null
@@ -54,12 +62,12 @@ tests = re.findall(r"^\s*\d+/\d+ Test\s+#\d+: (\S+) \.*\**\s*(Passed|\*\*\*Faile
 summary = re.search(r"^(\d+)% tests passed, (\d+) tests failed out of (\d+)", text, re.M)
 skipped = re.findall(r"^\s*\d+ - (\S+) \(Skipped\)", text, re.M)
 host = os.uname().nodename
+e = os.environ
 w = open(out, "w")
 w.write("# The VTK 9.5 leg in one go (`scripts/test.sh --vtk 9.5`)\n\n")
 w.write("Written by `bench/vtk95-leg.sh` on %s, %d cores, %s, CMAKE_BUILD_PARALLEL_LEVEL=%s, CTEST_PARALLEL_LEVEL=%s. "
         % (host, os.cpu_count(), datetime.datetime.utcfromtimestamp(start).strftime("%Y-%m-%d %H:%M UTC"),
            os.environ["CMAKE_BUILD_PARALLEL_LEVEL"], os.environ["CTEST_PARALLEL_LEVEL"]))
-e = os.environ
 w.write("Load average at the start %s, at the end %s. " % (e["start_load"], e["end_load"]))
 quiet = all(x < 2.5 for _, x in samples) if samples else False
 w.write("**%s**: %s.\n\n" % ("Quiet machine" if quiet else "Loaded machine",
@@ -78,14 +86,31 @@ if s and m:
         w.write("| %s | %d | %s |\n" % (name, sec, load(t0, t0 + sec)))
         t0 += sec
 else:
-    w.write("| (the leg printed no step times: it stopped before ctest; see build-vtk95/leg.log) | | |\n")
-w.write("| **total** (bench/vtk95-leg.sh wall clock) | **%d** | %s |\n\n" % (end - start, load(start, end)))
+    # Stopped early (a failed step, or interrupted): the steps it finished, from the progress lines.
+    t0, prev = start, 0
+    for name, key in (("SDK (scripts/vtk95-sdk.sh, after install-deps.sh)", "SDK ready"),
+                      ("wheel (scripts/build-wheel.sh)", "wheel built"),
+                      ("modules (configure + build of build-vtk95/build)", "modules built")):
+        p = re.search(r"^VTK 9.5 leg: %s after (\d+) s" % key, text, re.M)
+        if not p:
+            w.write("| %s | not finished (stopped %d s into it) | %s |\n" % (name, end - t0, load(t0, end)))
+            break
+        sec = int(p.group(1)) - prev
+        w.write("| %s | %d | %s |\n" % (name, sec, load(t0, t0 + sec)))
+        t0, prev = t0 + sec, int(p.group(1))
+    else:
+        w.write("| tests (ctest) | not finished (stopped %d s into it) | %s |\n" % (end - t0, load(t0, end)))
+w.write("| **total** (bench/vtk95-leg.sh wall clock) | **%d**%s | %s |\n\n" % (end - start,
+        " (interrupted: the leg did not finish)" if e["interrupted"] == "1" else "", load(start, end)))
 if summary:
     w.write("ctest: %s%% passed, %s failed out of %s%s. Exit status %d.\n\n" % (summary.group(1), summary.group(2), summary.group(3),
             (", %d skipped: %s" % (len(skipped), ", ".join(skipped))) if skipped else "", status))
 else:
     w.write("ctest printed no summary. Exit status %d.\n\n" % status)
 if tests:
+    bad = [n for n, r, _ in tests if r.strip("* ").strip() != "Passed"]
+    w.write("%d tests finished: %d passed, %d not (%s).\n\n" % (len(tests), len(tests) - len(bad), len(bad),
+            ", ".join(sorted(bad)) or "none"))
     w.write("| test | result | seconds |\n|---|---|---|\n")
     for name, result, sec in sorted(tests):
         w.write("| %s | %s | %s |\n" % (name, result.strip("* ").strip(), sec))

@@ -18,10 +18,12 @@ start=$(date +%s)
 "$here/scripts/install-deps.sh"
 "$here/scripts/vtk95-sdk.sh" "$sdk"
 sdk_done=$(date +%s)
+echo "VTK 9.5 leg: SDK ready after $((sdk_done - start)) s"
 dist=${MEDVIS_WHEEL_DIST:-$here/build-vtk95/dist}
 MEDVIS_VTK95_SDK=$sdk MEDVIS_WHEEL_DIST=$dist MEDVIS_JOBS=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)} \
   "$here/scripts/build-wheel.sh" >/dev/null
 wheel_done=$(date +%s)
+echo "VTK 9.5 leg: wheel built after $((wheel_done - start)) s"
 # shellcheck source=/dev/null
 . "$sdk/sdk.env"
 launcher=()
@@ -37,6 +39,7 @@ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   { cat "$build.configure.log"; exit 1; }
 cmake --build "$build" --parallel "${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
 built=$(date +%s)
+echo "VTK 9.5 leg: modules built after $((built - start)) s"
 # The Python tests put only our package's folder on PYTHONPATH and run /usr/bin/python3, which
 # would then import Debian's VTK 9.1: the wheel's vtkmodules go into that folder beside medvis.
 pysite=$build/lib/python3/dist-packages
