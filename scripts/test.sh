@@ -20,4 +20,12 @@ fi
 "$here/scripts/build.sh"
 build=${MEDVIS_BUILD_DIR:-$here/build}
 cd "$build"
-exec env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY ctest --output-on-failure -j "$(nproc)" "$@"
+status=0
+env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY ctest --output-on-failure -j "$(nproc)" "$@" || status=$?
+# The VTK 9.5 leg (issue 18) follows only where the flag file .ci/vtk95 exists. It is not
+# committed: the leg builds DCMTK and the project twice more and does not fit CI's time on 2
+# cores (bench/results/vtk95-leg.md), so CI (.ci/run, this script) runs it only when asked.
+if [ "$status" -eq 0 ] && [ -f "$here/.ci/vtk95" ]; then
+  "$here/scripts/test-vtk95.sh" "$@" || status=$?
+fi
+exit "$status"
