@@ -72,6 +72,7 @@ set(private_classes
   vtkMedVisOverlays
   vtkMedVisOverlayTextures
   vtkMedVisOverlayBricks
+  vtkMedVisParallelFor
   vtkMedVisRaycastProgram
   vtkMedVisRaycastUniforms
   vtkMedVisRayGeometry

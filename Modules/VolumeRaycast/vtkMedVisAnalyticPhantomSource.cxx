@@ -1,12 +1,12 @@
 #include "vtkMedVisAnalyticPhantomSource.h"
 
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <cmath>
@@ -221,7 +221,7 @@ void Fill(const vtkMedVisAnalyticPhantomSource* source, vtkImageData* output)
   const vtkIdType ny = extent[3] - extent[2] + 1;
   const vtkIdType nz = extent[5] - extent[4] + 1;
   T* values = static_cast<T*>(output->GetScalarPointer());
-  vtkSMPTools::For(0, nz,
+  medvis::ParallelFor(0, nz,
     [&](vtkIdType zBegin, vtkIdType zEnd)
     {
       for (vtkIdType k = zBegin; k < zEnd; ++k)

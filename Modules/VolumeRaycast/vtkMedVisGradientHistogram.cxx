@@ -3,6 +3,7 @@
 #include "Private/vtkMedVisRayGeometry.h"
 #include "Private/vtkMedVisShading.h"
 
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -13,7 +14,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -58,7 +58,7 @@ void Compute(const T* values, const glm::ivec3& dims, const glm::dmat3& gradient
     // min value, max value, max |g|
     vtkSMPThreadLocal<std::array<double, 3>> extremes(
       std::array<double, 3>{ { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, 0.0 } });
-    vtkSMPTools::For(0, n,
+    medvis::ParallelFor(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
         auto& e = extremes.Local();
@@ -106,7 +106,7 @@ void Compute(const T* values, const glm::ivec3& dims, const glm::dmat3& gradient
   const double g0 = gradientRange[0], gScale = ng / (gradientRange[1] - gradientRange[0]);
   vtkSMPThreadLocal<std::vector<double>> local;
   vtkSMPThreadLocal<vtkIdType> localCounted(0);
-  vtkSMPTools::For(0, n,
+  medvis::ParallelFor(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       auto& h = local.Local();

@@ -1,5 +1,6 @@
 #include "vtkMedVisHeadPhantomSource.h"
 
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -9,7 +10,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 #include "vtkShortArray.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkVolumeProperty.h"
@@ -209,7 +209,7 @@ void vtkMedVisHeadPhantomSource::ExecuteDataWithInformation(
   auto normalized = [&dims](int axis, double index)
   { return -1.0 + 2.0 * index / (dims[axis] - 1); };
 
-  vtkSMPTools::For(0, nz,
+  medvis::ParallelFor(0, nz,
     [&](vtkIdType zBegin, vtkIdType zEnd)
     {
       for (vtkIdType k = zBegin; k < zEnd; ++k)

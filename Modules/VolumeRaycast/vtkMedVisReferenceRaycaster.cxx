@@ -11,6 +11,7 @@
 #include "Private/vtkMedVisSlicePlane.h"
 #include "vtkMedVisRaycastMapper.h"
 
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
@@ -23,7 +24,6 @@
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
-#include "vtkSMPTools.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -308,7 +308,7 @@ struct Bricks
     }
     const int n = this->Count[0] * this->Count[1] * this->Count[2];
     this->Transparent.assign(n, 0);
-    vtkSMPTools::For(0, n,
+    medvis::ParallelFor(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType b = begin; b < end; ++b)
@@ -481,7 +481,7 @@ void CopyScalars(vtkDataArray* array, std::vector<double>& out)
 {
   const vtkIdType n = array->GetNumberOfTuples();
   out.resize(static_cast<size_t>(n));
-  vtkSMPTools::For(0, n,
+  medvis::ParallelFor(0, n,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType i = begin; i < end; ++i)
@@ -816,7 +816,7 @@ bool vtkMedVisReferenceRaycaster::Render()
   depthValues->SetName("Depth");
   float* depthOut = depthValues->GetPointer(0);
 
-  vtkSMPTools::For(0, height,
+  medvis::ParallelFor(0, height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
     {
       for (vtkIdType y = yBegin; y < yEnd; ++y)

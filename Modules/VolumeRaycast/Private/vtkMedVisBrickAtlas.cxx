@@ -1,10 +1,10 @@
 #include "Private/vtkMedVisBrickAtlas.h"
 
 #include "Private/vtkMedVisOpenGL.h"
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkDataArray.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
 
 #include <algorithm>
@@ -139,7 +139,7 @@ namespace
 template <typename T>
 void Downsample(const T* in, const int d[3], const int c[3], int nc, int rule, T* out)
 {
-  vtkSMPTools::For(0, c[2],
+  medvis::ParallelFor(0, c[2],
     [&](vtkIdType z0, vtkIdType z1)
     {
       std::vector<vtkIdType> xs(static_cast<size_t>(3 * c[0]));

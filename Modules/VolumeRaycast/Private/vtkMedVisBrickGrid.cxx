@@ -1,7 +1,7 @@
 #include "Private/vtkMedVisBrickGrid.h"
 
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkDataArray.h"
-#include "vtkSMPTools.h"
 #include "vtkType.h"
 
 #include <algorithm>
@@ -38,7 +38,7 @@ void Build(const T* voxels, const int dims[3], int brickSize, double offset, med
   const long long lineValues = static_cast<long long>(dims[0]) * nc;
   const long long sliceValues = lineValues * dims[1];
   // One task per row of bricks along x: each reads its own voxels and writes its own codes.
-  vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
+  medvis::ParallelFor(0, static_cast<vtkIdType>(ny) * nz,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType row = begin; row < end; ++row)

@@ -3,10 +3,10 @@
 #include "Private/vtkMedVisShaderSource.h"
 
 #include "Private/vtkMedVisOpenGL.h"
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkDataArray.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +44,7 @@ void BuildSets(
   const vtkIdType count = static_cast<vtkIdType>(bd[0]) * bd[1] * bd[2];
   sets.assign(count, 0u);
   vtkDataArray* values = mask.Values;
-  vtkSMPTools::For(0, count,
+  medvis::ParallelFor(0, count,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType b = begin; b < end; ++b)

@@ -1,7 +1,7 @@
 #include "Private/vtkMedVisOverlayBricks.h"
 
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkDataArray.h"
-#include "vtkSMPTools.h"
 #include "vtkType.h"
 
 #include <algorithm>
@@ -36,7 +36,7 @@ void Ranges(const T* voxels, const medvis::OverlayInput& o, const medvis::Textur
   const int* d = o.Dims;
   const glm::dmat4& m = o.FromMainIndex;
   float* codes = reinterpret_cast<float*>(g.Codes.data());
-  vtkSMPTools::For(0, static_cast<vtkIdType>(ny) * nz,
+  medvis::ParallelFor(0, static_cast<vtkIdType>(ny) * nz,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType row = begin; row < end; ++row)

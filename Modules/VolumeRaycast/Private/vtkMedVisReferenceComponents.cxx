@@ -8,6 +8,7 @@
 #include "Private/vtkMedVisShading.h"
 #include "Private/vtkMedVisSlicePlane.h"
 
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -21,7 +22,6 @@
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
-#include "vtkSMPTools.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -221,7 +221,7 @@ bool RenderComponentsReference(
   field.Nearest = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION;
   const vtkIdType voxels = static_cast<vtkIdType>(field.Dims[0]) * field.Dims[1] * field.Dims[2];
   field.Values.resize(static_cast<size_t>(voxels) * count);
-  vtkSMPTools::For(0, voxels,
+  medvis::ParallelFor(0, voxels,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType v = begin; v < end; ++v)
@@ -271,7 +271,7 @@ bool RenderComponentsReference(
     return false;
   }
 
-  vtkSMPTools::For(0, scene.Height,
+  medvis::ParallelFor(0, scene.Height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
     {
       for (vtkIdType y = yBegin; y < yEnd; ++y)

@@ -5,6 +5,7 @@
 #include "Private/vtkMedVisOverlays.h"
 #include "Private/vtkMedVisRayGeometry.h"
 
+#include "Private/vtkMedVisParallelFor.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -12,7 +13,6 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
-#include "vtkSMPTools.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -203,7 +203,7 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
   const int clipMode = scene.Settings->GetClippingMode();
   const bool mip = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
 
-  vtkSMPTools::For(0, scene.Height,
+  medvis::ParallelFor(0, scene.Height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
     {
       std::vector<double> extreme(inputs.size());
