@@ -20,6 +20,13 @@ fi
 "$here/scripts/build.sh"
 build=${MEDVIS_BUILD_DIR:-$here/build}
 cd "$build"
+# ctest starts the costliest tests first only when it knows their times: seed a fresh tree with
+# the times of a full run (Testing/ctest-costs.txt, scripts/update-test-costs.sh); ctest then
+# keeps its own record up to date.
+if [ ! -f Testing/Temporary/CTestCostData.txt ] && [ -f "$here/Testing/ctest-costs.txt" ]; then
+  mkdir -p Testing/Temporary
+  cp "$here/Testing/ctest-costs.txt" Testing/Temporary/CTestCostData.txt
+fi
 status=0
 env -u DISPLAY -u XAUTHORITY -u WAYLAND_DISPLAY ctest --output-on-failure -j "$(nproc)" "$@" || status=$?
 # The VTK 9.5 leg (issue 18) follows only where the flag file .ci/vtk95 exists. It is not

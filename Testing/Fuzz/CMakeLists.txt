@@ -21,8 +21,12 @@ add_test(NAME MedVis.Fuzz.Build
           "-DGENERATOR=${CMAKE_GENERATOR}" "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
           "-DVTK_DIR=${VTK_DIR}" "-DDCMTK_DIR=${DCMTK_DIR}" "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/build_fuzzers.cmake")
+# No PROCESSORS 2 although its build runs 2 jobs: ctest -j2 starts a 2-processor test only when
+# both slots are free at once, which under a full queue is at the very end, so the build and the
+# fuzz runs that wait on it always ran last (12-14 min into a 14.5 min suite); in one slot it
+# starts early and its runs overlap the rest.
 set_tests_properties(MedVis.Fuzz.Build PROPERTIES FIXTURES_SETUP medvis_fuzzers
-  TIMEOUT 900 LABELS "fuzz" PROCESSORS 2 PASS_REGULAR_EXPRESSION "built dicom_fuzz and volume_fuzz")
+  TIMEOUT 900 LABELS "fuzz" PASS_REGULAR_EXPRESSION "built dicom_fuzz and volume_fuzz")
 
 # DICOM: seeds from the shared series (Skipped without them).
 add_test(NAME MedVis.Fuzz.DICOMCorpus
