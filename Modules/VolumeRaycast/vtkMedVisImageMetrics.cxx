@@ -15,6 +15,7 @@
 
 vtkStandardNewMacro(vtkMedVisImageMetrics);
 vtkCxxSetObjectMacro(vtkMedVisImageMetrics, FootprintMask, vtkImageData);
+vtkCxxSetObjectMacro(vtkMedVisImageMetrics, ScoredPixels, vtkImageData);
 
 namespace
 {
@@ -79,6 +80,7 @@ bool IsGarbage(double v)
 //------------------------------------------------------------------------------
 vtkMedVisImageMetrics::vtkMedVisImageMetrics()
   : FootprintMask(nullptr)
+  , ScoredPixels(nullptr)
   , BackgroundThreshold(1.0 / 512.0)
 {
   this->ResetResults();
@@ -89,6 +91,7 @@ vtkMedVisImageMetrics::vtkMedVisImageMetrics()
 vtkMedVisImageMetrics::~vtkMedVisImageMetrics()
 {
   this->SetFootprintMask(nullptr);
+  this->SetScoredPixels(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -167,28 +170,48 @@ int vtkMedVisImageMetrics::Compare(vtkImageData* test, vtkImageData* reference)
     return fail("The images' scalars do not match their dimensions.");
   }
 
-  const unsigned char* mask = nullptr;
-  vtkDataArray* maskScalars = nullptr;
-  if (this->FootprintMask)
+  // A one-component unsigned char image of the images' size, or a failure message.
+  auto check = [&](vtkImageData* image, const char* what, vtkDataArray*& array) -> std::string
   {
-    int md[3];
-    this->FootprintMask->GetDimensions(md);
-    maskScalars = this->FootprintMask->GetPointData()->GetScalars();
-    if (!maskScalars || maskScalars->GetDataType() != VTK_UNSIGNED_CHAR ||
-      maskScalars->GetNumberOfComponents() != 1)
+    array = nullptr;
+    if (!image)
     {
-      return fail("The footprint mask must have one component of unsigned char scalars.");
+      return std::string();
+    }
+    int md[3];
+    image->GetDimensions(md);
+    array = image->GetPointData()->GetScalars();
+    if (!array || array->GetDataType() != VTK_UNSIGNED_CHAR || array->GetNumberOfComponents() != 1)
+    {
+      return std::string("The ") + what + " must have one component of unsigned char scalars.";
     }
     if (md[0] != dims[0][0] || md[1] != dims[0][1] || md[2] != 1 ||
-      maskScalars->GetNumberOfTuples() != pixels)
+      array->GetNumberOfTuples() != pixels)
     {
-      return fail("The footprint mask is " + std::to_string(md[0]) + "x" + std::to_string(md[1]) +
-        "x" + std::to_string(md[2]) + ", the images " + std::to_string(dims[0][0]) + "x" +
-        std::to_string(dims[0][1]) + ".");
+      return std::string("The ") + what + " is " + std::to_string(md[0]) + "x" +
+        std::to_string(md[1]) + "x" + std::to_string(md[2]) + ", the images " +
+        std::to_string(dims[0][0]) + "x" + std::to_string(dims[0][1]) + ".";
     }
-    auto* maskArray = vtkAOSDataArrayTemplate<unsigned char>::FastDownCast(maskScalars);
-    mask = maskArray ? maskArray->GetPointer(0) : nullptr;
+    return std::string();
+  };
+  vtkDataArray* maskScalars = nullptr;
+  vtkDataArray* scoredScalars = nullptr;
+  std::string problem = check(this->FootprintMask, "footprint mask", maskScalars);
+  if (problem.empty())
+  {
+    problem = check(this->ScoredPixels, "scored-pixel mask", scoredScalars);
   }
+  if (!problem.empty())
+  {
+    return fail(problem);
+  }
+  auto pointer = [](vtkDataArray* array) -> const unsigned char*
+  {
+    auto* typed = vtkAOSDataArrayTemplate<unsigned char>::FastDownCast(array);
+    return typed ? typed->GetPointer(0) : nullptr;
+  };
+  const unsigned char* mask = pointer(maskScalars);
+  const unsigned char* scored = pointer(scoredScalars);
 
   std::vector<double> t, r;
   Load(scalars[0], t);
@@ -224,6 +247,10 @@ int vtkMedVisImageMetrics::Compare(vtkImageData* test, vtkImageData* reference)
       }
     }
     garbage += testGarbage ? 1 : 0;
+    if (scoredScalars && (scored ? scored[p] : scoredScalars->GetComponent(p, 0)) == 0)
+    {
+      continue; // not scored (a reference that did not trace it)
+    }
     referenceGarbage += referenceIsGarbage ? 1 : 0;
 
     bool inside;
@@ -305,6 +332,7 @@ void vtkMedVisImageMetrics::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FootprintMask: " << this->FootprintMask << "\n";
+  os << indent << "ScoredPixels: " << this->ScoredPixels << "\n";
   os << indent << "BackgroundThreshold: " << this->BackgroundThreshold << "\n";
   os << indent << "RMSE: " << this->RMSE << "\n";
   os << indent << "MaximumError: " << this->MaximumError << "\n";

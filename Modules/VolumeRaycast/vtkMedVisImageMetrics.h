@@ -16,6 +16,12 @@
  * either image holds garbage: black-on-black background does not dilute the statistics, and a
  * broken pixel is never left out.
  *
+ * Scored pixels: with `SetScoredPixels(mask)` (unsigned char, one component, same size) the
+ * pixels where that mask is zero are left out of everything but the test image's garbage count
+ * (which stays over the whole image): the footprint, mask or automatic, is taken among the
+ * others. For a reference that traced only some pixels
+ * (vtkMedVisReferenceRaycaster::SetPixelStride, GetTracedPixels).
+ *
  * Results (over the footprint, channel values in [0, 1]):
  * - `RMSE`: root mean square of the per-channel errors over all compared channels.
  * - `MaximumError`: largest absolute channel error, at pixel `MaximumErrorPosition` (i, j);
@@ -76,6 +82,15 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Optional pixels to score: unsigned char, one component, the images' size; zero = left out
+   * (see the class doc). nullptr (the default) scores every pixel.
+   */
+  virtual void SetScoredPixels(vtkImageData* mask);
+  vtkGetObjectMacro(ScoredPixels, vtkImageData);
+  ///@}
+
+  ///@{
   /** Automatic footprint threshold on any compared channel (default 1/512, range [0, 1]). */
   vtkSetClampMacro(BackgroundThreshold, double, 0.0, 1.0);
   vtkGetMacro(BackgroundThreshold, double);
@@ -113,6 +128,7 @@ protected:
   void ResetResults();
 
   vtkImageData* FootprintMask;
+  vtkImageData* ScoredPixels;
   double BackgroundThreshold;
 
   double RMSE;

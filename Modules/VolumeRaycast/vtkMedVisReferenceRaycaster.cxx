@@ -24,6 +24,7 @@
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -499,6 +500,7 @@ vtkMedVisReferenceRaycaster::vtkMedVisReferenceRaycaster()
   , SettingsFrom(nullptr)
   , Lights(nullptr)
   , StepsPerVoxel(16)
+  , PixelStride(1)
   , Size{ 0, 0 }
   , MuWater(0.02)
   , CutFaceShading(false)
@@ -526,6 +528,40 @@ vtkImageData* vtkMedVisReferenceRaycaster::GetOutput()
 vtkImageData* vtkMedVisReferenceRaycaster::GetDepth()
 {
   return this->Depth;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkMedVisReferenceRaycaster::GetTracedPixels()
+{
+  return this->TracedPixels;
+}
+
+namespace
+{
+// PixelStride's lattice: every stride-th row and every stride-th column.
+bool IsTraced(vtkIdType x, vtkIdType y, int stride)
+{
+  return stride <= 1 || x % stride == 0 || y % stride == 0;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisReferenceRaycaster::SetTracedPixels(int width, int height, int stride)
+{
+  vtkNew<vtkUnsignedCharArray> traced;
+  traced->SetName("Traced");
+  traced->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  unsigned char* t = traced->GetPointer(0);
+  for (vtkIdType y = 0; y < height; ++y)
+  {
+    for (vtkIdType x = 0; x < width; ++x)
+    {
+      *t++ = IsTraced(x, y, stride) ? 1 : 0;
+    }
+  }
+  this->TracedPixels = vtkSmartPointer<vtkImageData>::New();
+  this->TracedPixels->SetDimensions(width, height, 1);
+  this->TracedPixels->GetPointData()->SetScalars(traced);
 }
 
 //------------------------------------------------------------------------------
@@ -816,6 +852,7 @@ bool vtkMedVisReferenceRaycaster::Render()
   depthValues->SetName("Depth");
   float* depthOut = depthValues->GetPointer(0);
 
+  const int stride = this->PixelStride;
   medvis::ParallelFor(0, height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
     {
@@ -827,6 +864,10 @@ bool vtkMedVisReferenceRaycaster::Render()
           float* px = out + 4 * pixel;
           px[0] = px[1] = px[2] = px[3] = 0.f;
           depthOut[pixel] = 1.f;
+          if (!IsTraced(x, y, stride))
+          {
+            continue;
+          }
           const double nx = (x + 0.5) / width * 2.0 - 1.0, ny = (y + 0.5) / height * 2.0 - 1.0;
           glm::dvec4 n = ndcToIndex * glm::dvec4(nx, ny, -1.0, 1.0);
           glm::dvec4 f = ndcToIndex * glm::dvec4(nx, ny, 1.0, 1.0);
@@ -1370,6 +1411,7 @@ bool vtkMedVisReferenceRaycaster::Render()
   this->Depth = vtkSmartPointer<vtkImageData>::New();
   this->Depth->SetDimensions(width, height, 1);
   this->Depth->GetPointData()->SetScalars(depthValues);
+  this->SetTracedPixels(width, height, stride);
   this->RenderTime =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
@@ -1415,6 +1457,7 @@ bool vtkMedVisReferenceRaycaster::RenderComponents(vtkVolumeMapper* mapper,
       vtkErrorMacro(<< problem);
       return false;
     }
+    this->SetTracedPixels(scene.Width, scene.Height, 1);
     return true;
   }
   const vtkIdType pixelCount = static_cast<vtkIdType>(scene.Width) * scene.Height;
@@ -1439,6 +1482,7 @@ bool vtkMedVisReferenceRaycaster::RenderComponents(vtkVolumeMapper* mapper,
   this->Depth = vtkSmartPointer<vtkImageData>::New();
   this->Depth->SetDimensions(scene.Width, scene.Height, 1);
   this->Depth->GetPointData()->SetScalars(depthValues);
+  this->SetTracedPixels(scene.Width, scene.Height, 1);
   return true;
 }
 
@@ -1488,6 +1532,7 @@ bool vtkMedVisReferenceRaycaster::RenderOverlays(
   this->Depth = vtkSmartPointer<vtkImageData>::New();
   this->Depth->SetDimensions(scene.Width, scene.Height, 1);
   this->Depth->GetPointData()->SetScalars(depthValues);
+  this->SetTracedPixels(scene.Width, scene.Height, 1);
   return true;
 }
 
@@ -1508,6 +1553,7 @@ void vtkMedVisReferenceRaycaster::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Lights: " << this->Lights << "\n";
   os << indent << "StepsPerVoxel: " << this->StepsPerVoxel << "\n";
   os << indent << "Size: " << this->Size[0] << " " << this->Size[1] << "\n";
+  os << indent << "PixelStride: " << this->PixelStride << "\n";
   os << indent << "MuWater: " << this->MuWater << "\n";
   os << indent << "CutFaceShading: " << this->CutFaceShading << "\n";
   os << indent << "CutFaceThickness: " << this->CutFaceThickness << "\n";

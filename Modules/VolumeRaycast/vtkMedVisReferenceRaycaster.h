@@ -235,8 +235,29 @@ public:
   vtkGetVector2Macro(Size, int);
   ///@}
 
+  ///@{
+  /**
+   * Traces only the pixels on every PixelStride-th row and every PixelStride-th column of the
+   * picture (default 1: every pixel), about 2/PixelStride of them, for tests of very large
+   * viewports whose reference would otherwise dominate the suite: a lattice of whole rows and
+   * whole columns, so that a defect along a row or a column of the picture (a tile seam, a
+   * precision edge) still crosses traced pixels. The other pixels are left transparent black
+   * with depth 1, and GetTracedPixels() says which were traced; score against such a picture
+   * with vtkMedVisImageMetrics::SetScoredPixels. One-input, one-component scenes only: with
+   * several components or inputs every pixel is traced (GetTracedPixels says so).
+   */
+  vtkSetClampMacro(PixelStride, int, 1, 4096);
+  vtkGetMacro(PixelStride, int);
+  ///@}
+
   /** Renders; false (with an error) when the scene cannot be rendered. */
   bool Render();
+
+  /**
+   * Which pixels the last Render() traced: unsigned char, one component, the picture's size;
+   * 1 traced, 0 left black (PixelStride).
+   */
+  vtkImageData* GetTracedPixels();
 
   /** The last picture: float RGBA, premultiplied, over black. */
   vtkImageData* GetOutput();
@@ -265,14 +286,18 @@ protected:
   vtkLightCollection* Lights;
   int StepsPerVoxel;
   int Size[2];
+  int PixelStride;
   double MuWater;
   bool CutFaceShading;
   double CutFaceThickness;
   double RenderTime;
   vtkSmartPointer<vtkImageData> Output;
   vtkSmartPointer<vtkImageData> Depth;
+  vtkSmartPointer<vtkImageData> TracedPixels;
 
 private:
+  // TracedPixels for a width x height picture traced at `stride` (1: every pixel).
+  void SetTracedPixels(int width, int height, int stride);
   bool RenderComponents(vtkVolumeMapper* mapper, vtkMedVisRaycastMapper* settings,
     vtkImageData* image, vtkDataArray* scalars, int blend);
   bool RenderOverlays(

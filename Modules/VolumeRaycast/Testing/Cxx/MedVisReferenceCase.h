@@ -35,7 +35,10 @@ struct ReferenceScene
   bool ResetCamera = true;  // frame the volume from the default direction
   double StepVoxels = 0.25; // mapper sample distance in units of the smallest spacing
   int ReferenceSteps = 16;  // reference samples per voxel
-  double MaxRMSE = 1.5;     // bounds, in 8-bit steps (1/255)
+  // > 1: the reference traces every n-th row and column only and the comparison scores those
+  // pixels (vtkMedVisReferenceRaycaster::SetPixelStride): for very large viewports.
+  int ReferencePixelStride = 1;
+  double MaxRMSE = 1.5; // bounds, in 8-bit steps (1/255)
   double MaxError = 12.0;
   // A case's own near/far planes (near > 0); otherwise the driver resets the clipping range to
   // the data once the mapper has its input (before, the range was fitted to no bounds at all).
@@ -229,11 +232,16 @@ inline ReferenceResult RenderAgainstReference(const std::function<void(Reference
   reference->SetVolume(volume);
   reference->SetStepsPerVoxel(s.ReferenceSteps);
   reference->SetSize(s.Width, s.Height);
+  reference->SetPixelStride(s.ReferencePixelStride);
   const bool referenced = reference->Render();
   r.ReferenceSeconds = reference->GetRenderTime();
   r.Reference = reference->GetOutput();
 
   vtkNew<vtkMedVisImageMetrics> metrics;
+  if (s.ReferencePixelStride > 1)
+  {
+    metrics->SetScoredPixels(reference->GetTracedPixels());
+  }
   r.Compared = referenced && metrics->Compare(r.Shot, r.Reference);
   if (r.Compared)
   {

@@ -522,6 +522,59 @@ void TestFootprint()
 }
 
 //------------------------------------------------------------------------------
+// Scored pixels (a reference that traced only some pixels): the others are left out of the
+// footprint, the errors and the reference's garbage count, not of the test image's garbage count.
+void TestScoredPixels()
+{
+  vtkNew<vtkMedVisImageMetrics> metrics;
+  METRICS_CHECK(metrics->GetScoredPixels() == nullptr, "scored pixels set by default");
+  auto reference = MakeImage(8, 8, 4, VTK_FLOAT, 0.5);
+  vtkNew<vtkImageData> test;
+  test->DeepCopy(reference);
+  Set(test, 1, 1, 0, 0.9);                                           // an error of 0.4 at (1, 1)
+  Set(reference, 2, 2, 1, std::numeric_limits<double>::quiet_NaN()); // reference garbage
+  Set(test, 3, 3, 2, std::numeric_limits<double>::infinity());       // test garbage
+  auto scored = MakeImage(8, 8, 1, VTK_UNSIGNED_CHAR, 1.0);
+  for (const int at : { 1, 2, 3 })
+  {
+    Set(scored, at, at, 0, 0.0);
+  }
+  metrics->SetScoredPixels(scored);
+  METRICS_CHECK(metrics->GetScoredPixels() == scored, "GetScoredPixels is not the mask set");
+  METRICS_CHECK(metrics->Compare(test, reference) == 1, "scored pixels: Compare failed");
+  std::cout << "scored pixels: " << metrics->GetSummary() << "\n";
+  METRICS_CHECK(metrics->GetNumberOfFootprintPixels() == 61,
+    "scored pixels: footprint " << metrics->GetNumberOfFootprintPixels() << ", expected 61");
+  METRICS_CHECK(metrics->GetRMSE() == 0.0 && metrics->GetNumberOfReferenceGarbagePixels() == 0,
+    "scored pixels: RMSE " << metrics->GetRMSE() << ", reference garbage "
+                           << metrics->GetNumberOfReferenceGarbagePixels() << ", expected 0 and 0");
+  METRICS_CHECK(metrics->GetNumberOfGarbagePixels() == 1,
+    "scored pixels: the test image's garbage outside them is not counted ("
+      << metrics->GetNumberOfGarbagePixels() << ")");
+  // The error scored again: it counts, among the footprint of the scored pixels.
+  Set(scored, 1, 1, 0, 1.0);
+  scored->Modified();
+  metrics->Compare(test, reference);
+  METRICS_CHECK(
+    metrics->GetNumberOfFootprintPixels() == 62 && Near(metrics->GetMaximumError(), 0.4, 1e-6),
+    "error scored: footprint " << metrics->GetNumberOfFootprintPixels() << ", max "
+                               << metrics->GetMaximumError());
+  // A mask of the wrong size or type: a failure with a message.
+  vtkNew<medvistest::ErrorObserver> errors;
+  errors->Watch(metrics);
+  metrics->SetScoredPixels(MakeImage(4, 8, 1, VTK_UNSIGNED_CHAR, 1.0));
+  METRICS_CHECK(metrics->Compare(test, reference) == 0 && errors->Errors == 1,
+    "a scored-pixel mask of the wrong size was accepted");
+  metrics->SetScoredPixels(MakeImage(8, 8, 1, VTK_FLOAT, 1.0));
+  METRICS_CHECK(metrics->Compare(test, reference) == 0 && errors->Errors == 2,
+    "a float scored-pixel mask was accepted");
+  metrics->SetScoredPixels(nullptr);
+  metrics->Compare(test, reference);
+  METRICS_CHECK(metrics->GetNumberOfFootprintPixels() == 64,
+    "scored pixels removed: footprint " << metrics->GetNumberOfFootprintPixels());
+}
+
+//------------------------------------------------------------------------------
 void TestBadInput()
 {
   vtkNew<vtkMedVisImageMetrics> metrics;
@@ -625,6 +678,7 @@ int TestMedVisImageMetrics(int, char*[])
   TestTypeEquivalence();
   TestGarbage();
   TestFootprint();
+  TestScoredPixels();
   TestBadInput();
   TestCost();
   std::cout << "TestMedVisImageMetrics: " << Checks << " checks, " << Failures << " failed\n";

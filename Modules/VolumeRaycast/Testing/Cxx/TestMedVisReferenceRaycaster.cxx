@@ -72,6 +72,39 @@ int TestMedVisReferenceRaycaster(int, char*[])
     CheckNear(parallel ? "box opacity, parallel" : "box opacity, perspective",
       CentreRed(reference->GetOutput()), 1.0 - std::pow(0.9, 31.0 / 4.0), 1e-6);
   }
+  // ---- PixelStride: the lattice's pixels exactly as traced alone, the others black -------------
+  {
+    reference->Render(); // perspective: every pixel of the box differs from its neighbours
+    vtkNew<vtkImageData> whole;
+    whole->DeepCopy(reference->GetOutput());
+    reference->SetPixelStride(4);
+    reference->Render();
+    reference->SetPixelStride(1);
+    vtkDataArray* traced = reference->GetTracedPixels()->GetPointData()->GetScalars();
+    vtkDataArray* sparse = reference->GetOutput()->GetPointData()->GetScalars();
+    vtkDataArray* full = whole->GetPointData()->GetScalars();
+    int tracedCount = 0, wrong = 0;
+    for (int y = 0; y < 41; ++y)
+    {
+      for (int x = 0; x < 41; ++x)
+      {
+        const vtkIdType p = y * 41 + x;
+        const bool onLattice = x % 4 == 0 || y % 4 == 0;
+        tracedCount += traced->GetComponent(p, 0) != 0 ? 1 : 0;
+        wrong += (traced->GetComponent(p, 0) != 0) != onLattice ? 1 : 0;
+        for (int c = 0; c < 4; ++c)
+        {
+          wrong += sparse->GetComponent(p, c) != (onLattice ? full->GetComponent(p, c) : 0.0);
+        }
+      }
+    }
+    // Rows 0, 4, ..., 40 (11) in full, and columns 0, 4, ..., 40 in the other 30 rows.
+    CheckNear("pixel stride 4: traced pixels", tracedCount, 11 * 41 + 30 * 11, 0.0);
+    CheckNear("pixel stride 4: pixels unlike the whole picture's or the lattice", wrong, 0, 0.0);
+    reference->Render();
+    CheckNear("pixel stride back to 1: traced pixels",
+      reference->GetTracedPixels()->GetPointData()->GetScalars()->GetRange()[0], 1.0, 0.0);
+  }
   camera->ParallelProjectionOn();
   mapper->SetBlendModeToAverageIntensity();
   medvistest::MakeGreyProperty(property, -1.0, 3.0, 0.6);

@@ -582,6 +582,9 @@ std::vector<Case> Cases()
       s.Height = 2000;
       s.ReferenceSteps = 8;
       s.StepVoxels = 0.05;
+      // Every 8th row and column of the 6 Mpx against the reference (1.4 Mpx, 23%): the whole
+      // picture was half of the suite's time; a seam along a row or column still crosses them.
+      s.ReferencePixelStride = 8;
     });
 
   // ---- Modes and data types on the head and Marschner-Lobb -------------------------------------
