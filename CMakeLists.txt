@@ -128,6 +128,14 @@ vtk_module_scan(
 if(BUILD_TESTING)
   add_library(medvis_test_helpers INTERFACE)
   target_include_directories(medvis_test_helpers INTERFACE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+  # The test drivers' own code (checks, loops over pictures) is built at -O1: a quarter to a
+  # third less compile time per test file (TestMedVisStress.cxx 10.5 -> 8.1 s, TestMedVisImage-
+  # Metrics.cxx 7.2 -> 5.0 s), which on 2 cores is about a minute of CI. The libraries they test,
+  # the apps and the examples keep the build type's flags (Release: -O3); x86-64's SSE2 floating
+  # point gives the same results at either level (no FMA contraction without -march).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(medvis_test_helpers INTERFACE -O1)
+  endif()
   # The numeric bounds of every image test (read by each module's tests that compare images).
   set(MEDVIS_IMAGE_BOUNDS "${PROJECT_SOURCE_DIR}/Testing/Cxx/MedVisImageBounds.cmake")
 endif()
