@@ -54,11 +54,21 @@ set_tests_properties(MedVis.ParaView.Build PROPERTIES
   FIXTURES_REQUIRED medvis_paraview_configured FIXTURES_SETUP medvis_paraview_plugin
   LABELS "paraview" TIMEOUT 1200)
 
-# medvis_pvbatch_test(<name> RANKS <n> SCENE <scene> [SOURCE phantom|wavelet] [REFUSAL])
-# One Xvfb per test, the project's (MEDVIS_WITH_X, Testing/run_with_xvfb.py): Debian's ParaView
+# medvis_pvbatch_test(<name> RANKS <n> SCENE <scene> [SOURCE phantom|wavelet] [REFUSAL] [PIECES])
+# A comparison of pictures that pvbatch drew: the scene on 1 rank (the reference) and on <n>
+# ranks. pvbatch is not started by the test itself: per rank count one fixture run,
+# MedVis.ParaView.Render.<n>rank(s) (medvis_pvbatch_render.py), draws every scene the tests of that
+# count need, one after another in one process (each pvbatch start, with MPI, paraview.simple,
+# the plugin and an X window, cost about as much as a scene, and the 1-rank references were
+# drawn again by every test). The function only records the scene for those runs; the runs are
+# added below, after every test. The test (medvis_pvbatch_test.py --rendered) keeps the
+# assertions and bounds it had when it ran pvbatch itself, reads its own scene's part of each
+# run's log only, and fails when a picture, a log or the scene's part of it is missing.
+# One Xvfb per run, the project's (MEDVIS_WITH_X, Testing/run_with_xvfb.py): Debian's ParaView
 # renders through X only, and under `xvfb-run -a` pvbatch aborted with "bad X server connection"
-# (its second window met Xvfb's reset after the first closed; tests starting together can pick one
+# (its second window met Xvfb's reset after the first closed; runs starting together can pick one
 # display number): the wrapper runs Xvfb with -noreset and -displayfd.
+set_property(GLOBAL PROPERTY medvis_pvbatch_rank_counts "")
 function(medvis_pvbatch_test name)
   cmake_parse_arguments(arg "REFUSAL;PIECES" "RANKS;SCENE;SOURCE" "" ${ARGN})
   if(NOT arg_SOURCE)
@@ -68,22 +78,62 @@ function(medvis_pvbatch_test name)
   if(arg_REFUSAL)
     set(extra --expect-refusal)
   endif()
+  # PIECES: 200 x 200 (a third less time than the default 300 under llvmpipe), and on several
+  # ranks each rank saves what it drew.
+  set(size 300)
+  set(suffix)
   if(arg_PIECES)
-    # 200 x 200: a third less time than the default 300 under llvmpipe.
-    list(APPEND extra --pieces --size 200)
+    list(APPEND extra --pieces)
+    set(size 200)
+    set(suffix /pieces)
   endif()
+  # The scenes of the runs: the reference on 1 rank, the scene itself on <n>.
+  set(fixtures medvis_pvbatch_1rank)
+  set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_1 "${arg_SOURCE}/${arg_SCENE}/${size}")
+  if(arg_RANKS GREATER 1)
+    list(APPEND fixtures medvis_pvbatch_${arg_RANKS}ranks)
+    set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_${arg_RANKS}
+      "${arg_SOURCE}/${arg_SCENE}/${size}${suffix}")
+  endif()
+  set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_rank_counts 1 ${arg_RANKS})
   add_test(NAME MedVis.ParaView.${name}
-    COMMAND ${MEDVIS_WITH_X}
-      "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
-      --pvbatch "${MEDVIS_PVBATCH}" --mpiexec "${MEDVIS_MPIEXEC}"
-      --paraview-pythonpath "${medvis_paraview_python}"
-      --ranks ${arg_RANKS} --scene ${arg_SCENE} --source ${arg_SOURCE} ${extra}
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
+      --rendered --ranks ${arg_RANKS} --scene ${arg_SCENE} --source ${arg_SOURCE} ${extra}
       --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
   set_tests_properties(MedVis.ParaView.${name} PROPERTIES
-    FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 600
-    ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
+    FIXTURES_REQUIRED "${fixtures}" LABELS "paraview" TIMEOUT 120
     PASS_REGULAR_EXPRESSION "medvis-pvbatch-test: passed"
     FAIL_REGULAR_EXPRESSION "FAILED")
+endfunction()
+
+# The fixture runs: one pvbatch per rank count, with the scenes recorded above (each once).
+function(medvis_pvbatch_renders)
+  get_property(counts GLOBAL PROPERTY medvis_pvbatch_rank_counts)
+  list(REMOVE_DUPLICATES counts)
+  foreach(ranks IN LISTS counts)
+    get_property(scenes GLOBAL PROPERTY medvis_pvbatch_scenes_${ranks})
+    list(REMOVE_DUPLICATES scenes)
+    if(ranks EQUAL 1)
+      set(fixture medvis_pvbatch_1rank)
+      set(name MedVis.ParaView.Render.1rank)
+    else()
+      set(fixture medvis_pvbatch_${ranks}ranks)
+      set(name MedVis.ParaView.Render.${ranks}ranks)
+    endif()
+    add_test(NAME ${name}
+      COMMAND ${MEDVIS_WITH_X}
+        "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_render.py"
+        --pvbatch "${MEDVIS_PVBATCH}" --mpiexec "${MEDVIS_MPIEXEC}"
+        --paraview-pythonpath "${medvis_paraview_python}"
+        --ranks ${ranks} --scenes ${scenes}
+        --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+    set_tests_properties(${name} PROPERTIES
+      FIXTURES_REQUIRED medvis_paraview_plugin FIXTURES_SETUP ${fixture}
+      LABELS "paraview" TIMEOUT 600
+      ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
+      PASS_REGULAR_EXPRESSION "medvis-pvbatch-render: passed"
+      FAIL_REGULAR_EXPRESSION "medvis-pvbatch-render: failed")
+  endforeach()
 endfunction()
 
 # N ranks against 1 rank (composite, shaded, clip; the phantom and the Wavelet) is a measurement,
@@ -122,6 +172,7 @@ medvis_pvbatch_test(Ranks2.mipsphere-refused RANKS 2 SCENE mipsphere REFUSAL)
 # (ParaView's framebuffer has depth + stencil), on 1 rank.
 medvis_pvbatch_test(Ranks1.window RANKS 1 SCENE window)
 medvis_pvbatch_test(Ranks1.sphere RANKS 1 SCENE sphere)
+medvis_pvbatch_renders()
 
 # Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client gives pvbatch's 2-rank
 # picture (one Xvfb for the server and pvbatch; the client only receives the image).

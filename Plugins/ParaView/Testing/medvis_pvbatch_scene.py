@@ -1,8 +1,10 @@
-"""One scene drawn with the "MedVis Volume" representation, saved as a PNG (run by pvbatch on any
+"""Scenes drawn with the "MedVis Volume" representation, each saved as a PNG (run by pvbatch on any
 number of ranks, or by pvpython connected to a pvserver with --connect; the plugin is loaded from
 PV_PLUGIN_PATH).
 
     pvbatch --force-offscreen-rendering medvis_pvbatch_scene.py --scene composite --out a.png
+    pvbatch --force-offscreen-rendering medvis_pvbatch_scene.py --outdir DIR \\
+        --scenes phantom/composite/200/pieces phantom/average/300 wavelet/minip/200/pieces
     pvpython --force-offscreen-rendering medvis_pvbatch_scene.py --connect localhost:11111 ...
 
 Scenes: composite, shaded, mip, minip, average, clip (two planes, cut away), window (a narrow
@@ -10,11 +12,25 @@ window with below/above overrides), sphere (an opaque ParaView sphere half insid
 mipsphere (MIP beside that sphere: refused on several ranks), and for
 diagnostics faint (a tenth of the opacity). --whole-on-rank0: the phantom on rank 0 only. --representation Volume draws the same scene with
 ParaView's own volume representation, for comparison.
+
+--scenes SOURCE/SCENE/SIZE[/pieces] ...: one process draws them all in turn (a pvbatch start, with
+MPI, paraview.simple and the plugin, costs about as much as a scene), each into
+DIR/SOURCE-SCENE-<ranks>ranks.png ("pieces": each rank also saves what it drew to
+DIR/SOURCE-SCENE-<ranks>ranks-piece-rank<r>.png/.txt/.depth). Each scene starts from an empty
+session (servermanager's ResetSession: no source, view, representation or colour map of the
+scene before it is left), and what the process prints for it lies between the lines
+"medvis-pvbatch: scene SOURCE-SCENE begin" and "... end" (the comparison tests read their own
+scene's part only). The script's prints go to stderr, where the representation's refusals go
+too (vtkErrorMacro on rank 0, during the scene's Render): one stream keeps them in order. A
+scene that raises is reported ("scene ... FAILED") and the next one is drawn.
 """
 
 import argparse
+import copy
 import os
 import sys
+import time
+import traceback
 
 # pvpython run from the private prefix of python3-paraview (docs/PARAVIEW.md) puts
 # "//lib/python3/dist-packages" first on sys.path, where Debian's VTK 9.1 has its vtkmodules:
@@ -22,20 +38,21 @@ import sys
 sys.path[:0] = [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p]
 
 from paraview import servermanager  # noqa: E402
-from paraview.simple import (ColorBy, GetActiveViewOrCreate,  # noqa: E402
+from paraview.simple import (ColorBy, CreateView,  # noqa: E402
                              GetColorTransferFunction, GetOpacityTransferFunction, Render,
                              SaveScreenshot, Show, Sphere, Wavelet)
 import paraview.simple as simple  # noqa: E402
 
 SCENES = ("composite", "faint", "shaded", "mip", "minip", "average", "clip", "window", "sphere",
           "mipsphere")
+SOURCES = ("phantom", "wavelet")
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--scene", choices=SCENES, default="composite")
 parser.add_argument("--source", choices=("phantom", "wavelet"), default="phantom")
 parser.add_argument("--dimensions", type=int, default=96, help="phantom samples per axis")
 parser.add_argument("--size", type=int, default=300, help="image width and height in pixels")
-parser.add_argument("--out", required=True)
+parser.add_argument("--out", help="the PNG (one scene)")
 parser.add_argument("--whole-on-rank0", action="store_true",
                     help="the phantom made whole on rank 0 (SplitAcrossRanks off): a parallel "
                          "reference that shares ParaView's IceT compositing with the split image")
@@ -53,7 +70,18 @@ parser.add_argument("--set", action="append", default=[], metavar="PROPERTY=VALU
                          "MedVisEmptySpaceSkipping=0")
 parser.add_argument("--connect", metavar="HOST:PORT",
                     help="pvpython: draw on this pvserver (its ranks render, this client saves)")
+parser.add_argument("--scenes", nargs="+", metavar="SOURCE/SCENE/SIZE[/pieces]",
+                    help="draw these scenes in turn, into --outdir (see above)")
+parser.add_argument("--outdir", help="with --scenes: where the PNGs go")
 args = parser.parse_args()
+if args.scenes:
+    # One stream for the script's lines and the representation's errors (see above).
+    sys.stdout = sys.stderr
+    if not args.outdir:
+        sys.exit("medvis-pvbatch: FAILED: --scenes needs --outdir")
+elif not args.out:
+    sys.exit("medvis-pvbatch: FAILED: --out (or --scenes with --outdir) is required")
+
 
 if args.connect:
     host, port = args.connect.rsplit(":", 1)
@@ -63,115 +91,168 @@ if args.connect:
     print("medvis-pvbatch: connected to %s" % args.connect)
 else:
     ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
-print("medvis-pvbatch: ranks %d, scene %s, source %s" % (ranks, args.scene, args.source))
 
-view = GetActiveViewOrCreate("RenderView")
-view.ViewSize = [args.size, args.size]
-view.OrientationAxesVisibility = 0
-if hasattr(view, "UseColorPaletteForBackground"):
-    view.UseColorPaletteForBackground = 0
-view.Background = args.background
-if args.fxaa:
-    view.UseFXAA = 1
 
-if args.source == "phantom":
-    if not hasattr(servermanager.sources, "MedVisHeadPhantom"):
-        sys.exit("medvis-pvbatch: the MedVisVolume plugin is not loaded (set PV_PLUGIN_PATH)")
-    source = servermanager.sources.MedVisHeadPhantom(
-        Dimensions=[args.dimensions] * 3, PhysicalSize=200.0,
-        SplitAcrossRanks=0 if args.whole_on_rank0 else 1)
-    simple.SetActiveSource(source)
-    array = "HU"
-    # The CT look of the project's tests (vtkMedVisHeadPhantomSource::ApplyCTProperty).
-    rgb = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 60, 0.85, 0.45, 0.35,
-           300, 0.95, 0.9, 0.8, 1000, 1.0, 1.0, 0.95]
-    opacity = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0, 20, 0.004, 0.5, 0.0,
-               75, 0.006, 0.5, 0.0, 100, 0.0, 0.5, 0.0, 400, 0.02, 0.5, 0.0,
-               1000, 0.15, 0.5, 0.0]
-    window = [300.0, 1000.0]
-    centre = [0.0, 0.0, 0.0]
-    extent_half = 100.0
+def draw(args):
+    """Draws one scene (args: the options above for it) in a new view and saves args.out."""
+    print("medvis-pvbatch: ranks %d, scene %s, source %s" % (ranks, args.scene, args.source))
+    view = CreateView("RenderView")
+    view.ViewSize = [args.size, args.size]
+    view.OrientationAxesVisibility = 0
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    view.Background = args.background
+    if args.fxaa:
+        view.UseFXAA = 1
+
+    if args.source == "phantom":
+        if not hasattr(servermanager.sources, "MedVisHeadPhantom"):
+            sys.exit("medvis-pvbatch: the MedVisVolume plugin is not loaded (set PV_PLUGIN_PATH)")
+        source = servermanager.sources.MedVisHeadPhantom(
+            Dimensions=[args.dimensions] * 3, PhysicalSize=200.0,
+            SplitAcrossRanks=0 if args.whole_on_rank0 else 1)
+        simple.SetActiveSource(source)
+        array = "HU"
+        # The CT look of the project's tests (vtkMedVisHeadPhantomSource::ApplyCTProperty).
+        rgb = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 60, 0.85, 0.45, 0.35,
+               300, 0.95, 0.9, 0.8, 1000, 1.0, 1.0, 0.95]
+        opacity = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0, 20, 0.004, 0.5, 0.0,
+                   75, 0.006, 0.5, 0.0, 100, 0.0, 0.5, 0.0, 400, 0.02, 0.5, 0.0,
+                   1000, 0.15, 0.5, 0.0]
+        window = [300.0, 1000.0]
+        centre = [0.0, 0.0, 0.0]
+        extent_half = 100.0
+    else:
+        source = Wavelet(WholeExtent=[-40, 40, -40, 40, -40, 40])
+        array = "RTData"
+        rgb = [37, 0.0, 0.0, 0.3, 150, 0.9, 0.5, 0.1, 277, 1.0, 1.0, 0.9]
+        opacity = [37, 0.0, 0.5, 0.0, 150, 0.02, 0.5, 0.0, 277, 0.2, 0.5, 0.0]
+        window = [150.0, 230.0]
+        centre = [0.0, 0.0, 0.0]
+        extent_half = 40.0
+
+    if args.scene in ("mip", "minip", "average", "mipsphere"):
+        # Projections: a grey ramp over the data's range at full opacity (the tests' MakeGreyProperty).
+        lo, hi = (-1000.0, 1000.0) if args.source == "phantom" else (37.0, 277.0)
+        rgb = [lo, 0.0, 0.0, 0.0, hi, 1.0, 1.0, 1.0]
+        opacity = [lo, 1.0, 0.5, 0.0, hi, 1.0, 0.5, 0.0]
+
+    display = Show(source, view)
+    display.SetRepresentationType(args.representation)
+    ColorBy(display, ("POINTS", array))
+    lut = GetColorTransferFunction(array)
+    lut.AutomaticRescaleRangeMode = "Never"
+    lut.RGBPoints = rgb
+    pwf = GetOpacityTransferFunction(array)
+    pwf.Points = opacity
+    lut.ScalarRangeInitialized = 1
+    pwf.ScalarRangeInitialized = 1
+    display.ScalarOpacityUnitDistance = 2.0 if args.source == "phantom" else 1.0
+    # A quarter of a voxel, as the standalone image tests (the default, one voxel, shows wood grain).
+    if args.representation == "MedVis Volume":
+        display.MedVisSampleDistance = 0.25 * (200.0 / (args.dimensions - 1) if args.source == "phantom" else 1.0)
+
+    if args.scene == "faint":
+        # Diagnostic: a tenth of the opacity, so that every rank's piece shows through the others.
+        pwf.Points = [v * 0.1 if i % 4 == 1 else v for i, v in enumerate(opacity)]
+    if args.scene == "shaded":
+        display.Shade = 1
+    elif args.scene in ("mip", "mipsphere"):
+        display.MedVisBlendMode = "Maximum Intensity"
+    elif args.scene == "average":
+        display.MedVisBlendMode = "Average Intensity"
+    elif args.scene == "minip":
+        display.MedVisBlendMode = "Minimum Intensity"
+    elif args.scene == "clip":
+        # Two planes through the centre, the quadrant they bound cut away (world coordinates).
+        display.MedVisClipPlanes = centre + [1.0, 0.0, 0.0] + centre + [0.0, -1.0, 0.0]
+        display.MedVisClippingMode = "Cut Away"
+    elif args.scene == "window":
+        display.MedVisWindow = window
+        display.MedVisBelowWindowOpacity = 0.0
+        display.MedVisAboveWindowColor = [1.0, 1.0, 1.0]
+    if args.scene in ("sphere", "mipsphere"):
+        sphere = Sphere(Center=[centre[0], centre[1] - 0.6 * extent_half, centre[2]],
+                        Radius=0.35 * extent_half, ThetaResolution=48, PhiResolution=48)
+        sphere_display = Show(sphere, view)
+        sphere_display.AmbientColor = [1.0, 0.0, 0.0]
+        sphere_display.DiffuseColor = [1.0, 0.0, 0.0]
+        sphere_display.Ambient = 1.0
+        sphere_display.Diffuse = 0.0
+        sphere_display.Specular = 0.0
+        sphere_display.ColorArrayName = ["POINTS", ""]  # solid colour
+
+    if args.piece_images:
+        display.MedVisPieceImagePrefix = args.piece_images
+    for assignment in args.set:
+        name, value = assignment.split("=", 1)
+        setattr(display, name, int(value) if value.lstrip("-").isdigit() else float(value))
+
+    # A fixed camera: from the front (-y), a little to the left and above, head up (+z).
+    view.CameraFocalPoint = centre
+    view.CameraPosition = [centre[0] - 2.2 * extent_half, centre[1] - 3.6 * extent_half,
+                           centre[2] + 1.4 * extent_half]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.CameraViewAngle = 30.0
+    print("medvis-pvbatch: eye %r %r %r" % tuple(view.CameraPosition))
+    # paraview.simple resets the camera (same direction, distance to fit the bounds) after the
+    # first Render of a session only, and once per process, not per session: each scene does it
+    # itself, as that first Render does, so that it draws the same whether it comes first or not.
+    simple._DisableFirstRenderCameraReset()  # (as the first line of ParaView's Python traces)
+    Render(view)
+    view.ResetCamera()
+    Render(view)
+    if args.scene == "sphere":
+        # The pixel of the sphere's centre: its nearest point lies in front of the volume.
+        renderer = view.GetRenderer()
+        renderer.SetWorldPoint(*sphere.Center, 1.0)
+        renderer.WorldToDisplay()
+        x, y, _ = renderer.GetDisplayPoint()
+        print("medvis-pvbatch: sphere centre pixel %d %d" % (int(x), int(y)))
+    SaveScreenshot(args.out, view, ImageResolution=[args.size, args.size],
+                   TransparentBackground=1 if args.transparent else 0)
+    print("medvis-pvbatch: wrote %s" % args.out)
+
+
+def parse_scene(spec):
+    """SOURCE/SCENE/SIZE[/pieces] -> the options of that scene (the others from the command)."""
+    parts = spec.split("/")
+    if not (3 <= len(parts) <= 4 and parts[0] in SOURCES and parts[1] in SCENES and
+            parts[2].isdigit() and parts[3:] in ([], ["pieces"])):
+        sys.exit("medvis-pvbatch: FAILED: bad scene %r (SOURCE/SCENE/SIZE[/pieces], sources %s, "
+                 "scenes %s)" % (spec, ", ".join(SOURCES), ", ".join(SCENES)))
+    scene = copy.copy(args)
+    scene.source, scene.scene, scene.size = parts[0], parts[1], int(parts[2])
+    base = os.path.join(args.outdir, "%s-%s-%dranks" % (scene.source, scene.scene, ranks))
+    scene.out = base + ".png"
+    scene.piece_images = base + "-piece" if parts[3:] == ["pieces"] else None
+    return scene
+
+
+def run_scenes(scenes):
+    """Draws the scenes in turn, each in a session of its own, between its log markers."""
+    failed = []
+    started = time.time()
+    for scene in scenes:
+        name = "%s-%s" % (scene.source, scene.scene)
+        print("medvis-pvbatch: scene %s begin" % name, flush=True)
+        begun = time.time()
+        try:
+            draw(scene)
+        except Exception:
+            failed.append(name)
+            print("medvis-pvbatch: scene %s FAILED: %s"
+                  % (name, traceback.format_exc().replace("\n", " | ")))
+        # Nothing of this scene is left for the next: every proxy (sources, view,
+        # representations, colour and opacity functions) is unregistered, a new session starts.
+        simple.ResetSession()
+        print("medvis-pvbatch: scene %s end (%.1f s)" % (name, time.time() - begun), flush=True)
+    print("medvis-pvbatch: %d scenes drawn in %.1f s, %d failed%s"
+          % (len(scenes), time.time() - started, len(failed),
+             (": " + ", ".join(failed)) if failed else ""), flush=True)
+
+
+if args.scenes:
+    run_scenes([parse_scene(spec) for spec in args.scenes])  # all checked before the first
 else:
-    source = Wavelet(WholeExtent=[-40, 40, -40, 40, -40, 40])
-    array = "RTData"
-    rgb = [37, 0.0, 0.0, 0.3, 150, 0.9, 0.5, 0.1, 277, 1.0, 1.0, 0.9]
-    opacity = [37, 0.0, 0.5, 0.0, 150, 0.02, 0.5, 0.0, 277, 0.2, 0.5, 0.0]
-    window = [150.0, 230.0]
-    centre = [0.0, 0.0, 0.0]
-    extent_half = 40.0
-
-if args.scene in ("mip", "minip", "average", "mipsphere"):
-    # Projections: a grey ramp over the data's range at full opacity (the tests' MakeGreyProperty).
-    lo, hi = (-1000.0, 1000.0) if args.source == "phantom" else (37.0, 277.0)
-    rgb = [lo, 0.0, 0.0, 0.0, hi, 1.0, 1.0, 1.0]
-    opacity = [lo, 1.0, 0.5, 0.0, hi, 1.0, 0.5, 0.0]
-
-display = Show(source, view)
-display.SetRepresentationType(args.representation)
-ColorBy(display, ("POINTS", array))
-lut = GetColorTransferFunction(array)
-lut.AutomaticRescaleRangeMode = "Never"
-lut.RGBPoints = rgb
-pwf = GetOpacityTransferFunction(array)
-pwf.Points = opacity
-lut.ScalarRangeInitialized = 1
-pwf.ScalarRangeInitialized = 1
-display.ScalarOpacityUnitDistance = 2.0 if args.source == "phantom" else 1.0
-# A quarter of a voxel, as the standalone image tests (the default, one voxel, shows wood grain).
-if args.representation == "MedVis Volume":
-    display.MedVisSampleDistance = 0.25 * (200.0 / (args.dimensions - 1) if args.source == "phantom" else 1.0)
-
-if args.scene == "faint":
-    # Diagnostic: a tenth of the opacity, so that every rank's piece shows through the others.
-    pwf.Points = [v * 0.1 if i % 4 == 1 else v for i, v in enumerate(opacity)]
-if args.scene == "shaded":
-    display.Shade = 1
-elif args.scene in ("mip", "mipsphere"):
-    display.MedVisBlendMode = "Maximum Intensity"
-elif args.scene == "average":
-    display.MedVisBlendMode = "Average Intensity"
-elif args.scene == "minip":
-    display.MedVisBlendMode = "Minimum Intensity"
-elif args.scene == "clip":
-    # Two planes through the centre, the quadrant they bound cut away (world coordinates).
-    display.MedVisClipPlanes = centre + [1.0, 0.0, 0.0] + centre + [0.0, -1.0, 0.0]
-    display.MedVisClippingMode = "Cut Away"
-elif args.scene == "window":
-    display.MedVisWindow = window
-    display.MedVisBelowWindowOpacity = 0.0
-    display.MedVisAboveWindowColor = [1.0, 1.0, 1.0]
-if args.scene in ("sphere", "mipsphere"):
-    sphere = Sphere(Center=[centre[0], centre[1] - 0.6 * extent_half, centre[2]],
-                    Radius=0.35 * extent_half, ThetaResolution=48, PhiResolution=48)
-    sphere_display = Show(sphere, view)
-    sphere_display.AmbientColor = [1.0, 0.0, 0.0]
-    sphere_display.DiffuseColor = [1.0, 0.0, 0.0]
-    sphere_display.Ambient = 1.0
-    sphere_display.Diffuse = 0.0
-    sphere_display.Specular = 0.0
-    sphere_display.ColorArrayName = ["POINTS", ""]  # solid colour
-
-if args.piece_images:
-    display.MedVisPieceImagePrefix = args.piece_images
-for assignment in args.set:
-    name, value = assignment.split("=", 1)
-    setattr(display, name, int(value) if value.lstrip("-").isdigit() else float(value))
-
-# A fixed camera: from the front (-y), a little to the left and above, head up (+z).
-view.CameraFocalPoint = centre
-view.CameraPosition = [centre[0] - 2.2 * extent_half, centre[1] - 3.6 * extent_half,
-                       centre[2] + 1.4 * extent_half]
-view.CameraViewUp = [0.0, 0.0, 1.0]
-view.CameraViewAngle = 30.0
-print("medvis-pvbatch: eye %r %r %r" % tuple(view.CameraPosition))
-Render(view)
-if args.scene == "sphere":
-    # The pixel of the sphere's centre: its nearest point lies in front of the volume.
-    renderer = view.GetRenderer()
-    renderer.SetWorldPoint(*sphere.Center, 1.0)
-    renderer.WorldToDisplay()
-    x, y, _ = renderer.GetDisplayPoint()
-    print("medvis-pvbatch: sphere centre pixel %d %d" % (int(x), int(y)))
-SaveScreenshot(args.out, view, ImageResolution=[args.size, args.size],
-               TransparentBackground=1 if args.transparent else 0)
-print("medvis-pvbatch: wrote %s" % args.out)
+    draw(args)

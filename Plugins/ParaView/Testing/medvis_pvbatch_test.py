@@ -5,6 +5,7 @@ and the two PNGs are compared (run by /usr/bin/python3 inside one Xvfb of its ow
     medvis_pvbatch_test.py --ranks 2 --scene composite --reference whole --outdir DIR
     medvis_pvbatch_test.py --ranks 2 --scene mip --expect-refusal --outdir DIR
     medvis_pvbatch_test.py --ranks 1 --scene sphere --outdir DIR
+    medvis_pvbatch_test.py --rendered --ranks 2 --scene composite --pieces --outdir DIR
 
 Bounds are in 8-bit steps: the largest channel difference (--max) and the mean over every channel
 of every pixel (--mean). --reference whole: the reference is not the 1-rank image but the N-rank
@@ -14,6 +15,10 @@ volume (else a comparison proves nothing).
 --expect-refusal: the N-rank run must print the representation's refusal and draw no volume.
 With --ranks 1 and --scene sphere: the opaque sphere's nearest pixel keeps its red (the volume
 stops at the scene depth, which ParaView keeps in a depth + stencil buffer).
+--rendered: pvbatch is not run here; the 1-rank and N-rank pictures (and the pieces) are those
+the fixtures medvis_pvbatch_render.py wrote into --outdir, and the log read is this scene's part
+of that run's log (between its "scene ... begin" and "end" lines) only. The same assertions and
+bounds; a missing picture, log or log part fails the test.
 """
 
 import argparse
@@ -52,18 +57,48 @@ parser.add_argument("--pieces", action="store_true",
                          "8-bit blend (more error): that figure is printed, not asserted. MIP "
                          "and MinIP: each pixel from the rank of the nearest depth, as IceT's "
                          "z-buffer compositing")
+parser.add_argument("--rendered", action="store_true",
+                    help="compare what the medvis_pvbatch_render.py fixtures wrote into --outdir "
+                         "(--size is theirs then)")
 parser.add_argument("--paraview-pythonpath", default="",
                     help="where python3-paraview was unpacked (pvbatch's PYTHONPATH only)")
 args = parser.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
+if args.rendered and args.reference == "whole":
+    sys.exit("FAILED: --rendered has no whole-on-rank-0 pictures (the fixtures draw none)")
 
 
 def pieces_prefix(ranks):
     return os.path.join(args.outdir, "%s-%s-%dranks-piece" % (args.source, args.scene, ranks))
 
 
+def rendered(ranks):
+    """The picture the fixture drew on `ranks` ranks and this scene's part of its log: (png
+    path, log part). Fails the test when either is missing or the scene failed."""
+    out = os.path.join(args.outdir, "%s-%s-%dranks.png" % (args.source, args.scene, ranks))
+    log_path = os.path.join(args.outdir, "render-%dranks.log" % ranks)
+    if not os.path.exists(log_path):
+        sys.exit("FAILED: no log of the %d-rank run (%s)" % (ranks, log_path))
+    log = open(log_path).read()
+    name = "%s-%s" % (args.source, args.scene)
+    match = re.search(r"^medvis-pvbatch: scene %s begin$(.*?)^medvis-pvbatch: scene %s end"
+                      % (re.escape(name), re.escape(name)), log, re.M | re.S)
+    if not match:
+        sys.exit("FAILED: the %d-rank run did not draw the scene %s (%s)" % (ranks, name, log_path))
+    part = match.group(1)
+    print("%s, scene %s:%s" % (log_path, name, part), flush=True)
+    if "scene %s FAILED" % name in part:
+        sys.exit("FAILED: the %d-rank run failed to draw the scene %s" % (ranks, name))
+    if "medvis-pvbatch: wrote %s" % out not in part or not os.path.exists(out):
+        sys.exit("FAILED: the %d-rank run left no %s" % (ranks, out))
+    return out, part
+
+
 def render(ranks, whole=False):
-    """Runs pvbatch on `ranks` ranks; returns (png path, its output)."""
+    """Runs pvbatch on `ranks` ranks (with --rendered: reads what the fixture drew); returns
+    (png path, its output)."""
+    if args.rendered:
+        return rendered(ranks)
     out = os.path.join(args.outdir, "%s-%s-%dranks%s.png"
                        % (args.source, args.scene, ranks, "-whole" if whole else ""))
     for old in [out] + [pieces_prefix(ranks) + "-rank%d.%s" % (r, e)
