@@ -6,7 +6,7 @@
 #   cmake -S Plugins/ParaView -B build-paraview -G Ninja -DCMAKE_BUILD_TYPE=Release
 #   cmake --build build-paraview
 # docs/PARAVIEW.md says how to load and run it.
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)
 # C is required: VTK's exported VTK::mpi target wants MPI::MPI_C.
 project(MedVisParaView VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -29,6 +29,13 @@ include(GNUInstallDirs)
 get_filename_component(MEDVIS_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 set(MEDVIS_SHADER_DIR "${MEDVIS_SOURCE_DIR}/Shaders")
 
+# The plugin compiles the project's module a second time (against ParaView's VTK): as a unity
+# build, where most of the time would go to parsing the same VTK and ParaView headers once per
+# source file. MEDVIS_PARAVIEW_UNITY_BUILD=OFF compiles file by file.
+option(MEDVIS_PARAVIEW_UNITY_BUILD "Compile the plugin's sources in unity batches" ON)
+set(CMAKE_UNITY_BUILD ${MEDVIS_PARAVIEW_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE 16)
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
@@ -44,3 +51,15 @@ paraview_plugin_build(
   LIBRARY_DESTINATION  "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
   AUTOLOAD             ${medvis_plugins})
+
+if(MEDVIS_PARAVIEW_UNITY_BUILD)
+  # Three sources of the module define file-local helpers under names that other sources use
+  # too (IsConstantOne, TableSize, Inf): they are compiled alone (set here: the module's directory exists
+  # only once paraview_plugin_build has added it).
+  set_source_files_properties(
+    "${MEDVIS_SOURCE_DIR}/Modules/VolumeRaycast/vtkMedVisRaycastMapper.cxx"
+    "${MEDVIS_SOURCE_DIR}/Modules/VolumeRaycast/vtkMedVisReferenceRaycaster.cxx"
+    "${MEDVIS_SOURCE_DIR}/Modules/VolumeRaycast/Private/vtkMedVisRenderRequest.cxx"
+    DIRECTORY "${MEDVIS_SOURCE_DIR}/Modules/VolumeRaycast"
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()

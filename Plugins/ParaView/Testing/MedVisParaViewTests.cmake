@@ -96,6 +96,11 @@ function(medvis_pvbatch_test name)
       "${arg_SOURCE}/${arg_SCENE}/${size}${suffix}")
   endif()
   set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_rank_counts 1 ${arg_RANKS})
+  if(arg_SOURCE STREQUAL "ct")
+    # The runs that draw the real CT need its .vti (the fixture MedVis.ParaView.CT below).
+    set_property(GLOBAL PROPERTY medvis_pvbatch_ct_1 ON)
+    set_property(GLOBAL PROPERTY medvis_pvbatch_ct_${arg_RANKS} ON)
+  endif()
   add_test(NAME MedVis.ParaView.${name}
     COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
       --rendered --ranks ${arg_RANKS} --scene ${arg_SCENE} --source ${arg_SOURCE} ${extra}
@@ -120,15 +125,22 @@ function(medvis_pvbatch_renders)
       set(fixture medvis_pvbatch_${ranks}ranks)
       set(name MedVis.ParaView.Render.${ranks}ranks)
     endif()
+    set(ct)
+    set(required medvis_paraview_plugin)
+    get_property(needs_ct GLOBAL PROPERTY medvis_pvbatch_ct_${ranks})
+    if(needs_ct)
+      set(ct --ct-file "${medvis_pvbatch_ct_vti}")
+      list(APPEND required medvis_pvbatch_ct)
+    endif()
     add_test(NAME ${name}
       COMMAND ${MEDVIS_WITH_X}
         "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_render.py"
         --pvbatch "${MEDVIS_PVBATCH}" --mpiexec "${MEDVIS_MPIEXEC}"
         --paraview-pythonpath "${medvis_paraview_python}"
-        --ranks ${ranks} --scenes ${scenes}
+        --ranks ${ranks} --scenes ${scenes} ${ct}
         --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
     set_tests_properties(${name} PROPERTIES
-      FIXTURES_REQUIRED medvis_paraview_plugin FIXTURES_SETUP ${fixture}
+      FIXTURES_REQUIRED "${required}" FIXTURES_SETUP ${fixture}
       LABELS "paraview" TIMEOUT 600
       ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
       PASS_REGULAR_EXPRESSION "medvis-pvbatch-render: passed"
@@ -172,6 +184,27 @@ medvis_pvbatch_test(Ranks2.mipsphere-refused RANKS 2 SCENE mipsphere REFUSAL)
 # (ParaView's framebuffer has depth + stencil), on 1 rank.
 medvis_pvbatch_test(Ranks1.window RANKS 1 SCENE window)
 medvis_pvbatch_test(Ranks1.sphere RANKS 1 SCENE sphere)
+# The real CT (issue 17 item 6) on 2 ranks, composite, with the pieces' bounds: the series
+# (shared/data/ct-wholebody-tcga-thca) read by the standalone build's DICOM reader, averaged down
+# 4 x 4 x 2 to 128 x 128 x 134 and written as a .vti that ParaView's XML reader reads piece by
+# piece (the plugin has no DICOM reader yet: docs/PARAVIEW.md), by the fixture MedVis.ParaView.CT.
+set(medvis_pvbatch_ct_series "${MEDVIS_DATA_DIR}/ct-wholebody-tcga-thca")
+set(medvis_pvbatch_ct_vti "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/ct-wholebody-4x4x2.vti")
+if(EXISTS "${medvis_pvbatch_ct_series}")
+  add_test(NAME MedVis.ParaView.CT
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_ct_to_vti.py"
+      --series "${medvis_pvbatch_ct_series}" --shrink 4 4 2 --out "${medvis_pvbatch_ct_vti}")
+  set_tests_properties(MedVis.ParaView.CT PROPERTIES
+    FIXTURES_SETUP medvis_pvbatch_ct LABELS "paraview" TIMEOUT 120
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
+    PASS_REGULAR_EXPRESSION "medvis-ct-to-vti: passed" FAIL_REGULAR_EXPRESSION "FAILED")
+  medvis_pvbatch_test(Ranks2.ct-composite-pieces RANKS 2 SCENE composite SOURCE ct PIECES)
+else()
+  add_test(NAME MedVis.ParaView.Ranks2.ct-composite-pieces
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -c "import sys; print('skipped: no CT series in ${medvis_pvbatch_ct_series} (MEDVIS_DATA_DIR)'); sys.exit(125)")
+  set_tests_properties(MedVis.ParaView.Ranks2.ct-composite-pieces PROPERTIES
+    SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE} LABELS "paraview")
+endif()
 medvis_pvbatch_renders()
 
 # Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client gives pvbatch's 2-rank

@@ -10,15 +10,19 @@ PV_PLUGIN_PATH).
 Scenes: composite, shaded, mip, minip, average, clip (two planes, cut away), window (a narrow
 window with below/above overrides), sphere (an opaque ParaView sphere half inside the volume),
 mipsphere (MIP beside that sphere: refused on several ranks), and for
-diagnostics faint (a tenth of the opacity). --whole-on-rank0: the phantom on rank 0 only. --representation Volume draws the same scene with
+diagnostics faint (a tenth of the opacity). Sources: phantom (the plugin's head phantom 96^3, made
+piece by piece), wavelet (ParaView's Wavelet 81^3), ct (the .vti of --ct-file, read by ParaView's
+XML reader piece by piece: the real CT reduced by medvis_ct_to_vti.py). --whole-on-rank0: the phantom on rank 0 only. --representation Volume draws the same scene with
 ParaView's own volume representation, for comparison.
 
 --scenes SOURCE/SCENE/SIZE[/pieces] ...: one process draws them all in turn (a pvbatch start, with
 MPI, paraview.simple and the plugin, costs about as much as a scene), each into
 DIR/SOURCE-SCENE-<ranks>ranks.png ("pieces": each rank also saves what it drew to
-DIR/SOURCE-SCENE-<ranks>ranks-piece-rank<r>.png/.txt/.depth). Each scene starts from an empty
-session (servermanager's ResetSession: no source, view, representation or colour map of the
-scene before it is left), and what the process prints for it lies between the lines
+DIR/SOURCE-SCENE-<ranks>ranks-piece-rank<r>.png/.txt/.depth). After each scene its
+representations, its sphere and every colour and opacity function are deleted; the view and the
+sources are kept (no scene changes them; each scene sets all it uses on the view and resets the
+camera itself): the nine 1-rank scenes of the tests drawn in reverse order gave the same pictures,
+pixel for pixel. What the process prints for a scene lies between the lines
 "medvis-pvbatch: scene SOURCE-SCENE begin" and "... end" (the comparison tests read their own
 scene's part only). The script's prints go to stderr, where the representation's refusals go
 too (vtkErrorMacro on rank 0, during the scene's Render): one stream keeps them in order. A
@@ -45,12 +49,14 @@ import paraview.simple as simple  # noqa: E402
 
 SCENES = ("composite", "faint", "shaded", "mip", "minip", "average", "clip", "window", "sphere",
           "mipsphere")
-SOURCES = ("phantom", "wavelet")
+SOURCES = ("phantom", "wavelet", "ct")
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--scene", choices=SCENES, default="composite")
-parser.add_argument("--source", choices=("phantom", "wavelet"), default="phantom")
+parser.add_argument("--source", choices=SOURCES, default="phantom")
 parser.add_argument("--dimensions", type=int, default=96, help="phantom samples per axis")
+parser.add_argument("--ct-file", help="--source ct: the .vti to draw (medvis_ct_to_vti.py writes "
+                                      "the real CT reduced, array HU)")
 parser.add_argument("--size", type=int, default=300, help="image width and height in pixels")
 parser.add_argument("--out", help="the PNG (one scene)")
 parser.add_argument("--whole-on-rank0", action="store_true",
@@ -79,6 +85,7 @@ if args.scenes:
     sys.stdout = sys.stderr
     if not args.outdir:
         sys.exit("medvis-pvbatch: FAILED: --scenes needs --outdir")
+    os.makedirs(args.outdir, exist_ok=True)
 elif not args.out:
     sys.exit("medvis-pvbatch: FAILED: --out (or --scenes with --outdir) is required")
 
@@ -93,10 +100,20 @@ else:
     ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 
 
+# What --scenes keeps from one scene to the next: the view and the sources (no scene changes
+# them), and what each scene made and leaves behind for clear_scene().
+shared = {}
+scene_proxies = []
+
+
 def draw(args):
-    """Draws one scene (args: the options above for it) in a new view and saves args.out."""
+    """Draws one scene (args: the options above for it) and saves args.out."""
     print("medvis-pvbatch: ranks %d, scene %s, source %s" % (ranks, args.scene, args.source))
-    view = CreateView("RenderView")
+    # With --scenes one view serves every scene (its window and GL context cost seconds per
+    # rank to make and to take down); what a scene sets on it, it sets in full.
+    view = shared.get("view")
+    if view is None:
+        view = shared["view"] = CreateView("RenderView")
     view.ViewSize = [args.size, args.size]
     view.OrientationAxesVisibility = 0
     if hasattr(view, "UseColorPaletteForBackground"):
@@ -108,9 +125,11 @@ def draw(args):
     if args.source == "phantom":
         if not hasattr(servermanager.sources, "MedVisHeadPhantom"):
             sys.exit("medvis-pvbatch: the MedVisVolume plugin is not loaded (set PV_PLUGIN_PATH)")
-        source = servermanager.sources.MedVisHeadPhantom(
-            Dimensions=[args.dimensions] * 3, PhysicalSize=200.0,
-            SplitAcrossRanks=0 if args.whole_on_rank0 else 1)
+        source = shared.get("phantom")
+        if source is None:
+            source = shared["phantom"] = servermanager.sources.MedVisHeadPhantom(
+                Dimensions=[args.dimensions] * 3, PhysicalSize=200.0,
+                SplitAcrossRanks=0 if args.whole_on_rank0 else 1)
         simple.SetActiveSource(source)
         array = "HU"
         # The CT look of the project's tests (vtkMedVisHeadPhantomSource::ApplyCTProperty).
@@ -122,18 +141,44 @@ def draw(args):
         window = [300.0, 1000.0]
         centre = [0.0, 0.0, 0.0]
         extent_half = 100.0
+        voxel = 200.0 / (args.dimensions - 1)
+    elif args.source == "ct":
+        # The real CT (HU), through ParaView's own XML reader: each rank reads its piece.
+        if not args.ct_file or not os.path.exists(args.ct_file):
+            raise RuntimeError("--source ct needs --ct-file (no %s)" % args.ct_file)
+        source = shared.get("ct")
+        if source is None:
+            source = shared["ct"] = simple.XMLImageDataReader(FileName=[args.ct_file])
+        source.UpdatePipeline()
+        array = "HU"
+        # The phantom's CT look (the same HU ranges).
+        rgb = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 60, 0.85, 0.45, 0.35,
+               300, 0.95, 0.9, 0.8, 1000, 1.0, 1.0, 0.95]
+        opacity = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0, 20, 0.004, 0.5, 0.0,
+                   75, 0.006, 0.5, 0.0, 100, 0.0, 0.5, 0.0, 400, 0.02, 0.5, 0.0,
+                   1000, 0.15, 0.5, 0.0]
+        window = [300.0, 1000.0]
+        information = source.GetDataInformation().DataInformation
+        bounds, extent = information.GetBounds(), information.GetExtent()
+        centre = [0.5 * (bounds[2 * i] + bounds[2 * i + 1]) for i in range(3)]
+        extent_half = 0.5 * max(bounds[2 * i + 1] - bounds[2 * i] for i in range(3))
+        voxel = min((bounds[2 * i + 1] - bounds[2 * i]) / (extent[2 * i + 1] - extent[2 * i])
+                    for i in range(3))
     else:
-        source = Wavelet(WholeExtent=[-40, 40, -40, 40, -40, 40])
+        source = shared.get("wavelet")
+        if source is None:
+            source = shared["wavelet"] = Wavelet(WholeExtent=[-40, 40, -40, 40, -40, 40])
         array = "RTData"
         rgb = [37, 0.0, 0.0, 0.3, 150, 0.9, 0.5, 0.1, 277, 1.0, 1.0, 0.9]
         opacity = [37, 0.0, 0.5, 0.0, 150, 0.02, 0.5, 0.0, 277, 0.2, 0.5, 0.0]
         window = [150.0, 230.0]
         centre = [0.0, 0.0, 0.0]
         extent_half = 40.0
+        voxel = 1.0
 
     if args.scene in ("mip", "minip", "average", "mipsphere"):
         # Projections: a grey ramp over the data's range at full opacity (the tests' MakeGreyProperty).
-        lo, hi = (-1000.0, 1000.0) if args.source == "phantom" else (37.0, 277.0)
+        lo, hi = (37.0, 277.0) if args.source == "wavelet" else (-1000.0, 1000.0)
         rgb = [lo, 0.0, 0.0, 0.0, hi, 1.0, 1.0, 1.0]
         opacity = [lo, 1.0, 0.5, 0.0, hi, 1.0, 0.5, 0.0]
 
@@ -147,10 +192,10 @@ def draw(args):
     pwf.Points = opacity
     lut.ScalarRangeInitialized = 1
     pwf.ScalarRangeInitialized = 1
-    display.ScalarOpacityUnitDistance = 2.0 if args.source == "phantom" else 1.0
+    display.ScalarOpacityUnitDistance = 1.0 if args.source == "wavelet" else 2.0
     # A quarter of a voxel, as the standalone image tests (the default, one voxel, shows wood grain).
     if args.representation == "MedVis Volume":
-        display.MedVisSampleDistance = 0.25 * (200.0 / (args.dimensions - 1) if args.source == "phantom" else 1.0)
+        display.MedVisSampleDistance = 0.25 * voxel
 
     if args.scene == "faint":
         # Diagnostic: a tenth of the opacity, so that every rank's piece shows through the others.
@@ -171,10 +216,12 @@ def draw(args):
         display.MedVisWindow = window
         display.MedVisBelowWindowOpacity = 0.0
         display.MedVisAboveWindowColor = [1.0, 1.0, 1.0]
+    scene_proxies.append(display)
     if args.scene in ("sphere", "mipsphere"):
         sphere = Sphere(Center=[centre[0], centre[1] - 0.6 * extent_half, centre[2]],
                         Radius=0.35 * extent_half, ThetaResolution=48, PhiResolution=48)
         sphere_display = Show(sphere, view)
+        scene_proxies[:0] = [sphere_display, sphere]
         sphere_display.AmbientColor = [1.0, 0.0, 0.0]
         sphere_display.DiffuseColor = [1.0, 0.0, 0.0]
         sphere_display.Ambient = 1.0
@@ -211,6 +258,8 @@ def draw(args):
         print("medvis-pvbatch: sphere centre pixel %d %d" % (int(x), int(y)))
     SaveScreenshot(args.out, view, ImageResolution=[args.size, args.size],
                    TransparentBackground=1 if args.transparent else 0)
+    if not os.path.exists(args.out):
+        raise RuntimeError("SaveScreenshot wrote no %s" % args.out)
     print("medvis-pvbatch: wrote %s" % args.out)
 
 
@@ -229,6 +278,19 @@ def parse_scene(spec):
     return scene
 
 
+def clear_scene():
+    """Deletes what the scene made (its representations, the sphere) and every colour and
+    opacity function, so that the next scene starts from ParaView's defaults but for the view and
+    the sources. (ResetSession, which unregisters everything, cost 2.5-5.6 s a scene here.)"""
+    for proxy in scene_proxies:
+        simple.Delete(proxy)
+    scene_proxies.clear()
+    manager = servermanager.ProxyManager()
+    for group in ("lookup_tables", "piecewise_functions", "scalar_bars"):
+        for (name, _), proxy in list(manager.GetProxiesInGroup(group).items()):
+            manager.UnRegisterProxy(group, name, proxy)
+
+
 def run_scenes(scenes):
     """Draws the scenes in turn, each in a session of its own, between its log markers."""
     failed = []
@@ -243,9 +305,7 @@ def run_scenes(scenes):
             failed.append(name)
             print("medvis-pvbatch: scene %s FAILED: %s"
                   % (name, traceback.format_exc().replace("\n", " | ")))
-        # Nothing of this scene is left for the next: every proxy (sources, view,
-        # representations, colour and opacity functions) is unregistered, a new session starts.
-        simple.ResetSession()
+        clear_scene()
         print("medvis-pvbatch: scene %s end (%.1f s)" % (name, time.time() - begun), flush=True)
     print("medvis-pvbatch: %d scenes drawn in %.1f s, %d failed%s"
           % (len(scenes), time.time() - started, len(failed),
