@@ -43,6 +43,39 @@ def is_headless():
     return vtkMedVisHeadlessFactory.IsHeadless()
 
 
+def _new_vtk_egl_window():
+    """VTK 9.4+'s own vtkEGLRenderWindow, made through VTK's window factory.
+
+    Not `vtkEGLRenderWindow()`: VTK 9.4+ reaches libEGL through glad, and only the factory
+    (vtkOpenGLRenderWindow::New) loads glad's core EGL entry points first. A vtkEGLRenderWindow
+    constructed directly, as the first EGL window of a process, calls glad's still-null
+    eglQueryString in its first Render() (vtkEGLRenderWindow::SetDeviceAsDisplay) and the process
+    dies with SIGSEGV (VTK 9.5.0, seen in medvis-web's session: docs/TESTING.md). The factory picks
+    the window by VTK_DEFAULT_OPENGL_WINDOW, which is set for this one call and restored. It also
+    opens and closes one EGL context to check that EGL works (a few ms).
+    """
+    import os
+
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
+    key = "VTK_DEFAULT_OPENGL_WINDOW"
+    previous = os.environ.get(key)
+    os.environ[key] = "vtkEGLRenderWindow"
+    try:
+        window = vtkRenderWindow()
+    finally:
+        if previous is None:
+            del os.environ[key]
+        else:
+            os.environ[key] = previous
+    # Without a working EGL the factory warns and hands out another window (OSMesa): refuse it.
+    if window is None or not window.IsA("vtkEGLRenderWindow"):
+        got = window.GetClassName() if window is not None else "none"
+        raise RuntimeError("VTK could not make an EGL render window (libEGL missing or no EGL "
+                           f"device; it offered {got}); see VTK's warning above")
+    return window
+
+
 def new_render_window(offscreen=None, size=None, egl=None):
     """A render window that works here: EGL without an X display, the X window with one.
 
@@ -58,9 +91,7 @@ def new_render_window(offscreen=None, size=None, egl=None):
     from vtkmodules.vtkRenderingCore import vtkRenderWindow
 
     if egl and _VTK_HAS_EGL_WINDOW:
-        from vtkmodules.vtkRenderingOpenGL2 import vtkEGLRenderWindow
-
-        window = vtkEGLRenderWindow()
+        window = _new_vtk_egl_window()
     elif egl:
         window = vtkMedVisEGLRenderWindow()
     else:
