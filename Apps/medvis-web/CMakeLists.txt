@@ -32,7 +32,7 @@ if(BUILD_TESTING)
             "${CMAKE_CURRENT_SOURCE_DIR}/Testing"
     WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
   set_tests_properties(MedVis.Web.Browser PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${MEDVIS_PYTHON_BUILD_DIR};MEDVIS_WEB_DATA=${MEDVIS_DATA_DIR};MEDVIS_RENDER=$<TARGET_FILE:medvis-render>;MEDVIS_WEB_BASELINE=${PROJECT_SOURCE_DIR}/Testing/Baseline/MedVisWebScreenshot.png;MEDVIS_WEB_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary/medvis-web"
+    ENVIRONMENT "PYTHONPATH=${MEDVIS_PYTHON_BUILD_DIR};MEDVIS_WEB_VTK_VERSION=${VTK_VERSION};MEDVIS_WEB_DATA=${MEDVIS_DATA_DIR};MEDVIS_RENDER=$<TARGET_FILE:medvis-render>;MEDVIS_WEB_BASELINE=${PROJECT_SOURCE_DIR}/Testing/Baseline/MedVisWebScreenshot.png;MEDVIS_WEB_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary/medvis-web"
     # A browser, two launchers, their sessions and medvis-render: it takes both cores.
     PROCESSORS 2
     TIMEOUT 1500

@@ -225,7 +225,17 @@ def text(driver, element_id):
 
 def open_page(driver, url):
     driver.get(url)
-    wait(driver, lambda: driver.find_elements(By.ID, "medvis-open"), LOAD_TIMEOUT, "the page")
+
+    def viewer():
+        # The launcher's own error page (launcher.py, page(): "The session did not start", too
+        # many sessions) ends the wait at once with its text: it will not turn into the viewer.
+        if driver.title.startswith("medvis-web: "):
+            errors = driver.find_elements(By.ID, "medvis-error")
+            raise AssertionError(f"{url} answered {driver.title!r}: "
+                                 + (errors[0].text if errors else driver.page_source[:500]))
+        return driver.find_elements(By.ID, "medvis-open")
+
+    wait(driver, viewer, LOAD_TIMEOUT, "the page")
     wait(driver, lambda: driver.find_elements(By.CSS_SELECTOR, "#medvis-view img"), LOAD_TIMEOUT,
          "the view's image element")
 
