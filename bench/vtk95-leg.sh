@@ -4,7 +4,9 @@
 # (docs/TESTING.md quotes it): the total, the steps scripts/test-vtk95.sh prints (SDK, wheel,
 # modules, tests), what was cached before the run (a cold SDK builds DCMTK, a cold wheel and
 # build tree compile everything; ccache makes "cold" cheaper), the load in each step, and every
-# test with its result and time. The full log stays in build-vtk95/leg.log (not committed).
+# test with its result and time. "Quiet" or "loaded" is the 1-min load at the start against the
+# cores (during the run the leg itself takes both cores); the load during each step is printed
+# beside it. The full log stays in build-vtk95/leg.log (not committed).
 #   bench/vtk95-leg.sh [ctest arguments]
 #   CMAKE_BUILD_PARALLEL_LEVEL, CTEST_PARALLEL_LEVEL  jobs (default 2 each: the CI machine's cores)
 # Exit status: the leg's.
@@ -68,11 +70,19 @@ w.write("# The VTK 9.5 leg in one go (`scripts/test.sh --vtk 9.5`)\n\n")
 w.write("Written by `bench/vtk95-leg.sh` on %s, %d cores, %s, CMAKE_BUILD_PARALLEL_LEVEL=%s, CTEST_PARALLEL_LEVEL=%s. "
         % (host, os.cpu_count(), datetime.datetime.utcfromtimestamp(start).strftime("%Y-%m-%d %H:%M UTC"),
            os.environ["CMAKE_BUILD_PARALLEL_LEVEL"], os.environ["CTEST_PARALLEL_LEVEL"]))
-w.write("Load average at the start %s, at the end %s. " % (e["start_load"], e["end_load"]))
-quiet = all(x < 2.5 for _, x in samples) if samples else False
-w.write("**%s**: %s.\n\n" % ("Quiet machine" if quiet else "Loaded machine",
-        "every 1-min load sample below 2.5" if quiet else
-        "the 1-min load went above the 2 cores (other work ran beside it); rerun on a quiet machine before quoting these as CI times"))
+w.write("Load average (1, 5, 15 min) at the start %s, at the end %s. " % (e["start_load"], e["end_load"]))
+# Quiet or loaded is judged by the load at the start, before the leg's own work: during the run
+# the leg itself keeps both cores busy (its builds and ctest -j2), so the load measured then says
+# little about other work beside it. Both are printed. Quiet: fewer runnable jobs than cores.
+start_1min = float(e["start_load"].split()[0])
+cores = os.cpu_count()
+quiet = start_1min < cores
+during = ("mean %.1f, max %.1f over %d samples, the leg's own jobs included" %
+          (sum(x for _, x in samples) / len(samples), max(x for _, x in samples), len(samples))
+          if samples else "no sample")
+w.write("**%s**: 1-min load %.2f at the start (%s the %d cores); during the run %s.%s\n\n" % (
+        "Quiet machine" if quiet else "Loaded machine", start_1min, "below" if quiet else "at or above", cores,
+        during, "" if quiet else " Other work ran before the start: rerun on a quiet machine before quoting these as CI times."))
 w.write("Before the run: DCMTK %s; stand-in SDK %s; wheel build tree %s; module build tree %s. "
         "ccache before: %s; after: %s.\n\n" % (e["dcmtk_state"], e["sdk_state"], e["wheel_state"], e["build_state"],
         e["ccache_before"].replace("\n", ", ") or "n/a", e["ccache_after"].replace("\n", ", ") or "n/a"))
