@@ -320,8 +320,21 @@ def wait_for_match(driver, expected, what, bound=MATCH_RMSE):
                              f"(bound {bound}), {state.get('frame')}") from None
 
 
+_OFFLINE = {}
+
+
 def offline(name, size, *options):
-    """medvis-render's image of the CT with the same view: the prediction."""
+    """medvis-render's image of the CT with the same view: the prediction.
+
+    Rendered once per (name, size, options) in a run: two tests compare with the first view, and
+    each medvis-render run reads the whole CT again (seconds of the suite's CI time)."""
+    key = (name, tuple(size), options)
+    if key not in _OFFLINE:
+        _OFFLINE[key] = _render_offline(name, size, *options)
+    return _OFFLINE[key].copy()
+
+
+def _render_offline(name, size, *options):
     out = OUTPUT / f"offline-{name}.png"
     env = dict(os.environ)
     env.pop("DISPLAY", None)
