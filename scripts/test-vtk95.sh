@@ -42,6 +42,9 @@ built=$(date +%s)
 echo "VTK 9.5 leg: modules built after $((built - start)) s"
 # The Python tests put only our package's folder on PYTHONPATH and run /usr/bin/python3, which
 # would then import Debian's VTK 9.1: the wheel's vtkmodules go into that folder beside medvis.
+# MedVis.Web.Browser runs the web venv (build-web-venv: Debian's Python, --system-site-packages)
+# with the same PYTHONPATH, which comes before the system site packages, so its processes load
+# the wheel's VTK too; its test_vtk_in_process.py checks that (version, one libvtk* folder).
 pysite=$build/lib/python3/dist-packages
 ln -sfn "$MEDVIS_VTK95_SITE/vtkmodules" "$pysite/vtkmodules"
 ln -sf "$MEDVIS_VTK95_SITE/vtk.py" "$pysite/vtk.py"
