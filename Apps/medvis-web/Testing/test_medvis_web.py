@@ -225,7 +225,17 @@ def text(driver, element_id):
 
 def open_page(driver, url):
     driver.get(url)
-    wait(driver, lambda: driver.find_elements(By.ID, "medvis-open"), LOAD_TIMEOUT, "the page")
+
+    def viewer():
+        # The launcher's own error page (launcher.py, page(): "The session did not start", too
+        # many sessions) ends the wait at once with its text: it will not turn into the viewer.
+        if driver.title.startswith("medvis-web: "):
+            errors = driver.find_elements(By.ID, "medvis-error")
+            raise AssertionError(f"{url} answered {driver.title!r}: "
+                                 + (errors[0].text if errors else driver.page_source[:500]))
+        return driver.find_elements(By.ID, "medvis-open")
+
+    wait(driver, viewer, LOAD_TIMEOUT, "the page")
     wait(driver, lambda: driver.find_elements(By.CSS_SELECTOR, "#medvis-view img"), LOAD_TIMEOUT,
          "the view's image element")
 
@@ -310,8 +320,21 @@ def wait_for_match(driver, expected, what, bound=MATCH_RMSE):
                              f"(bound {bound}), {state.get('frame')}") from None
 
 
+_OFFLINE = {}
+
+
 def offline(name, size, *options):
-    """medvis-render's image of the CT with the same view: the prediction."""
+    """medvis-render's image of the CT with the same view: the prediction.
+
+    Rendered once per (name, size, options) in a run: two tests compare with the first view, and
+    each medvis-render run reads the whole CT again (seconds of the suite's CI time)."""
+    key = (name, tuple(size), options)
+    if key not in _OFFLINE:
+        _OFFLINE[key] = _render_offline(name, size, *options)
+    return _OFFLINE[key].copy()
+
+
+def _render_offline(name, size, *options):
     out = OUTPUT / f"offline-{name}.png"
     env = dict(os.environ)
     env.pop("DISPLAY", None)
