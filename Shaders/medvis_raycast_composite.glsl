@@ -103,7 +103,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 #endif
 #ifdef MEDVIS_OVERLAYS
   // Every input's sample at p, combined (medvis_raycast_overlays.glsl).
-  c = overlaysComposite(inMain ? c : vec4(0.0), p);
+  c = overlaysComposite(inMain ? c : vec4(0.0), s);
 #endif
   if (c.a > 0.0)
   {

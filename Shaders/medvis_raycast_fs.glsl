@@ -226,7 +226,7 @@ void main()
         vec2 tr = brickRangeT(brickAt(s, sExit));
         MEDVIS_COUNT(MEDVIS_WORK_BRICKS);
 #ifdef MEDVIS_OVERLAYS
-        overlaysBrickBegin(s); // which overlays can show anything in this brick
+        overlaysBrickBegin(s, sExit, tr); // which overlays can show anything in this brick
 #endif
         if (blendSkipsBrick(tr)
 #ifdef MEDVIS_OVERLAYS

@@ -101,7 +101,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
       mipTakeMain(b);
     }
   }
-  overlaysExtremeSample(p); // each overlay's own extreme (medvis_raycast_overlays.glsl)
+  overlaysExtremeSample(s); // each overlay's own extreme (medvis_raycast_overlays.glsl)
   if (!insideMainBox(p))
   {
     return true; // input 0 does not cover p

@@ -63,6 +63,11 @@ vec2 overlayUnion(vec2 box, int k)
 // sample each input on its own box entry and exit (overlaysExtremeEnds).
 vec2 g_mainInterval;
 vec2 g_overlayInterval[MEDVIS_OVERLAYS];
+// The ray in each overlay's texture frame, q = g_overlayOrigin[k] + s * g_overlayDir[k] (the
+// frames are affine): a sample's overlay position costs one multiply-add per axis, not a
+// matrix product (set per ray by overlaysRayInterval).
+vec3 g_overlayOrigin[MEDVIS_OVERLAYS];
+vec3 g_overlayDir[MEDVIS_OVERLAYS];
 
 vec2 overlaysRayInterval(vec2 box)
 {
@@ -71,16 +76,18 @@ vec2 overlaysRayInterval(vec2 box)
   {
     vec3 origin = (in_overlayFromMain[k] * vec4(g_origin, 1.0)).xyz;
     vec3 dir = mat3(in_overlayFromMain[k]) * g_dir;
+    g_overlayOrigin[k] = origin;
+    g_overlayDir[k] = dir;
     g_overlayInterval[k] = intersectBoxIn(origin, dir, in_overlayBoxMin[k], in_overlayBoxMax[k]);
     box = overlayUnion(box, k);
   }
   return box;
 }
 
-// Overlay k's window-normalised value at p; false where it does not cover p.
-bool overlayT(int k, sampler3D volume, vec3 p, out float t)
+// Overlay k's window-normalised value at ray parameter s; false where it does not cover it.
+bool overlayT(int k, sampler3D volume, float s, out float t)
 {
-  vec3 q = (in_overlayFromMain[k] * vec4(p, 1.0)).xyz;
+  vec3 q = g_overlayOrigin[k] + s * g_overlayDir[k];
   t = 0.0;
   if (!overlayInside(q, in_overlayBoxMin[k], in_overlayBoxMax[k]))
   {
@@ -109,24 +116,48 @@ vec4 overlayClassify(int k, sampler1D table, float t)
 #ifdef MEDVIS_BLEND_Composite
 // Optical depths add (vtkMedVisOverlays.h): the sample's opacity per input 0's unit distance,
 // 1 - prod_i (1 - a_i)^(u0 / u_i), and its colour weighted by each input's optical depth
-// -ln(1 - a_i) u0 / u_i (an opaque input: a weight beyond every finite one). The inputs that
-// colour the sample are collected first: where only one does (most samples of a fusion), it is
-// that input's own, with no logarithm.
-vec4 g_overlayColor[MEDVIS_OVERLAYS + 1]; // colour and opacity of each input colouring p
-float g_overlayRatio[MEDVIS_OVERLAYS + 1]; // ... and its u0 / u_i
-int g_overlayCount;
+// -ln(1 - a_i) u0 / u_i (an opaque input: a weight beyond every finite one). Where only one
+// input colours the sample (most samples of a fusion) it is that input's own, with no logarithm.
+// The sums run in registers as the inputs come (the first one is held until a second comes, then
+// both are summed in input order): no array indexed by a run-time count, which llvmpipe keeps in
+// memory and reaches lane by lane (it cost more than the overlay's own fetches, fusion.md).
+int g_overlayCount;          // inputs colouring p so far
+vec4 g_overlayFirst;         // the first one's colour and opacity ...
+float g_overlayFirstRatio;   // ... and its u0 / u_i
+float g_overlayDepth;        // sum of the weights (two or more inputs)
+vec3 g_overlayColorSum;      // sum of colour times weight
+float g_overlayClear;        // prod (1 - a_i)^(u0 / u_i)
+
+void overlayTake(vec4 ci, float ratio)
+{
+  float w = ci.a >= 1.0 ? 1e30 : -log(1.0 - ci.a) * ratio;
+  g_overlayDepth += w;
+  g_overlayColorSum += ci.rgb * w;
+  g_overlayClear *= ci.a >= 1.0 ? 0.0 : pow(1.0 - ci.a, ratio);
+}
 
 void overlayAdd(vec4 c, float ratio)
 {
   if (c.a > 0.0)
   {
-    g_overlayColor[g_overlayCount] = c;
-    g_overlayRatio[g_overlayCount] = ratio;
+    if (g_overlayCount == 0)
+    {
+      g_overlayFirst = c;
+      g_overlayFirstRatio = ratio;
+    }
+    else
+    {
+      if (g_overlayCount == 1)
+      {
+        overlayTake(g_overlayFirst, g_overlayFirstRatio);
+      }
+      overlayTake(c, ratio);
+    }
     ++g_overlayCount;
   }
 }
 
-void overlayCompositeOne(int k, sampler3D volume, sampler1D table, vec3 p)
+void overlayCompositeOne(int k, sampler3D volume, sampler1D table, float s)
 {
 #ifdef MEDVIS_LEAP
   if (!g_overlayInBrick[k])
@@ -135,24 +166,27 @@ void overlayCompositeOne(int k, sampler3D volume, sampler1D table, vec3 p)
   }
 #endif
   float t;
-  if (overlayT(k, volume, p, t) && !MEDVIS_IS_NAN(t))
+  if (overlayT(k, volume, s, t) && !MEDVIS_IS_NAN(t))
   {
     overlayAdd(overlayClassify(k, table, t), in_overlayUnitRatio[k]);
   }
 }
 
-// `c`: input 0's sample (zero where it does not cover p); returns the combined sample, its
-// opacity per input 0's unit distance.
-vec4 overlaysComposite(vec4 c, vec3 p)
+// `c`: input 0's sample (zero where it does not cover the sample at ray parameter s); returns
+// the combined sample, its opacity per input 0's unit distance.
+vec4 overlaysComposite(vec4 c, float s)
 {
   g_overlayCount = 0;
+  g_overlayDepth = 0.0;
+  g_overlayColorSum = vec3(0.0);
+  g_overlayClear = 1.0;
   overlayAdd(c, 1.0);
-  overlayCompositeOne(0, in_overlayVolume0, in_overlayTable0, p);
+  overlayCompositeOne(0, in_overlayVolume0, in_overlayTable0, s);
 #if MEDVIS_OVERLAYS > 1
-  overlayCompositeOne(1, in_overlayVolume1, in_overlayTable1, p);
+  overlayCompositeOne(1, in_overlayVolume1, in_overlayTable1, s);
 #endif
 #if MEDVIS_OVERLAYS > 2
-  overlayCompositeOne(2, in_overlayVolume2, in_overlayTable2, p);
+  overlayCompositeOne(2, in_overlayVolume2, in_overlayTable2, s);
 #endif
   if (g_overlayCount == 0)
   {
@@ -160,22 +194,11 @@ vec4 overlaysComposite(vec4 c, vec3 p)
   }
   if (g_overlayCount == 1)
   {
-    vec4 only = g_overlayColor[0];
-    float r = g_overlayRatio[0];
+    vec4 only = g_overlayFirst;
+    float r = g_overlayFirstRatio;
     return r == 1.0 || only.a >= 1.0 ? only : vec4(only.rgb, 1.0 - pow(1.0 - only.a, r));
   }
-  float depth = 0.0; // sum of the weights
-  vec3 color = vec3(0.0);
-  float clear = 1.0; // prod (1 - a_i)^(u0 / u_i)
-  for (int i = 0; i < g_overlayCount; ++i)
-  {
-    vec4 ci = g_overlayColor[i];
-    float w = ci.a >= 1.0 ? 1e30 : -log(1.0 - ci.a) * g_overlayRatio[i];
-    depth += w;
-    color += ci.rgb * w;
-    clear *= ci.a >= 1.0 ? 0.0 : pow(1.0 - ci.a, g_overlayRatio[i]);
-  }
-  return vec4(color / depth, 1.0 - clear);
+  return vec4(g_overlayColorSum / g_overlayDepth, 1.0 - g_overlayClear);
 }
 #endif
 
@@ -185,10 +208,12 @@ vec4 overlaysComposite(vec4 c, vec3 p)
 // (at the frame's level) and overlay k, the (min, max) of the values overlay k's sampler returns
 // anywhere a sample inside that brick can read (Private/vtkMedVisOverlayBricks.h; min > max: no
 // overlay voxel there), overlays side by side along x; in_overlayPrefix<k> is overlay k's
-// visibility prefix (entries 0..i of nonzero opacity). Window-independent: a window change
-// sets uniforms only.
+// visibility prefix (entries 0..i of nonzero opacity); in_overlayOutside[k] is overlay k's range
+// over the voxels a sample beyond input 0's bricks can read (min > max: none).
+// Window-independent: a window change sets uniforms only.
 uniform sampler3D in_overlayBricks;
 #ifdef MEDVIS_BLEND_Composite
+uniform vec2 in_overlayOutside[MEDVIS_OVERLAYS];
 uniform sampler1D in_overlayPrefix0;
 #if MEDVIS_OVERLAYS > 1
 uniform sampler1D in_overlayPrefix1;
@@ -199,10 +224,8 @@ uniform sampler1D in_overlayPrefix2;
 
 // Whether overlay k can colour any value of its sampler range `range` (as brickVisible for input
 // 0: one table entry wider each side, its outside values where their masks take them).
-bool overlayBrickVisible(int k, sampler1D prefix)
+bool overlayRangeVisible(int k, sampler1D prefix, vec2 range)
 {
-  vec2 range = texelFetch(
-    in_overlayBricks, ivec3(g_brickIndex.x * MEDVIS_OVERLAYS + k, g_brickIndex.yz), 0).rg;
   vec3 v = in_overlayValueToT[k];
   vec2 tr = (range * v.x + v.y) * v.z;
   if (!(range.x <= range.y))
@@ -221,25 +244,68 @@ bool overlayBrickVisible(int k, sampler1D prefix)
     (tr.y > 1.0 ? in_overlayAbove[k].a * in_overlayAboveMask[k].a : 0.0);
   return visible > 0.0;
 }
+
+// Whether overlay k can colour anything in the brick of the last brickAt().
+bool overlayBrickVisible(int k, sampler1D prefix)
+{
+  vec2 range = texelFetch(
+    in_overlayBricks, ivec3(g_brickIndex.x * MEDVIS_OVERLAYS + k, g_brickIndex.yz), 0).rg;
+  return overlayRangeVisible(k, prefix, range);
+}
 #endif
 
 // Which overlays can show anything in the brick of the last brickAt(s) (main() calls it at each
-// brick look-up; the answer holds until the loop leaves that brick): composite samples only
-// those overlays there (an overlay invisible over the whole brick adds nothing to any of its
-// samples, so leaving it out is exact). Outside the cover of input 0's bricks (a ray beyond input
-// 0's box, within an overlay's) brickAt() clamps to an edge brick that does not hold the sample:
-// every overlay counts as visible there (g_overlayInBrick is declared at the top).
-void overlaysBrickBegin(float s)
+// brick look-up, with that brick's exit sExit and input 0's range tr there; the answer holds
+// until the loop leaves that brick): composite samples only those overlays there (an overlay
+// invisible over the whole brick adds nothing to any of its samples, so leaving it out is exact).
+// Beyond the cover of input 0's bricks (a ray beyond input 0's box, within an overlay's; by a
+// hair more, see below), brickAt() clamps to an edge brick that does not hold the sample; the look-up
+// then stands for the ray's whole stretch beyond the cover, up to where the ray enters it (sExit
+// becomes that entry, or the end of the ray where it never does): no sample of input 0 lies
+// there (tr becomes empty) and overlay k counts as visible where its range beyond the cover
+// (in_overlayOutside, the range of what samples beyond the cover itself can read) is. Within the
+// hair the edge brick's ranges hold, since both input 0's and the overlays' ranges are a voxel
+// wider than the brick. g_overlayInBrick is
+// declared at the top.
+void overlaysBrickBegin(float s, inout float sExit, inout vec2 tr)
 {
   vec3 x = g_originIndex + s * g_dirIndex;
-  bool outside = any(lessThan(x, vec3(0.0))) || any(greaterThan(x, in_brickCount * in_brickSize));
+  // A fiftieth of a voxel beyond the cover's faces: more than insideMainBox's widening of input
+  // 0's box (2e-6 of texture space, under 0.01 voxel for the largest texture) and the rounding of
+  // x, so that no sample input 0 takes is ever counted as beyond; yet thin, since look-ups within
+  // that band step sample by sample where the ray moves away from the cover (a band a voxel
+  // wide doubled the frame's brick look-ups on the real CT).
+  vec3 lo = vec3(-0.02);
+  vec3 hi = in_brickCount * in_brickSize + 0.02;
+  bool outside = any(lessThan(x, lo)) || any(greaterThan(x, hi));
 #ifdef MEDVIS_BLEND_Composite
-  g_overlayInBrick[0] = outside || overlayBrickVisible(0, in_overlayPrefix0);
+  if (outside)
+  {
+    // The ray's interval in the (widened) cover, index frame (a convex box: the ray stays beyond
+    // it until its entry).
+    vec3 t0 = (lo - g_originIndex) * g_invDirIndex;
+    vec3 t1 = (hi - g_originIndex) * g_invDirIndex;
+    vec3 tNear = min(t0, t1);
+    vec3 tFar = max(t0, t1);
+    float entry = max(max(tNear.x, tNear.y), tNear.z);
+    float exit = min(min(tFar.x, tFar.y), tFar.z);
+    sExit = entry <= exit && exit > s ? entry : 3.4e38;
+    tr = vec2(1.0, 0.0); // empty: input 0 has no sample there
+    g_overlayInBrick[0] = overlayRangeVisible(0, in_overlayPrefix0, in_overlayOutside[0]);
 #if MEDVIS_OVERLAYS > 1
-  g_overlayInBrick[1] = outside || overlayBrickVisible(1, in_overlayPrefix1);
+    g_overlayInBrick[1] = overlayRangeVisible(1, in_overlayPrefix1, in_overlayOutside[1]);
 #endif
 #if MEDVIS_OVERLAYS > 2
-  g_overlayInBrick[2] = outside || overlayBrickVisible(2, in_overlayPrefix2);
+    g_overlayInBrick[2] = overlayRangeVisible(2, in_overlayPrefix2, in_overlayOutside[2]);
+#endif
+    return;
+  }
+  g_overlayInBrick[0] = overlayBrickVisible(0, in_overlayPrefix0);
+#if MEDVIS_OVERLAYS > 1
+  g_overlayInBrick[1] = overlayBrickVisible(1, in_overlayPrefix1);
+#endif
+#if MEDVIS_OVERLAYS > 2
+  g_overlayInBrick[2] = overlayBrickVisible(2, in_overlayPrefix2);
 #endif
 #else
   for (int k = 0; k < MEDVIS_OVERLAYS; ++k)
@@ -282,10 +348,10 @@ void overlaysExtremeBegin()
   }
 }
 
-void overlayExtremeOne(int k, sampler3D volume, vec3 p)
+void overlayExtremeOne(int k, sampler3D volume, float s)
 {
   float t;
-  if (overlayT(k, volume, p, t) && !MEDVIS_IS_NAN(t))
+  if (overlayT(k, volume, s, t) && !MEDVIS_IS_NAN(t))
   {
 #ifdef MEDVIS_BLEND_MaximumIntensity
     g_overlayExtreme[k] = max(g_overlayExtreme[k], t);
@@ -304,8 +370,8 @@ void overlayExtremeEndsOne(int k, sampler3D volume, float sStart, float sEnd)
   float b = min(g_overlayInterval[k].y, sEnd);
   if (a <= b)
   {
-    overlayExtremeOne(k, volume, g_origin + a * g_dir);
-    overlayExtremeOne(k, volume, g_origin + b * g_dir);
+    overlayExtremeOne(k, volume, a);
+    overlayExtremeOne(k, volume, b);
   }
 }
 
@@ -320,14 +386,14 @@ void overlaysExtremeEnds(float sStart, float sEnd)
 #endif
 }
 
-void overlaysExtremeSample(vec3 p)
+void overlaysExtremeSample(float s)
 {
-  overlayExtremeOne(0, in_overlayVolume0, p);
+  overlayExtremeOne(0, in_overlayVolume0, s);
 #if MEDVIS_OVERLAYS > 1
-  overlayExtremeOne(1, in_overlayVolume1, p);
+  overlayExtremeOne(1, in_overlayVolume1, s);
 #endif
 #if MEDVIS_OVERLAYS > 2
-  overlayExtremeOne(2, in_overlayVolume2, p);
+  overlayExtremeOne(2, in_overlayVolume2, s);
 #endif
 }
 

@@ -231,14 +231,17 @@
  * matrix. Composite rays leap over a brick of input 0 only where input 0 and every overlay are
  * invisible there (each overlay's value range over input 0's bricks, Private/
  * vtkMedVisOverlayBricks.h, built when an overlay's data or registration changes, judged per
- * frame by its own table and window: exact, a window change still uploads nothing); the brick
- * proxy, and skipping in MIP and MinIP, are off while overlays are present (exact, slower). The
- * window overrides (Below/AboveWindow*) apply to input 0 only. Cost per overlay: its voxels in
- * their native precision, a 64 KiB table and its 16 KiB visibility prefix on the GPU, 8 bytes
- * per brick of input 0; per sample a matrix product, a box test and, where it covers the sample,
- * one 3D and one table fetch; the logarithms of the combination only where two or more inputs
- * colour a sample (bench/results/fusion.md measures one input against two on the real CT
- * against the 1.6x target).
+ * frame by its own table and window: exact, a window change still uploads nothing), and over
+ * the stretches of a ray beyond input 0's bricks where no overlay can show anything there (each
+ * overlay's value range beyond them, built with those ranges); the brick proxy, and skipping in
+ * MIP and MinIP, are off while overlays are present (exact, slower). The window overrides
+ * (Below/AboveWindow*) apply to input 0 only. Cost per overlay: its voxels in their native
+ * precision, a 64 KiB table and its 16 KiB visibility prefix on the GPU, 8 bytes per brick of
+ * input 0; per sample where it may show something one multiply-add per axis (its ray is set up
+ * once per ray), a box test and, where it covers the sample, one 3D and one table fetch; the
+ * logarithms of the combination only where two or more inputs colour a sample
+ * (bench/results/fusion.md measures one input against two on the real CT against the 1.6x
+ * target, with what a frame's work goes to).
  *
  * Skipped work: a min/max brick grid lets rays leap over bricks that cannot change their pixel
  * (EmptySpaceSkipping, exact), and the proxy of the visible bricks starts and stops each ray at

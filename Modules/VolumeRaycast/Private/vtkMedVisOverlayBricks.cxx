@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <vector>
 
 namespace
 {
@@ -24,6 +25,17 @@ bool IsNaN(T v)
     (void)v;
     return false;
   }
+}
+
+// Data range [vlo, vhi] -> the sampler's values, widened by a float step either way.
+template <typename T>
+void SamplerRange(T vlo, T vhi, const medvis::TextureEncoding& enc, float* pair)
+{
+  const double a = (static_cast<double>(vlo) - enc.Offset) / enc.Scale;
+  const double z = (static_cast<double>(vhi) - enc.Offset) / enc.Scale;
+  const float fa = static_cast<float>(std::min(a, z)), fz = static_cast<float>(std::max(a, z));
+  pair[0] = std::nextafter(fa, -std::numeric_limits<float>::infinity());
+  pair[1] = std::nextafter(fz, std::numeric_limits<float>::infinity());
 }
 
 // Overlay k (voxels of type T) over every brick of the grid `g` (component k of each pair).
@@ -103,21 +115,74 @@ void Ranges(const T* voxels, const medvis::OverlayInput& o, const medvis::Textur
             pair[1] = 0.0f;
             continue;
           }
-          // Data -> the sampler's value, widened by a float step either way.
-          const double a = (static_cast<double>(vlo) - enc.Offset) / enc.Scale;
-          const double z = (static_cast<double>(vhi) - enc.Offset) / enc.Scale;
-          const float fa = static_cast<float>(std::min(a, z)),
-                      fz = static_cast<float>(std::max(a, z));
-          pair[0] = std::nextafter(fa, -std::numeric_limits<float>::infinity());
-          pair[1] = std::nextafter(fz, std::numeric_limits<float>::infinity());
+          SamplerRange(vlo, vhi, enc, pair);
         }
       }
     });
 }
+
+// Overlay k's range over the voxels a sample outside input 0's brick cover can read (see the
+// header): voxel x (overlay index) lies at FromMainIndex^-1 x in input 0's index frame; a sample
+// reading it lies within r_a = sum_c |inverse[c][a]| of there along input 0's axis a (one
+// overlay voxel along each of its axes), so it can be outside the cover only where x_a - r_a - 1
+// < 0 or x_a + r_a + 1 > cover_a on some axis.
+template <typename T>
+void OutsideRange(const T* voxels, const medvis::OverlayInput& o,
+  const medvis::TextureEncoding& enc, const medvis::BrickGrid& g, float pair[2])
+{
+  const glm::dmat4 toMain = glm::inverse(o.FromMainIndex);
+  glm::dvec3 lo, hi;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double r = std::abs(toMain[0][a]) + std::abs(toMain[1][a]) + std::abs(toMain[2][a]);
+    lo[a] = r + 1.0;
+    hi[a] = static_cast<double>(g.Dims[a]) * g.BrickSize - r - 1.0;
+  }
+  const int* d = o.Dims;
+  bool any = false;
+  T vlo = T(), vhi = T();
+  for (int kk = 0; kk < d[2]; ++kk)
+  {
+    for (int jj = 0; jj < d[1]; ++jj)
+    {
+      const T* line = voxels + (static_cast<vtkIdType>(kk) * d[1] + jj) * d[0];
+      const glm::dvec3 rowStart(toMain * glm::dvec4(0.0, jj, kk, 1.0));
+      const glm::dvec3 step(toMain[0]);
+      for (int ii = 0; ii < d[0]; ++ii)
+      {
+        const glm::dvec3 x = rowStart + static_cast<double>(ii) * step;
+        const bool inner =
+          x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x && x.y <= hi.y && x.z <= hi.z;
+        const T v = line[ii];
+        if (inner || IsNaN(v))
+        {
+          continue;
+        }
+        if (!any)
+        {
+          vlo = vhi = v;
+          any = true;
+        }
+        else
+        {
+          vlo = std::min(vlo, v);
+          vhi = std::max(vhi, v);
+        }
+      }
+    }
+  }
+  if (!any)
+  {
+    pair[0] = 1.0f; // none: min > max
+    pair[1] = 0.0f;
+    return;
+  }
+  SamplerRange(vlo, vhi, enc, pair);
+}
 }
 
 bool medvis::BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncoding* encodings,
-  const BrickGrid& mainLevel, BrickGrid& out)
+  const BrickGrid& mainLevel, BrickGrid& out, std::vector<float>& outside)
 {
   const auto start = std::chrono::steady_clock::now();
   out.BrickSize = mainLevel.BrickSize;
@@ -127,6 +192,7 @@ bool medvis::BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncod
   }
   out.CodeType = VTK_FLOAT;
   out.Components = static_cast<int>(overlays.Inputs.size());
+  outside.assign(2 * out.Components, 0.0f);
   out.Codes.assign(static_cast<size_t>(out.Dims[0]) * out.Dims[1] * out.Dims[2] * out.Components *
       2 * sizeof(float),
     0);
@@ -140,7 +206,9 @@ bool medvis::BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncod
     void* voxels = o.Scalars->GetVoidPointer(0);
     switch (o.Scalars->GetDataType())
     {
-      vtkTemplateMacro(Ranges(static_cast<const VTK_TT*>(voxels), o, encodings[k], k, out));
+      vtkTemplateMacro(
+        Ranges(static_cast<const VTK_TT*>(voxels), o, encodings[k], k, out);
+        OutsideRange(static_cast<const VTK_TT*>(voxels), o, encodings[k], out, &outside[2 * k]));
       default:
         return false;
     }

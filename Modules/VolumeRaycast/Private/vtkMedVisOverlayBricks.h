@@ -19,10 +19,18 @@
  * Conservative (never skips what an overlay could colour: the bounding box of a rotated brick is
  * larger than the brick); exact pictures, only less skipping where an overlay is rotated.
  *
+ * Beyond the bricks: where an overlay reaches past input 0's brick cover ([0, Dims * BrickSize]
+ * in input 0's index frame; rays span the union of the boxes), the shader has no brick of input
+ * 0 to judge the overlay by, so this also gives each overlay's range over the voxels a sample
+ * outside the cover can read (its voxels within one overlay voxel, mapped into input 0's index
+ * frame, plus one voxel, of the cover's outside): rays leap over such stretches too where that
+ * range is invisible (a registered overlay's border of air around input 0, fusion.md).
+ *
  * Cost: per overlay, for each of input 0's bricks, one pass over the overlay voxels under the
  * brick's bounding box (about the overlay's voxels times the box inflation, a few times; split
- * over vtkSMPTools threads); stored as two floats per brick and overlay. Rebuilt when an
- * overlay's data, its registration or input 0's grid or brick level changes.
+ * over vtkSMPTools threads), and one pass over its voxels for the outside range; stored as two
+ * floats per brick and overlay (and two per overlay). Rebuilt when an overlay's data, its
+ * registration or input 0's grid or brick level changes.
  */
 #ifndef vtkMedVisOverlayBricks_h
 #define vtkMedVisOverlayBricks_h
@@ -36,10 +44,12 @@ namespace medvis
  * The overlays' ranges over the bricks of `mainLevel` (input 0's grid at the frame's level:
  * its BrickSize and Dims): `out` gets the same Dims and BrickSize, Components = the number of
  * overlays (in the order of overlays.Inputs), CodeType VTK_FLOAT, (min, max) texture values.
- * `encodings[k]` is overlay k's texture encoding. False for an unsupported scalar type.
+ * `encodings[k]` is overlay k's texture encoding. `outside` gets two floats per overlay: its
+ * (min, max) texture values readable from outside the cover (min > max: none). False for an
+ * unsupported scalar type.
  */
 bool BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncoding* encodings,
-  const BrickGrid& mainLevel, BrickGrid& out);
+  const BrickGrid& mainLevel, BrickGrid& out, std::vector<float>& outside);
 }
 
 #endif

@@ -162,7 +162,7 @@ bool vtkMedVisOverlayTextures::UpdateBricks(vtkOpenGLRenderWindow* window,
   }
   this->BricksKey.clear();
   medvis::BrickGrid grid;
-  if (!medvis::BuildOverlayBricks(overlays, encodings.data(), mainLevel, grid))
+  if (!medvis::BuildOverlayBricks(overlays, encodings.data(), mainLevel, grid, this->Outside))
   {
     return false;
   }
@@ -197,6 +197,11 @@ void vtkMedVisOverlayTextures::Bind(vtkMedVisGLResourceRegistry& registry,
   if (leap)
   {
     registry.Bind(program, "in_overlayBricks", this->Bricks);
+    if (program->IsUniformUsed("in_overlayOutside"))
+    {
+      program->SetUniform2fv("in_overlayOutside", static_cast<int>(this->Outside.size() / 2),
+        reinterpret_cast<const float(*)[2]>(this->Outside.data()));
+    }
   }
   int k = 0;
   for (const medvis::OverlayInput& o : overlays.Inputs)

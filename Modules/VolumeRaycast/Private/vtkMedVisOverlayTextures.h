@@ -17,8 +17,9 @@
  * For empty-space skipping with overlays (composite) it also holds each overlay's visibility
  * prefix (built with its table: prefix[i] = entries 0..i of nonzero opacity) and the overlays'
  * value ranges over input 0's bricks at the frame's level (Private/vtkMedVisOverlayBricks.h: one
- * RG32F texel per brick and overlay, overlays side by side along x), built and uploaded when an
- * overlay's data or registration, or input 0's brick level, changes; never for a window.
+ * RG32F texel per brick and overlay, overlays side by side along x, and a range per overlay for
+ * the samples beyond input 0's bricks), built and uploaded when an overlay's data or
+ * registration, or input 0's brick level, changes; never for a window.
  *
  * Cost: per overlay its voxel bytes in the texture's precision plus a 64 KiB table; per frame a
  * dozen uniforms per overlay; per sample of a covering overlay one 3D and one 1D fetch.
@@ -64,7 +65,8 @@ public:
 
   /**
    * Binds overlay k's textures to in_overlayVolume<k> / in_overlayTable<k> (k in order), and
-   * where the frame leaps its prefix to in_overlayPrefix<k> and the ranges to in_overlayBricks.
+   * where the frame leaps its prefix to in_overlayPrefix<k>, the ranges to in_overlayBricks and
+   * sets the ranges beyond input 0's bricks (in_overlayOutside, with them).
    */
   void Bind(vtkMedVisGLResourceRegistry& registry, vtkShaderProgram* program,
     const medvis::OverlaySetUp& overlays, bool leap);
@@ -88,6 +90,7 @@ private:
   std::unique_ptr<Slot> Slots[medvis::MaxOverlays];
   vtkSmartPointer<vtkTextureObject> Bricks; // RG32F 3D, the overlays' ranges per brick
   std::vector<double> BricksKey;            // what Bricks was built from
+  std::vector<float> Outside; // per overlay, its (min, max) beyond input 0's bricks (with Bricks)
 };
 
 #endif
