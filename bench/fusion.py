@@ -2,7 +2,10 @@
 PET fused over it, with vtkMedVisRaycastMapper (input 0 + overlay 1) and with VTK's
 vtkGPUVolumeRayCastMapper (one input; two through vtkMultiVolume, ports 0 and 1), same scene,
 camera, size and sample distance, in one process. Prints one CSV row per mapper and scene
-(median and min of N frames, Render + glFinish, the camera turned 1 degree per frame).
+(median and min of N frames, Render + glFinish, the camera turned 1 degree per frame, and the
+median CPU time of the process per frame, which other load on a shared machine inflates less; for ours
+also the work counters of one more, counted frame: rays marched, samples taken, brick look-ups
+and leaps; where a frame's time goes).
 
 The PET, derived at run time (numpy): the CT's HU block-averaged 4 x 4 x 2, sampled (nearest) at
 the centres of a 4 mm grid over the CT's box placed by a registration (4 degrees about z, 3 about
@@ -99,7 +102,7 @@ def make_pet(ct, registration):
     return pet
 
 
-def time_frames(renderer, frames, size):
+def time_frames(renderer, frames, size, mapper=None):
     window = medvis.new_render_window(egl=True)
     window.SetOffScreenRendering(1)
     window.SetMultiSamples(0)
@@ -116,14 +119,28 @@ def time_frames(renderer, frames, size):
     window.WaitForCompletion()
     first = time.perf_counter() - start
     times = []
+    cpu = []  # the process's CPU time (llvmpipe's threads too): less at the mercy of other load
     for _ in range(frames):
         camera.Azimuth(1.0)
         start = time.perf_counter()
+        cpu_start = time.process_time()
         window.Render()
         window.WaitForCompletion()
         times.append(time.perf_counter() - start)
+        cpu.append(time.process_time() - cpu_start)
+    work = ["", "", "", ""]
+    if mapper is not None:
+        # One more frame, counted (not timed: the read-back stalls), the same view.
+        mapper.WorkCountingOn()
+        window.Render()
+        window.WaitForCompletion()
+        mapper.WorkCountingOff()
+        work = [str(mapper.GetLastWorkCount(c)) for c in (
+            mapper.WORK_RAYS, mapper.WORK_SAMPLES, mapper.WORK_BRICKS_VISITED,
+            mapper.WORK_BRICKS_LEAPT)]
     window.Finalize()
-    return statistics.median(times) * 1e3, min(times) * 1e3, first * 1e3
+    return (statistics.median(times) * 1e3, min(times) * 1e3, first * 1e3,
+            statistics.median(cpu) * 1e3, work)
 
 
 def main():
@@ -141,16 +158,17 @@ def main():
     t.Translate(centre[0] + 6.0, centre[1] - 4.0, centre[2] + 8.0)
     registration = t.GetMatrix()
     pet = make_pet(ct, registration)
-    print("mapper,scene,inputs,size,step_mm,median_ms,min_ms,first_frame_ms,ct_dims,pet_dims")
+    print("mapper,scene,inputs,size,step_mm,median_ms,min_ms,first_frame_ms,ct_dims,pet_dims,"
+          "cpu_ms,rays,samples,bricks_visited,bricks_leapt")
     dims = "x".join(str(d) for d in ct.GetDimensions())
     pdims = "x".join(str(d) for d in pet.GetDimensions())
 
-    def row(mapper_name, scene, inputs, renderer, check=None):
-        median, fastest, first = time_frames(renderer, frames, size)
+    def row(mapper_name, scene, inputs, renderer, check=None, mapper=None):
+        median, fastest, first, cpu, work = time_frames(renderer, frames, size, mapper)
         if check is not None:
             check()
         print(f"{mapper_name},{scene},{inputs},{size},{step:g},{median:.1f},{fastest:.1f},"
-              f"{first:.1f},{dims},{pdims}", flush=True)
+              f"{first:.1f},{dims},{pdims},{cpu:.1f},{','.join(work)}", flush=True)
 
     # ct-noskip: one input without empty-space skipping; ct-noproxy: one input leaping without the
     # brick proxy, as two inputs run (overlays leap over the bricks where no input shows anything,
@@ -176,7 +194,7 @@ def main():
 
         def drew(m=mapper):
             assert m.GetLastRenderDrew(), "ours drew nothing"
-        row("medvis", scene, inputs, renderer, drew)
+        row("medvis", scene, inputs, renderer, drew, mapper)
     for inputs in (1, 2):
         gpu = vtkGPUVolumeRayCastMapper()
         gpu.AutoAdjustSampleDistancesOff()

@@ -26,6 +26,7 @@ mv "$csv.tmp" "$csv"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 by = {(r["mapper"], r["scene"]): float(r["median_ms"]) for r in rows}
+cpu = {(r["mapper"], r["scene"]): float(r["cpu_ms"]) for r in rows}
 out = open(sys.argv[2], "w")
 out.write("# Two inputs against one (issue 19): the real CT and a synthetic PET\n\n")
 # Loaded: a 1-minute load average above the core count before or after the run.
@@ -37,15 +38,25 @@ out.write("Written by bench/fusion.sh (do not edit by hand). %s cores; load aver
 r0 = rows[0]
 out.write("CT %s, PET %s (4 mm), %sx%s pixels, step %s mm, median of the timed frames.\n\n"
           % (r0["ct_dims"], r0["pet_dims"], r0["size"], r0["size"], r0["step_mm"]))
-out.write("| mapper | scene | median ms | min ms | first frame ms |\n|---|---|---|---|---|\n")
+out.write("Work of one more, counted frame of ours (bench/fusion.py): rays marched, samples taken, "
+          "brick look-ups and leaps of empty-space skipping.\n\n")
+out.write("CPU ms: the process's CPU time per frame, median (llvmpipe's threads included; other load "
+          "inflates it less than the wall clock).\n\n")
+out.write("| mapper | scene | median ms | min ms | first frame ms | CPU ms | rays | samples | "
+          "bricks visited | bricks leapt |\n|---|---|---|---|---|---|---|---|---|---|\n")
 for r in rows:
-    out.write("| %s | %s | %s | %s | %s |\n" % (r["mapper"], r["scene"], r["median_ms"], r["min_ms"],
-                                             r["first_frame_ms"]))
+    out.write("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |\n" % (
+        r["mapper"], r["scene"], r["median_ms"], r["min_ms"], r["first_frame_ms"], r["cpu_ms"],
+        r.get("rays") or "", r.get("samples") or "", r.get("bricks_visited") or "",
+        r.get("bricks_leapt") or ""))
 out.write("\n")
 for mapper in ("medvis", "vtk-gpu"):
     if (mapper, "ct") in by and (mapper, "ct+pet") in by:
         out.write("- %s: two inputs / one = %.2fx%s\n" % (mapper, by[(mapper, "ct+pet")] / by[(mapper, "ct")],
                   " (target 1.6x)" if mapper == "medvis" else ""))
+if ("medvis", "ct") in cpu and ("medvis", "ct+pet") in cpu:
+    out.write("- medvis: two inputs / one in CPU time = %.2fx\n"
+              % (cpu[("medvis", "ct+pet")] / cpu[("medvis", "ct")]))
 if ("medvis", "ct-noskip") in by and ("medvis", "ct+pet-noskip") in by:
     out.write("- medvis: two inputs / one, both without empty-space skipping = %.2fx\n"
               % (by[("medvis", "ct+pet-noskip")] / by[("medvis", "ct-noskip")]))
