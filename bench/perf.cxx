@@ -429,58 +429,6 @@ struct Variant
   int Partitions = 0;               // ct-stackN: VTK's GPU mapper's z partitions (by hand)
 };
 
-// The CT repeated `n` times along z (issue 16's real-scale volumes: 512x512x2152 for n = 8, built
-// in memory, never written).
-vtkSmartPointer<vtkImageData> StackZ(vtkImageData* image, int n)
-{
-  int d[3];
-  image->GetDimensions(d);
-  auto stacked = vtkSmartPointer<vtkImageData>::New();
-  stacked->SetOrigin(image->GetOrigin());
-  stacked->SetSpacing(image->GetSpacing());
-  stacked->SetDimensions(d[0], d[1], d[2] * n);
-  vtkDataArray* src = image->GetPointData()->GetScalars();
-  stacked->AllocateScalars(src->GetDataType(), src->GetNumberOfComponents());
-  const size_t bytes =
-    static_cast<size_t>(src->GetNumberOfValues()) * static_cast<size_t>(src->GetDataTypeSize());
-  auto* dst = static_cast<unsigned char*>(stacked->GetScalarPointer());
-  for (int i = 0; i < n; ++i)
-  {
-    std::memcpy(dst + i * bytes, src->GetVoidPointer(0), bytes);
-  }
-  return stacked;
-}
-
-// The CT reduced `f` times in plane (ct-beyond4): each voxel the mean (rounded) of f x f voxels
-// in x and y, z as it is (int16 in, int16 out).
-vtkSmartPointer<vtkImageData> ShrinkXY(vtkImageData* image, int f)
-{
-  int d[3];
-  image->GetDimensions(d);
-  const int nx = (d[0] + f - 1) / f, ny = (d[1] + f - 1) / f;
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  const double* s = image->GetSpacing();
-  const double* o = image->GetOrigin();
-  out->SetSpacing(s[0] * f, s[1] * f, s[2]);
-  out->SetOrigin(o[0] + 0.5 * (f - 1) * s[0], o[1] + 0.5 * (f - 1) * s[1], o[2]);
-  out->SetDimensions(nx, ny, d[2]);
-  out->AllocateScalars(VTK_SHORT, 1);
-  vtkDataArray* in = image->GetPointData()->GetScalars();
-  auto* v = static_cast<short*>(out->GetScalarPointer());
-  for (int z = 0; z < d[2]; ++z)
-    for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x)
-      {
-        double sum = 0.0;
-        int count = 0;
-        for (int j = y * f; j < std::min(d[1], (y + 1) * f); ++j)
-          for (int i = x * f; i < std::min(d[0], (x + 1) * f); ++i, ++count)
-            sum += in->GetComponent((static_cast<vtkIdType>(z) * d[1] + j) * d[0] + i, 0);
-        *v++ = static_cast<short>(std::lround(sum / count));
-      }
-  return out;
-}
-
 // GL_MAX_3D_TEXTURE_SIZE of the OpenGL implementation the benchmark's windows get (a probe
 // window of its own, rendered once: a context to ask).
 int MaximumTextureSize3D()
@@ -618,7 +566,13 @@ bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
         max3D);
       return false;
     }
-    image = StackZ(ShrinkXY(image, 4), copies);
+    // Reduced 4x in plane (each voxel the mean of 4x4) and repeated along z.
+    image = medvistest::ShrinkStack(image, 4, copies);
+    if (!image)
+    {
+      std::fprintf(stderr, "perf: ct-beyond4: not enough memory for the stacked volume\n");
+      return false;
+    }
     double centre[3], origin[3];
     image->GetCenter(centre);
     image->GetOrigin(origin);
@@ -638,7 +592,12 @@ bool MakeVariant(const std::string& scene, vtkSmartPointer<vtkImageData>& image,
     {
       return false;
     }
-    image = StackZ(image, n);
+    image = medvistest::ShrinkStack(image, 1, n);
+    if (!image)
+    {
+      std::fprintf(stderr, "perf: %s: not enough memory for the stacked volume\n", scene.c_str());
+      return false;
+    }
     // Centred on the world origin again, as every scene (the camera helpers look there).
     double centre[3], origin[3];
     image->GetCenter(centre);

@@ -17,6 +17,7 @@
 #include "vtkMedVisLabelPalette.h"
 #include "vtkMedVisPresetLibrary.h"
 #include "vtkMedVisRaycastMapper.h"
+#include "vtkMedVisShrinkStackFilter.h"
 #include "vtkMedVisVolumeFileReader.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -624,94 +625,18 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
   return -1;
 }
 
-// `image` repeated `n` times along z (--stack-z, issue 16's real-scale volumes built in memory):
-// the same origin, spacing and orientation, copy i at z indices [i d, (i + 1) d). Null when the
-// memory cannot be had.
-vtkSmartPointer<vtkImageData> StackZ(vtkImageData* image, int n)
+// `image` reduced `shrink` times in plane (--shrink-xy: each voxel the mean of a block) and then
+// repeated `copies` times along z (--stack-z: issue 16's real-scale volumes built in memory), by
+// vtkMedVisShrinkStackFilter. Null when the memory cannot be had.
+vtkSmartPointer<vtkImageData> ShrinkStack(vtkImageData* image, int shrink, int copies)
 {
-  int d[3];
-  image->GetDimensions(d);
-  vtkDataArray* src = image->GetPointData()->GetScalars();
-  const size_t bytes =
-    static_cast<size_t>(src->GetNumberOfValues()) * static_cast<size_t>(src->GetDataTypeSize());
-  auto stacked = vtkSmartPointer<vtkImageData>::New();
-  stacked->SetOrigin(image->GetOrigin());
-  stacked->SetSpacing(image->GetSpacing());
-  stacked->SetDirectionMatrix(image->GetDirectionMatrix());
-  stacked->SetDimensions(d[0], d[1], d[2] * n);
-  vtkSmartPointer<vtkDataArray> values;
-  values.TakeReference(src->NewInstance());
-  values->SetNumberOfComponents(src->GetNumberOfComponents());
-  values->SetName(src->GetName());
-  if (!values->Allocate(static_cast<vtkIdType>(src->GetNumberOfValues()) * n))
-  {
-    return nullptr;
-  }
-  values->SetNumberOfTuples(src->GetNumberOfTuples() * n);
-  auto* dst = static_cast<unsigned char*>(values->GetVoidPointer(0));
-  for (int i = 0; i < n; ++i)
-  {
-    std::memcpy(dst + i * bytes, src->GetVoidPointer(0), bytes);
-  }
-  stacked->GetPointData()->SetScalars(values);
-  return stacked;
-}
-
-// `image` reduced `f` times in plane (--shrink-xy): each voxel the mean of an f x f block in x
-// and y (an edge block of fewer voxels averages those it has; integers rounded), z as it is;
-// spacing f times, the origin on the first block's centre. Null when the memory cannot be had.
-template <typename T>
-void ShrinkXYValues(const T* in, const int d[3], int f, int nx, int ny, T* out)
-{
-  for (int z = 0; z < d[2]; ++z)
-    for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x)
-      {
-        double sum = 0.0;
-        int count = 0;
-        for (int j = y * f; j < std::min(d[1], (y + 1) * f); ++j)
-          for (int i = x * f; i < std::min(d[0], (x + 1) * f); ++i, ++count)
-            sum += static_cast<double>(in[(static_cast<size_t>(z) * d[1] + j) * d[0] + i]);
-        const double mean = sum / count;
-        *out++ = static_cast<T>(std::numeric_limits<T>::is_integer ? std::round(mean) : mean);
-      }
-}
-
-vtkSmartPointer<vtkImageData> ShrinkXY(vtkImageData* image, int f)
-{
-  int d[3];
-  image->GetDimensions(d);
-  const int nx = (d[0] + f - 1) / f, ny = (d[1] + f - 1) / f;
-  vtkDataArray* src = image->GetPointData()->GetScalars();
-  vtkSmartPointer<vtkDataArray> values;
-  values.TakeReference(src->NewInstance());
-  values->SetName(src->GetName());
-  if (!values->Allocate(static_cast<vtkIdType>(nx) * ny * d[2]))
-  {
-    return nullptr;
-  }
-  values->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny * d[2]);
-  switch (src->GetDataType())
-  {
-    vtkTemplateMacro(ShrinkXYValues(static_cast<const VTK_TT*>(src->GetVoidPointer(0)), d, f, nx,
-      ny, static_cast<VTK_TT*>(values->GetVoidPointer(0))));
-    default:
-      return nullptr;
-  }
-  auto shrunk = vtkSmartPointer<vtkImageData>::New();
-  const double* s = image->GetSpacing();
-  const double* o = image->GetOrigin();
-  // (The block centre lies (f - 1) / 2 voxels along the direction matrix's first two columns.)
-  const double shift[2] = { 0.5 * (f - 1) * s[0], 0.5 * (f - 1) * s[1] };
-  vtkMatrix3x3* m = image->GetDirectionMatrix();
-  shrunk->SetOrigin(o[0] + m->GetElement(0, 0) * shift[0] + m->GetElement(0, 1) * shift[1],
-    o[1] + m->GetElement(1, 0) * shift[0] + m->GetElement(1, 1) * shift[1],
-    o[2] + m->GetElement(2, 0) * shift[0] + m->GetElement(2, 1) * shift[1]);
-  shrunk->SetSpacing(s[0] * f, s[1] * f, s[2]);
-  shrunk->SetDirectionMatrix(m);
-  shrunk->SetDimensions(nx, ny, d[2]);
-  shrunk->GetPointData()->SetScalars(values);
-  return shrunk;
+  vtkNew<vtkMedVisShrinkStackFilter> filter;
+  filter->SetInputData(image);
+  filter->SetShrinkFactor(shrink);
+  filter->SetCopies(copies);
+  filter->Update();
+  vtkSmartPointer<vtkImageData> out = filter->GetOutput();
+  return out->GetNumberOfPoints() > 0 ? out : nullptr;
 }
 
 // The modality of data without DICOM tags: CT when it holds Hounsfield-like air values.
@@ -927,29 +852,25 @@ int main(int argc, char* argv[])
       opt.Input + " has " + std::to_string(image->GetNumberOfScalarComponents()) +
         " components per voxel; medvis-render renders single-component volumes");
   }
-  if (opt.ShrinkXY > 1)
+  if (opt.ShrinkXY > 1 || opt.StackZ > 1)
   {
-    vtkSmartPointer<vtkImageData> shrunk = ShrinkXY(image, opt.ShrinkXY);
-    if (!shrunk)
+    vtkSmartPointer<vtkImageData> reduced = ShrinkStack(image, opt.ShrinkXY, opt.StackZ);
+    if (!reduced)
     {
       return Fail(ExitRenderFailed,
-        "--shrink-xy " + std::to_string(opt.ShrinkXY) +
-          ": not enough memory for the reduced volume");
+        "--shrink-xy " + std::to_string(opt.ShrinkXY) + " --stack-z " + std::to_string(opt.StackZ) +
+          ": not enough memory for the volume");
     }
-    image = shrunk;
-    what += " shrunk " + std::to_string(opt.ShrinkXY) + "x in plane (--shrink-xy)";
-  }
-  if (opt.StackZ > 1)
-  {
-    vtkSmartPointer<vtkImageData> stacked = StackZ(image, opt.StackZ);
-    if (!stacked)
+    image = reduced;
+    if (opt.ShrinkXY > 1)
     {
-      return Fail(ExitRenderFailed,
-        "--stack-z " + std::to_string(opt.StackZ) + ": not enough memory for the stacked volume");
+      what += " shrunk " + std::to_string(opt.ShrinkXY) + "x in plane (--shrink-xy)";
     }
-    image = stacked;
-    what += std::string(opt.ShrinkXY > 1 ? "," : "") + " stacked " + std::to_string(opt.StackZ) +
-      "x along z (--stack-z)";
+    if (opt.StackZ > 1)
+    {
+      what += std::string(opt.ShrinkXY > 1 ? "," : "") + " stacked " + std::to_string(opt.StackZ) +
+        "x along z (--stack-z)";
+    }
   }
   int dims[3];
   image->GetDimensions(dims);

@@ -5,7 +5,8 @@ set(classes
   vtkMedVisImageMetrics
   vtkMedVisLabelPalette
   vtkMedVisRaycastMapper
-  vtkMedVisReferenceRaycaster)
+  vtkMedVisReferenceRaycaster
+  vtkMedVisShrinkStackFilter)
 
 # Every GLSL file lives in the top-level Shaders/ folder and is embedded at build time
 # (no shader source in C++ string literals). Symbols carry the medvis_ prefix because

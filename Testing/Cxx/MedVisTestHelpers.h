@@ -8,6 +8,7 @@
 #include "vtkCommand.h"
 #include "vtkImageData.h"
 #include "vtkMedVisHeadPhantomSource.h"
+#include "vtkMedVisShrinkStackFilter.h"
 #if __has_include("vtkMedVisHeadlessFactory.h") // drivers that link MedVis::RenderingEGL
 #include "vtkMedVisHeadlessFactory.h"
 #define MEDVIS_TEST_HEADLESS_FACTORY 1
@@ -322,6 +323,20 @@ inline void FrameHead(vtkRenderer* renderer)
   camera->Elevation(20.0);
   renderer->ResetCamera();
   camera->Zoom(1.5);
+}
+
+// `image` reduced `shrink` times in plane by block means and repeated `copies` times along z
+// (vtkMedVisShrinkStackFilter: issue 16's real-scale volumes, built in memory). Null when the
+// memory cannot be had.
+inline vtkSmartPointer<vtkImageData> ShrinkStack(vtkImageData* image, int shrink, int copies)
+{
+  vtkNew<vtkMedVisShrinkStackFilter> filter;
+  filter->SetInputData(image);
+  filter->SetShrinkFactor(shrink);
+  filter->SetCopies(copies);
+  filter->Update();
+  vtkSmartPointer<vtkImageData> out = filter->GetOutput();
+  return out->GetNumberOfPoints() > 0 ? out : nullptr;
 }
 }
 

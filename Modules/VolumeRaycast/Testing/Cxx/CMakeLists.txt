@@ -39,6 +39,7 @@ set(medvis_cxx_tests
   TestMedVisGhostPieces.cxx
   TestMedVisExtremeDepth.cxx
   TestMedVisRaycastOverlays.cxx
+  TestMedVisShrinkStackFilter.cxx
   )
 vtk_test_cxx_executable(MedVisVolumeRaycastCxxTests medvis_cxx_tests RENDERING_FACTORY)
 # The module's private helpers are tested directly; the shared test helpers live in Testing/Cxx.
@@ -160,7 +161,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastWindowing
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
     TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil
-    TestMedVisGhostPieces TestMedVisExtremeDepth)
+    TestMedVisGhostPieces TestMedVisExtremeDepth
+    TestMedVisShrinkStackFilter)
   add_test(NAME MedVis.${test} COMMAND ${driver} ${test} -T "${temporary}")
   set_tests_properties(MedVis.${test} PROPERTIES TIMEOUT 180 LABELS "numeric")
 endforeach()
@@ -171,7 +173,8 @@ foreach(test IN ITEMS TestMedVisRaycastAnalytic TestMedVisRaycastLifetime TestMe
     TestMedVisBrickGrid TestMedVisClipPlaneSet TestMedVisRaycastExtremes TestMedVisWorkCounters
     TestMedVisRaycastMasks TestMedVisLabelBoundaryVTK
     TestMedVisRenderToImage TestMedVisImageSampleDistance TestMedVisSceneDepthStencil
-    TestMedVisGhostPieces TestMedVisExtremeDepth)
+    TestMedVisGhostPieces TestMedVisExtremeDepth
+    TestMedVisShrinkStackFilter)
   set_tests_properties(MedVis.${test} PROPERTIES FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}")
 endforeach()
 

@@ -985,38 +985,6 @@ void RunLimits()
 
 // ---- A real volume 4x beyond GL_MAX_3D_TEXTURE_SIZE, no user setting (-group beyond) ----
 
-// The CT reduced in plane: each output voxel is the mean (rounded) of an f x f block of CT
-// voxels in x and y (an edge block of fewer voxels averages those it has), z untouched; spacing
-// f times the CT's in x and y, the origin on the first block's centre. An average, not a point
-// sample: the picture of the reduced CT is the CT's at a coarser resolution, not an aliased one.
-vtkSmartPointer<vtkImageData> ShrinkXY(vtkImageData* ct, int f)
-{
-  int d[3];
-  ct->GetDimensions(d);
-  const int nx = (d[0] + f - 1) / f, ny = (d[1] + f - 1) / f;
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  const double* s = ct->GetSpacing();
-  const double* o = ct->GetOrigin();
-  out->SetSpacing(s[0] * f, s[1] * f, s[2]);
-  out->SetOrigin(o[0] + 0.5 * (f - 1) * s[0], o[1] + 0.5 * (f - 1) * s[1], o[2]);
-  out->SetDimensions(nx, ny, d[2]);
-  out->AllocateScalars(VTK_SHORT, 1);
-  const auto* in = static_cast<const short*>(ct->GetScalarPointer());
-  auto* v = static_cast<short*>(out->GetScalarPointer());
-  for (int z = 0; z < d[2]; ++z)
-    for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x)
-      {
-        double sum = 0.0;
-        int count = 0;
-        for (int j = y * f; j < std::min(d[1], (y + 1) * f); ++j)
-          for (int i = x * f; i < std::min(d[0], (x + 1) * f); ++i, ++count)
-            sum += in[(static_cast<size_t>(z) * d[1] + j) * d[0] + i];
-        *v++ = static_cast<short>(std::lround(sum / count));
-      }
-  return out;
-}
-
 // Slices [z0, z0 + length) of `image` repeated along z without end (slice z of the result is
 // slice (z0 + z) mod d of the image): the stack for z0 = 0, a part of the stack elsewhere, placed
 // where that part of the stack lies (same origin, spacing; the image's direction is the identity).
@@ -1105,7 +1073,7 @@ int RunBeyond(const std::string& data)
 
   // A first frame (the CT reduced 4x, one texture) for a context to ask the limit of.
   int shrink = 4;
-  vtkSmartPointer<vtkImageData> reduced = ShrinkXY(ct, shrink);
+  vtkSmartPointer<vtkImageData> reduced = medvistest::ShrinkStack(ct, shrink, 1);
   partMapper->SetInputData(reduced);
   stackVolume->VisibilityOff();
   renderer->ResetCamera();
@@ -1135,7 +1103,7 @@ int RunBeyond(const std::string& data)
   }
   if (shrink != 4)
   {
-    reduced = ShrinkXY(ct, shrink);
+    reduced = medvistest::ShrinkStack(ct, shrink, 1);
   }
   int r[3];
   reduced->GetDimensions(r);

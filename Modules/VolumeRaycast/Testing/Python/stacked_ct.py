@@ -26,11 +26,9 @@ middle against the reduced 1x CT within 1/255 (about 20 s more).
 import os
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
@@ -38,7 +36,8 @@ from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, 
                                          vtkVolumeProperty, vtkWindowToImageFilter)
 
 import medvis
-from medvis import vtkMedVisDICOMSeriesReader, vtkMedVisImageMetrics, vtkMedVisRaycastMapper
+from medvis import (vtkMedVisDICOMSeriesReader, vtkMedVisImageMetrics, vtkMedVisRaycastMapper,
+                    vtkMedVisShrinkStackFilter)
 
 DATA = Path(os.environ.get("MEDVIS_DATA_DIR", Path(__file__).resolve().parents[5] / "shared" /
                            "data"))
@@ -81,20 +80,17 @@ def compare(test, reference):
             metrics.GetNumberOfFootprintPixels())
 
 
-def stack_z(image, copies):
-    """`image` repeated `copies` times along z, in memory (numpy; the array is the image's)."""
-    nx, ny, nz = image.GetDimensions()
-    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
-    stacked = np.ascontiguousarray(np.tile(values, (copies, 1, 1)))
-    out = vtkImageData()
-    out.SetOrigin(image.GetOrigin())
-    out.SetSpacing(image.GetSpacing())
-    out.SetDirectionMatrix(image.GetDirectionMatrix())
-    out.SetDimensions(nx, ny, nz * copies)
-    array = numpy_to_vtk(stacked.ravel(), deep=False)
-    array.SetName("scalars")
-    out.GetPointData().SetScalars(array)
-    out._keep = stacked  # numpy_to_vtk(deep=False) does not own the memory
+def shrink_stack(image, shrink, copies):
+    """`image` reduced `shrink` times in plane (each voxel the mean of a shrink x shrink block) and
+    repeated `copies` times along z, in memory (vtkMedVisShrinkStackFilter, as the C++ tests and
+    medvis-render do)."""
+    stacker = vtkMedVisShrinkStackFilter()
+    stacker.SetInputData(image)
+    stacker.SetShrinkFactor(shrink)
+    stacker.SetCopies(copies)
+    stacker.Update()
+    out = stacker.GetOutput()
+    assert out.GetNumberOfPoints() > 0, "vtkMedVisShrinkStackFilter produced nothing"
     return out
 
 
@@ -208,7 +204,7 @@ def test_stacked_ct_is_bricked_and_equals_one_copy(ct, window):
     assert medvis.is_headless() and window.GetClassName() in (
         "vtkMedVisEGLRenderWindow", "vtkEGLRenderWindow"), \
         "DISPLAY must be empty: the test renders through the EGL window"
-    stack = stack_z(ct, COPIES)
+    stack = shrink_stack(ct, 1, COPIES)
     nx, ny, nz = stack.GetDimensions()
     assert (nx, ny, nz) == (512, 512, 269 * COPIES)
     voxel_bytes = nx * ny * nz * 2
@@ -284,29 +280,6 @@ def test_stacked_ct_is_bricked_and_equals_one_copy(ct, window):
         one.close()
 
 
-def shrink_xy(image, factor):
-    """`image` reduced `factor` times in plane: each voxel the mean of factor x factor voxels in
-    x and y (rounded; the dimensions must divide), z as it is; the origin on the first block's
-    centre (the direction is the identity here)."""
-    nx, ny, nz = image.GetDimensions()
-    assert nx % factor == 0 and ny % factor == 0
-    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
-    blocks = values.reshape(nz, ny // factor, factor, nx // factor, factor).astype(np.float64)
-    reduced = np.ascontiguousarray(np.rint(blocks.mean(axis=(2, 4))).astype(values.dtype))
-    out = vtkImageData()
-    sx, sy, sz = image.GetSpacing()
-    ox, oy, oz = image.GetOrigin()
-    out.SetOrigin(ox + 0.5 * (factor - 1) * sx, oy + 0.5 * (factor - 1) * sy, oz)
-    out.SetSpacing(sx * factor, sy * factor, sz)
-    out.SetDirectionMatrix(image.GetDirectionMatrix())
-    out.SetDimensions(nx // factor, ny // factor, nz)
-    array = numpy_to_vtk(reduced.ravel(), deep=False)
-    array.SetName("scalars")
-    out.GetPointData().SetScalars(array)
-    out._keep = reduced
-    return out
-
-
 def test_ct_four_times_beyond_the_gl_limit(ct, window):
     """Issue 16's "Done when": a real volume 4x beyond GL_MAX_3D_TEXTURE_SIZE (asked at run time)
     with no setting. The CT reduced 4x in plane (mean of 4x4 voxels: 128x128) and stacked along z
@@ -315,7 +288,7 @@ def test_ct_four_times_beyond_the_gl_limit(ct, window):
     atlas' overlap of the voxel bytes), and a copy in the middle equals the reduced 1x CT's
     picture of the same view (one texture) within 1/255, composite shaded and MIP."""
     from vtkmodules.vtkRenderingOpenGL2 import vtkTextureObject
-    reduced = shrink_xy(ct, 4)
+    reduced = shrink_stack(ct, 4, 1)
     nx, ny, nz1 = reduced.GetDimensions()
     # A first frame for a context to ask the limit of: the reduced CT, one texture.
     spacing = reduced.GetSpacing()
@@ -331,7 +304,7 @@ def test_ct_four_times_beyond_the_gl_limit(ct, window):
     if nz > 1 << 16:
         pytest.skip(f"GL_MAX_3D_TEXTURE_SIZE = {limit}: 4x that is beyond the 2^16 voxels an axis "
                     "of the atlas may have")
-    stack = stack_z(reduced, copies)
+    stack = shrink_stack(reduced, 1, copies)
     voxel_bytes = nx * ny * nz * 2
     print(f"GL_MAX_3D_TEXTURE_SIZE = {limit}: the CT reduced to {nx}x{ny}x{nz1}, stacked "
           f"{copies}x: {nx}x{ny}x{nz} ({nz / limit:.2f}x the limit, {voxel_bytes} voxel bytes)")
