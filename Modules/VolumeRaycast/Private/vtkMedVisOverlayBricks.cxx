@@ -38,6 +38,35 @@ void SamplerRange(T vlo, T vhi, const medvis::TextureEncoding& enc, float* pair)
   pair[1] = std::nextafter(fz, std::numeric_limits<float>::infinity());
 }
 
+// The range of the non-NaN values seen; written as a sampler-value pair, or "none" (min > max).
+template <typename T>
+struct ValueRange
+{
+  bool Any = false;
+  T Lo = T(), Hi = T();
+
+  void Add(T v)
+  {
+    if (IsNaN(v))
+    {
+      return;
+    }
+    this->Lo = this->Any ? std::min(this->Lo, v) : v;
+    this->Hi = this->Any ? std::max(this->Hi, v) : v;
+    this->Any = true;
+  }
+  void Write(const medvis::TextureEncoding& enc, float* pair) const
+  {
+    if (!this->Any)
+    {
+      pair[0] = 1.0f; // none: min > max
+      pair[1] = 0.0f;
+      return;
+    }
+    SamplerRange(this->Lo, this->Hi, enc, pair);
+  }
+};
+
 // Overlay k (voxels of type T) over every brick of the grid `g` (component k of each pair).
 template <typename T>
 void Ranges(const T* voxels, const medvis::OverlayInput& o, const medvis::TextureEncoding& enc,
@@ -78,8 +107,7 @@ void Ranges(const T* voxels, const medvis::OverlayInput& o, const medvis::Textur
             i1[a] = static_cast<int>(std::min(d[a] - 1.0, std::ceil(hi[a]) + 1.0));
             reached = reached && i0[a] <= i1[a] && hi[a] >= -2.0 && lo[a] <= d[a] + 1.0;
           }
-          bool any = false;
-          T vlo = T(), vhi = T();
+          ValueRange<T> range;
           if (reached)
           {
             for (int kk = i0[2]; kk <= i1[2]; ++kk)
@@ -89,33 +117,12 @@ void Ranges(const T* voxels, const medvis::OverlayInput& o, const medvis::Textur
                 const T* line = voxels + (static_cast<vtkIdType>(kk) * d[1] + jj) * d[0];
                 for (int ii = i0[0]; ii <= i1[0]; ++ii)
                 {
-                  const T v = line[ii];
-                  if (IsNaN(v))
-                  {
-                    continue;
-                  }
-                  if (!any)
-                  {
-                    vlo = vhi = v;
-                    any = true;
-                  }
-                  else
-                  {
-                    vlo = std::min(vlo, v);
-                    vhi = std::max(vhi, v);
-                  }
+                  range.Add(line[ii]);
                 }
               }
             }
           }
-          float* pair = codes + 2 * ((static_cast<vtkIdType>(bz * ny + by) * nx + bx) * nc + k);
-          if (!any)
-          {
-            pair[0] = 1.0f; // empty: min > max
-            pair[1] = 0.0f;
-            continue;
-          }
-          SamplerRange(vlo, vhi, enc, pair);
+          range.Write(enc, codes + 2 * ((static_cast<vtkIdType>(bz * ny + by) * nx + bx) * nc + k));
         }
       }
     });
@@ -139,8 +146,7 @@ void OutsideRange(const T* voxels, const medvis::OverlayInput& o,
     hi[a] = static_cast<double>(g.Dims[a]) * g.BrickSize - r - 1.0;
   }
   const int* d = o.Dims;
-  bool any = false;
-  T vlo = T(), vhi = T();
+  ValueRange<T> range;
   for (int kk = 0; kk < d[2]; ++kk)
   {
     for (int jj = 0; jj < d[1]; ++jj)
@@ -153,31 +159,14 @@ void OutsideRange(const T* voxels, const medvis::OverlayInput& o,
         const glm::dvec3 x = rowStart + static_cast<double>(ii) * step;
         const bool inner =
           x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x && x.y <= hi.y && x.z <= hi.z;
-        const T v = line[ii];
-        if (inner || IsNaN(v))
+        if (!inner)
         {
-          continue;
-        }
-        if (!any)
-        {
-          vlo = vhi = v;
-          any = true;
-        }
-        else
-        {
-          vlo = std::min(vlo, v);
-          vhi = std::max(vhi, v);
+          range.Add(line[ii]);
         }
       }
     }
   }
-  if (!any)
-  {
-    pair[0] = 1.0f; // none: min > max
-    pair[1] = 0.0f;
-    return;
-  }
-  SamplerRange(vlo, vhi, enc, pair);
+  range.Write(enc, pair);
 }
 }
 
