@@ -73,7 +73,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 #ifdef MEDVIS_LABEL_GO
   c.a = c.a > 0.0 ? labelGradientOpacity(c.a, g) : c.a; // the label's share only
 #endif
-#ifdef MEDVIS_SHADE
+#ifdef MEDVIS_MAIN_SHADE
   if (c.a > 0.0)
   {
     c.rgb = shade(c.rgb, g, p, g_toEye);
@@ -81,6 +81,9 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 #endif
 #else
   vec4 c = MEDVIS_IS_NAN(t) ? vec4(0.0) : MEDVIS_CLASSIFY(t, p);
+#endif
+#ifdef MEDVIS_OVERLAYS
+  c = inMain ? c : vec4(0.0); // (no gradient where input 0 does not cover p)
 #endif
 #if defined(MEDVIS_GRADIENT) && !defined(MEDVIS_TF2D)
   if (c.a > 0.0)
@@ -92,7 +95,7 @@ bool blendSample(int i, float s, float sStart, float sEnd)
 #elif defined(MEDVIS_GRADIENT_OPACITY)
     c.a *= gradientOpacity(g);
 #endif
-#ifdef MEDVIS_SHADE
+#ifdef MEDVIS_MAIN_SHADE
 #ifdef MEDVIS_CUT_FACES
     // shade() takes a gradient (n = -g / |g|): the plane's normal as one.
     g = (g_onCutFace && (s - sStart) * g_indexPerS < in_cutFace.x) ? -g_cutNormal : g;
@@ -102,8 +105,13 @@ bool blendSample(int i, float s, float sStart, float sEnd)
   }
 #endif
 #ifdef MEDVIS_OVERLAYS
+#if defined(MEDVIS_OVERLAY_SHADE) && defined(MEDVIS_CUT_FACES)
+  // Shaded overlays take the plane's normal over the same band (vtkMedVisOverlays.h).
+  g_overlayOnCut = g_onCutFace && (s - sStart) * g_indexPerS < in_cutFace.x;
+  g_overlayCutGradient = -g_cutNormal;
+#endif
   // Every input's sample at p, combined (medvis_raycast_overlays.glsl).
-  c = overlaysComposite(inMain ? c : vec4(0.0), s);
+  c = overlaysComposite(c, s);
 #endif
   if (c.a > 0.0)
   {

@@ -113,6 +113,52 @@ vec4 overlayClassify(int k, sampler1D table, float t)
   return c;
 }
 
+#ifdef MEDVIS_OVERLAY_SHADE
+// Shading (vtkMedVisOverlays.h): overlay k is shaded where bit k of MEDVIS_OVERLAY_SHADE is set
+// (a compile-time test: the others run no gradient code), with its own gradient and material
+// under input 0's lights (shadeWith, medvis_raycast_shading.glsl).
+uniform vec3 in_overlayTexel[MEDVIS_OVERLAYS];            // one voxel, overlay k's texture units
+uniform mat4 in_overlayGradientToWorld[MEDVIS_OVERLAYS];  // its index gradient -> world (mat3)
+uniform vec4 in_overlayMaterial[MEDVIS_OVERLAYS];         // ambient, diffuse, specular, power
+#define MEDVIS_OVERLAY_SHADES(k) (((MEDVIS_OVERLAY_SHADE >> (k)) & 1) != 0)
+#ifdef MEDVIS_CUT_FACES
+bool g_overlayOnCut;        // the sample lies in a cut face's band (blendSample sets both)
+vec3 g_overlayCutGradient;  // ... and is shaded with this "gradient" (the plane's normal)
+#endif
+
+// World gradient of overlay k at its texture position q: gradientAt's definition (central
+// differences over +-1 voxel, one-sided at the box's faces, its texel centres) in its own
+// texture and index frame, turned into world units by its own matrix.
+vec3 overlayGradient(int k, sampler3D volume, vec3 q)
+{
+  vec3 h = in_overlayTexel[k];
+  vec3 lo = in_overlayBoxMin[k];
+  vec3 hi = in_overlayBoxMax[k];
+  vec3 g;
+  for (int a = 0; a < 3; ++a)
+  {
+    vec3 plus = q;
+    vec3 minus = q;
+    plus[a] = min(q[a] + h[a], hi[a]);
+    minus[a] = max(q[a] - h[a], lo[a]);
+    float span = (plus[a] - minus[a]) / h[a]; // in voxels
+    g[a] = span > 0.0 ? (texture(volume, plus).r - texture(volume, minus).r) / span : 0.0;
+  }
+  g = mat3(in_overlayGradientToWorld[k]) * (in_overlayValueToT[k].x * g);
+  return any(isnan(g)) ? vec3(0.0) : g; // a NaN neighbour: shaded as flat
+}
+
+// Overlay k's colour `rgb` at ray parameter s, shaded.
+vec3 overlayShade(int k, sampler3D volume, vec3 rgb, float s)
+{
+  vec3 g = overlayGradient(k, volume, g_overlayOrigin[k] + s * g_overlayDir[k]);
+#ifdef MEDVIS_CUT_FACES
+  g = g_overlayOnCut ? g_overlayCutGradient : g;
+#endif
+  return shadeWith(in_overlayMaterial[k], rgb, g, g_origin + s * g_dir, g_toEye);
+}
+#endif
+
 #ifdef MEDVIS_BLEND_Composite
 // Optical depths add (vtkMedVisOverlays.h): the sample's opacity per input 0's unit distance,
 // 1 - prod_i (1 - a_i)^(u0 / u_i), and its colour weighted by each input's optical depth
@@ -168,7 +214,14 @@ void overlayCompositeOne(int k, sampler3D volume, sampler1D table, float s)
   float t;
   if (overlayT(k, volume, s, t) && !MEDVIS_IS_NAN(t))
   {
-    overlayAdd(overlayClassify(k, table, t), in_overlayUnitRatio[k]);
+    vec4 c = overlayClassify(k, table, t);
+#ifdef MEDVIS_OVERLAY_SHADE
+    if (MEDVIS_OVERLAY_SHADES(k) && c.a > 0.0)
+    {
+      c.rgb = overlayShade(k, volume, c.rgb, s); // (the gradient only where it is visible)
+    }
+#endif
+    overlayAdd(c, in_overlayUnitRatio[k]);
   }
 }
 

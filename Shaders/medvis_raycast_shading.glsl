@@ -3,7 +3,13 @@
 // with the lights' and the material's uniforms. Composite and isosurface blending use them.
 // Joined into medvis_raycast_fs.glsl at its tag MEDVIS::Shading.
 
-#if defined(MEDVIS_SHADE) || defined(MEDVIS_GRADIENT_OPACITY) || defined(MEDVIS_BLEND_IsoSurface) || defined(MEDVIS_TF2D) || defined(MEDVIS_COMPONENT_GO) || defined(MEDVIS_LABEL_GO)
+// Input 0 is shaded: the lights are on (MEDVIS_SHADE) and not for overlays alone
+// (MEDVIS_MAIN_UNSHADED: several inputs where only overlays shade, vtkMedVisOverlays.h).
+#if defined(MEDVIS_SHADE) && !defined(MEDVIS_MAIN_UNSHADED)
+#define MEDVIS_MAIN_SHADE 1
+#endif
+
+#if defined(MEDVIS_MAIN_SHADE) || defined(MEDVIS_GRADIENT_OPACITY) || defined(MEDVIS_BLEND_IsoSurface) || defined(MEDVIS_TF2D) || defined(MEDVIS_COMPONENT_GO) || defined(MEDVIS_LABEL_GO)
 #define MEDVIS_GRADIENT 1
 // On-the-fly gradients (no gradient volume): central differences of the interpolated field one
 // voxel away along each index axis, in data units per world unit (vtkMedVisShading.h defines

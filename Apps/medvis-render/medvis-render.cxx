@@ -82,14 +82,16 @@ const char* const UsageText =
   "  --clip px,py,pz,nx,ny,nz  a clip plane through p with normal n (world coordinates, mm);\n"
   "                          repeatable; keeps the normal's side\n"
   "  --cut-away              remove the region bounded by the planes instead\n"
+  "  --shade                 shade the volume (gradient lighting, the renderer's headlight;\n"
+  "                          composite only: projections ignore it)\n"
   "  --labels FILE           a label map over the volume (.vti/.mha/.mhd/.nrrd/.nhdr/.nii/\n"
   "                          .nii.gz, 8- or 16-bit integers, the volume's box): each label\n"
   "                          1..255 present in colour (a fixed palette), with the preset's\n"
   "                          opacity; label 0 as the preset shows it\n"
   "  --overlay FILE          a second volume fused over the input (a DICOM folder or a\n"
   "                          volume file as INPUT, one component, in the same world frame:\n"
-  "                          LPS mm), e.g. a PET over a CT; composite, mip or minip,\n"
-  "                          unshaded (shading is not supported with an overlay yet)\n"
+  "                          LPS mm), e.g. a PET over a CT; composite, mip or minip\n"
+  "  --overlay-shade         shade the overlay too (its own gradient, the same light)\n"
   "  --overlay-preset NAME   the overlay's preset (default: one for its modality)\n"
   "  --overlay-window W,L    the overlay's window width and level in its data units\n"
   "                          (default: the overlay preset's)\n"
@@ -397,6 +399,8 @@ struct Options
   double Window = 0.0, Level = 0.0;
   std::vector<std::vector<double>> Clips;
   bool CutAway = false;
+  bool Shade = false;
+  bool OverlayShade = false;
   std::string Labels;
   std::string Overlay;
   std::string OverlayPreset;
@@ -446,6 +450,14 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
     else if (arg == "--cut-away")
     {
       o.CutAway = true;
+    }
+    else if (arg == "--shade")
+    {
+      o.Shade = true;
+    }
+    else if (arg == "--overlay-shade")
+    {
+      o.OverlayShade = true;
     }
     else if (arg == "--quiet")
     {
@@ -617,9 +629,10 @@ int ParseOptions(int argc, char* argv[], Options& o, bool& help)
       return Fail(ExitUsage, "one input only (got " + o.Input + " and " + arg + ")");
     }
   }
-  if (o.Overlay.empty() && (!o.OverlayPreset.empty() || o.OverlayWindow > 0.0))
+  if (o.Overlay.empty() && (!o.OverlayPreset.empty() || o.OverlayWindow > 0.0 || o.OverlayShade))
   {
-    return Fail(ExitUsage, "--overlay-preset and --overlay-window need --overlay FILE");
+    return Fail(
+      ExitUsage, "--overlay-preset, --overlay-window and --overlay-shade need --overlay FILE");
   }
   return -1;
 }
@@ -1009,6 +1022,7 @@ int main(int argc, char* argv[])
   {
     mapper->SetClippingModeToCutAway();
   }
+  property->SetShade(opt.Shade ? 1 : 0); // (with an overlay too: vtkMedVisOverlays.h)
   vtkSmartPointer<vtkImageData> labels;
   if (!opt.Labels.empty())
   {
@@ -1130,13 +1144,12 @@ int main(int argc, char* argv[])
     {
       return Fail(ExitUnknownPreset, "cannot apply overlay preset " + overlayPreset);
     }
-    overlayProperty->ShadeOff(); // (shading is not supported with overlays)
+    overlayProperty->SetShade(opt.OverlayShade ? 1 : 0); // its own gradient, the same lights
     double overlayWindow[2];
     presetTarget->GetWindow(overlayWindow);
     mapper->SetOverlayInputData(1, overlay);
     mapper->SetOverlayProperty(1, overlayProperty);
     mapper->SetOverlayWindow(1, overlayWindow[0], overlayWindow[1]);
-    property->ShadeOff();
     int overlayDims[3];
     overlay->GetDimensions(overlayDims);
     info("overlay: %s, %dx%dx%d %s, preset %s, window %g..%g (W %g, L %g)\n",

@@ -1498,6 +1498,11 @@ bool vtkMedVisReferenceRaycaster::RenderOverlays(
   scene.Image = image;
   scene.BlendMode = blend;
   scene.StepsPerVoxel = this->StepsPerVoxel;
+  scene.Lights = this->Lights;
+  // Cut faces as for one input: the reference's own setting, or the mapper's.
+  scene.CutFaces = this->CutFaceShading || (settings && settings->GetCutFaceShading());
+  scene.CutFaceThickness =
+    this->CutFaceShading || !settings ? this->CutFaceThickness : settings->GetCutFaceThickness();
   scene.Width = this->Size[0];
   scene.Height = this->Size[1];
   if (scene.Width <= 0 || scene.Height <= 0)

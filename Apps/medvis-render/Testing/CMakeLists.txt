@@ -243,6 +243,17 @@ medvis_render_test(Overlay
   ARGS "${volumes}/phantom.vti" --overlay "${volumes}/phantom.mha" --overlay-preset "red vessels"
        --overlay-window 600,300 --size 128x128 --zoom 1.6 -o "${out}/render-overlay.png")
 set_tests_properties(MedVis.Render.Overlay PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
+# The same fusion with both inputs shaded (--shade, --overlay-shade): it renders and differs from
+# the unshaded baseline (the shaded numerics: MedVis.TestMedVisRaycastOverlays.shading).
+medvis_render_test(OverlayShaded
+  MATCH "overlay: phantom.mha, 32x32x32 short, preset Red Vessels, window 0..600 \\(W 600, L 300\\)"
+        "wrote "
+  CHECKS --compare "${out}/render-overlay-shaded.png" "${MEDVIS_BASELINE_DIR}/MedVisRenderOverlay.png"
+         --expect-different
+  ARGS "${volumes}/phantom.vti" --overlay "${volumes}/phantom.mha" --overlay-preset "red vessels"
+       --overlay-window 600,300 --shade --overlay-shade --size 128x128 --zoom 1.6
+       -o "${out}/render-overlay-shaded.png")
+set_tests_properties(MedVis.Render.OverlayShaded PROPERTIES FIXTURES_REQUIRED medvis_render_volumes)
 medvis_render_test(ErrorOverlayAdditive RC 1
   MATCH "error: rendering failed: With overlays \\(several inputs\\): only composite, maximum and minimum"
   ARGS "${volumes}/phantom.vti" --overlay "${volumes}/phantom.mha" --mode additive --size 64x64
@@ -252,7 +263,7 @@ set_tests_properties(MedVis.Render.ErrorOverlayAdditive PROPERTIES
 medvis_render_test(ErrorOverlayMissing RC 4 MATCH "error: /no/such/pet.nrrd does not exist"
   ARGS --overlay /no/such/pet.nrrd --size 64x64 -o "${out}/never.png")
 medvis_render_test(ErrorOverlayWindowAlone RC 2
-  MATCH "error: --overlay-preset and --overlay-window need --overlay FILE"
+  MATCH "error: --overlay-preset, --overlay-window and --overlay-shade need --overlay FILE"
   ARGS --overlay-window 8,4 --size 64x64 -o "${out}/never.png")
 medvis_render_test(ErrorLabelsMissing RC 4 MATCH "error: /no/such/labels.nrrd does not exist"
   ARGS --labels /no/such/labels.nrrd --size 64x64 -o "${out}/never.png")

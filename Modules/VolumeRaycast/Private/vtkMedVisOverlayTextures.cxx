@@ -262,6 +262,32 @@ void vtkMedVisOverlayTextures::SetUniforms(
     "in_overlayBelowMask", n, reinterpret_cast<const float(*)[4]>(belowMask.data()));
   program->SetUniform4fv(
     "in_overlayAboveMask", n, reinterpret_cast<const float(*)[4]>(aboveMask.data()));
+  if (overlays.ShadeMask() == 0)
+  {
+    return; // (no overlay shades: the variant has none of the uniforms below)
+  }
+  // Shading (vtkMedVisOverlays.h): each overlay's voxel in its own texture frame, its index
+  // gradient -> world gradient, its material (the lights are input 0's uniforms, shared).
+  // (a mat4 each: vtkShaderProgram has no mat3 arrays; the shader takes its mat3)
+  std::vector<float> texel(3 * n), toWorld(16 * n), material(4 * n);
+  for (int k = 0; k < n; ++k)
+  {
+    const medvis::OverlayInput& o = overlays.Inputs[k];
+    const glm::mat4 g(glm::mat3(o.GradientToWorld));
+    std::copy(&g[0][0], &g[0][0] + 16, &toWorld[16 * k]);
+    for (int a = 0; a < 3; ++a)
+    {
+      texel[3 * k + a] = static_cast<float>(1.0 / o.Dims[a]);
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      material[4 * k + c] = static_cast<float>(o.Material[c]);
+    }
+  }
+  program->SetUniform3fv("in_overlayTexel", n, reinterpret_cast<const float(*)[3]>(texel.data()));
+  program->SetUniformMatrix4x4v("in_overlayGradientToWorld", n, toWorld.data());
+  program->SetUniform4fv(
+    "in_overlayMaterial", n, reinterpret_cast<const float(*)[4]>(material.data()));
 }
 
 //------------------------------------------------------------------------------

@@ -1,10 +1,13 @@
 #include "Private/vtkMedVisOverlays.h"
 
+#include "Private/vtkMedVisShading.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -12,6 +15,25 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+
+namespace
+{
+// A gradient-opacity function that is 1 everywhere changes nothing (as vtkMedVisRenderRequest
+// and the reference raycaster treat input 0's).
+bool IsConstantOne(vtkPiecewiseFunction* f)
+{
+  double node[4];
+  for (int i = 0; f && i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return false;
+    }
+  }
+  return f != nullptr && f->GetSize() > 0;
+}
+}
 
 namespace medvis
 {
@@ -79,9 +101,10 @@ bool SetUpOverlays(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, const Over
   {
     return refuse("2D transfer functions are not supported.");
   }
-  if (main.Shade || main.GradientOpacity)
+  if (main.GradientOpacity)
   {
-    return refuse("shading and gradient opacity are not supported yet (input 0's property).");
+    return refuse("gradient opacity is not supported (input 0's property has a gradient "
+                  "opacity function; shading is).");
   }
   if (main.Cropping)
   {
@@ -148,10 +171,19 @@ bool SetUpOverlays(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, const Over
     {
       return refuse(name.str() + "2D transfer functions are not supported.");
     }
-    if (o.Property->GetShade(0))
+    if (o.Property->HasGradientOpacity(0) && !o.Property->GetDisableGradientOpacity(0) &&
+      !IsConstantOne(o.Property->GetGradientOpacity(0)))
     {
-      return refuse(name.str() + "shading is not supported yet.");
+      return refuse(name.str() +
+        "gradient opacity is not supported (its property has a gradient opacity function; "
+        "shading is).");
     }
+    // Shading: composite only, as for one input (MIP and MinIP ignore it); its own material.
+    o.Shade = blend == vtkVolumeMapper::COMPOSITE_BLEND && o.Property->GetShade(0) != 0;
+    o.Material[0] = o.Property->GetAmbient(0);
+    o.Material[1] = o.Property->GetDiffuse(0);
+    o.Material[2] = o.Property->GetSpecular(0);
+    o.Material[3] = o.Property->GetSpecularPower(0);
     double window[2];
     mapper->GetOverlayWindow(input, window);
     o.Classes.Window[0] = window[0];
@@ -181,6 +213,7 @@ bool SetUpOverlays(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, const Over
     o.Frames = ComputeVolumeFrames(image, placement);
     o.FromMainTexture = TextureToTexture(out.MainFrames, o.Frames);
     o.FromMainIndex = IndexToIndex(out.MainFrames, o.Frames);
+    o.GradientToWorld = IndexGradientToWorld(o.Frames.IndexToWorld);
     // Its box in input 0's texture frame: the union box grows to hold its corners.
     const glm::dmat4 toMain = glm::inverse(o.FromMainTexture);
     for (int corner = 0; corner < 8; ++corner)

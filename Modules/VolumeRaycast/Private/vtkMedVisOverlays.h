@@ -30,6 +30,28 @@
  *    them per sample, but adds opacity-weighted colours of the already step-corrected opacities
  *    (the picture depends on the step); ours stays the step's continuum limit, as the
  *    multi-component composite does (vtkMedVisComponents.h).
+ *  - Shading (composite; issue 19): each input's sample is classified and, where its own
+ *    property shades (GetShade(0)), shaded with its own gradient and its own material (its
+ *    property's Ambient, Diffuse, Specular, SpecularPower of component 0) under the same lights
+ *    for all: the renderer's (or the reference's own), as the single-input path uses
+ *    (vtkMedVisShading.h, medvis::Shade). Input i's gradient is vtkMedVisShading.h's central
+ *    difference in its own texture, in its own index frame (+-1 of its voxels, one-sided at its
+ *    own box faces), turned into a world gradient by its own G_i = (L_i^-1)^T, L_i the linear
+ *    part of its index -> world map (for an overlay: vtkVolume matrix * registration *
+ *    direction * spacing), exactly as input 0's is; the view vector and the lights' positions
+ *    are the world ray's, shared by all inputs. With CutFaceShading, every shaded input takes
+ *    the clip plane's normal within CutFaceThickness voxels of input 0 after a segment's start
+ *    on a plane, as input 0 alone does. An input whose property does not shade stays unshaded.
+ *    The shaded colours c_i then combine as above (optical-depth weights; shading changes
+ *    colour, never opacity). Thus two shaded inputs that are the same data on the same grid
+ *    with the same property draw what one shaded input draws with half the unit distance.
+ *    VTK 9.1's vtkMultiVolume (vtkOpenGLGPUVolumeRayCastMapper's multi-volume shader, read in
+ *    Kitware/VTK's sources) also shades each input with its own gradient, in its own texture,
+ *    and its own property's material, but: its gradients are texture-space differences scaled
+ *    by that input's spacing only (no direction matrix, no registration rotation turned into
+ *    the normal), its lights follow the single-volume limitations described in
+ *    vtkMedVisShading.h, and it then adds the step-corrected shaded colours (see above). MIP /
+ *    MinIP ignore shading, as for a single input.
  *  - MIP / MinIP: each input's extreme (of its window-normalised value) over the ray's samples
  *    it covers and its own box entry and exit on each visible segment (so that a ray crossing an
  *    input's box at all samples it, as a single input's ray samples its entry and exit),
@@ -38,9 +60,9 @@
  *    (premultiplied), independent of the inputs' order; an input that covers none of the ray's
  *    samples takes no part. (VTK 9.1's multi-volume has composite only.)
  *  - Refused with several inputs (an error, nothing drawn): other blend modes, multi-component
- *    data, masks and label maps, cropping, 2D transfer functions, shading and gradient opacity,
- *    bricked volumes (atlas); a missing overlay property or function, an overlay that is not
- *    image data or has no point scalars of one component, an empty extent, a singular or
+ *    data, masks and label maps, cropping, 2D transfer functions, gradient opacity (any
+ *    input's), bricked volumes (atlas); a missing overlay property or function, an overlay that is
+ * not image data or has no point scalars of one component, an empty extent, a singular or
  *    non-affine registration matrix. Empty-space skipping: composite leaps over a brick of the
  *    first input only where every overlay's value range over it is invisible too
  *    (vtkMedVisOverlayBricks.h); the brick proxy (it knows the first input's bricks only) and
@@ -87,6 +109,9 @@ struct OverlayInput
   VolumeFrames Frames;               // placed by the vtkVolume's matrix times the registration
   glm::dmat4 FromMainTexture{ 1.0 }; // first input's texture frame -> this input's
   glm::dmat4 FromMainIndex{ 1.0 };   // first input's index frame -> this input's
+  bool Shade = false;                // composite and its property shades (file doc)
+  double Material[4] = { 0.1, 0.7, 0.2, 10.0 }; // ambient, diffuse, specular, specular power
+  glm::dmat3 GradientToWorld{ 1.0 };            // its index gradient -> world gradient
 };
 
 /** What the first input is, for the checks (see the file doc for what is refused). */
@@ -109,6 +134,16 @@ struct OverlaySetUp
   glm::dvec3 BoxMin{ 0.0 };         // bounding box of every input's box, first input's
   glm::dvec3 BoxMax{ 1.0 };         // texture frame
   bool Enabled() const { return !this->Inputs.empty(); }
+  /** Bit k set: overlay k (Inputs[k]) is shaded; 0 when none is. */
+  int ShadeMask() const
+  {
+    int mask = 0;
+    for (size_t k = 0; k < this->Inputs.size(); ++k)
+    {
+      mask |= this->Inputs[k].Shade ? 1 << k : 0;
+    }
+    return mask;
+  }
 };
 
 /**

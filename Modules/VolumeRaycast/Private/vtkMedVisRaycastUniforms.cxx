@@ -321,7 +321,7 @@ void vtkMedVisRaycastUniforms::Set(vtkShaderProgram* program, const vtkMedVisRen
     program->SetUniformMatrix3x3("in_indexToWorldNormal", &normalMatrix[0][0]);
     program->SetUniformf("in_valueScale", static_cast<float>(textures.Encoding.Scale));
   }
-  if (r.In.Shade)
+  if (r.Lit)
   {
     const LightUniforms lights = ToUniforms(r.Lighting);
     SetUniform3fv(program, "in_lightToward", lights.Toward);

@@ -4,6 +4,7 @@
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisOverlays.h"
 #include "Private/vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisShading.h"
 
 #include "Private/vtkMedVisParallelFor.h"
 #include "vtkCamera.h"
@@ -38,6 +39,9 @@ struct Input
   double Lo = 0.0, InvWidth = 1.0;
   double UnitDistance = 1.0;
   glm::dmat4 FromMainIndex{ 1.0 };
+  bool Shade = false;                // its property shades (composite)
+  medvis::Lighting Light;            // the scene's lights, its own material
+  glm::dmat3 GradientToWorld{ 1.0 }; // its index gradient -> world
 
   void SetUp(vtkImageData* image, vtkVolumeProperty* property)
   {
@@ -124,6 +128,17 @@ struct Input
   {
     medvis::ClassifyReference(this->Table.data(), this->C, t, rgba);
   }
+
+  // World gradient at input 0's index point p (vtkMedVisShading.h's, in this input's own index
+  // frame); 0 where a neighbour is NaN (shaded as flat, as the shader does).
+  glm::dvec3 Gradient(const glm::dvec3& p) const
+  {
+    const glm::dvec3 q = glm::dvec3(this->FromMainIndex * glm::dvec4(p, 1.0));
+    const glm::ivec3 dims(this->Dims[0], this->Dims[1], this->Dims[2]);
+    const glm::dvec3 g = this->GradientToWorld *
+      medvis::IndexGradient([this](const glm::dvec3& x) { return this->Sample(x); }, q, dims);
+    return std::isnan(g.x) || std::isnan(g.y) || std::isnan(g.z) ? glm::dvec3(0.0) : g;
+  }
 };
 
 bool IsConstantOne(vtkPiecewiseFunction* f)
@@ -172,6 +187,12 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
     return false;
   }
   inputs[0].SetUp(scene.Image, property);
+  // Shading (vtkMedVisOverlays.h): the same lights for all, each input's own material.
+  medvis::Lighting lighting;
+  medvis::SetUpLighting(property, scene.Renderer, scene.Lights, lighting);
+  inputs[0].Shade = composite && lighting.Shade;
+  inputs[0].Light = lighting;
+  inputs[0].GradientToWorld = IndexGradientToWorld(setUp.MainFrames.IndexToWorld);
   double minSpacing = Inf;
   auto smallest = [&](const VolumeFrames& frames)
   {
@@ -187,6 +208,13 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
     inputs[k + 1].C = o.Classes;
     inputs[k + 1].SetUp(o.Image, o.Property);
     inputs[k + 1].FromMainIndex = o.FromMainIndex;
+    inputs[k + 1].Shade = o.Shade;
+    inputs[k + 1].Light = lighting;
+    inputs[k + 1].Light.Ambient = o.Material[0];
+    inputs[k + 1].Light.Diffuse = o.Material[1];
+    inputs[k + 1].Light.Specular = o.Material[2];
+    inputs[k + 1].Light.SpecularPower = o.Material[3];
+    inputs[k + 1].GradientToWorld = o.GradientToWorld;
     smallest(o.Frames);
   }
   const double stepWorld = minSpacing / scene.StepsPerVoxel;
@@ -202,6 +230,13 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
   TransformClipPlanes(scene.Mapper->GetClippingPlanes(), frames.IndexToWorld, clip);
   const int clipMode = scene.Settings->GetClippingMode();
   const bool mip = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  bool anyShade = false;
+  for (const Input& in : inputs)
+  {
+    anyShade = anyShade || in.Shade;
+  }
+  const bool cutFaces = anyShade && scene.CutFaces && !clip.Planes.empty();
+  const glm::dmat3 mainGradientToWorld = inputs[0].GradientToWorld;
 
   medvis::ParallelFor(0, scene.Height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
@@ -246,6 +281,8 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
             clip.Planes, clipMode, origin, dir, std::max(0.0, s0), std::min(1.0, s1), segments);
           const double worldPerS = glm::length(indexToWorldLinear * dir);
           const double ds = stepWorld / worldPerS;
+          const glm::dvec3 toEye = -glm::normalize(indexToWorldLinear * dir);
+          const double indexPerS = glm::length(dir); // input 0's voxels per unit of s
           double acc[4] = { 0, 0, 0, 0 };
           std::fill(found.begin(), found.end(), 0);
           std::fill(extreme.begin(), extreme.end(), mip ? -Inf : Inf);
@@ -267,6 +304,10 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
             const double a = segments[2 * k], b = segments[2 * k + 1];
             const int steps = std::max(1, static_cast<int>(std::ceil((b - a) / ds)));
             const double d = (b - a) / steps;
+            // A segment that starts on a clip plane: its first voxels' normal (cut faces).
+            glm::dvec3 cutNormal(0.0);
+            const bool onCutFace = cutFaces && a > std::max(0.0, s0) + 1e-12 &&
+              CutFaceNormal(clip.Planes, origin + a * dir, mainGradientToWorld, toEye, cutNormal);
             if (!composite)
             {
               takeExtremes(a);
@@ -309,6 +350,24 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
                 if (c[3] <= 0.0)
                 {
                   continue;
+                }
+                if (in.Shade)
+                {
+                  glm::dvec3 normal(0.0);
+                  if (onCutFace && (s - a) * indexPerS < scene.CutFaceThickness)
+                  {
+                    normal = cutNormal;
+                  }
+                  else
+                  {
+                    const glm::dvec3 g = in.Gradient(p);
+                    normal = glm::length(g) > 0.0 ? -glm::normalize(g) : glm::dvec3(0.0);
+                  }
+                  const glm::dvec3 shaded = Shade(in.Light, glm::dvec3(c[0], c[1], c[2]), normal,
+                    glm::dvec3(frames.IndexToWorld * glm::dvec4(p, 1.0)), toEye);
+                  c[0] = shaded.x;
+                  c[1] = shaded.y;
+                  c[2] = shaded.z;
                 }
                 if (c[3] >= 1.0)
                 {

@@ -13,11 +13,20 @@
  * step's opacity 1 - exp(-sigma d); MIP / MinIP: each input's extreme over its covered midpoints
  * and the segments' end points, classified, combined as the file doc of vtkMedVisOverlays.h says.
  *
- * What it does not: leap over empty space, refine adaptively, shade (refused with several
- * inputs), write a depth image (the caller fills it with 1), or report (it returns a message).
+ * Shading (composite): each input whose property shades is shaded at each midpoint with its own
+ * gradient (medvis::IndexGradient of its own exact field in its own index frame, times its own
+ * medvis::IndexGradientToWorld) and material under the scene's lights (medvis::SetUpLighting:
+ * the renderer's, or `Lights`), medvis::Shade; with cut faces, within CutFaceThickness voxels of
+ * input 0 after a segment's start on a clip plane, every shaded input takes the plane's normal
+ * (medvis::CutFaceNormal), as vtkMedVisOverlays.h defines.
+ *
+ * What it does not: leap over empty space, refine adaptively, gradient opacity (refused with
+ * several inputs), write a depth image (the caller fills it with 1), or report (it returns a
+ * message).
  *
  * Cost: one double copy of every input; per pixel (ray length / step) samples, each one
- * interpolation and table lookup per covering input; rows in parallel.
+ * interpolation and table lookup per covering input, and six more interpolations per visible
+ * sample of a shaded input; rows in parallel.
  */
 #ifndef vtkMedVisReferenceOverlays_h
 #define vtkMedVisReferenceOverlays_h
@@ -25,6 +34,7 @@
 #include <string>
 
 class vtkImageData;
+class vtkLightCollection;
 class vtkMedVisRaycastMapper;
 class vtkRenderer;
 class vtkVolume;
@@ -41,6 +51,9 @@ struct ReferenceOverlaysScene
   vtkImageData* Image = nullptr;              // input 0
   int BlendMode = 0;
   int StepsPerVoxel = 16;
+  vtkLightCollection* Lights = nullptr; // nullptr: the renderer's (medvis::SetUpLighting)
+  bool CutFaces = false;                // cut faces shaded with the plane's normal ...
+  double CutFaceThickness = 1.0;        // ... over this many voxels of input 0
   int Width = 0;
   int Height = 0;
 };

@@ -487,7 +487,11 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
-  r.CutFaces = r.In.Shade && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
+  // Several inputs (vtkMedVisOverlays.h): any shaded input brings the lights; each input is
+  // shaded, or not, by its own property (the variant compiles the shaded ones only).
+  r.OverlayShade = r.In.Overlays.ShadeMask();
+  r.Lit = r.In.Shade || r.OverlayShade != 0;
+  r.CutFaces = r.Lit && composite && !r.In.TwoD && r.Clipping && mapper->GetCutFaceShading();
   r.NeedGradient = r.In.Shade || r.In.GradientOpacity || r.In.TwoD || r.Iso ||
     r.In.Comp.AnyGradientOpacity || (r.In.Mask.Enabled && r.In.Mask.GradientOpacity);
   r.Cropping = r.Geo.Crop.Enabled;
@@ -512,7 +516,7 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   // label map's rows mix into row 0, whose component reads the bricks' label sets.)
   r.MaskBricks = r.Masked && r.Leap && resources.LabelBricks && prefixModes &&
     (r.In.Components == 1 || r.In.Mask.Labels);
-  if (r.In.Shade)
+  if (r.Lit)
   {
     medvis::SetUpLighting(r.In.Property, renderer, nullptr, r.Lighting);
   }
@@ -560,7 +564,10 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   v.GhostFaces = this->GhostFaces;
   // Lights (VTK's, in world coordinates): the count is part of the variant; with none switched
   // on and no automatic headlight, one dark light (the ambient term alone).
-  v.Lights = this->In.Shade ? std::max<int>(1, static_cast<int>(this->Lighting.Lights.size())) : 0;
+  v.Lights = this->Lit ? std::max<int>(1, static_cast<int>(this->Lighting.Lights.size())) : 0;
+  // With overlays: which inputs shade (no gradient code for the others).
+  v.MainUnshaded = this->Lit && !this->In.Shade;
+  v.OverlayShade = this->OverlayShade;
   v.GradientOpacity = this->In.GradientOpacity;
   v.IsoCount = this->Iso ? static_cast<int>(this->In.IsoValues.size()) : 0;
   v.TransferFunction2D = this->In.TwoD;

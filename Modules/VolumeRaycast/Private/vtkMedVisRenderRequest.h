@@ -139,6 +139,8 @@ public:
   bool UseDepth = false;      // rays stop at the opaque scene's depth
   bool Clipping = false;      // at least one useful clip plane
   bool CutAway = false;       // cut-away clipping mode (else keep)
+  bool Lit = false;           // the lights apply: In.Shade, or an overlay shades
+  int OverlayShade = 0;       // bit k: overlay k shades (In.Overlays.ShadeMask())
   bool CutFaces = false;      // cut faces shaded with the plane's normal
   bool Cropping = false;      // the cropping regions cut the rays (vtkMedVisCropping.h)
   bool Slice = false;         // slice blending: one point per ray on the slice plane
@@ -159,7 +161,7 @@ public:
   bool MaskBricks = false;    // ... and leaping reads the bricks' label sets
   bool DepthOut = false;      // the first visible sample's depth is written (RenderToImage)
 
-  medvis::Lighting Lighting; // when In.Shade: material and lights (medvis::SetUpLighting)
+  medvis::Lighting Lighting; // when Lit: input 0's material and the lights (SetUpLighting)
   int MaxSteps = 0;
   double Window[2] = { 0.0, 1.0 }; // the value window, data units
   double Width = 1.0;              // Window[1] - Window[0]

@@ -122,6 +122,14 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_OVERLAYS " << this->Overlays << "\n";
   }
+  if (this->OverlayShade != 0)
+  {
+    defines << "#define MEDVIS_OVERLAY_SHADE " << this->OverlayShade << "\n";
+  }
+  if (this->MainUnshaded)
+  {
+    defines << "#define MEDVIS_MAIN_UNSHADED 1\n";
+  }
   return defines.str();
 }
 

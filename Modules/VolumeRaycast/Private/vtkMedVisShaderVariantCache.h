@@ -63,6 +63,8 @@ struct vtkMedVisShaderVariant
   bool ComponentGradientOpacity = false; // MEDVIS_COMPONENT_GO (per-component tables)
   bool Atlas = false;                    // MEDVIS_ATLAS (vtkMedVisBrickAtlas)
   int Overlays = 0;                      // MEDVIS_OVERLAYS when > 0 (vtkMedVisOverlays.h)
+  int OverlayShade = 0;                  // MEDVIS_OVERLAY_SHADE (bit k: overlay k shades)
+  bool MainUnshaded = false;             // MEDVIS_MAIN_UNSHADED (lights for overlays only)
 
   /** The variant's `#define` lines (also its key in the cache). */
   std::string Defines() const;

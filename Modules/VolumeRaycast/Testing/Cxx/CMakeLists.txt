@@ -266,10 +266,10 @@ set_tests_properties(MedVis.Image.TestMedVisLabelMapCT PROPERTIES TIMEOUT 300 LA
 
 # Several inputs in one picture (issue 19): identical inputs against one, against the reference
 # (rotated, shifted, differently spaced grids, no overlap, camera inside, clip planes, MIP, MinIP,
-# three overlays), windowing without uploads, skipping exact (on = off), refused setups; a synthetic PET derived from the
+# three overlays), shaded inputs against the reference, windowing without uploads, skipping exact (on = off), refused setups; a synthetic PET derived from the
 # real CT fused over it (TestMedVisRaycastOverlays.cxx says how) against its baseline and the
 # reference.
-foreach(group IN ITEMS same reference windowing skipping bad)
+foreach(group IN ITEMS same reference shading windowing skipping bad)
   add_test(NAME MedVis.TestMedVisRaycastOverlays.${group}
     COMMAND ${driver} TestMedVisRaycastOverlays -group ${group} -T "${temporary}")
   set_tests_properties(MedVis.TestMedVisRaycastOverlays.${group} PROPERTIES TIMEOUT 300
@@ -281,6 +281,15 @@ add_test(NAME MedVis.Image.TestMedVisOverlayPETCT
     -max-rmse 0.3 -max-error 4)
 set_tests_properties(MedVis.Image.TestMedVisOverlayPETCT PROPERTIES TIMEOUT 300 LABELS "image"
   FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}" SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
+# The same fusion with both inputs shaded (each its own gradient and material): its baseline and
+# the reference.
+add_test(NAME MedVis.Image.TestMedVisOverlayPETCTShaded
+  COMMAND ${driver} TestMedVisRaycastOverlays -group petct -shade -data "${MEDVIS_DATA_DIR}"
+    -V "${MEDVIS_BASELINE_DIR}/TestMedVisOverlayPETCTShaded.png" -T "${temporary}"
+    -max-rmse 0.3 -max-error 4)
+set_tests_properties(MedVis.Image.TestMedVisOverlayPETCTShaded PROPERTIES TIMEOUT 300
+  LABELS "image" FAIL_REGULAR_EXPRESSION "${medvis_fail_regex}"
+  SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE})
 
 # A representative subset of the image scenes (which run through the EGL window: DISPLAY is
 # unset) rendered again in other windows against the SAME baselines, threshold and numeric bounds;

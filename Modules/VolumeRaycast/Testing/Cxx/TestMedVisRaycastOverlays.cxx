@@ -5,6 +5,10 @@
 //   reference  the mapper against vtkMedVisReferenceRaycaster: overlays rotated, shifted and
 //              differently spaced, partial and no overlap, the camera inside one, clip planes
 //              (world, cutting every input), MIP and MinIP, another scalar type, three overlays
+//   shading    shaded inputs against the reference (each input its own gradient and material,
+//              the renderer's lights): both inputs shaded, only the overlay, only input 0, a
+//              rotated/shifted overlay with a clip plane (and cut faces), three overlays under
+//              two scene lights, MIP ignoring shading; shading on and off is its own variant
 //   windowing  SetOverlayWindow changes the picture with no upload and no shader build, and the
 //              result matches the reference
 //   skipping   empty-space skipping with overlays (composite) is exact: every reference case and
@@ -13,7 +17,9 @@
 //   bad        refused setups: an error, nothing drawn, no GL error
 //   petct      a synthetic PET derived at test time from the shared whole-body CT, fused over the
 //              CT (see PetFromCT): its baseline (-V, -max-rmse, -max-error) and the reference
-//   TestMedVisRaycastOverlays -group <name> [-data <shared/data> -V <png> -max-rmse R -max-error E]
+//              (-shade: both inputs shaded, against their own baseline and the reference)
+//   TestMedVisRaycastOverlays -group <name> [-data <shared/data> -V <png> -max-rmse R -max-error E
+//                                            -shade]
 #include "MedVisReferenceCase.h"
 
 #include "Private/vtkMedVisOpenGL.h"
@@ -21,6 +27,7 @@
 #include "vtkDICOMImageReader.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMedVisImageMetrics.h"
 #include "vtkMedVisRaycastMapper.h"
@@ -382,6 +389,166 @@ bool AgainstReference(Scene& scene, vtkImageData* shot, double maxRmse, double m
     worst <= maxError;
 }
 
+// A material unlike the default (and unlike input 0's ShadeMaterial), to tell the inputs apart.
+void ShadeMaterial(
+  vtkVolumeProperty* p, double ambient, double diffuse, double specular, double power)
+{
+  p->ShadeOn();
+  p->SetAmbient(ambient);
+  p->SetDiffuse(diffuse);
+  p->SetSpecular(specular);
+  p->SetSpecularPower(power);
+}
+
+std::vector<Case> ShadingCases()
+{
+  static const double z[3] = { 0, 0, 1 }, tilt[3] = { 1, 1, 0 };
+  static const double c[3] = { 28.75, 28.75, 28.75 };
+  static const double shift[3] = { 22, 12, -6 };
+  return {
+    { "both-shaded", "input 0 and the rotated, shifted overlay shaded, each its own material",
+      [](ReferenceScene& s)
+      {
+        ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
+        ShadeMaterial(
+          AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift)), 0.3, 0.6, 0.6, 40.0);
+      } },
+    { "overlay-shaded", "only the overlay shaded: input 0 stays flat",
+      [](ReferenceScene& s)
+      {
+        ShadeMaterial(
+          AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift)), 0.3, 0.6, 0.6, 40.0);
+      } },
+    { "main-shaded", "only input 0 shaded: the overlay stays flat",
+      [](ReferenceScene& s)
+      {
+        ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
+        AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+      } },
+    { "clip-shaded", "rotated, shifted overlay, a world clip plane, both shaded",
+      [](ReferenceScene& s)
+      {
+        ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
+        ShadeMaterial(
+          AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift)), 0.3, 0.6, 0.6, 40.0);
+        medvistest::Plane(s, 35, 30, 30, -0.6, 0.3, 0.74);
+      } },
+    { "cut-faces", "as clip-shaded, the cut faces shaded with the plane's normal",
+      [](ReferenceScene& s)
+      {
+        ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
+        ShadeMaterial(
+          AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift)), 0.3, 0.6, 0.6, 40.0);
+        medvistest::Plane(s, 35, 30, 30, -0.6, 0.3, 0.74);
+        s.Mapper->CutFaceShadingOn();
+        s.Mapper->SetCutFaceThickness(2.0);
+      } },
+    { "three-lights", "three overlays (1 and 3 shaded), a directional and a positional light",
+      [](ReferenceScene& s)
+      {
+        const double a[3] = { 22, 12, -6 }, b[3] = { -20, 15, 5 }, d[3] = { 5, -25, 18 };
+        ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
+        ShadeMaterial(AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, a)), 0.3, 0.6, 0.6, 40.0);
+        AddOverlay(s, 2, OtherSphere(VTK_SHORT), Rigid(-40, z, c, b), 0.0, 255.0);
+        ShadeMaterial(
+          AddOverlay(s, 3, medvistest::Sphere(20), Rigid(60, tilt, c, d)), 0.1, 0.9, 0.2, 10.0);
+        vtkNew<vtkLight> key; // directional, from the upper left, warm
+        key->SetLightTypeToSceneLight();
+        key->SetPosition(-100, -80, 120);
+        key->SetFocalPoint(30, 30, 30);
+        key->SetColor(1.0, 0.9, 0.8);
+        vtkNew<vtkLight> bulb; // positional, near the overlays, attenuated
+        bulb->SetLightTypeToSceneLight();
+        bulb->PositionalOn();
+        bulb->SetConeAngle(180.0);
+        bulb->SetPosition(90, -30, 70);
+        bulb->SetFocalPoint(30, 30, 30);
+        bulb->SetAttenuationValues(1.0, 0.002, 0.0);
+        bulb->SetIntensity(0.7);
+        s.Renderer->AddLight(key);
+        s.Renderer->AddLight(bulb);
+        s.Width = s.Height = 80;
+      } },
+    { "direction-shaded",
+      "a shaded overlay with its own direction matrix and anisotropic spacing, registered",
+      [](ReferenceScene& s)
+      {
+        // The sphere on 24 x 24 x 24 points of spacing 2.5 x 2 x 3, its axes turned by 30 deg
+        // about z (the normals must turn with them: its gradient goes through its own frame).
+        vtkSmartPointer<vtkImageData> image = OtherSphere();
+        image->SetSpacing(2.5, 2.0, 3.0);
+        const double a = 30.0 * 3.14159265358979323846 / 180.0;
+        const double direction[9] = { std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0,
+          0, 1 };
+        image->SetDirectionMatrix(direction);
+        ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
+        ShadeMaterial(AddOverlay(s, 1, image, Rigid(-20, tilt, c, shift)), 0.3, 0.6, 0.6, 40.0);
+      } },
+    { "mip-shaded", "MIP with both properties shaded: shading plays no part, as for one input",
+      [](ReferenceScene& s)
+      {
+        ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
+        ShadeMaterial(
+          AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift)), 0.3, 0.6, 0.6, 40.0);
+        s.Mapper->SetBlendModeToMaximumIntensity();
+      } },
+  };
+}
+
+int RunShading()
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  for (const Case& c : ShadingCases())
+  {
+    ReferenceScene s;
+    const medvistest::ReferenceResult m =
+      medvistest::RenderAgainstReference(c.SetUp, window, renderer, s);
+    renderer->RemoveAllLights(); // (a case's own lights stay with it)
+    const bool passed = m.Compared && m.Drew && !m.GLError && m.Errors == 0 && m.Garbage == 0 &&
+      m.RMSE <= s.MaxRMSE && m.MaxError <= s.MaxError && m.Footprint > 100;
+    std::printf("%-16s rmse %6.2f/%-5g max %6.1f/%-5g garbage %lld footprint %6lld  mapper %.2fs "
+                "ref %.2fs %s  (%s)\n",
+      c.Name, m.RMSE, s.MaxRMSE, m.MaxError, s.MaxError, m.Garbage, m.Footprint, m.MapperSeconds,
+      m.ReferenceSeconds, passed ? "ok" : "FAIL", c.What);
+    MEDVIS_CHECK_MSG(passed,
+      c.Name << ": drew " << m.Drew << ", compared " << m.Compared << ", mapper errors " << m.Errors
+             << " (" << m.LastError << "), worst at " << m.Worst[0] << "," << m.Worst[1]);
+  }
+  // Shading is its own variant: turning an overlay's shading on builds one program, turning it
+  // off again goes back to the unshaded one (no build) and the unshaded picture, pixel for pixel.
+  // Shading changes the picture (the comparisons above can fail).
+  {
+    Scene s;
+    vtkNew<vtkVolumeProperty> p;
+    OverlayProperty(p);
+    const double tilt[3] = { 1, 1, 0 }, c[3] = { 28.75, 28.75, 28.75 }, shift[3] = { 22, 12, -6 };
+    s.Mapper->SetOverlayInputData(1, OtherSphere());
+    s.Mapper->SetOverlayProperty(1, p);
+    s.Mapper->SetOverlayMatrix(1, Rigid(25, tilt, c, shift));
+    vtkSmartPointer<vtkImageData> flat = s.Render();
+    const vtkIdType builds = s.Mapper->GetShaderBuildCount();
+    ShadeMaterial(p, 0.3, 0.6, 0.6, 40.0);
+    vtkSmartPointer<vtkImageData> shaded = s.Render();
+    const vtkIdType shadedBuilds = s.Mapper->GetShaderBuildCount() - builds;
+    p->ShadeOff();
+    vtkSmartPointer<vtkImageData> again = s.Render();
+    const vtkIdType againBuilds = s.Mapper->GetShaderBuildCount() - builds - shadedBuilds;
+    const double changed = medvistest::MaxDifference(flat, shaded);
+    const double back = medvistest::MaxDifference(flat, again);
+    std::printf("variants: overlay shading on built %lld program(s), off again %lld; shaded "
+                "differs by %.0f/255, unshaded again by %.0f/255 (must be 0)\n",
+      static_cast<long long>(shadedBuilds), static_cast<long long>(againBuilds), 255.0 * changed,
+      255.0 * back);
+    CHECK(s.Mapper->GetLastRenderDrew() && s.Observer->Errors == 0);
+    CHECK(shadedBuilds == 1 && againBuilds == 0 && changed > 8.0 / 255.0 && back == 0.0);
+  }
+  return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
 int RunSame()
 {
   // One input, unit distance 1.
@@ -411,6 +578,36 @@ int RunSame()
     const double other = medvistest::MaxDifference(single, c.Render());
     std::printf("  (one input at u = 2 differs by %.1f/255: the check can fail)\n", 255.0 * other);
     CHECK(other > 4.0 / 255.0);
+  }
+  // Shaded: each input shaded with its own gradient (here the same) and material (the same):
+  // the shaded colours are equal, so two identical shaded inputs draw one shaded input at u / 2.
+  {
+    Scene a;
+    a.Property->SetScalarOpacityUnitDistance(1.0);
+    ShadeMaterial(a.Property, 0.2, 0.7, 0.4, 20.0);
+    vtkSmartPointer<vtkImageData> single = a.Render();
+    CHECK(a.Mapper->GetLastRenderDrew() && a.Observer->Errors == 0);
+    Scene b;
+    b.Property->SetScalarOpacityUnitDistance(2.0);
+    ShadeMaterial(b.Property, 0.2, 0.7, 0.4, 20.0);
+    vtkNew<vtkVolumeProperty> twin;
+    twin->DeepCopy(b.Property);
+    b.Mapper->SetOverlayInputData(1, b.Image);
+    b.Mapper->SetOverlayProperty(1, twin);
+    vtkSmartPointer<vtkImageData> twice = b.Render();
+    CHECK(b.Mapper->GetLastRenderDrew() && b.Observer->Errors == 0);
+    const double shaded = medvistest::MaxDifference(single, twice);
+    std::printf("composite, shaded: two identical shaded inputs (u = 2) against one (u = 1): max "
+                "difference %.2f/255 (bound 1)\n",
+      255.0 * shaded);
+    MEDVIS_CHECK_MSG(
+      shaded <= 1.0 / 255.0 + 1e-9, "two identical shaded inputs differ from one shaded input");
+    // Against the unshaded single input: shading shows (the check can fail).
+    Scene c;
+    c.Property->SetScalarOpacityUnitDistance(1.0);
+    const double flat = medvistest::MaxDifference(single, c.Render());
+    std::printf("  (the unshaded input differs by %.1f/255: the check can fail)\n", 255.0 * flat);
+    CHECK(flat > 4.0 / 255.0);
   }
   return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
@@ -517,12 +714,26 @@ int RunBad()
         s.Mapper->SetOverlayProperty(1, p);
         s.Mapper->SetBlendModeToAdditive();
       } },
-    { "shaded-input-0", "shading",
+    { "gradient-opacity-input-0", "gradient opacity",
       [](Scene& s, vtkVolumeProperty* p)
       {
         s.Mapper->SetOverlayInputData(1, OtherSphere());
         s.Mapper->SetOverlayProperty(1, p);
-        s.Property->ShadeOn();
+        vtkNew<vtkPiecewiseFunction> go;
+        go->AddPoint(0.0, 0.0);
+        go->AddPoint(0.05, 1.0);
+        s.Property->SetGradientOpacity(go);
+        s.Property->ShadeOn(); // (shading alone is supported)
+      } },
+    { "gradient-opacity-overlay", "gradient opacity",
+      [](Scene& s, vtkVolumeProperty* p)
+      {
+        s.Mapper->SetOverlayInputData(1, OtherSphere());
+        s.Mapper->SetOverlayProperty(1, p);
+        vtkNew<vtkPiecewiseFunction> go;
+        go->AddPoint(0.0, 0.0);
+        go->AddPoint(0.05, 1.0);
+        p->SetGradientOpacity(go);
       } },
     { "no-scalars", "scalars",
       [](Scene& s, vtkVolumeProperty* p)
@@ -740,7 +951,7 @@ vtkSmartPointer<vtkImageData> PetFromCT(vtkImageData* ct, vtkMatrix4x4* registra
 }
 
 int RunPetCT(int argc, char* argv[], const std::string& data, const std::string& baseline,
-  double maxRmse, double maxError)
+  double maxRmse, double maxError, bool shade)
 {
   const std::string ctFolder = data + "/ct-wholebody-tcga-thca";
   if (data.empty() || !vtksys::SystemTools::FileIsDirectory(ctFolder))
@@ -809,6 +1020,13 @@ int RunPetCT(int argc, char* argv[], const std::string& data, const std::string&
   mapper->SetOverlayProperty(1, hot);
   mapper->SetOverlayMatrix(1, registration);
   mapper->SetOverlayWindow(1, 0.0, 9.0);
+  if (shade)
+  {
+    // Both inputs shaded under the renderer's headlight: the CT's surfaces, the hot spots'
+    // blobs with a brighter, glossier material of their own (vtkMedVisOverlays.h).
+    ShadeMaterial(property, 0.3, 0.7, 0.2, 10.0);
+    ShadeMaterial(hot, 0.5, 0.6, 0.4, 30.0);
+  }
   vtkNew<vtkPlane> plane; // keeps the half z < centre of both inputs: it cuts the middle hot spot
   plane->SetOrigin(centre);
   plane->SetNormal(0.0, 0.0, -1.0);
@@ -870,11 +1088,13 @@ int RunPetCT(int argc, char* argv[], const std::string& data, const std::string&
       worst <= maxError,
     "numeric comparison with the baseline");
 
-  // The reference of the same scene (coarser reference steps: 4 per voxel of the PET's 3.9 mm).
+  // The reference of the same scene (coarser reference steps: 4 per voxel of the CT's 3.9 mm).
   vtkNew<vtkMedVisReferenceRaycaster> reference;
   reference->SetRenderer(scene.Renderer);
   reference->SetVolume(scene.Volume);
-  reference->SetStepsPerVoxel(4);
+  // Shaded: 8 per voxel, as the normals' central differences make the midpoint rule's error at
+  // 4 per voxel reach the bound by itself (RMSE 1.00 at 4, 0.79 at 8, 0.76 at 16 when written).
+  reference->SetStepsPerVoxel(shade ? 8 : 4);
   reference->SetSize(200, 280);
   vtkNew<vtkMedVisImageMetrics> refMetrics;
   const bool referenced = reference->Render() && refMetrics->Compare(shot, reference->GetOutput());
@@ -895,6 +1115,12 @@ int TestMedVisRaycastOverlays(int argc, char* argv[])
 {
   std::string group, data, baseline;
   double maxRmse = -1.0, maxError = -1.0;
+  bool shade = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "-shade"))
+      shade = true;
+  }
   for (int i = 1; i + 1 < argc; ++i)
   {
     if (!std::strcmp(argv[i], "-group"))
@@ -918,8 +1144,10 @@ int TestMedVisRaycastOverlays(int argc, char* argv[])
     return RunBad();
   if (group == "skipping")
     return RunSkipping();
+  if (group == "shading")
+    return RunShading();
   if (group == "petct")
-    return RunPetCT(argc, argv, data, baseline, maxRmse, maxError);
-  std::cerr << "ERROR: -group same|reference|windowing|skipping|bad|petct is required\n";
+    return RunPetCT(argc, argv, data, baseline, maxRmse, maxError, shade);
+  std::cerr << "ERROR: -group same|reference|shading|windowing|skipping|bad|petct is required\n";
   return EXIT_FAILURE;
 }
