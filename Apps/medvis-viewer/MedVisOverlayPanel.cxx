@@ -9,6 +9,7 @@
 #include "vtkPointData.h"
 #include "vtkVolumeProperty.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -97,6 +98,17 @@ MedVisOverlayPanel::MedVisOverlayPanel(
       }
     });
   form->addRow("Opacity", this->OpacitySlider);
+  this->ShadingBox = new QCheckBox("Shaded", this);
+  connect(this->ShadingBox, &QCheckBox::toggled, this,
+    [this](bool on)
+    {
+      if (!this->Syncing && this->hasOverlay())
+      {
+        this->setShading(on);
+        emit this->overlayChanged();
+      }
+    });
+  form->addRow(this->ShadingBox);
   this->Property->SetScalarOpacity(this->ScaledOpacity);
   this->syncControls();
 }
@@ -152,7 +164,8 @@ bool MedVisOverlayPanel::setOverlay(vtkImageData* image, const QString& name,
     this->Mapper->ResetOverlayWindow(OverlayInput);
     this->Preset.clear();
   }
-  this->Property->ShadeOff(); // (the mapper refuses shading with overlays)
+  this->Shading = false; // a new overlay opens unshaded (the switch turns it on)
+  this->Property->SetShade(0);
   this->applyOpacity();
   this->Mapper->SetOverlayInputData(OverlayInput, image);
   this->Mapper->SetOverlayProperty(OverlayInput, this->Property);
@@ -187,7 +200,7 @@ bool MedVisOverlayPanel::setPreset(const QString& name, QString& error)
   this->Preset = name;
   this->PresetOpacity->DeepCopy(this->Property->GetScalarOpacity());
   this->Property->SetScalarOpacity(this->ScaledOpacity);
-  this->Property->ShadeOff();
+  this->Property->SetShade(this->Shading ? 1 : 0); // (presets do not shade: the switch does)
   if (scratch->GetWindowIsSet())
   {
     double w[2];
@@ -230,6 +243,13 @@ void MedVisOverlayPanel::setOpacity(double factor)
   this->syncControls();
 }
 
+void MedVisOverlayPanel::setShading(bool on)
+{
+  this->Shading = on;
+  this->Property->SetShade(on ? 1 : 0);
+  this->syncControls();
+}
+
 void MedVisOverlayPanel::applyOpacity()
 {
   // The preset's nodes, their opacities times the factor (midpoints and sharpness kept).
@@ -260,6 +280,8 @@ void MedVisOverlayPanel::syncControls()
   this->WindowBox->setEnabled(on);
   this->LevelBox->setEnabled(on);
   this->OpacitySlider->setEnabled(on);
+  this->ShadingBox->setEnabled(on);
+  this->ShadingBox->setChecked(this->Shading);
   this->RemoveButton->setEnabled(on);
   const int index = this->PresetBox->findText(this->Preset);
   if (index >= 0)

@@ -12,9 +12,13 @@
  * presets in the build, a red ramp over its data range. Opacity: a factor 0..1 on the preset's
  * opacity function (a scaled copy: one table upload per change, not the volume).
  *
+ * Shading: a switch of its own (the overlay's property; off when an overlay opens, kept across
+ * preset changes): its own gradient and material under the view's lights, whatever the volume
+ * does (Private/vtkMedVisOverlays.h in the VolumeRaycast module).
+ *
  * It does not read files (MedVisViewerWindow::openOverlay does) and does not decide what the
- * volume may do with an overlay (the window turns shading off and keeps the blend mode to
- * composite, MIP or MinIP, which the mapper needs with overlays).
+ * volume may do with an overlay (the window keeps the blend mode to composite, MIP or MinIP,
+ * which the mapper needs with overlays; the volume's shading stays the volume's).
  * Cost: the overlay's voxels once on the GPU beside the volume's, and per sample one more
  * texture and table fetch where it covers the ray.
  */
@@ -27,6 +31,7 @@
 #include <QWidget>
 
 class MedVisPresetAdapter;
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -68,6 +73,9 @@ public:
   void setOpacity(double factor);
   double opacity() const { return this->Opacity; }
   vtkVolumeProperty* property() const;
+  /** The overlay shaded (composite; MIP and MinIP ignore it) or not: a shader variant. */
+  void setShading(bool on);
+  bool shading() const { return this->Shading; }
 
 signals:
   /** The overlay or its look changed: the view should render. */
@@ -89,6 +97,7 @@ private:
   QString Name;
   QString Preset;
   double Opacity = 1.0;
+  bool Shading = false;
   bool Syncing = false;
 
   QLabel* NameLabel = nullptr;
@@ -96,6 +105,7 @@ private:
   QDoubleSpinBox* WindowBox = nullptr;
   QDoubleSpinBox* LevelBox = nullptr;
   QSlider* OpacitySlider = nullptr;
+  QCheckBox* ShadingBox = nullptr;
   QPushButton* RemoveButton = nullptr;
 };
 

@@ -1145,14 +1145,29 @@ int MedVisSelfTest::runOverlay()
   this->screenshot("clipped", "overlay: clip plane");
   this->againstReference("clipped", "overlay: clip plane");
 
-  // 5. Opacity (a table upload, no volume upload), shading refused, removal.
+  // 5. Shading with the overlay (each input its own switch): the volume and the overlay shaded,
+  // no upload, the picture changed and held to the reference; then both off again.
+  this->Window->setShading(true);
+  panel->setShading(true);
+  this->screenshot("shaded", "overlay: both shaded");
+  this->check(this->Window->volumeProperty()->GetShade() == 1 &&
+      panel->property()->GetShade() == 1 && mapper->GetLastRenderDrew() &&
+      mapper->GetVolumeUploadCount() == volumes,
+    "the volume and the overlay shaded, drawn, no volume uploaded: " + this->Window->lastError());
+  QFile clipped(QDir(this->OutDir).filePath("clipped.png"));
+  QFile shaded(QDir(this->OutDir).filePath("shaded.png"));
+  this->check(clipped.open(QIODevice::ReadOnly) && shaded.open(QIODevice::ReadOnly) &&
+      clipped.readAll() != shaded.readAll(),
+    "shading changed the fused picture");
+  this->againstReference("shaded", "overlay: both shaded");
+  panel->setShading(false);
+  this->Window->setShading(false);
+
+  // 6. Opacity (a table upload, no volume upload), removal.
   panel->setOpacity(0.4);
   this->render("overlay: opacity 0.4");
   this->check(mapper->GetVolumeUploadCount() == volumes && panel->opacity() == 0.4,
     "the opacity factor uploaded no volume");
-  this->Window->setShading(true);
-  this->check(!this->Window->volumeProperty()->GetShade() && mapper->GetLastRenderDrew(),
-    "shading is refused while the overlay is shown: " + this->Window->lastError());
   this->Window->removeOverlay();
   this->Window->removeActiveClipPlane();
   this->check(

@@ -787,11 +787,7 @@ bool MedVisViewerWindow::openOverlay(const QString& path, const QString& preset)
     this->reportError(title, error);
     return false;
   }
-  // What the mapper takes with an overlay: the volume unshaded, composite, MIP or MinIP.
-  if (this->Property->GetShade())
-  {
-    this->setShading(false);
-  }
+  // What the mapper takes with an overlay: composite, MIP or MinIP (shaded or not).
   if (this->Mapper->GetBlendMode() > vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
   {
     this->setBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
@@ -995,8 +991,7 @@ bool MedVisViewerWindow::applyPreset(const QString& name)
   }
   if (this->hasOverlay())
   {
-    // What the mapper takes with an overlay: unshaded, composite, MIP or MinIP.
-    this->Property->ShadeOff();
+    // What the mapper takes with an overlay: composite, MIP or MinIP (shaded or not).
     if (this->Mapper->GetBlendMode() > vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
     {
       this->Mapper->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
@@ -1018,12 +1013,7 @@ bool MedVisViewerWindow::applyPreset(const QString& name)
 
 void MedVisViewerWindow::setShading(bool on)
 {
-  if (on && this->hasOverlay())
-  {
-    this->reportError("Cannot shade", "Shading is not supported with an overlay (yet).");
-    on = false;
-  }
-  this->Property->SetShade(on ? 1 : 0);
+  this->Property->SetShade(on ? 1 : 0); // (with an overlay too: each input its own switch)
   this->Syncing = true;
   this->ShadingBox->setChecked(on);
   this->Syncing = false;

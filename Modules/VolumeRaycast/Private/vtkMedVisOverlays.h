@@ -45,13 +45,17 @@
  *    The shaded colours c_i then combine as above (optical-depth weights; shading changes
  *    colour, never opacity). Thus two shaded inputs that are the same data on the same grid
  *    with the same property draw what one shaded input draws with half the unit distance.
- *    VTK 9.1's vtkMultiVolume (vtkOpenGLGPUVolumeRayCastMapper's multi-volume shader, read in
- *    Kitware/VTK's sources) also shades each input with its own gradient, in its own texture,
- *    and its own property's material, but: its gradients are texture-space differences scaled
- *    by that input's spacing only (no direction matrix, no registration rotation turned into
- *    the normal), its lights follow the single-volume limitations described in
- *    vtkMedVisShading.h, and it then adds the step-corrected shaded colours (see above). MIP /
- *    MinIP ignore shading, as for a single input.
+ *    VTK 9.1's vtkMultiVolume (the multi-volume computeLighting of vtkVolumeShaderComposer.h,
+ *    read in the strings of Debian's libvtkRenderingVolumeOpenGL2-9.1.so and in Kitware/VTK's
+ *    sources) also takes each input's gradient in its own texture (central differences divided
+ *    by that input's spacing) and lights it with a direction per input, but: one set of
+ *    material uniforms serves every input (in_ambient/diffuse/specular/shininess are indexed
+ *    by component, and each input uses component 0), so the inputs cannot differ in material;
+ *    one light only (the first light's colours, its direction per input: no sum over the
+ *    renderer's lights, no positional lights); its normal is +g/|g|, so one-sided lighting
+ *    lights the other faces (vtkMedVisShading.h's difference (2)); direction matrices play no
+ *    part in its gradients (9.1 ignores them); and the shaded colours are then added
+ *    step-corrected (see above). MIP and MinIP ignore shading, as for a single input.
  *  - MIP / MinIP: each input's extreme (of its window-normalised value) over the ray's samples
  *    it covers and its own box entry and exit on each visible segment (so that a ray crossing an
  *    input's box at all samples it, as a single input's ray samples its entry and exit),
