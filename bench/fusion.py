@@ -14,7 +14,14 @@ x through the CT's centre, shifted (6, -4, 8) mm); uptake 0.1 below -400 HU, 0.4
 the 45-55% axial band. (TestMedVisRaycastOverlays derives its PET the same way in C++, with
 trilinear sampling and three hot spots.)
 
-    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/fusion.py DATA N SIZE STEP
+Shaded rows (ct-shaded, ct+pet-shaded): the same scenes with every input's property shaded
+(gradient lighting under the renderer's headlight, each input its own gradient and material:
+Private/vtkMedVisOverlays.h), ours only.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/fusion.py \
+        DATA N SIZE STEP [SCENES]
+
+SCENES: a comma-separated subset of the rows (e.g. medvis:ct,medvis:ct+pet); all when absent.
 """
 import statistics
 import sys
@@ -143,8 +150,18 @@ def time_frames(renderer, frames, size, mapper=None):
             statistics.median(cpu) * 1e3, work)
 
 
+def shaded(p, ambient, diffuse, specular, power):
+    p.ShadeOn()
+    p.SetAmbient(ambient)
+    p.SetDiffuse(diffuse)
+    p.SetSpecular(specular)
+    p.SetSpecularPower(power)
+    return p
+
+
 def main():
     data, frames, size, step = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4])
+    wanted = set(sys.argv[5].split(",")) if len(sys.argv) > 5 and sys.argv[5] else None
     reader = vtkDICOMImageReader()
     reader.SetDirectoryName(data + "/ct-wholebody-tcga-thca")
     reader.Update()
@@ -174,7 +191,10 @@ def main():
     # brick proxy, as two inputs run (overlays leap over the bricks where no input shows anything,
     # vtkMedVisOverlayBricks.h, but do not use the proxy); ct+pet-noskip: two inputs, no skipping.
     for inputs, scene in ((1, "ct"), (1, "ct-noskip"), (1, "ct-noproxy"), (2, "ct+pet"),
-                          (2, "ct+pet-noskip")):
+                          (2, "ct+pet-noskip"), (1, "ct-shaded"), (2, "ct+pet-shaded")):
+        if wanted is not None and "medvis:" + scene not in wanted:
+            continue
+        shade = scene.endswith("-shaded")
         mapper = medvis.vtkMedVisRaycastMapper()
         mapper.SetInputData(ct)
         mapper.AutoAdjustSampleDistancesOff()
@@ -183,12 +203,15 @@ def main():
         mapper.SetProxyGeometry(scene != "ct-noproxy")
         if inputs == 2:
             mapper.SetOverlayInputData(1, pet)
-            mapper.SetOverlayProperty(1, pet_property())
+            pet_look = pet_property()
+            mapper.SetOverlayProperty(
+                1, shaded(pet_look, 0.5, 0.6, 0.4, 30.0) if shade else pet_look)
             mapper.SetOverlayMatrix(1, registration)
             mapper.SetOverlayWindow(1, 0.0, 9.0)
         volume = vtkVolume()
         volume.SetMapper(mapper)
-        volume.SetProperty(ct_property())
+        ct_look = ct_property()
+        volume.SetProperty(shaded(ct_look, 0.3, 0.7, 0.2, 10.0) if shade else ct_look)
         renderer = vtkRenderer()
         renderer.AddVolume(volume)
 
@@ -196,6 +219,8 @@ def main():
             assert m.GetLastRenderDrew(), "ours drew nothing"
         row("medvis", scene, inputs, renderer, drew, mapper)
     for inputs in (1, 2):
+        if wanted is not None and "vtk-gpu:" + ("ct" if inputs == 1 else "ct+pet") not in wanted:
+            continue
         gpu = vtkGPUVolumeRayCastMapper()
         gpu.AutoAdjustSampleDistancesOff()
         gpu.SetSampleDistance(step)

@@ -3,7 +3,9 @@
 # over it, ours (input 0 + overlay 1) against VTK's vtkGPUVolumeRayCastMapper (vtkMultiVolume for
 # two), in one process through the EGL window (bench/fusion.py says how the PET is derived).
 # Writes bench/results/fusion.csv and fusion.md, with the machine's load beside the numbers.
-#   MEDVIS_BUILD_DIR=<build> bench/fusion.sh      FRAMES [5], SIZE [512], STEP [1] (mm), DATA
+#   MEDVIS_BUILD_DIR=<build> bench/fusion.sh      FRAMES [5], SIZE [512], STEP [1] (mm), DATA,
+#   SCENES (a subset, e.g. medvis:ct,medvis:ct+pet; all rows when unset), NAME [fusion]: the
+#   results' file names (a subset run gets a name of its own, so as not to replace fusion.md)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${MEDVIS_BUILD_DIR:-$here/build}
@@ -18,11 +20,13 @@ if [[ ! -d "$data/ct-wholebody-tcga-thca" ]]; then
 fi
 export PYTHONPATH="$build/lib/python3/dist-packages"
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
-csv="$results/fusion.csv"
-env -u DISPLAY /usr/bin/python3 "$here/bench/fusion.py" "$data" "$frames" "$size" "$step" > "$csv.tmp"
+name=${NAME:-fusion}
+csv="$results/$name.csv"
+env -u DISPLAY /usr/bin/python3 "$here/bench/fusion.py" "$data" "$frames" "$size" "$step" \
+  "${SCENES:-}" > "$csv.tmp"
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 mv "$csv.tmp" "$csv"
-/usr/bin/python3 - "$csv" "$results/fusion.md" "$load_before" "$load_after" "$(nproc)" <<'PY'
+/usr/bin/python3 - "$csv" "$results/$name.md" "$load_before" "$load_after" "$(nproc)" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 by = {(r["mapper"], r["scene"]): float(r["median_ms"]) for r in rows}
@@ -63,8 +67,17 @@ if ("medvis", "ct-noskip") in by and ("medvis", "ct+pet-noskip") in by:
 if ("medvis", "ct-noproxy") in by and ("medvis", "ct+pet") in by:
     out.write("- medvis: two inputs / one leaping without the brick proxy (overlays leap but do "
               "not use the proxy) = %.2fx\n" % (by[("medvis", "ct+pet")] / by[("medvis", "ct-noproxy")]))
+if ("medvis", "ct-shaded") in by and ("medvis", "ct") in by:
+    out.write("- medvis: one input shaded / unshaded = %.2fx\n"
+              % (by[("medvis", "ct-shaded")] / by[("medvis", "ct")]))
+if ("medvis", "ct+pet-shaded") in by and ("medvis", "ct+pet") in by:
+    out.write("- medvis: two inputs shaded / unshaded = %.2fx\n"
+              % (by[("medvis", "ct+pet-shaded")] / by[("medvis", "ct+pet")]))
+if ("medvis", "ct+pet-shaded") in by and ("medvis", "ct-shaded") in by:
+    out.write("- medvis: two inputs / one, both shaded = %.2fx\n"
+              % (by[("medvis", "ct+pet-shaded")] / by[("medvis", "ct-shaded")]))
 if ("medvis", "ct+pet") in by and ("vtk-gpu", "ct+pet") in by:
     out.write("- two inputs, ours / VTK's multi-volume = %.2fx\n"
               % (by[("medvis", "ct+pet")] / by[("vtk-gpu", "ct+pet")]))
 PY
-cat "$results/fusion.md"
+cat "$results/$name.md"

@@ -108,7 +108,7 @@ int main(int argc, char* argv[])
   // The CT: the phantom's own CT look.
   vtkNew<vtkVolumeProperty> ctProperty;
   vtkMedVisHeadPhantomSource::ApplyCTProperty(ctProperty);
-  ctProperty->ShadeOff(); // (shading is not supported with overlays yet)
+  ctProperty->ShadeOff(); // (flat here; ShadeOn() on either property shades that input)
   // The PET: hot iron over its window, transparent below a third of it.
   vtkNew<vtkColorTransferFunction> iron;
   iron->AddRGBPoint(0.0, 0.0, 0.0, 0.0);

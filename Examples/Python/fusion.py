@@ -66,7 +66,7 @@ registration.Translate(centre[0] + 3.0, centre[1], centre[2])
 # The CT: the phantom's own CT look (vtkMedVisHeadPhantomSource.ApplyCTProperty).
 ct_property = vtkVolumeProperty()
 vtkMedVisHeadPhantomSource.ApplyCTProperty(ct_property)
-ct_property.ShadeOff()  # (shading is not supported with overlays yet)
+ct_property.ShadeOff()  # (flat here; ShadeOn() on either property shades that input)
 # The PET: hot iron over its window, transparent below a third of it.
 iron = vtkColorTransferFunction()
 iron.AddRGBPoint(0.0, 0.0, 0.0, 0.0)
