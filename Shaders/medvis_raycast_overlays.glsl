@@ -113,18 +113,14 @@ vec4 overlayClassify(int k, sampler1D table, float t)
   return c;
 }
 
-#ifdef MEDVIS_OVERLAY_SHADE
-// Shading (vtkMedVisOverlays.h): overlay k is shaded where bit k of MEDVIS_OVERLAY_SHADE is set
-// (a compile-time test: the others run no gradient code), with its own gradient and material
-// under input 0's lights (shadeWith, medvis_raycast_shading.glsl).
+#if defined(MEDVIS_OVERLAY_SHADE) || defined(MEDVIS_OVERLAY_GO)
+// Gradients of overlays (vtkMedVisOverlays.h): overlay k is shaded where bit k of
+// MEDVIS_OVERLAY_SHADE is set, and its gradient opacity applies where bit k of MEDVIS_OVERLAY_GO
+// is (compile-time tests: the others run no gradient code), with its own gradient, material and
+// function, under input 0's lights (shadeWith, medvis_raycast_shading.glsl).
+#define MEDVIS_OVERLAY_GRADIENT 1
 uniform vec3 in_overlayTexel[MEDVIS_OVERLAYS];            // one voxel, overlay k's texture units
 uniform mat4 in_overlayGradientToWorld[MEDVIS_OVERLAYS];  // its index gradient -> world (mat3)
-uniform vec4 in_overlayMaterial[MEDVIS_OVERLAYS];         // ambient, diffuse, specular, power
-#define MEDVIS_OVERLAY_SHADES(k) (((MEDVIS_OVERLAY_SHADE >> (k)) & 1) != 0)
-#ifdef MEDVIS_CUT_FACES
-bool g_overlayOnCut;        // the sample lies in a cut face's band (blendSample sets both)
-vec3 g_overlayCutGradient;  // ... and is shaded with this "gradient" (the plane's normal)
-#endif
 
 // World gradient of overlay k at its texture position q: gradientAt's definition (central
 // differences over +-1 voxel, one-sided at the box's faces, its texel centres) in its own
@@ -145,18 +141,78 @@ vec3 overlayGradient(int k, sampler3D volume, vec3 q)
     g[a] = span > 0.0 ? (texture(volume, plus).r - texture(volume, minus).r) / span : 0.0;
   }
   g = mat3(in_overlayGradientToWorld[k]) * (in_overlayValueToT[k].x * g);
-  return any(isnan(g)) ? vec3(0.0) : g; // a NaN neighbour: shaded as flat
+  return any(isnan(g)) ? vec3(0.0) : g; // a NaN neighbour: shaded as flat, factor at |g| = 0
 }
+#endif
 
-// Overlay k's colour `rgb` at ray parameter s, shaded.
-vec3 overlayShade(int k, sampler3D volume, vec3 rgb, float s)
+#ifdef MEDVIS_OVERLAY_SHADE
+uniform vec4 in_overlayMaterial[MEDVIS_OVERLAYS]; // ambient, diffuse, specular, power
+#define MEDVIS_OVERLAY_SHADES(k) (((MEDVIS_OVERLAY_SHADE >> (k)) & 1) != 0)
+#ifdef MEDVIS_CUT_FACES
+bool g_overlayOnCut;        // the sample lies in a cut face's band (blendSample sets both)
+vec3 g_overlayCutGradient;  // ... and is shaded with this "gradient" (the plane's normal)
+#endif
+
+// Overlay k's colour `rgb` at ray parameter s with world gradient g, shaded.
+vec3 overlayShade(int k, vec3 rgb, vec3 g, float s)
 {
-  vec3 g = overlayGradient(k, volume, g_overlayOrigin[k] + s * g_overlayDir[k]);
 #ifdef MEDVIS_CUT_FACES
   g = g_overlayOnCut ? g_overlayCutGradient : g;
 #endif
   return shadeWith(in_overlayMaterial[k], rgb, g, g_origin + s * g_dir, g_toEye);
 }
+#else
+#define MEDVIS_OVERLAY_SHADES(k) false
+#endif
+
+#ifdef MEDVIS_OVERLAY_GO
+uniform float in_overlayGradientRange[MEDVIS_OVERLAYS]; // |g| its table spans (function units)
+uniform float in_overlayGradientScale[MEDVIS_OVERLAYS]; // |g| -> its function's units
+#define MEDVIS_OVERLAY_GOES(k) (((MEDVIS_OVERLAY_GO >> (k)) & 1) != 0)
+#if ((MEDVIS_OVERLAY_GO >> 0) & 1) != 0
+uniform sampler1D in_overlayGradientOpacity0;
+#endif
+#if MEDVIS_OVERLAYS > 1
+#if ((MEDVIS_OVERLAY_GO >> 1) & 1) != 0
+uniform sampler1D in_overlayGradientOpacity1;
+#endif
+#endif
+#if MEDVIS_OVERLAYS > 2
+#if ((MEDVIS_OVERLAY_GO >> 2) & 1) != 0
+uniform sampler1D in_overlayGradientOpacity2;
+#endif
+#endif
+
+// Overlay k's gradient-opacity factor at world gradient g (as gradientOpacity for input 0).
+float overlayGradientOpacity(int k, vec3 g)
+{
+  float x = clamp(length(g) * in_overlayGradientScale[k] / in_overlayGradientRange[k], 0.0, 1.0);
+#if ((MEDVIS_OVERLAY_GO >> 0) & 1) != 0
+  if (k == 0)
+  {
+    return texture(in_overlayGradientOpacity0, x).r;
+  }
+#endif
+#if MEDVIS_OVERLAYS > 1
+#if ((MEDVIS_OVERLAY_GO >> 1) & 1) != 0
+  if (k == 1)
+  {
+    return texture(in_overlayGradientOpacity1, x).r;
+  }
+#endif
+#endif
+#if MEDVIS_OVERLAYS > 2
+#if ((MEDVIS_OVERLAY_GO >> 2) & 1) != 0
+  if (k == 2)
+  {
+    return texture(in_overlayGradientOpacity2, x).r;
+  }
+#endif
+#endif
+  return 1.0;
+}
+#else
+#define MEDVIS_OVERLAY_GOES(k) false
 #endif
 
 #ifdef MEDVIS_BLEND_Composite
@@ -215,10 +271,23 @@ void overlayCompositeOne(int k, sampler3D volume, sampler1D table, float s)
   if (overlayT(k, volume, s, t) && !MEDVIS_IS_NAN(t))
   {
     vec4 c = overlayClassify(k, table, t);
-#ifdef MEDVIS_OVERLAY_SHADE
-    if (MEDVIS_OVERLAY_SHADES(k) && c.a > 0.0)
+#ifdef MEDVIS_OVERLAY_GRADIENT
+    // Its gradient only where it is visible; gradient opacity first, then shading (as input 0).
+    if ((MEDVIS_OVERLAY_SHADES(k) || MEDVIS_OVERLAY_GOES(k)) && c.a > 0.0)
     {
-      c.rgb = overlayShade(k, volume, c.rgb, s); // (the gradient only where it is visible)
+      vec3 g = overlayGradient(k, volume, g_overlayOrigin[k] + s * g_overlayDir[k]);
+#ifdef MEDVIS_OVERLAY_GO
+      if (MEDVIS_OVERLAY_GOES(k))
+      {
+        c.a *= overlayGradientOpacity(k, g);
+      }
+#endif
+#ifdef MEDVIS_OVERLAY_SHADE
+      if (MEDVIS_OVERLAY_SHADES(k) && c.a > 0.0)
+      {
+        c.rgb = overlayShade(k, c.rgb, g, s);
+      }
+#endif
     }
 #endif
     overlayAdd(c, in_overlayUnitRatio[k]);

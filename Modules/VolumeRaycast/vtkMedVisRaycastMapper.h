@@ -226,14 +226,15 @@
  * vtkMultiVolume::GetBounds), so it cannot drive another mapper; the overlay calls are plain
  * methods that also work from Python. With overlays, refused (an error, nothing drawn): blend
  * modes other than composite, MIP and MinIP, multi-component inputs, masks, cropping, 2D transfer
- * functions, gradient opacity (any input's), bricked (atlas) volumes, an overlay without a
- * property, with other than one component, or with a singular or non-affine registration
- * matrix. Shading works with overlays (composite): each input whose property shades is shaded
- * with its own gradient (in its own texture and index frame, turned into world normals through
- * its own matrices) and its own material under the renderer's lights, the others stay flat; the
- * shaded colours combine as above (Private/vtkMedVisOverlays.h, where it differs from VTK 9.1's
- * multi-volume shading too). Only frames with a shaded input compile gradient code, and only
- * for the inputs that shade. Composite rays leap over a brick of input 0 only where input 0
+ * functions, bricked (atlas) volumes, an overlay without a property, with other than one
+ * component, or with a singular or non-affine registration matrix. Shading and gradient opacity
+ * work with overlays (composite): each input whose property shades is shaded with its own
+ * gradient (in its own texture and index frame, turned into world normals through its own
+ * matrices) and its own material under the renderer's lights, the others stay flat; each
+ * input's gradient-opacity function scales its own opacity at its own |gradient|; the colours
+ * combine as above (Private/vtkMedVisOverlays.h, where it differs from VTK 9.1's multi-volume
+ * shading too). Only frames with such an input compile gradient code, and only for the inputs
+ * that need it. Composite rays leap over a brick of input 0 only where input 0
  * and every overlay are invisible there (each overlay's value range over input 0's bricks, Private/
  * vtkMedVisOverlayBricks.h, built when an overlay's data or registration changes, judged per
  * frame by its own table and window: exact, a window change still uploads nothing), and over
@@ -244,8 +245,8 @@
  * precision, a 64 KiB table and its 16 KiB visibility prefix on the GPU, 8 bytes per brick of
  * input 0; per sample where it may show something one multiply-add per axis (its ray is set up
  * once per ray), a box test and, where it covers the sample, one 3D and one table fetch; the
- * logarithms of the combination only where two or more inputs colour a sample; a shaded
- * overlay six more 3D fetches and the lighting sum where it is visible
+ * logarithms of the combination only where two or more inputs colour a sample; an overlay that
+ * shades or has a gradient opacity six more 3D fetches (and the lighting sum) where visible
  * (bench/results/fusion.md measures one input against two on the real CT against the 1.6x
  * target, with what a frame's work goes to).
  *

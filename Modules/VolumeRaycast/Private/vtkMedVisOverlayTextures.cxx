@@ -33,6 +33,7 @@ std::string Indexed(const char* name, int k)
 vtkMedVisOverlayTextures::Slot::Slot()
   : Table(GL_RGBA32F, true, false)
   , Prefix(GL_R32F, false, false)
+  , GradientOpacity(GL_R32F, true, false)
 {
 }
 
@@ -92,6 +93,39 @@ bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
       return false;
     }
     tableUploads += table == vtkMedVisLookupTexture::Uploaded ? 1 : 0;
+    // Its gradient-opacity table over [0, the function's last node] (beyond it the last value
+    // holds), as input 0's (vtkMedVisRaycastMapper): rebuilt when the function changes.
+    if (o.GradientOpacity)
+    {
+      vtkPiecewiseFunction* go = o.GradientFunction;
+      const vtkMedVisLookupTexture::Result goTable =
+        s.GradientOpacity.Update(window, { { go }, 0, {} },
+          [&](vtkMedVisLookupTexture::Texels& t)
+          {
+            double range[2];
+            go->GetRange(range);
+            const double last = range[1] > 0.0 ? range[1] : 1.0;
+            s.GradientOpacity.Domain[1] = last;
+            const int n = medvis::raycast::GradientTableSize;
+            t.Width = n;
+            t.Values.resize(n);
+            for (int i = 0; i < n; ++i)
+            {
+              t.Values[i] = static_cast<float>(go->GetValue(last * i / static_cast<double>(n - 1)));
+            }
+          });
+      if (goTable == vtkMedVisLookupTexture::Failed)
+      {
+        problem =
+          "Overlay " + std::to_string(o.Input) + ": uploading its gradient-opacity table failed.";
+        return false;
+      }
+      tableUploads += goTable == vtkMedVisLookupTexture::Uploaded ? 1 : 0;
+    }
+    else
+    {
+      s.GradientOpacity.ReleaseGraphicsResources(window);
+    }
     // Its visibility prefix (skipping), from the same functions: rebuilt with the table.
     if (!prefixes)
     {
@@ -131,6 +165,7 @@ bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
       this->Slots[slot]->Volume.ReleaseGraphicsResources(window);
       this->Slots[slot]->Table.ReleaseGraphicsResources(window);
       this->Slots[slot]->Prefix.ReleaseGraphicsResources(window);
+      this->Slots[slot]->GradientOpacity.ReleaseGraphicsResources(window);
       this->Slots[slot].reset();
     }
   }
@@ -213,6 +248,11 @@ void vtkMedVisOverlayTextures::Bind(vtkMedVisGLResourceRegistry& registry,
     {
       registry.Bind(program, Indexed("in_overlayPrefix", k).c_str(), s.Prefix.GetTexture());
     }
+    if (o.GradientOpacity)
+    {
+      registry.Bind(
+        program, Indexed("in_overlayGradientOpacity", k).c_str(), s.GradientOpacity.GetTexture());
+    }
     ++k;
   }
 }
@@ -262,14 +302,15 @@ void vtkMedVisOverlayTextures::SetUniforms(
     "in_overlayBelowMask", n, reinterpret_cast<const float(*)[4]>(belowMask.data()));
   program->SetUniform4fv(
     "in_overlayAboveMask", n, reinterpret_cast<const float(*)[4]>(aboveMask.data()));
-  if (overlays.ShadeMask() == 0)
+  if (overlays.ShadeMask() == 0 && overlays.GradientOpacityMask() == 0)
   {
-    return; // (no overlay shades: the variant has none of the uniforms below)
+    return; // (no overlay needs its gradient: the variant has none of the uniforms below)
   }
-  // Shading (vtkMedVisOverlays.h): each overlay's voxel in its own texture frame, its index
-  // gradient -> world gradient, its material (the lights are input 0's uniforms, shared).
+  // Gradients (vtkMedVisOverlays.h): each overlay's voxel in its own texture frame, its index
+  // gradient -> world gradient, its material (the lights are input 0's uniforms, shared), its
+  // gradient-opacity table's span and |g| -> the function's units.
   // (a mat4 each: vtkShaderProgram has no mat3 arrays; the shader takes its mat3)
-  std::vector<float> texel(3 * n), toWorld(16 * n), material(4 * n);
+  std::vector<float> texel(3 * n), toWorld(16 * n), material(4 * n), goRange(n), goScale(n);
   for (int k = 0; k < n; ++k)
   {
     const medvis::OverlayInput& o = overlays.Inputs[k];
@@ -283,11 +324,15 @@ void vtkMedVisOverlayTextures::SetUniforms(
     {
       material[4 * k + c] = static_cast<float>(o.Material[c]);
     }
+    goRange[k] = static_cast<float>(this->Slots[o.Input - 1]->GradientOpacity.Domain[1]);
+    goScale[k] = static_cast<float>(o.GradientScale);
   }
   program->SetUniform3fv("in_overlayTexel", n, reinterpret_cast<const float(*)[3]>(texel.data()));
   program->SetUniformMatrix4x4v("in_overlayGradientToWorld", n, toWorld.data());
   program->SetUniform4fv(
     "in_overlayMaterial", n, reinterpret_cast<const float(*)[4]>(material.data()));
+  program->SetUniform1fv("in_overlayGradientRange", n, goRange.data());
+  program->SetUniform1fv("in_overlayGradientScale", n, goScale.data());
 }
 
 //------------------------------------------------------------------------------
@@ -300,6 +345,7 @@ void vtkMedVisOverlayTextures::ReleaseGraphicsResources(vtkWindow* window)
       s->Volume.ReleaseGraphicsResources(window);
       s->Table.ReleaseGraphicsResources(window);
       s->Prefix.ReleaseGraphicsResources(window);
+      s->GradientOpacity.ReleaseGraphicsResources(window);
       s.reset();
     }
   }
@@ -316,9 +362,9 @@ vtkIdType vtkMedVisOverlayTextures::GetGPUMemoryBytes() const
   vtkIdType bytes = 0;
   for (const std::unique_ptr<Slot>& s : this->Slots)
   {
-    bytes += s
-      ? s->Volume.GetGPUMemoryBytes() + s->Table.GetGPUMemoryBytes() + s->Prefix.GetGPUMemoryBytes()
-      : 0;
+    bytes += s ? s->Volume.GetGPUMemoryBytes() + s->Table.GetGPUMemoryBytes() +
+        s->Prefix.GetGPUMemoryBytes() + s->GradientOpacity.GetGPUMemoryBytes()
+               : 0;
   }
   if (this->Bricks && this->Bricks->GetHandle())
   {
@@ -333,9 +379,10 @@ int vtkMedVisOverlayTextures::GetNumberOfGraphicsResources() const
   int count = 0;
   for (const std::unique_ptr<Slot>& s : this->Slots)
   {
-    count += s ? s->Volume.GetNumberOfGraphicsResources() +
-        s->Table.GetNumberOfGraphicsResources() + s->Prefix.GetNumberOfGraphicsResources()
-               : 0;
+    count += s
+      ? s->Volume.GetNumberOfGraphicsResources() + s->Table.GetNumberOfGraphicsResources() +
+        s->Prefix.GetNumberOfGraphicsResources() + s->GradientOpacity.GetNumberOfGraphicsResources()
+      : 0;
   }
   count += this->Bricks && this->Bricks->GetHandle() ? 1 : 0;
   return count;

@@ -21,8 +21,14 @@
  * the samples beyond input 0's bricks), built and uploaded when an overlay's data or
  * registration, or input 0's brick level, changes; never for a window.
  *
- * Cost: per overlay its voxel bytes in the texture's precision plus a 64 KiB table; per frame a
- * dozen uniforms per overlay; per sample of a covering overlay one 3D and one 1D fetch.
+ * Where an overlay shades or has a gradient opacity it also sets its gradient uniforms (voxel
+ * size, index gradient -> world, material) and holds its gradient-opacity table (1024 factors
+ * over |g|, built when the function changes, never for a window).
+ *
+ * Cost: per overlay its voxel bytes in the texture's precision plus a 64 KiB table (and a 4 KiB
+ * gradient-opacity table where one applies); per frame a dozen uniforms per overlay; per sample
+ * of a covering overlay one 3D and one 1D fetch (six more 3D fetches where it shades or has a
+ * gradient opacity and is visible).
  */
 #ifndef vtkMedVisOverlayTextures_h
 #define vtkMedVisOverlayTextures_h
@@ -85,7 +91,8 @@ private:
     Slot(); // the table: RGBA32F, linear, 1D
     vtkMedVisVolumeTexture Volume;
     vtkMedVisLookupTexture Table;
-    vtkMedVisLookupTexture Prefix; // R32F, nearest: the table's visibility prefix
+    vtkMedVisLookupTexture Prefix;          // R32F, nearest: the table's visibility prefix
+    vtkMedVisLookupTexture GradientOpacity; // R32F, linear: over |g| in [0, its Domain[1]]
   };
   std::unique_ptr<Slot> Slots[medvis::MaxOverlays];
   vtkSmartPointer<vtkTextureObject> Bricks; // RG32F 3D, the overlays' ranges per brick

@@ -101,11 +101,6 @@ bool SetUpOverlays(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, const Over
   {
     return refuse("2D transfer functions are not supported.");
   }
-  if (main.GradientOpacity)
-  {
-    return refuse("gradient opacity is not supported (input 0's property has a gradient "
-                  "opacity function; shading is).");
-  }
   if (main.Cropping)
   {
     return refuse("cropping is not supported.");
@@ -171,15 +166,15 @@ bool SetUpOverlays(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, const Over
     {
       return refuse(name.str() + "2D transfer functions are not supported.");
     }
-    if (o.Property->HasGradientOpacity(0) && !o.Property->GetDisableGradientOpacity(0) &&
-      !IsConstantOne(o.Property->GetGradientOpacity(0)))
-    {
-      return refuse(name.str() +
-        "gradient opacity is not supported (its property has a gradient opacity function; "
-        "shading is).");
-    }
-    // Shading: composite only, as for one input (MIP and MinIP ignore it); its own material.
-    o.Shade = blend == vtkVolumeMapper::COMPOSITE_BLEND && o.Property->GetShade(0) != 0;
+    // Shading and gradient opacity: composite only, as for one input (MIP and MinIP ignore
+    // them); its own material and function. (GetGradientOpacity creates a default function on
+    // a property that has none: asked only where one is set.)
+    const bool composite = blend == vtkVolumeMapper::COMPOSITE_BLEND;
+    o.GradientOpacity = composite && o.Property->HasGradientOpacity(0) &&
+      !o.Property->GetDisableGradientOpacity(0) &&
+      !IsConstantOne(o.Property->GetGradientOpacity(0));
+    o.GradientFunction = o.GradientOpacity ? o.Property->GetGradientOpacity(0) : nullptr;
+    o.Shade = composite && o.Property->GetShade(0) != 0;
     o.Material[0] = o.Property->GetAmbient(0);
     o.Material[1] = o.Property->GetDiffuse(0);
     o.Material[2] = o.Property->GetSpecular(0);
@@ -188,6 +183,8 @@ bool SetUpOverlays(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, const Over
     mapper->GetOverlayWindow(input, window);
     o.Classes.Window[0] = window[0];
     o.Classes.Window[1] = window[1];
+    o.GradientScale = (o.Classes.FunctionRange[1] - o.Classes.FunctionRange[0]) /
+      (o.Classes.Window[1] - o.Classes.Window[0]);
     o.UnitDistance = std::max(1e-12, o.Property->GetScalarOpacityUnitDistance(0));
     // Registration (overlay data -> input 0's data frame), then the vtkVolume's matrix.
     glm::dmat4 registration(1.0);

@@ -30,32 +30,37 @@
  *    them per sample, but adds opacity-weighted colours of the already step-corrected opacities
  *    (the picture depends on the step); ours stays the step's continuum limit, as the
  *    multi-component composite does (vtkMedVisComponents.h).
- *  - Shading (composite; issue 19): each input's sample is classified and, where its own
- *    property shades (GetShade(0)), shaded with its own gradient and its own material (its
- *    property's Ambient, Diffuse, Specular, SpecularPower of component 0) under the same lights
- *    for all: the renderer's (or the reference's own), as the single-input path uses
+ *  - Shading and gradient opacity (composite; issue 19): each input's sample is classified and,
+ *    where its own property shades (GetShade(0)), shaded with its own gradient and its own
+ *    material (its property's Ambient, Diffuse, Specular, SpecularPower of component 0) under the
+ *    same lights for all: the renderer's (or the reference's own), as the single-input path uses
  *    (vtkMedVisShading.h, medvis::Shade). Input i's gradient is vtkMedVisShading.h's central
  *    difference in its own texture, in its own index frame (+-1 of its voxels, one-sided at its
- *    own box faces), turned into a world gradient by its own G_i = (L_i^-1)^T, L_i the linear
- *    part of its index -> world map (for an overlay: vtkVolume matrix * registration *
- *    direction * spacing), exactly as input 0's is; the view vector and the lights' positions
- *    are the world ray's, shared by all inputs. With CutFaceShading, every shaded input takes
- *    the clip plane's normal within CutFaceThickness voxels of input 0 after a segment's start
- *    on a plane, as input 0 alone does. An input whose property does not shade stays unshaded.
- *    The shaded colours c_i then combine as above (optical-depth weights; shading changes
- *    colour, never opacity). Thus two shaded inputs that are the same data on the same grid
- *    with the same property draw what one shaded input draws with half the unit distance.
- *    VTK 9.1's vtkMultiVolume (the multi-volume computeLighting of vtkVolumeShaderComposer.h,
- *    read in the strings of Debian's libvtkRenderingVolumeOpenGL2-9.1.so and in Kitware/VTK's
- *    sources) also takes each input's gradient in its own texture (central differences divided
- *    by that input's spacing) and lights it with a direction per input, but: one set of
- *    material uniforms serves every input (in_ambient/diffuse/specular/shininess are indexed
- *    by component, and each input uses component 0), so the inputs cannot differ in material;
- *    one light only (the first light's colours, its direction per input: no sum over the
- *    renderer's lights, no positional lights); its normal is +g/|g|, so one-sided lighting
- *    lights the other faces (vtkMedVisShading.h's difference (2)); direction matrices play no
- *    part in its gradients (9.1 ignores them); and the shaded colours are then added
- *    step-corrected (see above). MIP and MinIP ignore shading, as for a single input.
+ *    own box faces), turned into a world gradient g_i by its own G_i = (L_i^-1)^T, L_i the linear
+ *    part of its index -> world map (for an overlay: vtkVolume matrix * registration * direction *
+ *    spacing), exactly as input 0's is; the view vector and the lights' positions are the world
+ *    ray's, shared by all inputs. With CutFaceShading, every shaded input takes the clip plane's
+ *    normal within CutFaceThickness voxels of input 0 after a segment's start on a plane, as input
+ *    0 alone does. An input whose property does not shade stays unshaded. Gradient opacity
+ *    likewise: where an input's property has a (non-constant) gradient-opacity function, its
+ *    opacity a_i is multiplied by that function at |g_i| in its functions' units (|g_i| times its
+ *    functions' range over its window width, as for one input), before shading and before the
+ *    combination. The colours c_i then combine as above (optical-depth weights; shading changes
+ *    colour, never opacity). Thus two shaded inputs that are the same data on the same grid with
+ *    the same property draw what one shaded input draws with half the unit distance. VTK 9.1's
+ *    vtkMultiVolume (the multi-volume computeLighting of vtkVolumeShaderComposer.h, read in the
+ *    strings of Debian's libvtkRenderingVolumeOpenGL2-9.1.so and in Kitware/VTK's sources) also
+ *    takes each input's gradient in its own texture (central differences divided by that input's
+ *    spacing), lights it with a light direction per input and applies each input's
+ *    gradient-opacity table (looked up as VTK does for one input: vtkMedVisShading.h's difference
+ *    (4)), but: one set of material uniforms serves every input
+ *    (in_ambient/diffuse/specular/shininess are indexed by component, and each input uses
+ *    component 0), so the inputs cannot differ in material; one light only (the first light's
+ *    colours: no sum over the renderer's lights, no positional lights); its normal is +g/|g|, so
+ *    one-sided lighting lights the other faces (vtkMedVisShading.h's difference (2)); direction
+ *    matrices play no part in its gradients (9.1 ignores them); and the shaded colours are then
+ *    added step-corrected (see above). MIP and MinIP ignore shading and gradient opacity, as for a
+ *    single input.
  *  - MIP / MinIP: each input's extreme (of its window-normalised value) over the ray's samples
  *    it covers and its own box entry and exit on each visible segment (so that a ray crossing an
  *    input's box at all samples it, as a single input's ray samples its entry and exit),
@@ -64,13 +69,13 @@
  *    (premultiplied), independent of the inputs' order; an input that covers none of the ray's
  *    samples takes no part. (VTK 9.1's multi-volume has composite only.)
  *  - Refused with several inputs (an error, nothing drawn): other blend modes, multi-component
- *    data, masks and label maps, cropping, 2D transfer functions, gradient opacity (any
- *    input's), bricked volumes (atlas); a missing overlay property or function, an overlay that is
- * not image data or has no point scalars of one component, an empty extent, a singular or
- *    non-affine registration matrix. Empty-space skipping: composite leaps over a brick of the
- *    first input only where every overlay's value range over it is invisible too
- *    (vtkMedVisOverlayBricks.h); the brick proxy (it knows the first input's bricks only) and
- *    skipping in MIP/MinIP are off: images are exact, only slower.
+ *    data, masks and label maps, cropping, 2D transfer functions, bricked volumes (atlas); a
+ *    missing overlay property or function, an overlay that is not image data or has no point
+ *    scalars of one component, an empty extent, a singular or non-affine registration matrix.
+ *    Empty-space skipping: composite leaps over a brick of the first input only where every
+ *    overlay's value range over it is invisible too (vtkMedVisOverlayBricks.h; gradient opacity
+ *    only lowers opacity, so this stays exact); the brick proxy (it knows the first input's bricks
+ *    only) and skipping in MIP/MinIP are off: images are exact, only slower.
  *  - The mapper's Below/Above window overrides apply to the first input; overlays take their
  *    functions' end values (0 opacity outside a function's range where its Clamping is off).
  */
@@ -91,6 +96,7 @@
 class vtkDataArray;
 class vtkImageData;
 class vtkMedVisRaycastMapper;
+class vtkPiecewiseFunction;
 class vtkVolume;
 class vtkVolumeProperty;
 
@@ -114,8 +120,11 @@ struct OverlayInput
   glm::dmat4 FromMainTexture{ 1.0 }; // first input's texture frame -> this input's
   glm::dmat4 FromMainIndex{ 1.0 };   // first input's index frame -> this input's
   bool Shade = false;                // composite and its property shades (file doc)
-  double Material[4] = { 0.1, 0.7, 0.2, 10.0 }; // ambient, diffuse, specular, specular power
-  glm::dmat3 GradientToWorld{ 1.0 };            // its index gradient -> world gradient
+  double Material[4] = { 0.1, 0.7, 0.2, 10.0 };     // ambient, diffuse, specular, specular power
+  glm::dmat3 GradientToWorld{ 1.0 };                // its index gradient -> world gradient
+  bool GradientOpacity = false;                     // composite and a non-constant function applies
+  vtkPiecewiseFunction* GradientFunction = nullptr; // ... its property's, component 0
+  double GradientScale = 1.0; // functions' range / window width: |g| in the function's units
 };
 
 /** What the first input is, for the checks (see the file doc for what is refused). */
@@ -145,6 +154,16 @@ struct OverlaySetUp
     for (size_t k = 0; k < this->Inputs.size(); ++k)
     {
       mask |= this->Inputs[k].Shade ? 1 << k : 0;
+    }
+    return mask;
+  }
+  /** Bit k set: overlay k's gradient opacity applies; 0 when none does. */
+  int GradientOpacityMask() const
+  {
+    int mask = 0;
+    for (size_t k = 0; k < this->Inputs.size(); ++k)
+    {
+      mask |= this->Inputs[k].GradientOpacity ? 1 << k : 0;
     }
     return mask;
   }

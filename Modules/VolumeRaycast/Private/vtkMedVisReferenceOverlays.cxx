@@ -42,6 +42,32 @@ struct Input
   bool Shade = false;                // its property shades (composite)
   medvis::Lighting Light;            // the scene's lights, its own material
   glm::dmat3 GradientToWorld{ 1.0 }; // its index gradient -> world
+  std::vector<double> GoTable;       // gradient opacity over |g| in [0, GoRange] (none: empty)
+  double GoRange = 1.0;
+  double GoScale = 1.0; // |g| -> the function's units
+
+  // Its gradient opacity as the mapper's table has it: over [0, the function's last node],
+  // clamped beyond (as vtkMedVisReferenceComponents does per component).
+  void SetUpGradientOpacity(vtkPiecewiseFunction* f, double scale)
+  {
+    double range[2];
+    f->GetRange(range);
+    this->GoRange = range[1] > 0.0 ? range[1] : 1.0;
+    this->GoScale = scale;
+    this->GoTable.resize(TableSize);
+    for (int j = 0; j < TableSize; ++j)
+    {
+      this->GoTable[j] = f->GetValue(this->GoRange * j / (TableSize - 1.0));
+    }
+  }
+
+  double GradientOpacity(const glm::dvec3& g) const
+  {
+    const double x = std::min(1.0, std::max(0.0, glm::length(g) * this->GoScale / this->GoRange)) *
+      (TableSize - 1);
+    const int i = std::min(TableSize - 2, static_cast<int>(x));
+    return this->GoTable[i] + (x - i) * (this->GoTable[i + 1] - this->GoTable[i]);
+  }
 
   void SetUp(vtkImageData* image, vtkVolumeProperty* property)
   {
@@ -193,6 +219,12 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
   inputs[0].Shade = composite && lighting.Shade;
   inputs[0].Light = lighting;
   inputs[0].GradientToWorld = IndexGradientToWorld(setUp.MainFrames.IndexToWorld);
+  if (main.GradientOpacity)
+  {
+    const Classification& c0 = inputs[0].C;
+    inputs[0].SetUpGradientOpacity(property->GetGradientOpacity(0),
+      (c0.FunctionRange[1] - c0.FunctionRange[0]) / (c0.Window[1] - c0.Window[0]));
+  }
   double minSpacing = Inf;
   auto smallest = [&](const VolumeFrames& frames)
   {
@@ -215,6 +247,10 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
     inputs[k + 1].Light.Specular = o.Material[2];
     inputs[k + 1].Light.SpecularPower = o.Material[3];
     inputs[k + 1].GradientToWorld = o.GradientToWorld;
+    if (o.GradientOpacity)
+    {
+      inputs[k + 1].SetUpGradientOpacity(o.GradientFunction, o.GradientScale);
+    }
     smallest(o.Frames);
   }
   const double stepWorld = minSpacing / scene.StepsPerVoxel;
@@ -351,6 +387,20 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
                 {
                   continue;
                 }
+                // Gradient opacity first, then shading (vtkMedVisOverlays.h, as for one input).
+                glm::dvec3 g(0.0);
+                if (in.Shade || !in.GoTable.empty())
+                {
+                  g = in.Gradient(p);
+                }
+                if (!in.GoTable.empty())
+                {
+                  c[3] *= in.GradientOpacity(g);
+                  if (c[3] <= 0.0)
+                  {
+                    continue;
+                  }
+                }
                 if (in.Shade)
                 {
                   glm::dvec3 normal(0.0);
@@ -360,7 +410,6 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
                   }
                   else
                   {
-                    const glm::dvec3 g = in.Gradient(p);
                     normal = glm::length(g) > 0.0 ? -glm::normalize(g) : glm::dvec3(0.0);
                   }
                   const glm::dvec3 shaded = Shade(in.Light, glm::dvec3(c[0], c[1], c[2]), normal,

@@ -20,13 +20,16 @@
  * input 0 after a segment's start on a clip plane, every shaded input takes the plane's normal
  * (medvis::CutFaceNormal), as vtkMedVisOverlays.h defines.
  *
- * What it does not: leap over empty space, refine adaptively, gradient opacity (refused with
- * several inputs), write a depth image (the caller fills it with 1), or report (it returns a
- * message).
+ * Gradient opacity (composite): each input's own function at |g_i| times its functions' range
+ * over its window width (a table over [0, the function's last node], clamped, as the mapper's),
+ * before shading.
+ *
+ * What it does not: leap over empty space, refine adaptively, write a depth image (the caller
+ * fills it with 1), or report (it returns a message).
  *
  * Cost: one double copy of every input; per pixel (ray length / step) samples, each one
  * interpolation and table lookup per covering input, and six more interpolations per visible
- * sample of a shaded input; rows in parallel.
+ * sample of an input that shades or has a gradient opacity; rows in parallel.
  */
 #ifndef vtkMedVisReferenceOverlays_h
 #define vtkMedVisReferenceOverlays_h

@@ -568,6 +568,7 @@ vtkMedVisShaderVariant vtkMedVisRenderRequest::Variant() const
   // With overlays: which inputs shade (no gradient code for the others).
   v.MainUnshaded = this->Lit && !this->In.Shade;
   v.OverlayShade = this->OverlayShade;
+  v.OverlayGradientOpacity = this->In.Overlays.GradientOpacityMask();
   v.GradientOpacity = this->In.GradientOpacity;
   v.IsoCount = this->Iso ? static_cast<int>(this->In.IsoValues.size()) : 0;
   v.TransferFunction2D = this->In.TwoD;

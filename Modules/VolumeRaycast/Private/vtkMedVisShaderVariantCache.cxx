@@ -126,6 +126,10 @@ std::string vtkMedVisShaderVariant::Defines() const
   {
     defines << "#define MEDVIS_OVERLAY_SHADE " << this->OverlayShade << "\n";
   }
+  if (this->OverlayGradientOpacity != 0)
+  {
+    defines << "#define MEDVIS_OVERLAY_GO " << this->OverlayGradientOpacity << "\n";
+  }
   if (this->MainUnshaded)
   {
     defines << "#define MEDVIS_MAIN_UNSHADED 1\n";

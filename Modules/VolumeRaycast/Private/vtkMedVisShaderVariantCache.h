@@ -64,6 +64,7 @@ struct vtkMedVisShaderVariant
   bool Atlas = false;                    // MEDVIS_ATLAS (vtkMedVisBrickAtlas)
   int Overlays = 0;                      // MEDVIS_OVERLAYS when > 0 (vtkMedVisOverlays.h)
   int OverlayShade = 0;                  // MEDVIS_OVERLAY_SHADE (bit k: overlay k shades)
+  int OverlayGradientOpacity = 0;        // MEDVIS_OVERLAY_GO (bit k: overlay k's applies)
   bool MainUnshaded = false;             // MEDVIS_MAIN_UNSHADED (lights for overlays only)
 
   /** The variant's `#define` lines (also its key in the cache). */

@@ -8,7 +8,9 @@
 //   shading    shaded inputs against the reference (each input its own gradient and material,
 //              the renderer's lights): both inputs shaded, only the overlay, only input 0, a
 //              rotated/shifted overlay with a clip plane (and cut faces), three overlays under
-//              two scene lights, MIP ignoring shading; shading on and off is its own variant
+//              two scene lights, an overlay's own direction matrix, gradient opacity (both
+//              inputs, the overlay only, under an overlay window), MIP ignoring shading;
+//              shading on and off is its own variant
 //   windowing  SetOverlayWindow changes the picture with no upload and no shader build, and the
 //              result matches the reference
 //   skipping   empty-space skipping with overlays (composite) is exact: every reference case and
@@ -97,6 +99,27 @@ vtkVolumeProperty* AddOverlay(ReferenceScene& s, int input, vtkImageData* image,
 vtkSmartPointer<vtkImageData> OtherSphere(int type = VTK_FLOAT)
 {
   return medvistest::Analytic(vtkMedVisAnalyticPhantomSource::SPHERE, 24, 57.5, type, 0.4, 0.2);
+}
+
+// A material unlike the default (and unlike input 0's ShadeMaterial), to tell the inputs apart.
+void ShadeMaterial(
+  vtkVolumeProperty* p, double ambient, double diffuse, double specular, double power)
+{
+  p->ShadeOn();
+  p->SetAmbient(ambient);
+  p->SetDiffuse(diffuse);
+  p->SetSpecular(specular);
+  p->SetSpecularPower(power);
+}
+
+// A gradient-opacity function: 0 at |g| = 0 rising to 1 at `full` (per world unit, in the
+// functions' units): flat interiors fade, surfaces stay.
+vtkSmartPointer<vtkPiecewiseFunction> GradientRamp(double full)
+{
+  vtkSmartPointer<vtkPiecewiseFunction> f = vtkSmartPointer<vtkPiecewiseFunction>::New();
+  f->AddPoint(0.0, 0.1);
+  f->AddPoint(full, 1.0);
+  return f;
 }
 
 struct Case
@@ -321,6 +344,26 @@ int RunSkipping()
       s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
       s.Width = s.Height = 96;
     } });
+  // Gradient opacity (it only lowers opacity: the leaps stay exact), both inputs, one shaded.
+  cases.push_back({ "sparse-go", "as sparse, gradient opacity on both, the overlay shaded",
+    [](ReferenceScene& s)
+    {
+      static const double tilt[3] = { 1, 1, 0 }, c[3] = { 28.75, 28.75, 28.75 };
+      const double shift[3] = { 22, 12, -6 };
+      vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+      p->GetScalarOpacity()->RemoveAllPoints();
+      p->GetScalarOpacity()->AddPoint(0.0, 0.0);
+      p->GetScalarOpacity()->AddPoint(0.5, 0.0);
+      p->GetScalarOpacity()->AddPoint(1.0, 0.4);
+      p->SetGradientOpacity(GradientRamp(0.03));
+      ShadeMaterial(p, 0.3, 0.6, 0.6, 40.0);
+      s.Property->GetScalarOpacity()->RemoveAllPoints();
+      s.Property->GetScalarOpacity()->AddPoint(0.0, 0.0);
+      s.Property->GetScalarOpacity()->AddPoint(0.5, 0.0);
+      s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
+      s.Property->SetGradientOpacity(GradientRamp(0.04));
+      s.Width = s.Height = 96;
+    } });
   vtkIdType leaptInAll = 0;
   for (const Case& c : cases)
   {
@@ -387,17 +430,6 @@ bool AgainstReference(Scene& scene, vtkImageData* shot, double maxRmse, double m
     rmse, maxRmse, worst, maxError, static_cast<long long>(metrics->GetNumberOfFootprintPixels()));
   return compared && metrics->GetNumberOfFootprintPixels() > 100 && rmse <= maxRmse &&
     worst <= maxError;
-}
-
-// A material unlike the default (and unlike input 0's ShadeMaterial), to tell the inputs apart.
-void ShadeMaterial(
-  vtkVolumeProperty* p, double ambient, double diffuse, double specular, double power)
-{
-  p->ShadeOn();
-  p->SetAmbient(ambient);
-  p->SetDiffuse(diffuse);
-  p->SetSpecular(specular);
-  p->SetSpecularPower(power);
 }
 
 std::vector<Case> ShadingCases()
@@ -483,6 +515,30 @@ std::vector<Case> ShadingCases()
         image->SetDirectionMatrix(direction);
         ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
         ShadeMaterial(AddOverlay(s, 1, image, Rigid(-20, tilt, c, shift)), 0.3, 0.6, 0.6, 40.0);
+      } },
+    { "go-both", "gradient opacity on both inputs, both shaded, rotated and shifted overlay",
+      [](ReferenceScene& s)
+      {
+        ShadeMaterial(s.Property, 0.2, 0.7, 0.3, 20.0);
+        s.Property->SetGradientOpacity(GradientRamp(0.04));
+        vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+        ShadeMaterial(p, 0.3, 0.6, 0.6, 40.0);
+        p->SetGradientOpacity(GradientRamp(0.03));
+      } },
+    { "go-overlay", "gradient opacity on the unshaded overlay only, with a clip plane",
+      [](ReferenceScene& s)
+      {
+        vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+        p->SetGradientOpacity(GradientRamp(0.03));
+        medvistest::Plane(s, 35, 30, 30, -0.6, 0.3, 0.74);
+      } },
+    { "go-windowed", "overlay gradient opacity under a narrowed overlay window (function units)",
+      [](ReferenceScene& s)
+      {
+        vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+        p->SetGradientOpacity(GradientRamp(0.05));
+        ShadeMaterial(p, 0.3, 0.6, 0.6, 40.0);
+        s.Mapper->SetOverlayWindow(1, 0.1, 0.7);
       } },
     { "mip-shaded", "MIP with both properties shaded: shading plays no part, as for one input",
       [](ReferenceScene& s)
@@ -714,26 +770,12 @@ int RunBad()
         s.Mapper->SetOverlayProperty(1, p);
         s.Mapper->SetBlendModeToAdditive();
       } },
-    { "gradient-opacity-input-0", "gradient opacity",
+    { "cropping", "cropping",
       [](Scene& s, vtkVolumeProperty* p)
       {
         s.Mapper->SetOverlayInputData(1, OtherSphere());
         s.Mapper->SetOverlayProperty(1, p);
-        vtkNew<vtkPiecewiseFunction> go;
-        go->AddPoint(0.0, 0.0);
-        go->AddPoint(0.05, 1.0);
-        s.Property->SetGradientOpacity(go);
-        s.Property->ShadeOn(); // (shading alone is supported)
-      } },
-    { "gradient-opacity-overlay", "gradient opacity",
-      [](Scene& s, vtkVolumeProperty* p)
-      {
-        s.Mapper->SetOverlayInputData(1, OtherSphere());
-        s.Mapper->SetOverlayProperty(1, p);
-        vtkNew<vtkPiecewiseFunction> go;
-        go->AddPoint(0.0, 0.0);
-        go->AddPoint(0.05, 1.0);
-        p->SetGradientOpacity(go);
+        s.Mapper->CroppingOn();
       } },
     { "no-scalars", "scalars",
       [](Scene& s, vtkVolumeProperty* p)
