@@ -16,7 +16,8 @@ trilinear sampling and three hot spots.)
 
 Shaded rows (ct-shaded, ct+pet-shaded): the same scenes with every input's property shaded
 (gradient lighting under the renderer's headlight, each input its own gradient and material:
-Private/vtkMedVisOverlays.h), ours only.
+Private/vtkMedVisOverlays.h), ours and VTK's (whose multi-volume shades every input with one
+material: the timing, not the picture, compares).
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 bench/fusion.py \
         DATA N SIZE STEP [SCENES]
@@ -218,15 +219,19 @@ def main():
         def drew(m=mapper):
             assert m.GetLastRenderDrew(), "ours drew nothing"
         row("medvis", scene, inputs, renderer, drew, mapper)
-    for inputs in (1, 2):
-        if wanted is not None and "vtk-gpu:" + ("ct" if inputs == 1 else "ct+pet") not in wanted:
+    # VTK's, unshaded and shaded (every vtkVolume's property shaded, the same materials as ours;
+    # VTK 9.1's multi-volume lights all inputs with one material: vtkMedVisOverlays.h).
+    for inputs, scene in ((1, "ct"), (2, "ct+pet"), (1, "ct-shaded"), (2, "ct+pet-shaded")):
+        if wanted is not None and "vtk-gpu:" + scene not in wanted:
             continue
+        shade = scene.endswith("-shaded")
         gpu = vtkGPUVolumeRayCastMapper()
         gpu.AutoAdjustSampleDistancesOff()
         gpu.SetSampleDistance(step)
         gpu.SetInputDataObject(0, ct)
         ct_volume = vtkVolume()
-        ct_volume.SetProperty(ct_property())
+        ct_look = ct_property()
+        ct_volume.SetProperty(shaded(ct_look, 0.3, 0.7, 0.2, 10.0) if shade else ct_look)
         renderer = vtkRenderer()
         if inputs == 1:
             ct_volume.SetMapper(gpu)
@@ -235,15 +240,15 @@ def main():
             # VTK's multi-volume: one vtkVolume per port, each placing its data in the world.
             gpu.SetInputDataObject(1, pet)
             pet_volume = vtkVolume()
-            pet_volume.SetProperty(pet_property())
+            pet_look = pet_property()
+            pet_volume.SetProperty(shaded(pet_look, 0.5, 0.6, 0.4, 30.0) if shade else pet_look)
             pet_volume.SetUserMatrix(registration)
             multi = vtkMultiVolume()
             multi.SetMapper(gpu)
             multi.SetVolume(ct_volume, 0)
             multi.SetVolume(pet_volume, 1)
             renderer.AddVolume(multi)
-        row("vtk-gpu", "ct" if inputs == 1 else "ct+pet", inputs, renderer)
-
+        row("vtk-gpu", scene, inputs, renderer)
 
 if __name__ == "__main__":
     main()

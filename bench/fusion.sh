@@ -76,6 +76,12 @@ if ("medvis", "ct+pet-shaded") in by and ("medvis", "ct+pet") in by:
 if ("medvis", "ct+pet-shaded") in by and ("medvis", "ct-shaded") in by:
     out.write("- medvis: two inputs / one, both shaded = %.2fx\n"
               % (by[("medvis", "ct+pet-shaded")] / by[("medvis", "ct-shaded")]))
+if ("vtk-gpu", "ct+pet-shaded") in by and ("vtk-gpu", "ct+pet") in by:
+    out.write("- vtk-gpu: two inputs shaded / unshaded = %.2fx\n"
+              % (by[("vtk-gpu", "ct+pet-shaded")] / by[("vtk-gpu", "ct+pet")]))
+if ("medvis", "ct+pet-shaded") in by and ("vtk-gpu", "ct+pet-shaded") in by:
+    out.write("- two inputs shaded, ours / VTK's multi-volume = %.2fx\n"
+              % (by[("medvis", "ct+pet-shaded")] / by[("vtk-gpu", "ct+pet-shaded")]))
 if ("medvis", "ct+pet") in by and ("vtk-gpu", "ct+pet") in by:
     out.write("- two inputs, ours / VTK's multi-volume = %.2fx\n"
               % (by[("medvis", "ct+pet")] / by[("vtk-gpu", "ct+pet")]))
