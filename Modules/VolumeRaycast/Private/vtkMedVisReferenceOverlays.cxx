@@ -4,6 +4,7 @@
 #include "Private/vtkMedVisClipPlanes.h"
 #include "Private/vtkMedVisOverlays.h"
 #include "Private/vtkMedVisRayGeometry.h"
+#include "Private/vtkMedVisShading.h"
 
 #include "Private/vtkMedVisParallelFor.h"
 #include "vtkCamera.h"
@@ -38,6 +39,35 @@ struct Input
   double Lo = 0.0, InvWidth = 1.0;
   double UnitDistance = 1.0;
   glm::dmat4 FromMainIndex{ 1.0 };
+  bool Shade = false;                // its property shades (composite)
+  medvis::Lighting Light;            // the scene's lights, its own material
+  glm::dmat3 GradientToWorld{ 1.0 }; // its index gradient -> world
+  std::vector<double> GoTable;       // gradient opacity over |g| in [0, GoRange] (none: empty)
+  double GoRange = 1.0;
+  double GoScale = 1.0; // |g| -> the function's units
+
+  // Its gradient opacity as the mapper's table has it: over [0, the function's last node],
+  // clamped beyond (as vtkMedVisReferenceComponents does per component).
+  void SetUpGradientOpacity(vtkPiecewiseFunction* f, double scale)
+  {
+    double range[2];
+    f->GetRange(range);
+    this->GoRange = range[1] > 0.0 ? range[1] : 1.0;
+    this->GoScale = scale;
+    this->GoTable.resize(TableSize);
+    for (int j = 0; j < TableSize; ++j)
+    {
+      this->GoTable[j] = f->GetValue(this->GoRange * j / (TableSize - 1.0));
+    }
+  }
+
+  double GradientOpacity(const glm::dvec3& g) const
+  {
+    const double x = std::min(1.0, std::max(0.0, glm::length(g) * this->GoScale / this->GoRange)) *
+      (TableSize - 1);
+    const int i = std::min(TableSize - 2, static_cast<int>(x));
+    return this->GoTable[i] + (x - i) * (this->GoTable[i + 1] - this->GoTable[i]);
+  }
 
   void SetUp(vtkImageData* image, vtkVolumeProperty* property)
   {
@@ -124,6 +154,17 @@ struct Input
   {
     medvis::ClassifyReference(this->Table.data(), this->C, t, rgba);
   }
+
+  // World gradient at input 0's index point p (vtkMedVisShading.h's, in this input's own index
+  // frame); 0 where a neighbour is NaN (shaded as flat, as the shader does).
+  glm::dvec3 Gradient(const glm::dvec3& p) const
+  {
+    const glm::dvec3 q = glm::dvec3(this->FromMainIndex * glm::dvec4(p, 1.0));
+    const glm::ivec3 dims(this->Dims[0], this->Dims[1], this->Dims[2]);
+    const glm::dvec3 g = this->GradientToWorld *
+      medvis::IndexGradient([this](const glm::dvec3& x) { return this->Sample(x); }, q, dims);
+    return std::isnan(g.x) || std::isnan(g.y) || std::isnan(g.z) ? glm::dvec3(0.0) : g;
+  }
 };
 
 bool IsConstantOne(vtkPiecewiseFunction* f)
@@ -172,6 +213,18 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
     return false;
   }
   inputs[0].SetUp(scene.Image, property);
+  // Shading (vtkMedVisOverlays.h): the same lights for all, each input's own material.
+  medvis::Lighting lighting;
+  medvis::SetUpLighting(property, scene.Renderer, scene.Lights, lighting);
+  inputs[0].Shade = composite && lighting.Shade;
+  inputs[0].Light = lighting;
+  inputs[0].GradientToWorld = IndexGradientToWorld(setUp.MainFrames.IndexToWorld);
+  if (main.GradientOpacity)
+  {
+    const Classification& c0 = inputs[0].C;
+    inputs[0].SetUpGradientOpacity(property->GetGradientOpacity(0),
+      (c0.FunctionRange[1] - c0.FunctionRange[0]) / (c0.Window[1] - c0.Window[0]));
+  }
   double minSpacing = Inf;
   auto smallest = [&](const VolumeFrames& frames)
   {
@@ -187,6 +240,17 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
     inputs[k + 1].C = o.Classes;
     inputs[k + 1].SetUp(o.Image, o.Property);
     inputs[k + 1].FromMainIndex = o.FromMainIndex;
+    inputs[k + 1].Shade = o.Shade;
+    inputs[k + 1].Light = lighting;
+    inputs[k + 1].Light.Ambient = o.Material[0];
+    inputs[k + 1].Light.Diffuse = o.Material[1];
+    inputs[k + 1].Light.Specular = o.Material[2];
+    inputs[k + 1].Light.SpecularPower = o.Material[3];
+    inputs[k + 1].GradientToWorld = o.GradientToWorld;
+    if (o.GradientOpacity)
+    {
+      inputs[k + 1].SetUpGradientOpacity(o.GradientFunction, o.GradientScale);
+    }
     smallest(o.Frames);
   }
   const double stepWorld = minSpacing / scene.StepsPerVoxel;
@@ -202,6 +266,13 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
   TransformClipPlanes(scene.Mapper->GetClippingPlanes(), frames.IndexToWorld, clip);
   const int clipMode = scene.Settings->GetClippingMode();
   const bool mip = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  bool anyShade = false;
+  for (const Input& in : inputs)
+  {
+    anyShade = anyShade || in.Shade;
+  }
+  const bool cutFaces = anyShade && scene.CutFaces && !clip.Planes.empty();
+  const glm::dmat3 mainGradientToWorld = inputs[0].GradientToWorld;
 
   medvis::ParallelFor(0, scene.Height,
     [&](vtkIdType yBegin, vtkIdType yEnd)
@@ -246,6 +317,8 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
             clip.Planes, clipMode, origin, dir, std::max(0.0, s0), std::min(1.0, s1), segments);
           const double worldPerS = glm::length(indexToWorldLinear * dir);
           const double ds = stepWorld / worldPerS;
+          const glm::dvec3 toEye = -glm::normalize(indexToWorldLinear * dir);
+          const double indexPerS = glm::length(dir); // input 0's voxels per unit of s
           double acc[4] = { 0, 0, 0, 0 };
           std::fill(found.begin(), found.end(), 0);
           std::fill(extreme.begin(), extreme.end(), mip ? -Inf : Inf);
@@ -267,6 +340,10 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
             const double a = segments[2 * k], b = segments[2 * k + 1];
             const int steps = std::max(1, static_cast<int>(std::ceil((b - a) / ds)));
             const double d = (b - a) / steps;
+            // A segment that starts on a clip plane: its first voxels' normal (cut faces).
+            glm::dvec3 cutNormal(0.0);
+            const bool onCutFace = cutFaces && a > std::max(0.0, s0) + 1e-12 &&
+              CutFaceNormal(clip.Planes, origin + a * dir, mainGradientToWorld, toEye, cutNormal);
             if (!composite)
             {
               takeExtremes(a);
@@ -309,6 +386,37 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
                 if (c[3] <= 0.0)
                 {
                   continue;
+                }
+                // Gradient opacity first, then shading (vtkMedVisOverlays.h, as for one input).
+                glm::dvec3 g(0.0);
+                if (in.Shade || !in.GoTable.empty())
+                {
+                  g = in.Gradient(p);
+                }
+                if (!in.GoTable.empty())
+                {
+                  c[3] *= in.GradientOpacity(g);
+                  if (c[3] <= 0.0)
+                  {
+                    continue;
+                  }
+                }
+                if (in.Shade)
+                {
+                  glm::dvec3 normal(0.0);
+                  if (onCutFace && (s - a) * indexPerS < scene.CutFaceThickness)
+                  {
+                    normal = cutNormal;
+                  }
+                  else
+                  {
+                    normal = glm::length(g) > 0.0 ? -glm::normalize(g) : glm::dvec3(0.0);
+                  }
+                  const glm::dvec3 shaded = Shade(in.Light, glm::dvec3(c[0], c[1], c[2]), normal,
+                    glm::dvec3(frames.IndexToWorld * glm::dvec4(p, 1.0)), toEye);
+                  c[0] = shaded.x;
+                  c[1] = shaded.y;
+                  c[2] = shaded.z;
                 }
                 if (c[3] >= 1.0)
                 {
