@@ -122,7 +122,7 @@ int TestMedVisRenderToImage(int, char*[])
   };
 
   std::printf("| mode | colour RMSE / max (8-bit) | depth max / mean (window) | depth "
-              "max / mean / median / 95% (mm) | pixels both hit | only one hits |\n");
+              "max / mean / median / 95%% (mm) | pixels both hit | only one hits |\n");
   for (const Case& c : cases)
   {
     medvistest::MakeHeadProperty(property);
