@@ -105,6 +105,21 @@
 
 #include <unistd.h>
 
+// AddressSanitizer (GCC defines __SANITIZE_ADDRESS__, clang has the feature test).
+#if defined(__SANITIZE_ADDRESS__)
+#define MEDVIS_SOAK_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MEDVIS_SOAK_ASAN 1
+#endif
+#endif
+#ifndef MEDVIS_SOAK_ASAN
+#define MEDVIS_SOAK_ASAN 0
+#endif
+#if MEDVIS_SOAK_ASAN
+#include <sanitizer/allocator_interface.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -256,13 +271,29 @@ bool ParseOptions(int argc, char* argv[], Options& o)
 }
 
 //------------------------------------------------------------------------------------------------
-// Resident memory of this process, in bytes (second field of /proc/self/statm, in pages).
+// The memory the run watches, in bytes: the resident memory of this process (second field of
+// /proc/self/statm, in pages). Under AddressSanitizer (scripts/test.sh --sanitize) the heap the
+// process holds instead (__sanitizer_get_current_allocated_bytes: every live malloc, Mesa's
+// included): ASan's quarantine keeps freed blocks resident, up to 256 MB by default, which read
+// as growth (22-92 MB over the ctest runs' warm-up in the first full sanitizer run); the bound
+// stays the same.
 long long ResidentBytes()
 {
+#if MEDVIS_SOAK_ASAN
+  return static_cast<long long>(__sanitizer_get_current_allocated_bytes());
+#else
   std::ifstream statm("/proc/self/statm");
   long long size = 0, resident = 0;
   statm >> size >> resident;
   return resident * static_cast<long long>(sysconf(_SC_PAGESIZE));
+#endif
+}
+
+// What ResidentBytes measures, for the summary.
+const char* WatchedMemory()
+{
+  return MEDVIS_SOAK_ASAN ? "heap in use (AddressSanitizer build: its quarantine inflates RSS)"
+                          : "resident memory (/proc/self/statm)";
 }
 
 double MB(long long bytes)
@@ -1674,6 +1705,7 @@ int Soak::Run()
   {
     std::printf("soak:   %-18s %lld\n", kChanges[c].Name, this->Counts[c]);
   }
+  std::printf("soak: memory watched: %s\n", WatchedMemory());
   std::printf("soak: RSS start %.1f MB, after warm-up %.1f MB, end %.1f MB, peak %.1f MB, "
               "max growth after warm-up %.2f MB (frame %d; limit %.1f MB)\n",
     MB(rssStart), MB(rssWarm), MB(rssEnd), MB(rssPeak), maxGrowth, maxGrowthFrame,
