@@ -117,7 +117,9 @@
 #define MEDVIS_SOAK_ASAN 0
 #endif
 #if MEDVIS_SOAK_ASAN
-#include <sanitizer/allocator_interface.h>
+// The sanitizer runtime's allocator statistics (compiler-rt's sanitizer/allocator_interface.h,
+// which GCC 12 does not install; the function is in its libasan).
+extern "C" size_t __sanitizer_get_current_allocated_bytes();
 #endif
 
 #include <algorithm>
