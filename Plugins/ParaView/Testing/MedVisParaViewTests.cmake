@@ -205,20 +205,56 @@ else()
   set_tests_properties(MedVis.ParaView.Ranks2.ct-composite-pieces PROPERTIES
     SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE} LABELS "paraview")
 endif()
-medvis_pvbatch_renders()
-
-# Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client gives pvbatch's 2-rank
-# picture (one Xvfb for the server and pvbatch; the client only receives the image).
-add_test(NAME MedVis.ParaView.Server2.composite
+# Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client. One server session (the
+# fixture MedVis.ParaView.Server2.render, medvis_pvserver_render.py, one Xvfb of its own) draws
+# every scene below in turn (a pvserver start costs seconds), and after each the client asks for
+# the other renders a client asks for (interactive ones, with and without level of detail, a
+# screenshot of another size, then the scene again: medvis_pvbatch_scene.py --client-checks).
+# Each comparison (medvis_pvbatch_test.py --rendered --server-dir) holds the client's picture to
+# pvbatch's on 2 ranks (max 0: still renders are delivered losslessly), what the server's ranks
+# drew to pvbatch's 1 rank with issue 17's bounds (as the Ranks2.*-pieces tests: "over" for
+# composite, the nearest depth for MIP and MinIP), and the picture after the other renders to
+# the first (max 0). MIP and MinIP all-reduce over the ranks in each render
+# (vtkMedVisVolumeRepresentation::UpdateMapperParameters): a render that reached some server ranks
+# only would hang the run, which then fails.
+set(medvis_pvserver_outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/pvserver")
+set_property(GLOBAL PROPERTY medvis_pvserver_scenes "")
+function(medvis_pvserver_test name)
+  cmake_parse_arguments(arg "" "SCENE;SOURCE" "" ${ARGN})
+  # The pvbatch pictures it is held to: 1 rank (the reference) and 2 ranks (the same path).
+  set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_1 "${arg_SOURCE}/${arg_SCENE}/200")
+  set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_2
+    "${arg_SOURCE}/${arg_SCENE}/200/pieces")
+  set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_rank_counts 1 2)
+  set_property(GLOBAL APPEND PROPERTY medvis_pvserver_scenes "${arg_SOURCE}/${arg_SCENE}/200/pieces")
+  add_test(NAME MedVis.ParaView.Server2.${name}
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
+      --rendered --ranks 2 --scene ${arg_SCENE} --source ${arg_SOURCE} --pieces
+      --server-dir "${medvis_pvserver_outdir}"
+      --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+  set_tests_properties(MedVis.ParaView.Server2.${name} PROPERTIES
+    FIXTURES_REQUIRED "medvis_pvbatch_1rank;medvis_pvbatch_2ranks;medvis_pvserver_2ranks"
+    LABELS "paraview" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "medvis-pvbatch-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
+endfunction()
+medvis_pvserver_test(composite SCENE composite SOURCE phantom)
+medvis_pvserver_test(mip SCENE mip SOURCE phantom)
+medvis_pvserver_test(minip SCENE minip SOURCE wavelet)
+get_property(medvis_pvserver_scenes GLOBAL PROPERTY medvis_pvserver_scenes)
+add_test(NAME MedVis.ParaView.Server2.render
   COMMAND ${MEDVIS_WITH_X}
-    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvserver_test.py"
-    --pvserver "${MEDVIS_PVSERVER}" --pvpython "${MEDVIS_PVPYTHON}" --pvbatch "${MEDVIS_PVBATCH}"
+    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvserver_render.py"
+    --pvserver "${MEDVIS_PVSERVER}" --pvpython "${MEDVIS_PVPYTHON}"
     --mpiexec "${MEDVIS_MPIEXEC}" --paraview-pythonpath "${medvis_paraview_python}"
-    --ranks 2 --scene composite --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
-set_tests_properties(MedVis.ParaView.Server2.composite PROPERTIES
-  FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 600
+    --ranks 2 --scenes ${medvis_pvserver_scenes} --outdir "${medvis_pvserver_outdir}")
+set_tests_properties(MedVis.ParaView.Server2.render PROPERTIES
+  FIXTURES_REQUIRED medvis_paraview_plugin FIXTURES_SETUP medvis_pvserver_2ranks
+  LABELS "paraview" TIMEOUT 600
   ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
-  PASS_REGULAR_EXPRESSION "medvis-pvserver-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
+  PASS_REGULAR_EXPRESSION "medvis-pvserver-render: passed"
+  FAIL_REGULAR_EXPRESSION "medvis-pvserver-render: failed")
+
+medvis_pvbatch_renders()
 
 # The `paraview` GUI (Qt) loads the plugin, offers "MedVis Volume" and draws with it.
 add_test(NAME MedVis.ParaView.GUI

@@ -31,7 +31,9 @@ scene that raises is reported ("scene ... FAILED") and the next one is drawn.
 
 import argparse
 import copy
+import math
 import os
+import struct
 import sys
 import time
 import traceback
@@ -79,6 +81,11 @@ parser.add_argument("--connect", metavar="HOST:PORT",
 parser.add_argument("--scenes", nargs="+", metavar="SOURCE/SCENE/SIZE[/pieces]",
                     help="draw these scenes in turn, into --outdir (see above)")
 parser.add_argument("--outdir", help="with --scenes: where the PNGs go")
+parser.add_argument("--client-checks", action="store_true",
+                    help="after each scene's picture, the other renders a client asks for: "
+                         "interactive renders (full data, then level of detail) from a turned "
+                         "camera, a screenshot of another size, then the scene's picture again "
+                         "(OUT-again.png; see client_checks)")
 args = parser.parse_args()
 if args.scenes:
     # One stream for the script's lines and the representation's errors (see above).
@@ -261,6 +268,74 @@ def draw(args):
     if not os.path.exists(args.out):
         raise RuntimeError("SaveScreenshot wrote no %s" % args.out)
     print("medvis-pvbatch: wrote %s" % args.out)
+    if args.client_checks:
+        client_checks(view, args)
+
+
+def png_size(path):
+    """(width, height) of a PNG from its header, or None when there is none."""
+    if not path or not os.path.exists(path):
+        return None
+    with open(path, "rb") as f:
+        header = f.read(24)
+    return struct.unpack(">II", header[16:24]) if len(header) == 24 else None
+
+
+def client_checks(view, args):
+    """The renders a client asks for besides the still render of the scene (--client-checks).
+    The representation all-reduces over the ranks in each render (vtkMedVisVolumeRepresentation::
+    UpdateMapperParameters, MIP and MinIP on several ranks), which holds only if every server
+    rank renders every frame the client asks for: a rank left out would hang the others, a
+    decision taken apart would draw a wrong picture. So: two interactive renders from a turned
+    camera (the full data at ParaView's interactive image reduction, then the level of detail
+    with LODThreshold 0), a screenshot of another size (the server resizes its windows), and
+    the scene's picture again from the scene's camera (OUT-again.png, which the test holds to
+    OUT). Each of them prints what the client's view decided and the size of the picture each
+    server rank drew in it (the test hook's files, deleted before each render, when the scene
+    saves pieces): a rank that did not render leaves None."""
+    camera = {name: list(getattr(view, name)) if name != "CameraViewAngle" else view.CameraViewAngle
+              for name in ("CameraPosition", "CameraFocalPoint", "CameraViewUp", "CameraViewAngle")}
+    client = view.GetClientSideObject()
+    threshold = view.LODThreshold
+    pieces = ([args.piece_images + "-rank%d.png" % r for r in range(ranks)]
+              if args.piece_images else [])
+
+    def forget_pieces():
+        for path in pieces:
+            if os.path.exists(path):
+                os.remove(path)
+
+    def drawn():
+        return ", ".join("rank %d %s" % (r, png_size(path)) for r, path in enumerate(pieces))
+    focal, position = camera["CameraFocalPoint"], camera["CameraPosition"]
+    angle = math.radians(20.0)
+    dx, dy = position[0] - focal[0], position[1] - focal[1]
+    for lod in (0, 1):
+        # LODThreshold in MB of geometry: above the data's size no level of detail, 0 always.
+        view.LODThreshold = 0.0 if lod else 1.0e6
+        view.CameraPosition = [focal[0] + dx * math.cos(angle) - dy * math.sin(angle),
+                               focal[1] + dx * math.sin(angle) + dy * math.cos(angle), position[2]]
+        forget_pieces()
+        began = time.time()
+        view.SMProxy.InteractiveRender()
+        print("medvis-pvbatch: interactive render (LODThreshold %g): %.2f s, client view used LOD "
+              "%d, distributed rendering %d; server ranks drew: %s"
+              % (view.LODThreshold, time.time() - began, client.GetUsedLODForLastRender(),
+                 client.GetUseDistributedRenderingForLODRender(), drawn()))
+        angle = -angle
+    view.LODThreshold = threshold
+    for name, value in camera.items():
+        setattr(view, name, value)
+    base = os.path.splitext(args.out)[0]
+    resized = [args.size + args.size // 2, args.size]
+    forget_pieces()
+    SaveScreenshot(base + "-resized.png", view, ImageResolution=resized)
+    print("medvis-pvbatch: wrote %s-resized.png (%d x %d): server ranks drew (last): %s"
+          % (base, resized[0], resized[1], drawn()))
+    Render(view)
+    forget_pieces()
+    SaveScreenshot(base + "-again.png", view, ImageResolution=[args.size, args.size])
+    print("medvis-pvbatch: wrote %s-again.png: server ranks drew: %s" % (base, drawn()))
 
 
 def parse_scene(spec):

@@ -19,6 +19,12 @@ stops at the scene depth, which ParaView keeps in a depth + stencil buffer).
 the fixtures medvis_pvbatch_render.py wrote into --outdir, and the log read is this scene's part
 of that run's log (between its "scene ... begin" and "end" lines) only. The same assertions and
 bounds; a missing picture, log or log part fails the test.
+--rendered --server-dir DIR: the N-rank picture, its pieces and its log part are those a pvpython
+client got from an N-rank pvserver (the fixture medvis_pvserver_render.py, into DIR), held to
+the same bounds against pvbatch's 1 rank; besides, the client's picture must equal pvbatch's on
+N ranks (--server-max, default 0: ParaView delivers still renders losslessly), and the client's
+other renders (medvis_pvbatch_scene.py --client-checks) must have been drawn by the server's
+ranks and leave the scene's picture unchanged (OUT-again.png, max 0).
 """
 
 import argparse
@@ -60,23 +66,37 @@ parser.add_argument("--pieces", action="store_true",
 parser.add_argument("--rendered", action="store_true",
                     help="compare what the medvis_pvbatch_render.py fixtures wrote into --outdir "
                          "(--size is theirs then)")
+parser.add_argument("--server-dir", metavar="DIR",
+                    help="with --rendered: the N-rank pictures come from a pvserver and its "
+                         "pvpython client (medvis_pvserver_render.py wrote DIR); see above")
+parser.add_argument("--server-max", type=float, default=0.0,
+                    help="--server-dir: largest difference of the client's picture from "
+                         "pvbatch's on as many ranks, 8-bit steps")
 parser.add_argument("--paraview-pythonpath", default="",
                     help="where python3-paraview was unpacked (pvbatch's PYTHONPATH only)")
 args = parser.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
 if args.rendered and args.reference == "whole":
     sys.exit("FAILED: --rendered has no whole-on-rank-0 pictures (the fixtures draw none)")
+if args.server_dir and not (args.rendered and args.ranks > 1 and not args.expect_refusal):
+    sys.exit("FAILED: --server-dir needs --rendered, more than one rank and no refusal")
+
+
+def nranks_dir(ranks):
+    """Where the pictures of `ranks` ranks are: the pvserver run's (--server-dir) for N."""
+    return args.server_dir if args.server_dir and ranks == args.ranks else args.outdir
 
 
 def pieces_prefix(ranks):
-    return os.path.join(args.outdir, "%s-%s-%dranks-piece" % (args.source, args.scene, ranks))
+    return os.path.join(nranks_dir(ranks), "%s-%s-%dranks-piece" % (args.source, args.scene, ranks))
 
 
-def rendered(ranks):
+def rendered(ranks, directory=None):
     """The picture the fixture drew on `ranks` ranks and this scene's part of its log: (png
     path, log part). Fails the test when either is missing or the scene failed."""
-    out = os.path.join(args.outdir, "%s-%s-%dranks.png" % (args.source, args.scene, ranks))
-    log_path = os.path.join(args.outdir, "render-%dranks.log" % ranks)
+    directory = directory or nranks_dir(ranks)
+    out = os.path.join(directory, "%s-%s-%dranks.png" % (args.source, args.scene, ranks))
+    log_path = os.path.join(directory, "render-%dranks.log" % ranks)
     if not os.path.exists(log_path):
         sys.exit("FAILED: no log of the %d-rank run (%s)" % (ranks, log_path))
     log = open(log_path).read()
@@ -210,11 +230,65 @@ def depth_composite(ranks):
     return numpy.take_along_axis(numpy.stack(colours), nearest[None, :, :, None], axis=0)[0]
 
 
+def server_checks(client_path, log):
+    """--server-dir: the client's picture is pvbatch's on as many ranks, and the client's other
+    renders (--client-checks) were drawn by the server's ranks and left the picture unchanged."""
+    batch_path, _ = rendered(args.ranks, args.outdir)
+    client, batch = read(client_path), read(batch_path)
+    if client.shape != batch.shape:
+        failures.append("client and pvbatch image sizes differ: %s and %s"
+                        % (client.shape, batch.shape))
+    else:
+        largest, mean, over = difference(client, batch, args.server_max)
+        print("pvserver + pvpython client (%d ranks) against pvbatch (%d ranks), %s %s: max "
+              "%.0f/255, mean %.4f/255, %d pixels beyond %g (bound: max %g)"
+              % (args.ranks, args.ranks, args.source, args.scene, largest, mean, over,
+                 args.server_max, args.server_max))
+        if largest > args.server_max:
+            failures.append("the client's picture differs from pvbatch's by %.0f/255 > %g/255"
+                            % (largest, args.server_max))
+    base = os.path.splitext(client_path)[0]
+    again = base + "-again.png"
+    if not os.path.exists(again) or "wrote %s" % again not in log:
+        failures.append("the client's checks left no %s" % again)
+    else:
+        largest, mean, _ = difference(read(again), client)
+        print("after interactive renders and a resized screenshot, the scene's picture again: "
+              "max %.0f/255, mean %.4f/255 from the first (bound: max 0)" % (largest, mean))
+        if largest > 0:
+            failures.append("the scene's picture changed after the client's other renders "
+                            "(max %.0f/255)" % largest)
+    resized = base + "-resized.png"
+    if not os.path.exists(resized) or volume_pixels(read(resized)) < 0.05 * client.size / 3:
+        failures.append("the resized screenshot %s is missing or shows almost nothing" % resized)
+    # Every server rank drew in every render the client asked for (each rank's test-hook
+    # picture is deleted before each and written by the rank's draw): none was left out of the
+    # representation's all-reduce, and none hung.
+    size = "(%d, %d)" % (client.shape[1], client.shape[0])
+    for what in (r"interactive render \(LODThreshold 1e\+06\)", r"interactive render "
+                 r"\(LODThreshold 0\)", r"resized\.png", r"again\.png"):
+        match = re.search(what + r".*server ranks drew[^:]*: (.*)$", log, re.M)
+        if not match:
+            failures.append("the log does not say what the server's ranks drew in %s" % what)
+            continue
+        drew = re.findall(r"rank (\d+) (None|\(\d+, \d+\))", match.group(1))
+        print("%s: server ranks drew %s" % (what.replace("\\", ""), match.group(1)))
+        if len(drew) != args.ranks or any(d == "None" for _, d in drew):
+            failures.append("not every server rank drew in %s: %s" % (what, match.group(1)))
+        elif "again" in what and any(d != size for _, d in drew):
+            failures.append("the scene's picture again was drawn at another size: %s"
+                            % match.group(1))
+    if not re.search(r"interactive render \(LODThreshold 0\).*used LOD 1", log):
+        failures.append("the client's interactive render did not use the level of detail")
+
+
 if args.ranks > 1:
     path, log = render(args.ranks)
     image = read(path)
     pictures = None
     saved = image
+    if args.server_dir:
+        server_checks(path, log)
     if args.pieces and not args.expect_refusal and args.scene in DEPTH_SCENES:
         # MIP and MinIP on several ranks: each rank wrote its extreme as depth and IceT keeps
         # the nearest (z-buffer compositing, ICET_COMPOSITE_MODE_Z_BUFFER): done here alike.
