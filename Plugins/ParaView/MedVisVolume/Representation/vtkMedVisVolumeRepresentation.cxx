@@ -255,8 +255,11 @@ void vtkMedVisVolumeRepresentation::UpdateMapperParameters()
   // Other visible 3D objects of the view with something to draw on any rank (the
   // depth-composited modes cannot share the view with them). A prop whose piece is empty here
   // may hold geometry on another rank, so the count is reduced over the ranks, and every rank
-  // decides alike. (Every rank gets here: the representation requires distributed rendering,
-  // so all ranks render each frame together.)
+  // decides alike. (Every rank gets here: ParaView's volume representations require
+  // distributed rendering, full and level-of-detail, so every rank renders each frame the view
+  // draws, pvbatch's and a pvserver client's alike: still, interactive with and without level
+  // of detail, screenshots of another size. MedVis.ParaView.Server2.* check that each server
+  // rank drew in each of them.)
   int others = 0;
   std::string names; // of this rank's, for the message
   if (ComposesByDepth(this->MedVisBlendMode, ranks))
