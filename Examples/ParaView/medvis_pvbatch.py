@@ -42,6 +42,9 @@ else:
 view = pv.GetActiveViewOrCreate("RenderView")
 view.ViewSize = [args.size, args.size]
 view.OrientationAxesVisibility = 0
+# ParaView 5.11 turns FXAA on by default and applies it where IceT composites the ranks'
+# pictures (not on one rank): it smooths the volume's edges and fine detail, up to 55/255 here.
+view.UseFXAA = 0
 display = pv.Show(source, view)
 display.SetRepresentationType("MedVis Volume")
 pv.ColorBy(display, ("POINTS", array))

@@ -1,10 +1,12 @@
-# The plugin: the project's VolumeRaycast module (its vtk.module and sources, unchanged) and the
-# representation module, client-server wrapped, with the representation's proxy XML.
+# The plugin: the project's VolumeRaycast and DICOMSeries modules (their vtk.module and sources,
+# unchanged; DICOMSeries links DCMTK privately) and the representation module, client-server
+# wrapped, with the proxy XML of the representation, the head phantom and the DICOM reader.
 paraview_add_plugin(MedVisVolume
   REQUIRED_ON_SERVER
   VERSION           "${PROJECT_VERSION}"
-  MODULES           MedVis::VolumeRaycast MedVis::ParaViewVolume
+  MODULES           MedVis::VolumeRaycast MedVis::DICOMSeries MedVis::ParaViewVolume
   MODULE_FILES      "${MEDVIS_SOURCE_DIR}/Modules/VolumeRaycast/vtk.module"
+                    "${MEDVIS_SOURCE_DIR}/Modules/DICOMSeries/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
   # The modules' own Testing/ folders belong to the standalone build (they use its helpers, e.g.
   # MedVisImageBounds.cmake); BUILD_TESTING OFF does not keep vtk_module_build out of them once

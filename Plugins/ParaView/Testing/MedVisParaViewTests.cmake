@@ -100,6 +100,10 @@ function(medvis_pvbatch_test name)
     # The runs that draw the real CT need its .vti (the fixture MedVis.ParaView.CT below).
     set_property(GLOBAL PROPERTY medvis_pvbatch_ct_1 ON)
     set_property(GLOBAL PROPERTY medvis_pvbatch_ct_${arg_RANKS} ON)
+  elseif(arg_SOURCE STREQUAL "dicom")
+    # The runs that read the real CT's DICOM files with the plugin's reader need the series.
+    set_property(GLOBAL PROPERTY medvis_pvbatch_dicom_1 ON)
+    set_property(GLOBAL PROPERTY medvis_pvbatch_dicom_${arg_RANKS} ON)
   endif()
   add_test(NAME MedVis.ParaView.${name}
     COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
@@ -131,6 +135,10 @@ function(medvis_pvbatch_renders)
     if(needs_ct)
       set(ct --ct-file "${medvis_pvbatch_ct_vti}")
       list(APPEND required medvis_pvbatch_ct)
+    endif()
+    get_property(needs_dicom GLOBAL PROPERTY medvis_pvbatch_dicom_${ranks})
+    if(needs_dicom)
+      list(APPEND ct --dicom-dir "${medvis_pvbatch_ct_series}")
     endif()
     add_test(NAME ${name}
       COMMAND ${MEDVIS_WITH_X}
@@ -199,11 +207,21 @@ if(EXISTS "${medvis_pvbatch_ct_series}")
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
     PASS_REGULAR_EXPRESSION "medvis-ct-to-vti: passed" FAIL_REGULAR_EXPRESSION "FAILED")
   medvis_pvbatch_test(Ranks2.ct-composite-pieces RANKS 2 SCENE composite SOURCE ct PIECES)
+  # The same CT at full resolution (512 x 512 x 269), read from its DICOM files by the plugin's
+  # own reader (vtkMedVisDICOMSeriesReader, "MedVis DICOM Series Reader"): each rank decodes only
+  # its piece's slices (with the ghost slices) and keeps its rectangle of each. MIP, held to the
+  # bounds with what the ranks drew and with ParaView's saved picture. (Composite is no test
+  # here: its 2 pieces split the CT front to back, every pixel sees both, and the 8-bit rounding
+  # of each rank's picture alone predicts a mean of 0.026/255, above the bound: measured 0.027,
+  # max 2/255; docs/PARAVIEW.md.)
+  medvis_pvbatch_test(Ranks2.dicom-mip-pieces RANKS 2 SCENE mip SOURCE dicom PIECES)
 else()
-  add_test(NAME MedVis.ParaView.Ranks2.ct-composite-pieces
-    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -c "import sys; print('skipped: no CT series in ${medvis_pvbatch_ct_series} (MEDVIS_DATA_DIR)'); sys.exit(125)")
-  set_tests_properties(MedVis.ParaView.Ranks2.ct-composite-pieces PROPERTIES
-    SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE} LABELS "paraview")
+  foreach(name IN ITEMS ct-composite-pieces dicom-mip-pieces)
+    add_test(NAME MedVis.ParaView.Ranks2.${name}
+      COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -c "import sys; print('skipped: no CT series in ${medvis_pvbatch_ct_series} (MEDVIS_DATA_DIR)'); sys.exit(125)")
+    set_tests_properties(MedVis.ParaView.Ranks2.${name} PROPERTIES
+      SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE} LABELS "paraview")
+  endforeach()
 endif()
 # Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client. One server session (the
 # fixture MedVis.ParaView.Server2.render, medvis_pvserver_render.py, one Xvfb of its own) draws

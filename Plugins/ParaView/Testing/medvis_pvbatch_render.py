@@ -32,6 +32,7 @@ parser.add_argument("--outdir", required=True)
 parser.add_argument("--paraview-pythonpath", default="",
                     help="where python3-paraview was unpacked (pvbatch's PYTHONPATH only)")
 parser.add_argument("--ct-file", help="the real CT as .vti, for the ct scenes (medvis_ct_to_vti.py)")
+parser.add_argument("--dicom-dir", help="the real CT's DICOM series, for the dicom scenes")
 parser.add_argument("--timeout", type=float, default=600.0)
 args = parser.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
@@ -54,6 +55,8 @@ command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ar
            "--scenes"] + args.scenes
 if args.ct_file:
     command += ["--ct-file", args.ct_file]
+if args.dicom_dir:
+    command += ["--dicom-dir", args.dicom_dir]
 print("running:", " ".join(command), flush=True)
 environment = dict(os.environ)
 if args.paraview_pythonpath:

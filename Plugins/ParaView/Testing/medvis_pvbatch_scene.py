@@ -51,7 +51,7 @@ import paraview.simple as simple  # noqa: E402
 
 SCENES = ("composite", "faint", "shaded", "mip", "minip", "average", "clip", "window", "sphere",
           "mipsphere")
-SOURCES = ("phantom", "wavelet", "ct")
+SOURCES = ("phantom", "wavelet", "ct", "dicom")
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--scene", choices=SCENES, default="composite")
@@ -59,6 +59,8 @@ parser.add_argument("--source", choices=SOURCES, default="phantom")
 parser.add_argument("--dimensions", type=int, default=96, help="phantom samples per axis")
 parser.add_argument("--ct-file", help="--source ct: the .vti to draw (medvis_ct_to_vti.py writes "
                                       "the real CT reduced, array HU)")
+parser.add_argument("--dicom-dir", help="--source dicom: the DICOM series' folder, read by the "
+                                        "plugin's MedVis DICOM Series Reader piece by piece")
 parser.add_argument("--size", type=int, default=300, help="image width and height in pixels")
 parser.add_argument("--out", help="the PNG (one scene)")
 parser.add_argument("--whole-on-rank0", action="store_true",
@@ -68,7 +70,8 @@ parser.add_argument("--background", type=float, nargs=3, default=[0.0, 0.0, 0.0]
                     help="diagnostics: the view's background colour")
 parser.add_argument("--transparent", action="store_true",
                     help="diagnostics: save RGBA with a transparent background")
-parser.add_argument("--fxaa", action="store_true", help="diagnostics: the view's FXAA on")
+parser.add_argument("--fxaa", action="store_true",
+                    help="diagnostics: the view's FXAA on (ParaView's default; off otherwise)")
 parser.add_argument("--representation", default="MedVis Volume",
                     help="diagnostics: ParaView's own \"Volume\" for comparison")
 parser.add_argument("--piece-images", metavar="PREFIX",
@@ -126,8 +129,10 @@ def draw(args):
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     view.Background = args.background
-    if args.fxaa:
-        view.UseFXAA = 1
+    # ParaView 5.11's render view has FXAA on by default (UseFXAA 1), and applies it only where
+    # IceT composites (more than one rank, or a pvserver): it smooths every high-contrast edge
+    # of the composited picture. Off unless asked for, so that N ranks are compared with 1.
+    view.UseFXAA = 1 if args.fxaa else 0
 
     if args.source == "phantom":
         if not hasattr(servermanager.sources, "MedVisHeadPhantom"):
@@ -149,15 +154,29 @@ def draw(args):
         centre = [0.0, 0.0, 0.0]
         extent_half = 100.0
         voxel = 200.0 / (args.dimensions - 1)
-    elif args.source == "ct":
-        # The real CT (HU), through ParaView's own XML reader: each rank reads its piece.
-        if not args.ct_file or not os.path.exists(args.ct_file):
-            raise RuntimeError("--source ct needs --ct-file (no %s)" % args.ct_file)
-        source = shared.get("ct")
-        if source is None:
-            source = shared["ct"] = simple.XMLImageDataReader(FileName=[args.ct_file])
+    elif args.source in ("ct", "dicom"):
+        if args.source == "ct":
+            # The real CT (HU), reduced, through ParaView's own XML reader: each rank reads its
+            # piece.
+            if not args.ct_file or not os.path.exists(args.ct_file):
+                raise RuntimeError("--source ct needs --ct-file (no %s)" % args.ct_file)
+            source = shared.get("ct")
+            if source is None:
+                source = shared["ct"] = simple.XMLImageDataReader(FileName=[args.ct_file])
+            array = "HU"
+        else:
+            # The real CT at full resolution, read from its DICOM files by the plugin's reader
+            # (vtkMedVisDICOMSeriesReader): each rank decodes only its piece's slices.
+            if not args.dicom_dir or not os.path.isdir(args.dicom_dir):
+                raise RuntimeError("--source dicom needs --dicom-dir (no %s)" % args.dicom_dir)
+            if not hasattr(servermanager.sources, "MedVisDICOMSeriesReader"):
+                raise RuntimeError("the plugin has no MedVis DICOM Series Reader")
+            source = shared.get("dicom")
+            if source is None:
+                source = shared["dicom"] = servermanager.sources.MedVisDICOMSeriesReader(
+                    DirectoryName=args.dicom_dir)
+            array = "DICOMImage"
         source.UpdatePipeline()
-        array = "HU"
         # The phantom's CT look (the same HU ranges).
         rgb = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 60, 0.85, 0.45, 0.35,
                300, 0.95, 0.9, 0.8, 1000, 1.0, 1.0, 0.95]

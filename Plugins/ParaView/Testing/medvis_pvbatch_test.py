@@ -332,9 +332,25 @@ if args.ranks > 1:
                      "1 rank" if args.reference == "1rank" else "the whole on rank 0",
                      args.source, args.scene, largest, mean, over, args.max,
                      args.max, args.mean))
-            if args.pieces:
-                # Reported, not asserted: ParaView's own saved picture (ParaView 5.11 changes
-                # the composited picture afterwards, docs/PARAVIEW.md).
+            if args.pieces and args.scene in DEPTH_SCENES:
+                # MIP and MinIP: ParaView's own saved picture (with a pvserver: the client's),
+                # IceT's depth composite with FXAA off (medvis_pvbatch_scene.py; ParaView 5.11's
+                # default FXAA smooths the composited picture's edges only), is held to the
+                # same bounds: the nearest depth picks one rank's 8-bit colour, no arithmetic.
+                saved_max, saved_mean, saved_over = difference(saved, reference, args.max)
+                print("  ParaView's saved %d-rank picture against 1 rank: max %.0f/255, mean "
+                      "%.4f/255, %d pixels beyond %g (bounds: max %g, mean %g)"
+                      % (args.ranks, saved_max, saved_mean, saved_over, args.max, args.max,
+                         args.mean))
+                if saved_max > args.max:
+                    failures.append("ParaView's saved picture: max difference %.0f/255 > %g/255"
+                                    % (saved_max, args.max))
+                if saved_mean > args.mean:
+                    failures.append("ParaView's saved picture: mean difference %.4f/255 > "
+                                    "%g/255" % (saved_mean, args.mean))
+            elif args.pieces:
+                # Reported, not asserted: ParaView's own saved picture: IceT's truncating 8-bit
+                # "over" (below) puts its mean above the bound (docs/PARAVIEW.md).
                 saved_max, saved_mean, saved_over = difference(saved, reference, args.max)
                 print("  reported, not tested: ParaView's saved %d-rank picture against 1 rank: "
                       "max %.0f/255, mean %.4f/255, %d pixels beyond %g"

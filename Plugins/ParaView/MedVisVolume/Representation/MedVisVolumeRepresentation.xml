@@ -24,6 +24,33 @@
         reference that goes through the same parallel compositing).</Documentation>
       </IntVectorProperty>
     </SourceProxy>
+    <!-- The project's DICOM series reader (Modules/DICOMSeries, DCMTK): a folder of one series'
+         slices, sorted, measured, oriented and rescaled (array "DICOMImage", HU for CT). It
+         honours the update extent: each rank of a parallel run decodes only the files of its
+         piece's slices (ghost slices included) and keeps only its rectangle of each. -->
+    <SourceProxy name="MedVisDICOMSeriesReader" class="vtkMedVisDICOMSeriesReader"
+                 label="MedVis DICOM Series Reader">
+      <Documentation>A DICOM image series (a folder of slices) read by MedVis' DCMTK-based reader,
+      piece by piece in parallel.</Documentation>
+      <StringVectorProperty name="DirectoryName" command="SetDirectoryName"
+                            number_of_elements="1">
+        <FileListDomain name="files" />
+        <Documentation>The folder of the series' files.</Documentation>
+        <Hints>
+          <UseDirectoryName />
+        </Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="SeriesIndex" command="SetSeriesIndex" number_of_elements="1"
+                         default_values="-1" panel_visibility="advanced">
+        <Documentation>Which series of the folder (-1, the default: the one with the most
+        slices).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ParallelDecode" command="SetParallelDecode"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>Decode slices on several threads (of this process).</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="representations">
     <!-- ParaView's image volume representation with vtkMedVisRaycastMapper as its mapper: every
