@@ -1,0 +1,281 @@
+"""Issue 17's ParaView benchmark: "MedVis Volume" in pvbatch on 1, 2 and 4 ranks, the whole-body
+CT at full resolution and the CT tiled 4 times along z, composite and MIP at 400 x 400: frame
+time (rank 0's wall clock around Render, IceT included), first frame, and every rank's peak
+memory. Writes bench/results/paraview.csv and paraview.md; run through bench/paraview.sh (one
+Xvfb for every run, the plugin from the build's ctest).
+
+    paraview_bench.py --data build/bench-paraview --workdir build/bench-paraview/runs
+
+Per data set: 1 rank reads the .vti; 2 and 4 ranks read it once as the single .vti (every rank
+opens one file: what does a rank read then?) and once as the .pvti with one piece file per rank
+(bench/paraview_bench_data.py writes both). The CT is also read from its DICOM files (--series)
+by the plugin's MedVis DICOM Series Reader on 1, 2 and 4 ranks (format "dicom"). Each run is
+one fresh `mpiexec -np N pvbatch` (bench/paraview_bench_pvbatch.py says what each number is):
+the peak memory is the process's whole life so far (read, then composite, then MIP: the peak
+after MIP is the run's).
+"""
+
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+here = os.path.dirname(os.path.abspath(__file__))
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--data", required=True, help="what paraview_bench_data.py wrote")
+parser.add_argument("--workdir", required=True)
+parser.add_argument("--pvbatch", default="pvbatch")
+parser.add_argument("--mpiexec", default="mpiexec")
+parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 4])
+parser.add_argument("--sets", nargs="+", default=["ct", "ct-z4"])
+parser.add_argument("--formats", nargs="+", default=["vti", "pvti", "dicom"])
+parser.add_argument("--series", help="the CT's DICOM series (format dicom: the set ct only)")
+parser.add_argument("--modes", nargs="+", default=["composite", "mip"])
+parser.add_argument("--size", type=int, default=400)
+parser.add_argument("--frames", type=int, default=6, help="frames after the first")
+parser.add_argument("--lp-threads", type=int, nargs="+", default=[0, 1],
+                    help="llvmpipe's threads per rank (LP_NUM_THREADS); 0: its default, as many "
+                         "as the machine has cores")
+parser.add_argument("--timeout", type=float, default=900.0)
+parser.add_argument("--csv", default=os.path.join(here, "results", "paraview.csv"))
+parser.add_argument("--md", default=os.path.join(here, "results", "paraview.md"))
+parser.add_argument("--from-csv", action="store_true",
+                    help="run nothing: write --md again from --csv (its rows and its first line, "
+                         "the run's load and duration)")
+args = parser.parse_args()
+os.makedirs(args.workdir, exist_ok=True)
+
+
+def load():
+    return " ".join(open("/proc/loadavg").read().split()[:3])
+
+
+def dims(name):
+    """The data set's dimensions from its .vti header."""
+    with open(os.path.join(args.data, name + ".vti"), "rb") as f:
+        head = f.read(4096).decode(errors="replace")
+    extent = [int(v) for v in head.split('WholeExtent="', 1)[1].split('"', 1)[0].split()]
+    return "x".join(str(extent[2 * i + 1] - extent[2 * i] + 1) for i in range(3))
+
+
+def run_all():
+    """Every run; returns the rows (one per run and mode)."""
+    rows = []
+    runs = [(lp, name, ranks, fmt) for lp in args.lp_threads for name in args.sets
+            for ranks in args.ranks for fmt in args.formats]
+    for lp, name, ranks, fmt in runs:
+        environment = dict(os.environ)
+        environment.pop("LP_NUM_THREADS", None)
+        if lp > 0:
+            environment["LP_NUM_THREADS"] = str(lp)
+        if fmt == "pvti" and ranks == 1:
+            continue  # one rank reads the whole either way
+        if fmt == "dicom" and (name != "ct" or not args.series):
+            continue  # the tiled CT is no DICOM series
+        path = {"vti": os.path.join(args.data, name + ".vti"),
+                "pvti": os.path.join(args.data, "%s-%dpieces.pvti" % (name, ranks)),
+                "dicom": args.series}[fmt]
+        if not os.path.exists(path):
+            sys.exit("paraview-bench: FAILED: no %s (run bench/paraview_bench_data.py)" % path)
+        statusdir = os.path.join(args.workdir, "%s-%s-%d-lp%d" % (name, fmt, ranks, lp))
+        command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
+                   args.pvbatch, "--force-offscreen-rendering",
+                   os.path.join(here, "paraview_bench_pvbatch.py"), "--file", path,
+                   "--size", str(args.size), "--frames", str(args.frames),
+                   "--outdir", statusdir, "--image", statusdir, "--modes"] + args.modes
+        run_load = load()
+        print("running (load %s): %s" % (run_load, " ".join(command)), flush=True)
+        began = time.time()
+        result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True, timeout=args.timeout, env=environment)
+        wall = time.time() - began
+        with open(statusdir + ".log", "w") as f:
+            f.write(result.stdout)
+        found = [json.loads(line.split("paraview-bench: ", 1)[1])
+                 for line in result.stdout.splitlines()
+                 if line.startswith("paraview-bench: {")]
+        if result.returncode != 0 or len(found) != len(args.modes):
+            print(result.stdout[-4000:])
+            sys.exit("paraview-bench: FAILED: %d ranks on %s returned %d with %d of %d modes"
+                     % (ranks, path, result.returncode, len(found), len(args.modes)))
+        extents = [json.loads(line.split(": ", 1)[1]) for line in result.stdout.splitlines()
+                   if line.startswith("paraview-bench-extents: ")]
+        for row in found:
+            row["rank_extents"] = extents[0] if extents else None
+            row.update(set=name, dims=dims(name), format=fmt, load=run_load,
+                       run_s=round(wall, 1), lp_threads=lp or os.cpu_count())
+            rows.append(row)
+            print("  %s %s %d ranks %s: read %.2f s, first %.2f s, median %.3f s, peak %s MiB"
+                  % (name, fmt, ranks, row["mode"], row["read_s"], row["first_s"],
+                     row["median_s"], row["hwm_mib"]), flush=True)
+    return rows
+
+
+def read_csv():
+    """The rows and the run's facts from --csv (as write_csv wrote them)."""
+    with open(args.csv, newline="") as f:
+        first = f.readline()
+        if not first.startswith("# paraview-bench "):
+            sys.exit("paraview-bench: FAILED: %s has no first line of run facts" % args.csv)
+        meta = json.loads(first[len("# paraview-bench "):])
+        rows = []
+        for row in csv.DictReader(f):
+            for key, value in row.items():
+                if value.startswith("[") or value in ("null",):
+                    row[key] = json.loads(value)
+                elif key in ("ranks", "lp_threads", "size"):
+                    row[key] = int(value)
+                elif key.endswith("_s"):
+                    row[key] = float(value)
+            rows.append(row)
+    return rows, meta
+
+
+# What the table can and cannot show on this machine (the numbers are in the tables above).
+WHAT_SCALES = """## What scales on 2 cores and what cannot
+
+- **Frame time cannot scale here.** llvmpipe draws each rank's frame on as many threads as the
+  machine has cores (rows "llvmpipe threads / rank" 2): one rank already keeps both cores busy
+  with its rays, and N ranks share the same two cores. The ranks' rays together are the whole
+  volume's (each piece is sampled once, on the global lattice), so the ray casting cannot
+  finish sooner, and IceT's compositing and the image's gather on rank 0 come on top. 4 ranks
+  on 2 cores are oversubscribed twice over (each core runs two ranks and their threads), and
+  another job shared the machine (the load column). The rows with one llvmpipe thread per rank
+  (LP_NUM_THREADS=1) stand for a cluster's one core per rank; under that load their *frame*
+  ratios scatter around 1 as well, so what N machines would gain is not measurable here.
+- **What a rank reads scales; its peak does not (yet).** *read adds* is what a rank's piece
+  costs when it is read: about 1/N of 1 rank's for the single .vti (VTK's XML image reader reads
+  only the requested extent of a raw appended array: a .vti is not read whole on every rank) and
+  for the DICOM files (the plugin's reader decodes only its piece's slices); 2/N for the .pvti.
+  The peak per rank falls far less, for two reasons the columns show. ParaView's own footprint
+  (*context*: the process, the window, the GL context, IceT) is the same on every rank. And on
+  more than one rank the representation asks for 2 ghost layers, so its update (*update*) runs
+  the reader again for the piece with its ghosts while the first read's output is still held,
+  and VTK's executive adds the ghost arrays vtkGhostType (one byte per point and one per cell:
+  as much again as the 16-bit values); with the texture that llvmpipe keeps in system memory a
+  rank then holds about four times its piece above *context*, where one rank (no ghosts, no
+  second read) holds about twice the whole volume, which fits the *data* ratios: about 1 on 2
+  ranks, about 0.5 on 4. The first read without ghosts is what ParaView's GUI does too (*Apply*
+  updates the reader before the representation asks for ghosts). That update is also slow
+  (*update* on N > 1 ranks, against 0 on 1 rank), and it grows with the whole volume, not with
+  the piece (the same on 2 and 4 ranks). A perf profile of rank 1 taken by hand (`perf record
+  -g` around pvbatch, the CT .vti on 2 ranks; not part of this script) put the largest share of
+  its samples in vtkImageVolumeRepresentation::RequestData's vtkImageData::Crop (ParaView
+  cropping the ghost layers away, tuple by tuple; the MedVis representation then gives the
+  mapper the uncropped piece, so that copy is wasted work) and the next largest in ParaView's
+  data information (the value ranges of the represented data, gathered for rank 0).
+- **The .pvti does not help here:** its piece files let each rank open its own file (and its
+  neighbours' for the ghost layers), but its read costs a rank twice its piece and its peak is
+  above the single .vti's (compare the .pvti and .vti rows; why is not isolated:
+  vtkXMLPImageDataReader assembles the output from the pieces it reads, a copy the single file
+  does not need).
+"""
+
+if args.from_csv:
+    rows, meta = read_csv()
+else:
+    meta = {"load_before": load(), "cores": os.cpu_count()}
+    started = time.time()
+    rows = run_all()
+    meta.update(load_after=load(), seconds=round(time.time() - started))
+
+fields = ["set", "dims", "format", "ranks", "lp_threads", "mode", "size", "read_s", "update_s",
+          "first_s", "median_s", "frames_s", "start_hwm_mib", "context_hwm_mib", "read_hwm_mib",
+          "hwm_mib", "rss_mib", "rank_extents", "load", "run_s"]
+os.makedirs(os.path.dirname(args.csv), exist_ok=True)
+if not args.from_csv:
+    with open(args.csv, "w", newline="") as f:
+        f.write("# paraview-bench " + json.dumps(meta) + "\n")
+        writer = csv.writer(f)
+        writer.writerow(fields)
+        for row in rows:
+            writer.writerow([json.dumps(row[k]) if isinstance(row[k], list) else row[k]
+                             for k in fields])
+
+
+def mib(values):
+    return " / ".join("%.0f" % v for v in values)
+
+
+def read_adds(row):
+    """What the read added per rank: VmHWM after the read minus before it, the largest rank's."""
+    return max(a - b for a, b in zip(row["read_hwm_mib"], row["context_hwm_mib"]))
+
+
+def pieces(row):
+    """Each rank's piece as dimensions, e.g. 512x256x269 / 512x257x269."""
+    if not row.get("rank_extents"):
+        return "?"
+    return " / ".join("x".join(str(e[2 * i + 1] - e[2 * i] + 1) for i in range(3))
+                      for e in row["rank_extents"] if e)
+
+
+with open(args.md, "w") as f:
+    f.write("# ParaView plugin: frame time and peak memory per rank, 1 / 2 / 4 ranks (issue 17)\n\n")
+    f.write("Written by `bench/paraview.sh` (bench/paraview_bench.py, bench/paraview_bench_pvbatch.py; "
+            "the data by bench/paraview_bench_data.py). `mpiexec -np N pvbatch` under one Xvfb, "
+            "Mesa llvmpipe, \"MedVis Volume\" at %d x %d, FXAA off, the sample distance the "
+            "representation's default (the smallest voxel spacing), the camera of the plugin's "
+            "test scenes, turned 2 degrees before each of %d frames after the first. Each row "
+            "pair (composite, then MIP) is one fresh pvbatch run.\n\n"
+            % (args.size, args.size, args.frames))
+    f.write("Machine: %d cores; load average %s before, %s after (%.0f s in all); each row's "
+            "load is the load average when its run started. Above ~2 another job shared the "
+            "cores, and the times are upper bounds.\n\n"
+            % (meta["cores"], meta["load_before"], meta["load_after"], meta["seconds"]))
+    f.write("Columns (rank 0's wall clock unless said): *pieces* each rank's extent of the data "
+            "as ParaView splits it, with the 2 ghost layers the representation asks for; "
+            "*read* the reader's UpdatePipeline; *update* the view's Update before the mode's "
+            "first frame (the reader again, with the ghost layers, and the pieces delivered to "
+            "the representation); *first* that first frame (texture upload, shader build, IceT); "
+            "*median* of the later frames (each rank's ray casting, IceT's compositing, the "
+            "image gathered on rank 0); *context* VmHWM after the empty view's first render "
+            "(ParaView, the window, the GL context, IceT: before any data); *read adds* the "
+            "largest rank's VmHWM after the read minus *context*; *peak* every rank's VmHWM "
+            "after the mode's frames (the process's peak so far: the MIP row's is the run's).\n\n")
+    f.write("| data | file | ranks | llvmpipe threads / rank | pieces | mode | read s | update s | "
+            "first s | median s | frames s | context MiB (max) | read adds MiB (max) | "
+            "peak MiB per rank | load |\n")
+    f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+    for row in rows:
+        f.write("| %s %s | .%s | %d | %d | %s | %s | %.2f | %.2f | %.2f | %.3f | %s | %.0f | "
+                "%.0f | %s | %s |\n"
+                % (row["set"], row["dims"], row["format"], row["ranks"], row["lp_threads"],
+                   pieces(row), row["mode"], row["read_s"], row["update_s"], row["first_s"],
+                   row["median_s"], " ".join("%.2f" % v for v in row["frames_s"]),
+                   max(row["context_hwm_mib"]), read_adds(row), mib(row["hwm_mib"]),
+                   row["load"]))
+    f.write("\n")
+    # Against 1 rank: the same data, mode and llvmpipe threads; 1 rank reads the .vti (or, for
+    # the dicom rows, the DICOM files).
+    f.write("## Against 1 rank\n\n"
+            "Per data set, file, llvmpipe threads and mode: *frame* the median frame time on N "
+            "ranks / on 1 rank (below 1: faster); *peak* the largest rank's VmHWM / 1 rank's; "
+            "*data* the largest rank's peak above *context* / 1 rank's (what the volume costs a "
+            "rank: about 1/N if the pieces scale); *read* the largest rank's *read adds* / 1 "
+            "rank's.\n\n")
+    f.write("| data | file | llvmpipe threads / rank | mode | ranks | frame | peak | data | read |\n")
+    f.write("|---|---|---|---|---|---|---|---|---|\n")
+    for row in rows:
+        if row["ranks"] == 1:
+            continue
+        base = [r for r in rows if r["ranks"] == 1 and r["set"] == row["set"]
+                and r["mode"] == row["mode"] and r["lp_threads"] == row["lp_threads"]
+                and r["format"] == ("dicom" if row["format"] == "dicom" else "vti")]
+        if not base:
+            continue
+        base = base[0]
+        data = max(h - c for h, c in zip(row["hwm_mib"], row["context_hwm_mib"]))
+        base_data = max(h - c for h, c in zip(base["hwm_mib"], base["context_hwm_mib"]))
+        f.write("| %s | .%s | %d | %s | %d | %.2f | %.2f | %.2f | %.2f |\n"
+                % (row["set"], row["format"], row["lp_threads"], row["mode"], row["ranks"],
+                   row["median_s"] / base["median_s"], max(row["hwm_mib"]) / max(base["hwm_mib"]),
+                   data / base_data, read_adds(row) / read_adds(base)))
+    f.write("\n")
+    f.write(WHAT_SCALES)
+print("paraview-bench: wrote %s and %s (load %s before, %s after)"
+      % (args.csv, args.md, meta["load_before"], meta["load_after"]))
