@@ -1,6 +1,10 @@
 #include "vtkMedVisVolumeRepresentation.h"
 
+#include "Private/vtkMedVisGhostExtent.h" // the piece's own extent
+#include "vtkCellData.h"
 #include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -8,10 +12,12 @@
 #include "vtkMedVisParaViewRaycastMapper.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutlineSource.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
+#include "vtkPointData.h"
 #include "vtkProp3D.h"
 #include "vtkPropCollection.h"
 #include "vtkRenderer.h"
@@ -355,22 +361,67 @@ int vtkMedVisVolumeRepresentation::RequestUpdateExtent(
 int vtkMedVisVolumeRepresentation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The superclass crops the ghosts away (ParaView's volume mappers cannot use them) and takes
-  // the bounds of the rest for ordering the ranks; our mapper gets the uncropped piece.
-  if (!this->Superclass::RequestData(request, inputVector, outputVector))
-  {
-    return 0;
-  }
   vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() == 1
     ? vtkImageData::GetData(inputVector[0], 0)
     : nullptr;
-  if (input && input->HasAnyGhostCells() && this->Cache)
+  int own[6];
+  if (!input || !input->HasAnyGhostCells() || !medvis::NonGhostExtent(input, own))
   {
-    vtkNew<vtkImageData> piece;
-    piece->ShallowCopy(input);
-    this->Cache = piece.GetPointer();
+    if (!this->Superclass::RequestData(request, inputVector, outputVector))
+    {
+      return 0;
+    }
+    static_cast<vtkMedVisParaViewRaycastMapper*>(this->MedVisMapper)
+      ->SetPieceBounds(this->DataBounds);
+    return 1;
   }
-  // The piece's own bounds (the superclass's, without ghosts) for the test hook's pictures.
+  // A piece with ghost layers. The superclass would crop them away (vtkImageData::Crop, a
+  // tuple-by-tuple copy of the piece: most of a rank's update time, bench/results/paraview.md)
+  // and take the bounds of the rest; our mapper wants the uncropped piece. So the superclass
+  // gets the piece without its ghost arrays (a shallow copy: nothing to crop) and keeps it
+  // whole; the ghost arrays go back onto its copy, and the bounds ParaView orders the ranks by
+  // are set to the piece's own cells' after it.
+  vtkNew<vtkImageData> unmarked;
+  unmarked->ShallowCopy(input);
+  vtkDataArray* cellGhosts = input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+  vtkDataArray* pointGhosts =
+    input->GetPointData()->GetArray(vtkDataSetAttributes::GhostArrayName());
+  unmarked->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  unmarked->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  vtkNew<vtkInformation> info;
+  info->Copy(inputVector[0]->GetInformationObject(0));
+  info->Set(vtkDataObject::DATA_OBJECT(), unmarked);
+  vtkNew<vtkInformationVector> unmarkedVector;
+  unmarkedVector->SetInformationObject(0, info);
+  vtkInformationVector* unmarkedInputs[1] = { unmarkedVector };
+  if (!this->Superclass::RequestData(request, unmarkedInputs, outputVector))
+  {
+    return 0;
+  }
+  vtkImageData* cache = vtkImageData::SafeDownCast(this->Cache);
+  if (!cache)
+  {
+    vtkErrorMacro(<< "the superclass kept no image of the piece");
+    return 0;
+  }
+  if (cellGhosts)
+  {
+    cache->GetCellData()->AddArray(cellGhosts);
+  }
+  if (pointGhosts)
+  {
+    cache->GetPointData()->AddArray(pointGhosts);
+  }
+  // The piece's own bounds (world coordinates, with the image's direction): those of an image
+  // of the same geometry over the own extent.
+  vtkNew<vtkImageData> ownPiece;
+  ownPiece->SetOrigin(input->GetOrigin());
+  ownPiece->SetSpacing(input->GetSpacing());
+  ownPiece->SetDirectionMatrix(input->GetDirectionMatrix());
+  ownPiece->SetExtent(own);
+  ownPiece->GetBounds(this->DataBounds);
+  this->OutlineSource->SetBounds(this->DataBounds);
+  this->OutlineSource->Update();
   static_cast<vtkMedVisParaViewRaycastMapper*>(this->MedVisMapper)
     ->SetPieceBounds(this->DataBounds);
   return 1;

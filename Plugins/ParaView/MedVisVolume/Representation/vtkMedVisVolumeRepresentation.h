@@ -21,7 +21,9 @@
  * naming the cause, and the volume is not drawn.
  *
  * Pieces: it asks the pipeline for GhostLevels (2) ghost layers and, unlike ParaView's own
- * representation (which crops them away), hands the piece with its ghosts to the mapper: the
+ * representation (which crops them away, a copy of the piece), hands the piece with its ghosts
+ * to the mapper, uncopied (RequestData gives the superclass the piece without its ghost arrays,
+ * so that it has nothing to crop, and sets the bounds of the piece's own cells after it): the
  * mapper keeps them in the texture for gradients and interpolation and limits its rays to the
  * piece's own cells, which it reads from the cell ghost array (vtkGhostType) the pipeline marks
  * (Private/vtkMedVisGhostExtent.h); the bounds ParaView orders the ranks by stay the non-ghost
@@ -114,7 +116,10 @@ protected:
   /** Requests GhostLevels ghost layers on top of what the view asks for. */
   int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
-  /** The superclass's, then the piece with its ghost layers (not cropped) for the mapper. */
+  /**
+   * The superclass's, on the piece without its ghost arrays (no crop, no copy), then the ghost
+   * arrays back on its copy for the mapper and the own cells' bounds for ordering the ranks.
+   */
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
