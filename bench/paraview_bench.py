@@ -138,36 +138,41 @@ def read_csv():
 # What the table can and cannot show on this machine (the numbers are in the tables above).
 WHAT_SCALES = """## What scales on 2 cores and what cannot
 
-- **Frame time cannot scale here.** llvmpipe draws each rank's frame on as many threads as the
-  machine has cores (rows "llvmpipe threads / rank" 2): one rank already keeps both cores busy
-  with its rays, and N ranks share the same two cores. The ranks' rays together are the whole
-  volume's (each piece is sampled once, on the global lattice), so the ray casting cannot
-  finish sooner, and IceT's compositing and the image's gather on rank 0 come on top. 4 ranks
-  on 2 cores are oversubscribed twice over (each core runs two ranks and their threads), and
-  another job shared the machine (the load column). The rows with one llvmpipe thread per rank
-  (LP_NUM_THREADS=1) stand for a cluster's one core per rank; under that load their *frame*
-  ratios scatter around 1 as well, so what N machines would gain is not measurable here.
-- **What a rank reads scales; its peak does not (yet).** *read adds* is what a rank's piece
-  costs when it is read: about 1/N of 1 rank's for the single .vti (VTK's XML image reader reads
-  only the requested extent of a raw appended array: a .vti is not read whole on every rank) and
-  for the DICOM files (the plugin's reader decodes only its piece's slices); 2/N for the .pvti.
-  The peak per rank falls far less, for two reasons the columns show. ParaView's own footprint
-  (*context*: the process, the window, the GL context, IceT) is the same on every rank. And on
-  more than one rank the representation asks for 2 ghost layers, so its update (*update*) runs
-  the reader again for the piece with its ghosts while the first read's output is still held,
-  and VTK's executive adds the ghost arrays vtkGhostType (one byte per point and one per cell:
-  as much again as the 16-bit values); with the texture that llvmpipe keeps in system memory a
-  rank then holds about four times its piece above *context*, where one rank (no ghosts, no
-  second read) holds about twice the whole volume, which fits the *data* ratios: about 1 on 2
-  ranks, about 0.5 on 4. The first read without ghosts is what ParaView's GUI does too (*Apply*
-  updates the reader before the representation asks for ghosts). That update is also slow
-  (*update* on N > 1 ranks, against 0 on 1 rank), and it grows with the whole volume, not with
-  the piece (the same on 2 and 4 ranks). A perf profile of rank 1 taken by hand (`perf record
-  -g` around pvbatch, the CT .vti on 2 ranks; not part of this script) put the largest share of
-  its samples in vtkImageVolumeRepresentation::RequestData's vtkImageData::Crop (ParaView
-  cropping the ghost layers away, tuple by tuple; the MedVis representation then gives the
-  mapper the uncropped piece, so that copy is wasted work) and the next largest in ParaView's
-  data information (the value ranges of the represented data, gathered for rank 0).
+- **Frame time, with llvmpipe's own threads** (rows "llvmpipe threads / rank" 2; see each
+  row's load: when this was written they ran on a quiet machine): 2 and 4 ranks drew a frame
+  faster than 1 rank (*frame* below 1) although the ranks share the same two cores: one rank's
+  frame leaves part of the two cores idle (why, is not isolated: parts of a frame that run on
+  one thread, in llvmpipe or in ParaView, are likely), and several processes fill them. 4 ranks
+  on 2 cores are oversubscribed (each core runs two ranks and their threads) and gain
+  little or nothing over 2. The ranks' rays together are the whole volume's (each piece is
+  sampled once, on the global lattice); IceT's compositing and the image's gather on rank 0
+  come on top.
+- **With one llvmpipe thread per rank** (LP_NUM_THREADS=1, what a cluster's one core per rank
+  looks like) the comparison needs a quiet machine: when this was written those rows ran while
+  another job loaded the two cores (load 4-5 in their rows; their *update*, which llvmpipe's
+  threads take no part in, took about twice as long as in the other rows), and their ratios
+  are not comparable with the others. Rerun `bench/paraview.sh --lp-threads 1` on a quiet machine.
+- **What a rank reads scales; its peak less.** *read adds* is what a rank's piece costs when it
+  is read: about 1/N of 1 rank's for the single .vti (VTK's XML image reader reads only the
+  requested extent of a raw appended array: a .vti is not read whole on every rank) and for the
+  DICOM files (the plugin's reader decodes only its piece's slices); 2/N for the .pvti. The peak
+  per rank falls less (*peak* and *data* ratios), for two reasons the columns show. ParaView's
+  own footprint (*context*: the process, the window, the GL context, IceT) is the same on every
+  rank. And on more than one rank the representation asks for 2 ghost layers, so its update
+  (*update*) runs the reader again for the piece with its ghosts while the first read's output
+  is still held, and VTK's executive adds the ghost arrays vtkGhostType (one byte per point and
+  one per cell: as much again as the 16-bit values); with the texture that llvmpipe keeps in
+  system memory a rank holds about three to four times its piece above *context*, where one
+  rank (no ghosts, no second read) holds about twice the whole volume. The first read without
+  ghosts is what ParaView's GUI does too (*Apply* updates the reader before the representation
+  asks for ghosts). (ParaView's own crop of the ghost layers, a further copy of the piece, is
+  avoided since session 12: vtkMedVisVolumeRepresentation::RequestData.)
+- **The update on N > 1 ranks is slow** (*update*, against 0 on 1 rank) and grows with the whole
+  volume, not with the piece (about the same on 2 and 4 ranks). A perf profile of rank 1 taken
+  by hand before the crop was avoided (`perf record -g` around pvbatch, the CT .vti on 2 ranks;
+  not part of this script) put the largest share of its samples in ParaView's crop (gone now)
+  and the next largest in ParaView's data information (the value ranges of the represented
+  data, gathered for rank 0) and VTK's ghost arrays; what remains is not isolated further.
 - **The .pvti does not help here:** its piece files let each rank open its own file (and its
   neighbours' for the ghost layers), but its read costs a rank twice its piece and its peak is
   above the single .vti's (compare the .pvti and .vti rows; why is not isolated:
