@@ -156,19 +156,17 @@ function(medvis_pvbatch_renders)
   endforeach()
 endfunction()
 
-# N ranks against 1 rank (composite, shaded, clip; the phantom and the Wavelet) is a measurement,
-# not a test, until it meets issue 17's bounds (max 2/255, mean 0.02/255): bench/paraview_parity.sh
-# writes bench/results/paraview-parity.md. Two things differ there: ParaView's path (IceT
-# composites N ranks, pvbatch on 1 rank does not: the silhouette differs with the whole volume
-# on rank 0, ParaView's own Volume representation too; docs/PARAVIEW.md lists what was ruled out)
-# and our pieces' seams (two ghost levels and the global lattice now; without ParaView
-# MedVis.TestMedVisGhostPieces meets the max bound). The bounds are not loosened to make them tests.
-# Our pieces' seams under ParaView, apart from ParaView's parallel image path: each of 2 ranks
-# saves what it drew (the representation's test hook MedVisPieceImagePrefix), the test
-# composites the pictures front to back (8-bit "over", as IceT) in visibility order and holds
-# them to the 1-rank picture with issue 17's bounds (max 2/255, mean 0.02/255). ParaView's own
-# parallel path changes the pictures it composites, by up to 55/255 at the silhouettes even when
-# rank 0 alone draws the whole volume (docs/PARAVIEW.md): that part is measured, not tested.
+# ParaView's own N-rank picture against 1 rank for composite, shaded and clip (the phantom and
+# the Wavelet) is a measurement, not a test: bench/paraview_parity.sh writes
+# bench/results/paraview-parity.md. With ParaView 5.11's default FXAA off (medvis_pvbatch_scene.py;
+# FXAA, applied on the IceT path only, was the 55/255 at the silhouettes) ParaView's path alone
+# is exact (the whole volume on rank 0 of 2 or 4: max 0/255), and the split pictures are off by
+# IceT's truncating 8-bit "over": max 2/255 but mean 0.027/255 on 2 ranks, above the bound, so
+# they are no test. The bounds are not loosened to make them tests. Tested instead: our pieces'
+# seams under ParaView. Each of 2 ranks saves what it drew (the representation's test hook
+# MedVisPieceImagePrefix), the test composites the pictures front to back (8-bit "over",
+# rounding) in visibility order and holds them to the 1-rank picture with issue 17's bounds
+# (max 2/255, mean 0.02/255); ParaView's saved picture is reported beside it.
 # 4 ranks meet the max but not the mean (0.042, 0.042, 0.037/255): the 8-bit rounding of each
 # rank's picture alone gives that mean (bench/results/paraview-pieces.md), so they are no test.
 foreach(scene IN ITEMS composite shaded clip)
