@@ -100,6 +100,10 @@ function(medvis_pvbatch_test name)
     # The runs that draw the real CT need its .vti (the fixture MedVis.ParaView.CT below).
     set_property(GLOBAL PROPERTY medvis_pvbatch_ct_1 ON)
     set_property(GLOBAL PROPERTY medvis_pvbatch_ct_${arg_RANKS} ON)
+  elseif(arg_SOURCE STREQUAL "dicom")
+    # The runs that read the real CT's DICOM files with the plugin's reader need the series.
+    set_property(GLOBAL PROPERTY medvis_pvbatch_dicom_1 ON)
+    set_property(GLOBAL PROPERTY medvis_pvbatch_dicom_${arg_RANKS} ON)
   endif()
   add_test(NAME MedVis.ParaView.${name}
     COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
@@ -132,6 +136,10 @@ function(medvis_pvbatch_renders)
       set(ct --ct-file "${medvis_pvbatch_ct_vti}")
       list(APPEND required medvis_pvbatch_ct)
     endif()
+    get_property(needs_dicom GLOBAL PROPERTY medvis_pvbatch_dicom_${ranks})
+    if(needs_dicom)
+      list(APPEND ct --dicom-dir "${medvis_pvbatch_ct_series}")
+    endif()
     add_test(NAME ${name}
       COMMAND ${MEDVIS_WITH_X}
         "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_render.py"
@@ -148,19 +156,17 @@ function(medvis_pvbatch_renders)
   endforeach()
 endfunction()
 
-# N ranks against 1 rank (composite, shaded, clip; the phantom and the Wavelet) is a measurement,
-# not a test, until it meets issue 17's bounds (max 2/255, mean 0.02/255): bench/paraview_parity.sh
-# writes bench/results/paraview-parity.md. Two things differ there: ParaView's path (IceT
-# composites N ranks, pvbatch on 1 rank does not: the silhouette differs with the whole volume
-# on rank 0, ParaView's own Volume representation too; docs/PARAVIEW.md lists what was ruled out)
-# and our pieces' seams (two ghost levels and the global lattice now; without ParaView
-# MedVis.TestMedVisGhostPieces meets the max bound). The bounds are not loosened to make them tests.
-# Our pieces' seams under ParaView, apart from ParaView's parallel image path: each of 2 ranks
-# saves what it drew (the representation's test hook MedVisPieceImagePrefix), the test
-# composites the pictures front to back (8-bit "over", as IceT) in visibility order and holds
-# them to the 1-rank picture with issue 17's bounds (max 2/255, mean 0.02/255). ParaView's own
-# parallel path changes the pictures it composites, by up to 55/255 at the silhouettes even when
-# rank 0 alone draws the whole volume (docs/PARAVIEW.md): that part is measured, not tested.
+# ParaView's own N-rank picture against 1 rank for composite, shaded and clip (the phantom and
+# the Wavelet) is a measurement, not a test: bench/paraview_parity.sh writes
+# bench/results/paraview-parity.md. With ParaView 5.11's default FXAA off (medvis_pvbatch_scene.py;
+# FXAA, applied on the IceT path only, was the 55/255 at the silhouettes) ParaView's path alone
+# is exact (the whole volume on rank 0 of 2 or 4: max 0/255), and the split pictures are off by
+# IceT's truncating 8-bit "over": max 2/255 but mean 0.027/255 on 2 ranks, above the bound, so
+# they are no test. The bounds are not loosened to make them tests. Tested instead: our pieces'
+# seams under ParaView. Each of 2 ranks saves what it drew (the representation's test hook
+# MedVisPieceImagePrefix), the test composites the pictures front to back (8-bit "over",
+# rounding) in visibility order and holds them to the 1-rank picture with issue 17's bounds
+# (max 2/255, mean 0.02/255); ParaView's saved picture is reported beside it.
 # 4 ranks meet the max but not the mean (0.042, 0.042, 0.037/255): the 8-bit rounding of each
 # rank's picture alone gives that mean (bench/results/paraview-pieces.md), so they are no test.
 foreach(scene IN ITEMS composite shaded clip)
@@ -199,26 +205,72 @@ if(EXISTS "${medvis_pvbatch_ct_series}")
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${MEDVIS_PYTHON_SITE}"
     PASS_REGULAR_EXPRESSION "medvis-ct-to-vti: passed" FAIL_REGULAR_EXPRESSION "FAILED")
   medvis_pvbatch_test(Ranks2.ct-composite-pieces RANKS 2 SCENE composite SOURCE ct PIECES)
+  # The same CT at full resolution (512 x 512 x 269), read from its DICOM files by the plugin's
+  # own reader (vtkMedVisDICOMSeriesReader, "MedVis DICOM Series Reader"): each rank decodes only
+  # its piece's slices (with the ghost slices) and keeps its rectangle of each. MIP, held to the
+  # bounds with what the ranks drew and with ParaView's saved picture. (Composite is no test
+  # here: its 2 pieces split the CT front to back, every pixel sees both, and the 8-bit rounding
+  # of each rank's picture alone predicts a mean of 0.026/255, above the bound: measured 0.027,
+  # max 2/255; docs/PARAVIEW.md.)
+  medvis_pvbatch_test(Ranks2.dicom-mip-pieces RANKS 2 SCENE mip SOURCE dicom PIECES)
 else()
-  add_test(NAME MedVis.ParaView.Ranks2.ct-composite-pieces
-    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -c "import sys; print('skipped: no CT series in ${medvis_pvbatch_ct_series} (MEDVIS_DATA_DIR)'); sys.exit(125)")
-  set_tests_properties(MedVis.ParaView.Ranks2.ct-composite-pieces PROPERTIES
-    SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE} LABELS "paraview")
+  foreach(name IN ITEMS ct-composite-pieces dicom-mip-pieces)
+    add_test(NAME MedVis.ParaView.Ranks2.${name}
+      COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -c "import sys; print('skipped: no CT series in ${medvis_pvbatch_ct_series} (MEDVIS_DATA_DIR)'); sys.exit(125)")
+    set_tests_properties(MedVis.ParaView.Ranks2.${name} PROPERTIES
+      SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE} LABELS "paraview")
+  endforeach()
 endif()
-medvis_pvbatch_renders()
-
-# Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client gives pvbatch's 2-rank
-# picture (one Xvfb for the server and pvbatch; the client only receives the image).
-add_test(NAME MedVis.ParaView.Server2.composite
+# Client-server: `mpiexec -np 2 pvserver` driven by a pvpython client. One server session (the
+# fixture MedVis.ParaView.Server2.render, medvis_pvserver_render.py, one Xvfb of its own) draws
+# every scene below in turn (a pvserver start costs seconds), and after each the client asks for
+# the other renders a client asks for (interactive ones, with and without level of detail, a
+# screenshot of another size, then the scene again: medvis_pvbatch_scene.py --client-checks).
+# Each comparison (medvis_pvbatch_test.py --rendered --server-dir) holds the client's picture to
+# pvbatch's on 2 ranks (max 0: still renders are delivered losslessly), what the server's ranks
+# drew to pvbatch's 1 rank with issue 17's bounds (as the Ranks2.*-pieces tests: "over" for
+# composite, the nearest depth for MIP and MinIP), and the picture after the other renders to
+# the first (max 0). MIP and MinIP all-reduce over the ranks in each render
+# (vtkMedVisVolumeRepresentation::UpdateMapperParameters): a render that reached some server ranks
+# only would hang the run, which then fails.
+set(medvis_pvserver_outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/pvserver")
+set_property(GLOBAL PROPERTY medvis_pvserver_scenes "")
+function(medvis_pvserver_test name)
+  cmake_parse_arguments(arg "" "SCENE;SOURCE" "" ${ARGN})
+  # The pvbatch pictures it is held to: 1 rank (the reference) and 2 ranks (the same path).
+  set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_1 "${arg_SOURCE}/${arg_SCENE}/200")
+  set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_2
+    "${arg_SOURCE}/${arg_SCENE}/200/pieces")
+  set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_rank_counts 1 2)
+  set_property(GLOBAL APPEND PROPERTY medvis_pvserver_scenes "${arg_SOURCE}/${arg_SCENE}/200/pieces")
+  add_test(NAME MedVis.ParaView.Server2.${name}
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
+      --rendered --ranks 2 --scene ${arg_SCENE} --source ${arg_SOURCE} --pieces
+      --server-dir "${medvis_pvserver_outdir}"
+      --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+  set_tests_properties(MedVis.ParaView.Server2.${name} PROPERTIES
+    FIXTURES_REQUIRED "medvis_pvbatch_1rank;medvis_pvbatch_2ranks;medvis_pvserver_2ranks"
+    LABELS "paraview" TIMEOUT 120
+    PASS_REGULAR_EXPRESSION "medvis-pvbatch-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
+endfunction()
+medvis_pvserver_test(composite SCENE composite SOURCE phantom)
+medvis_pvserver_test(mip SCENE mip SOURCE phantom)
+medvis_pvserver_test(minip SCENE minip SOURCE wavelet)
+get_property(medvis_pvserver_scenes GLOBAL PROPERTY medvis_pvserver_scenes)
+add_test(NAME MedVis.ParaView.Server2.render
   COMMAND ${MEDVIS_WITH_X}
-    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvserver_test.py"
-    --pvserver "${MEDVIS_PVSERVER}" --pvpython "${MEDVIS_PVPYTHON}" --pvbatch "${MEDVIS_PVBATCH}"
+    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvserver_render.py"
+    --pvserver "${MEDVIS_PVSERVER}" --pvpython "${MEDVIS_PVPYTHON}"
     --mpiexec "${MEDVIS_MPIEXEC}" --paraview-pythonpath "${medvis_paraview_python}"
-    --ranks 2 --scene composite --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
-set_tests_properties(MedVis.ParaView.Server2.composite PROPERTIES
-  FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 600
+    --ranks 2 --scenes ${medvis_pvserver_scenes} --outdir "${medvis_pvserver_outdir}")
+set_tests_properties(MedVis.ParaView.Server2.render PROPERTIES
+  FIXTURES_REQUIRED medvis_paraview_plugin FIXTURES_SETUP medvis_pvserver_2ranks
+  LABELS "paraview" TIMEOUT 600
   ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
-  PASS_REGULAR_EXPRESSION "medvis-pvserver-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
+  PASS_REGULAR_EXPRESSION "medvis-pvserver-render: passed"
+  FAIL_REGULAR_EXPRESSION "medvis-pvserver-render: failed")
+
+medvis_pvbatch_renders()
 
 # The `paraview` GUI (Qt) loads the plugin, offers "MedVis Volume" and draws with it.
 add_test(NAME MedVis.ParaView.GUI
