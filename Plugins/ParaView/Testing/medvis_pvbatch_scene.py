@@ -116,6 +116,17 @@ shared = {}
 scene_proxies = []
 
 
+
+# The CT look of the project's tests (vtkMedVisHeadPhantomSource::ApplyCTProperty), for the
+# phantom and the real CT alike (the same HU ranges): colour (x, r, g, b), opacity (x, a,
+# midpoint, sharpness), window.
+CT_RGB = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 60, 0.85, 0.45, 0.35,
+          300, 0.95, 0.9, 0.8, 1000, 1.0, 1.0, 0.95]
+CT_OPACITY = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0, 20, 0.004, 0.5, 0.0,
+              75, 0.006, 0.5, 0.0, 100, 0.0, 0.5, 0.0, 400, 0.02, 0.5, 0.0,
+              1000, 0.15, 0.5, 0.0]
+CT_WINDOW = [300.0, 1000.0]
+
 def draw(args):
     """Draws one scene (args: the options above for it) and saves args.out."""
     print("medvis-pvbatch: ranks %d, scene %s, source %s" % (ranks, args.scene, args.source))
@@ -144,13 +155,7 @@ def draw(args):
                 SplitAcrossRanks=0 if args.whole_on_rank0 else 1)
         simple.SetActiveSource(source)
         array = "HU"
-        # The CT look of the project's tests (vtkMedVisHeadPhantomSource::ApplyCTProperty).
-        rgb = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 60, 0.85, 0.45, 0.35,
-               300, 0.95, 0.9, 0.8, 1000, 1.0, 1.0, 0.95]
-        opacity = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0, 20, 0.004, 0.5, 0.0,
-                   75, 0.006, 0.5, 0.0, 100, 0.0, 0.5, 0.0, 400, 0.02, 0.5, 0.0,
-                   1000, 0.15, 0.5, 0.0]
-        window = [300.0, 1000.0]
+        rgb, opacity, window = list(CT_RGB), list(CT_OPACITY), list(CT_WINDOW)
         centre = [0.0, 0.0, 0.0]
         extent_half = 100.0
         voxel = 200.0 / (args.dimensions - 1)
@@ -166,7 +171,8 @@ def draw(args):
             array = "HU"
         else:
             # The real CT at full resolution, read from its DICOM files by the plugin's reader
-            # (vtkMedVisDICOMSeriesReader): each rank decodes only its piece's slices.
+            # (vtkMedVisDICOMSeriesReader): each rank keeps only its piece (ParaView splits this
+            # CT along x and y, so every rank still decodes every slice).
             if not args.dicom_dir or not os.path.isdir(args.dicom_dir):
                 raise RuntimeError("--source dicom needs --dicom-dir (no %s)" % args.dicom_dir)
             if not hasattr(servermanager.sources, "MedVisDICOMSeriesReader"):
@@ -178,12 +184,7 @@ def draw(args):
             array = "DICOMImage"
         source.UpdatePipeline()
         # The phantom's CT look (the same HU ranges).
-        rgb = [-1000, 0.0, 0.0, 0.0, -200, 0.55, 0.25, 0.15, 60, 0.85, 0.45, 0.35,
-               300, 0.95, 0.9, 0.8, 1000, 1.0, 1.0, 0.95]
-        opacity = [-1000, 0.0, 0.5, 0.0, -200, 0.0, 0.5, 0.0, 20, 0.004, 0.5, 0.0,
-                   75, 0.006, 0.5, 0.0, 100, 0.0, 0.5, 0.0, 400, 0.02, 0.5, 0.0,
-                   1000, 0.15, 0.5, 0.0]
-        window = [300.0, 1000.0]
+        rgb, opacity, window = list(CT_RGB), list(CT_OPACITY), list(CT_WINDOW)
         information = source.GetDataInformation().DataInformation
         bounds, extent = information.GetBounds(), information.GetExtent()
         centre = [0.5 * (bounds[2 * i] + bounds[2 * i + 1]) for i in range(3)]
