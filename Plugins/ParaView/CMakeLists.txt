@@ -54,7 +54,7 @@ paraview_plugin_build(
 
 if(MEDVIS_PARAVIEW_UNITY_BUILD)
   # Three sources of the module define file-local helpers under names that other sources use
-  # too (IsConstantOne, TableSize, Inf): they are compiled alone (set here: the module's directory exists
+  # too (TableSize, Inf, ...): they are compiled alone (set here: the module's directory exists
   # only once paraview_plugin_build has added it).
   set_source_files_properties(
     "${MEDVIS_SOURCE_DIR}/Modules/VolumeRaycast/vtkMedVisRaycastMapper.cxx"

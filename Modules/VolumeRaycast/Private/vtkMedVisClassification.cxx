@@ -135,3 +135,27 @@ void SampleFunctions(const Classification& c, int n, double* rgba)
   Sample(c, n, rgba);
 }
 }
+
+bool medvis::HasEffectiveGradientOpacity(vtkVolumeProperty* property, int component)
+{
+  if (!property->HasGradientOpacity(component) || property->GetDisableGradientOpacity(component))
+  {
+    return false;
+  }
+  // Only a function with nodes, all at 1, changes nothing (one without nodes evaluates to 0).
+  vtkPiecewiseFunction* f = property->GetGradientOpacity(component);
+  if (!f || f->GetSize() == 0)
+  {
+    return true;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return true;
+    }
+  }
+  return false;
+}

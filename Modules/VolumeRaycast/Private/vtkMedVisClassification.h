@@ -45,6 +45,14 @@ struct Classification
 bool SetUpClassification(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper,
   Classification& out, int functions = 0);
 
+/**
+ * Whether the gradient opacity of `component` of `property` changes anything: set, not disabled,
+ * and not 1 everywhere (VTK creates such a default function, e.g. in
+ * vtkVolumeProperty::DeepCopy). One definition for the mapper, the reference raycaster, several
+ * components and several inputs.
+ */
+bool HasEffectiveGradientOpacity(vtkVolumeProperty* property, int component);
+
 /** Samples colour and opacity at `n` points spanning FunctionRange end to end, RGBA interleaved. */
 void SampleFunctions(const Classification& c, int n, float* rgba);
 void SampleFunctions(const Classification& c, int n, double* rgba);

@@ -10,24 +10,6 @@
 
 namespace medvis
 {
-namespace
-{
-// As vtkMedVisRenderRequest's: a gradient-opacity function that is 1 everywhere changes nothing.
-bool IsConstantOne(vtkPiecewiseFunction* f)
-{
-  double node[4];
-  for (int i = 0; f && i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return false;
-    }
-  }
-  return f != nullptr && f->GetSize() > 0;
-}
-}
-
 //------------------------------------------------------------------------------
 bool CheckComponents(vtkVolumeProperty* property, int count, int blendMode,
   bool vtkNotUsed(twoD), // (2D transfer functions: every composite case below takes them)
@@ -300,9 +282,7 @@ bool SetUpComponents(vtkVolumeProperty* property, vtkMedVisRaycastMapper* mapper
       out.Material[i][1] = property->GetDiffuse(from);
       out.Material[i][2] = property->GetSpecular(from);
       out.Material[i][3] = property->GetSpecularPower(from);
-      if (!out.TwoD && property->HasGradientOpacity(from) &&
-        !property->GetDisableGradientOpacity(from) &&
-        !IsConstantOne(property->GetGradientOpacity(from)))
+      if (!out.TwoD && HasEffectiveGradientOpacity(property, from))
       {
         out.GradientOpacity[i] = property->GetGradientOpacity(from);
       }

@@ -16,25 +16,6 @@
 #include <cmath>
 #include <sstream>
 
-namespace
-{
-// A gradient-opacity function that is 1 everywhere changes nothing (as vtkMedVisRenderRequest
-// and the reference raycaster treat input 0's).
-bool IsConstantOne(vtkPiecewiseFunction* f)
-{
-  double node[4];
-  for (int i = 0; f && i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return false;
-    }
-  }
-  return f != nullptr && f->GetSize() > 0;
-}
-}
-
 namespace medvis
 {
 //------------------------------------------------------------------------------
@@ -170,9 +151,7 @@ bool SetUpOverlays(vtkMedVisRaycastMapper* mapper, vtkVolume* volume, const Over
     // them); its own material and function. (GetGradientOpacity creates a default function on
     // a property that has none: asked only where one is set.)
     const bool composite = blend == vtkVolumeMapper::COMPOSITE_BLEND;
-    o.GradientOpacity = composite && o.Property->HasGradientOpacity(0) &&
-      !o.Property->GetDisableGradientOpacity(0) &&
-      !IsConstantOne(o.Property->GetGradientOpacity(0));
+    o.GradientOpacity = composite && medvis::HasEffectiveGradientOpacity(o.Property, 0);
     o.GradientFunction = o.GradientOpacity ? o.Property->GetGradientOpacity(0) : nullptr;
     o.Shade = composite && o.Property->GetShade(0) != 0;
     o.Material[0] = o.Property->GetAmbient(0);

@@ -166,20 +166,6 @@ struct Input
     return std::isnan(g.x) || std::isnan(g.y) || std::isnan(g.z) ? glm::dvec3(0.0) : g;
   }
 };
-
-bool IsConstantOne(vtkPiecewiseFunction* f)
-{
-  double node[4];
-  for (int i = 0; f && i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return false;
-    }
-  }
-  return f != nullptr && f->GetSize() > 0;
-}
 }
 
 namespace medvis
@@ -198,8 +184,8 @@ bool RenderOverlaysReference(const ReferenceOverlaysScene& scene, float* rgba, s
   main.Mask = scene.Settings->GetMaskInput() != nullptr;
   main.TwoD = composite && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
   main.Shade = composite && property->GetShade(0);
-  main.GradientOpacity = composite && !main.TwoD && property->HasGradientOpacity(0) &&
-    !property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetGradientOpacity(0));
+  main.GradientOpacity =
+    composite && !main.TwoD && medvis::HasEffectiveGradientOpacity(property, 0);
   main.Cropping = scene.Settings->GetCropping() != 0;
   OverlaySetUp setUp;
   if (!SetUpOverlays(scene.Settings, scene.Volume, main, setUp, problem))

@@ -19,25 +19,6 @@
 #include <limits>
 #include <sstream>
 
-namespace
-{
-// A gradient-opacity function that is 1 everywhere changes nothing: no gradients for it (VTK
-// creates such a default one, e.g. in vtkVolumeProperty::DeepCopy).
-bool IsConstantOne(vtkPiecewiseFunction* f)
-{
-  double node[4];
-  for (int i = 0; f && i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    if (node[1] != 1.0)
-    {
-      return false;
-    }
-  }
-  return f != nullptr && f->GetSize() > 0;
-}
-}
-
 //------------------------------------------------------------------------------
 const char* vtkMedVisRenderRequest::BlendModeName(int mode)
 {
@@ -205,8 +186,8 @@ bool vtkMedVisRenderRequest::CheckInput(
   // Shading and gradient opacity apply where VTK applies them: shading to composite and
   // isosurface blending, gradient opacity to composite (projections ignore both, as VTK's do).
   out.Shade = property->GetShade(0) && (composite || iso);
-  out.GradientOpacity = (composite || iso) && !out.TwoD && property->HasGradientOpacity(0) &&
-    !property->GetDisableGradientOpacity(0) && !IsConstantOne(property->GetGradientOpacity(0));
+  out.GradientOpacity =
+    (composite || iso) && !out.TwoD && medvis::HasEffectiveGradientOpacity(property, 0);
   // What multi-component data supports (vtkMedVisComponents.h).
   if (out.Components > 1 &&
     !medvis::CheckComponents(
