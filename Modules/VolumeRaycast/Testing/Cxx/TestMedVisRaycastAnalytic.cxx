@@ -6,6 +6,7 @@
 
 #include "Private/vtkMedVisOpenGL.h"
 #include "vtkActor.h"
+#include "vtkMatrix4x4.h"
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
@@ -157,6 +158,23 @@ int TestMedVisRaycastAnalytic(int, char*[])
     CheckNear("box with opaque plane, multisampled window", rig.Centre(centre, zAxis, true),
       1.0 - std::pow(0.9, 21.0 / 4.0));
     rig.Window->SetMultiSamples(0);
+    // With an overlay (issue 19): the same box as input 1, same grid and property. Optical
+    // depths add, and the plane stops both inputs' rays: 21 of each, 1 - 0.9^(2 * 21 / 4)
+    // (without the occlusion it would be 1 - 0.9^(2 * 31 / 4) = 0.962).
+    mapper->SetOverlayInputData(1, box);
+    mapper->SetOverlayProperty(1, rig.Property);
+    CheckNear("box + the same box as overlay, opaque plane inside", rig.Centre(centre, zAxis, true),
+      1.0 - std::pow(0.9, 42.0 / 4.0));
+    CheckNear("box + the same box as overlay, opaque plane, perspective",
+      rig.Centre(centre, zAxis, false), 1.0 - std::pow(0.9, 42.0 / 4.0));
+    // The overlay moved 5 down z (registration): it covers z in [-5, 26], so along the ray from
+    // z = 31 to the plane at 10 it adds 16: 1 - 0.9^((21 + 16) / 4).
+    vtkNew<vtkMatrix4x4> down;
+    down->SetElement(2, 3, -5.0);
+    mapper->SetOverlayMatrix(1, down);
+    CheckNear("box + overlay 5 lower, opaque plane inside", rig.Centre(centre, zAxis, true),
+      1.0 - std::pow(0.9, 37.0 / 4.0));
+    mapper->RemoveOverlay(1);
     rig.Renderer->RemoveActor(planeActor);
 
     // Camera inside the box at its centre, looking down -z: rays start on the near plane.
