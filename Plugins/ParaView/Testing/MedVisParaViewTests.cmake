@@ -283,9 +283,11 @@ set_tests_properties(MedVis.ParaView.GUI PROPERTIES
   ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"
   PASS_REGULAR_EXPRESSION "medvis-gui-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
 
-# The example pvbatch script (Examples/ParaView) on 2 ranks.
+# The example pvbatch script (Examples/ParaView) on 2 ranks (started through
+# medvis_paraview_env.py, the environment every ParaView program of these tests gets).
 add_test(NAME MedVis.ParaView.Example
   COMMAND ${MEDVIS_WITH_X}
+    "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_paraview_env.py" --
     "${MEDVIS_MPIEXEC}" --allow-run-as-root --oversubscribe -np 2
     "${MEDVIS_PVBATCH}" --force-offscreen-rendering
     "${PROJECT_SOURCE_DIR}/Examples/ParaView/medvis_pvbatch.py" --size 256 --shade

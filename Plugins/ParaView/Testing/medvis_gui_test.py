@@ -14,6 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from medvis_image_compare import read, volume_pixels  # noqa: E402
+from medvis_paraview_env import paraview_environment  # noqa: E402
 
 here = os.path.dirname(os.path.abspath(__file__))
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -23,10 +24,8 @@ parser.add_argument("--paraview-pythonpath", default="")
 parser.add_argument("--timeout", type=float, default=180.0)
 args = parser.parse_args()
 
-environment = dict(os.environ)
+environment = paraview_environment(args.paraview_pythonpath)
 environment["MEDVIS_GUI_SCREENSHOT"] = args.out
-if args.paraview_pythonpath:
-    environment["PYTHONPATH"] = args.paraview_pythonpath
 for old in (args.out, args.out + ".log"):
     if os.path.exists(old):
         os.remove(old)

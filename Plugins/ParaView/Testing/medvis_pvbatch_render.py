@@ -23,6 +23,8 @@ import sys
 import time
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+from medvis_paraview_env import paraview_environment  # noqa: E402
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--pvbatch", default="pvbatch")
 parser.add_argument("--mpiexec", default="mpiexec")
@@ -58,10 +60,7 @@ if args.ct_file:
 if args.dicom_dir:
     command += ["--dicom-dir", args.dicom_dir]
 print("running:", " ".join(command), flush=True)
-environment = dict(os.environ)
-if args.paraview_pythonpath:
-    # For pvbatch only: this interpreter imports Debian's VTK 9.1, pvbatch ParaView's VTK.
-    environment["PYTHONPATH"] = args.paraview_pythonpath
+environment = paraview_environment(args.paraview_pythonpath)
 started = time.time()
 try:
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,

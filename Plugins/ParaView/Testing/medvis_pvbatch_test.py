@@ -36,6 +36,7 @@ import sys
 import numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from medvis_paraview_env import paraview_environment  # noqa: E402
 from medvis_image_compare import (BOUND_MAX, BOUND_MEAN, composite, difference,  # noqa: E402
                                   quantisation_alone, read, volume_pixels)
 
@@ -134,10 +135,7 @@ def render(ranks, whole=False):
     if args.pieces and ranks > 1:
         command += ["--piece-images", pieces_prefix(ranks)]
     print("running:", " ".join(command), flush=True)
-    environment = dict(os.environ)
-    if args.paraview_pythonpath:
-        # For pvbatch only: this interpreter imports Debian's VTK 9.1, pvbatch ParaView's VTK.
-        environment["PYTHONPATH"] = args.paraview_pythonpath
+    environment = paraview_environment(args.paraview_pythonpath)
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, timeout=600, env=environment)
     print(result.stdout, flush=True)

@@ -28,6 +28,8 @@ import threading
 import time
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+from medvis_paraview_env import paraview_environment  # noqa: E402
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--pvserver", default="pvserver")
 parser.add_argument("--pvpython", default="pvpython")
@@ -42,10 +44,7 @@ parser.add_argument("--timeout", type=float, default=400.0)
 args = parser.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
 
-environment = dict(os.environ)
-if args.paraview_pythonpath:
-    # For ParaView's programs only: this interpreter imports Debian's VTK 9.1.
-    environment["PYTHONPATH"] = args.paraview_pythonpath
+environment = paraview_environment(args.paraview_pythonpath)
 failures = []
 
 client_log_path = os.path.join(args.outdir, "render-%dranks.log" % args.ranks)
