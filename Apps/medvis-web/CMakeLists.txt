@@ -27,8 +27,11 @@ install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/install/medvis-web"
 
 if(BUILD_TESTING)
   # In a real browser: headless chromium + chromium-driver driven by Selenium (from the venv).
+  # (Through Testing/sanitizers/host.py: in the sanitizer build the venv's Python, which imports
+  # our instrumented module, gets the sanitizer runtimes; elsewhere it changes nothing.)
   add_test(NAME MedVis.Web.Browser
-    COMMAND "${medvis_web_python}" -m pytest -q -rs -p no:cacheprovider
+    COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Testing/sanitizers/host.py" --
+            "${medvis_web_python}" -m pytest -q -rs -p no:cacheprovider
             "${CMAKE_CURRENT_SOURCE_DIR}/Testing"
     WORKING_DIRECTORY "${CMAKE_BINARY_DIR}")
   set_tests_properties(MedVis.Web.Browser PROPERTIES

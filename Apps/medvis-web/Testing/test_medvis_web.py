@@ -172,8 +172,18 @@ def make_browser(name, window=WINDOW):
         options.add_argument(arg)
     options.add_experimental_option("prefs", {
         "download.default_directory": str(downloads), "download.prompt_for_download": False})
+    # In the sanitizer build this process runs with the sanitizer runtimes preloaded
+    # (Testing/sanitizers/host.py); the browser, not ours, gets the preload it had before.
+    driver_env = dict(os.environ)
+    if "MEDVIS_SANITIZER_HOST_CHILD_LD_PRELOAD" in driver_env:
+        child = driver_env.pop("MEDVIS_SANITIZER_HOST_CHILD_LD_PRELOAD")
+        if child:
+            driver_env["LD_PRELOAD"] = child
+        else:
+            driver_env.pop("LD_PRELOAD", None)
     driver = webdriver.Chrome(
-        service=Service(os.environ.get("MEDVIS_CHROMEDRIVER", "/usr/bin/chromedriver")),
+        service=Service(os.environ.get("MEDVIS_CHROMEDRIVER", "/usr/bin/chromedriver"),
+                        env=driver_env),
         options=options)
     try:
         driver.execute_cdp_cmd("Browser.setDownloadBehavior",
