@@ -1243,6 +1243,14 @@ bool CheckBinaryHeader(const BinaryStream& stream, Int64 bytes, bool exact, int 
       why = where + ": no compressed blocks where the array needs " + Describe(bytes);
       return false;
     }
+    // VTK writes an empty array as 0 blocks with a last block of 0. VTK 9.1's parser takes
+    // 0 x block size - block size + last block as the data's size when the last block is not 0,
+    // and then reads a block that does not exist (a crash the volume fuzzer found).
+    if (lastSize != 0)
+    {
+      why = where + ": no compressed blocks, but a last block of " + Describe(lastSize);
+      return false;
+    }
     return true;
   }
   if (blockSize <= 0 || lastSize > blockSize ||

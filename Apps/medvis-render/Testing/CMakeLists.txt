@@ -362,7 +362,9 @@ set(medvis_fuzz_cases
   "vti-field-data-offset.vti|FieldData array 0 \"numbers\" \\(raw data at byte 983\\): no compressed blocks"
   "vti-field-data-tuples.vti|FieldData array 0 \"f\": the header promises 900000000 values"
   "vti-piece-extent-min.vti|a VTK XML file of type e, not ImageData"
-  "vti-piece-extent.vti|no Piece whose Extent is the WholeExtent")
+  "vti-piece-extent.vti|no Piece whose Extent is the WholeExtent"
+  "vti-zero-blocks-min.vti|not well-formed XML"
+  "vti-zero-blocks.vti|FieldData array 0 \"numbers\" \\(raw data at byte 984\\): no compressed blocks, but a last block of 167772160 bytes")
 foreach(entry IN LISTS medvis_fuzz_cases)
   string(REPLACE "|" ";" entry "${entry}")
   list(GET entry 0 file)
