@@ -327,42 +327,34 @@ int RunSkipping()
     }
   }
   // Sparse: both inputs transparent below half their range, the overlay rotated: most bricks of
-  // input 0 are empty, and where they are, the overlay's may not be.
+  // input 0 are empty, and where they are, the overlay's may not be. Returns the overlay's
+  // property.
+  auto sparse = [](ReferenceScene& s)
+  {
+    static const double tilt[3] = { 1, 1, 0 }, c[3] = { 28.75, 28.75, 28.75 };
+    const double shift[3] = { 22, 12, -6 };
+    vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
+    p->GetScalarOpacity()->RemoveAllPoints();
+    p->GetScalarOpacity()->AddPoint(0.0, 0.0);
+    p->GetScalarOpacity()->AddPoint(0.5, 0.0);
+    p->GetScalarOpacity()->AddPoint(1.0, 0.4);
+    s.Property->GetScalarOpacity()->RemoveAllPoints();
+    s.Property->GetScalarOpacity()->AddPoint(0.0, 0.0);
+    s.Property->GetScalarOpacity()->AddPoint(0.5, 0.0);
+    s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
+    s.Width = s.Height = 96;
+    return p;
+  };
   cases.push_back({ "sparse", "both inputs transparent below 0.5, rotated overlay",
-    [](ReferenceScene& s)
-    {
-      static const double tilt[3] = { 1, 1, 0 }, c[3] = { 28.75, 28.75, 28.75 };
-      const double shift[3] = { 22, 12, -6 };
-      vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
-      p->GetScalarOpacity()->RemoveAllPoints();
-      p->GetScalarOpacity()->AddPoint(0.0, 0.0);
-      p->GetScalarOpacity()->AddPoint(0.5, 0.0);
-      p->GetScalarOpacity()->AddPoint(1.0, 0.4);
-      s.Property->GetScalarOpacity()->RemoveAllPoints();
-      s.Property->GetScalarOpacity()->AddPoint(0.0, 0.0);
-      s.Property->GetScalarOpacity()->AddPoint(0.5, 0.0);
-      s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
-      s.Width = s.Height = 96;
-    } });
+    [sparse](ReferenceScene& s) { sparse(s); } });
   // Gradient opacity (it only lowers opacity: the leaps stay exact), both inputs, one shaded.
   cases.push_back({ "sparse-go", "as sparse, gradient opacity on both, the overlay shaded",
-    [](ReferenceScene& s)
+    [sparse](ReferenceScene& s)
     {
-      static const double tilt[3] = { 1, 1, 0 }, c[3] = { 28.75, 28.75, 28.75 };
-      const double shift[3] = { 22, 12, -6 };
-      vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
-      p->GetScalarOpacity()->RemoveAllPoints();
-      p->GetScalarOpacity()->AddPoint(0.0, 0.0);
-      p->GetScalarOpacity()->AddPoint(0.5, 0.0);
-      p->GetScalarOpacity()->AddPoint(1.0, 0.4);
+      vtkVolumeProperty* p = sparse(s);
       p->SetGradientOpacity(GradientRamp(0.03));
       ShadeMaterial(p, 0.3, 0.6, 0.6, 40.0);
-      s.Property->GetScalarOpacity()->RemoveAllPoints();
-      s.Property->GetScalarOpacity()->AddPoint(0.0, 0.0);
-      s.Property->GetScalarOpacity()->AddPoint(0.5, 0.0);
-      s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
       s.Property->SetGradientOpacity(GradientRamp(0.04));
-      s.Width = s.Height = 96;
     } });
   vtkIdType leaptInAll = 0;
   for (const Case& c : cases)
