@@ -11,6 +11,8 @@
 #include "vtkObject.h"
 #include "vtkStringArray.h"
 
+#include "fuzz_scratch.h"
+
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -29,9 +31,7 @@ public:
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-  // In memory where possible (/dev/shm): rewriting a file on ext4 flushes it to disk each time.
-  static const std::string path = std::string(access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp") +
-    "/medvis-dicom-fuzz-" + std::to_string(getpid()) + ".dcm";
+  static const std::string path = medvis_fuzz::ScratchPath("medvis-dicom-fuzz") + ".dcm";
   static const struct Cleanup
   {
     ~Cleanup() { std::remove(path.c_str()); } // at a normal exit

@@ -8,6 +8,7 @@
 // (bench/CMakeLists.txt) so that libFuzzer sees coverage in the guards and ASan/UBSan check them;
 // VTK's readers behind them are not instrumented, but their crashes and leaks still show.
 // Seeds: Testing/Fuzz/make_fuzz_corpus.py; ctest: MedVis.Fuzz.Volume (docs/TESTING.md).
+#include "fuzz_scratch.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -61,13 +62,11 @@ bool WriteFile(const std::string& path, const uint8_t* data, size_t size)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-  // In memory where possible (/dev/shm): rewriting a file on ext4 flushes it to disk each time.
-  // The folder goes away when the process exits normally (not after a crash: the input is then
-  // in libFuzzer's artifact anyway).
+  // A private folder (fuzz_scratch.h). It goes away when the process exits normally (not after
+  // a crash: the input is then in libFuzzer's artifact anyway).
   static const std::string dir = []
   {
-    const char* base = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
-    std::string d = std::string(base) + "/medvis-volume-fuzz-" + std::to_string(getpid());
+    std::string d = medvis_fuzz::ScratchPath("medvis-volume-fuzz");
     mkdir(d.c_str(), 0700);
     return d;
   }();

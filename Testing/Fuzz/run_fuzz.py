@@ -5,8 +5,9 @@
     run_fuzz.py --fuzzer EXE --work DIR --inputs FILE... [--format-byte]
 
 The first form fuzzes: a fresh, empty corpus folder (where libFuzzer adds what it finds) plus the
-seed folder, -runs=N mutations from a fixed -seed (the same inputs every run on one build), leak
-detection on (LSan, with the committed suppression file), UBSan reports fatal. The second form
+seed folder, -runs=N mutations from a fixed -seed, leak detection on (LSan, with the committed
+suppression file), UBSan reports fatal. The same inputs on every run of one build tree: see
+deterministic() for what that takes. The second form
 runs each input once (regression inputs of earlier findings); --format-byte prefixes each file
 with the format byte bench/volume_fuzz.cxx expects, from its extension.
 
@@ -15,6 +16,7 @@ libFuzzer finding; a crash's input is kept under WORK/artifacts for reproduction
 (Skipped) when --require names a missing path.
 """
 import argparse
+import hashlib
 import os
 import re
 import shutil
@@ -44,6 +46,42 @@ def environment(args):
     # Never a display: the targets render nothing, and the suite runs with DISPLAY unset.
     env.pop("DISPLAY", None)
     return env
+
+
+def scratch_path(work):
+    """The targets' scratch file or folder (bench/fuzz_scratch.h): one fixed-length name per work
+    folder, so that neither the process id nor the build tree's path changes the lengths of the
+    paths the target allocates."""
+    base = "/dev/shm" if os.access("/dev/shm", os.W_OK) else "/tmp"
+    digest = hashlib.sha1(os.path.abspath(work).encode()).hexdigest()[:12]
+    return os.path.join(base, "medvis-fuzz-" + digest)
+
+
+def remove_scratch(path):
+    shutil.rmtree(path, ignore_errors=True)
+    for stale in (path, path + ".dcm"):
+        if os.path.isfile(stale):
+            os.remove(stale)
+
+
+def deterministic(command):
+    """A campaign from a fixed -seed is only repeatable when nothing else steers libFuzzer. Measured
+    on volume_fuzz (40000 runs): with address-space randomisation the seeds alone already reach
+    different coverage from run to run (INITED cov 1363-1372), since instrumented code branches on
+    heap addresses; with it off, comparisons of heap addresses still enter libFuzzer's CMP
+    dictionary (two runs learned different 8-byte pointers by run 787). So: no randomisation
+    (setarch -R), no CMP tracing (-use_cmp=0: the seeds are valid files, the magic words are in
+    them already), no re-reading of the corpus folder on a timer (-reload=0). With the three, three
+    runs of 20000 ended with the same corpus (273 inputs, cov 1634 ft 3719). bench/fuzz.sh keeps
+    CMP tracing for long campaigns. Returns the command and a note for the log."""
+    flags = ["-use_cmp=0", "-reload=0"]
+    setarch = shutil.which("setarch")
+    if setarch and subprocess.run([setarch, "-R", "true"], stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL).returncode == 0:
+        return [setarch, "-R"] + command + flags, "address-space randomisation off (setarch -R)"
+    # Still a valid campaign, but not the same inputs every run: say so in the log.
+    return command + flags, ("WARNING: setarch -R is not available here: this campaign may not "
+                             "repeat exactly (different heap addresses steer libFuzzer)")
 
 
 def run(command, env, log_path):
@@ -91,6 +129,9 @@ def main():
     artifacts = os.path.join(args.work, "artifacts")
     os.makedirs(artifacts)
     env = environment(args)
+    scratch = scratch_path(args.work)
+    remove_scratch(scratch)  # a crashed run leaves its files
+    env["MEDVIS_FUZZ_SCRATCH"] = scratch
     log_path = os.path.join(args.work, "fuzz.log")
     common = ["-rss_limit_mb=2048", "-timeout=30", "-artifact_prefix=" + artifacts + "/"]
 
@@ -134,7 +175,9 @@ def main():
     if args.max_len:
         command.append("-max_len=%d" % args.max_len)
     command += [corpus, args.seeds]
+    command, note = deterministic(command)
     print(" ".join(command))
+    print(note)
     rc, text, elapsed = run(command, env, log_path)
     stats = dict(re.findall(r"^stat::(\w+):\s+(\d+)", text, re.M))
     executed = int(stats.get("number_of_executed_units", 0))
