@@ -124,7 +124,12 @@ void main()
   {
     float voxel = 1.0 / length(g_dir * in_volumeDims);
     // First crossing an exit: the ray starts inside; last crossing an entry: it ends inside.
-    visibleFrom = crossings.y < crossings.x ? g_rayStart : crossings.x - voxel;
+    // Where the near plane cuts the box a ray may also start inside and miss its first exit (a
+    // gap between two faces that reach behind the eye, clipped by the rasteriser: the likely
+    // cause of one pixel of 96x96 off by 199/255 in TestMedVisRaycastOverlays' inner-inside):
+    // its first crossing on record is then a later entry, so every ray of such a frame starts
+    // where it starts.
+    visibleFrom = crossings.y < crossings.x || in_proxyFallback != 0 ? g_rayStart : crossings.x - voxel;
     visibleTo = -crossings.w > -crossings.z ? rayEnd : -crossings.z + voxel;
   }
 #endif

@@ -119,8 +119,9 @@ public:
   vtkMedVisOffscreenTarget Target;  // RenderToImage, ImageSampleDistance != 1
   vtkNew<vtkImageData> ColorImage;  // RenderToImage's last frame
   vtkNew<vtkImageData> DepthImage;
-  std::vector<float> PrefixValues;          // the visibility prefix on the CPU, for the proxy
-  std::vector<float> ComponentPrefixValues; // ... of each component row (multi-component)
+  std::vector<float> PrefixValues; // the visibility prefix on the CPU, for the proxy
+  std::vector<unsigned char> OverlayVisibleBricks; // with overlays, for the proxy (UpdateProxy)
+  std::vector<float> ComponentPrefixValues;        // ... of each component row (multi-component)
   int FlatBelow = 0;                        // last table entry equal to the first (for the proxy)
   int FlatAbove = 0;                        // first table entry equal to the last
   vtkMedVisOverlayTextures OverlayTextures; // inputs 1..3: a texture and a table each
@@ -211,11 +212,13 @@ void FillPrefix(const std::vector<float>& rgba, const std::vector<float>& labels
   }
 }
 
-// Whether the brick proxy serves the frame's blend mode (it then picks the finer brick level).
+// Whether the brick proxy serves the frame's blend mode (it then picks the finer brick level);
+// with overlays composite only (the only mode that skips with them, vtkMedVisRenderRequest).
 bool ProxyServes(const vtkMedVisRenderRequest::Input& input)
 {
   int rule = 0;
-  return vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule);
+  return vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule) &&
+    (!input.Overlays.Enabled() || input.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND);
 }
 
 // The table's flat ends: the last entry equal to the first, and the first equal to the last.
@@ -1051,10 +1054,23 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
   vtkMedVisBrickProxy::Visibility v;
   const std::vector<float>& prefix =
     input.Components > 1 ? this->ComponentPrefixValues : this->PrefixValues;
-  if (!vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), v.Rule) ||
+  if (!ProxyServes(input) ||
+    !vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), v.Rule) ||
     (v.Rule == vtkMedVisBrickProxy::Opacity && prefix.empty()))
   {
     return true; // a mode the proxy does not serve (or no prefix: no skipping either)
+  }
+  // With overlays: the bricks where one of them may show anything are visible too; where one
+  // may show anything beyond input 0's bricks, rays must reach there: no proxy.
+  std::vector<unsigned char>& also = this->OverlayVisibleBricks;
+  if (input.Overlays.Enabled())
+  {
+    bool beyond = true;
+    if (!this->OverlayTextures.VisibleBricks(input.Overlays, also, beyond) || beyond)
+    {
+      return true;
+    }
+    v.AlsoVisible = &also;
   }
   v.Level = &this->Bricks.GetLevel(level);
   v.LevelBuild = self->BrickGridBuildCount;
@@ -1345,12 +1361,12 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   resources.Prefix = input.Components > 1 ? in.ComponentPrefix.IsValid() : in.Prefix.IsValid();
   resources.BrickLevel = bricksReady
     ? in.Bricks.SelectLevel(geometry.MinSpacing / resources.Step,
-        this->ProxyGeometry && ProxyServes(input) && !input.Overlays.Enabled()
-          ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
-          : vtkMedVisBrickPyramid::SamplesPerBrick)
+        this->ProxyGeometry && ProxyServes(input) ? vtkMedVisBrickPyramid::SamplesPerBrickWithProxy
+                                                  : vtkMedVisBrickPyramid::SamplesPerBrick)
     : 0;
   // With overlays (composite): their value ranges over this level's bricks, so that a brick is
-  // leapt over only where no input shows anything (Private/vtkMedVisOverlayBricks.h); no proxy.
+  // leapt over only where no input shows anything (Private/vtkMedVisOverlayBricks.h), and the
+  // proxy's bricks include those where an overlay may show anything.
   if (bricksReady && input.Overlays.Enabled())
   {
     std::string why;
@@ -1379,10 +1395,14 @@ void vtkMedVisRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // whether they leave few enough visible bricks to be worth their pass.
   // (The proxy discards the rays that cross no visible brick: not with ClampDepthToBackface.)
   const bool clampsDepth = this->RenderToImage && this->ClampDepthToBackface;
-  if (this->ProxyGeometry && bricksReady && !clampsDepth && !input.Overlays.Enabled() &&
+  if (this->ProxyGeometry && resources.Bricks && !clampsDepth &&
     !in.UpdateProxy(this, input, classification, resources.BrickLevel, resources.Proxy, problem))
   {
     return fail(problem);
+  }
+  if (resources.Proxy)
+  {
+    in.Proxy.GetFacesBox(resources.ProxyBoxMin, resources.ProxyBoxMax);
   }
   std::fill(std::begin(this->LastWorkCounts), std::end(this->LastWorkCounts), vtkIdType(-1));
   if (this->WorkCounting)

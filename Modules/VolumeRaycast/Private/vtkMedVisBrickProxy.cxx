@@ -127,7 +127,16 @@ bool vtkMedVisBrickProxy::SameAs(const Visibility& v) const
         return a.Component == b.Component && a.Window[0] == b.Window[0] &&
           a.Window[1] == b.Window[1] && a.PrefixOffset == b.PrefixOffset &&
           a.BelowOpacity == b.BelowOpacity && a.AboveOpacity == b.AboveOpacity;
-      });
+      }) &&
+    this->LastHadAlso == (v.AlsoVisible != nullptr) &&
+    (!v.AlsoVisible || *v.AlsoVisible == this->LastAlsoVisible);
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisBrickProxy::GetFacesBox(double lo[3], double hi[3]) const
+{
+  std::copy(this->FacesMin, this->FacesMin + 3, lo);
+  std::copy(this->FacesMax, this->FacesMax + 3, hi);
 }
 
 //------------------------------------------------------------------------------
@@ -144,15 +153,31 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
   // no such margin is needed: a ray the rasteriser misses there passes within a sub-pixel of
   // the face, inside the neighbouring invisible brick's one-voxel margin, where every sample is
   // transparent.
+  // With overlays (AlsoVisible) every brick keeps its full box on the lattice instead, the last
+  // one along an axis reaching to the cover's end or the data box's face, whichever is farther:
+  // overlay samples there are judged by that brick (medvis_raycast_overlays.glsl), and the same
+  // lattice for every brick keeps shared faces shared.
+  const std::vector<unsigned char>* also = v.AlsoVisible;
+  const size_t count = static_cast<size_t>(n[0]) * n[1] * n[2];
+  if (also && also->size() != count)
+  {
+    also = nullptr; // (the caller's mask is for another level: input 0 alone decides)
+  }
   auto extent = [&](int b, int axis, double& lo, double& hi)
   {
     const int last = v.VolumeDims[axis] - 1;
-    const int l = b * size, h = std::min((b + 1) * size, last);
+    const int l = b * size;
+    if (also)
+    {
+      lo = l == 0 ? -0.5 : l;
+      hi = b == n[axis] - 1 ? std::max((b + 1) * size, last) + 0.5 : (b + 1) * size;
+      return true;
+    }
+    const int h = std::min((b + 1) * size, last);
     lo = l == 0 ? -0.5 : l;
     hi = h == last ? last + 0.5 : h;
     return h > l;
   };
-  const size_t count = static_cast<size_t>(n[0]) * n[1] * n[2];
   std::vector<unsigned char> visible(count, 0);
   // Multi-component data: one visibility per part, each reading its component's codes.
   const size_t components = static_cast<size_t>(std::max(1, grid.Components));
@@ -206,7 +231,7 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
           ok = ok && extent(b[a], a, lo, hi);
         }
         const size_t at = (static_cast<size_t>(k) * n[1] + j) * n[0] + i;
-        visible[at] = ok && brickVisible(at) ? 1 : 0;
+        visible[at] = ok && ((also && (*also)[at]) || brickVisible(at)) ? 1 : 0;
         this->VisibleBricks += visible[at];
       }
     }
@@ -264,6 +289,20 @@ void vtkMedVisBrickProxy::BuildFaces(const Visibility& v, std::vector<float>& ve
     }
   }
   this->FaceCount = static_cast<vtkIdType>(vertices.size() / 24);
+  for (int a = 0; a < 3; ++a)
+  {
+    this->FacesMin[a] = 1.0;
+    this->FacesMax[a] = 0.0;
+  }
+  for (size_t at = 0; at + 3 < vertices.size(); at += 4)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = vertices[at + a];
+      this->FacesMin[a] = at == 0 ? x : std::min(this->FacesMin[a], x);
+      this->FacesMax[a] = at == 0 ? x : std::max(this->FacesMax[a], x);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -282,6 +321,10 @@ bool vtkMedVisBrickProxy::Update(const Visibility& visibility, std::string& prob
   this->BuildFaces(visibility, this->PendingVertices);
   this->Uploaded = false; // Draw uploads them, when the proxy is drawn at all
   this->Last = visibility;
+  this->Last.AlsoVisible = nullptr; // (the caller's; its content is kept instead)
+  this->LastHadAlso = visibility.AlsoVisible != nullptr;
+  this->LastAlsoVisible =
+    visibility.AlsoVisible ? *visibility.AlsoVisible : std::vector<unsigned char>();
   this->Built = true;
   return true;
 }

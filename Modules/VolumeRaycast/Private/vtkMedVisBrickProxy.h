@@ -103,6 +103,13 @@ public:
       double AboveOpacity = 0.0;
     };
     std::vector<Part> Parts;
+    // Several inputs (composite, vtkMedVisOverlays.h): per brick of Level, 1 where an overlay
+    // may show anything (vtkMedVisOverlayTextures::VisibleBricks); such a brick is visible
+    // whatever input 0 shows there. Null: input 0 alone. With it every brick spans its full box
+    // on the brick lattice (the overlays' ranges cover it), the last brick along an axis at least
+    // to the data box's face: what the overlays show beyond that cover is not the proxy's (the
+    // mapper does without it where they may show anything there).
+    const std::vector<unsigned char>* AlsoVisible = nullptr;
   };
 
   /**
@@ -139,6 +146,12 @@ public:
   /** Whether the last Update left few enough visible bricks to be worth a pass. */
   bool Pays() const;
 
+  /**
+   * The texture-space box the faces of the last Update span (empty, lo > hi, without faces):
+   * a near plane that cuts it may start rays inside the union without crossing a face.
+   */
+  void GetFacesBox(double lo[3], double hi[3]) const;
+
   /** Boundary faces of the last Update, and visible bricks among the level's. */
   vtkIdType GetFaceCount() const { return this->FaceCount; }
   vtkIdType GetVisibleBrickCount() const { return this->VisibleBricks; }
@@ -160,6 +173,10 @@ private:
   bool PrepareProgram(vtkOpenGLRenderWindow* window, std::string& problem);
 
   Visibility Last;
+  std::vector<unsigned char> LastAlsoVisible; // *Last.AlsoVisible as it was (not the pointer)
+  bool LastHadAlso = false;
+  double FacesMin[3] = { 1.0, 1.0, 1.0 };
+  double FacesMax[3] = { 0.0, 0.0, 0.0 };
   bool Built = false;
   vtkIdType FaceCount = 0;
   vtkIdType VisibleBricks = 0;

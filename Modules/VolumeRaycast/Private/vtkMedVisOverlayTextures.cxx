@@ -11,6 +11,8 @@
 #include "vtkTextureObject.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <vector>
@@ -130,6 +132,7 @@ bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
     if (!prefixes)
     {
       s.Prefix.ReleaseGraphicsResources(window);
+      s.PrefixValues.clear();
       continue;
     }
     std::vector<float> prefix;
@@ -149,6 +152,7 @@ bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
             count += rgba[4 * i + 3] > 0.0f ? 1.0f : 0.0f;
             prefix[i] = count;
           }
+          s.PrefixValues = prefix;
           t = { TableSize, 1, 1, {}, prefix.data() };
         });
     if (counted == vtkMedVisLookupTexture::Failed)
@@ -196,9 +200,10 @@ bool vtkMedVisOverlayTextures::UpdateBricks(vtkOpenGLRenderWindow* window,
     return true;
   }
   this->BricksKey.clear();
-  medvis::BrickGrid grid;
+  medvis::BrickGrid& grid = this->Ranges;
   if (!medvis::BuildOverlayBricks(overlays, encodings.data(), mainLevel, grid, this->Outside))
   {
+    grid = medvis::BrickGrid();
     return false;
   }
   if (!this->Bricks)
@@ -222,6 +227,84 @@ bool vtkMedVisOverlayTextures::UpdateBricks(vtkOpenGLRenderWindow* window,
     return false;
   }
   this->BricksKey = key;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// Whether an overlay may colour a sampler value in [lo, hi] (texture values): the shader's
+// overlayRangeVisible in double, two table entries wider on each side instead of one and with a
+// margin of 1e-6 on the window's ends (the shader rounds t in float), so it never says less.
+bool OverlayRangeMayShow(const medvis::OverlayInput& o, const medvis::TextureEncoding& enc,
+  const std::vector<float>& prefix, float lo, float hi)
+{
+  if (!(lo <= hi))
+  {
+    return false; // no voxel of the overlay there
+  }
+  const double w0 = o.Classes.Window[0];
+  const double width = o.Classes.Window[1] - w0;
+  double t0 = (lo * enc.Scale + enc.Offset - w0) / width;
+  double t1 = (hi * enc.Scale + enc.Offset - w0) / width;
+  if (t1 < t0)
+  {
+    std::swap(t0, t1);
+  }
+  const medvis::Classification& c = o.Classes;
+  if ((t0 < 1e-6 && c.Below[3] * c.BelowMask[3] > 0.0) ||
+    (t1 > 1.0 - 1e-6 && c.Above[3] * c.AboveMask[3] > 0.0))
+  {
+    return true;
+  }
+  const int last = static_cast<int>(prefix.size()) - 1;
+  const double x0 = std::min(std::max(t0, 0.0), 1.0) * last;
+  const double x1 = std::min(std::max(t1, 0.0), 1.0) * last;
+  const int i0 = std::min(std::max(static_cast<int>(std::floor(x0)) - 2, 0), last);
+  const int i1 = std::min(std::max(static_cast<int>(std::ceil(x1)) + 2, 0), last);
+  const float before = i0 > 0 ? prefix[i0 - 1] : 0.f;
+  return prefix[i1] - before > 0.f;
+}
+}
+
+bool vtkMedVisOverlayTextures::VisibleBricks(const medvis::OverlaySetUp& overlays,
+  std::vector<unsigned char>& visible, bool& beyondCover) const
+{
+  const medvis::BrickGrid& grid = this->Ranges;
+  const size_t n = overlays.Inputs.size();
+  const size_t bricks = static_cast<size_t>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2];
+  if (this->BricksKey.empty() || static_cast<size_t>(grid.Components) != n ||
+    grid.Codes.size() < bricks * n * 2 * sizeof(float) || this->Outside.size() != 2 * n)
+  {
+    return false;
+  }
+  for (const medvis::OverlayInput& o : overlays.Inputs)
+  {
+    const Slot* s = this->Slots[o.Input - 1].get();
+    if (!s || s->PrefixValues.size() != static_cast<size_t>(TableSize))
+    {
+      return false;
+    }
+  }
+  const float* ranges = reinterpret_cast<const float*>(grid.Codes.data());
+  visible.assign(bricks, 0);
+  beyondCover = false;
+  for (size_t k = 0; k < n; ++k)
+  {
+    const medvis::OverlayInput& o = overlays.Inputs[k];
+    const Slot& s = *this->Slots[o.Input - 1];
+    const medvis::TextureEncoding& enc = s.Volume.GetEncoding();
+    beyondCover = beyondCover ||
+      OverlayRangeMayShow(o, enc, s.PrefixValues, this->Outside[2 * k], this->Outside[2 * k + 1]);
+    for (size_t b = 0; b < bricks; ++b)
+    {
+      const float* r = ranges + 2 * (b * n + k);
+      if (!visible[b] && OverlayRangeMayShow(o, enc, s.PrefixValues, r[0], r[1]))
+      {
+        visible[b] = 1;
+      }
+    }
+  }
   return true;
 }
 

@@ -70,6 +70,18 @@ public:
     const medvis::BrickGrid& mainLevel, size_t level, std::string& problem);
 
   /**
+   * The CPU side of the shader's overlay brick test (overlayBrickVisible and, beyond input 0's
+   * brick cover, overlayRangeVisible over in_overlayOutside), for the brick proxy: `visible[b]`
+   * = 1 where some overlay may show anything in brick b of the last UpdateBricks' grid under its
+   * table, window and outside values now; `beyondCover` = some overlay may show anything beyond
+   * that cover. Never says less than the shader: one table entry wider on each side than its
+   * test, and margins for its float rounding. False when the ranges or a prefix are not held
+   * (UpdateBricks or Update with prefixes did not run for these overlays).
+   */
+  bool VisibleBricks(const medvis::OverlaySetUp& overlays, std::vector<unsigned char>& visible,
+    bool& beyondCover) const;
+
+  /**
    * Binds overlay k's textures to in_overlayVolume<k> / in_overlayTable<k> (k in order), and
    * where the frame leaps its prefix to in_overlayPrefix<k>, the ranges to in_overlayBricks and
    * sets the ranges beyond input 0's bricks (in_overlayOutside, with them).
@@ -93,9 +105,11 @@ private:
     vtkMedVisLookupTexture Table;
     vtkMedVisLookupTexture Prefix;          // R32F, nearest: the table's visibility prefix
     vtkMedVisLookupTexture GradientOpacity; // R32F, linear: over |g| in [0, its Domain[1]]
+    std::vector<float> PrefixValues;        // Prefix's texels, kept for VisibleBricks
   };
   std::unique_ptr<Slot> Slots[medvis::MaxOverlays];
   vtkSmartPointer<vtkTextureObject> Bricks; // RG32F 3D, the overlays' ranges per brick
+  medvis::BrickGrid Ranges;                 // ... as built (CPU), for VisibleBricks
   std::vector<double> BricksKey;            // what Bricks was built from
   std::vector<float> Outside; // per overlay, its (min, max) beyond input 0's bricks (with Bricks)
 };

@@ -14,6 +14,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -409,10 +411,9 @@ namespace
 {
 // Whether some of the data box lies at or before the near plane: a ray may then start inside
 // the visible bricks without crossing any of their faces.
-bool NearPlaneCutsBox(const vtkMedVisRenderRequest::Geometry& geo)
+bool NearPlaneCutsBox(
+  const vtkMedVisRenderRequest::Geometry& geo, const glm::dvec3& lo, const glm::dvec3& hi)
 {
-  const glm::dvec3& lo = geo.Frames.TextureBoxMin;
-  const glm::dvec3& hi = geo.Frames.TextureBoxMax;
   for (int corner = 0; corner < 8; ++corner)
   {
     const glm::dvec4 p(
@@ -454,9 +455,9 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   // (Not for MIP and MinIP with a mask: the proxy counts the samples outside its span as one
   // value beyond the window, which a mask may leave out: vtkMedVisMask.h. Multi-component data:
   // composite and additive only.)
-  // (Not with overlays: the proxy knows input 0's bricks only.)
+  // (With overlays its bricks include theirs, and the mapper leaves it out where an overlay may
+  // show anything beyond input 0's bricks: vtkMedVisBrickProxy's AlsoVisible.)
   r.Proxy = resources.Proxy && r.Skipping && (r.In.Components == 1 || prefixModes) &&
-    !r.In.Overlays.Enabled() &&
     !(r.In.Mask.Enabled &&
       (blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
         blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND));
@@ -465,7 +466,12 @@ vtkMedVisRenderRequest vtkMedVisRenderRequest::Resolve(vtkMedVisRaycastMapper* m
   const bool extremes = blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
     blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
   r.Leap = r.Skipping && (!extremes || r.In.Components > 1); // (several: vtkMedVisComponents.h)
-  r.ProxyFallback = r.Proxy && NearPlaneCutsBox(r.Geo);
+  // The near plane may start rays inside the union of visible bricks without a crossing where
+  // it cuts the data box or the faces' box (with overlays, bricks reach beyond the data box).
+  r.ProxyFallback = r.Proxy &&
+    (NearPlaneCutsBox(r.Geo, r.Geo.Frames.TextureBoxMin, r.Geo.Frames.TextureBoxMax) ||
+      NearPlaneCutsBox(
+        r.Geo, glm::make_vec3(resources.ProxyBoxMin), glm::make_vec3(resources.ProxyBoxMax)));
   r.Clipping = !r.Geo.Clip.Planes.empty();
   r.CutAway = mapper->GetClippingMode() == vtkMedVisRaycastMapper::CLIPPING_MODE_CUT_AWAY;
   // Several inputs (vtkMedVisOverlays.h): any shaded input brings the lights; each input is

@@ -98,7 +98,9 @@ public:
     bool LabelBricks = false;  // the bricks' label sets match the mask (vtkMedVisLabelBricks)
     bool DepthOut = false;     // every mode writes its depth (RenderToImage's depth image)
     size_t BrickLevel = 0;     // the pyramid level to leap with
-    double Step = 1.0;         // world sample distance (level of detail included)
+    double ProxyBoxMin[3] = { 1.0, 1.0, 1.0 }; // texture-space box of the proxy's faces (with
+    double ProxyBoxMax[3] = { 0.0, 0.0, 0.0 }; // Proxy; overlays: beyond the data box)
+    double Step = 1.0;                         // world sample distance (level of detail included)
   };
 
   /** Input and property checks, in the order the mapper has always made them. */

@@ -13,9 +13,11 @@
 //              shading on and off is its own variant
 //   windowing  SetOverlayWindow changes the picture with no upload and no shader build, and the
 //              result matches the reference
-//   skipping   empty-space skipping with overlays (composite) is exact: every reference case and
-//              a sparse one drawn with EmptySpaceSkipping on and off, max difference 0/255; the
-//              bricks leapt over and the samples taken printed (work counters)
+//   skipping   empty-space skipping with overlays (composite) is exact: every reference case,
+//              sparse ones and small overlays inside input 0 drawn with EmptySpaceSkipping on
+//              (with and without the brick proxy) and off, max difference 0/255; the inner cases
+//              draw the proxy (one, the overlay half beyond input 0's box, must not); the bricks
+//              leapt over, the proxy's faces and the samples taken printed (work counters)
 //   bad        refused setups: an error, nothing drawn, no GL error
 //   petct      a synthetic PET derived at test time from the shared whole-body CT, fused over the
 //              CT (see PetFromCT): its baseline (-V, -max-rmse, -max-error) and the reference
@@ -35,6 +37,7 @@
 #include "vtkMedVisRaycastMapper.h"
 #include "vtkMedVisReferenceRaycaster.h"
 #include "vtkPNGReader.h"
+
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPointData.h"
@@ -249,11 +252,13 @@ struct SkipShot
   vtkSmartPointer<vtkImageData> Shot;
   bool Drew = false;
   int Errors = 0;
-  vtkIdType Samples = 0, Visited = 0, Leapt = 0;
+  vtkIdType Samples = 0, Visited = 0, Leapt = 0, ProxyFaces = 0;
 };
 
+// `proxy`: the brick proxy may be drawn (ProxyGeometry; it is where it pays and no overlay may
+// show anything beyond input 0's bricks).
 SkipShot RenderSkipping(const std::function<void(ReferenceScene&)>& setUp, vtkRenderWindow* window,
-  vtkRenderer* renderer, bool skipping)
+  vtkRenderer* renderer, bool skipping, bool proxy = true)
 {
   vtkNew<vtkMedVisRaycastMapper> mapper;
   vtkNew<vtkVolumeProperty> property;
@@ -298,9 +303,11 @@ SkipShot RenderSkipping(const std::function<void(ReferenceScene&)>& setUp, vtkRe
   mapper->AutoAdjustSampleDistancesOff();
   mapper->SetSampleDistance(0.5);
   mapper->SetEmptySpaceSkipping(skipping ? 1 : 0);
+  mapper->SetProxyGeometry(proxy);
   mapper->WorkCountingOn();
   window->Render();
   SkipShot r;
+  r.ProxyFaces = mapper->GetLastProxyFaceCount();
   r.Drew = mapper->GetLastRenderDrew();
   r.Errors = observer->Errors;
   r.Shot = medvistest::Capture(window);
@@ -356,23 +363,79 @@ int RunSkipping()
       ShadeMaterial(p, 0.3, 0.6, 0.6, 40.0);
       s.Property->SetGradientOpacity(GradientRamp(0.04));
     } });
-  vtkIdType leaptInAll = 0;
+  // Inner: a small ball (box [0, 16]^3, 17^3 points) rotated and placed well inside input 0's
+  // box, so that nothing of it lies beyond input 0's bricks and the brick proxy is drawn; input
+  // 0 transparent below 0.8 and the overlay below 0.3, so that the overlay shows in bricks where
+  // input 0 shows nothing (the proxy must keep them) and few bricks show anything (the proxy
+  // pays). Returns the overlay's property.
+  auto inner = [](ReferenceScene& s, double z = 22)
+  {
+    static const double tilt[3] = { 1, 1, 0 }, c[3] = { 8, 8, 8 };
+    const double shift[3] = { 10, 12, z - 8 }; // centred at (18, 20, z): beyond input 0's ball
+    s.Image = medvistest::Sphere(64);          // box [0, 126]^3: 8 bricks per axis
+    vtkVolumeProperty* p = AddOverlay(s, 1,
+      medvistest::Analytic(vtkMedVisAnalyticPhantomSource::SPHERE, 17, 16.0, VTK_FLOAT, 0.3, 0.1),
+      Rigid(20, tilt, c, shift));
+    p->GetScalarOpacity()->RemoveAllPoints();
+    p->GetScalarOpacity()->AddPoint(0.0, 0.0);
+    p->GetScalarOpacity()->AddPoint(0.3, 0.0);
+    p->GetScalarOpacity()->AddPoint(1.0, 0.5);
+    s.Property->GetScalarOpacity()->RemoveAllPoints();
+    s.Property->GetScalarOpacity()->AddPoint(0.0, 0.0);
+    s.Property->GetScalarOpacity()->AddPoint(0.8, 0.0);
+    s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
+    s.Width = s.Height = 96;
+    return p;
+  };
+  cases.push_back({ "inner-sparse", "overlay inside input 0, input 0 transparent below 0.8",
+    [inner](ReferenceScene& s) { inner(s); } });
+  cases.push_back({ "inner-shaded", "as inner-sparse, the overlay shaded, a clip plane",
+    [inner](ReferenceScene& s)
+    {
+      vtkVolumeProperty* p = inner(s);
+      ShadeMaterial(p, 0.3, 0.6, 0.6, 40.0);
+      vtkNew<vtkPlane> plane;
+      plane->SetOrigin(20, 20, 22);
+      plane->SetNormal(0.3, -1, 0.2);
+      s.Mapper->AddClippingPlane(plane);
+    } });
+  cases.push_back({ "inner-inside", "as inner-sparse, the camera inside both boxes",
+    [inner](ReferenceScene& s)
+    {
+      inner(s);
+      const double position[3] = { 21, 17, 24 }, focal[3] = { 63, 63, 63 }, up[3] = { 0, 0, 1 };
+      medvistest::View(s, position, focal, up, false, 70.0);
+      medvistest::ClippingRange(s, 0.5, 300.0);
+    } });
+  // The ball half beyond input 0's box (z < 0): what it shows there lies beyond input 0's bricks,
+  // so the proxy must not be drawn.
+  cases.push_back({ "inner-beyond", "as inner-sparse, the overlay half beyond input 0's box",
+    [inner](ReferenceScene& s) { inner(s, -1.0); } });
+  vtkIdType leaptInAll = 0, proxiedCases = 0;
   for (const Case& c : cases)
   {
     const SkipShot on = RenderSkipping(c.SetUp, window, renderer, true);
+    const SkipShot noProxy = RenderSkipping(c.SetUp, window, renderer, true, false);
     const SkipShot off = RenderSkipping(c.SetUp, window, renderer, false);
     const double diff = medvistest::MaxDifference(on.Shot, off.Shot);
-    const bool passed = on.Drew && off.Drew && on.Errors == 0 && off.Errors == 0 && diff == 0.0;
-    std::printf("%-16s skipping on against off: max %.0f/255 (must be 0); bricks visited %lld, "
-                "leapt %lld; samples %lld on, %lld off %s\n",
-      c.Name, 255.0 * diff, static_cast<long long>(on.Visited), static_cast<long long>(on.Leapt),
-      static_cast<long long>(on.Samples), static_cast<long long>(off.Samples),
-      passed ? "ok" : "FAIL");
+    const double proxyDiff = medvistest::MaxDifference(on.Shot, noProxy.Shot);
+    const bool passed = on.Drew && off.Drew && noProxy.Drew && on.Errors == 0 && off.Errors == 0 &&
+      noProxy.Errors == 0 && diff == 0.0 && proxyDiff == 0.0 && noProxy.ProxyFaces == 0 &&
+      (std::strcmp(c.Name, "inner-beyond") || on.ProxyFaces == 0);
+    std::printf("%-16s skipping on against off: max %.0f/255, against on without the proxy: max "
+                "%.0f/255 (both must be 0); proxy faces %lld; bricks visited %lld, leapt %lld; "
+                "samples %lld on, %lld without the proxy, %lld off %s\n",
+      c.Name, 255.0 * diff, 255.0 * proxyDiff, static_cast<long long>(on.ProxyFaces),
+      static_cast<long long>(on.Visited), static_cast<long long>(on.Leapt),
+      static_cast<long long>(on.Samples), static_cast<long long>(noProxy.Samples),
+      static_cast<long long>(off.Samples), passed ? "ok" : "FAIL");
     MEDVIS_CHECK_MSG(passed, c.Name << ": skipping changes the picture with overlays");
     leaptInAll += on.Leapt;
+    proxiedCases += on.ProxyFaces > 0 ? 1 : 0;
   }
-  // The comparisons above mean something only where bricks were leapt over.
+  // The comparisons above mean something only where bricks were leapt over and the proxy drawn.
   MEDVIS_CHECK_MSG(leaptInAll > 0, "no brick was leapt over with overlays");
+  MEDVIS_CHECK_MSG(proxiedCases >= 3, "the inner cases did not draw the brick proxy");
   return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
