@@ -110,7 +110,7 @@ def make_pet(ct, registration):
     return pet
 
 
-def time_frames(renderer, frames, size, mapper=None):
+def time_frames(renderer, frames, size, bounds, mapper=None):
     window = medvis.new_render_window(egl=True)
     window.SetOffScreenRendering(1)
     window.SetMultiSamples(0)
@@ -120,7 +120,9 @@ def time_frames(renderer, frames, size, mapper=None):
     camera.SetFocalPoint(0, 0, 0)
     camera.SetPosition(0.3, -1.0, 0.15)
     camera.SetViewUp(0, 0, -1)
-    renderer.ResetCamera()
+    # On the CT's bounds for every row: resetting on the props' bounds would frame two inputs
+    # (their union) smaller than one, and fewer pixels would flatter the second input's cost.
+    renderer.ResetCamera(bounds)
     camera.Zoom(1.3)
     start = time.perf_counter()
     window.Render()
@@ -182,17 +184,19 @@ def main():
     pdims = "x".join(str(d) for d in pet.GetDimensions())
 
     def row(mapper_name, scene, inputs, renderer, check=None, mapper=None):
-        median, fastest, first, cpu, work = time_frames(renderer, frames, size, mapper)
+        median, fastest, first, cpu, work = time_frames(renderer, frames, size, ct.GetBounds(),
+                                                        mapper)
         if check is not None:
             check()
         print(f"{mapper_name},{scene},{inputs},{size},{step:g},{median:.1f},{fastest:.1f},"
               f"{first:.1f},{dims},{pdims},{cpu:.1f},{','.join(work)}", flush=True)
 
-    # ct-noskip: one input without empty-space skipping; ct-noproxy: one input leaping without the
-    # brick proxy, as two inputs run (overlays leap over the bricks where no input shows anything,
-    # vtkMedVisOverlayBricks.h, but do not use the proxy); ct+pet-noskip: two inputs, no skipping.
+    # ct-noskip: one input without empty-space skipping; ct-noproxy / ct+pet-noproxy: leaping
+    # without the brick proxy (what two inputs ran until session 13); ct+pet-noskip: two inputs,
+    # no skipping.
     for inputs, scene in ((1, "ct"), (1, "ct-noskip"), (1, "ct-noproxy"), (2, "ct+pet"),
-                          (2, "ct+pet-noskip"), (1, "ct-shaded"), (2, "ct+pet-shaded")):
+                          (2, "ct+pet-noproxy"), (2, "ct+pet-noskip"), (1, "ct-shaded"),
+                          (2, "ct+pet-shaded")):
         if wanted is not None and "medvis:" + scene not in wanted:
             continue
         shade = scene.endswith("-shaded")
@@ -201,7 +205,7 @@ def main():
         mapper.AutoAdjustSampleDistancesOff()
         mapper.SetSampleDistance(step)
         mapper.SetEmptySpaceSkipping(not scene.endswith("-noskip"))
-        mapper.SetProxyGeometry(scene != "ct-noproxy")
+        mapper.SetProxyGeometry(not scene.endswith("-noproxy"))
         if inputs == 2:
             mapper.SetOverlayInputData(1, pet)
             pet_look = pet_property()

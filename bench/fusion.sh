@@ -42,6 +42,7 @@ out.write("Written by bench/fusion.sh (do not edit by hand). %s cores; load aver
 r0 = rows[0]
 out.write("CT %s, PET %s (4 mm), %sx%s pixels, step %s mm, median of the timed frames.\n\n"
           % (r0["ct_dims"], r0["pet_dims"], r0["size"], r0["size"], r0["step_mm"]))
+out.write("Every row frames the CT's bounds (the same view with one input or two).\n\n")
 out.write("Work of one more, counted frame of ours (bench/fusion.py): rays marched, samples taken, "
           "brick look-ups and leaps of empty-space skipping.\n\n")
 out.write("CPU ms: the process's CPU time per frame, median (llvmpipe's threads included; other load "
@@ -64,9 +65,12 @@ if ("medvis", "ct") in cpu and ("medvis", "ct+pet") in cpu:
 if ("medvis", "ct-noskip") in by and ("medvis", "ct+pet-noskip") in by:
     out.write("- medvis: two inputs / one, both without empty-space skipping = %.2fx\n"
               % (by[("medvis", "ct+pet-noskip")] / by[("medvis", "ct-noskip")]))
-if ("medvis", "ct-noproxy") in by and ("medvis", "ct+pet") in by:
-    out.write("- medvis: two inputs / one leaping without the brick proxy (overlays leap but do "
-              "not use the proxy) = %.2fx\n" % (by[("medvis", "ct+pet")] / by[("medvis", "ct-noproxy")]))
+if ("medvis", "ct-noproxy") in by and ("medvis", "ct+pet-noproxy") in by:
+    out.write("- medvis: two inputs / one, both leaping without the brick proxy = %.2fx\n"
+              % (by[("medvis", "ct+pet-noproxy")] / by[("medvis", "ct-noproxy")]))
+if ("medvis", "ct+pet-noproxy") in by and ("medvis", "ct+pet") in by:
+    out.write("- medvis: two inputs with the brick proxy / without = %.2fx\n"
+              % (by[("medvis", "ct+pet")] / by[("medvis", "ct+pet-noproxy")]))
 if ("medvis", "ct-shaded") in by and ("medvis", "ct") in by:
     out.write("- medvis: one input shaded / unshaded = %.2fx\n"
               % (by[("medvis", "ct-shaded")] / by[("medvis", "ct")]))
