@@ -41,6 +41,9 @@
 //   MEDVIS_LEAP_TAKES_LAST          defined: a leap over a skipped brick lands on the brick's last
 //                                   sample and takes it (for a mode that compares consecutive
 //                                   samples); otherwise it skips every sample inside the brick
+//   MEDVIS_SEGMENT_ENDS             defined: blendSegmentEnds(sStart, sEnd) is called once per
+//                                   segment before its samples (MIP, MinIP with overlays: each
+//                                   input on its own box entry and exit), whatever the proxy keeps
 // and, for modes that use the proxy of visible bricks (MEDVIS_PROXY, vtkMedVisBrickProxy: each
 // ray spans only the visible bricks it crosses), through
 //   MEDVIS_PROXY_EMPTY_DISCARDS     defined: a ray that crosses no visible brick draws nothing
@@ -191,6 +194,9 @@ void main()
     g_jitter = 1.0 - fract(sStart / g_ds - latticeShift);
 #endif
     int first = blendEnterSegment(sStart);
+#ifdef MEDVIS_SEGMENT_ENDS
+    blendSegmentEnds(sStart, sEnd); // (the blend file's samples at the segment's own ends)
+#endif
 #ifdef MEDVIS_PROXY
 #ifdef MEDVIS_PROXY_OUTSIDE
     if (sStart < visibleFrom || sEnd > visibleTo)

@@ -45,7 +45,13 @@ bool g_found; // a sample that is not NaN was taken
 // every sample outside them lies beyond the window on the far side (below it for MIP, above for
 // MinIP), where all values classify alike: those samples count as one such value. (Float data,
 // whose NaN samples must not count, does not use the proxy.)
+// With overlays every input is sampled on its own box entry and exit in each segment, inside
+// the span or not (blendSegmentEnds): that sample says whether the input covers the ray at all,
+// and every sample the proxy leaves out classifies as the input's flat end, which any of its
+// values up to there does: no stand-in value is needed.
+#ifndef MEDVIS_OVERLAYS
 #define MEDVIS_PROXY_OUTSIDE() (MEDVIS_TAKE(MEDVIS_BEYOND_WINDOW), g_found = true)
+#endif
 
 void blendBegin()
 {
@@ -85,22 +91,27 @@ void mipTakeMain(float s)
 }
 #endif
 
+#ifdef MEDVIS_OVERLAYS
+// Each input also on its own box entry and exit within the segment (main() calls it once per
+// segment, before the proxy narrows the segment to the visible span).
+#define MEDVIS_SEGMENT_ENDS 1
+void blendSegmentEnds(float sStart, float sEnd)
+{
+  overlaysExtremeEnds(sStart, sEnd);
+  float a = max(g_mainInterval.x, sStart);
+  float b = min(g_mainInterval.y, sEnd);
+  if (a <= b)
+  {
+    mipTakeMain(a);
+    mipTakeMain(b);
+  }
+}
+#endif
+
 bool blendSample(int i, float s, float sStart, float sEnd)
 {
   vec3 p = g_origin + s * g_dir;
 #ifdef MEDVIS_OVERLAYS
-  if (i == 0)
-  {
-    // Each input also on its own box entry and exit within the segment.
-    overlaysExtremeEnds(sStart, sEnd);
-    float a = max(g_mainInterval.x, sStart);
-    float b = min(g_mainInterval.y, sEnd);
-    if (a <= b)
-    {
-      mipTakeMain(a);
-      mipTakeMain(b);
-    }
-  }
   overlaysExtremeSample(s); // each overlay's own extreme (medvis_raycast_overlays.glsl)
   if (!insideMainBox(p))
   {

@@ -213,29 +213,12 @@ void FillPrefix(const std::vector<float>& rgba, const std::vector<float>& labels
 }
 
 // Whether the brick proxy serves the frame's blend mode (it then picks the finer brick level);
-// with overlays composite only (the only mode that skips with them, vtkMedVisRenderRequest).
+// with overlays composite, MIP and MinIP (the modes that skip with them, vtkMedVisRenderRequest).
 bool ProxyServes(const vtkMedVisRenderRequest::Input& input)
 {
   int rule = 0;
   return vtkMedVisBrickProxy::RuleFor(input.BlendMode, input.Encoding.IsFloat(), rule) &&
-    (!input.Overlays.Enabled() || input.BlendMode == vtkVolumeMapper::COMPOSITE_BLEND);
-}
-
-// The table's flat ends: the last entry equal to the first, and the first equal to the last.
-void FlatEnds(const std::vector<float>& rgba, int& below, int& above)
-{
-  auto same = [&](int a, int b)
-  { return std::equal(&rgba[4 * a], &rgba[4 * a] + 4, &rgba[4 * b]); };
-  below = 0;
-  while (below + 1 < TableSize && same(below + 1, 0))
-  {
-    ++below;
-  }
-  above = TableSize - 1;
-  while (above > 0 && same(above - 1, TableSize - 1))
-  {
-    --above;
-  }
+    (!input.Overlays.Enabled() || input.BlendMode != vtkVolumeMapper::ADDITIVE_BLEND);
 }
 
 // The gradient-opacity table over [0, last node] (beyond it the last value holds: clamped
@@ -771,7 +754,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateTables(vtkMedVisRaycastMapper* 
   }
   if (table == vtkMedVisLookupTexture::Uploaded)
   {
-    FlatEnds(rgba, this->FlatBelow, this->FlatAbove);
+    medvis::TableFlatEnds(rgba.data(), TableSize, this->FlatBelow, this->FlatAbove);
     this->Prefix.Invalidate();
     if (wantPrefix &&
       this->Prefix.Update(
@@ -1066,7 +1049,7 @@ bool vtkMedVisRaycastMapper::vtkInternals::UpdateProxy(vtkMedVisRaycastMapper* s
   if (input.Overlays.Enabled())
   {
     bool beyond = true;
-    if (!this->OverlayTextures.VisibleBricks(input.Overlays, also, beyond) || beyond)
+    if (!this->OverlayTextures.VisibleBricks(input.Overlays, v.Rule, also, beyond) || beyond)
     {
       return true;
     }

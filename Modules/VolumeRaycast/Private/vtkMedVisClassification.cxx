@@ -159,3 +159,20 @@ bool medvis::HasEffectiveGradientOpacity(vtkVolumeProperty* property, int compon
   }
   return false;
 }
+
+//------------------------------------------------------------------------------
+void medvis::TableFlatEnds(const float* rgba, int n, int& below, int& above)
+{
+  auto same = [&](int a, int b)
+  { return std::equal(&rgba[4 * a], &rgba[4 * a] + 4, &rgba[4 * b]); };
+  below = 0;
+  while (below + 1 < n && same(below + 1, 0))
+  {
+    ++below;
+  }
+  above = n - 1;
+  while (above > 0 && same(above - 1, n - 1))
+  {
+    --above;
+  }
+}

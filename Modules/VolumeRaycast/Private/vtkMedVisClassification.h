@@ -57,6 +57,14 @@ bool HasEffectiveGradientOpacity(vtkVolumeProperty* property, int component);
 void SampleFunctions(const Classification& c, int n, float* rgba);
 void SampleFunctions(const Classification& c, int n, double* rgba);
 
+/**
+ * The flat ends of a table of `n` RGBA entries (from SampleFunctions): `below` = the last entry
+ * equal to the first, `above` = the first entry equal to the last. Every value up to `below`
+ * (from `above`) classifies as the first (last) entry does: MIP and MinIP stop there, and the
+ * brick proxy keeps the bricks that reach past them.
+ */
+void TableFlatEnds(const float* rgba, int n, int& below, int& above);
+
 /** Entries of the reference raycaster's tables (SampleFunctions at this many points). */
 constexpr int ReferenceTableSize = 65536;
 

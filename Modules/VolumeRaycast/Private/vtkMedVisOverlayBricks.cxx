@@ -135,8 +135,9 @@ void Ranges(const T* voxels, const medvis::OverlayInput& o, const medvis::Textur
 // < 0 or x_a + r_a + 1 > cover_a on some axis.
 template <typename T>
 void OutsideRange(const T* voxels, const medvis::OverlayInput& o,
-  const medvis::TextureEncoding& enc, const medvis::BrickGrid& g, float pair[2])
+  const medvis::TextureEncoding& enc, const medvis::BrickGrid& g, float pair[2], bool& holdsNaN)
 {
+  holdsNaN = false;
   const glm::dmat4 toMain = glm::inverse(o.FromMainIndex);
   glm::dvec3 lo, hi;
   for (int a = 0; a < 3; ++a)
@@ -156,6 +157,7 @@ void OutsideRange(const T* voxels, const medvis::OverlayInput& o,
       const glm::dvec3 step(toMain[0]);
       for (int ii = 0; ii < d[0]; ++ii)
       {
+        holdsNaN = holdsNaN || IsNaN(line[ii]);
         const glm::dvec3 x = rowStart + static_cast<double>(ii) * step;
         const bool inner =
           x.x >= lo.x && x.y >= lo.y && x.z >= lo.z && x.x <= hi.x && x.y <= hi.y && x.z <= hi.z;
@@ -171,7 +173,8 @@ void OutsideRange(const T* voxels, const medvis::OverlayInput& o,
 }
 
 bool medvis::BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncoding* encodings,
-  const BrickGrid& mainLevel, BrickGrid& out, std::vector<float>& outside)
+  const BrickGrid& mainLevel, BrickGrid& out, std::vector<float>& outside,
+  std::vector<unsigned char>& holdsNaN)
 {
   const auto start = std::chrono::steady_clock::now();
   out.BrickSize = mainLevel.BrickSize;
@@ -182,6 +185,7 @@ bool medvis::BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncod
   out.CodeType = VTK_FLOAT;
   out.Components = static_cast<int>(overlays.Inputs.size());
   outside.assign(2 * out.Components, 0.0f);
+  holdsNaN.assign(out.Components, 0);
   out.Codes.assign(static_cast<size_t>(out.Dims[0]) * out.Dims[1] * out.Dims[2] * out.Components *
       2 * sizeof(float),
     0);
@@ -195,9 +199,11 @@ bool medvis::BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncod
     void* voxels = o.Scalars->GetVoidPointer(0);
     switch (o.Scalars->GetDataType())
     {
-      vtkTemplateMacro(
-        Ranges(static_cast<const VTK_TT*>(voxels), o, encodings[k], k, out);
-        OutsideRange(static_cast<const VTK_TT*>(voxels), o, encodings[k], out, &outside[2 * k]));
+      vtkTemplateMacro(bool nan = false;
+                       Ranges(static_cast<const VTK_TT*>(voxels), o, encodings[k], k, out);
+                       OutsideRange(static_cast<const VTK_TT*>(voxels), o, encodings[k], out,
+                         &outside[2 * k], nan);
+                       holdsNaN[k] = nan ? 1 : 0;);
       default:
         return false;
     }

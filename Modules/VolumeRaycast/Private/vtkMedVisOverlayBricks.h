@@ -28,7 +28,8 @@
  *
  * Cost: per overlay, for each of input 0's bricks, one pass over the overlay voxels under the
  * brick's bounding box (about the overlay's voxels times the box inflation, a few times; split
- * over vtkSMPTools threads), and one pass over its voxels for the outside range; stored as two
+ * over vtkSMPTools threads), and one pass over its voxels for the outside range (and whether it
+ * holds NaN); stored as two
  * floats per brick and overlay (and two per overlay). Rebuilt when an overlay's data, its
  * registration or input 0's grid or brick level changes.
  */
@@ -45,11 +46,13 @@ namespace medvis
  * its BrickSize and Dims): `out` gets the same Dims and BrickSize, Components = the number of
  * overlays (in the order of overlays.Inputs), CodeType VTK_FLOAT, (min, max) texture values.
  * `encodings[k]` is overlay k's texture encoding. `outside` gets two floats per overlay: its
- * (min, max) texture values readable from outside the cover (min > max: none). False for an
- * unsupported scalar type.
+ * (min, max) texture values readable from outside the cover (min > max: none). `holdsNaN`
+ * gets one flag per overlay: 1 where some voxel is NaN (MIP and MinIP then do without the brick
+ * proxy: a NaN sample must not count as a value). False for an unsupported scalar type.
  */
 bool BuildOverlayBricks(const OverlaySetUp& overlays, const TextureEncoding* encodings,
-  const BrickGrid& mainLevel, BrickGrid& out, std::vector<float>& outside);
+  const BrickGrid& mainLevel, BrickGrid& out, std::vector<float>& outside,
+  std::vector<unsigned char>& holdsNaN);
 }
 
 #endif

@@ -1,5 +1,6 @@
 #include "Private/vtkMedVisOverlayTextures.h"
 
+#include "Private/vtkMedVisBrickProxy.h"
 #include "Private/vtkMedVisOpenGL.h"
 #include "Private/vtkMedVisOverlayBricks.h"
 #include "Private/vtkMedVisShaderSource.h"
@@ -153,6 +154,7 @@ bool vtkMedVisOverlayTextures::Update(vtkOpenGLRenderWindow* window,
             prefix[i] = count;
           }
           s.PrefixValues = prefix;
+          medvis::TableFlatEnds(rgba.data(), TableSize, s.FlatBelow, s.FlatAbove);
           t = { TableSize, 1, 1, {}, prefix.data() };
         });
     if (counted == vtkMedVisLookupTexture::Failed)
@@ -201,7 +203,8 @@ bool vtkMedVisOverlayTextures::UpdateBricks(vtkOpenGLRenderWindow* window,
   }
   this->BricksKey.clear();
   medvis::BrickGrid& grid = this->Ranges;
-  if (!medvis::BuildOverlayBricks(overlays, encodings.data(), mainLevel, grid, this->Outside))
+  if (!medvis::BuildOverlayBricks(
+        overlays, encodings.data(), mainLevel, grid, this->Outside, this->HoldsNaN))
   {
     grid = medvis::BrickGrid();
     return false;
@@ -233,11 +236,24 @@ bool vtkMedVisOverlayTextures::UpdateBricks(vtkOpenGLRenderWindow* window,
 //------------------------------------------------------------------------------
 namespace
 {
-// Whether an overlay may colour a sampler value in [lo, hi] (texture values): the shader's
-// overlayRangeVisible in double, two table entries wider on each side instead of one and with a
-// margin of 1e-6 on the window's ends (the shader rounds t in float), so it never says less.
+// Overlay k's flat ends in t (as the mapper's FlatEndsT for input 0): one entry inside the
+// table's, or the window's end where an outside value is set on that side.
+void OverlayFlatT(const medvis::Classification& c, int flatBelow, int flatAbove, double t[2])
+{
+  const double last = TableSize - 1;
+  const bool below = c.BelowMask[0] || c.BelowMask[1] || c.BelowMask[2] || c.BelowMask[3];
+  const bool above = c.AboveMask[0] || c.AboveMask[1] || c.AboveMask[2] || c.AboveMask[3];
+  t[0] = below ? 0.0 : std::max(0.0, (flatBelow - 1) / last);
+  t[1] = above ? 1.0 : std::min(1.0, (flatAbove + 1) / last);
+}
+
+// Whether an overlay may show anything for a sampler value in [lo, hi] (texture values) under
+// `rule`. Composite: the shader's overlayRangeVisible in double, two table entries wider on each
+// side instead of one and with a margin of 1e-6 on the window's ends (the shader rounds t in
+// float), so it never says less. MIP / MinIP: whether a value reaches past the flat end `flat`
+// (a margin of 1e-5 for the shader's float rounding of t, as for input 0).
 bool OverlayRangeMayShow(const medvis::OverlayInput& o, const medvis::TextureEncoding& enc,
-  const std::vector<float>& prefix, float lo, float hi)
+  const std::vector<float>& prefix, int rule, const double flat[2], float lo, float hi)
 {
   if (!(lo <= hi))
   {
@@ -250,6 +266,14 @@ bool OverlayRangeMayShow(const medvis::OverlayInput& o, const medvis::TextureEnc
   if (t1 < t0)
   {
     std::swap(t0, t1);
+  }
+  if (rule == vtkMedVisBrickProxy::ReachesAbove)
+  {
+    return t1 >= flat[0] - 1e-5;
+  }
+  if (rule == vtkMedVisBrickProxy::ReachesBelow)
+  {
+    return t0 <= flat[1] + 1e-5;
   }
   const medvis::Classification& c = o.Classes;
   if ((t0 < 1e-6 && c.Below[3] * c.BelowMask[3] > 0.0) ||
@@ -267,16 +291,22 @@ bool OverlayRangeMayShow(const medvis::OverlayInput& o, const medvis::TextureEnc
 }
 }
 
-bool vtkMedVisOverlayTextures::VisibleBricks(const medvis::OverlaySetUp& overlays,
+bool vtkMedVisOverlayTextures::VisibleBricks(const medvis::OverlaySetUp& overlays, int rule,
   std::vector<unsigned char>& visible, bool& beyondCover) const
 {
   const medvis::BrickGrid& grid = this->Ranges;
   const size_t n = overlays.Inputs.size();
   const size_t bricks = static_cast<size_t>(grid.Dims[0]) * grid.Dims[1] * grid.Dims[2];
   if (this->BricksKey.empty() || static_cast<size_t>(grid.Components) != n ||
-    grid.Codes.size() < bricks * n * 2 * sizeof(float) || this->Outside.size() != 2 * n)
+    grid.Codes.size() < bricks * n * 2 * sizeof(float) || this->Outside.size() != 2 * n ||
+    this->HoldsNaN.size() != n)
   {
     return false;
+  }
+  if (rule != vtkMedVisBrickProxy::Opacity &&
+    std::find(this->HoldsNaN.begin(), this->HoldsNaN.end(), 1) != this->HoldsNaN.end())
+  {
+    return false; // a NaN sample must not count as a value beyond the window
   }
   for (const medvis::OverlayInput& o : overlays.Inputs)
   {
@@ -294,12 +324,15 @@ bool vtkMedVisOverlayTextures::VisibleBricks(const medvis::OverlaySetUp& overlay
     const medvis::OverlayInput& o = overlays.Inputs[k];
     const Slot& s = *this->Slots[o.Input - 1];
     const medvis::TextureEncoding& enc = s.Volume.GetEncoding();
+    double flat[2];
+    OverlayFlatT(o.Classes, s.FlatBelow, s.FlatAbove, flat);
     beyondCover = beyondCover ||
-      OverlayRangeMayShow(o, enc, s.PrefixValues, this->Outside[2 * k], this->Outside[2 * k + 1]);
+      OverlayRangeMayShow(
+        o, enc, s.PrefixValues, rule, flat, this->Outside[2 * k], this->Outside[2 * k + 1]);
     for (size_t b = 0; b < bricks; ++b)
     {
       const float* r = ranges + 2 * (b * n + k);
-      if (!visible[b] && OverlayRangeMayShow(o, enc, s.PrefixValues, r[0], r[1]))
+      if (!visible[b] && OverlayRangeMayShow(o, enc, s.PrefixValues, rule, flat, r[0], r[1]))
       {
         visible[b] = 1;
       }

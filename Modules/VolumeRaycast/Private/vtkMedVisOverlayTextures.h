@@ -70,16 +70,19 @@ public:
     const medvis::BrickGrid& mainLevel, size_t level, std::string& problem);
 
   /**
-   * The CPU side of the shader's overlay brick test (overlayBrickVisible and, beyond input 0's
-   * brick cover, overlayRangeVisible over in_overlayOutside), for the brick proxy: `visible[b]`
-   * = 1 where some overlay may show anything in brick b of the last UpdateBricks' grid under its
-   * table, window and outside values now; `beyondCover` = some overlay may show anything beyond
-   * that cover. Never says less than the shader: one table entry wider on each side than its
-   * test, and margins for its float rounding. False when the ranges or a prefix are not held
-   * (UpdateBricks or Update with prefixes did not run for these overlays).
+   * Which of input 0's bricks an overlay may show anything in, for the brick proxy under `rule`
+   * (vtkMedVisBrickProxy::Rule): `visible[b]` = 1 where some overlay may in brick b of the last
+   * UpdateBricks' grid under its table, window and outside values now; `beyondCover` = some
+   * overlay may beyond that cover. Composite (Opacity): the CPU side of the shader's overlay brick
+   * test (overlayBrickVisible; beyond the cover overlayRangeVisible over in_overlayOutside), one
+   * table entry wider on each side and with margins for its float rounding, so it never says less.
+   * MIP (ReachesAbove) / MinIP (ReachesBelow): where a value reaches past the overlay's flat end
+   * (its table's, as vtkMedVisBrickProxy's rule for input 0; the window's end where an outside
+   * value is set). False when the ranges or a prefix are not held (UpdateBricks or Update with
+   * prefixes did not run for these overlays), or for MIP and MinIP when an overlay holds NaN.
    */
-  bool VisibleBricks(const medvis::OverlaySetUp& overlays, std::vector<unsigned char>& visible,
-    bool& beyondCover) const;
+  bool VisibleBricks(const medvis::OverlaySetUp& overlays, int rule,
+    std::vector<unsigned char>& visible, bool& beyondCover) const;
 
   /**
    * Binds overlay k's textures to in_overlayVolume<k> / in_overlayTable<k> (k in order), and
@@ -106,12 +109,15 @@ private:
     vtkMedVisLookupTexture Prefix;          // R32F, nearest: the table's visibility prefix
     vtkMedVisLookupTexture GradientOpacity; // R32F, linear: over |g| in [0, its Domain[1]]
     std::vector<float> PrefixValues;        // Prefix's texels, kept for VisibleBricks
+    int FlatBelow = 0;                      // the table's flat ends (medvis::TableFlatEnds),
+    int FlatAbove = 0;                      // with the prefix
   };
   std::unique_ptr<Slot> Slots[medvis::MaxOverlays];
   vtkSmartPointer<vtkTextureObject> Bricks; // RG32F 3D, the overlays' ranges per brick
   medvis::BrickGrid Ranges;                 // ... as built (CPU), for VisibleBricks
   std::vector<double> BricksKey;            // what Bricks was built from
   std::vector<float> Outside; // per overlay, its (min, max) beyond input 0's bricks (with Bricks)
+  std::vector<unsigned char> HoldsNaN; // per overlay, some voxel is NaN (with Bricks)
 };
 
 #endif

@@ -216,8 +216,9 @@ bool vtkMedVisRenderRequest::CheckInput(
     return false;
   }
   // Overlays (inputs 1..3, vtkMedVisOverlays.h): what they refuse, their frames; skipping with
-  // them in composite only, where input 0's bricks are leapt over only where every overlay's
-  // range there is invisible too (vtkMedVisOverlayBricks.h); MIP and MinIP do not skip with them.
+  // them: composite leaps over input 0's bricks only where every overlay's range there is
+  // invisible too (vtkMedVisOverlayBricks.h), and composite, MIP and MinIP use the brick proxy
+  // of the bricks where some input can show anything (vtkMedVisBrickProxy's AlsoVisible).
   medvis::OverlayMainInput main;
   main.Image = image;
   main.Components = out.Components;
@@ -231,8 +232,10 @@ bool vtkMedVisRenderRequest::CheckInput(
   {
     return false;
   }
-  out.WantSkipping =
-    out.WantSkipping && (!out.Overlays.Enabled() || blendMode == vtkVolumeMapper::COMPOSITE_BLEND);
+  out.WantSkipping = out.WantSkipping &&
+    (!out.Overlays.Enabled() || blendMode == vtkVolumeMapper::COMPOSITE_BLEND ||
+      blendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+      blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND);
   return true;
 }
 

@@ -328,10 +328,7 @@ int RunSkipping()
   std::vector<Case> cases;
   for (const Case& c : ReferenceCases())
   {
-    if (std::strcmp(c.Name, "mip") && std::strcmp(c.Name, "minip"))
-    {
-      cases.push_back(c); // (MIP and MinIP do not skip with overlays)
-    }
+    cases.push_back(c);
   }
   // Sparse: both inputs transparent below half their range, the overlay rotated: most bricks of
   // input 0 are empty, and where they are, the overlay's may not be. Returns the overlay's
@@ -407,6 +404,49 @@ int RunSkipping()
       medvistest::View(s, position, focal, up, false, 70.0);
       medvistest::ClippingRange(s, 0.5, 300.0);
     } });
+  // MIP and MinIP: input 0 unsigned char (float data, whose NaN must not count, keeps MIP and
+  // MinIP off the proxy), its table flat below 200 of 255 (MIP) or above 60 (MinIP), so that few
+  // of its bricks reach past the flat end; the float overlay inside it as above.
+  auto extremes = [inner](ReferenceScene& s, bool mip)
+  {
+    inner(s);
+    s.Image =
+      medvistest::Analytic(vtkMedVisAnalyticPhantomSource::SPHERE, 64, 126.0, VTK_UNSIGNED_CHAR);
+    const double flat = mip ? 200.0 : 60.0;
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(mip ? 0.0 : flat, 0.2, 0.2, 0.3);
+    color->AddRGBPoint(mip ? flat : 255.0, 0.2, 0.2, 0.3);
+    color->AddRGBPoint(mip ? 255.0 : 0.0, 1.0, 0.9, 0.6);
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(mip ? 0.0 : flat, 0.1);
+    opacity->AddPoint(mip ? flat : 255.0, 0.1);
+    opacity->AddPoint(mip ? 255.0 : 0.0, 0.9);
+    s.Property->SetColor(color);
+    s.Property->SetScalarOpacity(opacity);
+    if (mip)
+    {
+      s.Mapper->SetBlendModeToMaximumIntensity();
+    }
+    else
+    {
+      s.Mapper->SetBlendModeToMinimumIntensity();
+    }
+  };
+  cases.push_back({ "inner-mip", "MIP, unsigned char input 0 flat below 200, overlay inside",
+    [extremes](ReferenceScene& s) { extremes(s, true); } });
+  cases.push_back({ "inner-minip", "MinIP, unsigned char input 0 flat above 60, overlay inside",
+    [extremes](ReferenceScene& s) { extremes(s, false); } });
+  // One NaN voxel in the overlay (in its empty corner): MIP must not use the proxy.
+  cases.push_back({ "inner-mip-nan", "as inner-mip, one overlay voxel NaN",
+    [extremes](ReferenceScene& s)
+    {
+      extremes(s, true);
+      vtkImageData* overlay = s.Mapper->GetOverlayInput(1);
+      vtkSmartPointer<vtkImageData> copy = vtkSmartPointer<vtkImageData>::New();
+      copy->DeepCopy(overlay);
+      copy->GetPointData()->GetScalars()->SetTuple1(0, std::nan(""));
+      s.Mapper->SetOverlayInputData(1, copy);
+    } });
   // The ball half beyond input 0's box (z < 0): what it shows there lies beyond input 0's bricks,
   // so the proxy must not be drawn.
   cases.push_back({ "inner-beyond", "as inner-sparse, the overlay half beyond input 0's box",
@@ -421,7 +461,8 @@ int RunSkipping()
     const double proxyDiff = medvistest::MaxDifference(on.Shot, noProxy.Shot);
     const bool passed = on.Drew && off.Drew && noProxy.Drew && on.Errors == 0 && off.Errors == 0 &&
       noProxy.Errors == 0 && diff == 0.0 && proxyDiff == 0.0 && noProxy.ProxyFaces == 0 &&
-      (std::strcmp(c.Name, "inner-beyond") || on.ProxyFaces == 0);
+      ((std::strcmp(c.Name, "inner-beyond") && std::strcmp(c.Name, "inner-mip-nan")) ||
+        on.ProxyFaces == 0);
     std::printf("%-16s skipping on against off: max %.0f/255, against on without the proxy: max "
                 "%.0f/255 (both must be 0); proxy faces %lld; bricks visited %lld, leapt %lld; "
                 "samples %lld on, %lld without the proxy, %lld off %s\n",
@@ -435,7 +476,7 @@ int RunSkipping()
   }
   // The comparisons above mean something only where bricks were leapt over and the proxy drawn.
   MEDVIS_CHECK_MSG(leaptInAll > 0, "no brick was leapt over with overlays");
-  MEDVIS_CHECK_MSG(proxiedCases >= 3, "the inner cases did not draw the brick proxy");
+  MEDVIS_CHECK_MSG(proxiedCases >= 4, "the inner cases did not draw the brick proxy");
   return medvistest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 
