@@ -239,11 +239,12 @@
  * vtkMedVisOverlayBricks.h, built when an overlay's data or registration changes, judged per
  * frame by its own table and window: exact, a window change still uploads nothing), and over
  * the stretches of a ray beyond input 0's bricks where no overlay can show anything there (each
- * overlay's value range beyond them, built with those ranges); the brick proxy, and skipping in
- * MIP and MinIP, are off while overlays are present (exact, slower). The window overrides
- * (Below/AboveWindow*) apply to input 0 only. Cost per overlay: its voxels in their native
- * precision, a 64 KiB table and its 16 KiB visibility prefix on the GPU, 8 bytes per brick of
- * input 0; per sample where it may show something one multiply-add per axis (its ray is set up
+ * overlay's value range beyond them, built with those ranges); the brick proxy (composite, MIP,
+ * MinIP) starts and ends rays at the bricks where some input can show anything, and is left out
+ * where an overlay may show anything beyond input 0's bricks (exact either way). The window
+ * overrides (Below/AboveWindow*) apply to input 0 only. Cost per overlay: its voxels in their
+ * native precision, a 64 KiB table and its 16 KiB visibility prefix on the GPU, 8 bytes per brick
+ * of input 0; per sample where it may show something one multiply-add per axis (its ray is set up
  * once per ray), a box test and, where it covers the sample, one 3D and one table fetch; the
  * logarithms of the combination only where two or more inputs colour a sample; an overlay that
  * shades or has a gradient opacity six more 3D fetches (and the lighting sum) where visible

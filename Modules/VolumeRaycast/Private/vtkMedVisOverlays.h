@@ -74,8 +74,10 @@
  *    scalars of one component, an empty extent, a singular or non-affine registration matrix.
  *    Empty-space skipping: composite leaps over a brick of the first input only where every
  *    overlay's value range over it is invisible too (vtkMedVisOverlayBricks.h; gradient opacity
- *    only lowers opacity, so this stays exact); the brick proxy (it knows the first input's bricks
- *    only) and skipping in MIP/MinIP are off: images are exact, only slower.
+ *    only lowers opacity, so this stays exact); the brick proxy (composite, MIP, MinIP) keeps the
+ *    first input's bricks where some input can show anything (vtkMedVisOverlayTextures::
+ *    VisibleBricks), and is left out where an overlay may show anything beyond the first input's
+ *    bricks (MIP/MinIP: also where an input may hold NaN).
  *  - The mapper's Below/Above window overrides apply to the first input; overlays take their
  *    functions' end values (0 opacity outside a function's range where its Clamping is off).
  */
