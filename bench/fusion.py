@@ -196,7 +196,8 @@ def main():
     # no skipping.
     for inputs, scene in ((1, "ct"), (1, "ct-noskip"), (1, "ct-noproxy"), (2, "ct+pet"),
                           (2, "ct+pet-noproxy"), (2, "ct+pet-noskip"), (1, "ct-shaded"),
-                          (2, "ct+pet-shaded")):
+                          (2, "ct+pet-shaded"), (1, "ct-mip"), (2, "ct+pet-mip"),
+                          (2, "ct+pet-mip-noproxy")):
         if wanted is not None and "medvis:" + scene not in wanted:
             continue
         shade = scene.endswith("-shaded")
@@ -206,6 +207,8 @@ def main():
         mapper.SetSampleDistance(step)
         mapper.SetEmptySpaceSkipping(not scene.endswith("-noskip"))
         mapper.SetProxyGeometry(not scene.endswith("-noproxy"))
+        if "-mip" in scene:
+            mapper.SetBlendModeToMaximumIntensity()
         if inputs == 2:
             mapper.SetOverlayInputData(1, pet)
             pet_look = pet_property()

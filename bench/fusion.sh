@@ -71,6 +71,12 @@ if ("medvis", "ct-noproxy") in by and ("medvis", "ct+pet-noproxy") in by:
 if ("medvis", "ct+pet-noproxy") in by and ("medvis", "ct+pet") in by:
     out.write("- medvis: two inputs with the brick proxy / without = %.2fx\n"
               % (by[("medvis", "ct+pet")] / by[("medvis", "ct+pet-noproxy")]))
+if ("medvis", "ct-mip") in by and ("medvis", "ct+pet-mip") in by:
+    out.write("- medvis: MIP, two inputs / one = %.2fx\n"
+              % (by[("medvis", "ct+pet-mip")] / by[("medvis", "ct-mip")]))
+if ("medvis", "ct+pet-mip-noproxy") in by and ("medvis", "ct+pet-mip") in by:
+    out.write("- medvis: MIP, two inputs with the brick proxy / without = %.2fx\n"
+              % (by[("medvis", "ct+pet-mip")] / by[("medvis", "ct+pet-mip-noproxy")]))
 if ("medvis", "ct-shaded") in by and ("medvis", "ct") in by:
     out.write("- medvis: one input shaded / unshaded = %.2fx\n"
               % (by[("medvis", "ct-shaded")] / by[("medvis", "ct")]))
