@@ -158,7 +158,8 @@ public:
 
   /**
    * Whether bricks of (code) range [lo, hi] may show anything: the CPU side of the shader's
-   * brickVisible, one table entry wider on each side. Public for the tests.
+   * brickVisible, one table entry wider on each side (also for each overlay, with its own
+   * encoding, window and prefix: vtkMedVisOverlayTextures::VisibleBricks). Public for the tests.
    */
   static bool BrickMayBeVisible(const Visibility& v, double lo, double hi);
 

@@ -248,46 +248,24 @@ void OverlayFlatT(const medvis::Classification& c, int flatBelow, int flatAbove,
 }
 
 // Whether an overlay may show anything for a sampler value in [lo, hi] (texture values) under
-// `rule`. Composite: the shader's overlayRangeVisible in double, two table entries wider on each
-// side instead of one and with a margin of 1e-6 on the window's ends (the shader rounds t in
-// float), so it never says less. MIP / MinIP: whether a value reaches past the flat end `flat`
-// (a margin of 1e-5 for the shader's float rounding of t, as for input 0).
+// `rule`: input 0's test (vtkMedVisBrickProxy::BrickMayBeVisible: one table entry wider on each
+// side than the shader's overlayRangeVisible, margins for its float rounding; MIP / MinIP: a
+// value past the flat end `flat`) with the overlay's encoding, window, prefix and outside values.
 bool OverlayRangeMayShow(const medvis::OverlayInput& o, const medvis::TextureEncoding& enc,
   const std::vector<float>& prefix, int rule, const double flat[2], float lo, float hi)
 {
-  if (!(lo <= hi))
-  {
-    return false; // no voxel of the overlay there
-  }
-  const double w0 = o.Classes.Window[0];
-  const double width = o.Classes.Window[1] - w0;
-  double t0 = (lo * enc.Scale + enc.Offset - w0) / width;
-  double t1 = (hi * enc.Scale + enc.Offset - w0) / width;
-  if (t1 < t0)
-  {
-    std::swap(t0, t1);
-  }
-  if (rule == vtkMedVisBrickProxy::ReachesAbove)
-  {
-    return t1 >= flat[0] - 1e-5;
-  }
-  if (rule == vtkMedVisBrickProxy::ReachesBelow)
-  {
-    return t0 <= flat[1] + 1e-5;
-  }
-  const medvis::Classification& c = o.Classes;
-  if ((t0 < 1e-6 && c.Below[3] * c.BelowMask[3] > 0.0) ||
-    (t1 > 1.0 - 1e-6 && c.Above[3] * c.AboveMask[3] > 0.0))
-  {
-    return true;
-  }
-  const int last = static_cast<int>(prefix.size()) - 1;
-  const double x0 = std::min(std::max(t0, 0.0), 1.0) * last;
-  const double x1 = std::min(std::max(t1, 0.0), 1.0) * last;
-  const int i0 = std::min(std::max(static_cast<int>(std::floor(x0)) - 2, 0), last);
-  const int i1 = std::min(std::max(static_cast<int>(std::ceil(x1)) + 2, 0), last);
-  const float before = i0 > 0 ? prefix[i0 - 1] : 0.f;
-  return prefix[i1] - before > 0.f;
+  vtkMedVisBrickProxy::Visibility v;
+  v.Rule = rule;
+  v.CodeScale = enc.Scale; // data value = sampler value * Scale + Offset
+  v.CodeOffset = enc.Offset;
+  v.Window[0] = o.Classes.Window[0];
+  v.Window[1] = o.Classes.Window[1];
+  v.Prefix = &prefix;
+  v.BelowOpacity = o.Classes.Below[3] * o.Classes.BelowMask[3];
+  v.AboveOpacity = o.Classes.Above[3] * o.Classes.AboveMask[3];
+  v.FlatBelow = flat[0];
+  v.FlatAbove = flat[1];
+  return vtkMedVisBrickProxy::BrickMayBeVisible(v, lo, hi);
 }
 }
 
