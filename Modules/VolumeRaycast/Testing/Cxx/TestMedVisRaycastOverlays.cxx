@@ -72,6 +72,15 @@ void OverlayProperty(vtkVolumeProperty* p, double lo = 0.0, double hi = 1.0, dou
   p->SetScalarOpacityUnitDistance(unit);
 }
 
+// Opacity 0 up to `from`, rising to `top` at 1 (the phantoms' range): sparse scenes for skipping.
+void TransparentBelow(vtkVolumeProperty* p, double from, double top)
+{
+  p->GetScalarOpacity()->RemoveAllPoints();
+  p->GetScalarOpacity()->AddPoint(0.0, 0.0);
+  p->GetScalarOpacity()->AddPoint(from, 0.0);
+  p->GetScalarOpacity()->AddPoint(1.0, top);
+}
+
 // Rotation by `degrees` about `axis` through `centre`, then a shift: overlay data -> input 0's.
 vtkSmartPointer<vtkMatrix4x4> Rigid(
   double degrees, const double axis[3], const double centre[3], const double shift[3])
@@ -338,14 +347,8 @@ int RunSkipping()
     static const double tilt[3] = { 1, 1, 0 }, c[3] = { 28.75, 28.75, 28.75 };
     const double shift[3] = { 22, 12, -6 };
     vtkVolumeProperty* p = AddOverlay(s, 1, OtherSphere(), Rigid(25, tilt, c, shift));
-    p->GetScalarOpacity()->RemoveAllPoints();
-    p->GetScalarOpacity()->AddPoint(0.0, 0.0);
-    p->GetScalarOpacity()->AddPoint(0.5, 0.0);
-    p->GetScalarOpacity()->AddPoint(1.0, 0.4);
-    s.Property->GetScalarOpacity()->RemoveAllPoints();
-    s.Property->GetScalarOpacity()->AddPoint(0.0, 0.0);
-    s.Property->GetScalarOpacity()->AddPoint(0.5, 0.0);
-    s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
+    TransparentBelow(p, 0.5, 0.4);
+    TransparentBelow(s.Property, 0.5, 0.3);
     s.Width = s.Height = 96;
     return p;
   };
@@ -373,14 +376,8 @@ int RunSkipping()
     vtkVolumeProperty* p = AddOverlay(s, 1,
       medvistest::Analytic(vtkMedVisAnalyticPhantomSource::SPHERE, 17, 16.0, VTK_FLOAT, 0.3, 0.1),
       Rigid(20, tilt, c, shift));
-    p->GetScalarOpacity()->RemoveAllPoints();
-    p->GetScalarOpacity()->AddPoint(0.0, 0.0);
-    p->GetScalarOpacity()->AddPoint(0.3, 0.0);
-    p->GetScalarOpacity()->AddPoint(1.0, 0.5);
-    s.Property->GetScalarOpacity()->RemoveAllPoints();
-    s.Property->GetScalarOpacity()->AddPoint(0.0, 0.0);
-    s.Property->GetScalarOpacity()->AddPoint(0.8, 0.0);
-    s.Property->GetScalarOpacity()->AddPoint(1.0, 0.3);
+    TransparentBelow(p, 0.3, 0.5);
+    TransparentBelow(s.Property, 0.8, 0.3);
     s.Width = s.Height = 96;
     return p;
   };
