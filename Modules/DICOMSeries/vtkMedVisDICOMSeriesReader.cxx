@@ -9,10 +9,12 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkErrorCode.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -64,6 +66,7 @@ vtkMedVisDICOMSeriesReader::vtkMedVisDICOMSeriesReader()
   , CorrectGantryTilt(false)
   , PositionTolerance(0.01)
   , ParallelDecode(true)
+  , SlabPieces(false)
   , NumberOfDecodedSlices(0)
   , PatientMatrix(vtkMatrix4x4::New())
   , SortedFileNames(vtkStringArray::New())
@@ -333,14 +336,15 @@ int vtkMedVisDICOMSeriesReader::RequestInformation(
   // the slices of the update extent, each cut to its rectangle. Not with a tilt correction or a
   // resampling, which mix neighbouring slices into each output slice: then the whole volume is
   // read (by piece 0 only: the executive does not run a source for the other pieces).
+  // Slab pieces are cut here (RequestData), not by the executive: see the class doc.
   const SliceGeometry& g = this->Impl->Geometry;
-  if (g.CorrectTilt || g.Resample)
+  outInfo->Remove(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT());
+  outInfo->Remove(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST());
+  if (!g.CorrectTilt && !g.Resample)
   {
-    outInfo->Remove(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT());
-  }
-  else
-  {
-    outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+    outInfo->Set(this->SlabPieces ? vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST()
+                                  : vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(),
+      1);
   }
   return 1;
 }
@@ -485,6 +489,10 @@ void vtkMedVisDICOMSeriesReader::AddFieldData(vtkImageData* output)
   addDoubles("Rescale", rescale, 2);
   addDoubles("SpacingMaxDeviation", &this->SpacingMaxDeviation, 1);
   addDoubles("GantryTiltAngle", &this->GantryTiltAngle, 1);
+  vtkNew<vtkIntArray> decoded;
+  decoded->SetName("NumberOfDecodedSlices");
+  decoded->InsertNextValue(this->NumberOfDecodedSlices);
+  field->AddArray(decoded);
   if (this->HasPixelPadding)
   {
     const double padding[2] = { this->PixelPaddingValue, this->RescaledPixelPaddingValue };
@@ -498,6 +506,7 @@ int vtkMedVisDICOMSeriesReader::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outInfo);
   output->Initialize();
+  this->NumberOfDecodedSlices = 0;
   Internals& impl = *this->Impl;
   if (impl.Frames.empty() || this->GetErrorCode() != vtkErrorCode::NoError)
   {
@@ -506,10 +515,12 @@ int vtkMedVisDICOMSeriesReader::RequestData(
   const SliceGeometry& g = impl.Geometry;
   const int whole[6] = { 0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1 };
   // The extent to produce: the update extent (clamped to the whole) when pieces are possible
-  // (RequestInformation), else the whole volume.
+  // (RequestInformation), else the whole volume. The executive has already cut a block piece
+  // out of it (CAN_PRODUCE_SUB_EXTENT); a slab piece is cut here (CAN_HANDLE_PIECE_REQUEST).
   int ext[6];
   std::copy(whole, whole + 6, ext);
-  if (outInfo->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT()) &&
+  const bool slabs = outInfo->Get(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST()) != 0;
+  if ((slabs || outInfo->Get(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT())) &&
     outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
@@ -522,6 +533,26 @@ int vtkMedVisDICOMSeriesReader::RequestData(
     {
       return 1; // an empty piece: nothing to read
     }
+  }
+  // A slab piece: its own slices (no ghosts) and, around them, the ghost slices it also reads.
+  int own[6];
+  std::copy(ext, ext + 6, own);
+  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  const int ghosts =
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  if (slabs && pieces > 1)
+  {
+    const int p = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+    int from[6];
+    std::copy(ext, ext + 6, from);
+    vtkNew<vtkExtentTranslator> translator;
+    if (!translator->PieceToExtentThreadSafe(
+          p, pieces, 0, from, own, vtkExtentTranslator::Z_SLAB_MODE, 0))
+    {
+      return 1; // more pieces than slices: nothing left for this one
+    }
+    translator->PieceToExtentThreadSafe(
+      p, pieces, ghosts, from, ext, vtkExtentTranslator::Z_SLAB_MODE, 0);
   }
   const bool piece = !std::equal(ext, ext + 6, whole);
   // The stored slices to decode: the piece's, or every frame (a resampled output has another
@@ -576,6 +607,11 @@ int vtkMedVisDICOMSeriesReader::RequestData(
   output->SetOrigin(g.Origin);
   output->SetDirectionMatrix(g.Direction);
   output->GetPointData()->SetScalars(scalars);
+  if (slabs && !std::equal(own, own + 6, ext))
+  {
+    // The executive marks ghosts only for pieces it cut itself (CAN_PRODUCE_SUB_EXTENT).
+    output->GenerateGhostArray(own);
+  }
   this->AddFieldData(output);
   this->UpdateProgress(1.0);
   return 1;
@@ -683,6 +719,7 @@ void vtkMedVisDICOMSeriesReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CorrectGantryTilt: " << this->CorrectGantryTilt << "\n";
   os << indent << "PositionTolerance: " << this->PositionTolerance << "\n";
   os << indent << "ParallelDecode: " << this->ParallelDecode << "\n";
+  os << indent << "SlabPieces: " << this->SlabPieces << "\n";
   os << indent << "NumberOfSeries: " << this->Impl->Series.size() << "\n";
   os << indent << "SelectedSeries: " << this->SelectedSeries << "\n";
   os << indent << "NumberOfSkippedFiles: " << this->NumberOfSkippedFiles << "\n";

@@ -43,6 +43,16 @@
  *   could leave the short range but does not). Not with CorrectGantryTilt or
  *   ResampleToUniformSpacing in effect (each output slice mixes stored ones): then piece 0 reads
  *   the whole volume and the other pieces are empty (the executive does not run the reader).
+ * - Slab pieces (SlabPiecesOn(); ParaView's proxy turns it on): a piece request is cut along the
+ *   slice axis only, so that a piece decodes only its own slices and its ghost slices (the
+ *   executive's default split cuts the longest axes first: a 512 x 512 x 269 series in-plane,
+ *   where every piece decodes every file and keeps its rectangle of each). The reader then
+ *   handles the piece request itself (CAN_HANDLE_PIECE_REQUEST instead of
+ *   CAN_PRODUCE_SUB_EXTENT) and marks the ghost cells and points (vtkGhostType) itself: VTK's
+ *   executive honours vtkExtentTranslator::UPDATE_SPLIT_MODE() when it cuts a piece out of the
+ *   update extent, but marks the ghosts of that piece as if it had cut blocks (VTK 9.1 to 9.7,
+ *   vtkStreamingDemandDrivenPipeline::ExecuteDataEnd), which would mark a slab's own cells as
+ *   ghosts and leave its ghost slices unmarked.
  *
  * What it does not do: colour (SamplesPerPixel > 1), BitsAllocated other than 8 or 16, JPEG 2000
  * (not in the free DCMTK: a clear error), floating-point pixel data, DICOMDIR, 4D series (several
@@ -117,7 +127,9 @@ public:
   vtkGetMacro(NumberOfSkippedFiles, int);
   /**
    * Slices (frames) the last update decoded: the whole stack, or a piece's own slices and its
-   * ghost slices (see "Pieces" in the class doc); 0 before the first update.
+   * ghost slices (see "Pieces" in the class doc); 0 before the first update. The output's field
+   * data carries it too (array "NumberOfDecodedSlices"), so that a process that holds only the
+   * data (ParaView's ranks, seen from the client or a test) can tell what each piece cost.
    */
   vtkGetMacro(NumberOfDecodedSlices, int);
   ///@}
@@ -151,6 +163,19 @@ public:
    */
   vtkSetClampMacro(PositionTolerance, double, 0.0, 1e3);
   vtkGetMacro(PositionTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Cut piece requests (UpdatePiece(piece, pieces, ghostLevels), ParaView's ranks) into slabs of
+   * whole slices, vtkExtentTranslator::Z_SLAB_MODE, ghost slices added along the slice axis only
+   * (default off: the executive's block split, the longest axes first). See "Slab pieces" above.
+   * An update extent (UpdateExtent, one piece) is read as asked either way; the split of the
+   * slice axis falls back to blocks only when there are more pieces than slices.
+   */
+  vtkSetMacro(SlabPieces, bool);
+  vtkGetMacro(SlabPieces, bool);
+  vtkBooleanMacro(SlabPieces, bool);
   ///@}
 
   ///@{
@@ -234,6 +259,7 @@ protected:
   bool CorrectGantryTilt;
   double PositionTolerance;
   bool ParallelDecode;
+  bool SlabPieces;
 
   int SelectedSeries;
   int NumberOfSkippedFiles;

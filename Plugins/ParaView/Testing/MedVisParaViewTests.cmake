@@ -206,18 +206,21 @@ if(EXISTS "${medvis_pvbatch_ct_series}")
     PASS_REGULAR_EXPRESSION "medvis-ct-to-vti: passed" FAIL_REGULAR_EXPRESSION "FAILED")
   medvis_pvbatch_test(Ranks2.ct-composite-pieces RANKS 2 SCENE composite SOURCE ct PIECES)
   # The same CT at full resolution (512 x 512 x 269), read from its DICOM files by the plugin's
-  # own reader (vtkMedVisDICOMSeriesReader, "MedVis DICOM Series Reader"): each rank decodes only
-  # its piece's slices (with the ghost slices) and keeps its rectangle of each. MIP, held to the
-  # bounds with what the ranks drew and with ParaView's saved picture. (Composite is no test
+  # own reader (vtkMedVisDICOMSeriesReader, "MedVis DICOM Series Reader"): each rank's piece is a
+  # slab of whole slices (the reader's SlabPieces, on in its proxy), and the test asserts from
+  # the reader's own count, printed per rank, that each rank decoded only its slab and its ghost
+  # slices. MIP, held to the bounds with what the ranks drew and with ParaView's saved picture,
+  # on 2 and on 4 ranks (a scene more in each fixture's one pvbatch run). (Composite is no test
   # here: its 2 pieces split the CT front to back, every pixel sees both, and the 8-bit rounding
   # of each rank's picture alone predicts a mean of 0.026/255, above the bound: measured 0.027,
   # max 2/255; docs/PARAVIEW.md.)
   medvis_pvbatch_test(Ranks2.dicom-mip-pieces RANKS 2 SCENE mip SOURCE dicom PIECES)
+  medvis_pvbatch_test(Ranks4.dicom-mip-pieces RANKS 4 SCENE mip SOURCE dicom PIECES)
 else()
-  foreach(name IN ITEMS ct-composite-pieces dicom-mip-pieces)
-    add_test(NAME MedVis.ParaView.Ranks2.${name}
+  foreach(name IN ITEMS Ranks2.ct-composite-pieces Ranks2.dicom-mip-pieces Ranks4.dicom-mip-pieces)
+    add_test(NAME MedVis.ParaView.${name}
       COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" -c "import sys; print('skipped: no CT series in ${medvis_pvbatch_ct_series} (MEDVIS_DATA_DIR)'); sys.exit(125)")
-    set_tests_properties(MedVis.ParaView.Ranks2.${name} PROPERTIES
+    set_tests_properties(MedVis.ParaView.${name} PROPERTIES
       SKIP_RETURN_CODE ${MEDVIS_SKIP_RETURN_CODE} LABELS "paraview")
   endforeach()
 endif()

@@ -46,7 +46,7 @@ for spec in args.scenes:
     base = os.path.join(args.outdir, "%s-%s-%dranks" % (source, scene, args.ranks))
     stale.append(base + ".png")
     stale += ["%s-piece-rank%d.%s" % (base, r, e) for r in range(args.ranks)
-              for e in ("png", "txt", "depth")]
+              for e in ("png", "txt", "depth", "piece")]
 for old in stale:
     if os.path.exists(old):
         os.remove(old)

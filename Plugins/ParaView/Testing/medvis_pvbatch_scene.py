@@ -171,8 +171,8 @@ def draw(args):
             array = "HU"
         else:
             # The real CT at full resolution, read from its DICOM files by the plugin's reader
-            # (vtkMedVisDICOMSeriesReader): each rank keeps only its piece (ParaView splits this
-            # CT along x and y, so every rank still decodes every slice).
+            # (vtkMedVisDICOMSeriesReader): each rank decodes only its piece's slices (its
+            # SlabPieces, on in the proxy: a slab of whole slices, ghost slices included).
             if not args.dicom_dir or not os.path.isdir(args.dicom_dir):
                 raise RuntimeError("--source dicom needs --dicom-dir (no %s)" % args.dicom_dir)
             if not hasattr(servermanager.sources, "MedVisDICOMSeriesReader"):
@@ -187,6 +187,7 @@ def draw(args):
         rgb, opacity, window = list(CT_RGB), list(CT_OPACITY), list(CT_WINDOW)
         information = source.GetDataInformation().DataInformation
         bounds, extent = information.GetBounds(), information.GetExtent()
+        print("medvis-pvbatch: whole extent %s" % " ".join("%d" % e for e in extent))
         centre = [0.5 * (bounds[2 * i] + bounds[2 * i + 1]) for i in range(3)]
         extent_half = 0.5 * max(bounds[2 * i + 1] - bounds[2 * i] for i in range(3))
         voxel = min((bounds[2 * i + 1] - bounds[2 * i]) / (extent[2 * i + 1] - extent[2 * i])
@@ -288,6 +289,18 @@ def draw(args):
     if not os.path.exists(args.out):
         raise RuntimeError("SaveScreenshot wrote no %s" % args.out)
     print("medvis-pvbatch: wrote %s" % args.out)
+    if args.piece_images:
+        # What each rank's piece is and what its reader decoded for it (the test hook's
+        # .piece files; the MedVis DICOM reader reports its count): the test asserts slabs.
+        for r in range(ranks):
+            path = args.piece_images + "-rank%d.piece" % r
+            if not os.path.exists(path):
+                print("medvis-pvbatch: rank %d piece: none saved" % r)
+                continue
+            fields = dict(line.split(" ", 1) for line in open(path).read().splitlines()
+                          if " " in line)
+            print("medvis-pvbatch: rank %d piece extent %s own %s decoded slices %s"
+                  % (r, fields.get("extent"), fields.get("own"), fields.get("decoded-slices")))
     if args.client_checks:
         client_checks(view, args)
 

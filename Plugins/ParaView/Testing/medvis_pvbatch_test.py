@@ -123,7 +123,7 @@ def render(ranks, whole=False):
     out = os.path.join(args.outdir, "%s-%s-%dranks%s.png"
                        % (args.source, args.scene, ranks, "-whole" if whole else ""))
     for old in [out] + [pieces_prefix(ranks) + "-rank%d.%s" % (r, e)
-                        for r in range(ranks) for e in ("png", "txt", "depth")]:
+                        for r in range(ranks) for e in ("png", "txt", "depth", "piece")]:
         if os.path.exists(old):
             os.remove(old)
     command = [args.mpiexec, "--allow-run-as-root", "--oversubscribe", "-np", str(ranks),
@@ -207,6 +207,55 @@ def piece_pictures(ranks, log):
 
 # Scenes whose ranks are composited by depth, not by "over" (vtkMedVisVolumeRepresentation).
 DEPTH_SCENES = ("mip", "minip")
+# The ghost levels "MedVis Volume" asks its input for (vtkMedVisVolumeRepresentation's
+# GhostLevels).
+GHOST_LEVELS = 2
+
+
+def check_slabs(ranks, log):
+    """--source dicom on several ranks: the MedVis DICOM reader cut ParaView's pieces into slabs
+    of whole slices (its SlabPieces), so that each rank decoded only its own slices and the
+    ghost slices around them, as the reader's own count says (printed per rank by the scene from
+    the test hook's .piece files). Neighbouring pieces share one plane of points, so the ranks
+    together decode the stack once plus, per cut, that plane and the ghost slices on both sides."""
+    match = re.search(r"whole extent (-?\d+) (-?\d+) (-?\d+) (-?\d+) (-?\d+) (-?\d+)", log)
+    if not match:
+        failures.append("the scene did not say the data's whole extent")
+        return
+    whole = [int(v) for v in match.groups()]
+    slices = whole[5] - whole[4] + 1
+    found = re.findall(r"rank (\d+) piece extent ([-\d ]+) own ([-\d ]+) decoded slices (-?\d+)",
+                       log)
+    if sorted(int(r) for r, _, _, _ in found) != list(range(ranks)):
+        failures.append("not every rank said what it decoded: %s" % found)
+        return
+    owns, total = [], 0
+    for r, extent, own, decoded in sorted(found, key=lambda f: int(f[0])):
+        extent, own, decoded = ([int(v) for v in extent.split()], [int(v) for v in own.split()],
+                                int(decoded))
+        total += decoded
+        owns.append(own)
+        print("rank %s decoded %d slices: piece extent %s, own %s" % (r, decoded, extent, own))
+        if extent[:4] != whole[:4] or own[:4] != whole[:4]:
+            failures.append("rank %s's piece is not a slab of whole slices: %s (whole %s)"
+                            % (r, extent, whole))
+        if decoded != extent[5] - extent[4] + 1:
+            failures.append("rank %s decoded %d slices for a piece of %d" %
+                            (r, decoded, extent[5] - extent[4] + 1))
+        if extent[4] < own[4] - GHOST_LEVELS or extent[5] > own[5] + GHOST_LEVELS:
+            failures.append("rank %s decoded more than its slab and %d ghost slices on each side: "
+                            "%s, own %s" % (r, GHOST_LEVELS, extent, own))
+    owns.sort(key=lambda o: o[4])
+    tiled = (owns[0][4] == whole[4] and owns[-1][5] == whole[5] and
+             all(a[5] == b[4] for a, b in zip(owns, owns[1:])))
+    if not tiled:
+        failures.append("the ranks' own slabs do not tile the %d slices: %s" % (slices, owns))
+    bound = slices + (ranks - 1) * (1 + 2 * GHOST_LEVELS)
+    print("%d ranks decoded %d slices together, of %d (bound: %d, the stack once plus per cut "
+          "the shared plane and %d ghost slices on each side)"
+          % (ranks, total, slices, bound, GHOST_LEVELS))
+    if total > bound:
+        failures.append("the ranks decoded %d slices together, more than %d" % (total, bound))
 
 
 def depth_composite(ranks):
@@ -287,6 +336,8 @@ if args.ranks > 1:
     saved = image
     if args.server_dir:
         server_checks(path, log)
+    if args.source == "dicom" and args.pieces:
+        check_slabs(args.ranks, log)
     if args.pieces and not args.expect_refusal and args.scene in DEPTH_SCENES:
         # MIP and MinIP on several ranks: each rank wrote its extreme as depth and IceT keeps
         # the nearest (z-buffer compositing, ICET_COMPOSITE_MODE_Z_BUFFER): done here alike.

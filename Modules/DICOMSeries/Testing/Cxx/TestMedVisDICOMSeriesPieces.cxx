@@ -3,12 +3,16 @@
 // its values equal the whole read's at the same indices. Generated series (the pattern
 // HU = 100 k + 10 j + i: each voxel says where it comes from): single-frame files, one
 // multi-frame file, a resampled stack (no pieces: piece 0 reads the whole, the others are empty),
-// and with -D the real whole-body CT when it is there (2 and 4 pieces, two ghost levels).
+// and with -D the real whole-body CT when it is there (2 and 4 pieces, two ghost levels). Each
+// both ways: the executive's block pieces, and slab pieces (SlabPiecesOn: whole slices, the
+// reader cuts the piece and marks its ghost slices itself, as ParaView's proxy asks).
 #include "MedVisDICOMTestWriter.h"
 #include "MedVisTestHelpers.h" // ErrorObserver
 
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMedVisDICOMSeriesReader.h"
@@ -93,9 +97,12 @@ bool SameValues(vtkImageData* piece, vtkImageData* whole, std::string& where)
 
 // Reads `dir` whole, then as `pieces` pieces with `ghosts` ghost levels: each piece's values
 // equal the whole's, it decoded only its own slices, the pieces' owned cells tile the whole, and
-// every piece has the same scalar type.
+// every piece has the same scalar type. `slabs`: slab pieces (SlabPiecesOn), each of whole
+// slices, its ghosts whole slices too, and it decoded at most its share of the slices plus the
+// ghost slices on each side: the pieces together decode the stack once, plus per cut the plane
+// two neighbours share and the ghost slices on both sides.
 void CheckPieces(medvisdicom::Checker& check, const std::string& name, const std::string& dir,
-  int pieces, int ghosts, medvistest::ErrorObserver* obs)
+  int pieces, int ghosts, medvistest::ErrorObserver* obs, bool slabs = false)
 {
   vtkNew<vtkMedVisDICOMSeriesReader> whole;
   obs->Watch(whole);
@@ -111,14 +118,19 @@ void CheckPieces(medvisdicom::Checker& check, const std::string& name, const std
       ")");
   vtkIdType ownedCells = 0;
   int pieceType = -1;
+  int decodedSum = 0;
+  // More pieces than cells along the slices: vtkExtentTranslator cuts blocks from there on.
+  const bool slabOnly = slabs && pieces <= stackSlices - 1;
   for (int p = 0; p < pieces; ++p)
   {
     vtkNew<vtkMedVisDICOMSeriesReader> reader;
     obs->Watch(reader);
     reader->SetDirectoryName(dir.c_str());
+    reader->SetSlabPieces(slabs);
     reader->UpdatePiece(p, pieces, ghosts);
     vtkImageData* piece = reader->GetOutput();
-    const std::string what = name + " piece " + std::to_string(p) + "/" + std::to_string(pieces);
+    const std::string what =
+      name + (slabs ? " slab" : "") + " piece " + std::to_string(p) + "/" + std::to_string(pieces);
     int e[6];
     piece->GetExtent(e);
     check(piece->GetNumberOfPoints() > 0, what + ": not empty");
@@ -144,6 +156,22 @@ void CheckPieces(medvisdicom::Checker& check, const std::string& name, const std
       what + ": the type UpdateInformation predicted");
     check(piece->GetFieldData()->GetAbstractArray("PatientMatrix") != nullptr,
       what + ": metadata as field data");
+    vtkDataArray* decoded = piece->GetFieldData()->GetArray("NumberOfDecodedSlices");
+    check(decoded && decoded->GetNumberOfTuples() == 1 &&
+        decoded->GetTuple1(0) == reader->GetNumberOfDecodedSlices(),
+      what + ": the count of decoded slices in field data");
+    decodedSum += reader->GetNumberOfDecodedSlices();
+    if (slabOnly)
+    {
+      check(
+        e[0] == wholeExt[0] && e[1] == wholeExt[1] && e[2] == wholeExt[2] && e[3] == wholeExt[3],
+        what + ": whole slices (" + ExtentText(e) + ")");
+      const int share = (stackSlices - 1 + pieces - 1) / pieces + 1; // points of the largest slab
+      check(reader->GetNumberOfDecodedSlices() <= share + 2 * ghosts,
+        what + ": decoded " + std::to_string(reader->GetNumberOfDecodedSlices()) +
+          " slices, at most its share " + std::to_string(share) + " and " + std::to_string(ghosts) +
+          " ghost slices on each side");
+    }
     // The executive marks the ghost cells; the owned ones of all pieces make the whole once.
     auto* g = vtkUnsignedCharArray::SafeDownCast(
       piece->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()));
@@ -156,12 +184,33 @@ void CheckPieces(medvisdicom::Checker& check, const std::string& name, const std
       {
         owned += (g->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ? 0 : 1;
       }
+      if (slabOnly)
+      {
+        // A slab's ghosts are whole layers of cells: the mark depends on k only.
+        const vtkIdType layer = vtkIdType(e[1] - e[0]) * (e[3] - e[2]);
+        bool layers = layer > 0 && g->GetNumberOfTuples() % layer == 0;
+        for (vtkIdType c = 0; layers && c < g->GetNumberOfTuples(); ++c)
+        {
+          layers = (g->GetValue(c) & vtkDataSetAttributes::DUPLICATECELL) ==
+            (g->GetValue(c - c % layer) & vtkDataSetAttributes::DUPLICATECELL);
+        }
+        check(layers, what + ": the ghost cells are whole layers of cells");
+      }
     }
     ownedCells += owned;
   }
   check(ownedCells == all->GetNumberOfCells(),
-    name + ": the pieces' own cells tile the whole (" + std::to_string(ownedCells) + " of " +
-      std::to_string(all->GetNumberOfCells()) + ")");
+    name + (slabs ? " slabs" : "") + ": the pieces' own cells tile the whole (" +
+      std::to_string(ownedCells) + " of " + std::to_string(all->GetNumberOfCells()) + ")");
+  if (slabOnly)
+  {
+    const int bound = stackSlices + (pieces - 1) * (1 + 2 * ghosts);
+    check(decodedSum <= bound,
+      name + " slabs: " + std::to_string(pieces) + " pieces decoded " + std::to_string(decodedSum) +
+        " slices together, at most " + std::to_string(bound));
+    std::cout << name << ": " << pieces << " slab pieces, " << ghosts << " ghost levels: decoded "
+              << decodedSum << " slices together (stack " << stackSlices << ")\n";
+  }
 }
 }
 
@@ -182,8 +231,12 @@ int TestMedVisDICOMSeriesPieces(int argc, char* argv[])
     for (int pieces : { 2, 3, 4 })
     {
       CheckPieces(check, "stack", dir, pieces, 1, obs);
+      CheckPieces(check, "stack", dir, pieces, 1, obs, true);
     }
     CheckPieces(check, "stack without ghosts", dir, 2, 0, obs);
+    CheckPieces(check, "stack without ghosts", dir, 2, 0, obs, true);
+    // More slab pieces than cells along the slices: the split falls back to blocks there.
+    CheckPieces(check, "stack, 16 pieces", dir, 16, 1, obs, true);
 
     // An explicit update extent cut in-plane: only its rectangle of its slices.
     vtkNew<vtkMedVisDICOMSeriesReader> reader;
@@ -218,6 +271,7 @@ int TestMedVisDICOMSeriesPieces(int argc, char* argv[])
     }
     check(medvisdicom::WriteEnhanced(dir + "/enhanced.dcm", im, positions), "write multi-frame");
     CheckPieces(check, "multi-frame", dir, 3, 1, obs);
+    CheckPieces(check, "multi-frame", dir, 3, 1, obs, true);
   }
 
   // Uneven spacing resampled: each output slice mixes two stored ones, so no pieces: piece 0
@@ -265,6 +319,7 @@ int TestMedVisDICOMSeriesPieces(int argc, char* argv[])
     for (int pieces : { 2, 4 })
     {
       CheckPieces(check, "real CT", ct.string(), pieces, 2, obs);
+      CheckPieces(check, "real CT", ct.string(), pieces, 2, obs, true);
     }
   }
   else

@@ -26,8 +26,8 @@
     </SourceProxy>
     <!-- The project's DICOM series reader (Modules/DICOMSeries, DCMTK): a folder of one series'
          slices, sorted, measured, oriented and rescaled (array "DICOMImage", HU for CT). It
-         honours the update extent: each rank of a parallel run decodes only the files of its
-         piece's slices (ghost slices included) and keeps only its rectangle of each. -->
+         cuts ParaView's piece requests into slabs of whole slices (SlabPieces): each rank of a
+         parallel run decodes only the files of its piece's slices (ghost slices included). -->
     <SourceProxy name="MedVisDICOMSeriesReader" class="vtkMedVisDICOMSeriesReader"
                  label="MedVis DICOM Series Reader">
       <Documentation>A DICOM image series (a folder of slices) read by MedVis' DCMTK-based reader,
@@ -44,6 +44,13 @@
                          default_values="-1" panel_visibility="advanced">
         <Documentation>Which series of the folder (-1, the default: the one with the most
         slices).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SlabPieces" command="SetSlabPieces" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>On: each rank's piece is a slab of whole slices (it decodes only its own
+        slices and its ghost slices). Off: ParaView's block split (a series wider than it is
+        long is cut in-plane, and every rank decodes every file).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ParallelDecode" command="SetParallelDecode"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">

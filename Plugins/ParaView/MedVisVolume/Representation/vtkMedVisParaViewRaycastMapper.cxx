@@ -10,6 +10,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -63,6 +64,28 @@ void vtkMedVisParaViewRaycastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     bounds << b << " ";
   }
   bounds << "\n";
+  std::ofstream piece(base + ".piece");
+  piece << "extent";
+  for (int e : this->PieceExtent)
+  {
+    piece << " " << e;
+  }
+  piece << "\nown";
+  for (int e : this->PieceOwnExtent)
+  {
+    piece << " " << e;
+  }
+  piece << "\ndecoded-slices " << this->PieceDecodedSlices << "\n";
+}
+
+//------------------------------------------------------------------------------
+void vtkMedVisParaViewRaycastMapper::SetPieceInput(
+  const int extent[6], const int own[6], int decodedSlices)
+{
+  // Only the test hook reads these: no Modified(), the picture does not depend on them.
+  std::copy(extent, extent + 6, this->PieceExtent);
+  std::copy(own, own + 6, this->PieceOwnExtent);
+  this->PieceDecodedSlices = decodedSlices;
 }
 
 //------------------------------------------------------------------------------

@@ -5,6 +5,7 @@
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -365,7 +366,20 @@ int vtkMedVisVolumeRepresentation::RequestData(
     ? vtkImageData::GetData(inputVector[0], 0)
     : nullptr;
   int own[6];
-  if (!input || !input->HasAnyGhostCells() || !medvis::NonGhostExtent(input, own))
+  const bool ghosts = input && input->HasAnyGhostCells() && medvis::NonGhostExtent(input, own);
+  if (input)
+  {
+    // For the test hook: what this rank's piece is and what its reader decoded for it (the
+    // MedVis DICOM reader reports its count in field data; other sources do not).
+    int extent[6];
+    input->GetExtent(extent);
+    vtkDataArray* decoded = input->GetFieldData()->GetArray("NumberOfDecodedSlices");
+    static_cast<vtkMedVisParaViewRaycastMapper*>(this->MedVisMapper)
+      ->SetPieceInput(extent, ghosts ? own : extent,
+        decoded && decoded->GetNumberOfTuples() == 1 ? static_cast<int>(decoded->GetTuple1(0))
+                                                     : -1);
+  }
+  if (!ghosts)
   {
     if (!this->Superclass::RequestData(request, inputVector, outputVector))
     {
