@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -615,6 +616,32 @@ int vtkMedVisDICOMSeriesReader::RequestData(
   this->AddFieldData(output);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+int vtkMedVisDICOMSeriesReader::CanReadFile(const char* name)
+{
+  std::error_code ec;
+  if (!name || !std::filesystem::is_directory(name, ec))
+  {
+    return 0;
+  }
+  std::vector<std::string> paths;
+  std::string source;
+  if (!Scanner::ListFiles({}, name, paths, source).empty())
+  {
+    return 0;
+  }
+  // A few files decide: a folder of DICOM slices rarely starts with many other files, and the
+  // factory asks for every folder opened (so a huge folder of something else costs little).
+  const size_t looked = std::min<size_t>(paths.size(), 64);
+  for (size_t i = 0; i < looked; ++i)
+  {
+    if (Scanner::LooksLikeDICOM(paths[i]))
+    {
+      return 1;
+    }
+  }
+  return 0;
 }
 
 const char* vtkMedVisDICOMSeriesReader::GetGeometrySummary()

@@ -97,6 +97,15 @@ public:
   vtkGetObjectMacro(FileNames, vtkStringArray);
   ///@}
 
+  /**
+   * 1 when `name` is a folder with at least one DICOM file among its first 64 files (by name;
+   * Part 10 preamble or a raw dataset, as the scan tells them), else 0. Reads 132 bytes per file
+   * it looks at, parses nothing. ParaView's reader factory asks it before it offers this reader
+   * for a folder (File > Open, OpenDataFile): the plugin's proxy registers the reader for
+   * folders of any name.
+   */
+  int CanReadFile(const char* name);
+
   ///@{
   /**
    * Which series to read: by SeriesInstanceUID (the largest group of that UID when it was split)

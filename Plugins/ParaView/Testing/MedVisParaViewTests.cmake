@@ -239,7 +239,26 @@ endif()
 set(medvis_pvserver_outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/pvserver")
 set_property(GLOBAL PROPERTY medvis_pvserver_scenes "")
 function(medvis_pvserver_test name)
-  cmake_parse_arguments(arg "" "SCENE;SOURCE" "" ${ARGN})
+  cmake_parse_arguments(arg "REFUSAL" "SCENE;SOURCE" "" ${ARGN})
+  if(arg_REFUSAL)
+    # A mode refused on several ranks: the client must see the server's refusal (ParaView 5.11
+    # forwards what the server's root rank writes to its output window, vtkPVProgressHandler::
+    # RefreshMessage, to the client's output window) and draw no volume. The scene at the size
+    # of the pvbatch refusal tests, whose 1-rank picture (the volume drawn) it shares.
+    set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_1 "${arg_SOURCE}/${arg_SCENE}/300")
+    set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_rank_counts 1)
+    set_property(GLOBAL APPEND PROPERTY medvis_pvserver_scenes "${arg_SOURCE}/${arg_SCENE}/300")
+    add_test(NAME MedVis.ParaView.Server2.${name}
+      COMMAND "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_pvbatch_test.py"
+        --rendered --ranks 2 --scene ${arg_SCENE} --source ${arg_SOURCE} --expect-refusal
+        --server-dir "${medvis_pvserver_outdir}"
+        --outdir "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview")
+    set_tests_properties(MedVis.ParaView.Server2.${name} PROPERTIES
+      FIXTURES_REQUIRED "medvis_pvbatch_1rank;medvis_pvserver_2ranks"
+      LABELS "paraview" TIMEOUT 120
+      PASS_REGULAR_EXPRESSION "medvis-pvbatch-test: passed" FAIL_REGULAR_EXPRESSION "FAILED")
+    return()
+  endif()
   # The pvbatch pictures it is held to: 1 rank (the reference) and 2 ranks (the same path).
   set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_1 "${arg_SOURCE}/${arg_SCENE}/200")
   set_property(GLOBAL APPEND PROPERTY medvis_pvbatch_scenes_2
@@ -259,6 +278,8 @@ endfunction()
 medvis_pvserver_test(composite SCENE composite SOURCE phantom)
 medvis_pvserver_test(mip SCENE mip SOURCE phantom)
 medvis_pvserver_test(minip SCENE minip SOURCE wavelet)
+medvis_pvserver_test(average-refused SCENE average SOURCE phantom REFUSAL)
+medvis_pvserver_test(mipsphere-refused SCENE mipsphere SOURCE phantom REFUSAL)
 get_property(medvis_pvserver_scenes GLOBAL PROPERTY medvis_pvserver_scenes)
 add_test(NAME MedVis.ParaView.Server2.render
   COMMAND ${MEDVIS_WITH_X}
@@ -275,12 +296,19 @@ set_tests_properties(MedVis.ParaView.Server2.render PROPERTIES
 
 medvis_pvbatch_renders()
 
-# The `paraview` GUI (Qt) loads the plugin, offers "MedVis Volume" and draws with it.
+# The `paraview` GUI (Qt) loads the plugin, offers "MedVis Volume" and draws with it; with the
+# CT's series, its reader factory offers the series' folder to the MedVis DICOM Series Reader
+# (File > Open on a folder) and OpenDataFile reads it.
+set(medvis_gui_dicom)
+if(EXISTS "${medvis_pvbatch_ct_series}")
+  set(medvis_gui_dicom --dicom-dir "${medvis_pvbatch_ct_series}")
+endif()
 add_test(NAME MedVis.ParaView.GUI
   COMMAND ${MEDVIS_WITH_X}
     "${MEDVIS_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_LIST_DIR}/medvis_gui_test.py"
     --paraview "${MEDVIS_PARAVIEW}" --paraview-pythonpath "${medvis_paraview_python}"
-    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/gui-medvis-volume.png")
+    --out "${CMAKE_BINARY_DIR}/Testing/Temporary/paraview/gui-medvis-volume.png"
+    ${medvis_gui_dicom})
 set_tests_properties(MedVis.ParaView.GUI PROPERTIES
   FIXTURES_REQUIRED medvis_paraview_plugin LABELS "paraview" TIMEOUT 300
   ENVIRONMENT "PV_PLUGIN_PATH=${medvis_plugin_build}/lib/paraview-5.11/plugins/MedVisVolume"

@@ -58,6 +58,30 @@ if loaded:
     pv.Render(view)
     pv.SaveScreenshot(out, view, ImageResolution=[300, 300])
     say("medvis-gui: wrote %s" % out)
+    folder = os.environ.get("MEDVIS_GUI_DICOM_DIR")
+    if folder:
+        # What File > Open does with a folder (pqLoadDataReaction asks ParaView's reader
+        # factory, as paraview.simple.OpenDataFile does): the folder must be offered to the
+        # MedVis DICOM Series Reader (its ReaderFactory hint, is_directory="1"), a folder of
+        # other files must not.
+        try:
+            factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+            session = servermanager.ActiveConnection.Session
+
+            def readers(path):
+                found = factory.GetReaders(path, session)
+                return [found.GetString(i + 1) for i in range(0, found.GetNumberOfStrings(), 3)]
+            say("medvis-gui: readers for the DICOM folder: %s" % ", ".join(readers(folder)))
+            other = os.environ["MEDVIS_GUI_OTHER_DIR"]  # (no __file__ in the GUI's --script)
+            say("medvis-gui: readers for a folder of scripts: %s" % ", ".join(readers(other)))
+            opened = pv.OpenDataFile(folder)
+            opened.UpdatePipeline()
+            extent = opened.GetDataInformation().DataInformation.GetExtent()
+            say("medvis-gui: OpenDataFile(folder) made %s, extent %s"
+                % (opened.GetXMLName(), " ".join(str(e) for e in extent)))
+        except Exception:
+            say("medvis-gui: FAILED to open the DICOM folder: "
+                + traceback.format_exc().replace("\n", " | "))
 log.close()
 if os.environ.get("MEDVIS_GUI_EXIT"):
     # Run with --script (not --test-script): the GUI would stay open; leave it now, with the

@@ -22,10 +22,16 @@ parser.add_argument("--paraview", default="paraview")
 parser.add_argument("--out", required=True)
 parser.add_argument("--paraview-pythonpath", default="")
 parser.add_argument("--timeout", type=float, default=180.0)
+parser.add_argument("--dicom-dir", help="a DICOM series' folder: the GUI's reader factory must "
+                                        "offer it to the MedVis DICOM Series Reader (File > Open "
+                                        "on a folder), and OpenDataFile must read it")
 args = parser.parse_args()
 
 environment = paraview_environment(args.paraview_pythonpath)
 environment["MEDVIS_GUI_SCREENSHOT"] = args.out
+if args.dicom_dir:
+    environment["MEDVIS_GUI_DICOM_DIR"] = args.dicom_dir
+    environment["MEDVIS_GUI_OTHER_DIR"] = here  # a folder of scripts, no DICOM file
 for old in (args.out, args.out + ".log"):
     if os.path.exists(old):
         os.remove(old)
@@ -57,6 +63,18 @@ if not any(line.startswith("medvis-gui: representations") and "MedVis Volume" in
 if not any(line.startswith("medvis-gui: representation ") and "MedVis Volume" in line
            for line in log.splitlines()):
     failures.append("the display did not take the MedVis Volume representation")
+if args.dicom_dir:
+    lines = {line.split(":", 2)[1].strip(): line.split(":", 2)[2].strip()
+             for line in log.splitlines() if line.startswith("medvis-gui: readers for")}
+    if "MedVisDICOMSeriesReader" not in lines.get("readers for the DICOM folder", ""):
+        failures.append("the reader factory does not offer the DICOM folder to the MedVis DICOM "
+                        "Series Reader (%s)" % lines.get("readers for the DICOM folder"))
+    if "MedVisDICOMSeriesReader" in lines.get("readers for a folder of scripts", "MedVis"):
+        failures.append("the reader factory offers a folder without DICOM files to the MedVis "
+                        "DICOM Series Reader (%s)" % lines.get("readers for a folder of scripts"))
+    if not any(line.startswith("medvis-gui: OpenDataFile(folder) made MedVisDICOMSeriesReader")
+               for line in log.splitlines()):
+        failures.append("OpenDataFile on the DICOM folder did not make the MedVis reader")
 if not os.path.exists(args.out):
     failures.append("no screenshot %s" % args.out)
 else:

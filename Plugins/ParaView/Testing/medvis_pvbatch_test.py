@@ -79,8 +79,8 @@ args = parser.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
 if args.rendered and args.reference == "whole":
     sys.exit("FAILED: --rendered has no whole-on-rank-0 pictures (the fixtures draw none)")
-if args.server_dir and not (args.rendered and args.ranks > 1 and not args.expect_refusal):
-    sys.exit("FAILED: --server-dir needs --rendered, more than one rank and no refusal")
+if args.server_dir and not (args.rendered and args.ranks > 1):
+    sys.exit("FAILED: --server-dir needs --rendered and more than one rank")
 
 
 def nranks_dir(ranks):
@@ -334,7 +334,7 @@ if args.ranks > 1:
     image = read(path)
     pictures = None
     saved = image
-    if args.server_dir:
+    if args.server_dir and not args.expect_refusal:
         server_checks(path, log)
     if args.source == "dicom" and args.pieces:
         check_slabs(args.ranks, log)
@@ -359,8 +359,30 @@ if args.ranks > 1:
         pictures = piece_pictures(args.ranks, log)
         image = composite(pictures, "round")[:, :, :3]
     if args.expect_refusal:
-        if "is not drawn with %d ranks" % args.ranks not in log:
-            failures.append("no refusal message on %d ranks" % args.ranks)
+        # With --server-dir `log` is the pvpython client's: the refusal the server's root rank
+        # wrote must have reached the client's output (vtkPVProgressHandler forwards it).
+        refusals = [line for line in log.splitlines() if "is not drawn with %d ranks" % args.ranks
+                    in line]
+        for line in refusals:
+            print("%s got: %s" % ("the client" if args.server_dir else "pvbatch", line[:300]))
+        if not refusals:
+            failures.append("no refusal message on %d ranks%s" % (
+                args.ranks, " in the client's output" if args.server_dir else ""))
+        elif args.server_dir:
+            # Forwarded, not the client's own representation's: the object it names is the one
+            # on the server's root rank (each process prints its own object's address).
+            server_log = os.path.join(args.server_dir, "pvserver-%dranks.log" % args.ranks)
+            server_text = open(server_log).read() if os.path.exists(server_log) else ""
+            for line in refusals:
+                match = re.search(r"vtkMedVisVolumeRepresentation \((0x[0-9a-f]+)\)", line)
+                root = match and re.search(r"\[pvserver\.0 .*vtkMedVisVolumeRepresentation \(%s\)"
+                                           % match.group(1), server_text)
+                print("  names %s: %s" % (match.group(1) if match else "no object",
+                                          "the server root's representation" if root else
+                                          "no representation of the server's root rank"))
+                if not root:
+                    failures.append("the client's refusal is not the server root's (%s)"
+                                    % server_log)
         if args.scene == "mipsphere":
             # The opaque red sphere stays; the grey MIP must not show (green and blue > 24:
             # the sphere's red gets at most a 20/255 tint, see the sphere scene).

@@ -60,6 +60,25 @@ int TestMedVisDICOMSeriesBadInput(int argc, char* argv[])
   auto empty = [](vtkMedVisDICOMSeriesReader* r)
   { return r->GetOutput()->GetNumberOfPoints() == 0; };
 
+  // CanReadFile (what ParaView's reader factory asks before it offers the reader for a folder):
+  // a folder with DICOM files among others yes; a folder of other files, an empty folder, a
+  // file (even a DICOM one: the reader takes folders there), no name or a missing path no.
+  {
+    vtkNew<vtkMedVisDICOMSeriesReader> r;
+    const std::string dicom = medvisdicom::Folder(root, "can-read");
+    check(WriteAll(dicom, Stack(2)), "write can-read");
+    std::ofstream(dicom + "/README.txt") << "not DICOM\n";
+    const std::string other = medvisdicom::Folder(root, "can-read-other");
+    std::ofstream(other + "/notes.txt") << "not DICOM either\n";
+    const std::string none = medvisdicom::Folder(root, "can-read-empty");
+    check(r->CanReadFile(dicom.c_str()) == 1, "CanReadFile: a folder with DICOM files");
+    check(r->CanReadFile(other.c_str()) == 0, "CanReadFile: a folder of other files");
+    check(r->CanReadFile(none.c_str()) == 0, "CanReadFile: an empty folder");
+    check(r->CanReadFile((dicom + "/s0.dcm").c_str()) == 0, "CanReadFile: a file");
+    check(r->CanReadFile(nullptr) == 0 && r->CanReadFile((root + "/missing").c_str()) == 0,
+      "CanReadFile: no name, a missing path");
+  }
+
   // Truncated file: the pixel data ends early. Error naming the file, no volume.
   {
     const std::string dir = medvisdicom::Folder(root, "truncated");

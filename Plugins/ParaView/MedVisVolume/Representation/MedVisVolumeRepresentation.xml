@@ -57,6 +57,15 @@
         <BooleanDomain name="bool" />
         <Documentation>Decode slices on several threads (of this process).</Documentation>
       </IntVectorProperty>
+      <Hints>
+        <!-- File > Open (and paraview.simple.OpenDataFile) on a folder: ParaView 5.11's reader
+             factory offers readers whose hint says is_directory="1" for folders only, and
+             checks the name first (extensions or filename_patterns); a DICOM series' folder
+             has no extension, so the pattern takes any name and the reader's CanReadFile
+             decides (a DICOM file among the folder's first files). -->
+        <ReaderFactory is_directory="1" filename_patterns="*"
+                       file_description="MedVis DICOM series (a folder of slices)" />
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="representations">
