@@ -9,7 +9,9 @@ Xvfb for every run, the plugin from the build's ctest).
 Per data set: 1 rank reads the .vti; 2 and 4 ranks read it once as the single .vti (every rank
 opens one file: what does a rank read then?) and once as the .pvti with one piece file per rank
 (bench/paraview_bench_data.py writes both). The CT is also read from its DICOM files (--series)
-by the plugin's MedVis DICOM Series Reader on 1, 2 and 4 ranks (format "dicom"). Each run is
+by the plugin's MedVis DICOM Series Reader on 1, 2 and 4 ranks (format "dicom": each rank's piece a
+slab of whole slices, the reader's SlabPieces as its ParaView proxy sets it; "dicom-blocks" on 2
+and 4 ranks: SlabPieces off, ParaView's block split, as before session 13). Each run is
 one fresh `mpiexec -np N pvbatch` (bench/paraview_bench_pvbatch.py says what each number is):
 the peak memory is the process's whole life so far (read, then composite, then MIP: the peak
 after MIP is the run's).
@@ -31,7 +33,7 @@ parser.add_argument("--pvbatch", default="pvbatch")
 parser.add_argument("--mpiexec", default="mpiexec")
 parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 4])
 parser.add_argument("--sets", nargs="+", default=["ct", "ct-z4"])
-parser.add_argument("--formats", nargs="+", default=["vti", "pvti", "dicom"])
+parser.add_argument("--formats", nargs="+", default=["vti", "pvti", "dicom", "dicom-blocks"])
 parser.add_argument("--series", help="the CT's DICOM series (format dicom: the set ct only)")
 parser.add_argument("--modes", nargs="+", default=["composite", "mip"])
 parser.add_argument("--size", type=int, default=400)
@@ -71,13 +73,13 @@ def run_all():
         environment.pop("LP_NUM_THREADS", None)
         if lp > 0:
             environment["LP_NUM_THREADS"] = str(lp)
-        if fmt == "pvti" and ranks == 1:
+        if fmt in ("pvti", "dicom-blocks") and ranks == 1:
             continue  # one rank reads the whole either way
-        if fmt == "dicom" and (name != "ct" or not args.series):
+        if fmt.startswith("dicom") and (name != "ct" or not args.series):
             continue  # the tiled CT is no DICOM series
         path = {"vti": os.path.join(args.data, name + ".vti"),
                 "pvti": os.path.join(args.data, "%s-%dpieces.pvti" % (name, ranks)),
-                "dicom": args.series}[fmt]
+                "dicom": args.series, "dicom-blocks": args.series}[fmt]
         if not os.path.exists(path):
             sys.exit("paraview-bench: FAILED: no %s (run bench/paraview_bench_data.py)" % path)
         statusdir = os.path.join(args.workdir, "%s-%s-%d-lp%d" % (name, fmt, ranks, lp))
@@ -85,7 +87,8 @@ def run_all():
                    args.pvbatch, "--force-offscreen-rendering",
                    os.path.join(here, "paraview_bench_pvbatch.py"), "--file", path,
                    "--size", str(args.size), "--frames", str(args.frames),
-                   "--outdir", statusdir, "--image", statusdir, "--modes"] + args.modes
+                   "--outdir", statusdir, "--image", statusdir,
+                   "--slab-pieces", "0" if fmt == "dicom-blocks" else "1", "--modes"] + args.modes
         run_load = load()
         print("running (load %s): %s" % (run_load, " ".join(command)), flush=True)
         began = time.time()
@@ -103,8 +106,11 @@ def run_all():
                      % (ranks, path, result.returncode, len(found), len(args.modes)))
         extents = [json.loads(line.split(": ", 1)[1]) for line in result.stdout.splitlines()
                    if line.startswith("paraview-bench-extents: ")]
+        decoded = [json.loads(line.split(": ", 1)[1]) for line in result.stdout.splitlines()
+                   if line.startswith("paraview-bench-decoded: ")]
         for row in found:
             row["rank_extents"] = extents[0] if extents else None
+            row["rank_decoded"] = decoded[0] if decoded else None
             row.update(set=name, dims=dims(name), format=fmt, load=run_load,
                        run_s=round(wall, 1), lp_threads=lp or os.cpu_count())
             rows.append(row)
@@ -137,24 +143,31 @@ def read_csv():
 # What the table can and cannot show on this machine (the numbers are in the tables above).
 WHAT_SCALES = """## What scales on 2 cores and what cannot
 
-- **Frame time, with llvmpipe's own threads** (rows "llvmpipe threads / rank" 2; see each
-  row's load: when this was written they ran on a quiet machine): 2 and 4 ranks drew a frame
-  faster than 1 rank (*frame* below 1) although the ranks share the same two cores: one rank's
-  frame leaves part of the two cores idle (why, is not isolated: parts of a frame that run on
-  one thread, in llvmpipe or in ParaView, are likely), and several processes fill them. 4 ranks
-  on 2 cores are oversubscribed (each core runs two ranks and their threads) and gain
-  little or nothing over 2. The ranks' rays together are the whole volume's (each piece is
-  sampled once, on the global lattice); IceT's compositing and the image's gather on rank 0
-  come on top.
-- **With one llvmpipe thread per rank** (LP_NUM_THREADS=1, what a cluster's one core per rank
-  looks like) the comparison needs a quiet machine: when this was written those rows ran while
-  another job loaded the two cores (load 4-5 in their rows; their *update*, which llvmpipe's
-  threads take no part in, took about twice as long as in the other rows), and their ratios
-  are not comparable with the others. Rerun `bench/paraview.sh --lp-threads 1` on a quiet machine.
+- **This run's times are upper bounds.** Session 13 ran it while another job loaded the two
+  cores (each row's *load*: 1.2 at the start, 4-6.5 for most rows), so the frame, update and
+  read times, and the *frame* ratios, are not comparable with a quiet run: several rows' *frame*
+  is above 1 here where session 12's quieter run (bench/results/paraview.md at commit a1c5e0b)
+  had 2 and 4 ranks draw faster than 1 with llvmpipe's own threads (one rank's frame leaves
+  part of the two cores idle; 4 ranks on 2 cores are oversubscribed and gained little over 2).
+  The memory columns do not depend on the load. The rows with one llvmpipe thread per rank
+  (LP_NUM_THREADS=1, what a cluster's one core per rank looks like) still need a quiet rerun
+  (`bench/paraview.sh --lp-threads 1`): they ran under the same load as the others.
+- **DICOM: slabs decode 1/N of the slices per rank, blocks every slice.** With the reader's
+  SlabPieces (on in the plugin's proxy, format .dicom) each rank's piece is a slab of whole
+  slices and its reader decodes only those and 2 ghost slices each side (*slices decoded*
+  137 / 137 on 2 ranks, 70 / 72 / 72 / 70 on 4, of 269); with ParaView's block split (SlabPieces
+  off, .dicom-blocks, the plugin before session 13) every rank decodes all 269 and keeps its
+  rectangle of each. What a rank keeps is the same either way (*read adds* 70 and 36 MiB, the
+  peaks within 8 MiB of each other): slabs save decoding time, not memory. Rank 0's *read* (the
+  reader's first update, without ghosts) was 0.06 s and 0.12 s with slabs on 2 and 4 ranks
+  against 0.19 s and 0.25 s with blocks (llvmpipe's own threads; one thread per rank: 0.14 and
+  0.09 s against 0.16 and 0.26 s), 1 rank 0.10-0.13 s; under this run's load these are single
+  samples. *update* (4-6 s) did not change: it is not the decoding (below).
 - **What a rank reads scales; its peak less.** *read adds* is what a rank's piece costs when it
   is read: about 1/N of 1 rank's for the single .vti (VTK's XML image reader reads only the
   requested extent of a raw appended array: a .vti is not read whole on every rank) and for the
-  DICOM files (the plugin's reader decodes only its piece's slices); 2/N for the .pvti. The peak
+  DICOM files (the plugin's reader keeps only its piece; with slabs it decodes only its piece's
+  slices too, above); 2/N for the .pvti. The peak
   per rank falls less (*peak* and *data* ratios), for two reasons the columns show. ParaView's
   own footprint (*context*: the process, the window, the GL context, IceT) is the same on every
   rank. And on more than one rank the representation asks for 2 ghost layers, so its update
@@ -189,7 +202,7 @@ else:
 
 fields = ["set", "dims", "format", "ranks", "lp_threads", "mode", "size", "read_s", "update_s",
           "first_s", "median_s", "frames_s", "start_hwm_mib", "context_hwm_mib", "read_hwm_mib",
-          "hwm_mib", "rss_mib", "rank_extents", "load", "run_s"]
+          "hwm_mib", "rss_mib", "rank_extents", "rank_decoded", "load", "run_s"]
 os.makedirs(os.path.dirname(args.csv), exist_ok=True)
 if not args.from_csv:
     with open(args.csv, "w", newline="") as f:
@@ -218,6 +231,16 @@ def pieces(row):
                       for e in row["rank_extents"] if e)
 
 
+def decoded(row):
+    # The slices each rank's DICOM reader decoded, e.g. 137 / 137 ("-" for the .vti files).
+    counts = row.get("rank_decoded")
+    # (The .vti files were written from the DICOM reader's output and carry its field data
+    # array of the read that made them: only the DICOM rows' counts are this run's.)
+    if not row["format"].startswith("dicom") or not counts or not any(c is not None and c >= 0 for c in counts):
+        return "-"
+    return " / ".join("?" if c is None else str(c) for c in counts)
+
+
 with open(args.md, "w") as f:
     f.write("# ParaView plugin: frame time and peak memory per rank, 1 / 2 / 4 ranks (issue 17)\n\n")
     f.write("Written by `bench/paraview.sh` (bench/paraview_bench.py, bench/paraview_bench_pvbatch.py; "
@@ -233,6 +256,9 @@ with open(args.md, "w") as f:
             % (meta["cores"], meta["load_before"], meta["load_after"], meta["seconds"]))
     f.write("Columns (rank 0's wall clock unless said): *pieces* each rank's extent of the data "
             "as ParaView splits it, with the 2 ghost layers the representation asks for; "
+            "*slices decoded* each rank's DICOM reader's own count (NumberOfDecodedSlices) "
+            "for its piece with the ghost layers (.dicom: slabs of whole slices, the reader's "
+            "SlabPieces; .dicom-blocks: SlabPieces off, ParaView's block split); "
             "*read* the reader's UpdatePipeline; *update* the view's Update before the mode's "
             "first frame (the reader again, with the ghost layers, and the pieces delivered to "
             "the representation); *first* that first frame (texture upload, shader build, IceT); "
@@ -241,15 +267,16 @@ with open(args.md, "w") as f:
             "(ParaView, the window, the GL context, IceT: before any data); *read adds* the "
             "largest rank's VmHWM after the read minus *context*; *peak* every rank's VmHWM "
             "after the mode's frames (the process's peak so far: the MIP row's is the run's).\n\n")
-    f.write("| data | file | ranks | llvmpipe threads / rank | pieces | mode | read s | update s | "
-            "first s | median s | frames s | context MiB (max) | read adds MiB (max) | "
-            "peak MiB per rank | load |\n")
-    f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+    f.write("| data | file | ranks | llvmpipe threads / rank | pieces | slices decoded | mode | "
+            "read s | update s | first s | median s | frames s | context MiB (max) | "
+            "read adds MiB (max) | peak MiB per rank | load |\n")
+    f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     for row in rows:
-        f.write("| %s %s | .%s | %d | %d | %s | %s | %.2f | %.2f | %.2f | %.3f | %s | %.0f | "
+        f.write("| %s %s | .%s | %d | %d | %s | %s | %s | %.2f | %.2f | %.2f | %.3f | %s | %.0f | "
                 "%.0f | %s | %s |\n"
                 % (row["set"], row["dims"], row["format"], row["ranks"], row["lp_threads"],
-                   pieces(row), row["mode"], row["read_s"], row["update_s"], row["first_s"],
+                   pieces(row), decoded(row), row["mode"], row["read_s"], row["update_s"],
+                   row["first_s"],
                    row["median_s"], " ".join("%.2f" % v for v in row["frames_s"]),
                    max(row["context_hwm_mib"]), read_adds(row), mib(row["hwm_mib"]),
                    row["load"]))
@@ -269,7 +296,7 @@ with open(args.md, "w") as f:
             continue
         base = [r for r in rows if r["ranks"] == 1 and r["set"] == row["set"]
                 and r["mode"] == row["mode"] and r["lp_threads"] == row["lp_threads"]
-                and r["format"] == ("dicom" if row["format"] == "dicom" else "vti")]
+                and r["format"] == ("dicom" if row["format"].startswith("dicom") else "vti")]
         if not base:
             continue
         base = base[0]

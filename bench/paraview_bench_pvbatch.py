@@ -20,7 +20,12 @@ with "MedVis Volume" at --size x --size in each --modes in turn, and prints one 
               at the start, after the empty view's first render (window, GL context, IceT),
               after the read
 and last a line "paraview-bench-extents: [...]": each rank's extent of the data as ParaView
-splits it, with the ghost layers (a ProgrammableFilter on the reader, after the measurements).
+splits it, with the ghost layers (a ProgrammableFilter on the reader, after the measurements),
+and a line "paraview-bench-decoded: [...]": the slices each rank's MedVis DICOM reader decoded
+for that piece (its field data array NumberOfDecodedSlices; -1 for other readers).
+--slab-pieces 0 reads the DICOM series with the reader's SlabPieces off (ParaView's block split:
+every rank decodes every slice and keeps its rectangle; the default 1 is the proxy's default,
+a slab of whole slices per rank).
 
 Each rank's numbers come from a ProgrammableSource whose script runs on every rank (pvbatch's
 satellites run it too) and writes them to --outdir/status-rank<r>.txt; rank 0 reads the files.
@@ -49,6 +54,8 @@ parser.add_argument("--frames", type=int, default=4, help="frames after the firs
 parser.add_argument("--modes", nargs="+", default=["composite", "mip"])
 parser.add_argument("--outdir", required=True)
 parser.add_argument("--image", help="save the last frame of each mode as IMAGE-<mode>.png")
+parser.add_argument("--slab-pieces", type=int, choices=(0, 1), default=1,
+                    help="the DICOM reader's SlabPieces (see above)")
 args = parser.parse_args()
 os.makedirs(args.outdir, exist_ok=True)
 ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
@@ -76,9 +83,11 @@ import os
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 controller = vtkMultiProcessController.GetGlobalController()
 rank = controller.GetLocalProcessId() if controller else 0
-extent = self.GetInputDataObject(0, 0).GetExtent()
+data = self.GetInputDataObject(0, 0)
+decoded = data.GetFieldData().GetArray("NumberOfDecodedSlices")
+values = list(data.GetExtent()) + [int(decoded.GetTuple1(0)) if decoded else -1]
 with open(os.path.join(%r, "extent-rank%%d.txt" %% rank), "w") as f:
-    f.write(" ".join(str(v) for v in extent) + "\\n")
+    f.write(" ".join(str(v) for v in values) + "\\n")
 """
 status_source = None
 status_count = [0]
@@ -132,7 +141,8 @@ def main():
     simple.Render(view)
     context_hwm, _ = rank_status()
     if os.path.isdir(args.file):
-        reader = servermanager.sources.MedVisDICOMSeriesReader(DirectoryName=args.file)
+        reader = servermanager.sources.MedVisDICOMSeriesReader(DirectoryName=args.file,
+                                                               SlabPieces=args.slab_pieces)
     else:
         reader = simple.OpenDataFile(args.file)
     began = time.perf_counter()
@@ -213,9 +223,12 @@ def main():
     deadline = time.time() + 10
     while not builtins.all(os.path.exists(p) for p in paths) and time.time() < deadline:
         time.sleep(0.05)
-    extents = [[int(v) for v in open(p).read().split()] if os.path.exists(p) else None
-               for p in paths]
-    print("paraview-bench-extents: " + json.dumps(extents), flush=True)
+    values = [[int(v) for v in open(p).read().split()] if os.path.exists(p) else None
+              for p in paths]
+    print("paraview-bench-extents: " + json.dumps([v[:6] if v else None for v in values]),
+          flush=True)
+    print("paraview-bench-decoded: " + json.dumps([v[6] if v else None for v in values]),
+          flush=True)
 
 
 main()

@@ -137,8 +137,10 @@ public:
   /**
    * Slices (frames) the last update decoded: the whole stack, or a piece's own slices and its
    * ghost slices (see "Pieces" in the class doc); 0 before the first update. The output's field
-   * data carries it too (array "NumberOfDecodedSlices"), so that a process that holds only the
-   * data (ParaView's ranks, seen from the client or a test) can tell what each piece cost.
+   * data carries it too (array "NumberOfDecodedSlices"), so that code that holds only the data
+   * (ParaView's representations, each rank's piece behind ParaView's post filter) can tell what
+   * the piece cost. It describes the read that made the output: a file written from it keeps
+   * the array, which then says nothing about reading that file.
    */
   vtkGetMacro(NumberOfDecodedSlices, int);
   ///@}
