@@ -144,12 +144,12 @@ def read_csv():
 WHAT_SCALES = """## What scales on 2 cores and what cannot
 
 - **This run's times are upper bounds.** Session 13 ran it while another job loaded the two
-  cores (each row's *load*: 1.2 at the start, 4-6.5 for most rows), so the frame, update and
-  read times, and the *frame* ratios, are not comparable with a quiet run: several rows' *frame*
-  is above 1 here where session 12's quieter run (bench/results/paraview.md at commit a1c5e0b)
-  had 2 and 4 ranks draw faster than 1 with llvmpipe's own threads (one rank's frame leaves
-  part of the two cores idle; 4 ranks on 2 cores are oversubscribed and gained little over 2).
-  The memory columns do not depend on the load. The rows with one llvmpipe thread per rank
+  cores (each row's *load*: 4-7.4 throughout), so the frame, update and read times, and the
+  *frame* ratios, are not comparable with a quiet run: several rows' *frame* is above 1 here
+  where session 12's quieter run (bench/results/paraview.md at commit a1c5e0b) had 2 and 4 ranks
+  draw faster than 1 with llvmpipe's own threads (one rank's frame leaves part of the two cores
+  idle; 4 ranks on 2 cores are oversubscribed and gained little over 2). The memory columns do
+  not depend on the load, nor much the CPU times. The rows with one llvmpipe thread per rank
   (LP_NUM_THREADS=1, what a cluster's one core per rank looks like) still need a quiet rerun
   (`bench/paraview.sh --lp-threads 1`): they ran under the same load as the others.
 - **DICOM: slabs decode 1/N of the slices per rank, blocks every slice.** With the reader's
@@ -158,11 +158,17 @@ WHAT_SCALES = """## What scales on 2 cores and what cannot
   137 / 137 on 2 ranks, 70 / 72 / 72 / 70 on 4, of 269); with ParaView's block split (SlabPieces
   off, .dicom-blocks, the plugin before session 13) every rank decodes all 269 and keeps its
   rectangle of each. What a rank keeps is the same either way (*read adds* 70 and 36 MiB, the
-  peaks within 8 MiB of each other): slabs save decoding time, not memory. Rank 0's *read* (the
-  reader's first update, without ghosts) was 0.06 s and 0.12 s with slabs on 2 and 4 ranks
-  against 0.19 s and 0.25 s with blocks (llvmpipe's own threads; one thread per rank: 0.14 and
-  0.09 s against 0.16 and 0.26 s), 1 rank 0.10-0.13 s; under this run's load these are single
-  samples. *update* (4-6 s) did not change: it is not the decoding (below).
+  peaks within 10 MiB of each other): slabs save decoding, not memory. The saving is small on
+  this CT (uncompressed slices from the page cache): each rank's read CPU on 4 ranks 0.07-0.09 s
+  with slabs against 0.11-0.14 s with blocks, rank 0's read 0.11-0.13 s against 0.28 s; on 2
+  ranks slabs and blocks are within this load's noise (0.12-0.16 s against 0.13-0.26 s CPU; an
+  earlier run of this session, commit 31d1b52, had rank 0's read 0.06 s against 0.19 s); 1 rank
+  reads in 0.15-0.17 s CPU. What every rank still does whole is the header scan of all 269 files
+  (RequestInformation: the series' geometry needs every slice's position), likely most of a
+  slab's read here (not measured apart: a per-file scan cost and a per-slice decoding cost fitted
+  to the 1-rank row, 269 slices in 0.15 s, and the 4-rank slab rows, 70 in 0.08 s, put the scan
+  at about 0.06 s of those 0.08 s); compressed slices or a slow file system would make the decoding's share, and
+  the slabs' saving, larger. *update* (3-7 s) is not the decoding (below).
 - **What a rank reads scales; its peak less.** *read adds* is what a rank's piece costs when it
   is read: about 1/N of 1 rank's for the single .vti (VTK's XML image reader reads only the
   requested extent of a raw appended array: a .vti is not read whole on every rank) and for the
@@ -202,7 +208,7 @@ else:
 
 fields = ["set", "dims", "format", "ranks", "lp_threads", "mode", "size", "read_s", "update_s",
           "first_s", "median_s", "frames_s", "start_hwm_mib", "context_hwm_mib", "read_hwm_mib",
-          "hwm_mib", "rss_mib", "rank_extents", "rank_decoded", "load", "run_s"]
+          "hwm_mib", "rss_mib", "read_cpu_s", "rank_extents", "rank_decoded", "load", "run_s"]
 os.makedirs(os.path.dirname(args.csv), exist_ok=True)
 if not args.from_csv:
     with open(args.csv, "w", newline="") as f:
@@ -259,7 +265,9 @@ with open(args.md, "w") as f:
             "*slices decoded* each rank's DICOM reader's own count (NumberOfDecodedSlices) "
             "for its piece with the ghost layers (.dicom: slabs of whole slices, the reader's "
             "SlabPieces; .dicom-blocks: SlabPieces off, ParaView's block split); "
-            "*read* the reader's UpdatePipeline; *update* the view's Update before the mode's "
+            "*read* the reader's UpdatePipeline; *read CPU* every rank's CPU time (all its "
+            "threads) from the empty view's render to the end of that read: the reader's work "
+            "on each rank, decoding for DICOM; *update* the view's Update before the mode's "
             "first frame (the reader again, with the ghost layers, and the pieces delivered to "
             "the representation); *first* that first frame (texture upload, shader build, IceT); "
             "*median* of the later frames (each rank's ray casting, IceT's compositing, the "
@@ -268,14 +276,16 @@ with open(args.md, "w") as f:
             "largest rank's VmHWM after the read minus *context*; *peak* every rank's VmHWM "
             "after the mode's frames (the process's peak so far: the MIP row's is the run's).\n\n")
     f.write("| data | file | ranks | llvmpipe threads / rank | pieces | slices decoded | mode | "
-            "read s | update s | first s | median s | frames s | context MiB (max) | "
-            "read adds MiB (max) | peak MiB per rank | load |\n")
-    f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+            "read s | read CPU s per rank | update s | first s | median s | frames s | "
+            "context MiB (max) | read adds MiB (max) | peak MiB per rank | load |\n")
+    f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
     for row in rows:
-        f.write("| %s %s | .%s | %d | %d | %s | %s | %s | %.2f | %.2f | %.2f | %.3f | %s | %.0f | "
-                "%.0f | %s | %s |\n"
+        cpu = row.get("read_cpu_s")
+        f.write("| %s %s | .%s | %d | %d | %s | %s | %s | %.2f | %s | %.2f | %.2f | %.3f | %s | "
+                "%.0f | %.0f | %s | %s |\n"
                 % (row["set"], row["dims"], row["format"], row["ranks"], row["lp_threads"],
-                   pieces(row), decoded(row), row["mode"], row["read_s"], row["update_s"],
+                   pieces(row), decoded(row), row["mode"], row["read_s"],
+                   " / ".join("%.2f" % c for c in cpu) if cpu else "-", row["update_s"],
                    row["first_s"],
                    row["median_s"], " ".join("%.2f" % v for v in row["frames_s"]),
                    max(row["context_hwm_mib"]), read_adds(row), mib(row["hwm_mib"]),

@@ -16,6 +16,10 @@ with "MedVis Volume" at --size x --size in each --modes in turn, and prints one 
   hwm_mib     every rank's VmHWM (/proc/self/status) after the mode's frames: the peak
               resident memory of the process so far (read, pipeline copies, the texture that
               llvmpipe keeps in system memory, IceT's buffers)
+  read_cpu_s  every rank's CPU time (user + system, all its threads: /proc/self/stat) spent
+              between the empty view's first render and the end of the read: the reader's
+              work on that rank (decoding, for the DICOM series), which rank 0's wall clock
+              (read_s) cannot show for the other ranks
   rss_mib     every rank's VmRSS then; start_hwm_mib, context_hwm_mib, read_hwm_mib: VmHWM
               at the start, after the empty view's first render (window, GL context, IceT),
               after the read
@@ -70,9 +74,13 @@ for line in open("/proc/self/status"):
     key, _, value = line.partition(":")
     if key in ("VmHWM", "VmRSS"):
         fields[key] = int(value.split()[0]) / 1024.0
+# CPU time of the process so far (utime + stime, fields 14 and 15 of /proc/self/stat; the name
+# in field 2 may hold spaces, so count from its closing parenthesis).
+stat = open("/proc/self/stat").read().rsplit(")", 1)[1].split()
+cpu = (int(stat[11]) + int(stat[12])) / float(os.sysconf("SC_CLK_TCK"))
 path = os.path.join(%r, "status-rank%%d.txt" %% rank)
 with open(path + ".part", "w") as f:
-    f.write("%%.1f %%.1f %%s\\n" %% (fields["VmHWM"], fields["VmRSS"], "%s"))
+    f.write("%%.1f %%.1f %%s %%.3f\\n" %% (fields["VmHWM"], fields["VmRSS"], "%s", cpu))
 os.replace(path + ".part", path)
 """
 # Run on every rank by a ProgrammableFilter on the reader, after the measurements: the extent
@@ -108,7 +116,7 @@ def rank_status():
     else:
         status_source.Script = script
     status_source.UpdatePipeline()
-    hwm, rss = [], []
+    hwm, rss, cpu = [], [], []
     for r in range(ranks):
         path = os.path.join(args.outdir, "status-rank%d.txt" % r)
         deadline = time.time() + 10
@@ -119,14 +127,15 @@ def rank_status():
             raise RuntimeError("rank %d's status is stale" % r)
         hwm.append(float(values[0]))
         rss.append(float(values[1]))
-    return hwm, rss
+        cpu.append(float(values[3]))
+    return hwm, rss, cpu
 
 
 def main():
     """The run (in a function: the ProgrammableSource's script runs in this interpreter's
     __main__ namespace on rank 0 and star-imports numpy's names there, max and half among
     them; the builtins are named explicitly for the same reason)."""
-    before_hwm, before_rss = rank_status()
+    before_hwm, before_rss, _ = rank_status()
     # The view first, drawn once empty: the window, the GL context and IceT exist before the
     # data does (context_hwm_mib), so that what the data costs shows apart.
     view = simple.CreateView("RenderView")
@@ -139,7 +148,7 @@ def main():
     # picture's edges, on the IceT path only).
     view.UseFXAA = 0
     simple.Render(view)
-    context_hwm, _ = rank_status()
+    context_hwm, _, context_cpu = rank_status()
     if os.path.isdir(args.file):
         reader = servermanager.sources.MedVisDICOMSeriesReader(DirectoryName=args.file,
                                                                SlabPieces=args.slab_pieces)
@@ -148,7 +157,8 @@ def main():
     began = time.perf_counter()
     reader.UpdatePipeline()
     read_s = time.perf_counter() - began
-    read_hwm, read_rss = rank_status()
+    read_hwm, read_rss, read_cpu = rank_status()
+    read_cpu_s = [builtins.round(b - a, 3) for a, b in zip(context_cpu, read_cpu)]
     information = reader.GetDataInformation().DataInformation
     array = reader.PointData.keys()[0]  # HU: "HU" in the .vti files, "DICOMImage" from DICOM
     bounds, extent = information.GetBounds(), information.GetExtent()
@@ -202,7 +212,7 @@ def main():
         if args.image:
             simple.SaveScreenshot("%s-%s.png" % (args.image, mode), view,
                                   ImageResolution=[args.size, args.size])
-        hwm, rss = rank_status()
+        hwm, rss, _ = rank_status()
         print("paraview-bench: " + json.dumps({
             "ranks": ranks, "file": os.path.basename(args.file), "mode": mode, "size": args.size,
             "extent": list(extent), "read_s": builtins.round(read_s, 3),
@@ -210,7 +220,7 @@ def main():
             "frames_s": [builtins.round(f, 3) for f in frames],
             "median_s": builtins.round(statistics.median(frames), 3) if frames else None,
             "start_hwm_mib": before_hwm, "context_hwm_mib": context_hwm,
-            "read_hwm_mib": read_hwm, "hwm_mib": hwm, "rss_mib": rss}),
+            "read_hwm_mib": read_hwm, "hwm_mib": hwm, "rss_mib": rss, "read_cpu_s": read_cpu_s}),
             flush=True)
 
     simple.Hide(reader, view)
