@@ -2,7 +2,9 @@
 Xvfb of its own: `paraview --dr --script=medvis_gui_script.py` loads the plugin from
 PV_PLUGIN_PATH, offers "MedVis Volume" for image data, draws the head phantom with it and saves
 a screenshot, which must show the volume. --dr: the user's ParaView settings are neither read nor
-written.
+written. With --dicom-dir: the GUI's reader factory must offer that folder to the MedVis DICOM
+Series Reader (and a folder of scripts to no reader), and a second GUI run plays File > Open on
+the folder with ParaView's own test player (open_folder_in_gui below).
 
     medvis_gui_test.py --paraview paraview --out DIR/gui.png
 """
@@ -11,6 +13,8 @@ import argparse
 import os
 import subprocess
 import sys
+from xml.etree import ElementTree
+from xml.sax.saxutils import quoteattr
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from medvis_image_compare import read, volume_pixels  # noqa: E402
@@ -26,6 +30,59 @@ parser.add_argument("--dicom-dir", help="a DICOM series' folder: the GUI's reade
                                         "offer it to the MedVis DICOM Series Reader (File > Open "
                                         "on a folder), and OpenDataFile must read it")
 args = parser.parse_args()
+
+
+
+def open_folder_in_gui(folder):
+    """File > Open on `folder` in a second GUI run, played by ParaView's own test player
+    (`--test-script` with QtTesting events, as ParaView's GUI tests do): the Open Data action,
+    the folder selected in the file dialog and accepted (pqFileDialog::selectFile: the dialog's
+    own OK on a selected folder), Apply, then File > Save State. The state must hold a MedVis
+    DICOM Series Reader whose DirectoryName is the folder itself (pqLoadDataReaction asked the
+    reader factory; a UseDirectoryName hint would have given it the folder's parent). Returns
+    the failures."""
+    base = os.path.splitext(args.out)[0] + "-open-folder"
+    state = base + ".pvsm"
+    for old in (state, base + ".xml"):
+        if os.path.exists(old):
+            os.remove(old)
+    events = [("pqClientMainWindow/MainControlsToolbar/actionOpenData", "activate", ""),
+              ("pqClientMainWindow/FileOpenDialog", "filesSelected", folder),
+              ("pqClientMainWindow/propertiesDock/propertiesPanel/Accept", "activate", ""),
+              ("pqClientMainWindow/menubar/menu_File", "activate", "actionFileSaveServerState"),
+              ("pqClientMainWindow/FileSaveServerStateDialog", "filesSelected", state)]
+    with open(base + ".xml", "w") as f:
+        f.write('<?xml version="1.0" ?>\n<pqevents>\n')
+        for what, command, arguments in events:
+            f.write('  <pqevent object=%s command=%s arguments=%s />\n'
+                    % (quoteattr(what), quoteattr(command), quoteattr(arguments)))
+        f.write("</pqevents>\n")
+    command = [args.paraview, "--dr", "--test-script=%s" % (base + ".xml"), "--exit"]
+    print("running:", " ".join(command), flush=True)
+    try:
+        result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                text=True, timeout=args.timeout, env=environment)
+    except subprocess.TimeoutExpired:
+        return ["File > Open on the folder did not finish in %g s (a dialog waiting?)"
+                % args.timeout]
+    print(result.stdout, flush=True)
+    if result.returncode != 0:
+        return ["paraview returned %d playing File > Open on the folder" % result.returncode]
+    if not os.path.exists(state):
+        return ["File > Open on the folder: no state saved (%s)" % state]
+    readers = [p for p in ElementTree.parse(state).iter("Proxy")
+               if p.get("group") == "sources" and p.get("type") == "MedVisDICOMSeriesReader"]
+    names = [e.get("value") for p in readers for prop in p.iter("Property")
+             if prop.get("name") == "DirectoryName" for e in prop.iter("Element")]
+    print("File > Open on %s: the state has %d MedVis DICOM Series Reader(s), DirectoryName %s"
+          % (folder, len(readers), names))
+    if len(readers) != 1 or [os.path.realpath(n) for n in names] != [os.path.realpath(folder)]:
+        return ["File > Open on the folder did not make one MedVis DICOM Series Reader of that "
+                "folder (readers %d, DirectoryName %s)" % (len(readers), names)]
+    if "found no DICOM image" in result.stdout:
+        return ["File > Open on the folder: the reader found no DICOM image"]
+    return []
+
 
 environment = paraview_environment(args.paraview_pythonpath)
 environment["MEDVIS_GUI_SCREENSHOT"] = args.out
@@ -75,6 +132,8 @@ if args.dicom_dir:
     if not any(line.startswith("medvis-gui: OpenDataFile(folder) made MedVisDICOMSeriesReader")
                for line in log.splitlines()):
         failures.append("OpenDataFile on the DICOM folder did not make the MedVis reader")
+if args.dicom_dir:
+    failures += open_folder_in_gui(args.dicom_dir)
 if not os.path.exists(args.out):
     failures.append("no screenshot %s" % args.out)
 else:

@@ -36,9 +36,10 @@
                             number_of_elements="1">
         <FileListDomain name="files" />
         <Documentation>The folder of the series' files.</Documentation>
-        <Hints>
-          <UseDirectoryName />
-        </Hints>
+        <!-- No UseDirectoryName hint (a folder chooser for the panel's browse button): with it,
+             File > Open on a folder would give the reader the folder's parent
+             (pqObjectBuilder::createReader takes the path's directory part for such a
+             property), as ParaView's own folder readers (Fides) do not have it either. -->
       </StringVectorProperty>
       <IntVectorProperty name="SeriesIndex" command="SetSeriesIndex" number_of_elements="1"
                          default_values="-1" panel_visibility="advanced">
