@@ -26,8 +26,8 @@
     </SourceProxy>
     <!-- The project's DICOM series reader (Modules/DICOMSeries, DCMTK): a folder of one series'
          slices, sorted, measured, oriented and rescaled (array "DICOMImage", HU for CT). It
-         honours the update extent: each rank of a parallel run decodes only the files of its
-         piece's slices (ghost slices included) and keeps only its rectangle of each. -->
+         cuts ParaView's piece requests into slabs of whole slices (SlabPieces): each rank of a
+         parallel run decodes only the files of its piece's slices (ghost slices included). -->
     <SourceProxy name="MedVisDICOMSeriesReader" class="vtkMedVisDICOMSeriesReader"
                  label="MedVis DICOM Series Reader">
       <Documentation>A DICOM image series (a folder of slices) read by MedVis' DCMTK-based reader,
@@ -36,20 +36,37 @@
                             number_of_elements="1">
         <FileListDomain name="files" />
         <Documentation>The folder of the series' files.</Documentation>
-        <Hints>
-          <UseDirectoryName />
-        </Hints>
+        <!-- No UseDirectoryName hint (a folder chooser for the panel's browse button): with it,
+             File > Open on a folder would give the reader the folder's parent
+             (pqObjectBuilder::createReader takes the path's directory part for such a
+             property), as ParaView's own folder readers (Fides) do not have it either. -->
       </StringVectorProperty>
       <IntVectorProperty name="SeriesIndex" command="SetSeriesIndex" number_of_elements="1"
                          default_values="-1" panel_visibility="advanced">
         <Documentation>Which series of the folder (-1, the default: the one with the most
         slices).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SlabPieces" command="SetSlabPieces" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>On: each rank's piece is a slab of whole slices (it decodes only its own
+        slices and its ghost slices). Off: ParaView's block split (a series wider than it is
+        long is cut in-plane, and every rank decodes every file).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ParallelDecode" command="SetParallelDecode"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>Decode slices on several threads (of this process).</Documentation>
       </IntVectorProperty>
+      <Hints>
+        <!-- File > Open (and paraview.simple.OpenDataFile) on a folder: ParaView 5.11's reader
+             factory offers readers whose hint says is_directory="1" for folders only, and
+             checks the name first (extensions or filename_patterns); a DICOM series' folder
+             has no extension, so the pattern takes any name and the reader's CanReadFile
+             decides (a DICOM file among the folder's first files). -->
+        <ReaderFactory is_directory="1" filename_patterns="*"
+                       file_description="MedVis DICOM series (a folder of slices)" />
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="representations">
