@@ -3,7 +3,9 @@ set(classes
 
 # The preset files live in the top-level Presets/ folder (data, not code). The library finds them
 # in the source tree when run from the build tree, and beside itself once installed.
-set(MEDVIS_PRESET_SOURCE_DIR "${PROJECT_SOURCE_DIR}/Presets")
+# (Relative to this folder, not PROJECT_SOURCE_DIR: the ParaView plugin builds this module from
+# its own CMake project.)
+get_filename_component(MEDVIS_PRESET_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../Presets" ABSOLUTE)
 if(DEFINED MEDVIS_PRESET_DESTINATION) # (the wheel's: medvis/presets, beside the library)
   set(medvis_preset_destination "${MEDVIS_PRESET_DESTINATION}")
 else()

@@ -1,11 +1,13 @@
-# The plugin: the project's VolumeRaycast and DICOMSeries modules (their vtk.module and sources,
+# The plugin: the project's VolumeRaycast, Presets and DICOMSeries modules (their vtk.module and sources,
 # unchanged; DICOMSeries links DCMTK privately) and the representation module, client-server
 # wrapped, with the proxy XML of the representation, the head phantom and the DICOM reader.
 paraview_add_plugin(MedVisVolume
   REQUIRED_ON_SERVER
   VERSION           "${PROJECT_VERSION}"
-  MODULES           MedVis::VolumeRaycast MedVis::DICOMSeries MedVis::ParaViewVolume
+  MODULES           MedVis::VolumeRaycast MedVis::Presets MedVis::DICOMSeries
+                    MedVis::ParaViewVolume
   MODULE_FILES      "${MEDVIS_SOURCE_DIR}/Modules/VolumeRaycast/vtk.module"
+                    "${MEDVIS_SOURCE_DIR}/Modules/Presets/vtk.module"
                     "${MEDVIS_SOURCE_DIR}/Modules/DICOMSeries/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
   # The modules' own Testing/ folders belong to the standalone build (they use its helpers, e.g.

@@ -172,6 +172,10 @@ endfunction()
 foreach(scene IN ITEMS composite shaded clip)
   medvis_pvbatch_test(Ranks2.${scene}-pieces RANKS 2 SCENE ${scene} PIECES)
 endforeach()
+# The project's preset library in ParaView (MedVisPreset, issue 17 item 2): CT-Bone in place of
+# ParaView's functions on 2 ranks against 1, the same bounds; the 1-rank picture must differ
+# from the composite scene's (ParaView's functions) and an unknown name must give an error.
+medvis_pvbatch_test(Ranks2.preset-pieces RANKS 2 SCENE preset PIECES)
 # MIP and MinIP on several ranks: each rank writes its extreme as depth and IceT keeps the
 # nearest (the representation asks for no ordered compositing then); the test composites what
 # the ranks drew by their depth, as IceT's z-buffer compositing does, against 1 rank with issue

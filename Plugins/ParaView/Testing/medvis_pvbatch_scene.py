@@ -50,7 +50,7 @@ from paraview.simple import (ColorBy, CreateView,  # noqa: E402
 import paraview.simple as simple  # noqa: E402
 
 SCENES = ("composite", "faint", "shaded", "mip", "minip", "average", "clip", "window", "sphere",
-          "mipsphere")
+          "mipsphere", "preset")
 SOURCES = ("phantom", "wavelet", "ct", "dicom")
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -240,6 +240,18 @@ def draw(args):
         # Two planes through the centre, the quadrant they bound cut away (world coordinates).
         display.MedVisClipPlanes = centre + [1.0, 0.0, 0.0] + centre + [0.0, -1.0, 0.0]
         display.MedVisClippingMode = "Cut Away"
+    elif args.scene == "preset":
+        # The project's CT-Bone preset in place of ParaView's functions, its default window (the
+        # phantom and the CT are in HU). First a name that is no preset: an error, ParaView's
+        # functions kept (the test looks for the message in this scene's log).
+        display.UpdatePropertyInformation()
+        names = list(display.GetProperty("MedVisPresetNames"))
+        print("medvis-pvbatch: presets %s" % ", ".join(names))
+        if "CT-Bone" not in names or names[0] != "None":
+            raise RuntimeError("MedVisPresetNames lacks None or CT-Bone: %s" % names)
+        display.MedVisPreset = "NoSuchPreset"
+        Render(view)
+        display.MedVisPreset = "CT-Bone"
     elif args.scene == "window":
         display.MedVisWindow = window
         display.MedVisBelowWindowOpacity = 0.0

@@ -158,6 +158,25 @@ print("reference: %d of %d pixels show the scene" % (drawn, reference.shape[0] *
 if drawn < 0.05 * reference.shape[0] * reference.shape[1]:
     failures.append("the reference image shows almost nothing (%d pixels)" % drawn)
 
+if args.scene == "preset":
+    # The preset took the place of ParaView's functions: the error for the unknown name first,
+    # then a picture unlike the composite scene's (the same source, ParaView's functions).
+    if "no preset named 'NoSuchPreset'" not in reference_log:
+        failures.append("no error for the unknown preset name")
+    scene = args.scene
+    args.scene = "composite"
+    other = read(rendered(1)[0])
+    args.scene = scene
+    if other.shape == reference.shape:
+        largest, mean, _ = difference(reference, other, 0)
+        print("preset against ParaView's functions (the composite scene): max %.0f/255, mean "
+              "%.2f/255" % (largest, mean))
+        if not mean > 5.0:
+            failures.append("the preset's picture is the composite one's: the preset was not "
+                            "applied (mean %.2f/255)" % mean)
+    else:
+        failures.append("the composite scene's picture has another size: %s" % (other.shape,))
+
 if args.scene == "sphere":
     match = re.search(r"sphere centre pixel (\d+) (\d+)", reference_log)
     if not match:

@@ -112,6 +112,23 @@
         <Documentation>Test hook: each rank saves what it drew to PREFIX-rankN.png (and the
         piece's bounds to PREFIX-rankN.txt); empty: nothing is saved.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="MedVisPresetNames" command="GetMedVisPresetNames"
+                            information_only="1">
+        <StringArrayHelper />
+        <Documentation>"None", then the project's built-in presets.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="MedVisPreset" command="SetMedVisPreset"
+                            number_of_elements="1" default_values="None">
+        <StringListDomain name="list">
+          <RequiredProperties>
+            <Property name="MedVisPresetNames" function="ArrayList" />
+          </RequiredProperties>
+        </StringListDomain>
+        <Documentation>A preset of the project's library (Presets/*.json: docs/PRESETS.md): its
+        colour and opacity functions, interpolation and unit distance replace ParaView's colour
+        map and opacity function for this representation, and its default window is the window
+        while MedVisWindow is unset. None: ParaView's functions.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="MedVisBlendMode" command="SetMedVisBlendMode"
                          number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -188,6 +205,8 @@
             <Property name="MedVisAboveWindowOpacity" panel_visibility="advanced" />
             <Property name="MedVisBelowWindowColor" panel_visibility="advanced" />
             <Property name="MedVisAboveWindowColor" panel_visibility="advanced" />
+            <Property name="MedVisPresetNames" />
+            <Property name="MedVisPreset" />
             <Property name="MedVisBlendMode" />
             <Property name="MedVisMuWater" panel_visibility="advanced" />
             <Property name="MedVisSampleDistance" />

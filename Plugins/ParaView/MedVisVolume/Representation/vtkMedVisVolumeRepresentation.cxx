@@ -2,6 +2,7 @@
 
 #include "Private/vtkMedVisGhostExtent.h" // the piece's own extent
 #include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -16,6 +17,7 @@
 #include "vtkOutlineSource.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
@@ -51,6 +53,7 @@ vtkMedVisVolumeRepresentation::~vtkMedVisVolumeRepresentation() = default;
 //------------------------------------------------------------------------------
 void vtkMedVisVolumeRepresentation::SetMedVisWindow(double lo, double hi)
 {
+  this->MedVisWindowSet = lo < hi;
   if (lo < hi)
   {
     this->MedVisMapper->SetWindow(lo, hi);
@@ -254,9 +257,119 @@ bool vtkMedVisVolumeRepresentation::IsRefusedInParallel(
 }
 
 //------------------------------------------------------------------------------
+void vtkMedVisVolumeRepresentation::SetMedVisPreset(const char* name)
+{
+  std::string preset = name ? name : "";
+  if (preset == "None")
+  {
+    preset.clear();
+  }
+  if (preset != this->MedVisPreset)
+  {
+    this->MedVisPreset = preset;
+    this->Modified();
+  }
+}
+
+vtkStringArray* vtkMedVisVolumeRepresentation::GetMedVisPresetNames()
+{
+  if (!this->PresetsLoaded)
+  {
+    this->Presets->LoadBuiltInPresets(); // (an error names the folder or the file)
+    this->PresetsLoaded = true;
+  }
+  this->PresetNames->Reset();
+  this->PresetNames->InsertNextValue("None");
+  for (int i = 0; i < this->Presets->GetNumberOfPresets(); ++i)
+  {
+    this->PresetNames->InsertNextValue(this->Presets->GetPresetName(i));
+  }
+  return this->PresetNames;
+}
+
+void vtkMedVisVolumeRepresentation::SetColor(vtkColorTransferFunction* lut)
+{
+  this->ParaViewColor = lut;
+  this->Superclass::SetColor(lut);
+}
+
+void vtkMedVisVolumeRepresentation::SetScalarOpacity(vtkPiecewiseFunction* pwf)
+{
+  this->ParaViewOpacity = pwf;
+  this->Superclass::SetScalarOpacity(pwf);
+}
+
+void vtkMedVisVolumeRepresentation::SetScalarOpacityUnitDistance(double distance)
+{
+  this->ParaViewUnitDistance = distance;
+  this->Superclass::SetScalarOpacityUnitDistance(distance);
+}
+
+void vtkMedVisVolumeRepresentation::SetInterpolationType(int type)
+{
+  this->ParaViewInterpolation = type;
+  this->Superclass::SetInterpolationType(type);
+}
+
+//------------------------------------------------------------------------------
+// On every update of the mapper (after the superclass has given the property ParaView's
+// functions): the preset's in their place, and its window unless MedVisWindow is set. Every
+// rank does the same from the same files, so the ranks draw alike.
+void vtkMedVisVolumeRepresentation::ApplyMedVisPreset()
+{
+  vtkVolumeProperty* property = this->Property;
+  if (this->MedVisPreset.empty())
+  {
+    if (!this->PresetLookName.empty())
+    {
+      // Back to ParaView's (its proxies set them only when they change).
+      this->PresetLookName.clear();
+      property->SetColor(this->ParaViewColor);
+      property->SetScalarOpacity(this->ParaViewOpacity);
+      property->SetInterpolationType(this->ParaViewInterpolation);
+      property->SetScalarOpacityUnitDistance(this->ParaViewUnitDistance);
+      if (!this->MedVisWindowSet)
+      {
+        this->MedVisMapper->ResetWindow();
+      }
+    }
+    return;
+  }
+  if (!this->PresetsLoaded)
+  {
+    this->GetMedVisPresetNames();
+  }
+  if (this->PresetLookName != this->MedVisPreset)
+  {
+    if (this->Presets->FindPreset(this->MedVisPreset.c_str()) < 0 ||
+      !this->Presets->ApplyToProperty(this->MedVisPreset.c_str(), this->PresetLook))
+    {
+      vtkErrorMacro(<< "MedVisPreset: no preset named '" << this->MedVisPreset
+                    << "' (the built-in presets: GetMedVisPresetNames); ParaView's colour map "
+                       "and opacity function are used.");
+      this->MedVisPreset.clear();
+      this->ApplyMedVisPreset(); // ParaView's functions back, if an earlier preset had them
+      return;
+    }
+    this->PresetLookName = this->MedVisPreset;
+  }
+  property->SetColor(this->PresetLook->GetRGBTransferFunction());
+  property->SetScalarOpacity(this->PresetLook->GetScalarOpacity());
+  property->SetInterpolationType(this->PresetLook->GetInterpolationType());
+  property->SetScalarOpacityUnitDistance(this->PresetLook->GetScalarOpacityUnitDistance());
+  double window = 0.0, level = 0.0;
+  if (!this->MedVisWindowSet &&
+    this->Presets->GetPresetWindowLevel(this->MedVisPreset.c_str(), window, level))
+  {
+    this->MedVisMapper->SetWindow(level - 0.5 * window, level + 0.5 * window);
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkMedVisVolumeRepresentation::UpdateMapperParameters()
 {
   this->Superclass::UpdateMapperParameters();
+  this->ApplyMedVisPreset();
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
   // Other visible 3D objects of the view with something to draw on any rank (the
@@ -446,6 +559,8 @@ void vtkMedVisVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MedVisBlendMode: " << this->MedVisBlendMode << "\n";
+  os << indent << "MedVisPreset: " << (this->MedVisPreset.empty() ? "None" : this->MedVisPreset)
+     << "\n";
   os << indent << "GhostLevels: " << GhostLevels << "\n";
   os << indent << "MedVisMapper: " << this->MedVisMapper << "\n";
 }

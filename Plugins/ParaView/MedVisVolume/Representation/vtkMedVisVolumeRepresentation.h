@@ -7,7 +7,8 @@
  * shared with ParaView's own "Volume") with our mapper in place of ParaView's, and the mapper's
  * own settings as proxy properties (MedVisVolumeRepresentation.xml): the window [lo, hi] with
  * below/above overrides, the blend mode (composite, MIP, MinIP, average, additive, isosurface,
- * DRR), the sample distance, empty-space skipping, jittering, clip planes in keep or cut-away mode.
+ * DRR), the sample distance, empty-space skipping, jittering, clip planes in keep or cut-away mode,
+ * and a preset of the project's library in place of ParaView's colour map and opacity function.
  *
  * Across ranks: ParaView 5.11 blends the ranks' images front to back with "over" in visibility
  * order (ordered compositing), which is right for composite and isosurface. MIP and MinIP on
@@ -45,9 +46,17 @@
 #include "vtkImageVolumeRepresentation.h"
 #include "vtkMedVisParaViewVolumeModule.h" // for the export macro
 
+#include "vtkMedVisPresetLibrary.h" // for vtkNew
+#include "vtkNew.h"                 // for the members
+#include "vtkSmartPointer.h"        // for the members
+#include "vtkStringArray.h"         // for vtkNew
+#include "vtkVolumeProperty.h"      // for vtkNew
+
 #include <string>
 
+class vtkColorTransferFunction;
 class vtkMedVisRaycastMapper;
+class vtkPiecewiseFunction;
 
 class VTKMEDVISPARAVIEWVOLUME_EXPORT vtkMedVisVolumeRepresentation
   : public vtkImageVolumeRepresentation
@@ -76,6 +85,27 @@ public:
   void SetMedVisSampleDistance(double distance);
   void SetMedVisEmptySpaceSkipping(int on);
   void SetMedVisJittering(int on);
+  /**
+   * A preset of the project's library (vtkMedVisPresetLibrary, the built-in Presets/*.json):
+   * its colour and opacity functions, interpolation and unit distance replace ParaView's colour
+   * map and opacity function for this representation, and its default window is the window
+   * while MedVisWindow is unset. "None" or empty (the default): ParaView's functions. An unknown
+   * name is an error; ParaView's functions are then used.
+   */
+  void SetMedVisPreset(const char* name);
+  /** "None", then the names of the built-in presets (the panel's list). */
+  vtkStringArray* GetMedVisPresetNames();
+  ///@{
+  /**
+   * ParaView's functions, interpolation and unit distance (its proxy properties), forwarded to
+   * the volume property as the superclass does, and kept: a preset replaces them on the property
+   * while it is set, and they come back when it is cleared.
+   */
+  void SetColor(vtkColorTransferFunction* lut);
+  void SetScalarOpacity(vtkPiecewiseFunction* pwf);
+  void SetScalarOpacityUnitDistance(double distance);
+  void SetInterpolationType(int type);
+  ///@}
   /** Clip planes in world coordinates: origin and normal, any number; keep (0) or cut away (1). */
   void AddMedVisClipPlane(double ox, double oy, double oz, double nx, double ny, double nz);
   void RemoveAllMedVisClipPlanes();
@@ -125,8 +155,22 @@ protected:
 
   static constexpr int GhostLevels = 2;
 
+  /** The preset's functions and window in place of ParaView's (UpdateMapperParameters). */
+  void ApplyMedVisPreset();
+
   vtkMedVisRaycastMapper* MedVisMapper = nullptr; // owned by Superclass::VolumeMapper
   int MedVisBlendMode = 0;
+  bool MedVisWindowSet = false;           // MedVisWindow has lo < hi
+  std::string MedVisPreset;               // empty: ParaView's functions
+  vtkNew<vtkMedVisPresetLibrary> Presets; // the built-in presets, loaded at the first use
+  bool PresetsLoaded = false;
+  vtkNew<vtkVolumeProperty> PresetLook; // the preset's functions (ApplyToProperty)
+  std::string PresetLookName;           // ... of this preset
+  vtkNew<vtkStringArray> PresetNames;
+  vtkSmartPointer<vtkColorTransferFunction> ParaViewColor; // what ParaView set (SetColor, ...)
+  vtkSmartPointer<vtkPiecewiseFunction> ParaViewOpacity;
+  double ParaViewUnitDistance = 1.0;
+  int ParaViewInterpolation = 0;
   std::string LastRefusal; // reported once per cause
 
 private:
