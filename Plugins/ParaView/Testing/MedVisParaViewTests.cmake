@@ -174,7 +174,8 @@ foreach(scene IN ITEMS composite shaded clip)
 endforeach()
 # The project's preset library in ParaView (MedVisPreset, issue 17 item 2): CT-Bone in place of
 # ParaView's functions on 2 ranks against 1, the same bounds; the 1-rank picture must differ
-# from the composite scene's (ParaView's functions) and an unknown name must give an error.
+# from the composite scene's (ParaView's functions), an unknown name must give an error, and
+# None must bring ParaView's functions back (the composite picture, max 0/255).
 medvis_pvbatch_test(Ranks2.preset-pieces RANKS 2 SCENE preset PIECES)
 # MIP and MinIP on several ranks: each rank writes its extreme as depth and IceT keeps the
 # nearest (the representation asks for no ordered compositing then); the test composites what

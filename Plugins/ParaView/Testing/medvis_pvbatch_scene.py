@@ -301,6 +301,17 @@ def draw(args):
     if not os.path.exists(args.out):
         raise RuntimeError("SaveScreenshot wrote no %s" % args.out)
     print("medvis-pvbatch: wrote %s" % args.out)
+    if args.scene == "preset":
+        # None brings ParaView's functions back: the picture of the composite scene (the test
+        # compares OUT-none.png with it).
+        display.MedVisPreset = "None"
+        Render(view)
+        none = os.path.splitext(args.out)[0] + "-none.png"
+        SaveScreenshot(none, view, ImageResolution=[args.size, args.size],
+                       TransparentBackground=1 if args.transparent else 0)
+        print("medvis-pvbatch: wrote %s" % none)
+        display.MedVisPreset = "CT-Bone"
+        Render(view)
     if args.piece_images:
         # What each rank's piece is and what its reader decoded for it (the test hook's
         # .piece files; the MedVis DICOM reader reports its count): the test asserts slabs.

@@ -176,6 +176,17 @@ if args.scene == "preset":
                             "applied (mean %.2f/255)" % mean)
     else:
         failures.append("the composite scene's picture has another size: %s" % (other.shape,))
+    # Then None: ParaView's functions back, the composite scene's very picture.
+    none = os.path.splitext(reference_path)[0] + "-none.png"
+    if not os.path.exists(none):
+        failures.append("the scene left no %s" % none)
+    else:
+        back = read(none)
+        largest = difference(back, other, 0)[0] if back.shape == other.shape else 255.0
+        print("preset None against the composite scene: max %.0f/255 (must be 0)" % largest)
+        if largest != 0.0:
+            failures.append("MedVisPreset None did not bring ParaView's functions back "
+                            "(max %.0f/255)" % largest)
 
 if args.scene == "sphere":
     match = re.search(r"sphere centre pixel (\d+) (\d+)", reference_log)
