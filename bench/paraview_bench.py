@@ -143,32 +143,20 @@ def read_csv():
 # What the table can and cannot show on this machine (the numbers are in the tables above).
 WHAT_SCALES = """## What scales on 2 cores and what cannot
 
-- **This run's times are upper bounds.** Session 13 ran it while another job loaded the two
-  cores (each row's *load*: 4-7.4 throughout), so the frame, update and read times, and the
-  *frame* ratios, are not comparable with a quiet run: several rows' *frame* is above 1 here
-  where session 12's quieter run (bench/results/paraview.md at commit a1c5e0b) had 2 and 4 ranks
-  draw faster than 1 with llvmpipe's own threads (one rank's frame leaves part of the two cores
-  idle; 4 ranks on 2 cores are oversubscribed and gained little over 2). The memory columns do
-  not depend on the load, nor much the CPU times. The rows with one llvmpipe thread per rank
-  (LP_NUM_THREADS=1, what a cluster's one core per rank looks like) still need a quiet rerun
-  (`bench/paraview.sh --lp-threads 1`): they ran under the same load as the others.
+{load_note}
 - **DICOM: slabs decode 1/N of the slices per rank, blocks every slice.** With the reader's
   SlabPieces (on in the plugin's proxy, format .dicom) each rank's piece is a slab of whole
-  slices and its reader decodes only those and 2 ghost slices each side (*slices decoded*
-  137 / 137 on 2 ranks, 70 / 72 / 72 / 70 on 4, of 269); with ParaView's block split (SlabPieces
+  slices and its reader decodes only those and 2 ghost slices each side (*slices decoded*, of
+  269); with ParaView's block split (SlabPieces
   off, .dicom-blocks, the plugin before session 13) every rank decodes all 269 and keeps its
-  rectangle of each. What a rank keeps is the same either way (*read adds* 70 and 36 MiB, the
-  peaks within 10 MiB of each other): slabs save decoding, not memory. The saving is small on
-  this CT (uncompressed slices from the page cache): each rank's read CPU on 4 ranks 0.07-0.09 s
-  with slabs against 0.11-0.14 s with blocks, rank 0's read 0.11-0.13 s against 0.28 s; on 2
-  ranks slabs and blocks are within this load's noise (0.12-0.16 s against 0.13-0.26 s CPU; an
-  earlier run of this session, commit 31d1b52, had rank 0's read 0.06 s against 0.19 s); 1 rank
-  reads in 0.15-0.17 s CPU. What every rank still does whole is the header scan of all 269 files
+  rectangle of each. What a rank keeps is the same either way (*read adds*, *peak*): slabs save
+  decoding, not memory. The saving is small on this CT (uncompressed slices from the page cache):
+  {read_cpu_note}. What every rank still does whole is the header scan of all 269 files
   (RequestInformation: the series' geometry needs every slice's position), likely most of a
   slab's read here (not measured apart: a per-file scan cost and a per-slice decoding cost fitted
   to the 1-rank row, 269 slices in 0.15 s, and the 4-rank slab rows, 70 in 0.08 s, put the scan
-  at about 0.06 s of those 0.08 s); compressed slices or a slow file system would make the decoding's share, and
-  the slabs' saving, larger. *update* (3-7 s) is not the decoding (below).
+  at about 0.06 s of those 0.08 s, session 13); compressed slices or a slow file system would
+  make the decoding's share, and the slabs' saving, larger. *update* is not the decoding (below).
 - **What a rank reads scales; its peak less.** *read adds* is what a rank's piece costs when it
   is read: about 1/N of 1 rank's for the single .vti (VTK's XML image reader reads only the
   requested extent of a raw appended array: a .vti is not read whole on every rank) and for the
@@ -235,6 +223,50 @@ def pieces(row):
         return "?"
     return " / ".join("x".join(str(e[2 * i + 1] - e[2 * i] + 1) for i in range(3))
                       for e in row["rank_extents"] if e)
+
+
+def row_load(row):
+    return float(str(row["load"]).split()[0])
+
+
+def load_note(rows, meta):
+    """The first point of WHAT_SCALES, from the loads measured (not typed)."""
+    loads = [row_load(r) for r in rows]
+    cores = meta["cores"]
+    text = ("- **Load.** The 1-minute load when the rows started: %.2f to %.2f on %d cores. "
+            % (min(loads), max(loads), cores))
+    if max(loads) > cores:
+        text += ("Above the core count some rows shared the cores with other work (or with this "
+                 "benchmark's own 4-rank runs just before them): their frame, update and read "
+                 "times are upper bounds, the memory columns do not depend on it, nor much the "
+                 "CPU times.")
+    else:
+        text += "No row shared the cores with other work."
+    text += (" The rows with one llvmpipe thread per rank (LP_NUM_THREADS=1, what a cluster's one "
+             "core per rank looks like) ran in the same run as the others.")
+    return text
+
+
+def read_cpu_note(rows, meta):
+    """Every rank's read CPU time, slabs against blocks, per rank count (default llvmpipe
+    threads), from the rows."""
+    parts = []
+    for ranks in (1, 2, 4):
+        spans = {}
+        for fmt in ("dicom", "dicom-blocks"):
+            cpu = [c for r in rows if r["format"] == fmt and r["ranks"] == ranks and
+                   r["lp_threads"] == meta["cores"] for c in (r.get("read_cpu_s") or [])
+                   if c is not None]
+            if cpu:
+                lo, hi = "%.2f" % min(cpu), "%.2f" % max(cpu)
+                spans[fmt] = (lo if lo == hi else lo + "-" + hi) + " s"
+        if "dicom" in spans and "dicom-blocks" in spans:
+            parts.append("on %d ranks each rank's read CPU %s with slabs against %s with blocks"
+                         % (ranks, spans["dicom"], spans["dicom-blocks"]))
+        elif "dicom" in spans:
+            parts.append("%d rank%s reads in %s CPU" % (ranks, "" if ranks == 1 else "s",
+                                                          spans["dicom"]))
+    return "; ".join(parts) if parts else "(no DICOM rows in this run)"
 
 
 def decoded(row):
@@ -317,6 +349,7 @@ with open(args.md, "w") as f:
                    row["median_s"] / base["median_s"], max(row["hwm_mib"]) / max(base["hwm_mib"]),
                    data / base_data, read_adds(row) / read_adds(base)))
     f.write("\n")
-    f.write(WHAT_SCALES)
+    f.write(WHAT_SCALES.replace("{load_note}", load_note(rows, meta))
+            .replace("{read_cpu_note}", read_cpu_note(rows, meta)))
 print("paraview-bench: wrote %s and %s (load %s before, %s after)"
       % (args.csv, args.md, meta["load_before"], meta["load_after"]))
