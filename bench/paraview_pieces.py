@@ -41,7 +41,7 @@ root = os.path.dirname(here)
 testing = os.path.join(root, "Plugins", "ParaView", "Testing")
 sys.path.insert(0, testing)
 from medvis_image_compare import (BOUND_MAX, BOUND_MEAN, composite, difference,  # noqa: E402
-                                  quantisation_alone, read)
+                                  quantisation_alone, read, visibility_order)
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--pvbatch", default="pvbatch")
@@ -66,24 +66,6 @@ os.makedirs(args.workdir, exist_ok=True)
 
 def load():
     return open("/proc/loadavg").read().split()[:3]
-
-
-def visibility_order(eye, pieces):
-    """(bounds, picture) pairs, nearest first (the tests' rule, medvis_pvbatch_test.py)."""
-    def before(a, b):
-        for axis in range(3):
-            if a[0][2 * axis + 1] <= b[0][2 * axis] + 1e-6:  # a below b along axis
-                return eye[axis] < a[0][2 * axis + 1]
-            if b[0][2 * axis + 1] <= a[0][2 * axis] + 1e-6:
-                return not eye[axis] < b[0][2 * axis + 1]
-        return False
-    order = []
-    for piece in pieces:
-        i = 0
-        while i < len(order) and before(order[i], piece):
-            i += 1
-        order.insert(i, piece)
-    return [rgba for _, rgba in order]
 
 
 def render(scene, ranks):

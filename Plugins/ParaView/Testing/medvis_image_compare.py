@@ -80,3 +80,23 @@ def quantisation_alone(pictures, arithmetic="round", trials=8, seed=1):
         split = composite([numpy.round(e) for e in exact], arithmetic)[:, :, :3]
         means.append(float(numpy.abs(split - whole).mean()))
     return float(numpy.mean(means)), float(numpy.std(means))
+
+
+def visibility_order(eye, pieces):
+    """(bounds, picture) pairs of the ranks' pieces, nearest to `eye` first: a piece before its
+    face neighbour on the eye's side (the pieces form a grid, so the pairwise rule orders them
+    by insertion)."""
+    def before(a, b):
+        for axis in range(3):
+            if a[0][2 * axis + 1] <= b[0][2 * axis] + 1e-6:  # a below b along axis
+                return eye[axis] < a[0][2 * axis + 1]
+            if b[0][2 * axis + 1] <= a[0][2 * axis] + 1e-6:
+                return not eye[axis] < b[0][2 * axis + 1]
+        return False
+    order = []
+    for piece in pieces:
+        i = 0
+        while i < len(order) and before(order[i], piece):
+            i += 1
+        order.insert(i, piece)
+    return [rgba for _, rgba in order]

@@ -38,7 +38,8 @@ import numpy
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from medvis_paraview_env import paraview_environment  # noqa: E402
 from medvis_image_compare import (BOUND_MAX, BOUND_MEAN, composite, difference,  # noqa: E402
-                                  quantisation_alone, read, volume_pixels)
+                                  quantisation_alone, read, visibility_order,
+                                  volume_pixels)
 
 here = os.path.dirname(os.path.abspath(__file__))
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -218,21 +219,7 @@ def piece_pictures(ranks, log):
         if not (os.path.exists(png) and os.path.exists(txt)):
             sys.exit("FAILED: rank %d saved no picture of its piece" % r)
         pieces.append(([float(v) for v in open(txt).read().split()], read(png, alpha=True)))
-
-    def before(a, b):
-        for axis in range(3):
-            if a[0][2 * axis + 1] <= b[0][2 * axis] + 1e-6:  # a below b along axis
-                return eye[axis] < a[0][2 * axis + 1]
-            if b[0][2 * axis + 1] <= a[0][2 * axis] + 1e-6:
-                return not eye[axis] < b[0][2 * axis + 1]
-        return False
-    order = []
-    for piece in pieces:  # insertion by the pairwise rule (the pieces form a grid)
-        i = 0
-        while i < len(order) and before(order[i], piece):
-            i += 1
-        order.insert(i, piece)
-    return [rgba for _, rgba in order]
+    return visibility_order(eye, pieces)
 
 
 # Scenes whose ranks are composited by depth, not by "over" (vtkMedVisVolumeRepresentation).
