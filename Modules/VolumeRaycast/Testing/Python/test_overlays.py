@@ -94,20 +94,18 @@ def test_identical_overlay_doubles_the_optical_depth():
     assert abs(pixel(20, 20, 3) - (1 - 0.9 ** (2 * 31 / 4))) < 1e-6
 
 
-def test_shifted_overlay_covers_its_own_box():
-    # A blue box shifted by 20 mm in x through its registration matrix: a ray through both sees
-    # the colours weighted by optical depth, a ray through the overlay alone only blue.
+def _red_box_and_shifted(overlay_property):
+    """Input 0 the red box, overlay 1 the same box shifted by 20 mm in x with `overlay_property`,
+    rendered: (mapper, pixel, a column through the overlay alone, a column through both)."""
     box = _box()
     mapper = vtkMedVisRaycastMapper()
     mapper.SetInputData(box.GetOutput())
     shift = vtkMatrix4x4()
     shift.SetElement(0, 3, 20.0)
     mapper.SetOverlayInputData(1, box.GetOutput())
-    mapper.SetOverlayProperty(1, _property(0, 0, 1, 0.2, 4.0))
+    mapper.SetOverlayProperty(1, overlay_property)
     mapper.SetOverlayMatrix(1, shift)
     volume, renderer = _scene(mapper, _property(1, 0, 0, 0.1, 4.0))
-    bounds = mapper.GetBounds()
-    assert abs(bounds[1] - 51.0) < 1e-9  # grown to hold the overlay
     pixel = _render(volume, renderer)
 
     # Pixel centres across the 80 mm wide parallel view (x to the right).
@@ -115,6 +113,15 @@ def test_shifted_overlay_covers_its_own_box():
         return 15.5 - 40.0 + (col + 0.5) * 80.0 / 41.0
     only = next(c for c in range(41) if 33.0 < x_of(c) < 49.0)
     both = next(c for c in range(41) if 22.0 < x_of(c) < 29.0)
+    return mapper, pixel, only, both
+
+
+def test_shifted_overlay_covers_its_own_box():
+    # A blue box shifted by 20 mm in x through its registration matrix: a ray through both sees
+    # the colours weighted by optical depth, a ray through the overlay alone only blue.
+    mapper, pixel, only, both = _red_box_and_shifted(_property(0, 0, 1, 0.2, 4.0))
+    bounds = mapper.GetBounds()
+    assert abs(bounds[1] - 51.0) < 1e-9  # grown to hold the overlay
     a = 1 - 0.8 ** (31 / 4)
     assert abs(pixel(only, 20, 2) - a) < 1e-6 and pixel(only, 20, 0) < 1e-9
     s_red, s_blue = -math.log(0.9), -math.log(0.8)
@@ -128,26 +135,12 @@ def test_each_input_shades_with_its_own_material():
     # As above, the overlay shaded with ambient 0.5 (no diffuse, no specular), input 0 not: the
     # constant boxes have no gradient, so the shaded colour is exactly ambient * colour
     # (vtkMedVisShading.h) for the overlay alone; opacities are untouched (vtkMedVisOverlays.h).
-    box = _box()
-    mapper = vtkMedVisRaycastMapper()
-    mapper.SetInputData(box.GetOutput())
-    shift = vtkMatrix4x4()
-    shift.SetElement(0, 3, 20.0)
     blue = _property(0, 0, 1, 0.2, 4.0)
     blue.ShadeOn()
     blue.SetAmbient(0.5)
     blue.SetDiffuse(0.0)
     blue.SetSpecular(0.0)
-    mapper.SetOverlayInputData(1, box.GetOutput())
-    mapper.SetOverlayProperty(1, blue)
-    mapper.SetOverlayMatrix(1, shift)
-    volume, renderer = _scene(mapper, _property(1, 0, 0, 0.1, 4.0))
-    pixel = _render(volume, renderer)
-
-    def x_of(col):
-        return 15.5 - 40.0 + (col + 0.5) * 80.0 / 41.0
-    only = next(c for c in range(41) if 33.0 < x_of(c) < 49.0)
-    both = next(c for c in range(41) if 22.0 < x_of(c) < 29.0)
+    mapper, pixel, only, both = _red_box_and_shifted(blue)
     a = 1 - 0.8 ** (31 / 4)
     assert abs(pixel(only, 20, 3) - a) < 1e-6
     assert abs(pixel(only, 20, 2) - 0.5 * a) < 1e-6 and pixel(only, 20, 0) < 1e-9
