@@ -65,14 +65,12 @@ def remove_scratch(path):
 
 
 def deterministic(command):
-    """A campaign from a fixed -seed is only repeatable when nothing else steers libFuzzer. Measured
-    on volume_fuzz (40000 runs): with address-space randomisation the seeds alone already reach
-    different coverage from run to run (INITED cov 1363-1372), since instrumented code branches on
-    heap addresses; with it off, comparisons of heap addresses still enter libFuzzer's CMP
-    dictionary (two runs learned different 8-byte pointers by run 787). So: no randomisation
+    """A campaign from a fixed -seed is only repeatable when nothing else steers libFuzzer:
+    instrumented code branches on heap addresses (address-space randomisation moves them), and
+    comparisons of heap addresses enter libFuzzer's CMP dictionary. So: no randomisation
     (setarch -R), no CMP tracing (-use_cmp=0: the seeds are valid files, the magic words are in
-    them already), no re-reading of the corpus folder on a timer (-reload=0). With the three, three
-    runs of 20000 ended with the same corpus (273 inputs, cov 1634 ft 3719). bench/fuzz.sh keeps
+    them already), no re-reading of the corpus folder on a timer (-reload=0).
+    bench/fuzz_repeat.sh measures both ways (bench/results/fuzz-repeat.md). bench/fuzz.sh keeps
     CMP tracing for long campaigns. Returns the command and a note for the log."""
     flags = ["-use_cmp=0", "-reload=0"]
     setarch = shutil.which("setarch")
